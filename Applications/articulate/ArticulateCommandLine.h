@@ -1,0 +1,45 @@
+/**
+ * @file ArticulateCommandLine.h
+ * @brief What every `articulate` command shares: errors, messages, files.
+ *
+ * A command throws on bad input; Run() turns the exception into one line
+ * "articulate: error: WHAT" on stderr and exit status 1. Messages go to
+ * stdout; Verbose() ones only with -v/--verbose.
+ */
+#ifndef ArticulateCommandLine_h
+#define ArticulateCommandLine_h
+
+#include <functional>
+#include <stdexcept>
+#include <string>
+
+namespace articulate
+{
+namespace cli
+{
+/// Bad input or a failed step: the message is the whole error line.
+class CommandError : public std::runtime_error
+{
+public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Runs a command; returns the process exit status (0, or 1 after printing
+/// the error line).
+int Run(const std::function<void()>& command);
+
+void SetVerbose(bool verbose);
+bool IsVerbose();
+
+/// A line on stdout.
+void Say(const std::string& line);
+/// A line on stdout with -v only.
+void Verbose(const std::string& line);
+
+/// Creates a folder and its parents; CommandError when it cannot.
+void MakeDirectories(const std::string& path);
+bool Exists(const std::string& path);
+} // namespace cli
+} // namespace articulate
+
+#endif

@@ -1,0 +1,14 @@
+add_executable(articulate
+  articulate.cxx
+  ArticulateCommandLine.cxx
+  ArticulateProgress.cxx)
+target_link_libraries(articulate PRIVATE Articulate::Core CLI11::CLI11)
+target_compile_definitions(articulate PRIVATE
+  ARTICULATE_VERSION="${PROJECT_VERSION}")
+install(TARGETS articulate RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+
+if (BUILD_TESTING)
+  add_test(NAME articulate-CommandLine
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Testing/TestCommandLine.py"
+      "$<TARGET_FILE:articulate>" "${CMAKE_CURRENT_BINARY_DIR}/Testing")
+endif ()

@@ -1,0 +1,89 @@
+"""The `articulate` command as a user meets it: exit codes, one-line errors
+with file and line, no half-written outputs, progress lines in a log, and
+stages that read what the one before wrote."""
+import os
+import shutil
+import subprocess
+import sys
+
+exe, work = sys.argv[1], sys.argv[2]
+shutil.rmtree(work, ignore_errors=True)
+os.makedirs(work)
+failures = []
+
+
+def run(*args):
+    p = subprocess.run([exe, *args], capture_output=True, text=True, cwd=work)
+    return p.returncode, p.stdout, p.stderr
+
+
+def check(condition, what):
+    if not condition:
+        failures.append(what)
+
+
+def leftovers():
+    return sorted(f for f in os.listdir(work) if ".part-" in f)
+
+
+rc, out, err = run("--version")
+check(rc == 0 and out.strip().startswith("articulate "), "--version: %r" % out)
+
+rc, out, err = run("bogus")
+check(rc == 2 and err.count("\n") == 1 and "unknown command 'bogus'" in err, "unknown command: %r" % err)
+
+rc, out, err = run("segments")
+check(rc == 2 and err.count("\n") == 1 and err.startswith("articulate: error:"), "missing input: %r" % err)
+
+# A file with an overlap on line 3: one error line naming file and line, exit 1,
+# and the output is not created (nor any temporary file).
+with open(os.path.join(work, "bad.tsv"), "w") as f:
+    f.write("start\tend\tphoneme\n0\t0.1\tM\n0.05\t0.2\tAA\n")
+rc, out, err = run("segments", "bad.tsv", "-o", "out.TextGrid")
+check(rc == 1, "bad input exit status %d" % rc)
+check(err == "articulate: error: bad.tsv:3: segment starting at 0.05 overlaps the one before it (ends at 0.1)\n",
+      "bad input message %r" % err)
+check(not os.path.exists(os.path.join(work, "out.TextGrid")) and not leftovers(), "half-written output")
+
+# An output that cannot be written: error, nothing left behind.
+with open(os.path.join(work, "good.tsv"), "w") as f:
+    f.write("0\t0.1\tm\n0.1\t0.25\tAA1\n0.25\t0.4\tɚ\n")
+rc, out, err = run("segments", "good.tsv", "-o", "missing-folder/out.TextGrid")
+check(rc == 1 and "missing-folder/out.TextGrid: cannot write" in err and err.count("\n") == 1,
+      "unwritable output: %r" % err)
+
+# Convert TSV -> TextGrid (UTF-16, short form) -> TSV: the same segments, mapped.
+rc, out, err = run("segments", "good.tsv", "-o", "good.TextGrid", "--utf16", "--short")
+check(rc == 0 and os.path.exists(os.path.join(work, "good.TextGrid")), "convert: %r" % err)
+with open(os.path.join(work, "good.TextGrid"), "rb") as f:
+    check(f.read(2) == b"\xfe\xff", "UTF-16 byte order mark")
+rc, out, err = run("segments", "good.TextGrid")
+check(rc == 0 and out == "start\tend\tphoneme\n0\t0.1\tM\n0.1\t0.25\tAA\n0.25\t0.4\tER\n",
+      "round trip through TextGrid: %r %r" % (out, err))
+
+# Progress in a log (not a terminal): plain lines ending at 100 %.
+rc, out, err = run("segments", "good.tsv", "-v")
+lines = [l for l in err.splitlines() if l.startswith("reading good.tsv:")]
+check(rc == 0 and lines and lines[-1].startswith("reading good.tsv: 100%"), "progress lines: %r" % err)
+
+# The demo writes a corpus that the next command reads.
+rc, out, err = run("demo", "--out", "demo")
+check(rc == 0 and os.path.exists(os.path.join(work, "demo", "corpus.json")), "demo: %r" % err)
+check("Only the Core stage exists so far" in out, "demo says what it ran: %r" % out)
+rc, out, err = run("info", "demo")
+check(rc == 0 and "corpus 'demo' (simulated): 0 sequences" in out and "calibrated" in out, "info: %r %r" % (out, err))
+with open(os.path.join(work, "demo", "corpus.json"), "a") as f:
+    f.write("}")
+rc, out, err = run("info", "demo")
+check(rc == 1 and "corpus.json:" in err and "invalid JSON" in err, "info on a bad manifest: %r" % err)
+
+rc, out, err = run("phonemes", "tʃ", "AXR")
+check(rc == 0 and out.splitlines()[0].split("\t")[1] == "CH" and out.splitlines()[1].split("\t")[1] == "ER",
+      "phonemes: %r" % out)
+rc, out, err = run("phonemes", "xyz")
+check(rc == 1 and "unknown phoneme 'xyz'" in err, "unknown phoneme: %r" % err)
+
+if failures:
+    print("\n".join(failures))
+    sys.exit(1)
+print("command line checks passed")

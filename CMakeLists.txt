@@ -1,0 +1,88 @@
+cmake_minimum_required(VERSION 3.16)
+# C as well as C++: VTK::ParallelMPI (used by later modules) needs the C compiler.
+project(Articulate VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif ()
+
+# The VTK module system makes static libraries unless told otherwise, and
+# Python wrapping of static modules fails.
+set(BUILD_SHARED_LIBS ON)
+option(ARTICULATE_WRAP_PYTHON "Build the Python package 'articulate'" ON)
+option(BUILD_TESTING "Build the tests" ON)
+option(ARTICULATE_BUILD_BENCHMARKS "Build Testing/Benchmarks (needs Google Benchmark)" ON)
+
+include(GNUInstallDirs)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_INSTALL_RPATH "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}")
+
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  CommonCore CommonDataModel CommonExecutionModel CommonMisc IOCore)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# The real recordings shared by other people (never copied into the project);
+# tests that read them skip with a message when the folder is absent.
+set(ARTICULATE_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
+  "Folder of the shared real recordings (faces, structured light, speech)")
+get_filename_component(ARTICULATE_SHARED_DATA_DIR "${ARTICULATE_SHARED_DATA_DIR}" ABSOLUTE)
+
+if (BUILD_TESTING)
+  include(CTest)
+  enable_testing()
+endif ()
+
+if (ARTICULATE_WRAP_PYTHON)
+  # Debian's VTK wrapping works with Debian's /usr/bin/python3 only: pass
+  # -DPython3_EXECUTABLE=/usr/bin/python3 when another python3 comes first on PATH.
+  find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  set(ARTICULATE_PYTHONPATH "${CMAKE_BINARY_DIR}/${VTK_PYTHONPATH}")
+endif ()
+
+vtk_module_find_modules(articulate_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Modules")
+vtk_module_scan(
+  MODULE_FILES      ${articulate_module_files}
+  REQUEST_MODULES   Articulate::Core
+  PROVIDES_MODULES  articulate_modules
+  ENABLE_TESTS      "${BUILD_TESTING}")
+
+vtk_module_build(
+  MODULES           ${articulate_modules}
+  INSTALL_EXPORT    Articulate
+  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/articulate"
+  TEST_DIRECTORY_NAME "Testing"
+  CMAKE_DESTINATION   "${CMAKE_INSTALL_LIBDIR}/cmake/articulate"
+  VERSION           "${PROJECT_VERSION}")
+
+if (ARTICULATE_WRAP_PYTHON)
+  vtk_module_wrap_python(
+    MODULES             ${articulate_modules}
+    PYTHON_PACKAGE      "articulate"
+    MODULE_DESTINATION  "${VTK_PYTHONPATH}"
+    BUILD_STATIC        OFF
+    INSTALL_EXPORT      ArticulatePython
+    TARGET              Articulate::Python
+    CMAKE_DESTINATION   "${CMAKE_INSTALL_LIBDIR}/cmake/articulate")
+  # The wrapping makes one extension per module; the package's __init__.py,
+  # written here (build tree) and installed beside them, imports them all.
+  set(articulate_python_imports "")
+  foreach (module IN LISTS articulate_modules)
+    string(REPLACE "::" "" library "${module}")
+    string(APPEND articulate_python_imports "from .${library} import *\n")
+  endforeach ()
+  configure_file(Utilities/python/__init__.py.in
+    "${CMAKE_BINARY_DIR}/${VTK_PYTHONPATH}/articulate/__init__.py" @ONLY)
+  install(FILES "${CMAKE_BINARY_DIR}/${VTK_PYTHONPATH}/articulate/__init__.py"
+    DESTINATION "${VTK_PYTHONPATH}/articulate")
+endif ()
+
+add_subdirectory(Applications)
+
+if (BUILD_TESTING)
+  add_subdirectory(Testing)
+endif ()

@@ -1,0 +1,40 @@
+# Data/*.tsv compiled into the library, so the inventory needs no file at run time.
+set(articulate_core_data_sources)
+foreach (data IN ITEMS phonemes:Phonemes phoneme_aliases:PhonemeAliases viseme_groupings:VisemeGroupings)
+  string(REPLACE ":" ";" data "${data}")
+  list(GET data 0 file)
+  list(GET data 1 name)
+  vtk_encode_string(
+    INPUT         "${CMAKE_SOURCE_DIR}/Data/${file}.tsv"
+    NAME          "ArticulateData${name}"
+    BINARY NUL_TERMINATE
+    SOURCE_OUTPUT source)
+  list(APPEND articulate_core_data_sources "${source}")
+endforeach ()
+
+set(classes
+  vtkCorpusManifest
+  vtkPhonemeInventory
+  vtkPhonemeSegmentReader
+  vtkPhonemeSegmentWriter
+  vtkScannerCalibration)
+
+vtk_module_add_module(Articulate::Core
+  CLASSES ${classes}
+  SOURCES
+    vtkArticulateAtomicFile.cxx
+    vtkArticulateTSV.cxx
+    vtkArticulateJSON.cxx
+    vtkPhonemeSegmentFormats.cxx
+    vtkPhonemeSegmentTable.cxx
+    ${articulate_core_data_sources}
+  NOWRAP_HEADERS
+    vtkArticulateArrayNames.h
+    vtkArticulateAtomicFile.h
+    vtkArticulateTSV.h
+    vtkPhonemeSegmentFormats.h
+    vtkPhonemeSegmentTable.h
+  PRIVATE_HEADERS
+    vtkArticulateJSON.h)
+vtk_module_link(Articulate::Core PRIVATE nlohmann_json::nlohmann_json)
+vtk_module_include(Articulate::Core PRIVATE "${CMAKE_CURRENT_BINARY_DIR}")

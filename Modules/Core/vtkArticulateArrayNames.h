@@ -1,0 +1,83 @@
+/**
+ * @file vtkArticulateArrayNames.h
+ * @brief The names every Articulate module agrees on (DESIGN.md section 3).
+ *
+ * Arrays are found by these names, never by position, so that a scan frame
+ * written by one stage is read by the next one (and shown by ParaView) without
+ * any mapping. Frame rates are those of the thesis's recording set-up.
+ */
+#ifndef vtkArticulateArrayNames_h
+#define vtkArticulateArrayNames_h
+
+namespace articulate
+{
+namespace names
+{
+// Scan frame (vtkImageData, one pixel per camera pixel).
+/// Grey value of the camera image without pattern (unsigned char or float).
+constexpr const char* Texture = "Texture";
+/// 1 where the pixel carries a depth estimate, 0 where not. The thesis's
+/// scanner stores the inverse (0 = valid); readers convert.
+constexpr const char* Valid = "Valid";
+/// 3-component float, the point (x, y, z) of the pixel in millimetres.
+constexpr const char* Coordinates = "Coordinates";
+/// Absolute (or wrapped) projector phase from the decoder, radians.
+constexpr const char* Phase = "Phase";
+/// Fringe modulation (amplitude of the sinusoid) from the decoder.
+constexpr const char* Modulation = "Modulation";
+/// Integer marker id per pixel, 0 where no marker.
+constexpr const char* Marker = "Marker";
+// Truth arrays of simulated data.
+constexpr const char* TrueCoordinates = "TrueCoordinates";
+constexpr const char* TrueCorrespondence = "TrueCorrespondence";
+
+// Cylindrical map over (phi, h), Eqs. 8.1-8.2.
+/// r = sqrt(x^2 + y^2) around the head's vertical axis (Eq. 8.1).
+constexpr const char* Radius = "Radius";
+
+// Flow field: 2-component float (du, dv) in pixels.
+constexpr const char* Flow = "Flow";
+
+// Morphable model (.vtp of the mean mesh).
+constexpr const char* MeanTexture = "MeanTexture";
+constexpr const char* Region = "Region";
+/// Prefix of the component arrays: PC01, PC02, ...
+constexpr const char* ComponentPrefix = "PC";
+
+// Phoneme segment table (vtkTable), times in seconds.
+constexpr const char* Start = "Start";
+constexpr const char* End = "End";
+constexpr const char* Phoneme = "Phoneme";
+/// Optional, in [0, 1] where the aligner gives one.
+constexpr const char* Confidence = "Confidence";
+
+// Coefficient table (vtkTable, one row per frame).
+constexpr const char* Sequence = "Sequence";
+constexpr const char* Frame = "Frame";
+constexpr const char* Time = "Time";
+constexpr const char* IsViseme = "IsViseme";
+/// Prefix of the coefficient columns: a1, a2, ...
+constexpr const char* CoefficientPrefix = "a";
+} // namespace names
+
+namespace rates
+{
+/// Scan frames per second of the thesis's scanner (section 7.1).
+constexpr double ScanFrameRate = 40.0;
+/// Camera images per second: 5 images (4 sinusoids + texture) per scan frame.
+constexpr double CameraFrameRate = 200.0;
+/// Camera images per scan frame in the tracking cycle (section 3.2).
+constexpr int ImagesPerScanFrame = 5;
+/// Frames per second of speech recognizer segment times (10 ms, section 8.4.2).
+constexpr double RecognizerFrameRate = 100.0;
+/// Sample rate the recognizer's acoustic model wants.
+constexpr double RecognizerSampleRate = 16000.0;
+} // namespace rates
+
+/// Name of the neutral, non-viseme cluster of the substitution graph.
+constexpr const char* NeutralClusterName = "PIT";
+/// Name of the silence phoneme.
+constexpr const char* SilenceName = "SIL";
+} // namespace articulate
+
+#endif

@@ -1,0 +1,183 @@
+#include "vtkArticulateJSON.h"
+
+#include "vtkArticulateAtomicFile.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iterator>
+
+namespace articulate
+{
+namespace json
+{
+Value ReadFile(const std::string& fileName)
+{
+  std::ifstream in(fileName, std::ios::binary);
+  if (!in)
+  {
+    throw std::runtime_error(fileName + ": cannot open the file");
+  }
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  try
+  {
+    return Value::parse(text);
+  }
+  catch (const nlohmann::json::parse_error& e)
+  {
+    const std::size_t at = std::min<std::size_t>(e.byte, text.size());
+    const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(at), '\n');
+    std::string reason = e.what();
+    const std::size_t colon = reason.find(": ", reason.find("parse error"));
+    if (colon != std::string::npos)
+    {
+      reason = reason.substr(colon + 2);
+    }
+    throw std::runtime_error(fileName + ":" + std::to_string(line) + ": invalid JSON (" + reason + ")");
+  }
+}
+
+void WriteFile(const std::string& fileName, const Value& value)
+{
+  WriteFileAtomically(fileName, value.dump(2) + "\n");
+}
+
+Object::Object(const Value& value, std::string source, std::string path)
+  : Data(&value)
+  , Source(std::move(source))
+  , Path(std::move(path))
+{
+  if (!value.is_object())
+  {
+    throw std::runtime_error(
+      this->Source + ": " + (this->Path.empty() ? std::string("the file") : this->Path) +
+      " must be a JSON object");
+  }
+}
+
+void Object::Fail(const std::string& key, const std::string& what) const
+{
+  throw std::runtime_error(
+    this->Source + ": " + (this->Path.empty() ? "" : this->Path + ".") + key + " " + what);
+}
+
+bool Object::Has(const std::string& key) const
+{
+  return this->Data->contains(key);
+}
+
+const Value& Object::Member(const std::string& key) const
+{
+  auto it = this->Data->find(key);
+  if (it == this->Data->end())
+  {
+    this->Fail(key, "is missing");
+  }
+  return *it;
+}
+
+double Object::Number(const std::string& key) const
+{
+  const Value& v = this->Member(key);
+  if (!v.is_number() || !std::isfinite(v.get<double>()))
+  {
+    this->Fail(key, "must be a number");
+  }
+  return v.get<double>();
+}
+
+double Object::Number(const std::string& key, double fallback) const
+{
+  return this->Has(key) ? this->Number(key) : fallback;
+}
+
+long long Object::Integer(const std::string& key, long long minimum) const
+{
+  const Value& v = this->Member(key);
+  if (!v.is_number_integer() || v.get<long long>() < minimum)
+  {
+    this->Fail(key, "must be an integer >= " + std::to_string(minimum));
+  }
+  return v.get<long long>();
+}
+
+long long Object::Integer(const std::string& key, long long minimum, long long fallback) const
+{
+  return this->Has(key) ? this->Integer(key, minimum) : fallback;
+}
+
+std::string Object::String(const std::string& key) const
+{
+  const Value& v = this->Member(key);
+  if (!v.is_string())
+  {
+    this->Fail(key, "must be a string");
+  }
+  return v.get<std::string>();
+}
+
+std::string Object::String(const std::string& key, const std::string& fallback) const
+{
+  return this->Has(key) ? this->String(key) : fallback;
+}
+
+bool Object::Boolean(const std::string& key, bool fallback) const
+{
+  if (!this->Has(key))
+  {
+    return fallback;
+  }
+  const Value& v = this->Member(key);
+  if (!v.is_boolean())
+  {
+    this->Fail(key, "must be true or false");
+  }
+  return v.get<bool>();
+}
+
+std::vector<double> Object::Numbers(const std::string& key, std::size_t count) const
+{
+  const Value& v = this->Member(key);
+  if (!v.is_array() || v.size() != count ||
+    !std::all_of(v.begin(), v.end(), [](const Value& x) { return x.is_number(); }))
+  {
+    this->Fail(key, "must be an array of " + std::to_string(count) + " numbers");
+  }
+  return v.get<std::vector<double>>();
+}
+
+Object Object::Child(const std::string& key) const
+{
+  return Object(this->Member(key), this->Source, (this->Path.empty() ? "" : this->Path + ".") + key);
+}
+
+std::vector<Object> Object::Children(const std::string& key) const
+{
+  const Value& v = this->Member(key);
+  if (!v.is_array())
+  {
+    this->Fail(key, "must be an array");
+  }
+  std::vector<Object> children;
+  for (std::size_t i = 0; i < v.size(); ++i)
+  {
+    children.emplace_back(v[i], this->Source,
+      (this->Path.empty() ? "" : this->Path + ".") + key + "[" + std::to_string(i) + "]");
+  }
+  return children;
+}
+
+Value Object::Others(const std::vector<std::string>& known) const
+{
+  Value others = Value::object();
+  for (auto it = this->Data->begin(); it != this->Data->end(); ++it)
+  {
+    if (std::find(known.begin(), known.end(), it.key()) == known.end())
+    {
+      others[it.key()] = it.value();
+    }
+  }
+  return others;
+}
+} // namespace json
+} // namespace articulate

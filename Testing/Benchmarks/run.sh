@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Runs every benchmark of the toolkit and its peers in one go, and prints a
+# table of times and ratios (peer time / our time). Usage:
+#   Testing/Benchmarks/run.sh            (builds first with Utilities/setup.sh build)
+# The peers are installed with pip into a venv made from Debian's python3
+# (with its system site packages), in the build folder.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+build="${ARTICULATE_BUILD_DIR:-$root/build}"
+"$root/Utilities/setup.sh" build >/dev/null
+
+work="$build/benchmarks"
+mkdir -p "$work"
+venv="$build/benchmark-venv"
+if [ ! -x "$venv/bin/python" ]; then
+  /usr/bin/python3 -m venv --system-site-packages "$venv"
+fi
+"$venv/bin/python" -m pip install -q praatio==6.2.2
+
+export ARTICULATE_BENCHMARK_DIR="$work"
+"$build/bin/ArticulateBenchmarks" --benchmark_format=json --benchmark_out="$work/articulate.json" \
+  --benchmark_out_format=json >/dev/null
+"$venv/bin/python" "$root/Testing/Benchmarks/peer_praatio.py" \
+  1000="$work/articulate-bench-1000.TextGrid" 100000="$work/articulate-bench-100000.TextGrid" \
+  >"$work/peers.jsonl"
+
+/usr/bin/python3 - "$work/articulate.json" "$work/peers.jsonl" <<'PY'
+import json, sys
+ours = {b["name"]: b["real_time"] / 1e3 for b in json.load(open(sys.argv[1]))["benchmarks"]}  # ms -> s
+peers = {p["name"]: p["seconds"] for p in map(json.loads, open(sys.argv[2]))}
+print("%-34s %12s %-28s %12s %8s" % ("benchmark", "ours (ms)", "peer", "peer (ms)", "ratio"))
+for name, seconds in sorted(ours.items()):
+    kind, size = name.split("/")[0], name.split("/")[1]
+    peer = "praatio/openTextgrid/" + size if kind == "BM_ReadTextGrid" else None
+    if peer in peers:
+        print("%-34s %12.3f %-28s %12.3f %7.1fx" % (name, seconds * 1e3, peer, peers[peer] * 1e3,
+                                                   peers[peer] / seconds))
+    else:
+        print("%-34s %12.3f %-28s %12s %8s" % (name, seconds * 1e3, "-", "-", "-"))
+PY

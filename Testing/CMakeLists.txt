@@ -1,0 +1,8 @@
+if (ARTICULATE_BUILD_BENCHMARKS)
+  find_package(benchmark QUIET)
+  if (benchmark_FOUND)
+    add_subdirectory(Benchmarks)
+  else ()
+    message(STATUS "Google Benchmark not found: Testing/Benchmarks not built")
+  endif ()
+endif ()

@@ -1,0 +1,73 @@
+#!/usr/bin/env bash
+# Sets Articulate up on a Debian 12 machine and runs what is asked:
+#   Utilities/setup.sh demo    install, build, run `articulate demo`
+#   Utilities/setup.sh test    install, build, run the whole test suite
+#   Utilities/setup.sh build   install and build only
+# Idempotent: packages already present are not reinstalled, the build folder
+# is reused (ccache speeds rebuilds). Environment:
+#   ARTICULATE_BUILD_DIR  build folder (default: build)
+#   ARTICULATE_JOBS       parallel jobs (default: number of cores)
+set -euo pipefail
+
+action="${1:-build}"
+case "$action" in
+  demo|test|build) ;;
+  *) echo "usage: $0 demo|test|build" >&2; exit 2 ;;
+esac
+
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${ARTICULATE_BUILD_DIR:-$root/build}"
+jobs="${ARTICULATE_JOBS:-$(nproc)}"
+
+say() { printf '[setup] %s\n' "$*"; }
+
+# ---------------------------------------------------------------- packages
+mapfile -t packages < <(grep -v -E '^\s*(#|$)' "$root/Utilities/debian-packages.txt")
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+if ((${#missing[@]})); then
+  sudo=""
+  if [ "$(id -u)" -ne 0 ]; then
+    command -v sudo >/dev/null || { echo "[setup] need root (or sudo) to install: ${missing[*]}" >&2; exit 1; }
+    sudo="sudo"
+  fi
+  say "installing ${#missing[@]} Debian packages: ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  $sudo apt-get update -q
+  $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
+else
+  say "all ${#packages[@]} Debian packages present"
+fi
+
+# ---------------------------------------------------------------- configure, build
+launcher=()
+if command -v ccache >/dev/null; then
+  launcher=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+fi
+# Debian's VTK wrapping only works with Debian's own interpreter, not the
+# python3 that may come first on PATH.
+mkdir -p "$build"
+say "configuring in $build"
+cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+  -DPython3_EXECUTABLE=/usr/bin/python3 "${launcher[@]}" >"$build/configure.log" 2>&1 \
+  || { cat "$build/configure.log" >&2; exit 1; }
+say "building with $jobs jobs"
+cmake --build "$build" -j "$jobs"
+
+# ---------------------------------------------------------------- run
+case "$action" in
+  demo)
+    say "running articulate demo"
+    "$build/bin/articulate" demo --out "$build/demo"
+    ;;
+  test)
+    say "running the test suite"
+    cd "$build"
+    # Render windows need an X server: Xvfb for the whole run.
+    xvfb-run -a -s "-screen 0 1280x1024x24" ctest --output-on-failure -j "$jobs"
+    ;;
+esac
