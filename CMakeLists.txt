@@ -19,10 +19,14 @@ include(GNUInstallDirs)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
-set(CMAKE_INSTALL_RPATH "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}")
+# Relocatable installs: executables find our libraries beside them.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
+# The VTK modules ours use (their vtk.module files name them); finding all
+# of Debian's VTK would need every optional dependency (Qt, ...) installed.
 find_package(VTK 9.1 REQUIRED COMPONENTS
-  CommonCore CommonDataModel CommonExecutionModel CommonMisc IOCore)
+  CommonCore CommonDataModel CommonExecutionModel CommonMisc IOCore
+  TestingCore TestingRendering RenderingCore RenderingOpenGL2 InteractionStyle)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 
@@ -35,6 +39,9 @@ get_filename_component(ARTICULATE_SHARED_DATA_DIR "${ARTICULATE_SHARED_DATA_DIR}
 if (BUILD_TESTING)
   include(CTest)
   enable_testing()
+  # Baseline images are plain files in the source tree, found by ExternalData.
+  include(ExternalData)
+  set(ExternalData_OBJECT_STORES "${CMAKE_BINARY_DIR}/ExternalData/Objects")
 endif ()
 
 if (ARTICULATE_WRAP_PYTHON)
@@ -54,6 +61,7 @@ vtk_module_scan(
 vtk_module_build(
   MODULES           ${articulate_modules}
   INSTALL_EXPORT    Articulate
+  TEST_DATA_TARGET  ArticulateData
   HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/articulate"
   TEST_DIRECTORY_NAME "Testing"
   CMAKE_DESTINATION   "${CMAKE_INSTALL_LIBDIR}/cmake/articulate"
@@ -85,4 +93,5 @@ add_subdirectory(Applications)
 
 if (BUILD_TESTING)
   add_subdirectory(Testing)
+  ExternalData_Add_Target(ArticulateData)
 endif ()
