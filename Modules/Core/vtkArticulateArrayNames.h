@@ -72,6 +72,12 @@ constexpr int ImagesPerScanFrame = 5;
 constexpr double RecognizerFrameRate = 100.0;
 /// Sample rate the recognizer's acoustic model wants.
 constexpr double RecognizerSampleRate = 16000.0;
+/// The scanner's start/end beep (thesis section 7.1: "a high pitched beep"):
+/// a sine of this frequency and duration with raised-cosine ramps. The
+/// simulator and the capture tool play it; beep synchronization finds it.
+constexpr double BeepFrequency = 2000.0;
+constexpr double BeepDuration = 0.1;
+constexpr double BeepRamp = 0.005;
 } // namespace rates
 
 /// Name of the neutral, non-viseme cluster of the substitution graph.

@@ -1,0 +1,35 @@
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ARTICULATE_SPEECH_DEPS REQUIRED
+  pocketsphinx sphinxbase sndfile samplerate espeak-ng)
+# Debian's sphinxbase.pc names /usr/include/sphinxbase, which does not exist
+# (the headers are under the multiarch folder): keep the folders that do.
+set(articulate_speech_includes)
+foreach (dir IN LISTS ARTICULATE_SPEECH_DEPS_INCLUDE_DIRS)
+  if (EXISTS "${dir}")
+    list(APPEND articulate_speech_includes "${dir}")
+  endif ()
+endforeach ()
+
+set(classes
+  vtkBeepSynchronizer
+  vtkForcedAligner
+  vtkFrameLabeler
+  vtkPronunciationDictionary
+  vtkSpeechSynthesizer)
+
+vtk_module_add_module(Articulate::Speech
+  CLASSES ${classes}
+  SOURCES
+    vtkAlignmentEvaluation.cxx
+    vtkBeepSynchronization.cxx
+    vtkEspeakSpeech.cxx
+    vtkPocketsphinxAligner.cxx
+    vtkSpeechAudio.cxx
+  NOWRAP_HEADERS
+    vtkAlignmentEvaluation.h
+    vtkBeepSynchronization.h
+    vtkEspeakSpeech.h
+    vtkPocketsphinxAligner.h
+    vtkSpeechAudio.h)
+vtk_module_include(Articulate::Speech PRIVATE ${articulate_speech_includes})
+vtk_module_link(Articulate::Speech PRIVATE ${ARTICULATE_SPEECH_DEPS_LINK_LIBRARIES})

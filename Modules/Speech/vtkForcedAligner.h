@@ -1,0 +1,93 @@
+/**
+ * @class   vtkForcedAligner
+ * @brief   Aligns an audio file to its transcript: phone and word segments.
+ *
+ * Output port 0: phones (Start, End, Phoneme, Confidence), tiling the audio,
+ * SIL in pauses; port 1: words. Thesis section 8.4.2, with Debian's
+ * pocketsphinx and en-us model; pronunciations from the CMU dictionary, with
+ * espeak-ng for missing words (see vtkPocketsphinxAligner.h for the method,
+ * the boundary refinement and the confidence). A failed alignment (no path,
+ * silent audio, unknown words) fails the request with ErrorMessage.
+ */
+#ifndef vtkForcedAligner_h
+#define vtkForcedAligner_h
+
+#include "ArticulateSpeechModule.h" // For export macro
+#include "vtkTableAlgorithm.h"
+
+#include <memory> // For std::unique_ptr
+#include <string> // For std::string
+
+class ARTICULATESPEECH_EXPORT vtkForcedAligner : public vtkTableAlgorithm
+{
+public:
+  static vtkForcedAligner* New();
+  vtkTypeMacro(vtkForcedAligner, vtkTableAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// The audio file (WAV, FLAC, OGG; any sample rate).
+  vtkSetStdStringFromCharMacro(FileName);
+  vtkGetCharFromStdStringMacro(FileName);
+  ///@}
+
+  ///@{
+  /// What is said.
+  vtkSetStdStringFromCharMacro(Text);
+  vtkGetCharFromStdStringMacro(Text);
+  ///@}
+
+  ///@{
+  /// Pronunciation dictionary (CMU format); empty: Debian's CMU dictionary.
+  vtkSetStdStringFromCharMacro(DictionaryFileName);
+  vtkGetCharFromStdStringMacro(DictionaryFileName);
+  ///@}
+
+  ///@{
+  /// Averaged alignment passes with shifted padding, 1-16 (default 4).
+  vtkSetClampMacro(Passes, int, 1, 16);
+  vtkGetMacro(Passes, int);
+  ///@}
+
+  ///@{
+  /// Allow pauses between words (default on).
+  vtkSetMacro(OptionalSilence, bool);
+  vtkGetMacro(OptionalSilence, bool);
+  vtkBooleanMacro(OptionalSilence, bool);
+  ///@}
+
+  /// How well the transcript fits the audio, (0, 1] (see vtkPocketsphinxAligner.h).
+  vtkGetMacro(MatchFactor, double);
+
+  /// Notes of the last alignment (guessed words, poor match), one per line.
+  vtkGetCharFromStdStringMacro(Warnings);
+  vtkGetCharFromStdStringMacro(ErrorMessage);
+
+  vtkTable* GetPhones() { return this->GetOutput(0); }
+  vtkTable* GetWords() { return this->GetOutput(1); }
+
+protected:
+  vtkForcedAligner();
+  ~vtkForcedAligner() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  std::string FileName;
+  std::string Text;
+  std::string DictionaryFileName;
+  int Passes = 4;
+  bool OptionalSilence = true;
+  double MatchFactor = 0.0;
+  std::string Warnings;
+  std::string ErrorMessage;
+
+private:
+  vtkForcedAligner(const vtkForcedAligner&) = delete;
+  void operator=(const vtkForcedAligner&) = delete;
+
+  struct vtkInternals;
+  std::unique_ptr<vtkInternals> Internals;
+};
+
+#endif
