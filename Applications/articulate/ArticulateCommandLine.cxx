@@ -1,6 +1,8 @@
 #include "ArticulateCommandLine.h"
 
 #include <cerrno>
+#include <fstream>
+#include <iterator>
 #include <cstdio>
 #include <cstring>
 #include <iostream>
@@ -63,6 +65,16 @@ bool Exists(const std::string& path)
 {
   struct stat s;
   return ::stat(path.c_str(), &s) == 0;
+}
+
+std::string ReadText(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+  {
+    throw CommandError(path + ": cannot open the file");
+  }
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
 void MakeDirectories(const std::string& path)

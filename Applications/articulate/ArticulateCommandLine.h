@@ -12,6 +12,12 @@
 #include <functional>
 #include <stdexcept>
 #include <string>
+#include <vector>
+
+namespace CLI
+{
+class App;
+}
 
 namespace articulate
 {
@@ -22,6 +28,13 @@ class CommandError : public std::runtime_error
 {
 public:
   using std::runtime_error::runtime_error;
+};
+
+/// A subcommand and what it does when it was chosen.
+struct Command
+{
+  CLI::App* App;
+  std::function<void()> Action;
 };
 
 /// Runs a command; returns the process exit status (0, or 1 after printing
@@ -39,6 +52,9 @@ void Verbose(const std::string& line);
 /// Creates a folder and its parents; CommandError when it cannot.
 void MakeDirectories(const std::string& path);
 bool Exists(const std::string& path);
+
+/// The whole content of a text file; CommandError when it cannot be read.
+std::string ReadText(const std::string& path);
 } // namespace cli
 } // namespace articulate
 

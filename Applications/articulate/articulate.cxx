@@ -3,6 +3,7 @@
 // runs every stage that exists.
 #include "ArticulateCommandLine.h"
 #include "ArticulateProgress.h"
+#include "ArticulateSpeechCommands.h"
 
 #include "vtkArticulateArrayNames.h"
 #include "vtkCorpusManifest.h"
@@ -38,7 +39,7 @@ struct Stage
 };
 const Stage Stages[] = { { "simulate", "Simulation", false }, { "decode", "Acquisition", false },
   { "preprocess", "Preprocessing", false }, { "register", "Registration", false },
-  { "label", "Speech", false }, { "model", "Model", false }, { "analyze", "Analysis", false },
+  { "label", "Speech", true }, { "model", "Model", false }, { "analyze", "Analysis", false },
   { "synthesize", "Synthesis", false }, { "export", "Export", false } };
 
 // ---------------------------------------------------------------- segments
@@ -206,26 +207,26 @@ void RunDemo(const std::string& out)
     throw CommandError(calibration->GetErrorMessage());
   }
   Say("[core] wrote " + out + "/corpus.json and " + out +
-    "/calibration.json (default scanner geometry, no sequences yet)");
+    "/calibration.json (default scanner geometry)");
   Say("[core] phoneme inventory: " + std::to_string(vtkPhonemeInventory::GetNumberOfPhonemes()) +
     " symbols (ARPAbet 39 + SIL), " + std::to_string(vtkPhonemeInventory::GetNumberOfGroupingSchemes()) +
     " viseme grouping schemes of thesis Table 12.1");
 
-  int available = 0;
+  // Speech: a small recorded session, labelled.
+  articulate::cli::RunSpeechDemo(out);
+
+  int available = 1; // Core
   std::string missing;
   for (const auto& stage : Stages)
   {
-    available += stage.Available;
+    available += stage.Available ? 1 : 0;
     if (!stage.Available)
     {
       missing += std::string(missing.empty() ? "" : ", ") + stage.Command;
     }
   }
-  if (available == 0)
-  {
-    Say("Only the Core stage exists so far; not built yet: " + missing +
-      ". The demo runs each stage as it lands.");
-  }
+  Say("Stages run: Core" + std::string(available > 1 ? ", Speech (label)" : "") + "; not built yet: " +
+    missing + ". The demo runs each stage as it lands.");
 }
 } // namespace
 
@@ -269,6 +270,9 @@ int main(int argc, char* argv[])
   std::string corpus;
   auto* info = app.add_subcommand("info", "Check and summarize a corpus folder (corpus.json, calibration.json)");
   info->add_option("corpus", corpus, "Corpus folder")->required();
+
+  std::vector<articulate::cli::Command> commands;
+  articulate::cli::AddSpeechCommands(app, commands);
 
   try
   {
@@ -316,6 +320,13 @@ int main(int argc, char* argv[])
   if (*info)
   {
     return articulate::cli::Run([&] { RunInfo(corpus); });
+  }
+  for (const auto& command : commands)
+  {
+    if (*command.App)
+    {
+      return articulate::cli::Run(command.Action);
+    }
   }
   return 2;
 }

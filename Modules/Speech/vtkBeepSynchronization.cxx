@@ -201,7 +201,8 @@ SessionSync SynchronizeSession(
   return sync;
 }
 
-bool FindSpeechSpan(const AudioSignal& audio, const std::vector<Beep>& beeps, double& start, double& end)
+bool FindSpeechSpan(
+  const AudioSignal& audio, const std::vector<Beep>& beeps, double& start, double& end, double margin)
 {
   const auto frame = static_cast<std::size_t>(std::max(1.0, std::round(0.01 * audio.SampleRate)));
   std::vector<double> energy;
@@ -234,8 +235,7 @@ bool FindSpeechSpan(const AudioSignal& audio, const std::vector<Beep>& beeps, do
   std::vector<double> sorted = energy;
   std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 10), sorted.end());
   const double floor = std::max(sorted[sorted.size() / 10], 1e-10);
-  // 20 dB over the floor, and at least -60 dBFS.
-  const double threshold = std::max(100.0 * floor, 1e-6);
+  const double threshold = std::max(std::pow(10.0, margin / 10.0) * floor, 1e-6);
   int first = -1, last = -1;
   for (std::size_t k = 0; k < energy.size(); ++k)
   {

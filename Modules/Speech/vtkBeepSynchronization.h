@@ -82,12 +82,13 @@ ARTICULATESPEECH_EXPORT SessionSync SynchronizeSession(
   const AudioSignal& audio, int numberOfFrames, double frameRate, const BeepOptions& options = {});
 
 /**
- * Where speech is heard: the first and last 10 ms frame whose energy is 20 dB
- * over the noise floor (the 10th percentile of frame energies), beeps left
- * out. Returns false when no such frame exists (silence or noise only).
+ * Where speech is heard: the first and last 10 ms frame whose energy is
+ * `margin` dB (default 20) over the noise floor (the 10th percentile of frame
+ * energies) and above -60 dBFS, beeps left out. Returns false when no such
+ * frame exists (silence or stationary noise only).
  */
 ARTICULATESPEECH_EXPORT bool FindSpeechSpan(const AudioSignal& audio, const std::vector<Beep>& beeps,
-  double& start, double& end);
+  double& start, double& end, double margin = 20.0);
 
 /**
  * The scan frames to keep (thesis Fig 8.9): from `lead` seconds before the

@@ -1,6 +1,7 @@
 #include "vtkPocketsphinxAligner.h"
 
 #include "vtkArticulateArrayNames.h"
+#include "vtkBeepSynchronization.h"
 #include "vtkPhonemeInventory.h"
 #include "vtkPronunciationDictionary.h"
 
@@ -215,7 +216,8 @@ PhoneAligner::PhoneAligner(const AlignmentOptions& options)
     throw std::runtime_error(options.Model + ": pocketsphinx cannot load the acoustic model");
   }
   Impl->Shift = 1.0 / cmd_ln_int32_r(Impl->Config, "-frate");
-  Impl->Window = cmd_ln_float32_r(Impl->Config, "-wlen");
+  // -wlen is a float32: round away its binary noise (0.025625 -> 0.0256249998).
+  Impl->Window = std::round(cmd_ln_float32_r(Impl->Config, "-wlen") * 1e7) / 1e7;
   Impl->SampleRate = cmd_ln_float32_r(Impl->Config, "-samprate");
   // The free phone loop has its own decoder with pocketsphinx's default
   // beams: unpruned, a phone loop costs a hundred times more than the grammar.
@@ -284,6 +286,11 @@ Alignment PhoneAligner::Align(const AudioSignal& audio, const std::vector<WordPr
   {
     throw std::runtime_error("nothing to align: the audio is empty");
   }
+  if (audio.SampleRate < 8000.0)
+  {
+    throw std::runtime_error("a sample rate of " + std::to_string(static_cast<int>(audio.SampleRate)) +
+      " Hz is too low: the recognizer's features reach 6.8 kHz and need at least 8 kHz audio");
+  }
   double energy = 0.0;
   for (float x : audio.Samples)
   {
@@ -292,6 +299,12 @@ Alignment PhoneAligner::Align(const AudioSignal& audio, const std::vector<WordPr
   if (std::sqrt(energy / audio.Samples.size()) < 1e-4)
   {
     throw std::runtime_error("the audio is silent (RMS below -80 dB): nothing to align");
+  }
+  // Stationary noise has no frame 10 dB over its floor; speech has many.
+  double speechStart = 0.0, speechEnd = 0.0;
+  if (!FindSpeechSpan(audio, {}, speechStart, speechEnd, 10.0))
+  {
+    throw std::runtime_error("no speech in the audio (silence or steady noise only): nothing to align");
   }
   const auto& o = Impl->Options;
   Alignment result;

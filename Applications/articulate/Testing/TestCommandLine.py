@@ -69,9 +69,9 @@ check(rc == 0 and lines and lines[-1].startswith("reading good.tsv: 100%"), "pro
 # The demo writes a corpus that the next command reads.
 rc, out, err = run("demo", "--out", "demo")
 check(rc == 0 and os.path.exists(os.path.join(work, "demo", "corpus.json")), "demo: %r" % err)
-check("Only the Core stage exists so far" in out, "demo says what it ran: %r" % out)
+check("Stages run: Core, Speech" in out and "not built yet: simulate" in out, "demo says what it ran: %r" % out)
 rc, out, err = run("info", "demo")
-check(rc == 0 and "corpus 'demo' (simulated): 0 sequences" in out and "calibrated" in out, "info: %r %r" % (out, err))
+check(rc == 0 and "corpus 'demo' (simulated): 2 sequences" in out and "calibrated" in out, "info: %r %r" % (out, err))
 with open(os.path.join(work, "demo", "corpus.json"), "a") as f:
     f.write("}")
 rc, out, err = run("info", "demo")

@@ -1,6 +1,9 @@
 vtk_add_test_cxx(ArticulateSpeechCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
-  TestSpeechAlignment.cxx)
+  TestBeepSynchronization.cxx
+  TestFrameLabels.cxx
+  TestSpeechAlignment.cxx
+  TestSpeechBadInput.cxx)
 vtk_test_cxx_executable(ArticulateSpeechCxxTests tests)
 target_compile_definitions(ArticulateSpeechCxxTests PRIVATE
   "ARTICULATE_SHARED_DATA_DIR=\"${ARTICULATE_SHARED_DATA_DIR}\""

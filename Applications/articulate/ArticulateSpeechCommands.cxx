@@ -1,0 +1,477 @@
+#include "ArticulateSpeechCommands.h"
+
+#include "ArticulateProgress.h"
+
+#include "vtkAlignmentEvaluation.h"
+#include "vtkArticulateAtomicFile.h"
+#include "vtkArticulateArrayNames.h"
+#include "vtkBeepSynchronization.h"
+#include "vtkCorpusManifest.h"
+#include "vtkEspeakSpeech.h"
+#include "vtkNew.h"
+#include "vtkPhonemeInventory.h"
+#include "vtkPhonemeSegmentFormats.h"
+#include "vtkPhonemeSegmentTable.h"
+#include "vtkPhonemeSegmentWriter.h"
+#include "vtkPocketsphinxAligner.h"
+#include "vtkPronunciationDictionary.h"
+#include "vtkTable.h"
+
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <cstring>
+#include <cstdio>
+#include <memory>
+#include <sstream>
+
+namespace articulate
+{
+namespace cli
+{
+namespace
+{
+std::string Fixed(double x, int digits = 4)
+{
+  char text[64];
+  std::snprintf(text, sizeof(text), "%.*f", digits, x);
+  return text;
+}
+
+// Writes segments in the format of the file's extension (atomically).
+void WriteSegments(const std::vector<PhonemeSegment>& segments, const std::string& fileName, const char* tier)
+{
+  vtkNew<vtkTable> table;
+  SegmentsToTable(segments, table);
+  vtkNew<vtkPhonemeSegmentWriter> writer;
+  writer->GlobalWarningDisplayOff();
+  writer->SetInputData(table);
+  writer->SetFileName(fileName.c_str());
+  writer->SetTierName(tier);
+  writer->Write();
+  if (!std::string(writer->GetErrorMessage()).empty())
+  {
+    throw CommandError(writer->GetErrorMessage());
+  }
+}
+
+std::vector<PhonemeSegment> ReadSegments(const std::string& fileName, bool mapPhonemes)
+{
+  const std::string text = DecodeText(ReadFileBytes(fileName), fileName);
+  auto segments = ParseSegments(text, GuessSegmentFormat(fileName, text), fileName);
+  if (mapPhonemes)
+  {
+    NormalizePhonemeLabels(segments, fileName);
+  }
+  return segments;
+}
+
+vtkPronunciationDictionary* LoadDictionary(vtkPronunciationDictionary* dictionary, const std::string& file)
+{
+  if (!dictionary->Load(file))
+  {
+    throw CommandError(dictionary->GetErrorMessage());
+  }
+  return dictionary;
+}
+
+std::string Trimmed(std::string s)
+{
+  const std::size_t b = s.find_first_not_of(" \t\r\n");
+  const std::size_t e = s.find_last_not_of(" \t\r\n");
+  return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
+}
+
+// ---------------------------------------------------------------- speak
+struct SpeakOptions
+{
+  std::string Text;
+  std::string Out;
+  std::string Voice = "en-us";
+  int WordsPerMinute = 175;
+};
+
+void RunSpeak(const SpeakOptions& o)
+{
+  SpeechVoice voice;
+  voice.Name = o.Voice;
+  voice.WordsPerMinute = o.WordsPerMinute;
+  SpokenText spoken;
+  try
+  {
+    spoken = SpeakText(o.Text, voice);
+  }
+  catch (const std::exception& e)
+  {
+    throw CommandError(e.what());
+  }
+  MakeDirectories(o.Out);
+  WriteAudio(o.Out + "/audio.wav", spoken.Audio);
+  WriteSegments(spoken.Phonemes, o.Out + "/phonemes.tsv", "phones");
+  WriteSegments(spoken.Words, o.Out + "/words.tsv", "words");
+  WriteFileAtomically(o.Out + "/transcript.txt", o.Text + "\n");
+  Say("spoke " + Fixed(spoken.Audio.GetDuration(), 2) + " s (" + std::to_string(spoken.Phonemes.size()) +
+    " phonemes, " + std::to_string(spoken.Words.size()) + " words) to " + o.Out +
+    "/{audio.wav,phonemes.tsv,words.tsv,transcript.txt}");
+}
+
+// ---------------------------------------------------------------- align
+struct AlignOptions
+{
+  std::string Audio;
+  std::string Text;
+  std::string Transcript;
+  std::string Out;
+  std::string Words;
+  std::string Reference;
+  std::string Dictionary;
+  int Passes = 1;
+  int FrameRate = 200;
+  bool NoConfidence = false;
+};
+
+void PrintAccuracy(const BoundaryAccuracy& a, const std::string& against)
+{
+  Say("against " + against + ": " + std::to_string(a.MatchedPhones) + "/" +
+    std::to_string(a.ReferencePhones) + " phones matched, " + std::to_string(a.Boundaries) +
+    " boundaries, " + Fixed(100 * a.Within20ms, 1) + " % within 20 ms, mean error " +
+    Fixed(1000 * a.MeanError, 1) + " ms");
+}
+
+void RunAlign(const AlignOptions& o)
+{
+  const AudioSignal audio = ReadAudio(o.Audio);
+  std::string text = o.Text;
+  if (!o.Transcript.empty())
+  {
+    text = ReadText(o.Transcript);
+  }
+  AlignmentOptions options;
+  options.Passes = o.Passes;
+  options.FrameRate = o.FrameRate;
+  options.ScoreMatch = !o.NoConfidence;
+  PhoneAligner aligner(options);
+  std::vector<PhonemeSegment> phones;
+  if (Trimmed(text).empty())
+  {
+    // No transcript: the free phone loop's phone string.
+    phones = aligner.Recognize(audio);
+    Say("recognized " + std::to_string(phones.size()) + " phones (no transcript given)");
+  }
+  else
+  {
+    vtkNew<vtkPronunciationDictionary> dictionary;
+    const auto words = Transcribe(text, LoadDictionary(dictionary, o.Dictionary));
+    const auto alignment = aligner.Align(audio, words);
+    phones = alignment.Phones;
+    for (const auto& w : alignment.Warnings)
+    {
+      std::fprintf(stderr, "articulate: warning: %s\n", w.c_str());
+    }
+    if (!o.Words.empty())
+    {
+      WriteSegments(alignment.Words, o.Words, "words");
+    }
+    Say("aligned " + std::to_string(alignment.Phones.size()) + " phones, " +
+      std::to_string(alignment.Words.size()) + " words of " + Fixed(audio.GetDuration(), 2) +
+      " s; match " + Fixed(alignment.MatchFactor, 3));
+  }
+  WriteSegments(phones, o.Out, "phones");
+  if (!o.Reference.empty())
+  {
+    PrintAccuracy(CompareBoundaries(ReadSegments(o.Reference, true), phones), o.Reference);
+  }
+}
+
+// ---------------------------------------------------------------- label
+struct LabelOptions
+{
+  std::string Corpus;
+  double Lead = 0.15;
+  double Lag = 0.15;
+  std::string Segments;
+  int Passes = 1;
+};
+
+void RunLabel(const LabelOptions& o)
+{
+  vtkNew<vtkCorpusManifest> manifest;
+  if (!manifest->Read(o.Corpus + "/corpus.json"))
+  {
+    throw CommandError(manifest->GetErrorMessage());
+  }
+  if (manifest->GetNumberOfSequences() == 0)
+  {
+    throw CommandError(o.Corpus + "/corpus.json: no sequences to label");
+  }
+  vtkNew<vtkPronunciationDictionary> dictionary;
+  std::unique_ptr<PhoneAligner> aligner;
+  ProgressReporter progress("labelling " + o.Corpus);
+  const int n = manifest->GetNumberOfSequences();
+  for (int i = 0; i < n; ++i)
+  {
+    progress.Report(static_cast<double>(i) / n);
+    const std::string id = manifest->GetSequenceId(i);
+    const std::string folder = o.Corpus + "/" + manifest->GetSequenceDirectory(i);
+    const int frames = manifest->GetSequenceNumberOfFrames(i);
+    const double rate = manifest->GetSequenceFrameRate(i);
+    const std::string where = "sequence " + id + ": ";
+    try
+    {
+      const AudioSignal audio = ReadAudio(folder + "/audio.wav");
+      const SessionSync sync = SynchronizeSession(audio, frames, rate);
+      std::vector<std::string> warnings = sync.Warnings;
+      if (ClippedFraction(audio) > 0.001)
+      {
+        warnings.push_back(Fixed(100 * ClippedFraction(audio), 2) + " % of the samples are clipped");
+      }
+
+      // Segments in audio time: aligned between the beeps, or read.
+      std::vector<PhonemeSegment> segments;
+      double match = -1.0;
+      if (!o.Segments.empty())
+      {
+        segments = ReadSegments(folder + "/" + o.Segments, true);
+      }
+      else
+      {
+        std::string text = manifest->GetSequenceText(i);
+        if (Exists(folder + "/transcript.txt"))
+        {
+          text = ReadText(folder + "/transcript.txt");
+        }
+        if (Trimmed(text).empty())
+        {
+          throw CommandError("no transcript (transcript.txt or the manifest's text)");
+        }
+        if (!aligner)
+        {
+          LoadDictionary(dictionary, "");
+          AlignmentOptions options;
+          options.Passes = o.Passes;
+          aligner = std::make_unique<PhoneAligner>(options);
+        }
+        AudioSignal speech;
+        speech.SampleRate = audio.SampleRate;
+        const auto from = static_cast<std::size_t>(std::ceil(sync.StartBeep.Offset * audio.SampleRate));
+        const auto to = std::min(audio.Samples.size(), static_cast<std::size_t>(sync.EndBeep.Onset * audio.SampleRate));
+        speech.Samples.assign(audio.Samples.begin() + static_cast<long>(from), audio.Samples.begin() + static_cast<long>(std::max(from, to)));
+        const double offset = static_cast<double>(from) / audio.SampleRate;
+        const auto alignment = aligner->Align(speech, Transcribe(text, dictionary));
+        match = alignment.MatchFactor;
+        warnings.insert(warnings.end(), alignment.Warnings.begin(), alignment.Warnings.end());
+        PhonemeSegment lead{ 0.0, offset, SilenceName };
+        segments.push_back(lead);
+        for (auto s : alignment.Phones)
+        {
+          s.Start += offset;
+          s.End += offset;
+          if (s.Label == SilenceName && segments.back().Label == SilenceName)
+          {
+            segments.back().End = s.End;
+            continue;
+          }
+          segments.push_back(s);
+        }
+        if (segments.back().End < audio.GetDuration())
+        {
+          segments.push_back({ segments.back().End, audio.GetDuration(), SilenceName });
+        }
+        WriteSegments(segments, folder + "/phonemes.tsv", "phones");
+      }
+
+      // The frames to keep, and every frame's phoneme.
+      double speechStart = 0.0, speechEnd = 0.0;
+      int first = 0, last = frames - 1;
+      const bool heard = FindSpeechSpan(audio, { sync.StartBeep, sync.EndBeep }, speechStart, speechEnd);
+      if (heard)
+      {
+        CropFrames(sync, speechStart, speechEnd, {}, o.Lead, o.Lag, first, last);
+      }
+      else
+      {
+        warnings.push_back("no speech heard: all frames kept");
+      }
+      const auto labels = LabelFrames(segments, sync.StartBeep.Onset, rate, frames);
+      std::ostringstream table;
+      table << "frame\ttime\tphoneme\tis_viseme\tkept\n";
+      for (const auto& l : labels)
+      {
+        table << l.Frame << "\t" << FormatDouble(l.Time) << "\t" << l.Phoneme << "\t" << l.IsViseme
+              << "\t" << (l.Frame >= first && l.Frame <= last) << "\n";
+      }
+      WriteFileAtomically(folder + "/labels.tsv", table.str());
+      std::ostringstream tri;
+      tri << "previous\tphoneme\tnext\tfirst_frame\tlast_frame\tstart\tend\n";
+      for (const auto& t : ExtractTriphones(labels))
+      {
+        tri << t.Previous << "\t" << t.Phoneme << "\t" << t.Next << "\t" << t.FirstFrame << "\t"
+            << t.LastFrame << "\t" << FormatDouble(t.Start) << "\t" << FormatDouble(t.End) << "\n";
+      }
+      WriteFileAtomically(folder + "/triphones.tsv", tri.str());
+      std::ostringstream json;
+      json << "{\n  \"start_beep\": " << FormatDouble(sync.StartBeep.Onset)
+           << ",\n  \"end_beep\": " << FormatDouble(sync.EndBeep.Onset)
+           << ",\n  \"frames\": " << frames << ",\n  \"frame_rate\": " << FormatDouble(rate)
+           << ",\n  \"mismatch_seconds\": " << FormatDouble(sync.Mismatch)
+           << ",\n  \"mismatch_frames\": " << FormatDouble(sync.MismatchFrames)
+           << ",\n  \"speech\": " << (heard ? "[" + FormatDouble(speechStart) + ", " + FormatDouble(speechEnd) + "]" : "null")
+           << ",\n  \"kept_frames\": [" << first << ", " << last << "]"
+           << ",\n  \"match\": " << (match >= 0 ? FormatDouble(match) : "null") << ",\n  \"warnings\": [";
+      for (std::size_t w = 0; w < warnings.size(); ++w)
+      {
+        std::string escaped;
+        for (char c : warnings[w])
+        {
+          escaped += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+        }
+        json << (w ? ", " : "") << "\"" << escaped << "\"";
+      }
+      json << "]\n}\n";
+      WriteFileAtomically(folder + "/sync.json", json.str());
+      for (const auto& w : warnings)
+      {
+        std::fprintf(stderr, "articulate: warning: %s%s\n", where.c_str(), w.c_str());
+      }
+      Verbose(where + "beeps at " + Fixed(sync.StartBeep.Onset) + " and " + Fixed(sync.EndBeep.Onset) +
+        " s, frames " + std::to_string(first) + "-" + std::to_string(last) + " kept");
+    }
+    catch (const std::exception& e)
+    {
+      throw CommandError(where + e.what());
+    }
+  }
+  progress.Report(1.0);
+  progress.Finish();
+  Say("labelled " + std::to_string(n) + " sequences of " + o.Corpus +
+    " (phonemes.tsv, labels.tsv, triphones.tsv, sync.json in each)");
+}
+} // namespace
+
+void RunSpeechDemo(const std::string& corpus)
+{
+  const char* sentences[] = { "Bobby ripped the ledger while Mary rolled the barrel.",
+    "She sells sea shells by the sea shore." };
+  vtkNew<vtkCorpusManifest> manifest;
+  if (Exists(corpus + "/corpus.json") && !manifest->Read(corpus + "/corpus.json"))
+  {
+    throw CommandError(manifest->GetErrorMessage());
+  }
+  manifest->SimulatedOn();
+  const double sampleRate = 44100.0; // a recorder's rate: the aligner resamples
+  std::vector<double> truthBeeps;
+  int k = 0;
+  for (const char* sentence : sentences)
+  {
+    const std::string id = "speech-" + std::to_string(k + 1);
+    SpokenText spoken = SpeakText(sentence);
+    const AudioSignal speech = Resample(spoken.Audio, sampleRate);
+    const double lead = 0.3712 + 0.2113 * k; // unknown to the pipeline
+    const int frames = static_cast<int>(std::ceil((1.0 + speech.GetDuration() + 0.4) * 40.0));
+    const double endBeep = lead + frames / 40.0;
+    AudioSignal audio;
+    audio.SampleRate = sampleRate;
+    audio.Samples.assign(static_cast<std::size_t>((endBeep + 0.4) * sampleRate), 0.0f);
+    // Room noise at -50 dB, deterministic.
+    unsigned state = 12345u + static_cast<unsigned>(k);
+    for (auto& x : audio.Samples)
+    {
+      state = state * 1664525u + 1013904223u;
+      x = 0.003f * (static_cast<float>(state >> 8) / 16777216.0f - 0.5f);
+    }
+    BeepOptions beep;
+    MixInto(audio, MakeBeep(sampleRate, beep, 0.4), lead);
+    MixInto(audio, speech, lead + 1.0);
+    MixInto(audio, MakeBeep(sampleRate, beep, 0.4), endBeep);
+    const std::string folder = corpus + "/sequences/" + id;
+    MakeDirectories(folder);
+    MakeDirectories(corpus + "/truth/" + id);
+    WriteAudio(folder + "/audio.wav", audio);
+    WriteFileAtomically(folder + "/transcript.txt", std::string(sentence) + "\n");
+    for (auto& p : spoken.Phonemes)
+    {
+      p.Start += lead + 1.0;
+      p.End += lead + 1.0;
+    }
+    WriteSegments(spoken.Phonemes, corpus + "/truth/" + id + "/phonemes.tsv", "phones");
+    WriteFileAtomically(corpus + "/truth/" + id + "/beeps.json",
+      "{ \"start_beep\": " + FormatDouble(lead) + ", \"end_beep\": " + FormatDouble(endBeep) + " }\n");
+    int index = manifest->FindSequence(id);
+    if (index < 0)
+    {
+      index = manifest->AddSequence(id, frames);
+    }
+    manifest->SetSequenceNumberOfFrames(index, frames);
+    manifest->SetSequenceText(index, sentence);
+    truthBeeps.push_back(lead);
+    truthBeeps.push_back(endBeep);
+    ++k;
+  }
+  if (!manifest->Write(corpus + "/corpus.json"))
+  {
+    throw CommandError(manifest->GetErrorMessage());
+  }
+  Say("[speech] " + std::to_string(k) + " recorded sequences (beeps, still second, espeak-ng speech) in " +
+    corpus + "/sequences, truth in " + corpus + "/truth");
+  LabelOptions options;
+  options.Corpus = corpus;
+  RunLabel(options);
+
+  // Against the truth.
+  std::vector<BoundaryAccuracy> parts;
+  double beepError = 0.0;
+  for (int i = 0; i < k; ++i)
+  {
+    const std::string id = "speech-" + std::to_string(i + 1);
+    parts.push_back(CompareBoundaries(ReadSegments(corpus + "/truth/" + id + "/phonemes.tsv", true),
+      ReadSegments(corpus + "/sequences/" + id + "/phonemes.tsv", true)));
+    const std::string sync = ReadText(corpus + "/sequences/" + id + "/sync.json");
+    for (const char* key : { "\"start_beep\": ", "\"end_beep\": " })
+    {
+      const double found = std::stod(sync.substr(sync.find(key) + std::strlen(key)));
+      const double truth = truthBeeps[static_cast<std::size_t>(2 * i + (key[1] == 'e' ? 1 : 0))];
+      beepError = std::max(beepError, std::abs(found - truth));
+    }
+  }
+  const auto all = PoolBoundaries(parts);
+  Say("[speech] beeps found within " + Fixed(1000 * beepError, 3) + " ms of the truth; phone boundaries: " +
+    Fixed(100 * all.Within20ms, 1) + " % within 20 ms, mean error " + Fixed(1000 * all.MeanError, 1) +
+    " ms (" + std::to_string(all.Boundaries) + " boundaries)");
+}
+
+void AddSpeechCommands(CLI::App& app, std::vector<Command>& commands)
+{
+  auto speak = std::make_shared<SpeakOptions>();
+  auto* s = app.add_subcommand("speak", "Speak a text with espeak-ng: audio and its phoneme timing, no recognition needed");
+  s->add_option("text", speak->Text, "What to say")->required();
+  s->add_option("-o,--out", speak->Out, "Folder for audio.wav, phonemes.tsv, words.tsv, transcript.txt")->required();
+  s->add_option("--voice", speak->Voice, "espeak-ng voice")->capture_default_str();
+  s->add_option("--wpm", speak->WordsPerMinute, "Words per minute")->capture_default_str()->check(CLI::Range(80, 450));
+  commands.push_back({ s, [speak] { RunSpeak(*speak); } });
+
+  auto align = std::make_shared<AlignOptions>();
+  auto* a = app.add_subcommand("align", "Align audio to its transcript (pocketsphinx): phone and word segments");
+  a->add_option("audio", align->Audio, "Audio file (WAV, FLAC, OGG; any sample rate)")->required();
+  auto* text = a->add_option("--text", align->Text, "What is said (without it: the phones heard, no transcript)");
+  a->add_option("--transcript", align->Transcript, "File holding what is said")->excludes(text);
+  a->add_option("-o,--out", align->Out, "Phone segments to write (.tsv, .TextGrid, .ctm, .lab, .seg)")->required();
+  a->add_option("--words", align->Words, "Word segments to write");
+  a->add_option("--reference", align->Reference, "Reference segments: print the boundary accuracy against them");
+  a->add_option("--dictionary", align->Dictionary, "Pronunciation dictionary (default: Debian's CMU dictionary)");
+  a->add_option("--passes", align->Passes, "Averaged passes with shifted padding")->capture_default_str()->check(CLI::Range(1, 16));
+  a->add_option("--frame-rate", align->FrameRate, "Recognizer frames per second")->capture_default_str()->check(CLI::Range(50, 400));
+  a->add_flag("--no-confidence", align->NoConfidence, "Skip the phone-loop pass that gives the confidences (twice as fast)");
+  commands.push_back({ a, [align] { RunAlign(*align); } });
+
+  auto label = std::make_shared<LabelOptions>();
+  auto* l = app.add_subcommand("label", "Beeps, alignment and frame labels for every sequence of a corpus");
+  l->add_option("corpus", label->Corpus, "Corpus folder")->required();
+  l->add_option("--lead", label->Lead, "Seconds kept before the speech")->capture_default_str();
+  l->add_option("--lag", label->Lag, "Seconds kept after the speech")->capture_default_str();
+  l->add_option("--segments", label->Segments,
+    "Use this segment file of each sequence (another aligner's TextGrid, CTM, .lab, TSV) instead of aligning");
+  l->add_option("--passes", label->Passes, "Averaged alignment passes")->capture_default_str()->check(CLI::Range(1, 16));
+  commands.push_back({ l, [label] { RunLabel(*label); } });
+}
+} // namespace cli
+} // namespace articulate

@@ -1,0 +1,111 @@
+"""`articulate demo`, `label`, `speak` and `align` end to end: the labels of a
+recorded session checked against its truth (beep times, espeak-ng timing),
+recomputed here independently of the C++ code; bad sessions fail clearly and
+leave no label files."""
+import json
+import os
+import shutil
+import subprocess
+import sys
+import wave
+
+exe, work = sys.argv[1], sys.argv[2]
+shutil.rmtree(work, ignore_errors=True)
+os.makedirs(work)
+failures = []
+
+
+def run(*args):
+    p = subprocess.run([exe, *args], capture_output=True, text=True, cwd=work)
+    return p.returncode, p.stdout, p.stderr
+
+
+def check(condition, what):
+    if not condition:
+        failures.append(what)
+
+
+def table(path):
+    with open(path) as f:
+        rows = [line.rstrip("\n").split("\t") for line in f if line.strip() and not line.startswith("#")]
+    return rows[0], rows[1:]
+
+
+rc, out, err = run("demo", "--out", "demo")
+check(rc == 0, "demo failed: %s" % err)
+corpus = json.load(open(os.path.join(work, "demo", "corpus.json")))
+check(len(corpus["sequences"]) == 2, "demo sequences")
+for seq in corpus["sequences"]:
+    folder = os.path.join(work, "demo", "sequences", seq["id"])
+    truth = os.path.join(work, "demo", "truth", seq["id"])
+    sync = json.load(open(os.path.join(folder, "sync.json")))
+    beeps = json.load(open(os.path.join(truth, "beeps.json")))
+    check(abs(sync["start_beep"] - beeps["start_beep"]) <= 0.001, "start beep %s" % sync)
+    check(abs(sync["end_beep"] - beeps["end_beep"]) <= 0.001, "end beep %s" % sync)
+    check(abs(sync["mismatch_frames"]) < 0.1, "mismatch %s" % sync["mismatch_frames"])
+    # Frame i stands for start_beep + (i + 0.5) / 40; its phoneme is the
+    # aligned segment holding that time.
+    _, segments = table(os.path.join(folder, "phonemes.tsv"))
+    segments = [(float(a), float(b), p) for a, b, p in (s[:3] for s in segments)]
+    header, labels = table(os.path.join(folder, "labels.tsv"))
+    check(header == ["frame", "time", "phoneme", "is_viseme", "kept"], "labels header %s" % header)
+    check(len(labels) == seq["frames"], "%d label rows for %d frames" % (len(labels), seq["frames"]))
+    previous = None
+    for frame, time, phoneme, is_viseme, kept in labels:
+        t = sync["start_beep"] + (int(frame) + 0.5) / 40.0
+        check(abs(float(time) - t) < 1e-9, "frame %s time" % frame)
+        holding = [p for a, b, p in segments if a <= t < b]
+        check(holding and holding[0] == phoneme, "frame %s: %s, segments say %s" % (frame, phoneme, holding))
+        check((is_viseme == "1") == (previous is None or holding != previous), "frame %s viseme flag" % frame)
+        previous = holding
+    # The kept frames hold all of the true speech.
+    _, true_segments = table(os.path.join(truth, "phonemes.tsv"))
+    spoken = [(float(a), float(b)) for a, b, p in (s[:3] for s in true_segments) if p != "SIL"]
+    first_kept = min(int(l[0]) for l in labels if l[4] == "1")
+    last_kept = max(int(l[0]) for l in labels if l[4] == "1")
+    check(sync["start_beep"] + first_kept / 40.0 <= spoken[0][0], "speech starts before the kept frames")
+    check(sync["start_beep"] + (last_kept + 1) / 40.0 >= spoken[-1][1], "speech ends after the kept frames")
+    # Triphones: one per span of labels, contexts from the neighbours.
+    _, triphones = table(os.path.join(folder, "triphones.tsv"))
+    spans = [l[2] for l in labels if l[3] == "1"]
+    check([t[1] for t in triphones] == spans, "triphone phonemes")
+    check(all(t[0] == (spans[i - 1] if i else "SIL") and t[2] == (spans[i + 1] if i + 1 < len(spans) else "SIL")
+              for i, t in enumerate(triphones)), "triphone contexts")
+check("[speech] beeps found within" in out, "demo reports the speech figures: %r" % out)
+
+# A recording that stopped before its end beep: that sequence fails with one
+# clear line and gets no label files.
+shutil.copytree(os.path.join(work, "demo"), os.path.join(work, "cut"))
+seq = os.path.join(work, "cut", "sequences", "speech-2")
+for name in ("labels.tsv", "triphones.tsv", "sync.json", "phonemes.tsv"):
+    os.remove(os.path.join(seq, name))
+with wave.open(os.path.join(seq, "audio.wav")) as w:
+    params, frames = w.getparams(), w.readframes(w.getnframes())
+beeps = json.load(open(os.path.join(work, "cut", "truth", "speech-2", "beeps.json")))
+keep = int((beeps["end_beep"] - 0.05) * params.framerate) * params.sampwidth
+with wave.open(os.path.join(seq, "audio.wav"), "wb") as w:
+    w.setparams(params)
+    w.writeframes(frames[:keep])
+rc, out, err = run("label", "cut")
+check(rc == 1 and err.strip().splitlines()[-1].startswith("articulate: error: sequence speech-2: only one 2000 Hz beep"),
+      "cut recording: %r" % err)
+check(not any(os.path.exists(os.path.join(seq, n)) for n in ("labels.tsv", "triphones.tsv", "sync.json", "phonemes.tsv")),
+      "label files written for a sequence that failed")
+check(os.path.exists(os.path.join(work, "cut", "sequences", "speech-1", "labels.tsv")), "the good sequence is labelled")
+
+# speak, then align the speech to its transcript and to the truth.
+rc, out, err = run("speak", "We were away a year ago.", "-o", "spoken")
+check(rc == 0 and all(os.path.exists(os.path.join(work, "spoken", f))
+                      for f in ("audio.wav", "phonemes.tsv", "words.tsv", "transcript.txt")), "speak: %r" % err)
+rc, out, err = run("align", "spoken/audio.wav", "--transcript", "spoken/transcript.txt", "-o", "spoken/aligned.TextGrid",
+                   "--words", "spoken/aligned-words.tsv", "--reference", "spoken/phonemes.tsv")
+check(rc == 0 and "within 20 ms" in out, "align: %r %r" % (out, err))
+_, words = table(os.path.join(work, "spoken", "aligned-words.tsv"))
+check([w[2] for w in words] == ["we", "were", "away", "a", "year", "ago"], "aligned words %s" % words)
+rc, out, err = run("segments", "spoken/aligned.TextGrid")
+check(rc == 0 and out.startswith("start\tend\tphoneme"), "aligned TextGrid reads back: %r" % err)
+
+if failures:
+    print("\n".join(failures))
+    sys.exit(1)
+print("speech command checks passed")
