@@ -51,6 +51,21 @@ if (ARTICULATE_WRAP_PYTHON)
   set(ARTICULATE_PYTHONPATH "${CMAKE_BINARY_DIR}/${VTK_PYTHONPATH}")
 endif ()
 
+# Python tests of a module: Debian's VTK has no VTK::vtkpython target, so they
+# run with the interpreter the wrapping was built for, on the build's package.
+function (articulate_add_python_tests prefix)
+  if (NOT ARTICULATE_WRAP_PYTHON)
+    return ()
+  endif ()
+  foreach (test IN LISTS ARGN)
+    add_test(NAME "${prefix}-${test}"
+      COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/${test}.py")
+    set_tests_properties("${prefix}-${test}" PROPERTIES
+      ENVIRONMENT "PYTHONPATH=${ARTICULATE_PYTHONPATH};ARTICULATE_SHARED_DATA_DIR=${ARTICULATE_SHARED_DATA_DIR};ARTICULATE_TEST_OUTPUT_DIR=${CMAKE_CURRENT_BINARY_DIR}"
+      SKIP_RETURN_CODE 125)
+  endforeach ()
+endfunction ()
+
 vtk_module_find_modules(articulate_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Modules")
 vtk_module_scan(
   MODULE_FILES      ${articulate_module_files}

@@ -190,11 +190,50 @@ struct LabelOptions
   double Lead = 0.15;
   double Lag = 0.15;
   std::string Segments;
+  std::string Motion;
+  std::string Keep;
   int Passes = 1;
 };
 
+// Per-frame motion energy, one number per line (frame order).
+std::vector<double> ReadMotion(const std::string& fileName, int frames)
+{
+  std::istringstream in(ReadText(fileName));
+  std::vector<double> motion;
+  std::string line;
+  int lineNumber = 0;
+  while (std::getline(in, line))
+  {
+    ++lineNumber;
+    if (Trimmed(line).empty() || line[0] == '#')
+    {
+      continue;
+    }
+    try
+    {
+      motion.push_back(std::stod(line));
+    }
+    catch (const std::exception&)
+    {
+      throw CommandError(fileName + ":" + std::to_string(lineNumber) + ": not a number");
+    }
+  }
+  if (static_cast<int>(motion.size()) != frames)
+  {
+    throw CommandError(fileName + ": " + std::to_string(motion.size()) + " values for " +
+      std::to_string(frames) + " frames");
+  }
+  return motion;
+}
+
 void RunLabel(const LabelOptions& o)
 {
+  int keepFirst = -1, keepLast = -1;
+  if (!o.Keep.empty() && (std::sscanf(o.Keep.c_str(), "%d:%d", &keepFirst, &keepLast) != 2 ||
+                           keepFirst < 0 || keepLast < keepFirst))
+  {
+    throw CommandError("--keep '" + o.Keep + "' is not FIRST:LAST (frame numbers, FIRST <= LAST)");
+  }
   vtkNew<vtkCorpusManifest> manifest;
   if (!manifest->Read(o.Corpus + "/corpus.json"))
   {
@@ -284,9 +323,16 @@ void RunLabel(const LabelOptions& o)
       double speechStart = 0.0, speechEnd = 0.0;
       int first = 0, last = frames - 1;
       const bool heard = FindSpeechSpan(audio, { sync.StartBeep, sync.EndBeep }, speechStart, speechEnd);
-      if (heard)
+      const std::vector<double> motion =
+        o.Motion.empty() ? std::vector<double>() : ReadMotion(folder + "/" + o.Motion, frames);
+      if (keepFirst >= 0)
       {
-        CropFrames(sync, speechStart, speechEnd, {}, o.Lead, o.Lag, first, last);
+        first = std::min(keepFirst, frames - 1);
+        last = std::min(keepLast, frames - 1);
+      }
+      else if (heard)
+      {
+        CropFrames(sync, speechStart, speechEnd, motion, o.Lead, o.Lag, first, last);
       }
       else
       {
@@ -470,6 +516,9 @@ void AddSpeechCommands(CLI::App& app, std::vector<Command>& commands)
   l->add_option("--lag", label->Lag, "Seconds kept after the speech")->capture_default_str();
   l->add_option("--segments", label->Segments,
     "Use this segment file of each sequence (another aligner's TextGrid, CTM, .lab, TSV) instead of aligning");
+  l->add_option("--motion", label->Motion,
+    "Per-frame motion energy file of each sequence (one number per line): widens the kept frames to the movement");
+  l->add_option("--keep", label->Keep, "Frames to keep, FIRST:LAST, instead of the automatic crop");
   l->add_option("--passes", label->Passes, "Averaged alignment passes")->capture_default_str()->check(CLI::Range(1, 16));
   commands.push_back({ l, [label] { RunLabel(*label); } });
 }

@@ -225,7 +225,24 @@ SpokenText SpeakText(const std::string& text, const SpeechVoice& voice)
   }
   spoken.Phonemes = kept;
 
-  // Words: from their event to the start of the next word or pause.
+  // Words: a word event may come before the closure of its first stop, so a
+  // word starts with its first phoneme at or after its event, and ends where
+  // the next word starts or a pause begins.
+  auto firstPhoneme = [&spoken](double t) {
+    for (const auto& p : spoken.Phonemes)
+    {
+      if (p.Start >= t - 1e-9 && p.Label != SilenceName)
+      {
+        return p.Start;
+      }
+    }
+    return spoken.Audio.GetDuration();
+  };
+  std::vector<double> starts;
+  for (const auto& e : state.Words)
+  {
+    starts.push_back(firstPhoneme(static_cast<double>(e.Sample) / rate));
+  }
   for (std::size_t w = 0; w < state.Words.size(); ++w)
   {
     const auto& e = state.Words[w];
@@ -244,22 +261,13 @@ SpokenText SpeakText(const std::string& text, const SpeechVoice& voice)
       endByte += CharLength(text, endByte);
     }
     word.Label = Lower(text.substr(byte, endByte - byte));
-    word.Start = static_cast<double>(e.Sample) / rate;
-    word.End = w + 1 < state.Words.size() ? static_cast<double>(state.Words[w + 1].Sample) / rate : duration;
+    word.Start = starts[w];
+    word.End = w + 1 < starts.size() ? starts[w + 1] : duration;
     for (const auto& p : spoken.Phonemes)
     {
       if (p.Label == SilenceName && p.Start > word.Start + 1e-9 && p.Start < word.End)
       {
         word.End = p.Start;
-      }
-    }
-    // A word event may come before the pause that precedes its first phoneme.
-    for (const auto& p : spoken.Phonemes)
-    {
-      if (p.Label == SilenceName && p.Start <= word.Start + 1e-9 && p.End > word.Start &&
-        p.End < word.End)
-      {
-        word.Start = p.End;
       }
     }
     if (word.End > word.Start)

@@ -8,3 +8,7 @@ target_link_libraries(ArticulateBenchmarks PRIVATE Articulate::Core benchmark::b
 # that they build and work, not a measurement.
 add_test(NAME ArticulateBenchmarks-smoke
   COMMAND ArticulateBenchmarks --benchmark_min_time=0.001 --benchmark_filter=/1000$)
+
+# Speech: a plain harness (accuracy and speed in one table), not Google Benchmark.
+add_executable(ArticulateSpeechBenchmark BenchmarkSpeech.cxx)
+target_link_libraries(ArticulateSpeechBenchmark PRIVATE Articulate::Speech Articulate::Core)

@@ -38,3 +38,7 @@ for name, seconds in sorted(ours.items()):
     else:
         print("%-34s %12.3f %-28s %12s %8s" % (name, seconds * 1e3, "-", "-", "-"))
 PY
+
+echo
+echo "Speech: forced alignment (ours vs. pocketsphinx at its own 100 frames/s) and beeps, one core"
+taskset -c 0 "$build/bin/ArticulateSpeechBenchmark" "$root/../shared/data"

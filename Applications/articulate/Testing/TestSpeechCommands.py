@@ -93,6 +93,32 @@ check(not any(os.path.exists(os.path.join(seq, n)) for n in ("labels.tsv", "trip
       "label files written for a sequence that failed")
 check(os.path.exists(os.path.join(work, "cut", "sequences", "speech-1", "labels.tsv")), "the good sequence is labelled")
 
+# Another aligner's segments instead of aligning (here: the truth), a manual
+# crop, and motion energy that widens the automatic one.
+for seq_id in ("speech-1", "speech-2"):
+    shutil.copy(os.path.join(work, "demo", "truth", seq_id, "phonemes.tsv"),
+                os.path.join(work, "demo", "sequences", seq_id, "reference.tsv"))
+rc, out, err = run("label", "demo", "--segments", "reference.tsv", "--keep", "5:60")
+check(rc == 0, "label --segments --keep: %r" % err)
+_, labels = table(os.path.join(work, "demo", "sequences", "speech-1", "labels.tsv"))
+check([int(l[0]) for l in labels if l[4] == "1"] == list(range(5, 61)), "--keep 5:60")
+_, truth_segments = table(os.path.join(work, "demo", "truth", "speech-1", "phonemes.tsv"))
+sync = json.load(open(os.path.join(work, "demo", "sequences", "speech-1", "sync.json")))
+for frame, time, phoneme, _, _ in labels:
+    t = float(time)
+    holding = [p for a, b, p in (s[:3] for s in truth_segments) if float(a) <= t < float(b)]
+    check((holding[0] if holding else "SIL") == phoneme, "frame %s labelled from the given segments" % frame)
+frames = corpus["sequences"][0]["frames"]
+for seq_id in ("speech-1", "speech-2"):
+    with open(os.path.join(work, "demo", "sequences", seq_id, "motion.txt"), "w") as f:
+        n = [s["frames"] for s in corpus["sequences"] if s["id"] == seq_id][0]
+        f.write("\n".join("1.0" for _ in range(n)) + "\n")
+rc, out, err = run("label", "demo", "--motion", "motion.txt")
+_, labels = table(os.path.join(work, "demo", "sequences", "speech-1", "labels.tsv"))
+check(rc == 0 and all(l[4] == "1" for l in labels), "motion everywhere keeps every frame: %r" % err)
+rc, out, err = run("label", "demo", "--keep", "9:3")
+check(rc == 1 and "--keep '9:3' is not FIRST:LAST" in err, "bad --keep: %r" % err)
+
 # speak, then align the speech to its transcript and to the truth.
 rc, out, err = run("speak", "We were away a year ago.", "-o", "spoken")
 check(rc == 0 and all(os.path.exists(os.path.join(work, "spoken", f))

@@ -1,4 +1,2 @@
 add_subdirectory(Cxx)
-if (ARTICULATE_WRAP_PYTHON)
-  add_subdirectory(Python)
-endif ()
+add_subdirectory(Python)

@@ -5,6 +5,7 @@ import articulate
 
 failures = []
 for name in ("vtkPhonemeInventory", "vtkPhonemeSegmentReader", "vtkPhonemeSegmentWriter",
+             "vtkForcedAligner", "vtkFrameLabeler", "vtkBeepSynchronizer", "vtkSpeechSynthesizer",
              "vtkCorpusManifest", "vtkScannerCalibration"):
     if not hasattr(articulate, name):
         failures.append("articulate has no " + name)

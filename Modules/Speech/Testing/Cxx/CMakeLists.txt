@@ -3,6 +3,7 @@ vtk_add_test_cxx(ArticulateSpeechCxxTests tests
   TestBeepSynchronization.cxx
   TestFrameLabels.cxx
   TestSpeechAlignment.cxx
+  TestSpeechAudio.cxx
   TestSpeechBadInput.cxx)
 vtk_test_cxx_executable(ArticulateSpeechCxxTests tests)
 target_compile_definitions(ArticulateSpeechCxxTests PRIVATE

@@ -1,0 +1,64 @@
+"""The Speech classes from Python: speak, align, label frames, synchronize."""
+import os
+import sys
+
+import articulate
+
+out = os.environ.get("ARTICULATE_TEST_OUTPUT_DIR", ".")
+failures = []
+
+synth = articulate.vtkSpeechSynthesizer()
+synth.SetText("Peter Piper picked a peck of pickled peppers.")
+if not synth.Synthesize():
+    sys.exit(synth.GetErrorMessage())
+wav = os.path.join(out, "peter.wav")
+if not synth.WriteAudio(wav):
+    sys.exit(synth.GetErrorMessage())
+truth = synth.GetPhonemes()
+
+aligner = articulate.vtkForcedAligner()
+aligner.SetFileName(wav)
+aligner.SetText(synth.GetText())
+aligner.Update()
+phones, words = aligner.GetPhones(), aligner.GetWords()
+if aligner.GetErrorMessage():
+    sys.exit(aligner.GetErrorMessage())
+said = [words.GetValueByName(r, "Phoneme").ToString() for r in range(words.GetNumberOfRows())]
+if said != ["peter", "piper", "picked", "a", "peck", "of", "pickled", "peppers"]:
+    failures.append("words %s" % said)
+if not aligner.GetMatchFactor() > 0.5:
+    failures.append("match %f" % aligner.GetMatchFactor())
+# Every word's start within 40 ms of espeak-ng's timing for it.
+espeak_words = synth.GetWords()
+for r in range(min(words.GetNumberOfRows(), espeak_words.GetNumberOfRows())):
+    got = words.GetValueByName(r, "Start").ToDouble()
+    want = espeak_words.GetValueByName(r, "Start").ToDouble()
+    if abs(got - want) > 0.04:
+        failures.append("word %d starts at %.3f, espeak-ng says %.3f" % (r, got, want))
+
+labeler = articulate.vtkFrameLabeler()
+labeler.SetInputConnection(aligner.GetOutputPort(0))
+labeler.Update()
+frames = labeler.GetFrames()
+expected = int(-(-phones.GetValueByName(phones.GetNumberOfRows() - 1, "End").ToDouble() * 40 // 1))
+if frames.GetNumberOfRows() != expected:
+    failures.append("%d frames, expected %d" % (frames.GetNumberOfRows(), expected))
+visemes = sum(frames.GetValueByName(r, "IsViseme").ToInt() for r in range(frames.GetNumberOfRows()))
+if visemes != labeler.GetTriphones().GetNumberOfRows():
+    failures.append("%d visemes but %d triphones" % (visemes, labeler.GetTriphones().GetNumberOfRows()))
+
+sync = articulate.vtkBeepSynchronizer()
+sync.SetFileName(wav)
+sync.SetNumberOfFrames(100)
+if sync.Update() or "no 2000 Hz beep" not in sync.GetErrorMessage():
+    failures.append("beeps in plain speech: %s" % sync.GetErrorMessage())
+
+dictionary = articulate.vtkPronunciationDictionary()
+dictionary.Load("")
+if dictionary.Pronounce("ledger") != "L EH JH ER" or dictionary.GetNumberOfWords() < 100000:
+    failures.append("dictionary: %s" % dictionary.Pronounce("ledger"))
+
+if failures:
+    print("\n".join(failures))
+    sys.exit(1)
+print("speech from Python: %d phones, %d frames" % (phones.GetNumberOfRows(), frames.GetNumberOfRows()))

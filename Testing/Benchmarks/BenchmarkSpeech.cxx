@@ -1,0 +1,186 @@
+// Speech benchmark: forced alignment accuracy and speed, ours against the
+// baseline the thesis had (Sphinx at its own 100 frames/s, boundaries taken
+// at frame starts: the set-up of FACTS.md), on the same audio in the same
+// run; and beep synchronization error. Prints a table (markdown).
+//
+//   ArticulateSpeechBenchmark [SHARED_DATA_DIR]
+#include "vtkAlignmentEvaluation.h"
+#include "vtkBeepSynchronization.h"
+#include "vtkEspeakSpeech.h"
+#include "vtkNew.h"
+#include "vtkPhonemeInventory.h"
+#include "vtkPocketsphinxAligner.h"
+#include "vtkPronunciationDictionary.h"
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <random>
+
+using namespace articulate;
+
+namespace
+{
+struct Utterance
+{
+  std::string Name;
+  AudioSignal Audio;
+  std::vector<PhonemeSegment> Reference;
+  std::string Text;
+};
+
+// Harvard sentences (IEEE 1969), lists 1-2: phonetically balanced.
+const char* const Sentences[] = { "The birch canoe slid on the smooth planks.",
+  "Glue the sheet to the dark blue background.", "It's easy to tell the depth of a well.",
+  "These days a chicken leg is a rare dish.", "Rice is often served in round bowls.",
+  "The juice of lemons makes fine punch.", "The box was thrown beside the parked truck.",
+  "The hogs were fed chopped corn and garbage.", "Four hours of steady work faced us.",
+  "Large size in stockings is hard to sell.", "The boy was there when the sun rose.",
+  "A rod is used to catch pink salmon.", "The source of the huge river is the clear spring.",
+  "Kick the ball straight and follow through.", "Help the woman get back to her feet.",
+  "A pot of tea helps to pass the evening.", "Smoky fires lack flame and heat.",
+  "The soft cushion broke the man's fall.", "The salt breeze came across from the sea.",
+  "The girl at the booth sold fifty bonds." };
+
+struct Result
+{
+  BoundaryAccuracy Accuracy;
+  double RealTime = 0.0; // audio seconds per second of alignment
+};
+
+Result Run(const std::vector<Utterance>& utterances, const AlignmentOptions& options,
+  vtkPronunciationDictionary* dictionary)
+{
+  PhoneAligner aligner(options);
+  std::vector<BoundaryAccuracy> parts;
+  double audio = 0.0, seconds = 0.0;
+  for (const auto& u : utterances)
+  {
+    const auto words = Transcribe(u.Text, dictionary);
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto a = aligner.Align(u.Audio, words);
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    audio += u.Audio.GetDuration();
+    parts.push_back(CompareBoundaries(u.Reference, a.Phones));
+  }
+  return { PoolBoundaries(parts), audio / seconds };
+}
+
+void Row(const char* data, const char* method, const Result& r)
+{
+  std::printf("| %s | %s | %d | %.1f %% | %.1f %% | %.1f ms | %+.1f ms | %.1fx |\n", data, method,
+    r.Accuracy.Boundaries, 100 * r.Accuracy.Within20ms, 100 * r.Accuracy.Within30ms,
+    1000 * r.Accuracy.MeanError, 1000 * r.Accuracy.MeanSignedError, r.RealTime);
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  const std::string shared = argc > 1 ? argv[1] : "";
+  vtkNew<vtkPronunciationDictionary> dictionary;
+  if (!dictionary->Load())
+  {
+    std::fprintf(stderr, "%s\n", dictionary->GetErrorMessage());
+    return 1;
+  }
+  // Simulated speech: espeak-ng's phoneme events are the truth; as recorded,
+  // at 44.1 kHz with room noise at about -60 dBFS.
+  std::vector<Utterance> synthetic, noisy;
+  std::mt19937 random(2026);
+  std::normal_distribution<float> gauss(0.0f, 0.001f);
+  for (const char* s : Sentences)
+  {
+    const auto spoken = SpeakText(s);
+    synthetic.push_back({ s, spoken.Audio, spoken.Phonemes, s });
+    AudioSignal recorded = Resample(spoken.Audio, 44100.0);
+    for (auto& x : recorded.Samples)
+    {
+      x += gauss(random);
+    }
+    noisy.push_back({ s, recorded, spoken.Phonemes, s });
+  }
+  // Real recordings with reference alignments.
+  std::vector<Utterance> real;
+  struct RealFile
+  {
+    const char *Audio, *Grid, *Tier, *Text;
+  };
+  const RealFile files[] = { { "speech/praatio/bobby.wav", "speech/praatio/bobby_phones.TextGrid", "phone",
+                               "bobby ripped the ledger" },
+    { "speech/mfa/mfa_michael.flac", "speech/mfa/mfa_michael.TextGrid", "phones", "montreal forced aligner" } };
+  for (const auto& f : files)
+  {
+    const std::string grid = shared + "/" + f.Grid;
+    if (shared.empty() || !std::ifstream(grid))
+    {
+      continue;
+    }
+    SegmentReadOptions options;
+    options.TierName = f.Tier;
+    auto reference = ParseSegments(DecodeText(ReadFileBytes(grid), grid), SegmentFormat::TextGrid, grid, options);
+    for (auto& s : reference)
+    {
+      const std::string symbol = vtkPhonemeInventory::Normalize(s.Label);
+      s.Label = symbol.empty() ? s.Label : symbol;
+    }
+    real.push_back({ f.Text, ReadAudio(shared + "/" + f.Audio), reference, f.Text });
+  }
+
+  AlignmentOptions ours;
+  AlignmentOptions oursFast = ours;
+  oursFast.ScoreMatch = false;
+  AlignmentOptions baseline;
+  baseline.FrameRate = 100;
+  baseline.CorrectWindowDelay = false;
+  baseline.ScoreMatch = false;
+
+  std::printf("| data | method | boundaries | within 20 ms | within 30 ms | mean error | bias | speed (x real time, 1 core) |\n");
+  std::printf("|---|---|---|---|---|---|---|---|\n");
+  const std::pair<const char*, const std::vector<Utterance>*> sets[] = {
+    { "espeak-ng, 20 Harvard sentences (22.05 kHz, clean)", &synthetic },
+    { "same, as recorded (44.1 kHz, noise -60 dBFS)", &noisy }, { "real: bobby + michael", &real } };
+  for (const auto& set : sets)
+  {
+    if (set.second->empty())
+    {
+      continue;
+    }
+    Row(set.first, "baseline: pocketsphinx 100 frames/s", Run(*set.second, baseline, dictionary));
+    Row(set.first, "ours, no confidence", Run(*set.second, oursFast, dictionary));
+    Row(set.first, "ours, with confidence (default)", Run(*set.second, ours, dictionary));
+  }
+
+  // Beeps: sessions with unknown leads at recorder rates, noise, speech.
+  double worst = 0.0, sum = 0.0;
+  int count = 0;
+  BeepOptions beep;
+  for (double rate : { 16000.0, 22050.0, 44100.0, 48000.0 })
+  {
+    for (int k = 0; k < 5; ++k)
+    {
+      const double lead = 0.2 + 0.1371 * k + 0.013 * rate / 16000.0;
+      const auto spoken = Resample(SpeakText(Sentences[k]).Audio, rate);
+      const int frames = static_cast<int>(std::ceil((1.5 + spoken.GetDuration()) * 40.0));
+      AudioSignal audio;
+      audio.SampleRate = rate;
+      audio.Samples.assign(static_cast<std::size_t>((lead + frames / 40.0 + 0.5) * rate), 0.0f);
+      for (auto& x : audio.Samples)
+      {
+        x = 3.0f * gauss(random);
+      }
+      MixInto(audio, MakeBeep(rate, beep, 0.3), lead);
+      MixInto(audio, spoken, lead + 1.0);
+      MixInto(audio, MakeBeep(rate, beep, 0.3), lead + frames / 40.0);
+      const auto sync = SynchronizeSession(audio, frames, 40.0);
+      for (double e : { sync.StartBeep.Onset - lead, sync.EndBeep.Onset - lead - frames / 40.0 })
+      {
+        worst = std::max(worst, std::abs(e));
+        sum += std::abs(e);
+        ++count;
+      }
+    }
+  }
+  std::printf("\nBeep onsets (%d beeps, 16-48 kHz, noise -50 dBFS, speech between): mean error %.4f ms, worst %.4f ms\n",
+    count, 1000 * sum / count, 1000 * worst);
+  return 0;
+}
