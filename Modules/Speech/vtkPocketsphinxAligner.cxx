@@ -455,6 +455,14 @@ Alignment PhoneAligner::Align(const AudioSignal& audio, const std::vector<WordPr
   // Averaged boundaries, clamped to the audio, and their agreement.
   const auto& first = usable.front();
   std::vector<PhonemeSegment> phones;
+  auto addPause = [&phones, &result](double from, double to) {
+    PhonemeSegment pause;
+    pause.Start = from;
+    pause.End = to;
+    pause.Label = SilenceName;
+    pause.Confidence = result.MatchFactor;
+    phones.push_back(pause);
+  };
   double cursor = 0.0;
   for (std::size_t i = 0; i < first.size(); ++i)
   {
@@ -479,12 +487,7 @@ Alignment PhoneAligner::Align(const AudioSignal& audio, const std::vector<WordPr
     }
     if (start > cursor + 1e-9)
     {
-      PhonemeSegment pause;
-      pause.Start = cursor;
-      pause.End = start;
-      pause.Label = SilenceName;
-      pause.Confidence = result.MatchFactor;
-      phones.push_back(pause);
+      addPause(cursor, start);
     }
     PhonemeSegment s;
     s.Start = start;
@@ -497,12 +500,7 @@ Alignment PhoneAligner::Align(const AudioSignal& audio, const std::vector<WordPr
   }
   if (cursor < duration)
   {
-    PhonemeSegment pause;
-    pause.Start = cursor;
-    pause.End = duration;
-    pause.Label = SilenceName;
-    pause.Confidence = result.MatchFactor;
-    phones.push_back(pause);
+    addPause(cursor, duration);
   }
   // Drop zero-length segments a clamp may have made.
   for (const auto& s : phones)

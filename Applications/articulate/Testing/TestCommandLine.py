@@ -2,24 +2,12 @@
 with file and line, no half-written outputs, progress lines in a log, and
 stages that read what the one before wrote."""
 import os
-import shutil
-import subprocess
 import sys
 
-exe, work = sys.argv[1], sys.argv[2]
-shutil.rmtree(work, ignore_errors=True)
-os.makedirs(work)
-failures = []
+from articulate_cli_test import CommandLineTest
 
-
-def run(*args):
-    p = subprocess.run([exe, *args], capture_output=True, text=True, cwd=work)
-    return p.returncode, p.stdout, p.stderr
-
-
-def check(condition, what):
-    if not condition:
-        failures.append(what)
+test = CommandLineTest(sys.argv[1], sys.argv[2])
+work, run, check = test.work, test.run, test.check
 
 
 def leftovers():
@@ -83,7 +71,4 @@ check(rc == 0 and out.splitlines()[0].split("\t")[1] == "CH" and out.splitlines(
 rc, out, err = run("phonemes", "xyz")
 check(rc == 1 and "unknown phoneme 'xyz'" in err, "unknown phoneme: %r" % err)
 
-if failures:
-    print("\n".join(failures))
-    sys.exit(1)
-print("command line checks passed")
+test.finish("command line checks passed")

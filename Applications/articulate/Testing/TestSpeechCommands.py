@@ -5,24 +5,13 @@ leave no label files."""
 import json
 import os
 import shutil
-import subprocess
 import sys
 import wave
 
-exe, work = sys.argv[1], sys.argv[2]
-shutil.rmtree(work, ignore_errors=True)
-os.makedirs(work)
-failures = []
+from articulate_cli_test import CommandLineTest
 
-
-def run(*args):
-    p = subprocess.run([exe, *args], capture_output=True, text=True, cwd=work)
-    return p.returncode, p.stdout, p.stderr
-
-
-def check(condition, what):
-    if not condition:
-        failures.append(what)
+test = CommandLineTest(sys.argv[1], sys.argv[2])
+work, run, check = test.work, test.run, test.check
 
 
 def table(path):
@@ -131,7 +120,4 @@ check([w[2] for w in words] == ["we", "were", "away", "a", "year", "ago"], "alig
 rc, out, err = run("segments", "spoken/aligned.TextGrid")
 check(rc == 0 and out.startswith("start\tend\tphoneme"), "aligned TextGrid reads back: %r" % err)
 
-if failures:
-    print("\n".join(failures))
-    sys.exit(1)
-print("speech command checks passed")
+test.finish("speech command checks passed")
