@@ -1,0 +1,24 @@
+vtk_encode_string(
+  INPUT         "${CMAKE_SOURCE_DIR}/Data/articulation_targets.tsv"
+  NAME          "ArticulateDataArticulationTargets"
+  BINARY NUL_TERMINATE
+  SOURCE_OUTPUT articulation_targets_source)
+vtk_encode_string(
+  INPUT         "${CMAKE_SOURCE_DIR}/Data/corpus_sentences.tsv"
+  NAME          "ArticulateDataCorpusSentences"
+  BINARY NUL_TERMINATE
+  SOURCE_OUTPUT corpus_sentences_source)
+
+set(classes
+  vtkCoarticulationFilter
+  vtkCorpusSentences)
+
+vtk_module_add_module(Articulate::Simulation
+  CLASSES ${classes}
+  SOURCES
+    vtkCoarticulationModel.cxx
+    "${articulation_targets_source}"
+    "${corpus_sentences_source}"
+  NOWRAP_HEADERS
+    vtkCoarticulationModel.h)
+vtk_module_include(Articulate::Simulation PRIVATE "${CMAKE_CURRENT_BINARY_DIR}")
