@@ -11,14 +11,17 @@ vtk_encode_string(
 
 set(classes
   vtkCoarticulationFilter
-  vtkCorpusSentences)
+  vtkCorpusSentences
+  vtkParametricHeadSource)
 
 vtk_module_add_module(Articulate::Simulation
   CLASSES ${classes}
   SOURCES
     vtkCoarticulationModel.cxx
+    vtkParametricHead.cxx
     "${articulation_targets_source}"
     "${corpus_sentences_source}"
   NOWRAP_HEADERS
-    vtkCoarticulationModel.h)
+    vtkCoarticulationModel.h
+    vtkParametricHead.h)
 vtk_module_include(Articulate::Simulation PRIVATE "${CMAKE_CURRENT_BINARY_DIR}")

@@ -6,6 +6,7 @@ import articulate
 failures = []
 for name in ("vtkPhonemeInventory", "vtkPhonemeSegmentReader", "vtkPhonemeSegmentWriter",
              "vtkForcedAligner", "vtkFrameLabeler", "vtkBeepSynchronizer", "vtkSpeechSynthesizer",
+             "vtkCorpusSentences", "vtkCoarticulationFilter", "vtkParametricHeadSource",
              "vtkCorpusManifest", "vtkScannerCalibration"):
     if not hasattr(articulate, name):
         failures.append("articulate has no " + name)

@@ -1,7 +1,8 @@
 vtk_add_test_cxx(ArticulateSimulationCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
   TestCoarticulation.cxx
-  TestCorpusSentences.cxx)
+  TestCorpusSentences.cxx
+  TestVirtualActorMouth.cxx)
 vtk_test_cxx_executable(ArticulateSimulationCxxTests tests)
 target_include_directories(ArticulateSimulationCxxTests PRIVATE "${CMAKE_SOURCE_DIR}/Modules/Core/Testing/Cxx")
 target_compile_definitions(ArticulateSimulationCxxTests PRIVATE

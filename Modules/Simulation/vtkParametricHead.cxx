@@ -1,0 +1,345 @@
+#include "vtkParametricHead.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace articulate
+{
+namespace
+{
+constexpr double Pi = 3.14159265358979323846;
+constexpr double Degree = Pi / 180.0;
+
+double Bump(double x, double y, double x0, double y0, double sx, double sy)
+{
+  const double u = (x - x0) / sx, v = (y - y0) / sy;
+  return std::exp(-u * u - v * v);
+}
+
+double Smooth(double t)
+{
+  t = std::min(1.0, std::max(0.0, t));
+  return t * t * (3 - 2 * t);
+}
+
+// Half-width and depth of the skull's elliptical cross-section at height y:
+// widest at the cheekbones, narrowing to the chin and the crown.
+void CrossSection(double y, double& width, double& depth)
+{
+  double s = 1.0;
+  if (y < -20)
+  {
+    const double t = (y + 20) / 115.0;
+    s = std::sqrt(std::max(0.05, 1 - t * t));
+  }
+  else if (y > 60)
+  {
+    const double t = (y - 60) / 75.0;
+    s = std::sqrt(std::max(0.05, 1 - t * t));
+  }
+  width = 75.0 * s;
+  depth = 95.0 * (0.35 + 0.65 * s);
+}
+
+// Facial relief (mm, out of the face) at face position (x, y).
+double Relief(double x, double y)
+{
+  const double m = ParametricHead::MouthLine;
+  double h = 0.0;
+  h += 22 * Bump(x, y, 0, 5, 9, 22) + 6 * Bump(x, y, 0, -8, 7, 7); // nose, tip
+  h += 6 * Bump(x, y, 0, 35, 10, 15);                               // nose bridge
+  for (double side : { -1.0, 1.0 })
+  {
+    h += 6 * Bump(x, y, side * 30, 45, 18, 6);  // brow ridge
+    h -= 10 * Bump(x, y, side * 32, 28, 14, 8); // eye socket
+    h += 6 * Bump(x, y, side * 32, 28, 9, 6);   // eyeball under the lid
+    h += 8 * Bump(x, y, side * 42, -10, 18, 18); // cheek
+  }
+  h += 7 * Bump(x, y, 0, m + 4, 22, 5);  // upper lip
+  h += 6 * Bump(x, y, 0, m - 6, 20, 5);  // lower lip
+  h += 10 * Bump(x, y, 0, -95, 18, 12);  // chin
+  return h;
+}
+
+// The jaw turns about an axis in front of the ears.
+const ParametricHead::Point JawPivot = { 0.0, -15.0, -5.0 };
+
+ParametricHead::Point RotateJaw(const ParametricHead::Point& p, double angle)
+{
+  const double c = std::cos(angle), s = std::sin(angle);
+  const double y = p[1] - JawPivot[1], z = p[2] - JawPivot[2];
+  return { p[0], JawPivot[1] + y * c - z * s, JawPivot[2] + y * s + z * c };
+}
+} // namespace
+
+ParametricHead::ParametricHead(const HeadOptions& o)
+{
+  const double m = MouthLine, hw = MouthHalfWidth;
+  // Columns around the head, rows up it; the mouth line is a row, twice.
+  std::vector<double> phis;
+  for (double phi = -100.0; phi <= 100.0 + 1e-9; phi += o.PhiStep)
+  {
+    phis.push_back(phi * Degree);
+  }
+  struct Row
+  {
+    double Y;
+    int Edge; // -1 lower lip edge, +1 upper lip edge, 0 other
+  };
+  std::vector<Row> rows;
+  const int below = static_cast<int>(std::floor((m + 115.0) / o.HeightStep));
+  const int above = static_cast<int>(std::floor((115.0 - m) / o.HeightStep));
+  for (int k = -below; k <= above; ++k)
+  {
+    const double y = m + k * o.HeightStep;
+    if (k == 0)
+    {
+      rows.push_back({ y, -1 });
+      rows.push_back({ y, +1 });
+    }
+    else
+    {
+      rows.push_back({ y, 0 });
+    }
+  }
+  const std::size_t nc = phis.size();
+  auto id = [nc](std::size_t r, std::size_t c) { return static_cast<long long>(r * nc + c); };
+  std::size_t lowerEdgeRow = 0;
+  for (std::size_t r = 0; r < rows.size(); ++r)
+  {
+    lowerEdgeRow = rows[r].Edge == -1 ? r : lowerEdgeRow;
+    for (double phi : phis)
+    {
+      double width, depth;
+      const double y = rows[r].Y;
+      CrossSection(y, width, depth);
+      const double x = width * std::sin(phi);
+      const double front = std::max(0.0, std::cos(phi));
+      const double z = (depth + Relief(x, y) * front) * std::cos(phi);
+      this->Rest.push_back({ x, y, z });
+      const double lateral = std::exp(-std::pow(x / (1.15 * hw), 4));
+      const bool upper = rows[r].Edge == 1 || (rows[r].Edge == 0 && y > m);
+      double wu = 0.0, wl = 0.0, wj = 0.0;
+      if (upper)
+      {
+        wu = lateral * std::exp(-std::pow((y - m) / 9.0, 2)) * front;
+      }
+      else
+      {
+        wl = lateral * std::exp(-std::pow((m - y) / 11.0, 2)) * front;
+        // The whole lower face rides on the jaw, less towards the ears.
+        wj = Smooth((m - y + 4.0) / 14.0) * Smooth((70.0 - std::abs(x)) / 20.0);
+        wj = std::max(wj, rows[r].Edge == -1 ? 0.3 : 0.0);
+      }
+      this->UpperLip.push_back(wu);
+      this->LowerLip.push_back(wl);
+      this->Jaw.push_back(wj);
+      this->TipWeight.push_back(0.0);
+      this->LipEdge.push_back(std::abs(x) < hw ? rows[r].Edge : 0);
+      int region = RegionSkin;
+      if (wu > 0.3 && y - m < 12)
+      {
+        region = RegionUpperLip;
+      }
+      else if (wl > 0.3 && m - y < 12)
+      {
+        region = RegionLowerLip;
+      }
+      else if ((y > 50 && std::abs(x) < 40) || (std::abs(x) < 10 && y > 20 && y < 42) ||
+        (std::abs(x) > 55 && y > 15 && y < 55))
+      {
+        region = RegionRigid;
+      }
+      else if (Bump(std::abs(x), y, 32, 28, 12, 7) > 0.37)
+      {
+        region = RegionEye;
+      }
+      this->Regions.push_back(region);
+    }
+  }
+  for (std::size_t r = 0; r + 1 < rows.size(); ++r)
+  {
+    for (std::size_t c = 0; c + 1 < nc; ++c)
+    {
+      // No skin between the lips: the mouth slit.
+      if (rows[r].Edge == -1 && rows[r + 1].Edge == 1 && std::abs(this->Rest[id(r, c)][0]) < hw &&
+        std::abs(this->Rest[id(r, c + 1)][0]) < hw)
+      {
+        continue;
+      }
+      this->Cells.push_back({ id(r, c), id(r, c + 1), id(r + 1, c + 1), id(r + 1, c) });
+    }
+  }
+  // Landmarks.
+  const std::size_t middle = nc / 2;
+  this->LowerLipCenter = id(lowerEdgeRow, middle);
+  this->UpperLipCenter = id(lowerEdgeRow + 1, middle);
+  double leftBest = 1e9, rightBest = 1e9, noseZ = -1e9, chinBest = 1e9;
+  for (std::size_t c = 0; c < nc; ++c)
+  {
+    const auto& p = this->Rest[id(lowerEdgeRow + 1, c)];
+    if (std::abs(p[0] - hw) < leftBest)
+    {
+      leftBest = std::abs(p[0] - hw);
+      this->MouthCornerLeft = id(lowerEdgeRow + 1, c);
+    }
+    if (std::abs(p[0] + hw) < rightBest)
+    {
+      rightBest = std::abs(p[0] + hw);
+      this->MouthCornerRight = id(lowerEdgeRow + 1, c);
+    }
+  }
+  for (std::size_t r = 0; r < rows.size(); ++r)
+  {
+    const auto& p = this->Rest[id(r, middle)];
+    if (p[2] > noseZ && p[1] > m + 20)
+    {
+      noseZ = p[2];
+      this->NoseTip = id(r, middle);
+    }
+    if (std::abs(p[1] + 95.0) < chinBest)
+    {
+      chinBest = std::abs(p[1] + 95.0);
+      this->ChinTip = id(r, middle);
+    }
+  }
+
+  // Teeth: two arcs 8 mm behind the lips; the lower one on the jaw.
+  const double lipFront = this->Rest[this->UpperLipCenter][2];
+  const double radius = 30.0, centre = lipFront - 8.0 - radius;
+  for (int row = 0; row < 2; ++row)
+  {
+    const double top = row == 0 ? m + 11.0 : m - 1.5;
+    const double bottom = row == 0 ? m + 1.5 : m - 10.0;
+    const long long first = static_cast<long long>(this->Rest.size());
+    int columns = 0;
+    for (double a = -70.0; a <= 70.0 + 1e-9; a += 10.0, ++columns)
+    {
+      for (double y : { bottom, top })
+      {
+        this->Rest.push_back({ radius * std::sin(a * Degree), y, centre + radius * std::cos(a * Degree) });
+        this->UpperLip.push_back(0.0);
+        this->LowerLip.push_back(0.0);
+        this->Jaw.push_back(row == 1 ? 1.0 : 0.0);
+        this->TipWeight.push_back(0.0);
+        this->LipEdge.push_back(0);
+        this->Regions.push_back(RegionTeeth);
+      }
+    }
+    for (int c = 0; c + 1 < columns; ++c)
+    {
+      const long long b = first + 2 * c;
+      this->Cells.push_back({ b, b + 2, b + 3, b + 1 });
+    }
+  }
+  // Tongue: the upper half of an ellipsoid behind the lower teeth, its top
+  // level with them.
+  const Point tongue = { 0.0, m - 9.0, centre + radius - 6.0 - 24.0 };
+  const long long first = static_cast<long long>(this->Rest.size());
+  const int rings = 6, segments = 16;
+  for (int i = 0; i <= rings; ++i)
+  {
+    const double elevation = 0.5 * Pi * i / rings;
+    for (int j = 0; j < segments; ++j)
+    {
+      const double azimuth = 2 * Pi * j / segments;
+      const Point p = { tongue[0] + 20.0 * std::cos(elevation) * std::sin(azimuth),
+        tongue[1] + 7.0 * std::sin(elevation), tongue[2] + 24.0 * std::cos(elevation) * std::cos(azimuth) };
+      this->Rest.push_back(p);
+      this->UpperLip.push_back(0.0);
+      this->LowerLip.push_back(0.0);
+      this->Jaw.push_back(1.0);
+      this->TipWeight.push_back(Smooth((p[2] - tongue[2]) / 24.0 * 1.6 - 0.6));
+      this->LipEdge.push_back(0);
+      this->Regions.push_back(RegionTongue);
+    }
+  }
+  for (int i = 0; i < rings; ++i)
+  {
+    for (int j = 0; j < segments; ++j)
+    {
+      const long long a = first + i * segments + j, b = first + i * segments + (j + 1) % segments;
+      this->Cells.push_back({ a, b, b + segments, a + segments });
+    }
+  }
+  // The back of the mouth: a bowl open to the front, behind teeth and tongue;
+  // its floor rides on the jaw.
+  const Point cavity = { 0.0, m, centre };
+  const long long bowl = static_cast<long long>(this->Rest.size());
+  const int arcs = 8, around = 16;
+  for (int i = 0; i <= arcs; ++i)
+  {
+    const double behind = 0.5 * Pi * i / arcs; // 0 at the rim, pi/2 at the back
+    for (int j = 0; j < around; ++j)
+    {
+      const double t = 2 * Pi * j / around;
+      const Point p = { cavity[0] + 26.0 * std::cos(behind) * std::cos(t),
+        cavity[1] + 16.0 * std::cos(behind) * std::sin(t), cavity[2] + 20.0 - 30.0 * std::sin(behind) };
+      this->Rest.push_back(p);
+      this->UpperLip.push_back(0.0);
+      this->LowerLip.push_back(0.0);
+      this->Jaw.push_back(p[1] < m ? Smooth((m - p[1]) / 10.0) : 0.0);
+      this->TipWeight.push_back(0.0);
+      this->LipEdge.push_back(0);
+      this->Regions.push_back(RegionMouthCavity);
+    }
+  }
+  for (int i = 0; i < arcs; ++i)
+  {
+    for (int j = 0; j < around; ++j)
+    {
+      const long long a = bowl + i * around + j, b = bowl + i * around + (j + 1) % around;
+      this->Cells.push_back({ a, b, b + around, a + around });
+    }
+  }
+}
+
+std::vector<ParametricHead::Point> ParametricHead::Articulate(const Articulation& a) const
+{
+  const double hw = MouthHalfWidth;
+  const double angle = a[JawOpen] * 20.0 * Degree;
+  std::vector<Point> out(this->Rest.size());
+  for (std::size_t i = 0; i < this->Rest.size(); ++i)
+  {
+    const Point& rest = this->Rest[i];
+    // Jaw, then the lips on top of it.
+    Point p = this->Jaw[i] > 0 ? RotateJaw(rest, angle * this->Jaw[i]) : rest;
+    const double wu = this->UpperLip[i], wl = this->LowerLip[i], lips = std::max(wu, wl);
+    const double lateral = std::min(1.0, std::abs(rest[0]) / hw);
+    // Pressed lips (P B M) seal: the press closes what opening is left.
+    const double seal = 1.0 - a[LipPress];
+    const double gap = seal * a[LipOpen] * 22.0 * std::max(0.0, 1.0 - std::pow(rest[0] / hw, 2));
+    if (wu > 0)
+    {
+      p[1] += (0.3 * gap + 3.5 * seal * a[UpperLipRaise]) * wu;
+    }
+    if (wl > 0)
+    {
+      // The lower lip follows the lip parameters, not the jaw.
+      const Point target = { rest[0], rest[1] - 0.7 * gap + 5.0 * a[LowerLipTuck], rest[2] - 6.0 * a[LowerLipTuck] };
+      for (int k = 0; k < 3; ++k)
+      {
+        p[k] += wl * (target[k] - p[k]);
+      }
+    }
+    if (lips > 0)
+    {
+      const double side = rest[0] < 0 ? -1.0 : 1.0;
+      p[0] += a[LipSpread] * 7.0 * side * lateral * lips;
+      p[0] -= a[LipRound] * 0.5 * rest[0] * lips;
+      p[2] += (9.0 * a[LipRound] - 2.0 * a[LipPress]) * lips;
+      // Pressed lips thin away from their edge (never across it).
+      const double fromEdge = std::min(1.0, std::abs(rest[1] - MouthLine) / 3.0);
+      p[1] += (wu > 0 ? -1.0 : 1.0) * 1.5 * a[LipPress] * lips * fromEdge;
+    }
+    if (this->TipWeight[i] > 0)
+    {
+      // Forward between the teeth, and up to the mouth line whatever the jaw.
+      p[2] += 18.0 * a[TongueTip] * this->TipWeight[i];
+      p[1] += (8.0 + 35.0 * angle) * a[TongueTip] * this->TipWeight[i];
+    }
+    out[i] = p;
+  }
+  return out;
+}
+} // namespace articulate

@@ -1,0 +1,82 @@
+#include "vtkParametricHeadSource.h"
+
+#include "vtkArticulateArrayNames.h"
+#include "vtkCellArray.h"
+#include "vtkCoarticulationModel.h"
+#include "vtkFloatArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkParametricHead.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+
+vtkStandardNewMacro(vtkParametricHeadSource);
+
+vtkParametricHeadSource::vtkParametricHeadSource()
+{
+  this->SetNumberOfInputPorts(0);
+  const auto& rest = articulate::GetArticulationTarget(articulate::SilenceName).Target;
+  for (int p = 0; p < 8; ++p)
+  {
+    this->Articulation[p] = rest[p];
+  }
+}
+
+int vtkParametricHeadSource::RequestData(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  articulate::HeadOptions options;
+  options.PhiStep = this->PhiStep;
+  options.HeightStep = this->HeightStep;
+  const articulate::ParametricHead head(options);
+  articulate::Articulation a{};
+  for (int p = 0; p < 8; ++p)
+  {
+    a[p] = this->Articulation[p];
+  }
+  const auto moved = head.Articulate(a);
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToFloat();
+  vtkNew<vtkFloatArray> rest;
+  rest->SetName("RestPosition");
+  rest->SetNumberOfComponents(3);
+  vtkNew<vtkIntArray> region;
+  region->SetName(articulate::names::Region);
+  for (std::size_t i = 0; i < moved.size(); ++i)
+  {
+    points->InsertNextPoint(moved[i].data());
+    rest->InsertNextTuple(head.GetRestPoints()[i].data());
+    region->InsertNextValue(head.GetRegions()[i]);
+  }
+  vtkNew<vtkCellArray> polys;
+  for (const auto& cell : head.GetCells())
+  {
+    polys->InsertNextCell(static_cast<vtkIdType>(cell.size()));
+    for (long long id : cell)
+    {
+      polys->InsertCellPoint(static_cast<vtkIdType>(id));
+    }
+  }
+  output->SetPoints(points);
+  output->SetPolys(polys);
+  output->GetPointData()->AddArray(rest);
+  output->GetPointData()->AddArray(region);
+  return 1;
+}
+
+void vtkParametricHeadSource::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Articulation:";
+  for (double v : this->Articulation)
+  {
+    os << " " << v;
+  }
+  os << "\n" << indent << "PhiStep: " << this->PhiStep << "\n";
+  os << indent << "HeightStep: " << this->HeightStep << "\n";
+}

@@ -1,0 +1,58 @@
+/**
+ * @class   vtkParametricHeadSource
+ * @brief   The virtual actor's built-in head, articulated.
+ *
+ * Output: a vtkPolyData in mm (x to the actor's left, y up, z towards the
+ * scanner) with point data `Region` (articulate::FaceRegion codes: skin,
+ * upper lip, lower lip, rigid, eye, teeth, tongue) and `RestPosition` (the
+ * point at rest, so that the true correspondence between any two frames is
+ * the vertex id). The eight articulatory parameters (vtkCoarticulationModel.h)
+ * move jaw, lips and tongue; all 0 except a slight lip spread is rest (SIL).
+ * See vtkParametricHead.h for the geometry.
+ */
+#ifndef vtkParametricHeadSource_h
+#define vtkParametricHeadSource_h
+
+#include "ArticulateSimulationModule.h" // For export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class ARTICULATESIMULATION_EXPORT vtkParametricHeadSource : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkParametricHeadSource* New();
+  vtkTypeMacro(vtkParametricHeadSource, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * jaw_open, lip_open, lip_spread, lip_round, upper_lip_raise,
+   * lower_lip_tuck, lip_press, tongue_tip, each in [0, 1] (default: rest).
+   */
+  vtkSetVectorMacro(Articulation, double, 8);
+  vtkGetVectorMacro(Articulation, double, 8);
+  ///@}
+
+  ///@{
+  /// Grid spacing around the head (degrees, default 2.5) and up it (mm, default 2.5).
+  vtkSetClampMacro(PhiStep, double, 0.25, 20.0);
+  vtkGetMacro(PhiStep, double);
+  vtkSetClampMacro(HeightStep, double, 0.25, 20.0);
+  vtkGetMacro(HeightStep, double);
+  ///@}
+
+protected:
+  vtkParametricHeadSource();
+  ~vtkParametricHeadSource() override = default;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double Articulation[8];
+  double PhiStep = 2.5;
+  double HeightStep = 2.5;
+
+private:
+  vtkParametricHeadSource(const vtkParametricHeadSource&) = delete;
+  void operator=(const vtkParametricHeadSource&) = delete;
+};
+
+#endif
