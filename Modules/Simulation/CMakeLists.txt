@@ -12,16 +12,21 @@ vtk_encode_string(
 set(classes
   vtkCoarticulationFilter
   vtkCorpusSentences
-  vtkParametricHeadSource)
+  vtkParametricHeadSource
+  vtkVirtualScanFrameSource)
 
 vtk_module_add_module(Articulate::Simulation
   CLASSES ${classes}
   SOURCES
     vtkCoarticulationModel.cxx
+    vtkMeshRasterizer.cxx
     vtkParametricHead.cxx
+    vtkVirtualScanner.cxx
     "${articulation_targets_source}"
     "${corpus_sentences_source}"
   NOWRAP_HEADERS
     vtkCoarticulationModel.h
-    vtkParametricHead.h)
+    vtkMeshRasterizer.h
+    vtkParametricHead.h
+    vtkVirtualScanner.h)
 vtk_module_include(Articulate::Simulation PRIVATE "${CMAKE_CURRENT_BINARY_DIR}")

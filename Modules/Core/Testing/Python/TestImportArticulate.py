@@ -7,6 +7,7 @@ failures = []
 for name in ("vtkPhonemeInventory", "vtkPhonemeSegmentReader", "vtkPhonemeSegmentWriter",
              "vtkForcedAligner", "vtkFrameLabeler", "vtkBeepSynchronizer", "vtkSpeechSynthesizer",
              "vtkCorpusSentences", "vtkCoarticulationFilter", "vtkParametricHeadSource",
+             "vtkVirtualScanFrameSource",
              "vtkCorpusManifest", "vtkScannerCalibration"):
     if not hasattr(articulate, name):
         failures.append("articulate has no " + name)

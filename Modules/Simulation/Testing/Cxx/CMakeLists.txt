@@ -2,7 +2,8 @@ vtk_add_test_cxx(ArticulateSimulationCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
   TestCoarticulation.cxx
   TestCorpusSentences.cxx
-  TestVirtualActorMouth.cxx)
+  TestVirtualActorMouth.cxx
+  TestVirtualScanner.cxx)
 vtk_test_cxx_executable(ArticulateSimulationCxxTests tests)
 target_include_directories(ArticulateSimulationCxxTests PRIVATE "${CMAKE_SOURCE_DIR}/Modules/Core/Testing/Cxx")
 target_compile_definitions(ArticulateSimulationCxxTests PRIVATE

@@ -1,0 +1,166 @@
+#include "vtkVirtualScanFrameSource.h"
+
+#include "vtkArticulateArrayNames.h"
+#include "vtkCellArray.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkParametricHead.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkVirtualScanner.h"
+
+vtkStandardNewMacro(vtkVirtualScanFrameSource);
+
+vtkVirtualScanFrameSource::vtkVirtualScanFrameSource()
+  : HeadPose(vtkMatrix4x4::New())
+{
+  GetDefaultHeadPose(this->HeadPose);
+}
+
+vtkVirtualScanFrameSource::~vtkVirtualScanFrameSource()
+{
+  this->HeadPose->Delete();
+}
+
+void vtkVirtualScanFrameSource::GetDefaultHeadPose(vtkMatrix4x4* pose)
+{
+  const double m[16] = { 1, 0, 0, 0, 0, -1, 0, 0, 0, 0, -1, 400, 0, 0, 0, 1 };
+  pose->DeepCopy(m);
+}
+
+void vtkVirtualScanFrameSource::SetHeadPose(vtkMatrix4x4* pose)
+{
+  if (pose)
+  {
+    this->HeadPose->DeepCopy(pose);
+    this->Modified();
+  }
+}
+
+vtkMatrix4x4* vtkVirtualScanFrameSource::GetHeadPose()
+{
+  return this->HeadPose;
+}
+
+vtkMTimeType vtkVirtualScanFrameSource::GetMTime()
+{
+  return std::max(this->Superclass::GetMTime(), this->HeadPose->GetMTime());
+}
+
+int vtkVirtualScanFrameSource::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  return 1;
+}
+
+int vtkVirtualScanFrameSource::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkInformation* out = outputVector->GetInformationObject(0);
+  const int extent[6] = { 0, this->ImageSize[0] - 1, 0, this->ImageSize[1] - 1, 0, 0 };
+  out->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  return 1;
+}
+
+namespace
+{
+template <typename Array, typename Value>
+Array* AddArray(vtkImageData* image, const char* name, int components, const std::vector<Value>& values)
+{
+  vtkNew<Array> a;
+  a->SetName(name);
+  a->SetNumberOfComponents(components);
+  a->SetNumberOfTuples(static_cast<vtkIdType>(values.size() / components));
+  std::copy(values.begin(), values.end(), a->GetPointer(0));
+  image->GetPointData()->AddArray(a);
+  return a;
+}
+} // namespace
+
+int vtkVirtualScanFrameSource::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* mesh = vtkPolyData::GetData(inputVector[0], 0);
+  vtkImageData* output = vtkImageData::GetData(outputVector, 0);
+  if (this->ImageSize[0] < 32 || this->ImageSize[1] < 24 || this->ImageSize[0] % 2 || this->ImageSize[1] % 2)
+  {
+    vtkErrorMacro(<< "image size " << this->ImageSize[0] << "x" << this->ImageSize[1]
+                  << " is not an even size of at least 32x24");
+    return 0;
+  }
+  if (!mesh || !mesh->GetPoints() || mesh->GetNumberOfPolys() == 0)
+  {
+    vtkErrorMacro(<< "no face mesh (polygons) on the input");
+    return 0;
+  }
+  std::vector<articulate::Vector3> points(static_cast<std::size_t>(mesh->GetNumberOfPoints()));
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    double p[4] = { 0, 0, 0, 1 }, q[4];
+    mesh->GetPoint(i, p);
+    this->HeadPose->MultiplyPoint(p, q);
+    points[static_cast<std::size_t>(i)] = { q[0], q[1], q[2] };
+  }
+  std::vector<std::vector<long long>> cells;
+  vtkCellArray* polys = mesh->GetPolys();
+  polys->InitTraversal();
+  vtkIdType count;
+  const vtkIdType* ids;
+  while (polys->GetNextCell(count, ids))
+  {
+    cells.emplace_back(ids, ids + count);
+  }
+  vtkDataArray* regionArray = mesh->GetPointData()->GetArray(articulate::names::Region);
+  vtkDataArray* albedoArray = mesh->GetPointData()->GetArray("Albedo");
+  std::vector<int> regions(points.size(), articulate::RegionSkin);
+  std::vector<double> albedo(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    if (regionArray)
+    {
+      regions[i] = static_cast<int>(regionArray->GetTuple1(static_cast<vtkIdType>(i)));
+    }
+    // Skin, lips a little darker, white teeth, a dark mouth.
+    static const double byRegion[] = { 0.75, 0.6, 0.6, 0.75, 0.85, 0.9, 0.55, 0.15 };
+    albedo[i] = albedoArray ? albedoArray->GetTuple1(static_cast<vtkIdType>(i))
+                            : byRegion[std::min(7, std::max(0, regions[i]))];
+  }
+  const auto geometry = articulate::MakeScannerGeometry(this->ImageSize[0], this->ImageSize[1]);
+  articulate::ScanOptions options;
+  options.DepthNoise = this->DepthNoise;
+  options.TextureNoise = this->TextureNoise;
+  options.Seed = this->Seed;
+  const auto frame = articulate::SimulateScanFrame(
+    points, articulate::Triangulate(cells), regions, albedo, geometry, options);
+  output->SetExtent(0, frame.Width - 1, 0, frame.Height - 1, 0, 0);
+  output->SetSpacing(1, 1, 1);
+  output->SetOrigin(0, 0, 0);
+  output->GetPointData()->Initialize();
+  AddArray<vtkUnsignedCharArray>(output, articulate::names::Texture, 1, frame.Texture);
+  AddArray<vtkUnsignedCharArray>(output, articulate::names::Valid, 1, frame.Valid);
+  AddArray<vtkFloatArray>(output, articulate::names::Coordinates, 3, frame.Coordinates);
+  AddArray<vtkFloatArray>(output, articulate::names::TrueCoordinates, 3, frame.TrueCoordinates);
+  AddArray<vtkDoubleArray>(output, articulate::names::TrueCorrespondence, 3, frame.TrueCorrespondence);
+  AddArray<vtkUnsignedCharArray>(output, "TrueRegion", 1, frame.TrueRegion);
+  AddArray<vtkUnsignedCharArray>(output, "Shadow", 1, frame.Shadow);
+  output->GetPointData()->SetActiveScalars(articulate::names::Texture);
+  return 1;
+}
+
+void vtkVirtualScanFrameSource::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "ImageSize: " << this->ImageSize[0] << " " << this->ImageSize[1] << "\n";
+  os << indent << "DepthNoise: " << this->DepthNoise << "\n";
+  os << indent << "TextureNoise: " << this->TextureNoise << "\n";
+  os << indent << "Seed: " << this->Seed << "\n";
+}

@@ -1,0 +1,156 @@
+#include "vtkVirtualScanner.h"
+
+#include "vtkParametricHead.h"
+#include "vtkScannerCalibration.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+namespace articulate
+{
+ScannerGeometry MakeScannerGeometry(int width, int height)
+{
+  ScannerGeometry g;
+  g.Camera.Width = width;
+  g.Camera.Height = height;
+  g.Camera.Fx = g.Camera.Fy = 800.0 * width / 640.0;
+  g.Camera.Cx = (width - 1) / 2.0;
+  g.Camera.Cy = (height - 1) / 2.0;
+  g.Projector.Width = 1024;
+  g.Projector.Height = 768;
+  g.Projector.Fx = g.Projector.Fy = 1400.0;
+  g.Projector.Cx = 511.5;
+  g.Projector.Cy = 383.5;
+  // 200 mm to the right, turned about y to look at (0, 0, 400): X_p = R X_c + t.
+  const double beta = std::atan2(200.0, 400.0);
+  const double c = std::cos(beta), s = std::sin(beta);
+  g.Projector.R = { c, 0, s, 0, 1, 0, -s, 0, c };
+  const Vector3 centre = { 200.0, 0.0, 0.0 };
+  for (int r = 0; r < 3; ++r)
+  {
+    g.Projector.T[r] = -(g.Projector.R[3 * r] * centre[0] + g.Projector.R[3 * r + 1] * centre[1] +
+      g.Projector.R[3 * r + 2] * centre[2]);
+  }
+  return g;
+}
+
+void WriteCalibration(const ScannerGeometry& g, vtkScannerCalibration* calibration)
+{
+  calibration->SetCameraSize(g.Camera.Width, g.Camera.Height);
+  calibration->SetCameraFocalLength(g.Camera.Fx, g.Camera.Fy);
+  calibration->SetCameraPrincipalPoint(g.Camera.Cx, g.Camera.Cy);
+  calibration->SetProjectorSize(g.Projector.Width, g.Projector.Height);
+  calibration->SetProjectorFocalLength(g.Projector.Fx, g.Projector.Fy);
+  calibration->SetProjectorPrincipalPoint(g.Projector.Cx, g.Projector.Cy);
+  calibration->SetCodedAxis(vtkScannerCalibration::CODED_X);
+  calibration->SetProjectorRotation(g.Projector.R.data());
+  calibration->SetProjectorTranslation(g.Projector.T[0], g.Projector.T[1], g.Projector.T[2]);
+}
+
+ScanFrame SimulateScanFrame(const std::vector<Vector3>& points, const std::vector<Triangle>& triangles,
+  const std::vector<int>& regions, const std::vector<double>& albedo, const ScannerGeometry& g,
+  const ScanOptions& o)
+{
+  const RasterImage camera = RasterizeMesh(points, triangles, g.Camera);
+  const RasterImage projector = RasterizeMesh(points, triangles, g.Projector);
+  ScanFrame f;
+  f.Width = g.Camera.Width;
+  f.Height = g.Camera.Height;
+  const std::size_t n = static_cast<std::size_t>(f.Width) * f.Height;
+  f.Texture.assign(n, 0);
+  f.Valid.assign(n, 0);
+  f.Coordinates.assign(3 * n, 0.0f);
+  f.TrueCoordinates.assign(3 * n, 0.0f);
+  f.TrueCorrespondence.assign(3 * n, 0.0);
+  f.TrueRegion.assign(n, 255);
+  f.Shadow.assign(n, 0);
+  std::mt19937 random(o.Seed);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  std::uniform_real_distribution<double> garbage(5.0, 25.0);
+  // The projector's centre in camera coordinates: C = -R^T t.
+  const auto& R = g.Projector.R;
+  const auto& T = g.Projector.T;
+  const Vector3 lamp = { -(R[0] * T[0] + R[3] * T[1] + R[6] * T[2]), -(R[1] * T[0] + R[4] * T[1] + R[7] * T[2]),
+    -(R[2] * T[0] + R[5] * T[1] + R[8] * T[2]) };
+  for (int v = 0; v < f.Height; ++v)
+  {
+    for (int u = 0; u < f.Width; ++u)
+    {
+      const std::size_t c = static_cast<std::size_t>(v) * f.Width + u; // camera image order
+      const std::size_t k = static_cast<std::size_t>(f.Height - 1 - v) * f.Width + u; // VTK order
+      const int t = camera.Triangle[c];
+      // Background: black, like the room behind the actor.
+      if (t < 0)
+      {
+        f.TrueCorrespondence[3 * k] = -1.0;
+        f.Texture[k] = static_cast<std::uint8_t>(std::min(255.0, std::max(0.0, 4.0 + o.TextureNoise * gauss(random))));
+        continue;
+      }
+      const auto& tri = triangles[static_cast<std::size_t>(t)];
+      const double b1 = camera.U[c], b2 = camera.V[c], b0 = 1.0 - b1 - b2;
+      Vector3 p, e1, e2;
+      for (int a = 0; a < 3; ++a)
+      {
+        p[a] = b0 * points[tri[0]][a] + b1 * points[tri[1]][a] + b2 * points[tri[2]][a];
+        e1[a] = points[tri[1]][a] - points[tri[0]][a];
+        e2[a] = points[tri[2]][a] - points[tri[0]][a];
+      }
+      Vector3 normal = { e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0] };
+      double length = std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
+      length = length > 0 ? length : 1.0;
+      // Facing the camera (at the origin).
+      const double facing = -(normal[0] * p[0] + normal[1] * p[1] + normal[2] * p[2]);
+      for (auto& x : normal)
+      {
+        x = (facing < 0 ? -x : x) / length;
+      }
+      // Lit by the projector? Seen from it, nearest, and not at grazing light.
+      const Vector3 q = g.Projector.ToView(p);
+      bool lit = false;
+      if (q[2] > 0)
+      {
+        double pu, pv;
+        g.Projector.Project(q, pu, pv);
+        const int iu = static_cast<int>(std::lround(pu)), iv = static_cast<int>(std::lround(pv));
+        if (iu >= 0 && iv >= 0 && iu < g.Projector.Width && iv < g.Projector.Height)
+        {
+          // 1 mm: more than a projector pixel's depth step on a face at 40 cm.
+          lit = q[2] <= projector.Depth[static_cast<std::size_t>(iv) * g.Projector.Width + iu] + 1.0;
+        }
+      }
+      Vector3 toLamp = { lamp[0] - p[0], lamp[1] - p[1], lamp[2] - p[2] };
+      const double d = std::sqrt(toLamp[0] * toLamp[0] + toLamp[1] * toLamp[1] + toLamp[2] * toLamp[2]);
+      const double incidence =
+        (normal[0] * toLamp[0] + normal[1] * toLamp[1] + normal[2] * toLamp[2]) / d;
+      const double shade = o.Ambient + (1.0 - o.Ambient) * (lit ? std::max(0.0, incidence) : 0.0);
+      const double a = b0 * albedo[tri[0]] + b1 * albedo[tri[1]] + b2 * albedo[tri[2]];
+      f.Texture[k] = static_cast<std::uint8_t>(
+        std::min(255.0, std::max(0.0, std::round(255.0 * a * shade + o.TextureNoise * gauss(random)))));
+      const int region = regions[tri[0]];
+      f.TrueRegion[k] = static_cast<std::uint8_t>(region);
+      f.Shadow[k] = lit ? 0 : 1;
+      for (int x = 0; x < 3; ++x)
+      {
+        f.TrueCoordinates[3 * k + x] = static_cast<float>(p[x]);
+      }
+      f.TrueCorrespondence[3 * k] = t;
+      f.TrueCorrespondence[3 * k + 1] = b1;
+      f.TrueCorrespondence[3 * k + 2] = b2;
+      if (!lit || incidence < o.MinimumIncidence)
+      {
+        continue;
+      }
+      const bool mouth = region == RegionTeeth || region == RegionTongue || region == RegionMouthCavity;
+      const double error = mouth ? (gauss(random) < 0 ? -1.0 : 1.0) * garbage(random) : o.DepthNoise * gauss(random);
+      const double range = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+      for (int x = 0; x < 3; ++x)
+      {
+        f.Coordinates[3 * k + x] = static_cast<float>(p[x] + error * p[x] / range);
+      }
+      f.Valid[k] = 1;
+    }
+  }
+  return f;
+}
+} // namespace articulate

@@ -1,0 +1,80 @@
+/**
+ * @file vtkVirtualScanner.h
+ * @brief What the thesis's structured-light scanner would decode from a face.
+ *
+ * Plain C++ kernel (thesis sections 3.1-3.2, 7.1). The scanner is a camera and
+ * a projector on a horizontal bar: the projector 200 mm to the camera's right,
+ * turned to look at the point 400 mm in front of the camera, where the face
+ * is. A camera pixel gets a depth where the projector lights the surface it
+ * sees (projector shadows and camera occlusions leave holes, as beside the
+ * nose), and where the light does not graze it. Depth noise is Gaussian along
+ * the camera ray. Teeth, tongue and the inside of the mouth give garbage, as
+ * the real scanner's phase tracking does there (section 7.1): a wrong depth
+ * (5 to 25 mm off along the ray), still marked valid, so that preprocessing has
+ * something real to remove. The unpatterned texture is Lambertian under the
+ * projector's light plus ambient light, with camera noise, 8 bits.
+ *
+ * Frames are stored upright (as ParaView shows them): VTK row j is camera
+ * image row Height - 1 - j.
+ */
+#ifndef vtkVirtualScanner_h
+#define vtkVirtualScanner_h
+
+#include "ArticulateSimulationModule.h" // For export macro
+#include "vtkMeshRasterizer.h"           // For PinholeView
+
+#include <cstdint> // For uint8_t
+#include <vector>  // For std::vector
+
+class vtkScannerCalibration;
+
+namespace articulate
+{
+struct ARTICULATESIMULATION_EXPORT ScannerGeometry
+{
+  PinholeView Camera;
+  PinholeView Projector;
+};
+
+/**
+ * The thesis-like scanner at a camera resolution: the focal length scales with
+ * the width (800 px at 640), the projector is 1024 x 768 with f = 1400 px.
+ */
+ARTICULATESIMULATION_EXPORT ScannerGeometry MakeScannerGeometry(int width, int height);
+
+/// The same geometry as calibration.json holds it.
+ARTICULATESIMULATION_EXPORT void WriteCalibration(const ScannerGeometry& geometry, vtkScannerCalibration* calibration);
+
+struct ARTICULATESIMULATION_EXPORT ScanOptions
+{
+  double DepthNoise = 0.1;      ///< mm, standard deviation along the ray
+  double TextureNoise = 1.5;    ///< grey levels, standard deviation
+  double Ambient = 0.15;        ///< share of light that is not the projector's
+  double MinimumIncidence = 0.15; ///< cosine below which the fringes are unreadable
+  unsigned Seed = 0;
+};
+
+struct ARTICULATESIMULATION_EXPORT ScanFrame
+{
+  int Width = 0, Height = 0;
+  // Per pixel, in VTK order (row 0 at the bottom).
+  std::vector<std::uint8_t> Texture, Valid;
+  std::vector<float> Coordinates;     ///< 3 per pixel, mm, camera frame; 0 where invalid
+  std::vector<float> TrueCoordinates; ///< 3 per pixel; 0 where nothing is seen
+  /// 3 per pixel: triangle id (-1 for none) and the barycentric weights of its
+  /// 2nd and 3rd vertex: the face point the pixel sees.
+  std::vector<double> TrueCorrespondence;
+  std::vector<std::uint8_t> TrueRegion; ///< FaceRegion of the surface seen, 255 for none
+  std::vector<std::uint8_t> Shadow;     ///< 1 where the projector does not light what the camera sees
+};
+
+/**
+ * One scan frame of a mesh given in camera coordinates (mm). Regions and
+ * albedo are per vertex (FaceRegion codes; albedo in [0, 1]).
+ */
+ARTICULATESIMULATION_EXPORT ScanFrame SimulateScanFrame(const std::vector<Vector3>& points,
+  const std::vector<Triangle>& triangles, const std::vector<int>& regions, const std::vector<double>& albedo,
+  const ScannerGeometry& geometry, const ScanOptions& options = {});
+} // namespace articulate
+
+#endif
