@@ -1,5 +1,7 @@
 #include "ArticulateCommandLine.h"
 
+#include "vtkArticulateAtomicFile.h"
+
 #include <cerrno>
 #include <fstream>
 #include <iterator>
@@ -79,26 +81,13 @@ std::string ReadText(const std::string& path)
 
 void MakeDirectories(const std::string& path)
 {
-  std::string partial;
-  std::size_t from = 0;
-  while (from <= path.size())
+  try
   {
-    const std::size_t slash = path.find('/', from);
-    partial = path.substr(0, slash);
-    from = slash == std::string::npos ? path.size() + 1 : slash + 1;
-    if (partial.empty() || Exists(partial))
-    {
-      continue;
-    }
-    if (::mkdir(partial.c_str(), 0755) != 0 && errno != EEXIST)
-    {
-      throw CommandError(partial + ": cannot create the folder (" + std::strerror(errno) + ")");
-    }
+    articulate::MakeDirectories(path);
   }
-  struct stat s;
-  if (::stat(path.c_str(), &s) != 0 || !S_ISDIR(s.st_mode))
+  catch (const std::exception& e)
   {
-    throw CommandError(path + ": not a folder");
+    throw CommandError(e.what());
   }
 }
 } // namespace cli

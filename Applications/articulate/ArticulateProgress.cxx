@@ -1,6 +1,6 @@
 #include "ArticulateProgress.h"
 
-#include "vtkAlgorithm.h"
+#include "vtkObject.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 
@@ -37,9 +37,9 @@ ProgressReporter::ProgressReporter(const std::string& label, std::FILE* stream)
 
 ProgressReporter::~ProgressReporter()
 {
-  if (this->Algorithm && this->Callback)
+  if (this->Observed && this->Callback)
   {
-    this->Algorithm->RemoveObserver(this->Tag);
+    this->Observed->RemoveObserver(this->Tag);
   }
   if (this->Callback)
   {
@@ -48,7 +48,7 @@ ProgressReporter::~ProgressReporter()
   this->Finish();
 }
 
-void ProgressReporter::Observe(vtkAlgorithm* algorithm)
+void ProgressReporter::Observe(vtkObject* object)
 {
   if (!this->Callback)
   {
@@ -56,17 +56,20 @@ void ProgressReporter::Observe(vtkAlgorithm* algorithm)
     this->Callback->SetCallback(&ProgressReporter::OnProgress);
     this->Callback->SetClientData(this);
   }
-  if (this->Algorithm)
+  if (this->Observed)
   {
-    this->Algorithm->RemoveObserver(this->Tag);
+    this->Observed->RemoveObserver(this->Tag);
   }
-  this->Algorithm = algorithm;
-  this->Tag = algorithm->AddObserver(vtkCommand::ProgressEvent, this->Callback);
+  this->Observed = object;
+  this->Tag = object->AddObserver(vtkCommand::ProgressEvent, this->Callback);
 }
 
 void ProgressReporter::OnProgress(vtkObject*, unsigned long, void* clientData, void* callData)
 {
-  static_cast<ProgressReporter*>(clientData)->Report(*static_cast<double*>(callData));
+  if (callData)
+  {
+    static_cast<ProgressReporter*>(clientData)->Report(*static_cast<double*>(callData));
+  }
 }
 
 void ProgressReporter::Report(double fraction)

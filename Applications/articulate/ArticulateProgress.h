@@ -14,7 +14,7 @@
 #include <cstdio>
 #include <string>
 
-class vtkAlgorithm;
+
 class vtkCallbackCommand;
 class vtkObject;
 
@@ -32,7 +32,7 @@ public:
   ProgressReporter& operator=(const ProgressReporter&) = delete;
 
   /// Observes the algorithm's progress until this reporter is destroyed.
-  void Observe(vtkAlgorithm* algorithm);
+  void Observe(vtkObject* object);
   /// Reports a fraction in [0, 1] directly (for work that is not a filter).
   void Report(double fraction);
   /// Ends the bar (a newline on a terminal); called by the destructor.
@@ -52,7 +52,7 @@ private:
   double LastPrinted = -1.0;
   std::chrono::steady_clock::time_point Start;
   std::chrono::steady_clock::time_point LastLine;
-  vtkAlgorithm* Algorithm = nullptr;
+  vtkObject* Observed = nullptr;
   vtkCallbackCommand* Callback = nullptr;
   unsigned long Tag = 0;
 };

@@ -396,93 +396,36 @@ void RunLabel(const LabelOptions& o)
 
 void RunSpeechDemo(const std::string& corpus)
 {
-  const char* sentences[] = { "Bobby ripped the ledger while Mary rolled the barrel.",
-    "She sells sea shells by the sea shore." };
-  vtkNew<vtkCorpusManifest> manifest;
-  if (Exists(corpus + "/corpus.json") && !manifest->Read(corpus + "/corpus.json"))
-  {
-    throw CommandError(manifest->GetErrorMessage());
-  }
-  manifest->SimulatedOn();
-  const double sampleRate = 44100.0; // a recorder's rate: the aligner resamples
-  std::vector<double> truthBeeps;
-  int k = 0;
-  for (const char* sentence : sentences)
-  {
-    const std::string id = "speech-" + std::to_string(k + 1);
-    SpokenText spoken = SpeakText(sentence);
-    const AudioSignal speech = Resample(spoken.Audio, sampleRate);
-    const double lead = 0.3712 + 0.2113 * k; // unknown to the pipeline
-    const int frames = static_cast<int>(std::ceil((1.0 + speech.GetDuration() + 0.4) * 40.0));
-    const double endBeep = lead + frames / 40.0;
-    AudioSignal audio;
-    audio.SampleRate = sampleRate;
-    audio.Samples.assign(static_cast<std::size_t>((endBeep + 0.4) * sampleRate), 0.0f);
-    // Room noise at -50 dB, deterministic.
-    unsigned state = 12345u + static_cast<unsigned>(k);
-    for (auto& x : audio.Samples)
-    {
-      state = state * 1664525u + 1013904223u;
-      x = 0.003f * (static_cast<float>(state >> 8) / 16777216.0f - 0.5f);
-    }
-    BeepOptions beep;
-    MixInto(audio, MakeBeep(sampleRate, beep, 0.4), lead);
-    MixInto(audio, speech, lead + 1.0);
-    MixInto(audio, MakeBeep(sampleRate, beep, 0.4), endBeep);
-    const std::string folder = corpus + "/sequences/" + id;
-    MakeDirectories(folder);
-    MakeDirectories(corpus + "/truth/" + id);
-    WriteAudio(folder + "/audio.wav", audio);
-    WriteFileAtomically(folder + "/transcript.txt", std::string(sentence) + "\n");
-    for (auto& p : spoken.Phonemes)
-    {
-      p.Start += lead + 1.0;
-      p.End += lead + 1.0;
-    }
-    WriteSegments(spoken.Phonemes, corpus + "/truth/" + id + "/phonemes.tsv", "phones");
-    WriteFileAtomically(corpus + "/truth/" + id + "/beeps.json",
-      "{ \"start_beep\": " + FormatDouble(lead) + ", \"end_beep\": " + FormatDouble(endBeep) + " }\n");
-    int index = manifest->FindSequence(id);
-    if (index < 0)
-    {
-      index = manifest->AddSequence(id, frames);
-    }
-    manifest->SetSequenceNumberOfFrames(index, frames);
-    manifest->SetSequenceText(index, sentence);
-    truthBeeps.push_back(lead);
-    truthBeeps.push_back(endBeep);
-    ++k;
-  }
-  if (!manifest->Write(corpus + "/corpus.json"))
-  {
-    throw CommandError(manifest->GetErrorMessage());
-  }
-  Say("[speech] " + std::to_string(k) + " recorded sequences (beeps, still second, espeak-ng speech) in " +
-    corpus + "/sequences, truth in " + corpus + "/truth");
   LabelOptions options;
   options.Corpus = corpus;
   RunLabel(options);
 
-  // Against the truth.
+  // Against the simulator's truth.
+  vtkNew<vtkCorpusManifest> manifest;
+  if (!manifest->Read(corpus + "/corpus.json"))
+  {
+    throw CommandError(manifest->GetErrorMessage());
+  }
   std::vector<BoundaryAccuracy> parts;
   double beepError = 0.0;
-  for (int i = 0; i < k; ++i)
+  for (int i = 0; i < manifest->GetNumberOfSequences(); ++i)
   {
-    const std::string id = "speech-" + std::to_string(i + 1);
+    const std::string id = manifest->GetSequenceId(i);
     parts.push_back(CompareBoundaries(ReadSegments(corpus + "/truth/" + id + "/phonemes.tsv", true),
       ReadSegments(corpus + "/sequences/" + id + "/phonemes.tsv", true)));
-    const std::string sync = ReadText(corpus + "/sequences/" + id + "/sync.json");
-    for (const char* key : { "\"start_beep\": ", "\"end_beep\": " })
+    const std::string found = ReadText(corpus + "/sequences/" + id + "/sync.json");
+    const std::string truth = ReadText(corpus + "/truth/" + id + "/session.json");
+    for (const std::string key : { "\"start_beep\": ", "\"end_beep\": " })
     {
-      const double found = std::stod(sync.substr(sync.find(key) + std::strlen(key)));
-      const double truth = truthBeeps[static_cast<std::size_t>(2 * i + (key[1] == 'e' ? 1 : 0))];
-      beepError = std::max(beepError, std::abs(found - truth));
+      const double a = std::stod(found.substr(found.find(key) + key.size()));
+      const double b = std::stod(truth.substr(truth.find(key) + key.size()));
+      beepError = std::max(beepError, std::abs(a - b));
     }
   }
   const auto all = PoolBoundaries(parts);
-  Say("[speech] beeps found within " + Fixed(1000 * beepError, 3) + " ms of the truth; phone boundaries: " +
-    Fixed(100 * all.Within20ms, 1) + " % within 20 ms, mean error " + Fixed(1000 * all.MeanError, 1) +
-    " ms (" + std::to_string(all.Boundaries) + " boundaries)");
+  Say("[label] against the truth: beeps within " + Fixed(1000 * beepError, 3) + " ms; phone boundaries " +
+    Fixed(100 * all.Within20ms, 1) + " % within 20 ms, mean error " + Fixed(1000 * all.MeanError, 1) + " ms (" +
+    std::to_string(all.Boundaries) + " boundaries)");
 }
 
 void AddSpeechCommands(CLI::App& app, std::vector<Command>& commands)

@@ -20,11 +20,8 @@ namespace cli
 void AddSpeechCommands(CLI::App& app, std::vector<Command>& commands);
 
 /**
- * The Speech stage of `articulate demo`: a small session of sequences, each
- * as the scanner records it (an unknown audio lead, the start beep, a still
- * second, a sentence spoken by espeak-ng, the end beep after a whole number of
- * 40 Hz frames), with espeak-ng's timing and the beep times as truth in
- * truth/; then `label` on it, and the error against the truth printed.
+ * The Speech stage of `articulate demo`: `label` on a simulated corpus, and
+ * its errors against the simulator's truth (beep times, phoneme timing).
  */
 void RunSpeechDemo(const std::string& corpus);
 } // namespace cli

@@ -3,6 +3,7 @@
 // runs every stage that exists.
 #include "ArticulateCommandLine.h"
 #include "ArticulateProgress.h"
+#include "ArticulateSimulationCommands.h"
 #include "ArticulateSpeechCommands.h"
 
 #include "vtkArticulateArrayNames.h"
@@ -37,7 +38,7 @@ struct Stage
   const char* Module;
   bool Available;
 };
-const Stage Stages[] = { { "simulate", "Simulation", false }, { "decode", "Acquisition", false },
+const Stage Stages[] = { { "simulate", "Simulation", true }, { "decode", "Acquisition", false },
   { "preprocess", "Preprocessing", false }, { "register", "Registration", false },
   { "label", "Speech", true }, { "model", "Model", false }, { "analyze", "Analysis", false },
   { "synthesize", "Synthesis", false }, { "export", "Export", false } };
@@ -193,40 +194,35 @@ void RunDemo(const std::string& out)
   Say("Articulate " ARTICULATE_VERSION " demo in " + out);
   articulate::cli::MakeDirectories(out);
 
-  // Core: the session skeleton every later stage fills, and the inventory.
-  vtkNew<vtkCorpusManifest> manifest;
-  manifest->SetName("demo");
-  manifest->SimulatedOn();
-  if (!manifest->Write(out + "/corpus.json"))
-  {
-    throw CommandError(manifest->GetErrorMessage());
-  }
-  vtkNew<vtkScannerCalibration> calibration;
-  if (!calibration->Write(out + "/calibration.json"))
-  {
-    throw CommandError(calibration->GetErrorMessage());
-  }
-  Say("[core] wrote " + out + "/corpus.json and " + out +
-    "/calibration.json (default scanner geometry)");
   Say("[core] phoneme inventory: " + std::to_string(vtkPhonemeInventory::GetNumberOfPhonemes()) +
     " symbols (ARPAbet 39 + SIL), " + std::to_string(vtkPhonemeInventory::GetNumberOfGroupingSchemes()) +
     " viseme grouping schemes of thesis Table 12.1");
 
-  // Speech: a small recorded session, labelled.
+  // Simulation: a small session of the virtual actor (scan frames, audio).
+  articulate::cli::SimulateOptions simulate;
+  simulate.Out = out;
+  simulate.Sentences = "short";
+  simulate.Count = 2;
+  simulate.Size = "160x120";
+  articulate::cli::RunSimulate(simulate);
+
+  // Speech: beeps, alignment, frame labels, checked against the truth.
   articulate::cli::RunSpeechDemo(out);
 
-  int available = 1; // Core
   std::string missing;
   for (const auto& stage : Stages)
   {
-    available += stage.Available ? 1 : 0;
     if (!stage.Available)
     {
       missing += std::string(missing.empty() ? "" : ", ") + stage.Command;
     }
   }
-  Say("Stages run: Core" + std::string(available > 1 ? ", Speech (label)" : "") + "; not built yet: " +
-    missing + ". The demo runs each stage as it lands.");
+  std::string ran;
+  for (const auto& stage : Stages)
+  {
+    ran += stage.Available ? std::string(", ") + stage.Module + " (" + stage.Command + ")" : std::string();
+  }
+  Say("Stages run: Core" + ran + "; not built yet: " + missing + ". The demo runs each stage as it lands.");
 }
 } // namespace
 
@@ -272,6 +268,7 @@ int main(int argc, char* argv[])
   info->add_option("corpus", corpus, "Corpus folder")->required();
 
   std::vector<articulate::cli::Command> commands;
+  articulate::cli::AddSimulationCommands(app, commands);
   articulate::cli::AddSpeechCommands(app, commands);
 
   try

@@ -7,6 +7,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include <dirent.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace articulate
@@ -42,6 +44,59 @@ void AtomicFile::Commit()
     throw std::runtime_error(this->Target + ": cannot write (" + std::strerror(error) + ")");
   }
   this->Committed = true;
+}
+
+void MakeDirectories(const std::string& path)
+{
+  std::size_t from = 0;
+  while (from <= path.size())
+  {
+    const std::size_t slash = path.find('/', from);
+    const std::string partial = path.substr(0, slash);
+    from = slash == std::string::npos ? path.size() + 1 : slash + 1;
+    struct stat s;
+    if (partial.empty() || ::stat(partial.c_str(), &s) == 0)
+    {
+      continue;
+    }
+    if (::mkdir(partial.c_str(), 0755) != 0 && errno != EEXIST)
+    {
+      const int error = errno;
+      throw std::runtime_error(partial + ": cannot create the folder (" + std::strerror(error) + ")");
+    }
+  }
+  struct stat s;
+  if (::stat(path.c_str(), &s) != 0 || !S_ISDIR(s.st_mode))
+  {
+    throw std::runtime_error(path + ": not a folder");
+  }
+}
+
+void RemoveDirectory(const std::string& path)
+{
+  if (DIR* d = ::opendir(path.c_str()))
+  {
+    while (dirent* e = ::readdir(d))
+    {
+      const std::string name = e->d_name;
+      if (name == "." || name == "..")
+      {
+        continue;
+      }
+      const std::string child = path + "/" + name;
+      struct stat s;
+      if (::lstat(child.c_str(), &s) == 0 && S_ISDIR(s.st_mode))
+      {
+        RemoveDirectory(child);
+      }
+      else
+      {
+        std::remove(child.c_str());
+      }
+    }
+    ::closedir(d);
+    ::rmdir(path.c_str());
+  }
 }
 
 void WriteFileAtomically(const std::string& fileName, const std::string& bytes)

@@ -41,6 +41,12 @@ private:
   bool Committed = false;
 };
 
+/// Creates a folder and its parents; std::runtime_error "PATH: reason" when it cannot.
+ARTICULATECORE_EXPORT void MakeDirectories(const std::string& path);
+
+/// Removes a folder and everything in it (no error when it does not exist).
+ARTICULATECORE_EXPORT void RemoveDirectory(const std::string& path);
+
 /// Writes bytes to a file atomically; throws std::runtime_error
 /// "FILE: reason" on failure, leaving no file behind.
 ARTICULATECORE_EXPORT void WriteFileAtomically(const std::string& fileName, const std::string& bytes);

@@ -13,6 +13,7 @@ set(classes
   vtkCoarticulationFilter
   vtkCorpusSentences
   vtkParametricHeadSource
+  vtkSessionSimulator
   vtkVirtualScanFrameSource)
 
 vtk_module_add_module(Articulate::Simulation

@@ -71,21 +71,6 @@ int vtkVirtualScanFrameSource::RequestInformation(
   return 1;
 }
 
-namespace
-{
-template <typename Array, typename Value>
-Array* AddArray(vtkImageData* image, const char* name, int components, const std::vector<Value>& values)
-{
-  vtkNew<Array> a;
-  a->SetName(name);
-  a->SetNumberOfComponents(components);
-  a->SetNumberOfTuples(static_cast<vtkIdType>(values.size() / components));
-  std::copy(values.begin(), values.end(), a->GetPointer(0));
-  image->GetPointData()->AddArray(a);
-  return a;
-}
-} // namespace
-
 int vtkVirtualScanFrameSource::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -129,10 +114,8 @@ int vtkVirtualScanFrameSource::RequestData(
     {
       regions[i] = static_cast<int>(regionArray->GetTuple1(static_cast<vtkIdType>(i)));
     }
-    // Skin, lips a little darker, white teeth, a dark mouth.
-    static const double byRegion[] = { 0.75, 0.6, 0.6, 0.75, 0.85, 0.9, 0.55, 0.15 };
     albedo[i] = albedoArray ? albedoArray->GetTuple1(static_cast<vtkIdType>(i))
-                            : byRegion[std::min(7, std::max(0, regions[i]))];
+                            : articulate::DefaultAlbedo(regions[i]);
   }
   const auto geometry = articulate::MakeScannerGeometry(this->ImageSize[0], this->ImageSize[1]);
   articulate::ScanOptions options;
@@ -141,18 +124,7 @@ int vtkVirtualScanFrameSource::RequestData(
   options.Seed = this->Seed;
   const auto frame = articulate::SimulateScanFrame(
     points, articulate::Triangulate(cells), regions, albedo, geometry, options);
-  output->SetExtent(0, frame.Width - 1, 0, frame.Height - 1, 0, 0);
-  output->SetSpacing(1, 1, 1);
-  output->SetOrigin(0, 0, 0);
-  output->GetPointData()->Initialize();
-  AddArray<vtkUnsignedCharArray>(output, articulate::names::Texture, 1, frame.Texture);
-  AddArray<vtkUnsignedCharArray>(output, articulate::names::Valid, 1, frame.Valid);
-  AddArray<vtkFloatArray>(output, articulate::names::Coordinates, 3, frame.Coordinates);
-  AddArray<vtkFloatArray>(output, articulate::names::TrueCoordinates, 3, frame.TrueCoordinates);
-  AddArray<vtkDoubleArray>(output, articulate::names::TrueCorrespondence, 3, frame.TrueCorrespondence);
-  AddArray<vtkUnsignedCharArray>(output, "TrueRegion", 1, frame.TrueRegion);
-  AddArray<vtkUnsignedCharArray>(output, "Shadow", 1, frame.Shadow);
-  output->GetPointData()->SetActiveScalars(articulate::names::Texture);
+  articulate::ScanFrameToImage(frame, output);
   return 1;
 }
 

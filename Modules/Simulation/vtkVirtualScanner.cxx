@@ -1,7 +1,14 @@
 #include "vtkVirtualScanner.h"
 
+#include "vtkArticulateArrayNames.h"
+#include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
 #include "vtkParametricHead.h"
+#include "vtkPointData.h"
 #include "vtkScannerCalibration.h"
+#include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
 #include <cmath>
@@ -48,12 +55,58 @@ void WriteCalibration(const ScannerGeometry& g, vtkScannerCalibration* calibrati
   calibration->SetProjectorTranslation(g.Projector.T[0], g.Projector.T[1], g.Projector.T[2]);
 }
 
+double DefaultAlbedo(int region)
+{
+  static const double byRegion[] = { 0.75, 0.6, 0.6, 0.75, 0.85, 0.9, 0.55, 0.15 };
+  return byRegion[std::min(7, std::max(0, region))];
+}
+
+namespace
+{
+template <typename Array, typename Value>
+void AddArray(vtkImageData* image, const char* name, int components, const std::vector<Value>& values)
+{
+  vtkNew<Array> a;
+  a->SetName(name);
+  a->SetNumberOfComponents(components);
+  a->SetNumberOfTuples(static_cast<vtkIdType>(values.size() / components));
+  std::copy(values.begin(), values.end(), a->GetPointer(0));
+  image->GetPointData()->AddArray(a);
+}
+} // namespace
+
+void ScanFrameToImage(const ScanFrame& frame, vtkImageData* image)
+{
+  image->Initialize();
+  image->SetExtent(0, frame.Width - 1, 0, frame.Height - 1, 0, 0);
+  image->SetSpacing(1, 1, 1);
+  image->SetOrigin(0, 0, 0);
+  AddArray<vtkUnsignedCharArray>(image, names::Texture, 1, frame.Texture);
+  AddArray<vtkUnsignedCharArray>(image, names::Valid, 1, frame.Valid);
+  AddArray<vtkFloatArray>(image, names::Coordinates, 3, frame.Coordinates);
+  AddArray<vtkFloatArray>(image, names::TrueCoordinates, 3, frame.TrueCoordinates);
+  AddArray<vtkFloatArray>(image, names::TrueCorrespondence, 3, frame.TrueCorrespondence);
+  AddArray<vtkUnsignedCharArray>(image, "TrueRegion", 1, frame.TrueRegion);
+  AddArray<vtkUnsignedCharArray>(image, "Shadow", 1, frame.Shadow);
+  image->GetPointData()->SetActiveScalars(names::Texture);
+}
+
 ScanFrame SimulateScanFrame(const std::vector<Vector3>& points, const std::vector<Triangle>& triangles,
   const std::vector<int>& regions, const std::vector<double>& albedo, const ScannerGeometry& g,
   const ScanOptions& o)
 {
   const RasterImage camera = RasterizeMesh(points, triangles, g.Camera);
-  const RasterImage projector = RasterizeMesh(points, triangles, g.Projector);
+  // The projector's shadow map needs no more detail than the camera resolves:
+  // at camera widths below 640 it is scaled down with them.
+  PinholeView lamp = g.Projector;
+  const double scale = std::min(1.0, g.Camera.Width / 640.0);
+  lamp.Width = std::max(16, static_cast<int>(std::lround(g.Projector.Width * scale)));
+  lamp.Height = std::max(12, static_cast<int>(std::lround(g.Projector.Height * scale)));
+  lamp.Fx *= scale;
+  lamp.Fy *= scale;
+  lamp.Cx = (g.Projector.Cx + 0.5) * scale - 0.5;
+  lamp.Cy = (g.Projector.Cy + 0.5) * scale - 0.5;
+  const RasterImage projector = RasterizeMesh(points, triangles, lamp);
   ScanFrame f;
   f.Width = g.Camera.Width;
   f.Height = g.Camera.Height;
@@ -62,7 +115,7 @@ ScanFrame SimulateScanFrame(const std::vector<Vector3>& points, const std::vecto
   f.Valid.assign(n, 0);
   f.Coordinates.assign(3 * n, 0.0f);
   f.TrueCoordinates.assign(3 * n, 0.0f);
-  f.TrueCorrespondence.assign(3 * n, 0.0);
+  f.TrueCorrespondence.assign(3 * n, 0.0f);
   f.TrueRegion.assign(n, 255);
   f.Shadow.assign(n, 0);
   std::mt19937 random(o.Seed);
@@ -71,8 +124,8 @@ ScanFrame SimulateScanFrame(const std::vector<Vector3>& points, const std::vecto
   // The projector's centre in camera coordinates: C = -R^T t.
   const auto& R = g.Projector.R;
   const auto& T = g.Projector.T;
-  const Vector3 lamp = { -(R[0] * T[0] + R[3] * T[1] + R[6] * T[2]), -(R[1] * T[0] + R[4] * T[1] + R[7] * T[2]),
-    -(R[2] * T[0] + R[5] * T[1] + R[8] * T[2]) };
+  const Vector3 lampCentre = { -(R[0] * T[0] + R[3] * T[1] + R[6] * T[2]),
+    -(R[1] * T[0] + R[4] * T[1] + R[7] * T[2]), -(R[2] * T[0] + R[5] * T[1] + R[8] * T[2]) };
   for (int v = 0; v < f.Height; ++v)
   {
     for (int u = 0; u < f.Width; ++u)
@@ -83,7 +136,7 @@ ScanFrame SimulateScanFrame(const std::vector<Vector3>& points, const std::vecto
       // Background: black, like the room behind the actor.
       if (t < 0)
       {
-        f.TrueCorrespondence[3 * k] = -1.0;
+        f.TrueCorrespondence[3 * k] = -1.0f;
         f.Texture[k] = static_cast<std::uint8_t>(std::min(255.0, std::max(0.0, 4.0 + o.TextureNoise * gauss(random))));
         continue;
       }
@@ -106,20 +159,21 @@ ScanFrame SimulateScanFrame(const std::vector<Vector3>& points, const std::vecto
         x = (facing < 0 ? -x : x) / length;
       }
       // Lit by the projector? Seen from it, nearest, and not at grazing light.
-      const Vector3 q = g.Projector.ToView(p);
+      const Vector3 q = lamp.ToView(p);
       bool lit = false;
       if (q[2] > 0)
       {
         double pu, pv;
-        g.Projector.Project(q, pu, pv);
+        lamp.Project(q, pu, pv);
         const int iu = static_cast<int>(std::lround(pu)), iv = static_cast<int>(std::lround(pv));
-        if (iu >= 0 && iv >= 0 && iu < g.Projector.Width && iv < g.Projector.Height)
+        if (iu >= 0 && iv >= 0 && iu < lamp.Width && iv < lamp.Height)
         {
-          // 1 mm: more than a projector pixel's depth step on a face at 40 cm.
-          lit = q[2] <= projector.Depth[static_cast<std::size_t>(iv) * g.Projector.Width + iu] + 1.0;
+          // 1 mm over the shadow map's depth, scaled with its pixel size: more
+          // than a map pixel's depth step on a face at 40 cm.
+          lit = q[2] <= projector.Depth[static_cast<std::size_t>(iv) * lamp.Width + iu] + 1.0 / scale;
         }
       }
-      Vector3 toLamp = { lamp[0] - p[0], lamp[1] - p[1], lamp[2] - p[2] };
+      Vector3 toLamp = { lampCentre[0] - p[0], lampCentre[1] - p[1], lampCentre[2] - p[2] };
       const double d = std::sqrt(toLamp[0] * toLamp[0] + toLamp[1] * toLamp[1] + toLamp[2] * toLamp[2]);
       const double incidence =
         (normal[0] * toLamp[0] + normal[1] * toLamp[1] + normal[2] * toLamp[2]) / d;
@@ -134,9 +188,9 @@ ScanFrame SimulateScanFrame(const std::vector<Vector3>& points, const std::vecto
       {
         f.TrueCoordinates[3 * k + x] = static_cast<float>(p[x]);
       }
-      f.TrueCorrespondence[3 * k] = t;
-      f.TrueCorrespondence[3 * k + 1] = b1;
-      f.TrueCorrespondence[3 * k + 2] = b2;
+      f.TrueCorrespondence[3 * k] = static_cast<float>(t); // exact below 2^24 triangles
+      f.TrueCorrespondence[3 * k + 1] = static_cast<float>(b1);
+      f.TrueCorrespondence[3 * k + 2] = static_cast<float>(b2);
       if (!lit || incidence < o.MinimumIncidence)
       {
         continue;

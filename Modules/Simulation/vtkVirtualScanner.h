@@ -26,6 +26,7 @@
 #include <cstdint> // For uint8_t
 #include <vector>  // For std::vector
 
+class vtkImageData;
 class vtkScannerCalibration;
 
 namespace articulate
@@ -63,7 +64,7 @@ struct ARTICULATESIMULATION_EXPORT ScanFrame
   std::vector<float> TrueCoordinates; ///< 3 per pixel; 0 where nothing is seen
   /// 3 per pixel: triangle id (-1 for none) and the barycentric weights of its
   /// 2nd and 3rd vertex: the face point the pixel sees.
-  std::vector<double> TrueCorrespondence;
+  std::vector<float> TrueCorrespondence;
   std::vector<std::uint8_t> TrueRegion; ///< FaceRegion of the surface seen, 255 for none
   std::vector<std::uint8_t> Shadow;     ///< 1 where the projector does not light what the camera sees
 };
@@ -75,6 +76,16 @@ struct ARTICULATESIMULATION_EXPORT ScanFrame
 ARTICULATESIMULATION_EXPORT ScanFrame SimulateScanFrame(const std::vector<Vector3>& points,
   const std::vector<Triangle>& triangles, const std::vector<int>& regions, const std::vector<double>& albedo,
   const ScannerGeometry& geometry, const ScanOptions& options = {});
+/// Albedo of a face region when the mesh has none: skin, lips a little
+/// darker, white teeth, a dark mouth cavity.
+ARTICULATESIMULATION_EXPORT double DefaultAlbedo(int region);
+
+/**
+ * A scan frame as vtkImageData (DESIGN.md section 3): Texture, Valid,
+ * Coordinates and the truth arrays TrueCoordinates, TrueCorrespondence,
+ * TrueRegion, Shadow.
+ */
+ARTICULATESIMULATION_EXPORT void ScanFrameToImage(const ScanFrame& frame, vtkImageData* image);
 } // namespace articulate
 
 #endif

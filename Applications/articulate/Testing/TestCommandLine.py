@@ -57,13 +57,37 @@ check(rc == 0 and lines and lines[-1].startswith("reading good.tsv: 100%"), "pro
 # The demo writes a corpus that the next command reads.
 rc, out, err = run("demo", "--out", "demo")
 check(rc == 0 and os.path.exists(os.path.join(work, "demo", "corpus.json")), "demo: %r" % err)
-check("Stages run: Core, Speech" in out and "not built yet: simulate" in out, "demo says what it ran: %r" % out)
+check("Stages run: Core, Simulation (simulate), Speech (label)" in out and "not built yet: decode" in out,
+      "demo says what it ran: %r" % out)
 rc, out, err = run("info", "demo")
-check(rc == 0 and "corpus 'demo' (simulated): 2 sequences" in out and "calibrated" in out, "info: %r %r" % (out, err))
+check(rc == 0 and "corpus 'simulated' (simulated): 2 sequences" in out and "calibrated" in out, "info: %r %r" % (out, err))
 with open(os.path.join(work, "demo", "corpus.json"), "a") as f:
     f.write("}")
 rc, out, err = run("info", "demo")
 check(rc == 1 and "corpus.json:" in err and "invalid JSON" in err, "info on a bad manifest: %r" % err)
+
+# simulate: bad arguments give one line; the same seed gives the same bytes
+# from two runs; --count and --size are honoured.
+for args, message in [(["--sentences", "medium"], "--sentences 'medium' is not short, long-a, long-b, all or a file"),
+                      (["--size", "161x120"], "--size '161x120' is not WIDTHxHEIGHT"),
+                      (["--level", "patterns"], "--level patterns (camera images of the projected patterns) is not built yet"),
+                      (["--face", "face.obj"], "--face/--landmarks (a user mesh) is not built yet")]:
+    rc, out, err = run("simulate", "-o", "sim-bad", "--count", "1", *args)
+    check(rc == 1 and err.startswith("articulate: error: ") and err.count("\n") == 1 and message in err,
+          "simulate %s: %r" % (args, err))
+for name in ("sim-a", "sim-b"):
+    rc, out, err = run("simulate", "-o", name, "--count", "1", "--size", "64x48", "--seed", "9")
+    check(rc == 0, "simulate: %r" % err)
+def tree(root):
+    found = {}
+    for folder, _, files in os.walk(os.path.join(work, root)):
+        for f in files:
+            path = os.path.join(folder, f)
+            found[os.path.relpath(path, os.path.join(work, root))] = open(path, "rb").read()
+    return found
+a, b = tree("sim-a"), tree("sim-b")
+check(len(a) > 50 and a == b, "two runs with one seed differ: %s" % sorted(k for k in a if a.get(k) != b.get(k))[:5])
+check("sequences/short-01/scans.pvd" in a and "truth/short-01/phonemes.tsv" in a, "simulate layout: %s" % sorted(a)[:8])
 
 rc, out, err = run("phonemes", "tʃ", "AXR")
 check(rc == 0 and out.splitlines()[0].split("\t")[1] == "CH" and out.splitlines()[1].split("\t")[1] == "ER",

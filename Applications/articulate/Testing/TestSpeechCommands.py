@@ -28,7 +28,7 @@ for seq in corpus["sequences"]:
     folder = os.path.join(work, "demo", "sequences", seq["id"])
     truth = os.path.join(work, "demo", "truth", seq["id"])
     sync = json.load(open(os.path.join(folder, "sync.json")))
-    beeps = json.load(open(os.path.join(truth, "beeps.json")))
+    beeps = json.load(open(os.path.join(truth, "session.json")))
     check(abs(sync["start_beep"] - beeps["start_beep"]) <= 0.001, "start beep %s" % sync)
     check(abs(sync["end_beep"] - beeps["end_beep"]) <= 0.001, "end beep %s" % sync)
     check(abs(sync["mismatch_frames"]) < 0.1, "mismatch %s" % sync["mismatch_frames"])
@@ -43,8 +43,9 @@ for seq in corpus["sequences"]:
     for frame, time, phoneme, is_viseme, kept in labels:
         t = sync["start_beep"] + (int(frame) + 0.5) / 40.0
         check(abs(float(time) - t) < 1e-9, "frame %s time" % frame)
-        holding = [p for a, b, p in segments if a <= t < b]
-        check(holding and holding[0] == phoneme, "frame %s: %s, segments say %s" % (frame, phoneme, holding))
+        holding = [(n, p) for n, (a, b, p) in enumerate(segments) if a <= t < b]
+        check(holding and holding[0][1] == phoneme, "frame %s: %s, segments say %s" % (frame, phoneme, holding))
+        # A new span (a viseme) where the segment changes.
         check((is_viseme == "1") == (previous is None or holding != previous), "frame %s viseme flag" % frame)
         previous = holding
     # The kept frames hold all of the true speech.
@@ -60,50 +61,50 @@ for seq in corpus["sequences"]:
     check([t[1] for t in triphones] == spans, "triphone phonemes")
     check(all(t[0] == (spans[i - 1] if i else "SIL") and t[2] == (spans[i + 1] if i + 1 < len(spans) else "SIL")
               for i, t in enumerate(triphones)), "triphone contexts")
-check("[speech] beeps found within" in out, "demo reports the speech figures: %r" % out)
+check("[label] against the truth: beeps within" in out, "demo reports the speech figures: %r" % out)
 
 # A recording that stopped before its end beep: that sequence fails with one
 # clear line and gets no label files.
 shutil.copytree(os.path.join(work, "demo"), os.path.join(work, "cut"))
-seq = os.path.join(work, "cut", "sequences", "speech-2")
+seq = os.path.join(work, "cut", "sequences", "short-02")
 for name in ("labels.tsv", "triphones.tsv", "sync.json", "phonemes.tsv"):
     os.remove(os.path.join(seq, name))
 with wave.open(os.path.join(seq, "audio.wav")) as w:
     params, frames = w.getparams(), w.readframes(w.getnframes())
-beeps = json.load(open(os.path.join(work, "cut", "truth", "speech-2", "beeps.json")))
+beeps = json.load(open(os.path.join(work, "cut", "truth", "short-02", "session.json")))
 keep = int((beeps["end_beep"] - 0.05) * params.framerate) * params.sampwidth
 with wave.open(os.path.join(seq, "audio.wav"), "wb") as w:
     w.setparams(params)
     w.writeframes(frames[:keep])
 rc, out, err = run("label", "cut")
-check(rc == 1 and err.strip().splitlines()[-1].startswith("articulate: error: sequence speech-2: only one 2000 Hz beep"),
+check(rc == 1 and err.strip().splitlines()[-1].startswith("articulate: error: sequence short-02: only one 2000 Hz beep"),
       "cut recording: %r" % err)
 check(not any(os.path.exists(os.path.join(seq, n)) for n in ("labels.tsv", "triphones.tsv", "sync.json", "phonemes.tsv")),
       "label files written for a sequence that failed")
-check(os.path.exists(os.path.join(work, "cut", "sequences", "speech-1", "labels.tsv")), "the good sequence is labelled")
+check(os.path.exists(os.path.join(work, "cut", "sequences", "short-01", "labels.tsv")), "the good sequence is labelled")
 
 # Another aligner's segments instead of aligning (here: the truth), a manual
 # crop, and motion energy that widens the automatic one.
-for seq_id in ("speech-1", "speech-2"):
+for seq_id in ("short-01", "short-02"):
     shutil.copy(os.path.join(work, "demo", "truth", seq_id, "phonemes.tsv"),
                 os.path.join(work, "demo", "sequences", seq_id, "reference.tsv"))
 rc, out, err = run("label", "demo", "--segments", "reference.tsv", "--keep", "5:60")
 check(rc == 0, "label --segments --keep: %r" % err)
-_, labels = table(os.path.join(work, "demo", "sequences", "speech-1", "labels.tsv"))
+_, labels = table(os.path.join(work, "demo", "sequences", "short-01", "labels.tsv"))
 check([int(l[0]) for l in labels if l[4] == "1"] == list(range(5, 61)), "--keep 5:60")
-_, truth_segments = table(os.path.join(work, "demo", "truth", "speech-1", "phonemes.tsv"))
-sync = json.load(open(os.path.join(work, "demo", "sequences", "speech-1", "sync.json")))
+_, truth_segments = table(os.path.join(work, "demo", "truth", "short-01", "phonemes.tsv"))
+sync = json.load(open(os.path.join(work, "demo", "sequences", "short-01", "sync.json")))
 for frame, time, phoneme, _, _ in labels:
     t = float(time)
     holding = [p for a, b, p in (s[:3] for s in truth_segments) if float(a) <= t < float(b)]
     check((holding[0] if holding else "SIL") == phoneme, "frame %s labelled from the given segments" % frame)
 frames = corpus["sequences"][0]["frames"]
-for seq_id in ("speech-1", "speech-2"):
+for seq_id in ("short-01", "short-02"):
     with open(os.path.join(work, "demo", "sequences", seq_id, "motion.txt"), "w") as f:
         n = [s["frames"] for s in corpus["sequences"] if s["id"] == seq_id][0]
         f.write("\n".join("1.0" for _ in range(n)) + "\n")
 rc, out, err = run("label", "demo", "--motion", "motion.txt")
-_, labels = table(os.path.join(work, "demo", "sequences", "speech-1", "labels.tsv"))
+_, labels = table(os.path.join(work, "demo", "sequences", "short-01", "labels.tsv"))
 check(rc == 0 and all(l[4] == "1" for l in labels), "motion everywhere keeps every frame: %r" % err)
 rc, out, err = run("label", "demo", "--keep", "9:3")
 check(rc == 1 and "--keep '9:3' is not FIRST:LAST" in err, "bad --keep: %r" % err)

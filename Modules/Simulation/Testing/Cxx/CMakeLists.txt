@@ -3,7 +3,8 @@ vtk_add_test_cxx(ArticulateSimulationCxxTests tests
   TestCoarticulation.cxx
   TestCorpusSentences.cxx
   TestVirtualActorMouth.cxx
-  TestVirtualScanner.cxx)
+  TestVirtualScanner.cxx
+  TestSessionSimulator.cxx)
 vtk_test_cxx_executable(ArticulateSimulationCxxTests tests)
 target_include_directories(ArticulateSimulationCxxTests PRIVATE "${CMAKE_SOURCE_DIR}/Modules/Core/Testing/Cxx")
 target_compile_definitions(ArticulateSimulationCxxTests PRIVATE

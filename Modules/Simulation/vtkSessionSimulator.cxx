@@ -1,0 +1,351 @@
+#include "vtkSessionSimulator.h"
+
+#include "vtkArticulateArrayNames.h"
+#include "vtkArticulateAtomicFile.h"
+#include "vtkBeepSynchronization.h"
+#include "vtkCoarticulationModel.h"
+#include "vtkCommand.h"
+#include "vtkCorpusManifest.h"
+#include "vtkEspeakSpeech.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkParametricHead.h"
+#include "vtkPhonemeSegmentFormats.h"
+#include "vtkScannerCalibration.h"
+#include "vtkVirtualScanner.h"
+#include "vtkXMLImageDataWriter.h"
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <sstream>
+
+vtkStandardNewMacro(vtkSessionSimulator);
+
+namespace
+{
+constexpr double Pi = 3.14159265358979323846;
+// The still second before speech (thesis 7.1) and a pause after it.
+constexpr double StillSeconds = 1.0;
+constexpr double TailSeconds = 0.5;
+constexpr double AudioRate = 44100.0;
+
+using Pose = std::array<double, 12>; // head to camera, 3 x 4 row major
+
+// Rotation about y (yaw), then x (pitch), then z (roll), in degrees.
+std::array<double, 9> Rotation(double yaw, double pitch, double roll)
+{
+  const double a = yaw * Pi / 180, b = pitch * Pi / 180, c = roll * Pi / 180;
+  const std::array<double, 9> ry = { std::cos(a), 0, std::sin(a), 0, 1, 0, -std::sin(a), 0, std::cos(a) };
+  const std::array<double, 9> rx = { 1, 0, 0, 0, std::cos(b), -std::sin(b), 0, std::sin(b), std::cos(b) };
+  const std::array<double, 9> rz = { std::cos(c), -std::sin(c), 0, std::sin(c), std::cos(c), 0, 0, 0, 1 };
+  auto mul = [](const std::array<double, 9>& p, const std::array<double, 9>& q) {
+    std::array<double, 9> r{};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        for (int k = 0; k < 3; ++k)
+          r[3 * i + j] += p[3 * i + k] * q[3 * k + j];
+    return r;
+  };
+  return mul(rz, mul(rx, ry));
+}
+
+// Head to camera: the head turned and moved, then the default placement
+// (face 400 mm in front of the camera; camera y down, z away).
+Pose HeadToCamera(double yaw, double pitch, double roll, const articulate::Vector3& shift)
+{
+  const auto r = Rotation(yaw, pitch, roll);
+  Pose p{};
+  for (int i = 0; i < 3; ++i)
+  {
+    const double sign = i == 0 ? 1.0 : -1.0;
+    for (int j = 0; j < 3; ++j)
+    {
+      p[4 * i + j] = sign * r[3 * i + j];
+    }
+    p[4 * i + 3] = sign * shift[i] + (i == 2 ? 400.0 : 0.0);
+  }
+  return p;
+}
+
+std::string Number(double x)
+{
+  return articulate::FormatDouble(x);
+}
+
+void WriteSegments(const std::string& file, const std::vector<articulate::PhonemeSegment>& s)
+{
+  articulate::WriteFileAtomically(file, articulate::FormatSegments(s, articulate::SegmentFormat::TSV));
+}
+} // namespace
+
+void vtkSessionSimulator::AddSentence(const std::string& id, const std::string& text)
+{
+  this->Ids.push_back(id);
+  this->Texts.push_back(text);
+  this->Modified();
+}
+
+void vtkSessionSimulator::RemoveAllSentences()
+{
+  this->Ids.clear();
+  this->Texts.clear();
+  this->Modified();
+}
+
+bool vtkSessionSimulator::Write()
+{
+  using namespace articulate;
+  this->ErrorMessage.clear();
+  try
+  {
+    const int width = this->ImageSize[0], height = this->ImageSize[1];
+    if (width < 32 || height < 24 || width % 2 || height % 2)
+    {
+      throw std::runtime_error("image size " + std::to_string(width) + "x" + std::to_string(height) +
+        " is not an even size of at least 32x24");
+    }
+    if (this->Ids.empty())
+    {
+      throw std::runtime_error("no sentences to record");
+    }
+    if (this->OutputDirectory.empty())
+    {
+      throw std::runtime_error("no output folder");
+    }
+    const std::string out = this->OutputDirectory;
+    MakeDirectories(out + "/sequences");
+    MakeDirectories(out + "/truth");
+    const ScannerGeometry geometry = MakeScannerGeometry(width, height);
+    vtkNew<vtkScannerCalibration> calibration;
+    WriteCalibration(geometry, calibration);
+    if (!calibration->Write(out + "/calibration.json"))
+    {
+      throw std::runtime_error(calibration->GetErrorMessage());
+    }
+    vtkNew<vtkCorpusManifest> manifest;
+    manifest->SetName("simulated");
+    manifest->SimulatedOn();
+    manifest->SetImageSize(width, height);
+
+    const ParametricHead head;
+    const auto triangles = Triangulate(head.GetCells());
+    std::vector<double> albedo;
+    for (int r : head.GetRegions())
+    {
+      albedo.push_back(DefaultAlbedo(r));
+    }
+    std::mt19937 random(this->Seed);
+    std::uniform_real_distribution<double> uniform(0.0, 1.0);
+    std::normal_distribution<float> noise(0.0f, 0.001f); // room noise, -60 dBFS
+    const auto n = static_cast<int>(this->Ids.size());
+    for (int s = 0; s < n; ++s)
+    {
+      const std::string& id = this->Ids[static_cast<std::size_t>(s)];
+      const std::string& text = this->Texts[static_cast<std::size_t>(s)];
+      // Per utterance: speaking rate, articulation strength, jitter; the
+      // audio lead; where the actor sits.
+      SpeechVoice voice;
+      voice.WordsPerMinute = static_cast<int>(150 + 40 * uniform(random));
+      UtteranceStyle style;
+      style.Strength = 0.85 + 0.3 * uniform(random);
+      style.Jitter = 0.03;
+      style.Seed = static_cast<unsigned>(random());
+      const double lead = 0.2 + 0.6 * uniform(random);
+      const double sitYaw = 16 * uniform(random) - 8, sitPitch = 10 * uniform(random) - 5;
+      const Vector3 sit = { 40 * uniform(random) - 20, 30 * uniform(random) - 15, 40 * uniform(random) - 20 };
+      const double phase[4] = { 2 * Pi * uniform(random), 2 * Pi * uniform(random), 2 * Pi * uniform(random),
+        2 * Pi * uniform(random) };
+
+      SpokenText spoken = SpeakText(text, voice);
+      const int frames = static_cast<int>(std::ceil((StillSeconds + spoken.Audio.GetDuration() + TailSeconds) *
+        rates::ScanFrameRate));
+      const double scanSeconds = frames / rates::ScanFrameRate;
+      // Phonemes in scanner time: silence for the still second and the tail.
+      std::vector<PhonemeSegment> phonemes = { { 0.0, StillSeconds, SilenceName } };
+      for (auto p : spoken.Phonemes)
+      {
+        p.Start += StillSeconds;
+        p.End += StillSeconds;
+        if (p.Label == SilenceName && phonemes.back().Label == SilenceName)
+        {
+          phonemes.back().End = p.End;
+          continue;
+        }
+        phonemes.push_back(p);
+      }
+      if (phonemes.back().Label == SilenceName)
+      {
+        phonemes.back().End = scanSeconds;
+      }
+      else
+      {
+        phonemes.push_back({ phonemes.back().End, scanSeconds, SilenceName });
+      }
+      const CoarticulationModel model(phonemes, style);
+
+      const std::string folder = out + "/sequences/" + id;
+      const std::string truthFolder = out + "/truth/" + id;
+      const std::string partial = folder + ".part";
+      const std::string truthPartial = truthFolder + ".part";
+      RemoveDirectory(partial);
+      RemoveDirectory(truthPartial);
+      MakeDirectories(partial + "/scans");
+      MakeDirectories(truthPartial);
+
+      std::ostringstream pvd, articulation, poses;
+      pvd << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  <Collection>\n";
+      articulation << "frame\ttime";
+      for (int p = 0; p < NumberOfArticulatoryParameters; ++p)
+      {
+        articulation << "\t" << ArticulatoryParameterName(p);
+      }
+      articulation << "\n";
+      poses << "frame\ttime\tr00\tr01\tr02\ttx\tr10\tr11\tr12\tty\tr20\tr21\tr22\ttz\n";
+      vtkNew<vtkImageData> image;
+      vtkNew<vtkXMLImageDataWriter> writer;
+      writer->SetInputData(image);
+      writer->SetCompressorTypeToZLib();
+      ScanOptions options;
+      options.DepthNoise = this->DepthNoise;
+      for (int f = 0; f < frames; ++f)
+      {
+        // A frame stands for the middle of its five camera images.
+        const double t = (f + 0.5) / rates::ScanFrameRate;
+        const Articulation a = model.Evaluate(t);
+        // Small head motion within the sequence: slow sways of a degree or two.
+        const double yaw = sitYaw + 1.5 * std::sin(2 * Pi * 0.31 * t + phase[0]);
+        const double pitch = sitPitch + 1.0 * std::sin(2 * Pi * 0.23 * t + phase[1]);
+        const double roll = 0.8 * std::sin(2 * Pi * 0.17 * t + phase[2]);
+        const Vector3 shift = { sit[0] + 2.0 * std::sin(2 * Pi * 0.19 * t + phase[3]), sit[1], sit[2] };
+        const Pose pose = HeadToCamera(yaw, pitch, roll, shift);
+        const auto moved = head.Articulate(a);
+        std::vector<Vector3> camera(moved.size());
+        for (std::size_t i = 0; i < moved.size(); ++i)
+        {
+          for (int r = 0; r < 3; ++r)
+          {
+            camera[i][r] = pose[4 * r] * moved[i][0] + pose[4 * r + 1] * moved[i][1] + pose[4 * r + 2] * moved[i][2] +
+              pose[4 * r + 3];
+          }
+        }
+        options.Seed = style.Seed + static_cast<unsigned>(f);
+        ScanFrameToImage(SimulateScanFrame(camera, triangles, head.GetRegions(), albedo, geometry, options), image);
+        char name[64];
+        std::snprintf(name, sizeof(name), "scans/frame_%05d.vti", f);
+        writer->SetFileName((partial + "/" + name).c_str());
+        if (!writer->Write())
+        {
+          throw std::runtime_error(partial + "/" + name + ": cannot write (disk full?)");
+        }
+        pvd << "    <DataSet timestep=\"" << Number(f / rates::ScanFrameRate) << "\" part=\"0\" file=\"" << name
+            << "\"/>\n";
+        articulation << f << "\t" << Number(t);
+        for (double v : a)
+        {
+          articulation << "\t" << Number(v);
+        }
+        articulation << "\n";
+        poses << f << "\t" << Number(t);
+        for (double v : pose)
+        {
+          poses << "\t" << Number(v);
+        }
+        poses << "\n";
+        double progress = (s + (f + 1.0) / frames) / n;
+        this->InvokeEvent(vtkCommand::ProgressEvent, &progress);
+      }
+      pvd << "  </Collection>\n</VTKFile>\n";
+      WriteFileAtomically(partial + "/scans.pvd", pvd.str());
+
+      // Audio as a separate recorder hears it: lead, beep, the still second,
+      // speech, the end beep after the last frame, room noise.
+      AudioSignal audio;
+      audio.SampleRate = AudioRate;
+      audio.Samples.resize(static_cast<std::size_t>((lead + scanSeconds + 0.6) * AudioRate));
+      for (auto& x : audio.Samples)
+      {
+        x = noise(random);
+      }
+      BeepOptions beep;
+      beep.Frequency = rates::BeepFrequency;
+      beep.Duration = rates::BeepDuration;
+      beep.Ramp = rates::BeepRamp;
+      MixInto(audio, MakeBeep(AudioRate, beep, 0.4), lead);
+      MixInto(audio, Resample(spoken.Audio, AudioRate), lead + StillSeconds);
+      MixInto(audio, MakeBeep(AudioRate, beep, 0.4), lead + scanSeconds);
+      WriteAudio(partial + "/audio.wav", audio);
+      WriteFileAtomically(partial + "/transcript.txt", text + "\n");
+
+      // Truth, in audio time where it is about the audio.
+      std::vector<PhonemeSegment> audioPhonemes = { { 0.0, lead, SilenceName } };
+      for (auto p : phonemes)
+      {
+        p.Start += lead;
+        p.End += lead;
+        if (p.Label == SilenceName && audioPhonemes.back().Label == SilenceName)
+        {
+          audioPhonemes.back().End = p.End;
+          continue;
+        }
+        audioPhonemes.push_back(p);
+      }
+      std::vector<PhonemeSegment> words = spoken.Words;
+      for (auto& w : words)
+      {
+        w.Start += lead + StillSeconds;
+        w.End += lead + StillSeconds;
+      }
+      WriteSegments(truthPartial + "/phonemes.tsv", audioPhonemes);
+      WriteSegments(truthPartial + "/words.tsv", words);
+      WriteFileAtomically(truthPartial + "/articulation.tsv", articulation.str());
+      WriteFileAtomically(truthPartial + "/pose.tsv", poses.str());
+      std::ostringstream session;
+      session << "{\n  \"audio_lead\": " << Number(lead) << ",\n  \"start_beep\": " << Number(lead)
+              << ",\n  \"end_beep\": " << Number(lead + scanSeconds) << ",\n  \"frames\": " << frames
+              << ",\n  \"still_seconds\": " << Number(StillSeconds) << ",\n  \"words_per_minute\": "
+              << voice.WordsPerMinute << ",\n  \"strength\": " << Number(style.Strength)
+              << ",\n  \"jitter\": " << Number(style.Jitter) << ",\n  \"sitting\": {\"yaw\": " << Number(sitYaw)
+              << ", \"pitch\": " << Number(sitPitch) << ", \"shift\": [" << Number(sit[0]) << ", "
+              << Number(sit[1]) << ", " << Number(sit[2]) << "]}\n}\n";
+      WriteFileAtomically(truthPartial + "/session.json", session.str());
+
+      // Complete: the sequence appears under its name.
+      RemoveDirectory(folder);
+      RemoveDirectory(truthFolder);
+      if (std::rename(partial.c_str(), folder.c_str()) != 0 || std::rename(truthPartial.c_str(), truthFolder.c_str()) != 0)
+      {
+        throw std::runtime_error(folder + ": cannot move the finished sequence into place");
+      }
+      const int index = manifest->AddSequence(id, frames);
+      if (index < 0)
+      {
+        throw std::runtime_error("sequence id '" + id + "' is used twice or not a plain name");
+      }
+      manifest->SetSequenceText(index, text);
+    }
+    manifest->SetReferenceSequence(this->Ids.front().c_str());
+    manifest->SetReferenceFrame(0);
+    if (!manifest->Write(out + "/corpus.json"))
+    {
+      throw std::runtime_error(manifest->GetErrorMessage());
+    }
+  }
+  catch (const std::exception& e)
+  {
+    this->ErrorMessage = e.what();
+    return false;
+  }
+  return true;
+}
+
+void vtkSessionSimulator::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "OutputDirectory: " << this->OutputDirectory << "\n";
+  os << indent << "NumberOfSentences: " << this->Ids.size() << "\n";
+  os << indent << "ImageSize: " << this->ImageSize[0] << " " << this->ImageSize[1] << "\n";
+  os << indent << "Seed: " << this->Seed << "\n";
+  os << indent << "DepthNoise: " << this->DepthNoise << "\n";
+}

@@ -1,0 +1,94 @@
+/**
+ * @class   vtkSessionSimulator
+ * @brief   A recording session of the virtual actor, in the corpus format, with truth.
+ *
+ * Thesis section 7.1: for each sentence the scanner starts with a beep, the
+ * face stays still for a second, the sentence is read, and the scanner stops
+ * with a second beep after a whole number of 40 Hz frames. The audio is
+ * "recorded on a separate system": it starts LeadTime earlier (random per
+ * sequence, 0.2-0.8 s), which nothing but the beeps tells the pipeline.
+ * Speech and its phoneme timing come from espeak-ng; articulation from the
+ * phonemes by coarticulation (vtkCoarticulationModel.h) with per-utterance
+ * speaking rate, strength and jitter; the head moves a little within a
+ * sequence and sits differently in each (thesis 8.3). Everything is seeded.
+ *
+ * Writes, in OutputDirectory (DESIGN.md section 4): `corpus.json`,
+ * `calibration.json`, and per sequence `sequences/<id>/` with `audio.wav`,
+ * `transcript.txt` and `scans.pvd` + `scans/frame_NNNNN.vti` (scan frames:
+ * Texture, Valid, Coordinates, and the truth arrays TrueCoordinates,
+ * TrueCorrespondence, TrueRegion, Shadow); and `truth/<id>/` with
+ * `phonemes.tsv` (audio time), `words.tsv`, `articulation.tsv` (per frame),
+ * `pose.tsv` (per frame: head to camera, 12 numbers) and `session.json` (audio
+ * lead, beep times, style). A sequence is written to a temporary folder and
+ * renamed when complete.
+ *
+ * Level: only SCANS (decoded-equivalent scan frames) so far; camera images of
+ * the projected patterns come with the Acquisition module's pattern source.
+ */
+#ifndef vtkSessionSimulator_h
+#define vtkSessionSimulator_h
+
+#include "ArticulateSimulationModule.h" // For export macro
+#include "vtkObject.h"
+
+#include <string> // For std::string
+#include <vector> // For std::vector
+
+class ARTICULATESIMULATION_EXPORT vtkSessionSimulator : public vtkObject
+{
+public:
+  static vtkSessionSimulator* New();
+  vtkTypeMacro(vtkSessionSimulator, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// The corpus folder to write.
+  vtkSetStdStringFromCharMacro(OutputDirectory);
+  vtkGetCharFromStdStringMacro(OutputDirectory);
+  ///@}
+
+  /// The sentences to record; each becomes a sequence.
+  void AddSentence(const std::string& id, const std::string& text);
+  void RemoveAllSentences();
+  int GetNumberOfSentences() const { return static_cast<int>(this->Ids.size()); }
+
+  ///@{
+  /// Camera image size (default 640 x 480; even, at least 32 x 24).
+  vtkSetVector2Macro(ImageSize, int);
+  vtkGetVector2Macro(ImageSize, int);
+  ///@}
+
+  ///@{
+  /// Seed of everything random (default 1).
+  vtkSetMacro(Seed, unsigned int);
+  vtkGetMacro(Seed, unsigned int);
+  ///@}
+
+  ///@{
+  /// Depth noise in mm (default 0.1).
+  vtkSetClampMacro(DepthNoise, double, 0.0, 100.0);
+  vtkGetMacro(DepthNoise, double);
+  ///@}
+
+  /// Writes the session; false with ErrorMessage. Progress events per frame.
+  bool Write();
+
+  vtkGetCharFromStdStringMacro(ErrorMessage);
+
+protected:
+  vtkSessionSimulator() = default;
+  ~vtkSessionSimulator() override = default;
+
+  std::string OutputDirectory;
+  std::vector<std::string> Ids, Texts;
+  int ImageSize[2] = { 640, 480 };
+  unsigned int Seed = 1;
+  double DepthNoise = 0.1;
+  std::string ErrorMessage;
+
+private:
+  vtkSessionSimulator(const vtkSessionSimulator&) = delete;
+  void operator=(const vtkSessionSimulator&) = delete;
+};
+
+#endif
