@@ -4,6 +4,11 @@ vtk_encode_string(
   BINARY NUL_TERMINATE
   SOURCE_OUTPUT articulation_targets_source)
 vtk_encode_string(
+  INPUT         "${CMAKE_SOURCE_DIR}/Data/face_markers.tsv"
+  NAME          "ArticulateDataFaceMarkers"
+  BINARY NUL_TERMINATE
+  SOURCE_OUTPUT face_markers_source)
+vtk_encode_string(
   INPUT         "${CMAKE_SOURCE_DIR}/Data/corpus_sentences.tsv"
   NAME          "ArticulateDataCorpusSentences"
   BINARY NUL_TERMINATE
@@ -25,6 +30,7 @@ vtk_module_add_module(Articulate::Simulation
     vtkVirtualScanner.cxx
     "${articulation_targets_source}"
     "${corpus_sentences_source}"
+    "${face_markers_source}"
   NOWRAP_HEADERS
     vtkCoarticulationModel.h
     vtkMeshRasterizer.h

@@ -1,7 +1,13 @@
 #include "vtkParametricHead.h"
 
+#include "vtkArticulateTSV.h"
+#include "vtkVirtualScanner.h"
+
+#include "ArticulateDataFaceMarkers.h"
+
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 namespace articulate
 {
@@ -64,6 +70,9 @@ double Relief(double x, double y)
 // The jaw turns about an axis in front of the ears.
 const ParametricHead::Point JawPivot = { 0.0, -15.0, -5.0 };
 
+// The eye openings: centres, half axes (mm).
+constexpr double EyeCentreX = 32.0, EyeCentreY = 28.0, EyeHalfWidth = 12.0, EyeHalfHeight = 5.0;
+
 ParametricHead::Point RotateJaw(const ParametricHead::Point& p, double angle)
 {
   const double c = std::cos(angle), s = std::sin(angle);
@@ -71,6 +80,38 @@ ParametricHead::Point RotateJaw(const ParametricHead::Point& p, double angle)
   return { p[0], JawPivot[1] + y * c - z * s, JawPivot[2] + y * s + z * c };
 }
 } // namespace
+
+std::vector<double> DrawBlinks(double duration, double perMinute, unsigned seed)
+{
+  std::vector<double> blinks;
+  if (perMinute <= 0)
+  {
+    return blinks;
+  }
+  std::mt19937 random(seed);
+  std::exponential_distribution<double> interval(perMinute / 60.0);
+  // A blink takes 0.28 s; the next starts no sooner than that after it.
+  for (double t = interval(random); t < duration; t += 0.28 + interval(random))
+  {
+    blinks.push_back(t);
+  }
+  return blinks;
+}
+
+double EyelidClosureAt(double t, const std::vector<double>& blinks)
+{
+  double closure = 0.0;
+  for (double b : blinks)
+  {
+    const double d = t - b;
+    if (d < 0 || d > 0.28)
+    {
+      continue;
+    }
+    closure = std::max(closure, d < 0.08 ? d / 0.08 : d < 0.13 ? 1.0 : 1.0 - (d - 0.13) / 0.15);
+  }
+  return closure;
+}
 
 ParametricHead::ParametricHead(const HeadOptions& o)
 {
@@ -292,9 +333,81 @@ ParametricHead::ParametricHead(const HeadOptions& o)
       this->Cells.push_back({ a, b, b + around, a + around });
     }
   }
+
+  // Appearance.
+  for (std::size_t i = 0; i < this->Rest.size(); ++i)
+  {
+    const auto& p = this->Rest[i];
+    this->BaseAlbedo.push_back(DefaultAlbedo(this->Regions[i]));
+    this->MarkerOf.push_back(-1);
+    const bool skin = this->Regions[i] <= RegionEye && p[2] > 0;
+    const double ex = (std::abs(p[0]) - EyeCentreX) / EyeHalfWidth, ey = (p[1] - EyeCentreY) / EyeHalfHeight;
+    const bool eye = skin && ex * ex + ey * ey <= 1.0;
+    this->EyeX.push_back(eye ? ex : 9.0);
+    this->EyeY.push_back(eye ? ey : 9.0);
+    // White lipstick on the outer borders of the lips.
+    const double fromLine = std::abs(p[1] - m);
+    if ((this->Regions[i] == RegionUpperLip || this->Regions[i] == RegionLowerLip) && fromLine > 6.0)
+    {
+      this->BaseAlbedo[i] = 0.95;
+    }
+  }
+  const auto table = ParseTSV(reinterpret_cast<const char*>(ArticulateDataFaceMarkers), "Data/face_markers.tsv");
+  for (std::size_t r = 0; r < table.Rows.size(); ++r)
+  {
+    const double x = std::stod(table.Get(r, "x")), y = std::stod(table.Get(r, "y"));
+    long long best = -1;
+    double bestDistance = 1e30;
+    for (std::size_t i = 0; i < this->Rest.size(); ++i)
+    {
+      const auto& p = this->Rest[i];
+      if (this->Regions[i] > RegionEye || p[2] <= 0 || this->LipEdge[i] != 0)
+      {
+        continue;
+      }
+      const double d = (p[0] - x) * (p[0] - x) + (p[1] - y) * (p[1] - y);
+      if (d < bestDistance)
+      {
+        bestDistance = d;
+        best = static_cast<long long>(i);
+      }
+    }
+    const int index = static_cast<int>(this->MarkerCentres.size());
+    this->MarkerCentres.push_back(best);
+    this->MarkerNames.push_back(table.Get(r, "name"));
+    this->MarkerRigid.push_back(table.Get(r, "rigid") == "1");
+    const auto& c = this->Rest[static_cast<std::size_t>(best)];
+    for (std::size_t i = 0; i < this->Rest.size(); ++i)
+    {
+      const auto& p = this->Rest[i];
+      const double d = std::sqrt((p[0] - c[0]) * (p[0] - c[0]) + (p[1] - c[1]) * (p[1] - c[1]) + (p[2] - c[2]) * (p[2] - c[2]));
+      if (d <= 3.5 && this->Regions[i] <= RegionEye)
+      {
+        this->MarkerOf[i] = index;
+        this->BaseAlbedo[i] = 1.0;
+      }
+    }
+  }
 }
 
-std::vector<ParametricHead::Point> ParametricHead::Articulate(const Articulation& a) const
+std::vector<double> ParametricHead::Albedo(double closure) const
+{
+  std::vector<double> albedo = this->BaseAlbedo;
+  for (std::size_t i = 0; i < albedo.size(); ++i)
+  {
+    const double ex = this->EyeX[i], ey = this->EyeY[i];
+    // The upper lid comes down from the top of the opening.
+    if (ex > 8.0 || ey > 1.0 - 2.0 * closure)
+    {
+      continue;
+    }
+    const double r = std::hypot(ex * EyeHalfWidth, ey * EyeHalfHeight); // mm from the centre
+    albedo[i] = r < 2.5 ? 0.05 : r < 5.5 ? 0.3 : 0.9; // pupil, iris, sclera
+  }
+  return albedo;
+}
+
+std::vector<ParametricHead::Point> ParametricHead::Articulate(const Articulation& a, double closure) const
 {
   const double hw = MouthHalfWidth;
   const double angle = a[JawOpen] * 20.0 * Degree;
@@ -331,6 +444,11 @@ std::vector<ParametricHead::Point> ParametricHead::Articulate(const Articulation
       // Pressed lips thin away from their edge (never across it).
       const double fromEdge = std::min(1.0, std::abs(rest[1] - MouthLine) / 3.0);
       p[1] += (wu > 0 ? -1.0 : 1.0) * 1.5 * a[LipPress] * lips * fromEdge;
+    }
+    // An open eye sits 1.5 mm under the lids; a closed lid covers it.
+    if (this->EyeX[i] < 8.0 && this->EyeY[i] <= 1.0 - 2.0 * closure)
+    {
+      p[2] -= 1.5;
     }
     if (this->TipWeight[i] > 0)
     {

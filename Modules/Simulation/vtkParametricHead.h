@@ -26,6 +26,7 @@
 #include "vtkCoarticulationModel.h"     // For Articulation
 
 #include <array>  // For std::array
+#include <string> // For std::string
 #include <vector> // For std::vector
 
 namespace articulate
@@ -50,6 +51,15 @@ struct ARTICULATESIMULATION_EXPORT HeadOptions
   double HeightStep = 2.5;
 };
 
+/**
+ * Blinks of a sequence: start times drawn as a Poisson process of `perMinute`
+ * blinks a minute (people blink about 15 times a minute), seeded.
+ */
+ARTICULATESIMULATION_EXPORT std::vector<double> DrawBlinks(double duration, double perMinute, unsigned seed);
+
+/// Lid closure at t (0 open, 1 shut): 80 ms to close, 50 ms shut, 150 ms to open.
+ARTICULATESIMULATION_EXPORT double EyelidClosureAt(double t, const std::vector<double>& blinks);
+
 class ARTICULATESIMULATION_EXPORT ParametricHead
 {
 public:
@@ -61,8 +71,24 @@ public:
   const std::vector<std::vector<long long>>& GetCells() const { return this->Cells; }
   const std::vector<int>& GetRegions() const { return this->Regions; }
 
-  /// The vertices moved by an articulation.
-  std::vector<Point> Articulate(const Articulation& a) const;
+  /// The vertices moved by an articulation; eyelidClosure in [0, 1] closes
+  /// both eyes (1: shut), which flattens the eye openings.
+  std::vector<Point> Articulate(const Articulation& a, double eyelidClosure = 0.0) const;
+
+  /**
+   * Albedo per vertex: skin, white make-up markers (`Data/face_markers.tsv`),
+   * white lipstick on the lip borders (the second corpus of the thesis), and
+   * the eyes - sclera, iris, pupil - where the lids leave them open.
+   */
+  std::vector<double> Albedo(double eyelidClosure = 0.0) const;
+
+  /// Markers: their names, whether on a rigid region, and the vertex at each one's centre.
+  int GetNumberOfMarkers() const { return static_cast<int>(this->MarkerCentres.size()); }
+  const std::string& GetMarkerName(int i) const { return this->MarkerNames[static_cast<std::size_t>(i)]; }
+  bool IsMarkerRigid(int i) const { return this->MarkerRigid[static_cast<std::size_t>(i)]; }
+  long long GetMarkerVertex(int i) const { return this->MarkerCentres[static_cast<std::size_t>(i)]; }
+  /// The marker a vertex is painted with, -1 for none.
+  int GetMarkerOf(long long vertex) const { return this->MarkerOf[static_cast<std::size_t>(vertex)]; }
 
   ///@{
   /// Landmarks: vertex ids.
@@ -87,6 +113,14 @@ private:
   std::vector<double> UpperLip, LowerLip, Jaw, TipWeight;
   // Lip edge vertices (the slit): +1 upper, -1 lower, 0 not on the edge.
   std::vector<int> LipEdge;
+  // Appearance: base albedo, markers, and for eye vertices their place in the
+  // eye opening (relative to its centre, in units of its half axes; 9 = none).
+  std::vector<double> BaseAlbedo;
+  std::vector<int> MarkerOf;
+  std::vector<long long> MarkerCentres;
+  std::vector<std::string> MarkerNames;
+  std::vector<bool> MarkerRigid;
+  std::vector<double> EyeX, EyeY;
 };
 } // namespace articulate
 

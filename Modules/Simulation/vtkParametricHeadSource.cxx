@@ -39,7 +39,12 @@ int vtkParametricHeadSource::RequestData(
   {
     a[p] = this->Articulation[p];
   }
-  const auto moved = head.Articulate(a);
+  const auto moved = head.Articulate(a, this->EyelidClosure);
+  const auto albedo = head.Albedo(this->EyelidClosure);
+  vtkNew<vtkFloatArray> albedoArray;
+  albedoArray->SetName("Albedo");
+  vtkNew<vtkIntArray> marker;
+  marker->SetName(articulate::names::Marker);
   vtkNew<vtkPoints> points;
   points->SetDataTypeToFloat();
   vtkNew<vtkFloatArray> rest;
@@ -52,6 +57,8 @@ int vtkParametricHeadSource::RequestData(
     points->InsertNextPoint(moved[i].data());
     rest->InsertNextTuple(head.GetRestPoints()[i].data());
     region->InsertNextValue(head.GetRegions()[i]);
+    albedoArray->InsertNextValue(static_cast<float>(albedo[i]));
+    marker->InsertNextValue(head.GetMarkerOf(static_cast<long long>(i)));
   }
   vtkNew<vtkCellArray> polys;
   for (const auto& cell : head.GetCells())
@@ -66,6 +73,8 @@ int vtkParametricHeadSource::RequestData(
   output->SetPolys(polys);
   output->GetPointData()->AddArray(rest);
   output->GetPointData()->AddArray(region);
+  output->GetPointData()->AddArray(albedoArray);
+  output->GetPointData()->AddArray(marker);
   return 1;
 }
 
@@ -77,6 +86,7 @@ void vtkParametricHeadSource::PrintSelf(ostream& os, vtkIndent indent)
   {
     os << " " << v;
   }
-  os << "\n" << indent << "PhiStep: " << this->PhiStep << "\n";
+  os << "\n" << indent << "EyelidClosure: " << this->EyelidClosure << "\n";
+  os << indent << "PhiStep: " << this->PhiStep << "\n";
   os << indent << "HeightStep: " << this->HeightStep << "\n";
 }

@@ -4,9 +4,11 @@
  *
  * Output: a vtkPolyData in mm (x to the actor's left, y up, z towards the
  * scanner) with point data `Region` (articulate::FaceRegion codes: skin,
- * upper lip, lower lip, rigid, eye, teeth, tongue) and `RestPosition` (the
- * point at rest, so that the true correspondence between any two frames is
- * the vertex id). The eight articulatory parameters (vtkCoarticulationModel.h)
+ * upper lip, lower lip, rigid, eye, teeth, tongue, mouth cavity),
+ * `RestPosition` (the point at rest, so that the true correspondence between
+ * any two frames is the vertex id), `Albedo` (skin, white markers, white
+ * lipstick, the eyes as the lids leave them) and `Marker` (the make-up marker
+ * a vertex is painted with, -1 for none). The eight articulatory parameters (vtkCoarticulationModel.h)
  * move jaw, lips and tongue; all 0 except a slight lip spread is rest (SIL).
  * See vtkParametricHead.h for the geometry.
  */
@@ -33,6 +35,12 @@ public:
   ///@}
 
   ///@{
+  /// Eyelid closure, 0 (open, default) to 1 (shut).
+  vtkSetClampMacro(EyelidClosure, double, 0.0, 1.0);
+  vtkGetMacro(EyelidClosure, double);
+  ///@}
+
+  ///@{
   /// Grid spacing around the head (degrees, default 2.5) and up it (mm, default 2.5).
   vtkSetClampMacro(PhiStep, double, 0.25, 20.0);
   vtkGetMacro(PhiStep, double);
@@ -47,6 +55,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double Articulation[8];
+  double EyelidClosure = 0.0;
   double PhiStep = 2.5;
   double HeightStep = 2.5;
 

@@ -131,11 +131,6 @@ bool vtkSessionSimulator::Write()
 
     const ParametricHead head;
     const auto triangles = Triangulate(head.GetCells());
-    std::vector<double> albedo;
-    for (int r : head.GetRegions())
-    {
-      albedo.push_back(DefaultAlbedo(r));
-    }
     std::mt19937 random(this->Seed);
     std::uniform_real_distribution<double> uniform(0.0, 1.0);
     std::normal_distribution<float> noise(0.0f, 0.001f); // room noise, -60 dBFS
@@ -184,6 +179,8 @@ bool vtkSessionSimulator::Write()
         phonemes.push_back({ phonemes.back().End, scanSeconds, SilenceName });
       }
       const CoarticulationModel model(phonemes, style);
+      // About 15 blinks a minute (the still second may hold one as well).
+      const auto blinks = DrawBlinks(scanSeconds, 15.0, static_cast<unsigned>(random()));
 
       const std::string folder = out + "/sequences/" + id;
       const std::string truthFolder = out + "/truth/" + id;
@@ -194,7 +191,9 @@ bool vtkSessionSimulator::Write()
       MakeDirectories(partial + "/scans");
       MakeDirectories(truthPartial);
 
-      std::ostringstream pvd, articulation, poses;
+      std::ostringstream pvd, articulation, poses, markers, lids;
+      markers << "frame\ttime\tmarker\tname\trigid\tx\ty\tz\n";
+      lids << "frame\ttime\teyelid_closure\n";
       pvd << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  <Collection>\n";
       articulation << "frame\ttime";
       for (int p = 0; p < NumberOfArticulatoryParameters; ++p)
@@ -220,7 +219,8 @@ bool vtkSessionSimulator::Write()
         const double roll = 0.8 * std::sin(2 * Pi * 0.17 * t + phase[2]);
         const Vector3 shift = { sit[0] + 2.0 * std::sin(2 * Pi * 0.19 * t + phase[3]), sit[1], sit[2] };
         const Pose pose = HeadToCamera(yaw, pitch, roll, shift);
-        const auto moved = head.Articulate(a);
+        const double closure = EyelidClosureAt(t, blinks);
+        const auto moved = head.Articulate(a, closure);
         std::vector<Vector3> camera(moved.size());
         for (std::size_t i = 0; i < moved.size(); ++i)
         {
@@ -231,7 +231,16 @@ bool vtkSessionSimulator::Write()
           }
         }
         options.Seed = style.Seed + static_cast<unsigned>(f);
-        ScanFrameToImage(SimulateScanFrame(camera, triangles, head.GetRegions(), albedo, geometry, options), image);
+        ScanFrameToImage(
+          SimulateScanFrame(camera, triangles, head.GetRegions(), head.Albedo(closure), geometry, options), image);
+        for (int m = 0; m < head.GetNumberOfMarkers(); ++m)
+        {
+          const auto& c = camera[static_cast<std::size_t>(head.GetMarkerVertex(m))];
+          markers << f << "\t" << Number(t) << "\t" << m << "\t" << head.GetMarkerName(m) << "\t"
+                  << head.IsMarkerRigid(m) << "\t" << Number(c[0]) << "\t" << Number(c[1]) << "\t" << Number(c[2])
+                  << "\n";
+        }
+        lids << f << "\t" << Number(t) << "\t" << Number(closure) << "\n";
         char name[64];
         std::snprintf(name, sizeof(name), "scans/frame_%05d.vti", f);
         writer->SetFileName((partial + "/" + name).c_str());
@@ -301,6 +310,8 @@ bool vtkSessionSimulator::Write()
       WriteSegments(truthPartial + "/words.tsv", words);
       WriteFileAtomically(truthPartial + "/articulation.tsv", articulation.str());
       WriteFileAtomically(truthPartial + "/pose.tsv", poses.str());
+      WriteFileAtomically(truthPartial + "/markers.tsv", markers.str());
+      WriteFileAtomically(truthPartial + "/eyelids.tsv", lids.str());
       std::ostringstream session;
       session << "{\n  \"audio_lead\": " << Number(lead) << ",\n  \"start_beep\": " << Number(lead)
               << ",\n  \"end_beep\": " << Number(lead + scanSeconds) << ",\n  \"frames\": " << frames

@@ -18,8 +18,10 @@
  * Texture, Valid, Coordinates, and the truth arrays TrueCoordinates,
  * TrueCorrespondence, TrueRegion, Shadow); and `truth/<id>/` with
  * `phonemes.tsv` (audio time), `words.tsv`, `articulation.tsv` (per frame),
- * `pose.tsv` (per frame: head to camera, 12 numbers) and `session.json` (audio
- * lead, beep times, style). A sequence is written to a temporary folder and
+ * `pose.tsv` (per frame: head to camera, 12 numbers), `markers.tsv` (per frame
+ * and marker: its centre in camera coordinates), `eyelids.tsv` (per frame: lid
+ * closure; blinks come about 15 times a minute) and `session.json` (audio lead,
+ * beep times, style). A sequence is written to a temporary folder and
  * renamed when complete.
  *
  * Level: only SCANS (decoded-equivalent scan frames) so far; camera images of

@@ -57,7 +57,7 @@ void WriteCalibration(const ScannerGeometry& g, vtkScannerCalibration* calibrati
 
 double DefaultAlbedo(int region)
 {
-  static const double byRegion[] = { 0.75, 0.6, 0.6, 0.75, 0.85, 0.9, 0.55, 0.15 };
+  static const double byRegion[] = { 0.6, 0.5, 0.5, 0.6, 0.6, 0.9, 0.45, 0.12 };
   return byRegion[std::min(7, std::max(0, region))];
 }
 

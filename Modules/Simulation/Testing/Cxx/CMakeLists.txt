@@ -1,5 +1,6 @@
 vtk_add_test_cxx(ArticulateSimulationCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
+  TestActorAppearance.cxx
   TestCoarticulation.cxx
   TestCorpusSentences.cxx
   TestVirtualActorMouth.cxx
