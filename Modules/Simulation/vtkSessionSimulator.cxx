@@ -12,12 +12,15 @@
 #include "vtkObjectFactory.h"
 #include "vtkParametricHead.h"
 #include "vtkPhonemeSegmentFormats.h"
+#include "vtkSMPTools.h"
 #include "vtkScannerCalibration.h"
 #include "vtkVirtualScanner.h"
 #include "vtkXMLImageDataWriter.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <mutex>
 #include <random>
 #include <sstream>
 
@@ -202,14 +205,14 @@ bool vtkSessionSimulator::Write()
       }
       articulation << "\n";
       poses << "frame\ttime\tr00\tr01\tr02\ttx\tr10\tr11\tr12\tty\tr20\tr21\tr22\ttz\n";
-      vtkNew<vtkImageData> image;
-      vtkNew<vtkXMLImageDataWriter> writer;
-      writer->SetInputData(image);
-      writer->SetCompressorTypeToZLib();
-      ScanOptions options;
-      options.DepthNoise = this->DepthNoise;
-      for (int f = 0; f < frames; ++f)
-      {
+      // Frames are independent (each has its own time and seed): threads
+      // make them in batches, and the main thread reports progress between.
+      std::vector<std::string> articulationRows(static_cast<std::size_t>(frames)),
+        poseRows(static_cast<std::size_t>(frames)), markerRows(static_cast<std::size_t>(frames)),
+        lidRows(static_cast<std::size_t>(frames));
+      std::string failure;
+      std::mutex failureMutex;
+      auto makeFrame = [&](int f) {
         // A frame stands for the middle of its five camera images.
         const double t = (f + 0.5) / rates::ScanFrameRate;
         const Articulation a = model.Evaluate(t);
@@ -230,40 +233,82 @@ bool vtkSessionSimulator::Write()
               pose[4 * r + 3];
           }
         }
+        ScanOptions options;
+        options.DepthNoise = this->DepthNoise;
         options.Seed = style.Seed + static_cast<unsigned>(f);
+        vtkNew<vtkImageData> image;
         ScanFrameToImage(
           SimulateScanFrame(camera, triangles, head.GetRegions(), head.Albedo(closure), geometry, options), image);
-        for (int m = 0; m < head.GetNumberOfMarkers(); ++m)
-        {
-          const auto& c = camera[static_cast<std::size_t>(head.GetMarkerVertex(m))];
-          markers << f << "\t" << Number(t) << "\t" << m << "\t" << head.GetMarkerName(m) << "\t"
-                  << head.IsMarkerRigid(m) << "\t" << Number(c[0]) << "\t" << Number(c[1]) << "\t" << Number(c[2])
-                  << "\n";
-        }
-        lids << f << "\t" << Number(t) << "\t" << Number(closure) << "\n";
         char name[64];
         std::snprintf(name, sizeof(name), "scans/frame_%05d.vti", f);
+        vtkNew<vtkXMLImageDataWriter> writer;
+        writer->SetInputData(image);
+        // LZ4: noisy floats hardly compress, and zlib would take 4x the time.
+        writer->SetCompressorTypeToLZ4();
         writer->SetFileName((partial + "/" + name).c_str());
         if (!writer->Write())
         {
-          throw std::runtime_error(partial + "/" + name + ": cannot write (disk full?)");
+          std::lock_guard<std::mutex> lock(failureMutex);
+          failure = partial + "/" + name + ": cannot write (disk full?)";
         }
-        pvd << "    <DataSet timestep=\"" << Number(f / rates::ScanFrameRate) << "\" part=\"0\" file=\"" << name
-            << "\"/>\n";
-        articulation << f << "\t" << Number(t);
+        std::ostringstream row, poseRow, markerRow;
+        row << f << "\t" << Number(t);
         for (double v : a)
         {
-          articulation << "\t" << Number(v);
+          row << "\t" << Number(v);
         }
-        articulation << "\n";
-        poses << f << "\t" << Number(t);
+        articulationRows[static_cast<std::size_t>(f)] = row.str() + "\n";
+        poseRow << f << "\t" << Number(t);
         for (double v : pose)
         {
-          poses << "\t" << Number(v);
+          poseRow << "\t" << Number(v);
         }
-        poses << "\n";
-        double progress = (s + (f + 1.0) / frames) / n;
+        poseRows[static_cast<std::size_t>(f)] = poseRow.str() + "\n";
+        for (int m = 0; m < head.GetNumberOfMarkers(); ++m)
+        {
+          const auto& c = camera[static_cast<std::size_t>(head.GetMarkerVertex(m))];
+          markerRow << f << "\t" << Number(t) << "\t" << m << "\t" << head.GetMarkerName(m) << "\t"
+                    << head.IsMarkerRigid(m) << "\t" << Number(c[0]) << "\t" << Number(c[1]) << "\t"
+                    << Number(c[2]) << "\n";
+        }
+        markerRows[static_cast<std::size_t>(f)] = markerRow.str();
+        lidRows[static_cast<std::size_t>(f)] = std::to_string(f) + "\t" + Number(t) + "\t" + Number(closure) + "\n";
+      };
+      const int batch = 16;
+      for (int first = 0; first < frames; first += batch)
+      {
+        const int last = std::min(frames, first + batch);
+        vtkSMPTools::For(first, last, [&](int begin, int end) {
+          for (int f = begin; f < end; ++f)
+          {
+            try
+            {
+              makeFrame(f);
+            }
+            catch (const std::exception& e)
+            {
+              std::lock_guard<std::mutex> lock(failureMutex);
+              failure = e.what();
+            }
+          }
+        });
+        if (!failure.empty())
+        {
+          throw std::runtime_error(failure);
+        }
+        double progress = (s + static_cast<double>(last) / frames) / n;
         this->InvokeEvent(vtkCommand::ProgressEvent, &progress);
+      }
+      for (int f = 0; f < frames; ++f)
+      {
+        char name[64];
+        std::snprintf(name, sizeof(name), "scans/frame_%05d.vti", f);
+        pvd << "    <DataSet timestep=\"" << Number(f / rates::ScanFrameRate) << "\" part=\"0\" file=\"" << name
+            << "\"/>\n";
+        articulation << articulationRows[static_cast<std::size_t>(f)];
+        poses << poseRows[static_cast<std::size_t>(f)];
+        markers << markerRows[static_cast<std::size_t>(f)];
+        lids << lidRows[static_cast<std::size_t>(f)];
       }
       pvd << "  </Collection>\n</VTKFile>\n";
       WriteFileAtomically(partial + "/scans.pvd", pvd.str());

@@ -12,3 +12,6 @@ add_test(NAME ArticulateBenchmarks-smoke
 # Speech: a plain harness (accuracy and speed in one table), not Google Benchmark.
 add_executable(ArticulateSpeechBenchmark BenchmarkSpeech.cxx)
 target_link_libraries(ArticulateSpeechBenchmark PRIVATE Articulate::Speech Articulate::Core)
+
+add_executable(ArticulateSimulationBenchmark BenchmarkSimulation.cxx)
+target_link_libraries(ArticulateSimulationBenchmark PRIVATE Articulate::Simulation Articulate::Core VTK::IOXML)

@@ -42,3 +42,7 @@ PY
 echo
 echo "Speech: forced alignment (ours vs. pocketsphinx at its own 100 frames/s) and beeps, one core"
 taskset -c 0 "$build/bin/ArticulateSpeechBenchmark" "$root/../shared/data"
+
+echo
+echo "Simulation: scan frames of the virtual scanner at 640x480 (goal: 40 frames/s at --level scans on 2 cores)"
+"$build/bin/ArticulateSimulationBenchmark" 40
