@@ -33,10 +33,6 @@ void RunSimulate(const SimulateOptions& o)
   {
     throw CommandError("--level '" + o.Level + "' is not 'scans' or 'patterns'");
   }
-  if (o.Expressions)
-  {
-    throw CommandError("--expressions is not built yet");
-  }
   if (!o.Face.empty() || !o.Landmarks.empty())
   {
     throw CommandError("--face/--landmarks (a user mesh) is not built yet: the built-in head is used without them");
@@ -83,6 +79,13 @@ void RunSimulate(const SimulateOptions& o)
   {
     throw CommandError("--sentences '" + o.Sentences + "' is not short, long-a, long-b, all or a file");
   }
+  if (o.Expressions)
+  {
+    for (const char* expression : { "happiness", "sadness", "fear", "disgust" })
+    {
+      simulator->AddExpression(std::string("expression-") + expression, expression);
+    }
+  }
   ProgressReporter progress("simulating " + std::to_string(simulator->GetNumberOfSentences()) + " sequences");
   progress.Observe(simulator);
   if (!simulator->Write())
@@ -108,7 +111,8 @@ void AddSimulationCommands(CLI::App& app, std::vector<Command>& commands)
   s->add_option("--level", o->Level, "scans (decoded-equivalent scan frames) or patterns (camera images)")
     ->capture_default_str();
   s->add_option("--seed", o->Seed, "Seed of everything random")->capture_default_str();
-  s->add_flag("--expressions", o->Expressions, "Also record neutral-to-expression sequences");
+  s->add_flag("--expressions", o->Expressions,
+    "Also record neutral-to-expression sequences: happiness, sadness, fear, disgust (thesis 8.5)");
   s->add_option("--face", o->Face, "A user face mesh (OBJ/PLY) instead of the built-in head");
   s->add_option("--landmarks", o->Landmarks, "The landmark map of --face");
   commands.push_back({ s, [o] { RunSimulate(*o); } });

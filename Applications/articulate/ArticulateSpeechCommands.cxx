@@ -247,6 +247,7 @@ void RunLabel(const LabelOptions& o)
   std::unique_ptr<PhoneAligner> aligner;
   ProgressReporter progress("labelling " + o.Corpus);
   const int n = manifest->GetNumberOfSequences();
+  int labelled = 0;
   for (int i = 0; i < n; ++i)
   {
     progress.Report(static_cast<double>(i) / n);
@@ -255,6 +256,11 @@ void RunLabel(const LabelOptions& o)
     const int frames = manifest->GetSequenceNumberOfFrames(i);
     const double rate = manifest->GetSequenceFrameRate(i);
     const std::string where = "sequence " + id + ": ";
+    if (manifest->GetSequenceKind(i) == "expression")
+    {
+      Verbose(where + "an expression sequence, nothing said: not labelled");
+      continue;
+    }
     try
     {
       const AudioSignal audio = ReadAudio(folder + "/audio.wav");
@@ -379,6 +385,7 @@ void RunLabel(const LabelOptions& o)
       {
         std::fprintf(stderr, "articulate: warning: %s%s\n", where.c_str(), w.c_str());
       }
+      ++labelled;
       Verbose(where + "beeps at " + Fixed(sync.StartBeep.Onset) + " and " + Fixed(sync.EndBeep.Onset) +
         " s, frames " + std::to_string(first) + "-" + std::to_string(last) + " kept");
     }
@@ -389,8 +396,9 @@ void RunLabel(const LabelOptions& o)
   }
   progress.Report(1.0);
   progress.Finish();
-  Say("labelled " + std::to_string(n) + " sequences of " + o.Corpus +
-    " (phonemes.tsv, labels.tsv, triphones.tsv, sync.json in each)");
+  Say("labelled " + std::to_string(labelled) + " sequences of " + o.Corpus +
+    " (phonemes.tsv, labels.tsv, triphones.tsv, sync.json in each)" +
+    (labelled < n ? "; " + std::to_string(n - labelled) + " expression sequences have nothing to label" : ""));
 }
 } // namespace
 

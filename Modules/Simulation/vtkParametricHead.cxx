@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <stdexcept>
 
 namespace articulate
 {
@@ -80,6 +81,32 @@ ParametricHead::Point RotateJaw(const ParametricHead::Point& p, double angle)
   return { p[0], JawPivot[1] + y * c - z * s, JawPivot[2] + y * s + z * c };
 }
 } // namespace
+
+Expression MakeExpression(const std::string& name, double weight)
+{
+  Expression e;
+  if (name == "happiness")
+  {
+    e.Happiness = weight;
+  }
+  else if (name == "sadness")
+  {
+    e.Sadness = weight;
+  }
+  else if (name == "fear")
+  {
+    e.Fear = weight;
+  }
+  else if (name == "disgust")
+  {
+    e.Disgust = weight;
+  }
+  else
+  {
+    throw std::runtime_error("unknown expression '" + name + "' (happiness, sadness, fear, disgust)");
+  }
+  return e;
+}
 
 std::vector<double> DrawBlinks(double duration, double perMinute, unsigned seed)
 {
@@ -407,7 +434,8 @@ std::vector<double> ParametricHead::Albedo(double closure) const
   return albedo;
 }
 
-std::vector<ParametricHead::Point> ParametricHead::Articulate(const Articulation& a, double closure) const
+std::vector<ParametricHead::Point> ParametricHead::Articulate(
+  const Articulation& a, double closure, const Expression& e) const
 {
   const double hw = MouthHalfWidth;
   const double angle = a[JawOpen] * 20.0 * Degree;
@@ -444,6 +472,24 @@ std::vector<ParametricHead::Point> ParametricHead::Articulate(const Articulation
       // Pressed lips thin away from their edge (never across it).
       const double fromEdge = std::min(1.0, std::abs(rest[1] - MouthLine) / 3.0);
       p[1] += (wu > 0 ? -1.0 : 1.0) * 1.5 * a[LipPress] * lips * fromEdge;
+    }
+    // Expressions (thesis 8.5): smooth displacements of the face's features.
+    if ((e.Happiness > 0 || e.Sadness > 0 || e.Fear > 0 || e.Disgust > 0) && rest[2] > 0 &&
+      this->Regions[i] <= RegionEye)
+    {
+      const double x = rest[0], y = rest[1], ax = std::abs(x), side = x < 0 ? -1.0 : 1.0;
+      const double corner = Bump(ax, y, hw, MouthLine, 10, 9);
+      const double cheek = Bump(ax, y, 42, -10, 16, 14);
+      const double innerBrow = Bump(ax, y, 14, 50, 9, 7);
+      const double brow = Bump(ax, y, 28, 48, 20, 8);
+      const double upperLip = Bump(x, y, 0, MouthLine + 6, 16, 6);
+      const double noseSide = Bump(ax, y, 11, 8, 6, 8);
+      const double lowerLip = Bump(x, y, 0, MouthLine - 7, 16, 6);
+      p[0] += side * (4.0 * e.Happiness * corner + 6.0 * e.Fear * corner) - side * 2.0 * e.Fear * innerBrow;
+      p[1] += (6.0 * e.Happiness - 5.0 * e.Sadness) * corner + 4.0 * e.Happiness * cheek +
+        5.0 * e.Sadness * innerBrow + 6.0 * e.Fear * brow + 4.0 * e.Disgust * upperLip +
+        2.0 * e.Disgust * noseSide - 3.0 * e.Disgust * innerBrow + 2.0 * e.Sadness * lowerLip;
+      p[2] += 3.0 * e.Happiness * cheek - 2.0 * (e.Happiness + e.Fear) * corner + 2.0 * e.Sadness * lowerLip;
     }
     // An open eye sits 1.5 mm under the lids; a closed lid covers it.
     if (this->EyeX[i] < 8.0 && this->EyeY[i] <= 1.0 - 2.0 * closure)

@@ -44,6 +44,18 @@ enum FaceRegion
   RegionMouthCavity = 7 ///< the inside of the mouth behind teeth and tongue
 };
 
+/// Emotional expressions of thesis section 8.5, each weighted 0 (neutral) to 1.
+struct ARTICULATESIMULATION_EXPORT Expression
+{
+  double Happiness = 0.0; ///< mouth corners up and out, cheeks raised
+  double Sadness = 0.0;   ///< mouth corners down, inner brows raised, lower lip pushed up
+  double Fear = 0.0;      ///< brows raised and drawn together, mouth stretched sideways
+  double Disgust = 0.0;   ///< upper lip raised, nose wrinkled, brows lowered
+};
+
+/// "happiness", "sadness", "fear", "disgust" to a full expression; std::runtime_error otherwise.
+ARTICULATESIMULATION_EXPORT Expression MakeExpression(const std::string& name, double weight = 1.0);
+
 struct ARTICULATESIMULATION_EXPORT HeadOptions
 {
   /// Grid spacing: degrees around the head and mm up it.
@@ -73,7 +85,8 @@ public:
 
   /// The vertices moved by an articulation; eyelidClosure in [0, 1] closes
   /// both eyes (1: shut), which flattens the eye openings.
-  std::vector<Point> Articulate(const Articulation& a, double eyelidClosure = 0.0) const;
+  std::vector<Point> Articulate(
+    const Articulation& a, double eyelidClosure = 0.0, const Expression& expression = {}) const;
 
   /**
    * Albedo per vertex: skin, white make-up markers (`Data/face_markers.tsv`),

@@ -87,6 +87,15 @@ void vtkSessionSimulator::AddSentence(const std::string& id, const std::string& 
 {
   this->Ids.push_back(id);
   this->Texts.push_back(text);
+  this->Expressions.emplace_back();
+  this->Modified();
+}
+
+void vtkSessionSimulator::AddExpression(const std::string& id, const std::string& expression)
+{
+  this->Ids.push_back(id);
+  this->Texts.emplace_back();
+  this->Expressions.push_back(expression);
   this->Modified();
 }
 
@@ -94,6 +103,7 @@ void vtkSessionSimulator::RemoveAllSentences()
 {
   this->Ids.clear();
   this->Texts.clear();
+  this->Expressions.clear();
   this->Modified();
 }
 
@@ -142,6 +152,12 @@ bool vtkSessionSimulator::Write()
     {
       const std::string& id = this->Ids[static_cast<std::size_t>(s)];
       const std::string& text = this->Texts[static_cast<std::size_t>(s)];
+      const std::string& expressionName = this->Expressions[static_cast<std::size_t>(s)];
+      const bool isExpression = !expressionName.empty();
+      if (isExpression)
+      {
+        MakeExpression(expressionName); // refuses unknown names before any work
+      }
       // Per utterance: speaking rate, articulation strength, jitter; the
       // audio lead; where the actor sits.
       SpeechVoice voice;
@@ -156,7 +172,18 @@ bool vtkSessionSimulator::Write()
       const double phase[4] = { 2 * Pi * uniform(random), 2 * Pi * uniform(random), 2 * Pi * uniform(random),
         2 * Pi * uniform(random) };
 
-      SpokenText spoken = SpeakText(text, voice);
+      // An expression sequence is three silent seconds: neutral, onset, held.
+      SpokenText spoken;
+      if (isExpression)
+      {
+        spoken.Audio.SampleRate = AudioRate;
+        spoken.Audio.Samples.assign(static_cast<std::size_t>((3.0 - StillSeconds - TailSeconds) * AudioRate), 0.0f);
+        spoken.Phonemes = { { 0.0, spoken.Audio.GetDuration(), SilenceName } };
+      }
+      else
+      {
+        spoken = SpeakText(text, voice);
+      }
       const int frames = static_cast<int>(std::ceil((StillSeconds + spoken.Audio.GetDuration() + TailSeconds) *
         rates::ScanFrameRate));
       const double scanSeconds = frames / rates::ScanFrameRate;
@@ -209,7 +236,7 @@ bool vtkSessionSimulator::Write()
       // make them in batches, and the main thread reports progress between.
       std::vector<std::string> articulationRows(static_cast<std::size_t>(frames)),
         poseRows(static_cast<std::size_t>(frames)), markerRows(static_cast<std::size_t>(frames)),
-        lidRows(static_cast<std::size_t>(frames));
+        lidRows(static_cast<std::size_t>(frames)), expressionRows(static_cast<std::size_t>(frames));
       std::string failure;
       std::mutex failureMutex;
       auto makeFrame = [&](int f) {
@@ -223,7 +250,11 @@ bool vtkSessionSimulator::Write()
         const Vector3 shift = { sit[0] + 2.0 * std::sin(2 * Pi * 0.19 * t + phase[3]), sit[1], sit[2] };
         const Pose pose = HeadToCamera(yaw, pitch, roll, shift);
         const double closure = EyelidClosureAt(t, blinks);
-        const auto moved = head.Articulate(a, closure);
+        // The expression's onset over the second after the neutral one.
+        const double onset = std::min(1.0, std::max(0.0, t - StillSeconds));
+        const double weight = isExpression ? onset * onset * (3 - 2 * onset) : 0.0;
+        const Expression expression = isExpression ? MakeExpression(expressionName, weight) : Expression{};
+        const auto moved = head.Articulate(a, closure, expression);
         std::vector<Vector3> camera(moved.size());
         for (std::size_t i = 0; i < moved.size(); ++i)
         {
@@ -273,6 +304,7 @@ bool vtkSessionSimulator::Write()
         }
         markerRows[static_cast<std::size_t>(f)] = markerRow.str();
         lidRows[static_cast<std::size_t>(f)] = std::to_string(f) + "\t" + Number(t) + "\t" + Number(closure) + "\n";
+        expressionRows[static_cast<std::size_t>(f)] = std::to_string(f) + "\t" + Number(t) + "\t" + Number(weight) + "\n";
       };
       const int batch = 16;
       for (int first = 0; first < frames; first += batch)
@@ -327,10 +359,16 @@ bool vtkSessionSimulator::Write()
       beep.Duration = rates::BeepDuration;
       beep.Ramp = rates::BeepRamp;
       MixInto(audio, MakeBeep(AudioRate, beep, 0.4), lead);
-      MixInto(audio, Resample(spoken.Audio, AudioRate), lead + StillSeconds);
+      if (!isExpression)
+      {
+        MixInto(audio, Resample(spoken.Audio, AudioRate), lead + StillSeconds);
+      }
       MixInto(audio, MakeBeep(AudioRate, beep, 0.4), lead + scanSeconds);
       WriteAudio(partial + "/audio.wav", audio);
-      WriteFileAtomically(partial + "/transcript.txt", text + "\n");
+      if (!isExpression)
+      {
+        WriteFileAtomically(partial + "/transcript.txt", text + "\n");
+      }
 
       // Truth, in audio time where it is about the audio.
       std::vector<PhonemeSegment> audioPhonemes = { { 0.0, lead, SilenceName } };
@@ -357,10 +395,20 @@ bool vtkSessionSimulator::Write()
       WriteFileAtomically(truthPartial + "/pose.tsv", poses.str());
       WriteFileAtomically(truthPartial + "/markers.tsv", markers.str());
       WriteFileAtomically(truthPartial + "/eyelids.tsv", lids.str());
+      if (isExpression)
+      {
+        std::string table = "frame\ttime\t" + expressionName + "\n";
+        for (const auto& row : expressionRows)
+        {
+          table += row;
+        }
+        WriteFileAtomically(truthPartial + "/expression.tsv", table);
+      }
       std::ostringstream session;
       session << "{\n  \"audio_lead\": " << Number(lead) << ",\n  \"start_beep\": " << Number(lead)
               << ",\n  \"end_beep\": " << Number(lead + scanSeconds) << ",\n  \"frames\": " << frames
-              << ",\n  \"still_seconds\": " << Number(StillSeconds) << ",\n  \"words_per_minute\": "
+              << ",\n  \"still_seconds\": " << Number(StillSeconds) << ",\n  \"expression\": \""
+              << expressionName << "\",\n  \"words_per_minute\": "
               << voice.WordsPerMinute << ",\n  \"strength\": " << Number(style.Strength)
               << ",\n  \"jitter\": " << Number(style.Jitter) << ",\n  \"sitting\": {\"yaw\": " << Number(sitYaw)
               << ", \"pitch\": " << Number(sitPitch) << ", \"shift\": [" << Number(sit[0]) << ", "
@@ -380,6 +428,10 @@ bool vtkSessionSimulator::Write()
         throw std::runtime_error("sequence id '" + id + "' is used twice or not a plain name");
       }
       manifest->SetSequenceText(index, text);
+      if (isExpression)
+      {
+        manifest->SetSequenceKind(index, "expression");
+      }
     }
     manifest->SetReferenceSequence(this->Ids.front().c_str());
     manifest->SetReferenceFrame(0);

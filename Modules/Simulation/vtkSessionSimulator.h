@@ -51,6 +51,13 @@ public:
 
   /// The sentences to record; each becomes a sequence.
   void AddSentence(const std::string& id, const std::string& text);
+  /**
+   * An expression sequence (thesis 8.5): a neutral second, a second to reach
+   * the expression ("happiness", "sadness", "fear", "disgust"), a second held;
+   * silent but for the beeps; kind "expression" in corpus.json, its weight per
+   * frame in truth/<id>/expression.tsv.
+   */
+  void AddExpression(const std::string& id, const std::string& expression);
   void RemoveAllSentences();
   int GetNumberOfSentences() const { return static_cast<int>(this->Ids.size()); }
 
@@ -82,7 +89,7 @@ protected:
   ~vtkSessionSimulator() override = default;
 
   std::string OutputDirectory;
-  std::vector<std::string> Ids, Texts;
+  std::vector<std::string> Ids, Texts, Expressions;
   int ImageSize[2] = { 640, 480 };
   unsigned int Seed = 1;
   double DepthNoise = 0.1;

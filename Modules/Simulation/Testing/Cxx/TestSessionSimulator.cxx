@@ -38,6 +38,7 @@ bool Simulate(const std::string& out, unsigned seed, std::string* error = nullpt
   s->SetSeed(seed);
   s->AddSentence("bilabial", "Bobby bought a map.");
   s->AddSentence("round", "We knew you would.");
+  s->AddExpression("happy", "happiness");
   const bool ok = s->Write();
   if (error)
   {
@@ -59,9 +60,26 @@ int TestSessionSimulator(int, char*[])
 
   vtkNew<vtkCorpusManifest> manifest;
   ARTICULATE_CHECK(failures, manifest->Read(a + "/corpus.json"), manifest->GetErrorMessage());
-  ARTICULATE_CHECK(failures, manifest->GetNumberOfSequences() == 2 && manifest->GetSimulated() &&
+  ARTICULATE_CHECK(failures, manifest->GetNumberOfSequences() == 3 && manifest->GetSequenceKind(2) == "expression" &&
+      manifest->GetSequenceNumberOfFrames(2) == 120 && manifest->GetSequenceText(2).empty(), "expression sequence");
+  {
+    // Neutral for a second, then the expression's weight rises to 1 and holds.
+    std::istringstream rows(Bytes(a + "/truth/happy/expression.tsv"));
+    std::string header, line;
+    std::getline(rows, header);
+    std::vector<double> weight;
+    while (std::getline(rows, line))
+    {
+      weight.push_back(std::stod(line.substr(line.rfind('\t') + 1)));
+    }
+    ARTICULATE_CHECK(failures, header == "frame\ttime\thappiness" && weight.size() == 120 && weight[39] == 0.0 &&
+        weight[60] > 0.3 && weight[60] < 0.7 && weight[85] == 1.0 && weight[119] == 1.0, "expression weights");
+    ARTICULATE_CHECK(failures, !articulate_test::FileExists(a + "/sequences/happy/transcript.txt") &&
+        articulate_test::FileExists(a + "/sequences/happy/audio.wav"), "expression: no transcript, beeps only");
+  }
+  ARTICULATE_CHECK(failures, manifest->GetNumberOfSequences() == 3 && manifest->GetSimulated() &&
       manifest->GetImageSize()[0] == 64 && std::string(manifest->GetReferenceSequence()) == "bilabial", "manifest");
-  for (int i = 0; i < manifest->GetNumberOfSequences(); ++i)
+  for (int i = 0; i < 2; ++i)
   {
     const std::string id = manifest->GetSequenceId(i);
     const std::string seq = a + "/sequences/" + id, truth = a + "/truth/" + id;

@@ -119,6 +119,53 @@ int TestVirtualActorMouth(int, char*[])
   ARTICULATE_CHECK(failures, kKey.Width - kCoo.Width > 5.0 && kCoo.Protrusion - kKey.Protrusion > 2.0,
     "K: width " << kCoo.Width << " before UW, " << kKey.Width << " before IY");
 
+  // Expressions (thesis 8.5), measured on the mesh against neutral.
+  {
+    const Articulation neutral = GetArticulationTarget("SIL").Target;
+    const auto base = head.Articulate(neutral);
+    auto cornerY = [&](const std::vector<ParametricHead::Point>& p) {
+      return 0.5 * (p[head.MouthCornerLeft][1] + p[head.MouthCornerRight][1]);
+    };
+    auto highest = [&](const std::vector<ParametricHead::Point>& p, double x0, double y0) {
+      // The rest vertex nearest (x0, y0) on the front of the face, followed.
+      std::size_t best = 0;
+      double d = 1e30;
+      for (std::size_t i = 0; i < head.GetRestPoints().size(); ++i)
+      {
+        const auto& r = head.GetRestPoints()[i];
+        const double e = (r[0] - x0) * (r[0] - x0) + (r[1] - y0) * (r[1] - y0);
+        if (r[2] > 0 && head.GetRegions()[i] <= RegionEye && e < d)
+        {
+          d = e;
+          best = i;
+        }
+      }
+      return p[best][1];
+    };
+    const auto happy = head.Articulate(neutral, 0.0, MakeExpression("happiness"));
+    const auto sad = head.Articulate(neutral, 0.0, MakeExpression("sadness"));
+    const auto fear = head.Articulate(neutral, 0.0, MakeExpression("fear"));
+    const auto disgust = head.Articulate(neutral, 0.0, MakeExpression("disgust"));
+    ARTICULATE_CHECK(failures, cornerY(happy) - cornerY(base) > 4.0, "happiness: corners up " << cornerY(happy) - cornerY(base));
+    ARTICULATE_CHECK(failures, cornerY(base) - cornerY(sad) > 3.0, "sadness: corners down " << cornerY(base) - cornerY(sad));
+    ARTICULATE_CHECK(failures, highest(fear, 28, 48) - highest(base, 28, 48) > 4.0, "fear: brows up");
+    ARTICULATE_CHECK(failures, highest(sad, 14, 50) - highest(base, 14, 50) > 3.0, "sadness: inner brows up");
+    ARTICULATE_CHECK(failures, highest(disgust, 0, ParametricHead::MouthLine + 6) - highest(base, 0, ParametricHead::MouthLine + 6) > 2.5,
+      "disgust: upper lip up");
+    ARTICULATE_CHECK(failures,
+      happy[head.MouthCornerLeft][0] - happy[head.MouthCornerRight][0] > rest.Width + 4.0, "happiness: wider mouth");
+    bool refused = false;
+    try
+    {
+      MakeExpression("boredom");
+    }
+    catch (const std::exception&)
+    {
+      refused = true;
+    }
+    ARTICULATE_CHECK(failures, refused, "unknown expression accepted");
+  }
+
   // The teeth stay behind the lips, the topology is fixed, the mesh is sound.
   vtkNew<vtkParametricHeadSource> source;
   source->Update();
