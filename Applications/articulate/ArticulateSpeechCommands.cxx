@@ -305,23 +305,7 @@ void RunLabel(const LabelOptions& o)
         const auto alignment = aligner->Align(speech, Transcribe(text, dictionary));
         match = alignment.MatchFactor;
         warnings.insert(warnings.end(), alignment.Warnings.begin(), alignment.Warnings.end());
-        PhonemeSegment lead{ 0.0, offset, SilenceName };
-        segments.push_back(lead);
-        for (auto s : alignment.Phones)
-        {
-          s.Start += offset;
-          s.End += offset;
-          if (s.Label == SilenceName && segments.back().Label == SilenceName)
-          {
-            segments.back().End = s.End;
-            continue;
-          }
-          segments.push_back(s);
-        }
-        if (segments.back().End < audio.GetDuration())
-        {
-          segments.push_back({ segments.back().End, audio.GetDuration(), SilenceName });
-        }
+        segments = PlaceSegments(alignment.Phones, offset, audio.GetDuration());
         WriteSegments(segments, folder + "/phonemes.tsv", "phones");
       }
 

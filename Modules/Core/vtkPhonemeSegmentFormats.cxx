@@ -1074,6 +1074,39 @@ std::string FormatSegments(
   }
 }
 
+std::vector<PhonemeSegment> PlaceSegments(
+  const std::vector<PhonemeSegment>& segments, double offset, double total)
+{
+  std::vector<PhonemeSegment> placed;
+  auto append = [&placed](double start, double end, const std::string& label, double confidence) {
+    if (end <= start)
+    {
+      return;
+    }
+    if (!placed.empty() && label == SilenceName && placed.back().Label == SilenceName)
+    {
+      placed.back().End = end;
+      return;
+    }
+    PhonemeSegment s;
+    s.Start = start;
+    s.End = end;
+    s.Label = label;
+    s.Confidence = confidence;
+    placed.push_back(s);
+  };
+  double cursor = 0.0;
+  for (const auto& s : segments)
+  {
+    const double start = std::max(cursor, s.Start + offset), end = std::min(total, s.End + offset);
+    append(cursor, start, SilenceName, -1.0);
+    append(start, end, s.Label, s.Confidence);
+    cursor = std::max(cursor, end);
+  }
+  append(cursor, total, SilenceName, -1.0);
+  return placed;
+}
+
 std::string FormatDouble(double value)
 {
   char buffer[64];

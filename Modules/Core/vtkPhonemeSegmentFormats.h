@@ -148,6 +148,15 @@ ARTICULATECORE_EXPORT void NormalizePhonemeLabels(
 ARTICULATECORE_EXPORT std::string FormatSegments(const std::vector<PhonemeSegment>& segments,
   SegmentFormat format, const SegmentWriteOptions& options = {});
 
+/**
+ * Segments moved by `offset` seconds and set in [0, total]: SIL fills the
+ * time before, after and between them, and neighbouring SILs become one. For
+ * segments of a part of a recording (speech between the beeps, a sentence
+ * after the still second) placed in the whole.
+ */
+ARTICULATECORE_EXPORT std::vector<PhonemeSegment> PlaceSegments(
+  const std::vector<PhonemeSegment>& segments, double offset, double total);
+
 /// Shortest text that reads back as the same double.
 ARTICULATECORE_EXPORT std::string FormatDouble(double value);
 } // namespace articulate

@@ -188,26 +188,7 @@ bool vtkSessionSimulator::Write()
         rates::ScanFrameRate));
       const double scanSeconds = frames / rates::ScanFrameRate;
       // Phonemes in scanner time: silence for the still second and the tail.
-      std::vector<PhonemeSegment> phonemes = { { 0.0, StillSeconds, SilenceName } };
-      for (auto p : spoken.Phonemes)
-      {
-        p.Start += StillSeconds;
-        p.End += StillSeconds;
-        if (p.Label == SilenceName && phonemes.back().Label == SilenceName)
-        {
-          phonemes.back().End = p.End;
-          continue;
-        }
-        phonemes.push_back(p);
-      }
-      if (phonemes.back().Label == SilenceName)
-      {
-        phonemes.back().End = scanSeconds;
-      }
-      else
-      {
-        phonemes.push_back({ phonemes.back().End, scanSeconds, SilenceName });
-      }
+      const auto phonemes = PlaceSegments(spoken.Phonemes, StillSeconds, scanSeconds);
       const CoarticulationModel model(phonemes, style);
       // About 15 blinks a minute (the still second may hold one as well).
       const auto blinks = DrawBlinks(scanSeconds, 15.0, static_cast<unsigned>(random()));
@@ -371,18 +352,7 @@ bool vtkSessionSimulator::Write()
       }
 
       // Truth, in audio time where it is about the audio.
-      std::vector<PhonemeSegment> audioPhonemes = { { 0.0, lead, SilenceName } };
-      for (auto p : phonemes)
-      {
-        p.Start += lead;
-        p.End += lead;
-        if (p.Label == SilenceName && audioPhonemes.back().Label == SilenceName)
-        {
-          audioPhonemes.back().End = p.End;
-          continue;
-        }
-        audioPhonemes.push_back(p);
-      }
+      const auto audioPhonemes = PlaceSegments(phonemes, lead, audio.GetDuration());
       std::vector<PhonemeSegment> words = spoken.Words;
       for (auto& w : words)
       {

@@ -163,6 +163,16 @@ int TestPhonemeSegmentFormats(int, char*[])
     ARTICULATE_CHECK(failures, tsv.size() == 2 && tsv[1].Start == 0.8, tsv.size());
   }
 
+  // A part placed in the whole: SIL before, between and after, SILs merged.
+  {
+    const std::vector<PhonemeSegment> part = { { 0.0, 0.1, "M" }, { 0.1, 0.2, "SIL" }, { 0.25, 0.3, "AA" } };
+    const auto placed = articulate::PlaceSegments(part, 1.0, 2.0);
+    ARTICULATE_CHECK(failures, placed.size() == 5 && placed[0].Label == "SIL" && placed[0].End == 1.0 &&
+        placed[1].Label == "M" && placed[2].Label == "SIL" && std::abs(placed[2].End - 1.25) < 1e-12 &&
+        placed[3].Label == "AA" && placed[4].Label == "SIL" && placed[4].End == 2.0,
+      placed.size() << " placed segments");
+  }
+
   // pocketsphinx `-time yes` output as it prints it: ends are the start of the
   // last 10 ms frame, alternate pronunciations carry "(2)".
   {

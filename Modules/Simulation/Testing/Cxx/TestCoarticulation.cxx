@@ -2,6 +2,7 @@
 // lips and W UW round them in any context; the same phoneme in two contexts
 // takes measurably different shapes (coarticulation); strength and seeded
 // jitter vary an utterance reproducibly.
+#include "ArticulateSimulationTestUtterance.h"
 #include "ArticulateTestCheck.h"
 #include "vtkCoarticulationFilter.h"
 #include "vtkCoarticulationModel.h"
@@ -17,21 +18,7 @@ namespace
 {
 using articulate::PhonemeSegment;
 
-// Phones with durations typical of read speech: vowels 90 ms, consonants 60 ms.
-std::vector<PhonemeSegment> Utterance(const std::string& phones)
-{
-  std::vector<PhonemeSegment> segments;
-  std::istringstream in("SIL " + phones + " SIL");
-  std::string p;
-  double t = 0.0;
-  while (in >> p)
-  {
-    const double d = p == "SIL" ? 0.2 : vtkPhonemeInventory::IsVowel(p) ? 0.09 : 0.06;
-    segments.push_back({ t, t + d, p });
-    t += d;
-  }
-  return segments;
-}
+using articulate_test::Utterance;
 
 double Middle(const std::vector<PhonemeSegment>& s, std::size_t i)
 {

@@ -3,6 +3,7 @@
 // lower lip, TH shows the tongue tip; the same K takes different lip shapes
 // before UW and before IY; the teeth stay behind the lips; the topology never
 // changes (a vertex id is the true correspondence between frames).
+#include "ArticulateSimulationTestUtterance.h"
 #include "ArticulateTestCheck.h"
 #include "vtkCoarticulationModel.h"
 #include "vtkNew.h"
@@ -17,20 +18,7 @@ namespace
 {
 using namespace articulate;
 
-std::vector<PhonemeSegment> Utterance(const std::string& phones)
-{
-  std::vector<PhonemeSegment> segments;
-  std::istringstream in("SIL " + phones + " SIL");
-  std::string p;
-  double t = 0.0;
-  while (in >> p)
-  {
-    const double d = p == "SIL" ? 0.2 : vtkPhonemeInventory::IsVowel(p) ? 0.09 : 0.06;
-    segments.push_back({ t, t + d, p });
-    t += d;
-  }
-  return segments;
-}
+using articulate_test::Utterance;
 
 struct Mouth
 {
