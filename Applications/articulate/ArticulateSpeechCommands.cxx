@@ -15,7 +15,13 @@
 #include "vtkPhonemeSegmentWriter.h"
 #include "vtkPocketsphinxAligner.h"
 #include "vtkPronunciationDictionary.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkPointData.h"
 #include "vtkTable.h"
+#include "vtkXMLImageDataReader.h"
+
+#include <algorithm>
 
 #include <CLI/CLI.hpp>
 
@@ -191,9 +197,70 @@ struct LabelOptions
   double Lag = 0.15;
   std::string Segments;
   std::string Motion;
+  bool MotionFromScans = false;
   std::string Keep;
   int Passes = 1;
 };
+
+// Motion energy of a sequence's scans (thesis 8.4.2: frames are kept where
+// the face moves): for each frame, the share of the pixels valid in it and in
+// the frame before whose depth changed by more than 1 mm - far above the
+// scanner's depth noise (0.1 mm), far below what lips and jaw move in 25 ms.
+std::vector<double> MotionFromScans(const std::string& folder, int frames)
+{
+  const std::string pvd = ReadText(folder + "/scans.pvd");
+  std::vector<std::string> files;
+  for (std::size_t at = pvd.find("file=\""); at != std::string::npos; at = pvd.find("file=\"", at + 1))
+  {
+    const std::size_t begin = at + 6, end = pvd.find('"', begin);
+    files.push_back(folder + "/" + pvd.substr(begin, end - begin));
+  }
+  if (static_cast<int>(files.size()) != frames)
+  {
+    throw CommandError(folder + "/scans.pvd: " + std::to_string(files.size()) + " scan frames for " +
+      std::to_string(frames) + " frames in corpus.json");
+  }
+  std::vector<double> motion(static_cast<std::size_t>(frames), 0.0);
+  std::vector<float> previousZ;
+  std::vector<unsigned char> previousValid;
+  vtkNew<vtkXMLImageDataReader> reader;
+  for (int f = 0; f < frames; ++f)
+  {
+    reader->SetFileName(files[static_cast<std::size_t>(f)].c_str());
+    reader->Update();
+    vtkDataArray* coordinates = reader->GetOutput()->GetPointData()->GetArray(names::Coordinates);
+    vtkDataArray* valid = reader->GetOutput()->GetPointData()->GetArray(names::Valid);
+    if (!coordinates || !valid)
+    {
+      throw CommandError(files[static_cast<std::size_t>(f)] + ": not a scan frame (no Coordinates or Valid)");
+    }
+    const vtkIdType n = coordinates->GetNumberOfTuples();
+    std::vector<float> z(static_cast<std::size_t>(n));
+    std::vector<unsigned char> ok(static_cast<std::size_t>(n));
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      z[static_cast<std::size_t>(k)] = static_cast<float>(coordinates->GetComponent(k, 2));
+      ok[static_cast<std::size_t>(k)] = valid->GetTuple1(k) != 0;
+    }
+    if (f > 0 && previousZ.size() == z.size())
+    {
+      std::size_t both = 0, moved = 0;
+      for (std::size_t k = 0; k < z.size(); ++k)
+      {
+        if (ok[k] && previousValid[k])
+        {
+          ++both;
+          moved += std::abs(z[k] - previousZ[k]) > 1.0f;
+        }
+      }
+      motion[static_cast<std::size_t>(f)] = both ? static_cast<double>(moved) / both : 0.0;
+    }
+    previousZ.swap(z);
+    previousValid.swap(ok);
+  }
+  motion[0] = frames > 1 ? motion[1] : 0.0;
+  return motion;
+}
 
 // Per-frame motion energy, one number per line (frame order).
 std::vector<double> ReadMotion(const std::string& fileName, int frames)
@@ -313,8 +380,9 @@ void RunLabel(const LabelOptions& o)
       double speechStart = 0.0, speechEnd = 0.0;
       int first = 0, last = frames - 1;
       const bool heard = FindSpeechSpan(audio, { sync.StartBeep, sync.EndBeep }, speechStart, speechEnd);
-      const std::vector<double> motion =
-        o.Motion.empty() ? std::vector<double>() : ReadMotion(folder + "/" + o.Motion, frames);
+      const std::vector<double> motion = !o.Motion.empty() ? ReadMotion(folder + "/" + o.Motion, frames)
+        : o.MotionFromScans                                 ? MotionFromScans(folder, frames)
+                                                            : std::vector<double>();
       if (keepFirst >= 0)
       {
         first = std::min(keepFirst, frames - 1);
@@ -453,6 +521,8 @@ void AddSpeechCommands(CLI::App& app, std::vector<Command>& commands)
     "Use this segment file of each sequence (another aligner's TextGrid, CTM, .lab, TSV) instead of aligning");
   l->add_option("--motion", label->Motion,
     "Per-frame motion energy file of each sequence (one number per line): widens the kept frames to the movement");
+  l->add_flag("--motion-from-scans", label->MotionFromScans,
+    "Widen the kept frames to where the scans (scans.pvd) show the face moving");
   l->add_option("--keep", label->Keep, "Frames to keep, FIRST:LAST, instead of the automatic crop");
   l->add_option("--passes", label->Passes, "Averaged alignment passes")->capture_default_str()->check(CLI::Range(1, 16));
   commands.push_back({ l, [label] { RunLabel(*label); } });

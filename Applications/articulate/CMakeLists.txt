@@ -4,7 +4,8 @@ add_executable(articulate
   ArticulateProgress.cxx
   ArticulateSimulationCommands.cxx
   ArticulateSpeechCommands.cxx)
-target_link_libraries(articulate PRIVATE Articulate::Core Articulate::Simulation Articulate::Speech CLI11::CLI11)
+target_link_libraries(articulate PRIVATE Articulate::Core Articulate::Simulation Articulate::Speech
+  VTK::IOXML CLI11::CLI11)
 target_compile_definitions(articulate PRIVATE
   ARTICULATE_VERSION="${PROJECT_VERSION}")
 install(TARGETS articulate RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -106,6 +106,21 @@ for seq_id in ("short-01", "short-02"):
 rc, out, err = run("label", "demo", "--motion", "motion.txt")
 _, labels = table(os.path.join(work, "demo", "sequences", "short-01", "labels.tsv"))
 check(rc == 0 and all(l[4] == "1" for l in labels), "motion everywhere keeps every frame: %r" % err)
+# Motion energy of the scans widens the crop (the mouth moves before and after
+# the sound), never narrows it.
+audio_only = {}
+for seq_id in ("short-01", "short-02"):
+    os.remove(os.path.join(work, "demo", "sequences", seq_id, "motion.txt"))
+rc, out, err = run("label", "demo")
+for seq_id in ("short-01", "short-02"):
+    audio_only[seq_id] = json.load(open(os.path.join(work, "demo", "sequences", seq_id, "sync.json")))["kept_frames"]
+rc, out, err = run("label", "demo", "--motion-from-scans")
+check(rc == 0, "label --motion-from-scans: %r" % err)
+for seq_id in ("short-01", "short-02"):
+    kept = json.load(open(os.path.join(work, "demo", "sequences", seq_id, "sync.json")))["kept_frames"]
+    check(kept[0] <= audio_only[seq_id][0] and kept[1] >= audio_only[seq_id][1] and kept[0] >= 20,
+          "%s: kept %s with motion, %s from the audio" % (seq_id, kept, audio_only[seq_id]))
+
 rc, out, err = run("label", "demo", "--keep", "9:3")
 check(rc == 1 and "--keep '9:3' is not FIRST:LAST" in err, "bad --keep: %r" % err)
 
