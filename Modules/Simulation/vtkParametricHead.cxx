@@ -184,45 +184,8 @@ ParametricHead::ParametricHead(const HeadOptions& o)
       const double x = width * std::sin(phi);
       const double front = std::max(0.0, std::cos(phi));
       const double z = (depth + Relief(x, y) * front) * std::cos(phi);
-      this->Rest.push_back({ x, y, z });
-      const double lateral = std::exp(-std::pow(x / (1.15 * hw), 4));
       const bool upper = rows[r].Edge == 1 || (rows[r].Edge == 0 && y > m);
-      double wu = 0.0, wl = 0.0, wj = 0.0;
-      if (upper)
-      {
-        wu = lateral * std::exp(-std::pow((y - m) / 9.0, 2)) * front;
-      }
-      else
-      {
-        wl = lateral * std::exp(-std::pow((m - y) / 11.0, 2)) * front;
-        // The whole lower face rides on the jaw, less towards the ears.
-        wj = Smooth((m - y + 4.0) / 14.0) * Smooth((70.0 - std::abs(x)) / 20.0);
-        wj = std::max(wj, rows[r].Edge == -1 ? 0.3 : 0.0);
-      }
-      this->UpperLip.push_back(wu);
-      this->LowerLip.push_back(wl);
-      this->Jaw.push_back(wj);
-      this->TipWeight.push_back(0.0);
-      this->LipEdge.push_back(std::abs(x) < hw ? rows[r].Edge : 0);
-      int region = RegionSkin;
-      if (wu > 0.3 && y - m < 12)
-      {
-        region = RegionUpperLip;
-      }
-      else if (wl > 0.3 && m - y < 12)
-      {
-        region = RegionLowerLip;
-      }
-      else if ((y > 50 && std::abs(x) < 40) || (std::abs(x) < 10 && y > 20 && y < 42) ||
-        (std::abs(x) > 55 && y > 15 && y < 55))
-      {
-        region = RegionRigid;
-      }
-      else if (Bump(std::abs(x), y, 32, 28, 12, 7) > 0.37)
-      {
-        region = RegionEye;
-      }
-      this->Regions.push_back(region);
+      this->AddSkinVertex({ x, y, z }, upper ? 1 : -1, std::abs(x) < hw ? rows[r].Edge : 0, front);
     }
   }
   for (std::size_t r = 0; r + 1 < rows.size(); ++r)
@@ -272,6 +235,57 @@ ParametricHead::ParametricHead(const HeadOptions& o)
     }
   }
 
+  this->FinishFace();
+}
+
+void ParametricHead::AddSkinVertex(const Point& p, int side, int edge, double front)
+{
+  const double m = MouthLine, hw = MouthHalfWidth;
+  const double x = p[0], y = p[1];
+  this->Rest.push_back(p);
+  const double lateral = std::exp(-std::pow(x / (1.15 * hw), 4));
+  double wu = 0.0, wl = 0.0, wj = 0.0;
+  if (side > 0)
+  {
+    wu = lateral * std::exp(-std::pow((y - m) / 9.0, 2)) * front;
+  }
+  else
+  {
+    wl = lateral * std::exp(-std::pow((m - y) / 11.0, 2)) * front;
+    // The whole lower face rides on the jaw, less towards the ears.
+    wj = Smooth((m - y + 4.0) / 14.0) * Smooth((70.0 - std::abs(x)) / 20.0);
+    wj = std::max(wj, edge == -1 ? 0.3 : 0.0);
+  }
+  this->UpperLip.push_back(wu);
+  this->LowerLip.push_back(wl);
+  this->Jaw.push_back(wj);
+  this->TipWeight.push_back(0.0);
+  this->LipEdge.push_back(edge);
+  this->RestGap.push_back(0.0);
+  int region = RegionSkin;
+  if (wu > 0.3 && y - m < 12)
+  {
+    region = RegionUpperLip;
+  }
+  else if (wl > 0.3 && m - y < 12)
+  {
+    region = RegionLowerLip;
+  }
+  else if ((y > 50 && std::abs(x) < 40) || (std::abs(x) < 10 && y > 20 && y < 42) ||
+    (std::abs(x) > 55 && y > 15 && y < 55))
+  {
+    region = RegionRigid;
+  }
+  else if (Bump(std::abs(x), y, 32, 28, 12, 7) > 0.37)
+  {
+    region = RegionEye;
+  }
+  this->Regions.push_back(region);
+}
+
+void ParametricHead::FinishFace()
+{
+  const double m = MouthLine;
   // Teeth: two arcs 8 mm behind the lips; the lower one on the jaw.
   const double lipFront = this->Rest[this->UpperLipCenter][2];
   const double radius = 30.0, centre = lipFront - 8.0 - radius;
@@ -449,7 +463,9 @@ std::vector<ParametricHead::Point> ParametricHead::Articulate(
     const double lateral = std::min(1.0, std::abs(rest[0]) / hw);
     // Pressed lips (P B M) seal: the press closes what opening is left.
     const double seal = 1.0 - a[LipPress];
-    const double gap = seal * a[LipOpen] * 22.0 * std::max(0.0, 1.0 - std::pow(rest[0] / hw, 2));
+    // A mesh whose lips are apart at rest (RestGap) closes them first.
+    const double gap =
+      seal * a[LipOpen] * 22.0 * std::max(0.0, 1.0 - std::pow(rest[0] / hw, 2)) - this->RestGap[i];
     if (wu > 0)
     {
       p[1] += (0.3 * gap + 3.5 * seal * a[UpperLipRaise]) * wu;

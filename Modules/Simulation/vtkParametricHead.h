@@ -118,6 +118,17 @@ public:
   static constexpr double MouthHalfWidth = 24.0;
 
 private:
+  struct Empty
+  {
+  };
+  explicit ParametricHead(Empty) {}
+  // One skin vertex with its rig weights and region: side +1 above the mouth
+  // slit, -1 below; edge +1/-1 on the upper/lower lip's inner edge; front the
+  // share of it that faces forward.
+  void AddSkinVertex(const Point& p, int side, int edge, double front);
+  // Teeth, tongue, mouth cavity behind the lips, and the appearance.
+  void FinishFace();
+
   std::vector<Point> Rest;
   std::vector<std::vector<long long>> Cells;
   std::vector<int> Regions;
@@ -126,6 +137,9 @@ private:
   std::vector<double> UpperLip, LowerLip, Jaw, TipWeight;
   // Lip edge vertices (the slit): +1 upper, -1 lower, 0 not on the edge.
   std::vector<int> LipEdge;
+  // The lips' vertical distance at rest where a mesh has its mouth open (0 for
+  // the built-in head), closed first by the rig.
+  std::vector<double> RestGap;
   // Appearance: base albedo, markers, and for eye vertices their place in the
   // eye opening (relative to its centre, in units of its half axes; 9 = none).
   std::vector<double> BaseAlbedo;
