@@ -25,9 +25,10 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 # The VTK modules ours use (their vtk.module files name them); finding all
 # of Debian's VTK would need every optional dependency (Qt, ...) installed.
 find_package(VTK 9.1 REQUIRED COMPONENTS
-  CommonCore CommonDataModel CommonExecutionModel CommonMisc IOCore IOXML
+  CommonCore CommonDataModel CommonExecutionModel CommonMisc IOCore IOPLY IOXML
   TestingCore TestingRendering RenderingCore RenderingOpenGL2 InteractionStyle)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
 
 # The real recordings shared by other people (never copied into the project);

@@ -25,6 +25,7 @@ vtk_module_add_module(Articulate::Simulation
   CLASSES ${classes}
   SOURCES
     vtkCoarticulationModel.cxx
+    vtkFaceMesh.cxx
     vtkMeshRasterizer.cxx
     vtkParametricHead.cxx
     vtkVirtualScanner.cxx
@@ -33,7 +34,9 @@ vtk_module_add_module(Articulate::Simulation
     "${face_markers_source}"
   NOWRAP_HEADERS
     vtkCoarticulationModel.h
+    vtkFaceMesh.h
     vtkMeshRasterizer.h
     vtkParametricHead.h
     vtkVirtualScanner.h)
 vtk_module_include(Articulate::Simulation PRIVATE "${CMAKE_CURRENT_BINARY_DIR}")
+vtk_module_link(Articulate::Simulation PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json)

@@ -5,6 +5,12 @@
 
 #include "ArticulateDataFaceMarkers.h"
 
+#include <Eigen/Geometry>
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <set>
+
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -238,6 +244,152 @@ ParametricHead::ParametricHead(const HeadOptions& o)
   this->FinishFace();
 }
 
+ParametricHead ParametricHead::FromMesh(const std::vector<Point>& points,
+  const std::vector<std::vector<long long>>& polygons, const std::string& landmarkFile)
+{
+  std::ifstream in(landmarkFile);
+  if (!in)
+  {
+    throw std::runtime_error(landmarkFile + ": cannot open the landmark map");
+  }
+  nlohmann::json map;
+  try
+  {
+    in >> map;
+  }
+  catch (const std::exception& e)
+  {
+    throw std::runtime_error(landmarkFile + ": invalid JSON (" + std::string(e.what()) + ")");
+  }
+  const long long n = static_cast<long long>(points.size());
+  auto vertex = [&](const nlohmann::json& v, const std::string& key) {
+    if (!v.is_number_integer() || v.get<long long>() < 0 || v.get<long long>() >= n)
+    {
+      throw std::runtime_error(landmarkFile + ": " + key + " holds " + v.dump() + ", not a vertex id of the " +
+        std::to_string(n) + "-vertex mesh");
+    }
+    return v.get<long long>();
+  };
+  auto one = [&](const std::string& key) {
+    if (!map.contains(key))
+    {
+      throw std::runtime_error(landmarkFile + ": " + key + " is missing");
+    }
+    return vertex(map[key], key);
+  };
+  auto list = [&](const std::string& key) {
+    if (!map.contains(key) || !map[key].is_array() || map[key].empty())
+    {
+      throw std::runtime_error(landmarkFile + ": " + key + " is missing (a list of vertex ids)");
+    }
+    std::vector<long long> ids;
+    for (const auto& v : map[key])
+    {
+      ids.push_back(vertex(v, key));
+    }
+    return ids;
+  };
+  const double toMm = map.value("units_to_mm", 1.0);
+  const auto upperInner = list("upper_lip_inner"), lowerInner = list("lower_lip_inner");
+  const auto corners = list("mouth_corners"), eyeLeft = list("eye_left"), eyeRight = list("eye_right");
+  if (corners.size() != 2)
+  {
+    throw std::runtime_error(landmarkFile + ": mouth_corners must be two ids (left, right)");
+  }
+  const long long upperCentre = one("upper_lip_center"), lowerCentre = one("lower_lip_center");
+  const long long nose = one("nose_tip"), chin = one("chin");
+
+  // Where the same features are on the built-in head.
+  const ParametricHead model;
+  auto nearest = [&model](double x, double y) {
+    long long best = 0;
+    double d = 1e30;
+    for (std::size_t i = 0; i < model.Rest.size(); ++i)
+    {
+      const auto& p = model.Rest[i];
+      const double e = (p[0] - x) * (p[0] - x) + (p[1] - y) * (p[1] - y);
+      if (model.Regions[i] <= RegionEye && p[2] > 0 && e < d)
+      {
+        d = e;
+        best = static_cast<long long>(i);
+      }
+    }
+    return model.Rest[static_cast<std::size_t>(best)];
+  };
+  auto mean = [&](const std::vector<long long>& ids) -> Eigen::Vector3d {
+    Eigen::Vector3d m = Eigen::Vector3d::Zero();
+    for (long long i : ids)
+    {
+      m += Eigen::Vector3d(points[i][0], points[i][1], points[i][2]) * toMm;
+    }
+    return Eigen::Vector3d(m / static_cast<double>(ids.size()));
+  };
+  // Explicit return types: an Eigen expression would outlive its operands.
+  auto at = [&](long long i) -> Eigen::Vector3d {
+    return Eigen::Vector3d(points[i][0], points[i][1], points[i][2]) * toMm;
+  };
+  auto from = [](const Point& p) -> Eigen::Vector3d { return Eigen::Vector3d(p[0], p[1], p[2]); };
+  Eigen::Matrix<double, 3, 8> source, target;
+  const Eigen::Vector3d userMouth = 0.5 * (at(upperCentre) + at(lowerCentre));
+  source << at(corners[0]), at(corners[1]), userMouth, mean(eyeLeft), mean(eyeRight), at(nose), at(chin),
+    0.5 * (mean(eyeLeft) + mean(eyeRight));
+  const Eigen::Vector3d modelMouth = 0.5 * (from(model.Rest[model.UpperLipCenter]) + from(model.Rest[model.LowerLipCenter]));
+  const Eigen::Vector3d modelEyeLeft = from(nearest(EyeCentreX, EyeCentreY)), modelEyeRight = from(nearest(-EyeCentreX, EyeCentreY));
+  target << from(model.Rest[model.MouthCornerLeft]), from(model.Rest[model.MouthCornerRight]), modelMouth, modelEyeLeft,
+    modelEyeRight, from(model.Rest[model.NoseTip]), from(model.Rest[model.ChinTip]), 0.5 * (modelEyeLeft + modelEyeRight);
+  const Eigen::Matrix4d fit = Eigen::umeyama(source, target, true);
+
+  ParametricHead head{ Empty{} };
+  std::vector<Point> placed(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    const Eigen::Vector4d p = fit * Eigen::Vector4d(points[i][0] * toMm, points[i][1] * toMm, points[i][2] * toMm, 1.0);
+    placed[i] = { p[0], p[1], p[2] };
+  }
+  const std::set<long long> upper(upperInner.begin(), upperInner.end()), lower(lowerInner.begin(), lowerInner.end());
+  for (std::size_t i = 0; i < placed.size(); ++i)
+  {
+    const auto id = static_cast<long long>(i);
+    const bool inUpper = upper.count(id) > 0, inLower = lower.count(id) > 0;
+    // The inner contours give each lip its side; the corners (in both) and
+    // the rest of the face go by the mouth line.
+    const int side = inUpper && !inLower ? 1 : inLower && !inUpper ? -1 : placed[i][1] >= MouthLine ? 1 : -1;
+    const int edge = inUpper && !inLower ? 1 : inLower && !inUpper ? -1 : 0;
+    head.AddSkinVertex(placed[i], side, edge, 1.0);
+  }
+  // The lips' distance at rest, along the mouth: upper minus lower contour.
+  auto contour = [&placed](const std::vector<long long>& ids, double x) {
+    double best = 1e30, y = 0.0;
+    for (long long i : ids)
+    {
+      const double d = std::abs(placed[static_cast<std::size_t>(i)][0] - x);
+      if (d < best)
+      {
+        best = d;
+        y = placed[static_cast<std::size_t>(i)][1];
+      }
+    }
+    return y;
+  };
+  for (std::size_t i = 0; i < placed.size(); ++i)
+  {
+    if (head.UpperLip[i] > 0 || head.LowerLip[i] > 0)
+    {
+      head.RestGap[i] = std::max(0.0, contour(upperInner, placed[i][0]) - contour(lowerInner, placed[i][0])) *
+        std::max(0.0, 1.0 - std::pow(placed[i][0] / MouthHalfWidth, 2));
+    }
+  }
+  head.Cells = polygons;
+  head.UpperLipCenter = upperCentre;
+  head.LowerLipCenter = lowerCentre;
+  head.MouthCornerLeft = corners[0];
+  head.MouthCornerRight = corners[1];
+  head.NoseTip = nose;
+  head.ChinTip = chin;
+  head.FinishFace();
+  return head;
+}
+
 void ParametricHead::AddSkinVertex(const Point& p, int side, int edge, double front)
 {
   const double m = MouthLine, hw = MouthHalfWidth;
@@ -245,13 +397,15 @@ void ParametricHead::AddSkinVertex(const Point& p, int side, int edge, double fr
   this->Rest.push_back(p);
   const double lateral = std::exp(-std::pow(x / (1.15 * hw), 4));
   double wu = 0.0, wl = 0.0, wj = 0.0;
+  // The inner edge of a lip moves with it wholly, wherever the mouth line of
+  // a user's mesh lies.
   if (side > 0)
   {
-    wu = lateral * std::exp(-std::pow((y - m) / 9.0, 2)) * front;
+    wu = lateral * (edge ? 1.0 : std::exp(-std::pow((y - m) / 9.0, 2))) * front;
   }
   else
   {
-    wl = lateral * std::exp(-std::pow((m - y) / 11.0, 2)) * front;
+    wl = lateral * (edge ? 1.0 : std::exp(-std::pow((m - y) / 11.0, 2))) * front;
     // The whole lower face rides on the jaw, less towards the ears.
     wj = Smooth((m - y + 4.0) / 14.0) * Smooth((70.0 - std::abs(x)) / 20.0);
     wj = std::max(wj, edge == -1 ? 0.3 : 0.0);
@@ -486,7 +640,7 @@ std::vector<ParametricHead::Point> ParametricHead::Articulate(
       p[0] -= a[LipRound] * 0.5 * rest[0] * lips;
       p[2] += (9.0 * a[LipRound] - 2.0 * a[LipPress]) * lips;
       // Pressed lips thin away from their edge (never across it).
-      const double fromEdge = std::min(1.0, std::abs(rest[1] - MouthLine) / 3.0);
+      const double fromEdge = this->LipEdge[i] != 0 ? 0.0 : std::min(1.0, std::abs(rest[1] - MouthLine) / 3.0);
       p[1] += (wu > 0 ? -1.0 : 1.0) * 1.5 * a[LipPress] * lips * fromEdge;
     }
     // Expressions (thesis 8.5): smooth displacements of the face's features.

@@ -78,6 +78,21 @@ public:
   explicit ParametricHead(const HeadOptions& options = {});
 
   using Point = std::array<double, 3>;
+
+  /**
+   * A user's face mesh (points in its own units, polygons) with its landmark
+   * map (a JSON file, see Data/landmarks/mediapipe-canonical.json: the inner
+   * lip contours, lip centres, mouth corners, nose tip, chin, eye points, in
+   * the mesh's vertex ids, and the factor to mm). The mesh is placed and
+   * scaled onto the built-in head by its landmarks (least-squares similarity,
+   * Umeyama), rigged by the same rules, and gets the same teeth, tongue and
+   * mouth cavity; a mouth open at rest is closed by the rig first. Throws
+   * std::runtime_error naming what is wrong (a missing key, an id out of
+   * range).
+   */
+  static ParametricHead FromMesh(const std::vector<Point>& points,
+    const std::vector<std::vector<long long>>& polygons, const std::string& landmarkFile);
+
   const std::vector<Point>& GetRestPoints() const { return this->Rest; }
   /// Quads (skin, teeth) and triangles (tongue) as vertex id lists.
   const std::vector<std::vector<long long>>& GetCells() const { return this->Cells; }

@@ -9,7 +9,10 @@
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkFaceMesh.h"
 #include "vtkParametricHead.h"
+
+#include <memory>
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -33,7 +36,19 @@ int vtkParametricHeadSource::RequestData(
   articulate::HeadOptions options;
   options.PhiStep = this->PhiStep;
   options.HeightStep = this->HeightStep;
-  const articulate::ParametricHead head(options);
+  std::unique_ptr<articulate::ParametricHead> built;
+  try
+  {
+    built = std::make_unique<articulate::ParametricHead>(this->FaceFileName.empty()
+        ? articulate::ParametricHead(options)
+        : articulate::LoadFace(this->FaceFileName, this->LandmarksFileName));
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< e.what());
+    return 0;
+  }
+  const articulate::ParametricHead& head = *built;
   articulate::Articulation a{};
   for (int p = 0; p < 8; ++p)
   {

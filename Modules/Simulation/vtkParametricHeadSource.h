@@ -18,6 +18,8 @@
 #include "ArticulateSimulationModule.h" // For export macro
 #include "vtkPolyDataAlgorithm.h"
 
+#include <string> // For std::string
+
 class ARTICULATESIMULATION_EXPORT vtkParametricHeadSource : public vtkPolyDataAlgorithm
 {
 public:
@@ -32,6 +34,17 @@ public:
    */
   vtkSetVectorMacro(Articulation, double, 8);
   vtkGetVectorMacro(Articulation, double, 8);
+  ///@}
+
+  ///@{
+  /**
+   * A user's face mesh (.obj, .ply, .vtp) and its landmark map (JSON, see
+   * Data/landmarks/) instead of the built-in head (both empty, the default).
+   */
+  vtkSetStdStringFromCharMacro(FaceFileName);
+  vtkGetCharFromStdStringMacro(FaceFileName);
+  vtkSetStdStringFromCharMacro(LandmarksFileName);
+  vtkGetCharFromStdStringMacro(LandmarksFileName);
   ///@}
 
   ///@{
@@ -56,6 +69,8 @@ protected:
 
   double Articulation[8];
   double EyelidClosure = 0.0;
+  std::string FaceFileName;
+  std::string LandmarksFileName;
   double PhiStep = 2.5;
   double HeightStep = 2.5;
 
