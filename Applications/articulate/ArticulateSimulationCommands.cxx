@@ -33,14 +33,16 @@ void RunSimulate(const SimulateOptions& o)
   {
     throw CommandError("--level '" + o.Level + "' is not 'scans' or 'patterns'");
   }
-  if (!o.Face.empty() || !o.Landmarks.empty())
+  if (o.Face.empty() != o.Landmarks.empty())
   {
-    throw CommandError("--face/--landmarks (a user mesh) is not built yet: the built-in head is used without them");
+    throw CommandError("--face and --landmarks go together (a mesh and the map of its lips, corners and eyes)");
   }
   vtkNew<vtkSessionSimulator> simulator;
   simulator->SetOutputDirectory(o.Out.c_str());
   simulator->SetImageSize(width, height);
   simulator->SetSeed(o.Seed);
+  simulator->SetFaceFileName(o.Face.c_str());
+  simulator->SetLandmarksFileName(o.Landmarks.c_str());
   if (vtkCorpusSentences::IsSet(o.Sentences))
   {
     const int n = vtkCorpusSentences::GetNumberOfSentences(o.Sentences);
@@ -113,8 +115,9 @@ void AddSimulationCommands(CLI::App& app, std::vector<Command>& commands)
   s->add_option("--seed", o->Seed, "Seed of everything random")->capture_default_str();
   s->add_flag("--expressions", o->Expressions,
     "Also record neutral-to-expression sequences: happiness, sadness, fear, disgust (thesis 8.5)");
-  s->add_option("--face", o->Face, "A user face mesh (OBJ/PLY) instead of the built-in head");
-  s->add_option("--landmarks", o->Landmarks, "The landmark map of --face");
+  s->add_option("--face", o->Face, "A user face mesh (.obj, .ply, .vtp) instead of the built-in head");
+  s->add_option("--landmarks", o->Landmarks,
+    "The landmark map of --face (JSON; Data/landmarks/mediapipe-canonical.json for MediaPipe's face)");
   commands.push_back({ s, [o] { RunSimulate(*o); } });
 }
 } // namespace cli

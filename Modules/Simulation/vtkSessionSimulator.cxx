@@ -7,6 +7,7 @@
 #include "vtkCommand.h"
 #include "vtkCorpusManifest.h"
 #include "vtkEspeakSpeech.h"
+#include "vtkFaceMesh.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -127,6 +128,8 @@ bool vtkSessionSimulator::Write()
     {
       throw std::runtime_error("no output folder");
     }
+    // The face first: a bad mesh fails before anything is written.
+    const ParametricHead head = LoadFace(this->FaceFileName, this->LandmarksFileName);
     const std::string out = this->OutputDirectory;
     MakeDirectories(out + "/sequences");
     MakeDirectories(out + "/truth");
@@ -142,7 +145,6 @@ bool vtkSessionSimulator::Write()
     manifest->SimulatedOn();
     manifest->SetImageSize(width, height);
 
-    const ParametricHead head;
     const auto triangles = Triangulate(head.GetCells());
     std::mt19937 random(this->Seed);
     std::uniform_real_distribution<double> uniform(0.0, 1.0);

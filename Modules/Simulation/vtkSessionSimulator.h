@@ -68,6 +68,15 @@ public:
   ///@}
 
   ///@{
+  /// A user's face mesh and its landmark map instead of the built-in head
+  /// (see vtkParametricHeadSource; both empty by default).
+  vtkSetStdStringFromCharMacro(FaceFileName);
+  vtkGetCharFromStdStringMacro(FaceFileName);
+  vtkSetStdStringFromCharMacro(LandmarksFileName);
+  vtkGetCharFromStdStringMacro(LandmarksFileName);
+  ///@}
+
+  ///@{
   /// Seed of everything random (default 1).
   vtkSetMacro(Seed, unsigned int);
   vtkGetMacro(Seed, unsigned int);
@@ -92,6 +101,8 @@ protected:
   std::vector<std::string> Ids, Texts, Expressions;
   int ImageSize[2] = { 640, 480 };
   unsigned int Seed = 1;
+  std::string FaceFileName;
+  std::string LandmarksFileName;
   double DepthNoise = 0.1;
   std::string ErrorMessage;
 

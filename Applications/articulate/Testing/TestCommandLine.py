@@ -71,7 +71,8 @@ check(rc == 1 and "corpus.json:" in err and "invalid JSON" in err, "info on a ba
 for args, message in [(["--sentences", "medium"], "--sentences 'medium' is not short, long-a, long-b, all or a file"),
                       (["--size", "161x120"], "--size '161x120' is not WIDTHxHEIGHT"),
                       (["--level", "patterns"], "--level patterns (camera images of the projected patterns) is not built yet"),
-                      (["--face", "face.obj"], "--face/--landmarks (a user mesh) is not built yet")]:
+                      (["--face", "face.obj"], "--face and --landmarks go together"),
+                      (["--face", "face.obj", "--landmarks", "map.json"], "face.obj: cannot open the face mesh")]:
     rc, out, err = run("simulate", "-o", "sim-bad", "--count", "1", *args)
     check(rc == 1 and err.startswith("articulate: error: ") and err.count("\n") == 1 and message in err,
           "simulate %s: %r" % (args, err))
