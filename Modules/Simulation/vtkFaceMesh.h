@@ -14,10 +14,20 @@ namespace articulate
 {
 /**
  * The built-in head when meshFile is empty; else the mesh (.obj, .ply, .vtp)
- * rigged by its landmark map (ParametricHead::FromMesh). Throws
- * std::runtime_error "FILE: reason".
+ * smoothed by `subdivisions` levels of OpenSubdiv subdivision (Loop for
+ * triangle meshes, Catmull-Clark otherwise; a vertex keeps its id, so the
+ * landmark map still holds) and rigged by its landmark map
+ * (ParametricHead::FromMesh). Throws std::runtime_error "FILE: reason".
  */
-ARTICULATESIMULATION_EXPORT ParametricHead LoadFace(const std::string& meshFile, const std::string& landmarkFile);
+ARTICULATESIMULATION_EXPORT ParametricHead LoadFace(
+  const std::string& meshFile, const std::string& landmarkFile, int subdivisions = 2);
+
+/**
+ * Uniform subdivision with OpenSubdiv: the refined points and polygons. The
+ * first points are the refined positions of the original ones, in order.
+ */
+ARTICULATESIMULATION_EXPORT void SubdivideMesh(std::vector<ParametricHead::Point>& points,
+  std::vector<std::vector<long long>>& polygons, int levels);
 } // namespace articulate
 
 #endif

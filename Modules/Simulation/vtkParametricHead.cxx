@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include <fstream>
+#include <map>
 #include <set>
 
 #include <algorithm>
@@ -346,7 +347,52 @@ ParametricHead ParametricHead::FromMesh(const std::vector<Point>& points,
     const Eigen::Vector4d p = fit * Eigen::Vector4d(points[i][0] * toMm, points[i][1] * toMm, points[i][2] * toMm, 1.0);
     placed[i] = { p[0], p[1], p[2] };
   }
-  const std::set<long long> upper(upperInner.begin(), upperInner.end()), lower(lowerInner.begin(), lowerInner.end());
+  std::set<long long> upper(upperInner.begin(), upperInner.end()), lower(lowerInner.begin(), lowerInner.end());
+  // The mouth's boundary holds more vertices than the map names (after
+  // subdivision, or in a sparse map): each boundary vertex between the mouth
+  // corners joins the inner contour it is nearer to.
+  {
+    std::map<std::pair<long long, long long>, int> edges;
+    for (const auto& poly : polygons)
+    {
+      for (std::size_t k = 0; k < poly.size(); ++k)
+      {
+        const long long a = poly[k], b = poly[(k + 1) % poly.size()];
+        ++edges[{ std::min(a, b), std::max(a, b) }];
+      }
+    }
+    std::set<long long> boundary;
+    for (const auto& e : edges)
+    {
+      if (e.second == 1)
+      {
+        boundary.insert(e.first.first);
+        boundary.insert(e.first.second);
+      }
+    }
+    auto distanceTo = [&placed](const std::vector<long long>& ids, const Point& p) {
+      double best = 1e30;
+      for (long long i : ids)
+      {
+        const auto& q = placed[static_cast<std::size_t>(i)];
+        best = std::min(best, std::hypot(q[0] - p[0], q[1] - p[1]));
+      }
+      return best;
+    };
+    const auto& left = placed[static_cast<std::size_t>(corners[0])];
+    const auto& right = placed[static_cast<std::size_t>(corners[1])];
+    for (long long b : boundary)
+    {
+      const auto& p = placed[static_cast<std::size_t>(b)];
+      const double toUpper = distanceTo(upperInner, p), toLower = distanceTo(lowerInner, p);
+      if (p[0] <= std::min(left[0], right[0]) || p[0] >= std::max(left[0], right[0]) ||
+        std::min(toUpper, toLower) > 4.0 || upper.count(b) || lower.count(b))
+      {
+        continue;
+      }
+      (toUpper < toLower ? upper : lower).insert(b);
+    }
+  }
   for (std::size_t i = 0; i < placed.size(); ++i)
   {
     const auto id = static_cast<long long>(i);
@@ -358,6 +404,7 @@ ParametricHead ParametricHead::FromMesh(const std::vector<Point>& points,
     head.AddSkinVertex(placed[i], side, edge, 1.0);
   }
   // The lips' distance at rest, along the mouth: upper minus lower contour.
+  const std::vector<long long> upperEdge(upper.begin(), upper.end()), lowerEdge(lower.begin(), lower.end());
   auto contour = [&placed](const std::vector<long long>& ids, double x) {
     double best = 1e30, y = 0.0;
     for (long long i : ids)
@@ -375,7 +422,7 @@ ParametricHead ParametricHead::FromMesh(const std::vector<Point>& points,
   {
     if (head.UpperLip[i] > 0 || head.LowerLip[i] > 0)
     {
-      head.RestGap[i] = std::max(0.0, contour(upperInner, placed[i][0]) - contour(lowerInner, placed[i][0])) *
+      head.RestGap[i] = std::max(0.0, contour(upperEdge, placed[i][0]) - contour(lowerEdge, placed[i][0])) *
         std::max(0.0, 1.0 - std::pow(placed[i][0] / MouthHalfWidth, 2));
     }
   }

@@ -84,9 +84,9 @@ int TestUserFaceMesh(int, char*[])
 
   // Bad maps: a missing key, an id out of range, no map at all.
   const std::string bad = articulate_test::Output("bad-landmarks.json");
-  std::ofstream(bad) << "{ \"units_to_mm\": 10, \"upper_lip_inner\": [13], \"lower_lip_inner\": [14, 999],"
+  std::ofstream(bad) << "{ \"units_to_mm\": 10, \"upper_lip_inner\": [13], \"lower_lip_inner\": [14, 99999],"
                         " \"mouth_corners\": [291, 61] }";
-  for (const auto& [map, expected] : { std::pair<std::string, std::string>{ bad, "lower_lip_inner holds 999, not a vertex id of the 468-vertex mesh" },
+  for (const auto& [map, expected] : { std::pair<std::string, std::string>{ bad, "lower_lip_inner holds 99999, not a vertex id of the" },
          { "", "needs its landmark map" } })
   {
     std::string error;
