@@ -70,22 +70,26 @@ RasterImage RasterizeMesh(
     const int iMax = std::min(view.Width - 1, static_cast<int>(std::floor(std::max({ x0, x1, x2 }))));
     const int jMin = std::max(0, static_cast<int>(std::ceil(std::min({ y0, y1, y2 }))));
     const int jMax = std::min(view.Height - 1, static_cast<int>(std::floor(std::max({ y0, y1, y2 }))));
+    // Edge functions are linear in i: step them along a row instead of
+    // recomputing them at every pixel.
+    const double inverseArea = 1.0 / area;
+    const double d1i = (y2 - y0) * inverseArea, d2i = -(y1 - y0) * inverseArea;
+    const double inv0 = 1.0 / z0, inv1 = 1.0 / z1, inv2 = 1.0 / z2;
     for (int j = jMin; j <= jMax; ++j)
     {
-      for (int i = iMin; i <= iMax; ++i)
+      double b1 = ((iMin - x0) * (y2 - y0) - (x2 - x0) * (j - y0)) * inverseArea;
+      double b2 = ((x1 - x0) * (j - y0) - (iMin - x0) * (y1 - y0)) * inverseArea;
+      std::size_t k = static_cast<std::size_t>(j) * view.Width + iMin;
+      for (int i = iMin; i <= iMax; ++i, ++k, b1 += d1i, b2 += d2i)
       {
-        // Screen-space barycentrics, then perspective-correct ones.
-        const double b1 = ((i - x0) * (y2 - y0) - (x2 - x0) * (j - y0)) / area;
-        const double b2 = ((x1 - x0) * (j - y0) - (i - x0) * (y1 - y0)) / area;
         const double b0 = 1.0 - b1 - b2;
         if (b0 < -1e-9 || b1 < -1e-9 || b2 < -1e-9)
         {
           continue;
         }
-        const double w0 = b0 / z0, w1 = b1 / z1, w2 = b2 / z2;
-        const double inverse = w0 + w1 + w2;
-        const double z = 1.0 / inverse;
-        const std::size_t k = static_cast<std::size_t>(j) * view.Width + i;
+        // Perspective-correct weights: interpolate 1/z in screen space.
+        const double w0 = b0 * inv0, w1 = b1 * inv1, w2 = b2 * inv2;
+        const double z = 1.0 / (w0 + w1 + w2);
         if (z < image.Depth[k])
         {
           image.Depth[k] = static_cast<float>(z);

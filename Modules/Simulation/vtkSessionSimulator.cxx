@@ -259,6 +259,8 @@ bool vtkSessionSimulator::Write()
         writer->SetInputData(image);
         // LZ4: noisy floats hardly compress, and zlib would take 4x the time.
         writer->SetCompressorTypeToLZ4();
+        // Raw appended data, not base64: a third smaller and much faster.
+        writer->EncodeAppendedDataOff();
         writer->SetFileName((partial + "/" + name).c_str());
         if (!writer->Write())
         {

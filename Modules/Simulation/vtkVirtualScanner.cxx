@@ -91,6 +91,47 @@ void ScanFrameToImage(const ScanFrame& frame, vtkImageData* image)
   image->GetPointData()->SetActiveScalars(names::Texture);
 }
 
+namespace
+{
+// Camera noise for every pixel of every frame: splitmix64 and Box-Muller in
+// pairs, several times faster than std::normal_distribution over mt19937,
+// which took half of a frame's time. Seeded, so frames are reproducible.
+class PixelNoise
+{
+public:
+  explicit PixelNoise(unsigned seed)
+    : State(0x9E3779B97F4A7C15ull * (seed + 1ull))
+  {
+  }
+  double Uniform()
+  {
+    std::uint64_t z = (this->State += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    z ^= z >> 31;
+    return (static_cast<double>(z >> 11) + 0.5) * (1.0 / 9007199254740992.0); // (0, 1)
+  }
+  double Gauss()
+  {
+    if (this->HasSpare)
+    {
+      this->HasSpare = false;
+      return this->Spare;
+    }
+    const double r = std::sqrt(-2.0 * std::log(this->Uniform()));
+    const double angle = 6.283185307179586 * this->Uniform();
+    this->Spare = r * std::sin(angle);
+    this->HasSpare = true;
+    return r * std::cos(angle);
+  }
+
+private:
+  std::uint64_t State;
+  double Spare = 0.0;
+  bool HasSpare = false;
+};
+} // namespace
+
 ScanFrame SimulateScanFrame(const std::vector<Vector3>& points, const std::vector<Triangle>& triangles,
   const std::vector<int>& regions, const std::vector<double>& albedo, const ScannerGeometry& g,
   const ScanOptions& o)
@@ -118,9 +159,7 @@ ScanFrame SimulateScanFrame(const std::vector<Vector3>& points, const std::vecto
   f.TrueCorrespondence.assign(3 * n, 0.0f);
   f.TrueRegion.assign(n, 255);
   f.Shadow.assign(n, 0);
-  std::mt19937 random(o.Seed);
-  std::normal_distribution<double> gauss(0.0, 1.0);
-  std::uniform_real_distribution<double> garbage(5.0, 25.0);
+  PixelNoise noise(o.Seed);
   // The projector's centre in camera coordinates: C = -R^T t.
   const auto& R = g.Projector.R;
   const auto& T = g.Projector.T;
@@ -137,7 +176,7 @@ ScanFrame SimulateScanFrame(const std::vector<Vector3>& points, const std::vecto
       if (t < 0)
       {
         f.TrueCorrespondence[3 * k] = -1.0f;
-        f.Texture[k] = static_cast<std::uint8_t>(std::min(255.0, std::max(0.0, 4.0 + o.TextureNoise * gauss(random))));
+        f.Texture[k] = static_cast<std::uint8_t>(std::min(255.0, std::max(0.0, 4.0 + o.TextureNoise * noise.Gauss())));
         continue;
       }
       const auto& tri = triangles[static_cast<std::size_t>(t)];
@@ -180,7 +219,7 @@ ScanFrame SimulateScanFrame(const std::vector<Vector3>& points, const std::vecto
       const double shade = o.Ambient + (1.0 - o.Ambient) * (lit ? std::max(0.0, incidence) : 0.0);
       const double a = b0 * albedo[tri[0]] + b1 * albedo[tri[1]] + b2 * albedo[tri[2]];
       f.Texture[k] = static_cast<std::uint8_t>(
-        std::min(255.0, std::max(0.0, std::round(255.0 * a * shade + o.TextureNoise * gauss(random)))));
+        std::min(255.0, std::max(0.0, std::round(255.0 * a * shade + o.TextureNoise * noise.Gauss()))));
       const int region = regions[tri[0]];
       f.TrueRegion[k] = static_cast<std::uint8_t>(region);
       f.Shadow[k] = lit ? 0 : 1;
@@ -196,7 +235,8 @@ ScanFrame SimulateScanFrame(const std::vector<Vector3>& points, const std::vecto
         continue;
       }
       const bool mouth = region == RegionTeeth || region == RegionTongue || region == RegionMouthCavity;
-      const double error = mouth ? (gauss(random) < 0 ? -1.0 : 1.0) * garbage(random) : o.DepthNoise * gauss(random);
+      const double error = mouth ? (noise.Uniform() < 0.5 ? -1.0 : 1.0) * (5.0 + 20.0 * noise.Uniform())
+                                 : o.DepthNoise * noise.Gauss();
       const double range = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
       for (int x = 0; x < 3; ++x)
       {

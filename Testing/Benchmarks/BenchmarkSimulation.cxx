@@ -35,6 +35,7 @@ int main(int argc, char* argv[])
   vtkNew<vtkXMLImageDataWriter> writer;
   writer->SetInputData(image);
   writer->SetCompressorTypeToLZ4(); // as vtkSessionSimulator writes them
+  writer->EncodeAppendedDataOff();
   for (int f = 0; f < frames; ++f)
   {
     auto t0 = Clock::now();
