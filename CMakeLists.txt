@@ -25,7 +25,7 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 # The VTK modules ours use (their vtk.module files name them); finding all
 # of Debian's VTK would need every optional dependency (Qt, ...) installed.
 find_package(VTK 9.1 REQUIRED COMPONENTS
-  CommonCore CommonDataModel CommonExecutionModel CommonMisc IOCore IOPLY IOXML
+  CommonCore CommonDataModel CommonExecutionModel CommonMisc IOCore IOImage IOPLY IOXML
   TestingCore TestingRendering RenderingCore RenderingOpenGL2 InteractionStyle)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -70,7 +70,7 @@ endfunction ()
 vtk_module_find_modules(articulate_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Modules")
 vtk_module_scan(
   MODULE_FILES      ${articulate_module_files}
-  REQUEST_MODULES   Articulate::Core Articulate::Simulation Articulate::Speech
+  REQUEST_MODULES   Articulate::Core Articulate::Acquisition Articulate::Simulation Articulate::Speech
   PROVIDES_MODULES  articulate_modules
   ENABLE_TESTS      "${BUILD_TESTING}")
 

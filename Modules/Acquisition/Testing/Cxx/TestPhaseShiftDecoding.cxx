@@ -1,0 +1,256 @@
+// Decoding against truth: a stack rendered from a known projector-coordinate
+// map (Gray code + 4-step and 3-step fringes, camera noise) decodes to that
+// map; through vtkPhaseShiftReader from PNG files too; bad stacks fail with
+// the file named.
+#include "ArticulateTestCheck.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPNGWriter.h"
+#include "vtkPhaseShiftReader.h"
+#include "vtkPointData.h"
+#include "vtkStructuredLightDecoding.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <cmath>
+#include <fstream>
+#include <random>
+#include <sys/stat.h>
+
+namespace
+{
+constexpr double Pi = 3.14159265358979323846;
+
+// The description of a stack: x coded by 5 Gray bits of 32 px cells, a 4-step
+// set of period 32 and a 3-step set of period 8; y by 4 bits of 32 px and a
+// 4-step set of period 32.
+const char* const Description = R"({
+  "format": "articulate-patterns", "version": 1, "projector_size": [1024, 512],
+  "gray_cell": { "x": 32, "y": 32 },
+  "images": [ %IMAGES% ] })";
+
+struct Stack
+{
+  std::vector<articulate::PatternImage> Images;
+  std::vector<std::vector<float>> Pixels;
+};
+
+Stack Render(int width, int height, std::vector<double>& trueX, std::vector<double>& trueY, double noise, unsigned seed)
+{
+  Stack s;
+  trueX.resize(static_cast<std::size_t>(width) * height);
+  trueY.resize(trueX.size());
+  for (int j = 0; j < height; ++j)
+  {
+    for (int i = 0; i < width; ++i)
+    {
+      // A tilted, slightly curved surface: the projector sees it stretched.
+      trueX[static_cast<std::size_t>(j) * width + i] = 20.0 + 7.3 * i + 0.9 * j + 0.01 * i * j;
+      trueY[static_cast<std::size_t>(j) * width + i] = 15.0 + 0.4 * i + 6.1 * j;
+    }
+  }
+  auto add = [&](articulate::PatternImage p) {
+    std::mt19937 random(seed + static_cast<unsigned>(s.Images.size()));
+    std::normal_distribution<double> gauss(0.0, noise);
+    std::vector<float> pixels(trueX.size());
+    for (std::size_t k = 0; k < pixels.size(); ++k)
+    {
+      const double c = p.Axis == 0 ? trueX[k] : trueY[k];
+      double v = 0.0;
+      if (p.Kind == articulate::PatternImage::Sinusoid)
+      {
+        v = 120.0 + 80.0 * std::cos(2 * Pi * c / p.Period + p.Shift);
+      }
+      else
+      {
+        const unsigned cell = static_cast<unsigned>(c / 32.0);
+        const unsigned gray = cell ^ (cell >> 1);
+        const int bits = p.Axis == 0 ? 5 : 4;
+        const bool on = (gray >> (bits - 1 - p.Bit)) & 1u;
+        v = (on != p.Inverse) ? 200.0 : 40.0;
+      }
+      pixels[k] = static_cast<float>(std::min(255.0, std::max(0.0, std::round(v + gauss(random)))));
+    }
+    s.Images.push_back(p);
+    s.Pixels.push_back(pixels);
+  };
+  for (int axis = 0; axis < 2; ++axis)
+  {
+    for (int b = 0; b < (axis == 0 ? 5 : 4); ++b)
+    {
+      for (bool inverse : { false, true })
+      {
+        articulate::PatternImage p;
+        p.Kind = articulate::PatternImage::Gray;
+        p.Axis = axis;
+        p.Bit = b;
+        p.Inverse = inverse;
+        add(p);
+      }
+    }
+    for (int k = 0; k < 4; ++k)
+    {
+      articulate::PatternImage p;
+      p.Kind = articulate::PatternImage::Sinusoid;
+      p.Axis = axis;
+      p.Period = 32.0;
+      p.Shift = k * Pi / 2;
+      add(p);
+    }
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    articulate::PatternImage p;
+    p.Kind = articulate::PatternImage::Sinusoid;
+    p.Axis = 0;
+    p.Period = 8.0;
+    p.Shift = (k - 1) * 2 * Pi / 3;
+    add(p);
+  }
+  return s;
+}
+
+std::string DescriptionOf(const Stack& s)
+{
+  std::string images;
+  for (std::size_t i = 0; i < s.Images.size(); ++i)
+  {
+    const auto& p = s.Images[i];
+    char entry[256];
+    if (p.Kind == articulate::PatternImage::Gray)
+    {
+      std::snprintf(entry, sizeof(entry), "{\"file\": \"img%02zu.png\", \"kind\": \"gray\", \"axis\": \"%s\", \"bit\": %d, \"inverse\": %s}",
+        i, p.Axis ? "y" : "x", p.Bit, p.Inverse ? "true" : "false");
+    }
+    else
+    {
+      std::snprintf(entry, sizeof(entry), "{\"file\": \"img%02zu.png\", \"kind\": \"sinusoid\", \"axis\": \"%s\", \"period\": %g, \"shift\": %.10g}",
+        i, p.Axis ? "y" : "x", p.Period, p.Shift * 180.0 / Pi);
+    }
+    images += (i ? ", " : "") + std::string(entry);
+  }
+  std::string d = Description;
+  d.replace(d.find("%IMAGES%"), 8, images);
+  return d;
+}
+
+void WritePNG(const std::string& file, const std::vector<float>& pixels, int width, int height)
+{
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(width, height, 1);
+  vtkNew<vtkUnsignedCharArray> a;
+  a->SetNumberOfTuples(static_cast<vtkIdType>(pixels.size()));
+  for (std::size_t k = 0; k < pixels.size(); ++k)
+  {
+    a->SetValue(static_cast<vtkIdType>(k), static_cast<unsigned char>(pixels[k]));
+  }
+  image->GetPointData()->SetScalars(a);
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetInputData(image);
+  writer->SetFileName(file.c_str());
+  writer->Write();
+}
+} // namespace
+
+int TestPhaseShiftDecoding(int, char*[])
+{
+  int failures = 0;
+  const int width = 96, height = 64;
+  std::vector<double> trueX, trueY;
+  for (double noise : { 0.0, 2.0 })
+  {
+    const Stack s = Render(width, height, trueX, trueY, noise, 7);
+    articulate::PatternDescription d;
+    d.ProjectorSize[0] = 1024;
+    d.ProjectorSize[1] = 512;
+    d.GrayCell[0] = d.GrayCell[1] = 32.0;
+    d.Images = s.Images;
+    const auto decoded = articulate::DecodeStack(d, s.Pixels, width, height);
+    double worst[2] = { 0, 0 }, rms[2] = { 0, 0 };
+    int valid = 0, within[2] = { 0, 0 };
+    const double bound = noise == 0 ? 0.05 : 0.5;
+    for (std::size_t k = 0; k < trueX.size(); ++k)
+    {
+      if (!decoded.Valid[0][k] || !decoded.Valid[1][k])
+      {
+        continue;
+      }
+      ++valid;
+      const double ex = decoded.Coordinate[0][k] - trueX[k], ey = decoded.Coordinate[1][k] - trueY[k];
+      within[0] += std::abs(ex) < bound;
+      within[1] += std::abs(ey) < 4 * bound;
+      if (std::abs(ex) >= bound || std::abs(ey) >= 4 * bound)
+      {
+        continue; // a fringe order off by one cell: counted, not in the RMS
+      }
+      worst[0] = std::max(worst[0], std::abs(ex));
+      worst[1] = std::max(worst[1], std::abs(ey));
+      rms[0] += ex * ex;
+      rms[1] += ey * ey;
+    }
+    std::printf("noise %.0f: %d valid; x %.2f %% within %.2f px (rms %.4f), y %.2f %% within %.2f px (rms %.4f)\n",
+      noise, valid, 100.0 * within[0] / valid, bound, std::sqrt(rms[0] / within[0]), 100.0 * within[1] / valid,
+      4 * bound, std::sqrt(rms[1] / within[1]));
+    // Without noise only 8-bit quantization is left; with noise sigma 2 grey
+    // levels on fringes of amplitude 80, the period-8 set refines x to well
+    // under a pixel. Where the fringes wrap exactly at a Gray cell's edge
+    // (OpenCV's pattern order, and this stack's), a pixel within a hundredth
+    // of a pixel of the edge may get the next fringe order: a whole cell off.
+    // Those are a few per mille of the pixels, no more.
+    ARTICULATE_CHECK(failures, valid > 0.95 * width * height && within[0] > 0.99 * valid && within[1] > 0.99 * valid,
+      "noise " << noise << ": " << within[0] << ", " << within[1] << " of " << valid << " within bounds");
+  }
+
+  // Through PNG files and the reader.
+  const Stack s = Render(width, height, trueX, trueY, 1.0, 9);
+  const std::string folder = articulate_test::Output("stack");
+  ::mkdir(folder.c_str(), 0755);
+  for (std::size_t i = 0; i < s.Pixels.size(); ++i)
+  {
+    char name[32];
+    std::snprintf(name, sizeof(name), "/img%02zu.png", i);
+    WritePNG(folder + name, s.Pixels[i], width, height);
+  }
+  std::ofstream(folder + "/patterns.json") << DescriptionOf(s);
+  vtkNew<vtkPhaseShiftReader> reader;
+  reader->SetDescriptionFileName((folder + "/patterns.json").c_str());
+  reader->Update();
+  ARTICULATE_CHECK(failures, std::string(reader->GetErrorMessage()).empty(), reader->GetErrorMessage());
+  vtkDataArray* x = reader->GetOutput()->GetPointData()->GetArray("ProjectorX");
+  vtkDataArray* valid = reader->GetOutput()->GetPointData()->GetArray("Valid");
+  int count = 0, close = 0;
+  for (vtkIdType k = 0; x && valid && k < x->GetNumberOfTuples(); ++k)
+  {
+    if (valid->GetTuple1(k))
+    {
+      // Written from VTK images and read back by VTK: the same pixel order.
+      close += std::abs(x->GetTuple1(k) - trueX[static_cast<std::size_t>(k)]) < 0.3;
+      ++count;
+    }
+  }
+  ARTICULATE_CHECK(failures, count > 0.95 * width * height && close > 0.99 * count, close << " of " << count << " within 0.3 px");
+
+  // Bad stacks: a missing image, one of another size; a description whose
+  // Gray cell has no fringe set of its period.
+  vtkObject::GlobalWarningDisplayOff();
+  std::remove((folder + "/img03.png").c_str());
+  reader->Modified();
+  reader->Update();
+  ARTICULATE_CHECK(failures, std::string(reader->GetErrorMessage()).find("img03.png: cannot open the image") != std::string::npos,
+    reader->GetErrorMessage());
+  WritePNG(folder + "/img03.png", std::vector<float>(32 * 16, 0.0f), 32, 16);
+  reader->Modified();
+  reader->Update();
+  ARTICULATE_CHECK(failures, std::string(reader->GetErrorMessage()).find("img03.png: 32x16, the stack's images are 96x64") != std::string::npos,
+    reader->GetErrorMessage());
+  std::string mismatched = DescriptionOf(s);
+  mismatched.replace(mismatched.find("\"x\": 32"), 7, "\"x\": 64");
+  std::ofstream(folder + "/mismatched.json") << mismatched;
+  WritePNG(folder + "/img03.png", s.Pixels[3], width, height);
+  reader->SetDescriptionFileName((folder + "/mismatched.json").c_str());
+  reader->Update();
+  ARTICULATE_CHECK(failures, std::string(reader->GetErrorMessage()).find("the Gray code of x has cells of 64") != std::string::npos,
+    reader->GetErrorMessage());
+  vtkObject::GlobalWarningDisplayOn();
+  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}

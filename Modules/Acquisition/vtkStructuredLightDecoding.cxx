@@ -1,0 +1,282 @@
+#include "vtkStructuredLightDecoding.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <stdexcept>
+
+namespace articulate
+{
+namespace
+{
+constexpr double Pi = 3.14159265358979323846;
+constexpr double TwoPi = 2 * Pi;
+} // namespace
+
+PatternDescription ReadPatternDescription(const std::string& fileName)
+{
+  std::ifstream in(fileName);
+  if (!in)
+  {
+    throw std::runtime_error(fileName + ": cannot open the pattern description");
+  }
+  nlohmann::json j;
+  try
+  {
+    in >> j;
+  }
+  catch (const std::exception& e)
+  {
+    throw std::runtime_error(fileName + ": invalid JSON (" + std::string(e.what()) + ")");
+  }
+  auto fail = [&fileName](const std::string& what) { throw std::runtime_error(fileName + ": " + what); };
+  if (j.value("format", "") != "articulate-patterns")
+  {
+    fail("format must be \"articulate-patterns\"");
+  }
+  PatternDescription d;
+  if (!j.contains("projector_size") || !j["projector_size"].is_array() || j["projector_size"].size() != 2)
+  {
+    fail("projector_size must be [width, height]");
+  }
+  d.ProjectorSize[0] = j["projector_size"][0].get<int>();
+  d.ProjectorSize[1] = j["projector_size"][1].get<int>();
+  if (j.contains("gray_cell"))
+  {
+    d.GrayCell[0] = j["gray_cell"].value("x", 0.0);
+    d.GrayCell[1] = j["gray_cell"].value("y", 0.0);
+  }
+  if (!j.contains("images") || !j["images"].is_array() || j["images"].empty())
+  {
+    fail("images must list the stack's images");
+  }
+  for (std::size_t i = 0; i < j["images"].size(); ++i)
+  {
+    const auto& e = j["images"][i];
+    const std::string where = "images[" + std::to_string(i) + "]";
+    PatternImage p;
+    p.File = e.value("file", "");
+    if (p.File.empty())
+    {
+      fail(where + ".file is missing");
+    }
+    const std::string kind = e.value("kind", "");
+    const std::string axis = e.value("axis", "");
+    p.Axis = axis == "x" ? 0 : axis == "y" ? 1 : -1;
+    if (kind == "sinusoid")
+    {
+      p.Kind = PatternImage::Sinusoid;
+      p.Period = e.value("period", 0.0);
+      p.Shift = e.value("shift", 0.0) * Pi / 180.0;
+      if (p.Period <= 0)
+      {
+        fail(where + ".period must be positive");
+      }
+    }
+    else if (kind == "gray")
+    {
+      p.Kind = PatternImage::Gray;
+      p.Bit = e.value("bit", -1);
+      p.Inverse = e.value("inverse", false);
+      if (p.Bit < 0)
+      {
+        fail(where + ".bit must be 0 (most significant) or more");
+      }
+    }
+    else if (kind == "white" || kind == "black" || kind == "texture")
+    {
+      p.Kind = kind == "white" ? PatternImage::White : kind == "black" ? PatternImage::Black : PatternImage::Texture;
+    }
+    else
+    {
+      fail(where + ".kind '" + kind + "' is not sinusoid, gray, white, black or texture");
+    }
+    if ((p.Kind == PatternImage::Sinusoid || p.Kind == PatternImage::Gray) && p.Axis < 0)
+    {
+      fail(where + ".axis must be \"x\" or \"y\"");
+    }
+    d.Images.push_back(p);
+  }
+  return d;
+}
+
+DecodedStack DecodeStack(const PatternDescription& d, const std::vector<std::vector<float>>& images, int width,
+  int height, const DecodeOptions& o)
+{
+  if (images.size() != d.Images.size())
+  {
+    throw std::runtime_error(std::to_string(images.size()) + " images for a description of " +
+      std::to_string(d.Images.size()));
+  }
+  const std::size_t n = static_cast<std::size_t>(width) * height;
+  DecodedStack out;
+  out.Width = width;
+  out.Height = height;
+  for (int axis = 0; axis < 2; ++axis)
+  {
+    // N-step sets by period, Gray bits by index (pattern, inverse).
+    std::map<double, std::vector<std::size_t>> sets;
+    std::map<int, std::pair<int, int>> bits;
+    for (std::size_t i = 0; i < d.Images.size(); ++i)
+    {
+      const auto& p = d.Images[i];
+      if (p.Axis != axis)
+      {
+        continue;
+      }
+      if (p.Kind == PatternImage::Sinusoid)
+      {
+        sets[p.Period].push_back(i);
+      }
+      else if (p.Kind == PatternImage::Gray)
+      {
+        auto& pair = bits.emplace(p.Bit, std::make_pair(-1, -1)).first->second;
+        (p.Inverse ? pair.second : pair.first) = static_cast<int>(i);
+      }
+    }
+    if (sets.empty() && bits.empty())
+    {
+      continue;
+    }
+    const char* name = axis == 0 ? "x" : "y";
+    for (const auto& s : sets)
+    {
+      if (s.second.size() < 3)
+      {
+        throw std::runtime_error(std::string("the ") + name + " fringes of period " + std::to_string(s.first) +
+          " have " + std::to_string(s.second.size()) + " images: phase shifting needs at least 3");
+      }
+    }
+    for (const auto& b : bits)
+    {
+      if (b.second.first < 0 || b.second.second < 0)
+      {
+        throw std::runtime_error(std::string("Gray bit ") + std::to_string(b.first) + " of " + name +
+          " needs both the pattern and its inverse");
+      }
+    }
+    const double cell = d.GrayCell[axis];
+    auto coarse = sets.end();
+    for (auto it = sets.begin(); it != sets.end(); ++it)
+    {
+      if (std::abs(it->first - cell) < 1e-6 * std::max(1.0, cell))
+      {
+        coarse = it;
+      }
+    }
+    if (!bits.empty() && coarse == sets.end())
+    {
+      throw std::runtime_error(std::string("the Gray code of ") + name + " has cells of " + std::to_string(cell) +
+        " projector pixels but no fringe set of that period");
+    }
+    if (bits.empty())
+    {
+      throw std::runtime_error(std::string("the ") + name +
+        " fringes have no Gray code to make their phase absolute (multi-frequency and spatial unwrapping are "
+        "not built yet)");
+    }
+    out.HasAxis[axis] = true;
+    auto& coordinate = out.Coordinate[axis];
+    auto& valid = out.Valid[axis];
+    auto& phase = out.Phase[axis];
+    auto& modulation = out.Modulation[axis];
+    coordinate.assign(n, 0.0f);
+    valid.assign(n, 0);
+    phase.assign(n, 0.0f);
+    modulation.assign(n, 0.0f);
+    // Sets from the coarsest (the cell's period) to the finest.
+    std::vector<std::pair<double, const std::vector<std::size_t>*>> order;
+    order.emplace_back(coarse->first, &coarse->second);
+    for (auto it = sets.rbegin(); it != sets.rend(); ++it)
+    {
+      if (it->first < coarse->first)
+      {
+        order.emplace_back(it->first, &it->second);
+      }
+    }
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      bool ok = true;
+      unsigned gray = 0;
+      for (const auto& b : bits)
+      {
+        const float a = images[static_cast<std::size_t>(b.second.first)][k];
+        const float c = images[static_cast<std::size_t>(b.second.second)][k];
+        gray = (gray << 1) | (a > c ? 1u : 0u);
+        ok = ok && std::abs(a - c) >= o.MinimumGrayContrast;
+      }
+      unsigned index = gray;
+      for (unsigned shifted = gray >> 1; shifted; shifted >>= 1)
+      {
+        index ^= shifted;
+      }
+      double c = 0.0, lowest = 1e30, finest = 0.0;
+      for (std::size_t s = 0; s < order.size(); ++s)
+      {
+        double sine = 0.0, cosine = 0.0;
+        for (std::size_t i : *order[s].second)
+        {
+          const double v = images[i][k];
+          sine += v * std::sin(d.Images[i].Shift);
+          cosine += v * std::cos(d.Images[i].Shift);
+        }
+        const double count = static_cast<double>(order[s].second->size());
+        double phi = std::atan2(-sine, cosine);
+        phi = phi < 0 ? phi + TwoPi : phi;
+        lowest = std::min(lowest, 2.0 / count * std::sqrt(sine * sine + cosine * cosine));
+        const double period = order[s].first;
+        const double within = phi / TwoPi * period;
+        if (s == 0)
+        {
+          // The fringe order that puts the pixel nearest the middle of its
+          // Gray cell: for fringes that wrap at the cell edges (OpenCV's
+          // order) that is the cell itself; fringes that wrap mid-cell (so
+          // that neither code is at an edge where the other is) work too.
+          c = std::round((index * cell + 0.5 * cell - within) / period) * period + within;
+        }
+        else
+        {
+          c = std::round((c - within) / period) * period + within;
+        }
+        finest = phi;
+      }
+      ok = ok && lowest >= o.MinimumModulation && c >= 0 && c < d.ProjectorSize[axis];
+      coordinate[k] = static_cast<float>(c);
+      valid[k] = ok ? 1 : 0;
+      phase[k] = static_cast<float>(finest);
+      modulation[k] = static_cast<float>(lowest);
+    }
+  }
+  // Texture: the white image, else the first fringe set's mean.
+  out.Texture.assign(n, 0.0f);
+  for (std::size_t i = 0; i < d.Images.size(); ++i)
+  {
+    if (d.Images[i].Kind == PatternImage::White || d.Images[i].Kind == PatternImage::Texture)
+    {
+      out.Texture = images[i];
+      return out;
+    }
+  }
+  std::vector<std::size_t> first;
+  for (std::size_t i = 0; i < d.Images.size(); ++i)
+  {
+    if (d.Images[i].Kind == PatternImage::Sinusoid && (first.empty() || d.Images[i].Period == d.Images[first[0]].Period))
+    {
+      first.push_back(i);
+    }
+  }
+  for (std::size_t k = 0; k < n && !first.empty(); ++k)
+  {
+    double sum = 0.0;
+    for (std::size_t i : first)
+    {
+      sum += images[i][k];
+    }
+    out.Texture[k] = static_cast<float>(sum / first.size());
+  }
+  return out;
+}
+} // namespace articulate

@@ -1,0 +1,93 @@
+/**
+ * @file vtkStructuredLightDecoding.h
+ * @brief Pattern descriptions and the decoding of structured-light image stacks.
+ *
+ * Plain C++ kernel of the Acquisition module (thesis 3.1-3.2). A pattern
+ * description (JSON, format "articulate-patterns") says what each camera image
+ * of a stack is:
+ * - `sinusoid`: a phase-shifted fringe along `axis` ("x" or "y") of `period`
+ *   projector pixels; the projector shows A + B cos(2 pi c / period + shift)
+ *   at projector coordinate c, `shift` in degrees. Images of one period form
+ *   an N-step set, any N >= 3 (the thesis's scanner uses 4).
+ * - `gray`: bit `bit` (0 = most significant) of the Gray code of the cell
+ *   index along `axis`, cells of `gray_cell[axis]` projector pixels; with
+ *   `inverse: true` its inverse, which the decoder compares it with.
+ * - `white`, `black`, `texture`: unpatterned frames.
+ *
+ * Decoding an axis: the wrapped phase and modulation of each N-step set
+ * (phi = atan2(-sum I_k sin d_k, sum I_k cos d_k)); the Gray cell index; the
+ * coordinate from the set whose period is the cell (c = cell * (k + phi/2pi)),
+ * refined by each finer set (the fringe order that lands nearest). A pixel is
+ * valid where every set's modulation and every Gray bit's contrast clear their
+ * thresholds and the coordinate lies on the projector.
+ */
+#ifndef vtkStructuredLightDecoding_h
+#define vtkStructuredLightDecoding_h
+
+#include "ArticulateAcquisitionModule.h" // For export macro
+
+#include <cstdint> // For uint8_t
+#include <string>  // For std::string
+#include <vector>  // For std::vector
+
+namespace articulate
+{
+struct ARTICULATEACQUISITION_EXPORT PatternImage
+{
+  enum Kinds
+  {
+    Sinusoid,
+    Gray,
+    White,
+    Black,
+    Texture
+  };
+  std::string File;
+  Kinds Kind = Texture;
+  int Axis = -1; ///< 0 x, 1 y, -1 none
+  double Period = 0.0;
+  double Shift = 0.0; ///< radians
+  int Bit = 0;
+  bool Inverse = false;
+};
+
+struct ARTICULATEACQUISITION_EXPORT PatternDescription
+{
+  int ProjectorSize[2] = { 0, 0 };
+  double GrayCell[2] = { 0.0, 0.0 };
+  std::vector<PatternImage> Images;
+};
+
+/// Reads a description; std::runtime_error "FILE: key reason" when it is wrong.
+ARTICULATEACQUISITION_EXPORT PatternDescription ReadPatternDescription(const std::string& fileName);
+
+struct ARTICULATEACQUISITION_EXPORT DecodeOptions
+{
+  /// Fringe amplitude B (grey levels) below which a pixel is invalid.
+  double MinimumModulation = 3.0;
+  /// |pattern - inverse| (grey levels) below which a Gray bit is unreadable.
+  double MinimumGrayContrast = 5.0;
+};
+
+struct ARTICULATEACQUISITION_EXPORT DecodedStack
+{
+  int Width = 0, Height = 0;
+  bool HasAxis[2] = { false, false };
+  std::vector<float> Coordinate[2]; ///< projector pixel along x and y
+  std::vector<std::uint8_t> Valid[2];
+  std::vector<float> Phase[2];      ///< wrapped phase of the finest set, [0, 2 pi)
+  std::vector<float> Modulation[2]; ///< lowest fringe amplitude of the axis's sets
+  std::vector<float> Texture;       ///< the white image, else the fringes' mean
+};
+
+/**
+ * Decodes a stack: images[i] (Width x Height grey values) is the i-th image of
+ * the description. Throws std::runtime_error when the description cannot be
+ * decoded (an axis with Gray code but no fringe set of the cell's period, an
+ * N-step set with fewer than 3 images, Gray bits without inverses).
+ */
+ARTICULATEACQUISITION_EXPORT DecodedStack DecodeStack(const PatternDescription& description,
+  const std::vector<std::vector<float>>& images, int width, int height, const DecodeOptions& options = {});
+} // namespace articulate
+
+#endif
