@@ -7,7 +7,7 @@ failures = []
 for name in ("vtkPhonemeInventory", "vtkPhonemeSegmentReader", "vtkPhonemeSegmentWriter",
              "vtkForcedAligner", "vtkFrameLabeler", "vtkBeepSynchronizer", "vtkSpeechSynthesizer",
              "vtkCorpusSentences", "vtkCoarticulationFilter", "vtkParametricHeadSource",
-             "vtkVirtualScanFrameSource", "vtkSessionSimulator",
+             "vtkVirtualScanFrameSource", "vtkSessionSimulator", "vtkPhaseShiftReader",
              "vtkCorpusManifest", "vtkScannerCalibration"):
     if not hasattr(articulate, name):
         failures.append("articulate has no " + name)
