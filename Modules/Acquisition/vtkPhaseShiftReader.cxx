@@ -10,6 +10,8 @@
 #include "vtkObjectFactory.h"
 #include "vtkPNGReader.h"
 #include "vtkPointData.h"
+#include "vtkScannerCalibration.h"
+#include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStructuredLightDecoding.h"
 #include "vtkUnsignedCharArray.h"
@@ -147,6 +149,69 @@ int vtkPhaseShiftReader::RequestData(
         phaseDone = true;
       }
     }
+    if (!this->CalibrationFileName.empty())
+    {
+      vtkNew<vtkScannerCalibration> calibration;
+      if (!calibration->Read(this->CalibrationFileName))
+      {
+        throw std::runtime_error(calibration->GetErrorMessage());
+      }
+      articulate::TriangulationGeometry g;
+      for (int k = 0; k < 2; ++k)
+      {
+        g.CameraF[k] = calibration->GetCameraFocalLength()[k];
+        g.CameraC[k] = calibration->GetCameraPrincipalPoint()[k];
+        g.ProjectorF[k] = calibration->GetProjectorFocalLength()[k];
+        g.ProjectorC[k] = calibration->GetProjectorPrincipalPoint()[k];
+      }
+      g.CodedAxis = calibration->GetCodedAxis();
+      std::copy_n(calibration->GetProjectorRotation(), 9, g.R);
+      std::copy_n(calibration->GetProjectorTranslation(), 3, g.T);
+      try
+      {
+        articulate::CheckTriangulationGeometry(g);
+      }
+      catch (const std::exception& e)
+      {
+        throw std::runtime_error(this->CalibrationFileName + ": " + e.what());
+      }
+      if (!decoded.HasAxis[g.CodedAxis])
+      {
+        throw std::runtime_error(this->CalibrationFileName + ": the calibration's coded axis (" +
+          std::string(g.CodedAxis == 0 ? "x" : "y") + ") is not coded by the patterns");
+      }
+      if (calibration->GetCameraSize()[0] != width || calibration->GetCameraSize()[1] != height)
+      {
+        throw std::runtime_error(this->CalibrationFileName + ": a camera of " +
+          std::to_string(calibration->GetCameraSize()[0]) + "x" + std::to_string(calibration->GetCameraSize()[1]) +
+          ", the images are " + std::to_string(width) + "x" + std::to_string(height));
+      }
+      std::vector<float> coordinates(3 * valid.size(), 0.0f);
+      for (int j = 0; j < height; ++j)
+      {
+        for (int i = 0; i < width; ++i)
+        {
+          // Upright storage: VTK row j is camera image row height - 1 - j.
+          const std::size_t k = static_cast<std::size_t>(j) * width + i;
+          double p[3];
+          if (valid[k] &&
+            articulate::TriangulatePixel(g, i, height - 1 - j, decoded.Coordinate[g.CodedAxis][k], p))
+          {
+            std::copy(p, p + 3, coordinates.begin() + static_cast<long>(3 * k));
+          }
+          else
+          {
+            valid[k] = 0;
+          }
+        }
+      }
+      auto array = vtkSmartPointer<vtkFloatArray>::New();
+      array->SetNumberOfComponents(3);
+      array->SetName(articulate::names::Coordinates);
+      array->SetNumberOfTuples(static_cast<vtkIdType>(valid.size()));
+      std::copy(coordinates.begin(), coordinates.end(), array->GetPointer(0));
+      output->GetPointData()->AddArray(array);
+    }
     add(articulate::names::Valid, valid, vtkSmartPointer<vtkUnsignedCharArray>::New());
     add(articulate::names::Modulation, modulation, vtkSmartPointer<vtkFloatArray>::New());
     output->GetPointData()->SetActiveScalars(articulate::names::Texture);
@@ -167,6 +232,7 @@ void vtkPhaseShiftReader::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "DescriptionFileName: " << this->DescriptionFileName << "\n";
   os << indent << "Directory: " << this->Directory << "\n";
+  os << indent << "CalibrationFileName: " << this->CalibrationFileName << "\n";
   os << indent << "MinimumModulation: " << this->MinimumModulation << "\n";
   os << indent << "MinimumGrayContrast: " << this->MinimumGrayContrast << "\n";
 }

@@ -10,8 +10,10 @@
  * `ValidY`, `Valid` (every coded axis valid), `Phase` (the finest fringe's
  * wrapped phase, first coded axis) and `Modulation` (lowest fringe amplitude).
  *
- * Triangulation to `Coordinates`, the temporal tracking mode of thesis 3.2
- * and time series come with the rest of the Acquisition issue.
+ * With a CalibrationFileName (calibration.json), each valid pixel is
+ * triangulated (TriangulatePixel) into `Coordinates` (mm, camera frame); pixels
+ * that do not triangulate become invalid. The temporal tracking mode of
+ * thesis 3.2 and time series come with the rest of the Acquisition issue.
  */
 #ifndef vtkPhaseShiftReader_h
 #define vtkPhaseShiftReader_h
@@ -41,6 +43,12 @@ public:
   ///@}
 
   ///@{
+  /// calibration.json of the scanner; empty (default): no triangulation.
+  vtkSetStdStringFromCharMacro(CalibrationFileName);
+  vtkGetCharFromStdStringMacro(CalibrationFileName);
+  ///@}
+
+  ///@{
   /// Thresholds: fringe amplitude (default 3 grey levels) and Gray contrast (default 5).
   vtkSetClampMacro(MinimumModulation, double, 0.0, 65535.0);
   vtkGetMacro(MinimumModulation, double);
@@ -60,6 +68,7 @@ protected:
 
   std::string DescriptionFileName;
   std::string Directory;
+  std::string CalibrationFileName;
   double MinimumModulation = 3.0;
   double MinimumGrayContrast = 5.0;
   std::string ErrorMessage;

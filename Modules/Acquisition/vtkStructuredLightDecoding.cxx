@@ -279,4 +279,48 @@ DecodedStack DecodeStack(const PatternDescription& d, const std::vector<std::vec
   }
   return out;
 }
+bool TriangulatePixel(const TriangulationGeometry& g, double u, double v, double projector, double point[3])
+{
+  // Camera ray X = lambda d; the projector's plane: X_p[axis] = a X_p[z].
+  const double d[3] = { (u - g.CameraC[0]) / g.CameraF[0], (v - g.CameraC[1]) / g.CameraF[1], 1.0 };
+  const int axis = g.CodedAxis;
+  const double a = (projector - g.ProjectorC[axis]) / g.ProjectorF[axis];
+  const double* r = g.R;
+  const double rd[3] = { r[0] * d[0] + r[1] * d[1] + r[2] * d[2], r[3] * d[0] + r[4] * d[1] + r[5] * d[2],
+    r[6] * d[0] + r[7] * d[1] + r[8] * d[2] };
+  const double denominator = rd[axis] - a * rd[2];
+  if (std::abs(denominator) < 1e-12)
+  {
+    return false;
+  }
+  const double lambda = (a * g.T[2] - g.T[axis]) / denominator;
+  const double zp = lambda * rd[2] + g.T[2];
+  if (lambda <= 0 || zp <= 0)
+  {
+    return false;
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    point[k] = lambda * d[k];
+  }
+  return true;
+}
+
+void CheckTriangulationGeometry(const TriangulationGeometry& g)
+{
+  if (!(g.CameraF[0] > 0 && g.CameraF[1] > 0 && g.ProjectorF[0] > 0 && g.ProjectorF[1] > 0))
+  {
+    throw std::runtime_error("focal lengths must be positive to triangulate");
+  }
+  // The projector's centre in camera coordinates, C = -R^T t: it must sit off
+  // the camera's centre across the coded axis, or every plane holds the rays.
+  const double* r = g.R;
+  const double c[3] = { -(r[0] * g.T[0] + r[3] * g.T[1] + r[6] * g.T[2]),
+    -(r[1] * g.T[0] + r[4] * g.T[1] + r[7] * g.T[2]), -(r[2] * g.T[0] + r[5] * g.T[1] + r[8] * g.T[2]) };
+  if (std::hypot(c[g.CodedAxis], c[2]) < 1e-6)
+  {
+    throw std::runtime_error(std::string("the projector sits on the camera's centre along ") +
+      (g.CodedAxis == 0 ? "x" : "y") + ": no baseline to triangulate with");
+  }
+}
 } // namespace articulate

@@ -88,6 +88,33 @@ struct ARTICULATEACQUISITION_EXPORT DecodedStack
  */
 ARTICULATEACQUISITION_EXPORT DecodedStack DecodeStack(const PatternDescription& description,
   const std::vector<std::vector<float>>& images, int width, int height, const DecodeOptions& options = {});
+/**
+ * The scanner's geometry for triangulation (calibration.json): a pinhole
+ * camera, and the projector as an inverse camera of which only the coordinate
+ * along the coded axis is known (thesis 3.1; Eq. 3.1 is the case of parallel
+ * axes and a pure baseline). X_projector = R X_camera + t, mm.
+ */
+struct ARTICULATEACQUISITION_EXPORT TriangulationGeometry
+{
+  double CameraF[2] = { 800, 800 }, CameraC[2] = { 319.5, 239.5 };
+  double ProjectorF[2] = { 1400, 1400 }, ProjectorC[2] = { 511.5, 383.5 };
+  int CodedAxis = 0; ///< 0: projector columns (x) coded, 1: rows (y)
+  double R[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
+  double T[3] = { -200, 0, 0 };
+};
+
+/**
+ * The camera-frame point (mm) seen at camera image coordinates (u, v) whose
+ * projector coordinate along the coded axis is `projector`: the camera ray
+ * cut by the projector's plane of that column (or row). False where the ray
+ * runs parallel to that plane or the point would lie behind either device.
+ */
+ARTICULATEACQUISITION_EXPORT bool TriangulatePixel(
+  const TriangulationGeometry& g, double u, double v, double projector, double point[3]);
+
+/// Throws std::runtime_error when the geometry cannot triangulate (a
+/// projector on the camera's centre along the coded axis, focal lengths <= 0).
+ARTICULATEACQUISITION_EXPORT void CheckTriangulationGeometry(const TriangulationGeometry& g);
 } // namespace articulate
 
 #endif

@@ -1,7 +1,8 @@
 vtk_add_test_cxx(ArticulateAcquisitionCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
   TestPhaseShiftDecoding.cxx
-  TestPhaseShiftRealCapture.cxx)
+  TestPhaseShiftRealCapture.cxx
+  TestTriangulation.cxx)
 vtk_test_cxx_executable(ArticulateAcquisitionCxxTests tests)
 target_include_directories(ArticulateAcquisitionCxxTests PRIVATE "${CMAKE_SOURCE_DIR}/Modules/Core/Testing/Cxx")
 target_compile_definitions(ArticulateAcquisitionCxxTests PRIVATE
