@@ -2,10 +2,11 @@ add_executable(articulate
   articulate.cxx
   ArticulateCommandLine.cxx
   ArticulateProgress.cxx
+  ArticulateAcquisitionCommands.cxx
   ArticulateSimulationCommands.cxx
   ArticulateSpeechCommands.cxx)
-target_link_libraries(articulate PRIVATE Articulate::Core Articulate::Simulation Articulate::Speech
-  VTK::IOXML CLI11::CLI11)
+target_link_libraries(articulate PRIVATE Articulate::Core Articulate::Acquisition Articulate::Simulation
+  Articulate::Speech VTK::IOImage VTK::IOXML CLI11::CLI11)
 target_compile_definitions(articulate PRIVATE
   ARTICULATE_VERSION="${PROJECT_VERSION}")
 install(TARGETS articulate RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -3,6 +3,7 @@
 // runs every stage that exists.
 #include "ArticulateCommandLine.h"
 #include "ArticulateProgress.h"
+#include "ArticulateAcquisitionCommands.h"
 #include "ArticulateSimulationCommands.h"
 #include "ArticulateSpeechCommands.h"
 
@@ -269,6 +270,7 @@ int main(int argc, char* argv[])
 
   std::vector<articulate::cli::Command> commands;
   articulate::cli::AddSimulationCommands(app, commands);
+  articulate::cli::AddAcquisitionCommands(app, commands);
   articulate::cli::AddSpeechCommands(app, commands);
 
   try

@@ -90,6 +90,20 @@ a, b = tree("sim-a"), tree("sim-b")
 check(len(a) > 50 and a == b, "two runs with one seed differ: %s" % sorted(k for k in a if a.get(k) != b.get(k))[:5])
 check("sequences/short-01/scans.pvd" in a and "truth/short-01/phonemes.tsv" in a, "simulate layout: %s" % sorted(a)[:8])
 
+# decode: the real capture (where shared/ is), and a bad description.
+source = os.path.dirname(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
+capture = os.path.join(source, "..", "shared", "data", "structured-light", "kamino410-object2")
+spec = os.path.join(source, "Data", "patterns", "kamino410-object2.json")
+if os.path.exists(os.path.join(capture, "pat00.png")):
+    rc, out, err = run("decode", capture, "--spec", spec, "-o", "capture.vti", "--preview", "capture.png")
+    check(rc == 0 and "decoded 1936x1216 pixels" in out and os.path.exists(os.path.join(work, "capture.vti"))
+          and os.path.exists(os.path.join(work, "capture.png")), "decode the real capture: %r %r" % (out, err))
+with open(os.path.join(work, "bad-spec.json"), "w") as f:
+    f.write('{"format": "articulate-patterns", "projector_size": [64, 64], "images": [{"file": "a.png", "kind": "stripes"}]}')
+rc, out, err = run("decode", ".", "--spec", "bad-spec.json", "-o", "bad.vti")
+check(rc == 1 and "bad-spec.json: images[0].kind 'stripes' is not sinusoid" in err and err.count("\n") == 1
+      and not os.path.exists(os.path.join(work, "bad.vti")), "decode with a bad description: %r" % err)
+
 rc, out, err = run("phonemes", "tʃ", "AXR")
 check(rc == 0 and out.splitlines()[0].split("\t")[1] == "CH" and out.splitlines()[1].split("\t")[1] == "ER",
       "phonemes: %r" % out)
