@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <cstdio>
 #include <stdexcept>
 
 namespace articulate
@@ -15,6 +16,140 @@ namespace
 constexpr double Pi = 3.14159265358979323846;
 constexpr double TwoPi = 2 * Pi;
 } // namespace
+
+void WritePatternDescription(const PatternDescription& d, const std::string& fileName)
+{
+  nlohmann::json j;
+  j["format"] = "articulate-patterns";
+  j["version"] = 1;
+  j["projector_size"] = { d.ProjectorSize[0], d.ProjectorSize[1] };
+  j["gray_cell"] = { { "x", d.GrayCell[0] }, { "y", d.GrayCell[1] } };
+  nlohmann::json images = nlohmann::json::array();
+  static const char* kinds[] = { "sinusoid", "gray", "white", "black", "texture" };
+  for (const auto& p : d.Images)
+  {
+    nlohmann::json e;
+    e["file"] = p.File;
+    e["kind"] = kinds[p.Kind];
+    if (p.Axis >= 0)
+    {
+      e["axis"] = p.Axis == 0 ? "x" : "y";
+    }
+    if (p.Kind == PatternImage::Sinusoid)
+    {
+      e["period"] = p.Period;
+      e["shift"] = p.Shift * 180.0 / Pi;
+    }
+    if (p.Kind == PatternImage::Gray)
+    {
+      e["bit"] = p.Bit;
+      e["inverse"] = p.Inverse;
+    }
+    images.push_back(e);
+  }
+  j["images"] = images;
+  const std::string text = j.dump(1) + "\n";
+  const std::string temporary = fileName + ".part";
+  {
+    std::ofstream out(temporary);
+    out << text;
+    if (!out)
+    {
+      throw std::runtime_error(fileName + ": cannot write");
+    }
+  }
+  if (std::rename(temporary.c_str(), fileName.c_str()) != 0)
+  {
+    std::remove(temporary.c_str());
+    throw std::runtime_error(fileName + ": cannot write");
+  }
+}
+
+std::vector<float> RenderPattern(const PatternDescription& d, const PatternImage& p)
+{
+  const int w = d.ProjectorSize[0], h = d.ProjectorSize[1];
+  std::vector<float> image(static_cast<std::size_t>(w) * h, 0.0f);
+  int bits = 0;
+  for (const auto& q : d.Images)
+  {
+    if (q.Kind == PatternImage::Gray && q.Axis == p.Axis)
+    {
+      bits = std::max(bits, q.Bit + 1);
+    }
+  }
+  for (int v = 0; v < h; ++v)
+  {
+    for (int u = 0; u < w; ++u)
+    {
+      const double c = p.Axis == 1 ? v : u;
+      float value = 0.0f;
+      switch (p.Kind)
+      {
+        case PatternImage::Sinusoid:
+          value = static_cast<float>(127.5 + 127.5 * std::cos(TwoPi * c / p.Period + p.Shift));
+          break;
+        case PatternImage::Gray:
+        {
+          const auto cell = static_cast<unsigned>(c / d.GrayCell[p.Axis]);
+          const bool on = ((cell ^ (cell >> 1)) >> (bits - 1 - p.Bit)) & 1u;
+          value = on != p.Inverse ? 255.0f : 0.0f;
+          break;
+        }
+        case PatternImage::White:
+          value = 255.0f;
+          break;
+        default:
+          break;
+      }
+      image[static_cast<std::size_t>(v) * w + u] = value;
+    }
+  }
+  return image;
+}
+
+PatternDescription MakeThesisSchedule(int width, int height, int axis, double period, int cycles)
+{
+  PatternDescription d;
+  d.ProjectorSize[0] = width;
+  d.ProjectorSize[1] = height;
+  d.GrayCell[axis] = period;
+  int n = 0;
+  auto name = [&n]() {
+    char file[32];
+    std::snprintf(file, sizeof(file), "image_%05d.png", n++);
+    return std::string(file);
+  };
+  for (int b = 0; b < 3; ++b)
+  {
+    PatternImage p;
+    p.File = name();
+    p.Kind = PatternImage::Gray;
+    p.Axis = axis;
+    p.Bit = b;
+    d.Images.push_back(p);
+  }
+  for (int cycle = -1; cycle < cycles; ++cycle)
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      PatternImage p;
+      p.File = name();
+      p.Kind = PatternImage::Sinusoid;
+      p.Axis = axis;
+      p.Period = period;
+      p.Shift = k * Pi / 2;
+      d.Images.push_back(p);
+    }
+    if (cycle >= 0)
+    {
+      PatternImage p;
+      p.File = name();
+      p.Kind = PatternImage::Texture;
+      d.Images.push_back(p);
+    }
+  }
+  return d;
+}
 
 PatternDescription ReadPatternDescription(const std::string& fileName)
 {
@@ -152,10 +287,10 @@ DecodedStack DecodeStack(const PatternDescription& d, const std::vector<std::vec
     }
     for (const auto& b : bits)
     {
-      if (b.second.first < 0 || b.second.second < 0)
+      if (b.second.first < 0)
       {
         throw std::runtime_error(std::string("Gray bit ") + std::to_string(b.first) + " of " + name +
-          " needs both the pattern and its inverse");
+          " has only its inverse");
       }
     }
     const double cell = d.GrayCell[axis];
@@ -201,10 +336,19 @@ DecodedStack DecodeStack(const PatternDescription& d, const std::vector<std::vec
     {
       bool ok = true;
       unsigned gray = 0;
+      // A bit without its inverse is compared with the fringes' mean (the
+      // thesis's 3 Gray patterns have none): half-way between lit and dark.
+      double middle = 0.0;
+      for (std::size_t i : coarse->second)
+      {
+        middle += images[i][k];
+      }
+      middle /= static_cast<double>(coarse->second.size());
       for (const auto& b : bits)
       {
         const float a = images[static_cast<std::size_t>(b.second.first)][k];
-        const float c = images[static_cast<std::size_t>(b.second.second)][k];
+        const float c = b.second.second >= 0 ? images[static_cast<std::size_t>(b.second.second)][k]
+                                             : static_cast<float>(middle);
         gray = (gray << 1) | (a > c ? 1u : 0u);
         ok = ok && std::abs(a - c) >= o.MinimumGrayContrast;
       }
@@ -235,7 +379,8 @@ DecodedStack DecodeStack(const PatternDescription& d, const std::vector<std::vec
           // Gray cell: for fringes that wrap at the cell edges (OpenCV's
           // order) that is the cell itself; fringes that wrap mid-cell (so
           // that neither code is at an edge where the other is) work too.
-          c = std::round((index * cell + 0.5 * cell - within) / period) * period + within;
+          // Ties (a phase of exactly 0 at the cell's start) stay in the cell.
+          c = std::ceil((index * cell + 0.5 * cell - within) / period - 0.5) * period + within;
         }
         else
         {

@@ -11,7 +11,8 @@
  *   an N-step set, any N >= 3 (the thesis's scanner uses 4).
  * - `gray`: bit `bit` (0 = most significant) of the Gray code of the cell
  *   index along `axis`, cells of `gray_cell[axis]` projector pixels; with
- *   `inverse: true` its inverse, which the decoder compares it with.
+ *   `inverse: true` its inverse, which the decoder compares it with (a bit
+ *   without an inverse is compared with the fringes' mean brightness).
  * - `white`, `black`, `texture`: unpatterned frames.
  *
  * Decoding an axis: the wrapped phase and modulation of each N-step set
@@ -58,6 +59,27 @@ struct ARTICULATEACQUISITION_EXPORT PatternDescription
   std::vector<PatternImage> Images;
 };
 
+/// Writes a description (JSON) atomically; std::runtime_error on failure.
+ARTICULATEACQUISITION_EXPORT void WritePatternDescription(const PatternDescription& d, const std::string& fileName);
+
+/**
+ * The projector image of a pattern (ProjectorSize, row 0 at the top), grey
+ * values in [0, 255]: a sinusoid is 127.5 + 127.5 cos(2 pi c / period + shift)
+ * at the pixel of coordinate c; a Gray bit is 255 where that bit of the Gray
+ * code of the pixel's cell is 1 (0 for the inverse); white 255, black and
+ * texture frames 0 (the texture frame is lit by the room, not the projector).
+ */
+ARTICULATEACQUISITION_EXPORT std::vector<float> RenderPattern(const PatternDescription& d, const PatternImage& p);
+
+/**
+ * The thesis scanner's schedule (3.2): 3 Gray bits and 4 phase-shifted
+ * sinusoids of one period along the coded axis for the still start, then
+ * repeating cycles of 4 shifted sinusoids and an unpatterned texture frame.
+ * `cycles` such cycles follow the first 7 patterns. Gray cells are the period.
+ */
+ARTICULATEACQUISITION_EXPORT PatternDescription MakeThesisSchedule(
+  int projectorWidth, int projectorHeight, int codedAxis, double period, int cycles);
+
 /// Reads a description; std::runtime_error "FILE: key reason" when it is wrong.
 ARTICULATEACQUISITION_EXPORT PatternDescription ReadPatternDescription(const std::string& fileName);
 
@@ -84,7 +106,7 @@ struct ARTICULATEACQUISITION_EXPORT DecodedStack
  * Decodes a stack: images[i] (Width x Height grey values) is the i-th image of
  * the description. Throws std::runtime_error when the description cannot be
  * decoded (an axis with Gray code but no fringe set of the cell's period, an
- * N-step set with fewer than 3 images, Gray bits without inverses).
+ * N-step set with fewer than 3 images, a Gray bit given only as its inverse).
  */
 ARTICULATEACQUISITION_EXPORT DecodedStack DecodeStack(const PatternDescription& description,
   const std::vector<std::vector<float>>& images, int width, int height, const DecodeOptions& options = {});

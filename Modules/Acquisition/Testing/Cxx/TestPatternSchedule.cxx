@@ -1,0 +1,72 @@
+// The thesis scanner's pattern schedule (3.2): 3 Gray bits and 4 shifted
+// sinusoids for the still start, then cycles of 4 sinusoids and a texture
+// frame; rendered as the projector shows it and decoded as a camera that saw
+// the projector's own image would, it gives back every projector column. Its
+// description survives a write and a read.
+#include "ArticulateTestCheck.h"
+#include "vtkStructuredLightDecoding.h"
+
+#include <cmath>
+
+int TestPatternSchedule(int, char*[])
+{
+  int failures = 0;
+  using articulate::PatternImage;
+  const int width = 1024, height = 8;
+  const auto schedule = articulate::MakeThesisSchedule(width, height, 0, 128.0, 2);
+  ARTICULATE_CHECK(failures, schedule.Images.size() == 17, schedule.Images.size() << " images");
+  for (std::size_t i = 0; i < schedule.Images.size(); ++i)
+  {
+    const auto kind = schedule.Images[i].Kind;
+    const auto expected = i < 3 ? PatternImage::Gray
+      : i < 7                   ? PatternImage::Sinusoid
+      : (i - 7) % 5 == 4        ? PatternImage::Texture
+                                : PatternImage::Sinusoid;
+    ARTICULATE_CHECK(failures, kind == expected, "image " << i);
+  }
+  // The still start alone (the first 7 patterns) makes the phase absolute.
+  articulate::PatternDescription start = schedule;
+  start.Images.resize(7);
+  std::vector<std::vector<float>> images;
+  for (const auto& p : start.Images)
+  {
+    images.push_back(articulate::RenderPattern(start, p));
+  }
+  const auto decoded = articulate::DecodeStack(start, images, width, height);
+  int close = 0, valid = 0;
+  double worst = 0.0;
+  for (int v = 0; v < height; ++v)
+  {
+    for (int u = 0; u < width; ++u)
+    {
+      const std::size_t k = static_cast<std::size_t>(v) * width + u;
+      if (!decoded.Valid[0][k])
+      {
+        continue;
+      }
+      ++valid;
+      const double e = std::abs(decoded.Coordinate[0][k] - u);
+      close += e < 0.01;
+      worst = e < 0.01 ? std::max(worst, e) : worst;
+    }
+  }
+  // Valid but at a cell's very edge the fringe wraps where the code changes:
+  // the column there may come out a cell off (see TestPhaseShiftDecoding).
+  std::printf("%d of %d columns valid, %d within 0.01 px (worst %.2g)\n", valid, width * height, close, worst);
+  ARTICULATE_CHECK(failures, valid > 0.95 * width * height && close > 0.99 * valid, close << " of " << valid);
+
+  // Write, read, the same schedule.
+  const std::string file = articulate_test::Output("thesis-schedule.json");
+  articulate::WritePatternDescription(schedule, file);
+  const auto back = articulate::ReadPatternDescription(file);
+  bool same = back.Images.size() == schedule.Images.size() && back.ProjectorSize[0] == width &&
+    back.GrayCell[0] == 128.0;
+  for (std::size_t i = 0; same && i < back.Images.size(); ++i)
+  {
+    const auto &a = back.Images[i], &b = schedule.Images[i];
+    same = a.File == b.File && a.Kind == b.Kind && a.Axis == b.Axis && a.Bit == b.Bit &&
+      std::abs(a.Shift - b.Shift) < 1e-12 && a.Period == b.Period;
+  }
+  ARTICULATE_CHECK(failures, same, "description round trip");
+  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}
