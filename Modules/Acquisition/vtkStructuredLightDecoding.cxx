@@ -1,5 +1,7 @@
 #include "vtkStructuredLightDecoding.h"
 
+#include "vtkArticulateAtomicFile.h"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -48,21 +50,7 @@ void WritePatternDescription(const PatternDescription& d, const std::string& fil
     images.push_back(e);
   }
   j["images"] = images;
-  const std::string text = j.dump(1) + "\n";
-  const std::string temporary = fileName + ".part";
-  {
-    std::ofstream out(temporary);
-    out << text;
-    if (!out)
-    {
-      throw std::runtime_error(fileName + ": cannot write");
-    }
-  }
-  if (std::rename(temporary.c_str(), fileName.c_str()) != 0)
-  {
-    std::remove(temporary.c_str());
-    throw std::runtime_error(fileName + ": cannot write");
-  }
+  WriteFileAtomically(fileName, j.dump(1) + "\n");
 }
 
 std::vector<float> RenderPattern(const PatternDescription& d, const PatternImage& p)
