@@ -38,8 +38,6 @@ public:
   /// Ends the bar (a newline on a terminal); called by the destructor.
   void Finish();
 
-  /// Forces the plain-line mode (tests) or the bar.
-  void SetTerminal(bool terminal) { this->Terminal = terminal; }
 
 private:
   static void OnProgress(vtkObject*, unsigned long, void* clientData, void* callData);

@@ -379,7 +379,8 @@ void RunLabel(const LabelOptions& o)
       // The frames to keep, and every frame's phoneme.
       double speechStart = 0.0, speechEnd = 0.0;
       int first = 0, last = frames - 1;
-      const bool heard = FindSpeechSpan(audio, { sync.StartBeep, sync.EndBeep }, speechStart, speechEnd);
+      const bool heard = FindSpeechSpan(audio, { sync.StartBeep, sync.EndBeep }, speechStart, speechEnd, 20.0,
+        sync.StartBeep.Offset, sync.EndBeep.Onset);
       const std::vector<double> motion = !o.Motion.empty() ? ReadMotion(folder + "/" + o.Motion, frames)
         : o.MotionFromScans                                 ? MotionFromScans(folder, frames)
                                                             : std::vector<double>();

@@ -12,7 +12,6 @@
 #include "vtkPointData.h"
 #include "vtkScannerCalibration.h"
 #include "vtkSmartPointer.h"
-#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStructuredLightDecoding.h"
 #include "vtkUnsignedCharArray.h"
 
@@ -70,14 +69,6 @@ std::vector<float> ReadGrey(const std::string& file, int& width, int& height, in
   return grey;
 }
 } // namespace
-
-int vtkPhaseShiftReader::RequestInformation(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
-{
-  // The size is the images'; found when the data is read.
-  (void)outputVector;
-  return 1;
-}
 
 int vtkPhaseShiftReader::RequestData(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)

@@ -63,7 +63,6 @@ protected:
   vtkPhaseShiftReader();
   ~vtkPhaseShiftReader() override = default;
 
-  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   std::string DescriptionFileName;

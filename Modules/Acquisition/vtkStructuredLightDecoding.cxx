@@ -320,6 +320,18 @@ DecodedStack DecodeStack(const PatternDescription& d, const std::vector<std::vec
         order.emplace_back(it->first, &it->second);
       }
     }
+    // The shifts' sines and cosines, once, not at every pixel.
+    std::vector<double> shiftSin(d.Images.size()), shiftCos(d.Images.size());
+    for (std::size_t i = 0; i < d.Images.size(); ++i)
+    {
+      shiftSin[i] = std::sin(d.Images[i].Shift);
+      shiftCos[i] = std::cos(d.Images[i].Shift);
+    }
+    bool lacksInverse = false;
+    for (const auto& b : bits)
+    {
+      lacksInverse = lacksInverse || b.second.second < 0;
+    }
     for (std::size_t k = 0; k < n; ++k)
     {
       bool ok = true;
@@ -327,11 +339,14 @@ DecodedStack DecodeStack(const PatternDescription& d, const std::vector<std::vec
       // A bit without its inverse is compared with the fringes' mean (the
       // thesis's 3 Gray patterns have none): half-way between lit and dark.
       double middle = 0.0;
-      for (std::size_t i : coarse->second)
+      if (lacksInverse)
       {
-        middle += images[i][k];
+        for (std::size_t i : coarse->second)
+        {
+          middle += images[i][k];
+        }
+        middle /= static_cast<double>(coarse->second.size());
       }
-      middle /= static_cast<double>(coarse->second.size());
       for (const auto& b : bits)
       {
         const float a = images[static_cast<std::size_t>(b.second.first)][k];
@@ -352,8 +367,8 @@ DecodedStack DecodeStack(const PatternDescription& d, const std::vector<std::vec
         for (std::size_t i : *order[s].second)
         {
           const double v = images[i][k];
-          sine += v * std::sin(d.Images[i].Shift);
-          cosine += v * std::cos(d.Images[i].Shift);
+          sine += v * shiftSin[i];
+          cosine += v * shiftCos[i];
         }
         const double count = static_cast<double>(order[s].second->size());
         double phi = std::atan2(-sine, cosine);
@@ -364,10 +379,9 @@ DecodedStack DecodeStack(const PatternDescription& d, const std::vector<std::vec
         if (s == 0)
         {
           // The fringe order that puts the pixel nearest the middle of its
-          // Gray cell: for fringes that wrap at the cell edges (OpenCV's
-          // order) that is the cell itself; fringes that wrap mid-cell (so
-          // that neither code is at an edge where the other is) work too.
-          // Ties (a phase of exactly 0 at the cell's start) stay in the cell.
+          // Gray cell; the fringes wrap at the cell edges (the shifts hold
+          // any offset), so that is the cell itself, and a tie (a phase of
+          // exactly 0 at the cell's start) stays in it.
           c = std::ceil((index * cell + 0.5 * cell - within) / period - 0.5) * period + within;
         }
         else

@@ -18,7 +18,9 @@
  * Decoding an axis: the wrapped phase and modulation of each N-step set
  * (phi = atan2(-sum I_k sin d_k, sum I_k cos d_k)); the Gray cell index; the
  * coordinate from the set whose period is the cell (c = cell * (k + phi/2pi)),
- * refined by each finer set (the fringe order that lands nearest). A pixel is
+ * refined by each finer set (the fringe order that lands nearest). Where the
+ * fringe wraps exactly at a cell edge, a pixel a hair from the edge can come
+ * out a whole cell off; the tests count those (a few per thousand). A pixel is
  * valid where every set's modulation and every Gray bit's contrast clear their
  * thresholds and the coordinate lies on the projector.
  */

@@ -176,7 +176,7 @@ void CheckUTF8(const std::string& text, const std::string& source)
       throw SegmentFormatError(source, line, "NUL byte in text (wrong encoding?)");
     }
     int extra = c < 0x80 ? 0 : (c >> 5) == 0x6 ? 1 : (c >> 4) == 0xE ? 2 : (c >> 3) == 0x1E ? 3 : -1;
-    if (extra < 0 || i + extra >= n + (extra == 0 ? 1 : 0))
+    if (extra < 0)
     {
       throw SegmentFormatError(source, line, "invalid UTF-8 byte (file is not UTF-8 or UTF-16)");
     }

@@ -201,8 +201,8 @@ SessionSync SynchronizeSession(
   return sync;
 }
 
-bool FindSpeechSpan(
-  const AudioSignal& audio, const std::vector<Beep>& beeps, double& start, double& end, double margin)
+bool FindSpeechSpan(const AudioSignal& audio, const std::vector<Beep>& beeps, double& start, double& end,
+  double margin, double from, double to)
 {
   const auto frame = static_cast<std::size_t>(std::max(1.0, std::round(0.01 * audio.SampleRate)));
   std::vector<double> energy;
@@ -211,7 +211,7 @@ bool FindSpeechSpan(
   {
     const double t0 = static_cast<double>(i) / audio.SampleRate;
     const double t1 = static_cast<double>(i + frame) / audio.SampleRate;
-    bool inBeep = false;
+    bool inBeep = t0 < from || t1 > to;
     for (const auto& b : beeps)
     {
       inBeep = inBeep || (t1 > b.Onset - 0.01 && t0 < b.Offset + 0.01);

@@ -84,11 +84,12 @@ ARTICULATESPEECH_EXPORT SessionSync SynchronizeSession(
 /**
  * Where speech is heard: the first and last 10 ms frame whose energy is
  * `margin` dB (default 20) over the noise floor (the 10th percentile of frame
- * energies) and above -60 dBFS, beeps left out. Returns false when no such
- * frame exists (silence or stationary noise only).
+ * energies) and above -60 dBFS, beeps left out, within [from, to] seconds
+ * (default: all of it; a session's speech lies between its beeps). Returns
+ * false when no such frame exists (silence or stationary noise only).
  */
 ARTICULATESPEECH_EXPORT bool FindSpeechSpan(const AudioSignal& audio, const std::vector<Beep>& beeps,
-  double& start, double& end, double margin = 20.0);
+  double& start, double& end, double margin = 20.0, double from = 0.0, double to = 1e300);
 
 /**
  * The scan frames to keep (thesis Fig 8.9): from `lead` seconds before the

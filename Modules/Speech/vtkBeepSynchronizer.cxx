@@ -28,18 +28,8 @@ bool vtkBeepSynchronizer::Update()
       this->Warnings += w + "\n";
     }
     // Speech between the beeps only.
-    articulate::AudioSignal between = audio;
-    const auto from = static_cast<std::size_t>(sync.StartBeep.Offset * audio.SampleRate);
-    const auto to = std::min(audio.Samples.size(), static_cast<std::size_t>(sync.EndBeep.Onset * audio.SampleRate));
-    for (std::size_t i = 0; i < between.Samples.size(); ++i)
-    {
-      if (i < from || i >= to)
-      {
-        between.Samples[i] = 0.0f;
-      }
-    }
-    this->HasSpeech = articulate::FindSpeechSpan(
-      between, { sync.StartBeep, sync.EndBeep }, this->SpeechStart, this->SpeechEnd);
+    this->HasSpeech = articulate::FindSpeechSpan(audio, { sync.StartBeep, sync.EndBeep }, this->SpeechStart,
+      this->SpeechEnd, 20.0, sync.StartBeep.Offset, sync.EndBeep.Onset);
     if (this->HasSpeech)
     {
       articulate::CropFrames(sync, this->SpeechStart, this->SpeechEnd, {}, this->Lead, this->Lag,

@@ -44,7 +44,8 @@ public:
   ///@}
 
   ///@{
-  /// Averaged alignment passes with shifted padding, 1-16 (default 4).
+  /// Averaged alignment passes with shifted padding, 1-16 (default 1, as the kernel:
+  /// at 200 frames/s more passes measured no gain, see BENCHMARKS.md).
   vtkSetClampMacro(Passes, int, 1, 16);
   vtkGetMacro(Passes, int);
   ///@}
@@ -76,7 +77,7 @@ protected:
   std::string FileName;
   std::string Text;
   std::string DictionaryFileName;
-  int Passes = 4;
+  int Passes = 1;
   bool OptionalSilence = true;
   double MatchFactor = 0.0;
   std::string Warnings;
