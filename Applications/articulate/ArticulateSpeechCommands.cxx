@@ -61,14 +61,10 @@ void WriteSegments(const std::vector<PhonemeSegment>& segments, const std::strin
   }
 }
 
-std::vector<PhonemeSegment> ReadSegments(const std::string& fileName, bool mapPhonemes)
+std::vector<PhonemeSegment> ReadSegments(const std::string& fileName)
 {
-  const std::string text = DecodeText(ReadFileBytes(fileName), fileName);
-  auto segments = ParseSegments(text, GuessSegmentFormat(fileName, text), fileName);
-  if (mapPhonemes)
-  {
-    NormalizePhonemeLabels(segments, fileName);
-  }
+  auto segments = ReadSegmentFile(fileName);
+  NormalizePhonemeLabels(segments, fileName);
   return segments;
 }
 
@@ -185,7 +181,7 @@ void RunAlign(const AlignOptions& o)
   WriteSegments(phones, o.Out, "phones");
   if (!o.Reference.empty())
   {
-    PrintAccuracy(CompareBoundaries(ReadSegments(o.Reference, true), phones), o.Reference);
+    PrintAccuracy(CompareBoundaries(ReadSegments(o.Reference), phones), o.Reference);
   }
 }
 
@@ -343,7 +339,7 @@ void RunLabel(const LabelOptions& o)
       double match = -1.0;
       if (!o.Segments.empty())
       {
-        segments = ReadSegments(folder + "/" + o.Segments, true);
+        segments = ReadSegments(folder + "/" + o.Segments);
       }
       else
       {
@@ -472,8 +468,8 @@ void RunSpeechDemo(const std::string& corpus)
   for (int i = 0; i < manifest->GetNumberOfSequences(); ++i)
   {
     const std::string id = manifest->GetSequenceId(i);
-    parts.push_back(CompareBoundaries(ReadSegments(corpus + "/truth/" + id + "/phonemes.tsv", true),
-      ReadSegments(corpus + "/sequences/" + id + "/phonemes.tsv", true)));
+    parts.push_back(CompareBoundaries(ReadSegments(corpus + "/truth/" + id + "/phonemes.tsv"),
+      ReadSegments(corpus + "/sequences/" + id + "/phonemes.tsv")));
     const std::string found = ReadText(corpus + "/sequences/" + id + "/sync.json");
     const std::string truth = ReadText(corpus + "/truth/" + id + "/session.json");
     for (const std::string key : { "\"start_beep\": ", "\"end_beep\": " })

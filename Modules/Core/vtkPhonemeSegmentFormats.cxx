@@ -995,17 +995,32 @@ void ValidateSegments(const std::vector<PhonemeSegment>& segments, const std::st
   }
 }
 
-void NormalizePhonemeLabels(std::vector<PhonemeSegment>& segments, const std::string& source)
+void NormalizePhonemeLabels(std::vector<PhonemeSegment>& segments, const std::string& source, bool keepUnknown)
 {
   for (auto& s : segments)
   {
     const std::string symbol = vtkPhonemeInventory::Normalize(s.Label);
-    if (symbol.empty())
+    if (symbol.empty() && !keepUnknown)
     {
       throw SegmentFormatError(source, s.Line, "unknown phoneme '" + s.Label + "'");
     }
-    s.Label = symbol;
+    s.Label = symbol.empty() ? s.Label : symbol;
   }
+}
+
+std::vector<PhonemeSegment> ReadSegmentFile(
+  const std::string& fileName, SegmentFormat format, const SegmentReadOptions& options, SegmentFormat* detected)
+{
+  const std::string text = DecodeText(ReadFileBytes(fileName), fileName);
+  if (format == SegmentFormat::Unknown)
+  {
+    format = GuessSegmentFormat(fileName, text);
+  }
+  if (detected)
+  {
+    *detected = format;
+  }
+  return ParseSegments(text, format, fileName, options);
 }
 
 std::string FormatSegments(

@@ -127,6 +127,15 @@ ARTICULATECORE_EXPORT std::vector<PhonemeSegment> ParseSegments(const std::strin
   SegmentFormat format, const std::string& source, const SegmentReadOptions& options = {});
 
 /**
+ * Reads a segment file: its bytes decoded (DecodeText), its format taken
+ * from `format` or, when Unknown, guessed from the name and content (the
+ * format used goes to *detected), parsed and checked (ParseSegments).
+ */
+ARTICULATECORE_EXPORT std::vector<PhonemeSegment> ReadSegmentFile(const std::string& fileName,
+  SegmentFormat format = SegmentFormat::Unknown, const SegmentReadOptions& options = {},
+  SegmentFormat* detected = nullptr);
+
+/**
  * Throws when a segment has a negative start, an end before its start, or
  * begins before the previous one ends (1 ns tolerance).
  */
@@ -135,10 +144,12 @@ ARTICULATECORE_EXPORT void ValidateSegments(
 
 /**
  * Maps every label to the phoneme inventory (vtkPhonemeInventory::Normalize);
- * throws with the segment's line for a label it does not know.
+ * throws with the segment's line for a label it does not know, or, with
+ * keepUnknown, leaves such a label as written (a reference tier's "PT" then
+ * matches no phoneme and costs an evaluation only its own boundaries).
  */
 ARTICULATECORE_EXPORT void NormalizePhonemeLabels(
-  std::vector<PhonemeSegment>& segments, const std::string& source);
+  std::vector<PhonemeSegment>& segments, const std::string& source, bool keepUnknown = false);
 
 /**
  * The file content (bytes) of segments in a format. TextGrid and Festival

@@ -31,19 +31,13 @@ int vtkPhonemeSegmentReader::RequestData(
     {
       throw articulate::SegmentFormatError("vtkPhonemeSegmentReader", 0, "no FileName set");
     }
-    const std::string text =
-      articulate::DecodeText(articulate::ReadFileBytes(this->FileName), this->FileName);
-    this->UpdateProgress(0.25);
-    auto format = static_cast<articulate::SegmentFormat>(this->Format);
-    if (format == articulate::SegmentFormat::Unknown)
-    {
-      format = articulate::GuessSegmentFormat(this->FileName, text);
-    }
-    this->DetectedFormat = static_cast<int>(format);
     articulate::SegmentReadOptions options;
     options.TierName = this->TierName;
     options.FrameShift = this->FrameShift;
-    auto segments = articulate::ParseSegments(text, format, this->FileName, options);
+    auto detected = articulate::SegmentFormat::Unknown;
+    auto segments = articulate::ReadSegmentFile(
+      this->FileName, static_cast<articulate::SegmentFormat>(this->Format), options, &detected);
+    this->DetectedFormat = static_cast<int>(detected);
     this->UpdateProgress(0.75);
     if (this->MapPhonemes)
     {

@@ -8,7 +8,6 @@
 #include "vtkBeepSynchronization.h"
 #include "vtkEspeakSpeech.h"
 #include "vtkNew.h"
-#include "vtkPhonemeInventory.h"
 #include "vtkPocketsphinxAligner.h"
 #include "vtkPronunciationDictionary.h"
 
@@ -117,12 +116,8 @@ int main(int argc, char* argv[])
     }
     SegmentReadOptions options;
     options.TierName = f.Tier;
-    auto reference = ParseSegments(DecodeText(ReadFileBytes(grid), grid), SegmentFormat::TextGrid, grid, options);
-    for (auto& s : reference)
-    {
-      const std::string symbol = vtkPhonemeInventory::Normalize(s.Label);
-      s.Label = symbol.empty() ? s.Label : symbol;
-    }
+    auto reference = ReadSegmentFile(grid, SegmentFormat::TextGrid, options);
+    NormalizePhonemeLabels(reference, grid, true); // bobby's "PT" stays as written
     real.push_back({ f.Text, ReadAudio(shared + "/" + f.Audio), reference, f.Text });
   }
 

@@ -5,7 +5,6 @@
 #include "vtkAlignmentEvaluation.h"
 #include "vtkEspeakSpeech.h"
 #include "vtkNew.h"
-#include "vtkPhonemeInventory.h"
 #include "vtkPocketsphinxAligner.h"
 #include "vtkPronunciationDictionary.h"
 
@@ -89,15 +88,10 @@ int TestSpeechAlignment(int, char*[])
   {
     articulate::SegmentReadOptions options;
     options.TierName = u.Tier;
-    auto reference = articulate::ParseSegments(
-      articulate::DecodeText(articulate::ReadFileBytes(u.Grid), u.Grid), articulate::SegmentFormat::TextGrid, u.Grid, options);
-    for (auto& s : reference)
-    {
-      // Labels the inventory does not know (bobby's "PT") stay as written:
-      // they match nothing and cost only their own boundaries.
-      const std::string symbol = vtkPhonemeInventory::Normalize(s.Label);
-      s.Label = symbol.empty() ? s.Label : symbol;
-    }
+    auto reference = articulate::ReadSegmentFile(u.Grid, articulate::SegmentFormat::TextGrid, options);
+    // Labels the inventory does not know (bobby's "PT") stay as written:
+    // they match nothing and cost only their own boundaries.
+    articulate::NormalizePhonemeLabels(reference, u.Grid, true);
     const auto alignment = aligner.Align(articulate::ReadAudio(u.Audio), articulate::Transcribe(u.Text, dictionary));
     realParts.push_back(articulate::CompareBoundaries(reference, alignment.Phones));
     Print(u.Text.c_str(), realParts.back());
