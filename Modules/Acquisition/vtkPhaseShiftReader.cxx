@@ -155,6 +155,7 @@ int vtkPhaseShiftReader::RequestData(
         g.ProjectorF[k] = calibration->GetProjectorFocalLength()[k];
         g.ProjectorC[k] = calibration->GetProjectorPrincipalPoint()[k];
       }
+      std::copy_n(calibration->GetCameraDistortion(), 5, g.CameraDistortion);
       g.CodedAxis = calibration->GetCodedAxis();
       std::copy_n(calibration->GetProjectorRotation(), 9, g.R);
       std::copy_n(calibration->GetProjectorTranslation(), 3, g.T);

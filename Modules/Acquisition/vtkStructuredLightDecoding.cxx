@@ -7,7 +7,9 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <map>
+#include <queue>
 #include <cstdio>
 #include <stdexcept>
 
@@ -47,6 +49,10 @@ void WritePatternDescription(const PatternDescription& d, const std::string& fil
       e["bit"] = p.Bit;
       e["inverse"] = p.Inverse;
     }
+    if (p.Frame != 0)
+    {
+      e["frame"] = p.Frame;
+    }
     images.push_back(e);
   }
   j["images"] = images;
@@ -84,6 +90,7 @@ std::vector<float> RenderPattern(const PatternDescription& d, const PatternImage
           break;
         }
         case PatternImage::White:
+        case PatternImage::Texture:
           value = 255.0f;
           break;
         default:
@@ -114,6 +121,7 @@ PatternDescription MakeThesisSchedule(int width, int height, int axis, double pe
     p.Kind = PatternImage::Gray;
     p.Axis = axis;
     p.Bit = b;
+    p.Frame = 0;
     d.Images.push_back(p);
   }
   for (int cycle = -1; cycle < cycles; ++cycle)
@@ -126,6 +134,7 @@ PatternDescription MakeThesisSchedule(int width, int height, int axis, double pe
       p.Axis = axis;
       p.Period = period;
       p.Shift = k * Pi / 2;
+      p.Frame = cycle + 1;
       d.Images.push_back(p);
     }
     if (cycle >= 0)
@@ -133,6 +142,7 @@ PatternDescription MakeThesisSchedule(int width, int height, int axis, double pe
       PatternImage p;
       p.File = name();
       p.Kind = PatternImage::Texture;
+      p.Frame = cycle + 1;
       d.Images.push_back(p);
     }
   }
@@ -187,6 +197,11 @@ PatternDescription ReadPatternDescription(const std::string& fileName)
       fail(where + ".file is missing");
     }
     const std::string kind = e.value("kind", "");
+    p.Frame = e.value("frame", 0);
+    if (p.Frame < 0 || (i > 0 && p.Frame < d.Images.back().Frame))
+    {
+      fail(where + ".frame must be 0 or more and never decrease");
+    }
     const std::string axis = e.value("axis", "");
     p.Axis = axis == "x" ? 0 : axis == "y" ? 1 : -1;
     if (kind == "sinusoid")
@@ -226,116 +241,354 @@ PatternDescription ReadPatternDescription(const std::string& fileName)
   return d;
 }
 
-DecodedStack DecodeStack(const PatternDescription& d, const std::vector<std::vector<float>>& images, int width,
-  int height, const DecodeOptions& o)
+int PatternDescription::GetNumberOfFrames() const
 {
-  if (images.size() != d.Images.size())
+  int frames = 0;
+  for (const auto& p : this->Images)
   {
-    throw std::runtime_error(std::to_string(images.size()) + " images for a description of " +
-      std::to_string(d.Images.size()));
+    frames = std::max(frames, p.Frame + 1);
   }
-  const std::size_t n = static_cast<std::size_t>(width) * height;
-  DecodedStack out;
-  out.Width = width;
-  out.Height = height;
-  for (int axis = 0; axis < 2; ++axis)
+  return frames;
+}
+
+PatternDescription PatternDescription::SelectFrame(int frame, std::vector<std::size_t>* indices) const
+{
+  PatternDescription d = *this;
+  d.Images.clear();
+  if (indices)
   {
-    // N-step sets by period, Gray bits by index (pattern, inverse).
-    std::map<double, std::vector<std::size_t>> sets;
-    std::map<int, std::pair<int, int>> bits;
-    for (std::size_t i = 0; i < d.Images.size(); ++i)
+    indices->clear();
+  }
+  for (std::size_t i = 0; i < this->Images.size(); ++i)
+  {
+    if (this->Images[i].Frame == frame)
     {
-      const auto& p = d.Images[i];
-      if (p.Axis != axis)
+      d.Images.push_back(this->Images[i]);
+      if (indices)
       {
-        continue;
-      }
-      if (p.Kind == PatternImage::Sinusoid)
-      {
-        sets[p.Period].push_back(i);
-      }
-      else if (p.Kind == PatternImage::Gray)
-      {
-        auto& pair = bits.emplace(p.Bit, std::make_pair(-1, -1)).first->second;
-        (p.Inverse ? pair.second : pair.first) = static_cast<int>(i);
+        indices->push_back(i);
       }
     }
-    if (sets.empty() && bits.empty())
+  }
+  return d;
+}
+
+namespace
+{
+// The images that code one axis: N-step sets by period, Gray bits by index
+// (pattern, inverse).
+struct AxisImages
+{
+  std::map<double, std::vector<std::size_t>> Sets;
+  std::map<int, std::pair<int, int>> Bits;
+};
+
+AxisImages ImagesOfAxis(const PatternDescription& d, int axis)
+{
+  AxisImages a;
+  for (std::size_t i = 0; i < d.Images.size(); ++i)
+  {
+    const auto& p = d.Images[i];
+    if (p.Axis != axis)
     {
       continue;
     }
-    const char* name = axis == 0 ? "x" : "y";
-    for (const auto& s : sets)
+    if (p.Kind == PatternImage::Sinusoid)
     {
-      if (s.second.size() < 3)
+      a.Sets[p.Period].push_back(i);
+    }
+    else if (p.Kind == PatternImage::Gray)
+    {
+      auto& pair = a.Bits.emplace(p.Bit, std::make_pair(-1, -1)).first->second;
+      (p.Inverse ? pair.second : pair.first) = static_cast<int>(i);
+    }
+  }
+  return a;
+}
+
+// The heterodyne beat of the two coarsest periods, 0 without two.
+double BeatPeriod(const AxisImages& a)
+{
+  if (a.Sets.size() < 2)
+  {
+    return 0.0;
+  }
+  auto it = a.Sets.rbegin();
+  const double p1 = it->first, p2 = (++it)->first;
+  return p1 * p2 / (p1 - p2);
+}
+
+bool Spans(double period, int extent)
+{
+  return period >= extent * (1.0 - 1e-9);
+}
+} // namespace
+
+bool PatternDescription::Codes(int axis) const
+{
+  const AxisImages a = ImagesOfAxis(*this, axis);
+  return !a.Sets.empty() || !a.Bits.empty();
+}
+
+bool PatternDescription::IsAbsolute(int axis) const
+{
+  const AxisImages a = ImagesOfAxis(*this, axis);
+  if (a.Sets.empty())
+  {
+    return false;
+  }
+  return !a.Bits.empty() || Spans(a.Sets.rbegin()->first, this->ProjectorSize[axis]) ||
+    Spans(BeatPeriod(a), this->ProjectorSize[axis]);
+}
+
+namespace
+{
+// The fringe order of period `period` nearest `reference` for a wrapped
+// coordinate `within` in [0, period).
+inline double Nearest(double reference, double within, double period)
+{
+  return std::round((reference - within) / period) * period + within;
+}
+
+/**
+ * Reliability-guided region growing (used by spatial unwrapping and by
+ * tracking): pixels with state 1 are unwrapped, 0 are candidates, 2 never
+ * take part. Candidates are reached from unwrapped neighbours, the most
+ * reliable (highest quality) first, and take the fringe order nearest that
+ * neighbour, unless that is more than maxStep away. With seedRegions, each
+ * region no unwrapped pixel reaches is seeded at its most reliable pixel with
+ * fringe order 0.
+ */
+void GrowUnwrapped(int width, int height, double period, const std::vector<double>& within,
+  const std::vector<float>& quality, std::vector<std::uint8_t>& state, std::vector<double>& c, double maxStep,
+  bool seedRegions)
+{
+  using Entry = std::pair<float, std::pair<std::size_t, std::size_t>>; // quality, (pixel, from)
+  std::priority_queue<Entry> queue;
+  auto pushNeighbours = [&](std::size_t k) {
+    const int i = static_cast<int>(k % width), j = static_cast<int>(k / width);
+    const int di[4] = { -1, 1, 0, 0 }, dj[4] = { 0, 0, -1, 1 };
+    for (int q = 0; q < 4; ++q)
+    {
+      const int ni = i + di[q], nj = j + dj[q];
+      if (ni < 0 || nj < 0 || ni >= width || nj >= height)
       {
-        throw std::runtime_error(std::string("the ") + name + " fringes of period " + std::to_string(s.first) +
-          " have " + std::to_string(s.second.size()) + " images: phase shifting needs at least 3");
+        continue;
+      }
+      const std::size_t nk = static_cast<std::size_t>(nj) * width + ni;
+      if (state[nk] == 0)
+      {
+        queue.push({ quality[nk], { nk, k } });
       }
     }
-    for (const auto& b : bits)
+  };
+  auto drain = [&]() {
+    while (!queue.empty())
     {
-      if (b.second.first < 0)
+      const auto [k, from] = queue.top().second;
+      queue.pop();
+      if (state[k] != 0)
       {
-        throw std::runtime_error(std::string("Gray bit ") + std::to_string(b.first) + " of " + name +
-          " has only its inverse");
+        continue;
       }
+      const double value = Nearest(c[from], within[k], period);
+      if (std::abs(value - c[from]) > maxStep)
+      {
+        continue;
+      }
+      c[k] = value;
+      state[k] = 1;
+      pushNeighbours(k);
     }
-    const double cell = d.GrayCell[axis];
-    auto coarse = sets.end();
-    for (auto it = sets.begin(); it != sets.end(); ++it)
+  };
+  for (std::size_t k = 0; k < state.size(); ++k)
+  {
+    if (state[k] == 1)
+    {
+      pushNeighbours(k);
+    }
+  }
+  drain();
+  if (!seedRegions)
+  {
+    return;
+  }
+  std::vector<std::size_t> order;
+  for (std::size_t k = 0; k < state.size(); ++k)
+  {
+    if (state[k] == 0)
+    {
+      order.push_back(k);
+    }
+  }
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return quality[a] > quality[b]; });
+  for (std::size_t k : order)
+  {
+    if (state[k] == 0)
+    {
+      c[k] = within[k];
+      state[k] = 1;
+      pushNeighbours(k);
+      drain();
+    }
+  }
+}
+
+// Per pixel of one N-step set: the wrapped coordinate in [0, period) and the
+// fringe amplitude B (phi = atan2(-sum I_k sin d_k, sum I_k cos d_k)).
+void WrapSet(const PatternDescription& d, const std::vector<std::vector<float>>& images,
+  const std::vector<std::size_t>& set, double period, std::vector<double>& within, std::vector<float>& amplitude,
+  std::vector<float>* phase)
+{
+  const std::size_t n = images[set[0]].size();
+  within.resize(n);
+  amplitude.resize(n);
+  if (phase)
+  {
+    phase->resize(n);
+  }
+  std::vector<double> s(set.size()), co(set.size());
+  for (std::size_t q = 0; q < set.size(); ++q)
+  {
+    s[q] = std::sin(d.Images[set[q]].Shift);
+    co[q] = std::cos(d.Images[set[q]].Shift);
+  }
+  std::vector<const float*> rows(set.size());
+  for (std::size_t q = 0; q < set.size(); ++q)
+  {
+    rows[q] = images[set[q]].data();
+  }
+  const double scale = 2.0 / static_cast<double>(set.size());
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    double sine = 0.0, cosine = 0.0;
+    for (std::size_t q = 0; q < set.size(); ++q)
+    {
+      sine += rows[q][k] * s[q];
+      cosine += rows[q][k] * co[q];
+    }
+    double phi = std::atan2(-sine, cosine);
+    phi = phi < 0 ? phi + TwoPi : phi;
+    within[k] = phi / TwoPi * period;
+    if (within[k] >= period)
+    {
+      within[k] = 0.0;
+    }
+    amplitude[k] = static_cast<float>(scale * std::sqrt(sine * sine + cosine * cosine));
+    if (phase)
+    {
+      (*phase)[k] = static_cast<float>(phi);
+    }
+  }
+}
+
+// Decodes one axis. With `previous` (tracking) the coarsest set's fringe
+// order comes from the previous coordinate instead of a code.
+void DecodeAxis(const PatternDescription& d, const std::vector<std::vector<float>>& images, int width, int height,
+  int axis, const DecodeOptions& o, const DecodedStack* previous, DecodedStack& out)
+{
+  const AxisImages a = ImagesOfAxis(d, axis);
+  if (a.Sets.empty() && a.Bits.empty())
+  {
+    return;
+  }
+  const char* name = axis == 0 ? "x" : "y";
+  for (const auto& s : a.Sets)
+  {
+    if (s.second.size() < 3)
+    {
+      throw std::runtime_error(std::string("the ") + name + " fringes of period " + std::to_string(s.first) +
+        " have " + std::to_string(s.second.size()) + " images: phase shifting needs at least 3");
+    }
+  }
+  for (const auto& b : a.Bits)
+  {
+    if (b.second.first < 0)
+    {
+      throw std::runtime_error(std::string("Gray bit ") + std::to_string(b.first) + " of " + name +
+        " has only its inverse");
+    }
+  }
+  if (a.Sets.empty())
+  {
+    throw std::runtime_error(std::string("the Gray code of ") + name + " has no fringe set to read the phase from");
+  }
+  const double cell = d.GrayCell[axis];
+  const int extent = d.ProjectorSize[axis];
+  auto coarse = std::prev(a.Sets.end());
+  if (!a.Bits.empty())
+  {
+    coarse = a.Sets.end();
+    for (auto it = a.Sets.begin(); it != a.Sets.end(); ++it)
     {
       if (std::abs(it->first - cell) < 1e-6 * std::max(1.0, cell))
       {
         coarse = it;
       }
     }
-    if (!bits.empty() && coarse == sets.end())
+    if (coarse == a.Sets.end())
     {
       throw std::runtime_error(std::string("the Gray code of ") + name + " has cells of " + std::to_string(cell) +
         " projector pixels but no fringe set of that period");
     }
-    if (bits.empty())
+  }
+  const bool tracking = previous && a.Bits.empty() && !d.IsAbsolute(axis);
+  if (tracking && !previous->HasAxis[axis])
+  {
+    throw std::runtime_error(std::string("the ") + name +
+      " fringes have no code and the frame before does not code the axis to track from");
+  }
+  const std::size_t n = static_cast<std::size_t>(width) * height;
+  out.HasAxis[axis] = true;
+  auto& coordinate = out.Coordinate[axis];
+  auto& valid = out.Valid[axis];
+  auto& modulation = out.Modulation[axis];
+  coordinate.assign(n, 0.0f);
+  valid.assign(n, 1);
+  modulation.assign(n, 1e30f);
+
+  // Every set's wrapped coordinate and amplitude; saturation.
+  std::map<double, std::vector<double>> within;
+  std::vector<float> amplitude, finestPhase;
+  for (const auto& s : a.Sets)
+  {
+    WrapSet(d, images, s.second, s.first, within[s.first], amplitude,
+      s.first == a.Sets.begin()->first ? &finestPhase : nullptr);
+    for (std::size_t k = 0; k < n; ++k)
     {
-      throw std::runtime_error(std::string("the ") + name +
-        " fringes have no Gray code to make their phase absolute (multi-frequency and spatial unwrapping are "
-        "not built yet)");
+      modulation[k] = std::min(modulation[k], amplitude[k]);
     }
-    out.HasAxis[axis] = true;
-    auto& coordinate = out.Coordinate[axis];
-    auto& valid = out.Valid[axis];
-    auto& phase = out.Phase[axis];
-    auto& modulation = out.Modulation[axis];
-    coordinate.assign(n, 0.0f);
-    valid.assign(n, 0);
-    phase.assign(n, 0.0f);
-    modulation.assign(n, 0.0f);
-    // Sets from the coarsest (the cell's period) to the finest.
-    std::vector<std::pair<double, const std::vector<std::size_t>*>> order;
-    order.emplace_back(coarse->first, &coarse->second);
-    for (auto it = sets.rbegin(); it != sets.rend(); ++it)
+    if (o.SaturationLevel > 0)
     {
-      if (it->first < coarse->first)
+      for (std::size_t i : s.second)
       {
-        order.emplace_back(it->first, &it->second);
+        for (std::size_t k = 0; k < n; ++k)
+        {
+          valid[k] = valid[k] && images[i][k] < o.SaturationLevel;
+        }
       }
     }
-    // The shifts' sines and cosines, once, not at every pixel.
-    std::vector<double> shiftSin(d.Images.size()), shiftCos(d.Images.size());
-    for (std::size_t i = 0; i < d.Images.size(); ++i)
-    {
-      shiftSin[i] = std::sin(d.Images[i].Shift);
-      shiftCos[i] = std::cos(d.Images[i].Shift);
-    }
+  }
+  out.Phase[axis] = finestPhase;
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    valid[k] = valid[k] && modulation[k] >= o.MinimumModulation;
+  }
+
+  // The coarse coordinate: Gray code, a spanning period or beat, tracking,
+  // or spatial unwrapping.
+  const double period = coarse->first;
+  const auto& coarseWithin = within[period];
+  std::vector<double> c(n, 0.0);
+  if (!a.Bits.empty())
+  {
     bool lacksInverse = false;
-    for (const auto& b : bits)
+    for (const auto& b : a.Bits)
     {
       lacksInverse = lacksInverse || b.second.second < 0;
     }
     for (std::size_t k = 0; k < n; ++k)
     {
-      bool ok = true;
-      unsigned gray = 0;
       // A bit without its inverse is compared with the fringes' mean (the
       // thesis's 3 Gray patterns have none): half-way between lit and dark.
       double middle = 0.0;
@@ -347,57 +600,122 @@ DecodedStack DecodeStack(const PatternDescription& d, const std::vector<std::vec
         }
         middle /= static_cast<double>(coarse->second.size());
       }
-      for (const auto& b : bits)
+      unsigned gray = 0;
+      bool ok = true;
+      for (const auto& b : a.Bits)
       {
-        const float a = images[static_cast<std::size_t>(b.second.first)][k];
-        const float c = b.second.second >= 0 ? images[static_cast<std::size_t>(b.second.second)][k]
-                                             : static_cast<float>(middle);
-        gray = (gray << 1) | (a > c ? 1u : 0u);
-        ok = ok && std::abs(a - c) >= o.MinimumGrayContrast;
+        const float on = images[static_cast<std::size_t>(b.second.first)][k];
+        const float off = b.second.second >= 0 ? images[static_cast<std::size_t>(b.second.second)][k]
+                                               : static_cast<float>(middle);
+        gray = (gray << 1) | (on > off ? 1u : 0u);
+        ok = ok && std::abs(on - off) >= o.MinimumGrayContrast;
       }
       unsigned index = gray;
       for (unsigned shifted = gray >> 1; shifted; shifted >>= 1)
       {
         index ^= shifted;
       }
-      double c = 0.0, lowest = 1e30, finest = 0.0;
-      for (std::size_t s = 0; s < order.size(); ++s)
-      {
-        double sine = 0.0, cosine = 0.0;
-        for (std::size_t i : *order[s].second)
-        {
-          const double v = images[i][k];
-          sine += v * shiftSin[i];
-          cosine += v * shiftCos[i];
-        }
-        const double count = static_cast<double>(order[s].second->size());
-        double phi = std::atan2(-sine, cosine);
-        phi = phi < 0 ? phi + TwoPi : phi;
-        lowest = std::min(lowest, 2.0 / count * std::sqrt(sine * sine + cosine * cosine));
-        const double period = order[s].first;
-        const double within = phi / TwoPi * period;
-        if (s == 0)
-        {
-          // The fringe order that puts the pixel nearest the middle of its
-          // Gray cell; the fringes wrap at the cell edges (the shifts hold
-          // any offset), so that is the cell itself, and a tie (a phase of
-          // exactly 0 at the cell's start) stays in it.
-          c = std::ceil((index * cell + 0.5 * cell - within) / period - 0.5) * period + within;
-        }
-        else
-        {
-          c = std::round((c - within) / period) * period + within;
-        }
-        finest = phi;
-      }
-      ok = ok && lowest >= o.MinimumModulation && c >= 0 && c < d.ProjectorSize[axis];
-      coordinate[k] = static_cast<float>(c);
-      valid[k] = ok ? 1 : 0;
-      phase[k] = static_cast<float>(finest);
-      modulation[k] = static_cast<float>(lowest);
+      // The fringe order that puts the pixel nearest the middle of its Gray
+      // cell; the fringes wrap at the cell edges (the shifts hold any offset),
+      // so that is the cell itself, and a tie (a phase of exactly 0 at the
+      // cell's start) stays in it.
+      c[k] = std::ceil((index * cell + 0.5 * cell - coarseWithin[k]) / period - 0.5) * period + coarseWithin[k];
+      valid[k] = valid[k] && ok;
     }
   }
-  // Texture: the white image, else the first fringe set's mean.
+  else if (Spans(period, extent))
+  {
+    c = coarseWithin;
+  }
+  else if (Spans(BeatPeriod(a), extent))
+  {
+    // Heterodyne: the phase difference of the two coarsest sets is the phase
+    // of their beat, which spans the projector.
+    const double beat = BeatPeriod(a);
+    const auto& fine = within[std::prev(coarse)->first];
+    const double fineP = std::prev(coarse)->first;
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      double difference = fine[k] / fineP - coarseWithin[k] / period; // in cycles
+      difference -= std::floor(difference);
+      c[k] = Nearest(difference * beat, coarseWithin[k], period);
+    }
+  }
+  else
+  {
+    std::vector<std::uint8_t> state(n);
+    if (tracking)
+    {
+      const auto& before = previous->Coordinate[axis];
+      const auto& beforeValid = previous->Valid[axis];
+      const double step = o.MaximumTrackingStep * period;
+      for (std::size_t k = 0; k < n; ++k)
+      {
+        state[k] = valid[k] ? 0 : 2;
+        if (valid[k] && beforeValid[k])
+        {
+          c[k] = Nearest(before[k], coarseWithin[k], period);
+          // A large change is a depth jump: invalid, not grown into.
+          state[k] = std::abs(c[k] - before[k]) <= step ? 1 : 2;
+        }
+      }
+      GrowUnwrapped(width, height, period, coarseWithin, modulation, state, c, step, false);
+    }
+    else
+    {
+      out.Relative[axis] = true;
+      for (std::size_t k = 0; k < n; ++k)
+      {
+        state[k] = valid[k] ? 0 : 2;
+      }
+      GrowUnwrapped(width, height, period, coarseWithin, modulation, state, c, 0.5 * period, true);
+    }
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      valid[k] = valid[k] && state[k] == 1;
+    }
+  }
+  // Refined by each finer set: the fringe order that lands nearest.
+  for (auto it = std::make_reverse_iterator(coarse); it != a.Sets.rend(); ++it)
+  {
+    const auto& w = within[it->first];
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      c[k] = Nearest(c[k], w[k], it->first);
+    }
+  }
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    valid[k] = valid[k] && (out.Relative[axis] || (c[k] >= 0 && c[k] < extent));
+    coordinate[k] = static_cast<float>(c[k]);
+  }
+}
+
+DecodedStack Decode(const PatternDescription& d, const std::vector<std::vector<float>>& images, int width,
+  int height, const DecodeOptions& o, const DecodedStack* previous)
+{
+  if (images.size() != d.Images.size())
+  {
+    throw std::runtime_error(std::to_string(images.size()) + " images for a description of " +
+      std::to_string(d.Images.size()));
+  }
+  const std::size_t n = static_cast<std::size_t>(width) * height;
+  for (std::size_t i = 0; i < images.size(); ++i)
+  {
+    if (images[i].size() != n)
+    {
+      throw std::runtime_error(d.Images[i].File + ": " + std::to_string(images[i].size()) +
+        " pixels, the stack's images have " + std::to_string(n));
+    }
+  }
+  DecodedStack out;
+  out.Width = width;
+  out.Height = height;
+  for (int axis = 0; axis < 2; ++axis)
+  {
+    DecodeAxis(d, images, width, height, axis, o, previous, out);
+  }
+  // Texture: the white or texture image, else the first fringe set's mean.
   out.Texture.assign(n, 0.0f);
   for (std::size_t i = 0; i < d.Images.size(); ++i)
   {
@@ -426,10 +744,48 @@ DecodedStack DecodeStack(const PatternDescription& d, const std::vector<std::vec
   }
   return out;
 }
+} // namespace
+
+DecodedStack DecodeStack(const PatternDescription& d, const std::vector<std::vector<float>>& images, int width,
+  int height, const DecodeOptions& o)
+{
+  return Decode(d, images, width, height, o, nullptr);
+}
+
+DecodedStack TrackStack(const PatternDescription& d, const std::vector<std::vector<float>>& images, int width,
+  int height, const DecodedStack& previous, const DecodeOptions& o)
+{
+  if (previous.Width != width || previous.Height != height)
+  {
+    throw std::runtime_error("the frame is " + std::to_string(width) + "x" + std::to_string(height) +
+      ", the frame before " + std::to_string(previous.Width) + "x" + std::to_string(previous.Height));
+  }
+  return Decode(d, images, width, height, o, &previous);
+}
+
 bool TriangulatePixel(const TriangulationGeometry& g, double u, double v, double projector, double point[3])
 {
   // Camera ray X = lambda d; the projector's plane: X_p[axis] = a X_p[z].
-  const double d[3] = { (u - g.CameraC[0]) / g.CameraF[0], (v - g.CameraC[1]) / g.CameraF[1], 1.0 };
+  double d[3] = { (u - g.CameraC[0]) / g.CameraF[0], (v - g.CameraC[1]) / g.CameraF[1], 1.0 };
+  const double* k = g.CameraDistortion;
+  if (k[0] != 0 || k[1] != 0 || k[2] != 0 || k[3] != 0 || k[4] != 0)
+  {
+    // Undistort OpenCV's model x_d = x (1 + k1 r^2 + k2 r^4 + k3 r^6) +
+    // tangential terms by fixed-point iteration (as cv::undistortPoints).
+    const double xd = d[0], yd = d[1];
+    double x = xd, y = yd;
+    for (int iteration = 0; iteration < 20; ++iteration)
+    {
+      const double r2 = x * x + y * y;
+      const double radial = 1 + r2 * (k[0] + r2 * (k[1] + r2 * k[4]));
+      const double dx = 2 * k[2] * x * y + k[3] * (r2 + 2 * x * x);
+      const double dy = k[2] * (r2 + 2 * y * y) + 2 * k[3] * x * y;
+      x = (xd - dx) / radial;
+      y = (yd - dy) / radial;
+    }
+    d[0] = x;
+    d[1] = y;
+  }
   const int axis = g.CodedAxis;
   const double a = (projector - g.ProjectorC[axis]) / g.ProjectorF[axis];
   const double* r = g.R;

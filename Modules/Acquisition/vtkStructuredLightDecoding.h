@@ -14,6 +14,8 @@
  *   `inverse: true` its inverse, which the decoder compares it with (a bit
  *   without an inverse is compared with the fringes' mean brightness).
  * - `white`, `black`, `texture`: unpatterned frames.
+ * Every image may carry `frame` (default 0): the 3D frame of a sequence it
+ * belongs to (the thesis's schedule: 7 images for frame 0, then 5 per frame).
  *
  * Decoding an axis: the wrapped phase and modulation of each N-step set
  * (phi = atan2(-sum I_k sin d_k, sum I_k cos d_k)); the Gray cell index; the
@@ -22,7 +24,21 @@
  * fringe wraps exactly at a cell edge, a pixel a hair from the edge can come
  * out a whole cell off; the tests count those (a few per thousand). A pixel is
  * valid where every set's modulation and every Gray bit's contrast clear their
- * thresholds and the coordinate lies on the projector.
+ * thresholds, no image saturates, and the coordinate lies on the projector.
+ *
+ * Without Gray code the phase is made absolute by the coarsest set when its
+ * period spans the projector, else by the heterodyne beat of the two coarsest
+ * periods P1 > P2 (period P1 P2 / (P1 - P2)) when that spans it, else
+ * spatially: reliability-guided unwrapping, highest modulation first, each
+ * pixel taking the fringe order nearest its unwrapped neighbour; then the
+ * coordinate is relative (fringe order 0 at each region's most reliable pixel).
+ *
+ * Temporal tracking (thesis 3.2, 7.1; TrackStack): a frame with fringes but
+ * no code takes, at each pixel, the fringe order nearest the previous frame's
+ * coordinate; where that moves by more than MaximumTrackingStep periods (a
+ * depth jump: lips to teeth) the pixel becomes invalid rather than wrong.
+ * Pixels that were invalid before (uncovered, out of shadow) are grown into
+ * from tracked neighbours, with the same step bound.
  */
 #ifndef vtkStructuredLightDecoding_h
 #define vtkStructuredLightDecoding_h
@@ -52,6 +68,7 @@ struct ARTICULATEACQUISITION_EXPORT PatternImage
   double Shift = 0.0; ///< radians
   int Bit = 0;
   bool Inverse = false;
+  int Frame = 0; ///< the 3D frame of a sequence the image belongs to
 };
 
 struct ARTICULATEACQUISITION_EXPORT PatternDescription
@@ -59,6 +76,16 @@ struct ARTICULATEACQUISITION_EXPORT PatternDescription
   int ProjectorSize[2] = { 0, 0 };
   double GrayCell[2] = { 0.0, 0.0 };
   std::vector<PatternImage> Images;
+
+  /// 1 + the largest Frame of the images.
+  int GetNumberOfFrames() const;
+  /// The description of one frame's images; `indices` gets their positions in Images.
+  PatternDescription SelectFrame(int frame, std::vector<std::size_t>* indices = nullptr) const;
+  /// True where the images of `axis` give an absolute coordinate by themselves
+  /// (Gray code, a period spanning the projector, or a spanning beat).
+  bool IsAbsolute(int axis) const;
+  /// True where some image codes `axis`.
+  bool Codes(int axis) const;
 };
 
 /// Writes a description (JSON) atomically; std::runtime_error on failure.
@@ -68,8 +95,8 @@ ARTICULATEACQUISITION_EXPORT void WritePatternDescription(const PatternDescripti
  * The projector image of a pattern (ProjectorSize, row 0 at the top), grey
  * values in [0, 255]: a sinusoid is 127.5 + 127.5 cos(2 pi c / period + shift)
  * at the pixel of coordinate c; a Gray bit is 255 where that bit of the Gray
- * code of the pixel's cell is 1 (0 for the inverse); white 255, black and
- * texture frames 0 (the texture frame is lit by the room, not the projector).
+ * code of the pixel's cell is 1 (0 for the inverse); white and texture
+ * frames 255 (the projector lights the face evenly), black 0.
  */
 ARTICULATEACQUISITION_EXPORT std::vector<float> RenderPattern(const PatternDescription& d, const PatternImage& p);
 
@@ -78,6 +105,7 @@ ARTICULATEACQUISITION_EXPORT std::vector<float> RenderPattern(const PatternDescr
  * sinusoids of one period along the coded axis for the still start, then
  * repeating cycles of 4 shifted sinusoids and an unpatterned texture frame.
  * `cycles` such cycles follow the first 7 patterns. Gray cells are the period.
+ * The first 7 images are frame 0, cycle c is frame c + 1.
  */
 ARTICULATEACQUISITION_EXPORT PatternDescription MakeThesisSchedule(
   int projectorWidth, int projectorHeight, int codedAxis, double period, int cycles);
@@ -91,6 +119,12 @@ struct ARTICULATEACQUISITION_EXPORT DecodeOptions
   double MinimumModulation = 3.0;
   /// |pattern - inverse| (grey levels) below which a Gray bit is unreadable.
   double MinimumGrayContrast = 5.0;
+  /// Grey value at or above which a fringe image is saturated (the pixel is
+  /// invalid); 0 (default): no check.
+  double SaturationLevel = 0.0;
+  /// Tracking: largest change of a pixel's coordinate between frames, in
+  /// periods of the coarsest fringe set (default 0.25; thesis 3.2 "small change").
+  double MaximumTrackingStep = 0.25;
 };
 
 struct ARTICULATEACQUISITION_EXPORT DecodedStack
@@ -101,7 +135,8 @@ struct ARTICULATEACQUISITION_EXPORT DecodedStack
   std::vector<std::uint8_t> Valid[2];
   std::vector<float> Phase[2];      ///< wrapped phase of the finest set, [0, 2 pi)
   std::vector<float> Modulation[2]; ///< lowest fringe amplitude of the axis's sets
-  std::vector<float> Texture;       ///< the white image, else the fringes' mean
+  std::vector<float> Texture;       ///< the white or texture image, else the fringes' mean
+  bool Relative[2] = { false, false }; ///< spatially unwrapped: up to a whole number of periods
 };
 
 /**
@@ -113,6 +148,17 @@ struct ARTICULATEACQUISITION_EXPORT DecodedStack
 ARTICULATEACQUISITION_EXPORT DecodedStack DecodeStack(const PatternDescription& description,
   const std::vector<std::vector<float>>& images, int width, int height, const DecodeOptions& options = {});
 /**
+ * Decodes one frame of a sequence by tracking (see above): `images` are the
+ * frame's images of the description `d` (SelectFrame), `previous` the frame
+ * before, decoded. Axes that `d` codes absolutely are decoded as by
+ * DecodeStack. Throws std::runtime_error where an axis of `d` has neither code
+ * nor a previous frame coding it.
+ */
+ARTICULATEACQUISITION_EXPORT DecodedStack TrackStack(const PatternDescription& d,
+  const std::vector<std::vector<float>>& images, int width, int height, const DecodedStack& previous,
+  const DecodeOptions& options = {});
+
+/**
  * The scanner's geometry for triangulation (calibration.json): a pinhole
  * camera, and the projector as an inverse camera of which only the coordinate
  * along the coded axis is known (thesis 3.1; Eq. 3.1 is the case of parallel
@@ -121,6 +167,8 @@ ARTICULATEACQUISITION_EXPORT DecodedStack DecodeStack(const PatternDescription& 
 struct ARTICULATEACQUISITION_EXPORT TriangulationGeometry
 {
   double CameraF[2] = { 800, 800 }, CameraC[2] = { 319.5, 239.5 };
+  /// Lens distortion k1, k2, p1, p2, k3 (OpenCV's model); zeros: none.
+  double CameraDistortion[5] = { 0, 0, 0, 0, 0 };
   double ProjectorF[2] = { 1400, 1400 }, ProjectorC[2] = { 511.5, 383.5 };
   int CodedAxis = 0; ///< 0: projector columns (x) coded, 1: rows (y)
   double R[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
@@ -128,7 +176,8 @@ struct ARTICULATEACQUISITION_EXPORT TriangulationGeometry
 };
 
 /**
- * The camera-frame point (mm) seen at camera image coordinates (u, v) whose
+ * The camera-frame point (mm) seen at camera image coordinates (u, v) (as the
+ * distorted lens images them: undistorted first) whose
  * projector coordinate along the coded axis is `projector`: the camera ray
  * cut by the projector's plane of that column (or row). False where the ray
  * runs parallel to that plane or the point would lie behind either device.

@@ -3,6 +3,7 @@ vtk_add_test_cxx(ArticulateAcquisitionCxxTests tests
   TestPatternSchedule.cxx
   TestPhaseShiftDecoding.cxx
   TestPhaseShiftRealCapture.cxx
+  TestPhaseUnwrapping.cxx
   TestTriangulation.cxx)
 vtk_test_cxx_executable(ArticulateAcquisitionCxxTests tests)
 target_include_directories(ArticulateAcquisitionCxxTests PRIVATE "${CMAKE_SOURCE_DIR}/Modules/Core/Testing/Cxx")
