@@ -1,5 +1,6 @@
 set(classes
-  vtkPhaseShiftReader)
+  vtkPhaseShiftReader
+  vtkStructuredLightPatternSource)
 
 vtk_module_add_module(Articulate::Acquisition
   CLASSES ${classes}

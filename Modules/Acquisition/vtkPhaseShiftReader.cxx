@@ -2,6 +2,7 @@
 
 #include "vtkArticulateArrayNames.h"
 #include "vtkDataArray.h"
+#include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
@@ -12,9 +13,12 @@
 #include "vtkPointData.h"
 #include "vtkScannerCalibration.h"
 #include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStringArray.h"
 #include "vtkStructuredLightDecoding.h"
 #include "vtkUnsignedCharArray.h"
 
+#include <algorithm>
 #include <fstream>
 
 vtkStandardNewMacro(vtkPhaseShiftReader);
@@ -70,75 +74,47 @@ std::vector<float> ReadGrey(const std::string& file, int& width, int& height, in
 }
 } // namespace
 
-int vtkPhaseShiftReader::RequestData(
+vtkPhaseShiftReader::~vtkPhaseShiftReader() = default;
+
+int vtkPhaseShiftReader::GetNumberOfFrames() const
+{
+  return this->Description ? this->Description->GetNumberOfFrames() : 0;
+}
+
+int vtkPhaseShiftReader::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
-  vtkImageData* output = vtkImageData::GetData(outputVector, 0);
   this->ErrorMessage.clear();
+  this->Description.reset();
+  this->Geometry.reset();
+  this->Last.reset();
+  this->LastFrame = this->LastRequested = -1;
+  this->DroppedFrames.clear();
   try
   {
-    const auto description = articulate::ReadPatternDescription(this->DescriptionFileName);
+    auto description =
+      std::make_unique<articulate::PatternDescription>(articulate::ReadPatternDescription(this->DescriptionFileName));
+    // The image size: the first image there is (a sequence may miss some).
     const std::string folder = this->Directory.empty() ? Folder(this->DescriptionFileName) : this->Directory;
-    std::vector<std::vector<float>> images;
-    int width = 0, height = 0, bits = 0;
-    for (std::size_t i = 0; i < description.Images.size(); ++i)
+    int size[2] = { 0, 0 };
+    for (const auto& image : description->Images)
     {
-      const std::string file = folder + "/" + description.Images[i].File;
-      int w, h, b;
-      images.push_back(ReadGrey(file, w, h, b));
-      if (i == 0)
+      const std::string file = folder + "/" + image.File;
+      vtkNew<vtkPNGReader> png;
+      if (std::ifstream(file) && png->CanReadFile(file.c_str()))
       {
-        width = w;
-        height = h;
-        bits = b;
+        png->SetFileName(file.c_str());
+        png->UpdateInformation();
+        const int* e = png->GetDataExtent();
+        size[0] = e[1] - e[0] + 1;
+        size[1] = e[3] - e[2] + 1;
+        break;
       }
-      else if (w != width || h != height)
-      {
-        throw std::runtime_error(file + ": " + std::to_string(w) + "x" + std::to_string(h) +
-          ", the stack's images are " + std::to_string(width) + "x" + std::to_string(height));
-      }
-      else if (b != bits)
-      {
-        throw std::runtime_error(file + ": " + std::to_string(b) + "-bit, the stack's images are " + std::to_string(bits) + "-bit");
-      }
-      this->UpdateProgress(0.8 * (i + 1.0) / description.Images.size());
     }
-    articulate::DecodeOptions options;
-    options.MinimumModulation = this->MinimumModulation;
-    options.MinimumGrayContrast = this->MinimumGrayContrast;
-    const auto decoded = articulate::DecodeStack(description, images, width, height, options);
-    output->Initialize();
-    output->SetExtent(0, width - 1, 0, height - 1, 0, 0);
-    auto add = [output](const char* name, const auto& values, auto array) {
-      array->SetName(name);
-      array->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
-      std::copy(values.begin(), values.end(), array->GetPointer(0));
-      output->GetPointData()->AddArray(array);
-    };
-    add(articulate::names::Texture, decoded.Texture, vtkSmartPointer<vtkFloatArray>::New());
-    std::vector<std::uint8_t> valid(decoded.Texture.size(), 1);
-    const char* coordinateNames[2] = { "ProjectorX", "ProjectorY" };
-    const char* validNames[2] = { "ValidX", "ValidY" };
-    bool phaseDone = false;
-    std::vector<float> modulation(decoded.Texture.size(), 1e30f);
-    for (int axis = 0; axis < 2; ++axis)
+    if (size[0] < 1)
     {
-      if (!decoded.HasAxis[axis])
-      {
-        continue;
-      }
-      add(coordinateNames[axis], decoded.Coordinate[axis], vtkSmartPointer<vtkFloatArray>::New());
-      add(validNames[axis], decoded.Valid[axis], vtkSmartPointer<vtkUnsignedCharArray>::New());
-      for (std::size_t k = 0; k < valid.size(); ++k)
-      {
-        valid[k] = valid[k] && decoded.Valid[axis][k];
-        modulation[k] = std::min(modulation[k], decoded.Modulation[axis][k]);
-      }
-      if (!phaseDone)
-      {
-        add(articulate::names::Phase, decoded.Phase[axis], vtkSmartPointer<vtkFloatArray>::New());
-        phaseDone = true;
-      }
+      throw std::runtime_error(folder + "/" + description->Images[0].File +
+        ": cannot open the image (no image of the description can be read)");
     }
     if (!this->CalibrationFileName.empty())
     {
@@ -147,74 +123,273 @@ int vtkPhaseShiftReader::RequestData(
       {
         throw std::runtime_error(calibration->GetErrorMessage());
       }
-      articulate::TriangulationGeometry g;
+      auto g = std::make_unique<articulate::TriangulationGeometry>();
       for (int k = 0; k < 2; ++k)
       {
-        g.CameraF[k] = calibration->GetCameraFocalLength()[k];
-        g.CameraC[k] = calibration->GetCameraPrincipalPoint()[k];
-        g.ProjectorF[k] = calibration->GetProjectorFocalLength()[k];
-        g.ProjectorC[k] = calibration->GetProjectorPrincipalPoint()[k];
+        g->CameraF[k] = calibration->GetCameraFocalLength()[k];
+        g->CameraC[k] = calibration->GetCameraPrincipalPoint()[k];
+        g->ProjectorF[k] = calibration->GetProjectorFocalLength()[k];
+        g->ProjectorC[k] = calibration->GetProjectorPrincipalPoint()[k];
       }
-      std::copy_n(calibration->GetCameraDistortion(), 5, g.CameraDistortion);
-      g.CodedAxis = calibration->GetCodedAxis();
-      std::copy_n(calibration->GetProjectorRotation(), 9, g.R);
-      std::copy_n(calibration->GetProjectorTranslation(), 3, g.T);
+      std::copy_n(calibration->GetCameraDistortion(), 5, g->CameraDistortion);
+      g->CodedAxis = calibration->GetCodedAxis();
+      std::copy_n(calibration->GetProjectorRotation(), 9, g->R);
+      std::copy_n(calibration->GetProjectorTranslation(), 3, g->T);
       try
       {
-        articulate::CheckTriangulationGeometry(g);
+        articulate::CheckTriangulationGeometry(*g);
       }
       catch (const std::exception& e)
       {
         throw std::runtime_error(this->CalibrationFileName + ": " + e.what());
       }
-      if (!decoded.HasAxis[g.CodedAxis])
+      if (!description->Codes(g->CodedAxis))
       {
         throw std::runtime_error(this->CalibrationFileName + ": the calibration's coded axis (" +
-          std::string(g.CodedAxis == 0 ? "x" : "y") + ") is not coded by the patterns");
+          std::string(g->CodedAxis == 0 ? "x" : "y") + ") is not coded by the patterns");
       }
-      if (calibration->GetCameraSize()[0] != width || calibration->GetCameraSize()[1] != height)
+      if (calibration->GetCameraSize()[0] != size[0] || calibration->GetCameraSize()[1] != size[1])
       {
         throw std::runtime_error(this->CalibrationFileName + ": a camera of " +
           std::to_string(calibration->GetCameraSize()[0]) + "x" + std::to_string(calibration->GetCameraSize()[1]) +
-          ", the images are " + std::to_string(width) + "x" + std::to_string(height));
+          ", the images are " + std::to_string(size[0]) + "x" + std::to_string(size[1]));
       }
-      std::vector<float> coordinates(3 * valid.size(), 0.0f);
-      for (int j = 0; j < height; ++j)
-      {
-        for (int i = 0; i < width; ++i)
-        {
-          // Upright storage: VTK row j is camera image row height - 1 - j.
-          const std::size_t k = static_cast<std::size_t>(j) * width + i;
-          double p[3];
-          if (valid[k] &&
-            articulate::TriangulatePixel(g, i, height - 1 - j, decoded.Coordinate[g.CodedAxis][k], p))
-          {
-            std::copy(p, p + 3, coordinates.begin() + static_cast<long>(3 * k));
-          }
-          else
-          {
-            valid[k] = 0;
-          }
-        }
-      }
-      auto array = vtkSmartPointer<vtkFloatArray>::New();
-      array->SetNumberOfComponents(3);
-      array->SetName(articulate::names::Coordinates);
-      array->SetNumberOfTuples(static_cast<vtkIdType>(valid.size()));
-      std::copy(coordinates.begin(), coordinates.end(), array->GetPointer(0));
-      output->GetPointData()->AddArray(array);
+      this->Geometry = std::move(g);
     }
-    add(articulate::names::Valid, valid, vtkSmartPointer<vtkUnsignedCharArray>::New());
-    add(articulate::names::Modulation, modulation, vtkSmartPointer<vtkFloatArray>::New());
-    output->GetPointData()->SetActiveScalars(articulate::names::Texture);
+    this->Description = std::move(description);
+    this->Width = size[0];
+    this->Height = size[1];
   }
   catch (const std::exception& e)
   {
     this->ErrorMessage = e.what();
-    output->Initialize();
     vtkErrorMacro(<< this->ErrorMessage);
     return 0;
   }
+  vtkInformation* info = outputVector->GetInformationObject(0);
+  const int extent[6] = { 0, this->Width - 1, 0, this->Height - 1, 0, 0 };
+  info->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  const int frames = this->Description->GetNumberOfFrames();
+  info->Remove(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+  info->Remove(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
+  if (frames > 1)
+  {
+    std::vector<double> times(static_cast<std::size_t>(frames));
+    for (int f = 0; f < frames; ++f)
+    {
+      times[static_cast<std::size_t>(f)] = f / this->FrameRate;
+    }
+    info->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), times.data(), frames);
+    const double range[2] = { times.front(), times.back() };
+    info->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
+  }
+  return 1;
+}
+
+void vtkPhaseShiftReader::DecodeFrame(int f)
+{
+  const auto& description = *this->Description;
+  auto decodeOne = [this, &description](int frame) {
+    this->LastRequested = frame;
+    this->LastDropReason.clear();
+    std::vector<std::size_t> indices;
+    const auto d = description.SelectFrame(frame, &indices);
+    try
+    {
+      if (d.Images.empty())
+      {
+        throw std::runtime_error(this->DescriptionFileName + ": frame " + std::to_string(frame) + " has no image");
+      }
+      const std::string folder = this->Directory.empty() ? Folder(this->DescriptionFileName) : this->Directory;
+      std::vector<std::vector<float>> images;
+      int bits = 0;
+      for (std::size_t i = 0; i < d.Images.size(); ++i)
+      {
+        const std::string file = folder + "/" + d.Images[i].File;
+        int w, h, b;
+        images.push_back(ReadGrey(file, w, h, b));
+        if (w != this->Width || h != this->Height)
+        {
+          throw std::runtime_error(file + ": " + std::to_string(w) + "x" + std::to_string(h) +
+            ", the stack's images are " + std::to_string(this->Width) + "x" + std::to_string(this->Height));
+        }
+        if (i > 0 && b != bits)
+        {
+          throw std::runtime_error(
+            file + ": " + std::to_string(b) + "-bit, the stack's images are " + std::to_string(bits) + "-bit");
+        }
+        bits = b;
+      }
+      articulate::DecodeOptions options;
+      options.MinimumModulation = this->MinimumModulation;
+      options.MinimumGrayContrast = this->MinimumGrayContrast;
+      options.SaturationLevel =
+        this->SaturationLevel < 0 ? (bits > 8 ? 65535.0 : 255.0) : this->SaturationLevel;
+      options.MaximumTrackingStep = this->MaximumTrackingStep;
+      bool absolute = true;
+      for (int axis = 0; axis < 2; ++axis)
+      {
+        absolute = absolute && (!d.Codes(axis) || d.IsAbsolute(axis));
+      }
+      if (!absolute && !this->Last)
+      {
+        throw std::runtime_error(this->DescriptionFileName + ": frame " + std::to_string(frame) +
+          " has fringes without code and no decoded frame before it to track from");
+      }
+      auto decoded = std::make_unique<articulate::DecodedStack>(absolute
+          ? articulate::DecodeStack(d, images, this->Width, this->Height, options)
+          : articulate::TrackStack(d, images, this->Width, this->Height, *this->Last, options));
+      this->Last = std::move(decoded);
+      this->LastFrame = frame;
+    }
+    catch (const std::exception& e)
+    {
+      this->LastDropReason = e.what();
+      if (std::none_of(this->DroppedFrames.begin(), this->DroppedFrames.end(),
+            [frame](const std::pair<int, std::string>& x) { return x.first == frame; }))
+      {
+        this->DroppedFrames.emplace_back(frame, e.what());
+        vtkWarningMacro(<< "frame " << frame << " dropped: " << e.what());
+      }
+    }
+  };
+  if (f == this->LastRequested)
+  {
+    return;
+  }
+  auto isAbsolute = [&description](int frame) {
+    const auto d = description.SelectFrame(frame);
+    bool absolute = !d.Images.empty();
+    for (int axis = 0; axis < 2; ++axis)
+    {
+      absolute = absolute && (!d.Codes(axis) || d.IsAbsolute(axis));
+    }
+    return absolute;
+  };
+  if (f == this->LastRequested + 1 || isAbsolute(f))
+  {
+    decodeOne(f);
+    return;
+  }
+  // Out of order: track again from the last frame with code at or before f.
+  int start = f;
+  while (start > 0 && !isAbsolute(start))
+  {
+    --start;
+  }
+  this->Last.reset();
+  this->LastFrame = -1;
+  for (int frame = start; frame <= f; ++frame)
+  {
+    decodeOne(frame);
+    this->UpdateProgress(0.9 * (frame - start + 1.0) / (f - start + 1.0));
+  }
+}
+
+int vtkPhaseShiftReader::RequestData(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkInformation* info = outputVector->GetInformationObject(0);
+  vtkImageData* output = vtkImageData::GetData(outputVector, 0);
+  output->Initialize();
+  if (!this->Description)
+  {
+    return 0;
+  }
+  int f = 0;
+  const int frames = this->Description->GetNumberOfFrames();
+  if (frames > 1 && info->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+  {
+    const double t = info->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+    f = std::min(frames - 1, std::max(0, static_cast<int>(std::lround(t * this->FrameRate))));
+  }
+  this->DecodeFrame(f);
+  const bool dropped = this->LastFrame != f;
+  if (dropped && frames == 1)
+  {
+    // A single stack that cannot be decoded is a failure, not a dropped frame.
+    this->ErrorMessage = this->LastDropReason;
+    vtkErrorMacro(<< this->ErrorMessage);
+    this->LastRequested = -1;
+    return 0;
+  }
+  const int width = this->Width, height = this->Height;
+  const std::size_t n = static_cast<std::size_t>(width) * height;
+  output->SetExtent(0, width - 1, 0, height - 1, 0, 0);
+  output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), f / this->FrameRate);
+  auto add = [output](const char* name, const auto& values, auto array) {
+    array->SetName(name);
+    array->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
+    std::copy(values.begin(), values.end(), array->GetPointer(0));
+    output->GetPointData()->AddArray(array);
+  };
+  articulate::DecodedStack none;
+  if (dropped)
+  {
+    none.Texture.assign(n, 0.0f);
+    vtkNew<vtkStringArray> reason;
+    reason->SetName("DropReason");
+    reason->InsertNextValue(this->LastDropReason);
+    output->GetFieldData()->AddArray(reason);
+  }
+  const articulate::DecodedStack& decoded = dropped ? none : *this->Last;
+  add(articulate::names::Texture, decoded.Texture, vtkSmartPointer<vtkFloatArray>::New());
+  std::vector<std::uint8_t> valid(n, dropped ? 0 : 1);
+  const char* coordinateNames[2] = { "ProjectorX", "ProjectorY" };
+  const char* validNames[2] = { "ValidX", "ValidY" };
+  bool phaseDone = false;
+  std::vector<float> modulation(n, dropped ? 0.0f : 1e30f);
+  for (int axis = 0; axis < 2 && !dropped; ++axis)
+  {
+    if (!decoded.HasAxis[axis])
+    {
+      continue;
+    }
+    add(coordinateNames[axis], decoded.Coordinate[axis], vtkSmartPointer<vtkFloatArray>::New());
+    add(validNames[axis], decoded.Valid[axis], vtkSmartPointer<vtkUnsignedCharArray>::New());
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      valid[k] = valid[k] && decoded.Valid[axis][k];
+      modulation[k] = std::min(modulation[k], decoded.Modulation[axis][k]);
+    }
+    if (!phaseDone)
+    {
+      add(articulate::names::Phase, decoded.Phase[axis], vtkSmartPointer<vtkFloatArray>::New());
+      phaseDone = true;
+    }
+  }
+  if (this->Geometry)
+  {
+    const auto& g = *this->Geometry;
+    std::vector<float> coordinates(3 * n, 0.0f);
+    for (int j = 0; j < height && !dropped; ++j)
+    {
+      for (int i = 0; i < width; ++i)
+      {
+        // Upright storage: VTK row j is camera image row height - 1 - j.
+        const std::size_t k = static_cast<std::size_t>(j) * width + i;
+        double p[3];
+        if (valid[k] && decoded.HasAxis[g.CodedAxis] &&
+          articulate::TriangulatePixel(g, i, height - 1 - j, decoded.Coordinate[g.CodedAxis][k], p))
+        {
+          std::copy(p, p + 3, coordinates.begin() + static_cast<long>(3 * k));
+        }
+        else
+        {
+          valid[k] = 0;
+        }
+      }
+    }
+    auto array = vtkSmartPointer<vtkFloatArray>::New();
+    array->SetNumberOfComponents(3);
+    array->SetName(articulate::names::Coordinates);
+    array->SetNumberOfTuples(static_cast<vtkIdType>(n));
+    std::copy(coordinates.begin(), coordinates.end(), array->GetPointer(0));
+    output->GetPointData()->AddArray(array);
+  }
+  add(articulate::names::Valid, valid, vtkSmartPointer<vtkUnsignedCharArray>::New());
+  add(articulate::names::Modulation, modulation, vtkSmartPointer<vtkFloatArray>::New());
+  output->GetPointData()->SetActiveScalars(articulate::names::Texture);
   this->UpdateProgress(1.0);
   return 1;
 }
@@ -227,4 +402,7 @@ void vtkPhaseShiftReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CalibrationFileName: " << this->CalibrationFileName << "\n";
   os << indent << "MinimumModulation: " << this->MinimumModulation << "\n";
   os << indent << "MinimumGrayContrast: " << this->MinimumGrayContrast << "\n";
+  os << indent << "SaturationLevel: " << this->SaturationLevel << "\n";
+  os << indent << "MaximumTrackingStep: " << this->MaximumTrackingStep << "\n";
+  os << indent << "FrameRate: " << this->FrameRate << "\n";
 }

@@ -11,9 +11,19 @@
  * wrapped phase, first coded axis) and `Modulation` (lowest fringe amplitude).
  *
  * With a CalibrationFileName (calibration.json), each valid pixel is
- * triangulated (TriangulatePixel) into `Coordinates` (mm, camera frame); pixels
- * that do not triangulate become invalid. The temporal tracking mode of
- * thesis 3.2 and time series come with the rest of the Acquisition issue.
+ * triangulated (TriangulatePixel, with the camera's lens distortion) into
+ * `Coordinates` (mm, camera frame); pixels that do not triangulate become
+ * invalid.
+ *
+ * A description whose images carry several `frame` numbers is a sequence: the
+ * output has TIME_STEPS f / FrameRate (40 Hz) and decodes one frame per
+ * request (UPDATE_TIME_STEP), streaming. A frame with code (the still start's
+ * Gray patterns) is decoded alone; a frame of fringes only is tracked from the
+ * frame before (thesis 3.2, TrackStack), which the reader keeps, so asking
+ * for the frames in order decodes each once. A frame whose images cannot be
+ * read (missing, another size or depth) or decoded is dropped: its output has
+ * no valid pixel and a field-data string `DropReason`, GetDroppedFrames lists
+ * it, and the next frame is tracked from the last good one.
  */
 #ifndef vtkPhaseShiftReader_h
 #define vtkPhaseShiftReader_h
@@ -21,7 +31,17 @@
 #include "ArticulateAcquisitionModule.h" // For export macro
 #include "vtkImageAlgorithm.h"
 
+#include <memory> // For std::unique_ptr
 #include <string> // For std::string
+#include <utility> // For std::pair
+#include <vector> // For std::vector
+
+namespace articulate
+{
+struct DecodedStack;
+struct PatternDescription;
+struct TriangulationGeometry;
+}
 
 class ARTICULATEACQUISITION_EXPORT vtkPhaseShiftReader : public vtkImageAlgorithm
 {
@@ -56,21 +76,63 @@ public:
   vtkGetMacro(MinimumGrayContrast, double);
   ///@}
 
+  ///@{
+  /// Grey value at which an image saturates (its pixel is invalid); below 0
+  /// (default -1): the images' full scale (255 or 65535); 0: no check.
+  vtkSetMacro(SaturationLevel, double);
+  vtkGetMacro(SaturationLevel, double);
+  ///@}
+
+  ///@{
+  /// Tracking: the largest change between frames, in fringe periods (default 0.25).
+  vtkSetClampMacro(MaximumTrackingStep, double, 0.0, 0.5);
+  vtkGetMacro(MaximumTrackingStep, double);
+  ///@}
+
+  ///@{
+  /// 3D frames per second of a sequence (default 40, the thesis's scanner).
+  vtkSetClampMacro(FrameRate, double, 1e-3, 1e6);
+  vtkGetMacro(FrameRate, double);
+  ///@}
+
+  /// Frames of the description (after UpdateInformation).
+  int GetNumberOfFrames() const;
+
+  /// The frames dropped so far, with their reasons ("FILE: reason").
+  const std::vector<std::pair<int, std::string>>& GetDroppedFrames() const { return this->DroppedFrames; }
+
   /// "FILE: reason" of the last failure, empty after a success.
   vtkGetCharFromStdStringMacro(ErrorMessage);
 
 protected:
   vtkPhaseShiftReader();
-  ~vtkPhaseShiftReader() override = default;
+  ~vtkPhaseShiftReader() override;
 
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  /// Decodes frame f, tracking from the kept frame where it must.
+  void DecodeFrame(int f);
 
   std::string DescriptionFileName;
   std::string Directory;
   std::string CalibrationFileName;
   double MinimumModulation = 3.0;
   double MinimumGrayContrast = 5.0;
+  double SaturationLevel = -1.0;
+  double MaximumTrackingStep = 0.25;
+  double FrameRate = 40.0;
   std::string ErrorMessage;
+  std::vector<std::pair<int, std::string>> DroppedFrames;
+
+  // What RequestInformation read; the last frame decoded (kept for tracking).
+  std::unique_ptr<articulate::PatternDescription> Description;
+  std::unique_ptr<articulate::TriangulationGeometry> Geometry;
+  std::unique_ptr<articulate::DecodedStack> Last;
+  int LastFrame = -1;     ///< the frame Last holds
+  int LastRequested = -1; ///< the frame last decoded or dropped
+  std::string LastDropReason;
+  int Width = 0, Height = 0;
 
 private:
   vtkPhaseShiftReader(const vtkPhaseShiftReader&) = delete;

@@ -733,14 +733,23 @@ DecodedStack Decode(const PatternDescription& d, const std::vector<std::vector<f
       first.push_back(i);
     }
   }
-  for (std::size_t k = 0; k < n && !first.empty(); ++k)
+  // The fringes' crest, mean + amplitude: what an evenly lit (white) frame
+  // shows, so that frames with and without a texture image agree.
+  if (first.empty())
+  {
+    return out;
+  }
+  std::vector<double> within;
+  std::vector<float> amplitude;
+  WrapSet(d, images, first, d.Images[first[0]].Period, within, amplitude, nullptr);
+  for (std::size_t k = 0; k < n; ++k)
   {
     double sum = 0.0;
     for (std::size_t i : first)
     {
       sum += images[i][k];
     }
-    out.Texture[k] = static_cast<float>(sum / first.size());
+    out.Texture[k] = static_cast<float>(sum / first.size() + amplitude[k]);
   }
   return out;
 }

@@ -135,7 +135,7 @@ struct ARTICULATEACQUISITION_EXPORT DecodedStack
   std::vector<std::uint8_t> Valid[2];
   std::vector<float> Phase[2];      ///< wrapped phase of the finest set, [0, 2 pi)
   std::vector<float> Modulation[2]; ///< lowest fringe amplitude of the axis's sets
-  std::vector<float> Texture;       ///< the white or texture image, else the fringes' mean
+  std::vector<float> Texture;       ///< the white or texture image, else the fringes' crest (mean + amplitude)
   bool Relative[2] = { false, false }; ///< spatially unwrapped: up to a whole number of periods
 };
 

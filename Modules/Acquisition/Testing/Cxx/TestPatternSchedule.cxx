@@ -4,7 +4,16 @@
 // the projector's own image would, it gives back every projector column. Its
 // description survives a write and a read.
 #include "ArticulateTestCheck.h"
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStringArray.h"
 #include "vtkStructuredLightDecoding.h"
+#include "vtkStructuredLightPatternSource.h"
+#include "vtkUnsignedCharArray.h"
 
 #include <cmath>
 
@@ -68,5 +77,43 @@ int TestPatternSchedule(int, char*[])
       std::abs(a.Shift - b.Shift) < 1e-12 && a.Period == b.Period;
   }
   ARTICULATE_CHECK(failures, same, "description round trip");
+
+  // The pattern source: one time step per image at 200 Hz, each the rendered
+  // pattern stored upright, with its frame and kind.
+  vtkNew<vtkStructuredLightPatternSource> source;
+  source->SetProjectorSize(width, height);
+  source->SetNumberOfCycles(2);
+  source->UpdateInformation();
+  vtkInformation* info = source->GetOutputInformation(0);
+  const int steps = info->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+  ARTICULATE_CHECK(failures, steps == 17 && std::abs(info->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS())[8] - 0.04) < 1e-12,
+    steps << " time steps");
+  for (int i : { 1, 8, 11 })
+  {
+    source->UpdateTimeStep(i / 200.0);
+    vtkImageData* image = source->GetOutput();
+    const auto expected = articulate::RenderPattern(schedule, schedule.Images[static_cast<std::size_t>(i)]);
+    auto* pixels = vtkArrayDownCast<vtkUnsignedCharArray>(image->GetPointData()->GetArray("Pattern"));
+    int wrong = pixels ? 0 : 1;
+    for (int v = 0; pixels && v < height; ++v)
+    {
+      for (int u = 0; u < width; ++u)
+      {
+        const int got = pixels->GetValue(static_cast<vtkIdType>(height - 1 - v) * width + u);
+        wrong += std::abs(got - std::lround(expected[static_cast<std::size_t>(v) * width + u])) > 0;
+      }
+    }
+    const int frame = static_cast<int>(image->GetFieldData()->GetArray("PatternFrame")->GetTuple1(0));
+    const std::string kind = vtkStringArray::SafeDownCast(image->GetFieldData()->GetAbstractArray("PatternKind"))->GetValue(0);
+    ARTICULATE_CHECK(failures, wrong == 0 && frame == schedule.Images[static_cast<std::size_t>(i)].Frame &&
+        kind == (i == 1 ? "gray" : i == 11 ? "texture" : "sinusoid"),
+      "pattern " << i << ": " << wrong << " wrong pixels, frame " << frame << ", " << kind);
+  }
+  vtkObject::GlobalWarningDisplayOff();
+  source->SetDescriptionFileName(articulate_test::Output("no-such-patterns.json").c_str());
+  source->UpdateInformation();
+  ARTICULATE_CHECK(failures, std::string(source->GetErrorMessage()).find("cannot open the pattern description") != std::string::npos,
+    source->GetErrorMessage());
+  vtkObject::GlobalWarningDisplayOn();
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
