@@ -4,12 +4,14 @@
 
 #include "vtkArticulateAtomicFile.h"
 #include "vtkArticulateArrayNames.h"
+#include "vtkCorpusManifest.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
 #include "vtkPhaseShiftReader.h"
 #include "vtkPointData.h"
+#include "vtkScanSequenceWriter.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkXMLImageDataWriter.h"
 
@@ -31,6 +33,7 @@ struct DecodeOptions
   std::string Calibration;
   std::string Out;
   std::string Preview;
+  int Frame = 0;
 };
 
 // The projector coordinates as a picture for inspection: red x mod 256,
@@ -62,49 +65,160 @@ void WritePreview(vtkImageData* decoded, const std::string& file)
   atomic.Commit();
 }
 
-void RunDecode(const DecodeOptions& o)
+void RunDecodeCorpus(const std::string& corpus, const std::string& calibration);
+
+double CountValid(vtkImageData* frame)
 {
-  vtkNew<vtkPhaseShiftReader> reader;
-  reader->GlobalWarningDisplayOff();
-  reader->SetDescriptionFileName(o.Spec.c_str());
-  reader->SetDirectory(o.Patterns.c_str());
-  reader->SetCalibrationFileName(o.Calibration.c_str());
-  ProgressReporter progress("decoding " + o.Patterns);
-  if (IsVerbose())
-  {
-    progress.Observe(reader);
-  }
-  reader->Update();
-  progress.Finish();
-  if (!std::string(reader->GetErrorMessage()).empty())
-  {
-    throw CommandError(reader->GetErrorMessage());
-  }
-  vtkImageData* decoded = reader->GetOutput();
-  vtkDataArray* valid = decoded->GetPointData()->GetArray(names::Valid);
+  vtkDataArray* valid = frame->GetPointData()->GetArray(names::Valid);
   double count = 0;
   for (vtkIdType k = 0; valid && k < valid->GetNumberOfTuples(); ++k)
   {
     count += valid->GetTuple1(k);
   }
-  AtomicFile atomic(o.Out);
-  vtkNew<vtkXMLImageDataWriter> writer;
-  writer->SetInputData(decoded);
-  writer->SetCompressorTypeToLZ4();
-  writer->EncodeAppendedDataOff();
-  writer->SetFileName(atomic.GetTemporaryPath().c_str());
-  if (!writer->Write())
+  return count;
+}
+
+// One description (a stack or a sequence) to a .vti (one frame) or a .pvd.
+void DecodeOne(const std::string& spec, const std::string& directory, const std::string& calibration,
+  const std::string& out, const std::string& preview, int frame, const std::string& label)
+{
+  vtkNew<vtkPhaseShiftReader> reader;
+  reader->GlobalWarningDisplayOff();
+  reader->SetDescriptionFileName(spec.c_str());
+  reader->SetDirectory(directory.c_str());
+  reader->SetCalibrationFileName(calibration.c_str());
+  reader->UpdateInformation();
+  if (!std::string(reader->GetErrorMessage()).empty())
   {
-    throw CommandError(o.Out + ": cannot write");
+    throw CommandError(reader->GetErrorMessage());
   }
-  atomic.Commit();
-  if (!o.Preview.empty())
+  const int frames = reader->GetNumberOfFrames();
+  const bool sequence = out.size() > 4 && out.compare(out.size() - 4, 4, ".pvd") == 0;
+  if (!sequence && (out.size() < 4 || out.compare(out.size() - 4, 4, ".vti") != 0))
   {
-    WritePreview(decoded, o.Preview);
+    throw CommandError("--out '" + out + "' must end in .vti (one frame) or .pvd (a sequence)");
   }
-  const int* d = decoded->GetDimensions();
-  Say("decoded " + std::to_string(d[0]) + "x" + std::to_string(d[1]) + " pixels, " +
-    std::to_string(static_cast<long>(count)) + " valid" + (o.Calibration.empty() ? "" : ", triangulated") + ", to " + o.Out);
+  if (frame < 0 || frame >= frames)
+  {
+    throw CommandError("--frame " + std::to_string(frame) + ": " + spec + " has frames 0 to " + std::to_string(frames - 1));
+  }
+  ProgressReporter progress("decoding " + label);
+  std::string summary;
+  if (sequence)
+  {
+    vtkNew<vtkScanSequenceWriter> writer;
+    writer->SetInputConnection(reader->GetOutputPort());
+    writer->SetFileName(out.c_str());
+    progress.Observe(writer);
+    if (!writer->Write())
+    {
+      throw CommandError(writer->GetErrorMessage());
+    }
+    progress.Finish();
+    for (const auto& d : writer->GetDroppedFrames())
+    {
+      Say("dropped frame " + std::to_string(d.first) + ": " + d.second);
+    }
+    summary = std::to_string(writer->GetNumberOfWrittenFrames()) + " of " + std::to_string(frames) + " frames";
+    reader->UpdateTimeStep(0.0);
+  }
+  else
+  {
+    if (IsVerbose())
+    {
+      progress.Observe(reader);
+    }
+    reader->UpdateTimeStep(frame / reader->GetFrameRate());
+    progress.Finish();
+    vtkImageData* decoded = reader->GetOutput();
+    if (!std::string(reader->GetErrorMessage()).empty() || decoded->GetNumberOfPoints() == 0)
+    {
+      throw CommandError(reader->GetErrorMessage());
+    }
+    if (!reader->GetDroppedFrames().empty() && reader->GetDroppedFrames().back().first == frame)
+    {
+      throw CommandError(reader->GetDroppedFrames().back().second);
+    }
+    AtomicFile atomic(out);
+    vtkNew<vtkXMLImageDataWriter> writer;
+    writer->SetInputData(decoded);
+    writer->SetCompressorTypeToLZ4();
+    writer->EncodeAppendedDataOff();
+    writer->SetFileName(atomic.GetTemporaryPath().c_str());
+    if (!writer->Write())
+    {
+      throw CommandError(out + ": cannot write");
+    }
+    atomic.Commit();
+    const int* d = decoded->GetDimensions();
+    summary = std::to_string(d[0]) + "x" + std::to_string(d[1]) + " pixels, " +
+      std::to_string(static_cast<long>(CountValid(decoded))) + " valid";
+  }
+  if (!preview.empty())
+  {
+    WritePreview(reader->GetOutput(), preview);
+  }
+  Say("decoded " + summary + (calibration.empty() ? "" : ", triangulated") + ", to " + out);
+}
+
+void RunDecode(const DecodeOptions& o)
+{
+  if (!o.Spec.empty())
+  {
+    if (o.Out.empty())
+    {
+      throw CommandError("--out is required with --spec (a .vti for one frame, a .pvd for a sequence)");
+    }
+    DecodeOne(o.Spec, o.Patterns, o.Calibration, o.Out, o.Preview, o.Frame, o.Patterns);
+    return;
+  }
+  RunDecodeCorpus(o.Patterns, o.Calibration);
+}
+} // namespace
+
+void RunDecodeCorpus(const std::string& corpus)
+{
+  RunDecodeCorpus(corpus, "");
+}
+
+namespace
+{
+void RunDecodeCorpus(const std::string& corpus, const std::string& calibrationFile)
+{
+  DecodeOptions o;
+  o.Patterns = corpus;
+  o.Calibration = calibrationFile;
+  // A corpus: every sequence that has camera images.
+  const std::string manifestFile = o.Patterns + "/corpus.json";
+  if (!Exists(manifestFile))
+  {
+    throw CommandError(o.Patterns + ": neither a corpus (no corpus.json) nor given with --spec");
+  }
+  vtkNew<vtkCorpusManifest> manifest;
+  if (!manifest->Read(manifestFile))
+  {
+    throw CommandError(manifest->GetErrorMessage());
+  }
+  const std::string calibration = o.Calibration.empty() ? o.Patterns + "/calibration.json" : o.Calibration;
+  int decoded = 0;
+  for (int i = 0; i < manifest->GetNumberOfSequences(); ++i)
+  {
+    const std::string id = manifest->GetSequenceId(i);
+    const std::string folder = o.Patterns + "/sequences/" + id;
+    const std::string spec = folder + "/patterns/patterns.json";
+    if (!Exists(spec))
+    {
+      Verbose("[decode] " + id + ": no camera images (patterns/patterns.json), left as it is");
+      continue;
+    }
+    DecodeOne(spec, "", calibration, folder + "/scans.pvd", "", 0, id);
+    ++decoded;
+  }
+  if (decoded == 0)
+  {
+    throw CommandError(o.Patterns + ": no sequence has camera images to decode (sequences/<id>/patterns/patterns.json)");
+  }
+  Say("[decode] " + std::to_string(decoded) + " sequences to sequences/<id>/scans.pvd");
 }
 } // namespace
 
@@ -112,11 +226,15 @@ void AddAcquisitionCommands(CLI::App& app, std::vector<Command>& commands)
 {
   auto o = std::make_shared<DecodeOptions>();
   auto* d = app.add_subcommand("decode",
-    "Decode a structured-light image stack (Gray code + phase shifting) into projector coordinates and, with a calibration, 3D points");
-  d->add_option("patterns", o->Patterns, "Folder of the camera images")->required();
-  d->add_option("--spec", o->Spec, "Pattern description (JSON, format articulate-patterns)")->required();
-  d->add_option("--calibration", o->Calibration, "calibration.json: triangulate to Coordinates (mm)");
-  d->add_option("-o,--out", o->Out, "Scan frame to write (.vti)")->required();
+    "Decode structured-light camera images (Gray code, phase shifting, tracking) into scan frames: every sequence of a "
+    "corpus, or one folder of images with --spec");
+  d->add_option("input", o->Patterns, "A corpus folder (corpus.json), or with --spec the folder of the camera images")
+    ->required();
+  d->add_option("--spec", o->Spec, "Pattern description (JSON, format articulate-patterns)");
+  d->add_option("--calibration", o->Calibration,
+    "calibration.json: triangulate to Coordinates (mm); a corpus's own by default");
+  d->add_option("-o,--out", o->Out, "With --spec: a scan frame (.vti) or a sequence (.pvd + frames) to write");
+  d->add_option("--frame", o->Frame, "With --out .vti: the frame of a sequence to decode (default 0)");
   d->add_option("--preview", o->Preview, "PNG of the projector coordinates (red x, green y, mod 256) for inspection");
   commands.push_back({ d, [o] { RunDecode(*o); } });
 }

@@ -12,6 +12,9 @@ namespace articulate
 namespace cli
 {
 void AddAcquisitionCommands(CLI::App& app, std::vector<Command>& commands);
+
+/// `articulate decode CORPUS`: every sequence with camera images to its scans.pvd.
+void RunDecodeCorpus(const std::string& corpus);
 } // namespace cli
 } // namespace articulate
 

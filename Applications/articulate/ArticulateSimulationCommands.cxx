@@ -25,11 +25,7 @@ void RunSimulate(const SimulateOptions& o)
   {
     throw CommandError("--size '" + o.Size + "' is not WIDTHxHEIGHT with even sizes of at least 32x24");
   }
-  if (o.Level == "patterns")
-  {
-    throw CommandError("--level patterns (camera images of the projected patterns) is not built yet: use --level scans");
-  }
-  if (o.Level != "scans")
+  if (o.Level != "scans" && o.Level != "patterns")
   {
     throw CommandError("--level '" + o.Level + "' is not 'scans' or 'patterns'");
   }
@@ -41,6 +37,7 @@ void RunSimulate(const SimulateOptions& o)
   simulator->SetOutputDirectory(o.Out.c_str());
   simulator->SetImageSize(width, height);
   simulator->SetSeed(o.Seed);
+  simulator->SetLevel(o.Level == "patterns" ? vtkSessionSimulator::PATTERNS : vtkSessionSimulator::SCANS);
   simulator->SetFaceFileName(o.Face.c_str());
   simulator->SetLandmarksFileName(o.Landmarks.c_str());
   if (vtkCorpusSentences::IsSet(o.Sentences))
@@ -97,8 +94,9 @@ void RunSimulate(const SimulateOptions& o)
   }
   progress.Finish();
   Say("[simulate] " + std::to_string(simulator->GetNumberOfSentences()) + " sequences (" + std::to_string(width) +
-    "x" + std::to_string(height) + " scan frames at 40 Hz, audio with beeps) in " + o.Out + ", truth in " + o.Out +
-    "/truth");
+    "x" + std::to_string(height) +
+    (o.Level == "patterns" ? " camera images of the patterns at 200 Hz" : " scan frames at 40 Hz") +
+    ", audio with beeps) in " + o.Out + ", truth in " + o.Out + "/truth");
 }
 
 void AddSimulationCommands(CLI::App& app, std::vector<Command>& commands)

@@ -39,7 +39,7 @@ struct Stage
   const char* Module;
   bool Available;
 };
-const Stage Stages[] = { { "simulate", "Simulation", true }, { "decode", "Acquisition", false },
+const Stage Stages[] = { { "simulate", "Simulation", true }, { "decode", "Acquisition", true },
   { "preprocess", "Preprocessing", false }, { "register", "Registration", false },
   { "label", "Speech", true }, { "model", "Model", false }, { "analyze", "Analysis", false },
   { "synthesize", "Synthesis", false }, { "export", "Export", false } };
@@ -205,7 +205,12 @@ void RunDemo(const std::string& out)
   simulate.Sentences = "short";
   simulate.Count = 2;
   simulate.Size = "160x120";
+  simulate.Level = "patterns";
   articulate::cli::RunSimulate(simulate);
+
+  // Acquisition: the camera images decoded (Gray code, phase shifting,
+  // tracking) and triangulated into scan sequences.
+  articulate::cli::RunDecodeCorpus(out);
 
   // Speech: beeps, alignment, frame labels, checked against the truth.
   articulate::cli::RunSpeechDemo(out);

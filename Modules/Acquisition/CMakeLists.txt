@@ -1,5 +1,7 @@
 set(classes
   vtkPhaseShiftReader
+  vtkScanSequenceReader
+  vtkScanSequenceWriter
   vtkStructuredLightPatternSource)
 
 vtk_module_add_module(Articulate::Acquisition

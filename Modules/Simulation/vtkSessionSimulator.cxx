@@ -11,6 +11,11 @@
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkPNGWriter.h"
+#include "vtkPointData.h"
+#include "vtkStructuredLightDecoding.h"
+#include "vtkStructuredLightPatternSource.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkParametricHead.h"
 #include "vtkPhonemeSegmentFormats.h"
 #include "vtkSMPTools.h"
@@ -34,6 +39,18 @@ constexpr double Pi = 3.14159265358979323846;
 constexpr double StillSeconds = 1.0;
 constexpr double TailSeconds = 0.5;
 constexpr double AudioRate = 44100.0;
+// The pattern level's projector images: the thesis's 200 Hz camera, 7 still
+// patterns, 5-image cycles; fringes of 128 columns so that 3 Gray bits cover
+// the 1024 columns of the virtual projector.
+constexpr double ImageRate = 200.0;
+constexpr int StillImages = 7, CycleImages = 5;
+constexpr double FringePeriod = 128.0;
+
+// The first camera image of 3D frame f in the pattern level.
+int FirstImage(int f)
+{
+  return f == 0 ? 0 : StillImages + CycleImages * (f - 1);
+}
 
 using Pose = std::array<double, 12>; // head to camera, 3 x 4 row major
 
@@ -188,7 +205,14 @@ bool vtkSessionSimulator::Write()
       }
       const int frames = static_cast<int>(std::ceil((StillSeconds + spoken.Audio.GetDuration() + TailSeconds) *
         rates::ScanFrameRate));
-      const double scanSeconds = frames / rates::ScanFrameRate;
+      const bool patterns = this->Level == PATTERNS;
+      // The pattern level's still start takes 7 images, not 5: its frames end
+      // two images later.
+      const double scanSeconds = patterns ? FirstImage(frames) / ImageRate : frames / rates::ScanFrameRate;
+      // A frame stands for the middle of its camera images.
+      auto frameTime = [patterns](int f) {
+        return patterns ? (FirstImage(f) + (f == 0 ? 3 : 2) + 0.5) / ImageRate : (f + 0.5) / rates::ScanFrameRate;
+      };
       // Phonemes in scanner time: silence for the still second and the tail.
       const auto phonemes = PlaceSegments(spoken.Phonemes, StillSeconds, scanSeconds);
       const CoarticulationModel model(phonemes, style);
@@ -201,8 +225,38 @@ bool vtkSessionSimulator::Write()
       const std::string truthPartial = truthFolder + ".part";
       RemoveDirectory(partial);
       RemoveDirectory(truthPartial);
-      MakeDirectories(partial + "/scans");
-      MakeDirectories(truthPartial);
+      MakeDirectories(partial + (patterns ? "/patterns" : "/scans"));
+      MakeDirectories(truthPartial + (patterns ? "/scans" : ""));
+      // The projector's patterns, each distinct one once (row 0 at the top).
+      PatternDescription schedule;
+      std::vector<std::vector<float>> projectorImages;
+      if (patterns)
+      {
+        vtkNew<vtkStructuredLightPatternSource> source;
+        source->SetProjectorSize(geometry.Projector.Width, geometry.Projector.Height);
+        source->SetPeriod(FringePeriod);
+        source->SetNumberOfCycles(frames - 1);
+        source->SetImageRate(ImageRate);
+        source->UpdateInformation();
+        schedule = *source->GetDescription();
+        const int distinct = std::min(static_cast<int>(schedule.Images.size()), StillImages + CycleImages);
+        for (int i = 0; i < distinct; ++i)
+        {
+          source->UpdateTimeStep(i / ImageRate);
+          auto* pixels = vtkUnsignedCharArray::SafeDownCast(source->GetOutput()->GetPointData()->GetScalars());
+          const int pw = geometry.Projector.Width, ph = geometry.Projector.Height;
+          std::vector<float> image(static_cast<std::size_t>(pw) * ph);
+          for (int v = 0; v < ph; ++v)
+          {
+            for (int u = 0; u < pw; ++u)
+            {
+              image[static_cast<std::size_t>(v) * pw + u] = pixels->GetValue(static_cast<vtkIdType>(ph - 1 - v) * pw + u);
+            }
+          }
+          projectorImages.push_back(std::move(image));
+        }
+        WritePatternDescription(schedule, partial + "/patterns/patterns.json");
+      }
 
       std::ostringstream pvd, articulation, poses, markers, lids;
       markers << "frame\ttime\tmarker\tname\trigid\tx\ty\tz\n";
@@ -222,9 +276,16 @@ bool vtkSessionSimulator::Write()
         lidRows(static_cast<std::size_t>(frames)), expressionRows(static_cast<std::size_t>(frames));
       std::string failure;
       std::mutex failureMutex;
-      auto makeFrame = [&](int f) {
-        // A frame stands for the middle of its five camera images.
-        const double t = (f + 0.5) / rates::ScanFrameRate;
+      // The actor at time t, in camera coordinates.
+      struct Moment
+      {
+        Articulation A;
+        Pose HeadPose;
+        double Closure, Weight;
+        std::vector<Vector3> Camera;
+      };
+      auto momentAt = [&](double t) {
+        Moment m;
         const Articulation a = model.Evaluate(t);
         // Small head motion within the sequence: slow sways of a degree or two.
         const double yaw = sitYaw + 1.5 * std::sin(2 * Pi * 0.31 * t + phase[0]);
@@ -247,12 +308,73 @@ bool vtkSessionSimulator::Write()
               pose[4 * r + 3];
           }
         }
+        m.A = a;
+        m.HeadPose = pose;
+        m.Closure = closure;
+        m.Weight = weight;
+        m.Camera = std::move(camera);
+        return m;
+      };
+      auto makeFrame = [&](int f) {
+        const double t = frameTime(f);
+        Moment middle;
         ScanOptions options;
         options.DepthNoise = this->DepthNoise;
         options.Seed = style.Seed + static_cast<unsigned>(f);
         vtkNew<vtkImageData> image;
-        ScanFrameToImage(
-          SimulateScanFrame(camera, triangles, head.GetRegions(), head.Albedo(closure), geometry, options), image);
+        if (patterns)
+        {
+          // Every camera image at its own time: the face moves between them.
+          const int first = FirstImage(f), last = FirstImage(f + 1);
+          for (int i = first; i < last; ++i)
+          {
+            const double ti = (i + 0.5) / ImageRate;
+            Moment m = momentAt(ti);
+            const SurfaceView view =
+              ViewSurface(m.Camera, triangles, head.GetRegions(), head.Albedo(m.Closure), geometry);
+            CameraOptions camera;
+            camera.Seed = style.Seed * 7919u + static_cast<unsigned>(i);
+            const auto pixels = RenderCameraImage(view,
+              projectorImages[static_cast<std::size_t>(i < StillImages ? i : StillImages + (i - StillImages) % CycleImages)],
+              geometry.Projector.Width, geometry.Projector.Height, camera);
+            vtkNew<vtkImageData> png;
+            png->SetDimensions(view.Width, view.Height, 1);
+            vtkNew<vtkUnsignedCharArray> values;
+            values->SetNumberOfTuples(static_cast<vtkIdType>(pixels.size()));
+            std::copy(pixels.begin(), pixels.end(), values->GetPointer(0));
+            png->GetPointData()->SetScalars(values);
+            vtkNew<vtkPNGWriter> writer;
+            writer->SetInputData(png);
+            writer->SetCompressionLevel(1); // noisy images: more compression buys little
+            const std::string file = partial + "/patterns/" + schedule.Images[static_cast<std::size_t>(i)].File;
+            writer->SetFileName(file.c_str());
+            writer->Write();
+            if (writer->GetErrorCode())
+            {
+              std::lock_guard<std::mutex> lock(failureMutex);
+              failure = file + ": cannot write (disk full?)";
+            }
+            if (std::abs(ti - t) < 0.25 / ImageRate)
+            {
+              ScanFrameToImage(SimulateScanFrame(view, options), image);
+              // The truth frame: no decoded coordinates, those come from the images.
+              image->GetPointData()->RemoveArray(names::Coordinates);
+              image->GetPointData()->RemoveArray(names::Valid);
+              middle = std::move(m);
+            }
+          }
+        }
+        else
+        {
+          middle = momentAt(t);
+          ScanFrameToImage(SimulateScanFrame(middle.Camera, triangles, head.GetRegions(), head.Albedo(middle.Closure),
+                             geometry, options),
+            image);
+        }
+        const Articulation& a = middle.A;
+        const Pose& pose = middle.HeadPose;
+        const double closure = middle.Closure, weight = middle.Weight;
+        const std::vector<Vector3>& camera = middle.Camera;
         char name[64];
         std::snprintf(name, sizeof(name), "scans/frame_%05d.vti", f);
         vtkNew<vtkXMLImageDataWriter> writer;
@@ -261,11 +383,12 @@ bool vtkSessionSimulator::Write()
         writer->SetCompressorTypeToLZ4();
         // Raw appended data, not base64: a third smaller and much faster.
         writer->EncodeAppendedDataOff();
-        writer->SetFileName((partial + "/" + name).c_str());
+        const std::string frameFile = (patterns ? truthPartial : partial) + "/" + name;
+        writer->SetFileName(frameFile.c_str());
         if (!writer->Write())
         {
           std::lock_guard<std::mutex> lock(failureMutex);
-          failure = partial + "/" + name + ": cannot write (disk full?)";
+          failure = frameFile + ": cannot write (disk full?)";
         }
         std::ostringstream row, poseRow, markerRow;
         row << f << "\t" << Number(t);
@@ -328,7 +451,7 @@ bool vtkSessionSimulator::Write()
         lids << lidRows[static_cast<std::size_t>(f)];
       }
       pvd << "  </Collection>\n</VTKFile>\n";
-      WriteFileAtomically(partial + "/scans.pvd", pvd.str());
+      WriteFileAtomically((patterns ? truthPartial : partial) + "/scans.pvd", pvd.str());
 
       // Audio as a separate recorder hears it: lead, beep, the still second,
       // speech, the end beep after the last frame, room noise.
@@ -430,4 +553,5 @@ void vtkSessionSimulator::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ImageSize: " << this->ImageSize[0] << " " << this->ImageSize[1] << "\n";
   os << indent << "Seed: " << this->Seed << "\n";
   os << indent << "DepthNoise: " << this->DepthNoise << "\n";
+  os << indent << "Level: " << (this->Level == PATTERNS ? "PATTERNS" : "SCANS") << "\n";
 }

@@ -24,8 +24,15 @@
  * beep times, style). A sequence is written to a temporary folder and
  * renamed when complete.
  *
- * Level: only SCANS (decoded-equivalent scan frames) so far; camera images of
- * the projected patterns come with the Acquisition module's pattern source.
+ * Level SCANS (default) writes decoded-equivalent scan frames. Level PATTERNS
+ * writes instead what the camera saw: `sequences/<id>/patterns/` with the
+ * camera images (PNG, 8 bits) of the thesis schedule at 200 Hz (the 7 still
+ * patterns, then cycles of 4 sinusoids and a texture frame, from
+ * vtkStructuredLightPatternSource; projector 1024 x 768, fringes of 128
+ * columns) and their description `patterns.json`; the face keeps moving
+ * between the images; `articulate decode` turns them into `scans.pvd`. The
+ * truth frames then go to `truth/<id>/scans.pvd` (Texture and the truth
+ * arrays at the time of each frame's middle image).
  */
 #ifndef vtkSessionSimulator_h
 #define vtkSessionSimulator_h
@@ -88,6 +95,19 @@ public:
   vtkGetMacro(DepthNoise, double);
   ///@}
 
+  enum Levels
+  {
+    SCANS = 0,
+    PATTERNS = 1
+  };
+  ///@{
+  /// What is written per sequence: SCANS (default) or PATTERNS (see above).
+  vtkSetClampMacro(Level, int, SCANS, PATTERNS);
+  vtkGetMacro(Level, int);
+  void SetLevelToScans() { this->SetLevel(SCANS); }
+  void SetLevelToPatterns() { this->SetLevel(PATTERNS); }
+  ///@}
+
   /// Writes the session; false with ErrorMessage. Progress events per frame.
   bool Write();
 
@@ -104,6 +124,7 @@ protected:
   std::string FaceFileName;
   std::string LandmarksFileName;
   double DepthNoise = 0.1;
+  int Level = SCANS;
   std::string ErrorMessage;
 
 private:

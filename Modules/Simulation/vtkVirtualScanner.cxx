@@ -132,9 +132,8 @@ private:
 };
 } // namespace
 
-ScanFrame SimulateScanFrame(const std::vector<Vector3>& points, const std::vector<Triangle>& triangles,
-  const std::vector<int>& regions, const std::vector<double>& albedo, const ScannerGeometry& g,
-  const ScanOptions& o)
+SurfaceView ViewSurface(const std::vector<Vector3>& points, const std::vector<Triangle>& triangles,
+  const std::vector<int>& regions, const std::vector<double>& albedo, const ScannerGeometry& g)
 {
   const RasterImage camera = RasterizeMesh(points, triangles, g.Camera);
   // The projector's shadow map needs no more detail than the camera resolves:
@@ -148,35 +147,34 @@ ScanFrame SimulateScanFrame(const std::vector<Vector3>& points, const std::vecto
   lamp.Cx = (g.Projector.Cx + 0.5) * scale - 0.5;
   lamp.Cy = (g.Projector.Cy + 0.5) * scale - 0.5;
   const RasterImage projector = RasterizeMesh(points, triangles, lamp);
-  ScanFrame f;
-  f.Width = g.Camera.Width;
-  f.Height = g.Camera.Height;
-  const std::size_t n = static_cast<std::size_t>(f.Width) * f.Height;
-  f.Texture.assign(n, 0);
-  f.Valid.assign(n, 0);
-  f.Coordinates.assign(3 * n, 0.0f);
-  f.TrueCoordinates.assign(3 * n, 0.0f);
-  f.TrueCorrespondence.assign(3 * n, 0.0f);
-  f.TrueRegion.assign(n, 255);
-  f.Shadow.assign(n, 0);
-  PixelNoise noise(o.Seed);
+  SurfaceView view;
+  view.Width = g.Camera.Width;
+  view.Height = g.Camera.Height;
+  const std::size_t n = static_cast<std::size_t>(view.Width) * view.Height;
+  view.Triangle.assign(n, -1);
+  view.B1.assign(n, 0.0f);
+  view.B2.assign(n, 0.0f);
+  view.Point.assign(n, Vector3{ 0.0, 0.0, 0.0 });
+  view.Lit.assign(n, 0);
+  view.Incidence.assign(n, 0.0f);
+  view.Albedo.assign(n, 0.0f);
+  view.ProjectorU.assign(n, -1.0f);
+  view.ProjectorV.assign(n, -1.0f);
+  view.Region.assign(n, 255);
   // The projector's centre in camera coordinates: C = -R^T t.
   const auto& R = g.Projector.R;
   const auto& T = g.Projector.T;
   const Vector3 lampCentre = { -(R[0] * T[0] + R[3] * T[1] + R[6] * T[2]),
     -(R[1] * T[0] + R[4] * T[1] + R[7] * T[2]), -(R[2] * T[0] + R[5] * T[1] + R[8] * T[2]) };
-  for (int v = 0; v < f.Height; ++v)
+  for (int v = 0; v < view.Height; ++v)
   {
-    for (int u = 0; u < f.Width; ++u)
+    for (int u = 0; u < view.Width; ++u)
     {
-      const std::size_t c = static_cast<std::size_t>(v) * f.Width + u; // camera image order
-      const std::size_t k = static_cast<std::size_t>(f.Height - 1 - v) * f.Width + u; // VTK order
+      const std::size_t c = static_cast<std::size_t>(v) * view.Width + u; // camera image order
+      const std::size_t k = static_cast<std::size_t>(view.Height - 1 - v) * view.Width + u; // VTK order
       const int t = camera.Triangle[c];
-      // Background: black, like the room behind the actor.
       if (t < 0)
       {
-        f.TrueCorrespondence[3 * k] = -1.0f;
-        f.Texture[k] = static_cast<std::uint8_t>(std::min(255.0, std::max(0.0, 4.0 + o.TextureNoise * noise.Gauss())));
         continue;
       }
       const auto& tri = triangles[static_cast<std::size_t>(t)];
@@ -211,16 +209,69 @@ ScanFrame SimulateScanFrame(const std::vector<Vector3>& points, const std::vecto
           // than a map pixel's depth step on a face at 40 cm.
           lit = q[2] <= projector.Depth[static_cast<std::size_t>(iv) * lamp.Width + iu] + 1.0 / scale;
         }
+        double fu, fv;
+        g.Projector.Project(g.Projector.ToView(p), fu, fv);
+        view.ProjectorU[k] = static_cast<float>(fu);
+        view.ProjectorV[k] = static_cast<float>(fv);
       }
       Vector3 toLamp = { lampCentre[0] - p[0], lampCentre[1] - p[1], lampCentre[2] - p[2] };
       const double d = std::sqrt(toLamp[0] * toLamp[0] + toLamp[1] * toLamp[1] + toLamp[2] * toLamp[2]);
-      const double incidence =
-        (normal[0] * toLamp[0] + normal[1] * toLamp[1] + normal[2] * toLamp[2]) / d;
-      const double shade = o.Ambient + (1.0 - o.Ambient) * (lit ? std::max(0.0, incidence) : 0.0);
-      const double a = b0 * albedo[tri[0]] + b1 * albedo[tri[1]] + b2 * albedo[tri[2]];
-      f.Texture[k] = static_cast<std::uint8_t>(
-        std::min(255.0, std::max(0.0, std::round(255.0 * a * shade + o.TextureNoise * noise.Gauss()))));
-      const int region = regions[tri[0]];
+      const double incidence = (normal[0] * toLamp[0] + normal[1] * toLamp[1] + normal[2] * toLamp[2]) / d;
+      view.Triangle[k] = t;
+      view.B1[k] = static_cast<float>(b1);
+      view.B2[k] = static_cast<float>(b2);
+      view.Point[k] = p;
+      view.Lit[k] = lit ? 1 : 0;
+      view.Incidence[k] = static_cast<float>(lit ? std::max(0.0, incidence) : 0.0);
+      view.Albedo[k] = static_cast<float>(b0 * albedo[tri[0]] + b1 * albedo[tri[1]] + b2 * albedo[tri[2]]);
+      view.Region[k] = static_cast<std::uint8_t>(regions[tri[0]]);
+    }
+  }
+  return view;
+}
+
+ScanFrame SimulateScanFrame(const std::vector<Vector3>& points, const std::vector<Triangle>& triangles,
+  const std::vector<int>& regions, const std::vector<double>& albedo, const ScannerGeometry& g,
+  const ScanOptions& o)
+{
+  return SimulateScanFrame(ViewSurface(points, triangles, regions, albedo, g), o);
+}
+
+ScanFrame SimulateScanFrame(const SurfaceView& view, const ScanOptions& o)
+{
+  ScanFrame f;
+  f.Width = view.Width;
+  f.Height = view.Height;
+  const std::size_t n = static_cast<std::size_t>(f.Width) * f.Height;
+  f.Texture.assign(n, 0);
+  f.Valid.assign(n, 0);
+  f.Coordinates.assign(3 * n, 0.0f);
+  f.TrueCoordinates.assign(3 * n, 0.0f);
+  f.TrueCorrespondence.assign(3 * n, 0.0f);
+  f.TrueRegion.assign(n, 255);
+  f.Shadow.assign(n, 0);
+  PixelNoise noise(o.Seed);
+  // In camera image order, as the noise has always been drawn.
+  for (int v = 0; v < f.Height; ++v)
+  {
+    for (int u = 0; u < f.Width; ++u)
+    {
+      const std::size_t k = static_cast<std::size_t>(f.Height - 1 - v) * f.Width + u; // VTK order
+      const int t = view.Triangle[k];
+      // Background: black, like the room behind the actor.
+      if (t < 0)
+      {
+        f.TrueCorrespondence[3 * k] = -1.0f;
+        f.Texture[k] = static_cast<std::uint8_t>(std::min(255.0, std::max(0.0, 4.0 + o.TextureNoise * noise.Gauss())));
+        continue;
+      }
+      const auto& p = view.Point[k];
+      const bool lit = view.Lit[k] != 0;
+      const double incidence = view.Incidence[k];
+      const double shade = o.Ambient + (1.0 - o.Ambient) * incidence;
+      f.Texture[k] = static_cast<std::uint8_t>(std::min(
+        255.0, std::max(0.0, std::round(255.0 * view.Albedo[k] * shade + o.TextureNoise * noise.Gauss()))));
+      const int region = view.Region[k];
       f.TrueRegion[k] = static_cast<std::uint8_t>(region);
       f.Shadow[k] = lit ? 0 : 1;
       for (int x = 0; x < 3; ++x)
@@ -228,8 +279,8 @@ ScanFrame SimulateScanFrame(const std::vector<Vector3>& points, const std::vecto
         f.TrueCoordinates[3 * k + x] = static_cast<float>(p[x]);
       }
       f.TrueCorrespondence[3 * k] = static_cast<float>(t); // exact below 2^24 triangles
-      f.TrueCorrespondence[3 * k + 1] = static_cast<float>(b1);
-      f.TrueCorrespondence[3 * k + 2] = static_cast<float>(b2);
+      f.TrueCorrespondence[3 * k + 1] = view.B1[k];
+      f.TrueCorrespondence[3 * k + 2] = view.B2[k];
       if (!lit || incidence < o.MinimumIncidence)
       {
         continue;
@@ -246,5 +297,85 @@ ScanFrame SimulateScanFrame(const std::vector<Vector3>& points, const std::vecto
     }
   }
   return f;
+}
+
+std::vector<std::uint8_t> RenderCameraImage(const SurfaceView& view, const std::vector<float>& pattern,
+  int projectorWidth, int projectorHeight, const CameraOptions& o)
+{
+  const int w = view.Width, h = view.Height;
+  const std::size_t n = static_cast<std::size_t>(w) * h;
+  std::vector<float> radiance(n, 4.0f); // the dark room behind the actor
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    if (view.Triangle[k] < 0)
+    {
+      continue;
+    }
+    double light = 0.0;
+    if (view.Lit[k])
+    {
+      // Bilinear in the projector image (its pixels are centred on integers).
+      const double pu = std::min(projectorWidth - 1.0, std::max(0.0, static_cast<double>(view.ProjectorU[k])));
+      const double pv = std::min(projectorHeight - 1.0, std::max(0.0, static_cast<double>(view.ProjectorV[k])));
+      const int iu = std::min(projectorWidth - 2, static_cast<int>(pu)), iv = std::min(projectorHeight - 2, static_cast<int>(pv));
+      const double fu = pu - iu, fv = pv - iv;
+      const float* row = pattern.data() + static_cast<std::size_t>(iv) * projectorWidth + iu;
+      const double top = (1 - fu) * row[0] + fu * row[1];
+      const double bottom = (1 - fu) * row[projectorWidth] + fu * row[projectorWidth + 1];
+      light = view.Incidence[k] * ((1 - fv) * top + fv * bottom) / 255.0;
+    }
+    radiance[k] = static_cast<float>(255.0 * view.Albedo[k] * (o.Ambient + (1.0 - o.Ambient) * light));
+  }
+  if (o.Defocus > 0)
+  {
+    // Separable Gaussian, 3 sigma each side, edges clamped.
+    const int r = std::max(1, static_cast<int>(std::ceil(3 * o.Defocus)));
+    std::vector<float> kernel(static_cast<std::size_t>(2 * r + 1));
+    float sum = 0.0f;
+    for (int i = -r; i <= r; ++i)
+    {
+      kernel[static_cast<std::size_t>(i + r)] = static_cast<float>(std::exp(-0.5 * i * i / (o.Defocus * o.Defocus)));
+      sum += kernel[static_cast<std::size_t>(i + r)];
+    }
+    for (auto& x : kernel)
+    {
+      x /= sum;
+    }
+    std::vector<float> rows(n);
+    for (int j = 0; j < h; ++j)
+    {
+      const float* in = radiance.data() + static_cast<std::size_t>(j) * w;
+      float* out = rows.data() + static_cast<std::size_t>(j) * w;
+      for (int i = 0; i < w; ++i)
+      {
+        float acc = 0.0f;
+        for (int q = -r; q <= r; ++q)
+        {
+          acc += kernel[static_cast<std::size_t>(q + r)] * in[std::min(w - 1, std::max(0, i + q))];
+        }
+        out[i] = acc;
+      }
+    }
+    for (int j = 0; j < h; ++j)
+    {
+      float* out = radiance.data() + static_cast<std::size_t>(j) * w;
+      for (int i = 0; i < w; ++i)
+      {
+        float acc = 0.0f;
+        for (int q = -r; q <= r; ++q)
+        {
+          acc += kernel[static_cast<std::size_t>(q + r)] * rows[static_cast<std::size_t>(std::min(h - 1, std::max(0, j + q))) * w + i];
+        }
+        out[i] = acc;
+      }
+    }
+  }
+  PixelNoise noise(o.Seed);
+  std::vector<std::uint8_t> image(n);
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    image[k] = static_cast<std::uint8_t>(std::min(255.0, std::max(0.0, std::round(radiance[k] + o.Noise * noise.Gauss()))));
+  }
+  return image;
 }
 } // namespace articulate

@@ -70,12 +70,57 @@ struct ARTICULATESIMULATION_EXPORT ScanFrame
 };
 
 /**
+ * What the camera sees of a mesh given in camera coordinates (mm), per pixel
+ * in VTK order (row 0 at the bottom): the triangle (-1 for none) and the
+ * barycentric weights of its 2nd and 3rd vertex, the point, whether the
+ * projector lights it, the cosine of the light's incidence (0 where unlit),
+ * the albedo, the region, and where the point lies in the projector image
+ * (pixels, row 0 at the top).
+ */
+struct ARTICULATESIMULATION_EXPORT SurfaceView
+{
+  int Width = 0, Height = 0;
+  std::vector<int> Triangle;
+  std::vector<float> B1, B2;
+  std::vector<Vector3> Point;
+  std::vector<std::uint8_t> Lit;
+  std::vector<float> Incidence, Albedo, ProjectorU, ProjectorV;
+  std::vector<std::uint8_t> Region;
+};
+
+ARTICULATESIMULATION_EXPORT SurfaceView ViewSurface(const std::vector<Vector3>& points,
+  const std::vector<Triangle>& triangles, const std::vector<int>& regions, const std::vector<double>& albedo,
+  const ScannerGeometry& geometry);
+
+/**
  * One scan frame of a mesh given in camera coordinates (mm). Regions and
  * albedo are per vertex (FaceRegion codes; albedo in [0, 1]).
  */
 ARTICULATESIMULATION_EXPORT ScanFrame SimulateScanFrame(const std::vector<Vector3>& points,
   const std::vector<Triangle>& triangles, const std::vector<int>& regions, const std::vector<double>& albedo,
   const ScannerGeometry& geometry, const ScanOptions& options = {});
+/// The scan frame of a surface already viewed (ViewSurface).
+ARTICULATESIMULATION_EXPORT ScanFrame SimulateScanFrame(const SurfaceView& view, const ScanOptions& options = {});
+
+struct ARTICULATESIMULATION_EXPORT CameraOptions
+{
+  double Noise = 1.5;   ///< grey levels, standard deviation, after the blur
+  double Ambient = 0.15; ///< share of light that is not the projector's
+  double Defocus = 0.6; ///< Gaussian blur of the image, pixels (standard deviation); 0: none
+  unsigned Seed = 0;
+};
+
+/**
+ * The camera image (8 bits, VTK order, upright) of a surface lit by the
+ * projector showing `pattern` (projector pixels, row 0 at the top, grey
+ * values 0-255, as RenderPattern makes them): Lambertian, I = 255 albedo
+ * (ambient + (1 - ambient) incidence pattern / 255), the pattern sampled
+ * bilinearly where each point lies in the projector, projector shadows dark
+ * but for the ambient light, slight defocus, camera noise, 8-bit rounding.
+ */
+ARTICULATESIMULATION_EXPORT std::vector<std::uint8_t> RenderCameraImage(const SurfaceView& view,
+  const std::vector<float>& pattern, int projectorWidth, int projectorHeight, const CameraOptions& options = {});
+
 /// Albedo of a face region when the mesh has none: skin, lips a little
 /// darker, white teeth, a dark mouth cavity.
 ARTICULATESIMULATION_EXPORT double DefaultAlbedo(int region);

@@ -1,6 +1,7 @@
 """The `articulate` command as a user meets it: exit codes, one-line errors
 with file and line, no half-written outputs, progress lines in a log, and
 stages that read what the one before wrote."""
+import json
 import os
 import sys
 
@@ -57,7 +58,8 @@ check(rc == 0 and lines and lines[-1].startswith("reading good.tsv: 100%"), "pro
 # The demo writes a corpus that the next command reads.
 rc, out, err = run("demo", "--out", "demo")
 check(rc == 0 and os.path.exists(os.path.join(work, "demo", "corpus.json")), "demo: %r" % err)
-check("Stages run: Core, Simulation (simulate), Speech (label)" in out and "not built yet: decode" in out,
+check("Stages run: Core, Simulation (simulate), Acquisition (decode), Speech (label)" in out
+      and "not built yet: preprocess" in out and "decoded 107 of 107 frames" in out,
       "demo says what it ran: %r" % out)
 rc, out, err = run("info", "demo")
 check(rc == 0 and "corpus 'simulated' (simulated): 2 sequences" in out and "calibrated" in out, "info: %r %r" % (out, err))
@@ -70,7 +72,7 @@ check(rc == 1 and "corpus.json:" in err and "invalid JSON" in err, "info on a ba
 # from two runs; --count and --size are honoured.
 for args, message in [(["--sentences", "medium"], "--sentences 'medium' is not short, long-a, long-b, all or a file"),
                       (["--size", "161x120"], "--size '161x120' is not WIDTHxHEIGHT"),
-                      (["--level", "patterns"], "--level patterns (camera images of the projected patterns) is not built yet"),
+                      (["--level", "raw"], "--level 'raw' is not 'scans' or 'patterns'"),
                       (["--face", "face.obj"], "--face and --landmarks go together"),
                       (["--face", "face.obj", "--landmarks", "map.json"], "face.obj: cannot open the face mesh")]:
     rc, out, err = run("simulate", "-o", "sim-bad", "--count", "1", *args)
@@ -103,6 +105,30 @@ with open(os.path.join(work, "bad-spec.json"), "w") as f:
 rc, out, err = run("decode", ".", "--spec", "bad-spec.json", "-o", "bad.vti")
 check(rc == 1 and "bad-spec.json: images[0].kind 'stripes' is not sinusoid" in err and err.count("\n") == 1
       and not os.path.exists(os.path.join(work, "bad.vti")), "decode with a bad description: %r" % err)
+
+# decode CORPUS: a simulated session at the pattern level decodes into one
+# scans.pvd per sequence with every frame; a missing image drops its frame
+# and says so; no corpus, or a wrong output name, is one line of error.
+rc, out, err = run("simulate", "-o", "pat", "--count", "1", "--size", "96x72", "--level", "patterns")
+check(rc == 0 and "camera images of the patterns at 200 Hz" in out
+      and os.path.exists(os.path.join(work, "pat", "sequences", "short-01", "patterns", "patterns.json"))
+      and not os.path.exists(os.path.join(work, "pat", "sequences", "short-01", "scans.pvd")),
+      "simulate --level patterns: %r %r" % (out, err))
+frames = json.load(open(os.path.join(work, "pat", "corpus.json")))["sequences"][0]["frames"]
+rc, out, err = run("decode", "pat")
+pvd = open(os.path.join(work, "pat", "sequences", "short-01", "scans.pvd")).read() if rc == 0 else ""
+check(rc == 0 and ("decoded %d of %d frames, triangulated" % (frames, frames)) in out and pvd.count("<DataSet") == frames,
+      "decode a corpus: %r %r" % (out, err))
+os.remove(os.path.join(work, "pat", "sequences", "short-01", "patterns", "image_00022.png"))  # frame 4
+rc, out, err = run("decode", "pat")
+pvd = open(os.path.join(work, "pat", "sequences", "short-01", "scans.pvd")).read() if rc == 0 else ""
+check(rc == 0 and "dropped frame 4: " in out and "image_00022.png: cannot open the image" in out
+      and pvd.count("<DataSet") == frames - 1 and "frame_00004.vti" not in pvd, "decode with a missing image: %r %r" % (out, err))
+for args, message in [(["sim-bad-none"], "neither a corpus (no corpus.json) nor given with --spec"),
+                      (["pat/sequences/short-01/patterns", "--spec", "pat/sequences/short-01/patterns/patterns.json",
+                        "-o", "x.txt"], "--out 'x.txt' must end in .vti (one frame) or .pvd (a sequence)")]:
+    rc, out, err = run("decode", *args)
+    check(rc == 1 and err.count("\n") == 1 and message in err, "decode %s: %r" % (args, err))
 
 rc, out, err = run("phonemes", "tʃ", "AXR")
 check(rc == 0 and out.splitlines()[0].split("\t")[1] == "CH" and out.splitlines()[1].split("\t")[1] == "ER",

@@ -4,6 +4,7 @@ vtk_add_test_cxx(ArticulateAcquisitionCxxTests tests
   TestPhaseShiftDecoding.cxx
   TestPhaseShiftRealCapture.cxx
   TestPhaseUnwrapping.cxx
+  TestScanSequence.cxx
   TestTriangulation.cxx)
 vtk_test_cxx_executable(ArticulateAcquisitionCxxTests tests)
 target_include_directories(ArticulateAcquisitionCxxTests PRIVATE "${CMAKE_SOURCE_DIR}/Modules/Core/Testing/Cxx")

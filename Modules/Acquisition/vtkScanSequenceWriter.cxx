@@ -1,0 +1,159 @@
+#include "vtkScanSequenceWriter.h"
+
+#include "vtkArticulateAtomicFile.h"
+#include "vtkAlgorithmOutput.h"
+#include "vtkCommand.h"
+#include "vtkFieldData.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPhonemeSegmentFormats.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStringArray.h"
+#include "vtkXMLImageDataWriter.h"
+
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
+
+vtkStandardNewMacro(vtkScanSequenceWriter);
+
+namespace articulate
+{
+void WriteScanCollection(
+  const std::string& fileName, const std::vector<double>& times, const std::vector<std::string>& files)
+{
+  std::ostringstream pvd;
+  pvd << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  <Collection>\n";
+  for (std::size_t i = 0; i < files.size(); ++i)
+  {
+    pvd << "    <DataSet timestep=\"" << FormatDouble(times[i]) << "\" part=\"0\" file=\"" << files[i] << "\"/>\n";
+  }
+  pvd << "  </Collection>\n</VTKFile>\n";
+  WriteFileAtomically(fileName, pvd.str());
+}
+} // namespace articulate
+
+vtkScanSequenceWriter::vtkScanSequenceWriter()
+{
+  this->SetNumberOfOutputPorts(0);
+}
+
+int vtkScanSequenceWriter::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  return 1;
+}
+
+bool vtkScanSequenceWriter::Write()
+{
+  using namespace articulate;
+  this->ErrorMessage.clear();
+  this->DroppedFrames.clear();
+  this->WrittenFrames = 0;
+  std::string partial;
+  try
+  {
+    const std::size_t dot = this->FileName.rfind(".pvd");
+    if (this->FileName.empty() || dot == std::string::npos || dot + 4 != this->FileName.size())
+    {
+      throw std::runtime_error("'" + this->FileName + "': the sequence's file name must end in .pvd");
+    }
+    vtkAlgorithmOutput* connection = this->GetInputConnection(0, 0);
+    if (!connection)
+    {
+      throw std::runtime_error(this->FileName + ": no input to write");
+    }
+    vtkAlgorithm* producer = connection->GetProducer();
+    producer->UpdateInformation();
+    vtkInformation* info = producer->GetOutputInformation(connection->GetIndex());
+    std::vector<double> times;
+    if (info->Has(vtkStreamingDemandDrivenPipeline::TIME_STEPS()))
+    {
+      const double* steps = info->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+      times.assign(steps, steps + info->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS()));
+    }
+    const bool timed = !times.empty();
+    if (!timed)
+    {
+      times.push_back(0.0);
+    }
+    const std::string stem = this->FileName.substr(0, dot);
+    const std::size_t slash = stem.find_last_of('/');
+    const std::string folderName = slash == std::string::npos ? stem : stem.substr(slash + 1);
+    partial = stem + ".part";
+    RemoveDirectory(partial);
+    MakeDirectories(partial);
+    std::vector<double> writtenTimes;
+    std::vector<std::string> files;
+    for (std::size_t f = 0; f < times.size(); ++f)
+    {
+      if (timed)
+      {
+        producer->UpdateTimeStep(times[f]);
+      }
+      else
+      {
+        producer->Update(connection->GetIndex());
+      }
+      vtkImageData* frame = vtkImageData::SafeDownCast(producer->GetOutputDataObject(connection->GetIndex()));
+      vtkStringArray* reason =
+        frame ? vtkStringArray::SafeDownCast(frame->GetFieldData()->GetAbstractArray("DropReason")) : nullptr;
+      if (!frame || frame->GetNumberOfPoints() == 0 || reason)
+      {
+        this->DroppedFrames.emplace_back(
+          static_cast<int>(f), reason && reason->GetNumberOfValues() ? reason->GetValue(0) : "the input failed");
+        continue;
+      }
+      char name[32];
+      std::snprintf(name, sizeof(name), "frame_%05zu.vti", f);
+      vtkNew<vtkImageData> copy;
+      copy->ShallowCopy(frame);
+      vtkNew<vtkXMLImageDataWriter> writer;
+      writer->SetInputData(copy);
+      // LZ4: noisy floats hardly compress, and zlib would take 4x the time;
+      // raw appended data, not base64: a third smaller and much faster.
+      writer->SetCompressorTypeToLZ4();
+      writer->EncodeAppendedDataOff();
+      writer->SetFileName((partial + "/" + name).c_str());
+      if (!writer->Write())
+      {
+        throw std::runtime_error(partial + "/" + name + ": cannot write (disk full?)");
+      }
+      writtenTimes.push_back(times[f]);
+      files.push_back(folderName + "/" + name);
+      ++this->WrittenFrames;
+      double progress = (f + 1.0) / times.size();
+      this->InvokeEvent(vtkCommand::ProgressEvent, &progress);
+    }
+    if (files.empty())
+    {
+      throw std::runtime_error(this->FileName + ": every frame was dropped (first: " +
+        (this->DroppedFrames.empty() ? std::string("none") : this->DroppedFrames.front().second) + ")");
+    }
+    RemoveDirectory(stem);
+    if (std::rename(partial.c_str(), stem.c_str()) != 0)
+    {
+      throw std::runtime_error(stem + ": cannot move the frames into place");
+    }
+    partial.clear();
+    WriteScanCollection(this->FileName, writtenTimes, files);
+  }
+  catch (const std::exception& e)
+  {
+    if (!partial.empty())
+    {
+      articulate::RemoveDirectory(partial);
+    }
+    this->ErrorMessage = e.what();
+    return false;
+  }
+  return true;
+}
+
+void vtkScanSequenceWriter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << this->FileName << "\n";
+}

@@ -1,0 +1,73 @@
+/**
+ * @class   vtkScanSequenceWriter
+ * @brief   Writes a scan sequence as a ParaView collection: `.pvd` + one `.vti` per frame.
+ *
+ * Asks its input for one time step after another (streaming: one frame in
+ * memory) and writes each to `<stem>/frame_NNNNN.vti` beside FileName
+ * (`<stem>.pvd`): VTK XML image data, LZ4, raw appended. The `.pvd` lists
+ * every frame with its time. Frames are written to `<stem>.part/` and moved
+ * into place when all are done, and the `.pvd` is written last, atomically:
+ * a failed run leaves no half-written sequence. Input frames that carry a
+ * field-data string `DropReason` (vtkPhaseShiftReader's dropped frames) are
+ * left out and listed in GetDroppedFrames. An input without time steps is
+ * written as one frame at time 0.
+ */
+#ifndef vtkScanSequenceWriter_h
+#define vtkScanSequenceWriter_h
+
+#include "ArticulateAcquisitionModule.h" // For export macro
+#include "vtkImageAlgorithm.h"
+
+#include <string>  // For std::string
+#include <utility> // For std::pair
+#include <vector>  // For std::vector
+
+namespace articulate
+{
+/// A `.pvd` collection listing `files` (relative to it) at `times`, written atomically.
+ARTICULATEACQUISITION_EXPORT void WriteScanCollection(
+  const std::string& fileName, const std::vector<double>& times, const std::vector<std::string>& files);
+}
+
+class ARTICULATEACQUISITION_EXPORT vtkScanSequenceWriter : public vtkImageAlgorithm
+{
+public:
+  static vtkScanSequenceWriter* New();
+  vtkTypeMacro(vtkScanSequenceWriter, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// The collection to write (`.pvd`).
+  vtkSetStdStringFromCharMacro(FileName);
+  vtkGetCharFromStdStringMacro(FileName);
+  ///@}
+
+  /// Writes every time step of the input; false with ErrorMessage. Progress
+  /// events per frame.
+  bool Write();
+
+  /// Frames written by the last Write.
+  int GetNumberOfWrittenFrames() const { return this->WrittenFrames; }
+
+  /// Frames left out by the last Write: (frame index, reason).
+  const std::vector<std::pair<int, std::string>>& GetDroppedFrames() const { return this->DroppedFrames; }
+
+  vtkGetCharFromStdStringMacro(ErrorMessage);
+
+protected:
+  vtkScanSequenceWriter();
+  ~vtkScanSequenceWriter() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+
+  std::string FileName;
+  std::string ErrorMessage;
+  int WrittenFrames = 0;
+  std::vector<std::pair<int, std::string>> DroppedFrames;
+
+private:
+  vtkScanSequenceWriter(const vtkScanSequenceWriter&) = delete;
+  void operator=(const vtkScanSequenceWriter&) = delete;
+};
+
+#endif
