@@ -19,13 +19,14 @@
 #include "vtkImageData.h"
 #include "vtkPointData.h"
 #include "vtkTable.h"
-#include "vtkXMLImageDataReader.h"
+#include "vtkScanSequenceReader.h"
 
 #include <algorithm>
 
 #include <CLI/CLI.hpp>
 
 #include <cmath>
+#include <limits>
 #include <cstring>
 #include <cstdio>
 #include <memory>
@@ -199,60 +200,81 @@ struct LabelOptions
 };
 
 // Motion energy of a sequence's scans (thesis 8.4.2: frames are kept where
-// the face moves): for each frame, the share of the pixels valid in it and in
-// the frame before whose depth changed by more than 1 mm - far above the
-// scanner's depth noise (0.1 mm), far below what lips and jaw move in 25 ms.
+// the face moves): for each frame, the share of 4 x 4 pixel blocks valid in it
+// and in the frame before whose mean depth changed by more than 1 mm. Blocks,
+// not pixels: a decoded scan's depth noise (about 0.7 mm per pixel at
+// 160 x 120) falls by 4 in a block's mean, far below 1 mm, itself far below
+// what lips and jaw move in 25 ms.
 std::vector<double> MotionFromScans(const std::string& folder, int frames)
 {
-  const std::string pvd = ReadText(folder + "/scans.pvd");
-  std::vector<std::string> files;
-  for (std::size_t at = pvd.find("file=\""); at != std::string::npos; at = pvd.find("file=\"", at + 1))
+  vtkNew<vtkScanSequenceReader> reader;
+  reader->GlobalWarningDisplayOff();
+  reader->SetFileName((folder + "/scans.pvd").c_str());
+  reader->UpdateInformation();
+  if (!std::string(reader->GetErrorMessage()).empty())
   {
-    const std::size_t begin = at + 6, end = pvd.find('"', begin);
-    files.push_back(folder + "/" + pvd.substr(begin, end - begin));
+    throw CommandError(reader->GetErrorMessage());
   }
-  if (static_cast<int>(files.size()) != frames)
+  if (reader->GetNumberOfFrames() != frames)
   {
-    throw CommandError(folder + "/scans.pvd: " + std::to_string(files.size()) + " scan frames for " +
+    throw CommandError(folder + "/scans.pvd: " + std::to_string(reader->GetNumberOfFrames()) + " scan frames for " +
       std::to_string(frames) + " frames in corpus.json");
   }
+  constexpr int Block = 4;
   std::vector<double> motion(static_cast<std::size_t>(frames), 0.0);
-  std::vector<float> previousZ;
-  std::vector<unsigned char> previousValid;
-  vtkNew<vtkXMLImageDataReader> reader;
+  std::vector<float> previous;
   for (int f = 0; f < frames; ++f)
   {
-    reader->SetFileName(files[static_cast<std::size_t>(f)].c_str());
-    reader->Update();
-    vtkDataArray* coordinates = reader->GetOutput()->GetPointData()->GetArray(names::Coordinates);
-    vtkDataArray* valid = reader->GetOutput()->GetPointData()->GetArray(names::Valid);
+    reader->UpdateTimeStep(reader->GetFrameTime(f));
+    vtkImageData* frame = reader->GetOutput();
+    vtkDataArray* coordinates = frame->GetPointData()->GetArray(names::Coordinates);
+    vtkDataArray* valid = frame->GetPointData()->GetArray(names::Valid);
     if (!coordinates || !valid)
     {
-      throw CommandError(files[static_cast<std::size_t>(f)] + ": not a scan frame (no Coordinates or Valid)");
+      throw CommandError(folder + "/" + reader->GetFrameFileName(f) + ": not a scan frame (no Coordinates or Valid)");
     }
-    const vtkIdType n = coordinates->GetNumberOfTuples();
-    std::vector<float> z(static_cast<std::size_t>(n));
-    std::vector<unsigned char> ok(static_cast<std::size_t>(n));
-    for (vtkIdType k = 0; k < n; ++k)
+    const int width = frame->GetDimensions()[0], height = frame->GetDimensions()[1];
+    const int bw = width / Block, bh = height / Block;
+    // Mean depth of each block with at least 3/4 of its pixels valid, else NaN.
+    std::vector<float> depth(static_cast<std::size_t>(bw) * bh, std::numeric_limits<float>::quiet_NaN());
+    for (int bj = 0; bj < bh; ++bj)
     {
-      z[static_cast<std::size_t>(k)] = static_cast<float>(coordinates->GetComponent(k, 2));
-      ok[static_cast<std::size_t>(k)] = valid->GetTuple1(k) != 0;
+      for (int bi = 0; bi < bw; ++bi)
+      {
+        double sum = 0.0;
+        int count = 0;
+        for (int j = bj * Block; j < (bj + 1) * Block; ++j)
+        {
+          for (int i = bi * Block; i < (bi + 1) * Block; ++i)
+          {
+            const vtkIdType k = static_cast<vtkIdType>(j) * width + i;
+            if (valid->GetTuple1(k))
+            {
+              sum += coordinates->GetComponent(k, 2);
+              ++count;
+            }
+          }
+        }
+        if (4 * count >= 3 * Block * Block)
+        {
+          depth[static_cast<std::size_t>(bj) * bw + bi] = static_cast<float>(sum / count);
+        }
+      }
     }
-    if (f > 0 && previousZ.size() == z.size())
+    if (f > 0 && previous.size() == depth.size())
     {
       std::size_t both = 0, moved = 0;
-      for (std::size_t k = 0; k < z.size(); ++k)
+      for (std::size_t k = 0; k < depth.size(); ++k)
       {
-        if (ok[k] && previousValid[k])
+        if (!std::isnan(depth[k]) && !std::isnan(previous[k]))
         {
           ++both;
-          moved += std::abs(z[k] - previousZ[k]) > 1.0f;
+          moved += std::abs(depth[k] - previous[k]) > 1.0f;
         }
       }
       motion[static_cast<std::size_t>(f)] = both ? static_cast<double>(moved) / both : 0.0;
     }
-    previousZ.swap(z);
-    previousValid.swap(ok);
+    previous.swap(depth);
   }
   motion[0] = frames > 1 ? motion[1] : 0.0;
   return motion;

@@ -206,12 +206,14 @@ bool vtkSessionSimulator::Write()
       const int frames = static_cast<int>(std::ceil((StillSeconds + spoken.Audio.GetDuration() + TailSeconds) *
         rates::ScanFrameRate));
       const bool patterns = this->Level == PATTERNS;
-      // The pattern level's still start takes 7 images, not 5: its frames end
-      // two images later.
-      const double scanSeconds = patterns ? FirstImage(frames) / ImageRate : frames / rates::ScanFrameRate;
+      const double scanSeconds = frames / rates::ScanFrameRate;
+      // The pattern level's still start takes 7 images, not 5: its first 2
+      // come before the start beep, so that frames f >= 1 start at f / 40 s
+      // after it, as in the scan level.
+      auto imageTime = [](int i) { return (i - (StillImages - CycleImages) + 0.5) / ImageRate; };
       // A frame stands for the middle of its camera images.
-      auto frameTime = [patterns](int f) {
-        return patterns ? (FirstImage(f) + (f == 0 ? 3 : 2) + 0.5) / ImageRate : (f + 0.5) / rates::ScanFrameRate;
+      auto frameTime = [patterns, imageTime](int f) {
+        return patterns ? imageTime(FirstImage(f) + (f == 0 ? 3 : 2)) : (f + 0.5) / rates::ScanFrameRate;
       };
       // Phonemes in scanner time: silence for the still second and the tail.
       const auto phonemes = PlaceSegments(spoken.Phonemes, StillSeconds, scanSeconds);
@@ -328,7 +330,7 @@ bool vtkSessionSimulator::Write()
           const int first = FirstImage(f), last = FirstImage(f + 1);
           for (int i = first; i < last; ++i)
           {
-            const double ti = (i + 0.5) / ImageRate;
+            const double ti = imageTime(i);
             Moment m = momentAt(ti);
             const SurfaceView view =
               ViewSurface(m.Camera, triangles, head.GetRegions(), head.Albedo(m.Closure), geometry);
