@@ -1,5 +1,7 @@
 set(classes
   vtkPhaseShiftReader
+  vtkRawScanReader
+  vtkScanPointCloudWriter
   vtkScanSequenceReader
   vtkScanSequenceWriter
   vtkStructuredLightPatternSource)

@@ -1,0 +1,116 @@
+#include "vtkScanPointCloudWriter.h"
+
+#include "vtkArticulateArrayNames.h"
+#include "vtkArticulateAtomicFile.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+
+#include <cstring>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+vtkStandardNewMacro(vtkScanPointCloudWriter);
+
+int vtkScanPointCloudWriter::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  return 1;
+}
+
+void vtkScanPointCloudWriter::WriteData()
+{
+  this->ErrorMessage.clear();
+  try
+  {
+    if (this->FileName.empty())
+    {
+      throw std::runtime_error("no FileName to write the point cloud to");
+    }
+    vtkImageData* frame = vtkImageData::SafeDownCast(this->GetInput());
+    vtkDataArray* coordinates =
+      frame ? frame->GetPointData()->GetArray(articulate::names::Coordinates) : nullptr;
+    vtkDataArray* valid = frame ? frame->GetPointData()->GetArray(articulate::names::Valid) : nullptr;
+    vtkDataArray* texture = frame ? frame->GetPointData()->GetArray(articulate::names::Texture) : nullptr;
+    if (!coordinates || coordinates->GetNumberOfComponents() != 3 || !valid)
+    {
+      throw std::runtime_error(this->FileName + ": the input is not a triangulated scan frame (Coordinates, Valid)");
+    }
+    const int width = frame->GetDimensions()[0], height = frame->GetDimensions()[1];
+    std::vector<float> points; // x y z intensity, camera row 0 first
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    for (int v = 0; v < height; ++v)
+    {
+      // Upright storage: camera row v is VTK row height - 1 - v.
+      for (int u = 0; u < width; ++u)
+      {
+        const vtkIdType k = static_cast<vtkIdType>(height - 1 - v) * width + u;
+        const bool ok = valid->GetTuple1(k) != 0;
+        if (!ok && !this->Organized)
+        {
+          continue;
+        }
+        for (int c = 0; c < 3; ++c)
+        {
+          points.push_back(ok ? static_cast<float>(coordinates->GetComponent(k, c)) : nan);
+        }
+        points.push_back(texture ? static_cast<float>(texture->GetTuple1(k)) : 0.0f);
+      }
+    }
+    const std::size_t n = points.size() / 4;
+    std::ostringstream out;
+    out << "# .PCD v0.7 - Point Cloud Data file format (Articulate scan frame, mm)\n"
+        << "VERSION 0.7\nFIELDS x y z intensity\nSIZE 4 4 4 4\nTYPE F F F F\nCOUNT 1 1 1 1\n"
+        << "WIDTH " << (this->Organized ? width : static_cast<long>(n)) << "\n"
+        << "HEIGHT " << (this->Organized ? height : 1) << "\n"
+        << "VIEWPOINT 0 0 0 1 0 0 0\nPOINTS " << n << "\n"
+        << "DATA " << (this->Binary ? "binary" : "ascii") << "\n";
+    std::string bytes = out.str();
+    if (this->Binary)
+    {
+      const std::size_t at = bytes.size();
+      bytes.resize(at + points.size() * sizeof(float));
+      std::memcpy(&bytes[at], points.data(), points.size() * sizeof(float));
+    }
+    else
+    {
+      std::ostringstream text;
+      text.precision(9);
+      for (std::size_t i = 0; i < n; ++i)
+      {
+        for (int c = 0; c < 4; ++c)
+        {
+          const float x = points[4 * i + c];
+          if (x != x)
+          {
+            text << "nan";
+          }
+          else
+          {
+            text << x;
+          }
+          text << (c == 3 ? '\n' : ' ');
+        }
+      }
+      bytes += text.str();
+    }
+    articulate::WriteFileAtomically(this->FileName, bytes);
+  }
+  catch (const std::exception& e)
+  {
+    this->ErrorMessage = e.what();
+    vtkErrorMacro(<< this->ErrorMessage);
+  }
+}
+
+void vtkScanPointCloudWriter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << this->FileName << "\n";
+  os << indent << "Organized: " << this->Organized << "\n";
+  os << indent << "Binary: " << this->Binary << "\n";
+}
