@@ -11,6 +11,10 @@
 #include "vtkPNGWriter.h"
 #include "vtkPhaseShiftReader.h"
 #include "vtkPointData.h"
+#include "vtkRawScanReader.h"
+#include "vtkScanPointCloudWriter.h"
+#include "vtkScanSequenceReader.h"
+#include "vtkXMLImageDataReader.h"
 #include "vtkScanSequenceWriter.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkXMLImageDataWriter.h"
@@ -18,6 +22,9 @@
 #include <CLI/CLI.hpp>
 
 #include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <sstream>
 #include <memory>
 
 namespace articulate
@@ -222,8 +229,188 @@ void RunDecodeCorpus(const std::string& corpus, const std::string& calibrationFi
 }
 } // namespace
 
+namespace
+{
+struct ImportRawOptions
+{
+  std::string Pattern;
+  std::string Size;
+  std::string Layout = "planar";
+  std::string Order = "texture,mask,x,y,z";
+  int Header = 0;
+  int First = 0;
+  bool BigEndian = false;
+  std::string Out;
+};
+
+void RunImportRaw(const ImportRawOptions& o)
+{
+  int width = 0, height = 0;
+  char x = 0;
+  std::istringstream size(o.Size);
+  if (!(size >> width >> x >> height) || x != 'x' || width < 1 || height < 1)
+  {
+    throw CommandError("--size '" + o.Size + "' is not WIDTHxHEIGHT");
+  }
+  if (o.Layout != "planar" && o.Layout != "interleaved")
+  {
+    throw CommandError("--layout '" + o.Layout + "' is not planar or interleaved");
+  }
+  vtkNew<vtkRawScanReader> reader;
+  reader->GlobalWarningDisplayOff();
+  reader->SetFilePattern(o.Pattern.c_str());
+  reader->SetFrameSize(width, height);
+  reader->SetLayout(o.Layout == "planar" ? vtkRawScanReader::PLANAR : vtkRawScanReader::INTERLEAVED);
+  reader->SetOrder(o.Order.c_str());
+  reader->SetHeaderSize(o.Header);
+  reader->SetFirstFrame(o.First);
+  reader->SetBigEndian(o.BigEndian);
+  reader->UpdateInformation();
+  if (!std::string(reader->GetErrorMessage()).empty())
+  {
+    throw CommandError(reader->GetErrorMessage());
+  }
+  vtkNew<vtkScanSequenceWriter> writer;
+  writer->SetInputConnection(reader->GetOutputPort());
+  writer->SetFileName(o.Out.c_str());
+  ProgressReporter progress("importing " + std::to_string(reader->GetNumberOfFrames()) + " raw frames");
+  progress.Observe(writer);
+  const bool ok = writer->Write();
+  progress.Finish();
+  // A raw frame that does not read is bad input, not a frame to drop.
+  if (!std::string(reader->GetErrorMessage()).empty())
+  {
+    articulate::RemoveDirectory(o.Out.substr(0, o.Out.size() - 4));
+    std::remove(o.Out.c_str());
+    throw CommandError(reader->GetErrorMessage());
+  }
+  if (!ok)
+  {
+    throw CommandError(writer->GetErrorMessage());
+  }
+  Say("imported " + std::to_string(writer->GetNumberOfWrittenFrames()) + " raw frames (" + o.Size + ") to " + o.Out);
+}
+
+struct PointCloudOptions
+{
+  std::string Input;
+  std::string Out;
+  bool Ascii = false;
+  bool Unorganized = false;
+};
+
+void RunPointCloud(const PointCloudOptions& o)
+{
+  auto endsWith = [](const std::string& a, const char* b) {
+    const std::size_t n = std::strlen(b);
+    return a.size() >= n && a.compare(a.size() - n, n, b) == 0;
+  };
+  vtkNew<vtkScanPointCloudWriter> pcd;
+  pcd->GlobalWarningDisplayOff();
+  pcd->SetOrganized(!o.Unorganized);
+  pcd->SetBinary(!o.Ascii);
+  auto writeOne = [&pcd](vtkImageData* frame, const std::string& file) {
+    vtkNew<vtkImageData> copy;
+    copy->ShallowCopy(frame);
+    pcd->SetInputData(copy);
+    pcd->SetFileName(file.c_str());
+    pcd->Write();
+    if (!std::string(pcd->GetErrorMessage()).empty())
+    {
+      throw CommandError(pcd->GetErrorMessage());
+    }
+  };
+  if (endsWith(o.Input, ".vti"))
+  {
+    if (!endsWith(o.Out, ".pcd"))
+    {
+      throw CommandError("--out '" + o.Out + "' must end in .pcd for one frame");
+    }
+    vtkNew<vtkXMLImageDataReader> reader;
+    if (!Exists(o.Input) || !reader->CanReadFile(o.Input.c_str()))
+    {
+      throw CommandError(o.Input + ": cannot read the scan frame");
+    }
+    reader->SetFileName(o.Input.c_str());
+    reader->Update();
+    writeOne(reader->GetOutput(), o.Out);
+    Say("wrote " + o.Out);
+    return;
+  }
+  if (!endsWith(o.Input, ".pvd"))
+  {
+    throw CommandError(o.Input + ": a scan frame (.vti) or a scan sequence (.pvd)");
+  }
+  vtkNew<vtkScanSequenceReader> reader;
+  reader->GlobalWarningDisplayOff();
+  reader->SetFileName(o.Input.c_str());
+  reader->UpdateInformation();
+  if (!std::string(reader->GetErrorMessage()).empty())
+  {
+    throw CommandError(reader->GetErrorMessage());
+  }
+  // Into a temporary folder, moved into place when every frame is written.
+  const std::string partial = o.Out + ".part";
+  articulate::RemoveDirectory(partial);
+  articulate::MakeDirectories(partial);
+  ProgressReporter progress("writing " + std::to_string(reader->GetNumberOfFrames()) + " point clouds");
+  try
+  {
+    for (int f = 0; f < reader->GetNumberOfFrames(); ++f)
+    {
+      reader->UpdateTimeStep(reader->GetFrameTime(f));
+      if (!std::string(reader->GetErrorMessage()).empty())
+      {
+        throw CommandError(reader->GetErrorMessage());
+      }
+      std::string name = reader->GetFrameFileName(f);
+      name = name.substr(name.find_last_of('/') + 1);
+      name = name.substr(0, name.rfind('.')) + ".pcd";
+      writeOne(reader->GetOutput(), partial + "/" + name);
+      progress.Report((f + 1.0) / reader->GetNumberOfFrames());
+    }
+  }
+  catch (...)
+  {
+    articulate::RemoveDirectory(partial);
+    throw;
+  }
+  progress.Finish();
+  articulate::RemoveDirectory(o.Out);
+  if (std::rename(partial.c_str(), o.Out.c_str()) != 0)
+  {
+    throw CommandError(o.Out + ": cannot move the point clouds into place");
+  }
+  Say("wrote " + std::to_string(reader->GetNumberOfFrames()) + " point clouds to " + o.Out);
+}
+} // namespace
+
 void AddAcquisitionCommands(CLI::App& app, std::vector<Command>& commands)
 {
+  {
+    auto r = std::make_shared<ImportRawOptions>();
+    auto* i = app.add_subcommand("import-raw",
+      "Import the thesis scanner's raw frames (five arrays: texture, mask, X, Y, Z) into a scan sequence (.pvd)");
+    i->add_option("pattern", r->Pattern, "printf pattern of the frame files, e.g. raw/scan_%05d.raw")->required();
+    i->add_option("--size", r->Size, "Frame size WIDTHxHEIGHT")->required();
+    i->add_option("--layout", r->Layout, "planar (arrays one after another) or interleaved (per pixel)")
+      ->capture_default_str();
+    i->add_option("--order", r->Order, "Order of the arrays")->capture_default_str();
+    i->add_option("--header", r->Header, "Bytes to skip at the start of each file")->check(CLI::NonNegativeNumber);
+    i->add_option("--first", r->First, "Number of the first frame file")->check(CLI::NonNegativeNumber);
+    i->add_flag("--big-endian", r->BigEndian, "Floats are big-endian");
+    i->add_option("-o,--out", r->Out, "Scan sequence to write (.pvd)")->required();
+    commands.push_back({ i, [r] { RunImportRaw(*r); } });
+  }
+  {
+    auto p = std::make_shared<PointCloudOptions>();
+    auto* c = app.add_subcommand("pcd", "Export scan frames as PCL point clouds (.pcd: x y z intensity, mm)");
+    c->add_option("input", p->Input, "A scan frame (.vti) or a scan sequence (.pvd)")->required();
+    c->add_option("-o,--out", p->Out, "The .pcd file (one frame) or a folder (a sequence, one .pcd a frame)")->required();
+    c->add_flag("--ascii", p->Ascii, "DATA ascii instead of binary");
+    c->add_flag("--unorganized", p->Unorganized, "Only the valid pixels (HEIGHT 1) instead of one point per pixel");
+    commands.push_back({ c, [p] { RunPointCloud(*p); } });
+  }
   auto o = std::make_shared<DecodeOptions>();
   auto* d = app.add_subcommand("decode",
     "Decode structured-light camera images (Gray code, phase shifting, tracking) into scan frames: every sequence of a "

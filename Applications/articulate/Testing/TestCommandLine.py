@@ -130,6 +130,30 @@ for args, message in [(["sim-bad-none"], "neither a corpus (no corpus.json) nor 
     rc, out, err = run("decode", *args)
     check(rc == 1 and err.count("\n") == 1 and message in err, "decode %s: %r" % (args, err))
 
+# import-raw: frames in the thesis scanner's five arrays, written here by
+# Python's struct (planar: texture, mask, X, Y, Z; row 0 on top); pcd: the
+# imported sequence as PCL point clouds.
+import struct
+w, h = 6, 4
+for f in range(3):
+    texture = bytes(10 * f + k for k in range(w * h))
+    mask = bytes(1 if k % 5 == 0 else 0 for k in range(w * h))
+    xyz = b"".join(struct.pack("<%df" % (w * h), *[c * 100.0 + f + k * 0.5 for k in range(w * h)]) for c in range(3))
+    with open(os.path.join(work, "raw_%02d.bin" % f), "wb") as out_file:
+        out_file.write(texture + mask + xyz)
+rc, out, err = run("import-raw", "raw_%02d.bin", "--size", "6x4", "-o", "raw.pvd")
+check(rc == 0 and "imported 3 raw frames (6x4)" in out and open(os.path.join(work, "raw.pvd")).read().count("<DataSet") == 3,
+      "import-raw: %r %r" % (out, err))
+rc, out, err = run("pcd", "raw.pvd", "-o", "raw-pcd", "--ascii")
+lines = open(os.path.join(work, "raw-pcd", "frame_00002.pcd")).read().splitlines() if rc == 0 else []
+data = lines[lines.index("DATA ascii") + 1:] if "DATA ascii" in lines else []
+# Point (u, v) = (1, 0) is pixel 1 of row 0: valid; pixel 0 is masked.
+check(rc == 0 and len(data) == w * h and data[0].startswith("nan") and
+      [float(x) for x in data[1].split()] == [2.5, 102.5, 202.5, 21.0], "pcd of the import: %r %r" % (data[:2], err))
+rc, out, err = run("import-raw", "raw_%02d.bin", "--size", "6x5", "-o", "raw-bad.pvd")
+check(rc == 1 and "bytes, a 6x5 frame of 5 arrays" in err and not os.path.exists(os.path.join(work, "raw-bad.pvd")),
+      "import-raw with a wrong size: %r" % err)
+
 rc, out, err = run("phonemes", "tʃ", "AXR")
 check(rc == 0 and out.splitlines()[0].split("\t")[1] == "CH" and out.splitlines()[1].split("\t")[1] == "ER",
       "phonemes: %r" % out)
