@@ -10,6 +10,7 @@
 #include <iterator>
 #include <map>
 #include <queue>
+#include <type_traits>
 #include <cstdio>
 #include <stdexcept>
 
@@ -345,9 +346,11 @@ namespace
 {
 // The fringe order of period `period` nearest `reference` for a wrapped
 // coordinate `within` in [0, period).
-inline double Nearest(double reference, double within, double period)
+inline float Nearest(float reference, float within, float period)
 {
-  return std::round((reference - within) / period) * period + within;
+  // Round half away from zero by truncation: std::round is a libm call.
+  const float q = (reference - within) / period;
+  return static_cast<float>(static_cast<long>(q + (q >= 0 ? 0.5f : -0.5f))) * period + within;
 }
 
 /**
@@ -357,41 +360,61 @@ inline double Nearest(double reference, double within, double period)
  * reliable (highest quality) first, and take the fringe order nearest that
  * neighbour, unless that is more than maxStep away. With seedRegions, each
  * region no unwrapped pixel reaches is seeded at its most reliable pixel with
- * fringe order 0.
+ * fringe order 0. The order by quality is kept in 256 buckets (quality
+ * relative to the best), not a heap: linear time, and within a bucket first
+ * come, first served.
  */
-void GrowUnwrapped(int width, int height, double period, const std::vector<double>& within,
-  const std::vector<float>& quality, std::vector<std::uint8_t>& state, std::vector<double>& c, double maxStep,
+void GrowUnwrapped(int width, int height, float period, const std::vector<float>& within,
+  const std::vector<float>& quality, std::vector<std::uint8_t>& state, std::vector<float>& c, float maxStep,
   bool seedRegions)
 {
-  using Entry = std::pair<float, std::pair<std::size_t, std::size_t>>; // quality, (pixel, from)
-  std::priority_queue<Entry> queue;
+  constexpr int Buckets = 256;
+  float best = 0.0f;
+  for (std::size_t k = 0; k < state.size(); ++k)
+  {
+    best = state[k] != 2 ? std::max(best, quality[k]) : best;
+  }
+  const float scale = best > 0 ? (Buckets - 1) / best : 0.0f;
+  auto bucketOf = [&](std::size_t k) {
+    return std::min(Buckets - 1, std::max(0, static_cast<int>(quality[k] * scale)));
+  };
+  // Entries: (pixel, the unwrapped neighbour it is reached from).
+  std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> bucket(Buckets);
+  std::vector<std::size_t> head(Buckets, 0);
+  int top = -1;
+  const double inverseWidth = 1.0 / width;
   auto pushNeighbours = [&](std::size_t k) {
-    const int i = static_cast<int>(k % width), j = static_cast<int>(k / width);
-    const int di[4] = { -1, 1, 0, 0 }, dj[4] = { 0, 0, -1, 1 };
+    // The row by multiplication: an integer division would cost more than
+    // the rest of the step.
+    const int j = static_cast<int>((k + 0.5) * inverseWidth), i = static_cast<int>(k - static_cast<std::size_t>(j) * width);
+    const std::size_t neighbours[4] = { k - 1, k + 1, k - width, k + width };
+    const bool inside[4] = { i > 0, i + 1 < width, j > 0, j + 1 < height };
     for (int q = 0; q < 4; ++q)
     {
-      const int ni = i + di[q], nj = j + dj[q];
-      if (ni < 0 || nj < 0 || ni >= width || nj >= height)
+      if (inside[q] && state[neighbours[q]] == 0)
       {
-        continue;
-      }
-      const std::size_t nk = static_cast<std::size_t>(nj) * width + ni;
-      if (state[nk] == 0)
-      {
-        queue.push({ quality[nk], { nk, k } });
+        const int b = bucketOf(neighbours[q]);
+        bucket[b].emplace_back(static_cast<std::uint32_t>(neighbours[q]), static_cast<std::uint32_t>(k));
+        top = std::max(top, b);
       }
     }
   };
   auto drain = [&]() {
-    while (!queue.empty())
+    while (top >= 0)
     {
-      const auto [k, from] = queue.top().second;
-      queue.pop();
+      if (head[top] == bucket[top].size())
+      {
+        bucket[top].clear();
+        head[top] = 0;
+        --top;
+        continue;
+      }
+      const auto [k, from] = bucket[top][head[top]++];
       if (state[k] != 0)
       {
         continue;
       }
-      const double value = Nearest(c[from], within[k], period);
+      const float value = static_cast<float>(Nearest(c[from], within[k], period));
       if (std::abs(value - c[from]) > maxStep)
       {
         continue;
@@ -401,11 +424,18 @@ void GrowUnwrapped(int width, int height, double period, const std::vector<doubl
       pushNeighbours(k);
     }
   };
-  for (std::size_t k = 0; k < state.size(); ++k)
+  // Start from the unwrapped pixels that touch a candidate.
+  for (int j = 0; j < height; ++j)
   {
-    if (state[k] == 1)
+    const std::uint8_t* row = state.data() + static_cast<std::size_t>(j) * width;
+    for (int i = 0; i < width; ++i)
     {
-      pushNeighbours(k);
+      if (row[i] == 1 &&
+        ((i > 0 && row[i - 1] == 0) || (i + 1 < width && row[i + 1] == 0) || (j > 0 && row[i - width] == 0) ||
+          (j + 1 < height && row[i + width] == 0)))
+      {
+        pushNeighbours(static_cast<std::size_t>(j) * width + i);
+      }
     }
   }
   drain();
@@ -413,23 +443,79 @@ void GrowUnwrapped(int width, int height, double period, const std::vector<doubl
   {
     return;
   }
-  std::vector<std::size_t> order;
+  // Seeds, most reliable first: candidates by bucket, highest first.
+  std::vector<std::vector<std::uint32_t>> seeds(Buckets);
   for (std::size_t k = 0; k < state.size(); ++k)
   {
     if (state[k] == 0)
     {
-      order.push_back(k);
+      seeds[bucketOf(k)].push_back(static_cast<std::uint32_t>(k));
     }
   }
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return quality[a] > quality[b]; });
-  for (std::size_t k : order)
+  for (int b = Buckets - 1; b >= 0; --b)
   {
-    if (state[k] == 0)
+    for (std::uint32_t k : seeds[b])
     {
-      c[k] = within[k];
-      state[k] = 1;
-      pushNeighbours(k);
-      drain();
+      if (state[k] == 0)
+      {
+        c[k] = within[k];
+        state[k] = 1;
+        pushNeighbours(k);
+        drain();
+      }
+    }
+  }
+}
+
+// atan2 to within 1.2e-5 rad (Abramowitz & Stegun 4.4.49 on [0, 1], folded
+// by octant): 2e-4 px on fringes of 128 px. Branch-free, so that the loops
+// below vectorize; a fifth of libm's time even before that.
+inline float FastAtan2(float y, float x)
+{
+  const float ax = std::abs(x), ay = std::abs(y);
+  const float mx = ax > ay ? ax : ay, mn = ax > ay ? ay : ax;
+  const float a = mn / (mx > 1e-30f ? mx : 1e-30f);
+  const float s = a * a;
+  float r = a * (0.9998660f + s * (-0.3302995f + s * (0.1801410f + s * (-0.0851330f + s * 0.0208351f))));
+  r = ay > ax ? 1.57079632679489662f - r : r;
+  r = x < 0 ? 3.14159265358979324f - r : r;
+  return y < 0 ? -r : r;
+}
+
+// One pass over the pixels of an M-step set (M known at compile time, so the
+// loop unrolls and vectorizes): sums, angle, amplitude, wrapped coordinate.
+template <int M, bool WithPhase>
+void WrapPixels(const float* const* rows, const float* sq, const float* cq, std::size_t n, float period,
+  float* __restrict within, float* __restrict amplitude, float* __restrict phase)
+{
+  const float scale = 2.0f / M;
+  const float toCoordinate = period / static_cast<float>(TwoPi);
+  const float twoPi = static_cast<float>(TwoPi);
+  float s[M], c[M];
+  const float* r[M];
+  for (int q = 0; q < M; ++q)
+  {
+    s[q] = sq[q];
+    c[q] = cq[q];
+    r[q] = rows[q];
+  }
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    float sine = 0.0f, cosine = 0.0f;
+    for (int q = 0; q < M; ++q)
+    {
+      sine += r[q][k] * s[q];
+      cosine += r[q][k] * c[q];
+    }
+    const float y = -sine, x = cosine;
+    amplitude[k] = scale * std::sqrt(y * y + x * x);
+    float phi = FastAtan2(y, x);
+    phi = phi < 0 ? phi + twoPi : phi;
+    const float w = phi * toCoordinate;
+    within[k] = w >= period ? 0.0f : w;
+    if (WithPhase)
+    {
+      phase[k] = phi;
     }
   }
 }
@@ -437,47 +523,80 @@ void GrowUnwrapped(int width, int height, double period, const std::vector<doubl
 // Per pixel of one N-step set: the wrapped coordinate in [0, period) and the
 // fringe amplitude B (phi = atan2(-sum I_k sin d_k, sum I_k cos d_k)).
 void WrapSet(const PatternDescription& d, const std::vector<std::vector<float>>& images,
-  const std::vector<std::size_t>& set, double period, std::vector<double>& within, std::vector<float>& amplitude,
+  const std::vector<std::size_t>& set, double period, std::vector<float>& within, std::vector<float>& amplitude,
   std::vector<float>* phase)
 {
   const std::size_t n = images[set[0]].size();
+  const std::size_t m = set.size();
   within.resize(n);
   amplitude.resize(n);
   if (phase)
   {
     phase->resize(n);
   }
-  std::vector<double> s(set.size()), co(set.size());
-  for (std::size_t q = 0; q < set.size(); ++q)
+  std::vector<float> sq(m), cq(m);
+  std::vector<const float*> rows(m);
+  for (std::size_t q = 0; q < m; ++q)
   {
-    s[q] = std::sin(d.Images[set[q]].Shift);
-    co[q] = std::cos(d.Images[set[q]].Shift);
-  }
-  std::vector<const float*> rows(set.size());
-  for (std::size_t q = 0; q < set.size(); ++q)
-  {
+    sq[q] = static_cast<float>(std::sin(d.Images[set[q]].Shift));
+    cq[q] = static_cast<float>(std::cos(d.Images[set[q]].Shift));
     rows[q] = images[set[q]].data();
   }
-  const double scale = 2.0 / static_cast<double>(set.size());
+  float* ph = phase ? phase->data() : nullptr;
+  const float p = static_cast<float>(period);
+  // Pixel loops without a branch inside, so that they vectorize.
+  auto wrap = [&](auto steps) {
+    constexpr int M = decltype(steps)::value;
+    if (ph)
+    {
+      WrapPixels<M, true>(rows.data(), sq.data(), cq.data(), n, p, within.data(), amplitude.data(), ph);
+    }
+    else
+    {
+      WrapPixels<M, false>(rows.data(), sq.data(), cq.data(), n, p, within.data(), amplitude.data(), nullptr);
+    }
+  };
+  switch (m)
+  {
+    case 3:
+      wrap(std::integral_constant<int, 3>());
+      return;
+    case 4:
+      wrap(std::integral_constant<int, 4>());
+      return;
+    case 5:
+      wrap(std::integral_constant<int, 5>());
+      return;
+    case 6:
+      wrap(std::integral_constant<int, 6>());
+      return;
+    default:
+      break;
+  }
+  // Any other N: the sums image by image, then the same per-pixel step.
+  std::vector<float> sine(n, 0.0f), cosine(n, 0.0f);
+  for (std::size_t q = 0; q < m; ++q)
+  {
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      sine[k] += rows[q][k] * sq[q];
+      cosine[k] += rows[q][k] * cq[q];
+    }
+  }
+  // As a 2-step "set" of the sums: sine = s0 * 1 with shift 90 deg is not
+  // needed; the step is written out here.
+  const float scale = 2.0f / static_cast<float>(m);
   for (std::size_t k = 0; k < n; ++k)
   {
-    double sine = 0.0, cosine = 0.0;
-    for (std::size_t q = 0; q < set.size(); ++q)
+    const float y = -sine[k], x = cosine[k];
+    amplitude[k] = scale * std::sqrt(y * y + x * x);
+    float phi = FastAtan2(y, x);
+    phi = phi < 0 ? phi + static_cast<float>(TwoPi) : phi;
+    const float w = phi * p / static_cast<float>(TwoPi);
+    within[k] = w >= p ? 0.0f : w;
+    if (ph)
     {
-      sine += rows[q][k] * s[q];
-      cosine += rows[q][k] * co[q];
-    }
-    double phi = std::atan2(-sine, cosine);
-    phi = phi < 0 ? phi + TwoPi : phi;
-    within[k] = phi / TwoPi * period;
-    if (within[k] >= period)
-    {
-      within[k] = 0.0;
-    }
-    amplitude[k] = static_cast<float>(scale * std::sqrt(sine * sine + cosine * cosine));
-    if (phase)
-    {
-      (*phase)[k] = static_cast<float>(phi);
+      ph[k] = phi;
     }
   }
 }
@@ -548,7 +667,7 @@ void DecodeAxis(const PatternDescription& d, const std::vector<std::vector<float
   modulation.assign(n, 1e30f);
 
   // Every set's wrapped coordinate and amplitude; saturation.
-  std::map<double, std::vector<double>> within;
+  std::map<double, std::vector<float>> within;
   std::vector<float> amplitude, finestPhase;
   for (const auto& s : a.Sets)
   {
@@ -579,36 +698,51 @@ void DecodeAxis(const PatternDescription& d, const std::vector<std::vector<float
   // or spatial unwrapping.
   const double period = coarse->first;
   const auto& coarseWithin = within[period];
-  std::vector<double> c(n, 0.0);
+  std::vector<float> c(n, 0.0f);
   if (!a.Bits.empty())
   {
+    // The bits' images, most significant first; a bit without its inverse is
+    // compared with the fringes' mean (the thesis's 3 Gray patterns have
+    // none): half-way between lit and dark.
+    std::vector<const float*> on, off;
     bool lacksInverse = false;
     for (const auto& b : a.Bits)
     {
+      on.push_back(images[static_cast<std::size_t>(b.second.first)].data());
+      off.push_back(b.second.second >= 0 ? images[static_cast<std::size_t>(b.second.second)].data() : nullptr);
       lacksInverse = lacksInverse || b.second.second < 0;
     }
+    std::vector<float> middle;
+    if (lacksInverse)
+    {
+      middle.assign(n, 0.0f);
+      for (std::size_t i : coarse->second)
+      {
+        const float* row = images[i].data();
+        for (std::size_t k = 0; k < n; ++k)
+        {
+          middle[k] += row[k];
+        }
+      }
+      const float share = 1.0f / static_cast<float>(coarse->second.size());
+      for (auto& x : middle)
+      {
+        x *= share;
+      }
+    }
+    const float minimumContrast = static_cast<float>(o.MinimumGrayContrast);
+    const float cellSize = static_cast<float>(cell), p = static_cast<float>(period);
+    const std::size_t bits = on.size();
     for (std::size_t k = 0; k < n; ++k)
     {
-      // A bit without its inverse is compared with the fringes' mean (the
-      // thesis's 3 Gray patterns have none): half-way between lit and dark.
-      double middle = 0.0;
-      if (lacksInverse)
-      {
-        for (std::size_t i : coarse->second)
-        {
-          middle += images[i][k];
-        }
-        middle /= static_cast<double>(coarse->second.size());
-      }
       unsigned gray = 0;
       bool ok = true;
-      for (const auto& b : a.Bits)
+      for (std::size_t b = 0; b < bits; ++b)
       {
-        const float on = images[static_cast<std::size_t>(b.second.first)][k];
-        const float off = b.second.second >= 0 ? images[static_cast<std::size_t>(b.second.second)][k]
-                                               : static_cast<float>(middle);
-        gray = (gray << 1) | (on > off ? 1u : 0u);
-        ok = ok && std::abs(on - off) >= o.MinimumGrayContrast;
+        const float lit = on[b][k];
+        const float dark = off[b] ? off[b][k] : middle[k];
+        gray = (gray << 1) | (lit > dark ? 1u : 0u);
+        ok = ok && std::abs(lit - dark) >= minimumContrast;
       }
       unsigned index = gray;
       for (unsigned shifted = gray >> 1; shifted; shifted >>= 1)
@@ -619,7 +753,7 @@ void DecodeAxis(const PatternDescription& d, const std::vector<std::vector<float
       // cell; the fringes wrap at the cell edges (the shifts hold any offset),
       // so that is the cell itself, and a tie (a phase of exactly 0 at the
       // cell's start) stays in it.
-      c[k] = std::ceil((index * cell + 0.5 * cell - coarseWithin[k]) / period - 0.5) * period + coarseWithin[k];
+      c[k] = std::ceil((index * cellSize + 0.5f * cellSize - coarseWithin[k]) / p - 0.5f) * p + coarseWithin[k];
       valid[k] = valid[k] && ok;
     }
   }
@@ -739,7 +873,7 @@ DecodedStack Decode(const PatternDescription& d, const std::vector<std::vector<f
   {
     return out;
   }
-  std::vector<double> within;
+  std::vector<float> within;
   std::vector<float> amplitude;
   WrapSet(d, images, first, d.Images[first[0]].Period, within, amplitude, nullptr);
   for (std::size_t k = 0; k < n; ++k)

@@ -211,9 +211,11 @@ bool vtkSessionSimulator::Write()
       // come before the start beep, so that frames f >= 1 start at f / 40 s
       // after it, as in the scan level.
       auto imageTime = [](int i) { return (i - (StillImages - CycleImages) + 0.5) / ImageRate; };
-      // A frame stands for the middle of its camera images.
+      // A frame stands for the middle of its fringe images (the time its
+      // geometry shows): images 3-6 of the still start, 0-3 of a cycle.
       auto frameTime = [patterns, imageTime](int f) {
-        return patterns ? imageTime(FirstImage(f) + (f == 0 ? 3 : 2)) : (f + 0.5) / rates::ScanFrameRate;
+        return patterns ? imageTime(FirstImage(f) + (f == 0 ? 3 : 0)) + 1.5 / ImageRate
+                        : (f + 0.5) / rates::ScanFrameRate;
       };
       // Phonemes in scanner time: silence for the still second and the tail.
       const auto phonemes = PlaceSegments(spoken.Phonemes, StillSeconds, scanSeconds);
@@ -336,6 +338,7 @@ bool vtkSessionSimulator::Write()
               ViewSurface(m.Camera, triangles, head.GetRegions(), head.Albedo(m.Closure), geometry);
             CameraOptions camera;
             camera.Seed = style.Seed * 7919u + static_cast<unsigned>(i);
+            camera.Noise = this->CameraNoise;
             const auto pixels = RenderCameraImage(view,
               projectorImages[static_cast<std::size_t>(i < StillImages ? i : StillImages + (i - StillImages) % CycleImages)],
               geometry.Projector.Width, geometry.Projector.Height, camera);
@@ -356,15 +359,16 @@ bool vtkSessionSimulator::Write()
               std::lock_guard<std::mutex> lock(failureMutex);
               failure = file + ": cannot write (disk full?)";
             }
-            if (std::abs(ti - t) < 0.25 / ImageRate)
-            {
-              ScanFrameToImage(SimulateScanFrame(view, options), image);
-              // The truth frame: no decoded coordinates, those come from the images.
-              image->GetPointData()->RemoveArray(names::Coordinates);
-              image->GetPointData()->RemoveArray(names::Valid);
-              middle = std::move(m);
-            }
           }
+          // The truth frame at the frame's time: no decoded coordinates,
+          // those come from the images.
+          middle = momentAt(t);
+          ScanFrameToImage(SimulateScanFrame(ViewSurface(middle.Camera, triangles, head.GetRegions(),
+                                               head.Albedo(middle.Closure), geometry),
+                             options),
+            image);
+          image->GetPointData()->RemoveArray(names::Coordinates);
+          image->GetPointData()->RemoveArray(names::Valid);
         }
         else
         {
@@ -555,5 +559,6 @@ void vtkSessionSimulator::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ImageSize: " << this->ImageSize[0] << " " << this->ImageSize[1] << "\n";
   os << indent << "Seed: " << this->Seed << "\n";
   os << indent << "DepthNoise: " << this->DepthNoise << "\n";
+  os << indent << "CameraNoise: " << this->CameraNoise << "\n";
   os << indent << "Level: " << (this->Level == PATTERNS ? "PATTERNS" : "SCANS") << "\n";
 }

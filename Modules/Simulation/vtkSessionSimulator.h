@@ -32,7 +32,8 @@
  * columns) and their description `patterns.json`; the face keeps moving
  * between the images; `articulate decode` turns them into `scans.pvd`. The
  * truth frames then go to `truth/<id>/scans.pvd` (Texture and the truth
- * arrays at the time of each frame's middle image).
+ * arrays at the middle of each frame's fringe images, the time its geometry
+ * shows).
  */
 #ifndef vtkSessionSimulator_h
 #define vtkSessionSimulator_h
@@ -95,6 +96,12 @@ public:
   vtkGetMacro(DepthNoise, double);
   ///@}
 
+  ///@{
+  /// Camera noise in grey levels of the pattern level's images (default 1.5).
+  vtkSetClampMacro(CameraNoise, double, 0.0, 100.0);
+  vtkGetMacro(CameraNoise, double);
+  ///@}
+
   enum Levels
   {
     SCANS = 0,
@@ -125,6 +132,7 @@ protected:
   std::string LandmarksFileName;
   double DepthNoise = 0.1;
   int Level = SCANS;
+  double CameraNoise = 1.5;
   std::string ErrorMessage;
 
 private:

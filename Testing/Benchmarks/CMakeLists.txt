@@ -15,3 +15,22 @@ target_link_libraries(ArticulateSpeechBenchmark PRIVATE Articulate::Speech Artic
 
 add_executable(ArticulateSimulationBenchmark BenchmarkSimulation.cxx)
 target_link_libraries(ArticulateSimulationBenchmark PRIVATE Articulate::Simulation Articulate::Core VTK::IOXML)
+
+add_executable(ArticulateAcquisitionBenchmark BenchmarkAcquisition.cxx)
+target_link_libraries(ArticulateAcquisitionBenchmark PRIVATE
+  Articulate::Acquisition Articulate::Simulation Articulate::Core VTK::CommonDataModel)
+# The peer: OpenCV contrib's structured_light (Debian's libopencv-contrib-dev).
+# Its CMake package would pull opencv_viz's VTK targets into ours (and fail on
+# VTK::jsoncpp): the headers and two libraries are all the benchmark needs.
+find_path(ARTICULATE_OPENCV_INCLUDE_DIR opencv2/structured_light.hpp PATH_SUFFIXES opencv4)
+find_library(ARTICULATE_OPENCV_CORE_LIBRARY opencv_core)
+find_library(ARTICULATE_OPENCV_STRUCTURED_LIGHT_LIBRARY opencv_structured_light)
+if (ARTICULATE_OPENCV_INCLUDE_DIR AND ARTICULATE_OPENCV_CORE_LIBRARY AND ARTICULATE_OPENCV_STRUCTURED_LIGHT_LIBRARY)
+  target_include_directories(ArticulateAcquisitionBenchmark PRIVATE "${ARTICULATE_OPENCV_INCLUDE_DIR}")
+  target_link_libraries(ArticulateAcquisitionBenchmark PRIVATE
+    "${ARTICULATE_OPENCV_STRUCTURED_LIGHT_LIBRARY}" "${ARTICULATE_OPENCV_CORE_LIBRARY}")
+  target_compile_definitions(ArticulateAcquisitionBenchmark PRIVATE ARTICULATE_HAVE_OPENCV=1)
+else ()
+  message(STATUS "OpenCV structured_light not found: the Acquisition benchmark runs without its peer")
+  target_compile_definitions(ArticulateAcquisitionBenchmark PRIVATE ARTICULATE_HAVE_OPENCV=0)
+endif ()
