@@ -34,6 +34,13 @@ RasterImage RasterizeMesh(
   const std::vector<Vector3>& points, const std::vector<Triangle>& triangles, const PinholeView& view)
 {
   RasterImage image;
+  RasterizeMesh(points, triangles, view, image);
+  return image;
+}
+
+void RasterizeMesh(const std::vector<Vector3>& points, const std::vector<Triangle>& triangles,
+  const PinholeView& view, RasterImage& image)
+{
   image.Width = view.Width;
   image.Height = view.Height;
   const std::size_t n = static_cast<std::size_t>(view.Width) * view.Height;
@@ -100,6 +107,5 @@ RasterImage RasterizeMesh(
       }
     }
   }
-  return image;
 }
 } // namespace articulate

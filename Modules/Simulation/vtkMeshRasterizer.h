@@ -50,6 +50,9 @@ struct ARTICULATESIMULATION_EXPORT RasterImage
 /// Rasterizes triangles of world points; nearest surface wins.
 ARTICULATESIMULATION_EXPORT RasterImage RasterizeMesh(const std::vector<Vector3>& points,
   const std::vector<Triangle>& triangles, const PinholeView& view);
+/// The same into `image`, reusing its memory (many frames, no allocation churn).
+ARTICULATESIMULATION_EXPORT void RasterizeMesh(const std::vector<Vector3>& points,
+  const std::vector<Triangle>& triangles, const PinholeView& view, RasterImage& image);
 
 /// Triangles of a polygon list (fans: quads give two).
 ARTICULATESIMULATION_EXPORT std::vector<Triangle> Triangulate(const std::vector<std::vector<long long>>& cells);

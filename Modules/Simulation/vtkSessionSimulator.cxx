@@ -334,8 +334,8 @@ bool vtkSessionSimulator::Write()
           {
             const double ti = imageTime(i);
             Moment m = momentAt(ti);
-            const SurfaceView view =
-              ViewSurface(m.Camera, triangles, head.GetRegions(), head.Albedo(m.Closure), geometry);
+            thread_local SurfaceView view;
+            ViewSurface(m.Camera, triangles, head.GetRegions(), head.Albedo(m.Closure), geometry, view);
             CameraOptions camera;
             camera.Seed = style.Seed * 7919u + static_cast<unsigned>(i);
             camera.Noise = this->CameraNoise;

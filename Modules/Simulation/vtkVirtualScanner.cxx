@@ -93,9 +93,36 @@ void ScanFrameToImage(const ScanFrame& frame, vtkImageData* image)
 
 namespace
 {
-// Camera noise for every pixel of every frame: splitmix64 and Box-Muller in
-// pairs, several times faster than std::normal_distribution over mt19937,
-// which took half of a frame's time. Seeded, so frames are reproducible.
+// The standard normal quantile (Acklam's rational approximation, relative
+// error below 1.2e-9), for the noise table below.
+double NormalQuantile(double p)
+{
+  static const double a[] = { -3.969683028665376e+01, 2.209460984245205e+02, -2.759285104469687e+02,
+    1.383577518672690e+02, -3.066479806614716e+01, 2.506628277459239e+00 };
+  static const double b[] = { -5.447609879822406e+01, 1.615858368580409e+02, -1.556989798598866e+02,
+    6.680131188771972e+01, -1.328068155288572e+01 };
+  static const double c[] = { -7.784894002430293e-03, -3.223964580411365e-01, -2.400758277161838e+00,
+    -2.549732539343734e+00, 4.374664141464968e+00, 2.938163982698783e+00 };
+  static const double d[] = { 7.784695709041462e-03, 3.224671290700398e-01, 2.445134137142996e+00,
+    3.754408661907416e+00 };
+  if (p < 0.02425 || p > 1 - 0.02425)
+  {
+    const double q = std::sqrt(-2 * std::log(p < 0.5 ? p : 1 - p));
+    const double x = (((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
+      ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1);
+    return p < 0.5 ? x : -x;
+  }
+  const double q = p - 0.5, r = q * q;
+  return (((((a[0] * r + a[1]) * r + a[2]) * r + a[3]) * r + a[4]) * r + a[5]) * q /
+    (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1);
+}
+
+// Camera noise for every pixel of every frame: splitmix64, and Gaussian
+// values from a table of 65,536 normal quantiles (tails cut at 4.3 sigma;
+// grey-level noise needs no more), four per random number. Box-Muller's
+// logarithm and sine took a tenth of a pattern-level frame; before that,
+// std::normal_distribution over mt19937 took half of a scan frame's time.
+// Seeded, so frames are reproducible.
 class PixelNoise
 {
 public:
@@ -103,51 +130,71 @@ public:
     : State(0x9E3779B97F4A7C15ull * (seed + 1ull))
   {
   }
-  double Uniform()
+  std::uint64_t Next()
   {
     std::uint64_t z = (this->State += 0x9E3779B97F4A7C15ull);
     z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
     z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    z ^= z >> 31;
-    return (static_cast<double>(z >> 11) + 0.5) * (1.0 / 9007199254740992.0); // (0, 1)
+    return z ^ (z >> 31);
+  }
+  double Uniform()
+  {
+    return (static_cast<double>(this->Next() >> 11) + 0.5) * (1.0 / 9007199254740992.0); // (0, 1)
   }
   double Gauss()
   {
-    if (this->HasSpare)
+    static const std::vector<float> quantiles = [] {
+      std::vector<float> q(65536);
+      for (std::size_t i = 0; i < q.size(); ++i)
+      {
+        q[i] = static_cast<float>(NormalQuantile((i + 0.5) / 65536.0));
+      }
+      return q;
+    }();
+    if (this->Left == 0)
     {
-      this->HasSpare = false;
-      return this->Spare;
+      this->Bits = this->Next();
+      this->Left = 4;
     }
-    const double r = std::sqrt(-2.0 * std::log(this->Uniform()));
-    const double angle = 6.283185307179586 * this->Uniform();
-    this->Spare = r * std::sin(angle);
-    this->HasSpare = true;
-    return r * std::cos(angle);
+    --this->Left;
+    const float x = quantiles[this->Bits & 0xFFFFu];
+    this->Bits >>= 16;
+    return x;
   }
 
 private:
   std::uint64_t State;
-  double Spare = 0.0;
-  bool HasSpare = false;
+  std::uint64_t Bits = 0;
+  int Left = 0;
 };
 } // namespace
 
 SurfaceView ViewSurface(const std::vector<Vector3>& points, const std::vector<Triangle>& triangles,
   const std::vector<int>& regions, const std::vector<double>& albedo, const ScannerGeometry& g)
 {
-  const RasterImage camera = RasterizeMesh(points, triangles, g.Camera);
+  SurfaceView view;
+  ViewSurface(points, triangles, regions, albedo, g, view);
+  return view;
+}
+
+void ViewSurface(const std::vector<Vector3>& points, const std::vector<Triangle>& triangles,
+  const std::vector<int>& regions, const std::vector<double>& albedo, const ScannerGeometry& g, SurfaceView& view)
+{
+  // Each thread keeps its raster buffers from view to view.
+  thread_local RasterImage camera, projector;
+  RasterizeMesh(points, triangles, g.Camera, camera);
   // The projector's shadow map needs no more detail than the camera resolves:
-  // at camera widths below 640 it is scaled down with them.
+  // its focal length no longer than the camera's (0.57 of the projector's
+  // 1400 px at 640 wide, less for smaller cameras).
   PinholeView lamp = g.Projector;
-  const double scale = std::min(1.0, g.Camera.Width / 640.0);
+  const double scale = std::min(1.0, g.Camera.Fx / g.Projector.Fx);
   lamp.Width = std::max(16, static_cast<int>(std::lround(g.Projector.Width * scale)));
   lamp.Height = std::max(12, static_cast<int>(std::lround(g.Projector.Height * scale)));
   lamp.Fx *= scale;
   lamp.Fy *= scale;
   lamp.Cx = (g.Projector.Cx + 0.5) * scale - 0.5;
   lamp.Cy = (g.Projector.Cy + 0.5) * scale - 0.5;
-  const RasterImage projector = RasterizeMesh(points, triangles, lamp);
-  SurfaceView view;
+  RasterizeMesh(points, triangles, lamp, projector);
   view.Width = g.Camera.Width;
   view.Height = g.Camera.Height;
   const std::size_t n = static_cast<std::size_t>(view.Width) * view.Height;
@@ -227,7 +274,6 @@ SurfaceView ViewSurface(const std::vector<Vector3>& points, const std::vector<Tr
       view.Region[k] = static_cast<std::uint8_t>(regions[tri[0]]);
     }
   }
-  return view;
 }
 
 ScanFrame SimulateScanFrame(const std::vector<Vector3>& points, const std::vector<Triangle>& triangles,
@@ -304,7 +350,8 @@ std::vector<std::uint8_t> RenderCameraImage(const SurfaceView& view, const std::
 {
   const int w = view.Width, h = view.Height;
   const std::size_t n = static_cast<std::size_t>(w) * h;
-  std::vector<float> radiance(n, 4.0f); // the dark room behind the actor
+  thread_local std::vector<float> radiance, rows; // kept from image to image
+  radiance.assign(n, 4.0f);                        // the dark room behind the actor
   for (std::size_t k = 0; k < n; ++k)
   {
     if (view.Triangle[k] < 0)
@@ -341,7 +388,7 @@ std::vector<std::uint8_t> RenderCameraImage(const SurfaceView& view, const std::
     {
       x /= sum;
     }
-    std::vector<float> rows(n);
+    rows.resize(n);
     for (int j = 0; j < h; ++j)
     {
       const float* in = radiance.data() + static_cast<std::size_t>(j) * w;

@@ -91,6 +91,11 @@ struct ARTICULATESIMULATION_EXPORT SurfaceView
 ARTICULATESIMULATION_EXPORT SurfaceView ViewSurface(const std::vector<Vector3>& points,
   const std::vector<Triangle>& triangles, const std::vector<int>& regions, const std::vector<double>& albedo,
   const ScannerGeometry& geometry);
+/// The same into `view`, reusing its memory (the pattern level views the face
+/// six times a frame: no allocation churn between threads).
+ARTICULATESIMULATION_EXPORT void ViewSurface(const std::vector<Vector3>& points,
+  const std::vector<Triangle>& triangles, const std::vector<int>& regions, const std::vector<double>& albedo,
+  const ScannerGeometry& geometry, SurfaceView& view);
 
 /**
  * One scan frame of a mesh given in camera coordinates (mm). Regions and

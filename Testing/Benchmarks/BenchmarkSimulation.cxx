@@ -86,5 +86,25 @@ int main(int argc, char* argv[])
   std::printf("| session, %s threads (%d frames, speech and audio included) | %.2f | %.1f (%.2fx the scanner's 40 Hz) |\n",
     std::to_string(vtkSMPTools::GetEstimatedNumberOfThreads()).c_str(), n, 1000 * seconds / n, n / seconds, n / seconds / 40.0);
   articulate::RemoveDirectory("/tmp/articulate-bench-session");
+
+  // The same sentence at --level patterns: 5 camera images (PNG) per 3D
+  // frame, each of the face at its own time, and a truth frame.
+  vtkNew<vtkSessionSimulator> patterns;
+  patterns->SetOutputDirectory("/tmp/articulate-bench-patterns");
+  patterns->SetImageSize(640, 480);
+  patterns->SetLevelToPatterns();
+  patterns->AddSentence("long-a-01", vtkCorpusSentences::GetSentence("long-a", 0));
+  const auto p0 = Clock::now();
+  if (!patterns->Write())
+  {
+    std::fprintf(stderr, "%s\n", patterns->GetErrorMessage());
+    return 1;
+  }
+  const double patternSeconds = std::chrono::duration<double>(Clock::now() - p0).count();
+  std::printf("| session --level patterns, %s threads (%d 3D frames = %d camera images + truth) | %.2f | %.1f 3D frames/s, "
+              "%.0f images/s (goal 10 and 50) |\n",
+    std::to_string(vtkSMPTools::GetEstimatedNumberOfThreads()).c_str(), n, 5 * n + 2, 1000 * patternSeconds / n,
+    n / patternSeconds, (5 * n + 2) / patternSeconds);
+  articulate::RemoveDirectory("/tmp/articulate-bench-patterns");
   return 0;
 }
