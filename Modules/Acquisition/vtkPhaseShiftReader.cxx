@@ -2,6 +2,7 @@
 
 #include "vtkArticulateArrayNames.h"
 #include "vtkDataArray.h"
+#include "vtkDirectory.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -20,6 +21,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <set>
 
 vtkStandardNewMacro(vtkPhaseShiftReader);
 
@@ -72,6 +74,48 @@ std::vector<float> ReadGrey(const std::string& file, int& width, int& height, in
   }
   return grey;
 }
+// Images in the folder named like the description's own (the same text
+// around the same number of digits) that it does not list: a stack that
+// does not match its description. Other files (a colour photo, notes) are
+// not the stack's.
+std::string FindExtraImage(const articulate::PatternDescription& d, const std::string& folder)
+{
+  auto shape = [](const std::string& name) {
+    const std::size_t first = name.find_first_of("0123456789");
+    if (first == std::string::npos)
+    {
+      return std::string();
+    }
+    const std::size_t last = name.find_first_not_of("0123456789", first);
+    return name.substr(0, first) + "#" + std::to_string((last == std::string::npos ? name.size() : last) - first) +
+      "#" + (last == std::string::npos ? std::string() : name.substr(last));
+  };
+  std::set<std::string> listed, shapes;
+  for (const auto& image : d.Images)
+  {
+    listed.insert(image.File);
+    if (image.File.find('/') == std::string::npos)
+    {
+      shapes.insert(shape(image.File));
+    }
+  }
+  shapes.erase(std::string());
+  vtkNew<vtkDirectory> directory;
+  if (shapes.empty() || !directory->Open(folder.c_str()))
+  {
+    return std::string();
+  }
+  for (vtkIdType i = 0; i < directory->GetNumberOfFiles(); ++i)
+  {
+    const std::string name = directory->GetFile(i);
+    if (!listed.count(name) && shapes.count(shape(name)))
+    {
+      return folder + "/" + name + ": an image of the stack that the description does not list (it has " +
+        std::to_string(d.Images.size()) + ")";
+    }
+  }
+  return std::string();
+}
 } // namespace
 
 vtkPhaseShiftReader::~vtkPhaseShiftReader() = default;
@@ -115,6 +159,11 @@ int vtkPhaseShiftReader::RequestInformation(
     {
       throw std::runtime_error(folder + "/" + description->Images[0].File +
         ": cannot open the image (no image of the description can be read)");
+    }
+    const std::string extra = FindExtraImage(*description, folder);
+    if (!extra.empty())
+    {
+      throw std::runtime_error(extra);
     }
     if (!this->CalibrationFileName.empty())
     {
@@ -239,6 +288,18 @@ void vtkPhaseShiftReader::DecodeFrame(int f)
       auto decoded = std::make_unique<articulate::DecodedStack>(absolute
           ? articulate::DecodeStack(d, images, this->Width, this->Height, options)
           : articulate::TrackStack(d, images, this->Width, this->Height, *this->Last, options));
+      // Nothing decodes: black (no light), saturated or unpatterned images.
+      bool any = false;
+      for (int axis = 0; axis < 2 && !any; ++axis)
+      {
+        any = decoded->HasAxis[axis] &&
+          std::find(decoded->Valid[axis].begin(), decoded->Valid[axis].end(), 1) != decoded->Valid[axis].end();
+      }
+      if (!any)
+      {
+        throw std::runtime_error(folder + "/" + d.Images[0].File +
+          ": no pixel of the stack decodes (black, saturated or unpatterned images?)");
+      }
       this->Last = std::move(decoded);
       this->LastFrame = frame;
     }

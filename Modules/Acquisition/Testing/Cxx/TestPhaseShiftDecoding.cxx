@@ -12,6 +12,7 @@
 #include "vtkPointData.h"
 #include "vtkStructuredLightDecoding.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkUnsignedShortArray.h"
 
 #include <cmath>
 #include <fstream>
@@ -122,6 +123,48 @@ int TestPhaseShiftDecoding(int, char*[])
   reader->Update();
   ARTICULATE_CHECK(failures, std::string(reader->GetErrorMessage()).find("the Gray code of x has cells of 64") != std::string::npos,
     reader->GetErrorMessage());
+
+  // An extra image named like the stack's; black and saturated stacks; a
+  // 16-bit image among 8-bit ones.
+  reader->SetDescriptionFileName((folder + "/patterns.json").c_str());
+  WritePNG(folder + "/img99.png", s.Pixels[0], width, height);
+  reader->Update();
+  ARTICULATE_CHECK(failures, std::string(reader->GetErrorMessage()).find("img99.png: an image of the stack that the description does not list") != std::string::npos,
+    reader->GetErrorMessage());
+  std::remove((folder + "/img99.png").c_str());
+  for (float level : { 0.0f, 255.0f })
+  {
+    const std::string flat = articulate_test::Output(level == 0 ? "stack-black" : "stack-saturated");
+    Stack constant = s;
+    for (auto& image : constant.Pixels)
+    {
+      std::fill(image.begin(), image.end(), level);
+    }
+    WriteStack(constant, flat, width, height);
+    reader->SetDescriptionFileName((flat + "/patterns.json").c_str());
+    reader->Update();
+    ARTICULATE_CHECK(failures, std::string(reader->GetErrorMessage()).find("img00.png: no pixel of the stack decodes") != std::string::npos,
+      reader->GetErrorMessage());
+  }
+  {
+    vtkNew<vtkImageData> deep;
+    deep->SetDimensions(width, height, 1);
+    vtkNew<vtkUnsignedShortArray> values;
+    values->SetNumberOfTuples(width * height);
+    for (vtkIdType k = 0; k < width * height; ++k)
+    {
+      values->SetValue(k, static_cast<unsigned short>(s.Pixels[5][static_cast<std::size_t>(k)] * 257));
+    }
+    deep->GetPointData()->SetScalars(values);
+    vtkNew<vtkPNGWriter> png;
+    png->SetInputData(deep);
+    png->SetFileName((folder + "/img05.png").c_str());
+    png->Write();
+    reader->SetDescriptionFileName((folder + "/patterns.json").c_str());
+    reader->Update();
+    ARTICULATE_CHECK(failures, std::string(reader->GetErrorMessage()).find("img05.png: 16-bit, the stack's images are 8-bit") != std::string::npos,
+      reader->GetErrorMessage());
+  }
   vtkObject::GlobalWarningDisplayOn();
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
