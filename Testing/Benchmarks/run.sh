@@ -44,5 +44,9 @@ echo "Speech: forced alignment (ours vs. pocketsphinx at its own 100 frames/s) a
 taskset -c 0 "$build/bin/ArticulateSpeechBenchmark" "$root/../shared/data"
 
 echo
-echo "Simulation: scan frames of the virtual scanner at 640x480 (goal: 40 frames/s at --level scans on 2 cores)"
+echo "Simulation: the virtual scanner at 640x480 (goals on 2 cores: 40 scan frames/s at --level scans, 10 3D frames/s at --level patterns)"
 "$build/bin/ArticulateSimulationBenchmark" 40
+
+echo
+echo "Acquisition: decoding against the simulator's truth at 640x480, the OpenCV peer, speed on one core"
+taskset -c 0 "$build/bin/ArticulateAcquisitionBenchmark" "$work"
