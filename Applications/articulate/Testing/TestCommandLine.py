@@ -90,6 +90,12 @@ def tree(root):
     return found
 a, b = tree("sim-a"), tree("sim-b")
 check(len(a) > 50 and a == b, "two runs with one seed differ: %s" % sorted(k for k in a if a.get(k) != b.get(k))[:5])
+for name in ("simp-a", "simp-b"):
+    rc, out, err = run("simulate", "-o", name, "--count", "1", "--size", "64x48", "--seed", "9", "--level", "patterns")
+    check(rc == 0, "simulate --level patterns: %r" % err)
+pa, pb = tree("simp-a"), tree("simp-b")
+check(len(pa) > 500 and pa == pb and "sequences/short-01/patterns/image_00100.png" in pa,
+      "two pattern-level runs with one seed differ: %s" % sorted(k for k in pa if pa.get(k) != pb.get(k))[:5])
 check("sequences/short-01/scans.pvd" in a and "truth/short-01/phonemes.tsv" in a, "simulate layout: %s" % sorted(a)[:8])
 
 # decode: the real capture (where shared/ is), and a bad description.

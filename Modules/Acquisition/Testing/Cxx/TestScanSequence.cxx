@@ -4,7 +4,8 @@
 // triangulate and stream through vtkScanSequenceWriter to a .pvd that
 // vtkScanSequenceReader reads back unchanged. Depth error over the skin and
 // lips (not teeth, tongue or mouth cavity) is measured against the true
-// coordinates of every frame. A frame with a missing image is dropped and
+// coordinates of every frame; inside the mouth the decode is garbage, as the
+// thesis's scanner's (7.1). A frame with a missing image is dropped and
 // reported; the frames after it are still decoded.
 #include "ArticulateTestCheck.h"
 #include "vtkArticulateArrayNames.h"
@@ -54,7 +55,8 @@ int TestScanSequence(int, char*[])
   ARTICULATE_CHECK(failures, decoded->GetNumberOfFrames() == frames && truth->GetNumberOfFrames() == frames,
     decoded->GetNumberOfFrames() << " decoded, " << truth->GetNumberOfFrames() << " true frames");
   double squares = 0.0, worstFrame = 0.0;
-  long surface = 0, valid = 0, gross = 0;
+  long surface = 0, valid = 0, gross = 0, mouth = 0, mouthValid = 0, mouthGross = 0;
+  double mouthSquares = 0.0;
   for (int f = 0; f < std::min(frames, truth->GetNumberOfFrames()); ++f)
   {
     decoded->UpdateTimeStep(decoded->GetFrameTime(f));
@@ -74,8 +76,22 @@ int TestScanSequence(int, char*[])
     for (vtkIdType k = 0; k < c->GetNumberOfTuples(); ++k)
     {
       const int r = static_cast<int>(region->GetTuple1(k));
-      if (r == 255 || r == articulate::RegionTeeth || r == articulate::RegionTongue ||
-        r == articulate::RegionMouthCavity || shadow->GetTuple1(k))
+      if (r == articulate::RegionTeeth || r == articulate::RegionTongue || r == articulate::RegionMouthCavity)
+      {
+        ++mouth;
+        if (v->GetTuple1(k))
+        {
+          double p[3], q[3];
+          c->GetTuple(k, p);
+          t->GetTuple(k, q);
+          const double e = std::hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]);
+          ++mouthValid;
+          mouthGross += e > 5.0;
+          mouthSquares += e * e;
+        }
+        continue;
+      }
+      if (r == 255 || shadow->GetTuple1(k))
       {
         continue;
       }
@@ -105,7 +121,16 @@ int TestScanSequence(int, char*[])
               "(worst frame %.3f)\n",
     frames, surface, 100.0 * valid / std::max(1L, surface), 100.0 * gross / std::max(1L, valid + gross), rms,
     worstFrame);
+  std::printf("inside the mouth (teeth, tongue, cavity): %ld pixels, %.1f %% valid, %.1f %% of those gross, rms %.2f mm\n",
+    mouth, 100.0 * mouthValid / std::max(1L, mouth), 100.0 * mouthGross / std::max(1L, mouthValid),
+    std::sqrt(mouthSquares / std::max(1L, mouthValid)));
   ARTICULATE_CHECK(failures, valid > 0.8 * surface, valid << " of " << surface << " decoded");
+  // Thesis 7.1: the teeth and tongue appear abruptly behind the lips and the
+  // fringes there cannot be associated with the skin's: the decoded inside of
+  // the mouth is garbage (measured: about three quarters of its valid pixels
+  // more than 5 mm off), which Preprocessing removes.
+  ARTICULATE_CHECK(failures, mouth > 1000 && mouthGross > 0.25 * mouthValid,
+    mouthGross << " gross of " << mouthValid << " valid mouth pixels");
   // At 160 x 120 with camera noise (1.5 grey levels) and defocus: the goal
   // of 0.5 mm is the benchmark's, at 640 x 480. Here a wrong fringe order or
   // a tracking that drifts would show as gross errors far above 2 %, or an
