@@ -70,7 +70,7 @@ endfunction ()
 vtk_module_find_modules(articulate_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Modules")
 vtk_module_scan(
   MODULE_FILES      ${articulate_module_files}
-  REQUEST_MODULES   Articulate::Core Articulate::Acquisition Articulate::Simulation Articulate::Speech
+  REQUEST_MODULES   Articulate::Core Articulate::Acquisition Articulate::Preprocessing Articulate::Simulation Articulate::Speech
   PROVIDES_MODULES  articulate_modules
   ENABLE_TESTS      "${BUILD_TESTING}")
 

@@ -1,0 +1,247 @@
+// The Preprocessing kernels on shapes with known answers: the binomial
+// kernel; labelling against a brute-force flood fill on random masks; the
+// sigma-shaped edge of thesis Fig. 7.6 (dilation closes the gap, erosion
+// keeps it closed, the tail stays) and the thin loop of Fig. 7.7 (erosion
+// does not wipe it); holes enclosed by the face and not the background; the
+// filler on a plane (exact) and a sphere (better than linear filling, within
+// a stated bound); bad sizes refused.
+#include "ArticulateTestCheck.h"
+#include "vtkScanPreprocessing.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+using namespace articulate;
+
+namespace
+{
+// Flood-fill labels in order of first pixel (the reference).
+std::vector<int> FloodLabels(const std::vector<std::uint8_t>& inside, int w, int h)
+{
+  std::vector<int> label(inside.size(), 0);
+  int next = 0;
+  for (std::size_t s = 0; s < inside.size(); ++s)
+  {
+    if (!inside[s] || label[s])
+    {
+      continue;
+    }
+    label[s] = ++next;
+    std::vector<std::size_t> stack{ s };
+    while (!stack.empty())
+    {
+      const std::size_t k = stack.back();
+      stack.pop_back();
+      const int i = static_cast<int>(k % w), j = static_cast<int>(k / w);
+      const int nb[4][2] = { { i - 1, j }, { i + 1, j }, { i, j - 1 }, { i, j + 1 } };
+      for (const auto& q : nb)
+      {
+        if (q[0] >= 0 && q[1] >= 0 && q[0] < w && q[1] < h)
+        {
+          const std::size_t t = static_cast<std::size_t>(q[1]) * w + q[0];
+          if (inside[t] && !label[t])
+          {
+            label[t] = next;
+            stack.push_back(t);
+          }
+        }
+      }
+    }
+  }
+  return label;
+}
+
+int CountRegions(const std::vector<std::uint8_t>& edges, int w, int h)
+{
+  std::vector<std::uint8_t> inside(edges.size());
+  for (std::size_t k = 0; k < edges.size(); ++k)
+  {
+    inside[k] = !edges[k];
+  }
+  std::vector<long> areas;
+  LabelRegions(inside, w, h, &areas);
+  return static_cast<int>(areas.size()) - 1;
+}
+} // namespace
+
+int TestPreprocessingKernels(int, char*[])
+{
+  int failures = 0;
+  const auto k5 = BinomialKernel(5);
+  ARTICULATE_CHECK(failures, k5.size() == 5 && std::abs(k5[0] - 1.0 / 16) < 1e-15 && std::abs(k5[2] - 6.0 / 16) < 1e-15,
+    "binomial 5");
+
+  // Labelling = flood fill, on random masks of several densities.
+  std::mt19937 random(5);
+  for (double density : { 0.3, 0.5, 0.6, 0.8 })
+  {
+    const int w = 97, h = 61;
+    std::bernoulli_distribution coin(density);
+    std::vector<std::uint8_t> mask(static_cast<std::size_t>(w) * h);
+    for (auto& m : mask)
+    {
+      m = coin(random);
+    }
+    std::vector<long> areas;
+    const auto ours = LabelRegions(mask, w, h, &areas);
+    const auto truth = FloodLabels(mask, w, h);
+    long total = 0;
+    for (std::size_t l = 1; l < areas.size(); ++l)
+    {
+      total += areas[l];
+    }
+    ARTICULATE_CHECK(failures, ours == truth && total == std::count(mask.begin(), mask.end(), 1),
+      "labels differ from the flood fill at density " << density);
+  }
+
+  // Fig. 7.6: a ring with a one-pixel gap and a tail.
+  {
+    const int w = 40, h = 40;
+    std::vector<std::uint8_t> edge(static_cast<std::size_t>(w) * h, 0);
+    for (int a = 0; a < 720; ++a)
+    {
+      const double t = a * 3.14159265358979 / 360;
+      const int i = static_cast<int>(std::lround(20 + 9 * std::cos(t))), j = static_cast<int>(std::lround(20 + 9 * std::sin(t)));
+      if (!(i == 29 && std::abs(j - 20) <= 0)) // the gap, at the right
+      {
+        edge[static_cast<std::size_t>(j) * w + i] = 1;
+      }
+    }
+    for (int j = 20; j >= 3; --j)
+    {
+      edge[static_cast<std::size_t>(j) * w + 11] = 1; // the tail, down from the left side
+    }
+    edge[static_cast<std::size_t>(20) * w + 29] = 0;
+    ARTICULATE_CHECK(failures, CountRegions(edge, w, h) == 1, "the gap leaves the ring open");
+    const auto dilated = DilateEdges(edge, w, h, 5, 1);
+    auto eroded = ErodeEdges(dilated, w, h, 5, 2);
+    long thin = 0, thick = 0, tail = 0;
+    for (std::size_t k = 0; k < eroded.size(); ++k)
+    {
+      thick += dilated[k];
+      thin += eroded[k];
+      eroded[k] = eroded[k] || edge[k];
+    }
+    for (int j = 20; j >= 3; --j)
+    {
+      tail += eroded[static_cast<std::size_t>(j) * w + 11];
+    }
+    std::printf("sigma: %ld edge pixels dilated, %ld eroded; regions after %d\n", thick, thin, CountRegions(eroded, w, h));
+    ARTICULATE_CHECK(failures, CountRegions(eroded, w, h) == 2, "the gap is not closed");
+    ARTICULATE_CHECK(failures, tail == 18, "the tail lost " << 18 - tail << " pixels");
+    ARTICULATE_CHECK(failures, thin < 0.7 * thick, "erosion did not thin the edges: " << thin << " of " << thick);
+  }
+  // Fig. 7.7: a thin loop is not wiped by erosion, however many passes, and
+  // a filled blob shrinks but does not vanish.
+  {
+    const int w = 30, h = 30;
+    std::vector<std::uint8_t> loop(static_cast<std::size_t>(w) * h, 0), blob = loop;
+    for (int a = 0; a < 720; ++a)
+    {
+      const double t = a * 3.14159265358979 / 360;
+      loop[static_cast<std::size_t>(std::lround(15 + 5 * std::sin(t))) * w + std::lround(15 + 5 * std::cos(t))] = 1;
+    }
+    for (int j = 10; j < 20; ++j)
+      for (int i = 10; i < 20; ++i)
+        blob[static_cast<std::size_t>(j) * w + i] = 1;
+    const auto loopAfter = ErodeEdges(loop, w, h, 5, 6);
+    const auto blobAfter = ErodeEdges(blob, w, h, 5, 20);
+    const long blobLeft = std::count(blobAfter.begin(), blobAfter.end(), 1);
+    ARTICULATE_CHECK(failures, CountRegions(loopAfter, w, h) == 2 && CountRegions(loop, w, h) == 2,
+      "the loop degenerated");
+    ARTICULATE_CHECK(failures, blobLeft >= 1 && blobLeft < 100, blobLeft << " blob pixels left");
+  }
+
+  // Holes: enclosed invalid regions, not the background; up to a size.
+  {
+    const int w = 30, h = 20;
+    std::vector<std::uint8_t> valid(static_cast<std::size_t>(w) * h, 0);
+    for (int j = 3; j < 17; ++j)
+      for (int i = 3; i < 27; ++i)
+        valid[static_cast<std::size_t>(j) * w + i] = !(i >= 8 && i < 11 && j >= 8 && j < 12) && !(i >= 18 && i < 24 && j >= 6 && j < 14);
+    const auto all = FindHoles(valid, w, h, 0), small = FindHoles(valid, w, h, 20);
+    ARTICULATE_CHECK(failures, std::count(all.begin(), all.end(), 1) == 12 + 48 && std::count(small.begin(), small.end(), 1) == 12 &&
+        !all[0], "holes: " << std::count(all.begin(), all.end(), 1) << ", small " << std::count(small.begin(), small.end(), 1));
+  }
+
+  // Filling a plane is exact; a sphere is continued better than linearly.
+  {
+    const int w = 80, h = 60;
+    std::vector<float> x(static_cast<std::size_t>(w) * h), y(x.size()), plane(x.size()), sphere(x.size());
+    std::vector<std::uint8_t> valid(x.size(), 1), hole(x.size(), 0);
+    const double radius = 70.0;
+    for (int j = 0; j < h; ++j)
+      for (int i = 0; i < w; ++i)
+      {
+        const std::size_t k = static_cast<std::size_t>(j) * w + i;
+        x[k] = static_cast<float>(i);
+        y[k] = static_cast<float>(j);
+        plane[k] = static_cast<float>(400 + 0.3 * i - 0.7 * j);
+        sphere[k] = static_cast<float>(std::sqrt(radius * radius - (i - 40.0) * (i - 40.0) - (j - 30.0) * (j - 30.0)));
+        const double di = i - 52.0, dj = j - 24.0;
+        if (di * di + dj * dj <= 8.0 * 8.0)
+        {
+          valid[k] = 0;
+          hole[k] = 1;
+        }
+      }
+    const auto truePlane = plane, trueSphere = sphere;
+    for (std::size_t k = 0; k < x.size(); ++k)
+    {
+      if (hole[k])
+      {
+        plane[k] = sphere[k] = 0.0f;
+      }
+    }
+    auto linear = sphere;
+    std::vector<std::uint8_t> filled;
+    auto longer = sphere;
+    const long n = FillHoles({ &plane, &sphere }, valid, hole, w, h, {}, &filled);
+    HoleFillOptions forty;
+    forty.Iterations = 40;
+    FillHoles({ &longer }, valid, hole, w, h, forty);
+    HoleFillOptions none;
+    none.Iterations = 0;
+    FillHoles({ &linear }, valid, hole, w, h, none);
+    double planeWorst = 0, sphereWorst = 0, linearWorst = 0, longerWorst = 0, changed = 0;
+    for (std::size_t k = 0; k < x.size(); ++k)
+    {
+      if (hole[k])
+      {
+        planeWorst = std::max(planeWorst, static_cast<double>(std::abs(plane[k] - truePlane[k])));
+        sphereWorst = std::max(sphereWorst, static_cast<double>(std::abs(sphere[k] - trueSphere[k])));
+        linearWorst = std::max(linearWorst, static_cast<double>(std::abs(linear[k] - trueSphere[k])));
+        longerWorst = std::max(longerWorst, static_cast<double>(std::abs(longer[k] - trueSphere[k])));
+      }
+      else
+      {
+        changed += sphere[k] != trueSphere[k] || plane[k] != truePlane[k];
+      }
+    }
+    std::printf("filled %ld pixels: plane within %.2g mm; sphere (r 70 mm, hole r 8 px) within %.3f mm (40 "
+                "iterations: %.3f), linear filling %.3f mm\n", n, planeWorst, sphereWorst, longerWorst, linearWorst);
+    ARTICULATE_CHECK(failures, n == std::count(hole.begin(), hole.end(), 1) && changed == 0, n << " filled, " << changed << " others changed");
+    ARTICULATE_CHECK(failures, planeWorst < 1e-3, "plane " << planeWorst);
+    // The bound: with the thesis's 9 taps and 10 iterations the filling is a
+    // third of linear filling's error on this sphere (0.17 against 0.61 mm);
+    // it converges on the sphere with more (0.003 mm after 40).
+    ARTICULATE_CHECK(failures, sphereWorst < 0.35 * linearWorst && sphereWorst < 0.2 && longerWorst < 0.01,
+      "sphere " << sphereWorst << " (40 iterations " << longerWorst << ") against linear " << linearWorst);
+
+    // Bad sizes.
+    bool refused = false;
+    try
+    {
+      std::vector<std::uint8_t> shortMask(10, 0);
+      FillHoles({ &plane }, shortMask, hole, w, h);
+    }
+    catch (const std::exception& e)
+    {
+      refused = std::string(e.what()).find("a mask of 10 pixels for an image of 80x60") != std::string::npos;
+    }
+    ARTICULATE_CHECK(failures, refused, "a mask of the wrong size");
+  }
+  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}

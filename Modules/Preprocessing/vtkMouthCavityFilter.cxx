@@ -1,0 +1,177 @@
+#include "vtkMouthCavityFilter.h"
+
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkScanFrameArrays.h"
+#include "vtkScanPreprocessing.h"
+
+#include <algorithm>
+
+vtkStandardNewMacro(vtkMouthCavityFilter);
+
+namespace
+{
+// The median texture of the valid pixels.
+double MedianTexture(const articulate::ScanFrameArrays& a)
+{
+  std::vector<float> t;
+  for (std::size_t k = 0; k < a.Valid.size(); ++k)
+  {
+    if (a.Valid[k])
+    {
+      t.push_back(a.Texture[k]);
+    }
+  }
+  if (t.empty())
+  {
+    return 0.0;
+  }
+  std::nth_element(t.begin(), t.begin() + t.size() / 2, t.end());
+  return t[t.size() / 2];
+}
+} // namespace
+
+int vtkMouthCavityFilter::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkImageData* input = vtkImageData::GetData(inputVector[0], 0);
+  vtkImageData* output = vtkImageData::GetData(outputVector, 0);
+  this->ErrorMessage.clear();
+  this->NumberOfRemovedPixels = 0;
+  try
+  {
+    articulate::ScanFrameArrays a;
+    a.Read(input);
+    output->ShallowCopy(input);
+    const int w = a.Width, h = a.Height;
+    if (std::find(a.Valid.begin(), a.Valid.end(), 1) == a.Valid.end())
+    {
+      throw std::runtime_error("the scan frame has no valid pixel: no face to find the mouth in");
+    }
+    const double threshold = this->TextureThreshold > 0 ? this->TextureThreshold : 1.3 * MedianTexture(a);
+    if (this->RegionOfInterest[1] >= 0)
+    {
+      std::copy_n(this->RegionOfInterest, 4, this->UsedRegionOfInterest);
+    }
+    else if (this->RegionTime != this->GetMTime() || this->UsedRegionOfInterest[1] < 0)
+    {
+      // The face's box; the mouth in its lower middle (rows are upright: row 0
+      // at the bottom); there, the largest bright blob.
+      int box[4] = { w, -1, h, -1 };
+      for (int j = 0; j < h; ++j)
+        for (int i = 0; i < w; ++i)
+          if (a.Valid[static_cast<std::size_t>(j) * w + i])
+          {
+            box[0] = std::min(box[0], i);
+            box[1] = std::max(box[1], i);
+            box[2] = std::min(box[2], j);
+            box[3] = std::max(box[3], j);
+          }
+      const int fw = box[1] - box[0] + 1, fh = box[3] - box[2] + 1;
+      const int search[4] = { box[0] + fw / 4, box[1] - fw / 4, box[2], box[2] + (2 * fh) / 5 };
+      std::vector<std::uint8_t> bright(a.Valid.size(), 0);
+      for (int j = search[2]; j <= search[3]; ++j)
+        for (int i = search[0]; i <= search[1]; ++i)
+        {
+          const std::size_t k = static_cast<std::size_t>(j) * w + i;
+          bright[k] = a.Valid[k] && a.Texture[k] >= threshold;
+        }
+      std::vector<long> areas;
+      const auto label = articulate::LabelRegions(bright, w, h, &areas);
+      std::copy_n(search, 4, this->UsedRegionOfInterest);
+      if (areas.size() > 1)
+      {
+        const long largest = std::max_element(areas.begin() + 1, areas.end()) - areas.begin();
+        int blob[4] = { w, -1, h, -1 };
+        for (int j = 0; j < h; ++j)
+          for (int i = 0; i < w; ++i)
+            if (label[static_cast<std::size_t>(j) * w + i] == largest)
+            {
+              blob[0] = std::min(blob[0], i);
+              blob[1] = std::max(blob[1], i);
+              blob[2] = std::min(blob[2], j);
+              blob[3] = std::max(blob[3], j);
+            }
+        const int gw = (blob[1] - blob[0] + 1) / 4 + 1, gh = (blob[3] - blob[2] + 1) / 4 + 1;
+        const int grown[4] = { std::max(0, blob[0] - gw), std::min(w - 1, blob[1] + gw), std::max(0, blob[2] - gh),
+          std::min(h - 1, blob[3] + gh) };
+        std::copy_n(grown, 4, this->UsedRegionOfInterest);
+      }
+      this->RegionTime = this->GetMTime();
+    }
+    articulate::MouthOptions options;
+    std::copy_n(this->UsedRegionOfInterest, 4, options.Roi);
+    options.TextureEdges = this->EdgeMode == EDGES_TEXTURE;
+    options.DepthJump = this->DepthJump;
+    options.TextureThreshold = threshold;
+    options.DilatePatch = this->DilatePatch;
+    options.DilatePasses = this->DilatePasses;
+    options.ErodePatch = this->ErodePatch;
+    options.ErodePasses = this->ErodePasses;
+    const auto removed = articulate::FindMouthInterior(a.Z, a.Texture, a.Valid, w, h, options);
+    // The cavity: the removed pixels and the invalid ones joined to them
+    // inside the region, unless such a region leaks to the region's border.
+    const int* r = this->UsedRegionOfInterest;
+    std::vector<std::uint8_t> open(a.Valid.size(), 0);
+    for (int j = r[2]; j <= r[3]; ++j)
+      for (int i = r[0]; i <= r[1]; ++i)
+      {
+        const std::size_t k = static_cast<std::size_t>(j) * w + i;
+        open[k] = removed[k] || !a.Valid[k];
+      }
+    std::vector<long> areas;
+    const auto label = articulate::LabelRegions(open, w, h, &areas);
+    std::vector<std::uint8_t> hasRemoved(areas.size(), 0), leaks(areas.size(), 0);
+    for (int j = r[2]; j <= r[3]; ++j)
+      for (int i = r[0]; i <= r[1]; ++i)
+      {
+        const std::size_t k = static_cast<std::size_t>(j) * w + i;
+        const auto l = static_cast<std::size_t>(label[k]);
+        hasRemoved[l] = hasRemoved[l] || removed[k];
+        leaks[l] = leaks[l] || i == r[0] || i == r[1] || j == r[2] || j == r[3];
+      }
+    std::vector<std::uint8_t> cavity(a.Valid.size(), 0);
+    for (std::size_t k = 0; k < cavity.size(); ++k)
+    {
+      const auto l = static_cast<std::size_t>(label[k]);
+      cavity[k] = removed[k] || (label[k] && hasRemoved[l] && !leaks[l]);
+      this->NumberOfRemovedPixels += removed[k];
+    }
+    std::vector<std::uint8_t> keep(a.Valid.size());
+    for (std::size_t k = 0; k < keep.size(); ++k)
+    {
+      keep[k] = a.Valid[k] && !removed[k];
+    }
+    articulate::FillCavity(a.Channels(), 2, keep, cavity, w, h, this->CavityDepth);
+    for (std::size_t k = 0; k < keep.size(); ++k)
+    {
+      a.Valid[k] = keep[k] || cavity[k];
+    }
+    a.Write(output);
+    articulate::SetMaskArray(output, "Removed", removed);
+    articulate::SetMaskArray(output, "MouthCavity", cavity);
+  }
+  catch (const std::exception& e)
+  {
+    this->ErrorMessage = e.what();
+    vtkErrorMacro(<< this->ErrorMessage);
+    output->Initialize();
+    return 0;
+  }
+  return 1;
+}
+
+void vtkMouthCavityFilter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "RegionOfInterest: " << this->RegionOfInterest[0] << " " << this->RegionOfInterest[1] << " "
+     << this->RegionOfInterest[2] << " " << this->RegionOfInterest[3] << "\n";
+  os << indent << "EdgeMode: " << (this->EdgeMode == EDGES_DEPTH ? "DEPTH" : "TEXTURE") << "\n";
+  os << indent << "DepthJump: " << this->DepthJump << "\n";
+  os << indent << "TextureThreshold: " << this->TextureThreshold << "\n";
+  os << indent << "Dilate: " << this->DilatePatch << " x " << this->DilatePasses << "\n";
+  os << indent << "Erode: " << this->ErodePatch << " x " << this->ErodePasses << "\n";
+  os << indent << "CavityDepth: " << this->CavityDepth << "\n";
+}

@@ -1,0 +1,48 @@
+#include "vtkStripeSmoothingFilter.h"
+
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkScanFrameArrays.h"
+#include "vtkScanPreprocessing.h"
+
+vtkStandardNewMacro(vtkStripeSmoothingFilter);
+
+int vtkStripeSmoothingFilter::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkImageData* input = vtkImageData::GetData(inputVector[0], 0);
+  vtkImageData* output = vtkImageData::GetData(outputVector, 0);
+  this->ErrorMessage.clear();
+  try
+  {
+    if (this->KernelSize % 2 == 0)
+    {
+      throw std::runtime_error("KernelSize " + std::to_string(this->KernelSize) + " is not odd");
+    }
+    articulate::ScanFrameArrays a;
+    a.Read(input);
+    output->ShallowCopy(input);
+    for (auto* channel : a.Channels())
+    {
+      articulate::SmoothRows(*channel, a.Valid, a.Width, a.Height, this->KernelSize, this->Passes);
+    }
+    a.Write(output);
+  }
+  catch (const std::exception& e)
+  {
+    this->ErrorMessage = e.what();
+    vtkErrorMacro(<< this->ErrorMessage);
+    output->Initialize();
+    return 0;
+  }
+  return 1;
+}
+
+void vtkStripeSmoothingFilter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "KernelSize: " << this->KernelSize << "\n";
+  os << indent << "Passes: " << this->Passes << "\n";
+}
