@@ -8,6 +8,7 @@
 #include "vtkScanPreprocessing.h"
 
 #include <algorithm>
+#include <array>
 
 vtkStandardNewMacro(vtkMouthCavityFilter);
 
@@ -71,30 +72,72 @@ int vtkMouthCavityFilter::RequestData(
           }
       const int fw = box[1] - box[0] + 1, fh = box[3] - box[2] + 1;
       const int search[4] = { box[0] + fw / 4, box[1] - fw / 4, box[2], box[2] + (2 * fh) / 5 };
+      // Bright against the neighbourhood (a window of an eighth of the
+      // face's width), not in absolute terms: the projector's light falls
+      // off across the face far more than lipstick stands out.
+      const int half = std::max(2, fw / 16);
+      std::vector<double> sum(static_cast<std::size_t>(w + 1) * (h + 1), 0.0), count(sum.size(), 0.0);
+      for (int j = 0; j < h; ++j)
+        for (int i = 0; i < w; ++i)
+        {
+          const std::size_t k = static_cast<std::size_t>(j) * w + i;
+          const std::size_t s = static_cast<std::size_t>(j + 1) * (w + 1) + i + 1;
+          sum[s] = sum[s - 1] + sum[s - w - 1] - sum[s - w - 2] + (a.Valid[k] ? a.Texture[k] : 0.0);
+          count[s] = count[s - 1] + count[s - w - 1] - count[s - w - 2] + (a.Valid[k] ? 1.0 : 0.0);
+        }
+      auto boxMean = [&](int i, int j) {
+        const int x0 = std::max(0, i - half), x1 = std::min(w, i + half + 1);
+        const int y0 = std::max(0, j - half), y1 = std::min(h, j + half + 1);
+        auto at = [&](int x, int y) { return static_cast<std::size_t>(y) * (w + 1) + x; };
+        const double c = count[at(x1, y1)] - count[at(x0, y1)] - count[at(x1, y0)] + count[at(x0, y0)];
+        const double t = sum[at(x1, y1)] - sum[at(x0, y1)] - sum[at(x1, y0)] + sum[at(x0, y0)];
+        return c > 0 ? t / c : 0.0;
+      };
+      const double ratio = this->TextureThreshold > 0 ? 0.0 : 1.25;
       std::vector<std::uint8_t> bright(a.Valid.size(), 0);
       for (int j = search[2]; j <= search[3]; ++j)
         for (int i = search[0]; i <= search[1]; ++i)
         {
           const std::size_t k = static_cast<std::size_t>(j) * w + i;
-          bright[k] = a.Valid[k] && a.Texture[k] >= threshold;
+          bright[k] = a.Valid[k] &&
+            (ratio > 0 ? a.Texture[k] >= ratio * boxMean(i, j) : a.Texture[k] >= this->TextureThreshold);
         }
+      // The lipstick: the bright blobs wider than a tenth of the face (the
+      // markers are dots); the upper and lower lip's when the mouth is open.
       std::vector<long> areas;
       const auto label = articulate::LabelRegions(bright, w, h, &areas);
-      std::copy_n(search, 4, this->UsedRegionOfInterest);
-      if (areas.size() > 1)
+      std::vector<std::array<int, 4>> boxes(areas.size(), std::array<int, 4>{ { w, -1, h, -1 } });
+      for (int j = 0; j < h; ++j)
+        for (int i = 0; i < w; ++i)
+        {
+          const int l = label[static_cast<std::size_t>(j) * w + i];
+          if (l)
+          {
+            auto& bb = boxes[static_cast<std::size_t>(l)];
+            bb[0] = std::min(bb[0], i);
+            bb[1] = std::max(bb[1], i);
+            bb[2] = std::min(bb[2], j);
+            bb[3] = std::max(bb[3], j);
+          }
+        }
+      int blob[4] = { w, -1, h, -1 };
+      for (std::size_t l = 1; l < boxes.size(); ++l)
       {
-        const long largest = std::max_element(areas.begin() + 1, areas.end()) - areas.begin();
-        int blob[4] = { w, -1, h, -1 };
-        for (int j = 0; j < h; ++j)
-          for (int i = 0; i < w; ++i)
-            if (label[static_cast<std::size_t>(j) * w + i] == largest)
-            {
-              blob[0] = std::min(blob[0], i);
-              blob[1] = std::max(blob[1], i);
-              blob[2] = std::min(blob[2], j);
-              blob[3] = std::max(blob[3], j);
-            }
-        const int gw = (blob[1] - blob[0] + 1) / 4 + 1, gh = (blob[3] - blob[2] + 1) / 4 + 1;
+        const auto& bb = boxes[l];
+        if (bb[1] - bb[0] + 1 >= fw / 10)
+        {
+          blob[0] = std::min(blob[0], bb[0]);
+          blob[1] = std::max(blob[1], bb[1]);
+          blob[2] = std::min(blob[2], bb[2]);
+          blob[3] = std::max(blob[3], bb[3]);
+        }
+      }
+      std::copy_n(search, 4, this->UsedRegionOfInterest);
+      if (blob[1] >= 0)
+      {
+        // Grown by a quarter of the mouth's width on every side: an open
+        // mouth may show only one lip's lipstick.
+        const int gw = (blob[1] - blob[0] + 1) / 4 + 1, gh = gw;
         const int grown[4] = { std::max(0, blob[0] - gw), std::min(w - 1, blob[1] + gw), std::max(0, blob[2] - gh),
           std::min(h - 1, blob[3] + gh) };
         std::copy_n(grown, 4, this->UsedRegionOfInterest);

@@ -19,9 +19,10 @@
  *
  * RegionOfInterest (i0, i1, j0, j1, VTK pixel indices, inclusive) is the
  * user's; left at its default (i1 < 0) it is found in the first frame after
- * a change of the filter: the largest bright blob (lipstick, teeth) in the
- * lower middle of the face, grown by a quarter on each side, and kept for the
- * frames that follow (GetUsedRegionOfInterest).
+ * a change of the filter: the lipstick's bright blobs in the lower middle of
+ * the face (bright against their neighbourhood, wider than a tenth of the
+ * face: not the markers), grown by a quarter of their width on each side, and
+ * kept for the frames that follow (GetUsedRegionOfInterest).
  */
 #ifndef vtkMouthCavityFilter_h
 #define vtkMouthCavityFilter_h

@@ -687,8 +687,9 @@ std::vector<std::uint8_t> FindMouthInterior(const std::vector<float>& z, const s
   std::vector<long> areas;
   std::vector<int> label = LabelRegions(inside, w, h, &areas);
   const long largest = areas.size() > 1 ? std::max_element(areas.begin() + 1, areas.end()) - areas.begin() : 0;
-  // Valid edge pixels join the region they are nearest to (breadth first
-  // from the regions), so that no rim of teeth stays along the edges.
+  // Valid edge pixels join a region they touch where their depth continues
+  // it (breadth first from the regions): the lips' own rim does, the
+  // chaotic teeth and tongue beside it do not.
   std::queue<std::size_t> queue;
   for (std::size_t k = 0; k < label.size(); ++k)
   {
@@ -708,7 +709,8 @@ std::vector<std::uint8_t> FindMouthInterior(const std::vector<float>& z, const s
       if (q[0] >= 0 && q[1] >= 0 && q[0] < w && q[1] < h)
       {
         const std::size_t t = static_cast<std::size_t>(q[1]) * w + q[0];
-        if (!label[t] && valid[at(q[0], q[1])])
+        if (!label[t] && valid[at(q[0], q[1])] &&
+          (o.TextureEdges || std::abs(z[at(q[0], q[1])] - z[at(i, j)]) <= o.DepthJump))
         {
           label[t] = label[k];
           queue.push(t);
@@ -721,8 +723,9 @@ std::vector<std::uint8_t> FindMouthInterior(const std::vector<float>& z, const s
   {
     for (int i = 0; i < w; ++i)
     {
+      // Not the largest region, or an edge pixel no region took: removed.
       const int l = label[static_cast<std::size_t>(j) * w + i];
-      if (l && l != largest && valid[at(i, j)])
+      if (l != largest && valid[at(i, j)])
       {
         remove[at(i, j)] = 1;
       }

@@ -1,5 +1,6 @@
 vtk_add_test_cxx(ArticulatePreprocessingCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
+  TestMouthCavity.cxx
   TestPreprocessingKernels.cxx)
 vtk_test_cxx_executable(ArticulatePreprocessingCxxTests tests)
 target_include_directories(ArticulatePreprocessingCxxTests PRIVATE "${CMAKE_SOURCE_DIR}/Modules/Core/Testing/Cxx")

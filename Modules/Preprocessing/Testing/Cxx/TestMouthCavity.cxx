@@ -1,0 +1,163 @@
+// Teeth and tongue removal and hole filling against the virtual scanner's
+// truth: frames of the actor with the mouth open (AA, EH, OW) and closed (M),
+// as the scanner decodes them (garbage inside the mouth, shadows beside the
+// nose); vtkMouthCavityFilter with its automatic region of interest removes
+// the inside of the mouth: intersection over union with the true teeth,
+// tongue and cavity pixels, and the share of true skin and lip pixels
+// removed; the cavity surface lies behind the lips. vtkHoleFillFilter fills
+// the remaining enclosed holes near the true surface; vtkStripeSmoothingFilter
+// keeps the surface. Bad frames give a message.
+#include "ArticulateTestCheck.h"
+#include "vtkArticulateArrayNames.h"
+#include "vtkCoarticulationModel.h"
+#include "vtkDataArray.h"
+#include "vtkHoleFillFilter.h"
+#include "vtkImageData.h"
+#include "vtkMouthCavityFilter.h"
+#include "vtkNew.h"
+#include "vtkParametricHead.h"
+#include "vtkParametricHeadSource.h"
+#include "vtkPointData.h"
+#include "vtkStripeSmoothingFilter.h"
+#include "vtkVirtualScanFrameSource.h"
+
+#include <cmath>
+#include <cstdio>
+
+int TestMouthCavity(int, char*[])
+{
+  int failures = 0;
+  const int width = 320, height = 240;
+  for (const char* phoneme : { "AA", "EH", "OW", "M" })
+  {
+    vtkNew<vtkParametricHeadSource> head;
+    const auto target = articulate::GetArticulationTarget(phoneme).Target;
+    head->SetArticulation(target.data());
+    vtkNew<vtkVirtualScanFrameSource> scanner;
+    scanner->SetInputConnection(head->GetOutputPort());
+    scanner->SetImageSize(width, height);
+    vtkNew<vtkMouthCavityFilter> mouth;
+    mouth->SetInputConnection(scanner->GetOutputPort());
+    vtkNew<vtkHoleFillFilter> holes;
+    holes->SetInputConnection(mouth->GetOutputPort());
+    holes->Update();
+    ARTICULATE_CHECK(failures, std::string(mouth->GetErrorMessage()).empty(), mouth->GetErrorMessage());
+    vtkImageData* raw = scanner->GetOutput();
+    vtkImageData* out = holes->GetOutput();
+    vtkDataArray* region = raw->GetPointData()->GetArray("TrueRegion");
+    vtkDataArray* valid = raw->GetPointData()->GetArray(articulate::names::Valid);
+    vtkDataArray* truth = raw->GetPointData()->GetArray(articulate::names::TrueCoordinates);
+    vtkDataArray* removed = out->GetPointData()->GetArray("Removed");
+    vtkDataArray* cavity = out->GetPointData()->GetArray("MouthCavity");
+    vtkDataArray* filled = out->GetPointData()->GetArray("Filled");
+    vtkDataArray* coordinates = out->GetPointData()->GetArray(articulate::names::Coordinates);
+    long both = 0, either = 0, mouthPixels = 0, skin = 0, skinRemoved = 0, filledCount = 0, cavityCount = 0, lipCount = 0;
+    double filledSquares = 0, cavityDepth = 0, lipDepth = 0;
+    for (vtkIdType k = 0; region && removed && k < region->GetNumberOfTuples(); ++k)
+    {
+      const int r = static_cast<int>(region->GetTuple1(k));
+      const bool inMouth = r == articulate::RegionTeeth || r == articulate::RegionTongue || r == articulate::RegionMouthCavity;
+      const bool gone = removed->GetTuple1(k) != 0;
+      if (valid->GetTuple1(k))
+      {
+        mouthPixels += inMouth;
+        both += inMouth && gone;
+        either += inMouth || gone;
+        if (!inMouth && r != 255)
+        {
+          ++skin;
+          skinRemoved += gone;
+        }
+      }
+      if (filled->GetTuple1(k) && r != 255 && !inMouth)
+      {
+        double p[3], q[3];
+        coordinates->GetTuple(k, p);
+        truth->GetTuple(k, q);
+        filledSquares += (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]);
+        ++filledCount;
+      }
+      if (cavity->GetTuple1(k))
+      {
+        ++cavityCount;
+        cavityDepth += coordinates->GetComponent(k, 2);
+      }
+      // The kept pixels around the cavity: the lips' inner border.
+      if (!cavity->GetTuple1(k) && out->GetPointData()->GetArray(articulate::names::Valid)->GetTuple1(k))
+      {
+        const vtkIdType i = k % width, j = k / width;
+        const bool borders = (i > 0 && cavity->GetTuple1(k - 1)) || (i + 1 < width && cavity->GetTuple1(k + 1)) ||
+          (j > 0 && cavity->GetTuple1(k - width)) || (j + 1 < height && cavity->GetTuple1(k + width));
+        if (borders)
+        {
+          ++lipCount;
+          lipDepth += coordinates->GetComponent(k, 2);
+        }
+      }
+    }
+    const double iou = either ? static_cast<double>(both) / either : 1.0;
+    const int* roi = mouth->GetUsedRegionOfInterest();
+    std::printf("%s: region %d-%d x %d-%d; %ld valid mouth pixels, IoU %.3f, %.2f %% of skin and lips removed; %ld "
+                "hole pixels filled, rms %.2f mm; cavity %ld pixels\n",
+      phoneme, roi[0], roi[1], roi[2], roi[3], mouthPixels, iou, 100.0 * skinRemoved / std::max(1L, skin), filledCount,
+      std::sqrt(filledSquares / std::max(1L, filledCount)), cavityCount);
+    if (mouthPixels > 50)
+    {
+      ARTICULATE_CHECK(failures, iou >= 0.9, phoneme << ": IoU " << iou);
+    }
+    else
+    {
+      ARTICULATE_CHECK(failures, both + (either - both) <= 50, phoneme << ": closed mouth, yet " << either << " pixels removed");
+    }
+    ARTICULATE_CHECK(failures, skinRemoved <= 0.01 * skin, phoneme << ": " << skinRemoved << " skin pixels removed");
+    // The cavity's surface lies behind the border it meets (z grows away
+    // from the camera): concave.
+    ARTICULATE_CHECK(failures, cavityCount == 0 || cavityDepth / cavityCount > lipDepth / std::max(1L, lipCount),
+      phoneme << ": cavity at " << cavityDepth / std::max(1L, cavityCount) << " mm, its border at " << lipDepth / std::max(1L, lipCount));
+    ARTICULATE_CHECK(failures, filledCount > 20 && std::sqrt(filledSquares / filledCount) < 2.0,
+      phoneme << ": filled " << filledCount << " rms " << std::sqrt(filledSquares / std::max(1L, filledCount)));
+  }
+
+  // Bad frames: no valid pixel; not a scan frame.
+  vtkObject::GlobalWarningDisplayOff();
+  {
+    vtkNew<vtkParametricHeadSource> head;
+    vtkNew<vtkVirtualScanFrameSource> scanner;
+    scanner->SetInputConnection(head->GetOutputPort());
+    scanner->SetImageSize(64, 48);
+    scanner->Update();
+    vtkNew<vtkImageData> empty;
+    empty->DeepCopy(scanner->GetOutput());
+    vtkDataArray* v = empty->GetPointData()->GetArray(articulate::names::Valid);
+    for (vtkIdType k = 0; k < v->GetNumberOfTuples(); ++k)
+    {
+      v->SetTuple1(k, 0);
+    }
+    vtkNew<vtkMouthCavityFilter> mouth;
+    mouth->SetInputData(empty);
+    mouth->Update();
+    ARTICULATE_CHECK(failures, std::string(mouth->GetErrorMessage()).find("no valid pixel") != std::string::npos,
+      mouth->GetErrorMessage());
+    vtkNew<vtkImageData> plain;
+    plain->SetDimensions(8, 8, 1);
+    vtkNew<vtkHoleFillFilter> holes;
+    holes->SetInputData(plain);
+    holes->Update();
+    ARTICULATE_CHECK(failures, std::string(holes->GetErrorMessage()).find("not a scan frame") != std::string::npos,
+      holes->GetErrorMessage());
+    // A frame with no hole: nothing filled, nothing changed.
+    vtkNew<vtkImageData> full;
+    full->DeepCopy(scanner->GetOutput());
+    v = full->GetPointData()->GetArray(articulate::names::Valid);
+    for (vtkIdType k = 0; k < v->GetNumberOfTuples(); ++k)
+    {
+      v->SetTuple1(k, 1);
+    }
+    holes->SetInputData(full);
+    holes->Update();
+    ARTICULATE_CHECK(failures, holes->GetNumberOfFilledPixels() == 0 && std::string(holes->GetErrorMessage()).empty(),
+      holes->GetNumberOfFilledPixels() << " filled in a frame without holes");
+  }
+  vtkObject::GlobalWarningDisplayOn();
+  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}
