@@ -3,9 +3,10 @@ add_executable(articulate
   ArticulateCommandLine.cxx
   ArticulateProgress.cxx
   ArticulateAcquisitionCommands.cxx
+  ArticulatePreprocessingCommands.cxx
   ArticulateSimulationCommands.cxx
   ArticulateSpeechCommands.cxx)
-target_link_libraries(articulate PRIVATE Articulate::Core Articulate::Acquisition Articulate::Simulation
+target_link_libraries(articulate PRIVATE Articulate::Core Articulate::Acquisition Articulate::Preprocessing Articulate::Simulation
   Articulate::Speech VTK::IOImage VTK::IOXML CLI11::CLI11)
 target_compile_definitions(articulate PRIVATE
   ARTICULATE_VERSION="${PROJECT_VERSION}")

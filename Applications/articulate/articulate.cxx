@@ -4,6 +4,7 @@
 #include "ArticulateCommandLine.h"
 #include "ArticulateProgress.h"
 #include "ArticulateAcquisitionCommands.h"
+#include "ArticulatePreprocessingCommands.h"
 #include "ArticulateSimulationCommands.h"
 #include "ArticulateSpeechCommands.h"
 
@@ -40,7 +41,7 @@ struct Stage
   bool Available;
 };
 const Stage Stages[] = { { "simulate", "Simulation", true }, { "decode", "Acquisition", true },
-  { "preprocess", "Preprocessing", false }, { "register", "Registration", false },
+  { "preprocess", "Preprocessing", true }, { "register", "Registration", false },
   { "label", "Speech", true }, { "model", "Model", false }, { "analyze", "Analysis", false },
   { "synthesize", "Synthesis", false }, { "export", "Export", false } };
 
@@ -212,6 +213,10 @@ void RunDemo(const std::string& out)
   // tracking) and triangulated into scan sequences.
   articulate::cli::RunDecodeCorpus(out);
 
+  // Preprocessing: teeth and tongue out, the mouth closed, holes filled,
+  // stripes smoothed.
+  articulate::cli::RunPreprocessCorpus(out);
+
   // Speech: beeps, alignment, frame labels, checked against the truth.
   articulate::cli::RunSpeechDemo(out);
 
@@ -276,6 +281,7 @@ int main(int argc, char* argv[])
   std::vector<articulate::cli::Command> commands;
   articulate::cli::AddSimulationCommands(app, commands);
   articulate::cli::AddAcquisitionCommands(app, commands);
+  articulate::cli::AddPreprocessingCommands(app, commands);
   articulate::cli::AddSpeechCommands(app, commands);
 
   try

@@ -58,8 +58,8 @@ check(rc == 0 and lines and lines[-1].startswith("reading good.tsv: 100%"), "pro
 # The demo writes a corpus that the next command reads.
 rc, out, err = run("demo", "--out", "demo")
 check(rc == 0 and os.path.exists(os.path.join(work, "demo", "corpus.json")), "demo: %r" % err)
-check("Stages run: Core, Simulation (simulate), Acquisition (decode), Speech (label)" in out
-      and "not built yet: preprocess" in out and "decoded 107 of 107 frames" in out,
+check("Stages run: Core, Simulation (simulate), Acquisition (decode), Preprocessing (preprocess), Speech (label)" in out
+      and "not built yet: register" in out and "decoded 107 of 107 frames" in out and "[preprocess] 2 sequences" in out,
       "demo says what it ran: %r" % out)
 rc, out, err = run("info", "demo")
 check(rc == 0 and "corpus 'simulated' (simulated): 2 sequences" in out and "calibrated" in out, "info: %r %r" % (out, err))
@@ -135,6 +135,18 @@ for args, message in [(["sim-bad-none"], "neither a corpus (no corpus.json) nor 
                         "-o", "x.txt"], "--out 'x.txt' must end in .vti (one frame) or .pvd (a sequence)")]:
     rc, out, err = run("decode", *args)
     check(rc == 1 and err.count("\n") == 1 and message in err, "decode %s: %r" % (args, err))
+
+# preprocess: every decoded sequence to preprocessed/<id>/scans.pvd, frame
+# for frame; bad options and a corpus not decoded yet are one line of error.
+rc, out, err = run("preprocess", "pat")
+pre = os.path.join(work, "pat", "preprocessed", "short-01", "scans.pvd")
+check(rc == 0 and "[preprocess] 1 sequences" in out and os.path.exists(pre)
+      and open(pre).read().count("<DataSet") == frames - 1, "preprocess: %r %r" % (out, err))
+for args, message in [(["pat", "--roi", "5,2,1,9"], "--roi '5,2,1,9' is not I0,I1,J0,J1"),
+                      (["pat", "--edges", "colour"], "--edges 'colour' is not depth or texture"),
+                      (["simp-a"], "scans.pvd: no scan sequence (decode the camera images first")]:
+    rc, out, err = run("preprocess", *args)
+    check(rc == 1 and err.count("\n") == 1 and message in err, "preprocess %s: %r" % (args, err))
 
 # import-raw: frames in the thesis scanner's five arrays, written here by
 # Python's struct (planar: texture, mask, X, Y, Z; row 0 on top); pcd: the
