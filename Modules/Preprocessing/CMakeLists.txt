@@ -11,3 +11,5 @@ vtk_module_add_module(Articulate::Preprocessing
   NOWRAP_HEADERS
     vtkScanFrameArrays.h
     vtkScanPreprocessing.h)
+# The pixel loops vectorize only where both sides of a select may be computed.
+set_source_files_properties(vtkScanPreprocessing.cxx PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")

@@ -29,6 +29,7 @@ int vtkHoleFillFilter::RequestData(
     articulate::HoleFillOptions options;
     options.KernelSize = this->KernelSize;
     options.Iterations = this->Iterations;
+    options.BorderWidth = this->BorderWidth;
     std::vector<std::uint8_t> filled;
     this->NumberOfFilledPixels =
       articulate::FillHoles(a.Channels(), a.Valid, holes, a.Width, a.Height, options, &filled);
@@ -55,4 +56,5 @@ void vtkHoleFillFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "KernelSize: " << this->KernelSize << "\n";
   os << indent << "Iterations: " << this->Iterations << "\n";
   os << indent << "MaximumHoleSize: " << this->MaximumHoleSize << "\n";
+  os << indent << "BorderWidth: " << this->BorderWidth << "\n";
 }

@@ -46,6 +46,14 @@ public:
   vtkGetMacro(MaximumHoleSize, vtkIdType);
   ///@}
 
+  ///@{
+  /// Valid pixels within this many steps of a hole are refilled with it
+  /// (default 0: the thesis's filling; a decoder's shadow edges are its least
+  /// reliable pixels).
+  vtkSetClampMacro(BorderWidth, int, 0, 100);
+  vtkGetMacro(BorderWidth, int);
+  ///@}
+
   /// Pixels filled by the last update.
   vtkGetMacro(NumberOfFilledPixels, vtkIdType);
 
@@ -61,6 +69,7 @@ protected:
   int KernelSize = 9;
   int Iterations = 10;
   vtkIdType MaximumHoleSize = 5000;
+  int BorderWidth = 0;
   vtkIdType NumberOfFilledPixels = 0;
   std::string ErrorMessage;
 

@@ -8,6 +8,7 @@
 #include "vtkPointData.h"
 #include "vtkUnsignedCharArray.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -39,6 +40,31 @@ void ScanFrameArrays::Read(vtkImageData* frame)
   this->Z.resize(static_cast<std::size_t>(n));
   this->Valid.resize(static_cast<std::size_t>(n));
   this->Texture.assign(static_cast<std::size_t>(n), 0.0f);
+  // The usual types directly; any other through the generic API.
+  auto* cf = vtkFloatArray::SafeDownCast(c);
+  auto* vu = vtkUnsignedCharArray::SafeDownCast(v);
+  if (cf && vu)
+  {
+    const float* xyz = cf->GetPointer(0);
+    const unsigned char* ok = vu->GetPointer(0);
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      this->X[static_cast<std::size_t>(k)] = xyz[3 * k];
+      this->Y[static_cast<std::size_t>(k)] = xyz[3 * k + 1];
+      this->Z[static_cast<std::size_t>(k)] = xyz[3 * k + 2];
+      this->Valid[static_cast<std::size_t>(k)] = ok[k] != 0;
+    }
+    if (auto* tf = vtkFloatArray::SafeDownCast(t))
+    {
+      std::copy(tf->GetPointer(0), tf->GetPointer(0) + n, this->Texture.begin());
+      return;
+    }
+    if (auto* tu = vtkUnsignedCharArray::SafeDownCast(t))
+    {
+      std::copy(tu->GetPointer(0), tu->GetPointer(0) + n, this->Texture.begin());
+      return;
+    }
+  }
   for (vtkIdType k = 0; k < n; ++k)
   {
     double p[3];
@@ -61,10 +87,12 @@ void ScanFrameArrays::Write(vtkImageData* frame) const
   c->SetName(names::Coordinates);
   c->SetNumberOfComponents(3);
   c->SetNumberOfTuples(static_cast<vtkIdType>(n));
+  float* xyz = c->GetPointer(0);
   for (std::size_t k = 0; k < n; ++k)
   {
-    const float p[3] = { this->X[k], this->Y[k], this->Z[k] };
-    c->SetTypedTuple(static_cast<vtkIdType>(k), p);
+    xyz[3 * k] = this->X[k];
+    xyz[3 * k + 1] = this->Y[k];
+    xyz[3 * k + 2] = this->Z[k];
   }
   frame->GetPointData()->AddArray(c);
   SetMaskArray(frame, names::Valid, this->Valid);

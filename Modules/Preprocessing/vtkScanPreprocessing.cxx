@@ -241,7 +241,8 @@ void SmoothLine(const Line& line, std::vector<std::vector<float>*>& channels, co
       // Derivative steps s = left-half .. right+half-1 where both pixels are known.
       const int first = std::max(0, left - half), last = std::min(line.Length - 1, right + half);
       derivative.assign(static_cast<std::size_t>(last - first), 0.0);
-      std::vector<std::uint8_t> has(static_cast<std::size_t>(last - first), 0);
+      thread_local std::vector<std::uint8_t> has;
+      has.assign(static_cast<std::size_t>(last - first), 0);
       for (int s = first; s < last; ++s)
       {
         if (known[at(s)] && known[at(s + 1)])
@@ -267,7 +268,8 @@ void SmoothLine(const Line& line, std::vector<std::vector<float>*>& channels, co
       }
       // Integrate from the left anchor; spread the miss at the right one.
       double value = v[at(left)];
-      std::vector<double> run(static_cast<std::size_t>(right - left + 1));
+      thread_local std::vector<double> run;
+      run.resize(static_cast<std::size_t>(right - left + 1));
       run[0] = value;
       for (int s = left; s < right; ++s)
       {
@@ -312,12 +314,62 @@ long FillHoles(std::vector<std::vector<float>*> channels, const std::vector<std:
   CheckSizes(channels, valid, hole, width, height);
   const auto kernel = BinomialKernel(options.KernelSize);
   const std::size_t n = static_cast<std::size_t>(width) * height;
+  // The holes, grown into their valid border.
+  std::vector<std::uint8_t> grown = hole;
+  for (int step = 0; step < options.BorderWidth; ++step)
+  {
+    const std::vector<std::uint8_t> before = grown;
+    for (int j = 0; j < height; ++j)
+    {
+      for (int i = 0; i < width; ++i)
+      {
+        const std::size_t k = static_cast<std::size_t>(j) * width + i;
+        if (!before[k] && valid[k] &&
+          ((i > 0 && before[k - 1]) || (i + 1 < width && before[k + 1]) || (j > 0 && before[k - width]) ||
+            (j + 1 < height && before[k + width])))
+        {
+          grown[k] = 1;
+        }
+      }
+    }
+  }
   std::vector<std::uint8_t> todo(n), known(n);
   for (std::size_t k = 0; k < n; ++k)
   {
-    todo[k] = hole[k] ? 1 : 0;
-    known[k] = valid[k] && !hole[k] ? 1 : 0;
+    todo[k] = grown[k] ? 1 : 0;
+    known[k] = valid[k] && !grown[k] ? 1 : 0;
   }
+  // Each row's and column's span of hole pixels: lines are visited there
+  // only (with a margin for the kernel), not along the whole image.
+  const int margin = static_cast<int>(kernel.size() / 2) + 1;
+  std::vector<int> rowFirst(static_cast<std::size_t>(height), width), rowLast(static_cast<std::size_t>(height), -1);
+  std::vector<int> colFirst(static_cast<std::size_t>(width), height), colLast(static_cast<std::size_t>(width), -1);
+  for (int j = 0; j < height; ++j)
+  {
+    for (int i = 0; i < width; ++i)
+    {
+      if (todo[static_cast<std::size_t>(j) * width + i])
+      {
+        rowFirst[static_cast<std::size_t>(j)] = std::min(rowFirst[static_cast<std::size_t>(j)], i);
+        rowLast[static_cast<std::size_t>(j)] = std::max(rowLast[static_cast<std::size_t>(j)], i);
+        colFirst[static_cast<std::size_t>(i)] = std::min(colFirst[static_cast<std::size_t>(i)], j);
+        colLast[static_cast<std::size_t>(i)] = std::max(colLast[static_cast<std::size_t>(i)], j);
+      }
+    }
+  }
+  auto lineOf = [&](bool rows, int l, Line& line) {
+    const int first = rows ? rowFirst[static_cast<std::size_t>(l)] : colFirst[static_cast<std::size_t>(l)];
+    const int last = rows ? rowLast[static_cast<std::size_t>(l)] : colLast[static_cast<std::size_t>(l)];
+    if (last < 0)
+    {
+      return false;
+    }
+    const int extent = rows ? width : height;
+    const int a = std::max(0, first - margin), b = std::min(extent - 1, last + margin);
+    line = rows ? Line{ static_cast<std::size_t>(l) * width + a, 1, b - a + 1 }
+                : Line{ static_cast<std::size_t>(a) * width + l, static_cast<std::size_t>(width), b - a + 1 };
+    return true;
+  };
   // Linear filling: rows first, then columns for what rows could not reach,
   // then rows again (a pixel may now have filled neighbours on its row).
   long filled = 0;
@@ -327,16 +379,18 @@ long FillHoles(std::vector<std::vector<float>*> channels, const std::vector<std:
     const int lines = rows ? height : width;
     for (int l = 0; l < lines; ++l)
     {
-      const Line line = rows ? Line{ static_cast<std::size_t>(l) * width, 1, width }
-                             : Line{ static_cast<std::size_t>(l), static_cast<std::size_t>(width), height };
-      filled += InterpolateLine(line, channels, todo, known);
+      Line line;
+      if (lineOf(rows, l, line))
+      {
+        filled += InterpolateLine(line, channels, todo, known);
+      }
     }
   }
   // The filled pixels, and only they, are smoothed.
   std::vector<std::uint8_t> smooth(n);
   for (std::size_t k = 0; k < n; ++k)
   {
-    smooth[k] = hole[k] && known[k];
+    smooth[k] = grown[k] && known[k];
   }
   if (filledMask)
   {
@@ -349,9 +403,11 @@ long FillHoles(std::vector<std::vector<float>*> channels, const std::vector<std:
     const int lines = rows ? height : width;
     for (int l = 0; l < lines; ++l)
     {
-      const Line line = rows ? Line{ static_cast<std::size_t>(l) * width, 1, width }
-                             : Line{ static_cast<std::size_t>(l), static_cast<std::size_t>(width), height };
-      SmoothLine(line, channels, smooth, known, kernel, derivative, smoothed);
+      Line line;
+      if (lineOf(rows, l, line))
+      {
+        SmoothLine(line, channels, smooth, known, kernel, derivative, smoothed);
+      }
     }
   }
   return filled;
@@ -718,14 +774,29 @@ std::vector<std::uint8_t> FindMouthInterior(const std::vector<float>& z, const s
       }
     }
   }
+  // Regions that reach the region of interest's border belong to the face
+  // around the mouth (the region encloses the mouth), whatever edges cut them.
+  std::vector<std::uint8_t> border(areas.size(), 0);
+  for (int i = 0; i < w; ++i)
+  {
+    border[static_cast<std::size_t>(label[static_cast<std::size_t>(i)])] = 1;
+    border[static_cast<std::size_t>(label[static_cast<std::size_t>(h - 1) * w + i])] = 1;
+  }
+  for (int j = 0; j < h; ++j)
+  {
+    border[static_cast<std::size_t>(label[static_cast<std::size_t>(j) * w])] = 1;
+    border[static_cast<std::size_t>(label[static_cast<std::size_t>(j) * w + w - 1])] = 1;
+  }
+  border[0] = 0;
   std::vector<std::uint8_t> remove(n, 0);
   for (int j = 0; j < h; ++j)
   {
     for (int i = 0; i < w; ++i)
     {
-      // Not the largest region, or an edge pixel no region took: removed.
+      // Not the largest region nor one at the border, or an edge pixel no
+      // region took: removed.
       const int l = label[static_cast<std::size_t>(j) * w + i];
-      if (l != largest && valid[at(i, j)])
+      if (l != largest && !border[static_cast<std::size_t>(l)] && valid[at(i, j)])
       {
         remove[at(i, j)] = 1;
       }

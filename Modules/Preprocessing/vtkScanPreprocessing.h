@@ -55,6 +55,9 @@ struct ARTICULATEPREPROCESSING_EXPORT HoleFillOptions
 {
   int KernelSize = 9;  ///< binomial taps for the derivative (thesis: 9)
   int Iterations = 10; ///< smoothing iterations, rows and columns alternately (thesis: 10)
+  /// Valid pixels this close (4-connected steps) to a hole are filled too:
+  /// a shadow's edge is where a decoder's pixels are least reliable.
+  int BorderWidth = 0;
 };
 
 /**

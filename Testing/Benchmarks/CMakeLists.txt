@@ -34,3 +34,17 @@ else ()
   message(STATUS "OpenCV structured_light not found: the Acquisition benchmark runs without its peer")
   target_compile_definitions(ArticulateAcquisitionBenchmark PRIVATE ARTICULATE_HAVE_OPENCV=0)
 endif ()
+
+add_executable(ArticulatePreprocessingBenchmark BenchmarkPreprocessing.cxx)
+target_link_libraries(ArticulatePreprocessingBenchmark PRIVATE
+  Articulate::Preprocessing Articulate::Acquisition Articulate::Simulation Articulate::Core VTK::CommonDataModel)
+# The peer: OpenCV's cv::inpaint (photo module), found as above.
+find_library(ARTICULATE_OPENCV_PHOTO_LIBRARY opencv_photo)
+if (ARTICULATE_OPENCV_INCLUDE_DIR AND ARTICULATE_OPENCV_CORE_LIBRARY AND ARTICULATE_OPENCV_PHOTO_LIBRARY)
+  target_include_directories(ArticulatePreprocessingBenchmark PRIVATE "${ARTICULATE_OPENCV_INCLUDE_DIR}")
+  target_link_libraries(ArticulatePreprocessingBenchmark PRIVATE
+    "${ARTICULATE_OPENCV_PHOTO_LIBRARY}" "${ARTICULATE_OPENCV_CORE_LIBRARY}")
+  target_compile_definitions(ArticulatePreprocessingBenchmark PRIVATE ARTICULATE_HAVE_OPENCV=1)
+else ()
+  target_compile_definitions(ArticulatePreprocessingBenchmark PRIVATE ARTICULATE_HAVE_OPENCV=0)
+endif ()

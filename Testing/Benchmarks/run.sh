@@ -50,3 +50,7 @@ echo "Simulation: the virtual scanner at 640x480 (goals on 2 cores: 40 scan fram
 echo
 echo "Acquisition: decoding against the simulator's truth at 640x480, the OpenCV peer, speed on one core"
 taskset -c 0 "$build/bin/ArticulateAcquisitionBenchmark" "$work"
+
+echo
+echo "Preprocessing: teeth/tongue removal, hole filling (peer: OpenCV inpaint), stripes, against the truth at 640x480, one core"
+taskset -c 0 "$build/bin/ArticulatePreprocessingBenchmark" "$work"

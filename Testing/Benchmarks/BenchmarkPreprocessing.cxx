@@ -1,0 +1,301 @@
+// Preprocessing benchmark, against the simulator's truth at 640x480: a
+// speaking sequence of the virtual actor decoded from its camera images
+// (the real pipeline: patterns, tracking, triangulation), then
+//  - teeth and tongue: intersection over union of the removed pixels with the
+//    true teeth, tongue and cavity pixels the decoder marked valid, over the
+//    sequence; the share of true skin and lip pixels removed;
+//  - hole filling: RMS depth error of the filled pixels (the shadows and
+//    occlusions the face encloses) against the true surface; the peers on the
+//    same depth images and masks: OpenCV's cv::inpaint, Telea and
+//    Navier-Stokes (radius 5);
+//  - stripes: the high-frequency residue of the depth error (the error minus
+//    its 15-pixel running mean along rows) before and after the stripe
+//    smoothing, and the error in the eye regions before and after;
+//  - speed of the three filters per frame, one core (run.sh pins it).
+//
+//   ArticulatePreprocessingBenchmark WORK_DIR [reuse [HOLE_BORDER_WIDTH [depth|texture]]]
+#include "vtkArticulateArrayNames.h"
+#include "vtkDataArray.h"
+#include "vtkHoleFillFilter.h"
+#include "vtkImageData.h"
+#include "vtkMouthCavityFilter.h"
+#include "vtkNew.h"
+#include "vtkParametricHead.h"
+#include "vtkPhaseShiftReader.h"
+#include "vtkPointData.h"
+#include "vtkScanPreprocessing.h"
+#include "vtkScanSequenceReader.h"
+#include "vtkSessionSimulator.h"
+#include "vtkStripeSmoothingFilter.h"
+
+#if ARTICULATE_HAVE_OPENCV
+#include <opencv2/core.hpp>
+#include <opencv2/photo.hpp>
+#endif
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+using Clock = std::chrono::steady_clock;
+
+namespace
+{
+bool InMouth(int r)
+{
+  return r == articulate::RegionTeeth || r == articulate::RegionTongue || r == articulate::RegionMouthCavity;
+}
+
+// The high-frequency part of e along rows: e minus its running mean over
+// 15 valid pixels.
+double Residue(const std::vector<double>& e, const std::vector<std::uint8_t>& use, int w, int h)
+{
+  double squares = 0;
+  long n = 0;
+  for (int j = 0; j < h; ++j)
+  {
+    for (int i = 0; i < w; ++i)
+    {
+      const std::size_t k = static_cast<std::size_t>(j) * w + i;
+      if (!use[k])
+      {
+        continue;
+      }
+      double sum = 0;
+      int count = 0;
+      for (int q = std::max(0, i - 7); q <= std::min(w - 1, i + 7); ++q)
+      {
+        const std::size_t t = static_cast<std::size_t>(j) * w + q;
+        if (use[t])
+        {
+          sum += e[t];
+          ++count;
+        }
+      }
+      if (count >= 10)
+      {
+        const double r = e[k] - sum / count;
+        squares += r * r;
+        ++n;
+      }
+    }
+  }
+  return std::sqrt(squares / std::max(1L, n));
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  const std::string work = argc > 1 ? argv[1] : "/tmp";
+  const int width = 640, height = 480;
+  const std::string corpus = work + "/preprocessing-sequence";
+  vtkNew<vtkSessionSimulator> simulator;
+  simulator->SetOutputDirectory(corpus.c_str());
+  simulator->SetImageSize(width, height);
+  simulator->SetLevelToPatterns();
+  simulator->AddSentence("s1", "Bob bit the apple while the warm rain fell.");
+  // REUSE: keep a corpus an earlier run simulated (the same seed gives the same bytes).
+  if (!(argc > 2 && std::string(argv[2]) == "reuse") && !simulator->Write())
+  {
+    std::fprintf(stderr, "%s\n", simulator->GetErrorMessage());
+    return 1;
+  }
+  vtkNew<vtkPhaseShiftReader> decoder;
+  decoder->SetDescriptionFileName((corpus + "/sequences/s1/patterns/patterns.json").c_str());
+  decoder->SetCalibrationFileName((corpus + "/calibration.json").c_str());
+  decoder->UpdateInformation();
+  vtkNew<vtkScanSequenceReader> truth;
+  truth->SetFileName((corpus + "/truth/s1/scans.pvd").c_str());
+  truth->UpdateInformation();
+  vtkNew<vtkImageData> frame;
+  vtkNew<vtkMouthCavityFilter> mouth;
+  mouth->SetInputData(frame);
+  vtkNew<vtkHoleFillFilter> holes;
+  holes->SetInputConnection(mouth->GetOutputPort());
+  if (argc > 3)
+  {
+    holes->SetBorderWidth(std::atoi(argv[3])); // to compare border widths
+  }
+  if (argc > 4 && std::string(argv[4]) == "texture")
+  {
+    mouth->SetEdgeMode(vtkMouthCavityFilter::EDGES_TEXTURE);
+  }
+  vtkNew<vtkStripeSmoothingFilter> stripes;
+  stripes->SetInputConnection(holes->GetOutputPort());
+  const int frames = decoder->GetNumberOfFrames();
+  long both = 0, either = 0, skin = 0, skinRemoved = 0;
+  double fillSquares = 0, teleaSquares = 0, nsSquares = 0;
+  long filled = 0, peerFilled = 0;
+  double residueBefore = 0, residueAfter = 0, eyeBefore = 0, eyeAfter = 0, skinBefore = 0, skinAfter = 0;
+  long eyeCount = 0, skinCount = 0;
+  double filterSeconds = 0, peerSeconds[2] = { 0, 0 };
+  int measured = 0;
+  for (int f = 0; f < frames; ++f)
+  {
+    decoder->UpdateTimeStep(f / 40.0);
+    truth->UpdateTimeStep(truth->GetFrameTime(f));
+    frame->DeepCopy(decoder->GetOutput());
+    const auto t0 = Clock::now();
+    stripes->Update();
+    filterSeconds += std::chrono::duration<double>(Clock::now() - t0).count();
+    ++measured;
+    vtkPointData* in = frame->GetPointData();
+    vtkPointData* out = stripes->GetOutput()->GetPointData();
+    vtkPointData* tr = truth->GetOutput()->GetPointData();
+    vtkDataArray* region = tr->GetArray("TrueRegion");
+    vtkDataArray* trueXYZ = tr->GetArray(articulate::names::TrueCoordinates);
+    vtkDataArray* valid = in->GetArray(articulate::names::Valid);
+    vtkDataArray* removed = out->GetArray("Removed");
+    vtkDataArray* fill = out->GetArray("Filled");
+    vtkDataArray* cleanXYZ = out->GetArray(articulate::names::Coordinates);
+    vtkDataArray* beforeStripes = holes->GetOutput()->GetPointData()->GetArray(articulate::names::Coordinates);
+    const std::size_t n = static_cast<std::size_t>(width) * height;
+    std::vector<double> errorBefore(n, 0), errorAfter(n, 0);
+    std::vector<std::uint8_t> useSkin(n, 0);
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      const vtkIdType id = static_cast<vtkIdType>(k);
+      const int r = static_cast<int>(region->GetTuple1(id));
+      const bool ok = valid->GetTuple1(id) != 0;
+      if (ok)
+      {
+        const bool gone = removed->GetTuple1(id) != 0;
+        both += InMouth(r) && gone;
+        either += InMouth(r) || gone;
+        if (r != 255 && !InMouth(r))
+        {
+          ++skin;
+          skinRemoved += gone;
+        }
+      }
+      if (fill->GetTuple1(id) && r != 255 && !InMouth(r))
+      {
+        // Before the stripe smoothing: the filling alone.
+        const double e0 = beforeStripes->GetComponent(id, 2) - trueXYZ->GetComponent(id, 2);
+        fillSquares += e0 * e0;
+        ++filled;
+      }
+      if (ok && r != 255 && !InMouth(r) && !removed->GetTuple1(id))
+      {
+        const double e0 = beforeStripes->GetComponent(id, 2) - trueXYZ->GetComponent(id, 2);
+        const double e1 = cleanXYZ->GetComponent(id, 2) - trueXYZ->GetComponent(id, 2);
+        if (std::abs(e0) < 5 && std::abs(e1) < 5)
+        {
+          errorBefore[k] = e0;
+          errorAfter[k] = e1;
+          useSkin[k] = 1;
+          skinBefore += e0 * e0;
+          skinAfter += e1 * e1;
+          ++skinCount;
+          if (r == articulate::RegionEye)
+          {
+            eyeBefore += e0 * e0;
+            eyeAfter += e1 * e1;
+            ++eyeCount;
+          }
+        }
+      }
+    }
+    residueBefore += Residue(errorBefore, useSkin, width, height);
+    residueAfter += Residue(errorAfter, useSkin, width, height);
+
+#if ARTICULATE_HAVE_OPENCV
+    // The peers fill the same holes of the same depth image (after the mouth
+    // filter, as ours); depth only.
+    vtkPointData* mouthOut = mouth->GetOutput()->GetPointData();
+    vtkDataArray* mouthXYZ = mouthOut->GetArray(articulate::names::Coordinates);
+    vtkDataArray* mouthValid = mouthOut->GetArray(articulate::names::Valid);
+    cv::Mat depth(height, width, CV_32F), mask(height, width, CV_8U);
+    for (int j = 0; j < height; ++j)
+      for (int i = 0; i < width; ++i)
+      {
+        const vtkIdType id = static_cast<vtkIdType>(j) * width + i;
+        const bool hole = fill->GetTuple1(id) != 0;
+        depth.at<float>(j, i) = mouthValid->GetTuple1(id) ? static_cast<float>(mouthXYZ->GetComponent(id, 2)) : 0.0f;
+        mask.at<unsigned char>(j, i) = hole ? 255 : 0;
+      }
+    // The peers see what our filler sees: the same valid depths. They know no
+    // validity: every pixel outside their mask counts, so the background
+    // (no depth) is given the nearest valid depth first, lest its zeros bleed
+    // into the holes.
+    {
+      std::vector<std::uint8_t> known(static_cast<std::size_t>(width) * height, 0);
+      std::vector<std::size_t> queue;
+      for (int j = 0; j < height; ++j)
+        for (int i = 0; i < width; ++i)
+        {
+          const std::size_t k = static_cast<std::size_t>(j) * width + i;
+          if (mouthValid->GetTuple1(static_cast<vtkIdType>(k)) && !mask.at<unsigned char>(j, i))
+          {
+            known[k] = 1;
+            queue.push_back(k);
+          }
+        }
+      for (std::size_t q = 0; q < queue.size(); ++q)
+      {
+        const std::size_t k = queue[q];
+        const int i = static_cast<int>(k % width), j = static_cast<int>(k / width);
+        const int nb[4][2] = { { i - 1, j }, { i + 1, j }, { i, j - 1 }, { i, j + 1 } };
+        for (const auto& c : nb)
+        {
+          if (c[0] >= 0 && c[1] >= 0 && c[0] < width && c[1] < height)
+          {
+            const std::size_t t = static_cast<std::size_t>(c[1]) * width + c[0];
+            if (!known[t] && !mask.at<unsigned char>(c[1], c[0]))
+            {
+              known[t] = 1;
+              depth.at<float>(c[1], c[0]) = depth.at<float>(j, i);
+              queue.push_back(t);
+            }
+          }
+        }
+      }
+    }
+    for (int m = 0; m < 2; ++m)
+    {
+      cv::Mat result;
+      const auto p0 = Clock::now();
+      cv::inpaint(depth, mask, result, 5, m == 0 ? cv::INPAINT_TELEA : cv::INPAINT_NS);
+      peerSeconds[m] += std::chrono::duration<double>(Clock::now() - p0).count();
+      for (int j = 0; j < height; ++j)
+        for (int i = 0; i < width; ++i)
+        {
+          const vtkIdType id = static_cast<vtkIdType>(j) * width + i;
+          const int r = static_cast<int>(region->GetTuple1(id));
+          if (fill->GetTuple1(id) && r != 255 && !InMouth(r))
+          {
+            const double e = result.at<float>(j, i) - trueXYZ->GetComponent(id, 2);
+            (m == 0 ? teleaSquares : nsSquares) += e * e;
+            peerFilled += m == 0;
+          }
+        }
+    }
+#endif
+  }
+  const double iou = static_cast<double>(both) / std::max(1L, either);
+  std::printf("Preprocessing: a speaking sequence decoded from the virtual scanner's images, %dx%d, %d frames\n",
+    width, height, frames);
+  std::printf("  teeth and tongue: IoU %.3f (goal >= 0.9), %.3f %% of skin and lip pixels removed (goal <= 1 %%)\n",
+    iou, 100.0 * skinRemoved / std::max(1L, skin));
+  const double ours = std::sqrt(fillSquares / std::max(1L, filled));
+  std::printf("  hole filling: %ld pixels, depth rms ours %.3f mm", filled, ours);
+#if ARTICULATE_HAVE_OPENCV
+  const double telea = std::sqrt(teleaSquares / std::max(1L, peerFilled));
+  const double ns = std::sqrt(nsSquares / std::max(1L, peerFilled));
+  std::printf(", OpenCV inpaint Telea %.3f mm, Navier-Stokes %.3f mm: ratio to the better %.2f (goal <= 0.5); "
+              "inpaint time %.1f / %.1f ms a frame\n",
+    telea, ns, ours / std::min(telea, ns), 1000 * peerSeconds[0] / measured, 1000 * peerSeconds[1] / measured);
+#else
+  std::printf(" (OpenCV photo not found at configure time: no peer)\n");
+#endif
+  std::printf("  stripes: residue %.4f -> %.4f mm (%.0f %% less, goal >= 80 %%); skin rms %.3f -> %.3f mm; eye "
+              "regions rms %.3f -> %.3f mm (goal: no increase)\n",
+    residueBefore / frames, residueAfter / frames, 100 * (1 - residueAfter / residueBefore),
+    std::sqrt(skinBefore / std::max(1L, skinCount)), std::sqrt(skinAfter / std::max(1L, skinCount)),
+    std::sqrt(eyeBefore / std::max(1L, eyeCount)), std::sqrt(eyeAfter / std::max(1L, eyeCount)));
+  std::printf("  speed, one core: the three filters %.1f ms a frame (goal <= 20)\n", 1000 * filterSeconds / measured);
+  std::printf("  CGAL triangulate_refine_and_fair_hole on the scan mesh: not measured yet\n");
+  return 0;
+}
