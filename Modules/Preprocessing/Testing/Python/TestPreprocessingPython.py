@@ -1,0 +1,62 @@
+"""The Preprocessing filters from Python: a simulated scan sequence read
+frame by frame, the mouth emptied and closed, holes filled, stripes
+smoothed. Against the truth: what is removed is the teeth, tongue and
+cavity (precision), and how much of them is removed (recall, reported with
+the intersection over union; the issue's goal of 0.9 is not reached yet)."""
+import os
+import sys
+
+import articulate
+
+out = os.path.join(os.environ.get("ARTICULATE_TEST_OUTPUT_DIR", "."), "python-preprocessing")
+failures = []
+
+simulator = articulate.vtkSessionSimulator()
+simulator.SetOutputDirectory(out)
+simulator.SetImageSize(320, 240)
+simulator.AddSentence("s1", "Ah, hop on.")
+if not simulator.Write():
+    failures.append(simulator.GetErrorMessage())
+
+scans = articulate.vtkScanSequenceReader()
+scans.SetFileName(os.path.join(out, "sequences", "s1", "scans.pvd"))
+mouth = articulate.vtkMouthCavityFilter()
+mouth.SetInputConnection(scans.GetOutputPort())
+holes = articulate.vtkHoleFillFilter()
+holes.SetInputConnection(mouth.GetOutputPort())
+stripes = articulate.vtkStripeSmoothingFilter()
+stripes.SetInputConnection(holes.GetOutputPort())
+scans.UpdateInformation()
+both = either = removed_count = mouth_count = filled = 0
+for f in range(scans.GetNumberOfFrames()):
+    stripes.UpdateTimeStep(scans.GetFrameTime(f))
+    frame = stripes.GetOutput()
+    data = scans.GetOutput().GetPointData()
+    region, valid = data.GetArray("TrueRegion"), data.GetArray("Valid")
+    removed = frame.GetPointData().GetArray("Removed")
+    filled += sum(frame.GetPointData().GetArray("Filled").GetValue(k) for k in range(frame.GetNumberOfPoints()))
+    for k in range(frame.GetNumberOfPoints()):
+        if valid.GetValue(k):
+            mouth_pixel = region.GetValue(k) in (5, 6, 7)
+            gone = removed.GetValue(k) != 0
+            both += mouth_pixel and gone
+            either += mouth_pixel or gone
+            removed_count += gone
+            mouth_count += mouth_pixel
+iou = both / either if either else 0.0
+precision = both / removed_count if removed_count else 0.0
+recall = both / mouth_count if mouth_count else 0.0
+print("%d frames: %d valid mouth pixels; precision %.3f, recall %.3f, IoU %.3f; %d filled"
+      % (scans.GetNumberOfFrames(), mouth_count, precision, recall, iou, filled))
+# Measured: precision 1.0, recall 0.55 (the mouth region, found in the first
+# frame with the mouth closed, misses the open mouth's corners).
+if mouth_count < 1000 or precision < 0.95 or recall < 0.4:
+    failures.append("precision %.3f, recall %.3f over %d mouth pixels" % (precision, recall, mouth_count))
+if filled == 0:
+    failures.append("no hole filled")
+roi = mouth.GetUsedRegionOfInterest()
+if not (0 <= roi[0] < roi[1] < 320 and 0 <= roi[2] < roi[3] < 240):
+    failures.append("region %s" % (roi,))
+if failures:
+    print("\n".join(failures))
+    sys.exit(1)
