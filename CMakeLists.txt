@@ -68,9 +68,22 @@ function (articulate_add_python_tests prefix)
 endfunction ()
 
 vtk_module_find_modules(articulate_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Modules")
+# The Camera module is optional: built where Aravis 0.8 is found.
+find_package(PkgConfig QUIET)
+set(articulate_optional_modules)
+if (PkgConfig_FOUND)
+  pkg_check_modules(ARTICULATE_HAVE_ARAVIS QUIET aravis-0.8)
+endif ()
+if (ARTICULATE_HAVE_ARAVIS_FOUND)
+  list(APPEND articulate_optional_modules Articulate::Camera)
+  message(STATUS "Aravis ${ARTICULATE_HAVE_ARAVIS_VERSION} found: building the Camera module")
+else ()
+  message(STATUS "Aravis 0.8 not found: the Camera module (articulate capture) is not built")
+endif ()
 vtk_module_scan(
   MODULE_FILES      ${articulate_module_files}
   REQUEST_MODULES   Articulate::Core Articulate::Acquisition Articulate::Preprocessing Articulate::Simulation Articulate::Speech
+                    ${articulate_optional_modules}
   PROVIDES_MODULES  articulate_modules
   ENABLE_TESTS      "${BUILD_TESTING}")
 
