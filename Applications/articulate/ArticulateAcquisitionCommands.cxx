@@ -206,7 +206,13 @@ void RunDecodeCorpus(const std::string& corpus, const std::string& calibrationFi
   {
     throw CommandError(manifest->GetErrorMessage());
   }
-  const std::string calibration = o.Calibration.empty() ? o.Patterns + "/calibration.json" : o.Calibration;
+  std::string calibration = o.Calibration.empty() ? o.Patterns + "/calibration.json" : o.Calibration;
+  if (o.Calibration.empty() && !Exists(calibration))
+  {
+    // A capture without a calibration yet: projector coordinates only.
+    Say("[decode] " + o.Patterns + " has no calibration.json: projector coordinates only, no Coordinates");
+    calibration.clear();
+  }
   int decoded = 0;
   for (int i = 0; i < manifest->GetNumberOfSequences(); ++i)
   {

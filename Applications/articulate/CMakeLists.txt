@@ -10,12 +10,24 @@ target_link_libraries(articulate PRIVATE Articulate::Core Articulate::Acquisitio
   Articulate::Speech VTK::IOImage VTK::IOXML CLI11::CLI11)
 target_compile_definitions(articulate PRIVATE
   ARTICULATE_VERSION="${PROJECT_VERSION}")
+# articulate capture, where the Camera module is built (Aravis found).
+if (TARGET Articulate::Camera)
+  target_sources(articulate PRIVATE ArticulateCameraCommands.cxx)
+  target_link_libraries(articulate PRIVATE Articulate::Camera)
+  target_compile_definitions(articulate PRIVATE ARTICULATE_HAVE_CAMERA=1)
+endif ()
 install(TARGETS articulate RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 
 if (BUILD_TESTING)
   add_test(NAME articulate-CommandLine
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Testing/TestCommandLine.py"
       "$<TARGET_FILE:articulate>" "${CMAKE_CURRENT_BINARY_DIR}/Testing")
+  if (TARGET Articulate::Camera)
+    add_test(NAME articulate-CaptureCommand
+      COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Testing/TestCaptureCommand.py"
+        "$<TARGET_FILE:articulate>" "${CMAKE_CURRENT_BINARY_DIR}/TestingCapture")
+    set_tests_properties(articulate-CaptureCommand PROPERTIES RESOURCE_LOCK gige-fake-camera)
+  endif ()
   add_test(NAME articulate-SpeechCommands
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Testing/TestSpeechCommands.py"
       "$<TARGET_FILE:articulate>" "${CMAKE_CURRENT_BINARY_DIR}/TestingSpeech")

@@ -5,6 +5,9 @@
 #include "ArticulateProgress.h"
 #include "ArticulateAcquisitionCommands.h"
 #include "ArticulatePreprocessingCommands.h"
+#if ARTICULATE_HAVE_CAMERA
+#include "ArticulateCameraCommands.h"
+#endif
 #include "ArticulateSimulationCommands.h"
 #include "ArticulateSpeechCommands.h"
 
@@ -282,6 +285,9 @@ int main(int argc, char* argv[])
   articulate::cli::AddSimulationCommands(app, commands);
   articulate::cli::AddAcquisitionCommands(app, commands);
   articulate::cli::AddPreprocessingCommands(app, commands);
+#if ARTICULATE_HAVE_CAMERA
+  articulate::cli::AddCameraCommands(app, commands);
+#endif
   articulate::cli::AddSpeechCommands(app, commands);
 
   try
