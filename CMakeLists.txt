@@ -68,10 +68,13 @@ function (articulate_add_python_tests prefix)
 endfunction ()
 
 vtk_module_find_modules(articulate_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Modules")
-# The Camera module is optional: built where Aravis 0.8 is found.
+# The Camera module is optional: built where Aravis 0.8 is found (and not
+# switched off with -DARTICULATE_WITH_CAMERA=OFF, which also checks that
+# everything else builds without it).
+option(ARTICULATE_WITH_CAMERA "Build the Camera module where Aravis 0.8 is found" ON)
 find_package(PkgConfig QUIET)
 set(articulate_optional_modules)
-if (PkgConfig_FOUND)
+if (PkgConfig_FOUND AND ARTICULATE_WITH_CAMERA)
   pkg_check_modules(ARTICULATE_HAVE_ARAVIS QUIET aravis-0.8)
 endif ()
 if (ARTICULATE_HAVE_ARAVIS_FOUND)

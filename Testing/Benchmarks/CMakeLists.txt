@@ -48,3 +48,8 @@ if (ARTICULATE_OPENCV_INCLUDE_DIR AND ARTICULATE_OPENCV_CORE_LIBRARY AND ARTICUL
 else ()
   target_compile_definitions(ArticulatePreprocessingBenchmark PRIVATE ARTICULATE_HAVE_OPENCV=0)
 endif ()
+
+if (TARGET Articulate::Camera)
+  add_executable(ArticulateCameraBenchmark BenchmarkCamera.cxx)
+  target_link_libraries(ArticulateCameraBenchmark PRIVATE Articulate::Camera Articulate::Core)
+endif ()

@@ -54,3 +54,9 @@ taskset -c 0 "$build/bin/ArticulateAcquisitionBenchmark" "$work"
 echo
 echo "Preprocessing: teeth/tongue removal, hole filling (peer: OpenCV inpaint), stripes, against the truth at 640x480, one core"
 taskset -c 0 "$build/bin/ArticulatePreprocessingBenchmark" "$work"
+
+if [ -x "$build/bin/ArticulateCameraBenchmark" ]; then
+  echo
+  echo "Camera: the background writer and Aravis's fake camera at 640x480 (goal: >= 250 frames/s to disk, none dropped)"
+  "$build/bin/ArticulateCameraBenchmark" "$work" 2000
+fi
