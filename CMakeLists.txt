@@ -81,7 +81,7 @@ if (ARTICULATE_HAVE_ARAVIS_FOUND)
   list(APPEND articulate_optional_modules Articulate::Camera)
   message(STATUS "Aravis ${ARTICULATE_HAVE_ARAVIS_VERSION} found: building the Camera module")
 else ()
-  message(STATUS "Aravis 0.8 not found: the Camera module (articulate capture) is not built")
+  message(STATUS "The Camera module (articulate capture) is not built: Aravis 0.8 not found, or ARTICULATE_WITH_CAMERA is OFF")
 endif ()
 vtk_module_scan(
   MODULE_FILES      ${articulate_module_files}

@@ -6,6 +6,11 @@
 #include "vtkArticulateAtomicFile.h"
 #include "vtkCorpusManifest.h"
 #include "vtkFrameWriter.h"
+#include "vtkImageActor.h"
+#include "vtkImageData.h"
+#include "vtkImageMapper3D.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
 #include "vtkNew.h"
 #include "vtkPhonemeSegmentFormats.h"
 #include "vtkScannerCalibration.h"
@@ -38,6 +43,48 @@ struct CaptureOptions
   std::string Schedule = "thesis";
   std::string Calibration;
   double Timeout = 2.0;
+  bool View = false;
+};
+
+// The live view: the latest frame in a render window, every few frames.
+class LiveView
+{
+public:
+  LiveView(int width, int height)
+  {
+    this->Image->SetDimensions(width, height, 1);
+    this->Image->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+    this->Actor->GetMapper()->SetInputData(this->Image);
+    this->Renderer->AddActor(this->Actor);
+    this->Window->AddRenderer(this->Renderer);
+    this->Window->SetSize(std::min(width, 960), std::min(height, 720));
+    this->Window->SetWindowName("articulate capture");
+    this->Renderer->ResetCamera();
+  }
+  void Show(const CameraFrame& f)
+  {
+    auto* out = static_cast<unsigned char*>(this->Image->GetScalarPointer());
+    const int bytes = f.Bits > 8 ? 2 : 1;
+    for (int j = 0; j < f.Height; ++j)
+    {
+      for (int i = 0; i < f.Width; ++i)
+      {
+        // Upright; 16-bit frames by their high byte.
+        const std::size_t k = (static_cast<std::size_t>(f.Height - 1 - j) * f.Width + i) * bytes;
+        out[static_cast<std::size_t>(j) * f.Width + i] = f.Pixels[k + bytes - 1];
+      }
+    }
+    this->Image->Modified();
+    this->Window->Render();
+    ++this->Shown;
+  }
+  int Shown = 0;
+
+private:
+  vtkNew<vtkImageData> Image;
+  vtkNew<vtkImageActor> Actor;
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkRenderWindow> Window;
 };
 
 double Now()
@@ -91,6 +138,11 @@ void RunCapture(const CaptureOptions& o)
   RemoveDirectory(folder);
   MakeDirectories(folder + "/patterns");
   FrameWriter writer;
+  std::unique_ptr<LiveView> view;
+  if (o.View)
+  {
+    view = std::make_unique<LiveView>(camera->GetWidth(), camera->GetHeight());
+  }
   std::ostringstream frames;
   int recorded = 0;
   std::string stopped;
@@ -119,6 +171,11 @@ void RunCapture(const CaptureOptions& o)
            << (i < static_cast<int>(schedule.Images.size()) ? std::to_string(i) : "null") << ", \"frame_id\": "
            << frame.FrameId << ", \"timestamp_ns\": " << frame.Timestamp << ", \"system_ns\": "
            << frame.SystemTimestamp << "}";
+    // The view every 8th frame (25 Hz at 200 Hz): the ring absorbs the render.
+    if (view && i % 8 == 0)
+    {
+      view->Show(frame);
+    }
     writer.Write(folder + "/patterns/" + name, std::move(frame));
     ++recorded;
     if (i % 20 == 0)
@@ -186,7 +243,8 @@ void RunCapture(const CaptureOptions& o)
       " (capture.json says where it stopped)");
   }
   Say("[capture] " + std::to_string(recorded) + " frames from " + camera->Describe() + " to " + folder + " (" +
-    std::to_string(stats.Dropped) + " dropped, " + std::to_string(stats.Failed) + " failed buffers)");
+    std::to_string(stats.Dropped) + " dropped, " + std::to_string(stats.Failed) + " failed buffers" +
+    (view ? ", " + std::to_string(view->Shown) + " shown" : std::string()) + ")");
 }
 } // namespace
 
@@ -210,6 +268,7 @@ void AddCameraCommands(CLI::App& app, std::vector<Command>& commands)
     ->capture_default_str();
   c->add_option("--calibration", o->Calibration, "calibration.json to put in the corpus");
   c->add_option("--timeout", o->Timeout, "Seconds without a frame after which the camera is lost")->capture_default_str();
+  c->add_flag("--view", o->View, "Show the frames live in a render window while recording");
   commands.push_back({ c, [o] { RunCapture(*o); } });
 }
 } // namespace cli

@@ -13,7 +13,9 @@ target_compile_definitions(articulate PRIVATE
 # articulate capture, where the Camera module is built (Aravis found).
 if (TARGET Articulate::Camera)
   target_sources(articulate PRIVATE ArticulateCameraCommands.cxx)
-  target_link_libraries(articulate PRIVATE Articulate::Camera)
+  target_link_libraries(articulate PRIVATE Articulate::Camera VTK::RenderingCore VTK::RenderingOpenGL2
+    VTK::InteractionStyle)
+  vtk_module_autoinit(TARGETS articulate MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
   target_compile_definitions(articulate PRIVATE ARTICULATE_HAVE_CAMERA=1)
 endif ()
 install(TARGETS articulate RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -67,6 +67,10 @@ check(os.path.exists(os.path.join(work, "fake", "sequences", "capture", "pattern
 rc, out, err = run("decode", "fake")
 check("no calibration.json" in out and ("dropped frame" in out or "decoded" in out), "decode reads the capture: %r %r" % (out, err))
 
+# The live view (a render window; the tests run under Xvfb).
+rc, out, err = run("capture", "--camera", "Fake_1", "-o", "viewed", "--frames", "40", "--size", "160x120", "--view")
+check(rc == 0 and "[capture] 40 frames" in out and "5 shown" in out and "0 dropped" in out, "capture --view: %r %r" % (out, err))
+
 # Bad options.
 for args, message in [(["--camera", "10.9.9.9", "--frames", "3"], "10.9.9.9: cannot open the camera"),
                       (["--pixel-format", "RGB8", "--frames", "3"], "pixel format 'RGB8' is not supported"),
