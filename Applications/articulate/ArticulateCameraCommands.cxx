@@ -3,7 +3,10 @@
 #include "ArticulateProgress.h"
 
 #include "vtkAravisCamera.h"
+#include "vtkArticulateArrayNames.h"
 #include "vtkArticulateAtomicFile.h"
+#include "vtkBeepSynchronization.h"
+#include "vtkSpeechAudio.h"
 #include "vtkCorpusManifest.h"
 #include "vtkFrameWriter.h"
 #include "vtkImageActor.h"
@@ -19,9 +22,14 @@
 #include <CLI/CLI.hpp>
 
 #include <chrono>
+#include <cstdlib>
+#include <spawn.h>
+#include <unistd.h>
 #include <cstdio>
 #include <memory>
 #include <sstream>
+
+extern char** environ;
 
 namespace articulate
 {
@@ -44,6 +52,7 @@ struct CaptureOptions
   std::string Calibration;
   double Timeout = 2.0;
   bool View = false;
+  bool LiveDecode = false;
 };
 
 // The live view: the latest frame in a render window, every few frames.
@@ -78,7 +87,25 @@ public:
     this->Window->Render();
     ++this->Shown;
   }
+  /// A decoded frame: its projector columns mod 256 as grey, black where invalid.
+  void ShowDecoded(const DecodedStack& d)
+  {
+    auto* out = static_cast<unsigned char*>(this->Image->GetScalarPointer());
+    for (int j = 0; j < d.Height && d.HasAxis[0]; ++j)
+    {
+      for (int i = 0; i < d.Width; ++i)
+      {
+        const std::size_t k = static_cast<std::size_t>(d.Height - 1 - j) * d.Width + i;
+        out[static_cast<std::size_t>(j) * d.Width + i] =
+          d.Valid[0][k] ? static_cast<unsigned char>(static_cast<long>(d.Coordinate[0][k]) % 256) : 0;
+      }
+    }
+    this->Image->Modified();
+    this->Window->Render();
+    ++this->Decoded;
+  }
   int Shown = 0;
+  int Decoded = 0;
 
 private:
   vtkNew<vtkImageData> Image;
@@ -86,6 +113,40 @@ private:
   vtkNew<vtkRenderer> Renderer;
   vtkNew<vtkRenderWindow> Window;
 };
+
+// The start and end beeps (thesis 7.1) on the sound output, when there is
+// one: the toolkit's beep played by ALSA's aplay in the background. Returns
+// whether it could be started; the beep's time is recorded either way.
+bool PlayBeep(const std::string& folder)
+{
+  const char* path = std::getenv("PATH");
+  std::string aplay;
+  std::istringstream dirs(path ? path : "");
+  for (std::string d; std::getline(dirs, d, ':');)
+  {
+    if (!d.empty() && access((d + "/aplay").c_str(), X_OK) == 0)
+    {
+      aplay = d + "/aplay";
+      break;
+    }
+  }
+  if (aplay.empty() || access("/dev/snd", F_OK) != 0)
+  {
+    return false;
+  }
+  const std::string wav = folder + "/beep.wav";
+  if (!Exists(wav))
+  {
+    BeepOptions beep;
+    beep.Frequency = rates::BeepFrequency;
+    beep.Duration = rates::BeepDuration;
+    beep.Ramp = rates::BeepRamp;
+    WriteAudio(wav, MakeBeep(44100.0, beep, 0.5));
+  }
+  pid_t pid = 0;
+  const char* argv[] = { aplay.c_str(), "-q", wav.c_str(), nullptr };
+  return posix_spawn(&pid, aplay.c_str(), nullptr, nullptr, const_cast<char* const*>(argv), environ) == 0;
+}
 
 double Now()
 {
@@ -101,6 +162,10 @@ void RunCapture(const CaptureOptions& o)
   if (o.Schedule != "thesis" && o.Schedule != "none")
   {
     throw CommandError("--schedule '" + o.Schedule + "' is not thesis or none");
+  }
+  if (o.LiveDecode && (!o.View || o.Schedule != "thesis"))
+  {
+    throw CommandError("--live-decode needs --view and --schedule thesis (the images' patterns)");
   }
   CameraSettings s;
   s.Id = o.Camera;
@@ -143,11 +208,15 @@ void RunCapture(const CaptureOptions& o)
   {
     view = std::make_unique<LiveView>(camera->GetWidth(), camera->GetHeight());
   }
+  // Live decoding: the images of the current 3D frame, the frame before.
+  std::vector<std::vector<float>> pending;
+  std::unique_ptr<DecodedStack> previous;
   std::ostringstream frames;
   int recorded = 0;
   std::string stopped;
   camera->Start();
   const double startBeep = Now();
+  bool played = PlayBeep(folder);
   ProgressReporter progress("capturing " + std::to_string(o.Frames) + " frames from " + o.Camera);
   for (int i = 0; i < o.Frames; ++i)
   {
@@ -172,9 +241,44 @@ void RunCapture(const CaptureOptions& o)
            << frame.FrameId << ", \"timestamp_ns\": " << frame.Timestamp << ", \"system_ns\": "
            << frame.SystemTimestamp << "}";
     // The view every 8th frame (25 Hz at 200 Hz): the ring absorbs the render.
-    if (view && i % 8 == 0)
+    if (view && !o.LiveDecode && i % 8 == 0)
     {
       view->Show(frame);
+    }
+    if (view && o.LiveDecode && i < static_cast<int>(schedule.Images.size()))
+    {
+      // Each complete 3D frame decoded (its images as the schedule says),
+      // tracked from the one before, and every other one shown.
+      const int bytes = frame.Bits > 8 ? 2 : 1;
+      std::vector<float> grey(static_cast<std::size_t>(frame.Width) * frame.Height);
+      for (std::size_t k = 0; k < grey.size(); ++k)
+      {
+        grey[k] = bytes == 1 ? frame.Pixels[k] : static_cast<float>(frame.Pixels[2 * k] | (frame.Pixels[2 * k + 1] << 8));
+      }
+      pending.push_back(std::move(grey));
+      const int f = schedule.Images[static_cast<std::size_t>(i)].Frame;
+      const bool last = i + 1 == static_cast<int>(schedule.Images.size()) ||
+        schedule.Images[static_cast<std::size_t>(i + 1)].Frame != f;
+      if (last)
+      {
+        try
+        {
+          const auto d = schedule.SelectFrame(f);
+          auto decoded = std::make_unique<DecodedStack>(previous && !d.IsAbsolute(0)
+              ? TrackStack(d, pending, frame.Width, frame.Height, *previous)
+              : DecodeStack(d, pending, frame.Width, frame.Height));
+          previous = std::move(decoded);
+          if (f % 2 == 0)
+          {
+            view->ShowDecoded(*previous);
+          }
+        }
+        catch (const std::exception& e)
+        {
+          Verbose("[capture] frame " + std::to_string(f) + " not decoded live: " + e.what());
+        }
+        pending.clear();
+      }
     }
     writer.Write(folder + "/patterns/" + name, std::move(frame));
     ++recorded;
@@ -184,12 +288,13 @@ void RunCapture(const CaptureOptions& o)
     }
   }
   const double endBeep = Now();
+  played = PlayBeep(folder) && played;
   camera->Stop();
   writer.Finish();
   progress.Finish();
   const auto stats = camera->GetStatistics();
   // The session file: every frame with its pattern, id and times; where it
-  // stopped; the beeps' times (no sound output is driven yet: see README).
+  // stopped; the beeps' times, and whether they were played.
   std::ostringstream session;
   session << "{\n  \"format\": \"articulate-capture\", \"version\": 1,\n  \"camera\": \"" << camera->Describe()
           << "\",\n  \"frame_rate\": " << FormatDouble(o.Rate) << ",\n  \"status\": \""
@@ -200,7 +305,7 @@ void RunCapture(const CaptureOptions& o)
     session << "  \"stopped_at\": " << recorded << ",\n  \"reason\": \"" << stopped << "\",\n";
   }
   session << "  \"beeps\": {\"start\": " << FormatDouble(startBeep) << ", \"end\": " << FormatDouble(endBeep)
-          << ", \"played\": false},\n  \"statistics\": {\"completed\": " << stats.Completed << ", \"failed\": "
+          << ", \"played\": " << (played ? "true" : "false") << "},\n  \"statistics\": {\"completed\": " << stats.Completed << ", \"failed\": "
           << stats.Failed << ", \"missing_packets\": " << stats.MissingPackets << ", \"dropped\": " << stats.Dropped
           << "},\n  \"frames\": [\n" << frames.str() << "\n  ]\n}\n";
   WriteFileAtomically(folder + "/capture.json", session.str());
@@ -244,7 +349,8 @@ void RunCapture(const CaptureOptions& o)
   }
   Say("[capture] " + std::to_string(recorded) + " frames from " + camera->Describe() + " to " + folder + " (" +
     std::to_string(stats.Dropped) + " dropped, " + std::to_string(stats.Failed) + " failed buffers" +
-    (view ? ", " + std::to_string(view->Shown) + " shown" : std::string()) + ")");
+    (view ? ", " + std::to_string(view->Shown) + " shown" : std::string()) +
+    (view && o.LiveDecode ? ", " + std::to_string(view->Decoded) + " decoded live" : std::string()) + ")");
 }
 } // namespace
 
@@ -269,6 +375,8 @@ void AddCameraCommands(CLI::App& app, std::vector<Command>& commands)
   c->add_option("--calibration", o->Calibration, "calibration.json to put in the corpus");
   c->add_option("--timeout", o->Timeout, "Seconds without a frame after which the camera is lost")->capture_default_str();
   c->add_flag("--view", o->View, "Show the frames live in a render window while recording");
+  c->add_flag("--live-decode", o->LiveDecode,
+    "With --view and --schedule thesis: show each 3D frame decoded (projector columns mod 256) instead");
   commands.push_back({ c, [o] { RunCapture(*o); } });
 }
 } // namespace cli

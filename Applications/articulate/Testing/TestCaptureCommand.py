@@ -71,17 +71,28 @@ check("no calibration.json" in out and ("dropped frame" in out or "decoded" in o
 rc, out, err = run("capture", "--camera", "Fake_1", "-o", "viewed", "--frames", "40", "--size", "160x120", "--view")
 check(rc == 0 and "[capture] 40 frames" in out and "5 shown" in out and "0 dropped" in out, "capture --view: %r %r" % (out, err))
 
+rc, out, err = run("capture", "--camera", "Fake_1", "-o", "decoded", "--frames", "27", "--size", "160x120", "--view",
+                   "--live-decode")
+check(rc == 0 and "[capture] 27 frames" in out and "3 decoded live" in out, "capture --live-decode: %r %r" % (out, err))
+
 # Bad options.
 for args, message in [(["--camera", "10.9.9.9", "--frames", "3"], "10.9.9.9: cannot open the camera"),
                       (["--pixel-format", "RGB8", "--frames", "3"], "pixel format 'RGB8' is not supported"),
                       (["--frames", "0"], "--frames must be at least 1"),
-                      (["--frames", "3", "--schedule", "random"], "--schedule 'random' is not thesis or none")]:
+                      (["--frames", "3", "--schedule", "random"], "--schedule 'random' is not thesis or none"),
+                      (["--frames", "3", "--live-decode"], "--live-decode needs --view and --schedule thesis")]:
     rc, out, err = run("capture", "-o", "bad", *args)
     check(rc == 1 and err.count("\n") == 1 and message in err, "capture %s: %r" % (args, err))
 
 # GigE Vision on loopback, killed in the middle.
 fake = subprocess.Popen(["arv-fake-gv-camera-0.8", "-i", "127.0.0.1"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-time.sleep(1.5)
+# Until it answers on the GigE Vision control port (not a fixed wait: a busy
+# machine starts it slowly).
+for attempt in range(40):
+    time.sleep(0.25)
+    probe = subprocess.run(["arv-tool-0.8", "-a", "127.0.0.1", "control", "Width"], capture_output=True, text=True)
+    if probe.returncode == 0 and "Width" in probe.stdout:
+        break
 capture = subprocess.Popen([articulate, "capture", "--camera", "127.0.0.1", "-o", "gige", "--frames", "100000",
                             "--size", "320x240", "--rate", "50", "--timeout", "1"], cwd=work,
                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)

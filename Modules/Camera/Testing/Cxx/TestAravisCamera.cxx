@@ -17,6 +17,7 @@
 
 #include <chrono>
 #include <csignal>
+#include <cstdlib>
 #include <cstdio>
 #include <string>
 #include <sys/wait.h>
@@ -73,7 +74,16 @@ pid_t StartGigECamera()
     execlp("arv-fake-gv-camera-0.8", "arv-fake-gv-camera-0.8", "-i", "127.0.0.1", static_cast<char*>(nullptr));
     _exit(127);
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  // Until it answers on the GigE Vision control port (a busy machine starts
+  // it slowly).
+  for (int attempt = 0; attempt < 40; ++attempt)
+  {
+    std::this_thread::sleep_for(std::chrono::milliseconds(250));
+    if (std::system("arv-tool-0.8 -a 127.0.0.1 control Width 2>/dev/null | grep -q 'Width ='") == 0)
+    {
+      break;
+    }
+  }
   return pid;
 }
 
