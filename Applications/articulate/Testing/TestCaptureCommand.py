@@ -85,13 +85,32 @@ for args, message in [(["--camera", "10.9.9.9", "--frames", "3"], "10.9.9.9: can
     check(rc == 1 and err.count("\n") == 1 and message in err, "capture %s: %r" % (args, err))
 
 # GigE Vision on loopback, killed in the middle.
+
+
+def answering():
+    try:
+        probe = subprocess.run(["arv-tool-0.8", "-a", "127.0.0.1", "control", "Width"], capture_output=True, text=True)
+    except FileNotFoundError:
+        return None
+    return "Width =" in probe.stdout
+
+
+if answering():
+    print("check failed: a GigE camera already answers on 127.0.0.1 (a fake camera left running?)")
+    sys.exit(1)
 fake = subprocess.Popen(["arv-fake-gv-camera-0.8", "-i", "127.0.0.1"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+# Whatever happens below, the fake camera does not outlive the test.
+import atexit
+atexit.register(lambda: fake.poll() is None and (fake.kill(), fake.wait()))
 # Until it answers on the GigE Vision control port (not a fixed wait: a busy
 # machine starts it slowly).
 for attempt in range(40):
     time.sleep(0.25)
-    probe = subprocess.run(["arv-tool-0.8", "-a", "127.0.0.1", "control", "Width"], capture_output=True, text=True)
-    if probe.returncode == 0 and "Width" in probe.stdout:
+    state = answering()
+    if state is None:  # no aravis-tools-cli: a fixed wait instead
+        time.sleep(2.0)
+        break
+    if state:
         break
 capture = subprocess.Popen([articulate, "capture", "--camera", "127.0.0.1", "-o", "gige", "--frames", "100000",
                             "--size", "320x240", "--rate", "50", "--timeout", "1"], cwd=work,
@@ -99,7 +118,12 @@ capture = subprocess.Popen([articulate, "capture", "--camera", "127.0.0.1", "-o"
 time.sleep(2.5)
 os.kill(fake.pid, signal.SIGKILL)
 fake.wait()
-out, err = capture.communicate(timeout=60)
+try:
+    out, err = capture.communicate(timeout=60)
+except subprocess.TimeoutExpired:
+    capture.kill()
+    out, err = capture.communicate()
+    check(False, "capture did not end after the camera was killed")
 folder = os.path.join(work, "gige", "sequences", "capture")
 session = json.load(open(os.path.join(folder, "capture.json"))) if os.path.exists(os.path.join(folder, "capture.json")) else {}
 recorded = session.get("frames_recorded", 0)

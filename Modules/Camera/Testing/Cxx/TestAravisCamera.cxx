@@ -134,7 +134,12 @@ int TestAravisCamera(int, char*[])
       source->GetErrorMessage());
   }
 
-  // The real protocol on loopback.
+  // The real protocol on loopback (no other camera may answer there).
+  if (std::system("arv-tool-0.8 -a 127.0.0.1 control Width 2>/dev/null | grep -q 'Width ='") == 0)
+  {
+    std::printf("a GigE camera already answers on 127.0.0.1 (a fake camera left running?)\n");
+    return EXIT_FAILURE;
+  }
   const pid_t camera = StartGigECamera();
   {
     // Frozen (SIGSTOP): a camera that never answers.
