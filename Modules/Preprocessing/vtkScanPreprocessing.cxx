@@ -506,6 +506,7 @@ void SmoothRows(std::vector<float>& values, const std::vector<std::uint8_t>& val
   int kernelSize, int passes)
 {
   const auto kernel = BinomialKernel(kernelSize);
+  const std::vector<float> taps(kernel.begin(), kernel.end());
   const int half = kernelSize / 2;
   std::vector<float> row(static_cast<std::size_t>(width));
   for (int pass = 0; pass < passes; ++pass)
@@ -520,6 +521,25 @@ void SmoothRows(std::vector<float>& values, const std::vector<std::uint8_t>& val
         if (!ok[i])
         {
           continue;
+        }
+        // Inside a run of valid pixels the weights need no renormalizing.
+        if (i >= half && i + half < width)
+        {
+          bool all = true;
+          for (int q = -half; q <= half; ++q)
+          {
+            all = all && ok[i + q];
+          }
+          if (all)
+          {
+            float sum = 0.0f;
+            for (int q = -half; q <= half; ++q)
+            {
+              sum += taps[static_cast<std::size_t>(q + half)] * row[static_cast<std::size_t>(i + q)];
+            }
+            v[i] = sum;
+            continue;
+          }
         }
         double sum = 0.0, weight = 0.0;
         for (int q = -half; q <= half; ++q)

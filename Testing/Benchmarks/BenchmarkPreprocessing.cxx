@@ -130,7 +130,7 @@ int main(int argc, char* argv[])
   long filled = 0, peerFilled = 0;
   double residueBefore = 0, residueAfter = 0, eyeBefore = 0, eyeAfter = 0, skinBefore = 0, skinAfter = 0;
   long eyeCount = 0, skinCount = 0;
-  double filterSeconds = 0, peerSeconds[2] = { 0, 0 };
+  double filterSeconds = 0, peerSeconds[2] = { 0, 0 }, stageSeconds[3] = { 0, 0, 0 };
   int measured = 0;
   for (int f = 0; f < frames; ++f)
   {
@@ -138,8 +138,16 @@ int main(int argc, char* argv[])
     truth->UpdateTimeStep(truth->GetFrameTime(f));
     frame->DeepCopy(decoder->GetOutput());
     const auto t0 = Clock::now();
+    mouth->Update();
+    const auto t1 = Clock::now();
+    holes->Update();
+    const auto t2 = Clock::now();
     stripes->Update();
-    filterSeconds += std::chrono::duration<double>(Clock::now() - t0).count();
+    const auto t3 = Clock::now();
+    filterSeconds += std::chrono::duration<double>(t3 - t0).count();
+    stageSeconds[0] += std::chrono::duration<double>(t1 - t0).count();
+    stageSeconds[1] += std::chrono::duration<double>(t2 - t1).count();
+    stageSeconds[2] += std::chrono::duration<double>(t3 - t2).count();
     ++measured;
     vtkPointData* in = frame->GetPointData();
     vtkPointData* out = stripes->GetOutput()->GetPointData();
@@ -295,7 +303,9 @@ int main(int argc, char* argv[])
     residueBefore / frames, residueAfter / frames, 100 * (1 - residueAfter / residueBefore),
     std::sqrt(skinBefore / std::max(1L, skinCount)), std::sqrt(skinAfter / std::max(1L, skinCount)),
     std::sqrt(eyeBefore / std::max(1L, eyeCount)), std::sqrt(eyeAfter / std::max(1L, eyeCount)));
-  std::printf("  speed, one core: the three filters %.1f ms a frame (goal <= 20)\n", 1000 * filterSeconds / measured);
+  std::printf("  speed, one core: the three filters %.1f ms a frame (goal <= 20): mouth %.1f, holes %.1f, stripes %.1f\n",
+    1000 * filterSeconds / measured, 1000 * stageSeconds[0] / measured, 1000 * stageSeconds[1] / measured,
+    1000 * stageSeconds[2] / measured);
   std::printf("  CGAL triangulate_refine_and_fair_hole on the scan mesh: not measured yet\n");
   return 0;
 }
