@@ -41,6 +41,13 @@
 
 using Clock = std::chrono::steady_clock;
 
+#if ARTICULATE_HAVE_CGAL
+// PeerCGALHoleFilling.cxx
+std::vector<float> FillHolesWithCGAL(const std::vector<float>& x, const std::vector<float>& y,
+  const std::vector<float>& z, const std::vector<std::uint8_t>& valid, const std::vector<std::uint8_t>& hole, int w,
+  int h, double fx, double fy, double cx, double cy, double& seconds);
+#endif
+
 namespace
 {
 bool InMouth(int r)
@@ -131,6 +138,8 @@ int main(int argc, char* argv[])
   double residueBefore = 0, residueAfter = 0, eyeBefore = 0, eyeAfter = 0, skinBefore = 0, skinAfter = 0;
   long eyeCount = 0, skinCount = 0;
   double filterSeconds = 0, peerSeconds[2] = { 0, 0 }, stageSeconds[3] = { 0, 0, 0 };
+  double cgalSquares = 0, cgalSeconds = 0;
+  long cgalFilled = 0, cgalMissed = 0;
   int measured = 0;
   for (int f = 0; f < frames; ++f)
   {
@@ -209,6 +218,44 @@ int main(int argc, char* argv[])
     residueBefore += Residue(errorBefore, useSkin, width, height);
     residueAfter += Residue(errorAfter, useSkin, width, height);
 
+#if ARTICULATE_HAVE_CGAL
+    // CGAL on the same holes of the same frame (every 10th: it is slow).
+    if (f % 10 == 0)
+    {
+      vtkPointData* mouthOut = mouth->GetOutput()->GetPointData();
+      vtkDataArray* mouthXYZ = mouthOut->GetArray(articulate::names::Coordinates);
+      vtkDataArray* mouthValid = mouthOut->GetArray(articulate::names::Valid);
+      std::vector<float> x(n), y(n), z(n);
+      std::vector<std::uint8_t> ok(n), hole(n);
+      for (std::size_t k = 0; k < n; ++k)
+      {
+        const vtkIdType id = static_cast<vtkIdType>(k);
+        x[k] = static_cast<float>(mouthXYZ->GetComponent(id, 0));
+        y[k] = static_cast<float>(mouthXYZ->GetComponent(id, 1));
+        z[k] = static_cast<float>(mouthXYZ->GetComponent(id, 2));
+        ok[k] = mouthValid->GetTuple1(id) != 0;
+        hole[k] = fill->GetTuple1(id) != 0;
+      }
+      const double fx = 800.0 * width / 640.0;
+      const auto zc = FillHolesWithCGAL(x, y, z, ok, hole, width, height, fx, fx, (width - 1) / 2.0,
+        (height - 1) / 2.0, cgalSeconds);
+      for (std::size_t k = 0; k < n; ++k)
+      {
+        const int r = static_cast<int>(region->GetTuple1(static_cast<vtkIdType>(k)));
+        if (hole[k] && r != 255 && !InMouth(r))
+        {
+          if (std::isnan(zc[k]))
+          {
+            ++cgalMissed;
+            continue;
+          }
+          const double e = zc[k] - trueXYZ->GetComponent(static_cast<vtkIdType>(k), 2);
+          cgalSquares += e * e;
+          ++cgalFilled;
+        }
+      }
+    }
+#endif
 #if ARTICULATE_HAVE_OPENCV
     // The peers fill the same holes of the same depth image (after the mouth
     // filter, as ours); depth only.
@@ -306,6 +353,12 @@ int main(int argc, char* argv[])
   std::printf("  speed, one core: the three filters %.1f ms a frame (goal <= 20): mouth %.1f, holes %.1f, stripes %.1f\n",
     1000 * filterSeconds / measured, 1000 * stageSeconds[0] / measured, 1000 * stageSeconds[1] / measured,
     1000 * stageSeconds[2] / measured);
-  std::printf("  CGAL triangulate_refine_and_fair_hole on the scan mesh: not measured yet\n");
+#if ARTICULATE_HAVE_CGAL
+  std::printf("  CGAL triangulate_refine_and_fair_hole on the scan mesh (every 10th frame): depth rms %.3f mm over %ld "
+              "filled pixels, %ld hole pixels it left open; %.0f ms a frame\n",
+    std::sqrt(cgalSquares / std::max(1L, cgalFilled)), cgalFilled, cgalMissed, 1000 * cgalSeconds / ((frames + 9) / 10));
+#else
+  std::printf("  CGAL not found at configure time: no CGAL peer\n");
+#endif
   return 0;
 }

@@ -36,6 +36,15 @@ else ()
 endif ()
 
 add_executable(ArticulatePreprocessingBenchmark BenchmarkPreprocessing.cxx)
+# The CGAL peer (header-only, Debian's libcgal-dev; its fairing needs Eigen).
+find_path(ARTICULATE_CGAL_INCLUDE_DIR CGAL/Polygon_mesh_processing/triangulate_hole.h)
+if (ARTICULATE_CGAL_INCLUDE_DIR)
+  target_sources(ArticulatePreprocessingBenchmark PRIVATE PeerCGALHoleFilling.cxx)
+  target_link_libraries(ArticulatePreprocessingBenchmark PRIVATE Eigen3::Eigen gmp mpfr)
+  target_compile_definitions(ArticulatePreprocessingBenchmark PRIVATE ARTICULATE_HAVE_CGAL=1 CGAL_EIGEN3_ENABLED)
+else ()
+  target_compile_definitions(ArticulatePreprocessingBenchmark PRIVATE ARTICULATE_HAVE_CGAL=0)
+endif ()
 target_link_libraries(ArticulatePreprocessingBenchmark PRIVATE
   Articulate::Preprocessing Articulate::Acquisition Articulate::Simulation Articulate::Core VTK::CommonDataModel)
 # The peer: OpenCV's cv::inpaint (photo module), found as above.
