@@ -56,7 +56,7 @@ int vtkMouthCavityFilter::RequestData(
     {
       std::copy_n(this->RegionOfInterest, 4, this->UsedRegionOfInterest);
     }
-    else if (this->RegionTime != this->GetMTime() || this->UsedRegionOfInterest[1] < 0)
+    else if (this->TrackRegion || this->RegionTime != this->GetMTime() || this->UsedRegionOfInterest[1] < 0)
     {
       // The face's box; the mouth in its lower middle (rows are upright: row 0
       // at the bottom); there, the largest bright blob.
@@ -76,48 +76,53 @@ int vtkMouthCavityFilter::RequestData(
       // face's width), not in absolute terms: the projector's light falls
       // off across the face far more than lipstick stands out.
       const int half = std::max(2, fw / 16);
-      std::vector<double> sum(static_cast<std::size_t>(w + 1) * (h + 1), 0.0), count(sum.size(), 0.0);
-      for (int j = 0; j < h; ++j)
-        for (int i = 0; i < w; ++i)
+      // All within the search box and its margin: a sub-image of (sw x sh)
+      // from (x0, y0), its integral image one larger.
+      const int x0 = std::max(0, search[0] - half), x1 = std::min(w - 1, search[1] + half);
+      const int y0 = std::max(0, search[2] - half), y1 = std::min(h - 1, search[3] + half);
+      const int sw = x1 - x0 + 1, sh = y1 - y0 + 1;
+      std::vector<double> sum(static_cast<std::size_t>(sw + 1) * (sh + 1), 0.0), count(sum.size(), 0.0);
+      for (int j = 0; j < sh; ++j)
+        for (int i = 0; i < sw; ++i)
         {
-          const std::size_t k = static_cast<std::size_t>(j) * w + i;
-          const std::size_t s = static_cast<std::size_t>(j + 1) * (w + 1) + i + 1;
-          sum[s] = sum[s - 1] + sum[s - w - 1] - sum[s - w - 2] + (a.Valid[k] ? a.Texture[k] : 0.0);
-          count[s] = count[s - 1] + count[s - w - 1] - count[s - w - 2] + (a.Valid[k] ? 1.0 : 0.0);
+          const std::size_t k = static_cast<std::size_t>(j + y0) * w + i + x0;
+          const std::size_t t = static_cast<std::size_t>(j + 1) * (sw + 1) + i + 1;
+          sum[t] = sum[t - 1] + sum[t - sw - 1] - sum[t - sw - 2] + (a.Valid[k] ? a.Texture[k] : 0.0);
+          count[t] = count[t - 1] + count[t - sw - 1] - count[t - sw - 2] + (a.Valid[k] ? 1.0 : 0.0);
         }
-      auto boxMean = [&](int i, int j) {
-        const int x0 = std::max(0, i - half), x1 = std::min(w, i + half + 1);
-        const int y0 = std::max(0, j - half), y1 = std::min(h, j + half + 1);
-        auto at = [&](int x, int y) { return static_cast<std::size_t>(y) * (w + 1) + x; };
-        const double c = count[at(x1, y1)] - count[at(x0, y1)] - count[at(x1, y0)] + count[at(x0, y0)];
-        const double t = sum[at(x1, y1)] - sum[at(x0, y1)] - sum[at(x1, y0)] + sum[at(x0, y0)];
+      auto boxMean = [&](int i, int j) { // sub-image coordinates
+        const int a0 = std::max(0, i - half), a1 = std::min(sw, i + half + 1);
+        const int b0 = std::max(0, j - half), b1 = std::min(sh, j + half + 1);
+        auto at = [&](int x, int y) { return static_cast<std::size_t>(y) * (sw + 1) + x; };
+        const double c = count[at(a1, b1)] - count[at(a0, b1)] - count[at(a1, b0)] + count[at(a0, b0)];
+        const double t = sum[at(a1, b1)] - sum[at(a0, b1)] - sum[at(a1, b0)] + sum[at(a0, b0)];
         return c > 0 ? t / c : 0.0;
       };
       const double ratio = this->TextureThreshold > 0 ? 0.0 : 1.25;
-      std::vector<std::uint8_t> bright(a.Valid.size(), 0);
+      std::vector<std::uint8_t> bright(static_cast<std::size_t>(sw) * sh, 0);
       for (int j = search[2]; j <= search[3]; ++j)
         for (int i = search[0]; i <= search[1]; ++i)
         {
           const std::size_t k = static_cast<std::size_t>(j) * w + i;
-          bright[k] = a.Valid[k] &&
-            (ratio > 0 ? a.Texture[k] >= ratio * boxMean(i, j) : a.Texture[k] >= this->TextureThreshold);
+          bright[static_cast<std::size_t>(j - y0) * sw + (i - x0)] = a.Valid[k] &&
+            (ratio > 0 ? a.Texture[k] >= ratio * boxMean(i - x0, j - y0) : a.Texture[k] >= this->TextureThreshold);
         }
       // The lipstick: the bright blobs wider than a tenth of the face (the
       // markers are dots); the upper and lower lip's when the mouth is open.
       std::vector<long> areas;
-      const auto label = articulate::LabelRegions(bright, w, h, &areas);
+      const auto label = articulate::LabelRegions(bright, sw, sh, &areas);
       std::vector<std::array<int, 4>> boxes(areas.size(), std::array<int, 4>{ { w, -1, h, -1 } });
-      for (int j = 0; j < h; ++j)
-        for (int i = 0; i < w; ++i)
+      for (int j = 0; j < sh; ++j)
+        for (int i = 0; i < sw; ++i)
         {
-          const int l = label[static_cast<std::size_t>(j) * w + i];
+          const int l = label[static_cast<std::size_t>(j) * sw + i];
           if (l)
           {
             auto& bb = boxes[static_cast<std::size_t>(l)];
-            bb[0] = std::min(bb[0], i);
-            bb[1] = std::max(bb[1], i);
-            bb[2] = std::min(bb[2], j);
-            bb[3] = std::max(bb[3], j);
+            bb[0] = std::min(bb[0], i + x0);
+            bb[1] = std::max(bb[1], i + x0);
+            bb[2] = std::min(bb[2], j + y0);
+            bb[3] = std::max(bb[3], j + y0);
           }
         }
       int blob[4] = { w, -1, h, -1 };
@@ -217,4 +222,5 @@ void vtkMouthCavityFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Dilate: " << this->DilatePatch << " x " << this->DilatePasses << "\n";
   os << indent << "Erode: " << this->ErodePatch << " x " << this->ErodePasses << "\n";
   os << indent << "CavityDepth: " << this->CavityDepth << "\n";
+  os << indent << "TrackRegion: " << this->TrackRegion << "\n";
 }

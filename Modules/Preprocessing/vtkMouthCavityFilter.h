@@ -18,11 +18,12 @@
  * (the data taken out), `MouthCavity` (the surface put in).
  *
  * RegionOfInterest (i0, i1, j0, j1, VTK pixel indices, inclusive) is the
- * user's; left at its default (i1 < 0) it is found in the first frame after
- * a change of the filter: the lipstick's bright blobs in the lower middle of
+ * user's; left at its default (i1 < 0) it is found in every frame
+ * (TrackRegion, default on: it follows the mouth as it opens), or, with
+ * TrackRegion off, in the first frame after a change of the filter and kept: the lipstick's bright blobs in the lower middle of
  * the face (bright against their neighbourhood, wider than a tenth of the
- * face: not the markers), grown by a quarter of their width on each side, and
- * kept for the frames that follow (GetUsedRegionOfInterest).
+ * face: not the markers), grown by a quarter of their width on each side
+ * (GetUsedRegionOfInterest).
  */
 #ifndef vtkMouthCavityFilter_h
 #define vtkMouthCavityFilter_h
@@ -43,6 +44,13 @@ public:
   /// i0, i1, j0, j1 of the mouth's region (default 0, -1, 0, -1: found automatically).
   vtkSetVector4Macro(RegionOfInterest, int);
   vtkGetVector4Macro(RegionOfInterest, int);
+  ///@}
+
+  ///@{
+  /// Find the automatic region in every frame (default on) rather than once.
+  vtkSetMacro(TrackRegion, bool);
+  vtkGetMacro(TrackRegion, bool);
+  vtkBooleanMacro(TrackRegion, bool);
   ///@}
 
   /// The region used by the last update.
@@ -110,6 +118,7 @@ protected:
   int UsedRegionOfInterest[4] = { 0, -1, 0, -1 };
   vtkMTimeType RegionTime = 0; ///< the filter's MTime when the automatic region was found
   int EdgeMode = EDGES_DEPTH;
+  bool TrackRegion = true;
   double DepthJump = 3.0;
   double TextureThreshold = 0.0;
   int DilatePatch = 5, DilatePasses = 1;

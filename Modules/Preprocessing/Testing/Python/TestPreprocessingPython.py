@@ -2,7 +2,8 @@
 frame by frame, the mouth emptied and closed, holes filled, stripes
 smoothed. Against the truth: what is removed is the teeth, tongue and
 cavity (precision), and how much of them is removed (recall, reported with
-the intersection over union; the issue's goal of 0.9 is not reached yet)."""
+the intersection over union: about 0.87, the issue's goal of 0.9 is not
+reached yet)."""
 import os
 import sys
 
@@ -48,9 +49,10 @@ precision = both / removed_count if removed_count else 0.0
 recall = both / mouth_count if mouth_count else 0.0
 print("%d frames: %d valid mouth pixels; precision %.3f, recall %.3f, IoU %.3f; %d filled"
       % (scans.GetNumberOfFrames(), mouth_count, precision, recall, iou, filled))
-# Measured: precision 1.0, recall 0.55 (the mouth region, found in the first
-# frame with the mouth closed, misses the open mouth's corners).
-if mouth_count < 1000 or precision < 0.95 or recall < 0.4:
+# Measured: precision 1.0, recall 0.87 with the region found in every frame
+# (0.55 with the region of the first frame, mouth closed, which misses the
+# open mouth's corners).
+if mouth_count < 1000 or precision < 0.95 or recall < 0.8:
     failures.append("precision %.3f, recall %.3f over %d mouth pixels" % (precision, recall, mouth_count))
 if filled == 0:
     failures.append("no hole filled")
