@@ -28,6 +28,7 @@
 
 #include "ArticulatePreprocessingModule.h" // For export macro
 
+#include <array>   // For std::array
 #include <cstdint> // For uint8_t
 #include <string>  // For std::string
 #include <vector>  // For std::vector
@@ -119,6 +120,20 @@ struct ARTICULATEPREPROCESSING_EXPORT MouthOptions
 ARTICULATEPREPROCESSING_EXPORT std::vector<std::uint8_t> FindMouthInterior(const std::vector<float>& z,
   const std::vector<float>& texture, const std::vector<std::uint8_t>& valid, int width, int height,
   const MouthOptions& options);
+struct ARTICULATEPREPROCESSING_EXPORT Similarity
+{
+  double Matrix[12] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0 }; ///< s R | t, 3 x 4, row major
+  double Scale = 1.0;
+  double Residual = 0.0; ///< RMS distance of the points after the transform
+};
+
+/**
+ * 3D-3D absolute orientation (thesis 8.1.1): the similarity (with scale, or
+ * rigid) that maps `from` onto `to` in the least-squares sense (Umeyama's
+ * closed form). Throws with fewer than 3 pairs.
+ */
+ARTICULATEPREPROCESSING_EXPORT Similarity AbsoluteOrientation(const std::vector<std::array<double, 3>>& from,
+  const std::vector<std::array<double, 3>>& to, bool withScale);
 } // namespace articulate
 
 #endif

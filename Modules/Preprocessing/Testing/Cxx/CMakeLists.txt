@@ -1,7 +1,8 @@
 vtk_add_test_cxx(ArticulatePreprocessingCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
   TestMouthCavity.cxx
-  TestPreprocessingKernels.cxx)
+  TestPreprocessingKernels.cxx
+  TestRigidHeadAlignment.cxx)
 vtk_test_cxx_executable(ArticulatePreprocessingCxxTests tests)
 target_include_directories(ArticulatePreprocessingCxxTests PRIVATE "${CMAKE_SOURCE_DIR}/Modules/Core/Testing/Cxx")
 target_compile_definitions(ArticulatePreprocessingCxxTests PRIVATE

@@ -1,0 +1,89 @@
+/**
+ * @class   vtkRigidHeadAlignment
+ * @brief   Aligns scan frames to the reference frame by the rigid markers (thesis 8.1.1).
+ *
+ * The markers on regions where the skin does not slide over the bone
+ * (forehead, nose bridge, temples: `rigid` 1) give the head's orientation:
+ * 3D-3D absolute orientation with scale (Umeyama's closed form, the
+ * least-squares similarity of Horn and Haralick & Shapiro) from this frame's
+ * rigid markers to the reference frame's is applied to `Coordinates`, without
+ * resampling (the array form stays). Markers come from a table file in the
+ * simulator's `markers.tsv` form (`frame`, `marker`, `rigid`, `x`, `y`, `z`,
+ * camera coordinates in mm) - the truth of a simulated corpus, or a marker
+ * tracker's output: MarkersFileName for the input's sequence (its rows for
+ * the frame of the requested time, at FrameRate), ReferenceMarkersFileName
+ * and ReferenceFrame for the reference. Field data of the output:
+ * `RigidAlignment` (12 numbers: the 3 x 4 matrix s R | t, row major),
+ * `AlignmentScale`, `AlignmentResidual` (RMS of the rigid markers after the
+ * alignment, mm). Fewer than 3 rigid markers in common fail with a message.
+ */
+#ifndef vtkRigidHeadAlignment_h
+#define vtkRigidHeadAlignment_h
+
+#include "ArticulatePreprocessingModule.h" // For export macro
+#include "vtkImageAlgorithm.h"
+
+#include <map>    // For std::map
+#include <string> // For std::string
+#include <vector> // For std::vector
+
+class ARTICULATEPREPROCESSING_EXPORT vtkRigidHeadAlignment : public vtkImageAlgorithm
+{
+public:
+  static vtkRigidHeadAlignment* New();
+  vtkTypeMacro(vtkRigidHeadAlignment, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// The markers of the input's sequence (markers.tsv form).
+  vtkSetStdStringFromCharMacro(MarkersFileName);
+  vtkGetCharFromStdStringMacro(MarkersFileName);
+  ///@}
+
+  ///@{
+  /// The markers of the reference's sequence, and its frame (default 0).
+  vtkSetStdStringFromCharMacro(ReferenceMarkersFileName);
+  vtkGetCharFromStdStringMacro(ReferenceMarkersFileName);
+  vtkSetClampMacro(ReferenceFrame, int, 0, VTK_INT_MAX);
+  vtkGetMacro(ReferenceFrame, int);
+  ///@}
+
+  ///@{
+  /// Estimate the scale too (default on: the thesis aligns orientation and scale).
+  vtkSetMacro(EstimateScale, bool);
+  vtkGetMacro(EstimateScale, bool);
+  vtkBooleanMacro(EstimateScale, bool);
+  ///@}
+
+  ///@{
+  /// Frames per second of the sequence (default 40): which markers row a time is.
+  vtkSetClampMacro(FrameRate, double, 1e-3, 1e6);
+  vtkGetMacro(FrameRate, double);
+  ///@}
+
+  /// The reason of the last failure, empty after a success.
+  vtkGetCharFromStdStringMacro(ErrorMessage);
+
+protected:
+  vtkRigidHeadAlignment() = default;
+  ~vtkRigidHeadAlignment() override = default;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  std::string MarkersFileName;
+  std::string ReferenceMarkersFileName;
+  int ReferenceFrame = 0;
+  bool EstimateScale = true;
+  double FrameRate = 40.0;
+  std::string ErrorMessage;
+
+  // The marker tables read (file -> frame -> marker -> x y z), rigid markers only.
+  std::map<std::string, std::map<int, std::map<int, std::vector<double>>>> Tables;
+  vtkMTimeType TablesTime = 0; ///< the filter's MTime when Tables were read
+
+private:
+  vtkRigidHeadAlignment(const vtkRigidHeadAlignment&) = delete;
+  void operator=(const vtkRigidHeadAlignment&) = delete;
+};
+
+#endif
