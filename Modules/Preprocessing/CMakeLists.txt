@@ -1,4 +1,5 @@
 set(classes
+  vtkCylindricalProjection
   vtkHoleFillFilter
   vtkMouthCavityFilter
   vtkRigidHeadAlignment

@@ -1,5 +1,6 @@
 vtk_add_test_cxx(ArticulatePreprocessingCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
+  TestCylindricalProjection.cxx
   TestMouthCavity.cxx
   TestPreprocessingKernels.cxx
   TestRigidHeadAlignment.cxx)
