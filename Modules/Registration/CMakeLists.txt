@@ -1,0 +1,10 @@
+vtk_module_add_module(Articulate::Registration
+  CLASSES
+    vtkFlowWarp
+    vtkOpticalFlow
+  SOURCES
+    vtkFlowMapArrays.cxx
+    vtkOpticalFlowEstimation.cxx
+  NOWRAP_HEADERS
+    vtkFlowMapArrays.h
+    vtkOpticalFlowEstimation.h)

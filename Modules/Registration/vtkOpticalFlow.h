@@ -1,0 +1,121 @@
+/**
+ * @class   vtkOpticalFlow
+ * @brief   Coarse-to-fine optical flow between two maps (thesis 4.1, 8.2, Eqs 8.3-8.4).
+ *
+ * Input 0 is the map A the flow starts from (in registration: the
+ * reference), input 1 the map B it finds A's cells in: A(p) ~ B(p + F(p)).
+ * Both are 2D vtkImageData of the same size, such as the cylindrical maps of
+ * vtkCylindricalProjection; the channels are the point arrays named with
+ * AddChannel (default `Radius` and `Texture`: I = (r, g) of Eq. 8.2), each
+ * with its weight relative to the channel's typical amplitude (its standard
+ * deviation over A), so that the default 1 for both counts r and g alike as
+ * thesis 8.2 recommends. `Valid` arrays, when
+ * present, keep invalid cells out.
+ *
+ * The output has A's geometry and the 2-component float `Flow` (du, dv, in
+ * cells along the map's rows and columns) with `Reliable` (1 where the
+ * window's contrast fixed the vector, 0 where the relaxation of thesis 4.1
+ * set it). The kernel is articulate::EstimateFlow (vtkOpticalFlowEstimation.h),
+ * threaded with vtkSMPTools.
+ */
+#ifndef vtkOpticalFlow_h
+#define vtkOpticalFlow_h
+
+#include "ArticulateRegistrationModule.h" // For export macro
+#include "vtkImageAlgorithm.h"
+
+#include <string> // For std::string
+#include <vector> // For std::vector
+
+class ARTICULATEREGISTRATION_EXPORT vtkOpticalFlow : public vtkImageAlgorithm
+{
+public:
+  static vtkOpticalFlow* New();
+  vtkTypeMacro(vtkOpticalFlow, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// The two maps: A (port 0) and B (port 1).
+  void SetSourceConnection(vtkAlgorithmOutput* a) { this->SetInputConnection(0, a); }
+  void SetTargetConnection(vtkAlgorithmOutput* b) { this->SetInputConnection(1, b); }
+
+  ///@{
+  /// The channels (point arrays; every component of each) and their weights
+  /// relative to the channel's amplitude. None added: `Radius` and `Texture`,
+  /// weight 1 each.
+  void AddChannel(const char* arrayName, double weight = 1.0);
+  void RemoveAllChannels();
+  int GetNumberOfChannels() const { return static_cast<int>(this->ChannelNames.size()); }
+  ///@}
+
+  ///@{
+  /// Pyramid levels (default 3; 1: the map alone).
+  vtkSetClampMacro(PyramidLevels, int, 1, 8);
+  vtkGetMacro(PyramidLevels, int);
+  ///@}
+
+  enum PyramidTypes
+  {
+    GAUSSIAN = 0,
+    LAPLACIAN = 1
+  };
+  ///@{
+  /// Gaussian (default: one face, many expressions) or Laplacian (sharp
+  /// features lead: across identities), thesis 8.2.
+  vtkSetClampMacro(PyramidType, int, GAUSSIAN, LAPLACIAN);
+  vtkGetMacro(PyramidType, int);
+  void SetPyramidTypeToGaussian() { this->SetPyramidType(GAUSSIAN); }
+  void SetPyramidTypeToLaplacian() { this->SetPyramidType(LAPLACIAN); }
+  ///@}
+
+  ///@{
+  /// The least-squares neighbourhood, odd (default 5: thesis 8.2's 5 x 5).
+  vtkSetMacro(WindowSize, int);
+  vtkGetMacro(WindowSize, int);
+  ///@}
+
+  ///@{
+  /// Warping iterations per level (default 3).
+  vtkSetClampMacro(Iterations, int, 1, 100);
+  vtkGetMacro(Iterations, int);
+  ///@}
+
+  ///@{
+  /// The window's smaller eigenvalue per cell, in weighted units, below which
+  /// a vector is left to the relaxation (default 0.01).
+  vtkSetMacro(MinimumContrast, double);
+  vtkGetMacro(MinimumContrast, double);
+  ///@}
+
+  ///@{
+  /// Relaxation sweeps after each level (default 30; 0: none).
+  vtkSetClampMacro(RelaxationSweeps, int, 0, 100000);
+  vtkGetMacro(RelaxationSweeps, int);
+  ///@}
+
+  /// The reason of the last failure, empty after a success.
+  vtkGetCharFromStdStringMacro(ErrorMessage);
+
+protected:
+  vtkOpticalFlow();
+  ~vtkOpticalFlow() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  std::vector<std::string> ChannelNames;
+  std::vector<double> ChannelWeights;
+  int PyramidLevels = 3;
+  int PyramidType = GAUSSIAN;
+  int WindowSize = 5;
+  int Iterations = 3;
+  double MinimumContrast = 0.01;
+  int RelaxationSweeps = 30;
+  std::string ErrorMessage;
+
+private:
+  vtkOpticalFlow(const vtkOpticalFlow&) = delete;
+  void operator=(const vtkOpticalFlow&) = delete;
+};
+
+#endif

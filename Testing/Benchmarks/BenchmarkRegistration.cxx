@@ -1,0 +1,204 @@
+// Registration benchmark: optical flow on the virtual actor's cylindrical
+// maps (640 x 480 scans, 640 x 480 maps) against the simulator's true flow,
+// with OpenCV's DIS (MEDIUM preset) and Farneback as peers on the same maps,
+// in the same run, and the speed of one flow on one core.
+//   ArticulateRegistrationBenchmark [REPEATS]
+// Pairs: (a) large mouth deformations from an almost closed mouth (jaw and
+// lips open; lips rounded), (b) different head positions (another sitting
+// position, each map around its own fitted axis: two sequences before any
+// pre-alignment), (c) the small step between neighbouring frames, which the
+// multistage flow (thesis 8.3) relies on. The OpenCV flows take one 8-bit
+// channel: they get the texture g and, separately, the radius r scaled to
+// 0-255 over the map; invalid cells are 0 for them.
+#include "RegistrationTruth.h"
+#include "vtkArticulateArrayNames.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkFlowMapArrays.h"
+#include "vtkOpticalFlow.h"
+#include "vtkOpticalFlowEstimation.h"
+#include "vtkPointData.h"
+
+#if ARTICULATE_HAVE_OPENCV
+#include <opencv2/core.hpp>
+#include <opencv2/video/tracking.hpp>
+#endif
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <string>
+
+namespace
+{
+const int ScanWidth = 640, ScanHeight = 480, MapWidth = 640, MapHeight = 480;
+
+double Seconds(const std::function<void()>& f, int repeats)
+{
+  f(); // warm-up
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int r = 0; r < repeats; ++r)
+  {
+    f();
+  }
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / repeats;
+}
+
+double Epe(const registration_truth::TrueFlow& truth, const std::vector<float>& u, const std::vector<float>& v, long& n,
+  double& noFlow)
+{
+  double sum = 0;
+  n = 0;
+  noFlow = 0;
+  for (std::size_t c = 0; c < truth.Known.size(); ++c)
+  {
+    if (truth.Known[c])
+    {
+      sum += std::hypot(u[c] - truth.U[c], v[c] - truth.V[c]);
+      noFlow += std::hypot(truth.U[c], truth.V[c]);
+      ++n;
+    }
+  }
+  noFlow /= std::max(1L, n);
+  return sum / std::max(1L, n);
+}
+
+#if ARTICULATE_HAVE_OPENCV
+// One channel of a map as an 8-bit image, rows in the map's order (so the
+// flow's y is the map's v); `scale` maps [lo, hi] to [1, 255], invalid 0.
+cv::Mat Channel8(vtkImageData* map, const char* name, double lo, double hi)
+{
+  vtkDataArray* x = map->GetPointData()->GetArray(name);
+  vtkDataArray* valid = map->GetPointData()->GetArray(articulate::names::Valid);
+  cv::Mat m(MapHeight, MapWidth, CV_8UC1);
+  for (int j = 0; j < MapHeight; ++j)
+    for (int i = 0; i < MapWidth; ++i)
+    {
+      const vtkIdType c = static_cast<vtkIdType>(j) * MapWidth + i;
+      const double value = 1 + 254 * (x->GetTuple1(c) - lo) / (hi - lo);
+      m.at<unsigned char>(j, i) = valid->GetTuple1(c) ? static_cast<unsigned char>(std::max(1.0, std::min(255.0, value))) : 0;
+    }
+  return m;
+}
+
+void Range(vtkImageData* map, const char* name, double& lo, double& hi)
+{
+  vtkDataArray* x = map->GetPointData()->GetArray(name);
+  vtkDataArray* valid = map->GetPointData()->GetArray(articulate::names::Valid);
+  lo = 1e30;
+  hi = -1e30;
+  for (vtkIdType c = 0; c < x->GetNumberOfTuples(); ++c)
+  {
+    if (valid->GetTuple1(c))
+    {
+      lo = std::min(lo, x->GetTuple1(c));
+      hi = std::max(hi, x->GetTuple1(c));
+    }
+  }
+}
+
+void Split(const cv::Mat& flow, std::vector<float>& u, std::vector<float>& v)
+{
+  u.resize(static_cast<std::size_t>(MapWidth) * MapHeight);
+  v.resize(u.size());
+  for (int j = 0; j < MapHeight; ++j)
+    for (int i = 0; i < MapWidth; ++i)
+    {
+      const cv::Point2f p = flow.at<cv::Point2f>(j, i);
+      u[static_cast<std::size_t>(j) * MapWidth + i] = p.x;
+      v[static_cast<std::size_t>(j) * MapWidth + i] = p.y;
+    }
+}
+#endif
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  const int repeats = argc > 1 ? std::max(1, std::atoi(argv[1])) : 5;
+  const double closed[8] = { 0.05, 0.05, 0.1, 0, 0, 0, 0, 0 };
+  const double open[8] = { 0.45, 0.45, 0.2, 0, 0.1, 0, 0, 0 };
+  const double rounded[8] = { 0.2, 0.25, 0, 0.8, 0, 0, 0, 0 };
+  const double opening[8] = { 0.12, 0.12, 0.12, 0, 0.02, 0, 0, 0 };
+  const double still[3] = { 0, 0, 0 }, moved[3] = { 6, -4, 5 };
+  registration_truth::Shot a(closed, still, 0, nullptr, 1, ScanWidth, ScanHeight, MapWidth, MapHeight);
+  const double* axis = vtkDoubleArray::SafeDownCast(a.Output()->GetFieldData()->GetArray("AxisOrigin"))->GetPointer(0);
+  struct Pair
+  {
+    const char* Name;
+    const double* Articulation;
+    const double* Shift;
+    double Turn;
+    bool OwnAxis;
+  };
+  const Pair pairs[] = { { "(a) jaw and lips open (AA-like)", open, still, 0, false },
+    { "(a) lips rounded (OW-like)", rounded, still, 0, false },
+    { "(b) head moved 6, -4, 5 mm, turned 4 deg", closed, moved, 4, true },
+    { "(c) neighbouring frames (mouth opening a little)", opening, still, 0, false } };
+  std::printf("%-48s %8s %10s %10s %12s %12s %12s %12s\n", "pair (mean EPE in cells; 640x480 maps)", "cells", "no flow",
+    "ours", "DIS on g", "DIS on r", "Farneback g", "Farneback r");
+  double oursSeconds = 0, disSeconds = 0, farnebackSeconds = 0;
+  for (const Pair& p : pairs)
+  {
+    registration_truth::Shot b(p.Articulation, p.Shift, p.Turn, p.OwnAxis ? nullptr : axis, 2, ScanWidth, ScanHeight,
+      MapWidth, MapHeight);
+    // The true flow: searched up to 60 cells away (the head moved by ~50).
+    const registration_truth::TrueFlow truth = registration_truth::FlowBetween(a.Rest, b.Rest, 60);
+    vtkNew<vtkOpticalFlow> flow;
+    flow->SetSourceConnection(a.Map->GetOutputPort());
+    flow->SetTargetConnection(b.Map->GetOutputPort());
+    flow->Update();
+    const articulate::FlowField ours = articulate::ReadFlowField(flow->GetOutput(), "our flow");
+    long n = 0;
+    double noFlow = 0;
+    const double epe = Epe(truth, ours.U, ours.V, n, noFlow);
+    if (p.Articulation == open)
+    {
+      oursSeconds = Seconds([&] {
+        flow->Modified();
+        flow->Update();
+      }, repeats);
+    }
+    double peer[4] = { -1, -1, -1, -1 };
+#if ARTICULATE_HAVE_OPENCV
+    double rlo, rhi;
+    Range(a.Output(), articulate::names::Radius, rlo, rhi);
+    const cv::Mat ga = Channel8(a.Output(), articulate::names::Texture, 0, 255),
+                  gb = Channel8(b.Output(), articulate::names::Texture, 0, 255);
+    const cv::Mat ra = Channel8(a.Output(), articulate::names::Radius, rlo, rhi),
+                  rb = Channel8(b.Output(), articulate::names::Radius, rlo, rhi);
+    cv::Ptr<cv::DISOpticalFlow> dis = cv::DISOpticalFlow::create(cv::DISOpticalFlow::PRESET_MEDIUM);
+    std::vector<float> u, v;
+    long m;
+    double unused;
+    cv::Mat f;
+    dis->calc(ga, gb, f);
+    Split(f, u, v);
+    peer[0] = Epe(truth, u, v, m, unused);
+    dis->calc(ra, rb, f);
+    Split(f, u, v);
+    peer[1] = Epe(truth, u, v, m, unused);
+    // OpenCV's documented example parameters (pyramid 0.5, 3 levels, window 15).
+    cv::calcOpticalFlowFarneback(ga, gb, f, 0.5, 3, 15, 3, 5, 1.2, 0);
+    Split(f, u, v);
+    peer[2] = Epe(truth, u, v, m, unused);
+    cv::calcOpticalFlowFarneback(ra, rb, f, 0.5, 3, 15, 3, 5, 1.2, 0);
+    Split(f, u, v);
+    peer[3] = Epe(truth, u, v, m, unused);
+    if (p.Articulation == open)
+    {
+      disSeconds = Seconds([&] { dis->calc(ga, gb, f); }, repeats);
+      farnebackSeconds = Seconds([&] { cv::calcOpticalFlowFarneback(ga, gb, f, 0.5, 3, 15, 3, 5, 1.2, 0); }, repeats);
+    }
+#endif
+    std::printf("%-48s %8ld %10.3f %10.3f %12.3f %12.3f %12.3f %12.3f\n", p.Name, n, noFlow, epe, peer[0], peer[1], peer[2],
+      peer[3]);
+    std::fflush(stdout);
+  }
+  std::printf("\none flow, 640x480 map, (r, g), 3 levels: ours %.1f ms; DIS MEDIUM on g %.1f ms; Farneback on g %.1f ms "
+              "(goal for ours: <= 40 ms on one core)\n",
+    oursSeconds * 1e3, disSeconds * 1e3, farnebackSeconds * 1e3);
+  return 0;
+}
