@@ -4,10 +4,11 @@ add_executable(articulate
   ArticulateProgress.cxx
   ArticulateAcquisitionCommands.cxx
   ArticulatePreprocessingCommands.cxx
+  ArticulateRegistrationCommands.cxx
   ArticulateSimulationCommands.cxx
   ArticulateSpeechCommands.cxx)
-target_link_libraries(articulate PRIVATE Articulate::Core Articulate::Acquisition Articulate::Preprocessing Articulate::Simulation
-  Articulate::Speech VTK::IOImage VTK::IOXML CLI11::CLI11)
+target_link_libraries(articulate PRIVATE Articulate::Core Articulate::Acquisition Articulate::Preprocessing Articulate::Registration
+  Articulate::Simulation Articulate::Speech VTK::IOImage VTK::IOXML CLI11::CLI11)
 target_compile_definitions(articulate PRIVATE
   ARTICULATE_VERSION="${PROJECT_VERSION}")
 # articulate capture, where the Camera module is built (Aravis found).

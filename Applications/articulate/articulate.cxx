@@ -5,6 +5,7 @@
 #include "ArticulateProgress.h"
 #include "ArticulateAcquisitionCommands.h"
 #include "ArticulatePreprocessingCommands.h"
+#include "ArticulateRegistrationCommands.h"
 #if ARTICULATE_HAVE_CAMERA
 #include "ArticulateCameraCommands.h"
 #endif
@@ -285,6 +286,7 @@ int main(int argc, char* argv[])
   articulate::cli::AddSimulationCommands(app, commands);
   articulate::cli::AddAcquisitionCommands(app, commands);
   articulate::cli::AddPreprocessingCommands(app, commands);
+  articulate::cli::AddRegistrationCommands(app, commands);
 #if ARTICULATE_HAVE_CAMERA
   articulate::cli::AddCameraCommands(app, commands);
 #endif

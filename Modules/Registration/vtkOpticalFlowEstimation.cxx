@@ -24,12 +24,13 @@ FlowMap Reduce(const FlowMap& m)
   out.Height = nh;
   out.Valid.assign(static_cast<std::size_t>(nw) * nh, 0);
   out.Channels.assign(m.Channels.size(), std::vector<float>(static_cast<std::size_t>(nw) * nh, 0.0f));
+  std::vector<double> sum(m.Channels.size());
   for (int j = 0; j < nh; ++j)
   {
     for (int i = 0; i < nw; ++i)
     {
       double weight = 0.0;
-      std::vector<double> sum(m.Channels.size(), 0.0);
+      std::fill(sum.begin(), sum.end(), 0.0);
       for (int dj = -2; dj <= 2; ++dj)
       {
         for (int di = -2; di <= 2; ++di)
@@ -151,39 +152,56 @@ bool Sample(const FlowMap& m, double x, double y, std::vector<float>& values)
 // The relaxation of thesis 4.1: unreliable cells take their neighbours'
 // mean flow (a mass-spring grid at rest: each free vector the mean of its
 // four neighbours), reliable cells stay fixed.
-constexpr double Overrelaxation = 1.9;
+constexpr float Overrelaxation = 1.9f;
 void Relax(FlowField& f, const std::vector<std::uint8_t>& fixed, int sweeps)
 {
   const int w = f.Width, h = f.Height;
+  // The free cells with their neighbours, once; then the sweeps touch only them.
+  struct Free
+  {
+    std::size_t Cell;
+    std::size_t Neighbour[4];
+    int Count;
+  };
+  std::vector<Free> free;
+  for (int j = 0; j < h; ++j)
+  {
+    for (int i = 0; i < w; ++i)
+    {
+      const std::size_t c = static_cast<std::size_t>(j) * w + i;
+      if (fixed[c])
+      {
+        continue;
+      }
+      Free cell{ c, { c, c, c, c }, 0 };
+      if (i > 0)
+        cell.Neighbour[cell.Count++] = c - 1;
+      if (i + 1 < w)
+        cell.Neighbour[cell.Count++] = c + 1;
+      if (j > 0)
+        cell.Neighbour[cell.Count++] = c - w;
+      if (j + 1 < h)
+        cell.Neighbour[cell.Count++] = c + w;
+      free.push_back(cell);
+    }
+  }
+  float* u = f.U.data();
+  float* v = f.V.data();
   for (int s = 0; s < sweeps; ++s)
   {
-    for (int j = 0; j < h; ++j)
+    for (const Free& cell : free)
     {
-      for (int i = 0; i < w; ++i)
+      float su = 0.0f, sv = 0.0f;
+      for (int q = 0; q < cell.Count; ++q)
       {
-        const std::size_t c = static_cast<std::size_t>(j) * w + i;
-        if (fixed[c])
-        {
-          continue;
-        }
-        double su = 0, sv = 0;
-        int n = 0;
-        const int nb[4][2] = { { i - 1, j }, { i + 1, j }, { i, j - 1 }, { i, j + 1 } };
-        for (const auto& q : nb)
-        {
-          if (q[0] >= 0 && q[1] >= 0 && q[0] < w && q[1] < h)
-          {
-            const std::size_t t = static_cast<std::size_t>(q[1]) * w + q[0];
-            su += f.U[t];
-            sv += f.V[t];
-            ++n;
-          }
-        }
-        // Successive over-relaxation: the same fixed point, reached in far
-        // fewer sweeps than plain averaging over large low-contrast areas.
-        f.U[c] = static_cast<float>(f.U[c] + Overrelaxation * (su / n - f.U[c]));
-        f.V[c] = static_cast<float>(f.V[c] + Overrelaxation * (sv / n - f.V[c]));
+        su += u[cell.Neighbour[q]];
+        sv += v[cell.Neighbour[q]];
       }
+      const float inverse = 1.0f / static_cast<float>(cell.Count);
+      // Successive over-relaxation: the same fixed point, reached in far
+      // fewer sweeps than plain averaging over large low-contrast areas.
+      u[cell.Cell] += Overrelaxation * (su * inverse - u[cell.Cell]);
+      v[cell.Cell] += Overrelaxation * (sv * inverse - v[cell.Cell]);
     }
   }
 }

@@ -118,6 +118,8 @@ void Split(const cv::Mat& flow, std::vector<float>& u, std::vector<float>& v)
 int main(int argc, char* argv[])
 {
   const int repeats = argc > 1 ? std::max(1, std::atoi(argv[1])) : 5;
+  // `... REPEATS speed`: only the time of our flow on the first pair.
+  const bool speedOnly = argc > 2 && std::string(argv[2]) == "speed";
   const double closed[8] = { 0.05, 0.05, 0.1, 0, 0, 0, 0, 0 };
   const double open[8] = { 0.45, 0.45, 0.2, 0, 0.1, 0, 0, 0 };
   const double rounded[8] = { 0.2, 0.25, 0, 0.8, 0, 0, 0, 0 };
@@ -144,6 +146,17 @@ int main(int argc, char* argv[])
   {
     registration_truth::Shot b(p.Articulation, p.Shift, p.Turn, p.OwnAxis ? nullptr : axis, 2, ScanWidth, ScanHeight,
       MapWidth, MapHeight);
+    if (speedOnly)
+    {
+      vtkNew<vtkOpticalFlow> flow;
+      flow->SetSourceConnection(a.Map->GetOutputPort());
+      flow->SetTargetConnection(b.Map->GetOutputPort());
+      std::printf("one flow, 640x480 map, (r, g), 3 levels: ours %.1f ms\n", 1e3 * Seconds([&] {
+        flow->Modified();
+        flow->Update();
+      }, repeats));
+      return 0;
+    }
     // The true flow: searched up to 60 cells away (the head moved by ~50).
     const registration_truth::TrueFlow truth = registration_truth::FlowBetween(a.Rest, b.Rest, 60);
     vtkNew<vtkOpticalFlow> flow;

@@ -60,3 +60,7 @@ if [ -x "$build/bin/ArticulateCameraBenchmark" ]; then
   echo "Camera: the background writer and Aravis's fake camera at 640x480 (goal: >= 250 frames/s to disk, none dropped)"
   "$build/bin/ArticulateCameraBenchmark" "$work" 2000
 fi
+
+echo
+echo "Registration: optical flow on cylindrical maps against the simulator's true flow (peers: OpenCV DIS MEDIUM, Farneback), one core"
+taskset -c 0 "$build/bin/ArticulateRegistrationBenchmark" 5

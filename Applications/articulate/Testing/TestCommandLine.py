@@ -178,4 +178,35 @@ check(rc == 0 and out.splitlines()[0].split("\t")[1] == "CH" and out.splitlines(
 rc, out, err = run("phonemes", "xyz")
 check(rc == 1 and "unknown phoneme 'xyz'" in err, "unknown phoneme: %r" % err)
 
+# flow: two PGM images, the second the first moved by 3 px right and 2 up;
+# the Middlebury file (rows from the top, v downwards) says so at the centre.
+import math
+
+
+def pgm(name, dx, dy, w=120, h=90):
+    rows = []
+    for y in range(h):  # from the top
+        for x in range(w):
+            X, Y = x - dx, y - dy
+            v = 128 + 60 * math.sin(X / 4.1 + 0.8 * math.sin(Y / 6.0)) * math.cos(Y / 5.3) + 30 * math.sin((X + 2 * Y) / 9.0)
+            rows.append(max(0, min(255, int(round(v)))))
+    with open(os.path.join(work, name), "wb") as out_file:
+        out_file.write(b"P5\n%d %d\n255\n" % (w, h) + bytes(rows))
+
+
+pgm("flow-a.pgm", 0, 0)
+pgm("flow-b.pgm", 3, -2)
+pgm("flow-small.pgm", 0, 0, 60, 45)
+rc, out, err = run("flow", "flow-a.pgm", "flow-b.pgm", "-o", "ab.flo")
+flo = open(os.path.join(work, "ab.flo"), "rb").read() if rc == 0 else b""
+tag, fw, fh = struct.unpack("<fii", flo[:12]) if len(flo) >= 12 else (0, 0, 0)
+centre = struct.unpack("<2f", flo[12 + 8 * (45 * 120 + 60):12 + 8 * (45 * 120 + 61)]) if fw == 120 else (0, 0)
+check(rc == 0 and tag == 202021.25 and (fw, fh) == (120, 90) and abs(centre[0] - 3) < 0.05 and abs(centre[1] + 2) < 0.05,
+      "flow: %r %r %r" % (centre, out, err))
+rc, out, err = run("flow", "flow-a.pgm", "flow-small.pgm", "-o", "bad.flo")
+check(rc == 1 and "must be the same size" in err and not os.path.exists(os.path.join(work, "bad.flo")),
+      "flow of mismatched images: %r" % err)
+rc, out, err = run("flow", "flow-a.pgm", "missing.pgm", "-o", "bad.flo")
+check(rc == 1 and "missing.pgm: no such file" in err, "flow of a missing image: %r" % err)
+
 test.finish("command line checks passed")
