@@ -214,7 +214,13 @@ FlowMap WarpBack(const FlowMap& bIn, const FlowField& f)
     throw std::runtime_error("the map is " + std::to_string(bIn.Width) + "x" + std::to_string(bIn.Height) +
       ", the flow " + std::to_string(f.Width) + "x" + std::to_string(f.Height) + ": they must be the same size");
   }
-  const FlowMap b = Normalized(bIn);
+  // A copy only where the map has no validity of its own.
+  FlowMap normalized;
+  if (bIn.Valid.empty())
+  {
+    normalized = Normalized(bIn);
+  }
+  const FlowMap& b = bIn.Valid.empty() ? normalized : bIn;
   FlowMap out;
   out.Width = f.Width;
   out.Height = f.Height;
@@ -446,16 +452,18 @@ FlowField EstimateFlow(const FlowMap& aIn, const FlowMap& bIn, const FlowOptions
           }
         });
         vtkSMPTools::For(0, h, [&](vtkIdType j0, vtkIdType j1) {
+          // Whole rows added at a time: contiguous, and vectorized.
           for (vtkIdType j = j0; j < j1; ++j)
           {
-            for (int i = 0; i < w; ++i)
+            double* target = out.data() + static_cast<std::size_t>(j) * w;
+            std::fill(target, target + w, 0.0);
+            for (int dj = std::max<int>(0, j - half); dj <= std::min<int>(h - 1, j + half); ++dj)
             {
-              double s = 0.0;
-              for (int dj = std::max<int>(0, j - half); dj <= std::min<int>(h - 1, j + half); ++dj)
+              const double* source = rowSum.data() + static_cast<std::size_t>(dj) * w;
+              for (int i = 0; i < w; ++i)
               {
-                s += rowSum[static_cast<std::size_t>(dj) * w + i];
+                target[i] += source[i];
               }
-              out[static_cast<std::size_t>(j) * w + i] = s;
             }
           }
         });

@@ -16,6 +16,8 @@
 #include "vtkPointData.h"
 
 #include <chrono>
+#include <dirent.h>
+#include <fstream>
 #include <csignal>
 #include <cstdlib>
 #include <cstdio>
@@ -87,6 +89,40 @@ pid_t StartGigECamera()
   return pid;
 }
 
+// SIGSTOP takes effect asynchronously: on a busy machine the camera's
+// threads may still answer a request or two. Wait until every thread of it
+// is stopped ('T' in /proc/PID/task/TID/stat).
+void FreezeGigECamera(pid_t pid)
+{
+  kill(pid, SIGSTOP);
+  const std::string tasks = "/proc/" + std::to_string(pid) + "/task";
+  for (int attempt = 0; attempt < 200; ++attempt)
+  {
+    bool stopped = true;
+    if (DIR* dir = opendir(tasks.c_str()))
+    {
+      while (dirent* entry = readdir(dir))
+      {
+        if (entry->d_name[0] == '.')
+        {
+          continue;
+        }
+        std::ifstream stat(tasks + "/" + entry->d_name + "/stat");
+        std::string line;
+        std::getline(stat, line);
+        const std::size_t close = line.rfind(')');
+        stopped = stopped && close != std::string::npos && close + 2 < line.size() && line[close + 2] == 'T';
+      }
+      closedir(dir);
+    }
+    if (stopped)
+    {
+      return;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+}
+
 void StopGigECamera(pid_t pid)
 {
   kill(pid, SIGKILL);
@@ -143,7 +179,7 @@ int TestAravisCamera(int, char*[])
   const pid_t camera = StartGigECamera();
   {
     // Frozen (SIGSTOP): a camera that never answers.
-    kill(camera, SIGSTOP);
+    FreezeGigECamera(camera);
     vtkNew<vtkAravisCameraSource> frozen;
     frozen->SetCameraId("127.0.0.1");
     const auto t0 = std::chrono::steady_clock::now();
