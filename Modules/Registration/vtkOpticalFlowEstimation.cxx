@@ -267,7 +267,7 @@ FlowField ComposeFlows(const FlowField& ab, const FlowField& bc, std::vector<std
   return out;
 }
 
-FlowField EstimateFlow(const FlowMap& aIn, const FlowMap& bIn, const FlowOptions& o)
+FlowField EstimateFlow(const FlowMap& aIn, const FlowMap& bIn, const FlowOptions& o, const FlowField* initial)
 {
   const FlowMap a = Normalized(aIn), b = Normalized(bIn);
   if (a.Width != b.Width || a.Height != b.Height || a.Channels.size() != b.Channels.size() || a.Channels.empty())
@@ -318,7 +318,8 @@ FlowField EstimateFlow(const FlowMap& aIn, const FlowMap& bIn, const FlowOptions
   }
   FlowField f;
   const int half = o.Window / 2;
-  for (int l = static_cast<int>(pa.size()) - 1; l >= 0; --l)
+  // With an initial flow, the finest level alone refines it.
+  for (int l = initial ? 0 : static_cast<int>(pa.size()) - 1; l >= 0; --l)
   {
     const FlowMap& A = pa[static_cast<std::size_t>(l)];
     const FlowMap& B = pb[static_cast<std::size_t>(l)];
@@ -351,6 +352,16 @@ FlowField EstimateFlow(const FlowMap& aIn, const FlowMap& bIn, const FlowOptions
         }
     }
     f = start;
+    if (initial && l == 0)
+    {
+      if (initial->Width != w || initial->Height != h)
+      {
+        throw std::runtime_error("the initial flow is " + std::to_string(initial->Width) + "x" +
+          std::to_string(initial->Height) + ", the maps " + std::to_string(w) + "x" + std::to_string(h));
+      }
+      f.U = initial->U;
+      f.V = initial->V;
+    }
     f.Reliable.assign(n, 0);
     // A's gradients (central differences), once a level.
     std::vector<std::vector<float>> gx(channels, std::vector<float>(n, 0.0f)), gy = gx;
@@ -497,7 +508,28 @@ FlowField EstimateFlow(const FlowMap& aIn, const FlowMap& bIn, const FlowOptions
       });
       f.Reliable = reliable;
     }
-    Relax(f, f.Reliable, o.RelaxationSweeps);
+    if (initial)
+    {
+      // What relaxes is the refinement of the initial flow: where the
+      // contrast cannot say, the initial flow stands, corrected as its
+      // neighbours are.
+      FlowField change = f;
+      for (std::size_t c = 0; c < n; ++c)
+      {
+        change.U[c] -= initial->U[c];
+        change.V[c] -= initial->V[c];
+      }
+      Relax(change, f.Reliable, o.RelaxationSweeps);
+      for (std::size_t c = 0; c < n; ++c)
+      {
+        f.U[c] = initial->U[c] + change.U[c];
+        f.V[c] = initial->V[c] + change.V[c];
+      }
+    }
+    else
+    {
+      Relax(f, f.Reliable, o.RelaxationSweeps);
+    }
   }
   return f;
 }

@@ -59,8 +59,11 @@ struct ARTICULATEREGISTRATION_EXPORT FlowField
   std::vector<std::uint8_t> Reliable; ///< at the finest level
 };
 
-/// The flow from A to B; std::runtime_error on mismatched maps.
-ARTICULATEREGISTRATION_EXPORT FlowField EstimateFlow(const FlowMap& a, const FlowMap& b, const FlowOptions& options = {});
+/// The flow from A to B; std::runtime_error on mismatched maps. With an
+/// `initial` flow, the finest level alone refines it (its warping
+/// iterations start there) instead of the pyramid starting from zero.
+ARTICULATEREGISTRATION_EXPORT FlowField EstimateFlow(
+  const FlowMap& a, const FlowMap& b, const FlowOptions& options = {}, const FlowField* initial = nullptr);
 
 /// B warped back by F (bilinear): W(p) = B(p + F(p)) for each channel; cells
 /// falling outside B or on its invalid cells are invalid. B and F must have

@@ -232,11 +232,13 @@ inline TrueFlow FlowBetween(const RestMap& a, const RestMap& b, int radius = 20,
 // rest positions: the face with the given articulation, the head moved by
 // `shift` (mm) and turned by `turn` degrees about its vertical axis, mapped
 // around the axis through `axis` (nullptr: fitted to the frame), phi within
-// +-1.1 rad and heights -120 to 90 mm.
+// +-1.1 rad and heights -120 to 90 mm; the teeth, tongue and cavity pixels
+// are made invalid first.
 struct Shot
 {
   vtkNew<vtkParametricHeadSource> Head;
   vtkNew<vtkVirtualScanFrameSource> Scanner;
+  vtkNew<vtkImageData> Scan;
   vtkNew<vtkCylindricalProjection> Map;
   RestMap Rest;
 
@@ -255,7 +257,21 @@ struct Shot
     t->Concatenate(pose);
     t->Translate(shift);
     this->Scanner->SetHeadPose(t->GetMatrix());
-    this->Map->SetInputConnection(this->Scanner->GetOutputPort());
+    this->Scanner->Update();
+    // The inside of the mouth out, as the preprocessing would leave it (its
+    // own accuracy is measured there): registration sees skin and lips.
+    this->Scan->DeepCopy(this->Scanner->GetOutput());
+    vtkDataArray* valid = this->Scan->GetPointData()->GetArray(articulate::names::Valid);
+    vtkDataArray* region = this->Scan->GetPointData()->GetArray("TrueRegion");
+    for (vtkIdType k = 0; k < valid->GetNumberOfTuples(); ++k)
+    {
+      const int r = static_cast<int>(region->GetTuple1(k));
+      if (r == articulate::RegionTeeth || r == articulate::RegionTongue || r == articulate::RegionMouthCavity)
+      {
+        valid->SetTuple1(k, 0);
+      }
+    }
+    this->Map->SetInputData(this->Scan);
     this->Map->SetMapSize(mapWidth, mapHeight);
     this->Map->SetPhiRange(-1.1, 1.1);
     this->Map->SetHeightRange(-120, 90);
@@ -265,7 +281,7 @@ struct Shot
       this->Map->SetAxisOrigin(const_cast<double*>(axis));
     }
     this->Map->Update();
-    this->Rest = MapRest(this->Map->GetOutput(), ScanRest(this->Scanner->GetOutput(), this->Head->GetOutput()));
+    this->Rest = MapRest(this->Map->GetOutput(), ScanRest(this->Scan, this->Head->GetOutput()));
   }
   vtkImageData* Output() { return this->Map->GetOutput(); }
 };
