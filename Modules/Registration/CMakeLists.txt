@@ -1,13 +1,16 @@
 vtk_module_add_module(Articulate::Registration
   CLASSES
     vtkFlowWarp
+    vtkMarkerTracker
     vtkOpticalFlow
   SOURCES
     vtkFlowMapArrays.cxx
+    vtkMarkerTracking.cxx
     vtkMultistageFlowEstimation.cxx
     vtkOpticalFlowEstimation.cxx
   NOWRAP_HEADERS
     vtkFlowMapArrays.h
+    vtkMarkerTracking.h
     vtkMultistageFlowEstimation.h
     vtkOpticalFlowEstimation.h)
 vtk_module_link(Articulate::Registration PRIVATE Eigen3::Eigen)

@@ -1,6 +1,7 @@
 vtk_add_test_cxx(ArticulateRegistrationCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
   TestFlowFilters.cxx
+  TestMarkerTracker.cxx
   TestMultistageFlow.cxx
   TestOpticalFlow.cxx)
 vtk_test_cxx_executable(ArticulateRegistrationCxxTests tests)
