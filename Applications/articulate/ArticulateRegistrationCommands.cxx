@@ -1,9 +1,27 @@
 #include "ArticulateRegistrationCommands.h"
 
+#include "ArticulateProgress.h"
+
 #include "vtkArticulateArrayNames.h"
+#include "vtkArticulateAtomicFile.h"
+#include "vtkCorpusManifest.h"
+#include "vtkCorrespondenceResampler.h"
+#include "vtkCylindricalProjection.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkMPIController.h"
+#include "vtkMarkerTracker.h"
+#include "vtkMarkerTracking.h"
+#include "vtkMultistageFlowEstimation.h"
+#include "vtkPolyData.h"
+#include "vtkRigidHeadAlignment.h"
+#include "vtkScanSequenceReader.h"
+#include "vtkTable.h"
+#include "vtkXMLPolyDataWriter.h"
 #include "vtkDataArray.h"
 #include "vtkFlowMapArrays.h"
 #include "vtkImageData.h"
+#include "vtkIntArray.h"
 #include "vtkImageReader2.h"
 #include "vtkImageReader2Factory.h"
 #include "vtkNew.h"
@@ -18,7 +36,13 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <map>
+#include <thread>
 #include <memory>
+#include <mutex>
+#include <limits>
+#include <algorithm>
 #include <sstream>
 
 namespace articulate
@@ -190,7 +214,535 @@ void RunFlow(const FlowOptions& o)
     o.Out.c_str());
   Say(line);
 }
+
+struct RegisterOptions
+{
+  std::string Corpus, Reference, Mode = "multistage", MapSize = "256x256";
+  int Levels = 3;
+  bool Mpi = false;
+  int Jobs = 1;
+};
+
+// What one sequence's registration leaves for the summary.
+struct SequenceSummary
+{
+  std::string Id;
+  int Frames = 0;
+  double MeanValidFraction = 0.0, MeanAlignmentResidual = 0.0;
+  std::vector<std::pair<int, std::string>> Flagged;
+  std::string Json() const
+  {
+    std::ostringstream out;
+    out.precision(6);
+    out << "{\"id\": \"" << this->Id << "\", \"frames\": " << this->Frames << ", \"mean_valid_fraction\": "
+        << this->MeanValidFraction << ", \"mean_alignment_residual_mm\": " << this->MeanAlignmentResidual
+        << ", \"flagged\": [";
+    for (std::size_t k = 0; k < this->Flagged.size(); ++k)
+    {
+      out << (k ? ", " : "") << "{\"frame\": " << this->Flagged[k].first << ", \"reason\": \"" << this->Flagged[k].second << "\"}";
+    }
+    out << "]}";
+    return out.str();
+  }
+};
+
+std::string ScansOf(const std::string& corpus, const std::string& id)
+{
+  const std::string preprocessed = corpus + "/preprocessed/" + id + "/scans.pvd";
+  if (Exists(preprocessed))
+  {
+    return preprocessed;
+  }
+  const std::string raw = corpus + "/sequences/" + id + "/scans.pvd";
+  if (!Exists(raw))
+  {
+    throw CommandError(raw + ": no scan sequence (articulate decode " + corpus + " first)");
+  }
+  return raw;
+}
+
+// A tracker's table as markers.tsv, its marker ids replaced by `ids`
+// (negative: not matched to the reference, written as 1000 + k, not rigid).
+void WriteMarkerTable(vtkTable* t, const std::vector<int>& ids, const std::string& file)
+{
+  std::ostringstream out;
+  out.precision(9);
+  out << "frame\ttime\tmarker\tname\trigid\tx\ty\tz\tu\tv\tlost\n";
+  for (vtkIdType r = 0; r < t->GetNumberOfRows(); ++r)
+  {
+    auto get = [&](const char* c) { return t->GetValueByName(r, c).ToDouble(); };
+    const int k = static_cast<int>(get("marker"));
+    const int id = ids.empty() ? k : ids[static_cast<std::size_t>(k)];
+    const int lost = static_cast<int>(get("lost"));
+    out << static_cast<int>(get("frame")) << '\t' << get("time") << '\t' << (id >= 0 ? id : 1000 + k) << "\tm" << k << '\t'
+        << (id >= 0 && !lost ? static_cast<int>(get("rigid")) : 0);
+    for (const char* c : { "x", "y", "z", "u", "v" })
+    {
+      out << '\t' << get(c);
+    }
+    out << '\t' << lost << '\n';
+  }
+  WriteFileAtomically(file, out.str());
+}
+
+// Frame f's marker positions (NaN where lost) of a tracker's table.
+std::vector<std::vector<double>> MarkersAt(vtkTable* t, int frame)
+{
+  std::vector<std::vector<double>> points;
+  for (vtkIdType r = 0; r < t->GetNumberOfRows(); ++r)
+  {
+    if (static_cast<int>(t->GetValueByName(r, "frame").ToDouble()) != frame)
+    {
+      continue;
+    }
+    const bool lost = t->GetValueByName(r, "lost").ToInt() != 0;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    points.push_back(lost ? std::vector<double>{ nan, nan, nan }
+                          : std::vector<double>{ t->GetValueByName(r, "x").ToDouble(), t->GetValueByName(r, "y").ToDouble(),
+                              t->GetValueByName(r, "z").ToDouble() });
+  }
+  return points;
+}
+
+struct Reference
+{
+  std::string Id, MarkersFile;
+  int Frame = 0;
+  vtkSmartPointer<vtkTable> Markers;
+  vtkSmartPointer<vtkImageData> Map;
+  double AxisOrigin[3] = { 0, 0, 0 }, HeightRange[2] = { 0, 0 };
+};
+
+vtkSmartPointer<vtkTable> TrackMarkers(const std::string& scans, const std::string& id)
+{
+  vtkNew<vtkScanSequenceReader> reader;
+  reader->SetFileName(scans.c_str());
+  vtkNew<vtkMarkerTracker> tracker;
+  tracker->GlobalWarningDisplayOff();
+  tracker->SetInputConnection(reader->GetOutputPort());
+  tracker->Update();
+  if (*tracker->GetErrorMessage())
+  {
+    throw CommandError(id + ": " + tracker->GetErrorMessage());
+  }
+  vtkSmartPointer<vtkTable> table = vtkSmartPointer<vtkTable>::New();
+  table->DeepCopy(tracker->GetOutput());
+  Verbose("[register] " + id + ": " + std::to_string(tracker->GetNumberOfMarkers()) + " markers, " +
+    std::to_string(tracker->GetNumberOfLostPositions()) + " marker-frames lost");
+  return table;
+}
+
+void ParseSize(const std::string& text, int size[2])
+{
+  char x = 0;
+  std::istringstream in(text);
+  if (!(in >> size[0] >> x >> size[1]) || x != 'x' || size[0] < 16 || size[1] < 16)
+  {
+    throw CommandError("--map '" + text + "' is not WxH (at least 16x16)");
+  }
+}
+
+SequenceSummary RegisterOne(const RegisterOptions& o, const std::string& id, const Reference& ref)
+{
+  const std::string scans = ScansOf(o.Corpus, id);
+  int size[2];
+  ParseSize(o.MapSize, size);
+  vtkNew<vtkScanSequenceReader> reader;
+  reader->SetFileName(scans.c_str());
+  reader->UpdateInformation();
+  if (*reader->GetErrorMessage())
+  {
+    throw CommandError(reader->GetErrorMessage());
+  }
+  const int frames = reader->GetNumberOfFrames();
+  if (frames < 2)
+  {
+    throw CommandError(scans + ": " + std::to_string(frames) + " frame(s); registration needs at least two");
+  }
+  // Markers, named as the reference's.
+  const std::string folder = o.Corpus + "/registered/" + id;
+  const std::string partial = folder + ".partial";
+  std::filesystem::remove_all(partial);
+  MakeDirectories(partial + "/frames");
+  vtkSmartPointer<vtkTable> markers = id == ref.Id ? ref.Markers : TrackMarkers(scans, id);
+  std::vector<int> ids;
+  if (id != ref.Id)
+  {
+    ids = MatchMarkerSets(MarkersAt(ref.Markers, ref.Frame), MarkersAt(markers, 0));
+  }
+  WriteMarkerTable(markers, ids, partial + "/markers.tsv");
+  // Aligned to the reference frame, mapped around the reference's axis.
+  vtkNew<vtkRigidHeadAlignment> align;
+  align->GlobalWarningDisplayOff();
+  align->SetInputConnection(reader->GetOutputPort());
+  align->SetMarkersFileName((partial + "/markers.tsv").c_str());
+  align->SetReferenceMarkersFileName(ref.MarkersFile.c_str());
+  align->SetReferenceFrame(ref.Frame);
+  vtkNew<vtkCylindricalProjection> project;
+  project->GlobalWarningDisplayOff();
+  project->SetInputConnection(align->GetOutputPort());
+  project->SetMapSize(size);
+  project->SetPhiRange(-1.2, 1.2);
+  project->AutomaticAxisOff();
+  project->SetAxisOrigin(const_cast<double*>(ref.AxisOrigin));
+  project->SetHeightRange(const_cast<double*>(ref.HeightRange));
+  SequenceSummary summary;
+  summary.Id = id;
+  summary.Frames = frames;
+  std::map<int, std::string> problems;
+  vtkSmartPointer<vtkImageData> last;
+  int lastIndex = -1;
+  double residuals = 0;
+  int aligned = 0;
+  auto frame = [&](int i) {
+    project->UpdateTimeStep(reader->GetFrameTime(i));
+    last = vtkSmartPointer<vtkImageData>::New();
+    lastIndex = i;
+    if (*align->GetErrorMessage() || *project->GetErrorMessage())
+    {
+      // Flagged, and registered as an empty map (no cell valid) so that the
+      // sequence goes on.
+      problems[i] = *align->GetErrorMessage() ? align->GetErrorMessage() : project->GetErrorMessage();
+      last->DeepCopy(ref.Map);
+      vtkDataArray* valid = last->GetPointData()->GetArray(names::Valid);
+      for (vtkIdType c = 0; c < valid->GetNumberOfTuples(); ++c)
+      {
+        valid->SetTuple1(c, 0);
+      }
+    }
+    else
+    {
+      last->DeepCopy(project->GetOutput());
+      residuals += align->GetOutput()->GetFieldData()->GetArray("AlignmentResidual")->GetTuple1(0);
+      ++aligned;
+    }
+    return ReadFlowMap(last, { names::Radius, names::Texture }, id + " frame " + std::to_string(i));
+  };
+  MultistageOptions options;
+  options.Mode = o.Mode == "absolute" ? MultistageOptions::AbsoluteOnly
+    : o.Mode == "relative"            ? MultistageOptions::RelativeOnly
+                                      : MultistageOptions::Multistage;
+  options.Flow.Levels = o.Levels;
+  const int k = id == ref.Id ? ref.Frame : 0;
+  const FlowMap reference = ReadFlowMap(ref.Map, { names::Radius, names::Texture }, "the reference map");
+  FlowField toLocal; // G_k
+  std::vector<double> validFraction(static_cast<std::size_t>(frames), 0.0);
+  ProgressReporter progress("registering " + id);
+  int done = 0;
+  auto write = [&](int i, const FlowField& f) {
+    if (i != lastIndex)
+    {
+      throw std::logic_error("frame order");
+    }
+    if (i == k)
+    {
+      toLocal = id == ref.Id ? ConstantFlow(reference.Width, reference.Height, 0, 0)
+                             : AlignToReference(reference, ReadFlowMap(last, { names::Radius, names::Texture }, "map"), nullptr, options);
+    }
+    vtkNew<vtkImageData> flowImage;
+    flowImage->CopyStructure(ref.Map);
+    WriteFlowField(flowImage, ComposeFlows(toLocal, f));
+    vtkNew<vtkCorrespondenceResampler> resample;
+    resample->SetInputData(0, last);
+    resample->SetInputData(1, flowImage);
+    resample->SetInputData(2, ref.Map);
+    resample->Update();
+    if (*resample->GetErrorMessage())
+    {
+      throw CommandError(id + " frame " + std::to_string(i) + ": " + resample->GetErrorMessage());
+    }
+    vtkPolyData* mesh = resample->GetOutput();
+    const double fraction = mesh->GetFieldData()->GetArray("ValidFraction")->GetTuple1(0);
+    validFraction[static_cast<std::size_t>(i)] = fraction;
+    if (!problems.count(i) && fraction < 0.7)
+    {
+      problems[i] = "only " + std::to_string(static_cast<int>(std::round(100 * fraction))) +
+        " % of the reference's vertices found in the frame";
+    }
+    vtkNew<vtkIntArray> flagged;
+    flagged->SetName("Flagged");
+    flagged->InsertNextValue(problems.count(i) ? 1 : 0);
+    mesh->GetFieldData()->AddArray(flagged);
+    vtkNew<vtkDoubleArray> time;
+    time->SetName(names::Time);
+    time->InsertNextValue(reader->GetFrameTime(i));
+    mesh->GetFieldData()->AddArray(time);
+    char name[64];
+    std::snprintf(name, sizeof(name), "/frames/frame_%05d.vtp", i);
+    vtkNew<vtkXMLPolyDataWriter> writer;
+    writer->SetInputData(mesh);
+    writer->SetDataModeToAppended();
+    writer->EncodeAppendedDataOff();
+    writer->SetCompressorTypeToLZ4();
+    writer->SetFileName((partial + name).c_str());
+    if (!writer->Write())
+    {
+      throw CommandError(partial + name + ": could not be written");
+    }
+    progress.Report(static_cast<double>(++done) / frames);
+  };
+  try
+  {
+    RegisterSequence(0, frames - 1, k, frame, write, options);
+  }
+  catch (const std::runtime_error& e)
+  {
+    throw CommandError(id + ": " + e.what());
+  }
+  progress.Finish();
+  std::ostringstream pvd;
+  pvd << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"1.0\">\n  <Collection>\n";
+  pvd.precision(9);
+  for (int i = 0; i < frames; ++i)
+  {
+    char name[64];
+    std::snprintf(name, sizeof(name), "frames/frame_%05d.vtp", i);
+    pvd << "    <DataSet timestep=\"" << reader->GetFrameTime(i) << "\" part=\"0\" file=\"" << name << "\"/>\n";
+  }
+  pvd << "  </Collection>\n</VTKFile>\n";
+  WriteFileAtomically(partial + "/frames.pvd", pvd.str());
+  std::filesystem::remove_all(folder);
+  std::filesystem::rename(partial, folder);
+  double sum = 0;
+  for (double f : validFraction)
+  {
+    sum += f;
+  }
+  summary.MeanValidFraction = sum / frames;
+  summary.MeanAlignmentResidual = residuals / std::max(1, aligned);
+  for (const auto& p : problems)
+  {
+    summary.Flagged.emplace_back(p.first, p.second);
+    Say("[register] " + id + ": frame " + std::to_string(p.first) + " flagged: " + p.second);
+  }
+  return summary;
+}
+
+void RunRegister(const RegisterOptions& o)
+{
+  if (o.Mode != "multistage" && o.Mode != "absolute" && o.Mode != "relative")
+  {
+    throw CommandError("--mode '" + o.Mode + "' is not multistage, absolute or relative");
+  }
+  int size[2];
+  ParseSize(o.MapSize, size);
+  const std::string manifestFile = o.Corpus + "/corpus.json";
+  if (!Exists(manifestFile))
+  {
+    throw CommandError(o.Corpus + ": not a corpus (no corpus.json)");
+  }
+  vtkNew<vtkCorpusManifest> manifest;
+  if (!manifest->Read(manifestFile))
+  {
+    throw CommandError(manifest->GetErrorMessage());
+  }
+  std::vector<std::string> ids;
+  for (int s = 0; s < manifest->GetNumberOfSequences(); ++s)
+  {
+    ids.push_back(manifest->GetSequenceId(s));
+  }
+  if (ids.empty())
+  {
+    throw CommandError(manifestFile + ": no sequences");
+  }
+  vtkSmartPointer<vtkMPIController> mpi;
+  int rank = 0, ranks = 1;
+  if (o.Mpi)
+  {
+    mpi = vtkSmartPointer<vtkMPIController>::New();
+    mpi->Initialize(nullptr, nullptr, 0);
+    rank = mpi->GetLocalProcessId();
+    ranks = mpi->GetNumberOfProcesses();
+  }
+  // The reference: ID:FRAME, by default the first sequence's first frame
+  // (the still start: mouth closed, neutral).
+  Reference ref;
+  ref.Id = ids[0];
+  if (!o.Reference.empty())
+  {
+    const std::size_t colon = o.Reference.rfind(':');
+    ref.Id = o.Reference.substr(0, colon);
+    if (colon != std::string::npos)
+    {
+      try
+      {
+        ref.Frame = std::stoi(o.Reference.substr(colon + 1));
+      }
+      catch (const std::exception&)
+      {
+        throw CommandError("--reference '" + o.Reference + "' is not ID:FRAME");
+      }
+    }
+    if (std::find(ids.begin(), ids.end(), ref.Id) == ids.end())
+    {
+      throw CommandError("--reference: no sequence '" + ref.Id + "' in " + manifestFile);
+    }
+  }
+  MakeDirectories(o.Corpus + "/registered");
+  const std::string scans = ScansOf(o.Corpus, ref.Id);
+  ref.Markers = TrackMarkers(scans, ref.Id);
+  ref.MarkersFile = o.Corpus + "/registered/.reference-markers-" + std::to_string(rank) + ".tsv";
+  WriteMarkerTable(ref.Markers, {}, ref.MarkersFile);
+  {
+    vtkNew<vtkScanSequenceReader> reader;
+    reader->SetFileName(scans.c_str());
+    reader->UpdateInformation();
+    if (ref.Frame < 0 || ref.Frame >= reader->GetNumberOfFrames())
+    {
+      throw CommandError("--reference: " + ref.Id + " has no frame " + std::to_string(ref.Frame));
+    }
+    vtkNew<vtkRigidHeadAlignment> align;
+    align->SetInputConnection(reader->GetOutputPort());
+    align->SetMarkersFileName(ref.MarkersFile.c_str());
+    align->SetReferenceMarkersFileName(ref.MarkersFile.c_str());
+    align->SetReferenceFrame(ref.Frame);
+    vtkNew<vtkCylindricalProjection> project;
+    project->SetInputConnection(align->GetOutputPort());
+    project->SetMapSize(size);
+    project->SetPhiRange(-1.2, 1.2);
+    project->UpdateTimeStep(reader->GetFrameTime(ref.Frame));
+    if (*align->GetErrorMessage() || *project->GetErrorMessage())
+    {
+      throw CommandError(ref.Id + " frame " + std::to_string(ref.Frame) + " cannot be the reference: " +
+        (*align->GetErrorMessage() ? align->GetErrorMessage() : project->GetErrorMessage()));
+    }
+    ref.Map = vtkSmartPointer<vtkImageData>::New();
+    ref.Map->DeepCopy(project->GetOutput());
+    vtkDataArray* origin = ref.Map->GetFieldData()->GetArray("AxisOrigin");
+    vtkDataArray* heights = ref.Map->GetFieldData()->GetArray("HeightRange");
+    for (int c = 0; c < 3; ++c)
+    {
+      ref.AxisOrigin[c] = origin->GetTuple1(c);
+    }
+    for (int c = 0; c < 2; ++c)
+    {
+      ref.HeightRange[c] = heights->GetTuple1(c);
+    }
+  }
+  // Sequences over ranks (MPI) and over worker threads.
+  std::vector<std::size_t> mine;
+  for (std::size_t s = 0; s < ids.size(); ++s)
+  {
+    if (static_cast<int>(s % static_cast<std::size_t>(ranks)) == rank)
+    {
+      mine.push_back(s);
+    }
+  }
+  std::vector<std::string> results(ids.size());
+  std::vector<std::string> failures(ids.size());
+  std::size_t next = 0;
+  std::mutex lock;
+  auto worker = [&] {
+    for (;;)
+    {
+      std::size_t s;
+      {
+        std::lock_guard<std::mutex> guard(lock);
+        if (next >= mine.size())
+        {
+          return;
+        }
+        s = mine[next++];
+      }
+      try
+      {
+        results[s] = RegisterOne(o, ids[s], ref).Json();
+      }
+      catch (const std::exception& e)
+      {
+        failures[s] = e.what();
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int t = 1; t < std::max(1, o.Jobs); ++t)
+  {
+    threads.emplace_back(worker);
+  }
+  worker();
+  for (auto& t : threads)
+  {
+    t.join();
+  }
+  std::filesystem::remove(ref.MarkersFile);
+  std::string failure;
+  for (std::size_t s : mine)
+  {
+    if (!failures[s].empty() && failure.empty())
+    {
+      failure = failures[s];
+    }
+  }
+  // The summaries gathered on rank 0, in sequence order.
+  std::string local;
+  for (std::size_t s : mine)
+  {
+    local += std::to_string(s) + "\t" + (failures[s].empty() ? results[s] : "") + "\n";
+  }
+  std::string all = local;
+  int failed = failure.empty() ? 0 : 1;
+  if (mpi)
+  {
+    const vtkIdType length = static_cast<vtkIdType>(local.size());
+    std::vector<vtkIdType> lengths(static_cast<std::size_t>(ranks)), offsets(static_cast<std::size_t>(ranks));
+    mpi->Gather(&length, lengths.data(), 1, 0);
+    vtkIdType total = 0;
+    for (int r = 0; r < ranks; ++r)
+    {
+      offsets[static_cast<std::size_t>(r)] = total;
+      total += lengths[static_cast<std::size_t>(r)];
+    }
+    std::vector<char> gathered(static_cast<std::size_t>(std::max<vtkIdType>(1, total)));
+    mpi->GatherV(local.data(), gathered.data(), length, lengths.data(), offsets.data(), 0);
+    all.assign(gathered.data(), static_cast<std::size_t>(total));
+    int anyFailed = 0;
+    mpi->AllReduce(&failed, &anyFailed, 1, vtkCommunicator::MAX_OP);
+    failed = anyFailed;
+  }
+  if (rank == 0 && !failed)
+  {
+    std::map<std::size_t, std::string> ordered;
+    std::istringstream in(all);
+    std::string line;
+    while (std::getline(in, line))
+    {
+      const std::size_t tab = line.find('\t');
+      ordered[std::stoul(line.substr(0, tab))] = line.substr(tab + 1);
+    }
+    std::ostringstream json;
+    json << "{\n  \"reference\": {\"sequence\": \"" << ref.Id << "\", \"frame\": " << ref.Frame << "},\n  \"map\": [" << size[0]
+         << ", " << size[1] << "],\n  \"mode\": \"" << o.Mode << "\",\n  \"sequences\": [\n";
+    for (auto it = ordered.begin(); it != ordered.end(); ++it)
+    {
+      json << "    " << it->second << (std::next(it) == ordered.end() ? "\n" : ",\n");
+    }
+    json << "  ]\n}\n";
+    WriteFileAtomically(o.Corpus + "/registered/registration.json", json.str());
+    Say("[register] " + std::to_string(ordered.size()) + " sequences to registered/<id>/frames.pvd (reference " + ref.Id +
+      " frame " + std::to_string(ref.Frame) + ", " + o.Mode + ")" + (ranks > 1 ? " on " + std::to_string(ranks) + " ranks" : ""));
+  }
+  if (mpi)
+  {
+    mpi->Finalize();
+  }
+  if (!failure.empty())
+  {
+    throw CommandError(failure);
+  }
+  if (failed)
+  {
+    throw CommandError("another rank failed (its message is above)");
+  }
+}
 } // namespace
+
+void RunRegisterCorpus(const std::string& corpus, const std::string& mapSize)
+{
+  RegisterOptions o;
+  o.Corpus = corpus;
+  o.MapSize = mapSize;
+  RunRegister(o);
+}
 
 void AddRegistrationCommands(CLI::App& app, std::vector<Command>& commands)
 {
@@ -210,6 +762,20 @@ void AddRegistrationCommands(CLI::App& app, std::vector<Command>& commands)
   f->add_option("--relaxation", o->Sweeps, "Relaxation sweeps after each level")->capture_default_str();
   f->add_option("--contrast", o->Contrast, "Smallest contrast of a reliable vector")->capture_default_str();
   commands.push_back({ f, [o] { RunFlow(*o); } });
+
+  auto r = std::make_shared<RegisterOptions>();
+  auto* g = app.add_subcommand("register",
+    "Register every sequence of a corpus to one reference frame (thesis 8.1-8.3): markers tracked, heads aligned, "
+    "cylindrical maps, the multistage optical flow, registered meshes on the reference grid in registered/<id>/frames.pvd");
+  g->add_option("corpus", r->Corpus, "Corpus folder (preprocessed/<id>/scans.pvd, else sequences/<id>/scans.pvd)")->required();
+  g->add_option("--reference", r->Reference, "ID:FRAME of the reference frame (default: the first sequence's frame 0)");
+  g->add_option("--mode", r->Mode, "multistage, absolute (one flow from the local reference) or relative (chained flows)")
+    ->capture_default_str();
+  g->add_option("--map", r->MapSize, "Cylindrical map cells, WxH")->capture_default_str();
+  g->add_option("--levels", r->Levels, "Pyramid levels of the flows")->capture_default_str()->check(CLI::Range(1, 8));
+  g->add_option("--jobs", r->Jobs, "Sequences registered at once (threads)")->capture_default_str()->check(CLI::Range(1, 64));
+  g->add_flag("--mpi", r->Mpi, "Distribute the sequences over the ranks of mpirun (vtkMPIController)");
+  commands.push_back({ g, [r] { RunRegister(*r); } });
 }
 } // namespace cli
 } // namespace articulate

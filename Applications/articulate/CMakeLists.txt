@@ -8,7 +8,7 @@ add_executable(articulate
   ArticulateSimulationCommands.cxx
   ArticulateSpeechCommands.cxx)
 target_link_libraries(articulate PRIVATE Articulate::Core Articulate::Acquisition Articulate::Preprocessing Articulate::Registration
-  Articulate::Simulation Articulate::Speech VTK::IOImage VTK::IOXML CLI11::CLI11)
+  Articulate::Simulation Articulate::Speech VTK::IOImage VTK::IOXML VTK::ParallelCore VTK::ParallelMPI CLI11::CLI11)
 target_compile_definitions(articulate PRIVATE
   ARTICULATE_VERSION="${PROJECT_VERSION}")
 # articulate capture, where the Camera module is built (Aravis found).
@@ -31,6 +31,9 @@ if (BUILD_TESTING)
         "$<TARGET_FILE:articulate>" "${CMAKE_CURRENT_BINARY_DIR}/TestingCapture")
     set_tests_properties(articulate-CaptureCommand PROPERTIES RESOURCE_LOCK gige-fake-camera)
   endif ()
+  add_test(NAME articulate-RegisterCommand
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Testing/TestRegisterCommand.py"
+      "$<TARGET_FILE:articulate>" "${CMAKE_CURRENT_BINARY_DIR}/TestingRegister")
   add_test(NAME articulate-SpeechCommands
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Testing/TestSpeechCommands.py"
       "$<TARGET_FILE:articulate>" "${CMAKE_CURRENT_BINARY_DIR}/TestingSpeech")

@@ -45,7 +45,7 @@ struct Stage
   bool Available;
 };
 const Stage Stages[] = { { "simulate", "Simulation", true }, { "decode", "Acquisition", true },
-  { "preprocess", "Preprocessing", true }, { "register", "Registration", false },
+  { "preprocess", "Preprocessing", true }, { "register", "Registration", true },
   { "label", "Speech", true }, { "model", "Model", false }, { "analyze", "Analysis", false },
   { "synthesize", "Synthesis", false }, { "export", "Export", false } };
 
@@ -220,6 +220,10 @@ void RunDemo(const std::string& out)
   // Preprocessing: teeth and tongue out, the mouth closed, holes filled,
   // stripes smoothed.
   articulate::cli::RunPreprocessCorpus(out);
+
+  // Registration: markers, rigid alignment, cylindrical maps, the
+  // multistage flow, registered meshes on the reference grid.
+  articulate::cli::RunRegisterCorpus(out, "64x64");
 
   // Speech: beeps, alignment, frame labels, checked against the truth.
   articulate::cli::RunSpeechDemo(out);

@@ -1,5 +1,6 @@
 vtk_module_add_module(Articulate::Registration
   CLASSES
+    vtkCorrespondenceResampler
     vtkFlowWarp
     vtkMarkerTracker
     vtkOpticalFlow

@@ -1,5 +1,8 @@
 #include "vtkMarkerTracking.h"
 
+#include <Eigen/Dense>
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -362,5 +365,90 @@ std::vector<bool> RigidMarkers(const std::vector<std::vector<std::vector<double>
     rigid[a] = std::isfinite(spread[a]) && spread[a] <= threshold;
   }
   return rigid;
+}
+std::vector<int> MatchMarkerSets(
+  const std::vector<std::vector<double>>& reference, const std::vector<std::vector<double>>& points, double tolerance)
+{
+  std::vector<Eigen::Vector3d> r, p;
+  std::vector<int> rIndex, pIndex;
+  for (std::size_t k = 0; k < reference.size(); ++k)
+  {
+    if (!std::isnan(reference[k][0]))
+    {
+      r.emplace_back(reference[k][0], reference[k][1], reference[k][2]);
+      rIndex.push_back(static_cast<int>(k));
+    }
+  }
+  for (std::size_t k = 0; k < points.size(); ++k)
+  {
+    if (!std::isnan(points[k][0]))
+    {
+      p.emplace_back(points[k][0], points[k][1], points[k][2]);
+      pIndex.push_back(static_cast<int>(k));
+    }
+  }
+  std::vector<int> match(points.size(), -1);
+  if (r.size() < 3 || p.size() < 3)
+  {
+    return match;
+  }
+  Eigen::Vector3d rc = Eigen::Vector3d::Zero(), pc = Eigen::Vector3d::Zero();
+  for (const auto& x : r)
+    rc += x;
+  for (const auto& x : p)
+    pc += x;
+  Eigen::Matrix4d transform = Eigen::Matrix4d::Identity();
+  transform.block<3, 1>(0, 3) = rc / r.size() - pc / p.size();
+  auto apply = [&](const Eigen::Vector3d& x) { return Eigen::Vector3d(transform.block<3, 3>(0, 0) * x + transform.block<3, 1>(0, 3)); };
+  std::vector<int> nearest(p.size(), -1);
+  for (int iteration = 0; iteration < 30; ++iteration)
+  {
+    // Closest reference marker of each moved marker, kept within a distance
+    // that shrinks as the sets come together.
+    const double gate = std::max(tolerance, 30.0 * std::pow(0.85, iteration));
+    Eigen::Matrix3Xd from(3, static_cast<Eigen::Index>(p.size())), to(3, static_cast<Eigen::Index>(p.size()));
+    int pairs = 0;
+    for (std::size_t a = 0; a < p.size(); ++a)
+    {
+      const Eigen::Vector3d x = apply(p[a]);
+      double best = gate;
+      nearest[a] = -1;
+      for (std::size_t b = 0; b < r.size(); ++b)
+      {
+        const double d = (r[b] - x).norm();
+        if (d < best)
+        {
+          best = d;
+          nearest[a] = static_cast<int>(b);
+        }
+      }
+      if (nearest[a] >= 0)
+      {
+        from.col(pairs) = p[a];
+        to.col(pairs) = r[static_cast<std::size_t>(nearest[a])];
+        ++pairs;
+      }
+    }
+    if (pairs < 3)
+    {
+      break;
+    }
+    transform = Eigen::umeyama(from.leftCols(pairs), to.leftCols(pairs), false);
+  }
+  for (std::size_t a = 0; a < p.size(); ++a)
+  {
+    const Eigen::Vector3d x = apply(p[a]);
+    double best = tolerance;
+    for (std::size_t b = 0; b < r.size(); ++b)
+    {
+      const double d = (r[b] - x).norm();
+      if (d < best)
+      {
+        best = d;
+        match[static_cast<std::size_t>(pIndex[a])] = rIndex[b];
+      }
+    }
+  }
+  return match;
 }
 } // namespace articulate

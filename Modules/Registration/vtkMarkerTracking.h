@@ -73,6 +73,17 @@ ARTICULATEREGISTRATION_EXPORT void SmoothTrajectories(std::vector<std::vector<Ma
  */
 ARTICULATEREGISTRATION_EXPORT std::vector<bool> RigidMarkers(
   const std::vector<std::vector<std::vector<double>>>& points, double factor = 2.0, int minimum = 4);
+/**
+ * The markers of another sequence matched to the reference's: `points` and
+ * `reference` are 3D marker positions (NaN where lost) of one frame each.
+ * The head sits elsewhere in another sequence, so the two sets are aligned
+ * first (iterative closest points on the markers, from their centroids,
+ * Umeyama's rigid fit), then each marker takes the reference marker within
+ * `tolerance` mm of it. Returns, per marker of `points`, the index of its
+ * reference marker or -1.
+ */
+ARTICULATEREGISTRATION_EXPORT std::vector<int> MatchMarkerSets(const std::vector<std::vector<double>>& reference,
+  const std::vector<std::vector<double>>& points, double tolerance = 4.0);
 } // namespace articulate
 
 #endif

@@ -58,8 +58,10 @@ check(rc == 0 and lines and lines[-1].startswith("reading good.tsv: 100%"), "pro
 # The demo writes a corpus that the next command reads.
 rc, out, err = run("demo", "--out", "demo")
 check(rc == 0 and os.path.exists(os.path.join(work, "demo", "corpus.json")), "demo: %r" % err)
-check("Stages run: Core, Simulation (simulate), Acquisition (decode), Preprocessing (preprocess), Speech (label)" in out
-      and "not built yet: register" in out and "decoded 107 of 107 frames" in out and "[preprocess] 2 sequences" in out,
+check("Stages run: Core, Simulation (simulate), Acquisition (decode), Preprocessing (preprocess), Registration (register), "
+      "Speech (label)" in out and "not built yet: model" in out and "decoded 107 of 107 frames" in out
+      and "[preprocess] 2 sequences" in out and "[register] 2 sequences" in out
+      and os.path.exists(os.path.join(work, "demo", "registered", "short-02", "frames.pvd")),
       "demo says what it ran: %r" % out)
 rc, out, err = run("info", "demo")
 check(rc == 0 and "corpus 'simulated' (simulated): 2 sequences" in out and "calibrated" in out, "info: %r %r" % (out, err))

@@ -1,0 +1,67 @@
+"""`articulate register` on a small simulated corpus: every sequence becomes
+registered meshes on the reference grid (the same vertices in every frame of
+every sequence), a summary names the reference and any flagged frames, the
+MPI run on 2 ranks writes the same files as the single process, and bad
+options get one-line errors."""
+import filecmp
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+from articulate_cli_test import CommandLineTest
+
+test = CommandLineTest(sys.argv[1], sys.argv[2])
+work, run, check = test.work, test.run, test.check
+
+rc, out, err = run("simulate", "-o", "corpus", "--sentences", "short", "--count", "2", "--size", "320x240")
+check(rc == 0, "simulate: %r" % err)
+shutil.copytree(os.path.join(work, "corpus"), os.path.join(work, "corpus-mpi"))
+
+rc, out, err = run("register", "corpus", "--map", "96x96")
+check(rc == 0 and "2 sequences to registered/<id>/frames.pvd" in out, "register: %r %r" % (out, err))
+summary = json.load(open(os.path.join(work, "corpus", "registered", "registration.json"))) if rc == 0 else {}
+sequences = summary.get("sequences", [])
+check(summary.get("reference") == {"sequence": "short-01", "frame": 0} and [s["id"] for s in sequences] == ["short-01", "short-02"],
+      "registration.json: %r" % summary)
+vertices = set()
+for s in sequences:
+    folder = os.path.join(work, "corpus", "registered", s["id"])
+    scans = open(os.path.join(work, "corpus", "sequences", s["id"], "scans.pvd")).read().count("<DataSet")
+    pvd = open(os.path.join(folder, "frames.pvd")).read()
+    check(s["frames"] == scans == pvd.count("<DataSet"), "%s: %d frames registered of %d" % (s["id"], s["frames"], scans))
+    check(os.path.exists(os.path.join(folder, "markers.tsv")), "%s: no markers.tsv" % s["id"])
+    for name in sorted(os.listdir(os.path.join(folder, "frames")))[::20]:
+        head = open(os.path.join(folder, "frames", name), "rb").read(2000).decode("latin-1")
+        m = re.search(r'NumberOfPoints="(\d+)"', head)
+        vertices.add(int(m.group(1)) if m else -1)
+    check(s["mean_valid_fraction"] > 0.8, "%s: %r" % (s["id"], s))
+check(len(vertices) == 1 and min(vertices) > 1000, "every registered frame has the same vertices: %r" % vertices)
+check(not [f for f in os.listdir(os.path.join(work, "corpus", "registered")) if f.endswith(".partial") or f.startswith(".")],
+      "leftovers in registered/")
+
+# The same registration with the sequences over 2 MPI ranks.
+mpirun = shutil.which("mpirun")
+if mpirun:
+    p = subprocess.run([mpirun, "--allow-run-as-root", "--oversubscribe", "-np", "2", sys.argv[1], "register", "corpus-mpi",
+                        "--map", "96x96", "--mpi"], capture_output=True, text=True, cwd=work)
+    check(p.returncode == 0 and "on 2 ranks" in p.stdout, "mpirun: %r %r" % (p.stdout, p.stderr[-2000:]))
+    a, b = os.path.join(work, "corpus", "registered"), os.path.join(work, "corpus-mpi", "registered")
+    files = [os.path.relpath(os.path.join(d, f), a) for d, _, fs in os.walk(a) for f in fs]
+    match, mismatch, errors = filecmp.cmpfiles(a, b, files, shallow=False)
+    check(len(files) > 200 and not mismatch and not errors, "MPI output differs: %r %r of %d" % (mismatch[:5], errors[:5], len(files)))
+else:
+    print("mpirun not found: the MPI run is not checked")
+
+rc, out, err = run("register", "corpus", "--mode", "sideways")
+check(rc == 1 and "--mode 'sideways' is not multistage, absolute or relative" in err, "bad mode: %r" % err)
+rc, out, err = run("register", "corpus", "--reference", "nobody:0")
+check(rc == 1 and "no sequence 'nobody'" in err, "bad reference: %r" % err)
+rc, out, err = run("register", "corpus", "--reference", "short-01:9999")
+check(rc == 1 and "short-01 has no frame 9999" in err, "bad reference frame: %r" % err)
+rc, out, err = run("register", "nowhere")
+check(rc == 1 and "nowhere: not a corpus" in err, "not a corpus: %r" % err)
+
+test.finish("register checks passed")
