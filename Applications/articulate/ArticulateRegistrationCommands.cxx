@@ -17,6 +17,7 @@
 #include "vtkRigidHeadAlignment.h"
 #include "vtkScanSequenceReader.h"
 #include "vtkTable.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkXMLPolyDataWriter.h"
 #include "vtkDataArray.h"
 #include "vtkFlowMapArrays.h"
@@ -230,6 +231,8 @@ struct SequenceSummary
   int Frames = 0;
   double MeanValidFraction = 0.0, MeanAlignmentResidual = 0.0;
   std::vector<std::pair<int, std::string>> Flagged;
+  /// Per vertex: 1 where every frame of the sequence had data (the common mask).
+  std::vector<int> Common;
   std::string Json() const
   {
     std::ostringstream out;
@@ -302,6 +305,17 @@ std::vector<std::vector<double>> MarkersAt(vtkTable* t, int frame)
                               t->GetValueByName(r, "z").ToDouble() });
   }
   return points;
+}
+
+std::size_t CountValid(vtkImageData* map)
+{
+  vtkDataArray* valid = map->GetPointData()->GetArray(names::Valid);
+  std::size_t n = 0;
+  for (vtkIdType c = 0; valid && c < valid->GetNumberOfTuples(); ++c)
+  {
+    n += valid->GetTuple1(c) != 0;
+  }
+  return n;
 }
 
 struct Reference
@@ -453,6 +467,15 @@ SequenceSummary RegisterOne(const RegisterOptions& o, const std::string& id, con
     }
     vtkPolyData* mesh = resample->GetOutput();
     const double fraction = mesh->GetFieldData()->GetArray("ValidFraction")->GetTuple1(0);
+    vtkDataArray* vertexValid = mesh->GetPointData()->GetArray(names::Valid);
+    if (summary.Common.empty())
+    {
+      summary.Common.assign(static_cast<std::size_t>(vertexValid->GetNumberOfTuples()), 1);
+    }
+    for (vtkIdType v = 0; v < vertexValid->GetNumberOfTuples(); ++v)
+    {
+      summary.Common[static_cast<std::size_t>(v)] &= vertexValid->GetTuple1(v) != 0 ? 1 : 0;
+    }
     validFraction[static_cast<std::size_t>(i)] = fraction;
     if (!problems.count(i) && fraction < 0.7)
     {
@@ -630,6 +653,8 @@ void RunRegister(const RegisterOptions& o)
   }
   std::vector<std::string> results(ids.size());
   std::vector<std::string> failures(ids.size());
+  std::vector<int> common; // AND over this rank's sequences
+  std::mutex commonLock;
   std::size_t next = 0;
   std::mutex lock;
   auto worker = [&] {
@@ -646,7 +671,17 @@ void RunRegister(const RegisterOptions& o)
       }
       try
       {
-        results[s] = RegisterOne(o, ids[s], ref).Json();
+        const SequenceSummary summary = RegisterOne(o, ids[s], ref);
+        results[s] = summary.Json();
+        std::lock_guard<std::mutex> guard(commonLock);
+        if (common.empty())
+        {
+          common = summary.Common;
+        }
+        for (std::size_t v = 0; v < common.size() && v < summary.Common.size(); ++v)
+        {
+          common[v] &= summary.Common[v];
+        }
       }
       catch (const std::exception& e)
       {
@@ -698,6 +733,15 @@ void RunRegister(const RegisterOptions& o)
     int anyFailed = 0;
     mpi->AllReduce(&failed, &anyFailed, 1, vtkCommunicator::MAX_OP);
     failed = anyFailed;
+    // The common mask over every rank's sequences (a rank without any: all 1).
+    const vtkIdType vertices = ref.Map ? static_cast<vtkIdType>(CountValid(ref.Map)) : 0;
+    if (common.empty())
+    {
+      common.assign(static_cast<std::size_t>(vertices), 1);
+    }
+    std::vector<int> all(common.size());
+    mpi->AllReduce(common.data(), all.data(), static_cast<vtkIdType>(common.size()), vtkCommunicator::MIN_OP);
+    common = all;
   }
   if (rank == 0 && !failed)
   {
@@ -717,7 +761,38 @@ void RunRegister(const RegisterOptions& o)
       json << "    " << it->second << (std::next(it) == ordered.end() ? "\n" : ",\n");
     }
     json << "  ]\n}\n";
-    WriteFileAtomically(o.Corpus + "/registered/registration.json", json.str());
+    // The common mask on the reference grid: the cells every frame of every
+    // sequence has (thesis 8.2: the scans are cropped to it).
+    vtkNew<vtkImageData> mask;
+    mask->CopyStructure(ref.Map);
+    vtkNew<vtkUnsignedCharArray> maskValid;
+    maskValid->SetName(names::Valid);
+    maskValid->SetNumberOfTuples(mask->GetNumberOfPoints());
+    maskValid->Fill(0);
+    vtkDataArray* refValid = ref.Map->GetPointData()->GetArray(names::Valid);
+    long commonCount = 0;
+    for (vtkIdType c = 0, v = 0; c < mask->GetNumberOfPoints(); ++c)
+    {
+      if (refValid->GetTuple1(c))
+      {
+        const int in = static_cast<std::size_t>(v) < common.size() ? common[static_cast<std::size_t>(v)] : 0;
+        maskValid->SetValue(c, static_cast<unsigned char>(in));
+        commonCount += in;
+        ++v;
+      }
+    }
+    mask->GetPointData()->AddArray(maskValid);
+    const std::string maskFile = o.Corpus + "/registered/common_mask.vti";
+    vtkNew<vtkXMLImageDataWriter> maskWriter;
+    maskWriter->SetInputData(mask);
+    maskWriter->SetFileName((maskFile + ".partial").c_str());
+    if (!maskWriter->Write() || std::rename((maskFile + ".partial").c_str(), maskFile.c_str()) != 0)
+    {
+      throw CommandError(maskFile + ": could not be written");
+    }
+    std::string text = json.str();
+    text.insert(text.find("  \"sequences\""), "  \"common_mask_vertices\": " + std::to_string(commonCount) + ",\n");
+    WriteFileAtomically(o.Corpus + "/registered/registration.json", text);
     Say("[register] " + std::to_string(ordered.size()) + " sequences to registered/<id>/frames.pvd (reference " + ref.Id +
       " frame " + std::to_string(ref.Frame) + ", " + o.Mode + ")" + (ranks > 1 ? " on " + std::to_string(ranks) + " ranks" : ""));
   }

@@ -3,6 +3,7 @@ vtk_module_add_module(Articulate::Registration
     vtkCorrespondenceResampler
     vtkFlowWarp
     vtkMarkerTracker
+    vtkMultistageFlow
     vtkOpticalFlow
   SOURCES
     vtkFlowMapArrays.cxx

@@ -209,6 +209,40 @@ FlowField AlignToReference(const FlowMap& reference, const FlowMap& local, const
   return ComposeFlows(remaining, preAlignment);
 }
 
+FlowField MultistageStep(const FlowMap& fk, const FlowMap& previous, const FlowField& previousFlow, const FlowMap& fi,
+  const MultistageOptions& o)
+{
+  FlowField flow;
+  if (o.Mode == MultistageOptions::AbsoluteOnly)
+  {
+    flow = EstimateFlow(fk, fi, o.Flow);
+  }
+  else
+  {
+    const FlowField relative = EstimateFlow(previous, fi, o.Flow);
+    const FlowField approximation = ComposeFlows(previousFlow, relative); // P_i, Eq. 8.7
+    if (o.Mode == MultistageOptions::RelativeOnly)
+    {
+      flow = approximation;
+    }
+    else
+    {
+      // The correction F_{k->i} from f_k to f_i^(1) (f_i warped back by
+      // P_i) is what the finest levels' warping iterations find when
+      // they start at P_i (FlowOptions::RefinementLevels), and they
+      // compose it with P_i exactly (Eq. 8.10) without resampling f_i
+      // twice.
+      FlowMap equalized = fi;
+      if (o.EqualizeLuminosity)
+      {
+        EqualizeLuminosity(equalized, fk, o.TextureChannel);
+      }
+      flow = EstimateFlow(fk, equalized, o.Flow, &approximation);
+    }
+  }
+  return flow;
+}
+
 void RegisterSequence(int first, int last, int k, const std::function<FlowMap(int)>& frame,
   const std::function<void(int, const FlowField&)>& done, const MultistageOptions& o)
 {
@@ -227,37 +261,7 @@ void RegisterSequence(int first, int last, int k, const std::function<FlowMap(in
     {
       FlowMap fi = frame(i);
       CheckSize(fi, fk, i);
-      FlowField flow;
-      if (o.Mode == MultistageOptions::AbsoluteOnly)
-      {
-        flow = EstimateFlow(fk, fi, o.Flow);
-      }
-      else
-      {
-        const FlowField relative = EstimateFlow(previous, fi, o.Flow);
-        const FlowField approximation = ComposeFlows(previousFlow, relative); // P_i, Eq. 8.7
-        if (o.Mode == MultistageOptions::RelativeOnly)
-        {
-          flow = approximation;
-        }
-        else
-        {
-          // The correction F_{k->i} from f_k to f_i^(1) (f_i warped back by
-          // P_i) is what the finest level's warping iterations find when
-          // they start at P_i, and they compose it with P_i exactly (Eq.
-          // 8.10) without resampling f_i twice.
-          if (o.EqualizeLuminosity)
-          {
-            FlowMap equalized = fi;
-            EqualizeLuminosity(equalized, fk, o.TextureChannel);
-            flow = EstimateFlow(fk, equalized, o.Flow, &approximation);
-          }
-          else
-          {
-            flow = EstimateFlow(fk, fi, o.Flow, &approximation);
-          }
-        }
-      }
+      FlowField flow = MultistageStep(fk, previous, previousFlow, fi, o);
       done(i, flow);
       previous = std::move(fi);
       previousFlow = std::move(flow);

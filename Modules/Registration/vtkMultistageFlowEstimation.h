@@ -62,6 +62,12 @@ ARTICULATEREGISTRATION_EXPORT void RegisterSequence(int first, int last, int k,
   const std::function<FlowMap(int)>& frame, const std::function<void(int, const FlowField&)>& done,
   const MultistageOptions& options = {});
 
+/// One step of the induction: frame i's flow F_i from the local reference
+/// f_k, given the previous frame's map and flow F_{i-1} (Eqs 8.7-8.10; in
+/// AbsoluteOnly mode only f_k and f_i count).
+ARTICULATEREGISTRATION_EXPORT FlowField MultistageStep(const FlowMap& fk, const FlowMap& previous,
+  const FlowField& previousFlow, const FlowMap& fi, const MultistageOptions& options = {});
+
 /// The translation d (cells) with A(p) ~ B(p + d), by phase correlation of
 /// one channel (invalid cells at the channel's mean, a Hann window),
 /// subcell by a parabola through the peak.

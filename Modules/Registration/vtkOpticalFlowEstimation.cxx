@@ -316,11 +316,46 @@ FlowField EstimateFlow(const FlowMap& aIn, const FlowMap& bIn, const FlowOptions
       pb[l] = HighPass(pb[l]);
     }
   }
+  // An initial flow as a pyramid too (each level halves it), so that every
+  // level refines it: the coarse levels correct large errors of it, the
+  // fine ones small ones.
+  std::vector<FlowField> initials;
+  if (initial)
+  {
+    if (initial->Width != a.Width || initial->Height != a.Height)
+    {
+      throw std::runtime_error("the initial flow is " + std::to_string(initial->Width) + "x" +
+        std::to_string(initial->Height) + ", the maps " + std::to_string(a.Width) + "x" + std::to_string(a.Height));
+    }
+    initials.push_back(*initial);
+    for (std::size_t l = 1; l < pa.size(); ++l)
+    {
+      FlowMap m;
+      m.Width = initials.back().Width;
+      m.Height = initials.back().Height;
+      m.Channels = { initials.back().U, initials.back().V };
+      m.Valid.assign(initials.back().U.size(), 1);
+      const FlowMap reduced = Reduce(m);
+      FlowField next;
+      next.Width = reduced.Width;
+      next.Height = reduced.Height;
+      next.U = reduced.Channels[0];
+      next.V = reduced.Channels[1];
+      for (std::size_t c = 0; c < next.U.size(); ++c)
+      {
+        next.U[c] *= 0.5f;
+        next.V[c] *= 0.5f;
+      }
+      initials.push_back(std::move(next));
+    }
+  }
   FlowField f;
   const int half = o.Window / 2;
-  // With an initial flow, the finest level alone refines it.
-  for (int l = initial ? 0 : static_cast<int>(pa.size()) - 1; l >= 0; --l)
+  const int top = initial ? std::min(static_cast<int>(pa.size()), std::max(1, o.RefinementLevels)) - 1
+                          : static_cast<int>(pa.size()) - 1;
+  for (int l = top; l >= 0; --l)
   {
+    const FlowField* levelInitial = initial ? &initials[static_cast<std::size_t>(l)] : nullptr;
     const FlowMap& A = pa[static_cast<std::size_t>(l)];
     const FlowMap& B = pb[static_cast<std::size_t>(l)];
     const int w = A.Width, h = A.Height;
@@ -334,10 +369,21 @@ FlowField EstimateFlow(const FlowMap& aIn, const FlowMap& bIn, const FlowOptions
     start.V.assign(n, 0.0f);
     if (!f.U.empty())
     {
+      // With an initial flow, what goes up the pyramid is the refinement.
+      FlowField up = f;
+      if (initial)
+      {
+        const FlowField& coarser = initials[static_cast<std::size_t>(l) + 1];
+        for (std::size_t c = 0; c < up.U.size(); ++c)
+        {
+          up.U[c] -= coarser.U[c];
+          up.V[c] -= coarser.V[c];
+        }
+      }
       FlowMap coarse;
-      coarse.Width = f.Width;
-      coarse.Height = f.Height;
-      coarse.Channels = { f.U, f.V };
+      coarse.Width = up.Width;
+      coarse.Height = up.Height;
+      coarse.Channels = { up.U, up.V };
       coarse.Valid.assign(f.U.size(), 1);
       std::vector<float> uv;
       for (int j = 0; j < h; ++j)
@@ -352,15 +398,13 @@ FlowField EstimateFlow(const FlowMap& aIn, const FlowMap& bIn, const FlowOptions
         }
     }
     f = start;
-    if (initial && l == 0)
+    if (levelInitial)
     {
-      if (initial->Width != w || initial->Height != h)
+      for (std::size_t c = 0; c < n; ++c)
       {
-        throw std::runtime_error("the initial flow is " + std::to_string(initial->Width) + "x" +
-          std::to_string(initial->Height) + ", the maps " + std::to_string(w) + "x" + std::to_string(h));
+        f.U[c] += levelInitial->U[c];
+        f.V[c] += levelInitial->V[c];
       }
-      f.U = initial->U;
-      f.V = initial->V;
     }
     f.Reliable.assign(n, 0);
     // A's gradients (central differences), once a level.
@@ -508,7 +552,7 @@ FlowField EstimateFlow(const FlowMap& aIn, const FlowMap& bIn, const FlowOptions
       });
       f.Reliable = reliable;
     }
-    if (initial)
+    if (levelInitial)
     {
       // What relaxes is the refinement of the initial flow: where the
       // contrast cannot say, the initial flow stands, corrected as its
@@ -516,14 +560,14 @@ FlowField EstimateFlow(const FlowMap& aIn, const FlowMap& bIn, const FlowOptions
       FlowField change = f;
       for (std::size_t c = 0; c < n; ++c)
       {
-        change.U[c] -= initial->U[c];
-        change.V[c] -= initial->V[c];
+        change.U[c] -= levelInitial->U[c];
+        change.V[c] -= levelInitial->V[c];
       }
       Relax(change, f.Reliable, o.RelaxationSweeps);
       for (std::size_t c = 0; c < n; ++c)
       {
-        f.U[c] = initial->U[c] + change.U[c];
-        f.V[c] = initial->V[c] + change.V[c];
+        f.U[c] = levelInitial->U[c] + change.U[c];
+        f.V[c] = levelInitial->V[c] + change.V[c];
       }
     }
     else

@@ -50,6 +50,11 @@ struct ARTICULATEREGISTRATION_EXPORT FlowOptions
   /// (lips, the face's edge) lead rather than shading (thesis 8.2: better
   /// across identities; Gaussian, the default, better for one face).
   bool Laplacian = false;
+  /// Levels that refine an initial flow (the finest ones; default 1). More
+  /// levels correct larger errors of it but, where the contrast is low, pull
+  /// it towards the absolute flow's mistakes (TestMultistageFlow: mean error
+  /// 1.01 cells with 1 level, 2.44 with 3).
+  int RefinementLevels = 1;
 };
 
 struct ARTICULATEREGISTRATION_EXPORT FlowField
@@ -60,8 +65,9 @@ struct ARTICULATEREGISTRATION_EXPORT FlowField
 };
 
 /// The flow from A to B; std::runtime_error on mismatched maps. With an
-/// `initial` flow, the finest level alone refines it (its warping
-/// iterations start there) instead of the pyramid starting from zero.
+/// `initial` flow, the RefinementLevels finest levels refine it (the
+/// initial flow halved on each, their warping iterations starting there)
+/// instead of the whole pyramid starting from zero.
 ARTICULATEREGISTRATION_EXPORT FlowField EstimateFlow(
   const FlowMap& a, const FlowMap& b, const FlowOptions& options = {}, const FlowField* initial = nullptr);
 

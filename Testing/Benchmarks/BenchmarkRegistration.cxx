@@ -3,6 +3,7 @@
 // with OpenCV's DIS (MEDIUM preset) and Farneback as peers on the same maps,
 // in the same run, and the speed of one flow on one core.
 //   ArticulateRegistrationBenchmark [REPEATS]
+//   ArticulateRegistrationBenchmark multistage FRAMES [STRIP.png]
 // Pairs: (a) large mouth deformations from an almost closed mouth (jaw and
 // lips open; lips rounded), (b) different head positions (another sitting
 // position, each map around its own fitted axis: two sequences before any
@@ -16,7 +17,10 @@
 #include "vtkFieldData.h"
 #include "vtkFlowMapArrays.h"
 #include "vtkOpticalFlow.h"
+#include "vtkMultistageFlowEstimation.h"
 #include "vtkOpticalFlowEstimation.h"
+#include "vtkPNGWriter.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkPointData.h"
 
 #if ARTICULATE_HAVE_OPENCV
@@ -30,6 +34,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
+#include <memory>
 #include <string>
 
 namespace
@@ -113,10 +118,169 @@ void Split(const cv::Mat& flow, std::vector<float>& u, std::vector<float>& v)
     }
 }
 #endif
+
+// `... multistage FRAMES`: the multistage flow over a long speaking-like
+// sequence (jaw, lips, rounding and spread driven by sums of sinusoids of
+// syllable rates, small head motion), 320x240 scans, 200x160 maps, against
+// the truth, with absolute-only and relative-only in the same run; the
+// flicker of the registered texture; a strip of registered frames as PNG.
+int Multistage(int frames, const std::string& strip)
+{
+  const int sw = 320, sh = 240, mw = 200, mh = 160;
+  std::vector<articulate::FlowMap> maps;
+  std::vector<registration_truth::TrueFlow> truths;
+  std::vector<double> opening;
+  const double* axis = nullptr;
+  std::unique_ptr<registration_truth::Shot> first;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < frames; ++i)
+  {
+    const double t = i / 40.0;
+    // Syllables at 3-5 Hz: the jaw and lips open and close, the lips round and spread.
+    const double open = std::max(0.0, 0.5 * std::sin(2 * 3.14159265 * 3.7 * t) + 0.25 * std::sin(2 * 3.14159265 * 1.3 * t + 1.0));
+    const double round = std::max(0.0, 0.6 * std::sin(2 * 3.14159265 * 0.9 * t + 0.3));
+    const double spread = std::max(0.0, -0.5 * std::sin(2 * 3.14159265 * 0.9 * t + 0.3));
+    const double articulation[8] = { 0.05 + 0.5 * open, 0.05 + 0.5 * open, 0.1 + spread, round, 0.1 * open, 0, 0, 0 };
+    const double shift[3] = { 0.6 * std::sin(0.7 * t), 0.4 * std::sin(0.5 * t + 1), 0.5 * std::sin(0.3 * t) };
+    std::unique_ptr<registration_truth::Shot> shot(
+      new registration_truth::Shot(articulation, shift, 0.5 * std::sin(0.4 * t), axis, 100 + i, sw, sh, mw, mh));
+    if (i == 0)
+    {
+      first = std::move(shot);
+      axis = vtkDoubleArray::SafeDownCast(first->Output()->GetFieldData()->GetArray("AxisOrigin"))->GetPointer(0);
+      maps.push_back(articulate::ReadFlowMap(first->Output(), { articulate::names::Radius, articulate::names::Texture }, "map"));
+      truths.emplace_back();
+    }
+    else
+    {
+      maps.push_back(articulate::ReadFlowMap(shot->Output(), { articulate::names::Radius, articulate::names::Texture }, "map"));
+      truths.push_back(registration_truth::FlowBetween(first->Rest, shot->Rest, 25));
+    }
+    opening.push_back(open);
+  }
+  std::printf("%d frames simulated with their true flows in %.1f s\n", frames,
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  const char* names[3] = { "multistage", "absolute only", "relative only" };
+  std::printf("%-14s %12s %12s %14s %16s %10s\n", "registration", "mean EPE", "worst frame", "frames > 0.5", "open frames EPE", "s/frame");
+  for (int mode = 0; mode < 3; ++mode)
+  {
+    articulate::MultistageOptions options;
+    options.Mode = mode;
+    std::vector<double> epe(static_cast<std::size_t>(frames), 0.0);
+    // Registered texture on the reference grid: running mean and variance (Welford).
+    const std::size_t cells = static_cast<std::size_t>(mw) * mh;
+    std::vector<double> mean(cells, 0.0), m2(cells, 0.0), rawMean(cells, 0.0), rawM2(cells, 0.0);
+    std::vector<int> count(cells, 0), rawCount(cells, 0);
+    std::vector<std::vector<float>> stripFrames;
+    const auto start = std::chrono::steady_clock::now();
+    articulate::RegisterSequence(0, frames - 1, 0, [&](int i) { return maps[static_cast<std::size_t>(i)]; },
+      [&](int i, const articulate::FlowField& f) {
+        const auto& truth = truths[static_cast<std::size_t>(i)];
+        double sum = 0;
+        long n = 0;
+        for (std::size_t c = 0; i > 0 && c < truth.Known.size(); ++c)
+        {
+          if (truth.Known[c])
+          {
+            sum += std::hypot(f.U[c] - truth.U[c], f.V[c] - truth.V[c]);
+            ++n;
+          }
+        }
+        epe[static_cast<std::size_t>(i)] = n ? sum / n : 0.0;
+        const articulate::FlowMap warped = articulate::WarpBack(maps[static_cast<std::size_t>(i)], f);
+        const articulate::FlowMap& raw = maps[static_cast<std::size_t>(i)];
+        for (std::size_t c = 0; c < cells; ++c)
+        {
+          if (warped.Valid[c] && maps[0].Valid[c])
+          {
+            const double x = warped.Channels[1][c], d = x - mean[c];
+            mean[c] += d / ++count[c];
+            m2[c] += d * (x - mean[c]);
+          }
+          if (raw.Valid[c] && maps[0].Valid[c])
+          {
+            const double x = raw.Channels[1][c], d = x - rawMean[c];
+            rawMean[c] += d / ++rawCount[c];
+            rawM2[c] += d * (x - rawMean[c]);
+          }
+        }
+        if (mode == 0 && i % (frames / 8 > 0 ? frames / 8 : 1) == 0 && stripFrames.size() < 8)
+        {
+          std::vector<float> g(cells, 0.0f);
+          for (std::size_t c = 0; c < cells; ++c)
+          {
+            g[c] = warped.Valid[c] ? warped.Channels[1][c] : 0.0f;
+          }
+          stripFrames.push_back(std::move(g));
+        }
+      },
+      options);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / frames;
+    double total = 0, worst = 0, openSum = 0;
+    int above = 0, openCount = 0, worstFrame = 0;
+    for (int i = 1; i < frames; ++i)
+    {
+      total += epe[static_cast<std::size_t>(i)];
+      if (epe[static_cast<std::size_t>(i)] > worst)
+      {
+        worst = epe[static_cast<std::size_t>(i)];
+        worstFrame = i;
+      }
+      above += epe[static_cast<std::size_t>(i)] > 0.5;
+      if (opening[static_cast<std::size_t>(i)] > 0.4)
+      {
+        openSum += epe[static_cast<std::size_t>(i)];
+        ++openCount;
+      }
+    }
+    std::printf("%-14s %12.3f %6.3f (%4d) %14d %16.3f %10.3f\n", names[mode], total / (frames - 1), worst, worstFrame, above,
+      openCount ? openSum / openCount : 0.0, seconds);
+    // Flicker: the temporal standard deviation of the texture at each
+    // reference cell, registered and as the raw maps have it.
+    double sd = 0, rawSd = 0;
+    long n = 0;
+    for (std::size_t c = 0; c < cells; ++c)
+    {
+      if (count[c] > frames / 2 && rawCount[c] > frames / 2)
+      {
+        sd += std::sqrt(m2[c] / (count[c] - 1));
+        rawSd += std::sqrt(rawM2[c] / (rawCount[c] - 1));
+        ++n;
+      }
+    }
+    std::printf("%-14s texture's temporal standard deviation per cell: %.2f grey levels registered, %.2f unregistered "
+                "(%ld cells)\n", "", sd / std::max(1L, n), rawSd / std::max(1L, n), n);
+    if (mode == 0 && !strip.empty() && !stripFrames.empty())
+    {
+      vtkNew<vtkImageData> image;
+      image->SetDimensions(mw * static_cast<int>(stripFrames.size()), mh, 1);
+      image->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+      for (std::size_t k = 0; k < stripFrames.size(); ++k)
+        for (int j = 0; j < mh; ++j)
+          for (int i = 0; i < mw; ++i)
+          {
+            const float g = stripFrames[k][static_cast<std::size_t>(j) * mw + i];
+            *static_cast<unsigned char*>(image->GetScalarPointer(static_cast<int>(k) * mw + i, j, 0)) =
+              static_cast<unsigned char>(std::max(0.0f, std::min(255.0f, g)));
+          }
+      vtkNew<vtkPNGWriter> writer;
+      writer->SetInputData(image);
+      writer->SetFileName(strip.c_str());
+      writer->Write();
+      std::printf("%-14s a strip of %zu registered frames: %s\n", "", stripFrames.size(), strip.c_str());
+    }
+    std::fflush(stdout);
+  }
+  return 0;
+}
 } // namespace
 
 int main(int argc, char* argv[])
 {
+  if (argc > 2 && std::string(argv[1]) == "multistage")
+  {
+    return Multistage(std::max(10, std::atoi(argv[2])), argc > 3 ? argv[3] : "");
+  }
   const int repeats = argc > 1 ? std::max(1, std::atoi(argv[1])) : 5;
   // `... REPEATS speed`: only the time of our flow on the first pair.
   const bool speedOnly = argc > 2 && std::string(argv[2]) == "speed";

@@ -67,7 +67,7 @@ add_executable(ArticulateRegistrationBenchmark BenchmarkRegistration.cxx)
 target_include_directories(ArticulateRegistrationBenchmark PRIVATE "${CMAKE_SOURCE_DIR}/Modules/Registration/Testing/Cxx")
 target_link_libraries(ArticulateRegistrationBenchmark PRIVATE
   Articulate::Registration Articulate::Preprocessing Articulate::Simulation Articulate::Core VTK::CommonDataModel
-  VTK::CommonTransforms Eigen3::Eigen)
+  VTK::CommonTransforms VTK::IOImage Eigen3::Eigen)
 # The peers: OpenCV's DIS and Farneback flows (video module), found as above.
 find_library(ARTICULATE_OPENCV_VIDEO_LIBRARY opencv_video)
 if (ARTICULATE_OPENCV_INCLUDE_DIR AND ARTICULATE_OPENCV_CORE_LIBRARY AND ARTICULATE_OPENCV_VIDEO_LIBRARY)

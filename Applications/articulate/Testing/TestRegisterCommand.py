@@ -39,6 +39,9 @@ for s in sequences:
         vertices.add(int(m.group(1)) if m else -1)
     check(s["mean_valid_fraction"] > 0.8, "%s: %r" % (s["id"], s))
 check(len(vertices) == 1 and min(vertices) > 1000, "every registered frame has the same vertices: %r" % vertices)
+common = summary.get("common_mask_vertices", -1)
+check(os.path.exists(os.path.join(work, "corpus", "registered", "common_mask.vti")) and 0.5 * min(vertices) < common <= min(vertices),
+      "the common mask: %r of %r vertices" % (common, vertices))
 check(not [f for f in os.listdir(os.path.join(work, "corpus", "registered")) if f.endswith(".partial") or f.startswith(".")],
       "leftovers in registered/")
 

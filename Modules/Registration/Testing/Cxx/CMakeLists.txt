@@ -3,6 +3,7 @@ vtk_add_test_cxx(ArticulateRegistrationCxxTests tests
   TestFlowFilters.cxx
   TestMarkerTracker.cxx
   TestMultistageFlow.cxx
+  TestMultistageFlowFilter.cxx
   TestOpticalFlow.cxx)
 vtk_test_cxx_executable(ArticulateRegistrationCxxTests tests)
 target_include_directories(ArticulateRegistrationCxxTests PRIVATE "${CMAKE_SOURCE_DIR}/Modules/Core/Testing/Cxx")

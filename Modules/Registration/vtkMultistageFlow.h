@@ -1,0 +1,99 @@
+/**
+ * @class   vtkMultistageFlow
+ * @brief   The multistage optical flow over a sequence of maps, one time step at a time (thesis 8.3, Algorithm 4).
+ *
+ * Input 0 is a sequence of maps (time steps of 2D images with `Radius`,
+ * `Texture`, `Valid`: vtkCylindricalProjection over an aligned scan
+ * sequence); input 1, optional, the global reference map f_ref. For the
+ * requested time step the output is frame i's flow field (`Flow`, cells):
+ * from the local reference f_k (LocalReferenceFrame) to f_i, or, with a
+ * reference connected, from f_ref's cells through G_k (the pre-alignment by
+ * phase correlation, or PreAlignment when set, and the flow from f_ref to
+ * f_k) to f_i. The induction of vtkMultistageFlowEstimation.h runs from k
+ * towards i and keeps its last state, so that time steps asked for in order
+ * (k, k+1, ... or k, k-1, ...) cost one step each; it fetches the frames it
+ * needs itself (CONTINUE_EXECUTING), one at a time. Mode: multistage
+ * (default), absolute only or relative only (the thesis's baselines).
+ */
+#ifndef vtkMultistageFlow_h
+#define vtkMultistageFlow_h
+
+#include "ArticulateRegistrationModule.h" // For export macro
+#include "vtkImageAlgorithm.h"
+
+#include <memory> // For std::unique_ptr
+#include <string> // For std::string
+
+class ARTICULATEREGISTRATION_EXPORT vtkMultistageFlow : public vtkImageAlgorithm
+{
+public:
+  static vtkMultistageFlow* New();
+  vtkTypeMacro(vtkMultistageFlow, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// The global reference map (port 1, optional).
+  void SetReferenceConnection(vtkAlgorithmOutput* reference) { this->SetInputConnection(1, reference); }
+
+  ///@{
+  /// The local reference f_k: a frame index of the sequence (default 0).
+  vtkSetClampMacro(LocalReferenceFrame, int, 0, VTK_INT_MAX);
+  vtkGetMacro(LocalReferenceFrame, int);
+  ///@}
+
+  enum Modes
+  {
+    MULTISTAGE = 0,
+    ABSOLUTE_ONLY = 1,
+    RELATIVE_ONLY = 2
+  };
+  ///@{
+  vtkSetClampMacro(Mode, int, MULTISTAGE, RELATIVE_ONLY);
+  vtkGetMacro(Mode, int);
+  ///@}
+
+  ///@{
+  /// Pyramid levels of each flow (default 3).
+  vtkSetClampMacro(PyramidLevels, int, 1, 8);
+  vtkGetMacro(PyramidLevels, int);
+  ///@}
+
+  ///@{
+  /// A given constant pre-alignment F_preK (cells) instead of phase
+  /// correlation; UsePreAlignment off (default): phase correlation.
+  vtkSetVector2Macro(PreAlignment, double);
+  vtkGetVector2Macro(PreAlignment, double);
+  vtkSetMacro(UsePreAlignment, bool);
+  vtkGetMacro(UsePreAlignment, bool);
+  vtkBooleanMacro(UsePreAlignment, bool);
+  ///@}
+
+  /// Steps of the induction computed since the last change (for the curious).
+  vtkGetMacro(NumberOfSteps, int);
+  /// The reason of the last failure, empty after a success.
+  vtkGetCharFromStdStringMacro(ErrorMessage);
+
+protected:
+  vtkMultistageFlow();
+  ~vtkMultistageFlow() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int LocalReferenceFrame = 0;
+  int Mode = MULTISTAGE;
+  int PyramidLevels = 3;
+  double PreAlignment[2] = { 0.0, 0.0 };
+  bool UsePreAlignment = false;
+  int NumberOfSteps = 0;
+  std::string ErrorMessage;
+
+private:
+  vtkMultistageFlow(const vtkMultistageFlow&) = delete;
+  void operator=(const vtkMultistageFlow&) = delete;
+  struct State;
+  std::unique_ptr<State> Internal;
+};
+
+#endif
