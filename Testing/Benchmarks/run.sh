@@ -64,3 +64,15 @@ fi
 echo
 echo "Registration: optical flow on cylindrical maps against the simulator's true flow (peers: OpenCV DIS MEDIUM, Farneback), one core"
 taskset -c 0 "$build/bin/ArticulateRegistrationBenchmark" 5
+echo "Registration: the multistage flow over 1000 frames against the truth, with the absolute-only and relative-only baselines"
+"$build/bin/ArticulateRegistrationBenchmark" multistage 1000 "$work/registered-strip.png"
+echo "Registration: articulate register on two simulated 640x480 sentences (goal: >= 5 frames/s on 2 cores)"
+rm -rf "$work/register-corpus"
+"$build/bin/articulate" simulate -o "$work/register-corpus" --sentences short --count 2 --size 640x480 >/dev/null
+for jobs in 1 2; do
+  start=$(date +%s.%N)
+  "$build/bin/articulate" register "$work/register-corpus" --jobs "$jobs" >/dev/null 2>&1
+  end=$(date +%s.%N)
+  frames=$(grep -o '"frames": [0-9]*' "$work/register-corpus/registered/registration.json" | awk '{s += $2} END {print s}')
+  /usr/bin/python3 -c "import sys; f, t = int(sys.argv[1]), float(sys.argv[3]) - float(sys.argv[2]); print('register --jobs %s: %d frames in %.1f s, %.1f frames/s' % (sys.argv[4], f, t, f / t))" "$frames" "$start" "$end" "$jobs"
+done
