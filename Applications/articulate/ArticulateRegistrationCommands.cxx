@@ -325,7 +325,38 @@ struct Reference
   vtkSmartPointer<vtkTable> Markers;
   vtkSmartPointer<vtkImageData> Map;
   double AxisOrigin[3] = { 0, 0, 0 }, HeightRange[2] = { 0, 0 };
+  /// The eyes' darkest cells (irises, pupils) as registered vertices, with
+  /// the reference's texture there: where they turn bright, the lids are down.
+  std::vector<std::pair<vtkIdType, double>> EyeVertices;
 };
+
+// The darkest 2 % of the reference's valid cells in the upper half of the
+// map: the irises and pupils (the shadow beside the nose is invalid).
+void FindEyes(Reference& ref)
+{
+  vtkDataArray* valid = ref.Map->GetPointData()->GetArray(names::Valid);
+  vtkDataArray* texture = ref.Map->GetPointData()->GetArray(names::Texture);
+  const int w = ref.Map->GetDimensions()[0], h = ref.Map->GetDimensions()[1];
+  std::vector<std::pair<double, vtkIdType>> upper;
+  vtkIdType vertex = 0;
+  for (vtkIdType c = 0; c < ref.Map->GetNumberOfPoints(); ++c)
+  {
+    if (!valid->GetTuple1(c))
+    {
+      continue;
+    }
+    if (c / w > h / 2)
+    {
+      upper.emplace_back(texture->GetTuple1(c), vertex);
+    }
+    ++vertex;
+  }
+  std::sort(upper.begin(), upper.end());
+  for (std::size_t k = 0; k < upper.size() / 50; ++k)
+  {
+    ref.EyeVertices.emplace_back(upper[k].second, upper[k].first);
+  }
+}
 
 vtkSmartPointer<vtkTable> TrackMarkers(const std::string& scans, const std::string& id)
 {
@@ -482,6 +513,23 @@ SequenceSummary RegisterOne(const RegisterOptions& o, const std::string& id, con
       problems[i] = "only " + std::to_string(static_cast<int>(std::round(100 * fraction))) +
         " % of the reference's vertices found in the frame";
     }
+    // Closed eyes break the mapping (thesis Fig. 8.5): the irises' vertices
+    // much brighter than the reference's.
+    vtkDataArray* registeredTexture = mesh->GetPointData()->GetArray(names::Texture);
+    int seen = 0, covered = 0;
+    for (const auto& eye : ref.EyeVertices)
+    {
+      if (eye.first < vertexValid->GetNumberOfTuples() && vertexValid->GetTuple1(eye.first))
+      {
+        ++seen;
+        covered += registeredTexture->GetTuple1(eye.first) > eye.second + 30.0;
+      }
+    }
+    if (!problems.count(i) && seen > 0 && covered > 0.2 * seen)
+    {
+      problems[i] = "the eyes look closed (" + std::to_string(100 * covered / seen) +
+        " % of the irises covered): the mapping breaks there (thesis Fig. 8.5)";
+    }
     vtkNew<vtkIntArray> flagged;
     flagged->SetName("Flagged");
     flagged->InsertNextValue(problems.count(i) ? 1 : 0);
@@ -631,6 +679,7 @@ void RunRegister(const RegisterOptions& o)
     }
     ref.Map = vtkSmartPointer<vtkImageData>::New();
     ref.Map->DeepCopy(project->GetOutput());
+    FindEyes(ref);
     vtkDataArray* origin = ref.Map->GetFieldData()->GetArray("AxisOrigin");
     vtkDataArray* heights = ref.Map->GetFieldData()->GetArray("HeightRange");
     for (int c = 0; c < 3; ++c)

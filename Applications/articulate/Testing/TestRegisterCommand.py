@@ -1,6 +1,7 @@
 """`articulate register` on a small simulated corpus: every sequence becomes
 registered meshes on the reference grid (the same vertices in every frame of
-every sequence), a summary names the reference and any flagged frames, the
+every sequence), a summary names the reference and the flagged frames (the
+eyes closed: against the simulator's eyelids), the
 MPI run on 2 ranks writes the same files as the single process, and bad
 options get one-line errors."""
 import filecmp
@@ -42,6 +43,16 @@ check(len(vertices) == 1 and min(vertices) > 1000, "every registered frame has t
 common = summary.get("common_mask_vertices", -1)
 check(os.path.exists(os.path.join(work, "corpus", "registered", "common_mask.vti")) and 0.5 * min(vertices) < common <= min(vertices),
       "the common mask: %r of %r vertices" % (common, vertices))
+# Closed eyes break the mapping (thesis Fig. 8.5): the frames whose lids are
+# down are flagged, and few others.
+for s in sequences:
+    lines = open(os.path.join(work, "corpus", "truth", s["id"], "eyelids.tsv")).read().splitlines()[1:]
+    closure = {int(l.split("\t")[0]): float(l.split("\t")[2]) for l in lines}
+    eyes = {f["frame"] for f in s["flagged"] if "eyes look closed" in f["reason"]}
+    shut = {f for f, c in closure.items() if c >= 0.95}
+    closing = {f for f, c in closure.items() if c > 0.5}
+    check(shut <= eyes and len(eyes) <= len(closing) + 3,
+          "%s: eyes flagged %r, lids shut %r, closing %r" % (s["id"], sorted(eyes), sorted(shut), sorted(closing)))
 check(not [f for f in os.listdir(os.path.join(work, "corpus", "registered")) if f.endswith(".partial") or f.startswith(".")],
       "leftovers in registered/")
 
