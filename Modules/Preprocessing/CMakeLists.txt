@@ -9,10 +9,30 @@ vtk_module_add_module(Articulate::Preprocessing
   CLASSES ${classes}
   SOURCES
     vtkScanFrameArrays.cxx
+    vtkRigidHeadAlignmentICP.cxx
     vtkScanPreprocessing.cxx
   NOWRAP_HEADERS
+    vtkRigidHeadAlignmentICP.h
     vtkScanFrameArrays.h
     vtkScanPreprocessing.h)
 vtk_module_link(Articulate::Preprocessing PRIVATE Eigen3::Eigen)
 # The pixel loops vectorize only where both sides of a select may be computed.
 set_source_files_properties(vtkScanPreprocessing.cxx PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
+# PCL's ICP for the optional refinement of the rigid alignment. Its CMake
+# package would find VTK again (see Acquisition's tests): the headers and
+# the libraries are enough.
+find_path(ARTICULATE_PCL_REGISTRATION_INCLUDE_DIR pcl/registration/icp.h PATH_SUFFIXES pcl-1.13 pcl-1.12)
+find_library(ARTICULATE_PCL_REGISTRATION_LIBRARY pcl_registration)
+find_library(ARTICULATE_PCL_SEARCH_LIBRARY pcl_search)
+find_library(ARTICULATE_PCL_KDTREE_LIBRARY pcl_kdtree)
+find_library(ARTICULATE_PCL_COMMON_LIBRARY_FOR_ICP pcl_common)
+if (ARTICULATE_PCL_REGISTRATION_INCLUDE_DIR AND ARTICULATE_PCL_REGISTRATION_LIBRARY AND ARTICULATE_PCL_SEARCH_LIBRARY
+    AND ARTICULATE_PCL_KDTREE_LIBRARY AND ARTICULATE_PCL_COMMON_LIBRARY_FOR_ICP)
+  vtk_module_include(Articulate::Preprocessing PRIVATE "${ARTICULATE_PCL_REGISTRATION_INCLUDE_DIR}")
+  vtk_module_link(Articulate::Preprocessing PRIVATE "${ARTICULATE_PCL_REGISTRATION_LIBRARY}" "${ARTICULATE_PCL_SEARCH_LIBRARY}"
+    "${ARTICULATE_PCL_KDTREE_LIBRARY}" "${ARTICULATE_PCL_COMMON_LIBRARY_FOR_ICP}")
+  vtk_module_definitions(Articulate::Preprocessing PRIVATE ARTICULATE_HAVE_PCL=1)
+else ()
+  message(STATUS "PCL's registration not found: vtkRigidHeadAlignment's ICP refinement reports that it is missing")
+  vtk_module_definitions(Articulate::Preprocessing PRIVATE ARTICULATE_HAVE_PCL=0)
+endif ()

@@ -16,6 +16,15 @@
  * `RigidAlignment` (12 numbers: the 3 x 4 matrix s R | t, row major),
  * `AlignmentScale`, `AlignmentResidual` (RMS of the rigid markers after the
  * alignment, mm). Fewer than 3 rigid markers in common fail with a message.
+ *
+ * RefineWithICP (default off; thesis 8.1.1 aligns by markers alone) refines
+ * the markers' transform with PCL's iterative closest points where markers
+ * are few or unreliable: the frame's points within RigidRegionRadius of its
+ * rigid markers are matched to the reference frame's scan (port 1,
+ * SetReferenceScanConnection) near its rigid markers, point to plane (the
+ * normals from the scan grid), by PCL's IterativeClosestPointWithNormals.
+ * Field data then also has `AlignmentICPFitness` (mean squared distance,
+ * mm^2); `AlignmentResidual` stays the markers' residual before it.
  */
 #ifndef vtkRigidHeadAlignment_h
 #define vtkRigidHeadAlignment_h
@@ -61,15 +70,37 @@ public:
   vtkGetMacro(FrameRate, double);
   ///@}
 
+  ///@{
+  /// The ICP refinement (PCL): on/off (default off), the reference frame's
+  /// scan (port 1), the radius around the rigid markers whose points it
+  /// matches (mm, default 25), the iterations (default 30) and the largest
+  /// correspondence distance (mm, default 4).
+  vtkSetMacro(RefineWithICP, bool);
+  vtkGetMacro(RefineWithICP, bool);
+  vtkBooleanMacro(RefineWithICP, bool);
+  void SetReferenceScanConnection(vtkAlgorithmOutput* scan) { this->SetInputConnection(1, scan); }
+  vtkSetClampMacro(RigidRegionRadius, double, 1.0, 1000.0);
+  vtkGetMacro(RigidRegionRadius, double);
+  vtkSetClampMacro(ICPIterations, int, 1, 1000);
+  vtkGetMacro(ICPIterations, int);
+  vtkSetClampMacro(ICPMaximumDistance, double, 0.01, 1000.0);
+  vtkGetMacro(ICPMaximumDistance, double);
+  ///@}
+
   /// The reason of the last failure, empty after a success.
   vtkGetCharFromStdStringMacro(ErrorMessage);
 
 protected:
-  vtkRigidHeadAlignment() = default;
+  vtkRigidHeadAlignment();
   ~vtkRigidHeadAlignment() override = default;
 
+  int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
+  bool RefineWithICP = false;
+  double RigidRegionRadius = 25.0;
+  int ICPIterations = 30;
+  double ICPMaximumDistance = 4.0;
   std::string MarkersFileName;
   std::string ReferenceMarkersFileName;
   int ReferenceFrame = 0;

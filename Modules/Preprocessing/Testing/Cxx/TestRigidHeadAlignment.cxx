@@ -116,6 +116,89 @@ int TestRigidHeadAlignment(int, char*[])
     ARTICULATE_CHECK(failures, applied < 1e-9, "applied " << applied);
   }
 
+  // Unreliable markers: the rigid ones moved by up to 2 mm. The markers'
+  // transform is off; refined by ICP on the points around them against the
+  // reference frame's scan, it comes back near the exact one.
+  const std::string fine = articulate_test::Output("alignment-corpus-320");
+  vtkNew<vtkSessionSimulator> fineSimulator;
+  fineSimulator->SetOutputDirectory(fine.c_str());
+  fineSimulator->SetImageSize(320, 240);
+  fineSimulator->AddSentence("a", "Pop up.");
+  fineSimulator->AddSentence("b", "We were away.");
+  ARTICULATE_CHECK(failures, fineSimulator->Write(), fineSimulator->GetErrorMessage());
+  const std::string noisy = articulate_test::Output("alignment-noisy-markers.tsv");
+  {
+    const std::string file = fine + "/truth/b/markers.tsv";
+    const auto table = articulate::ParseTSV(articulate::ReadFileBytes(file), file);
+    std::ofstream out(noisy);
+    out << "frame\ttime\tmarker\tname\trigid\tx\ty\tz\n";
+    unsigned state = 12345;
+    auto jitter = [&state]() {
+      state = state * 1103515245u + 12345u;
+      return ((state >> 8) % 4001) / 1000.0 - 2.0; // -2 .. 2 mm
+    };
+    for (std::size_t r = 0; r < table.Rows.size(); ++r)
+    {
+      out << table.Get(r, "frame") << '\t' << table.Get(r, "time") << '\t' << table.Get(r, "marker") << '\t'
+          << table.Get(r, "name") << '\t' << table.Get(r, "rigid");
+      for (const char* c : { "x", "y", "z" })
+      {
+        out << '\t' << std::stod(table.Get(r, c)) + (table.Get(r, "rigid") == "1" ? jitter() : 0.0);
+      }
+      out << '\n';
+    }
+  }
+  vtkNew<vtkScanSequenceReader> referenceScans;
+  referenceScans->SetFileName((fine + "/sequences/a/scans.pvd").c_str());
+  referenceScans->UpdateTimeStep(0.0);
+  vtkNew<vtkImageData> referenceScan;
+  referenceScan->DeepCopy(referenceScans->GetOutput());
+  auto deviation = [&](vtkRigidHeadAlignment* a, vtkRigidHeadAlignment* exact) {
+    vtkDataArray* p = a->GetOutput()->GetPointData()->GetArray(articulate::names::Coordinates);
+    vtkDataArray* q = exact->GetOutput()->GetPointData()->GetArray(articulate::names::Coordinates);
+    vtkDataArray* valid = exact->GetOutput()->GetPointData()->GetArray(articulate::names::Valid);
+    double sum = 0;
+    long n = 0;
+    for (vtkIdType k = 0; k < p->GetNumberOfTuples(); ++k)
+    {
+      if (valid->GetTuple1(k))
+      {
+        double x[3], y[3];
+        p->GetTuple(k, x);
+        q->GetTuple(k, y);
+        sum += (x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) + (x[2] - y[2]) * (x[2] - y[2]);
+        ++n;
+      }
+    }
+    return std::sqrt(sum / std::max(1L, n));
+  };
+  vtkNew<vtkScanSequenceReader> fineScans;
+  fineScans->SetFileName((fine + "/sequences/b/scans.pvd").c_str());
+  vtkNew<vtkRigidHeadAlignment> exact, markersOnly, refined;
+  for (vtkRigidHeadAlignment* a : { exact.Get(), markersOnly.Get(), refined.Get() })
+  {
+    a->SetInputConnection(fineScans->GetOutputPort());
+    a->SetMarkersFileName(a == exact.Get() ? (fine + "/truth/b/markers.tsv").c_str() : noisy.c_str());
+    a->SetReferenceMarkersFileName((fine + "/truth/a/markers.tsv").c_str());
+  }
+  exact->UpdateTimeStep(1.0);
+  refined->RefineWithICPOn();
+  refined->SetInputData(1, referenceScan);
+  markersOnly->UpdateTimeStep(1.0);
+  refined->UpdateTimeStep(1.0);
+  ARTICULATE_CHECK(failures, std::string(refined->GetErrorMessage()).empty(), refined->GetErrorMessage());
+  const double off = deviation(markersOnly, exact), icp = deviation(refined, exact);
+  std::printf("rigid markers moved by up to 2 mm: the face %.2f mm (RMS) from the exact alignment by the markers, %.2f mm "
+              "after the ICP refinement\n", off, icp);
+  ARTICULATE_CHECK(failures, icp < 0.5 * off, "ICP: " << icp << " against the markers' " << off);
+  refined->SetInputConnection(1, nullptr);
+  vtkObject::GlobalWarningDisplayOff();
+  refined->Modified();
+  refined->UpdateTimeStep(1.0);
+  ARTICULATE_CHECK(failures, std::string(refined->GetErrorMessage()).find("needs the reference frame's scan on port 1") != std::string::npos,
+    refined->GetErrorMessage());
+  vtkObject::GlobalWarningDisplayOn();
+
   // Too few rigid markers; a frame without markers.
   const std::string few = articulate_test::Output("alignment-two-markers.tsv");
   {
