@@ -221,6 +221,7 @@ struct RegisterOptions
   std::string Corpus, Reference, Mode = "multistage", MapSize = "256x256";
   int Levels = 3;
   bool Mpi = false;
+  bool Icp = false;
   int Jobs = 1;
 };
 
@@ -324,6 +325,7 @@ struct Reference
   int Frame = 0;
   vtkSmartPointer<vtkTable> Markers;
   vtkSmartPointer<vtkImageData> Map;
+  vtkSmartPointer<vtkImageData> Scan; ///< the reference frame's scan (for --icp)
   double AxisOrigin[3] = { 0, 0, 0 }, HeightRange[2] = { 0, 0 };
   /// The eyes' darkest cells (irises, pupils) as registered vertices, with
   /// the reference's texture there: where they turn bright, the lids are down.
@@ -423,6 +425,11 @@ SequenceSummary RegisterOne(const RegisterOptions& o, const std::string& id, con
   align->SetMarkersFileName((partial + "/markers.tsv").c_str());
   align->SetReferenceMarkersFileName(ref.MarkersFile.c_str());
   align->SetReferenceFrame(ref.Frame);
+  if (o.Icp)
+  {
+    align->RefineWithICPOn();
+    align->SetInputData(1, ref.Scan);
+  }
   vtkNew<vtkCylindricalProjection> project;
   project->GlobalWarningDisplayOff();
   project->SetInputConnection(align->GetOutputPort());
@@ -679,6 +686,8 @@ void RunRegister(const RegisterOptions& o)
     }
     ref.Map = vtkSmartPointer<vtkImageData>::New();
     ref.Map->DeepCopy(project->GetOutput());
+    ref.Scan = vtkSmartPointer<vtkImageData>::New();
+    ref.Scan->DeepCopy(reader->GetOutput());
     FindEyes(ref);
     vtkDataArray* origin = ref.Map->GetFieldData()->GetArray("AxisOrigin");
     vtkDataArray* heights = ref.Map->GetFieldData()->GetArray("HeightRange");
@@ -898,6 +907,7 @@ void AddRegistrationCommands(CLI::App& app, std::vector<Command>& commands)
   g->add_option("--map", r->MapSize, "Cylindrical map cells, WxH")->capture_default_str();
   g->add_option("--levels", r->Levels, "Pyramid levels of the flows")->capture_default_str()->check(CLI::Range(1, 8));
   g->add_option("--jobs", r->Jobs, "Sequences registered at once (threads)")->capture_default_str()->check(CLI::Range(1, 64));
+  g->add_flag("--icp", r->Icp, "Refine each head alignment by ICP (PCL) on the scans around the rigid markers");
   g->add_flag("--mpi", r->Mpi, "Distribute the sequences over the ranks of mpirun (vtkMPIController)");
   commands.push_back({ g, [r] { RunRegister(*r); } });
 }
