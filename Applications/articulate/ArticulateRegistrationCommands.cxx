@@ -473,6 +473,7 @@ SequenceSummary RegisterOne(const RegisterOptions& o, const std::string& id, con
   MultistageOptions options;
   options.Mode = o.Mode == "absolute" ? MultistageOptions::AbsoluteOnly
     : o.Mode == "relative"            ? MultistageOptions::RelativeOnly
+    : o.Mode == "literal"             ? MultistageOptions::Literal
                                       : MultistageOptions::Multistage;
   options.Flow.Levels = o.Levels;
   const int k = id == ref.Id ? ref.Frame : 0;
@@ -598,9 +599,9 @@ SequenceSummary RegisterOne(const RegisterOptions& o, const std::string& id, con
 
 void RunRegister(const RegisterOptions& o)
 {
-  if (o.Mode != "multistage" && o.Mode != "absolute" && o.Mode != "relative")
+  if (o.Mode != "multistage" && o.Mode != "absolute" && o.Mode != "relative" && o.Mode != "literal")
   {
-    throw CommandError("--mode '" + o.Mode + "' is not multistage, absolute or relative");
+    throw CommandError("--mode '" + o.Mode + "' is not multistage, literal, absolute or relative");
   }
   int size[2];
   ParseSize(o.MapSize, size);
@@ -902,7 +903,7 @@ void AddRegistrationCommands(CLI::App& app, std::vector<Command>& commands)
     "cylindrical maps, the multistage optical flow, registered meshes on the reference grid in registered/<id>/frames.pvd");
   g->add_option("corpus", r->Corpus, "Corpus folder (preprocessed/<id>/scans.pvd, else sequences/<id>/scans.pvd)")->required();
   g->add_option("--reference", r->Reference, "ID:FRAME of the reference frame (default: the first sequence's frame 0)");
-  g->add_option("--mode", r->Mode, "multistage, absolute (one flow from the local reference) or relative (chained flows)")
+  g->add_option("--mode", r->Mode, "multistage, literal (the thesis's literal Algorithm 4), absolute (one flow from the local reference) or relative (chained flows)")
     ->capture_default_str();
   g->add_option("--map", r->MapSize, "Cylindrical map cells, WxH")->capture_default_str();
   g->add_option("--levels", r->Levels, "Pyramid levels of the flows")->capture_default_str()->check(CLI::Range(1, 8));

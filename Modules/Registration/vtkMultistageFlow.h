@@ -44,10 +44,11 @@ public:
   {
     MULTISTAGE = 0,
     ABSOLUTE_ONLY = 1,
-    RELATIVE_ONLY = 2
+    RELATIVE_ONLY = 2,
+    THESIS_LITERAL = 3 ///< f_i^(1) resampled and blurred, a whole second flow, composed
   };
   ///@{
-  vtkSetClampMacro(Mode, int, MULTISTAGE, RELATIVE_ONLY);
+  vtkSetClampMacro(Mode, int, MULTISTAGE, THESIS_LITERAL);
   vtkGetMacro(Mode, int);
   ///@}
 

@@ -67,6 +67,65 @@ void EqualizeLuminosity(FlowMap& m, const FlowMap& reference, int channel)
   }
 }
 
+// The map blurred with a Gaussian of sigma cells over its valid cells.
+FlowMap BlurMap(const FlowMap& m, double sigma)
+{
+  if (sigma <= 0)
+  {
+    return m;
+  }
+  const int radius = static_cast<int>(std::ceil(3 * sigma)), w = m.Width, h = m.Height;
+  std::vector<double> kernel(static_cast<std::size_t>(2 * radius + 1));
+  for (int d = -radius; d <= radius; ++d)
+  {
+    kernel[static_cast<std::size_t>(d + radius)] = std::exp(-0.5 * d * d / (sigma * sigma));
+  }
+  FlowMap out = m;
+  const std::size_t n = static_cast<std::size_t>(w) * h;
+  std::vector<double> value(n), weight(n);
+  for (std::size_t ch = 0; ch < m.Channels.size(); ++ch)
+  {
+    for (int j = 0; j < h; ++j)
+      for (int i = 0; i < w; ++i)
+      {
+        double s = 0, sw = 0;
+        for (int d = -radius; d <= radius; ++d)
+        {
+          const int x = i + d;
+          const std::size_t c = static_cast<std::size_t>(j) * w + x;
+          if (x >= 0 && x < w && IsValid(m, c))
+          {
+            s += kernel[static_cast<std::size_t>(d + radius)] * m.Channels[ch][c];
+            sw += kernel[static_cast<std::size_t>(d + radius)];
+          }
+        }
+        value[static_cast<std::size_t>(j) * w + i] = s;
+        weight[static_cast<std::size_t>(j) * w + i] = sw;
+      }
+    for (int j = 0; j < h; ++j)
+      for (int i = 0; i < w; ++i)
+      {
+        const std::size_t c0 = static_cast<std::size_t>(j) * w + i;
+        if (!IsValid(m, c0))
+        {
+          continue;
+        }
+        double s = 0, sw = 0;
+        for (int d = -radius; d <= radius; ++d)
+        {
+          const int y = j + d;
+          if (y >= 0 && y < h)
+          {
+            s += kernel[static_cast<std::size_t>(d + radius)] * value[static_cast<std::size_t>(y) * w + i];
+            sw += kernel[static_cast<std::size_t>(d + radius)] * weight[static_cast<std::size_t>(y) * w + i];
+          }
+        }
+        out.Channels[ch][c0] = sw > 0 ? static_cast<float>(s / sw) : m.Channels[ch][c0];
+      }
+  }
+  return out;
+}
+
 // In-place 2D FFT (rows, then columns) of a W x H complex image.
 void Fft2(std::vector<std::complex<double>>& data, int w, int h, bool inverse)
 {
@@ -224,6 +283,16 @@ FlowField MultistageStep(const FlowMap& fk, const FlowMap& previous, const FlowF
     if (o.Mode == MultistageOptions::RelativeOnly)
     {
       flow = approximation;
+    }
+    else if (o.Mode == MultistageOptions::Literal)
+    {
+      FlowMap prewarped = BlurMap(WarpBack(fi, approximation), o.Blur); // f_i^(1)
+      if (o.EqualizeLuminosity)
+      {
+        EqualizeLuminosity(prewarped, fk, o.TextureChannel);
+      }
+      const FlowField correction = EstimateFlow(fk, prewarped, o.Flow); // F_{k->i}
+      flow = ComposeFlows(correction, approximation);                   // Eq. 8.10
     }
     else
     {

@@ -43,12 +43,16 @@ struct ARTICULATEREGISTRATION_EXPORT MultistageOptions
   {
     Multistage = 0,
     AbsoluteOnly = 1,
-    RelativeOnly = 2
+    RelativeOnly = 2,
+    /// The thesis's literal form: f_i warped back by P_i and blurred
+    /// (Blur), the correction a whole pyramidal flow, then composed.
+    Literal = 3
   };
   int Mode = Multistage;
   FlowOptions Flow;
   bool EqualizeLuminosity = true;
   int TextureChannel = 1;       ///< the channel equalized and used for phase correlation (-1: none)
+  double Blur = 0.7;            ///< Literal: sigma (cells) of the blur of f_i^(1); 0: none
 };
 
 /**

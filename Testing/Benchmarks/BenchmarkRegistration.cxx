@@ -160,9 +160,9 @@ int Multistage(int frames, const std::string& strip)
   }
   std::printf("%d frames simulated with their true flows in %.1f s\n", frames,
     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  const char* names[3] = { "multistage", "absolute only", "relative only" };
+  const char* names[4] = { "multistage", "absolute only", "relative only", "thesis literal" };
   std::printf("%-14s %12s %12s %14s %16s %10s\n", "registration", "mean EPE", "worst frame", "frames > 0.5", "open frames EPE", "s/frame");
-  for (int mode = 0; mode < 3; ++mode)
+  for (int mode = 0; mode < 4; ++mode)
   {
     articulate::MultistageOptions options;
     options.Mode = mode;

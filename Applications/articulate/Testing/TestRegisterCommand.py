@@ -70,7 +70,7 @@ else:
     print("mpirun not found: the MPI run is not checked")
 
 rc, out, err = run("register", "corpus", "--mode", "sideways")
-check(rc == 1 and "--mode 'sideways' is not multistage, absolute or relative" in err, "bad mode: %r" % err)
+check(rc == 1 and "--mode 'sideways' is not multistage, literal, absolute or relative" in err, "bad mode: %r" % err)
 rc, out, err = run("register", "corpus", "--reference", "nobody:0")
 check(rc == 1 and "no sequence 'nobody'" in err, "bad reference: %r" % err)
 rc, out, err = run("register", "corpus", "--reference", "short-01:9999")
