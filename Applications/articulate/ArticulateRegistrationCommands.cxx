@@ -222,6 +222,7 @@ struct RegisterOptions
   int Levels = 3;
   bool Mpi = false;
   bool Icp = false;
+  bool Crop = false;
   int Jobs = 1;
 };
 
@@ -326,6 +327,8 @@ struct Reference
   vtkSmartPointer<vtkTable> Markers;
   vtkSmartPointer<vtkImageData> Map;
   vtkSmartPointer<vtkImageData> Scan; ///< the reference frame's scan (for --icp)
+  /// The corpus's common mask over the map cells (empty: no cropping).
+  std::vector<std::uint8_t> Crop;
   double AxisOrigin[3] = { 0, 0, 0 }, HeightRange[2] = { 0, 0 };
   /// The eyes' darkest cells (irises, pupils) as registered vertices, with
   /// the reference's texture there: where they turn bright, the lids are down.
@@ -467,6 +470,18 @@ SequenceSummary RegisterOne(const RegisterOptions& o, const std::string& id, con
       last->DeepCopy(project->GetOutput());
       residuals += align->GetOutput()->GetFieldData()->GetArray("AlignmentResidual")->GetTuple1(0);
       ++aligned;
+    }
+    if (!ref.Crop.empty())
+    {
+      // Cropped to the corpus's common mask before the flow (thesis 8.2).
+      vtkDataArray* valid = last->GetPointData()->GetArray(names::Valid);
+      for (vtkIdType c = 0; c < valid->GetNumberOfTuples(); ++c)
+      {
+        if (!ref.Crop[static_cast<std::size_t>(c)])
+        {
+          valid->SetTuple1(c, 0);
+        }
+      }
     }
     return ReadFlowMap(last, { names::Radius, names::Texture }, id + " frame " + std::to_string(i));
   };
@@ -710,6 +725,80 @@ void RunRegister(const RegisterOptions& o)
       mine.push_back(s);
     }
   }
+  if (o.Crop)
+  {
+    // The common mask (thesis 8.2): the map cells valid in every frame of
+    // every sequence, aligned and mapped as for the flows; then the
+    // reference map and every frame's map are cropped to it.
+    const std::size_t cells = static_cast<std::size_t>(ref.Map->GetNumberOfPoints());
+    std::vector<int> mask(cells, 1);
+    for (std::size_t s : mine)
+    {
+      const std::string id = ids[s];
+      vtkNew<vtkScanSequenceReader> reader;
+      reader->SetFileName(ScansOf(o.Corpus, id).c_str());
+      reader->UpdateInformation();
+      const std::string markers = o.Corpus + "/registered/.crop-markers-" + std::to_string(rank) + ".tsv";
+      vtkSmartPointer<vtkTable> table = id == ref.Id ? ref.Markers : TrackMarkers(ScansOf(o.Corpus, id), id);
+      WriteMarkerTable(table, id == ref.Id ? std::vector<int>() : MatchMarkerSets(MarkersAt(ref.Markers, ref.Frame), MarkersAt(table, 0)), markers);
+      vtkNew<vtkRigidHeadAlignment> align;
+      align->GlobalWarningDisplayOff();
+      align->SetInputConnection(reader->GetOutputPort());
+      align->SetMarkersFileName(markers.c_str());
+      align->SetReferenceMarkersFileName(ref.MarkersFile.c_str());
+      align->SetReferenceFrame(ref.Frame);
+      vtkNew<vtkCylindricalProjection> project;
+      project->GlobalWarningDisplayOff();
+      project->SetInputConnection(align->GetOutputPort());
+      project->SetMapSize(size);
+      project->SetPhiRange(-1.2, 1.2);
+      project->AutomaticAxisOff();
+      project->SetAxisOrigin(ref.AxisOrigin);
+      project->SetHeightRange(ref.HeightRange);
+      ProgressReporter progress("common mask, " + id);
+      for (int i = 0; i < reader->GetNumberOfFrames(); ++i)
+      {
+        project->UpdateTimeStep(reader->GetFrameTime(i));
+        progress.Report(static_cast<double>(i + 1) / reader->GetNumberOfFrames());
+        if (*align->GetErrorMessage() || *project->GetErrorMessage())
+        {
+          continue; // a frame that cannot be aligned is flagged later, it does not empty the mask
+        }
+        vtkDataArray* valid = project->GetOutput()->GetPointData()->GetArray(names::Valid);
+        for (std::size_t c = 0; c < cells; ++c)
+        {
+          mask[c] &= valid->GetTuple1(static_cast<vtkIdType>(c)) != 0 ? 1 : 0;
+        }
+      }
+      progress.Finish();
+      std::filesystem::remove(markers);
+    }
+    if (mpi)
+    {
+      std::vector<int> all(cells);
+      mpi->AllReduce(mask.data(), all.data(), static_cast<vtkIdType>(cells), vtkCommunicator::MIN_OP);
+      mask = all;
+    }
+    ref.Crop.assign(mask.begin(), mask.end());
+    vtkDataArray* valid = ref.Map->GetPointData()->GetArray(names::Valid);
+    long kept = 0;
+    for (std::size_t c = 0; c < cells; ++c)
+    {
+      if (!ref.Crop[c])
+      {
+        valid->SetTuple1(static_cast<vtkIdType>(c), 0);
+      }
+      kept += valid->GetTuple1(static_cast<vtkIdType>(c)) != 0;
+    }
+    if (kept < 100)
+    {
+      throw CommandError("the sequences' maps have only " + std::to_string(kept) +
+        " cells in common: the heads do not overlap (check the markers, or register without --crop)");
+    }
+    Verbose("[register] common mask: " + std::to_string(kept) + " map cells");
+    ref.EyeVertices.clear();
+    FindEyes(ref);
+  }
   std::vector<std::string> results(ids.size());
   std::vector<std::string> failures(ids.size());
   std::vector<int> common; // AND over this rank's sequences
@@ -908,6 +997,7 @@ void AddRegistrationCommands(CLI::App& app, std::vector<Command>& commands)
   g->add_option("--map", r->MapSize, "Cylindrical map cells, WxH")->capture_default_str();
   g->add_option("--levels", r->Levels, "Pyramid levels of the flows")->capture_default_str()->check(CLI::Range(1, 8));
   g->add_option("--jobs", r->Jobs, "Sequences registered at once (threads)")->capture_default_str()->check(CLI::Range(1, 64));
+  g->add_flag("--crop", r->Crop, "Crop the maps to the corpus's common mask before the flows (thesis 8.2; a pass more over the scans)");
   g->add_flag("--icp", r->Icp, "Refine each head alignment by ICP (PCL) on the scans around the rigid markers");
   g->add_flag("--mpi", r->Mpi, "Distribute the sequences over the ranks of mpirun (vtkMPIController)");
   commands.push_back({ g, [r] { RunRegister(*r); } });

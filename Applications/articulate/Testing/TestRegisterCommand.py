@@ -69,6 +69,15 @@ if mpirun:
 else:
     print("mpirun not found: the MPI run is not checked")
 
+# Cropped to the corpus's common mask before the flows: the registered
+# meshes have only the cells every frame covers, fewer than without.
+shutil.copytree(os.path.join(work, "corpus"), os.path.join(work, "corpus-crop"), ignore=shutil.ignore_patterns("registered"))
+rc, out, err = run("register", "corpus-crop", "--map", "96x96", "--crop")
+head = open(os.path.join(work, "corpus-crop", "registered", "short-02", "frames", "frame_00010.vtp"), "rb").read(2000).decode("latin-1") if rc == 0 else ""
+m = re.search(r'NumberOfPoints="(\d+)"', head)
+cropped = int(m.group(1)) if m else -1
+check(rc == 0 and 0.5 * min(vertices) < cropped < min(vertices), "--crop: %d vertices against %r" % (cropped, vertices))
+
 rc, out, err = run("register", "corpus", "--mode", "sideways")
 check(rc == 1 and "--mode 'sideways' is not multistage, literal, absolute or relative" in err, "bad mode: %r" % err)
 rc, out, err = run("register", "corpus", "--reference", "nobody:0")
