@@ -156,52 +156,79 @@ constexpr float Overrelaxation = 1.9f;
 void Relax(FlowField& f, const std::vector<std::uint8_t>& fixed, int sweeps)
 {
   const int w = f.Width, h = f.Height;
-  // The free cells with their neighbours, once; then the sweeps touch only them.
-  struct Free
+  const std::size_t n = static_cast<std::size_t>(w) * h;
+  if (w < 3 || h < 3)
   {
-    std::size_t Cell;
-    std::size_t Neighbour[4];
-    int Count;
-  };
-  std::vector<Free> free;
-  for (int j = 0; j < h; ++j)
+    return;
+  }
+  // Successive over-relaxation, red-black: the same fixed point as plain
+  // averaging, reached in far fewer sweeps over large low-contrast areas,
+  // and each half sweep free of dependencies (branch-free rows). The
+  // over-relaxation factor is 0 for the fixed (reliable) cells.
+  std::vector<float> step(n);
+  for (std::size_t c = 0; c < n; ++c)
   {
-    for (int i = 0; i < w; ++i)
-    {
-      const std::size_t c = static_cast<std::size_t>(j) * w + i;
-      if (fixed[c])
-      {
-        continue;
-      }
-      Free cell{ c, { c, c, c, c }, 0 };
-      if (i > 0)
-        cell.Neighbour[cell.Count++] = c - 1;
-      if (i + 1 < w)
-        cell.Neighbour[cell.Count++] = c + 1;
-      if (j > 0)
-        cell.Neighbour[cell.Count++] = c - w;
-      if (j + 1 < h)
-        cell.Neighbour[cell.Count++] = c + w;
-      free.push_back(cell);
-    }
+    step[c] = fixed[c] ? 0.0f : Overrelaxation;
   }
   float* u = f.U.data();
   float* v = f.V.data();
+  const float* omega = step.data();
+  auto edge = [&](int i, int j) {
+    const std::size_t c = static_cast<std::size_t>(j) * w + i;
+    if (omega[c] == 0.0f)
+    {
+      return;
+    }
+    float su = 0.0f, sv = 0.0f;
+    int count = 0;
+    const int nb[4][2] = { { i - 1, j }, { i + 1, j }, { i, j - 1 }, { i, j + 1 } };
+    for (const auto& q : nb)
+    {
+      if (q[0] >= 0 && q[1] >= 0 && q[0] < w && q[1] < h)
+      {
+        const std::size_t t = static_cast<std::size_t>(q[1]) * w + q[0];
+        su += u[t];
+        sv += v[t];
+        ++count;
+      }
+    }
+    u[c] += omega[c] * (su / count - u[c]);
+    v[c] += omega[c] * (sv / count - v[c]);
+  };
   for (int s = 0; s < sweeps; ++s)
   {
-    for (const Free& cell : free)
+    for (int color = 0; color < 2; ++color)
     {
-      float su = 0.0f, sv = 0.0f;
-      for (int q = 0; q < cell.Count; ++q)
+      for (int j = 0; j < h; ++j)
       {
-        su += u[cell.Neighbour[q]];
-        sv += v[cell.Neighbour[q]];
+        const int first = (j + color) & 1;
+        if (j == 0 || j == h - 1)
+        {
+          for (int i = first; i < w; i += 2)
+          {
+            edge(i, j);
+          }
+          continue;
+        }
+        if (first == 0)
+        {
+          edge(0, j);
+        }
+        const std::size_t row = static_cast<std::size_t>(j) * w;
+        const int last = w - 2;
+        for (int i = first == 0 ? 2 : 1; i <= last; i += 2)
+        {
+          const std::size_t c = row + static_cast<std::size_t>(i);
+          const float au = 0.25f * (u[c - 1] + u[c + 1] + u[c - w] + u[c + w]);
+          const float av = 0.25f * (v[c - 1] + v[c + 1] + v[c - w] + v[c + w]);
+          u[c] += omega[c] * (au - u[c]);
+          v[c] += omega[c] * (av - v[c]);
+        }
+        if (((w - 1 + j + color) & 1) == 0)
+        {
+          edge(w - 1, j);
+        }
       }
-      const float inverse = 1.0f / static_cast<float>(cell.Count);
-      // Successive over-relaxation: the same fixed point, reached in far
-      // fewer sweeps than plain averaging over large low-contrast areas.
-      u[cell.Cell] += Overrelaxation * (su * inverse - u[cell.Cell]);
-      v[cell.Cell] += Overrelaxation * (sv * inverse - v[cell.Cell]);
     }
   }
 }
@@ -227,22 +254,47 @@ FlowMap WarpBack(const FlowMap& bIn, const FlowField& f)
   const std::size_t n = static_cast<std::size_t>(f.Width) * f.Height;
   out.Valid.assign(n, 0);
   out.Channels.assign(b.Channels.size(), std::vector<float>(n, 0.0f));
-  std::vector<float> values;
-  for (int j = 0; j < f.Height; ++j)
+  // Bilinear, as Sample, with the channels' pointers held and the rows on
+  // vtkSMPTools threads.
+  const int w = b.Width, h = b.Height;
+  const std::size_t channels = b.Channels.size();
+  std::vector<const float*> source(channels);
+  std::vector<float*> target(channels);
+  for (std::size_t ch = 0; ch < channels; ++ch)
   {
-    for (int i = 0; i < f.Width; ++i)
+    source[ch] = b.Channels[ch].data();
+    target[ch] = out.Channels[ch].data();
+  }
+  const std::uint8_t* valid = b.Valid.data();
+  vtkSMPTools::For(0, f.Height, [&](vtkIdType j0, vtkIdType j1) {
+    for (vtkIdType j = j0; j < j1; ++j)
     {
-      const std::size_t c = static_cast<std::size_t>(j) * f.Width + i;
-      if (Sample(b, i + f.U[c], j + f.V[c], values))
+      for (int i = 0; i < f.Width; ++i)
       {
-        out.Valid[c] = 1;
-        for (std::size_t ch = 0; ch < values.size(); ++ch)
+        const std::size_t c = static_cast<std::size_t>(j) * f.Width + i;
+        const double x = i + f.U[c], y = j + f.V[c];
+        if (!(x >= 0 && y >= 0 && x <= w - 1 && y <= h - 1))
         {
-          out.Channels[ch][c] = values[ch];
+          continue;
+        }
+        const int xi = std::min(w - 2, static_cast<int>(x)), yi = std::min(h - 2, static_cast<int>(y));
+        const float fx = static_cast<float>(x - xi), fy = static_cast<float>(y - yi);
+        const std::size_t q = static_cast<std::size_t>(yi) * w + xi;
+        const float w00 = (1 - fx) * (1 - fy), w10 = fx * (1 - fy), w01 = (1 - fx) * fy, w11 = fx * fy;
+        if ((w00 > 1e-6f && !valid[q]) || (w10 > 1e-6f && !valid[q + 1]) || (w01 > 1e-6f && !valid[q + w]) ||
+          (w11 > 1e-6f && !valid[q + w + 1]))
+        {
+          continue;
+        }
+        out.Valid[c] = 1;
+        for (std::size_t ch = 0; ch < channels; ++ch)
+        {
+          const float* v = source[ch];
+          target[ch][c] = w00 * v[q] + w10 * v[q + 1] + w01 * v[q + w] + w11 * v[q + w + 1];
         }
       }
     }
-  }
+  });
   return out;
 }
 

@@ -63,7 +63,7 @@ fi
 
 echo
 echo "Registration: optical flow on cylindrical maps against the simulator's true flow (peers: OpenCV DIS MEDIUM, Farneback), one core"
-taskset -c 0 "$build/bin/ArticulateRegistrationBenchmark" 5
+VTK_SMP_MAX_THREADS=1 taskset -c 0 "$build/bin/ArticulateRegistrationBenchmark" 5
 echo "Registration: the multistage flow over 1000 frames against the truth, with the absolute-only and relative-only baselines"
 "$build/bin/ArticulateRegistrationBenchmark" multistage 1000 "$work/registered-strip.png"
 echo "Registration: articulate register on two simulated 640x480 sentences (goal: >= 5 frames/s on 2 cores)"
