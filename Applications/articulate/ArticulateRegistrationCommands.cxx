@@ -55,7 +55,7 @@ namespace
 struct FlowOptions
 {
   std::string A, B, Out, Channels;
-  int Levels = 3, Window = 5, Iterations = 3, Sweeps = 30;
+  int Levels = 0, Window = 5, Iterations = 3, Sweeps = 30;
   double Contrast = 0.01;
   bool Laplacian = false;
 };
@@ -219,7 +219,7 @@ void RunFlow(const FlowOptions& o)
 struct RegisterOptions
 {
   std::string Corpus, Reference, Mode = "multistage", MapSize = "256x256";
-  int Levels = 3;
+  int Levels = 0;
   bool Mpi = false;
   bool Icp = false;
   bool Crop = false;
@@ -978,7 +978,7 @@ void AddRegistrationCommands(CLI::App& app, std::vector<Command>& commands)
   f->add_option("-o,--out", o->Out, "Output .flo or .vti")->required();
   f->add_option("--channels", o->Channels,
     "Point arrays to match, comma-separated (default: Radius,Texture of a map, else the image's scalars)");
-  f->add_option("--levels", o->Levels, "Pyramid levels")->capture_default_str()->check(CLI::Range(1, 8));
+  f->add_option("--levels", o->Levels, "Pyramid levels (0: automatic, the coarsest at least 32 pixels)")->capture_default_str()->check(CLI::Range(0, 8));
   f->add_flag("--laplacian", o->Laplacian, "Laplacian pyramid (sharp features lead; default Gaussian)");
   f->add_option("--window", o->Window, "Least-squares window, odd")->capture_default_str();
   f->add_option("--iterations", o->Iterations, "Warping iterations per level")->capture_default_str()->check(CLI::Range(1, 100));
@@ -995,7 +995,7 @@ void AddRegistrationCommands(CLI::App& app, std::vector<Command>& commands)
   g->add_option("--mode", r->Mode, "multistage, literal (the thesis's literal Algorithm 4), absolute (one flow from the local reference) or relative (chained flows)")
     ->capture_default_str();
   g->add_option("--map", r->MapSize, "Cylindrical map cells, WxH")->capture_default_str();
-  g->add_option("--levels", r->Levels, "Pyramid levels of the flows")->capture_default_str()->check(CLI::Range(1, 8));
+  g->add_option("--levels", r->Levels, "Pyramid levels of the flows (0: automatic, the coarsest at least 32 cells)")->capture_default_str()->check(CLI::Range(0, 8));
   g->add_option("--jobs", r->Jobs, "Sequences registered at once (threads)")->capture_default_str()->check(CLI::Range(1, 64));
   g->add_flag("--crop", r->Crop, "Crop the maps to the corpus's common mask before the flows (thesis 8.2; a pass more over the scans)");
   g->add_flag("--icp", r->Icp, "Refine each head alignment by ICP (PCL) on the scans around the rigid markers");

@@ -53,8 +53,8 @@ public:
   ///@}
 
   ///@{
-  /// Pyramid levels of each flow (default 3).
-  vtkSetClampMacro(PyramidLevels, int, 1, 8);
+  /// Pyramid levels of each flow (0, the default: automatic, see vtkOpticalFlow).
+  vtkSetClampMacro(PyramidLevels, int, 0, 8);
   vtkGetMacro(PyramidLevels, int);
   ///@}
 
@@ -84,7 +84,7 @@ protected:
 
   int LocalReferenceFrame = 0;
   int Mode = MULTISTAGE;
-  int PyramidLevels = 3;
+  int PyramidLevels = 0;
   double PreAlignment[2] = { 0.0, 0.0 };
   bool UsePreAlignment = false;
   int NumberOfSteps = 0;

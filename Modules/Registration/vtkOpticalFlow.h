@@ -48,8 +48,9 @@ public:
   ///@}
 
   ///@{
-  /// Pyramid levels (default 3; 1: the map alone).
-  vtkSetClampMacro(PyramidLevels, int, 1, 8);
+  /// Pyramid levels (1: the map alone; 0, the default: automatic, the
+  /// coarsest level's shorter side 32 cells or more).
+  vtkSetClampMacro(PyramidLevels, int, 0, 8);
   vtkGetMacro(PyramidLevels, int);
   ///@}
 
@@ -105,7 +106,7 @@ protected:
 
   std::vector<std::string> ChannelNames;
   std::vector<double> ChannelWeights;
-  int PyramidLevels = 3;
+  int PyramidLevels = 0;
   int PyramidType = GAUSSIAN;
   int WindowSize = 5;
   int Iterations = 3;

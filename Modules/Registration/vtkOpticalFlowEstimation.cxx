@@ -328,7 +328,7 @@ FlowField EstimateFlow(const FlowMap& aIn, const FlowMap& bIn, const FlowOptions
       std::to_string(a.Channels.size()) + " channels) and " + std::to_string(b.Width) + "x" + std::to_string(b.Height) +
       " (" + std::to_string(b.Channels.size()) + " channels) cannot be matched");
   }
-  if (o.Window < 3 || o.Window % 2 == 0 || o.Levels < 1)
+  if (o.Window < 3 || o.Window % 2 == 0 || o.Levels < 0)
   {
     throw std::runtime_error("the window must be odd and at least 3, the levels at least 1");
   }
@@ -355,7 +355,16 @@ FlowField EstimateFlow(const FlowMap& aIn, const FlowMap& bIn, const FlowOptions
   }
   // Pyramids, finest first.
   std::vector<FlowMap> pa{ a }, pb{ b };
-  for (int l = 1; l < o.Levels && pa.back().Width > 8 && pa.back().Height > 8; ++l)
+  int levels = o.Levels;
+  if (levels == 0)
+  {
+    levels = 1;
+    for (int side = std::min(a.Width, a.Height); (side + 1) / 2 >= 32 && levels < 8; side = (side + 1) / 2)
+    {
+      ++levels;
+    }
+  }
+  for (int l = 1; l < levels && pa.back().Width > 8 && pa.back().Height > 8; ++l)
   {
     pa.push_back(Reduce(pa.back()));
     pb.push_back(Reduce(pb.back()));

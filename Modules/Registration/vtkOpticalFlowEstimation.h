@@ -40,7 +40,10 @@ struct ARTICULATEREGISTRATION_EXPORT FlowMap
 
 struct ARTICULATEREGISTRATION_EXPORT FlowOptions
 {
-  int Levels = 3;          ///< pyramid levels (1: the map alone)
+  /// Pyramid levels (1: the map alone). 0, the default: as many as keep the
+  /// coarsest level's shorter side at 32 cells or more (3 for a 200 x 160
+  /// map, 4 for 640 x 480: the benchmark's large motions need the fourth).
+  int Levels = 0;
   int Window = 5;          ///< neighbourhood, odd (thesis: 5 x 5)
   int Iterations = 3;      ///< warping iterations per level
   std::vector<double> Weights; ///< per channel, relative to 1 / the channel's standard deviation over A (missing: 1)

@@ -315,7 +315,7 @@ int main(int argc, char* argv[])
       vtkNew<vtkOpticalFlow> flow;
       flow->SetSourceConnection(a.Map->GetOutputPort());
       flow->SetTargetConnection(b.Map->GetOutputPort());
-      std::printf("one flow, 640x480 map, (r, g), 3 levels: ours %.1f ms\n", 1e3 * Seconds([&] {
+      std::printf("one flow, 640x480 map, (r, g), automatic levels (4): ours %.1f ms\n", 1e3 * Seconds([&] {
         flow->Modified();
         flow->Update();
       }, repeats));
@@ -374,7 +374,7 @@ int main(int argc, char* argv[])
       peer[3]);
     std::fflush(stdout);
   }
-  std::printf("\none flow, 640x480 map, (r, g), 3 levels: ours %.1f ms; DIS MEDIUM on g %.1f ms; Farneback on g %.1f ms "
+  std::printf("\none flow, 640x480 map, (r, g), automatic levels (4): ours %.1f ms; DIS MEDIUM on g %.1f ms; Farneback on g %.1f ms "
               "(goal for ours: <= 40 ms on one core)\n",
     oursSeconds * 1e3, disSeconds * 1e3, farnebackSeconds * 1e3);
   return 0;
