@@ -1,6 +1,8 @@
 #include "ArticulateCommandLine.h"
 
 #include "vtkArticulateAtomicFile.h"
+#include "vtkCorpusManifest.h"
+#include "vtkNew.h"
 
 #include <cerrno>
 #include <fstream>
@@ -89,6 +91,25 @@ void MakeDirectories(const std::string& path)
   {
     throw CommandError(e.what());
   }
+}
+std::vector<std::string> CorpusSequenceIds(const std::string& corpus)
+{
+  const std::string file = corpus + "/corpus.json";
+  if (!Exists(file))
+  {
+    throw CommandError(corpus + ": not a corpus (no corpus.json)");
+  }
+  vtkNew<vtkCorpusManifest> manifest;
+  if (!manifest->Read(file))
+  {
+    throw CommandError(manifest->GetErrorMessage());
+  }
+  std::vector<std::string> ids;
+  for (int s = 0; s < manifest->GetNumberOfSequences(); ++s)
+  {
+    ids.push_back(manifest->GetSequenceId(s));
+  }
+  return ids;
 }
 } // namespace cli
 } // namespace articulate

@@ -55,6 +55,10 @@ bool Exists(const std::string& path);
 
 /// The whole content of a text file; CommandError when it cannot be read.
 std::string ReadText(const std::string& path);
+
+/// The sequence ids of CORPUS/corpus.json, in order; CommandError "CORPUS:
+/// not a corpus (no corpus.json)" or the manifest's own error.
+std::vector<std::string> CorpusSequenceIds(const std::string& corpus);
 } // namespace cli
 } // namespace articulate
 

@@ -2,7 +2,6 @@
 
 #include "ArticulateProgress.h"
 
-#include "vtkCorpusManifest.h"
 #include "vtkHoleFillFilter.h"
 #include "vtkMouthCavityFilter.h"
 #include "vtkNew.h"
@@ -49,20 +48,9 @@ void RunPreprocess(const PreprocessOptions& o)
   {
     throw CommandError("--edges '" + o.Edges + "' is not depth or texture");
   }
-  const std::string manifestFile = o.Corpus + "/corpus.json";
-  if (!Exists(manifestFile))
-  {
-    throw CommandError(o.Corpus + ": not a corpus (no corpus.json)");
-  }
-  vtkNew<vtkCorpusManifest> manifest;
-  if (!manifest->Read(manifestFile))
-  {
-    throw CommandError(manifest->GetErrorMessage());
-  }
   int done = 0;
-  for (int s = 0; s < manifest->GetNumberOfSequences(); ++s)
+  for (const std::string& id : CorpusSequenceIds(o.Corpus))
   {
-    const std::string id = manifest->GetSequenceId(s);
     const std::string scans = o.Corpus + "/sequences/" + id + "/scans.pvd";
     if (!Exists(scans))
     {

@@ -4,12 +4,12 @@
 
 #include "vtkArticulateArrayNames.h"
 #include "vtkArticulateAtomicFile.h"
-#include "vtkCorpusManifest.h"
 #include "vtkCorrespondenceResampler.h"
 #include "vtkCylindricalProjection.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkMPIController.h"
+#include "vtkMarkerTable.h"
 #include "vtkMarkerTracker.h"
 #include "vtkMarkerTracking.h"
 #include "vtkMultistageFlowEstimation.h"
@@ -266,49 +266,6 @@ std::string ScansOf(const std::string& corpus, const std::string& id)
   return raw;
 }
 
-// A tracker's table as markers.tsv, its marker ids replaced by `ids`
-// (negative: not matched to the reference, written as 1000 + k, not rigid).
-void WriteMarkerTable(vtkTable* t, const std::vector<int>& ids, const std::string& file)
-{
-  std::ostringstream out;
-  out.precision(9);
-  out << "frame\ttime\tmarker\tname\trigid\tx\ty\tz\tu\tv\tlost\n";
-  for (vtkIdType r = 0; r < t->GetNumberOfRows(); ++r)
-  {
-    auto get = [&](const char* c) { return t->GetValueByName(r, c).ToDouble(); };
-    const int k = static_cast<int>(get("marker"));
-    const int id = ids.empty() ? k : ids[static_cast<std::size_t>(k)];
-    const int lost = static_cast<int>(get("lost"));
-    out << static_cast<int>(get("frame")) << '\t' << get("time") << '\t' << (id >= 0 ? id : 1000 + k) << "\tm" << k << '\t'
-        << (id >= 0 && !lost ? static_cast<int>(get("rigid")) : 0);
-    for (const char* c : { "x", "y", "z", "u", "v" })
-    {
-      out << '\t' << get(c);
-    }
-    out << '\t' << lost << '\n';
-  }
-  WriteFileAtomically(file, out.str());
-}
-
-// Frame f's marker positions (NaN where lost) of a tracker's table.
-std::vector<std::vector<double>> MarkersAt(vtkTable* t, int frame)
-{
-  std::vector<std::vector<double>> points;
-  for (vtkIdType r = 0; r < t->GetNumberOfRows(); ++r)
-  {
-    if (static_cast<int>(t->GetValueByName(r, "frame").ToDouble()) != frame)
-    {
-      continue;
-    }
-    const bool lost = t->GetValueByName(r, "lost").ToInt() != 0;
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    points.push_back(lost ? std::vector<double>{ nan, nan, nan }
-                          : std::vector<double>{ t->GetValueByName(r, "x").ToDouble(), t->GetValueByName(r, "y").ToDouble(),
-                              t->GetValueByName(r, "z").ToDouble() });
-  }
-  return points;
-}
-
 std::size_t CountValid(vtkImageData* map)
 {
   vtkDataArray* valid = map->GetPointData()->GetArray(names::Valid);
@@ -392,7 +349,27 @@ void ParseSize(const std::string& text, int size[2])
   }
 }
 
-SequenceSummary RegisterOne(const RegisterOptions& o, const std::string& id, const Reference& ref)
+// A sequence's tracked markers and their names in the reference's (empty:
+// the reference's own).
+struct NamedMarkers
+{
+  vtkSmartPointer<vtkTable> Table;
+  std::vector<int> Ids;
+};
+
+NamedMarkers TrackAndName(const RegisterOptions& o, const std::string& id, const Reference& ref)
+{
+  NamedMarkers m;
+  m.Table = id == ref.Id ? ref.Markers : TrackMarkers(ScansOf(o.Corpus, id), id);
+  if (id != ref.Id)
+  {
+    m.Ids = MatchMarkerSets(MarkersAt(ref.Markers, ref.Frame), MarkersAt(m.Table, 0));
+  }
+  return m;
+}
+
+/// `known`: the markers tracked already (the --crop pass), else nullptr.
+SequenceSummary RegisterOne(const RegisterOptions& o, const std::string& id, const Reference& ref, const NamedMarkers* known)
 {
   const std::string scans = ScansOf(o.Corpus, id);
   int size[2];
@@ -414,13 +391,8 @@ SequenceSummary RegisterOne(const RegisterOptions& o, const std::string& id, con
   const std::string partial = folder + ".partial";
   std::filesystem::remove_all(partial);
   MakeDirectories(partial + "/frames");
-  vtkSmartPointer<vtkTable> markers = id == ref.Id ? ref.Markers : TrackMarkers(scans, id);
-  std::vector<int> ids;
-  if (id != ref.Id)
-  {
-    ids = MatchMarkerSets(MarkersAt(ref.Markers, ref.Frame), MarkersAt(markers, 0));
-  }
-  WriteMarkerTable(markers, ids, partial + "/markers.tsv");
+  const NamedMarkers markers = known ? *known : TrackAndName(o, id, ref);
+  WriteMarkerTable(markers.Table, markers.Ids, partial + "/markers.tsv");
   // Aligned to the reference frame, mapped around the reference's axis.
   vtkNew<vtkRigidHeadAlignment> align;
   align->GlobalWarningDisplayOff();
@@ -621,20 +593,7 @@ void RunRegister(const RegisterOptions& o)
   int size[2];
   ParseSize(o.MapSize, size);
   const std::string manifestFile = o.Corpus + "/corpus.json";
-  if (!Exists(manifestFile))
-  {
-    throw CommandError(o.Corpus + ": not a corpus (no corpus.json)");
-  }
-  vtkNew<vtkCorpusManifest> manifest;
-  if (!manifest->Read(manifestFile))
-  {
-    throw CommandError(manifest->GetErrorMessage());
-  }
-  std::vector<std::string> ids;
-  for (int s = 0; s < manifest->GetNumberOfSequences(); ++s)
-  {
-    ids.push_back(manifest->GetSequenceId(s));
-  }
+  const std::vector<std::string> ids = CorpusSequenceIds(o.Corpus);
   if (ids.empty())
   {
     throw CommandError(manifestFile + ": no sequences");
@@ -725,6 +684,8 @@ void RunRegister(const RegisterOptions& o)
       mine.push_back(s);
     }
   }
+  // Markers tracked by the crop pass, kept for the registration (read only by the workers).
+  std::map<std::string, NamedMarkers> tracked;
   if (o.Crop)
   {
     // The common mask (thesis 8.2): the map cells valid in every frame of
@@ -739,8 +700,8 @@ void RunRegister(const RegisterOptions& o)
       reader->SetFileName(ScansOf(o.Corpus, id).c_str());
       reader->UpdateInformation();
       const std::string markers = o.Corpus + "/registered/.crop-markers-" + std::to_string(rank) + ".tsv";
-      vtkSmartPointer<vtkTable> table = id == ref.Id ? ref.Markers : TrackMarkers(ScansOf(o.Corpus, id), id);
-      WriteMarkerTable(table, id == ref.Id ? std::vector<int>() : MatchMarkerSets(MarkersAt(ref.Markers, ref.Frame), MarkersAt(table, 0)), markers);
+      const NamedMarkers& named = tracked[id] = TrackAndName(o, id, ref);
+      WriteMarkerTable(named.Table, named.Ids, markers);
       vtkNew<vtkRigidHeadAlignment> align;
       align->GlobalWarningDisplayOff();
       align->SetInputConnection(reader->GetOutputPort());
@@ -819,7 +780,8 @@ void RunRegister(const RegisterOptions& o)
       }
       try
       {
-        const SequenceSummary summary = RegisterOne(o, ids[s], ref);
+        const auto found = tracked.find(ids[s]);
+        const SequenceSummary summary = RegisterOne(o, ids[s], ref, found == tracked.end() ? nullptr : &found->second);
         results[s] = summary.Json();
         std::lock_guard<std::mutex> guard(commonLock);
         if (common.empty())

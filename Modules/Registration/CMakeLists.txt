@@ -7,11 +7,13 @@ vtk_module_add_module(Articulate::Registration
     vtkOpticalFlow
   SOURCES
     vtkFlowMapArrays.cxx
+    vtkMarkerTable.cxx
     vtkMarkerTracking.cxx
     vtkMultistageFlowEstimation.cxx
     vtkOpticalFlowEstimation.cxx
   NOWRAP_HEADERS
     vtkFlowMapArrays.h
+    vtkMarkerTable.h
     vtkMarkerTracking.h
     vtkMultistageFlowEstimation.h
     vtkOpticalFlowEstimation.h)

@@ -40,13 +40,7 @@ int vtkCorrespondenceResampler::FillInputPortInformation(int, vtkInformation* in
 
 int vtkCorrespondenceResampler::RequestUpdateExtent(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
 {
-  for (int port = 0; port < 3; ++port)
-  {
-    if (vtkInformation* in = inputVector[port]->GetInformationObject(0))
-    {
-      in->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), in->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
-    }
-  }
+  articulate::RequestWholeExtents(inputVector, 3);
   return 1;
 }
 
@@ -101,10 +95,8 @@ int vtkCorrespondenceResampler::RequestData(vtkInformation*, vtkInformationVecto
     const double phiStep = (phiRange[1] - phiRange[0]) / (m.Width - 1), heightStep = (heightRange[1] - heightRange[0]) / (m.Height - 1);
     // The frame's r and g at the flowed positions, and the reference's r there
     // for the cells the frame does not cover.
-    articulate::FlowMap refRadius = ref;
     const articulate::FlowMap sampled = articulate::WarpBack(m, flow);
-    refRadius.Valid.assign(ref.Valid.begin(), ref.Valid.end());
-    const articulate::FlowMap fallback = articulate::WarpBack(refRadius, flow);
+    const articulate::FlowMap fallback = articulate::WarpBack(ref, flow);
     const int w = ref.Width, h = ref.Height;
     std::vector<vtkIdType> vertex(static_cast<std::size_t>(w) * h, -1);
     vtkNew<vtkPoints> points;

@@ -4,8 +4,11 @@
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <stdexcept>
@@ -180,6 +183,16 @@ void WriteFlowField(vtkImageData* image, const FlowField& f)
     reliable->SetNumberOfTuples(n);
     std::copy(f.Reliable.begin(), f.Reliable.end(), reliable->GetPointer(0));
     image->GetPointData()->AddArray(reliable);
+  }
+}
+void RequestWholeExtents(vtkInformationVector** inputVector, int ports)
+{
+  for (int port = 0; port < ports; ++port)
+  {
+    if (vtkInformation* in = inputVector[port]->GetInformationObject(0))
+    {
+      in->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), in->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+    }
   }
 }
 } // namespace articulate

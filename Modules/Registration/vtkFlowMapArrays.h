@@ -18,6 +18,7 @@
 #include <vector> // For std::vector
 
 class vtkImageData;
+class vtkInformationVector;
 
 namespace articulate
 {
@@ -41,6 +42,11 @@ ARTICULATEREGISTRATION_EXPORT FlowField ReadFlowField(vtkImageData* image, const
 
 /// `Flow` and, when the field has it, `Reliable` into `image`.
 ARTICULATEREGISTRATION_EXPORT void WriteFlowField(vtkImageData* image, const FlowField& flow);
+
+/// A filter's RequestUpdateExtent for whole maps: each connected input port
+/// of the first `ports` asked for its whole extent (pyramids and warps need
+/// every cell).
+ARTICULATEREGISTRATION_EXPORT void RequestWholeExtents(vtkInformationVector** inputVector, int ports);
 } // namespace articulate
 
 #endif

@@ -41,14 +41,7 @@ int vtkFlowWarp::RequestInformation(vtkInformation*, vtkInformationVector** inpu
 
 int vtkFlowWarp::RequestUpdateExtent(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
 {
-  for (int port = 0; port < 2; ++port)
-  {
-    if (vtkInformation* in = inputVector[port]->GetInformationObject(0))
-    {
-      in->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
-        in->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
-    }
-  }
+  articulate::RequestWholeExtents(inputVector, 2);
   return 1;
 }
 

@@ -1,13 +1,13 @@
 #include "vtkMarkerTracker.h"
 
 #include "vtkArticulateArrayNames.h"
-#include "vtkArticulateAtomicFile.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
+#include "vtkMarkerTable.h"
 #include "vtkMarkerTracking.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -17,7 +17,6 @@
 
 #include <cmath>
 #include <limits>
-#include <sstream>
 #include <stdexcept>
 
 vtkStandardNewMacro(vtkMarkerTracker);
@@ -192,21 +191,7 @@ int vtkMarkerTracker::RequestData(vtkInformation* request, vtkInformationVector*
     request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
     // The whole sequence seen: smooth, classify, tabulate.
     articulate::SmoothTrajectories(run.Tracks, this->SmoothingPasses);
-    const auto original = run.Points;
-    for (int pass = 0; pass < this->SmoothingPasses; ++pass)
-    {
-      const auto before = run.Points;
-      for (std::size_t f = 1; f + 1 < run.Points.size(); ++f)
-        for (std::size_t k = 0; k < run.Points[f].size(); ++k)
-          for (int x = 0; x < 3; ++x)
-          {
-            const double a = before[f - 1][k][x], b = before[f][k][x], c = before[f + 1][k][x];
-            if (!std::isnan(a) && !std::isnan(b) && !std::isnan(c))
-            {
-              run.Points[f][k][static_cast<std::size_t>(x)] = 0.25 * a + 0.5 * b + 0.25 * c;
-            }
-          }
-    }
+    articulate::SmoothPointTrajectories(run.Points, this->SmoothingPasses);
     const std::vector<bool> rigid = articulate::RigidMarkers(run.Points);
     const char* columns[] = { "frame", "time", "marker", "rigid", "u", "v", "x", "y", "z", "score", "weak", "lost" };
     std::vector<vtkSmartPointer<vtkDataArray>> arrays;
@@ -269,30 +254,9 @@ int vtkMarkerTracker::RequestData(vtkInformation* request, vtkInformationVector*
 
 bool vtkMarkerTracker::WriteMarkers(const char* fileName)
 {
-  vtkTable* t = this->GetOutput();
-  if (!t || t->GetNumberOfRows() == 0 || !t->GetColumnByName("marker"))
-  {
-    this->ErrorMessage = "no markers to write (update the tracker first)";
-    return false;
-  }
-  std::ostringstream out;
-  out.precision(9);
-  out << "frame\ttime\tmarker\tname\trigid\tx\ty\tz\tu\tv\tscore\tweak\tlost\n";
-  for (vtkIdType r = 0; r < t->GetNumberOfRows(); ++r)
-  {
-    auto get = [&](const char* c) { return t->GetValueByName(r, c).ToDouble(); };
-    const int lost = static_cast<int>(get("lost"));
-    out << static_cast<int>(get("frame")) << '\t' << get("time") << '\t' << static_cast<int>(get("marker")) << "\tm"
-        << static_cast<int>(get("marker")) << '\t' << (lost ? 0 : static_cast<int>(get("rigid")));
-    for (const char* c : { "x", "y", "z", "u", "v", "score" })
-    {
-      out << '\t' << get(c);
-    }
-    out << '\t' << static_cast<int>(get("weak")) << '\t' << lost << '\n';
-  }
   try
   {
-    articulate::WriteFileAtomically(fileName, out.str());
+    articulate::WriteMarkerTable(this->GetOutput(), {}, fileName ? fileName : "");
   }
   catch (const std::exception& e)
   {

@@ -292,7 +292,12 @@ std::vector<MarkerPosition> TrackMarkers(
   return next;
 }
 
-void SmoothTrajectories(std::vector<std::vector<MarkerPosition>>& tracks, int passes)
+namespace
+{
+// [1 2 1] / 4 over time, `passes` times, of every value `at` gives access
+// to, skipping the samples `skip` says are lost (and their neighbours).
+template <class Track, class At, class Skip>
+void SmoothInTime(std::vector<Track>& tracks, int passes, int values, At at, Skip skip)
 {
   for (int pass = 0; pass < passes; ++pass)
   {
@@ -301,16 +306,33 @@ void SmoothTrajectories(std::vector<std::vector<MarkerPosition>>& tracks, int pa
     {
       for (std::size_t k = 0; k < tracks[f].size(); ++k)
       {
-        const MarkerPosition &a = original[f - 1][k], &b = original[f][k], &c = original[f + 1][k];
-        if (a.Lost || b.Lost || c.Lost)
+        const auto &a = original[f - 1][k], &b = original[f][k], &c = original[f + 1][k];
+        if (skip(a) || skip(b) || skip(c))
         {
           continue;
         }
-        tracks[f][k].U = 0.25 * a.U + 0.5 * b.U + 0.25 * c.U;
-        tracks[f][k].V = 0.25 * a.V + 0.5 * b.V + 0.25 * c.V;
+        for (int x = 0; x < values; ++x)
+        {
+          at(tracks[f][k], x) = 0.25 * at(a, x) + 0.5 * at(b, x) + 0.25 * at(c, x);
+        }
       }
     }
   }
+}
+} // namespace
+
+void SmoothTrajectories(std::vector<std::vector<MarkerPosition>>& tracks, int passes)
+{
+  SmoothInTime(tracks, passes, 2,
+    [](auto& p, int x) -> decltype(auto) { return x == 0 ? (p.U) : (p.V); },
+    [](const MarkerPosition& p) { return p.Lost; });
+}
+
+void SmoothPointTrajectories(std::vector<std::vector<std::vector<double>>>& points, int passes)
+{
+  SmoothInTime(points, passes, 3,
+    [](auto& p, int x) -> decltype(auto) { return (p[static_cast<std::size_t>(x)]); },
+    [](const std::vector<double>& p) { return std::isnan(p[0]) || std::isnan(p[1]) || std::isnan(p[2]); });
 }
 
 std::vector<bool> RigidMarkers(const std::vector<std::vector<std::vector<double>>>& points, double factor, int minimum)

@@ -63,6 +63,10 @@ ARTICULATEREGISTRATION_EXPORT std::vector<MarkerPosition> TrackMarkers(const Mar
 /// binomial, `passes` times; lost positions are left as they are.
 ARTICULATEREGISTRATION_EXPORT void SmoothTrajectories(std::vector<std::vector<MarkerPosition>>& tracks, int passes);
 
+/// The same smoothing of 3D trajectories (frames x markers x (x, y, z));
+/// NaN (lost) positions and their neighbours are left as they are.
+ARTICULATEREGISTRATION_EXPORT void SmoothPointTrajectories(std::vector<std::vector<std::vector<double>>>& points, int passes);
+
 /**
  * The markers on rigid regions: those whose 3D distances to the other
  * markers vary least over the sequence. `points` is frames x markers of x, y,

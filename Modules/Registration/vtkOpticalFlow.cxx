@@ -34,23 +34,9 @@ void vtkOpticalFlow::RemoveAllChannels()
   this->Modified();
 }
 
-int vtkOpticalFlow::FillInputPortInformation(int port, vtkInformation* info)
-{
-  this->Superclass::FillInputPortInformation(port, info);
-  return 1;
-}
-
 int vtkOpticalFlow::RequestUpdateExtent(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
 {
-  // Whole maps: the pyramid needs every cell.
-  for (int port = 0; port < 2; ++port)
-  {
-    if (vtkInformation* in = inputVector[port]->GetInformationObject(0))
-    {
-      in->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
-        in->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
-    }
-  }
+  articulate::RequestWholeExtents(inputVector, 2);
   return 1;
 }
 

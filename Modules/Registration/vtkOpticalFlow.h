@@ -100,7 +100,6 @@ protected:
   vtkOpticalFlow();
   ~vtkOpticalFlow() override = default;
 
-  int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 

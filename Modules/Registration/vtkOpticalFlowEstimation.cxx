@@ -364,6 +364,11 @@ FlowField EstimateFlow(const FlowMap& aIn, const FlowMap& bIn, const FlowOptions
       ++levels;
     }
   }
+  if (initial)
+  {
+    // Refining an initial flow uses only its finest levels: no coarser ones built.
+    levels = std::min(levels, std::max(1, o.RefinementLevels));
+  }
   for (int l = 1; l < levels && pa.back().Width > 8 && pa.back().Height > 8; ++l)
   {
     pa.push_back(Reduce(pa.back()));
@@ -412,8 +417,7 @@ FlowField EstimateFlow(const FlowMap& aIn, const FlowMap& bIn, const FlowOptions
   }
   FlowField f;
   const int half = o.Window / 2;
-  const int top = initial ? std::min(static_cast<int>(pa.size()), std::max(1, o.RefinementLevels)) - 1
-                          : static_cast<int>(pa.size()) - 1;
+  const int top = static_cast<int>(pa.size()) - 1;
   for (int l = top; l >= 0; --l)
   {
     const FlowField* levelInitial = initial ? &initials[static_cast<std::size_t>(l)] : nullptr;
