@@ -418,6 +418,7 @@ SequenceSummary RegisterOne(const RegisterOptions& o, const std::string& id, con
   summary.Frames = frames;
   std::map<int, std::string> problems;
   vtkSmartPointer<vtkImageData> last;
+  FlowMap lastMap; // last's channels, read once for the flow and G_k
   int lastIndex = -1;
   double residuals = 0;
   int aligned = 0;
@@ -455,7 +456,8 @@ SequenceSummary RegisterOne(const RegisterOptions& o, const std::string& id, con
         }
       }
     }
-    return ReadFlowMap(last, { names::Radius, names::Texture }, id + " frame " + std::to_string(i));
+    lastMap = ReadFlowMap(last, { names::Radius, names::Texture }, id + " frame " + std::to_string(i));
+    return lastMap;
   };
   MultistageOptions options;
   options.Mode = o.Mode == "absolute" ? MultistageOptions::AbsoluteOnly
@@ -477,7 +479,7 @@ SequenceSummary RegisterOne(const RegisterOptions& o, const std::string& id, con
     if (i == k)
     {
       toLocal = id == ref.Id ? ConstantFlow(reference.Width, reference.Height, 0, 0)
-                             : AlignToReference(reference, ReadFlowMap(last, { names::Radius, names::Texture }, "map"), nullptr, options);
+                             : AlignToReference(reference, lastMap, nullptr, options);
     }
     vtkNew<vtkImageData> flowImage;
     flowImage->CopyStructure(ref.Map);

@@ -244,7 +244,11 @@ void PhaseCorrelation(const FlowMap& a, const FlowMap& b, int channel, double& d
 
 FlowField AlignToReference(const FlowMap& reference, const FlowMap& local, const FlowField* pre, const MultistageOptions& o)
 {
-  CheckSize(local, reference, -1);
+  if (local.Width != reference.Width || local.Height != reference.Height || local.Channels.size() != reference.Channels.size())
+  {
+    throw std::runtime_error("the local reference is a " + std::to_string(local.Width) + "x" + std::to_string(local.Height) +
+      " map, the global reference " + std::to_string(reference.Width) + "x" + std::to_string(reference.Height));
+  }
   FlowField preAlignment;
   if (pre)
   {

@@ -110,9 +110,8 @@ int TestMultistageFlowFilter(int, char*[])
   mismatched->SetInputConnection(other->GetOutputPort());
   mismatched->SetInputData(1, reference);
   mismatched->UpdateTimeStep(scans->GetFrameTime(3));
-  ARTICULATE_CHECK(failures, std::string(mismatched->GetErrorMessage()).find("cannot be matched") != std::string::npos ||
-      std::string(mismatched->GetErrorMessage()).find("must be the same size") != std::string::npos ||
-      std::string(mismatched->GetErrorMessage()).find("48x40") != std::string::npos,
+  ARTICULATE_CHECK(failures,
+    std::string(mismatched->GetErrorMessage()) == "the local reference is a 48x40 map, the global reference 64x64",
     mismatched->GetErrorMessage());
   vtkObject::GlobalWarningDisplayOn();
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
