@@ -41,6 +41,7 @@ struct DecodeOptions
   std::string Out;
   std::string Preview;
   int Frame = 0;
+  bool Force = false;
 };
 
 // The projector coordinates as a picture for inspection: red x mod 256,
@@ -87,8 +88,27 @@ double CountValid(vtkImageData* frame)
 
 // One description (a stack or a sequence) to a .vti (one frame) or a .pvd.
 void DecodeOne(const std::string& spec, const std::string& directory, const std::string& calibration,
-  const std::string& out, const std::string& preview, int frame, const std::string& label)
+  const std::string& out, const std::string& preview, int frame, const std::string& label, bool force)
 {
+  // The camera images, their description and the calibration stay untouched:
+  // no output may be one of them or a folder holding them.
+  const std::string images = !directory.empty() ? directory
+    : spec.find('/') == std::string::npos ? "." : spec.substr(0, spec.find_last_of('/'));
+  const std::vector<std::string> inputs{ spec, images, calibration };
+  const bool isSequence = out.size() > 4 && out.compare(out.size() - 4, 4, ".pvd") == 0;
+  CheckOutputAgainstInputs(out, inputs);
+  if (isSequence)
+  {
+    CheckOutputAgainstInputs(out.substr(0, out.size() - 4), inputs);
+  }
+  if (!preview.empty())
+  {
+    CheckOutputAgainstInputs(preview, inputs);
+    if (preview == out)
+    {
+      throw CommandError("--preview '" + preview + "' is the output itself");
+    }
+  }
   vtkNew<vtkPhaseShiftReader> reader;
   reader->GlobalWarningDisplayOff();
   reader->SetDescriptionFileName(spec.c_str());
@@ -116,6 +136,7 @@ void DecodeOne(const std::string& spec, const std::string& directory, const std:
     vtkNew<vtkScanSequenceWriter> writer;
     writer->SetInputConnection(reader->GetOutputPort());
     writer->SetFileName(out.c_str());
+    writer->SetForce(force);
     progress.Observe(writer);
     if (!writer->Write())
     {
@@ -176,7 +197,7 @@ void RunDecode(const DecodeOptions& o)
     {
       throw CommandError("--out is required with --spec (a .vti for one frame, a .pvd for a sequence)");
     }
-    DecodeOne(o.Spec, o.Patterns, o.Calibration, o.Out, o.Preview, o.Frame, o.Patterns);
+    DecodeOne(o.Spec, o.Patterns, o.Calibration, o.Out, o.Preview, o.Frame, o.Patterns, o.Force);
     return;
   }
   RunDecodeCorpus(o.Patterns, o.Calibration);
@@ -224,7 +245,7 @@ void RunDecodeCorpus(const std::string& corpus, const std::string& calibrationFi
       Verbose("[decode] " + id + ": no camera images (patterns/patterns.json), left as it is");
       continue;
     }
-    DecodeOne(spec, "", calibration, folder + "/scans.pvd", "", 0, id);
+    DecodeOne(spec, "", calibration, folder + "/scans.pvd", "", 0, id, false);
     ++decoded;
   }
   if (decoded == 0)
@@ -247,6 +268,7 @@ struct ImportRawOptions
   int First = 0;
   bool BigEndian = false;
   std::string Out;
+  bool Force = false;
 };
 
 void RunImportRaw(const ImportRawOptions& o)
@@ -276,18 +298,29 @@ void RunImportRaw(const ImportRawOptions& o)
   {
     throw CommandError(reader->GetErrorMessage());
   }
+  std::vector<std::string> inputs;
+  for (int f = 0; f < reader->GetNumberOfFrames(); ++f)
+  {
+    inputs.push_back(reader->GetFrameFileName(f));
+  }
+  CheckOutputAgainstInputs(o.Out, inputs);
+  if (o.Out.size() > 4 && o.Out.compare(o.Out.size() - 4, 4, ".pvd") == 0)
+  {
+    CheckOutputAgainstInputs(o.Out.substr(0, o.Out.size() - 4), inputs);
+  }
   vtkNew<vtkScanSequenceWriter> writer;
   writer->SetInputConnection(reader->GetOutputPort());
   writer->SetFileName(o.Out.c_str());
+  writer->SetForce(o.Force);
+  // A raw frame that does not read is bad input, not a frame to drop: nothing
+  // is written, and an older sequence under the name stays as it was.
+  writer->AllowDroppedFramesOff();
   ProgressReporter progress("importing " + std::to_string(reader->GetNumberOfFrames()) + " raw frames");
   progress.Observe(writer);
   const bool ok = writer->Write();
   progress.Finish();
-  // A raw frame that does not read is bad input, not a frame to drop.
   if (!std::string(reader->GetErrorMessage()).empty())
   {
-    articulate::RemoveDirectory(o.Out.substr(0, o.Out.size() - 4));
-    std::remove(o.Out.c_str());
     throw CommandError(reader->GetErrorMessage());
   }
   if (!ok)
@@ -303,6 +336,7 @@ struct PointCloudOptions
   std::string Out;
   bool Ascii = false;
   bool Unorganized = false;
+  bool Force = false;
 };
 
 void RunPointCloud(const PointCloudOptions& o)
@@ -339,6 +373,7 @@ void RunPointCloud(const PointCloudOptions& o)
     }
     reader->SetFileName(o.Input.c_str());
     reader->Update();
+    CheckOutputAgainstInputs(o.Out, { o.Input });
     writeOne(reader->GetOutput(), o.Out);
     Say("wrote " + o.Out);
     return;
@@ -355,38 +390,31 @@ void RunPointCloud(const PointCloudOptions& o)
   {
     throw CommandError(reader->GetErrorMessage());
   }
-  // Into a temporary folder, moved into place when every frame is written.
-  const std::string partial = o.Out + ".part";
-  articulate::RemoveDirectory(partial);
-  articulate::MakeDirectories(partial);
-  ProgressReporter progress("writing " + std::to_string(reader->GetNumberOfFrames()) + " point clouds");
-  try
+  std::vector<std::string> inputs{ o.Input };
+  for (int f = 0; f < reader->GetNumberOfFrames(); ++f)
   {
-    for (int f = 0; f < reader->GetNumberOfFrames(); ++f)
-    {
-      reader->UpdateTimeStep(reader->GetFrameTime(f));
-      if (!std::string(reader->GetErrorMessage()).empty())
-      {
-        throw CommandError(reader->GetErrorMessage());
-      }
-      std::string name = reader->GetFrameFileName(f);
-      name = name.substr(name.find_last_of('/') + 1);
-      name = name.substr(0, name.rfind('.')) + ".pcd";
-      writeOne(reader->GetOutput(), partial + "/" + name);
-      progress.Report((f + 1.0) / reader->GetNumberOfFrames());
-    }
+    inputs.push_back(reader->GetFramePath(f));
   }
-  catch (...)
+  CheckOutputAgainstInputs(o.Out, inputs);
+  CheckReplaceableFolder(o.Out, o.Force);
+  // Into a temporary folder, moved into place when every frame is written.
+  TemporaryFolder output(o.Out, "articulate pcd");
+  ProgressReporter progress("writing " + std::to_string(reader->GetNumberOfFrames()) + " point clouds");
+  for (int f = 0; f < reader->GetNumberOfFrames(); ++f)
   {
-    articulate::RemoveDirectory(partial);
-    throw;
+    reader->UpdateTimeStep(reader->GetFrameTime(f));
+    if (!std::string(reader->GetErrorMessage()).empty())
+    {
+      throw CommandError(reader->GetErrorMessage());
+    }
+    std::string name = reader->GetFrameFileName(f);
+    name = name.substr(name.find_last_of('/') + 1);
+    name = name.substr(0, name.rfind('.')) + ".pcd";
+    writeOne(reader->GetOutput(), output.GetPath() + "/" + name);
+    progress.Report((f + 1.0) / reader->GetNumberOfFrames());
   }
   progress.Finish();
-  articulate::RemoveDirectory(o.Out);
-  if (std::rename(partial.c_str(), o.Out.c_str()) != 0)
-  {
-    throw CommandError(o.Out + ": cannot move the point clouds into place");
-  }
+  output.Commit();
   Say("wrote " + std::to_string(reader->GetNumberOfFrames()) + " point clouds to " + o.Out);
 }
 } // namespace
@@ -406,6 +434,7 @@ void AddAcquisitionCommands(CLI::App& app, std::vector<Command>& commands)
     i->add_option("--first", r->First, "Number of the first frame file")->check(CLI::NonNegativeNumber);
     i->add_flag("--big-endian", r->BigEndian, "Floats are big-endian");
     i->add_option("-o,--out", r->Out, "Scan sequence to write (.pvd)")->required();
+    i->add_flag("--force", r->Force, "Replace an existing frame folder that articulate did not write");
     commands.push_back({ i, [r] { RunImportRaw(*r); } });
   }
   {
@@ -415,6 +444,7 @@ void AddAcquisitionCommands(CLI::App& app, std::vector<Command>& commands)
     c->add_option("-o,--out", p->Out, "The .pcd file (one frame) or a folder (a sequence, one .pcd a frame)")->required();
     c->add_flag("--ascii", p->Ascii, "DATA ascii instead of binary");
     c->add_flag("--unorganized", p->Unorganized, "Only the valid pixels (HEIGHT 1) instead of one point per pixel");
+    c->add_flag("--force", p->Force, "Replace an existing output folder that articulate did not write");
     commands.push_back({ c, [p] { RunPointCloud(*p); } });
   }
   auto o = std::make_shared<DecodeOptions>();
@@ -428,6 +458,7 @@ void AddAcquisitionCommands(CLI::App& app, std::vector<Command>& commands)
     "calibration.json: triangulate to Coordinates (mm); a corpus's own by default");
   d->add_option("-o,--out", o->Out, "With --spec: a scan frame (.vti) or a sequence (.pvd + frames) to write");
   d->add_option("--frame", o->Frame, "With --out .vti: the frame of a sequence to decode (default 0)");
+  d->add_flag("--force", o->Force, "With --out .pvd: replace an existing frame folder that articulate did not write");
   d->add_option("--preview", o->Preview, "PNG of the projector coordinates (red x, green y, mod 256) for inspection");
   commands.push_back({ d, [o] { RunDecode(*o); } });
 }

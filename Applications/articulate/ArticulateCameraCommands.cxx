@@ -24,6 +24,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <spawn.h>
+#include <sys/stat.h>
 #include <unistd.h>
 #include <cstdio>
 #include <memory>
@@ -53,6 +54,7 @@ struct CaptureOptions
   double Timeout = 2.0;
   bool View = false;
   bool LiveDecode = false;
+  bool Force = false;
 };
 
 // The live view: the latest frame in a render window, every few frames.
@@ -199,8 +201,19 @@ void RunCapture(const CaptureOptions& o)
     schedule = MakeThesisSchedule(1024, 768, 0, 128.0, std::max(0, (o.Frames - 7 + 4) / 5));
     schedule.Images.resize(std::min(schedule.Images.size(), static_cast<std::size_t>(o.Frames)));
   }
-  const std::string folder = o.Out + "/sequences/" + o.Sequence;
-  RemoveDirectory(folder);
+  // A recording cannot be redone: an existing sequence is kept unless
+  // --force, and even then replaced only once the new one is on disk. The new
+  // images go to a hidden folder beside it, which an error leaves in place
+  // (the frames recorded so far are not thrown away).
+  const std::string target = o.Out + "/sequences/" + o.Sequence;
+  struct stat existing;
+  if (!o.Force && ::stat(target.c_str(), &existing) == 0)
+  {
+    throw CommandError(target + ": the sequence exists (a recording); --force replaces it once the new one is complete");
+  }
+  CheckReplaceableFolder(target, o.Force);
+  const std::string folder = TemporaryFolderFor(target);
+  MakeOutputFolder(folder, "articulate capture");
   MakeDirectories(folder + "/patterns");
   FrameWriter writer;
   std::unique_ptr<LiveView> view;
@@ -317,6 +330,7 @@ void RunCapture(const CaptureOptions& o)
       WritePatternDescription(schedule, folder + "/patterns/patterns.json");
     }
   }
+  ReplaceFolder(folder, target);
   vtkNew<vtkCorpusManifest> manifest;
   if (Exists(o.Out + "/corpus.json") && !manifest->Read(o.Out + "/corpus.json"))
   {
@@ -344,10 +358,10 @@ void RunCapture(const CaptureOptions& o)
   }
   if (!stopped.empty())
   {
-    throw CommandError(stopped + "; " + std::to_string(recorded) + " frames recorded in " + folder +
+    throw CommandError(stopped + "; " + std::to_string(recorded) + " frames recorded in " + target +
       " (capture.json says where it stopped)");
   }
-  Say("[capture] " + std::to_string(recorded) + " frames from " + camera->Describe() + " to " + folder + " (" +
+  Say("[capture] " + std::to_string(recorded) + " frames from " + camera->Describe() + " to " + target + " (" +
     std::to_string(stats.Dropped) + " dropped, " + std::to_string(stats.Failed) + " failed buffers" +
     (view ? ", " + std::to_string(view->Shown) + " shown" : std::string()) +
     (view && o.LiveDecode ? ", " + std::to_string(view->Decoded) + " decoded live" : std::string()) + ")");
@@ -374,6 +388,7 @@ void AddCameraCommands(CLI::App& app, std::vector<Command>& commands)
     ->capture_default_str();
   c->add_option("--calibration", o->Calibration, "calibration.json to put in the corpus");
   c->add_option("--timeout", o->Timeout, "Seconds without a frame after which the camera is lost")->capture_default_str();
+  c->add_flag("--force", o->Force, "Replace an existing sequence of that id (after the new recording is complete)");
   c->add_flag("--view", o->View, "Show the frames live in a render window while recording");
   c->add_flag("--live-decode", o->LiveDecode,
     "With --view and --schedule thesis: show each 3D frame decoded (projector columns mod 256) instead");

@@ -36,6 +36,12 @@ int Run(const std::function<void()>& command)
     {
       c = (c == '\n' || c == '\r') ? ' ' : c;
     }
+    // A message that echoes a huge input value is cut: a line stays readable.
+    constexpr std::size_t longestMessage = 400;
+    if (what.size() > longestMessage)
+    {
+      what = what.substr(0, longestMessage) + "... (" + std::to_string(what.size() - longestMessage) + " more characters)";
+    }
     std::cout.flush();
     std::cerr << "articulate: error: " << what << std::endl;
     return 1;

@@ -2,6 +2,7 @@
 
 #include "ArticulateProgress.h"
 
+#include "ArticulateImageFiles.h"
 #include "vtkArticulateArrayNames.h"
 #include "vtkArticulateAtomicFile.h"
 #include "vtkCorrespondenceResampler.h"
@@ -92,6 +93,10 @@ vtkSmartPointer<vtkImageData> ReadMap(const std::string& file)
     {
       throw CommandError(file + ": not an image VTK can read (PNG, JPEG, TIFF, PNM, BMP) nor a .vti map");
     }
+    if (HasPNGSignature(file))
+    {
+      CheckPNGFile(file);
+    }
     reader->SetFileName(file.c_str());
     reader->Update();
     image = reader->GetOutput();
@@ -148,6 +153,7 @@ void RunFlow(const FlowOptions& o)
   {
     throw CommandError("--out '" + o.Out + "': give a .flo (Middlebury) or .vti (flow field) file");
   }
+  CheckOutputAgainstInputs(o.Out, { o.A, o.B });
   vtkSmartPointer<vtkImageData> a = ReadMap(o.A), b = ReadMap(o.B);
   const int* da = a->GetDimensions();
   const int* db = b->GetDimensions();
@@ -388,8 +394,9 @@ SequenceSummary RegisterOne(const RegisterOptions& o, const std::string& id, con
   }
   // Markers, named as the reference's.
   const std::string folder = o.Corpus + "/registered/" + id;
-  const std::string partial = folder + ".partial";
-  std::filesystem::remove_all(partial);
+  CheckReplaceableFolder(folder, false);
+  TemporaryFolder output(folder, "articulate register");
+  const std::string& partial = output.GetPath();
   MakeDirectories(partial + "/frames");
   const NamedMarkers markers = known ? *known : TrackAndName(o, id, ref);
   WriteMarkerTable(markers.Table, markers.Ids, partial + "/markers.tsv");
@@ -569,8 +576,7 @@ SequenceSummary RegisterOne(const RegisterOptions& o, const std::string& id, con
   }
   pvd << "  </Collection>\n</VTKFile>\n";
   WriteFileAtomically(partial + "/frames.pvd", pvd.str());
-  std::filesystem::remove_all(folder);
-  std::filesystem::rename(partial, folder);
+  output.Commit();
   double sum = 0;
   for (double f : validFraction)
   {

@@ -143,6 +143,14 @@ void PrintAccuracy(const BoundaryAccuracy& a, const std::string& against)
 
 void RunAlign(const AlignOptions& o)
 {
+  // The recording, transcript and reference are never overwritten.
+  const std::vector<std::string> inputs{ o.Audio, o.Transcript, o.Reference, o.Dictionary };
+  CheckOutputAgainstInputs(o.Out, inputs);
+  if (!o.Words.empty())
+  {
+    CheckOutputAgainstInputs(o.Words, inputs);
+    CheckOutputAgainstInputs(o.Words, { o.Out });
+  }
   const AudioSignal audio = ReadAudio(o.Audio);
   std::string text = o.Text;
   if (!o.Transcript.empty())

@@ -34,6 +34,9 @@ if (BUILD_TESTING)
   add_test(NAME articulate-RegisterCommand
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Testing/TestRegisterCommand.py"
       "$<TARGET_FILE:articulate>" "${CMAKE_CURRENT_BINARY_DIR}/TestingRegister")
+  add_test(NAME articulate-Reliability
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Testing/TestReliability.py"
+      "$<TARGET_FILE:articulate>" "${CMAKE_CURRENT_BINARY_DIR}/TestingReliability")
   add_test(NAME articulate-SpeechCommands
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Testing/TestSpeechCommands.py"
       "$<TARGET_FILE:articulate>" "${CMAKE_CURRENT_BINARY_DIR}/TestingSpeech")

@@ -11,6 +11,7 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPNGReader.h"
+#include "ArticulateImageFiles.h"
 #include "vtkPointData.h"
 #include "vtkScannerCalibration.h"
 #include "vtkSmartPointer.h"
@@ -45,6 +46,7 @@ std::vector<float> ReadGrey(const std::string& file, int& width, int& height, in
   {
     throw std::runtime_error(file + ": cannot open the image (missing from the stack?)");
   }
+  articulate::CheckPNGFile(file);
   vtkNew<vtkPNGReader> reader;
   if (!reader->CanReadFile(file.c_str()))
   {
@@ -145,8 +147,9 @@ int vtkPhaseShiftReader::RequestInformation(
     {
       const std::string file = folder + "/" + image.File;
       vtkNew<vtkPNGReader> png;
-      if (std::ifstream(file) && png->CanReadFile(file.c_str()))
+      if (std::ifstream(file) && articulate::HasPNGSignature(file) && png->CanReadFile(file.c_str()))
       {
+        articulate::CheckPNGFile(file);
         png->SetFileName(file.c_str());
         png->UpdateInformation();
         const int* e = png->GetDataExtent();

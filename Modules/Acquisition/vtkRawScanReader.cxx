@@ -13,6 +13,7 @@
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -47,8 +48,19 @@ int vtkRawScanReader::RequestInformation(
     {
       throw std::runtime_error("the raw frames' size must be given (FrameSize, WIDTHxHEIGHT)");
     }
+    // One integer conversion (%d, %05d, %i, %u) and nothing else for printf:
+    // any other conversion would read an argument that is not there.
     const std::size_t percent = this->FilePattern.find('%');
-    if (percent == std::string::npos || this->FilePattern.find('%', percent + 1) != std::string::npos)
+    std::size_t type = percent == std::string::npos ? percent : percent + 1;
+    while (type != std::string::npos && type < this->FilePattern.size() &&
+      (std::isdigit(static_cast<unsigned char>(this->FilePattern[type])) || this->FilePattern[type] == '-' ||
+        this->FilePattern[type] == '+' || this->FilePattern[type] == ' '))
+    {
+      ++type;
+    }
+    const bool integer = type != std::string::npos && type < this->FilePattern.size() &&
+      std::string("diu").find(this->FilePattern[type]) != std::string::npos && type - percent <= 4;
+    if (!integer || this->FilePattern.find('%', percent + 1) != std::string::npos)
     {
       throw std::runtime_error("'" + this->FilePattern + "': the file pattern needs one printf number, e.g. scan_%05d.raw");
     }

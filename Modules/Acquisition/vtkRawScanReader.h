@@ -89,6 +89,9 @@ public:
   /// Frame files found (after UpdateInformation).
   int GetNumberOfFrames() const { return static_cast<int>(this->Files.size()); }
 
+  /// The file of frame i (0 <= i < GetNumberOfFrames()), after UpdateInformation.
+  std::string GetFrameFileName(int i) const { return this->Files[static_cast<std::size_t>(i)]; }
+
   /// "FILE: reason" of the last failure, empty after a success.
   vtkGetCharFromStdStringMacro(ErrorMessage);
 

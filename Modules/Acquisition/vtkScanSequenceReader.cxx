@@ -71,8 +71,29 @@ int vtkScanSequenceReader::RequestInformation(
       {
         throw std::runtime_error(this->FileName + ": DataSet " + std::to_string(i) + " has no file");
       }
+      // A timestep that is not a number, or one listed twice, would reorder
+      // or lose frames without a word.
       const char* time = e->GetAttribute("timestep");
-      entries.emplace_back(time ? std::atof(time) : static_cast<double>(entries.size()), file);
+      double t = static_cast<double>(entries.size());
+      if (time)
+      {
+        char* end = nullptr;
+        t = std::strtod(time, &end);
+        if (end == time || *end != '\0' || !std::isfinite(t))
+        {
+          throw std::runtime_error(this->FileName + ": DataSet " + std::to_string(i) + " has timestep '" +
+            std::string(time).substr(0, 40) + "', not a number");
+        }
+      }
+      for (const auto& seen : entries)
+      {
+        if (seen.first == t)
+        {
+          throw std::runtime_error(this->FileName + ": timestep " + std::string(time ? time : "") +
+            " is listed twice (" + seen.second + " and " + file + ")");
+        }
+      }
+      entries.emplace_back(t, file);
     }
     if (entries.empty())
     {
@@ -145,6 +166,11 @@ int vtkScanSequenceReader::RequestData(
   output->ShallowCopy(reader->GetOutput());
   output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), this->Times[index]);
   return 1;
+}
+
+std::string vtkScanSequenceReader::GetFramePath(int i) const
+{
+  return FolderOf(this->FileName) + "/" + this->Files[static_cast<std::size_t>(i)];
 }
 
 void vtkScanSequenceReader::PrintSelf(ostream& os, vtkIndent indent)

@@ -36,6 +36,8 @@ public:
   /// Time and file (as the collection names it) of frame i.
   double GetFrameTime(int i) const { return this->Times[static_cast<std::size_t>(i)]; }
   std::string GetFrameFileName(int i) const { return this->Files[static_cast<std::size_t>(i)]; }
+  /// The path of frame i's file: the collection's folder joined with its name.
+  std::string GetFramePath(int i) const;
 
   /// "FILE: reason" of the last failure, empty after a success.
   vtkGetCharFromStdStringMacro(ErrorMessage);

@@ -52,7 +52,6 @@ bool vtkScanSequenceWriter::Write()
   this->ErrorMessage.clear();
   this->DroppedFrames.clear();
   this->WrittenFrames = 0;
-  std::string partial;
   try
   {
     const std::size_t dot = this->FileName.rfind(".pvd");
@@ -82,9 +81,9 @@ bool vtkScanSequenceWriter::Write()
     const std::string stem = this->FileName.substr(0, dot);
     const std::size_t slash = stem.find_last_of('/');
     const std::string folderName = slash == std::string::npos ? stem : stem.substr(slash + 1);
-    partial = stem + ".part";
-    RemoveDirectory(partial);
-    MakeDirectories(partial);
+    CheckReplaceableFolder(stem, this->Force);
+    TemporaryFolder output(stem, "vtkScanSequenceWriter");
+    const std::string& partial = output.GetPath();
     std::vector<double> writtenTimes;
     std::vector<std::string> files;
     for (std::size_t f = 0; f < times.size(); ++f)
@@ -102,6 +101,11 @@ bool vtkScanSequenceWriter::Write()
         frame ? vtkStringArray::SafeDownCast(frame->GetFieldData()->GetAbstractArray("DropReason")) : nullptr;
       if (!frame || frame->GetNumberOfPoints() == 0 || reason)
       {
+        if (!this->AllowDroppedFrames)
+        {
+          throw std::runtime_error(this->FileName + ": frame " + std::to_string(f) + " could not be made (" +
+            (reason && reason->GetNumberOfValues() ? reason->GetValue(0) : std::string("the input failed")) + ")");
+        }
         this->DroppedFrames.emplace_back(
           static_cast<int>(f), reason && reason->GetNumberOfValues() ? reason->GetValue(0) : "the input failed");
         continue;
@@ -132,20 +136,11 @@ bool vtkScanSequenceWriter::Write()
       throw std::runtime_error(this->FileName + ": every frame was dropped (first: " +
         (this->DroppedFrames.empty() ? std::string("none") : this->DroppedFrames.front().second) + ")");
     }
-    RemoveDirectory(stem);
-    if (std::rename(partial.c_str(), stem.c_str()) != 0)
-    {
-      throw std::runtime_error(stem + ": cannot move the frames into place");
-    }
-    partial.clear();
+    output.Commit();
     WriteScanCollection(this->FileName, writtenTimes, files);
   }
   catch (const std::exception& e)
   {
-    if (!partial.empty())
-    {
-      articulate::RemoveDirectory(partial);
-    }
     this->ErrorMessage = e.what();
     return false;
   }
@@ -156,4 +151,6 @@ void vtkScanSequenceWriter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << this->FileName << "\n";
+  os << indent << "Force: " << this->Force << "\n";
+  os << indent << "AllowDroppedFrames: " << this->AllowDroppedFrames << "\n";
 }

@@ -7,7 +7,10 @@
  * (`<stem>.pvd`): VTK XML image data, LZ4, raw appended. The `.pvd` lists
  * every frame with its time. Frames are written to `<stem>.part/` and moved
  * into place when all are done, and the `.pvd` is written last, atomically:
- * a failed run leaves no half-written sequence. Input frames that carry a
+ * a failed run leaves no half-written sequence. An existing `<stem>/` is
+ * replaced only when the toolkit wrote it (it holds the output mark of
+ * vtkArticulateAtomicFile.h) or is empty, unless Force is on; the old frames
+ * are removed only after the new ones are in place. Input frames that carry a
  * field-data string `DropReason` (vtkPhaseShiftReader's dropped frames) are
  * left out and listed in GetDroppedFrames. An input without time steps is
  * written as one frame at time 0.
@@ -42,6 +45,23 @@ public:
   vtkGetCharFromStdStringMacro(FileName);
   ///@}
 
+  ///@{
+  /// Replace an existing `<stem>/` folder that the toolkit did not write.
+  /// Default off: such a folder is a user's, and Write refuses it.
+  vtkSetMacro(Force, bool);
+  vtkGetMacro(Force, bool);
+  vtkBooleanMacro(Force, bool);
+  ///@}
+
+  ///@{
+  /// Leave out frames the input fails on (listed in GetDroppedFrames). Default
+  /// on (the decoder drops frames it cannot decode); off makes any such frame
+  /// an error and nothing is written (a reader's unreadable file is bad input).
+  vtkSetMacro(AllowDroppedFrames, bool);
+  vtkGetMacro(AllowDroppedFrames, bool);
+  vtkBooleanMacro(AllowDroppedFrames, bool);
+  ///@}
+
   /// Writes every time step of the input; false with ErrorMessage. Progress
   /// events per frame.
   bool Write();
@@ -62,6 +82,8 @@ protected:
 
   std::string FileName;
   std::string ErrorMessage;
+  bool Force = false;
+  bool AllowDroppedFrames = true;
   int WrittenFrames = 0;
   std::vector<std::pair<int, std::string>> DroppedFrames;
 

@@ -1,5 +1,6 @@
 #include "vtkAravisCamera.h"
 
+#include <algorithm>
 #include <arv.h>
 
 #include <atomic>
@@ -148,6 +149,33 @@ AravisCamera::AravisCamera(const CameraSettings& s)
   m.Bits = s.PixelFormat == "Mono16" ? 16 : 8;
   if (s.Region[2] > 0 && s.Region[3] > 0)
   {
+    // Checked against the camera's own bounds first: a region the camera
+    // cannot hold is refused with its limits, never passed on (a fake camera
+    // accepts 100000x100000 and the frames then overrun their buffers).
+    gint minimum = 0, maximum = 0;
+    arv_camera_get_width_bounds(m.Camera, &minimum, &maximum, &error);
+    check("cannot read the camera's width limits", error);
+    gint minimumHeight = 0, maximumHeight = 0;
+    arv_camera_get_height_bounds(m.Camera, &minimumHeight, &maximumHeight, &error);
+    check("cannot read the camera's height limits", error);
+    gint sensorWidth = 0, sensorHeight = 0;
+    arv_camera_get_sensor_size(m.Camera, &sensorWidth, &sensorHeight, &error);
+    g_clear_error(&error); // not every camera tells its sensor size
+    if (sensorWidth > 0 && sensorHeight > 0)
+    {
+      maximum = std::min(maximum, sensorWidth);
+      maximumHeight = std::min(maximumHeight, sensorHeight);
+    }
+    if (s.Region[2] < minimum || s.Region[2] > maximum || s.Region[3] < minimumHeight ||
+      s.Region[3] > maximumHeight || s.Region[0] < 0 || s.Region[1] < 0 ||
+      (sensorWidth > 0 && s.Region[0] + s.Region[2] > sensorWidth) ||
+      (sensorHeight > 0 && s.Region[1] + s.Region[3] > sensorHeight))
+    {
+      throw std::runtime_error(s.Id + ": the region " + std::to_string(s.Region[2]) + "x" +
+        std::to_string(s.Region[3]) + " at " + std::to_string(s.Region[0]) + "," + std::to_string(s.Region[1]) +
+        " does not fit the camera (width " + std::to_string(minimum) + " to " + std::to_string(maximum) +
+        ", height " + std::to_string(minimumHeight) + " to " + std::to_string(maximumHeight) + ")");
+    }
     arv_camera_set_region(m.Camera, s.Region[0], s.Region[1], s.Region[2], s.Region[3], &error);
     check("cannot set the region " + std::to_string(s.Region[2]) + "x" + std::to_string(s.Region[3]), error);
   }

@@ -22,6 +22,7 @@ set(classes
 vtk_module_add_module(Articulate::Core
   CLASSES ${classes}
   SOURCES
+    ArticulateImageFiles.cxx
     vtkArticulateAtomicFile.cxx
     vtkArticulateTSV.cxx
     vtkArticulateJSON.cxx
@@ -29,6 +30,7 @@ vtk_module_add_module(Articulate::Core
     vtkPhonemeSegmentTable.cxx
     ${articulate_core_data_sources}
   NOWRAP_HEADERS
+    ArticulateImageFiles.h
     vtkArticulateArrayNames.h
     vtkArticulateAtomicFile.h
     vtkArticulateTSV.h

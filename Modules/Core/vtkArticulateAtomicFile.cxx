@@ -7,6 +7,9 @@
 #include <fstream>
 #include <stdexcept>
 
+#include <climits>
+#include <cstdlib>
+
 #include <dirent.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -16,7 +19,90 @@ namespace articulate
 namespace
 {
 std::atomic<unsigned> TemporaryCounter{ 0 };
+
+std::string UniqueSuffix()
+{
+  return std::to_string(::getpid()) + "-" + std::to_string(TemporaryCounter++);
 }
+
+std::string HiddenSibling(const std::string& target, const std::string& tag)
+{
+  std::string trimmed = target;
+  while (trimmed.size() > 1 && trimmed.back() == '/')
+  {
+    trimmed.pop_back();
+  }
+  const std::size_t slash = trimmed.find_last_of('/');
+  const std::string folder = slash == std::string::npos ? "" : trimmed.substr(0, slash + 1);
+  const std::string name = slash == std::string::npos ? trimmed : trimmed.substr(slash + 1);
+  return folder + "." + name + "." + tag + "-" + UniqueSuffix();
+}
+
+bool IsFolder(const std::string& path)
+{
+  struct stat s;
+  return ::stat(path.c_str(), &s) == 0 && S_ISDIR(s.st_mode);
+}
+
+bool IsEmptyFolder(const std::string& path)
+{
+  DIR* d = ::opendir(path.c_str());
+  if (!d)
+  {
+    return false;
+  }
+  bool empty = true;
+  while (dirent* e = ::readdir(d))
+  {
+    const std::string name = e->d_name;
+    if (name != "." && name != "..")
+    {
+      empty = false;
+      break;
+    }
+  }
+  ::closedir(d);
+  return empty;
+}
+
+// An absolute path with `.`, `..` and symbolic links resolved as far as the
+// path exists; the part that does not exist yet is appended as written.
+std::string ResolvedPath(const std::string& path)
+{
+  std::string head = path.empty() ? "." : path;
+  std::string tail;
+  while (true)
+  {
+    char resolved[PATH_MAX];
+    if (::realpath(head.c_str(), resolved))
+    {
+      std::string full = resolved;
+      if (!tail.empty())
+      {
+        full += (full == "/" ? "" : "/") + tail;
+      }
+      return full;
+    }
+    const std::size_t slash = head.find_last_of('/');
+    const std::string last = slash == std::string::npos ? head : head.substr(slash + 1);
+    tail = tail.empty() ? last : last + "/" + tail;
+    if (slash == std::string::npos)
+    {
+      head = ".";
+    }
+    else if (slash == 0)
+    {
+      head = "/";
+    }
+    else
+    {
+      head = head.substr(0, slash);
+    }
+  }
+}
+} // namespace
+
+const char* const OutputFolderMark = ".articulate-output";
 
 AtomicFile::AtomicFile(const std::string& target)
   : Target(target)
@@ -24,8 +110,7 @@ AtomicFile::AtomicFile(const std::string& target)
   const std::size_t slash = target.find_last_of('/');
   const std::string folder = slash == std::string::npos ? "" : target.substr(0, slash + 1);
   const std::string name = slash == std::string::npos ? target : target.substr(slash + 1);
-  this->Temporary = folder + "." + name + ".part-" + std::to_string(::getpid()) + "-" +
-    std::to_string(TemporaryCounter++);
+  this->Temporary = folder + "." + name + ".part-" + UniqueSuffix();
 }
 
 AtomicFile::~AtomicFile()
@@ -96,6 +181,116 @@ void RemoveDirectory(const std::string& path)
     }
     ::closedir(d);
     ::rmdir(path.c_str());
+  }
+}
+
+void MakeOutputFolder(const std::string& path, const std::string& writer)
+{
+  MakeDirectories(path);
+  std::ofstream mark(path + "/" + OutputFolderMark);
+  mark << "{\"writer\": \"" << writer << "\"}\n";
+  if (!mark.flush())
+  {
+    throw std::runtime_error(path + ": cannot write (disk full?)");
+  }
+}
+
+bool IsOutputFolder(const std::string& path)
+{
+  struct stat s;
+  return IsFolder(path) && ::stat((path + "/" + OutputFolderMark).c_str(), &s) == 0 && S_ISREG(s.st_mode);
+}
+
+void CheckReplaceableFolder(const std::string& path, bool force)
+{
+  struct stat s;
+  if (::lstat(path.c_str(), &s) != 0)
+  {
+    return;
+  }
+  if (!S_ISDIR(s.st_mode))
+  {
+    throw std::runtime_error(path + ": exists and is not a folder; refusing to replace it");
+  }
+  if (!force && !IsEmptyFolder(path) && !IsOutputFolder(path))
+  {
+    throw std::runtime_error(path + ": the folder exists and was not written by articulate (no " +
+      OutputFolderMark + "); refusing to replace it (--force replaces it)");
+  }
+}
+
+std::string TemporaryFolderFor(const std::string& target)
+{
+  return HiddenSibling(target, "part");
+}
+
+void ReplaceFolder(const std::string& partial, const std::string& target)
+{
+  struct stat s;
+  std::string old;
+  if (::lstat(target.c_str(), &s) == 0)
+  {
+    old = HiddenSibling(target, "old");
+    if (std::rename(target.c_str(), old.c_str()) != 0)
+    {
+      const int error = errno;
+      throw std::runtime_error(target + ": cannot move the old version aside (" + std::strerror(error) + ")");
+    }
+  }
+  if (std::rename(partial.c_str(), target.c_str()) != 0)
+  {
+    const int error = errno;
+    if (!old.empty())
+    {
+      std::rename(old.c_str(), target.c_str());
+    }
+    throw std::runtime_error(target + ": cannot move the new version into place (" + std::strerror(error) + ")");
+  }
+  if (!old.empty())
+  {
+    RemoveDirectory(old);
+  }
+}
+
+TemporaryFolder::TemporaryFolder(const std::string& target, const std::string& writer)
+  : Target(target)
+  , Path(TemporaryFolderFor(target))
+{
+  MakeOutputFolder(this->Path, writer);
+}
+
+TemporaryFolder::~TemporaryFolder()
+{
+  if (!this->Committed)
+  {
+    RemoveDirectory(this->Path);
+  }
+}
+
+void TemporaryFolder::Commit()
+{
+  ReplaceFolder(this->Path, this->Target);
+  this->Committed = true;
+}
+
+void CheckOutputAgainstInputs(const std::string& output, const std::vector<std::string>& inputs)
+{
+  const std::string out = ResolvedPath(output);
+  for (const std::string& input : inputs)
+  {
+    if (input.empty())
+    {
+      continue;
+    }
+    const std::string in = ResolvedPath(input);
+    if (in == out)
+    {
+      throw std::runtime_error(output + ": is the input " + input + "; refusing to overwrite it");
+    }
+    if (in.size() > out.size() && in.compare(0, out.size(), out) == 0 && (out == "/" || in[out.size()] == '/'))
+    {
+      throw std::runtime_error(output + ": the output would replace a folder holding the input " + input);
+    }
   }
 }
 

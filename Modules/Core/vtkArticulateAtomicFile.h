@@ -13,6 +13,7 @@
 #include "ArticulateCoreModule.h" // For export macro
 
 #include <string> // For std::string
+#include <vector> // For std::vector
 
 namespace articulate
 {
@@ -46,6 +47,72 @@ ARTICULATECORE_EXPORT void MakeDirectories(const std::string& path);
 
 /// Removes a folder and everything in it (no error when it does not exist).
 ARTICULATECORE_EXPORT void RemoveDirectory(const std::string& path);
+
+/**
+ * The file that marks a folder as written by the toolkit. A folder output that
+ * exists and holds no mark is a user's folder: it is never removed or replaced
+ * unless the user forces it (`--force`).
+ */
+ARTICULATECORE_EXPORT extern const char* const OutputFolderMark;
+
+/// Creates `path` (and its parents) and marks it as the toolkit's (`writer`
+/// names the class or command that writes it).
+ARTICULATECORE_EXPORT void MakeOutputFolder(const std::string& path, const std::string& writer);
+
+/// True when `path` is a folder that holds the toolkit's mark.
+ARTICULATECORE_EXPORT bool IsOutputFolder(const std::string& path);
+
+/**
+ * Throws std::runtime_error unless `path` may be replaced by a folder output:
+ * it does not exist, is an empty folder, or is a folder the toolkit wrote (or
+ * `force` is set and it is a folder). Call before any work, so that a refusal
+ * costs nothing.
+ */
+ARTICULATECORE_EXPORT void CheckReplaceableFolder(const std::string& path, bool force);
+
+/// A hidden temporary folder name beside `target`, unique to this process and
+/// call: removing it on an error path can never remove a user's folder.
+ARTICULATECORE_EXPORT std::string TemporaryFolderFor(const std::string& target);
+
+/**
+ * Moves the complete folder `partial` to `target`. An old `target` is first
+ * moved aside and removed only once the new one is in place, so at every
+ * moment one whole version exists under the name. Throws std::runtime_error
+ * when a rename fails (the old target is put back).
+ */
+ARTICULATECORE_EXPORT void ReplaceFolder(const std::string& partial, const std::string& target);
+
+/**
+ * A folder output under construction: a marked temporary folder beside
+ * `target` (TemporaryFolderFor); Commit() moves it into place (ReplaceFolder),
+ * the destructor removes it when Commit() was not called (an error path).
+ */
+class ARTICULATECORE_EXPORT TemporaryFolder
+{
+public:
+  TemporaryFolder(const std::string& target, const std::string& writer);
+  ~TemporaryFolder();
+  TemporaryFolder(const TemporaryFolder&) = delete;
+  TemporaryFolder& operator=(const TemporaryFolder&) = delete;
+
+  const std::string& GetPath() const { return this->Path; }
+  const std::string& GetTarget() const { return this->Target; }
+  void Commit();
+
+private:
+  std::string Target;
+  std::string Path;
+  bool Committed = false;
+};
+
+/**
+ * Throws std::runtime_error "OUTPUT: is the input INPUT" or "OUTPUT: the
+ * output folder would hold the input INPUT" when an output is one of the
+ * inputs or a folder that contains one (paths compared after resolving `.`,
+ * `..` and symbolic links). Empty inputs are skipped.
+ */
+ARTICULATECORE_EXPORT void CheckOutputAgainstInputs(
+  const std::string& output, const std::vector<std::string>& inputs);
 
 /// Writes bytes to a file atomically; throws std::runtime_error
 /// "FILE: reason" on failure, leaving no file behind.

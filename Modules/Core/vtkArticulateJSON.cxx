@@ -19,6 +19,35 @@ Value ReadFile(const std::string& fileName)
     throw std::runtime_error(fileName + ": cannot open the file");
   }
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // None of the toolkit's files nests deeper than a few levels; a file nested
+  // thousands deep is refused before the parser and the value's destructor
+  // recurse through it (150,000 levels overflowed the stack).
+  int depth = 0;
+  bool inString = false;
+  long line = 1;
+  for (std::size_t i = 0; i < text.size(); ++i)
+  {
+    const char c = text[i];
+    line += c == '\n';
+    if (inString)
+    {
+      i += c == '\\';
+      inString = c != '"';
+    }
+    else if (c == '"')
+    {
+      inString = true;
+    }
+    else if ((c == '[' || c == '{') && ++depth > MaximumDepth)
+    {
+      throw std::runtime_error(fileName + ":" + std::to_string(line) + ": invalid JSON (nested deeper than " +
+        std::to_string(MaximumDepth) + " levels)");
+    }
+    else if (c == ']' || c == '}')
+    {
+      --depth;
+    }
+  }
   try
   {
     return Value::parse(text);

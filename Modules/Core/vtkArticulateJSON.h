@@ -20,6 +20,9 @@ namespace json
 {
 using Value = nlohmann::json;
 
+/// The deepest nesting of arrays and objects ReadFile accepts.
+constexpr int MaximumDepth = 256;
+
 /// Parses a JSON file; std::runtime_error "FILE:LINE: reason" on failure.
 Value ReadFile(const std::string& fileName);
 

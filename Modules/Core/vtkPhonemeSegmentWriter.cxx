@@ -8,6 +8,9 @@
 #include "vtkPhonemeSegmentTable.h"
 #include "vtkTable.h"
 
+#include <algorithm>
+#include <cctype>
+
 vtkStandardNewMacro(vtkPhonemeSegmentWriter);
 
 int vtkPhonemeSegmentWriter::FillInputPortInformation(int, vtkInformation* info)
@@ -33,6 +36,18 @@ void vtkPhonemeSegmentWriter::WriteData()
     auto format = static_cast<articulate::SegmentFormat>(this->Format);
     if (format == articulate::SegmentFormat::Unknown)
     {
+      // From the extension only: a name without a segment file's extension
+      // (audio.wav, say) is far more likely a mistake than a TSV wanted.
+      std::string lower = this->FileName;
+      std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
+      const std::size_t dot = lower.find_last_of('.');
+      const std::string extension = dot == std::string::npos ? "" : lower.substr(dot);
+      if (extension != ".tsv" && extension != ".textgrid" && extension != ".ctm" && extension != ".lab" &&
+        extension != ".seg" && extension != ".sphinx" && extension != ".ps")
+      {
+        throw std::runtime_error(this->FileName +
+          ": not a segment file name (.tsv, .TextGrid, .ctm, .lab or .seg); refusing to write it");
+      }
       format = articulate::GuessSegmentFormat(this->FileName, "");
     }
     const auto segments = articulate::TableToSegments(this->GetInput());

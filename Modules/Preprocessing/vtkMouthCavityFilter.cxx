@@ -149,6 +149,18 @@ int vtkMouthCavityFilter::RequestData(
       }
       this->RegionTime = this->GetMTime();
     }
+    // A region given for another frame size (or reaching past this frame's
+    // edge) is cut to the frame: every loop below indexes the frame with it.
+    int* used = this->UsedRegionOfInterest;
+    used[0] = std::max(0, used[0]);
+    used[1] = std::min(w - 1, used[1]);
+    used[2] = std::max(0, used[2]);
+    used[3] = std::min(h - 1, used[3]);
+    if (used[1] < used[0] || used[3] < used[2])
+    {
+      throw std::runtime_error("the mouth's region of interest lies outside the " + std::to_string(w) + "x" +
+        std::to_string(h) + " frame");
+    }
     articulate::MouthOptions options;
     std::copy_n(this->UsedRegionOfInterest, 4, options.Roi);
     options.TextureEdges = this->EdgeMode == EDGES_TEXTURE;

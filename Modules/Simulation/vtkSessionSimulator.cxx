@@ -225,12 +225,17 @@ bool vtkSessionSimulator::Write()
 
       const std::string folder = out + "/sequences/" + id;
       const std::string truthFolder = out + "/truth/" + id;
-      const std::string partial = folder + ".part";
-      const std::string truthPartial = truthFolder + ".part";
-      RemoveDirectory(partial);
-      RemoveDirectory(truthPartial);
-      MakeDirectories(partial + (patterns ? "/patterns" : "/scans"));
-      MakeDirectories(truthPartial + (patterns ? "/scans" : ""));
+      CheckReplaceableFolder(folder, false);
+      CheckReplaceableFolder(truthFolder, false);
+      TemporaryFolder sequenceOutput(folder, "vtkSessionSimulator");
+      TemporaryFolder truthOutput(truthFolder, "vtkSessionSimulator");
+      const std::string& partial = sequenceOutput.GetPath();
+      const std::string& truthPartial = truthOutput.GetPath();
+      MakeOutputFolder(partial + (patterns ? "/patterns" : "/scans"), "vtkSessionSimulator");
+      if (patterns)
+      {
+        MakeOutputFolder(truthPartial + "/scans", "vtkSessionSimulator");
+      }
       // The projector's patterns, each distinct one once (row 0 at the top).
       PatternDescription schedule;
       std::vector<std::vector<float>> projectorImages;
@@ -519,12 +524,8 @@ bool vtkSessionSimulator::Write()
       WriteFileAtomically(truthPartial + "/session.json", session.str());
 
       // Complete: the sequence appears under its name.
-      RemoveDirectory(folder);
-      RemoveDirectory(truthFolder);
-      if (std::rename(partial.c_str(), folder.c_str()) != 0 || std::rename(truthPartial.c_str(), truthFolder.c_str()) != 0)
-      {
-        throw std::runtime_error(folder + ": cannot move the finished sequence into place");
-      }
+      sequenceOutput.Commit();
+      truthOutput.Commit();
       const int index = manifest->AddSequence(id, frames);
       if (index < 0)
       {

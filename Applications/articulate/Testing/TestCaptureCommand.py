@@ -67,6 +67,23 @@ check(os.path.exists(os.path.join(work, "fake", "sequences", "capture", "pattern
 rc, out, err = run("decode", "fake")
 check("no calibration.json" in out and ("dropped frame" in out or "decoded" in out), "decode reads the capture: %r %r" % (out, err))
 
+# A recording cannot be redone: capturing into an existing sequence is refused
+# without --force (nothing touched), and with it the old one is replaced only
+# by a complete new one.
+session_file = os.path.join(work, "fake", "sequences", "capture", "capture.json")
+recorded = open(session_file, "rb").read() if os.path.exists(session_file) else b""
+rc, out, err = run("capture", "--camera", "Fake_1", "-o", "fake", "--frames", "5", "--size", "160x120")
+check(rc == 1 and err.count("\n") == 1 and "the sequence exists" in err and open(session_file, "rb").read() == recorded,
+      "capture into an existing sequence: %r" % err)
+rc, out, err = run("capture", "--camera", "Fake_1", "-o", "fake", "--frames", "5", "--size", "160x120", "--force")
+replaced = json.load(open(session_file)) if rc == 0 else {}
+check(rc == 0 and replaced.get("frames_recorded") == 5 and
+      not [f for f in os.listdir(os.path.join(work, "fake", "sequences")) if f.startswith(".")],
+      "capture --force: %r %r" % (out, err))
+# A region larger than the camera's sensor (a segfault once).
+rc, out, err = run("capture", "--camera", "Fake_1", "-o", "huge", "--frames", "3", "--size", "100000x100000")
+check(rc == 1 and err.count("\n") == 1 and "does not fit the camera" in err, "capture --size 100000x100000: %r" % err)
+
 # The live view (a render window; the tests run under Xvfb).
 rc, out, err = run("capture", "--camera", "Fake_1", "-o", "viewed", "--frames", "40", "--size", "160x120", "--view")
 check(rc == 0 and "[capture] 40 frames" in out and "5 shown" in out and "0 dropped" in out, "capture --view: %r %r" % (out, err))

@@ -1,0 +1,164 @@
+"""Bad input that once destroyed data or crashed (issue 22), each a check:
+outputs that are inputs or hold them are refused, folders the toolkit did not
+write are never replaced without --force, a failed run leaves the old result
+as it was, and damaged files give one line instead of a crash."""
+import hashlib
+import os
+import shutil
+import struct
+import sys
+
+from articulate_cli_test import CommandLineTest
+
+test = CommandLineTest(sys.argv[1], sys.argv[2])
+work, run, check = test.work, test.run, test.check
+
+
+def path(*parts):
+    return os.path.join(work, *parts)
+
+
+def digest(folder):
+    """Names and contents of every file under folder (or of one file)."""
+    if os.path.isfile(folder):
+        return hashlib.sha1(open(folder, "rb").read()).hexdigest()
+    entries = []
+    for root, _, files in os.walk(folder):
+        for f in sorted(files):
+            p = os.path.join(root, f)
+            entries.append((os.path.relpath(p, folder), hashlib.sha1(open(p, "rb").read()).hexdigest()))
+    return sorted(entries)
+
+
+def refused(rc, err):
+    """Exit 1 with one error line, the last (progress lines may come before
+    it; a crash gives a negative status and no such line)."""
+    lines = err.splitlines()
+    return rc == 1 and lines and lines[-1].startswith("articulate: error:") and \
+        sum(l.startswith("articulate: error:") for l in lines) == 1
+
+
+def leftovers(folder):
+    return [f for f in os.listdir(folder) if ".part-" in f or ".old-" in f]
+
+
+# ---------------------------------------------------------------- scan-level corpus
+rc, out, err = run("simulate", "-o", "s1", "--count", "1", "--size", "160x120")
+check(rc == 0, "simulate: %r" % err)
+sequence = path("s1", "sequences", "short-01")
+scans = os.path.join(sequence, "scans")
+before = digest(scans)
+check(len(before) > 50, "the simulated sequence has its frames: %d files" % len(before))
+
+# pcd onto its own input folder, and onto the current folder.
+rc, out, err = run("pcd", "s1/sequences/short-01/scans.pvd", "-o", "s1/sequences/short-01/scans")
+check(refused(rc, err) and "holding the input" in err and digest(scans) == before, "pcd onto its input: %r" % err)
+listing = sorted(os.listdir(work))
+rc, out, err = run("pcd", "s1/sequences/short-01/scans.pvd", "-o", ".")
+check(refused(rc, err) and sorted(os.listdir(work)) == listing and digest(scans) == before, "pcd -o .: %r" % err)
+
+# A user's folder is not replaced without --force; a folder pcd wrote is.
+os.makedirs(path("mine"))
+with open(path("mine", "notes.txt"), "w") as f:
+    f.write("my notes\n")
+rc, out, err = run("pcd", "s1/sequences/short-01/scans.pvd", "-o", "mine")
+check(refused(rc, err) and "not written by articulate" in err and digest(path("mine")) == [
+    ("notes.txt", hashlib.sha1(b"my notes\n").hexdigest())], "pcd onto a user's folder: %r" % err)
+rc, out, err = run("pcd", "s1/sequences/short-01/scans.pvd", "-o", "clouds")
+frames = len(before) - 1  # less the output mark
+check(rc == 0 and len([f for f in os.listdir(path("clouds")) if f.endswith(".pcd")]) == frames, "pcd: %r" % err)
+rc, out, err = run("pcd", "s1/sequences/short-01/scans.pvd", "-o", "clouds")
+check(rc == 0 and not leftovers(work), "pcd again onto its own output: %r" % err)
+rc, out, err = run("pcd", "s1/sequences/short-01/scans.pvd", "-o", "mine", "--force")
+check(rc == 0 and not os.path.exists(path("mine", "notes.txt")), "pcd --force: %r" % err)
+
+# flow onto one of its inputs.
+frame0 = os.path.join(scans, "frame_00000.vti")
+kept = digest(frame0)
+rc, out, err = run("flow", frame0, os.path.join(scans, "frame_00001.vti"), "--channels", "Texture", "-o", frame0)
+check(refused(rc, err) and "is the input" in err and digest(frame0) == kept, "flow -o its input: %r" % err)
+
+# A mouth region reaching the frame's edge (heap corruption once).
+rc, out, err = run("preprocess", "s1", "--roi", "0,160,0,120")
+check(rc in (0, 1) and (rc == 0 or refused(rc, err)), "preprocess --roi at the edge: %d %r" % (rc, err[-300:]))
+
+# ---------------------------------------------------------------- camera images
+rc, out, err = run("simulate", "-o", "p1", "--count", "1", "--size", "160x120", "--level", "patterns")
+check(rc == 0, "simulate patterns: %r" % err)
+patterns = path("p1", "sequences", "short-01", "patterns")
+images = digest(patterns)
+rc, out, err = run("decode", patterns, "--spec", os.path.join(patterns, "patterns.json"), "-o", patterns + ".pvd")
+check(refused(rc, err) and "holding the input" in err and digest(patterns) == images, "decode onto the images: %r" % err)
+os.makedirs(path("u"))
+with open(path("u", "keep.txt"), "w") as f:
+    f.write("mine\n")
+rc, out, err = run("decode", patterns, "--spec", os.path.join(patterns, "patterns.json"), "-o", "u.pvd")
+check(refused(rc, err) and "not written by articulate" in err and os.path.exists(path("u", "keep.txt"))
+      and not os.path.exists(path("u.pvd")) and not leftovers(work), "decode onto a user's folder: %r" % err)
+
+# A truncated camera image (a segfault in vtkPNGReader once): one line naming it.
+damaged = path("damaged")
+shutil.copytree(patterns, damaged)
+image = os.path.join(damaged, "image_00012.png")
+with open(image, "r+b") as f:
+    f.truncate(os.path.getsize(image) // 2)
+rc, out, err = run("decode", damaged, "--spec", os.path.join(damaged, "patterns.json"), "-o", "damaged.vti",
+                   "--frame", "2")
+check(refused(rc, err) and "image_00012.png: the PNG image is truncated" in err, "decode a truncated PNG: %r" % err)
+rc, out, err = run("flow", image, os.path.join(damaged, "image_00013.png"), "-o", "damaged.flo")
+check(refused(rc, err) and "image_00012.png: the PNG image is truncated" in err, "flow of a truncated PNG: %r" % err)
+with open(image, "wb") as f:
+    f.write(open(os.path.join(patterns, "image_00012.png"), "rb").read()[:-20] + b"\0" * 20)
+rc, out, err = run("flow", image, os.path.join(damaged, "image_00013.png"), "-o", "damaged.flo")
+check(refused(rc, err) and "damaged PNG image" in err, "flow of a damaged PNG: %r" % err)
+
+# ---------------------------------------------------------------- raw frames
+os.makedirs(path("raw"))
+w, h = 6, 4
+
+
+def raw_frame(name, f, size=w * h):
+    texture = bytes((10 * f + k) % 256 for k in range(size))
+    mask = bytes(1 for _ in range(size))
+    xyz = b"".join(struct.pack("<%df" % size, *[c * 100.0 + f + k for k in range(size)]) for c in range(3))
+    with open(path(name), "wb") as out_file:
+        out_file.write(texture + mask + xyz)
+
+
+for f in range(3):
+    raw_frame("raw/scan_%02d.bin" % f, f)
+raw_before = digest(path("raw"))
+rc, out, err = run("import-raw", "raw/scan_%02d.bin", "--size", "6x4", "-o", "raw.pvd")
+check(refused(rc, err) and "holding the input" in err and digest(path("raw")) == raw_before,
+      "import-raw onto its input folder: %r" % err)
+rc, out, err = run("import-raw", "raw/scan_%s.bin", "--size", "6x4", "-o", "s.pvd")
+check(refused(rc, err) and "one printf number" in err, "import-raw with %%s: %r" % err)
+rc, out, err = run("import-raw", "raw/scan_%02d%n.bin", "--size", "6x4", "-o", "s.pvd")
+check(refused(rc, err) and "one printf number" in err, "import-raw with two conversions: %r" % err)
+rc, out, err = run("import-raw", "raw/scan_%02d.bin", "--size", "6x4", "-o", "tw.pvd")
+check(rc == 0, "import-raw: %r" % err)
+good = (digest(path("tw.pvd")), digest(path("tw")))
+for f in range(3):
+    raw_frame("bad_%02d.bin" % f, f, w * h if f < 2 else w * h - 3)
+rc, out, err = run("import-raw", "bad_%02d.bin", "--size", "6x4", "-o", "tw.pvd")
+check(refused(rc, err) and (digest(path("tw.pvd")), digest(path("tw"))) == good and not leftovers(work),
+      "a failed import-raw keeps the good sequence: %r" % err)
+
+# ---------------------------------------------------------------- speech
+rc, out, err = run("speak", "Bobby ripped the ledger.", "-o", "said")
+check(rc == 0, "speak: %r" % err)
+audio = path("said", "audio.wav")
+recording = digest(audio)
+for args in (["-o", audio], ["-o", "said/out.tsv", "--words", audio], ["-o", "said/transcript.txt"]):
+    rc, out, err = run("align", audio, "--text", "Bobby ripped the ledger.", *args)
+    check(refused(rc, err) and digest(audio) == recording, "align %s: %r" % (args, err))
+check(open(path("said", "transcript.txt")).read() == "Bobby ripped the ledger.\n", "the transcript is untouched")
+
+# ---------------------------------------------------------------- manifests
+os.makedirs(path("deep"))
+with open(path("deep", "corpus.json"), "w") as f:
+    f.write("[" * 150000 + "]" * 150000)
+rc, out, err = run("info", "deep")
+check(refused(rc, err) and "nested deeper than" in err, "a corpus.json nested 150,000 deep: %d %r" % (rc, err[:200]))
+
+test.finish("reliability checks passed")
