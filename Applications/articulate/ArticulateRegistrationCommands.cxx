@@ -2,6 +2,7 @@
 
 #include "ArticulateProgress.h"
 
+#include "ArticulateCollectionFile.h"
 #include "ArticulateImageFiles.h"
 #include "vtkArticulateArrayNames.h"
 #include "vtkArticulateAtomicFile.h"
@@ -565,17 +566,14 @@ SequenceSummary RegisterOne(const RegisterOptions& o, const std::string& id, con
     throw CommandError(id + ": " + e.what());
   }
   progress.Finish();
-  std::ostringstream pvd;
-  pvd << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"1.0\">\n  <Collection>\n";
-  pvd.precision(9);
+  std::vector<CollectionEntry> entries(static_cast<std::size_t>(frames));
   for (int i = 0; i < frames; ++i)
   {
     char name[64];
     std::snprintf(name, sizeof(name), "frames/frame_%05d.vtp", i);
-    pvd << "    <DataSet timestep=\"" << reader->GetFrameTime(i) << "\" part=\"0\" file=\"" << name << "\"/>\n";
+    entries[static_cast<std::size_t>(i)] = { reader->GetFrameTime(i), name };
   }
-  pvd << "  </Collection>\n</VTKFile>\n";
-  WriteFileAtomically(partial + "/frames.pvd", pvd.str());
+  WriteCollection(partial + "/frames.pvd", entries);
   output.Commit();
   double sum = 0;
   for (double f : validFraction)

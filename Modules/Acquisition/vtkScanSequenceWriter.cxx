@@ -1,5 +1,7 @@
 #include "vtkScanSequenceWriter.h"
 
+#include "ArticulateCollectionFile.h"
+
 #include "vtkArticulateAtomicFile.h"
 #include "vtkAlgorithmOutput.h"
 #include "vtkCommand.h"
@@ -24,14 +26,13 @@ namespace articulate
 void WriteScanCollection(
   const std::string& fileName, const std::vector<double>& times, const std::vector<std::string>& files)
 {
-  std::ostringstream pvd;
-  pvd << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  <Collection>\n";
+  std::vector<CollectionEntry> entries(files.size());
   for (std::size_t i = 0; i < files.size(); ++i)
   {
-    pvd << "    <DataSet timestep=\"" << FormatDouble(times[i]) << "\" part=\"0\" file=\"" << files[i] << "\"/>\n";
+    entries[i].Time = times[i];
+    entries[i].File = files[i];
   }
-  pvd << "  </Collection>\n</VTKFile>\n";
-  WriteFileAtomically(fileName, pvd.str());
+  WriteCollection(fileName, entries);
 }
 } // namespace articulate
 

@@ -22,6 +22,8 @@ set(classes
 vtk_module_add_module(Articulate::Core
   CLASSES ${classes}
   SOURCES
+    ArticulateCollectionFile.cxx
+    ArticulateFrameLabels.cxx
     ArticulateImageFiles.cxx
     vtkArticulateAtomicFile.cxx
     vtkArticulateTSV.cxx
@@ -30,13 +32,17 @@ vtk_module_add_module(Articulate::Core
     vtkPhonemeSegmentTable.cxx
     ${articulate_core_data_sources}
   NOWRAP_HEADERS
+    ArticulateAlgorithmErrors.h
+    ArticulateCollectionFile.h
+    ArticulateCorpusLayout.h
+    ArticulateFrameLabels.h
     ArticulateImageFiles.h
     vtkArticulateArrayNames.h
     vtkArticulateAtomicFile.h
     vtkArticulateTSV.h
     vtkPhonemeSegmentFormats.h
     vtkPhonemeSegmentTable.h
-  PRIVATE_HEADERS
     vtkArticulateJSON.h)
-vtk_module_link(Articulate::Core PRIVATE nlohmann_json::nlohmann_json)
+# Public: every stage reads and writes its JSON files through vtkArticulateJSON.h.
+vtk_module_link(Articulate::Core PUBLIC nlohmann_json::nlohmann_json)
 vtk_module_include(Articulate::Core PRIVATE "${CMAKE_CURRENT_BINARY_DIR}")

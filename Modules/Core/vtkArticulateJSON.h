@@ -1,6 +1,6 @@
 /**
  * @file vtkArticulateJSON.h
- * @brief Reading and checking the toolkit's JSON files (private to Core).
+ * @brief Reading, checking and writing the toolkit's JSON files (every stage uses it: no JSON by hand).
  *
  * Errors name the file, and the line for syntax errors or the key path for a
  * value of the wrong type ("corpus.json: sequences[2].frames must be ...").
@@ -8,7 +8,9 @@
 #ifndef vtkArticulateJSON_h
 #define vtkArticulateJSON_h
 
-#include <nlohmann/json.hpp>
+#include "ArticulateCoreModule.h" // For export macro
+
+#include <nlohmann/json.hpp> // For nlohmann::json
 
 #include <stdexcept>
 #include <string>
@@ -24,13 +26,13 @@ using Value = nlohmann::json;
 constexpr int MaximumDepth = 256;
 
 /// Parses a JSON file; std::runtime_error "FILE:LINE: reason" on failure.
-Value ReadFile(const std::string& fileName);
+ARTICULATECORE_EXPORT Value ReadFile(const std::string& fileName);
 
 /// Writes a JSON value (indented) atomically.
-void WriteFile(const std::string& fileName, const Value& value);
+ARTICULATECORE_EXPORT void WriteFile(const std::string& fileName, const Value& value);
 
 /// A checked view of one JSON object inside a file.
-class Object
+class ARTICULATECORE_EXPORT Object
 {
 public:
   Object(const Value& value, std::string source, std::string path);

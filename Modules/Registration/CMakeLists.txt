@@ -5,13 +5,16 @@ vtk_module_add_module(Articulate::Registration
     vtkMarkerTracker
     vtkMultistageFlow
     vtkOpticalFlow
+    vtkRegisteredMeshReader
   SOURCES
+    RegistrationSummary.cxx
     vtkFlowMapArrays.cxx
     vtkMarkerTable.cxx
     vtkMarkerTracking.cxx
     vtkMultistageFlowEstimation.cxx
     vtkOpticalFlowEstimation.cxx
   NOWRAP_HEADERS
+    RegistrationSummary.h
     vtkFlowMapArrays.h
     vtkMarkerTable.h
     vtkMarkerTracking.h

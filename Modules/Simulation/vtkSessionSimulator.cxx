@@ -1,5 +1,7 @@
 #include "vtkSessionSimulator.h"
 
+#include "ArticulateCollectionFile.h"
+
 #include "vtkArticulateArrayNames.h"
 #include "vtkArticulateAtomicFile.h"
 #include "vtkBeepSynchronization.h"
@@ -267,10 +269,10 @@ bool vtkSessionSimulator::Write()
         WritePatternDescription(schedule, partial + "/patterns/patterns.json");
       }
 
-      std::ostringstream pvd, articulation, poses, markers, lids;
+      std::ostringstream articulation, poses, markers, lids;
+      std::vector<CollectionEntry> scanFrames(static_cast<std::size_t>(frames));
       markers << "frame\ttime\tmarker\tname\trigid\tx\ty\tz\n";
       lids << "frame\ttime\teyelid_closure\n";
-      pvd << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  <Collection>\n";
       articulation << "frame\ttime";
       for (int p = 0; p < NumberOfArticulatoryParameters; ++p)
       {
@@ -454,15 +456,14 @@ bool vtkSessionSimulator::Write()
       {
         char name[64];
         std::snprintf(name, sizeof(name), "scans/frame_%05d.vti", f);
-        pvd << "    <DataSet timestep=\"" << Number(f / rates::ScanFrameRate) << "\" part=\"0\" file=\"" << name
-            << "\"/>\n";
+        scanFrames[static_cast<std::size_t>(f)].Time = f / rates::ScanFrameRate;
+        scanFrames[static_cast<std::size_t>(f)].File = name;
         articulation << articulationRows[static_cast<std::size_t>(f)];
         poses << poseRows[static_cast<std::size_t>(f)];
         markers << markerRows[static_cast<std::size_t>(f)];
         lids << lidRows[static_cast<std::size_t>(f)];
       }
-      pvd << "  </Collection>\n</VTKFile>\n";
-      WriteFileAtomically((patterns ? truthPartial : partial) + "/scans.pvd", pvd.str());
+      WriteCollection((patterns ? truthPartial : partial) + "/scans.pvd", scanFrames);
 
       // Audio as a separate recorder hears it: lead, beep, the still second,
       // speech, the end beep after the last frame, room noise.

@@ -1,0 +1,72 @@
+/**
+ * @file ArticulateCorpusLayout.h
+ * @brief Where each stage's files lie in a corpus folder (DESIGN.md section 4), in one place.
+ *
+ * ```
+ * corpus.json, calibration.json
+ * sequences/<id>/      scans.pvd, audio.wav, transcript.txt, labels.tsv, triphones.tsv, sync.json
+ * preprocessed/<id>/   scans.pvd
+ * registered/          registration.json, common_mask.vti, <id>/frames.pvd
+ * model/               model.vtp, model.json, coefficients.tsv
+ * ```
+ * Not wrapped: a plain C++ helper of Core.
+ */
+#ifndef ArticulateCorpusLayout_h
+#define ArticulateCorpusLayout_h
+
+#include <string> // For std::string
+
+namespace articulate
+{
+namespace layout
+{
+inline std::string Manifest(const std::string& corpus)
+{
+  return corpus + "/corpus.json";
+}
+inline std::string SequenceFolder(const std::string& corpus, const std::string& id)
+{
+  return corpus + "/sequences/" + id;
+}
+inline std::string Labels(const std::string& corpus, const std::string& id)
+{
+  return SequenceFolder(corpus, id) + "/labels.tsv";
+}
+inline std::string Triphones(const std::string& corpus, const std::string& id)
+{
+  return SequenceFolder(corpus, id) + "/triphones.tsv";
+}
+inline std::string RegisteredFolder(const std::string& corpus)
+{
+  return corpus + "/registered";
+}
+inline std::string RegistrationSummary(const std::string& corpus)
+{
+  return RegisteredFolder(corpus) + "/registration.json";
+}
+inline std::string RegisteredFrames(const std::string& corpus, const std::string& id)
+{
+  return RegisteredFolder(corpus) + "/" + id + "/frames.pvd";
+}
+inline std::string ModelFolder(const std::string& corpus)
+{
+  return corpus + "/model";
+}
+/// The model's mean mesh and components; its JSON side file is ModelSideFile().
+inline std::string ModelMesh(const std::string& folder)
+{
+  return folder + "/model.vtp";
+}
+inline std::string ModelSideFile(const std::string& meshFile)
+{
+  const std::size_t dot = meshFile.rfind('.');
+  return (dot == std::string::npos ? meshFile : meshFile.substr(0, dot)) + ".json";
+}
+inline std::string Coefficients(const std::string& folder)
+{
+  return folder + "/coefficients.tsv";
+}
+} // namespace layout
+} // namespace articulate
+
+#endif

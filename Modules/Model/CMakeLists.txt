@@ -1,0 +1,22 @@
+vtk_module_add_module(Articulate::Model
+  CLASSES
+    vtkCoefficientTableReader
+    vtkCoefficientTableWriter
+    vtkModelProjection
+    vtkModelReconstruction
+    vtkMorphableModelReader
+    vtkMorphableModelWriter
+    vtkWeightedPCA
+  SOURCES
+    MorphableModel.cxx
+    MouthRegion.cxx
+    PipelineShapeSource.cxx
+    WeightedPCA.cxx
+  NOWRAP_HEADERS
+    CoefficientTableFormat.h
+    MorphableModel.h
+    MouthRegion.h
+    PipelineShapeSource.h
+    WeightedPCA.h)
+vtk_module_link(Articulate::Model PUBLIC Eigen3::Eigen)
+vtk_module_definitions(Articulate::Model PRIVATE ARTICULATE_VERSION="${PROJECT_VERSION}")

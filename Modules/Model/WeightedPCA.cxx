@@ -1,0 +1,301 @@
+#include "WeightedPCA.h"
+
+#include "vtkSMPTools.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <stdexcept>
+
+namespace articulate
+{
+namespace
+{
+// Vectors read and multiplied together in the second pass (Eq. 8.13): one
+// product of a block instead of a rank-1 update of the whole basis per frame.
+constexpr Eigen::Index ReadBlock = 256;
+
+// C = A B with the rows of A (and C) shared among vtkSMPTools threads: Eigen
+// alone multiplies on one core.
+void ParallelProduct(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, Eigen::MatrixXd& c)
+{
+  c.resize(a.rows(), b.cols());
+  vtkSMPTools::For(0, a.rows(), 512, [&](Eigen::Index begin, Eigen::Index end) {
+    c.middleRows(begin, end - begin).noalias() = a.middleRows(begin, end - begin) * b;
+  });
+}
+
+// C = A^T B with the columns of A shared among threads (the rows of C).
+void ParallelTransposeProduct(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, Eigen::MatrixXd& c)
+{
+  c.resize(a.cols(), b.cols());
+  vtkSMPTools::For(0, a.cols(), 64, [&](Eigen::Index begin, Eigen::Index end) {
+    c.middleRows(begin, end - begin).noalias() = a.middleCols(begin, end - begin).transpose() * b;
+  });
+}
+
+Eigen::MatrixXd Orthonormalized(const Eigen::MatrixXd& y)
+{
+  Eigen::HouseholderQR<Eigen::MatrixXd> qr(y);
+  return qr.householderQ() * Eigen::MatrixXd::Identity(y.rows(), y.cols());
+}
+
+void Report(const WeightedPCAOptions& options, double fraction)
+{
+  if (options.Progress)
+  {
+    options.Progress(std::min(1.0, std::max(0.0, fraction)));
+  }
+}
+
+// The top `l` singular triplets of the centred reduced matrix.
+struct ReducedSVD
+{
+  Eigen::MatrixXd U; // d~ x l
+  Eigen::VectorXd W; // l
+  Eigen::MatrixXd V; // m x l
+};
+
+ReducedSVD GramSVD(const Eigen::MatrixXd& x, Eigen::Index l)
+{
+  Eigen::MatrixXd gram;
+  ParallelTransposeProduct(x, x, gram);
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(gram);
+  if (eigen.info() != Eigen::Success)
+  {
+    throw std::runtime_error("the eigendecomposition of the Gram matrix did not converge");
+  }
+  const Eigen::Index m = x.cols();
+  ReducedSVD r;
+  r.W.resize(l);
+  r.V.resize(m, l);
+  for (Eigen::Index k = 0; k < l; ++k)
+  {
+    // Eigenvalues come in increasing order; the largest first here.
+    r.W(k) = std::sqrt(std::max(0.0, eigen.eigenvalues()(m - 1 - k)));
+    r.V.col(k) = eigen.eigenvectors().col(m - 1 - k);
+  }
+  ParallelProduct(x, r.V, r.U);
+  for (Eigen::Index k = 0; k < l; ++k)
+  {
+    r.U.col(k) /= r.W(k) > 0 ? r.W(k) : 1.0;
+  }
+  return r;
+}
+
+ReducedSVD RandomizedSVD(const Eigen::MatrixXd& x, Eigen::Index l, const WeightedPCAOptions& options)
+{
+  const Eigen::Index m = x.cols();
+  const Eigen::Index k = std::min<Eigen::Index>(std::min(m, x.rows()), l + std::max(0, options.Oversampling));
+  std::mt19937_64 random(options.Seed);
+  std::normal_distribution<double> gaussian;
+  Eigen::MatrixXd omega(m, k);
+  for (Eigen::Index j = 0; j < omega.size(); ++j)
+  {
+    omega.data()[j] = gaussian(random);
+  }
+  Eigen::MatrixXd y, z;
+  ParallelProduct(x, omega, y);
+  Eigen::MatrixXd q = Orthonormalized(y);
+  for (int i = 0; i < options.PowerIterations; ++i)
+  {
+    // Re-orthonormalized at each half step (Halko et al. Algorithm 4.4): the
+    // powers of X~ X~^T would otherwise lose the smaller directions to rounding.
+    ParallelTransposeProduct(x, q, z);
+    z = Orthonormalized(z);
+    ParallelProduct(x, z, y);
+    q = Orthonormalized(y);
+  }
+  Eigen::MatrixXd bt; // B^T = X~^T Q, m x k
+  ParallelTransposeProduct(x, q, bt);
+  Eigen::BDCSVD<Eigen::MatrixXd> svd(bt, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  ReducedSVD r;
+  r.W = svd.singularValues().head(l);
+  r.V = svd.matrixU().leftCols(l);
+  r.U = q * svd.matrixV().leftCols(l);
+  return r;
+}
+} // namespace
+
+Eigen::VectorXd WeightedPCABasis::Reduce(const Eigen::Ref<const Eigen::VectorXd>& centred) const
+{
+  Eigen::VectorXd reduced(this->RegionCoordinates.size());
+  for (Eigen::Index i = 0; i < reduced.size(); ++i)
+  {
+    reduced(i) = centred(this->RegionCoordinates(i)) * this->RegionWeights(i);
+  }
+  return reduced;
+}
+
+Eigen::VectorXd WeightedPCABasis::Project(const Eigen::Ref<const Eigen::VectorXd>& shape) const
+{
+  Eigen::VectorXd reduced(this->RegionCoordinates.size());
+  for (Eigen::Index i = 0; i < reduced.size(); ++i)
+  {
+    const Eigen::Index c = this->RegionCoordinates(i);
+    reduced(i) = (shape(c) - this->Mean(c)) * this->RegionWeights(i);
+  }
+  return this->ReducedComponents.transpose() * reduced;
+}
+
+Eigen::VectorXd WeightedPCABasis::Reconstruct(const Eigen::Ref<const Eigen::VectorXd>& coefficients) const
+{
+  const Eigen::Index k = std::min(coefficients.size(), this->Components.cols());
+  return this->Mean + this->Components.leftCols(k) * coefficients.head(k);
+}
+
+Eigen::VectorXd WeightedPCABasis::CumulativeVariance() const
+{
+  Eigen::VectorXd cumulative(this->Variances.size());
+  double sum = 0.0;
+  for (Eigen::Index k = 0; k < this->Variances.size(); ++k)
+  {
+    sum += this->Variances(k);
+    cumulative(k) = this->TotalVariance > 0 ? sum / this->TotalVariance : 0.0;
+  }
+  return cumulative;
+}
+
+void WeightedPCABasis::UpdateReducedComponents()
+{
+  std::vector<int> coordinates;
+  std::vector<double> weights;
+  for (Eigen::Index v = 0; v < this->VertexWeights.size(); ++v)
+  {
+    if (this->VertexWeights(v) > 0)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        coordinates.push_back(static_cast<int>(3 * v + c));
+        weights.push_back(this->VertexWeights(v));
+      }
+    }
+  }
+  this->RegionCoordinates = Eigen::Map<Eigen::VectorXi>(coordinates.data(), static_cast<Eigen::Index>(coordinates.size()));
+  this->RegionWeights = Eigen::Map<Eigen::VectorXd>(weights.data(), static_cast<Eigen::Index>(weights.size()));
+  this->ReducedComponents.resize(this->RegionCoordinates.size(), this->Components.cols());
+  for (Eigen::Index i = 0; i < this->RegionCoordinates.size(); ++i)
+  {
+    this->ReducedComponents.row(i) = this->Components.row(this->RegionCoordinates(i)) * this->RegionWeights(i);
+  }
+}
+
+WeightedPCABasis ComputeWeightedPCA(
+  ShapeVectorSource& source, const Eigen::VectorXd& vertexWeights, const WeightedPCAOptions& options)
+{
+  const Eigen::Index m = source.GetNumberOfVectors();
+  const Eigen::Index dimension = source.GetDimension();
+  if (m < 2)
+  {
+    throw std::runtime_error(std::to_string(m) + " training frame(s): a model needs at least 2");
+  }
+  if (dimension % 3 != 0 || vertexWeights.size() * 3 != dimension)
+  {
+    throw std::runtime_error("the region has " + std::to_string(vertexWeights.size()) + " vertex weights for shape vectors of " +
+      std::to_string(dimension / 3) + " vertices");
+  }
+  if (options.Components < 1 || options.Components > m - 1)
+  {
+    throw std::runtime_error(std::to_string(m) + " training frames give at most " + std::to_string(m - 1) +
+      " components; " + std::to_string(options.Components) + " asked for");
+  }
+  if ((vertexWeights.array() < 0).any() || !vertexWeights.allFinite())
+  {
+    throw std::runtime_error("the region's vertex weights must be finite and not negative");
+  }
+  WeightedPCABasis basis;
+  basis.VertexWeights = vertexWeights;
+  basis.Components.resize(dimension, 0);
+  basis.UpdateReducedComponents();
+  const Eigen::Index reducedSize = basis.RegionCoordinates.size();
+  if (reducedSize == 0)
+  {
+    throw std::runtime_error("the region holds no vertex (every weight is 0)");
+  }
+  if (options.Components > reducedSize)
+  {
+    throw std::runtime_error("the region's " + std::to_string(reducedSize / 3) + " vertices give at most " +
+      std::to_string(reducedSize) + " components; " + std::to_string(options.Components) + " asked for");
+  }
+
+  // Pass 1: the mean, and the reduced vectors (Eq. 8.11's X~ before centring).
+  Eigen::VectorXd sum = Eigen::VectorXd::Zero(dimension);
+  Eigen::MatrixXd reduced(reducedSize, m);
+  Eigen::VectorXd shape(dimension);
+  for (Eigen::Index j = 0; j < m; ++j)
+  {
+    source.Read(j, shape);
+    if (!shape.allFinite())
+    {
+      throw std::runtime_error("training frame " + std::to_string(j) + " has NaN or infinite coordinates");
+    }
+    sum += shape;
+    for (Eigen::Index i = 0; i < reducedSize; ++i)
+    {
+      reduced(i, j) = shape(basis.RegionCoordinates(i)) * basis.RegionWeights(i);
+    }
+    Report(options, 0.45 * (j + 1.0) / m);
+  }
+  basis.Mean = sum / static_cast<double>(m);
+  basis.NumberOfSamples = m;
+  reduced.colwise() -= reduced.rowwise().mean();
+  basis.TotalVariance = reduced.squaredNorm() / static_cast<double>(m);
+  if (!(basis.TotalVariance > 0))
+  {
+    throw std::runtime_error("the training frames do not vary over the region: no component to find");
+  }
+
+  const Eigen::Index l = options.Components;
+  const ReducedSVD svd = options.Method == WeightedPCAOptions::SVDMethod::Gram ? GramSVD(reduced, l)
+                                                                               : RandomizedSVD(reduced, l, options);
+  Report(options, 0.55);
+  // A component whose singular value is at rounding level has no direction:
+  // the data span fewer dimensions than asked for. The Gram matrix squares
+  // the condition: its rounding reaches sqrt(machine epsilon) ~ 1.5e-8 of the
+  // first singular value, so 1e-6 of it (a variance 1e-12 of the first) is
+  // taken as none.
+  const double negligible = 1e-6 * svd.W(0);
+  for (Eigen::Index k = 0; k < l; ++k)
+  {
+    if (!(svd.W(k) > negligible))
+    {
+      throw std::runtime_error("the training frames span only " + std::to_string(k) +
+        " dimensions over the region; ask for at most " + std::to_string(k) + " components");
+    }
+  }
+  basis.SingularValues = svd.W;
+  basis.Variances = svd.W.array().square() / static_cast<double>(m);
+  basis.ReducedComponents = svd.U;
+
+  // Pass 2: u_k = sum_j v~_jk / w~_k x_j (Eq. 8.13), a block of frames at a time.
+  Eigen::MatrixXd scaledV = svd.V;
+  for (Eigen::Index k = 0; k < l; ++k)
+  {
+    scaledV.col(k) /= svd.W(k);
+  }
+  basis.Components = Eigen::MatrixXd::Zero(dimension, l);
+  Eigen::MatrixXd block, product;
+  for (Eigen::Index first = 0; first < m; first += ReadBlock)
+  {
+    const Eigen::Index count = std::min(ReadBlock, m - first);
+    block.resize(dimension, count);
+    for (Eigen::Index j = 0; j < count; ++j)
+    {
+      source.Read(first + j, shape);
+      block.col(j) = shape - basis.Mean;
+    }
+    ParallelProduct(block, scaledV.middleRows(first, count), product);
+    basis.Components += product;
+    Report(options, 0.55 + 0.45 * (first + count) / static_cast<double>(m));
+  }
+  return basis;
+}
+
+double SmallestPrincipalCosine(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b)
+{
+  const Eigen::MatrixXd qa = Orthonormalized(a);
+  const Eigen::MatrixXd qb = Orthonormalized(b);
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(qa.transpose() * qb);
+  return svd.singularValues().minCoeff();
+}
+} // namespace articulate

@@ -1,0 +1,129 @@
+#include "vtkModelReconstruction.h"
+
+#include "ArticulateAlgorithmErrors.h"
+#include "MorphableModel.h"
+#include "vtkAbstractArray.h"
+#include "vtkAlgorithmOutput.h"
+#include "vtkArticulateArrayNames.h"
+#include "vtkDataArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkPolyData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStringArray.h"
+#include "vtkTable.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+vtkStandardNewMacro(vtkModelReconstruction);
+
+vtkModelReconstruction::vtkModelReconstruction()
+{
+  this->SetNumberOfInputPorts(2);
+}
+
+int vtkModelReconstruction::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), port == 0 ? "vtkPolyData" : "vtkTable");
+  return 1;
+}
+
+int vtkModelReconstruction::RequestInformation(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // The table's times are data, not information: the table is brought up to
+  // date here (it is small) so that the output can publish them.
+  vtkInformation* tableInfo = inputVector[1]->GetInformationObject(0);
+  vtkAlgorithm* producer = this->GetInputConnection(1, 0)->GetProducer();
+  producer->Update(this->GetInputConnection(1, 0)->GetIndex());
+  vtkTable* table = vtkTable::SafeDownCast(tableInfo->Get(vtkDataObject::DATA_OBJECT()));
+  return articulate::RunReportingErrors(this, this->ErrorMessage, [&] {
+    this->Rows.clear();
+    this->Times.clear();
+    vtkDataArray* time = table ? vtkArrayDownCast<vtkDataArray>(table->GetColumnByName(articulate::names::Time)) : nullptr;
+    if (!time)
+    {
+      throw std::runtime_error("the coefficient table has no Time column");
+    }
+    auto* sequence = vtkStringArray::SafeDownCast(table->GetColumnByName(articulate::names::Sequence));
+    for (vtkIdType r = 0; r < table->GetNumberOfRows(); ++r)
+    {
+      if (this->SequenceId.empty() || (sequence && sequence->GetValue(r) == this->SequenceId))
+      {
+        if (!this->Times.empty() && time->GetTuple1(r) <= this->Times.back())
+        {
+          throw std::runtime_error("the coefficient table's times do not increase at row " + std::to_string(r) +
+            (this->SequenceId.empty() ? " (choose one sequence with SequenceId)" : ""));
+        }
+        this->Rows.push_back(r);
+        this->Times.push_back(time->GetTuple1(r));
+      }
+    }
+    if (this->Rows.empty())
+    {
+      throw std::runtime_error("the coefficient table has no row" +
+        (this->SequenceId.empty() ? std::string() : " of sequence " + this->SequenceId));
+    }
+    vtkInformation* info = outputVector->GetInformationObject(0);
+    info->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), this->Times.data(), static_cast<int>(this->Times.size()));
+    const double range[2] = { this->Times.front(), this->Times.back() };
+    info->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
+  });
+}
+
+int vtkModelReconstruction::RequestUpdateExtent(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  for (int port = 0; port < 2; ++port)
+  {
+    inputVector[port]->GetInformationObject(0)->Remove(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+  }
+  return 1;
+}
+
+int vtkModelReconstruction::RequestData(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkInformation* info = outputVector->GetInformationObject(0);
+  vtkPolyData* output = vtkPolyData::GetData(info);
+  return articulate::RunReportingErrors(this, this->ErrorMessage, [&] {
+    using namespace articulate;
+    vtkPolyData* model = vtkPolyData::GetData(inputVector[0], 0);
+    vtkTable* table = vtkTable::GetData(inputVector[1], 0);
+    const WeightedPCABasis basis = PolyDataToBasis(model);
+    if (this->Rows.empty())
+    {
+      throw std::runtime_error("no coefficient row to reconstruct");
+    }
+    std::size_t index = 0;
+    if (info->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+    {
+      const double t = info->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+      const auto after = std::upper_bound(this->Times.begin(), this->Times.end(), t + 1e-9);
+      index = after == this->Times.begin() ? 0 : static_cast<std::size_t>(after - this->Times.begin() - 1);
+    }
+    Eigen::VectorXd a(basis.GetNumberOfComponents());
+    Eigen::Index k = 0;
+    for (; k < a.size(); ++k)
+    {
+      vtkAbstractArray* column = table->GetColumnByName((names::CoefficientPrefix + std::to_string(k + 1)).c_str());
+      if (!column)
+      {
+        break;
+      }
+      a(k) = column->GetVariantValue(this->Rows[index]).ToDouble();
+    }
+    if (k == 0)
+    {
+      throw std::runtime_error("the coefficient table has no coefficient columns (a1, a2, ...)");
+    }
+    ShapeToPolyData(model, basis.Reconstruct(a.head(k)), output);
+    output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), this->Times[index]);
+  });
+}
+
+void vtkModelReconstruction::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "SequenceId: " << this->SequenceId << "\n";
+}

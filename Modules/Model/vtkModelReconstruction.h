@@ -1,0 +1,60 @@
+/**
+ * @class   vtkModelReconstruction
+ * @brief   Faces from coefficients: s = sum_k a_k u_k + mean (thesis Eq. 8.15), as a time series.
+ *
+ * Input 0 is the model polydata, input 1 a coefficient table (the rows of
+ * vtkModelProjection, vtkCoefficientTableReader, or a synthesized
+ * trajectory: any vtkTable with `Time` and `a1`...`aN`). With SequenceId set,
+ * only that sequence's rows are used (the table's `Sequence` column);
+ * otherwise all rows. The output publishes the rows' times as TIME_STEPS and
+ * is, for the requested time, the model's mesh with the row's shape
+ * (the row at that time, or the last before it) and the mean texture as
+ * `Texture`: what Export writes and Views shows.
+ */
+#ifndef vtkModelReconstruction_h
+#define vtkModelReconstruction_h
+
+#include "ArticulateModelModule.h" // For export macro
+#include "vtkPolyDataAlgorithm.h"
+
+#include <string> // For std::string
+#include <vector> // For std::vector
+
+class ARTICULATEMODEL_EXPORT vtkModelReconstruction : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkModelReconstruction* New();
+  vtkTypeMacro(vtkModelReconstruction, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  void SetModelConnection(vtkAlgorithmOutput* model) { this->SetInputConnection(0, model); }
+  void SetCoefficientsConnection(vtkAlgorithmOutput* table) { this->SetInputConnection(1, table); }
+
+  ///@{
+  /// The sequence whose rows are reconstructed (default empty: every row).
+  vtkSetStdStringFromCharMacro(SequenceId);
+  vtkGetCharFromStdStringMacro(SequenceId);
+  ///@}
+
+  vtkGetCharFromStdStringMacro(ErrorMessage);
+
+protected:
+  vtkModelReconstruction();
+  ~vtkModelReconstruction() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  std::string SequenceId;
+  std::string ErrorMessage;
+  std::vector<vtkIdType> Rows;
+  std::vector<double> Times;
+
+private:
+  vtkModelReconstruction(const vtkModelReconstruction&) = delete;
+  void operator=(const vtkModelReconstruction&) = delete;
+};
+
+#endif

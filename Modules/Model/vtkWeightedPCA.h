@@ -1,0 +1,144 @@
+/**
+ * @class   vtkWeightedPCA
+ * @brief   The morphable model of articulation: weighted PCA of registered meshes (thesis 8.4.1, Eqs 8.11-8.13).
+ *
+ * Every input connection of port 0 is a sequence of registered meshes (time
+ * steps of vtkRegisteredMeshReader: the reference grid's vertices in each
+ * frame); the filter pulls every TrainEvery-th time step of each, one mesh
+ * at a time, twice (the kernel's two passes, WeightedPCA.h). The region of
+ * the PCA is the mouth by default (RegionToMouth: the white lipstick of the
+ * first input's first frame, MouthRegion.h, with RegionMargin mm around it),
+ * the whole face (RegionToFace: plain PCA), or per-vertex weights given with
+ * SetRegionWeights (RegionToWeights). The components span the data and keep
+ * the correlation between the mouth and the rest of the face; blinks and
+ * brows do not pull them.
+ *
+ * The output is the model polydata of MorphableModel.h: the mean mesh with
+ * `MeanTexture`, `Region` and `PC01`... (3-component, per vertex), variances
+ * in the field data. vtkMorphableModelWriter stores it; vtkModelProjection
+ * projects sequences onto it (Eq. 8.14).
+ */
+#ifndef vtkWeightedPCA_h
+#define vtkWeightedPCA_h
+
+#include "ArticulateModelModule.h" // For export macro
+#include "vtkPolyDataAlgorithm.h"
+#include "vtkSmartPointer.h" // For vtkSmartPointer
+
+#include <string> // For std::string
+
+class vtkDataArray;
+
+class ARTICULATEMODEL_EXPORT vtkWeightedPCA : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkWeightedPCA* New();
+  vtkTypeMacro(vtkWeightedPCA, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Components kept (default 50, thesis 8.4; at most the training frames - 1).
+  vtkSetClampMacro(NumberOfComponents, int, 1, 10000);
+  vtkGetMacro(NumberOfComponents, int);
+  ///@}
+
+  ///@{
+  /// Train on every n-th frame of each sequence (default 1: all; the thesis
+  /// took every 10th "for numerical reasons").
+  vtkSetClampMacro(TrainEvery, int, 1, 100000);
+  vtkGetMacro(TrainEvery, int);
+  ///@}
+
+  enum Methods
+  {
+    GRAM = 0,      ///< exact, O(m^2) memory: up to a few thousand frames
+    RANDOMIZED = 1 ///< Halko-Martinsson-Tropp: whole corpora
+  };
+  ///@{
+  /// How the SVD of the reduced data is found (default GRAM; see
+  /// WeightedPCA.h and BENCHMARKS.md for when each is faster).
+  vtkSetClampMacro(Method, int, GRAM, RANDOMIZED);
+  vtkGetMacro(Method, int);
+  void SetMethodToGram() { this->SetMethod(GRAM); }
+  void SetMethodToRandomized() { this->SetMethod(RANDOMIZED); }
+  ///@}
+
+  ///@{
+  /// The randomized SVD's extra sketch columns (default 10), power
+  /// iterations (default 2) and seed (default 1).
+  vtkSetClampMacro(Oversampling, int, 0, 1000);
+  vtkGetMacro(Oversampling, int);
+  vtkSetClampMacro(PowerIterations, int, 0, 20);
+  vtkGetMacro(PowerIterations, int);
+  vtkSetMacro(Seed, unsigned int);
+  vtkGetMacro(Seed, unsigned int);
+  ///@}
+
+  enum Regions
+  {
+    MOUTH = 0,  ///< within RegionMargin of the lipstick (default)
+    FACE = 1,   ///< every vertex, weight 1: plain PCA
+    WEIGHTS = 2 ///< the array given with SetRegionWeights
+  };
+  ///@{
+  /// The region the variance is measured on.
+  vtkSetClampMacro(Region, int, MOUTH, WEIGHTS);
+  vtkGetMacro(Region, int);
+  void SetRegionToMouth() { this->SetRegion(MOUTH); }
+  void SetRegionToFace() { this->SetRegion(FACE); }
+  void SetRegionToWeights() { this->SetRegion(WEIGHTS); }
+  ///@}
+
+  ///@{
+  /// Per-vertex weights (>= 0, one per vertex of the reference grid) for
+  /// RegionToWeights.
+  void SetRegionWeights(vtkDataArray* weights);
+  vtkDataArray* GetRegionWeights();
+  ///@}
+
+  ///@{
+  /// The mouth region: vertices within this many mm of the lips (default 15).
+  vtkSetClampMacro(RegionMargin, double, 0.0, 1000.0);
+  vtkGetMacro(RegionMargin, double);
+  ///@}
+
+  ///@{
+  /// Lipstick is brighter than this many times the median texture (default 1.3).
+  vtkSetClampMacro(LipstickContrast, double, 1.0, 100.0);
+  vtkGetMacro(LipstickContrast, double);
+  ///@}
+
+  /// Training frames of the last run.
+  vtkIdType GetNumberOfTrainingFrames() const { return this->TrainingFrames; }
+
+  /// "reason" of the last failure, empty after a success.
+  vtkGetCharFromStdStringMacro(ErrorMessage);
+
+protected:
+  vtkWeightedPCA();
+  ~vtkWeightedPCA() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int NumberOfComponents = 50;
+  int TrainEvery = 1;
+  int Method = GRAM;
+  int Oversampling = 10;
+  int PowerIterations = 2;
+  unsigned int Seed = 1;
+  int Region = MOUTH;
+  double RegionMargin = 15.0;
+  double LipstickContrast = 1.3;
+  vtkSmartPointer<vtkDataArray> RegionWeights;
+  vtkIdType TrainingFrames = 0;
+  std::string ErrorMessage;
+
+private:
+  vtkWeightedPCA(const vtkWeightedPCA&) = delete;
+  void operator=(const vtkWeightedPCA&) = delete;
+};
+
+#endif
