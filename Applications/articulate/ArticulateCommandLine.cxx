@@ -1,6 +1,10 @@
 #include "ArticulateCommandLine.h"
 
+#include "vtkAlgorithm.h"
 #include "vtkArticulateAtomicFile.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
+#include "vtkExecutive.h"
 #include "vtkCorpusManifest.h"
 #include "vtkNew.h"
 
@@ -45,6 +49,30 @@ int Run(const std::function<void()>& command)
     std::cout.flush();
     std::cerr << "articulate: error: " << what << std::endl;
     return 1;
+  }
+}
+
+namespace
+{
+void OnVTKMessage(vtkObject*, unsigned long event, void*, void* callData)
+{
+  if (event == vtkCommand::WarningEvent && VerboseMode && callData)
+  {
+    std::cerr << "articulate: vtk: " << static_cast<const char*>(callData) << std::endl;
+  }
+}
+} // namespace
+
+void ObserveErrors(vtkObject* object)
+{
+  vtkNew<vtkCallbackCommand> observer;
+  observer->SetCallback(&OnVTKMessage);
+  object->AddObserver(vtkCommand::ErrorEvent, observer);
+  object->AddObserver(vtkCommand::WarningEvent, observer);
+  if (auto* algorithm = vtkAlgorithm::SafeDownCast(object))
+  {
+    algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
+    algorithm->GetExecutive()->AddObserver(vtkCommand::WarningEvent, observer);
   }
 }
 

@@ -18,6 +18,7 @@ namespace CLI
 {
 class App;
 }
+class vtkObject;
 
 namespace articulate
 {
@@ -40,6 +41,15 @@ struct Command
 /// Runs a command; returns the process exit status (0, or 1 after printing
 /// the error line).
 int Run(const std::function<void()>& command);
+
+/**
+ * Keeps a VTK object's errors and warnings (and those of its executive, for
+ * an algorithm) off stderr: the command reports the object's own
+ * ErrorMessage as its one error line instead. With -v, warnings are shown.
+ * Per object, unlike vtkObject::GlobalWarningDisplayOff, which silences the
+ * whole process.
+ */
+void ObserveErrors(vtkObject* object);
 
 void SetVerbose(bool verbose);
 bool IsVerbose();

@@ -3,12 +3,13 @@ add_executable(articulate
   ArticulateCommandLine.cxx
   ArticulateProgress.cxx
   ArticulateAcquisitionCommands.cxx
+  ArticulateModelCommands.cxx
   ArticulatePreprocessingCommands.cxx
   ArticulateRegistrationCommands.cxx
   ArticulateSimulationCommands.cxx
   ArticulateSpeechCommands.cxx)
 target_link_libraries(articulate PRIVATE Articulate::Core Articulate::Acquisition Articulate::Preprocessing Articulate::Registration
-  Articulate::Simulation Articulate::Speech VTK::IOImage VTK::IOXML VTK::ParallelCore VTK::ParallelMPI CLI11::CLI11)
+  Articulate::Model Articulate::Simulation Articulate::Speech VTK::IOImage VTK::IOXML VTK::ParallelCore VTK::ParallelMPI CLI11::CLI11)
 target_compile_definitions(articulate PRIVATE
   ARTICULATE_VERSION="${PROJECT_VERSION}")
 # articulate capture, where the Camera module is built (Aravis found).
@@ -34,6 +35,10 @@ if (BUILD_TESTING)
   add_test(NAME articulate-RegisterCommand
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Testing/TestRegisterCommand.py"
       "$<TARGET_FILE:articulate>" "${CMAKE_CURRENT_BINARY_DIR}/TestingRegister")
+  add_test(NAME articulate-ModelCommand
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Testing/TestModelCommand.py"
+      "$<TARGET_FILE:articulate>" "${CMAKE_CURRENT_BINARY_DIR}/TestingModel")
+  set_tests_properties(articulate-ModelCommand PROPERTIES ENVIRONMENT "PYTHONPATH=${ARTICULATE_PYTHONPATH}")
   add_test(NAME articulate-Reliability
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Testing/TestReliability.py"
       "$<TARGET_FILE:articulate>" "${CMAKE_CURRENT_BINARY_DIR}/TestingReliability")

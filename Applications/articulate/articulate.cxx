@@ -5,6 +5,7 @@
 #include "ArticulateProgress.h"
 #include "ArticulateAcquisitionCommands.h"
 #include "ArticulatePreprocessingCommands.h"
+#include "ArticulateModelCommands.h"
 #include "ArticulateRegistrationCommands.h"
 #if ARTICULATE_HAVE_CAMERA
 #include "ArticulateCameraCommands.h"
@@ -46,7 +47,7 @@ struct Stage
 };
 const Stage Stages[] = { { "simulate", "Simulation", true }, { "decode", "Acquisition", true },
   { "preprocess", "Preprocessing", true }, { "register", "Registration", true },
-  { "label", "Speech", true }, { "model", "Model", false }, { "analyze", "Analysis", false },
+  { "label", "Speech", true }, { "model", "Model", true }, { "analyze", "Analysis", false },
   { "synthesize", "Synthesis", false }, { "export", "Export", false } };
 
 // ---------------------------------------------------------------- segments
@@ -228,6 +229,10 @@ void RunDemo(const std::string& out)
   // Speech: beeps, alignment, frame labels, checked against the truth.
   articulate::cli::RunSpeechDemo(out);
 
+  // Model: the weighted PCA of the registered meshes over the mouth, every
+  // frame projected into the coefficient table with its label.
+  articulate::cli::RunModelCorpus(out, 20);
+
   std::string missing;
   for (const auto& stage : Stages)
   {
@@ -291,6 +296,7 @@ int main(int argc, char* argv[])
   articulate::cli::AddAcquisitionCommands(app, commands);
   articulate::cli::AddPreprocessingCommands(app, commands);
   articulate::cli::AddRegistrationCommands(app, commands);
+  articulate::cli::AddModelCommands(app, commands);
 #if ARTICULATE_HAVE_CAMERA
   articulate::cli::AddCameraCommands(app, commands);
 #endif

@@ -14,6 +14,7 @@ endforeach ()
 
 set(classes
   vtkCorpusManifest
+  vtkFrameLabelsReader
   vtkPhonemeInventory
   vtkPhonemeSegmentReader
   vtkPhonemeSegmentWriter

@@ -1,12 +1,10 @@
 #include "MouthRegion.h"
 
-#include "vtkArticulateArrayNames.h"
 #include "vtkCellArray.h"
-#include "vtkDataArray.h"
 #include "vtkIdList.h"
 #include "vtkNew.h"
-#include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 
 #include <algorithm>
 #include <numeric>
@@ -26,112 +24,143 @@ vtkIdType Root(std::vector<vtkIdType>& parent, vtkIdType v)
   }
   return v;
 }
+
+double Quantile(std::vector<double>& values, double q)
+{
+  const std::size_t k = std::min(values.size() - 1, static_cast<std::size_t>(q * (values.size() - 1) + 0.5));
+  std::nth_element(values.begin(), values.begin() + static_cast<long>(k), values.end());
+  return values[k];
+}
 } // namespace
 
-Eigen::VectorXd FindLipstickRegion(vtkPolyData* face, const LipstickRegionOptions& options)
+Eigen::VectorXd FindMouthRegion(ShapeVectorSource& source,
+  const std::function<int(Eigen::Index)>& speaking, vtkPolyData* reference, const MouthRegionOptions& options)
 {
-  vtkDataArray* texture = face ? face->GetPointData()->GetArray(names::Texture) : nullptr;
-  if (!texture || !face->GetPolys() || face->GetPolys()->GetNumberOfCells() == 0)
+  const Eigen::Index m = source.GetNumberOfVectors();
+  const Eigen::Index d = source.GetDimension();
+  const Eigen::Index n = d / 3;
+  // Frames evenly spread over the corpus, sorted into speaking and silent:
+  // about SampleFrames of each kind are read, however long the corpus.
+  Eigen::VectorXd shape(d);
+  const Eigen::Index stride = std::max<Eigen::Index>(1, m / (2 * std::max(3, options.SampleFrames)));
+  std::vector<Eigen::VectorXd> kept[2];
+  for (Eigen::Index j = 0; j < m; j += stride)
   {
-    throw std::runtime_error("the reference face has no Texture or no polygons: the mouth region cannot be found "
-                             "(give --region face or a region file)");
+    source.Read(j, shape);
+    const int kind = speaking(j);
+    if (kind == 0 || kind == 1)
+    {
+      kept[kind].push_back(shape);
+    }
   }
-  const vtkIdType n = face->GetNumberOfPoints();
-  std::vector<double> values(static_cast<std::size_t>(n));
-  for (vtkIdType v = 0; v < n; ++v)
+  if (kept[0].size() < 3 || kept[1].size() < 3)
   {
-    values[static_cast<std::size_t>(v)] = texture->GetTuple1(v);
+    throw std::runtime_error("the mouth region needs at least 3 silent and 3 speaking frames (there are " +
+      std::to_string(kept[0].size()) + " and " + std::to_string(kept[1].size()) +
+      " among those looked at): label the corpus (articulate label), or give --region face or a region file");
   }
-  std::vector<double> sorted = values;
-  std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2), sorted.end());
-  const double threshold = options.Contrast * sorted[sorted.size() / 2];
-  // Bright vertices joined along the edges of the polygons they share.
+  Eigen::MatrixXd samples[2];
+  for (int kind = 0; kind < 2; ++kind)
+  {
+    samples[kind].resize(d, static_cast<Eigen::Index>(kept[kind].size()));
+    for (std::size_t i = 0; i < kept[kind].size(); ++i)
+    {
+      samples[kind].col(static_cast<Eigen::Index>(i)) = kept[kind][i];
+    }
+    kept[kind].clear();
+  }
+  // Each vertex's rest (median over the silent frames), and its speech
+  // activity: the median distance from rest while speaking, less while silent.
+  Eigen::VectorXd activity(n);
+  std::vector<Eigen::Vector3d> rest(static_cast<std::size_t>(n));
+  vtkSMPTools::For(0, n, [&](Eigen::Index begin, Eigen::Index end) {
+    std::vector<double> values;
+    for (Eigen::Index v = begin; v < end; ++v)
+    {
+      Eigen::Vector3d median;
+      values.resize(static_cast<std::size_t>(samples[0].cols()));
+      for (int c = 0; c < 3; ++c)
+      {
+        for (Eigen::Index i = 0; i < samples[0].cols(); ++i)
+        {
+          values[static_cast<std::size_t>(i)] = samples[0](3 * v + c, i);
+        }
+        median(c) = Quantile(values, 0.5);
+      }
+      rest[static_cast<std::size_t>(v)] = median;
+      double spread[2];
+      for (int kind = 0; kind < 2; ++kind)
+      {
+        values.resize(static_cast<std::size_t>(samples[kind].cols()));
+        for (Eigen::Index i = 0; i < samples[kind].cols(); ++i)
+        {
+          values[static_cast<std::size_t>(i)] = (samples[kind].block(3 * v, i, 3, 1) - median).norm();
+        }
+        spread[kind] = Quantile(values, 0.5);
+      }
+      activity(v) = spread[1] - spread[0];
+    }
+  });
+  std::vector<double> all(activity.data(), activity.data() + n);
+  const double top = Quantile(all, 0.99);
+  if (!(top > 0))
+  {
+    throw std::runtime_error("the face does not move more while speaking than while silent: no mouth region to find (give --region face or a region file)");
+  }
+  const double threshold = options.ActivityFraction * top;
+  auto active = [&](vtkIdType v) { return activity(v) > threshold; };
+  // Active vertices joined along the polygons' edges; the largest patch.
   std::vector<vtkIdType> parent(static_cast<std::size_t>(n));
   std::iota(parent.begin(), parent.end(), 0);
-  auto bright = [&](vtkIdType v) { return values[static_cast<std::size_t>(v)] > threshold; };
-  vtkCellArray* polys = face->GetPolys();
-  vtkNew<vtkIdList> cell;
-  for (polys->InitTraversal(); polys->GetNextCell(cell);)
+  if (vtkCellArray* polys = reference ? reference->GetPolys() : nullptr)
   {
-    for (vtkIdType i = 0; i < cell->GetNumberOfIds(); ++i)
+    vtkNew<vtkIdList> cell;
+    for (polys->InitTraversal(); polys->GetNextCell(cell);)
     {
-      const vtkIdType a = cell->GetId(i), b = cell->GetId((i + 1) % cell->GetNumberOfIds());
-      if (bright(a) && bright(b))
+      for (vtkIdType i = 0; i < cell->GetNumberOfIds(); ++i)
       {
-        parent[static_cast<std::size_t>(Root(parent, a))] = Root(parent, b);
+        const vtkIdType a = cell->GetId(i), b = cell->GetId((i + 1) % cell->GetNumberOfIds());
+        if (active(a) && active(b))
+        {
+          parent[static_cast<std::size_t>(Root(parent, a))] = Root(parent, b);
+        }
       }
     }
   }
   std::vector<vtkIdType> size(static_cast<std::size_t>(n), 0);
   for (vtkIdType v = 0; v < n; ++v)
   {
-    if (bright(v))
+    if (active(v))
     {
       ++size[static_cast<std::size_t>(Root(parent, v))];
     }
   }
   const vtkIdType largest = static_cast<vtkIdType>(std::max_element(size.begin(), size.end()) - size.begin());
-  if (size[static_cast<std::size_t>(largest)] < options.MinimumVertices)
-  {
-    throw std::runtime_error("no lipstick on the reference face (no bright patch of " +
-      std::to_string(options.MinimumVertices) + " vertices or more): give --region face or a region file");
-  }
-  // The largest patch, and the other bright patches within Margin of it:
-  // the lipstick of the other lip, or of a lip the mesh's grid cuts in two.
-  auto point = [face](vtkIdType v) {
-    double p[3];
-    face->GetPoint(v, p);
-    return Eigen::Vector3d(p[0], p[1], p[2]);
-  };
-  std::vector<Eigen::Vector3d> core;
+  // Every vertex within Margin of the patch, measured on the face at rest.
+  std::vector<Eigen::Vector3d> patch;
+  const std::vector<Eigen::Vector3d>& median = rest;
   for (vtkIdType v = 0; v < n; ++v)
   {
-    if (bright(v) && Root(parent, v) == largest)
+    if (active(v) && Root(parent, v) == largest)
     {
-      core.push_back(point(v));
+      patch.push_back(median[static_cast<std::size_t>(v)]);
     }
   }
   const double margin2 = options.Margin * options.Margin;
-  auto nearCore = [&](const Eigen::Vector3d& q) {
-    for (const auto& c : core)
-    {
-      if ((c - q).squaredNorm() <= margin2)
-      {
-        return true;
-      }
-    }
-    return false;
-  };
-  std::vector<char> joined(static_cast<std::size_t>(n), 0);
-  for (vtkIdType v = 0; v < n; ++v)
-  {
-    const vtkIdType r = bright(v) ? Root(parent, v) : -1;
-    if (r >= 0 && !joined[static_cast<std::size_t>(r)] && nearCore(point(v)))
-    {
-      joined[static_cast<std::size_t>(r)] = 1;
-    }
-  }
-  std::vector<Eigen::Vector3d> lips;
-  for (vtkIdType v = 0; v < n; ++v)
-  {
-    if (bright(v) && joined[static_cast<std::size_t>(Root(parent, v))])
-    {
-      lips.push_back(point(v));
-    }
-  }
   Eigen::VectorXd weights = Eigen::VectorXd::Zero(n);
-  for (vtkIdType v = 0; v < n; ++v)
-  {
-    const Eigen::Vector3d q = point(v);
-    for (const auto& l : lips)
+  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType v = begin; v < end; ++v)
     {
-      if ((l - q).squaredNorm() <= margin2)
+      for (const auto& p : patch)
       {
-        weights(v) = 1.0;
-        break;
+        if ((p - median[static_cast<std::size_t>(v)]).squaredNorm() <= margin2)
+        {
+          weights(v) = 1.0;
+          break;
+        }
       }
     }
-  }
+  });
   return weights;
 }
 } // namespace articulate

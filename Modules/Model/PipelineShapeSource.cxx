@@ -26,13 +26,14 @@ void PipelineShapeSource::AddConnection(vtkAlgorithmOutput* connection, int ever
   const int count = info->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
   if (count == 0)
   {
-    this->Steps.push_back({ connection, 0.0, false });
+    this->Steps.push_back({ connection, 0.0, false, this->Connections });
   }
   const double* times = count ? info->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS()) : nullptr;
   for (int i = 0; i < count; i += std::max(1, every))
   {
-    this->Steps.push_back({ connection, times[i], true });
+    this->Steps.push_back({ connection, times[i], true, this->Connections });
   }
+  ++this->Connections;
   this->Seen.resize(this->Steps.size(), false);
   this->Frames.resize(this->Steps.size());
   if (this->Vertices == 0)

@@ -46,6 +46,8 @@ public:
   const std::vector<TrainingFrame>& GetFrames() const { return this->Frames; }
   /// The time step of vector j.
   double GetTime(Eigen::Index j) const { return this->Steps[static_cast<std::size_t>(j)].Time; }
+  /// Which connection (0, 1, ... in the order added) vector j comes from.
+  int GetConnection(Eigen::Index j) const { return this->Steps[static_cast<std::size_t>(j)].Input; }
 
 private:
   struct Step
@@ -53,7 +55,9 @@ private:
     vtkAlgorithmOutput* Connection;
     double Time;
     bool Timed;
+    int Input;
   };
+  int Connections = 0;
   std::vector<Step> Steps;
   std::vector<bool> Seen;
   std::vector<TrainingFrame> Frames;

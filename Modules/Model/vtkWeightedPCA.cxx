@@ -4,19 +4,26 @@
 #include "MorphableModel.h"
 #include "MouthRegion.h"
 #include "PipelineShapeSource.h"
+#include "vtkArticulateArrayNames.h"
 #include "vtkDataArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
+#include "vtkPhonemeInventory.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStringArray.h"
+#include "vtkTable.h"
 
 #include <stdexcept>
 
 vtkStandardNewMacro(vtkWeightedPCA);
 
-vtkWeightedPCA::vtkWeightedPCA() = default;
+vtkWeightedPCA::vtkWeightedPCA()
+{
+  this->SetNumberOfInputPorts(2);
+}
 vtkWeightedPCA::~vtkWeightedPCA() = default;
 
 void vtkWeightedPCA::SetRegionWeights(vtkDataArray* weights)
@@ -33,10 +40,14 @@ vtkDataArray* vtkWeightedPCA::GetRegionWeights()
   return this->RegionWeights;
 }
 
-int vtkWeightedPCA::FillInputPortInformation(int, vtkInformation* info)
+int vtkWeightedPCA::FillInputPortInformation(int port, vtkInformation* info)
 {
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), port == 0 ? "vtkPolyData" : "vtkTable");
   info->Set(vtkAlgorithm::INPUT_IS_REPEATABLE(), 1);
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
   return 1;
 }
 
@@ -60,7 +71,7 @@ int vtkWeightedPCA::RequestUpdateExtent(vtkInformation*, vtkInformationVector** 
   return 1;
 }
 
-int vtkWeightedPCA::RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkWeightedPCA::RequestData(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   this->TrainingFrames = 0;
@@ -76,17 +87,44 @@ int vtkWeightedPCA::RequestData(vtkInformation*, vtkInformationVector**, vtkInfo
       source.AddConnection(this->GetInputConnection(0, i), this->TrainEvery);
     }
     const Eigen::Index vertices = source.GetDimension() / 3;
-    // The reference mesh: the first input's first frame (its topology, and
-    // its lipstick for the mouth region).
+    // The reference mesh: the first input's first frame (its topology).
     vtkNew<vtkPolyData> reference;
     reference->DeepCopy(source.Update(0));
     Eigen::VectorXd weights = Eigen::VectorXd::Ones(vertices);
     if (this->Region == MOUTH)
     {
-      articulate::LipstickRegionOptions region;
+      const int labelled = this->GetNumberOfInputConnections(1);
+      if (labelled != inputs)
+      {
+        throw std::runtime_error("the mouth region is found by comparing speaking and silent frames: give the labels of "
+                                 "each sequence (" + std::to_string(labelled) + " for " + std::to_string(inputs) +
+          " sequences; articulate label), or the face or a region file as the region");
+      }
+      std::vector<vtkStringArray*> phonemes;
+      for (int i = 0; i < inputs; ++i)
+      {
+        vtkTable* labels = vtkTable::GetData(inputVector[1], i);
+        phonemes.push_back(labels ? vtkStringArray::SafeDownCast(labels->GetColumnByName(articulate::names::Phoneme)) : nullptr);
+        if (!phonemes.back())
+        {
+          throw std::runtime_error("the labels of input " + std::to_string(i) + " have no Phoneme column");
+        }
+      }
+      // After a read, the vector's frame is known: its label says whether
+      // the actor speaks (anything but silence).
+      auto speaking = [&](Eigen::Index j) {
+        vtkStringArray* labels = phonemes[static_cast<std::size_t>(source.GetConnection(j))];
+        const int frame = source.GetFrames()[static_cast<std::size_t>(j)].Frame;
+        if (frame < 0 || frame >= labels->GetNumberOfValues())
+        {
+          return -1;
+        }
+        return vtkPhonemeInventory::IsSilence(labels->GetValue(frame)) ? 0 : 1;
+      };
+      articulate::MouthRegionOptions region;
       region.Margin = this->RegionMargin;
-      region.Contrast = this->LipstickContrast;
-      weights = articulate::FindLipstickRegion(reference, region);
+      region.ActivityFraction = this->ActivityFraction;
+      weights = articulate::FindMouthRegion(source, speaking, reference, region);
     }
     else if (this->Region == WEIGHTS)
     {
@@ -125,5 +163,5 @@ void vtkWeightedPCA::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Seed: " << this->Seed << "\n";
   os << indent << "Region: " << (this->Region == MOUTH ? "mouth" : this->Region == FACE ? "face" : "weights") << "\n";
   os << indent << "RegionMargin: " << this->RegionMargin << "\n";
-  os << indent << "LipstickContrast: " << this->LipstickContrast << "\n";
+  os << indent << "ActivityFraction: " << this->ActivityFraction << "\n";
 }

@@ -5,9 +5,12 @@
  * Every input connection of port 0 is a sequence of registered meshes (time
  * steps of vtkRegisteredMeshReader: the reference grid's vertices in each
  * frame); the filter pulls every TrainEvery-th time step of each, one mesh
- * at a time, twice (the kernel's two passes, WeightedPCA.h). The region of
- * the PCA is the mouth by default (RegionToMouth: the white lipstick of the
- * first input's first frame, MouthRegion.h, with RegionMargin mm around it),
+ * at a time, twice (the kernel's two passes, WeightedPCA.h). Port 1 takes
+ * each sequence's frame labels (vtkTable with Frame and Phoneme, Core's
+ * ReadFrameLabels), in the same order: the mouth region needs them. The region of
+ * the PCA is the mouth by default (RegionToMouth: the vertices that move
+ * when the actor speaks and rest when he is silent, the lips and the jaw,
+ * with RegionMargin mm around them: MouthRegion.h),
  * the whole face (RegionToFace: plain PCA), or per-vertex weights given with
  * SetRegionWeights (RegionToWeights). The components span the data and keep
  * the correlation between the mouth and the rest of the face; blinks and
@@ -35,6 +38,10 @@ public:
   static vtkWeightedPCA* New();
   vtkTypeMacro(vtkWeightedPCA, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// The labels of the next sequence (port 1), in the order of port 0's.
+  void AddLabelsData(vtkDataObject* labels) { this->AddInputDataObject(1, labels); }
+  void AddLabelsConnection(vtkAlgorithmOutput* labels) { this->AddInputConnection(1, labels); }
 
   ///@{
   /// Components kept (default 50, thesis 8.4; at most the training frames - 1).
@@ -76,7 +83,7 @@ public:
 
   enum Regions
   {
-    MOUTH = 0,  ///< within RegionMargin of the lipstick (default)
+    MOUTH = 0,  ///< the lips and jaw, found from their motion in speech (default; needs labels)
     FACE = 1,   ///< every vertex, weight 1: plain PCA
     WEIGHTS = 2 ///< the array given with SetRegionWeights
   };
@@ -97,15 +104,16 @@ public:
   ///@}
 
   ///@{
-  /// The mouth region: vertices within this many mm of the lips (default 15).
+  /// The mouth region: vertices within this many mm of the moving patch (default 10).
   vtkSetClampMacro(RegionMargin, double, 0.0, 1000.0);
   vtkGetMacro(RegionMargin, double);
   ///@}
 
   ///@{
-  /// Lipstick is brighter than this many times the median texture (default 1.3).
-  vtkSetClampMacro(LipstickContrast, double, 1.0, 100.0);
-  vtkGetMacro(LipstickContrast, double);
+  /// The mouth region: vertices moving more than this fraction of the most
+  /// active ones (default 0.2; see MouthRegion.h).
+  vtkSetClampMacro(ActivityFraction, double, 0.0, 1.0);
+  vtkGetMacro(ActivityFraction, double);
   ///@}
 
   /// Training frames of the last run.
@@ -130,8 +138,8 @@ protected:
   int PowerIterations = 2;
   unsigned int Seed = 1;
   int Region = MOUTH;
-  double RegionMargin = 15.0;
-  double LipstickContrast = 1.3;
+  double RegionMargin = 10.0;
+  double ActivityFraction = 0.2;
   vtkSmartPointer<vtkDataArray> RegionWeights;
   vtkIdType TrainingFrames = 0;
   std::string ErrorMessage;

@@ -78,3 +78,6 @@ if (ARTICULATE_OPENCV_INCLUDE_DIR AND ARTICULATE_OPENCV_CORE_LIBRARY AND ARTICUL
 else ()
   target_compile_definitions(ArticulateRegistrationBenchmark PRIVATE ARTICULATE_HAVE_OPENCV=0)
 endif ()
+
+add_executable(ArticulateModelBenchmark BenchmarkModel.cxx)
+target_link_libraries(ArticulateModelBenchmark PRIVATE Articulate::Model Eigen3::Eigen)

@@ -59,7 +59,9 @@ check(rc == 0 and lines and lines[-1].startswith("reading good.tsv: 100%"), "pro
 rc, out, err = run("demo", "--out", "demo")
 check(rc == 0 and os.path.exists(os.path.join(work, "demo", "corpus.json")), "demo: %r" % err)
 check("Stages run: Core, Simulation (simulate), Acquisition (decode), Preprocessing (preprocess), Registration (register), "
-      "Speech (label)" in out and "not built yet: model" in out and "decoded 107 of 107 frames" in out
+      "Speech (label), Model (model)" in out and "not built yet: analyze" in out and "decoded 107 of 107 frames" in out
+      and "[model] 20 components from" in out and "reconstruction RMS over the region" in out
+      and os.path.exists(os.path.join(work, "demo", "model", "coefficients.tsv"))
       and "[preprocess] 2 sequences" in out and "[register] 2 sequences" in out
       and os.path.exists(os.path.join(work, "demo", "registered", "short-02", "frames.pvd")),
       "demo says what it ran: %r" % out)

@@ -1,7 +1,7 @@
 // The Model module's pipeline on registered sequences of the virtual actor,
 // whose vertices are in exact correspondence in every frame (the truth a real
 // registration approximates): registered-mesh reader (flagged frames left
-// out), vtkWeightedPCA with the lipstick's mouth region, the model files
+// out), vtkWeightedPCA with the mouth region found from the motion, the model files
 // written and read back, projection into the coefficient table with labels,
 // the table's TSV round trip, reconstruction (Eq. 8.15), and bad inputs.
 #include "ArticulateCollectionFile.h"
@@ -45,7 +45,7 @@ namespace
 {
 const char* const Phones[] = { "SIL", "M", "AA", "IY", "UW", "F", "S" };
 
-// One sequence of the actor: at rest, then random articulations, a blink every 5th frame;
+// One sequence of the actor: silence at rest, speech as random articulations, a blink every 5th frame;
 // written as `articulate register` writes registered meshes, with labels.
 // Returns the head's FaceRegion codes.
 std::vector<int> WriteSequence(const std::string& corpus, const std::string& id, int frames, unsigned seed)
@@ -70,9 +70,10 @@ std::vector<int> WriteSequence(const std::string& corpus, const std::string& id,
       a = uniform(random) * uniform(random);
     }
     articulation[7] = 0.0; // the tongue stays inside
-    if (f == 0)
+    const int phone = (f / 3) % 7;
+    if (phone == 0)
     {
-      // The first frame at rest, as a session's still start: the reference.
+      // Silence at rest (the first frame too, as a session's still start: the reference).
       std::fill(articulation, articulation + 8, 0.0);
     }
     head->SetArticulation(articulation);
@@ -111,7 +112,6 @@ std::vector<int> WriteSequence(const std::string& corpus, const std::string& id,
     writer->SetFileName((folder + "/" + name).c_str());
     writer->Write();
     entries.push_back({ f / 40.0, name });
-    const int phone = (f / 3) % 7;
     labels << f << "\t" << 0.5 + f / 40.0 << "\t" << Phones[phone] << "\t" << (f % 3 == 0) << "\t" << (phone != 0) << "\n";
   }
   articulate::WriteCollection(folder + "/frames.pvd", entries);
@@ -159,10 +159,15 @@ int TestModelPipeline(int, char*[])
       a->GetFrameIndex(7) == 8 && std::string(a->GetSequenceId()) == "speech-a",
     "the reader leaves the flagged frame out: " << a->GetNumberOfFrames() << " frames");
 
-  // The weighted PCA on the mouth region found from the lipstick.
+  // The weighted PCA on the mouth region found from the motion in speech.
+  vtkNew<vtkTable> labelsA, labelsB;
+  articulate::ReadFrameLabels(corpus + "/sequences/speech-a/labels.tsv", labelsA);
+  articulate::ReadFrameLabels(corpus + "/sequences/speech-b/labels.tsv", labelsB);
   vtkNew<vtkWeightedPCA> pca;
   pca->AddInputConnection(a->GetOutputPort());
   pca->AddInputConnection(b->GetOutputPort());
+  pca->AddLabelsData(labelsA);
+  pca->AddLabelsData(labelsB);
   pca->SetNumberOfComponents(10);
   pca->Update();
   vtkPolyData* model = pca->GetOutput();
@@ -220,9 +225,6 @@ int TestModelPipeline(int, char*[])
     "the model read back: " << reader->GetErrorMessage());
 
   // Projection with labels: one row per frame, joined with labels.tsv.
-  vtkNew<vtkTable> labelsA, labelsB;
-  articulate::ReadFrameLabels(corpus + "/sequences/speech-a/labels.tsv", labelsA);
-  articulate::ReadFrameLabels(corpus + "/sequences/speech-b/labels.tsv", labelsB);
   vtkNew<vtkModelProjection> projection;
   projection->SetModelConnection(reader->GetOutputPort());
   projection->AddSequenceConnection(a->GetOutputPort());
@@ -243,6 +245,8 @@ int TestModelPipeline(int, char*[])
     vtkNew<vtkWeightedPCA> all;
     all->AddInputConnection(a->GetOutputPort());
     all->AddInputConnection(b->GetOutputPort());
+    all->AddLabelsData(labelsA);
+    all->AddLabelsData(labelsB);
     all->SetNumberOfComponents(53);
     all->Update();
     const auto basis = articulate::PolyDataToBasis(all->GetOutput());

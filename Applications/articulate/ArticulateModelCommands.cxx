@@ -1,0 +1,292 @@
+#include "ArticulateModelCommands.h"
+
+#include "ArticulateProgress.h"
+
+#include "ArticulateCorpusLayout.h"
+#include "ArticulateFrameLabels.h"
+#include "RegistrationSummary.h"
+#include "vtkArticulateArrayNames.h"
+#include "vtkArticulateAtomicFile.h"
+#include "vtkCoefficientTableWriter.h"
+#include "vtkCorpusManifest.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkModelProjection.h"
+#include "vtkMorphableModelWriter.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkRegisteredMeshReader.h"
+#include "vtkSmartPointer.h"
+#include "vtkTable.h"
+#include "vtkWeightedPCA.h"
+#include "vtkXMLPolyDataReader.h"
+
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <memory>
+
+namespace articulate
+{
+namespace cli
+{
+namespace
+{
+struct ModelOptions
+{
+  std::string Corpus;
+  std::string Out;
+  int Components = 50;
+  std::string Region = "mouth";
+  int TrainEvery = 1;
+  std::string Method;
+  bool Force = false;
+  std::string CommandLine;
+};
+
+// Each speech sequence's registered meshes, the registration's reference
+// first (its first frame is the reference grid the model is drawn on).
+std::vector<std::string> SpeechSequences(const std::string& corpus, const RegistrationSummary& registration)
+{
+  vtkNew<vtkCorpusManifest> manifest;
+  if (!manifest->Read(layout::Manifest(corpus)))
+  {
+    throw CommandError(manifest->GetErrorMessage());
+  }
+  std::vector<std::string> ids;
+  for (int i = 0; i < manifest->GetNumberOfSequences(); ++i)
+  {
+    // Expressions are kept out of the articulation model (thesis 8.5).
+    if (manifest->GetSequenceKind(i) == "expression")
+    {
+      continue;
+    }
+    const std::string id = manifest->GetSequenceId(i);
+    if (!registration.Find(id) || !Exists(layout::RegisteredFrames(corpus, id)))
+    {
+      throw CommandError(layout::RegisteredFrames(corpus, id) + ": sequence " + id +
+        " is not registered (articulate register " + corpus + " first)");
+    }
+    ids.insert(id == registration.ReferenceSequence ? ids.begin() : ids.end(), id);
+  }
+  if (ids.empty())
+  {
+    throw CommandError(corpus + ": no speech sequence to model");
+  }
+  return ids;
+}
+
+// `--region FILE`: a mesh of the reference grid (a model.vtp, say) whose
+// point array `Region` holds the weights.
+vtkSmartPointer<vtkDataArray> ReadRegionFile(const std::string& file)
+{
+  vtkNew<vtkXMLPolyDataReader> reader;
+  if (!Exists(file) || !reader->CanReadFile(file.c_str()))
+  {
+    throw CommandError("--region '" + file + "' is not mouth, face or a .vtp with a Region point array");
+  }
+  reader->SetFileName(file.c_str());
+  reader->Update();
+  vtkDataArray* region = reader->GetOutput()->GetPointData()->GetArray(names::Region);
+  if (!region)
+  {
+    throw CommandError(file + ": no point array 'Region' (per-vertex weights of the model's region)");
+  }
+  return region;
+}
+
+struct ModelSummary
+{
+  double Residual = 0.0;
+};
+
+ModelSummary RunModel(const ModelOptions& o)
+{
+  const RegistrationSummary registration = ReadRegistrationSummary(layout::RegistrationSummary(o.Corpus));
+  const std::vector<std::string> ids = SpeechSequences(o.Corpus, registration);
+  const std::string out = o.Out.empty() ? layout::ModelFolder(o.Corpus) : o.Out;
+  CheckReplaceableFolder(out, o.Force);
+  if (o.Method != "" && o.Method != "gram" && o.Method != "randomized")
+  {
+    throw CommandError("--method '" + o.Method + "' is not gram or randomized");
+  }
+
+  // The sequences, their labels where `articulate label` made them.
+  std::vector<vtkSmartPointer<vtkRegisteredMeshReader>> readers;
+  std::vector<vtkSmartPointer<vtkTable>> labels;
+  long frames = 0, flagged = 0;
+  for (const std::string& id : ids)
+  {
+    auto reader = vtkSmartPointer<vtkRegisteredMeshReader>::New();
+    reader->SetFileName(layout::RegisteredFrames(o.Corpus, id).c_str());
+    ObserveErrors(reader);
+    reader->UpdateInformation();
+    if (*reader->GetErrorMessage())
+    {
+      throw CommandError(reader->GetErrorMessage());
+    }
+    frames += reader->GetNumberOfFrames();
+    flagged += reader->GetNumberOfFlaggedFrames();
+    readers.push_back(reader);
+    if (Exists(layout::Labels(o.Corpus, id)))
+    {
+      labels.push_back(vtkSmartPointer<vtkTable>::New());
+      ReadFrameLabels(layout::Labels(o.Corpus, id), labels.back());
+    }
+  }
+  if (!labels.empty() && labels.size() != ids.size())
+  {
+    throw CommandError(o.Corpus + ": some sequences have labels.tsv and others not (articulate label " + o.Corpus + ")");
+  }
+
+  vtkNew<vtkWeightedPCA> pca;
+  for (std::size_t i = 0; i < readers.size(); ++i)
+  {
+    pca->AddInputConnection(readers[i]->GetOutputPort());
+    if (!labels.empty())
+    {
+      pca->AddLabelsData(labels[i]);
+    }
+  }
+  pca->SetNumberOfComponents(o.Components);
+  pca->SetTrainEvery(o.TrainEvery);
+  // The exact Gram path while its m x m matrix is small; the randomized SVD
+  // beyond (BENCHMARKS.md: Model, where the two cross).
+  const long training = frames / std::max(1, o.TrainEvery);
+  const bool randomized = o.Method == "randomized" || (o.Method.empty() && training > 4000);
+  pca->SetMethod(randomized ? vtkWeightedPCA::RANDOMIZED : vtkWeightedPCA::GRAM);
+  if (o.Region == "face")
+  {
+    pca->SetRegionToFace();
+  }
+  else if (o.Region != "mouth")
+  {
+    pca->SetRegionToWeights();
+    pca->SetRegionWeights(ReadRegionFile(o.Region));
+  }
+  ObserveErrors(pca);
+  ProgressReporter progress("model of " + std::to_string(training) + " frames");
+  progress.Observe(pca);
+  pca->Update();
+  progress.Finish();
+  for (const auto& reader : readers)
+  {
+    if (*reader->GetErrorMessage())
+    {
+      throw CommandError(reader->GetErrorMessage());
+    }
+  }
+  if (*pca->GetErrorMessage())
+  {
+    throw CommandError(o.Corpus + ": " + pca->GetErrorMessage());
+  }
+
+  TemporaryFolder folder(out, "articulate model");
+  vtkNew<vtkMorphableModelWriter> writer;
+  writer->SetInputConnection(pca->GetOutputPort());
+  writer->SetFileName(layout::ModelMesh(folder.GetPath()).c_str());
+  writer->SetRegionDescription(o.Region.c_str());
+  writer->SetCorpus(o.Corpus.c_str());
+  writer->SetCommandLine(o.CommandLine.c_str());
+  writer->SetMethodDescription(randomized ? "randomized" : "gram");
+  ObserveErrors(writer);
+  if (!writer->Write())
+  {
+    throw CommandError(writer->GetErrorMessage());
+  }
+
+  // The whole corpus projected: the coefficient table.
+  vtkNew<vtkModelProjection> projection;
+  projection->SetModelConnection(pca->GetOutputPort());
+  for (std::size_t i = 0; i < readers.size(); ++i)
+  {
+    projection->AddSequenceConnection(readers[i]->GetOutputPort());
+    if (!labels.empty())
+    {
+      projection->AddLabelsData(labels[i]);
+    }
+  }
+  ObserveErrors(projection);
+  ProgressReporter projecting("projecting " + std::to_string(frames) + " frames");
+  projecting.Observe(projection);
+  projection->Update();
+  projecting.Finish();
+  for (const auto& reader : readers)
+  {
+    if (*reader->GetErrorMessage())
+    {
+      throw CommandError(reader->GetErrorMessage());
+    }
+  }
+  if (*projection->GetErrorMessage())
+  {
+    throw CommandError(projection->GetErrorMessage());
+  }
+  vtkNew<vtkCoefficientTableWriter> table;
+  table->SetInputConnection(projection->GetOutputPort());
+  table->SetFileName(layout::Coefficients(folder.GetPath()).c_str());
+  ObserveErrors(table);
+  if (!table->Write())
+  {
+    throw CommandError(table->GetErrorMessage());
+  }
+  folder.Commit();
+
+  vtkDataArray* variances = pca->GetOutput()->GetFieldData()->GetArray("Variances");
+  vtkDataArray* total = pca->GetOutput()->GetFieldData()->GetArray("TotalVariance");
+  vtkDataArray* region = pca->GetOutput()->GetPointData()->GetArray(names::Region);
+  double first10 = 0.0;
+  long inRegion = 0;
+  for (vtkIdType k = 0; k < std::min<vtkIdType>(10, variances->GetNumberOfTuples()); ++k)
+  {
+    first10 += variances->GetTuple1(k);
+  }
+  for (vtkIdType v = 0; v < region->GetNumberOfTuples(); ++v)
+  {
+    inRegion += region->GetTuple1(v) > 0;
+  }
+  Say("[model] " + std::to_string(o.Components) + " components from " + std::to_string(pca->GetNumberOfTrainingFrames()) +
+    " frames of " + std::to_string(ids.size()) + " sequences (" + std::to_string(flagged) + " flagged frames left out; " +
+    (randomized ? "randomized" : "Gram") + " SVD), region " + o.Region + ": " + std::to_string(inRegion) + " of " +
+    std::to_string(region->GetNumberOfTuples()) + " vertices; the first 10 components hold " +
+    std::to_string(static_cast<int>(std::round(100.0 * first10 / total->GetTuple1(0)))) + " % of its variance");
+  Say("[model] " + std::to_string(frames) + " frames projected to " + layout::Coefficients(out) +
+    (labels.empty() ? " (no labels.tsv: phonemes left empty)" : " with their labels") +
+    "; reconstruction RMS over the region " + std::to_string(projection->GetMeanResidual()).substr(0, 6) + " mm");
+  return { projection->GetMeanResidual() };
+}
+} // namespace
+
+double RunModelCorpus(const std::string& corpus, int components)
+{
+  ModelOptions o;
+  o.Corpus = corpus;
+  o.Components = components;
+  o.CommandLine = "articulate demo";
+  return RunModel(o).Residual;
+}
+
+void AddModelCommands(CLI::App& app, std::vector<Command>& commands)
+{
+  auto o = std::make_shared<ModelOptions>();
+  auto* m = app.add_subcommand("model",
+    "Learn the morphable model of articulation from a registered corpus (thesis 8.4): weighted PCA over the mouth, "
+    "the model files and every frame projected into model/coefficients.tsv");
+  m->add_option("corpus", o->Corpus, "Corpus folder (registered/<id>/frames.pvd, sequences/<id>/labels.tsv)")->required();
+  m->add_option("-o,--out", o->Out, "Model folder (default: CORPUS/model)");
+  m->add_option("--components", o->Components, "Components kept (thesis: 50)")->capture_default_str()->check(CLI::Range(1, 10000));
+  m->add_option("--region", o->Region,
+    "mouth (the lips and jaw, found from their motion), face (plain PCA) or a .vtp with per-vertex Region weights")
+    ->capture_default_str();
+  m->add_option("--train-every", o->TrainEvery, "Train on every n-th frame (thesis: 10)")->capture_default_str()->check(CLI::Range(1, 100000));
+  m->add_option("--method", o->Method, "gram (exact) or randomized SVD (default: gram up to 4000 training frames)");
+  m->add_flag("--force", o->Force, "Replace an output folder that articulate did not write");
+  commands.push_back({ m, [o, m] {
+    ModelOptions options = *o;
+    options.CommandLine = "articulate model " + o->Corpus;
+    RunModel(options);
+  } });
+}
+} // namespace cli
+} // namespace articulate

@@ -1,0 +1,155 @@
+"""`articulate model` on a simulated corpus: the model files and the
+coefficient table it writes, the mouth region against the simulator's truth
+(the lips in, the eyes out), the same model and coefficients from the
+classes in Python (one code path), and bad input (one line, no half-written
+model, an older model kept)."""
+import json
+import math
+import os
+import shutil
+import sys
+
+from articulate_cli_test import CommandLineTest
+
+import articulate
+import vtkmodules.vtkCommonCore as cc
+import vtkmodules.vtkCommonDataModel as dm
+import vtkmodules.vtkIOXML as ioxml
+
+test = CommandLineTest(sys.argv[1], sys.argv[2])
+work, run, check = test.work, test.run, test.check
+
+
+def path(*parts):
+    return os.path.join(work, *parts)
+
+
+def last_line(err):
+    lines = err.strip().splitlines()
+    return lines[-1] if lines else ""
+
+
+for args in (["simulate", "-o", "c", "--count", "2", "--size", "160x120"], ["preprocess", "c"],
+             ["register", "c", "--map", "64x64"], ["label", "c"]):
+    rc, out, err = run(*args)
+    check(rc == 0, "%s: %s" % (args[0], last_line(err)))
+
+rc, out, err = run("model", "c", "--components", "12")
+check(rc == 0 and "[model] 12 components from" in out and "with their labels" in out, "model: %r %r" % (out, last_line(err)))
+side = json.load(open(path("c", "model", "model.json"))) if rc == 0 else {}
+check(side.get("format") == "articulate-model" and side.get("components") == 12 and side.get("region") == "mouth"
+      and len(side.get("variances_mm2", [])) == 12 and side["provenance"]["command_line"] == "articulate model c",
+      "model.json: %r" % {k: side.get(k) for k in ("format", "components", "region")})
+cumulative = side.get("cumulative_variance", [0])
+check(all(b >= a for a, b in zip(cumulative, cumulative[1:])) and 0.5 < cumulative[-1] <= 1.0,
+      "cumulative variance %r" % cumulative)
+registration = json.load(open(path("c", "registered", "registration.json")))
+expected_rows = sum(s["frames"] - len(s["flagged"]) for s in registration["sequences"])
+rows = open(path("c", "model", "coefficients.tsv")).read().splitlines() if rc == 0 else []
+header = rows[0].split("\t") if rows else []
+check(header[:7] == ["sequence", "frame", "time", "phoneme", "is_viseme", "kept", "residual_mm"]
+      and header[7:] == ["a%d" % k for k in range(1, 13)] and len(rows) - 1 == expected_rows,
+      "coefficients.tsv: %d rows for %d unflagged frames, header %r" % (len(rows) - 1, expected_rows, header[:8]))
+# The phonemes are those of labels.tsv, frame by frame.
+labels = {}
+for s in registration["sequences"]:
+    for line in open(path("c", "sequences", s["id"], "labels.tsv")).read().splitlines()[1:]:
+        f = line.split("\t")
+        labels[(s["id"], int(f[0]))] = (f[2], f[3], f[4])
+mismatched = [r for r in rows[1:] if labels.get((r.split("\t")[0], int(r.split("\t")[1]))) != tuple(r.split("\t")[3:6])]
+check(rows and not mismatched, "%d rows whose label is not labels.tsv's: %r" % (len(mismatched), mismatched[:2]))
+
+# The mouth region against the truth: each vertex of the reference frame takes
+# the true face region of the nearest pixel of the reference scan.
+reference = registration["reference"]["sequence"]
+mesh_reader = ioxml.vtkXMLPolyDataReader()
+mesh_reader.SetFileName(path("c", "model", "model.vtp"))
+mesh_reader.Update()
+model = mesh_reader.GetOutput()
+frame0 = ioxml.vtkXMLPolyDataReader()
+frame0.SetFileName(path("c", "registered", reference, "frames", "frame_00000.vtp"))
+frame0.Update()
+scan = ioxml.vtkXMLImageDataReader()
+scan.SetFileName(path("c", "sequences", reference, "scans", "frame_00000.vti"))
+scan.Update()
+true_points = dm.vtkPolyData()
+true_xyz = cc.vtkPoints()
+true_region = []
+coords = scan.GetOutput().GetPointData().GetArray("TrueCoordinates")
+regions = scan.GetOutput().GetPointData().GetArray("TrueRegion")
+for k in range(coords.GetNumberOfTuples()):
+    if regions.GetTuple1(k) != 255:
+        true_xyz.InsertNextPoint(coords.GetTuple3(k))
+        true_region.append(int(regions.GetTuple1(k)))
+true_points.SetPoints(true_xyz)
+locator = dm.vtkStaticPointLocator()
+locator.SetDataSet(true_points)
+locator.BuildLocator()
+weights = model.GetPointData().GetArray("Region")
+counts = {"lips": 0, "lips_in": 0, "eyes_in": 0, "in": 0}
+for v in range(frame0.GetOutput().GetNumberOfPoints()):
+    code = true_region[locator.FindClosestPoint(frame0.GetOutput().GetPoint(v))]
+    inside = weights.GetTuple1(v) > 0
+    counts["lips"] += code in (1, 2)
+    counts["lips_in"] += code in (1, 2) and inside
+    counts["eyes_in"] += code == 4 and inside
+    counts["in"] += inside
+check(counts["lips"] > 20 and counts["lips_in"] >= 0.9 * counts["lips"] and counts["eyes_in"] == 0
+      and counts["in"] < 0.3 * model.GetNumberOfPoints(), "mouth region against the truth: %r" % counts)
+
+# The same chain from Python: the same coefficients, to the last digit written.
+readers = []
+for s in [reference] + [s["id"] for s in registration["sequences"] if s["id"] != reference]:
+    r = articulate.vtkRegisteredMeshReader()
+    r.SetFileName(path("c", "registered", s, "frames.pvd"))
+    readers.append(r)
+pca = articulate.vtkWeightedPCA()
+for r in readers:
+    pca.AddInputConnection(r.GetOutputPort())
+    labels_reader = articulate.vtkFrameLabelsReader()
+    labels_reader.SetFileName(path("c", "sequences", r.GetFileName().split("/")[-2], "labels.tsv"))
+    pca.AddLabelsConnection(labels_reader.GetOutputPort())
+pca.SetNumberOfComponents(12)
+projection = articulate.vtkModelProjection()
+projection.SetModelConnection(pca.GetOutputPort())
+for r in readers:
+    projection.AddSequenceConnection(r.GetOutputPort())
+projection.Update()
+table = projection.GetOutput()
+command = [r.split("\t") for r in rows[1:]]
+worst = 0.0
+for i in range(min(table.GetNumberOfRows(), len(command))):
+    for k in range(12):
+        worst = max(worst, abs(table.GetValueByName(i, "a%d" % (k + 1)).ToDouble() - float(command[i][7 + k])))
+check(table.GetNumberOfRows() == len(command) and worst == 0.0,
+      "Python's coefficients against the command's: %d rows, largest difference %g" % (table.GetNumberOfRows(), worst))
+
+# Bad input: one line each; a failed run keeps the model that was there.
+kept = open(path("c", "model", "model.json")).read()
+for args, message in [(["model", "nowhere"], "nowhere/registered/registration.json: cannot open"),
+                      (["model", "c", "--components", "5000"], "give at most"),
+                      (["model", "c", "--region", "eyes"], "--region 'eyes' is not mouth, face or a .vtp"),
+                      (["model", "c", "--method", "fast"], "--method 'fast' is not gram or randomized")]:
+    rc, out, err = run(*args)
+    check(rc == 1 and message in last_line(err) and sum(l.startswith("articulate: error") for l in err.splitlines()) == 1,
+          "%s: %r" % (args, last_line(err)))
+labels_file = path("c", "sequences", reference, "labels.tsv")
+shutil.copy(labels_file, labels_file + ".keep")
+with open(labels_file) as f:
+    short = f.read().splitlines()[:11]
+with open(labels_file, "w") as f:
+    f.write("\n".join(short) + "\n")
+rc, out, err = run("model", "c", "--components", "12")
+check(rc == 1 and "the labels of sequence %s have 10 frames" % reference in last_line(err)
+      and open(path("c", "model", "model.json")).read() == kept
+      and not [f for f in os.listdir(path("c")) if f.startswith(".model")],
+      "labels of another length: %r" % last_line(err))
+shutil.move(labels_file + ".keep", labels_file)
+os.makedirs(path("mine"))
+with open(path("mine", "notes.txt"), "w") as f:
+    f.write("mine\n")
+rc, out, err = run("model", "c", "-o", "mine")
+check(rc == 1 and "not written by articulate" in last_line(err) and os.path.exists(path("mine", "notes.txt")),
+      "model into a user's folder: %r" % last_line(err))
+
+test.finish("model command checks passed")

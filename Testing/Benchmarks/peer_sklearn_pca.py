@@ -1,0 +1,21 @@
+"""The Model benchmark's peer: scikit-learn's randomized PCA on a matrix of
+the sizes BenchmarkModel.cxx uses (frames x the mouth region's coordinates),
+with the same structure (decaying modes, noise). Prints one JSON line."""
+import json
+import sys
+import time
+
+import numpy as np
+from sklearn.decomposition import PCA
+
+frames, vertices = int(sys.argv[1]), int(sys.argv[2])
+region = 3 * (vertices // 3)  # the mouth region: a third of the vertices, 3 coordinates each
+rng = np.random.default_rng(11)
+modes = rng.standard_normal((40, region)) / np.sqrt(3 * vertices)
+c = rng.standard_normal((frames, 40)) * (300.0 / (1.0 + np.arange(40)))
+x = c @ modes
+x += 0.02 * rng.standard_normal(x.shape)
+start = time.perf_counter()
+PCA(n_components=50, svd_solver="randomized", iterated_power=2, random_state=0).fit(x)
+seconds = time.perf_counter() - start
+print(json.dumps({"name": "sklearn PCA randomized", "frames": frames, "coordinates": region, "seconds": seconds}))
