@@ -154,7 +154,7 @@ ModelSummary RunModel(const ModelOptions& o)
   // The exact Gram path while its m x m matrix is small; the randomized SVD
   // beyond (BENCHMARKS.md: Model, where the two cross).
   const long training = frames / std::max(1, o.TrainEvery);
-  const bool randomized = o.Method == "randomized" || (o.Method.empty() && training > 4000);
+  const bool randomized = o.Method == "randomized" || (o.Method.empty() && training > 1000);
   pca->SetMethod(randomized ? vtkWeightedPCA::RANDOMIZED : vtkWeightedPCA::GRAM);
   if (o.Region == "face")
   {
@@ -280,7 +280,7 @@ void AddModelCommands(CLI::App& app, std::vector<Command>& commands)
     "mouth (the lips and jaw, found from their motion), face (plain PCA) or a .vtp with per-vertex Region weights")
     ->capture_default_str();
   m->add_option("--train-every", o->TrainEvery, "Train on every n-th frame (thesis: 10)")->capture_default_str()->check(CLI::Range(1, 100000));
-  m->add_option("--method", o->Method, "gram (exact) or randomized SVD (default: gram up to 4000 training frames)");
+  m->add_option("--method", o->Method, "gram (exact) or randomized SVD (default: gram up to 1000 training frames)");
   m->add_flag("--force", o->Force, "Replace an output folder that articulate did not write");
   commands.push_back({ m, [o, m] {
     ModelOptions options = *o;

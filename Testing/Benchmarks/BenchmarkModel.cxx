@@ -3,15 +3,18 @@
 // memory on 2 cores with the randomized SVD, the agreement of its principal
 // subspace with the exact (Gram) one on a subset, the Gram path's time on that
 // subset, and the projection's speed (Eq. 8.14). The vectors are synthetic,
-// made on the fly (a mean, decaying modes over the mouth with a correlated
-// echo on the rest of the face, a blink, noise) so that nothing but the
+// made on the fly, 256 at a time (a mean, decaying modes over the mouth with
+// a correlated echo on the rest of the face, noise) so that little but the
 // kernel's own storage is in memory. The peer (scikit-learn's randomized PCA
 // on the same sizes) runs in peer_sklearn_pca.py in the same run.
 //
 //   ArticulateModelBenchmark FRAMES VERTICES [SUBSET]
 #include "WeightedPCA.h"
+#include "vtkSMPTools.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <random>
@@ -21,7 +24,7 @@
 
 namespace
 {
-constexpr int Modes = 40;          // articulation modes of the synthetic face
+constexpr int Modes = 60;          // articulation modes of the synthetic face (more than the 50 kept)
 constexpr double MouthShare = 1.0 / 3.0; // the region's share of the vertices (the thesis's mouth)
 constexpr int NoiseTable = 1 << 20; // noise values reused with a per-frame offset
 
@@ -60,19 +63,13 @@ public:
   Eigen::Index GetDimension() override { return 3 * this->Vertices; }
   void Read(Eigen::Index j, Eigen::Ref<Eigen::VectorXd> shape) override
   {
-    Eigen::VectorXd c(Modes);
-    std::mt19937 random(static_cast<unsigned>(j) * 2654435761u);
-    std::normal_distribution<double> gaussian;
-    for (int k = 0; k < Modes; ++k)
+    // Made a block at a time (the kernel reads in order): one product of the
+    // modes with a block of coefficients, its rows shared among threads.
+    if (j < this->BlockStart || j >= this->BlockStart + this->Block.cols())
     {
-      c(k) = 300.0 * gaussian(random) / (1.0 + k); // ~ mm over the face
+      this->MakeBlock(j - j % BlockSize);
     }
-    shape.noalias() = this->Mean + this->ModeVectors * c;
-    const std::size_t offset = (static_cast<std::size_t>(j) * 7919u) % NoiseTable;
-    for (Eigen::Index i = 0; i < shape.size(); ++i)
-    {
-      shape(i) += this->Noise[(offset + static_cast<std::size_t>(i)) % NoiseTable];
-    }
+    shape = this->Block.col(j - this->BlockStart);
   }
   Eigen::VectorXd Region() const
   {
@@ -82,6 +79,44 @@ public:
   }
 
 private:
+  static constexpr Eigen::Index BlockSize = 256;
+
+  void MakeBlock(Eigen::Index first)
+  {
+    const Eigen::Index count = std::min(BlockSize, this->Frames - first);
+    Eigen::MatrixXd c(Modes, count);
+    for (Eigen::Index j = 0; j < count; ++j)
+    {
+      std::mt19937 random(static_cast<unsigned>(first + j) * 2654435761u);
+      std::normal_distribution<double> gaussian;
+      for (int k = 0; k < Modes; ++k)
+      {
+        c(k, j) = 300.0 * gaussian(random) / std::pow(1.0 + k, 1.5); // a decaying spectrum, like the face's
+      }
+    }
+    this->Block.resize(this->Mean.size(), count);
+    vtkSMPTools::For(0, this->Mean.size(), 4096, [&](Eigen::Index begin, Eigen::Index end) {
+      this->Block.middleRows(begin, end - begin).noalias() = this->ModeVectors.middleRows(begin, end - begin) * c;
+      this->Block.middleRows(begin, end - begin).colwise() += this->Mean.segment(begin, end - begin);
+    });
+    // Noise from the table, from a per-frame offset, wrapping around.
+    for (Eigen::Index j = 0; j < count; ++j)
+    {
+      Eigen::Index i = 0;
+      std::size_t at = (static_cast<std::size_t>(first + j) * 7919u) % NoiseTable;
+      while (i < this->Block.rows())
+      {
+        const Eigen::Index run = std::min<Eigen::Index>(this->Block.rows() - i, static_cast<Eigen::Index>(NoiseTable - at));
+        this->Block.col(j).segment(i, run) += Eigen::Map<const Eigen::VectorXd>(this->Noise.data() + at, run);
+        i += run;
+        at = 0;
+      }
+    }
+    this->BlockStart = first;
+  }
+
+  Eigen::MatrixXd Block;
+  Eigen::Index BlockStart = -1;
   Eigen::Index Frames, Vertices;
   Eigen::VectorXd Mean;
   Eigen::MatrixXd ModeVectors;
@@ -111,7 +146,14 @@ int main(int argc, char* argv[])
 
   // The exact path and the randomized one on the subset: agreement and time.
   SyntheticFaces few(subset, vertices);
+  Eigen::VectorXd scratch(3 * vertices);
   auto start = std::chrono::steady_clock::now();
+  for (Eigen::Index j = 0; j < subset; ++j)
+  {
+    few.Read(j, scratch);
+  }
+  const double subsetSource = 2 * Seconds(start);
+  start = std::chrono::steady_clock::now();
   options.Method = articulate::WeightedPCAOptions::SVDMethod::Gram;
   const auto exact = articulate::ComputeWeightedPCA(few, few.Region(), options);
   const double gramSeconds = Seconds(start);
@@ -119,20 +161,30 @@ int main(int argc, char* argv[])
   options.Method = articulate::WeightedPCAOptions::SVDMethod::Randomized;
   const auto sketch = articulate::ComputeWeightedPCA(few, few.Region(), options);
   const double sketchSeconds = Seconds(start);
-  const double cosine = articulate::SmallestPrincipalCosine(exact.Components, sketch.Components);
-  std::printf("subset: %ld frames x %ld vertices: Gram %.1f s, randomized %.1f s; smallest principal cosine of the "
-              "50-component subspaces %.6f (goal >= 0.999)\n",
-    static_cast<long>(subset), static_cast<long>(vertices), gramSeconds, sketchSeconds, cosine);
+  std::printf("subset: %ld frames x %ld vertices: Gram %.1f s, randomized %.1f s (each with %.1f s making the vectors); "
+              "smallest principal cosine of the first 10 / 40 / 50 components' subspaces %.6f / %.6f / %.6f (goal >= 0.999)\n",
+    static_cast<long>(subset), static_cast<long>(vertices), gramSeconds, sketchSeconds, subsetSource,
+    articulate::SmallestPrincipalCosine(exact.Components.leftCols(10), sketch.Components.leftCols(10)),
+    articulate::SmallestPrincipalCosine(exact.Components.leftCols(40), sketch.Components.leftCols(40)),
+    articulate::SmallestPrincipalCosine(exact.Components, sketch.Components));
 
-  // The whole corpus, randomized.
+  // The whole corpus, randomized. The kernel reads every vector twice; the
+  // synthetic source's own time for one pass is measured apart.
   SyntheticFaces all(frames, vertices);
+  start = std::chrono::steady_clock::now();
+  for (Eigen::Index j = 0; j < frames; ++j)
+  {
+    all.Read(j, scratch);
+  }
+  const double sourceSeconds = Seconds(start);
   start = std::chrono::steady_clock::now();
   const auto model = articulate::ComputeWeightedPCA(all, all.Region(), options);
   const double modelSeconds = Seconds(start);
   std::printf("corpus: %ld frames x %ld vertices (D = %ld, region %ld coordinates), 50 components, randomized: "
-              "%.1f s (goal <= 120 s), peak memory %.2f GB (goal <= 8)\n",
+              "%.1f s in all (goal <= 120 s), of which %.1f s making the synthetic vectors (2 passes); peak memory "
+              "%.2f GB (goal <= 8)\n",
     static_cast<long>(frames), static_cast<long>(vertices), static_cast<long>(3 * vertices),
-    static_cast<long>(model.RegionCoordinates.size()), modelSeconds, PeakGigabytes());
+    static_cast<long>(model.RegionCoordinates.size()), modelSeconds, 2 * sourceSeconds, PeakGigabytes());
 
   // Projection (Eq. 8.14) of frames already in memory.
   const int projected = 2000;

@@ -11,8 +11,8 @@ from sklearn.decomposition import PCA
 frames, vertices = int(sys.argv[1]), int(sys.argv[2])
 region = 3 * (vertices // 3)  # the mouth region: a third of the vertices, 3 coordinates each
 rng = np.random.default_rng(11)
-modes = rng.standard_normal((40, region)) / np.sqrt(3 * vertices)
-c = rng.standard_normal((frames, 40)) * (300.0 / (1.0 + np.arange(40)))
+modes = rng.standard_normal((60, region)) / np.sqrt(3 * vertices)
+c = rng.standard_normal((frames, 60)) * (300.0 / (1.0 + np.arange(60)) ** 1.5)
 x = c @ modes
 x += 0.02 * rng.standard_normal(x.shape)
 start = time.perf_counter()

@@ -4,7 +4,8 @@ vtk_add_test_cxx(ArticulateCoreCxxTests tests
   TestPhonemeSegmentFormats.cxx
   TestPhonemeSegmentRealFiles.cxx
   TestPhonemeSegmentMalformed.cxx
-  TestCorpusManifest.cxx)
+  TestCorpusManifest.cxx
+  TestOutputFolders.cxx)
 # Rendering: compared with Testing/Data/Baseline/<Test>.png; needs an X
 # server (Utilities/setup.sh test runs ctest under xvfb-run).
 vtk_add_test_cxx(ArticulateCoreCxxTests tests
