@@ -10,6 +10,7 @@
 #include "vtkCoefficientTableWriter.h"
 #include "vtkCorpusManifest.h"
 #include "vtkDataArray.h"
+#include "vtkExpressionVectors.h"
 #include "vtkFieldData.h"
 #include "vtkModelProjection.h"
 #include "vtkMorphableModelWriter.h"
@@ -18,6 +19,7 @@
 #include "vtkPolyData.h"
 #include "vtkRegisteredMeshReader.h"
 #include "vtkSmartPointer.h"
+#include "vtkStringArray.h"
 #include "vtkTable.h"
 #include "vtkWeightedPCA.h"
 #include "vtkXMLPolyDataReader.h"
@@ -46,8 +48,10 @@ struct ModelOptions
 };
 
 // Each speech sequence's registered meshes, the registration's reference
-// first (its first frame is the reference grid the model is drawn on).
-std::vector<std::string> SpeechSequences(const std::string& corpus, const RegistrationSummary& registration)
+// first (its first frame is the reference grid the model is drawn on); the
+// registered expression sequences in `expressions`.
+std::vector<std::string> SpeechSequences(
+  const std::string& corpus, const RegistrationSummary& registration, std::vector<std::string>& expressions)
 {
   vtkNew<vtkCorpusManifest> manifest;
   if (!manifest->Read(layout::Manifest(corpus)))
@@ -57,12 +61,17 @@ std::vector<std::string> SpeechSequences(const std::string& corpus, const Regist
   std::vector<std::string> ids;
   for (int i = 0; i < manifest->GetNumberOfSequences(); ++i)
   {
-    // Expressions are kept out of the articulation model (thesis 8.5).
+    const std::string id = manifest->GetSequenceId(i);
+    // Expressions are kept out of the articulation model; they become
+    // expression vectors beside it (thesis 8.5).
     if (manifest->GetSequenceKind(i) == "expression")
     {
+      if (registration.Find(id) && Exists(layout::RegisteredFrames(corpus, id)))
+      {
+        expressions.push_back(id);
+      }
       continue;
     }
-    const std::string id = manifest->GetSequenceId(i);
     if (!registration.Find(id) || !Exists(layout::RegisteredFrames(corpus, id)))
     {
       throw CommandError(layout::RegisteredFrames(corpus, id) + ": sequence " + id +
@@ -104,7 +113,8 @@ struct ModelSummary
 ModelSummary RunModel(const ModelOptions& o)
 {
   const RegistrationSummary registration = ReadRegistrationSummary(layout::RegistrationSummary(o.Corpus));
-  const std::vector<std::string> ids = SpeechSequences(o.Corpus, registration);
+  std::vector<std::string> expressionIds;
+  const std::vector<std::string> ids = SpeechSequences(o.Corpus, registration, expressionIds);
   const std::string out = o.Out.empty() ? layout::ModelFolder(o.Corpus) : o.Out;
   CheckReplaceableFolder(out, o.Force);
   if (o.Method != "" && o.Method != "gram" && o.Method != "randomized")
@@ -182,9 +192,38 @@ ModelSummary RunModel(const ModelOptions& o)
     throw CommandError(o.Corpus + ": " + pca->GetErrorMessage());
   }
 
+  // The expression sequences' vectors, stored with the model (thesis 8.5):
+  // `expression-happiness` is the expression `happiness`.
+  vtkNew<vtkExpressionVectors> expressions;
+  expressions->SetModelConnection(pca->GetOutputPort());
+  std::vector<vtkSmartPointer<vtkRegisteredMeshReader>> expressionReaders;
+  for (const std::string& id : expressionIds)
+  {
+    auto reader = vtkSmartPointer<vtkRegisteredMeshReader>::New();
+    reader->SetFileName(layout::RegisteredFrames(o.Corpus, id).c_str());
+    ObserveErrors(reader);
+    expressionReaders.push_back(reader);
+    const std::string prefix = "expression-";
+    const std::string name = id.compare(0, prefix.size(), prefix) == 0 ? id.substr(prefix.size()) : id;
+    expressions->AddExpression(reader->GetOutputPort(), name.c_str());
+  }
+  ObserveErrors(expressions);
+  expressions->Update();
+  for (const auto& reader : expressionReaders)
+  {
+    if (*reader->GetErrorMessage())
+    {
+      throw CommandError(reader->GetErrorMessage());
+    }
+  }
+  if (*expressions->GetErrorMessage())
+  {
+    throw CommandError(expressions->GetErrorMessage());
+  }
+
   TemporaryFolder folder(out, "articulate model");
   vtkNew<vtkMorphableModelWriter> writer;
-  writer->SetInputConnection(pca->GetOutputPort());
+  writer->SetInputConnection(expressions->GetOutputPort());
   writer->SetFileName(layout::ModelMesh(folder.GetPath()).c_str());
   writer->SetRegionDescription(o.Region.c_str());
   writer->SetCorpus(o.Corpus.c_str());
@@ -236,11 +275,12 @@ ModelSummary RunModel(const ModelOptions& o)
   vtkDataArray* variances = pca->GetOutput()->GetFieldData()->GetArray("Variances");
   vtkDataArray* total = pca->GetOutput()->GetFieldData()->GetArray("TotalVariance");
   vtkDataArray* region = pca->GetOutput()->GetPointData()->GetArray(names::Region);
-  double first10 = 0.0;
+  const vtkIdType shown = std::min<vtkIdType>(10, variances->GetNumberOfTuples());
+  double first = 0.0;
   long inRegion = 0;
-  for (vtkIdType k = 0; k < std::min<vtkIdType>(10, variances->GetNumberOfTuples()); ++k)
+  for (vtkIdType k = 0; k < shown; ++k)
   {
-    first10 += variances->GetTuple1(k);
+    first += variances->GetTuple1(k);
   }
   for (vtkIdType v = 0; v < region->GetNumberOfTuples(); ++v)
   {
@@ -249,8 +289,21 @@ ModelSummary RunModel(const ModelOptions& o)
   Say("[model] " + std::to_string(o.Components) + " components from " + std::to_string(pca->GetNumberOfTrainingFrames()) +
     " frames of " + std::to_string(ids.size()) + " sequences (" + std::to_string(flagged) + " flagged frames left out; " +
     (randomized ? "randomized" : "Gram") + " SVD), region " + o.Region + ": " + std::to_string(inRegion) + " of " +
-    std::to_string(region->GetNumberOfTuples()) + " vertices; the first 10 components hold " +
-    std::to_string(static_cast<int>(std::round(100.0 * first10 / total->GetTuple1(0)))) + " % of its variance");
+    std::to_string(region->GetNumberOfTuples()) + " vertices; the first " + std::to_string(shown) + " components hold " +
+    std::to_string(static_cast<int>(std::round(100.0 * first / total->GetTuple1(0)))) + " % of its variance");
+  if (!expressionIds.empty())
+  {
+    vtkFieldData* field = expressions->GetOutput()->GetFieldData();
+    auto* names = vtkStringArray::SafeDownCast(field->GetAbstractArray("ExpressionNames"));
+    std::string list;
+    for (vtkIdType i = 0; names && i < names->GetNumberOfValues(); ++i)
+    {
+      list += (i ? ", " : "") + names->GetValue(i) + " (peak at frame " +
+        std::to_string(static_cast<int>(field->GetArray("ExpressionPeakFrames")->GetTuple1(i))) + ", " +
+        std::to_string(field->GetArray("ExpressionRMS")->GetTuple1(i)).substr(0, 4) + " mm RMS)";
+    }
+    Say("[model] expression vectors: " + list);
+  }
   Say("[model] " + std::to_string(frames) + " frames projected to " + layout::Coefficients(out) +
     (labels.empty() ? " (no labels.tsv: phonemes left empty)" : " with their labels") +
     "; reconstruction RMS over the region " + std::to_string(projection->GetMeanResidual()).substr(0, 6) + " mm");

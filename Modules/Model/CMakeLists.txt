@@ -2,18 +2,21 @@ vtk_module_add_module(Articulate::Model
   CLASSES
     vtkCoefficientTableReader
     vtkCoefficientTableWriter
+    vtkExpressionVectors
     vtkModelProjection
     vtkModelReconstruction
     vtkMorphableModelReader
     vtkMorphableModelWriter
     vtkWeightedPCA
   SOURCES
+    ExpressionVector.cxx
     MorphableModel.cxx
     MouthRegion.cxx
     PipelineShapeSource.cxx
     WeightedPCA.cxx
   NOWRAP_HEADERS
     CoefficientTableFormat.h
+    ExpressionVector.h
     MorphableModel.h
     MouthRegion.h
     PipelineShapeSource.h

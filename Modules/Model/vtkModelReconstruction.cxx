@@ -1,6 +1,7 @@
 #include "vtkModelReconstruction.h"
 
 #include "ArticulateAlgorithmErrors.h"
+#include "ExpressionVector.h"
 #include "MorphableModel.h"
 #include "vtkAbstractArray.h"
 #include "vtkAlgorithmOutput.h"
@@ -9,6 +10,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
@@ -117,9 +119,39 @@ int vtkModelReconstruction::RequestData(vtkInformation*, vtkInformationVector** 
     {
       throw std::runtime_error("the coefficient table has no coefficient columns (a1, a2, ...)");
     }
-    ShapeToPolyData(model, basis.Reconstruct(a.head(k)), output);
+    Eigen::VectorXd shape = basis.Reconstruct(a.head(k));
+    for (const auto& expression : this->Expressions)
+    {
+      vtkDataArray* field = model->GetPointData()->GetArray(ExpressionArrayName(expression.first).c_str());
+      if (!field || field->GetNumberOfComponents() != 3)
+      {
+        throw std::runtime_error("the model has no expression '" + expression.first + "' (its " +
+          ExpressionArrayName(expression.first) + " array)");
+      }
+      const double w = KeyframeWeight(expression.second, this->Times[index]);
+      for (vtkIdType v = 0; v < model->GetNumberOfPoints(); ++v)
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          shape(3 * v + c) += w * field->GetComponent(v, c);
+        }
+      }
+    }
+    ShapeToPolyData(model, shape, output);
     output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), this->Times[index]);
   });
+}
+
+void vtkModelReconstruction::AddExpressionKeyframe(const char* expression, double time, double weight)
+{
+  this->Expressions[expression ? expression : ""].emplace_back(time, weight);
+  this->Modified();
+}
+
+void vtkModelReconstruction::RemoveAllExpressionKeyframes()
+{
+  this->Expressions.clear();
+  this->Modified();
 }
 
 void vtkModelReconstruction::PrintSelf(ostream& os, vtkIndent indent)

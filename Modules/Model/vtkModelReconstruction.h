@@ -9,7 +9,10 @@
  * otherwise all rows. The output publishes the rows' times as TIME_STEPS and
  * is, for the requested time, the model's mesh with the row's shape
  * (the row at that time, or the last before it) and the mean texture as
- * `Texture`: what Export writes and Views shows.
+ * `Texture`: what Export writes and Views shows. Expression vectors of the
+ * model (vtkExpressionVectors, thesis 8.5) are added on top with a weight
+ * curve of keyframes per expression (AddExpressionKeyframe: linear between
+ * keyframes, held beyond them): s + w(t) e.
  */
 #ifndef vtkModelReconstruction_h
 #define vtkModelReconstruction_h
@@ -17,7 +20,9 @@
 #include "ArticulateModelModule.h" // For export macro
 #include "vtkPolyDataAlgorithm.h"
 
+#include <map>    // For std::map
 #include <string> // For std::string
+#include <utility> // For std::pair
 #include <vector> // For std::vector
 
 class ARTICULATEMODEL_EXPORT vtkModelReconstruction : public vtkPolyDataAlgorithm
@@ -36,6 +41,13 @@ public:
   vtkGetCharFromStdStringMacro(SequenceId);
   ///@}
 
+  ///@{
+  /// The weight of an expression of the model at a time (keyframes of its
+  /// weight curve; 1 is the recorded expression's peak).
+  void AddExpressionKeyframe(const char* expression, double time, double weight);
+  void RemoveAllExpressionKeyframes();
+  ///@}
+
   vtkGetCharFromStdStringMacro(ErrorMessage);
 
 protected:
@@ -50,6 +62,7 @@ protected:
   std::string SequenceId;
   std::string ErrorMessage;
   std::vector<vtkIdType> Rows;
+  std::map<std::string, std::vector<std::pair<double, double>>> Expressions;
   std::vector<double> Times;
 
 private:

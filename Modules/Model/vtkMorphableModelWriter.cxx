@@ -2,11 +2,15 @@
 
 #include "ArticulateAlgorithmErrors.h"
 #include "ArticulateCorpusLayout.h"
+#include "ExpressionVector.h"
 #include "MorphableModel.h"
 #include "vtkAlgorithmOutput.h"
 #include "vtkArticulateAtomicFile.h"
 #include "vtkArticulateJSON.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
 #include "vtkInformation.h"
+#include "vtkStringArray.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
@@ -78,6 +82,16 @@ bool vtkMorphableModelWriter::Write()
       frames.push_back({ { "sequence", t.Sequence }, { "frame", t.Frame } });
     }
     side["training_frames"] = frames;
+    json::Value expressions = json::Value::array();
+    auto* names = vtkStringArray::SafeDownCast(model->GetFieldData()->GetAbstractArray("ExpressionNames"));
+    vtkDataArray* peaks = model->GetFieldData()->GetArray("ExpressionPeakFrames");
+    vtkDataArray* rms = model->GetFieldData()->GetArray("ExpressionRMS");
+    for (vtkIdType i = 0; names && peaks && rms && i < names->GetNumberOfValues(); ++i)
+    {
+      expressions.push_back({ { "name", names->GetValue(i) }, { "array", ExpressionArrayName(names->GetValue(i)) },
+        { "peak_frame", static_cast<int>(peaks->GetTuple1(i)) }, { "rms_mm", rms->GetTuple1(i) } });
+    }
+    side["expressions"] = expressions;
     side["provenance"] = { { "corpus", this->Corpus }, { "command_line", this->CommandLine },
       { "toolkit", std::string("articulate ") + ARTICULATE_VERSION } };
     const std::string sideFile = layout::ModelSideFile(this->FileName);

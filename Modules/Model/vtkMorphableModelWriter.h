@@ -9,8 +9,8 @@
  * `articulate-model`) holds what a reader of the model wants without VTK:
  * the number of components and vertices, variances, their cumulative share
  * of the region's variance (Eq. 5.5), singular values, the region, the
- * training frames and the provenance (corpus, command line, toolkit
- * version). Both files are written to temporary names and renamed together:
+ * training frames, the expression vectors (name, array, peak frame, RMS)
+ * and the provenance (corpus, command line, toolkit version). Both files are written to temporary names and renamed together:
  * a failed write leaves no half model.
  */
 #ifndef vtkMorphableModelWriter_h

@@ -152,4 +152,45 @@ rc, out, err = run("model", "c", "-o", "mine")
 check(rc == 1 and "not written by articulate" in last_line(err) and os.path.exists(path("mine", "notes.txt")),
       "model into a user's folder: %r" % last_line(err))
 
+# Expression vectors (thesis 8.5): the expression sequences registered with
+# the speech become vectors stored with the model, peaking where the truth
+# holds the expression; the reconstruction adds them with a weight curve.
+for args in (["simulate", "-o", "e", "--count", "1", "--size", "160x120", "--expressions"], ["preprocess", "e"],
+             ["register", "e", "--map", "64x64"], ["label", "e"]):
+    rc, out, err = run(*args)
+    check(rc == 0, "%s with expressions: %s" % (args[0], last_line(err)))
+rc, out, err = run("model", "e", "--components", "8")
+check(rc == 0 and "[model] expression vectors: happiness (peak at frame" in out, "model with expressions: %r %r" % (out, last_line(err)))
+side = json.load(open(path("e", "model", "model.json"))) if rc == 0 else {}
+expressions = {x["name"]: x for x in side.get("expressions", [])}
+check(sorted(expressions) == ["disgust", "fear", "happiness", "sadness"], "expressions in model.json: %r" % sorted(expressions))
+for name, x in expressions.items():
+    truth = [l.split("\t") for l in open(path("e", "truth", "expression-" + name, "expression.tsv")).read().splitlines()[1:]]
+    weight = float(truth[x["peak_frame"]][2]) if x["peak_frame"] < len(truth) else 0.0
+    check(weight > 0.9 and x["rms_mm"] > 0.5, "%s: peak at frame %d where the true weight is %.2f, %.2f mm RMS"
+          % (name, x["peak_frame"], weight, x["rms_mm"]))
+model_reader = articulate.vtkMorphableModelReader()
+model_reader.SetFileName(path("e", "model", "model.vtp"))
+coefficients = articulate.vtkCoefficientTableReader()
+coefficients.SetFileName(path("e", "model", "coefficients.tsv"))
+plain_face = articulate.vtkModelReconstruction()
+plain_face.SetModelConnection(model_reader.GetOutputPort())
+plain_face.SetCoefficientsConnection(coefficients.GetOutputPort())
+plain_face.UpdateTimeStep(0.5)
+neutral = dm.vtkPolyData()
+neutral.DeepCopy(plain_face.GetOutput())
+smiling = articulate.vtkModelReconstruction()
+smiling.SetModelConnection(model_reader.GetOutputPort())
+smiling.SetCoefficientsConnection(coefficients.GetOutputPort())
+smiling.AddExpressionKeyframe("happiness", 0.0, 0.0)
+smiling.AddExpressionKeyframe("happiness", 1.0, 1.0)
+smiling.UpdateTimeStep(0.5)
+field = model_reader.GetOutput().GetPointData().GetArray("Expression_happiness")
+worst = 0.0
+for v in range(0, neutral.GetNumberOfPoints(), 7):
+    p, q, e = neutral.GetPoint(v), smiling.GetOutput().GetPoint(v), field.GetTuple3(v)
+    worst = max(worst, max(abs(q[c] - p[c] - 0.5 * e[c]) for c in range(3)))
+check(field is not None and smiling.GetOutput().GetNumberOfPoints() == neutral.GetNumberOfPoints() and worst < 1e-9,
+      "half the happiness at 0.5 s: largest difference %g %s" % (worst, smiling.GetErrorMessage()))
+
 test.finish("model command checks passed")

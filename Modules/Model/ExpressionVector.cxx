@@ -1,0 +1,67 @@
+#include "ExpressionVector.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace articulate
+{
+ExpressionVector FindExpressionVector(ShapeVectorSource& source)
+{
+  const Eigen::Index m = source.GetNumberOfVectors();
+  if (m < 2)
+  {
+    throw std::runtime_error("an expression sequence needs a neutral frame and at least one more");
+  }
+  Eigen::VectorXd neutral(source.GetDimension()), shape(source.GetDimension());
+  source.Read(0, neutral);
+  ExpressionVector e;
+  double farthest = -1.0;
+  for (Eigen::Index j = 1; j < m; ++j)
+  {
+    source.Read(j, shape);
+    if (!shape.allFinite() || !neutral.allFinite())
+    {
+      throw std::runtime_error("the expression sequence's frame " + std::to_string(j) + " has NaN or infinite coordinates");
+    }
+    const double distance = (shape - neutral).squaredNorm();
+    if (distance > farthest)
+    {
+      farthest = distance;
+      e.PeakVector = j;
+      e.Displacement = shape - neutral;
+    }
+  }
+  e.RMS = std::sqrt(farthest / std::max<Eigen::Index>(1, neutral.size() / 3));
+  return e;
+}
+
+double KeyframeWeight(const std::vector<std::pair<double, double>>& keyframes, double time)
+{
+  if (keyframes.empty())
+  {
+    return 0.0;
+  }
+  std::vector<std::pair<double, double>> sorted = keyframes;
+  std::sort(sorted.begin(), sorted.end());
+  if (time <= sorted.front().first)
+  {
+    return sorted.front().second;
+  }
+  for (std::size_t i = 1; i < sorted.size(); ++i)
+  {
+    if (time <= sorted[i].first)
+    {
+      const double span = sorted[i].first - sorted[i - 1].first;
+      const double t = span > 0 ? (time - sorted[i - 1].first) / span : 1.0;
+      return (1.0 - t) * sorted[i - 1].second + t * sorted[i].second;
+    }
+  }
+  return sorted.back().second;
+}
+
+std::string ExpressionArrayName(const std::string& name)
+{
+  return "Expression_" + name;
+}
+} // namespace articulate
