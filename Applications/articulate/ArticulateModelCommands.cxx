@@ -12,6 +12,7 @@
 #include "vtkDataArray.h"
 #include "vtkExpressionVectors.h"
 #include "vtkFieldData.h"
+#include "vtkMPIController.h"
 #include "vtkModelProjection.h"
 #include "vtkMorphableModelWriter.h"
 #include "vtkNew.h"
@@ -44,7 +45,32 @@ struct ModelOptions
   int TrainEvery = 1;
   std::string Method;
   bool Force = false;
+  bool Mpi = false;
   std::string CommandLine;
+};
+
+// MPI for the length of a command (Finalize however it ends).
+struct MPISession
+{
+  vtkSmartPointer<vtkMPIController> Controller;
+  int Rank = 0, Ranks = 1;
+  explicit MPISession(bool wanted)
+  {
+    if (wanted)
+    {
+      this->Controller = vtkSmartPointer<vtkMPIController>::New();
+      this->Controller->Initialize(nullptr, nullptr, 0);
+      this->Rank = this->Controller->GetLocalProcessId();
+      this->Ranks = this->Controller->GetNumberOfProcesses();
+    }
+  }
+  ~MPISession()
+  {
+    if (this->Controller)
+    {
+      this->Controller->Finalize();
+    }
+  }
 };
 
 // Each speech sequence's registered meshes, the registration's reference
@@ -112,6 +138,7 @@ struct ModelSummary
 
 ModelSummary RunModel(const ModelOptions& o)
 {
+  MPISession mpi(o.Mpi);
   const RegistrationSummary registration = ReadRegistrationSummary(layout::RegistrationSummary(o.Corpus));
   std::vector<std::string> expressionIds;
   const std::vector<std::string> ids = SpeechSequences(o.Corpus, registration, expressionIds);
@@ -125,6 +152,7 @@ ModelSummary RunModel(const ModelOptions& o)
   // The sequences, their labels where `articulate label` made them.
   std::vector<vtkSmartPointer<vtkRegisteredMeshReader>> readers;
   std::vector<vtkSmartPointer<vtkTable>> labels;
+  std::vector<std::string> used; // the sequences with frames to use
   long frames = 0, flagged = 0;
   for (const std::string& id : ids)
   {
@@ -138,6 +166,13 @@ ModelSummary RunModel(const ModelOptions& o)
     }
     frames += reader->GetNumberOfFrames();
     flagged += reader->GetNumberOfFlaggedFrames();
+    if (reader->GetNumberOfFrames() == 0)
+    {
+      Say("[model] " + id + ": every one of its " + std::to_string(reader->GetNumberOfSequenceFrames()) +
+        " frames is flagged by the registration; left out");
+      continue;
+    }
+    used.push_back(id);
     readers.push_back(reader);
     if (Exists(layout::Labels(o.Corpus, id)))
     {
@@ -145,13 +180,27 @@ ModelSummary RunModel(const ModelOptions& o)
       ReadFrameLabels(layout::Labels(o.Corpus, id), labels.back());
     }
   }
-  if (!labels.empty() && labels.size() != ids.size())
+  if (used.empty())
+  {
+    throw CommandError(o.Corpus + ": every frame of every sequence is flagged by the registration: no frame to model");
+  }
+  if (!labels.empty() && labels.size() != used.size())
   {
     throw CommandError(o.Corpus + ": some sequences have labels.tsv and others not (articulate label " + o.Corpus + ")");
   }
 
+  // With --mpi, rank r trains on its share of the sequences (in order: the
+  // model is the one process's); rank 0 then projects and writes.
+  if (mpi.Ranks > static_cast<int>(used.size()))
+  {
+    throw CommandError(std::to_string(mpi.Ranks) + " ranks for " + std::to_string(used.size()) +
+      " sequences: run at most one rank per sequence");
+  }
+  const std::size_t firstLocal = used.size() * static_cast<std::size_t>(mpi.Rank) / static_cast<std::size_t>(mpi.Ranks);
+  const std::size_t endLocal = used.size() * static_cast<std::size_t>(mpi.Rank + 1) / static_cast<std::size_t>(mpi.Ranks);
   vtkNew<vtkWeightedPCA> pca;
-  for (std::size_t i = 0; i < readers.size(); ++i)
+  pca->SetController(mpi.Controller);
+  for (std::size_t i = firstLocal; i < endLocal; ++i)
   {
     pca->AddInputConnection(readers[i]->GetOutputPort());
     if (!labels.empty())
@@ -190,6 +239,10 @@ ModelSummary RunModel(const ModelOptions& o)
   if (*pca->GetErrorMessage())
   {
     throw CommandError(o.Corpus + ": " + pca->GetErrorMessage());
+  }
+  if (mpi.Rank != 0)
+  {
+    return {};
   }
 
   // The expression sequences' vectors, stored with the model (thesis 8.5):
@@ -287,7 +340,9 @@ ModelSummary RunModel(const ModelOptions& o)
     inRegion += region->GetTuple1(v) > 0;
   }
   Say("[model] " + std::to_string(o.Components) + " components from " + std::to_string(pca->GetNumberOfTrainingFrames()) +
-    " frames of " + std::to_string(ids.size()) + " sequences (" + std::to_string(flagged) + " flagged frames left out; " +
+    " frames of " + std::to_string(used.size()) + " sequences" +
+    (mpi.Ranks > 1 ? " on " + std::to_string(mpi.Ranks) + " ranks" : std::string()) + " (" + std::to_string(flagged) +
+    " flagged frames left out; " +
     (randomized ? "randomized" : "Gram") + " SVD), region " + o.Region + ": " + std::to_string(inRegion) + " of " +
     std::to_string(region->GetNumberOfTuples()) + " vertices; the first " + std::to_string(shown) + " components hold " +
     std::to_string(static_cast<int>(std::round(100.0 * first / total->GetTuple1(0)))) + " % of its variance");
@@ -335,6 +390,7 @@ void AddModelCommands(CLI::App& app, std::vector<Command>& commands)
   m->add_option("--train-every", o->TrainEvery, "Train on every n-th frame (thesis: 10)")->capture_default_str()->check(CLI::Range(1, 100000));
   m->add_option("--method", o->Method, "gram (exact) or randomized SVD (default: gram up to 1000 training frames)");
   m->add_flag("--force", o->Force, "Replace an output folder that articulate did not write");
+  m->add_flag("--mpi", o->Mpi, "Share the sequences among the ranks of mpirun (vtkMPIController); rank 0 writes the model");
   commands.push_back({ m, [o, m] {
     ModelOptions options = *o;
     options.CommandLine = "articulate model " + o->Corpus;

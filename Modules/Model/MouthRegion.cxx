@@ -36,38 +36,43 @@ double Quantile(std::vector<double>& values, double q)
 Eigen::VectorXd FindMouthRegion(ShapeVectorSource& source,
   const std::function<int(Eigen::Index)>& speaking, vtkPolyData* reference, const MouthRegionOptions& options)
 {
-  const Eigen::Index m = source.GetNumberOfVectors();
+  RankCommunicator alone;
+  RankCommunicator& ranks = options.Communicator ? *options.Communicator : alone;
+  const Eigen::Index local = source.GetNumberOfVectors();
   const Eigen::Index d = source.GetDimension();
   const Eigen::Index n = d / 3;
+  const std::vector<double> counts = ranks.GatherAll({ static_cast<double>(local) });
+  Eigen::Index m = 0, offset = 0;
+  for (int r = 0; r < static_cast<int>(counts.size()); ++r)
+  {
+    offset += r < ranks.GetRank() ? static_cast<Eigen::Index>(counts[static_cast<std::size_t>(r)]) : 0;
+    m += static_cast<Eigen::Index>(counts[static_cast<std::size_t>(r)]);
+  }
   // Frames evenly spread over the corpus, sorted into speaking and silent:
   // about SampleFrames of each kind are read, however long the corpus.
   Eigen::VectorXd shape(d);
   const Eigen::Index stride = std::max<Eigen::Index>(1, m / (2 * std::max(3, options.SampleFrames)));
-  std::vector<Eigen::VectorXd> kept[2];
-  for (Eigen::Index j = 0; j < m; j += stride)
+  std::vector<double> kept[2];
+  for (Eigen::Index j = (offset + stride - 1) / stride * stride; j < offset + local; j += stride)
   {
-    source.Read(j, shape);
-    const int kind = speaking(j);
+    source.Read(j - offset, shape);
+    const int kind = speaking(j - offset);
     if (kind == 0 || kind == 1)
     {
-      kept[kind].push_back(shape);
+      kept[kind].insert(kept[kind].end(), shape.data(), shape.data() + d);
     }
-  }
-  if (kept[0].size() < 3 || kept[1].size() < 3)
-  {
-    throw std::runtime_error("the mouth region needs at least 3 silent and 3 speaking frames (there are " +
-      std::to_string(kept[0].size()) + " and " + std::to_string(kept[1].size()) +
-      " among those looked at): label the corpus (articulate label), or give --region face or a region file");
   }
   Eigen::MatrixXd samples[2];
   for (int kind = 0; kind < 2; ++kind)
   {
-    samples[kind].resize(d, static_cast<Eigen::Index>(kept[kind].size()));
-    for (std::size_t i = 0; i < kept[kind].size(); ++i)
-    {
-      samples[kind].col(static_cast<Eigen::Index>(i)) = kept[kind][i];
-    }
-    kept[kind].clear();
+    const std::vector<double> all = ranks.GatherAll(kept[kind]);
+    samples[kind] = Eigen::Map<const Eigen::MatrixXd>(all.data(), d, static_cast<Eigen::Index>(all.size()) / d);
+  }
+  if (samples[0].cols() < 3 || samples[1].cols() < 3)
+  {
+    throw std::runtime_error("the mouth region needs at least 3 silent and 3 speaking frames (there are " +
+      std::to_string(samples[0].cols()) + " and " + std::to_string(samples[1].cols()) +
+      " among those looked at): label the corpus (articulate label), or give --region face or a region file");
   }
   // Each vertex's rest (median over the silent frames), and its speech
   // activity: the median distance from rest while speaking, less while silent.

@@ -43,6 +43,9 @@ struct ARTICULATEMODEL_EXPORT MouthRegionOptions
   double ActivityFraction = 0.2;
   /// The region reaches this far (mm) around the active patch.
   double Margin = 10.0;
+  /// The ranks sharing the frames (nullptr: this process alone): the frames
+  /// looked at are those one process would look at, gathered on every rank.
+  RankCommunicator* Communicator = nullptr;
 };
 
 /**

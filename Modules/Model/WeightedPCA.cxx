@@ -56,37 +56,59 @@ struct ReducedSVD
   Eigen::MatrixXd V; // m x l
 };
 
-ReducedSVD GramSVD(const Eigen::MatrixXd& x, Eigen::Index l)
+// The rows of a (rows x columns) matrix that this rank holds, gathered in
+// rank order into the whole (all rows x columns) matrix on every rank.
+Eigen::MatrixXd GatherRows(RankCommunicator& ranks, const Eigen::MatrixXd& local)
 {
+  const Eigen::MatrixXd transposed = local.transpose(); // columns x rows: each row contiguous
+  const std::vector<double> all =
+    ranks.GatherAll(std::vector<double>(transposed.data(), transposed.data() + transposed.size()));
+  const Eigen::Index rows = static_cast<Eigen::Index>(all.size()) / std::max<Eigen::Index>(1, local.cols());
+  return Eigen::Map<const Eigen::MatrixXd>(all.data(), local.cols(), rows).transpose();
+}
+
+// The top `l` singular triplets of the centred reduced matrix, `x` holding
+// this rank's columns from column `offset` of the whole (m columns in all);
+// V comes back with this rank's rows only.
+ReducedSVD GramSVD(RankCommunicator& ranks, const Eigen::MatrixXd& x, Eigen::Index l, Eigen::Index offset)
+{
+  // The Gram matrix needs every pair of columns: the reduced vectors are
+  // gathered (the exact path is for corpora of at most a few thousand frames).
+  const Eigen::MatrixXd whole = ranks.GetSize() > 1 ? GatherRows(ranks, x.transpose()).transpose() : Eigen::MatrixXd();
+  const Eigen::MatrixXd& all = ranks.GetSize() > 1 ? whole : x;
   Eigen::MatrixXd gram;
-  ParallelTransposeProduct(x, x, gram);
+  ParallelTransposeProduct(all, all, gram);
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(gram);
   if (eigen.info() != Eigen::Success)
   {
     throw std::runtime_error("the eigendecomposition of the Gram matrix did not converge");
   }
-  const Eigen::Index m = x.cols();
+  const Eigen::Index m = all.cols();
   ReducedSVD r;
   r.W.resize(l);
-  r.V.resize(m, l);
+  Eigen::MatrixXd v(m, l);
   for (Eigen::Index k = 0; k < l; ++k)
   {
     // Eigenvalues come in increasing order; the largest first here.
     r.W(k) = std::sqrt(std::max(0.0, eigen.eigenvalues()(m - 1 - k)));
-    r.V.col(k) = eigen.eigenvectors().col(m - 1 - k);
+    v.col(k) = eigen.eigenvectors().col(m - 1 - k);
   }
-  ParallelProduct(x, r.V, r.U);
+  ParallelProduct(all, v, r.U);
   for (Eigen::Index k = 0; k < l; ++k)
   {
     r.U.col(k) /= r.W(k) > 0 ? r.W(k) : 1.0;
   }
+  r.V = v.middleRows(offset, x.cols());
   return r;
 }
 
-ReducedSVD RandomizedSVD(const Eigen::MatrixXd& x, Eigen::Index l, const WeightedPCAOptions& options)
+ReducedSVD RandomizedSVD(
+  RankCommunicator& ranks, const Eigen::MatrixXd& x, Eigen::Index l, Eigen::Index m, Eigen::Index offset,
+  const WeightedPCAOptions& options)
 {
-  const Eigen::Index m = x.cols();
   const Eigen::Index k = std::min<Eigen::Index>(std::min(m, x.rows()), l + std::max(0, options.Oversampling));
+  // The whole sketch from the seed on every rank, each taking its own rows:
+  // the same sketch as one process's.
   std::mt19937_64 random(options.Seed);
   std::normal_distribution<double> gaussian;
   Eigen::MatrixXd omega(m, k);
@@ -95,23 +117,29 @@ ReducedSVD RandomizedSVD(const Eigen::MatrixXd& x, Eigen::Index l, const Weighte
     omega.data()[j] = gaussian(random);
   }
   Eigen::MatrixXd y, z;
-  ParallelProduct(x, omega, y);
+  ParallelProduct(x, omega.middleRows(offset, x.cols()), y);
+  ranks.SumAll(y.data(), static_cast<std::size_t>(y.size()));
   Eigen::MatrixXd q = Orthonormalized(y);
   for (int i = 0; i < options.PowerIterations; ++i)
   {
     // Re-orthonormalized at each half step (Halko et al. Algorithm 4.4): the
     // powers of X~ X~^T would otherwise lose the smaller directions to rounding.
     ParallelTransposeProduct(x, q, z);
-    z = Orthonormalized(z);
-    ParallelProduct(x, z, y);
+    z = Orthonormalized(ranks.GetSize() > 1 ? GatherRows(ranks, z) : z);
+    ParallelProduct(x, z.middleRows(offset, x.cols()), y);
+    ranks.SumAll(y.data(), static_cast<std::size_t>(y.size()));
     q = Orthonormalized(y);
   }
   Eigen::MatrixXd bt; // B^T = X~^T Q, m x k
   ParallelTransposeProduct(x, q, bt);
+  if (ranks.GetSize() > 1)
+  {
+    bt = GatherRows(ranks, bt);
+  }
   Eigen::BDCSVD<Eigen::MatrixXd> svd(bt, Eigen::ComputeThinU | Eigen::ComputeThinV);
   ReducedSVD r;
   r.W = svd.singularValues().head(l);
-  r.V = svd.matrixU().leftCols(l);
+  r.V = svd.matrixU().leftCols(l).middleRows(offset, x.cols());
   r.U = q * svd.matrixV().leftCols(l);
   return r;
 }
@@ -183,8 +211,18 @@ void WeightedPCABasis::UpdateReducedComponents()
 WeightedPCABasis ComputeWeightedPCA(
   ShapeVectorSource& source, const Eigen::VectorXd& vertexWeights, const WeightedPCAOptions& options)
 {
-  const Eigen::Index m = source.GetNumberOfVectors();
+  RankCommunicator alone;
+  RankCommunicator& ranks = options.Communicator ? *options.Communicator : alone;
+  const Eigen::Index local = source.GetNumberOfVectors();
   const Eigen::Index dimension = source.GetDimension();
+  // Every rank's count: the whole m, and where this rank's vectors start.
+  const std::vector<double> counts = ranks.GatherAll({ static_cast<double>(local) });
+  Eigen::Index m = 0, offset = 0;
+  for (int r = 0; r < static_cast<int>(counts.size()); ++r)
+  {
+    offset += r < ranks.GetRank() ? static_cast<Eigen::Index>(counts[static_cast<std::size_t>(r)]) : 0;
+    m += static_cast<Eigen::Index>(counts[static_cast<std::size_t>(r)]);
+  }
   if (m < 2)
   {
     throw std::runtime_error(std::to_string(m) + " training frame(s): a model needs at least 2");
@@ -219,35 +257,57 @@ WeightedPCABasis ComputeWeightedPCA(
   }
 
   // Pass 1: the mean, and the reduced vectors (Eq. 8.11's X~ before centring).
-  Eigen::VectorXd sum = Eigen::VectorXd::Zero(dimension);
-  Eigen::MatrixXd reduced(reducedSize, m);
+  // A rank that fails here says so before the others wait for it.
+  Eigen::VectorXd sum = Eigen::VectorXd::Zero(dimension + 1);
+  Eigen::MatrixXd reduced(reducedSize, local);
   Eigen::VectorXd shape(dimension);
-  for (Eigen::Index j = 0; j < m; ++j)
+  std::string failure;
+  try
   {
-    source.Read(j, shape);
-    if (!shape.allFinite())
+    for (Eigen::Index j = 0; j < local; ++j)
     {
-      throw std::runtime_error("training frame " + std::to_string(j) + " has NaN or infinite coordinates");
+      source.Read(j, shape);
+      if (!shape.allFinite())
+      {
+        throw std::runtime_error("training frame " + std::to_string(offset + j) + " has NaN or infinite coordinates");
+      }
+      sum.head(dimension) += shape;
+      for (Eigen::Index i = 0; i < reducedSize; ++i)
+      {
+        reduced(i, j) = shape(basis.RegionCoordinates(i)) * basis.RegionWeights(i);
+      }
+      Report(options, 0.45 * (j + 1.0) / local);
     }
-    sum += shape;
-    for (Eigen::Index i = 0; i < reducedSize; ++i)
-    {
-      reduced(i, j) = shape(basis.RegionCoordinates(i)) * basis.RegionWeights(i);
-    }
-    Report(options, 0.45 * (j + 1.0) / m);
   }
-  basis.Mean = sum / static_cast<double>(m);
+  catch (const std::exception& e)
+  {
+    failure = e.what();
+    sum(dimension) = 1.0;
+  }
+  ranks.SumAll(sum.data(), static_cast<std::size_t>(sum.size()));
+  if (!failure.empty())
+  {
+    throw std::runtime_error(failure);
+  }
+  if (sum(dimension) > 0)
+  {
+    throw std::runtime_error("another rank could not read its training frames (its message is above)");
+  }
+  basis.Mean = sum.head(dimension) / static_cast<double>(m);
   basis.NumberOfSamples = m;
-  reduced.colwise() -= reduced.rowwise().mean();
-  basis.TotalVariance = reduced.squaredNorm() / static_cast<double>(m);
+  reduced.colwise() -= basis.Reduce(basis.Mean);
+  double squares = reduced.squaredNorm();
+  ranks.SumAll(&squares, 1);
+  basis.TotalVariance = squares / static_cast<double>(m);
   if (!(basis.TotalVariance > 0))
   {
     throw std::runtime_error("the training frames do not vary over the region: no component to find");
   }
 
   const Eigen::Index l = options.Components;
-  const ReducedSVD svd = options.Method == WeightedPCAOptions::SVDMethod::Gram ? GramSVD(reduced, l)
-                                                                               : RandomizedSVD(reduced, l, options);
+  const ReducedSVD svd = options.Method == WeightedPCAOptions::SVDMethod::Gram
+    ? GramSVD(ranks, reduced, l, offset)
+    : RandomizedSVD(ranks, reduced, l, m, offset, options);
   Report(options, 0.55);
   // A component whose singular value is at rounding level has no direction:
   // the data span fewer dimensions than asked for. The Gram matrix squares
@@ -267,7 +327,8 @@ WeightedPCABasis ComputeWeightedPCA(
   basis.Variances = svd.W.array().square() / static_cast<double>(m);
   basis.ReducedComponents = svd.U;
 
-  // Pass 2: u_k = sum_j v~_jk / w~_k x_j (Eq. 8.13), a block of frames at a time.
+  // Pass 2: u_k = sum_j v~_jk / w~_k x_j (Eq. 8.13), a block of frames at a
+  // time, summed over the ranks.
   Eigen::MatrixXd scaledV = svd.V;
   for (Eigen::Index k = 0; k < l; ++k)
   {
@@ -275,9 +336,9 @@ WeightedPCABasis ComputeWeightedPCA(
   }
   basis.Components = Eigen::MatrixXd::Zero(dimension, l);
   Eigen::MatrixXd block, product;
-  for (Eigen::Index first = 0; first < m; first += ReadBlock)
+  for (Eigen::Index first = 0; first < local; first += ReadBlock)
   {
-    const Eigen::Index count = std::min(ReadBlock, m - first);
+    const Eigen::Index count = std::min(ReadBlock, local - first);
     block.resize(dimension, count);
     for (Eigen::Index j = 0; j < count; ++j)
     {
@@ -286,8 +347,9 @@ WeightedPCABasis ComputeWeightedPCA(
     }
     ParallelProduct(block, scaledV.middleRows(first, count), product);
     basis.Components += product;
-    Report(options, 0.55 + 0.45 * (first + count) / static_cast<double>(m));
+    Report(options, 0.55 + 0.45 * (first + count) / static_cast<double>(local));
   }
+  ranks.SumAll(basis.Components.data(), static_cast<std::size_t>(basis.Components.size()));
   return basis;
 }
 

@@ -25,7 +25,10 @@
  *    then the small SVD; O(m d~ (l + p)(2q + 2)), for whole corpora.
  * The full vectors are read twice from the source (the mean and the reduced
  * vectors; then Eq. 8.13), never held: memory is 8 m d~ bytes plus the
- * components.
+ * components. Across ranks (WeightedPCAOptions::Communicator) each rank holds
+ * its own vectors' reduced part; the sums of both passes and the sketches of
+ * the randomized SVD are reduced over the ranks, and the Gram path gathers
+ * the reduced vectors: every rank ends with the model one process would find.
  */
 #ifndef WeightedPCA_h
 #define WeightedPCA_h
@@ -36,6 +39,7 @@
 
 #include <functional> // For std::function
 #include <string>     // For std::string
+#include <vector>     // For std::vector
 
 namespace articulate
 {
@@ -70,6 +74,24 @@ private:
   const Eigen::MatrixXd& Columns;
 };
 
+/**
+ * How the ranks of a distributed computation combine their parts: each rank
+ * holds some of the training vectors (its sequences), and the kernel sums
+ * and gathers through this. The base class is one process; vtkWeightedPCA
+ * gives one over a vtkMultiProcessController (MPI).
+ */
+class ARTICULATEMODEL_EXPORT RankCommunicator
+{
+public:
+  virtual ~RankCommunicator() = default;
+  virtual int GetRank() { return 0; }
+  virtual int GetSize() { return 1; }
+  /// Sums `data` over the ranks, in place, on every rank.
+  virtual void SumAll(double*, std::size_t) {}
+  /// Every rank's `local` values concatenated in rank order, on every rank.
+  virtual std::vector<double> GatherAll(const std::vector<double>& local) { return local; }
+};
+
 struct ARTICULATEMODEL_EXPORT WeightedPCAOptions
 {
   enum class SVDMethod
@@ -89,6 +111,10 @@ struct ARTICULATEMODEL_EXPORT WeightedPCAOptions
   unsigned Seed = 1;
   /// Called with the fraction done (0..1) during the long passes.
   std::function<void(double)> Progress;
+  /// The ranks sharing the work (nullptr: this process alone). The source
+  /// then holds this rank's vectors; rank r's come after rank r - 1's in the
+  /// training order, and every rank gets the whole model.
+  RankCommunicator* Communicator = nullptr;
 };
 
 /// The weighted PCA's result: everything Eqs 8.14-8.15 need.

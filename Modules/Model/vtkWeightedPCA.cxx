@@ -8,6 +8,7 @@
 #include "vtkDataArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
@@ -16,9 +17,50 @@
 #include "vtkStringArray.h"
 #include "vtkTable.h"
 
+#include <memory>
 #include <stdexcept>
+#include <vector>
 
 vtkStandardNewMacro(vtkWeightedPCA);
+
+namespace
+{
+// The kernel's sums and gathers over a vtkMultiProcessController's ranks.
+class ControllerCommunicator : public articulate::RankCommunicator
+{
+public:
+  explicit ControllerCommunicator(vtkMultiProcessController* controller)
+    : Controller(controller)
+  {
+  }
+  int GetRank() override { return this->Controller->GetLocalProcessId(); }
+  int GetSize() override { return this->Controller->GetNumberOfProcesses(); }
+  void SumAll(double* data, std::size_t count) override
+  {
+    std::vector<double> in(data, data + count);
+    this->Controller->AllReduce(in.data(), data, static_cast<vtkIdType>(count), vtkCommunicator::SUM_OP);
+  }
+  std::vector<double> GatherAll(const std::vector<double>& local) override
+  {
+    const int size = this->GetSize();
+    vtkIdType length = static_cast<vtkIdType>(local.size());
+    std::vector<vtkIdType> lengths(static_cast<std::size_t>(size)), offsets(static_cast<std::size_t>(size), 0);
+    this->Controller->AllGather(&length, lengths.data(), 1);
+    vtkIdType total = 0;
+    for (int r = 0; r < size; ++r)
+    {
+      offsets[static_cast<std::size_t>(r)] = total;
+      total += lengths[static_cast<std::size_t>(r)];
+    }
+    std::vector<double> all(static_cast<std::size_t>(total));
+    this->Controller->AllGatherV(local.data(), all.data(), length, lengths.data(), offsets.data());
+    return all;
+  }
+
+private:
+  vtkMultiProcessController* Controller;
+};
+} // namespace
 
 vtkWeightedPCA::vtkWeightedPCA()
 {
@@ -38,6 +80,20 @@ void vtkWeightedPCA::SetRegionWeights(vtkDataArray* weights)
 vtkDataArray* vtkWeightedPCA::GetRegionWeights()
 {
   return this->RegionWeights;
+}
+
+void vtkWeightedPCA::SetController(vtkMultiProcessController* controller)
+{
+  if (this->Controller != controller)
+  {
+    this->Controller = controller;
+    this->Modified();
+  }
+}
+
+vtkMultiProcessController* vtkWeightedPCA::GetController()
+{
+  return this->Controller;
 }
 
 int vtkWeightedPCA::FillInputPortInformation(int port, vtkInformation* info)
@@ -80,6 +136,11 @@ int vtkWeightedPCA::RequestData(vtkInformation*, vtkInformationVector** inputVec
     if (inputs == 0)
     {
       throw std::runtime_error("no registered sequence to train on");
+    }
+    std::unique_ptr<ControllerCommunicator> ranks;
+    if (this->Controller && this->Controller->GetNumberOfProcesses() > 1)
+    {
+      ranks = std::make_unique<ControllerCommunicator>(this->Controller);
     }
     articulate::PipelineShapeSource source;
     for (int i = 0; i < inputs; ++i)
@@ -124,6 +185,7 @@ int vtkWeightedPCA::RequestData(vtkInformation*, vtkInformationVector** inputVec
       articulate::MouthRegionOptions region;
       region.Margin = this->RegionMargin;
       region.ActivityFraction = this->ActivityFraction;
+      region.Communicator = ranks.get();
       weights = articulate::FindMouthRegion(source, speaking, reference, region);
     }
     else if (this->Region == WEIGHTS)
@@ -146,9 +208,48 @@ int vtkWeightedPCA::RequestData(vtkInformation*, vtkInformationVector** inputVec
     options.PowerIterations = this->PowerIterations;
     options.Seed = this->Seed;
     options.Progress = [this](double f) { this->UpdateProgress(f); };
+    options.Communicator = ranks.get();
     const articulate::WeightedPCABasis basis = articulate::ComputeWeightedPCA(source, weights, options);
-    articulate::BasisToPolyData(basis, source.GetMeanTexture(), source.GetFrames(), reference, output);
-    this->TrainingFrames = source.GetNumberOfVectors();
+    std::vector<double> meanTexture = source.GetMeanTexture();
+    std::vector<articulate::TrainingFrame> frames = source.GetFrames();
+    if (ranks)
+    {
+      // The mean texture and the list of training frames of every rank.
+      std::vector<double> texture(meanTexture.size() + 1);
+      for (std::size_t v = 0; v < meanTexture.size(); ++v)
+      {
+        texture[v] = meanTexture[v] * source.GetNumberOfVectors();
+      }
+      texture.back() = static_cast<double>(source.GetNumberOfVectors());
+      ranks->SumAll(texture.data(), texture.size());
+      for (std::size_t v = 0; v < meanTexture.size(); ++v)
+      {
+        meanTexture[v] = texture[v] / texture.back();
+      }
+      std::vector<double> encoded;
+      for (const auto& f : frames)
+      {
+        encoded.push_back(f.Frame);
+        encoded.push_back(static_cast<double>(f.Sequence.size()));
+        encoded.insert(encoded.end(), f.Sequence.begin(), f.Sequence.end());
+      }
+      const std::vector<double> all = ranks->GatherAll(encoded);
+      frames.clear();
+      for (std::size_t i = 0; i + 1 < all.size();)
+      {
+        articulate::TrainingFrame f;
+        f.Frame = static_cast<int>(all[i]);
+        const std::size_t length = static_cast<std::size_t>(all[i + 1]);
+        for (std::size_t c = 0; c < length; ++c)
+        {
+          f.Sequence.push_back(static_cast<char>(all[i + 2 + c]));
+        }
+        frames.push_back(f);
+        i += 2 + length;
+      }
+    }
+    articulate::BasisToPolyData(basis, meanTexture, frames, reference, output);
+    this->TrainingFrames = static_cast<vtkIdType>(frames.size());
   });
 }
 

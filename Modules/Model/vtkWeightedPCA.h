@@ -20,6 +20,12 @@
  * `MeanTexture`, `Region` and `PC01`... (3-component, per vertex), variances
  * in the field data. vtkMorphableModelWriter stores it; vtkModelProjection
  * projects sequences onto it (Eq. 8.14).
+ *
+ * With a Controller of several processes (vtkMPIController under mpirun),
+ * each process's filter holds some of the sequences (rank r's after rank
+ * r - 1's in the training order) and the kernel's sums are reduced over the
+ * ranks: every process outputs the model one process would make of all the
+ * sequences.
  */
 #ifndef vtkWeightedPCA_h
 #define vtkWeightedPCA_h
@@ -31,6 +37,7 @@
 #include <string> // For std::string
 
 class vtkDataArray;
+class vtkMultiProcessController;
 
 class ARTICULATEMODEL_EXPORT vtkWeightedPCA : public vtkPolyDataAlgorithm
 {
@@ -116,7 +123,13 @@ public:
   vtkGetMacro(ActivityFraction, double);
   ///@}
 
-  /// Training frames of the last run.
+  ///@{
+  /// The processes sharing the sequences (default nullptr: this one alone).
+  void SetController(vtkMultiProcessController* controller);
+  vtkMultiProcessController* GetController();
+  ///@}
+
+  /// Training frames of the last run (of every rank).
   vtkIdType GetNumberOfTrainingFrames() const { return this->TrainingFrames; }
 
   /// "reason" of the last failure, empty after a success.
@@ -141,6 +154,7 @@ protected:
   double RegionMargin = 10.0;
   double ActivityFraction = 0.2;
   vtkSmartPointer<vtkDataArray> RegionWeights;
+  vtkSmartPointer<vtkMultiProcessController> Controller;
   vtkIdType TrainingFrames = 0;
   std::string ErrorMessage;
 

@@ -63,11 +63,6 @@ int vtkRegisteredMeshReader::RequestInformation(
       this->Times.push_back(entries[i].Time);
       this->Files.push_back(folder + "/" + entries[i].File);
     }
-    if (this->Frames.empty())
-    {
-      throw std::runtime_error(this->FileName + ": every one of its " + std::to_string(entries.size()) +
-        " frames is flagged by " + summaryFile);
-    }
   }
   catch (const std::exception& e)
   {
@@ -75,10 +70,15 @@ int vtkRegisteredMeshReader::RequestInformation(
     vtkErrorMacro(<< this->ErrorMessage);
     return 0;
   }
-  vtkInformation* info = outputVector->GetInformationObject(0);
-  info->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), this->Times.data(), static_cast<int>(this->Times.size()));
-  const double range[2] = { this->Times.front(), this->Times.back() };
-  info->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
+  // A sequence whose every frame is flagged publishes no time step (and
+  // fails if asked for data): GetNumberOfFrames() says 0.
+  if (!this->Times.empty())
+  {
+    vtkInformation* info = outputVector->GetInformationObject(0);
+    info->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), this->Times.data(), static_cast<int>(this->Times.size()));
+    const double range[2] = { this->Times.front(), this->Times.back() };
+    info->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
+  }
   return 1;
 }
 
@@ -92,7 +92,7 @@ int vtkRegisteredMeshReader::RequestData(
   {
     if (this->Frames.empty())
     {
-      throw std::runtime_error(this->FileName + ": no frame to read");
+      throw std::runtime_error(this->FileName + ": no frame to read (every frame is flagged by the registration)");
     }
     // The frame at the requested time, or the last one before it.
     std::size_t index = 0;

@@ -9,7 +9,8 @@
  * time step. With SkipFlaggedFrames (default on) the frames that
  * `registration.json` beside the sequence's folder flags (too few valid
  * cells, closed eyes: thesis Fig. 8.5) are not among the time steps at all,
- * so that a model is not trained on them. The output's field data holds the
+ * so that a model is not trained on them (a sequence whose every frame is
+ * flagged has no time step and GetNumberOfFrames() is 0). The output's field data holds the
  * frame's `Frame` index in the sequence, its `Time` and the `Sequence` id.
  */
 #ifndef vtkRegisteredMeshReader_h

@@ -32,19 +32,28 @@ if not os.path.exists(os.path.join(corpus, "model-ready")):
 import json
 registration = json.load(open(os.path.join(corpus, "registered", "registration.json")))
 reference = registration["reference"]["sequence"]
-ids = [reference] + [s["id"] for s in registration["sequences"] if s["id"] != reference]
+# Sequences whose every frame the registration flagged (closed eyes) hold nothing to learn.
+usable = [s["id"] for s in registration["sequences"] if len(s["flagged"]) < s["frames"]]
+left_out = [s["id"] for s in registration["sequences"] if s["id"] not in usable]
+ids = [reference] + [i for i in usable if i != reference]
 train, held = ids[:-2], ids[-2:]
+
+
+# Python must hold the readers: a connection to a reader it has dropped dangles.
+kept = []
 
 
 def reader(i):
     r = articulate.vtkRegisteredMeshReader()
     r.SetFileName(os.path.join(corpus, "registered", i, "frames.pvd"))
+    kept.append(r)
     return r
 
 
 def labels(i):
     r = articulate.vtkFrameLabelsReader()
     r.SetFileName(os.path.join(corpus, "sequences", i, "labels.tsv"))
+    kept.append(r)
     return r
 
 
@@ -122,8 +131,12 @@ for region in ("mouth", "face"):
                            region_vertices=region_vertices, vertices=weights.GetNumberOfTuples(),
                            eye_vertices_in_region=sum(1 for v in eyes if weights.GetTuple1(v) > 0),
                            cumulative={k: round(cumulative[k - 1], 4) for k in (1, 5, 10, 20, 50)})
-print("corpus: %d sequences (%s), trained on %d, held out %s; %d vertices, %d of them eyes by the truth"
-      % (len(ids), size, len(train), ", ".join(held), len(vertex_code), len(eyes)))
+flagged = sum(len(s["flagged"]) for s in registration["sequences"])
+frames_all = sum(s["frames"] for s in registration["sequences"])
+print("corpus: %d sequences (%s, maps %s; %d of %d frames flagged by the registration, %s left out as wholly flagged), "
+      "trained on %d, held out %s; %d vertices, %d of them eyes by the truth"
+      % (len(registration["sequences"]), size, map_size, flagged, frames_all, ", ".join(left_out) or "none", len(train),
+         ", ".join(held), len(vertex_code), len(eyes)))
 for region, r in results.items():
     print("%-5s region %4d vertices (%d eye vertices in it), %d training frames: eye share of the first 10 components "
           "%.2f %%, held-out reconstruction RMS over the region %.3f mm (50 components), cumulative variance %s"

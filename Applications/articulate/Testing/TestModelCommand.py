@@ -7,6 +7,7 @@ import json
 import math
 import os
 import shutil
+import subprocess
 import sys
 
 from articulate_cli_test import CommandLineTest
@@ -123,6 +124,29 @@ for i in range(min(table.GetNumberOfRows(), len(command))):
         worst = max(worst, abs(table.GetValueByName(i, "a%d" % (k + 1)).ToDouble() - float(command[i][7 + k])))
 check(table.GetNumberOfRows() == len(command) and worst == 0.0,
       "Python's coefficients against the command's: %d rows, largest difference %g" % (table.GetNumberOfRows(), worst))
+
+# The same model with the sequences over 2 MPI ranks (Gram and randomized).
+mpirun = shutil.which("mpirun")
+if mpirun:
+    def coefficients_of(folder):
+        return [[float(x) for x in r.split("\t")[7:]] for r in open(path(folder, "coefficients.tsv")).read().splitlines()[1:]]
+    for method in ("gram", "randomized"):
+        serial_out, mpi_out = "serial-" + method, "mpi-" + method
+        rc, out, err = run("model", "c", "--components", "12", "--method", method, "-o", serial_out)
+        p = subprocess.run([mpirun, "--allow-run-as-root", "--oversubscribe", "-np", "2", sys.argv[1], "model", "c",
+                            "--components", "12", "--method", method, "-o", mpi_out, "--mpi"],
+                           capture_output=True, text=True, cwd=work)
+        check(rc == 0 and p.returncode == 0 and "on 2 ranks" in p.stdout, "mpirun model: %r %r" % (p.stdout, p.stderr[-2000:]))
+        if rc == 0 and p.returncode == 0:
+            a, b = coefficients_of(serial_out), coefficients_of(mpi_out)
+            scale = max(abs(x) for row in a for x in row)
+            worst = max(abs(x - y) for ra, rb in zip(a, b) for x, y in zip(ra, rb)) / scale
+            sa, sb = json.load(open(path(serial_out, "model.json"))), json.load(open(path(mpi_out, "model.json")))
+            variance = max(abs(x - y) / x for x, y in zip(sa["variances_mm2"], sb["variances_mm2"]))
+            check(len(a) == len(b) and worst < 1e-6 and variance < 1e-6 and sa["training_frames"] == sb["training_frames"],
+                  "MPI against one process (%s): coefficients %.2g, variances %.2g relative" % (method, worst, variance))
+else:
+    print("mpirun not found: the MPI run is not checked")
 
 # Bad input: one line each; a failed run keeps the model that was there.
 kept = open(path("c", "model", "model.json")).read()
