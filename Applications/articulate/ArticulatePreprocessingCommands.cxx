@@ -96,6 +96,9 @@ void RunPreprocess(const PreprocessOptions& o)
     vtkNew<vtkScanSequenceWriter> writer;
     writer->SetInputConnection(last->GetOutputPort());
     writer->SetFileName((folder + "/scans.pvd").c_str());
+    // A frame that cannot be read or cleaned is an error: leaving it out
+    // would shift every later frame against the audio's labels.
+    writer->AllowDroppedFramesOff();
     ProgressReporter progress("preprocessing " + id);
     progress.Observe(writer);
     const bool ok = writer->Write();
@@ -109,7 +112,7 @@ void RunPreprocess(const PreprocessOptions& o)
     }
     if (!ok)
     {
-      throw CommandError(writer->GetErrorMessage());
+      throw CommandError(*reader->GetErrorMessage() ? reader->GetErrorMessage() : writer->GetErrorMessage());
     }
     for (const auto& d : writer->GetDroppedFrames())
     {

@@ -1,6 +1,13 @@
 #include "vtkScanSequenceReader.h"
 
+#include "ArticulateAlgorithmErrors.h"
 #include "ArticulateCollectionFile.h"
+#include "vtkArticulateArrayNames.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkExecutive.h"
+#include "vtkPointData.h"
 
 #include "vtkImageData.h"
 #include "vtkInformation.h"
@@ -86,18 +93,62 @@ int vtkScanSequenceReader::RequestData(
     }
   }
   const std::string file = articulate::FolderOfFile(this->FileName) + "/" + this->Files[index];
-  vtkNew<vtkXMLImageDataReader> reader;
-  if (!reader->CanReadFile(file.c_str()))
+  // A frame that cannot be read is an error, never the previous frame again:
+  // the output is emptied and the request fails.
+  const int ok = articulate::RunReportingErrors(this, this->ErrorMessage, [&] {
+    vtkNew<vtkXMLImageDataReader> reader;
+    if (!reader->CanReadFile(file.c_str()))
+    {
+      throw std::runtime_error(file + ": cannot read the frame (missing, or not VTK image data)");
+    }
+    reader->SetFileName(file.c_str());
+    vtkNew<vtkCallbackCommand> quiet; // the reader's own errors become ours, one line
+    reader->AddObserver(vtkCommand::ErrorEvent, quiet);
+    reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, quiet);
+    reader->Update();
+    vtkImageData* frame = reader->GetOutput();
+    if (reader->GetErrorCode() != 0 || !frame || frame->GetNumberOfPoints() == 0)
+    {
+      throw std::runtime_error(file + ": the frame is damaged or empty (truncated?)");
+    }
+    // Every frame of a sequence has the first one's size.
+    int whole[6];
+    info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+    const int* extent = frame->GetExtent();
+    if (extent[1] - extent[0] != whole[1] - whole[0] || extent[3] - extent[2] != whole[3] - whole[2])
+    {
+      throw std::runtime_error(file + ": the frame is " + std::to_string(extent[1] - extent[0] + 1) + "x" +
+        std::to_string(extent[3] - extent[2] + 1) + ", the sequence's first " + std::to_string(whole[1] - whole[0] + 1) + "x" +
+        std::to_string(whole[3] - whole[2] + 1));
+    }
+    // NaN or infinite coordinates marked valid would spread through every stage.
+    vtkDataArray* valid = frame->GetPointData()->GetArray(articulate::names::Valid);
+    vtkDataArray* coordinates = frame->GetPointData()->GetArray(articulate::names::Coordinates);
+    if (valid && coordinates)
+    {
+      vtkIdType broken = 0;
+      for (vtkIdType k = 0; k < coordinates->GetNumberOfTuples(); ++k)
+      {
+        if (valid->GetTuple1(k) != 0)
+        {
+          const double* p = coordinates->GetTuple3(k);
+          broken += !(std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]));
+        }
+      }
+      if (broken > 0)
+      {
+        throw std::runtime_error(file + ": " + std::to_string(broken) +
+          " pixels marked valid have NaN or infinite coordinates");
+      }
+    }
+    output->ShallowCopy(frame);
+    output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), this->Times[index]);
+  });
+  if (!ok)
   {
-    this->ErrorMessage = file + ": cannot read the frame (missing, or not VTK image data)";
-    vtkErrorMacro(<< this->ErrorMessage);
-    return 0;
+    output->Initialize();
   }
-  reader->SetFileName(file.c_str());
-  reader->Update();
-  output->ShallowCopy(reader->GetOutput());
-  output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), this->Times[index]);
-  return 1;
+  return ok;
 }
 
 std::string vtkScanSequenceReader::GetFramePath(int i) const

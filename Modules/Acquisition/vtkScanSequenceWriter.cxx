@@ -89,15 +89,19 @@ bool vtkScanSequenceWriter::Write()
     std::vector<std::string> files;
     for (std::size_t f = 0; f < times.size(); ++f)
     {
+      // A failed update leaves the producer's previous output behind: the
+      // frame counts as failed, never as a copy of the one before.
+      int updated = 1;
       if (timed)
       {
-        producer->UpdateTimeStep(times[f]);
+        updated = producer->UpdateTimeStep(times[f]);
       }
       else
       {
         producer->Update(connection->GetIndex());
       }
-      vtkImageData* frame = vtkImageData::SafeDownCast(producer->GetOutputDataObject(connection->GetIndex()));
+      vtkImageData* frame =
+        updated ? vtkImageData::SafeDownCast(producer->GetOutputDataObject(connection->GetIndex())) : nullptr;
       vtkStringArray* reason =
         frame ? vtkStringArray::SafeDownCast(frame->GetFieldData()->GetAbstractArray("DropReason")) : nullptr;
       if (!frame || frame->GetNumberOfPoints() == 0 || reason)

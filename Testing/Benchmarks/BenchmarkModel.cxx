@@ -178,13 +178,23 @@ int main(int argc, char* argv[])
   }
   const double sourceSeconds = Seconds(start);
   start = std::chrono::steady_clock::now();
+  // The kernel's progress marks its steps: 0.45 after the first pass, 0.55
+  // after the SVD of the region's data (what the peer computes).
+  double firstPass = 0.0, svdDone = 0.0;
+  options.Progress = [&](double f) {
+    firstPass = f >= 0.45 && firstPass == 0.0 ? Seconds(start) : firstPass;
+    svdDone = f >= 0.55 && svdDone == 0.0 ? Seconds(start) : svdDone;
+  };
   const auto model = articulate::ComputeWeightedPCA(all, all.Region(), options);
   const double modelSeconds = Seconds(start);
+  options.Progress = nullptr;
   std::printf("corpus: %ld frames x %ld vertices (D = %ld, region %ld coordinates), 50 components, randomized: "
               "%.1f s in all (goal <= 120 s), of which %.1f s making the synthetic vectors (2 passes); peak memory "
               "%.2f GB (goal <= 8)\n",
     static_cast<long>(frames), static_cast<long>(vertices), static_cast<long>(3 * vertices),
     static_cast<long>(model.RegionCoordinates.size()), modelSeconds, 2 * sourceSeconds, PeakGigabytes());
+  std::printf("corpus steps: first pass %.1f s, the region's randomized SVD %.1f s (the peer's part), Eq. 8.13's "
+              "second pass %.1f s\n", firstPass, svdDone - firstPass, modelSeconds - svdDone);
 
   // Projection (Eq. 8.14) of frames already in memory.
   const int projected = 2000;

@@ -2,6 +2,7 @@
 the sizes BenchmarkModel.cxx uses (frames x the mouth region's coordinates),
 with the same structure (decaying modes, noise). Prints one JSON line."""
 import json
+import resource
 import sys
 import time
 
@@ -18,4 +19,6 @@ x += 0.02 * rng.standard_normal(x.shape)
 start = time.perf_counter()
 PCA(n_components=50, svd_solver="randomized", iterated_power=2, random_state=0).fit(x)
 seconds = time.perf_counter() - start
-print(json.dumps({"name": "sklearn PCA randomized", "frames": frames, "coordinates": region, "seconds": seconds}))
+peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1048576.0
+print(json.dumps({"name": "sklearn PCA randomized (iterated_power=2)", "frames": frames, "coordinates": region,
+                  "seconds": round(seconds, 2), "peak_gb_with_the_matrix": round(peak, 2)}))

@@ -15,7 +15,7 @@ venv="$build/benchmark-venv"
 if [ ! -x "$venv/bin/python" ]; then
   /usr/bin/python3 -m venv --system-site-packages "$venv"
 fi
-"$venv/bin/python" -m pip install -q praatio==6.2.2
+"$venv/bin/python" -m pip install -q praatio==6.2.2 scikit-learn==1.9.1
 
 export ARTICULATE_BENCHMARK_DIR="$work"
 "$build/bin/ArticulateBenchmarks" --benchmark_format=json --benchmark_out="$work/articulate.json" \
@@ -76,3 +76,12 @@ for jobs in 1 2; do
   frames=$(grep -o '"frames": [0-9]*' "$work/register-corpus/registered/registration.json" | awk '{s += $2} END {print s}')
   /usr/bin/python3 -c "import sys; f, t = int(sys.argv[1]), float(sys.argv[3]) - float(sys.argv[2]); print('register --jobs %s: %d frames in %.1f s, %.1f frames/s' % (sys.argv[4], f, t, f / t))" "$frames" "$start" "$end" "$jobs"
 done
+
+echo
+echo "Model: the weighted PCA at the thesis's corpus size (17,142 synthetic frames of 30,000 vertices), 2 cores (goals: <= 120 s, <= 8 GB, subspace cosine >= 0.999, >= 1000 projections/s)"
+"$build/bin/ArticulateModelBenchmark" 17142 30000 2000
+echo "Model: the peer, scikit-learn's randomized PCA of the region's matrix (17,142 x 30,000), same machine"
+"$venv/bin/python" "$root/Testing/Benchmarks/peer_sklearn_pca.py" 17142 30000
+echo "Model: blink robustness and held-out accuracy on a simulated corpus (8 sentences, 320x240, 96x96 maps; goals: eye share <= 2 %, held-out RMS <= 0.2 mm)"
+PYTHONPATH="$build/lib/python3/dist-packages" /usr/bin/python3 "$root/Testing/Benchmarks/model_benchmark.py" \
+  "$build/bin/articulate" "$work" 8 320x240 96x96

@@ -82,6 +82,51 @@ check(refused(rc, err) and "is the input" in err and digest(frame0) == kept, "fl
 rc, out, err = run("preprocess", "s1", "--roi", "0,160,0,120")
 check(rc in (0, 1) and (rc == 0 or refused(rc, err)), "preprocess --roi at the edge: %d %r" % (rc, err[-300:]))
 
+# Broken frames after the first: an error naming the frame, never a copy of
+# the frame before, and no preprocessed sequence.
+def broken_corpus(name, damage):
+    shutil.rmtree(path(name), ignore_errors=True)
+    shutil.copytree(path("s1"), path(name), ignore=shutil.ignore_patterns("preprocessed"))
+    damage(os.path.join(path(name), "sequences", "short-01"))
+    return run("preprocess", name)
+
+
+def truncate(folder):
+    frame = os.path.join(folder, "scans", "frame_00005.vti")
+    with open(frame, "r+b") as f:
+        f.truncate(os.path.getsize(frame) // 2)
+
+
+def nan_coordinates(folder):
+    import vtkmodules.vtkIOXML as ioxml
+    frame = os.path.join(folder, "scans", "frame_00007.vti")
+    reader = ioxml.vtkXMLImageDataReader()
+    reader.SetFileName(frame)
+    reader.Update()
+    image = reader.GetOutput()
+    valid = image.GetPointData().GetArray("Valid")
+    coords = image.GetPointData().GetArray("Coordinates")
+    k = next(k for k in range(valid.GetNumberOfTuples()) if valid.GetTuple1(k))
+    coords.SetTuple3(k, float("nan"), 0.0, 0.0)
+    writer = ioxml.vtkXMLImageDataWriter()
+    writer.SetInputData(image)
+    writer.SetFileName(frame)
+    writer.Write()
+
+
+def twice(folder):
+    pvd = os.path.join(folder, "scans.pvd")
+    text = open(pvd).read().replace('timestep="0.1"', 'timestep="0.075"')
+    open(pvd, "w").write(text)
+
+
+for name, damage, message in [("b-truncated", truncate, "frame_00005.vti: the frame is damaged or empty"),
+                              ("b-nan", nan_coordinates, "frame_00007.vti: 1 pixels marked valid have NaN"),
+                              ("b-twice", twice, "timestep 0.075 is listed twice")]:
+    rc, out, err = broken_corpus(name, damage)
+    check(refused(rc, err) and message in err and not os.path.exists(path(name, "preprocessed", "short-01", "scans.pvd")),
+          "preprocess with %s: %r" % (name, err.splitlines()[-1:] if err else err))
+
 # ---------------------------------------------------------------- camera images
 rc, out, err = run("simulate", "-o", "p1", "--count", "1", "--size", "160x120", "--level", "patterns")
 check(rc == 0, "simulate patterns: %r" % err)

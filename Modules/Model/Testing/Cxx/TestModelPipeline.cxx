@@ -37,6 +37,7 @@
 #include "vtkXMLPolyDataWriter.h"
 
 #include <cstdio>
+#include <iostream>
 #include <fstream>
 #include <random>
 #include <set>
@@ -203,6 +204,8 @@ int TestModelPipeline(int, char*[])
   plain->SetRegionToFace();
   plain->Update();
   const double weightedEyes = EyeEnergy(model, codes), plainEyes = EyeEnergy(plain->GetOutput(), codes);
+  std::cout << "eye energy of the first 10 components (exact correspondence): weighted " << 100 * weightedEyes
+            << " %, plain " << 100 * plainEyes << " %\n";
   ARTICULATE_CHECK(failures, weightedEyes <= 0.02 && plainEyes > 2 * weightedEyes,
     "eye energy of the first 10 components: weighted " << weightedEyes << ", plain " << plainEyes);
 
