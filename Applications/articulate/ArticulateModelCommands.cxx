@@ -131,6 +131,18 @@ vtkSmartPointer<vtkDataArray> ReadRegionFile(const std::string& file)
   return region;
 }
 
+// A reader's own message says best what went wrong in the filters after it.
+void ThrowReaderErrors(const std::vector<vtkSmartPointer<vtkRegisteredMeshReader>>& readers)
+{
+  for (const auto& reader : readers)
+  {
+    if (*reader->GetErrorMessage())
+    {
+      throw CommandError(reader->GetErrorMessage());
+    }
+  }
+}
+
 struct ModelSummary
 {
   double Residual = 0.0;
@@ -229,13 +241,7 @@ ModelSummary RunModel(const ModelOptions& o)
   progress.Observe(pca);
   pca->Update();
   progress.Finish();
-  for (const auto& reader : readers)
-  {
-    if (*reader->GetErrorMessage())
-    {
-      throw CommandError(reader->GetErrorMessage());
-    }
-  }
+  ThrowReaderErrors(readers);
   if (*pca->GetErrorMessage())
   {
     throw CommandError(o.Corpus + ": " + pca->GetErrorMessage());
@@ -262,13 +268,7 @@ ModelSummary RunModel(const ModelOptions& o)
   }
   ObserveErrors(expressions);
   expressions->Update();
-  for (const auto& reader : expressionReaders)
-  {
-    if (*reader->GetErrorMessage())
-    {
-      throw CommandError(reader->GetErrorMessage());
-    }
-  }
+  ThrowReaderErrors(expressionReaders);
   if (*expressions->GetErrorMessage())
   {
     throw CommandError(expressions->GetErrorMessage());
@@ -304,13 +304,7 @@ ModelSummary RunModel(const ModelOptions& o)
   projecting.Observe(projection);
   projection->Update();
   projecting.Finish();
-  for (const auto& reader : readers)
-  {
-    if (*reader->GetErrorMessage())
-    {
-      throw CommandError(reader->GetErrorMessage());
-    }
-  }
+  ThrowReaderErrors(readers);
   if (*projection->GetErrorMessage())
   {
     throw CommandError(projection->GetErrorMessage());

@@ -41,13 +41,8 @@ Eigen::VectorXd FindMouthRegion(ShapeVectorSource& source,
   const Eigen::Index local = source.GetNumberOfVectors();
   const Eigen::Index d = source.GetDimension();
   const Eigen::Index n = d / 3;
-  const std::vector<double> counts = ranks.GatherAll({ static_cast<double>(local) });
-  Eigen::Index m = 0, offset = 0;
-  for (int r = 0; r < static_cast<int>(counts.size()); ++r)
-  {
-    offset += r < ranks.GetRank() ? static_cast<Eigen::Index>(counts[static_cast<std::size_t>(r)]) : 0;
-    m += static_cast<Eigen::Index>(counts[static_cast<std::size_t>(r)]);
-  }
+  const RankShare share = ShareOf(ranks, local);
+  const Eigen::Index m = share.Total, offset = share.Offset;
   // Frames evenly spread over the corpus, sorted into speaking and silent:
   // about SampleFrames of each kind are read, however long the corpus.
   Eigen::VectorXd shape(d);

@@ -145,6 +145,18 @@ ReducedSVD RandomizedSVD(
 }
 } // namespace
 
+RankShare ShareOf(RankCommunicator& ranks, Eigen::Index local)
+{
+  const std::vector<double> counts = ranks.GatherAll({ static_cast<double>(local) });
+  RankShare share;
+  for (int r = 0; r < static_cast<int>(counts.size()); ++r)
+  {
+    share.Offset += r < ranks.GetRank() ? static_cast<Eigen::Index>(counts[static_cast<std::size_t>(r)]) : 0;
+    share.Total += static_cast<Eigen::Index>(counts[static_cast<std::size_t>(r)]);
+  }
+  return share;
+}
+
 Eigen::VectorXd WeightedPCABasis::Reduce(const Eigen::Ref<const Eigen::VectorXd>& centred) const
 {
   Eigen::VectorXd reduced(this->RegionCoordinates.size());
@@ -215,14 +227,8 @@ WeightedPCABasis ComputeWeightedPCA(
   RankCommunicator& ranks = options.Communicator ? *options.Communicator : alone;
   const Eigen::Index local = source.GetNumberOfVectors();
   const Eigen::Index dimension = source.GetDimension();
-  // Every rank's count: the whole m, and where this rank's vectors start.
-  const std::vector<double> counts = ranks.GatherAll({ static_cast<double>(local) });
-  Eigen::Index m = 0, offset = 0;
-  for (int r = 0; r < static_cast<int>(counts.size()); ++r)
-  {
-    offset += r < ranks.GetRank() ? static_cast<Eigen::Index>(counts[static_cast<std::size_t>(r)]) : 0;
-    m += static_cast<Eigen::Index>(counts[static_cast<std::size_t>(r)]);
-  }
+  const RankShare share = ShareOf(ranks, local);
+  const Eigen::Index m = share.Total, offset = share.Offset;
   if (m < 2)
   {
     throw std::runtime_error(std::to_string(m) + " training frame(s): a model needs at least 2");

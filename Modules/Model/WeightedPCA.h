@@ -92,6 +92,15 @@ public:
   virtual std::vector<double> GatherAll(const std::vector<double>& local) { return local; }
 };
 
+/// This rank's share of the training vectors: the whole count m and where
+/// this rank's `local` vectors start in the training order (rank order).
+struct ARTICULATEMODEL_EXPORT RankShare
+{
+  Eigen::Index Total = 0;
+  Eigen::Index Offset = 0;
+};
+ARTICULATEMODEL_EXPORT RankShare ShareOf(RankCommunicator& ranks, Eigen::Index local);
+
 struct ARTICULATEMODEL_EXPORT WeightedPCAOptions
 {
   enum class SVDMethod

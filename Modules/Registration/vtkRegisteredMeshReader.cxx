@@ -1,5 +1,6 @@
 #include "vtkRegisteredMeshReader.h"
 
+#include "ArticulateAlgorithmErrors.h"
 #include "ArticulateCollectionFile.h"
 #include "RegistrationSummary.h"
 #include "vtkArticulateArrayNames.h"
@@ -35,8 +36,7 @@ int vtkRegisteredMeshReader::RequestInformation(
   this->Files.clear();
   this->FlaggedFrames = 0;
   this->SequenceFrames = 0;
-  try
-  {
+  const int ok = articulate::RunReportingErrors(this, this->ErrorMessage, [&] {
     const std::vector<articulate::CollectionEntry> entries = articulate::ReadCollection(this->FileName);
     // registered/<id>/frames.pvd: the id is the folder's name, the summary
     // lies one folder up.
@@ -63,11 +63,9 @@ int vtkRegisteredMeshReader::RequestInformation(
       this->Times.push_back(entries[i].Time);
       this->Files.push_back(folder + "/" + entries[i].File);
     }
-  }
-  catch (const std::exception& e)
+  });
+  if (!ok)
   {
-    this->ErrorMessage = e.what();
-    vtkErrorMacro(<< this->ErrorMessage);
     return 0;
   }
   // A sequence whose every frame is flagged publishes no time step (and
@@ -87,9 +85,7 @@ int vtkRegisteredMeshReader::RequestData(
 {
   vtkInformation* info = outputVector->GetInformationObject(0);
   vtkPolyData* output = vtkPolyData::GetData(info);
-  this->ErrorMessage.clear();
-  try
-  {
+  const int ok = articulate::RunReportingErrors(this, this->ErrorMessage, [&] {
     if (this->Frames.empty())
     {
       throw std::runtime_error(this->FileName + ": no frame to read (every frame is flagged by the registration)");
@@ -129,15 +125,12 @@ int vtkRegisteredMeshReader::RequestData(
     sequence->InsertNextValue(this->SequenceId);
     output->GetFieldData()->AddArray(sequence);
     output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), this->Times[index]);
-  }
-  catch (const std::exception& e)
+  });
+  if (!ok)
   {
-    this->ErrorMessage = e.what();
-    vtkErrorMacro(<< this->ErrorMessage);
     output->Initialize();
-    return 0;
   }
-  return 1;
+  return ok;
 }
 
 void vtkRegisteredMeshReader::PrintSelf(ostream& os, vtkIndent indent)
