@@ -195,10 +195,40 @@ void MakeOutputFolder(const std::string& path, const std::string& writer)
   }
 }
 
+namespace
+{
+// Inside a corpus's stage folders (`<corpus>/sequences/...`, `truth`,
+// `preprocessed`, `registered`, `model`, the corpus holding our corpus.json)
+// everything is the toolkit's, also from versions that did not mark folders.
+bool InCorpusStage(const std::string& path)
+{
+  std::string folder = ResolvedPath(path);
+  while (folder.size() > 1)
+  {
+    const std::size_t slash = folder.find_last_of('/');
+    if (slash == std::string::npos)
+    {
+      return false;
+    }
+    const std::string parent = slash == 0 ? "/" : folder.substr(0, slash);
+    const std::string name = folder.substr(slash + 1);
+    struct stat s;
+    if ((name == "sequences" || name == "truth" || name == "preprocessed" || name == "registered" || name == "model") &&
+      folder != ResolvedPath(path) && ::stat((parent + "/corpus.json").c_str(), &s) == 0)
+    {
+      return true;
+    }
+    folder = parent;
+  }
+  return false;
+}
+} // namespace
+
 bool IsOutputFolder(const std::string& path)
 {
   struct stat s;
-  return IsFolder(path) && ::stat((path + "/" + OutputFolderMark).c_str(), &s) == 0 && S_ISREG(s.st_mode);
+  return IsFolder(path) &&
+    ((::stat((path + "/" + OutputFolderMark).c_str(), &s) == 0 && S_ISREG(s.st_mode)) || InCorpusStage(path));
 }
 
 void CheckReplaceableFolder(const std::string& path, bool force)

@@ -59,7 +59,10 @@ ARTICULATECORE_EXPORT extern const char* const OutputFolderMark;
 /// names the class or command that writes it).
 ARTICULATECORE_EXPORT void MakeOutputFolder(const std::string& path, const std::string& writer);
 
-/// True when `path` is a folder that holds the toolkit's mark.
+/// True when `path` is a folder that holds the toolkit's mark, or lies inside
+/// a corpus's stage folders (`sequences/`, `truth/`, `preprocessed/`,
+/// `registered/`, `model/` beside our corpus.json: corpora of earlier
+/// versions had no marks).
 ARTICULATECORE_EXPORT bool IsOutputFolder(const std::string& path);
 
 /**

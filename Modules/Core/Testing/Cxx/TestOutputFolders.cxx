@@ -77,6 +77,13 @@ int TestOutputFolders(int, char*[])
   Write(root + "/mine/notes.txt", "mine");
   MakeOutputFolder(root + "/ours", "test");
   ARTICULATE_CHECK(failures, IsOutputFolder(root + "/ours") && !IsOutputFolder(root + "/mine"), "the mark");
+  // A corpus of an earlier version: its stage folders had no mark.
+  MakeDirectories(root + "/corpus/sequences/s1/scans");
+  MakeDirectories(root + "/corpus/notes");
+  Write(root + "/corpus/corpus.json", "{}");
+  ARTICULATE_CHECK(failures, IsOutputFolder(root + "/corpus/sequences/s1") && IsOutputFolder(root + "/corpus/sequences/s1/scans") &&
+      !IsOutputFolder(root + "/corpus/sequences") && !IsOutputFolder(root + "/corpus/notes") && !IsOutputFolder(root + "/corpus"),
+    "a corpus's stage folders are the toolkit's, its other folders not");
   for (const char* ok : { "/absent", "/empty", "/ours" })
   {
     ARTICULATE_CHECK(failures, ErrorOf([&] { CheckReplaceableFolder(root + ok, false); }).empty(), ok);
