@@ -11,6 +11,7 @@
 #include "vtkCorpusManifest.h"
 #include "vtkDataArray.h"
 #include "vtkExpressionVectors.h"
+#include "vtkModelFigureWriter.h"
 #include "vtkFieldData.h"
 #include "vtkMPIController.h"
 #include "vtkModelProjection.h"
@@ -28,6 +29,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cmath>
+#include <cstdlib>
 #include <memory>
 
 namespace articulate
@@ -317,6 +319,23 @@ ModelSummary RunModel(const ModelOptions& o)
   {
     throw CommandError(table->GetErrorMessage());
   }
+  // The figures of thesis Figs 8.7-8.8 where VTK can open a window.
+  bool drawn = false;
+  if (const char* display = std::getenv("DISPLAY"))
+  {
+    if (*display)
+    {
+      vtkNew<vtkModelFigureWriter> figures;
+      figures->SetInputConnection(pca->GetOutputPort());
+      figures->SetDirectory(folder.GetPath().c_str());
+      ObserveErrors(figures);
+      if (!figures->Write())
+      {
+        throw CommandError(figures->GetErrorMessage());
+      }
+      drawn = true;
+    }
+  }
   folder.Commit();
 
   vtkDataArray* variances = pca->GetOutput()->GetFieldData()->GetArray("Variances");
@@ -353,6 +372,9 @@ ModelSummary RunModel(const ModelOptions& o)
     }
     Say("[model] expression vectors: " + list);
   }
+  Say(drawn ? "[model] figures: " + out + "/components.png (the mean and +-3 sigma along the first 4 components), " + out +
+        "/variance.png"
+             : std::string("[model] no X display: the figures are not drawn (run under xvfb-run)"));
   Say("[model] " + std::to_string(frames) + " frames projected to " + layout::Coefficients(out) +
     (labels.empty() ? " (no labels.tsv: phonemes left empty)" : " with their labels") +
     "; reconstruction RMS over the region " + std::to_string(projection->GetMeanResidual()).substr(0, 6) + " mm");

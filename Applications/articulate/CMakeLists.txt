@@ -9,7 +9,7 @@ add_executable(articulate
   ArticulateSimulationCommands.cxx
   ArticulateSpeechCommands.cxx)
 target_link_libraries(articulate PRIVATE Articulate::Core Articulate::Acquisition Articulate::Preprocessing Articulate::Registration
-  Articulate::Model Articulate::Simulation Articulate::Speech VTK::IOImage VTK::IOXML VTK::ParallelCore VTK::ParallelMPI CLI11::CLI11)
+  Articulate::Model Articulate::Views Articulate::Simulation Articulate::Speech VTK::IOImage VTK::IOXML VTK::ParallelCore VTK::ParallelMPI CLI11::CLI11)
 target_compile_definitions(articulate PRIVATE
   ARTICULATE_VERSION="${PROJECT_VERSION}")
 # articulate capture, where the Camera module is built (Aravis found).

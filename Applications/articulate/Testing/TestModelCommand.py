@@ -38,6 +38,9 @@ for args in (["simulate", "-o", "c", "--count", "2", "--size", "160x120"], ["pre
 rc, out, err = run("model", "c", "--components", "12")
 check(rc == 0 and "[model] 12 components from" in out and "with their labels" in out, "model: %r %r" % (out, last_line(err)))
 side = json.load(open(path("c", "model", "model.json"))) if rc == 0 else {}
+if os.environ.get("DISPLAY"):
+    check(all(os.path.getsize(path("c", "model", f)) > 1000 for f in ("components.png", "variance.png"))
+          and "[model] figures:" in out, "the model's figures: %r" % os.listdir(path("c", "model")))
 check(side.get("format") == "articulate-model" and side.get("components") == 12 and side.get("region") == "mouth"
       and len(side.get("variances_mm2", [])) == 12 and side["provenance"]["command_line"] == "articulate model c",
       "model.json: %r" % {k: side.get(k) for k in ("format", "components", "region")})
