@@ -20,6 +20,7 @@
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkRegisteredMeshReader.h"
+#include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
 #include "vtkTable.h"
@@ -48,6 +49,7 @@ struct ModelOptions
   std::string Method;
   bool Force = false;
   bool Mpi = false;
+  int Jobs = 0;
   std::string CommandLine;
 };
 
@@ -153,6 +155,11 @@ struct ModelSummary
 ModelSummary RunModel(const ModelOptions& o)
 {
   MPISession mpi(o.Mpi);
+  // The kernel's products run on vtkSMPTools threads: as many as asked.
+  if (o.Jobs > 0)
+  {
+    vtkSMPTools::Initialize(o.Jobs);
+  }
   const RegistrationSummary registration = ReadRegistrationSummary(layout::RegistrationSummary(o.Corpus));
   std::vector<std::string> expressionIds;
   const std::vector<std::string> ids = SpeechSequences(o.Corpus, registration, expressionIds);
@@ -406,6 +413,8 @@ void AddModelCommands(CLI::App& app, std::vector<Command>& commands)
   m->add_option("--train-every", o->TrainEvery, "Train on every n-th frame (thesis: 10)")->capture_default_str()->check(CLI::Range(1, 100000));
   m->add_option("--method", o->Method, "gram (exact) or randomized SVD (default: gram up to 1000 training frames)");
   m->add_flag("--force", o->Force, "Replace an output folder that articulate did not write");
+  m->add_option("--jobs", o->Jobs, "Threads of the weighted PCA's products (vtkSMPTools; default: every core)")
+    ->check(CLI::Range(1, 256));
   m->add_flag("--mpi", o->Mpi, "Share the sequences among the ranks of mpirun (vtkMPIController); rank 0 writes the model");
   commands.push_back({ m, [o, m] {
     ModelOptions options = *o;

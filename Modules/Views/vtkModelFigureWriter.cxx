@@ -113,11 +113,11 @@ bool vtkModelFigureWriter::Write()
       renderer->SetViewport(x0, y0, x1, y1);
       renderer->SetBackground(1, 1, 1);
       renderer->AddActor(actor);
-      // Seen as the scanner sees it: from the origin side of the face, y up.
+      // Seen as the scanner's camera sees it: from the origin, its image rows (y) downwards.
       vtkCamera* camera = renderer->GetActiveCamera();
       camera->SetFocalPoint(centre);
       camera->SetPosition(centre[0], centre[1], centre[2] - 4.0 * height);
-      camera->SetViewUp(0, 1, 0);
+      camera->SetViewUp(0, -1, 0);
       camera->SetViewAngle(18.0);
       window->AddRenderer(renderer);
     };

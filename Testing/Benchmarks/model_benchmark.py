@@ -110,6 +110,76 @@ def eye_share(m, first=10):
     return share / first
 
 
+# The truth of the held-out frames (scan-level corpora keep it in every scan
+# frame): each reference vertex's rest position (TrueCorrespondence of the
+# nearest reference pixel), found again in frame f (the pixel of nearest rest
+# position, within 1.5 mm), its camera position there (TrueCoordinates) moved
+# into the reference frame's pose (truth/<id>/pose.tsv: head to camera).
+def pose_table(i):
+    rows = [l.split("\t") for l in open(os.path.join(corpus, "truth", i, "pose.tsv")).read().splitlines()[1:]]
+    return [[float(x) for x in r[2:]] for r in rows]
+
+
+def apply(p, x):
+    return [p[4 * r] * x[0] + p[4 * r + 1] * x[1] + p[4 * r + 2] * x[2] + p[4 * r + 3] for r in range(3)]
+
+
+def unapply(p, x):
+    d = [x[r] - p[4 * r + 3] for r in range(3)]
+    return [p[c] * d[0] + p[4 + c] * d[1] + p[8 + c] * d[2] for c in range(3)]
+
+
+rest_of_pixel = scan.GetOutput().GetPointData().GetArray("TrueCorrespondence")
+valid_ref = scan.GetOutput().GetPointData().GetArray("Valid")
+coords_ref = scan.GetOutput().GetPointData().GetArray("Coordinates")
+ref_points, ref_rest = cc.vtkPoints(), []
+for k in range(coords_ref.GetNumberOfTuples()):
+    if valid_ref.GetTuple1(k) and regions.GetTuple1(k) != 255:
+        ref_points.InsertNextPoint(coords_ref.GetTuple3(k))
+        ref_rest.append(rest_of_pixel.GetTuple3(k))
+ref_cloud = dm.vtkPolyData()
+ref_cloud.SetPoints(ref_points)
+ref_locator = dm.vtkStaticPointLocator()
+ref_locator.SetDataSet(ref_cloud)
+ref_locator.BuildLocator()
+vertex_rest = [ref_rest[ref_locator.FindClosestPoint(frame0.GetOutput().GetPoint(v))]
+               for v in range(frame0.GetOutput().GetNumberOfPoints())]
+reference_pose = pose_table(reference)[registration["reference"]["frame"]]
+
+
+def truth_errors(meshes, vertices):
+    """RMS (mm) over the given vertices between each (sequence, frame, mesh)
+    and the truth, and the share of vertex-frames the truth saw."""
+    squares, count, missed = 0.0, 0, 0
+    for i, f, mesh in meshes:
+        truth_scan = ioxml.vtkXMLImageDataReader()
+        truth_scan.SetFileName(os.path.join(corpus, "sequences", i, "scans", "frame_%05d.vti" % f))
+        truth_scan.Update()
+        data = truth_scan.GetOutput().GetPointData()
+        rest, where, seen = data.GetArray("TrueCorrespondence"), data.GetArray("TrueCoordinates"), data.GetArray("TrueRegion")
+        points, positions = cc.vtkPoints(), []
+        for k in range(rest.GetNumberOfTuples()):
+            if seen.GetTuple1(k) != 255:
+                points.InsertNextPoint(rest.GetTuple3(k))
+                positions.append(where.GetTuple3(k))
+        cloud = dm.vtkPolyData()
+        cloud.SetPoints(points)
+        locator = dm.vtkStaticPointLocator()
+        locator.SetDataSet(cloud)
+        locator.BuildLocator()
+        pose = pose_table(i)[f]
+        for v in vertices:
+            k = locator.FindClosestPoint(vertex_rest[v])
+            r = points.GetPoint(k)
+            if sum((a - b) ** 2 for a, b in zip(r, vertex_rest[v])) > 1.5 ** 2:
+                missed += 1
+                continue
+            true_position = apply(reference_pose, unapply(pose, positions[k]))
+            squares += sum((a - b) ** 2 for a, b in zip(mesh.GetPoint(v), true_position))
+            count += 1
+    return (squares / max(1, count)) ** 0.5, count / max(1, count + missed)
+
+
 results = {}
 for region in ("mouth", "face"):
     m, frames = model(region, 50)
@@ -127,7 +197,33 @@ for region in ("mouth", "face"):
     for k in range(var.GetNumberOfTuples()):
         run += var.GetValue(k)
         cumulative.append(run / total)
+    # Held-out frames reconstructed (Eq. 8.15) and against the truth, every
+    # 4th frame; the registered frames themselves against the truth too.
+    mouth_vertices = [v for v in range(weights.GetNumberOfTuples()) if weights.GetTuple1(v) > 0] if region == "mouth" \
+        else results["mouth"]["vertices_list"]
+    table = projection.GetOutput()
+    reconstructed, registered = [], []
+    for i in held:
+        faces = articulate.vtkModelReconstruction()
+        faces.SetInputData(0, m)
+        faces.SetInputData(1, table)
+        faces.SetSequenceId(i)
+        r = reader(i)
+        r.UpdateInformation()
+        for t in range(0, r.GetNumberOfFrames(), 4):
+            faces.UpdateTimeStep(r.GetFrameTime(t))
+            face = dm.vtkPolyData()
+            face.DeepCopy(faces.GetOutput())
+            reconstructed.append((i, r.GetFrameIndex(t), face))
+            r.UpdateTimeStep(r.GetFrameTime(t))
+            mesh = dm.vtkPolyData()
+            mesh.DeepCopy(r.GetOutput())
+            registered.append((i, r.GetFrameIndex(t), mesh))
+    truth_rms, truth_seen = truth_errors(reconstructed, mouth_vertices)
+    registered_rms, _ = truth_errors(registered, mouth_vertices)
     results[region] = dict(frames=frames, eye_share=eye_share(m), held_out_rms=projection.GetMeanResidual(),
+                           truth_rms=truth_rms, truth_seen=truth_seen, registered_truth_rms=registered_rms,
+                           vertices_list=mouth_vertices,
                            region_vertices=region_vertices, vertices=weights.GetNumberOfTuples(),
                            eye_vertices_in_region=sum(1 for v in eyes if weights.GetTuple1(v) > 0),
                            cumulative={k: round(cumulative[k - 1], 4) for k in (1, 5, 10, 20, 50)})
@@ -139,6 +235,8 @@ print("corpus: %d sequences (%s, maps %s; %d of %d frames flagged by the registr
          ", ".join(held), len(vertex_code), len(eyes)))
 for region, r in results.items():
     print("%-5s region %4d vertices (%d eye vertices in it), %d training frames: eye share of the first 10 components "
-          "%.2f %%, held-out reconstruction RMS over the region %.3f mm (50 components), cumulative variance %s"
+          "%.2f %%, held-out reconstruction RMS over the region %.3f mm against the registered frames, %.3f mm against the "
+          "true meshes over the mouth region (the registered frames themselves: %.3f mm; %.0f %% of vertex-frames seen by "
+          "the truth), 50 components, cumulative variance %s"
           % (region, r["region_vertices"], r["eye_vertices_in_region"], r["frames"], 100 * r["eye_share"],
-             r["held_out_rms"], r["cumulative"]))
+             r["held_out_rms"], r["truth_rms"], r["registered_truth_rms"], 100 * r["truth_seen"], r["cumulative"]))
