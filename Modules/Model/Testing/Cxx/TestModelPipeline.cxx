@@ -333,5 +333,40 @@ int TestModelPipeline(int, char*[])
   tooMany->Update();
   ARTICULATE_CHECK(failures, std::string(tooMany->GetErrorMessage()) == "25 training frames give at most 24 components; 25 asked for",
     "more components than frames: " << tooMany->GetErrorMessage());
+  // A sequence registered on another grid (fewer vertices): the sequence and
+  // frame are named.
+  {
+    vtkNew<vtkParametricHeadSource> coarse;
+    coarse->SetPhiStep(9.0);
+    coarse->SetHeightStep(9.0);
+    coarse->Update();
+    const std::string folder = corpus + "/registered/other-grid";
+    articulate::MakeDirectories(folder + "/frames");
+    std::vector<articulate::CollectionEntry> entries;
+    for (int f = 0; f < 3; ++f)
+    {
+      char name[64];
+      std::snprintf(name, sizeof(name), "frames/frame_%05d.vtp", f);
+      vtkNew<vtkXMLPolyDataWriter> writer;
+      writer->SetInputConnection(coarse->GetOutputPort());
+      writer->SetFileName((folder + "/" + name).c_str());
+      writer->Write();
+      entries.push_back({ f / 40.0, name });
+    }
+    articulate::WriteCollection(folder + "/frames.pvd", entries);
+    vtkNew<vtkRegisteredMeshReader> other;
+    other->SetFileName((folder + "/frames.pvd").c_str());
+    vtkNew<vtkWeightedPCA> mixed;
+    mixed->AddInputConnection(b->GetOutputPort());
+    mixed->AddInputConnection(other->GetOutputPort());
+    mixed->SetRegionToFace();
+    mixed->SetNumberOfComponents(5);
+    mixed->AddObserver(vtkCommand::ErrorEvent, quiet);
+    mixed->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, quiet);
+    mixed->Update();
+    ARTICULATE_CHECK(failures, std::string(mixed->GetErrorMessage()).find("sequence other-grid frame 0 has ") == 0 &&
+        std::string(mixed->GetErrorMessage()).find("registered on another reference grid?") != std::string::npos,
+      "frames of another grid: " << mixed->GetErrorMessage());
+  }
   return failures ? EXIT_FAILURE : EXIT_SUCCESS;
 }
