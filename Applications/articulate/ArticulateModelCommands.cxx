@@ -2,30 +2,16 @@
 
 #include "ArticulateProgress.h"
 
-#include "ArticulateCorpusLayout.h"
-#include "ArticulateFrameLabels.h"
-#include "RegistrationSummary.h"
-#include "vtkArticulateArrayNames.h"
-#include "vtkArticulateAtomicFile.h"
-#include "vtkCoefficientTableWriter.h"
-#include "vtkCorpusManifest.h"
+#include "vtkCorpusModel.h"
 #include "vtkDataArray.h"
-#include "vtkExpressionVectors.h"
-#include "vtkModelFigureWriter.h"
 #include "vtkFieldData.h"
 #include "vtkMPIController.h"
-#include "vtkModelProjection.h"
-#include "vtkMorphableModelWriter.h"
+#include "vtkModelFigureWriter.h"
 #include "vtkNew.h"
-#include "vtkPointData.h"
 #include "vtkPolyData.h"
-#include "vtkRegisteredMeshReader.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
-#include "vtkTable.h"
-#include "vtkWeightedPCA.h"
-#include "vtkXMLPolyDataReader.h"
 
 #include <CLI/CLI.hpp>
 
@@ -57,7 +43,7 @@ struct ModelOptions
 struct MPISession
 {
   vtkSmartPointer<vtkMPIController> Controller;
-  int Rank = 0, Ranks = 1;
+  int Rank = 0;
   explicit MPISession(bool wanted)
   {
     if (wanted)
@@ -65,7 +51,6 @@ struct MPISession
       this->Controller = vtkSmartPointer<vtkMPIController>::New();
       this->Controller->Initialize(nullptr, nullptr, 0);
       this->Rank = this->Controller->GetLocalProcessId();
-      this->Ranks = this->Controller->GetNumberOfProcesses();
     }
   }
   ~MPISession()
@@ -77,315 +62,112 @@ struct MPISession
   }
 };
 
-// Each speech sequence's registered meshes, the registration's reference
-// first (its first frame is the reference grid the model is drawn on); the
-// registered expression sequences in `expressions`.
-std::vector<std::string> SpeechSequences(
-  const std::string& corpus, const RegistrationSummary& registration, std::vector<std::string>& expressions)
+std::string Fixed(double value, int digits)
 {
-  vtkNew<vtkCorpusManifest> manifest;
-  if (!manifest->Read(layout::Manifest(corpus)))
-  {
-    throw CommandError(manifest->GetErrorMessage());
-  }
-  std::vector<std::string> ids;
-  for (int i = 0; i < manifest->GetNumberOfSequences(); ++i)
-  {
-    const std::string id = manifest->GetSequenceId(i);
-    // Expressions are kept out of the articulation model; they become
-    // expression vectors beside it (thesis 8.5).
-    if (manifest->GetSequenceKind(i) == "expression")
-    {
-      if (registration.Find(id) && Exists(layout::RegisteredFrames(corpus, id)))
-      {
-        expressions.push_back(id);
-      }
-      continue;
-    }
-    if (!registration.Find(id) || !Exists(layout::RegisteredFrames(corpus, id)))
-    {
-      throw CommandError(layout::RegisteredFrames(corpus, id) + ": sequence " + id +
-        " is not registered (articulate register " + corpus + " first)");
-    }
-    ids.insert(id == registration.ReferenceSequence ? ids.begin() : ids.end(), id);
-  }
-  if (ids.empty())
-  {
-    throw CommandError(corpus + ": no speech sequence to model");
-  }
-  return ids;
+  char text[64];
+  std::snprintf(text, sizeof(text), "%.*f", digits, value);
+  return text;
 }
 
-// `--region FILE`: a mesh of the reference grid (a model.vtp, say) whose
-// point array `Region` holds the weights.
-vtkSmartPointer<vtkDataArray> ReadRegionFile(const std::string& file)
+double RunModel(const ModelOptions& o)
 {
-  vtkNew<vtkXMLPolyDataReader> reader;
-  if (!Exists(file) || !reader->CanReadFile(file.c_str()))
-  {
-    throw CommandError("--region '" + file + "' is not mouth, face or a .vtp with a Region point array");
-  }
-  reader->SetFileName(file.c_str());
-  reader->Update();
-  vtkDataArray* region = reader->GetOutput()->GetPointData()->GetArray(names::Region);
-  if (!region)
-  {
-    throw CommandError(file + ": no point array 'Region' (per-vertex weights of the model's region)");
-  }
-  return region;
-}
-
-// A reader's own message says best what went wrong in the filters after it.
-void ThrowReaderErrors(const std::vector<vtkSmartPointer<vtkRegisteredMeshReader>>& readers)
-{
-  for (const auto& reader : readers)
-  {
-    if (*reader->GetErrorMessage())
-    {
-      throw CommandError(reader->GetErrorMessage());
-    }
-  }
-}
-
-struct ModelSummary
-{
-  double Residual = 0.0;
-};
-
-ModelSummary RunModel(const ModelOptions& o)
-{
-  MPISession mpi(o.Mpi);
-  // The kernel's products run on vtkSMPTools threads: as many as asked.
-  if (o.Jobs > 0)
-  {
-    vtkSMPTools::Initialize(o.Jobs);
-  }
-  const RegistrationSummary registration = ReadRegistrationSummary(layout::RegistrationSummary(o.Corpus));
-  std::vector<std::string> expressionIds;
-  const std::vector<std::string> ids = SpeechSequences(o.Corpus, registration, expressionIds);
-  const std::string out = o.Out.empty() ? layout::ModelFolder(o.Corpus) : o.Out;
-  CheckReplaceableFolder(out, o.Force);
-  if (o.Method != "" && o.Method != "gram" && o.Method != "randomized")
+  if (!o.Method.empty() && o.Method != "gram" && o.Method != "randomized")
   {
     throw CommandError("--method '" + o.Method + "' is not gram or randomized");
   }
-
-  // The sequences, their labels where `articulate label` made them.
-  std::vector<vtkSmartPointer<vtkRegisteredMeshReader>> readers;
-  std::vector<vtkSmartPointer<vtkTable>> labels;
-  std::vector<std::string> used; // the sequences with frames to use
-  long frames = 0, flagged = 0;
-  for (const std::string& id : ids)
+  if (o.Region != "mouth" && o.Region != "face" && !Exists(o.Region))
   {
-    auto reader = vtkSmartPointer<vtkRegisteredMeshReader>::New();
-    reader->SetFileName(layout::RegisteredFrames(o.Corpus, id).c_str());
-    ObserveErrors(reader);
-    reader->UpdateInformation();
-    if (*reader->GetErrorMessage())
-    {
-      throw CommandError(reader->GetErrorMessage());
-    }
-    frames += reader->GetNumberOfFrames();
-    flagged += reader->GetNumberOfFlaggedFrames();
-    if (reader->GetNumberOfFrames() == 0)
-    {
-      Say("[model] " + id + ": every one of its " + std::to_string(reader->GetNumberOfSequenceFrames()) +
-        " frames is flagged by the registration; left out");
-      continue;
-    }
-    used.push_back(id);
-    readers.push_back(reader);
-    if (Exists(layout::Labels(o.Corpus, id)))
-    {
-      labels.push_back(vtkSmartPointer<vtkTable>::New());
-      ReadFrameLabels(layout::Labels(o.Corpus, id), labels.back());
-    }
+    throw CommandError("--region '" + o.Region + "' is not mouth, face or a .vtp with a Region point array");
   }
-  if (used.empty())
+  MPISession mpi(o.Mpi);
+  if (o.Jobs > 0)
   {
-    throw CommandError(o.Corpus + ": every frame of every sequence is flagged by the registration: no frame to model");
+    vtkSMPTools::Initialize(o.Jobs); // the weighted PCA's products
   }
-  if (!labels.empty() && labels.size() != used.size())
-  {
-    throw CommandError(o.Corpus + ": some sequences have labels.tsv and others not (articulate label " + o.Corpus + ")");
-  }
-
-  // With --mpi, rank r trains on its share of the sequences (in order: the
-  // model is the one process's); rank 0 then projects and writes.
-  if (mpi.Ranks > static_cast<int>(used.size()))
-  {
-    throw CommandError(std::to_string(mpi.Ranks) + " ranks for " + std::to_string(used.size()) +
-      " sequences: run at most one rank per sequence");
-  }
-  const std::size_t firstLocal = used.size() * static_cast<std::size_t>(mpi.Rank) / static_cast<std::size_t>(mpi.Ranks);
-  const std::size_t endLocal = used.size() * static_cast<std::size_t>(mpi.Rank + 1) / static_cast<std::size_t>(mpi.Ranks);
-  vtkNew<vtkWeightedPCA> pca;
-  pca->SetController(mpi.Controller);
-  for (std::size_t i = firstLocal; i < endLocal; ++i)
-  {
-    pca->AddInputConnection(readers[i]->GetOutputPort());
-    if (!labels.empty())
-    {
-      pca->AddLabelsData(labels[i]);
-    }
-  }
-  pca->SetNumberOfComponents(o.Components);
-  pca->SetTrainEvery(o.TrainEvery);
-  // The exact Gram path while its m x m matrix is small; the randomized SVD
-  // beyond (BENCHMARKS.md: Model, where the two cross).
-  const long training = frames / std::max(1, o.TrainEvery);
-  const bool randomized = o.Method == "randomized" || (o.Method.empty() && training > 1000);
-  pca->SetMethod(randomized ? vtkWeightedPCA::RANDOMIZED : vtkWeightedPCA::GRAM);
-  if (o.Region == "face")
-  {
-    pca->SetRegionToFace();
-  }
-  else if (o.Region != "mouth")
-  {
-    pca->SetRegionToWeights();
-    pca->SetRegionWeights(ReadRegionFile(o.Region));
-  }
-  ObserveErrors(pca);
-  ProgressReporter progress("model of " + std::to_string(training) + " frames");
-  progress.Observe(pca);
-  pca->Update();
+  vtkNew<vtkCorpusModel> model;
+  model->SetCorpus(o.Corpus.c_str());
+  model->SetOutputDirectory(o.Out.c_str());
+  model->SetNumberOfComponents(o.Components);
+  model->SetRegion(o.Region.c_str());
+  model->SetTrainEvery(o.TrainEvery);
+  model->SetMethod(o.Method == "gram" ? vtkCorpusModel::GRAM
+      : o.Method == "randomized"      ? vtkCorpusModel::RANDOMIZED
+                                      : vtkCorpusModel::AUTOMATIC);
+  model->SetForce(o.Force);
+  model->SetCommandLine(o.CommandLine.c_str());
+  model->SetController(mpi.Controller);
+  ObserveErrors(model);
+  ProgressReporter progress("model of " + o.Corpus);
+  progress.Observe(model);
+  const bool ok = model->Run();
   progress.Finish();
-  ThrowReaderErrors(readers);
-  if (*pca->GetErrorMessage())
+  if (!ok)
   {
-    throw CommandError(o.Corpus + ": " + pca->GetErrorMessage());
+    throw CommandError(model->GetErrorMessage());
   }
   if (mpi.Rank != 0)
   {
-    return {};
+    return 0.0;
   }
-
-  // The expression sequences' vectors, stored with the model (thesis 8.5):
-  // `expression-happiness` is the expression `happiness`.
-  vtkNew<vtkExpressionVectors> expressions;
-  expressions->SetModelConnection(pca->GetOutputPort());
-  std::vector<vtkSmartPointer<vtkRegisteredMeshReader>> expressionReaders;
-  for (const std::string& id : expressionIds)
+  for (int i = 0; i < model->GetNumberOfLeftOutSequences(); ++i)
   {
-    auto reader = vtkSmartPointer<vtkRegisteredMeshReader>::New();
-    reader->SetFileName(layout::RegisteredFrames(o.Corpus, id).c_str());
-    ObserveErrors(reader);
-    expressionReaders.push_back(reader);
-    const std::string prefix = "expression-";
-    const std::string name = id.compare(0, prefix.size(), prefix) == 0 ? id.substr(prefix.size()) : id;
-    expressions->AddExpression(reader->GetOutputPort(), name.c_str());
+    Say(std::string("[model] ") + model->GetLeftOutSequence(i) + ": every frame is flagged by the registration; left out");
   }
-  ObserveErrors(expressions);
-  expressions->Update();
-  ThrowReaderErrors(expressionReaders);
-  if (*expressions->GetErrorMessage())
-  {
-    throw CommandError(expressions->GetErrorMessage());
-  }
-
-  TemporaryFolder folder(out, "articulate model");
-  vtkNew<vtkMorphableModelWriter> writer;
-  writer->SetInputConnection(expressions->GetOutputPort());
-  writer->SetFileName(layout::ModelMesh(folder.GetPath()).c_str());
-  writer->SetRegionDescription(o.Region.c_str());
-  writer->SetCorpus(o.Corpus.c_str());
-  writer->SetCommandLine(o.CommandLine.c_str());
-  writer->SetMethodDescription(randomized ? "randomized" : "gram");
-  ObserveErrors(writer);
-  if (!writer->Write())
-  {
-    throw CommandError(writer->GetErrorMessage());
-  }
-
-  // The whole corpus projected: the coefficient table.
-  vtkNew<vtkModelProjection> projection;
-  projection->SetModelConnection(pca->GetOutputPort());
-  for (std::size_t i = 0; i < readers.size(); ++i)
-  {
-    projection->AddSequenceConnection(readers[i]->GetOutputPort());
-    if (!labels.empty())
-    {
-      projection->AddLabelsData(labels[i]);
-    }
-  }
-  ObserveErrors(projection);
-  ProgressReporter projecting("projecting " + std::to_string(frames) + " frames");
-  projecting.Observe(projection);
-  projection->Update();
-  projecting.Finish();
-  ThrowReaderErrors(readers);
-  if (*projection->GetErrorMessage())
-  {
-    throw CommandError(projection->GetErrorMessage());
-  }
-  vtkNew<vtkCoefficientTableWriter> table;
-  table->SetInputConnection(projection->GetOutputPort());
-  table->SetFileName(layout::Coefficients(folder.GetPath()).c_str());
-  ObserveErrors(table);
-  if (!table->Write())
-  {
-    throw CommandError(table->GetErrorMessage());
-  }
-  // The figures of thesis Figs 8.7-8.8 where VTK can open a window.
-  bool drawn = false;
-  if (const char* display = std::getenv("DISPLAY"))
-  {
-    if (*display)
-    {
-      vtkNew<vtkModelFigureWriter> figures;
-      figures->SetInputConnection(pca->GetOutputPort());
-      figures->SetDirectory(folder.GetPath().c_str());
-      ObserveErrors(figures);
-      if (!figures->Write())
-      {
-        throw CommandError(figures->GetErrorMessage());
-      }
-      drawn = true;
-    }
-  }
-  folder.Commit();
-
-  vtkDataArray* variances = pca->GetOutput()->GetFieldData()->GetArray("Variances");
-  vtkDataArray* total = pca->GetOutput()->GetFieldData()->GetArray("TotalVariance");
-  vtkDataArray* region = pca->GetOutput()->GetPointData()->GetArray(names::Region);
+  const std::string out = model->GetWrittenDirectory();
+  vtkFieldData* field = model->GetModel()->GetFieldData();
+  vtkDataArray* variances = field->GetArray("Variances");
   const vtkIdType shown = std::min<vtkIdType>(10, variances->GetNumberOfTuples());
-  double first = 0.0;
-  long inRegion = 0;
+  double held = 0.0;
   for (vtkIdType k = 0; k < shown; ++k)
   {
-    first += variances->GetTuple1(k);
+    held += variances->GetTuple1(k);
   }
-  for (vtkIdType v = 0; v < region->GetNumberOfTuples(); ++v)
+  Say("[model] " + std::to_string(o.Components) + " components from " + std::to_string(model->GetNumberOfTrainingFrames()) +
+    " frames of " + std::to_string(model->GetNumberOfSequences()) + " sequences" +
+    (o.Mpi ? " on " + std::to_string(mpi.Controller->GetNumberOfProcesses()) + " ranks" : std::string()) + " (" +
+    std::to_string(model->GetNumberOfFlaggedFrames()) + " flagged frames left out; " +
+    (std::string(model->GetUsedMethod()) == "gram" ? "Gram" : "randomized") + " SVD), region " + o.Region + ": " +
+    std::to_string(model->GetNumberOfRegionVertices()) + " of " + std::to_string(model->GetModel()->GetNumberOfPoints()) +
+    " vertices; the first " + std::to_string(shown) + " components hold " +
+    std::to_string(static_cast<int>(std::round(100.0 * held / field->GetArray("TotalVariance")->GetTuple1(0)))) +
+    " % of its variance");
+  if (auto* names = vtkStringArray::SafeDownCast(field->GetAbstractArray("ExpressionNames")))
   {
-    inRegion += region->GetTuple1(v) > 0;
-  }
-  Say("[model] " + std::to_string(o.Components) + " components from " + std::to_string(pca->GetNumberOfTrainingFrames()) +
-    " frames of " + std::to_string(used.size()) + " sequences" +
-    (mpi.Ranks > 1 ? " on " + std::to_string(mpi.Ranks) + " ranks" : std::string()) + " (" + std::to_string(flagged) +
-    " flagged frames left out; " +
-    (randomized ? "randomized" : "Gram") + " SVD), region " + o.Region + ": " + std::to_string(inRegion) + " of " +
-    std::to_string(region->GetNumberOfTuples()) + " vertices; the first " + std::to_string(shown) + " components hold " +
-    std::to_string(static_cast<int>(std::round(100.0 * first / total->GetTuple1(0)))) + " % of its variance");
-  if (!expressionIds.empty())
-  {
-    vtkFieldData* field = expressions->GetOutput()->GetFieldData();
-    auto* names = vtkStringArray::SafeDownCast(field->GetAbstractArray("ExpressionNames"));
     std::string list;
-    for (vtkIdType i = 0; names && i < names->GetNumberOfValues(); ++i)
+    for (vtkIdType i = 0; i < names->GetNumberOfValues(); ++i)
     {
       list += (i ? ", " : "") + names->GetValue(i) + " (peak at frame " +
         std::to_string(static_cast<int>(field->GetArray("ExpressionPeakFrames")->GetTuple1(i))) + ", " +
-        std::to_string(field->GetArray("ExpressionRMS")->GetTuple1(i)).substr(0, 4) + " mm RMS)";
+        Fixed(field->GetArray("ExpressionRMS")->GetTuple1(i), 2) + " mm RMS)";
     }
-    Say("[model] expression vectors: " + list);
+    if (!list.empty())
+    {
+      Say("[model] expression vectors: " + list);
+    }
   }
-  Say(drawn ? "[model] figures: " + out + "/components.png (the mean and +-3 sigma along the first 4 components), " + out +
-        "/variance.png"
-             : std::string("[model] no X display: the figures are not drawn (run under xvfb-run)"));
-  Say("[model] " + std::to_string(frames) + " frames projected to " + layout::Coefficients(out) +
-    (labels.empty() ? " (no labels.tsv: phonemes left empty)" : " with their labels") +
-    "; reconstruction RMS over the region " + std::to_string(projection->GetMeanResidual()).substr(0, 6) + " mm");
-  return { projection->GetMeanResidual() };
+  // The figures of thesis Figs 8.7-8.8, where VTK can open a window.
+  const char* display = std::getenv("DISPLAY");
+  if (display && *display)
+  {
+    vtkNew<vtkModelFigureWriter> figures;
+    figures->SetInputData(model->GetModel());
+    figures->SetDirectory(out.c_str());
+    ObserveErrors(figures);
+    if (!figures->Write())
+    {
+      throw CommandError(figures->GetErrorMessage());
+    }
+    Say("[model] figures: " + out + "/components.png (the mean and +-3 sigma along the first 4 components), " + out +
+      "/variance.png");
+  }
+  else
+  {
+    Say("[model] no X display: the figures are not drawn (run under xvfb-run)");
+  }
+  Say("[model] " + std::to_string(model->GetNumberOfProjectedFrames()) + " frames projected to " + out +
+    "/coefficients.tsv" + (model->GetHasLabels() ? " with their labels" : " (no labels.tsv: phonemes left empty)") +
+    "; reconstruction RMS over the region " + Fixed(model->GetMeanResidual(), 4) + " mm");
+  return model->GetMeanResidual();
 }
 } // namespace
 
@@ -395,7 +177,7 @@ double RunModelCorpus(const std::string& corpus, int components)
   o.Corpus = corpus;
   o.Components = components;
   o.CommandLine = "articulate demo";
-  return RunModel(o).Residual;
+  return RunModel(o);
 }
 
 void AddModelCommands(CLI::App& app, std::vector<Command>& commands)
@@ -416,7 +198,7 @@ void AddModelCommands(CLI::App& app, std::vector<Command>& commands)
   m->add_option("--jobs", o->Jobs, "Threads of the weighted PCA's products (vtkSMPTools; default: every core)")
     ->check(CLI::Range(1, 256));
   m->add_flag("--mpi", o->Mpi, "Share the sequences among the ranks of mpirun (vtkMPIController); rank 0 writes the model");
-  commands.push_back({ m, [o, m] {
+  commands.push_back({ m, [o] {
     ModelOptions options = *o;
     options.CommandLine = "articulate model " + o->Corpus;
     RunModel(options);

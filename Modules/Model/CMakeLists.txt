@@ -2,6 +2,7 @@ vtk_module_add_module(Articulate::Model
   CLASSES
     vtkCoefficientTableReader
     vtkCoefficientTableWriter
+    vtkCorpusModel
     vtkExpressionVectors
     vtkModelProjection
     vtkModelReconstruction

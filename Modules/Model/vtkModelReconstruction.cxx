@@ -37,11 +37,14 @@ int vtkModelReconstruction::RequestInformation(
 {
   // The table's times are data, not information: the table is brought up to
   // date here (it is small) so that the output can publish them.
-  vtkInformation* tableInfo = inputVector[1]->GetInformationObject(0);
-  vtkAlgorithm* producer = this->GetInputConnection(1, 0)->GetProducer();
-  producer->Update(this->GetInputConnection(1, 0)->GetIndex());
-  vtkTable* table = vtkTable::SafeDownCast(tableInfo->Get(vtkDataObject::DATA_OBJECT()));
   return articulate::RunReportingErrors(this, this->ErrorMessage, [&] {
+    if (this->GetNumberOfInputConnections(1) == 0)
+    {
+      throw std::runtime_error("no coefficient table (input 1) to reconstruct");
+    }
+    vtkAlgorithm* producer = this->GetInputConnection(1, 0)->GetProducer();
+    producer->Update(this->GetInputConnection(1, 0)->GetIndex());
+    vtkTable* table = vtkTable::SafeDownCast(inputVector[1]->GetInformationObject(0)->Get(vtkDataObject::DATA_OBJECT()));
     this->Rows.clear();
     this->Times.clear();
     vtkDataArray* time = table ? vtkArrayDownCast<vtkDataArray>(table->GetColumnByName(articulate::names::Time)) : nullptr;

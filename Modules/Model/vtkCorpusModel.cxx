@@ -1,0 +1,354 @@
+#include "vtkCorpusModel.h"
+
+#include "ArticulateAlgorithmErrors.h"
+#include "ArticulateCorpusLayout.h"
+#include "ArticulateFrameLabels.h"
+#include "RegistrationSummary.h"
+#include "vtkArticulateArrayNames.h"
+#include "vtkArticulateAtomicFile.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCoefficientTableWriter.h"
+#include "vtkCommand.h"
+#include "vtkCorpusManifest.h"
+#include "vtkDataArray.h"
+#include "vtkExecutive.h"
+#include "vtkExpressionVectors.h"
+#include "vtkModelProjection.h"
+#include "vtkMorphableModelWriter.h"
+#include "vtkMultiProcessController.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkRegisteredMeshReader.h"
+#include "vtkTable.h"
+#include "vtkWeightedPCA.h"
+#include "vtkXMLPolyDataReader.h"
+
+#include <fstream>
+#include <stdexcept>
+
+vtkStandardNewMacro(vtkCorpusModel);
+
+namespace
+{
+bool Exists(const std::string& file)
+{
+  return static_cast<bool>(std::ifstream(file));
+}
+
+// The inner objects report through their ErrorMessage, which Run turns into
+// its own one error; their VTK messages would only repeat it.
+void Quiet(vtkObject* object)
+{
+  vtkNew<vtkCallbackCommand> quiet;
+  object->AddObserver(vtkCommand::ErrorEvent, quiet);
+  object->AddObserver(vtkCommand::WarningEvent, quiet);
+  if (auto* algorithm = vtkAlgorithm::SafeDownCast(object))
+  {
+    algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, quiet);
+    algorithm->GetExecutive()->AddObserver(vtkCommand::WarningEvent, quiet);
+  }
+}
+
+// A reader's own message says best what went wrong in the filters after it.
+void ThrowReaderErrors(const std::vector<vtkSmartPointer<vtkRegisteredMeshReader>>& readers)
+{
+  for (const auto& reader : readers)
+  {
+    if (*reader->GetErrorMessage())
+    {
+      throw std::runtime_error(reader->GetErrorMessage());
+    }
+  }
+}
+
+// A part of the run's progress: the inner filter's fraction mapped to [from, to].
+void ForwardProgress(vtkCorpusModel* self, vtkAlgorithm* inner, double from, double to)
+{
+  vtkNew<vtkCallbackCommand> forward;
+  struct Span
+  {
+    vtkCorpusModel* Self;
+    double From, To;
+  };
+  auto* span = new Span{ self, from, to };
+  forward->SetClientData(span);
+  forward->SetClientDataDeleteCallback([](void* data) { delete static_cast<Span*>(data); });
+  forward->SetCallback([](vtkObject*, unsigned long, void* data, void* call) {
+    const auto* s = static_cast<Span*>(data);
+    double fraction = s->From + (s->To - s->From) * *static_cast<double*>(call);
+    s->Self->InvokeEvent(vtkCommand::ProgressEvent, &fraction);
+  });
+  inner->AddObserver(vtkCommand::ProgressEvent, forward);
+}
+
+// `Region` as a file: a mesh of the reference grid whose point array `Region`
+// holds the weights.
+vtkSmartPointer<vtkDataArray> ReadRegionFile(const std::string& file)
+{
+  vtkNew<vtkXMLPolyDataReader> reader;
+  if (!Exists(file) || !reader->CanReadFile(file.c_str()))
+  {
+    throw std::runtime_error("region '" + file + "' is not mouth, face or a .vtp with a Region point array");
+  }
+  reader->SetFileName(file.c_str());
+  reader->Update();
+  vtkDataArray* region = reader->GetOutput()->GetPointData()->GetArray(articulate::names::Region);
+  if (!region)
+  {
+    throw std::runtime_error(file + ": no point array 'Region' (per-vertex weights of the model's region)");
+  }
+  return region;
+}
+} // namespace
+
+vtkCorpusModel::vtkCorpusModel() = default;
+vtkCorpusModel::~vtkCorpusModel() = default;
+
+void vtkCorpusModel::SetController(vtkMultiProcessController* controller)
+{
+  if (this->Controller != controller)
+  {
+    this->Controller = controller;
+    this->Modified();
+  }
+}
+
+vtkMultiProcessController* vtkCorpusModel::GetController()
+{
+  return this->Controller;
+}
+
+vtkPolyData* vtkCorpusModel::GetModel()
+{
+  return this->Model;
+}
+
+vtkTable* vtkCorpusModel::GetCoefficients()
+{
+  return this->Coefficients;
+}
+
+bool vtkCorpusModel::Run()
+{
+  this->Model = nullptr;
+  this->Coefficients = nullptr;
+  this->TrainingFrames = this->FlaggedFrames = this->ProjectedFrames = this->RegionVertices = 0;
+  this->MeanResidual = 0.0;
+  this->HasLabels = false;
+  this->Used.clear();
+  this->LeftOut.clear();
+  this->WrittenDirectory.clear();
+  return articulate::RunReportingErrors(this, this->ErrorMessage, [this] {
+    using namespace articulate;
+    const std::string& corpus = this->Corpus;
+    const RegistrationSummary registration = ReadRegistrationSummary(layout::RegistrationSummary(corpus));
+    vtkNew<vtkCorpusManifest> manifest;
+    if (!manifest->Read(layout::Manifest(corpus)))
+    {
+      throw std::runtime_error(manifest->GetErrorMessage());
+    }
+    // The speech sequences, the registration's reference first (its first
+    // frame is the grid the model is drawn on); the expression sequences
+    // apart: they are kept out of the model and become expression vectors
+    // beside it (thesis 8.5).
+    std::vector<std::string> ids, expressionIds;
+    for (int i = 0; i < manifest->GetNumberOfSequences(); ++i)
+    {
+      const std::string id = manifest->GetSequenceId(i);
+      const bool registered = registration.Find(id) && Exists(layout::RegisteredFrames(corpus, id));
+      if (manifest->GetSequenceKind(i) == "expression")
+      {
+        if (registered)
+        {
+          expressionIds.push_back(id);
+        }
+        continue;
+      }
+      if (!registered)
+      {
+        throw std::runtime_error(layout::RegisteredFrames(corpus, id) + ": sequence " + id +
+          " is not registered (articulate register " + corpus + " first)");
+      }
+      ids.insert(id == registration.ReferenceSequence ? ids.begin() : ids.end(), id);
+    }
+    if (ids.empty())
+    {
+      throw std::runtime_error(corpus + ": no speech sequence to model");
+    }
+    const std::string out = this->OutputDirectory.empty() ? layout::ModelFolder(corpus) : this->OutputDirectory;
+    CheckReplaceableFolder(out, this->Force);
+
+    // The sequences with frames to learn from, and their labels.
+    std::vector<vtkSmartPointer<vtkRegisteredMeshReader>> readers;
+    std::vector<vtkSmartPointer<vtkTable>> labels;
+    for (const std::string& id : ids)
+    {
+      auto reader = vtkSmartPointer<vtkRegisteredMeshReader>::New();
+      reader->SetFileName(layout::RegisteredFrames(corpus, id).c_str());
+      Quiet(reader);
+      reader->UpdateInformation();
+      ThrowReaderErrors({ reader });
+      this->FlaggedFrames += reader->GetNumberOfFlaggedFrames();
+      if (reader->GetNumberOfFrames() == 0)
+      {
+        this->LeftOut.push_back(id);
+        continue;
+      }
+      this->ProjectedFrames += reader->GetNumberOfFrames();
+      this->Used.push_back(id);
+      readers.push_back(reader);
+      if (Exists(layout::Labels(corpus, id)))
+      {
+        labels.push_back(vtkSmartPointer<vtkTable>::New());
+        ReadFrameLabels(layout::Labels(corpus, id), labels.back());
+      }
+    }
+    if (this->Used.empty())
+    {
+      throw std::runtime_error(corpus + ": every frame of every sequence is flagged by the registration: no frame to model");
+    }
+    if (!labels.empty() && labels.size() != this->Used.size())
+    {
+      throw std::runtime_error(corpus + ": some sequences have labels.tsv and others not (articulate label " + corpus + ")");
+    }
+    this->HasLabels = !labels.empty();
+
+    // Rank r's share of the sequences, in order.
+    const int rank = this->Controller ? this->Controller->GetLocalProcessId() : 0;
+    const int ranks = this->Controller ? this->Controller->GetNumberOfProcesses() : 1;
+    if (ranks > static_cast<int>(this->Used.size()))
+    {
+      throw std::runtime_error(std::to_string(ranks) + " ranks for " + std::to_string(this->Used.size()) +
+        " sequences: run at most one rank per sequence");
+    }
+    const std::size_t first = this->Used.size() * static_cast<std::size_t>(rank) / static_cast<std::size_t>(ranks);
+    const std::size_t end = this->Used.size() * static_cast<std::size_t>(rank + 1) / static_cast<std::size_t>(ranks);
+    vtkNew<vtkWeightedPCA> pca;
+    pca->SetController(this->Controller);
+    for (std::size_t i = first; i < end; ++i)
+    {
+      pca->AddInputConnection(readers[i]->GetOutputPort());
+      if (this->HasLabels)
+      {
+        pca->AddLabelsData(labels[i]);
+      }
+    }
+    pca->SetNumberOfComponents(this->NumberOfComponents);
+    pca->SetTrainEvery(this->TrainEvery);
+    const long training = this->ProjectedFrames / this->TrainEvery;
+    const bool randomized = this->Method == RANDOMIZED || (this->Method == AUTOMATIC && training > GramLimit);
+    pca->SetMethod(randomized ? vtkWeightedPCA::RANDOMIZED : vtkWeightedPCA::GRAM);
+    this->UsedMethod = randomized ? "randomized" : "gram";
+    if (this->Region == "face")
+    {
+      pca->SetRegionToFace();
+    }
+    else if (this->Region != "mouth")
+    {
+      pca->SetRegionToWeights();
+      pca->SetRegionWeights(ReadRegionFile(this->Region));
+    }
+    Quiet(pca);
+    ForwardProgress(this, pca, 0.0, 0.8);
+    pca->Update();
+    ThrowReaderErrors(readers);
+    if (*pca->GetErrorMessage())
+    {
+      throw std::runtime_error(corpus + ": " + pca->GetErrorMessage());
+    }
+    this->TrainingFrames = pca->GetNumberOfTrainingFrames();
+    vtkDataArray* region = pca->GetOutput()->GetPointData()->GetArray(names::Region);
+    for (vtkIdType v = 0; region && v < region->GetNumberOfTuples(); ++v)
+    {
+      this->RegionVertices += region->GetTuple1(v) > 0;
+    }
+    if (rank != 0)
+    {
+      return;
+    }
+
+    vtkNew<vtkExpressionVectors> expressions;
+    expressions->SetModelConnection(pca->GetOutputPort());
+    std::vector<vtkSmartPointer<vtkRegisteredMeshReader>> expressionReaders;
+    for (const std::string& id : expressionIds)
+    {
+      auto reader = vtkSmartPointer<vtkRegisteredMeshReader>::New();
+      reader->SetFileName(layout::RegisteredFrames(corpus, id).c_str());
+      Quiet(reader);
+      expressionReaders.push_back(reader);
+      const std::string prefix = "expression-";
+      const std::string name = id.compare(0, prefix.size(), prefix) == 0 ? id.substr(prefix.size()) : id;
+      expressions->AddExpression(reader->GetOutputPort(), name.c_str());
+    }
+    Quiet(expressions);
+    expressions->Update();
+    ThrowReaderErrors(expressionReaders);
+    if (*expressions->GetErrorMessage())
+    {
+      throw std::runtime_error(expressions->GetErrorMessage());
+    }
+
+    TemporaryFolder folder(out, "vtkCorpusModel");
+    vtkNew<vtkMorphableModelWriter> writer;
+    writer->SetInputConnection(expressions->GetOutputPort());
+    writer->SetFileName(layout::ModelMesh(folder.GetPath()).c_str());
+    writer->SetRegionDescription(this->Region.c_str());
+    writer->SetCorpus(corpus.c_str());
+    writer->SetCommandLine(this->CommandLine.c_str());
+    writer->SetMethodDescription(this->UsedMethod.c_str());
+    Quiet(writer);
+    if (!writer->Write())
+    {
+      throw std::runtime_error(writer->GetErrorMessage());
+    }
+
+    // The whole corpus projected (Eq. 8.14): the coefficient table.
+    vtkNew<vtkModelProjection> projection;
+    projection->SetModelConnection(pca->GetOutputPort());
+    for (std::size_t i = 0; i < readers.size(); ++i)
+    {
+      projection->AddSequenceConnection(readers[i]->GetOutputPort());
+      if (this->HasLabels)
+      {
+        projection->AddLabelsData(labels[i]);
+      }
+    }
+    Quiet(projection);
+    ForwardProgress(this, projection, 0.8, 1.0);
+    projection->Update();
+    ThrowReaderErrors(readers);
+    if (*projection->GetErrorMessage())
+    {
+      throw std::runtime_error(projection->GetErrorMessage());
+    }
+    vtkNew<vtkCoefficientTableWriter> table;
+    table->SetInputConnection(projection->GetOutputPort());
+    table->SetFileName(layout::Coefficients(folder.GetPath()).c_str());
+    Quiet(table);
+    if (!table->Write())
+    {
+      throw std::runtime_error(table->GetErrorMessage());
+    }
+    folder.Commit();
+    this->WrittenDirectory = out;
+    this->MeanResidual = projection->GetMeanResidual();
+    this->Model = vtkSmartPointer<vtkPolyData>::New();
+    this->Model->ShallowCopy(expressions->GetOutput());
+    this->Coefficients = vtkSmartPointer<vtkTable>::New();
+    this->Coefficients->ShallowCopy(projection->GetOutput());
+  }) != 0;
+}
+
+void vtkCorpusModel::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Corpus: " << this->Corpus << "\n";
+  os << indent << "OutputDirectory: " << this->OutputDirectory << "\n";
+  os << indent << "NumberOfComponents: " << this->NumberOfComponents << "\n";
+  os << indent << "TrainEvery: " << this->TrainEvery << "\n";
+  os << indent << "Region: " << this->Region << "\n";
+  os << indent << "Method: " << this->Method << "\n";
+  os << indent << "Force: " << this->Force << "\n";
+}
