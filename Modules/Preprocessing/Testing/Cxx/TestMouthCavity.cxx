@@ -157,6 +157,22 @@ int TestMouthCavity(int, char*[])
     holes->Update();
     ARTICULATE_CHECK(failures, holes->GetNumberOfFilledPixels() == 0 && std::string(holes->GetErrorMessage()).empty(),
       holes->GetNumberOfFilledPixels() << " filled in a frame without holes");
+    // A region of interest reaching past the frame's edge (a heap corruption
+    // once): cut to the frame; one wholly outside it is refused.
+    vtkNew<vtkMouthCavityFilter> edge;
+    edge->SetInputConnection(scanner->GetOutputPort());
+    const int small[2] = { 64, 48 }; // this block's scanner
+    const int past[4] = { 0, small[0], 0, small[1] };
+    edge->SetRegionOfInterest(past);
+    edge->Update();
+    const int* used = edge->GetUsedRegionOfInterest();
+    ARTICULATE_CHECK(failures, std::string(edge->GetErrorMessage()).empty() && used[0] == 0 && used[1] == small[0] - 1 &&
+        used[2] == 0 && used[3] == small[1] - 1, "a region past the edge: " << edge->GetErrorMessage() << " " << used[1] << " " << used[3]);
+    const int outside[4] = { small[0] + 10, small[0] + 20, 0, 10 };
+    edge->SetRegionOfInterest(outside);
+    edge->Update();
+    ARTICULATE_CHECK(failures, std::string(edge->GetErrorMessage()).find("lies outside the 64x48 frame") != std::string::npos,
+      "a region outside the frame: " << edge->GetErrorMessage());
   }
   vtkObject::GlobalWarningDisplayOn();
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
