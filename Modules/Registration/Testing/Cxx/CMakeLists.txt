@@ -4,7 +4,8 @@ vtk_add_test_cxx(ArticulateRegistrationCxxTests tests
   TestMarkerTracker.cxx
   TestMultistageFlow.cxx
   TestMultistageFlowFilter.cxx
-  TestOpticalFlow.cxx)
+  TestOpticalFlow.cxx
+  TestRegisteredMeshReader.cxx)
 vtk_test_cxx_executable(ArticulateRegistrationCxxTests tests)
 target_include_directories(ArticulateRegistrationCxxTests PRIVATE "${CMAKE_SOURCE_DIR}/Modules/Core/Testing/Cxx")
 target_compile_definitions(ArticulateRegistrationCxxTests PRIVATE
