@@ -110,7 +110,7 @@ void DecodeOne(const std::string& spec, const std::string& directory, const std:
     }
   }
   vtkNew<vtkPhaseShiftReader> reader;
-  reader->GlobalWarningDisplayOff();
+  ObserveErrors(reader);
   reader->SetDescriptionFileName(spec.c_str());
   reader->SetDirectory(directory.c_str());
   reader->SetCalibrationFileName(calibration.c_str());
@@ -285,7 +285,7 @@ void RunImportRaw(const ImportRawOptions& o)
     throw CommandError("--layout '" + o.Layout + "' is not planar or interleaved");
   }
   vtkNew<vtkRawScanReader> reader;
-  reader->GlobalWarningDisplayOff();
+  ObserveErrors(reader);
   reader->SetFilePattern(o.Pattern.c_str());
   reader->SetFrameSize(width, height);
   reader->SetLayout(o.Layout == "planar" ? vtkRawScanReader::PLANAR : vtkRawScanReader::INTERLEAVED);
@@ -346,7 +346,7 @@ void RunPointCloud(const PointCloudOptions& o)
     return a.size() >= n && a.compare(a.size() - n, n, b) == 0;
   };
   vtkNew<vtkScanPointCloudWriter> pcd;
-  pcd->GlobalWarningDisplayOff();
+  ObserveErrors(pcd);
   pcd->SetOrganized(!o.Unorganized);
   pcd->SetBinary(!o.Ascii);
   auto writeOne = [&pcd](vtkImageData* frame, const std::string& file) {
@@ -383,7 +383,7 @@ void RunPointCloud(const PointCloudOptions& o)
     throw CommandError(o.Input + ": a scan frame (.vti) or a scan sequence (.pvd)");
   }
   vtkNew<vtkScanSequenceReader> reader;
-  reader->GlobalWarningDisplayOff();
+  ObserveErrors(reader);
   reader->SetFileName(o.Input.c_str());
   reader->UpdateInformation();
   if (!std::string(reader->GetErrorMessage()).empty())

@@ -57,7 +57,7 @@ void RunPreprocess(const PreprocessOptions& o)
       throw CommandError(scans + ": no scan sequence (decode the camera images first: articulate decode " + o.Corpus + ")");
     }
     vtkNew<vtkScanSequenceReader> reader;
-    reader->GlobalWarningDisplayOff();
+    ObserveErrors(reader);
     reader->SetFileName(scans.c_str());
     reader->UpdateInformation();
     if (!std::string(reader->GetErrorMessage()).empty())
@@ -68,7 +68,7 @@ void RunPreprocess(const PreprocessOptions& o)
     // surface, then the other holes, then the fringes' residue.
     vtkAlgorithm* last = reader;
     vtkNew<vtkMouthCavityFilter> mouth;
-    mouth->GlobalWarningDisplayOff();
+    ObserveErrors(mouth);
     mouth->SetRegionOfInterest(roi);
     mouth->SetEdgeMode(o.Edges == "depth" ? vtkMouthCavityFilter::EDGES_DEPTH : vtkMouthCavityFilter::EDGES_TEXTURE);
     mouth->SetDepthJump(o.DepthJump);

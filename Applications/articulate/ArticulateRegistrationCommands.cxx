@@ -172,7 +172,7 @@ void RunFlow(const FlowOptions& o)
     }
   }
   vtkNew<vtkOpticalFlow> flow;
-  flow->GlobalWarningDisplayOff();
+  ObserveErrors(flow);
   flow->SetInputData(0, a);
   flow->SetInputData(1, b);
   for (const std::string& name : channels)
@@ -332,7 +332,7 @@ vtkSmartPointer<vtkTable> TrackMarkers(const std::string& scans, const std::stri
   vtkNew<vtkScanSequenceReader> reader;
   reader->SetFileName(scans.c_str());
   vtkNew<vtkMarkerTracker> tracker;
-  tracker->GlobalWarningDisplayOff();
+  ObserveErrors(tracker);
   tracker->SetInputConnection(reader->GetOutputPort());
   tracker->Update();
   if (*tracker->GetErrorMessage())
@@ -403,7 +403,7 @@ SequenceSummary RegisterOne(const RegisterOptions& o, const std::string& id, con
   WriteMarkerTable(markers.Table, markers.Ids, partial + "/markers.tsv");
   // Aligned to the reference frame, mapped around the reference's axis.
   vtkNew<vtkRigidHeadAlignment> align;
-  align->GlobalWarningDisplayOff();
+  ObserveErrors(align);
   align->SetInputConnection(reader->GetOutputPort());
   align->SetMarkersFileName((partial + "/markers.tsv").c_str());
   align->SetReferenceMarkersFileName(ref.MarkersFile.c_str());
@@ -414,7 +414,7 @@ SequenceSummary RegisterOne(const RegisterOptions& o, const std::string& id, con
     align->SetInputData(1, ref.Scan);
   }
   vtkNew<vtkCylindricalProjection> project;
-  project->GlobalWarningDisplayOff();
+  ObserveErrors(project);
   project->SetInputConnection(align->GetOutputPort());
   project->SetMapSize(size);
   project->SetPhiRange(-1.2, 1.2);
@@ -709,13 +709,13 @@ void RunRegister(const RegisterOptions& o)
       const NamedMarkers& named = tracked[id] = TrackAndName(o, id, ref);
       WriteMarkerTable(named.Table, named.Ids, markers);
       vtkNew<vtkRigidHeadAlignment> align;
-      align->GlobalWarningDisplayOff();
+      ObserveErrors(align);
       align->SetInputConnection(reader->GetOutputPort());
       align->SetMarkersFileName(markers.c_str());
       align->SetReferenceMarkersFileName(ref.MarkersFile.c_str());
       align->SetReferenceFrame(ref.Frame);
       vtkNew<vtkCylindricalProjection> project;
-      project->GlobalWarningDisplayOff();
+      ObserveErrors(project);
       project->SetInputConnection(align->GetOutputPort());
       project->SetMapSize(size);
       project->SetPhiRange(-1.2, 1.2);

@@ -51,7 +51,7 @@ void WriteSegments(const std::vector<PhonemeSegment>& segments, const std::strin
   vtkNew<vtkTable> table;
   SegmentsToTable(segments, table);
   vtkNew<vtkPhonemeSegmentWriter> writer;
-  writer->GlobalWarningDisplayOff();
+  ObserveErrors(writer);
   writer->SetInputData(table);
   writer->SetFileName(fileName.c_str());
   writer->SetTierName(tier);
@@ -216,7 +216,7 @@ struct LabelOptions
 std::vector<double> MotionFromScans(const std::string& folder, int frames)
 {
   vtkNew<vtkScanSequenceReader> reader;
-  reader->GlobalWarningDisplayOff();
+  ObserveErrors(reader);
   reader->SetFileName((folder + "/scans.pvd").c_str());
   reader->UpdateInformation();
   if (!std::string(reader->GetErrorMessage()).empty())

@@ -81,7 +81,7 @@ int FormatCode(const std::string& name, const char* option)
 void RunSegments(const SegmentsOptions& o)
 {
   vtkNew<vtkPhonemeSegmentReader> reader;
-  reader->GlobalWarningDisplayOff(); // the error line below says it once
+  articulate::cli::ObserveErrors(reader); // the error line below says it once
   reader->SetFileName(o.Input.c_str());
   reader->SetFormat(FormatCode(o.Format, "--format"));
   reader->SetTierName(o.Tier.c_str());
@@ -107,7 +107,7 @@ void RunSegments(const SegmentsOptions& o)
     return;
   }
   vtkNew<vtkPhonemeSegmentWriter> writer;
-  writer->GlobalWarningDisplayOff();
+  articulate::cli::ObserveErrors(writer);
   writer->SetInputData(table);
   writer->SetFileName(o.Output.c_str());
   writer->SetFormat(FormatCode(o.OutputFormat, "--to"));
