@@ -430,8 +430,8 @@ void AddAcquisitionCommands(CLI::App& app, std::vector<Command>& commands)
     i->add_option("--layout", r->Layout, "planar (arrays one after another) or interleaved (per pixel)")
       ->capture_default_str();
     i->add_option("--order", r->Order, "Order of the arrays")->capture_default_str();
-    i->add_option("--header", r->Header, "Bytes to skip at the start of each file")->check(CLI::NonNegativeNumber);
-    i->add_option("--first", r->First, "Number of the first frame file")->check(CLI::NonNegativeNumber);
+    i->add_option("--header", r->Header, "Bytes to skip at the start of each file")->check(CLI::Range(0, 1000000000));
+    i->add_option("--first", r->First, "Number of the first frame file")->check(CLI::Range(0, 1000000000));
     i->add_flag("--big-endian", r->BigEndian, "Floats are big-endian");
     i->add_option("-o,--out", r->Out, "Scan sequence to write (.pvd)")->required();
     i->add_flag("--force", r->Force, "Replace an existing frame folder that articulate did not write");

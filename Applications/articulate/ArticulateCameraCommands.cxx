@@ -381,7 +381,7 @@ void AddCameraCommands(CLI::App& app, std::vector<Command>& commands)
   c->add_option("--frames", o->Frames, "Camera images to record")->required();
   c->add_option("--pixel-format", o->PixelFormat, "Mono8 or Mono16")->capture_default_str();
   c->add_option("--size", o->Size, "Region WIDTHxHEIGHT (default: the camera's)");
-  c->add_option("--rate", o->Rate, "Frames per second")->capture_default_str();
+  c->add_option("--rate", o->Rate, "Frames per second")->capture_default_str()->check(FiniteNumber(0.0, true));
   c->add_option("--exposure", o->Exposure, "Exposure in microseconds (default: the camera's)");
   c->add_option("--trigger", o->Trigger, "Trigger source (Software, Line1, ...; default: free running)");
   c->add_option("--schedule", o->Schedule, "thesis (the images follow the thesis's pattern schedule) or none")

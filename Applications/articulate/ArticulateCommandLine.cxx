@@ -9,6 +9,8 @@
 #include "vtkNew.h"
 
 #include <cerrno>
+#include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <cstdio>
@@ -23,6 +25,13 @@ namespace cli
 namespace
 {
 bool VerboseMode = false;
+
+std::string FormatNumber(double value)
+{
+  char text[32];
+  std::snprintf(text, sizeof(text), "%g", value);
+  return text;
+}
 }
 
 int Run(const std::function<void()>& command)
@@ -74,6 +83,20 @@ void ObserveErrors(vtkObject* object)
     algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
     algorithm->GetExecutive()->AddObserver(vtkCommand::WarningEvent, observer);
   }
+}
+
+CLI::Validator FiniteNumber(double minimum, bool positive)
+{
+  const std::string what = std::string("a finite number ") + (positive ? "> " : ">= ") + FormatNumber(minimum);
+  return CLI::Validator(
+    [minimum, positive, what](std::string& text) -> std::string {
+      char* end = nullptr;
+      const double value = std::strtod(text.c_str(), &end);
+      const bool ok = end != text.c_str() && *end == '\0' && std::isfinite(value) &&
+        (positive ? value > minimum : value >= minimum);
+      return ok ? std::string() : "'" + text.substr(0, 40) + "' is not " + what;
+    },
+    what);
 }
 
 void SetVerbose(bool verbose)

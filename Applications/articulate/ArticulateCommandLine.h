@@ -9,6 +9,8 @@
 #ifndef ArticulateCommandLine_h
 #define ArticulateCommandLine_h
 
+#include <CLI/CLI.hpp> // For CLI::Validator
+
 #include <functional>
 #include <stdexcept>
 #include <string>
@@ -50,6 +52,10 @@ int Run(const std::function<void()>& command);
  * whole process.
  */
 void ObserveErrors(vtkObject* object);
+
+/// An option that must be a finite number >= minimum (CLI11's own range
+/// checks let NaN through); `positive` asks for > minimum instead.
+CLI::Validator FiniteNumber(double minimum, bool positive = false);
 
 void SetVerbose(bool verbose);
 bool IsVerbose();

@@ -145,9 +145,12 @@ void AddPreprocessingCommands(CLI::App& app, std::vector<Command>& commands)
   p->add_option("--roi", o->Roi, "I0,I1,J0,J1: the mouth's region for every sequence (default: found from the lipstick)");
   p->add_option("--edges", o->Edges, "depth (depth jumps) or texture (white lipstick) edges for the mouth")
     ->capture_default_str();
-  p->add_option("--depth-jump", o->DepthJump, "mm between neighbours that makes an edge")->capture_default_str();
-  p->add_option("--cavity-depth", o->CavityDepth, "mm of the mouth's concave surface")->capture_default_str();
-  p->add_option("--max-hole", o->MaximumHole, "largest hole filled, pixels (0: any)")->capture_default_str();
+  p->add_option("--depth-jump", o->DepthJump, "mm between neighbours that makes an edge")->capture_default_str()
+    ->check(FiniteNumber(0.0, true));
+  p->add_option("--cavity-depth", o->CavityDepth, "mm of the mouth's concave surface")->capture_default_str()
+    ->check(FiniteNumber(0.0));
+  p->add_option("--max-hole", o->MaximumHole, "largest hole filled, pixels (0: any)")->capture_default_str()
+    ->check(CLI::Range(0, 1000000000));
   p->add_flag("--no-mouth", o->NoMouth, "Leave the inside of the mouth as it is");
   p->add_flag("--no-holes", o->NoHoles, "Do not fill holes");
   p->add_flag("--no-stripes", o->NoStripes, "Do not smooth the fringes' residue");

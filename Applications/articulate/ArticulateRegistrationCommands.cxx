@@ -948,10 +948,12 @@ void AddRegistrationCommands(CLI::App& app, std::vector<Command>& commands)
     "Point arrays to match, comma-separated (default: Radius,Texture of a map, else the image's scalars)");
   f->add_option("--levels", o->Levels, "Pyramid levels (0: automatic, the coarsest at least 32 pixels)")->capture_default_str()->check(CLI::Range(0, 8));
   f->add_flag("--laplacian", o->Laplacian, "Laplacian pyramid (sharp features lead; default Gaussian)");
-  f->add_option("--window", o->Window, "Least-squares window, odd")->capture_default_str();
+  f->add_option("--window", o->Window, "Least-squares window, odd")->capture_default_str()->check(CLI::Range(3, 101));
   f->add_option("--iterations", o->Iterations, "Warping iterations per level")->capture_default_str()->check(CLI::Range(1, 100));
-  f->add_option("--relaxation", o->Sweeps, "Relaxation sweeps after each level")->capture_default_str();
-  f->add_option("--contrast", o->Contrast, "Smallest contrast of a reliable vector")->capture_default_str();
+  f->add_option("--relaxation", o->Sweeps, "Relaxation sweeps after each level")->capture_default_str()
+    ->check(CLI::Range(0, 100000));
+  f->add_option("--contrast", o->Contrast, "Smallest contrast of a reliable vector")->capture_default_str()
+    ->check(FiniteNumber(0.0));
   commands.push_back({ f, [o] { RunFlow(*o); } });
 
   auto r = std::make_shared<RegisterOptions>();

@@ -106,7 +106,8 @@ void AddSimulationCommands(CLI::App& app, std::vector<Command>& commands)
   s->add_option("-o,--out", o->Out, "Corpus folder to write")->required();
   s->add_option("--sentences", o->Sentences, "short, long-a, long-b, all (thesis Appendix 16.1) or a file, one sentence a line")
     ->capture_default_str();
-  s->add_option("--count", o->Count, "Only the first N sentences")->check(CLI::NonNegativeNumber);
+  s->add_option("--count", o->Count, "Only the first N sentences (default: every sentence of the set)")
+    ->check(CLI::Range(1, 100000));
   s->add_option("--size", o->Size, "Camera image size WIDTHxHEIGHT")->capture_default_str();
   s->add_option("--level", o->Level, "scans (decoded-equivalent scan frames) or patterns (camera images)")
     ->capture_default_str();

@@ -96,6 +96,10 @@ struct SpeakOptions
 
 void RunSpeak(const SpeakOptions& o)
 {
+  if (Trimmed(o.Text).empty())
+  {
+    throw CommandError("nothing to say: the text is empty");
+  }
   SpeechVoice voice;
   voice.Name = o.Voice;
   voice.WordsPerMinute = o.WordsPerMinute;
@@ -131,6 +135,7 @@ struct AlignOptions
   int Passes = 1;
   int FrameRate = 200;
   bool NoConfidence = false;
+  bool TextGiven = false; ///< --text or --transcript was given (then it must say something)
 };
 
 void PrintAccuracy(const BoundaryAccuracy& a, const std::string& against)
@@ -163,6 +168,11 @@ void RunAlign(const AlignOptions& o)
   options.ScoreMatch = !o.NoConfidence;
   PhoneAligner aligner(options);
   std::vector<PhonemeSegment> phones;
+  if (Trimmed(text).empty() && (o.TextGiven || !o.Transcript.empty()))
+  {
+    throw CommandError((o.Transcript.empty() ? std::string("--text") : o.Transcript) +
+      ": the transcript is empty (leave out --text and --transcript to recognize the phones instead)");
+  }
   if (Trimmed(text).empty())
   {
     // No transcript: the free phone loop's phone string.
@@ -537,13 +547,17 @@ void AddSpeechCommands(CLI::App& app, std::vector<Command>& commands)
   a->add_option("--passes", align->Passes, "Averaged passes with shifted padding")->capture_default_str()->check(CLI::Range(1, 16));
   a->add_option("--frame-rate", align->FrameRate, "Recognizer frames per second")->capture_default_str()->check(CLI::Range(50, 400));
   a->add_flag("--no-confidence", align->NoConfidence, "Skip the phone-loop pass that gives the confidences (twice as fast)");
-  commands.push_back({ a, [align] { RunAlign(*align); } });
+  commands.push_back({ a, [align, text] {
+    AlignOptions options = *align;
+    options.TextGiven = text->count() > 0;
+    RunAlign(options);
+  } });
 
   auto label = std::make_shared<LabelOptions>();
   auto* l = app.add_subcommand("label", "Beeps, alignment and frame labels for every sequence of a corpus");
   l->add_option("corpus", label->Corpus, "Corpus folder")->required();
-  l->add_option("--lead", label->Lead, "Seconds kept before the speech")->capture_default_str();
-  l->add_option("--lag", label->Lag, "Seconds kept after the speech")->capture_default_str();
+  l->add_option("--lead", label->Lead, "Seconds kept before the speech")->capture_default_str()->check(FiniteNumber(0.0));
+  l->add_option("--lag", label->Lag, "Seconds kept after the speech")->capture_default_str()->check(FiniteNumber(0.0));
   l->add_option("--segments", label->Segments,
     "Use this segment file of each sequence (another aligner's TextGrid, CTM, .lab, TSV) instead of aligning");
   l->add_option("--motion", label->Motion,

@@ -199,6 +199,27 @@ for args in (["-o", audio], ["-o", "said/out.tsv", "--words", audio], ["-o", "sa
     check(refused(rc, err) and digest(audio) == recording, "align %s: %r" % (args, err))
 check(open(path("said", "transcript.txt")).read() == "Bobby ripped the ledger.\n", "the transcript is untouched")
 
+# Options that must be finite numbers in range, and empty texts: one line each.
+for args, message in [
+        (["preprocess", "s1", "--depth-jump", "-1"], "--depth-jump: '-1' is not a finite number > 0"),
+        (["preprocess", "s1", "--depth-jump", "nan"], "--depth-jump: 'nan' is not a finite number > 0"),
+        (["preprocess", "s1", "--cavity-depth", "inf"], "--cavity-depth: 'inf' is not a finite number >= 0"),
+        (["preprocess", "s1", "--max-hole", "-5"], "--max-hole"),
+        (["flow", "a.pgm", "b.pgm", "-o", "x.flo", "--contrast", "nan"], "--contrast: 'nan' is not a finite number >= 0"),
+        (["flow", "a.pgm", "b.pgm", "-o", "x.flo", "--relaxation", "-1"], "--relaxation"),
+        (["flow", "a.pgm", "b.pgm", "-o", "x.flo", "--window", "100001"], "--window"),
+        (["label", "s1", "--lead", "-1"], "--lead: '-1' is not a finite number >= 0"),
+        (["label", "s1", "--lead", "nan"], "--lead: 'nan' is not a finite number >= 0"),
+        (["simulate", "-o", "zero", "--count", "0"], "--count"),
+        (["speak", "  ", "-o", "nothing"], "nothing to say: the text is empty"),
+        (["align", audio, "--text", "", "-o", "said/empty.tsv"], "--text: the transcript is empty")]:
+    rc, out, err = run(*args)
+    check(rc in (1, 2) and err.count("\n") == 1 and message in err and len(err) < 200, "%s: %r" % (" ".join(args), err))
+open(path("empty.txt"), "w").close()
+rc, out, err = run("align", audio, "--transcript", "empty.txt", "-o", "said/empty.tsv")
+check(refused(rc, err) and "empty.txt: the transcript is empty" in err and not os.path.exists(path("said", "empty.tsv")),
+      "align with an empty transcript file: %r" % err)
+
 # ---------------------------------------------------------------- manifests
 os.makedirs(path("deep"))
 with open(path("deep", "corpus.json"), "w") as f:
