@@ -396,9 +396,8 @@ void RunPointCloud(const PointCloudOptions& o)
     inputs.push_back(reader->GetFramePath(f));
   }
   CheckOutputAgainstInputs(o.Out, inputs);
-  CheckReplaceableFolder(o.Out, o.Force);
   // Into a temporary folder, moved into place when every frame is written.
-  TemporaryFolder output(o.Out, "articulate pcd");
+  TemporaryFolder output(o.Out, "articulate pcd", o.Force);
   ProgressReporter progress("writing " + std::to_string(reader->GetNumberOfFrames()) + " point clouds");
   for (int f = 0; f < reader->GetNumberOfFrames(); ++f)
   {

@@ -330,6 +330,7 @@ void RunCapture(const CaptureOptions& o)
       WritePatternDescription(schedule, folder + "/patterns/patterns.json");
     }
   }
+  CheckReplaceableFolder(target, o.Force); // again: the name may have been taken meanwhile
   ReplaceFolder(folder, target);
   vtkNew<vtkCorpusManifest> manifest;
   if (Exists(o.Out + "/corpus.json") && !manifest->Read(o.Out + "/corpus.json"))

@@ -1,10 +1,9 @@
 #include "ArticulateCommandLine.h"
 
-#include "vtkAlgorithm.h"
+#include "ArticulateAlgorithmErrors.h"
 #include "vtkArticulateAtomicFile.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
-#include "vtkExecutive.h"
 #include "vtkCorpusManifest.h"
 #include "vtkNew.h"
 
@@ -76,13 +75,7 @@ void ObserveErrors(vtkObject* object)
 {
   vtkNew<vtkCallbackCommand> observer;
   observer->SetCallback(&OnVTKMessage);
-  object->AddObserver(vtkCommand::ErrorEvent, observer);
-  object->AddObserver(vtkCommand::WarningEvent, observer);
-  if (auto* algorithm = vtkAlgorithm::SafeDownCast(object))
-  {
-    algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
-    algorithm->GetExecutive()->AddObserver(vtkCommand::WarningEvent, observer);
-  }
+  ObserveMessages(object, observer);
 }
 
 CLI::Validator FiniteNumber(double minimum, bool positive)

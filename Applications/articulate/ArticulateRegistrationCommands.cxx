@@ -395,7 +395,6 @@ SequenceSummary RegisterOne(const RegisterOptions& o, const std::string& id, con
   }
   // Markers, named as the reference's.
   const std::string folder = o.Corpus + "/registered/" + id;
-  CheckReplaceableFolder(folder, false);
   TemporaryFolder output(folder, "articulate register");
   const std::string& partial = output.GetPath();
   MakeDirectories(partial + "/frames");

@@ -103,8 +103,7 @@ int vtkScanSequenceReader::RequestData(
     }
     reader->SetFileName(file.c_str());
     vtkNew<vtkCallbackCommand> quiet; // the reader's own errors become ours, one line
-    reader->AddObserver(vtkCommand::ErrorEvent, quiet);
-    reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, quiet);
+    articulate::ObserveMessages(reader, quiet);
     reader->Update();
     vtkImageData* frame = reader->GetOutput();
     if (reader->GetErrorCode() != 0 || !frame || frame->GetNumberOfPoints() == 0)

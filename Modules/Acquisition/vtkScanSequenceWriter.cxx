@@ -82,8 +82,7 @@ bool vtkScanSequenceWriter::Write()
     const std::string stem = this->FileName.substr(0, dot);
     const std::size_t slash = stem.find_last_of('/');
     const std::string folderName = slash == std::string::npos ? stem : stem.substr(slash + 1);
-    CheckReplaceableFolder(stem, this->Force);
-    TemporaryFolder output(stem, "vtkScanSequenceWriter");
+    TemporaryFolder output(stem, "vtkScanSequenceWriter", this->Force);
     const std::string& partial = output.GetPath();
     std::vector<double> writtenTimes;
     std::vector<std::string> files;

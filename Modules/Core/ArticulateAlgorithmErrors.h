@@ -12,6 +12,9 @@
 #ifndef ArticulateAlgorithmErrors_h
 #define ArticulateAlgorithmErrors_h
 
+#include "vtkAlgorithm.h"
+#include "vtkCommand.h"
+#include "vtkExecutive.h"
 #include "vtkObject.h"
 
 #include <exception> // For std::exception
@@ -33,6 +36,22 @@ int RunReportingErrors(vtkObject* self, std::string& message, Step&& step)
     message = e.what();
     vtkErrorWithObjectMacro(self, << message);
     return 0;
+  }
+}
+/**
+ * Sends the object's error and warning events (and its executive's, for an
+ * algorithm) to `observer`: VTK then prints none of them. Used where the
+ * object's ErrorMessage says what went wrong once (a command's one line, a
+ * class that runs inner filters), never to silence VTK for the process.
+ */
+inline void ObserveMessages(vtkObject* object, vtkCommand* observer)
+{
+  object->AddObserver(vtkCommand::ErrorEvent, observer);
+  object->AddObserver(vtkCommand::WarningEvent, observer);
+  if (auto* algorithm = vtkAlgorithm::SafeDownCast(object))
+  {
+    algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
+    algorithm->GetExecutive()->AddObserver(vtkCommand::WarningEvent, observer);
   }
 }
 } // namespace articulate

@@ -282,10 +282,12 @@ void ReplaceFolder(const std::string& partial, const std::string& target)
   }
 }
 
-TemporaryFolder::TemporaryFolder(const std::string& target, const std::string& writer)
+TemporaryFolder::TemporaryFolder(const std::string& target, const std::string& writer, bool force)
   : Target(target)
   , Path(TemporaryFolderFor(target))
+  , Force(force)
 {
+  CheckReplaceableFolder(target, force);
   MakeOutputFolder(this->Path, writer);
 }
 
@@ -299,6 +301,8 @@ TemporaryFolder::~TemporaryFolder()
 
 void TemporaryFolder::Commit()
 {
+  // Again: a user's folder may have appeared under the name meanwhile.
+  CheckReplaceableFolder(this->Target, this->Force);
   ReplaceFolder(this->Path, this->Target);
   this->Committed = true;
 }

@@ -89,11 +89,14 @@ ARTICULATECORE_EXPORT void ReplaceFolder(const std::string& partial, const std::
  * A folder output under construction: a marked temporary folder beside
  * `target` (TemporaryFolderFor); Commit() moves it into place (ReplaceFolder),
  * the destructor removes it when Commit() was not called (an error path).
+ * The constructor and Commit() both check the target with
+ * CheckReplaceableFolder(target, force): no folder output can replace a
+ * user's folder, whatever its caller checked before.
  */
 class ARTICULATECORE_EXPORT TemporaryFolder
 {
 public:
-  TemporaryFolder(const std::string& target, const std::string& writer);
+  TemporaryFolder(const std::string& target, const std::string& writer, bool force = false);
   ~TemporaryFolder();
   TemporaryFolder(const TemporaryFolder&) = delete;
   TemporaryFolder& operator=(const TemporaryFolder&) = delete;
@@ -105,6 +108,7 @@ public:
 private:
   std::string Target;
   std::string Path;
+  bool Force = false;
   bool Committed = false;
 };
 

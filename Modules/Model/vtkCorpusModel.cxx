@@ -1,6 +1,7 @@
 #include "vtkCorpusModel.h"
 
 #include "ArticulateAlgorithmErrors.h"
+#include "ArticulateCollectionFile.h"
 #include "ArticulateCorpusLayout.h"
 #include "ArticulateFrameLabels.h"
 #include "RegistrationSummary.h"
@@ -42,13 +43,7 @@ bool Exists(const std::string& file)
 void Quiet(vtkObject* object)
 {
   vtkNew<vtkCallbackCommand> quiet;
-  object->AddObserver(vtkCommand::ErrorEvent, quiet);
-  object->AddObserver(vtkCommand::WarningEvent, quiet);
-  if (auto* algorithm = vtkAlgorithm::SafeDownCast(object))
-  {
-    algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, quiet);
-    algorithm->GetExecutive()->AddObserver(vtkCommand::WarningEvent, quiet);
-  }
+  articulate::ObserveMessages(object, quiet);
 }
 
 // A reader's own message says best what went wrong in the filters after it.
@@ -179,6 +174,18 @@ bool vtkCorpusModel::Run()
     }
     const std::string out = this->OutputDirectory.empty() ? layout::ModelFolder(corpus) : this->OutputDirectory;
     CheckReplaceableFolder(out, this->Force);
+    // The model folder may not be, or hold, what it is made from.
+    std::vector<std::string> inputs{ layout::Manifest(corpus), layout::RegistrationSummary(corpus) };
+    for (const std::string& id : ids)
+    {
+      inputs.push_back(articulate::FolderOfFile(layout::RegisteredFrames(corpus, id)));
+      inputs.push_back(layout::Labels(corpus, id));
+    }
+    for (const std::string& id : expressionIds)
+    {
+      inputs.push_back(articulate::FolderOfFile(layout::RegisteredFrames(corpus, id)));
+    }
+    CheckOutputAgainstInputs(out, inputs);
 
     // The sequences with frames to learn from, and their labels.
     std::vector<vtkSmartPointer<vtkRegisteredMeshReader>> readers;
@@ -290,7 +297,7 @@ bool vtkCorpusModel::Run()
       throw std::runtime_error(expressions->GetErrorMessage());
     }
 
-    TemporaryFolder folder(out, "vtkCorpusModel");
+    TemporaryFolder folder(out, "vtkCorpusModel", this->Force);
     vtkNew<vtkMorphableModelWriter> writer;
     writer->SetInputConnection(expressions->GetOutputPort());
     writer->SetFileName(layout::ModelMesh(folder.GetPath()).c_str());

@@ -227,8 +227,6 @@ bool vtkSessionSimulator::Write()
 
       const std::string folder = out + "/sequences/" + id;
       const std::string truthFolder = out + "/truth/" + id;
-      CheckReplaceableFolder(folder, false);
-      CheckReplaceableFolder(truthFolder, false);
       TemporaryFolder sequenceOutput(folder, "vtkSessionSimulator");
       TemporaryFolder truthOutput(truthFolder, "vtkSessionSimulator");
       const std::string& partial = sequenceOutput.GetPath();

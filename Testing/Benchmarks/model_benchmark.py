@@ -80,18 +80,24 @@ frame0.Update()
 scan = ioxml.vtkXMLImageDataReader()
 scan.SetFileName(os.path.join(corpus, "sequences", reference, "scans", "frame_00000.vti"))
 scan.Update()
-points, codes = cc.vtkPoints(), []
+def point_locator(positions):
+    """A locator over points (x, y, z) and the points it finds them in."""
+    points = cc.vtkPoints()
+    for p in positions:
+        points.InsertNextPoint(p)
+    cloud = dm.vtkPolyData()
+    cloud.SetPoints(points)
+    locator = dm.vtkStaticPointLocator()
+    locator.SetDataSet(cloud)
+    locator.BuildLocator()
+    return locator, points, cloud
+
+
 coords = scan.GetOutput().GetPointData().GetArray("TrueCoordinates")
 regions = scan.GetOutput().GetPointData().GetArray("TrueRegion")
-for k in range(coords.GetNumberOfTuples()):
-    if regions.GetTuple1(k) != 255:
-        points.InsertNextPoint(coords.GetTuple3(k))
-        codes.append(int(regions.GetTuple1(k)))
-cloud = dm.vtkPolyData()
-cloud.SetPoints(points)
-locator = dm.vtkStaticPointLocator()
-locator.SetDataSet(cloud)
-locator.BuildLocator()
+seen = [k for k in range(coords.GetNumberOfTuples()) if regions.GetTuple1(k) != 255]
+codes = [int(regions.GetTuple1(k)) for k in seen]
+locator, _, _cloud = point_locator(coords.GetTuple3(k) for k in seen)
 vertex_code = [codes[locator.FindClosestPoint(frame0.GetOutput().GetPoint(v))]
                for v in range(frame0.GetOutput().GetNumberOfPoints())]
 eyes = [v for v, c in enumerate(vertex_code) if c == 4]
@@ -132,16 +138,9 @@ def unapply(p, x):
 rest_of_pixel = scan.GetOutput().GetPointData().GetArray("TrueCorrespondence")
 valid_ref = scan.GetOutput().GetPointData().GetArray("Valid")
 coords_ref = scan.GetOutput().GetPointData().GetArray("Coordinates")
-ref_points, ref_rest = cc.vtkPoints(), []
-for k in range(coords_ref.GetNumberOfTuples()):
-    if valid_ref.GetTuple1(k) and regions.GetTuple1(k) != 255:
-        ref_points.InsertNextPoint(coords_ref.GetTuple3(k))
-        ref_rest.append(rest_of_pixel.GetTuple3(k))
-ref_cloud = dm.vtkPolyData()
-ref_cloud.SetPoints(ref_points)
-ref_locator = dm.vtkStaticPointLocator()
-ref_locator.SetDataSet(ref_cloud)
-ref_locator.BuildLocator()
+ref_pixels = [k for k in range(coords_ref.GetNumberOfTuples()) if valid_ref.GetTuple1(k) and regions.GetTuple1(k) != 255]
+ref_rest = [rest_of_pixel.GetTuple3(k) for k in ref_pixels]
+ref_locator, _, _ref_cloud = point_locator(coords_ref.GetTuple3(k) for k in ref_pixels)
 vertex_rest = [ref_rest[ref_locator.FindClosestPoint(frame0.GetOutput().GetPoint(v))]
                for v in range(frame0.GetOutput().GetNumberOfPoints())]
 reference_pose = pose_table(reference)[registration["reference"]["frame"]]
@@ -157,16 +156,9 @@ def truth_errors(meshes, vertices):
         truth_scan.Update()
         data = truth_scan.GetOutput().GetPointData()
         rest, where, seen = data.GetArray("TrueCorrespondence"), data.GetArray("TrueCoordinates"), data.GetArray("TrueRegion")
-        points, positions = cc.vtkPoints(), []
-        for k in range(rest.GetNumberOfTuples()):
-            if seen.GetTuple1(k) != 255:
-                points.InsertNextPoint(rest.GetTuple3(k))
-                positions.append(where.GetTuple3(k))
-        cloud = dm.vtkPolyData()
-        cloud.SetPoints(points)
-        locator = dm.vtkStaticPointLocator()
-        locator.SetDataSet(cloud)
-        locator.BuildLocator()
+        pixels = [k for k in range(rest.GetNumberOfTuples()) if seen.GetTuple1(k) != 255]
+        positions = [where.GetTuple3(k) for k in pixels]
+        locator, points, cloud = point_locator(rest.GetTuple3(k) for k in pixels)
         pose = pose_table(i)[f]
         for v in vertices:
             k = locator.FindClosestPoint(vertex_rest[v])

@@ -172,6 +172,13 @@ check(rc == 1 and "the labels of sequence %s have 10 frames" % reference in last
       and not [f for f in os.listdir(path("c")) if f.startswith(".model")],
       "labels of another length: %r" % last_line(err))
 shutil.move(labels_file + ".keep", labels_file)
+# The model folder may not be an input: the registered meshes stay.
+frames_before = sorted(os.listdir(path("c", "registered", reference, "frames")))
+for target in (path("c", "registered", reference), path("c", "registered"), path("c")):
+    rc, out, err = run("model", "c", "-o", target, "--force")
+    check(rc == 1 and ("holding the input" in last_line(err) or "is the input" in last_line(err))
+          and sorted(os.listdir(path("c", "registered", reference, "frames"))) == frames_before,
+          "model -o %s: %r" % (target, last_line(err)))
 os.makedirs(path("mine"))
 with open(path("mine", "notes.txt"), "w") as f:
     f.write("mine\n")

@@ -164,6 +164,17 @@ int TestAravisCamera(int, char*[])
     source->SetPixelFormat("RGB8");
     ARTICULATE_CHECK(failures, !source->Start() && std::string(source->GetErrorMessage()).find("pixel format 'RGB8' is not supported") != std::string::npos,
       source->GetErrorMessage());
+    // A region the camera cannot hold is refused with the camera's limits
+    // (the fake camera took 100000x100000 once, and the frames overran).
+    source->SetPixelFormat("Mono8");
+    source->SetRegion(0, 0, 100000, 100000);
+    ARTICULATE_CHECK(failures, !source->Start() && std::string(source->GetErrorMessage()).find("does not fit the camera (width") != std::string::npos,
+      source->GetErrorMessage());
+    source->SetRegion(100000, 0, 320, 240);
+    ARTICULATE_CHECK(failures, !source->Start() && std::string(source->GetErrorMessage()).find("does not fit the camera") != std::string::npos,
+      "a region past the sensor's edge: " << source->GetErrorMessage());
+    source->Stop();
+    source->SetRegion(0, 0, 0, 0);
     source->SetPixelFormat("Mono16");
     source->SetCameraId("10.9.9.9");
     ARTICULATE_CHECK(failures, !source->Start() && std::string(source->GetErrorMessage()).find("10.9.9.9: cannot open the camera") != std::string::npos,

@@ -10,8 +10,10 @@
 #include "vtkPhonemeSegmentFormats.h"
 #include "vtkPointData.h"
 #include "vtkSessionSimulator.h"
+#include "vtkArticulateAtomicFile.h"
 #include "vtkXMLImageDataReader.h"
 
+#include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -147,6 +149,33 @@ int TestSessionSimulator(int, char*[])
   }
   ARTICULATE_CHECK(failures, Bytes(a + "/truth/round/session.json") != Bytes(c + "/truth/round/session.json"),
     "seed ignored");
+
+  // Output folders: each sequence and truth folder is marked as the
+  // toolkit's, nothing temporary is left, a second run replaces the first,
+  // and a user's folder under a sequence's name is refused and kept.
+  for (const char* folder : { "/sequences/bilabial", "/sequences/happy", "/truth/round" })
+  {
+    ARTICULATE_CHECK(failures, articulate::IsOutputFolder(a + folder), folder << " is not marked");
+  }
+  ARTICULATE_CHECK(failures, Simulate(a, 5, &error), "simulated again into its own corpus: " << error);
+  std::string leftovers;
+  if (FILE* ls = ::popen(("ls -a '" + a + "/sequences' '" + a + "/truth'").c_str(), "r"))
+  {
+    char line[512];
+    while (std::fgets(line, sizeof(line), ls))
+    {
+      leftovers += std::string(line).find(".part-") != std::string::npos || std::string(line).find(".old-") != std::string::npos
+        ? line : "";
+    }
+    ::pclose(ls);
+  }
+  ARTICULATE_CHECK(failures, leftovers.empty(), "temporary folders left: " << leftovers);
+  const std::string d = articulate_test::Output("session-user");
+  articulate::RemoveDirectory(d);
+  articulate::MakeDirectories(d + "/sequences/bilabial");
+  { std::ofstream(d + "/sequences/bilabial/notes.txt") << "mine"; }
+  ARTICULATE_CHECK(failures, !Simulate(d, 5, &error) && error.find("not written by articulate") != std::string::npos &&
+      std::ifstream(d + "/sequences/bilabial/notes.txt").good(), "a user's folder: " << error);
 
   // Bad arguments.
   ARTICULATE_CHECK(failures, !Simulate(articulate_test::Output("session-odd"), 1, &error, 65) &&
