@@ -3,13 +3,14 @@ add_executable(articulate
   ArticulateCommandLine.cxx
   ArticulateProgress.cxx
   ArticulateAcquisitionCommands.cxx
+  ArticulateAnalysisCommands.cxx
   ArticulateModelCommands.cxx
   ArticulatePreprocessingCommands.cxx
   ArticulateRegistrationCommands.cxx
   ArticulateSimulationCommands.cxx
   ArticulateSpeechCommands.cxx)
 target_link_libraries(articulate PRIVATE Articulate::Core Articulate::Acquisition Articulate::Preprocessing Articulate::Registration
-  Articulate::Model Articulate::Views Articulate::Simulation Articulate::Speech VTK::IOImage VTK::IOXML VTK::ParallelCore VTK::ParallelMPI CLI11::CLI11)
+  Articulate::Model Articulate::Analysis Articulate::Views Articulate::Simulation Articulate::Speech VTK::IOImage VTK::IOXML VTK::ParallelCore VTK::ParallelMPI CLI11::CLI11)
 target_compile_definitions(articulate PRIVATE
   ARTICULATE_VERSION="${PROJECT_VERSION}")
 # articulate capture, where the Camera module is built (Aravis found).

@@ -5,6 +5,7 @@
 #include "ArticulateProgress.h"
 #include "ArticulateAcquisitionCommands.h"
 #include "ArticulatePreprocessingCommands.h"
+#include "ArticulateAnalysisCommands.h"
 #include "ArticulateModelCommands.h"
 #include "ArticulateRegistrationCommands.h"
 #if ARTICULATE_HAVE_CAMERA
@@ -47,7 +48,7 @@ struct Stage
 };
 const Stage Stages[] = { { "simulate", "Simulation", true }, { "decode", "Acquisition", true },
   { "preprocess", "Preprocessing", true }, { "register", "Registration", true },
-  { "label", "Speech", true }, { "model", "Model", true }, { "analyze", "Analysis", false },
+  { "label", "Speech", true }, { "model", "Model", true }, { "analyze", "Analysis", true },
   { "synthesize", "Synthesis", false }, { "export", "Export", false } };
 
 // ---------------------------------------------------------------- segments
@@ -233,6 +234,10 @@ void RunDemo(const std::string& out)
   // frame projected into the coefficient table with its label.
   articulate::cli::RunModelCorpus(out, 20);
 
+  // Analysis: the lips' trajectories, LLE, the star and the viseme codes,
+  // the substitution graph.
+  articulate::cli::RunAnalyzeCorpus(out);
+
   std::string missing;
   for (const auto& stage : Stages)
   {
@@ -297,6 +302,7 @@ int main(int argc, char* argv[])
   articulate::cli::AddPreprocessingCommands(app, commands);
   articulate::cli::AddRegistrationCommands(app, commands);
   articulate::cli::AddModelCommands(app, commands);
+  articulate::cli::AddAnalysisCommands(app, commands);
 #if ARTICULATE_HAVE_CAMERA
   articulate::cli::AddCameraCommands(app, commands);
 #endif

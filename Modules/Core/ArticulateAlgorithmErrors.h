@@ -13,6 +13,7 @@
 #define ArticulateAlgorithmErrors_h
 
 #include "vtkAlgorithm.h"
+#include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkExecutive.h"
 #include "vtkObject.h"
@@ -53,6 +54,36 @@ inline void ObserveMessages(vtkObject* object, vtkCommand* observer)
     algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
     algorithm->GetExecutive()->AddObserver(vtkCommand::WarningEvent, observer);
   }
+}
+
+/// An inner object of a class that reports its failure once through its own
+/// ErrorMessage: its VTK messages would only repeat it.
+inline void QuietMessages(vtkObject* object)
+{
+  vtkCallbackCommand* quiet = vtkCallbackCommand::New();
+  ObserveMessages(object, quiet);
+  quiet->Delete();
+}
+
+/// A part of `self`'s progress: the inner algorithm's fraction mapped to
+/// [from, to] and sent as `self`'s ProgressEvent.
+inline void ForwardProgress(vtkObject* self, vtkAlgorithm* inner, double from, double to)
+{
+  struct Span
+  {
+    vtkObject* Self;
+    double From, To;
+  };
+  vtkCallbackCommand* forward = vtkCallbackCommand::New();
+  forward->SetClientData(new Span{ self, from, to });
+  forward->SetClientDataDeleteCallback([](void* data) { delete static_cast<Span*>(data); });
+  forward->SetCallback([](vtkObject*, unsigned long, void* data, void* call) {
+    const auto* span = static_cast<Span*>(data);
+    double fraction = span->From + (span->To - span->From) * *static_cast<double*>(call);
+    span->Self->InvokeEvent(vtkCommand::ProgressEvent, &fraction);
+  });
+  inner->AddObserver(vtkCommand::ProgressEvent, forward);
+  forward->Delete();
 }
 } // namespace articulate
 

@@ -8,6 +8,8 @@
  * preprocessed/<id>/   scans.pvd
  * registered/          registration.json, common_mask.vti, <id>/frames.pvd
  * model/               model.vtp, model.json, coefficients.tsv
+ * analysis/            analysis.json, embedding.tsv, reduction.tsv, branches.tsv,
+ *                      visemes.tsv, comparison.tsv, substitution.dot, substitution.json
  * ```
  * Not wrapped: a plain C++ helper of Core.
  */
@@ -65,6 +67,39 @@ inline std::string ModelSideFile(const std::string& meshFile)
 inline std::string Coefficients(const std::string& folder)
 {
   return folder + "/coefficients.tsv";
+}
+inline std::string AnalysisFolder(const std::string& corpus)
+{
+  return corpus + "/analysis";
+}
+/// Files of an analysis folder (vtkCorpusAnalysis).
+inline std::string AnalysisSummary(const std::string& folder)
+{
+  return folder + "/analysis.json";
+}
+inline std::string Embedding(const std::string& folder)
+{
+  return folder + "/embedding.tsv";
+}
+inline std::string ReductionCurve(const std::string& folder)
+{
+  return folder + "/reduction.tsv";
+}
+inline std::string Branches(const std::string& folder)
+{
+  return folder + "/branches.tsv";
+}
+inline std::string VisemeTable(const std::string& folder)
+{
+  return folder + "/visemes.tsv";
+}
+inline std::string GroupingComparison(const std::string& folder)
+{
+  return folder + "/comparison.tsv";
+}
+inline std::string SubstitutionGraph(const std::string& folder, const std::string& extension)
+{
+  return folder + "/substitution." + extension;
 }
 } // namespace layout
 } // namespace articulate

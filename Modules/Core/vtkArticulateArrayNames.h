@@ -58,6 +58,25 @@ constexpr const char* Time = "Time";
 constexpr const char* IsViseme = "IsViseme";
 /// Prefix of the coefficient columns: a1, a2, ...
 constexpr const char* CoefficientPrefix = "a";
+/// Written by the model's projection: 1 for frames in the speech span.
+constexpr const char* Kept = "Kept";
+
+// Analysis tables (thesis chapter 10; vtkTable, one row per frame or phoneme).
+/// Prefix of the denoised lip coordinates: Lip1, Lip2, ... (10.1.1).
+constexpr const char* LipPrefix = "Lip";
+/// Prefix of the LLE coordinates: LLE1, LLE2, ... (6.3).
+constexpr const char* EmbeddingPrefix = "LLE";
+/// Homogeneous subsampling (10.1.2): 1 where the frame was kept, the row of
+/// the kept frame its label went to, and the labels a kept frame holds.
+constexpr const char* Retained = "Retained";
+constexpr const char* Representative = "Representative";
+constexpr const char* Labels = "Labels";
+/// The star (10.2): each frame's closest branch (1-based; 0 none) and its
+/// position there (0 at the origin, 1 at the tip).
+constexpr const char* Branch = "Branch";
+constexpr const char* BranchPosition = "BranchPosition";
+/// A phoneme's viseme code (Table 10.1), e.g. "2113".
+constexpr const char* Code = "Code";
 } // namespace names
 
 namespace rates

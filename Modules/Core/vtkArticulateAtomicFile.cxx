@@ -213,7 +213,8 @@ bool InCorpusStage(const std::string& path)
     const std::string parent = slash == 0 ? "/" : folder.substr(0, slash);
     const std::string name = folder.substr(slash + 1);
     struct stat s;
-    if ((name == "sequences" || name == "truth" || name == "preprocessed" || name == "registered" || name == "model") &&
+    if ((name == "sequences" || name == "truth" || name == "preprocessed" || name == "registered" || name == "model" ||
+         name == "analysis") &&
       folder != ResolvedPath(path) && ::stat((parent + "/corpus.json").c_str(), &s) == 0)
     {
       return true;

@@ -38,14 +38,6 @@ bool Exists(const std::string& file)
   return static_cast<bool>(std::ifstream(file));
 }
 
-// The inner objects report through their ErrorMessage, which Run turns into
-// its own one error; their VTK messages would only repeat it.
-void Quiet(vtkObject* object)
-{
-  vtkNew<vtkCallbackCommand> quiet;
-  articulate::ObserveMessages(object, quiet);
-}
-
 // A reader's own message says best what went wrong in the filters after it.
 void ThrowReaderErrors(const std::vector<vtkSmartPointer<vtkRegisteredMeshReader>>& readers)
 {
@@ -56,26 +48,6 @@ void ThrowReaderErrors(const std::vector<vtkSmartPointer<vtkRegisteredMeshReader
       throw std::runtime_error(reader->GetErrorMessage());
     }
   }
-}
-
-// A part of the run's progress: the inner filter's fraction mapped to [from, to].
-void ForwardProgress(vtkCorpusModel* self, vtkAlgorithm* inner, double from, double to)
-{
-  vtkNew<vtkCallbackCommand> forward;
-  struct Span
-  {
-    vtkCorpusModel* Self;
-    double From, To;
-  };
-  auto* span = new Span{ self, from, to };
-  forward->SetClientData(span);
-  forward->SetClientDataDeleteCallback([](void* data) { delete static_cast<Span*>(data); });
-  forward->SetCallback([](vtkObject*, unsigned long, void* data, void* call) {
-    const auto* s = static_cast<Span*>(data);
-    double fraction = s->From + (s->To - s->From) * *static_cast<double*>(call);
-    s->Self->InvokeEvent(vtkCommand::ProgressEvent, &fraction);
-  });
-  inner->AddObserver(vtkCommand::ProgressEvent, forward);
 }
 
 // `Region` as a file: a mesh of the reference grid whose point array `Region`
@@ -194,7 +166,7 @@ bool vtkCorpusModel::Run()
     {
       auto reader = vtkSmartPointer<vtkRegisteredMeshReader>::New();
       reader->SetFileName(layout::RegisteredFrames(corpus, id).c_str());
-      Quiet(reader);
+      articulate::QuietMessages(reader);
       reader->UpdateInformation();
       ThrowReaderErrors({ reader });
       this->FlaggedFrames += reader->GetNumberOfFlaggedFrames();
@@ -257,8 +229,8 @@ bool vtkCorpusModel::Run()
       pca->SetRegionToWeights();
       pca->SetRegionWeights(ReadRegionFile(this->Region));
     }
-    Quiet(pca);
-    ForwardProgress(this, pca, 0.0, 0.8);
+    articulate::QuietMessages(pca);
+    articulate::ForwardProgress(this, pca, 0.0, 0.8);
     pca->Update();
     ThrowReaderErrors(readers);
     if (*pca->GetErrorMessage())
@@ -283,13 +255,13 @@ bool vtkCorpusModel::Run()
     {
       auto reader = vtkSmartPointer<vtkRegisteredMeshReader>::New();
       reader->SetFileName(layout::RegisteredFrames(corpus, id).c_str());
-      Quiet(reader);
+      articulate::QuietMessages(reader);
       expressionReaders.push_back(reader);
       const std::string prefix = "expression-";
       const std::string name = id.compare(0, prefix.size(), prefix) == 0 ? id.substr(prefix.size()) : id;
       expressions->AddExpression(reader->GetOutputPort(), name.c_str());
     }
-    Quiet(expressions);
+    articulate::QuietMessages(expressions);
     expressions->Update();
     ThrowReaderErrors(expressionReaders);
     if (*expressions->GetErrorMessage())
@@ -305,7 +277,7 @@ bool vtkCorpusModel::Run()
     writer->SetCorpus(corpus.c_str());
     writer->SetCommandLine(this->CommandLine.c_str());
     writer->SetMethodDescription(this->UsedMethod.c_str());
-    Quiet(writer);
+    articulate::QuietMessages(writer);
     if (!writer->Write())
     {
       throw std::runtime_error(writer->GetErrorMessage());
@@ -322,8 +294,8 @@ bool vtkCorpusModel::Run()
         projection->AddLabelsData(labels[i]);
       }
     }
-    Quiet(projection);
-    ForwardProgress(this, projection, 0.8, 1.0);
+    articulate::QuietMessages(projection);
+    articulate::ForwardProgress(this, projection, 0.8, 1.0);
     projection->Update();
     ThrowReaderErrors(readers);
     if (*projection->GetErrorMessage())
@@ -333,7 +305,7 @@ bool vtkCorpusModel::Run()
     vtkNew<vtkCoefficientTableWriter> table;
     table->SetInputConnection(projection->GetOutputPort());
     table->SetFileName(layout::Coefficients(folder.GetPath()).c_str());
-    Quiet(table);
+    articulate::QuietMessages(table);
     if (!table->Write())
     {
       throw std::runtime_error(table->GetErrorMessage());

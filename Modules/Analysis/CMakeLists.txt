@@ -1,0 +1,30 @@
+find_package(flann REQUIRED)
+find_package(Spectra REQUIRED)
+vtk_module_add_module(Articulate::Analysis
+  CLASSES
+    vtkCorpusAnalysis
+    vtkDelimitedTableReader
+    vtkDelimitedTableWriter
+    vtkHomogeneousSubsampler
+    vtkLipTrajectories
+    vtkLLEEmbedding
+    vtkSubstitutionGraph
+    vtkSubstitutionGraphWriter
+    vtkVisemeGroupingComparison
+    vtkVisemeStarAnalysis
+  SOURCES
+    AnalysisTables.cxx
+    HomogeneousSubsampling.cxx
+    LipTrajectories.cxx
+    LocallyLinearEmbedding.cxx
+    StarAnalysis.cxx
+    VisemeSubstitution.cxx
+  NOWRAP_HEADERS
+    AnalysisTables.h
+    HomogeneousSubsampling.h
+    LipTrajectories.h
+    LocallyLinearEmbedding.h
+    StarAnalysis.h
+    VisemeSubstitution.h)
+vtk_module_link(Articulate::Analysis PUBLIC Eigen3::Eigen PRIVATE flann::flann_cpp Spectra::Spectra)
+vtk_module_definitions(Articulate::Analysis PRIVATE ARTICULATE_VERSION="${PROJECT_VERSION}")

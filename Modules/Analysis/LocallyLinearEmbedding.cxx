@@ -1,0 +1,337 @@
+#include "LocallyLinearEmbedding.h"
+
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+#include <Spectra/SymEigsShiftSolver.h>
+#include <flann/flann.hpp>
+
+#include <vtkSMPTools.h>
+
+#include <algorithm>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+namespace articulate
+{
+namespace lle
+{
+namespace
+{
+using SparseMatrix = Eigen::SparseMatrix<double>;
+
+/// (M - sigma I)^-1 x for Spectra, by a sparse Cholesky LDL^T: M - sigma I
+/// is symmetric positive definite for sigma < 0 (M is positive semidefinite).
+class CholeskyShiftSolve
+{
+public:
+  using Scalar = double;
+  explicit CholeskyShiftSolve(const SparseMatrix& m)
+    : M(m)
+  {
+  }
+  Eigen::Index rows() const { return this->M.rows(); }
+  Eigen::Index cols() const { return this->M.cols(); }
+  void set_shift(double sigma)
+  {
+    SparseMatrix identity(this->M.rows(), this->M.cols());
+    identity.setIdentity();
+    this->Solver.compute(this->M - sigma * identity);
+    if (this->Solver.info() != Eigen::Success)
+    {
+      throw std::runtime_error("the sparse factorization of M - sigma I failed");
+    }
+  }
+  void perform_op(const double* in, double* out) const
+  {
+    Eigen::Map<const Eigen::VectorXd> x(in, this->M.rows());
+    Eigen::Map<Eigen::VectorXd> y(out, this->M.rows());
+    y.noalias() = this->Solver.solve(x);
+  }
+
+private:
+  const SparseMatrix& M;
+  Eigen::SimplicialLDLT<SparseMatrix> Solver;
+};
+
+void Report(const Progress& progress, double value, const char* stage)
+{
+  if (progress && !progress(value, stage))
+  {
+    throw std::runtime_error("cancelled");
+  }
+}
+
+void CheckFinite(const Eigen::MatrixXd& points, const char* what)
+{
+  for (Eigen::Index i = 0; i < points.rows(); ++i)
+  {
+    if (!points.row(i).allFinite())
+    {
+      std::ostringstream message;
+      message << what << " row " << i + 1 << " holds a value that is not a finite number";
+      throw std::invalid_argument(message.str());
+    }
+  }
+}
+
+int CountComponents(const Eigen::MatrixXi& neighbours)
+{
+  // Union-find over the (undirected) neighbour edges.
+  std::vector<int> parent(static_cast<std::size_t>(neighbours.rows()));
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&parent](int i) {
+    while (parent[i] != i)
+    {
+      parent[i] = parent[parent[i]];
+      i = parent[i];
+    }
+    return i;
+  };
+  int components = static_cast<int>(neighbours.rows());
+  for (Eigen::Index i = 0; i < neighbours.rows(); ++i)
+  {
+    for (Eigen::Index j = 0; j < neighbours.cols(); ++j)
+    {
+      const int a = find(static_cast<int>(i));
+      const int b = find(neighbours(i, j));
+      if (a != b)
+      {
+        parent[a] = b;
+        --components;
+      }
+    }
+  }
+  return components;
+}
+
+/// Rows of W (Eq. 6.3) for every point, as (row, neighbour, weight) triplets
+/// of I - W.
+SparseMatrix ImageMinusWeights(const Eigen::MatrixXd& points, const Eigen::MatrixXi& neighbours,
+  double regularization, long& coincident)
+{
+  const Eigen::Index m = points.rows();
+  const int k = static_cast<int>(neighbours.cols());
+  Eigen::MatrixXd weights(m, k);
+  std::vector<char> allCoincide(static_cast<std::size_t>(m), 0);
+  vtkSMPTools::For(0, m, [&](Eigen::Index begin, Eigen::Index end) {
+    Eigen::MatrixXd local(k, points.cols());
+    for (Eigen::Index i = begin; i < end; ++i)
+    {
+      for (int j = 0; j < k; ++j)
+      {
+        local.row(j) = points.row(neighbours(i, j));
+      }
+      allCoincide[static_cast<std::size_t>(i)] = ((local.rowwise() - points.row(i)).squaredNorm() == 0.0);
+      weights.row(i) = ReconstructionWeights(points.row(i), local, regularization).transpose();
+    }
+  });
+  coincident = std::count(allCoincide.begin(), allCoincide.end(), 1);
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(static_cast<std::size_t>(m * (k + 1)));
+  for (Eigen::Index i = 0; i < m; ++i)
+  {
+    entries.emplace_back(static_cast<int>(i), static_cast<int>(i), 1.0);
+    for (int j = 0; j < k; ++j)
+    {
+      entries.emplace_back(static_cast<int>(i), neighbours(i, j), -weights(i, j));
+    }
+  }
+  SparseMatrix imw(m, m);
+  imw.setFromTriplets(entries.begin(), entries.end());
+  return imw;
+}
+
+void SolveDense(const SparseMatrix& M, int d, Embedding& result)
+{
+  const Eigen::MatrixXd dense(M);
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(dense);
+  if (eigen.info() != Eigen::Success)
+  {
+    throw std::runtime_error("the dense eigendecomposition of M did not converge");
+  }
+  // Ascending: column 0 is the constant vector.
+  result.DroppedEigenvalue = eigen.eigenvalues()(0);
+  result.Eigenvalues = eigen.eigenvalues().segment(1, d);
+  result.Coordinates = eigen.eigenvectors().middleCols(1, d);
+  result.Solver = "dense";
+}
+
+void SolveShiftInvert(const SparseMatrix& M, const Parameters& parameters, Embedding& result)
+{
+  const int d = parameters.Dimensions;
+  const Eigen::Index m = M.rows();
+  const double sigma = -parameters.ShiftScale * M.diagonal().sum() / static_cast<double>(m);
+  CholeskyShiftSolve op(M);
+  const Eigen::Index nev = d + 1;
+  const Eigen::Index ncv = std::min<Eigen::Index>(m, std::max<Eigen::Index>(2 * nev + 1, 20));
+  Spectra::SymEigsShiftSolver<CholeskyShiftSolve> eigs(op, nev, ncv, sigma);
+  eigs.init();
+  eigs.compute(Spectra::SortRule::LargestMagn, parameters.MaximumIterations, parameters.Tolerance,
+    Spectra::SortRule::SmallestAlge);
+  if (eigs.info() != Spectra::CompInfo::Successful)
+  {
+    std::ostringstream message;
+    message << "the shift-invert eigensolver did not converge in " << parameters.MaximumIterations
+            << " iterations (try the dense solver)";
+    throw std::runtime_error(message.str());
+  }
+  const Eigen::VectorXd values = eigs.eigenvalues();
+  const Eigen::MatrixXd vectors = eigs.eigenvectors();
+  result.DroppedEigenvalue = values(0);
+  result.Eigenvalues = values.segment(1, d);
+  result.Coordinates = vectors.middleCols(1, d);
+  result.Solver = "shift-invert";
+}
+} // namespace
+
+Eigen::MatrixXi NearestNeighbors(const RowMatrix& reference, const RowMatrix& queries, int k, bool excludeSelf)
+{
+  if (k < 1 || reference.rows() < k + (excludeSelf ? 1 : 0))
+  {
+    throw std::invalid_argument("too few points for the neighbours asked for");
+  }
+  const int asked = k + (excludeSelf ? 1 : 0);
+  // FLANN's matrices take non-const pointers; the index only reads them.
+  flann::Matrix<double> data(const_cast<double*>(reference.data()), static_cast<std::size_t>(reference.rows()),
+    static_cast<std::size_t>(reference.cols()));
+  flann::Matrix<double> query(const_cast<double*>(queries.data()), static_cast<std::size_t>(queries.rows()),
+    static_cast<std::size_t>(queries.cols()));
+  flann::Index<flann::L2<double>> index(data, flann::KDTreeSingleIndexParams());
+  index.buildIndex();
+  std::vector<int> found(static_cast<std::size_t>(queries.rows()) * static_cast<std::size_t>(asked));
+  std::vector<double> distances(found.size());
+  flann::Matrix<int> foundMatrix(found.data(), static_cast<std::size_t>(queries.rows()), asked);
+  flann::Matrix<double> distanceMatrix(distances.data(), static_cast<std::size_t>(queries.rows()), asked);
+  flann::SearchParams search(flann::FLANN_CHECKS_UNLIMITED); // exact
+  search.sorted = true;
+  index.knnSearch(query, foundMatrix, distanceMatrix, static_cast<std::size_t>(asked), search);
+
+  Eigen::MatrixXi neighbours(queries.rows(), k);
+  for (Eigen::Index i = 0; i < queries.rows(); ++i)
+  {
+    int column = 0;
+    for (int j = 0; j < asked && column < k; ++j)
+    {
+      const int candidate = found[static_cast<std::size_t>(i * asked + j)];
+      if (excludeSelf && candidate == static_cast<int>(i))
+      {
+        continue;
+      }
+      neighbours(i, column++) = candidate;
+    }
+  }
+  return neighbours;
+}
+
+Eigen::VectorXd ReconstructionWeights(
+  const Eigen::RowVectorXd& x, const Eigen::MatrixXd& neighbours, double regularization)
+{
+  const Eigen::Index k = neighbours.rows();
+  const Eigen::MatrixXd z = neighbours.rowwise() - x;
+  Eigen::MatrixXd gram = z * z.transpose();
+  const double trace = gram.trace();
+  gram.diagonal().array() += trace > 0.0 ? regularization * trace : regularization;
+  Eigen::VectorXd w = gram.ldlt().solve(Eigen::VectorXd::Ones(k));
+  const double sum = w.sum();
+  if (!(std::abs(sum) > 0.0) || !w.allFinite())
+  {
+    return Eigen::VectorXd::Constant(k, 1.0 / static_cast<double>(k));
+  }
+  return w / sum;
+}
+
+Embedding Embed(const Eigen::MatrixXd& points, const Parameters& parameters, const Progress& progress)
+{
+  const int k = parameters.Neighbors;
+  const int d = parameters.Dimensions;
+  const Eigen::Index m = points.rows();
+  std::ostringstream reason;
+  if (k < 1 || d < 1)
+  {
+    reason << "LLE needs at least 1 neighbour and 1 dimension (got k = " << k << ", d = " << d << ")";
+  }
+  else if (d > k)
+  {
+    reason << "d = " << d << " dimensions need at least as many neighbours (k = " << k
+           << "): patches of k neighbours span at most k - 1 dimensions (thesis 6.3)";
+  }
+  else if (m < k + 1)
+  {
+    reason << "LLE with k = " << k << " neighbours needs at least " << k + 1 << " points, got " << m;
+  }
+  else if (m < d + 2)
+  {
+    reason << "an embedding of " << d << " dimensions needs at least " << d + 2 << " points, got " << m;
+  }
+  else if (points.cols() < 1)
+  {
+    reason << "the points have no coordinates";
+  }
+  if (!reason.str().empty())
+  {
+    throw std::invalid_argument(reason.str());
+  }
+  CheckFinite(points, "point");
+
+  Embedding result;
+  Report(progress, 0.0, "neighbours");
+  const RowMatrix rows = points;
+  result.Neighbors = NearestNeighbors(rows, rows, k, true);
+  result.NeighborGraphComponents = CountComponents(result.Neighbors);
+  Report(progress, 0.2, "weights");
+  const SparseMatrix imw = ImageMinusWeights(points, result.Neighbors, parameters.Regularization, result.CoincidentPoints);
+  const SparseMatrix M = SparseMatrix(imw.transpose()) * imw;
+  Report(progress, 0.3, "eigenvectors");
+  const bool dense = parameters.Solver == EigenSolver::Dense ||
+    (parameters.Solver == EigenSolver::Automatic && m <= parameters.DenseLimit);
+  if (dense)
+  {
+    SolveDense(M, d, result);
+  }
+  else
+  {
+    SolveShiftInvert(M, parameters, result);
+  }
+  Report(progress, 1.0, "done");
+  return result;
+}
+
+Eigen::MatrixXd PlaceOutOfSample(const Eigen::MatrixXd& embedded, const Eigen::MatrixXd& coordinates,
+  const Eigen::MatrixXd& others, const Parameters& parameters)
+{
+  if (others.rows() == 0)
+  {
+    return Eigen::MatrixXd(0, coordinates.cols());
+  }
+  if (others.cols() != embedded.cols() || coordinates.rows() != embedded.rows())
+  {
+    throw std::invalid_argument("the points to place do not match the embedded points");
+  }
+  CheckFinite(others, "point to place");
+  const int k = std::min<int>(parameters.Neighbors, static_cast<int>(embedded.rows()));
+  const RowMatrix reference = embedded;
+  const RowMatrix queries = others;
+  const Eigen::MatrixXi neighbours = NearestNeighbors(reference, queries, k, false);
+  Eigen::MatrixXd placed(others.rows(), coordinates.cols());
+  vtkSMPTools::For(0, others.rows(), [&](Eigen::Index begin, Eigen::Index end) {
+    Eigen::MatrixXd local(k, embedded.cols());
+    for (Eigen::Index i = begin; i < end; ++i)
+    {
+      for (int j = 0; j < k; ++j)
+      {
+        local.row(j) = embedded.row(neighbours(i, j));
+      }
+      const Eigen::VectorXd w = ReconstructionWeights(others.row(i), local, parameters.Regularization);
+      placed.row(i).setZero();
+      for (int j = 0; j < k; ++j)
+      {
+        placed.row(i) += w(j) * coordinates.row(neighbours(i, j));
+      }
+    }
+  });
+  return placed;
+}
+} // namespace lle
+} // namespace articulate
