@@ -139,12 +139,16 @@ std::size_t KneeOf(const std::vector<double>& thresholds, const std::vector<Eige
   const std::size_t n = std::min(thresholds.size(), remaining.size());
   if (n < 3)
   {
-    return 0;
+    return n > 1 ? 1 : 0;
   }
+  // The curve from its first threshold above 0: samples that coincide fall
+  // at any threshold, so their drop is no knee; and they are always thinned
+  // (they would leave LLE's neighbour graph in pieces).
+  const std::size_t first = thresholds[0] > 0.0 ? 0 : 1;
   // The steepest step ends the part of the curve the knee is sought on.
-  std::size_t steepest = 1;
-  double steepestSlope = 0.0;
-  for (std::size_t i = 1; i < n; ++i)
+  std::size_t steepest = first + 1;
+  double steepestSlope = -1.0;
+  for (std::size_t i = first + 1; i < n; ++i)
   {
     const double slope = static_cast<double>(remaining[i - 1] - remaining[i]) / (thresholds[i] - thresholds[i - 1]);
     if (slope > steepestSlope)
@@ -153,15 +157,15 @@ std::size_t KneeOf(const std::vector<double>& thresholds, const std::vector<Eige
       steepest = i;
     }
   }
-  const double x0 = thresholds[0], x1 = thresholds[steepest];
-  const double y0 = static_cast<double>(remaining[0]), y1 = static_cast<double>(remaining[steepest]);
+  const double x0 = thresholds[first], x1 = thresholds[steepest];
+  const double y0 = static_cast<double>(remaining[first]), y1 = static_cast<double>(remaining[steepest]);
   if (!(x1 > x0) || !(y0 > y1))
   {
-    return 0;
+    return first;
   }
-  std::size_t knee = 0;
+  std::size_t knee = first;
   double best = 0.0;
-  for (std::size_t i = 0; i <= steepest; ++i)
+  for (std::size_t i = first; i <= steepest; ++i)
   {
     const double u = (thresholds[i] - x0) / (x1 - x0);
     const double v = (static_cast<double>(remaining[i]) - y1) / (y0 - y1);

@@ -12,9 +12,13 @@
  * The reduction curve (samples left against k) falls slowly while k is below
  * the distance between neighbouring curves and steeply beyond it; the
  * automatic threshold is the curve's knee before the steep fall: on the part
- * of the curve from k = 0 to its steepest step, the point farthest above the
- * straight line joining the two ends (the "Kneedle" criterion of Satopaa et
- * al. 2011), both axes normalized.
+ * of the curve from its first threshold above 0 to its steepest step, the
+ * point farthest above the straight line joining the two ends (the
+ * "Kneedle" criterion of Satopaa et al. 2011), both axes normalized; the
+ * first threshold above 0 where the curve has no such point. Coincident
+ * samples (a still face) fall at any threshold above 0: their drop is no
+ * knee, and they are always thinned, since they would leave LLE's neighbour
+ * graph in pieces.
  */
 #ifndef HomogeneousSubsampling_h
 #define HomogeneousSubsampling_h
@@ -62,7 +66,7 @@ struct ARTICULATEANALYSIS_EXPORT ReductionCurve
  * median nearest-neighbour distance), with its knee.
  */
 ARTICULATEANALYSIS_EXPORT ReductionCurve MeasureReductionCurve(
-  const Eigen::MatrixXd& points, int steps = 40, double finalShare = 0.05);
+  const Eigen::MatrixXd& points, int steps = 40, double finalShare = 0.5);
 
 /// The knee of a decreasing curve by the criterion above.
 ARTICULATEANALYSIS_EXPORT std::size_t KneeOf(

@@ -1,5 +1,7 @@
 #include "StarAnalysis.h"
 
+#include "LocallyLinearEmbedding.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -14,6 +16,8 @@ namespace star
 namespace
 {
 constexpr double QuarterOfAxis = 0.25; // "beyond a quarter of its length"
+/// The star's extent is this quantile of the samples' distances from the origin.
+constexpr double ExtentQuantile = 0.99;
 
 void Measure(const Eigen::MatrixXd& coordinates, Branches& branches)
 {
@@ -26,19 +30,24 @@ void Measure(const Eigen::MatrixXd& coordinates, Branches& branches)
     branches.Lengths(static_cast<Eigen::Index>(b)) = tip.norm();
     branches.Directions.row(static_cast<Eigen::Index>(b)) = tip / tip.norm();
   }
-  branches.Support.assign(count, 0);
-  for (Eigen::Index i = 0; i < coordinates.rows(); ++i)
+  MeasureSupport(coordinates, branches);
+}
+} // namespace
+
+void MeasureSupport(const Eigen::MatrixXd& samples, Branches& branches)
+{
+  branches.Support.assign(branches.Tips.size(), 0);
+  for (Eigen::Index i = 0; i < samples.rows(); ++i)
   {
     int axis = -1;
     double position = 0.0;
-    Project(branches, coordinates.row(i), axis, position);
+    Project(branches, samples.row(i), axis, position);
     if (axis >= 0 && position > QuarterOfAxis)
     {
       ++branches.Support[static_cast<std::size_t>(axis)];
     }
   }
 }
-} // namespace
 
 void Project(const Branches& branches, const Eigen::RowVectorXd& point, int& axis, double& position)
 {
@@ -100,13 +109,57 @@ Branches FindBranches(const Eigen::MatrixXd& coordinates, const Parameters& para
   {
     throw std::invalid_argument("every sample lies at the origin: there is no star");
   }
+  // The star's extent: a high quantile of the distances, so that a few
+  // stray samples far out do not set it.
+  const double extent = radius(order[static_cast<std::size_t>(std::floor((1.0 - ExtentQuantile) * static_cast<double>(m - 1)))]);
   const double cosine = std::cos(parameters.MinimumTipAngle * M_PI / 180.0);
+  // Peaks: samples farther from the origin than every sample within
+  // PeakHops steps on the graph of their PeakNeighbors nearest neighbours, so
+  // that a tip ends an arm of the manifold, not a bump on its side.
+  std::vector<char> peak(static_cast<std::size_t>(m), 1);
+  if (parameters.PeakHops > 0 && m > parameters.PeakNeighbors)
+  {
+    const lle::RowMatrix rows = coordinates;
+    const Eigen::MatrixXi neighbours = lle::NearestNeighbors(rows, rows, parameters.PeakNeighbors, true);
+    std::vector<int> seen(static_cast<std::size_t>(m), -1);
+    for (Eigen::Index i = 0; i < m; ++i)
+    {
+      std::vector<Eigen::Index> frontier{ i };
+      seen[static_cast<std::size_t>(i)] = static_cast<int>(i);
+      for (int hop = 0; hop < parameters.PeakHops && peak[static_cast<std::size_t>(i)]; ++hop)
+      {
+        std::vector<Eigen::Index> next;
+        for (const Eigen::Index j : frontier)
+        {
+          for (Eigen::Index c = 0; c < neighbours.cols(); ++c)
+          {
+            const Eigen::Index n = neighbours(j, c);
+            if (seen[static_cast<std::size_t>(n)] == static_cast<int>(i))
+            {
+              continue;
+            }
+            seen[static_cast<std::size_t>(n)] = static_cast<int>(i);
+            if (radius(n) > radius(i))
+            {
+              peak[static_cast<std::size_t>(i)] = 0;
+            }
+            next.push_back(n);
+          }
+        }
+        frontier.swap(next);
+      }
+    }
+  }
   std::vector<Eigen::Index> candidates{ order[0] };
   for (const Eigen::Index i : order)
   {
-    if (radius(i) < parameters.MinimumTipRadius * radius(order[0]))
+    if (radius(i) < parameters.MinimumTipRadius * extent)
     {
       break;
+    }
+    if (!peak[static_cast<std::size_t>(i)])
+    {
+      continue;
     }
     const Eigen::RowVectorXd direction = coordinates.row(i) / radius(i);
     bool separate = true;

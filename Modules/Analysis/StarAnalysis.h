@@ -19,8 +19,9 @@
  * and ignored a fifth, spurious branch): the samples in order of decreasing
  * distance from the origin; the farthest is the first tip; a later sample
  * becomes a tip when its direction is at least MinimumTipAngle away from
- * every tip's and its distance at least MinimumTipRadius times the first
- * tip's. A branch is then kept only when at least MinimumBranchSamples of
+ * every tip's and its distance at least MinimumTipRadius times the star's
+ * extent (the 99th percentile of the distances: a few stray samples far out
+ * do not set it). A branch is then kept only when at least MinimumBranchSamples of
  * all samples (a share) lie on it beyond a quarter of its length: the
  * spurious branch of thesis 10.1.2 was a short segment of a few badly
  * registered frames. Tips can also be given.
@@ -45,12 +46,17 @@ struct ARTICULATEANALYSIS_EXPORT Parameters
   int Quantization = 6;
   /// Degrees between two branches' directions (a half right angle).
   double MinimumTipAngle = 45.0;
-  /// A tip's distance from the origin against the farthest sample's.
+  /// A tip's distance from the origin against the star's extent.
   double MinimumTipRadius = 0.25;
   /// Share of all samples a branch needs beyond a quarter of its length.
   double MinimumBranchSamples = 0.01;
   /// At most this many branches (the most supported kept).
   int MaximumBranches = 8;
+  /// A tip is a peak: farther from the origin than every sample within
+  /// PeakHops steps of the graph of PeakNeighbors nearest neighbours (0 hops:
+  /// every sample may be a tip).
+  int PeakNeighbors = 10;
+  int PeakHops = 5;
 };
 
 /// The branches: tip sample, direction and length of each axis.
@@ -71,6 +77,9 @@ ARTICULATEANALYSIS_EXPORT Branches FindBranches(const Eigen::MatrixXd& coordinat
 /// of range, a tip at the origin, or fewer than 1 tip.
 ARTICULATEANALYSIS_EXPORT Branches BranchesOfTips(
   const Eigen::MatrixXd& coordinates, const std::vector<Eigen::Index>& tips);
+
+/// Support: the rows of `samples` beyond a quarter of each axis.
+ARTICULATEANALYSIS_EXPORT void MeasureSupport(const Eigen::MatrixXd& samples, Branches& branches);
 
 /// The closest axis of a point and its position there (0 at the origin, 1 at
 /// the tip; 0 on the far side of the origin).

@@ -41,7 +41,7 @@ int vtkHomogeneousSubsampler::RequestData(
       ? std::vector<std::string>(static_cast<std::size_t>(points.rows()))
       : tables::TextColumn(input, this->LabelColumn);
 
-    const subsampling::ReductionCurve curve = subsampling::MeasureReductionCurve(points, this->CurveSteps);
+    const subsampling::ReductionCurve curve = subsampling::MeasureReductionCurve(points, this->CurveSteps, this->CurveEndShare);
     this->UpdateProgress(0.5);
     this->UsedThreshold = this->Threshold >= 0.0 ? this->Threshold : curve.Knee;
     const subsampling::Result result = subsampling::Subsample(points, this->UsedThreshold);
@@ -97,6 +97,7 @@ void vtkHomogeneousSubsampler::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Threshold: " << this->Threshold << "\n";
   os << indent << "CurveSteps: " << this->CurveSteps << "\n";
+  os << indent << "CurveEndShare: " << this->CurveEndShare << "\n";
   os << indent << "InputColumnPrefix: " << this->InputColumnPrefix << "\n";
   os << indent << "LabelColumn: " << this->LabelColumn << "\n";
 }

@@ -43,10 +43,13 @@ public:
   ///@}
 
   ///@{
-  /// Thresholds the reduction curve is measured at (default 40), from 0 to
-  /// the one that leaves 5 % of the rows.
+  /// Thresholds the reduction curve is measured at (default 40), evenly from
+  /// 0 to the one that leaves CurveEndShare of the rows (default 0.5: the
+  /// knee lies where most rows are still kept, thesis Fig. 10.4).
   vtkSetClampMacro(CurveSteps, int, 3, 10000);
   vtkGetMacro(CurveSteps, int);
+  vtkSetClampMacro(CurveEndShare, double, 0.001, 0.999);
+  vtkGetMacro(CurveEndShare, double);
   ///@}
 
   ///@{
@@ -74,6 +77,7 @@ protected:
 
   double Threshold = -1.0;
   int CurveSteps = 40;
+  double CurveEndShare = 0.5;
   std::string InputColumnPrefix = "Lip";
   std::string LabelColumn = "Phoneme";
   double UsedThreshold = 0.0;

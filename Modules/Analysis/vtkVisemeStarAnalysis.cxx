@@ -47,6 +47,35 @@ vtkSmartPointer<ArrayType> NamedColumn(const std::string& name)
   return column;
 }
 
+/// The coordinate-wise median of the rows labelled SIL.
+Eigen::RowVectorXd NeutralCentre(const Eigen::MatrixXd& coordinates, const std::vector<std::string>& phonemes)
+{
+  std::vector<Eigen::Index> silent;
+  for (std::size_t r = 0; r < phonemes.size(); ++r)
+  {
+    if (phonemes[r] == articulate::SilenceName)
+    {
+      silent.push_back(static_cast<Eigen::Index>(r));
+    }
+  }
+  if (silent.empty())
+  {
+    throw std::runtime_error("no row is labelled SIL: the neutral origin needs silent frames");
+  }
+  Eigen::RowVectorXd centre(coordinates.cols());
+  std::vector<double> values(silent.size());
+  for (Eigen::Index c = 0; c < coordinates.cols(); ++c)
+  {
+    for (std::size_t i = 0; i < silent.size(); ++i)
+    {
+      values[i] = coordinates(silent[i], c);
+    }
+    std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2), values.end());
+    centre(c) = values[values.size() / 2];
+  }
+  return centre;
+}
+
 /// Output 0: PIT first, then the phonemes by code and name.
 void FillVisemeTable(const std::vector<articulate::star::PhonemeSpread>& spreads, std::size_t branches, vtkTable* table)
 {
@@ -104,12 +133,34 @@ int vtkVisemeStarAnalysis::RequestData(
   vtkTable* sampleOutput = vtkTable::GetData(outputVector, 2);
   return articulate::RunReportingErrors(this, this->ErrorMessage, [&] {
     using namespace articulate;
-    const Eigen::MatrixXd coordinates = tables::NumberedColumns(input, this->InputColumnPrefix);
+    Eigen::MatrixXd coordinates = tables::NumberedColumns(input, this->InputColumnPrefix);
     const std::vector<std::string> phonemes = tables::TextColumn(input, names::Phoneme);
     const std::vector<long long> isViseme = tables::IntegerColumn(input, names::IsViseme);
     if (!coordinates.allFinite())
     {
       throw std::runtime_error("the embedding holds a value that is not a finite number");
+    }
+    if (this->Origin == ORIGIN_NEUTRAL)
+    {
+      coordinates.rowwise() -= NeutralCentre(coordinates, phonemes);
+    }
+    // The branches are sought among the rows LLE embedded (the homogeneous
+    // subsample); the rows placed out of sample pile up where their kept
+    // neighbours are and would count many times.
+    std::vector<Eigen::Index> sampleRows;
+    const bool haveRetained = input->GetColumnByName(names::Retained) != nullptr;
+    const auto retained = haveRetained ? tables::IntegerColumn(input, names::Retained) : std::vector<long long>();
+    for (Eigen::Index r = 0; r < coordinates.rows(); ++r)
+    {
+      if (!haveRetained || retained[static_cast<std::size_t>(r)])
+      {
+        sampleRows.push_back(r);
+      }
+    }
+    Eigen::MatrixXd samples(static_cast<Eigen::Index>(sampleRows.size()), coordinates.cols());
+    for (std::size_t i = 0; i < sampleRows.size(); ++i)
+    {
+      samples.row(static_cast<Eigen::Index>(i)) = coordinates.row(sampleRows[i]);
     }
     star::Branches branches;
     if (this->Tips.empty())
@@ -120,11 +171,18 @@ int vtkVisemeStarAnalysis::RequestData(
       parameters.MinimumTipRadius = this->MinimumTipRadius;
       parameters.MinimumBranchSamples = this->MinimumBranchSamples;
       parameters.MaximumBranches = this->MaximumBranches;
-      branches = star::FindBranches(coordinates, parameters);
+      parameters.PeakNeighbors = this->PeakNeighbors;
+      parameters.PeakHops = this->PeakHops;
+      branches = star::FindBranches(samples, parameters);
+      for (Eigen::Index& tip : branches.Tips)
+      {
+        tip = sampleRows[static_cast<std::size_t>(tip)]; // back to the input's rows
+      }
     }
     else
     {
       branches = star::BranchesOfTips(coordinates, std::vector<Eigen::Index>(this->Tips.begin(), this->Tips.end()));
+      star::MeasureSupport(samples, branches);
     }
     this->NumberOfBranches = static_cast<int>(branches.Tips.size());
 
@@ -207,6 +265,9 @@ void vtkVisemeStarAnalysis::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MinimumTipRadius: " << this->MinimumTipRadius << "\n";
   os << indent << "MinimumBranchSamples: " << this->MinimumBranchSamples << "\n";
   os << indent << "MaximumBranches: " << this->MaximumBranches << "\n";
+  os << indent << "PeakNeighbors: " << this->PeakNeighbors << "\n";
+  os << indent << "PeakHops: " << this->PeakHops << "\n";
+  os << indent << "Origin: " << this->Origin << "\n";
   os << indent << "Tips: " << this->Tips.size() << " given\n";
   os << indent << "InputColumnPrefix: " << this->InputColumnPrefix << "\n";
 }

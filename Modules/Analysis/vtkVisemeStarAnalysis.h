@@ -62,6 +62,27 @@ public:
   ///@}
 
   ///@{
+  /// Tips are peaks of the distance from the origin over PeakHops steps of
+  /// the graph of PeakNeighbors nearest neighbours (defaults 5 and 10; 0
+  /// hops: any row may be a tip).
+  vtkSetClampMacro(PeakNeighbors, int, 1, 1000);
+  vtkGetMacro(PeakNeighbors, int);
+  vtkSetClampMacro(PeakHops, int, 0, 1000);
+  vtkGetMacro(PeakHops, int);
+  ///@}
+
+  enum Origins
+  {
+    ORIGIN_MEAN = 0,   ///< the LLE space's origin, the mean of the rows (thesis 10.2)
+    ORIGIN_NEUTRAL = 1 ///< the median of the rows labelled SIL: the neutral mouth at the star's centre
+  };
+  ///@{
+  /// Where the axes start (default ORIGIN_MEAN).
+  vtkSetClampMacro(Origin, int, ORIGIN_MEAN, ORIGIN_NEUTRAL);
+  vtkGetMacro(Origin, int);
+  ///@}
+
+  ///@{
   /// Tips given as row numbers of the input (0-based); none (default): found.
   void AddTip(vtkIdType row);
   void RemoveAllTips();
@@ -89,6 +110,9 @@ protected:
   double MinimumTipRadius = 0.25;
   double MinimumBranchSamples = 0.01;
   int MaximumBranches = 8;
+  int PeakNeighbors = 10;
+  int PeakHops = 5;
+  int Origin = ORIGIN_MEAN;
   std::vector<vtkIdType> Tips;
   std::string InputColumnPrefix = "LLE";
   int NumberOfBranches = 0;

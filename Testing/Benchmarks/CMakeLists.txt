@@ -81,3 +81,7 @@ endif ()
 
 add_executable(ArticulateModelBenchmark BenchmarkModel.cxx)
 target_link_libraries(ArticulateModelBenchmark PRIVATE Articulate::Model Eigen3::Eigen)
+
+add_executable(ArticulateAnalysisBenchmark BenchmarkAnalysis.cxx)
+target_link_libraries(ArticulateAnalysisBenchmark PRIVATE
+  Articulate::Analysis Articulate::Model Articulate::Simulation Articulate::Speech Articulate::Core VTK::CommonDataModel)

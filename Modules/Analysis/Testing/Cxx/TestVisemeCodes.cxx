@@ -75,7 +75,7 @@ int TestVisemeCodes(int, char*[])
     ARTICULATE_CHECK(failures, kept == result.KeptCount && kept < m && kept > 10, "kept " << kept << " of " << m);
     ARTICULATE_CHECK(failures, articulate::subsampling::CountKept(points, threshold) == kept, "CountKept agrees");
 
-    const auto curve = articulate::subsampling::MeasureReductionCurve(points, 30);
+    const auto curve = articulate::subsampling::MeasureReductionCurve(points, 30, 0.05);
     ARTICULATE_CHECK(failures, curve.Remaining.front() == m, "threshold 0 keeps every sample");
     for (std::size_t i = 1; i < curve.Remaining.size(); ++i)
     {
@@ -95,6 +95,17 @@ int TestVisemeCodes(int, char*[])
     }
     const double knee = k[articulate::subsampling::KneeOf(k, remaining)];
     ARTICULATE_CHECK(failures, std::abs(knee - 1.0) < 0.06, "knee at the start of the steep fall, got " << knee);
+    // 300 coincident samples (a still face) fall at the first threshold: no knee there.
+    remaining[0] += 300;
+    const double withDuplicates = k[articulate::subsampling::KneeOf(k, remaining)];
+    ARTICULATE_CHECK(failures, std::abs(withDuplicates - 1.0) < 0.06, "duplicates' drop is no knee, got " << withDuplicates);
+    // A curve without a knee (falling ever more slowly): the first threshold above 0.
+    std::vector<Eigen::Index> convex;
+    for (double t : k)
+    {
+      convex.push_back(static_cast<Eigen::Index>(1000.0 / (1.0 + 5.0 * t)));
+    }
+    ARTICULATE_CHECK(failures, articulate::subsampling::KneeOf(k, convex) == 1, "no knee: the smallest threshold");
   }
 
   // A star in 6-D: four branches of 150 samples each, a centre of 200, and a

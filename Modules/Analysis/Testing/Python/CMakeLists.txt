@@ -1,0 +1,1 @@
+articulate_add_python_tests(ArticulateAnalysisPython TestAnalysisPipeline)

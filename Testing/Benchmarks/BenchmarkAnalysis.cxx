@@ -1,0 +1,430 @@
+// Benchmarks of the Analysis module (thesis 6.3, chapter 10).
+//
+//   ArticulateAnalysisBenchmark points N FILE.csv
+//       N points in 8-D on a smooth 3-D manifold with a little noise (the lip
+//       trajectories' dimension after denoising), for us and the peer.
+//   ArticulateAnalysisBenchmark lle FILE.csv OUT.csv K D [dense|shift-invert|auto]
+//       our LLE of the file, timed (one core: run under taskset with
+//       VTK_SMP_MAX_THREADS=1), with the peak memory.
+//   ArticulateAnalysisBenchmark truth DIR [SENTENCES]
+//       the virtual actor speaks the thesis corpus (116 sentences: short,
+//       long-a, long-b) without scanner or registration: its meshes are in
+//       exact correspondence, the phonemes exactly timed. The weighted PCA of
+//       the mouth, the coefficient table and vtkCorpusAnalysis follow, as on a
+//       recorded corpus; the codes are compared with the articulation targets
+//       the simulator spoke them with (Data/articulation_targets.tsv).
+#include "ArticulateCorpusLayout.h"
+#include "MorphableModel.h"
+#include "WeightedPCA.h"
+#include "vtkArticulateArrayNames.h"
+#include "vtkArticulateAtomicFile.h"
+#include "vtkCoarticulationModel.h"
+#include "vtkCoefficientTableWriter.h"
+#include "vtkCorpusAnalysis.h"
+#include "vtkCorpusSentences.h"
+#include "vtkDelimitedTableReader.h"
+#include "vtkDelimitedTableWriter.h"
+#include "vtkDoubleArray.h"
+#include "vtkEspeakSpeech.h"
+#include "vtkIntArray.h"
+#include "vtkLLEEmbedding.h"
+#include "vtkMorphableModelWriter.h"
+#include "vtkNew.h"
+#include "vtkParametricHead.h"
+#include "vtkParametricHeadSource.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkStringArray.h"
+#include "vtkTable.h"
+#include "vtkVariant.h"
+
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <random>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace
+{
+double PeakMegabytes()
+{
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss / 1024.0;
+}
+
+int WritePoints(long n, const std::string& file)
+{
+  std::mt19937 random(2008);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  std::normal_distribution<double> noise(0.0, 0.01);
+  Eigen::MatrixXd A = Eigen::MatrixXd::Random(8, 3);
+  Eigen::MatrixXd B = 2.0 * Eigen::MatrixXd::Random(8, 3);
+  vtkNew<vtkTable> table;
+  std::vector<vtkSmartPointer<vtkDoubleArray>> columns;
+  for (int c = 0; c < 8; ++c)
+  {
+    columns.push_back(vtkSmartPointer<vtkDoubleArray>::New());
+    columns.back()->SetName(("x" + std::to_string(c + 1)).c_str());
+    columns.back()->SetNumberOfValues(n);
+    table->AddColumn(columns.back());
+  }
+  for (long i = 0; i < n; ++i)
+  {
+    const Eigen::Vector3d u(uniform(random), uniform(random), uniform(random));
+    for (int c = 0; c < 8; ++c)
+    {
+      columns[static_cast<std::size_t>(c)]->SetValue(i, A.row(c).dot(u) + 0.3 * std::sin(B.row(c).dot(u)) + noise(random));
+    }
+  }
+  vtkNew<vtkDelimitedTableWriter> writer;
+  writer->SetInputData(table);
+  writer->SetFileName(file.c_str());
+  if (!writer->Write())
+  {
+    std::cerr << writer->GetErrorMessage() << "\n";
+    return 1;
+  }
+  std::cout << "points: " << n << " in 8-D to " << file << "\n";
+  return 0;
+}
+
+int RunLLE(const std::string& in, const std::string& out, int k, int d, const std::string& solver)
+{
+  vtkNew<vtkDelimitedTableReader> reader;
+  reader->SetFileName(in.c_str());
+  reader->NumericOnlyOn();
+  reader->Update();
+  vtkNew<vtkTable> points;
+  points->ShallowCopy(reader->GetOutput());
+  vtkNew<vtkLLEEmbedding> lle;
+  lle->SetInputData(points);
+  lle->SetNumberOfNeighbors(k);
+  lle->SetNumberOfDimensions(d);
+  lle->AppendInputOff();
+  lle->SetEigenSolver(solver == "dense" ? vtkLLEEmbedding::DENSE
+      : solver == "shift-invert"      ? vtkLLEEmbedding::SHIFT_INVERT
+                                      : vtkLLEEmbedding::AUTOMATIC);
+  const auto start = std::chrono::steady_clock::now();
+  lle->Update();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (*lle->GetErrorMessage())
+  {
+    std::cerr << lle->GetErrorMessage() << "\n";
+    return 1;
+  }
+  vtkNew<vtkDelimitedTableWriter> writer;
+  writer->SetInputConnection(lle->GetOutputPort());
+  writer->SetFileName(out.c_str());
+  writer->Write();
+  std::cout << "{\"name\": \"ours/" << lle->GetUsedSolver() << "/" << points->GetNumberOfRows() << "\", \"seconds\": " << seconds
+            << ", \"peak_mb\": " << PeakMegabytes() << ", \"components\": " << lle->GetNeighborGraphComponents() << "}\n";
+  return 0;
+}
+
+// ---------------------------------------------------------------- truth corpus
+struct Frame
+{
+  std::string Sequence;
+  int Index = 0;
+  double Time = 0.0;
+  std::string Phoneme;
+  int IsViseme = 0;
+};
+
+int RunTruth(const std::string& dir, int sentenceCount)
+{
+  using namespace articulate;
+  const double still = 0.5; // silence before and after each sentence, s
+  std::vector<std::string> texts, ids;
+  for (const char* set : { "short", "long-a", "long-b" })
+  {
+    for (int i = 0; i < vtkCorpusSentences::GetNumberOfSentences(set); ++i)
+    {
+      texts.push_back(vtkCorpusSentences::GetSentence(set, i));
+      ids.push_back(vtkCorpusSentences::GetSentenceId(set, i));
+    }
+  }
+  if (sentenceCount > 0 && sentenceCount < static_cast<int>(texts.size()))
+  {
+    texts.resize(static_cast<std::size_t>(sentenceCount));
+    ids.resize(static_cast<std::size_t>(sentenceCount));
+  }
+  const auto start = std::chrono::steady_clock::now();
+  std::mt19937 random(116);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  std::vector<Frame> frames;
+  std::vector<Eigen::VectorXd> shapes;
+  vtkSmartPointer<vtkPolyData> reference;
+  std::vector<double> texture;
+  std::vector<int> regions;
+  for (std::size_t s = 0; s < texts.size(); ++s)
+  {
+    // As the simulator speaks: a rate, a strength and a little jitter per sentence.
+    SpeechVoice voice;
+    voice.WordsPerMinute = static_cast<int>(150 + 40 * uniform(random));
+    UtteranceStyle style;
+    style.Strength = 0.85 + 0.3 * uniform(random);
+    style.Jitter = 0.03;
+    style.Seed = static_cast<unsigned>(random());
+    const SpokenText spoken = SpeakText(texts[s], voice);
+    std::vector<PhonemeSegment> segments{ { 0.0, still, SilenceName } };
+    for (const PhonemeSegment& p : spoken.Phonemes)
+    {
+      segments.push_back({ p.Start + still, p.End + still, p.Label });
+    }
+    const double end = segments.back().End + still;
+    segments.push_back({ segments.back().End, end, SilenceName });
+    const CoarticulationModel model(segments, style);
+    std::size_t segment = 0;
+    std::size_t lastSegment = static_cast<std::size_t>(-1);
+    for (int f = 0; (f + 0.5) / rates::ScanFrameRate < end; ++f)
+    {
+      const double t = (f + 0.5) / rates::ScanFrameRate;
+      while (segment + 1 < segments.size() && t >= segments[segment].End)
+      {
+        ++segment;
+      }
+      const Articulation a = model.Evaluate(t);
+      vtkNew<vtkParametricHeadSource> head;
+      head->SetPhiStep(4.0);
+      head->SetHeightStep(4.0);
+      head->SetArticulation(a.data());
+      head->Update();
+      vtkPolyData* mesh = head->GetOutput();
+      if (!reference)
+      {
+        reference = vtkSmartPointer<vtkPolyData>::New();
+        reference->DeepCopy(mesh);
+        vtkDataArray* albedo = mesh->GetPointData()->GetArray("Albedo");
+        vtkDataArray* region = mesh->GetPointData()->GetArray("Region");
+        for (vtkIdType v = 0; v < mesh->GetNumberOfPoints(); ++v)
+        {
+          texture.push_back(200.0 * albedo->GetTuple1(v));
+          regions.push_back(static_cast<int>(region->GetTuple1(v)));
+        }
+      }
+      shapes.push_back(ShapeVectorOf(mesh));
+      Frame frame;
+      frame.Sequence = ids[s];
+      frame.Index = f;
+      frame.Time = t;
+      frame.Phoneme = segments[segment].Label;
+      frame.IsViseme = segment != lastSegment;
+      lastSegment = segment;
+      frames.push_back(frame);
+    }
+  }
+  const double speaking = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::cout << "truth corpus: " << texts.size() << " sentences, " << frames.size() << " frames of "
+            << reference->GetNumberOfPoints() << " vertices in " << speaking << " s\n";
+
+  // The mouth region: the lips and the skin within 15 mm of them.
+  const Eigen::Index n = reference->GetNumberOfPoints();
+  Eigen::VectorXd weights = Eigen::VectorXd::Zero(n);
+  for (Eigen::Index v = 0; v < n; ++v)
+  {
+    if (regions[static_cast<std::size_t>(v)] == RegionUpperLip || regions[static_cast<std::size_t>(v)] == RegionLowerLip)
+    {
+      double p[3];
+      reference->GetPoint(v, p);
+      for (Eigen::Index w = 0; w < n; ++w)
+      {
+        double q[3];
+        reference->GetPoint(w, q);
+        const int code = regions[static_cast<std::size_t>(w)];
+        if ((code == RegionSkin || code == RegionUpperLip || code == RegionLowerLip) &&
+          std::hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]) < 15.0)
+        {
+          weights(w) = 1.0;
+        }
+      }
+    }
+  }
+  Eigen::MatrixXd columns(3 * n, static_cast<Eigen::Index>(shapes.size()));
+  for (std::size_t j = 0; j < shapes.size(); ++j)
+  {
+    columns.col(static_cast<Eigen::Index>(j)) = shapes[j];
+  }
+  shapes.clear();
+  MatrixShapeSource source(columns);
+  WeightedPCAOptions options;
+  options.Components = 10; // the actor's 8 parameters move the mouth in about 10 dimensions (measured)
+  options.Method = WeightedPCAOptions::SVDMethod::Randomized;
+  const WeightedPCABasis basis = ComputeWeightedPCA(source, weights, options);
+
+  MakeDirectories(dir);
+  std::ofstream(layout::Manifest(dir)) << "{}\n";
+  const std::string modelFolder = layout::ModelFolder(dir);
+  RemoveDirectory(modelFolder);
+  MakeOutputFolder(modelFolder, "ArticulateAnalysisBenchmark");
+  vtkNew<vtkPolyData> modelData;
+  BasisToPolyData(basis, texture, {}, reference, modelData);
+  vtkNew<vtkMorphableModelWriter> modelWriter;
+  modelWriter->SetInputData(modelData);
+  modelWriter->SetFileName(layout::ModelMesh(modelFolder).c_str());
+  modelWriter->SetRegionDescription("the lips and 15 mm of skin around them (the actor's regions)");
+  if (!modelWriter->Write())
+  {
+    std::cerr << modelWriter->GetErrorMessage() << "\n";
+    return 1;
+  }
+  vtkNew<vtkTable> table;
+  auto text = [&](const char* name) {
+    vtkNew<vtkStringArray> a;
+    a->SetName(name);
+    table->AddColumn(a);
+    return a.GetPointer();
+  };
+  auto integer = [&](const char* name) {
+    vtkNew<vtkIntArray> a;
+    a->SetName(name);
+    table->AddColumn(a);
+    return a.GetPointer();
+  };
+  auto real = [&](const std::string& name) {
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(name.c_str());
+    table->AddColumn(a);
+    return a.GetPointer();
+  };
+  auto* sequence = text(names::Sequence);
+  auto* frameColumn = integer(names::Frame);
+  auto* time = real(names::Time);
+  auto* phoneme = text(names::Phoneme);
+  auto* isViseme = integer(names::IsViseme);
+  auto* kept = integer(names::Kept);
+  auto* residual = real("Residual");
+  std::vector<vtkDoubleArray*> coefficients;
+  for (int k = 0; k < basis.GetNumberOfComponents(); ++k)
+  {
+    coefficients.push_back(real(names::CoefficientPrefix + std::to_string(k + 1)));
+  }
+  for (std::size_t j = 0; j < frames.size(); ++j)
+  {
+    const Eigen::VectorXd a = basis.Project(columns.col(static_cast<Eigen::Index>(j)));
+    sequence->InsertNextValue(frames[j].Sequence);
+    frameColumn->InsertNextValue(frames[j].Index);
+    time->InsertNextValue(frames[j].Time);
+    phoneme->InsertNextValue(frames[j].Phoneme);
+    isViseme->InsertNextValue(frames[j].IsViseme);
+    kept->InsertNextValue(1);
+    residual->InsertNextValue(0.0);
+    for (std::size_t k = 0; k < coefficients.size(); ++k)
+    {
+      coefficients[k]->InsertNextValue(a(static_cast<Eigen::Index>(k)));
+    }
+  }
+  vtkNew<vtkCoefficientTableWriter> tableWriter;
+  tableWriter->SetInputData(table);
+  tableWriter->SetFileName(layout::Coefficients(modelFolder).c_str());
+  if (!tableWriter->Write())
+  {
+    std::cerr << tableWriter->GetErrorMessage() << "\n";
+    return 1;
+  }
+
+  const auto analysisStart = std::chrono::steady_clock::now();
+  vtkNew<vtkCorpusAnalysis> analysis;
+  analysis->SetCorpus(dir.c_str());
+  analysis->ForceOn();
+  analysis->SetCommandLine("ArticulateAnalysisBenchmark truth");
+  if (!analysis->Run())
+  {
+    std::cerr << analysis->GetErrorMessage() << "\n";
+    return 1;
+  }
+  const double analysing = std::chrono::duration<double>(std::chrono::steady_clock::now() - analysisStart).count();
+  std::cout << "analysis: " << analysis->GetNumberOfFrames() << " frames, " << analysis->GetNumberOfRetainedFrames()
+            << " kept at k = " << analysis->GetUsedThreshold() << ", LLE " << analysis->GetUsedSolver() << ", "
+            << analysis->GetNumberOfBranches() << " branches, in " << analysing << " s\n";
+  vtkTable* branches = analysis->GetBranches();
+  for (vtkIdType b = 0; b < branches->GetNumberOfRows(); ++b)
+  {
+    std::cout << "  branch " << b + 1 << ": tip " << branches->GetValueByName(b, "TipPhoneme").ToString() << " ("
+              << branches->GetValueByName(b, "TipSequence").ToString() << " frame "
+              << branches->GetValueByName(b, "TipFrame").ToString() << "), support "
+              << branches->GetValueByName(b, "Support").ToString() << "\n";
+  }
+  vtkTable* visemes = analysis->GetVisemeTable();
+  std::cout << vtkCorpusAnalysis::FormatVisemeTable(visemes, 4);
+
+  // Phonemes of near-identical targets: their codes should be within 1.
+  std::map<std::string, std::string> codeOf;
+  std::map<std::string, int> samplesOf;
+  for (vtkIdType r = 0; r < visemes->GetNumberOfRows(); ++r)
+  {
+    codeOf[visemes->GetValueByName(r, names::Phoneme).ToString()] = visemes->GetValueByName(r, names::Code).ToString();
+    samplesOf[visemes->GetValueByName(r, names::Phoneme).ToString()] = visemes->GetValueByName(r, "Samples").ToInt();
+  }
+  const double nearTargets = 0.45; // P-B-M differ by 0.40 in lip_press (Data/articulation_targets.tsv)
+  int pairs = 0, close = 0;
+  std::vector<std::string> phonemes;
+  for (const auto& entry : codeOf)
+  {
+    if (entry.first != NeutralClusterName && entry.first != SilenceName)
+    {
+      phonemes.push_back(entry.first);
+    }
+  }
+  for (std::size_t i = 0; i < phonemes.size(); ++i)
+  {
+    for (std::size_t j = i + 1; j < phonemes.size(); ++j)
+    {
+      const Articulation& a = GetArticulationTarget(phonemes[i]).Target;
+      const Articulation& b = GetArticulationTarget(phonemes[j]).Target;
+      double distance = 0.0;
+      for (int p = 0; p < NumberOfArticulatoryParameters; ++p)
+      {
+        distance += (a[static_cast<std::size_t>(p)] - b[static_cast<std::size_t>(p)]) *
+          (a[static_cast<std::size_t>(p)] - b[static_cast<std::size_t>(p)]);
+      }
+      if (std::sqrt(distance) > nearTargets)
+      {
+        continue;
+      }
+      const std::string& ca = codeOf[phonemes[i]];
+      const std::string& cb = codeOf[phonemes[j]];
+      int digits = 0;
+      for (std::size_t c = 0; c < ca.size() && c < cb.size(); ++c)
+      {
+        digits += std::abs(ca[c] - cb[c]);
+      }
+      ++pairs;
+      close += digits <= 1;
+      std::cout << "  near targets " << phonemes[i] << " (" << samplesOf[phonemes[i]] << ") " << ca << "  " << phonemes[j]
+                << " (" << samplesOf[phonemes[j]] << ") " << cb << "  distance " << digits << (digits <= 1 ? "" : "  far")
+                << "\n";
+    }
+  }
+  std::cout << "pairs of near-identical targets (distance <= " << nearTargets << ") with codes within 1: " << close << " of "
+            << pairs << " (" << (pairs ? 100.0 * close / pairs : 0.0) << " %; goal >= 80 %)\n";
+  return 0;
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  const std::string mode = argc > 1 ? argv[1] : "";
+  if (mode == "points" && argc == 4)
+  {
+    return WritePoints(std::atol(argv[2]), argv[3]);
+  }
+  if (mode == "lle" && argc >= 6)
+  {
+    return RunLLE(argv[2], argv[3], std::atoi(argv[4]), std::atoi(argv[5]), argc > 6 ? argv[6] : "auto");
+  }
+  if (mode == "truth" && argc >= 3)
+  {
+    return RunTruth(argv[2], argc > 3 ? std::atoi(argv[3]) : 0);
+  }
+  std::cerr << "usage: ArticulateAnalysisBenchmark points N FILE.csv | lle IN.csv OUT.csv K D [SOLVER] | truth DIR [SENTENCES]\n";
+  return 2;
+}
