@@ -242,11 +242,10 @@ Eigen::VectorXd ReconstructionWeights(
   return w / sum;
 }
 
-Embedding Embed(const Eigen::MatrixXd& points, const Parameters& parameters, const Progress& progress)
+void CheckParameters(const Parameters& parameters, Eigen::Index m)
 {
   const int k = parameters.Neighbors;
   const int d = parameters.Dimensions;
-  const Eigen::Index m = points.rows();
   std::ostringstream reason;
   if (k < 1 || d < 1)
   {
@@ -257,21 +256,29 @@ Embedding Embed(const Eigen::MatrixXd& points, const Parameters& parameters, con
     reason << "d = " << d << " dimensions need at least as many neighbours (k = " << k
            << "): patches of k neighbours span at most k - 1 dimensions (thesis 6.3)";
   }
-  else if (m < k + 1)
+  else if (m >= 0 && m < k + 1)
   {
     reason << "LLE with k = " << k << " neighbours needs at least " << k + 1 << " points, got " << m;
   }
-  else if (m < d + 2)
+  else if (m >= 0 && m < d + 2)
   {
     reason << "an embedding of " << d << " dimensions needs at least " << d + 2 << " points, got " << m;
-  }
-  else if (points.cols() < 1)
-  {
-    reason << "the points have no coordinates";
   }
   if (!reason.str().empty())
   {
     throw std::invalid_argument(reason.str());
+  }
+}
+
+Embedding Embed(const Eigen::MatrixXd& points, const Parameters& parameters, const Progress& progress)
+{
+  const int k = parameters.Neighbors;
+  const int d = parameters.Dimensions;
+  const Eigen::Index m = points.rows();
+  CheckParameters(parameters, m);
+  if (points.cols() < 1)
+  {
+    throw std::invalid_argument("the points have no coordinates");
   }
   CheckFinite(points, "point");
 

@@ -119,6 +119,10 @@ using Progress = std::function<bool(double, const char*)>;
 ARTICULATEANALYSIS_EXPORT Embedding Embed(
   const Eigen::MatrixXd& points, const Parameters& parameters, const Progress& progress = nullptr);
 
+/// The checks of Embed's parameters alone (m < 0: the number of points is
+/// not known yet): std::invalid_argument with the reason.
+ARTICULATEANALYSIS_EXPORT void CheckParameters(const Parameters& parameters, Eigen::Index m = -1);
+
 /**
  * Coordinates for the rows of `others` (not embedded): each point's weights
  * over its k nearest rows of `embedded` (k and reg as in `parameters`)

@@ -1,6 +1,7 @@
 #include "vtkCorpusAnalysis.h"
 
 #include "AnalysisTables.h"
+#include "LocallyLinearEmbedding.h"
 #include "ArticulateAlgorithmErrors.h"
 #include "ArticulateCorpusLayout.h"
 #include "vtkArticulateArrayNames.h"
@@ -111,6 +112,10 @@ bool vtkCorpusAnalysis::Run()
         throw std::runtime_error(file + ": not found (make the model first: articulate model " + this->Corpus + ")");
       }
     }
+    lle::Parameters parameters; // refused before any work
+    parameters.Neighbors = this->NumberOfNeighbors;
+    parameters.Dimensions = this->NumberOfDimensions;
+    lle::CheckParameters(parameters);
     CheckReplaceableFolder(out, this->Force);
     CheckOutputAgainstInputs(out, { modelFolder, layout::Manifest(this->Corpus) });
 

@@ -1,0 +1,153 @@
+"""`articulate analyze` on a simulated corpus and `articulate lle` on point
+files: the files written, checked against an independent count from the
+coefficient table (samples per phoneme, frames kept), the codes and the
+graph against the rules of thesis 10.2-10.3, the same result from the
+classes in Python, and bad input (one line, nothing half-written, a user's
+folder kept)."""
+import json
+import math
+import os
+import sys
+
+from articulate_cli_test import CommandLineTest
+
+import articulate
+
+test = CommandLineTest(sys.argv[1], sys.argv[2])
+work, run, check = test.work, test.run, test.check
+
+
+def path(*parts):
+    return os.path.join(work, *parts)
+
+
+def last_line(err):
+    lines = err.strip().splitlines()
+    return lines[-1] if lines else ""
+
+
+def one_error(err, expected):
+    """A single error line naming `expected` (progress lines may come before it)."""
+    errors = [l for l in err.splitlines() if l.startswith("articulate: error")]
+    return len(errors) == 1 and expected in errors[0]
+
+
+def rows_of(file):
+    lines = open(file).read().splitlines()
+    header = lines[0].split("\t")
+    return header, [dict(zip(header, l.split("\t"))) for l in lines[1:]]
+
+
+for args in (["simulate", "-o", "c", "--count", "3", "--size", "160x120"], ["preprocess", "c"],
+             ["register", "c", "--map", "64x64"], ["label", "c"], ["model", "c", "--components", "12"]):
+    rc, out, err = run(*args)
+    check(rc == 0, "%s: %s" % (args[0], last_line(err)))
+
+rc, out, err = run("analyze", "c")
+check(rc == 0 and "[analyze] a star of" in out and "viseme codes" in out, "analyze: %r %r" % (out, last_line(err)))
+files = ("analysis.json", "embedding.tsv", "reduction.tsv", "branches.tsv", "visemes.tsv", "comparison.tsv",
+         "substitution.dot", "substitution.json")
+check(all(os.path.exists(path("c", "analysis", f)) for f in files), "files: %r" % (os.listdir(path("c", "analysis"))
+                                                                                  if os.path.isdir(path("c", "analysis")) else None))
+if rc == 0:
+    summary = json.load(open(path("c", "analysis", "analysis.json")))
+    _, coefficients = rows_of(path("c", "model", "coefficients.tsv"))
+    speech = [r for r in coefficients if r["kept"] == "1"]
+    header, embedding = rows_of(path("c", "analysis", "embedding.tsv"))
+    check(len(embedding) == len(speech) == summary["subsampling"]["frames"],
+          "one row per frame of the speech span: %d rows, %d frames" % (len(embedding), len(speech)))
+    check(all("Lip%d" % i in header for i in range(1, 9)) and all("LLE%d" % i in header for i in range(1, 7))
+          and "LLE7" not in header and {"Retained", "Representative", "Labels", "Branch", "BranchPosition"} <= set(header),
+          "embedding columns: %r" % header)
+    retained = sum(int(r["Retained"]) for r in embedding)
+    check(retained == summary["subsampling"]["retained"] and 0 < retained <= len(embedding)
+          and summary["subsampling"]["threshold"] > 0, "retained %d, summary %r" % (retained, summary["subsampling"]))
+    # Every label lands on a kept frame: the kept frames' labels hold them all.
+    held = sorted(p for r in embedding for p in r["Labels"].split())
+    check(held == sorted(r["Phoneme"] for r in embedding), "labels moved to kept frames: %d of %d" % (len(held), len(embedding)))
+    # Samples per phoneme, recounted from the coefficient table.
+    expected = {}
+    for r in speech:
+        if r["is_viseme"] == "1" and r["phoneme"]:
+            expected[r["phoneme"]] = expected.get(r["phoneme"], 0) + 1
+    _, visemes = rows_of(path("c", "analysis", "visemes.tsv"))
+    got = {r["Phoneme"]: int(float(r["Samples"])) for r in visemes if r["Phoneme"] != "PIT"}
+    check(got == expected, "viseme samples per phoneme: %r against %r" % (got, expected))
+    branches = summary["star"]["branches"]
+    codes = [r["Code"] for r in visemes]
+    check(visemes[0]["Phoneme"] == "PIT" and visemes[0]["Code"] == "0" * branches
+          and all(len(c) == branches and c.isdigit() for c in codes)
+          and max(int(d) for c in codes for d in c) == 6, "codes of %d digits up to Q = 6: %r" % (branches, codes))
+    check(all(r["Phoneme"] in out for r in visemes), "the printed table names every phoneme")
+    graph = json.load(open(path("c", "analysis", "substitution.json")))
+    nodes = [n["code"] for n in graph["nodes"]]
+    included = lambda a, b: a != b and all(x >= y for x, y in zip(a, b))
+    check(sorted(nodes) == sorted(set(codes)) and all(included(nodes[e["from"]], nodes[e["to"]]) for e in graph["edges"])
+          and len(graph["edges"]) == sum(1 for a in nodes for b in nodes if included(a, b)),
+          "the graph holds every substitution of the inclusion rule and no other")
+    # The tips found, given back, give the same codes.
+    _, branch_rows = rows_of(path("c", "analysis", "branches.tsv"))
+    tips = ",".join(str(int(float(r["TipRow"]))) for r in branch_rows)
+    rc, out, err = run("analyze", "c", "-o", "given", "--tips", tips)
+    check(rc == 0 and [r["Code"] for r in rows_of(path("given", "visemes.tsv"))[1]] == codes,
+          "--tips %s: %s" % (tips, last_line(err)))
+
+    # One code path: the classes from Python write the same tables.
+    analysis = articulate.vtkCorpusAnalysis()
+    analysis.SetCorpus(path("c"))
+    analysis.SetOutputDirectory(path("python"))
+    check(analysis.Run(), "Python: %s" % analysis.GetErrorMessage())
+    for f in ("visemes.tsv", "embedding.tsv", "branches.tsv", "reduction.tsv"):
+        check(open(path("python", f)).read() == open(path("c", "analysis", f)).read(), "Python's %s is the command's" % f)
+
+# Run again: the toolkit's own folder is replaced; a user's folder is not.
+rc, out, err = run("analyze", "c")
+check(rc == 0, "analyze again: %s" % last_line(err))
+os.makedirs(path("mine"))
+open(path("mine", "notes.txt"), "w").write("mine")
+rc, out, err = run("analyze", "c", "-o", "mine")
+check(rc != 0 and one_error(err, "mine") and open(path("mine", "notes.txt")).read() == "mine"
+      and os.listdir(path("mine")) == ["notes.txt"], "a user's folder: %r" % err)
+
+# Bad input: one line, no analysis folder left behind.
+os.makedirs(path("empty"))
+open(path("empty", "corpus.json"), "w").write("{}")
+for args, expected in ((["analyze", "empty"], "articulate model"),
+                       (["analyze", "c", "-o", "bad", "--neighbors", "4", "--dims", "6"], "at least as many neighbours"),
+                       (["analyze", "c", "-o", "bad", "--threshold", "-1"], "--threshold"),
+                       (["analyze", "c", "-o", "bad", "--threshold", "wide"], "--threshold"),
+                       (["analyze", "c", "-o", "bad", "--tips", "100000"], "not a sample"),
+                       (["analyze", "c", "-o", "c/model"], "c/model")):
+    rc, out, err = run(*args)
+    check(rc != 0 and one_error(err, expected), "%r: %r" % (args, err))
+check(not os.path.exists(path("empty", "analysis")) and not os.path.exists(path("bad")), "no half-written analysis")
+check(os.path.exists(path("c", "model", "model.vtp")), "the model is kept")
+
+# articulate lle: a curve in 10-D with a header row unrolls to its arc length.
+with open(path("curve.csv"), "w") as f:
+    f.write(",".join("c%d" % i for i in range(10)) + "\n")
+    for i in range(300):
+        t = 4.0 * (i + 0.5) / 300
+        f.write(",".join("%.17g" % v for v in [math.cos(0.7 * j * t) / j for j in range(1, 6)]
+                         + [math.sin(0.7 * j * t) / j for j in range(1, 6)]) + "\n")
+rc, out, err = run("lle", "curve.csv", "-o", "embedding.csv", "--neighbors", "6", "--dims", "1")
+lines = open(path("embedding.csv")).read().splitlines() if rc == 0 else []
+y = [float(l) for l in lines[1:]]
+steps = sum(1 for a, b in zip(y, y[1:]) if b > a)
+check(rc == 0 and lines[0] == "LLE1" and len(y) == 300 and max(steps, 299 - steps) == 299 and "[lle] 300 points" in out,
+      "lle of a curve: %r %s" % (lines[:2], last_line(err)))
+with open(path("ragged.csv"), "w") as f:
+    f.write("a,b\n1,2\n3\n")
+with open(path("few.csv"), "w") as f:
+    f.write("1,2\n3,4\n5,6\n")
+for args, expected in ((["lle", "ragged.csv", "-o", "r.csv"], "ragged.csv:3: 1 cells"),
+                       (["lle", "few.csv", "-o", "f.csv"], "at least 7 points"),
+                       (["lle", "curve.csv", "-o", "d.csv", "--neighbors", "3", "--dims", "4"], "at least as many neighbours"),
+                       (["lle", "curve.csv", "-o", "curve.csv"], "curve.csv"),
+                       (["lle", "curve.csv", "-o", "s.csv", "--solver", "magic"], "--solver")):
+    rc, out, err = run(*args)
+    check(rc != 0 and one_error(err, expected), "%r: %r" % (args, err))
+check(not any(os.path.exists(path(f)) for f in ("r.csv", "f.csv", "d.csv", "s.csv"))
+      and open(path("curve.csv")).readline().startswith("c0,"), "nothing written on bad input; the input kept")
+
+test.finish("analyze and lle: files, codes, graph, Python, bad input")
