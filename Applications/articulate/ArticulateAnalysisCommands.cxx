@@ -246,7 +246,7 @@ void AddAnalysisCommands(CLI::App& app, std::vector<Command>& commands)
   e->add_option("--dims", l->Dimensions, "Dimensions d, at most k")->capture_default_str()->check(CLI::Range(1, 1000));
   e->add_option("--reg", l->Regularization, "Regularization, relative to the local Gram matrix's trace")
     ->capture_default_str()->check(FiniteNumber(0.0));
-  e->add_option("--solver", l->Solver, "auto (dense up to 1000 points), dense or shift-invert")->capture_default_str();
+  e->add_option("--solver", l->Solver, "auto (dense up to 200 points), dense or shift-invert")->capture_default_str();
   commands.push_back({ e, [l] { RunLLE(*l); } });
 }
 } // namespace cli

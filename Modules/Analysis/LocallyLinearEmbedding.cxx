@@ -1,7 +1,7 @@
 #include "LocallyLinearEmbedding.h"
 
+#include <Eigen/CholmodSupport>
 #include <Eigen/Sparse>
-#include <Eigen/SparseCholesky>
 #include <Spectra/SymEigsShiftSolver.h>
 #include <flann/flann.hpp>
 
@@ -21,8 +21,11 @@ namespace
 {
 using SparseMatrix = Eigen::SparseMatrix<double>;
 
-/// (M - sigma I)^-1 x for Spectra, by a sparse Cholesky LDL^T: M - sigma I
-/// is symmetric positive definite for sigma < 0 (M is positive semidefinite).
+/// (M - sigma I)^-1 x for Spectra, by CHOLMOD's supernodal sparse Cholesky
+/// factorization: M - sigma I is symmetric positive definite for sigma < 0
+/// (M is positive semidefinite). Supernodal against Eigen's simplicial
+/// LDL^T: 0.55 s against 1.5 s at 17,142 points, 14 s against 146 s at
+/// 100,000 (BENCHMARKS.md, Analysis).
 class CholeskyShiftSolve
 {
 public:
@@ -52,7 +55,7 @@ public:
 
 private:
   const SparseMatrix& M;
-  Eigen::SimplicialLDLT<SparseMatrix> Solver;
+  Eigen::CholmodSupernodalLLT<SparseMatrix> Solver;
 };
 
 void Report(const Progress& progress, double value, const char* stage)

@@ -20,7 +20,7 @@
  *    O(m^3) time and 8 m^2 bytes, for small m;
  *  - shift-invert: Spectra's Lanczos on (M - sigma I)^-1 with a small
  *    negative sigma (M is singular, M - sigma I is positive definite and
- *    factorises by a sparse Cholesky LDL^T), for whole corpora.
+ *    factorises by CHOLMOD's supernodal sparse Cholesky), for whole corpora.
  *
  * Points that were left out of the embedding (the homogeneous subsampling of
  * thesis 10.1.2 removes most) are placed afterwards: the weights of each
@@ -57,9 +57,10 @@ struct ARTICULATEANALYSIS_EXPORT Parameters
   /// reg of the local Gram matrix's regularization (scikit-learn's default).
   double Regularization = 1e-3;
   EigenSolver Solver = EigenSolver::Automatic;
-  /// Automatic takes the dense solver up to this many points (8 m^2 bytes:
-  /// 32 MB at 2000; the shift-invert path is faster from a few hundred on).
-  int DenseLimit = 1000;
+  /// Automatic takes the dense solver up to this many points: Eigen's dense
+  /// solver finds every eigenvector, O(m^3); at 2,000 points it took 7.8 s
+  /// against 0.04 s for shift-invert, with the same embedding (BENCHMARKS.md).
+  int DenseLimit = 200;
   /// sigma = -ShiftScale * trace(M) / m: below M's smallest eigenvalue 0 so
   /// that M - sigma I is positive definite (above the rounding of M's
   /// entries, about 1e-16 of them), and below the bottom nonzero eigenvalues

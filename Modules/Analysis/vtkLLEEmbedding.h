@@ -61,7 +61,7 @@ public:
     SHIFT_INVERT = 2
   };
   ///@{
-  /// AUTOMATIC (default: dense up to DenseLimit rows, shift-invert beyond).
+  /// AUTOMATIC (default: dense up to DenseLimit rows, default 200, shift-invert beyond).
   vtkSetClampMacro(EigenSolver, int, AUTOMATIC, SHIFT_INVERT);
   vtkGetMacro(EigenSolver, int);
   vtkSetClampMacro(DenseLimit, int, 0, 100000);
@@ -116,7 +116,7 @@ protected:
   int NumberOfDimensions = 6;
   double Regularization = 1e-3;
   int EigenSolver = AUTOMATIC;
-  int DenseLimit = 1000;
+  int DenseLimit = 200;
   std::string InputColumnPrefix;
   std::string EmbeddedColumn;
   bool AppendInput = true;

@@ -97,7 +97,7 @@ int TestLocallyLinearEmbedding(int, char*[])
     const auto embedding = articulate::lle::Embed(points, parameters);
     const double rank = std::abs(RankCorrelation(embedding.Coordinates.col(0), arc));
     ARTICULATE_CHECK(failures, rank > 0.999, "the curve's embedding follows its arc length, rank correlation " << rank);
-    ARTICULATE_CHECK(failures, embedding.Solver == "dense", "400 points take the dense solver");
+    ARTICULATE_CHECK(failures, embedding.Solver == "shift-invert", "400 points are beyond the dense limit");
     ARTICULATE_CHECK(failures, embedding.NeighborGraphComponents == 1, "one connected curve");
     ARTICULATE_CHECK(failures, std::abs(embedding.DroppedEigenvalue) < 1e-9,
       "the dropped eigenvalue is M's 0, got " << embedding.DroppedEigenvalue);
