@@ -1,8 +1,9 @@
 // Benchmarks of the Analysis module (thesis 6.3, chapter 10).
 //
-//   ArticulateAnalysisBenchmark points N FILE.csv
+//   ArticulateAnalysisBenchmark points|trajectories N FILE.csv
 //       N points in 8-D on a smooth 3-D manifold with a little noise (the lip
-//       trajectories' dimension after denoising), for us and the peer.
+//       trajectories' dimension after denoising), drawn uniformly or along
+//       smooth trajectories sampled at 40 Hz, for us and the peer.
 //   ArticulateAnalysisBenchmark lle FILE.csv OUT.csv K D [dense|shift-invert|auto]
 //       our LLE of the file, timed (one core: run under taskset with
 //       VTK_SMP_MAX_THREADS=1), with the peak memory.
@@ -60,13 +61,18 @@ double PeakMegabytes()
   return usage.ru_maxrss / 1024.0;
 }
 
-int WritePoints(long n, const std::string& file)
+// With `trajectories`, the latent point moves smoothly (sums of 4 sinusoids
+// of 0.5-3 Hz per coordinate, 150 frames at 40 Hz a "sentence"), as recorded
+// frames do; otherwise it is drawn uniformly in the cube.
+int WritePoints(long n, const std::string& file, bool trajectories)
 {
   std::mt19937 random(2008);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
   std::normal_distribution<double> noise(0.0, 0.01);
   Eigen::MatrixXd A = Eigen::MatrixXd::Random(8, 3);
   Eigen::MatrixXd B = 2.0 * Eigen::MatrixXd::Random(8, 3);
+  const int sentenceFrames = 150;
+  Eigen::MatrixXd frequency(3, 4), phase(3, 4);
   vtkNew<vtkTable> table;
   std::vector<vtkSmartPointer<vtkDoubleArray>> columns;
   for (int c = 0; c < 8; ++c)
@@ -78,7 +84,30 @@ int WritePoints(long n, const std::string& file)
   }
   for (long i = 0; i < n; ++i)
   {
-    const Eigen::Vector3d u(uniform(random), uniform(random), uniform(random));
+    if (i % sentenceFrames == 0)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        for (int h = 0; h < 4; ++h)
+        {
+          frequency(c, h) = 0.5 + 2.5 * uniform(random);
+          phase(c, h) = 2.0 * M_PI * uniform(random);
+        }
+      }
+    }
+    Eigen::Vector3d u(uniform(random), uniform(random), uniform(random));
+    if (trajectories)
+    {
+      const double t = static_cast<double>(i % sentenceFrames) / 40.0;
+      for (int c = 0; c < 3; ++c)
+      {
+        u(c) = 0.5;
+        for (int h = 0; h < 4; ++h)
+        {
+          u(c) += 0.12 * std::sin(2.0 * M_PI * frequency(c, h) * t + phase(c, h));
+        }
+      }
+    }
     for (int c = 0; c < 8; ++c)
     {
       columns[static_cast<std::size_t>(c)]->SetValue(i, A.row(c).dot(u) + 0.3 * std::sin(B.row(c).dot(u)) + noise(random));
@@ -92,7 +121,7 @@ int WritePoints(long n, const std::string& file)
     std::cerr << writer->GetErrorMessage() << "\n";
     return 1;
   }
-  std::cout << "points: " << n << " in 8-D to " << file << "\n";
+  std::cout << (trajectories ? "trajectories: " : "points: ") << n << " in 8-D to " << file << "\n";
   return 0;
 }
 
@@ -365,7 +394,7 @@ int RunTruth(const std::string& dir, int sentenceCount)
     samplesOf[visemes->GetValueByName(r, names::Phoneme).ToString()] = visemes->GetValueByName(r, "Samples").ToInt();
   }
   const double nearTargets = 0.45; // P-B-M differ by 0.40 in lip_press (Data/articulation_targets.tsv)
-  int pairs = 0, close = 0;
+  int pairs = 0, close = 0, farPairs = 0, apart = 0;
   std::vector<std::string> phonemes;
   for (const auto& entry : codeOf)
   {
@@ -386,16 +415,19 @@ int RunTruth(const std::string& dir, int sentenceCount)
         distance += (a[static_cast<std::size_t>(p)] - b[static_cast<std::size_t>(p)]) *
           (a[static_cast<std::size_t>(p)] - b[static_cast<std::size_t>(p)]);
       }
-      if (std::sqrt(distance) > nearTargets)
-      {
-        continue;
-      }
       const std::string& ca = codeOf[phonemes[i]];
       const std::string& cb = codeOf[phonemes[j]];
       int digits = 0;
       for (std::size_t c = 0; c < ca.size() && c < cb.size(); ++c)
       {
         digits += std::abs(ca[c] - cb[c]);
+      }
+      if (std::sqrt(distance) > nearTargets)
+      {
+        // Different targets should get different codes (else "all zeros" would pass).
+        ++farPairs;
+        apart += digits >= 2;
+        continue;
       }
       ++pairs;
       close += digits <= 1;
@@ -406,6 +438,8 @@ int RunTruth(const std::string& dir, int sentenceCount)
   }
   std::cout << "pairs of near-identical targets (distance <= " << nearTargets << ") with codes within 1: " << close << " of "
             << pairs << " (" << (pairs ? 100.0 * close / pairs : 0.0) << " %; goal >= 80 %)\n";
+  std::cout << "pairs of different targets (distance > " << nearTargets << ") with codes 2 or more apart: " << apart << " of "
+            << farPairs << " (" << (farPairs ? 100.0 * apart / farPairs : 0.0) << " %)\n";
   return 0;
 }
 } // namespace
@@ -413,9 +447,9 @@ int RunTruth(const std::string& dir, int sentenceCount)
 int main(int argc, char* argv[])
 {
   const std::string mode = argc > 1 ? argv[1] : "";
-  if (mode == "points" && argc == 4)
+  if ((mode == "points" || mode == "trajectories") && argc == 4)
   {
-    return WritePoints(std::atol(argv[2]), argv[3]);
+    return WritePoints(std::atol(argv[2]), argv[3], mode == "trajectories");
   }
   if (mode == "lle" && argc >= 6)
   {
@@ -425,6 +459,6 @@ int main(int argc, char* argv[])
   {
     return RunTruth(argv[2], argc > 3 ? std::atoi(argv[3]) : 0);
   }
-  std::cerr << "usage: ArticulateAnalysisBenchmark points N FILE.csv | lle IN.csv OUT.csv K D [SOLVER] | truth DIR [SENTENCES]\n";
+  std::cerr << "usage: ArticulateAnalysisBenchmark points|trajectories N FILE.csv | lle IN.csv OUT.csv K D [SOLVER] | truth DIR [SENTENCES]\n";
   return 2;
 }

@@ -85,3 +85,8 @@ echo "Model: the peer, scikit-learn's randomized PCA of the region's matrix (17,
 echo "Model: blink robustness and held-out accuracy on a simulated corpus (8 sentences, 320x240, 96x96 maps; goals: eye share <= 2 %, held-out RMS <= 0.2 mm)"
 PYTHONPATH="$build/lib/python3/dist-packages" /usr/bin/python3 "$root/Testing/Benchmarks/model_benchmark.py" \
   "$build/bin/articulate" "$work" 8 320x240 96x96
+
+echo
+echo "Analysis: LLE against scikit-learn 1.9.1 (method standard, the same points, k = 6, d = 5, reg 1e-3), one core"
+echo "  (goals: Procrustes disparity <= 1e-3 at 2,000; <= 2 s and >= 50x arpack at 17,142; <= 30 s and <= 2 GB at 100,000)"
+"$root/Testing/Benchmarks/analysis_benchmark.sh" "$build" "$work" "$venv"

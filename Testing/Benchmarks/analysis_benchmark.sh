@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# The Analysis part of run.sh: LLE against scikit-learn on the same points
+# (one core each: taskset, one BLAS and one SMP thread), then the analysis of
+# the virtual actor's whole corpus with exact correspondence, then
+# `articulate analyze` on the registered corpus of the Model benchmark.
+#   analysis_benchmark.sh BUILD WORK VENV
+set -euo pipefail
+build="$1" work="$2" venv="$3"
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+bench="$build/bin/ArticulateAnalysisBenchmark"
+peer="$root/Testing/Benchmarks/peer_sklearn_lle.py"
+one=(env OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 VTK_SMP_MAX_THREADS=1 taskset -c 0)
+"$bench" points 2000 "$work/lle-2000.csv"
+for solver in dense shift-invert; do
+  "${one[@]}" "$bench" lle "$work/lle-2000.csv" "$work/lle-2000-$solver.csv" 6 5 "$solver"
+  "${one[@]}" "$venv/bin/python" "$peer" "$work/lle-2000.csv" 6 5 dense "$work/lle-2000-$solver.csv"
+done
+for kind in points trajectories; do
+  "$bench" "$kind" 17142 "$work/lle-$kind-17142.csv"
+  "${one[@]}" "$bench" lle "$work/lle-$kind-17142.csv" "$work/lle-$kind-17142-ours.csv" 6 5 auto
+  "${one[@]}" "$venv/bin/python" "$peer" "$work/lle-$kind-17142.csv" 6 5 arpack "$work/lle-$kind-17142-ours.csv"
+done
+"$bench" trajectories 100000 "$work/lle-100000.csv"
+"${one[@]}" /usr/bin/time -f "peak RSS %M kB" "$bench" lle "$work/lle-100000.csv" "$work/lle-100000-ours.csv" 6 5 auto
+echo "Analysis: the virtual actor speaking the 116 sentences of the thesis corpus, exact correspondence (goal: >= 80 % of near-identical targets' codes within 1)"
+"${one[@]}" "$bench" truth "$work/analysis-truth"
+echo "Analysis: articulate analyze on the Model benchmark's registered corpus (model with the defaults)"
+"$build/bin/articulate" model "$work/model-corpus" -o "$work/model-corpus/model" --force >/dev/null 2>&1
+"$build/bin/articulate" analyze "$work/model-corpus" --force 2>/dev/null
