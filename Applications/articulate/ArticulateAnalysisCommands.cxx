@@ -2,6 +2,7 @@
 
 #include "ArticulateProgress.h"
 
+#include "vtkAnalysisFigureWriter.h"
 #include "vtkArticulateAtomicFile.h"
 #include "vtkCorpusAnalysis.h"
 #include "vtkDelimitedTableReader.h"
@@ -126,6 +127,27 @@ void RunAnalyze(const AnalyzeOptions& o)
   }
   Say("[analyze] the literature's consonant groups (Table 12.1): " + std::to_string(matches) + " of " +
     std::to_string(compared) + " groups with samples have codes within 1 of each other (" + out + "/comparison.tsv)");
+  // The figures of thesis Figs 10.4, 10.5 and 10.8, where VTK can open a window.
+  const char* display = std::getenv("DISPLAY");
+  if (display && *display)
+  {
+    vtkNew<vtkAnalysisFigureWriter> figures;
+    figures->SetInputData(analysis->GetEmbedding());
+    figures->SetInputData(1, analysis->GetReductionCurve());
+    figures->SetThreshold(analysis->GetUsedThreshold());
+    figures->SetDirectory(out.c_str());
+    ObserveErrors(figures);
+    if (!figures->Write())
+    {
+      throw CommandError(figures->GetErrorMessage());
+    }
+    Say("[analyze] figures: " + out + "/reduction.png (Fig. 10.4), " + out + "/embedding.png (LLE 1-3, visemes coloured), " +
+      out + "/branches.png (Fig. 10.8)");
+  }
+  else
+  {
+    Say("[analyze] no X display: the figures are not drawn (run under xvfb-run)");
+  }
   Say("[analyze] substitution graph: " + std::to_string(analysis->GetSubstitutionGraph()->GetNumberOfVertices()) +
     " codes, " + std::to_string(analysis->GetSubstitutionGraph()->GetNumberOfEdges()) + " substitutions (" + out +
     "/substitution.dot, .json); written to " + out);

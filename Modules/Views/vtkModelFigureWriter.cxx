@@ -1,6 +1,7 @@
 #include "vtkModelFigureWriter.h"
 
 #include "ArticulateAlgorithmErrors.h"
+#include "ArticulateFigureFiles.h"
 #include "MorphableModel.h"
 #include "vtkActor.h"
 #include "vtkAlgorithmOutput.h"
@@ -34,28 +35,6 @@
 
 vtkStandardNewMacro(vtkModelFigureWriter);
 
-namespace
-{
-// One render window's pixels to a PNG, atomically.
-void SaveWindow(vtkRenderWindow* window, const std::string& file)
-{
-  window->Render();
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  articulate::AtomicFile atomic(file);
-  vtkNew<vtkPNGWriter> png;
-  png->SetInputConnection(grab->GetOutputPort());
-  png->SetFileName(atomic.GetTemporaryPath().c_str());
-  png->Write();
-  if (png->GetErrorCode() != 0)
-  {
-    throw std::runtime_error(file + ": cannot write (disk full?)");
-  }
-  atomic.Commit();
-}
-} // namespace
 
 vtkModelFigureWriter::vtkModelFigureWriter()
 {
@@ -129,7 +108,7 @@ bool vtkModelFigureWriter::Write()
       panel(basis.Mean + step, (k + 1) * width, 0.5, (k + 2) * width, 1.0);
       panel(basis.Mean - step, (k + 1) * width, 0.0, (k + 2) * width, 0.5);
     }
-    SaveWindow(window, this->Directory + "/components.png");
+    articulate::figures::SaveWindow(window, this->Directory + "/components.png");
 
     // The variance curve (Eq. 5.5 on variances).
     const Eigen::VectorXd cumulative = basis.CumulativeVariance();
@@ -158,7 +137,7 @@ bool vtkModelFigureWriter::Write()
     chart->GetAxis(vtkAxis::LEFT)->SetTitle("cumulative share of the region's variance");
     chart->GetAxis(vtkAxis::LEFT)->SetRange(0.0, 1.0);
     chart->GetAxis(vtkAxis::LEFT)->SetBehavior(vtkAxis::FIXED);
-    SaveWindow(view->GetRenderWindow(), this->Directory + "/variance.png");
+    articulate::figures::SaveWindow(view->GetRenderWindow(), this->Directory + "/variance.png");
   }) != 0;
 }
 

@@ -47,6 +47,9 @@ rc, out, err = run("analyze", "c")
 check(rc == 0 and "[analyze] a star of" in out and "viseme codes" in out, "analyze: %r %r" % (out, last_line(err)))
 files = ("analysis.json", "embedding.tsv", "reduction.tsv", "branches.tsv", "visemes.tsv", "comparison.tsv",
          "substitution.dot", "substitution.json")
+if os.environ.get("DISPLAY"):
+    check(all(os.path.getsize(path("c", "analysis", f)) > 1000 for f in ("reduction.png", "embedding.png", "branches.png"))
+          and "[analyze] figures:" in out, "the analysis's figures")
 check(all(os.path.exists(path("c", "analysis", f)) for f in files), "files: %r" % (os.listdir(path("c", "analysis"))
                                                                                   if os.path.isdir(path("c", "analysis")) else None))
 if rc == 0:

@@ -1,5 +1,6 @@
 vtk_add_test_cxx(ArticulateViewsCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
+  TestAnalysisFigures.cxx
   TestModelFigures.cxx)
 vtk_test_cxx_executable(ArticulateViewsCxxTests tests)
 target_include_directories(ArticulateViewsCxxTests PRIVATE "${CMAKE_SOURCE_DIR}/Modules/Core/Testing/Cxx")

@@ -1,0 +1,67 @@
+/**
+ * @file ArticulateFigureFiles.h
+ * @brief What the figure writers of Views share: a render window saved to a PNG atomically, categorical colours.
+ *
+ * Not wrapped: a plain C++ helper of Views.
+ */
+#ifndef ArticulateFigureFiles_h
+#define ArticulateFigureFiles_h
+
+#include "vtkArticulateAtomicFile.h"
+#include "vtkNew.h"
+#include "vtkPNGWriter.h"
+#include "vtkRenderWindow.h"
+#include "vtkWindowToImageFilter.h"
+
+#include <array>     // For std::array
+#include <cmath>     // For std::fmod
+#include <stdexcept> // For std::runtime_error
+#include <string>    // For std::string
+
+namespace articulate
+{
+namespace figures
+{
+/// The window's pixels to a PNG; the file appears whole or not at all.
+inline void SaveWindow(vtkRenderWindow* window, const std::string& file)
+{
+  window->Render();
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  AtomicFile atomic(file);
+  vtkNew<vtkPNGWriter> png;
+  png->SetInputConnection(grab->GetOutputPort());
+  png->SetFileName(atomic.GetTemporaryPath().c_str());
+  png->Write();
+  if (png->GetErrorCode() != 0)
+  {
+    throw std::runtime_error(file + ": cannot write (disk full?)");
+  }
+  atomic.Commit();
+}
+
+/// Colour i of n (RGB in [0, 1]): hues spread by the golden angle, so that
+/// neighbouring categories differ, at full saturation and a mid value.
+inline std::array<double, 3> CategoryColour(int i)
+{
+  const double hue = std::fmod(0.61803398875 * i, 1.0) * 6.0;
+  const double value = 0.85, saturation = 0.8;
+  const int sector = static_cast<int>(hue) % 6;
+  const double f = hue - static_cast<int>(hue);
+  const double p = value * (1 - saturation), q = value * (1 - saturation * f), t = value * (1 - saturation * (1 - f));
+  switch (sector)
+  {
+    case 0: return { value, t, p };
+    case 1: return { q, value, p };
+    case 2: return { p, value, t };
+    case 3: return { p, q, value };
+    case 4: return { t, p, value };
+    default: return { value, p, q };
+  }
+}
+} // namespace figures
+} // namespace articulate
+
+#endif
