@@ -39,6 +39,7 @@ struct AnalyzeOptions
   std::vector<long long> Tips;
   int LipVertices = 9;
   int LipDimensions = 8;
+  std::vector<int> FigureDimensions{ 1, 2, 3 };
   bool Force = false;
   std::string CommandLine;
 };
@@ -135,13 +136,16 @@ void RunAnalyze(const AnalyzeOptions& o)
     figures->SetInputData(analysis->GetEmbedding());
     figures->SetInputData(1, analysis->GetReductionCurve());
     figures->SetThreshold(analysis->GetUsedThreshold());
+    figures->SetDimensions(o.FigureDimensions[0], o.FigureDimensions[1], o.FigureDimensions[2]);
     figures->SetDirectory(out.c_str());
     ObserveErrors(figures);
     if (!figures->Write())
     {
       throw CommandError(figures->GetErrorMessage());
     }
-    Say("[analyze] figures: " + out + "/reduction.png (Fig. 10.4), " + out + "/embedding.png (LLE 1-3, visemes coloured), " +
+    Say("[analyze] figures: " + out + "/reduction.png (Fig. 10.4), " + out + "/embedding.png (LLE " +
+      std::to_string(o.FigureDimensions[0]) + ", " + std::to_string(o.FigureDimensions[1]) + ", " +
+      std::to_string(o.FigureDimensions[2]) + ", visemes coloured), " +
       out + "/branches.png (Fig. 10.8)");
   }
   else
@@ -251,6 +255,8 @@ void AddAnalysisCommands(CLI::App& app, std::vector<Command>& commands)
     ->capture_default_str()->check(CLI::Range(1, 1000));
   a->add_option("--lip-dims", o->LipDimensions, "Dimensions kept by the lips' denoising PCA (thesis: 8)")
     ->capture_default_str()->check(CLI::Range(1, 3000));
+  a->add_option("--figure-dims", o->FigureDimensions, "The three LLE dimensions of embedding.png (the thesis showed 1,2,4)")
+    ->delimiter(',')->expected(3)->check(CLI::Range(1, 1000));
   a->add_flag("--force", o->Force, "Replace an output folder that articulate did not write");
   commands.push_back({ a, [o] {
     AnalyzeOptions options = *o;

@@ -7,6 +7,8 @@
 //   ArticulateAnalysisBenchmark lle FILE.csv OUT.csv K D [dense|shift-invert|auto]
 //       our LLE of the file, timed (one core: run under taskset with
 //       VTK_SMP_MAX_THREADS=1), with the peak memory.
+//   ArticulateAnalysisBenchmark codes VISEMES.tsv
+//       the same comparison with the targets for any analysis of a simulated corpus.
 //   ArticulateAnalysisBenchmark truth DIR [SENTENCES]
 //       the virtual actor speaks the thesis corpus (116 sentences: short,
 //       long-a, long-b) without scanner or registration: its meshes are in
@@ -167,6 +169,69 @@ struct Frame
   std::string Phoneme;
   int IsViseme = 0;
 };
+
+// Phonemes of near-identical targets (the simulator's, Data/articulation_targets.tsv)
+// should get codes within 1; different targets, codes 2 or more apart.
+int ComparePairs(vtkTable* visemes)
+{
+  using namespace articulate;
+  // Phonemes of near-identical targets: their codes should be within 1.
+  std::map<std::string, std::string> codeOf;
+  std::map<std::string, int> samplesOf;
+  for (vtkIdType r = 0; r < visemes->GetNumberOfRows(); ++r)
+  {
+    codeOf[visemes->GetValueByName(r, names::Phoneme).ToString()] = visemes->GetValueByName(r, names::Code).ToString();
+    samplesOf[visemes->GetValueByName(r, names::Phoneme).ToString()] = visemes->GetValueByName(r, "Samples").ToInt();
+  }
+  const double nearTargets = 0.45; // P-B-M differ by 0.40 in lip_press (Data/articulation_targets.tsv)
+  int pairs = 0, close = 0, farPairs = 0, apart = 0;
+  std::vector<std::string> phonemes;
+  for (const auto& entry : codeOf)
+  {
+    if (entry.first != NeutralClusterName && entry.first != SilenceName)
+    {
+      phonemes.push_back(entry.first);
+    }
+  }
+  for (std::size_t i = 0; i < phonemes.size(); ++i)
+  {
+    for (std::size_t j = i + 1; j < phonemes.size(); ++j)
+    {
+      const Articulation& a = GetArticulationTarget(phonemes[i]).Target;
+      const Articulation& b = GetArticulationTarget(phonemes[j]).Target;
+      double distance = 0.0;
+      for (int p = 0; p < NumberOfArticulatoryParameters; ++p)
+      {
+        distance += (a[static_cast<std::size_t>(p)] - b[static_cast<std::size_t>(p)]) *
+          (a[static_cast<std::size_t>(p)] - b[static_cast<std::size_t>(p)]);
+      }
+      const std::string& ca = codeOf[phonemes[i]];
+      const std::string& cb = codeOf[phonemes[j]];
+      int digits = 0;
+      for (std::size_t c = 0; c < ca.size() && c < cb.size(); ++c)
+      {
+        digits += std::abs(ca[c] - cb[c]);
+      }
+      if (std::sqrt(distance) > nearTargets)
+      {
+        // Different targets should get different codes (else "all zeros" would pass).
+        ++farPairs;
+        apart += digits >= 2;
+        continue;
+      }
+      ++pairs;
+      close += digits <= 1;
+      std::cout << "  near targets " << phonemes[i] << " (" << samplesOf[phonemes[i]] << ") " << ca << "  " << phonemes[j]
+                << " (" << samplesOf[phonemes[j]] << ") " << cb << "  distance " << digits << (digits <= 1 ? "" : "  far")
+                << "\n";
+    }
+  }
+  std::cout << "pairs of near-identical targets (distance <= " << nearTargets << ") with codes within 1: " << close << " of "
+            << pairs << " (" << (pairs ? 100.0 * close / pairs : 0.0) << " %; goal >= 80 %)\n";
+  std::cout << "pairs of different targets (distance > " << nearTargets << ") with codes 2 or more apart: " << apart << " of "
+            << farPairs << " (" << (farPairs ? 100.0 * apart / farPairs : 0.0) << " %)\n";
+  return 0;
+}
 
 int RunTruth(const std::string& dir, int sentenceCount)
 {
@@ -385,62 +450,7 @@ int RunTruth(const std::string& dir, int sentenceCount)
   vtkTable* visemes = analysis->GetVisemeTable();
   std::cout << vtkCorpusAnalysis::FormatVisemeTable(visemes, 4);
 
-  // Phonemes of near-identical targets: their codes should be within 1.
-  std::map<std::string, std::string> codeOf;
-  std::map<std::string, int> samplesOf;
-  for (vtkIdType r = 0; r < visemes->GetNumberOfRows(); ++r)
-  {
-    codeOf[visemes->GetValueByName(r, names::Phoneme).ToString()] = visemes->GetValueByName(r, names::Code).ToString();
-    samplesOf[visemes->GetValueByName(r, names::Phoneme).ToString()] = visemes->GetValueByName(r, "Samples").ToInt();
-  }
-  const double nearTargets = 0.45; // P-B-M differ by 0.40 in lip_press (Data/articulation_targets.tsv)
-  int pairs = 0, close = 0, farPairs = 0, apart = 0;
-  std::vector<std::string> phonemes;
-  for (const auto& entry : codeOf)
-  {
-    if (entry.first != NeutralClusterName && entry.first != SilenceName)
-    {
-      phonemes.push_back(entry.first);
-    }
-  }
-  for (std::size_t i = 0; i < phonemes.size(); ++i)
-  {
-    for (std::size_t j = i + 1; j < phonemes.size(); ++j)
-    {
-      const Articulation& a = GetArticulationTarget(phonemes[i]).Target;
-      const Articulation& b = GetArticulationTarget(phonemes[j]).Target;
-      double distance = 0.0;
-      for (int p = 0; p < NumberOfArticulatoryParameters; ++p)
-      {
-        distance += (a[static_cast<std::size_t>(p)] - b[static_cast<std::size_t>(p)]) *
-          (a[static_cast<std::size_t>(p)] - b[static_cast<std::size_t>(p)]);
-      }
-      const std::string& ca = codeOf[phonemes[i]];
-      const std::string& cb = codeOf[phonemes[j]];
-      int digits = 0;
-      for (std::size_t c = 0; c < ca.size() && c < cb.size(); ++c)
-      {
-        digits += std::abs(ca[c] - cb[c]);
-      }
-      if (std::sqrt(distance) > nearTargets)
-      {
-        // Different targets should get different codes (else "all zeros" would pass).
-        ++farPairs;
-        apart += digits >= 2;
-        continue;
-      }
-      ++pairs;
-      close += digits <= 1;
-      std::cout << "  near targets " << phonemes[i] << " (" << samplesOf[phonemes[i]] << ") " << ca << "  " << phonemes[j]
-                << " (" << samplesOf[phonemes[j]] << ") " << cb << "  distance " << digits << (digits <= 1 ? "" : "  far")
-                << "\n";
-    }
-  }
-  std::cout << "pairs of near-identical targets (distance <= " << nearTargets << ") with codes within 1: " << close << " of "
-            << pairs << " (" << (pairs ? 100.0 * close / pairs : 0.0) << " %; goal >= 80 %)\n";
-  std::cout << "pairs of different targets (distance > " << nearTargets << ") with codes 2 or more apart: " << apart << " of "
-            << farPairs << " (" << (farPairs ? 100.0 * apart / farPairs : 0.0) << " %)\n";
-  return 0;
+  return ComparePairs(visemes);
 }
 } // namespace
 
@@ -455,10 +465,24 @@ int main(int argc, char* argv[])
   {
     return RunLLE(argv[2], argv[3], std::atoi(argv[4]), std::atoi(argv[5]), argc > 6 ? argv[6] : "auto");
   }
+  if (mode == "codes" && argc == 3)
+  {
+    // The pair figures of any analysis of a simulated corpus (visemes.tsv).
+    vtkNew<vtkDelimitedTableReader> reader;
+    reader->SetFileName(argv[2]);
+    reader->AddTextColumn("Code");
+    reader->Update();
+    if (*reader->GetErrorMessage())
+    {
+      std::cerr << reader->GetErrorMessage() << "\n";
+      return 1;
+    }
+    return ComparePairs(reader->GetOutput());
+  }
   if (mode == "truth" && argc >= 3)
   {
     return RunTruth(argv[2], argc > 3 ? std::atoi(argv[3]) : 0);
   }
-  std::cerr << "usage: ArticulateAnalysisBenchmark points|trajectories N FILE.csv | lle IN.csv OUT.csv K D [SOLVER] | truth DIR [SENTENCES]\n";
+  std::cerr << "usage: ArticulateAnalysisBenchmark points|trajectories N FILE.csv | lle IN.csv OUT.csv K D [SOLVER] | truth DIR [SENTENCES] | codes VISEMES.tsv\n";
   return 2;
 }

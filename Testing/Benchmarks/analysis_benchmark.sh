@@ -27,3 +27,4 @@ echo "Analysis: the virtual actor speaking the 116 sentences of the thesis corpu
 echo "Analysis: articulate analyze on the Model benchmark's registered corpus (model with the defaults)"
 "$build/bin/articulate" model "$work/model-corpus" -o "$work/model-corpus/model" --force >/dev/null 2>&1
 "$build/bin/articulate" analyze "$work/model-corpus" --force 2>/dev/null
+"$bench" codes "$work/model-corpus/analysis/visemes.tsv" | grep "^pairs"
