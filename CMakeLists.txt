@@ -86,7 +86,7 @@ else ()
 endif ()
 vtk_module_scan(
   MODULE_FILES      ${articulate_module_files}
-  REQUEST_MODULES   Articulate::Core Articulate::Acquisition Articulate::Preprocessing Articulate::Registration Articulate::Model Articulate::Analysis Articulate::Simulation Articulate::Speech Articulate::Views
+  REQUEST_MODULES   Articulate::Core Articulate::Acquisition Articulate::Preprocessing Articulate::Registration Articulate::Model Articulate::Analysis Articulate::Synthesis Articulate::Simulation Articulate::Speech Articulate::Views
                     ${articulate_optional_modules}
   PROVIDES_MODULES  articulate_modules
   ENABLE_TESTS      "${BUILD_TESTING}")

@@ -1,0 +1,185 @@
+// The Synthesis kernels on inputs whose answer is known: triphones from a
+// coefficient table (a flagged frame breaks the run); a recorded sentence
+// synthesized from its own triphones with its own timing is the recording
+// itself (the quadriphone morph of Eqs 11.2-11.3 blends two equal curves);
+// the dynamic programme finds the least total cost of Eq. 11.6 (against
+// brute force); a phoneme the database never saw gets the neutral face; the
+// low-pass filter keeps mouth motion and removes flicker; bad targets are
+// refused.
+#include "ArticulateTestCheck.h"
+#include "TriphoneDatabase.h"
+#include "TriphoneSynthesis.h"
+
+#include <cmath>
+#include <random>
+#include <stdexcept>
+
+namespace
+{
+using namespace articulate::synthesis;
+
+// A sequence's rows: spans of the given phonemes and lengths, coefficients
+// from a smooth random curve.
+std::vector<FrameRow> Sequence(const std::string& id, const std::vector<std::pair<std::string, int>>& spans, int K,
+  unsigned seed, int dropFrame = -1)
+{
+  std::mt19937 random(seed);
+  std::normal_distribution<double> gaussian;
+  std::vector<FrameRow> rows;
+  Eigen::VectorXd at = Eigen::VectorXd::Zero(K);
+  int frame = 0;
+  for (const auto& span : spans)
+  {
+    for (int f = 0; f < span.second; ++f, ++frame)
+    {
+      for (int k = 0; k < K; ++k)
+      {
+        at(k) += gaussian(random);
+      }
+      if (frame == dropFrame)
+      {
+        continue;
+      }
+      FrameRow row;
+      row.Sequence = id;
+      row.Frame = frame;
+      row.Time = frame / 40.0;
+      row.Phoneme = span.first;
+      row.IsViseme = f == 0;
+      row.Coefficients = at;
+      rows.push_back(row);
+    }
+  }
+  return rows;
+}
+} // namespace
+
+int TestTriphoneSynthesis(int, char*[])
+{
+  int failures = 0;
+  const int K = 5;
+  const std::vector<std::pair<std::string, int>> spans{ { "SIL", 4 }, { "AA", 5 }, { "B", 3 }, { "IY", 6 }, { "SIL", 5 } };
+
+  // Triphones: one per three consecutive spans.
+  std::vector<FrameRow> rows = Sequence("s1", spans, K, 1);
+  std::vector<Triphone> database = BuildTriphones(rows);
+  ARTICULATE_CHECK(failures, database.size() == 3, "3 triphones from 5 spans: " << database.size());
+  if (database.size() == 3)
+  {
+    const Triphone& t = database[1];
+    ARTICULATE_CHECK(failures, t.Phonemes[0] == "AA" && t.Phonemes[1] == "B" && t.Phonemes[2] == "IY", "labels");
+    ARTICULATE_CHECK(failures, t.Frames[0] == 4 && t.Frames[1] == 9 && t.Frames[2] == 12 && t.Curve.rows() == 9,
+      "frames v1, v2, v3: " << t.Frames[0] << " " << t.Frames[1] << " " << t.Frames[2]);
+    ARTICULATE_CHECK(failures, (t.Curve.row(t.CentralRow()) - rows[9].Coefficients.transpose()).norm() == 0.0, "the central viseme");
+  }
+  // A flagged frame (missing from the table) inside B breaks the run.
+  const std::vector<Triphone> broken = BuildTriphones(Sequence("s2", spans, K, 1, 10));
+  ARTICULATE_CHECK(failures, broken.size() == 1, "no triphone across a missing frame: " << broken.size());
+
+  // Resynthesis: codes far apart, so each target's only candidate is its own triphone.
+  const std::map<std::string, std::vector<int>> codes{ { "SIL", { 0, 0, 0, 1 } }, { "AA", { 5, 0, 0, 0 } },
+    { "B", { 0, 5, 0, 0 } }, { "IY", { 0, 0, 5, 0 } } };
+  std::vector<TargetSegment> targets{ { 4 / 40.0, 9 / 40.0, "AA" }, { 9 / 40.0, 12 / 40.0, "B" }, { 12 / 40.0, 18 / 40.0, "IY" } };
+  SynthesisOptions options;
+  options.Rate = 40.0;
+  options.CutOff = 0.0;
+  const SynthesisResult again = Synthesize(database, codes, targets, K, options);
+  double worst = 0.0;
+  for (Eigen::Index s = 0; s < again.Trajectory.rows(); ++s)
+  {
+    const int frame = static_cast<int>(std::lround(again.Times(s) * 40.0));
+    worst = std::max(worst, (again.Trajectory.row(s) - rows[static_cast<std::size_t>(frame)].Coefficients.transpose()).norm());
+  }
+  ARTICULATE_CHECK(failures, again.Trajectory.rows() == 15 && worst < 1e-9 && again.Substituted == 0 && again.Neutral == 0,
+    "a recorded sentence from its own triphones is the recording: " << again.Trajectory.rows() << " samples, worst " << worst);
+  ARTICULATE_CHECK(failures, again.Chosen == std::vector<int>({ 0, 1, 2 }), "its own triphones chosen");
+
+  // The dynamic programme against brute force: two recordings of the same
+  // sentence (same codes), so each target has two candidates.
+  {
+    std::vector<FrameRow> both = Sequence("a", spans, K, 3);
+    const std::vector<FrameRow> other = Sequence("b", spans, K, 4);
+    both.insert(both.end(), other.begin(), other.end());
+    const std::vector<Triphone> pair = BuildTriphones(both);
+    const SynthesisResult best = Synthesize(pair, codes, targets, K, options);
+    auto tangent = [&](int j) {
+      const Triphone& t = pair[static_cast<std::size_t>(j)];
+      const Eigen::Index c = t.CentralRow();
+      return Eigen::RowVectorXd(t.Curve.row(c + 1) - t.Curve.row(c - 1));
+    };
+    double brute = 1e300;
+    for (int a = 0; a < 2; ++a)
+    {
+      for (int b = 0; b < 2; ++b)
+      {
+        for (int c = 0; c < 2; ++c)
+        {
+          const int j[3] = { 3 * a, 3 * b + 1, 3 * c + 2 }; // sequence a's triphones are 0-2, b's 3-5
+          double cost = 0.0;
+          for (int i = 1; i < 3; ++i)
+          {
+            const Eigen::RowVectorXd p = tangent(j[i - 1]), q = tangent(j[i]);
+            cost += -p.dot(q) / (p.norm() * q.norm());
+          }
+          brute = std::min(brute, cost);
+        }
+      }
+    }
+    ARTICULATE_CHECK(failures, std::abs(best.MeanCost * 3.0 - brute) < 1e-12,
+      "Eq. 11.6's minimum: " << best.MeanCost * 3.0 << " against brute force " << brute);
+  }
+
+  // A phoneme never seen: PIT's code, no candidate, the neutral face.
+  {
+    std::vector<TargetSegment> unseen{ { 0.0, 0.1, "AA" }, { 0.1, 0.2, "ZH" }, { 0.2, 0.3, "B" } };
+    const SynthesisResult r = Synthesize(database, codes, unseen, K, options);
+    ARTICULATE_CHECK(failures, r.Neutral >= 1 && r.Chosen[1] == -1, "ZH gets the neutral face: " << r.Neutral);
+    const Eigen::Index middle = static_cast<Eigen::Index>(std::lround((0.1 - 0.0) * 40.0));
+    ARTICULATE_CHECK(failures, r.Trajectory.row(middle).norm() < 1e-9, "the neutral face is the mean (coefficients 0)");
+  }
+
+  // The blend keeps both ends and their tangents (Eq. 11.2).
+  ARTICULATE_CHECK(failures, BlendWeight(0.0) == 0.0 && BlendWeight(1.0) == 1.0 && std::abs(BlendWeight(0.5) - 0.5) < 1e-15 &&
+      BlendWeight(0.01) < 2e-4 && BlendWeight(0.99) > 1.0 - 2e-4,
+    "s(u) = u^2 / (u^2 + (1 - u)^2)");
+
+  // Low-pass at 12 Hz, 100 Hz: 2 Hz motion kept, 30 Hz flicker removed.
+  {
+    const int n = 400;
+    Eigen::MatrixXd signal(n, 2);
+    for (int s = 0; s < n; ++s)
+    {
+      signal(s, 0) = std::sin(2.0 * M_PI * 2.0 * s / 100.0);
+      signal(s, 1) = std::sin(2.0 * M_PI * 30.0 * s / 100.0);
+    }
+    const Eigen::MatrixXd filtered = LowPass(signal, 100.0, 12.0);
+    const double slow = filtered.col(0).segment(100, 200).cwiseAbs().maxCoeff();
+    const double fast = filtered.col(1).segment(100, 200).cwiseAbs().maxCoeff();
+    // A Gaussian of -3 dB at f_c passes exp(-ln 2 (f / f_c)^2 / 2): 0.990 at 2 Hz, 0.115 at 30 Hz
+    // (a 30 Hz sine sampled at 100 Hz misses its peaks by up to 5 %).
+    const double expected2 = std::exp(-0.5 * std::log(2.0) * (2.0 / 12.0) * (2.0 / 12.0));
+    const double expected30 = std::exp(-0.5 * std::log(2.0) * (30.0 / 12.0) * (30.0 / 12.0));
+    ARTICULATE_CHECK(failures, std::abs(slow - expected2) < 0.01 && fast <= expected30 + 1e-3 && fast > 0.94 * expected30,
+      "2 Hz kept " << slow << " (" << expected2 << "), 30 Hz left " << fast << " (" << expected30 << ")");
+    const Eigen::MatrixXd atCutOff = LowPass(Eigen::MatrixXd(Eigen::VectorXd::NullaryExpr(n, [](Eigen::Index s) {
+      return std::sin(2.0 * M_PI * 12.0 * s / 100.0);
+    })), 100.0, 12.0);
+    const double half = atCutOff.col(0).segment(100, 200).cwiseAbs().maxCoeff();
+    ARTICULATE_CHECK(failures, std::abs(half - std::sqrt(0.5)) < 0.05, "-3 dB at the cut-off: " << half);
+  }
+
+  // Bad targets.
+  for (const auto& bad : std::vector<std::vector<TargetSegment>>{
+         {}, { { 0.2, 0.1, "AA" } }, { { 0.0, 0.2, "AA" }, { 0.1, 0.3, "B" } } })
+  {
+    try
+    {
+      Synthesize(database, codes, bad, K, options);
+      ARTICULATE_CHECK(failures, false, "bad targets of " << bad.size() << " segments accepted");
+    }
+    catch (const std::invalid_argument&)
+    {
+    }
+  }
+  return failures ? EXIT_FAILURE : EXIT_SUCCESS;
+}

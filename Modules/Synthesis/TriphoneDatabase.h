@@ -1,0 +1,62 @@
+/**
+ * @file TriphoneDatabase.h
+ * @brief The triphone database of thesis chapter 11 as a plain Eigen kernel.
+ *
+ * A recorded sequence is a run of phoneme spans; the first frame of a span is
+ * its viseme (thesis 8.4.2). A triphone |v1, v2, v3| is the coefficient
+ * trajectory from the previous span's viseme v1 through the central viseme
+ * v2 to the next span's viseme v3: the central viseme's shape in its context
+ * and both transitions around it (chapter 11). Every three consecutive spans
+ * of a sequence give one, as long as the frames from v1 to v3 are all there
+ * (a frame the registration flagged breaks the run).
+ */
+#ifndef TriphoneDatabase_h
+#define TriphoneDatabase_h
+
+#include "ArticulateSynthesisModule.h" // For export macro
+
+#include <Eigen/Dense> // For the trajectories
+
+#include <array>  // For std::array
+#include <string> // For std::string
+#include <vector> // For std::vector
+
+namespace articulate
+{
+namespace synthesis
+{
+/// One frame of the coefficient table.
+struct ARTICULATESYNTHESIS_EXPORT FrameRow
+{
+  std::string Sequence;
+  int Frame = 0;
+  double Time = 0.0;
+  std::string Phoneme;
+  bool IsViseme = false;
+  Eigen::VectorXd Coefficients;
+};
+
+struct ARTICULATESYNTHESIS_EXPORT Triphone
+{
+  std::string Sequence;
+  /// Previous, central and next phoneme.
+  std::array<std::string, 3> Phonemes;
+  /// The frames of v1, v2 and v3 in the sequence.
+  std::array<int, 3> Frames{};
+  /// Their times (s).
+  std::array<double, 3> Times{};
+  /// The coefficients of frames v1..v3 (one row a frame).
+  Eigen::MatrixXd Curve;
+
+  /// The row of v2 in Curve.
+  Eigen::Index CentralRow() const { return this->Frames[1] - this->Frames[0]; }
+};
+
+/// The triphones of the frames (in table order: each sequence's frames in
+/// order). Throws std::invalid_argument on rows whose coefficients differ in
+/// length.
+ARTICULATESYNTHESIS_EXPORT std::vector<Triphone> BuildTriphones(const std::vector<FrameRow>& rows);
+} // namespace synthesis
+} // namespace articulate
+
+#endif

@@ -1,0 +1,272 @@
+#include "TriphoneSynthesis.h"
+
+#include "VisemeSubstitution.h"
+#include "vtkArticulateArrayNames.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+
+namespace articulate
+{
+namespace synthesis
+{
+namespace
+{
+/// Samples of Eq. 11.4's integral.
+constexpr int DistanceSamples = 10;
+/// Gaussian -3 dB point: sigma * f = sqrt(ln 2 / 2) / (2 pi) ... = 0.1325.
+constexpr double GaussianBandwidth = 0.13248;
+
+void CheckTargets(const std::vector<TargetSegment>& targets)
+{
+  if (targets.empty())
+  {
+    throw std::invalid_argument("there are no phonemes to synthesize");
+  }
+  for (std::size_t i = 0; i < targets.size(); ++i)
+  {
+    const TargetSegment& t = targets[i];
+    std::ostringstream reason;
+    if (!std::isfinite(t.Start) || !std::isfinite(t.End) || t.End < t.Start)
+    {
+      reason << "segment " << i + 1 << " (" << t.Phoneme << ") ends before it starts";
+    }
+    else if (i > 0 && t.Start < targets[i - 1].End - 1e-9)
+    {
+      reason << "segment " << i + 1 << " (" << t.Phoneme << ") starts before segment " << i << " ends";
+    }
+    if (!reason.str().empty())
+    {
+      throw std::invalid_argument(reason.str());
+    }
+  }
+}
+
+Eigen::RowVectorXd Tangent(const Triphone& t)
+{
+  const Eigen::Index c = t.CentralRow();
+  const Eigen::Index before = std::max<Eigen::Index>(0, c - 1);
+  const Eigen::Index after = std::min<Eigen::Index>(t.Curve.rows() - 1, c + 1);
+  return t.Curve.row(after) - t.Curve.row(before);
+}
+} // namespace
+
+Eigen::VectorXd SampleNormalized(const Eigen::MatrixXd& curve, Eigen::Index first, Eigen::Index last, double u)
+{
+  if (last <= first)
+  {
+    return curve.row(first).transpose();
+  }
+  const double x = std::clamp(u, 0.0, 1.0) * static_cast<double>(last - first);
+  const Eigen::Index below = std::min<Eigen::Index>(last - 1, first + static_cast<Eigen::Index>(std::floor(x)));
+  const double f = x - static_cast<double>(below - first);
+  return ((1.0 - f) * curve.row(below) + f * curve.row(below + 1)).transpose();
+}
+
+Eigen::MatrixXd LowPass(const Eigen::MatrixXd& samples, double rate, double cutOff)
+{
+  if (!(cutOff > 0.0) || samples.rows() < 2)
+  {
+    return samples;
+  }
+  const double sigma = GaussianBandwidth / cutOff * rate; // in samples
+  const int radius = std::max(1, static_cast<int>(std::ceil(3.0 * sigma)));
+  Eigen::VectorXd kernel(2 * radius + 1);
+  for (int k = -radius; k <= radius; ++k)
+  {
+    kernel(k + radius) = std::exp(-0.5 * k * k / (sigma * sigma));
+  }
+  kernel /= kernel.sum();
+  const Eigen::Index n = samples.rows();
+  auto reflect = [n](Eigen::Index i) {
+    while (i < 0 || i >= n)
+    {
+      i = i < 0 ? -i : 2 * (n - 1) - i;
+    }
+    return i;
+  };
+  Eigen::MatrixXd out = Eigen::MatrixXd::Zero(n, samples.cols());
+  for (Eigen::Index i = 0; i < n; ++i)
+  {
+    for (int k = -radius; k <= radius; ++k)
+    {
+      out.row(i) += kernel(k + radius) * samples.row(reflect(i + k));
+    }
+  }
+  return out;
+}
+
+SynthesisResult Synthesize(const std::vector<Triphone>& database, const std::map<std::string, std::vector<int>>& codes,
+  const std::vector<TargetSegment>& targets, Eigen::Index coefficients, const SynthesisOptions& options)
+{
+  CheckTargets(targets);
+  const std::size_t digits = codes.empty() ? 1 : codes.begin()->second.size();
+  const std::vector<int> neutral(digits, 0);
+  auto codeOf = [&](const std::string& phoneme) -> const std::vector<int>& {
+    const auto found = codes.find(phoneme);
+    return found == codes.end() ? neutral : found->second;
+  };
+  const std::size_t n = targets.size();
+  const int keep = std::max(1, options.MaximumCandidates);
+
+  // Candidates per target triphone, least theta first (-1: the neutral face).
+  std::vector<std::vector<int>> candidates(n);
+  std::vector<std::vector<int>> theta(n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const std::string& previous = i > 0 ? targets[i - 1].Phoneme : std::string(SilenceName);
+    const std::string& next = i + 1 < n ? targets[i + 1].Phoneme : std::string(SilenceName);
+    std::vector<std::pair<int, int>> ranked; // (theta, triphone)
+    for (std::size_t j = 0; j < database.size(); ++j)
+    {
+      const Triphone& t = database[j];
+      const int cost = substitution::TriphoneCost(codeOf(previous), codeOf(targets[i].Phoneme), codeOf(next),
+        codeOf(t.Phonemes[0]), codeOf(t.Phonemes[1]), codeOf(t.Phonemes[2]));
+      if (cost >= 0 && t.Curve.cols() == coefficients)
+      {
+        // Where codes tie, the phonemes themselves: an exact triphone first.
+        const int exact = (t.Phonemes[1] == targets[i].Phoneme ? 0 : 2) + (t.Phonemes[0] == previous ? 0 : 1) +
+          (t.Phonemes[2] == next ? 0 : 1);
+        ranked.emplace_back(4 * cost + exact, static_cast<int>(j));
+      }
+    }
+    std::sort(ranked.begin(), ranked.end());
+    if (ranked.size() > static_cast<std::size_t>(keep))
+    {
+      ranked.resize(static_cast<std::size_t>(keep));
+    }
+    for (const auto& r : ranked)
+    {
+      candidates[i].push_back(r.second);
+      theta[i].push_back(r.first / 4);
+    }
+    if (candidates[i].empty())
+    {
+      candidates[i].push_back(-1);
+      const std::vector<int>& central = codeOf(targets[i].Phoneme);
+      theta[i].push_back(2 * std::accumulate(central.begin(), central.end(), 0));
+    }
+  }
+
+  // The concatenation cost of candidate a (target i - 1) then b (target i).
+  std::vector<Eigen::RowVectorXd> tangents(database.size());
+  for (std::size_t j = 0; j < database.size(); ++j)
+  {
+    tangents[j] = Tangent(database[j]);
+  }
+  auto phi = [&](int a, int b) {
+    if (a < 0 || b < 0)
+    {
+      return 0.0;
+    }
+    if (options.Concatenation == ConcatenationCost::Tangent)
+    {
+      const double norms = tangents[static_cast<std::size_t>(a)].norm() * tangents[static_cast<std::size_t>(b)].norm();
+      return norms > 0.0 ? -tangents[static_cast<std::size_t>(a)].dot(tangents[static_cast<std::size_t>(b)]) / norms : 0.0;
+    }
+    const Triphone& ta = database[static_cast<std::size_t>(a)];
+    const Triphone& tb = database[static_cast<std::size_t>(b)];
+    double integral = 0.0;
+    for (int s = 0; s < DistanceSamples; ++s)
+    {
+      const double u = (s + 0.5) / DistanceSamples;
+      integral += (SampleNormalized(ta.Curve, ta.CentralRow(), ta.Curve.rows() - 1, u) -
+        SampleNormalized(tb.Curve, 0, tb.CentralRow(), u)).norm();
+    }
+    return integral / DistanceSamples;
+  };
+
+  // Eq. 11.6 by dynamic programming over the lattice.
+  std::vector<std::vector<double>> total(n);
+  std::vector<std::vector<int>> from(n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    total[i].assign(candidates[i].size(), std::numeric_limits<double>::infinity());
+    from[i].assign(candidates[i].size(), -1);
+    for (std::size_t j = 0; j < candidates[i].size(); ++j)
+    {
+      if (i == 0)
+      {
+        total[i][j] = theta[i][j];
+        continue;
+      }
+      for (std::size_t k = 0; k < candidates[i - 1].size(); ++k)
+      {
+        const double cost = total[i - 1][k] + theta[i][j] + phi(candidates[i - 1][k], candidates[i][j]);
+        if (cost < total[i][j])
+        {
+          total[i][j] = cost;
+          from[i][j] = static_cast<int>(k);
+        }
+      }
+    }
+  }
+  SynthesisResult result;
+  result.Chosen.assign(n, -1);
+  result.SubstitutionCost.assign(n, 0);
+  result.Concatenation.assign(n, 0.0);
+  std::size_t best = static_cast<std::size_t>(
+    std::min_element(total[n - 1].begin(), total[n - 1].end()) - total[n - 1].begin());
+  result.MeanCost = total[n - 1][best] / static_cast<double>(n);
+  for (std::size_t i = n; i-- > 0;)
+  {
+    result.Chosen[i] = candidates[i][best];
+    result.SubstitutionCost[i] = theta[i][best];
+    result.Substituted += theta[i][best] > 0 ? 1 : 0;
+    result.Neutral += candidates[i][best] < 0 ? 1 : 0;
+    const int previous = from[i][best];
+    if (i > 0)
+    {
+      result.Concatenation[i] = phi(candidates[i - 1][static_cast<std::size_t>(previous)], candidates[i][best]);
+      best = static_cast<std::size_t>(previous);
+    }
+  }
+
+  // The trajectory: central visemes at the segments' starts, quadriphone
+  // morphs between them (Eqs 11.2-11.3).
+  const double start = targets.front().Start, end = targets.back().End;
+  const Eigen::Index samples = std::max<Eigen::Index>(1, static_cast<Eigen::Index>(std::floor((end - start) * options.Rate + 1e-9)) + 1);
+  result.Times.resize(samples);
+  Eigen::MatrixXd trajectory(samples, coefficients);
+  const Eigen::VectorXd rest = Eigen::VectorXd::Zero(coefficients);
+  std::size_t i = 0;
+  for (Eigen::Index s = 0; s < samples; ++s)
+  {
+    const double t = start + static_cast<double>(s) / options.Rate;
+    result.Times(s) = t;
+    while (i + 1 < n && t >= targets[i + 1].Start)
+    {
+      ++i;
+    }
+    const int a = result.Chosen[i];
+    const double centre = targets[i].Start;
+    if (i + 1 < n)
+    {
+      const int b = result.Chosen[i + 1];
+      const double u = (t - centre) / (targets[i + 1].Start - centre);
+      const Eigen::VectorXd a1 = a < 0 ? rest
+        : SampleNormalized(database[static_cast<std::size_t>(a)].Curve, database[static_cast<std::size_t>(a)].CentralRow(),
+            database[static_cast<std::size_t>(a)].Curve.rows() - 1, u);
+      const Eigen::VectorXd a2 = b < 0 ? rest
+        : SampleNormalized(database[static_cast<std::size_t>(b)].Curve, 0, database[static_cast<std::size_t>(b)].CentralRow(), u);
+      const double w = BlendWeight(u);
+      trajectory.row(s) = ((1.0 - w) * a1 + w * a2).transpose();
+    }
+    else
+    {
+      // After the last central viseme: its own transition, over the segment.
+      const double u = end > centre ? (t - centre) / (end - centre) : 0.0;
+      trajectory.row(s) = (a < 0 ? rest
+        : SampleNormalized(database[static_cast<std::size_t>(a)].Curve, database[static_cast<std::size_t>(a)].CentralRow(),
+            database[static_cast<std::size_t>(a)].Curve.rows() - 1, u)).transpose();
+    }
+  }
+  result.Trajectory = LowPass(trajectory, options.Rate, options.CutOff);
+  return result;
+}
+} // namespace synthesis
+} // namespace articulate

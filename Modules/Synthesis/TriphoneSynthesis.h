@@ -1,0 +1,113 @@
+/**
+ * @file TriphoneSynthesis.h
+ * @brief The triphone selection and concatenation of thesis chapter 11 (Eqs 11.1-11.6) as a plain Eigen kernel.
+ *
+ * The target is a phoneme sequence with its timing; each segment i, with its
+ * neighbours, is a target triphone (SIL beyond the ends). Its candidates are
+ * the database's triphones whose three visemes' codes are included in the
+ * target's (thesis 10.3), with the substitution cost theta (the central
+ * viseme counted twice); the MaximumCandidates of least theta are kept. The
+ * concatenation cost phi of consecutive candidates is, by default, -cos of
+ * the angle between the curves' tangents at the two central visemes (Eq.
+ * 11.5, the thesis's choice), or the integral of the distance between the
+ * two transitions that will be blended (Eq. 11.4). The sequence of least
+ * total cost is found by dynamic programming over the candidate lattice (Eq.
+ * 11.6, Fig. 11.3); the total over the number of triphones is the thesis's
+ * quality measure.
+ *
+ * The trajectory: each chosen central viseme at its segment's start; between
+ * two, the "quadriphone" morph: the first candidate's transition from v2 to
+ * v3 and the second's from w1 to w2, both time-normalized (u in [0, 1],
+ * piecewise linear between frames), blended as (1 - s(u)) a1(u) + s(u)
+ * a2(u) with s(u) = u^2 / (u^2 + (1 - u)^2) (Eqs 11.2-11.3), so that the
+ * central visemes keep their position and tangent; sampled at the output
+ * rate and low-pass filtered (Fig. 11.4). A target triphone without any
+ * candidate takes the neutral face (PIT: the model's mean, coefficients 0).
+ */
+#ifndef TriphoneSynthesis_h
+#define TriphoneSynthesis_h
+
+#include "ArticulateSynthesisModule.h" // For export macro
+#include "TriphoneDatabase.h"
+
+#include <map>    // For std::map
+#include <string> // For std::string
+#include <vector> // For std::vector
+
+namespace articulate
+{
+namespace synthesis
+{
+struct ARTICULATESYNTHESIS_EXPORT TargetSegment
+{
+  double Start = 0.0;
+  double End = 0.0;
+  std::string Phoneme;
+};
+
+enum class ConcatenationCost
+{
+  Tangent, ///< -cos of the angle between the central visemes' tangents (Eq. 11.5)
+  Distance ///< the integral of the distance between the blended transitions (Eq. 11.4)
+};
+
+struct ARTICULATESYNTHESIS_EXPORT SynthesisOptions
+{
+  /// Candidates kept per target triphone, least theta first.
+  int MaximumCandidates = 50;
+  ConcatenationCost Concatenation = ConcatenationCost::Tangent;
+  /// Output samples per second (thesis 8.6: 100 Hz).
+  double Rate = 100.0;
+  /// Low-pass cut-off (Hz), a Gaussian's -3 dB point; 0: no filtering. The
+  /// default lies above the 2-10 Hz of natural mouth motion (thesis 12.2:
+  /// "above the spectral range of natural mouth movements").
+  double CutOff = 12.0;
+};
+
+struct ARTICULATESYNTHESIS_EXPORT SynthesisResult
+{
+  /// Samples x K coefficients, and their times (s).
+  Eigen::MatrixXd Trajectory;
+  Eigen::VectorXd Times;
+  /// Per target triphone: the chosen database triphone (-1: the neutral
+  /// face), its theta and the concatenation cost to the previous choice.
+  std::vector<int> Chosen;
+  std::vector<int> SubstitutionCost;
+  std::vector<double> Concatenation;
+  /// Eq. 11.6's total over the triphones, and the triphones substituted
+  /// (theta > 0) or given the neutral face.
+  double MeanCost = 0.0;
+  int Substituted = 0;
+  int Neutral = 0;
+};
+
+/**
+ * Synthesizes the targets from the database. `codes` maps each phoneme to its
+ * viseme code (the viseme table); a phoneme without a code counts as PIT
+ * (all zeros: only neutral-coded triphones stand in). `coefficients` is K,
+ * the trajectory's width. Throws std::invalid_argument for an empty target,
+ * a segment that ends before it starts, or segments that overlap or go back
+ * in time.
+ */
+ARTICULATESYNTHESIS_EXPORT SynthesisResult Synthesize(const std::vector<Triphone>& database,
+  const std::map<std::string, std::vector<int>>& codes, const std::vector<TargetSegment>& targets,
+  Eigen::Index coefficients, const SynthesisOptions& options = {});
+
+/// Eq. 11.2.
+inline double BlendWeight(double u)
+{
+  return u * u / (u * u + (1.0 - u) * (1.0 - u));
+}
+
+/// A curve's rows [first, last] time-normalized to u in [0, 1], linear
+/// between rows.
+ARTICULATESYNTHESIS_EXPORT Eigen::VectorXd SampleNormalized(
+  const Eigen::MatrixXd& curve, Eigen::Index first, Eigen::Index last, double u);
+
+/// Gaussian low-pass of every column (samples at `rate` per second) with its
+/// -3 dB point at `cutOff` Hz; edges by reflection.
+ARTICULATESYNTHESIS_EXPORT Eigen::MatrixXd LowPass(const Eigen::MatrixXd& samples, double rate, double cutOff);
+} // namespace synthesis
+} // namespace articulate
+
+#endif
