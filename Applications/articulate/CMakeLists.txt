@@ -8,9 +8,10 @@ add_executable(articulate
   ArticulatePreprocessingCommands.cxx
   ArticulateRegistrationCommands.cxx
   ArticulateSimulationCommands.cxx
-  ArticulateSpeechCommands.cxx)
+  ArticulateSpeechCommands.cxx
+  ArticulateSynthesisCommands.cxx)
 target_link_libraries(articulate PRIVATE Articulate::Core Articulate::Acquisition Articulate::Preprocessing Articulate::Registration
-  Articulate::Model Articulate::Analysis Articulate::Views Articulate::Simulation Articulate::Speech VTK::IOImage VTK::IOXML VTK::ParallelCore VTK::ParallelMPI CLI11::CLI11)
+  Articulate::Model Articulate::Analysis Articulate::Synthesis Articulate::Views Articulate::Simulation Articulate::Speech VTK::IOImage VTK::IOXML VTK::ParallelCore VTK::ParallelMPI CLI11::CLI11)
 target_compile_definitions(articulate PRIVATE
   ARTICULATE_VERSION="${PROJECT_VERSION}")
 # articulate capture, where the Camera module is built (Aravis found).

@@ -7,6 +7,7 @@
 #include "ArticulatePreprocessingCommands.h"
 #include "ArticulateAnalysisCommands.h"
 #include "ArticulateModelCommands.h"
+#include "ArticulateSynthesisCommands.h"
 #include "ArticulateRegistrationCommands.h"
 #if ARTICULATE_HAVE_CAMERA
 #include "ArticulateCameraCommands.h"
@@ -49,7 +50,7 @@ struct Stage
 const Stage Stages[] = { { "simulate", "Simulation", true }, { "decode", "Acquisition", true },
   { "preprocess", "Preprocessing", true }, { "register", "Registration", true },
   { "label", "Speech", true }, { "model", "Model", true }, { "analyze", "Analysis", true },
-  { "synthesize", "Synthesis", false }, { "export", "Export", false } };
+  { "synthesize", "Synthesis", true }, { "export", "Export", false } };
 
 // ---------------------------------------------------------------- segments
 struct SegmentsOptions
@@ -238,6 +239,9 @@ void RunDemo(const std::string& out)
   // the substitution graph.
   articulate::cli::RunAnalyzeCorpus(out);
 
+  // Synthesis: a sentence not in the corpus, from its triphones.
+  articulate::cli::RunSynthesizeText(out, "No time for coffee breaks.", out + "/synthesis");
+
   std::string missing;
   for (const auto& stage : Stages)
   {
@@ -303,6 +307,7 @@ int main(int argc, char* argv[])
   articulate::cli::AddRegistrationCommands(app, commands);
   articulate::cli::AddModelCommands(app, commands);
   articulate::cli::AddAnalysisCommands(app, commands);
+  articulate::cli::AddSynthesisCommands(app, commands);
 #if ARTICULATE_HAVE_CAMERA
   articulate::cli::AddCameraCommands(app, commands);
 #endif

@@ -1,4 +1,6 @@
 vtk_module_add_module(Articulate::Synthesis
+  CLASSES
+    vtkTriphoneSynthesizer
   SOURCES
     TriphoneDatabase.cxx
     TriphoneSynthesis.cxx
@@ -6,3 +8,4 @@ vtk_module_add_module(Articulate::Synthesis
     TriphoneDatabase.h
     TriphoneSynthesis.h)
 vtk_module_link(Articulate::Synthesis PUBLIC Eigen3::Eigen)
+vtk_module_definitions(Articulate::Synthesis PRIVATE ARTICULATE_VERSION="${PROJECT_VERSION}")

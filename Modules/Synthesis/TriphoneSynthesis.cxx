@@ -121,18 +121,28 @@ SynthesisResult Synthesize(const std::vector<Triphone>& database, const std::map
     const std::string& previous = i > 0 ? targets[i - 1].Phoneme : std::string(SilenceName);
     const std::string& next = i + 1 < n ? targets[i + 1].Phoneme : std::string(SilenceName);
     std::vector<std::pair<int, int>> ranked; // (theta, triphone)
+    const std::vector<int>& targetPrevious = codeOf(previous);
+    const std::vector<int>& targetCentral = codeOf(targets[i].Phoneme);
+    const std::vector<int>& targetNext = codeOf(next);
     for (std::size_t j = 0; j < database.size(); ++j)
     {
       const Triphone& t = database[j];
-      const int cost = substitution::TriphoneCost(codeOf(previous), codeOf(targets[i].Phoneme), codeOf(next),
-        codeOf(t.Phonemes[0]), codeOf(t.Phonemes[1]), codeOf(t.Phonemes[2]));
-      if (cost >= 0 && t.Curve.cols() == coefficients)
+      // The central viseme must be included in the target's (10.3); a
+      // context viseme that is not counts as substituted by PIT, the last
+      // resort of 10.3: the digit sum of the target's code.
+      const int central = substitution::Cost(targetCentral, codeOf(t.Phonemes[1]));
+      if (central < 0 || t.Curve.cols() != coefficients)
       {
-        // Where codes tie, the phonemes themselves: an exact triphone first.
-        const int exact = (t.Phonemes[1] == targets[i].Phoneme ? 0 : 2) + (t.Phonemes[0] == previous ? 0 : 1) +
-          (t.Phonemes[2] == next ? 0 : 1);
-        ranked.emplace_back(4 * cost + exact, static_cast<int>(j));
+        continue;
       }
+      const int before = substitution::Cost(targetPrevious, codeOf(t.Phonemes[0]));
+      const int after = substitution::Cost(targetNext, codeOf(t.Phonemes[2]));
+      const int cost = (before >= 0 ? before : substitution::Cost(targetPrevious, neutral)) + 2 * central +
+        (after >= 0 ? after : substitution::Cost(targetNext, neutral));
+      // Where costs tie, the phonemes themselves: an exact triphone first.
+      const int exact = (t.Phonemes[1] == targets[i].Phoneme ? 0 : 2) + (t.Phonemes[0] == previous ? 0 : 1) +
+        (t.Phonemes[2] == next ? 0 : 1);
+      ranked.emplace_back(4 * cost + exact, static_cast<int>(j));
     }
     std::sort(ranked.begin(), ranked.end());
     if (ranked.size() > static_cast<std::size_t>(keep))

@@ -4,9 +4,12 @@
  *
  * The target is a phoneme sequence with its timing; each segment i, with its
  * neighbours, is a target triphone (SIL beyond the ends). Its candidates are
- * the database's triphones whose three visemes' codes are included in the
- * target's (thesis 10.3), with the substitution cost theta (the central
- * viseme counted twice); the MaximumCandidates of least theta are kept. The
+ * the database's triphones whose central viseme's code is included in the
+ * target's (thesis 10.3), with the substitution cost theta: the sum over the
+ * three visemes, the central one counted twice, where a context viseme that
+ * is not included counts as substituted by PIT (the digit sum of the
+ * target's code: 10.3's last resort), so that a small corpus still gives
+ * candidates; the MaximumCandidates of least theta are kept. The
  * concatenation cost phi of consecutive candidates is, by default, -cos of
  * the angle between the curves' tangents at the two central visemes (Eq.
  * 11.5, the thesis's choice), or the integral of the distance between the

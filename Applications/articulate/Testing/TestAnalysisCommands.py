@@ -1,9 +1,10 @@
-"""`articulate analyze` on a simulated corpus and `articulate lle` on point
-files: the files written, checked against an independent count from the
-coefficient table (samples per phoneme, frames kept), the codes and the
-graph against the rules of thesis 10.2-10.3, the same result from the
-classes in Python, and bad input (one line, nothing half-written, a user's
-folder kept)."""
+"""`articulate analyze` and `articulate synthesize` on a simulated corpus and
+`articulate lle` on point files: the files written, checked against an
+independent count from the coefficient table (samples per phoneme, frames
+kept), the codes and the graph against the rules of thesis 10.2-10.3, the
+same result from the classes in Python; a recorded sentence synthesized
+with its own timing is the recording wherever its own triphones were
+chosen; bad input (one line, nothing half-written, a user's folder kept)."""
 import json
 import math
 import os
@@ -102,6 +103,55 @@ if rc == 0:
     check(analysis.Run(), "Python: %s" % analysis.GetErrorMessage())
     for f in ("visemes.tsv", "embedding.tsv", "branches.tsv", "reduction.tsv"):
         check(open(path("python", f)).read() == open(path("c", "analysis", f)).read(), "Python's %s is the command's" % f)
+
+# articulate synthesize: a recorded sentence with its own timing (40 Hz, no
+# low-pass) is the recording between two central visemes whose triphones are
+# the sentence's own.
+if rc == 0:
+    first = speech[0]["sequence"] if speech else ""
+    own = [r for r in coefficients if r["sequence"] == first]
+    spans = [(float(r["time"]), r["phoneme"], int(r["frame"])) for r in own if r["is_viseme"] == "1"]
+    with open(path("own.tsv"), "w") as f:
+        f.write("start\tend\tphoneme\n")
+        for i, (t, p, _) in enumerate(spans):
+            f.write("%r\t%r\t%s\n" % (t, spans[i + 1][0] if i + 1 < len(spans) else float(own[-1]["time"]), p))
+    rc, out, err = run("synthesize", "c", "--phonemes", "own.tsv", "-o", "own", "--fps", "40", "--cutoff", "0", "--no-meshes")
+    check(rc == 0 and "[synthesize]" in out, "synthesize own: %s" % last_line(err))
+    if rc == 0:
+        _, chosen = rows_of(path("own", "triphones.tsv"))
+        _, trajectory = rows_of(path("own", "trajectory.tsv"))
+        recorded = {round(float(r["time"]) * 40): r for r in own}
+        mine = [r["Sequence"] == first and int(float(r["CentralFrame"])) == spans[i][2] for i, r in enumerate(chosen)]
+        compared, worst = 0, 0.0
+        for i in range(len(spans) - 1):
+            if not (mine[i] and mine[i + 1]):
+                continue
+            for r in trajectory:
+                t = float(r["Time"])
+                if spans[i][0] - 1e-9 <= t < spans[i + 1][0] - 1e-9 and round(t * 40) in recorded:
+                    rec = recorded[round(t * 40)]
+                    worst = max(worst, max(abs(float(r["a%d" % k]) - float(rec["a%d" % k])) for k in range(1, 13)))
+                    compared += 1
+        check(compared > 10 and worst < 1e-6, "resynthesis: %d samples between own triphones, worst %g" % (compared, worst))
+        report = json.load(open(path("own", "report.json")))
+        check(report["triphones"] == len(spans) == len(chosen)
+              and report["substituted"] == sum(1 for r in chosen if float(r["SubstitutionCost"]) > 0)
+              and report["neutral"] == sum(1 for r in chosen if r["Central"] == "PIT"), "the report: %r" % report)
+    rc, out, err = run("synthesize", "c", "--text", "No time for coffee breaks.", "-o", "coffee")
+    frames = [l for l in open(path("coffee", "frames.pvd")).read().splitlines() if "<DataSet" in l] if rc == 0 else []
+    samples = len(open(path("coffee", "trajectory.tsv")).read().splitlines()) - 1 if rc == 0 else 0
+    check(rc == 0 and os.path.getsize(path("coffee", "audio.wav")) > 10000 and len(frames) == samples > 50
+          and os.path.exists(path("coffee", "frames", "frame_00000.vtp")), "synthesize a text: %s" % last_line(err))
+    with open(path("overlap.tsv"), "w") as f:
+        f.write("start\tend\tphoneme\n0\t0.2\tAA\n0.1\t0.3\tB\n")
+    for args, expected in ((["synthesize", "c", "-o", "x"], "--phonemes FILE"),
+                           (["synthesize", "c", "--text", "a", "--phonemes", "own.tsv", "-o", "x"], "one of them"),
+                           (["synthesize", "empty", "--text", "a", "-o", "x"], "articulate model"),
+                           (["synthesize", "c", "--phonemes", "overlap.tsv", "-o", "x"], "overlap.tsv:3: segment starting at 0.1 overlaps"),
+                           (["synthesize", "c", "--text", "a", "-o", "c/analysis"], "c/analysis")):
+        rc, out, err = run(*args)
+        check(rc != 0 and one_error(err, expected), "%r: %r" % (args, err))
+    check(not os.path.exists(path("x")), "nothing half-written")
 
 # Run again: the toolkit's own folder is replaced; a user's folder is not.
 rc, out, err = run("analyze", "c")

@@ -59,7 +59,8 @@ check(rc == 0 and lines and lines[-1].startswith("reading good.tsv: 100%"), "pro
 rc, out, err = run("demo", "--out", "demo")
 check(rc == 0 and os.path.exists(os.path.join(work, "demo", "corpus.json")), "demo: %r" % err)
 check("Stages run: Core, Simulation (simulate), Acquisition (decode), Preprocessing (preprocess), Registration (register), "
-      "Speech (label), Model (model), Analysis (analyze)" in out and "not built yet: synthesize" in out
+      "Speech (label), Model (model), Analysis (analyze), Synthesis (synthesize)" in out and "not built yet: export" in out
+      and "[synthesize] 18 triphones" in out and os.path.exists(os.path.join(work, "demo", "synthesis", "frames.pvd"))
       and "decoded 107 of 107 frames" in out and "[analyze] a star of" in out and "viseme codes" in out
       and os.path.exists(os.path.join(work, "demo", "analysis", "visemes.tsv"))
       and "[model] 20 components from" in out and "reconstruction RMS over the region" in out

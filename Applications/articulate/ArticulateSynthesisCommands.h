@@ -1,0 +1,23 @@
+/**
+ * @file ArticulateSynthesisCommands.h
+ * @brief `articulate synthesize`: a new utterance's face from the corpus's triphones.
+ */
+#ifndef ArticulateSynthesisCommands_h
+#define ArticulateSynthesisCommands_h
+
+#include "ArticulateCommandLine.h"
+
+#include <string>
+#include <vector>
+
+namespace articulate
+{
+namespace cli
+{
+void AddSynthesisCommands(CLI::App& app, std::vector<Command>& commands);
+/// The demo's synthesis of a text not in its corpus, into OUT.
+void RunSynthesizeText(const std::string& corpus, const std::string& text, const std::string& out);
+} // namespace cli
+} // namespace articulate
+
+#endif

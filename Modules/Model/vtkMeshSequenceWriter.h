@@ -1,0 +1,63 @@
+/**
+ * @class   vtkMeshSequenceWriter
+ * @brief   Writes every time step of a mesh series as VTK XML files and a ParaView collection.
+ *
+ * The input is a vtkPolyData algorithm publishing TIME_STEPS (such as
+ * vtkModelReconstruction of a synthesized trajectory). Write() asks for each
+ * time step in turn and writes `DIRECTORY/frames/frame_NNNNN.vtp` and
+ * `DIRECTORY/frames.pvd` (each frame's time; ParaView plays it), the layout
+ * of the registered meshes. The frames are written into a temporary folder
+ * and moved into place when all are there; a `frames` folder the toolkit did
+ * not write is refused unless Force is on.
+ */
+#ifndef vtkMeshSequenceWriter_h
+#define vtkMeshSequenceWriter_h
+
+#include "ArticulateModelModule.h" // For export macro
+#include "vtkPolyDataAlgorithm.h"
+
+#include <string> // For std::string
+
+class ARTICULATEMODEL_EXPORT vtkMeshSequenceWriter : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkMeshSequenceWriter* New();
+  vtkTypeMacro(vtkMeshSequenceWriter, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// The folder that receives frames.pvd and frames/.
+  vtkSetStdStringFromCharMacro(Directory);
+  vtkGetCharFromStdStringMacro(Directory);
+  ///@}
+
+  ///@{
+  /// Replace a frames folder the toolkit did not write (default off).
+  vtkSetMacro(Force, bool);
+  vtkGetMacro(Force, bool);
+  vtkBooleanMacro(Force, bool);
+  ///@}
+
+  /// Writes every time step; false with ErrorMessage. Progress events.
+  bool Write();
+
+  /// After Write: the frames written.
+  vtkGetMacro(NumberOfFrames, int);
+
+  vtkGetCharFromStdStringMacro(ErrorMessage);
+
+protected:
+  vtkMeshSequenceWriter();
+  ~vtkMeshSequenceWriter() override = default;
+
+  std::string Directory;
+  bool Force = false;
+  int NumberOfFrames = 0;
+  std::string ErrorMessage;
+
+private:
+  vtkMeshSequenceWriter(const vtkMeshSequenceWriter&) = delete;
+  void operator=(const vtkMeshSequenceWriter&) = delete;
+};
+
+#endif

@@ -1,0 +1,186 @@
+#include "vtkTriphoneSynthesizer.h"
+
+#include "AnalysisTables.h"
+#include "ArticulateAlgorithmErrors.h"
+#include "TriphoneSynthesis.h"
+#include "VisemeSubstitution.h"
+#include "vtkArticulateArrayNames.h"
+#include "vtkArticulateJSON.h"
+#include "vtkDoubleArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkStringArray.h"
+#include "vtkTable.h"
+
+#include <stdexcept>
+
+vtkStandardNewMacro(vtkTriphoneSynthesizer);
+
+vtkTriphoneSynthesizer::vtkTriphoneSynthesizer()
+{
+  this->SetNumberOfInputPorts(3);
+  this->SetNumberOfOutputPorts(2);
+}
+
+int vtkTriphoneSynthesizer::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkTable");
+  return 1;
+}
+
+int vtkTriphoneSynthesizer::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkTable* segments = vtkTable::GetData(inputVector[0]);
+  vtkTable* coefficients = vtkTable::GetData(inputVector[1]);
+  vtkTable* visemes = vtkTable::GetData(inputVector[2]);
+  vtkTable* trajectory = vtkTable::GetData(outputVector, 0);
+  vtkTable* report = vtkTable::GetData(outputVector, 1);
+  return articulate::RunReportingErrors(this, this->ErrorMessage, [&] {
+    using namespace articulate;
+    if (!coefficients || !visemes)
+    {
+      throw std::runtime_error("vtkTriphoneSynthesizer: the coefficient table (port 1) and the viseme table (port 2) are needed");
+    }
+    // The database from the coefficient table.
+    const Eigen::MatrixXd values = tables::NumberedColumns(coefficients, names::CoefficientPrefix);
+    const auto sequences = tables::TextColumn(coefficients, names::Sequence);
+    const auto frames = tables::IntegerColumn(coefficients, names::Frame);
+    const auto phonemes = tables::TextColumn(coefficients, names::Phoneme);
+    const auto isViseme = tables::IntegerColumn(coefficients, names::IsViseme);
+    vtkAbstractArray* times = coefficients->GetColumnByName(names::Time);
+    if (!times)
+    {
+      throw std::runtime_error("the coefficient table has no column Time");
+    }
+    std::vector<synthesis::FrameRow> rows(static_cast<std::size_t>(values.rows()));
+    for (Eigen::Index r = 0; r < values.rows(); ++r)
+    {
+      auto& row = rows[static_cast<std::size_t>(r)];
+      row.Sequence = sequences[static_cast<std::size_t>(r)];
+      row.Frame = static_cast<int>(frames[static_cast<std::size_t>(r)]);
+      row.Time = times->GetVariantValue(r).ToDouble();
+      row.Phoneme = phonemes[static_cast<std::size_t>(r)];
+      row.IsViseme = isViseme[static_cast<std::size_t>(r)] != 0;
+      row.Coefficients = values.row(r).transpose();
+    }
+    const std::vector<synthesis::Triphone> database = synthesis::BuildTriphones(rows);
+    if (database.empty())
+    {
+      throw std::runtime_error("the coefficient table holds no triphone (are its frames labelled? articulate label)");
+    }
+    // The codes.
+    std::map<std::string, std::vector<int>> codes;
+    const auto codePhonemes = tables::TextColumn(visemes, names::Phoneme);
+    const auto codeTexts = tables::TextColumn(visemes, names::Code);
+    for (std::size_t r = 0; r < codeTexts.size(); ++r)
+    {
+      codes[codePhonemes[r]] = substitution::ParseCode(codeTexts[r]);
+    }
+    // The targets.
+    std::vector<synthesis::TargetSegment> targets;
+    vtkAbstractArray* start = segments->GetColumnByName(names::Start);
+    vtkAbstractArray* end = segments->GetColumnByName(names::End);
+    const auto labels = tables::TextColumn(segments, names::Phoneme);
+    if (!start || !end)
+    {
+      throw std::runtime_error("the target segments have no Start or End column");
+    }
+    for (vtkIdType r = 0; r < segments->GetNumberOfRows(); ++r)
+    {
+      targets.push_back({ start->GetVariantValue(r).ToDouble(), end->GetVariantValue(r).ToDouble(), labels[static_cast<std::size_t>(r)] });
+    }
+    synthesis::SynthesisOptions options;
+    options.MaximumCandidates = this->MaximumCandidates;
+    options.Concatenation =
+      this->ConcatenationCost == DISTANCE ? synthesis::ConcatenationCost::Distance : synthesis::ConcatenationCost::Tangent;
+    options.Rate = this->Rate;
+    options.CutOff = this->CutOff;
+    const synthesis::SynthesisResult result = synthesis::Synthesize(database, codes, targets, values.cols(), options);
+
+    trajectory->Initialize();
+    vtkNew<vtkDoubleArray> time;
+    time->SetName(names::Time);
+    for (Eigen::Index s = 0; s < result.Times.size(); ++s)
+    {
+      time->InsertNextValue(result.Times(s));
+    }
+    trajectory->AddColumn(time);
+    tables::SetNumberedColumns(trajectory, names::CoefficientPrefix, result.Trajectory);
+
+    report->Initialize();
+    vtkNew<vtkStringArray> phoneme, sequence, previous, central, next;
+    vtkNew<vtkDoubleArray> segmentStart, segmentEnd, concatenation;
+    vtkNew<vtkIntArray> centralFrame, theta;
+    phoneme->SetName(names::Phoneme);
+    segmentStart->SetName(names::Start);
+    segmentEnd->SetName(names::End);
+    sequence->SetName(names::Sequence);
+    previous->SetName("Previous");
+    central->SetName("Central");
+    next->SetName("Next");
+    centralFrame->SetName("CentralFrame");
+    theta->SetName("SubstitutionCost");
+    concatenation->SetName("ConcatenationCost");
+    for (std::size_t i = 0; i < targets.size(); ++i)
+    {
+      phoneme->InsertNextValue(targets[i].Phoneme);
+      segmentStart->InsertNextValue(targets[i].Start);
+      segmentEnd->InsertNextValue(targets[i].End);
+      const int chosen = result.Chosen[i];
+      const synthesis::Triphone* t = chosen >= 0 ? &database[static_cast<std::size_t>(chosen)] : nullptr;
+      sequence->InsertNextValue(t ? t->Sequence : "");
+      previous->InsertNextValue(t ? t->Phonemes[0] : "");
+      central->InsertNextValue(t ? t->Phonemes[1] : NeutralClusterName);
+      next->InsertNextValue(t ? t->Phonemes[2] : "");
+      centralFrame->InsertNextValue(t ? t->Frames[1] : -1);
+      theta->InsertNextValue(result.SubstitutionCost[i]);
+      concatenation->InsertNextValue(result.Concatenation[i]);
+    }
+    for (vtkAbstractArray* column : std::initializer_list<vtkAbstractArray*>{ phoneme, segmentStart, segmentEnd, sequence,
+           previous, central, next, centralFrame, theta, concatenation })
+    {
+      report->AddColumn(column);
+    }
+    this->MeanCost = result.MeanCost;
+    this->NumberOfSubstituted = result.Substituted;
+    this->NumberOfNeutral = result.Neutral;
+    this->NumberOfTriphones = static_cast<int>(targets.size());
+    this->DatabaseSize = static_cast<int>(database.size());
+  });
+}
+
+bool vtkTriphoneSynthesizer::WriteReport(const char* fileName, const char* commandLine)
+{
+  return articulate::RunReportingErrors(this, this->ErrorMessage, [&] {
+    using namespace articulate;
+    json::Value report;
+    report["format"] = "articulate-synthesis";
+    report["version"] = 1;
+    report["method"] = "triphone";
+    report["triphones"] = this->NumberOfTriphones;
+    report["substituted"] = this->NumberOfSubstituted;
+    report["neutral"] = this->NumberOfNeutral;
+    report["mean_cost"] = this->MeanCost;
+    report["database_triphones"] = this->DatabaseSize;
+    report["rate"] = this->Rate;
+    report["cut_off_hz"] = this->CutOff;
+    report["concatenation"] = this->ConcatenationCost == DISTANCE ? "distance" : "tangent";
+    report["candidates"] = this->MaximumCandidates;
+    report["provenance"] = { { "command_line", commandLine ? commandLine : "" },
+      { "toolkit", std::string("articulate ") + ARTICULATE_VERSION } };
+    json::WriteFile(fileName ? fileName : "", report);
+  }) != 0;
+}
+
+void vtkTriphoneSynthesizer::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "MaximumCandidates: " << this->MaximumCandidates << "\n";
+  os << indent << "ConcatenationCost: " << this->ConcatenationCost << "\n";
+  os << indent << "Rate: " << this->Rate << "\n";
+  os << indent << "CutOff: " << this->CutOff << "\n";
+}

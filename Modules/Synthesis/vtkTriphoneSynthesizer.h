@@ -1,0 +1,111 @@
+/**
+ * @class   vtkTriphoneSynthesizer
+ * @brief   A new utterance's coefficient trajectory by triphone concatenation (thesis chapter 11, Eqs 11.1-11.6).
+ *
+ * Input 0: the target phoneme segments (`Start`, `End`, `Phoneme`: the
+ * output of vtkPhonemeSegmentReader for any segment file Core reads, of
+ * vtkForcedAligner for a new recording, of vtkSpeechSynthesizer for a text).
+ * Input 1: the corpus's coefficient table (vtkCoefficientTableReader): the
+ * triphone database is built from it (TriphoneDatabase.h: every three
+ * consecutive phoneme spans of a sequence). Input 2: the viseme table
+ * (`analysis/visemes.tsv` by vtkDelimitedTableReader with `Code` as text, or
+ * vtkVisemeStarAnalysis's output 0): the codes the substitution rule works
+ * on. The kernel is articulate::synthesis::Synthesize (TriphoneSynthesis.h).
+ *
+ * Output 0: the trajectory, `Time` (s, from the first segment's start) and
+ * `a1`...`aN` at Rate samples per second, low-pass filtered at CutOff: what
+ * vtkModelReconstruction turns into faces. Output 1: one row per target
+ * triphone: `Phoneme`, `Start`, `End`, the chosen triphone's `Sequence`,
+ * `Previous`, `Central`, `Next` and `CentralFrame` (empty and -1 for the
+ * neutral face), `SubstitutionCost` (theta) and `ConcatenationCost` (phi to
+ * the previous choice).
+ */
+#ifndef vtkTriphoneSynthesizer_h
+#define vtkTriphoneSynthesizer_h
+
+#include "ArticulateSynthesisModule.h" // For export macro
+#include "vtkTableAlgorithm.h"
+
+#include <string> // For std::string
+
+class ARTICULATESYNTHESIS_EXPORT vtkTriphoneSynthesizer : public vtkTableAlgorithm
+{
+public:
+  static vtkTriphoneSynthesizer* New();
+  vtkTypeMacro(vtkTriphoneSynthesizer, vtkTableAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// The corpus's coefficient table (port 1) and the viseme table (port 2).
+  void SetCoefficientsConnection(vtkAlgorithmOutput* table) { this->SetInputConnection(1, table); }
+  void SetVisemeTableConnection(vtkAlgorithmOutput* table) { this->SetInputConnection(2, table); }
+
+  ///@{
+  /// Candidates kept per target triphone, least substitution cost first (default 50).
+  vtkSetClampMacro(MaximumCandidates, int, 1, 100000);
+  vtkGetMacro(MaximumCandidates, int);
+  ///@}
+
+  enum ConcatenationCosts
+  {
+    TANGENT = 0, ///< -cos of the angle of the central visemes' tangents (Eq. 11.5, default)
+    DISTANCE = 1 ///< the integral of the distance between the blended transitions (Eq. 11.4)
+  };
+  ///@{
+  vtkSetClampMacro(ConcatenationCost, int, TANGENT, DISTANCE);
+  vtkGetMacro(ConcatenationCost, int);
+  ///@}
+
+  ///@{
+  /// Output samples per second (default 100, thesis 8.6) and the low-pass
+  /// cut-off in Hz (default 12, above natural mouth motion; 0: none).
+  vtkSetClampMacro(Rate, double, 1.0, 10000.0);
+  vtkGetMacro(Rate, double);
+  vtkSetClampMacro(CutOff, double, 0.0, 1000.0);
+  vtkGetMacro(CutOff, double);
+  ///@}
+
+  ///@{
+  /// After an update: Eq. 11.6's cost per triphone (the thesis's quality
+  /// measure), the triphones substituted (theta > 0) and those given the
+  /// neutral face, and the database's size.
+  vtkGetMacro(MeanCost, double);
+  vtkGetMacro(NumberOfSubstituted, int);
+  vtkGetMacro(NumberOfNeutral, int);
+  vtkGetMacro(NumberOfTriphones, int);
+  vtkGetMacro(DatabaseSize, int);
+  ///@}
+
+  /**
+   * After an update: the synthesis's report as JSON (`articulate-synthesis`,
+   * version 1: triphones, substituted, neutral, mean_cost, database_triphones,
+   * rate, cut_off_hz, concatenation, candidates, provenance {command_line,
+   * toolkit}), written atomically; false with ErrorMessage.
+   */
+  bool WriteReport(const char* fileName, const char* commandLine = "");
+
+  vtkGetCharFromStdStringMacro(ErrorMessage);
+
+protected:
+  vtkTriphoneSynthesizer();
+  ~vtkTriphoneSynthesizer() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int MaximumCandidates = 50;
+  int ConcatenationCost = TANGENT;
+  double Rate = 100.0;
+  double CutOff = 12.0;
+  double MeanCost = 0.0;
+  int NumberOfSubstituted = 0;
+  int NumberOfNeutral = 0;
+  int NumberOfTriphones = 0;
+  int DatabaseSize = 0;
+  std::string ErrorMessage;
+
+private:
+  vtkTriphoneSynthesizer(const vtkTriphoneSynthesizer&) = delete;
+  void operator=(const vtkTriphoneSynthesizer&) = delete;
+};
+
+#endif
