@@ -1,5 +1,7 @@
 #include "TriphoneDatabase.h"
 
+#include "vtkArticulateArrayNames.h"
+
 #include <stdexcept>
 
 namespace articulate
@@ -43,12 +45,16 @@ std::vector<Triphone> BuildTriphones(const std::vector<FrameRow>& rows)
         spans.push_back({ r, rows[r].Phoneme });
       }
     }
-    for (std::size_t s = 0; s + 2 < spans.size(); ++s)
-    {
+    // Beyond a sequence's ends is silence (the still start, the tail): its
+    // first span has SIL before it (v1 = v2) and its last SIL after it (v3 =
+    // the last frame), so that they have triphones too.
+    const bool sequenceStart = begin == 0 || rows[begin - 1].Sequence != rows[begin].Sequence;
+    const bool sequenceEnd = end == rows.size() || rows[end].Sequence != rows[begin].Sequence;
+    auto add = [&](const std::string& previous, std::size_t first, std::size_t central, const std::string& next,
+                 std::size_t last) {
       Triphone t;
       t.Sequence = rows[begin].Sequence;
-      const std::size_t first = spans[s].First, central = spans[s + 1].First, last = spans[s + 2].First;
-      t.Phonemes = { spans[s].Phoneme, spans[s + 1].Phoneme, spans[s + 2].Phoneme };
+      t.Phonemes = { previous, rows[central].Phoneme, next };
       t.Frames = { rows[first].Frame, rows[central].Frame, rows[last].Frame };
       t.Times = { rows[first].Time, rows[central].Time, rows[last].Time };
       t.Curve.resize(static_cast<Eigen::Index>(last - first + 1), K);
@@ -57,6 +63,18 @@ std::vector<Triphone> BuildTriphones(const std::vector<FrameRow>& rows)
         t.Curve.row(static_cast<Eigen::Index>(r - first)) = rows[r].Coefficients.transpose();
       }
       triphones.push_back(std::move(t));
+    };
+    if (sequenceStart && spans.size() >= 2 && spans[0].First == begin)
+    {
+      add(SilenceName, spans[0].First, spans[0].First, spans[1].Phoneme, spans[1].First);
+    }
+    for (std::size_t s = 0; s + 2 < spans.size(); ++s)
+    {
+      add(spans[s].Phoneme, spans[s].First, spans[s + 1].First, spans[s + 2].Phoneme, spans[s + 2].First);
+    }
+    if (sequenceEnd && spans.size() >= 2)
+    {
+      add(spans[spans.size() - 2].Phoneme, spans[spans.size() - 2].First, spans.back().First, SilenceName, end - 1);
     }
     begin = end;
   }

@@ -8,7 +8,9 @@
  * v2 to the next span's viseme v3: the central viseme's shape in its context
  * and both transitions around it (chapter 11). Every three consecutive spans
  * of a sequence give one, as long as the frames from v1 to v3 are all there
- * (a frame the registration flagged breaks the run).
+ * (a frame the registration flagged breaks the run). Beyond a sequence's ends
+ * is silence: its first span gets the triphone |SIL, first, second| with v1
+ * = v2, its last span |second to last, last, SIL| with v3 its last frame.
  */
 #ifndef TriphoneDatabase_h
 #define TriphoneDatabase_h

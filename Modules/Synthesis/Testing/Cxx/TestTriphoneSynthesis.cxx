@@ -63,10 +63,14 @@ int TestTriphoneSynthesis(int, char*[])
   // Triphones: one per three consecutive spans.
   std::vector<FrameRow> rows = Sequence("s1", spans, K, 1);
   std::vector<Triphone> database = BuildTriphones(rows);
-  ARTICULATE_CHECK(failures, database.size() == 3, "3 triphones from 5 spans: " << database.size());
-  if (database.size() == 3)
+  // One per three consecutive spans, and one at each end of the sequence.
+  ARTICULATE_CHECK(failures, database.size() == 5, "5 triphones from 5 spans: " << database.size());
+  if (database.size() == 5)
   {
-    const Triphone& t = database[1];
+    ARTICULATE_CHECK(failures, database[0].Phonemes[0] == "SIL" && database[0].Frames[0] == 0 && database[0].Frames[1] == 0 &&
+        database[0].Frames[2] == 4 && database[4].Phonemes[2] == "SIL" && database[4].Frames[2] == 22,
+      "silence beyond the ends: |SIL, SIL, AA| from frame 0, |IY, SIL, SIL| to the last frame");
+    const Triphone& t = database[2];
     ARTICULATE_CHECK(failures, t.Phonemes[0] == "AA" && t.Phonemes[1] == "B" && t.Phonemes[2] == "IY", "labels");
     ARTICULATE_CHECK(failures, t.Frames[0] == 4 && t.Frames[1] == 9 && t.Frames[2] == 12 && t.Curve.rows() == 9,
       "frames v1, v2, v3: " << t.Frames[0] << " " << t.Frames[1] << " " << t.Frames[2]);
@@ -74,7 +78,7 @@ int TestTriphoneSynthesis(int, char*[])
   }
   // A flagged frame (missing from the table) inside B breaks the run.
   const std::vector<Triphone> broken = BuildTriphones(Sequence("s2", spans, K, 1, 10));
-  ARTICULATE_CHECK(failures, broken.size() == 1, "no triphone across a missing frame: " << broken.size());
+  ARTICULATE_CHECK(failures, broken.size() == 3, "no triphone across a missing frame (2 before it, 1 after): " << broken.size());
 
   // Resynthesis: codes far apart, so each target's only candidate is its own triphone.
   const std::map<std::string, std::vector<int>> codes{ { "SIL", { 0, 0, 0, 1 } }, { "AA", { 5, 0, 0, 0 } },
@@ -92,7 +96,7 @@ int TestTriphoneSynthesis(int, char*[])
   }
   ARTICULATE_CHECK(failures, again.Trajectory.rows() == 15 && worst < 1e-9 && again.Substituted == 0 && again.Neutral == 0,
     "a recorded sentence from its own triphones is the recording: " << again.Trajectory.rows() << " samples, worst " << worst);
-  ARTICULATE_CHECK(failures, again.Chosen == std::vector<int>({ 0, 1, 2 }), "its own triphones chosen");
+  ARTICULATE_CHECK(failures, again.Chosen == std::vector<int>({ 1, 2, 3 }), "its own triphones chosen");
 
   // The dynamic programme against brute force: two recordings of the same
   // sentence (same codes), so each target has two candidates.
@@ -114,7 +118,7 @@ int TestTriphoneSynthesis(int, char*[])
       {
         for (int c = 0; c < 2; ++c)
         {
-          const int j[3] = { 3 * a, 3 * b + 1, 3 * c + 2 }; // sequence a's triphones are 0-2, b's 3-5
+          const int j[3] = { 5 * a + 1, 5 * b + 2, 5 * c + 3 }; // sequence a's inner triphones are 1-3, b's 6-8
           double cost = 0.0;
           for (int i = 1; i < 3; ++i)
           {
