@@ -40,6 +40,7 @@ struct SynthesizeOptions
   double Rate = 100.0;
   double CutOff = 12.0;
   std::string Concatenation = "tangent";
+  std::string Method = "triphone";
   int Candidates = 50;
   bool Meshes = true;
   bool Force = false;
@@ -68,6 +69,10 @@ void RunSynthesize(const SynthesizeOptions& o)
   {
     throw CommandError("give the phonemes (--phonemes FILE) or a text to speak (--text \"...\"), one of them");
   }
+  if (o.Method != "triphone" && o.Method != "average" && o.Method != "pca")
+  {
+    throw CommandError("--method '" + o.Method + "' is not triphone, average or pca");
+  }
   if (o.Concatenation != "tangent" && o.Concatenation != "distance")
   {
     throw CommandError("--concatenation '" + o.Concatenation + "' is not tangent or distance");
@@ -81,7 +86,8 @@ void RunSynthesize(const SynthesizeOptions& o)
       throw CommandError(file + ": not found (make the model first: articulate model " + o.Corpus + ")");
     }
   }
-  if (!Exists(layout::VisemeTable(analysisFolder)))
+  const bool triphone = o.Method == "triphone";
+  if (triphone && !Exists(layout::VisemeTable(analysisFolder)))
   {
     throw CommandError(layout::VisemeTable(analysisFolder) + ": not found (analyze the corpus first: articulate analyze " +
       o.Corpus + ")");
@@ -122,7 +128,13 @@ void RunSynthesize(const SynthesizeOptions& o)
   vtkNew<vtkTriphoneSynthesizer> synthesizer;
   synthesizer->SetInputData(targets);
   synthesizer->SetCoefficientsConnection(coefficients->GetOutputPort());
-  synthesizer->SetVisemeTableConnection(visemes->GetOutputPort());
+  if (triphone)
+  {
+    synthesizer->SetVisemeTableConnection(visemes->GetOutputPort());
+  }
+  synthesizer->SetMethod(triphone ? vtkTriphoneSynthesizer::TRIPHONE
+      : o.Method == "average"     ? vtkTriphoneSynthesizer::AVERAGE
+                                  : vtkTriphoneSynthesizer::PCA);
   synthesizer->SetRate(o.Rate);
   synthesizer->SetCutOff(o.CutOff);
   synthesizer->SetMaximumCandidates(o.Candidates);
@@ -221,6 +233,9 @@ void AddSynthesisCommands(CLI::App& app, std::vector<Command>& commands)
   s->add_option("--analysis", o->Analysis, "Analysis folder with visemes.tsv (default: CORPUS/analysis)");
   s->add_option("--fps", o->Rate, "Samples per second (thesis 8.6: 100)")->capture_default_str()->check(CLI::Range(1.0, 10000.0));
   s->add_option("--cutoff", o->CutOff, "Low-pass cut-off in Hz (0: none)")->capture_default_str()->check(CLI::Range(0.0, 1000.0));
+  s->add_option("--method", o->Method,
+    "triphone (the thesis's), average (average visemes, Eq. 8.16) or pca (substitution by the average visemes' distance, 13.4)")
+    ->capture_default_str();
   s->add_option("--concatenation", o->Concatenation, "tangent (Eq. 11.5) or distance (Eq. 11.4)")->capture_default_str();
   s->add_option("--candidates", o->Candidates, "Candidates kept per triphone")->capture_default_str()->check(CLI::Range(1, 100000));
   s->add_flag("--no-meshes", [o](std::int64_t) { o->Meshes = false; }, "Write the trajectory only, not the faces");

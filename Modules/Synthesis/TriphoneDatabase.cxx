@@ -80,5 +80,32 @@ std::vector<Triphone> BuildTriphones(const std::vector<FrameRow>& rows)
   }
   return triphones;
 }
+std::map<std::string, Eigen::VectorXd> AverageVisemes(const std::vector<FrameRow>& rows)
+{
+  std::map<std::string, Eigen::VectorXd> sums;
+  std::map<std::string, int> counts;
+  for (const FrameRow& row : rows)
+  {
+    if (!row.IsViseme || row.Phoneme.empty())
+    {
+      continue;
+    }
+    auto found = sums.find(row.Phoneme);
+    if (found == sums.end())
+    {
+      sums[row.Phoneme] = row.Coefficients;
+    }
+    else
+    {
+      found->second += row.Coefficients;
+    }
+    ++counts[row.Phoneme];
+  }
+  for (auto& entry : sums)
+  {
+    entry.second /= static_cast<double>(counts[entry.first]);
+  }
+  return sums;
+}
 } // namespace synthesis
 } // namespace articulate

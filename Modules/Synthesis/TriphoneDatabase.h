@@ -20,6 +20,7 @@
 #include <Eigen/Dense> // For the trajectories
 
 #include <array>  // For std::array
+#include <map>    // For std::map
 #include <string> // For std::string
 #include <vector> // For std::vector
 
@@ -58,6 +59,10 @@ struct ARTICULATESYNTHESIS_EXPORT Triphone
 /// order). Throws std::invalid_argument on rows whose coefficients differ in
 /// length.
 ARTICULATESYNTHESIS_EXPORT std::vector<Triphone> BuildTriphones(const std::vector<FrameRow>& rows);
+
+/// Each phoneme's average viseme: the mean coefficients of its viseme frames
+/// (the first frame of each span, thesis 8.4.2), the clusters of thesis 8.6.
+ARTICULATESYNTHESIS_EXPORT std::map<std::string, Eigen::VectorXd> AverageVisemes(const std::vector<FrameRow>& rows);
 } // namespace synthesis
 } // namespace articulate
 

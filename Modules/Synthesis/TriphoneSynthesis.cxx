@@ -8,6 +8,7 @@
 #include <limits>
 #include <numeric>
 #include <sstream>
+#include <tuple>
 #include <stdexcept>
 
 namespace articulate
@@ -54,6 +55,97 @@ Eigen::RowVectorXd Tangent(const Triphone& t)
   return t.Curve.row(after) - t.Curve.row(before);
 }
 } // namespace
+
+CodeSubstitutionRule::CodeSubstitutionRule(const std::map<std::string, std::vector<int>>& codes)
+  : Codes(codes)
+  , Pit(codes.empty() ? 1 : codes.begin()->second.size(), 0)
+{
+}
+
+const std::vector<int>& CodeSubstitutionRule::CodeOf(const std::string& phoneme) const
+{
+  const auto found = this->Codes.find(phoneme);
+  return found == this->Codes.end() ? this->Pit : found->second;
+}
+
+double CodeSubstitutionRule::Central(const std::string& target, const std::string& candidate) const
+{
+  return substitution::Cost(this->CodeOf(target), this->CodeOf(candidate));
+}
+
+double CodeSubstitutionRule::Context(const std::string& target, const std::string& candidate) const
+{
+  const int cost = substitution::Cost(this->CodeOf(target), this->CodeOf(candidate));
+  return cost >= 0 ? cost : this->Neutral(target);
+}
+
+double CodeSubstitutionRule::Neutral(const std::string& target) const
+{
+  return substitution::Cost(this->CodeOf(target), this->Pit);
+}
+
+DistanceSubstitutionRule::DistanceSubstitutionRule(
+  const std::map<std::string, Eigen::VectorXd>& averages, int nearest, double maximumDistance)
+  : Averages(averages)
+{
+  double largest = 0.0;
+  for (const auto& a : averages)
+  {
+    std::vector<std::pair<double, std::string>> order;
+    for (const auto& b : averages)
+    {
+      const double d = (a.second - b.second).norm();
+      largest = std::max(largest, d);
+      if (maximumDistance <= 0.0 || d <= maximumDistance)
+      {
+        order.emplace_back(d, b.first);
+      }
+    }
+    std::sort(order.begin(), order.end());
+    order.resize(std::min<std::size_t>(order.size(), static_cast<std::size_t>(std::max(1, nearest))));
+    for (const auto& o : order)
+    {
+      this->Allowed[a.first].push_back(o.second);
+    }
+  }
+  this->Limit = maximumDistance > 0.0 ? maximumDistance : largest;
+}
+
+Eigen::VectorXd DistanceSubstitutionRule::AverageOf(const std::string& phoneme) const
+{
+  const auto found = this->Averages.find(phoneme);
+  if (found != this->Averages.end())
+  {
+    return found->second;
+  }
+  return this->Averages.empty() ? Eigen::VectorXd() : Eigen::VectorXd::Zero(this->Averages.begin()->second.size());
+}
+
+double DistanceSubstitutionRule::Central(const std::string& target, const std::string& candidate) const
+{
+  if (target == candidate)
+  {
+    return 0.0;
+  }
+  const auto allowed = this->Allowed.find(target);
+  if (allowed == this->Allowed.end() ||
+    std::find(allowed->second.begin(), allowed->second.end(), candidate) == allowed->second.end())
+  {
+    return -1.0;
+  }
+  return (this->AverageOf(target) - this->AverageOf(candidate)).norm();
+}
+
+double DistanceSubstitutionRule::Context(const std::string& target, const std::string& candidate) const
+{
+  const double cost = this->Central(target, candidate);
+  return cost >= 0.0 ? cost : this->Limit;
+}
+
+double DistanceSubstitutionRule::Neutral(const std::string& target) const
+{
+  return this->AverageOf(target).norm();
+}
 
 Eigen::VectorXd SampleNormalized(const Eigen::MatrixXd& curve, Eigen::Index first, Eigen::Index last, double u)
 {
@@ -103,46 +195,50 @@ Eigen::MatrixXd LowPass(const Eigen::MatrixXd& samples, double rate, double cutO
 SynthesisResult Synthesize(const std::vector<Triphone>& database, const std::map<std::string, std::vector<int>>& codes,
   const std::vector<TargetSegment>& targets, Eigen::Index coefficients, const SynthesisOptions& options)
 {
+  return Synthesize(database, CodeSubstitutionRule(codes), targets, coefficients, options);
+}
+
+SynthesisResult Synthesize(const std::vector<Triphone>& database, const SubstitutionRule& rule,
+  const std::vector<TargetSegment>& targets, Eigen::Index coefficients, const SynthesisOptions& options)
+{
   CheckTargets(targets);
-  const std::size_t digits = codes.empty() ? 1 : codes.begin()->second.size();
-  const std::vector<int> neutral(digits, 0);
-  auto codeOf = [&](const std::string& phoneme) -> const std::vector<int>& {
-    const auto found = codes.find(phoneme);
-    return found == codes.end() ? neutral : found->second;
-  };
   const std::size_t n = targets.size();
   const int keep = std::max(1, options.MaximumCandidates);
 
   // Candidates per target triphone, least theta first (-1: the neutral face).
   std::vector<std::vector<int>> candidates(n);
-  std::vector<std::vector<int>> theta(n);
+  std::vector<std::vector<double>> theta(n);
   for (std::size_t i = 0; i < n; ++i)
   {
     const std::string& previous = i > 0 ? targets[i - 1].Phoneme : std::string(SilenceName);
     const std::string& next = i + 1 < n ? targets[i + 1].Phoneme : std::string(SilenceName);
-    std::vector<std::pair<int, int>> ranked; // (theta, triphone)
-    const std::vector<int>& targetPrevious = codeOf(previous);
-    const std::vector<int>& targetCentral = codeOf(targets[i].Phoneme);
-    const std::vector<int>& targetNext = codeOf(next);
+    // (theta, how inexact, triphone): where costs tie, an exact triphone first.
+    std::vector<std::tuple<double, int, int>> ranked;
     for (std::size_t j = 0; j < database.size(); ++j)
     {
       const Triphone& t = database[j];
-      // The central viseme must be included in the target's (10.3); a
-      // context viseme that is not counts as substituted by PIT, the last
-      // resort of 10.3: the digit sum of the target's code.
-      const int central = substitution::Cost(targetCentral, codeOf(t.Phonemes[1]));
-      if (central < 0 || t.Curve.cols() != coefficients)
+      const double central = rule.Central(targets[i].Phoneme, t.Phonemes[1]);
+      if (central < 0.0 || t.Curve.cols() != coefficients)
       {
         continue;
       }
-      const int before = substitution::Cost(targetPrevious, codeOf(t.Phonemes[0]));
-      const int after = substitution::Cost(targetNext, codeOf(t.Phonemes[2]));
-      const int cost = (before >= 0 ? before : substitution::Cost(targetPrevious, neutral)) + 2 * central +
-        (after >= 0 ? after : substitution::Cost(targetNext, neutral));
-      // Where costs tie, the phonemes themselves: an exact triphone first.
-      const int exact = (t.Phonemes[1] == targets[i].Phoneme ? 0 : 2) + (t.Phonemes[0] == previous ? 0 : 1) +
+      const double cost = rule.Context(previous, t.Phonemes[0]) + 2.0 * central + rule.Context(next, t.Phonemes[2]);
+      const int inexact = (t.Phonemes[1] == targets[i].Phoneme ? 0 : 2) + (t.Phonemes[0] == previous ? 0 : 1) +
         (t.Phonemes[2] == next ? 0 : 1);
-      ranked.emplace_back(4 * cost + exact, static_cast<int>(j));
+      ranked.emplace_back(cost, inexact, static_cast<int>(j));
+    }
+    // "Ideally, a triphone matching the phoneme combination is found; if this
+    // is not the case, one has to look for similar visemes" (10.3): where the
+    // database has the central phoneme itself, its other visemes do not
+    // stand in for it.
+    const bool haveCentral = std::any_of(ranked.begin(), ranked.end(), [&](const std::tuple<double, int, int>& r) {
+      return database[static_cast<std::size_t>(std::get<2>(r))].Phonemes[1] == targets[i].Phoneme;
+    });
+    if (haveCentral && options.PreferSamePhoneme)
+    {
+      ranked.erase(std::remove_if(ranked.begin(), ranked.end(), [&](const std::tuple<double, int, int>& r) {
+        return database[static_cast<std::size_t>(std::get<2>(r))].Phonemes[1] != targets[i].Phoneme;
+      }), ranked.end());
     }
     std::sort(ranked.begin(), ranked.end());
     if (ranked.size() > static_cast<std::size_t>(keep))
@@ -151,14 +247,13 @@ SynthesisResult Synthesize(const std::vector<Triphone>& database, const std::map
     }
     for (const auto& r : ranked)
     {
-      candidates[i].push_back(r.second);
-      theta[i].push_back(r.first / 4);
+      candidates[i].push_back(std::get<2>(r));
+      theta[i].push_back(std::get<0>(r));
     }
     if (candidates[i].empty())
     {
       candidates[i].push_back(-1);
-      const std::vector<int>& central = codeOf(targets[i].Phoneme);
-      theta[i].push_back(2 * std::accumulate(central.begin(), central.end(), 0));
+      theta[i].push_back(2.0 * rule.Neutral(targets[i].Phoneme));
     }
   }
 
@@ -217,7 +312,7 @@ SynthesisResult Synthesize(const std::vector<Triphone>& database, const std::map
   }
   SynthesisResult result;
   result.Chosen.assign(n, -1);
-  result.SubstitutionCost.assign(n, 0);
+  result.SubstitutionCost.assign(n, 0.0);
   result.Concatenation.assign(n, 0.0);
   std::size_t best = static_cast<std::size_t>(
     std::min_element(total[n - 1].begin(), total[n - 1].end()) - total[n - 1].begin());
@@ -273,6 +368,58 @@ SynthesisResult Synthesize(const std::vector<Triphone>& database, const std::map
       trajectory.row(s) = (a < 0 ? rest
         : SampleNormalized(database[static_cast<std::size_t>(a)].Curve, database[static_cast<std::size_t>(a)].CentralRow(),
             database[static_cast<std::size_t>(a)].Curve.rows() - 1, u)).transpose();
+    }
+  }
+  result.Trajectory = LowPass(trajectory, options.Rate, options.CutOff);
+  return result;
+}
+SynthesisResult SynthesizeAverage(const std::map<std::string, Eigen::VectorXd>& averages,
+  const std::vector<TargetSegment>& targets, Eigen::Index coefficients, const SynthesisOptions& options)
+{
+  CheckTargets(targets);
+  const auto n = static_cast<Eigen::Index>(targets.size());
+  Eigen::MatrixXd slots(n, coefficients);
+  SynthesisResult result;
+  result.Chosen.assign(targets.size(), -1);
+  result.SubstitutionCost.assign(targets.size(), 0.0);
+  result.Concatenation.assign(targets.size(), 0.0);
+  for (Eigen::Index i = 0; i < n; ++i)
+  {
+    const auto found = averages.find(targets[static_cast<std::size_t>(i)].Phoneme);
+    const bool known = found != averages.end() && found->second.size() == coefficients;
+    slots.row(i) = known ? Eigen::RowVectorXd(found->second.transpose()) : Eigen::RowVectorXd::Zero(coefficients);
+    result.Neutral += known ? 0 : 1;
+  }
+  // Eq. 8.16: the context-dependent viseme of each slot.
+  auto slot = [&](Eigen::Index i) { return slots.row(std::clamp<Eigen::Index>(i, 0, n - 1)); };
+  Eigen::MatrixXd keys(n, coefficients);
+  for (Eigen::Index i = 0; i < n; ++i)
+  {
+    keys.row(i) = 0.1 * slot(i - 1) + 0.5 * slot(i) + 0.3 * slot(i + 1) + 0.1 * slot(i + 3);
+  }
+  // Linear between the slots' starts, held after the last.
+  const double start = targets.front().Start, end = targets.back().End;
+  const Eigen::Index samples = std::max<Eigen::Index>(1, static_cast<Eigen::Index>(std::floor((end - start) * options.Rate + 1e-9)) + 1);
+  result.Times.resize(samples);
+  Eigen::MatrixXd trajectory(samples, coefficients);
+  Eigen::Index i = 0;
+  for (Eigen::Index s = 0; s < samples; ++s)
+  {
+    const double t = start + static_cast<double>(s) / options.Rate;
+    result.Times(s) = t;
+    while (i + 1 < n && t >= targets[static_cast<std::size_t>(i + 1)].Start)
+    {
+      ++i;
+    }
+    if (i + 1 < n)
+    {
+      const double a = targets[static_cast<std::size_t>(i)].Start, b = targets[static_cast<std::size_t>(i + 1)].Start;
+      const double u = b > a ? (t - a) / (b - a) : 0.0;
+      trajectory.row(s) = (1.0 - u) * keys.row(i) + u * keys.row(i + 1);
+    }
+    else
+    {
+      trajectory.row(s) = keys.row(i);
     }
   }
   result.Trajectory = LowPass(trajectory, options.Rate, options.CutOff);

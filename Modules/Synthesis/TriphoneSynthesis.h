@@ -58,6 +58,11 @@ struct ARTICULATESYNTHESIS_EXPORT SynthesisOptions
 {
   /// Candidates kept per target triphone, least theta first.
   int MaximumCandidates = 50;
+  /// Where the database holds the target's central phoneme, only its
+  /// triphones are candidates (thesis 10.3: "ideally, a triphone matching the
+  /// phoneme combination is found; if this is not the case, one has to look
+  /// for similar visemes"); otherwise every viseme the rule allows.
+  bool PreferSamePhoneme = true;
   ConcatenationCost Concatenation = ConcatenationCost::Tangent;
   /// Output samples per second (thesis 8.6: 100 Hz).
   double Rate = 100.0;
@@ -65,6 +70,65 @@ struct ARTICULATESYNTHESIS_EXPORT SynthesisOptions
   /// default lies above the 2-10 Hz of natural mouth motion (thesis 12.2:
   /// "above the spectral range of natural mouth movements").
   double CutOff = 12.0;
+};
+
+/**
+ * How far a candidate viseme is from a target viseme, for the substitution
+ * cost theta: Central() for the central viseme (negative: it may not stand
+ * in), Context() for the previous and next ones (always a cost: the last
+ * resort where nothing else may), Neutral() for the neutral face (PIT) in
+ * place of the central viseme.
+ */
+class ARTICULATESYNTHESIS_EXPORT SubstitutionRule
+{
+public:
+  virtual ~SubstitutionRule() = default;
+  virtual double Central(const std::string& target, const std::string& candidate) const = 0;
+  virtual double Context(const std::string& target, const std::string& candidate) const = 0;
+  virtual double Neutral(const std::string& target) const = 0;
+};
+
+/**
+ * The LLE codes' rule (thesis 10.3): the sum of the digit differences where
+ * the candidate's code is included in the target's; a context viseme that is
+ * not counts as substituted by PIT (the digit sum of the target's code). A
+ * phoneme without a code counts as PIT.
+ */
+class ARTICULATESYNTHESIS_EXPORT CodeSubstitutionRule : public SubstitutionRule
+{
+public:
+  explicit CodeSubstitutionRule(const std::map<std::string, std::vector<int>>& codes);
+  double Central(const std::string& target, const std::string& candidate) const override;
+  double Context(const std::string& target, const std::string& candidate) const override;
+  double Neutral(const std::string& target) const override;
+
+private:
+  const std::vector<int>& CodeOf(const std::string& phoneme) const;
+  std::map<std::string, std::vector<int>> Codes;
+  std::vector<int> Pit;
+};
+
+/**
+ * The PCA baseline's rule (thesis 13.4): the Euclidean distance between the
+ * phonemes' average visemes, symmetric, limited to each phoneme's Nearest
+ * closest clusters (K, itself included) and to MaximumDistance (D; 0: no
+ * limit); a context viseme beyond them counts as D (or as the largest
+ * distance between averages when D is 0). A phoneme without an average is
+ * the mean face (coefficients 0).
+ */
+class ARTICULATESYNTHESIS_EXPORT DistanceSubstitutionRule : public SubstitutionRule
+{
+public:
+  DistanceSubstitutionRule(const std::map<std::string, Eigen::VectorXd>& averages, int nearest, double maximumDistance);
+  double Central(const std::string& target, const std::string& candidate) const override;
+  double Context(const std::string& target, const std::string& candidate) const override;
+  double Neutral(const std::string& target) const override;
+
+private:
+  Eigen::VectorXd AverageOf(const std::string& phoneme) const;
+  std::map<std::string, Eigen::VectorXd> Averages;
+  std::map<std::string, std::vector<std::string>> Allowed;
+  double Limit = 0.0;
 };
 
 struct ARTICULATESYNTHESIS_EXPORT SynthesisResult
@@ -75,7 +139,7 @@ struct ARTICULATESYNTHESIS_EXPORT SynthesisResult
   /// Per target triphone: the chosen database triphone (-1: the neutral
   /// face), its theta and the concatenation cost to the previous choice.
   std::vector<int> Chosen;
-  std::vector<int> SubstitutionCost;
+  std::vector<double> SubstitutionCost;
   std::vector<double> Concatenation;
   /// Eq. 11.6's total over the triphones, and the triphones substituted
   /// (theta > 0) or given the neutral face.
@@ -93,8 +157,23 @@ struct ARTICULATESYNTHESIS_EXPORT SynthesisResult
  * in time.
  */
 ARTICULATESYNTHESIS_EXPORT SynthesisResult Synthesize(const std::vector<Triphone>& database,
+  const SubstitutionRule& rule, const std::vector<TargetSegment>& targets, Eigen::Index coefficients,
+  const SynthesisOptions& options = {});
+
+/// Synthesize with the codes' rule (CodeSubstitutionRule).
+ARTICULATESYNTHESIS_EXPORT SynthesisResult Synthesize(const std::vector<Triphone>& database,
   const std::map<std::string, std::vector<int>>& codes, const std::vector<TargetSegment>& targets,
   Eigen::Index coefficients, const SynthesisOptions& options = {});
+
+/**
+ * The thesis's first synthesis (8.6, Eq. 8.16): each slot's average viseme
+ * a_i, made context dependent as a'_i = 0.1 a_{i-1} + 0.5 a_i + 0.3 a_{i+1} +
+ * 0.1 a_{i+3} (indices beyond the ends take the first or last slot), placed
+ * at the slot's start and interpolated linearly; sampled and filtered as
+ * Synthesize does. A phoneme without an average is the mean face.
+ */
+ARTICULATESYNTHESIS_EXPORT SynthesisResult SynthesizeAverage(const std::map<std::string, Eigen::VectorXd>& averages,
+  const std::vector<TargetSegment>& targets, Eigen::Index coefficients, const SynthesisOptions& options = {});
 
 /// Eq. 11.2.
 inline double BlendWeight(double u)

@@ -25,9 +25,13 @@ vtkTriphoneSynthesizer::vtkTriphoneSynthesizer()
   this->SetNumberOfOutputPorts(2);
 }
 
-int vtkTriphoneSynthesizer::FillInputPortInformation(int, vtkInformation* info)
+int vtkTriphoneSynthesizer::FillInputPortInformation(int port, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkTable");
+  if (port == 2)
+  {
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
   return 1;
 }
 
@@ -41,9 +45,9 @@ int vtkTriphoneSynthesizer::RequestData(
   vtkTable* report = vtkTable::GetData(outputVector, 1);
   return articulate::RunReportingErrors(this, this->ErrorMessage, [&] {
     using namespace articulate;
-    if (!coefficients || !visemes)
+    if (!coefficients || (!visemes && this->Method == TRIPHONE))
     {
-      throw std::runtime_error("vtkTriphoneSynthesizer: the coefficient table (port 1) and the viseme table (port 2) are needed");
+      throw std::runtime_error("vtkTriphoneSynthesizer: the coefficient table (port 1) and, for the triphone method, the viseme table (port 2) are needed");
     }
     // The database from the coefficient table.
     const Eigen::MatrixXd values = tables::NumberedColumns(coefficients, names::CoefficientPrefix);
@@ -72,14 +76,18 @@ int vtkTriphoneSynthesizer::RequestData(
     {
       throw std::runtime_error("the coefficient table holds no triphone (are its frames labelled? articulate label)");
     }
-    // The codes.
+    // The codes (the triphone method) or the average visemes (the baselines).
     std::map<std::string, std::vector<int>> codes;
-    const auto codePhonemes = tables::TextColumn(visemes, names::Phoneme);
-    const auto codeTexts = tables::TextColumn(visemes, names::Code);
-    for (std::size_t r = 0; r < codeTexts.size(); ++r)
+    if (this->Method == TRIPHONE)
     {
-      codes[codePhonemes[r]] = substitution::ParseCode(codeTexts[r]);
+      const auto codePhonemes = tables::TextColumn(visemes, names::Phoneme);
+      const auto codeTexts = tables::TextColumn(visemes, names::Code);
+      for (std::size_t r = 0; r < codeTexts.size(); ++r)
+      {
+        codes[codePhonemes[r]] = substitution::ParseCode(codeTexts[r]);
+      }
     }
+    const std::map<std::string, Eigen::VectorXd> averages = synthesis::AverageVisemes(rows);
     // The targets.
     std::vector<synthesis::TargetSegment> targets;
     vtkAbstractArray* start = segments->GetColumnByName(names::Start);
@@ -99,7 +107,13 @@ int vtkTriphoneSynthesizer::RequestData(
       this->ConcatenationCost == DISTANCE ? synthesis::ConcatenationCost::Distance : synthesis::ConcatenationCost::Tangent;
     options.Rate = this->Rate;
     options.CutOff = this->CutOff;
-    const synthesis::SynthesisResult result = synthesis::Synthesize(database, codes, targets, values.cols(), options);
+    const synthesis::SynthesisResult result = this->Method == AVERAGE
+      ? synthesis::SynthesizeAverage(averages, targets, values.cols(), options)
+      : this->Method == PCA
+      ? synthesis::Synthesize(database,
+          synthesis::DistanceSubstitutionRule(averages, this->NearestClusters, this->MaximumDistance), targets,
+          values.cols(), options)
+      : synthesis::Synthesize(database, codes, targets, values.cols(), options);
 
     trajectory->Initialize();
     vtkNew<vtkDoubleArray> time;
@@ -113,8 +127,8 @@ int vtkTriphoneSynthesizer::RequestData(
 
     report->Initialize();
     vtkNew<vtkStringArray> phoneme, sequence, previous, central, next;
-    vtkNew<vtkDoubleArray> segmentStart, segmentEnd, concatenation;
-    vtkNew<vtkIntArray> centralFrame, theta;
+    vtkNew<vtkDoubleArray> segmentStart, segmentEnd, concatenation, theta;
+    vtkNew<vtkIntArray> centralFrame;
     phoneme->SetName(names::Phoneme);
     segmentStart->SetName(names::Start);
     segmentEnd->SetName(names::End);
@@ -160,7 +174,7 @@ bool vtkTriphoneSynthesizer::WriteReport(const char* fileName, const char* comma
     json::Value report;
     report["format"] = "articulate-synthesis";
     report["version"] = 1;
-    report["method"] = "triphone";
+    report["method"] = this->Method == AVERAGE ? "average" : this->Method == PCA ? "pca" : "triphone";
     report["triphones"] = this->NumberOfTriphones;
     report["substituted"] = this->NumberOfSubstituted;
     report["neutral"] = this->NumberOfNeutral;
@@ -179,6 +193,9 @@ bool vtkTriphoneSynthesizer::WriteReport(const char* fileName, const char* comma
 void vtkTriphoneSynthesizer::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "Method: " << this->Method << "\n";
+  os << indent << "NearestClusters: " << this->NearestClusters << "\n";
+  os << indent << "MaximumDistance: " << this->MaximumDistance << "\n";
   os << indent << "MaximumCandidates: " << this->MaximumCandidates << "\n";
   os << indent << "ConcatenationCost: " << this->ConcatenationCost << "\n";
   os << indent << "Rate: " << this->Rate << "\n";

@@ -7,7 +7,8 @@
  * vtkForcedAligner for a new recording, of vtkSpeechSynthesizer for a text).
  * Input 1: the corpus's coefficient table (vtkCoefficientTableReader): the
  * triphone database is built from it (TriphoneDatabase.h: every three
- * consecutive phoneme spans of a sequence). Input 2: the viseme table
+ * consecutive phoneme spans of a sequence; and each phoneme's average viseme
+ * for the baselines). Input 2 (for TRIPHONE): the viseme table
  * (`analysis/visemes.tsv` by vtkDelimitedTableReader with `Code` as text, or
  * vtkVisemeStarAnalysis's output 0): the codes the substitution rule works
  * on. The kernel is articulate::synthesis::Synthesize (TriphoneSynthesis.h).
@@ -38,6 +39,27 @@ public:
   /// The corpus's coefficient table (port 1) and the viseme table (port 2).
   void SetCoefficientsConnection(vtkAlgorithmOutput* table) { this->SetInputConnection(1, table); }
   void SetVisemeTableConnection(vtkAlgorithmOutput* table) { this->SetInputConnection(2, table); }
+
+  enum Methods
+  {
+    TRIPHONE = 0, ///< the thesis's method: the LLE codes' substitution rule (chapter 11)
+    AVERAGE = 1,  ///< baseline: average visemes with Eq. 8.16's context weights, linear (8.6)
+    PCA = 2       ///< baseline: triphones substituted by the distance of average visemes (13.4)
+  };
+  ///@{
+  /// The method (default TRIPHONE); the viseme table (port 2) is read by TRIPHONE only.
+  vtkSetClampMacro(Method, int, TRIPHONE, PCA);
+  vtkGetMacro(Method, int);
+  ///@}
+
+  ///@{
+  /// The PCA baseline's limits (thesis 13.4): each phoneme's K closest
+  /// clusters (default 5) within D (default 0: no limit).
+  vtkSetClampMacro(NearestClusters, int, 1, 1000);
+  vtkGetMacro(NearestClusters, int);
+  vtkSetClampMacro(MaximumDistance, double, 0.0, 1e12);
+  vtkGetMacro(MaximumDistance, double);
+  ///@}
 
   ///@{
   /// Candidates kept per target triphone, least substitution cost first (default 50).
@@ -92,6 +114,9 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
+  int Method = TRIPHONE;
+  int NearestClusters = 5;
+  double MaximumDistance = 0.0;
   int MaximumCandidates = 50;
   int ConcatenationCost = TANGENT;
   double Rate = 100.0;

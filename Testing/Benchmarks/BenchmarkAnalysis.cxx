@@ -7,6 +7,8 @@
 //   ArticulateAnalysisBenchmark lle FILE.csv OUT.csv K D [dense|shift-invert|auto]
 //       our LLE of the file, timed (one core: run under taskset with
 //       VTK_SMP_MAX_THREADS=1), with the peak memory.
+//   ArticulateAnalysisBenchmark synthesis DIR [STEP]
+//       leave-one-sentence-out on the corpus `truth` wrote (Synthesis).
 //   ArticulateAnalysisBenchmark codes VISEMES.tsv
 //       the same comparison with the targets for any analysis of a simulated corpus.
 //   ArticulateAnalysisBenchmark truth DIR [SENTENCES]
@@ -22,7 +24,12 @@
 #include "vtkArticulateArrayNames.h"
 #include "vtkArticulateAtomicFile.h"
 #include "vtkCoarticulationModel.h"
+#include "TriphoneDatabase.h"
+#include "TriphoneSynthesis.h"
+#include "VisemeSubstitution.h"
+#include "vtkCoefficientTableReader.h"
 #include "vtkCoefficientTableWriter.h"
+#include "vtkMorphableModelReader.h"
 #include "vtkCorpusAnalysis.h"
 #include "vtkCorpusSentences.h"
 #include "vtkDelimitedTableReader.h"
@@ -230,6 +237,188 @@ int ComparePairs(vtkTable* visemes)
             << pairs << " (" << (pairs ? 100.0 * close / pairs : 0.0) << " %; goal >= 80 %)\n";
   std::cout << "pairs of different targets (distance > " << nearTargets << ") with codes 2 or more apart: " << apart << " of "
             << farPairs << " (" << (farPairs ? 100.0 * apart / farPairs : 0.0) << " %)\n";
+  return 0;
+}
+
+// Leave-one-sentence-out on the corpus `truth` wrote: every `step`-th
+// sentence synthesized from the others with its own (frame) timing, by the
+// three methods, against its recording at the actor's lip vertices.
+int RunLeaveOneOut(const std::string& dir, int step)
+{
+  using namespace articulate;
+  vtkNew<vtkCoefficientTableReader> table;
+  table->SetFileName(layout::Coefficients(layout::ModelFolder(dir)).c_str());
+  table->Update();
+  vtkNew<vtkMorphableModelReader> modelReader;
+  modelReader->SetFileName(layout::ModelMesh(layout::ModelFolder(dir)).c_str());
+  modelReader->Update();
+  vtkNew<vtkDelimitedTableReader> visemes;
+  visemes->SetFileName(layout::VisemeTable(layout::AnalysisFolder(dir)).c_str());
+  visemes->AddTextColumn(names::Code);
+  visemes->AddTextColumn(names::Phoneme);
+  visemes->Update();
+  if (*table->GetErrorMessage() || *modelReader->GetErrorMessage() || *visemes->GetErrorMessage())
+  {
+    std::cerr << "run `truth " << dir << "` first\n";
+    return 1;
+  }
+  const WeightedPCABasis basis = PolyDataToBasis(modelReader->GetOutput());
+  // The actor's lip vertices (its Region codes), on the same grid as the model.
+  vtkNew<vtkParametricHeadSource> head;
+  head->SetPhiStep(4.0);
+  head->SetHeightStep(4.0);
+  head->Update();
+  vtkDataArray* region = head->GetOutput()->GetPointData()->GetArray("Region");
+  std::vector<Eigen::Index> lips;
+  for (vtkIdType v = 0; v < head->GetOutput()->GetNumberOfPoints(); ++v)
+  {
+    const int code = static_cast<int>(region->GetTuple1(v));
+    if (code == RegionUpperLip || code == RegionLowerLip)
+    {
+      lips.push_back(v);
+    }
+  }
+  vtkTable* coefficients = table->GetOutput();
+  const Eigen::Index K = table->GetNumberOfCoefficients();
+  std::vector<synthesis::FrameRow> rows;
+  for (vtkIdType r = 0; r < coefficients->GetNumberOfRows(); ++r)
+  {
+    synthesis::FrameRow row;
+    row.Sequence = coefficients->GetValueByName(r, names::Sequence).ToString();
+    row.Frame = coefficients->GetValueByName(r, names::Frame).ToInt();
+    row.Time = coefficients->GetValueByName(r, names::Time).ToDouble();
+    row.Phoneme = coefficients->GetValueByName(r, names::Phoneme).ToString();
+    row.IsViseme = coefficients->GetValueByName(r, names::IsViseme).ToInt() != 0;
+    row.Coefficients.resize(K);
+    for (Eigen::Index k = 0; k < K; ++k)
+    {
+      row.Coefficients(k) = coefficients->GetValueByName(r, (names::CoefficientPrefix + std::to_string(k + 1)).c_str()).ToDouble();
+    }
+    rows.push_back(row);
+  }
+  std::map<std::string, std::vector<int>> codes;
+  for (vtkIdType r = 0; r < visemes->GetOutput()->GetNumberOfRows(); ++r)
+  {
+    codes[visemes->GetOutput()->GetValueByName(r, names::Phoneme).ToString()] =
+      substitution::ParseCode(visemes->GetOutput()->GetValueByName(r, names::Code).ToString());
+  }
+  std::vector<std::string> sequences;
+  for (const auto& row : rows)
+  {
+    if (sequences.empty() || sequences.back() != row.Sequence)
+    {
+      sequences.push_back(row.Sequence);
+    }
+  }
+  // Lip positions of a coefficient vector (Eq. 8.15 at the lips).
+  auto lipPositions = [&](const Eigen::VectorXd& a) {
+    Eigen::MatrixXd p(static_cast<Eigen::Index>(lips.size()), 3);
+    for (std::size_t v = 0; v < lips.size(); ++v)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        const Eigen::Index i = 3 * lips[v] + c;
+        p(static_cast<Eigen::Index>(v), c) = basis.Mean(i) + basis.Components.row(i).head(a.size()).dot(a);
+      }
+    }
+    return p;
+  };
+  const char* methods[3] = { "triphone", "pca", "average" };
+  double lve[3] = { 0, 0, 0 }, mve[3] = { 0, 0, 0 };
+  long frames = 0;
+  int held = 0;
+  double seconds[3] = { 0, 0, 0 };
+  for (std::size_t s = 0; s < sequences.size(); s += static_cast<std::size_t>(step))
+  {
+    std::vector<synthesis::FrameRow> training, own;
+    for (const auto& row : rows)
+    {
+      (row.Sequence == sequences[s] ? own : training).push_back(row);
+    }
+    const auto database = synthesis::BuildTriphones(training);
+    const auto averages = synthesis::AverageVisemes(training);
+    std::vector<synthesis::TargetSegment> targets;
+    for (const auto& row : own)
+    {
+      if (row.IsViseme)
+      {
+        if (!targets.empty())
+        {
+          targets.back().End = row.Time;
+        }
+        targets.push_back({ row.Time, row.Time, row.Phoneme });
+      }
+    }
+    targets.back().End = own.back().Time;
+    synthesis::SynthesisOptions options;
+    options.Rate = rates::ScanFrameRate;
+    for (int m = 0; m < 3; ++m)
+    {
+      const auto start = std::chrono::steady_clock::now();
+      const synthesis::SynthesisResult result = m == 0 ? synthesis::Synthesize(database, codes, targets, K, options)
+        : m == 1 ? synthesis::Synthesize(database, synthesis::DistanceSubstitutionRule(averages, 5, 0.0), targets, K, options)
+                 : synthesis::SynthesizeAverage(averages, targets, K, options);
+      seconds[m] += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      for (Eigen::Index i = 0; i < result.Times.size(); ++i)
+      {
+        const double t = result.Times(i);
+        const auto recorded = std::find_if(own.begin(), own.end(), [t](const synthesis::FrameRow& r) { return std::abs(r.Time - t) < 1e-6; });
+        if (recorded == own.end())
+        {
+          continue;
+        }
+        const Eigen::MatrixXd error = lipPositions(result.Trajectory.row(i).transpose()) - lipPositions(recorded->Coefficients);
+        const Eigen::VectorXd distances = error.rowwise().norm();
+        lve[m] += distances.maxCoeff();
+        mve[m] += distances.mean();
+        frames += m == 0 ? 1 : 0;
+      }
+    }
+    ++held;
+  }
+  std::cout << "leave-one-sentence-out: " << held << " sentences held out (every " << step << "th of " << sequences.size()
+            << "), " << frames << " frames, " << lips.size() << " lip vertices; the codes from the whole corpus\n";
+  for (int m = 0; m < 3; ++m)
+  {
+    std::cout << "  " << methods[m] << ": LVE " << lve[m] / frames << " mm, mean lip vertex error " << mve[m] / frames
+              << " mm, " << 1000.0 * seconds[m] / held << " ms a sentence\n";
+  }
+  // Speed: a 10-second utterance (sentences one after the other), the whole
+  // corpus as database, on one core.
+  {
+    std::vector<synthesis::TargetSegment> utterance;
+    double offset = 0.0;
+    for (std::size_t s = 0; s < sequences.size() && offset < 10.0; ++s)
+    {
+      double last = 0.0;
+      for (const auto& row : rows)
+      {
+        if (row.Sequence == sequences[s] && row.IsViseme)
+        {
+          if (!utterance.empty() && utterance.back().End < offset + row.Time)
+          {
+            utterance.back().End = offset + row.Time;
+          }
+          utterance.push_back({ offset + row.Time, offset + row.Time, row.Phoneme });
+        }
+        if (row.Sequence == sequences[s])
+        {
+          last = row.Time;
+        }
+      }
+      utterance.back().End = offset + last;
+      offset += last + 0.025;
+    }
+    const auto database = synthesis::BuildTriphones(rows);
+    synthesis::SynthesisOptions options;
+    const auto start = std::chrono::steady_clock::now();
+    const auto result = synthesis::Synthesize(database, codes, utterance, K, options);
+    const double ms = 1000.0 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::cout << "  speed: " << utterance.size() << " triphones, " << offset << " s of speech at 100 Hz from " << database.size()
+              << " triphones in " << ms << " ms (goal <= 50 ms for 10 s), " << result.Trajectory.rows() << " samples\n";
+  }
+  std::cout << "  triphone / average LVE " << lve[0] / lve[2] << " (goal <= 0.7), triphone / pca " << lve[0] / lve[1]
+            << " (goal <= 1)\n";
   return 0;
 }
 
@@ -479,10 +668,14 @@ int main(int argc, char* argv[])
     }
     return ComparePairs(reader->GetOutput());
   }
+  if (mode == "synthesis" && argc >= 3)
+  {
+    return RunLeaveOneOut(argv[2], argc > 3 ? std::atoi(argv[3]) : 10);
+  }
   if (mode == "truth" && argc >= 3)
   {
     return RunTruth(argv[2], argc > 3 ? std::atoi(argv[3]) : 0);
   }
-  std::cerr << "usage: ArticulateAnalysisBenchmark points|trajectories N FILE.csv | lle IN.csv OUT.csv K D [SOLVER] | truth DIR [SENTENCES] | codes VISEMES.tsv\n";
+  std::cerr << "usage: ArticulateAnalysisBenchmark points|trajectories N FILE.csv | lle IN.csv OUT.csv K D [SOLVER] | truth DIR [SENTENCES] | codes VISEMES.tsv | synthesis DIR [STEP]\n";
   return 2;
 }

@@ -84,4 +84,4 @@ target_link_libraries(ArticulateModelBenchmark PRIVATE Articulate::Model Eigen3:
 
 add_executable(ArticulateAnalysisBenchmark BenchmarkAnalysis.cxx)
 target_link_libraries(ArticulateAnalysisBenchmark PRIVATE
-  Articulate::Analysis Articulate::Model Articulate::Simulation Articulate::Speech Articulate::Core VTK::CommonDataModel)
+  Articulate::Analysis Articulate::Synthesis Articulate::Model Articulate::Simulation Articulate::Speech Articulate::Core VTK::CommonDataModel)

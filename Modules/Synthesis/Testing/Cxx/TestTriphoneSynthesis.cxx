@@ -142,6 +142,41 @@ int TestTriphoneSynthesis(int, char*[])
     ARTICULATE_CHECK(failures, r.Trajectory.row(middle).norm() < 1e-9, "the neutral face is the mean (coefficients 0)");
   }
 
+  // The average-viseme baseline (Eq. 8.16): the keys at the slots' starts.
+  {
+    std::map<std::string, Eigen::VectorXd> averages;
+    const char* names[4] = { "AA", "B", "IY", "UW" };
+    for (int p = 0; p < 4; ++p)
+    {
+      averages[names[p]] = Eigen::VectorXd::Unit(K, p);
+    }
+    std::vector<TargetSegment> slots;
+    for (int i = 0; i < 6; ++i)
+    {
+      slots.push_back({ 0.1 * i, 0.1 * (i + 1), names[i % 4] });
+    }
+    SynthesisOptions plain;
+    plain.Rate = 100.0;
+    plain.CutOff = 0.0;
+    const SynthesisResult r = SynthesizeAverage(averages, slots, K, plain);
+    // Slot 1 (B): 0.1 AA + 0.5 B + 0.3 IY + 0.1 slot 4 (AA).
+    const Eigen::VectorXd expected = 0.2 * Eigen::VectorXd::Unit(K, 0) + 0.5 * Eigen::VectorXd::Unit(K, 1) + 0.3 * Eigen::VectorXd::Unit(K, 2);
+    ARTICULATE_CHECK(failures, (r.Trajectory.row(10).transpose() - expected).norm() < 1e-12, "Eq. 8.16 at slot 1: " << r.Trajectory.row(10));
+    // Halfway between slots 1 and 2: linear.
+    const Eigen::VectorXd slot2 = 0.1 * Eigen::VectorXd::Unit(K, 1) + 0.5 * Eigen::VectorXd::Unit(K, 2) + 0.3 * Eigen::VectorXd::Unit(K, 3) +
+      0.1 * Eigen::VectorXd::Unit(K, 1);
+    ARTICULATE_CHECK(failures, (r.Trajectory.row(15).transpose() - 0.5 * (expected + slot2)).norm() < 1e-12, "linear between slots");
+    // The PCA rule: symmetric distances, K closest clusters, D.
+    const DistanceSubstitutionRule nearest(averages, 2, 0.0);
+    ARTICULATE_CHECK(failures, std::abs(nearest.Central("AA", "B") - std::sqrt(2.0)) < 1e-12 && nearest.Central("AA", "AA") == 0.0,
+      "distance of average visemes");
+    std::map<std::string, Eigen::VectorXd> spread = averages;
+    spread["UW"] = 3.0 * Eigen::VectorXd::Unit(K, 3);
+    const DistanceSubstitutionRule limited(spread, 4, 2.0);
+    ARTICULATE_CHECK(failures, limited.Central("AA", "UW") < 0.0 && limited.Context("AA", "UW") == 2.0 && limited.Central("AA", "IY") > 0.0,
+      "D limits the substitutes; a context beyond it costs D");
+  }
+
   // The blend keeps both ends and their tangents (Eq. 11.2).
   ARTICULATE_CHECK(failures, BlendWeight(0.0) == 0.0 && BlendWeight(1.0) == 1.0 && std::abs(BlendWeight(0.5) - 0.5) < 1e-15 &&
       BlendWeight(0.01) < 2e-4 && BlendWeight(0.99) > 1.0 - 2e-4,
