@@ -48,6 +48,10 @@ bool ParseNumber(const std::string& token, double& value)
     ++begin;
   }
   auto result = std::from_chars(begin, end, value);
+  if (result.ec == std::errc() && value == 0.0)
+  {
+    value = 0.0; // -0 (praatio writes it) is 0
+  }
   return result.ec == std::errc() && result.ptr == end && std::isfinite(value);
 }
 
@@ -615,6 +619,10 @@ std::vector<PhonemeSegment> ParseTSV(const std::string& text, const std::string&
     {
       throw SegmentFormatError(source, lineNumber, "confidence '" + fields[3] + "' is not a number");
     }
+    if (fields.size() > 3 && !fields[3].empty() && !(s.Confidence >= 0.0 && s.Confidence <= 1.0))
+    {
+      throw SegmentFormatError(source, lineNumber, "confidence " + fields[3] + " is not between 0 and 1");
+    }
     segments.push_back(s);
   }
   return segments;
@@ -654,6 +662,10 @@ std::vector<PhonemeSegment> ParseCTM(const std::string& text, const std::string&
     if (f.size() > 5 && !ParseNumber(f[5], s.Confidence))
     {
       throw SegmentFormatError(source, lineNumber, "confidence '" + f[5] + "' is not a number");
+    }
+    if (f.size() > 5 && !(s.Confidence >= 0.0 && s.Confidence <= 1.0))
+    {
+      throw SegmentFormatError(source, lineNumber, "confidence " + f[5] + " is not between 0 and 1");
     }
     segments.push_back(s);
   }
@@ -1026,6 +1038,19 @@ std::vector<PhonemeSegment> ReadSegmentFile(
 std::string FormatSegments(
   const std::vector<PhonemeSegment>& segments, SegmentFormat format, const SegmentWriteOptions& o)
 {
+  // The line formats hold one segment a line: a label with a line break or a
+  // tab (a TextGrid's may) would break the file.
+  if (format != SegmentFormat::TextGrid)
+  {
+    for (std::size_t i = 0; i < segments.size(); ++i)
+    {
+      if (segments[i].Label.find_first_of("\n\r\t") != std::string::npos)
+      {
+        throw std::runtime_error("the label of segment " + std::to_string(i + 1) + " holds a line break or a tab, which " +
+          SegmentFormatName(format) + " cannot hold (write a TextGrid)");
+      }
+    }
+  }
   std::ostringstream out;
   switch (format)
   {

@@ -1,5 +1,7 @@
 // Malformed segment files fail with "FILE:LINE: reason" and never crash.
 #include "ArticulateTestCheck.h"
+
+#include <cmath>
 #include "vtkNew.h"
 #include "vtkPhonemeSegmentFormats.h"
 #include "vtkPhonemeSegmentReader.h"
@@ -104,6 +106,9 @@ int TestPhonemeSegmentMalformed(int, char*[])
   failures += ExpectError("latin1.tsv", "0 0.1 M\n0.1 0.2 \xC0\n", "2: invalid UTF-8 byte");
   failures += ExpectError("truncated.ctm", "utt 1 0.0 0.1 M\nutt 1 0.1\n", "2: expected 'utterance channel start duration label'");
   failures += ExpectError("negative.ctm", "utt 1 0.0 -0.1 M\n", "1: negative duration -0.1");
+  failures += ExpectError("confidence.tsv", "start\tend\tphoneme\tconfidence\n0\t0.1\tAA\t2.5\n",
+    "2: confidence 2.5 is not between 0 and 1");
+  failures += ExpectError("confidence.ctm", "utt 1 0.0 0.1 M -0.2\n", "1: confidence -0.2 is not between 0 and 1");
   failures += ExpectError("truncated.seg", "M 0.000 0.090 1.0\nAA 0.100\n", "2: expected 'label start end [posterior]'");
   failures += ExpectError("htk-float.htk.lab", "0 1000000 M\n1000000 2.5e6 AA\n",
     "2: HTK times must be integers");
@@ -150,6 +155,32 @@ int TestPhonemeSegmentMalformed(int, char*[])
       ARTICULATE_CHECK(failures, readWhole >= 1 && readWhole <= 4,
         "short " << shortForm << " utf16 " << utf16 << ": " << readWhole);
     }
+  }
+  // praatio writes an interval starting at -0: it is 0 (not "-0" in the TSV).
+  {
+    const auto read = articulate::ParseSegments("-0 0.1 M\n0.1 0.2 AA\n", articulate::SegmentFormat::TSV, "negative-zero.tsv");
+    ARTICULATE_CHECK(failures, read.size() == 2 && read[0].Start == 0.0 && !std::signbit(read[0].Start) &&
+        articulate::FormatSegments(read, articulate::SegmentFormat::TSV).find("-0") == std::string::npos,
+      "-0 reads as 0");
+  }
+  // A label with a line break (a TextGrid's may) cannot be written to a line format.
+  {
+    const std::vector<articulate::PhonemeSegment> broken = { { 0.0, 0.1, "m\nx" } };
+    for (auto format : { articulate::SegmentFormat::TSV, articulate::SegmentFormat::CTM })
+    {
+      try
+      {
+        articulate::FormatSegments(broken, format);
+        ARTICULATE_CHECK(failures, false, "a label with a line break written to a line format");
+      }
+      catch (const std::runtime_error& e)
+      {
+        ARTICULATE_CHECK(failures, std::string(e.what()).find("segment 1 holds a line break") != std::string::npos, e.what());
+      }
+    }
+    ARTICULATE_CHECK(failures,
+      articulate::FormatSegments(broken, articulate::SegmentFormat::TextGrid).find("\"m\nx\"") != std::string::npos,
+      "a TextGrid keeps it");
   }
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
