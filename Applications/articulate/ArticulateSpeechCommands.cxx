@@ -380,6 +380,7 @@ void RunLabel(const LabelOptions& o)
       if (!o.Segments.empty())
       {
         segments = ReadSegments(folder + "/" + o.Segments);
+        CheckSegmentsWithin(segments, 0.0, audio.GetDuration(), folder + "/" + o.Segments);
       }
       else
       {

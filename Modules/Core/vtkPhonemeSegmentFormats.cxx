@@ -1035,6 +1035,25 @@ std::vector<PhonemeSegment> ReadSegmentFile(
   return ParseSegments(text, format, fileName, options);
 }
 
+void CheckSegmentsWithin(
+  const std::vector<PhonemeSegment>& segments, double begin, double end, const std::string& source, double tolerance)
+{
+  if (segments.empty())
+  {
+    throw std::runtime_error(source + ": holds no segment");
+  }
+  for (std::size_t i = 0; i < segments.size(); ++i)
+  {
+    const PhonemeSegment& s = segments[i];
+    if (s.Start < begin - tolerance || s.End > end + tolerance)
+    {
+      throw std::runtime_error(source + ": segment " + std::to_string(i + 1) + " (" + s.Label + ", " + FormatDouble(s.Start) +
+        "-" + FormatDouble(s.End) + " s) lies outside the recording (" + FormatDouble(begin) + "-" + FormatDouble(end) +
+        " s): segments of another recording, or in another time unit?");
+    }
+  }
+}
+
 std::string FormatSegments(
   const std::vector<PhonemeSegment>& segments, SegmentFormat format, const SegmentWriteOptions& o)
 {

@@ -136,6 +136,14 @@ ARTICULATECORE_EXPORT std::vector<PhonemeSegment> ReadSegmentFile(const std::str
   SegmentFormat* detected = nullptr);
 
 /**
+ * Throws std::runtime_error "SOURCE: reason" when `segments` is empty or a
+ * segment lies outside [begin, end] (seconds, with `tolerance`): segments of
+ * another recording, or in another time unit.
+ */
+ARTICULATECORE_EXPORT void CheckSegmentsWithin(const std::vector<PhonemeSegment>& segments, double begin, double end,
+  const std::string& source, double tolerance = 0.05);
+
+/**
  * Throws when a segment has a negative start, an end before its start, or
  * begins before the previous one ends (1 ns tolerance).
  */

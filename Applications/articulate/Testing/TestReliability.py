@@ -220,6 +220,16 @@ rc, out, err = run("align", audio, "--transcript", "empty.txt", "-o", "said/empt
 check(refused(rc, err) and "empty.txt: the transcript is empty" in err and not os.path.exists(path("said", "empty.tsv")),
       "align with an empty transcript file: %r" % err)
 
+# Another aligner's segments that do not belong to the recording (500 s), or none.
+with open(path("s1", "sequences", "short-01", "wide.tsv"), "w") as f:
+    f.write("start\tend\tphoneme\n0\t500\tAA\n500\t1000\tB\n")
+with open(path("s1", "sequences", "short-01", "none.tsv"), "w") as f:
+    f.write("start\tend\tphoneme\n")
+for name, message in (("wide.tsv", "segment 1 (AA, 0-500 s) lies outside the recording"), ("none.tsv", "holds no segment")):
+    rc, out, err = run("label", "s1", "--segments", name)
+    check(refused(rc, err) and message in err and not os.path.exists(path("s1", "sequences", "short-01", "labels.tsv")),
+          "label --segments %s: %r" % (name, err))
+
 # ---------------------------------------------------------------- manifests
 os.makedirs(path("deep"))
 with open(path("deep", "corpus.json"), "w") as f:

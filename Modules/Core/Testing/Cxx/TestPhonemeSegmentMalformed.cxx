@@ -156,6 +156,23 @@ int TestPhonemeSegmentMalformed(int, char*[])
         "short " << shortForm << " utf16 " << utf16 << ": " << readWhole);
     }
   }
+  // Segments outside the recording (another recording's, or milliseconds), or none.
+  for (const auto& [segments, expected] : std::vector<std::pair<std::vector<articulate::PhonemeSegment>, std::string>>{
+         { { { 0.0, 500.0, "AA" } }, "segment 1 (AA, 0-500 s) lies outside the recording (0-4.2 s)" },
+         { {}, "holds no segment" } })
+  {
+    try
+    {
+      articulate::CheckSegmentsWithin(segments, 0.0, 4.2, "wide.tsv");
+      ARTICULATE_CHECK(failures, false, "accepted: " << expected);
+    }
+    catch (const std::runtime_error& e)
+    {
+      ARTICULATE_CHECK(failures, std::string(e.what()).find("wide.tsv: " + expected) != std::string::npos, e.what());
+    }
+  }
+  articulate::CheckSegmentsWithin({ { 0.0, 4.22, "AA" } }, 0.0, 4.2, "edge.tsv"); // within the tolerance
+
   // praatio writes an interval starting at -0: it is 0 (not "-0" in the TSV).
   {
     const auto read = articulate::ParseSegments("-0 0.1 M\n0.1 0.2 AA\n", articulate::SegmentFormat::TSV, "negative-zero.tsv");
