@@ -42,8 +42,6 @@ namespace star
 {
 struct ARTICULATEANALYSIS_EXPORT Parameters
 {
-  /// Q, the largest digit (thesis: 6 for the large corpus, 3 for the small).
-  int Quantization = 6;
   /// Degrees between two branches' directions (a half right angle).
   double MinimumTipAngle = 45.0;
   /// A tip's distance from the origin against the star's extent.

@@ -166,7 +166,6 @@ int vtkVisemeStarAnalysis::RequestData(
     if (this->Tips.empty())
     {
       star::Parameters parameters;
-      parameters.Quantization = this->Quantization;
       parameters.MinimumTipAngle = this->MinimumTipAngle;
       parameters.MinimumTipRadius = this->MinimumTipRadius;
       parameters.MinimumBranchSamples = this->MinimumBranchSamples;

@@ -20,6 +20,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <iostream>
 
 namespace
 {
@@ -51,6 +52,11 @@ long CountColour(const std::string& file, const double colour[3])
 
 int TestAnalysisFigures(int, char*[])
 {
+  if (!std::getenv("DISPLAY"))
+  {
+    std::cout << "Skipping: no X display (the suite runs under xvfb-run)\n";
+    return articulate_test::SkipReturnCode;
+  }
   int failures = 0;
   vtkNew<vtkTable> table;
   vtkNew<vtkDoubleArray> x, y, z;
