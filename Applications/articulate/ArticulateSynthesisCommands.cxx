@@ -20,6 +20,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <memory>
 
@@ -39,6 +40,7 @@ struct SynthesizeOptions
   std::string Out;
   double Rate = 100.0;
   double CutOff = 12.0;
+  double LongPause = 0.3;
   std::string Concatenation = "tangent";
   std::string Method = "triphone";
   int Candidates = 50;
@@ -135,7 +137,14 @@ void RunSynthesize(const SynthesizeOptions& o)
   synthesizer->SetMethod(triphone ? vtkTriphoneSynthesizer::TRIPHONE
       : o.Method == "average"     ? vtkTriphoneSynthesizer::AVERAGE
                                   : vtkTriphoneSynthesizer::PCA);
-  synthesizer->SetRate(o.Rate);
+  // Below 100 Hz, the 100 Hz synthesis is shown with sub-frames combined into
+  // each frame (thesis 8.6: 25 fps, 4 sub-frames), where they divide evenly.
+  const double base = 100.0;
+  const int subframes = o.Rate < base && std::abs(base / o.Rate - std::round(base / o.Rate)) < 1e-9
+    ? static_cast<int>(std::round(base / o.Rate)) : 1;
+  synthesizer->SetRate(subframes > 1 ? base : o.Rate);
+  synthesizer->SetMotionBlur(subframes);
+  synthesizer->SetLongPause(o.LongPause);
   synthesizer->SetCutOff(o.CutOff);
   synthesizer->SetMaximumCandidates(o.Candidates);
   synthesizer->SetConcatenationCost(o.Concatenation == "distance" ? vtkTriphoneSynthesizer::DISTANCE : vtkTriphoneSynthesizer::TANGENT);
@@ -231,7 +240,11 @@ void AddSynthesisCommands(CLI::App& app, std::vector<Command>& commands)
   s->add_option("-o,--out", o->Out, "Output folder: trajectory.tsv, triphones.tsv, phonemes.tsv, report.json, frames.pvd")->required();
   s->add_option("--model", o->Model, "Model folder (default: CORPUS/model)");
   s->add_option("--analysis", o->Analysis, "Analysis folder with visemes.tsv (default: CORPUS/analysis)");
-  s->add_option("--fps", o->Rate, "Samples per second (thesis 8.6: 100)")->capture_default_str()->check(CLI::Range(1.0, 10000.0));
+  s->add_option("--fps", o->Rate,
+    "Frames per second (thesis 8.6: synthesized at 100; 25, 50 or 20 combine the 100 Hz sub-frames into each frame, a motion blur)")
+    ->capture_default_str()->check(CLI::Range(1.0, 10000.0));
+  s->add_option("--long-pause", o->LongPause, "A silence longer than this (s) takes the neutral face (thesis 12.2; 0: never)")
+    ->capture_default_str()->check(CLI::Range(0.0, 1e6));
   s->add_option("--cutoff", o->CutOff, "Low-pass cut-off in Hz (0: none)")->capture_default_str()->check(CLI::Range(0.0, 1000.0));
   s->add_option("--method", o->Method,
     "triphone (the thesis's), average (average visemes, Eq. 8.16) or pca (substitution by the average visemes' distance, 13.4)")

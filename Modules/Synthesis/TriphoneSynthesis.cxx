@@ -47,6 +47,28 @@ void CheckTargets(const std::vector<TargetSegment>& targets)
   }
 }
 
+/// Each output frame the mean of `subframes` consecutive samples (thesis 8.6's
+/// motion blur), at the time of the first.
+void Blur(SynthesisResult& result, int subframes)
+{
+  if (subframes <= 1)
+  {
+    return;
+  }
+  const Eigen::Index frames = (result.Trajectory.rows() + subframes - 1) / subframes;
+  Eigen::MatrixXd blurred(frames, result.Trajectory.cols());
+  Eigen::VectorXd times(frames);
+  for (Eigen::Index f = 0; f < frames; ++f)
+  {
+    const Eigen::Index first = f * subframes;
+    const Eigen::Index count = std::min<Eigen::Index>(subframes, result.Trajectory.rows() - first);
+    blurred.row(f) = result.Trajectory.middleRows(first, count).colwise().mean();
+    times(f) = result.Times(first);
+  }
+  result.Trajectory = blurred;
+  result.Times = times;
+}
+
 Eigen::RowVectorXd Tangent(const Triphone& t)
 {
   const Eigen::Index c = t.CentralRow();
@@ -210,6 +232,13 @@ SynthesisResult Synthesize(const std::vector<Triphone>& database, const Substitu
   std::vector<std::vector<double>> theta(n);
   for (std::size_t i = 0; i < n; ++i)
   {
+    if (options.LongPause > 0.0 && targets[i].Phoneme == SilenceName &&
+      targets[i].End - targets[i].Start > options.LongPause)
+    {
+      candidates[i].push_back(-1); // a long pause: the neutral face (12.2)
+      theta[i].push_back(0.0);
+      continue;
+    }
     const std::string& previous = i > 0 ? targets[i - 1].Phoneme : std::string(SilenceName);
     const std::string& next = i + 1 < n ? targets[i + 1].Phoneme : std::string(SilenceName);
     // (theta, how inexact, triphone): where costs tie, an exact triphone first.
@@ -337,7 +366,8 @@ SynthesisResult Synthesize(const std::vector<Triphone>& database, const Substitu
   const Eigen::Index samples = std::max<Eigen::Index>(1, static_cast<Eigen::Index>(std::floor((end - start) * options.Rate + 1e-9)) + 1);
   result.Times.resize(samples);
   Eigen::MatrixXd trajectory(samples, coefficients);
-  const Eigen::VectorXd rest = Eigen::VectorXd::Zero(coefficients);
+  const Eigen::VectorXd rest =
+    options.NeutralFace.size() == coefficients ? options.NeutralFace : Eigen::VectorXd::Zero(coefficients);
   std::size_t i = 0;
   for (Eigen::Index s = 0; s < samples; ++s)
   {
@@ -371,8 +401,10 @@ SynthesisResult Synthesize(const std::vector<Triphone>& database, const Substitu
     }
   }
   result.Trajectory = LowPass(trajectory, options.Rate, options.CutOff);
+  Blur(result, options.MotionBlur);
   return result;
 }
+
 SynthesisResult SynthesizeAverage(const std::map<std::string, Eigen::VectorXd>& averages,
   const std::vector<TargetSegment>& targets, Eigen::Index coefficients, const SynthesisOptions& options)
 {
@@ -423,6 +455,7 @@ SynthesisResult SynthesizeAverage(const std::map<std::string, Eigen::VectorXd>& 
     }
   }
   result.Trajectory = LowPass(trajectory, options.Rate, options.CutOff);
+  Blur(result, options.MotionBlur);
   return result;
 }
 } // namespace synthesis

@@ -25,7 +25,8 @@
  * a2(u) with s(u) = u^2 / (u^2 + (1 - u)^2) (Eqs 11.2-11.3), so that the
  * central visemes keep their position and tangent; sampled at the output
  * rate and low-pass filtered (Fig. 11.4). A target triphone without any
- * candidate takes the neutral face (PIT: the model's mean, coefficients 0).
+ * candidate, and a long pause, take the neutral face (PIT, the options'
+ * NeutralFace).
  */
 #ifndef TriphoneSynthesis_h
 #define TriphoneSynthesis_h
@@ -63,6 +64,17 @@ struct ARTICULATESYNTHESIS_EXPORT SynthesisOptions
   /// phoneme combination is found; if this is not the case, one has to look
   /// for similar visemes"); otherwise every viseme the rule allows.
   bool PreferSamePhoneme = true;
+  /// A silence longer than this (s) takes the neutral face (PIT) and the
+  /// mouth restarts before the next word (thesis 12.2); 0: never.
+  double LongPause = 0.3;
+  /// The neutral face's coefficients (PIT, "the neutral head, a slightly
+  /// open mouth", Table 10.1); empty: the model's mean (0). vtkTriphoneSynthesizer
+  /// takes the average of the corpus's silent visemes.
+  Eigen::VectorXd NeutralFace;
+  /// Sub-frames averaged into each output frame (thesis 8.6: 100 Hz
+  /// synthesis shown at 25 fps, 4 sub-frames combined for a motion blur); 1:
+  /// none. The output rate is then Rate / MotionBlur.
+  int MotionBlur = 1;
   ConcatenationCost Concatenation = ConcatenationCost::Tangent;
   /// Output samples per second (thesis 8.6: 100 Hz).
   double Rate = 100.0;

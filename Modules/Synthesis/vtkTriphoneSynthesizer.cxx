@@ -107,6 +107,13 @@ int vtkTriphoneSynthesizer::RequestData(
       this->ConcatenationCost == DISTANCE ? synthesis::ConcatenationCost::Distance : synthesis::ConcatenationCost::Tangent;
     options.Rate = this->Rate;
     options.CutOff = this->CutOff;
+    options.LongPause = this->LongPause;
+    options.MotionBlur = this->MotionBlur;
+    const auto silence = averages.find(SilenceName);
+    if (silence != averages.end())
+    {
+      options.NeutralFace = silence->second; // the corpus's own rest
+    }
     const synthesis::SynthesisResult result = this->Method == AVERAGE
       ? synthesis::SynthesizeAverage(averages, targets, values.cols(), options)
       : this->Method == PCA
@@ -182,6 +189,8 @@ bool vtkTriphoneSynthesizer::WriteReport(const char* fileName, const char* comma
     report["database_triphones"] = this->DatabaseSize;
     report["rate"] = this->Rate;
     report["cut_off_hz"] = this->CutOff;
+    report["long_pause_s"] = this->LongPause;
+    report["motion_blur"] = this->MotionBlur;
     report["concatenation"] = this->ConcatenationCost == DISTANCE ? "distance" : "tangent";
     report["candidates"] = this->MaximumCandidates;
     report["provenance"] = { { "command_line", commandLine ? commandLine : "" },
@@ -200,4 +209,6 @@ void vtkTriphoneSynthesizer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ConcatenationCost: " << this->ConcatenationCost << "\n";
   os << indent << "Rate: " << this->Rate << "\n";
   os << indent << "CutOff: " << this->CutOff << "\n";
+  os << indent << "LongPause: " << this->LongPause << "\n";
+  os << indent << "MotionBlur: " << this->MotionBlur << "\n";
 }

@@ -19,7 +19,8 @@
  * triphone: `Phoneme`, `Start`, `End`, the chosen triphone's `Sequence`,
  * `Previous`, `Central`, `Next` and `CentralFrame` (empty and -1 for the
  * neutral face), `SubstitutionCost` (theta) and `ConcatenationCost` (phi to
- * the previous choice).
+ * the previous choice). The neutral face (PIT: no candidate, or a silence
+ * longer than LongPause) is the average of the corpus's silent visemes.
  */
 #ifndef vtkTriphoneSynthesizer_h
 #define vtkTriphoneSynthesizer_h
@@ -87,6 +88,17 @@ public:
   ///@}
 
   ///@{
+  /// A silence longer than LongPause seconds takes the neutral face and the
+  /// mouth restarts before the next word (thesis 12.2; default 0.3, 0:
+  /// never); MotionBlur sub-frames are averaged into each output frame
+  /// (thesis 8.6: 4, for 25 fps from 100 Hz; default 1: none).
+  vtkSetClampMacro(LongPause, double, 0.0, 1e6);
+  vtkGetMacro(LongPause, double);
+  vtkSetClampMacro(MotionBlur, int, 1, 100);
+  vtkGetMacro(MotionBlur, int);
+  ///@}
+
+  ///@{
   /// After an update: Eq. 11.6's cost per triphone (the thesis's quality
   /// measure), the triphones substituted (theta > 0) and those given the
   /// neutral face, and the database's size.
@@ -121,6 +133,8 @@ protected:
   int ConcatenationCost = TANGENT;
   double Rate = 100.0;
   double CutOff = 12.0;
+  double LongPause = 0.3;
+  int MotionBlur = 1;
   double MeanCost = 0.0;
   int NumberOfSubstituted = 0;
   int NumberOfNeutral = 0;

@@ -352,6 +352,10 @@ int RunLeaveOneOut(const std::string& dir, int step)
     targets.back().End = own.back().Time;
     synthesis::SynthesisOptions options;
     options.Rate = rates::ScanFrameRate;
+    if (averages.count(SilenceName))
+    {
+      options.NeutralFace = averages.at(SilenceName); // as vtkTriphoneSynthesizer does
+    }
     for (int m = 0; m < 3; ++m)
     {
       const auto start = std::chrono::steady_clock::now();

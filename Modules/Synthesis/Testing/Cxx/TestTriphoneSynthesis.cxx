@@ -177,6 +177,26 @@ int TestTriphoneSynthesis(int, char*[])
       "D limits the substitutes; a context beyond it costs D");
   }
 
+  // A long pause takes the neutral face; 4 sub-frames blurred into each frame.
+  {
+    std::vector<TargetSegment> pause{ { 4 / 40.0, 9 / 40.0, "AA" }, { 9 / 40.0, 12 / 40.0, "B" }, { 12 / 40.0, 1.0, "SIL" },
+      { 1.0, 1.2, "IY" } };
+    SynthesisOptions paused = options;
+    const SynthesisResult r = Synthesize(database, codes, pause, K, paused);
+    ARTICULATE_CHECK(failures, r.Chosen[2] == -1 && r.Neutral == 1, "a pause of 0.7 s is the neutral face");
+    paused.LongPause = 0.0;
+    ARTICULATE_CHECK(failures, Synthesize(database, codes, pause, K, paused).Chosen[2] != -1, "LongPause 0: never");
+    SynthesisOptions blur = options;
+    blur.Rate = 100.0;
+    const SynthesisResult sharp = Synthesize(database, codes, targets, K, blur);
+    blur.MotionBlur = 4;
+    const SynthesisResult blurred = Synthesize(database, codes, targets, K, blur);
+    ARTICULATE_CHECK(failures, blurred.Trajectory.rows() == (sharp.Trajectory.rows() + 3) / 4 &&
+        (blurred.Trajectory.row(1) - sharp.Trajectory.middleRows(4, 4).colwise().mean()).norm() < 1e-12 &&
+        std::abs(blurred.Times(1) - sharp.Times(4)) < 1e-12,
+      "25 fps from 100 Hz: each frame the mean of 4 sub-frames");
+  }
+
   // The blend keeps both ends and their tangents (Eq. 11.2).
   ARTICULATE_CHECK(failures, BlendWeight(0.0) == 0.0 && BlendWeight(1.0) == 1.0 && std::abs(BlendWeight(0.5) - 0.5) < 1e-15 &&
       BlendWeight(0.01) < 2e-4 && BlendWeight(0.99) > 1.0 - 2e-4,
