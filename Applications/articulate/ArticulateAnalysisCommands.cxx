@@ -267,7 +267,7 @@ void AddAnalysisCommands(CLI::App& app, std::vector<Command>& commands)
   auto l = std::make_shared<LLEOptions>();
   auto* e = app.add_subcommand("lle",
     "Locally Linear Embedding (thesis 6.3) of any point set: one row a point, numeric columns (CSV or TSV, a header "
-    "row allowed); writes the coordinates LLE1...LLEd");
+    "row allowed); writes the coordinates LLE01...LLEd");
   e->add_option("input", l->Input, "Points (.csv, or tab-separated)")->required();
   e->add_option("-o,--out", l->Output, "Embedding (.csv, or tab-separated)")->required();
   e->add_option("--neighbors", l->Neighbors, "Neighbours k")->capture_default_str()->check(CLI::Range(1, 1000));

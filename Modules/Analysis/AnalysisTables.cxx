@@ -13,6 +13,16 @@ namespace articulate
 {
 namespace tables
 {
+std::string NumberedName(const std::string& prefix, int k, int digits)
+{
+  std::string number = std::to_string(k);
+  if (static_cast<int>(number.size()) < digits)
+  {
+    number.insert(0, static_cast<std::size_t>(digits) - number.size(), '0');
+  }
+  return prefix + number;
+}
+
 Eigen::MatrixXd NumberedColumns(vtkTable* table, const std::string& prefix, std::vector<std::string>* names)
 {
   std::vector<vtkDataArray*> columns;
@@ -31,9 +41,11 @@ Eigen::MatrixXd NumberedColumns(vtkTable* table, const std::string& prefix, std:
   }
   else
   {
+    // PREFIX1 or PREFIX01 (LLE01 as the model's PC01), whichever is there.
+    const int digits = table->GetColumnByName(NumberedName(prefix, 1, 0).c_str()) ? 0 : 2;
     for (int k = 1;; ++k)
     {
-      const std::string name = prefix + std::to_string(k);
+      const std::string name = NumberedName(prefix, k, digits);
       auto* column = vtkDataArray::SafeDownCast(table->GetColumnByName(name.c_str()));
       if (!column)
       {
@@ -46,7 +58,7 @@ Eigen::MatrixXd NumberedColumns(vtkTable* table, const std::string& prefix, std:
   if (columns.empty())
   {
     throw std::runtime_error(prefix.empty() ? std::string("the table has no numeric column")
-                                            : "the table has no column " + prefix + "1");
+                                            : "the table has no column " + prefix + "1 (or " + prefix + "01)");
   }
   Eigen::MatrixXd values(table->GetNumberOfRows(), static_cast<Eigen::Index>(columns.size()));
   for (std::size_t c = 0; c < columns.size(); ++c)
@@ -63,12 +75,12 @@ Eigen::MatrixXd NumberedColumns(vtkTable* table, const std::string& prefix, std:
   return values;
 }
 
-void SetNumberedColumns(vtkTable* table, const std::string& prefix, const Eigen::MatrixXd& values)
+void SetNumberedColumns(vtkTable* table, const std::string& prefix, const Eigen::MatrixXd& values, int digits)
 {
   for (Eigen::Index c = 0; c < values.cols(); ++c)
   {
     vtkNew<vtkDoubleArray> column;
-    column->SetName((prefix + std::to_string(c + 1)).c_str());
+    column->SetName(NumberedName(prefix, static_cast<int>(c + 1), digits).c_str());
     column->SetNumberOfValues(values.rows());
     for (Eigen::Index r = 0; r < values.rows(); ++r)
     {

@@ -15,7 +15,7 @@
  *  - vtkSubstitutionGraph (10.3) and vtkVisemeGroupingComparison (12.1).
  * The output folder (default `CORPUS/analysis`) is written under a
  * temporary name and replaced only when complete: `embedding.tsv` (every
- * frame: labels, Lip1..., Retained, Representative, Labels, LLE1...,
+ * frame: labels, Lip1..., Retained, Representative, Labels, LLE01...,
  * Branch, BranchPosition), `reduction.tsv`, `branches.tsv`, `visemes.tsv`,
  * `comparison.tsv` (vtkDelimitedTableWriter; vtkDelimitedTableReader reads
  * them), `substitution.dot` and `substitution.json`

@@ -7,6 +7,10 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
+#include "vtkDoubleArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPointSet.h"
 #include "vtkTable.h"
 
 #include <sstream>
@@ -16,13 +20,54 @@ vtkStandardNewMacro(vtkLLEEmbedding);
 
 vtkLLEEmbedding::vtkLLEEmbedding() = default;
 
+int vtkLLEEmbedding::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkTable");
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPointSet");
+  return 1;
+}
+
 int vtkLLEEmbedding::RequestData(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkTable* input = vtkTable::GetData(inputVector[0]);
-  vtkTable* output = vtkTable::GetData(outputVector);
+  vtkDataObject* inputObject = vtkDataObject::GetData(inputVector[0]);
+  vtkDataObject* outputObject = vtkDataObject::GetData(outputVector);
   return articulate::RunReportingErrors(this, this->ErrorMessage, [&] {
     using namespace articulate;
-    if (this->AppendInput)
+    // A point set's points (and point arrays) as the rows of a table.
+    vtkNew<vtkTable> pointTable;
+    auto* pointSet = vtkPointSet::SafeDownCast(inputObject);
+    vtkTable* input = vtkTable::SafeDownCast(inputObject);
+    if (pointSet)
+    {
+      vtkNew<vtkDoubleArray> xyz[3];
+      const char* axis[3] = { "x", "y", "z" };
+      for (int c = 0; c < 3; ++c)
+      {
+        xyz[c]->SetName(axis[c]);
+        xyz[c]->SetNumberOfValues(pointSet->GetNumberOfPoints());
+      }
+      for (vtkIdType i = 0; i < pointSet->GetNumberOfPoints(); ++i)
+      {
+        double p[3];
+        pointSet->GetPoint(i, p);
+        for (int c = 0; c < 3; ++c)
+        {
+          xyz[c]->SetValue(i, p[c]);
+        }
+      }
+      for (auto& column : xyz)
+      {
+        pointTable->AddColumn(column);
+      }
+      input = pointTable;
+    }
+    if (!input)
+    {
+      throw std::runtime_error("vtkLLEEmbedding: the input is neither a table nor a point set");
+    }
+    vtkNew<vtkTable> coordinatesOut;
+    vtkTable* output = pointSet ? coordinatesOut.Get() : vtkTable::SafeDownCast(outputObject);
+    if (this->AppendInput && !pointSet)
     {
       output->ShallowCopy(input);
     }
@@ -31,11 +76,26 @@ int vtkLLEEmbedding::RequestData(vtkInformation*, vtkInformationVector** inputVe
       output->Initialize();
     }
     this->Eigenvalues.clear();
-    const Eigen::MatrixXd points = tables::NumberedColumns(input, this->InputColumnPrefix);
+    const Eigen::MatrixXd points =
+      tables::NumberedColumns(input, pointSet ? std::string() : this->InputColumnPrefix);
     std::vector<Eigen::Index> embeddedRows, placedRows;
-    const std::vector<long long> embedded = this->EmbeddedColumn.empty()
-      ? std::vector<long long>(static_cast<std::size_t>(points.rows()), 1)
-      : tables::IntegerColumn(input, this->EmbeddedColumn);
+    std::vector<long long> embedded(static_cast<std::size_t>(points.rows()), 1);
+    if (!this->EmbeddedColumn.empty() && pointSet)
+    {
+      vtkAbstractArray* mask = pointSet->GetPointData()->GetAbstractArray(this->EmbeddedColumn.c_str());
+      if (!mask)
+      {
+        throw std::runtime_error("the points have no point array " + this->EmbeddedColumn);
+      }
+      for (vtkIdType r = 0; r < mask->GetNumberOfValues() && r < points.rows(); ++r)
+      {
+        embedded[static_cast<std::size_t>(r)] = mask->GetVariantValue(r).ToLongLong();
+      }
+    }
+    else if (!this->EmbeddedColumn.empty())
+    {
+      embedded = tables::IntegerColumn(input, this->EmbeddedColumn);
+    }
     for (Eigen::Index r = 0; r < points.rows(); ++r)
     {
       (embedded[static_cast<std::size_t>(r)] ? embeddedRows : placedRows).push_back(r);
@@ -72,7 +132,18 @@ int vtkLLEEmbedding::RequestData(vtkInformation*, vtkInformationVector** inputVe
     {
       coordinates.row(placedRows[i]) = placed.row(static_cast<Eigen::Index>(i));
     }
-    tables::SetNumberedColumns(output, names::EmbeddingPrefix, coordinates);
+    tables::SetNumberedColumns(output, names::EmbeddingPrefix, coordinates, names::EmbeddingDigits);
+    if (pointSet)
+    {
+      // The point set with the coordinates as point arrays.
+      outputObject->ShallowCopy(pointSet);
+      auto* outputPoints = vtkPointSet::SafeDownCast(outputObject);
+      for (vtkIdType c = 0; c < output->GetNumberOfColumns(); ++c)
+      {
+        outputPoints->GetPointData()->RemoveArray(output->GetColumnName(c));
+        outputPoints->GetPointData()->AddArray(output->GetColumn(c));
+      }
+    }
     this->Eigenvalues.assign(embedding.Eigenvalues.data(), embedding.Eigenvalues.data() + embedding.Eigenvalues.size());
     this->UsedSolver = embedding.Solver;
     this->NeighborGraphComponents = embedding.NeighborGraphComponents;

@@ -4,8 +4,10 @@
  *
  * The input is a vtkTable, one row a point: its coordinates are the columns
  * PREFIX1, PREFIX2, ... (InputColumnPrefix, e.g. `Lip`), or with an empty
- * prefix (the default) every numeric column. The output is the input with
- * the embedding's coordinates added as `LLE1`...`LLEd`.
+ * prefix (the default) every numeric column; or a vtkPointSet (vtkPolyData,
+ * ...), whose points are the points. The output is the input's type: the
+ * input with the embedding's coordinates added as the columns (a table) or
+ * point arrays (a point set) `LLE01`...`LLEd`.
  *
  * With an EmbeddedColumn (e.g. `Retained` of vtkHomogeneousSubsampler), only
  * the rows where it is nonzero are embedded; every other row is placed out
@@ -23,16 +25,16 @@
 #define vtkLLEEmbedding_h
 
 #include "ArticulateAnalysisModule.h" // For export macro
-#include "vtkTableAlgorithm.h"
+#include "vtkPassInputTypeAlgorithm.h"
 
 #include <string> // For std::string
 #include <vector> // For std::vector
 
-class ARTICULATEANALYSIS_EXPORT vtkLLEEmbedding : public vtkTableAlgorithm
+class ARTICULATEANALYSIS_EXPORT vtkLLEEmbedding : public vtkPassInputTypeAlgorithm
 {
 public:
   static vtkLLEEmbedding* New();
-  vtkTypeMacro(vtkLLEEmbedding, vtkTableAlgorithm);
+  vtkTypeMacro(vtkLLEEmbedding, vtkPassInputTypeAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -110,6 +112,7 @@ protected:
   vtkLLEEmbedding();
   ~vtkLLEEmbedding() override = default;
 
+  int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int NumberOfNeighbors = 6;

@@ -3,7 +3,7 @@
  * @brief   The star's branches and each phoneme's viseme code (thesis 10.2, Eqs 10.1-10.2, Table 10.1).
  *
  * The input is a vtkTable, one row a frame, with its LLE coordinates
- * (`LLE1`..., InputColumnPrefix) and the columns `Phoneme` and `IsViseme`
+ * (`LLE01`..., InputColumnPrefix) and the columns `Phoneme` and `IsViseme`
  * (vtkLLEEmbedding after vtkLipTrajectories). The branch tips are found
  * among all rows by the criterion of StarAnalysis.h (MinimumTipAngle,
  * MinimumTipRadius, MinimumBranchSamples, MaximumBranches), or given

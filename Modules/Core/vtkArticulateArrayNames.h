@@ -64,8 +64,10 @@ constexpr const char* Kept = "Kept";
 // Analysis tables (thesis chapter 10; vtkTable, one row per frame or phoneme).
 /// Prefix of the denoised lip coordinates: Lip1, Lip2, ... (10.1.1).
 constexpr const char* LipPrefix = "Lip";
-/// Prefix of the LLE coordinates: LLE1, LLE2, ... (6.3).
+/// Prefix of the LLE coordinates, numbered with 2 digits as the model's
+/// components: LLE01, LLE02, ... (6.3).
 constexpr const char* EmbeddingPrefix = "LLE";
+constexpr int EmbeddingDigits = 2;
 /// Homogeneous subsampling (10.1.2): 1 where the frame was kept, the row of
 /// the kept frame its label went to, and the labels a kept frame holds.
 constexpr const char* Retained = "Retained";

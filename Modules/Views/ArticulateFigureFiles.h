@@ -8,9 +8,15 @@
 #define ArticulateFigureFiles_h
 
 #include "vtkArticulateAtomicFile.h"
+#include "vtkChart.h"
+#include "vtkContextActor.h"
+#include "vtkContextScene.h"
+#include "vtkRendererCollection.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
 #include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
 #include "vtkWindowToImageFilter.h"
 
 #include <array>     // For std::array
@@ -40,6 +46,40 @@ inline void SaveWindow(vtkRenderWindow* window, const std::string& file)
     throw std::runtime_error(file + ": cannot write (disk full?)");
   }
   atomic.Commit();
+}
+
+/**
+ * One off-screen window for every figure a writer draws: each X connection
+ * a window opens and closes is a chance for the X server to refuse the next
+ * one under load (measured under Xvfb with both cores busy: "bad X server
+ * connection" or a crash in XSync in one run of five when three windows
+ * were opened in turn; none in 40 with one window).
+ */
+inline vtkSmartPointer<vtkRenderWindow> NewFigureWindow(int width, int height)
+{
+  auto window = vtkSmartPointer<vtkRenderWindow>::New();
+  window->SetOffScreenRendering(1);
+  window->SetSize(width, height);
+  return window;
+}
+
+/// The window shows `renderer` alone (its renderers before are removed).
+inline void ShowRenderer(vtkRenderWindow* window, vtkRenderer* renderer)
+{
+  window->GetRenderers()->RemoveAllItems();
+  window->AddRenderer(renderer);
+}
+
+/// The window shows `chart` alone, on white, in a 2D scene of its own.
+inline void ShowChart(vtkRenderWindow* window, vtkChart* chart)
+{
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(1, 1, 1);
+  vtkNew<vtkContextActor> actor;
+  actor->GetScene()->AddItem(chart);
+  actor->GetScene()->SetRenderer(renderer);
+  renderer->AddActor(actor);
+  ShowRenderer(window, renderer);
 }
 
 /// Colour i of n (RGB in [0, 1]): hues spread by the golden angle, so that

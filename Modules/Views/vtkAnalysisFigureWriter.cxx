@@ -138,6 +138,8 @@ bool vtkAnalysisFigureWriter::Write()
       }
     };
 
+    const auto window = figures::NewFigureWindow(FigureWidth, FigureHeight);
+
     // embedding.png: the frames in three LLE dimensions (Figs 10.5, 10.7).
     {
       vtkNew<vtkPoints> all, visemes;
@@ -167,10 +169,7 @@ bool vtkAnalysisFigureWriter::Write()
       renderer->GetActiveCamera()->SetFocalPoint(0, 0, 0);
       renderer->GetActiveCamera()->SetViewUp(0, 0, 1);
       renderer->ResetCamera();
-      vtkNew<vtkRenderWindow> window;
-      window->SetOffScreenRendering(1);
-      window->SetSize(FigureWidth, FigureHeight);
-      window->AddRenderer(renderer);
+      figures::ShowRenderer(window, renderer);
       figures::SaveWindow(window, this->Directory + "/embedding.png");
     }
 
@@ -178,12 +177,7 @@ bool vtkAnalysisFigureWriter::Write()
     if (frames->GetColumnByName(names::Branch) && frames->GetColumnByName(names::BranchPosition))
     {
       const auto branch = tables::IntegerColumn(frames, names::Branch);
-      vtkNew<vtkContextView> view;
-      view->GetRenderWindow()->SetOffScreenRendering(1);
-      view->GetRenderWindow()->SetSize(FigureWidth, FigureHeight);
-      view->GetRenderer()->SetBackground(1, 1, 1);
       vtkNew<vtkChartXY> chart;
-      view->GetScene()->AddItem(chart);
       vtkAbstractArray* positions = frames->GetColumnByName(names::BranchPosition);
       for (const auto& entry : colourOf)
       {
@@ -219,18 +213,14 @@ bool vtkAnalysisFigureWriter::Write()
       chart->GetAxis(vtkAxis::LEFT)->SetBehavior(vtkAxis::FIXED);
       chart->GetAxis(vtkAxis::BOTTOM)->SetRange(-0.05, 1.05);
       chart->GetAxis(vtkAxis::BOTTOM)->SetBehavior(vtkAxis::FIXED);
-      figures::SaveWindow(view->GetRenderWindow(), this->Directory + "/branches.png");
+      figures::ShowChart(window, chart);
+      figures::SaveWindow(window, this->Directory + "/branches.png");
     }
 
     // reduction.png: the samples left against the threshold (Fig. 10.4).
     if (vtkTable* curve = InputTable(this, 1))
     {
-      vtkNew<vtkContextView> view;
-      view->GetRenderWindow()->SetOffScreenRendering(1);
-      view->GetRenderWindow()->SetSize(FigureWidth, FigureHeight);
-      view->GetRenderer()->SetBackground(1, 1, 1);
       vtkNew<vtkChartXY> chart;
-      view->GetScene()->AddItem(chart);
       vtkNew<vtkTable> line;
       vtkNew<vtkDoubleArray> threshold, remaining;
       threshold->SetName("threshold k");
@@ -265,7 +255,8 @@ bool vtkAnalysisFigureWriter::Write()
       }
       chart->GetAxis(vtkAxis::BOTTOM)->SetTitle("threshold k");
       chart->GetAxis(vtkAxis::LEFT)->SetTitle("samples left");
-      figures::SaveWindow(view->GetRenderWindow(), this->Directory + "/reduction.png");
+      figures::ShowChart(window, chart);
+      figures::SaveWindow(window, this->Directory + "/reduction.png");
     }
   }) != 0;
 }

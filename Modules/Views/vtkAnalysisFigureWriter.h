@@ -4,7 +4,7 @@
  *
  * Input 0: the frames with their LLE coordinates, labels and branches
  * (vtkVisemeStarAnalysis's output 2, or `analysis/embedding.tsv` read by
- * vtkDelimitedTableReader): `LLE1`..., `Phoneme`, `IsViseme`, `Branch`,
+ * vtkDelimitedTableReader): `LLE01`..., `Phoneme`, `IsViseme`, `Branch`,
  * `BranchPosition`, and `Retained` where present. Input 1 (optional): the
  * reduction curve (`Threshold`, `Remaining`, vtkHomogeneousSubsampler's
  * output 1). Writes into Directory:

@@ -123,12 +123,7 @@ bool vtkModelFigureWriter::Write()
     }
     table->AddColumn(count);
     table->AddColumn(share);
-    vtkNew<vtkContextView> view;
-    view->GetRenderWindow()->SetOffScreenRendering(1);
-    view->GetRenderWindow()->SetSize(640, 400);
-    view->GetRenderer()->SetBackground(1, 1, 1);
     vtkNew<vtkChartXY> chart;
-    view->GetScene()->AddItem(chart);
     vtkPlot* line = chart->AddPlot(vtkChart::LINE);
     line->SetInputData(table, 0, 1);
     line->SetColor(0, 0, 0, 255);
@@ -137,7 +132,10 @@ bool vtkModelFigureWriter::Write()
     chart->GetAxis(vtkAxis::LEFT)->SetTitle("cumulative share of the region's variance");
     chart->GetAxis(vtkAxis::LEFT)->SetRange(0.0, 1.0);
     chart->GetAxis(vtkAxis::LEFT)->SetBehavior(vtkAxis::FIXED);
-    articulate::figures::SaveWindow(view->GetRenderWindow(), this->Directory + "/variance.png");
+    // The same window (one X connection: ArticulateFigureFiles.h), resized.
+    window->SetSize(640, 400);
+    articulate::figures::ShowChart(window, chart);
+    articulate::figures::SaveWindow(window, this->Directory + "/variance.png");
   }) != 0;
 }
 

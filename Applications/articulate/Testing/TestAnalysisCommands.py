@@ -60,8 +60,8 @@ if rc == 0:
     header, embedding = rows_of(path("c", "analysis", "embedding.tsv"))
     check(len(embedding) == len(speech) == summary["subsampling"]["frames"],
           "one row per frame of the speech span: %d rows, %d frames" % (len(embedding), len(speech)))
-    check(all("Lip%d" % i in header for i in range(1, 9)) and all("LLE%d" % i in header for i in range(1, 7))
-          and "LLE7" not in header and {"Retained", "Representative", "Labels", "Branch", "BranchPosition"} <= set(header),
+    check(all("Lip%d" % i in header for i in range(1, 9)) and all("LLE%02d" % i in header for i in range(1, 7))
+          and "LLE07" not in header and {"Retained", "Representative", "Labels", "Branch", "BranchPosition"} <= set(header),
           "embedding columns: %r" % header)
     retained = sum(int(r["Retained"]) for r in embedding)
     check(retained == summary["subsampling"]["retained"] and 0 < retained <= len(embedding)
@@ -187,7 +187,7 @@ rc, out, err = run("lle", "curve.csv", "-o", "embedding.csv", "--neighbors", "6"
 lines = open(path("embedding.csv")).read().splitlines() if rc == 0 else []
 y = [float(l) for l in lines[1:]]
 steps = sum(1 for a, b in zip(y, y[1:]) if b > a)
-check(rc == 0 and lines[0] == "LLE1" and len(y) == 300 and max(steps, 299 - steps) == 299 and "[lle] 300 points" in out,
+check(rc == 0 and lines[0] == "LLE01" and len(y) == 300 and max(steps, 299 - steps) == 299 and "[lle] 300 points" in out,
       "lle of a curve: %r %s" % (lines[:2], last_line(err)))
 with open(path("ragged.csv"), "w") as f:
     f.write("a,b\n1,2\n3\n")

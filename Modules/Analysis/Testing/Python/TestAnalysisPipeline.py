@@ -113,11 +113,33 @@ lle.SetEmbeddedColumn("Retained")
 lle.SetNumberOfNeighbors(6)
 lle.SetNumberOfDimensions(1)
 lle.Update()
-y = column(lle.GetOutput(), "LLE1")
+y = column(lle.GetOutput(), "LLE01")
 increasing = sum(1 for a, b in zip(y, y[1:]) if b > a)
 check(lle.GetNumberOfEmbeddedRows() == 200 and max(increasing, m - 1 - increasing) == m - 1,
       "every row, embedded or placed, follows the curve: %d of %d steps one way" % (max(increasing, m - 1 - increasing), m - 1))
 check(lle.GetOutput().GetColumnByName("Lip1") is not None, "the input's columns are kept")
+
+# --- LLE of a vtkPolyData's points: a helix-like curve in 3-D, the same type out.
+# (The curve's 3-D points with k = 2 < 3: the neighbours cannot reconstruct a
+# point exactly.)
+curve_points = cc.vtkPoints()
+for i in range(200):
+    t = 3.0 * (i + 0.5) / 200
+    curve_points.InsertNextPoint(math.cos(t), math.sin(t), 0.5 * t * t)
+poly = dm.vtkPolyData()
+poly.SetPoints(curve_points)
+lle_points = articulate.vtkLLEEmbedding()
+lle_points.SetInputData(poly)
+lle_points.SetNumberOfNeighbors(2)
+lle_points.SetNumberOfDimensions(1)
+lle_points.Update()
+out_points = lle_points.GetOutput()
+check(isinstance(out_points, dm.vtkPolyData) and out_points.GetNumberOfPoints() == 200
+      and out_points.GetPointData().GetArray("LLE01") is not None, "a vtkPolyData in, a vtkPolyData out: %s" % lle_points.GetErrorMessage())
+if out_points.GetPointData().GetArray("LLE01") is not None:
+    yp = [out_points.GetPointData().GetArray("LLE01").GetValue(i) for i in range(200)]
+    up = sum(1 for a, b in zip(yp, yp[1:]) if b > a)
+    check(max(up, 199 - up) == 199, "the points' embedding follows the curve: %d of 199 steps" % max(up, 199 - up))
 
 # --- the star: three arms along the axes of a 3-D embedding
 star_rows, phonemes, visemes = [], [], []
@@ -135,7 +157,7 @@ for arm, name, position in ((0, "W", 0.95), (0, "W", 0.9), (1, "IY", 0.5), (2, "
     star_rows.append(p)
     phonemes.append(name)
     visemes.append(1)
-star_table = table_of([("LLE%d" % (c + 1), "real", [r[c] for r in star_rows]) for c in range(3)]
+star_table = table_of([("LLE%02d" % (c + 1), "real", [r[c] for r in star_rows]) for c in range(3)]
                       + [("Phoneme", "text", phonemes), ("IsViseme", "int", visemes)])
 star = articulate.vtkVisemeStarAnalysis()
 star.SetInputData(star_table)

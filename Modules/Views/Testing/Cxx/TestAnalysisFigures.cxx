@@ -60,9 +60,9 @@ int TestAnalysisFigures(int, char*[])
   int failures = 0;
   vtkNew<vtkTable> table;
   vtkNew<vtkDoubleArray> x, y, z;
-  x->SetName("LLE1");
-  y->SetName("LLE2");
-  z->SetName("LLE3");
+  x->SetName("LLE01");
+  y->SetName("LLE02");
+  z->SetName("LLE03");
   vtkNew<vtkStringArray> phoneme;
   phoneme->SetName("Phoneme");
   vtkNew<vtkIntArray> viseme;
