@@ -44,13 +44,6 @@ struct AnalyzeOptions
   std::string CommandLine;
 };
 
-std::string Fixed(double value, int digits)
-{
-  char text[64];
-  std::snprintf(text, sizeof(text), "%.*f", digits, value);
-  return text;
-}
-
 double ParseThreshold(const std::string& text)
 {
   if (text == "auto")

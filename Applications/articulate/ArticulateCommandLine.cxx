@@ -102,6 +102,13 @@ bool IsVerbose()
   return VerboseMode;
 }
 
+std::string Fixed(double value, int digits)
+{
+  char text[64];
+  std::snprintf(text, sizeof(text), "%.*f", digits, value);
+  return text;
+}
+
 void Say(const std::string& line)
 {
   std::cout << line << "\n";

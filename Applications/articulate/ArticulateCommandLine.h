@@ -60,6 +60,9 @@ CLI::Validator FiniteNumber(double minimum, bool positive = false);
 void SetVerbose(bool verbose);
 bool IsVerbose();
 
+/// A number with `digits` decimals, for the commands' reports.
+std::string Fixed(double value, int digits = 4);
+
 /// A line on stdout.
 void Say(const std::string& line);
 /// A line on stdout with -v only.

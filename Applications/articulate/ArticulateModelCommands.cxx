@@ -62,13 +62,6 @@ struct MPISession
   }
 };
 
-std::string Fixed(double value, int digits)
-{
-  char text[64];
-  std::snprintf(text, sizeof(text), "%.*f", digits, value);
-  return text;
-}
-
 double RunModel(const ModelOptions& o)
 {
   if (!o.Method.empty() && o.Method != "gram" && o.Method != "randomized")

@@ -38,13 +38,6 @@ namespace cli
 {
 namespace
 {
-std::string Fixed(double x, int digits = 4)
-{
-  char text[64];
-  std::snprintf(text, sizeof(text), "%.*f", digits, x);
-  return text;
-}
-
 // Writes segments in the format of the file's extension (atomically).
 void WriteSegments(const std::vector<PhonemeSegment>& segments, const std::string& fileName, const char* tier)
 {

@@ -49,13 +49,6 @@ struct SynthesizeOptions
   std::string CommandLine;
 };
 
-std::string Fixed(double value, int digits)
-{
-  char text[64];
-  std::snprintf(text, sizeof(text), "%.*f", digits, value);
-  return text;
-}
-
 template <typename Reader>
 void Check(Reader* reader)
 {
