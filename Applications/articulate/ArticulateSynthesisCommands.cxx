@@ -1,22 +1,11 @@
 #include "ArticulateSynthesisCommands.h"
 
-#include "ArticulateCorpusLayout.h"
 #include "ArticulateProgress.h"
 
-#include "vtkArticulateArrayNames.h"
-#include "vtkArticulateAtomicFile.h"
-#include "vtkCoefficientTableReader.h"
-#include "vtkDelimitedTableReader.h"
-#include "vtkDelimitedTableWriter.h"
-#include "vtkMeshSequenceWriter.h"
-#include "vtkModelReconstruction.h"
-#include "vtkMorphableModelReader.h"
 #include "vtkNew.h"
-#include "vtkPhonemeSegmentReader.h"
-#include "vtkPhonemeSegmentWriter.h"
-#include "vtkSpeechSynthesizer.h"
 #include "vtkTable.h"
 #include "vtkTriphoneSynthesizer.h"
+#include "vtkUtteranceSynthesis.h"
 
 #include <CLI/CLI.hpp>
 
@@ -49,21 +38,8 @@ struct SynthesizeOptions
   std::string CommandLine;
 };
 
-template <typename Reader>
-void Check(Reader* reader)
-{
-  if (*reader->GetErrorMessage())
-  {
-    throw CommandError(reader->GetErrorMessage());
-  }
-}
-
 void RunSynthesize(const SynthesizeOptions& o)
 {
-  if (o.Phonemes.empty() == o.Text.empty())
-  {
-    throw CommandError("give the phonemes (--phonemes FILE) or a text to speak (--text \"...\"), one of them");
-  }
   if (o.Method != "triphone" && o.Method != "average" && o.Method != "pca")
   {
     throw CommandError("--method '" + o.Method + "' is not triphone, average or pca");
@@ -72,140 +48,41 @@ void RunSynthesize(const SynthesizeOptions& o)
   {
     throw CommandError("--concatenation '" + o.Concatenation + "' is not tangent or distance");
   }
-  const std::string modelFolder = o.Model.empty() ? layout::ModelFolder(o.Corpus) : o.Model;
-  const std::string analysisFolder = o.Analysis.empty() ? layout::AnalysisFolder(o.Corpus) : o.Analysis;
-  for (const std::string& file : { layout::ModelMesh(modelFolder), layout::Coefficients(modelFolder) })
+  vtkNew<vtkUtteranceSynthesis> synthesis;
+  synthesis->SetCorpus(o.Corpus.c_str());
+  synthesis->SetModelDirectory(o.Model.c_str());
+  synthesis->SetAnalysisDirectory(o.Analysis.c_str());
+  synthesis->SetOutputDirectory(o.Out.c_str());
+  synthesis->SetPhonemeFile(o.Phonemes.c_str());
+  synthesis->SetText(o.Text.c_str());
+  synthesis->SetMethod(o.Method == "average" ? vtkTriphoneSynthesizer::AVERAGE
+      : o.Method == "pca"                    ? vtkTriphoneSynthesizer::PCA
+                                             : vtkTriphoneSynthesizer::TRIPHONE);
+  synthesis->SetConcatenationCost(o.Concatenation == "distance" ? vtkTriphoneSynthesizer::DISTANCE : vtkTriphoneSynthesizer::TANGENT);
+  synthesis->SetFramesPerSecond(o.Rate);
+  synthesis->SetCutOff(o.CutOff);
+  synthesis->SetLongPause(o.LongPause);
+  synthesis->SetMaximumCandidates(o.Candidates);
+  synthesis->SetMeshes(o.Meshes);
+  synthesis->SetForce(o.Force);
+  synthesis->SetCommandLine(o.CommandLine.c_str());
+  ObserveErrors(synthesis);
+  ProgressReporter progress("faces of the synthesis");
+  progress.Observe(synthesis);
+  const bool ok = synthesis->Run();
+  progress.Finish();
+  if (!ok)
   {
-    if (!Exists(file))
-    {
-      throw CommandError(file + ": not found (make the model first: articulate model " + o.Corpus + ")");
-    }
+    throw CommandError(synthesis->GetErrorMessage());
   }
-  const bool triphone = o.Method == "triphone";
-  if (triphone && !Exists(layout::VisemeTable(analysisFolder)))
-  {
-    throw CommandError(layout::VisemeTable(analysisFolder) + ": not found (analyze the corpus first: articulate analyze " +
-      o.Corpus + ")");
-  }
-  CheckOutputAgainstInputs(o.Out, { modelFolder, analysisFolder, o.Phonemes });
-
-  // The target phonemes: a segment file, or the text spoken by espeak-ng.
-  vtkNew<vtkTable> targets;
-  vtkNew<vtkSpeechSynthesizer> speech;
-  if (!o.Phonemes.empty())
-  {
-    vtkNew<vtkPhonemeSegmentReader> segments;
-    segments->SetFileName(o.Phonemes.c_str());
-    ObserveErrors(segments);
-    segments->Update();
-    Check(segments.Get());
-    targets->ShallowCopy(segments->GetOutput());
-  }
-  else
-  {
-    speech->SetText(o.Text.c_str());
-    ObserveErrors(speech);
-    if (!speech->Synthesize())
-    {
-      throw CommandError(speech->GetErrorMessage());
-    }
-    targets->ShallowCopy(speech->GetPhonemes());
-  }
-
-  vtkNew<vtkCoefficientTableReader> coefficients;
-  coefficients->SetFileName(layout::Coefficients(modelFolder).c_str());
-  ObserveErrors(coefficients);
-  vtkNew<vtkDelimitedTableReader> visemes;
-  visemes->SetFileName(layout::VisemeTable(analysisFolder).c_str());
-  visemes->AddTextColumn(names::Code);
-  visemes->AddTextColumn(names::Phoneme);
-  ObserveErrors(visemes);
-  vtkNew<vtkTriphoneSynthesizer> synthesizer;
-  synthesizer->SetInputData(targets);
-  synthesizer->SetCoefficientsConnection(coefficients->GetOutputPort());
-  if (triphone)
-  {
-    synthesizer->SetVisemeTableConnection(visemes->GetOutputPort());
-  }
-  synthesizer->SetMethod(triphone ? vtkTriphoneSynthesizer::TRIPHONE
-      : o.Method == "average"     ? vtkTriphoneSynthesizer::AVERAGE
-                                  : vtkTriphoneSynthesizer::PCA);
-  // Below 100 Hz, the 100 Hz synthesis is shown with sub-frames combined into
-  // each frame (thesis 8.6: 25 fps, 4 sub-frames), where they divide evenly.
-  const double base = 100.0;
-  const int subframes = o.Rate < base && std::abs(base / o.Rate - std::round(base / o.Rate)) < 1e-9
-    ? static_cast<int>(std::round(base / o.Rate)) : 1;
-  synthesizer->SetRate(subframes > 1 ? base : o.Rate);
-  synthesizer->SetMotionBlur(subframes);
-  synthesizer->SetLongPause(o.LongPause);
-  synthesizer->SetCutOff(o.CutOff);
-  synthesizer->SetMaximumCandidates(o.Candidates);
-  synthesizer->SetConcatenationCost(o.Concatenation == "distance" ? vtkTriphoneSynthesizer::DISTANCE : vtkTriphoneSynthesizer::TANGENT);
-  ObserveErrors(synthesizer);
-  synthesizer->Update();
-  Check(coefficients.Get());
-  Check(visemes.Get());
-  Check(synthesizer.Get());
-
-  TemporaryFolder folder(o.Out, "articulate synthesize", o.Force);
-  const std::string path = folder.GetPath();
-  auto writeTable = [](vtkAlgorithmOutput* port, const std::string& file) {
-    vtkNew<vtkDelimitedTableWriter> writer;
-    writer->SetInputConnection(port);
-    writer->SetFileName(file.c_str());
-    ObserveErrors(writer);
-    if (!writer->Write())
-    {
-      throw CommandError(writer->GetErrorMessage());
-    }
-  };
-  writeTable(synthesizer->GetOutputPort(0), path + "/trajectory.tsv");
-  writeTable(synthesizer->GetOutputPort(1), path + "/triphones.tsv");
-  vtkNew<vtkPhonemeSegmentWriter> segments;
-  segments->SetInputData(targets);
-  segments->SetFileName((path + "/phonemes.tsv").c_str());
-  ObserveErrors(segments);
-  segments->Write();
-  Check(segments.Get());
-  if (!o.Text.empty() && !speech->WriteAudio(path + "/audio.wav"))
-  {
-    throw CommandError(speech->GetErrorMessage());
-  }
-  if (!synthesizer->WriteReport((path + "/report.json").c_str(), o.CommandLine.c_str()))
-  {
-    throw CommandError(synthesizer->GetErrorMessage());
-  }
-  int frames = 0;
-  if (o.Meshes)
-  {
-    vtkNew<vtkMorphableModelReader> model;
-    model->SetFileName(layout::ModelMesh(modelFolder).c_str());
-    ObserveErrors(model);
-    vtkNew<vtkModelReconstruction> faces;
-    faces->SetModelConnection(model->GetOutputPort());
-    faces->SetCoefficientsConnection(synthesizer->GetOutputPort(0));
-    ObserveErrors(faces);
-    vtkNew<vtkMeshSequenceWriter> meshes;
-    meshes->SetInputConnection(faces->GetOutputPort());
-    meshes->SetDirectory(path.c_str());
-    ObserveErrors(meshes);
-    ProgressReporter progress("faces of the synthesis");
-    progress.Observe(meshes);
-    const bool ok = meshes->Write();
-    progress.Finish();
-    if (!ok)
-    {
-      throw CommandError(*model->GetErrorMessage() ? model->GetErrorMessage() : meshes->GetErrorMessage());
-    }
-    frames = meshes->GetNumberOfFrames();
-  }
-  folder.Commit();
+  vtkTriphoneSynthesizer* synthesizer = synthesis->GetSynthesizer();
   Say("[synthesize] " + std::to_string(synthesizer->GetNumberOfTriphones()) + " triphones from a database of " +
     std::to_string(synthesizer->GetDatabaseSize()) + ": " + std::to_string(synthesizer->GetNumberOfSubstituted()) +
     " substituted, " + std::to_string(synthesizer->GetNumberOfNeutral()) + " given the neutral face; mean cost " +
     Fixed(synthesizer->GetMeanCost(), 3) + " per triphone (Eq. 11.6)");
-  Say("[synthesize] " + std::to_string(synthesizer->GetOutput(0)->GetNumberOfRows()) + " samples at " + Fixed(o.Rate, 0) +
-    " Hz to " + o.Out + "/trajectory.tsv" + (o.Meshes ? ", " + std::to_string(frames) + " faces to " + o.Out + "/frames.pvd" : "") +
+  Say("[synthesize] " + std::to_string(synthesis->GetTrajectory()->GetNumberOfRows()) + " samples at " + Fixed(o.Rate, 0) +
+    " Hz to " + o.Out + "/trajectory.tsv" +
+    (o.Meshes ? ", " + std::to_string(synthesis->GetNumberOfFrames()) + " faces to " + o.Out + "/frames.pvd" : "") +
     (o.Text.empty() ? "" : ", the speech to " + o.Out + "/audio.wav"));
 }
 } // namespace

@@ -1,6 +1,7 @@
 vtk_module_add_module(Articulate::Synthesis
   CLASSES
     vtkTriphoneSynthesizer
+    vtkUtteranceSynthesis
   SOURCES
     TriphoneDatabase.cxx
     TriphoneSynthesis.cxx

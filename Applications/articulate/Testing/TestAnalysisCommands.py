@@ -133,6 +133,16 @@ if rc == 0:
                     worst = max(worst, max(abs(float(r["a%d" % k]) - float(rec["a%d" % k])) for k in range(1, 13)))
                     compared += 1
         check(compared > 10 and worst < 1e-6, "resynthesis: %d samples between own triphones, worst %g" % (compared, worst))
+        # One code path: vtkUtteranceSynthesis from Python writes the same trajectory.
+        synthesis = articulate.vtkUtteranceSynthesis()
+        synthesis.SetCorpus(path("c"))
+        synthesis.SetPhonemeFile(path("own.tsv"))
+        synthesis.SetOutputDirectory(path("own-python"))
+        synthesis.SetFramesPerSecond(40)
+        synthesis.SetCutOff(0)
+        synthesis.MeshesOff()
+        check(synthesis.Run() and open(path("own-python", "trajectory.tsv")).read() == open(path("own", "trajectory.tsv")).read(),
+              "Python's synthesis is the command's: %s" % synthesis.GetErrorMessage())
         report = json.load(open(path("own", "report.json")))
         check(report["triphones"] == len(spans) == len(chosen)
               and report["substituted"] == sum(1 for r in chosen if float(r["SubstitutionCost"]) > 0)

@@ -1,0 +1,210 @@
+#include "vtkUtteranceSynthesis.h"
+
+#include "ArticulateAlgorithmErrors.h"
+#include "ArticulateCorpusLayout.h"
+#include "vtkArticulateArrayNames.h"
+#include "vtkArticulateAtomicFile.h"
+#include "vtkCoefficientTableReader.h"
+#include "vtkDelimitedTableReader.h"
+#include "vtkDelimitedTableWriter.h"
+#include "vtkMeshSequenceWriter.h"
+#include "vtkModelReconstruction.h"
+#include "vtkMorphableModelReader.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPhonemeSegmentReader.h"
+#include "vtkPhonemeSegmentWriter.h"
+#include "vtkSpeechSynthesizer.h"
+#include "vtkTable.h"
+#include "vtkTriphoneSynthesizer.h"
+
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+
+vtkStandardNewMacro(vtkUtteranceSynthesis);
+
+vtkUtteranceSynthesis::vtkUtteranceSynthesis() = default;
+vtkUtteranceSynthesis::~vtkUtteranceSynthesis() = default;
+
+vtkTriphoneSynthesizer* vtkUtteranceSynthesis::GetSynthesizer()
+{
+  return this->Synthesizer;
+}
+
+vtkTable* vtkUtteranceSynthesis::GetTrajectory()
+{
+  return this->Synthesizer ? this->Synthesizer->GetOutput(0) : nullptr;
+}
+
+namespace
+{
+/// The synthesis rate of thesis 8.6 (the recognizer's frames).
+constexpr double SynthesisRate = 100.0;
+
+void Check(const char* message)
+{
+  if (message && *message)
+  {
+    throw std::runtime_error(message);
+  }
+}
+} // namespace
+
+bool vtkUtteranceSynthesis::Run()
+{
+  return articulate::RunReportingErrors(this, this->ErrorMessage, [this] {
+    using namespace articulate;
+    if (this->PhonemeFile.empty() == this->Text.empty())
+    {
+      throw std::runtime_error("give the phonemes (--phonemes FILE) or a text to speak (--text \"...\"), one of them");
+    }
+    if (this->OutputDirectory.empty())
+    {
+      throw std::runtime_error("vtkUtteranceSynthesis: no OutputDirectory");
+    }
+    const std::string modelFolder = this->ModelDirectory.empty() ? layout::ModelFolder(this->Corpus) : this->ModelDirectory;
+    const std::string analysisFolder =
+      this->AnalysisDirectory.empty() ? layout::AnalysisFolder(this->Corpus) : this->AnalysisDirectory;
+    for (const std::string& file : { layout::ModelMesh(modelFolder), layout::Coefficients(modelFolder) })
+    {
+      if (!std::ifstream(file))
+      {
+        throw std::runtime_error(file + ": not found (make the model first: articulate model " + this->Corpus + ")");
+      }
+    }
+    const bool triphone = this->Method == vtkTriphoneSynthesizer::TRIPHONE;
+    if (triphone && !std::ifstream(layout::VisemeTable(analysisFolder)))
+    {
+      throw std::runtime_error(layout::VisemeTable(analysisFolder) +
+        ": not found (analyze the corpus first: articulate analyze " + this->Corpus + ")");
+    }
+    CheckOutputAgainstInputs(this->OutputDirectory, { modelFolder, analysisFolder, this->PhonemeFile });
+
+    // The targets: a segment file, or the text spoken by espeak-ng.
+    vtkNew<vtkTable> targets;
+    vtkNew<vtkSpeechSynthesizer> speech;
+    QuietMessages(speech);
+    if (!this->PhonemeFile.empty())
+    {
+      vtkNew<vtkPhonemeSegmentReader> segments;
+      segments->SetFileName(this->PhonemeFile.c_str());
+      QuietMessages(segments);
+      segments->Update();
+      Check(segments->GetErrorMessage());
+      targets->ShallowCopy(segments->GetOutput());
+    }
+    else
+    {
+      speech->SetText(this->Text.c_str());
+      if (!speech->Synthesize())
+      {
+        throw std::runtime_error(speech->GetErrorMessage());
+      }
+      targets->ShallowCopy(speech->GetPhonemes());
+    }
+
+    vtkNew<vtkCoefficientTableReader> coefficients;
+    coefficients->SetFileName(layout::Coefficients(modelFolder).c_str());
+    QuietMessages(coefficients);
+    vtkNew<vtkDelimitedTableReader> visemes;
+    visemes->SetFileName(layout::VisemeTable(analysisFolder).c_str());
+    visemes->AddTextColumn(names::Code);
+    visemes->AddTextColumn(names::Phoneme);
+    QuietMessages(visemes);
+    this->Synthesizer = vtkSmartPointer<vtkTriphoneSynthesizer>::New();
+    vtkTriphoneSynthesizer* synthesizer = this->Synthesizer;
+    synthesizer->SetInputData(targets);
+    synthesizer->SetCoefficientsConnection(coefficients->GetOutputPort());
+    if (triphone)
+    {
+      synthesizer->SetVisemeTableConnection(visemes->GetOutputPort());
+    }
+    synthesizer->SetMethod(this->Method);
+    // Below 100 Hz, sub-frames of the 100 Hz synthesis combined into each
+    // frame (thesis 8.6: 25 fps, 4 sub-frames), where they divide evenly.
+    const double ratio = SynthesisRate / this->FramesPerSecond;
+    const int subframes =
+      this->FramesPerSecond < SynthesisRate && std::abs(ratio - std::round(ratio)) < 1e-9 ? static_cast<int>(std::round(ratio)) : 1;
+    synthesizer->SetRate(subframes > 1 ? SynthesisRate : this->FramesPerSecond);
+    synthesizer->SetMotionBlur(subframes);
+    synthesizer->SetLongPause(this->LongPause);
+    synthesizer->SetCutOff(this->CutOff);
+    synthesizer->SetMaximumCandidates(this->MaximumCandidates);
+    synthesizer->SetConcatenationCost(this->ConcatenationCost);
+    QuietMessages(synthesizer);
+    synthesizer->Update();
+    Check(coefficients->GetErrorMessage());
+    if (triphone)
+    {
+      Check(visemes->GetErrorMessage());
+    }
+    Check(synthesizer->GetErrorMessage());
+
+    TemporaryFolder folder(this->OutputDirectory, "vtkUtteranceSynthesis", this->Force);
+    const std::string path = folder.GetPath();
+    for (const auto& output : { std::make_pair(0, "/trajectory.tsv"), std::make_pair(1, "/triphones.tsv") })
+    {
+      vtkNew<vtkDelimitedTableWriter> writer;
+      writer->SetInputConnection(synthesizer->GetOutputPort(output.first));
+      writer->SetFileName((path + output.second).c_str());
+      QuietMessages(writer);
+      if (!writer->Write())
+      {
+        throw std::runtime_error(writer->GetErrorMessage());
+      }
+    }
+    vtkNew<vtkPhonemeSegmentWriter> segments;
+    segments->SetInputData(targets);
+    segments->SetFileName((path + "/phonemes.tsv").c_str());
+    QuietMessages(segments);
+    segments->Write();
+    Check(segments->GetErrorMessage());
+    if (!this->Text.empty() && !speech->WriteAudio(path + "/audio.wav"))
+    {
+      throw std::runtime_error(speech->GetErrorMessage());
+    }
+    if (!synthesizer->WriteReport((path + "/report.json").c_str(), this->CommandLine.c_str()))
+    {
+      throw std::runtime_error(synthesizer->GetErrorMessage());
+    }
+    this->NumberOfFrames = 0;
+    if (this->Meshes)
+    {
+      vtkNew<vtkMorphableModelReader> model;
+      model->SetFileName(layout::ModelMesh(modelFolder).c_str());
+      QuietMessages(model);
+      vtkNew<vtkModelReconstruction> faces;
+      faces->SetModelConnection(model->GetOutputPort());
+      faces->SetCoefficientsConnection(synthesizer->GetOutputPort(0));
+      QuietMessages(faces);
+      vtkNew<vtkMeshSequenceWriter> meshes;
+      meshes->SetInputConnection(faces->GetOutputPort());
+      meshes->SetDirectory(path.c_str());
+      QuietMessages(meshes);
+      ForwardProgress(this, meshes, 0.0, 1.0);
+      if (!meshes->Write())
+      {
+        throw std::runtime_error(*model->GetErrorMessage() ? model->GetErrorMessage() : meshes->GetErrorMessage());
+      }
+      this->NumberOfFrames = meshes->GetNumberOfFrames();
+    }
+    folder.Commit();
+    this->WrittenDirectory = this->OutputDirectory;
+  }) != 0;
+}
+
+void vtkUtteranceSynthesis::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Corpus: " << this->Corpus << "\n";
+  os << indent << "OutputDirectory: " << this->OutputDirectory << "\n";
+  os << indent << "PhonemeFile: " << this->PhonemeFile << "\n";
+  os << indent << "Text: " << this->Text << "\n";
+  os << indent << "Method: " << this->Method << "\n";
+  os << indent << "FramesPerSecond: " << this->FramesPerSecond << "\n";
+  os << indent << "CutOff: " << this->CutOff << "\n";
+  os << indent << "LongPause: " << this->LongPause << "\n";
+  os << indent << "Meshes: " << this->Meshes << "\n";
+  os << indent << "Force: " << this->Force << "\n";
+}

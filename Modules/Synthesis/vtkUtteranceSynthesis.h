@@ -1,0 +1,143 @@
+/**
+ * @class   vtkUtteranceSynthesis
+ * @brief   A new utterance's face from a corpus (thesis chapter 11): what `articulate synthesize` runs.
+ *
+ * For C++ and Python users alike. The targets are a phoneme segment file
+ * (PhonemeFile: any format Core reads) or a text spoken by espeak-ng (Text,
+ * vtkSpeechSynthesizer: its audio is kept). The corpus gives the model folder
+ * (default `CORPUS/model`: `model.vtp`, `coefficients.tsv`) and, for the
+ * triphone method, the analysis folder (default `CORPUS/analysis`:
+ * `visemes.tsv`). vtkTriphoneSynthesizer makes the trajectory;
+ * vtkModelReconstruction and vtkMeshSequenceWriter the faces. The output
+ * folder is written under a temporary name and replaced only when complete
+ * (vtkArticulateAtomicFile.h); it may not be or hold an input, and a folder
+ * the toolkit did not write is refused unless Force is on:
+ * `trajectory.tsv` (`Time`, `a1`...), `triphones.tsv` (the chosen triphone
+ * per target, its costs), `phonemes.tsv` (the targets), `report.json`
+ * (vtkTriphoneSynthesizer::WriteReport), `frames.pvd` + `frames/`, and
+ * `audio.wav` for a text.
+ *
+ * FramesPerSecond below 100 that divides 100 (25, 50, 20) is the 100 Hz
+ * synthesis with that many sub-frames combined into each frame (thesis 8.6's
+ * motion blur); other rates are synthesized directly.
+ */
+#ifndef vtkUtteranceSynthesis_h
+#define vtkUtteranceSynthesis_h
+
+#include "ArticulateSynthesisModule.h" // For export macro
+#include "vtkObject.h"
+#include "vtkSmartPointer.h" // For vtkSmartPointer
+
+#include <string> // For std::string
+
+class vtkTable;
+class vtkTriphoneSynthesizer;
+
+class ARTICULATESYNTHESIS_EXPORT vtkUtteranceSynthesis : public vtkObject
+{
+public:
+  static vtkUtteranceSynthesis* New();
+  vtkTypeMacro(vtkUtteranceSynthesis, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// The corpus, and its model and analysis folders (default empty: CORPUS/model, CORPUS/analysis).
+  vtkSetStdStringFromCharMacro(Corpus);
+  vtkGetCharFromStdStringMacro(Corpus);
+  vtkSetStdStringFromCharMacro(ModelDirectory);
+  vtkGetCharFromStdStringMacro(ModelDirectory);
+  vtkSetStdStringFromCharMacro(AnalysisDirectory);
+  vtkGetCharFromStdStringMacro(AnalysisDirectory);
+  vtkSetStdStringFromCharMacro(OutputDirectory);
+  vtkGetCharFromStdStringMacro(OutputDirectory);
+  ///@}
+
+  ///@{
+  /// The targets: a segment file, or a text to speak (one of the two).
+  vtkSetStdStringFromCharMacro(PhonemeFile);
+  vtkGetCharFromStdStringMacro(PhonemeFile);
+  vtkSetStdStringFromCharMacro(Text);
+  vtkGetCharFromStdStringMacro(Text);
+  ///@}
+
+  ///@{
+  /// vtkTriphoneSynthesizer::TRIPHONE (default), AVERAGE or PCA.
+  vtkSetClampMacro(Method, int, 0, 2);
+  vtkGetMacro(Method, int);
+  /// vtkTriphoneSynthesizer::TANGENT (default) or DISTANCE.
+  vtkSetClampMacro(ConcatenationCost, int, 0, 1);
+  vtkGetMacro(ConcatenationCost, int);
+  ///@}
+
+  ///@{
+  /// Frames per second (default 100), low-pass cut-off (default 12 Hz), long
+  /// pause (default 0.3 s), candidates per triphone (default 50).
+  vtkSetClampMacro(FramesPerSecond, double, 1.0, 10000.0);
+  vtkGetMacro(FramesPerSecond, double);
+  vtkSetClampMacro(CutOff, double, 0.0, 1000.0);
+  vtkGetMacro(CutOff, double);
+  vtkSetClampMacro(LongPause, double, 0.0, 1e6);
+  vtkGetMacro(LongPause, double);
+  vtkSetClampMacro(MaximumCandidates, int, 1, 100000);
+  vtkGetMacro(MaximumCandidates, int);
+  ///@}
+
+  ///@{
+  /// Write the faces (default on), replace a folder the toolkit did not write (default off).
+  vtkSetMacro(Meshes, bool);
+  vtkGetMacro(Meshes, bool);
+  vtkBooleanMacro(Meshes, bool);
+  vtkSetMacro(Force, bool);
+  vtkGetMacro(Force, bool);
+  vtkBooleanMacro(Force, bool);
+  ///@}
+
+  ///@{
+  /// What ran the synthesis, kept in report.json.
+  vtkSetStdStringFromCharMacro(CommandLine);
+  vtkGetCharFromStdStringMacro(CommandLine);
+  ///@}
+
+  /// Synthesizes and writes; false with ErrorMessage. Progress events (the faces).
+  bool Run();
+
+  ///@{
+  /// After Run: the synthesizer (its counts and cost), the trajectory, the faces written.
+  vtkTriphoneSynthesizer* GetSynthesizer();
+  vtkTable* GetTrajectory();
+  vtkGetMacro(NumberOfFrames, int);
+  vtkGetCharFromStdStringMacro(WrittenDirectory);
+  ///@}
+
+  vtkGetCharFromStdStringMacro(ErrorMessage);
+
+protected:
+  vtkUtteranceSynthesis();
+  ~vtkUtteranceSynthesis() override;
+
+  std::string Corpus;
+  std::string ModelDirectory;
+  std::string AnalysisDirectory;
+  std::string OutputDirectory;
+  std::string PhonemeFile;
+  std::string Text;
+  int Method = 0;
+  int ConcatenationCost = 0;
+  double FramesPerSecond = 100.0;
+  double CutOff = 12.0;
+  double LongPause = 0.3;
+  int MaximumCandidates = 50;
+  bool Meshes = true;
+  bool Force = false;
+  std::string CommandLine;
+  vtkSmartPointer<vtkTriphoneSynthesizer> Synthesizer;
+  int NumberOfFrames = 0;
+  std::string WrittenDirectory;
+  std::string ErrorMessage;
+
+private:
+  vtkUtteranceSynthesis(const vtkUtteranceSynthesis&) = delete;
+  void operator=(const vtkUtteranceSynthesis&) = delete;
+};
+
+#endif
