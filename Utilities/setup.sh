@@ -29,18 +29,36 @@ for p in "${packages[@]}"; do
     missing+=("$p")
   fi
 done
-if ((${#missing[@]})); then
-  sudo=""
+apt_install() {
+  local sudo=""
   if [ "$(id -u)" -ne 0 ]; then
-    command -v sudo >/dev/null || { echo "[setup] need root (or sudo) to install: ${missing[*]}" >&2; exit 1; }
+    command -v sudo >/dev/null || { echo "[setup] need root (or sudo) to install: $*" >&2; exit 1; }
     sudo="sudo"
   fi
-  say "installing ${#missing[@]} Debian packages: ${missing[*]}"
   export DEBIAN_FRONTEND=noninteractive
   $sudo apt-get update -q
-  $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
+  $sudo apt-get install -y -q --no-install-recommends "$@"
+}
+if ((${#missing[@]})); then
+  say "installing ${#missing[@]} Debian packages: ${missing[*]}"
+  apt_install "${missing[@]}"
 else
   say "all ${#packages[@]} Debian packages present"
+fi
+
+# ---------------------------------------------------------------- npm
+# The glTF validator (the tests check every exported .glb with it) and three.js
+# (inlined into the exported HTML player), pinned in Utilities/npm/package.json.
+if ! command -v npm >/dev/null; then
+  say "installing Debian's npm"
+  apt_install npm
+fi
+mkdir -p "$build/npm"
+if ! cmp -s "$root/Utilities/npm/package.json" "$build/npm/package.json" || [ ! -d "$build/npm/node_modules" ]; then
+  say "installing the npm packages of Utilities/npm/package.json into $build/npm"
+  cp "$root/Utilities/npm/package.json" "$build/npm/package.json"
+  (cd "$build/npm" && npm install --no-audit --no-fund --loglevel=error) >"$build/npm/install.log" 2>&1 \
+    || { cat "$build/npm/install.log" >&2; exit 1; }
 fi
 
 # ---------------------------------------------------------------- configure, build

@@ -11,6 +11,7 @@ vtk_module_add_module(Articulate::Model
     vtkMorphableModelWriter
     vtkWeightedPCA
   SOURCES
+    CoefficientTrajectory.cxx
     ExpressionVector.cxx
     MorphableModel.cxx
     MouthRegion.cxx
@@ -18,6 +19,7 @@ vtk_module_add_module(Articulate::Model
     WeightedPCA.cxx
   NOWRAP_HEADERS
     CoefficientTableFormat.h
+    CoefficientTrajectory.h
     ExpressionVector.h
     MorphableModel.h
     MouthRegion.h

@@ -1,6 +1,7 @@
 #include "vtkModelReconstruction.h"
 
 #include "ArticulateAlgorithmErrors.h"
+#include "CoefficientTrajectory.h"
 #include "ExpressionVector.h"
 #include "MorphableModel.h"
 #include "vtkAbstractArray.h"
@@ -45,32 +46,9 @@ int vtkModelReconstruction::RequestInformation(
     vtkAlgorithm* producer = this->GetInputConnection(1, 0)->GetProducer();
     producer->Update(this->GetInputConnection(1, 0)->GetIndex());
     vtkTable* table = vtkTable::SafeDownCast(inputVector[1]->GetInformationObject(0)->Get(vtkDataObject::DATA_OBJECT()));
-    this->Rows.clear();
-    this->Times.clear();
-    vtkDataArray* time = table ? vtkArrayDownCast<vtkDataArray>(table->GetColumnByName(articulate::names::Time)) : nullptr;
-    if (!time)
-    {
-      throw std::runtime_error("the coefficient table has no Time column");
-    }
-    auto* sequence = vtkStringArray::SafeDownCast(table->GetColumnByName(articulate::names::Sequence));
-    for (vtkIdType r = 0; r < table->GetNumberOfRows(); ++r)
-    {
-      if (this->SequenceId.empty() || (sequence && sequence->GetValue(r) == this->SequenceId))
-      {
-        if (!this->Times.empty() && time->GetTuple1(r) <= this->Times.back())
-        {
-          throw std::runtime_error("the coefficient table's times do not increase at row " + std::to_string(r) +
-            (this->SequenceId.empty() ? " (choose one sequence with SequenceId)" : ""));
-        }
-        this->Rows.push_back(r);
-        this->Times.push_back(time->GetTuple1(r));
-      }
-    }
-    if (this->Rows.empty())
-    {
-      throw std::runtime_error("the coefficient table has no row" +
-        (this->SequenceId.empty() ? std::string() : " of sequence " + this->SequenceId));
-    }
+    const articulate::CoefficientTrajectory trajectory = articulate::TrajectoryOf(table, this->SequenceId, 1);
+    this->Rows = trajectory.Rows;
+    this->Times = trajectory.Times;
     vtkInformation* info = outputVector->GetInformationObject(0);
     info->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), this->Times.data(), static_cast<int>(this->Times.size()));
     const double range[2] = { this->Times.front(), this->Times.back() };

@@ -1,0 +1,300 @@
+// The glTF morph-target animation against the model it comes from: a model
+// with known components and a known trajectory is written; our reader gives
+// back, at every keyframe, the face of thesis Eq. 8.15 (to 32-bit floats)
+// and the coefficients, and between keyframes the linear blend a player
+// shows; VTK's own glTF reader (written by others) sees the same faces
+// through the node's transform (metres, y up, centred); a face in the
+// corpus's camera frame faces +z in the file; the duration holds the last
+// face; the writer refuses what does not fit, and the reader broken files.
+// The files are left in the test's output folder for the Khronos validator
+// (the test Export-GLTFValidator).
+#include "ArticulateAlgorithmErrors.h"
+#include "ArticulateTestCheck.h"
+#include "GLTFMorphAnimation.h"
+#include "MorphableModel.h"
+#include "vtkArticulateArrayNames.h"
+#include "vtkCompositeDataIterator.h"
+#include "vtkCompositeDataSet.h"
+#include "vtkDoubleArray.h"
+#include "vtkGLTFAnimationReader.h"
+#include "vtkGLTFAnimationWriter.h"
+#include "vtkGLTFReader.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkNew.h"
+#include "vtkPlaneSource.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkTable.h"
+#include "vtkTrivialProducer.h"
+
+#include <Eigen/QR>
+
+#include <cmath>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+namespace
+{
+using namespace articulate;
+
+constexpr int Components = 4;
+constexpr int Samples = 30;
+constexpr double Rate = 25.0;
+
+/// A face-like bowl 300 mm in front of the camera (camera frame: z away),
+/// a quad grid, with components of known spread.
+vtkSmartPointer<vtkPolyData> MakeModel(WeightedPCABasis& basis, int resolution)
+{
+  vtkNew<vtkPlaneSource> plane;
+  plane->SetOrigin(-60, -80, 0);
+  plane->SetPoint1(60, -80, 0);
+  plane->SetPoint2(-60, 80, 0);
+  plane->SetResolution(resolution, resolution);
+  plane->Update();
+  vtkPolyData* mesh = plane->GetOutput();
+  const vtkIdType n = mesh->GetNumberOfPoints();
+  basis.Mean.resize(3 * n);
+  for (vtkIdType v = 0; v < n; ++v)
+  {
+    double p[3];
+    mesh->GetPoint(v, p);
+    // The bowl bulges towards the camera (smaller z), as a face does.
+    basis.Mean.segment<3>(3 * v) << p[0], p[1], 300.0 - 40.0 * std::exp(-(p[0] * p[0] + p[1] * p[1]) / 5000.0);
+  }
+  std::mt19937 random(7);
+  std::normal_distribution<double> gaussian;
+  Eigen::MatrixXd raw(3 * n, Components);
+  for (Eigen::Index i = 0; i < raw.size(); ++i)
+  {
+    raw.data()[i] = gaussian(random);
+  }
+  Eigen::HouseholderQR<Eigen::MatrixXd> qr(raw);
+  basis.Components = qr.householderQ() * Eigen::MatrixXd::Identity(3 * n, Components);
+  basis.VertexWeights = Eigen::VectorXd::Ones(n);
+  basis.Variances.resize(Components);
+  basis.Variances << 400.0, 100.0, 25.0, 4.0;
+  basis.SingularValues = (basis.Variances * Samples).cwiseSqrt();
+  basis.TotalVariance = basis.Variances.sum();
+  basis.NumberOfSamples = Samples;
+  basis.UpdateReducedComponents();
+  auto model = vtkSmartPointer<vtkPolyData>::New();
+  BasisToPolyData(basis, std::vector<double>(n, 128.0), {}, mesh, model);
+  return model;
+}
+
+vtkSmartPointer<vtkTable> MakeTrajectory(const WeightedPCABasis& basis, int samples, Eigen::MatrixXd& a)
+{
+  auto table = vtkSmartPointer<vtkTable>::New();
+  vtkNew<vtkDoubleArray> time;
+  time->SetName(names::Time);
+  table->AddColumn(time);
+  a.resize(samples, Components);
+  for (int k = 0; k < Components; ++k)
+  {
+    vtkNew<vtkDoubleArray> column;
+    column->SetName((names::CoefficientPrefix + std::to_string(k + 1)).c_str());
+    table->AddColumn(column);
+  }
+  table->SetNumberOfRows(samples);
+  for (int i = 0; i < samples; ++i)
+  {
+    table->SetValue(i, 0, i / Rate);
+    for (int k = 0; k < Components; ++k)
+    {
+      a(i, k) = 2.0 * std::sqrt(basis.Variances(k)) * std::sin(0.3 * i * (k + 1) + k);
+      table->SetValue(i, k + 1, a(i, k));
+    }
+  }
+  return table;
+}
+
+double MaxDifference(vtkPolyData* mesh, const Eigen::VectorXd& shape)
+{
+  double worst = 0.0;
+  for (vtkIdType v = 0; v < mesh->GetNumberOfPoints(); ++v)
+  {
+    double p[3];
+    mesh->GetPoint(v, p);
+    for (int c = 0; c < 3; ++c)
+    {
+      worst = std::max(worst, std::abs(p[c] - shape(3 * v + c)));
+    }
+  }
+  return worst;
+}
+
+std::string ReadAll(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return bytes.str();
+}
+} // namespace
+
+int TestGLTFAnimation(int, char*[])
+{
+  int failures = 0;
+  WeightedPCABasis basis;
+  vtkSmartPointer<vtkPolyData> model = MakeModel(basis, 20);
+  Eigen::MatrixXd a;
+  vtkSmartPointer<vtkTable> trajectory = MakeTrajectory(basis, Samples, a);
+  vtkNew<vtkTrivialProducer> modelSource;
+  modelSource->SetOutput(model);
+  vtkNew<vtkTrivialProducer> tableSource;
+  tableSource->SetOutput(trajectory);
+
+  const std::string file = articulate_test::Output("TestGLTFAnimation.glb");
+  const double duration = (Samples - 1) / Rate + 0.5;
+  vtkNew<vtkGLTFAnimationWriter> writer;
+  writer->SetModelConnection(modelSource->GetOutputPort());
+  writer->SetCoefficientsConnection(tableSource->GetOutputPort());
+  writer->SetFileName(file.c_str());
+  writer->SetDuration(duration);
+  ARTICULATE_CHECK(failures, writer->Write(), writer->GetErrorMessage());
+  ARTICULATE_CHECK(failures, writer->GetNumberOfTargets() == Components && writer->GetNumberOfKeyframes() == Samples + 1,
+    writer->GetNumberOfTargets() << " targets, " << writer->GetNumberOfKeyframes() << " keyframes");
+
+  // Our reader: the faces of Eq. 8.15 at the keyframes, the coefficients back.
+  vtkNew<vtkGLTFAnimationReader> reader;
+  reader->SetFileName(file.c_str());
+  reader->UpdateInformation();
+  ARTICULATE_CHECK(failures, reader->GetNumberOfTargets() == Components && reader->GetNumberOfKeyframes() == Samples + 1,
+    reader->GetErrorMessage());
+  double worst = 0.0;
+  for (int i = 0; i < Samples; ++i)
+  {
+    reader->UpdateTimeStep(i / Rate);
+    worst = std::max(worst, MaxDifference(reader->GetOutput(), basis.Reconstruct(a.row(i).transpose())));
+  }
+  // 32-bit floats of coordinates near 300 mm: about 2e-5 mm apart.
+  ARTICULATE_CHECK(failures, worst < 2e-4, "faces at the keyframes within 2e-4 mm of Eq. 8.15: " << worst);
+  reader->UpdateTimeStep(2.5 / Rate);
+  const Eigen::VectorXd between = basis.Reconstruct(0.5 * (a.row(2) + a.row(3)).transpose());
+  ARTICULATE_CHECK(failures, MaxDifference(reader->GetOutput(), between) < 2e-4, "halfway, the linear blend");
+  reader->UpdateTimeStep(duration);
+  ARTICULATE_CHECK(failures,
+    MaxDifference(reader->GetOutput(), basis.Reconstruct(a.row(Samples - 1).transpose())) < 2e-4,
+    "the last face held to the duration");
+  vtkTable* weights = vtkTable::SafeDownCast(reader->GetOutputDataObject(1));
+  double coefficientError = 0.0;
+  for (int i = 0; i < Samples; ++i)
+  {
+    for (int k = 0; k < Components; ++k)
+    {
+      coefficientError = std::max(coefficientError,
+        std::abs(weights->GetValue(i, k + 1).ToDouble() - a(i, k)) / std::sqrt(basis.Variances(k)));
+    }
+  }
+  ARTICULATE_CHECK(failures, weights->GetNumberOfColumns() == Components + 1 && coefficientError < 1e-6,
+    "the coefficients back, relative to sigma_k: " << coefficientError);
+
+  // The file's layout: targets one sigma each, unit normals, 16-bit indices
+  // and a quad grid split into two triangles per quad.
+  const gltf::MorphAnimation decoded = gltf::Decode(ReadAll(file));
+  const double sigma0 = Eigen::Map<const Eigen::VectorXf>(decoded.Targets[0].Positions.data(),
+    static_cast<Eigen::Index>(decoded.Targets[0].Positions.size())).cast<double>().norm();
+  ARTICULATE_CHECK(failures, std::abs(sigma0 - 20.0) < 1e-4, "target 1 is one standard deviation (20 mm): " << sigma0);
+  ARTICULATE_CHECK(failures, decoded.Triangles.size() == 3 * 2 * 20 * 20, "two triangles per quad");
+  ARTICULATE_CHECK(failures, decoded.Targets[1].Name == "PC02", "targets named as the model's components");
+
+  // VTK's glTF reader (others' code) through the node's transform: metres,
+  // y up, the face towards +z, centred.
+  vtkNew<vtkGLTFReader> vtkReader;
+  vtkReader->SetFileName(file.c_str());
+  vtkReader->SetFrameRate(Rate);
+  vtkReader->UpdateInformation();
+  ARTICULATE_CHECK(failures, vtkReader->GetNumberOfAnimations() == 1, "one animation for VTK's reader");
+  vtkReader->EnableAnimation(0);
+  vtkReader->UpdateTimeStep(7 / Rate);
+  vtkMultiBlockDataSet* blocks = vtkReader->GetOutput();
+  vtkSmartPointer<vtkCompositeDataIterator> it;
+  it.TakeReference(blocks->NewIterator());
+  vtkPolyData* seen = nullptr;
+  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+  {
+    seen = vtkPolyData::SafeDownCast(it->GetCurrentDataObject());
+  }
+  ARTICULATE_CHECK(failures, seen && seen->GetNumberOfPoints() == model->GetNumberOfPoints(), "VTK reads the mesh");
+  if (seen && seen->GetNumberOfPoints() == model->GetNumberOfPoints())
+  {
+    const Eigen::VectorXd face = basis.Reconstruct(a.row(7).transpose());
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    for (vtkIdType v = 0; v < model->GetNumberOfPoints(); ++v)
+    {
+      centre += basis.Mean.segment<3>(3 * v) / static_cast<double>(model->GetNumberOfPoints());
+    }
+    Eigen::VectorXd expected(face.size());
+    for (vtkIdType v = 0; v < model->GetNumberOfPoints(); ++v)
+    {
+      const Eigen::Vector3d p = face.segment<3>(3 * v) - centre;
+      expected.segment<3>(3 * v) << 0.001 * p(0), -0.001 * p(1), -0.001 * p(2);
+    }
+    ARTICULATE_CHECK(failures, MaxDifference(seen, expected) < 1e-6,
+      "VTK's reader sees Eq. 8.15 in metres, y up: " << MaxDifference(seen, expected) << " m");
+    // The bowl's apex (nearest the camera, 35 mm before its corners) is in front in glTF: larger z.
+    const vtkIdType apex = model->GetNumberOfPoints() / 2;
+    const double depth = seen->GetPoint(apex)[2] - seen->GetPoint(0)[2];
+    ARTICULATE_CHECK(failures, depth > 0.025, "the face looks along +z: apex " << depth << " m before a corner");
+  }
+  // The normals point out of the face's front (towards the camera: -z in the camera frame).
+  ARTICULATE_CHECK(failures, decoded.Normals[3 * (model->GetNumberOfPoints() / 2) + 2] < -0.99,
+    "the apex's normal towards the camera");
+
+  // A model alone (no trajectory) and a large mesh (32-bit indices) for the validator.
+  vtkNew<vtkGLTFAnimationWriter> still;
+  still->SetModelConnection(modelSource->GetOutputPort());
+  still->SetNumberOfComponents(2);
+  still->SetFileName(articulate_test::Output("TestGLTFModelOnly.glb").c_str());
+  ARTICULATE_CHECK(failures, still->Write() && still->GetNumberOfTargets() == 2 && still->GetNumberOfKeyframes() == 0,
+    still->GetErrorMessage());
+  WeightedPCABasis large;
+  vtkSmartPointer<vtkPolyData> largeModel = MakeModel(large, 260);
+  vtkNew<vtkTrivialProducer> largeSource;
+  largeSource->SetOutput(largeModel);
+  vtkNew<vtkGLTFAnimationWriter> big;
+  big->SetModelConnection(largeSource->GetOutputPort());
+  big->SetCoefficientsConnection(tableSource->GetOutputPort());
+  big->SetFileName(articulate_test::Output("TestGLTFLarge.glb").c_str());
+  ARTICULATE_CHECK(failures, big->Write(), big->GetErrorMessage());
+  const gltf::MorphAnimation bigDecoded = gltf::Decode(ReadAll(articulate_test::Output("TestGLTFLarge.glb")));
+  ARTICULATE_CHECK(failures, bigDecoded.GetNumberOfVertices() == 261 * 261 && bigDecoded.Triangles.back() > 65535,
+    "32-bit indices past 65,535 vertices");
+
+  // Refusals: a table without coefficients, a file that is not .glb, broken files.
+  vtkNew<vtkTable> empty;
+  vtkNew<vtkDoubleArray> onlyTime;
+  onlyTime->SetName(names::Time);
+  onlyTime->InsertNextValue(0.0);
+  empty->AddColumn(onlyTime);
+  vtkNew<vtkTrivialProducer> emptySource;
+  emptySource->SetOutput(empty);
+  vtkNew<vtkGLTFAnimationWriter> refused;
+  QuietMessages(refused);
+  refused->SetModelConnection(modelSource->GetOutputPort());
+  refused->SetCoefficientsConnection(emptySource->GetOutputPort());
+  refused->SetFileName(articulate_test::Output("TestGLTFRefused.glb").c_str());
+  ARTICULATE_CHECK(failures, !refused->Write() && std::string(refused->GetErrorMessage()).find("a1") != std::string::npos &&
+      !articulate_test::FileExists(articulate_test::Output("TestGLTFRefused.glb")),
+    "no coefficient columns: refused, nothing written: " << refused->GetErrorMessage());
+  refused->SetCoefficientsConnection(tableSource->GetOutputPort());
+  refused->SetFileName(articulate_test::Output("TestGLTFRefused.gltf").c_str());
+  ARTICULATE_CHECK(failures, !refused->Write(), "only .glb is written");
+  const std::string bytes = ReadAll(file);
+  for (const std::string& broken : { bytes.substr(0, bytes.size() / 2), std::string("glTF"), bytes.substr(12) })
+  {
+    bool threw = false;
+    try
+    {
+      gltf::Decode(broken);
+    }
+    catch (const std::runtime_error&)
+    {
+      threw = true;
+    }
+    ARTICULATE_CHECK(failures, threw, "a broken file is refused");
+  }
+  return failures ? EXIT_FAILURE : EXIT_SUCCESS;
+}

@@ -1,0 +1,220 @@
+#include "vtkGLTFAnimationWriter.h"
+
+#include "ArticulateAlgorithmErrors.h"
+#include "CoefficientTrajectory.h"
+#include "GLTFMorphAnimation.h"
+#include "MeshNormals.h"
+#include "MorphableModel.h"
+#include "vtkAlgorithmOutput.h"
+#include "vtkArticulateArrayNames.h"
+#include "vtkArticulateAtomicFile.h"
+#include "vtkCellArray.h"
+#include "vtkDataArray.h"
+#include "vtkInformation.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkTable.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+vtkStandardNewMacro(vtkGLTFAnimationWriter);
+
+namespace
+{
+/// The model's polygons as triangles (fans), wound so that the mean face's
+/// normals point towards the camera (at the origin of the camera frame).
+std::vector<std::uint32_t> FaceTriangles(vtkPolyData* model, const std::vector<float>& positions)
+{
+  std::vector<std::uint32_t> triangles;
+  vtkCellArray* polys = model->GetPolys();
+  vtkIdType count = 0;
+  const vtkIdType* ids = nullptr;
+  for (polys->InitTraversal(); polys->GetNextCell(count, ids);)
+  {
+    for (vtkIdType i = 1; i + 1 < count; ++i)
+    {
+      triangles.push_back(static_cast<std::uint32_t>(ids[0]));
+      triangles.push_back(static_cast<std::uint32_t>(ids[i]));
+      triangles.push_back(static_cast<std::uint32_t>(ids[i + 1]));
+    }
+  }
+  if (triangles.empty())
+  {
+    throw std::runtime_error("the model has no polygons (not a morphable model?)");
+  }
+  if (articulate::FacingAwayFromOrigin(positions, triangles))
+  {
+    for (std::size_t t = 0; t < triangles.size(); t += 3)
+    {
+      std::swap(triangles[t + 1], triangles[t + 2]);
+    }
+  }
+  return triangles;
+}
+
+/// sRGB grey levels (0-255 or 0-1) to glTF's linear colours.
+std::vector<float> LinearColors(vtkDataArray* texture)
+{
+  std::vector<float> colors;
+  if (!texture)
+  {
+    return colors;
+  }
+  const double scale = texture->GetRange(0)[1] > 1.0 ? 1.0 / 255.0 : 1.0;
+  for (vtkIdType v = 0; v < texture->GetNumberOfTuples(); ++v)
+  {
+    const double c = std::clamp(texture->GetComponent(v, 0) * scale, 0.0, 1.0);
+    // The sRGB transfer function (IEC 61966-2-1).
+    const double linear = c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+    colors.insert(colors.end(), 3, static_cast<float>(linear));
+  }
+  return colors;
+}
+
+/// The node's transform: camera frame (x right, y down, z away) in `unit`
+/// to glTF's (y up, z towards the viewer) in metres, `centre` at the origin.
+std::vector<double> CameraToGLTF(const std::vector<float>& positions, double unit)
+{
+  double centre[3] = { 0.0, 0.0, 0.0 };
+  const std::size_t n = positions.size() / 3;
+  for (std::size_t v = 0; v < n; ++v)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      centre[c] += positions[3 * v + c] / static_cast<double>(n);
+    }
+  }
+  // A half turn about x: (x, y, z) -> (x, -y, -z), a proper rotation.
+  return { unit, 0, 0, 0, 0, -unit, 0, 0, 0, 0, -unit, 0, -unit * centre[0], unit * centre[1], unit * centre[2], 1 };
+}
+} // namespace
+
+vtkGLTFAnimationWriter::vtkGLTFAnimationWriter()
+{
+  this->SetNumberOfInputPorts(2);
+  this->SetNumberOfOutputPorts(0);
+}
+
+int vtkGLTFAnimationWriter::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), port == 0 ? "vtkPolyData" : "vtkTable");
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
+}
+
+bool vtkGLTFAnimationWriter::Write()
+{
+  return articulate::RunReportingErrors(this, this->ErrorMessage, [this] {
+    using namespace articulate;
+    vtkAlgorithmOutput* modelConnection = this->GetInputConnection(0, 0);
+    if (!modelConnection || this->FileName.empty())
+    {
+      throw std::runtime_error("vtkGLTFAnimationWriter: no model (input 0) or no FileName");
+    }
+    if (this->FileName.size() < 4 || this->FileName.compare(this->FileName.size() - 4, 4, ".glb") != 0)
+    {
+      throw std::runtime_error(this->FileName + ": a binary glTF file ends in .glb");
+    }
+    modelConnection->GetProducer()->Update(modelConnection->GetIndex());
+    auto* model = vtkPolyData::SafeDownCast(
+      modelConnection->GetProducer()->GetOutputDataObject(modelConnection->GetIndex()));
+    if (!model)
+    {
+      throw std::runtime_error(this->FileName + ": input 0 is not a model polydata");
+    }
+    const WeightedPCABasis basis = PolyDataToBasis(model);
+    Eigen::Index count = basis.GetNumberOfComponents();
+    if (this->NumberOfComponents > 0)
+    {
+      count = std::min<Eigen::Index>(count, this->NumberOfComponents);
+    }
+
+    gltf::MorphAnimation animation;
+    animation.Generator = std::string("Articulate ") + ARTICULATE_VERSION;
+    animation.Positions.assign(basis.Mean.data(), basis.Mean.data() + basis.Mean.size());
+    animation.Triangles = FaceTriangles(model, animation.Positions);
+    animation.Normals = VertexNormals(animation.Positions, animation.Triangles);
+    animation.Colors = LinearColors(model->GetPointData()->GetArray(names::MeanTexture));
+    animation.Matrix = CameraToGLTF(animation.Positions, this->UnitScale);
+
+    // Target k is one standard deviation of component k: weights a_k / sigma_k.
+    std::vector<double> sigma(static_cast<std::size_t>(count));
+    for (Eigen::Index k = 0; k < count; ++k)
+    {
+      sigma[k] = std::sqrt(std::max(basis.Variances(k), 0.0));
+      if (!(sigma[k] > 0.0))
+      {
+        throw std::runtime_error("component " + std::to_string(k + 1) + " of the model has no variance");
+      }
+      gltf::MorphTarget target;
+      target.Name = ComponentArrayName(static_cast<int>(k));
+      const Eigen::VectorXd displacement = sigma[k] * basis.Components.col(k);
+      target.Positions.assign(displacement.data(), displacement.data() + displacement.size());
+      const Eigen::VectorXd shape = basis.Mean + displacement;
+      const std::vector<float> moved(shape.data(), shape.data() + shape.size());
+      target.Normals = VertexNormals(moved, animation.Triangles);
+      for (std::size_t i = 0; i < target.Normals.size(); ++i)
+      {
+        target.Normals[i] -= animation.Normals[i];
+      }
+      animation.Targets.push_back(std::move(target));
+    }
+
+    double duration = this->Duration;
+    if (this->GetNumberOfInputConnections(1) > 0)
+    {
+      vtkAlgorithmOutput* tableConnection = this->GetInputConnection(1, 0);
+      tableConnection->GetProducer()->Update(tableConnection->GetIndex());
+      auto* table =
+        vtkTable::SafeDownCast(tableConnection->GetProducer()->GetOutputDataObject(tableConnection->GetIndex()));
+      const CoefficientTrajectory trajectory = TrajectoryOf(table, this->SequenceId, count);
+      for (std::size_t i = 0; i < trajectory.Times.size(); ++i)
+      {
+        animation.Times.push_back(static_cast<float>(trajectory.Times[i]));
+        for (Eigen::Index k = 0; k < count; ++k)
+        {
+          const double a =
+            k < trajectory.Coefficients.cols() ? trajectory.Coefficients(static_cast<Eigen::Index>(i), k) : 0.0;
+          animation.Weights.push_back(static_cast<float>(a / sigma[k]));
+        }
+      }
+      if (duration > trajectory.Times.back() && static_cast<float>(duration) > animation.Times.back())
+      {
+        // Hold the last face to the end (of the audio).
+        animation.Times.push_back(static_cast<float>(duration));
+        animation.Weights.insert(animation.Weights.end(), animation.Weights.end() - count, animation.Weights.end());
+      }
+      duration = std::max(duration, trajectory.Times.back());
+    }
+
+    nlohmann::json extras;
+    extras["articulate"] = { { "units", "mm" }, { "frame", "camera" }, { "coefficientScale", sigma },
+      { "duration", duration } };
+    if (!this->SequenceId.empty())
+    {
+      extras["articulate"]["sequence"] = this->SequenceId;
+    }
+    animation.ExtrasJSON = extras.dump();
+    WriteFileAtomically(this->FileName, gltf::Encode(animation));
+    this->NumberOfTargets = static_cast<int>(animation.Targets.size());
+    this->NumberOfKeyframes = static_cast<int>(animation.Times.size());
+  }) != 0;
+}
+
+void vtkGLTFAnimationWriter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << this->FileName << "\n";
+  os << indent << "NumberOfComponents: " << this->NumberOfComponents << "\n";
+  os << indent << "SequenceId: " << this->SequenceId << "\n";
+  os << indent << "Duration: " << this->Duration << "\n";
+  os << indent << "UnitScale: " << this->UnitScale << "\n";
+}
