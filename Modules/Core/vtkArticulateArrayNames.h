@@ -47,6 +47,8 @@ constexpr const char* ComponentPrefix = "PC";
 // Phoneme segment table (vtkTable), times in seconds.
 constexpr const char* Start = "Start";
 constexpr const char* End = "End";
+/// A mouth cue's shape (Rhubarb Lip Sync's A-H, X).
+constexpr const char* MouthShape = "Shape";
 constexpr const char* Phoneme = "Phoneme";
 /// Optional, in [0, 1] where the aligner gives one.
 constexpr const char* Confidence = "Confidence";

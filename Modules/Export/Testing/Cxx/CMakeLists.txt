@@ -1,6 +1,7 @@
 vtk_add_test_cxx(ArticulateExportCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
-  TestGLTFAnimation.cxx)
+  TestGLTFAnimation.cxx
+  TestMouthCues.cxx)
 vtk_test_cxx_executable(ArticulateExportCxxTests tests)
 target_include_directories(ArticulateExportCxxTests PRIVATE "${CMAKE_SOURCE_DIR}/Modules/Core/Testing/Cxx")
 target_compile_definitions(ArticulateExportCxxTests PRIVATE
