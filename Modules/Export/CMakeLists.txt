@@ -1,5 +1,6 @@
 vtk_module_add_module(Articulate::Export
   CLASSES
+    vtkAnimationVideoWriter
     vtkGLTFAnimationReader
     vtkGLTFAnimationWriter
     vtkMouthCueReader
@@ -8,9 +9,13 @@ vtk_module_add_module(Articulate::Export
     GLTFMorphAnimation.cxx
     MeshNormals.cxx
     MouthCues.cxx
+    ProcessPipe.cxx
   NOWRAP_HEADERS
     GLTFMorphAnimation.h
     MeshNormals.h
-    MouthCues.h)
+    MouthCues.h
+    ProcessPipe.h)
 vtk_module_link(Articulate::Export PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
 vtk_module_definitions(Articulate::Export PRIVATE ARTICULATE_VERSION="${PROJECT_VERSION}")
+# The OpenGL window is picked by VTK's object factories (the video's frames).
+vtk_module_autoinit(TARGETS Export MODULES VTK::RenderingOpenGL2)
