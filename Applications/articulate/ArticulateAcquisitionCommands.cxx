@@ -274,12 +274,7 @@ struct ImportRawOptions
 void RunImportRaw(const ImportRawOptions& o)
 {
   int width = 0, height = 0;
-  char x = 0;
-  std::istringstream size(o.Size);
-  if (!(size >> width >> x >> height) || x != 'x' || width < 1 || height < 1)
-  {
-    throw CommandError("--size '" + o.Size + "' is not WIDTHxHEIGHT");
-  }
+  ParseSize(o.Size, width, height);
   if (o.Layout != "planar" && o.Layout != "interleaved")
   {
     throw CommandError("--layout '" + o.Layout + "' is not planar or interleaved");

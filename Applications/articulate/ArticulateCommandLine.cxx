@@ -13,6 +13,7 @@
 #include <fstream>
 #include <iterator>
 #include <cstdio>
+#include <sstream>
 #include <cstring>
 #include <iostream>
 #include <sys/stat.h>
@@ -107,6 +108,17 @@ std::string Fixed(double value, int digits)
   char text[64];
   std::snprintf(text, sizeof(text), "%.*f", digits, value);
   return text;
+}
+
+void ParseSize(const std::string& text, int& width, int& height)
+{
+  char x = 0;
+  std::istringstream size(text);
+  std::string rest;
+  if (!(size >> width >> x >> height) || x != 'x' || width < 1 || height < 1 || (size >> rest))
+  {
+    throw CommandError("--size '" + text + "' is not WIDTHxHEIGHT");
+  }
 }
 
 void Say(const std::string& line)

@@ -63,6 +63,10 @@ bool IsVerbose();
 /// A number with `digits` decimals, for the commands' reports.
 std::string Fixed(double value, int digits = 4);
 
+/// WIDTHxHEIGHT of a --size option (each at least 1); CommandError
+/// "--size 'TEXT' is not WIDTHxHEIGHT" otherwise.
+void ParseSize(const std::string& text, int& width, int& height);
+
 /// A line on stdout.
 void Say(const std::string& line);
 /// A line on stdout with -v only.

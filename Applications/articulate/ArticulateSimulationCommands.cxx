@@ -19,9 +19,8 @@ namespace cli
 void RunSimulate(const SimulateOptions& o)
 {
   int width = 0, height = 0;
-  char x = 0;
-  std::istringstream size(o.Size);
-  if (!(size >> width >> x >> height) || x != 'x' || width < 32 || height < 24 || width % 2 || height % 2)
+  ParseSize(o.Size, width, height);
+  if (width < 32 || height < 24 || width % 2 || height % 2)
   {
     throw CommandError("--size '" + o.Size + "' is not WIDTHxHEIGHT with even sizes of at least 32x24");
   }

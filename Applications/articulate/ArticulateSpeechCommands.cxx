@@ -20,6 +20,8 @@
 #include "vtkPointData.h"
 #include "vtkTable.h"
 #include "vtkScanSequenceReader.h"
+#include "vtkSessionSyncFile.h"
+#include "vtkArticulateJSON.h"
 
 #include <algorithm>
 
@@ -444,26 +446,21 @@ void RunLabel(const LabelOptions& o)
             << t.LastFrame << "\t" << FormatDouble(t.Start) << "\t" << FormatDouble(t.End) << "\n";
       }
       WriteFileAtomically(folder + "/triphones.tsv", tri.str());
-      std::ostringstream json;
-      json << "{\n  \"start_beep\": " << FormatDouble(sync.StartBeep.Onset)
-           << ",\n  \"end_beep\": " << FormatDouble(sync.EndBeep.Onset)
-           << ",\n  \"frames\": " << frames << ",\n  \"frame_rate\": " << FormatDouble(rate)
-           << ",\n  \"mismatch_seconds\": " << FormatDouble(sync.Mismatch)
-           << ",\n  \"mismatch_frames\": " << FormatDouble(sync.MismatchFrames)
-           << ",\n  \"speech\": " << (heard ? "[" + FormatDouble(speechStart) + ", " + FormatDouble(speechEnd) + "]" : "null")
-           << ",\n  \"kept_frames\": [" << first << ", " << last << "]"
-           << ",\n  \"match\": " << (match >= 0 ? FormatDouble(match) : "null") << ",\n  \"warnings\": [";
-      for (std::size_t w = 0; w < warnings.size(); ++w)
-      {
-        std::string escaped;
-        for (char c : warnings[w])
-        {
-          escaped += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
-        }
-        json << (w ? ", " : "") << "\"" << escaped << "\"";
-      }
-      json << "]\n}\n";
-      WriteFileAtomically(folder + "/sync.json", json.str());
+      SessionSyncRecord record;
+      record.StartBeep = sync.StartBeep.Onset;
+      record.EndBeep = sync.EndBeep.Onset;
+      record.Frames = frames;
+      record.FrameRate = rate;
+      record.MismatchSeconds = sync.Mismatch;
+      record.MismatchFrames = sync.MismatchFrames;
+      record.Heard = heard;
+      record.SpeechStart = speechStart;
+      record.SpeechEnd = speechEnd;
+      record.FirstKept = first;
+      record.LastKept = last;
+      record.Match = match;
+      record.Warnings = warnings;
+      WriteSessionSync(folder + "/sync.json", record);
       for (const auto& w : warnings)
       {
         std::fprintf(stderr, "articulate: warning: %s%s\n", where.c_str(), w.c_str());
@@ -504,14 +501,11 @@ void RunSpeechDemo(const std::string& corpus)
     const std::string id = manifest->GetSequenceId(i);
     parts.push_back(CompareBoundaries(ReadSegments(corpus + "/truth/" + id + "/phonemes.tsv"),
       ReadSegments(corpus + "/sequences/" + id + "/phonemes.tsv")));
-    const std::string found = ReadText(corpus + "/sequences/" + id + "/sync.json");
-    const std::string truth = ReadText(corpus + "/truth/" + id + "/session.json");
-    for (const std::string key : { "\"start_beep\": ", "\"end_beep\": " })
-    {
-      const double a = std::stod(found.substr(found.find(key) + key.size()));
-      const double b = std::stod(truth.substr(truth.find(key) + key.size()));
-      beepError = std::max(beepError, std::abs(a - b));
-    }
+    const SessionSyncRecord found = ReadSessionSync(corpus + "/sequences/" + id + "/sync.json");
+    const json::Value truthFile = json::ReadFile(corpus + "/truth/" + id + "/session.json");
+    const json::Object truth(truthFile, corpus + "/truth/" + id + "/session.json", "");
+    beepError = std::max({ beepError, std::abs(found.StartBeep - truth.Number("start_beep")),
+      std::abs(found.EndBeep - truth.Number("end_beep")) });
   }
   const auto all = PoolBoundaries(parts);
   Say("[label] against the truth: beeps within " + Fixed(1000 * beepError, 3) + " ms; phone boundaries " +

@@ -4,6 +4,7 @@ add_executable(articulate
   ArticulateProgress.cxx
   ArticulateAcquisitionCommands.cxx
   ArticulateAnalysisCommands.cxx
+  ArticulateExportCommands.cxx
   ArticulateModelCommands.cxx
   ArticulatePreprocessingCommands.cxx
   ArticulateRegistrationCommands.cxx
@@ -11,7 +12,7 @@ add_executable(articulate
   ArticulateSpeechCommands.cxx
   ArticulateSynthesisCommands.cxx)
 target_link_libraries(articulate PRIVATE Articulate::Core Articulate::Acquisition Articulate::Preprocessing Articulate::Registration
-  Articulate::Model Articulate::Analysis Articulate::Synthesis Articulate::Views Articulate::Simulation Articulate::Speech VTK::IOImage VTK::IOXML VTK::ParallelCore VTK::ParallelMPI CLI11::CLI11)
+  Articulate::Model Articulate::Analysis Articulate::Synthesis Articulate::Export Articulate::Views Articulate::Simulation Articulate::Speech VTK::IOImage VTK::IOXML VTK::ParallelCore VTK::ParallelMPI CLI11::CLI11)
 target_compile_definitions(articulate PRIVATE
   ARTICULATE_VERSION="${PROJECT_VERSION}")
 # articulate capture, where the Camera module is built (Aravis found).
@@ -44,7 +45,8 @@ if (BUILD_TESTING)
   add_test(NAME articulate-AnalysisCommands
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Testing/TestAnalysisCommands.py"
       "$<TARGET_FILE:articulate>" "${CMAKE_CURRENT_BINARY_DIR}/TestingAnalysis")
-  set_tests_properties(articulate-AnalysisCommands PROPERTIES ENVIRONMENT "PYTHONPATH=${ARTICULATE_PYTHONPATH}")
+  set_tests_properties(articulate-AnalysisCommands PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${ARTICULATE_PYTHONPATH};ARTICULATE_NODE_MODULES=${ARTICULATE_NODE_MODULES}")
   add_test(NAME articulate-Reliability
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Testing/TestReliability.py"
       "$<TARGET_FILE:articulate>" "${CMAKE_CURRENT_BINARY_DIR}/TestingReliability")

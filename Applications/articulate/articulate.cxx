@@ -7,6 +7,7 @@
 #include "ArticulatePreprocessingCommands.h"
 #include "ArticulateAnalysisCommands.h"
 #include "ArticulateModelCommands.h"
+#include "ArticulateExportCommands.h"
 #include "ArticulateSynthesisCommands.h"
 #include "ArticulateRegistrationCommands.h"
 #if ARTICULATE_HAVE_CAMERA
@@ -50,7 +51,7 @@ struct Stage
 const Stage Stages[] = { { "simulate", "Simulation", true }, { "decode", "Acquisition", true },
   { "preprocess", "Preprocessing", true }, { "register", "Registration", true },
   { "label", "Speech", true }, { "model", "Model", true }, { "analyze", "Analysis", true },
-  { "synthesize", "Synthesis", true }, { "export", "Export", false } };
+  { "synthesize", "Synthesis", true }, { "export", "Export", true } };
 
 // ---------------------------------------------------------------- segments
 struct SegmentsOptions
@@ -242,6 +243,10 @@ void RunDemo(const std::string& out)
   // Synthesis: a sentence not in the corpus, from its triphones.
   articulate::cli::RunSynthesizeText(out, "No time for coffee breaks.", out + "/synthesis");
 
+  // Export: the synthesis as a glTF morph-target animation, mouth cues and
+  // an MP4 with its sound.
+  articulate::cli::RunExportDemo(out + "/synthesis", out + "/export");
+
   std::string missing;
   for (const auto& stage : Stages)
   {
@@ -255,7 +260,7 @@ void RunDemo(const std::string& out)
   {
     ran += stage.Available ? std::string(", ") + stage.Module + " (" + stage.Command + ")" : std::string();
   }
-  Say("Stages run: Core" + ran + "; not built yet: " + missing + ". The demo runs each stage as it lands.");
+  Say("Stages run: Core" + ran + (missing.empty() ? std::string(".") : "; not built yet: " + missing + "."));
 }
 } // namespace
 
@@ -308,6 +313,7 @@ int main(int argc, char* argv[])
   articulate::cli::AddModelCommands(app, commands);
   articulate::cli::AddAnalysisCommands(app, commands);
   articulate::cli::AddSynthesisCommands(app, commands);
+  articulate::cli::AddExportCommands(app, commands);
 #if ARTICULATE_HAVE_CAMERA
   articulate::cli::AddCameraCommands(app, commands);
 #endif

@@ -10,6 +10,8 @@
  * model/               model.vtp, model.json, coefficients.tsv
  * analysis/            analysis.json, embedding.tsv, reduction.tsv, branches.tsv,
  *                      visemes.tsv, comparison.tsv, substitution.dot, substitution.json
+ * synthesis/           (any folder `articulate synthesize` writes) trajectory.tsv,
+ *                      triphones.tsv, phonemes.tsv, report.json, audio.wav, frames.pvd
  * ```
  * Not wrapped: a plain C++ helper of Core.
  */
@@ -37,6 +39,18 @@ inline std::string Labels(const std::string& corpus, const std::string& id)
 inline std::string Triphones(const std::string& corpus, const std::string& id)
 {
   return SequenceFolder(corpus, id) + "/triphones.tsv";
+}
+inline std::string SequenceAudio(const std::string& corpus, const std::string& id)
+{
+  return SequenceFolder(corpus, id) + "/audio.wav";
+}
+inline std::string SequencePhonemes(const std::string& corpus, const std::string& id)
+{
+  return SequenceFolder(corpus, id) + "/phonemes.tsv";
+}
+inline std::string SequenceSync(const std::string& corpus, const std::string& id)
+{
+  return SequenceFolder(corpus, id) + "/sync.json";
 }
 inline std::string RegisteredFolder(const std::string& corpus)
 {
@@ -100,6 +114,27 @@ inline std::string GroupingComparison(const std::string& folder)
 inline std::string SubstitutionGraph(const std::string& folder, const std::string& extension)
 {
   return folder + "/substitution." + extension;
+}
+/// A synthesized animation's folder (vtkUtteranceSynthesis), read by Export.
+inline std::string AnimationTrajectory(const std::string& folder)
+{
+  return folder + "/trajectory.tsv";
+}
+inline std::string AnimationTriphones(const std::string& folder)
+{
+  return folder + "/triphones.tsv";
+}
+inline std::string AnimationPhonemes(const std::string& folder)
+{
+  return folder + "/phonemes.tsv";
+}
+inline std::string AnimationAudio(const std::string& folder)
+{
+  return folder + "/audio.wav";
+}
+inline std::string AnimationReport(const std::string& folder)
+{
+  return folder + "/report.json";
 }
 } // namespace layout
 } // namespace articulate

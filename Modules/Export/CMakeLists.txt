@@ -1,5 +1,6 @@
 vtk_module_add_module(Articulate::Export
   CLASSES
+    vtkAnimationExport
     vtkAnimationVideoWriter
     vtkGLTFAnimationReader
     vtkGLTFAnimationWriter

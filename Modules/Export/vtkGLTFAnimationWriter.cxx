@@ -169,6 +169,7 @@ bool vtkGLTFAnimationWriter::Write()
     }
 
     double duration = this->Duration;
+    double timeOrigin = 0.0;
     if (this->GetNumberOfInputConnections(1) > 0)
     {
       vtkAlgorithmOutput* tableConnection = this->GetInputConnection(1, 0);
@@ -176,9 +177,11 @@ bool vtkGLTFAnimationWriter::Write()
       auto* table =
         vtkTable::SafeDownCast(tableConnection->GetProducer()->GetOutputDataObject(tableConnection->GetIndex()));
       const CoefficientTrajectory trajectory = TrajectoryOf(table, this->SequenceId, count);
+      // Players start at 0: so does the animation (a recorded sequence's first row may be later).
+      timeOrigin = trajectory.Times.front();
       for (std::size_t i = 0; i < trajectory.Times.size(); ++i)
       {
-        animation.Times.push_back(static_cast<float>(trajectory.Times[i]));
+        animation.Times.push_back(static_cast<float>(trajectory.Times[i] - timeOrigin));
         for (Eigen::Index k = 0; k < count; ++k)
         {
           const double a =
@@ -186,18 +189,19 @@ bool vtkGLTFAnimationWriter::Write()
           animation.Weights.push_back(static_cast<float>(a / sigma[k]));
         }
       }
-      if (duration > trajectory.Times.back() && static_cast<float>(duration) > animation.Times.back())
+      const double last = trajectory.Times.back() - timeOrigin;
+      if (duration > last && static_cast<float>(duration) > animation.Times.back())
       {
         // Hold the last face to the end (of the audio).
         animation.Times.push_back(static_cast<float>(duration));
         animation.Weights.insert(animation.Weights.end(), animation.Weights.end() - count, animation.Weights.end());
       }
-      duration = std::max(duration, trajectory.Times.back());
+      duration = std::max(duration, last);
     }
 
     nlohmann::json extras;
     extras["articulate"] = { { "units", "mm" }, { "frame", "camera" }, { "coefficientScale", sigma },
-      { "duration", duration } };
+      { "duration", duration }, { "timeOrigin", timeOrigin } };
     if (!this->SequenceId.empty())
     {
       extras["articulate"]["sequence"] = this->SequenceId;

@@ -23,8 +23,10 @@
  *   upright face of real size;
  * - per-vertex normals of the mean face, and of each target the change of
  *   the normals it causes; the mean texture (grey, sRGB) as linear COLOR_0;
- * - Duration (e.g. the audio's) longer than the trajectory holds its last
- *   face to that time.
+ * - the animation starts at 0 (players do): the trajectory's times less
+ *   its first (`timeOrigin` in the extras); Duration (e.g. the audio's),
+ *   counted from there, longer than the trajectory holds its last face to
+ *   that time.
  *
  * The file appears whole or not at all. Write() returns false with
  * ErrorMessage on a model or table that does not fit.

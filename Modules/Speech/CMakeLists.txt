@@ -24,12 +24,14 @@ vtk_module_add_module(Articulate::Speech
     vtkBeepSynchronization.cxx
     vtkEspeakSpeech.cxx
     vtkPocketsphinxAligner.cxx
+    vtkSessionSyncFile.cxx
     vtkSpeechAudio.cxx
   NOWRAP_HEADERS
     vtkAlignmentEvaluation.h
     vtkBeepSynchronization.h
     vtkEspeakSpeech.h
     vtkPocketsphinxAligner.h
+    vtkSessionSyncFile.h
     vtkSpeechAudio.h)
 vtk_module_include(Articulate::Speech PRIVATE ${articulate_speech_includes})
 vtk_module_link(Articulate::Speech PRIVATE ${ARTICULATE_SPEECH_DEPS_LINK_LIBRARIES})

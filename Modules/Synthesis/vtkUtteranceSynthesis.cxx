@@ -143,11 +143,12 @@ bool vtkUtteranceSynthesis::Run()
 
     TemporaryFolder folder(this->OutputDirectory, "vtkUtteranceSynthesis", this->Force);
     const std::string path = folder.GetPath();
-    for (const auto& output : { std::make_pair(0, "/trajectory.tsv"), std::make_pair(1, "/triphones.tsv") })
+    for (const auto& output : { std::make_pair(0, layout::AnimationTrajectory(path)),
+           std::make_pair(1, layout::AnimationTriphones(path)) })
     {
       vtkNew<vtkDelimitedTableWriter> writer;
       writer->SetInputConnection(synthesizer->GetOutputPort(output.first));
-      writer->SetFileName((path + output.second).c_str());
+      writer->SetFileName(output.second.c_str());
       QuietMessages(writer);
       if (!writer->Write())
       {
@@ -156,15 +157,15 @@ bool vtkUtteranceSynthesis::Run()
     }
     vtkNew<vtkPhonemeSegmentWriter> segments;
     segments->SetInputData(targets);
-    segments->SetFileName((path + "/phonemes.tsv").c_str());
+    segments->SetFileName(layout::AnimationPhonemes(path).c_str());
     QuietMessages(segments);
     segments->Write();
     Check(segments->GetErrorMessage());
-    if (!this->Text.empty() && !speech->WriteAudio(path + "/audio.wav"))
+    if (!this->Text.empty() && !speech->WriteAudio(layout::AnimationAudio(path)))
     {
       throw std::runtime_error(speech->GetErrorMessage());
     }
-    if (!synthesizer->WriteReport((path + "/report.json").c_str(), this->CommandLine.c_str()))
+    if (!synthesizer->WriteReport(layout::AnimationReport(path).c_str(), this->CommandLine.c_str()))
     {
       throw std::runtime_error(synthesizer->GetErrorMessage());
     }

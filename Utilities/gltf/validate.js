@@ -13,7 +13,7 @@ if (!modules || files.length === 0) {
   console.error('usage: validate.js NODE_MODULES FILE.glb...');
   process.exit(2);
 }
-const validator = require(path.join(modules, 'gltf-validator'));
+const validator = require(path.resolve(modules, 'gltf-validator'));
 
 (async () => {
   let failed = 0;

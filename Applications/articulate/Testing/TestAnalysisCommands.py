@@ -1,13 +1,17 @@
-"""`articulate analyze` and `articulate synthesize` on a simulated corpus and
-`articulate lle` on point files: the files written, checked against an
+"""`articulate analyze`, `articulate synthesize` and `articulate export` on a
+simulated corpus and `articulate lle` on point files: the files written, checked against an
 independent count from the coefficient table (samples per phoneme, frames
 kept), the codes and the graph against the rules of thesis 10.2-10.3, the
 same result from the classes in Python; a recorded sentence synthesized
 with its own timing is the recording wherever its own triphones were
-chosen; bad input (one line, nothing half-written, a user's folder kept)."""
+chosen; the exported .glb holds the synthesized faces (and a recorded
+sequence's), passes the Khronos validator, its cues have each phoneme's
+Rhubarb shape at the phoneme's time, its video has the audio's length; bad
+input (one line, nothing half-written, a user's folder kept)."""
 import json
 import math
 import os
+import subprocess
 import sys
 
 from articulate_cli_test import CommandLineTest
@@ -162,6 +166,112 @@ if rc == 0:
         rc, out, err = run(*args)
         check(rc != 0 and one_error(err, expected), "%r: %r" % (args, err))
     check(not os.path.exists(path("x")), "nothing half-written")
+
+# articulate export: the synthesis and a recorded sequence.
+SHAPES = {}
+for shape, phonemes in (("A", "P B M"), ("B", "K G NG S Z T D N TH DH SH ZH CH JH HH Y IY IH"), ("C", "EH AE AH EY AY"),
+                        ("D", "AA AW"), ("E", "AO ER R OY UH"), ("F", "UW OW W"), ("G", "F V"), ("H", "L")):
+    SHAPES.update({p: shape for p in phonemes.split()})
+
+
+def max_distance(a, b):
+    return max(max(abs(p - q) for p, q in zip(a.GetPoint(i), b.GetPoint(i))) for i in range(a.GetNumberOfPoints()))
+
+
+def validator_report(glb):
+    modules = os.environ.get("ARTICULATE_NODE_MODULES", "")
+    if not os.path.isdir(os.path.join(modules, "gltf-validator")):
+        return None
+    script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "Utilities", "gltf", "validate.js")
+    done = subprocess.run(["node", script, modules, glb], capture_output=True, text=True)
+    return done.returncode, done.stdout
+
+
+if os.path.exists(path("coffee", "trajectory.tsv")):
+    from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+    video = ["--video", "coffee.mp4"] if os.environ.get("DISPLAY") else []
+    rc, out, err = run("export", "coffee", "--model", "c/model", "--glb", "out/coffee.glb", "--cues", "out/coffee.json",
+                       "--meshes", "out/meshes", *video)
+    check(rc == 0 and "[export] animation coffee" in out and "[export] out/coffee.glb: glTF 2.0, 12 morph targets" in out,
+          "export the synthesis: %r %s" % (out, last_line(err)))
+    if rc == 0:
+        reader = articulate.vtkGLTFAnimationReader()
+        reader.SetFileName(path("out", "coffee.glb"))
+        reader.UpdateInformation()
+        worst = 0.0
+        for frame in (0, 17, 60):
+            mesh = vtkXMLPolyDataReader()
+            mesh.SetFileName(path("coffee", "frames", "frame_%05d.vtp" % frame))
+            mesh.Update()
+            reader.UpdateTimeStep(frame / 100.0)
+            worst = max(worst, max_distance(reader.GetOutput(), mesh.GetOutput()))
+        check(worst < 1e-3, "the .glb's faces are the synthesized faces: %g mm" % worst)
+        report = validator_report(path("out", "coffee.glb"))
+        check(report is None or (report[0] == 0 and "0 errors, 0 warnings" in report[1]), "the validator: %r" % (report,))
+        cues = json.load(open(path("out", "coffee.json")))["mouthCues"]
+        phonemes = [l.split("\t") for l in open(path("coffee", "phonemes.tsv")).read().splitlines()[1:]]
+        wrong = []
+        for start, end, phoneme in ((float(p[0]), float(p[1]), p[2]) for p in phonemes):
+            if end - start >= 0.08:
+                middle = 0.5 * (start + end)
+                cue = [c for c in cues if c["start"] <= middle < c["end"]]
+                if not cue or cue[0]["value"] != SHAPES.get(phoneme, "X"):
+                    wrong.append((phoneme, cue))
+        check(not wrong and cues[0]["start"] == 0, "each phoneme's Rhubarb shape at its time: %r" % wrong)
+        exporter = articulate.vtkAnimationExport()
+        exporter.SetSource(path("coffee"))
+        exporter.SetModelDirectory(path("c", "model"))
+        exporter.SetGLBFile(path("python.glb"))
+        check(exporter.Run() and open(path("python.glb"), "rb").read() == open(path("out", "coffee.glb"), "rb").read(),
+              "Python's export is the command's: %s" % exporter.GetErrorMessage())
+        pvd = open(path("out", "meshes", "frames.pvd")).read()
+        check(pvd.count("<DataSet") == samples, "one mesh per sample: %d" % pvd.count("<DataSet"))
+        if video:
+            probe = subprocess.run(["ffprobe", "-v", "error", "-show_entries", "stream=codec_name,duration", "-of", "csv=p=0",
+                                    path("coffee.mp4")], capture_output=True, text=True).stdout.split()
+            codecs = dict(line.split(",") for line in probe)
+            check(set(codecs) == {"h264", "aac"} and abs(float(codecs["aac"]) - float(codecs["h264"])) < 0.05,
+                  "the video's streams: %r" % probe)
+    # A recorded sequence through the model: the first face is the first row's.
+    sequence = speech[0]["sequence"] if speech else ""
+    rc, out, err = run("export", path("c", "registered", sequence), "--glb", "rec.glb", "--cues", "rec.tsv")
+    check(rc == 0 and "[export] recording" in out, "export a recorded sequence: %s" % last_line(err))
+    if rc == 0:
+        rows = [r for r in coefficients if r["sequence"] == sequence]
+        reader = articulate.vtkGLTFAnimationReader()
+        reader.SetFileName(path("rec.glb"))
+        reader.UpdateInformation()
+        # One per row, and the last face held for one frame period.
+        check(reader.GetNumberOfKeyframes() == len(rows) + 1, "one keyframe per row: %d, %d" % (reader.GetNumberOfKeyframes(), len(rows)))
+        model = articulate.vtkMorphableModelReader()
+        model.SetFileName(path("c", "model", "model.vtp"))
+        table = articulate.vtkCoefficientTableReader()
+        table.SetFileName(path("c", "model", "coefficients.tsv"))
+        faces = articulate.vtkModelReconstruction()
+        faces.SetModelConnection(model.GetOutputPort())
+        faces.SetCoefficientsConnection(table.GetOutputPort())
+        faces.SetSequenceId(sequence)
+        faces.UpdateTimeStep(float(rows[5]["time"]))
+        reader.UpdateTimeStep(float(rows[5]["time"]) - float(rows[0]["time"]))
+        check(max_distance(reader.GetOutput(), faces.GetOutput()) < 1e-3, "the recorded face at its time")
+        sync = json.load(open(path("c", "sequences", sequence, "sync.json")))
+        offset = sync["start_beep"] + 0.5 / sync["frame_rate"] + float(rows[0]["time"])
+        spoken = [l.split("\t") for l in open(path("c", "sequences", sequence, "phonemes.tsv")).read().splitlines()[1:]]
+        onset = min(float(p[0]) for p in spoken if p[2] != "SIL") - offset
+        lines = [l.split("\t") for l in open(path("rec.tsv")).read().splitlines()]
+        first_open = [float(l[0]) for l in lines if l[1] != "X"][0]
+        check(abs(first_open - onset) <= 0.041, "cues in the frames' time: first at %.3f, speech at %.3f" % (first_open, onset))
+    open(path("keep.tsv"), "w").write("mine")
+    for args, expected in ((["export", "coffee", "--model", "c/model"], "nothing to export"),
+                           (["export", "c", "--glb", "x.glb"], "neither an animation folder"),
+                           (["export", "coffee", "--glb", "x.glb"], "--model"),
+                           (["export", "coffee", "--model", "c/model", "--glb", "x.gltf"], "ends in .glb"),
+                           (["export", "coffee", "--model", "c/model", "--cues", "coffee/phonemes.tsv"], "coffee/phonemes.tsv"),
+                           (["export", "coffee", "--model", "c/model", "--size", "wide", "--glb", "x.glb"], "--size")):
+        rc, out, err = run(*args)
+        check(rc != 0 and one_error(err, expected), "%r: %r" % (args, err))
+    check(not os.path.exists(path("x.glb")) and not os.path.exists(path("x.gltf"))
+          and open(path("coffee", "phonemes.tsv")).read().startswith("start"), "nothing written, inputs kept")
 
 # Run again: the toolkit's own folder is replaced; a user's folder is not.
 rc, out, err = run("analyze", "c")

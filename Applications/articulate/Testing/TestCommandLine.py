@@ -59,8 +59,11 @@ check(rc == 0 and lines and lines[-1].startswith("reading good.tsv: 100%"), "pro
 rc, out, err = run("demo", "--out", "demo")
 check(rc == 0 and os.path.exists(os.path.join(work, "demo", "corpus.json")), "demo: %r" % err)
 check("Stages run: Core, Simulation (simulate), Acquisition (decode), Preprocessing (preprocess), Registration (register), "
-      "Speech (label), Model (model), Analysis (analyze), Synthesis (synthesize)" in out and "not built yet: export" in out
-      and "[synthesize] 18 triphones" in out and os.path.exists(os.path.join(work, "demo", "synthesis", "frames.pvd"))
+      "Speech (label), Model (model), Analysis (analyze), Synthesis (synthesize), Export (export)." in out
+      and "[synthesize] 18 triphones" in out and "[export] demo/export/animation.glb: glTF 2.0, 20 morph targets" in out
+      and os.path.getsize(os.path.join(work, "demo", "export", "cues.json")) > 100
+      and (os.path.getsize(os.path.join(work, "demo", "export", "animation.mp4")) > 10000 if os.environ.get("DISPLAY")
+           else "[export] no X display" in out) and os.path.exists(os.path.join(work, "demo", "synthesis", "frames.pvd"))
       and "decoded 107 of 107 frames" in out and "[analyze] a star of" in out and "viseme codes" in out
       and os.path.exists(os.path.join(work, "demo", "analysis", "visemes.tsv"))
       and "[model] 20 components from" in out and "reconstruction RMS over the region" in out
