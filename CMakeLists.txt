@@ -38,6 +38,11 @@ set(ARTICULATE_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
   "Folder of the shared real recordings (faces, structured light, speech)")
 get_filename_component(ARTICULATE_SHARED_DATA_DIR "${ARTICULATE_SHARED_DATA_DIR}" ABSOLUTE)
 
+# The npm packages (Utilities/npm/package.json, installed by Utilities/setup.sh):
+# three.js for the HTML player Export writes, the glTF validator for the tests.
+set(ARTICULATE_NODE_MODULES "${CMAKE_BINARY_DIR}/npm/node_modules" CACHE PATH
+  "node_modules holding gltf-validator and three (Utilities/setup.sh installs them)")
+
 if (BUILD_TESTING)
   include(CTest)
   enable_testing()

@@ -24,6 +24,7 @@ struct ExportOptions
   std::string Video;
   std::string Cues;
   std::string Meshes;
+  std::string HTML;
   std::string Size = "640x480";
   double Rate = 25.0;
   int Components = 0;
@@ -41,6 +42,7 @@ void RunExport(const ExportOptions& o)
   exporter->SetVideoFile(o.Video.c_str());
   exporter->SetCuesFile(o.Cues.c_str());
   exporter->SetMeshDirectory(o.Meshes.c_str());
+  exporter->SetHTMLFile(o.HTML.c_str());
   exporter->SetFramesPerSecond(o.Rate);
   exporter->SetWidth(width);
   exporter->SetHeight(height);
@@ -70,6 +72,11 @@ void RunExport(const ExportOptions& o)
   {
     Say("[export] " + o.Meshes + "/frames.pvd: " + std::to_string(exporter->GetNumberOfMeshes()) + " meshes");
   }
+  if (!o.HTML.empty())
+  {
+    Say("[export] " + o.HTML + ": a page that plays it in a browser (" +
+      Fixed(exporter->GetPageSize() / 1048576.0, 1) + " MB, three.js, the .glb and the audio inside)");
+  }
   if (!o.Video.empty())
   {
     Say("[export] " + o.Video + ": " + std::to_string(exporter->GetNumberOfVideoFrames()) + " frames at " +
@@ -85,6 +92,7 @@ void RunExportDemo(const std::string& animation, const std::string& out)
   o.Source = animation;
   o.GLB = out + "/animation.glb";
   o.Cues = out + "/cues.json";
+  o.HTML = out + "/animation.html";
   // The video needs a display to render into (Xvfb where there is none).
   if (std::getenv("DISPLAY"))
   {
@@ -102,13 +110,14 @@ void AddExportCommands(CLI::App& app, std::vector<Command>& commands)
   auto o = std::make_shared<ExportOptions>();
   auto* e = app.add_subcommand("export",
     "An animation (articulate synthesize) or a registered sequence (CORPUS/registered/<id>) as a glTF morph-target "
-    "animation, an MP4 with its audio, mouth cues and meshes");
+    "animation, an MP4 with its audio, mouth cues, a browser page and meshes");
   e->add_option("source", o->Source, "Animation folder, or CORPUS/registered/<id>")->required();
   e->add_option("--model", o->Model, "Model folder (default: the model beside the animation, CORPUS/model)");
   e->add_option("--glb", o->GLB, "glTF 2.0 binary: the mean face, the components as morph targets, the weights animated");
   e->add_option("--video", o->Video, "MP4 (H.264 + AAC) of the face with its audio (needs an X display: xvfb-run)");
   e->add_option("--cues", o->Cues, "Mouth cues, Rhubarb Lip Sync's shapes: .json (its JSON) or .tsv");
   e->add_option("--meshes", o->Meshes, "Folder for frames.pvd and frames/ (ParaView)");
+  e->add_option("--html", o->HTML, "One self-contained page that plays the animation with its sound in a browser");
   e->add_option("--fps", o->Rate, "Video frames per second")->capture_default_str()->check(CLI::Range(1.0, 240.0));
   e->add_option("--size", o->Size, "Video size WIDTHxHEIGHT")->capture_default_str();
   e->add_option("--components", o->Components, "Morph targets in the .glb (0: all the model's components)")

@@ -2,6 +2,7 @@
 
 #include "ArticulateAlgorithmErrors.h"
 #include "ArticulateCorpusLayout.h"
+#include "vtkAnimationPageWriter.h"
 #include "vtkAnimationVideoWriter.h"
 #include "vtkArticulateAtomicFile.h"
 #include "vtkCoefficientTableReader.h"
@@ -26,6 +27,7 @@
 
 #include <sys/stat.h>
 
+#include <cstdio>
 #include <stdexcept>
 #include <vector>
 
@@ -61,6 +63,19 @@ std::string BaseName(const std::string& path)
   return slash == std::string::npos ? p : p.substr(slash + 1);
 }
 
+/// A file of ours that is removed when the scope ends, however it ends.
+struct RemovedOnExit
+{
+  std::string Path;
+  ~RemovedOnExit()
+  {
+    if (!this->Path.empty())
+    {
+      std::remove(this->Path.c_str());
+    }
+  }
+};
+
 void Check(const std::string& error)
 {
   if (!error.empty())
@@ -78,10 +93,12 @@ bool vtkAnimationExport::Run()
     {
       throw std::runtime_error("vtkAnimationExport: no Source (an animation folder or CORPUS/registered/<id>)");
     }
-    const std::vector<std::string> outputs{ this->GLBFile, this->VideoFile, this->CuesFile, this->MeshDirectory };
-    if (this->GLBFile.empty() && this->VideoFile.empty() && this->CuesFile.empty() && this->MeshDirectory.empty())
+    const std::vector<std::string> outputs{ this->GLBFile, this->VideoFile, this->CuesFile, this->MeshDirectory,
+      this->HTMLFile };
+    if (this->GLBFile.empty() && this->VideoFile.empty() && this->CuesFile.empty() && this->MeshDirectory.empty() &&
+      this->HTMLFile.empty())
     {
-      throw std::runtime_error(this->Source + ": nothing to export (no .glb, video, cues or mesh folder asked for)");
+      throw std::runtime_error(this->Source + ": nothing to export (no .glb, video, cues, page or mesh folder asked for)");
     }
 
     // What the source is, and where its inputs are.
@@ -149,7 +166,7 @@ bool vtkAnimationExport::Run()
     }
 
     // Files go into folders that may not exist yet (as mesh folders do).
-    for (const std::string& file : { this->GLBFile, this->VideoFile, this->CuesFile })
+    for (const std::string& file : { this->GLBFile, this->VideoFile, this->CuesFile, this->HTMLFile })
     {
       if (!file.empty())
       {
@@ -207,14 +224,23 @@ bool vtkAnimationExport::Run()
     }
     this->Duration = duration;
 
-    const int parts = static_cast<int>(!this->GLBFile.empty()) + static_cast<int>(!this->VideoFile.empty()) +
-      static_cast<int>(!this->CuesFile.empty()) + static_cast<int>(!this->MeshDirectory.empty());
+    const int parts = static_cast<int>(!this->GLBFile.empty() || !this->HTMLFile.empty()) +
+      static_cast<int>(!this->VideoFile.empty()) + static_cast<int>(!this->CuesFile.empty()) +
+      static_cast<int>(!this->MeshDirectory.empty());
     int done = 0;
     auto span = [&](vtkAlgorithm* inner) {
       ForwardProgress(this, inner, static_cast<double>(done) / parts, static_cast<double>(done + 1) / parts);
     };
 
-    if (!this->GLBFile.empty())
+    // The page plays a .glb: the one asked for, or one made for it alone.
+    RemovedOnExit pageGLB;
+    if (this->GLBFile.empty() && !this->HTMLFile.empty())
+    {
+      // A hidden name of the page's folder, unique to this process.
+      pageGLB.Path = AtomicFile(this->HTMLFile).GetTemporaryPath() + ".glb";
+    }
+    const std::string glbFile = pageGLB.Path.empty() ? this->GLBFile : pageGLB.Path;
+    if (!glbFile.empty())
     {
       vtkNew<vtkGLTFAnimationWriter> glb;
       glb->SetModelConnection(model->GetOutputPort());
@@ -222,7 +248,7 @@ bool vtkAnimationExport::Run()
       glb->SetSequenceId(sequence.c_str());
       glb->SetNumberOfComponents(this->NumberOfComponents);
       glb->SetDuration(duration);
-      glb->SetFileName(this->GLBFile.c_str());
+      glb->SetFileName(glbFile.c_str());
       QuietMessages(glb);
       if (!glb->Write())
       {
@@ -231,6 +257,20 @@ bool vtkAnimationExport::Run()
       this->NumberOfTargets = glb->GetNumberOfTargets();
       this->NumberOfKeyframes = glb->GetNumberOfKeyframes();
       ++done;
+    }
+    if (!this->HTMLFile.empty())
+    {
+      vtkNew<vtkAnimationPageWriter> page;
+      page->SetFileName(this->HTMLFile.c_str());
+      page->SetGLBFile(glbFile.c_str());
+      page->SetAudioFile(audioFile.c_str());
+      page->SetTitle(("Articulate: " + BaseName(this->Source)).c_str());
+      QuietMessages(page);
+      if (!page->Write())
+      {
+        throw std::runtime_error(page->GetErrorMessage());
+      }
+      this->PageSize = page->GetSize();
     }
     if (!this->CuesFile.empty())
     {
@@ -312,6 +352,7 @@ void vtkAnimationExport::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "VideoFile: " << this->VideoFile << "\n";
   os << indent << "CuesFile: " << this->CuesFile << "\n";
   os << indent << "MeshDirectory: " << this->MeshDirectory << "\n";
+  os << indent << "HTMLFile: " << this->HTMLFile << "\n";
   os << indent << "NumberOfComponents: " << this->NumberOfComponents << "\n";
   os << indent << "FramesPerSecond: " << this->FramesPerSecond << "\n";
   os << indent << "Width: " << this->Width << "\n";

@@ -22,7 +22,9 @@
  * - VideoFile: vtkAnimationVideoWriter with the audio (FramesPerSecond,
  *   Width, Height);
  * - CuesFile: vtkMouthCueWriter (`.json` Rhubarb's JSON, else its TSV);
- * - MeshDirectory: vtkMeshSequenceWriter (`frames.pvd` + `frames/`).
+ * - MeshDirectory: vtkMeshSequenceWriter (`frames.pvd` + `frames/`);
+ * - HTMLFile: vtkAnimationPageWriter, the .glb and the audio in one page
+ *   that plays in a browser (the .glb is made for it when GLBFile is not set).
  *
  * The folders of the output files are made as needed. No output may be,
  * or lie inside, an input. Run() returns false with
@@ -62,6 +64,8 @@ public:
   vtkGetCharFromStdStringMacro(CuesFile);
   vtkSetStdStringFromCharMacro(MeshDirectory);
   vtkGetCharFromStdStringMacro(MeshDirectory);
+  vtkSetStdStringFromCharMacro(HTMLFile);
+  vtkGetCharFromStdStringMacro(HTMLFile);
   ///@}
 
   ///@{
@@ -94,6 +98,7 @@ public:
   vtkGetMacro(NumberOfVideoFrames, int);
   vtkGetMacro(NumberOfCues, int);
   vtkGetMacro(NumberOfMeshes, int);
+  vtkGetMacro(PageSize, long long);
   vtkGetMacro(HasAudio, bool);
   ///@}
 
@@ -107,6 +112,7 @@ protected:
   std::string VideoFile;
   std::string CuesFile;
   std::string MeshDirectory;
+  std::string HTMLFile;
   int NumberOfComponents = 0;
   double FramesPerSecond = 25.0;
   int Width = 640;
@@ -120,6 +126,7 @@ protected:
   int NumberOfVideoFrames = 0;
   int NumberOfCues = 0;
   int NumberOfMeshes = 0;
+  long long PageSize = 0;
   bool HasAudio = false;
 
 private:

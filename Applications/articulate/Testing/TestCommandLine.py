@@ -62,6 +62,7 @@ check("Stages run: Core, Simulation (simulate), Acquisition (decode), Preprocess
       "Speech (label), Model (model), Analysis (analyze), Synthesis (synthesize), Export (export)." in out
       and "[synthesize] 18 triphones" in out and "[export] demo/export/animation.glb: glTF 2.0, 20 morph targets" in out
       and os.path.getsize(os.path.join(work, "demo", "export", "cues.json")) > 100
+      and os.path.getsize(os.path.join(work, "demo", "export", "animation.html")) > 1000000
       and (os.path.getsize(os.path.join(work, "demo", "export", "animation.mp4")) > 10000 if os.environ.get("DISPLAY")
            else "[export] no X display" in out) and os.path.exists(os.path.join(work, "demo", "synthesis", "frames.pvd"))
       and "decoded 107 of 107 frames" in out and "[analyze] a star of" in out and "viseme codes" in out

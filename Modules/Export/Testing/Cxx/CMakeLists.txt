@@ -13,8 +13,6 @@ target_compile_definitions(ArticulateExportCxxTests PRIVATE
 # warnings. The validator comes from npm (Utilities/setup.sh installs it
 # into the build folder); without node or it, the check is not added.
 find_program(ARTICULATE_NODE node)
-set(ARTICULATE_NODE_MODULES "${CMAKE_BINARY_DIR}/npm/node_modules" CACHE PATH
-  "node_modules holding gltf-validator and three (Utilities/setup.sh installs them)")
 if (ARTICULATE_NODE AND EXISTS "${ARTICULATE_NODE_MODULES}/gltf-validator")
   add_test(NAME Export-GLTFValidator
     COMMAND "${ARTICULATE_NODE}" "${CMAKE_SOURCE_DIR}/Utilities/gltf/validate.js" "${ARTICULATE_NODE_MODULES}"
