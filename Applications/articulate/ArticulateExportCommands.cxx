@@ -25,6 +25,7 @@ struct ExportOptions
   std::string Cues;
   std::string Meshes;
   std::string HTML;
+  std::string Curves;
   std::string Size = "640x480";
   double Rate = 25.0;
   int Components = 0;
@@ -43,6 +44,7 @@ void RunExport(const ExportOptions& o)
   exporter->SetCuesFile(o.Cues.c_str());
   exporter->SetMeshDirectory(o.Meshes.c_str());
   exporter->SetHTMLFile(o.HTML.c_str());
+  exporter->SetCurvesFile(o.Curves.c_str());
   exporter->SetFramesPerSecond(o.Rate);
   exporter->SetWidth(width);
   exporter->SetHeight(height);
@@ -72,6 +74,11 @@ void RunExport(const ExportOptions& o)
   {
     Say("[export] " + o.Meshes + "/frames.pvd: " + std::to_string(exporter->GetNumberOfMeshes()) + " meshes");
   }
+  if (!o.Curves.empty())
+  {
+    Say("[export] " + o.Curves + ": ARKit blendshape curves, " + std::to_string(exporter->GetNumberOfCurveFrames()) +
+      " frames at " + Fixed(o.Rate, 0) + " fps");
+  }
   if (!o.HTML.empty())
   {
     Say("[export] " + o.HTML + ": a page that plays it in a browser (" +
@@ -93,6 +100,7 @@ void RunExportDemo(const std::string& animation, const std::string& out)
   o.GLB = out + "/animation.glb";
   o.Cues = out + "/cues.json";
   o.HTML = out + "/animation.html";
+  o.Curves = out + "/blendshapes.csv";
   // The video needs a display to render into (Xvfb where there is none).
   if (std::getenv("DISPLAY"))
   {
@@ -117,6 +125,8 @@ void AddExportCommands(CLI::App& app, std::vector<Command>& commands)
   e->add_option("--video", o->Video, "MP4 (H.264 + AAC) of the face with its audio (needs an X display: xvfb-run)");
   e->add_option("--cues", o->Cues, "Mouth cues, Rhubarb Lip Sync's shapes: .json (its JSON) or .tsv");
   e->add_option("--meshes", o->Meshes, "Folder for frames.pvd and frames/ (ParaView)");
+  e->add_option("--curves", o->Curves,
+    "ARKit blendshape curves (jawOpen, mouthPucker, ...) from the lips and jaw: .csv (Live Link Face) or .json");
   e->add_option("--html", o->HTML, "One self-contained page that plays the animation with its sound in a browser");
   e->add_option("--fps", o->Rate, "Video frames per second")->capture_default_str()->check(CLI::Range(1.0, 240.0));
   e->add_option("--size", o->Size, "Video size WIDTHxHEIGHT")->capture_default_str();

@@ -3,16 +3,21 @@ vtk_module_add_module(Articulate::Export
     vtkAnimationExport
     vtkAnimationPageWriter
     vtkAnimationVideoWriter
+    vtkBlendshapeCurveReader
+    vtkBlendshapeCurveWriter
+    vtkBlendshapeCurves
     vtkGLTFAnimationReader
     vtkGLTFAnimationWriter
     vtkMouthCueReader
     vtkMouthCueWriter
   SOURCES
+    BlendshapeCurves.cxx
     GLTFMorphAnimation.cxx
     MeshNormals.cxx
     MouthCues.cxx
     ProcessPipe.cxx
   NOWRAP_HEADERS
+    BlendshapeCurves.h
     GLTFMorphAnimation.h
     MeshNormals.h
     MouthCues.h

@@ -4,6 +4,8 @@
 #include "ArticulateCorpusLayout.h"
 #include "vtkAnimationPageWriter.h"
 #include "vtkAnimationVideoWriter.h"
+#include "vtkBlendshapeCurveWriter.h"
+#include "vtkBlendshapeCurves.h"
 #include "vtkArticulateAtomicFile.h"
 #include "vtkCoefficientTableReader.h"
 #include "vtkDelimitedTableReader.h"
@@ -27,6 +29,7 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <stdexcept>
 #include <vector>
@@ -94,11 +97,11 @@ bool vtkAnimationExport::Run()
       throw std::runtime_error("vtkAnimationExport: no Source (an animation folder or CORPUS/registered/<id>)");
     }
     const std::vector<std::string> outputs{ this->GLBFile, this->VideoFile, this->CuesFile, this->MeshDirectory,
-      this->HTMLFile };
-    if (this->GLBFile.empty() && this->VideoFile.empty() && this->CuesFile.empty() && this->MeshDirectory.empty() &&
-      this->HTMLFile.empty())
+      this->HTMLFile, this->CurvesFile };
+    if (std::all_of(outputs.begin(), outputs.end(), [](const std::string& o) { return o.empty(); }))
     {
-      throw std::runtime_error(this->Source + ": nothing to export (no .glb, video, cues, page or mesh folder asked for)");
+      throw std::runtime_error(
+        this->Source + ": nothing to export (no .glb, video, cues, curves, page or mesh folder asked for)");
     }
 
     // What the source is, and where its inputs are.
@@ -166,7 +169,7 @@ bool vtkAnimationExport::Run()
     }
 
     // Files go into folders that may not exist yet (as mesh folders do).
-    for (const std::string& file : { this->GLBFile, this->VideoFile, this->CuesFile, this->HTMLFile })
+    for (const std::string& file : { this->GLBFile, this->VideoFile, this->CuesFile, this->HTMLFile, this->CurvesFile })
     {
       if (!file.empty())
       {
@@ -226,7 +229,7 @@ bool vtkAnimationExport::Run()
 
     const int parts = static_cast<int>(!this->GLBFile.empty() || !this->HTMLFile.empty()) +
       static_cast<int>(!this->VideoFile.empty()) + static_cast<int>(!this->CuesFile.empty()) +
-      static_cast<int>(!this->MeshDirectory.empty());
+      static_cast<int>(!this->MeshDirectory.empty()) + static_cast<int>(!this->CurvesFile.empty());
     int done = 0;
     auto span = [&](vtkAlgorithm* inner) {
       ForwardProgress(this, inner, static_cast<double>(done) / parts, static_cast<double>(done + 1) / parts);
@@ -305,6 +308,27 @@ bool vtkAnimationExport::Run()
       this->NumberOfCues = cues->GetNumberOfCues();
       ++done;
     }
+    if (!this->CurvesFile.empty())
+    {
+      vtkNew<vtkBlendshapeCurves> curves;
+      curves->SetInputConnection(faces->GetOutputPort());
+      curves->SetFramesPerSecond(this->FramesPerSecond);
+      QuietMessages(curves);
+      span(curves);
+      vtkNew<vtkBlendshapeCurveWriter> writer;
+      writer->SetInputConnection(curves->GetOutputPort());
+      writer->SetFileName(this->CurvesFile.c_str());
+      writer->SetFramesPerSecond(this->FramesPerSecond);
+      QuietMessages(writer);
+      const bool written = writer->Write();
+      Check(curves->GetErrorMessage());
+      if (!written)
+      {
+        throw std::runtime_error(writer->GetErrorMessage());
+      }
+      this->NumberOfCurveFrames = static_cast<int>(curves->GetOutput()->GetNumberOfRows());
+      ++done;
+    }
     if (!this->MeshDirectory.empty())
     {
       vtkNew<vtkMeshSequenceWriter> meshes;
@@ -353,6 +377,7 @@ void vtkAnimationExport::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CuesFile: " << this->CuesFile << "\n";
   os << indent << "MeshDirectory: " << this->MeshDirectory << "\n";
   os << indent << "HTMLFile: " << this->HTMLFile << "\n";
+  os << indent << "CurvesFile: " << this->CurvesFile << "\n";
   os << indent << "NumberOfComponents: " << this->NumberOfComponents << "\n";
   os << indent << "FramesPerSecond: " << this->FramesPerSecond << "\n";
   os << indent << "Width: " << this->Width << "\n";

@@ -22,6 +22,8 @@
  * - VideoFile: vtkAnimationVideoWriter with the audio (FramesPerSecond,
  *   Width, Height);
  * - CuesFile: vtkMouthCueWriter (`.json` Rhubarb's JSON, else its TSV);
+ * - CurvesFile: vtkBlendshapeCurves at FramesPerSecond and
+ *   vtkBlendshapeCurveWriter (`.csv` Live Link Face's CSV, else JSON);
  * - MeshDirectory: vtkMeshSequenceWriter (`frames.pvd` + `frames/`);
  * - HTMLFile: vtkAnimationPageWriter, the .glb and the audio in one page
  *   that plays in a browser (the .glb is made for it when GLBFile is not set).
@@ -66,6 +68,8 @@ public:
   vtkGetCharFromStdStringMacro(MeshDirectory);
   vtkSetStdStringFromCharMacro(HTMLFile);
   vtkGetCharFromStdStringMacro(HTMLFile);
+  vtkSetStdStringFromCharMacro(CurvesFile);
+  vtkGetCharFromStdStringMacro(CurvesFile);
   ///@}
 
   ///@{
@@ -99,6 +103,7 @@ public:
   vtkGetMacro(NumberOfCues, int);
   vtkGetMacro(NumberOfMeshes, int);
   vtkGetMacro(PageSize, long long);
+  vtkGetMacro(NumberOfCurveFrames, int);
   vtkGetMacro(HasAudio, bool);
   ///@}
 
@@ -113,6 +118,7 @@ protected:
   std::string CuesFile;
   std::string MeshDirectory;
   std::string HTMLFile;
+  std::string CurvesFile;
   int NumberOfComponents = 0;
   double FramesPerSecond = 25.0;
   int Width = 640;
@@ -127,6 +133,7 @@ protected:
   int NumberOfCues = 0;
   int NumberOfMeshes = 0;
   long long PageSize = 0;
+  int NumberOfCurveFrames = 0;
   bool HasAudio = false;
 
 private:

@@ -191,7 +191,7 @@ if os.path.exists(path("coffee", "trajectory.tsv")):
     from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
     video = ["--video", "coffee.mp4"] if os.environ.get("DISPLAY") else []
     rc, out, err = run("export", "coffee", "--model", "c/model", "--glb", "out/coffee.glb", "--cues", "out/coffee.json",
-                       "--meshes", "out/meshes", *video)
+                       "--meshes", "out/meshes", "--curves", "out/coffee.csv", *video)
     check(rc == 0 and "[export] animation coffee" in out and "[export] out/coffee.glb: glTF 2.0, 12 morph targets" in out,
           "export the synthesis: %r %s" % (out, last_line(err)))
     if rc == 0:
@@ -224,6 +224,15 @@ if os.path.exists(path("coffee", "trajectory.tsv")):
         exporter.SetGLBFile(path("python.glb"))
         check(exporter.Run() and open(path("python.glb"), "rb").read() == open(path("out", "coffee.glb"), "rb").read(),
               "Python's export is the command's: %s" % exporter.GetErrorMessage())
+        curves = articulate.vtkBlendshapeCurveReader()
+        curves.SetFileName(path("out", "coffee.csv"))
+        curves.Update()
+        table = curves.GetOutput()
+        jaw = [table.GetValueByName(r, "jawOpen").ToDouble() for r in range(table.GetNumberOfRows())]
+        weights = [table.GetValue(r, c).ToDouble() for r in range(table.GetNumberOfRows()) for c in range(1, 62)]
+        check(table.GetNumberOfColumns() == 62 and table.GetNumberOfRows() == int((samples - 1) / 4) + 1
+              and min(weights) >= 0 and max(weights) <= 1 and max(jaw) > 0.5 and jaw[0] == 0,
+              "the blendshape curves: %d rows of %d columns" % (table.GetNumberOfRows(), table.GetNumberOfColumns()))
         pvd = open(path("out", "meshes", "frames.pvd")).read()
         check(pvd.count("<DataSet") == samples, "one mesh per sample: %d" % pvd.count("<DataSet"))
         if video:

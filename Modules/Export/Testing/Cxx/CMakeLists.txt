@@ -1,6 +1,7 @@
 vtk_add_test_cxx(ArticulateExportCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
   TestAnimationVideo.cxx
+  TestBlendshapeCurves.cxx
   TestGLTFAnimation.cxx
   TestMouthCues.cxx)
 vtk_test_cxx_executable(ArticulateExportCxxTests tests)
