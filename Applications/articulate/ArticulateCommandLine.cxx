@@ -110,15 +110,31 @@ std::string Fixed(double value, int digits)
   return text;
 }
 
-void ParseSize(const std::string& text, int& width, int& height)
+void ParseSize(const std::string& text, int& width, int& height, const std::string& option)
 {
   char x = 0;
   std::istringstream size(text);
   std::string rest;
   if (!(size >> width >> x >> height) || x != 'x' || width < 1 || height < 1 || (size >> rest))
   {
-    throw CommandError("--size '" + text + "' is not WIDTHxHEIGHT");
+    throw CommandError(option + " '" + text + "' is not WIDTHxHEIGHT");
   }
+}
+
+std::string FrameRanges(const std::vector<int>& frames)
+{
+  std::string out;
+  for (std::size_t i = 0; i < frames.size();)
+  {
+    std::size_t j = i;
+    while (j + 1 < frames.size() && frames[j + 1] == frames[j] + 1)
+    {
+      ++j;
+    }
+    out += (out.empty() ? "" : ", ") + std::to_string(frames[i]) + (j > i ? "-" + std::to_string(frames[j]) : "");
+    i = j + 1;
+  }
+  return out;
 }
 
 void Say(const std::string& line)

@@ -63,9 +63,12 @@ bool IsVerbose();
 /// A number with `digits` decimals, for the commands' reports.
 std::string Fixed(double value, int digits = 4);
 
-/// WIDTHxHEIGHT of a --size option (each at least 1); CommandError
-/// "--size 'TEXT' is not WIDTHxHEIGHT" otherwise.
-void ParseSize(const std::string& text, int& width, int& height);
+/// WIDTHxHEIGHT of a size option (each at least 1); CommandError
+/// "OPTION 'TEXT' is not WIDTHxHEIGHT" otherwise.
+void ParseSize(const std::string& text, int& width, int& height, const std::string& option = "--size");
+
+/// Frame numbers in order as ranges: "3, 7-12, 20".
+std::string FrameRanges(const std::vector<int>& frames);
 
 /// A line on stdout.
 void Say(const std::string& line);

@@ -41,6 +41,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <regex>
 #include <thread>
 #include <memory>
 #include <mutex>
@@ -346,13 +347,12 @@ vtkSmartPointer<vtkTable> TrackMarkers(const std::string& scans, const std::stri
   return table;
 }
 
-void ParseSize(const std::string& text, int size[2])
+void ParseMapSize(const std::string& text, int size[2])
 {
-  char x = 0;
-  std::istringstream in(text);
-  if (!(in >> size[0] >> x >> size[1]) || x != 'x' || size[0] < 16 || size[1] < 16)
+  ParseSize(text, size[0], size[1], "--map");
+  if (size[0] < 16 || size[1] < 16)
   {
-    throw CommandError("--map '" + text + "' is not WxH (at least 16x16)");
+    throw CommandError("--map '" + text + "' is smaller than 16x16");
   }
 }
 
@@ -380,7 +380,7 @@ SequenceSummary RegisterOne(const RegisterOptions& o, const std::string& id, con
 {
   const std::string scans = ScansOf(o.Corpus, id);
   int size[2];
-  ParseSize(o.MapSize, size);
+  ParseMapSize(o.MapSize, size);
   vtkNew<vtkScanSequenceReader> reader;
   reader->SetFileName(scans.c_str());
   reader->UpdateInformation();
@@ -581,10 +581,21 @@ SequenceSummary RegisterOne(const RegisterOptions& o, const std::string& id, con
   }
   summary.MeanValidFraction = sum / frames;
   summary.MeanAlignmentResidual = residuals / std::max(1, aligned);
+  // One line per kind of problem, not one per frame (-v lists each frame).
+  std::map<std::string, std::vector<int>> kinds;
   for (const auto& p : problems)
   {
     summary.Flagged.emplace_back(p.first, p.second);
-    Say("[register] " + id + ": frame " + std::to_string(p.first) + " flagged: " + p.second);
+    Verbose("[register] " + id + ": frame " + std::to_string(p.first) + " flagged: " + p.second);
+    // The kind: the reason without its per-frame figures.
+    const std::string kind = std::regex_replace(
+      std::regex_replace(p.second, std::regex(R"(\s*\([^()]*%[^()]*\))"), ""), std::regex("only [0-9]+ %"), "too few");
+    kinds[kind].push_back(p.first);
+  }
+  for (const auto& kind : kinds)
+  {
+    Say("[register] " + id + ": " + std::to_string(kind.second.size()) + " frame" + (kind.second.size() > 1 ? "s" : "") +
+      " flagged (" + FrameRanges(kind.second) + "): " + kind.first);
   }
   return summary;
 }
@@ -596,7 +607,7 @@ void RunRegister(const RegisterOptions& o)
     throw CommandError("--mode '" + o.Mode + "' is not multistage, literal, absolute or relative");
   }
   int size[2];
-  ParseSize(o.MapSize, size);
+  ParseMapSize(o.MapSize, size);
   const std::string manifestFile = o.Corpus + "/corpus.json";
   const std::vector<std::string> ids = CorpusSequenceIds(o.Corpus);
   if (ids.empty())

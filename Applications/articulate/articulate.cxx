@@ -31,6 +31,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include <chrono>
+#include <functional>
 #include <iostream>
 #include <sstream>
 
@@ -203,49 +205,63 @@ void RunDemo(const std::string& out)
 {
   Say("Articulate " ARTICULATE_VERSION " demo in " + out);
   articulate::cli::MakeDirectories(out);
+  const auto begin = std::chrono::steady_clock::now();
+  // Each stage, then its time.
+  auto stage = [](const char* name, const std::function<void()>& run) {
+    const auto start = std::chrono::steady_clock::now();
+    run();
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    Say(std::string("[demo] ") + name + ": " + articulate::cli::Fixed(seconds, 1) + " s");
+  };
 
   Say("[core] phoneme inventory: " + std::to_string(vtkPhonemeInventory::GetNumberOfPhonemes()) +
     " symbols (ARPAbet 39 + SIL), " + std::to_string(vtkPhonemeInventory::GetNumberOfGroupingSchemes()) +
     " viseme grouping schemes of thesis Table 12.1");
 
   // Simulation: a small session of the virtual actor (scan frames, audio).
-  articulate::cli::SimulateOptions simulate;
-  simulate.Out = out;
-  simulate.Sentences = "short";
-  simulate.Count = 2;
-  simulate.Size = "160x120";
-  simulate.Level = "patterns";
-  articulate::cli::RunSimulate(simulate);
+  stage("simulate", [&] {
+    articulate::cli::SimulateOptions simulate;
+    simulate.Out = out;
+    simulate.Sentences = "short";
+    simulate.Count = 2;
+    simulate.Size = "160x120";
+    simulate.Level = "patterns";
+    articulate::cli::RunSimulate(simulate);
+  });
 
   // Acquisition: the camera images decoded (Gray code, phase shifting,
   // tracking) and triangulated into scan sequences.
-  articulate::cli::RunDecodeCorpus(out);
+  stage("decode", [&] { articulate::cli::RunDecodeCorpus(out); });
 
   // Preprocessing: teeth and tongue out, the mouth closed, holes filled,
   // stripes smoothed.
-  articulate::cli::RunPreprocessCorpus(out);
+  stage("preprocess", [&] { articulate::cli::RunPreprocessCorpus(out); });
 
   // Registration: markers, rigid alignment, cylindrical maps, the
   // multistage flow, registered meshes on the reference grid.
-  articulate::cli::RunRegisterCorpus(out, "64x64");
+  stage("register", [&] { articulate::cli::RunRegisterCorpus(out, "64x64"); });
 
   // Speech: beeps, alignment, frame labels, checked against the truth.
-  articulate::cli::RunSpeechDemo(out);
+  stage("label", [&] { articulate::cli::RunSpeechDemo(out); });
 
   // Model: the weighted PCA of the registered meshes over the mouth, every
   // frame projected into the coefficient table with its label.
-  articulate::cli::RunModelCorpus(out, 20);
+  stage("model", [&] { articulate::cli::RunModelCorpus(out, 20); });
 
   // Analysis: the lips' trajectories, LLE, the star and the viseme codes,
   // the substitution graph.
-  articulate::cli::RunAnalyzeCorpus(out);
+  stage("analyze", [&] { articulate::cli::RunAnalyzeCorpus(out); });
 
   // Synthesis: a sentence not in the corpus, from its triphones.
-  articulate::cli::RunSynthesizeText(out, "No time for coffee breaks.", out + "/synthesis");
+  stage("synthesize",
+    [&] { articulate::cli::RunSynthesizeText(out, "No time for coffee breaks.", out + "/synthesis"); });
 
-  // Export: the synthesis as a glTF morph-target animation, mouth cues and
-  // an MP4 with its sound.
-  articulate::cli::RunExportDemo(out + "/synthesis", out + "/export");
+  // Export: the synthesis as a glTF morph-target animation, mouth cues,
+  // blendshape curves, a browser page and an MP4 with its sound.
+  stage("export", [&] { articulate::cli::RunExportDemo(out + "/synthesis", out + "/export"); });
+  Say("[demo] all stages: " +
+    articulate::cli::Fixed(std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count(), 1) +
+    " s; the synthesis plays in " + out + "/export/animation.html");
 
   std::string missing;
   for (const auto& stage : Stages)
