@@ -114,11 +114,15 @@ bool vtkAnimationVideoWriter::Write()
     renderer->SetBackground(Background[0], Background[1], Background[2]);
     renderer->AddActor(actor);
     vtkSmartPointer<vtkRenderWindow> window = figures::NewFigureWindow(width, height);
+    // Mesa's software renderer (Xvfb) spends most of a frame resolving 8x
+    // multisampling: FXAA smooths the edges at a fraction of the cost.
+    window->SetMultiSamples(0);
+    renderer->UseFXAAOn();
     figures::ShowRenderer(window, renderer);
     vtkNew<vtkWindowToImageFilter> grab;
     grab->SetInput(window);
     grab->ReadFrontBufferOff();
-    grab->ShouldRerenderOn();
+    grab->ShouldRerenderOff(); // each frame is rendered just before it is read
 
     AtomicFile atomic(this->FileName);
     std::vector<std::string> command{ this->FFmpegExecutable, "-hide_banner", "-loglevel", "error", "-nostdin", "-y",

@@ -90,3 +90,7 @@ echo
 echo "Analysis: LLE against scikit-learn 1.9.1 (method standard, the same points, k = 6, d = 5, reg 1e-3), one core"
 echo "  (goals: Procrustes disparity <= 1e-3 at 2,000; <= 2 s and >= 50x arpack at 17,142; <= 30 s and <= 2 GB at 100,000)"
 "$root/Testing/Benchmarks/analysis_benchmark.sh" "$build" "$work" "$venv"
+
+echo
+echo "Export: each output of articulate export on the demo's synthesis, the .glb against VTK's vtkGLTFExporter, the blendshape curves against the simulator's articulation"
+PYTHONPATH="$build/lib/python3/dist-packages" /usr/bin/python3 "$root/Testing/Benchmarks/export_benchmark.py" "$build" "$work"
