@@ -3,6 +3,7 @@
 #include "ArticulateProgress.h"
 
 #include "vtkAnimationExport.h"
+#include "vtkMeshSequenceWriter.h"
 #include "vtkNew.h"
 
 #include <CLI/CLI.hpp>
@@ -29,6 +30,8 @@ struct ExportOptions
   std::string Size = "640x480";
   double Rate = 25.0;
   int Components = 0;
+  int Subdivide = 0;
+  std::string MeshFormat = "vtp";
   bool Force = false;
 };
 
@@ -36,6 +39,10 @@ void RunExport(const ExportOptions& o)
 {
   int width = 0, height = 0;
   ParseSize(o.Size, width, height);
+  if (o.MeshFormat != "vtp" && o.MeshFormat != "ply" && o.MeshFormat != "obj")
+  {
+    throw CommandError("--mesh-format '" + o.MeshFormat + "' is not vtp, ply or obj");
+  }
   vtkNew<vtkAnimationExport> exporter;
   exporter->SetSource(o.Source.c_str());
   exporter->SetModelDirectory(o.Model.c_str());
@@ -49,6 +56,10 @@ void RunExport(const ExportOptions& o)
   exporter->SetWidth(width);
   exporter->SetHeight(height);
   exporter->SetNumberOfComponents(o.Components);
+  exporter->SetSubdivisions(o.Subdivide);
+  exporter->SetMeshFormat(o.MeshFormat == "ply" ? vtkMeshSequenceWriter::PLY
+      : o.MeshFormat == "obj"                  ? vtkMeshSequenceWriter::OBJ
+                                               : vtkMeshSequenceWriter::VTP);
   exporter->SetForce(o.Force);
   ObserveErrors(exporter);
   ProgressReporter progress("export");
@@ -72,7 +83,8 @@ void RunExport(const ExportOptions& o)
   }
   if (!o.Meshes.empty())
   {
-    Say("[export] " + o.Meshes + "/frames.pvd: " + std::to_string(exporter->GetNumberOfMeshes()) + " meshes");
+    Say("[export] " + o.Meshes + (o.MeshFormat == "vtp" ? "/frames.pvd: " : "/frames.tsv: ") +
+      std::to_string(exporter->GetNumberOfMeshes()) + " meshes" + (o.MeshFormat == "vtp" ? "" : " (." + o.MeshFormat + ")"));
   }
   if (!o.Curves.empty())
   {
@@ -132,6 +144,10 @@ void AddExportCommands(CLI::App& app, std::vector<Command>& commands)
   e->add_option("--size", o->Size, "Video size WIDTHxHEIGHT")->capture_default_str();
   e->add_option("--components", o->Components, "Morph targets in the .glb (0: all the model's components)")
     ->capture_default_str()->check(CLI::Range(0, 1000));
+  e->add_option("--subdivide", o->Subdivide,
+    "Levels of smooth subdivision of the model first (OpenSubdiv: Loop on triangles, Catmull-Clark on quads)")
+    ->capture_default_str()->check(CLI::Range(0, 4));
+  e->add_option("--mesh-format", o->MeshFormat, "vtp (with frames.pvd), ply or obj (with frames.tsv)")->capture_default_str();
   e->add_flag("--force", o->Force, "Replace a mesh folder that articulate did not write");
   commands.push_back({ e, [o] { RunExport(*o); } });
 }

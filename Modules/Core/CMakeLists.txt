@@ -26,6 +26,7 @@ vtk_module_add_module(Articulate::Core
     ArticulateCollectionFile.cxx
     ArticulateFrameLabels.cxx
     ArticulateImageFiles.cxx
+    ArticulateSubdivision.cxx
     vtkArticulateAtomicFile.cxx
     vtkArticulateTSV.cxx
     vtkArticulateJSON.cxx
@@ -38,6 +39,7 @@ vtk_module_add_module(Articulate::Core
     ArticulateCorpusLayout.h
     ArticulateFrameLabels.h
     ArticulateImageFiles.h
+    ArticulateSubdivision.h
     vtkArticulateArrayNames.h
     vtkArticulateAtomicFile.h
     vtkArticulateTSV.h
@@ -46,4 +48,9 @@ vtk_module_add_module(Articulate::Core
     vtkArticulateJSON.h)
 # Public: every stage reads and writes its JSON files through vtkArticulateJSON.h.
 vtk_module_link(Articulate::Core PUBLIC nlohmann_json::nlohmann_json)
+# Subdivision (ArticulateSubdivision.h): Eigen's sparse matrices in its
+# interface; OpenSubdiv inside. Debian's OpenSubdiv CMake package is broken
+# (osdCPU_static names a missing libosdCPU.a): the shared library directly.
+find_library(ARTICULATE_OSDCPU_LIBRARY osdCPU REQUIRED)
+vtk_module_link(Articulate::Core PUBLIC Eigen3::Eigen PRIVATE "${ARTICULATE_OSDCPU_LIBRARY}")
 vtk_module_include(Articulate::Core PRIVATE "${CMAKE_CURRENT_BINARY_DIR}")

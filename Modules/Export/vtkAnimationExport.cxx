@@ -22,6 +22,7 @@
 #include "vtkSessionSyncFile.h"
 #include "vtkSmartPointer.h"
 #include "vtkSpeechAudio.h"
+#include "vtkSubdivisionSurfaceFilter.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTable.h"
 #include "vtkTableAlgorithm.h"
@@ -183,6 +184,12 @@ bool vtkAnimationExport::Run()
     QuietMessages(model);
     model->Update();
     Check(model->GetErrorMessage());
+    vtkNew<vtkSubdivisionSurfaceFilter> smooth;
+    smooth->SetInputConnection(model->GetOutputPort());
+    smooth->SetLevels(this->Subdivisions);
+    QuietMessages(smooth);
+    smooth->Update();
+    Check(smooth->GetErrorMessage());
     QuietMessages(coefficients);
     coefficients->Update();
     vtkTable* table = coefficients->GetOutput();
@@ -191,7 +198,7 @@ bool vtkAnimationExport::Run()
       throw std::runtime_error(coefficientsFile + ": no rows to export");
     }
     vtkNew<vtkModelReconstruction> faces;
-    faces->SetModelConnection(model->GetOutputPort());
+    faces->SetModelConnection(smooth->GetOutputPort());
     faces->SetCoefficientsConnection(coefficients->GetOutputPort());
     faces->SetSequenceId(sequence.c_str());
     QuietMessages(faces);
@@ -246,7 +253,7 @@ bool vtkAnimationExport::Run()
     if (!glbFile.empty())
     {
       vtkNew<vtkGLTFAnimationWriter> glb;
-      glb->SetModelConnection(model->GetOutputPort());
+      glb->SetModelConnection(smooth->GetOutputPort());
       glb->SetCoefficientsConnection(coefficients->GetOutputPort());
       glb->SetSequenceId(sequence.c_str());
       glb->SetNumberOfComponents(this->NumberOfComponents);
@@ -335,6 +342,7 @@ bool vtkAnimationExport::Run()
       meshes->SetInputConnection(faces->GetOutputPort());
       meshes->SetDirectory(this->MeshDirectory.c_str());
       meshes->SetForce(this->Force);
+      meshes->SetFormat(this->MeshFormat);
       QuietMessages(meshes);
       span(meshes);
       if (!meshes->Write())
@@ -382,5 +390,7 @@ void vtkAnimationExport::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FramesPerSecond: " << this->FramesPerSecond << "\n";
   os << indent << "Width: " << this->Width << "\n";
   os << indent << "Height: " << this->Height << "\n";
+  os << indent << "Subdivisions: " << this->Subdivisions << "\n";
+  os << indent << "MeshFormat: " << this->MeshFormat << "\n";
   os << indent << "Force: " << this->Force << "\n";
 }

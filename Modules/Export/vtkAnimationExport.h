@@ -24,7 +24,8 @@
  * - CuesFile: vtkMouthCueWriter (`.json` Rhubarb's JSON, else its TSV);
  * - CurvesFile: vtkBlendshapeCurves at FramesPerSecond and
  *   vtkBlendshapeCurveWriter (`.csv` Live Link Face's CSV, else JSON);
- * - MeshDirectory: vtkMeshSequenceWriter (`frames.pvd` + `frames/`);
+ * - MeshDirectory: vtkMeshSequenceWriter (`frames.pvd` + `frames/`, or
+ *   per-frame `.ply`/`.obj` with `frames.tsv`: MeshFormat);
  * - HTMLFile: vtkAnimationPageWriter, the .glb and the audio in one page
  *   that plays in a browser (the .glb is made for it when GLBFile is not set).
  *
@@ -83,6 +84,12 @@ public:
   vtkGetMacro(Width, int);
   vtkSetClampMacro(Height, int, 16, 4320);
   vtkGetMacro(Height, int);
+  /// Levels of subdivision of the model (default 0: its own mesh).
+  vtkSetClampMacro(Subdivisions, int, 0, 4);
+  vtkGetMacro(Subdivisions, int);
+  /// vtkMeshSequenceWriter::VTP (default), PLY or OBJ.
+  vtkSetClampMacro(MeshFormat, int, 0, 2);
+  vtkGetMacro(MeshFormat, int);
   /// Replace a mesh folder the toolkit did not write (default off).
   vtkSetMacro(Force, bool);
   vtkGetMacro(Force, bool);
@@ -123,6 +130,8 @@ protected:
   double FramesPerSecond = 25.0;
   int Width = 640;
   int Height = 480;
+  int Subdivisions = 0;
+  int MeshFormat = 0;
   bool Force = false;
   std::string ErrorMessage;
   std::string SourceKind;

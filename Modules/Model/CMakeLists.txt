@@ -9,6 +9,7 @@ vtk_module_add_module(Articulate::Model
     vtkModelReconstruction
     vtkMorphableModelReader
     vtkMorphableModelWriter
+    vtkSubdivisionSurfaceFilter
     vtkWeightedPCA
   SOURCES
     CoefficientTrajectory.cxx

@@ -10,12 +10,72 @@
 #include "vtkPolyData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkXMLPolyDataWriter.h"
+#include "vtkArticulateArrayNames.h"
+#include "vtkDataArray.h"
+#include "vtkOBJWriter.h"
+#include "vtkPLYWriter.h"
+#include "vtkPhonemeSegmentFormats.h"
+#include "vtkPointData.h"
+#include "vtkUnsignedCharArray.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 #include <vector>
 
 vtkStandardNewMacro(vtkMeshSequenceWriter);
+
+namespace
+{
+const char* const Extensions[] = { "vtp", "ply", "obj" };
+
+bool WriteMesh(vtkPolyData* mesh, const std::string& file, int format)
+{
+  if (format == vtkMeshSequenceWriter::PLY)
+  {
+    vtkNew<vtkPolyData> coloured;
+    coloured->ShallowCopy(mesh);
+    vtkNew<vtkPLYWriter> writer;
+    if (vtkDataArray* texture = mesh->GetPointData()->GetArray(articulate::names::Texture))
+    {
+      // The grey texture (0-255, or 0-1) as the vertices' RGB colours.
+      const double scale = texture->GetRange(0)[1] > 1.0 ? 1.0 : 255.0;
+      vtkNew<vtkUnsignedCharArray> rgb;
+      rgb->SetName("RGB");
+      rgb->SetNumberOfComponents(3);
+      rgb->SetNumberOfTuples(texture->GetNumberOfTuples());
+      for (vtkIdType v = 0; v < texture->GetNumberOfTuples(); ++v)
+      {
+        const double grey = std::clamp(texture->GetComponent(v, 0) * scale, 0.0, 255.0);
+        for (int c = 0; c < 3; ++c)
+        {
+          rgb->SetComponent(v, c, std::round(grey));
+        }
+      }
+      coloured->GetPointData()->AddArray(rgb);
+      writer->SetArrayName("RGB");
+      writer->SetColorModeToDefault();
+    }
+    writer->SetInputData(coloured);
+    writer->SetFileName(file.c_str());
+    writer->SetFileTypeToBinary();
+    return writer->Write() != 0;
+  }
+  if (format == vtkMeshSequenceWriter::OBJ)
+  {
+    vtkNew<vtkOBJWriter> writer;
+    writer->SetInputData(mesh);
+    writer->SetFileName(file.c_str());
+    return writer->Write() != 0;
+  }
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  writer->SetInputData(mesh);
+  writer->SetFileName(file.c_str());
+  writer->SetDataModeToAppended();
+  return writer->Write() != 0;
+}
+} // namespace
 
 vtkMeshSequenceWriter::vtkMeshSequenceWriter()
 {
@@ -55,12 +115,9 @@ bool vtkMeshSequenceWriter::Write()
         throw std::runtime_error(this->Directory + ": time step " + std::to_string(f) + " gave no mesh");
       }
       char name[32];
-      std::snprintf(name, sizeof(name), "frame_%05zu.vtp", f);
-      vtkNew<vtkXMLPolyDataWriter> writer;
-      writer->SetInputData(mesh);
-      writer->SetFileName((frames.GetPath() + "/" + name).c_str());
-      writer->SetDataModeToAppended();
-      if (!writer->Write())
+      std::snprintf(name, sizeof(name), "frame_%05zu.%s", f, Extensions[this->Format]);
+      const std::string file = frames.GetPath() + "/" + name;
+      if (!WriteMesh(mesh, file, this->Format))
       {
         throw std::runtime_error(this->Directory + "/frames/" + name + ": cannot write (disk full?)");
       }
@@ -69,7 +126,19 @@ bool vtkMeshSequenceWriter::Write()
       this->InvokeEvent(vtkCommand::ProgressEvent, &progress);
     }
     frames.Commit();
-    WriteCollection(this->Directory + "/frames.pvd", entries);
+    if (this->Format == VTP)
+    {
+      WriteCollection(this->Directory + "/frames.pvd", entries);
+    }
+    else
+    {
+      std::string list = "time\tfile\n";
+      for (const CollectionEntry& e : entries)
+      {
+        list += FormatDouble(e.Time) + "\t" + e.File + "\n";
+      }
+      WriteFileAtomically(this->Directory + "/frames.tsv", list);
+    }
     this->NumberOfFrames = static_cast<int>(entries.size());
   }) != 0;
 }
@@ -79,4 +148,5 @@ void vtkMeshSequenceWriter::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Directory: " << this->Directory << "\n";
   os << indent << "Force: " << this->Force << "\n";
+  os << indent << "Format: " << Extensions[this->Format] << "\n";
 }

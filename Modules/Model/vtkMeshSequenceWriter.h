@@ -6,7 +6,10 @@
  * vtkModelReconstruction of a synthesized trajectory). Write() asks for each
  * time step in turn and writes `DIRECTORY/frames/frame_NNNNN.vtp` and
  * `DIRECTORY/frames.pvd` (each frame's time; ParaView plays it), the layout
- * of the registered meshes. The frames are written into a temporary folder
+ * of the registered meshes. Format PLY or OBJ writes `frame_NNNNN.ply`
+ * (binary, with the texture as vertex colours) or `.obj` instead, for tools
+ * that read a numbered series of meshes (Blender's importers, MeshLab),
+ * and `DIRECTORY/frames.tsv` (`time<TAB>file`) for their times. The frames are written into a temporary folder
  * and moved into place when all are there; a `frames` folder the toolkit did
  * not write is refused unless Force is on.
  */
@@ -32,6 +35,18 @@ public:
   ///@}
 
   ///@{
+  /// The frames' format: VTP (default, with frames.pvd), PLY or OBJ (with frames.tsv).
+  enum FormatType
+  {
+    VTP = 0,
+    PLY = 1,
+    OBJ = 2
+  };
+  vtkSetClampMacro(Format, int, VTP, OBJ);
+  vtkGetMacro(Format, int);
+  ///@}
+
+  ///@{
   /// Replace a frames folder the toolkit did not write (default off).
   vtkSetMacro(Force, bool);
   vtkGetMacro(Force, bool);
@@ -52,6 +67,7 @@ protected:
 
   std::string Directory;
   bool Force = false;
+  int Format = VTP;
   int NumberOfFrames = 0;
   std::string ErrorMessage;
 

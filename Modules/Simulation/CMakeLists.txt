@@ -39,7 +39,4 @@ vtk_module_add_module(Articulate::Simulation
     vtkParametricHead.h
     vtkVirtualScanner.h)
 vtk_module_include(Articulate::Simulation PRIVATE "${CMAKE_CURRENT_BINARY_DIR}")
-# Debian's OpenSubdiv CMake package is broken (osdCPU_static names a missing
-# libosdCPU.a): link the shared library directly.
-find_library(ARTICULATE_OSDCPU_LIBRARY osdCPU REQUIRED)
-vtk_module_link(Articulate::Simulation PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json "${ARTICULATE_OSDCPU_LIBRARY}")
+vtk_module_link(Articulate::Simulation PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json)

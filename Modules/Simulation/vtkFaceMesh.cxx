@@ -1,5 +1,7 @@
 #include "vtkFaceMesh.h"
 
+#include "ArticulateSubdivision.h"
+
 #include "vtkCellArray.h"
 #include "vtkNew.h"
 #include "vtkPLYReader.h"
@@ -8,8 +10,6 @@
 #include "vtkSmartPointer.h"
 #include "vtkXMLPolyDataReader.h"
 
-#include <opensubdiv/far/primvarRefiner.h>
-#include <opensubdiv/far/topologyDescriptor.h>
 
 #include <algorithm>
 #include <memory>
@@ -86,81 +86,13 @@ std::vector<std::vector<long long>> ReadOBJFaces(const std::string& file)
 
 void SubdivideMesh(std::vector<ParametricHead::Point>& points, std::vector<std::vector<long long>>& polygons, int levels)
 {
-  using namespace OpenSubdiv;
   if (levels <= 0 || polygons.empty())
   {
     return;
   }
-  bool triangles = true;
-  std::vector<int> counts, indices;
-  for (const auto& p : polygons)
-  {
-    triangles = triangles && p.size() == 3;
-    counts.push_back(static_cast<int>(p.size()));
-    for (long long i : p)
-    {
-      indices.push_back(static_cast<int>(i));
-    }
-  }
-  Far::TopologyDescriptor descriptor;
-  descriptor.numVertices = static_cast<int>(points.size());
-  descriptor.numFaces = static_cast<int>(polygons.size());
-  descriptor.numVertsPerFace = counts.data();
-  descriptor.vertIndicesPerFace = indices.data();
-  Sdc::Options options;
-  // The face's outline, the mouth and the eyes are boundaries: keep them smooth curves.
-  options.SetVtxBoundaryInterpolation(Sdc::Options::VTX_BOUNDARY_EDGE_ONLY);
-  using Factory = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
-  std::unique_ptr<Far::TopologyRefiner> refiner(Factory::Create(descriptor,
-    Factory::Options(triangles ? Sdc::SCHEME_LOOP : Sdc::SCHEME_CATMARK, options)));
-  if (!refiner)
-  {
-    throw std::runtime_error("OpenSubdiv refused the mesh's topology");
-  }
-  refiner->RefineUniform(Far::TopologyRefiner::UniformOptions(levels));
-  struct Vertex
-  {
-    double P[3];
-    void Clear() { P[0] = P[1] = P[2] = 0.0; }
-    void AddWithWeight(const Vertex& v, float w)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        P[k] += w * v.P[k];
-      }
-    }
-  };
-  std::vector<Vertex> buffer(static_cast<std::size_t>(refiner->GetNumVerticesTotal()));
-  for (std::size_t i = 0; i < points.size(); ++i)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      buffer[i].P[k] = points[i][k];
-    }
-  }
-  Far::PrimvarRefiner primvar(*refiner);
-  Vertex* source = buffer.data();
-  for (int level = 1; level <= levels; ++level)
-  {
-    Vertex* destination = source + refiner->GetLevel(level - 1).GetNumVertices();
-    primvar.Interpolate(level, source, destination);
-    source = destination;
-  }
-  const Far::TopologyLevel& last = refiner->GetLevel(levels);
-  points.assign(static_cast<std::size_t>(last.GetNumVertices()), ParametricHead::Point{});
-  for (int i = 0; i < last.GetNumVertices(); ++i)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      points[static_cast<std::size_t>(i)][k] = source[i].P[k];
-    }
-  }
-  polygons.clear();
-  for (int f = 0; f < last.GetNumFaces(); ++f)
-  {
-    const Far::ConstIndexArray v = last.GetFaceVertices(f);
-    polygons.emplace_back(v.begin(), v.end());
-  }
+  const Subdivision subdivision = SubdivideUniformly(static_cast<long long>(points.size()), polygons, levels);
+  points = Refine(subdivision, points);
+  polygons = subdivision.Polygons;
 }
 
 ParametricHead LoadFace(const std::string& meshFile, const std::string& landmarkFile, int subdivisions)

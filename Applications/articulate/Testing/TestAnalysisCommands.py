@@ -241,6 +241,26 @@ if os.path.exists(path("coffee", "trajectory.tsv")):
             codecs = dict(line.split(",") for line in probe)
             check(set(codecs) == {"h264", "aac"} and abs(float(codecs["aac"]) - float(codecs["h264"])) < 0.05,
                   "the video's streams: %r" % probe)
+    # Subdivided, as PLY files: each the synthesized face refined (subdivision is linear).
+    rc, out, err = run("export", "coffee", "--model", "c/model", "--subdivide", "1", "--meshes", "plys",
+                       "--mesh-format", "ply")
+    listed = open(path("plys", "frames.tsv")).read().splitlines()[1:] if rc == 0 else []
+    check(rc == 0 and len(listed) == samples and listed[17].split("\t") == ["0.17", "frames/frame_00017.ply"],
+          "export --subdivide 1 --mesh-format ply: %s" % last_line(err))
+    if rc == 0:
+        from vtkmodules.vtkIOPLY import vtkPLYReader
+        ply = vtkPLYReader()
+        ply.SetFileName(path("plys", "frames", "frame_00017.ply"))
+        ply.Update()
+        face = vtkXMLPolyDataReader()
+        face.SetFileName(path("coffee", "frames", "frame_00017.vtp"))
+        smooth = articulate.vtkSubdivisionSurfaceFilter()
+        smooth.SetInputConnection(face.GetOutputPort())
+        smooth.Update()
+        check(ply.GetOutput().GetNumberOfPoints() == smooth.GetOutput().GetNumberOfPoints() > face.GetOutput().GetNumberOfPoints()
+              and max_distance(ply.GetOutput(), smooth.GetOutput()) < 1e-3
+              and ply.GetOutput().GetPointData().GetArray("RGB") is not None,
+              "the PLY frame is the synthesized face refined, with its colours")
     # A recorded sequence through the model: the first face is the first row's.
     sequence = speech[0]["sequence"] if speech else ""
     rc, out, err = run("export", path("c", "registered", sequence), "--glb", "rec.glb", "--cues", "rec.tsv")
@@ -276,7 +296,8 @@ if os.path.exists(path("coffee", "trajectory.tsv")):
                            (["export", "coffee", "--glb", "x.glb"], "--model"),
                            (["export", "coffee", "--model", "c/model", "--glb", "x.gltf"], "ends in .glb"),
                            (["export", "coffee", "--model", "c/model", "--cues", "coffee/phonemes.tsv"], "coffee/phonemes.tsv"),
-                           (["export", "coffee", "--model", "c/model", "--size", "wide", "--glb", "x.glb"], "--size")):
+                           (["export", "coffee", "--model", "c/model", "--size", "wide", "--glb", "x.glb"], "--size"),
+                           (["export", "coffee", "--model", "c/model", "--mesh-format", "stl", "--meshes", "x"], "--mesh-format")):
         rc, out, err = run(*args)
         check(rc != 0 and one_error(err, expected), "%r: %r" % (args, err))
     check(not os.path.exists(path("x.glb")) and not os.path.exists(path("x.gltf"))

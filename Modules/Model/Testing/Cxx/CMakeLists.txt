@@ -1,6 +1,7 @@
 vtk_add_test_cxx(ArticulateModelCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
   TestModelPipeline.cxx
+  TestSubdivisionSurface.cxx
   TestWeightedPCA.cxx)
 vtk_test_cxx_executable(ArticulateModelCxxTests tests)
 target_include_directories(ArticulateModelCxxTests PRIVATE "${CMAKE_SOURCE_DIR}/Modules/Core/Testing/Cxx")
