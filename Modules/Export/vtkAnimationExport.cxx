@@ -1,34 +1,21 @@
 #include "vtkAnimationExport.h"
 
 #include "ArticulateAlgorithmErrors.h"
-#include "ArticulateCorpusLayout.h"
 #include "vtkAnimationPageWriter.h"
+#include "vtkAnimationSource.h"
 #include "vtkAnimationVideoWriter.h"
 #include "vtkBlendshapeCurveWriter.h"
 #include "vtkBlendshapeCurves.h"
 #include "vtkArticulateAtomicFile.h"
-#include "vtkCoefficientTableReader.h"
-#include "vtkDelimitedTableReader.h"
 #include "vtkGLTFAnimationWriter.h"
-#include "vtkInformation.h"
 #include "vtkMeshSequenceWriter.h"
-#include "vtkModelReconstruction.h"
-#include "vtkMorphableModelReader.h"
 #include "vtkMouthCueWriter.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkPhonemeSegmentFormats.h"
-#include "vtkPhonemeSegmentTable.h"
-#include "vtkSessionSyncFile.h"
 #include "vtkSmartPointer.h"
-#include "vtkSpeechAudio.h"
-#include "vtkSubdivisionSurfaceFilter.h"
-#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTable.h"
-#include "vtkTableAlgorithm.h"
 #include "vtkTrivialProducer.h"
 
-#include <sys/stat.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -39,12 +26,6 @@ vtkStandardNewMacro(vtkAnimationExport);
 
 namespace
 {
-bool Exists(const std::string& path)
-{
-  struct stat s;
-  return ::stat(path.c_str(), &s) == 0;
-}
-
 std::string Parent(const std::string& path)
 {
   std::string p = path;
@@ -80,13 +61,6 @@ struct RemovedOnExit
   }
 };
 
-void Check(const std::string& error)
-{
-  if (!error.empty())
-  {
-    throw std::runtime_error(error);
-  }
-}
 } // namespace
 
 bool vtkAnimationExport::Run()
@@ -105,70 +79,28 @@ bool vtkAnimationExport::Run()
         this->Source + ": nothing to export (no .glb, video, cues, curves, page or mesh folder asked for)");
     }
 
-    // What the source is, and where its inputs are.
-    std::string modelFolder = this->ModelDirectory;
-    std::string coefficientsFile, phonemesFile, audioFile, sequence;
-    double audioOffset = 0.0; // audio time at the animation's first frame
-    vtkSmartPointer<vtkTableAlgorithm> coefficients;
-    if (Exists(layout::AnimationTrajectory(this->Source)))
+    // What the source is, its pipeline, its phonemes and audio.
+    vtkNew<vtkAnimationSource> source;
+    source->SetSource(this->Source.c_str());
+    source->SetModelDirectory(this->ModelDirectory.c_str());
+    source->SetSubdivisions(this->Subdivisions);
+    QuietMessages(source);
+    if (!source->Resolve())
     {
-      this->SourceKind = "animation";
-      if (modelFolder.empty())
-      {
-        modelFolder = layout::ModelFolder(Parent(this->Source));
-        if (!Exists(layout::ModelMesh(modelFolder)))
-        {
-          throw std::runtime_error(this->Source + ": no model beside the animation (" + modelFolder +
-            "): say which model it was made with (ModelDirectory, --model)");
-        }
-      }
-      coefficientsFile = layout::AnimationTrajectory(this->Source);
-      phonemesFile = layout::AnimationPhonemes(this->Source);
-      audioFile = Exists(layout::AnimationAudio(this->Source)) ? layout::AnimationAudio(this->Source) : "";
-      auto reader = vtkSmartPointer<vtkDelimitedTableReader>::New();
-      reader->SetFileName(coefficientsFile.c_str());
-      reader->NumericOnlyOn();
-      coefficients = reader;
+      throw std::runtime_error(source->GetErrorMessage());
     }
-    else if (Exists(this->Source + "/frames.pvd") && BaseName(Parent(this->Source)) == "registered")
+    std::vector<std::string> inputs;
+    for (int i = 0; i < source->GetNumberOfInputs(); ++i)
     {
-      this->SourceKind = "recording";
-      const std::string corpus = Parent(Parent(this->Source));
-      sequence = BaseName(this->Source);
-      if (modelFolder.empty())
-      {
-        modelFolder = layout::ModelFolder(corpus);
-      }
-      coefficientsFile = layout::Coefficients(modelFolder);
-      if (!Exists(coefficientsFile))
-      {
-        throw std::runtime_error(coefficientsFile + ": no coefficient table: the sequence is played through the model "
-                                                    "(run articulate model first)");
-      }
-      if (Exists(layout::SequenceSync(corpus, sequence)))
-      {
-        phonemesFile = layout::SequencePhonemes(corpus, sequence);
-        audioFile = layout::SequenceAudio(corpus, sequence);
-      }
-      auto reader = vtkSmartPointer<vtkCoefficientTableReader>::New();
-      reader->SetFileName(coefficientsFile.c_str());
-      coefficients = reader;
-    }
-    else
-    {
-      throw std::runtime_error(this->Source + ": neither an animation folder (trajectory.tsv) nor a registered "
-                                              "sequence (CORPUS/registered/<id>/frames.pvd)");
+      inputs.push_back(source->GetInputs(i));
     }
     for (const std::string& output : outputs)
     {
-      if (output.empty())
+      if (!output.empty())
       {
-        continue;
+        CheckOutputAgainstInputs(output, inputs);
       }
-      CheckOutputAgainstInputs(
-        output, { this->Source, modelFolder, coefficientsFile, phonemesFile, audioFile });
     }
-
     // Files go into folders that may not exist yet (as mesh folders do).
     for (const std::string& file : { this->GLBFile, this->VideoFile, this->CuesFile, this->HTMLFile, this->CurvesFile })
     {
@@ -177,61 +109,12 @@ bool vtkAnimationExport::Run()
         MakeDirectories(Parent(file));
       }
     }
-
-    // The pipeline: the model, the trajectory, the faces.
-    vtkNew<vtkMorphableModelReader> model;
-    model->SetFileName(layout::ModelMesh(modelFolder).c_str());
-    QuietMessages(model);
-    model->Update();
-    Check(model->GetErrorMessage());
-    vtkNew<vtkSubdivisionSurfaceFilter> smooth;
-    smooth->SetInputConnection(model->GetOutputPort());
-    smooth->SetLevels(this->Subdivisions);
-    QuietMessages(smooth);
-    smooth->Update();
-    Check(smooth->GetErrorMessage());
-    QuietMessages(coefficients);
-    coefficients->Update();
-    vtkTable* table = coefficients->GetOutput();
-    if (!table || table->GetNumberOfRows() == 0)
-    {
-      throw std::runtime_error(coefficientsFile + ": no rows to export");
-    }
-    vtkNew<vtkModelReconstruction> faces;
-    faces->SetModelConnection(smooth->GetOutputPort());
-    faces->SetCoefficientsConnection(coefficients->GetOutputPort());
-    faces->SetSequenceId(sequence.c_str());
-    QuietMessages(faces);
-    faces->UpdateInformation();
-    Check(faces->GetErrorMessage());
-    vtkInformation* facesInfo = faces->GetOutputInformation(0);
-    const int steps = facesInfo->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
-    const double* stepTimes = facesInfo->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
-    if (steps < 1)
-    {
-      throw std::runtime_error(coefficientsFile + ": no frames" + (sequence.empty() ? "" : " of sequence " + sequence));
-    }
-    const double first = stepTimes[0];
-    const double last = stepTimes[steps - 1];
-    // The last frame lasts one sample period, as each before it.
-    const double period = steps > 1 ? (last - first) / (steps - 1) : 1.0 / this->FramesPerSecond;
-    double duration = 0.0;
-
-    if (this->SourceKind == "recording" && !audioFile.empty())
-    {
-      audioOffset = ReadSessionSync(layout::SequenceSync(Parent(Parent(this->Source)), sequence)).AudioTime(first);
-    }
-    this->HasAudio = !audioFile.empty() && Exists(audioFile);
-    if (!this->HasAudio)
-    {
-      audioFile.clear();
-    }
-    const double framesLength = last - first + period;
-    duration = framesLength;
-    if (this->HasAudio && this->SourceKind == "animation")
-    {
-      duration = std::max(framesLength, ReadAudio(audioFile).GetDuration() - audioOffset);
-    }
+    this->SourceKind = source->GetSourceKind();
+    const std::string sequence = source->GetSequenceId();
+    const std::string audioFile = source->GetAudioFile();
+    const double audioOffset = source->GetAudioOffset();
+    const double duration = source->GetDuration();
+    this->HasAudio = !audioFile.empty();
     this->Duration = duration;
 
     const int parts = static_cast<int>(!this->GLBFile.empty() || !this->HTMLFile.empty()) +
@@ -253,8 +136,8 @@ bool vtkAnimationExport::Run()
     if (!glbFile.empty())
     {
       vtkNew<vtkGLTFAnimationWriter> glb;
-      glb->SetModelConnection(smooth->GetOutputPort());
-      glb->SetCoefficientsConnection(coefficients->GetOutputPort());
+      glb->SetModelConnection(source->GetModelPort());
+      glb->SetCoefficientsConnection(source->GetCoefficientsPort());
       glb->SetSequenceId(sequence.c_str());
       glb->SetNumberOfComponents(this->NumberOfComponents);
       glb->SetDuration(duration);
@@ -284,23 +167,13 @@ bool vtkAnimationExport::Run()
     }
     if (!this->CuesFile.empty())
     {
-      if (phonemesFile.empty() || !Exists(phonemesFile))
+      if (!source->GetSegments())
       {
         throw std::runtime_error(this->CuesFile + ": no phoneme segments for " + this->Source +
           " (label the corpus first: articulate label)");
       }
-      // The segments in the animation's time: 0 at its first frame.
-      std::vector<PhonemeSegment> segments = ReadSegmentFile(phonemesFile);
-      const double shift = this->SourceKind == "recording" ? audioOffset : first;
-      for (PhonemeSegment& s : segments)
-      {
-        s.Start -= shift;
-        s.End -= shift;
-      }
-      vtkNew<vtkTable> segmentTable;
-      SegmentsToTable(segments, segmentTable);
       vtkNew<vtkTrivialProducer> segmentSource;
-      segmentSource->SetOutput(segmentTable);
+      segmentSource->SetOutput(source->GetSegments());
       vtkNew<vtkMouthCueWriter> cues;
       cues->SetInputConnection(segmentSource->GetOutputPort());
       cues->SetFileName(this->CuesFile.c_str());
@@ -318,7 +191,7 @@ bool vtkAnimationExport::Run()
     if (!this->CurvesFile.empty())
     {
       vtkNew<vtkBlendshapeCurves> curves;
-      curves->SetInputConnection(faces->GetOutputPort());
+      curves->SetInputConnection(source->GetFacesPort());
       curves->SetFramesPerSecond(this->FramesPerSecond);
       QuietMessages(curves);
       span(curves);
@@ -328,7 +201,10 @@ bool vtkAnimationExport::Run()
       writer->SetFramesPerSecond(this->FramesPerSecond);
       QuietMessages(writer);
       const bool written = writer->Write();
-      Check(curves->GetErrorMessage());
+      if (*curves->GetErrorMessage())
+      {
+        throw std::runtime_error(curves->GetErrorMessage());
+      }
       if (!written)
       {
         throw std::runtime_error(writer->GetErrorMessage());
@@ -339,7 +215,7 @@ bool vtkAnimationExport::Run()
     if (!this->MeshDirectory.empty())
     {
       vtkNew<vtkMeshSequenceWriter> meshes;
-      meshes->SetInputConnection(faces->GetOutputPort());
+      meshes->SetInputConnection(source->GetFacesPort());
       meshes->SetDirectory(this->MeshDirectory.c_str());
       meshes->SetForce(this->Force);
       meshes->SetFormat(this->MeshFormat);
@@ -355,7 +231,7 @@ bool vtkAnimationExport::Run()
     if (!this->VideoFile.empty())
     {
       vtkNew<vtkAnimationVideoWriter> video;
-      video->SetInputConnection(faces->GetOutputPort());
+      video->SetInputConnection(source->GetFacesPort());
       video->SetFileName(this->VideoFile.c_str());
       video->SetAudioFile(audioFile.c_str());
       video->SetAudioOffset(audioOffset);

@@ -2,17 +2,9 @@
  * @class   vtkAnimationExport
  * @brief   An animation, or a registered sequence, in the formats other tools read: what `articulate export` runs.
  *
- * For C++ and Python users alike. The Source is either
- *
- * - an animation folder written by vtkUtteranceSynthesis (`trajectory.tsv`,
- *   `phonemes.tsv`, `audio.wav` for a spoken text): its model is
- *   ModelDirectory, by default the `model` folder beside it (a synthesis
- *   inside its corpus); or
- * - a registered sequence, `CORPUS/registered/<id>`: its coefficients are
- *   the sequence's rows of `CORPUS/model/coefficients.tsv` (its recording
- *   projected into the model), its audio and phonemes those of
- *   `CORPUS/sequences/<id>`, put beside the frames by the label stage's
- *   `sync.json` (vtkSessionSyncFile.h).
+ * For C++ and Python users alike. The Source is an animation folder
+ * (vtkUtteranceSynthesis) or a registered sequence (`CORPUS/registered/<id>`),
+ * resolved by vtkAnimationSource into its model, faces, phonemes and audio.
  *
  * Each output that is set is written, every one starting at the
  * animation's first frame (time 0) and lasting Duration: the audio's length

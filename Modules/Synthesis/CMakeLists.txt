@@ -1,5 +1,6 @@
 vtk_module_add_module(Articulate::Synthesis
   CLASSES
+    vtkAnimationSource
     vtkTriphoneSynthesizer
     vtkUtteranceSynthesis
   SOURCES

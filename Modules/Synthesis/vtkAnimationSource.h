@@ -1,0 +1,134 @@
+/**
+ * @class   vtkAnimationSource
+ * @brief   An animation folder or a registered sequence, resolved into its model, faces, phonemes and audio.
+ *
+ * What Export writes and Views shows start from one of two things:
+ *
+ * - an animation folder written by vtkUtteranceSynthesis (`trajectory.tsv`,
+ *   `phonemes.tsv`, `audio.wav` for a spoken text); its model is
+ *   ModelDirectory, by default the `model` folder beside it (a synthesis
+ *   inside its corpus);
+ * - a registered sequence, `CORPUS/registered/<id>`: played through the
+ *   model (by default `CORPUS/model`) by its rows of `coefficients.tsv`; its
+ *   audio and phonemes those of `CORPUS/sequences/<id>`, put beside the
+ *   frames by the label stage's `sync.json`.
+ *
+ * Resolve() reads the model and the coefficients and builds the pipeline:
+ * the model (smoothed by Subdivisions levels of vtkSubdivisionSurfaceFilter
+ * when asked), the coefficient table, and the faces (vtkModelReconstruction
+ * of the rows). Everything is given in the animation's time, 0 at its first
+ * frame: Duration (the frames', or the audio's when longer for an
+ * animation), AudioOffset (the audio's time at the first frame: 0 for an
+ * animation, from `sync.json` for a recording) and the phoneme segments
+ * shifted to it (GetSegments). Resolve() returns false with ErrorMessage
+ * naming what is missing.
+ */
+#ifndef vtkAnimationSource_h
+#define vtkAnimationSource_h
+
+#include "ArticulateSynthesisModule.h" // For export macro
+#include "vtkObject.h"
+#include "vtkSmartPointer.h" // For vtkSmartPointer
+
+#include <string> // For std::string
+
+class vtkAlgorithm;
+class vtkAlgorithmOutput;
+class vtkModelReconstruction;
+class vtkSubdivisionSurfaceFilter;
+class vtkTable;
+class vtkTableAlgorithm;
+class vtkMorphableModelReader;
+
+class ARTICULATESYNTHESIS_EXPORT vtkAnimationSource : public vtkObject
+{
+public:
+  static vtkAnimationSource* New();
+  vtkTypeMacro(vtkAnimationSource, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// The animation folder or CORPUS/registered/<id>, and the model folder (default: see above).
+  vtkSetStdStringFromCharMacro(Source);
+  vtkGetCharFromStdStringMacro(Source);
+  vtkSetStdStringFromCharMacro(ModelDirectory);
+  vtkGetCharFromStdStringMacro(ModelDirectory);
+  ///@}
+
+  ///@{
+  /// Levels of subdivision of the model (default 0: its own mesh).
+  vtkSetClampMacro(Subdivisions, int, 0, 4);
+  vtkGetMacro(Subdivisions, int);
+  ///@}
+
+  /// Reads and builds; false with ErrorMessage.
+  bool Resolve();
+  vtkGetCharFromStdStringMacro(ErrorMessage);
+
+  ///@{
+  /// After Resolve: "animation" or "recording", and the files it read (the
+  /// phonemes and audio empty when there are none).
+  vtkGetCharFromStdStringMacro(SourceKind);
+  vtkGetCharFromStdStringMacro(ModelFolder);
+  vtkGetCharFromStdStringMacro(CoefficientsFile);
+  vtkGetCharFromStdStringMacro(SequenceId);
+  vtkGetCharFromStdStringMacro(PhonemesFile);
+  vtkGetCharFromStdStringMacro(AudioFile);
+  ///@}
+
+  ///@{
+  /// After Resolve: the first frame's time in the coefficients, the frames'
+  /// sample period, the length (s) and the audio's time at the first frame.
+  vtkGetMacro(FirstTime, double);
+  vtkGetMacro(SamplePeriod, double);
+  vtkGetMacro(Duration, double);
+  vtkGetMacro(AudioOffset, double);
+  ///@}
+
+  ///@{
+  /// After Resolve: the pipeline's outputs. The faces publish the rows'
+  /// times (FirstTime + t) as TIME_STEPS.
+  vtkAlgorithmOutput* GetModelPort();
+  vtkAlgorithmOutput* GetCoefficientsPort();
+  vtkAlgorithmOutput* GetFacesPort();
+  vtkAlgorithm* GetFaces();
+  ///@}
+
+  /// After Resolve: the phoneme segments in the animation's time (0 at the
+  /// first frame), or nullptr when the source has none.
+  vtkTable* GetSegments();
+
+  /// The list of files Resolve read, to check outputs against (empty ones left out).
+  std::string GetInputs(int i) const;
+  int GetNumberOfInputs() const;
+
+protected:
+  vtkAnimationSource();
+  ~vtkAnimationSource() override;
+
+  std::string Source;
+  std::string ModelDirectory;
+  int Subdivisions = 0;
+  std::string ErrorMessage;
+  std::string SourceKind;
+  std::string ModelFolder;
+  std::string CoefficientsFile;
+  std::string SequenceId;
+  std::string PhonemesFile;
+  std::string AudioFile;
+  double FirstTime = 0.0;
+  double SamplePeriod = 0.0;
+  double Duration = 0.0;
+  double AudioOffset = 0.0;
+  vtkSmartPointer<vtkMorphableModelReader> Model;
+  vtkSmartPointer<vtkSubdivisionSurfaceFilter> Smooth;
+  vtkSmartPointer<vtkTableAlgorithm> Coefficients;
+  vtkSmartPointer<vtkModelReconstruction> Faces;
+  vtkSmartPointer<vtkTable> Segments;
+
+private:
+  vtkAnimationSource(const vtkAnimationSource&) = delete;
+  void operator=(const vtkAnimationSource&) = delete;
+};
+
+#endif
