@@ -5,7 +5,8 @@ vtk_add_test_cxx(ArticulateExportCxxTests tests
   TestGLTFAnimation.cxx
   TestMouthCues.cxx)
 vtk_test_cxx_executable(ArticulateExportCxxTests tests)
-target_include_directories(ArticulateExportCxxTests PRIVATE "${CMAKE_SOURCE_DIR}/Modules/Core/Testing/Cxx")
+target_include_directories(ArticulateExportCxxTests PRIVATE "${CMAKE_SOURCE_DIR}/Modules/Core/Testing/Cxx"
+  "${CMAKE_SOURCE_DIR}/Modules/Model/Testing/Cxx")
 target_compile_definitions(ArticulateExportCxxTests PRIVATE
   "ARTICULATE_SHARED_DATA_DIR=\"${ARTICULATE_SHARED_DATA_DIR}\""
   "ARTICULATE_TEST_OUTPUT_DIR=\"${CMAKE_CURRENT_BINARY_DIR}\"")

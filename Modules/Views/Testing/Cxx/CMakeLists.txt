@@ -2,8 +2,12 @@ vtk_add_test_cxx(ArticulateViewsCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
   TestAnalysisFigures.cxx
   TestModelFigures.cxx)
-vtk_test_cxx_executable(ArticulateViewsCxxTests tests)
-target_include_directories(ArticulateViewsCxxTests PRIVATE "${CMAKE_SOURCE_DIR}/Modules/Core/Testing/Cxx")
+# Rendering against Testing/Data/Baseline/<Test>.png (under Xvfb).
+vtk_add_test_cxx(ArticulateViewsCxxTests tests
+  TestMeshInspector.cxx)
+vtk_test_cxx_executable(ArticulateViewsCxxTests tests RENDERING_FACTORY)
+target_include_directories(ArticulateViewsCxxTests PRIVATE "${CMAKE_SOURCE_DIR}/Modules/Core/Testing/Cxx"
+  "${CMAKE_SOURCE_DIR}/Modules/Model/Testing/Cxx")
 target_compile_definitions(ArticulateViewsCxxTests PRIVATE
   "ARTICULATE_SHARED_DATA_DIR=\"${ARTICULATE_SHARED_DATA_DIR}\""
   "ARTICULATE_TEST_OUTPUT_DIR=\"${CMAKE_CURRENT_BINARY_DIR}\"")
