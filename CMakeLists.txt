@@ -26,7 +26,7 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 # of Debian's VTK would need every optional dependency (Qt, ...) installed.
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMisc CommonSystem IOCore IOImage IOPLY IOXML IOXMLParser
-  IOGeometry TestingCore TestingRendering RenderingCore RenderingOpenGL2 RenderingFreeType InteractionStyle ParallelCore ParallelMPI
+  IOGeometry TestingCore TestingRendering RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation InteractionStyle ParallelCore ParallelMPI
   ChartsCore RenderingContext2D RenderingContextOpenGL2 ViewsContext2D FiltersCore FiltersSources)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -1,6 +1,7 @@
 vtk_module_add_module(Articulate::Views
   CLASSES
     vtkAnalysisFigureWriter
+    vtkManifoldInspector
     vtkMeshInspector
     vtkModelFigureWriter
   NOWRAP_HEADERS

@@ -4,6 +4,7 @@ vtk_add_test_cxx(ArticulateViewsCxxTests tests
   TestModelFigures.cxx)
 # Rendering against Testing/Data/Baseline/<Test>.png (under Xvfb).
 vtk_add_test_cxx(ArticulateViewsCxxTests tests
+  TestManifoldInspector.cxx
   TestMeshInspector.cxx)
 vtk_test_cxx_executable(ArticulateViewsCxxTests tests RENDERING_FACTORY)
 target_include_directories(ArticulateViewsCxxTests PRIVATE "${CMAKE_SOURCE_DIR}/Modules/Core/Testing/Cxx"
