@@ -10,7 +10,8 @@ add_executable(articulate
   ArticulateRegistrationCommands.cxx
   ArticulateSimulationCommands.cxx
   ArticulateSpeechCommands.cxx
-  ArticulateSynthesisCommands.cxx)
+  ArticulateSynthesisCommands.cxx
+  ArticulateViewCommands.cxx)
 target_link_libraries(articulate PRIVATE Articulate::Core Articulate::Acquisition Articulate::Preprocessing Articulate::Registration
   Articulate::Model Articulate::Analysis Articulate::Synthesis Articulate::Export Articulate::Views Articulate::Simulation Articulate::Speech VTK::IOImage VTK::IOXML VTK::ParallelCore VTK::ParallelMPI CLI11::CLI11)
 target_compile_definitions(articulate PRIVATE

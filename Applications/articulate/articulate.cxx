@@ -9,6 +9,7 @@
 #include "ArticulateModelCommands.h"
 #include "ArticulateExportCommands.h"
 #include "ArticulateSynthesisCommands.h"
+#include "ArticulateViewCommands.h"
 #include "ArticulateRegistrationCommands.h"
 #if ARTICULATE_HAVE_CAMERA
 #include "ArticulateCameraCommands.h"
@@ -330,6 +331,7 @@ int main(int argc, char* argv[])
   articulate::cli::AddAnalysisCommands(app, commands);
   articulate::cli::AddSynthesisCommands(app, commands);
   articulate::cli::AddExportCommands(app, commands);
+  articulate::cli::AddViewCommands(app, commands);
 #if ARTICULATE_HAVE_CAMERA
   articulate::cli::AddCameraCommands(app, commands);
 #endif

@@ -7,7 +7,8 @@ with its own timing is the recording wherever its own triphones were
 chosen; the exported .glb holds the synthesized faces (and a recorded
 sequence's), passes the Khronos validator, its cues have each phoneme's
 Rhubarb shape at the phoneme's time, its video has the audio's length; bad
-input (one line, nothing half-written, a user's folder kept)."""
+input (one line, nothing half-written, a user's folder kept); `articulate
+view` draws the window that fits each folder."""
 import json
 import math
 import os
@@ -302,6 +303,38 @@ if os.path.exists(path("coffee", "trajectory.tsv")):
         check(rc != 0 and one_error(err, expected), "%r: %r" % (args, err))
     check(not os.path.exists(path("x.glb")) and not os.path.exists(path("x.gltf"))
           and open(path("coffee", "phonemes.tsv")).read().startswith("start"), "nothing written, inputs kept")
+
+# articulate view: the window that fits, to a PNG; bad input refused.
+if os.path.exists(path("coffee", "trajectory.tsv")) and os.environ.get("DISPLAY"):
+    from vtkmodules.vtkIOImage import vtkPNGReader
+
+    def png_size(file):
+        reader = vtkPNGReader()
+        reader.SetFileName(file)
+        reader.Update()
+        return reader.GetOutput().GetDimensions()[:2]
+
+    sequence = speech[0]["sequence"] if speech else ""
+    for args, expected in ((["view", "c", "--screenshot", "v-corpus.png", "--time", "1"], "[view] recording"),
+                           (["view", "c/model", "--screenshot", "v-model.png", "--size", "640x400"], "[view] recording"),
+                           (["view", "coffee", "--model", "c/model", "--compare", "c/registered/" + sequence,
+                             "--screenshot", "v-compare.png"], "[view] animation"),
+                           (["view", "c/analysis", "--screenshot", "v-manifold.png", "--highlight", "AA", "--dims", "1,3,2"],
+                            "[view] the manifold")):
+        rc, out, err = run(*args)
+        shot = path(args[args.index("--screenshot") + 1])
+        size = (640, 400) if "--size" in args else (960, 640)
+        check(rc == 0 and expected in out and os.path.exists(shot) and png_size(shot) == size,
+              "%r: %r %s" % (args, out, last_line(err)))
+    for args, expected in ((["view", "nothing", "--screenshot", "x.png"], "nothing"),
+                           (["view", "c/analysis", "--screenshot", "x.png", "--dims", "1,2"], "--dims"),
+                           (["view", "c/analysis", "--screenshot", "x.png", "--dims", "1,2,99"], "dimension 99")):
+        rc, out, err = run(*args)
+        check(rc != 0 and one_error(err, expected), "%r: %r" % (args, err))
+    check(not os.path.exists(path("x.png")), "no screenshot of a refused view")
+    done = subprocess.run([sys.argv[1], "view", "c"], capture_output=True, text=True, cwd=work,
+                          env={k: v for k, v in os.environ.items() if k != "DISPLAY"})
+    check(done.returncode != 0 and "no X display" in done.stderr, "no display, no window: %r" % done.stderr)
 
 # Run again: the toolkit's own folder is replaced; a user's folder is not.
 rc, out, err = run("analyze", "c")

@@ -1,0 +1,208 @@
+#include "ArticulateViewCommands.h"
+
+#include "ArticulateCorpusLayout.h"
+#include "vtkAnimationSource.h"
+#include "vtkCoefficientTableReader.h"
+#include "vtkDelimitedTableReader.h"
+#include "vtkManifoldInspector.h"
+#include "vtkMeshInspector.h"
+#include "vtkMorphableModelReader.h"
+#include "vtkNew.h"
+#include "vtkSmartPointer.h"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdlib>
+#include <memory>
+#include <sstream>
+
+namespace articulate
+{
+namespace cli
+{
+namespace
+{
+struct ViewOptions
+{
+  std::string Source;
+  std::string Compare;
+  std::string Model;
+  std::string Sequence;
+  std::string Screenshot;
+  std::string Size = "960x640";
+  std::string Dimensions = "1,2,3";
+  std::string Highlight;
+  double Time = 0.0;
+};
+
+std::string Parent(std::string path)
+{
+  while (path.size() > 1 && path.back() == '/')
+  {
+    path.pop_back();
+  }
+  const std::size_t slash = path.rfind('/');
+  return slash == std::string::npos ? "." : path.substr(0, slash);
+}
+
+/// A corpus or a model folder stands for one of its registered sequences.
+std::string PlayedSource(const std::string& source, const std::string& sequence, std::string& model)
+{
+  std::string corpus;
+  if (Exists(layout::Manifest(source)))
+  {
+    corpus = source;
+  }
+  else if (Exists(layout::ModelMesh(source)) && Exists(layout::Manifest(Parent(source))))
+  {
+    corpus = Parent(source);
+    if (model.empty())
+    {
+      model = source;
+    }
+  }
+  else
+  {
+    return source;
+  }
+  const std::string id = sequence.empty() ? CorpusSequenceIds(corpus).front() : sequence;
+  return layout::RegisteredFolder(corpus) + "/" + id;
+}
+
+vtkSmartPointer<vtkAnimationSource> Resolved(const std::string& source, const std::string& model)
+{
+  auto resolved = vtkSmartPointer<vtkAnimationSource>::New();
+  resolved->SetSource(source.c_str());
+  resolved->SetModelDirectory(model.c_str());
+  ObserveErrors(resolved);
+  if (!resolved->Resolve())
+  {
+    throw CommandError(resolved->GetErrorMessage());
+  }
+  return resolved;
+}
+
+void RunView(ViewOptions o)
+{
+  int width = 0, height = 0;
+  ParseSize(o.Size, width, height);
+  if (o.Screenshot.empty() && !std::getenv("DISPLAY"))
+  {
+    throw CommandError("no X display to open the window on (run it under xvfb-run with --screenshot F.png)");
+  }
+  if (Exists(layout::Embedding(o.Source)))
+  {
+    // An analysis folder: the viseme manifold.
+    int dims[3] = { 0, 0, 0 };
+    char comma1 = 0, comma2 = 0;
+    std::istringstream in(o.Dimensions);
+    if (!(in >> dims[0] >> comma1 >> dims[1] >> comma2 >> dims[2]) || comma1 != ',' || comma2 != ',')
+    {
+      throw CommandError("--dims '" + o.Dimensions + "' is not three numbers I,J,K");
+    }
+    const std::string model = o.Model.empty() ? layout::ModelFolder(Parent(o.Source)) : o.Model;
+    vtkNew<vtkDelimitedTableReader> embedding;
+    embedding->SetFileName(layout::Embedding(o.Source).c_str());
+    ObserveErrors(embedding);
+    embedding->Update();
+    if (*embedding->GetErrorMessage())
+    {
+      throw CommandError(embedding->GetErrorMessage());
+    }
+    vtkNew<vtkManifoldInspector> view;
+    view->SetEmbedding(embedding->GetOutput());
+    vtkNew<vtkMorphableModelReader> modelReader;
+    vtkNew<vtkCoefficientTableReader> coefficients;
+    if (Exists(layout::ModelMesh(model)) && Exists(layout::Coefficients(model)))
+    {
+      modelReader->SetFileName(layout::ModelMesh(model).c_str());
+      coefficients->SetFileName(layout::Coefficients(model).c_str());
+      view->SetModelConnection(modelReader->GetOutputPort());
+      view->SetCoefficientsConnection(coefficients->GetOutputPort());
+    }
+    view->SetDimensions(dims);
+    view->SetHighlightPhoneme(o.Highlight.c_str());
+    view->SetSize(width, height);
+    ObserveErrors(view);
+    if (!view->Update())
+    {
+      throw CommandError(view->GetErrorMessage());
+    }
+    if (!o.Screenshot.empty())
+    {
+      if (!view->Screenshot(o.Screenshot.c_str()))
+      {
+        throw CommandError(view->GetErrorMessage());
+      }
+      Say("[view] the manifold of " + o.Source + " to " + o.Screenshot);
+      return;
+    }
+    view->Start();
+    return;
+  }
+
+  // An animation, a registered sequence, a corpus or a model: the mesh inspector.
+  std::string model = o.Model;
+  const std::string source = PlayedSource(o.Source, o.Sequence, model);
+  vtkSmartPointer<vtkAnimationSource> played = Resolved(source, model);
+  vtkSmartPointer<vtkAnimationSource> compared;
+  vtkNew<vtkMeshInspector> view;
+  view->SetMeshConnection(played->GetFacesPort());
+  view->SetTitle(source.c_str());
+  if (!o.Compare.empty())
+  {
+    std::string compareModel = o.Model;
+    const std::string other = PlayedSource(o.Compare, o.Sequence, compareModel);
+    compared = Resolved(other, compareModel);
+    view->SetComparisonConnection(compared->GetFacesPort());
+    view->SetComparisonTitle(other.c_str());
+  }
+  if (played->GetSegments())
+  {
+    view->SetSegments(played->GetSegments());
+  }
+  if (*played->GetAudioFile())
+  {
+    view->SetAudioFile(played->GetAudioFile());
+    view->SetAudioOffset(played->GetAudioOffset());
+  }
+  view->SetSize(width, height);
+  ObserveErrors(view);
+  if (!view->SetTime(o.Time))
+  {
+    throw CommandError(view->GetErrorMessage());
+  }
+  if (!o.Screenshot.empty())
+  {
+    if (!view->Screenshot(o.Screenshot.c_str()))
+    {
+      throw CommandError(view->GetErrorMessage());
+    }
+    Say("[view] " + std::string(played->GetSourceKind()) + " " + source + " at " + Fixed(view->GetTime(), 2) + " of " +
+      Fixed(view->GetDuration(), 2) + " s to " + o.Screenshot);
+    return;
+  }
+  view->Start();
+}
+} // namespace
+
+void AddViewCommands(CLI::App& app, std::vector<Command>& commands)
+{
+  auto o = std::make_shared<ViewOptions>();
+  auto* v = app.add_subcommand("view",
+    "The inspection window that fits: an animation, a registered sequence, a corpus or a model (the faces over the "
+    "audio and phonemes, thesis Fig. 8.9) or an analysis folder (the viseme manifold, Fig. 10.6)");
+  v->add_option("source", o->Source, "Animation folder, CORPUS/registered/<id>, CORPUS, CORPUS/model or CORPUS/analysis")
+    ->required();
+  v->add_option("--compare", o->Compare, "A second animation or sequence shown beside the first");
+  v->add_option("--model", o->Model, "Model folder (default: beside the animation, CORPUS/model)");
+  v->add_option("--sequence", o->Sequence, "The sequence of a corpus or model to play (default: the first)");
+  v->add_option("--screenshot", o->Screenshot, "Write the window to a PNG instead of opening it (scripts, tests)");
+  v->add_option("--time", o->Time, "The time shown first (s)")->capture_default_str()->check(FiniteNumber(0.0));
+  v->add_option("--size", o->Size, "Window size WIDTHxHEIGHT")->capture_default_str();
+  v->add_option("--dims", o->Dimensions, "The manifold's three LLE dimensions I,J,K (1-based)")->capture_default_str();
+  v->add_option("--highlight", o->Highlight, "The manifold: this phoneme in colour, the others grey");
+  commands.push_back({ v, [o] { RunView(*o); } });
+}
+} // namespace cli
+} // namespace articulate
