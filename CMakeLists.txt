@@ -27,7 +27,8 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMisc CommonSystem IOCore IOImage IOPLY IOXML IOXMLParser
   IOGeometry TestingCore TestingRendering RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation InteractionStyle ParallelCore ParallelMPI
-  ChartsCore RenderingContext2D RenderingContextOpenGL2 ViewsContext2D FiltersCore FiltersSources)
+  ChartsCore RenderingContext2D RenderingContextOpenGL2 ViewsContext2D ViewsCore ViewsInfovis InfovisCore InfovisLayout
+  FiltersCore FiltersSources)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)

@@ -8,6 +8,9 @@
 #include "vtkMeshInspector.h"
 #include "vtkMorphableModelReader.h"
 #include "vtkNew.h"
+#include "vtkArticulateArrayNames.h"
+#include "vtkSubstitutionGraph.h"
+#include "vtkSubstitutionGraphView.h"
 #include "vtkSmartPointer.h"
 
 #include <CLI/CLI.hpp>
@@ -32,6 +35,7 @@ struct ViewOptions
   std::string Size = "960x640";
   std::string Dimensions = "1,2,3";
   std::string Highlight;
+  bool Graph = false;
   double Time = 0.0;
 };
 
@@ -89,6 +93,36 @@ void RunView(ViewOptions o)
   if (o.Screenshot.empty() && !std::getenv("DISPLAY"))
   {
     throw CommandError("no X display to open the window on (run it under xvfb-run with --screenshot F.png)");
+  }
+  if (o.Graph)
+  {
+    // An analysis folder's substitution graph, from its viseme table.
+    if (!Exists(layout::VisemeTable(o.Source)))
+    {
+      throw CommandError(o.Source + ": no " + layout::VisemeTable(o.Source) + " (an analysis folder: articulate analyze)");
+    }
+    vtkNew<vtkDelimitedTableReader> visemes;
+    visemes->SetFileName(layout::VisemeTable(o.Source).c_str());
+    visemes->AddTextColumn(names::Code);
+    visemes->AddTextColumn(names::Phoneme);
+    vtkNew<vtkSubstitutionGraph> graph;
+    graph->SetInputConnection(visemes->GetOutputPort());
+    vtkNew<vtkSubstitutionGraphView> view;
+    view->SetGraphConnection(graph->GetOutputPort());
+    view->SetSize(width, height);
+    ObserveErrors(view);
+    const bool ok = o.Screenshot.empty() ? view->Update() : view->Screenshot(o.Screenshot.c_str());
+    if (!ok)
+    {
+      throw CommandError(*visemes->GetErrorMessage() ? visemes->GetErrorMessage() : view->GetErrorMessage());
+    }
+    if (!o.Screenshot.empty())
+    {
+      Say("[view] the substitution graph of " + o.Source + " to " + o.Screenshot);
+      return;
+    }
+    view->Start();
+    return;
   }
   if (Exists(layout::Embedding(o.Source)))
   {
@@ -202,6 +236,7 @@ void AddViewCommands(CLI::App& app, std::vector<Command>& commands)
   v->add_option("--size", o->Size, "Window size WIDTHxHEIGHT")->capture_default_str();
   v->add_option("--dims", o->Dimensions, "The manifold's three LLE dimensions I,J,K (1-based)")->capture_default_str();
   v->add_option("--highlight", o->Highlight, "The manifold: this phoneme in colour, the others grey");
+  v->add_flag("--graph", o->Graph, "An analysis folder's substitution graph (thesis Fig. 10.10) instead of its manifold");
   commands.push_back({ v, [o] { RunView(*o); } });
 }
 } // namespace cli

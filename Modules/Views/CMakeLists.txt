@@ -4,6 +4,7 @@ vtk_module_add_module(Articulate::Views
     vtkManifoldInspector
     vtkMeshInspector
     vtkModelFigureWriter
+    vtkSubstitutionGraphView
   NOWRAP_HEADERS
     ArticulateFigureFiles.h)
 vtk_module_link(Articulate::Views PRIVATE Eigen3::Eigen)

@@ -320,7 +320,8 @@ if os.path.exists(path("coffee", "trajectory.tsv")) and os.environ.get("DISPLAY"
                            (["view", "coffee", "--model", "c/model", "--compare", "c/registered/" + sequence,
                              "--screenshot", "v-compare.png"], "[view] animation"),
                            (["view", "c/analysis", "--screenshot", "v-manifold.png", "--highlight", "AA", "--dims", "1,3,2"],
-                            "[view] the manifold")):
+                            "[view] the manifold"),
+                           (["view", "c/analysis", "--graph", "--screenshot", "v-graph.png"], "[view] the substitution graph")):
         rc, out, err = run(*args)
         shot = path(args[args.index("--screenshot") + 1])
         size = (640, 400) if "--size" in args else (960, 640)
@@ -328,7 +329,8 @@ if os.path.exists(path("coffee", "trajectory.tsv")) and os.environ.get("DISPLAY"
               "%r: %r %s" % (args, out, last_line(err)))
     for args, expected in ((["view", "nothing", "--screenshot", "x.png"], "nothing"),
                            (["view", "c/analysis", "--screenshot", "x.png", "--dims", "1,2"], "--dims"),
-                           (["view", "c/analysis", "--screenshot", "x.png", "--dims", "1,2,99"], "dimension 99")):
+                           (["view", "c/analysis", "--screenshot", "x.png", "--dims", "1,2,99"], "dimension 99"),
+                           (["view", "c", "--graph", "--screenshot", "x.png"], "visemes.tsv")):
         rc, out, err = run(*args)
         check(rc != 0 and one_error(err, expected), "%r: %r" % (args, err))
     check(not os.path.exists(path("x.png")), "no screenshot of a refused view")

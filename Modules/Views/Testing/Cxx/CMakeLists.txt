@@ -5,7 +5,8 @@ vtk_add_test_cxx(ArticulateViewsCxxTests tests
 # Rendering against Testing/Data/Baseline/<Test>.png (under Xvfb).
 vtk_add_test_cxx(ArticulateViewsCxxTests tests
   TestManifoldInspector.cxx
-  TestMeshInspector.cxx)
+  TestMeshInspector.cxx
+  TestSubstitutionGraphView.cxx)
 vtk_test_cxx_executable(ArticulateViewsCxxTests tests RENDERING_FACTORY)
 target_include_directories(ArticulateViewsCxxTests PRIVATE "${CMAKE_SOURCE_DIR}/Modules/Core/Testing/Cxx"
   "${CMAKE_SOURCE_DIR}/Modules/Model/Testing/Cxx")
