@@ -8,6 +8,9 @@
 #include "vtkMeshInspector.h"
 #include "vtkMorphableModelReader.h"
 #include "vtkNew.h"
+#include "vtkAlgorithmOutput.h"
+#include "vtkCoefficientCurvesView.h"
+#include "vtkTable.h"
 #include "vtkArticulateArrayNames.h"
 #include "vtkSubstitutionGraph.h"
 #include "vtkSubstitutionGraphView.h"
@@ -36,6 +39,8 @@ struct ViewOptions
   std::string Dimensions = "1,2,3";
   std::string Highlight;
   bool Graph = false;
+  bool Chart = false;
+  int Component = 1;
   double Time = 0.0;
 };
 
@@ -180,6 +185,40 @@ void RunView(ViewOptions o)
   const std::string source = PlayedSource(o.Source, o.Sequence, model);
   vtkSmartPointer<vtkAnimationSource> played = Resolved(source, model);
   vtkSmartPointer<vtkAnimationSource> compared;
+  if (o.Chart)
+  {
+    // One coefficient of each over time (thesis Fig. 13.1).
+    vtkNew<vtkCoefficientCurvesView> chart;
+    auto add = [&chart](vtkAnimationSource* s, const std::string& name) {
+      s->GetCoefficientsPort()->GetProducer()->Update();
+      chart->AddTrajectory(vtkTable::SafeDownCast(s->GetCoefficientsPort()->GetProducer()->GetOutputDataObject(0)),
+        s->GetSequenceId(), name.c_str());
+    };
+    add(played, source);
+    if (!o.Compare.empty())
+    {
+      std::string compareModel = o.Model;
+      const std::string other = PlayedSource(o.Compare, o.Sequence, compareModel);
+      compared = Resolved(other, compareModel);
+      add(compared, other);
+    }
+    chart->SetComponent(o.Component);
+    chart->SetSize(width, height);
+    ObserveErrors(chart);
+    const bool ok = o.Screenshot.empty() ? chart->Update() : chart->Screenshot(o.Screenshot.c_str());
+    if (!ok)
+    {
+      throw CommandError(chart->GetErrorMessage());
+    }
+    if (!o.Screenshot.empty())
+    {
+      Say("[view] a" + std::to_string(o.Component) + " of " + source + (o.Compare.empty() ? "" : " and " + o.Compare) +
+        " to " + o.Screenshot);
+      return;
+    }
+    chart->Start();
+    return;
+  }
   vtkNew<vtkMeshInspector> view;
   view->SetMeshConnection(played->GetFacesPort());
   view->SetTitle(source.c_str());
@@ -236,6 +275,8 @@ void AddViewCommands(CLI::App& app, std::vector<Command>& commands)
   v->add_option("--size", o->Size, "Window size WIDTHxHEIGHT")->capture_default_str();
   v->add_option("--dims", o->Dimensions, "The manifold's three LLE dimensions I,J,K (1-based)")->capture_default_str();
   v->add_option("--highlight", o->Highlight, "The manifold: this phoneme in colour, the others grey");
+  v->add_flag("--chart", o->Chart, "One coefficient over time (with --compare: of both; thesis Fig. 13.1) instead of the faces");
+  v->add_option("--component", o->Component, "The coefficient of --chart (1-based)")->capture_default_str()->check(CLI::Range(1, 1000));
   v->add_flag("--graph", o->Graph, "An analysis folder's substitution graph (thesis Fig. 10.10) instead of its manifold");
   commands.push_back({ v, [o] { RunView(*o); } });
 }

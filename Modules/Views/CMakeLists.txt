@@ -1,6 +1,7 @@
 vtk_module_add_module(Articulate::Views
   CLASSES
     vtkAnalysisFigureWriter
+    vtkCoefficientCurvesView
     vtkManifoldInspector
     vtkMeshInspector
     vtkModelFigureWriter

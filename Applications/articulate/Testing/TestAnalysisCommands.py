@@ -321,7 +321,9 @@ if os.path.exists(path("coffee", "trajectory.tsv")) and os.environ.get("DISPLAY"
                              "--screenshot", "v-compare.png"], "[view] animation"),
                            (["view", "c/analysis", "--screenshot", "v-manifold.png", "--highlight", "AA", "--dims", "1,3,2"],
                             "[view] the manifold"),
-                           (["view", "c/analysis", "--graph", "--screenshot", "v-graph.png"], "[view] the substitution graph")):
+                           (["view", "c/analysis", "--graph", "--screenshot", "v-graph.png"], "[view] the substitution graph"),
+                           (["view", "coffee", "--model", "c/model", "--compare", "c/registered/" + sequence, "--chart",
+                             "--component", "2", "--screenshot", "v-chart.png", "--size", "640x400"], "[view] a2 of coffee")):
         rc, out, err = run(*args)
         shot = path(args[args.index("--screenshot") + 1])
         size = (640, 400) if "--size" in args else (960, 640)
@@ -330,7 +332,8 @@ if os.path.exists(path("coffee", "trajectory.tsv")) and os.environ.get("DISPLAY"
     for args, expected in ((["view", "nothing", "--screenshot", "x.png"], "nothing"),
                            (["view", "c/analysis", "--screenshot", "x.png", "--dims", "1,2"], "--dims"),
                            (["view", "c/analysis", "--screenshot", "x.png", "--dims", "1,2,99"], "dimension 99"),
-                           (["view", "c", "--graph", "--screenshot", "x.png"], "visemes.tsv")):
+                           (["view", "c", "--graph", "--screenshot", "x.png"], "visemes.tsv"),
+                           (["view", "coffee", "--model", "c/model", "--chart", "--component", "99", "--screenshot", "x.png"], "a99")):
         rc, out, err = run(*args)
         check(rc != 0 and one_error(err, expected), "%r: %r" % (args, err))
     check(not os.path.exists(path("x.png")), "no screenshot of a refused view")

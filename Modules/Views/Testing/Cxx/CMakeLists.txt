@@ -4,6 +4,7 @@ vtk_add_test_cxx(ArticulateViewsCxxTests tests
   TestModelFigures.cxx)
 # Rendering against Testing/Data/Baseline/<Test>.png (under Xvfb).
 vtk_add_test_cxx(ArticulateViewsCxxTests tests
+  TestCoefficientCurvesView.cxx
   TestManifoldInspector.cxx
   TestMeshInspector.cxx
   TestSubstitutionGraphView.cxx)
