@@ -1,6 +1,7 @@
 #include "vtkScanSequenceWriter.h"
 
 #include "ArticulateCollectionFile.h"
+#include "ArticulateTimeSteps.h"
 
 #include "vtkArticulateAtomicFile.h"
 #include "vtkAlgorithmOutput.h"
@@ -66,14 +67,7 @@ bool vtkScanSequenceWriter::Write()
       throw std::runtime_error(this->FileName + ": no input to write");
     }
     vtkAlgorithm* producer = connection->GetProducer();
-    producer->UpdateInformation();
-    vtkInformation* info = producer->GetOutputInformation(connection->GetIndex());
-    std::vector<double> times;
-    if (info->Has(vtkStreamingDemandDrivenPipeline::TIME_STEPS()))
-    {
-      const double* steps = info->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
-      times.assign(steps, steps + info->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS()));
-    }
+    std::vector<double> times = articulate::TimeStepsOf(connection);
     const bool timed = !times.empty();
     if (!timed)
     {

@@ -40,6 +40,7 @@ vtk_module_add_module(Articulate::Core
     ArticulateFrameLabels.h
     ArticulateImageFiles.h
     ArticulateSubdivision.h
+    ArticulateTimeSteps.h
     vtkArticulateArrayNames.h
     vtkArticulateAtomicFile.h
     vtkArticulateTSV.h

@@ -1,6 +1,7 @@
 #include "vtkAnimationVideoWriter.h"
 
 #include "ArticulateAlgorithmErrors.h"
+#include "ArticulateTimeSteps.h"
 #include "ArticulateFigureFiles.h"
 #include "ProcessPipe.h"
 #include "vtkActor.h"
@@ -74,21 +75,14 @@ bool vtkAnimationVideoWriter::Write()
         " is not installed (the Debian package ffmpeg makes the video)");
     }
     vtkAlgorithm* producer = connection->GetProducer();
-    producer->UpdateInformation();
-    vtkInformation* info = producer->GetOutputInformation(connection->GetIndex());
-    std::vector<double> times;
-    if (info->Has(vtkStreamingDemandDrivenPipeline::TIME_STEPS()))
-    {
-      const double* steps = info->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
-      times.assign(steps, steps + info->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS()));
-    }
+    const std::vector<double> times = articulate::TimeStepsOf(connection);
     if (times.empty())
     {
       throw std::runtime_error(this->FileName + ": the input has no time steps (not an animation)");
     }
     const double frame = 1.0 / this->FramesPerSecond;
     // The input's last sample lasts one sample period, as each before it.
-    const double period = times.size() > 1 ? (times.back() - times.front()) / (times.size() - 1) : frame;
+    const double period = SamplePeriodOf(times, frame);
     const double duration = this->Duration > 0.0 ? this->Duration : times.back() - times.front() + period;
     const int frames = std::max(1, static_cast<int>(std::ceil(duration * this->FramesPerSecond - 1e-9)));
     const int width = this->Width - this->Width % 2;

@@ -1,6 +1,7 @@
 #include "vtkBlendshapeCurves.h"
 
 #include "ArticulateAlgorithmErrors.h"
+#include "ArticulateTimeSteps.h"
 #include "BlendshapeCurves.h"
 #include "vtkAlgorithmOutput.h"
 #include "vtkArticulateArrayNames.h"
@@ -56,13 +57,7 @@ int vtkBlendshapeCurves::RequestData(vtkInformation*, vtkInformationVector**, vt
     using namespace articulate;
     vtkAlgorithmOutput* connection = this->GetInputConnection(0, 0);
     vtkAlgorithm* producer = connection->GetProducer();
-    vtkInformation* info = producer->GetOutputInformation(connection->GetIndex());
-    std::vector<double> steps;
-    if (info->Has(vtkStreamingDemandDrivenPipeline::TIME_STEPS()))
-    {
-      const double* t = info->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
-      steps.assign(t, t + info->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS()));
-    }
+    const std::vector<double> steps = TimeStepsOf(connection);
     if (steps.size() < 3)
     {
       throw std::runtime_error("the input has " + std::to_string(steps.size()) +

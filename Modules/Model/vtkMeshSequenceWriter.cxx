@@ -1,6 +1,7 @@
 #include "vtkMeshSequenceWriter.h"
 
 #include "ArticulateAlgorithmErrors.h"
+#include "ArticulateTimeSteps.h"
 #include "ArticulateCollectionFile.h"
 #include "vtkAlgorithmOutput.h"
 #include "vtkArticulateAtomicFile.h"
@@ -92,14 +93,7 @@ bool vtkMeshSequenceWriter::Write()
       throw std::runtime_error("vtkMeshSequenceWriter: no input or no Directory");
     }
     vtkAlgorithm* producer = connection->GetProducer();
-    producer->UpdateInformation();
-    vtkInformation* info = producer->GetOutputInformation(connection->GetIndex());
-    std::vector<double> times;
-    if (info->Has(vtkStreamingDemandDrivenPipeline::TIME_STEPS()))
-    {
-      const double* steps = info->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
-      times.assign(steps, steps + info->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS()));
-    }
+    const std::vector<double> times = articulate::TimeStepsOf(connection);
     if (times.empty())
     {
       throw std::runtime_error(this->Directory + ": the input has no time steps to write");

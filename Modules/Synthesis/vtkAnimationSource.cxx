@@ -2,6 +2,7 @@
 
 #include "ArticulateAlgorithmErrors.h"
 #include "ArticulateCorpusLayout.h"
+#include "ArticulateTimeSteps.h"
 #include "vtkAlgorithmOutput.h"
 #include "vtkCoefficientTableReader.h"
 #include "vtkDelimitedTableReader.h"
@@ -162,18 +163,16 @@ bool vtkAnimationSource::Resolve()
     QuietMessages(this->Faces);
     this->Faces->UpdateInformation();
     Check(this->Faces->GetErrorMessage());
-    vtkInformation* info = this->Faces->GetOutputInformation(0);
-    const int steps = info->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
-    const double* times = info->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
-    if (steps < 1)
+    const std::vector<double> times = TimeStepsOf(this->Faces->GetOutputPort());
+    if (times.empty())
     {
       throw std::runtime_error(this->CoefficientsFile + ": no frames" +
         (this->SequenceId.empty() ? "" : " of sequence " + this->SequenceId));
     }
-    this->FirstTime = times[0];
+    this->FirstTime = times.front();
     // The last frame lasts one sample period, as each before it.
-    this->SamplePeriod = steps > 1 ? (times[steps - 1] - times[0]) / (steps - 1) : 0.04;
-    this->Duration = times[steps - 1] - times[0] + this->SamplePeriod;
+    this->SamplePeriod = SamplePeriodOf(times, 0.04);
+    this->Duration = times.back() - times.front() + this->SamplePeriod;
     this->AudioOffset = 0.0;
     if (this->SourceKind == "recording" && !this->AudioFile.empty())
     {

@@ -2,6 +2,7 @@
 
 #include "ArticulateAlgorithmErrors.h"
 #include "ArticulateFigureFiles.h"
+#include "ArticulateTimeSteps.h"
 #include "vtkActor.h"
 #include "vtkActor2D.h"
 #include "vtkAlgorithm.h"
@@ -192,22 +193,13 @@ bool vtkMeshInspector::SetTime(double t)
       for (int p = 0; p < s.Panels; ++p)
       {
         Internals::Panel& panel = s.Faces[p];
-        vtkAlgorithm* producer = panel.Port->GetProducer();
-        producer->UpdateInformation();
-        vtkInformation* info = producer->GetOutputInformation(panel.Port->GetIndex());
-        panel.Times.clear();
-        if (info->Has(vtkStreamingDemandDrivenPipeline::TIME_STEPS()))
-        {
-          const double* steps = info->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
-          panel.Times.assign(steps, steps + info->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS()));
-        }
+        panel.Times = TimeStepsOf(panel.Port);
         if (panel.Times.empty())
         {
           throw std::runtime_error(std::string("vtkMeshInspector: the ") + (p ? "comparison" : "faces") +
             " have no time steps (not an animation)");
         }
-        const double period =
-          panel.Times.size() > 1 ? (panel.Times.back() - panel.Times.front()) / (panel.Times.size() - 1) : 0.04;
+        const double period = SamplePeriodOf(panel.Times, 0.04);
         if (p == 0)
         {
           s.Period = period;
