@@ -232,7 +232,7 @@ void RunDemo(const std::string& out)
 
   // Acquisition: the camera images decoded (Gray code, phase shifting,
   // tracking) and triangulated into scan sequences.
-  stage("decode", [&] { articulate::cli::RunDecodeCorpus(out); });
+  stage("decode", [&] { articulate::cli::RunDecodeDemo(out); });
 
   // Preprocessing: teeth and tongue out, the mouth closed, holes filled,
   // stripes smoothed.

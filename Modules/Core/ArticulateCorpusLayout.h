@@ -40,6 +40,15 @@ inline std::string Triphones(const std::string& corpus, const std::string& id)
 {
   return SequenceFolder(corpus, id) + "/triphones.tsv";
 }
+inline std::string SequenceScans(const std::string& corpus, const std::string& id)
+{
+  return SequenceFolder(corpus, id) + "/scans.pvd";
+}
+/// A simulated corpus's truth of a sequence's scans (TrueCoordinates, TrueRegion, Shadow).
+inline std::string TruthScans(const std::string& corpus, const std::string& id)
+{
+  return corpus + "/truth/" + id + "/scans.pvd";
+}
 inline std::string SequenceAudio(const std::string& corpus, const std::string& id)
 {
   return SequenceFolder(corpus, id) + "/audio.wav";

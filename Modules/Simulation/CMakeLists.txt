@@ -18,6 +18,7 @@ set(classes
   vtkCoarticulationFilter
   vtkCorpusSentences
   vtkParametricHeadSource
+  vtkScanAccuracy
   vtkSessionSimulator
   vtkVirtualScanFrameSource)
 

@@ -17,6 +17,7 @@
 #include "vtkParametricHead.h"
 #include "vtkPhaseShiftReader.h"
 #include "vtkPointData.h"
+#include "vtkScanAccuracy.h"
 #include "vtkScanSequenceReader.h"
 #include "vtkSessionSimulator.h"
 #include "vtkStructuredLightDecoding.h"
@@ -274,8 +275,7 @@ int main(int argc, char* argv[])
     truth->SetFileName((corpus + "/truth/s1/scans.pvd").c_str());
     truth->UpdateInformation();
     const int frames = reader->GetNumberOfFrames();
-    double squares = 0, all = 0;
-    long good = 0, gross = 0, surface = 0;
+    articulate::ScanErrors errors;
     double decodeSeconds = 0;
     for (int f = 0; f < frames; ++f)
     {
@@ -283,42 +283,11 @@ int main(int argc, char* argv[])
       reader->UpdateTimeStep(f / 40.0);
       decodeSeconds += std::chrono::duration<double>(Clock::now() - t1).count();
       truth->UpdateTimeStep(truth->GetFrameTime(f));
-      vtkDataArray* c = reader->GetOutput()->GetPointData()->GetArray(names::Coordinates);
-      vtkDataArray* v = reader->GetOutput()->GetPointData()->GetArray(names::Valid);
-      vtkDataArray* q = truth->GetOutput()->GetPointData()->GetArray(names::TrueCoordinates);
-      vtkDataArray* r = truth->GetOutput()->GetPointData()->GetArray("TrueRegion");
-      vtkDataArray* s = truth->GetOutput()->GetPointData()->GetArray("Shadow");
-      for (vtkIdType k = 0; c && v && q && r && s && k < c->GetNumberOfTuples(); ++k)
-      {
-        const int region = static_cast<int>(r->GetTuple1(k));
-        if (region == 255 || region == RegionTeeth || region == RegionTongue || region == RegionMouthCavity ||
-          s->GetTuple1(k))
-        {
-          continue;
-        }
-        ++surface;
-        if (!v->GetTuple1(k))
-        {
-          continue;
-        }
-        double a[3], b[3];
-        c->GetTuple(k, a);
-        q->GetTuple(k, b);
-        const double d = std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
-        all += d * d;
-        if (d > 5.0)
-        {
-          ++gross;
-          continue;
-        }
-        ++good;
-        squares += d * d;
-      }
+      errors.Add(reader->GetOutput(), truth->GetOutput(), 5.0);
     }
     std::printf("  speaking sequence, tracking, noise %.1f: %d frames, rms %.3f mm (all %.3f), %.3f %% gross, %.1f %% "
                 "of lit skin decoded; simulated in %.1f s, read+decoded+triangulated %.1f ms a frame\n",
-      noise, frames, std::sqrt(squares / std::max(1L, good)), std::sqrt(all / std::max(1L, good + gross)),
-      100.0 * gross / std::max(1L, good + gross), 100.0 * (good + gross) / std::max(1L, surface), simulateSeconds,
+      noise, frames, errors.RMS(), errors.RMSAll(), 100.0 * errors.GrossShare(), 100.0 * errors.Coverage(), simulateSeconds,
       1000 * decodeSeconds / std::max(1, frames));
   }
 
