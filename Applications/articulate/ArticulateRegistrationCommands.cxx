@@ -27,7 +27,10 @@
 #include "vtkIntArray.h"
 #include "vtkImageReader2.h"
 #include "vtkImageReader2Factory.h"
+#include "ArticulateCorpusLayout.h"
 #include "vtkNew.h"
+#include "vtkMorphableModelReader.h"
+#include "vtkRegistrationAccuracy.h"
 #include "vtkOpticalFlow.h"
 #include "vtkOpticalFlowEstimation.h"
 #include "vtkPointData.h"
@@ -936,6 +939,39 @@ void RunRegister(const RegisterOptions& o)
   }
 }
 } // namespace
+
+void RunRegisterDemo(const std::string& corpus, const std::string& mapSize)
+{
+  RunRegisterCorpus(corpus, mapSize);
+  vtkNew<vtkRegistrationAccuracy> accuracy;
+  accuracy->SetCorpus(corpus.c_str());
+  ObserveErrors(accuracy);
+  if (!accuracy->Run())
+  {
+    throw CommandError(accuracy->GetErrorMessage());
+  }
+  Say("[register] against the truth: " + Fixed(accuracy->GetRMS(), 2) + " mm RMS over the face (every " +
+    std::to_string(accuracy->GetFrameStep()) + "th frame, " + Fixed(100 * accuracy->GetSeen(), 0) +
+    " % of the vertex-frames seen by the truth)");
+}
+
+void ReportRegistrationOverRegion(const std::string& corpus)
+{
+  vtkNew<vtkMorphableModelReader> model;
+  model->SetFileName(layout::ModelMesh(layout::ModelFolder(corpus)).c_str());
+  ObserveErrors(model);
+  model->Update();
+  vtkNew<vtkRegistrationAccuracy> accuracy;
+  accuracy->SetCorpus(corpus.c_str());
+  accuracy->SetVertexWeights(model->GetOutput()->GetPointData()->GetArray(names::Region));
+  ObserveErrors(accuracy);
+  if (!accuracy->Run())
+  {
+    throw CommandError(accuracy->GetErrorMessage());
+  }
+  Say("[model] the registration over the model's mouth region is " + Fixed(accuracy->GetRMS(), 2) +
+    " mm from the truth: what the model and the synthesis inherit");
+}
 
 void RunRegisterCorpus(const std::string& corpus, const std::string& mapSize)
 {

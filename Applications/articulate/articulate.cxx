@@ -240,14 +240,17 @@ void RunDemo(const std::string& out)
 
   // Registration: markers, rigid alignment, cylindrical maps, the
   // multistage flow, registered meshes on the reference grid.
-  stage("register", [&] { articulate::cli::RunRegisterCorpus(out, "64x64"); });
+  stage("register", [&] { articulate::cli::RunRegisterDemo(out, "64x64"); });
 
   // Speech: beeps, alignment, frame labels, checked against the truth.
   stage("label", [&] { articulate::cli::RunSpeechDemo(out); });
 
   // Model: the weighted PCA of the registered meshes over the mouth, every
   // frame projected into the coefficient table with its label.
-  stage("model", [&] { articulate::cli::RunModelCorpus(out, 20); });
+  stage("model", [&] {
+    articulate::cli::RunModelCorpus(out, 20);
+    articulate::cli::ReportRegistrationOverRegion(out);
+  });
 
   // Analysis: the lips' trajectories, LLE, the star and the viseme codes,
   // the substitution graph.

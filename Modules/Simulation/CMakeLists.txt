@@ -18,6 +18,7 @@ set(classes
   vtkCoarticulationFilter
   vtkCorpusSentences
   vtkParametricHeadSource
+  vtkRegistrationAccuracy
   vtkScanAccuracy
   vtkSessionSimulator
   vtkVirtualScanFrameSource)

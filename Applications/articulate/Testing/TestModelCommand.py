@@ -227,4 +227,49 @@ for v in range(0, neutral.GetNumberOfPoints(), 7):
 check(field is not None and smiling.GetOutput().GetNumberOfPoints() == neutral.GetNumberOfPoints() and worst < 1e-9,
       "half the happiness at 0.5 s: largest difference %g %s" % (worst, smiling.GetErrorMessage()))
 
+# The registration against the simulator's truth (vtkRegistrationAccuracy):
+# the reference frame lies within the scanner's noise of it; another
+# sequence's first frame moved 10 mm one way and the other is off by
+# exactly that (RMS+^2 + RMS-^2 = 2 RMS^2 + 200 mm^2: the cross terms
+# cancel); the whole corpus is measured.
+summary = json.load(open(path("c", "registered", "registration.json")))
+reference = summary["reference"]["sequence"]
+other = [s["id"] for s in summary["sequences"] if s["id"] != reference][0]
+accuracy = articulate.vtkRegistrationAccuracy()
+accuracy.SetCorpus(path("c"))
+accuracy.SetSequenceId(reference)
+accuracy.SetFrameStep(100000)  # the first frame alone
+check(accuracy.Run() and accuracy.GetRMS() < 2.5 and accuracy.GetSeen() > 0.8 and accuracy.GetNumberOfFrames() == 1,
+      "the reference frame against the truth: %.2f mm, %.0f %% seen %s" % (accuracy.GetRMS(), 100 * accuracy.GetSeen(),
+                                                                          accuracy.GetErrorMessage()))
+accuracy.SetSequenceId(other)
+accuracy.Run()
+own = accuracy.GetRMS()
+frame0 = path("c", "registered", other, "frames", "frame_00000.vtp")
+kept = open(frame0, "rb").read()
+shifted = []
+for shift in (10.0, -10.0):
+    mesh = ioxml.vtkXMLPolyDataReader()
+    mesh.SetFileName(frame0)
+    mesh.Update()
+    moved = dm.vtkPolyData()
+    moved.DeepCopy(mesh.GetOutput())
+    points = moved.GetPoints()
+    for v in range(points.GetNumberOfPoints()):
+        x, y, z = points.GetPoint(v)
+        points.SetPoint(v, x + shift, y, z)
+    writer = ioxml.vtkXMLPolyDataWriter()
+    writer.SetInputData(moved)
+    writer.SetFileName(frame0)
+    writer.Write()
+    accuracy.Run()
+    shifted.append(accuracy.GetRMS())
+    open(frame0, "wb").write(kept)
+check(abs(shifted[0] ** 2 + shifted[1] ** 2 - 2 * own ** 2 - 200.0) < 1.0,
+      "moved +-10 mm: %.2f and %.2f mm (own %.2f)" % (shifted[0], shifted[1], own))
+accuracy.SetSequenceId("")
+accuracy.SetFrameStep(4)
+check(accuracy.Run() and accuracy.GetNumberOfFrames() > 20 and accuracy.GetRMS() > 0,
+      "every 4th frame of the corpus: %.2f mm over %d frames" % (accuracy.GetRMS(), accuracy.GetNumberOfFrames()))
+
 test.finish("model command checks passed")
