@@ -4,6 +4,7 @@
 
 #include "vtkNew.h"
 #include "vtkTable.h"
+#include "vtkSynthesisEvaluation.h"
 #include "vtkTriphoneSynthesizer.h"
 #include "vtkUtteranceSynthesis.h"
 
@@ -96,6 +97,23 @@ void RunSynthesizeText(const std::string& corpus, const std::string& text, const
   o.Force = true;
   o.CommandLine = "articulate demo";
   RunSynthesize(o);
+}
+
+void RunSynthesisEvaluation(const std::string& corpus)
+{
+  vtkNew<vtkSynthesisEvaluation> evaluation;
+  evaluation->SetCorpus(corpus.c_str());
+  ObserveErrors(evaluation);
+  if (!evaluation->Run())
+  {
+    throw CommandError(evaluation->GetErrorMessage());
+  }
+  Say("[synthesize] leave-one-sentence-out on the corpus (" + std::to_string(evaluation->GetNumberOfHeldOut()) +
+    " sentences, " + std::to_string(evaluation->GetNumberOfFrames()) + " frames, " +
+    std::to_string(evaluation->GetNumberOfLipVertices()) + " lip vertices of the model): LVE triphone " +
+    Fixed(evaluation->GetLVE(vtkSynthesisEvaluation::TRIPHONE), 2) + " mm, PCA substitution " +
+    Fixed(evaluation->GetLVE(vtkSynthesisEvaluation::PCA), 2) + " mm, average visemes " +
+    Fixed(evaluation->GetLVE(vtkSynthesisEvaluation::AVERAGE), 2) + " mm");
 }
 
 void AddSynthesisCommands(CLI::App& app, std::vector<Command>& commands)

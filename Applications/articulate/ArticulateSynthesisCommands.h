@@ -17,6 +17,8 @@ namespace cli
 void AddSynthesisCommands(CLI::App& app, std::vector<Command>& commands);
 /// The demo's synthesis of a text not in its corpus, into OUT.
 void RunSynthesizeText(const std::string& corpus, const std::string& text, const std::string& out);
+/// The demo's evaluation: each recorded sentence synthesized from the others, LVE of the three methods.
+void RunSynthesisEvaluation(const std::string& corpus);
 } // namespace cli
 } // namespace articulate
 

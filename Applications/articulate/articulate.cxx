@@ -257,8 +257,10 @@ void RunDemo(const std::string& out)
   stage("analyze", [&] { articulate::cli::RunAnalyzeCorpus(out); });
 
   // Synthesis: a sentence not in the corpus, from its triphones.
-  stage("synthesize",
-    [&] { articulate::cli::RunSynthesizeText(out, "No time for coffee breaks.", out + "/synthesis"); });
+  stage("synthesize", [&] {
+    articulate::cli::RunSynthesizeText(out, "No time for coffee breaks.", out + "/synthesis");
+    articulate::cli::RunSynthesisEvaluation(out);
+  });
 
   // Export: the synthesis as a glTF morph-target animation, mouth cues,
   // blendshape curves, a browser page and an MP4 with its sound.

@@ -1,12 +1,15 @@
 vtk_module_add_module(Articulate::Synthesis
   CLASSES
     vtkAnimationSource
+    vtkSynthesisEvaluation
     vtkTriphoneSynthesizer
     vtkUtteranceSynthesis
   SOURCES
+    SynthesisEvaluation.cxx
     TriphoneDatabase.cxx
     TriphoneSynthesis.cxx
   NOWRAP_HEADERS
+    SynthesisEvaluation.h
     TriphoneDatabase.h
     TriphoneSynthesis.h)
 vtk_module_link(Articulate::Synthesis PUBLIC Eigen3::Eigen)

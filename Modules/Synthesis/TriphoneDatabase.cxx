@@ -1,5 +1,12 @@
 #include "TriphoneDatabase.h"
 
+#include "AnalysisTables.h"
+#include "VisemeSubstitution.h"
+#include "vtkAbstractArray.h"
+#include "vtkArticulateArrayNames.h"
+#include "vtkTable.h"
+#include "vtkVariant.h"
+
 #include "vtkArticulateArrayNames.h"
 
 #include <stdexcept>
@@ -8,6 +15,44 @@ namespace articulate
 {
 namespace synthesis
 {
+std::vector<FrameRow> FrameRowsOf(vtkTable* coefficients)
+{
+  const Eigen::MatrixXd values = tables::NumberedColumns(coefficients, names::CoefficientPrefix);
+  const auto sequences = tables::TextColumn(coefficients, names::Sequence);
+  const auto frames = tables::IntegerColumn(coefficients, names::Frame);
+  const auto phonemes = tables::TextColumn(coefficients, names::Phoneme);
+  const auto isViseme = tables::IntegerColumn(coefficients, names::IsViseme);
+  vtkAbstractArray* times = coefficients->GetColumnByName(names::Time);
+  if (!times)
+  {
+    throw std::runtime_error("the coefficient table has no column Time");
+  }
+  std::vector<FrameRow> rows(static_cast<std::size_t>(values.rows()));
+  for (Eigen::Index r = 0; r < values.rows(); ++r)
+  {
+    FrameRow& row = rows[static_cast<std::size_t>(r)];
+    row.Sequence = sequences[static_cast<std::size_t>(r)];
+    row.Frame = static_cast<int>(frames[static_cast<std::size_t>(r)]);
+    row.Time = times->GetVariantValue(r).ToDouble();
+    row.Phoneme = phonemes[static_cast<std::size_t>(r)];
+    row.IsViseme = isViseme[static_cast<std::size_t>(r)] != 0;
+    row.Coefficients = values.row(r).transpose();
+  }
+  return rows;
+}
+
+std::map<std::string, std::vector<int>> CodesOf(vtkTable* visemes)
+{
+  std::map<std::string, std::vector<int>> codes;
+  const auto phonemes = tables::TextColumn(visemes, names::Phoneme);
+  const auto texts = tables::TextColumn(visemes, names::Code);
+  for (std::size_t r = 0; r < texts.size(); ++r)
+  {
+    codes[phonemes[r]] = substitution::ParseCode(texts[r]);
+  }
+  return codes;
+}
+
 namespace
 {
 struct Span

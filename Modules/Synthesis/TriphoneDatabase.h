@@ -24,6 +24,8 @@
 #include <string> // For std::string
 #include <vector> // For std::vector
 
+class vtkTable;
+
 namespace articulate
 {
 namespace synthesis
@@ -54,6 +56,13 @@ struct ARTICULATESYNTHESIS_EXPORT Triphone
   /// The row of v2 in Curve.
   Eigen::Index CentralRow() const { return this->Frames[1] - this->Frames[0]; }
 };
+
+/// The rows of a coefficient table (Sequence, Frame, Time, Phoneme,
+/// IsViseme, a1...); std::runtime_error naming a missing column.
+ARTICULATESYNTHESIS_EXPORT std::vector<FrameRow> FrameRowsOf(vtkTable* coefficients);
+
+/// Each phoneme's viseme code from a viseme table (Phoneme, Code).
+ARTICULATESYNTHESIS_EXPORT std::map<std::string, std::vector<int>> CodesOf(vtkTable* visemes);
 
 /// The triphones of the frames (in table order: each sequence's frames in
 /// order). Throws std::invalid_argument on rows whose coefficients differ in

@@ -50,43 +50,16 @@ int vtkTriphoneSynthesizer::RequestData(
       throw std::runtime_error("vtkTriphoneSynthesizer: the coefficient table (port 1) and, for the triphone method, the viseme table (port 2) are needed");
     }
     // The database from the coefficient table.
-    const Eigen::MatrixXd values = tables::NumberedColumns(coefficients, names::CoefficientPrefix);
-    const auto sequences = tables::TextColumn(coefficients, names::Sequence);
-    const auto frames = tables::IntegerColumn(coefficients, names::Frame);
-    const auto phonemes = tables::TextColumn(coefficients, names::Phoneme);
-    const auto isViseme = tables::IntegerColumn(coefficients, names::IsViseme);
-    vtkAbstractArray* times = coefficients->GetColumnByName(names::Time);
-    if (!times)
-    {
-      throw std::runtime_error("the coefficient table has no column Time");
-    }
-    std::vector<synthesis::FrameRow> rows(static_cast<std::size_t>(values.rows()));
-    for (Eigen::Index r = 0; r < values.rows(); ++r)
-    {
-      auto& row = rows[static_cast<std::size_t>(r)];
-      row.Sequence = sequences[static_cast<std::size_t>(r)];
-      row.Frame = static_cast<int>(frames[static_cast<std::size_t>(r)]);
-      row.Time = times->GetVariantValue(r).ToDouble();
-      row.Phoneme = phonemes[static_cast<std::size_t>(r)];
-      row.IsViseme = isViseme[static_cast<std::size_t>(r)] != 0;
-      row.Coefficients = values.row(r).transpose();
-    }
+    const std::vector<synthesis::FrameRow> rows = synthesis::FrameRowsOf(coefficients);
+    const Eigen::Index K = rows.empty() ? 0 : rows.front().Coefficients.size();
     const std::vector<synthesis::Triphone> database = synthesis::BuildTriphones(rows);
     if (database.empty())
     {
       throw std::runtime_error("the coefficient table holds no triphone (are its frames labelled? articulate label)");
     }
     // The codes (the triphone method) or the average visemes (the baselines).
-    std::map<std::string, std::vector<int>> codes;
-    if (this->Method == TRIPHONE)
-    {
-      const auto codePhonemes = tables::TextColumn(visemes, names::Phoneme);
-      const auto codeTexts = tables::TextColumn(visemes, names::Code);
-      for (std::size_t r = 0; r < codeTexts.size(); ++r)
-      {
-        codes[codePhonemes[r]] = substitution::ParseCode(codeTexts[r]);
-      }
-    }
+    const std::map<std::string, std::vector<int>> codes =
+      this->Method == TRIPHONE ? synthesis::CodesOf(visemes) : std::map<std::string, std::vector<int>>();
     const std::map<std::string, Eigen::VectorXd> averages = synthesis::AverageVisemes(rows);
     // The targets.
     std::vector<synthesis::TargetSegment> targets;
@@ -115,12 +88,12 @@ int vtkTriphoneSynthesizer::RequestData(
       options.NeutralFace = silence->second; // the corpus's own rest
     }
     const synthesis::SynthesisResult result = this->Method == AVERAGE
-      ? synthesis::SynthesizeAverage(averages, targets, values.cols(), options)
+      ? synthesis::SynthesizeAverage(averages, targets, K, options)
       : this->Method == PCA
       ? synthesis::Synthesize(database,
           synthesis::DistanceSubstitutionRule(averages, this->NearestClusters, this->MaximumDistance), targets,
-          values.cols(), options)
-      : synthesis::Synthesize(database, codes, targets, values.cols(), options);
+          K, options)
+      : synthesis::Synthesize(database, codes, targets, K, options);
 
     trajectory->Initialize();
     vtkNew<vtkDoubleArray> time;

@@ -25,6 +25,7 @@
 #include "vtkArticulateAtomicFile.h"
 #include "vtkCoarticulationModel.h"
 #include "TriphoneDatabase.h"
+#include "SynthesisEvaluation.h"
 #include "TriphoneSynthesis.h"
 #include "VisemeSubstitution.h"
 #include "vtkCoefficientTableReader.h"
@@ -278,30 +279,11 @@ int RunLeaveOneOut(const std::string& dir, int step)
       lips.push_back(v);
     }
   }
-  vtkTable* coefficients = table->GetOutput();
+  const std::vector<synthesis::FrameRow> rows = synthesis::FrameRowsOf(table->GetOutput());
   const Eigen::Index K = table->GetNumberOfCoefficients();
-  std::vector<synthesis::FrameRow> rows;
-  for (vtkIdType r = 0; r < coefficients->GetNumberOfRows(); ++r)
-  {
-    synthesis::FrameRow row;
-    row.Sequence = coefficients->GetValueByName(r, names::Sequence).ToString();
-    row.Frame = coefficients->GetValueByName(r, names::Frame).ToInt();
-    row.Time = coefficients->GetValueByName(r, names::Time).ToDouble();
-    row.Phoneme = coefficients->GetValueByName(r, names::Phoneme).ToString();
-    row.IsViseme = coefficients->GetValueByName(r, names::IsViseme).ToInt() != 0;
-    row.Coefficients.resize(K);
-    for (Eigen::Index k = 0; k < K; ++k)
-    {
-      row.Coefficients(k) = coefficients->GetValueByName(r, (names::CoefficientPrefix + std::to_string(k + 1)).c_str()).ToDouble();
-    }
-    rows.push_back(row);
-  }
-  std::map<std::string, std::vector<int>> codes;
-  for (vtkIdType r = 0; r < visemes->GetOutput()->GetNumberOfRows(); ++r)
-  {
-    codes[visemes->GetOutput()->GetValueByName(r, names::Phoneme).ToString()] =
-      substitution::ParseCode(visemes->GetOutput()->GetValueByName(r, names::Code).ToString());
-  }
+  const std::map<std::string, std::vector<int>> codes = synthesis::CodesOf(visemes->GetOutput());
+  const synthesis::EvaluationResult result =
+    synthesis::LeaveOneOut(rows, codes, basis, lips, rates::ScanFrameRate, step);
   std::vector<std::string> sequences;
   for (const auto& row : rows)
   {
@@ -310,83 +292,16 @@ int RunLeaveOneOut(const std::string& dir, int step)
       sequences.push_back(row.Sequence);
     }
   }
-  // Lip positions of a coefficient vector (Eq. 8.15 at the lips).
-  auto lipPositions = [&](const Eigen::VectorXd& a) {
-    Eigen::MatrixXd p(static_cast<Eigen::Index>(lips.size()), 3);
-    for (std::size_t v = 0; v < lips.size(); ++v)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        const Eigen::Index i = 3 * lips[v] + c;
-        p(static_cast<Eigen::Index>(v), c) = basis.Mean(i) + basis.Components.row(i).head(a.size()).dot(a);
-      }
-    }
-    return p;
-  };
-  const char* methods[3] = { "triphone", "pca", "average" };
-  double lve[3] = { 0, 0, 0 }, mve[3] = { 0, 0, 0 };
-  long frames = 0;
-  int held = 0;
-  double seconds[3] = { 0, 0, 0 };
-  for (std::size_t s = 0; s < sequences.size(); s += static_cast<std::size_t>(step))
+  std::cout << "leave-one-sentence-out: " << result.HeldOut << " sentences held out (every " << step << "th of "
+            << sequences.size() << "), " << result.Frames << " frames, " << lips.size()
+            << " lip vertices; the codes from the whole corpus\n";
+  for (int m = 0; m < synthesis::NumberOfMethods; ++m)
   {
-    std::vector<synthesis::FrameRow> training, own;
-    for (const auto& row : rows)
-    {
-      (row.Sequence == sequences[s] ? own : training).push_back(row);
-    }
-    const auto database = synthesis::BuildTriphones(training);
-    const auto averages = synthesis::AverageVisemes(training);
-    std::vector<synthesis::TargetSegment> targets;
-    for (const auto& row : own)
-    {
-      if (row.IsViseme)
-      {
-        if (!targets.empty())
-        {
-          targets.back().End = row.Time;
-        }
-        targets.push_back({ row.Time, row.Time, row.Phoneme });
-      }
-    }
-    targets.back().End = own.back().Time;
-    synthesis::SynthesisOptions options;
-    options.Rate = rates::ScanFrameRate;
-    if (averages.count(SilenceName))
-    {
-      options.NeutralFace = averages.at(SilenceName); // as vtkTriphoneSynthesizer does
-    }
-    for (int m = 0; m < 3; ++m)
-    {
-      const auto start = std::chrono::steady_clock::now();
-      const synthesis::SynthesisResult result = m == 0 ? synthesis::Synthesize(database, codes, targets, K, options)
-        : m == 1 ? synthesis::Synthesize(database, synthesis::DistanceSubstitutionRule(averages, 5, 0.0), targets, K, options)
-                 : synthesis::SynthesizeAverage(averages, targets, K, options);
-      seconds[m] += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      for (Eigen::Index i = 0; i < result.Times.size(); ++i)
-      {
-        const double t = result.Times(i);
-        const auto recorded = std::find_if(own.begin(), own.end(), [t](const synthesis::FrameRow& r) { return std::abs(r.Time - t) < 1e-6; });
-        if (recorded == own.end())
-        {
-          continue;
-        }
-        const Eigen::MatrixXd error = lipPositions(result.Trajectory.row(i).transpose()) - lipPositions(recorded->Coefficients);
-        const Eigen::VectorXd distances = error.rowwise().norm();
-        lve[m] += distances.maxCoeff();
-        mve[m] += distances.mean();
-        frames += m == 0 ? 1 : 0;
-      }
-    }
-    ++held;
+    std::cout << "  " << synthesis::MethodName(m) << ": LVE " << result.LVE[m] << " mm, mean lip vertex error "
+              << result.MeanVertexError[m] << " mm, " << 1000.0 * result.Seconds[m] / std::max(1, result.HeldOut)
+              << " ms a sentence\n";
   }
-  std::cout << "leave-one-sentence-out: " << held << " sentences held out (every " << step << "th of " << sequences.size()
-            << "), " << frames << " frames, " << lips.size() << " lip vertices; the codes from the whole corpus\n";
-  for (int m = 0; m < 3; ++m)
-  {
-    std::cout << "  " << methods[m] << ": LVE " << lve[m] / frames << " mm, mean lip vertex error " << mve[m] / frames
-              << " mm, " << 1000.0 * seconds[m] / held << " ms a sentence\n";
-  }
+  const double lve[3] = { result.LVE[0], result.LVE[1], result.LVE[2] };
   // Speed: a 10-second utterance (sentences one after the other), the whole
   // corpus as database, on one core.
   {
@@ -416,10 +331,10 @@ int RunLeaveOneOut(const std::string& dir, int step)
     const auto database = synthesis::BuildTriphones(rows);
     synthesis::SynthesisOptions options;
     const auto start = std::chrono::steady_clock::now();
-    const auto result = synthesis::Synthesize(database, codes, utterance, K, options);
+    const auto timed = synthesis::Synthesize(database, codes, utterance, K, options);
     const double ms = 1000.0 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::cout << "  speed: " << utterance.size() << " triphones, " << offset << " s of speech at 100 Hz from " << database.size()
-              << " triphones in " << ms << " ms (goal <= 50 ms for 10 s), " << result.Trajectory.rows() << " samples\n";
+              << " triphones in " << ms << " ms (goal <= 50 ms for 10 s), " << timed.Trajectory.rows() << " samples\n";
   }
   std::cout << "  triphone / average LVE " << lve[0] / lve[2] << " (goal <= 0.7), triphone / pca " << lve[0] / lve[1]
             << " (goal <= 1)\n";

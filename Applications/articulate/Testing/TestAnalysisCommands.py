@@ -157,6 +157,18 @@ if rc == 0:
     samples = len(open(path("coffee", "trajectory.tsv")).read().splitlines()) - 1 if rc == 0 else 0
     check(rc == 0 and os.path.getsize(path("coffee", "audio.wav")) > 10000 and len(frames) == samples > 50
           and os.path.exists(path("coffee", "frames", "frame_00000.vtp")), "synthesize a text: %s" % last_line(err))
+    # The leave-one-sentence-out evaluation from Python: every sentence held
+    # out, every frame of theirs compared; LVE (the largest lip error of a
+    # frame) is at least the mean lip error.
+    evaluation = articulate.vtkSynthesisEvaluation()
+    evaluation.SetCorpus(path("c"))
+    sentences = len({r["sequence"] for r in coefficients if r["phoneme"] not in ("", "SIL")})
+    ok = evaluation.Run()
+    check(ok and evaluation.GetNumberOfHeldOut() == sentences and evaluation.GetNumberOfFrames() > 50
+          and all(evaluation.GetLVE(m) >= evaluation.GetMeanVertexError(m) > 0 for m in range(3)),
+          "leave-one-out: %s, %d held out, %d frames, LVE %r" % (evaluation.GetErrorMessage(), evaluation.GetNumberOfHeldOut(),
+                                                               evaluation.GetNumberOfFrames(),
+                                                               [evaluation.GetLVE(m) for m in range(3)]))
     with open(path("overlap.tsv"), "w") as f:
         f.write("start\tend\tphoneme\n0\t0.2\tAA\n0.1\t0.3\tB\n")
     for args, expected in ((["synthesize", "c", "-o", "x"], "--phonemes FILE"),

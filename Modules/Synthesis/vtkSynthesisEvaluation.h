@@ -1,0 +1,91 @@
+/**
+ * @class   vtkSynthesisEvaluation
+ * @brief   Leave-one-sentence-out evaluation of a corpus's synthesis: LVE of the triphone method and its two baselines (SynthesisEvaluation.h).
+ *
+ * Reads the corpus's model (`model.vtp`, `coefficients.tsv`) and analysis
+ * (`visemes.tsv`), holds out every Step-th sequence (default 1: each) and
+ * synthesizes it from the others with its own timing at the corpus's scan
+ * frame rate; compares at the lip vertices: LipVertices when set (e.g. the
+ * simulated actor's lips, whose correspondence is exact), else the
+ * NumberOfLipVertices (default 9) vertices Analysis picks from the model
+ * (SelectLipVertices, thesis 10.1.1). The recording compared with is the
+ * recording projected into the model, so the figures measure the synthesis,
+ * not the registration or the model.
+ */
+#ifndef vtkSynthesisEvaluation_h
+#define vtkSynthesisEvaluation_h
+
+#include "ArticulateSynthesisModule.h" // For export macro
+#include "vtkObject.h"
+
+#include <string> // For std::string
+#include <vector> // For std::vector
+
+class ARTICULATESYNTHESIS_EXPORT vtkSynthesisEvaluation : public vtkObject
+{
+public:
+  static vtkSynthesisEvaluation* New();
+  vtkTypeMacro(vtkSynthesisEvaluation, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum MethodType
+  {
+    TRIPHONE = 0,
+    PCA = 1,
+    AVERAGE = 2
+  };
+
+  ///@{
+  /// The corpus, and its model and analysis folders (default empty: CORPUS/model, CORPUS/analysis).
+  vtkSetStdStringFromCharMacro(Corpus);
+  vtkGetCharFromStdStringMacro(Corpus);
+  vtkSetStdStringFromCharMacro(ModelDirectory);
+  vtkGetCharFromStdStringMacro(ModelDirectory);
+  vtkSetStdStringFromCharMacro(AnalysisDirectory);
+  vtkGetCharFromStdStringMacro(AnalysisDirectory);
+  ///@}
+
+  ///@{
+  /// Every Step-th sequence is held out (default 1); the lip vertices compared.
+  vtkSetClampMacro(Step, int, 1, 100000);
+  vtkGetMacro(Step, int);
+  vtkSetClampMacro(NumberOfLipVertices, int, 1, 1000);
+  vtkGetMacro(NumberOfLipVertices, int);
+  void SetLipVertices(const std::vector<long long>& vertices) { this->LipVertices = vertices; }
+  ///@}
+
+  bool Run();
+  vtkGetCharFromStdStringMacro(ErrorMessage);
+
+  ///@{
+  /// After Run, per method (TRIPHONE, PCA, AVERAGE): mm, and seconds for all held-out sentences.
+  double GetLVE(int method) const;
+  double GetMeanVertexError(int method) const;
+  double GetSeconds(int method) const;
+  vtkGetMacro(NumberOfHeldOut, int);
+  vtkGetMacro(NumberOfFrames, long long);
+  ///@}
+
+protected:
+  vtkSynthesisEvaluation() = default;
+  ~vtkSynthesisEvaluation() override = default;
+
+  std::string Corpus;
+  std::string ModelDirectory;
+  std::string AnalysisDirectory;
+  int Step = 1;
+  int NumberOfLipVertices = 9;
+  std::vector<long long> LipVertices;
+  std::string ErrorMessage;
+  double LVE[3] = { 0, 0, 0 };
+  double MeanVertexError[3] = { 0, 0, 0 };
+  double Seconds[3] = { 0, 0, 0 };
+  int NumberOfHeldOut = 0;
+  long long NumberOfFrames = 0;
+
+private:
+  vtkSynthesisEvaluation(const vtkSynthesisEvaluation&) = delete;
+  void operator=(const vtkSynthesisEvaluation&) = delete;
+};
+
+#endif
