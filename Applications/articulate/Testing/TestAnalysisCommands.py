@@ -256,7 +256,9 @@ if os.path.exists(path("coffee", "trajectory.tsv")):
                   "the video's streams: %r" % probe)
     # Subdivided, as PLY files: each the synthesized face refined (subdivision is linear).
     rc, out, err = run("export", "coffee", "--model", "c/model", "--subdivide", "1", "--meshes", "plys",
-                       "--mesh-format", "ply")
+                       "--mesh-format", "ply", "--glb", "out/smooth.glb")
+    report = validator_report(path("out", "smooth.glb")) if rc == 0 else None
+    check(report is None or (report[0] == 0 and "0 errors, 0 warnings" in report[1]), "the validator, subdivided: %r" % (report,))
     listed = open(path("plys", "frames.tsv")).read().splitlines()[1:] if rc == 0 else []
     check(rc == 0 and len(listed) == samples and listed[17].split("\t") == ["0.17", "frames/frame_00017.ply"],
           "export --subdivide 1 --mesh-format ply: %s" % last_line(err))
