@@ -21,8 +21,11 @@
  * - HTMLFile: vtkAnimationPageWriter, the .glb and the audio in one page
  *   that plays in a browser (the .glb is made for it when GLBFile is not set).
  *
- * The folders of the output files are made as needed. No output may be,
- * or lie inside, an input. Run() returns false with
+ * With Subdivisions > 0 the model is smoothed first
+ * (vtkSubdivisionSurfaceFilter: its mean and components refined alike), so
+ * every output shows the smooth face. The folders of the output files are
+ * made as needed. No output may be, or lie inside, an input. Run() returns
+ * false with
  * ErrorMessage (the first output that failed, the ones before it are kept:
  * each is whole). Progress events over all outputs.
  */
