@@ -24,11 +24,12 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 # The VTK modules ours use (their vtk.module files name them); finding all
 # of Debian's VTK would need every optional dependency (Qt, ...) installed.
-find_package(VTK 9.1 REQUIRED COMPONENTS
+set(ARTICULATE_VTK_COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMisc CommonSystem IOCore IOImage IOPLY IOXML IOXMLParser
   IOGeometry TestingCore TestingRendering RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation InteractionStyle ParallelCore ParallelMPI
   ChartsCore RenderingContext2D RenderingContextOpenGL2 ViewsContext2D ViewsCore ViewsInfovis InfovisCore InfovisLayout
   FiltersCore FiltersSources)
+find_package(VTK 9.1 REQUIRED COMPONENTS ${ARTICULATE_VTK_COMPONENTS})
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
@@ -115,6 +116,14 @@ if (ARTICULATE_WRAP_PYTHON)
     INSTALL_EXPORT      ArticulatePython
     TARGET              Articulate::Python
     CMAKE_DESTINATION   "${CMAKE_INSTALL_LIBDIR}/cmake/articulate")
+  # The installed extension modules find our libraries three folders up
+  # (lib/python3/dist-packages/articulate -> lib), from any prefix.
+  foreach (module IN LISTS articulate_modules)
+    string(REPLACE "::" "" library "${module}")
+    if (TARGET "${library}Python")
+      set_target_properties("${library}Python" PROPERTIES INSTALL_RPATH "$ORIGIN/../../..")
+    endif ()
+  endforeach ()
   # The wrapping makes one extension per module; the package's __init__.py,
   # written here (build tree) and installed beside them, imports them all.
   set(articulate_python_imports "")
@@ -127,6 +136,22 @@ if (ARTICULATE_WRAP_PYTHON)
   install(FILES "${CMAKE_BINARY_DIR}/${VTK_PYTHONPATH}/articulate/__init__.py"
     DESTINATION "${VTK_PYTHONPATH}/articulate")
 endif ()
+
+# The CMake package: ArticulateConfig.cmake (components = modules) and its version file.
+include(CMakePackageConfigHelpers)
+set(ARTICULATE_MODULE_NAMES "")
+foreach (module IN LISTS articulate_modules)
+  string(REPLACE "Articulate::" "" name "${module}")
+  list(APPEND ARTICULATE_MODULE_NAMES "${name}")
+endforeach ()
+string(REPLACE ";" " " ARTICULATE_MODULE_NAMES_TEXT "${ARTICULATE_MODULE_NAMES}")
+configure_package_config_file(Utilities/cmake/ArticulateConfig.cmake.in
+  "${CMAKE_BINARY_DIR}/ArticulateConfig.cmake"
+  INSTALL_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/articulate")
+write_basic_package_version_file("${CMAKE_BINARY_DIR}/ArticulateConfigVersion.cmake"
+  VERSION "${PROJECT_VERSION}" COMPATIBILITY SameMinorVersion)
+install(FILES "${CMAKE_BINARY_DIR}/ArticulateConfig.cmake" "${CMAKE_BINARY_DIR}/ArticulateConfigVersion.cmake"
+  DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/articulate")
 
 add_subdirectory(Applications)
 

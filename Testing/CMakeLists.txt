@@ -6,3 +6,12 @@ if (ARTICULATE_BUILD_BENCHMARKS)
     message(STATUS "Google Benchmark not found: Testing/Benchmarks not built")
   endif ()
 endif ()
+
+# The installed toolkit: find_package(Articulate COMPONENTS ...) from another
+# project and the Python package from a moved prefix (Testing/Install).
+if (ARTICULATE_WRAP_PYTHON)
+  add_test(NAME Install-Package
+    COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/Install/run.sh" "${CMAKE_BINARY_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/Install")
+  # It builds a project of its own: let it have a core to itself.
+  set_tests_properties(Install-Package PROPERTIES PROCESSORS 1 TIMEOUT 600)
+endif ()
