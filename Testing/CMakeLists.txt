@@ -13,5 +13,6 @@ if (ARTICULATE_WRAP_PYTHON)
   add_test(NAME Install-Package
     COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/Install/run.sh" "${CMAKE_BINARY_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/Install")
   # It builds a project of its own: let it have a core to itself.
-  set_tests_properties(Install-Package PROPERTIES PROCESSORS 1 TIMEOUT 600)
+  # It plays the .glb the Export test wrote in the page it writes.
+  set_tests_properties(Install-Package PROPERTIES PROCESSORS 1 TIMEOUT 600 FIXTURES_REQUIRED ExportGLTFFiles)
 endif ()

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdlib>
+#include <dlfcn.h>
 #include <fstream>
 #include <map>
 #include <regex>
@@ -293,6 +294,34 @@ new GLTFLoader().parse(bytes.buffer, '', (gltf) => {
 </html>
 )";
 
+/**
+ * Where three.js is when no folder is given: $ARTICULATE_THREE_DIR; else
+ * `share/articulate/three` of the prefix this library is installed in
+ * (found from the library's own path, so that a moved prefix still works);
+ * else the build's npm folder (a build tree has no share/ beside its lib/).
+ */
+std::string DefaultThreeDirectory()
+{
+  const char* environment = std::getenv("ARTICULATE_THREE_DIR");
+  if (environment && *environment)
+  {
+    return environment;
+  }
+  Dl_info info;
+  if (::dladdr(reinterpret_cast<void*>(&DefaultThreeDirectory), &info) && info.dli_fname)
+  {
+    const std::string library = info.dli_fname;
+    const std::size_t slash = library.rfind('/');
+    const std::string installed =
+      (slash == std::string::npos ? std::string(".") : library.substr(0, slash)) + "/../" + ARTICULATE_INSTALLED_THREE_DIR;
+    if (std::ifstream(installed + "/package.json").good())
+    {
+      return installed;
+    }
+  }
+  return ARTICULATE_DEFAULT_THREE_DIR;
+}
+
 std::string Replace(std::string text, const std::string& key, const std::string& value)
 {
   const std::size_t at = text.find(key);
@@ -311,8 +340,7 @@ bool vtkAnimationPageWriter::Write()
     std::string three = this->ThreeDirectory;
     if (three.empty())
     {
-      const char* environment = std::getenv("ARTICULATE_THREE_DIR");
-      three = environment && *environment ? environment : ARTICULATE_DEFAULT_THREE_DIR;
+      three = DefaultThreeDirectory();
     }
     ModuleBundle bundle(three);
     for (const auto& entry : EntryModules)

@@ -6,8 +6,9 @@
  * a disk with no network: the .glb (GLBFile, e.g. vtkGLTFAnimationWriter's)
  * and the audio (AudioFile, optional, WAV) as base64, and three.js with its
  * GLTFLoader inlined from three's npm package (ThreeDirectory; by default
- * `$ARTICULATE_THREE_DIR`, else the build's `npm/node_modules/three` that
- * Utilities/setup.sh installs) as ES modules under an import map. three's
+ * `$ARTICULATE_THREE_DIR`, else the installed `share/articulate/three` of
+ * the prefix the library lies in, else the build's `npm/node_modules/three`
+ * that Utilities/setup.sh installs) as ES modules under an import map. three's
  * own GLTFLoader reads the .glb, so the page also shows that a web engine
  * opens our files. Play/pause, a scrubber and the time; the audio's clock
  * drives the face. Opened, the page shows its state in the element

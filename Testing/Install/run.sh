@@ -46,4 +46,19 @@ faces, refined = head.GetOutput().GetNumberOfPolys(), smooth.GetOutput().GetNumb
 print("python: %d faces, smoothed %d" % (faces, refined))
 assert faces > 0 and refined > 3 * faces
 PY
+# The installed page writer finds its three.js in the moved prefix by itself.
+test -f "$prefix/share/articulate/three/build/three.module.js"
+test -f "$prefix/share/articulate/three/examples/jsm/loaders/GLTFLoader.js"
+env -i PATH=/usr/bin:/bin HOME="$work" PYTHONPATH="$prefix/lib/python3/dist-packages" \
+  /usr/bin/python3 - "$build/Modules/Export/Testing/Cxx/TestGLTFAnimation.glb" "$work/page.html" <<'PY'
+import sys
+import articulate
+page = articulate.vtkAnimationPageWriter()
+page.SetGLBFile(sys.argv[1])
+page.SetFileName(sys.argv[2])
+assert page.Write(), page.GetErrorMessage()
+text = open(sys.argv[2]).read()
+assert "data:text/javascript;base64," in text and page.GetSize() > 1000000, "three.js is not in the page"
+print("the installed page writer: %d bytes" % page.GetSize())
+PY
 echo "install checks passed"
