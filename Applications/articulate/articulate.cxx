@@ -33,6 +33,7 @@
 #include <CLI/CLI.hpp>
 
 #include <chrono>
+#include <cstdio>
 #include <functional>
 #include <iostream>
 #include <sstream>
@@ -342,6 +343,14 @@ int main(int argc, char* argv[])
 #endif
   articulate::cli::AddSpeechCommands(app, commands);
 
+  // An unknown command is an error even with --help after it (CLI11 would
+  // print the main help and exit 0).
+  if (argc > 1 && argv[1][0] != '-' &&
+    app.get_subcommands([&](const CLI::App* c) { return c->get_name() == argv[1]; }).empty())
+  {
+    std::fprintf(stderr, "articulate: error: unknown command '%s' (see articulate --help)\n", argv[1]);
+    return 2;
+  }
   try
   {
     app.parse(argc, argv);

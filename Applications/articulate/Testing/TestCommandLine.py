@@ -55,6 +55,11 @@ rc, out, err = run("segments", "good.tsv", "-v")
 lines = [l for l in err.splitlines() if l.startswith("reading good.tsv:")]
 check(rc == 0 and lines and lines[-1].startswith("reading good.tsv: 100%"), "progress lines: %r" % err)
 
+# An unknown command is an error, --help after it or not.
+for args in (["nosuch"], ["nosuch", "--help"]):
+    rc, out, err = run(*args)
+    check(rc == 2 and "unknown command 'nosuch'" in err and not out, "%r: %r %r" % (args, rc, err))
+
 # The demo writes a corpus that the next command reads.
 rc, out, err = run("demo", "--out", "demo")
 check(rc == 0 and os.path.exists(os.path.join(work, "demo", "corpus.json")), "demo: %r" % err)
