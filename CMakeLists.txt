@@ -155,6 +155,24 @@ install(FILES "${CMAKE_BINARY_DIR}/ArticulateConfig.cmake" "${CMAKE_BINARY_DIR}/
 
 add_subdirectory(Applications)
 
+# A Debian package (cpack -G DEB in the build folder): installed under /usr,
+# its Depends from the libraries it links (dpkg-shlibdeps) and what it runs
+# or imports without linking it.
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME articulate)
+set(CPACK_PACKAGE_VERSION "${PROJECT_VERSION}")
+set(CPACK_PACKAGE_CONTACT "The Articulate developers <articulate@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Learning-based 3D speech animation on VTK (Bargmann 2008): from structured-light scans to a speaking face")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# Our own libraries are in the package: dpkg-shlibdeps finds them there.
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS_PRIVATE_DIRS "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+# Not linked, but needed: the Python bindings' VTK, the acoustic model, the video encoder.
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3, python3-vtk9, pocketsphinx-en-us, ffmpeg")
+include(CPack)
+
 if (BUILD_TESTING)
   add_subdirectory(Testing)
   ExternalData_Add_Target(ArticulateData)

@@ -16,3 +16,13 @@ if (ARTICULATE_WRAP_PYTHON)
   # It plays the .glb the Export test wrote in the page it writes.
   set_tests_properties(Install-Package PROPERTIES PROCESSORS 1 TIMEOUT 600 FIXTURES_REQUIRED ExportGLTFFiles)
 endif ()
+
+# The Debian package (cpack -G DEB), unpacked into a temporary root and run.
+if (ARTICULATE_WRAP_PYTHON)
+  find_program(ARTICULATE_DPKG dpkg)
+  if (ARTICULATE_DPKG)
+    add_test(NAME Install-DebianPackage
+      COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/Install/deb.sh" "${CMAKE_BINARY_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/DebianPackage")
+    set_tests_properties(Install-DebianPackage PROPERTIES PROCESSORS 1 TIMEOUT 900)
+  endif ()
+endif ()
