@@ -26,3 +26,10 @@ if (ARTICULATE_WRAP_PYTHON)
     set_tests_properties(Install-DebianPackage PROPERTIES PROCESSORS 1 TIMEOUT 900)
   endif ()
 endif ()
+
+# ParaView 5.11 (Debian's) opens and renders every kind of file the toolkit
+# writes (Testing/ParaView); skips where ParaView is not installed.
+add_test(NAME ParaView-OpenFiles
+  COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/ParaView/run.sh" "$<TARGET_FILE:articulate>"
+    "${CMAKE_BINARY_DIR}/paraview-python/usr/lib/python3/dist-packages" "${CMAKE_CURRENT_BINARY_DIR}/ParaView")
+set_tests_properties(ParaView-OpenFiles PROPERTIES SKIP_RETURN_CODE 125 TIMEOUT 600)

@@ -46,6 +46,17 @@ else
   say "all ${#packages[@]} Debian packages present"
 fi
 
+# ---------------------------------------------------------------- ParaView's Python
+# python3-paraview conflicts with python3-vtk9 (both ship vtkmodules): it is
+# unpacked into the build folder for pvbatch alone, never installed.
+if command -v pvbatch >/dev/null && [ ! -d "$build/paraview-python/usr/lib/python3/dist-packages/paraview" ]; then
+  say "unpacking python3-paraview into $build/paraview-python (for pvbatch in the tests)"
+  mkdir -p "$build/paraview-deb"
+  (cd "$build/paraview-deb" && rm -f python3-paraview_*.deb && apt-get download -q python3-paraview) >/dev/null 2>&1 \
+    && dpkg -x "$build"/paraview-deb/python3-paraview_*.deb "$build/paraview-python" \
+    || say "python3-paraview could not be fetched: the ParaView test will skip"
+fi
+
 # ---------------------------------------------------------------- npm
 # The glTF validator (the tests check every exported .glb with it) and three.js
 # (inlined into the exported HTML player), pinned in Utilities/npm/package.json.
