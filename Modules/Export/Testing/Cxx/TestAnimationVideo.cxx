@@ -102,15 +102,8 @@ int TestAnimationVideo(int, char*[])
     return articulate_test::SkipReturnCode;
   }
   int failures = 0;
-  WeightedPCABasis basis;
-  vtkSmartPointer<vtkPolyData> model = LipModel(basis);
-  vtkNew<vtkTrivialProducer> modelSource;
-  modelSource->SetOutput(model);
-  vtkNew<vtkTrivialProducer> tableSource;
-  tableSource->SetOutput(Trajectory(model->GetNumberOfPoints()));
-  vtkNew<vtkModelReconstruction> faces;
-  faces->SetModelConnection(modelSource->GetOutputPort());
-  faces->SetCoefficientsConnection(tableSource->GetOutputPort());
+  MouthAnimation mouth;
+  vtkModelReconstruction* faces = mouth.Faces;
 
   // The tone at the closure (a synthesis's audio), and one recorded 0.5 s earlier (a recording's, with its offset).
   const std::string tone = articulate_test::Output("TestAnimationVideo-tone.wav");

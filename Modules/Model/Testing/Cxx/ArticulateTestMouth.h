@@ -9,11 +9,13 @@
 #include "vtkArticulateArrayNames.h"
 #include "vtkCellArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkModelReconstruction.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkTable.h"
+#include "vtkTrivialProducer.h"
 
 #include <algorithm>
 #include <cmath>
@@ -122,6 +124,24 @@ inline void WriteTone(const std::string& file, double length, double onset)
   out.write(reinterpret_cast<const char*>(pcm.data()), 2 * samples);
 }
 
+/// The lip model and its closing trajectory as pipeline sources, and the faces they reconstruct.
+struct MouthAnimation
+{
+  WeightedPCABasis Basis;
+  vtkSmartPointer<vtkPolyData> Model;
+  vtkNew<vtkTrivialProducer> ModelSource;
+  vtkNew<vtkTrivialProducer> TrajectorySource;
+  vtkNew<vtkModelReconstruction> Faces;
+
+  MouthAnimation()
+  {
+    this->Model = LipModel(this->Basis);
+    this->ModelSource->SetOutput(this->Model);
+    this->TrajectorySource->SetOutput(Trajectory(this->Model->GetNumberOfPoints()));
+    this->Faces->SetModelConnection(this->ModelSource->GetOutputPort());
+    this->Faces->SetCoefficientsConnection(this->TrajectorySource->GetOutputPort());
+  }
+};
 } // namespace articulate_test
 
 #endif

@@ -20,18 +20,9 @@ int TestMeshInspector(int argc, char* argv[])
 {
   using namespace articulate_test;
   int failures = 0;
-  WeightedPCABasis basis;
-  vtkSmartPointer<vtkPolyData> model = LipModel(basis);
-  vtkNew<vtkTrivialProducer> modelSource;
-  modelSource->SetOutput(model);
-  vtkNew<vtkTrivialProducer> tableSource;
-  tableSource->SetOutput(Trajectory(model->GetNumberOfPoints()));
-  vtkNew<vtkModelReconstruction> faces;
-  faces->SetModelConnection(modelSource->GetOutputPort());
-  faces->SetCoefficientsConnection(tableSource->GetOutputPort());
-  vtkNew<vtkModelReconstruction> again;
-  again->SetModelConnection(modelSource->GetOutputPort());
-  again->SetCoefficientsConnection(tableSource->GetOutputPort());
+  MouthAnimation mouth, other;
+  vtkModelReconstruction* faces = mouth.Faces;
+  vtkModelReconstruction* again = other.Faces;
 
   const std::string tone = articulate_test::Output("TestMeshInspector.wav");
   WriteTone(tone, Length + 0.5, Closure + 0.5);
