@@ -1,4 +1,5 @@
 #include "ArticulateSpeechCommands.h"
+#include "ArticulateSynthesisCommands.h"
 
 #include "ArticulateProgress.h"
 
@@ -87,6 +88,7 @@ struct SpeakOptions
   std::string Out;
   std::string Voice = "en-us";
   int WordsPerMinute = 175;
+  std::string Model;
 };
 
 void RunSpeak(const SpeakOptions& o)
@@ -94,6 +96,12 @@ void RunSpeak(const SpeakOptions& o)
   if (Trimmed(o.Text).empty())
   {
     throw CommandError("nothing to say: the text is empty");
+  }
+  if (!o.Model.empty())
+  {
+    // The short form of synthesize --text: the face speaks it too.
+    RunSpeakWithModel(o.Text, o.Model, o.Out, o.Voice, o.WordsPerMinute);
+    return;
   }
   SpeechVoice voice;
   voice.Name = o.Voice;
@@ -521,6 +529,8 @@ void AddSpeechCommands(CLI::App& app, std::vector<Command>& commands)
   s->add_option("-o,--out", speak->Out, "Folder for audio.wav, phonemes.tsv, words.tsv, transcript.txt")->required();
   s->add_option("--voice", speak->Voice, "espeak-ng voice")->capture_default_str();
   s->add_option("--wpm", speak->WordsPerMinute, "Words per minute")->capture_default_str()->check(CLI::Range(80, 450));
+  s->add_option("--model", speak->Model,
+    "A model folder (CORPUS/model, with CORPUS/analysis): the face speaks it too, as articulate synthesize --text does");
   commands.push_back({ s, [speak] { RunSpeak(*speak); } });
 
   auto align = std::make_shared<AlignOptions>();

@@ -31,6 +31,8 @@ struct SynthesizeOptions
   double Rate = 100.0;
   double CutOff = 12.0;
   double LongPause = 0.3;
+  std::string Voice = "en-us";
+  int WordsPerMinute = 175;
   std::string Concatenation = "tangent";
   std::string Method = "triphone";
   int Candidates = 50;
@@ -56,6 +58,8 @@ void RunSynthesize(const SynthesizeOptions& o)
   synthesis->SetOutputDirectory(o.Out.c_str());
   synthesis->SetPhonemeFile(o.Phonemes.c_str());
   synthesis->SetText(o.Text.c_str());
+  synthesis->SetVoice(o.Voice.c_str());
+  synthesis->SetWordsPerMinute(o.WordsPerMinute);
   synthesis->SetMethod(o.Method == "average" ? vtkTriphoneSynthesizer::AVERAGE
       : o.Method == "pca"                    ? vtkTriphoneSynthesizer::PCA
                                              : vtkTriphoneSynthesizer::TRIPHONE);
@@ -99,6 +103,26 @@ void RunSynthesizeText(const std::string& corpus, const std::string& text, const
   RunSynthesize(o);
 }
 
+void RunSpeakWithModel(const std::string& text, const std::string& model, const std::string& out,
+  const std::string& voice, int wordsPerMinute)
+{
+  SynthesizeOptions o;
+  std::string folder = model;
+  while (folder.size() > 1 && folder.back() == '/')
+  {
+    folder.pop_back();
+  }
+  const std::size_t slash = folder.rfind('/');
+  o.Corpus = slash == std::string::npos ? "." : folder.substr(0, slash);
+  o.Model = model;
+  o.Text = text;
+  o.Out = out;
+  o.Voice = voice;
+  o.WordsPerMinute = wordsPerMinute;
+  o.CommandLine = "articulate speak --model " + model;
+  RunSynthesize(o);
+}
+
 void RunSynthesisEvaluation(const std::string& corpus)
 {
   vtkNew<vtkSynthesisEvaluation> evaluation;
@@ -127,6 +151,8 @@ void AddSynthesisCommands(CLI::App& app, std::vector<Command>& commands)
   s->add_option("--text", o->Text, "A text to speak with espeak-ng (the audio is written too)");
   s->add_option("-o,--out", o->Out, "Output folder: trajectory.tsv, triphones.tsv, phonemes.tsv, report.json, frames.pvd")->required();
   s->add_option("--model", o->Model, "Model folder (default: CORPUS/model)");
+  s->add_option("--voice", o->Voice, "espeak-ng voice for --text")->capture_default_str();
+  s->add_option("--wpm", o->WordsPerMinute, "Words per minute for --text")->capture_default_str()->check(CLI::Range(80, 450));
   s->add_option("--analysis", o->Analysis, "Analysis folder with visemes.tsv (default: CORPUS/analysis)");
   s->add_option("--fps", o->Rate,
     "Frames per second (thesis 8.6: synthesized at 100; 25, 50 or 20 combine the 100 Hz sub-frames into each frame, a motion blur)")

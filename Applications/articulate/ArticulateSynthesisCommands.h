@@ -17,6 +17,10 @@ namespace cli
 void AddSynthesisCommands(CLI::App& app, std::vector<Command>& commands);
 /// The demo's synthesis of a text not in its corpus, into OUT.
 void RunSynthesizeText(const std::string& corpus, const std::string& text, const std::string& out);
+/// `articulate speak TEXT --model MODEL -o OUT`: the text spoken by espeak-ng and
+/// synthesized by the triphone method from the model's corpus (MODEL/.., its analysis).
+void RunSpeakWithModel(const std::string& text, const std::string& model, const std::string& out,
+  const std::string& voice, int wordsPerMinute);
 /// The demo's evaluation: each recorded sentence synthesized from the others, LVE of the three methods.
 void RunSynthesisEvaluation(const std::string& corpus);
 } // namespace cli

@@ -97,6 +97,8 @@ bool vtkUtteranceSynthesis::Run()
     else
     {
       speech->SetText(this->Text.c_str());
+      speech->SetVoice(this->Voice.c_str());
+      speech->SetWordsPerMinute(this->WordsPerMinute);
       if (!speech->Synthesize())
       {
         throw std::runtime_error(speech->GetErrorMessage());

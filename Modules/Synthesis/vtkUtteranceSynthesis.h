@@ -61,6 +61,14 @@ public:
   ///@}
 
   ///@{
+  /// The espeak-ng voice and speed a Text is spoken with (default "en-us", 175 words a minute).
+  vtkSetStdStringFromCharMacro(Voice);
+  vtkGetCharFromStdStringMacro(Voice);
+  vtkSetClampMacro(WordsPerMinute, int, 80, 450);
+  vtkGetMacro(WordsPerMinute, int);
+  ///@}
+
+  ///@{
   /// vtkTriphoneSynthesizer::TRIPHONE (default), AVERAGE or PCA.
   vtkSetClampMacro(Method, int, 0, 2);
   vtkGetMacro(Method, int);
@@ -121,6 +129,8 @@ protected:
   std::string OutputDirectory;
   std::string PhonemeFile;
   std::string Text;
+  std::string Voice = "en-us";
+  int WordsPerMinute = 175;
   int Method = 0;
   int ConcatenationCost = 0;
   double FramesPerSecond = 100.0;

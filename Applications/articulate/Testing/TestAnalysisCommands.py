@@ -169,6 +169,10 @@ if rc == 0:
           "leave-one-out: %s, %d held out, %d frames, LVE %r" % (evaluation.GetErrorMessage(), evaluation.GetNumberOfHeldOut(),
                                                                evaluation.GetNumberOfFrames(),
                                                                [evaluation.GetLVE(m) for m in range(3)]))
+    # articulate speak --model: the short form of synthesize --text, the same trajectory.
+    rc, out, err = run("speak", "No time for coffee breaks.", "--model", "c/model", "-o", "spoken")
+    check(rc == 0 and open(path("spoken", "trajectory.tsv")).read() == open(path("coffee", "trajectory.tsv")).read()
+          and os.path.getsize(path("spoken", "audio.wav")) > 10000, "speak --model: %s" % last_line(err))
     with open(path("overlap.tsv"), "w") as f:
         f.write("start\tend\tphoneme\n0\t0.2\tAA\n0.1\t0.3\tB\n")
     for args, expected in ((["synthesize", "c", "-o", "x"], "--phonemes FILE"),
