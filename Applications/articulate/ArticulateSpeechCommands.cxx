@@ -7,6 +7,7 @@
 #include "vtkArticulateAtomicFile.h"
 #include "vtkArticulateArrayNames.h"
 #include "vtkBeepSynchronization.h"
+#include "vtkCorpusLabeling.h"
 #include "vtkCorpusManifest.h"
 #include "vtkEspeakSpeech.h"
 #include "vtkNew.h"
@@ -220,118 +221,6 @@ struct LabelOptions
   int Passes = 1;
 };
 
-// Motion energy of a sequence's scans (thesis 8.4.2: frames are kept where
-// the face moves): for each frame, the share of 4 x 4 pixel blocks valid in it
-// and in the frame before whose mean depth changed by more than 1 mm. Blocks,
-// not pixels: a decoded scan's depth noise (about 0.7 mm per pixel at
-// 160 x 120) falls by 4 in a block's mean, far below 1 mm, itself far below
-// what lips and jaw move in 25 ms.
-std::vector<double> MotionFromScans(const std::string& folder, int frames)
-{
-  vtkNew<vtkScanSequenceReader> reader;
-  ObserveErrors(reader);
-  reader->SetFileName((folder + "/scans.pvd").c_str());
-  reader->UpdateInformation();
-  if (!std::string(reader->GetErrorMessage()).empty())
-  {
-    throw CommandError(reader->GetErrorMessage());
-  }
-  if (reader->GetNumberOfFrames() != frames)
-  {
-    throw CommandError(folder + "/scans.pvd: " + std::to_string(reader->GetNumberOfFrames()) + " scan frames for " +
-      std::to_string(frames) + " frames in corpus.json");
-  }
-  constexpr int Block = 4;
-  std::vector<double> motion(static_cast<std::size_t>(frames), 0.0);
-  std::vector<float> previous;
-  for (int f = 0; f < frames; ++f)
-  {
-    reader->UpdateTimeStep(reader->GetFrameTime(f));
-    vtkImageData* frame = reader->GetOutput();
-    vtkDataArray* coordinates = frame->GetPointData()->GetArray(names::Coordinates);
-    vtkDataArray* valid = frame->GetPointData()->GetArray(names::Valid);
-    if (!coordinates || !valid)
-    {
-      throw CommandError(folder + "/" + reader->GetFrameFileName(f) + ": not a scan frame (no Coordinates or Valid)");
-    }
-    const int width = frame->GetDimensions()[0], height = frame->GetDimensions()[1];
-    const int bw = width / Block, bh = height / Block;
-    // Mean depth of each block with at least 3/4 of its pixels valid, else NaN.
-    std::vector<float> depth(static_cast<std::size_t>(bw) * bh, std::numeric_limits<float>::quiet_NaN());
-    for (int bj = 0; bj < bh; ++bj)
-    {
-      for (int bi = 0; bi < bw; ++bi)
-      {
-        double sum = 0.0;
-        int count = 0;
-        for (int j = bj * Block; j < (bj + 1) * Block; ++j)
-        {
-          for (int i = bi * Block; i < (bi + 1) * Block; ++i)
-          {
-            const vtkIdType k = static_cast<vtkIdType>(j) * width + i;
-            if (valid->GetTuple1(k))
-            {
-              sum += coordinates->GetComponent(k, 2);
-              ++count;
-            }
-          }
-        }
-        if (4 * count >= 3 * Block * Block)
-        {
-          depth[static_cast<std::size_t>(bj) * bw + bi] = static_cast<float>(sum / count);
-        }
-      }
-    }
-    if (f > 0 && previous.size() == depth.size())
-    {
-      std::size_t both = 0, moved = 0;
-      for (std::size_t k = 0; k < depth.size(); ++k)
-      {
-        if (!std::isnan(depth[k]) && !std::isnan(previous[k]))
-        {
-          ++both;
-          moved += std::abs(depth[k] - previous[k]) > 1.0f;
-        }
-      }
-      motion[static_cast<std::size_t>(f)] = both ? static_cast<double>(moved) / both : 0.0;
-    }
-    previous.swap(depth);
-  }
-  motion[0] = frames > 1 ? motion[1] : 0.0;
-  return motion;
-}
-
-// Per-frame motion energy, one number per line (frame order).
-std::vector<double> ReadMotion(const std::string& fileName, int frames)
-{
-  std::istringstream in(ReadText(fileName));
-  std::vector<double> motion;
-  std::string line;
-  int lineNumber = 0;
-  while (std::getline(in, line))
-  {
-    ++lineNumber;
-    if (Trimmed(line).empty() || line[0] == '#')
-    {
-      continue;
-    }
-    try
-    {
-      motion.push_back(std::stod(line));
-    }
-    catch (const std::exception&)
-    {
-      throw CommandError(fileName + ":" + std::to_string(lineNumber) + ": not a number");
-    }
-  }
-  if (static_cast<int>(motion.size()) != frames)
-  {
-    throw CommandError(fileName + ": " + std::to_string(motion.size()) + " values for " +
-      std::to_string(frames) + " frames");
-  }
-  return motion;
-}
-
 void RunLabel(const LabelOptions& o)
 {
   int keepFirst = -1, keepLast = -1;
@@ -340,150 +229,30 @@ void RunLabel(const LabelOptions& o)
   {
     throw CommandError("--keep '" + o.Keep + "' is not FIRST:LAST (frame numbers, FIRST <= LAST)");
   }
-  vtkNew<vtkCorpusManifest> manifest;
-  if (!manifest->Read(o.Corpus + "/corpus.json"))
-  {
-    throw CommandError(manifest->GetErrorMessage());
-  }
-  if (manifest->GetNumberOfSequences() == 0)
-  {
-    throw CommandError(o.Corpus + "/corpus.json: no sequences to label");
-  }
-  vtkNew<vtkPronunciationDictionary> dictionary;
-  std::unique_ptr<PhoneAligner> aligner;
+  vtkNew<vtkCorpusLabeling> labeling;
+  labeling->SetCorpus(o.Corpus.c_str());
+  labeling->SetLead(o.Lead);
+  labeling->SetLag(o.Lag);
+  labeling->SetSegmentsFile(o.Segments.c_str());
+  labeling->SetMotionFile(o.Motion.c_str());
+  labeling->SetMotionFromScans(o.MotionFromScans);
+  labeling->SetKeepFirst(keepFirst);
+  labeling->SetKeepLast(keepLast);
+  labeling->SetPasses(o.Passes);
+  ObserveErrors(labeling);
   ProgressReporter progress("labelling " + o.Corpus);
-  const int n = manifest->GetNumberOfSequences();
-  int labelled = 0;
-  for (int i = 0; i < n; ++i)
-  {
-    progress.Report(static_cast<double>(i) / n);
-    const std::string id = manifest->GetSequenceId(i);
-    const std::string folder = o.Corpus + "/" + manifest->GetSequenceDirectory(i);
-    const int frames = manifest->GetSequenceNumberOfFrames(i);
-    const double rate = manifest->GetSequenceFrameRate(i);
-    const std::string where = "sequence " + id + ": ";
-    if (manifest->GetSequenceKind(i) == "expression")
-    {
-      Verbose(where + "an expression sequence, nothing said: not labelled");
-      continue;
-    }
-    try
-    {
-      const AudioSignal audio = ReadAudio(folder + "/audio.wav");
-      const SessionSync sync = SynchronizeSession(audio, frames, rate);
-      std::vector<std::string> warnings = sync.Warnings;
-      if (ClippedFraction(audio) > 0.001)
-      {
-        warnings.push_back(Fixed(100 * ClippedFraction(audio), 2) + " % of the samples are clipped");
-      }
-
-      // Segments in audio time: aligned between the beeps, or read.
-      std::vector<PhonemeSegment> segments;
-      double match = -1.0;
-      if (!o.Segments.empty())
-      {
-        segments = ReadSegments(folder + "/" + o.Segments);
-        CheckSegmentsWithin(segments, 0.0, audio.GetDuration(), folder + "/" + o.Segments);
-      }
-      else
-      {
-        std::string text = manifest->GetSequenceText(i);
-        if (Exists(folder + "/transcript.txt"))
-        {
-          text = ReadText(folder + "/transcript.txt");
-        }
-        if (Trimmed(text).empty())
-        {
-          throw CommandError("no transcript (transcript.txt or the manifest's text)");
-        }
-        if (!aligner)
-        {
-          LoadDictionary(dictionary, "");
-          AlignmentOptions options;
-          options.Passes = o.Passes;
-          aligner = std::make_unique<PhoneAligner>(options);
-        }
-        AudioSignal speech;
-        speech.SampleRate = audio.SampleRate;
-        const auto from = static_cast<std::size_t>(std::ceil(sync.StartBeep.Offset * audio.SampleRate));
-        const auto to = std::min(audio.Samples.size(), static_cast<std::size_t>(sync.EndBeep.Onset * audio.SampleRate));
-        speech.Samples.assign(audio.Samples.begin() + static_cast<long>(from), audio.Samples.begin() + static_cast<long>(std::max(from, to)));
-        const double offset = static_cast<double>(from) / audio.SampleRate;
-        const auto alignment = aligner->Align(speech, Transcribe(text, dictionary));
-        match = alignment.MatchFactor;
-        warnings.insert(warnings.end(), alignment.Warnings.begin(), alignment.Warnings.end());
-        segments = PlaceSegments(alignment.Phones, offset, audio.GetDuration());
-        WriteSegments(segments, folder + "/phonemes.tsv", "phones");
-      }
-
-      // The frames to keep, and every frame's phoneme.
-      double speechStart = 0.0, speechEnd = 0.0;
-      int first = 0, last = frames - 1;
-      const bool heard = FindSpeechSpan(audio, { sync.StartBeep, sync.EndBeep }, speechStart, speechEnd, 20.0,
-        sync.StartBeep.Offset, sync.EndBeep.Onset);
-      const std::vector<double> motion = !o.Motion.empty() ? ReadMotion(folder + "/" + o.Motion, frames)
-        : o.MotionFromScans                                 ? MotionFromScans(folder, frames)
-                                                            : std::vector<double>();
-      if (keepFirst >= 0)
-      {
-        first = std::min(keepFirst, frames - 1);
-        last = std::min(keepLast, frames - 1);
-      }
-      else if (heard)
-      {
-        CropFrames(sync, speechStart, speechEnd, motion, o.Lead, o.Lag, first, last);
-      }
-      else
-      {
-        warnings.push_back("no speech heard: all frames kept");
-      }
-      const auto labels = LabelFrames(segments, sync.StartBeep.Onset, rate, frames);
-      std::ostringstream table;
-      table << "frame\ttime\tphoneme\tis_viseme\tkept\n";
-      for (const auto& l : labels)
-      {
-        table << l.Frame << "\t" << FormatDouble(l.Time) << "\t" << l.Phoneme << "\t" << l.IsViseme
-              << "\t" << (l.Frame >= first && l.Frame <= last) << "\n";
-      }
-      WriteFileAtomically(folder + "/labels.tsv", table.str());
-      std::ostringstream tri;
-      tri << "previous\tphoneme\tnext\tfirst_frame\tlast_frame\tstart\tend\n";
-      for (const auto& t : ExtractTriphones(labels))
-      {
-        tri << t.Previous << "\t" << t.Phoneme << "\t" << t.Next << "\t" << t.FirstFrame << "\t"
-            << t.LastFrame << "\t" << FormatDouble(t.Start) << "\t" << FormatDouble(t.End) << "\n";
-      }
-      WriteFileAtomically(folder + "/triphones.tsv", tri.str());
-      SessionSyncRecord record;
-      record.StartBeep = sync.StartBeep.Onset;
-      record.EndBeep = sync.EndBeep.Onset;
-      record.Frames = frames;
-      record.FrameRate = rate;
-      record.MismatchSeconds = sync.Mismatch;
-      record.MismatchFrames = sync.MismatchFrames;
-      record.Heard = heard;
-      record.SpeechStart = speechStart;
-      record.SpeechEnd = speechEnd;
-      record.FirstKept = first;
-      record.LastKept = last;
-      record.Match = match;
-      record.Warnings = warnings;
-      WriteSessionSync(folder + "/sync.json", record);
-      for (const auto& w : warnings)
-      {
-        std::fprintf(stderr, "articulate: warning: %s%s\n", where.c_str(), w.c_str());
-      }
-      ++labelled;
-      Verbose(where + "beeps at " + Fixed(sync.StartBeep.Onset) + " and " + Fixed(sync.EndBeep.Onset) +
-        " s, frames " + std::to_string(first) + "-" + std::to_string(last) + " kept");
-    }
-    catch (const std::exception& e)
-    {
-      throw CommandError(where + e.what());
-    }
-  }
-  progress.Report(1.0);
+  progress.Observe(labeling);
+  const bool ok = labeling->Run();
   progress.Finish();
+  for (int w = 0; w < labeling->GetNumberOfWarnings(); ++w)
+  {
+    std::fprintf(stderr, "articulate: warning: %s\n", labeling->GetWarning(w).c_str());
+  }
+  if (!ok)
+  {
+    throw CommandError(labeling->GetErrorMessage());
+  }
+  const int labelled = labeling->GetNumberOfLabelled(), n = labeling->GetNumberOfSequences();
   Say("labelled " + std::to_string(labelled) + " sequences of " + o.Corpus +
     " (phonemes.tsv, labels.tsv, triphones.tsv, sync.json in each)" +
     (labelled < n ? "; " + std::to_string(n - labelled) + " expression sequences have nothing to label" : ""));

@@ -12,6 +12,7 @@ endforeach ()
 
 set(classes
   vtkBeepSynchronizer
+  vtkCorpusLabeling
   vtkForcedAligner
   vtkFrameLabeler
   vtkPronunciationDictionary

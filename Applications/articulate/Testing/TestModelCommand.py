@@ -227,6 +227,14 @@ for v in range(0, neutral.GetNumberOfPoints(), 7):
 check(field is not None and smiling.GetOutput().GetNumberOfPoints() == neutral.GetNumberOfPoints() and worst < 1e-9,
       "half the happiness at 0.5 s: largest difference %g %s" % (worst, smiling.GetErrorMessage()))
 
+# One code path: vtkCorpusLabeling from Python labels the corpus as `articulate label` did.
+written = {i: open(path("c", "sequences", i, "labels.tsv")).read() for i in os.listdir(path("c", "sequences"))}
+labeling = articulate.vtkCorpusLabeling()
+labeling.SetCorpus(path("c"))
+check(labeling.Run() and labeling.GetNumberOfLabelled() == len(written)
+      and all(open(path("c", "sequences", i, "labels.tsv")).read() == text for i, text in written.items()),
+      "Python's labeling is the command's: %s" % labeling.GetErrorMessage())
+
 # The registration against the simulator's truth (vtkRegistrationAccuracy):
 # the reference frame lies within the scanner's noise of it; another
 # sequence's first frame moved 10 mm one way and the other is off by
