@@ -227,6 +227,48 @@ for v in range(0, neutral.GetNumberOfPoints(), 7):
 check(field is not None and smiling.GetOutput().GetNumberOfPoints() == neutral.GetNumberOfPoints() and worst < 1e-9,
       "half the happiness at 0.5 s: largest difference %g %s" % (worst, smiling.GetErrorMessage()))
 
+# The scans against the simulator's truth (vtkScanAccuracy): a corpus
+# simulated as scans keeps both in each frame; its scans are within the
+# scanner's noise (few gross errors); the same scans moved 10 mm away are
+# all gross errors, with nothing left to average.
+first_id = sorted(os.listdir(path("c", "sequences")))[0]
+scans = path("c", "sequences", first_id, "scans.pvd")
+accuracy = articulate.vtkScanAccuracy()
+accuracy.SetScanFileName(scans)
+accuracy.SetTruthFileName(scans)
+check(accuracy.Run() and accuracy.GetRMS() < 1.5 and accuracy.GetGrossShare() < 0.05 and accuracy.GetCoverage() > 0.5
+      and accuracy.GetNumberOfFrames() > 10,
+      "the scans against their truth: %.3f mm, %.2f %% gross, %.0f %% covered %s" % (
+          accuracy.GetRMS(), 100 * accuracy.GetGrossShare(), 100 * accuracy.GetCoverage(), accuracy.GetErrorMessage()))
+os.makedirs(path("moved-scans", "scans"), exist_ok=True)
+lines = open(scans).read().splitlines()
+kept, taken = [], 0
+for line in lines:
+    if "<DataSet" in line:
+        if taken == 5:
+            continue
+        name = line.split('file="')[1].split('"')[0]
+        frame = ioxml.vtkXMLImageDataReader()
+        frame.SetFileName(os.path.join(os.path.dirname(scans), name))
+        frame.Update()
+        image = frame.GetOutput()
+        coordinates = image.GetPointData().GetArray("Coordinates")
+        for k in range(coordinates.GetNumberOfTuples()):
+            coordinates.SetComponent(k, 2, coordinates.GetComponent(k, 2) + 10.0)
+        writer = ioxml.vtkXMLImageDataWriter()
+        writer.SetInputData(image)
+        writer.SetFileName(path("moved-scans", name))
+        writer.Write()
+        taken += 1
+    kept.append(line)
+open(path("moved-scans", "scans.pvd"), "w").write("\n".join(kept) + "\n")
+moved = articulate.vtkScanAccuracy()
+moved.SetScanFileName(path("moved-scans", "scans.pvd"))
+moved.SetTruthFileName(scans)
+check(moved.Run() and moved.GetNumberOfFrames() == 5 and moved.GetGrossShare() > 0.99 and moved.GetRMSAll() > 9.0,
+      "the scans moved 10 mm: %.2f %% gross, all %.2f mm %s" % (100 * moved.GetGrossShare(), moved.GetRMSAll(),
+                                                               moved.GetErrorMessage()))
+
 # One code path: vtkCorpusLabeling from Python labels the corpus as `articulate label` did.
 written = {i: open(path("c", "sequences", i, "labels.tsv")).read() for i in os.listdir(path("c", "sequences"))}
 labeling = articulate.vtkCorpusLabeling()
