@@ -18,6 +18,7 @@
 #include "ArticulateSpeechCommands.h"
 
 #include "vtkArticulateArrayNames.h"
+#include "vtkCorpusCheck.h"
 #include "vtkCorpusManifest.h"
 #include "vtkNew.h"
 #include "vtkPhonemeInventory.h"
@@ -199,6 +200,25 @@ void RunInfo(const std::string& corpus)
     Verbose("  " + manifest->GetSequenceId(i) + "\t" + manifest->GetSequenceKind(i) + "\t" +
       std::to_string(manifest->GetSequenceNumberOfFrames(i)) + " frames\t" +
       manifest->GetSequenceText(i));
+  }
+  // The folder against the manifest: every problem a line, then one error.
+  vtkNew<vtkCorpusCheck> check;
+  check->SetCorpus(corpus.c_str());
+  articulate::cli::ObserveErrors(check);
+  const bool ok = check->Run();
+  for (int i = 0; i < check->GetNumberOfNotes(); ++i)
+  {
+    Say("  " + check->GetNote(i));
+  }
+  for (int i = 0; i < check->GetNumberOfProblems(); ++i)
+  {
+    std::fprintf(stderr, "articulate: problem: %s\n", check->GetProblem(i).c_str());
+  }
+  if (!ok)
+  {
+    throw CommandError(*check->GetErrorMessage() ? std::string(check->GetErrorMessage())
+                                                 : corpus + ": " + std::to_string(check->GetNumberOfProblems()) +
+          " problem" + (check->GetNumberOfProblems() > 1 ? "s" : "") + " (above)");
   }
 }
 

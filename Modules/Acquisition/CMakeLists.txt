@@ -1,4 +1,5 @@
 set(classes
+  vtkCorpusCheck
   vtkPhaseShiftReader
   vtkRawScanReader
   vtkScanPointCloudWriter

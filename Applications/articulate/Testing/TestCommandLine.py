@@ -81,7 +81,31 @@ check("Stages run: Core, Simulation (simulate), Acquisition (decode), Preprocess
       and os.path.exists(os.path.join(work, "demo", "registered", "short-02", "frames.pvd")),
       "demo says what it ran: %r" % out)
 rc, out, err = run("info", "demo")
-check(rc == 0 and "corpus 'simulated' (simulated): 2 sequences" in out and "calibrated" in out, "info: %r %r" % (out, err))
+check(rc == 0 and "corpus 'simulated' (simulated): 2 sequences" in out and "calibrated" in out and not err,
+      "info: %r %r" % (out, err))
+# info checks the folder against its manifest: a sequence without a folder,
+# a frame count that differs, a missing frame, another image size.
+import shutil
+shutil.copytree(os.path.join(work, "demo", "sequences"), os.path.join(work, "broken", "sequences"))
+shutil.copy(os.path.join(work, "demo", "calibration.json"), os.path.join(work, "broken"))
+manifest = json.load(open(os.path.join(work, "demo", "corpus.json")))
+manifest["sequences"][0]["frames"] += 5
+manifest["sequences"].append({"id": "ghost", "frames": 10, "kind": "sentence", "text": "Nobody here."})
+json.dump(manifest, open(os.path.join(work, "broken", "corpus.json"), "w"))
+os.remove(os.path.join(work, "broken", "sequences", "short-02", "scans", "frame_00003.vti"))
+rc, out, err = run("info", "broken")
+problems = [l for l in err.splitlines() if l.startswith("articulate: problem:")]
+check(rc == 1 and len(problems) == 3 and "ghost of corpus.json has no folder" in err and "112 frames" not in err
+      and "107 frames where corpus.json says 112" in err and "1 frame file missing (scans/frame_00003.vti)" in err
+      and "articulate: error: broken: 3 problems (above)" in err, "info on a broken corpus: %r" % err)
+manifest = json.load(open(os.path.join(work, "demo", "corpus.json")))
+manifest["image_size"] = [320, 240]
+json.dump(manifest, open(os.path.join(work, "broken", "corpus.json"), "w"))
+shutil.copy(os.path.join(work, "demo", "sequences", "short-02", "scans", "frame_00004.vti"),
+            os.path.join(work, "broken", "sequences", "short-02", "scans", "frame_00003.vti"))
+rc, out, err = run("info", "broken")
+check(rc == 1 and "where corpus.json says images are 320x240" in err and "a camera of 160x120" in err,
+      "info on another image size: %r" % err)
 with open(os.path.join(work, "demo", "corpus.json"), "a") as f:
     f.write("}")
 rc, out, err = run("info", "demo")
