@@ -21,6 +21,7 @@ struct ExportOptions
 {
   std::string Source;
   std::string Model;
+  std::string Sequence;
   std::string GLB;
   std::string Video;
   std::string Cues;
@@ -46,6 +47,7 @@ void RunExport(const ExportOptions& o)
   vtkNew<vtkAnimationExport> exporter;
   exporter->SetSource(o.Source.c_str());
   exporter->SetModelDirectory(o.Model.c_str());
+  exporter->SetSequence(o.Sequence.c_str());
   exporter->SetGLBFile(o.GLB.c_str());
   exporter->SetVideoFile(o.Video.c_str());
   exporter->SetCuesFile(o.Cues.c_str());
@@ -132,6 +134,7 @@ void AddExportCommands(CLI::App& app, std::vector<Command>& commands)
     "An animation (articulate synthesize) or a registered sequence (CORPUS/registered/<id>) as a glTF morph-target "
     "animation, an MP4 with its audio, mouth cues, a browser page and meshes");
   e->add_option("source", o->Source, "Animation folder, or CORPUS/registered/<id>")->required();
+  e->add_option("--sequence", o->Sequence, "The sequence of a corpus or model folder (default: the first)");
   e->add_option("--model", o->Model, "Model folder (default: the model beside the animation, CORPUS/model)");
   e->add_option("--glb", o->GLB, "glTF 2.0 binary: the mean face, the components as morph targets, the weights animated");
   e->add_option("--video", o->Video, "MP4 (H.264 + AAC) of the face with its audio (needs an X display: xvfb-run)");

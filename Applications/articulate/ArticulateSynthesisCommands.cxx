@@ -2,6 +2,7 @@
 
 #include "ArticulateProgress.h"
 
+#include "vtkArticulateAtomicFile.h"
 #include "vtkNew.h"
 #include "vtkTable.h"
 #include "vtkSynthesisEvaluation.h"
@@ -107,13 +108,7 @@ void RunSpeakWithModel(const std::string& text, const std::string& model, const 
   const std::string& voice, int wordsPerMinute)
 {
   SynthesizeOptions o;
-  std::string folder = model;
-  while (folder.size() > 1 && folder.back() == '/')
-  {
-    folder.pop_back();
-  }
-  const std::size_t slash = folder.rfind('/');
-  o.Corpus = slash == std::string::npos ? "." : folder.substr(0, slash);
+  o.Corpus = ParentFolder(model);
   o.Model = model;
   o.Text = text;
   o.Out = out;

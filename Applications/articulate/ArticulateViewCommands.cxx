@@ -7,6 +7,7 @@
 #include "vtkManifoldInspector.h"
 #include "vtkMeshInspector.h"
 #include "vtkMorphableModelReader.h"
+#include "vtkArticulateAtomicFile.h"
 #include "vtkNew.h"
 #include "vtkAlgorithmOutput.h"
 #include "vtkCoefficientCurvesView.h"
@@ -44,45 +45,12 @@ struct ViewOptions
   double Time = 0.0;
 };
 
-std::string Parent(std::string path)
-{
-  while (path.size() > 1 && path.back() == '/')
-  {
-    path.pop_back();
-  }
-  const std::size_t slash = path.rfind('/');
-  return slash == std::string::npos ? "." : path.substr(0, slash);
-}
-
-/// A corpus or a model folder stands for one of its registered sequences.
-std::string PlayedSource(const std::string& source, const std::string& sequence, std::string& model)
-{
-  std::string corpus;
-  if (Exists(layout::Manifest(source)))
-  {
-    corpus = source;
-  }
-  else if (Exists(layout::ModelMesh(source)) && Exists(layout::Manifest(Parent(source))))
-  {
-    corpus = Parent(source);
-    if (model.empty())
-    {
-      model = source;
-    }
-  }
-  else
-  {
-    return source;
-  }
-  const std::string id = sequence.empty() ? CorpusSequenceIds(corpus).front() : sequence;
-  return layout::RegisteredFolder(corpus) + "/" + id;
-}
-
-vtkSmartPointer<vtkAnimationSource> Resolved(const std::string& source, const std::string& model)
+vtkSmartPointer<vtkAnimationSource> Resolved(const std::string& source, const std::string& model, const std::string& sequence)
 {
   auto resolved = vtkSmartPointer<vtkAnimationSource>::New();
   resolved->SetSource(source.c_str());
   resolved->SetModelDirectory(model.c_str());
+  resolved->SetSequence(sequence.c_str());
   ObserveErrors(resolved);
   if (!resolved->Resolve())
   {
@@ -139,7 +107,7 @@ void RunView(ViewOptions o)
     {
       throw CommandError("--dims '" + o.Dimensions + "' is not three numbers I,J,K");
     }
-    const std::string model = o.Model.empty() ? layout::ModelFolder(Parent(o.Source)) : o.Model;
+    const std::string model = o.Model.empty() ? layout::ModelFolder(ParentFolder(o.Source)) : o.Model;
     vtkNew<vtkDelimitedTableReader> embedding;
     embedding->SetFileName(layout::Embedding(o.Source).c_str());
     ObserveErrors(embedding);
@@ -181,9 +149,8 @@ void RunView(ViewOptions o)
   }
 
   // An animation, a registered sequence, a corpus or a model: the mesh inspector.
-  std::string model = o.Model;
-  const std::string source = PlayedSource(o.Source, o.Sequence, model);
-  vtkSmartPointer<vtkAnimationSource> played = Resolved(source, model);
+  vtkSmartPointer<vtkAnimationSource> played = Resolved(o.Source, o.Model, o.Sequence);
+  const std::string source = played->GetPlayedFolder();
   vtkSmartPointer<vtkAnimationSource> compared;
   if (o.Chart)
   {
@@ -197,10 +164,8 @@ void RunView(ViewOptions o)
     add(played, source);
     if (!o.Compare.empty())
     {
-      std::string compareModel = o.Model;
-      const std::string other = PlayedSource(o.Compare, o.Sequence, compareModel);
-      compared = Resolved(other, compareModel);
-      add(compared, other);
+      compared = Resolved(o.Compare, o.Model, o.Sequence);
+      add(compared, compared->GetPlayedFolder());
     }
     chart->SetComponent(o.Component);
     chart->SetSize(width, height);
@@ -224,11 +189,9 @@ void RunView(ViewOptions o)
   view->SetTitle(source.c_str());
   if (!o.Compare.empty())
   {
-    std::string compareModel = o.Model;
-    const std::string other = PlayedSource(o.Compare, o.Sequence, compareModel);
-    compared = Resolved(other, compareModel);
+    compared = Resolved(o.Compare, o.Model, o.Sequence);
     view->SetComparisonConnection(compared->GetFacesPort());
-    view->SetComparisonTitle(other.c_str());
+    view->SetComparisonTitle(compared->GetPlayedFolder());
   }
   if (played->GetSegments())
   {

@@ -131,6 +131,32 @@ void AtomicFile::Commit()
   this->Committed = true;
 }
 
+namespace
+{
+std::string WithoutTrailingSlashes(std::string path)
+{
+  while (path.size() > 1 && path.back() == '/')
+  {
+    path.pop_back();
+  }
+  return path;
+}
+} // namespace
+
+std::string ParentFolder(const std::string& path)
+{
+  const std::string p = WithoutTrailingSlashes(path);
+  const std::size_t slash = p.rfind('/');
+  return slash == std::string::npos ? "." : slash == 0 ? "/" : p.substr(0, slash);
+}
+
+std::string LastPathPart(const std::string& path)
+{
+  const std::string p = WithoutTrailingSlashes(path);
+  const std::size_t slash = p.rfind('/');
+  return slash == std::string::npos ? p : p.substr(slash + 1);
+}
+
 void MakeDirectories(const std::string& path)
 {
   std::size_t from = 0;

@@ -45,6 +45,11 @@ private:
 /// Creates a folder and its parents; std::runtime_error "PATH: reason" when it cannot.
 ARTICULATECORE_EXPORT void MakeDirectories(const std::string& path);
 
+/// The folder a path is in ("a/b/" and "a/b" -> "a"; "b" -> "."; "/b" -> "/").
+ARTICULATECORE_EXPORT std::string ParentFolder(const std::string& path);
+/// A path's last part ("a/b/" -> "b").
+ARTICULATECORE_EXPORT std::string LastPathPart(const std::string& path);
+
 /// Removes a folder and everything in it (no error when it does not exist).
 ARTICULATECORE_EXPORT void RemoveDirectory(const std::string& path);
 

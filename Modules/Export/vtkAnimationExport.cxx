@@ -26,27 +26,7 @@ vtkStandardNewMacro(vtkAnimationExport);
 
 namespace
 {
-std::string Parent(const std::string& path)
-{
-  std::string p = path;
-  while (p.size() > 1 && p.back() == '/')
-  {
-    p.pop_back();
-  }
-  const std::size_t slash = p.rfind('/');
-  return slash == std::string::npos ? "." : slash == 0 ? "/" : p.substr(0, slash);
-}
 
-std::string BaseName(const std::string& path)
-{
-  std::string p = path;
-  while (p.size() > 1 && p.back() == '/')
-  {
-    p.pop_back();
-  }
-  const std::size_t slash = p.rfind('/');
-  return slash == std::string::npos ? p : p.substr(slash + 1);
-}
 
 /// A file of ours that is removed when the scope ends, however it ends.
 struct RemovedOnExit
@@ -83,6 +63,7 @@ bool vtkAnimationExport::Run()
     vtkNew<vtkAnimationSource> source;
     source->SetSource(this->Source.c_str());
     source->SetModelDirectory(this->ModelDirectory.c_str());
+    source->SetSequence(this->Sequence.c_str());
     source->SetSubdivisions(this->Subdivisions);
     QuietMessages(source);
     if (!source->Resolve())
@@ -106,7 +87,7 @@ bool vtkAnimationExport::Run()
     {
       if (!file.empty())
       {
-        MakeDirectories(Parent(file));
+        MakeDirectories(articulate::ParentFolder(file));
       }
     }
     this->SourceKind = source->GetSourceKind();
@@ -157,7 +138,7 @@ bool vtkAnimationExport::Run()
       page->SetFileName(this->HTMLFile.c_str());
       page->SetGLBFile(glbFile.c_str());
       page->SetAudioFile(audioFile.c_str());
-      page->SetTitle(("Articulate: " + BaseName(this->Source)).c_str());
+      page->SetTitle(("Articulate: " + articulate::LastPathPart(this->Source)).c_str());
       QuietMessages(page);
       if (!page->Write())
       {

@@ -3,7 +3,8 @@
  * @brief   An animation, or a registered sequence, in the formats other tools read: what `articulate export` runs.
  *
  * For C++ and Python users alike. The Source is an animation folder
- * (vtkUtteranceSynthesis) or a registered sequence (`CORPUS/registered/<id>`),
+ * (vtkUtteranceSynthesis), a registered sequence (`CORPUS/registered/<id>`)
+ * or a corpus (its Sequence),
  * resolved by vtkAnimationSource into its model, faces, phonemes and audio.
  *
  * Each output that is set is written, every one starting at the
@@ -50,6 +51,9 @@ public:
   vtkGetCharFromStdStringMacro(Source);
   vtkSetStdStringFromCharMacro(ModelDirectory);
   vtkGetCharFromStdStringMacro(ModelDirectory);
+  /// For a corpus or model folder: the sequence (default: the first).
+  vtkSetStdStringFromCharMacro(Sequence);
+  vtkGetCharFromStdStringMacro(Sequence);
   ///@}
 
   ///@{
@@ -115,6 +119,7 @@ protected:
 
   std::string Source;
   std::string ModelDirectory;
+  std::string Sequence;
   std::string GLBFile;
   std::string VideoFile;
   std::string CuesFile;

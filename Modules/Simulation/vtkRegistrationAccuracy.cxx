@@ -1,6 +1,7 @@
 #include "vtkRegistrationAccuracy.h"
 
 #include "ArticulateAlgorithmErrors.h"
+#include "vtkArticulateAtomicFile.h"
 #include "ArticulateCollectionFile.h"
 #include "ArticulateCorpusLayout.h"
 #include "vtkArticulateArrayNames.h"
@@ -98,11 +99,6 @@ std::string TruthOf(const std::string& corpus, const std::string& id)
   return std::ifstream(truth).good() ? truth : articulate::layout::SequenceScans(corpus, id);
 }
 
-std::string Folder(const std::string& file)
-{
-  const std::size_t slash = file.rfind('/');
-  return slash == std::string::npos ? "." : file.substr(0, slash);
-}
 } // namespace
 
 void vtkRegistrationAccuracy::SetVertexWeights(vtkDataArray* weights)
@@ -159,7 +155,7 @@ bool vtkRegistrationAccuracy::Run()
     const std::vector<CollectionEntry> referenceFrames =
       ReadCollection(layout::RegisteredFrames(this->Corpus, referenceId));
     const vtkSmartPointer<vtkPolyData> referenceMesh =
-      ReadMesh(Folder(layout::RegisteredFrames(this->Corpus, referenceId)) + "/" + referenceFrames.at(referenceFrame).File);
+      ReadMesh(articulate::ParentFolder(layout::RegisteredFrames(this->Corpus, referenceId)) + "/" + referenceFrames.at(referenceFrame).File);
     const vtkIdType n = referenceMesh->GetNumberOfPoints();
     std::vector<Eigen::Vector3d> vertexRest(static_cast<std::size_t>(n));
     std::vector<vtkIdType> vertices;
@@ -229,7 +225,7 @@ bool vtkRegistrationAccuracy::Run()
           }
         }
         pixels.Build();
-        const vtkSmartPointer<vtkPolyData> mesh = ReadMesh(Folder(framesFile) + "/" + frames[static_cast<std::size_t>(f)].File);
+        const vtkSmartPointer<vtkPolyData> mesh = ReadMesh(articulate::ParentFolder(framesFile) + "/" + frames[static_cast<std::size_t>(f)].File);
         const Eigen::Matrix3d rotation = poses[static_cast<std::size_t>(f)].leftCols<3>();
         const Eigen::Vector3d translation = poses[static_cast<std::size_t>(f)].col(3);
         for (vtkIdType v : vertices)

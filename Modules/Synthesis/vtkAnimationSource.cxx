@@ -1,10 +1,12 @@
 #include "vtkAnimationSource.h"
 
 #include "ArticulateAlgorithmErrors.h"
+#include "vtkArticulateAtomicFile.h"
 #include "ArticulateCorpusLayout.h"
 #include "ArticulateTimeSteps.h"
 #include "vtkAlgorithmOutput.h"
 #include "vtkCoefficientTableReader.h"
+#include "vtkCorpusManifest.h"
 #include "vtkDelimitedTableReader.h"
 #include "vtkInformation.h"
 #include "vtkModelReconstruction.h"
@@ -34,28 +36,8 @@ bool Exists(const std::string& path)
   return ::stat(path.c_str(), &s) == 0;
 }
 
-std::string Trimmed(std::string path)
-{
-  while (path.size() > 1 && path.back() == '/')
-  {
-    path.pop_back();
-  }
-  return path;
-}
 
-std::string Parent(const std::string& path)
-{
-  const std::string p = Trimmed(path);
-  const std::size_t slash = p.rfind('/');
-  return slash == std::string::npos ? "." : slash == 0 ? "/" : p.substr(0, slash);
-}
 
-std::string BaseName(const std::string& path)
-{
-  const std::string p = Trimmed(path);
-  const std::size_t slash = p.rfind('/');
-  return slash == std::string::npos ? p : p.substr(slash + 1);
-}
 
 void Check(const std::string& error)
 {
@@ -78,35 +60,66 @@ bool vtkAnimationSource::Resolve()
       throw std::runtime_error("vtkAnimationSource: no Source (an animation folder or CORPUS/registered/<id>)");
     }
     this->ModelFolder = this->ModelDirectory;
+    // A corpus, or its model folder, stands for one of its registered sequences.
+    std::string source = this->Source;
+    std::string corpusOf;
+    if (Exists(layout::Manifest(source)))
+    {
+      corpusOf = source;
+    }
+    else if (Exists(layout::ModelMesh(source)) && Exists(layout::Manifest(ParentFolder(source))))
+    {
+      corpusOf = ParentFolder(source);
+      if (this->ModelFolder.empty())
+      {
+        this->ModelFolder = source;
+      }
+    }
+    if (!corpusOf.empty())
+    {
+      std::string id = this->Sequence;
+      if (id.empty())
+      {
+        vtkNew<vtkCorpusManifest> manifest;
+        if (!manifest->Read(layout::Manifest(corpusOf)) || manifest->GetNumberOfSequences() == 0)
+        {
+          throw std::runtime_error(*manifest->GetErrorMessage() ? manifest->GetErrorMessage()
+                                                                 : corpusOf + ": no sequences to play");
+        }
+        id = manifest->GetSequenceId(0);
+      }
+      source = layout::RegisteredFolder(corpusOf) + "/" + id;
+    }
+    this->PlayedFolder = source;
     this->SequenceId.clear();
     this->PhonemesFile.clear();
     this->AudioFile.clear();
     this->Segments = nullptr;
-    if (Exists(layout::AnimationTrajectory(this->Source)))
+    if (Exists(layout::AnimationTrajectory(source)))
     {
       this->SourceKind = "animation";
       if (this->ModelFolder.empty())
       {
-        this->ModelFolder = layout::ModelFolder(Parent(this->Source));
+        this->ModelFolder = layout::ModelFolder(ParentFolder(source));
         if (!Exists(layout::ModelMesh(this->ModelFolder)))
         {
-          throw std::runtime_error(this->Source + ": no model beside the animation (" + this->ModelFolder +
+          throw std::runtime_error(source + ": no model beside the animation (" + this->ModelFolder +
             "): say which model it was made with (ModelDirectory, --model)");
         }
       }
-      this->CoefficientsFile = layout::AnimationTrajectory(this->Source);
-      this->PhonemesFile = Exists(layout::AnimationPhonemes(this->Source)) ? layout::AnimationPhonemes(this->Source) : "";
-      this->AudioFile = Exists(layout::AnimationAudio(this->Source)) ? layout::AnimationAudio(this->Source) : "";
+      this->CoefficientsFile = layout::AnimationTrajectory(source);
+      this->PhonemesFile = Exists(layout::AnimationPhonemes(source)) ? layout::AnimationPhonemes(source) : "";
+      this->AudioFile = Exists(layout::AnimationAudio(source)) ? layout::AnimationAudio(source) : "";
       auto reader = vtkSmartPointer<vtkDelimitedTableReader>::New();
       reader->SetFileName(this->CoefficientsFile.c_str());
       reader->NumericOnlyOn();
       this->Coefficients = reader;
     }
-    else if (Exists(this->Source + "/frames.pvd") && BaseName(Parent(this->Source)) == "registered")
+    else if (Exists(source + "/frames.pvd") && LastPathPart(ParentFolder(source)) == "registered")
     {
       this->SourceKind = "recording";
-      const std::string corpus = Parent(Parent(this->Source));
-      this->SequenceId = BaseName(this->Source);
+      const std::string corpus = ParentFolder(ParentFolder(source));
+      this->SequenceId = LastPathPart(source);
       if (this->ModelFolder.empty())
       {
         this->ModelFolder = layout::ModelFolder(corpus);
@@ -134,8 +147,8 @@ bool vtkAnimationSource::Resolve()
     }
     else
     {
-      throw std::runtime_error(this->Source + ": neither an animation folder (trajectory.tsv) nor a registered "
-                                              "sequence (CORPUS/registered/<id>/frames.pvd)");
+      throw std::runtime_error(source + ": neither an animation folder (trajectory.tsv) nor a registered "
+                                              "sequence (CORPUS/registered/<id>/frames.pvd), a corpus or its model folder");
     }
 
     this->Model = vtkSmartPointer<vtkMorphableModelReader>::New();
@@ -177,7 +190,7 @@ bool vtkAnimationSource::Resolve()
     if (this->SourceKind == "recording" && !this->AudioFile.empty())
     {
       this->AudioOffset =
-        ReadSessionSync(layout::SequenceSync(Parent(Parent(this->Source)), this->SequenceId)).AudioTime(this->FirstTime);
+        ReadSessionSync(layout::SequenceSync(ParentFolder(ParentFolder(this->PlayedFolder)), this->SequenceId)).AudioTime(this->FirstTime);
     }
     else if (!this->AudioFile.empty())
     {
@@ -231,7 +244,7 @@ int vtkAnimationSource::GetNumberOfInputs() const
 
 std::string vtkAnimationSource::GetInputs(int i) const
 {
-  const std::string inputs[] = { this->Source, this->ModelFolder, this->CoefficientsFile, this->PhonemesFile,
+  const std::string inputs[] = { this->PlayedFolder, this->ModelFolder, this->CoefficientsFile, this->PhonemesFile,
     this->AudioFile };
   return i >= 0 && i < 5 ? inputs[i] : std::string();
 }

@@ -11,7 +11,10 @@
  * - a registered sequence, `CORPUS/registered/<id>`: played through the
  *   model (by default `CORPUS/model`) by its rows of `coefficients.tsv`; its
  *   audio and phonemes those of `CORPUS/sequences/<id>`, put beside the
- *   frames by the label stage's `sync.json`.
+ *   frames by the label stage's `sync.json`;
+ * - a corpus, or its model folder: one of its registered sequences
+ *   (Sequence, default the manifest's first), as above (a model folder is
+ *   then the model played through).
  *
  * Resolve() reads the model and the coefficients and builds the pipeline:
  * the model (smoothed by Subdivisions levels of vtkSubdivisionSurfaceFilter
@@ -56,6 +59,12 @@ public:
   ///@}
 
   ///@{
+  /// For a corpus or model folder: the sequence to play (default empty: the first).
+  vtkSetStdStringFromCharMacro(Sequence);
+  vtkGetCharFromStdStringMacro(Sequence);
+  ///@}
+
+  ///@{
   /// Levels of subdivision of the model (default 0: its own mesh).
   vtkSetClampMacro(Subdivisions, int, 0, 4);
   vtkGetMacro(Subdivisions, int);
@@ -66,9 +75,11 @@ public:
   vtkGetCharFromStdStringMacro(ErrorMessage);
 
   ///@{
-  /// After Resolve: "animation" or "recording", and the files it read (the
+  /// After Resolve: "animation" or "recording", the folder played
+  /// (CORPUS/registered/<id> for a corpus), and the files it read (the
   /// phonemes and audio empty when there are none).
   vtkGetCharFromStdStringMacro(SourceKind);
+  vtkGetCharFromStdStringMacro(PlayedFolder);
   vtkGetCharFromStdStringMacro(ModelFolder);
   vtkGetCharFromStdStringMacro(CoefficientsFile);
   vtkGetCharFromStdStringMacro(SequenceId);
@@ -108,9 +119,11 @@ protected:
 
   std::string Source;
   std::string ModelDirectory;
+  std::string Sequence;
   int Subdivisions = 0;
   std::string ErrorMessage;
   std::string SourceKind;
+  std::string PlayedFolder;
   std::string ModelFolder;
   std::string CoefficientsFile;
   std::string SequenceId;

@@ -311,7 +311,7 @@ if os.path.exists(path("coffee", "trajectory.tsv")):
         check(abs(first_open - onset) <= 0.041, "cues in the frames' time: first at %.3f, speech at %.3f" % (first_open, onset))
     open(path("keep.tsv"), "w").write("mine")
     for args, expected in ((["export", "coffee", "--model", "c/model"], "nothing to export"),
-                           (["export", "c", "--glb", "x.glb"], "neither an animation folder"),
+                           (["export", "c/analysis", "--glb", "x.glb"], "neither an animation folder"),
                            (["export", "coffee", "--glb", "x.glb"], "--model"),
                            (["export", "coffee", "--model", "c/model", "--glb", "x.gltf"], "ends in .glb"),
                            (["export", "coffee", "--model", "c/model", "--cues", "coffee/phonemes.tsv"], "coffee/phonemes.tsv"),
