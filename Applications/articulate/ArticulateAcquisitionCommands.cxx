@@ -214,27 +214,16 @@ void RunDecodeCorpus(const std::string& corpus)
 void RunDecodeDemo(const std::string& corpus)
 {
   RunDecodeCorpus(corpus, "");
-  double rms = 0.0, gross = 0.0, coverage = 0.0;
-  int frames = 0;
-  for (const std::string& id : CorpusSequenceIds(corpus))
+  vtkNew<vtkScanAccuracy> accuracy;
+  accuracy->SetCorpus(corpus.c_str());
+  ObserveErrors(accuracy);
+  if (!accuracy->Run())
   {
-    vtkNew<vtkScanAccuracy> accuracy;
-    accuracy->SetScanFileName(layout::SequenceScans(corpus, id).c_str());
-    accuracy->SetTruthFileName(layout::TruthScans(corpus, id).c_str());
-    ObserveErrors(accuracy);
-    if (!accuracy->Run())
-    {
-      throw CommandError(accuracy->GetErrorMessage());
-    }
-    const int n = accuracy->GetNumberOfFrames();
-    rms += n * accuracy->GetRMS() * accuracy->GetRMS();
-    gross += n * accuracy->GetGrossShare();
-    coverage += n * accuracy->GetCoverage();
-    frames += n;
+    throw CommandError(accuracy->GetErrorMessage());
   }
-  frames = std::max(frames, 1);
-  Say("[decode] against the truth: " + Fixed(std::sqrt(rms / frames), 3) + " mm RMS, " + Fixed(100 * gross / frames, 2) +
-    " % gross errors (> 5 mm), " + Fixed(100 * coverage / frames, 1) + " % of the lit skin decoded");
+  Say("[decode] against the truth: " + Fixed(accuracy->GetRMS(), 3) + " mm RMS, " +
+    Fixed(100 * accuracy->GetGrossShare(), 2) + " % gross errors (> 5 mm), " + Fixed(100 * accuracy->GetCoverage(), 1) +
+    " % of the lit skin decoded");
 }
 
 namespace

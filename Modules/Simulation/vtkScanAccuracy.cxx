@@ -1,7 +1,9 @@
 #include "vtkScanAccuracy.h"
 
 #include "ArticulateAlgorithmErrors.h"
+#include "ArticulateCorpusLayout.h"
 #include "vtkArticulateArrayNames.h"
+#include "vtkCorpusManifest.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
@@ -12,6 +14,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <utility>
+#include <vector>
 #include <stdexcept>
 
 vtkStandardNewMacro(vtkScanAccuracy);
@@ -93,38 +98,73 @@ double ScanErrors::Coverage() const
 }
 } // namespace articulate
 
+namespace
+{
+/// Adds a sequence's frames to the tallies; the number of frames compared.
+int Tally(const std::string& scanFile, const std::string& truthFile, double grossError, articulate::ScanErrors& errors)
+{
+  using namespace articulate;
+  vtkNew<vtkScanSequenceReader> scans, truth;
+  scans->SetFileName(scanFile.c_str());
+  truth->SetFileName(truthFile.c_str());
+  QuietMessages(scans);
+  QuietMessages(truth);
+  scans->UpdateInformation();
+  truth->UpdateInformation();
+  for (vtkScanSequenceReader* r : { scans.Get(), truth.Get() })
+  {
+    if (*r->GetErrorMessage() || r->GetNumberOfFrames() == 0)
+    {
+      throw std::runtime_error(*r->GetErrorMessage() ? r->GetErrorMessage() : std::string(r->GetFileName()) + ": no frames");
+    }
+  }
+  const int frames = std::min(scans->GetNumberOfFrames(), truth->GetNumberOfFrames());
+  for (int f = 0; f < frames; ++f)
+  {
+    scans->UpdateTimeStep(scans->GetFrameTime(f));
+    truth->UpdateTimeStep(truth->GetFrameTime(f));
+    try
+    {
+      errors.Add(scans->GetOutput(), truth->GetOutput(), grossError);
+    }
+    catch (const std::runtime_error& e)
+    {
+      throw std::runtime_error(scanFile + ", frame " + std::to_string(f) + ": " + e.what());
+    }
+  }
+  return frames;
+}
+} // namespace
+
 bool vtkScanAccuracy::Run()
 {
   return articulate::RunReportingErrors(this, this->ErrorMessage, [this] {
     using namespace articulate;
-    vtkNew<vtkScanSequenceReader> scans, truth;
-    scans->SetFileName(this->ScanFileName.c_str());
-    truth->SetFileName(this->TruthFileName.c_str());
-    QuietMessages(scans);
-    QuietMessages(truth);
-    scans->UpdateInformation();
-    truth->UpdateInformation();
-    for (vtkScanSequenceReader* r : { scans.Get(), truth.Get() })
+    std::vector<std::pair<std::string, std::string>> pairs;
+    if (this->Corpus.empty())
     {
-      if (*r->GetErrorMessage() || r->GetNumberOfFrames() == 0)
+      pairs.emplace_back(this->ScanFileName, this->TruthFileName);
+    }
+    else
+    {
+      vtkNew<vtkCorpusManifest> manifest;
+      if (!manifest->Read(layout::Manifest(this->Corpus)))
       {
-        throw std::runtime_error(*r->GetErrorMessage() ? r->GetErrorMessage() : std::string(r->GetFileName()) + ": no frames");
+        throw std::runtime_error(manifest->GetErrorMessage());
+      }
+      for (int i = 0; i < manifest->GetNumberOfSequences(); ++i)
+      {
+        const std::string id = manifest->GetSequenceId(i);
+        const std::string truth = layout::TruthScans(this->Corpus, id);
+        pairs.emplace_back(layout::SequenceScans(this->Corpus, id),
+          std::ifstream(truth).good() ? truth : layout::SequenceScans(this->Corpus, id));
       }
     }
-    const int frames = std::min(scans->GetNumberOfFrames(), truth->GetNumberOfFrames());
     ScanErrors errors;
-    for (int f = 0; f < frames; ++f)
+    int frames = 0;
+    for (const auto& pair : pairs)
     {
-      scans->UpdateTimeStep(scans->GetFrameTime(f));
-      truth->UpdateTimeStep(truth->GetFrameTime(f));
-      try
-      {
-        errors.Add(scans->GetOutput(), truth->GetOutput(), this->GrossError);
-      }
-      catch (const std::runtime_error& e)
-      {
-        throw std::runtime_error(this->ScanFileName + ", frame " + std::to_string(f) + ": " + e.what());
-      }
+      frames += Tally(pair.first, pair.second, this->GrossError, errors);
     }
     this->NumberOfFrames = frames;
     this->RMS = errors.RMS();
@@ -139,5 +179,6 @@ void vtkScanAccuracy::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "ScanFileName: " << this->ScanFileName << "\n";
   os << indent << "TruthFileName: " << this->TruthFileName << "\n";
+  os << indent << "Corpus: " << this->Corpus << "\n";
   os << indent << "GrossError: " << this->GrossError << "\n";
 }

@@ -11,6 +11,9 @@
  * decoded; a decoded pixel more than GrossError mm (default 5) from its true
  * point is a gross error (GrossShare); RMS is over the others (the
  * measurement noise), RMSAll over all decoded (BENCHMARKS.md's figures).
+ * With Corpus set instead of the two files, every sequence of the corpus
+ * (`sequences/<id>/scans.pvd` against `truth/<id>/scans.pvd`, or the scans
+ * themselves for a corpus simulated as scans) is counted together.
  */
 #ifndef vtkScanAccuracy_h
 #define vtkScanAccuracy_h
@@ -53,6 +56,9 @@ public:
   vtkGetCharFromStdStringMacro(ScanFileName);
   vtkSetStdStringFromCharMacro(TruthFileName);
   vtkGetCharFromStdStringMacro(TruthFileName);
+  /// A simulated corpus: all its sequences (default empty: the two files).
+  vtkSetStdStringFromCharMacro(Corpus);
+  vtkGetCharFromStdStringMacro(Corpus);
   ///@}
 
   ///@{
@@ -80,6 +86,7 @@ protected:
 
   std::string ScanFileName;
   std::string TruthFileName;
+  std::string Corpus;
   double GrossError = 5.0;
   std::string ErrorMessage;
   double RMS = 0.0;

@@ -240,6 +240,11 @@ check(accuracy.Run() and accuracy.GetRMS() < 1.5 and accuracy.GetGrossShare() < 
       and accuracy.GetNumberOfFrames() > 10,
       "the scans against their truth: %.3f mm, %.2f %% gross, %.0f %% covered %s" % (
           accuracy.GetRMS(), 100 * accuracy.GetGrossShare(), 100 * accuracy.GetCoverage(), accuracy.GetErrorMessage()))
+# The corpus as a whole counts every sequence's frames.
+pooled = articulate.vtkScanAccuracy()
+pooled.SetCorpus(path("c"))
+check(pooled.Run() and pooled.GetNumberOfFrames() > accuracy.GetNumberOfFrames() and pooled.GetRMS() < 1.5,
+      "the corpus's scans: %d frames, %.3f mm %s" % (pooled.GetNumberOfFrames(), pooled.GetRMS(), pooled.GetErrorMessage()))
 os.makedirs(path("moved-scans", "scans"), exist_ok=True)
 lines = open(scans).read().splitlines()
 kept, taken = [], 0
