@@ -2,6 +2,7 @@ vtk_add_test_cxx(ArticulateSpeechCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
   TestBeepSynchronization.cxx
   TestFrameLabels.cxx
+  TestSessionSyncFile.cxx
   TestSpeechAlignment.cxx
   TestSpeechAudio.cxx
   TestSpeechBadInput.cxx)
