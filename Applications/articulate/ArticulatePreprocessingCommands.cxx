@@ -2,6 +2,8 @@
 
 #include "ArticulateProgress.h"
 
+#include "ArticulateCorpusLayout.h"
+
 #include "vtkHoleFillFilter.h"
 #include "vtkMouthCavityFilter.h"
 #include "vtkNew.h"
@@ -91,7 +93,7 @@ void RunPreprocess(const PreprocessOptions& o)
       stripes->SetInputConnection(last->GetOutputPort());
       last = stripes;
     }
-    const std::string folder = o.Corpus + "/preprocessed/" + id;
+    const std::string folder = layout::PreprocessedFolder(o.Corpus, id);
     MakeDirectories(folder);
     vtkNew<vtkScanSequenceWriter> writer;
     writer->SetInputConnection(last->GetOutputPort());

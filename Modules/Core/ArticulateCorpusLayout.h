@@ -61,6 +61,14 @@ inline std::string SequenceSync(const std::string& corpus, const std::string& id
 {
   return SequenceFolder(corpus, id) + "/sync.json";
 }
+inline std::string PreprocessedFolder(const std::string& corpus, const std::string& id)
+{
+  return corpus + "/preprocessed/" + id;
+}
+inline std::string PreprocessedScans(const std::string& corpus, const std::string& id)
+{
+  return PreprocessedFolder(corpus, id) + "/scans.pvd";
+}
 inline std::string RegisteredFolder(const std::string& corpus)
 {
   return corpus + "/registered";
@@ -69,9 +77,18 @@ inline std::string RegistrationSummary(const std::string& corpus)
 {
   return RegisteredFolder(corpus) + "/registration.json";
 }
+inline std::string RegisteredSequenceFolder(const std::string& corpus, const std::string& id)
+{
+  return RegisteredFolder(corpus) + "/" + id;
+}
 inline std::string RegisteredFrames(const std::string& corpus, const std::string& id)
 {
-  return RegisteredFolder(corpus) + "/" + id + "/frames.pvd";
+  return RegisteredSequenceFolder(corpus, id) + "/frames.pvd";
+}
+/// The map cells of the reference grid every frame of every sequence has (thesis 8.2).
+inline std::string CommonMask(const std::string& corpus)
+{
+  return RegisteredFolder(corpus) + "/common_mask.vti";
 }
 inline std::string ModelFolder(const std::string& corpus)
 {

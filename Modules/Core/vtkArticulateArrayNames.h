@@ -34,6 +34,24 @@ constexpr const char* TrueCorrespondence = "TrueCorrespondence";
 // Cylindrical map over (phi, h), Eqs. 8.1-8.2.
 /// r = sqrt(x^2 + y^2) around the head's vertical axis (Eq. 8.1).
 constexpr const char* Radius = "Radius";
+/// Field data of a map: the cylinder's axis (a point, a direction), the
+/// angle range (radians) and the height range (mm) its cells span.
+constexpr const char* AxisOrigin = "AxisOrigin";
+constexpr const char* AxisDirection = "AxisDirection";
+constexpr const char* PhiRange = "PhiRange";
+constexpr const char* HeightRange = "HeightRange";
+
+// Rigid alignment (thesis 8.1.1), field data of an aligned frame.
+/// RMS of the rigid markers after the alignment, mm.
+constexpr const char* AlignmentResidual = "AlignmentResidual";
+
+// Registration (thesis 8.2-8.3), field data of a registered frame.
+/// Share of the reference's vertices found in the frame.
+constexpr const char* ValidFraction = "ValidFraction";
+/// 1 where the frame's registration is not to be trusted.
+constexpr const char* Flagged = "Flagged";
+/// Why a frame could not be aligned or mapped (a string array).
+constexpr const char* RegistrationProblem = "RegistrationProblem";
 
 // Flow field: 2-component float (du, dv) in pixels.
 constexpr const char* Flow = "Flow";

@@ -24,6 +24,7 @@ constexpr double LipPairMaximumDistance = 12.0; // and this close up and down, a
 constexpr double MiddleOpeningShare = 0.9;     // the lips' middles: of the pairs opening this share of the most, the closest
 constexpr double CornerLineHalfHeight = 3.0;   // the corners: this close to where the lips meet
 constexpr double CornerMinimumOffset = 5.0;    // and at least this far sideways from the middle
+constexpr int CornerLineWidening = 3;          // the band may widen to 3 times its height on a side without a vertex
 constexpr double MidlineHalfWidth = 4.0;       // the chin: this close to the lower lip's column
 constexpr double ChinMinimumDepth = 15.0;      // and this far below it
 constexpr double ChinMaximumDepth = 45.0;
@@ -177,28 +178,34 @@ Landmarks FindLandmarks(const std::vector<Eigen::VectorXd>& frames, Axes axes)
   // most sideways (spreading and rounding move the corners most).
   double leftBest = 0.0, rightBest = 0.0;
   const double line = 0.5 * (height(l.UpperLip) + height(lower));
-  for (Eigen::Index v = 0; v < n; ++v)
+  // A coarse or partial grid may have no vertex that close to the line on a
+  // side: the band widens, up to CornerLineWidening times.
+  for (int widen = 1; widen <= CornerLineWidening && (l.LeftCorner < 0 || l.RightCorner < 0); ++widen)
   {
-    const double side = lateral(v) - lateral(lower);
-    if (std::abs(height(v) - line) > CornerLineHalfHeight || std::abs(side) < CornerMinimumOffset)
+    const bool seekLeft = l.LeftCorner < 0, seekRight = l.RightCorner < 0; // a side found stays
+    for (Eigen::Index v = 0; v < n; ++v)
     {
-      continue;
-    }
-    double moved = 0.0;
-    const double at = lateral(v);
-    for (const Eigen::VectorXd& frame : frames)
-    {
-      moved += std::pow(f.Lateral.dot(Point(frame, v)) - at, 2);
-    }
-    if (side > 0 && moved > leftBest)
-    {
-      leftBest = moved;
-      l.LeftCorner = v;
-    }
-    if (side < 0 && moved > rightBest)
-    {
-      rightBest = moved;
-      l.RightCorner = v;
+      const double side = lateral(v) - lateral(lower);
+      if (std::abs(height(v) - line) > widen * CornerLineHalfHeight || std::abs(side) < CornerMinimumOffset)
+      {
+        continue;
+      }
+      double moved = 0.0;
+      const double at = lateral(v);
+      for (const Eigen::VectorXd& frame : frames)
+      {
+        moved += std::pow(f.Lateral.dot(Point(frame, v)) - at, 2);
+      }
+      if (seekLeft && side > 0 && moved > leftBest)
+      {
+        leftBest = moved;
+        l.LeftCorner = v;
+      }
+      if (seekRight && side < 0 && moved > rightBest)
+      {
+        rightBest = moved;
+        l.RightCorner = v;
+      }
     }
   }
   double chinBest = 0.0;

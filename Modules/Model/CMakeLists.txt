@@ -4,7 +4,6 @@ vtk_module_add_module(Articulate::Model
     vtkCoefficientTableWriter
     vtkCorpusModel
     vtkExpressionVectors
-    vtkMeshSequenceWriter
     vtkModelProjection
     vtkModelReconstruction
     vtkMorphableModelReader

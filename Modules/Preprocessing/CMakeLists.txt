@@ -1,6 +1,7 @@
 set(classes
   vtkCylindricalProjection
   vtkHoleFillFilter
+  vtkMarkerTracker
   vtkMouthCavityFilter
   vtkRigidHeadAlignment
   vtkStripeSmoothingFilter)
@@ -8,10 +9,14 @@ set(classes
 vtk_module_add_module(Articulate::Preprocessing
   CLASSES ${classes}
   SOURCES
+    vtkMarkerTable.cxx
+    vtkMarkerTracking.cxx
     vtkScanFrameArrays.cxx
     vtkRigidHeadAlignmentICP.cxx
     vtkScanPreprocessing.cxx
   NOWRAP_HEADERS
+    vtkMarkerTable.h
+    vtkMarkerTracking.h
     vtkRigidHeadAlignmentICP.h
     vtkScanFrameArrays.h
     vtkScanPreprocessing.h)

@@ -6,6 +6,8 @@
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
+#include "vtkMarkerTable.h"
+#include "vtkTable.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
@@ -27,13 +29,17 @@ vtkStandardNewMacro(vtkRigidHeadAlignment);
 
 vtkRigidHeadAlignment::vtkRigidHeadAlignment()
 {
-  this->SetNumberOfInputPorts(2);
+  this->SetNumberOfInputPorts(4);
 }
 
 int vtkRigidHeadAlignment::FillInputPortInformation(int port, vtkInformation* info)
 {
   this->Superclass::FillInputPortInformation(port, info);
-  if (port == 1)
+  if (port >= 2)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkTable");
+  }
+  if (port >= 1)
   {
     info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
   }
@@ -109,22 +115,6 @@ std::vector<std::array<float, 6>> PointsNear(vtkImageData* scan, const std::map<
   return points;
 }
 
-// frame -> marker -> x y z of the rigid markers of a markers.tsv file.
-std::map<int, std::map<int, std::vector<double>>> ReadRigidMarkers(const std::string& file)
-{
-  const auto table = articulate::ParseTSV(articulate::ReadFileBytes(file), file);
-  std::map<int, std::map<int, std::vector<double>>> markers;
-  for (std::size_t r = 0; r < table.Rows.size(); ++r)
-  {
-    if (table.Get(r, "rigid") != "1")
-    {
-      continue;
-    }
-    markers[std::stoi(table.Get(r, "frame"))][std::stoi(table.Get(r, "marker"))] = { std::stod(table.Get(r, "x")),
-      std::stod(table.Get(r, "y")), std::stod(table.Get(r, "z")) };
-  }
-  return markers;
-}
 } // namespace
 
 int vtkRigidHeadAlignment::RequestData(
@@ -141,36 +131,57 @@ int vtkRigidHeadAlignment::RequestData(
     {
       throw std::runtime_error("the input is not a scan frame (no Coordinates)");
     }
+    // The markers: the tables on ports 2 and 3, else the files (read once).
     if (this->TablesTime != this->GetMTime())
     {
       this->Tables.clear(); // a file name changed: read again
       this->TablesTime = this->GetMTime();
     }
-    for (const std::string* file : { &this->MarkersFileName, &this->ReferenceMarkersFileName })
+    articulate::RigidMarkerPositions fromPorts[2];
+    const articulate::RigidMarkerPositions* tables[2] = { nullptr, nullptr };
+    const std::string* files[2] = { &this->MarkersFileName, &this->ReferenceMarkersFileName };
+    std::string sources[2];
+    for (int t = 0; t < 2; ++t)
     {
-      if (file->empty())
+      if (vtkTable* table = vtkTable::GetData(inputVector[2 + t], 0))
       {
-        throw std::runtime_error("MarkersFileName and ReferenceMarkersFileName are both needed");
+        try
+        {
+          fromPorts[t] = articulate::RigidMarkersOf(table);
+        }
+        catch (const std::exception& e)
+        {
+          throw std::runtime_error(std::string(t ? "the reference markers (port 3): " : "the markers (port 2): ") + e.what());
+        }
+        tables[t] = &fromPorts[t];
+        sources[t] = t ? "the reference markers" : "the markers";
+        continue;
       }
-      if (!this->Tables.count(*file))
+      if (files[t]->empty())
       {
-        this->Tables[*file] = ReadRigidMarkers(*file);
+        throw std::runtime_error("the markers and the reference's markers are both needed (ports 2 and 3, or "
+                                 "MarkersFileName and ReferenceMarkersFileName)");
       }
+      if (!this->Tables.count(*files[t]))
+      {
+        this->Tables[*files[t]] = articulate::ReadRigidMarkers(*files[t]);
+      }
+      tables[t] = &this->Tables[*files[t]];
+      sources[t] = *files[t];
     }
     int frame = 0;
     if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
     {
       frame = static_cast<int>(std::lround(outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()) * this->FrameRate));
     }
-    const auto& mine = this->Tables[this->MarkersFileName];
-    const auto& reference = this->Tables[this->ReferenceMarkersFileName];
+    const auto& mine = *tables[0];
+    const auto& reference = *tables[1];
     const auto here = mine.find(frame);
     const auto there = reference.find(this->ReferenceFrame);
     if (here == mine.end() || there == reference.end())
     {
-      throw std::runtime_error((here == mine.end() ? this->MarkersFileName + ": no rigid markers for frame " + std::to_string(frame)
-                                                   : this->ReferenceMarkersFileName + ": no rigid markers for frame " +
-                                   std::to_string(this->ReferenceFrame)));
+      throw std::runtime_error(here == mine.end() ? sources[0] + ": no rigid markers for frame " + std::to_string(frame)
+                                                  : sources[1] + ": no rigid markers for frame " + std::to_string(this->ReferenceFrame));
     }
     std::vector<std::array<double, 3>> from, to;
     for (const auto& m : here->second)

@@ -10,9 +10,12 @@
  * resampling (the array form stays). Markers come from a table file in the
  * simulator's `markers.tsv` form (`frame`, `marker`, `rigid`, `x`, `y`, `z`,
  * camera coordinates in mm) - the truth of a simulated corpus, or a marker
- * tracker's output: MarkersFileName for the input's sequence (its rows for
- * the frame of the requested time, at FrameRate), ReferenceMarkersFileName
- * and ReferenceFrame for the reference. Field data of the output:
+ * tracker's output (vtkMarkerTracker, or vtkMarkerTable.h's RenameMarkers):
+ * the input sequence's markers on port 2 (SetMarkersConnection; its rows for
+ * the frame of the requested time, at FrameRate) and the reference's on
+ * port 3 (SetReferenceMarkersConnection) with ReferenceFrame, or the same
+ * as files, MarkersFileName and ReferenceMarkersFileName; a port's table
+ * is used before a file name. Field data of the output:
  * `RigidAlignment` (12 numbers: the 3 x 4 matrix s R | t, row major),
  * `AlignmentScale`, `AlignmentResidual` (RMS of the rigid markers after the
  * alignment, mm). Fewer than 3 rigid markers in common fail with a message.
@@ -44,7 +47,15 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// The markers of the input's sequence (markers.tsv form).
+  /// The markers as tables (port 2: the input sequence's, port 3: the reference's).
+  void SetMarkersConnection(vtkAlgorithmOutput* markers) { this->SetInputConnection(2, markers); }
+  void SetMarkersData(vtkDataObject* markers) { this->SetInputData(2, markers); }
+  void SetReferenceMarkersConnection(vtkAlgorithmOutput* markers) { this->SetInputConnection(3, markers); }
+  void SetReferenceMarkersData(vtkDataObject* markers) { this->SetInputData(3, markers); }
+  ///@}
+
+  ///@{
+  /// The markers of the input's sequence (markers.tsv form), when port 2 has none.
   vtkSetStdStringFromCharMacro(MarkersFileName);
   vtkGetCharFromStdStringMacro(MarkersFileName);
   ///@}

@@ -1,23 +1,25 @@
 vtk_module_add_module(Articulate::Registration
   CLASSES
+    vtkAlignedCylindricalMap
+    vtkCommonMask
+    vtkCorpusRegistration
     vtkCorrespondenceResampler
     vtkFlowWarp
-    vtkMarkerTracker
+    vtkMeshSequenceWriter
     vtkMultistageFlow
     vtkOpticalFlow
     vtkRegisteredMeshReader
+    vtkRegistrationQuality
   SOURCES
+    RegistrationQuality.cxx
     RegistrationSummary.cxx
     vtkFlowMapArrays.cxx
-    vtkMarkerTable.cxx
-    vtkMarkerTracking.cxx
     vtkMultistageFlowEstimation.cxx
     vtkOpticalFlowEstimation.cxx
   NOWRAP_HEADERS
+    RegistrationQuality.h
     RegistrationSummary.h
     vtkFlowMapArrays.h
-    vtkMarkerTable.h
-    vtkMarkerTracking.h
     vtkMultistageFlowEstimation.h
     vtkOpticalFlowEstimation.h)
 vtk_module_link(Articulate::Registration PRIVATE Eigen3::Eigen)

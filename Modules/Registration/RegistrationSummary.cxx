@@ -47,4 +47,25 @@ RegistrationSummary ReadRegistrationSummary(const std::string& fileName)
   }
   return summary;
 }
+void WriteRegistrationSummary(const RegistrationSummary& summary, const std::string& fileName)
+{
+  json::Value root = json::Value::object();
+  root["reference"] = { { "sequence", summary.ReferenceSequence }, { "frame", summary.ReferenceFrame } };
+  root["map"] = { summary.MapSize[0], summary.MapSize[1] };
+  root["mode"] = summary.Mode;
+  root["common_mask_vertices"] = summary.CommonMaskVertices;
+  json::Value sequences = json::Value::array();
+  for (const RegisteredSequenceSummary& s : summary.Sequences)
+  {
+    json::Value flagged = json::Value::array();
+    for (const auto& f : s.Flagged)
+    {
+      flagged.push_back({ { "frame", f.first }, { "reason", f.second } });
+    }
+    sequences.push_back({ { "id", s.Id }, { "frames", s.Frames }, { "mean_valid_fraction", s.MeanValidFraction },
+      { "mean_alignment_residual_mm", s.MeanAlignmentResidual }, { "flagged", flagged } });
+  }
+  root["sequences"] = sequences;
+  json::WriteFile(fileName, root);
+}
 } // namespace articulate

@@ -6,8 +6,8 @@
  * `common_mask_vertices`, and per sequence `id`, `frames`,
  * `mean_valid_fraction`, `mean_alignment_residual_mm` and `flagged`
  * [{frame, reason}]: the frames whose registration is not to be trusted
- * (too few valid cells, closed eyes of thesis Fig. 8.5). Not wrapped: a
- * plain C++ helper of Registration.
+ * (too few valid cells, closed eyes of thesis Fig. 8.5). Written by
+ * vtkCorpusRegistration. Not wrapped: a plain C++ helper of Registration.
  */
 #ifndef RegistrationSummary_h
 #define RegistrationSummary_h
@@ -45,6 +45,8 @@ struct ARTICULATEREGISTRATION_EXPORT RegistrationSummary
 /// Reads registration.json; std::runtime_error "FILE: reason" (the key that
 /// is missing or of the wrong type) when it cannot.
 ARTICULATEREGISTRATION_EXPORT RegistrationSummary ReadRegistrationSummary(const std::string& fileName);
+/// Writes registration.json atomically (Core's JSON: reasons are escaped); std::runtime_error when it cannot.
+ARTICULATEREGISTRATION_EXPORT void WriteRegistrationSummary(const RegistrationSummary& summary, const std::string& fileName);
 } // namespace articulate
 
 #endif

@@ -186,11 +186,21 @@ int vtkMultistageFlow::RequestData(vtkInformation* request, vtkInformationVector
           std::to_string(s.Local.Height));
       }
       State::Direction& d = index > k ? s.Forward : s.Backward;
-      const bool first = d.Last < 0;
-      const articulate::FlowField zero = articulate::ConstantFlow(map.Width, map.Height, 0, 0);
-      flow = articulate::MultistageStep(s.Local, first ? s.Local : d.Previous, first ? zero : d.PreviousFlow, map, o);
-      d.Previous = std::move(map);
-      d.PreviousFlow = flow;
+      if (d.Last < 0)
+      {
+        d.Previous = s.Local; // Eq. 8.8: the induction starts at f_k with F_k = 0
+        d.PreviousFlow = articulate::ConstantFlow(map.Width, map.Height, 0, 0);
+      }
+      if (articulate::HasValidCell(map))
+      {
+        flow = articulate::MultistageStep(s.Local, d.Previous, d.PreviousFlow, map, o);
+        d.Previous = std::move(map);
+        d.PreviousFlow = flow;
+      }
+      else
+      {
+        flow = d.PreviousFlow; // a frame that could not be mapped: gone over
+      }
       d.Last = index;
       ++this->NumberOfSteps;
       produced = true;

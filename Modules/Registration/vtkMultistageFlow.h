@@ -12,7 +12,9 @@
  * f_k) to f_i. The induction of vtkMultistageFlowEstimation.h runs from k
  * towards i and keeps its last state, so that time steps asked for in order
  * (k, k+1, ... or k, k-1, ...) cost one step each; it fetches the frames it
- * needs itself (CONTINUE_EXECUTING), one at a time. Mode: multistage
+ * needs itself (CONTINUE_EXECUTING), one at a time. A frame without a
+ * valid cell (one that could not be aligned) is gone over: its flow is the
+ * frame's before, and the next frame steps from that one. Mode: multistage
  * (default), absolute only or relative only (the thesis's baselines).
  */
 #ifndef vtkMultistageFlow_h

@@ -316,6 +316,11 @@ FlowField MultistageStep(const FlowMap& fk, const FlowMap& previous, const FlowF
   return flow;
 }
 
+bool HasValidCell(const FlowMap& map)
+{
+  return map.Valid.empty() || std::any_of(map.Valid.begin(), map.Valid.end(), [](std::uint8_t v) { return v != 0; });
+}
+
 void RegisterSequence(int first, int last, int k, const std::function<FlowMap(int)>& frame,
   const std::function<void(int, const FlowField&)>& done, const MultistageOptions& o)
 {
@@ -334,6 +339,11 @@ void RegisterSequence(int first, int last, int k, const std::function<FlowMap(in
     {
       FlowMap fi = frame(i);
       CheckSize(fi, fk, i);
+      if (!HasValidCell(fi))
+      {
+        done(i, previousFlow); // nothing to follow: the next frame steps from the last one seen
+        continue;
+      }
       FlowField flow = MultistageStep(fk, previous, previousFlow, fi, o);
       done(i, flow);
       previous = std::move(fi);

@@ -66,6 +66,9 @@ ARTICULATEREGISTRATION_EXPORT void RegisterSequence(int first, int last, int k,
   const std::function<FlowMap(int)>& frame, const std::function<void(int, const FlowField&)>& done,
   const MultistageOptions& options = {});
 
+/// False for a map without a valid cell (a frame that could not be aligned
+/// or mapped): the induction goes over it, its flow the previous frame's.
+ARTICULATEREGISTRATION_EXPORT bool HasValidCell(const FlowMap& map);
 /// One step of the induction: frame i's flow F_i from the local reference
 /// f_k, given the previous frame's map and flow F_{i-1} (Eqs 8.7-8.10; in
 /// AbsoluteOnly mode only f_k and f_i count).

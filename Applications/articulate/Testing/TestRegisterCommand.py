@@ -34,7 +34,7 @@ for s in sequences:
     pvd = open(os.path.join(folder, "frames.pvd")).read()
     check(s["frames"] == scans == pvd.count("<DataSet"), "%s: %d frames registered of %d" % (s["id"], s["frames"], scans))
     check(os.path.exists(os.path.join(folder, "markers.tsv")), "%s: no markers.tsv" % s["id"])
-    for name in sorted(os.listdir(os.path.join(folder, "frames")))[::20]:
+    for name in sorted(f for f in os.listdir(os.path.join(folder, "frames")) if f.endswith(".vtp"))[::20]:
         head = open(os.path.join(folder, "frames", name), "rb").read(2000).decode("latin-1")
         m = re.search(r'NumberOfPoints="(\d+)"', head)
         vertices.add(int(m.group(1)) if m else -1)
@@ -55,6 +55,60 @@ for s in sequences:
           "%s: eyes flagged %r, lids shut %r, closing %r" % (s["id"], sorted(eyes), sorted(shut), sorted(closing)))
 check(not [f for f in os.listdir(os.path.join(work, "corpus", "registered")) if f.endswith(".partial") or f.startswith(".")],
       "leftovers in registered/")
+
+# The same chain built from the module classes in Python, connected by
+# ports (no file between two filters): the reference sequence's registered
+# meshes are the command's, byte for byte.
+sys.path.insert(0, os.path.join(os.path.dirname(sys.argv[1]), "..", "lib", "python3", "dist-packages"))
+import articulate  # noqa: E402
+
+scans = articulate.vtkScanSequenceReader()
+scans.SetFileName(os.path.join(work, "corpus", "sequences", "short-01", "scans.pvd"))
+tracker = articulate.vtkMarkerTracker()
+tracker.SetInputConnection(scans.GetOutputPort())
+tracker.Update()
+markers = tracker.GetOutput()
+reference_map = articulate.vtkAlignedCylindricalMap()  # f_ref around its fitted axis
+reference_map.SetInputConnection(scans.GetOutputPort())
+reference_map.SetMarkersData(markers)
+reference_map.SetReferenceMarkersData(markers)
+reference_map.SetMapSize(96, 96)
+reference_map.UpdateTimeStep(scans.GetFrameTime(0))
+import vtkmodules.vtkCommonDataModel as dm  # noqa: E402
+f_ref = dm.vtkImageData()
+f_ref.DeepCopy(reference_map.GetOutput())
+maps = articulate.vtkAlignedCylindricalMap()
+maps.SetInputConnection(scans.GetOutputPort())
+maps.SetMarkersData(markers)
+maps.SetReferenceMarkersData(markers)
+maps.SetMapSize(96, 96)
+maps.AutomaticAxisOff()
+maps.SetAxisOrigin([f_ref.GetFieldData().GetArray("AxisOrigin").GetValue(i) for i in range(3)])
+maps.SetHeightRange([f_ref.GetFieldData().GetArray("HeightRange").GetValue(i) for i in range(2)])
+flow = articulate.vtkMultistageFlow()
+flow.SetInputConnection(maps.GetOutputPort())
+resample = articulate.vtkCorrespondenceResampler()
+resample.SetInputConnection(0, maps.GetOutputPort())
+resample.SetInputConnection(1, flow.GetOutputPort())
+resample.SetInputData(2, f_ref)
+quality = articulate.vtkRegistrationQuality()
+quality.SetInputConnection(resample.GetOutputPort())
+quality.SetReferenceMapData(f_ref)
+quality.SetFrameMapConnection(maps.GetOutputPort())
+writer = articulate.vtkMeshSequenceWriter()
+writer.SetInputConnection(quality.GetOutputPort())
+writer.SetDirectory(os.path.join(work, "python-short-01"))
+check(writer.Write(), "the Python chain: %s" % writer.GetErrorMessage())
+ours = os.path.join(work, "python-short-01", "frames")
+theirs = os.path.join(work, "corpus", "registered", "short-01", "frames")
+names = sorted(f for f in os.listdir(theirs) if f.endswith(".vtp"))
+match, mismatch, errors = filecmp.cmpfiles(ours, theirs, names, shallow=False)
+check(len(names) > 50 and len(match) == len(names), "Python against the command: %d of %d frames identical (%r)" %
+      (len(match), len(names), (mismatch + errors)[:3]))
+command_flags = {f["frame"]: f["reason"] for f in sequences[0]["flagged"]} if sequences else {}
+python_flags = {quality.GetFlaggedFrame(i): quality.GetFlagReason(i) for i in range(quality.GetNumberOfFlaggedFrames())}
+check(python_flags == command_flags and abs(quality.GetMeanValidFraction() - sequences[0]["mean_valid_fraction"]) < 1e-9,
+      "flags: Python %r, the command %r" % (sorted(python_flags), sorted(command_flags)))
 
 # The same registration with the sequences over 2 MPI ranks.
 mpirun = shutil.which("mpirun")

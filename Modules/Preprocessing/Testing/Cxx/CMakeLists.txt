@@ -1,6 +1,7 @@
 vtk_add_test_cxx(ArticulatePreprocessingCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
   TestCylindricalProjection.cxx
+  TestMarkerTracker.cxx
   TestMouthCavity.cxx
   TestPreprocessingKernels.cxx
   TestRigidHeadAlignment.cxx)

@@ -1,10 +1,10 @@
 vtk_add_test_cxx(ArticulateRegistrationCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
   TestFlowFilters.cxx
-  TestMarkerTracker.cxx
   TestMultistageFlow.cxx
   TestMultistageFlowFilter.cxx
   TestOpticalFlow.cxx
+  TestRegistrationQuality.cxx
   TestRegisteredMeshReader.cxx)
 vtk_test_cxx_executable(ArticulateRegistrationCxxTests tests)
 target_include_directories(ArticulateRegistrationCxxTests PRIVATE "${CMAKE_SOURCE_DIR}/Modules/Core/Testing/Cxx")

@@ -22,14 +22,14 @@
 #ifndef vtkMarkerTracker_h
 #define vtkMarkerTracker_h
 
-#include "ArticulateRegistrationModule.h" // For export macro
+#include "ArticulatePreprocessingModule.h" // For export macro
 #include "vtkTableAlgorithm.h"
 
 #include <memory> // For std::unique_ptr
 #include <string> // For std::string
 #include <vector> // For std::vector
 
-class ARTICULATEREGISTRATION_EXPORT vtkMarkerTracker : public vtkTableAlgorithm
+class ARTICULATEPREPROCESSING_EXPORT vtkMarkerTracker : public vtkTableAlgorithm
 {
 public:
   static vtkMarkerTracker* New();

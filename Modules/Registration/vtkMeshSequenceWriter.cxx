@@ -13,6 +13,8 @@
 #include "vtkXMLPolyDataWriter.h"
 #include "vtkArticulateArrayNames.h"
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkOBJWriter.h"
 #include "vtkPLYWriter.h"
 #include "vtkPhonemeSegmentFormats.h"
@@ -74,6 +76,8 @@ bool WriteMesh(vtkPolyData* mesh, const std::string& file, int format)
   writer->SetInputData(mesh);
   writer->SetFileName(file.c_str());
   writer->SetDataModeToAppended();
+  writer->EncodeAppendedDataOff();
+  writer->SetCompressorTypeToLZ4();
   return writer->Write() != 0;
 }
 } // namespace
@@ -99,15 +103,35 @@ bool vtkMeshSequenceWriter::Write()
       throw std::runtime_error(this->Directory + ": the input has no time steps to write");
     }
     TemporaryFolder frames(this->Directory + "/frames", "vtkMeshSequenceWriter", this->Force);
-    std::vector<CollectionEntry> entries;
-    for (std::size_t f = 0; f < times.size(); ++f)
+    std::vector<CollectionEntry> entries(times.size());
+    const std::size_t start = std::min(static_cast<std::size_t>(this->StartTimeStep), times.size() - 1);
+    std::vector<std::size_t> order;
+    for (std::size_t f = start; f < times.size(); ++f)
     {
-      producer->UpdateTimeStep(times[f]);
-      auto* mesh = vtkPolyData::SafeDownCast(producer->GetOutputDataObject(connection->GetIndex()));
-      if (!mesh)
+      order.push_back(f);
+    }
+    for (std::size_t f = start; f-- > 0;)
+    {
+      order.push_back(f);
+    }
+    std::size_t done = 0;
+    for (const std::size_t f : order)
+    {
+      if (!producer->UpdateTimeStep(times[f]))
+      {
+        throw std::runtime_error(this->Directory + ": time step " + std::to_string(f) + " failed");
+      }
+      auto* produced = vtkPolyData::SafeDownCast(producer->GetOutputDataObject(connection->GetIndex()));
+      if (!produced)
       {
         throw std::runtime_error(this->Directory + ": time step " + std::to_string(f) + " gave no mesh");
       }
+      vtkNew<vtkPolyData> mesh;
+      mesh->ShallowCopy(produced);
+      vtkNew<vtkDoubleArray> time;
+      time->SetName(names::Time);
+      time->InsertNextValue(times[f]);
+      mesh->GetFieldData()->AddArray(time);
       char name[32];
       std::snprintf(name, sizeof(name), "frame_%05zu.%s", f, Extensions[this->Format]);
       const std::string file = frames.GetPath() + "/" + name;
@@ -115,8 +139,8 @@ bool vtkMeshSequenceWriter::Write()
       {
         throw std::runtime_error(this->Directory + "/frames/" + name + ": cannot write (disk full?)");
       }
-      entries.push_back({ times[f], std::string("frames/") + name });
-      double progress = static_cast<double>(f + 1) / static_cast<double>(times.size());
+      entries[f] = { times[f], std::string("frames/") + name };
+      double progress = static_cast<double>(++done) / static_cast<double>(times.size());
       this->InvokeEvent(vtkCommand::ProgressEvent, &progress);
     }
     frames.Commit();
@@ -142,5 +166,6 @@ void vtkMeshSequenceWriter::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Directory: " << this->Directory << "\n";
   os << indent << "Force: " << this->Force << "\n";
+  os << indent << "StartTimeStep: " << this->StartTimeStep << "\n";
   os << indent << "Format: " << Extensions[this->Format] << "\n";
 }

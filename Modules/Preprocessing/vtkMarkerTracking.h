@@ -11,21 +11,21 @@
 #ifndef vtkMarkerTracking_h
 #define vtkMarkerTracking_h
 
-#include "ArticulateRegistrationModule.h" // For export macro
+#include "ArticulatePreprocessingModule.h" // For export macro
 
 #include <cstdint> // For uint8_t
 #include <vector>  // For std::vector
 
 namespace articulate
 {
-struct ARTICULATEREGISTRATION_EXPORT MarkerImage
+struct ARTICULATEPREPROCESSING_EXPORT MarkerImage
 {
   int Width = 0, Height = 0;
   std::vector<float> Texture;
   std::vector<std::uint8_t> Valid;
 };
 
-struct ARTICULATEREGISTRATION_EXPORT MarkerOptions
+struct ARTICULATEPREPROCESSING_EXPORT MarkerOptions
 {
   double Contrast = 40.0;  ///< grey levels above the local mean that make a marker pixel
   int Background = 31;     ///< side of the local mean's window (pixels)
@@ -42,7 +42,7 @@ struct ARTICULATEREGISTRATION_EXPORT MarkerOptions
 };
 
 /// A marker's position (pixel coordinates, VTK order) in one frame.
-struct ARTICULATEREGISTRATION_EXPORT MarkerPosition
+struct ARTICULATEPREPROCESSING_EXPORT MarkerPosition
 {
   double U = 0, V = 0;
   double Score = 0; ///< mean squared difference of the match (0 in the first frame)
@@ -53,19 +53,19 @@ struct ARTICULATEREGISTRATION_EXPORT MarkerPosition
 /// White blobs that are markers (after a 5 x 5 binomial blur): centroids
 /// weighted by their brightness above the local mean, blobs closer than
 /// MergeDistance merged.
-ARTICULATEREGISTRATION_EXPORT std::vector<MarkerPosition> DetectMarkers(const MarkerImage& image, const MarkerOptions& options = {});
+ARTICULATEPREPROCESSING_EXPORT std::vector<MarkerPosition> DetectMarkers(const MarkerImage& image, const MarkerOptions& options = {});
 
 /// Each marker of `previous` (positions in `before`) matched in `after`.
-ARTICULATEREGISTRATION_EXPORT std::vector<MarkerPosition> TrackMarkers(const MarkerImage& before, const MarkerImage& after,
+ARTICULATEPREPROCESSING_EXPORT std::vector<MarkerPosition> TrackMarkers(const MarkerImage& before, const MarkerImage& after,
   const std::vector<MarkerPosition>& previous, const MarkerOptions& options = {});
 
 /// Trajectories (frames x markers) smoothed in time with a [1 2 1] / 4
 /// binomial, `passes` times; lost positions are left as they are.
-ARTICULATEREGISTRATION_EXPORT void SmoothTrajectories(std::vector<std::vector<MarkerPosition>>& tracks, int passes);
+ARTICULATEPREPROCESSING_EXPORT void SmoothTrajectories(std::vector<std::vector<MarkerPosition>>& tracks, int passes);
 
 /// The same smoothing of 3D trajectories (frames x markers x (x, y, z));
 /// NaN (lost) positions and their neighbours are left as they are.
-ARTICULATEREGISTRATION_EXPORT void SmoothPointTrajectories(std::vector<std::vector<std::vector<double>>>& points, int passes);
+ARTICULATEPREPROCESSING_EXPORT void SmoothPointTrajectories(std::vector<std::vector<std::vector<double>>>& points, int passes);
 
 /**
  * The markers on rigid regions: those whose 3D distances to the other
@@ -75,7 +75,7 @@ ARTICULATEREGISTRATION_EXPORT void SmoothPointTrajectories(std::vector<std::vect
  * spread is below `factor` times the lowest quarter's median spread, at
  * least `minimum`.
  */
-ARTICULATEREGISTRATION_EXPORT std::vector<bool> RigidMarkers(
+ARTICULATEPREPROCESSING_EXPORT std::vector<bool> RigidMarkers(
   const std::vector<std::vector<std::vector<double>>>& points, double factor = 2.0, int minimum = 4);
 /**
  * The markers of another sequence matched to the reference's: `points` and
@@ -86,7 +86,7 @@ ARTICULATEREGISTRATION_EXPORT std::vector<bool> RigidMarkers(
  * `tolerance` mm of it. Returns, per marker of `points`, the index of its
  * reference marker or -1.
  */
-ARTICULATEREGISTRATION_EXPORT std::vector<int> MatchMarkerSets(const std::vector<std::vector<double>>& reference,
+ARTICULATEPREPROCESSING_EXPORT std::vector<int> MatchMarkerSets(const std::vector<std::vector<double>>& reference,
   const std::vector<std::vector<double>>& points, double tolerance = 4.0);
 } // namespace articulate
 

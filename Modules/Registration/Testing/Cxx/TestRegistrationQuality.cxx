@@ -1,0 +1,231 @@
+// The registration's quality flags and its aligned maps, piece by piece:
+// the eyes are the darkest upper cells of the reference (indexed among its
+// valid cells, as the registered vertices are); a frame is flagged for too
+// few vertices found, or for lids over the irises (thesis Fig. 8.5), not for
+// a brightening below the threshold; reasons reduce to their kind; a scan
+// frame without markers becomes an empty map with its reason (and the axis
+// the resampler places its vertices from) instead of stopping the sequence; a mask crops a map; vtkRegistrationQuality adds
+// Flagged and sums the frames it saw.
+#include "ArticulateTestCheck.h"
+#include "RegistrationQuality.h"
+#include "vtkAlignedCylindricalMap.h"
+#include "vtkArticulateArrayNames.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkRegistrationQuality.h"
+#include "vtkStringArray.h"
+#include "vtkTable.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace
+{
+// A cylinder of 80 mm around a vertical axis 480 mm from the camera, seen
+// from the front: 40 x 30 points 2 mm apart.
+vtkSmartPointer<vtkImageData> FlatScan()
+{
+  auto scan = vtkSmartPointer<vtkImageData>::New();
+  const int w = 40, h = 30;
+  scan->SetExtent(0, w - 1, 0, h - 1, 0, 0);
+  vtkNew<vtkDoubleArray> xyz;
+  xyz->SetName(articulate::names::Coordinates);
+  xyz->SetNumberOfComponents(3);
+  vtkNew<vtkFloatArray> texture;
+  texture->SetName(articulate::names::Texture);
+  vtkNew<vtkUnsignedCharArray> valid;
+  valid->SetName(articulate::names::Valid);
+  for (int j = 0; j < h; ++j)
+  {
+    for (int i = 0; i < w; ++i)
+    {
+      const double x = 2.0 * (i - w / 2), y = 2.0 * (j - h / 2);
+      xyz->InsertNextTuple3(x, y, 480.0 - std::sqrt(80.0 * 80.0 - x * x));
+      texture->InsertNextValue(static_cast<float>(100 + i));
+      valid->InsertNextValue(1);
+    }
+  }
+  scan->GetPointData()->AddArray(xyz);
+  scan->GetPointData()->AddArray(texture);
+  scan->GetPointData()->AddArray(valid);
+  return scan;
+}
+
+// Four rigid markers of frame 0 (none for any other frame).
+vtkSmartPointer<vtkTable> Markers()
+{
+  auto table = vtkSmartPointer<vtkTable>::New();
+  const char* names[] = { "frame", "marker", "rigid", "lost", "x", "y", "z" };
+  for (const char* name : names)
+  {
+    vtkNew<vtkDoubleArray> column;
+    column->SetName(name);
+    table->AddColumn(column);
+  }
+  const double points[4][3] = { { -20, 20, 402.5 }, { 20, 20, 402.5 }, { 0, -20, 400 }, { 10, 0, 400.6 } };
+  table->SetNumberOfRows(4);
+  for (int m = 0; m < 4; ++m)
+  {
+    const double row[7] = { 0, static_cast<double>(m), 1, 0, points[m][0], points[m][1], points[m][2] };
+    for (int c = 0; c < 7; ++c)
+    {
+      table->SetValue(m, c, row[c]);
+    }
+  }
+  return table;
+}
+} // namespace
+
+int TestRegistrationQuality(int, char*[])
+{
+  using namespace articulate;
+  int failures = 0;
+
+  // The eyes: a 20 x 20 map, the first row invalid, three dark cells in the upper half.
+  const int w = 20, h = 20;
+  std::vector<std::uint8_t> valid(w * h, 1);
+  std::vector<double> texture(w * h, 120.0);
+  for (int i = 0; i < w; ++i)
+  {
+    valid[i] = 0;
+  }
+  const int dark[3] = { 12 * w + 3, 15 * w + 7, 18 * w + 16 };
+  for (int c : dark)
+  {
+    texture[c] = 10.0 + c % 7;
+  }
+  texture[4 * w + 4] = 0.0; // dark, but in the lower half: not an eye
+  const std::vector<EyeVertex> eyes = FindEyeVertices(valid, texture, w, h);
+  ARTICULATE_CHECK(failures, eyes.size() == 3, eyes.size() << " eye vertices, 2 % of the upper half's 160 cells is 3");
+  for (std::size_t k = 0; k < eyes.size(); ++k)
+  {
+    bool found = false;
+    for (int c : dark)
+    {
+      found |= eyes[k].Vertex == c - w && eyes[k].Texture == texture[c]; // the first row is not a vertex
+    }
+    ARTICULATE_CHECK(failures, found, "eye vertex " << eyes[k].Vertex << " is not one of the dark cells");
+  }
+
+  // The flags, against the named thresholds.
+  std::vector<std::uint8_t> vertexValid(w * h - w, 1);
+  std::vector<double> registered(w * h - w, 120.0);
+  for (int c : dark)
+  {
+    registered[c - w] = texture[c] + 25.0; // brighter, but below the 30 grey levels
+  }
+  ARTICULATE_CHECK(failures, RegistrationProblemOf(0.9, vertexValid, registered, eyes).empty(), "open eyes flagged");
+  const std::string few = RegistrationProblemOf(0.61, vertexValid, registered, eyes);
+  ARTICULATE_CHECK(failures, few == "only 61 % of the reference's vertices found in the frame", few);
+  ARTICULATE_CHECK(failures, ProblemKind(few) == "too few of the reference's vertices found in the frame", ProblemKind(few));
+  registered[dark[0] - w] += 40.0;
+  ARTICULATE_CHECK(failures, RegistrationProblemOf(0.9, vertexValid, registered, eyes).find("the eyes look closed (33 %") == 0,
+    RegistrationProblemOf(0.9, vertexValid, registered, eyes));
+  RegistrationQualityOptions lenient;
+  lenient.ClosedEyeShare = 0.5;
+  ARTICULATE_CHECK(failures, RegistrationProblemOf(0.9, vertexValid, registered, eyes, lenient).empty(),
+    "one lid of three is below a share of 0.5");
+  ARTICULATE_CHECK(failures,
+    ProblemKind(RegistrationProblemOf(0.9, vertexValid, registered, eyes)) == "the eyes look closed: the mapping breaks there (thesis Fig. 8.5)",
+    ProblemKind(RegistrationProblemOf(0.9, vertexValid, registered, eyes)));
+
+  // Aligned maps: frame 0 has markers, frame 1 (t = 0.025 s at 40 Hz) none.
+  vtkSmartPointer<vtkImageData> scan = FlatScan();
+  vtkSmartPointer<vtkTable> markers = Markers();
+  vtkNew<vtkAlignedCylindricalMap> map;
+  map->SetInputData(scan);
+  map->SetMarkersData(markers);
+  map->SetReferenceMarkersData(markers);
+  const int size[2] = { 32, 24 };
+  map->SetMapSize(const_cast<int*>(size));
+  map->UpdateTimeStep(0.0);
+  vtkImageData* m0 = map->GetOutput();
+  vtkDataArray* v0 = m0->GetPointData()->GetArray(names::Valid);
+  long valid0 = 0;
+  for (vtkIdType c = 0; v0 && c < v0->GetNumberOfTuples(); ++c)
+  {
+    valid0 += v0->GetTuple1(c) != 0;
+  }
+  ARTICULATE_CHECK(failures, m0->GetDimensions()[0] == 32 && m0->GetDimensions()[1] == 24 && valid0 > 50 &&
+      !m0->GetFieldData()->GetAbstractArray(names::RegistrationProblem) &&
+      m0->GetFieldData()->GetArray(names::AlignmentResidual) &&
+      std::abs(m0->GetFieldData()->GetArray(names::AlignmentResidual)->GetTuple1(0)) < 1e-6,
+    "frame 0: " << valid0 << " valid cells of 32 x 24, the markers aligned to themselves");
+  vtkNew<vtkImageData> reference;
+  reference->DeepCopy(m0);
+
+  map->Modified(); // the scan is given data, without time steps of its own
+  map->UpdateTimeStep(0.025);
+  vtkImageData* m1 = map->GetOutput();
+  auto* problem = vtkStringArray::SafeDownCast(m1->GetFieldData()->GetAbstractArray(names::RegistrationProblem));
+  vtkDataArray* v1 = m1->GetPointData()->GetArray(names::Valid);
+  ARTICULATE_CHECK(failures, problem && problem->GetValue(0).find("no rigid markers for frame 1") != std::string::npos &&
+      v1 && v1->GetRange()[1] == 0 && *map->GetErrorMessage() == '\0' && m1->GetFieldData()->GetArray(names::AxisOrigin) &&
+      m1->GetFieldData()->GetArray(names::HeightRange),
+    "frame 1 without markers: " << (problem ? problem->GetValue(0) : std::string("no problem recorded")));
+
+  // A mask crops the map; a mask of another size is an error.
+  vtkNew<vtkImageData> mask;
+  mask->SetExtent(0, 31, 0, 23, 0, 0);
+  vtkNew<vtkUnsignedCharArray> keep;
+  keep->SetName(names::Valid);
+  keep->SetNumberOfTuples(32 * 24);
+  for (vtkIdType c = 0; c < 32 * 24; ++c)
+  {
+    keep->SetValue(c, c % 32 < 16 ? 1 : 0); // the left half
+  }
+  mask->GetPointData()->AddArray(keep);
+  map->SetMaskData(mask);
+  map->Modified();
+  map->UpdateTimeStep(0.0);
+  vtkDataArray* cropped = map->GetOutput()->GetPointData()->GetArray(names::Valid);
+  long kept = 0, outside = 0;
+  for (vtkIdType c = 0; c < cropped->GetNumberOfTuples(); ++c)
+  {
+    kept += cropped->GetTuple1(c) != 0;
+    outside += cropped->GetTuple1(c) != 0 && c % 32 >= 16;
+  }
+  ARTICULATE_CHECK(failures, outside == 0 && kept > 0 && kept < valid0, "cropped: " << kept << " of " << valid0 << ", " << outside << " outside");
+
+  // vtkRegistrationQuality: Flagged on a mesh, and the frames summed up.
+  vtkNew<vtkPolyData> mesh;
+  vtkNew<vtkUnsignedCharArray> meshValid;
+  meshValid->SetName(names::Valid);
+  vtkNew<vtkFloatArray> meshTexture;
+  meshTexture->SetName(names::Texture);
+  for (std::size_t v = 0; v < 10; ++v)
+  {
+    meshValid->InsertNextValue(v != 3);
+    meshTexture->InsertNextValue(100.0f);
+  }
+  mesh->GetPointData()->AddArray(meshValid);
+  mesh->GetPointData()->AddArray(meshTexture);
+  vtkNew<vtkDoubleArray> fraction;
+  fraction->SetName(names::ValidFraction);
+  fraction->InsertNextValue(0.5);
+  mesh->GetFieldData()->AddArray(fraction);
+  vtkNew<vtkRegistrationQuality> quality;
+  quality->SetInputData(mesh);
+  quality->SetReferenceMapData(reference);
+  quality->Update();
+  vtkDataArray* flagged = quality->GetOutput()->GetFieldData()->GetArray(names::Flagged);
+  ARTICULATE_CHECK(failures, flagged && flagged->GetTuple1(0) == 1 && quality->GetNumberOfFlaggedFrames() == 1 &&
+      quality->GetFlaggedFrame(0) == 0 && quality->GetFlagReason(0).find("only 50 %") == 0 &&
+      std::abs(quality->GetMeanValidFraction() - 0.5) < 1e-12,
+    "a frame with half the vertices: " << quality->GetFlagReason(0));
+  const std::vector<int> common = quality->GetCommonVertices();
+  ARTICULATE_CHECK(failures, common.size() == 10 && common[3] == 0 && common[2] == 1, "the common vertices");
+  quality->SetMinimumValidFraction(0.4);
+  quality->Update();
+  ARTICULATE_CHECK(failures, quality->GetNumberOfFlaggedFrames() == 0 && quality->GetNumberOfFrames() == 1,
+    "a threshold of 0.4: " << quality->GetNumberOfFlaggedFrames() << " flagged");
+  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}

@@ -1,0 +1,217 @@
+#include "vtkRegistrationQuality.h"
+
+#include "ArticulateAlgorithmErrors.h"
+#include "ArticulateTimeSteps.h"
+#include "RegistrationQuality.h"
+#include "vtkArticulateArrayNames.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStringArray.h"
+
+#include <cmath>
+#include <stdexcept>
+
+vtkStandardNewMacro(vtkRegistrationQuality);
+
+vtkRegistrationQuality::vtkRegistrationQuality()
+{
+  this->SetNumberOfInputPorts(3);
+}
+
+int vtkRegistrationQuality::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), port == 0 ? "vtkPolyData" : "vtkImageData");
+  if (port == 2)
+  {
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
+}
+
+namespace
+{
+std::vector<std::uint8_t> Flags(vtkDataArray* a)
+{
+  std::vector<std::uint8_t> v(static_cast<std::size_t>(a ? a->GetNumberOfTuples() : 0));
+  for (std::size_t k = 0; k < v.size(); ++k)
+  {
+    v[k] = a->GetTuple1(static_cast<vtkIdType>(k)) != 0 ? 1 : 0;
+  }
+  return v;
+}
+
+std::vector<double> Values(vtkDataArray* a)
+{
+  std::vector<double> v(static_cast<std::size_t>(a ? a->GetNumberOfTuples() : 0));
+  for (std::size_t k = 0; k < v.size(); ++k)
+  {
+    v[k] = a->GetTuple1(static_cast<vtkIdType>(k));
+  }
+  return v;
+}
+} // namespace
+
+int vtkRegistrationQuality::RequestData(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  return articulate::RunReportingErrors(this, this->ErrorMessage, [&] {
+    using namespace articulate;
+    vtkPolyData* mesh = vtkPolyData::GetData(inputVector[0], 0);
+    vtkImageData* reference = vtkImageData::GetData(inputVector[1], 0);
+    vtkImageData* frameMap = vtkImageData::GetData(inputVector[2], 0);
+    if (!mesh || !reference)
+    {
+      throw std::runtime_error("vtkRegistrationQuality needs a registered mesh (port 0) and the reference map (port 1)");
+    }
+    vtkDataArray* fraction = mesh->GetFieldData()->GetArray(names::ValidFraction);
+    vtkDataArray* valid = mesh->GetPointData()->GetArray(names::Valid);
+    vtkDataArray* texture = mesh->GetPointData()->GetArray(names::Texture);
+    if (!fraction || !valid || !texture)
+    {
+      throw std::runtime_error("the input is not a registered mesh (ValidFraction, Valid, Texture)");
+    }
+    if (this->SummaryTime != this->GetMTime())
+    {
+      this->ResetSummary();
+    }
+    // Which frame: the requested time among the input's time steps.
+    int frame = 0;
+    vtkInformation* outInfo = outputVector->GetInformationObject(0);
+    const std::vector<double> times = TimeStepsOf(inputVector[0]->GetInformationObject(0));
+    if (!times.empty() && outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+    {
+      frame = NearestTimeStep(times, outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()));
+    }
+    RegistrationQualityOptions options;
+    options.MinimumValidFraction = this->MinimumValidFraction;
+    options.EyeShare = this->EyeShare;
+    options.ClosedEyeBrightening = this->ClosedEyeBrightening;
+    options.ClosedEyeShare = this->ClosedEyeShare;
+    const std::vector<EyeVertex> eyes = FindEyeVertices(Flags(reference->GetPointData()->GetArray(names::Valid)),
+      Values(reference->GetPointData()->GetArray(names::Texture)), reference->GetDimensions()[0],
+      reference->GetDimensions()[1], options);
+    FrameRecord record;
+    record.ValidFraction = fraction->GetTuple1(0);
+    const std::vector<std::uint8_t> vertexValid = Flags(valid);
+    if (auto* problem = frameMap ? vtkStringArray::SafeDownCast(frameMap->GetFieldData()->GetAbstractArray(names::RegistrationProblem)) : nullptr)
+    {
+      record.Problem = problem->GetValue(0);
+    }
+    else if (vtkDataArray* residual = frameMap ? frameMap->GetFieldData()->GetArray(names::AlignmentResidual) : nullptr)
+    {
+      record.Residual = residual->GetTuple1(0);
+      record.Aligned = true;
+    }
+    if (record.Problem.empty())
+    {
+      record.Problem = RegistrationProblemOf(record.ValidFraction, vertexValid, Values(texture), eyes, options);
+    }
+    if (this->Common.empty())
+    {
+      this->Common.assign(vertexValid.size(), 1);
+    }
+    for (std::size_t v = 0; v < this->Common.size() && v < vertexValid.size(); ++v)
+    {
+      this->Common[v] &= vertexValid[v];
+    }
+    output->ShallowCopy(mesh);
+    vtkNew<vtkIntArray> flagged;
+    flagged->SetName(names::Flagged);
+    flagged->InsertNextValue(record.Problem.empty() ? 0 : 1);
+    output->GetFieldData()->AddArray(flagged);
+    this->Frames[frame] = record;
+  });
+}
+
+void vtkRegistrationQuality::ResetSummary()
+{
+  this->Frames.clear();
+  this->Common.clear();
+  this->SummaryTime = this->GetMTime();
+}
+
+int vtkRegistrationQuality::GetNumberOfFlaggedFrames() const
+{
+  int n = 0;
+  for (const auto& f : this->Frames)
+  {
+    n += !f.second.Problem.empty();
+  }
+  return n;
+}
+
+int vtkRegistrationQuality::GetFlaggedFrame(int i) const
+{
+  for (const auto& f : this->Frames)
+  {
+    if (!f.second.Problem.empty() && i-- == 0)
+    {
+      return f.first;
+    }
+  }
+  return -1;
+}
+
+std::string vtkRegistrationQuality::GetFlagReason(int i) const
+{
+  const int frame = this->GetFlaggedFrame(i);
+  return frame < 0 ? std::string() : this->Frames.at(frame).Problem;
+}
+
+double vtkRegistrationQuality::GetMeanValidFraction() const
+{
+  double sum = 0;
+  for (const auto& f : this->Frames)
+  {
+    sum += f.second.ValidFraction;
+  }
+  return this->Frames.empty() ? 0.0 : sum / static_cast<double>(this->Frames.size());
+}
+
+double vtkRegistrationQuality::GetMeanAlignmentResidual() const
+{
+  double sum = 0;
+  int aligned = 0;
+  for (const auto& f : this->Frames)
+  {
+    sum += f.second.Aligned ? f.second.Residual : 0.0;
+    aligned += f.second.Aligned;
+  }
+  return sum / std::max(1, aligned);
+}
+
+articulate::RegisteredSequenceSummary vtkRegistrationQuality::GetSummary(const std::string& id, int frames) const
+{
+  articulate::RegisteredSequenceSummary s;
+  s.Id = id;
+  s.Frames = frames;
+  s.MeanValidFraction = this->GetMeanValidFraction();
+  s.MeanAlignmentResidual = this->GetMeanAlignmentResidual();
+  for (const auto& f : this->Frames)
+  {
+    if (!f.second.Problem.empty())
+    {
+      s.Flagged[f.first] = f.second.Problem;
+    }
+  }
+  return s;
+}
+
+void vtkRegistrationQuality::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "MinimumValidFraction: " << this->MinimumValidFraction << "\n";
+  os << indent << "EyeShare: " << this->EyeShare << "\n";
+  os << indent << "ClosedEyeBrightening: " << this->ClosedEyeBrightening << "\n";
+  os << indent << "ClosedEyeShare: " << this->ClosedEyeShare << "\n";
+  os << indent << "Frames seen: " << this->Frames.size() << "\n";
+}

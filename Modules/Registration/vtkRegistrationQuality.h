@@ -1,0 +1,102 @@
+/**
+ * @class   vtkRegistrationQuality
+ * @brief   Flags the registered frames not to be trusted and sums a sequence's registration up (thesis 8.2, Fig. 8.5).
+ *
+ * Input 0 is a registered mesh (vtkCorrespondenceResampler: `Valid`,
+ * `Texture`, `ValidFraction`) for the requested time step; input 1 the
+ * reference map, whose darkest upper cells are the eyes; input 2, optional,
+ * the frame's map (vtkAlignedCylindricalMap), whose `RegistrationProblem`
+ * (a frame that could not be aligned) and `AlignmentResidual` count too.
+ * The output is the mesh with the field array `Flagged` (1: not to be
+ * trusted, RegistrationQuality.h, the thresholds below). Every frame that
+ * passes is remembered (by its time step; cleared by ResetSummary or a
+ * change of the filter): its problem, valid fraction and residual, and
+ * which vertices it had, so that after a sequence GetSummary() and the
+ * wrapped getters say what registration.json records, and GetCommonVertices
+ * is the sequence's share of the common mask (thesis 8.2).
+ */
+#ifndef vtkRegistrationQuality_h
+#define vtkRegistrationQuality_h
+
+#include "ArticulateRegistrationModule.h" // For export macro
+#include "RegistrationSummary.h"          // For RegisteredSequenceSummary
+#include "vtkPolyDataAlgorithm.h"
+
+#include <map>    // For std::map
+#include <string> // For std::string
+#include <vector> // For std::vector
+
+class ARTICULATEREGISTRATION_EXPORT vtkRegistrationQuality : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkRegistrationQuality* New();
+  vtkTypeMacro(vtkRegistrationQuality, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  void SetReferenceMapData(vtkDataObject* map) { this->SetInputData(1, map); }
+  void SetReferenceMapConnection(vtkAlgorithmOutput* map) { this->SetInputConnection(1, map); }
+  void SetFrameMapConnection(vtkAlgorithmOutput* map) { this->SetInputConnection(2, map); }
+
+  ///@{
+  /// The thresholds (RegistrationQualityOptions): fewest vertices found (0.7),
+  /// the eyes' share of the upper half (0.02), the brightening of a lid over
+  /// an iris (30 grey levels), the share of covered eye vertices (0.2).
+  vtkSetClampMacro(MinimumValidFraction, double, 0.0, 1.0);
+  vtkGetMacro(MinimumValidFraction, double);
+  vtkSetClampMacro(EyeShare, double, 0.0, 1.0);
+  vtkGetMacro(EyeShare, double);
+  vtkSetClampMacro(ClosedEyeBrightening, double, 0.0, 1e6);
+  vtkGetMacro(ClosedEyeBrightening, double);
+  vtkSetClampMacro(ClosedEyeShare, double, 0.0, 1.0);
+  vtkGetMacro(ClosedEyeShare, double);
+  ///@}
+
+  ///@{
+  /// What the frames seen so far say.
+  void ResetSummary();
+  int GetNumberOfFrames() const { return static_cast<int>(this->Frames.size()); }
+  int GetNumberOfFlaggedFrames() const;
+  /// The i-th flagged frame's index and reason, in frame order.
+  int GetFlaggedFrame(int i) const;
+  std::string GetFlagReason(int i) const;
+  double GetMeanValidFraction() const;
+  /// mm, over the frames that were aligned.
+  double GetMeanAlignmentResidual() const;
+  /// Per registered vertex: 1 where every frame seen had it.
+  std::vector<int> GetCommonVertices() const { return this->Common; }
+  /// The summary for registration.json (Id and Frames as given).
+  articulate::RegisteredSequenceSummary GetSummary(const std::string& id, int frames) const;
+  ///@}
+
+  vtkGetCharFromStdStringMacro(ErrorMessage);
+
+protected:
+  vtkRegistrationQuality();
+  ~vtkRegistrationQuality() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double MinimumValidFraction = 0.7;
+  double EyeShare = 0.02;
+  double ClosedEyeBrightening = 30.0;
+  double ClosedEyeShare = 0.2;
+  std::string ErrorMessage;
+
+  struct FrameRecord
+  {
+    std::string Problem;
+    double ValidFraction = 0.0;
+    double Residual = 0.0;
+    bool Aligned = false;
+  };
+  std::map<int, FrameRecord> Frames;
+  std::vector<int> Common;
+  vtkMTimeType SummaryTime = 0;
+
+private:
+  vtkRegistrationQuality(const vtkRegistrationQuality&) = delete;
+  void operator=(const vtkRegistrationQuality&) = delete;
+};
+
+#endif
