@@ -21,22 +21,30 @@ void WriteMarkerTable(vtkTable* t, const std::vector<int>& ids, const std::strin
   {
     throw std::runtime_error("no markers to write (update the tracker first)");
   }
+  const vtkSmartPointer<vtkTable> renamed = RenameMarkers(t, ids);
   std::ostringstream out;
   out.precision(9);
-  out << "frame\ttime\tmarker\tname\trigid\tx\ty\tz\tu\tv\tscore\tweak\tlost\n";
-  for (vtkIdType r = 0; r < t->GetNumberOfRows(); ++r)
+  for (vtkIdType c = 0; c < renamed->GetNumberOfColumns(); ++c)
   {
-    auto get = [&](const char* c) { return t->GetValueByName(r, c).ToDouble(); };
-    const int k = static_cast<int>(get("marker"));
-    const int id = ids.empty() ? k : ids[static_cast<std::size_t>(k)];
-    const int lost = static_cast<int>(get("lost"));
-    out << static_cast<int>(get("frame")) << '\t' << get("time") << '\t' << (id >= 0 ? id : 1000 + k) << "\tm" << k << '\t'
-        << (id >= 0 && !lost ? static_cast<int>(get("rigid")) : 0);
-    for (const char* c : { "x", "y", "z", "u", "v", "score" })
+    out << (c ? "\t" : "") << renamed->GetColumnName(c);
+  }
+  out << '\n';
+  for (vtkIdType r = 0; r < renamed->GetNumberOfRows(); ++r)
+  {
+    for (vtkIdType c = 0; c < renamed->GetNumberOfColumns(); ++c)
     {
-      out << '\t' << get(c);
+      const vtkVariant value = renamed->GetValue(r, c);
+      out << (c ? "\t" : "");
+      if (value.IsDouble())
+      {
+        out << value.ToDouble();
+      }
+      else
+      {
+        out << value.ToString();
+      }
     }
-    out << '\t' << static_cast<int>(get("weak")) << '\t' << lost << '\n';
+    out << '\n';
   }
   WriteFileAtomically(file, out.str());
 }
