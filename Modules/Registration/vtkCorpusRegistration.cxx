@@ -264,6 +264,23 @@ void ConfigureMap(vtkAlignedCylindricalMap* map, vtkScanSequenceReader* reader, 
 }
 } // namespace
 
+vtkCorpusRegistration::Sequence vtkCorpusRegistration::NameMarkers(
+  const Reference& ref, const std::string& id, const std::string& scans)
+{
+  Sequence named;
+  if (id == ref.Id)
+  {
+    named.Markers = ref.Markers; // the reference's own names
+    return named;
+  }
+  std::string note;
+  named.Markers = TrackMarkers(scans, id, note);
+  this->Note(note);
+  named.Ids =
+    articulate::MatchMarkerSets(articulate::MarkersAt(ref.Markers, ref.Frame), articulate::MarkersAt(named.Markers, 0));
+  return named;
+}
+
 void vtkCorpusRegistration::CropToCommonMask(Reference& ref, const std::vector<std::string>& ids, const std::vector<std::size_t>& mine)
 {
   const std::size_t cells = static_cast<std::size_t>(ref.Map->GetNumberOfPoints());
@@ -271,20 +288,8 @@ void vtkCorpusRegistration::CropToCommonMask(Reference& ref, const std::vector<s
   for (std::size_t s : mine)
   {
     const std::string& id = ids[s];
-    Sequence& named = (*ref.Tracked)[id];
     const std::string scans = ScansOf(this->Corpus, id);
-    if (id == ref.Id)
-    {
-      named.Markers = ref.Markers;
-    }
-    else
-    {
-      std::string note;
-      named.Markers = TrackMarkers(scans, id, note);
-      this->Note(note);
-      named.Ids = articulate::MatchMarkerSets(
-        articulate::MarkersAt(ref.Markers, ref.Frame), articulate::MarkersAt(named.Markers, 0));
-    }
+    const Sequence& named = (*ref.Tracked)[id] = this->NameMarkers(ref, id, scans);
     vtkNew<vtkScanSequenceReader> reader;
     articulate::QuietMessages(reader);
     reader->SetFileName(scans.c_str());
@@ -359,24 +364,8 @@ articulate::RegisteredSequenceSummary vtkCorpusRegistration::RegisterOne(
     throw std::runtime_error(scans + ": " + std::to_string(frames) + " frame(s); registration needs at least two");
   }
   // The markers, named as the reference's (tracked already by the crop pass, or now).
-  Sequence named;
   const auto tracked = ref.Tracked->find(id);
-  if (tracked != ref.Tracked->end())
-  {
-    named = tracked->second;
-  }
-  else if (id == ref.Id)
-  {
-    named.Markers = ref.Markers;
-  }
-  else
-  {
-    std::string note;
-    named.Markers = TrackMarkers(scans, id, note);
-    this->Note(note);
-    named.Ids =
-      articulate::MatchMarkerSets(articulate::MarkersAt(ref.Markers, ref.Frame), articulate::MarkersAt(named.Markers, 0));
-  }
+  const Sequence named = tracked != ref.Tracked->end() ? tracked->second : this->NameMarkers(ref, id, scans);
   articulate::TemporaryFolder output(articulate::layout::RegisteredSequenceFolder(this->Corpus, id), "articulate register");
   const std::string& partial = output.GetPath();
   articulate::WriteMarkerTable(named.Markers, named.Ids, partial + "/markers.tsv");

@@ -149,6 +149,8 @@ private:
   struct Reference;
   struct Sequence;
   void Note(const std::string& note);
+  /// A sequence's markers tracked and named after the reference's (MatchMarkerSets).
+  Sequence NameMarkers(const Reference& ref, const std::string& id, const std::string& scans);
   void PrepareReference(Reference& ref, const std::vector<std::string>& ids);
   void CropToCommonMask(Reference& ref, const std::vector<std::string>& ids, const std::vector<std::size_t>& mine);
   articulate::RegisteredSequenceSummary RegisterOne(const Reference& ref, const std::string& id, std::vector<int>& common);

@@ -17,6 +17,7 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -96,9 +97,15 @@ int vtkRegistrationQuality::RequestData(vtkInformation*, vtkInformationVector** 
     options.EyeShare = this->EyeShare;
     options.ClosedEyeBrightening = this->ClosedEyeBrightening;
     options.ClosedEyeShare = this->ClosedEyeShare;
-    const std::vector<EyeVertex> eyes = FindEyeVertices(Flags(reference->GetPointData()->GetArray(names::Valid)),
-      Values(reference->GetPointData()->GetArray(names::Texture)), reference->GetDimensions()[0],
-      reference->GetDimensions()[1], options);
+    const vtkMTimeType eyesTime = std::max(reference->GetMTime(), this->GetMTime());
+    if (this->EyesTime != eyesTime)
+    {
+      this->Eyes = FindEyeVertices(Flags(reference->GetPointData()->GetArray(names::Valid)),
+        Values(reference->GetPointData()->GetArray(names::Texture)), reference->GetDimensions()[0],
+        reference->GetDimensions()[1], options);
+      this->EyesTime = eyesTime;
+    }
+    const std::vector<EyeVertex>& eyes = this->Eyes;
     FrameRecord record;
     record.ValidFraction = fraction->GetTuple1(0);
     const std::vector<std::uint8_t> vertexValid = Flags(valid);

@@ -19,6 +19,7 @@
 #define vtkRegistrationQuality_h
 
 #include "ArticulateRegistrationModule.h" // For export macro
+#include "RegistrationQuality.h"          // For EyeVertex
 #include "RegistrationSummary.h"          // For RegisteredSequenceSummary
 #include "vtkPolyDataAlgorithm.h"
 
@@ -91,6 +92,9 @@ protected:
     bool Aligned = false;
   };
   std::map<int, FrameRecord> Frames;
+  /// The reference's eye vertices, found again only when the reference or the thresholds change.
+  std::vector<articulate::EyeVertex> Eyes;
+  vtkMTimeType EyesTime = 0;
   std::vector<int> Common;
   vtkMTimeType SummaryTime = 0;
 
