@@ -24,7 +24,8 @@ constexpr double LipPairMaximumDistance = 12.0; // and this close up and down, a
 constexpr double MiddleOpeningShare = 0.9;     // the lips' middles: of the pairs opening this share of the most, the closest
 constexpr double CornerLineHalfHeight = 3.0;   // the corners: this close to where the lips meet
 constexpr double CornerMinimumOffset = 5.0;    // and at least this far sideways from the middle
-constexpr int CornerLineWidening = 3;          // the band may widen to 3 times its height on a side without a vertex
+constexpr double CornerLineWidening = 3.0;     // a side without a vertex there: its corner within 3 times the band
+constexpr double CornerMirrorTolerance = 0.5;  // and within half the other corner's distance of its mirror image
 constexpr double MidlineHalfWidth = 4.0;       // the chin: this close to the lower lip's column
 constexpr double ChinMinimumDepth = 15.0;      // and this far below it
 constexpr double ChinMaximumDepth = 45.0;
@@ -178,15 +179,45 @@ Landmarks FindLandmarks(const std::vector<Eigen::VectorXd>& frames, Axes axes)
   // most sideways (spreading and rounding move the corners most).
   double leftBest = 0.0, rightBest = 0.0;
   const double line = 0.5 * (height(l.UpperLip) + height(lower));
-  // A coarse or partial grid may have no vertex that close to the line on a
-  // side: the band widens, up to CornerLineWidening times.
-  for (int widen = 1; widen <= CornerLineWidening && (l.LeftCorner < 0 || l.RightCorner < 0); ++widen)
+  for (Eigen::Index v = 0; v < n; ++v)
   {
-    const bool seekLeft = l.LeftCorner < 0, seekRight = l.RightCorner < 0; // a side found stays
+    const double side = lateral(v) - lateral(lower);
+    if (std::abs(height(v) - line) > CornerLineHalfHeight || std::abs(side) < CornerMinimumOffset)
+    {
+      continue;
+    }
+    double moved = 0.0;
+    const double at = lateral(v);
+    for (const Eigen::VectorXd& frame : frames)
+    {
+      moved += std::pow(f.Lateral.dot(Point(frame, v)) - at, 2);
+    }
+    if (side > 0 && moved > leftBest)
+    {
+      leftBest = moved;
+      l.LeftCorner = v;
+    }
+    if (side < 0 && moved > rightBest)
+    {
+      rightBest = moved;
+      l.RightCorner = v;
+    }
+  }
+  if ((l.LeftCorner < 0) != (l.RightCorner < 0))
+  {
+    // A coarse or partial grid with no vertex that close to the line on one
+    // side: there, within a band CornerLineWidening times as high and about
+    // as far from the middle as the other corner (a face is nearly
+    // symmetric), the vertex that moves most sideways.
+    const Eigen::Index found = l.LeftCorner >= 0 ? l.LeftCorner : l.RightCorner;
+    const double mirrored = -(lateral(found) - lateral(lower));
+    double best = 0.0;
+    Eigen::Index& missing = l.LeftCorner >= 0 ? l.RightCorner : l.LeftCorner;
     for (Eigen::Index v = 0; v < n; ++v)
     {
       const double side = lateral(v) - lateral(lower);
-      if (std::abs(height(v) - line) > widen * CornerLineHalfHeight || std::abs(side) < CornerMinimumOffset)
+      if (side * mirrored <= 0 || std::abs(side) < CornerMinimumOffset || std::abs(side / mirrored - 1.0) > CornerMirrorTolerance ||
+        std::abs(height(v) - line) > CornerLineWidening * CornerLineHalfHeight)
       {
         continue;
       }
@@ -196,15 +227,10 @@ Landmarks FindLandmarks(const std::vector<Eigen::VectorXd>& frames, Axes axes)
       {
         moved += std::pow(f.Lateral.dot(Point(frame, v)) - at, 2);
       }
-      if (seekLeft && side > 0 && moved > leftBest)
+      if (moved > best)
       {
-        leftBest = moved;
-        l.LeftCorner = v;
-      }
-      if (seekRight && side < 0 && moved > rightBest)
-      {
-        rightBest = moved;
-        l.RightCorner = v;
+        best = moved;
+        missing = v;
       }
     }
   }

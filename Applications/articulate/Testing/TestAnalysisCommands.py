@@ -206,11 +206,44 @@ def validator_report(glb):
 
 if os.path.exists(path("coffee", "trajectory.tsv")):
     from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+    from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline
     video = ["--video", "coffee.mp4"] if os.environ.get("DISPLAY") else []
     rc, out, err = run("export", "coffee", "--model", "c/model", "--glb", "out/coffee.glb", "--cues", "out/coffee.json",
                        "--meshes", "out/meshes", "--curves", "out/coffee.csv", *video)
     check(rc == 0 and "[export] animation coffee" in out and "[export] out/coffee.glb: glTF 2.0, 12 morph targets" in out,
           "export the synthesis: %r %s" % (out, last_line(err)))
+
+    # vtkAnimationSource, what export and view start from: an animation
+    # folder is its trajectory's rows with its audio at 0; a corpus's
+    # sequence is its rows of coefficients.tsv, its audio placed by sync.json
+    # and its phonemes shifted by as much.
+    source = articulate.vtkAnimationSource()
+    source.SetSource(path("coffee"))
+    source.SetModelDirectory(path("c", "model"))
+    rows = len(open(path("coffee", "trajectory.tsv")).read().splitlines()) - 1
+    resolved = source.Resolve()
+    steps = source.GetFaces().GetOutputInformation(0).Get(vtkStreamingDemandDrivenPipeline.TIME_STEPS()) if resolved else []
+    check(resolved and source.GetSourceKind() == "animation" and len(steps) == rows and source.GetAudioOffset() == 0
+          and source.GetAudioFile().endswith("audio.wav") and source.GetDuration() >= rows * source.GetSamplePeriod() - 1e-9,
+          "the animation resolved: %s %d of %d frames %s" % (source.GetSourceKind(), len(steps), rows, source.GetErrorMessage()))
+    recording = articulate.vtkAnimationSource()
+    recording.SetSource(path("c"))
+    recording.SetSequence("short-02")
+    resolved = recording.Resolve()
+    own = [l.split("\t") for l in open(path("c", "model", "coefficients.tsv")).read().splitlines()[1:] if l.startswith("short-02\t")]
+    steps = recording.GetFaces().GetOutputInformation(0).Get(vtkStreamingDemandDrivenPipeline.TIME_STEPS()) if resolved else []
+    sync = json.load(open(path("c", "sequences", "short-02", "sync.json")))
+    first_phoneme = float(open(path("c", "sequences", "short-02", "phonemes.tsv")).read().splitlines()[1].split("\t")[0])
+    segments = recording.GetSegments() if resolved else None
+    check(resolved and recording.GetSourceKind() == "recording" and recording.GetPlayedFolder().endswith("registered/short-02")
+          and len(steps) == len(own) and abs(recording.GetFirstTime() - float(own[0][2])) < 1e-9
+          and sync["start_beep"] <= recording.GetAudioOffset() <= sync["end_beep"] and segments is not None
+          and abs(segments.GetValue(0, 0).ToDouble() - (first_phoneme - recording.GetAudioOffset())) < 1e-9,
+          "the recording resolved: %d faces for %d rows, audio at %.3f s %s" % (
+              len(steps), len(own), recording.GetAudioOffset(), recording.GetErrorMessage()))
+    nowhere = articulate.vtkAnimationSource()
+    nowhere.SetSource(path("nowhere"))
+    check(not nowhere.Resolve() and "nowhere" in nowhere.GetErrorMessage(), "a missing source: %r" % nowhere.GetErrorMessage())
     if rc == 0:
         reader = articulate.vtkGLTFAnimationReader()
         reader.SetFileName(path("out", "coffee.glb"))

@@ -1,7 +1,10 @@
 """The Acquisition classes from Python: the pattern source's time steps, a
 simulated pattern-level session decoded by vtkPhaseShiftReader and streamed
 through vtkScanSequenceWriter, read back by vtkScanSequenceReader, one frame
-exported with vtkScanPointCloudWriter; depth against the simulator's truth."""
+exported with vtkScanPointCloudWriter; depth against the simulator's truth;
+vtkCorpusCheck finds the decoded corpus whole, then names a missing frame
+file and a sequence of the manifest without a folder."""
+import json
 import math
 import os
 import sys
@@ -68,6 +71,21 @@ with open(os.path.join(out, "frame.pcd"), "rb") as f:
     header = f.read(400).split(b"DATA binary\n")[0].decode()
 if "WIDTH 96" not in header or "HEIGHT 72" not in header or "POINTS 6912" not in header:
     failures.append("pcd header: %r" % header)
+
+check = articulate.vtkCorpusCheck()
+check.SetCorpus(out)
+if not check.Run() or check.GetNumberOfProblems() != 0:
+    failures.append("the decoded corpus: %r" % [check.GetProblem(i) for i in range(check.GetNumberOfProblems())])
+os.remove(os.path.join(out, "sequences", "s1", "scans", "frame_00002.vti"))
+manifest_file = os.path.join(out, "corpus.json")
+manifest = json.load(open(manifest_file))
+manifest["sequences"].append({"id": "ghost", "frames": 10, "kind": "sentence", "text": "Nobody here."})
+json.dump(manifest, open(manifest_file, "w"))
+check = articulate.vtkCorpusCheck()
+check.SetCorpus(out)
+problems = [check.GetProblem(i) for i in range(check.GetNumberOfProblems())] if not check.Run() else []
+if len(problems) != 2 or not any("frame_00002.vti" in p for p in problems) or not any("ghost" in p and "no folder" in p for p in problems):
+    failures.append("the damaged corpus: %r" % problems)
 
 print("frame %d: %d skin pixels, median depth error %.3f mm" % (frame, len(errors), median))
 if failures:

@@ -5,6 +5,7 @@ vtk_add_test_cxx(ArticulateCoreCxxTests tests
   TestPhonemeSegmentRealFiles.cxx
   TestPhonemeSegmentMalformed.cxx
   TestCorpusManifest.cxx
+  TestCoreHelpers.cxx
   TestOutputFolders.cxx)
 # Rendering: compared with Testing/Data/Baseline/<Test>.png; needs an X
 # server (Utilities/setup.sh test runs ctest under xvfb-run).

@@ -167,6 +167,60 @@ int TestBlendshapeCurves(int, char*[])
     "Live Link Face's header");
   ARTICULATE_CHECK(failures, row.rfind("00:00:00:09.250,61,", 0) == 0, "the timecode of 0.37 s at 25 fps: " << row.substr(0, 20));
 
+  // A coarse grid with no vertex near the lip line on one side (a partial or
+  // low-resolution face): the band widens there and the corner is still found.
+  {
+    const auto& rest = head.GetRestPoints();
+    const auto& lowerRest = rest[static_cast<std::size_t>(visible[l.LowerLip])];
+    const double line = 0.5 * (rest[static_cast<std::size_t>(visible[l.UpperLip])][1] + lowerRest[1]);
+    const double leftSign = rest[static_cast<std::size_t>(visible[l.LeftCorner])][0] > lowerRest[0] ? 1.0 : -1.0;
+    std::vector<std::size_t> kept;
+    for (std::size_t i = 0; i < visible.size(); ++i)
+    {
+      const auto& p = rest[static_cast<std::size_t>(visible[i])];
+      if (!(leftSign * (p[0] - lowerRest[0]) > 4.0 && std::abs(p[1] - line) < 4.5))
+      {
+        kept.push_back(i);
+      }
+    }
+    std::vector<Eigen::VectorXd> coarse;
+    for (const Eigen::VectorXd& f : frames)
+    {
+      Eigen::VectorXd c(3 * kept.size());
+      for (std::size_t k = 0; k < kept.size(); ++k)
+      {
+        c.segment<3>(3 * k) = f.segment<3>(3 * kept[k]);
+      }
+      coarse.push_back(c);
+    }
+    std::string problem;
+    blendshapes::Landmarks w;
+    try
+    {
+      w = blendshapes::FindLandmarks(coarse, blendshapes::Axes::YUp);
+    }
+    catch (const std::runtime_error& e)
+    {
+      problem = e.what();
+    }
+    auto coarseDistance = [&](Eigen::Index found, long long id) {
+      const auto& p = rest[static_cast<std::size_t>(id)];
+      const auto& q = rest[static_cast<std::size_t>(visible[kept[static_cast<std::size_t>(found)]])];
+      return std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
+    };
+    // The best the coarse grid offers: its vertex nearest to the head's own corner.
+    double available = 1e300;
+    for (std::size_t k = 0; k < kept.size(); ++k)
+    {
+      available = std::min(available, coarseDistance(static_cast<Eigen::Index>(k), head.MouthCornerLeft));
+    }
+    const double off = w.LeftCorner >= 0 ? coarseDistance(w.LeftCorner, head.MouthCornerLeft) : -1.0;
+    ARTICULATE_CHECK(failures, kept.size() < visible.size() && problem.empty() && w.LeftCorner >= 0 &&
+        off < available + 5.0 && coarseDistance(w.RightCorner, head.MouthCornerRight) < 10.0,
+      (visible.size() - kept.size()) << " vertices removed beside the lip line: " << problem << " left corner " << off
+                                     << " mm off, the nearest vertex left " << available << " mm");
+  }
+
   std::vector<Eigen::VectorXd> still(5, frames.front());
   bool refused = false;
   try

@@ -1,5 +1,8 @@
 """The Simulation classes from Python: the corpus sentences, coarticulation
-on a segment table, the head, a scan frame, and a tiny session on disk."""
+on a segment table, the head, a scan frame, a tiny session on disk, and its
+scans against its truth (vtkScanAccuracy: within the scanner's noise, the
+whole corpus pooled, a strict gross-error bound counting more, a missing
+file refused by name)."""
 import json
 import os
 import shutil
@@ -46,6 +49,32 @@ else:
     corpus = json.load(open(os.path.join(out, "corpus.json")))
     if corpus["sequences"][0]["id"] != "hello" or not os.path.exists(os.path.join(out, "sequences", "hello", "scans.pvd")):
         failures.append("session layout")
+    # The scans against the simulator's truth (the scan level keeps both in each frame).
+    scans = os.path.join(out, "sequences", "hello", "scans.pvd")
+    accuracy = articulate.vtkScanAccuracy()
+    accuracy.SetScanFileName(scans)
+    accuracy.SetTruthFileName(scans)
+    if not (accuracy.Run() and accuracy.GetRMS() < 1.5 and accuracy.GetGrossShare() < 0.05 and accuracy.GetCoverage() > 0.5
+            and accuracy.GetNumberOfFrames() == corpus["sequences"][0]["frames"]):
+        failures.append("the scans against their truth: %.3f mm, %.2f %% gross, %.0f %% covered, %d frames %s" % (
+            accuracy.GetRMS(), 100 * accuracy.GetGrossShare(), 100 * accuracy.GetCoverage(), accuracy.GetNumberOfFrames(),
+            accuracy.GetErrorMessage()))
+    pooled = articulate.vtkScanAccuracy()
+    pooled.SetCorpus(out)
+    if not (pooled.Run() and pooled.GetNumberOfFrames() == accuracy.GetNumberOfFrames()
+            and abs(pooled.GetRMS() - accuracy.GetRMS()) < 1e-9):
+        failures.append("the corpus of one sequence pooled: %.3f against %.3f mm" % (pooled.GetRMS(), accuracy.GetRMS()))
+    strict = articulate.vtkScanAccuracy()
+    strict.SetScanFileName(scans)
+    strict.SetTruthFileName(scans)
+    strict.SetGrossError(0.01)  # below the noise: nearly every pixel is gross
+    if not (strict.Run() and strict.GetGrossShare() > 10 * max(accuracy.GetGrossShare(), 0.01)):
+        failures.append("a 0.01 mm bound: %.2f %% gross" % (100 * strict.GetGrossShare()))
+    missing = articulate.vtkScanAccuracy()
+    missing.SetScanFileName(os.path.join(out, "nowhere.pvd"))
+    missing.SetTruthFileName(scans)
+    if missing.Run() or "nowhere.pvd" not in missing.GetErrorMessage():
+        failures.append("a missing scan file: %r" % missing.GetErrorMessage())
 
 if failures:
     print("\n".join(failures))
