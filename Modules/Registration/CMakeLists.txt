@@ -4,7 +4,9 @@ vtk_module_add_module(Articulate::Registration
     vtkCommonMask
     vtkCorpusRegistration
     vtkCorrespondenceResampler
+    vtkFlowFieldWriter
     vtkFlowWarp
+    vtkMapImageReader
     vtkMeshSequenceWriter
     vtkMultistageFlow
     vtkOpticalFlow

@@ -11,6 +11,8 @@
 #include "vtkPointData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 vtkStandardNewMacro(vtkOpticalFlow);
@@ -56,11 +58,32 @@ int vtkOpticalFlow::RequestData(vtkInformation*, vtkInformationVector** inputVec
     std::vector<double> weights = this->ChannelWeights;
     if (channels.empty())
     {
-      channels = { articulate::names::Radius, articulate::names::Texture };
-      weights = { 1.0, 1.0 };
+      // A map's I = (r, g) (Eq. 8.2); else an image's scalars, all their components.
+      if (a->GetPointData()->GetArray(articulate::names::Radius) && a->GetPointData()->GetArray(articulate::names::Texture))
+      {
+        channels = { articulate::names::Radius, articulate::names::Texture };
+        weights = { 1.0, 1.0 };
+      }
+      else
+      {
+        vtkDataArray* scalars = a->GetPointData()->GetScalars() ? a->GetPointData()->GetScalars() : a->GetPointData()->GetArray(0);
+        if (!scalars || !scalars->GetName())
+        {
+          throw std::runtime_error("map A has neither Radius and Texture nor named scalars to match (AddChannel)");
+        }
+        channels = { scalars->GetName() };
+        weights = { 1.0 };
+      }
     }
     const articulate::FlowMap mapA = articulate::ReadFlowMap(a, channels, "map A");
     const articulate::FlowMap mapB = articulate::ReadFlowMap(b, channels, "map B");
+    const int* da = a->GetDimensions();
+    const int* db = b->GetDimensions();
+    if (da[0] != db[0] || da[1] != db[1])
+    {
+      throw std::runtime_error("map A is " + std::to_string(da[0]) + "x" + std::to_string(da[1]) + ", map B " +
+        std::to_string(db[0]) + "x" + std::to_string(db[1]) + ": the two must be the same size");
+    }
     articulate::FlowOptions options;
     options.Levels = this->PyramidLevels;
     options.Window = this->WindowSize;
@@ -83,6 +106,16 @@ int vtkOpticalFlow::RequestData(vtkInformation*, vtkInformationVector** inputVec
     output->CopyStructure(a);
     output->GetPointData()->Initialize();
     articulate::WriteFlowField(output, flow);
+    double sum = 0.0;
+    std::size_t reliable = 0;
+    for (std::size_t c = 0; c < flow.U.size(); ++c)
+    {
+      sum += std::hypot(flow.U[c], flow.V[c]);
+      reliable += flow.Reliable.empty() ? 0 : flow.Reliable[c];
+    }
+    const double cells = static_cast<double>(std::max<std::size_t>(1, flow.U.size()));
+    this->MeanDisplacement = sum / cells;
+    this->ReliableFraction = static_cast<double>(reliable) / cells;
   }
   catch (const std::exception& e)
   {

@@ -6,7 +6,8 @@
  * reference), input 1 the map B it finds A's cells in: A(p) ~ B(p + F(p)).
  * Both are 2D vtkImageData of the same size, such as the cylindrical maps of
  * vtkCylindricalProjection; the channels are the point arrays named with
- * AddChannel (default `Radius` and `Texture`: I = (r, g) of Eq. 8.2), each
+ * AddChannel (default `Radius` and `Texture`: I = (r, g) of Eq. 8.2; an
+ * image without them: its scalars), each
  * with its weight relative to the channel's typical amplitude (its standard
  * deviation over A), so that the default 1 for both counts r and g alike as
  * thesis 8.2 recommends. `Valid` arrays, when
@@ -96,6 +97,12 @@ public:
   /// The reason of the last failure, empty after a success.
   vtkGetCharFromStdStringMacro(ErrorMessage);
 
+  ///@{
+  /// After an update: the mean length of the vectors (cells) and the share of them that are reliable.
+  vtkGetMacro(MeanDisplacement, double);
+  vtkGetMacro(ReliableFraction, double);
+  ///@}
+
 protected:
   vtkOpticalFlow();
   ~vtkOpticalFlow() override = default;
@@ -112,6 +119,8 @@ protected:
   double MinimumContrast = 0.01;
   int RelaxationSweeps = 30;
   std::string ErrorMessage;
+  double MeanDisplacement = 0.0;
+  double ReliableFraction = 0.0;
 
 private:
   vtkOpticalFlow(const vtkOpticalFlow&) = delete;

@@ -3,7 +3,11 @@ simulated sentence's markers tracked, each frame aligned to the first and
 mapped around its axis, the multistage flow streamed frame by frame, and
 each frame resampled on the reference grid. Every registered frame has the
 reference's vertices, and its texture on them is closer to the reference's
-than the frame's own map is (the registration undoes the motion)."""
+than the frame's own map is (the registration undoes the motion). Then
+`articulate flow`'s chain: two PNG images on disk (vtkMapImageReader), the
+flow between them (their scalars by default), written as a Middlebury .flo
+(the shift at the centre) and as a .vti (the field back exactly); a missing
+and a truncated image refused by name."""
 import os
 import sys
 
@@ -100,6 +104,87 @@ warp.SetFlowConnection(single.GetOutputPort())
 warp.Update()
 if single.GetErrorMessage() or warp.GetErrorMessage() or warp.GetOutput().GetPointData().GetArray("Texture") is None:
     failures.append("flow and warp: %s %s" % (single.GetErrorMessage(), warp.GetErrorMessage()))
+
+# Two images on disk, B the texture of A moved 3 pixels right.
+import math  # noqa: E402
+import struct  # noqa: E402
+import vtkmodules.vtkCommonCore as cc  # noqa: E402
+import vtkmodules.vtkIOImage as ioimage  # noqa: E402
+import vtkmodules.vtkIOXML as ioxml  # noqa: E402
+
+
+def png(name, dx, w=120, h=90):
+    image = dm.vtkImageData()
+    image.SetDimensions(w, h, 1)
+    grey = cc.vtkUnsignedCharArray()
+    grey.SetName("grey")
+    for y in range(h):
+        for x in range(w):
+            X = x - dx
+            grey.InsertNextValue(max(0, min(255, int(round(128 + 60 * math.sin(X / 4.1 + 0.8 * math.sin(y / 6.0)) * math.cos(y / 5.3)
+                                                            + 30 * math.sin((X + 2 * y) / 9.0))))))
+    image.GetPointData().SetScalars(grey)
+    writer = ioimage.vtkPNGWriter()
+    writer.SetInputData(image)
+    writer.SetFileName(os.path.join(out, name))
+    writer.Write()
+    return os.path.join(out, name)
+
+
+a_file, b_file = png("a.png", 0), png("b.png", 3)
+readers = []
+for name in (a_file, b_file):
+    r = articulate.vtkMapImageReader()
+    r.SetFileName(name)
+    readers.append(r)
+image_flow = articulate.vtkOpticalFlow()
+image_flow.SetInputConnection(0, readers[0].GetOutputPort())
+image_flow.SetInputConnection(1, readers[1].GetOutputPort())
+flo = articulate.vtkFlowFieldWriter()
+flo.SetInputConnection(image_flow.GetOutputPort())
+flo.SetFileName(os.path.join(out, "ab.flo"))
+if not flo.Write():
+    failures.append("the .flo: %s %s" % (flo.GetErrorMessage(), image_flow.GetErrorMessage()))
+else:
+    data = open(flo.GetFileName(), "rb").read()
+    tag, fw, fh = struct.unpack("<fii", data[:12])
+    u, v = struct.unpack("<2f", data[12 + 8 * (45 * 120 + 60):12 + 8 * (45 * 120 + 61)])
+    if tag != 202021.25 or (fw, fh) != (120, 90) or abs(u - 3) > 0.05 or abs(v) > 0.05:
+        failures.append("the .flo: %r %dx%d, the centre moves (%.3f, %.3f), not (3, 0)" % (tag, fw, fh, u, v))
+    if not (2.5 < image_flow.GetMeanDisplacement() < 3.5 and image_flow.GetReliableFraction() > 0.1):
+        failures.append("flow statistics: mean %.2f, %.0f %% reliable" % (image_flow.GetMeanDisplacement(),
+                                                                         100 * image_flow.GetReliableFraction()))
+vti = articulate.vtkFlowFieldWriter()
+vti.SetInputConnection(image_flow.GetOutputPort())
+vti.SetFileName(os.path.join(out, "ab.vti"))
+back = ioxml.vtkXMLImageDataReader()
+back.SetFileName(vti.GetFileName())
+if vti.Write():
+    back.Update()
+    ours, theirs = image_flow.GetOutput().GetPointData().GetArray("Flow"), back.GetOutput().GetPointData().GetArray("Flow")
+    if theirs is None or any(ours.GetTuple2(k) != theirs.GetTuple2(k) for k in range(0, ours.GetNumberOfTuples(), 97)):
+        failures.append("the .vti does not give the flow back")
+else:
+    failures.append("the .vti: %s" % vti.GetErrorMessage())
+bad_name = articulate.vtkFlowFieldWriter()
+bad_name.SetInputConnection(image_flow.GetOutputPort())
+bad_name.SetFileName(os.path.join(out, "ab.txt"))
+if bad_name.Write() or ".flo" not in bad_name.GetErrorMessage():
+    failures.append("a .txt flow file: %r" % bad_name.GetErrorMessage())
+missing = articulate.vtkMapImageReader()
+missing.SetFileName(os.path.join(out, "nowhere.png"))
+missing.Update()
+if "nowhere.png: no such file" not in missing.GetErrorMessage():
+    failures.append("a missing image: %r" % missing.GetErrorMessage())
+with open(b_file, "rb") as f:
+    whole = f.read()
+with open(os.path.join(out, "cut.png"), "wb") as f:
+    f.write(whole[:len(whole) // 2])
+cut = articulate.vtkMapImageReader()
+cut.SetFileName(os.path.join(out, "cut.png"))
+cut.Update()
+if "cut.png" not in cut.GetErrorMessage() or "truncated" not in cut.GetErrorMessage():
+    failures.append("a truncated PNG: %r" % cut.GetErrorMessage())
 
 if failures:
     print("\n".join(failures))
