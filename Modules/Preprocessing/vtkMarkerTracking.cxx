@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <tuple>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -414,6 +415,31 @@ std::vector<int> MatchMarkerSets(
   {
     return match;
   }
+  auto apply = [](const Eigen::Matrix4d& t, const Eigen::Vector3d& x) {
+    return Eigen::Vector3d(t.block<3, 3>(0, 0) * x + t.block<3, 1>(0, 3));
+  };
+  // Markers of `p` within the tolerance of a reference marker under t.
+  auto inliers = [&](const Eigen::Matrix4d& t) {
+    int n = 0;
+    for (const auto& x : p)
+    {
+      const Eigen::Vector3d y = apply(t, x);
+      for (const auto& z : r)
+      {
+        if ((z - y).norm() < tolerance)
+        {
+          ++n;
+          break;
+        }
+      }
+    }
+    return n;
+  };
+  // The start: the centroids put together, or better, the rigid motion of
+  // three markers whose distances to each other the reference has too
+  // (distances survive a rigid motion, so a large turn of the head or
+  // markers found in one set only do not mislead it) that brings the most
+  // markers within the tolerance.
   Eigen::Vector3d rc = Eigen::Vector3d::Zero(), pc = Eigen::Vector3d::Zero();
   for (const auto& x : r)
     rc += x;
@@ -421,18 +447,67 @@ std::vector<int> MatchMarkerSets(
     pc += x;
   Eigen::Matrix4d transform = Eigen::Matrix4d::Identity();
   transform.block<3, 1>(0, 3) = rc / r.size() - pc / p.size();
-  auto apply = [&](const Eigen::Vector3d& x) { return Eigen::Vector3d(transform.block<3, 3>(0, 0) * x + transform.block<3, 1>(0, 3)); };
+  int bestInliers = inliers(transform);
+  bool fromTriplet = false;
+  const double minimumSpan = 4.0 * tolerance; // short sides fix no orientation
+  for (std::size_t i = 0; i < p.size(); ++i)
+  {
+    for (std::size_t j = i + 1; j < p.size(); ++j)
+    {
+      const double dij = (p[i] - p[j]).norm();
+      if (dij < minimumSpan)
+      {
+        continue;
+      }
+      for (std::size_t k = 0; k < r.size(); ++k)
+      {
+        for (std::size_t l = 0; l < r.size(); ++l)
+        {
+          if (k == l || std::abs((r[k] - r[l]).norm() - dij) > tolerance)
+          {
+            continue;
+          }
+          for (std::size_t m = 0; m < p.size(); ++m)
+          {
+            if (m == i || m == j || (p[m] - p[i]).norm() < minimumSpan || (p[m] - p[j]).norm() < minimumSpan)
+            {
+              continue;
+            }
+            for (std::size_t n = 0; n < r.size(); ++n)
+            {
+              if (n == k || n == l || std::abs((r[n] - r[k]).norm() - (p[m] - p[i]).norm()) > tolerance ||
+                std::abs((r[n] - r[l]).norm() - (p[m] - p[j]).norm()) > tolerance)
+              {
+                continue;
+              }
+              Eigen::Matrix3d from, to;
+              from << p[i], p[j], p[m];
+              to << r[k], r[l], r[n];
+              const Eigen::Matrix4d t = Eigen::umeyama(from, to, false);
+              const int count = inliers(t);
+              if (count > bestInliers && count > 3) // the triplet and one more: three alone may agree by chance
+              {
+                bestInliers = count;
+                transform = t;
+                fromTriplet = true;
+              }
+            }
+          }
+        }
+      }
+    }
+  }
+  // Iterative closest points from there, within a distance that shrinks as
+  // the sets come together (from a triplet's motion the sets are close already).
   std::vector<int> nearest(p.size(), -1);
   for (int iteration = 0; iteration < 30; ++iteration)
   {
-    // Closest reference marker of each moved marker, kept within a distance
-    // that shrinks as the sets come together.
-    const double gate = std::max(tolerance, 30.0 * std::pow(0.85, iteration));
+    const double gate = std::max(tolerance, (fromTriplet ? 2.0 * tolerance : 30.0) * std::pow(0.85, iteration));
     Eigen::Matrix3Xd from(3, static_cast<Eigen::Index>(p.size())), to(3, static_cast<Eigen::Index>(p.size()));
     int pairs = 0;
     for (std::size_t a = 0; a < p.size(); ++a)
     {
-      const Eigen::Vector3d x = apply(p[a]);
+      const Eigen::Vector3d x = apply(transform, p[a]);
       double best = gate;
       nearest[a] = -1;
       for (std::size_t b = 0; b < r.size(); ++b)
@@ -457,18 +532,29 @@ std::vector<int> MatchMarkerSets(
     }
     transform = Eigen::umeyama(from.leftCols(pairs), to.leftCols(pairs), false);
   }
+  // Each reference marker to one marker at most: the closest pairs first.
+  std::vector<std::tuple<double, std::size_t, std::size_t>> candidates;
   for (std::size_t a = 0; a < p.size(); ++a)
   {
-    const Eigen::Vector3d x = apply(p[a]);
-    double best = tolerance;
+    const Eigen::Vector3d x = apply(transform, p[a]);
     for (std::size_t b = 0; b < r.size(); ++b)
     {
       const double d = (r[b] - x).norm();
-      if (d < best)
+      if (d < tolerance)
       {
-        best = d;
-        match[static_cast<std::size_t>(pIndex[a])] = rIndex[b];
+        candidates.emplace_back(d, a, b);
       }
+    }
+  }
+  std::sort(candidates.begin(), candidates.end());
+  std::vector<bool> takenP(p.size(), false), takenR(r.size(), false);
+  for (const auto& c : candidates)
+  {
+    const std::size_t a = std::get<1>(c), b = std::get<2>(c);
+    if (!takenP[a] && !takenR[b])
+    {
+      takenP[a] = takenR[b] = true;
+      match[static_cast<std::size_t>(pIndex[a])] = rIndex[b];
     }
   }
   return match;

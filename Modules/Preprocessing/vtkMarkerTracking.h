@@ -80,11 +80,16 @@ ARTICULATEPREPROCESSING_EXPORT std::vector<bool> RigidMarkers(
 /**
  * The markers of another sequence matched to the reference's: `points` and
  * `reference` are 3D marker positions (NaN where lost) of one frame each.
- * The head sits elsewhere in another sequence, so the two sets are aligned
- * first (iterative closest points on the markers, from their centroids,
- * Umeyama's rigid fit), then each marker takes the reference marker within
- * `tolerance` mm of it. Returns, per marker of `points`, the index of its
- * reference marker or -1.
+ * The head sits elsewhere in another sequence (turned, too, in another
+ * sitting position), and each set may hold markers the other lost, so the
+ * two sets are aligned first: the rigid motion of three markers whose
+ * distances to each other match three of the reference's, the one that
+ * brings the most markers within `tolerance` (distances do not change under
+ * a rigid motion; the centroids, which extra markers move, only where no
+ * triplet does better), refined by iterative closest points (Umeyama's
+ * rigid fit). Then each reference marker goes to the closest marker within
+ * `tolerance` mm, one each. Returns, per marker of `points`, the index of
+ * its reference marker or -1.
  */
 ARTICULATEPREPROCESSING_EXPORT std::vector<int> MatchMarkerSets(const std::vector<std::vector<double>>& reference,
   const std::vector<std::vector<double>>& points, double tolerance = 4.0);

@@ -1,6 +1,7 @@
 vtk_add_test_cxx(ArticulatePreprocessingCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
   TestCylindricalProjection.cxx
+  TestMarkerMatching.cxx
   TestMarkerTracker.cxx
   TestMouthCavity.cxx
   TestPreprocessingKernels.cxx
@@ -11,3 +12,4 @@ target_compile_definitions(ArticulatePreprocessingCxxTests PRIVATE
   "ARTICULATE_SHARED_DATA_DIR=\"${ARTICULATE_SHARED_DATA_DIR}\""
   "ARTICULATE_TEST_OUTPUT_DIR=\"${CMAKE_CURRENT_BINARY_DIR}\""
   "ARTICULATE_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\"")
+target_link_libraries(ArticulatePreprocessingCxxTests PRIVATE Eigen3::Eigen)
