@@ -62,7 +62,8 @@ std::string RegistrationProblemOf(double fraction, const std::vector<std::uint8_
 
 std::string ProblemKind(const std::string& problem)
 {
-  return std::regex_replace(
-    std::regex_replace(problem, std::regex(R"(\s*\([^()]*%[^()]*\))"), ""), std::regex("only [0-9]+ %"), "too few");
+  std::string kind = std::regex_replace(problem, std::regex(R"(^frame [0-9]+: )"), ""); // the alignment names its frame
+  kind = std::regex_replace(kind, std::regex(R"(\s*\([^()]*%[^()]*\))"), "");
+  return std::regex_replace(kind, std::regex("only [0-9]+ %"), "too few");
 }
 } // namespace articulate

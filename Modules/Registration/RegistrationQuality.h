@@ -57,7 +57,8 @@ ARTICULATEREGISTRATION_EXPORT std::string RegistrationProblemOf(double fraction,
   const std::vector<double>& texture, const std::vector<EyeVertex>& eyes, const RegistrationQualityOptions& options = {});
 
 /// A problem without its per-frame figures ("only 61 %" -> "too few", a
-/// parenthesis with a share dropped): frames are reported by kind.
+/// parenthesis with a share dropped, a leading "frame N: " dropped): frames
+/// are reported by kind.
 ARTICULATEREGISTRATION_EXPORT std::string ProblemKind(const std::string& problem);
 } // namespace articulate
 

@@ -126,6 +126,9 @@ int TestRegistrationQuality(int, char*[])
   const std::string few = RegistrationProblemOf(0.61, vertexValid, registered, eyes);
   ARTICULATE_CHECK(failures, few == "only 61 % of the reference's vertices found in the frame", few);
   ARTICULATE_CHECK(failures, ProblemKind(few) == "too few of the reference's vertices found in the frame", ProblemKind(few));
+  const std::string unaligned = "frame 9: 2 rigid markers in common with the reference, absolute orientation needs 3";
+  ARTICULATE_CHECK(failures, ProblemKind(unaligned) == "2 rigid markers in common with the reference, absolute orientation needs 3",
+    ProblemKind(unaligned));
   registered[dark[0] - w] += 40.0;
   ARTICULATE_CHECK(failures, RegistrationProblemOf(0.9, vertexValid, registered, eyes).find("the eyes look closed (33 %") == 0,
     RegistrationProblemOf(0.9, vertexValid, registered, eyes));
