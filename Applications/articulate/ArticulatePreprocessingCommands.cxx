@@ -3,6 +3,7 @@
 #include "ArticulateProgress.h"
 
 #include "ArticulateCorpusLayout.h"
+#include "ArticulateCorpusLock.h"
 
 #include "vtkHoleFillFilter.h"
 #include "vtkMouthCavityFilter.h"
@@ -51,7 +52,9 @@ void RunPreprocess(const PreprocessOptions& o)
     throw CommandError("--edges '" + o.Edges + "' is not depth or texture");
   }
   int done = 0;
-  for (const std::string& id : CorpusSequenceIds(o.Corpus))
+  const std::vector<std::string> ids = CorpusSequenceIds(o.Corpus);
+  const CorpusLock lock(o.Corpus, "preprocess"); // one run at a time writes into a corpus
+  for (const std::string& id : ids)
   {
     const std::string scans = o.Corpus + "/sequences/" + id + "/scans.pvd";
     if (!Exists(scans))

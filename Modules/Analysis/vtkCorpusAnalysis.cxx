@@ -3,6 +3,7 @@
 #include "AnalysisTables.h"
 #include "LocallyLinearEmbedding.h"
 #include "ArticulateAlgorithmErrors.h"
+#include "ArticulateCorpusLock.h"
 #include "ArticulateCorpusLayout.h"
 #include "vtkArticulateArrayNames.h"
 #include "vtkArticulateAtomicFile.h"
@@ -28,6 +29,7 @@
 #include <iomanip>
 #include <map>
 #include <sstream>
+#include <memory>
 #include <stdexcept>
 
 vtkStandardNewMacro(vtkCorpusAnalysis);
@@ -118,6 +120,7 @@ bool vtkCorpusAnalysis::Run()
     lle::CheckParameters(parameters);
     CheckReplaceableFolder(out, this->Force);
     CheckOutputAgainstInputs(out, { modelFolder, layout::Manifest(this->Corpus) });
+    const CorpusLock lock(this->Corpus, "analyze"); // one run at a time writes into a corpus
 
     vtkNew<vtkMorphableModelReader> model;
     model->SetFileName(modelFile.c_str());

@@ -24,6 +24,7 @@ vtk_module_add_module(Articulate::Core
   CLASSES ${classes}
   SOURCES
     ArticulateCollectionFile.cxx
+    ArticulateCorpusLock.cxx
     ArticulateFrameLabels.cxx
     ArticulateImageFiles.cxx
     ArticulateSubdivision.cxx
@@ -37,6 +38,7 @@ vtk_module_add_module(Articulate::Core
     ArticulateAlgorithmErrors.h
     ArticulateCollectionFile.h
     ArticulateCorpusLayout.h
+    ArticulateCorpusLock.h
     ArticulateFrameLabels.h
     ArticulateImageFiles.h
     ArticulateSubdivision.h

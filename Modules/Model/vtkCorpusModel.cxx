@@ -3,6 +3,7 @@
 #include "ArticulateAlgorithmErrors.h"
 #include "ArticulateCollectionFile.h"
 #include "ArticulateCorpusLayout.h"
+#include "ArticulateCorpusLock.h"
 #include "ArticulateFrameLabels.h"
 #include "RegistrationSummary.h"
 #include "vtkArticulateArrayNames.h"
@@ -27,6 +28,7 @@
 #include "vtkXMLPolyDataReader.h"
 
 #include <fstream>
+#include <memory>
 #include <stdexcept>
 
 vtkStandardNewMacro(vtkCorpusModel);
@@ -115,6 +117,31 @@ bool vtkCorpusModel::Run()
     if (!manifest->Read(layout::Manifest(corpus)))
     {
       throw std::runtime_error(manifest->GetErrorMessage());
+    }
+    // One run at a time writes into a corpus: rank 0 holds the lock for all.
+    const int lockRank = this->Controller ? this->Controller->GetLocalProcessId() : 0;
+    std::unique_ptr<CorpusLock> lock;
+    int locked = 1;
+    std::string refusal;
+    if (lockRank == 0)
+    {
+      try
+      {
+        lock.reset(new CorpusLock(corpus, "model"));
+      }
+      catch (const std::exception& e)
+      {
+        locked = 0;
+        refusal = e.what();
+      }
+    }
+    if (this->Controller && this->Controller->GetNumberOfProcesses() > 1)
+    {
+      this->Controller->Broadcast(&locked, 1, 0);
+    }
+    if (!locked)
+    {
+      throw std::runtime_error(lockRank == 0 ? refusal : "rank 0 could not lock the corpus (its message is above)");
     }
     // The speech sequences, the registration's reference first (its first
     // frame is the grid the model is drawn on); the expression sequences

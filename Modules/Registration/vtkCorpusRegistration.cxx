@@ -1,6 +1,7 @@
 #include "vtkCorpusRegistration.h"
 
 #include "ArticulateAlgorithmErrors.h"
+#include "ArticulateCorpusLock.h"
 #include "ArticulateCorpusLayout.h"
 #include "vtkAlignedCylindricalMap.h"
 #include "vtkArticulateArrayNames.h"
@@ -36,6 +37,7 @@
 #include <filesystem>
 #include <map>
 #include <sstream>
+#include <memory>
 #include <stdexcept>
 
 vtkStandardNewMacro(vtkCorpusRegistration);
@@ -464,6 +466,30 @@ bool vtkCorpusRegistration::Run()
     const int rank = this->Controller ? this->Controller->GetLocalProcessId() : 0;
     const int ranks = this->Controller ? this->Controller->GetNumberOfProcesses() : 1;
     this->NumberOfProcesses = ranks;
+    // One run at a time writes into a corpus: rank 0 holds the lock for all.
+    std::unique_ptr<CorpusLock> lock;
+    int locked = 1;
+    std::string refusal;
+    if (rank == 0)
+    {
+      try
+      {
+        lock.reset(new CorpusLock(this->Corpus, "register"));
+      }
+      catch (const std::exception& e)
+      {
+        locked = 0;
+        refusal = e.what();
+      }
+    }
+    if (ranks > 1)
+    {
+      this->Controller->Broadcast(&locked, 1, 0);
+    }
+    if (!locked)
+    {
+      throw std::runtime_error(rank == 0 ? refusal : "rank 0 could not lock the corpus (its message is above)");
+    }
     MakeDirectories(layout::RegisteredFolder(this->Corpus));
     std::map<std::string, Sequence> tracked;
     Reference ref;

@@ -1,5 +1,6 @@
 #include "vtkCorpusLabeling.h"
 
+#include "ArticulateCorpusLock.h"
 #include "ArticulateAlgorithmErrors.h"
 #include "vtkArticulateArrayNames.h"
 #include "vtkArticulateAtomicFile.h"
@@ -190,6 +191,7 @@ bool vtkCorpusLabeling::Run()
     {
       throw std::runtime_error(this->Corpus + "/corpus.json: no sequences to label");
     }
+    const CorpusLock lock(this->Corpus, "label"); // one run at a time writes into a corpus
     this->Warnings.clear();
     this->NumberOfLabelled = 0;
     vtkNew<vtkPronunciationDictionary> dictionary;

@@ -132,6 +132,23 @@ m = re.search(r'NumberOfPoints="(\d+)"', head)
 cropped = int(m.group(1)) if m else -1
 check(rc == 0 and 0.5 * min(vertices) < cropped < min(vertices), "--crop: %d vertices against %r" % (cropped, vertices))
 
+# One run at a time writes into a corpus: while another holds its lock, a
+# second register is refused at once and touches nothing; then it runs.
+import fcntl  # noqa: E402
+summary_file = os.path.join(work, "corpus", "registered", "registration.json")
+before = os.stat(summary_file).st_mtime_ns
+with open(os.path.join(work, "corpus", ".articulate-lock"), "a+") as held:
+    fcntl.flock(held, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    held.truncate(0)
+    held.write("another articulate register (process 1, since a minute ago)\n")
+    held.flush()
+    rc, out, err = run("register", "corpus", "--map", "96x96")
+    check(rc == 1 and "is writing into it; wait for it to end" in err and "another articulate register (process 1" in err
+          and os.stat(summary_file).st_mtime_ns == before, "register beside another run: %r" % err[-300:])
+    rc, out, err = run("label", "corpus")
+    check(rc == 1 and "is writing into it" in err, "label beside another run: %r" % err[-300:])
+    fcntl.flock(held, fcntl.LOCK_UN)
+
 rc, out, err = run("register", "corpus", "--mode", "sideways")
 check(rc == 1 and "--mode 'sideways' is not multistage, literal, absolute or relative" in err, "bad mode: %r" % err)
 rc, out, err = run("register", "corpus", "--reference", "nobody:0")

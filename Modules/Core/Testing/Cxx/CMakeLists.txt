@@ -6,6 +6,7 @@ vtk_add_test_cxx(ArticulateCoreCxxTests tests
   TestPhonemeSegmentMalformed.cxx
   TestCorpusManifest.cxx
   TestCoreHelpers.cxx
+  TestCorpusLock.cxx
   TestOutputFolders.cxx)
 # Rendering: compared with Testing/Data/Baseline/<Test>.png; needs an X
 # server (Utilities/setup.sh test runs ctest under xvfb-run).
