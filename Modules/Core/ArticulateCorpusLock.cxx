@@ -107,4 +107,32 @@ CorpusLock::~CorpusLock()
   ::close(found->second.Descriptor);
   Held().erase(found);
 }
+std::unique_ptr<CorpusLock> LockOnFirstRank(
+  const std::string& corpus, const std::string& stage, int rank, const std::function<void(int&)>& broadcast)
+{
+  std::unique_ptr<CorpusLock> lock;
+  int locked = 1;
+  std::string refusal;
+  if (rank == 0)
+  {
+    try
+    {
+      lock.reset(new CorpusLock(corpus, stage));
+    }
+    catch (const std::exception& e)
+    {
+      locked = 0;
+      refusal = e.what();
+    }
+  }
+  if (broadcast)
+  {
+    broadcast(locked);
+  }
+  if (!locked)
+  {
+    throw std::runtime_error(rank == 0 ? refusal : "rank 0 could not lock the corpus (its message is above)");
+  }
+  return lock;
+}
 } // namespace articulate

@@ -17,7 +17,9 @@
 
 #include "ArticulateCoreModule.h" // For export macro
 
-#include <string> // For std::string
+#include <functional> // For std::function
+#include <memory>     // For std::unique_ptr
+#include <string>     // For std::string
 
 namespace articulate
 {
@@ -38,6 +40,16 @@ public:
 private:
   std::string Key;
 };
+
+/**
+ * The lock for a run over processes (MPI ranks): rank 0 takes it, and
+ * `broadcast` (the controller's Broadcast of one int from rank 0; nullptr
+ * for one process) tells the others whether it did, so that all fail
+ * together. Returns rank 0's lock (nullptr on the others); throws
+ * std::runtime_error on every rank when rank 0 could not take it.
+ */
+ARTICULATECORE_EXPORT std::unique_ptr<CorpusLock> LockOnFirstRank(
+  const std::string& corpus, const std::string& stage, int rank, const std::function<void(int&)>& broadcast);
 } // namespace articulate
 
 #endif

@@ -28,6 +28,7 @@
 #include "vtkXMLPolyDataReader.h"
 
 #include <fstream>
+#include <functional>
 #include <memory>
 #include <stdexcept>
 
@@ -119,30 +120,9 @@ bool vtkCorpusModel::Run()
       throw std::runtime_error(manifest->GetErrorMessage());
     }
     // One run at a time writes into a corpus: rank 0 holds the lock for all.
-    const int lockRank = this->Controller ? this->Controller->GetLocalProcessId() : 0;
-    std::unique_ptr<CorpusLock> lock;
-    int locked = 1;
-    std::string refusal;
-    if (lockRank == 0)
-    {
-      try
-      {
-        lock.reset(new CorpusLock(corpus, "model"));
-      }
-      catch (const std::exception& e)
-      {
-        locked = 0;
-        refusal = e.what();
-      }
-    }
-    if (this->Controller && this->Controller->GetNumberOfProcesses() > 1)
-    {
-      this->Controller->Broadcast(&locked, 1, 0);
-    }
-    if (!locked)
-    {
-      throw std::runtime_error(lockRank == 0 ? refusal : "rank 0 could not lock the corpus (its message is above)");
-    }
+    const bool shared = this->Controller && this->Controller->GetNumberOfProcesses() > 1;
+    const auto lock = LockOnFirstRank(corpus, "model", shared ? this->Controller->GetLocalProcessId() : 0,
+      shared ? std::function<void(int&)>([this](int& locked) { this->Controller->Broadcast(&locked, 1, 0); }) : nullptr);
     // The speech sequences, the registration's reference first (its first
     // frame is the grid the model is drawn on); the expression sequences
     // apart: they are kept out of the model and become expression vectors

@@ -37,6 +37,7 @@
 #include <filesystem>
 #include <map>
 #include <sstream>
+#include <functional>
 #include <memory>
 #include <stdexcept>
 
@@ -467,29 +468,8 @@ bool vtkCorpusRegistration::Run()
     const int ranks = this->Controller ? this->Controller->GetNumberOfProcesses() : 1;
     this->NumberOfProcesses = ranks;
     // One run at a time writes into a corpus: rank 0 holds the lock for all.
-    std::unique_ptr<CorpusLock> lock;
-    int locked = 1;
-    std::string refusal;
-    if (rank == 0)
-    {
-      try
-      {
-        lock.reset(new CorpusLock(this->Corpus, "register"));
-      }
-      catch (const std::exception& e)
-      {
-        locked = 0;
-        refusal = e.what();
-      }
-    }
-    if (ranks > 1)
-    {
-      this->Controller->Broadcast(&locked, 1, 0);
-    }
-    if (!locked)
-    {
-      throw std::runtime_error(rank == 0 ? refusal : "rank 0 could not lock the corpus (its message is above)");
-    }
+    const auto lock = LockOnFirstRank(this->Corpus, "register", rank,
+      ranks > 1 ? std::function<void(int&)>([this](int& locked) { this->Controller->Broadcast(&locked, 1, 0); }) : nullptr);
     MakeDirectories(layout::RegisteredFolder(this->Corpus));
     std::map<std::string, Sequence> tracked;
     Reference ref;

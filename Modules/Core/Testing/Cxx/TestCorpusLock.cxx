@@ -1,7 +1,8 @@
 // CorpusLock: one process at a time writes into a corpus. A second process
 // is refused at once, with the first's stage and process in the message;
 // the holder may take it again (nested stages); once it is released, or
-// once the holder dies without releasing it, another process gets it.
+// once the holder dies without releasing it, another process gets it; over
+// ranks, rank 0 holds it and the others fail with it.
 #include "ArticulateCorpusLock.h"
 #include "ArticulateTestCheck.h"
 #include "vtkArticulateAtomicFile.h"
@@ -68,6 +69,26 @@ int TestCorpusLock(int, char*[])
   int status = 0;
   ::waitpid(holder, &status, 0);
   ARTICULATE_CHECK(failures, TryInChild(corpus, "") == 0, "a dead holder's lock stayed");
+
+  // Over ranks: rank 0 holds it; the others hold nothing and fail with rank 0.
+  {
+    const auto first = LockOnFirstRank(corpus, "model", 0, nullptr);
+    ARTICULATE_CHECK(failures, first && TryInChild(corpus, "model") == 1, "rank 0 did not hold the lock");
+  }
+  {
+    const auto other = LockOnFirstRank(corpus, "model", 1, [](int&) {});
+    ARTICULATE_CHECK(failures, !other && TryInChild(corpus, "") == 0, "rank 1 took a lock");
+  }
+  std::string told;
+  try
+  {
+    LockOnFirstRank(corpus, "model", 1, [](int& locked) { locked = 0; });
+  }
+  catch (const std::runtime_error& e)
+  {
+    told = e.what();
+  }
+  ARTICULATE_CHECK(failures, told.find("rank 0 could not lock") != std::string::npos, "rank 1 went on: " << told);
 
   bool refused = false;
   try
