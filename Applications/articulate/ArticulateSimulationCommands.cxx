@@ -39,6 +39,7 @@ void RunSimulate(const SimulateOptions& o)
   simulator->SetLevel(o.Level == "patterns" ? vtkSessionSimulator::PATTERNS : vtkSessionSimulator::SCANS);
   simulator->SetFaceFileName(o.Face.c_str());
   simulator->SetLandmarksFileName(o.Landmarks.c_str());
+  simulator->SetFaceShape(o.Identity.c_str());
   if (vtkCorpusSentences::IsSet(o.Sentences))
   {
     const int n = vtkCorpusSentences::GetNumberOfSentences(o.Sentences);
@@ -116,6 +117,9 @@ void AddSimulationCommands(CLI::App& app, std::vector<Command>& commands)
   s->add_option("--face", o->Face, "A user face mesh (.obj, .ply, .vtp) instead of the built-in head");
   s->add_option("--landmarks", o->Landmarks,
     "The landmark map of --face (JSON; Data/landmarks/mediapipe-canonical.json for MediaPipe's face)");
+  s->add_option("--identity", o->Identity,
+    "Who the actor is: a seed (a person drawn at random) or a JSON file of face shape parameters "
+    "(truth/face-shape.json of a session); default the built-in actor");
   commands.push_back({ s, [o] { RunSimulate(*o); } });
 }
 } // namespace cli

@@ -24,6 +24,7 @@ struct SimulateOptions
   bool Expressions = false;
   std::string Face;
   std::string Landmarks;
+  std::string Identity;
 };
 
 void AddSimulationCommands(CLI::App& app, std::vector<Command>& commands);

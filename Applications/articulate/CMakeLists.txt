@@ -5,6 +5,7 @@ add_executable(articulate
   ArticulateAcquisitionCommands.cxx
   ArticulateAnalysisCommands.cxx
   ArticulateExportCommands.cxx
+  ArticulateIdentityCommands.cxx
   ArticulateModelCommands.cxx
   ArticulatePreprocessingCommands.cxx
   ArticulateRegistrationCommands.cxx
@@ -48,6 +49,10 @@ if (BUILD_TESTING)
       "$<TARGET_FILE:articulate>" "${CMAKE_CURRENT_BINARY_DIR}/TestingAnalysis")
   set_tests_properties(articulate-AnalysisCommands PROPERTIES
     ENVIRONMENT "PYTHONPATH=${ARTICULATE_PYTHONPATH};ARTICULATE_NODE_MODULES=${ARTICULATE_NODE_MODULES}")
+  add_test(NAME articulate-IdentityCommands
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Testing/TestIdentityCommands.py"
+      "$<TARGET_FILE:articulate>" "${CMAKE_CURRENT_BINARY_DIR}/TestingIdentity")
+  set_tests_properties(articulate-IdentityCommands PROPERTIES ENVIRONMENT "PYTHONPATH=${ARTICULATE_PYTHONPATH}")
   add_test(NAME articulate-Reliability
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Testing/TestReliability.py"
       "$<TARGET_FILE:articulate>" "${CMAKE_CURRENT_BINARY_DIR}/TestingReliability")

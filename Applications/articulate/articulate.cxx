@@ -7,6 +7,7 @@
 #include "ArticulatePreprocessingCommands.h"
 #include "ArticulateAnalysisCommands.h"
 #include "ArticulateModelCommands.h"
+#include "ArticulateIdentityCommands.h"
 #include "ArticulateExportCommands.h"
 #include "ArticulateSynthesisCommands.h"
 #include "ArticulateViewCommands.h"
@@ -354,6 +355,7 @@ int main(int argc, char* argv[])
   articulate::cli::AddPreprocessingCommands(app, commands);
   articulate::cli::AddRegistrationCommands(app, commands);
   articulate::cli::AddModelCommands(app, commands);
+  articulate::cli::AddIdentityCommands(app, commands);
   articulate::cli::AddAnalysisCommands(app, commands);
   articulate::cli::AddSynthesisCommands(app, commands);
   articulate::cli::AddExportCommands(app, commands);

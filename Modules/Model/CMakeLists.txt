@@ -4,6 +4,10 @@ vtk_module_add_module(Articulate::Model
     vtkCoefficientTableWriter
     vtkCorpusModel
     vtkExpressionVectors
+    vtkFaceMeshReader
+    vtkHeadCompletion
+    vtkIdentityModel
+    vtkIdentityTransfer
     vtkModelProjection
     vtkModelReconstruction
     vtkMorphableModelReader
@@ -13,6 +17,9 @@ vtk_module_add_module(Articulate::Model
   SOURCES
     CoefficientTrajectory.cxx
     ExpressionVector.cxx
+    HeadCompletion.cxx
+    IdentityFit.cxx
+    IdentityTransfer.cxx
     MorphableModel.cxx
     MouthRegion.cxx
     PipelineShapeSource.cxx
@@ -21,6 +28,9 @@ vtk_module_add_module(Articulate::Model
     CoefficientTableFormat.h
     CoefficientTrajectory.h
     ExpressionVector.h
+    HeadCompletion.h
+    IdentityFit.h
+    IdentityTransfer.h
     MorphableModel.h
     MouthRegion.h
     PipelineShapeSource.h

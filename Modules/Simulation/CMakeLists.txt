@@ -26,6 +26,7 @@ set(classes
 vtk_module_add_module(Articulate::Simulation
   CLASSES ${classes}
   SOURCES
+    FaceShape.cxx
     vtkCoarticulationModel.cxx
     vtkFaceMesh.cxx
     vtkMeshRasterizer.cxx
@@ -35,6 +36,7 @@ vtk_module_add_module(Articulate::Simulation
     "${corpus_sentences_source}"
     "${face_markers_source}"
   NOWRAP_HEADERS
+    FaceShape.h
     vtkCoarticulationModel.h
     vtkFaceMesh.h
     vtkMeshRasterizer.h

@@ -17,10 +17,19 @@ namespace articulate
  * smoothed by `subdivisions` levels of OpenSubdiv subdivision (Loop for
  * triangle meshes, Catmull-Clark otherwise; a vertex keeps its id, so the
  * landmark map still holds) and rigged by its landmark map
- * (ParametricHead::FromMesh). Throws std::runtime_error "FILE: reason".
+ * (ParametricHead::FromMesh); either made the identity `shape`
+ * (FaceShape.h; the default leaves it as it is). Throws std::runtime_error
+ * "FILE: reason".
  */
-ARTICULATESIMULATION_EXPORT ParametricHead LoadFace(
-  const std::string& meshFile, const std::string& landmarkFile, int subdivisions = 2);
+ARTICULATESIMULATION_EXPORT ParametricHead LoadFace(const std::string& meshFile, const std::string& landmarkFile,
+  int subdivisions = 2, const FaceShape& shape = FaceShape());
+
+/**
+ * The identity of a simulator option: empty for the built-in actor, a
+ * number for a seeded draw (DrawFaceShape), else a JSON file of parameters
+ * (FaceShape::ToJSON). Throws std::runtime_error naming what is wrong.
+ */
+ARTICULATESIMULATION_EXPORT FaceShape FaceShapeOf(const std::string& seedOrFile);
 
 /**
  * Uniform subdivision with OpenSubdiv: the refined points and polygons. The

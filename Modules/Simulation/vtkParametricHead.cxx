@@ -55,23 +55,24 @@ void CrossSection(double y, double& width, double& depth)
   depth = 95.0 * (0.35 + 0.65 * s);
 }
 
-// Facial relief (mm, out of the face) at face position (x, y).
-double Relief(double x, double y)
+// Facial relief (mm, out of the face) at face position (x, y), each
+// feature's amplitude scaled by the identity's.
+double Relief(double x, double y, const FaceShape& shape)
 {
   const double m = ParametricHead::MouthLine;
   double h = 0.0;
-  h += 22 * Bump(x, y, 0, 5, 9, 22) + 6 * Bump(x, y, 0, -8, 7, 7); // nose, tip
-  h += 6 * Bump(x, y, 0, 35, 10, 15);                               // nose bridge
+  h += shape.NoseSize * (22 * Bump(x, y, 0, 5, 9, 22) + 6 * Bump(x, y, 0, -8, 7, 7)); // nose, tip
+  h += shape.NoseSize * 6 * Bump(x, y, 0, 35, 10, 15);                                // nose bridge
   for (double side : { -1.0, 1.0 })
   {
-    h += 6 * Bump(x, y, side * 30, 45, 18, 6);  // brow ridge
-    h -= 10 * Bump(x, y, side * 32, 28, 14, 8); // eye socket
-    h += 6 * Bump(x, y, side * 32, 28, 9, 6);   // eyeball under the lid
-    h += 8 * Bump(x, y, side * 42, -10, 18, 18); // cheek
+    h += shape.BrowRidge * 6 * Bump(x, y, side * 30, 45, 18, 6);  // brow ridge
+    h -= 10 * Bump(x, y, side * 32, 28, 14, 8);                   // eye socket
+    h += 6 * Bump(x, y, side * 32, 28, 9, 6);                     // eyeball under the lid
+    h += shape.CheekFullness * 8 * Bump(x, y, side * 42, -10, 18, 18); // cheek
   }
-  h += 7 * Bump(x, y, 0, m + 4, 22, 5);  // upper lip
-  h += 6 * Bump(x, y, 0, m - 6, 20, 5);  // lower lip
-  h += 10 * Bump(x, y, 0, -95, 18, 12);  // chin
+  h += shape.LipFullness * 7 * Bump(x, y, 0, m + 4, 22, 5); // upper lip
+  h += shape.LipFullness * 6 * Bump(x, y, 0, m - 6, 20, 5); // lower lip
+  h += shape.ChinProminence * 10 * Bump(x, y, 0, -95, 18, 12); // chin
   return h;
 }
 
@@ -190,7 +191,7 @@ ParametricHead::ParametricHead(const HeadOptions& o)
       CrossSection(y, width, depth);
       const double x = width * std::sin(phi);
       const double front = std::max(0.0, std::cos(phi));
-      const double z = (depth + Relief(x, y) * front) * std::cos(phi);
+      const double z = (depth + Relief(x, y, o.Shape) * front) * std::cos(phi);
       const bool upper = rows[r].Edge == 1 || (rows[r].Edge == 0 && y > m);
       this->AddSkinVertex({ x, y, z }, upper ? 1 : -1, std::abs(x) < hw ? rows[r].Edge : 0, front);
     }
@@ -243,6 +244,21 @@ ParametricHead::ParametricHead(const HeadOptions& o)
   }
 
   this->FinishFace();
+  this->SetShape(o.Shape);
+}
+
+void ParametricHead::SetShape(const FaceShape& shape)
+{
+  this->Shape = shape;
+  this->ShapedRest.clear();
+  if (!shape.IsDefault())
+  {
+    this->ShapedRest.reserve(this->Rest.size());
+    for (const auto& p : this->Rest)
+    {
+      this->ShapedRest.push_back(shape.Warp(p));
+    }
+  }
 }
 
 ParametricHead ParametricHead::FromMesh(const std::vector<Point>& points,
@@ -632,6 +648,64 @@ void ParametricHead::FinishFace()
   }
 }
 
+std::string ParametricHead::LandmarkMap() const
+{
+  nlohmann::ordered_json map;
+  map["format"] = "articulate-landmarks";
+  map["version"] = 1;
+  map["mesh"] = "the simulator's built-in head (vtkParametricHeadSource)";
+  map["units_to_mm"] = 1.0;
+  map["axes"] = "x to the face's left, y up, z out of the face";
+  std::vector<long long> upper, lower;
+  for (std::size_t i = 0; i < this->LipEdge.size(); ++i)
+  {
+    if (this->LipEdge[i] > 0)
+    {
+      upper.push_back(static_cast<long long>(i));
+    }
+    else if (this->LipEdge[i] < 0)
+    {
+      lower.push_back(static_cast<long long>(i));
+    }
+  }
+  // The lip edge rows meet at the corners, which both contours hold.
+  upper.insert(upper.begin(), this->MouthCornerRight);
+  upper.push_back(this->MouthCornerLeft);
+  lower.insert(lower.begin(), this->MouthCornerRight);
+  lower.push_back(this->MouthCornerLeft);
+  map["upper_lip_inner"] = upper;
+  map["lower_lip_inner"] = lower;
+  map["upper_lip_center"] = this->UpperLipCenter;
+  map["lower_lip_center"] = this->LowerLipCenter;
+  map["mouth_corners"] = { this->MouthCornerLeft, this->MouthCornerRight };
+  map["nose_tip"] = this->NoseTip;
+  map["chin"] = this->ChinTip;
+  // The eye openings' corners and lid middles, on the canonical face.
+  auto nearest = [this](double x, double y) {
+    long long best = 0;
+    double d = 1e30;
+    for (std::size_t i = 0; i < this->Rest.size(); ++i)
+    {
+      const auto& p = this->Rest[i];
+      const double e = (p[0] - x) * (p[0] - x) + (p[1] - y) * (p[1] - y);
+      if (this->Regions[i] <= RegionEye && p[2] > 0 && this->LipEdge[i] == 0 && e < d)
+      {
+        d = e;
+        best = static_cast<long long>(i);
+      }
+    }
+    return best;
+  };
+  for (double side : { 1.0, -1.0 })
+  {
+    const double cx = side * EyeCentreX;
+    map[side > 0 ? "eye_left" : "eye_right"] = { nearest(cx, EyeCentreY + EyeHalfHeight),
+      nearest(cx, EyeCentreY - EyeHalfHeight), nearest(cx + EyeHalfWidth, EyeCentreY),
+      nearest(cx - EyeHalfWidth, EyeCentreY) };
+  }
+  return map.dump(2) + "\n";
+}
+
 std::vector<double> ParametricHead::Albedo(double closure) const
 {
   std::vector<double> albedo = this->BaseAlbedo;
@@ -719,7 +793,7 @@ std::vector<ParametricHead::Point> ParametricHead::Articulate(
       p[2] += 18.0 * a[TongueTip] * this->TipWeight[i];
       p[1] += (8.0 + 35.0 * angle) * a[TongueTip] * this->TipWeight[i];
     }
-    out[i] = p;
+    out[i] = this->Shape.IsDefault() ? p : this->Shape.Carry(rest, p);
   }
   return out;
 }

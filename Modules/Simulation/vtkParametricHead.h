@@ -23,6 +23,7 @@
 #define vtkParametricHead_h
 
 #include "ArticulateSimulationModule.h" // For export macro
+#include "FaceShape.h"                  // For FaceShape
 #include "vtkCoarticulationModel.h"     // For Articulation
 
 #include <array>  // For std::array
@@ -61,6 +62,8 @@ struct ARTICULATESIMULATION_EXPORT HeadOptions
   /// Grid spacing: degrees around the head and mm up it.
   double PhiStep = 2.5;
   double HeightStep = 2.5;
+  /// Who the actor is (FaceShape.h); the default is the built-in actor.
+  FaceShape Shape;
 };
 
 /**
@@ -93,7 +96,17 @@ public:
   static ParametricHead FromMesh(const std::vector<Point>& points,
     const std::vector<std::vector<long long>>& polygons, const std::string& landmarkFile);
 
-  const std::vector<Point>& GetRestPoints() const { return this->Rest; }
+  /// The vertices at rest, in this identity's shape.
+  const std::vector<Point>& GetRestPoints() const { return this->Shape.IsDefault() ? this->Rest : this->ShapedRest; }
+
+  /**
+   * Makes this head another identity's (FaceShape.h): the rest and every
+   * articulation are warped; the rig, the appearance and the vertex ids stay.
+   * The relief amplitudes act only where the built-in head is made
+   * (HeadOptions::Shape); on a user's mesh only the warp does.
+   */
+  void SetShape(const FaceShape& shape);
+  const FaceShape& GetShape() const { return this->Shape; }
   /// Quads (skin, teeth) and triangles (tongue) as vertex id lists.
   const std::vector<std::vector<long long>>& GetCells() const { return this->Cells; }
   const std::vector<int>& GetRegions() const { return this->Regions; }
@@ -128,6 +141,15 @@ public:
   long long ChinTip = -1;
   ///@}
 
+  /**
+   * The landmark map of this head (the JSON format of
+   * Data/landmarks/mediapipe-canonical.json, in this head's vertex ids, mm):
+   * inner lip contours, lip centres, mouth corners, nose tip, chin and the
+   * corners of the eye openings. It is the same for every identity of the
+   * built-in head, whose vertex ids are the same points of the face.
+   */
+  std::string LandmarkMap() const;
+
   /// Where the lips meet at rest (y of the mouth line), mm; half the mouth's width.
   static constexpr double MouthLine = -48.0;
   static constexpr double MouthHalfWidth = 24.0;
@@ -144,7 +166,10 @@ private:
   // Teeth, tongue, mouth cavity behind the lips, and the appearance.
   void FinishFace();
 
+  // The rig works on the canonical rest; an identity's warp comes after it.
   std::vector<Point> Rest;
+  std::vector<Point> ShapedRest;
+  FaceShape Shape;
   std::vector<std::vector<long long>> Cells;
   std::vector<int> Regions;
   // Per vertex: weights of the upper lip, lower lip and jaw, and for the

@@ -16,6 +16,8 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkFieldData.h"
+#include "vtkStringArray.h"
 
 vtkStandardNewMacro(vtkParametricHeadSource);
 
@@ -39,9 +41,10 @@ int vtkParametricHeadSource::RequestData(
   std::unique_ptr<articulate::ParametricHead> built;
   try
   {
+    options.Shape = articulate::FaceShapeOf(this->FaceShape);
     built = std::make_unique<articulate::ParametricHead>(this->FaceFileName.empty()
         ? articulate::ParametricHead(options)
-        : articulate::LoadFace(this->FaceFileName, this->LandmarksFileName));
+        : articulate::LoadFace(this->FaceFileName, this->LandmarksFileName, 2, options.Shape));
   }
   catch (const std::exception& e)
   {
@@ -90,6 +93,17 @@ int vtkParametricHeadSource::RequestData(
   output->GetPointData()->AddArray(region);
   output->GetPointData()->AddArray(albedoArray);
   output->GetPointData()->AddArray(marker);
+  for (const auto& entry : { std::make_pair("FaceShape", head.GetShape().ToJSON()),
+         std::make_pair("LandmarkMap", this->FaceFileName.empty() ? head.LandmarkMap() : std::string()) })
+  {
+    if (!entry.second.empty())
+    {
+      vtkNew<vtkStringArray> text;
+      text->SetName(entry.first);
+      text->InsertNextValue(entry.second);
+      output->GetFieldData()->AddArray(text);
+    }
+  }
   return 1;
 }
 
@@ -102,6 +116,7 @@ void vtkParametricHeadSource::PrintSelf(ostream& os, vtkIndent indent)
     os << " " << v;
   }
   os << "\n" << indent << "EyelidClosure: " << this->EyelidClosure << "\n";
+  os << indent << "FaceShape: " << (this->FaceShape.empty() ? "(the built-in actor)" : this->FaceShape) << "\n";
   os << indent << "PhiStep: " << this->PhiStep << "\n";
   os << indent << "HeightStep: " << this->HeightStep << "\n";
 }

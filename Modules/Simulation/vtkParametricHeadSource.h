@@ -10,7 +10,10 @@
  * lipstick, the eyes as the lids leave them) and `Marker` (the make-up marker
  * a vertex is painted with, -1 for none). The eight articulatory parameters (vtkCoarticulationModel.h)
  * move jaw, lips and tongue; all 0 except a slight lip spread is rest (SIL).
- * See vtkParametricHead.h for the geometry.
+ * See vtkParametricHead.h for the geometry. FaceShape makes it another person
+ * (FaceShape.h: a seed or a JSON file); field data `FaceShape` (the
+ * parameters' JSON) and `LandmarkMap` (the landmark map's JSON, in this
+ * mesh's vertex ids) say who it is and where the features are.
  */
 #ifndef vtkParametricHeadSource_h
 #define vtkParametricHeadSource_h
@@ -48,6 +51,15 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Who the actor is: empty (default) for the built-in actor, a number for a
+   * seeded identity (articulate::DrawFaceShape), or a JSON file of shape
+   * parameters (articulate::FaceShape::ToJSON).
+   */
+  vtkSetStdStringFromCharMacro(FaceShape);
+  vtkGetCharFromStdStringMacro(FaceShape);
+  ///@}
+  ///@{
   /// Eyelid closure, 0 (open, default) to 1 (shut).
   vtkSetClampMacro(EyelidClosure, double, 0.0, 1.0);
   vtkGetMacro(EyelidClosure, double);
@@ -71,6 +83,7 @@ protected:
   double EyelidClosure = 0.0;
   std::string FaceFileName;
   std::string LandmarksFileName;
+  std::string FaceShape;
   double PhiStep = 2.5;
   double HeightStep = 2.5;
 

@@ -148,10 +148,11 @@ bool vtkSessionSimulator::Write()
       throw std::runtime_error("no output folder");
     }
     // The face first: a bad mesh fails before anything is written.
-    const ParametricHead head = LoadFace(this->FaceFileName, this->LandmarksFileName);
+    const ParametricHead head = LoadFace(this->FaceFileName, this->LandmarksFileName, 2, FaceShapeOf(this->FaceShape));
     const std::string out = this->OutputDirectory;
     MakeDirectories(out + "/sequences");
     MakeDirectories(out + "/truth");
+    WriteFileAtomically(out + "/truth/face-shape.json", head.GetShape().ToJSON());
     const ScannerGeometry geometry = MakeScannerGeometry(width, height);
     vtkNew<vtkScannerCalibration> calibration;
     WriteCalibration(geometry, calibration);

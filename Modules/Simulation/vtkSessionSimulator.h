@@ -85,6 +85,13 @@ public:
   ///@}
 
   ///@{
+  /// Who the actor is (see vtkParametricHeadSource::SetFaceShape: empty,
+  /// the default, for the built-in actor; a seed; or a JSON file). The
+  /// parameters are written to `truth/face-shape.json`.
+  vtkSetStdStringFromCharMacro(FaceShape);
+  vtkGetCharFromStdStringMacro(FaceShape);
+  ///@}
+  ///@{
   /// Seed of everything random (default 1).
   vtkSetMacro(Seed, unsigned int);
   vtkGetMacro(Seed, unsigned int);
@@ -130,6 +137,7 @@ protected:
   unsigned int Seed = 1;
   std::string FaceFileName;
   std::string LandmarksFileName;
+  std::string FaceShape;
   double DepthNoise = 0.1;
   int Level = SCANS;
   double CameraNoise = 1.5;

@@ -85,3 +85,10 @@ target_link_libraries(ArticulateModelBenchmark PRIVATE Articulate::Model Eigen3:
 add_executable(ArticulateAnalysisBenchmark BenchmarkAnalysis.cxx)
 target_link_libraries(ArticulateAnalysisBenchmark PRIVATE
   Articulate::Analysis Articulate::Synthesis Articulate::Model Articulate::Simulation Articulate::Speech Articulate::Core VTK::CommonDataModel)
+
+# Identity: transfer of the articulation to other people and head completion
+# against the simulator's truth (thesis chapter 9).
+add_executable(ArticulateIdentityBenchmark BenchmarkIdentity.cxx)
+target_include_directories(ArticulateIdentityBenchmark PRIVATE "${CMAKE_SOURCE_DIR}/Modules/Model/Testing/Cxx")
+target_link_libraries(ArticulateIdentityBenchmark PRIVATE
+  Articulate::Model Articulate::Simulation Articulate::Speech Articulate::Core VTK::CommonDataModel)

@@ -87,6 +87,11 @@ PYTHONPATH="$build/lib/python3/dist-packages" /usr/bin/python3 "$root/Testing/Be
   "$build/bin/articulate" "$work" 8 320x240 96x96
 
 echo
+echo "Identity: the actor's articulation on 8 other people and its head completed, against the simulator's truth"
+echo "  (goals: LVE <= 0.5 x the naive transfer's; completion RMS <= 2 mm, no seam jump over 10 degrees); with 40, 16 and 8 heads in the identity model"
+for heads in 40 16 8; do "$build/bin/ArticulateIdentityBenchmark" 8 "$heads"; done
+
+echo
 echo "Analysis: LLE against scikit-learn 1.9.1 (method standard, the same points, k = 6, d = 5, reg 1e-3), one core"
 echo "  (goals: Procrustes disparity <= 1e-3 at 2,000; <= 2 s and >= 50x arpack at 17,142; <= 30 s and <= 2 GB at 100,000)"
 "$root/Testing/Benchmarks/analysis_benchmark.sh" "$build" "$work" "$venv"

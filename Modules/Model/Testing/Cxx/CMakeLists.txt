@@ -1,5 +1,6 @@
 vtk_add_test_cxx(ArticulateModelCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
+  TestIdentity.cxx
   TestModelPipeline.cxx
   TestSubdivisionSurface.cxx
   TestWeightedPCA.cxx)

@@ -1,0 +1,165 @@
+"""`articulate heads`, `identity-model`, `identity` and `complete` (thesis
+chapter 9): simulated people in correspondence, their identity model, a
+viseme model of the built-in actor (made here from the module classes: the
+PCA of its articulated heads) moved onto one of them - its neutral face
+against that person's true head, the coefficient path against the mesh path
+- and completed; bad input gets one-line errors and leaves nothing behind."""
+import json
+import math
+import os
+import sys
+
+import articulate
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+
+from articulate_cli_test import CommandLineTest
+
+test = CommandLineTest(sys.argv[1], sys.argv[2])
+work, run, check = test.work, test.run, test.check
+path = lambda *p: os.path.join(work, *p)
+
+
+def read(file):
+    r = vtkXMLPolyDataReader()
+    r.SetFileName(file)
+    r.Update()
+    return r.GetOutput()
+
+
+def points(mesh):
+    return [mesh.GetPoint(i) for i in range(mesh.GetNumberOfPoints())]
+
+
+def centred_distance(a, b):
+    """Mean distance between two point lists after matching their centroids."""
+    n = len(a)
+    ca = [sum(p[k] for p in a) / n for k in range(3)]
+    cb = [sum(p[k] for p in b) / n for k in range(3)]
+    return sum(math.dist([p[k] - ca[k] for k in range(3)], [q[k] - cb[k] for k in range(3)]) for p, q in zip(a, b)) / n
+
+
+rc, out, err = run("heads", "-o", "heads", "--count", "16", "--seed", "500")
+names = sorted(f for f in os.listdir(path("heads")) if f.endswith(".vtp")) if rc == 0 else []
+check(rc == 0 and len(names) == 16 and os.path.exists(path("heads", "landmarks.json")), "heads: %r %r" % (out, err))
+shapes = [json.load(open(path("heads", n.replace(".vtp", ".face-shape.json")))) for n in names]
+check(len({s["jaw_length"] for s in shapes}) == 16, "the people differ: %r" % [s["jaw_length"] for s in shapes])
+os.makedirs(path("mine"))
+open(path("mine", "notes.txt"), "w").write("mine")
+rc, out, err = run("heads", "-o", "mine", "--count", "2")
+check(rc == 1 and open(path("mine", "notes.txt")).read() == "mine", "heads over a user's folder: %r" % err)
+
+faces = [path("heads", n) for n in names]
+
+# A session of one of them: the simulator records the person of a seed, the
+# same person `heads` draws from it.
+rc, out, err = run("simulate", "-o", "session", "--count", "1", "--size", "64x48", "--identity", "500")
+recorded = json.load(open(path("session", "truth", "face-shape.json"))) if rc == 0 else {}
+check(rc == 0 and recorded == shapes[0], "simulate --identity 500: %r against %r (%r)" % (recorded, shapes[0], err))
+rc, out, err = run("simulate", "-o", "session2", "--count", "1", "--size", "64x48", "--identity", "nobody.json")
+check(rc == 1 and "nobody.json: cannot open the face shape" in err and not os.path.exists(path("session2")),
+      "simulate --identity nobody.json: %r" % err)
+rc, out, err = run("identity-model", *faces, "-o", "im.vtp")
+check(rc == 0 and "13 components of 16 heads" in out and os.path.exists(path("im.json")), "identity-model: %r %r" % (out, err))
+
+# The viseme model: the built-in actor's articulated heads (with their landmark map).
+pca = articulate.vtkIdentityModel()
+for a in [(0.8, 0.5, 0, 0, 0, 0, 0, 0), (0, 0, 1, 0, 0, 0, 0, 0), (0, 0.3, 0, 1, 0, 0, 0, 0), (0, 0, 0, 0, 1, 0, 0, 0.5),
+          (0.3, 0, 0, 0, 0, 1, 0, 0), (0, 0, 0, 0, 0, 0, 1, 0), (0.5, 0.8, 0.2, 0, 0, 0, 0, 1),
+          articulate.vtkParametricHeadSource().GetArticulation()]:
+    head = articulate.vtkParametricHeadSource()
+    head.SetArticulation(a)
+    head.Update()
+    pca.AddInputData(head.GetOutput())
+writer = articulate.vtkMorphableModelWriter()
+writer.SetInputConnection(pca.GetOutputPort())
+os.makedirs(path("model"))
+writer.SetFileName(path("model", "model.vtp"))
+check(writer.Write(), "the viseme model: %s" % writer.GetErrorMessage())
+# Its coefficient table: one silent frame, the actor at rest (Eq. 8.14 with
+# orthonormal components), which says where the neutral face is.
+model_mesh = read(path("model", "model.vtp"))
+actor = articulate.vtkParametricHeadSource()
+actor.Update()
+rest, mean = points(actor.GetOutput()), points(model_mesh)
+components = []
+k = 1
+while model_mesh.GetPointData().GetArray("PC%02d" % k) is not None:
+    u = model_mesh.GetPointData().GetArray("PC%02d" % k)
+    components.append(sum(u.GetComponent(i, c) * (rest[i][c] - mean[i][c]) for i in range(len(rest)) for c in range(3)))
+    k += 1
+with open(path("model", "coefficients.tsv"), "w") as f:
+    f.write("sequence\tframe\ttime\tphoneme\tis_viseme\tkept\tresidual_mm\t" +
+            "\t".join("a%d" % (j + 1) for j in range(len(components))) + "\n")
+    f.write("rest\t0\t0\tSIL\t0\t1\t0\t" + "\t".join("%.17g" % c for c in components) + "\n")
+
+person = names[2]
+rc, out, err = run("identity", "model", "--face", path("heads", person), "--in-correspondence",
+                   "--identity-model", "im.vtp", "-o", "moved")
+check(rc == 0 and "local-frames transfer" in out and "coefficients.tsv" in out, "identity: %r %r" % (out, err))
+if rc == 0:
+    neutral = points(read(path("moved", "neutral.vtp")))
+    truth = points(read(path("heads", person)))
+    # V_novel (Eq. 9.6) against the person's true head: the actor is 2.4 mm
+    # from this person over the face, V_novel 0.23 (the actor's own face is
+    # not one the 16 heads' 13 components can make exactly).
+    moved_error = centred_distance(neutral, truth)
+    actor_error = centred_distance(rest, truth)
+    check(moved_error < 0.15 * actor_error, "neutral face %.3f mm from the person, the actor %.2f" % (moved_error, actor_error))
+    for f in ("model.vtp", "model.json", "identity-coefficients.txt", "coefficients.tsv"):
+        check(os.path.exists(path("moved", f)), "moved/%s missing" % f)
+    # The same person as coefficients: the same face.
+    rc, out, err = run("identity", "model", "--coefficients", path("moved", "identity-coefficients.txt"),
+                       "--identity-model", "im.vtp", "-o", "moved2")
+    check(rc == 0, "identity --coefficients: %r" % err)
+    if rc == 0:
+        again = points(read(path("moved2", "neutral.vtp")))
+        check(max(math.dist(p, q) for p, q in zip(again, neutral)) < 0.01, "the coefficient path differs from the mesh path")
+
+rc, out, err = run("complete", "model", "--identity-model", "im.vtp", "-o", "complete")
+check(rc == 0 and "the whole-head model in complete" in out, "complete: %r %r" % (out, err))
+if rc == 0:
+    completed = read(path("complete", "model.vtp"))
+    check(completed.GetPointData().GetArray("FaceShare") is not None and completed.GetNumberOfPoints() == len(points(read(faces[0]))),
+          "the completed head")
+
+# Both models play an animation of the viseme model and export like any other.
+os.makedirs(path("anim"))
+with open(path("anim", "trajectory.tsv"), "w") as f:
+    f.write("Time\ta1\ta2\n0\t0\t0\n0.04\t10\t5\n0.08\t20\t-5\n")
+for folder in ("moved", "complete"):
+    rc, out, err = run("export", "anim", "--model", folder, "--glb", folder + ".glb")
+    check(rc == 0 and "glTF 2.0, 7 morph targets" in out and os.path.getsize(path(folder + ".glb")) > 100000,
+          "export --model %s: %r %r" % (folder, out, err))
+
+# Bad input: one line, exit 1, nothing left.
+open(path("bad-coefficients.txt"), "w").write("1.0\nlots\n")
+other = articulate.vtkParametricHeadSource()
+other.SetPhiStep(5.0)
+other.Update()
+wrong = path("coarse.vtp")
+w = __import__("vtkmodules.vtkIOXML", fromlist=["vtkXMLPolyDataWriter"]).vtkXMLPolyDataWriter()
+w.SetInputData(other.GetOutput())
+w.SetFileName(wrong)
+w.Write()
+for args, expected, leftover in [
+        (["identity", "model", "--identity-model", "im.vtp", "-o", "x1"], "give the novel person as --face MESH or as --coefficients", "x1"),
+        (["identity", "model", "--face", faces[0], "--coefficients", "c", "--identity-model", "im.vtp", "-o", "x2"], "one of them", "x2"),
+        (["identity", "model", "--face", faces[0], "--method", "magic", "--identity-model", "im.vtp", "-o", "x3"], "--method 'magic'", "x3"),
+        (["identity", "model", "--face", wrong, "--in-correspondence", "--identity-model", "im.vtp", "-o", "x4"],
+         "it is not in correspondence", "x4"),
+        (["identity", "model", "--coefficients", "bad-coefficients.txt", "--identity-model", "im.vtp", "-o", "x5"],
+         "bad-coefficients.txt: line 2: 'lots' is not a number", "x5"),
+        (["identity", "model", "--face", faces[0], "--identity-model", "im.vtp", "-o", "model"], "is the input", None),
+        (["identity", "model", "--face", faces[0], "--identity-model", faces[0], "-o", "x6"], "the identity model", "x6"),
+        (["identity-model", faces[0], faces[1], wrong, "-o", "im2.vtp"], "not in correspondence", "im2.vtp"),
+        (["identity-model", faces[0], faces[1], "-o", "im3.vtp"], "at least 3 heads", "im3.vtp"),
+        (["identity-model", faces[0], faces[1], faces[2], "-o", faces[0]], "is the input", None),
+        (["complete", "model", "--identity-model", "im.vtp", "--model-landmarks", "none.json", "-o", "x7"],
+         "none.json: cannot open the landmark map", "x7")]:
+    rc, out, err = run(*args)
+    lines = err.strip().splitlines()
+    check(rc == 1 and len(lines) == 1 and expected in err, "%s: %r %r" % (" ".join(args[:2]), rc, err))
+    check(leftover is None or not os.path.exists(path(leftover)), "%s left %s behind" % (args[0], leftover))
+check(not [f for f in os.listdir(work) if f.startswith(".")], "hidden leftovers: %r" % os.listdir(work))
+
+test.finish("identity commands: heads, identity model, transfer and completion checked")
