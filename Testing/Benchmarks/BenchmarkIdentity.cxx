@@ -129,9 +129,9 @@ int main(int argc, char* argv[])
     coefficients.push_back(ProjectFace(model, view.Points(IdentityHead(actor, a))));
   }
 
-  std::printf("%-7s %9s %9s %9s %7s %12s %9s %8s\n", "person", "naive", "local", "naive*", "ratio", "neutral(mm)",
-    "Mahal.", "time(s)");
-  double naiveSum = 0.0, localSum = 0.0, trueNeutralSum = 0.0, timeSum = 0.0;
+  std::printf("%-7s %9s %9s %9s %9s %7s %12s %12s %9s %8s\n", "person", "naive", "local", "fitted", "naive*", "ratio",
+    "neutral(mm)", "fitted(mm)", "Mahal.", "time(s)");
+  double naiveSum = 0.0, localSum = 0.0, fittedSum = 0.0, trueNeutralSum = 0.0, timeSum = 0.0;
   for (int p = 0; p < people; ++p)
   {
     const std::string person = std::to_string(1 + p);
@@ -142,29 +142,33 @@ int main(int argc, char* argv[])
     {
       truth.push_back(view.Points(IdentityHead(person, a)));
     }
-    double lve[2] = { 0.0, 0.0 }, neutralError = 0.0, mahalanobis = 0.0, seconds = 0.0;
-    for (int method : { vtkIdentityTransfer::NAIVE, vtkIdentityTransfer::LOCAL_FRAMES })
+    // Naive and local frames with the person's head in correspondence; local
+    // frames with the person's seen face fitted by its landmarks (a scan of
+    // the person, as a user would bring).
+    double lve[3] = { 0.0, 0.0, 0.0 }, neutralError[3] = { 0.0, 0.0, 0.0 }, mahalanobis = 0.0, seconds = 0.0;
+    for (int run = 0; run < 3; ++run)
     {
+      const int method = run == 0 ? vtkIdentityTransfer::NAIVE : vtkIdentityTransfer::LOCAL_FRAMES;
       start = std::chrono::steady_clock::now();
       vtkNew<vtkIdentityTransfer> transfer;
       transfer->SetInputData(0, model);
       transfer->SetInputData(1, identity);
-      transfer->SetInputData(2, personHead);
-      transfer->SetFaceInCorrespondence(true);
+      transfer->SetInputData(2, run < 2 ? personHead.GetPointer() : view.Face(personHead).GetPointer());
+      transfer->SetFaceInCorrespondence(run < 2);
       transfer->SetNeutralCoefficients(neutralCoefficients);
       transfer->SetMethod(method);
       transfer->GlobalWarningDisplayOff();
       transfer->Update();
-      seconds = Seconds(start);
+      seconds = run == 1 ? Seconds(start) : seconds;
       const Eigen::Matrix3Xd novel = PointsOf(ShapeVectorOf(transfer->GetOutput(1)));
       // The pose the fit gives the face is not the person's: one rigid
       // motion, the same for both methods.
       const Eigen::Matrix4d pose = RigidOnto(novel, trueNeutral);
-      neutralError = (Moved(pose, novel) - trueNeutral).colwise().norm().mean();
-      mahalanobis = transfer->GetFaceMahalanobis();
+      neutralError[run] = (Moved(pose, novel) - trueNeutral).colwise().norm().mean();
+      mahalanobis = run == 1 ? transfer->GetFaceMahalanobis() : mahalanobis;
       for (std::size_t f = 0; f < test.size(); ++f)
       {
-        lve[method] += LipVertexError(view, Moved(pose, ModelShape(transfer->GetOutput(0), coefficients[f])), truth[f]) /
+        lve[run] += LipVertexError(view, Moved(pose, ModelShape(transfer->GetOutput(0), coefficients[f])), truth[f]) /
           static_cast<double>(test.size());
       }
     }
@@ -179,15 +183,18 @@ int main(int argc, char* argv[])
     }
     naiveSum += lve[0];
     localSum += lve[1];
+    fittedSum += lve[2];
     trueNeutralSum += trueNeutralLVE;
     timeSum += seconds;
-    std::printf("%-7s %9.3f %9.3f %9.3f %7.2f %12.3f %9.2f %8.2f\n", person.c_str(), lve[0], lve[1], trueNeutralLVE,
-      lve[1] / lve[0], neutralError, mahalanobis, seconds);
+    std::printf("%-7s %9.3f %9.3f %9.3f %9.3f %7.2f %12.3f %12.3f %9.2f %8.2f\n", person.c_str(), lve[0], lve[1],
+      lve[2], trueNeutralLVE, lve[1] / lve[0], neutralError[1], neutralError[2], mahalanobis, seconds);
   }
-  std::printf("%-7s %9.3f %9.3f %9.3f %7.2f %12s %9s %8.2f\n\n", "mean", naiveSum / people, localSum / people,
-    trueNeutralSum / people, localSum / naiveSum, "", "", timeSum / people);
-  std::printf("LVE (mm): naive = Eq. 9.6 (the thesis), local = local frames, naive* = the actor's displacements on the "
-              "person's true neutral face; ratio = local / naive (goal <= 0.5)\n\n");
+  std::printf("%-7s %9.3f %9.3f %9.3f %9.3f %7.2f %12s %12s %9s %8.2f\n\n", "mean", naiveSum / people,
+    localSum / people, fittedSum / people, trueNeutralSum / people, localSum / naiveSum, "", "", "", timeSum / people);
+  std::printf("LVE (mm): naive = Eq. 9.6 (the thesis), local = local frames, both with the person's head in "
+              "correspondence; fitted = local frames with the person's seen face fitted by its landmarks; naive* = the "
+              "actor's displacements on the person's true neutral face; ratio = local / naive (goal <= 0.5); neutral "
+              "= V_novel's mean error (in correspondence, fitted)\n\n");
 
   // Completion of the actor's head.
   for (double backBlend : { 0.0, 40.0 })
