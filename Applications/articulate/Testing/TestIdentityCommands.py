@@ -93,6 +93,7 @@ with open(path("model", "coefficients.tsv"), "w") as f:
     f.write("rest\t0\t0\tSIL\t0\t1\t0\t" + "\t".join("%.17g" % c for c in components) + "\n")
 
 person = names[2]
+actor_error = 0.0  # set below
 rc, out, err = run("identity", "model", "--face", path("heads", person), "--in-correspondence",
                    "--identity-model", "im.vtp", "-o", "moved")
 check(rc == 0 and "local-frames transfer" in out and "coefficients.tsv" in out, "identity: %r %r" % (out, err))
@@ -115,6 +116,24 @@ if rc == 0:
         again = points(read(path("moved2", "neutral.vtp")))
         check(max(math.dist(p, q) for p, q in zip(again, neutral)) < 0.01, "the coefficient path differs from the mesh path")
 
+# The person as a user brings one: another mesh of the same person (a coarser
+# grid: other vertices) with its own landmark map, fitted into the identity model.
+coarse_person = articulate.vtkParametricHeadSource()
+coarse_person.SetFaceShape("502")
+coarse_person.SetPhiStep(4.0)
+coarse_person.SetHeightStep(4.0)
+coarse_person.Update()
+wp = __import__("vtkmodules.vtkIOXML", fromlist=["vtkXMLPolyDataWriter"]).vtkXMLPolyDataWriter()
+wp.SetInputData(coarse_person.GetOutput())
+wp.SetFileName(path("person-coarse.vtp"))
+wp.Write()
+rc, out, err = run("identity", "model", "--face", "person-coarse.vtp", "--identity-model", "im.vtp", "-o", "fitted")
+check(rc == 0 and "its face fitted to" in out, "identity --face (fitted): %r %r" % (out, err))
+if rc == 0:
+    fitted_error = centred_distance(points(read(path("fitted", "neutral.vtp"))), points(read(path("heads", names[2]))))
+    # Measured 0.34 mm: the actor's fit (0.23) and the coarse mesh's.
+    check(fitted_error < 0.2 * actor_error, "the fitted person's neutral face %.3f mm off (the actor %.2f)" % (fitted_error, actor_error))
+
 rc, out, err = run("complete", "model", "--identity-model", "im.vtp", "-o", "complete")
 check(rc == 0 and "the whole-head model in complete" in out, "complete: %r %r" % (out, err))
 if rc == 0:
@@ -133,6 +152,13 @@ for folder in ("moved", "complete"):
 
 # Bad input: one line, exit 1, nothing left.
 open(path("bad-coefficients.txt"), "w").write("1.0\nlots\n")
+# Landmarks that all name one vertex: no orientation to place a face by.
+landmarks = json.load(open(path("heads", "landmarks.json")))
+for key in ("mouth_corners", "eye_left", "eye_right"):
+    landmarks[key] = [0] * len(landmarks[key])
+for key in ("upper_lip_center", "lower_lip_center", "nose_tip", "chin"):
+    landmarks[key] = 0
+json.dump(landmarks, open(path("one-point.json"), "w"))
 other = articulate.vtkParametricHeadSource()
 other.SetPhiStep(5.0)
 other.Update()
@@ -155,7 +181,11 @@ for args, expected, leftover in [
         (["identity-model", faces[0], faces[1], "-o", "im3.vtp"], "at least 3 heads", "im3.vtp"),
         (["identity-model", faces[0], faces[1], faces[2], "-o", faces[0]], "is the input", None),
         (["complete", "model", "--identity-model", "im.vtp", "--model-landmarks", "none.json", "-o", "x7"],
-         "none.json: cannot open the landmark map", "x7")]:
+         "none.json: cannot open the landmark map", "x7"),
+        (["identity", "model", "--face", faces[0], "--landmarks", "one-point.json", "--identity-model", "im.vtp", "-o", "x8"],
+         "landmarks lie on a line", "x8"),
+        (["identity", "model", "--face", faces[0], "--identity-model", "im.vtp", "--model-landmarks", "heads/landmarks.json",
+          "--method", "naive", "-o", "x9", "--coefficients", "c"], "one of them", "x9")]:
     rc, out, err = run(*args)
     lines = err.strip().splitlines()
     check(rc == 1 and len(lines) == 1 and expected in err, "%s: %r %r" % (" ".join(args[:2]), rc, err))
