@@ -368,8 +368,14 @@ NeutralFaceFit FitNeutralFace(vtkPolyData* model, const IdentityBasis& identity,
     ? basis.Mean
     : basis.Reconstruct(Eigen::Map<const Eigen::VectorXd>(
         neutralCoefficients.data(), static_cast<Eigen::Index>(neutralCoefficients.size())));
-  const FaceFeatures features = ReadFaceFeatures(LandmarkMapText(model, landmarkFile, "the viseme model"),
-    landmarkFile.empty() ? "the viseme model's landmark map" : landmarkFile, model->GetNumberOfPoints());
+  const std::string where = landmarkFile.empty() ? "the viseme model's landmark map" : landmarkFile;
+  const FaceFeatures features =
+    ReadFaceFeatures(LandmarkMapText(model, landmarkFile, "the viseme model"), where, model->GetNumberOfPoints());
+  if (features.ToMillimetres != 1.0)
+  {
+    throw std::runtime_error(where + ": units_to_mm is " + std::to_string(features.ToMillimetres) +
+      ", but a model is in mm (units_to_mm 1)");
+  }
   out.Fit = FitIdentity(identity, PointsOf(out.Neutral), features.PointsOf(out.Neutral), options, SurfaceVertices(model));
   return out;
 }

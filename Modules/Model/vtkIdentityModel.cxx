@@ -17,6 +17,8 @@
 #include "vtkPolyData.h"
 #include "vtkStringArray.h"
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 #include <stdexcept>
 
@@ -73,8 +75,18 @@ int vtkIdentityModel::RequestData(vtkInformation*, vtkInformationVector** inputV
         throw std::runtime_error("head " + std::to_string(j + 1) + " has NaN or infinite coordinates");
       }
     }
-    const std::string map = articulate::LandmarkMapText(first, this->LandmarksFileName, "head 1");
-    articulate::ReadFaceFeatures(map, this->LandmarksFileName.empty() ? "head 1's landmark map" : this->LandmarksFileName, n);
+    std::string map = articulate::LandmarkMapText(first, this->LandmarksFileName, "head 1");
+    const double toMillimetres =
+      articulate::ReadFaceFeatures(map, this->LandmarksFileName.empty() ? "head 1's landmark map" : this->LandmarksFileName, n)
+        .ToMillimetres;
+    if (toMillimetres != 1.0)
+    {
+      // The model is in mm, whatever the heads' files were in.
+      shapes *= toMillimetres;
+      nlohmann::json json = nlohmann::json::parse(map);
+      json["units_to_mm"] = 1.0;
+      map = json.dump(2);
+    }
 
     articulate::MatrixShapeSource source(shapes);
     articulate::WeightedPCAOptions options;
@@ -96,7 +108,7 @@ int vtkIdentityModel::RequestData(vtkInformation*, vtkInformationVector** inputV
 
     // The surface: every polygon, or with Region codes those of the skin.
     vtkNew<vtkPolyData> surface;
-    surface->SetPoints(first->GetPoints());
+    surface->SetPoints(first->GetPoints()); // only the polygons are taken
     vtkNew<vtkCellArray> polys;
     auto* regions = vtkIntArray::SafeDownCast(first->GetPointData()->GetArray(articulate::names::Region));
     vtkIdType count;

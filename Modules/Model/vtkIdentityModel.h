@@ -10,7 +10,8 @@
  * vtkMorphableModelWriter stores like the viseme model, with field data
  * `LandmarkMap` (the landmark map of the heads' vertex ids: the first head's
  * own `LandmarkMap` field data, as vtkParametricHeadSource gives, or
- * LandmarksFileName) that fitting a face to it needs (IdentityFit.h). Only
+ * LandmarksFileName) that fitting a face to it needs (IdentityFit.h). The
+ * model is in mm: heads whose map says other units (`units_to_mm`) are scaled. Only
  * the faces' surface keeps its polygons: with the simulator's integer
  * `Region` codes, the inside of the mouth (teeth, tongue, cavity) is left
  * out of the topology, not of the points.

@@ -125,8 +125,10 @@ int vtkIdentityTransfer::RequestData(
           articulate::LandmarkMapText(face, this->FaceLandmarksFileName, "the novel face"),
           this->FaceLandmarksFileName.empty() ? "the novel face's landmark map" : this->FaceLandmarksFileName,
           face->GetNumberOfPoints());
-        const articulate::IdentityFitResult faceFit = articulate::FitIdentity(identityBasis,
-          articulate::PointsOf(faceShape), features.PointsOf(faceShape), fitOptions, articulate::SurfaceVertices(face));
+        // In mm, as the landmark map's units_to_mm says (its features are).
+        const Eigen::Matrix3Xd facePoints = articulate::PointsOf(faceShape) * features.ToMillimetres;
+        const articulate::IdentityFitResult faceFit = articulate::FitIdentity(
+          identityBasis, facePoints, features.PointsOf(faceShape), fitOptions, articulate::SurfaceVertices(face));
         this->FaceFitRMS = faceFit.RMS;
         novelCoefficients = faceFit.Coefficients;
         novelHead = identityBasis.Shape(novelCoefficients);

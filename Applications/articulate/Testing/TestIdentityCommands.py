@@ -134,6 +134,20 @@ if rc == 0:
     # Measured 0.34 mm: the actor's fit (0.23) and the coarse mesh's.
     check(fitted_error < 0.2 * actor_error, "the fitted person's neutral face %.3f mm off (the actor %.2f)" % (fitted_error, actor_error))
 
+# A real face (MediaPipe's canonical face mesh, in cm, where shared/ is):
+# fitted into the simulated people's model, it lies far outside them.
+source = os.path.dirname(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
+mediapipe = os.path.join(source, "..", "shared", "data", "faces", "mediapipe-canonical", "canonical_face_model.obj")
+if os.path.exists(mediapipe):
+    rc, out, err = run("identity", "model", "--face", mediapipe, "--landmarks",
+                       os.path.join(source, "Data", "landmarks", "mediapipe-canonical.json"), "--identity-model", "im.vtp",
+                       "-o", "mediapipe")
+    m = __import__("re").search(r"Mahalanobis distance ([0-9.]+) \(its face fitted to ([0-9.]+) mm RMS\)", out)
+    check(rc == 0 and m and "far outside the identity model" in out and 6.0 < float(m.group(1)) and float(m.group(2)) < 5.0,
+          "identity --face MediaPipe: %r %r" % (out, err))
+else:
+    print("skipped the MediaPipe face: %s is absent" % mediapipe)
+
 rc, out, err = run("complete", "model", "--identity-model", "im.vtp", "-o", "complete")
 check(rc == 0 and "the whole-head model in complete" in out, "complete: %r %r" % (out, err))
 if rc == 0:

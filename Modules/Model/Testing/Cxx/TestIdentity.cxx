@@ -12,6 +12,7 @@
 #include "vtkHeadCompletion.h"
 #include "vtkIdentityTransfer.h"
 
+#include <fstream>
 #include <random>
 #include <stdexcept>
 
@@ -226,6 +227,17 @@ int TestIdentity(int, char*[])
     transfer->SetModelLandmarksFileName("/nonexistent/landmarks.json");
     transfer->SetIdentityCoefficients({ 1.0 });
     refused(transfer, "/nonexistent/landmarks.json: cannot open the landmark map");
+  }
+  {
+    // A landmark map of another resolution: the whole head's ids on the seen face.
+    const std::string map = std::string(ARTICULATE_TEST_OUTPUT_DIR) + "/whole-head-landmarks.json";
+    std::ofstream(map) << vtkStringArray::SafeDownCast(actorHead->GetFieldData()->GetAbstractArray("LandmarkMap"))->GetValue(0);
+    vtkNew<vtkIdentityTransfer> transfer;
+    transfer->SetInputData(0, model);
+    transfer->SetInputData(1, identity);
+    transfer->SetModelLandmarksFileName(map.c_str());
+    transfer->SetIdentityCoefficients({ 1.0 });
+    refused(transfer, "-vertex mesh");
   }
   {
     // A person far outside the identity model: reported, not refused.
