@@ -208,6 +208,7 @@ struct IdentityOptions
   std::string IdentityModel;
   std::string ModelLandmarks;
   std::string Method = "local-frames";
+  std::string Mapping = "closest";
   std::string Out;
   bool Force = false;
 };
@@ -221,6 +222,10 @@ void RunIdentity(const IdentityOptions& o)
   if (o.Method != "naive" && o.Method != "local-frames")
   {
     throw CommandError("--method '" + o.Method + "' is not naive or local-frames");
+  }
+  if (o.Mapping != "closest" && o.Mapping != "flow")
+  {
+    throw CommandError("--mapping '" + o.Mapping + "' is not closest or flow");
   }
   CheckOutputAgainstInputs(o.Out,
     { o.Model, ModelMeshOf(o.Model), o.Face, o.FaceLandmarks, o.Coefficients, o.IdentityModel, o.ModelLandmarks });
@@ -252,6 +257,7 @@ void RunIdentity(const IdentityOptions& o)
   transfer->SetModelLandmarksFileName(o.ModelLandmarks.c_str());
   transfer->SetNeutralCoefficients(NeutralOf(o.Model, model->GetNumberOfComponents()));
   transfer->SetMethod(o.Method == "naive" ? vtkIdentityTransfer::NAIVE : vtkIdentityTransfer::LOCAL_FRAMES);
+  transfer->SetMapping(o.Mapping == "flow" ? vtkIdentityTransfer::CYLINDRICAL_FLOW : vtkIdentityTransfer::CLOSEST_POINTS);
   transfer->Update();
   if (*transfer->GetErrorMessage())
   {
@@ -362,6 +368,10 @@ void AddIdentityCommands(CLI::App& app, std::vector<Command>& commands)
       "The viseme model's landmark map (JSON in its vertex ids; default: the model's own)");
     c->add_option("--method", o->Method,
       "local-frames (the articulation in proportion to the new face) or naive (the thesis: unchanged)")
+      ->capture_default_str();
+    c->add_option("--mapping", o->Mapping,
+      "How the model's vertices find the fitted head: closest (points) or flow (the registration's flow between "
+      "the two surfaces' cylindrical radius maps)")
       ->capture_default_str();
     c->add_option("-o,--out", o->Out, "The transferred model's folder")->required();
     c->add_flag("--force", o->Force, "Replace an output folder that articulate did not write");

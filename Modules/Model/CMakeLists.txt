@@ -16,6 +16,7 @@ vtk_module_add_module(Articulate::Model
     vtkWeightedPCA
   SOURCES
     CoefficientTrajectory.cxx
+    CylindricalCorrespondence.cxx
     ExpressionVector.cxx
     HeadCompletion.cxx
     IdentityFit.cxx
@@ -27,6 +28,7 @@ vtk_module_add_module(Articulate::Model
   NOWRAP_HEADERS
     CoefficientTableFormat.h
     CoefficientTrajectory.h
+    CylindricalCorrespondence.h
     ExpressionVector.h
     HeadCompletion.h
     IdentityFit.h

@@ -1,5 +1,6 @@
 #include "vtkIdentityTransfer.h"
 
+#include "CylindricalCorrespondence.h"
 #include "IdentityFit.h"
 #include "IdentityTransfer.h"
 #include "MorphableModel.h"
@@ -93,8 +94,18 @@ int vtkIdentityTransfer::RequestData(
     fitOptions.OutlierDistance = this->OutlierDistance;
     const articulate::NeutralFaceFit neutralFit = articulate::FitNeutralFace(
       model, identityBasis, this->NeutralCoefficients, this->ModelLandmarksFileName, fitOptions);
-    const articulate::IdentityFitResult& fit = neutralFit.Fit;
+    articulate::IdentityFitResult fit = neutralFit.Fit;
     const Eigen::Matrix3Xd visemeFace = articulate::PointsOf(neutralFit.Neutral);
+    if (this->Mapping == CYLINDRICAL_FLOW)
+    {
+      // About the vertical axis through the identity model's mean head.
+      const Eigen::Matrix3Xd meanHead = articulate::PointsOf(identityBasis.Mean);
+      const Eigen::Vector2d axis(meanHead.row(0).mean(), meanHead.row(2).mean());
+      const Eigen::Matrix3Xd placed =
+        (fit.FaceToModel.topLeftCorner<3, 3>() * visemeFace).colwise() + fit.FaceToModel.topRightCorner<3, 1>();
+      fit.Mapping = articulate::CylindricalCorrespondence(placed, articulate::TrianglesOf(model),
+        identityBasis.Shape(fit.Coefficients), identityBasis.Surface, axis);
+    }
     this->VisemeFitRMS = fit.RMS;
     this->VisemeMappedFraction = static_cast<double>(fit.MappedVertices) / static_cast<double>(visemeFace.cols());
     const Eigen::VectorXd visemeHead = identityBasis.Shape(fit.Coefficients);
@@ -224,6 +235,7 @@ void vtkIdentityTransfer::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Method: " << (this->Method == LOCAL_FRAMES ? "LOCAL_FRAMES" : "NAIVE") << "\n";
+  os << indent << "Mapping: " << (this->Mapping == CYLINDRICAL_FLOW ? "CYLINDRICAL_FLOW" : "CLOSEST_POINTS") << "\n";
   os << indent << "FrameRadius: " << this->FrameRadius << "\n";
   os << indent << "MorphSmoothing: " << this->MorphSmoothing << "\n";
   os << indent << "ModelLandmarksFileName: " << this->ModelLandmarksFileName << "\n";

@@ -58,6 +58,20 @@ public:
   void SetMethodToLocalFrames() { this->SetMethod(LOCAL_FRAMES); }
   ///@}
 
+  enum Mappings
+  {
+    CLOSEST_POINTS = 0,   ///< each vertex where the fitted head's surface is nearest
+    CYLINDRICAL_FLOW = 1  ///< the registration's flow between the two surfaces' radius maps
+  };
+  ///@{
+  /// How the viseme face's vertices find their points on the fitted head
+  /// (IdentityFit.h, CylindricalCorrespondence.h); default CLOSEST_POINTS.
+  vtkSetClampMacro(Mapping, int, CLOSEST_POINTS, CYLINDRICAL_FLOW);
+  vtkGetMacro(Mapping, int);
+  void SetMappingToClosestPoints() { this->SetMapping(CLOSEST_POINTS); }
+  void SetMappingToCylindricalFlow() { this->SetMapping(CYLINDRICAL_FLOW); }
+  ///@}
+
   ///@{
   /// Radius of the neighbourhood of a local linear map (mm, default 20:
   /// the best of 6-35 mm on simulated identities, BENCHMARKS.md).
@@ -133,6 +147,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int Method = LOCAL_FRAMES;
+  int Mapping = CLOSEST_POINTS;
   double FrameRadius = 20.0;
   double MorphSmoothing = 10.0;
   std::string ModelLandmarksFileName;

@@ -129,9 +129,9 @@ int main(int argc, char* argv[])
     coefficients.push_back(ProjectFace(model, view.Points(IdentityHead(actor, a))));
   }
 
-  std::printf("%-7s %9s %9s %9s %9s %7s %12s %12s %9s %8s\n", "person", "naive", "local", "fitted", "naive*", "ratio",
-    "neutral(mm)", "fitted(mm)", "Mahal.", "time(s)");
-  double naiveSum = 0.0, localSum = 0.0, fittedSum = 0.0, trueNeutralSum = 0.0, timeSum = 0.0;
+  std::printf("%-7s %9s %9s %9s %9s %9s %7s %12s %12s %12s %9s %8s\n", "person", "naive", "local", "fitted", "flow",
+    "naive*", "ratio", "neutral(mm)", "fitted(mm)", "flow(mm)", "Mahal.", "time(s)");
+  double naiveSum = 0.0, localSum = 0.0, fittedSum = 0.0, flowSum = 0.0, trueNeutralSum = 0.0, timeSum = 0.0;
   for (int p = 0; p < people; ++p)
   {
     const std::string person = std::to_string(1 + p);
@@ -145,16 +145,17 @@ int main(int argc, char* argv[])
     // Naive and local frames with the person's head in correspondence; local
     // frames with the person's seen face fitted by its landmarks (a scan of
     // the person, as a user would bring).
-    double lve[3] = { 0.0, 0.0, 0.0 }, neutralError[3] = { 0.0, 0.0, 0.0 }, mahalanobis = 0.0, seconds = 0.0;
-    for (int run = 0; run < 3; ++run)
+    double lve[4] = { 0.0, 0.0, 0.0, 0.0 }, neutralError[4] = { 0.0, 0.0, 0.0, 0.0 }, mahalanobis = 0.0, seconds = 0.0;
+    for (int run = 0; run < 4; ++run)
     {
       const int method = run == 0 ? vtkIdentityTransfer::NAIVE : vtkIdentityTransfer::LOCAL_FRAMES;
       start = std::chrono::steady_clock::now();
       vtkNew<vtkIdentityTransfer> transfer;
       transfer->SetInputData(0, model);
       transfer->SetInputData(1, identity);
-      transfer->SetInputData(2, run < 2 ? personHead.GetPointer() : view.Face(personHead).GetPointer());
-      transfer->SetFaceInCorrespondence(run < 2);
+      transfer->SetInputData(2, run != 2 ? personHead.GetPointer() : view.Face(personHead).GetPointer());
+      transfer->SetFaceInCorrespondence(run != 2);
+      transfer->SetMapping(run == 3 ? vtkIdentityTransfer::CYLINDRICAL_FLOW : vtkIdentityTransfer::CLOSEST_POINTS);
       transfer->SetNeutralCoefficients(neutralCoefficients);
       transfer->SetMethod(method);
       transfer->GlobalWarningDisplayOff();
@@ -184,15 +185,19 @@ int main(int argc, char* argv[])
     naiveSum += lve[0];
     localSum += lve[1];
     fittedSum += lve[2];
+    flowSum += lve[3];
     trueNeutralSum += trueNeutralLVE;
     timeSum += seconds;
-    std::printf("%-7s %9.3f %9.3f %9.3f %9.3f %7.2f %12.3f %12.3f %9.2f %8.2f\n", person.c_str(), lve[0], lve[1],
-      lve[2], trueNeutralLVE, lve[1] / lve[0], neutralError[1], neutralError[2], mahalanobis, seconds);
+    std::printf("%-7s %9.3f %9.3f %9.3f %9.3f %9.3f %7.2f %12.3f %12.3f %12.3f %9.2f %8.2f\n", person.c_str(), lve[0],
+      lve[1], lve[2], lve[3], trueNeutralLVE, lve[1] / lve[0], neutralError[1], neutralError[2], neutralError[3],
+      mahalanobis, seconds);
   }
-  std::printf("%-7s %9.3f %9.3f %9.3f %9.3f %7.2f %12s %12s %9s %8.2f\n\n", "mean", naiveSum / people,
-    localSum / people, fittedSum / people, trueNeutralSum / people, localSum / naiveSum, "", "", "", timeSum / people);
+  std::printf("%-7s %9.3f %9.3f %9.3f %9.3f %9.3f %7.2f %12s %12s %12s %9s %8.2f\n\n", "mean", naiveSum / people,
+    localSum / people, fittedSum / people, flowSum / people, trueNeutralSum / people, localSum / naiveSum, "", "", "",
+    "", timeSum / people);
   std::printf("LVE (mm): naive = Eq. 9.6 (the thesis), local = local frames, both with the person's head in "
-              "correspondence; fitted = local frames with the person's seen face fitted by its landmarks; naive* = the "
+              "correspondence; fitted = local frames with the person's seen face fitted by its landmarks; flow = local "
+              "frames, the face's vertices mapped by the cylindrical flow instead of closest points; naive* = the "
               "actor's displacements on the person's true neutral face; ratio = local / naive (goal <= 0.5); neutral "
               "= V_novel's mean error (in correspondence, fitted)\n\n");
 

@@ -199,7 +199,8 @@ for args, expected, leftover in [
         (["identity", "model", "--face", faces[0], "--landmarks", "one-point.json", "--identity-model", "im.vtp", "-o", "x8"],
          "landmarks lie on a line", "x8"),
         (["identity", "model", "--face", faces[0], "--identity-model", "im.vtp", "--model-landmarks", "heads/landmarks.json",
-          "--method", "naive", "-o", "x9", "--coefficients", "c"], "one of them", "x9")]:
+          "--method", "naive", "-o", "x9", "--coefficients", "c"], "one of them", "x9"),
+        (["identity", "model", "--face", faces[0], "--mapping", "magic", "--identity-model", "im.vtp", "-o", "x10"], "--mapping 'magic'", "x10")]:
     rc, out, err = run(*args)
     lines = err.strip().splitlines()
     check(rc == 1 and len(lines) == 1 and expected in err, "%s: %r %r" % (" ".join(args[:2]), rc, err))

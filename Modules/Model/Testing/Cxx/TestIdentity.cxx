@@ -186,7 +186,24 @@ int TestIdentity(int, char*[])
     ARTICULATE_CHECK(failures, lve[1] < lve[0] + 0.3,
       person + ": local frames LVE " + std::to_string(lve[1]) + " mm, naive " + std::to_string(lve[0]));
   }
-  // Measured 0.52 on 5 people of a sentence (BENCHMARKS.md); the goal is 0.5.
+  {
+    // The mapping by the cylindrical flow: V_novel as close.
+    const auto personHead = IdentityHead("12", rest);
+    vtkNew<vtkIdentityTransfer> transfer;
+    transfer->SetInputData(0, model);
+    transfer->SetInputData(1, identity);
+    transfer->SetInputData(2, personHead);
+    transfer->SetFaceInCorrespondence(true);
+    transfer->SetNeutralCoefficients(neutralCoefficients);
+    transfer->SetMappingToCylindricalFlow();
+    transfer->Update();
+    const Eigen::Matrix3Xd novel = articulate::PointsOf(articulate::ShapeVectorOf(transfer->GetOutput(1)));
+    const Eigen::Matrix3Xd trueNeutral = view.Points(personHead);
+    const double error =
+      novel.cols() == trueNeutral.cols() ? (Moved(RigidOnto(novel, trueNeutral), novel) - trueNeutral).colwise().norm().maxCoeff() : 1e9;
+    ARTICULATE_CHECK(failures, error < 0.5, "flow mapping: neutral face off by " + std::to_string(error) + " mm");
+  }
+  // Measured 0.32 over 8 people of a sentence (BENCHMARKS.md); the goal is 0.5.
   ARTICULATE_CHECK(failures, localSum < 0.75 * naiveSum,
     "local frames " + std::to_string(localSum) + " against naive " + std::to_string(naiveSum));
 
