@@ -354,6 +354,17 @@ std::vector<SurfacePoint> ClosestSurfacePoints(const Triangles& surface, const E
   return out;
 }
 
+double MahalanobisDistance(const IdentityBasis& model, const Eigen::VectorXd& coefficients)
+{
+  double sum = 0.0;
+  for (Eigen::Index k = 0; k < coefficients.size(); ++k)
+  {
+    const double sigma = model.StandardDeviations[k];
+    sum += sigma > 0 ? std::pow(coefficients[k] / sigma, 2) : 0.0;
+  }
+  return std::sqrt(sum);
+}
+
 NeutralFaceFit FitNeutralFace(vtkPolyData* model, const IdentityBasis& identity,
   const std::vector<double>& neutralCoefficients, const std::string& landmarkFile, const IdentityFitOptions& options)
 {
@@ -393,6 +404,107 @@ std::vector<bool> SurfaceVertices(vtkPolyData* mesh)
   return used;
 }
 
+namespace
+{
+// What the rounds of the fit share.
+struct FitProblem
+{
+  const IdentityBasis& Model;
+  Eigen::MatrixXd U;      // the components used
+  Eigen::VectorXd Prior;  // per coefficient: noise^2 / sigma_k^2
+  Eigen::Matrix3Xd ModelFeatures;
+
+  // The rows of feature f's coordinate c in the shape: the mean of its
+  // vertices' rows of U, and of the mean shape.
+  std::pair<Eigen::RowVectorXd, double> FeatureRow(int f, Eigen::Index c) const
+  {
+    Eigen::RowVectorXd row = Eigen::RowVectorXd::Zero(this->U.cols());
+    double base = 0.0;
+    const auto& ids = this->Model.Features.Vertices[static_cast<std::size_t>(f)];
+    for (Eigen::Index i : ids)
+    {
+      row += this->U.row(3 * i + c);
+      base += this->Model.Mean[3 * i + c];
+    }
+    const double scale = this->Model.Features.ToMillimetres / static_cast<double>(ids.size());
+    return { row * scale, base * scale };
+  }
+};
+
+// One Gauss-Newton step of the coefficients and of a small rigid motion
+// (omega about the face's centre, then tau) together: each face point to the
+// tangent plane of its closest point (point-to-plane, which lets the surfaces
+// slide into place in a few rounds where point-to-point ICP takes dozens),
+// each feature to the model's feature (point to point: the features fix what
+// sliding the surfaces leave free). Updates the result's coefficients and
+// its FaceToModel.
+void StepCoefficientsAndPose(const FitProblem& problem, const Eigen::VectorXd& shape, const Eigen::Matrix3Xd& placed,
+  const Eigen::Matrix3Xd& placedFeatures, const std::vector<Eigen::Index>& used, IdentityFitResult& result)
+{
+  const Eigen::Index l = problem.U.cols();
+  const Eigen::Vector3d centre = placed.rowwise().mean();
+  const Eigen::Index rows = static_cast<Eigen::Index>(used.size()) + 3 * problem.ModelFeatures.cols();
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(rows, l + 6);
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(rows);
+  Eigen::Index r = 0;
+  for (Eigen::Index j : used)
+  {
+    const SurfacePoint& s = result.Mapping[static_cast<std::size_t>(j)];
+    const Eigen::Vector3d a = Vertex(shape, s.Vertices[0]);
+    Eigen::Vector3d normal = (Vertex(shape, s.Vertices[1]) - a).cross(Vertex(shape, s.Vertices[2]) - a);
+    if (normal.norm() <= 0)
+    {
+      ++r; // a degenerate triangle: a zero row
+      continue;
+    }
+    normal.normalize();
+    Eigen::Vector3d base = Eigen::Vector3d::Zero();
+    for (int k = 0; k < 3; ++k)
+    {
+      A.row(r).head(l) += s.Weights[k] * normal.transpose() * problem.U.middleRows<3>(3 * s.Vertices[k]);
+      base += s.Weights[k] * problem.Model.Mean.segment<3>(3 * s.Vertices[k]);
+    }
+    const Eigen::Vector3d q = placed.col(j);
+    A.row(r).segment<3>(l) = -((q - centre).cross(normal)).transpose();
+    A.row(r).segment<3>(l + 3) = -normal.transpose();
+    b[r++] = normal.dot(q - base);
+  }
+  const double w = std::sqrt(FeatureWeight);
+  for (int f = 0; f < static_cast<int>(problem.ModelFeatures.cols()); ++f)
+  {
+    const Eigen::Vector3d q = placedFeatures.col(f), arm = q - centre;
+    Eigen::Matrix3d cross;
+    cross << 0, -arm[2], arm[1], arm[2], 0, -arm[0], -arm[1], arm[0], 0;
+    for (int c = 0; c < 3; ++c, ++r)
+    {
+      const auto row = problem.FeatureRow(f, c);
+      A.row(r).head(l) = w * row.first;
+      A.row(r).segment<3>(l) = w * cross.row(c);
+      A(r, l + 3 + c) = -w;
+      b[r] = w * (q[c] - row.second);
+    }
+  }
+  Eigen::MatrixXd normal = A.transpose() * A;
+  normal.diagonal().head(l) += problem.Prior;
+  normal.diagonal().tail(6).array() += PoseDamping;
+  const Eigen::VectorXd step = normal.ldlt().solve(A.transpose() * b);
+  result.Coefficients = step.head(l);
+  const Eigen::Vector3d omega = step.segment<3>(l), tau = step.segment<3>(l + 3);
+  Eigen::Matrix4d motion = Eigen::Matrix4d::Identity();
+  if (omega.norm() > 0)
+  {
+    motion.topLeftCorner<3, 3>() = Eigen::AngleAxisd(omega.norm(), omega.normalized()).toRotationMatrix();
+  }
+  motion.topRightCorner<3, 1>() = centre + tau - motion.topLeftCorner<3, 3>() * centre;
+  result.FaceToModel = motion * result.FaceToModel;
+}
+
+Eigen::Matrix3Xd Placed(const Eigen::Matrix4d& transform, const Eigen::Matrix3Xd& points)
+{
+  return (transform.topLeftCorner<3, 3>() * points).colwise() + transform.topRightCorner<3, 1>();
+}
+} // namespace
+
 IdentityFitResult FitIdentity(const IdentityBasis& model, const Eigen::Matrix3Xd& face,
   const Eigen::Matrix3Xd& faceFeatures, const IdentityFitOptions& options, const std::vector<bool>& surface)
 {
@@ -403,12 +515,11 @@ IdentityFitResult FitIdentity(const IdentityBasis& model, const Eigen::Matrix3Xd
   }
   const Eigen::Index available = model.Components.cols();
   const Eigen::Index l = options.Components > 0 ? std::min<Eigen::Index>(options.Components, available) : available;
-  const Eigen::MatrixXd U = model.Components.leftCols(l);
-  const Eigen::Matrix3Xd modelFeatures = model.Features.PointsOf(model.Mean);
-  if (faceFeatures.cols() != modelFeatures.cols())
+  FitProblem problem{ model, model.Components.leftCols(l), Eigen::VectorXd(l), model.Features.PointsOf(model.Mean) };
+  if (faceFeatures.cols() != problem.ModelFeatures.cols())
   {
     throw std::runtime_error("the face has " + std::to_string(faceFeatures.cols()) + " features, the model " +
-      std::to_string(modelFeatures.cols()));
+      std::to_string(problem.ModelFeatures.cols()));
   }
   // Degenerate features (all in a line or a point) give no orientation.
   const Eigen::Matrix3Xd centred = faceFeatures.colwise() - faceFeatures.rowwise().mean();
@@ -417,33 +528,19 @@ IdentityFitResult FitIdentity(const IdentityBasis& model, const Eigen::Matrix3Xd
   {
     throw std::runtime_error("the face's landmarks lie on a line: they cannot place it");
   }
-  IdentityFitResult result;
-  result.Coefficients = Eigen::VectorXd::Zero(l);
-  result.FaceToModel = Eigen::umeyama(faceFeatures, modelFeatures, options.FitScale);
-  // The features' rows of the shape: the mean of their vertices' rows.
-  const auto featureRows = [&](int f, Eigen::Index coordinate) {
-    Eigen::RowVectorXd row = Eigen::RowVectorXd::Zero(l);
-    double base = 0.0;
-    const auto& ids = model.Features.Vertices[static_cast<std::size_t>(f)];
-    for (Eigen::Index i : ids)
-    {
-      row += U.row(3 * i + coordinate);
-      base += model.Mean[3 * i + coordinate];
-    }
-    const double scale = model.Features.ToMillimetres / static_cast<double>(ids.size());
-    return std::make_pair(Eigen::RowVectorXd(row * scale), base * scale);
-  };
-  Eigen::VectorXd prior(l);
   for (Eigen::Index k = 0; k < l; ++k)
   {
     const double sigma = model.StandardDeviations[k];
-    prior[k] = sigma > 0 ? options.NoiseDeviation * options.NoiseDeviation / (sigma * sigma) : 1e12;
+    problem.Prior[k] = sigma > 0 ? options.NoiseDeviation * options.NoiseDeviation / (sigma * sigma) : 1e12;
   }
+  IdentityFitResult result;
+  result.Coefficients = Eigen::VectorXd::Zero(l);
+  result.FaceToModel = Eigen::umeyama(faceFeatures, problem.ModelFeatures, options.FitScale);
   for (int round = 0; round <= options.Iterations; ++round)
   {
+    // The closest points of the placed face on the current head.
     const Eigen::VectorXd shape = model.Shape(result.Coefficients);
-    const Eigen::Matrix3Xd placed =
-      (result.FaceToModel.topLeftCorner<3, 3>() * face).colwise() + result.FaceToModel.topRightCorner<3, 1>();
+    const Eigen::Matrix3Xd placed = Placed(result.FaceToModel, face);
     const double reach = options.OutlierDistance * (round == 0 ? FirstRoundReach : 1.0);
     std::vector<double> distances;
     result.Mapping = ClosestSurfacePoints(model.Surface, shape, placed, reach, &distances);
@@ -469,83 +566,12 @@ IdentityFitResult FitIdentity(const IdentityBasis& model, const Eigen::Matrix3Xd
     }
     result.MappedVertices = static_cast<Eigen::Index>(used.size());
     result.RMS = std::sqrt(sum / static_cast<double>(used.size()));
-    if (round == options.Iterations)
+    if (round < options.Iterations)
     {
-      break;
+      StepCoefficientsAndPose(problem, shape, placed, Placed(result.FaceToModel, faceFeatures), used, result);
     }
-    // One Gauss-Newton step of the coefficients and of a small rigid motion
-    // (omega about the face's centre c, then tau) together: each face point
-    // to the tangent plane of its closest point (point-to-plane, which lets
-    // the surfaces slide into place in a few rounds where point-to-point
-    // ICP takes dozens), each feature to the model's feature (point to
-    // point: the features fix what sliding the surfaces leave free).
-    const Eigen::Vector3d centre = placed.rowwise().mean();
-    const Eigen::Matrix3Xd placedFeatures =
-      (result.FaceToModel.topLeftCorner<3, 3>() * faceFeatures).colwise() + result.FaceToModel.topRightCorner<3, 1>();
-    const Eigen::Index unknowns = l + 6;
-    const Eigen::Index rows = static_cast<Eigen::Index>(used.size()) + 3 * modelFeatures.cols();
-    Eigen::MatrixXd A = Eigen::MatrixXd::Zero(rows, unknowns);
-    Eigen::VectorXd b(rows);
-    Eigen::Index r = 0;
-    for (Eigen::Index j : used)
-    {
-      const SurfacePoint& s = result.Mapping[static_cast<std::size_t>(j)];
-      const Eigen::Vector3d a = Vertex(shape, s.Vertices[0]), e1 = Vertex(shape, s.Vertices[1]) - a,
-                            e2 = Vertex(shape, s.Vertices[2]) - a;
-      Eigen::Vector3d normal = e1.cross(e2);
-      if (normal.norm() <= 0)
-      {
-        b[r++] = 0.0; // a degenerate triangle: a zero row
-        continue;
-      }
-      normal.normalize();
-      Eigen::Vector3d base = Eigen::Vector3d::Zero();
-      for (int k = 0; k < 3; ++k)
-      {
-        A.row(r).head(l) += s.Weights[k] * normal.transpose() * U.middleRows<3>(3 * s.Vertices[k]);
-        base += s.Weights[k] * model.Mean.segment<3>(3 * s.Vertices[k]);
-      }
-      const Eigen::Vector3d q = placed.col(j);
-      A.row(r).segment<3>(l) = -((q - centre).cross(normal)).transpose();
-      A.row(r).segment<3>(l + 3) = -normal.transpose();
-      b[r++] = normal.dot(q - base);
-    }
-    const double w = std::sqrt(FeatureWeight);
-    for (int f = 0; f < static_cast<int>(modelFeatures.cols()); ++f)
-    {
-      const Eigen::Vector3d q = placedFeatures.col(f), arm = q - centre;
-      Eigen::Matrix3d cross;
-      cross << 0, -arm[2], arm[1], arm[2], 0, -arm[0], -arm[1], arm[0], 0;
-      for (int c = 0; c < 3; ++c, ++r)
-      {
-        const auto row = featureRows(f, c);
-        A.row(r).head(l) = w * row.first;
-        A.row(r).segment<3>(l) = w * cross.row(c);
-        A(r, l + 3 + c) = -w;
-        b[r] = w * (q[c] - row.second);
-      }
-    }
-    Eigen::MatrixXd normal = A.transpose() * A;
-    normal.diagonal().head(l) += prior;
-    normal.diagonal().tail(6).array() += PoseDamping;
-    const Eigen::VectorXd step = normal.ldlt().solve(A.transpose() * b);
-    result.Coefficients = step.head(l);
-    const Eigen::Vector3d omega = step.segment<3>(l), tau = step.segment<3>(l + 3);
-    Eigen::Matrix4d motion = Eigen::Matrix4d::Identity();
-    if (omega.norm() > 0)
-    {
-      motion.topLeftCorner<3, 3>() = Eigen::AngleAxisd(omega.norm(), omega.normalized()).toRotationMatrix();
-    }
-    motion.topRightCorner<3, 1>() = centre + tau - motion.topLeftCorner<3, 3>() * centre;
-    result.FaceToModel = motion * result.FaceToModel;
   }
-  result.Mahalanobis = 0.0;
-  for (Eigen::Index k = 0; k < l; ++k)
-  {
-    const double sigma = model.StandardDeviations[k];
-    result.Mahalanobis += sigma > 0 ? std::pow(result.Coefficients[k] / sigma, 2) : 0.0;
-  }
-  result.Mahalanobis = std::sqrt(result.Mahalanobis);
+  result.Mahalanobis = MahalanobisDistance(model, result.Coefficients);
   return result;
 }
 } // namespace articulate

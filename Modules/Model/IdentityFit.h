@@ -151,6 +151,9 @@ using Triangles = std::vector<std::array<Eigen::Index, 3>>;
 /// The triangles of a polydata's polygons (fans).
 ARTICULATEMODEL_EXPORT Triangles TrianglesOf(vtkPolyData* mesh);
 
+/// sqrt(sum_k (alpha_k / sigma_k)^2): how far an identity is from the model's people.
+ARTICULATEMODEL_EXPORT double MahalanobisDistance(const IdentityBasis& model, const Eigen::VectorXd& coefficients);
+
 /// The closest points of `points` (3 x m) on the surface of `triangles` over
 /// the vertices of `shape`, invalid beyond `maximumDistance`; `distances`
 /// gets each one's.

@@ -32,6 +32,62 @@ Eigen::VectorXd ToEigen(const std::vector<double>& v)
   return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
 }
 
+// The novel person: S_novel (Eq. 9.1) and its coefficients, from a head in
+// correspondence, a face fitted by its landmarks, or coefficients.
+struct NovelPerson
+{
+  Eigen::VectorXd Head, Coefficients;
+  double FitRMS = 0.0; // the fitted face's
+};
+
+NovelPerson NovelPersonOf(vtkPolyData* face, bool inCorrespondence, const std::string& landmarkFile,
+  const std::vector<double>& coefficients, const articulate::IdentityBasis& identity,
+  const articulate::IdentityFitOptions& fitOptions)
+{
+  NovelPerson novel;
+  if (!face)
+  {
+    if (coefficients.empty())
+    {
+      throw std::runtime_error("no novel identity: give a face (port 2) or identity coefficients");
+    }
+    if (static_cast<Eigen::Index>(coefficients.size()) > identity.Components.cols())
+    {
+      throw std::runtime_error(std::to_string(coefficients.size()) + " identity coefficients for an identity model of " +
+        std::to_string(identity.Components.cols()) + " components");
+    }
+    novel.Coefficients = ToEigen(coefficients);
+    novel.Head = identity.Shape(novel.Coefficients);
+    return novel;
+  }
+  const Eigen::VectorXd faceShape = articulate::ShapeVectorOf(face);
+  if (inCorrespondence)
+  {
+    if (faceShape.size() != identity.Mean.size())
+    {
+      throw std::runtime_error("the novel face has " + std::to_string(face->GetNumberOfPoints()) +
+        " vertices, the identity model " + std::to_string(identity.Mean.size() / 3) +
+        ": it is not in correspondence (give its landmark map to fit it instead)");
+    }
+    // As it is: a head in correspondence is in the heads' frame, and
+    // aligning it again would turn identity (a longer jaw) into pose.
+    novel.Head = faceShape;
+    novel.Coefficients = identity.Components.transpose() * (novel.Head - identity.Mean);
+    return novel;
+  }
+  const articulate::FaceFeatures features =
+    articulate::ReadFaceFeatures(articulate::LandmarkMapText(face, landmarkFile, "the novel face"),
+      landmarkFile.empty() ? "the novel face's landmark map" : landmarkFile, face->GetNumberOfPoints());
+  // In mm, as the landmark map's units_to_mm says (its features are).
+  const Eigen::Matrix3Xd facePoints = articulate::PointsOf(faceShape) * features.ToMillimetres;
+  const articulate::IdentityFitResult fit = articulate::FitIdentity(
+    identity, facePoints, features.PointsOf(faceShape), fitOptions, articulate::SurfaceVertices(face));
+  novel.FitRMS = fit.RMS;
+  novel.Coefficients = fit.Coefficients;
+  novel.Head = identity.Shape(novel.Coefficients);
+  return novel;
+}
+
 void CheckFinite(vtkPolyData* mesh, const std::string& what)
 {
   if (!mesh || mesh->GetNumberOfPoints() == 0 || mesh->GetNumberOfPolys() == 0)
@@ -111,63 +167,16 @@ int vtkIdentityTransfer::RequestData(
     const Eigen::VectorXd visemeHead = identityBasis.Shape(fit.Coefficients);
 
     // The novel person's head S_novel (Eq. 9.1).
-    Eigen::VectorXd novelHead, novelCoefficients;
-    this->FaceFitRMS = 0.0;
     if (face)
     {
       CheckFinite(face, "the novel face");
-      const Eigen::VectorXd faceShape = articulate::ShapeVectorOf(face);
-      if (this->FaceInCorrespondence)
-      {
-        if (face->GetNumberOfPoints() != identity->GetNumberOfPoints())
-        {
-          throw std::runtime_error("the novel face has " + std::to_string(face->GetNumberOfPoints()) +
-            " vertices, the identity model " + std::to_string(identity->GetNumberOfPoints()) +
-            ": it is not in correspondence (give its landmark map to fit it instead)");
-        }
-        // As it is: a head in correspondence is in the heads' frame, and
-        // aligning it again would turn identity (a longer jaw) into pose.
-        novelHead = faceShape;
-        novelCoefficients = identityBasis.Components.transpose() * (novelHead - identityBasis.Mean);
-      }
-      else
-      {
-        const articulate::FaceFeatures features = articulate::ReadFaceFeatures(
-          articulate::LandmarkMapText(face, this->FaceLandmarksFileName, "the novel face"),
-          this->FaceLandmarksFileName.empty() ? "the novel face's landmark map" : this->FaceLandmarksFileName,
-          face->GetNumberOfPoints());
-        // In mm, as the landmark map's units_to_mm says (its features are).
-        const Eigen::Matrix3Xd facePoints = articulate::PointsOf(faceShape) * features.ToMillimetres;
-        const articulate::IdentityFitResult faceFit = articulate::FitIdentity(
-          identityBasis, facePoints, features.PointsOf(faceShape), fitOptions, articulate::SurfaceVertices(face));
-        this->FaceFitRMS = faceFit.RMS;
-        novelCoefficients = faceFit.Coefficients;
-        novelHead = identityBasis.Shape(novelCoefficients);
-      }
     }
-    else
-    {
-      if (this->IdentityCoefficients.empty())
-      {
-        throw std::runtime_error("no novel identity: give a face (port 2) or identity coefficients");
-      }
-      if (static_cast<Eigen::Index>(this->IdentityCoefficients.size()) > identityBasis.Components.cols())
-      {
-        throw std::runtime_error(std::to_string(this->IdentityCoefficients.size()) +
-          " identity coefficients for an identity model of " + std::to_string(identityBasis.Components.cols()) +
-          " components");
-      }
-      novelCoefficients = ToEigen(this->IdentityCoefficients);
-      novelHead = identityBasis.Shape(novelCoefficients);
-    }
-    double mahalanobis = 0.0;
-    for (Eigen::Index k = 0; k < novelCoefficients.size(); ++k)
-    {
-      const double sigma = identityBasis.StandardDeviations[k];
-      mahalanobis += sigma > 0 ? std::pow(novelCoefficients[k] / sigma, 2) : 0.0;
-    }
-    this->FaceMahalanobis = std::sqrt(mahalanobis);
-    this->FaceCoefficients.assign(novelCoefficients.data(), novelCoefficients.data() + novelCoefficients.size());
+    const NovelPerson novel = NovelPersonOf(face, this->FaceInCorrespondence, this->FaceLandmarksFileName,
+      this->IdentityCoefficients, identityBasis, fitOptions);
+    const Eigen::VectorXd& novelHead = novel.Head;
+    this->FaceFitRMS = novel.FitRMS;
+    this->FaceMahalanobis = articulate::MahalanobisDistance(identityBasis, novel.Coefficients);
+    this->FaceCoefficients.assign(novel.Coefficients.data(), novel.Coefficients.data() + novel.Coefficients.size());
     const double far = this->FarIdentityDistance > 0
       ? this->FarIdentityDistance
       : std::sqrt(static_cast<double>(identityBasis.Components.cols())) + FarMargin;

@@ -205,6 +205,20 @@ for args, expected, leftover in [
     lines = err.strip().splitlines()
     check(rc == 1 and len(lines) == 1 and expected in err, "%s: %r %r" % (" ".join(args[:2]), rc, err))
     check(leftover is None or not os.path.exists(path(leftover)), "%s left %s behind" % (args[0], leftover))
+# Heads without a landmark map (a PLY keeps none) and no --landmarks.
+from vtkmodules.vtkIOPLY import vtkPLYWriter
+plys = []
+for i, face in enumerate(faces[:3]):
+    pw = vtkPLYWriter()
+    pw.SetInputData(read(face))
+    pw.SetFileName(path("head%d.ply" % i))
+    pw.Write()
+    plys.append(path("head%d.ply" % i))
+rc, out, err = run("identity-model", *plys, "-o", "im-ply.vtp")
+check(rc == 1 and "head 1 has no landmark map" in err and len(err.strip().splitlines()) == 1 and not os.path.exists(path("im-ply.vtp")),
+      "identity-model of PLY heads without landmarks: %r" % err)
+rc, out, err = run("identity-model", *plys, "--landmarks", path("heads", "landmarks.json"), "-o", "im-ply.vtp")
+check(rc == 0, "identity-model of PLY heads with --landmarks: %r" % err)
 check(not [f for f in os.listdir(work) if f.startswith(".")], "hidden leftovers: %r" % os.listdir(work))
 
 test.finish("identity commands: heads, identity model, transfer and completion checked")
