@@ -7,29 +7,99 @@
 
 namespace articulate
 {
+namespace
+{
+// The surround's lower quartile: an eye is darker than three quarters of
+// its ring, which the edge of a dark region (half its ring as dark) is not.
+double LowerQuartile(std::vector<double> values)
+{
+  if (values.empty())
+  {
+    return 0.0;
+  }
+  const auto quartile = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 4);
+  std::nth_element(values.begin(), quartile, values.end());
+  return *quartile;
+}
+
+// A frame's contrast at an eye vertex: its surround's lower quartile less its texture.
+double ContrastAt(const EyeVertex& eye, const std::vector<std::uint8_t>& valid, const std::vector<double>& texture)
+{
+  std::vector<double> around;
+  for (long long s : eye.Surround)
+  {
+    const std::size_t v = static_cast<std::size_t>(s);
+    if (v < valid.size() && valid[v])
+    {
+      around.push_back(texture[v]);
+    }
+  }
+  return LowerQuartile(around) - texture[static_cast<std::size_t>(eye.Vertex)];
+}
+} // namespace
+
 std::vector<EyeVertex> FindEyeVertices(const std::vector<std::uint8_t>& valid, const std::vector<double>& texture, int width,
   int height, const RegistrationQualityOptions& options)
 {
-  std::vector<std::pair<double, long long>> upper;
+  const std::size_t cells = std::min(valid.size(), texture.size());
+  // Each valid cell's vertex (its index among the valid cells).
+  std::vector<long long> vertexOf(cells, -1);
   long long vertex = 0;
-  for (std::size_t c = 0; c < valid.size() && c < texture.size(); ++c)
+  for (std::size_t c = 0; c < cells; ++c)
   {
-    if (!valid[c])
+    vertexOf[c] = valid[c] ? vertex++ : -1;
+  }
+  const int radius = options.EyeSurroundRadius > 0 ? options.EyeSurroundRadius : std::max(2, width / 20);
+  std::vector<std::pair<double, EyeVertex>> candidates;
+  std::size_t upperCells = 0;
+  for (std::size_t c = 0; c < cells; ++c)
+  {
+    const int x = static_cast<int>(c % static_cast<std::size_t>(width)), y = static_cast<int>(c / static_cast<std::size_t>(width));
+    if (!valid[c] || y <= height / 2)
     {
       continue;
     }
-    if (static_cast<int>(c / static_cast<std::size_t>(width)) > height / 2)
+    ++upperCells;
+    EyeVertex eye;
+    eye.Vertex = vertexOf[c];
+    eye.Texture = texture[c];
+    std::vector<double> around;
+    for (int dy = -radius; dy <= radius; ++dy)
     {
-      upper.emplace_back(texture[c], vertex);
+      for (int dx = -radius; dx <= radius; ++dx)
+      {
+        const int xx = x + dx, yy = y + dy;
+        if (std::max(std::abs(dx), std::abs(dy)) != radius || xx < 0 || yy < 0 || xx >= width || yy >= height)
+        {
+          continue;
+        }
+        const std::size_t n = static_cast<std::size_t>(yy) * static_cast<std::size_t>(width) + static_cast<std::size_t>(xx);
+        if (n < cells && valid[n])
+        {
+          eye.Surround.push_back(vertexOf[n]);
+          around.push_back(texture[n]);
+        }
+      }
     }
-    ++vertex;
+    // A cell at the map's edge, with half its ring missing, is no eye.
+    if (around.size() < static_cast<std::size_t>(4 * radius))
+    {
+      continue;
+    }
+    eye.Contrast = LowerQuartile(around) - eye.Texture;
+    if (eye.Contrast >= options.MinimumEyeContrast)
+    {
+      candidates.emplace_back(-eye.Contrast, std::move(eye));
+    }
   }
-  std::sort(upper.begin(), upper.end());
-  const std::size_t count = static_cast<std::size_t>(static_cast<double>(upper.size()) * options.EyeShare + 1e-9);
+  std::sort(candidates.begin(), candidates.end(),
+    [](const std::pair<double, EyeVertex>& a, const std::pair<double, EyeVertex>& b) { return a.first < b.first; });
+  const std::size_t count = std::min(candidates.size(),
+    static_cast<std::size_t>(static_cast<double>(upperCells) * options.EyeShare + 1e-9));
   std::vector<EyeVertex> eyes;
   for (std::size_t k = 0; k < count; ++k)
   {
-    eyes.push_back({ upper[k].second, upper[k].first });
+    eyes.push_back(std::move(candidates[k].second));
   }
   return eyes;
 }
@@ -49,7 +119,7 @@ std::string RegistrationProblemOf(double fraction, const std::vector<std::uint8_
     if (v < valid.size() && valid[v])
     {
       ++seen;
-      covered += texture[v] > eye.Texture + options.ClosedEyeBrightening;
+      covered += ContrastAt(eye, valid, texture) < (1.0 - options.ClosedEyeContrastLoss) * eye.Contrast;
     }
   }
   if (seen > 0 && covered > options.ClosedEyeShare * seen)
@@ -58,6 +128,51 @@ std::string RegistrationProblemOf(double fraction, const std::vector<std::uint8_
       " % of the irises covered): the mapping breaks there (thesis Fig. 8.5)";
   }
   return {};
+}
+
+namespace
+{
+// A map's cells as the vertices of a registered mesh: its valid cells in
+// order, their texture.
+void AsVertices(const FlowMap& cells, const FlowMap& values, int textureChannel, std::vector<std::uint8_t>& valid,
+  std::vector<double>& texture)
+{
+  valid.clear();
+  texture.clear();
+  const std::size_t n = static_cast<std::size_t>(cells.Width) * static_cast<std::size_t>(cells.Height);
+  for (std::size_t c = 0; c < n; ++c)
+  {
+    if (cells.Valid.empty() || cells.Valid[c])
+    {
+      valid.push_back(values.Valid.empty() ? 1 : values.Valid[c]);
+      texture.push_back(values.Channels[static_cast<std::size_t>(textureChannel)][c]);
+    }
+  }
+}
+} // namespace
+
+std::vector<EyeVertex> FindEyeVertices(const FlowMap& map, int textureChannel, const RegistrationQualityOptions& options)
+{
+  const std::size_t n = static_cast<std::size_t>(map.Width) * static_cast<std::size_t>(map.Height);
+  std::vector<std::uint8_t> valid = map.Valid.empty() ? std::vector<std::uint8_t>(n, 1) : map.Valid;
+  const std::vector<float>& channel = map.Channels[static_cast<std::size_t>(textureChannel)];
+  return FindEyeVertices(valid, std::vector<double>(channel.begin(), channel.end()), map.Width, map.Height, options);
+}
+
+bool EyesLookClosed(const FlowMap& local, const std::vector<EyeVertex>& eyes, const FlowMap& frame,
+  const FlowField& flow, int textureChannel, const RegistrationQualityOptions& options)
+{
+  if (eyes.empty())
+  {
+    return false;
+  }
+  const FlowMap warped = WarpBack(frame, flow);
+  std::vector<std::uint8_t> valid;
+  std::vector<double> texture;
+  AsVertices(local, warped, textureChannel, valid, texture);
+  RegistrationQualityOptions eyesOnly = options;
+  eyesOnly.MinimumValidFraction = 0.0;
+  return !RegistrationProblemOf(1.0, valid, texture, eyes, eyesOnly).empty();
 }
 
 std::string ProblemKind(const std::string& problem)

@@ -4,16 +4,21 @@
  *
  * A frame is flagged when too few of the reference's vertices were found in
  * it, or when its eyes look closed: the flow cannot follow a lid over the
- * iris (Fig. 8.5), so the vertices there are wrong. The eyes are the darkest
- * cells of the reference map's upper half (irises, pupils; the shadow beside
- * the nose is invalid); a lid over them makes those vertices much brighter
- * than in the reference. Flagged frames are what the model leaves out. Not
+ * iris (Fig. 8.5), so the vertices there are wrong. The eyes are the cells of
+ * the reference map's upper half darkest against their surround (a ring of
+ * cells around each: irises and pupils against sclera and lids; not the
+ * shading at the face's sides, which is dark everywhere around); a lid over
+ * them takes that contrast away. Contrast, not brightness: as the head turns
+ * the shading changes by more than a lid does (the first criterion, 30 grey
+ * levels brighter than the reference, flagged 175 of 336 frames of open eyes
+ * in the demo's corpus). Flagged frames are what the model leaves out. Not
  * wrapped: the kernel of vtkRegistrationQuality.
  */
 #ifndef RegistrationQuality_h
 #define RegistrationQuality_h
 
 #include "ArticulateRegistrationModule.h" // For export macro
+#include "vtkOpticalFlowEstimation.h"       // For FlowMap, FlowField
 
 #include <cstdint> // For std::uint8_t
 #include <string>  // For std::string
@@ -25,20 +30,32 @@ struct ARTICULATEREGISTRATION_EXPORT RegistrationQualityOptions
 {
   /// Fewer of the reference's vertices found than this share: flagged.
   double MinimumValidFraction = 0.7;
-  /// The darkest share of the reference's valid cells in the map's upper half: the eyes.
+  /// The share of the reference's valid cells in the map's upper half that
+  /// are the eyes: those darkest against their surround.
   double EyeShare = 0.02;
-  /// Grey levels brighter than in the reference that make an eye vertex covered.
-  double ClosedEyeBrightening = 30.0;
+  /// The surround of a cell: the ring of cells this far from it (0: a
+  /// twentieth of the map's width, at least 2; 3 cells at 64 x 64, about
+  /// 10 mm: past the iris, within the eye's opening).
+  int EyeSurroundRadius = 0;
+  /// Grey levels an eye cell is at least darker than three quarters of its
+  /// surround (the ring's lower quartile; the edge of a dark region, half of
+  /// its ring as dark, is not an eye).
+  double MinimumEyeContrast = 20.0;
+  /// An eye vertex is covered when it has lost this share of its contrast.
+  double ClosedEyeContrastLoss = 0.5;
   /// Share of the eye vertices covered above which the eyes look closed.
-  double ClosedEyeShare = 0.2;
+  double ClosedEyeShare = 0.35;
 };
 
 /// An eye vertex of the registered mesh (its index among the reference's
-/// valid cells) and the reference's texture there.
+/// valid cells), the reference's texture there, its contrast (the
+/// surround's lower quartile less its texture) and the surround's vertices.
 struct ARTICULATEREGISTRATION_EXPORT EyeVertex
 {
   long long Vertex = 0;
   double Texture = 0.0;
+  double Contrast = 0.0;
+  std::vector<long long> Surround;
 };
 
 /**
@@ -55,6 +72,21 @@ ARTICULATEREGISTRATION_EXPORT std::vector<EyeVertex> FindEyeVertices(const std::
  */
 ARTICULATEREGISTRATION_EXPORT std::string RegistrationProblemOf(double fraction, const std::vector<std::uint8_t>& valid,
   const std::vector<double>& texture, const std::vector<EyeVertex>& eyes, const RegistrationQualityOptions& options = {});
+
+/**
+ * Whether the eyes look closed in frame `frame` seen through `flow` (from a
+ * map `local` to the frame, FlowMap cells): the frame warped back onto the
+ * local map's cells, its texture (channel `textureChannel`) at the local
+ * map's eye vertices (FindEyeVertices of `local`) against their contrast.
+ * The multistage flow steps from the last frame whose eyes were open: a
+ * frame under a lid is no ground to carry the mapping on from.
+ */
+ARTICULATEREGISTRATION_EXPORT bool EyesLookClosed(const FlowMap& local, const std::vector<EyeVertex>& eyes,
+  const FlowMap& frame, const FlowField& flow, int textureChannel, const RegistrationQualityOptions& options = {});
+
+/// FindEyeVertices of a flow map's channel `textureChannel`.
+ARTICULATEREGISTRATION_EXPORT std::vector<EyeVertex> FindEyeVertices(
+  const FlowMap& map, int textureChannel, const RegistrationQualityOptions& options = {});
 
 /// A problem without its per-frame figures ("only 61 %" -> "too few", a
 /// parenthesis with a share dropped, a leading "frame N: " dropped): frames

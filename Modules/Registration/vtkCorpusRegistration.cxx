@@ -407,7 +407,7 @@ articulate::RegisteredSequenceSummary vtkCorpusRegistration::RegisterOne(
   quality->SetReferenceMapData(ref.Map);
   quality->SetFrameMapConnection(map->GetOutputPort());
   quality->SetMinimumValidFraction(this->MinimumValidFraction);
-  quality->SetClosedEyeBrightening(this->ClosedEyeBrightening);
+  quality->SetClosedEyeContrastLoss(this->ClosedEyeContrastLoss);
   quality->SetClosedEyeShare(this->ClosedEyeShare);
   vtkNew<vtkMeshSequenceWriter> writer;
   articulate::QuietMessages(writer);
@@ -655,6 +655,6 @@ void vtkCorpusRegistration::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PyramidLevels: " << this->PyramidLevels << "\n";
   os << indent << "Crop: " << this->Crop << ", RefineWithICP: " << this->RefineWithICP << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
-  os << indent << "MinimumValidFraction: " << this->MinimumValidFraction << ", ClosedEyeBrightening: "
-     << this->ClosedEyeBrightening << ", ClosedEyeShare: " << this->ClosedEyeShare << "\n";
+  os << indent << "MinimumValidFraction: " << this->MinimumValidFraction << ", ClosedEyeContrastLoss: "
+     << this->ClosedEyeContrastLoss << ", ClosedEyeShare: " << this->ClosedEyeShare << "\n";
 }

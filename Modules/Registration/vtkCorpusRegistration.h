@@ -93,8 +93,8 @@ public:
   /// The quality flags (vtkRegistrationQuality's thresholds, same defaults).
   vtkSetClampMacro(MinimumValidFraction, double, 0.0, 1.0);
   vtkGetMacro(MinimumValidFraction, double);
-  vtkSetClampMacro(ClosedEyeBrightening, double, 0.0, 1e6);
-  vtkGetMacro(ClosedEyeBrightening, double);
+  vtkSetClampMacro(ClosedEyeContrastLoss, double, 0.0, 1.0);
+  vtkGetMacro(ClosedEyeContrastLoss, double);
   vtkSetClampMacro(ClosedEyeShare, double, 0.0, 1.0);
   vtkGetMacro(ClosedEyeShare, double);
   ///@}
@@ -134,8 +134,8 @@ protected:
   bool RefineWithICP = false;
   int NumberOfThreads = 1;
   double MinimumValidFraction = 0.7;
-  double ClosedEyeBrightening = 30.0;
-  double ClosedEyeShare = 0.2;
+  double ClosedEyeContrastLoss = 0.5;
+  double ClosedEyeShare = 0.35;
   vtkSmartPointer<vtkMultiProcessController> Controller;
   std::string ErrorMessage;
   articulate::RegistrationSummary Summary;

@@ -1,5 +1,7 @@
 #include "vtkMultistageFlow.h"
 
+#include "RegistrationQuality.h"
+
 #include "vtkArticulateArrayNames.h"
 #include "vtkFlowMapArrays.h"
 #include "vtkImageData.h"
@@ -26,6 +28,7 @@ struct vtkMultistageFlow::State
   bool HaveLocal = false;
   articulate::FlowMap Local;
   articulate::FlowField ToLocal; // G_k (empty: no reference)
+  std::vector<articulate::EyeVertex> LocalEyes; // f_k's eyes
   vtkSmartPointer<vtkImageData> LocalGeometry;
   struct Direction
   {
@@ -150,6 +153,7 @@ int vtkMultistageFlow::RequestData(vtkInformation* request, vtkInformationVector
     articulate::MultistageOptions o;
     o.Mode = this->Mode;
     o.Flow.Levels = this->PyramidLevels;
+    o.HoldAcrossClosedEyes = this->HoldAcrossClosedEyes;
     const std::vector<std::string> channels = { articulate::names::Radius, articulate::names::Texture };
     const int index = s.Times.empty() ? 0 : s.Pending[s.Position];
     const int k = std::min(this->LocalReferenceFrame, std::max(0, static_cast<int>(s.Times.size()) - 1));
@@ -160,6 +164,8 @@ int vtkMultistageFlow::RequestData(vtkInformation* request, vtkInformationVector
     {
       s.Local = map;
       s.HaveLocal = true;
+      s.LocalEyes = o.HoldAcrossClosedEyes ? articulate::FindEyeVertices(s.Local, o.TextureChannel)
+                                           : std::vector<articulate::EyeVertex>();
       s.LocalGeometry = vtkSmartPointer<vtkImageData>::New();
       s.LocalGeometry->CopyStructure(input);
       s.ToLocal = articulate::FlowField();
@@ -194,8 +200,13 @@ int vtkMultistageFlow::RequestData(vtkInformation* request, vtkInformationVector
       if (articulate::HasValidCell(map))
       {
         flow = articulate::MultistageStep(s.Local, d.Previous, d.PreviousFlow, map, o);
-        d.Previous = std::move(map);
-        d.PreviousFlow = flow;
+        // The next frame steps from this one, unless a lid covers its eyes
+        // (thesis Fig. 8.5): the induction then holds the last open frame.
+        if (s.LocalEyes.empty() || !articulate::EyesLookClosed(s.Local, s.LocalEyes, map, flow, o.TextureChannel))
+        {
+          d.Previous = std::move(map);
+          d.PreviousFlow = flow;
+        }
       }
       else
       {
@@ -243,6 +254,7 @@ int vtkMultistageFlow::RequestData(vtkInformation* request, vtkInformationVector
 void vtkMultistageFlow::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "HoldAcrossClosedEyes: " << this->HoldAcrossClosedEyes << "\n";
   os << indent << "LocalReferenceFrame: " << this->LocalReferenceFrame << "\n";
   os << indent << "Mode: " << this->Mode << "\n";
   os << indent << "PyramidLevels: " << this->PyramidLevels << "\n";

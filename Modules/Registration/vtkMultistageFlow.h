@@ -14,8 +14,14 @@
  * (k, k+1, ... or k, k-1, ...) cost one step each; it fetches the frames it
  * needs itself (CONTINUE_EXECUTING), one at a time. A frame without a
  * valid cell (one that could not be aligned) is gone over: its flow is the
- * frame's before, and the next frame steps from that one. Mode: multistage
- * (default), absolute only or relative only (the thesis's baselines).
+ * frame's before, and the next frame steps from that one. A frame whose eyes
+ * look closed (RegistrationQuality.h: the local reference's eyes lose their
+ * contrast through its flow) gets its flow, but the next frame steps from
+ * the last frame before it (HoldAcrossClosedEyes, default on): the lid
+ * breaks the mapping there (thesis Fig. 8.5), and carried on it stayed
+ * broken (the demo's corpus: every frame after a blink misregistered at the
+ * eyes). Mode: multistage (default), absolute only or relative only (the
+ * thesis's baselines).
  */
 #ifndef vtkMultistageFlow_h
 #define vtkMultistageFlow_h
@@ -70,6 +76,13 @@ public:
   vtkBooleanMacro(UsePreAlignment, bool);
   ///@}
 
+  ///@{
+  /// Whether the induction steps over frames whose eyes look closed (default on).
+  vtkSetMacro(HoldAcrossClosedEyes, bool);
+  vtkGetMacro(HoldAcrossClosedEyes, bool);
+  vtkBooleanMacro(HoldAcrossClosedEyes, bool);
+  ///@}
+
   /// Steps of the induction computed since the last change (for the curious).
   vtkGetMacro(NumberOfSteps, int);
   /// The reason of the last failure, empty after a success.
@@ -89,6 +102,7 @@ protected:
   int PyramidLevels = 0;
   double PreAlignment[2] = { 0.0, 0.0 };
   bool UsePreAlignment = false;
+  bool HoldAcrossClosedEyes = true;
   int NumberOfSteps = 0;
   std::string ErrorMessage;
 

@@ -1,5 +1,7 @@
 #include "vtkMultistageFlowEstimation.h"
 
+#include "RegistrationQuality.h"
+
 #include <unsupported/Eigen/FFT>
 
 #include <algorithm>
@@ -330,6 +332,8 @@ void RegisterSequence(int first, int last, int k, const std::function<FlowMap(in
       ".." + std::to_string(last));
   }
   const FlowMap fk = frame(k);
+  const std::vector<EyeVertex> eyes =
+    o.HoldAcrossClosedEyes && o.TextureChannel >= 0 ? FindEyeVertices(fk, o.TextureChannel) : std::vector<EyeVertex>();
   done(k, ZeroFlow(fk.Width, fk.Height)); // Eq. 8.8
   for (const int step : { +1, -1 })
   {
@@ -346,8 +350,11 @@ void RegisterSequence(int first, int last, int k, const std::function<FlowMap(in
       }
       FlowField flow = MultistageStep(fk, previous, previousFlow, fi, o);
       done(i, flow);
-      previous = std::move(fi);
-      previousFlow = std::move(flow);
+      if (eyes.empty() || !EyesLookClosed(fk, eyes, fi, flow, o.TextureChannel))
+      {
+        previous = std::move(fi);
+        previousFlow = std::move(flow);
+      }
     }
   }
 }

@@ -53,14 +53,20 @@ struct ARTICULATEREGISTRATION_EXPORT MultistageOptions
   bool EqualizeLuminosity = true;
   int TextureChannel = 1;       ///< the channel equalized and used for phase correlation (-1: none)
   double Blur = 0.7;            ///< Literal: sigma (cells) of the blur of f_i^(1); 0: none
+  /// A frame whose eyes look closed through its flow (RegistrationQuality.h)
+  /// is no ground for the next step: the induction holds the last open frame
+  /// (the lid breaks the mapping, thesis Fig. 8.5, and carried on it stayed broken).
+  bool HoldAcrossClosedEyes = true;
 };
 
 /**
  * Registers the frames `first`..`last` of a sequence to its frame k (first
  * <= k <= last). `frame(i)` gives map i (once per frame; no more than
  * three maps are held); `done(i, F_i)` receives each frame's
- * flow from f_k, in the order k, k+1..last, k-1..first. Maps of another size
- * than f_k's throw std::runtime_error.
+ * flow from f_k, in the order k, k+1..last, k-1..first. The next frame
+ * steps from the last frame with a valid cell and, with
+ * HoldAcrossClosedEyes, open eyes. Maps of another size than f_k's throw
+ * std::runtime_error.
  */
 ARTICULATEREGISTRATION_EXPORT void RegisterSequence(int first, int last, int k,
   const std::function<FlowMap(int)>& frame, const std::function<void(int, const FlowField&)>& done,

@@ -95,7 +95,7 @@ int vtkRegistrationQuality::RequestData(vtkInformation*, vtkInformationVector** 
     RegistrationQualityOptions options;
     options.MinimumValidFraction = this->MinimumValidFraction;
     options.EyeShare = this->EyeShare;
-    options.ClosedEyeBrightening = this->ClosedEyeBrightening;
+    options.ClosedEyeContrastLoss = this->ClosedEyeContrastLoss;
     options.ClosedEyeShare = this->ClosedEyeShare;
     const vtkMTimeType eyesTime = std::max(reference->GetMTime(), this->GetMTime());
     if (this->EyesTime != eyesTime)
@@ -218,7 +218,7 @@ void vtkRegistrationQuality::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "MinimumValidFraction: " << this->MinimumValidFraction << "\n";
   os << indent << "EyeShare: " << this->EyeShare << "\n";
-  os << indent << "ClosedEyeBrightening: " << this->ClosedEyeBrightening << "\n";
+  os << indent << "ClosedEyeContrastLoss: " << this->ClosedEyeContrastLoss << "\n";
   os << indent << "ClosedEyeShare: " << this->ClosedEyeShare << "\n";
   os << indent << "Frames seen: " << this->Frames.size() << "\n";
 }

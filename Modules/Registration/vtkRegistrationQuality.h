@@ -40,14 +40,14 @@ public:
 
   ///@{
   /// The thresholds (RegistrationQualityOptions): fewest vertices found (0.7),
-  /// the eyes' share of the upper half (0.02), the brightening of a lid over
-  /// an iris (30 grey levels), the share of covered eye vertices (0.2).
+  /// the eyes' share of the upper half (0.02), the share of its contrast an
+  /// iris under a lid loses (0.5), the share of covered eye vertices (0.35).
   vtkSetClampMacro(MinimumValidFraction, double, 0.0, 1.0);
   vtkGetMacro(MinimumValidFraction, double);
   vtkSetClampMacro(EyeShare, double, 0.0, 1.0);
   vtkGetMacro(EyeShare, double);
-  vtkSetClampMacro(ClosedEyeBrightening, double, 0.0, 1e6);
-  vtkGetMacro(ClosedEyeBrightening, double);
+  vtkSetClampMacro(ClosedEyeContrastLoss, double, 0.0, 1.0);
+  vtkGetMacro(ClosedEyeContrastLoss, double);
   vtkSetClampMacro(ClosedEyeShare, double, 0.0, 1.0);
   vtkGetMacro(ClosedEyeShare, double);
   ///@}
@@ -80,8 +80,8 @@ protected:
 
   double MinimumValidFraction = 0.7;
   double EyeShare = 0.02;
-  double ClosedEyeBrightening = 30.0;
-  double ClosedEyeShare = 0.2;
+  double ClosedEyeContrastLoss = 0.5;
+  double ClosedEyeShare = 0.35;
   std::string ErrorMessage;
 
   struct FrameRecord

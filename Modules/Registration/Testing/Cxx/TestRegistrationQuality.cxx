@@ -1,8 +1,9 @@
 // The registration's quality flags and its aligned maps, piece by piece:
-// the eyes are the darkest upper cells of the reference (indexed among its
-// valid cells, as the registered vertices are); a frame is flagged for too
-// few vertices found, or for lids over the irises (thesis Fig. 8.5), not for
-// a brightening below the threshold; reasons reduce to their kind; a scan
+// the eyes are the upper cells of the reference darkest against their
+// surround (indexed among its valid cells, as the registered vertices are;
+// not a shaded side, dark all around); a frame is flagged for too few
+// vertices found, or for lids over the irises (thesis Fig. 8.5: their
+// contrast gone), not for the face brightening; reasons reduce to their kind; a scan
 // frame without markers becomes an empty map with its reason (and the axis
 // the resampler places its vertices from) instead of stopping the sequence; a mask crops a map; vtkRegistrationQuality adds
 // Flagged and sums the frames it saw.
@@ -97,12 +98,21 @@ int TestRegistrationQuality(int, char*[])
   {
     valid[i] = 0;
   }
-  const int dark[3] = { 12 * w + 3, 15 * w + 7, 18 * w + 16 };
+  const int dark[3] = { 12 * w + 3, 15 * w + 7, 18 * w + 11 };
   for (int c : dark)
   {
     texture[c] = 10.0 + c % 7;
   }
   texture[4 * w + 4] = 0.0; // dark, but in the lower half: not an eye
+  // The shaded side of the face: darker than the irises, but as dark as all
+  // around it.
+  for (int y = 11; y < h; ++y)
+  {
+    for (int x = 14; x < w; ++x)
+    {
+      texture[y * w + x] = 5.0;
+    }
+  }
   const std::vector<EyeVertex> eyes = FindEyeVertices(valid, texture, w, h);
   ARTICULATE_CHECK(failures, eyes.size() == 3, eyes.size() << " eye vertices, 2 % of the upper half's 160 cells is 3");
   for (std::size_t k = 0; k < eyes.size(); ++k)
@@ -120,22 +130,31 @@ int TestRegistrationQuality(int, char*[])
   std::vector<double> registered(w * h - w, 120.0);
   for (int c : dark)
   {
-    registered[c - w] = texture[c] + 25.0; // brighter, but below the 30 grey levels
+    registered[c - w] = texture[c] + 25.0; // brighter, but keeping more than half the contrast
   }
   ARTICULATE_CHECK(failures, RegistrationProblemOf(0.9, vertexValid, registered, eyes).empty(), "open eyes flagged");
+  // The shading changes as the head turns: the whole face 60 grey levels
+  // brighter leaves the irises as dark against it.
+  std::vector<double> shaded = registered;
+  for (double& t : shaded)
+  {
+    t += 60.0;
+  }
+  ARTICULATE_CHECK(failures, RegistrationProblemOf(0.9, vertexValid, shaded, eyes).empty(), "a brighter face flagged");
   const std::string few = RegistrationProblemOf(0.61, vertexValid, registered, eyes);
   ARTICULATE_CHECK(failures, few == "only 61 % of the reference's vertices found in the frame", few);
   ARTICULATE_CHECK(failures, ProblemKind(few) == "too few of the reference's vertices found in the frame", ProblemKind(few));
   const std::string unaligned = "frame 9: 2 rigid markers in common with the reference, absolute orientation needs 3";
   ARTICULATE_CHECK(failures, ProblemKind(unaligned) == "2 rigid markers in common with the reference, absolute orientation needs 3",
     ProblemKind(unaligned));
-  registered[dark[0] - w] += 40.0;
-  ARTICULATE_CHECK(failures, RegistrationProblemOf(0.9, vertexValid, registered, eyes).find("the eyes look closed (33 %") == 0,
+  registered[dark[0] - w] += 40.0; // two irises lose more than half their contrast
+  registered[dark[1] - w] += 40.0;
+  ARTICULATE_CHECK(failures, RegistrationProblemOf(0.9, vertexValid, registered, eyes).find("the eyes look closed (66 %") == 0,
     RegistrationProblemOf(0.9, vertexValid, registered, eyes));
   RegistrationQualityOptions lenient;
-  lenient.ClosedEyeShare = 0.5;
+  lenient.ClosedEyeShare = 0.7;
   ARTICULATE_CHECK(failures, RegistrationProblemOf(0.9, vertexValid, registered, eyes, lenient).empty(),
-    "one lid of three is below a share of 0.5");
+    "two lids of three are below a share of 0.7");
   ARTICULATE_CHECK(failures,
     ProblemKind(RegistrationProblemOf(0.9, vertexValid, registered, eyes)) == "the eyes look closed: the mapping breaks there (thesis Fig. 8.5)",
     ProblemKind(RegistrationProblemOf(0.9, vertexValid, registered, eyes)));
