@@ -396,6 +396,8 @@ articulate::RegisteredSequenceSummary vtkCorpusRegistration::RegisterOne(
   flow->SetLocalReferenceFrame(k);
   flow->SetMode(this->Mode);
   flow->SetPyramidLevels(this->PyramidLevels);
+  flow->SetClosedEyeShare(this->ClosedEyeShare); // the hold across blinks sees what the flags see
+  flow->SetClosedEyeContrastLoss(this->ClosedEyeContrastLoss);
   vtkNew<vtkCorrespondenceResampler> resample;
   articulate::QuietMessages(resample);
   resample->SetInputConnection(0, map->GetOutputPort());

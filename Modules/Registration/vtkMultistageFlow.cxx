@@ -154,6 +154,8 @@ int vtkMultistageFlow::RequestData(vtkInformation* request, vtkInformationVector
     o.Mode = this->Mode;
     o.Flow.Levels = this->PyramidLevels;
     o.HoldAcrossClosedEyes = this->HoldAcrossClosedEyes;
+    o.Eyes.ClosedEyeShare = this->ClosedEyeShare;
+    o.Eyes.ClosedEyeContrastLoss = this->ClosedEyeContrastLoss;
     const std::vector<std::string> channels = { articulate::names::Radius, articulate::names::Texture };
     const int index = s.Times.empty() ? 0 : s.Pending[s.Position];
     const int k = std::min(this->LocalReferenceFrame, std::max(0, static_cast<int>(s.Times.size()) - 1));
@@ -164,7 +166,7 @@ int vtkMultistageFlow::RequestData(vtkInformation* request, vtkInformationVector
     {
       s.Local = map;
       s.HaveLocal = true;
-      s.LocalEyes = o.HoldAcrossClosedEyes ? articulate::FindEyeVertices(s.Local, o.TextureChannel)
+      s.LocalEyes = o.HoldAcrossClosedEyes ? articulate::FindEyeVertices(s.Local, o.TextureChannel, o.Eyes)
                                            : std::vector<articulate::EyeVertex>();
       s.LocalGeometry = vtkSmartPointer<vtkImageData>::New();
       s.LocalGeometry->CopyStructure(input);
@@ -202,7 +204,7 @@ int vtkMultistageFlow::RequestData(vtkInformation* request, vtkInformationVector
         flow = articulate::MultistageStep(s.Local, d.Previous, d.PreviousFlow, map, o);
         // The next frame steps from this one, unless a lid covers its eyes
         // (thesis Fig. 8.5): the induction then holds the last open frame.
-        if (s.LocalEyes.empty() || !articulate::EyesLookClosed(s.Local, s.LocalEyes, map, flow, o.TextureChannel))
+        if (s.LocalEyes.empty() || !articulate::EyesLookClosed(s.Local, s.LocalEyes, map, flow, o.TextureChannel, o.Eyes))
         {
           d.Previous = std::move(map);
           d.PreviousFlow = flow;
@@ -254,7 +256,8 @@ int vtkMultistageFlow::RequestData(vtkInformation* request, vtkInformationVector
 void vtkMultistageFlow::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "HoldAcrossClosedEyes: " << this->HoldAcrossClosedEyes << "\n";
+  os << indent << "HoldAcrossClosedEyes: " << this->HoldAcrossClosedEyes << " (ClosedEyeShare " << this->ClosedEyeShare
+     << ", ClosedEyeContrastLoss " << this->ClosedEyeContrastLoss << ")\n";
   os << indent << "LocalReferenceFrame: " << this->LocalReferenceFrame << "\n";
   os << indent << "Mode: " << this->Mode << "\n";
   os << indent << "PyramidLevels: " << this->PyramidLevels << "\n";

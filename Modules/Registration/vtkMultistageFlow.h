@@ -27,6 +27,7 @@
 #define vtkMultistageFlow_h
 
 #include "ArticulateRegistrationModule.h" // For export macro
+#include "RegistrationQuality.h"          // For the eyes' default thresholds
 #include "vtkImageAlgorithm.h"
 
 #include <memory> // For std::unique_ptr
@@ -81,6 +82,11 @@ public:
   vtkSetMacro(HoldAcrossClosedEyes, bool);
   vtkGetMacro(HoldAcrossClosedEyes, bool);
   vtkBooleanMacro(HoldAcrossClosedEyes, bool);
+  /// What closed eyes are: vtkRegistrationQuality's thresholds, the same defaults.
+  vtkSetClampMacro(ClosedEyeShare, double, 0.0, 1.0);
+  vtkGetMacro(ClosedEyeShare, double);
+  vtkSetClampMacro(ClosedEyeContrastLoss, double, 0.0, 1.0);
+  vtkGetMacro(ClosedEyeContrastLoss, double);
   ///@}
 
   /// Steps of the induction computed since the last change (for the curious).
@@ -103,6 +109,8 @@ protected:
   double PreAlignment[2] = { 0.0, 0.0 };
   bool UsePreAlignment = false;
   bool HoldAcrossClosedEyes = true;
+  double ClosedEyeShare = articulate::RegistrationQualityOptions().ClosedEyeShare;
+  double ClosedEyeContrastLoss = articulate::RegistrationQualityOptions().ClosedEyeContrastLoss;
   int NumberOfSteps = 0;
   std::string ErrorMessage;
 

@@ -333,7 +333,7 @@ void RegisterSequence(int first, int last, int k, const std::function<FlowMap(in
   }
   const FlowMap fk = frame(k);
   const std::vector<EyeVertex> eyes =
-    o.HoldAcrossClosedEyes && o.TextureChannel >= 0 ? FindEyeVertices(fk, o.TextureChannel) : std::vector<EyeVertex>();
+    o.HoldAcrossClosedEyes && o.TextureChannel >= 0 ? FindEyeVertices(fk, o.TextureChannel, o.Eyes) : std::vector<EyeVertex>();
   done(k, ZeroFlow(fk.Width, fk.Height)); // Eq. 8.8
   for (const int step : { +1, -1 })
   {
@@ -350,7 +350,7 @@ void RegisterSequence(int first, int last, int k, const std::function<FlowMap(in
       }
       FlowField flow = MultistageStep(fk, previous, previousFlow, fi, o);
       done(i, flow);
-      if (eyes.empty() || !EyesLookClosed(fk, eyes, fi, flow, o.TextureChannel))
+      if (eyes.empty() || !EyesLookClosed(fk, eyes, fi, flow, o.TextureChannel, o.Eyes))
       {
         previous = std::move(fi);
         previousFlow = std::move(flow);

@@ -31,6 +31,7 @@
 #define vtkMultistageFlowEstimation_h
 
 #include "ArticulateRegistrationModule.h" // For export macro
+#include "RegistrationQuality.h"       // For RegistrationQualityOptions
 #include "vtkOpticalFlowEstimation.h"     // For FlowMap, FlowField, FlowOptions
 
 #include <functional> // For std::function
@@ -57,6 +58,7 @@ struct ARTICULATEREGISTRATION_EXPORT MultistageOptions
   /// is no ground for the next step: the induction holds the last open frame
   /// (the lid breaks the mapping, thesis Fig. 8.5, and carried on it stayed broken).
   bool HoldAcrossClosedEyes = true;
+  RegistrationQualityOptions Eyes; ///< what closed eyes are (the quality flags' thresholds)
 };
 
 /**

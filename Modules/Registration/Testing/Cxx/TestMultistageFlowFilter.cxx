@@ -101,6 +101,39 @@ int TestMultistageFlowFilter(int, char*[])
   const double composed = Difference(articulate::ReadFlowField(global->GetOutput(), "flow"), articulate::ComposeFlows(g, expected[15]));
   ARTICULATE_CHECK(failures, composed < 1e-5, "G_k o F_i: " << composed);
 
+  // A blink (the simulator's lids are down in frames 23-31 of this
+  // sentence): seen closed through the flow, held across, and the frames
+  // after it see the eyes open again. (On these clean scans the induction
+  // also recovers without the hold; on the demo's decoded 160x120 corpus it
+  // did not: BENCHMARKS.md, closed-eye flags.)
+  {
+    std::vector<articulate::FlowMap> all;
+    for (int i = 0; i < scans->GetNumberOfFrames(); ++i)
+    {
+      project->UpdateTimeStep(scans->GetFrameTime(i));
+      all.push_back(articulate::ReadFlowMap(project->GetOutput(), { articulate::names::Radius, articulate::names::Texture }, "map"));
+    }
+    const int last = static_cast<int>(all.size()) - 1;
+    const auto eyes = articulate::FindEyeVertices(all[0], 1);
+    int closedAfter[2] = { 0, 0 }, closedDuring[2] = { 0, 0 };
+    for (int hold = 0; hold < 2; ++hold)
+    {
+      articulate::MultistageOptions o;
+      o.HoldAcrossClosedEyes = hold == 1;
+      articulate::RegisterSequence(0, last, 0, [&](int i) { return all[static_cast<std::size_t>(i)]; },
+        [&](int i, const articulate::FlowField& f) {
+          const bool closed = articulate::EyesLookClosed(all[0], eyes, all[static_cast<std::size_t>(i)], f, 1);
+          closedDuring[hold] += closed && i >= 24 && i <= 29;
+          closedAfter[hold] += closed && i >= 34;
+        },
+        o);
+    }
+    std::printf("eyes closed through the flow: during the blink %d (held: %d), after it %d of %d frames (held: %d)\n",
+      closedDuring[0], closedDuring[1], closedAfter[0], last - 33, closedAfter[1]);
+    ARTICULATE_CHECK(failures, closedDuring[1] >= 4 && closedAfter[1] <= 2,
+      "held: " << closedDuring[1] << " blink frames seen closed, " << closedAfter[1] << " frames after it");
+  }
+
   // Maps of another size in the same sequence.
   vtkObject::GlobalWarningDisplayOff();
   vtkNew<vtkCylindricalProjection> other;
