@@ -80,8 +80,8 @@ public:
   ///@}
   ///@{
   /// Low-pass (mm) of the relief's change before the local maps are taken
-  /// (IdentityTransfer.h); default 10, the best of 0-40 mm on simulated
-  /// identities (BENCHMARKS.md); 0 switches it off.
+  /// (IdentityTransfer.h); default 20, the best of 10-35 mm on simulated
+  /// people with their own detail (BENCHMARKS.md); 0 switches it off.
   vtkSetClampMacro(MorphSmoothing, double, 0.0, 1000.0);
   vtkGetMacro(MorphSmoothing, double);
   ///@}
@@ -149,7 +149,7 @@ protected:
   int Method = LOCAL_FRAMES;
   int Mapping = CLOSEST_POINTS;
   double FrameRadius = 20.0;
-  double MorphSmoothing = 10.0;
+  double MorphSmoothing = 20.0;
   std::string ModelLandmarksFileName;
   std::string FaceLandmarksFileName;
   bool FaceInCorrespondence = false;

@@ -23,6 +23,11 @@ constexpr double EyeReachX = 20.0, EyeReachY = 18.0;
 constexpr double EyeMidlineWidth = 8.0; // the shift turns over smoothly at the midline
 constexpr double CutOff = 2.5;          // standard deviations of a drawn parameter
 constexpr double JacobianStep = 1e-3;   // mm
+// The person's detail: how many bumps, where and how wide (mm).
+constexpr int DetailCount = 24;
+constexpr double DetailXReach = 60.0, DetailYLow = -110.0, DetailYHigh = 70.0;
+constexpr double DetailNarrowest = 8.0, DetailWidest = 20.0;
+constexpr double DrawnDetailAmplitude = 1.0;
 
 double Smooth(double t)
 {
@@ -50,6 +55,9 @@ const Parameter Parameters[] = {
   { "chin_prominence", &FaceShape::ChinProminence, 1.0, 0.25, 0.0, 2.0 },
   { "cheek_fullness", &FaceShape::CheekFullness, 1.0, 0.25, 0.0, 2.0 },
   { "brow_ridge", &FaceShape::BrowRidge, 1.0, 0.25, 0.0, 2.0 },
+  { "nose_width", &FaceShape::NoseWidth, 1.0, 0.12, 0.5, 1.5 },
+  { "lip_height", &FaceShape::LipHeight, 1.0, 0.12, 0.5, 1.5 },
+  { "chin_width", &FaceShape::ChinWidth, 1.0, 0.15, 0.5, 1.5 },
 };
 } // namespace
 
@@ -62,7 +70,29 @@ bool FaceShape::IsDefault() const
       return false;
     }
   }
-  return true;
+  return this->DetailAmplitude == 0.0;
+}
+
+std::vector<FaceShape::Bump> FaceShape::DetailBumps() const
+{
+  std::vector<Bump> bumps;
+  if (this->DetailAmplitude == 0.0)
+  {
+    return bumps;
+  }
+  std::mt19937 random(this->DetailSeed * 2654435761u + 17u);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  std::normal_distribution<double> normal;
+  for (int k = 0; k < DetailCount; ++k)
+  {
+    Bump b;
+    b.X = DetailXReach * (2 * uniform(random) - 1);
+    b.Y = DetailYLow + (DetailYHigh - DetailYLow) * uniform(random);
+    b.Width = DetailNarrowest + (DetailWidest - DetailNarrowest) * uniform(random);
+    b.Height = this->DetailAmplitude * normal(random);
+    bumps.push_back(b);
+  }
+  return bumps;
 }
 
 std::array<double, 3> FaceShape::Warp(const std::array<double, 3>& c) const
@@ -118,6 +148,8 @@ std::string FaceShape::ToJSON() const
   {
     j[p.Key] = this->*p.Member;
   }
+  j["detail_seed"] = this->DetailSeed;
+  j["detail_amplitude"] = this->DetailAmplitude;
   return j.dump(2) + "\n";
 }
 
@@ -131,6 +163,8 @@ FaceShape DrawFaceShape(unsigned seed)
     const double d = std::max(-CutOff, std::min(CutOff, normal(random)));
     shape.*p.Member = p.Default + p.Spread * d;
   }
+  shape.DetailSeed = seed;
+  shape.DetailAmplitude = DrawnDetailAmplitude;
   return shape;
 }
 
@@ -154,6 +188,25 @@ FaceShape FaceShapeFromJSON(const std::string& text, const std::string& where)
   {
     if (it.key() == "format" || it.key() == "version")
     {
+      continue;
+    }
+    if (it.key() == "detail_seed" || it.key() == "detail_amplitude")
+    {
+      const bool seed = it.key() == "detail_seed";
+      if (!it.value().is_number() || (seed && !it.value().is_number_unsigned()) || it.value().get<double>() < 0 ||
+        it.value().get<double>() > (seed ? 4294967295.0 : 10.0))
+      {
+        throw std::runtime_error(where + ": " + it.key() + " is not " +
+          (seed ? "a seed (a whole number >= 0)" : "a height in mm from 0 to 10"));
+      }
+      if (seed)
+      {
+        shape.DetailSeed = it.value().get<unsigned>();
+      }
+      else
+      {
+        shape.DetailAmplitude = it.value().get<double>();
+      }
       continue;
     }
     const Parameter* found = nullptr;

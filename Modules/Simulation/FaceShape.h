@@ -25,6 +25,7 @@
 
 #include <array>  // For std::array
 #include <string> // For std::string
+#include <vector> // For std::vector
 
 namespace articulate
 {
@@ -50,6 +51,31 @@ struct ARTICULATESIMULATION_EXPORT FaceShape
   double CheekFullness = 1.0;
   double BrowRidge = 1.0;
   ///@}
+  ///@{
+  /// Relief widths: the nose's, the lips' height, the chin's. Unlike the
+  /// amplitudes these change the face nonlinearly, as real faces differ: no
+  /// linear model of a few dozen heads spans them exactly.
+  double NoseWidth = 1.0;
+  double LipHeight = 1.0;
+  double ChinWidth = 1.0;
+  ///@}
+  ///@{
+  /// The person's own detail: smooth bumps of the face drawn from DetailSeed
+  /// (DetailCount of them, heights normal with DetailAmplitude mm, 8-20 mm
+  /// wide, anywhere on the front of the face). No parameter of the others
+  /// makes them: like real faces, a person is more than a few numbers, and a
+  /// model of other people reaches them only approximately. 0 mm: none.
+  unsigned DetailSeed = 0;
+  double DetailAmplitude = 0.0;
+  ///@}
+
+  /// One bump of the detail: centre x, y, width, height (mm).
+  struct Bump
+  {
+    double X, Y, Width, Height;
+  };
+  /// The detail's bumps (none when DetailAmplitude is 0).
+  std::vector<Bump> DetailBumps() const;
 
   /// True for the built-in actor (every parameter at its default).
   bool IsDefault() const;
@@ -65,7 +91,8 @@ struct ARTICULATESIMULATION_EXPORT FaceShape
 /**
  * An identity drawn at random (seeded): each parameter normal about its
  * default with the spread of adult faces (a few per cent in the head's
- * proportions, 10-25 % in the relief), cut at 2.5 standard deviations.
+ * proportions, 10-25 % in the relief), cut at 2.5 standard deviations, and
+ * the person's own detail (DetailSeed = seed, 1 mm).
  */
 ARTICULATESIMULATION_EXPORT FaceShape DrawFaceShape(unsigned seed);
 

@@ -56,13 +56,14 @@ void CrossSection(double y, double& width, double& depth)
 }
 
 // Facial relief (mm, out of the face) at face position (x, y), each
-// feature's amplitude scaled by the identity's.
-double Relief(double x, double y, const FaceShape& shape)
+// feature's amplitude and width the identity's, and its own detail.
+double Relief(double x, double y, const FaceShape& shape, const std::vector<FaceShape::Bump>& detail)
 {
   const double m = ParametricHead::MouthLine;
   double h = 0.0;
-  h += shape.NoseSize * (22 * Bump(x, y, 0, 5, 9, 22) + 6 * Bump(x, y, 0, -8, 7, 7)); // nose, tip
-  h += shape.NoseSize * 6 * Bump(x, y, 0, 35, 10, 15);                                // nose bridge
+  const double nose = shape.NoseWidth, lips = shape.LipHeight;
+  h += shape.NoseSize * (22 * Bump(x, y, 0, 5, 9 * nose, 22) + 6 * Bump(x, y, 0, -8, 7 * nose, 7)); // nose, tip
+  h += shape.NoseSize * 6 * Bump(x, y, 0, 35, 10 * nose, 15);                                       // nose bridge
   for (double side : { -1.0, 1.0 })
   {
     h += shape.BrowRidge * 6 * Bump(x, y, side * 30, 45, 18, 6);  // brow ridge
@@ -70,9 +71,13 @@ double Relief(double x, double y, const FaceShape& shape)
     h += 6 * Bump(x, y, side * 32, 28, 9, 6);                     // eyeball under the lid
     h += shape.CheekFullness * 8 * Bump(x, y, side * 42, -10, 18, 18); // cheek
   }
-  h += shape.LipFullness * 7 * Bump(x, y, 0, m + 4, 22, 5); // upper lip
-  h += shape.LipFullness * 6 * Bump(x, y, 0, m - 6, 20, 5); // lower lip
-  h += shape.ChinProminence * 10 * Bump(x, y, 0, -95, 18, 12); // chin
+  h += shape.LipFullness * 7 * Bump(x, y, 0, m + 4, 22, 5 * lips); // upper lip
+  h += shape.LipFullness * 6 * Bump(x, y, 0, m - 6, 20, 5 * lips); // lower lip
+  h += shape.ChinProminence * 10 * Bump(x, y, 0, -95, 18 * shape.ChinWidth, 12); // chin
+  for (const auto& b : detail)
+  {
+    h += b.Height * Bump(x, y, b.X, b.Y, b.Width, b.Width);
+  }
   return h;
 }
 
@@ -179,6 +184,7 @@ ParametricHead::ParametricHead(const HeadOptions& o)
     }
   }
   const std::size_t nc = phis.size();
+  const std::vector<FaceShape::Bump> detail = o.Shape.DetailBumps();
   auto id = [nc](std::size_t r, std::size_t c) { return static_cast<long long>(r * nc + c); };
   std::size_t lowerEdgeRow = 0;
   for (std::size_t r = 0; r < rows.size(); ++r)
@@ -191,7 +197,7 @@ ParametricHead::ParametricHead(const HeadOptions& o)
       CrossSection(y, width, depth);
       const double x = width * std::sin(phi);
       const double front = std::max(0.0, std::cos(phi));
-      const double z = (depth + Relief(x, y, o.Shape) * front) * std::cos(phi);
+      const double z = (depth + Relief(x, y, o.Shape, detail) * front) * std::cos(phi);
       const bool upper = rows[r].Edge == 1 || (rows[r].Edge == 0 && y > m);
       this->AddSkinVertex({ x, y, z }, upper ? 1 : -1, std::abs(x) < hw ? rows[r].Edge : 0, front);
     }

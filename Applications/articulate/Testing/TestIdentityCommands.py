@@ -59,7 +59,7 @@ rc, out, err = run("simulate", "-o", "session2", "--count", "1", "--size", "64x4
 check(rc == 1 and "nobody.json: cannot open the face shape" in err and not os.path.exists(path("session2")),
       "simulate --identity nobody.json: %r" % err)
 rc, out, err = run("identity-model", *faces, "-o", "im.vtp")
-check(rc == 0 and "13 components of 16 heads" in out and os.path.exists(path("im.json")), "identity-model: %r %r" % (out, err))
+check(rc == 0 and "15 components of 16 heads" in out and os.path.exists(path("im.json")), "identity-model: %r %r" % (out, err))
 
 # The viseme model: the built-in actor's articulated heads (with their landmark map).
 pca = articulate.vtkIdentityModel()
@@ -100,9 +100,9 @@ check(rc == 0 and "local-frames transfer" in out and "coefficients.tsv" in out, 
 if rc == 0:
     neutral = points(read(path("moved", "neutral.vtp")))
     truth = points(read(path("heads", person)))
-    # V_novel (Eq. 9.6) against the person's true head: the actor is 2.4 mm
-    # from this person over the face, V_novel 0.23 (the actor's own face is
-    # not one the 16 heads' 13 components can make exactly).
+    # V_novel (Eq. 9.6) against the person's true head: the actor is 2.5 mm
+    # from this person over the face, V_novel 0.28 (the actor's own face, its
+    # detail above all, is not one the 16 heads' model can make exactly).
     moved_error = centred_distance(neutral, truth)
     actor_error = centred_distance(rest, truth)
     check(moved_error < 0.15 * actor_error, "neutral face %.3f mm from the person, the actor %.2f" % (moved_error, actor_error))
@@ -131,7 +131,7 @@ rc, out, err = run("identity", "model", "--face", "person-coarse.vtp", "--identi
 check(rc == 0 and "its face fitted to" in out, "identity --face (fitted): %r %r" % (out, err))
 if rc == 0:
     fitted_error = centred_distance(points(read(path("fitted", "neutral.vtp"))), points(read(path("heads", names[2]))))
-    # Measured 0.34 mm: the actor's fit (0.23) and the coarse mesh's.
+    # Measured 0.34 mm: the actor's fit (0.28) and the coarse mesh's.
     check(fitted_error < 0.2 * actor_error, "the fitted person's neutral face %.3f mm off (the actor %.2f)" % (fitted_error, actor_error))
 
 # A real face (MediaPipe's canonical face mesh, in cm, where shared/ is):
