@@ -161,6 +161,20 @@ int TestIdentity(int, char*[])
     }
   }
 
+  // The actor's model moved onto a person given in correspondence.
+  auto transferOnto = [&](vtkPolyData* personHead, int method, int mapping) {
+    auto transfer = vtkSmartPointer<vtkIdentityTransfer>::New();
+    transfer->SetInputData(0, model);
+    transfer->SetInputData(1, identity);
+    transfer->SetInputData(2, personHead);
+    transfer->SetFaceInCorrespondence(true);
+    transfer->SetNeutralCoefficients(neutralCoefficients);
+    transfer->SetMethod(method);
+    transfer->SetMapping(mapping);
+    transfer->GlobalWarningDisplayOff();
+    transfer->Update();
+    return transfer;
+  };
   // Transfer to other people speaking the same way.
   const auto test = Spoken({ "SH", "IY", "W", "AA", "Z", "M", "EH", "D", "F", "R", "AH", "M", "P", "AY", "N" });
   double naiveSum = 0.0, localSum = 0.0;
@@ -171,14 +185,7 @@ int TestIdentity(int, char*[])
     double lve[2] = { 0.0, 0.0 };
     for (int method : { vtkIdentityTransfer::NAIVE, vtkIdentityTransfer::LOCAL_FRAMES })
     {
-      vtkNew<vtkIdentityTransfer> transfer;
-      transfer->SetInputData(0, model);
-      transfer->SetInputData(1, identity);
-      transfer->SetInputData(2, personHead);
-      transfer->SetFaceInCorrespondence(true);
-      transfer->SetNeutralCoefficients(neutralCoefficients);
-      transfer->SetMethod(method);
-      transfer->Update();
+      const auto transfer = transferOnto(personHead, method, vtkIdentityTransfer::CLOSEST_POINTS);
       vtkPolyData* moved = transfer->GetOutput(0);
       ARTICULATE_CHECK(failures, moved->GetNumberOfPoints() == model->GetNumberOfPoints(), transfer->GetErrorMessage());
       if (moved->GetNumberOfPoints() != model->GetNumberOfPoints())
@@ -216,23 +223,17 @@ int TestIdentity(int, char*[])
     std::printf("%s: LVE naive %.3f, local frames %.3f\n", person.c_str(), lve[0], lve[1]);
     naiveSum += lve[0];
     localSum += lve[1];
-    // A person whose mouth is the actor's but for fuller lips gains nothing
-    // from the local frames and pays the relief's trace in them (person 11:
-    // 0.29 mm against 0.08).
+    // Where the actor's and the person's mouths differ little the local
+    // frames gain nothing and pay their trace of the detail (person 11:
+    // 1.07 mm against 0.99).
     ARTICULATE_CHECK(failures, lve[1] < lve[0] + 0.3,
       person + ": local frames LVE " + std::to_string(lve[1]) + " mm, naive " + std::to_string(lve[0]));
   }
   {
     // The mapping by the cylindrical flow: V_novel as close.
     const auto personHead = IdentityHead("12", rest);
-    vtkNew<vtkIdentityTransfer> transfer;
-    transfer->SetInputData(0, model);
-    transfer->SetInputData(1, identity);
-    transfer->SetInputData(2, personHead);
-    transfer->SetFaceInCorrespondence(true);
-    transfer->SetNeutralCoefficients(neutralCoefficients);
-    transfer->SetMappingToCylindricalFlow();
-    transfer->Update();
+    const auto transfer =
+      transferOnto(personHead, vtkIdentityTransfer::LOCAL_FRAMES, vtkIdentityTransfer::CYLINDRICAL_FLOW);
     const Eigen::Matrix3Xd novel = articulate::PointsOf(articulate::ShapeVectorOf(transfer->GetOutput(1)));
     const Eigen::Matrix3Xd trueNeutral = view.Points(personHead);
     const double error =
@@ -258,15 +259,7 @@ int TestIdentity(int, char*[])
     double lve[2] = { 0.0, 0.0 };
     for (int method : { vtkIdentityTransfer::NAIVE, vtkIdentityTransfer::LOCAL_FRAMES })
     {
-      vtkNew<vtkIdentityTransfer> transfer;
-      transfer->SetInputData(0, model);
-      transfer->SetInputData(1, identity);
-      transfer->SetInputData(2, personHead);
-      transfer->SetFaceInCorrespondence(true);
-      transfer->SetNeutralCoefficients(neutralCoefficients);
-      transfer->SetMethod(method);
-      transfer->GlobalWarningDisplayOff();
-      transfer->Update();
+      const auto transfer = transferOnto(personHead, method, vtkIdentityTransfer::CLOSEST_POINTS);
       const Eigen::Matrix3Xd novel = articulate::PointsOf(articulate::ShapeVectorOf(transfer->GetOutput(1)));
       const Eigen::Matrix4d pose = RigidOnto(novel, trueNeutral);
       for (const auto& a : test)
