@@ -207,4 +207,30 @@ check(found.get(("mpeg4-binnie", "P B M")) == ("2113 2113 2123", 1, 1), "P B M: 
 check(found.get(("walden", "F V")) == ("1111 3112", 3, 0), "F V (the thesis's own codes: 3 apart): %r" % (found.get(("walden", "F V")),))
 check(found.get(("walden", "CH JH SH ZH")) == ("- - - -", -1, 0), "a group without samples")
 
+# One run at a time writes into a corpus: while another process holds its
+# lock (Core's CorpusLock), vtkCorpusAnalysis is refused at once and writes nothing.
+import fcntl  # noqa: E402
+locked = os.path.join(work, "locked-corpus")
+os.makedirs(locked, exist_ok=True)
+with open(os.path.join(locked, "corpus.json"), "w") as f:
+    f.write('{ "format": "articulate-corpus", "version": 1, "name": "session", "units": "mm",\n  "simulated": false, "scan_frame_rate": 40, "camera_frame_rate": 200,\n  "image_size": [640, 480], "reference": { "sequence": "s001", "frame": 0 },\n  "sequences": [ { "id": "s001", "frames": 412, "frame_rate": 40, "kind": "sentence",\n                   "text": "Bobby ripped the ledger." } ] }')
+os.makedirs(os.path.join(locked, "model"), exist_ok=True)
+for name in ("model.vtp", "coefficients.tsv"):
+    open(os.path.join(locked, "model", name), "w").close()
+with open(os.path.join(locked, ".articulate-lock"), "a+") as held:
+    fcntl.flock(held, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    held.truncate(0)
+    held.write("another articulate analyze (process 1, since a minute ago)\n")
+    held.flush()
+    stage = articulate.vtkCorpusAnalysis()
+    stage.SetCorpus(locked)
+    stage.GlobalWarningDisplayOff()
+    ran = stage.Run()
+    fcntl.flock(held, fcntl.LOCK_UN)
+message = stage.GetErrorMessage()
+if ran or "is writing into it" not in message or "another articulate analyze (process 1" not in message:
+    failures.append("vtkCorpusAnalysis beside a held lock: %r" % message)
+if os.path.exists(os.path.join(locked, "analysis")):
+    failures.append("vtkCorpusAnalysis wrote beside a held lock")
+
 sys.exit(1 if failures else 0)

@@ -58,6 +58,29 @@ dictionary.Load("")
 if dictionary.Pronounce("ledger") != "L EH JH ER" or dictionary.GetNumberOfWords() < 100000:
     failures.append("dictionary: %s" % dictionary.Pronounce("ledger"))
 
+# One run at a time writes into a corpus: while another process holds its
+# lock (Core's CorpusLock), vtkCorpusLabeling is refused at once and writes nothing.
+import fcntl  # noqa: E402
+locked = os.path.join(out, "locked-corpus")
+os.makedirs(locked, exist_ok=True)
+with open(os.path.join(locked, "corpus.json"), "w") as f:
+    f.write('{ "format": "articulate-corpus", "version": 1, "name": "session", "units": "mm",\n  "simulated": false, "scan_frame_rate": 40, "camera_frame_rate": 200,\n  "image_size": [640, 480], "reference": { "sequence": "s001", "frame": 0 },\n  "sequences": [ { "id": "s001", "frames": 412, "frame_rate": 40, "kind": "sentence",\n                   "text": "Bobby ripped the ledger." } ] }')
+with open(os.path.join(locked, ".articulate-lock"), "a+") as held:
+    fcntl.flock(held, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    held.truncate(0)
+    held.write("another articulate label (process 1, since a minute ago)\n")
+    held.flush()
+    stage = articulate.vtkCorpusLabeling()
+    stage.SetCorpus(locked)
+    stage.GlobalWarningDisplayOff()
+    ran = stage.Run()
+    fcntl.flock(held, fcntl.LOCK_UN)
+message = stage.GetErrorMessage()
+if ran or "is writing into it" not in message or "another articulate label (process 1" not in message:
+    failures.append("vtkCorpusLabeling beside a held lock: %r" % message)
+if os.path.exists(os.path.join(locked, "sequences")):
+    failures.append("vtkCorpusLabeling wrote beside a held lock")
+
 if failures:
     print("\n".join(failures))
     sys.exit(1)
