@@ -43,6 +43,7 @@ vtk_module_add_module(Articulate::Core
     ArticulateImageFiles.h
     ArticulateSubdivision.h
     ArticulateTimeSteps.h
+    ArticulateSmoothstep.h
     vtkArticulateArrayNames.h
     vtkArticulateAtomicFile.h
     vtkArticulateTSV.h

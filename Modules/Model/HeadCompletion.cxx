@@ -1,5 +1,7 @@
 #include "HeadCompletion.h"
 
+#include "ArticulateSmoothstep.h"
+
 #include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -15,12 +17,6 @@ namespace articulate
 {
 namespace
 {
-double Smooth(double t)
-{
-  t = std::min(1.0, std::max(0.0, t));
-  return t * t * (3 - 2 * t);
-}
-
 // The border is sampled at least this densely (mm) for its distances.
 constexpr double BorderSampling = 0.5;
 
@@ -147,7 +143,7 @@ HeadCompletionWeights CompletionWeights(const Eigen::Ref<const Eigen::VectorXd>&
     const double d = distances[u];
     if (options.BackBlendDistance > 0)
     {
-      out.MeanShare[u] = std::isfinite(d) ? Smooth((d - options.BorderWidth) / options.BackBlendDistance) : 1.0;
+      out.MeanShare[u] = std::isfinite(d) ? Smoothstep((d - options.BorderWidth) / options.BackBlendDistance) : 1.0;
     }
     if (!out.OnFace[u].IsValid() || d > options.ProjectionTolerance)
     {
@@ -163,7 +159,7 @@ HeadCompletionWeights CompletionWeights(const Eigen::Ref<const Eigen::VectorXd>&
       samples->GetPoint(nearest, q);
       toBorder = (p - Eigen::Vector3d(q[0], q[1], q[2])).norm();
     }
-    out.FaceShare[u] = Smooth(toBorder / options.BorderWidth);
+    out.FaceShare[u] = Smoothstep(toBorder / options.BorderWidth);
   }
   return out;
 }

@@ -365,10 +365,9 @@ double MahalanobisDistance(const IdentityBasis& model, const Eigen::VectorXd& co
   return std::sqrt(sum);
 }
 
-NeutralFaceFit FitNeutralFace(vtkPolyData* model, const IdentityBasis& identity,
+NeutralFaceFit FitNeutralFace(vtkPolyData* model, const WeightedPCABasis& basis, const IdentityBasis& identity,
   const std::vector<double>& neutralCoefficients, const std::string& landmarkFile, const IdentityFitOptions& options)
 {
-  const WeightedPCABasis basis = PolyDataToBasis(model);
   if (static_cast<Eigen::Index>(neutralCoefficients.size()) > basis.GetNumberOfComponents())
   {
     throw std::runtime_error(std::to_string(neutralCoefficients.size()) + " neutral coefficients for a model of " +

@@ -20,6 +20,7 @@
 #define IdentityFit_h
 
 #include "ArticulateModelModule.h" // For export macro
+#include "WeightedPCA.h"              // For WeightedPCABasis
 
 #include <Eigen/Dense> // For the vectors and matrices
 
@@ -134,13 +135,14 @@ struct ARTICULATEMODEL_EXPORT NeutralFaceFit
 
 /**
  * The neutral face of a viseme model (the model polydata of
- * MorphableModel.h) at `neutralCoefficients` (none: its mean), fitted into
+ * MorphableModel.h, and its `basis`, PolyDataToBasis) at
+ * `neutralCoefficients` (none: its mean), fitted into
  * the identity model by the model's landmarks (`landmarkFile`, or its
  * `LandmarkMap` field data) over its surface's vertices. Throws
  * std::runtime_error naming what is wrong.
  */
-ARTICULATEMODEL_EXPORT NeutralFaceFit FitNeutralFace(vtkPolyData* visemeModel, const IdentityBasis& identity,
-  const std::vector<double>& neutralCoefficients, const std::string& landmarkFile,
+ARTICULATEMODEL_EXPORT NeutralFaceFit FitNeutralFace(vtkPolyData* visemeModel, const WeightedPCABasis& basis,
+  const IdentityBasis& identity, const std::vector<double>& neutralCoefficients, const std::string& landmarkFile,
   const IdentityFitOptions& options = {});
 
 /// Which points of a mesh its polygons use.

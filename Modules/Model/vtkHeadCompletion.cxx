@@ -49,7 +49,7 @@ int vtkHeadCompletion::RequestData(vtkInformation*, vtkInformationVector** input
     const articulate::WeightedPCABasis basis = articulate::PolyDataToBasis(model);
     const articulate::IdentityBasis identityBasis = articulate::IdentityBasisOf(identity);
     const articulate::NeutralFaceFit neutralFit =
-      articulate::FitNeutralFace(model, identityBasis, this->NeutralCoefficients, this->ModelLandmarksFileName);
+      articulate::FitNeutralFace(model, basis, identityBasis, this->NeutralCoefficients, this->ModelLandmarksFileName);
     const articulate::IdentityFitResult& fit = neutralFit.Fit;
     const Eigen::Matrix3Xd face = articulate::PointsOf(neutralFit.Neutral);
     this->FitRMS = fit.RMS;

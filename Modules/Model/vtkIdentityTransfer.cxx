@@ -149,7 +149,7 @@ int vtkIdentityTransfer::RequestData(
     fitOptions.NoiseDeviation = this->NoiseDeviation;
     fitOptions.OutlierDistance = this->OutlierDistance;
     const articulate::NeutralFaceFit neutralFit = articulate::FitNeutralFace(
-      model, identityBasis, this->NeutralCoefficients, this->ModelLandmarksFileName, fitOptions);
+      model, basis, identityBasis, this->NeutralCoefficients, this->ModelLandmarksFileName, fitOptions);
     articulate::IdentityFitResult fit = neutralFit.Fit;
     const Eigen::Matrix3Xd visemeFace = articulate::PointsOf(neutralFit.Neutral);
     if (this->Mapping == CYLINDRICAL_FLOW)

@@ -1,5 +1,9 @@
 #include "FaceShape.h"
 
+#include "vtkParametricHead.h"
+
+#include "ArticulateSmoothstep.h"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -12,8 +16,8 @@ namespace articulate
 namespace
 {
 // Where the warp's local stretches act on the canonical head (mm; see
-// vtkParametricHead.cxx: mouth line at y = -48, eyes at x = +-32, y = 28).
-constexpr double MouthLineY = -48.0;
+// vtkParametricHead.cxx: the mouth line, eyes at x = +-32, y = 28).
+constexpr double MouthLineY = ParametricHead::MouthLine;
 constexpr double MouthBandHalfHeight = 20.0; // the mouth stretch fades over this
 constexpr double MouthBandHalfWidth = 40.0;
 constexpr double JawTop = MouthLineY + 8.0; // the jaw stretch starts here
@@ -28,12 +32,6 @@ constexpr int DetailCount = 24;
 constexpr double DetailXReach = 60.0, DetailYLow = -110.0, DetailYHigh = 70.0;
 constexpr double DetailNarrowest = 8.0, DetailWidest = 20.0;
 constexpr double DrawnDetailAmplitude = 1.0;
-
-double Smooth(double t)
-{
-  t = std::min(1.0, std::max(0.0, t));
-  return t * t * (3 - 2 * t);
-}
 
 struct Parameter
 {
@@ -111,7 +109,7 @@ std::array<double, 3> FaceShape::Warp(const std::array<double, 3>& c) const
   }
   if (this->JawLength != 1.0)
   {
-    y += (this->JawLength - 1.0) * (c[1] - JawTop) * Smooth((JawTop - c[1]) / JawRamp);
+    y += (this->JawLength - 1.0) * (c[1] - JawTop) * Smoothstep((JawTop - c[1]) / JawRamp);
   }
   return { x * this->FaceWidth, y * this->FaceHeight, z * this->FaceDepth };
 }

@@ -1,5 +1,7 @@
 #include "vtkParametricHead.h"
 
+#include "ArticulateSmoothstep.h"
+
 #include "vtkArticulateTSV.h"
 #include "vtkVirtualScanner.h"
 
@@ -28,12 +30,6 @@ double Bump(double x, double y, double x0, double y0, double sx, double sy)
 {
   const double u = (x - x0) / sx, v = (y - y0) / sy;
   return std::exp(-u * u - v * v);
-}
-
-double Smooth(double t)
-{
-  t = std::min(1.0, std::max(0.0, t));
-  return t * t * (3 - 2 * t);
 }
 
 // Half-width and depth of the skull's elliptical cross-section at height y:
@@ -476,7 +472,7 @@ void ParametricHead::AddSkinVertex(const Point& p, int side, int edge, double fr
   {
     wl = lateral * (edge ? 1.0 : std::exp(-std::pow((m - y) / 11.0, 2))) * front;
     // The whole lower face rides on the jaw, less towards the ears.
-    wj = Smooth((m - y + 4.0) / 14.0) * Smooth((70.0 - std::abs(x)) / 20.0);
+    wj = Smoothstep((m - y + 4.0) / 14.0) * Smoothstep((70.0 - std::abs(x)) / 20.0);
     wj = std::max(wj, edge == -1 ? 0.3 : 0.0);
   }
   this->UpperLip.push_back(wu);
@@ -554,7 +550,7 @@ void ParametricHead::FinishFace()
       this->UpperLip.push_back(0.0);
       this->LowerLip.push_back(0.0);
       this->Jaw.push_back(1.0);
-      this->TipWeight.push_back(Smooth((p[2] - tongue[2]) / 24.0 * 1.6 - 0.6));
+      this->TipWeight.push_back(Smoothstep((p[2] - tongue[2]) / 24.0 * 1.6 - 0.6));
       this->LipEdge.push_back(0);
       this->Regions.push_back(RegionTongue);
     }
@@ -583,7 +579,7 @@ void ParametricHead::FinishFace()
       this->Rest.push_back(p);
       this->UpperLip.push_back(0.0);
       this->LowerLip.push_back(0.0);
-      this->Jaw.push_back(p[1] < m ? Smooth((m - p[1]) / 10.0) : 0.0);
+      this->Jaw.push_back(p[1] < m ? Smoothstep((m - p[1]) / 10.0) : 0.0);
       this->TipWeight.push_back(0.0);
       this->LipEdge.push_back(0);
       this->Regions.push_back(RegionMouthCavity);

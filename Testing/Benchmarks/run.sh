@@ -88,8 +88,8 @@ PYTHONPATH="$build/lib/python3/dist-packages" /usr/bin/python3 "$root/Testing/Be
 
 echo
 echo "Identity: the actor's articulation on 8 other people and its head completed, against the simulator's truth"
-echo "  (goals: LVE <= 0.5 x the naive transfer's; completion RMS <= 2 mm, no seam jump over 10 degrees); with 40, 16 and 8 heads in the identity model"
-for heads in 40 16 8; do "$build/bin/ArticulateIdentityBenchmark" 8 "$heads"; done
+echo "  (goals: LVE <= 0.5 x the naive transfer's; completion RMS <= 2 mm, no seam jump over 10 degrees); 40 heads in the identity model, four actors"
+for actor in 2000 2002 2001 3; do "$build/bin/ArticulateIdentityBenchmark" 8 40 12 "$actor"; done
 
 echo
 echo "Analysis: LLE against scikit-learn 1.9.1 (method standard, the same points, k = 6, d = 5, reg 1e-3), one core"
