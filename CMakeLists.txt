@@ -15,6 +15,23 @@ option(ARTICULATE_WRAP_PYTHON "Build the Python package 'articulate'" ON)
 option(BUILD_TESTING "Build the tests" ON)
 option(ARTICULATE_BUILD_BENCHMARKS "Build Testing/Benchmarks (needs Google Benchmark)" ON)
 
+# Memory and undefined-behaviour checks (Utilities/sanitize.sh runs the whole
+# suite so built) and the libFuzzer targets of Testing/Fuzzing (clang;
+# Utilities/fuzz.sh), which imply them. UBSan stops at the first report, so a
+# test or a fuzzer sees it as a failure.
+option(ARTICULATE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ARTICULATE_FUZZING "Build Testing/Fuzzing as libFuzzer programs (clang)" OFF)
+if (ARTICULATE_SANITIZE OR ARTICULATE_FUZZING)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif ()
+if (ARTICULATE_FUZZING)
+  if (NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "ARTICULATE_FUZZING needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif ()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif ()
+
 include(GNUInstallDirs)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
@@ -59,6 +76,21 @@ if (ARTICULATE_WRAP_PYTHON)
   find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
   set(ARTICULATE_PYTHONPATH "${CMAKE_BINARY_DIR}/${VTK_PYTHONPATH}")
 endif ()
+# The interpreter the Python tests run with. A sanitized build's extension
+# modules need the sanitizer runtimes loaded first: a wrapper preloads them
+# (leak checks off there: the interpreter's own allocations are not ours).
+set(ARTICULATE_TEST_PYTHON "${Python3_EXECUTABLE}")
+if (ARTICULATE_SANITIZE AND ARTICULATE_WRAP_PYTHON)
+  foreach (runtime asan ubsan)
+    execute_process(COMMAND "${CMAKE_CXX_COMPILER}" -print-file-name=lib${runtime}.so
+      OUTPUT_VARIABLE articulate_${runtime}_library OUTPUT_STRIP_TRAILING_WHITESPACE)
+  endforeach ()
+  set(ARTICULATE_TEST_PYTHON "${CMAKE_BINARY_DIR}/python3-sanitized")
+  file(WRITE "${ARTICULATE_TEST_PYTHON}" "#!/bin/sh\n"
+    "LD_PRELOAD=\"${articulate_asan_library}:${articulate_ubsan_library}\" "
+    "ASAN_OPTIONS=\"detect_leaks=0:\${ASAN_OPTIONS:-}\" exec \"${Python3_EXECUTABLE}\" \"$@\"\n")
+  file(CHMOD "${ARTICULATE_TEST_PYTHON}" PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+endif ()
 
 # Python tests of a module: Debian's VTK has no VTK::vtkpython target, so they
 # run with the interpreter the wrapping was built for, on the build's package.
@@ -68,7 +100,7 @@ function (articulate_add_python_tests prefix)
   endif ()
   foreach (test IN LISTS ARGN)
     add_test(NAME "${prefix}-${test}"
-      COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/${test}.py")
+      COMMAND "${ARTICULATE_TEST_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/${test}.py")
     set_tests_properties("${prefix}-${test}" PROPERTIES
       ENVIRONMENT "PYTHONPATH=${ARTICULATE_PYTHONPATH};ARTICULATE_SHARED_DATA_DIR=${ARTICULATE_SHARED_DATA_DIR};ARTICULATE_TEST_OUTPUT_DIR=${CMAKE_CURRENT_BINARY_DIR}"
       SKIP_RETURN_CODE 125)

@@ -1,3 +1,6 @@
+# The parsers' fuzz targets; their corpora replay as tests in every build.
+add_subdirectory(Fuzzing)
+
 if (ARTICULATE_BUILD_BENCHMARKS)
   find_package(benchmark QUIET)
   if (benchmark_FOUND)

@@ -3,6 +3,7 @@
 #   Utilities/setup.sh demo    install, build, run `articulate demo`
 #   Utilities/setup.sh test    install, build, run the whole test suite
 #   Utilities/setup.sh build   install and build only
+#   Utilities/setup.sh packages  install the Debian and npm packages only
 # Idempotent: packages already present are not reinstalled, the build folder
 # is reused (ccache speeds rebuilds). Environment:
 #   ARTICULATE_BUILD_DIR  build folder (default: build)
@@ -11,8 +12,8 @@ set -euo pipefail
 
 action="${1:-build}"
 case "$action" in
-  demo|test|build) ;;
-  *) echo "usage: $0 demo|test|build" >&2; exit 2 ;;
+  demo|test|build|packages) ;;
+  *) echo "usage: $0 demo|test|build|packages" >&2; exit 2 ;;
 esac
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -71,6 +72,8 @@ if ! cmp -s "$root/Utilities/npm/package.json" "$build/npm/package.json" || [ ! 
   (cd "$build/npm" && npm install --no-audit --no-fund --loglevel=error) >"$build/npm/install.log" 2>&1 \
     || { cat "$build/npm/install.log" >&2; exit 1; }
 fi
+
+[ "$action" = packages ] && exit 0
 
 # ---------------------------------------------------------------- configure, build
 launcher=()

@@ -29,34 +29,34 @@ install(TARGETS articulate RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 
 if (BUILD_TESTING)
   add_test(NAME articulate-CommandLine
-    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Testing/TestCommandLine.py"
+    COMMAND "${ARTICULATE_TEST_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Testing/TestCommandLine.py"
       "$<TARGET_FILE:articulate>" "${CMAKE_CURRENT_BINARY_DIR}/Testing")
   if (TARGET Articulate::Camera)
     add_test(NAME articulate-CaptureCommand
-      COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Testing/TestCaptureCommand.py"
+      COMMAND "${ARTICULATE_TEST_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Testing/TestCaptureCommand.py"
         "$<TARGET_FILE:articulate>" "${CMAKE_CURRENT_BINARY_DIR}/TestingCapture")
     set_tests_properties(articulate-CaptureCommand PROPERTIES RESOURCE_LOCK gige-fake-camera)
   endif ()
   add_test(NAME articulate-RegisterCommand
-    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Testing/TestRegisterCommand.py"
+    COMMAND "${ARTICULATE_TEST_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Testing/TestRegisterCommand.py"
       "$<TARGET_FILE:articulate>" "${CMAKE_CURRENT_BINARY_DIR}/TestingRegister")
   add_test(NAME articulate-ModelCommand
-    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Testing/TestModelCommand.py"
+    COMMAND "${ARTICULATE_TEST_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Testing/TestModelCommand.py"
       "$<TARGET_FILE:articulate>" "${CMAKE_CURRENT_BINARY_DIR}/TestingModel")
   set_tests_properties(articulate-ModelCommand PROPERTIES ENVIRONMENT "PYTHONPATH=${ARTICULATE_PYTHONPATH}")
   add_test(NAME articulate-AnalysisCommands
-    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Testing/TestAnalysisCommands.py"
+    COMMAND "${ARTICULATE_TEST_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Testing/TestAnalysisCommands.py"
       "$<TARGET_FILE:articulate>" "${CMAKE_CURRENT_BINARY_DIR}/TestingAnalysis")
   set_tests_properties(articulate-AnalysisCommands PROPERTIES
     ENVIRONMENT "PYTHONPATH=${ARTICULATE_PYTHONPATH};ARTICULATE_NODE_MODULES=${ARTICULATE_NODE_MODULES}")
   add_test(NAME articulate-IdentityCommands
-    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Testing/TestIdentityCommands.py"
+    COMMAND "${ARTICULATE_TEST_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Testing/TestIdentityCommands.py"
       "$<TARGET_FILE:articulate>" "${CMAKE_CURRENT_BINARY_DIR}/TestingIdentity")
   set_tests_properties(articulate-IdentityCommands PROPERTIES ENVIRONMENT "PYTHONPATH=${ARTICULATE_PYTHONPATH}")
   add_test(NAME articulate-Reliability
-    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Testing/TestReliability.py"
+    COMMAND "${ARTICULATE_TEST_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Testing/TestReliability.py"
       "$<TARGET_FILE:articulate>" "${CMAKE_CURRENT_BINARY_DIR}/TestingReliability")
   add_test(NAME articulate-SpeechCommands
-    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Testing/TestSpeechCommands.py"
+    COMMAND "${ARTICULATE_TEST_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Testing/TestSpeechCommands.py"
       "$<TARGET_FILE:articulate>" "${CMAKE_CURRENT_BINARY_DIR}/TestingSpeech")
 endif ()

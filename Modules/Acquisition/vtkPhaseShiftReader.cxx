@@ -10,7 +10,6 @@
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkPNGReader.h"
 #include "ArticulateImageFiles.h"
 #include "vtkPointData.h"
 #include "vtkScannerCalibration.h"
@@ -46,15 +45,11 @@ std::vector<float> ReadGrey(const std::string& file, int& width, int& height, in
   {
     throw std::runtime_error(file + ": cannot open the image (missing from the stack?)");
   }
-  articulate::CheckPNGFile(file);
-  vtkNew<vtkPNGReader> reader;
-  if (!reader->CanReadFile(file.c_str()))
+  if (!articulate::HasPNGSignature(file))
   {
     throw std::runtime_error(file + ": not a PNG image");
   }
-  reader->SetFileName(file.c_str());
-  reader->Update();
-  vtkImageData* image = reader->GetOutput();
+  vtkSmartPointer<vtkImageData> image = articulate::ReadPNGImage(file);
   vtkDataArray* scalars = image->GetPointData()->GetScalars();
   if (!scalars)
   {
@@ -146,15 +141,11 @@ int vtkPhaseShiftReader::RequestInformation(
     for (const auto& image : description->Images)
     {
       const std::string file = folder + "/" + image.File;
-      vtkNew<vtkPNGReader> png;
-      if (std::ifstream(file) && articulate::HasPNGSignature(file) && png->CanReadFile(file.c_str()))
+      if (std::ifstream(file) && articulate::HasPNGSignature(file))
       {
-        articulate::CheckPNGFile(file);
-        png->SetFileName(file.c_str());
-        png->UpdateInformation();
-        const int* e = png->GetDataExtent();
-        size[0] = e[1] - e[0] + 1;
-        size[1] = e[3] - e[2] + 1;
+        const int* dimensions = articulate::ReadPNGImage(file)->GetDimensions();
+        size[0] = dimensions[0];
+        size[1] = dimensions[1];
         break;
       }
     }

@@ -1,6 +1,7 @@
 #include "vtkRawScanReader.h"
 
 #include "vtkArticulateArrayNames.h"
+#include "vtkDirectory.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
@@ -34,6 +35,59 @@ namespace
 // Byte sizes of texture, mask, x, y, z.
 constexpr int ArraySize[5] = { 1, 1, 4, 4, 4 };
 const char* const ArrayNames[5] = { "texture", "mask", "x", "y", "z" };
+
+// The file of frame f (the pattern is checked to hold one integer conversion).
+std::string FrameFileName(const std::string& pattern, int f)
+{
+  char file[4096];
+  std::snprintf(file, sizeof(file), pattern.c_str(), f);
+  return file;
+}
+
+// The lowest frame number above `missing` whose file is in the pattern's
+// folder (names as the pattern makes them, read back by their digits), -1
+// when there is none. `percent` and `type` locate the conversion.
+int LaterFrameOnDisk(const std::string& pattern, std::size_t percent, std::size_t type, int missing)
+{
+  const std::size_t slash = pattern.find_last_of('/');
+  if (slash != std::string::npos && slash > percent)
+  {
+    return -1; // the number names a folder: not searched
+  }
+  const std::string folder = slash == std::string::npos ? "." : pattern.substr(0, slash);
+  const std::string prefix = pattern.substr(slash == std::string::npos ? 0 : slash + 1,
+    percent - (slash == std::string::npos ? 0 : slash + 1));
+  const std::string suffix = pattern.substr(type + 1);
+  int later = -1;
+  vtkNew<vtkDirectory> directory;
+  if (!directory->Open(folder.c_str()))
+  {
+    return -1;
+  }
+  for (vtkIdType i = 0; i < directory->GetNumberOfFiles(); ++i)
+  {
+    const std::string name = directory->GetFile(i);
+    if (name.size() <= prefix.size() + suffix.size() || name.compare(0, prefix.size(), prefix) != 0 ||
+      name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
+    {
+      continue;
+    }
+    const std::string digits = name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
+    if (digits.size() > 9 || !std::all_of(digits.begin(), digits.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); }))
+    {
+      continue;
+    }
+    const int number = std::stoi(digits);
+    // The name must be the one the pattern gives that number (its padding).
+    const std::string expected = FrameFileName(pattern, number);
+    if (number > missing && (later < 0 || number < later) &&
+      expected.compare(expected.find_last_of('/') + 1, std::string::npos, name) == 0)
+    {
+      later = number;
+    }
+  }
+  return later;
+}
 } // namespace
 
 int vtkRawScanReader::RequestInformation(
@@ -83,21 +137,29 @@ int vtkRawScanReader::RequestInformation(
       throw std::runtime_error("order '" + this->Order + "' must name texture, mask, x, y and z once each");
     }
     this->ArrayOrder = order;
-    for (int f = this->FirstFrame;; ++f)
+    int f = this->FirstFrame;
+    for (; f < VTK_INT_MAX; ++f)
     {
-      char file[4096];
-      std::snprintf(file, sizeof(file), this->FilePattern.c_str(), f);
+      const std::string file = FrameFileName(this->FilePattern, f);
       if (!std::ifstream(file))
       {
         break;
       }
-      this->Files.emplace_back(file);
+      this->Files.push_back(file);
     }
     if (this->Files.empty())
     {
-      char file[4096];
-      std::snprintf(file, sizeof(file), this->FilePattern.c_str(), this->FirstFrame);
-      throw std::runtime_error(std::string(file) + ": cannot open the first raw frame");
+      throw std::runtime_error(FrameFileName(this->FilePattern, this->FirstFrame) + ": cannot open the first raw frame");
+    }
+    // A missing frame ends the sequence; a later one beside it means a gap,
+    // which would shift every frame after it against the audio.
+    const int later = LaterFrameOnDisk(this->FilePattern, percent, type, f);
+    if (later >= 0)
+    {
+      throw std::runtime_error(FrameFileName(this->FilePattern, f) + ": frame " + std::to_string(f) +
+        " is missing, but frame " + std::to_string(later) + " (" + FrameFileName(this->FilePattern, later) +
+        ") is there: a gap in the sequence (frames " + std::to_string(this->FirstFrame) + "-" +
+        std::to_string(f - 1) + " found)");
     }
   }
   catch (const std::exception& e)
@@ -173,6 +235,8 @@ int vtkRawScanReader::RequestData(vtkInformation*, vtkInformationVector**, vtkIn
     };
     vtkNew<vtkUnsignedCharArray> texture, valid;
     vtkNew<vtkFloatArray> coordinates;
+    std::size_t notFinite = 0;
+    std::pair<int, int> firstNotFinite;
     texture->SetName(articulate::names::Texture);
     valid->SetName(articulate::names::Valid);
     coordinates->SetName(articulate::names::Coordinates);
@@ -191,9 +255,24 @@ int vtkRawScanReader::RequestData(vtkInformation*, vtkInformationVector**, vtkIn
         valid->SetValue(out, ok ? 1 : 0);
         for (int c = 0; c < 3; ++c)
         {
-          coordinates->SetTypedComponent(out, c, ok ? readFloat(start[2 + c] + k * stride[2 + c]) : 0.0f);
+          const float x = ok ? readFloat(start[2 + c] + k * stride[2 + c]) : 0.0f;
+          if (!std::isfinite(x) && notFinite++ == 0)
+          {
+            firstNotFinite = { u, v };
+          }
+          coordinates->SetTypedComponent(out, c, x);
         }
       }
+    }
+    // A valid pixel at NaN or infinity would spread through every filter
+    // after this one: the frame is broken, not a scan with holes.
+    if (notFinite > 0)
+    {
+      throw std::runtime_error(file + ": " + std::to_string(notFinite) +
+        (notFinite == 1 ? " coordinate of a pixel the mask calls valid is not a finite number"
+                        : " coordinates of pixels the mask calls valid are not finite numbers") +
+        " (the first at column " +
+        std::to_string(firstNotFinite.first) + ", row " + std::to_string(firstNotFinite.second) + ")");
     }
     output->SetExtent(0, w - 1, 0, h - 1, 0, 0);
     output->GetPointData()->AddArray(texture);

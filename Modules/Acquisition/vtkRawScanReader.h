@@ -6,11 +6,14 @@
  * (8 bits, 0 for valid, 1 otherwise) and the X, Y and Z coordinates (32-bit
  * floats), each Width x Height with row 0 at the top. One file per frame,
  * named by FilePattern with a printf number (`scan_%05d.raw`), frames counted
- * from FirstFrame until a file is missing. Inside a file, after HeaderSize
+ * from FirstFrame until a file is missing; a later frame's file beside it (a
+ * gap) is an error, since it would shift every frame after it against the
+ * audio. Inside a file, after HeaderSize
  * bytes: PLANAR (default) - the five arrays one after another in the Order
  * given (default "texture,mask,x,y,z"); INTERLEAVED - one record per pixel
  * holding the five values in that order (14 bytes). Little-endian floats
- * unless BigEndian. A file of the wrong size is refused with its name.
+ * unless BigEndian. A file of the wrong size, or one whose valid pixels have
+ * coordinates that are not finite (NaN, infinity), is refused with its name.
  *
  * Output: scan frames (DESIGN.md section 3) as time steps at FrameRate:
  * `Texture` (unsigned char), `Valid` (mask 0 -> 1), `Coordinates` (0 where

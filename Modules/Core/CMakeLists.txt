@@ -58,3 +58,7 @@ vtk_module_link(Articulate::Core PUBLIC nlohmann_json::nlohmann_json)
 find_library(ARTICULATE_OSDCPU_LIBRARY osdCPU REQUIRED)
 vtk_module_link(Articulate::Core PUBLIC Eigen3::Eigen PRIVATE "${ARTICULATE_OSDCPU_LIBRARY}")
 vtk_module_include(Articulate::Core PRIVATE "${CMAKE_CURRENT_BINARY_DIR}")
+# PNG images (ArticulateImageFiles.h): libpng itself, whose errors VTK's
+# vtkPNGReader turns into crashes.
+find_package(PNG REQUIRED)
+vtk_module_link(Articulate::Core PRIVATE PNG::PNG)

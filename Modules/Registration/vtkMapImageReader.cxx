@@ -59,12 +59,15 @@ vtkSmartPointer<vtkImageData> Read(const std::string& file)
     }
     if (articulate::HasPNGSignature(file))
     {
-      articulate::CheckPNGFile(file);
+      image->ShallowCopy(articulate::ReadPNGImage(file)); // vtkPNGReader crashes on damaged images
     }
-    articulate::QuietMessages(reader);
-    reader->SetFileName(file.c_str());
-    reader->Update();
-    image->ShallowCopy(reader->GetOutput());
+    else
+    {
+      articulate::QuietMessages(reader);
+      reader->SetFileName(file.c_str());
+      reader->Update();
+      image->ShallowCopy(reader->GetOutput());
+    }
   }
   if (image->GetNumberOfPoints() == 0)
   {

@@ -162,10 +162,13 @@ os.makedirs(path("raw"))
 w, h = 6, 4
 
 
-def raw_frame(name, f, size=w * h):
+def raw_frame(name, f, size=w * h, valid=False, nan_at=None):
     texture = bytes((10 * f + k) % 256 for k in range(size))
-    mask = bytes(1 for _ in range(size))
-    xyz = b"".join(struct.pack("<%df" % size, *[c * 100.0 + f + k for k in range(size)]) for c in range(3))
+    mask = bytes(0 if valid else 1 for _ in range(size))
+    xyz = [c * 100.0 + f + k for c in range(3) for k in range(size)]
+    if nan_at is not None:
+        xyz[2 * size + nan_at] = float("nan")
+    xyz = struct.pack("<%df" % len(xyz), *xyz)
     with open(path(name), "wb") as out_file:
         out_file.write(texture + mask + xyz)
 
@@ -188,6 +191,21 @@ for f in range(3):
 rc, out, err = run("import-raw", "bad_%02d.bin", "--size", "6x4", "-o", "tw.pvd")
 check(refused(rc, err) and (digest(path("tw.pvd")), digest(path("tw"))) == good and not leftovers(work),
       "a failed import-raw keeps the good sequence: %r" % err)
+
+# NaN coordinates of a pixel the mask calls valid (imported as valid once):
+# refused, naming the frame; a sequence with a gap (it ended there silently).
+os.makedirs(path("rawnan"))
+for f in range(3):
+    raw_frame("rawnan/scan_%02d.bin" % f, f, valid=True, nan_at=7 if f == 1 else None)
+rc, out, err = run("import-raw", "rawnan/scan_%02d.bin", "--size", "6x4", "-o", "nan.pvd")
+check(refused(rc, err) and "scan_01.bin" in err and "not finite" in err and not os.path.exists(path("nan.pvd")),
+      "import-raw of a NaN coordinate marked valid: %r" % err)
+os.makedirs(path("rawgap"))
+for f in (0, 1, 3, 4):
+    raw_frame("rawgap/scan_%02d.bin" % f, f, valid=True)
+rc, out, err = run("import-raw", "rawgap/scan_%02d.bin", "--size", "6x4", "-o", "gap.pvd")
+check(refused(rc, err) and "scan_02.bin" in err and "gap" in err and "frame 3" in err and
+      not os.path.exists(path("gap.pvd")), "import-raw of a sequence with a gap: %r" % err)
 
 # ---------------------------------------------------------------- speech
 rc, out, err = run("speak", "Bobby ripped the ledger.", "-o", "said")

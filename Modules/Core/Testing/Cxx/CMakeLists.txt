@@ -7,7 +7,8 @@ vtk_add_test_cxx(ArticulateCoreCxxTests tests
   TestCorpusManifest.cxx
   TestCoreHelpers.cxx
   TestCorpusLock.cxx
-  TestOutputFolders.cxx)
+  TestOutputFolders.cxx
+  TestPNGImages.cxx)
 # Rendering: compared with Testing/Data/Baseline/<Test>.png; needs an X
 # server (Utilities/setup.sh test runs ctest under xvfb-run).
 vtk_add_test_cxx(ArticulateCoreCxxTests tests
