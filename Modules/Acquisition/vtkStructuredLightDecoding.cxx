@@ -1,6 +1,8 @@
 #include "vtkStructuredLightDecoding.h"
 
 #include "vtkArticulateAtomicFile.h"
+#include "vtkArticulateJSON.h"
+#include "vtkPhonemeSegmentFormats.h"
 
 #include <nlohmann/json.hpp>
 
@@ -8,8 +10,10 @@
 #include <cmath>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <map>
 #include <queue>
+#include <set>
 #include <type_traits>
 #include <cstdio>
 #include <stdexcept>
@@ -150,67 +154,119 @@ PatternDescription MakeThesisSchedule(int width, int height, int axis, double pe
   return d;
 }
 
+namespace
+{
+// The largest projector side and Gray bit index a description may give: far
+// beyond any projector, small enough that no size or shift overflows.
+constexpr double MaximumProjectorSide = 65536.0;
+constexpr long long MaximumGrayBit = 24;
+
+// Each frame's Gray bits of an axis must be 0 (most significant) to B-1: the
+// decoder reads them in that order, so another index would be taken for a
+// neighbouring bit and put the coordinate hundreds of pixels off. (A code
+// that covers only part of the projector is left alone: a scanner may code
+// just the part its camera sees.)
+void CheckGrayBits(const PatternDescription& d, const std::string& fileName)
+{
+  std::map<std::pair<int, int>, std::set<int>> bits; // (frame, axis) -> bits
+  for (const auto& p : d.Images)
+  {
+    if (p.Kind == PatternImage::Gray)
+    {
+      bits[{ p.Frame, p.Axis }].insert(p.Bit);
+    }
+  }
+  for (const auto& [key, set] : bits)
+  {
+    const int axis = key.second;
+    const char* name = axis == 0 ? "x" : "y";
+    const int count = static_cast<int>(set.size());
+    if (*set.rbegin() != count - 1)
+    {
+      std::string list;
+      for (int b : set)
+      {
+        list += (list.empty() ? "" : ", ") + std::to_string(b);
+      }
+      throw std::runtime_error(fileName + ": the Gray bits of " + name + " in frame " + std::to_string(key.first) +
+        " are " + list + ": they must be 0 (most significant) to " + std::to_string(count - 1) + " without a gap");
+    }
+    const double cell = d.GrayCell[axis];
+    if (!(cell > 0))
+    {
+      throw std::runtime_error(fileName + ": gray_cell." + name + " must be positive where " + name +
+        " has Gray patterns");
+    }
+  }
+}
+} // namespace
+
 PatternDescription ReadPatternDescription(const std::string& fileName)
 {
-  std::ifstream in(fileName);
-  if (!in)
+  if (!std::ifstream(fileName))
   {
     throw std::runtime_error(fileName + ": cannot open the pattern description");
   }
-  nlohmann::json j;
-  try
-  {
-    in >> j;
-  }
-  catch (const std::exception& e)
-  {
-    throw std::runtime_error(fileName + ": invalid JSON (" + std::string(e.what()) + ")");
-  }
+  // Checked reading (vtkArticulateJSON.h): syntax errors with their line,
+  // values of the wrong type or range with their key.
+  const json::Value j = json::ReadFile(fileName);
+  const json::Object top(j, fileName, "");
   auto fail = [&fileName](const std::string& what) { throw std::runtime_error(fileName + ": " + what); };
-  if (j.value("format", "") != "articulate-patterns")
+  if (top.String("format", "") != "articulate-patterns")
   {
     fail("format must be \"articulate-patterns\"");
   }
   PatternDescription d;
-  if (!j.contains("projector_size") || !j["projector_size"].is_array() || j["projector_size"].size() != 2)
+  const std::vector<double> size = top.Numbers("projector_size", 2);
+  for (int a = 0; a < 2; ++a)
   {
-    fail("projector_size must be [width, height]");
+    if (!(size[a] >= 1 && size[a] <= MaximumProjectorSide && size[a] == std::floor(size[a])))
+    {
+      fail("projector_size must be [width, height], whole numbers of pixels from 1 to " +
+        FormatDouble(MaximumProjectorSide));
+    }
+    d.ProjectorSize[a] = static_cast<int>(size[a]);
   }
-  d.ProjectorSize[0] = j["projector_size"][0].get<int>();
-  d.ProjectorSize[1] = j["projector_size"][1].get<int>();
-  if (j.contains("gray_cell"))
+  if (top.Has("gray_cell"))
   {
-    d.GrayCell[0] = j["gray_cell"].value("x", 0.0);
-    d.GrayCell[1] = j["gray_cell"].value("y", 0.0);
+    const json::Object cell = top.Child("gray_cell");
+    d.GrayCell[0] = cell.Number("x", 0.0);
+    d.GrayCell[1] = cell.Number("y", 0.0);
+    if (d.GrayCell[0] < 0 || d.GrayCell[1] < 0)
+    {
+      fail("gray_cell's x and y must not be negative");
+    }
   }
-  if (!j.contains("images") || !j["images"].is_array() || j["images"].empty())
+  const std::vector<json::Object> images = top.Has("images") ? top.Children("images") : std::vector<json::Object>{};
+  if (images.empty())
   {
     fail("images must list the stack's images");
   }
-  for (std::size_t i = 0; i < j["images"].size(); ++i)
+  for (std::size_t i = 0; i < images.size(); ++i)
   {
-    const auto& e = j["images"][i];
+    const json::Object& e = images[i];
     const std::string where = "images[" + std::to_string(i) + "]";
     PatternImage p;
-    p.File = e.value("file", "");
+    p.File = e.String("file", "");
     if (p.File.empty())
     {
       fail(where + ".file is missing");
     }
-    const std::string kind = e.value("kind", "");
-    p.Frame = e.value("frame", 0);
-    if (p.Frame < 0 || (i > 0 && p.Frame < d.Images.back().Frame))
+    const std::string kind = e.String("kind", "");
+    const long long frame = e.Integer("frame", 0, 0);
+    if (frame > std::numeric_limits<int>::max() / 2 || (i > 0 && frame < d.Images.back().Frame))
     {
       fail(where + ".frame must be 0 or more and never decrease");
     }
-    const std::string axis = e.value("axis", "");
+    p.Frame = static_cast<int>(frame);
+    const std::string axis = e.String("axis", "");
     p.Axis = axis == "x" ? 0 : axis == "y" ? 1 : -1;
     if (kind == "sinusoid")
     {
       p.Kind = PatternImage::Sinusoid;
-      p.Period = e.value("period", 0.0);
-      p.Shift = e.value("shift", 0.0) * Pi / 180.0;
-      if (p.Period <= 0)
+      p.Period = e.Number("period", 0.0);
+      p.Shift = e.Number("shift", 0.0) * Pi / 180.0;
+      if (!(p.Period > 0 && p.Period <= MaximumProjectorSide * 2))
       {
         fail(where + ".period must be positive");
       }
@@ -218,12 +274,18 @@ PatternDescription ReadPatternDescription(const std::string& fileName)
     else if (kind == "gray")
     {
       p.Kind = PatternImage::Gray;
-      p.Bit = e.value("bit", -1);
-      p.Inverse = e.value("inverse", false);
-      if (p.Bit < 0)
+      if (!e.Has("bit"))
       {
         fail(where + ".bit must be 0 (most significant) or more");
       }
+      const long long bit = e.Integer("bit", 0);
+      if (bit > MaximumGrayBit)
+      {
+        fail(where + ".bit " + std::to_string(bit) + " is beyond any projector's code (at most " +
+          std::to_string(MaximumGrayBit) + ")");
+      }
+      p.Bit = static_cast<int>(bit);
+      p.Inverse = e.Boolean("inverse", false);
     }
     else if (kind == "white" || kind == "black" || kind == "texture")
     {
@@ -239,6 +301,7 @@ PatternDescription ReadPatternDescription(const std::string& fileName)
     }
     d.Images.push_back(p);
   }
+  CheckGrayBits(d, fileName);
   return d;
 }
 

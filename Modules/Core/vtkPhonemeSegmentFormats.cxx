@@ -348,6 +348,8 @@ public:
     return static_cast<long long>(t.Value);
   }
   bool AtEnd() const { return this->Position >= this->Tokens.size(); }
+  /// The line of the next token (after the last when at the end).
+  int NextLine() const { return this->AtEnd() ? this->LastLine : this->Tokens[this->Position].Line; }
 
 private:
   std::vector<Token> Tokens;
@@ -418,6 +420,13 @@ std::vector<TextGridTier> ParseTextGrid(const std::string& text, const std::stri
       tier.Intervals.push_back(s);
     }
     tiers.push_back(std::move(tier));
+  }
+  // A declared size smaller than what follows would silently cut the tier.
+  if (!in.AtEnd())
+  {
+    throw SegmentFormatError(source, in.NextLine(),
+      "more than the TextGrid declares: its tiers' sizes (" + std::to_string(size) +
+        " tiers) end before this line; a size is wrong or the file is not one TextGrid");
   }
   return tiers;
 }

@@ -198,7 +198,7 @@ os.makedirs(path("rawnan"))
 for f in range(3):
     raw_frame("rawnan/scan_%02d.bin" % f, f, valid=True, nan_at=7 if f == 1 else None)
 rc, out, err = run("import-raw", "rawnan/scan_%02d.bin", "--size", "6x4", "-o", "nan.pvd")
-check(refused(rc, err) and "scan_01.bin" in err and "not finite" in err and not os.path.exists(path("nan.pvd")),
+check(refused(rc, err) and "scan_01.bin" in err and "not a finite number" in err and not os.path.exists(path("nan.pvd")),
       "import-raw of a NaN coordinate marked valid: %r" % err)
 os.makedirs(path("rawgap"))
 for f in (0, 1, 3, 4):

@@ -16,6 +16,10 @@
 #include "vtkUnsignedCharArray.h"
 
 #include <cmath>
+#include <fstream>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
 
 int TestPatternSchedule(int, char*[])
 {
@@ -77,6 +81,36 @@ int TestPatternSchedule(int, char*[])
       std::abs(a.Shift - b.Shift) < 1e-12 && a.Period == b.Period;
   }
   ARTICULATE_CHECK(failures, same, "description round trip");
+
+  // Bad descriptions, each refused in one line naming the file and the key:
+  // a Gray bit index beyond the stack's bits (decoded 300 mm off once), a
+  // value of the wrong type (nlohmann's own text once), sizes out of range.
+  auto refusal = [&](const std::string& name, const std::function<void(nlohmann::json&)>& damage) {
+    std::ifstream in(file);
+    nlohmann::json j;
+    in >> j;
+    damage(j);
+    const std::string bad = articulate_test::Output(name);
+    std::ofstream(bad) << j.dump(1);
+    try
+    {
+      articulate::ReadPatternDescription(bad);
+    }
+    catch (const std::runtime_error& e)
+    {
+      const std::string what = e.what();
+      return what.compare(0, bad.size() + 2, bad + ": ") == 0 ? what.substr(bad.size() + 2) : "not named: " + what;
+    }
+    return std::string("accepted");
+  };
+  const std::string gap = refusal("gray-gap.json", [](nlohmann::json& j) { j["images"][2]["bit"] = 5; });
+  ARTICULATE_CHECK(failures, gap.find("the Gray bits of x in frame 0 are 0, 1, 5: they must be 0 (most significant) to 2") == 0, gap);
+  const std::string type = refusal("frame-text.json", [](nlohmann::json& j) { j["images"][4]["frame"] = "one"; });
+  ARTICULATE_CHECK(failures, type == "images[4].frame must be an integer >= 0", type);
+  const std::string size = refusal("projector-zero.json", [](nlohmann::json& j) { j["projector_size"][1] = 0; });
+  ARTICULATE_CHECK(failures, size.find("projector_size must be [width, height]") == 0, size);
+  const std::string bit = refusal("bit-huge.json", [](nlohmann::json& j) { j["images"][0]["bit"] = 1e12; });
+  ARTICULATE_CHECK(failures, bit.find("images[0].bit must be an integer") == 0, bit);
 
   // The pattern source: one time step per image at 200 Hz, each the rendered
   // pattern stored upright, with its frame and kind.

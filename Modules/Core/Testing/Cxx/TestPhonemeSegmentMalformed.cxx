@@ -93,6 +93,9 @@ int TestPhonemeSegmentMalformed(int, char*[])
     "14: bad number of intervals");
   failures += ExpectError("notgrid.TextGrid", Replace(tg, "\"TextGrid\"", "\"Pitch\""),
     "2: a Praat 'Pitch', not a TextGrid");
+  // A declared size smaller than the intervals that follow (silently cut once).
+  failures += ExpectError("undersized.TextGrid", Replace(tg, "intervals: size = 2", "intervals: size = 1"),
+    "20: more than the TextGrid declares");
   // UTF-16 with an odd byte count (cut in the middle of a character).
   failures += ExpectError("odd-utf16.TextGrid", std::string("\xFE\xFF\x00", 3),
     " UTF-16 text with an odd number of bytes");
