@@ -788,6 +788,10 @@ std::vector<PhonemeSegment> ParseSphinx(
     {
       throw SegmentFormatError(source, lineNumber, "posterior '" + f[3] + "' is not a number");
     }
+    if (f.size() > 3 && !(s.Confidence >= 0.0 && s.Confidence <= 1.0))
+    {
+      throw SegmentFormatError(source, lineNumber, "posterior " + f[3] + " is not between 0 and 1");
+    }
     segments.push_back(s);
   }
   return segments;
