@@ -20,6 +20,7 @@
 #include "vtkScanSequenceWriter.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkXMLImageDataWriter.h"
+#include <vtksys/SystemTools.hxx>
 
 #include <CLI/CLI.hpp>
 
@@ -109,6 +110,16 @@ void DecodeOne(const std::string& spec, const std::string& directory, const std:
     if (preview == out)
     {
       throw CommandError("--preview '" + preview + "' is the output itself");
+    }
+    // Checked before decoding: a preview that cannot be written must not
+    // fail the command after the output is there.
+    if (preview.size() < 4 || preview.compare(preview.size() - 4, 4, ".png") != 0)
+    {
+      throw CommandError("--preview '" + preview + "' must end in .png");
+    }
+    if (!vtksys::SystemTools::FileIsDirectory(ParentFolder(preview)))
+    {
+      throw CommandError("--preview '" + preview + "': the folder " + ParentFolder(preview) + " does not exist");
     }
   }
   vtkNew<vtkPhaseShiftReader> reader;

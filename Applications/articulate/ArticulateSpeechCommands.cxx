@@ -160,6 +160,13 @@ void RunAlign(const AlignOptions& o)
     CheckOutputAgainstInputs(o.Words, inputs);
     CheckOutputAgainstInputs(o.Words, { o.Out });
   }
+  // Every input is read before anything is written: a bad reference must
+  // not leave an alignment behind an exit status of 1.
+  std::vector<PhonemeSegment> reference;
+  if (!o.Reference.empty())
+  {
+    reference = ReadSegments(o.Reference);
+  }
   const AudioSignal audio = ReadAudio(o.Audio);
   std::string text = o.Text;
   if (!o.Transcript.empty())
@@ -204,7 +211,7 @@ void RunAlign(const AlignOptions& o)
   WriteSegments(phones, o.Out, "phones");
   if (!o.Reference.empty())
   {
-    PrintAccuracy(CompareBoundaries(ReadSegments(o.Reference), phones), o.Reference);
+    PrintAccuracy(CompareBoundaries(reference, phones), o.Reference);
   }
 }
 

@@ -141,6 +141,14 @@ rc, out, err = run("decode", patterns, "--spec", os.path.join(patterns, "pattern
 check(refused(rc, err) and "not written by articulate" in err and os.path.exists(path("u", "keep.txt"))
       and not os.path.exists(path("u.pvd")) and not leftovers(work), "decode onto a user's folder: %r" % err)
 
+# A preview that cannot be written is refused before decoding (the output
+# was written and then the command failed).
+spec = os.path.join(patterns, "patterns.json")
+for preview, message in (("nofolder/p.png", "nofolder does not exist"), ("p.jpg", "must end in .png")):
+    rc, out, err = run("decode", patterns, "--spec", spec, "-o", "pre.vti", "--frame", "2", "--preview", preview)
+    check(refused(rc, err) and message in err and not os.path.exists(path("pre.vti")),
+          "decode --preview %s: %r" % (preview, err))
+
 # A truncated camera image (a segfault in vtkPNGReader once): one line naming it.
 damaged = path("damaged")
 shutil.copytree(patterns, damaged)
@@ -233,6 +241,11 @@ for args, message in [
         (["align", audio, "--text", "", "-o", "said/empty.tsv"], "--text: the transcript is empty")]:
     rc, out, err = run(*args)
     check(rc in (1, 2) and err.count("\n") == 1 and message in err and len(err) < 200, "%s: %r" % (" ".join(args), err))
+# A reference that cannot be read: refused before the alignment is written.
+rc, out, err = run("align", audio, "--text", "Bobby ripped the ledger.", "-o", "said/ref.tsv",
+                   "--reference", "said/missing.TextGrid")
+check(refused(rc, err) and "missing.TextGrid" in err and not os.path.exists(path("said", "ref.tsv")),
+      "align with a missing reference: %r" % err)
 open(path("empty.txt"), "w").close()
 rc, out, err = run("align", audio, "--transcript", "empty.txt", "-o", "said/empty.tsv")
 check(refused(rc, err) and "empty.txt: the transcript is empty" in err and not os.path.exists(path("said", "empty.tsv")),
