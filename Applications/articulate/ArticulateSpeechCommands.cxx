@@ -168,6 +168,10 @@ void RunAlign(const AlignOptions& o)
     reference = ReadSegments(o.Reference);
   }
   const AudioSignal audio = ReadAudio(o.Audio);
+  for (const auto& w : audio.Warnings)
+  {
+    std::fprintf(stderr, "articulate: warning: %s\n", w.c_str());
+  }
   std::string text = o.Text;
   if (!o.Transcript.empty())
   {

@@ -64,6 +64,23 @@ Value ReadFile(const std::string& fileName)
     }
     throw std::runtime_error(fileName + ":" + std::to_string(line) + ": invalid JSON (" + reason + ")");
   }
+  catch (const nlohmann::json::exception& e)
+  {
+    // A number beyond a double's range (out_of_range.406) is not a parse
+    // error to nlohmann, and says no position.
+    std::string reason = e.what();
+    const std::size_t bracket = reason.find("] ");
+    if (bracket != std::string::npos)
+    {
+      reason = reason.substr(bracket + 2);
+    }
+    constexpr std::size_t longest = 80;
+    if (reason.size() > longest)
+    {
+      reason = reason.substr(0, longest) + "...";
+    }
+    throw std::runtime_error(fileName + ": invalid JSON (" + reason + ")");
+  }
 }
 
 void WriteFile(const std::string& fileName, const Value& value)

@@ -215,7 +215,8 @@ bool vtkCorpusLabeling::Run()
     {
       const AudioSignal audio = ReadAudio(folder + "/audio.wav");
       const SessionSync sync = SynchronizeSession(audio, frames, rate);
-      std::vector<std::string> warnings = sync.Warnings;
+      std::vector<std::string> warnings = audio.Warnings;
+      warnings.insert(warnings.end(), sync.Warnings.begin(), sync.Warnings.end());
       if (ClippedFraction(audio) > 0.001)
       {
         char clipped[64];

@@ -8,10 +8,51 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <stdexcept>
 
 namespace articulate
 {
+namespace
+{
+// The bytes a RIFF/WAVE file's header gives its data chunk; -1 when the file
+// is not RIFF/WAVE or has no data chunk header. libsndfile reads a cut WAV up
+// to its end without a word, so the header is read here.
+long long DeclaredWAVDataBytes(const std::string& fileName)
+{
+  std::FILE* f = std::fopen(fileName.c_str(), "rb");
+  if (!f)
+  {
+    return -1;
+  }
+  unsigned char head[12];
+  long long declared = -1;
+  if (std::fread(head, 1, 12, f) == 12 && std::memcmp(head, "RIFF", 4) == 0 && std::memcmp(head + 8, "WAVE", 4) == 0)
+  {
+    unsigned char chunk[8];
+    while (std::fread(chunk, 1, 8, f) == 8)
+    {
+      const unsigned long size = chunk[4] | (chunk[5] << 8) | (chunk[6] << 16) | (static_cast<unsigned long>(chunk[7]) << 24);
+      if (std::memcmp(chunk, "data", 4) == 0)
+      {
+        declared = static_cast<long long>(size);
+        break;
+      }
+      if (std::fseek(f, static_cast<long>(size + (size & 1)), SEEK_CUR) != 0)
+      {
+        break;
+      }
+    }
+  }
+  std::fclose(f);
+  return declared;
+}
+
+// A streaming writer's placeholder size ("as long as the file").
+constexpr long long StreamingDataSize = 0xFFFFFFFFLL;
+} // namespace
+
 AudioSignal ReadAudio(const std::string& fileName)
 {
   SF_INFO info{};
@@ -42,7 +83,46 @@ AudioSignal ReadAudio(const std::string& fileName)
     {
       sum += interleaved[static_cast<std::size_t>(i * info.channels + c)];
     }
+    // A float file can hold NaN or infinity; either would silence the
+    // voice-activity and the aligner's features without a word.
+    if (!std::isfinite(sum))
+    {
+      throw std::runtime_error(fileName + ": sample " + std::to_string(static_cast<long long>(i)) + " (at " +
+        std::to_string(static_cast<double>(i) / info.samplerate) + " s) is not a finite number");
+    }
     signal.Samples[static_cast<std::size_t>(i)] = static_cast<float>(sum / info.channels);
+  }
+  const int major = info.format & SF_FORMAT_TYPEMASK;
+  const long long declared = major == SF_FORMAT_WAV || major == SF_FORMAT_WAVEX ? DeclaredWAVDataBytes(fileName) : -1;
+  const int bytesPerFrame = [&] {
+    switch (info.format & SF_FORMAT_SUBMASK)
+    {
+      case SF_FORMAT_PCM_S8:
+      case SF_FORMAT_PCM_U8:
+      case SF_FORMAT_ULAW:
+      case SF_FORMAT_ALAW:
+        return info.channels;
+      case SF_FORMAT_PCM_16:
+        return 2 * info.channels;
+      case SF_FORMAT_PCM_24:
+        return 3 * info.channels;
+      case SF_FORMAT_PCM_32:
+      case SF_FORMAT_FLOAT:
+        return 4 * info.channels;
+      case SF_FORMAT_DOUBLE:
+        return 8 * info.channels;
+      default:
+        return 0; // compressed: no fixed size a frame
+    }
+  }();
+  if (declared > 0 && declared != StreamingDataSize && bytesPerFrame > 0 && declared / bytesPerFrame > read)
+  {
+    char message[256];
+    std::snprintf(message, sizeof(message),
+      "%s: the header announces %.2f s of audio but the file holds %.2f s (cut short?); read as far as it goes",
+      fileName.c_str(), static_cast<double>(declared / bytesPerFrame) / info.samplerate,
+      static_cast<double>(read) / info.samplerate);
+    signal.Warnings.emplace_back(message);
   }
   return signal;
 }

@@ -24,6 +24,8 @@ struct ARTICULATESPEECH_EXPORT AudioSignal
 {
   double SampleRate = 0.0;
   std::vector<float> Samples;
+  /// What ReadAudio noticed but could read past (a file cut short).
+  std::vector<std::string> Warnings;
 
   double GetDuration() const
   {
@@ -33,7 +35,10 @@ struct ARTICULATESPEECH_EXPORT AudioSignal
 
 /**
  * Reads an audio file (any format libsndfile reads), mixed down to mono.
- * Throws std::runtime_error "FILE: reason" (unreadable, empty, unsupported).
+ * Throws std::runtime_error "FILE: reason" (unreadable, empty, unsupported,
+ * a sample that is not a finite number). A file that holds less audio than
+ * its header announces (a WAV cut short by a full disk or a killed recorder)
+ * is read as far as it goes, with a warning in Warnings.
  */
 ARTICULATESPEECH_EXPORT AudioSignal ReadAudio(const std::string& fileName);
 

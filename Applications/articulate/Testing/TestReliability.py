@@ -3,6 +3,7 @@ outputs that are inputs or hold them are refused, folders the toolkit did not
 write are never replaced without --force, a failed run leaves the old result
 as it was, and damaged files give one line instead of a crash."""
 import hashlib
+import math
 import os
 import shutil
 import struct
@@ -241,6 +242,24 @@ for args, message in [
         (["align", audio, "--text", "", "-o", "said/empty.tsv"], "--text: the transcript is empty")]:
     rc, out, err = run(*args)
     check(rc in (1, 2) and err.count("\n") == 1 and message in err and len(err) < 200, "%s: %r" % (" ".join(args), err))
+# A recording cut in half (a full disk, a killed recorder): aligned as far as
+# it goes, with a warning; NaN in a float WAV: refused (it said "no speech").
+data = open(audio, "rb").read()
+with open(path("said", "half.wav"), "wb") as f:
+    f.write(data[:len(data) // 2])
+rc, out, err = run("align", path("said", "half.wav"), "--text", "Bobby ripped", "-o", "said/half.tsv")
+check(rc == 0 and "half.wav: the header announces" in err and "cut short" in err and os.path.exists(path("said", "half.tsv")),
+      "align of a cut WAV: %r" % err)
+samples = [0.1 * math.sin(k / 7.0) for k in range(16000)]
+samples[8000] = float("nan")
+payload = struct.pack("<%df" % len(samples), *samples)
+with open(path("said", "nan.wav"), "wb") as f:
+    f.write(b"RIFF" + struct.pack("<I", 36 + len(payload)) + b"WAVEfmt " +
+            struct.pack("<IHHIIHH", 16, 3, 1, 16000, 64000, 4, 32) + b"data" + struct.pack("<I", len(payload)) + payload)
+rc, out, err = run("align", path("said", "nan.wav"), "--text", "Bobby", "-o", "said/nan.tsv")
+check(refused(rc, err) and "nan.wav: sample 8000 (at 0.5" in err and "not a finite number" in err and
+      not os.path.exists(path("said", "nan.tsv")), "align of NaN audio: %r" % err)
+
 # A reference that cannot be read: refused before the alignment is written.
 rc, out, err = run("align", audio, "--text", "Bobby ripped the ledger.", "-o", "said/ref.tsv",
                    "--reference", "said/missing.TextGrid")

@@ -98,6 +98,8 @@ int TestCorpusManifest(int, char*[])
       ": reference.frame is past the end of sequence 'a'" },
     { "{\"format\": \"something-else\"}", ": format is 'something-else', expected 'articulate-corpus'" },
     { "", ":1: invalid JSON" },
+    // A number beyond a double (nlohmann's out_of_range, not a parse error).
+    { "{\"format\": \"articulate-corpus\", \"image_size\": [1e999, 120]}", ": invalid JSON (number overflow parsing '1e999')" },
   };
   int k = 0;
   for (const auto& b : bad)

@@ -10,7 +10,13 @@
 #include "vtkPronunciationDictionary.h"
 #include "vtkTable.h"
 
+#include <cmath>
+#include <cstdint>
 #include <fstream>
+#include <iterator>
+#include <limits>
+#include <stdexcept>
+#include <vector>
 #include <random>
 
 namespace
@@ -88,6 +94,43 @@ int TestSpeechBadInput(int, char*[])
       error = e.what();
     }
     ARTICULATE_CHECK(failures, error.find(file + ": cannot read audio") == 0, error);
+  }
+
+  // A WAV cut in half reads as far as it goes, with a warning saying so; a
+  // float WAV holding NaN is refused, naming the sample.
+  {
+    articulate::AudioSignal said = articulate::SpeakText("Bobby ripped the ledger.").Audio;
+    const std::string whole = articulate_test::Output("whole.wav"), cut = articulate_test::Output("cut.wav");
+    articulate::WriteAudio(whole, said);
+    std::ifstream in(whole, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::ofstream(cut, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+    const auto back = articulate::ReadAudio(whole);
+    const auto half = articulate::ReadAudio(cut);
+    ARTICULATE_CHECK(failures, back.Warnings.empty() && back.Samples.size() == said.Samples.size(), "the whole file");
+    ARTICULATE_CHECK(failures, half.Warnings.size() == 1 && half.Warnings[0].find(cut + ": the header announces") == 0 &&
+        std::abs(half.GetDuration() - 0.5 * said.GetDuration()) < 0.01,
+      (half.Warnings.empty() ? std::string("no warning") : half.Warnings[0]));
+
+    const std::string nan = articulate_test::Output("nan.wav");
+    std::vector<float> samples(1600, 0.25f);
+    samples[800] = std::numeric_limits<float>::quiet_NaN();
+    auto u32 = [](std::uint32_t v) { return std::string(reinterpret_cast<const char*>(&v), 4); };
+    auto u16 = [](std::uint16_t v) { return std::string(reinterpret_cast<const char*>(&v), 2); };
+    const std::string payload(reinterpret_cast<const char*>(samples.data()), samples.size() * 4);
+    std::ofstream(nan, std::ios::binary) << "RIFF" << u32(36 + payload.size()) << "WAVEfmt " << u32(16) << u16(3)
+                                         << u16(1) << u32(16000) << u32(64000) << u16(4) << u16(32) << "data"
+                                         << u32(payload.size()) << payload;
+    std::string error;
+    try
+    {
+      articulate::ReadAudio(nan);
+    }
+    catch (const std::runtime_error& e)
+    {
+      error = e.what();
+    }
+    ARTICULATE_CHECK(failures, error.find(nan + ": sample 800 (at 0.05") == 0 && error.find("not a finite number") != std::string::npos, error);
   }
 
   // Words no dictionary has: with espeak-ng they are guessed (and said so);
