@@ -83,6 +83,10 @@ check(rc == 0 and replaced.get("frames_recorded") == 5 and
 # A region larger than the camera's sensor (a segfault once).
 rc, out, err = run("capture", "--camera", "Fake_1", "-o", "huge", "--frames", "3", "--size", "100000x100000")
 check(rc == 1 and err.count("\n") == 1 and "does not fit the camera" in err, "capture --size 100000x100000: %r" % err)
+# A frame rate of 0 (accepted once, then a division by it).
+rc, out, err = run("capture", "--camera", "Fake_1", "-o", "still", "--frames", "3", "--rate", "0")
+check(rc in (1, 2) and err.count("\n") == 1 and "--rate" in err and not os.path.exists(os.path.join(work, "still")),
+      "capture --rate 0: %r" % err)
 
 # The live view (a render window; the tests run under Xvfb).
 rc, out, err = run("capture", "--camera", "Fake_1", "-o", "viewed", "--frames", "40", "--size", "160x120", "--view")
