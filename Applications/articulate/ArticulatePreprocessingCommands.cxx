@@ -4,6 +4,8 @@
 
 #include "ArticulateCorpusLayout.h"
 #include "ArticulateCorpusLock.h"
+#include "ArticulateProvenance.h"
+#include "vtkArticulateAtomicFile.h"
 
 #include "vtkHoleFillFilter.h"
 #include "vtkMouthCavityFilter.h"
@@ -54,13 +56,29 @@ void RunPreprocess(const PreprocessOptions& o)
   int done = 0;
   const std::vector<std::string> ids = CorpusSequenceIds(o.Corpus);
   const CorpusLock lock(o.Corpus, "preprocess"); // one run at a time writes into a corpus
+  // Every sequence's scans are there before any is cleaned: a later missing
+  // one would otherwise fail the run after the earlier ones were done.
   for (const std::string& id : ids)
   {
-    const std::string scans = o.Corpus + "/sequences/" + id + "/scans.pvd";
-    if (!Exists(scans))
+    if (!Exists(layout::SequenceScans(o.Corpus, id)))
     {
-      throw CommandError(scans + ": no scan sequence (decode the camera images first: articulate decode " + o.Corpus + ")");
+      throw CommandError(layout::SequenceScans(o.Corpus, id) +
+        ": no scan sequence (decode the camera images first: articulate decode " + o.Corpus + ")");
     }
+  }
+  // preprocessed/ is replaced as a whole once every sequence is done: a run
+  // cut short leaves the old one whole, never a mix of the two.
+  TemporaryFolder staged(o.Corpus + "/preprocessed", "articulate preprocess");
+  const json::Value settings = { { "roi", { roi[0], roi[1], roi[2], roi[3] } }, { "edges", o.Edges },
+    { "depth_jump_mm", o.DepthJump }, { "cavity_depth_mm", o.CavityDepth }, { "max_hole_pixels", o.MaximumHole },
+    { "mouth", !o.NoMouth }, { "holes", !o.NoHoles }, { "stripes", !o.NoStripes } };
+  for (const std::string& id : ids)
+  {
+    const std::string scans = layout::SequenceScans(o.Corpus, id);
+    Provenance made;
+    made.Stage = "preprocess";
+    made.Inputs = RecordCollection(o.Corpus, "sequences/" + id + "/scans.pvd");
+    made.Settings = settings;
     vtkNew<vtkScanSequenceReader> reader;
     ObserveErrors(reader);
     reader->SetFileName(scans.c_str());
@@ -96,7 +114,7 @@ void RunPreprocess(const PreprocessOptions& o)
       stripes->SetInputConnection(last->GetOutputPort());
       last = stripes;
     }
-    const std::string folder = layout::PreprocessedFolder(o.Corpus, id);
+    const std::string folder = staged.GetPath() + "/" + id;
     MakeDirectories(folder);
     vtkNew<vtkScanSequenceWriter> writer;
     writer->SetInputConnection(last->GetOutputPort());
@@ -123,11 +141,13 @@ void RunPreprocess(const PreprocessOptions& o)
     {
       Say("[preprocess] " + id + ": frame " + std::to_string(d.first) + " left out: " + d.second);
     }
+    WriteProvenance(folder, made);
     const int* r = mouth->GetUsedRegionOfInterest();
     Verbose("[preprocess] " + id + ": mouth region " + std::to_string(r[0]) + "-" + std::to_string(r[1]) + " x " +
       std::to_string(r[2]) + "-" + std::to_string(r[3]));
     ++done;
   }
+  staged.Commit();
   Say("[preprocess] " + std::to_string(done) + " sequences to preprocessed/<id>/scans.pvd (teeth and tongue removed" +
     std::string(o.NoHoles ? "" : ", holes filled") + std::string(o.NoStripes ? "" : ", stripes smoothed") + ")");
 }

@@ -27,6 +27,7 @@ vtk_module_add_module(Articulate::Core
     ArticulateCorpusLock.cxx
     ArticulateFrameLabels.cxx
     ArticulateImageFiles.cxx
+    ArticulateProvenance.cxx
     ArticulateSubdivision.cxx
     vtkArticulateAtomicFile.cxx
     vtkArticulateTSV.cxx
@@ -41,6 +42,7 @@ vtk_module_add_module(Articulate::Core
     ArticulateCorpusLock.h
     ArticulateFrameLabels.h
     ArticulateImageFiles.h
+    ArticulateProvenance.h
     ArticulateSubdivision.h
     ArticulateTimeSteps.h
     ArticulateSmoothstep.h

@@ -989,6 +989,15 @@ std::vector<PhonemeSegment> ParseSegments(const std::string& text, SegmentFormat
       throw SegmentFormatError(source, 0, "unknown segment format");
   }
   ValidateSegments(segments, source);
+  // Within the validation's 1 ns tolerance (a CTM's start + duration rounds
+  // so), times are snapped: no segment starts before 0 or before the one
+  // before it ends, none ends before it starts.
+  for (std::size_t k = 0; k < segments.size(); ++k)
+  {
+    auto& s = segments[k];
+    s.Start = std::max(s.Start, k > 0 ? segments[k - 1].End : 0.0);
+    s.End = std::max(s.End, s.Start);
+  }
   return segments;
 }
 

@@ -121,7 +121,9 @@ ARTICULATECORE_EXPORT std::vector<std::string> ListTextGridTiers(
 
 /**
  * Parses decoded text in the given format. Labels are returned as written
- * (blank labels as ""). The segments are checked by ValidateSegments.
+ * (blank labels as ""). The segments are checked by ValidateSegments; times
+ * within its 1 ns tolerance are snapped, so that no segment starts before 0
+ * or before the previous one ends, or ends before it starts.
  */
 ARTICULATECORE_EXPORT std::vector<PhonemeSegment> ParseSegments(const std::string& text,
   SegmentFormat format, const std::string& source, const SegmentReadOptions& options = {});

@@ -14,6 +14,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <stdexcept>
 
 vtkStandardNewMacro(vtkCoefficientTableReader);
@@ -64,7 +65,13 @@ int vtkCoefficientTableReader::RequestData(vtkInformation*, vtkInformationVector
         auto integers = vtkSmartPointer<vtkIntArray>::New();
         for (std::size_t r = 0; r < tsv.Rows.size(); ++r)
         {
-          integers->InsertNextValue(static_cast<int>(number(r, c.File)));
+          const double value = number(r, c.File);
+          if (!(std::abs(value) <= std::numeric_limits<int>::max()) || value != std::floor(value))
+          {
+            throw std::runtime_error(this->FileName + ":" + std::to_string(tsv.Lines[r]) + ": " + c.File + " '" +
+              tsv.Get(r, c.File).substr(0, 40) + "' is not a whole number in range");
+          }
+          integers->InsertNextValue(static_cast<int>(value));
         }
         column = integers;
       }

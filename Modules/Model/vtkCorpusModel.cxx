@@ -6,6 +6,7 @@
 #include "ArticulateCorpusLock.h"
 #include "ArticulateFrameLabels.h"
 #include "RegistrationSummary.h"
+#include "ArticulateProvenance.h"
 #include "vtkArticulateArrayNames.h"
 #include "vtkArticulateAtomicFile.h"
 #include "vtkCallbackCommand.h"
@@ -100,6 +101,48 @@ vtkTable* vtkCorpusModel::GetCoefficients()
   return this->Coefficients;
 }
 
+namespace
+{
+// Every registered sequence is as registration.json (the last complete
+// register run) says, and no older than the scans it was made from: a
+// register run cut short leaves sequences of another map size or reference
+// beside the old summary, and a sequence preprocessed or decoded again
+// leaves its meshes stale.
+void CheckRegisteredSequences(const std::string& corpus, const articulate::RegistrationSummary& registration,
+  const std::vector<std::string>& ids, const std::vector<std::string>& expressionIds)
+{
+  using namespace articulate;
+  for (const auto* list : { &ids, &expressionIds })
+  {
+    for (const std::string& id : *list)
+    {
+      const std::string folder = layout::RegisteredSequenceFolder(corpus, id);
+      Provenance made;
+      if (!ReadProvenance(folder, made))
+      {
+        continue; // registered by an earlier version
+      }
+      const json::Value& s = made.Settings;
+      const bool sameMap = s.value("map_size", json::Value::array()) ==
+        json::Value::array({ registration.MapSize[0], registration.MapSize[1] });
+      const bool sameReference = s.value("reference_sequence", "") == registration.ReferenceSequence &&
+        s.value("reference_frame", -1) == registration.ReferenceFrame;
+      if (!sameMap || !sameReference || s.value("mode", "") != registration.Mode)
+      {
+        throw std::runtime_error(folder + ": registered with a " + s.value("map_size", json::Value::array()).dump() +
+          " map to " + s.value("reference_sequence", std::string("?")) + ":" +
+          std::to_string(s.value("reference_frame", -1)) + " (" + s.value("mode", std::string("?")) + "), but " +
+          layout::RegistrationSummary(corpus) + " says [" + std::to_string(registration.MapSize[0]) + "," +
+          std::to_string(registration.MapSize[1]) + "] to " + registration.ReferenceSequence + ":" +
+          std::to_string(registration.ReferenceFrame) + " (" + registration.Mode +
+          "): a register run was cut short; run articulate register " + corpus + " again");
+      }
+      CheckInputsUnchanged(corpus, made, folder);
+    }
+  }
+}
+} // namespace
+
 bool vtkCorpusModel::Run()
 {
   this->Model = nullptr;
@@ -165,6 +208,7 @@ bool vtkCorpusModel::Run()
       inputs.push_back(articulate::FolderOfFile(layout::RegisteredFrames(corpus, id)));
     }
     CheckOutputAgainstInputs(out, inputs);
+    CheckRegisteredSequences(corpus, registration, ids, expressionIds);
 
     // The sequences with frames to learn from, and their labels.
     std::vector<vtkSmartPointer<vtkRegisteredMeshReader>> readers;

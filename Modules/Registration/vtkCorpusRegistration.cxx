@@ -1,5 +1,7 @@
 #include "vtkCorpusRegistration.h"
 
+#include "ArticulateProvenance.h"
+
 #include "ArticulateAlgorithmErrors.h"
 #include "ArticulateCorpusLock.h"
 #include "ArticulateCorpusLayout.h"
@@ -47,20 +49,54 @@ namespace
 {
 const char* const ModeNames[] = { "multistage", "absolute", "relative", "literal" };
 
-// The scans a sequence is registered from: preprocessed when they exist.
-std::string ScansOf(const std::string& corpus, const std::string& id)
+// The scans a sequence is registered from, relative to the corpus:
+// preprocessed when they exist.
+std::string ScansRelativeOf(const std::string& corpus, const std::string& id)
 {
-  const std::string preprocessed = articulate::layout::PreprocessedScans(corpus, id);
-  if (std::filesystem::exists(preprocessed))
+  const std::string preprocessed = "preprocessed/" + id + "/scans.pvd";
+  if (std::filesystem::exists(corpus + "/" + preprocessed))
   {
     return preprocessed;
   }
-  const std::string raw = articulate::layout::SequenceScans(corpus, id);
-  if (!std::filesystem::exists(raw))
+  const std::string raw = "sequences/" + id + "/scans.pvd";
+  if (!std::filesystem::exists(corpus + "/" + raw))
   {
-    throw std::runtime_error(raw + ": no scan sequence (articulate decode " + corpus + " first)");
+    throw std::runtime_error(corpus + "/" + raw + ": no scan sequence (articulate decode " + corpus + " first)");
   }
   return raw;
+}
+
+std::string ScansOf(const std::string& corpus, const std::string& id)
+{
+  return corpus + "/" + ScansRelativeOf(corpus, id);
+}
+
+// Before any sequence is registered: every sequence has scans, all of them
+// preprocessed or none (a preprocess cut short would otherwise mix cleaned
+// and raw scans silently), and no preprocessed sequence is older than the
+// scans it was made from (a sequence decoded or simulated again).
+void CheckScanInputs(const std::string& corpus, const std::vector<std::string>& ids)
+{
+  std::vector<std::string> preprocessed, raw;
+  for (const std::string& id : ids)
+  {
+    (ScansRelativeOf(corpus, id).compare(0, 13, "preprocessed/") == 0 ? preprocessed : raw).push_back(id);
+  }
+  if (!preprocessed.empty() && !raw.empty())
+  {
+    throw std::runtime_error(corpus + "/preprocessed: holds sequence " + preprocessed.front() + " but not " +
+      raw.front() + " (a preprocess run cut short?): run articulate preprocess " + corpus +
+      " again, or remove preprocessed/ to register the raw scans");
+  }
+  for (const std::string& id : preprocessed)
+  {
+    articulate::Provenance made;
+    const std::string folder = articulate::layout::PreprocessedFolder(corpus, id);
+    if (articulate::ReadProvenance(folder, made))
+    {
+      articulate::CheckInputsUnchanged(corpus, made, folder);
+    }
+  }
 }
 
 // The first message of the inner objects that failed.
@@ -426,6 +462,14 @@ articulate::RegisteredSequenceSummary vtkCorpusRegistration::RegisterOne(
                                            resample->GetErrorMessage(), quality->GetErrorMessage() },
                                            writer->GetErrorMessage()));
   }
+  // What these meshes were made from and how, for the stages after this one.
+  articulate::Provenance made;
+  made.Stage = "register";
+  made.Inputs = articulate::RecordCollection(this->Corpus, ScansRelativeOf(this->Corpus, id));
+  made.Settings = { { "map_size", { this->MapSize[0], this->MapSize[1] } }, { "mode", this->GetModeName() },
+    { "reference_sequence", ref.Id }, { "reference_frame", ref.Frame }, { "levels", this->PyramidLevels },
+    { "crop", this->Crop }, { "icp", this->RefineWithICP } };
+  articulate::WriteProvenance(partial, made);
   output.Commit();
   common = quality->GetCommonVertices();
   return quality->GetSummary(id, frames);
@@ -472,6 +516,7 @@ bool vtkCorpusRegistration::Run()
     // One run at a time writes into a corpus: rank 0 holds the lock for all.
     const auto lock = LockOnFirstRank(this->Corpus, "register", rank,
       ranks > 1 ? std::function<void(int&)>([this](int& locked) { this->Controller->Broadcast(&locked, 1, 0); }) : nullptr);
+    CheckScanInputs(this->Corpus, ids);
     MakeDirectories(layout::RegisteredFolder(this->Corpus));
     std::map<std::string, Sequence> tracked;
     Reference ref;

@@ -151,6 +151,71 @@ if mpirun:
 else:
     print("mpirun not found: the MPI run is not checked")
 
+# Provenance (Core's ArticulateProvenance.h): each stage's output records
+# what it was made from, and a later stage refuses stale or mixed inputs.
+other = [s for s in sorted(os.listdir(path("c", "sequences"))) if s != reference][0]
+
+
+def edited(file, change):
+    """Runs change(text) -> text on a file; returns a function that puts the original back."""
+    original = open(file, "rb").read()
+    with open(file, "w") as f:
+        f.write(change(original.decode()))
+    def restore():
+        with open(file, "wb") as f:
+            f.write(original)
+    return restore
+
+
+model_before = open(path("c", "model", "model.json")).read()
+# A register run cut short: one sequence of another map size beside the old summary.
+def larger_map(text):
+    record = json.loads(text)
+    record["settings"]["map_size"] = [128, 128]
+    return json.dumps(record)
+
+
+restore = edited(path("c", "registered", other, "provenance.json"), larger_map)
+rc, out, err = run("model", "c", "--components", "12")
+check(rc == 1 and "registered/%s: registered with a [128,128] map" % other in last_line(err) and
+      "a register run was cut short" in last_line(err) and open(path("c", "model", "model.json")).read() == model_before,
+      "model over a register run cut short: %r" % last_line(err))
+restore()
+# Scans preprocessed again after the registration: the meshes are stale.
+restore = edited(path("c", "preprocessed", reference, "scans.pvd"), lambda t: t + "\n")
+rc, out, err = run("model", "c", "--components", "12")
+check(rc == 1 and "made by articulate register from preprocessed/%s/scans.pvd, which has changed since" % reference
+      in last_line(err), "model over stale meshes: %r" % last_line(err))
+# The same bytes back (a new time): read as unchanged, by their hash.
+restore()
+rc, out, err = run("model", "c", "--components", "4", "-o", path("c", "model-4"))
+check(rc == 0, "model after the scans were put back unchanged: %r" % last_line(err))
+# A sequence decoded again after preprocessing: register refuses the stale cleaned scans.
+restore = edited(path("c", "sequences", reference, "scans.pvd"), lambda t: t + "\n")
+rc, out, err = run("register", "c", "--map", "64x64")
+check(rc == 1 and "preprocessed/%s: made by articulate preprocess from sequences/%s/scans.pvd, which has changed since"
+      % (reference, reference) in last_line(err) and "run articulate preprocess" in last_line(err),
+      "register over stale preprocessed scans: %r" % last_line(err))
+restore()
+# A preprocess run cut short: one sequence preprocessed, the other not.
+shutil.move(path("c", "preprocessed", other), path("c", "aside"))
+registration_before = open(path("c", "registered", "registration.json")).read()
+rc, out, err = run("register", "c", "--map", "64x64")
+check(rc == 1 and "holds sequence %s but not %s" % (reference, other) in last_line(err) and
+      open(path("c", "registered", "registration.json")).read() == registration_before,
+      "register over a mix of preprocessed and raw scans: %r" % last_line(err))
+shutil.move(path("c", "aside"), path("c", "preprocessed", other))
+# preprocess checks every sequence before it starts, and replaces preprocessed/ as a whole.
+pre_before = sorted(os.listdir(path("c", "preprocessed", reference, "scans")))
+shutil.move(path("c", "sequences", other, "scans.pvd"), path("c", "scans.pvd.aside"))
+rc, out, err = run("preprocess", "c")
+check(rc == 1 and "sequences/%s/scans.pvd: no scan sequence" % other in last_line(err) and
+      sorted(os.listdir(path("c", "preprocessed", reference, "scans"))) == pre_before and
+      os.path.exists(path("c", "preprocessed", other, "scans.pvd")) and
+      not [f for f in os.listdir(path("c")) if f.startswith(".preprocessed")],
+      "preprocess with a sequence missing: %r" % last_line(err))
+shutil.move(path("c", "scans.pvd.aside"), path("c", "sequences", other, "scans.pvd"))
+
 # Bad input: one line each; a failed run keeps the model that was there.
 kept = open(path("c", "model", "model.json")).read()
 for args, message in [(["model", "nowhere"], "nowhere/registered/registration.json: cannot open"),

@@ -4,6 +4,7 @@
 // before a reader sees them, and .pvd collections read strictly.
 #include "ArticulateCollectionFile.h"
 #include "ArticulateImageFiles.h"
+#include "ArticulateProvenance.h"
 #include "ArticulateTestCheck.h"
 #include "vtkArticulateAtomicFile.h"
 #include "vtkImageData.h"
@@ -18,6 +19,7 @@
 #include <string>
 
 #include <unistd.h>
+#include <utime.h>
 
 namespace
 {
@@ -159,5 +161,39 @@ int TestOutputFolders(int, char*[])
                             "</Collection></VTKFile>");
   ARTICULATE_CHECK(failures, ErrorOf([&] { ReadCollection(root + "/twice.pvd"); }).find("listed twice (a and b)") != std::string::npos, "a repeated timestep");
   ARTICULATE_CHECK(failures, ErrorOf([&] { ReadCollection(root + "/text.pvd"); }).find("timestep 'one', not a number") != std::string::npos, "a timestep that is not a number");
+
+  // Provenance: a collection and its frames recorded, written, read back;
+  // unchanged inputs pass (also with new times, by their hash), changed or
+  // missing ones are named.
+  MakeDirectories(root + "/corpus/scans");
+  MakeDirectories(root + "/corpus/out");
+  Write(root + "/corpus/scans/a.vti", "frame a");
+  Write(root + "/corpus/scans/b.vti", "frame b");
+  WriteCollection(root + "/corpus/scans.pvd", { { 0.0, "scans/a.vti" }, { 0.025, "scans/b.vti" } });
+  Provenance made;
+  made.Stage = "preprocess";
+  made.Inputs = RecordCollection(root + "/corpus", "scans.pvd");
+  made.Settings = { { "roi", { 0, 1, 2, 3 } } };
+  WriteProvenance(root + "/corpus/out", made);
+  Provenance back;
+  const bool read = ReadProvenance(root + "/corpus/out", back);
+  ARTICULATE_CHECK(failures, read && back.Stage == "preprocess" && back.Inputs.size() == 3 &&
+      back.Inputs[2].File == "scans/b.vti" && back.Inputs[2].Size == 7 && back.Inputs[2].Hash == made.Inputs[2].Hash &&
+      back.Inputs[2].Modified == made.Inputs[2].Modified && back.Settings == made.Settings,
+    "provenance round trip");
+  Provenance none;
+  ARTICULATE_CHECK(failures, !ReadProvenance(root + "/corpus/scans", none), "no record: an output of an earlier version");
+  auto unchanged = [&] { return ErrorOf([&] { CheckInputsUnchanged(root + "/corpus", back, "out"); }); };
+  ARTICULATE_CHECK(failures, unchanged().empty(), unchanged());
+  Write(root + "/corpus/scans/b.vti", "frame b"); // the same bytes, a new time
+  ::utime((root + "/corpus/scans/b.vti").c_str(), nullptr);
+  ARTICULATE_CHECK(failures, unchanged().empty(), "the same bytes at a new time: " << unchanged());
+  Write(root + "/corpus/scans/b.vti", "frame c"); // the same size, other bytes
+  ARTICULATE_CHECK(failures,
+    unchanged().find("out: made by articulate preprocess from scans/b.vti, which has changed since (7 bytes then, 7 now): "
+                     "run articulate preprocess " + root + "/corpus again") == 0,
+    unchanged());
+  std::remove((root + "/corpus/scans/b.vti").c_str());
+  ARTICULATE_CHECK(failures, unchanged().find("from scans/b.vti, which is gone") != std::string::npos, unchanged());
   return failures ? EXIT_FAILURE : EXIT_SUCCESS;
 }

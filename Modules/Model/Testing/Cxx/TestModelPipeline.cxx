@@ -11,6 +11,7 @@
 #include "vtkArticulateArrayNames.h"
 #include "vtkArticulateAtomicFile.h"
 #include "vtkCallbackCommand.h"
+#include "ArticulateAlgorithmErrors.h"
 #include "vtkCoefficientTableReader.h"
 #include "vtkCoefficientTableWriter.h"
 #include "vtkDataArray.h"
@@ -291,6 +292,25 @@ int TestModelPipeline(int, char*[])
   }
   ARTICULATE_CHECK(failures, same && tableReader->GetNumberOfCoefficients() == 10, "coefficients.tsv round trip: "
       << tableReader->GetErrorMessage() << " " << back->GetNumberOfRows() << "x" << back->GetNumberOfColumns());
+
+  // A frame number beyond an int (undefined behaviour in the cast once; the
+  // fuzzer found it): refused with its line.
+  {
+    std::ifstream in(tableFile);
+    std::string header, first;
+    std::getline(in, header);
+    std::getline(in, first);
+    const std::string bad = corpus + "/model/huge-frame.tsv";
+    // The sequence column, then the frame's.
+    const std::size_t frameAt = first.find('\t') + 1;
+    std::ofstream(bad) << header << "\n" << first.substr(0, frameAt) << "1e18" << first.substr(first.find('\t', frameAt)) << "\n";
+    vtkNew<vtkCoefficientTableReader> badReader;
+    articulate::QuietMessages(badReader);
+    badReader->SetFileName(bad.c_str());
+    badReader->Update();
+    ARTICULATE_CHECK(failures, std::string(badReader->GetErrorMessage()).find(bad + ":2: frame '1e18' is not a whole number in range") == 0,
+      badReader->GetErrorMessage());
+  }
 
   // Reconstruction of one sequence's rows as a time series (Eq. 8.15).
   vtkNew<vtkModelReconstruction> faces;
