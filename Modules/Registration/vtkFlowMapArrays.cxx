@@ -11,6 +11,8 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnsignedCharArray.h"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace articulate
@@ -75,6 +77,27 @@ FlowMap ReadFlowMap(vtkImageData* image, const std::vector<std::string>& arrays,
     AddChannels(array, map);
   }
   ReadValid(image, map);
+  // A NaN in a matched channel turns every comparison with it false, and the
+  // flow comes out plausible but made up: such a cell must be marked invalid.
+  std::size_t notFinite = 0;
+  std::string first;
+  const std::size_t cells = static_cast<std::size_t>(map.Width) * static_cast<std::size_t>(map.Height);
+  for (std::size_t k = 0; k < cells; ++k)
+  {
+    const bool bad = std::any_of(map.Channels.begin(), map.Channels.end(),
+      [k](const std::vector<float>& channel) { return k < channel.size() && !std::isfinite(channel[k]); });
+    if (bad && (map.Valid.empty() || map.Valid[k]) && notFinite++ == 0)
+    {
+      first = "cell " + std::to_string(k % static_cast<std::size_t>(map.Width)) + "," +
+        std::to_string(k / static_cast<std::size_t>(map.Width));
+    }
+  }
+  if (notFinite > 0)
+  {
+    throw std::runtime_error(what + ": a value that is not a finite number (NaN or infinite) at " + first +
+      " of a channel it is matched on (valid cells holding one: " + std::to_string(notFinite) +
+      "); mark such cells invalid (Valid = 0)");
+  }
   return map;
 }
 

@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace
 {
@@ -157,6 +158,30 @@ int TestFlowFilters(int, char*[])
   ARTICULATE_CHECK(failures,
     std::string(mismatched->GetErrorMessage()).find("the map is 200x160, the flow 40x30") != std::string::npos,
     mismatched->GetErrorMessage());
+  // NaN in a valid cell of a matched channel (a plausible flow came out
+  // once): refused; the same NaN in a cell marked invalid is ignored.
+  vtkNew<vtkImageData> poisoned;
+  poisoned->DeepCopy(a.Map->GetOutput());
+  vtkDataArray* texture = poisoned->GetPointData()->GetArray(articulate::names::Texture);
+  vtkDataArray* valid = poisoned->GetPointData()->GetArray(articulate::names::Valid);
+  vtkIdType cell = 0;
+  while (cell < poisoned->GetNumberOfPoints() && valid->GetTuple1(cell) == 0)
+  {
+    ++cell;
+  }
+  texture->SetTuple1(cell, std::numeric_limits<double>::quiet_NaN());
+  vtkNew<vtkOpticalFlow> nan;
+  nan->SetInputData(0, poisoned);
+  nan->SetTargetConnection(a.Map->GetOutputPort());
+  nan->Update();
+  ARTICULATE_CHECK(failures,
+    std::string(nan->GetErrorMessage()).find("map A: a value that is not a finite number (NaN or infinite) at cell ") == 0 &&
+      std::string(nan->GetErrorMessage()).find("(valid cells holding one: 1)") != std::string::npos,
+    nan->GetErrorMessage());
+  valid->SetTuple1(cell, 0);
+  poisoned->Modified();
+  nan->Update();
+  ARTICULATE_CHECK(failures, std::string(nan->GetErrorMessage()).empty(), "NaN in an invalid cell: " << nan->GetErrorMessage());
   vtkObject::GlobalWarningDisplayOn();
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
