@@ -43,7 +43,8 @@ int Run(const std::function<void()>& command)
   }
   catch (const std::exception& e)
   {
-    std::string what = e.what();
+    // The outputs by their own names, not the temporary ones they were built under.
+    std::string what = articulate::OutputNamesIn(e.what());
     // One line, whatever the message held.
     for (auto& c : what)
     {

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <regex>
 #include <stdexcept>
 
 #include <climits>
@@ -373,5 +374,11 @@ void WriteFileAtomically(const std::string& fileName, const std::string& bytes)
     }
   }
   file.Commit();
+}
+std::string OutputNamesIn(const std::string& message)
+{
+  // ".NAME.part-PID-N" -> "NAME": a dot at a path part's start, the name, then the tag.
+  static const std::regex temporary(R"((^|[/\s'"(])\.([^/\s]+?)\.part-[0-9]+-[0-9]+)");
+  return std::regex_replace(message, temporary, "$1$2");
 }
 } // namespace articulate

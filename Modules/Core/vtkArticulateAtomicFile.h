@@ -126,6 +126,13 @@ private:
 ARTICULATECORE_EXPORT void CheckOutputAgainstInputs(
   const std::string& output, const std::vector<std::string>& inputs);
 
+/**
+ * A message with every temporary name of an output (".NAME.part-PID-N", as
+ * AtomicFile and TemporaryFolder make them) given as the output's own name
+ * NAME: what the user asked for, not where it was being assembled.
+ */
+ARTICULATECORE_EXPORT std::string OutputNamesIn(const std::string& message);
+
 /// Writes bytes to a file atomically; throws std::runtime_error
 /// "FILE: reason" on failure, leaving no file behind.
 ARTICULATECORE_EXPORT void WriteFileAtomically(const std::string& fileName, const std::string& bytes);

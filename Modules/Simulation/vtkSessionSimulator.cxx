@@ -28,6 +28,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <memory>
 #include <mutex>
 #include <random>
 #include <sstream>
@@ -149,7 +151,16 @@ bool vtkSessionSimulator::Write()
     }
     // The face first: a bad mesh fails before anything is written.
     const ParametricHead head = LoadFace(this->FaceFileName, this->LandmarksFileName, 2, FaceShapeOf(this->FaceShape));
-    const std::string out = this->OutputDirectory;
+    // A new corpus appears whole or not at all (a full disk left a folder
+    // without corpus.json once); into an existing one, each sequence is
+    // replaced as a whole.
+    std::unique_ptr<TemporaryFolder> whole;
+    std::error_code error;
+    if (!std::filesystem::exists(this->OutputDirectory, error) || std::filesystem::is_empty(this->OutputDirectory, error))
+    {
+      whole = std::make_unique<TemporaryFolder>(this->OutputDirectory, "vtkSessionSimulator");
+    }
+    const std::string out = whole ? whole->GetPath() : this->OutputDirectory;
     MakeDirectories(out + "/sequences");
     MakeDirectories(out + "/truth");
     WriteFileAtomically(out + "/truth/face-shape.json", head.GetShape().ToJSON());
@@ -542,6 +553,10 @@ bool vtkSessionSimulator::Write()
     if (!manifest->Write(out + "/corpus.json"))
     {
       throw std::runtime_error(manifest->GetErrorMessage());
+    }
+    if (whole)
+    {
+      whole->Commit();
     }
   }
   catch (const std::exception& e)

@@ -5,8 +5,11 @@ as it was, and damaged files give one line instead of a crash."""
 import hashlib
 import math
 import os
+import resource
 import shutil
+import signal
 import struct
+import subprocess
 import sys
 
 from articulate_cli_test import CommandLineTest
@@ -279,6 +282,21 @@ for name, message in (("wide.tsv", "segment 1 (AA, 0-500 s) lies outside the rec
     rc, out, err = run("label", "s1", "--segments", name)
     check(refused(rc, err) and message in err and not os.path.exists(path("s1", "sequences", "short-01", "labels.tsv")),
           "label --segments %s: %r" % (name, err))
+
+# ---------------------------------------------------------------- a full disk
+# Files may grow to 16 kB only (RLIMIT_FSIZE: each write past it fails as on a
+# full disk). A new corpus appears whole or not at all: no folder, no
+# temporary one, and the message names the output, not its temporary name.
+def limited():
+    resource.setrlimit(resource.RLIMIT_FSIZE, (16384, 16384))
+    signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+
+
+p = subprocess.run([sys.argv[1], "simulate", "-o", "full", "--count", "1", "--size", "160x120"], cwd=work,
+                   capture_output=True, text=True, preexec_fn=limited)
+check(refused(p.returncode, p.stderr) and "write failed" in p.stderr and ".part-" not in p.stderr and
+      "full/sequences/short-01/" in p.stderr and not os.path.exists(path("full")) and not leftovers(work),
+      "simulate onto a full disk: %r" % p.stderr)
 
 # ---------------------------------------------------------------- manifests
 os.makedirs(path("deep"))

@@ -162,6 +162,15 @@ int TestOutputFolders(int, char*[])
   ARTICULATE_CHECK(failures, ErrorOf([&] { ReadCollection(root + "/twice.pvd"); }).find("listed twice (a and b)") != std::string::npos, "a repeated timestep");
   ARTICULATE_CHECK(failures, ErrorOf([&] { ReadCollection(root + "/text.pvd"); }).find("timestep 'one', not a number") != std::string::npos, "a timestep that is not a number");
 
+  // Messages name outputs, not the temporary names they are built under.
+  ARTICULATE_CHECK(failures,
+    OutputNamesIn(".s.part-1733-0/sequences/.short-01.part-1733-3/scans.pvd: write failed (disk full?)") ==
+      "s/sequences/short-01/scans.pvd: write failed (disk full?)",
+    OutputNamesIn(".s.part-1733-0/sequences/.short-01.part-1733-3/scans.pvd: write failed (disk full?)"));
+  ARTICULATE_CHECK(failures, OutputNamesIn("/a/.model.part-12-0/model.json and 'b/.x.tsv.part-3-4'") ==
+      "/a/model/model.json and 'b/x.tsv'", OutputNamesIn("/a/.model.part-12-0/model.json and 'b/.x.tsv.part-3-4'"));
+  ARTICULATE_CHECK(failures, OutputNamesIn("a/.hidden/b.part.txt") == "a/.hidden/b.part.txt", "a user's hidden name kept");
+
   // Provenance: a collection and its frames recorded, written, read back;
   // unchanged inputs pass (also with new times, by their hash), changed or
   // missing ones are named.
