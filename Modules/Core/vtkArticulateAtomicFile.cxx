@@ -13,6 +13,9 @@
 
 #include <dirent.h>
 #include <sys/stat.h>
+#include <csignal>
+#include <vector>
+
 #include <unistd.h>
 
 namespace articulate
@@ -310,11 +313,60 @@ void ReplaceFolder(const std::string& partial, const std::string& target)
   }
 }
 
+void RecoverAbandonedOutputs(const std::string& folder)
+{
+  static const std::regex temporary(R"(\.(.+)\.(part|old)-([0-9]+)-[0-9]+)");
+  DIR* dir = ::opendir(folder.c_str());
+  if (!dir)
+  {
+    return;
+  }
+  std::vector<std::string> names;
+  while (const dirent* entry = ::readdir(dir))
+  {
+    names.emplace_back(entry->d_name);
+  }
+  ::closedir(dir);
+  for (const std::string& name : names)
+  {
+    std::smatch m;
+    if (!std::regex_match(name, m, temporary))
+    {
+      continue;
+    }
+    const long pid = std::strtol(m[3].str().c_str(), nullptr, 10);
+    // Alive (or not ours to ask about): its run may still need it.
+    if (pid <= 0 || ::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH)
+    {
+      continue;
+    }
+    const std::string path = folder + "/" + name;
+    const std::string target = folder + "/" + m[1].str();
+    struct stat s;
+    const bool targetThere = ::lstat(target.c_str(), &s) == 0;
+    if (m[2] == "old" && !targetThere)
+    {
+      // Killed between moving the old version aside and the new one in:
+      // the old version is the only one, and goes back under its name.
+      std::rename(path.c_str(), target.c_str());
+    }
+    else if (IsFolder(path))
+    {
+      RemoveDirectory(path);
+    }
+    else
+    {
+      std::remove(path.c_str());
+    }
+  }
+}
+
 TemporaryFolder::TemporaryFolder(const std::string& target, const std::string& writer, bool force)
   : Target(target)
   , Path(TemporaryFolderFor(target))
   , Force(force)
 {
+  RecoverAbandonedOutputs(ParentFolder(target));
   CheckReplaceableFolder(target, force);
   MakeOutputFolder(this->Path, writer);
 }
