@@ -26,7 +26,7 @@ const unsigned char PNGSignature[8] = { 0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '
 
 // The CRC-32 of PNG (ISO 3309, polynomial 0xEDB88320), as its specification
 // (section 5.5) defines it for every chunk's type and data.
-std::uint32_t CRC32(const unsigned char* bytes, std::size_t count)
+std::uint32_t CRC32Table(const unsigned char* bytes, std::size_t count)
 {
   static const std::array<std::uint32_t, 256> table = [] {
     std::array<std::uint32_t, 256> t{};
@@ -135,6 +135,11 @@ bool DecodePNG(PNGDecoding* d)
 }
 } // namespace
 
+std::uint32_t PNGCRC32(const unsigned char* bytes, std::size_t count)
+{
+  return CRC32Table(bytes, count);
+}
+
 bool HasPNGSignature(const std::string& file)
 {
   std::ifstream in(file, std::ios::binary);
@@ -175,7 +180,7 @@ void CheckPNGFile(const std::string& file)
       throw std::runtime_error(file + ": damaged PNG image (the first chunk is not IHDR)");
     }
     first = false;
-    if (CRC32(&bytes[at + 4], length + 4) != BigEndian32(&bytes[at + 8 + length]))
+    if (CRC32Table(&bytes[at + 4], length + 4) != BigEndian32(&bytes[at + 8 + length]))
     {
       throw std::runtime_error(file + ": damaged PNG image (chunk " + type + " at byte " + std::to_string(at) +
         " fails its CRC)");

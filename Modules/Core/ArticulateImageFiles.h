@@ -18,12 +18,17 @@
 
 #include "vtkSmartPointer.h" // For the image returned
 
-#include <string> // For std::string
+#include <cstddef> // For std::size_t
+#include <cstdint> // For std::uint32_t
+#include <string>  // For std::string
 
 class vtkImageData;
 
 namespace articulate
 {
+/// The CRC-32 of PNG chunks (ISO 3309, PNG specification section 5.5).
+ARTICULATECORE_EXPORT std::uint32_t PNGCRC32(const unsigned char* bytes, std::size_t count);
+
 /// True when `file` starts with the PNG signature.
 ARTICULATECORE_EXPORT bool HasPNGSignature(const std::string& file);
 

@@ -16,18 +16,6 @@
 
 namespace
 {
-std::uint32_t CRC32(const std::uint8_t* p, std::size_t n)
-{
-  std::uint32_t crc = 0xffffffffu;
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    crc ^= p[i];
-    for (int k = 0; k < 8; ++k)
-      crc = (crc >> 1) ^ (0xedb88320u & (0u - (crc & 1u)));
-  }
-  return crc ^ 0xffffffffu;
-}
-
 // Sets every whole chunk's CRC after the 8-byte signature.
 void RepairCRCs(std::vector<std::uint8_t>& png)
 {
@@ -38,7 +26,7 @@ void RepairCRCs(std::vector<std::uint8_t>& png)
       (std::size_t(png[at + 2]) << 8) | png[at + 3];
     if (length > png.size() - at - 12)
       return;
-    const std::uint32_t crc = CRC32(&png[at + 4], length + 4);
+    const std::uint32_t crc = articulate::PNGCRC32(&png[at + 4], length + 4);
     for (int k = 0; k < 4; ++k)
       png[at + 8 + length + k] = static_cast<std::uint8_t>(crc >> (24 - 8 * k));
     at += 12 + length;

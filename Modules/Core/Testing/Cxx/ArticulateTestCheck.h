@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <stdexcept>
 #include <string>
 #include <sys/stat.h>
 
@@ -38,6 +39,21 @@ inline std::string SharedData(const std::string& relative)
 inline std::string Output(const std::string& name)
 {
   return std::string(ARTICULATE_TEST_OUTPUT_DIR) + "/" + name;
+}
+
+/// The message of the std::runtime_error `f` throws, "" when it throws none.
+template <typename F>
+std::string ErrorOf(F&& f)
+{
+  try
+  {
+    f();
+  }
+  catch (const std::runtime_error& e)
+  {
+    return e.what();
+  }
+  return "";
 }
 } // namespace articulate_test
 

@@ -22,6 +22,8 @@
 #include <utime.h>
 #include <sys/wait.h>
 
+using articulate_test::ErrorOf;
+
 namespace
 {
 void Write(const std::string& file, const std::string& text)
@@ -33,20 +35,6 @@ std::string Read(const std::string& file)
 {
   std::ifstream in(file, std::ios::binary);
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
-template <typename F>
-std::string ErrorOf(F&& f)
-{
-  try
-  {
-    f();
-  }
-  catch (const std::runtime_error& e)
-  {
-    return e.what();
-  }
-  return "";
 }
 
 } // namespace

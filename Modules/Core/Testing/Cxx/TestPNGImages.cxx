@@ -21,6 +21,8 @@
 #include <string>
 #include <vector>
 
+using articulate_test::ErrorOf;
+
 namespace
 {
 using Bytes = std::vector<std::uint8_t>;
@@ -28,18 +30,6 @@ using Bytes = std::vector<std::uint8_t>;
 void Write(const std::string& file, const Bytes& bytes)
 {
   std::ofstream(file, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), bytes.size());
-}
-
-std::uint32_t CRC(const std::uint8_t* p, std::size_t n)
-{
-  std::uint32_t c = 0xffffffffu;
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    c ^= p[i];
-    for (int k = 0; k < 8; ++k)
-      c = (c >> 1) ^ (0xedb88320u & (0u - (c & 1u)));
-  }
-  return c ^ 0xffffffffu;
 }
 
 void Put32(Bytes& b, std::uint32_t v)
@@ -54,7 +44,7 @@ void Chunk(Bytes& png, const std::string& type, const Bytes& data)
   const std::size_t at = png.size();
   png.insert(png.end(), type.begin(), type.end());
   png.insert(png.end(), data.begin(), data.end());
-  Put32(png, CRC(&png[at], data.size() + 4));
+  Put32(png, articulate::PNGCRC32(&png[at], data.size() + 4));
 }
 
 // zlib data of one stored (uncompressed) block, RFC 1950/1951.
@@ -89,20 +79,6 @@ Bytes MakePNG(std::uint32_t width, std::uint32_t height, int depth, int colour, 
   Chunk(png, "IDAT", Stored(rows));
   Chunk(png, "IEND", {});
   return png;
-}
-
-template <typename F>
-std::string ErrorOf(F&& f)
-{
-  try
-  {
-    f();
-  }
-  catch (const std::runtime_error& e)
-  {
-    return e.what();
-  }
-  return "";
 }
 
 // Same size, type, components and every value as vtkPNGReader's output.
