@@ -88,7 +88,7 @@ if (ARTICULATE_SANITIZE AND ARTICULATE_WRAP_PYTHON)
   set(ARTICULATE_TEST_PYTHON "${CMAKE_BINARY_DIR}/python3-sanitized")
   file(WRITE "${ARTICULATE_TEST_PYTHON}" "#!/bin/sh\n"
     "LD_PRELOAD=\"${articulate_asan_library}:${articulate_ubsan_library}\" "
-    "ASAN_OPTIONS=\"detect_leaks=0:\${ASAN_OPTIONS:-}\" exec \"${Python3_EXECUTABLE}\" \"$@\"\n")
+    "ASAN_OPTIONS=\"\${ASAN_OPTIONS:-}:detect_leaks=0\" exec \"${Python3_EXECUTABLE}\" \"$@\"\n")
   file(CHMOD "${ARTICULATE_TEST_PYTHON}" PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
 endif ()
 

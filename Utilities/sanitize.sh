@@ -31,6 +31,13 @@ say "running the test suite under the sanitizers"
 cd "$build"
 export ASAN_OPTIONS="detect_leaks=1:strict_string_checks=1:check_initialization_order=1:abort_on_error=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+# Reports with function names and lines (llvm-symbolizer comes with clang).
+for symbolizer in llvm-symbolizer /usr/lib/llvm-*/bin/llvm-symbolizer; do
+  if command -v "$symbolizer" >/dev/null; then
+    export ASAN_SYMBOLIZER_PATH="$(command -v "$symbolizer")"
+    break
+  fi
+done
 # Leaks inside the system's libraries (fontconfig, Mesa, OpenMPI) are not ours.
 export LSAN_OPTIONS="suppressions=$root/Utilities/sanitize-leaks.supp:print_suppressions=0"
 xvfb-run -a -s "-screen 0 1280x1024x24" ctest --output-on-failure -j "$jobs" -E '^(Install-|ParaView-)' "$@"

@@ -143,9 +143,9 @@ int vtkPhaseShiftReader::RequestInformation(
       const std::string file = folder + "/" + image.File;
       if (std::ifstream(file) && articulate::HasPNGSignature(file))
       {
-        const int* dimensions = articulate::ReadPNGImage(file)->GetDimensions();
-        size[0] = dimensions[0];
-        size[1] = dimensions[1];
+        const vtkSmartPointer<vtkImageData> first = articulate::ReadPNGImage(file);
+        size[0] = first->GetDimensions()[0];
+        size[1] = first->GetDimensions()[1];
         break;
       }
     }
