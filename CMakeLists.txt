@@ -92,6 +92,18 @@ if (ARTICULATE_SANITIZE AND ARTICULATE_WRAP_PYTHON)
   file(CHMOD "${ARTICULATE_TEST_PYTHON}" PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
 endif ()
 
+# C++ tests that open a render window: in a sanitized build their leak check
+# is off, since the OpenGL driver Mesa loads and unloads at exit leaves a few
+# allocations (112-336 bytes) no stack can name. Memory errors and undefined
+# behaviour still fail them. Called in the folder that adds the tests.
+function (articulate_rendering_tests)
+  if (ARTICULATE_SANITIZE)
+    foreach (test IN LISTS ARGN)
+      set_property(TEST "${test}" APPEND PROPERTY ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+    endforeach ()
+  endif ()
+endfunction ()
+
 # Python tests of a module: Debian's VTK has no VTK::vtkpython target, so they
 # run with the interpreter the wrapping was built for, on the build's package.
 function (articulate_add_python_tests prefix)

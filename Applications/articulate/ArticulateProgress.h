@@ -16,7 +16,8 @@
 
 
 class vtkCallbackCommand;
-class vtkObject;
+#include "vtkObject.h"      // For vtkWeakPointer<vtkObject>
+#include "vtkWeakPointer.h" // For the observed algorithm
 
 namespace articulate
 {
@@ -50,7 +51,8 @@ private:
   double LastPrinted = -1.0;
   std::chrono::steady_clock::time_point Start;
   std::chrono::steady_clock::time_point LastLine;
-  vtkObject* Observed = nullptr;
+  // Weak: the observed algorithm may be destroyed before the reporter.
+  vtkWeakPointer<vtkObject> Observed;
   vtkCallbackCommand* Callback = nullptr;
   unsigned long Tag = 0;
 };

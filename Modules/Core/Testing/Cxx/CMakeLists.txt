@@ -14,6 +14,7 @@ vtk_add_test_cxx(ArticulateCoreCxxTests tests
 vtk_add_test_cxx(ArticulateCoreCxxTests tests
   TestPhonemeTimelineRendering.cxx)
 vtk_test_cxx_executable(ArticulateCoreCxxTests tests RENDERING_FACTORY)
+articulate_rendering_tests(Articulate::CoreCxx-TestPhonemeTimelineRendering)
 target_compile_definitions(ArticulateCoreCxxTests PRIVATE
   "ARTICULATE_SHARED_DATA_DIR=\"${ARTICULATE_SHARED_DATA_DIR}\""
   "ARTICULATE_TEST_OUTPUT_DIR=\"${CMAKE_CURRENT_BINARY_DIR}\"")

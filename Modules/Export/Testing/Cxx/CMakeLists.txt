@@ -5,6 +5,7 @@ vtk_add_test_cxx(ArticulateExportCxxTests tests
   TestGLTFAnimation.cxx
   TestMouthCues.cxx)
 vtk_test_cxx_executable(ArticulateExportCxxTests tests)
+articulate_rendering_tests(Articulate::ExportCxx-TestAnimationVideo)
 target_include_directories(ArticulateExportCxxTests PRIVATE "${CMAKE_SOURCE_DIR}/Modules/Core/Testing/Cxx"
   "${CMAKE_SOURCE_DIR}/Modules/Model/Testing/Cxx")
 target_compile_definitions(ArticulateExportCxxTests PRIVATE

@@ -9,6 +9,9 @@ vtk_add_test_cxx(ArticulateViewsCxxTests tests
   TestMeshInspector.cxx
   TestSubstitutionGraphView.cxx)
 vtk_test_cxx_executable(ArticulateViewsCxxTests tests RENDERING_FACTORY)
+articulate_rendering_tests(Articulate::ViewsCxx-TestAnalysisFigures Articulate::ViewsCxx-TestModelFigures
+  Articulate::ViewsCxx-TestCoefficientCurvesView Articulate::ViewsCxx-TestManifoldInspector
+  Articulate::ViewsCxx-TestMeshInspector Articulate::ViewsCxx-TestSubstitutionGraphView)
 target_include_directories(ArticulateViewsCxxTests PRIVATE "${CMAKE_SOURCE_DIR}/Modules/Core/Testing/Cxx"
   "${CMAKE_SOURCE_DIR}/Modules/Model/Testing/Cxx")
 target_compile_definitions(ArticulateViewsCxxTests PRIVATE
