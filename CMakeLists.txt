@@ -76,9 +76,8 @@ if (ARTICULATE_WRAP_PYTHON)
   find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
   set(ARTICULATE_PYTHONPATH "${CMAKE_BINARY_DIR}/${VTK_PYTHONPATH}")
 endif ()
-# The interpreter the Python tests run with. A sanitized build's extension
-# modules need the sanitizer runtimes loaded first: a wrapper preloads them
-# (leak checks off there: the interpreter's own allocations are not ours).
+# The interpreter the Python tests run with; in a sanitized build a wrapper
+# that preloads the sanitizer runtimes (Utilities/python3-sanitized.in).
 set(ARTICULATE_TEST_PYTHON "${Python3_EXECUTABLE}")
 if (ARTICULATE_SANITIZE AND ARTICULATE_WRAP_PYTHON)
   foreach (runtime asan ubsan)
@@ -86,10 +85,8 @@ if (ARTICULATE_SANITIZE AND ARTICULATE_WRAP_PYTHON)
       OUTPUT_VARIABLE articulate_${runtime}_library OUTPUT_STRIP_TRAILING_WHITESPACE)
   endforeach ()
   set(ARTICULATE_TEST_PYTHON "${CMAKE_BINARY_DIR}/python3-sanitized")
-  file(WRITE "${ARTICULATE_TEST_PYTHON}" "#!/bin/sh\n"
-    "LD_PRELOAD=\"${articulate_asan_library}:${articulate_ubsan_library}\" "
-    "ASAN_OPTIONS=\"\${ASAN_OPTIONS:-}:detect_leaks=0\" exec \"${Python3_EXECUTABLE}\" \"$@\"\n")
-  file(CHMOD "${ARTICULATE_TEST_PYTHON}" PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+  configure_file(Utilities/python3-sanitized.in "${ARTICULATE_TEST_PYTHON}" @ONLY
+    FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
 endif ()
 
 # C++ tests that open a render window: in a sanitized build their leak check

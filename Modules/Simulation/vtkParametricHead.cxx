@@ -525,6 +525,7 @@ void ParametricHead::FinishFace()
         this->TipWeight.push_back(0.0);
         this->LipEdge.push_back(0);
         this->Regions.push_back(RegionTeeth);
+        this->RestGap.push_back(0.0); // only lips part at rest
       }
     }
     for (int c = 0; c + 1 < columns; ++c)
@@ -553,6 +554,7 @@ void ParametricHead::FinishFace()
       this->TipWeight.push_back(Smoothstep((p[2] - tongue[2]) / 24.0 * 1.6 - 0.6));
       this->LipEdge.push_back(0);
       this->Regions.push_back(RegionTongue);
+      this->RestGap.push_back(0.0); // only lips part at rest
     }
   }
   for (int i = 0; i < rings; ++i)
@@ -583,6 +585,7 @@ void ParametricHead::FinishFace()
       this->TipWeight.push_back(0.0);
       this->LipEdge.push_back(0);
       this->Regions.push_back(RegionMouthCavity);
+      this->RestGap.push_back(0.0); // only lips part at rest
     }
   }
   for (int i = 0; i < arcs; ++i)
