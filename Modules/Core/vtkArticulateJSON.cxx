@@ -152,6 +152,17 @@ long long Object::Integer(const std::string& key, long long minimum, long long f
   return this->Has(key) ? this->Integer(key, minimum) : fallback;
 }
 
+int Object::Bounded(const std::string& key, int minimum, int maximum) const
+{
+  const Value& v = this->Member(key);
+  if (!v.is_number_integer() || (v.is_number_unsigned() && v.get<unsigned long long>() > static_cast<unsigned long long>(maximum)) ||
+    v.get<long long>() < minimum || v.get<long long>() > maximum)
+  {
+    this->Fail(key, "must be an integer from " + std::to_string(minimum) + " to " + std::to_string(maximum));
+  }
+  return static_cast<int>(v.get<long long>());
+}
+
 std::string Object::String(const std::string& key) const
 {
   const Value& v = this->Member(key);

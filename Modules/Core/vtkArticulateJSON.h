@@ -25,6 +25,10 @@ using Value = nlohmann::json;
 /// The deepest nesting of arrays and objects ReadFile accepts.
 constexpr int MaximumDepth = 256;
 
+/// The largest image or projector side (pixels) the toolkit's files may give:
+/// far beyond any camera, small enough that no pixel count overflows.
+constexpr int MaximumImageSide = 65536;
+
 /// Parses a JSON file; std::runtime_error "FILE:LINE: reason" on failure.
 ARTICULATECORE_EXPORT Value ReadFile(const std::string& fileName);
 
@@ -42,6 +46,8 @@ public:
   double Number(const std::string& key, double fallback) const;
   long long Integer(const std::string& key, long long minimum) const;
   long long Integer(const std::string& key, long long minimum, long long fallback) const;
+  /// An integer from minimum to maximum that fits an int (sizes, frame counts).
+  int Bounded(const std::string& key, int minimum, int maximum) const;
   std::string String(const std::string& key) const;
   std::string String(const std::string& key, const std::string& fallback) const;
   bool Boolean(const std::string& key, bool fallback) const;

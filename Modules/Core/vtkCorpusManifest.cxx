@@ -4,6 +4,8 @@
 #include "vtkArticulateArrayNames.h"
 #include "vtkObjectFactory.h"
 
+#include <cmath>
+#include <limits>
 #include <vector>
 
 vtkStandardNewMacro(vtkCorpusManifest);
@@ -87,10 +89,11 @@ bool vtkCorpusManifest::Read(const std::string& fileName)
       root.Fail("scan_frame_rate", "and camera_frame_rate must be positive");
     }
     const auto size = root.Numbers("image_size", 2);
-    if (size[0] < 1 || size[1] < 1 || size[0] != static_cast<int>(size[0]) ||
-      size[1] != static_cast<int>(size[1]))
+    // Compared as doubles first: a cast of 1e41 to int is undefined (the fuzzer found it).
+    if (!(size[0] >= 1 && size[1] >= 1 && size[0] <= articulate::json::MaximumImageSide && size[1] <= articulate::json::MaximumImageSide) ||
+      size[0] != std::floor(size[0]) || size[1] != std::floor(size[1]))
     {
-      root.Fail("image_size", "must be two positive integers");
+      root.Fail("image_size", "must be two positive integers of at most " + std::to_string(articulate::json::MaximumImageSide));
     }
     std::string referenceSequence;
     int referenceFrame = 0;
@@ -98,7 +101,7 @@ bool vtkCorpusManifest::Read(const std::string& fileName)
     {
       const Object reference = root.Child("reference");
       referenceSequence = reference.String("sequence");
-      referenceFrame = static_cast<int>(reference.Integer("frame", 0));
+      referenceFrame = reference.Bounded("frame", 0, std::numeric_limits<int>::max());
     }
     const auto sequences = root.Children("sequences");
     for (std::size_t i = 0; i < sequences.size(); ++i)
@@ -117,7 +120,7 @@ bool vtkCorpusManifest::Read(const std::string& fileName)
           s.Fail("id", "'" + e.Id + "' is used twice");
         }
       }
-      e.Frames = static_cast<int>(s.Integer("frames", 0));
+      e.Frames = s.Bounded("frames", 0, std::numeric_limits<int>::max());
       e.FrameRate = s.Number("frame_rate", 0.0);
       if (e.FrameRate < 0)
       {

@@ -34,8 +34,8 @@ bool vtkScannerCalibration::Read(const std::string& fileName)
     }
     c->Units = root.String("units", "mm");
     const Object camera = root.Child("camera");
-    c->CameraSize[0] = static_cast<int>(camera.Integer("width", 1));
-    c->CameraSize[1] = static_cast<int>(camera.Integer("height", 1));
+    c->CameraSize[0] = camera.Bounded("width", 1, articulate::json::MaximumImageSide);
+    c->CameraSize[1] = camera.Bounded("height", 1, articulate::json::MaximumImageSide);
     c->CameraFocalLength[0] = camera.Number("fx");
     c->CameraFocalLength[1] = camera.Number("fy");
     c->CameraPrincipalPoint[0] = camera.Number("cx");
@@ -46,8 +46,8 @@ bool vtkScannerCalibration::Read(const std::string& fileName)
       std::copy(d.begin(), d.end(), c->CameraDistortion);
     }
     const Object projector = root.Child("projector");
-    c->ProjectorSize[0] = static_cast<int>(projector.Integer("width", 1));
-    c->ProjectorSize[1] = static_cast<int>(projector.Integer("height", 1));
+    c->ProjectorSize[0] = projector.Bounded("width", 1, articulate::json::MaximumImageSide);
+    c->ProjectorSize[1] = projector.Bounded("height", 1, articulate::json::MaximumImageSide);
     c->ProjectorFocalLength[0] = projector.Number("fx");
     c->ProjectorFocalLength[1] = projector.Number("fy");
     c->ProjectorPrincipalPoint[0] = projector.Number("cx");

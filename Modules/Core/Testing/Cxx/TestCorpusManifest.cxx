@@ -89,7 +89,10 @@ int TestCorpusManifest(int, char*[])
   const std::pair<std::string, std::string> bad[] = {
     { "{\n  \"format\": \"articulate-corpus\",\n  \"image_size\": [160 120]\n}\n", ":3: invalid JSON" },
     { "{\"format\": \"articulate-corpus\", \"image_size\": [160, 120], \"sequences\": [{\"id\": \"a\", \"frames\": -3}]}",
-      ": sequences[0].frames must be an integer >= 0" },
+      ": sequences[0].frames must be an integer from 0 to 2147483647" },
+    // A size beyond an int (a cast of it was undefined; the fuzzer found it).
+    { "{\"format\": \"articulate-corpus\", \"image_size\": [2e41, 120], \"sequences\": []}",
+      ": image_size must be two positive integers of at most 65536" },
     { "{\"format\": \"articulate-corpus\", \"image_size\": [160], \"sequences\": []}",
       ": image_size must be an array of 2 numbers" },
     { "{\"format\": \"articulate-corpus\", \"image_size\": [160, 120], \"sequences\": [{\"id\": \"a/b\"}]}",
