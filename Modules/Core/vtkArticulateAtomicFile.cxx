@@ -350,13 +350,11 @@ void RecoverAbandonedOutputs(const std::string& folder)
       // the old version is the only one, and goes back under its name.
       std::rename(path.c_str(), target.c_str());
     }
-    else if (IsFolder(path))
+    else if (IsFolder(path) && ::lstat((path + "/" + OutputFolderMark).c_str(), &s) == 0)
     {
+      // Only a folder the toolkit marked is removed: whatever else carries
+      // such a name (a file, an unmarked folder) is left alone.
       RemoveDirectory(path);
-    }
-    else
-    {
-      std::remove(path.c_str());
     }
   }
 }

@@ -91,11 +91,13 @@ ARTICULATECORE_EXPORT std::string TemporaryFolderFor(const std::string& target);
 ARTICULATECORE_EXPORT void ReplaceFolder(const std::string& partial, const std::string& target);
 
 /**
- * What runs that were killed left in `folder`: temporary outputs
+ * What runs that were killed left in `folder`: temporary folder outputs
  * (".NAME.part-PID-N") of processes that no longer exist are removed, and an
  * old version moved aside (".NAME.old-PID-N") is removed where NAME exists,
  * else put back under NAME (the run died between the two renames of
- * ReplaceFolder). Another live process's temporaries are left alone.
+ * ReplaceFolder). Only folders holding the toolkit's mark are ever removed;
+ * files and unmarked folders, and another live process's temporaries, are
+ * left alone.
  * TemporaryFolder calls it for its target's folder.
  */
 ARTICULATECORE_EXPORT void RecoverAbandonedOutputs(const std::string& folder);

@@ -151,9 +151,10 @@ int TestOutputFolders(int, char*[])
   ARTICULATE_CHECK(failures, ErrorOf([&] { ReadCollection(root + "/twice.pvd"); }).find("listed twice (a and b)") != std::string::npos, "a repeated timestep");
   ARTICULATE_CHECK(failures, ErrorOf([&] { ReadCollection(root + "/text.pvd"); }).find("timestep 'one', not a number") != std::string::npos, "a timestep that is not a number");
 
-  // What killed runs left: a dead process's temporary folder and file are
+  // What killed runs left: a dead process's marked temporary folder is
   // removed, its old version moved aside put back where the new one never
-  // came (or removed where it did); a live process's temporaries stay.
+  // came (or removed where it did); files, unmarked folders and a live
+  // process's temporaries stay.
   {
     const pid_t child = ::fork();
     if (child == 0)
@@ -163,17 +164,21 @@ int TestOutputFolders(int, char*[])
     ::waitpid(child, nullptr, 0);
     const std::string dead = std::to_string(child), alive = std::to_string(::getpid());
     const std::string left = root + "/killed";
+    MakeOutputFolder(left + "/.stage.part-" + dead + "-0", "TestOutputFolders");
     MakeDirectories(left + "/.stage.part-" + dead + "-0/frames");
     Write(left + "/.labels.tsv.part-" + dead + "-3", "half");
-    MakeDirectories(left + "/.model.old-" + dead + "-1");
+    MakeOutputFolder(left + "/.model.old-" + dead + "-1", "TestOutputFolders");
     Write(left + "/.model.old-" + dead + "-1/model.json", "the only model");
-    MakeDirectories(left + "/.registered.old-" + dead + "-2");
+    MakeOutputFolder(left + "/.registered.old-" + dead + "-2", "TestOutputFolders");
     MakeDirectories(left + "/registered");
+    MakeDirectories(left + "/.photos.part-" + dead + "-5"); // not ours: no mark
     MakeDirectories(left + "/.busy.part-" + alive + "-7");
     MakeDirectories(left + "/.mine.part-x");
     { TemporaryFolder next(left + "/stage", "TestOutputFolders"); }
-    ARTICULATE_CHECK(failures, !articulate_test::FileExists(left + "/.stage.part-" + dead + "-0") &&
-        !articulate_test::FileExists(left + "/.labels.tsv.part-" + dead + "-3"), "a dead run's temporaries removed");
+    ARTICULATE_CHECK(failures, !articulate_test::FileExists(left + "/.stage.part-" + dead + "-0"),
+      "a dead run's temporary folder removed");
+    ARTICULATE_CHECK(failures, articulate_test::FileExists(left + "/.labels.tsv.part-" + dead + "-3") &&
+        articulate_test::FileExists(left + "/.photos.part-" + dead + "-5"), "files and unmarked folders never removed");
     ARTICULATE_CHECK(failures, Read(left + "/model/model.json") == "the only model", "the only version put back");
     ARTICULATE_CHECK(failures, !articulate_test::FileExists(left + "/.registered.old-" + dead + "-2") &&
         articulate_test::FileExists(left + "/registered"), "an old version beside its replacement removed");
