@@ -6,12 +6,13 @@
 # The same pipeline on a quarter of the sentences shows whether the memory
 # grows with the number of frames. Usage:
 #   Testing/Benchmarks/long_session.sh [BUILD] [SIZE] [MAP]
-# (defaults: build, 64x48 camera images, 32x32 maps). Work in BUILD/long-session.
+# (defaults: build, 160x120 camera images, 64x64 maps as the demo; at 64x48 the
+# markers are too small to find). Work in BUILD/long-session.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 build="$(cd "${1:-$root/build}" && pwd)"
-size="${2:-64x48}"
-map="${3:-32x32}"
+size="${2:-160x120}"
+map="${3:-64x64}"
 exe="$build/bin/articulate"
 work="$build/long-session"
 mkdir -p "$work"
