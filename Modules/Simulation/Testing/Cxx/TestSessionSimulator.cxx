@@ -7,16 +7,21 @@
 #include "vtkCorpusManifest.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
+#include "vtkObject.h"
 #include "vtkPhonemeSegmentFormats.h"
 #include "vtkPointData.h"
 #include "vtkSessionSimulator.h"
 #include "vtkArticulateAtomicFile.h"
 #include "vtkXMLImageDataReader.h"
 
+#include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <sstream>
+
+#include <sys/resource.h>
 
 namespace
 {
@@ -176,6 +181,32 @@ int TestSessionSimulator(int, char*[])
   { std::ofstream(d + "/sequences/bilabial/notes.txt") << "mine"; }
   ARTICULATE_CHECK(failures, !Simulate(d, 5, &error) && error.find("not written by articulate") != std::string::npos &&
       std::ifstream(d + "/sequences/bilabial/notes.txt").good(), "a user's folder: " << error);
+
+  // A new corpus appears whole or not at all: with files limited to 16 kB (a
+  // write past it fails as on a full disk), nothing is left under its name or
+  // beside it (a folder without corpus.json was left once).
+  {
+    const std::string full = articulate_test::Output("session-full");
+    articulate::RemoveDirectory(full);
+    rlimit before{};
+    ::getrlimit(RLIMIT_FSIZE, &before);
+    const rlimit small{ 16384, before.rlim_max < 16384 ? before.rlim_max : 16384 };
+    auto* const previous = std::signal(SIGXFSZ, SIG_IGN);
+    ::setrlimit(RLIMIT_FSIZE, &small);
+    vtkObject::GlobalWarningDisplayOff(); // the writers' own complaints, not the test's
+    const bool wrote = Simulate(full, 3, &error);
+    vtkObject::GlobalWarningDisplayOn();
+    ::setrlimit(RLIMIT_FSIZE, &before);
+    std::signal(SIGXFSZ, previous);
+    bool leftover = false;
+    for (const auto& entry : std::filesystem::directory_iterator(articulate_test::Output("")))
+    {
+      leftover = leftover || entry.path().filename().string().rfind(".session-full.", 0) == 0;
+    }
+    ARTICULATE_CHECK(failures, !wrote && error.find("write failed") != std::string::npos &&
+        !articulate_test::FileExists(full) && !leftover,
+      "a full disk: " << error);
+  }
 
   // Bad arguments.
   ARTICULATE_CHECK(failures, !Simulate(articulate_test::Output("session-odd"), 1, &error, 65) &&
