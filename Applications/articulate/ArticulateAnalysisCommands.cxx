@@ -95,6 +95,10 @@ void RunAnalyze(const AnalyzeOptions& o)
     Fixed(analysis->GetUsedThreshold(), 4) + (o.Threshold == "auto" ? " (the reduction curve's knee)" : "") +
     "; LLE with " + std::to_string(o.Neighbors) + " neighbours in " + std::to_string(o.Dimensions) + " dimensions (" +
     analysis->GetUsedSolver() + " eigensolver)");
+  if (*analysis->GetNeighborGraphNote())
+  {
+    Say(std::string("[analyze] LLE: ") + analysis->GetNeighborGraphNote());
+  }
   vtkTable* branches = analysis->GetBranches();
   std::string tips;
   for (vtkIdType b = 0; b < branches->GetNumberOfRows(); ++b)
@@ -158,6 +162,7 @@ struct LLEOptions
   int Dimensions = 2;
   double Regularization = 1e-3;
   std::string Solver = "auto";
+  std::string Neighborhoods = "auto";
 };
 
 void RunLLE(const LLEOptions& o)
@@ -165,6 +170,10 @@ void RunLLE(const LLEOptions& o)
   if (o.Solver != "auto" && o.Solver != "dense" && o.Solver != "shift-invert")
   {
     throw CommandError("--solver '" + o.Solver + "' is not auto, dense or shift-invert");
+  }
+  if (o.Neighborhoods != "auto" && o.Neighborhoods != "nearest" && o.Neighborhoods != "symmetric")
+  {
+    throw CommandError("--neighborhoods '" + o.Neighborhoods + "' is not auto, nearest or symmetric");
   }
   CheckOutputAgainstInputs(o.Output, { o.Input });
   vtkNew<vtkDelimitedTableReader> reader;
@@ -179,6 +188,9 @@ void RunLLE(const LLEOptions& o)
   lle->SetEigenSolver(o.Solver == "dense" ? vtkLLEEmbedding::DENSE
       : o.Solver == "shift-invert"        ? vtkLLEEmbedding::SHIFT_INVERT
                                           : vtkLLEEmbedding::AUTOMATIC);
+  lle->SetNeighborhood(o.Neighborhoods == "nearest" ? vtkLLEEmbedding::NEAREST_NEIGHBORHOODS
+      : o.Neighborhoods == "symmetric"             ? vtkLLEEmbedding::SYMMETRIC_NEIGHBORHOODS
+                                                   : vtkLLEEmbedding::AUTOMATIC_NEIGHBORHOODS);
   lle->AppendInputOff();
   ObserveErrors(lle);
   ProgressReporter progress("LLE of " + o.Input);
@@ -211,10 +223,9 @@ void RunLLE(const LLEOptions& o)
   Say("[lle] " + std::to_string(lle->GetNumberOfEmbeddedRows()) + " points, " + std::to_string(o.Neighbors) +
     " neighbours, " + std::to_string(o.Dimensions) + " dimensions (" + lle->GetUsedSolver() + "), eigenvalues " +
     eigenvalues + "; written to " + o.Output);
-  if (lle->GetNeighborGraphComponents() > 1)
+  if (*lle->GetNeighborGraphNote())
   {
-    Say("[lle] warning: the neighbour graph has " + std::to_string(lle->GetNeighborGraphComponents()) +
-      " separate parts; more neighbours join them");
+    Say(std::string("[lle] warning: ") + lle->GetNeighborGraphNote());
   }
 }
 } // namespace
@@ -268,6 +279,9 @@ void AddAnalysisCommands(CLI::App& app, std::vector<Command>& commands)
   e->add_option("--reg", l->Regularization, "Regularization, relative to the local Gram matrix's trace")
     ->capture_default_str()->check(FiniteNumber(0.0));
   e->add_option("--solver", l->Solver, "auto (dense up to 200 points), dense or shift-invert")->capture_default_str();
+  e->add_option("--neighborhoods", l->Neighborhoods,
+     "auto (the k nearest, made symmetric where groups of points are each other's nearest), nearest or symmetric")
+    ->capture_default_str();
   commands.push_back({ e, [l] { RunLLE(*l); } });
 }
 } // namespace cli

@@ -8,6 +8,7 @@
 #include <vtkSMPTools.h>
 
 #include <algorithm>
+#include <limits>
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
@@ -79,10 +80,46 @@ void CheckFinite(const Eigen::MatrixXd& points, const char* what)
   }
 }
 
-int CountComponents(const Eigen::MatrixXi& neighbours)
+/// Every point's neighbourhood, of any size (the k nearest, possibly made
+/// symmetric and joined across parts).
+using Neighborhoods = std::vector<std::vector<int>>;
+
+Neighborhoods NearestOnly(const Eigen::MatrixXi& neighbours)
 {
-  // Union-find over the (undirected) neighbour edges.
-  std::vector<int> parent(static_cast<std::size_t>(neighbours.rows()));
+  Neighborhoods hoods(static_cast<std::size_t>(neighbours.rows()));
+  for (Eigen::Index i = 0; i < neighbours.rows(); ++i)
+  {
+    for (Eigen::Index j = 0; j < neighbours.cols(); ++j)
+    {
+      hoods[static_cast<std::size_t>(i)].push_back(neighbours(i, j));
+    }
+  }
+  return hoods;
+}
+
+/// j in i's neighbourhood when j is in i's or i in j's.
+void Symmetrize(Neighborhoods& hoods)
+{
+  const Neighborhoods directed = hoods;
+  for (std::size_t i = 0; i < directed.size(); ++i)
+  {
+    for (const int j : directed[i])
+    {
+      hoods[static_cast<std::size_t>(j)].push_back(static_cast<int>(i));
+    }
+  }
+  for (std::vector<int>& hood : hoods)
+  {
+    std::sort(hood.begin(), hood.end());
+    hood.erase(std::unique(hood.begin(), hood.end()), hood.end());
+  }
+}
+
+/// Each point's connected part of the (undirected) neighbour graph, by
+/// union-find; `parts` is their number. Labels are 0 .. parts - 1.
+std::vector<int> PartLabels(const Neighborhoods& hoods, int& parts)
+{
+  std::vector<int> parent(hoods.size());
   std::iota(parent.begin(), parent.end(), 0);
   auto find = [&parent](int i) {
     while (parent[i] != i)
@@ -92,53 +129,196 @@ int CountComponents(const Eigen::MatrixXi& neighbours)
     }
     return i;
   };
-  int components = static_cast<int>(neighbours.rows());
-  for (Eigen::Index i = 0; i < neighbours.rows(); ++i)
+  for (std::size_t i = 0; i < hoods.size(); ++i)
   {
-    for (Eigen::Index j = 0; j < neighbours.cols(); ++j)
+    for (const int j : hoods[i])
     {
       const int a = find(static_cast<int>(i));
-      const int b = find(neighbours(i, j));
+      const int b = find(j);
       if (a != b)
       {
         parent[a] = b;
-        --components;
       }
     }
   }
-  return components;
+  std::vector<int> label(parent.size(), -1), labels(parent.size());
+  parts = 0;
+  for (std::size_t i = 0; i < parent.size(); ++i)
+  {
+    int& root = label[static_cast<std::size_t>(find(static_cast<int>(i)))];
+    if (root < 0)
+    {
+      root = parts++;
+    }
+    labels[i] = root;
+  }
+  return labels;
 }
 
-/// Rows of W (Eq. 6.3) for every point, as (row, neighbour, weight) triplets
-/// of I - W.
-SparseMatrix ImageMinusWeights(const Eigen::MatrixXd& points, const Eigen::MatrixXi& neighbours,
-  double regularization, long& coincident)
+/// Joins the graph's parts: each part but the largest is given an edge, both
+/// ways, between its point and the point outside it that are closest to
+/// each other (FLANN), until one part is left. Returns the edges added.
+int JoinParts(const Eigen::MatrixXd& points, Neighborhoods& hoods)
+{
+  int edges = 0;
+  for (;;)
+  {
+    int parts = 0;
+    const std::vector<int> part = PartLabels(hoods, parts);
+    if (parts < 2)
+    {
+      return edges;
+    }
+    std::vector<Eigen::Index> size(static_cast<std::size_t>(parts), 0);
+    for (const int p : part)
+    {
+      ++size[static_cast<std::size_t>(p)];
+    }
+    const int largest = static_cast<int>(std::max_element(size.begin(), size.end()) - size.begin());
+    std::vector<std::pair<int, int>> joins;
+    for (int p = 0; p < parts; ++p)
+    {
+      if (p == largest)
+      {
+        continue;
+      }
+      std::vector<int> inside, outside;
+      for (std::size_t i = 0; i < part.size(); ++i)
+      {
+        (part[i] == p ? inside : outside).push_back(static_cast<int>(i));
+      }
+      RowMatrix in(static_cast<Eigen::Index>(inside.size()), points.cols());
+      RowMatrix out(static_cast<Eigen::Index>(outside.size()), points.cols());
+      for (std::size_t i = 0; i < inside.size(); ++i)
+      {
+        in.row(static_cast<Eigen::Index>(i)) = points.row(inside[i]);
+      }
+      for (std::size_t i = 0; i < outside.size(); ++i)
+      {
+        out.row(static_cast<Eigen::Index>(i)) = points.row(outside[i]);
+      }
+      const Eigen::MatrixXi nearest = NearestNeighbors(out, in, 1, false);
+      Eigen::Index best = 0;
+      double bestDistance = std::numeric_limits<double>::infinity();
+      for (Eigen::Index i = 0; i < in.rows(); ++i)
+      {
+        const double distance = (in.row(i) - out.row(nearest(i, 0))).squaredNorm();
+        if (distance < bestDistance)
+        {
+          bestDistance = distance;
+          best = i;
+        }
+      }
+      joins.emplace_back(inside[static_cast<std::size_t>(best)], outside[static_cast<std::size_t>(nearest(best, 0))]);
+    }
+    for (const auto& [a, b] : joins)
+    {
+      hoods[static_cast<std::size_t>(a)].push_back(b);
+      hoods[static_cast<std::size_t>(b)].push_back(a);
+      ++edges;
+    }
+  }
+}
+
+/// The closed classes of the directed graph i -> each of its neighbours:
+/// strongly connected components (Tarjan's algorithm, without recursion: a
+/// corpus has 10^4-10^5 points) with no edge leaving them.
+int CountClosedClasses(const Neighborhoods& hoods)
+{
+  const std::size_t m = hoods.size();
+  std::vector<int> order(m, -1), low(m), component(m, -1);
+  std::vector<int> stack;
+  std::vector<std::pair<int, std::size_t>> calls; // (point, its next edge)
+  int visited = 0, components = 0;
+  auto open = [&](int v) {
+    order[v] = low[v] = visited++;
+    stack.push_back(v);
+    calls.emplace_back(v, 0);
+  };
+  for (std::size_t start = 0; start < m; ++start)
+  {
+    if (order[start] >= 0)
+    {
+      continue;
+    }
+    open(static_cast<int>(start));
+    while (!calls.empty())
+    {
+      const int v = calls.back().first;
+      if (calls.back().second < hoods[static_cast<std::size_t>(v)].size())
+      {
+        const int w = hoods[static_cast<std::size_t>(v)][calls.back().second++];
+        if (order[w] < 0)
+        {
+          open(w);
+        }
+        else if (component[w] < 0) // still on the stack
+        {
+          low[v] = std::min(low[v], order[w]);
+        }
+        continue;
+      }
+      calls.pop_back();
+      if (low[v] == order[v])
+      {
+        int w = -1;
+        do
+        {
+          w = stack.back();
+          stack.pop_back();
+          component[w] = components;
+        } while (w != v);
+        ++components;
+      }
+      if (!calls.empty())
+      {
+        low[calls.back().first] = std::min(low[calls.back().first], low[v]);
+      }
+    }
+  }
+  std::vector<char> leaves(static_cast<std::size_t>(components), 0);
+  for (std::size_t i = 0; i < m; ++i)
+  {
+    for (const int j : hoods[i])
+    {
+      if (component[i] != component[j])
+      {
+        leaves[static_cast<std::size_t>(component[i])] = 1;
+      }
+    }
+  }
+  return static_cast<int>(std::count(leaves.begin(), leaves.end(), 0));
+}
+
+/// Rows of W (Eq. 6.3) for every point over its neighbourhood, as I - W.
+SparseMatrix ImageMinusWeights(
+  const Eigen::MatrixXd& points, const Neighborhoods& hoods, double regularization, long& coincident)
 {
   const Eigen::Index m = points.rows();
-  const int k = static_cast<int>(neighbours.cols());
-  Eigen::MatrixXd weights(m, k);
+  std::vector<Eigen::VectorXd> weights(static_cast<std::size_t>(m));
   std::vector<char> allCoincide(static_cast<std::size_t>(m), 0);
   vtkSMPTools::For(0, m, [&](Eigen::Index begin, Eigen::Index end) {
-    Eigen::MatrixXd local(k, points.cols());
     for (Eigen::Index i = begin; i < end; ++i)
     {
-      for (int j = 0; j < k; ++j)
+      const std::vector<int>& hood = hoods[static_cast<std::size_t>(i)];
+      Eigen::MatrixXd local(static_cast<Eigen::Index>(hood.size()), points.cols());
+      for (std::size_t j = 0; j < hood.size(); ++j)
       {
-        local.row(j) = points.row(neighbours(i, j));
+        local.row(static_cast<Eigen::Index>(j)) = points.row(hood[j]);
       }
       allCoincide[static_cast<std::size_t>(i)] = ((local.rowwise() - points.row(i)).squaredNorm() == 0.0);
-      weights.row(i) = ReconstructionWeights(points.row(i), local, regularization).transpose();
+      weights[static_cast<std::size_t>(i)] = ReconstructionWeights(points.row(i), local, regularization);
     }
   });
   coincident = std::count(allCoincide.begin(), allCoincide.end(), 1);
   std::vector<Eigen::Triplet<double>> entries;
-  entries.reserve(static_cast<std::size_t>(m * (k + 1)));
   for (Eigen::Index i = 0; i < m; ++i)
   {
+    const std::vector<int>& hood = hoods[static_cast<std::size_t>(i)];
     entries.emplace_back(static_cast<int>(i), static_cast<int>(i), 1.0);
-    for (int j = 0; j < k; ++j)
+    for (std::size_t j = 0; j < hood.size(); ++j)
     {
-      entries.emplace_back(static_cast<int>(i), neighbours(i, j), -weights(i, j));
+      entries.emplace_back(static_cast<int>(i), hood[j], -weights[static_cast<std::size_t>(i)](static_cast<Eigen::Index>(j)));
     }
   }
   SparseMatrix imw(m, m);
@@ -289,9 +469,22 @@ Embedding Embed(const Eigen::MatrixXd& points, const Parameters& parameters, con
   Report(progress, 0.0, "neighbours");
   const RowMatrix rows = points;
   result.Neighbors = NearestNeighbors(rows, rows, k, true);
-  result.NeighborGraphComponents = CountComponents(result.Neighbors);
+
+  // One connected part with one closed class (see the header): the parts
+  // joined at their closest points, then made symmetric where the k
+  // nearest (and the joins) leave several closed classes.
+  Neighborhoods hoods = NearestOnly(result.Neighbors);
+  PartLabels(hoods, result.NeighborGraphComponents);
+  result.JoiningEdges = JoinParts(points, hoods);
+  result.ClosedNeighborClasses = CountClosedClasses(hoods);
+  result.SymmetricNeighborhoods = parameters.Neighborhood == NeighborhoodRule::Symmetric ||
+    (parameters.Neighborhood == NeighborhoodRule::Automatic && result.ClosedNeighborClasses > 1);
+  if (result.SymmetricNeighborhoods)
+  {
+    Symmetrize(hoods);
+  }
   Report(progress, 0.2, "weights");
-  const SparseMatrix imw = ImageMinusWeights(points, result.Neighbors, parameters.Regularization, result.CoincidentPoints);
+  const SparseMatrix imw = ImageMinusWeights(points, hoods, parameters.Regularization, result.CoincidentPoints);
   const SparseMatrix M = SparseMatrix(imw.transpose()) * imw;
   Report(progress, 0.3, "eigenvectors");
   const bool dense = parameters.Solver == EigenSolver::Dense ||
@@ -306,6 +499,22 @@ Embedding Embed(const Eigen::MatrixXd& points, const Parameters& parameters, con
   }
   Report(progress, 1.0, "done");
   return result;
+}
+
+std::string DescribeNeighborGraph(const Embedding& embedding)
+{
+  std::ostringstream note;
+  if (embedding.NeighborGraphComponents > 1)
+  {
+    note << "the neighbour graph has " << embedding.NeighborGraphComponents << " separate parts, joined at "
+         << embedding.JoiningEdges << " pairs of closest points (more neighbours join them)";
+  }
+  if (embedding.SymmetricNeighborhoods && embedding.ClosedNeighborClasses > 1)
+  {
+    note << (note.tellp() > 0 ? "; " : "") << "the k nearest neighbours form " << embedding.ClosedNeighborClasses
+         << " closed classes (groups of points each other's nearest, as held poses are), so the neighbourhoods were made symmetric";
+  }
+  return note.str();
 }
 
 Eigen::MatrixXd PlaceOutOfSample(const Eigen::MatrixXd& embedded, const Eigen::MatrixXd& coordinates,

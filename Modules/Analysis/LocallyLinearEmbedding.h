@@ -22,6 +22,24 @@
  *    negative sigma (M is singular, M - sigma I is positive definite and
  *    factorises by CHOLMOD's supernodal sparse Cholesky), for whole corpora.
  *
+ * M's null space has one vector per closed class of the neighbour graph
+ * (a set of points whose neighbours all lie inside it: y = the chance that a
+ * walk along the weights ends there solves Eq. 6.4 exactly), and one per
+ * connected part, so the bottom eigenvectors tell the classes apart instead
+ * of unfolding the manifold, and Lanczos does not converge on the cluster of
+ * zeros. Speech holds such classes: the frames of a held pose are each
+ * other's k nearest (the 116 sentences of the thesis corpus gave 56 closed
+ * classes of 7-33 frames, M then had more than 8 eigenvalues at rounding).
+ * So:
+ *  - separate parts are joined: each gets its closest pair of points to the
+ *    rest as neighbours of each other;
+ *  - where the neighbours then form more than one closed class, the
+ *    neighbourhoods are made symmetric (j neighbours i when either is among
+ *    the other's k nearest), a connected graph of one closed class
+ *    (Parameters::Neighborhood).
+ * In one part of one closed class nothing changes: that is the standard LLE
+ * of Roweis and Saul, and scikit-learn's.
+ *
  * Points that were left out of the embedding (the homogeneous subsampling of
  * thesis 10.1.2 removes most) are placed afterwards: the weights of each
  * over its k nearest embedded points (Eq. 6.3 again) applied to those
@@ -48,6 +66,13 @@ enum class EigenSolver
   ShiftInvert ///< Spectra's shift-invert Lanczos on the sparse M
 };
 
+enum class NeighborhoodRule
+{
+  Automatic, ///< the k nearest, made symmetric where they form several closed classes
+  Nearest,   ///< the k nearest always (standard LLE, ill-posed with several closed classes)
+  Symmetric  ///< the k nearest and every point that has this one among its k nearest
+};
+
 struct ARTICULATEANALYSIS_EXPORT Parameters
 {
   /// k, neighbours per point (the thesis's large corpus: 6).
@@ -57,6 +82,7 @@ struct ARTICULATEANALYSIS_EXPORT Parameters
   /// reg of the local Gram matrix's regularization (scikit-learn's default).
   double Regularization = 1e-3;
   EigenSolver Solver = EigenSolver::Automatic;
+  NeighborhoodRule Neighborhood = NeighborhoodRule::Automatic;
   /// Automatic takes the dense solver up to this many points: Eigen's dense
   /// solver finds every eigenvector, O(m^3); at 2,000 points it took 7.8 s
   /// against 0.04 s for shift-invert, with the same embedding (BENCHMARKS.md).
@@ -94,17 +120,26 @@ struct ARTICULATEANALYSIS_EXPORT Embedding
   /// The d eigenvalues of M kept (ascending), and the dropped bottom one.
   Eigen::VectorXd Eigenvalues;
   double DroppedEigenvalue = 0.0;
-  /// Connected parts of the neighbour graph: more than 1 leaves M with as
-  /// many zero eigenvalues, and the embedding then separates the parts
-  /// instead of unfolding them.
+  /// Connected parts of the k-nearest graph, and the edges that joined them
+  /// (see above).
   int NeighborGraphComponents = 1;
+  int JoiningEdges = 0;
+  /// Closed classes of the joined graph, and whether the neighbourhoods were
+  /// therefore made symmetric.
+  int ClosedNeighborClasses = 1;
+  bool SymmetricNeighborhoods = false;
   /// Points whose k neighbours all coincide with them (duplicates).
   long CoincidentPoints = 0;
   /// "dense" or "shift-invert".
   std::string Solver;
-  /// The neighbours of every point (m x k), for the caller's inspection.
+  /// The k nearest neighbours of every point (m x k), for the caller's
+  /// inspection (before any symmetrization).
   Eigen::MatrixXi Neighbors;
 };
+
+/// For the user, one sentence on an embedding whose neighbour graph was not
+/// one closed, connected part: what was done about it. Empty otherwise.
+ARTICULATEANALYSIS_EXPORT std::string DescribeNeighborGraph(const Embedding& embedding);
 
 /// Progress in [0, 1] with a stage name; returning false cancels (the
 /// kernel then throws std::runtime_error("cancelled")).

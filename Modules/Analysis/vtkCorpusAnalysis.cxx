@@ -207,7 +207,10 @@ bool vtkCorpusAnalysis::Run()
       { "retained", subsampler->GetNumberOfRetainedRows() } };
     summary["lle"] = { { "neighbors", this->NumberOfNeighbors }, { "dimensions", this->NumberOfDimensions },
       { "regularization", this->Regularization }, { "solver", lle->GetUsedSolver() }, { "eigenvalues", eigenvalues },
-      { "neighbor_graph_components", lle->GetNeighborGraphComponents() } };
+      { "neighbor_graph_components", lle->GetNeighborGraphComponents() },
+      { "joining_edges", lle->GetNumberOfJoiningEdges() },
+      { "closed_neighbor_classes", lle->GetNumberOfClosedNeighborClasses() },
+      { "symmetric_neighborhoods", lle->GetSymmetricNeighborhoods() } };
     summary["star"] = { { "branches", star->GetNumberOfBranches() }, { "quantization", this->Quantization },
       { "tips_given", !this->Tips.empty() } };
     summary["provenance"] = { { "corpus", this->Corpus }, { "model", modelFolder }, { "command_line", this->CommandLine },
@@ -227,6 +230,7 @@ bool vtkCorpusAnalysis::Run()
     this->LipVarianceShare = lips->GetKeptVarianceShare();
     this->Branches = star->GetNumberOfBranches();
     this->UsedSolver = lle->GetUsedSolver();
+    this->NeighborGraphNote = lle->GetNeighborGraphNote();
     this->WrittenDirectory = out;
   }) != 0;
 }

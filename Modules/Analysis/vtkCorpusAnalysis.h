@@ -118,6 +118,9 @@ public:
   int GetNumberOfBranches() const { return this->Branches; }
   /// "dense" or "shift-invert".
   vtkGetCharFromStdStringMacro(UsedSolver);
+  /// LLE's sentence on a neighbour graph that was not one closed, connected
+  /// part (vtkLLEEmbedding::GetNeighborGraphNote), empty otherwise.
+  vtkGetCharFromStdStringMacro(NeighborGraphNote);
   vtkGetCharFromStdStringMacro(WrittenDirectory);
   ///@}
 
@@ -146,6 +149,7 @@ protected:
   std::vector<vtkIdType> Tips;
   bool Force = false;
   std::string CommandLine;
+  std::string NeighborGraphNote;
   vtkSmartPointer<vtkTable> Embedding;
   vtkSmartPointer<vtkTable> ReductionCurve;
   vtkSmartPointer<vtkTable> BranchTable;

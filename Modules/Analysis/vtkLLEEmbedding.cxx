@@ -113,6 +113,9 @@ int vtkLLEEmbedding::RequestData(vtkInformation*, vtkInformationVector** inputVe
     parameters.Dimensions = this->NumberOfDimensions;
     parameters.Regularization = this->Regularization;
     parameters.DenseLimit = this->DenseLimit;
+    parameters.Neighborhood = this->Neighborhood == NEAREST_NEIGHBORHOODS ? lle::NeighborhoodRule::Nearest
+      : this->Neighborhood == SYMMETRIC_NEIGHBORHOODS                   ? lle::NeighborhoodRule::Symmetric
+                                                                        : lle::NeighborhoodRule::Automatic;
     parameters.Solver = this->EigenSolver == DENSE ? lle::EigenSolver::Dense
       : this->EigenSolver == SHIFT_INVERT          ? lle::EigenSolver::ShiftInvert
                                                    : lle::EigenSolver::Automatic;
@@ -149,10 +152,13 @@ int vtkLLEEmbedding::RequestData(vtkInformation*, vtkInformationVector** inputVe
     this->NeighborGraphComponents = embedding.NeighborGraphComponents;
     this->NumberOfEmbeddedRows = static_cast<vtkIdType>(embeddedRows.size());
     this->NumberOfCoincidentPoints = static_cast<vtkIdType>(embedding.CoincidentPoints);
-    if (embedding.NeighborGraphComponents > 1)
+    this->NumberOfJoiningEdges = embedding.JoiningEdges;
+    this->NumberOfClosedNeighborClasses = embedding.ClosedNeighborClasses;
+    this->SymmetricNeighborhoods = embedding.SymmetricNeighborhoods;
+    this->NeighborGraphNote = lle::DescribeNeighborGraph(embedding);
+    if (!this->NeighborGraphNote.empty())
     {
-      vtkWarningMacro(<< "the neighbour graph has " << embedding.NeighborGraphComponents
-                      << " separate parts: the embedding separates them instead of unfolding them (more neighbours join them)");
+      vtkWarningMacro(<< this->NeighborGraphNote);
     }
     this->UpdateProgress(1.0);
   });
@@ -166,6 +172,7 @@ void vtkLLEEmbedding::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Regularization: " << this->Regularization << "\n";
   os << indent << "EigenSolver: " << this->EigenSolver << "\n";
   os << indent << "DenseLimit: " << this->DenseLimit << "\n";
+  os << indent << "Neighborhood: " << this->Neighborhood << "\n";
   os << indent << "InputColumnPrefix: " << this->InputColumnPrefix << "\n";
   os << indent << "EmbeddedColumn: " << this->EmbeddedColumn << "\n";
   os << indent << "AppendInput: " << this->AppendInput << "\n";

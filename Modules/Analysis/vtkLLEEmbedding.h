@@ -70,6 +70,21 @@ public:
   vtkGetMacro(DenseLimit, int);
   ///@}
 
+  enum NeighborhoodRules
+  {
+    AUTOMATIC_NEIGHBORHOODS = 0,
+    NEAREST_NEIGHBORHOODS = 1,
+    SYMMETRIC_NEIGHBORHOODS = 2
+  };
+  ///@{
+  /// AUTOMATIC_NEIGHBORHOODS (default): the k nearest, made symmetric where
+  /// they form more than one closed class, which leaves LLE ill-posed
+  /// (LocallyLinearEmbedding.h); NEAREST: standard LLE always; SYMMETRIC:
+  /// always symmetric.
+  vtkSetClampMacro(Neighborhood, int, AUTOMATIC_NEIGHBORHOODS, SYMMETRIC_NEIGHBORHOODS);
+  vtkGetMacro(Neighborhood, int);
+  ///@}
+
   ///@{
   /// The coordinates' columns: PREFIX1, PREFIX2, ...; empty (default) for
   /// every numeric column.
@@ -95,12 +110,19 @@ public:
   ///@{
   /// After an update: M's eigenvalues of the kept dimensions (ascending), the
   /// solver taken ("dense" or "shift-invert"), the neighbour graph's
-  /// connected parts (more than 1: the embedding separates them), the rows
-  /// embedded and the points whose neighbours all coincide with them.
+  /// connected parts and the edges that joined them, the closed classes of
+  /// the joined graph and whether the neighbourhoods were made symmetric, the rows
+  /// embedded and the points whose neighbours all coincide with them; a
+  /// sentence on the neighbour graph for the user where it was not one
+  /// closed, connected part (empty otherwise).
   int GetNumberOfEigenvalues() const { return static_cast<int>(this->Eigenvalues.size()); }
   double GetEigenvalue(int i) const { return this->Eigenvalues[static_cast<std::size_t>(i)]; }
   vtkGetCharFromStdStringMacro(UsedSolver);
   vtkGetMacro(NeighborGraphComponents, int);
+  vtkGetMacro(NumberOfJoiningEdges, int);
+  vtkGetMacro(NumberOfClosedNeighborClasses, int);
+  vtkGetMacro(SymmetricNeighborhoods, bool);
+  vtkGetCharFromStdStringMacro(NeighborGraphNote);
   vtkGetMacro(NumberOfEmbeddedRows, vtkIdType);
   vtkGetMacro(NumberOfCoincidentPoints, vtkIdType);
   ///@}
@@ -125,7 +147,12 @@ protected:
   bool AppendInput = true;
   std::vector<double> Eigenvalues;
   std::string UsedSolver;
+  int Neighborhood = AUTOMATIC_NEIGHBORHOODS;
   int NeighborGraphComponents = 0;
+  int NumberOfJoiningEdges = 0;
+  int NumberOfClosedNeighborClasses = 0;
+  bool SymmetricNeighborhoods = false;
+  std::string NeighborGraphNote;
   vtkIdType NumberOfEmbeddedRows = 0;
   vtkIdType NumberOfCoincidentPoints = 0;
   std::string ErrorMessage;

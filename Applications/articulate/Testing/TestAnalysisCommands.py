@@ -428,6 +428,24 @@ y = [float(l) for l in lines[1:]]
 steps = sum(1 for a, b in zip(y, y[1:]) if b > a)
 check(rc == 0 and lines[0] == "LLE01" and len(y) == 300 and max(steps, 299 - steps) == 299 and "[lle] 300 points" in out,
       "lle of a curve: %r %s" % (lines[:2], last_line(err)))
+# Held poses (10 groups of 7 points each other's nearest, along the curve,
+# 3 passing points between them): the default makes the neighbourhoods
+# symmetric, says so, and the groups come out in order; --neighborhoods
+# nearest is standard LLE.
+times = [g + (0.002 * j if j < 7 else 0.25 * (j - 6)) for g in range(10) for j in range(10 if g < 9 else 7)]
+with open(path("held.csv"), "w") as f:
+    for t in times:
+        t *= 0.4
+        f.write(",".join("%.17g" % v for v in [math.cos(0.7 * j * t) / j for j in range(1, 6)]
+                         + [math.sin(0.7 * j * t) / j for j in range(1, 6)]) + "\n")
+rc, out, err = run("lle", "held.csv", "-o", "held-embedding.csv", "--dims", "1")
+y = [float(l) for l in open(path("held-embedding.csv")).read().splitlines()[1:]] if rc == 0 else []
+means = [sum(v for v, t in zip(y, times) if int(t) == g and t - g < 0.1) / 7 for g in range(10)] if y else []
+ordered = means and (means == sorted(means) or means == sorted(means, reverse=True))
+check(rc == 0 and ordered and "10 closed classes" in out and "made symmetric" in out,
+      "lle of held poses: groups %r, %r %s" % (means, out, last_line(err)))
+rc, out, err = run("lle", "held.csv", "-o", "held-nearest.csv", "--dims", "1", "--neighborhoods", "nearest")
+check(rc == 0 and "made symmetric" not in out, "--neighborhoods nearest: %r %s" % (out, last_line(err)))
 with open(path("ragged.csv"), "w") as f:
     f.write("a,b\n1,2\n3\n")
 with open(path("few.csv"), "w") as f:
@@ -436,7 +454,8 @@ for args, expected in ((["lle", "ragged.csv", "-o", "r.csv"], "ragged.csv:3: 1 c
                        (["lle", "few.csv", "-o", "f.csv"], "at least 7 points"),
                        (["lle", "curve.csv", "-o", "d.csv", "--neighbors", "3", "--dims", "4"], "at least as many neighbours"),
                        (["lle", "curve.csv", "-o", "curve.csv"], "curve.csv"),
-                       (["lle", "curve.csv", "-o", "s.csv", "--solver", "magic"], "--solver")):
+                       (["lle", "curve.csv", "-o", "s.csv", "--solver", "magic"], "--solver"),
+                       (["lle", "curve.csv", "-o", "s.csv", "--neighborhoods", "all"], "--neighborhoods")):
     rc, out, err = run(*args)
     check(rc != 0 and one_error(err, expected), "%r: %r" % (args, err))
 check(not any(os.path.exists(path(f)) for f in ("r.csv", "f.csv", "d.csv", "s.csv"))

@@ -2,8 +2,9 @@
 // known: a curve unrolls to its arc length, a bent sheet to its two
 // parameters; the dense and shift-invert solvers agree; the embedding's
 // constraints hold; weights reconstruct points of their neighbours' span;
-// out-of-sample placement lands between the embedded neighbours; bad input
-// gets a clear reason, duplicates no NaN.
+// out-of-sample placement lands between the embedded neighbours; held poses
+// (groups of points each other's nearest) and separate parts still unroll
+// a curve; bad input gets a clear reason, duplicates no NaN.
 #include "ArticulateTestCheck.h"
 #include "LocallyLinearEmbedding.h"
 
@@ -195,6 +196,75 @@ int TestLocallyLinearEmbedding(int, char*[])
     {
       ARTICULATE_CHECK(failures, embedding.Neighbors(3 * i, 0) != 3 * i, "a point is not its own neighbour");
     }
+  }
+
+  // Held poses: along a curve, 10 tight groups of 7 points (each point's 6
+  // nearest are its group: 10 closed classes, so standard LLE's bottom
+  // eigenvectors are 10-fold degenerate) with 3 passing points between
+  // neighbouring groups. The automatic rule makes the neighbourhoods
+  // symmetric, and the groups come out in their order along the curve, with
+  // either solver.
+  {
+    std::vector<double> times;
+    for (int group = 0; group < 10; ++group)
+    {
+      for (int j = 0; j < 7; ++j)
+      {
+        times.push_back(group + 0.002 * j);
+      }
+      for (int j = 1; group < 9 && j <= 3; ++j)
+      {
+        times.push_back(group + 0.25 * j);
+      }
+    }
+    Eigen::MatrixXd points(static_cast<Eigen::Index>(times.size()), 10);
+    for (std::size_t i = 0; i < times.size(); ++i)
+    {
+      points.row(static_cast<Eigen::Index>(i)) = Curve(0.4 * times[i]).transpose();
+    }
+    const Eigen::VectorXd t = Eigen::Map<const Eigen::VectorXd>(times.data(), static_cast<Eigen::Index>(times.size()));
+    for (const EigenSolver solver : { EigenSolver::Dense, EigenSolver::ShiftInvert })
+    {
+      Parameters parameters;
+      parameters.Neighbors = 6;
+      parameters.Dimensions = 1;
+      parameters.Solver = solver;
+      const auto embedding = articulate::lle::Embed(points, parameters);
+      const double rank = std::abs(RankCorrelation(embedding.Coordinates.col(0), t));
+      ARTICULATE_CHECK(failures, embedding.ClosedNeighborClasses == 10 && embedding.SymmetricNeighborhoods,
+        "held poses: " << embedding.ClosedNeighborClasses << " closed classes, symmetric " << embedding.SymmetricNeighborhoods);
+      ARTICULATE_CHECK(failures, rank > 0.99, "held poses unroll the curve (" << embedding.Solver << "): rank correlation " << rank);
+      ARTICULATE_CHECK(failures, articulate::lle::DescribeNeighborGraph(embedding).find("10 closed classes") != std::string::npos,
+        "the note: " << articulate::lle::DescribeNeighborGraph(embedding));
+    }
+    Parameters nearest;
+    nearest.Neighbors = 6;
+    nearest.Dimensions = 1;
+    nearest.Neighborhood = articulate::lle::NeighborhoodRule::Nearest;
+    const auto standard = articulate::lle::Embed(points, nearest);
+    ARTICULATE_CHECK(failures, !standard.SymmetricNeighborhoods && standard.ClosedNeighborClasses == 10,
+      "the Nearest rule keeps the k nearest");
+  }
+
+  // Separate parts: two arcs of the curve far apart (each point's neighbours
+  // on its own arc) are joined at their closest ends and unroll as one.
+  {
+    const int half = 60;
+    Eigen::MatrixXd points(2 * half, 10);
+    Eigen::VectorXd t(2 * half);
+    for (int i = 0; i < 2 * half; ++i)
+    {
+      t(i) = i < half ? 1.5 * i / half : 3.0 + 1.5 * (i - half) / half;
+      points.row(i) = Curve(t(i)).transpose();
+    }
+    Parameters parameters;
+    parameters.Neighbors = 6;
+    parameters.Dimensions = 1;
+    const auto embedding = articulate::lle::Embed(points, parameters);
+    const double rank = std::abs(RankCorrelation(embedding.Coordinates.col(0), t));
+    ARTICULATE_CHECK(failures, embedding.NeighborGraphComponents == 2 && embedding.JoiningEdges == 1,
+      "two arcs: " << embedding.NeighborGraphComponents << " parts joined by " << embedding.JoiningEdges << " edges");
+    ARTICULATE_CHECK(failures, rank > 0.99, "the joined arcs unroll as one: rank correlation " << rank);
   }
 
   // Bad input: each refused with its reason.
