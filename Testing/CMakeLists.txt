@@ -31,8 +31,19 @@ if (ARTICULATE_WRAP_PYTHON)
 endif ()
 
 # ParaView 5.11 (Debian's) opens and renders every kind of file the toolkit
-# writes (Testing/ParaView); skips where ParaView is not installed.
+# writes, and loads our plugin, whose filters give the toolkit's results
+# (Testing/ParaView); both skip where ParaView is not installed. Its SDK
+# (python3-paraview among it) and the plugin's build are the folders
+# Utilities/setup.sh makes.
+set(ARTICULATE_PARAVIEW_PYTHON "${CMAKE_BINARY_DIR}/paraview-sdk/usr/lib/python3/dist-packages")
 add_test(NAME ParaView-OpenFiles
   COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/ParaView/run.sh" "$<TARGET_FILE:articulate>"
-    "${CMAKE_BINARY_DIR}/paraview-python/usr/lib/python3/dist-packages" "${CMAKE_CURRENT_BINARY_DIR}/ParaView")
+    "${ARTICULATE_PARAVIEW_PYTHON}" "${CMAKE_CURRENT_BINARY_DIR}/ParaView")
 set_tests_properties(ParaView-OpenFiles PROPERTIES SKIP_RETURN_CODE 125 TIMEOUT 600)
+if (ARTICULATE_WRAP_PYTHON)
+  add_test(NAME ParaView-Plugin
+    COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/ParaView/run_plugin.sh" "$<TARGET_FILE:articulate>" "${Python3_EXECUTABLE}"
+      "${ARTICULATE_PYTHONPATH}" "${ARTICULATE_PARAVIEW_PYTHON}"
+      "${CMAKE_BINARY_DIR}/paraview-plugin/lib/Articulate/Articulate.so" "${CMAKE_CURRENT_BINARY_DIR}/ParaViewPlugin")
+  set_tests_properties(ParaView-Plugin PROPERTIES SKIP_RETURN_CODE 125 TIMEOUT 600)
+endif ()

@@ -47,15 +47,22 @@ else
   say "all ${#packages[@]} Debian packages present"
 fi
 
-# ---------------------------------------------------------------- ParaView's Python
-# python3-paraview conflicts with python3-vtk9 (both ship vtkmodules): it is
-# unpacked into the build folder for pvbatch alone, never installed.
-if command -v pvbatch >/dev/null && [ ! -d "$build/paraview-python/usr/lib/python3/dist-packages/paraview" ]; then
-  say "unpacking python3-paraview into $build/paraview-python (for pvbatch in the tests)"
+# ---------------------------------------------------------------- ParaView's SDK
+# python3-paraview conflicts with python3-vtk9 (both ship vtkmodules), and
+# paraview-dev's CMake package checks python3-paraview's files: so ParaView,
+# its development files and its Python are unpacked into the build folder
+# (never installed), for pvbatch in the tests and for the plugin's build.
+sdk="$build/paraview-sdk"
+if command -v pvbatch >/dev/null && [ ! -f "$sdk/.complete" ]; then
+  say "unpacking ParaView's SDK (paraview, paraview-dev, python3-paraview) into $sdk"
+  rm -rf "$sdk" "$build/paraview-deb"
   mkdir -p "$build/paraview-deb"
-  (cd "$build/paraview-deb" && rm -f python3-paraview_*.deb && apt-get download -q python3-paraview) >/dev/null 2>&1 \
-    && dpkg -x "$build"/paraview-deb/python3-paraview_*.deb "$build/paraview-python" \
-    || say "python3-paraview could not be fetched: the ParaView test will skip"
+  if (cd "$build/paraview-deb" && apt-get download -q paraview paraview-dev python3-paraview) >/dev/null 2>&1; then
+    for deb in "$build"/paraview-deb/*.deb; do dpkg -x "$deb" "$sdk"; done
+    touch "$sdk/.complete"
+  else
+    say "ParaView's packages could not be fetched: the ParaView tests will skip"
+  fi
 fi
 
 # ---------------------------------------------------------------- npm
@@ -89,6 +96,16 @@ cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
   || { cat "$build/configure.log" >&2; exit 1; }
 say "building with $jobs jobs"
 cmake --build "$build" -j "$jobs"
+
+# The ParaView plugin (Plugins/ParaView): a project of its own, against
+# ParaView's VTK from the SDK above, in $build/paraview-plugin.
+if [ -f "$sdk/.complete" ]; then
+  say "configuring and building the ParaView plugin in $build/paraview-plugin"
+  cmake -S "$root/Plugins/ParaView" -B "$build/paraview-plugin" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+    -DParaView_DIR="$sdk/usr/lib/x86_64-linux-gnu/cmake/paraview-5.11" "${launcher[@]}" \
+    >"$build/paraview-plugin-configure.log" 2>&1 || { cat "$build/paraview-plugin-configure.log" >&2; exit 1; }
+  cmake --build "$build/paraview-plugin" -j "$jobs"
+fi
 
 # ---------------------------------------------------------------- run
 case "$action" in

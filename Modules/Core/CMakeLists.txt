@@ -5,7 +5,7 @@ foreach (data IN ITEMS phonemes:Phonemes phoneme_aliases:PhonemeAliases viseme_g
   list(GET data 0 file)
   list(GET data 1 name)
   vtk_encode_string(
-    INPUT         "${CMAKE_SOURCE_DIR}/Data/${file}.tsv"
+    INPUT         "${CMAKE_CURRENT_SOURCE_DIR}/../../Data/${file}.tsv"
     NAME          "ArticulateData${name}"
     BINARY NUL_TERMINATE
     SOURCE_OUTPUT source)
