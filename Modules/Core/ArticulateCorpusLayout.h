@@ -36,6 +36,11 @@ inline std::string Labels(const std::string& corpus, const std::string& id)
 {
   return SequenceFolder(corpus, id) + "/labels.tsv";
 }
+/// What label made a sequence's labels, triphones and sync from (ArticulateProvenance.h).
+inline const char* LabelsProvenanceName()
+{
+  return "labels.provenance.json";
+}
 inline std::string Triphones(const std::string& corpus, const std::string& id)
 {
   return SequenceFolder(corpus, id) + "/triphones.tsv";

@@ -93,7 +93,7 @@ std::vector<ProvenanceInput> RecordCollection(const std::string& corpus, const s
   return inputs;
 }
 
-void WriteProvenance(const std::string& folder, const Provenance& provenance)
+void WriteProvenance(const std::string& folder, const Provenance& provenance, const std::string& fileName)
 {
   json::Value j = { { "format", "articulate-provenance" }, { "stage", provenance.Stage },
     { "settings", provenance.Settings }, { "inputs", json::Value::array() } };
@@ -102,12 +102,12 @@ void WriteProvenance(const std::string& folder, const Provenance& provenance)
     j["inputs"].push_back({ { "file", input.File }, { "size", input.Size }, { "modified_ns", input.Modified },
       { "fnv1a64", HashText(input.Hash) } });
   }
-  json::WriteFile(folder + "/" + ProvenanceFileName, j);
+  json::WriteFile(folder + "/" + fileName, j);
 }
 
-bool ReadProvenance(const std::string& folder, Provenance& provenance)
+bool ReadProvenance(const std::string& folder, Provenance& provenance, const std::string& fileName)
 {
-  const std::string file = folder + "/" + ProvenanceFileName;
+  const std::string file = folder + "/" + fileName;
   if (!std::filesystem::exists(file))
   {
     return false;

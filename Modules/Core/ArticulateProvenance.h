@@ -52,12 +52,16 @@ ARTICULATECORE_EXPORT ProvenanceInput RecordInput(const std::string& corpus, con
 ARTICULATECORE_EXPORT std::vector<ProvenanceInput> RecordCollection(
   const std::string& corpus, const std::string& collection);
 
-/// Writes `folder`/provenance.json atomically.
-ARTICULATECORE_EXPORT void WriteProvenance(const std::string& folder, const Provenance& provenance);
+/// Writes `folder`/provenance.json (or `folder`/`fileName`: outputs that
+/// share a folder with others, as label's beside the recording) atomically.
+ARTICULATECORE_EXPORT void WriteProvenance(
+  const std::string& folder, const Provenance& provenance, const std::string& fileName = ProvenanceFileName);
 
-/// Reads `folder`/provenance.json into `provenance`; false when there is none
-/// (an output of an earlier version); std::runtime_error when it is damaged.
-ARTICULATECORE_EXPORT bool ReadProvenance(const std::string& folder, Provenance& provenance);
+/// Reads `folder`/provenance.json (or `fileName`) into `provenance`; false
+/// when there is none (an output of an earlier version); std::runtime_error
+/// when it is damaged.
+ARTICULATECORE_EXPORT bool ReadProvenance(
+  const std::string& folder, Provenance& provenance, const std::string& fileName = ProvenanceFileName);
 
 /**
  * Throws std::runtime_error "OUTPUT: made by articulate STAGE from INPUT,

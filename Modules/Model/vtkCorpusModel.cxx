@@ -107,7 +107,7 @@ namespace
 // register run) says, and no older than the scans it was made from: a
 // register run cut short leaves sequences of another map size or reference
 // beside the old summary, and a sequence preprocessed or decoded again
-// leaves its meshes stale.
+// leaves its meshes stale. So are labels older than their recording.
 void CheckRegisteredSequences(const std::string& corpus, const articulate::RegistrationSummary& registration,
   const std::vector<std::string>& ids, const std::vector<std::string>& expressionIds)
 {
@@ -138,6 +138,16 @@ void CheckRegisteredSequences(const std::string& corpus, const articulate::Regis
           "): a register run was cut short; run articulate register " + corpus + " again");
       }
       CheckInputsUnchanged(corpus, made, folder);
+    }
+  }
+  // Labels made from a recording that has changed since (recorded, decoded
+  // or simulated again) would label other frames.
+  for (const std::string& id : ids)
+  {
+    Provenance labelled;
+    if (ReadProvenance(layout::SequenceFolder(corpus, id), labelled, layout::LabelsProvenanceName()))
+    {
+      CheckInputsUnchanged(corpus, labelled, layout::Labels(corpus, id));
     }
   }
 }

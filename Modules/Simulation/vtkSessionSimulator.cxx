@@ -1,6 +1,7 @@
 #include "vtkSessionSimulator.h"
 
 #include "ArticulateCollectionFile.h"
+#include "ArticulateCorpusLock.h"
 
 #include "vtkArticulateArrayNames.h"
 #include "vtkArticulateAtomicFile.h"
@@ -155,10 +156,15 @@ bool vtkSessionSimulator::Write()
     // without corpus.json once); into an existing one, each sequence is
     // replaced as a whole.
     std::unique_ptr<TemporaryFolder> whole;
+    std::unique_ptr<CorpusLock> lock; // into an existing corpus: no other stage writes or reads it meanwhile
     std::error_code error;
     if (!std::filesystem::exists(this->OutputDirectory, error) || std::filesystem::is_empty(this->OutputDirectory, error))
     {
       whole = std::make_unique<TemporaryFolder>(this->OutputDirectory, "vtkSessionSimulator");
+    }
+    else
+    {
+      lock = std::make_unique<CorpusLock>(this->OutputDirectory, "simulate");
     }
     const std::string out = whole ? whole->GetPath() : this->OutputDirectory;
     MakeDirectories(out + "/sequences");

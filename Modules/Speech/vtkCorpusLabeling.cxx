@@ -1,6 +1,8 @@
 #include "vtkCorpusLabeling.h"
 
+#include "ArticulateCorpusLayout.h"
 #include "ArticulateCorpusLock.h"
+#include "ArticulateProvenance.h"
 #include "ArticulateAlgorithmErrors.h"
 #include "vtkArticulateArrayNames.h"
 #include "vtkArticulateAtomicFile.h"
@@ -317,6 +319,37 @@ bool vtkCorpusLabeling::Run()
       record.Match = match;
       record.Warnings = warnings;
       WriteSessionSync(folder + "/sync.json", record);
+      // What the three files were made from: a sequence recorded, decoded or
+      // simulated again makes them stale, and the model refuses them.
+      Provenance provenance;
+      provenance.Stage = "label";
+      const std::string directory = manifest->GetSequenceDirectory(i);
+      std::vector<std::string> inputs = { directory + "/audio.wav" };
+      if (!this->SegmentsFile.empty())
+      {
+        inputs.push_back(directory + "/" + this->SegmentsFile);
+      }
+      else if (std::ifstream(folder + "/transcript.txt").good())
+      {
+        inputs.push_back(directory + "/transcript.txt");
+      }
+      if (!this->MotionFile.empty())
+      {
+        inputs.push_back(directory + "/" + this->MotionFile);
+      }
+      else if (this->MotionFromScans)
+      {
+        inputs.push_back(directory + "/scans.pvd");
+      }
+      for (const std::string& input : inputs)
+      {
+        provenance.Inputs.push_back(RecordInput(this->Corpus, input));
+      }
+      provenance.Settings = { { "frames", frames }, { "lead", this->Lead }, { "lag", this->Lag },
+        { "segments_file", this->SegmentsFile }, { "motion_file", this->MotionFile },
+        { "motion_from_scans", this->MotionFromScans }, { "keep_first", this->KeepFirst },
+        { "keep_last", this->KeepLast }, { "passes", this->Passes } };
+      WriteProvenance(folder, provenance, layout::LabelsProvenanceName());
       for (const auto& w : warnings)
       {
         this->Warnings.push_back(where + w);

@@ -190,6 +190,23 @@ check(rc == 1 and "made by articulate register from preprocessed/%s/scans.pvd, w
 restore()
 rc, out, err = run("model", "c", "--components", "4", "-o", path("c", "model-4"))
 check(rc == 0, "model after the scans were put back unchanged: %r" % last_line(err))
+# A sequence recorded again after labelling: the labels are stale (label's
+# labels.provenance.json); the same bytes back are unchanged.
+audio = path("c", "sequences", other, "audio.wav")
+original_audio = open(audio, "rb").read()
+with open(audio, "ab") as f:
+    f.write(b"\0\0")
+rc, out, err = run("model", "c", "--components", "4", "-o", path("c", "model-stale"))
+check(rc == 1 and "sequences/%s/labels.tsv: made by articulate label from sequences/%s/audio.wav, which has changed since"
+      % (other, other) in last_line(err) and "run articulate label" in last_line(err)
+      and not os.path.exists(path("c", "model-stale")), "model over stale labels: %r" % last_line(err))
+with open(audio, "wb") as f:
+    f.write(original_audio)
+provenance = json.load(open(path("c", "sequences", other, "labels.provenance.json")))
+check(provenance["stage"] == "label" and [i["file"] for i in provenance["inputs"]][0] == "sequences/%s/audio.wav" % other,
+      "label's provenance: %r" % provenance["inputs"])
+rc, out, err = run("model", "c", "--components", "4", "-o", path("c", "model-4"), "--force")
+check(rc == 0, "model after the audio was put back unchanged: %r" % last_line(err))
 # A sequence decoded again after preprocessing: register refuses the stale cleaned scans.
 restore = edited(path("c", "sequences", reference, "scans.pvd"), lambda t: t + "\n")
 rc, out, err = run("register", "c", "--map", "64x64")

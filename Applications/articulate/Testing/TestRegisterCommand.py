@@ -147,6 +147,10 @@ with open(os.path.join(work, "corpus", ".articulate-lock"), "a+") as held:
           and os.stat(summary_file).st_mtime_ns == before, "register beside another run: %r" % err[-300:])
     rc, out, err = run("label", "corpus")
     check(rc == 1 and "is writing into it" in err, "label beside another run: %r" % err[-300:])
+    manifest_before = open(os.path.join(work, "corpus", "corpus.json")).read()
+    rc, out, err = run("simulate", "-o", "corpus", "--count", "1", "--size", "160x120")
+    check(rc == 1 and "is writing into it" in err and open(os.path.join(work, "corpus", "corpus.json")).read() == manifest_before,
+          "simulate into a corpus another run writes: %r" % err[-300:])
     fcntl.flock(held, fcntl.LOCK_UN)
 
 rc, out, err = run("register", "corpus", "--mode", "sideways")
