@@ -2,15 +2,7 @@ cmake_minimum_required(VERSION 3.16)
 # C as well as C++: VTK::ParallelMPI (used by later modules) needs the C compiler.
 project(Articulate VERSION 0.1.0 LANGUAGES C CXX)
 
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
-endif ()
-
-# The VTK module system makes static libraries unless told otherwise, and
-# Python wrapping of static modules fails.
-set(BUILD_SHARED_LIBS ON)
+include("${CMAKE_CURRENT_SOURCE_DIR}/CMake/ArticulateBuildSettings.cmake")
 option(ARTICULATE_WRAP_PYTHON "Build the Python package 'articulate'" ON)
 option(BUILD_TESTING "Build the tests" ON)
 option(ARTICULATE_BUILD_BENCHMARKS "Build Testing/Benchmarks (needs Google Benchmark)" ON)

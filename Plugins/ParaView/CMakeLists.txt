@@ -10,12 +10,7 @@ file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/../../CMakeLists.txt" articulate_proje
 string(REGEX MATCH "[0-9]+\\.[0-9]+\\.[0-9]+" articulate_version "${articulate_project_line}")
 project(ArticulateParaView VERSION "${articulate_version}" LANGUAGES C CXX)
 
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
-endif ()
-set(BUILD_SHARED_LIBS ON)
+include("${CMAKE_CURRENT_SOURCE_DIR}/../../CMake/ArticulateBuildSettings.cmake")
 
 # The server side only: the pq* (Qt) components would want the Qt development packages.
 find_package(ParaView 5.11 REQUIRED COMPONENTS RemotingCore RemotingServerManager)
