@@ -2,17 +2,9 @@
 
 #include "ArticulateProgress.h"
 
-#include "ArticulateCorpusLayout.h"
-#include "ArticulateCorpusLock.h"
-#include "ArticulateProvenance.h"
-#include "vtkArticulateAtomicFile.h"
-
-#include "vtkHoleFillFilter.h"
+#include "vtkCorpusPreprocessing.h"
 #include "vtkMouthCavityFilter.h"
 #include "vtkNew.h"
-#include "vtkScanSequenceReader.h"
-#include "vtkScanSequenceWriter.h"
-#include "vtkStripeSmoothingFilter.h"
 
 #include <CLI/CLI.hpp>
 
@@ -53,103 +45,36 @@ void RunPreprocess(const PreprocessOptions& o)
   {
     throw CommandError("--edges '" + o.Edges + "' is not depth or texture");
   }
-  int done = 0;
-  const std::vector<std::string> ids = CorpusSequenceIds(o.Corpus);
-  const CorpusLock lock(o.Corpus, "preprocess"); // one run at a time writes into a corpus
-  // Every sequence's scans are there before any is cleaned: a later missing
-  // one would otherwise fail the run after the earlier ones were done.
-  for (const std::string& id : ids)
+  vtkNew<vtkCorpusPreprocessing> preprocessing;
+  preprocessing->SetCorpus(o.Corpus.c_str());
+  preprocessing->SetRegionOfInterest(roi);
+  preprocessing->SetEdgeMode(o.Edges == "depth" ? vtkMouthCavityFilter::EDGES_DEPTH : vtkMouthCavityFilter::EDGES_TEXTURE);
+  preprocessing->SetDepthJump(o.DepthJump);
+  preprocessing->SetCavityDepth(o.CavityDepth);
+  preprocessing->SetMaximumHoleSize(o.MaximumHole);
+  preprocessing->SetMouthRemoval(!o.NoMouth);
+  preprocessing->SetHoleFilling(!o.NoHoles);
+  preprocessing->SetStripeSmoothing(!o.NoStripes);
+  ObserveErrors(preprocessing);
+  ProgressReporter progress("preprocessing " + o.Corpus);
+  progress.Observe(preprocessing);
+  const bool ok = preprocessing->Run();
+  progress.Finish();
+  for (int i = 0; i < preprocessing->GetNumberOfWarnings(); ++i)
   {
-    if (!Exists(layout::SequenceScans(o.Corpus, id)))
-    {
-      throw CommandError(layout::SequenceScans(o.Corpus, id) +
-        ": no scan sequence (decode the camera images first: articulate decode " + o.Corpus + ")");
-    }
+    Say("[preprocess] " + preprocessing->GetWarning(i));
   }
-  // preprocessed/ is replaced as a whole once every sequence is done: a run
-  // cut short leaves the old one whole, never a mix of the two.
-  TemporaryFolder staged(o.Corpus + "/preprocessed", "articulate preprocess");
-  const json::Value settings = { { "roi", { roi[0], roi[1], roi[2], roi[3] } }, { "edges", o.Edges },
-    { "depth_jump_mm", o.DepthJump }, { "cavity_depth_mm", o.CavityDepth }, { "max_hole_pixels", o.MaximumHole },
-    { "mouth", !o.NoMouth }, { "holes", !o.NoHoles }, { "stripes", !o.NoStripes } };
-  for (const std::string& id : ids)
+  if (!ok)
   {
-    const std::string scans = layout::SequenceScans(o.Corpus, id);
-    Provenance made;
-    made.Stage = "preprocess";
-    made.Inputs = RecordCollection(o.Corpus, "sequences/" + id + "/scans.pvd");
-    made.Settings = settings;
-    vtkNew<vtkScanSequenceReader> reader;
-    ObserveErrors(reader);
-    reader->SetFileName(scans.c_str());
-    reader->UpdateInformation();
-    if (!std::string(reader->GetErrorMessage()).empty())
-    {
-      throw CommandError(reader->GetErrorMessage());
-    }
-    // The thesis's order: the mouth emptied and closed with its concave
-    // surface, then the other holes, then the fringes' residue.
-    vtkAlgorithm* last = reader;
-    vtkNew<vtkMouthCavityFilter> mouth;
-    ObserveErrors(mouth);
-    mouth->SetRegionOfInterest(roi);
-    mouth->SetEdgeMode(o.Edges == "depth" ? vtkMouthCavityFilter::EDGES_DEPTH : vtkMouthCavityFilter::EDGES_TEXTURE);
-    mouth->SetDepthJump(o.DepthJump);
-    mouth->SetCavityDepth(o.CavityDepth);
-    if (!o.NoMouth)
-    {
-      mouth->SetInputConnection(last->GetOutputPort());
-      last = mouth;
-    }
-    vtkNew<vtkHoleFillFilter> holes;
-    holes->SetMaximumHoleSize(o.MaximumHole);
-    if (!o.NoHoles)
-    {
-      holes->SetInputConnection(last->GetOutputPort());
-      last = holes;
-    }
-    vtkNew<vtkStripeSmoothingFilter> stripes;
-    if (!o.NoStripes)
-    {
-      stripes->SetInputConnection(last->GetOutputPort());
-      last = stripes;
-    }
-    const std::string folder = staged.GetPath() + "/" + id;
-    MakeDirectories(folder);
-    vtkNew<vtkScanSequenceWriter> writer;
-    writer->SetInputConnection(last->GetOutputPort());
-    writer->SetFileName((folder + "/scans.pvd").c_str());
-    // A frame that cannot be read or cleaned is an error: leaving it out
-    // would shift every later frame against the audio's labels.
-    writer->AllowDroppedFramesOff();
-    ProgressReporter progress("preprocessing " + id);
-    progress.Observe(writer);
-    const bool ok = writer->Write();
-    progress.Finish();
-    for (const char* failed : { mouth->GetErrorMessage(), holes->GetErrorMessage(), stripes->GetErrorMessage() })
-    {
-      if (*failed)
-      {
-        Say("[preprocess] " + id + ": " + failed);
-      }
-    }
-    if (!ok)
-    {
-      throw CommandError(*reader->GetErrorMessage() ? reader->GetErrorMessage() : writer->GetErrorMessage());
-    }
-    for (const auto& d : writer->GetDroppedFrames())
-    {
-      Say("[preprocess] " + id + ": frame " + std::to_string(d.first) + " left out: " + d.second);
-    }
-    WriteProvenance(folder, made);
-    const int* r = mouth->GetUsedRegionOfInterest();
-    Verbose("[preprocess] " + id + ": mouth region " + std::to_string(r[0]) + "-" + std::to_string(r[1]) + " x " +
-      std::to_string(r[2]) + "-" + std::to_string(r[3]));
-    ++done;
+    throw CommandError(preprocessing->GetErrorMessage());
   }
-  staged.Commit();
-  Say("[preprocess] " + std::to_string(done) + " sequences to preprocessed/<id>/scans.pvd (teeth and tongue removed" +
-    std::string(o.NoHoles ? "" : ", holes filled") + std::string(o.NoStripes ? "" : ", stripes smoothed") + ")");
+  for (int i = 0; i < preprocessing->GetNumberOfNotes(); ++i)
+  {
+    Verbose("[preprocess] " + preprocessing->GetNote(i));
+  }
+  Say("[preprocess] " + std::to_string(preprocessing->GetNumberOfSequences()) +
+    " sequences to preprocessed/<id>/scans.pvd (teeth and tongue removed" + std::string(o.NoHoles ? "" : ", holes filled") +
+    std::string(o.NoStripes ? "" : ", stripes smoothed") + ")");
 }
 } // namespace
 

@@ -1,4 +1,5 @@
 set(classes
+  vtkCorpusPreprocessing
   vtkCylindricalProjection
   vtkHoleFillFilter
   vtkMarkerTracker

@@ -364,6 +364,28 @@ check(labeling.Run() and labeling.GetNumberOfLabelled() == len(written)
       and all(open(path("c", "sequences", i, "labels.tsv")).read() == text for i, text in written.items()),
       "Python's labeling is the command's: %s" % labeling.GetErrorMessage())
 
+# One code path: vtkCorpusPreprocessing from Python cleans a copy of the
+# recordings frame for frame as `articulate preprocess` did (same bytes).
+copy = path("c-python")
+shutil.rmtree(copy, ignore_errors=True)
+os.makedirs(copy)
+for name in ("corpus.json", "calibration.json", "sequences"):
+    (shutil.copytree if os.path.isdir(path("c", name)) else shutil.copy)(path("c", name), os.path.join(copy, name))
+preprocessing = articulate.vtkCorpusPreprocessing()
+preprocessing.SetCorpus(copy)
+ran = preprocessing.Run()
+frames = sorted(os.listdir(path("c", "preprocessed", reference, "scans")))
+same = ran and all(open(path("c", "preprocessed", i, "scans", f), "rb").read() ==
+                   open(os.path.join(copy, "preprocessed", i, "scans", f), "rb").read()
+                   for i in os.listdir(path("c", "sequences")) for f in sorted(os.listdir(path("c", "preprocessed", i, "scans"))))
+check(same and preprocessing.GetNumberOfSequences() == len(os.listdir(path("c", "sequences"))) and len(frames) > 50
+      and json.load(open(os.path.join(copy, "preprocessed", reference, "provenance.json")))["stage"] == "preprocess",
+      "Python's preprocessing is the command's: %s" % preprocessing.GetErrorMessage())
+nowhere = articulate.vtkCorpusPreprocessing()
+nowhere.SetCorpus(path("no-corpus"))
+check(not nowhere.Run() and "not a corpus (no corpus.json)" in nowhere.GetErrorMessage(), "preprocessing nowhere: %r"
+      % nowhere.GetErrorMessage())
+
 # The registration against the simulator's truth (vtkRegistrationAccuracy):
 # the reference frame lies within the scanner's noise of it; another
 # sequence's first frame moved 10 mm one way and the other is off by
