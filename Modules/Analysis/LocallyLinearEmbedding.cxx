@@ -472,10 +472,14 @@ Embedding Embed(const Eigen::MatrixXd& points, const Parameters& parameters, con
 
   // One connected part with one closed class (see the header): the parts
   // joined at their closest points, then made symmetric where the k
-  // nearest (and the joins) leave several closed classes.
+  // nearest (and the joins) leave several closed classes. The Nearest rule
+  // is standard LLE, neither joined nor symmetric.
   Neighborhoods hoods = NearestOnly(result.Neighbors);
   PartLabels(hoods, result.NeighborGraphComponents);
-  result.JoiningEdges = JoinParts(points, hoods);
+  if (parameters.Neighborhood != NeighborhoodRule::Nearest)
+  {
+    result.JoiningEdges = JoinParts(points, hoods);
+  }
   result.ClosedNeighborClasses = CountClosedClasses(hoods);
   result.SymmetricNeighborhoods = parameters.Neighborhood == NeighborhoodRule::Symmetric ||
     (parameters.Neighborhood == NeighborhoodRule::Automatic && result.ClosedNeighborClasses > 1);

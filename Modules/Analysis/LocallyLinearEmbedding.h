@@ -68,9 +68,9 @@ enum class EigenSolver
 
 enum class NeighborhoodRule
 {
-  Automatic, ///< the k nearest, made symmetric where they form several closed classes
-  Nearest,   ///< the k nearest always (standard LLE, ill-posed with several closed classes)
-  Symmetric  ///< the k nearest and every point that has this one among its k nearest
+  Automatic, ///< the k nearest, parts joined, made symmetric where they form several closed classes
+  Nearest,   ///< the k nearest always, parts not joined (standard LLE, ill-posed with several parts or classes)
+  Symmetric  ///< parts joined, and every point that has this one among its k nearest added
 };
 
 struct ARTICULATEANALYSIS_EXPORT Parameters

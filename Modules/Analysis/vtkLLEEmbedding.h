@@ -77,10 +77,11 @@ public:
     SYMMETRIC_NEIGHBORHOODS = 2
   };
   ///@{
-  /// AUTOMATIC_NEIGHBORHOODS (default): the k nearest, made symmetric where
-  /// they form more than one closed class, which leaves LLE ill-posed
-  /// (LocallyLinearEmbedding.h); NEAREST: standard LLE always; SYMMETRIC:
-  /// always symmetric.
+  /// AUTOMATIC_NEIGHBORHOODS (default): the k nearest, separate parts
+  /// joined, made symmetric where they form more than one closed class,
+  /// which leaves LLE ill-posed (LocallyLinearEmbedding.h); NEAREST: standard
+  /// LLE always (neither joined nor symmetric); SYMMETRIC: joined and always
+  /// symmetric.
   vtkSetClampMacro(Neighborhood, int, AUTOMATIC_NEIGHBORHOODS, SYMMETRIC_NEIGHBORHOODS);
   vtkGetMacro(Neighborhood, int);
   ///@}
