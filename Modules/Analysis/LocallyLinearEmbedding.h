@@ -29,7 +29,7 @@
  * of unfolding the manifold, and Lanczos does not converge on the cluster of
  * zeros. Speech holds such classes: the frames of a held pose are each
  * other's k nearest (the 116 sentences of the thesis corpus gave 56 closed
- * classes of 7-33 frames, M then had more than 8 eigenvalues at rounding).
+ * classes of 7-49 frames, M then had more than 8 eigenvalues at rounding).
  * So:
  *  - separate parts are joined: each gets its closest pair of points to the
  *    rest as neighbours of each other;
