@@ -40,4 +40,4 @@ for symbolizer in llvm-symbolizer /usr/lib/llvm-*/bin/llvm-symbolizer; do
 done
 # Leaks inside the system's libraries (fontconfig, Mesa, OpenMPI) are not ours.
 export LSAN_OPTIONS="suppressions=$root/Utilities/sanitize-leaks.supp:print_suppressions=0"
-xvfb-run -a -s "-screen 0 1280x1024x24" ctest --output-on-failure -j "$jobs" -E '^(Install-|ParaView-)' "$@"
+xvfb-run -a -s "-noreset -screen 0 1280x1024x24" ctest --output-on-failure -j "$jobs" -E '^(Install-|ParaView-)' "$@"

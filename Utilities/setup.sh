@@ -116,7 +116,9 @@ case "$action" in
   test)
     say "running the test suite"
     cd "$build"
-    # Render windows need an X server: Xvfb for the whole run.
-    xvfb-run -a -s "-screen 0 1280x1024x24" ctest --output-on-failure -j "$jobs"
+    # Render windows need an X server: Xvfb for the whole run. -noreset: by
+    # default Xvfb resets when its last client leaves, and a render test
+    # starting during the reset (pvbatch, with -j 2) gets "bad X server connection".
+    xvfb-run -a -s "-noreset -screen 0 1280x1024x24" ctest --output-on-failure -j "$jobs"
     ;;
 esac

@@ -1,6 +1,6 @@
 /**
  * @file ArticulateAcquisitionCommands.h
- * @brief `articulate decode` (module Acquisition).
+ * @brief `articulate decode`, `import-raw` and `pcd` (module Acquisition).
  */
 #ifndef ArticulateAcquisitionCommands_h
 #define ArticulateAcquisitionCommands_h
@@ -12,6 +12,8 @@ namespace articulate
 namespace cli
 {
 void AddAcquisitionCommands(CLI::App& app, std::vector<Command>& commands);
+/// `decode` alone (ArticulateDecodeCommand.cxx); AddAcquisitionCommands adds it.
+void AddDecodeCommand(CLI::App& app, std::vector<Command>& commands);
 
 /// `articulate decode CORPUS`: every sequence with camera images to its scans.pvd.
 void RunDecodeCorpus(const std::string& corpus);

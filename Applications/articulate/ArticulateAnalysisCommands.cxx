@@ -2,8 +2,8 @@
 
 #include "ArticulateProgress.h"
 
+#include "ArticulateAtomicFile.h"
 #include "vtkAnalysisFigureWriter.h"
-#include "vtkArticulateAtomicFile.h"
 #include "vtkCorpusAnalysis.h"
 #include "vtkDelimitedTableReader.h"
 #include "vtkDelimitedTableWriter.h"

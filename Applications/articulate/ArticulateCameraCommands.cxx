@@ -2,22 +2,22 @@
 
 #include "ArticulateProgress.h"
 
-#include "vtkAravisCamera.h"
-#include "vtkArticulateArrayNames.h"
-#include "vtkArticulateAtomicFile.h"
-#include "vtkBeepSynchronization.h"
-#include "vtkSpeechAudio.h"
+#include "AravisCamera.h"
+#include "ArticulateArrayNames.h"
+#include "ArticulateAtomicFile.h"
+#include "BeepSynchronization.h"
+#include "FrameWriter.h"
+#include "PhonemeSegmentFormats.h"
+#include "SpeechAudio.h"
+#include "StructuredLightDecoding.h"
 #include "vtkCorpusManifest.h"
-#include "vtkFrameWriter.h"
 #include "vtkImageActor.h"
 #include "vtkImageData.h"
 #include "vtkImageMapper3D.h"
-#include "vtkRenderWindow.h"
-#include "vtkRenderer.h"
 #include "vtkNew.h"
-#include "vtkPhonemeSegmentFormats.h"
+#include "vtkRenderer.h"
+#include "vtkRenderWindow.h"
 #include "vtkScannerCalibration.h"
-#include "vtkStructuredLightDecoding.h"
 
 #include <CLI/CLI.hpp>
 

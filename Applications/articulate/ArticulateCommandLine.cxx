@@ -1,7 +1,7 @@
 #include "ArticulateCommandLine.h"
 
 #include "ArticulateAlgorithmErrors.h"
-#include "vtkArticulateAtomicFile.h"
+#include "ArticulateAtomicFile.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkCorpusManifest.h"

@@ -3,7 +3,7 @@
 #include "ArticulateCorpusLayout.h"
 #include "IdentityFit.h"
 
-#include "vtkArticulateAtomicFile.h"
+#include "ArticulateAtomicFile.h"
 #include "vtkCoefficientTableReader.h"
 #include "vtkFaceMeshReader.h"
 #include "vtkFieldData.h"

@@ -2,10 +2,10 @@
 
 #include "ArticulateProgress.h"
 
-#include "vtkArticulateAtomicFile.h"
+#include "ArticulateAtomicFile.h"
 #include "vtkNew.h"
-#include "vtkTable.h"
 #include "vtkSynthesisEvaluation.h"
+#include "vtkTable.h"
 #include "vtkTriphoneSynthesizer.h"
 #include "vtkUtteranceSynthesis.h"
 

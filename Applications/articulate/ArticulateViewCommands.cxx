@@ -1,21 +1,21 @@
 #include "ArticulateViewCommands.h"
 
+#include "ArticulateArrayNames.h"
+#include "ArticulateAtomicFile.h"
 #include "ArticulateCorpusLayout.h"
+#include "vtkAlgorithmOutput.h"
 #include "vtkAnimationSource.h"
+#include "vtkCoefficientCurvesView.h"
 #include "vtkCoefficientTableReader.h"
 #include "vtkDelimitedTableReader.h"
 #include "vtkManifoldInspector.h"
 #include "vtkMeshInspector.h"
 #include "vtkMorphableModelReader.h"
-#include "vtkArticulateAtomicFile.h"
 #include "vtkNew.h"
-#include "vtkAlgorithmOutput.h"
-#include "vtkCoefficientCurvesView.h"
-#include "vtkTable.h"
-#include "vtkArticulateArrayNames.h"
+#include "vtkSmartPointer.h"
 #include "vtkSubstitutionGraph.h"
 #include "vtkSubstitutionGraphView.h"
-#include "vtkSmartPointer.h"
+#include "vtkTable.h"
 
 #include <CLI/CLI.hpp>
 

@@ -3,6 +3,7 @@ add_executable(articulate
   ArticulateCommandLine.cxx
   ArticulateProgress.cxx
   ArticulateAcquisitionCommands.cxx
+  ArticulateDecodeCommand.cxx
   ArticulateAnalysisCommands.cxx
   ArticulateExportCommands.cxx
   ArticulateIdentityCommands.cxx

@@ -1,6 +1,8 @@
 set(classes
   vtkCorpusCheck
+  vtkCorpusDecoding
   vtkPhaseShiftReader
+  vtkProjectorCoordinatePreview
   vtkRawScanReader
   vtkScanPointCloudWriter
   vtkScanSequenceReader
@@ -10,11 +12,13 @@ set(classes
 vtk_module_add_module(Articulate::Acquisition
   CLASSES ${classes}
   SOURCES
-    vtkStructuredLightDecoding.cxx
+    ScanFrameFile.cxx
+    StructuredLightDecoding.cxx
   NOWRAP_HEADERS
-    vtkStructuredLightDecoding.h)
+    ScanFrameFile.h
+    StructuredLightDecoding.h)
 vtk_module_link(Articulate::Acquisition PRIVATE nlohmann_json::nlohmann_json)
 # The decoder's pixel loops (sqrt, branch-free atan) vectorize only where sqrt
 # need not set errno and both sides of a select may be computed (no FP traps).
-set_source_files_properties(vtkStructuredLightDecoding.cxx PROPERTIES
+set_source_files_properties(StructuredLightDecoding.cxx PROPERTIES
   COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")

@@ -1,6 +1,8 @@
 #include "vtkPhaseShiftReader.h"
 
-#include "vtkArticulateArrayNames.h"
+#include "ArticulateArrayNames.h"
+#include "ArticulateImageFiles.h"
+#include "StructuredLightDecoding.h"
 #include "vtkDataArray.h"
 #include "vtkDirectory.h"
 #include "vtkFieldData.h"
@@ -10,13 +12,11 @@
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "ArticulateImageFiles.h"
 #include "vtkPointData.h"
 #include "vtkScannerCalibration.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
-#include "vtkStructuredLightDecoding.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
@@ -390,7 +390,7 @@ int vtkPhaseShiftReader::RequestData(
   const articulate::DecodedStack& decoded = dropped ? none : *this->Last;
   add(articulate::names::Texture, decoded.Texture, vtkSmartPointer<vtkFloatArray>::New());
   std::vector<std::uint8_t> valid(n, dropped ? 0 : 1);
-  const char* coordinateNames[2] = { "ProjectorX", "ProjectorY" };
+  const char* coordinateNames[2] = { articulate::names::ProjectorX, articulate::names::ProjectorY };
   const char* validNames[2] = { "ValidX", "ValidY" };
   bool phaseDone = false;
   std::vector<float> modulation(n, dropped ? 0.0f : 1e30f);

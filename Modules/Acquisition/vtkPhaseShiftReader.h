@@ -3,7 +3,7 @@
  * @brief   Decodes a structured-light image stack into projector coordinates.
  *
  * Reads the camera images (PNG, 8 or 16 bits; colour images are averaged to
- * grey) that a pattern description (vtkStructuredLightDecoding.h) lists, from
+ * grey) that a pattern description (StructuredLightDecoding.h) lists, from
  * Directory (default: the description's folder), and decodes Gray code + N-step
  * phase shifting. Output, one pixel per camera pixel, upright as the images
  * show: `Texture`, `ProjectorX`/`ProjectorY` (projector pixels), `ValidX`/

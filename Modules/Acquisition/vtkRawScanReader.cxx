@@ -1,6 +1,7 @@
 #include "vtkRawScanReader.h"
 
-#include "vtkArticulateArrayNames.h"
+#include "ArticulateArrayNames.h"
+#include "PhonemeSegmentFormats.h"
 #include "vtkDirectory.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -8,7 +9,6 @@
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkPhonemeSegmentFormats.h"
 #include "vtkPointData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnsignedCharArray.h"

@@ -1,13 +1,17 @@
 #include "vtkScanPointCloudWriter.h"
 
-#include "vtkArticulateArrayNames.h"
-#include "vtkArticulateAtomicFile.h"
+#include "ArticulateArrayNames.h"
+#include "ArticulateAtomicFile.h"
+#include "ArticulateTimeSteps.h"
+#include "vtkAlgorithmOutput.h"
+#include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <sstream>
@@ -107,10 +111,54 @@ void vtkScanPointCloudWriter::WriteData()
   }
 }
 
+bool vtkScanPointCloudWriter::WriteSequence(const std::string& folder)
+{
+  this->ErrorMessage.clear();
+  this->NumberOfWrittenFrames = 0;
+  const std::string fileName = this->FileName;
+  try
+  {
+    vtkAlgorithmOutput* connection = this->GetInputConnection(0, 0);
+    const std::vector<double> times = articulate::TimeStepsOf(connection);
+    if (!connection || times.empty())
+    {
+      throw std::runtime_error(folder + ": the input is not a scan sequence (no time steps)");
+    }
+    vtkAlgorithm* producer = connection->GetProducer();
+    articulate::TemporaryFolder output(folder, "vtkScanPointCloudWriter", this->Force);
+    for (std::size_t f = 0; f < times.size(); ++f)
+    {
+      if (!producer->UpdateTimeStep(times[f]))
+      {
+        throw std::runtime_error(folder + ": frame " + std::to_string(f) + " of the sequence could not be read");
+      }
+      char name[32];
+      std::snprintf(name, sizeof(name), "/frame_%05zu.pcd", f);
+      this->FileName = output.GetPath() + name;
+      this->WriteData();
+      if (!this->ErrorMessage.empty())
+      {
+        throw std::runtime_error(this->ErrorMessage);
+      }
+      ++this->NumberOfWrittenFrames;
+      double progress = (f + 1.0) / static_cast<double>(times.size());
+      this->InvokeEvent(vtkCommand::ProgressEvent, &progress);
+    }
+    output.Commit();
+  }
+  catch (const std::exception& e)
+  {
+    this->ErrorMessage = e.what();
+  }
+  this->FileName = fileName;
+  return this->ErrorMessage.empty();
+}
+
 void vtkScanPointCloudWriter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << this->FileName << "\n";
   os << indent << "Organized: " << this->Organized << "\n";
   os << indent << "Binary: " << this->Binary << "\n";
+  os << indent << "Force: " << this->Force << "\n";
 }

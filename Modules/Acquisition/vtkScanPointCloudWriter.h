@@ -8,6 +8,12 @@
  * row 0 at the top as the camera sees it, NaN where `Valid` is 0 (PCL's
  * convention for a structured-light scan); otherwise only the valid pixels,
  * HEIGHT 1. DATA binary (default) or ascii. Written atomically.
+ *
+ * A scan sequence (an input with time steps, as vtkScanSequenceReader's)
+ * goes to a folder with WriteSequence: one `frame_NNNNN.pcd` a time step,
+ * NNNNN the step's index. The folder is written under a temporary name and
+ * replaced as a whole once every frame is written; an existing folder that
+ * the toolkit did not write is refused unless Force is on.
  */
 #ifndef vtkScanPointCloudWriter_h
 #define vtkScanPointCloudWriter_h
@@ -46,6 +52,18 @@ public:
   vtkBooleanMacro(Binary, bool);
   ///@}
 
+  ///@{
+  /// Replace an existing folder that the toolkit did not write (default off).
+  vtkSetMacro(Force, bool);
+  vtkGetMacro(Force, bool);
+  vtkBooleanMacro(Force, bool);
+  ///@}
+
+  /// Every time step of the input to `folder` (see above); false with
+  /// ErrorMessage. ProgressEvent per frame. After it, GetNumberOfWrittenFrames.
+  bool WriteSequence(const std::string& folder);
+  vtkGetMacro(NumberOfWrittenFrames, int);
+
   /// "FILE: reason" of the last failure, empty after a success.
   vtkGetCharFromStdStringMacro(ErrorMessage);
 
@@ -59,6 +77,8 @@ protected:
   std::string FileName;
   bool Organized = true;
   bool Binary = true;
+  bool Force = false;
+  int NumberOfWrittenFrames = 0;
   std::string ErrorMessage;
 
 private:

@@ -1,8 +1,8 @@
 #include "vtkScanSequenceReader.h"
 
 #include "ArticulateAlgorithmErrors.h"
+#include "ArticulateArrayNames.h"
 #include "ArticulateCollectionFile.h"
-#include "vtkArticulateArrayNames.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"

@@ -1,9 +1,12 @@
 #include "vtkScanSequenceWriter.h"
 
+#include "ScanFrameFile.h"
+
 #include "ArticulateCollectionFile.h"
 #include "ArticulateTimeSteps.h"
 
-#include "vtkArticulateAtomicFile.h"
+#include "ArticulateAtomicFile.h"
+#include "PhonemeSegmentFormats.h"
 #include "vtkAlgorithmOutput.h"
 #include "vtkCommand.h"
 #include "vtkFieldData.h"
@@ -11,10 +14,8 @@
 #include "vtkInformation.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkPhonemeSegmentFormats.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
-#include "vtkXMLImageDataWriter.h"
 
 #include <cstdio>
 #include <sstream>
@@ -110,19 +111,7 @@ bool vtkScanSequenceWriter::Write()
       }
       char name[32];
       std::snprintf(name, sizeof(name), "frame_%05zu.vti", f);
-      vtkNew<vtkImageData> copy;
-      copy->ShallowCopy(frame);
-      vtkNew<vtkXMLImageDataWriter> writer;
-      writer->SetInputData(copy);
-      // LZ4: noisy floats hardly compress, and zlib would take 4x the time;
-      // raw appended data, not base64: a third smaller and much faster.
-      writer->SetCompressorTypeToLZ4();
-      writer->EncodeAppendedDataOff();
-      writer->SetFileName((partial + "/" + name).c_str());
-      if (!writer->Write())
-      {
-        throw std::runtime_error(partial + "/" + name + ": cannot write (disk full?)");
-      }
+      WriteScanFrame(frame, partial + "/" + name);
       writtenTimes.push_back(times[f]);
       files.push_back(folderName + "/" + name);
       ++this->WrittenFrames;

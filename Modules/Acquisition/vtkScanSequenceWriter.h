@@ -9,7 +9,7 @@
  * into place when all are done, and the `.pvd` is written last, atomically:
  * a failed run leaves no half-written sequence. An existing `<stem>/` is
  * replaced only when the toolkit wrote it (it holds the output mark of
- * vtkArticulateAtomicFile.h) or is empty, unless Force is on; the old frames
+ * ArticulateAtomicFile.h) or is empty, unless Force is on; the old frames
  * are removed only after the new ones are in place. Input frames that carry a
  * field-data string `DropReason` (vtkPhaseShiftReader's dropped frames) are
  * left out and listed in GetDroppedFrames. An input without time steps is

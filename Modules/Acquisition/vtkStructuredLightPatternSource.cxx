@@ -1,5 +1,6 @@
 #include "vtkStructuredLightPatternSource.h"
 
+#include "StructuredLightDecoding.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
@@ -10,7 +11,6 @@
 #include "vtkPointData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
-#include "vtkStructuredLightDecoding.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>

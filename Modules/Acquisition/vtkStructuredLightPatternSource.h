@@ -4,7 +4,7 @@
  *
  * Each time step is one projector image (thesis 3.2): a Gray-code bit plane,
  * a phase-shifted sinusoid, or a white, black or texture frame, as a pattern
- * description lists them (vtkStructuredLightDecoding.h). Without a
+ * description lists them (StructuredLightDecoding.h). Without a
  * DescriptionFileName the source shows the thesis scanner's schedule
  * (MakeThesisSchedule): 3 Gray bits and 4 sinusoids during the still start,
  * then NumberOfCycles cycles of 4 sinusoids and a texture frame. Time step i

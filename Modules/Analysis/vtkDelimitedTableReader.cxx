@@ -1,11 +1,11 @@
 #include "vtkDelimitedTableReader.h"
 
 #include "ArticulateAlgorithmErrors.h"
+#include "PhonemeSegmentFormats.h"
 #include "vtkDoubleArray.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkPhonemeSegmentFormats.h"
 #include "vtkStringArray.h"
 #include "vtkTable.h"
 

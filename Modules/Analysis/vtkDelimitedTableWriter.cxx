@@ -1,12 +1,12 @@
 #include "vtkDelimitedTableWriter.h"
 
 #include "ArticulateAlgorithmErrors.h"
+#include "ArticulateAtomicFile.h"
+#include "PhonemeSegmentFormats.h"
 #include "vtkAbstractArray.h"
 #include "vtkAlgorithmOutput.h"
-#include "vtkArticulateAtomicFile.h"
 #include "vtkDataArray.h"
 #include "vtkObjectFactory.h"
-#include "vtkPhonemeSegmentFormats.h"
 #include "vtkTable.h"
 #include "vtkVariant.h"
 

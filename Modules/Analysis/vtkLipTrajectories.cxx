@@ -2,9 +2,9 @@
 
 #include "AnalysisTables.h"
 #include "ArticulateAlgorithmErrors.h"
+#include "ArticulateArrayNames.h"
 #include "LipTrajectories.h"
 #include "MorphableModel.h"
-#include "vtkArticulateArrayNames.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"

@@ -2,8 +2,8 @@
 
 #include "AnalysisTables.h"
 #include "ArticulateAlgorithmErrors.h"
+#include "ArticulateArrayNames.h"
 #include "VisemeSubstitution.h"
-#include "vtkArticulateArrayNames.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkDirectedGraph.h"
 #include "vtkInformation.h"

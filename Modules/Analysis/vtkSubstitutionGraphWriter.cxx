@@ -1,10 +1,10 @@
 #include "vtkSubstitutionGraphWriter.h"
 
 #include "ArticulateAlgorithmErrors.h"
+#include "ArticulateArrayNames.h"
+#include "ArticulateAtomicFile.h"
+#include "ArticulateJSON.h"
 #include "vtkAlgorithmOutput.h"
-#include "vtkArticulateArrayNames.h"
-#include "vtkArticulateAtomicFile.h"
-#include "vtkArticulateJSON.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkDirectedGraph.h"
 #include "vtkEdgeListIterator.h"

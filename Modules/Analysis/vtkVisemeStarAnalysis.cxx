@@ -2,9 +2,9 @@
 
 #include "AnalysisTables.h"
 #include "ArticulateAlgorithmErrors.h"
+#include "ArticulateArrayNames.h"
 #include "StarAnalysis.h"
 #include "VisemeSubstitution.h"
-#include "vtkArticulateArrayNames.h"
 #include "vtkDoubleArray.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"

@@ -4,11 +4,11 @@ set(classes
 vtk_module_add_module(Articulate::Camera
   CLASSES ${classes}
   SOURCES
-    vtkAravisCamera.cxx
-    vtkFrameWriter.cxx
+    AravisCamera.cxx
+    FrameWriter.cxx
   NOWRAP_HEADERS
-    vtkAravisCamera.h
-    vtkFrameWriter.h)
+    AravisCamera.h
+    FrameWriter.h)
 # Aravis 0.8 through pkg-config (the top level only requests this module
 # where it is found).
 find_package(PkgConfig REQUIRED)

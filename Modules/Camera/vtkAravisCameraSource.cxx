@@ -1,6 +1,6 @@
 #include "vtkAravisCameraSource.h"
 
-#include "vtkAravisCamera.h"
+#include "AravisCamera.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"

@@ -5,7 +5,7 @@
  * Opens the camera CameraId (`Fake_1`: Aravis's in-process fake camera; a
  * device name; an IP address) on Start(), configures pixel format (Mono8,
  * Mono16), region, exposure, frame rate and trigger through GenICam, and
- * streams on a worker thread into a bounded ring (vtkAravisCamera.h). Each
+ * streams on a worker thread into a bounded ring (AravisCamera.h). Each
  * update outputs the next frame: unsigned char or unsigned short scalars
  * `Pixels`, stored upright (VTK row j is camera row height - 1 - j), with
  * field data `FrameId`, `Timestamp` (camera, ns) and `SystemTimestamp`

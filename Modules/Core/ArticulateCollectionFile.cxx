@@ -1,8 +1,8 @@
 #include "ArticulateCollectionFile.h"
 
-#include "vtkArticulateAtomicFile.h"
+#include "ArticulateAtomicFile.h"
+#include "PhonemeSegmentFormats.h"
 #include "vtkNew.h"
-#include "vtkPhonemeSegmentFormats.h"
 #include "vtkXMLDataElement.h"
 #include "vtkXMLDataParser.h"
 

@@ -28,9 +28,19 @@ inline std::string Manifest(const std::string& corpus)
 {
   return corpus + "/corpus.json";
 }
+/// The scanner's geometry (vtkScannerCalibration).
+inline std::string Calibration(const std::string& corpus)
+{
+  return corpus + "/calibration.json";
+}
 inline std::string SequenceFolder(const std::string& corpus, const std::string& id)
 {
   return corpus + "/sequences/" + id;
+}
+/// A sequence's camera images and their description (format articulate-patterns).
+inline std::string SequencePatterns(const std::string& corpus, const std::string& id)
+{
+  return SequenceFolder(corpus, id) + "/patterns/patterns.json";
 }
 inline std::string Labels(const std::string& corpus, const std::string& id)
 {

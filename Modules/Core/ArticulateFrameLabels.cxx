@@ -1,12 +1,12 @@
 #include "ArticulateFrameLabels.h"
 
-#include "vtkArticulateArrayNames.h"
-#include "vtkArticulateTSV.h"
+#include "ArticulateArrayNames.h"
+#include "ArticulateTSV.h"
+#include "PhonemeSegmentFormats.h"
 #include "vtkDoubleArray.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkPhonemeInventory.h"
-#include "vtkPhonemeSegmentFormats.h"
 #include "vtkStringArray.h"
 #include "vtkTable.h"
 

@@ -1,7 +1,7 @@
 #include "ArticulateProvenance.h"
 
+#include "ArticulateAtomicFile.h"
 #include "ArticulateCollectionFile.h"
-#include "vtkArticulateAtomicFile.h"
 
 #include <chrono>
 #include <cstdio>

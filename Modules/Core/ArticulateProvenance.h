@@ -18,7 +18,7 @@
 #define ArticulateProvenance_h
 
 #include "ArticulateCoreModule.h" // For export macro
-#include "vtkArticulateJSON.h"    // For json::Value
+#include "ArticulateJSON.h"    // For json::Value
 
 #include <cstdint> // For std::uint64_t
 #include <string>  // For std::string

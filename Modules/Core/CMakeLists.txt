@@ -23,36 +23,36 @@ set(classes
 vtk_module_add_module(Articulate::Core
   CLASSES ${classes}
   SOURCES
+    ArticulateAtomicFile.cxx
     ArticulateCollectionFile.cxx
     ArticulateCorpusLock.cxx
     ArticulateFrameLabels.cxx
     ArticulateImageFiles.cxx
+    ArticulateJSON.cxx
     ArticulateProvenance.cxx
     ArticulateSubdivision.cxx
-    vtkArticulateAtomicFile.cxx
-    vtkArticulateTSV.cxx
-    vtkArticulateJSON.cxx
-    vtkPhonemeSegmentFormats.cxx
-    vtkPhonemeSegmentTable.cxx
+    ArticulateTSV.cxx
+    PhonemeSegmentFormats.cxx
+    PhonemeSegmentTable.cxx
     ${articulate_core_data_sources}
   NOWRAP_HEADERS
     ArticulateAlgorithmErrors.h
+    ArticulateArrayNames.h
+    ArticulateAtomicFile.h
     ArticulateCollectionFile.h
     ArticulateCorpusLayout.h
     ArticulateCorpusLock.h
     ArticulateFrameLabels.h
     ArticulateImageFiles.h
+    ArticulateJSON.h
     ArticulateProvenance.h
-    ArticulateSubdivision.h
-    ArticulateTimeSteps.h
     ArticulateSmoothstep.h
-    vtkArticulateArrayNames.h
-    vtkArticulateAtomicFile.h
-    vtkArticulateTSV.h
-    vtkPhonemeSegmentFormats.h
-    vtkPhonemeSegmentTable.h
-    vtkArticulateJSON.h)
-# Public: every stage reads and writes its JSON files through vtkArticulateJSON.h.
+    ArticulateSubdivision.h
+    ArticulateTSV.h
+    ArticulateTimeSteps.h
+    PhonemeSegmentFormats.h
+    PhonemeSegmentTable.h)
+# Public: every stage reads and writes its JSON files through ArticulateJSON.h.
 vtk_module_link(Articulate::Core PUBLIC nlohmann_json::nlohmann_json)
 # Subdivision (ArticulateSubdivision.h): Eigen's sparse matrices in its
 # interface; OpenSubdiv inside. Debian's OpenSubdiv CMake package is broken

@@ -1,7 +1,7 @@
 #include "vtkCorpusManifest.h"
 
-#include "vtkArticulateJSON.h"
-#include "vtkArticulateArrayNames.h"
+#include "ArticulateArrayNames.h"
+#include "ArticulateJSON.h"
 #include "vtkObjectFactory.h"
 
 #include <cmath>

@@ -1,7 +1,7 @@
 #include "vtkPhonemeInventory.h"
 
-#include "vtkArticulateArrayNames.h"
-#include "vtkArticulateTSV.h"
+#include "ArticulateArrayNames.h"
+#include "ArticulateTSV.h"
 #include "vtkIntArray.h"
 #include "vtkObjectFactory.h"
 #include "vtkStringArray.h"

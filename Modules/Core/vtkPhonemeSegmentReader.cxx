@@ -1,10 +1,10 @@
 #include "vtkPhonemeSegmentReader.h"
 
+#include "PhonemeSegmentFormats.h"
+#include "PhonemeSegmentTable.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
-#include "vtkPhonemeSegmentFormats.h"
-#include "vtkPhonemeSegmentTable.h"
 #include "vtkTable.h"
 
 vtkStandardNewMacro(vtkPhonemeSegmentReader);

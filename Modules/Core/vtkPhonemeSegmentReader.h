@@ -4,7 +4,7 @@
  *
  * Output: a vtkTable with `Start`, `End` (seconds), `Phoneme` and, where the
  * file gives one, `Confidence` (DESIGN.md section 3). Formats (see
- * vtkPhonemeSegmentFormats.h): TSV, Praat TextGrid (long and short text
+ * PhonemeSegmentFormats.h): TSV, Praat TextGrid (long and short text
  * forms, UTF-8 and UTF-16; the interval tier is chosen by TierName), CTM,
  * HTK and Festival/CMU ARCTIC `.lab`, pocketsphinx `-time yes` output. The
  * format is found from the file name and content unless Format is set.

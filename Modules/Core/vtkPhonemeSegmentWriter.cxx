@@ -1,11 +1,11 @@
 #include "vtkPhonemeSegmentWriter.h"
 
-#include "vtkArticulateAtomicFile.h"
+#include "ArticulateAtomicFile.h"
+#include "PhonemeSegmentFormats.h"
+#include "PhonemeSegmentTable.h"
 #include "vtkErrorCode.h"
 #include "vtkInformation.h"
 #include "vtkObjectFactory.h"
-#include "vtkPhonemeSegmentFormats.h"
-#include "vtkPhonemeSegmentTable.h"
 #include "vtkTable.h"
 
 #include <algorithm>

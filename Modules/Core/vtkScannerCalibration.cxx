@@ -1,6 +1,6 @@
 #include "vtkScannerCalibration.h"
 
-#include "vtkArticulateJSON.h"
+#include "ArticulateJSON.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 

@@ -31,7 +31,7 @@
 #define MouthCues_h
 
 #include "ArticulateExportModule.h" // For export macro
-#include "vtkPhonemeSegmentFormats.h" // For PhonemeSegment
+#include "PhonemeSegmentFormats.h" // For PhonemeSegment
 
 #include <string> // For std::string
 #include <vector> // For std::vector

@@ -1,9 +1,9 @@
 #include "vtkAnimationPageWriter.h"
 
 #include "ArticulateAlgorithmErrors.h"
-#include "vtkArticulateAtomicFile.h"
+#include "ArticulateAtomicFile.h"
+#include "PhonemeSegmentFormats.h"
 #include "vtkObjectFactory.h"
-#include "vtkPhonemeSegmentFormats.h"
 
 #include <nlohmann/json.hpp>
 

@@ -1,13 +1,13 @@
 #include "vtkBlendshapeCurveReader.h"
 
 #include "ArticulateAlgorithmErrors.h"
+#include "ArticulateArrayNames.h"
 #include "BlendshapeCurves.h"
-#include "vtkArticulateArrayNames.h"
+#include "PhonemeSegmentFormats.h"
 #include "vtkDoubleArray.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkPhonemeSegmentFormats.h"
 #include "vtkTable.h"
 
 vtkStandardNewMacro(vtkBlendshapeCurveReader);

@@ -1,10 +1,10 @@
 #include "vtkBlendshapeCurveWriter.h"
 
 #include "ArticulateAlgorithmErrors.h"
+#include "ArticulateArrayNames.h"
+#include "ArticulateAtomicFile.h"
 #include "BlendshapeCurves.h"
 #include "vtkAlgorithmOutput.h"
-#include "vtkArticulateArrayNames.h"
-#include "vtkArticulateAtomicFile.h"
 #include "vtkDataArray.h"
 #include "vtkObjectFactory.h"
 #include "vtkTable.h"

@@ -1,10 +1,10 @@
 #include "vtkBlendshapeCurves.h"
 
 #include "ArticulateAlgorithmErrors.h"
+#include "ArticulateArrayNames.h"
 #include "ArticulateTimeSteps.h"
 #include "BlendshapeCurves.h"
 #include "vtkAlgorithmOutput.h"
-#include "vtkArticulateArrayNames.h"
 #include "vtkDoubleArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"

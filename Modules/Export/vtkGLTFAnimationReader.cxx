@@ -1,8 +1,8 @@
 #include "vtkGLTFAnimationReader.h"
 
 #include "ArticulateAlgorithmErrors.h"
+#include "ArticulateArrayNames.h"
 #include "GLTFMorphAnimation.h"
-#include "vtkArticulateArrayNames.h"
 #include "vtkCellArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"

@@ -1,13 +1,13 @@
 #include "vtkMouthCueReader.h"
 
 #include "ArticulateAlgorithmErrors.h"
+#include "ArticulateArrayNames.h"
 #include "MouthCues.h"
-#include "vtkArticulateArrayNames.h"
+#include "PhonemeSegmentFormats.h"
 #include "vtkDoubleArray.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkPhonemeSegmentFormats.h"
 #include "vtkStringArray.h"
 #include "vtkTable.h"
 

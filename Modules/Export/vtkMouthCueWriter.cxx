@@ -1,11 +1,11 @@
 #include "vtkMouthCueWriter.h"
 
 #include "ArticulateAlgorithmErrors.h"
+#include "ArticulateAtomicFile.h"
 #include "MouthCues.h"
+#include "PhonemeSegmentTable.h"
 #include "vtkAlgorithmOutput.h"
-#include "vtkArticulateAtomicFile.h"
 #include "vtkObjectFactory.h"
-#include "vtkPhonemeSegmentTable.h"
 #include "vtkTable.h"
 
 #include <stdexcept>

@@ -5,7 +5,7 @@
 #ifndef CoefficientTableFormat_h
 #define CoefficientTableFormat_h
 
-#include "vtkArticulateArrayNames.h"
+#include "ArticulateArrayNames.h"
 
 namespace articulate
 {

@@ -1,7 +1,7 @@
 #include "CoefficientTrajectory.h"
 
+#include "ArticulateArrayNames.h"
 #include "vtkAbstractArray.h"
-#include "vtkArticulateArrayNames.h"
 #include "vtkDataArray.h"
 #include "vtkStringArray.h"
 #include "vtkTable.h"

@@ -1,6 +1,6 @@
 #include "CylindricalCorrespondence.h"
 
-#include "vtkOpticalFlowEstimation.h"
+#include "OpticalFlowEstimation.h"
 
 #include <algorithm>
 #include <cmath>

@@ -9,7 +9,7 @@
  * to the identity model as the registration relates two scans: both surfaces
  * are projected around the head's vertical axis into maps of the radius
  * (the cylindrical representation of Eq. 8.1), the registration's optical
- * flow (vtkOpticalFlowEstimation.h) finds where each cell of the face's map
+ * flow (OpticalFlowEstimation.h) finds where each cell of the face's map
  * lies in the head's, and a vertex's point on the head is the surface the
  * head's map shows where the flow lands.
  */

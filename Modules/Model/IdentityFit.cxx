@@ -2,6 +2,7 @@
 
 #include "MorphableModel.h"
 
+#include "ArticulateArrayNames.h"
 #include "vtkCellArray.h"
 #include "vtkFieldData.h"
 #include "vtkGenericCell.h"
@@ -12,12 +13,11 @@
 #include "vtkStringArray.h"
 #include "vtkTable.h"
 #include "vtkVariant.h"
-#include "vtkArticulateArrayNames.h"
 
 #include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
-#include "vtkArticulateAtomicFile.h"
+#include "ArticulateAtomicFile.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 #include "MorphableModel.h"
 
-#include "vtkArticulateArrayNames.h"
+#include "ArticulateArrayNames.h"
 #include "vtkCellArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"

@@ -1,8 +1,8 @@
 #include "PipelineShapeSource.h"
 
+#include "ArticulateArrayNames.h"
 #include "vtkAlgorithm.h"
 #include "vtkAlgorithmOutput.h"
-#include "vtkArticulateArrayNames.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"

@@ -1,14 +1,14 @@
 #include "vtkCoefficientTableReader.h"
 
 #include "ArticulateAlgorithmErrors.h"
+#include "ArticulateTSV.h"
 #include "CoefficientTableFormat.h"
-#include "vtkArticulateTSV.h"
+#include "PhonemeSegmentFormats.h"
 #include "vtkDoubleArray.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkPhonemeSegmentFormats.h"
 #include "vtkStringArray.h"
 #include "vtkTable.h"
 

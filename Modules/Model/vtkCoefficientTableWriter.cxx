@@ -1,12 +1,12 @@
 #include "vtkCoefficientTableWriter.h"
 
 #include "ArticulateAlgorithmErrors.h"
+#include "ArticulateAtomicFile.h"
 #include "CoefficientTableFormat.h"
+#include "PhonemeSegmentFormats.h"
 #include "vtkAbstractArray.h"
 #include "vtkAlgorithmOutput.h"
-#include "vtkArticulateAtomicFile.h"
 #include "vtkObjectFactory.h"
-#include "vtkPhonemeSegmentFormats.h"
 #include "vtkTable.h"
 #include "vtkVariant.h"
 

@@ -13,7 +13,7 @@
  * (`expression-happiness` gives `happiness`); vtkMorphableModelWriter;
  * vtkModelProjection of every speech frame; vtkCoefficientTableWriter. The
  * output folder (default `CORPUS/model`) is written under a temporary name
- * and replaced only when complete (vtkArticulateAtomicFile.h); a folder the
+ * and replaced only when complete (ArticulateAtomicFile.h); a folder the
  * toolkit did not write is refused unless Force is on.
  *
  * Method AUTOMATIC (the default) takes the exact Gram SVD up to GramLimit

@@ -4,7 +4,7 @@
 #include "IdentityFit.h"
 #include "MorphableModel.h"
 
-#include "vtkArticulateArrayNames.h"
+#include "ArticulateArrayNames.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"

@@ -4,7 +4,7 @@
 #include "MorphableModel.h"
 #include "WeightedPCA.h"
 
-#include "vtkArticulateArrayNames.h"
+#include "ArticulateArrayNames.h"
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"

@@ -1,10 +1,10 @@
 #include "vtkModelProjection.h"
 
 #include "ArticulateAlgorithmErrors.h"
+#include "ArticulateArrayNames.h"
 #include "MorphableModel.h"
 #include "PipelineShapeSource.h"
 #include "vtkAbstractArray.h"
-#include "vtkArticulateArrayNames.h"
 #include "vtkDoubleArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"

@@ -1,12 +1,12 @@
 #include "vtkModelReconstruction.h"
 
 #include "ArticulateAlgorithmErrors.h"
+#include "ArticulateArrayNames.h"
 #include "CoefficientTrajectory.h"
 #include "ExpressionVector.h"
 #include "MorphableModel.h"
 #include "vtkAbstractArray.h"
 #include "vtkAlgorithmOutput.h"
-#include "vtkArticulateArrayNames.h"
 #include "vtkDataArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"

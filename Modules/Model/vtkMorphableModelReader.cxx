@@ -2,8 +2,8 @@
 
 #include "ArticulateAlgorithmErrors.h"
 #include "ArticulateCorpusLayout.h"
+#include "ArticulateJSON.h"
 #include "MorphableModel.h"
-#include "vtkArticulateJSON.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"

@@ -1,19 +1,19 @@
 #include "vtkMorphableModelWriter.h"
 
 #include "ArticulateAlgorithmErrors.h"
+#include "ArticulateAtomicFile.h"
 #include "ArticulateCorpusLayout.h"
+#include "ArticulateJSON.h"
 #include "ExpressionVector.h"
 #include "MorphableModel.h"
 #include "vtkAlgorithmOutput.h"
-#include "vtkArticulateAtomicFile.h"
-#include "vtkArticulateJSON.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
-#include "vtkStringArray.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
+#include "vtkStringArray.h"
 #include "vtkXMLPolyDataWriter.h"
 
 #include <stdexcept>

@@ -10,20 +10,20 @@ set(classes
 vtk_module_add_module(Articulate::Preprocessing
   CLASSES ${classes}
   SOURCES
-    vtkMarkerTable.cxx
-    vtkMarkerTracking.cxx
-    vtkScanFrameArrays.cxx
-    vtkRigidHeadAlignmentICP.cxx
-    vtkScanPreprocessing.cxx
+    MarkerTable.cxx
+    MarkerTracking.cxx
+    RigidHeadAlignmentICP.cxx
+    ScanFrameArrays.cxx
+    ScanPreprocessing.cxx
   NOWRAP_HEADERS
-    vtkMarkerTable.h
-    vtkMarkerTracking.h
-    vtkRigidHeadAlignmentICP.h
-    vtkScanFrameArrays.h
-    vtkScanPreprocessing.h)
+    MarkerTable.h
+    MarkerTracking.h
+    RigidHeadAlignmentICP.h
+    ScanFrameArrays.h
+    ScanPreprocessing.h)
 vtk_module_link(Articulate::Preprocessing PRIVATE Eigen3::Eigen)
 # The pixel loops vectorize only where both sides of a select may be computed.
-set_source_files_properties(vtkScanPreprocessing.cxx PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
+set_source_files_properties(ScanPreprocessing.cxx PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
 # PCL's ICP for the optional refinement of the rigid alignment. Its CMake
 # package would find VTK again (see Acquisition's tests): the headers and
 # the libraries are enough.

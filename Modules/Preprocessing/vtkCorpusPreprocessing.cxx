@@ -1,10 +1,10 @@
 #include "vtkCorpusPreprocessing.h"
 
 #include "ArticulateAlgorithmErrors.h"
+#include "ArticulateAtomicFile.h"
 #include "ArticulateCorpusLayout.h"
 #include "ArticulateCorpusLock.h"
 #include "ArticulateProvenance.h"
-#include "vtkArticulateAtomicFile.h"
 #include "vtkCommand.h"
 #include "vtkCorpusManifest.h"
 #include "vtkHoleFillFilter.h"

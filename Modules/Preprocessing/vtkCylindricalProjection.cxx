@@ -1,6 +1,7 @@
 #include "vtkCylindricalProjection.h"
 
-#include "vtkArticulateArrayNames.h"
+#include "ArticulateArrayNames.h"
+#include "ScanFrameArrays.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
@@ -10,7 +11,6 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
-#include "vtkScanFrameArrays.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnsignedCharArray.h"
 

@@ -1,11 +1,11 @@
 #include "vtkHoleFillFilter.h"
 
+#include "ScanFrameArrays.h"
+#include "ScanPreprocessing.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
-#include "vtkScanFrameArrays.h"
-#include "vtkScanPreprocessing.h"
 
 vtkStandardNewMacro(vtkHoleFillFilter);
 

@@ -10,7 +10,7 @@
  * resampling (the array form stays). Markers come from a table file in the
  * simulator's `markers.tsv` form (`frame`, `marker`, `rigid`, `x`, `y`, `z`,
  * camera coordinates in mm) - the truth of a simulated corpus, or a marker
- * tracker's output (vtkMarkerTracker, or vtkMarkerTable.h's RenameMarkers):
+ * tracker's output (vtkMarkerTracker, or MarkerTable.h's RenameMarkers):
  * the input sequence's markers on port 2 (SetMarkersConnection; its rows for
  * the frame of the requested time, at FrameRate) and the reference's on
  * port 3 (SetReferenceMarkersConnection) with ReferenceFrame, or the same

@@ -13,15 +13,15 @@ vtk_module_add_module(Articulate::Registration
     vtkRegisteredMeshReader
     vtkRegistrationQuality
   SOURCES
+    FlowMapArrays.cxx
+    MultistageFlowEstimation.cxx
+    OpticalFlowEstimation.cxx
     RegistrationQuality.cxx
     RegistrationSummary.cxx
-    vtkFlowMapArrays.cxx
-    vtkMultistageFlowEstimation.cxx
-    vtkOpticalFlowEstimation.cxx
   NOWRAP_HEADERS
+    FlowMapArrays.h
+    MultistageFlowEstimation.h
+    OpticalFlowEstimation.h
     RegistrationQuality.h
-    RegistrationSummary.h
-    vtkFlowMapArrays.h
-    vtkMultistageFlowEstimation.h
-    vtkOpticalFlowEstimation.h)
+    RegistrationSummary.h)
 vtk_module_link(Articulate::Registration PRIVATE Eigen3::Eigen)

@@ -18,7 +18,7 @@
 #define RegistrationQuality_h
 
 #include "ArticulateRegistrationModule.h" // For export macro
-#include "vtkOpticalFlowEstimation.h"       // For FlowMap, FlowField
+#include "OpticalFlowEstimation.h"       // For FlowMap, FlowField
 
 #include <cstdint> // For std::uint8_t
 #include <string>  // For std::string

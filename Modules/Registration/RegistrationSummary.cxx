@@ -1,6 +1,6 @@
 #include "RegistrationSummary.h"
 
-#include "vtkArticulateJSON.h"
+#include "ArticulateJSON.h"
 
 namespace articulate
 {

@@ -1,7 +1,7 @@
 #include "vtkAlignedCylindricalMap.h"
 
 #include "ArticulateAlgorithmErrors.h"
-#include "vtkArticulateArrayNames.h"
+#include "ArticulateArrayNames.h"
 #include "vtkCylindricalProjection.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"

@@ -1,12 +1,12 @@
 #include "vtkFlowFieldWriter.h"
 
 #include "ArticulateAlgorithmErrors.h"
+#include "FlowMapArrays.h"
+#include "OpticalFlowEstimation.h"
 #include "vtkAlgorithmOutput.h"
-#include "vtkFlowMapArrays.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkOpticalFlowEstimation.h"
 #include "vtkXMLImageDataWriter.h"
 
 #include <cstdio>

@@ -3,7 +3,7 @@
  * @brief   Writes a flow field (vtkOpticalFlow's `Flow`) as a Middlebury .flo or as a .vti image.
  *
  * The format follows the file name: `.flo` (Middlebury: float32 u, v per
- * pixel, rows from the top, v downwards, vtkOpticalFlowEstimation.h's
+ * pixel, rows from the top, v downwards, OpticalFlowEstimation.h's
  * WriteFlo) or `.vti` (the image with `Flow` and `Reliable`). Written
  * beside the target and renamed, so that nothing half-written ever stands
  * under the name. Write() returns false with ErrorMessage. What

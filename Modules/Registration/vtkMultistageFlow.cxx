@@ -2,12 +2,12 @@
 
 #include "RegistrationQuality.h"
 
-#include "vtkArticulateArrayNames.h"
-#include "vtkFlowMapArrays.h"
+#include "ArticulateArrayNames.h"
+#include "FlowMapArrays.h"
+#include "MultistageFlowEstimation.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
-#include "vtkMultistageFlowEstimation.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkSmartPointer.h"

@@ -9,7 +9,7 @@
  * from the local reference f_k (LocalReferenceFrame) to f_i, or, with a
  * reference connected, from f_ref's cells through G_k (the pre-alignment by
  * phase correlation, or PreAlignment when set, and the flow from f_ref to
- * f_k) to f_i. The induction of vtkMultistageFlowEstimation.h runs from k
+ * f_k) to f_i. The induction of MultistageFlowEstimation.h runs from k
  * towards i and keeps its last state, so that time steps asked for in order
  * (k, k+1, ... or k, k-1, ...) cost one step each; it fetches the frames it
  * needs itself (CONTINUE_EXECUTING), one at a time. A frame without a

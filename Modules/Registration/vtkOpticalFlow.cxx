@@ -1,13 +1,13 @@
 #include "vtkOpticalFlow.h"
 
-#include "vtkArticulateArrayNames.h"
-#include "vtkFlowMapArrays.h"
+#include "ArticulateArrayNames.h"
+#include "FlowMapArrays.h"
+#include "OpticalFlowEstimation.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
-#include "vtkOpticalFlowEstimation.h"
 #include "vtkPointData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 

@@ -16,7 +16,7 @@
  * The output has A's geometry and the 2-component float `Flow` (du, dv, in
  * cells along the map's rows and columns) with `Reliable` (1 where the
  * window's contrast fixed the vector, 0 where the relaxation of thesis 4.1
- * set it). The kernel is articulate::EstimateFlow (vtkOpticalFlowEstimation.h),
+ * set it). The kernel is articulate::EstimateFlow (OpticalFlowEstimation.h),
  * threaded with vtkSMPTools.
  */
 #ifndef vtkOpticalFlow_h

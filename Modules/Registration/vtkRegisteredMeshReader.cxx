@@ -1,9 +1,9 @@
 #include "vtkRegisteredMeshReader.h"
 
 #include "ArticulateAlgorithmErrors.h"
+#include "ArticulateArrayNames.h"
 #include "ArticulateCollectionFile.h"
 #include "RegistrationSummary.h"
-#include "vtkArticulateArrayNames.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"

@@ -1,9 +1,9 @@
 #include "vtkRegistrationQuality.h"
 
 #include "ArticulateAlgorithmErrors.h"
+#include "ArticulateArrayNames.h"
 #include "ArticulateTimeSteps.h"
 #include "RegistrationQuality.h"
-#include "vtkArticulateArrayNames.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"

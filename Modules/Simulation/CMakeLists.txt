@@ -26,21 +26,21 @@ set(classes
 vtk_module_add_module(Articulate::Simulation
   CLASSES ${classes}
   SOURCES
+    CoarticulationModel.cxx
+    FaceMesh.cxx
     FaceShape.cxx
-    vtkCoarticulationModel.cxx
-    vtkFaceMesh.cxx
-    vtkMeshRasterizer.cxx
-    vtkParametricHead.cxx
-    vtkVirtualScanner.cxx
+    MeshRasterizer.cxx
+    ParametricHead.cxx
+    VirtualScanner.cxx
     "${articulation_targets_source}"
     "${corpus_sentences_source}"
     "${face_markers_source}"
   NOWRAP_HEADERS
+    CoarticulationModel.h
+    FaceMesh.h
     FaceShape.h
-    vtkCoarticulationModel.h
-    vtkFaceMesh.h
-    vtkMeshRasterizer.h
-    vtkParametricHead.h
-    vtkVirtualScanner.h)
+    MeshRasterizer.h
+    ParametricHead.h
+    VirtualScanner.h)
 vtk_module_include(Articulate::Simulation PRIVATE "${CMAKE_CURRENT_BINARY_DIR}")
 vtk_module_link(Articulate::Simulation PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json)

@@ -1,6 +1,6 @@
 #include "FaceShape.h"
 
-#include "vtkParametricHead.h"
+#include "ParametricHead.h"
 
 #include "ArticulateSmoothstep.h"
 
@@ -16,7 +16,7 @@ namespace articulate
 namespace
 {
 // Where the warp's local stretches act on the canonical head (mm; see
-// vtkParametricHead.cxx: the mouth line, eyes at x = +-32, y = 28).
+// ParametricHead.cxx: the mouth line, eyes at x = +-32, y = 28).
 constexpr double MouthLineY = ParametricHead::MouthLine;
 constexpr double MouthBandHalfHeight = 20.0; // the mouth stretch fades over this
 constexpr double MouthBandHalfWidth = 40.0;

@@ -1,13 +1,13 @@
 #include "vtkCoarticulationFilter.h"
 
-#include "vtkArticulateArrayNames.h"
-#include "vtkCoarticulationModel.h"
+#include "ArticulateArrayNames.h"
+#include "CoarticulationModel.h"
+#include "PhonemeSegmentTable.h"
 #include "vtkDoubleArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkPhonemeSegmentTable.h"
 #include "vtkTable.h"
 
 #include <cmath>

@@ -6,7 +6,7 @@
  * `Time` and one column per articulatory parameter (jaw_open, lip_open,
  * lip_spread, lip_round, upper_lip_raise, lower_lip_tuck, lip_press,
  * tongue_tip), sampled at SampleRate from the first segment's start to the
- * last one's end. Cohen-Massaro coarticulation; see vtkCoarticulationModel.h.
+ * last one's end. Cohen-Massaro coarticulation; see CoarticulationModel.h.
  */
 #ifndef vtkCoarticulationFilter_h
 #define vtkCoarticulationFilter_h

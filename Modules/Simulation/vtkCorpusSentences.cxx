@@ -1,6 +1,6 @@
 #include "vtkCorpusSentences.h"
 
-#include "vtkArticulateTSV.h"
+#include "ArticulateTSV.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"

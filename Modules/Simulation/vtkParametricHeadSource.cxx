@@ -1,22 +1,22 @@
 #include "vtkParametricHeadSource.h"
 
-#include "vtkArticulateArrayNames.h"
+#include "ArticulateArrayNames.h"
+#include "CoarticulationModel.h"
+#include "FaceMesh.h"
+#include "ParametricHead.h"
 #include "vtkCellArray.h"
-#include "vtkCoarticulationModel.h"
 #include "vtkFloatArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkFaceMesh.h"
-#include "vtkParametricHead.h"
 
 #include <memory>
+#include "vtkFieldData.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkFieldData.h"
 #include "vtkStringArray.h"
 
 vtkStandardNewMacro(vtkParametricHeadSource);

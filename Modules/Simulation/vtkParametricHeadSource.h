@@ -8,9 +8,9 @@
  * `RestPosition` (the point at rest, so that the true correspondence between
  * any two frames is the vertex id), `Albedo` (skin, white markers, white
  * lipstick, the eyes as the lids leave them) and `Marker` (the make-up marker
- * a vertex is painted with, -1 for none). The eight articulatory parameters (vtkCoarticulationModel.h)
+ * a vertex is painted with, -1 for none). The eight articulatory parameters (CoarticulationModel.h)
  * move jaw, lips and tongue; all 0 except a slight lip spread is rest (SIL).
- * See vtkParametricHead.h for the geometry. FaceShape makes it another person
+ * See ParametricHead.h for the geometry. FaceShape makes it another person
  * (FaceShape.h: a seed or a JSON file); field data `FaceShape` (the
  * parameters' JSON) and `LandmarkMap` (the landmark map's JSON, in this
  * mesh's vertex ids) say who it is and where the features are.

@@ -1,14 +1,14 @@
 #include "vtkScanAccuracy.h"
 
 #include "ArticulateAlgorithmErrors.h"
+#include "ArticulateArrayNames.h"
 #include "ArticulateCorpusLayout.h"
-#include "vtkArticulateArrayNames.h"
+#include "ParametricHead.h"
 #include "vtkCorpusManifest.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkParametricHead.h"
 #include "vtkPointData.h"
 #include "vtkScanSequenceReader.h"
 

@@ -1,30 +1,31 @@
 #include "vtkSessionSimulator.h"
 
+#include "ScanFrameFile.h"
+
 #include "ArticulateCollectionFile.h"
 #include "ArticulateCorpusLock.h"
 
-#include "vtkArticulateArrayNames.h"
-#include "vtkArticulateAtomicFile.h"
-#include "vtkBeepSynchronization.h"
-#include "vtkCoarticulationModel.h"
+#include "ArticulateArrayNames.h"
+#include "ArticulateAtomicFile.h"
+#include "BeepSynchronization.h"
+#include "CoarticulationModel.h"
+#include "EspeakSpeech.h"
+#include "FaceMesh.h"
+#include "ParametricHead.h"
+#include "PhonemeSegmentFormats.h"
+#include "StructuredLightDecoding.h"
+#include "VirtualScanner.h"
 #include "vtkCommand.h"
 #include "vtkCorpusManifest.h"
-#include "vtkEspeakSpeech.h"
-#include "vtkFaceMesh.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPNGWriter.h"
 #include "vtkPointData.h"
-#include "vtkStructuredLightDecoding.h"
+#include "vtkScannerCalibration.h"
+#include "vtkSMPTools.h"
 #include "vtkStructuredLightPatternSource.h"
 #include "vtkUnsignedCharArray.h"
-#include "vtkParametricHead.h"
-#include "vtkPhonemeSegmentFormats.h"
-#include "vtkSMPTools.h"
-#include "vtkScannerCalibration.h"
-#include "vtkVirtualScanner.h"
-#include "vtkXMLImageDataWriter.h"
 
 #include <algorithm>
 #include <cmath>
@@ -406,18 +407,15 @@ bool vtkSessionSimulator::Write()
         const std::vector<Vector3>& camera = middle.Camera;
         char name[64];
         std::snprintf(name, sizeof(name), "scans/frame_%05d.vti", f);
-        vtkNew<vtkXMLImageDataWriter> writer;
-        writer->SetInputData(image);
-        // LZ4: noisy floats hardly compress, and zlib would take 4x the time.
-        writer->SetCompressorTypeToLZ4();
-        // Raw appended data, not base64: a third smaller and much faster.
-        writer->EncodeAppendedDataOff();
         const std::string frameFile = (patterns ? truthPartial : partial) + "/" + name;
-        writer->SetFileName(frameFile.c_str());
-        if (!writer->Write())
+        try
+        {
+          WriteScanFrame(image, frameFile);
+        }
+        catch (const std::exception& e)
         {
           std::lock_guard<std::mutex> lock(failureMutex);
-          failure = frameFile + ": cannot write (disk full?)";
+          failure = e.what();
         }
         std::ostringstream row, poseRow, markerRow;
         row << f << "\t" << Number(t);

@@ -8,7 +8,7 @@
  * "recorded on a separate system": it starts LeadTime earlier (random per
  * sequence, 0.2-0.8 s), which nothing but the beeps tells the pipeline.
  * Speech and its phoneme timing come from espeak-ng; articulation from the
- * phonemes by coarticulation (vtkCoarticulationModel.h) with per-utterance
+ * phonemes by coarticulation (CoarticulationModel.h) with per-utterance
  * speaking rate, strength and jitter; the head moves a little within a
  * sequence and sits differently in each (thesis 8.3). Everything is seeded.
  *

@@ -1,6 +1,8 @@
 #include "vtkVirtualScanFrameSource.h"
 
-#include "vtkArticulateArrayNames.h"
+#include "ArticulateArrayNames.h"
+#include "ParametricHead.h"
+#include "VirtualScanner.h"
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -11,12 +13,10 @@
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkParametricHead.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnsignedCharArray.h"
-#include "vtkVirtualScanner.h"
 
 vtkStandardNewMacro(vtkVirtualScanFrameSource);
 

@@ -12,7 +12,7 @@
  * upright: `Texture`, `Valid`, `Coordinates` (mm, camera frame), and the
  * truth: `TrueCoordinates`, `TrueCorrespondence` (triangle id and barycentric
  * weights of the face point seen: the mesh's triangles are its polygons split
- * into fans), `TrueRegion` and `Shadow`. See vtkVirtualScanner.h.
+ * into fans), `TrueRegion` and `Shadow`. See VirtualScanner.h.
  */
 #ifndef vtkVirtualScanFrameSource_h
 #define vtkVirtualScanFrameSource_h

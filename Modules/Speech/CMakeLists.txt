@@ -21,18 +21,18 @@ set(classes
 vtk_module_add_module(Articulate::Speech
   CLASSES ${classes}
   SOURCES
-    vtkAlignmentEvaluation.cxx
-    vtkBeepSynchronization.cxx
-    vtkEspeakSpeech.cxx
-    vtkPocketsphinxAligner.cxx
-    vtkSessionSyncFile.cxx
-    vtkSpeechAudio.cxx
+    AlignmentEvaluation.cxx
+    BeepSynchronization.cxx
+    EspeakSpeech.cxx
+    PocketsphinxAligner.cxx
+    SessionSyncFile.cxx
+    SpeechAudio.cxx
   NOWRAP_HEADERS
-    vtkAlignmentEvaluation.h
-    vtkBeepSynchronization.h
-    vtkEspeakSpeech.h
-    vtkPocketsphinxAligner.h
-    vtkSessionSyncFile.h
-    vtkSpeechAudio.h)
+    AlignmentEvaluation.h
+    BeepSynchronization.h
+    EspeakSpeech.h
+    PocketsphinxAligner.h
+    SessionSyncFile.h
+    SpeechAudio.h)
 vtk_module_include(Articulate::Speech PRIVATE ${articulate_speech_includes})
 vtk_module_link(Articulate::Speech PRIVATE ${ARTICULATE_SPEECH_DEPS_LINK_LIBRARIES})

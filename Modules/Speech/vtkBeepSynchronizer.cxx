@@ -1,7 +1,7 @@
 #include "vtkBeepSynchronizer.h"
 
-#include "vtkArticulateArrayNames.h"
-#include "vtkBeepSynchronization.h"
+#include "ArticulateArrayNames.h"
+#include "BeepSynchronization.h"
 #include "vtkObjectFactory.h"
 
 vtkStandardNewMacro(vtkBeepSynchronizer);

@@ -6,7 +6,7 @@
  * frames (frame i starts at StartBeepTime + i / FrameRate); beep to beep must
  * last NumberOfFrames / FrameRate (the mismatch is reported); the frames kept
  * run from Lead seconds before the speech is heard to Lag after it ends. See
- * vtkBeepSynchronization.h for the method.
+ * BeepSynchronization.h for the method.
  */
 #ifndef vtkBeepSynchronizer_h
 #define vtkBeepSynchronizer_h

@@ -4,7 +4,7 @@
  *
  * For C++ and Python users alike. For each sequence that speaks (not an
  * expression sequence): the start and end beeps give each scan frame's time
- * in the audio (vtkBeepSynchronization.h); the transcript (`transcript.txt`,
+ * in the audio (BeepSynchronization.h); the transcript (`transcript.txt`,
  * else the manifest's text) is aligned between the beeps with pocketsphinx
  * (written to `phonemes.tsv`), or SegmentsFile (a file name inside each
  * sequence's folder) gives the segments; the frames to keep run from Lead
@@ -13,7 +13,7 @@
  * of 4 x 4 depth blocks that moved more than 1 mm since the frame before),
  * or KeepFirst..KeepLast; every frame gets its phoneme and viseme flag.
  * Written beside the sequence's audio: `labels.tsv` (frame, time, phoneme,
- * is_viseme, kept), `triphones.tsv`, `sync.json` (vtkSessionSyncFile.h).
+ * is_viseme, kept), `triphones.tsv`, `sync.json` (SessionSyncFile.h).
  * Run() returns false with ErrorMessage ("sequence ID: reason") at the first
  * sequence that cannot be labelled; the warnings of each sequence are kept.
  */

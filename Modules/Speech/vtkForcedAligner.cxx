@@ -1,11 +1,11 @@
 #include "vtkForcedAligner.h"
 
+#include "PhonemeSegmentTable.h"
+#include "PocketsphinxAligner.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkPhonemeSegmentTable.h"
-#include "vtkPocketsphinxAligner.h"
 #include "vtkPronunciationDictionary.h"
 #include "vtkTable.h"
 

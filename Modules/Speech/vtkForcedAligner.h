@@ -5,7 +5,7 @@
  * Output port 0: phones (Start, End, Phoneme, Confidence), tiling the audio,
  * SIL in pauses; port 1: words. Thesis section 8.4.2, with Debian's
  * pocketsphinx and en-us model; pronunciations from the CMU dictionary, with
- * espeak-ng for missing words (see vtkPocketsphinxAligner.h for the method,
+ * espeak-ng for missing words (see PocketsphinxAligner.h for the method,
  * the boundary refinement and the confidence). A failed alignment (no path,
  * silent audio, unknown words) fails the request with ErrorMessage.
  */
@@ -57,7 +57,7 @@ public:
   vtkBooleanMacro(OptionalSilence, bool);
   ///@}
 
-  /// How well the transcript fits the audio, (0, 1] (see vtkPocketsphinxAligner.h).
+  /// How well the transcript fits the audio, (0, 1] (see PocketsphinxAligner.h).
   vtkGetMacro(MatchFactor, double);
 
   /// Notes of the last alignment (guessed words, poor match), one per line.

@@ -1,14 +1,14 @@
 #include "vtkFrameLabeler.h"
 
-#include "vtkArticulateArrayNames.h"
-#include "vtkBeepSynchronization.h"
+#include "ArticulateArrayNames.h"
+#include "BeepSynchronization.h"
+#include "PhonemeSegmentTable.h"
 #include "vtkDoubleArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkPhonemeSegmentTable.h"
 #include "vtkStringArray.h"
 #include "vtkTable.h"
 

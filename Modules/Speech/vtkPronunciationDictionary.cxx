@@ -1,6 +1,6 @@
 #include "vtkPronunciationDictionary.h"
 
-#include "vtkEspeakSpeech.h"
+#include "EspeakSpeech.h"
 #include "vtkObjectFactory.h"
 #include "vtkPhonemeInventory.h"
 

@@ -1,9 +1,9 @@
 #include "vtkSpeechSynthesizer.h"
 
-#include "vtkEspeakSpeech.h"
+#include "EspeakSpeech.h"
+#include "PhonemeSegmentTable.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkPhonemeSegmentTable.h"
 #include "vtkTable.h"
 
 vtkStandardNewMacro(vtkSpeechSynthesizer);

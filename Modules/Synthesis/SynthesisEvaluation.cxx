@@ -1,7 +1,7 @@
 #include "SynthesisEvaluation.h"
 
+#include "ArticulateArrayNames.h"
 #include "WeightedPCA.h"
-#include "vtkArticulateArrayNames.h"
 
 #include <algorithm>
 #include <chrono>

@@ -1,13 +1,13 @@
 #include "TriphoneDatabase.h"
 
 #include "AnalysisTables.h"
+#include "ArticulateArrayNames.h"
 #include "VisemeSubstitution.h"
 #include "vtkAbstractArray.h"
-#include "vtkArticulateArrayNames.h"
 #include "vtkTable.h"
 #include "vtkVariant.h"
 
-#include "vtkArticulateArrayNames.h"
+#include "ArticulateArrayNames.h"
 
 #include <stdexcept>
 

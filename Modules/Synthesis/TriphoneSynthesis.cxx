@@ -1,7 +1,7 @@
 #include "TriphoneSynthesis.h"
 
+#include "ArticulateArrayNames.h"
 #include "VisemeSubstitution.h"
-#include "vtkArticulateArrayNames.h"
 
 #include <algorithm>
 #include <cmath>

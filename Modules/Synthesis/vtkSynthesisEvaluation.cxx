@@ -1,11 +1,11 @@
 #include "vtkSynthesisEvaluation.h"
 
 #include "ArticulateAlgorithmErrors.h"
+#include "ArticulateArrayNames.h"
 #include "ArticulateCorpusLayout.h"
 #include "LipTrajectories.h"
 #include "MorphableModel.h"
 #include "SynthesisEvaluation.h"
-#include "vtkArticulateArrayNames.h"
 #include "vtkCoefficientTableReader.h"
 #include "vtkCorpusManifest.h"
 #include "vtkDelimitedTableReader.h"

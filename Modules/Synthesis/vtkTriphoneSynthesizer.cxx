@@ -2,10 +2,10 @@
 
 #include "AnalysisTables.h"
 #include "ArticulateAlgorithmErrors.h"
+#include "ArticulateArrayNames.h"
+#include "ArticulateJSON.h"
 #include "TriphoneSynthesis.h"
 #include "VisemeSubstitution.h"
-#include "vtkArticulateArrayNames.h"
-#include "vtkArticulateJSON.h"
 #include "vtkDoubleArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"

@@ -1,9 +1,9 @@
 #include "vtkUtteranceSynthesis.h"
 
 #include "ArticulateAlgorithmErrors.h"
+#include "ArticulateArrayNames.h"
+#include "ArticulateAtomicFile.h"
 #include "ArticulateCorpusLayout.h"
-#include "vtkArticulateArrayNames.h"
-#include "vtkArticulateAtomicFile.h"
 #include "vtkCoefficientTableReader.h"
 #include "vtkDelimitedTableReader.h"
 #include "vtkDelimitedTableWriter.h"

@@ -10,7 +10,7 @@
  * `visemes.tsv`). vtkTriphoneSynthesizer makes the trajectory;
  * vtkModelReconstruction and vtkMeshSequenceWriter the faces. The output
  * folder is written under a temporary name and replaced only when complete
- * (vtkArticulateAtomicFile.h); it may not be or hold an input, and a folder
+ * (ArticulateAtomicFile.h); it may not be or hold an input, and a folder
  * the toolkit did not write is refused unless Force is on:
  * `trajectory.tsv` (`Time`, `a1`...), `triphones.tsv` (the chosen triphone
  * per target, its costs), `phonemes.tsv` (the targets), `report.json`

@@ -7,15 +7,15 @@
 #ifndef ArticulateFigureFiles_h
 #define ArticulateFigureFiles_h
 
-#include "vtkArticulateAtomicFile.h"
+#include "ArticulateAtomicFile.h"
 #include "vtkChart.h"
 #include "vtkContextActor.h"
 #include "vtkContextScene.h"
-#include "vtkRendererCollection.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
-#include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkRendererCollection.h"
+#include "vtkRenderWindow.h"
 #include "vtkSmartPointer.h"
 #include "vtkWindowToImageFilter.h"
 

@@ -2,10 +2,10 @@
 
 #include "AnalysisTables.h"
 #include "ArticulateAlgorithmErrors.h"
+#include "ArticulateArrayNames.h"
 #include "ArticulateFigureFiles.h"
 #include "vtkActor.h"
 #include "vtkAlgorithmOutput.h"
-#include "vtkArticulateArrayNames.h"
 #include "vtkAxis.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
@@ -23,8 +23,8 @@
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
-#include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkRenderWindow.h"
 #include "vtkTable.h"
 #include "vtkUnsignedCharArray.h"
 

@@ -2,10 +2,10 @@
 
 #include "AnalysisTables.h"
 #include "ArticulateAlgorithmErrors.h"
+#include "ArticulateArrayNames.h"
 #include "ArticulateFigureFiles.h"
 #include "vtkActor.h"
 #include "vtkAlgorithmOutput.h"
-#include "vtkArticulateArrayNames.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkCubeAxesActor.h"

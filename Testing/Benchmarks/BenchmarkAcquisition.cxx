@@ -10,18 +10,18 @@
 //  - decode times (run on one core by run.sh): full decode, tracking decode.
 //
 //   ArticulateAcquisitionBenchmark WORK_DIR [static]   (static: without the sequences)
-#include "vtkArticulateArrayNames.h"
+#include "ArticulateArrayNames.h"
+#include "ParametricHead.h"
+#include "StructuredLightDecoding.h"
+#include "VirtualScanner.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
-#include "vtkParametricHead.h"
 #include "vtkPhaseShiftReader.h"
 #include "vtkPointData.h"
 #include "vtkScanAccuracy.h"
 #include "vtkScanSequenceReader.h"
 #include "vtkSessionSimulator.h"
-#include "vtkStructuredLightDecoding.h"
-#include "vtkVirtualScanner.h"
 
 #if ARTICULATE_HAVE_OPENCV
 #include <opencv2/core.hpp>

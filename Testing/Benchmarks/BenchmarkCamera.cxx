@@ -7,9 +7,9 @@
 // The goal: sustained >= 250 frames/s to disk with no dropped frame.
 //
 //   ArticulateCameraBenchmark WORK_DIR [FRAMES]
-#include "vtkAravisCamera.h"
-#include "vtkArticulateAtomicFile.h"
-#include "vtkFrameWriter.h"
+#include "AravisCamera.h"
+#include "ArticulateAtomicFile.h"
+#include "FrameWriter.h"
 
 #include <chrono>
 #include <condition_variable>

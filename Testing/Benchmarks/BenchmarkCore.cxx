@@ -1,7 +1,7 @@
 // Core benchmarks: reading phoneme segment files. Inputs are generated
 // here (a long TextGrid, as a whole corpus session's alignment would be) and
 // written to the temporary folder, so the peer script can read the same files.
-#include "vtkPhonemeSegmentFormats.h"
+#include "PhonemeSegmentFormats.h"
 #include "vtkPhonemeSegmentReader.h"
 
 #include "vtkNew.h"

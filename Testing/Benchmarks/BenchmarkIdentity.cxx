@@ -17,8 +17,8 @@
 //   ArticulateIdentityBenchmark [PEOPLE] [IDENTITY_MODEL_HEADS] [TRAINING_SENTENCES] [ACTOR_SHAPE]
 #include "ArticulateTestIdentity.h"
 
+#include "EspeakSpeech.h"
 #include "vtkCorpusSentences.h"
-#include "vtkEspeakSpeech.h"
 #include "vtkHeadCompletion.h"
 #include "vtkIdentityTransfer.h"
 

@@ -14,16 +14,16 @@
 //  - speed of the three filters per frame, one core (run.sh pins it).
 //
 //   ArticulatePreprocessingBenchmark WORK_DIR [reuse [HOLE_BORDER_WIDTH [depth|texture]]]
-#include "vtkArticulateArrayNames.h"
+#include "ArticulateArrayNames.h"
+#include "ParametricHead.h"
+#include "ScanPreprocessing.h"
 #include "vtkDataArray.h"
 #include "vtkHoleFillFilter.h"
 #include "vtkImageData.h"
 #include "vtkMouthCavityFilter.h"
 #include "vtkNew.h"
-#include "vtkParametricHead.h"
 #include "vtkPhaseShiftReader.h"
 #include "vtkPointData.h"
-#include "vtkScanPreprocessing.h"
 #include "vtkScanSequenceReader.h"
 #include "vtkSessionSimulator.h"
 #include "vtkStripeSmoothingFilter.h"

@@ -11,17 +11,17 @@
 // multistage flow (thesis 8.3) relies on. The OpenCV flows take one 8-bit
 // channel: they get the texture g and, separately, the radius r scaled to
 // 0-255 over the map; invalid cells are 0 for them.
+#include "ArticulateArrayNames.h"
+#include "FlowMapArrays.h"
+#include "MultistageFlowEstimation.h"
+#include "OpticalFlowEstimation.h"
 #include "RegistrationTruth.h"
-#include "vtkArticulateArrayNames.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
-#include "vtkFlowMapArrays.h"
 #include "vtkOpticalFlow.h"
-#include "vtkMultistageFlowEstimation.h"
-#include "vtkOpticalFlowEstimation.h"
 #include "vtkPNGWriter.h"
-#include "vtkUnsignedCharArray.h"
 #include "vtkPointData.h"
+#include "vtkUnsignedCharArray.h"
 
 #if ARTICULATE_HAVE_OPENCV
 #include <opencv2/core.hpp>

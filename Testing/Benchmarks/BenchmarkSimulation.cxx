@@ -4,16 +4,16 @@
 // forming the frame, and writing the frame as compressed .vti.
 //
 //   ArticulateSimulationBenchmark [FRAMES]
-#include "vtkArticulateAtomicFile.h"
-#include "vtkCoarticulationModel.h"
+#include "ArticulateAtomicFile.h"
+#include "CoarticulationModel.h"
+#include "ParametricHead.h"
+#include "VirtualScanner.h"
 #include "vtkCorpusManifest.h"
 #include "vtkCorpusSentences.h"
-#include "vtkSMPTools.h"
-#include "vtkSessionSimulator.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
-#include "vtkParametricHead.h"
-#include "vtkVirtualScanner.h"
+#include "vtkSessionSimulator.h"
+#include "vtkSMPTools.h"
 #include "vtkXMLImageDataWriter.h"
 
 #include <chrono>

@@ -4,11 +4,11 @@
 // run; and beep synchronization error. Prints a table (markdown).
 //
 //   ArticulateSpeechBenchmark [SHARED_DATA_DIR]
-#include "vtkAlignmentEvaluation.h"
-#include "vtkBeepSynchronization.h"
-#include "vtkEspeakSpeech.h"
+#include "AlignmentEvaluation.h"
+#include "BeepSynchronization.h"
+#include "EspeakSpeech.h"
+#include "PocketsphinxAligner.h"
 #include "vtkNew.h"
-#include "vtkPocketsphinxAligner.h"
 #include "vtkPronunciationDictionary.h"
 
 #include <chrono>

@@ -8,11 +8,11 @@
 #include "ArticulateFuzzing.h"
 
 #include "FaceShape.h"
+#include "StructuredLightDecoding.h"
 #include "vtkCorpusManifest.h"
 #include "vtkNew.h"
 #include "vtkObject.h"
 #include "vtkScannerCalibration.h"
-#include "vtkStructuredLightDecoding.h"
 
 #include <cmath>
 

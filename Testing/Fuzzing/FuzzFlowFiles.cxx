@@ -3,7 +3,7 @@
 // cells, and writes back to the same bytes' meaning.
 #include "ArticulateFuzzing.h"
 
-#include "vtkOpticalFlowEstimation.h"
+#include "OpticalFlowEstimation.h"
 
 #include <cstring>
 

@@ -5,7 +5,7 @@
 // it calls valid has finite coordinates.
 #include "ArticulateFuzzing.h"
 
-#include "vtkArticulateArrayNames.h"
+#include "ArticulateArrayNames.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"

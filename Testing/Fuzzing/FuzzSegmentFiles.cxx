@@ -6,7 +6,7 @@
 // being written as TSV and read back unchanged.
 #include "ArticulateFuzzing.h"
 
-#include "vtkPhonemeSegmentFormats.h"
+#include "PhonemeSegmentFormats.h"
 
 #include <cmath>
 

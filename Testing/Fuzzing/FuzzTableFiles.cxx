@@ -5,7 +5,7 @@
 #include "ArticulateFuzzing.h"
 
 #include "ArticulateFrameLabels.h"
-#include "vtkArticulateTSV.h"
+#include "ArticulateTSV.h"
 #include "vtkCoefficientTableReader.h"
 #include "vtkExecutive.h"
 #include "vtkNew.h"

@@ -6,11 +6,11 @@
 #ifndef ArticulateAcquisitionTestStack_h
 #define ArticulateAcquisitionTestStack_h
 
+#include "StructuredLightDecoding.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
 #include "vtkPointData.h"
-#include "vtkStructuredLightDecoding.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <cmath>

@@ -4,14 +4,14 @@
 // the projector's own image would, it gives back every projector column. Its
 // description survives a write and a read.
 #include "ArticulateTestCheck.h"
+#include "StructuredLightDecoding.h"
 #include "vtkFieldData.h"
-#include "vtkInformation.h"
 #include "vtkImageData.h"
+#include "vtkInformation.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
-#include "vtkStructuredLightDecoding.h"
 #include "vtkStructuredLightPatternSource.h"
 #include "vtkUnsignedCharArray.h"
 

@@ -4,13 +4,13 @@
 // the file named.
 #include "ArticulateAcquisitionTestStack.h"
 #include "ArticulateTestCheck.h"
+#include "StructuredLightDecoding.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
-#include "vtkPNGWriter.h"
 #include "vtkPhaseShiftReader.h"
+#include "vtkPNGWriter.h"
 #include "vtkPointData.h"
-#include "vtkStructuredLightDecoding.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnsignedShortArray.h"
 

@@ -7,7 +7,7 @@
 // shadow. And lens distortion: a point imaged through OpenCV's model and
 // triangulated comes back.
 #include "ArticulateTestCheck.h"
-#include "vtkStructuredLightDecoding.h"
+#include "StructuredLightDecoding.h"
 
 #include <cmath>
 #include <map>

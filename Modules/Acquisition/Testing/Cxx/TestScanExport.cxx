@@ -4,8 +4,8 @@
 // intensity where it belongs; the same frame written as raw five-array files
 // (planar; interleaved in another order, big-endian, with a header) imports
 // through vtkRawScanReader exactly. Wrong sizes and orders are refused.
+#include "ArticulateArrayNames.h"
 #include "ArticulateTestCheck.h"
-#include "vtkArticulateArrayNames.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"

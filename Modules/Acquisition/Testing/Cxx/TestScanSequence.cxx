@@ -7,12 +7,12 @@
 // coordinates of every frame; inside the mouth the decode is garbage, as the
 // thesis's scanner's (7.1). A frame with a missing image is dropped and
 // reported; the frames after it are still decoded.
+#include "ArticulateArrayNames.h"
 #include "ArticulateTestCheck.h"
-#include "vtkArticulateArrayNames.h"
+#include "ParametricHead.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
-#include "vtkParametricHead.h"
 #include "vtkPhaseShiftReader.h"
 #include "vtkPointData.h"
 #include "vtkScanSequenceReader.h"

@@ -4,10 +4,10 @@
 // before); a writer that may not drop frames writes nothing when one fails,
 // and keeps the old sequence; a frame folder that is a user's is refused
 // unless forced; a raw-frame pattern with any conversion but one integer.
+#include "ArticulateArrayNames.h"
+#include "ArticulateAtomicFile.h"
 #include "ArticulateCollectionFile.h"
 #include "ArticulateTestCheck.h"
-#include "vtkArticulateArrayNames.h"
-#include "vtkArticulateAtomicFile.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkExecutive.h"

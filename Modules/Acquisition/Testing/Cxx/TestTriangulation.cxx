@@ -5,8 +5,10 @@
 // simulator's calibration.json, gives the actor's surface to a few hundredths
 // of a millimetre. A calibration that cannot triangulate is refused.
 #include "ArticulateAcquisitionTestStack.h"
+#include "ArticulateArrayNames.h"
 #include "ArticulateTestCheck.h"
-#include "vtkArticulateArrayNames.h"
+#include "StructuredLightDecoding.h"
+#include "VirtualScanner.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
@@ -14,9 +16,7 @@
 #include "vtkPhaseShiftReader.h"
 #include "vtkPointData.h"
 #include "vtkScannerCalibration.h"
-#include "vtkStructuredLightDecoding.h"
 #include "vtkVirtualScanFrameSource.h"
-#include "vtkVirtualScanner.h"
 
 #include <cmath>
 

@@ -1,7 +1,10 @@
 """The Acquisition classes from Python: the pattern source's time steps, a
 simulated pattern-level session decoded by vtkPhaseShiftReader and streamed
 through vtkScanSequenceWriter, read back by vtkScanSequenceReader, one frame
-exported with vtkScanPointCloudWriter; depth against the simulator's truth;
+exported with vtkScanPointCloudWriter, the sequence with its WriteSequence;
+depth against the simulator's truth; vtkProjectorCoordinatePreview's colours
+against the decoded coordinates; vtkCorpusDecoding (what `articulate decode
+CORPUS` runs) gives the same frames as the chain built here;
 vtkCorpusCheck finds the decoded corpus whole, then names a missing frame
 file and a sequence of the manifest without a folder."""
 import json
@@ -71,6 +74,70 @@ with open(os.path.join(out, "frame.pcd"), "rb") as f:
     header = f.read(400).split(b"DATA binary\n")[0].decode()
 if "WIDTH 96" not in header or "HEIGHT 72" not in header or "POINTS 6912" not in header:
     failures.append("pcd header: %r" % header)
+
+# The preview: red and green the projector coordinates mod 256, blue 128 where decoded.
+decoder.UpdateTimeStep(scans.GetFrameTime(frame))
+preview = articulate.vtkProjectorCoordinatePreview()
+preview.SetInputData(decoder.GetOutput())
+preview.Update()
+rgb = preview.GetOutput().GetPointData().GetScalars()
+px, py = decoder.GetOutput().GetPointData().GetArray("ProjectorX"), decoder.GetOutput().GetPointData().GetArray("ProjectorY")
+dvalid = decoder.GetOutput().GetPointData().GetArray("Valid")
+wrong, decoded_pixels = 0, 0
+for k in range(0, rgb.GetNumberOfTuples(), 7):
+    if dvalid.GetValue(k):
+        decoded_pixels += 1
+        # A pattern of one direction decodes one coordinate; the other's colour stays 0.
+        expected = (math.floor(px.GetValue(k)) % 256 if px else 0, math.floor(py.GetValue(k)) % 256 if py else 0, 128)
+    else:
+        expected = (0, 0, 0)
+    wrong += tuple(int(v) for v in rgb.GetTuple3(k)) != expected
+if rgb.GetNumberOfComponents() != 3 or wrong or decoded_pixels < 100 or not (px or py):
+    failures.append("preview: %d of the sampled pixels wrong, %d decoded" % (wrong, decoded_pixels))
+empty = articulate.vtkProjectorCoordinatePreview()
+empty.SetInputData(truth.GetOutput())
+empty.AddObserver("ErrorEvent", lambda *args: None)
+empty.GetExecutive().AddObserver("ErrorEvent", lambda *args: None)
+empty.Update()
+if "no ProjectorX" not in empty.GetErrorMessage():
+    failures.append("preview of a frame without projector coordinates: %r" % empty.GetErrorMessage())
+
+# The sequence as point clouds: one file a time step; a user's folder is refused and left alone.
+pcd.SetInputConnection(scans.GetOutputPort())
+if not pcd.WriteSequence(os.path.join(out, "clouds")) or pcd.GetNumberOfWrittenFrames() != scans.GetNumberOfFrames():
+    failures.append("pcd sequence: %r, %d frames" % (pcd.GetErrorMessage(), pcd.GetNumberOfWrittenFrames()))
+clouds = sorted(f for f in os.listdir(os.path.join(out, "clouds")) if not f.startswith(".")) if os.path.isdir(os.path.join(out, "clouds")) else []
+if len(clouds) != scans.GetNumberOfFrames() or clouds[0] != "frame_00000.pcd":
+    failures.append("pcd sequence files: %r" % clouds[:3])
+user = os.path.join(out, "user-folder")
+os.makedirs(user, exist_ok=True)
+open(os.path.join(user, "notes.txt"), "w").write("mine")
+pcd.AddObserver("ErrorEvent", lambda *args: None)
+if pcd.WriteSequence(user) or not os.path.exists(os.path.join(user, "notes.txt")) or len(os.listdir(user)) != 1:
+    failures.append("pcd into a user's folder: %r %r" % (pcd.GetErrorMessage(), os.listdir(user)))
+
+# The corpus decoded by the class the command runs: the same frames as above.
+scans.UpdateTimeStep(scans.GetFrameTime(frame))
+before = scans.GetOutput().GetPointData().GetArray("Coordinates")
+before = [before.GetTuple3(k) for k in range(0, before.GetNumberOfTuples(), 5)]
+decoding = articulate.vtkCorpusDecoding()
+decoding.SetCorpus(out)
+if not decoding.Run() or decoding.GetNumberOfSequences() != 1 or decoding.GetSequence(0) != "s1" \
+        or decoding.GetNumberOfWrittenFrames(0) != decoder.GetNumberOfFrames() or not decoding.GetTriangulated():
+    failures.append("vtkCorpusDecoding: %r" % decoding.GetErrorMessage())
+again = articulate.vtkScanSequenceReader()
+again.SetFileName(os.path.join(out, "sequences", "s1", "scans.pvd"))
+again.UpdateInformation()
+again.UpdateTimeStep(again.GetFrameTime(frame))
+after = again.GetOutput().GetPointData().GetArray("Coordinates")
+after = [after.GetTuple3(k) for k in range(0, after.GetNumberOfTuples(), 5)]
+if again.GetNumberOfFrames() != scans.GetNumberOfFrames() or str(after) != str(before):
+    failures.append("vtkCorpusDecoding's frame %d differs from the chain's" % frame)
+missing = articulate.vtkCorpusDecoding()
+missing.SetCorpus(os.path.join(out, "nowhere"))
+missing.AddObserver("ErrorEvent", lambda *args: None)
+if missing.Run() or "not a corpus" not in missing.GetErrorMessage():
+    failures.append("vtkCorpusDecoding of a missing corpus: %r" % missing.GetErrorMessage())
 
 check = articulate.vtkCorpusCheck()
 check.SetCorpus(out)

@@ -4,11 +4,11 @@
 // subdivision (the counts of Loop and Catmull-Clark refinement, rows that
 // sum to one, a planar mesh staying planar, a sphere's points pulled
 // inside it, bad topology refused).
+#include "ArticulateAtomicFile.h"
 #include "ArticulateCorpusLayout.h"
 #include "ArticulateSubdivision.h"
 #include "ArticulateTestCheck.h"
 #include "ArticulateTimeSteps.h"
-#include "vtkArticulateAtomicFile.h"
 #include "vtkInformation.h"
 #include "vtkNew.h"
 #include "vtkStreamingDemandDrivenPipeline.h"

@@ -3,9 +3,9 @@
 // the holder may take it again (nested stages); once it is released, or
 // once the holder dies without releasing it, another process gets it; over
 // ranks, rank 0 holds it and the others fail with it.
+#include "ArticulateAtomicFile.h"
 #include "ArticulateCorpusLock.h"
 #include "ArticulateTestCheck.h"
-#include "vtkArticulateAtomicFile.h"
 
 #include <cstdlib>
 #include <stdexcept>

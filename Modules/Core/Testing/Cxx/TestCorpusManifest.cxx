@@ -1,8 +1,8 @@
 // corpus.json and calibration.json: round trips, keys of later stages kept,
 // bad files rejected with the line or key and the object left unchanged;
 // writes are atomic.
+#include "ArticulateAtomicFile.h"
 #include "ArticulateTestCheck.h"
-#include "vtkArticulateAtomicFile.h"
 #include "vtkCorpusManifest.h"
 #include "vtkNew.h"
 #include "vtkScannerCalibration.h"

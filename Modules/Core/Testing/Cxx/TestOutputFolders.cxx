@@ -2,11 +2,11 @@
 // outputs checked against inputs, folder outputs replaced only when the
 // toolkit wrote them and only once the new one is complete, PNG files checked
 // before a reader sees them, and .pvd collections read strictly.
+#include "ArticulateAtomicFile.h"
 #include "ArticulateCollectionFile.h"
 #include "ArticulateImageFiles.h"
 #include "ArticulateProvenance.h"
 #include "ArticulateTestCheck.h"
-#include "vtkArticulateAtomicFile.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"

@@ -1,7 +1,7 @@
 // The phoneme inventory: the 39 ARPAbet phonemes + SIL, the mappings from
 // TIMIT/Sphinx and IPA symbols, the classes, and the Table 12.1 groupings.
+#include "ArticulateArrayNames.h"
 #include "ArticulateTestCheck.h"
-#include "vtkArticulateArrayNames.h"
 #include "vtkNew.h"
 #include "vtkPhonemeInventory.h"
 #include "vtkTable.h"

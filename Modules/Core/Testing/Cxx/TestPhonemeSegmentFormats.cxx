@@ -1,12 +1,12 @@
 // Round trips of phoneme segment tables through every file format, with the
 // pipeline classes vtkPhonemeSegmentWriter -> vtkPhonemeSegmentReader.
+#include "ArticulateArrayNames.h"
 #include "ArticulateTestCheck.h"
-#include "vtkArticulateArrayNames.h"
+#include "PhonemeSegmentFormats.h"
+#include "PhonemeSegmentTable.h"
 #include "vtkDoubleArray.h"
 #include "vtkNew.h"
-#include "vtkPhonemeSegmentFormats.h"
 #include "vtkPhonemeSegmentReader.h"
-#include "vtkPhonemeSegmentTable.h"
 #include "vtkPhonemeSegmentWriter.h"
 #include "vtkStringArray.h"
 #include "vtkTable.h"

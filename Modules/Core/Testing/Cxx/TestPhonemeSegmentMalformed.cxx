@@ -2,8 +2,8 @@
 #include "ArticulateTestCheck.h"
 
 #include <cmath>
+#include "PhonemeSegmentFormats.h"
 #include "vtkNew.h"
-#include "vtkPhonemeSegmentFormats.h"
 #include "vtkPhonemeSegmentReader.h"
 #include "vtkTable.h"
 

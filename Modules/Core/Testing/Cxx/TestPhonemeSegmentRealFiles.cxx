@@ -1,12 +1,12 @@
 // TextGrids written by other people's tools (praatio, the Montreal Forced
 // Aligner, Praat's short form with CRLF and a point tier) read exactly.
 // The expected values are the files' own text, copied from them.
+#include "ArticulateArrayNames.h"
 #include "ArticulateTestCheck.h"
-#include "vtkArticulateArrayNames.h"
+#include "PhonemeSegmentFormats.h"
+#include "PhonemeSegmentTable.h"
 #include "vtkNew.h"
-#include "vtkPhonemeSegmentFormats.h"
 #include "vtkPhonemeSegmentReader.h"
-#include "vtkPhonemeSegmentTable.h"
 #include "vtkTable.h"
 
 #include <vector>

@@ -2,22 +2,22 @@
 // Testing/Data/Baseline): a phoneme segment table drawn as a timeline, one bar
 // per segment, its width the duration, its height and colour the phoneme class
 // (vowel tall red, consonant blue, silence low grey).
+#include "PhonemeSegmentFormats.h"
+#include "PhonemeSegmentTable.h"
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
+#include "vtkCellData.h"
 #include "vtkNew.h"
 #include "vtkPhonemeInventory.h"
-#include "vtkPhonemeSegmentFormats.h"
-#include "vtkPhonemeSegmentTable.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkRegressionTestImage.h"
-#include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkRenderWindow.h"
 #include "vtkTable.h"
 #include "vtkUnsignedCharArray.h"
-#include "vtkCellData.h"
 
 int TestPhonemeTimelineRendering(int argc, char* argv[])
 {

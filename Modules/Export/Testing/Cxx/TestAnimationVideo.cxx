@@ -7,12 +7,12 @@
 // input without time steps are refused with nothing left behind. Skips
 // without an X display or ffmpeg.
 #include "ArticulateAlgorithmErrors.h"
+#include "ArticulateArrayNames.h"
 #include "ArticulateTestCheck.h"
 #include "ArticulateTestMouth.h"
 #include "MorphableModel.h"
 #include "ProcessPipe.h"
 #include "vtkAnimationVideoWriter.h"
-#include "vtkArticulateArrayNames.h"
 #include "vtkCellArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkModelReconstruction.h"

@@ -12,8 +12,8 @@
 // refused.
 #include "ArticulateTestCheck.h"
 #include "BlendshapeCurves.h"
-#include "vtkCoarticulationModel.h"
-#include "vtkParametricHead.h"
+#include "CoarticulationModel.h"
+#include "ParametricHead.h"
 
 #include <cmath>
 #include <sstream>

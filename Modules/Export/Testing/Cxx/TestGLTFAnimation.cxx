@@ -9,10 +9,10 @@
 // The files are left in the test's output folder for the Khronos validator
 // (the test Export-GLTFValidator).
 #include "ArticulateAlgorithmErrors.h"
+#include "ArticulateArrayNames.h"
 #include "ArticulateTestCheck.h"
 #include "GLTFMorphAnimation.h"
 #include "MorphableModel.h"
-#include "vtkArticulateArrayNames.h"
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkDoubleArray.h"

@@ -5,13 +5,13 @@
 // and files in Rhubarb's own layout (its README's example) read; broken
 // files are refused with the line.
 #include "ArticulateAlgorithmErrors.h"
+#include "ArticulateArrayNames.h"
 #include "ArticulateTestCheck.h"
 #include "MouthCues.h"
-#include "vtkArticulateArrayNames.h"
+#include "PhonemeSegmentTable.h"
 #include "vtkMouthCueReader.h"
 #include "vtkMouthCueWriter.h"
 #include "vtkNew.h"
-#include "vtkPhonemeSegmentTable.h"
 #include "vtkStringArray.h"
 #include "vtkTable.h"
 #include "vtkTrivialProducer.h"

@@ -7,17 +7,17 @@
 #ifndef ArticulateTestIdentity_h
 #define ArticulateTestIdentity_h
 
+#include "ArticulateArrayNames.h"
+#include "CoarticulationModel.h"
 #include "IdentityFit.h"
 #include "MorphableModel.h"
-#include "vtkArticulateArrayNames.h"
+#include "ParametricHead.h"
 #include "vtkCellArray.h"
-#include "vtkCoarticulationModel.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdentityModel.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
-#include "vtkParametricHead.h"
 #include "vtkParametricHeadSource.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"

@@ -5,8 +5,8 @@
 #ifndef ArticulateTestMouth_h
 #define ArticulateTestMouth_h
 
+#include "ArticulateArrayNames.h"
 #include "MorphableModel.h"
-#include "vtkArticulateArrayNames.h"
 #include "vtkCellArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkModelReconstruction.h"

@@ -4,14 +4,15 @@
 // out), vtkWeightedPCA with the mouth region found from the motion, the model files
 // written and read back, projection into the coefficient table with labels,
 // the table's TSV round trip, reconstruction (Eq. 8.15), and bad inputs.
+#include "ArticulateAlgorithmErrors.h"
+#include "ArticulateArrayNames.h"
+#include "ArticulateAtomicFile.h"
 #include "ArticulateCollectionFile.h"
 #include "ArticulateFrameLabels.h"
 #include "ArticulateTestCheck.h"
 #include "MorphableModel.h"
-#include "vtkArticulateArrayNames.h"
-#include "vtkArticulateAtomicFile.h"
+#include "ParametricHead.h"
 #include "vtkCallbackCommand.h"
-#include "ArticulateAlgorithmErrors.h"
 #include "vtkCoefficientTableReader.h"
 #include "vtkCoefficientTableWriter.h"
 #include "vtkDataArray.h"
@@ -24,7 +25,6 @@
 #include "vtkMorphableModelReader.h"
 #include "vtkMorphableModelWriter.h"
 #include "vtkNew.h"
-#include "vtkParametricHead.h"
 #include "vtkParametricHeadSource.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"

@@ -5,8 +5,8 @@
 // the angle of its column, its ScanPixel the scan column of that angle; and
 // the simulated actor's face maps with Radius between the cheek and the nose
 // tip. A frame with no valid pixel is refused.
+#include "ArticulateArrayNames.h"
 #include "ArticulateTestCheck.h"
-#include "vtkArticulateArrayNames.h"
 #include "vtkCylindricalProjection.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"

@@ -7,7 +7,7 @@
 // nothing in common. Every marker in common gets its own reference marker,
 // no two the same one, and the others none.
 #include "ArticulateTestCheck.h"
-#include "vtkMarkerTracking.h"
+#include "MarkerTracking.h"
 
 #include <Eigen/Geometry>
 

@@ -4,15 +4,15 @@
 // through the sequence, and its markers.tsv (with the rigid markers it
 // picks) aligns the head as the true markers do. A frame without a texture
 // is refused with a message.
+#include "ArticulateArrayNames.h"
 #include "ArticulateTestCheck.h"
-#include "vtkArticulateArrayNames.h"
-#include "vtkArticulateTSV.h"
+#include "ArticulateTSV.h"
+#include "PhonemeSegmentFormats.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkMarkerTracker.h"
 #include "vtkNew.h"
-#include "vtkPhonemeSegmentFormats.h"
 #include "vtkPointData.h"
 #include "vtkRigidHeadAlignment.h"
 #include "vtkScanSequenceReader.h"

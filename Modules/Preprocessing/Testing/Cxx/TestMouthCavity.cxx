@@ -7,15 +7,15 @@
 // removed; the cavity surface lies behind the lips. vtkHoleFillFilter fills
 // the remaining enclosed holes near the true surface; vtkStripeSmoothingFilter
 // keeps the surface. Bad frames give a message.
+#include "ArticulateArrayNames.h"
 #include "ArticulateTestCheck.h"
-#include "vtkArticulateArrayNames.h"
-#include "vtkCoarticulationModel.h"
+#include "CoarticulationModel.h"
+#include "ParametricHead.h"
 #include "vtkDataArray.h"
 #include "vtkHoleFillFilter.h"
 #include "vtkImageData.h"
 #include "vtkMouthCavityFilter.h"
 #include "vtkNew.h"
-#include "vtkParametricHead.h"
 #include "vtkParametricHeadSource.h"
 #include "vtkPointData.h"
 #include "vtkStripeSmoothingFilter.h"

@@ -6,7 +6,7 @@
 // filler on a plane (exact) and a sphere (better than linear filling, within
 // a stated bound); bad sizes refused.
 #include "ArticulateTestCheck.h"
-#include "vtkScanPreprocessing.h"
+#include "ScanPreprocessing.h"
 
 #include <algorithm>
 #include <cmath>

@@ -4,14 +4,14 @@
 // poses in truth/<id>/pose.tsv, with unit scale and no residual; the
 // transform is what is applied to Coordinates; too few rigid markers and a
 // frame without markers are refused with a message.
+#include "ArticulateArrayNames.h"
 #include "ArticulateTestCheck.h"
-#include "vtkArticulateArrayNames.h"
-#include "vtkArticulateTSV.h"
+#include "ArticulateTSV.h"
+#include "PhonemeSegmentFormats.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
-#include "vtkPhonemeSegmentFormats.h"
 #include "vtkPointData.h"
 #include "vtkRigidHeadAlignment.h"
 #include "vtkScanSequenceReader.h"

@@ -9,20 +9,20 @@
 #ifndef RegistrationTruth_h
 #define RegistrationTruth_h
 
-#include "vtkArticulateArrayNames.h"
+#include "ArticulateArrayNames.h"
+#include "MeshRasterizer.h"
+#include "ParametricHead.h"
+#include "vtkCellArray.h"
 #include "vtkCylindricalProjection.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkParametricHeadSource.h"
-#include "vtkTransform.h"
-#include "vtkVirtualScanFrameSource.h"
-#include "vtkCellArray.h"
-#include "vtkDataArray.h"
-#include "vtkImageData.h"
-#include "vtkMeshRasterizer.h"
-#include "vtkParametricHead.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkTransform.h"
+#include "vtkVirtualScanFrameSource.h"
 
 #include <Eigen/Dense>
 

@@ -6,9 +6,9 @@
 // no flow at all; B warped back by the flow matches A's texture better than B
 // does; composing the flow with its inverse's estimate comes back near zero;
 // mismatched maps and missing arrays are refused with a message.
+#include "ArticulateArrayNames.h"
 #include "ArticulateTestCheck.h"
 #include "RegistrationTruth.h"
-#include "vtkArticulateArrayNames.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"

@@ -6,13 +6,13 @@
 // the chain of relative flows does (the thesis's two baselines). Phase
 // correlation finds a known shift of a map; a sequence whose local reference
 // is outside it, or a frame of another size, is refused.
+#include "ArticulateArrayNames.h"
 #include "ArticulateTestCheck.h"
+#include "FlowMapArrays.h"
+#include "MultistageFlowEstimation.h"
 #include "RegistrationTruth.h"
-#include "vtkArticulateArrayNames.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
-#include "vtkFlowMapArrays.h"
-#include "vtkMultistageFlowEstimation.h"
 
 #include <cmath>
 #include <memory>

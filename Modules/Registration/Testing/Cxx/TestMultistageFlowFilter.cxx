@@ -5,13 +5,13 @@
 // asked for out of order is computed again from k and is the same; with a
 // global reference the output is G_k o F_i on the reference's grid; a
 // sequence of maps of another size is refused.
+#include "ArticulateArrayNames.h"
 #include "ArticulateTestCheck.h"
-#include "vtkArticulateArrayNames.h"
+#include "FlowMapArrays.h"
+#include "MultistageFlowEstimation.h"
 #include "vtkCylindricalProjection.h"
-#include "vtkFlowMapArrays.h"
 #include "vtkImageData.h"
 #include "vtkMultistageFlow.h"
-#include "vtkMultistageFlowEstimation.h"
 #include "vtkNew.h"
 #include "vtkScanSequenceReader.h"
 #include "vtkSessionSimulator.h"

@@ -5,7 +5,7 @@
 // B back by it reproduces A, composition adds flows; the .flo file round-trips
 // with the Middlebury layout (tag, size, rows from the top, v downwards).
 #include "ArticulateTestCheck.h"
-#include "vtkOpticalFlowEstimation.h"
+#include "OpticalFlowEstimation.h"
 
 #include <cmath>
 #include <cstring>

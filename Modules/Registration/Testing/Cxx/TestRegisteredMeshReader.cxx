@@ -2,10 +2,10 @@
 // the time steps (unless asked), each frame says its index, time and
 // sequence, a wholly flagged sequence has no time step, and a missing frame
 // is an error naming its file with an empty output.
+#include "ArticulateArrayNames.h"
+#include "ArticulateAtomicFile.h"
 #include "ArticulateCollectionFile.h"
 #include "ArticulateTestCheck.h"
-#include "vtkArticulateArrayNames.h"
-#include "vtkArticulateAtomicFile.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkExecutive.h"

@@ -7,10 +7,10 @@
 // frame without markers becomes an empty map with its reason (and the axis
 // the resampler places its vertices from) instead of stopping the sequence; a mask crops a map; vtkRegistrationQuality adds
 // Flagged and sums the frames it saw.
+#include "ArticulateArrayNames.h"
 #include "ArticulateTestCheck.h"
 #include "RegistrationQuality.h"
 #include "vtkAlignedCylindricalMap.h"
-#include "vtkArticulateArrayNames.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"

@@ -3,8 +3,8 @@
 #ifndef ArticulateSimulationTestUtterance_h
 #define ArticulateSimulationTestUtterance_h
 
+#include "PhonemeSegmentFormats.h"
 #include "vtkPhonemeInventory.h"
-#include "vtkPhonemeSegmentFormats.h"
 
 #include <sstream>
 #include <string>

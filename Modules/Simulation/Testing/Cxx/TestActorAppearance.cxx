@@ -1,18 +1,18 @@
 // The actor's appearance as the scanner's texture shows it: white markers
 // brighter than the skin around them, white lipstick, dark pupils that the
 // lids cover in a blink; blinks about 15 times a minute.
+#include "ArticulateArrayNames.h"
 #include "ArticulateTestCheck.h"
-#include "vtkArticulateArrayNames.h"
-#include "vtkCoarticulationModel.h"
+#include "CoarticulationModel.h"
+#include "MeshRasterizer.h"
+#include "ParametricHead.h"
+#include "VirtualScanner.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
-#include "vtkMeshRasterizer.h"
 #include "vtkNew.h"
-#include "vtkParametricHead.h"
 #include "vtkParametricHeadSource.h"
 #include "vtkPointData.h"
 #include "vtkVirtualScanFrameSource.h"
-#include "vtkVirtualScanner.h"
 
 #include <algorithm>
 

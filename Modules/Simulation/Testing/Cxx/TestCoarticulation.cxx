@@ -4,11 +4,11 @@
 // jitter vary an utterance reproducibly.
 #include "ArticulateSimulationTestUtterance.h"
 #include "ArticulateTestCheck.h"
+#include "CoarticulationModel.h"
+#include "PhonemeSegmentTable.h"
 #include "vtkCoarticulationFilter.h"
-#include "vtkCoarticulationModel.h"
 #include "vtkNew.h"
 #include "vtkPhonemeInventory.h"
-#include "vtkPhonemeSegmentTable.h"
 #include "vtkTable.h"
 #include "vtkVariant.h"
 

@@ -1,17 +1,17 @@
 // A simulated session: the corpus format, beeps where the truth says, truth
 // tables that agree with the frames, closed lips on bilabials, the same seed
 // giving the same bytes, and clear errors for bad arguments.
+#include "ArticulateArrayNames.h"
+#include "ArticulateAtomicFile.h"
 #include "ArticulateTestCheck.h"
-#include "vtkArticulateArrayNames.h"
-#include "vtkBeepSynchronization.h"
+#include "BeepSynchronization.h"
+#include "PhonemeSegmentFormats.h"
 #include "vtkCorpusManifest.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkObject.h"
-#include "vtkPhonemeSegmentFormats.h"
 #include "vtkPointData.h"
 #include "vtkSessionSimulator.h"
-#include "vtkArticulateAtomicFile.h"
 #include "vtkXMLImageDataReader.h"
 
 #include <csignal>

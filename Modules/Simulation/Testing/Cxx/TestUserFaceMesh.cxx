@@ -4,14 +4,14 @@
 // them for AA, rounds them for UW; teeth sit behind the lips; the scanner sees
 // the face. Bad landmark maps are refused with the key that is wrong.
 #include "ArticulateTestCheck.h"
-#include "vtkCoarticulationModel.h"
-#include "vtkFaceMesh.h"
+#include "CoarticulationModel.h"
+#include "FaceMesh.h"
+#include "ParametricHead.h"
+#include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
-#include "vtkParametricHead.h"
 #include "vtkParametricHeadSource.h"
 #include "vtkPointData.h"
-#include "vtkDataArray.h"
 #include "vtkVirtualScanFrameSource.h"
 
 #include <fstream>

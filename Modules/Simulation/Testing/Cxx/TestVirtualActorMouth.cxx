@@ -5,9 +5,9 @@
 // changes (a vertex id is the true correspondence between frames).
 #include "ArticulateSimulationTestUtterance.h"
 #include "ArticulateTestCheck.h"
-#include "vtkCoarticulationModel.h"
+#include "CoarticulationModel.h"
+#include "ParametricHead.h"
 #include "vtkNew.h"
-#include "vtkParametricHead.h"
 #include "vtkParametricHeadSource.h"
 #include "vtkPhonemeInventory.h"
 #include "vtkPolyData.h"

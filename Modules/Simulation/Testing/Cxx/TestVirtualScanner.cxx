@@ -3,19 +3,19 @@
 // the truth of another frame, with another articulation, finds it; depth
 // noise is what was asked on skin, garbage inside the mouth; the projector
 // leaves a shadow beside the nose, on the side away from it.
+#include "ArticulateArrayNames.h"
 #include "ArticulateTestCheck.h"
-#include "vtkArticulateArrayNames.h"
+#include "MeshRasterizer.h"
+#include "ParametricHead.h"
+#include "VirtualScanner.h"
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
-#include "vtkMeshRasterizer.h"
 #include "vtkNew.h"
-#include "vtkParametricHead.h"
 #include "vtkParametricHeadSource.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkVirtualScanFrameSource.h"
-#include "vtkVirtualScanner.h"
 
 #include <cmath>
 #include <vector>

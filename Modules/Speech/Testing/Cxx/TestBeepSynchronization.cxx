@@ -1,10 +1,10 @@
 // Beep synchronization on a session's audio made as the scanner records it:
 // an unknown lead, the start beep, a still second, speech, the end beep after
 // N frames at 40 Hz, background noise. Truth: where the beeps were put.
+#include "ArticulateArrayNames.h"
 #include "ArticulateTestCheck.h"
-#include "vtkArticulateArrayNames.h"
-#include "vtkBeepSynchronization.h"
-#include "vtkEspeakSpeech.h"
+#include "BeepSynchronization.h"
+#include "EspeakSpeech.h"
 
 #include <cstdio>
 #include <random>

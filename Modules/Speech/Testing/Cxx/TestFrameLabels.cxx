@@ -1,10 +1,10 @@
 // Frame labels (thesis 8.4.2): segments to 40 Hz frames, visemes as the first
 // frame of a span, triphones with their frame ranges; and the VTK filter.
 #include "ArticulateTestCheck.h"
-#include "vtkBeepSynchronization.h"
+#include "BeepSynchronization.h"
+#include "PhonemeSegmentTable.h"
 #include "vtkFrameLabeler.h"
 #include "vtkNew.h"
-#include "vtkPhonemeSegmentTable.h"
 #include "vtkTable.h"
 #include "vtkVariant.h"
 

@@ -5,9 +5,9 @@
 // that is not there and frames to keep that end before they start.
 #include "ArticulateAlgorithmErrors.h"
 #include "ArticulateTestCheck.h"
+#include "SessionSyncFile.h"
 #include "vtkCorpusLabeling.h"
 #include "vtkNew.h"
-#include "vtkSessionSyncFile.h"
 
 #include <cmath>
 #include <fstream>

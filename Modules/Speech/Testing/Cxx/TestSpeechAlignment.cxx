@@ -1,11 +1,11 @@
 // Forced alignment measured against truth: espeak-ng's own phoneme timing for
 // synthesized sentences, and the reference tiers of the shared real
 // recordings (praatio's bobby, MFA's michael). Prints the figures.
+#include "AlignmentEvaluation.h"
 #include "ArticulateTestCheck.h"
-#include "vtkAlignmentEvaluation.h"
-#include "vtkEspeakSpeech.h"
+#include "EspeakSpeech.h"
+#include "PocketsphinxAligner.h"
 #include "vtkNew.h"
-#include "vtkPocketsphinxAligner.h"
 #include "vtkPronunciationDictionary.h"
 
 #include <cstdio>

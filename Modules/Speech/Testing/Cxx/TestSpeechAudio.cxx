@@ -2,8 +2,8 @@
 // OGG Vorbis close, the sample rate kept; resampling keeps times (a beep found
 // at the same instant at every rate).
 #include "ArticulateTestCheck.h"
-#include "vtkBeepSynchronization.h"
-#include "vtkEspeakSpeech.h"
+#include "BeepSynchronization.h"
+#include "EspeakSpeech.h"
 
 #include <cstdio>
 

@@ -2,11 +2,11 @@
 // too-low-rate audio, a wrong transcript, unknown words. A clear error or a
 // low-confidence flag, never a crash, never a label file claiming more.
 #include "ArticulateTestCheck.h"
-#include "vtkBeepSynchronization.h"
-#include "vtkEspeakSpeech.h"
+#include "BeepSynchronization.h"
+#include "EspeakSpeech.h"
+#include "PocketsphinxAligner.h"
 #include "vtkForcedAligner.h"
 #include "vtkNew.h"
-#include "vtkPocketsphinxAligner.h"
 #include "vtkPronunciationDictionary.h"
 #include "vtkTable.h"
 

@@ -5,10 +5,10 @@
 // curve in black and the threshold used in red; a dimension the embedding
 // lacks is refused. (Runs under Xvfb, as the test suite does.)
 #include "ArticulateAlgorithmErrors.h"
+#include "ArticulateAtomicFile.h"
 #include "ArticulateFigureFiles.h"
 #include "ArticulateTestCheck.h"
 #include "vtkAnalysisFigureWriter.h"
-#include "vtkArticulateAtomicFile.h"
 #include "vtkDoubleArray.h"
 #include "vtkImageData.h"
 #include "vtkIntArray.h"

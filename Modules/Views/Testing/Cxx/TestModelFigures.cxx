@@ -4,17 +4,17 @@
 // deviations; the bulge makes the +3 sigma and -3 sigma panels of the first
 // component differ, while the mean panel lies between them. The variance
 // curve is drawn. (Runs under Xvfb, as the test suite does.)
+#include "ArticulateAtomicFile.h"
 #include "ArticulateTestCheck.h"
 #include "MorphableModel.h"
-#include "WeightedPCA.h"
-#include "vtkArticulateAtomicFile.h"
 #include "vtkImageData.h"
 #include "vtkModelFigureWriter.h"
 #include "vtkNew.h"
-#include "vtkPNGReader.h"
 #include "vtkPlaneSource.h"
+#include "vtkPNGReader.h"
 #include "vtkPolyData.h"
 #include "vtkTriangleFilter.h"
+#include "WeightedPCA.h"
 
 #include <cmath>
 #include <cstdlib>

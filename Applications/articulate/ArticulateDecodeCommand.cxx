@@ -1,0 +1,258 @@
+#include "ArticulateAcquisitionCommands.h"
+
+#include "ArticulateProgress.h"
+#include "ScanFrameFile.h"
+
+#include "ArticulateArrayNames.h"
+#include "ArticulateAtomicFile.h"
+#include "vtkCorpusDecoding.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPhaseShiftReader.h"
+#include "vtkPNGWriter.h"
+#include "vtkPointData.h"
+#include "vtkProjectorCoordinatePreview.h"
+#include "vtkScanAccuracy.h"
+#include "vtkScanSequenceWriter.h"
+#include <vtksys/SystemTools.hxx>
+
+#include <CLI/CLI.hpp>
+
+#include <memory>
+
+namespace articulate
+{
+namespace cli
+{
+namespace
+{
+struct DecodeOptions
+{
+  std::string Patterns;
+  std::string Spec;
+  std::string Calibration;
+  std::string Out;
+  std::string Preview;
+  int Frame = 0;
+  bool Force = false;
+};
+
+/// The decoded pixels, for the summary line.
+long CountValid(vtkImageData* frame)
+{
+  vtkDataArray* valid = frame->GetPointData()->GetArray(names::Valid);
+  long count = 0;
+  for (vtkIdType k = 0; valid && k < valid->GetNumberOfTuples(); ++k)
+  {
+    count += valid->GetTuple1(k) != 0;
+  }
+  return count;
+}
+
+// One description (a stack or a sequence) to a .vti (one frame) or a .pvd.
+void DecodeOne(const std::string& spec, const std::string& directory, const std::string& calibration,
+  const std::string& out, const std::string& preview, int frame, const std::string& label, bool force)
+{
+  // The camera images, their description and the calibration stay untouched:
+  // no output may be one of them or a folder holding them.
+  const std::string images = !directory.empty() ? directory
+    : spec.find('/') == std::string::npos ? "." : spec.substr(0, spec.find_last_of('/'));
+  const std::vector<std::string> inputs{ spec, images, calibration };
+  const bool isSequence = out.size() > 4 && out.compare(out.size() - 4, 4, ".pvd") == 0;
+  CheckOutputAgainstInputs(out, inputs);
+  if (isSequence)
+  {
+    CheckOutputAgainstInputs(out.substr(0, out.size() - 4), inputs);
+  }
+  if (!preview.empty())
+  {
+    CheckOutputAgainstInputs(preview, inputs);
+    if (preview == out)
+    {
+      throw CommandError("--preview '" + preview + "' is the output itself");
+    }
+    // Checked before decoding: a preview that cannot be written must not
+    // fail the command after the output is there.
+    if (preview.size() < 4 || preview.compare(preview.size() - 4, 4, ".png") != 0)
+    {
+      throw CommandError("--preview '" + preview + "' must end in .png");
+    }
+    if (!vtksys::SystemTools::FileIsDirectory(ParentFolder(preview)))
+    {
+      throw CommandError("--preview '" + preview + "': the folder " + ParentFolder(preview) + " does not exist");
+    }
+  }
+  vtkNew<vtkPhaseShiftReader> reader;
+  ObserveErrors(reader);
+  reader->SetDescriptionFileName(spec.c_str());
+  reader->SetDirectory(directory.c_str());
+  reader->SetCalibrationFileName(calibration.c_str());
+  reader->UpdateInformation();
+  if (!std::string(reader->GetErrorMessage()).empty())
+  {
+    throw CommandError(reader->GetErrorMessage());
+  }
+  const int frames = reader->GetNumberOfFrames();
+  const bool sequence = out.size() > 4 && out.compare(out.size() - 4, 4, ".pvd") == 0;
+  if (!sequence && (out.size() < 4 || out.compare(out.size() - 4, 4, ".vti") != 0))
+  {
+    throw CommandError("--out '" + out + "' must end in .vti (one frame) or .pvd (a sequence)");
+  }
+  if (frame < 0 || frame >= frames)
+  {
+    throw CommandError("--frame " + std::to_string(frame) + ": " + spec + " has frames 0 to " + std::to_string(frames - 1));
+  }
+  ProgressReporter progress("decoding " + label);
+  std::string summary;
+  if (sequence)
+  {
+    vtkNew<vtkScanSequenceWriter> writer;
+    writer->SetInputConnection(reader->GetOutputPort());
+    writer->SetFileName(out.c_str());
+    writer->SetForce(force);
+    progress.Observe(writer);
+    if (!writer->Write())
+    {
+      throw CommandError(writer->GetErrorMessage());
+    }
+    progress.Finish();
+    for (const auto& d : writer->GetDroppedFrames())
+    {
+      Say("dropped frame " + std::to_string(d.first) + ": " + d.second);
+    }
+    summary = std::to_string(writer->GetNumberOfWrittenFrames()) + " of " + std::to_string(frames) + " frames";
+    reader->UpdateTimeStep(0.0);
+  }
+  else
+  {
+    if (IsVerbose())
+    {
+      progress.Observe(reader);
+    }
+    reader->UpdateTimeStep(frame / reader->GetFrameRate());
+    progress.Finish();
+    vtkImageData* decoded = reader->GetOutput();
+    if (!std::string(reader->GetErrorMessage()).empty() || decoded->GetNumberOfPoints() == 0)
+    {
+      throw CommandError(reader->GetErrorMessage());
+    }
+    if (!reader->GetDroppedFrames().empty() && reader->GetDroppedFrames().back().first == frame)
+    {
+      throw CommandError(reader->GetDroppedFrames().back().second);
+    }
+    AtomicFile atomic(out);
+    WriteScanFrame(decoded, atomic.GetTemporaryPath());
+    atomic.Commit();
+    const int* d = decoded->GetDimensions();
+    summary = std::to_string(d[0]) + "x" + std::to_string(d[1]) + " pixels, " + std::to_string(CountValid(decoded)) + " valid";
+  }
+  if (!preview.empty())
+  {
+    vtkNew<vtkProjectorCoordinatePreview> picture;
+    ObserveErrors(picture);
+    picture->SetInputData(reader->GetOutput());
+    picture->Update();
+    if (*picture->GetErrorMessage())
+    {
+      throw CommandError(picture->GetErrorMessage());
+    }
+    AtomicFile atomic(preview);
+    vtkNew<vtkPNGWriter> writer;
+    writer->SetInputConnection(picture->GetOutputPort());
+    writer->SetFileName(atomic.GetTemporaryPath().c_str());
+    writer->Write();
+    atomic.Commit();
+  }
+  Say("decoded " + summary + (calibration.empty() ? "" : ", triangulated") + ", to " + out);
+}
+
+void RunDecodeCorpus(const std::string& corpus, const std::string& calibrationFile)
+{
+  if (!Exists(corpus + "/corpus.json"))
+  {
+    throw CommandError(corpus + ": neither a corpus (no corpus.json) nor given with --spec");
+  }
+  vtkNew<vtkCorpusDecoding> decoding;
+  ObserveErrors(decoding);
+  decoding->SetCorpus(corpus.c_str());
+  decoding->SetCalibrationFileName(calibrationFile.c_str());
+  ProgressReporter progress("decoding " + corpus);
+  progress.Observe(decoding);
+  const bool ok = decoding->Run();
+  progress.Finish();
+  for (int i = 0; i < decoding->GetNumberOfNotes(); ++i)
+  {
+    Verbose("[decode] " + decoding->GetNote(i));
+  }
+  if (!ok)
+  {
+    throw CommandError(decoding->GetErrorMessage());
+  }
+  for (int i = 0; i < decoding->GetNumberOfWarnings(); ++i)
+  {
+    Say("[decode] " + decoding->GetWarning(i));
+  }
+  for (int i = 0; i < decoding->GetNumberOfSequences(); ++i)
+  {
+    Say("decoded " + std::to_string(decoding->GetNumberOfWrittenFrames(i)) + " of " +
+      std::to_string(decoding->GetNumberOfFrames(i)) + " frames" + (decoding->GetTriangulated() ? ", triangulated" : "") +
+      ", to " + corpus + "/sequences/" + decoding->GetSequence(i) + "/scans.pvd");
+  }
+  Say("[decode] " + std::to_string(decoding->GetNumberOfSequences()) + " sequences to sequences/<id>/scans.pvd");
+}
+
+void RunDecode(const DecodeOptions& o)
+{
+  if (!o.Spec.empty())
+  {
+    if (o.Out.empty())
+    {
+      throw CommandError("--out is required with --spec (a .vti for one frame, a .pvd for a sequence)");
+    }
+    DecodeOne(o.Spec, o.Patterns, o.Calibration, o.Out, o.Preview, o.Frame, o.Patterns, o.Force);
+    return;
+  }
+  RunDecodeCorpus(o.Patterns, o.Calibration);
+}
+} // namespace
+
+void RunDecodeCorpus(const std::string& corpus)
+{
+  RunDecodeCorpus(corpus, "");
+}
+
+void RunDecodeDemo(const std::string& corpus)
+{
+  RunDecodeCorpus(corpus, "");
+  vtkNew<vtkScanAccuracy> accuracy;
+  accuracy->SetCorpus(corpus.c_str());
+  ObserveErrors(accuracy);
+  if (!accuracy->Run())
+  {
+    throw CommandError(accuracy->GetErrorMessage());
+  }
+  Say("[decode] against the truth: " + Fixed(accuracy->GetRMS(), 3) + " mm RMS, " +
+    Fixed(100 * accuracy->GetGrossShare(), 2) + " % gross errors (> 5 mm), " + Fixed(100 * accuracy->GetCoverage(), 1) +
+    " % of the lit skin decoded");
+}
+
+void AddDecodeCommand(CLI::App& app, std::vector<Command>& commands)
+{
+  auto o = std::make_shared<DecodeOptions>();
+  auto* d = app.add_subcommand("decode",
+    "Decode structured-light camera images (Gray code, phase shifting, tracking) into scan frames: every sequence of a "
+    "corpus, or one folder of images with --spec");
+  d->add_option("input", o->Patterns, "A corpus folder (corpus.json), or with --spec the folder of the camera images")
+    ->required();
+  d->add_option("--spec", o->Spec, "Pattern description (JSON, format articulate-patterns)");
+  d->add_option("--calibration", o->Calibration,
+    "calibration.json: triangulate to Coordinates (mm); a corpus's own by default");
+  d->add_option("-o,--out", o->Out, "With --spec: a scan frame (.vti) or a sequence (.pvd + frames) to write");
+  d->add_option("--frame", o->Frame, "With --out .vti: the frame of a sequence to decode (default 0)");
+  d->add_flag("--force", o->Force, "With --out .pvd: replace an existing frame folder that articulate did not write");
+  d->add_option("--preview", o->Preview, "PNG of the projector coordinates (red x, green y, mod 256) for inspection");
+  commands.push_back({ d, [o] { RunDecode(*o); } });
+}
+} // namespace cli
+} // namespace articulate

@@ -1,0 +1,1035 @@
+#include "StructuredLightDecoding.h"
+
+#include "ArticulateAtomicFile.h"
+#include "ArticulateJSON.h"
+#include "PhonemeSegmentFormats.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <map>
+#include <queue>
+#include <set>
+#include <type_traits>
+#include <cstdio>
+#include <stdexcept>
+
+namespace articulate
+{
+namespace
+{
+constexpr double Pi = 3.14159265358979323846;
+constexpr double TwoPi = 2 * Pi;
+} // namespace
+
+void WritePatternDescription(const PatternDescription& d, const std::string& fileName)
+{
+  nlohmann::json j;
+  j["format"] = "articulate-patterns";
+  j["version"] = 1;
+  j["projector_size"] = { d.ProjectorSize[0], d.ProjectorSize[1] };
+  j["gray_cell"] = { { "x", d.GrayCell[0] }, { "y", d.GrayCell[1] } };
+  nlohmann::json images = nlohmann::json::array();
+  static const char* kinds[] = { "sinusoid", "gray", "white", "black", "texture" };
+  for (const auto& p : d.Images)
+  {
+    nlohmann::json e;
+    e["file"] = p.File;
+    e["kind"] = kinds[p.Kind];
+    if (p.Axis >= 0)
+    {
+      e["axis"] = p.Axis == 0 ? "x" : "y";
+    }
+    if (p.Kind == PatternImage::Sinusoid)
+    {
+      e["period"] = p.Period;
+      e["shift"] = p.Shift * 180.0 / Pi;
+    }
+    if (p.Kind == PatternImage::Gray)
+    {
+      e["bit"] = p.Bit;
+      e["inverse"] = p.Inverse;
+    }
+    if (p.Frame != 0)
+    {
+      e["frame"] = p.Frame;
+    }
+    images.push_back(e);
+  }
+  j["images"] = images;
+  WriteFileAtomically(fileName, j.dump(1) + "\n");
+}
+
+std::vector<float> RenderPattern(const PatternDescription& d, const PatternImage& p)
+{
+  const int w = d.ProjectorSize[0], h = d.ProjectorSize[1];
+  std::vector<float> image(static_cast<std::size_t>(w) * h, 0.0f);
+  int bits = 0;
+  for (const auto& q : d.Images)
+  {
+    if (q.Kind == PatternImage::Gray && q.Axis == p.Axis)
+    {
+      bits = std::max(bits, q.Bit + 1);
+    }
+  }
+  for (int v = 0; v < h; ++v)
+  {
+    for (int u = 0; u < w; ++u)
+    {
+      const double c = p.Axis == 1 ? v : u;
+      float value = 0.0f;
+      switch (p.Kind)
+      {
+        case PatternImage::Sinusoid:
+          value = static_cast<float>(127.5 + 127.5 * std::cos(TwoPi * c / p.Period + p.Shift));
+          break;
+        case PatternImage::Gray:
+        {
+          const auto cell = static_cast<unsigned>(c / d.GrayCell[p.Axis]);
+          const bool on = ((cell ^ (cell >> 1)) >> (bits - 1 - p.Bit)) & 1u;
+          value = on != p.Inverse ? 255.0f : 0.0f;
+          break;
+        }
+        case PatternImage::White:
+        case PatternImage::Texture:
+          value = 255.0f;
+          break;
+        default:
+          break;
+      }
+      image[static_cast<std::size_t>(v) * w + u] = value;
+    }
+  }
+  return image;
+}
+
+PatternDescription MakeThesisSchedule(int width, int height, int axis, double period, int cycles)
+{
+  PatternDescription d;
+  d.ProjectorSize[0] = width;
+  d.ProjectorSize[1] = height;
+  d.GrayCell[axis] = period;
+  int n = 0;
+  auto name = [&n]() {
+    char file[32];
+    std::snprintf(file, sizeof(file), "image_%05d.png", n++);
+    return std::string(file);
+  };
+  for (int b = 0; b < 3; ++b)
+  {
+    PatternImage p;
+    p.File = name();
+    p.Kind = PatternImage::Gray;
+    p.Axis = axis;
+    p.Bit = b;
+    p.Frame = 0;
+    d.Images.push_back(p);
+  }
+  for (int cycle = -1; cycle < cycles; ++cycle)
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      PatternImage p;
+      p.File = name();
+      p.Kind = PatternImage::Sinusoid;
+      p.Axis = axis;
+      p.Period = period;
+      p.Shift = k * Pi / 2;
+      p.Frame = cycle + 1;
+      d.Images.push_back(p);
+    }
+    if (cycle >= 0)
+    {
+      PatternImage p;
+      p.File = name();
+      p.Kind = PatternImage::Texture;
+      p.Frame = cycle + 1;
+      d.Images.push_back(p);
+    }
+  }
+  return d;
+}
+
+namespace
+{
+// The largest projector side and Gray bit index a description may give: far
+// beyond any projector, small enough that no size or shift overflows.
+constexpr double MaximumProjectorSide = 65536.0;
+constexpr long long MaximumGrayBit = 24;
+
+// Each frame's Gray bits of an axis must be 0 (most significant) to B-1: the
+// decoder reads them in that order, so another index would be taken for a
+// neighbouring bit and put the coordinate hundreds of pixels off. (A code
+// that covers only part of the projector is left alone: a scanner may code
+// just the part its camera sees.)
+void CheckGrayBits(const PatternDescription& d, const std::string& fileName)
+{
+  std::map<std::pair<int, int>, std::set<int>> bits; // (frame, axis) -> bits
+  for (const auto& p : d.Images)
+  {
+    if (p.Kind == PatternImage::Gray)
+    {
+      bits[{ p.Frame, p.Axis }].insert(p.Bit);
+    }
+  }
+  for (const auto& [key, set] : bits)
+  {
+    const int axis = key.second;
+    const char* name = axis == 0 ? "x" : "y";
+    const int count = static_cast<int>(set.size());
+    if (*set.rbegin() != count - 1)
+    {
+      std::string list;
+      for (int b : set)
+      {
+        list += (list.empty() ? "" : ", ") + std::to_string(b);
+      }
+      throw std::runtime_error(fileName + ": the Gray bits of " + name + " in frame " + std::to_string(key.first) +
+        " are " + list + ": they must be 0 (most significant) to " + std::to_string(count - 1) + " without a gap");
+    }
+    const double cell = d.GrayCell[axis];
+    if (!(cell > 0))
+    {
+      throw std::runtime_error(fileName + ": gray_cell." + name + " must be positive where " + name +
+        " has Gray patterns");
+    }
+  }
+}
+} // namespace
+
+PatternDescription ReadPatternDescription(const std::string& fileName)
+{
+  if (!std::ifstream(fileName))
+  {
+    throw std::runtime_error(fileName + ": cannot open the pattern description");
+  }
+  // Checked reading (ArticulateJSON.h): syntax errors with their line,
+  // values of the wrong type or range with their key.
+  const json::Value j = json::ReadFile(fileName);
+  const json::Object top(j, fileName, "");
+  auto fail = [&fileName](const std::string& what) { throw std::runtime_error(fileName + ": " + what); };
+  if (top.String("format", "") != "articulate-patterns")
+  {
+    fail("format must be \"articulate-patterns\"");
+  }
+  PatternDescription d;
+  const std::vector<double> size = top.Numbers("projector_size", 2);
+  for (int a = 0; a < 2; ++a)
+  {
+    if (!(size[a] >= 1 && size[a] <= MaximumProjectorSide && size[a] == std::floor(size[a])))
+    {
+      fail("projector_size must be [width, height], whole numbers of pixels from 1 to " +
+        FormatDouble(MaximumProjectorSide));
+    }
+    d.ProjectorSize[a] = static_cast<int>(size[a]);
+  }
+  if (top.Has("gray_cell"))
+  {
+    const json::Object cell = top.Child("gray_cell");
+    d.GrayCell[0] = cell.Number("x", 0.0);
+    d.GrayCell[1] = cell.Number("y", 0.0);
+    if (d.GrayCell[0] < 0 || d.GrayCell[1] < 0)
+    {
+      fail("gray_cell's x and y must not be negative");
+    }
+  }
+  const std::vector<json::Object> images = top.Has("images") ? top.Children("images") : std::vector<json::Object>{};
+  if (images.empty())
+  {
+    fail("images must list the stack's images");
+  }
+  for (std::size_t i = 0; i < images.size(); ++i)
+  {
+    const json::Object& e = images[i];
+    const std::string where = "images[" + std::to_string(i) + "]";
+    PatternImage p;
+    p.File = e.String("file", "");
+    if (p.File.empty())
+    {
+      fail(where + ".file is missing");
+    }
+    const std::string kind = e.String("kind", "");
+    const long long frame = e.Integer("frame", 0, 0);
+    if (frame > std::numeric_limits<int>::max() / 2 || (i > 0 && frame < d.Images.back().Frame))
+    {
+      fail(where + ".frame must be 0 or more and never decrease");
+    }
+    p.Frame = static_cast<int>(frame);
+    const std::string axis = e.String("axis", "");
+    p.Axis = axis == "x" ? 0 : axis == "y" ? 1 : -1;
+    if (kind == "sinusoid")
+    {
+      p.Kind = PatternImage::Sinusoid;
+      p.Period = e.Number("period", 0.0);
+      p.Shift = e.Number("shift", 0.0) * Pi / 180.0;
+      if (!(p.Period > 0 && p.Period <= MaximumProjectorSide * 2))
+      {
+        fail(where + ".period must be positive");
+      }
+    }
+    else if (kind == "gray")
+    {
+      p.Kind = PatternImage::Gray;
+      if (!e.Has("bit"))
+      {
+        fail(where + ".bit must be 0 (most significant) or more");
+      }
+      const long long bit = e.Integer("bit", 0);
+      if (bit > MaximumGrayBit)
+      {
+        fail(where + ".bit " + std::to_string(bit) + " is beyond any projector's code (at most " +
+          std::to_string(MaximumGrayBit) + ")");
+      }
+      p.Bit = static_cast<int>(bit);
+      p.Inverse = e.Boolean("inverse", false);
+    }
+    else if (kind == "white" || kind == "black" || kind == "texture")
+    {
+      p.Kind = kind == "white" ? PatternImage::White : kind == "black" ? PatternImage::Black : PatternImage::Texture;
+    }
+    else
+    {
+      fail(where + ".kind '" + kind + "' is not sinusoid, gray, white, black or texture");
+    }
+    if ((p.Kind == PatternImage::Sinusoid || p.Kind == PatternImage::Gray) && p.Axis < 0)
+    {
+      fail(where + ".axis must be \"x\" or \"y\"");
+    }
+    d.Images.push_back(p);
+  }
+  CheckGrayBits(d, fileName);
+  return d;
+}
+
+int PatternDescription::GetNumberOfFrames() const
+{
+  int frames = 0;
+  for (const auto& p : this->Images)
+  {
+    frames = std::max(frames, p.Frame + 1);
+  }
+  return frames;
+}
+
+PatternDescription PatternDescription::SelectFrame(int frame, std::vector<std::size_t>* indices) const
+{
+  PatternDescription d = *this;
+  d.Images.clear();
+  if (indices)
+  {
+    indices->clear();
+  }
+  for (std::size_t i = 0; i < this->Images.size(); ++i)
+  {
+    if (this->Images[i].Frame == frame)
+    {
+      d.Images.push_back(this->Images[i]);
+      if (indices)
+      {
+        indices->push_back(i);
+      }
+    }
+  }
+  return d;
+}
+
+namespace
+{
+// The images that code one axis: N-step sets by period, Gray bits by index
+// (pattern, inverse).
+struct AxisImages
+{
+  std::map<double, std::vector<std::size_t>> Sets;
+  std::map<int, std::pair<int, int>> Bits;
+};
+
+AxisImages ImagesOfAxis(const PatternDescription& d, int axis)
+{
+  AxisImages a;
+  for (std::size_t i = 0; i < d.Images.size(); ++i)
+  {
+    const auto& p = d.Images[i];
+    if (p.Axis != axis)
+    {
+      continue;
+    }
+    if (p.Kind == PatternImage::Sinusoid)
+    {
+      a.Sets[p.Period].push_back(i);
+    }
+    else if (p.Kind == PatternImage::Gray)
+    {
+      auto& pair = a.Bits.emplace(p.Bit, std::make_pair(-1, -1)).first->second;
+      (p.Inverse ? pair.second : pair.first) = static_cast<int>(i);
+    }
+  }
+  return a;
+}
+
+// The heterodyne beat of the two coarsest periods, 0 without two.
+double BeatPeriod(const AxisImages& a)
+{
+  if (a.Sets.size() < 2)
+  {
+    return 0.0;
+  }
+  auto it = a.Sets.rbegin();
+  const double p1 = it->first, p2 = (++it)->first;
+  return p1 * p2 / (p1 - p2);
+}
+
+bool Spans(double period, int extent)
+{
+  return period >= extent * (1.0 - 1e-9);
+}
+} // namespace
+
+bool PatternDescription::Codes(int axis) const
+{
+  const AxisImages a = ImagesOfAxis(*this, axis);
+  return !a.Sets.empty() || !a.Bits.empty();
+}
+
+bool PatternDescription::IsAbsolute(int axis) const
+{
+  const AxisImages a = ImagesOfAxis(*this, axis);
+  if (a.Sets.empty())
+  {
+    return false;
+  }
+  return !a.Bits.empty() || Spans(a.Sets.rbegin()->first, this->ProjectorSize[axis]) ||
+    Spans(BeatPeriod(a), this->ProjectorSize[axis]);
+}
+
+namespace
+{
+// The fringe order of period `period` nearest `reference` for a wrapped
+// coordinate `within` in [0, period).
+inline float Nearest(float reference, float within, float period)
+{
+  // Round half away from zero by truncation: std::round is a libm call.
+  const float q = (reference - within) / period;
+  return static_cast<float>(static_cast<long>(q + (q >= 0 ? 0.5f : -0.5f))) * period + within;
+}
+
+/**
+ * Reliability-guided region growing (used by spatial unwrapping and by
+ * tracking): pixels with state 1 are unwrapped, 0 are candidates, 2 never
+ * take part. Candidates are reached from unwrapped neighbours, the most
+ * reliable (highest quality) first, and take the fringe order nearest that
+ * neighbour, unless that is more than maxStep away. With seedRegions, each
+ * region no unwrapped pixel reaches is seeded at its most reliable pixel with
+ * fringe order 0. The order by quality is kept in 256 buckets (quality
+ * relative to the best), not a heap: linear time, and within a bucket first
+ * come, first served.
+ */
+void GrowUnwrapped(int width, int height, float period, const std::vector<float>& within,
+  const std::vector<float>& quality, std::vector<std::uint8_t>& state, std::vector<float>& c, float maxStep,
+  bool seedRegions)
+{
+  constexpr int Buckets = 256;
+  float best = 0.0f;
+  for (std::size_t k = 0; k < state.size(); ++k)
+  {
+    best = state[k] != 2 ? std::max(best, quality[k]) : best;
+  }
+  const float scale = best > 0 ? (Buckets - 1) / best : 0.0f;
+  auto bucketOf = [&](std::size_t k) {
+    return std::min(Buckets - 1, std::max(0, static_cast<int>(quality[k] * scale)));
+  };
+  // Entries: (pixel, the unwrapped neighbour it is reached from).
+  std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> bucket(Buckets);
+  std::vector<std::size_t> head(Buckets, 0);
+  int top = -1;
+  const double inverseWidth = 1.0 / width;
+  auto pushNeighbours = [&](std::size_t k) {
+    // The row by multiplication: an integer division would cost more than
+    // the rest of the step.
+    const int j = static_cast<int>((k + 0.5) * inverseWidth), i = static_cast<int>(k - static_cast<std::size_t>(j) * width);
+    const std::size_t neighbours[4] = { k - 1, k + 1, k - width, k + width };
+    const bool inside[4] = { i > 0, i + 1 < width, j > 0, j + 1 < height };
+    for (int q = 0; q < 4; ++q)
+    {
+      if (inside[q] && state[neighbours[q]] == 0)
+      {
+        const int b = bucketOf(neighbours[q]);
+        bucket[b].emplace_back(static_cast<std::uint32_t>(neighbours[q]), static_cast<std::uint32_t>(k));
+        top = std::max(top, b);
+      }
+    }
+  };
+  auto drain = [&]() {
+    while (top >= 0)
+    {
+      if (head[top] == bucket[top].size())
+      {
+        bucket[top].clear();
+        head[top] = 0;
+        --top;
+        continue;
+      }
+      const auto [k, from] = bucket[top][head[top]++];
+      if (state[k] != 0)
+      {
+        continue;
+      }
+      const float value = static_cast<float>(Nearest(c[from], within[k], period));
+      if (std::abs(value - c[from]) > maxStep)
+      {
+        continue;
+      }
+      c[k] = value;
+      state[k] = 1;
+      pushNeighbours(k);
+    }
+  };
+  // Start from the unwrapped pixels that touch a candidate.
+  for (int j = 0; j < height; ++j)
+  {
+    const std::uint8_t* row = state.data() + static_cast<std::size_t>(j) * width;
+    for (int i = 0; i < width; ++i)
+    {
+      if (row[i] == 1 &&
+        ((i > 0 && row[i - 1] == 0) || (i + 1 < width && row[i + 1] == 0) || (j > 0 && row[i - width] == 0) ||
+          (j + 1 < height && row[i + width] == 0)))
+      {
+        pushNeighbours(static_cast<std::size_t>(j) * width + i);
+      }
+    }
+  }
+  drain();
+  if (!seedRegions)
+  {
+    return;
+  }
+  // Seeds, most reliable first: candidates by bucket, highest first.
+  std::vector<std::vector<std::uint32_t>> seeds(Buckets);
+  for (std::size_t k = 0; k < state.size(); ++k)
+  {
+    if (state[k] == 0)
+    {
+      seeds[bucketOf(k)].push_back(static_cast<std::uint32_t>(k));
+    }
+  }
+  for (int b = Buckets - 1; b >= 0; --b)
+  {
+    for (std::uint32_t k : seeds[b])
+    {
+      if (state[k] == 0)
+      {
+        c[k] = within[k];
+        state[k] = 1;
+        pushNeighbours(k);
+        drain();
+      }
+    }
+  }
+}
+
+// atan2 to within 1.2e-5 rad (Abramowitz & Stegun 4.4.49 on [0, 1], folded
+// by octant): 2e-4 px on fringes of 128 px. Branch-free, so that the loops
+// below vectorize; a fifth of libm's time even before that.
+inline float FastAtan2(float y, float x)
+{
+  const float ax = std::abs(x), ay = std::abs(y);
+  const float mx = ax > ay ? ax : ay, mn = ax > ay ? ay : ax;
+  const float a = mn / (mx > 1e-30f ? mx : 1e-30f);
+  const float s = a * a;
+  float r = a * (0.9998660f + s * (-0.3302995f + s * (0.1801410f + s * (-0.0851330f + s * 0.0208351f))));
+  r = ay > ax ? 1.57079632679489662f - r : r;
+  r = x < 0 ? 3.14159265358979324f - r : r;
+  return y < 0 ? -r : r;
+}
+
+// One pass over the pixels of an M-step set (M known at compile time, so the
+// loop unrolls and vectorizes): sums, angle, amplitude, wrapped coordinate.
+template <int M, bool WithPhase>
+void WrapPixels(const float* const* rows, const float* sq, const float* cq, std::size_t n, float period,
+  float* __restrict within, float* __restrict amplitude, float* __restrict phase)
+{
+  const float scale = 2.0f / M;
+  const float toCoordinate = period / static_cast<float>(TwoPi);
+  const float twoPi = static_cast<float>(TwoPi);
+  float s[M], c[M];
+  const float* r[M];
+  for (int q = 0; q < M; ++q)
+  {
+    s[q] = sq[q];
+    c[q] = cq[q];
+    r[q] = rows[q];
+  }
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    float sine = 0.0f, cosine = 0.0f;
+    for (int q = 0; q < M; ++q)
+    {
+      sine += r[q][k] * s[q];
+      cosine += r[q][k] * c[q];
+    }
+    const float y = -sine, x = cosine;
+    amplitude[k] = scale * std::sqrt(y * y + x * x);
+    float phi = FastAtan2(y, x);
+    phi = phi < 0 ? phi + twoPi : phi;
+    const float w = phi * toCoordinate;
+    within[k] = w >= period ? 0.0f : w;
+    if (WithPhase)
+    {
+      phase[k] = phi;
+    }
+  }
+}
+
+// Per pixel of one N-step set: the wrapped coordinate in [0, period) and the
+// fringe amplitude B (phi = atan2(-sum I_k sin d_k, sum I_k cos d_k)).
+void WrapSet(const PatternDescription& d, const std::vector<std::vector<float>>& images,
+  const std::vector<std::size_t>& set, double period, std::vector<float>& within, std::vector<float>& amplitude,
+  std::vector<float>* phase)
+{
+  const std::size_t n = images[set[0]].size();
+  const std::size_t m = set.size();
+  within.resize(n);
+  amplitude.resize(n);
+  if (phase)
+  {
+    phase->resize(n);
+  }
+  std::vector<float> sq(m), cq(m);
+  std::vector<const float*> rows(m);
+  for (std::size_t q = 0; q < m; ++q)
+  {
+    sq[q] = static_cast<float>(std::sin(d.Images[set[q]].Shift));
+    cq[q] = static_cast<float>(std::cos(d.Images[set[q]].Shift));
+    rows[q] = images[set[q]].data();
+  }
+  float* ph = phase ? phase->data() : nullptr;
+  const float p = static_cast<float>(period);
+  // Pixel loops without a branch inside, so that they vectorize.
+  auto wrap = [&](auto steps) {
+    constexpr int M = decltype(steps)::value;
+    if (ph)
+    {
+      WrapPixels<M, true>(rows.data(), sq.data(), cq.data(), n, p, within.data(), amplitude.data(), ph);
+    }
+    else
+    {
+      WrapPixels<M, false>(rows.data(), sq.data(), cq.data(), n, p, within.data(), amplitude.data(), nullptr);
+    }
+  };
+  switch (m)
+  {
+    case 3:
+      wrap(std::integral_constant<int, 3>());
+      return;
+    case 4:
+      wrap(std::integral_constant<int, 4>());
+      return;
+    case 5:
+      wrap(std::integral_constant<int, 5>());
+      return;
+    case 6:
+      wrap(std::integral_constant<int, 6>());
+      return;
+    default:
+      break;
+  }
+  // Any other N: the sums image by image, then the same per-pixel step.
+  std::vector<float> sine(n, 0.0f), cosine(n, 0.0f);
+  for (std::size_t q = 0; q < m; ++q)
+  {
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      sine[k] += rows[q][k] * sq[q];
+      cosine[k] += rows[q][k] * cq[q];
+    }
+  }
+  // As a 2-step "set" of the sums: sine = s0 * 1 with shift 90 deg is not
+  // needed; the step is written out here.
+  const float scale = 2.0f / static_cast<float>(m);
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    const float y = -sine[k], x = cosine[k];
+    amplitude[k] = scale * std::sqrt(y * y + x * x);
+    float phi = FastAtan2(y, x);
+    phi = phi < 0 ? phi + static_cast<float>(TwoPi) : phi;
+    const float w = phi * p / static_cast<float>(TwoPi);
+    within[k] = w >= p ? 0.0f : w;
+    if (ph)
+    {
+      ph[k] = phi;
+    }
+  }
+}
+
+// Decodes one axis. With `previous` (tracking) the coarsest set's fringe
+// order comes from the previous coordinate instead of a code.
+void DecodeAxis(const PatternDescription& d, const std::vector<std::vector<float>>& images, int width, int height,
+  int axis, const DecodeOptions& o, const DecodedStack* previous, DecodedStack& out)
+{
+  const AxisImages a = ImagesOfAxis(d, axis);
+  if (a.Sets.empty() && a.Bits.empty())
+  {
+    return;
+  }
+  const char* name = axis == 0 ? "x" : "y";
+  for (const auto& s : a.Sets)
+  {
+    if (s.second.size() < 3)
+    {
+      throw std::runtime_error(std::string("the ") + name + " fringes of period " + std::to_string(s.first) +
+        " have " + std::to_string(s.second.size()) + " images: phase shifting needs at least 3");
+    }
+  }
+  for (const auto& b : a.Bits)
+  {
+    if (b.second.first < 0)
+    {
+      throw std::runtime_error(std::string("Gray bit ") + std::to_string(b.first) + " of " + name +
+        " has only its inverse");
+    }
+  }
+  if (a.Sets.empty())
+  {
+    throw std::runtime_error(std::string("the Gray code of ") + name + " has no fringe set to read the phase from");
+  }
+  const double cell = d.GrayCell[axis];
+  const int extent = d.ProjectorSize[axis];
+  auto coarse = std::prev(a.Sets.end());
+  if (!a.Bits.empty())
+  {
+    coarse = a.Sets.end();
+    for (auto it = a.Sets.begin(); it != a.Sets.end(); ++it)
+    {
+      if (std::abs(it->first - cell) < 1e-6 * std::max(1.0, cell))
+      {
+        coarse = it;
+      }
+    }
+    if (coarse == a.Sets.end())
+    {
+      throw std::runtime_error(std::string("the Gray code of ") + name + " has cells of " + std::to_string(cell) +
+        " projector pixels but no fringe set of that period");
+    }
+  }
+  const bool tracking = previous && a.Bits.empty() && !d.IsAbsolute(axis);
+  if (tracking && !previous->HasAxis[axis])
+  {
+    throw std::runtime_error(std::string("the ") + name +
+      " fringes have no code and the frame before does not code the axis to track from");
+  }
+  const std::size_t n = static_cast<std::size_t>(width) * height;
+  out.HasAxis[axis] = true;
+  auto& coordinate = out.Coordinate[axis];
+  auto& valid = out.Valid[axis];
+  auto& modulation = out.Modulation[axis];
+  coordinate.assign(n, 0.0f);
+  valid.assign(n, 1);
+  modulation.assign(n, 1e30f);
+
+  // Every set's wrapped coordinate and amplitude; saturation.
+  std::map<double, std::vector<float>> within;
+  std::vector<float> amplitude, finestPhase;
+  for (const auto& s : a.Sets)
+  {
+    WrapSet(d, images, s.second, s.first, within[s.first], amplitude,
+      s.first == a.Sets.begin()->first ? &finestPhase : nullptr);
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      modulation[k] = std::min(modulation[k], amplitude[k]);
+    }
+    if (o.SaturationLevel > 0)
+    {
+      for (std::size_t i : s.second)
+      {
+        for (std::size_t k = 0; k < n; ++k)
+        {
+          valid[k] = valid[k] && images[i][k] < o.SaturationLevel;
+        }
+      }
+    }
+  }
+  out.Phase[axis] = finestPhase;
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    valid[k] = valid[k] && modulation[k] >= o.MinimumModulation;
+  }
+
+  // The coarse coordinate: Gray code, a spanning period or beat, tracking,
+  // or spatial unwrapping.
+  const double period = coarse->first;
+  const auto& coarseWithin = within[period];
+  std::vector<float> c(n, 0.0f);
+  if (!a.Bits.empty())
+  {
+    // The bits' images, most significant first; a bit without its inverse is
+    // compared with the fringes' mean (the thesis's 3 Gray patterns have
+    // none): half-way between lit and dark.
+    std::vector<const float*> on, off;
+    bool lacksInverse = false;
+    for (const auto& b : a.Bits)
+    {
+      on.push_back(images[static_cast<std::size_t>(b.second.first)].data());
+      off.push_back(b.second.second >= 0 ? images[static_cast<std::size_t>(b.second.second)].data() : nullptr);
+      lacksInverse = lacksInverse || b.second.second < 0;
+    }
+    std::vector<float> middle;
+    if (lacksInverse)
+    {
+      middle.assign(n, 0.0f);
+      for (std::size_t i : coarse->second)
+      {
+        const float* row = images[i].data();
+        for (std::size_t k = 0; k < n; ++k)
+        {
+          middle[k] += row[k];
+        }
+      }
+      const float share = 1.0f / static_cast<float>(coarse->second.size());
+      for (auto& x : middle)
+      {
+        x *= share;
+      }
+    }
+    const float minimumContrast = static_cast<float>(o.MinimumGrayContrast);
+    const float cellSize = static_cast<float>(cell), p = static_cast<float>(period);
+    const std::size_t bits = on.size();
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      unsigned gray = 0;
+      bool ok = true;
+      for (std::size_t b = 0; b < bits; ++b)
+      {
+        const float lit = on[b][k];
+        const float dark = off[b] ? off[b][k] : middle[k];
+        gray = (gray << 1) | (lit > dark ? 1u : 0u);
+        ok = ok && std::abs(lit - dark) >= minimumContrast;
+      }
+      unsigned index = gray;
+      for (unsigned shifted = gray >> 1; shifted; shifted >>= 1)
+      {
+        index ^= shifted;
+      }
+      // The fringe order that puts the pixel nearest the middle of its Gray
+      // cell; the fringes wrap at the cell edges (the shifts hold any offset),
+      // so that is the cell itself, and a tie (a phase of exactly 0 at the
+      // cell's start) stays in it.
+      c[k] = std::ceil((index * cellSize + 0.5f * cellSize - coarseWithin[k]) / p - 0.5f) * p + coarseWithin[k];
+      valid[k] = valid[k] && ok;
+    }
+  }
+  else if (Spans(period, extent))
+  {
+    c = coarseWithin;
+  }
+  else if (Spans(BeatPeriod(a), extent))
+  {
+    // Heterodyne: the phase difference of the two coarsest sets is the phase
+    // of their beat, which spans the projector.
+    const double beat = BeatPeriod(a);
+    const auto& fine = within[std::prev(coarse)->first];
+    const double fineP = std::prev(coarse)->first;
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      double difference = fine[k] / fineP - coarseWithin[k] / period; // in cycles
+      difference -= std::floor(difference);
+      c[k] = Nearest(difference * beat, coarseWithin[k], period);
+    }
+  }
+  else
+  {
+    std::vector<std::uint8_t> state(n);
+    if (tracking)
+    {
+      const auto& before = previous->Coordinate[axis];
+      const auto& beforeValid = previous->Valid[axis];
+      const double step = o.MaximumTrackingStep * period;
+      for (std::size_t k = 0; k < n; ++k)
+      {
+        state[k] = valid[k] ? 0 : 2;
+        if (valid[k] && beforeValid[k])
+        {
+          c[k] = Nearest(before[k], coarseWithin[k], period);
+          // A large change is a depth jump: invalid, not grown into.
+          state[k] = std::abs(c[k] - before[k]) <= step ? 1 : 2;
+        }
+      }
+      GrowUnwrapped(width, height, period, coarseWithin, modulation, state, c, step, false);
+    }
+    else
+    {
+      out.Relative[axis] = true;
+      for (std::size_t k = 0; k < n; ++k)
+      {
+        state[k] = valid[k] ? 0 : 2;
+      }
+      GrowUnwrapped(width, height, period, coarseWithin, modulation, state, c, 0.5 * period, true);
+    }
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      valid[k] = valid[k] && state[k] == 1;
+    }
+  }
+  // Refined by each finer set: the fringe order that lands nearest.
+  for (auto it = std::make_reverse_iterator(coarse); it != a.Sets.rend(); ++it)
+  {
+    const auto& w = within[it->first];
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      c[k] = Nearest(c[k], w[k], it->first);
+    }
+  }
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    valid[k] = valid[k] && (out.Relative[axis] || (c[k] >= 0 && c[k] < extent));
+    coordinate[k] = static_cast<float>(c[k]);
+  }
+}
+
+DecodedStack Decode(const PatternDescription& d, const std::vector<std::vector<float>>& images, int width,
+  int height, const DecodeOptions& o, const DecodedStack* previous)
+{
+  if (images.size() != d.Images.size())
+  {
+    throw std::runtime_error(std::to_string(images.size()) + " images for a description of " +
+      std::to_string(d.Images.size()));
+  }
+  const std::size_t n = static_cast<std::size_t>(width) * height;
+  for (std::size_t i = 0; i < images.size(); ++i)
+  {
+    if (images[i].size() != n)
+    {
+      throw std::runtime_error(d.Images[i].File + ": " + std::to_string(images[i].size()) +
+        " pixels, the stack's images have " + std::to_string(n));
+    }
+  }
+  DecodedStack out;
+  out.Width = width;
+  out.Height = height;
+  for (int axis = 0; axis < 2; ++axis)
+  {
+    DecodeAxis(d, images, width, height, axis, o, previous, out);
+  }
+  // Texture: the white or texture image, else the first fringe set's mean.
+  out.Texture.assign(n, 0.0f);
+  for (std::size_t i = 0; i < d.Images.size(); ++i)
+  {
+    if (d.Images[i].Kind == PatternImage::White || d.Images[i].Kind == PatternImage::Texture)
+    {
+      out.Texture = images[i];
+      return out;
+    }
+  }
+  std::vector<std::size_t> first;
+  for (std::size_t i = 0; i < d.Images.size(); ++i)
+  {
+    if (d.Images[i].Kind == PatternImage::Sinusoid && (first.empty() || d.Images[i].Period == d.Images[first[0]].Period))
+    {
+      first.push_back(i);
+    }
+  }
+  // The fringes' crest, mean + amplitude: what an evenly lit (white) frame
+  // shows, so that frames with and without a texture image agree.
+  if (first.empty())
+  {
+    return out;
+  }
+  std::vector<float> within;
+  std::vector<float> amplitude;
+  WrapSet(d, images, first, d.Images[first[0]].Period, within, amplitude, nullptr);
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    double sum = 0.0;
+    for (std::size_t i : first)
+    {
+      sum += images[i][k];
+    }
+    out.Texture[k] = static_cast<float>(sum / first.size() + amplitude[k]);
+  }
+  return out;
+}
+} // namespace
+
+DecodedStack DecodeStack(const PatternDescription& d, const std::vector<std::vector<float>>& images, int width,
+  int height, const DecodeOptions& o)
+{
+  return Decode(d, images, width, height, o, nullptr);
+}
+
+DecodedStack TrackStack(const PatternDescription& d, const std::vector<std::vector<float>>& images, int width,
+  int height, const DecodedStack& previous, const DecodeOptions& o)
+{
+  if (previous.Width != width || previous.Height != height)
+  {
+    throw std::runtime_error("the frame is " + std::to_string(width) + "x" + std::to_string(height) +
+      ", the frame before " + std::to_string(previous.Width) + "x" + std::to_string(previous.Height));
+  }
+  return Decode(d, images, width, height, o, &previous);
+}
+
+bool TriangulatePixel(const TriangulationGeometry& g, double u, double v, double projector, double point[3])
+{
+  // Camera ray X = lambda d; the projector's plane: X_p[axis] = a X_p[z].
+  double d[3] = { (u - g.CameraC[0]) / g.CameraF[0], (v - g.CameraC[1]) / g.CameraF[1], 1.0 };
+  const double* k = g.CameraDistortion;
+  if (k[0] != 0 || k[1] != 0 || k[2] != 0 || k[3] != 0 || k[4] != 0)
+  {
+    // Undistort OpenCV's model x_d = x (1 + k1 r^2 + k2 r^4 + k3 r^6) +
+    // tangential terms by fixed-point iteration (as cv::undistortPoints).
+    const double xd = d[0], yd = d[1];
+    double x = xd, y = yd;
+    for (int iteration = 0; iteration < 20; ++iteration)
+    {
+      const double r2 = x * x + y * y;
+      const double radial = 1 + r2 * (k[0] + r2 * (k[1] + r2 * k[4]));
+      const double dx = 2 * k[2] * x * y + k[3] * (r2 + 2 * x * x);
+      const double dy = k[2] * (r2 + 2 * y * y) + 2 * k[3] * x * y;
+      x = (xd - dx) / radial;
+      y = (yd - dy) / radial;
+    }
+    d[0] = x;
+    d[1] = y;
+  }
+  const int axis = g.CodedAxis;
+  const double a = (projector - g.ProjectorC[axis]) / g.ProjectorF[axis];
+  const double* r = g.R;
+  const double rd[3] = { r[0] * d[0] + r[1] * d[1] + r[2] * d[2], r[3] * d[0] + r[4] * d[1] + r[5] * d[2],
+    r[6] * d[0] + r[7] * d[1] + r[8] * d[2] };
+  const double denominator = rd[axis] - a * rd[2];
+  if (std::abs(denominator) < 1e-12)
+  {
+    return false;
+  }
+  const double lambda = (a * g.T[2] - g.T[axis]) / denominator;
+  const double zp = lambda * rd[2] + g.T[2];
+  if (lambda <= 0 || zp <= 0)
+  {
+    return false;
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    point[k] = lambda * d[k];
+  }
+  return true;
+}
+
+void CheckTriangulationGeometry(const TriangulationGeometry& g)
+{
+  if (!(g.CameraF[0] > 0 && g.CameraF[1] > 0 && g.ProjectorF[0] > 0 && g.ProjectorF[1] > 0))
+  {
+    throw std::runtime_error("focal lengths must be positive to triangulate");
+  }
+  // The projector's centre in camera coordinates, C = -R^T t: it must sit off
+  // the camera's centre across the coded axis, or every plane holds the rays.
+  const double* r = g.R;
+  const double c[3] = { -(r[0] * g.T[0] + r[3] * g.T[1] + r[6] * g.T[2]),
+    -(r[1] * g.T[0] + r[4] * g.T[1] + r[7] * g.T[2]), -(r[2] * g.T[0] + r[5] * g.T[1] + r[8] * g.T[2]) };
+  if (std::hypot(c[g.CodedAxis], c[2]) < 1e-6)
+  {
+    throw std::runtime_error(std::string("the projector sits on the camera's centre along ") +
+      (g.CodedAxis == 0 ? "x" : "y") + ": no baseline to triangulate with");
+  }
+}
+} // namespace articulate

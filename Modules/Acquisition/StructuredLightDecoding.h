@@ -1,0 +1,193 @@
+/**
+ * @file StructuredLightDecoding.h
+ * @brief Pattern descriptions and the decoding of structured-light image stacks.
+ *
+ * Plain C++ kernel of the Acquisition module (thesis 3.1-3.2). A pattern
+ * description (JSON, format "articulate-patterns") says what each camera image
+ * of a stack is:
+ * - `sinusoid`: a phase-shifted fringe along `axis` ("x" or "y") of `period`
+ *   projector pixels; the projector shows A + B cos(2 pi c / period + shift)
+ *   at projector coordinate c, `shift` in degrees. Images of one period form
+ *   an N-step set, any N >= 3 (the thesis's scanner uses 4).
+ * - `gray`: bit `bit` (0 = most significant) of the Gray code of the cell
+ *   index along `axis`, cells of `gray_cell[axis]` projector pixels; with
+ *   `inverse: true` its inverse, which the decoder compares it with (a bit
+ *   without an inverse is compared with the fringes' mean brightness).
+ * - `white`, `black`, `texture`: unpatterned frames.
+ * Every image may carry `frame` (default 0): the 3D frame of a sequence it
+ * belongs to (the thesis's schedule: 7 images for frame 0, then 5 per frame).
+ *
+ * Decoding an axis: the wrapped phase and modulation of each N-step set
+ * (phi = atan2(-sum I_k sin d_k, sum I_k cos d_k)); the Gray cell index; the
+ * coordinate from the set whose period is the cell (c = cell * (k + phi/2pi)),
+ * refined by each finer set (the fringe order that lands nearest). Where the
+ * fringe wraps exactly at a cell edge, a pixel a hair from the edge can come
+ * out a whole cell off; the tests count those (a few per thousand). A pixel is
+ * valid where every set's modulation and every Gray bit's contrast clear their
+ * thresholds, no image saturates, and the coordinate lies on the projector.
+ *
+ * Without Gray code the phase is made absolute by the coarsest set when its
+ * period spans the projector, else by the heterodyne beat of the two coarsest
+ * periods P1 > P2 (period P1 P2 / (P1 - P2)) when that spans it, else
+ * spatially: reliability-guided unwrapping, highest modulation first, each
+ * pixel taking the fringe order nearest its unwrapped neighbour; then the
+ * coordinate is relative (fringe order 0 at each region's most reliable pixel).
+ *
+ * Temporal tracking (thesis 3.2, 7.1; TrackStack): a frame with fringes but
+ * no code takes, at each pixel, the fringe order nearest the previous frame's
+ * coordinate; where that moves by more than MaximumTrackingStep periods (a
+ * depth jump: lips to teeth) the pixel becomes invalid rather than wrong.
+ * Pixels that were invalid before (uncovered, out of shadow) are grown into
+ * from tracked neighbours, with the same step bound.
+ */
+#ifndef StructuredLightDecoding_h
+#define StructuredLightDecoding_h
+
+#include "ArticulateAcquisitionModule.h" // For export macro
+
+#include <cstdint> // For uint8_t
+#include <string>  // For std::string
+#include <vector>  // For std::vector
+
+namespace articulate
+{
+struct ARTICULATEACQUISITION_EXPORT PatternImage
+{
+  enum Kinds
+  {
+    Sinusoid,
+    Gray,
+    White,
+    Black,
+    Texture
+  };
+  std::string File;
+  Kinds Kind = Texture;
+  int Axis = -1; ///< 0 x, 1 y, -1 none
+  double Period = 0.0;
+  double Shift = 0.0; ///< radians
+  int Bit = 0;
+  bool Inverse = false;
+  int Frame = 0; ///< the 3D frame of a sequence the image belongs to
+};
+
+struct ARTICULATEACQUISITION_EXPORT PatternDescription
+{
+  int ProjectorSize[2] = { 0, 0 };
+  double GrayCell[2] = { 0.0, 0.0 };
+  std::vector<PatternImage> Images;
+
+  /// 1 + the largest Frame of the images.
+  int GetNumberOfFrames() const;
+  /// The description of one frame's images; `indices` gets their positions in Images.
+  PatternDescription SelectFrame(int frame, std::vector<std::size_t>* indices = nullptr) const;
+  /// True where the images of `axis` give an absolute coordinate by themselves
+  /// (Gray code, a period spanning the projector, or a spanning beat).
+  bool IsAbsolute(int axis) const;
+  /// True where some image codes `axis`.
+  bool Codes(int axis) const;
+};
+
+/// Writes a description (JSON) atomically; std::runtime_error on failure.
+ARTICULATEACQUISITION_EXPORT void WritePatternDescription(const PatternDescription& d, const std::string& fileName);
+
+/**
+ * The projector image of a pattern (ProjectorSize, row 0 at the top), grey
+ * values in [0, 255]: a sinusoid is 127.5 + 127.5 cos(2 pi c / period + shift)
+ * at the pixel of coordinate c; a Gray bit is 255 where that bit of the Gray
+ * code of the pixel's cell is 1 (0 for the inverse); white and texture
+ * frames 255 (the projector lights the face evenly), black 0.
+ */
+ARTICULATEACQUISITION_EXPORT std::vector<float> RenderPattern(const PatternDescription& d, const PatternImage& p);
+
+/**
+ * The thesis scanner's schedule (3.2): 3 Gray bits and 4 phase-shifted
+ * sinusoids of one period along the coded axis for the still start, then
+ * repeating cycles of 4 shifted sinusoids and an unpatterned texture frame.
+ * `cycles` such cycles follow the first 7 patterns. Gray cells are the period.
+ * The first 7 images are frame 0, cycle c is frame c + 1.
+ */
+ARTICULATEACQUISITION_EXPORT PatternDescription MakeThesisSchedule(
+  int projectorWidth, int projectorHeight, int codedAxis, double period, int cycles);
+
+/// Reads a description; std::runtime_error "FILE: key reason" when it is wrong.
+ARTICULATEACQUISITION_EXPORT PatternDescription ReadPatternDescription(const std::string& fileName);
+
+struct ARTICULATEACQUISITION_EXPORT DecodeOptions
+{
+  /// Fringe amplitude B (grey levels) below which a pixel is invalid.
+  double MinimumModulation = 3.0;
+  /// |pattern - inverse| (grey levels) below which a Gray bit is unreadable.
+  double MinimumGrayContrast = 5.0;
+  /// Grey value at or above which a fringe image is saturated (the pixel is
+  /// invalid); 0 (default): no check.
+  double SaturationLevel = 0.0;
+  /// Tracking: largest change of a pixel's coordinate between frames, in
+  /// periods of the coarsest fringe set (default 0.25; thesis 3.2 "small change").
+  double MaximumTrackingStep = 0.25;
+};
+
+struct ARTICULATEACQUISITION_EXPORT DecodedStack
+{
+  int Width = 0, Height = 0;
+  bool HasAxis[2] = { false, false };
+  std::vector<float> Coordinate[2]; ///< projector pixel along x and y
+  std::vector<std::uint8_t> Valid[2];
+  std::vector<float> Phase[2];      ///< wrapped phase of the finest set, [0, 2 pi)
+  std::vector<float> Modulation[2]; ///< lowest fringe amplitude of the axis's sets
+  std::vector<float> Texture;       ///< the white or texture image, else the fringes' crest (mean + amplitude)
+  bool Relative[2] = { false, false }; ///< spatially unwrapped: up to a whole number of periods
+};
+
+/**
+ * Decodes a stack: images[i] (Width x Height grey values) is the i-th image of
+ * the description. Throws std::runtime_error when the description cannot be
+ * decoded (an axis with Gray code but no fringe set of the cell's period, an
+ * N-step set with fewer than 3 images, a Gray bit given only as its inverse).
+ */
+ARTICULATEACQUISITION_EXPORT DecodedStack DecodeStack(const PatternDescription& description,
+  const std::vector<std::vector<float>>& images, int width, int height, const DecodeOptions& options = {});
+/**
+ * Decodes one frame of a sequence by tracking (see above): `images` are the
+ * frame's images of the description `d` (SelectFrame), `previous` the frame
+ * before, decoded. Axes that `d` codes absolutely are decoded as by
+ * DecodeStack. Throws std::runtime_error where an axis of `d` has neither code
+ * nor a previous frame coding it.
+ */
+ARTICULATEACQUISITION_EXPORT DecodedStack TrackStack(const PatternDescription& d,
+  const std::vector<std::vector<float>>& images, int width, int height, const DecodedStack& previous,
+  const DecodeOptions& options = {});
+
+/**
+ * The scanner's geometry for triangulation (calibration.json): a pinhole
+ * camera, and the projector as an inverse camera of which only the coordinate
+ * along the coded axis is known (thesis 3.1; Eq. 3.1 is the case of parallel
+ * axes and a pure baseline). X_projector = R X_camera + t, mm.
+ */
+struct ARTICULATEACQUISITION_EXPORT TriangulationGeometry
+{
+  double CameraF[2] = { 800, 800 }, CameraC[2] = { 319.5, 239.5 };
+  /// Lens distortion k1, k2, p1, p2, k3 (OpenCV's model); zeros: none.
+  double CameraDistortion[5] = { 0, 0, 0, 0, 0 };
+  double ProjectorF[2] = { 1400, 1400 }, ProjectorC[2] = { 511.5, 383.5 };
+  int CodedAxis = 0; ///< 0: projector columns (x) coded, 1: rows (y)
+  double R[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
+  double T[3] = { -200, 0, 0 };
+};
+
+/**
+ * The camera-frame point (mm) seen at camera image coordinates (u, v) (as the
+ * distorted lens images them: undistorted first) whose
+ * projector coordinate along the coded axis is `projector`: the camera ray
+ * cut by the projector's plane of that column (or row). False where the ray
+ * runs parallel to that plane or the point would lie behind either device.
+ */
+ARTICULATEACQUISITION_EXPORT bool TriangulatePixel(
+  const TriangulationGeometry& g, double u, double v, double projector, double point[3]);
+
+/// Throws std::runtime_error when the geometry cannot triangulate (a
+/// projector on the camera's centre along the coded axis, focal lengths <= 0).
+ARTICULATEACQUISITION_EXPORT void CheckTriangulationGeometry(const TriangulationGeometry& g);
+} // namespace articulate
+
+#endif

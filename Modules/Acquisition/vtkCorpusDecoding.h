@@ -1,0 +1,81 @@
+/**
+ * @class   vtkCorpusDecoding
+ * @brief   Decodes the camera images of every sequence of a corpus into scan frames: what `articulate decode CORPUS` runs.
+ *
+ * For C++ and Python users alike. Each sequence of `CORPUS/corpus.json`
+ * that has camera images (`sequences/<id>/patterns/patterns.json`) is read
+ * by vtkPhaseShiftReader (Gray code + phase shifting, or tracking, thesis
+ * 6.2) and streamed by vtkScanSequenceWriter into `sequences/<id>/scans.pvd`,
+ * which is replaced only once the new frames are complete. A sequence without
+ * camera images (scans recorded elsewhere) is left as it is.
+ *
+ * The scanner's geometry is CalibrationFileName, or by default the corpus's
+ * own `calibration.json`; without either the frames hold projector
+ * coordinates only (no `Coordinates`), which a note says. The corpus lock is
+ * held while writing.
+ */
+#ifndef vtkCorpusDecoding_h
+#define vtkCorpusDecoding_h
+
+#include "ArticulateAcquisitionModule.h" // For export macro
+#include "vtkObject.h"
+
+#include <string> // For std::string
+#include <vector> // For std::vector
+
+class ARTICULATEACQUISITION_EXPORT vtkCorpusDecoding : public vtkObject
+{
+public:
+  static vtkCorpusDecoding* New();
+  vtkTypeMacro(vtkCorpusDecoding, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// The corpus folder.
+  vtkSetStdStringFromCharMacro(Corpus);
+  vtkGetCharFromStdStringMacro(Corpus);
+
+  /// calibration.json to triangulate with; empty (default): the corpus's own.
+  vtkSetStdStringFromCharMacro(CalibrationFileName);
+  vtkGetCharFromStdStringMacro(CalibrationFileName);
+
+  /// Decodes and writes; false with ErrorMessage. ProgressEvent over the
+  /// whole corpus.
+  bool Run();
+
+  ///@{
+  /// After Run: the sequences decoded with their frames written and in all,
+  /// what the user should hear ("ID: dropped frame N: reason", no
+  /// calibration) and may want to (a sequence without camera images).
+  int GetNumberOfSequences() const { return static_cast<int>(this->Sequences.size()); }
+  std::string GetSequence(int i) const { return this->Sequences.at(static_cast<std::size_t>(i)); }
+  int GetNumberOfWrittenFrames(int i) const { return this->WrittenFrames.at(static_cast<std::size_t>(i)); }
+  int GetNumberOfFrames(int i) const { return this->Frames.at(static_cast<std::size_t>(i)); }
+  bool GetTriangulated() const { return this->Triangulated; }
+  int GetNumberOfWarnings() const { return static_cast<int>(this->Warnings.size()); }
+  std::string GetWarning(int i) const { return this->Warnings.at(static_cast<std::size_t>(i)); }
+  int GetNumberOfNotes() const { return static_cast<int>(this->Notes.size()); }
+  std::string GetNote(int i) const { return this->Notes.at(static_cast<std::size_t>(i)); }
+  ///@}
+
+  vtkGetCharFromStdStringMacro(ErrorMessage);
+
+protected:
+  vtkCorpusDecoding() = default;
+  ~vtkCorpusDecoding() override = default;
+
+  std::string Corpus;
+  std::string CalibrationFileName;
+  std::vector<std::string> Sequences;
+  std::vector<int> WrittenFrames;
+  std::vector<int> Frames;
+  bool Triangulated = false;
+  std::vector<std::string> Warnings;
+  std::vector<std::string> Notes;
+  std::string ErrorMessage;
+
+private:
+  vtkCorpusDecoding(const vtkCorpusDecoding&) = delete;
+  void operator=(const vtkCorpusDecoding&) = delete;
+};
+
+#endif

@@ -1,0 +1,40 @@
+/**
+ * @file ScanFrameArrays.h
+ * @brief A scan frame's arrays as plain vectors for the Preprocessing kernels, and back.
+ *
+ * The filters of the module copy the input frame, take `Coordinates` apart
+ * into x, y, z images, `Valid` and `Texture`, run a kernel of
+ * ScanPreprocessing.h, and put the results back into the copy. Errors
+ * (a frame without these arrays) are std::runtime_error.
+ */
+#ifndef ScanFrameArrays_h
+#define ScanFrameArrays_h
+
+#include "ArticulatePreprocessingModule.h" // For export macro
+
+#include <cstdint> // For uint8_t
+#include <vector>  // For std::vector
+
+class vtkImageData;
+
+namespace articulate
+{
+struct ARTICULATEPREPROCESSING_EXPORT ScanFrameArrays
+{
+  int Width = 0, Height = 0;
+  std::vector<float> X, Y, Z, Texture;
+  std::vector<std::uint8_t> Valid;
+
+  /// Reads Coordinates, Valid and Texture (Texture optional: zeros).
+  void Read(vtkImageData* frame);
+  /// Writes Coordinates and Valid back (the arrays are replaced by copies).
+  void Write(vtkImageData* frame) const;
+  /// x, y, z as the kernels' channels.
+  std::vector<std::vector<float>*> Channels() { return { &this->X, &this->Y, &this->Z }; }
+};
+
+/// Adds (or replaces) an unsigned char array of the frame's size.
+ARTICULATEPREPROCESSING_EXPORT void SetMaskArray(vtkImageData* frame, const char* name, const std::vector<std::uint8_t>& mask);
+} // namespace articulate
+
+#endif

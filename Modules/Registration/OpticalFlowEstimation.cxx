@@ -1,0 +1,713 @@
+#include "OpticalFlowEstimation.h"
+
+#include "ArticulateAtomicFile.h"
+#include "PhonemeSegmentFormats.h"
+#include "vtkSMPTools.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+
+namespace articulate
+{
+namespace
+{
+// A 5-tap binomial blur over valid cells (normalized), then every other cell.
+FlowMap Reduce(const FlowMap& m)
+{
+  const int w = m.Width, h = m.Height, nw = std::max(1, (w + 1) / 2), nh = std::max(1, (h + 1) / 2);
+  static const float k[5] = { 1 / 16.f, 4 / 16.f, 6 / 16.f, 4 / 16.f, 1 / 16.f };
+  FlowMap out;
+  out.Width = nw;
+  out.Height = nh;
+  out.Valid.assign(static_cast<std::size_t>(nw) * nh, 0);
+  out.Channels.assign(m.Channels.size(), std::vector<float>(static_cast<std::size_t>(nw) * nh, 0.0f));
+  std::vector<double> sum(m.Channels.size());
+  for (int j = 0; j < nh; ++j)
+  {
+    for (int i = 0; i < nw; ++i)
+    {
+      double weight = 0.0;
+      std::fill(sum.begin(), sum.end(), 0.0);
+      for (int dj = -2; dj <= 2; ++dj)
+      {
+        for (int di = -2; di <= 2; ++di)
+        {
+          const int x = 2 * i + di, y = 2 * j + dj;
+          if (x < 0 || y < 0 || x >= w || y >= h)
+          {
+            continue;
+          }
+          const std::size_t c = static_cast<std::size_t>(y) * w + x;
+          if (!m.Valid[c])
+          {
+            continue;
+          }
+          const double kk = k[di + 2] * k[dj + 2];
+          weight += kk;
+          for (std::size_t ch = 0; ch < m.Channels.size(); ++ch)
+          {
+            sum[ch] += kk * m.Channels[ch][c];
+          }
+        }
+      }
+      const std::size_t o = static_cast<std::size_t>(j) * nw + i;
+      if (weight > 0.2)
+      {
+        out.Valid[o] = 1;
+        for (std::size_t ch = 0; ch < sum.size(); ++ch)
+        {
+          out.Channels[ch][o] = static_cast<float>(sum[ch] / weight);
+        }
+      }
+    }
+  }
+  return out;
+}
+
+// The level minus its 5 x 5 binomial blur over valid cells: the Laplacian
+// pyramid's band (thesis 8.2).
+FlowMap HighPass(const FlowMap& m)
+{
+  static const float k[5] = { 1 / 16.f, 4 / 16.f, 6 / 16.f, 4 / 16.f, 1 / 16.f };
+  FlowMap out = m;
+  const int w = m.Width, h = m.Height;
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i)
+    {
+      const std::size_t c = static_cast<std::size_t>(j) * w + i;
+      if (!m.Valid[c])
+      {
+        continue;
+      }
+      double weight = 0.0;
+      std::vector<double> sum(m.Channels.size(), 0.0);
+      for (int dj = -2; dj <= 2; ++dj)
+        for (int di = -2; di <= 2; ++di)
+        {
+          const int x = i + di, y = j + dj;
+          if (x < 0 || y < 0 || x >= w || y >= h || !m.Valid[static_cast<std::size_t>(y) * w + x])
+          {
+            continue;
+          }
+          const double kk = k[di + 2] * k[dj + 2];
+          weight += kk;
+          for (std::size_t ch = 0; ch < sum.size(); ++ch)
+          {
+            sum[ch] += kk * m.Channels[ch][static_cast<std::size_t>(y) * w + x];
+          }
+        }
+      for (std::size_t ch = 0; ch < sum.size(); ++ch)
+      {
+        out.Channels[ch][c] = static_cast<float>(m.Channels[ch][c] - sum[ch] / weight);
+      }
+    }
+  return out;
+}
+
+FlowMap Normalized(const FlowMap& m)
+{
+  FlowMap out = m;
+  if (out.Valid.empty())
+  {
+    out.Valid.assign(static_cast<std::size_t>(m.Width) * m.Height, 1);
+  }
+  return out;
+}
+
+// Bilinear sample of channel ch at (x, y); false outside or near invalid cells.
+bool Sample(const FlowMap& m, double x, double y, std::vector<float>& values)
+{
+  if (x < 0 || y < 0 || x > m.Width - 1 || y > m.Height - 1)
+  {
+    return false;
+  }
+  const int i = std::min(m.Width - 2, static_cast<int>(x)), j = std::min(m.Height - 2, static_cast<int>(y));
+  const double fx = x - i, fy = y - j;
+  const std::size_t c = static_cast<std::size_t>(j) * m.Width + i;
+  const std::size_t corners[4] = { c, c + 1, c + m.Width, c + m.Width + 1 };
+  const double weights[4] = { (1 - fx) * (1 - fy), fx * (1 - fy), (1 - fx) * fy, fx * fy };
+  for (int q = 0; q < 4; ++q)
+  {
+    if (weights[q] > 1e-6 && !m.Valid[corners[q]])
+    {
+      return false;
+    }
+  }
+  values.resize(m.Channels.size());
+  for (std::size_t ch = 0; ch < m.Channels.size(); ++ch)
+  {
+    double v = 0.0;
+    for (int q = 0; q < 4; ++q)
+    {
+      v += weights[q] * m.Channels[ch][corners[q]];
+    }
+    values[ch] = static_cast<float>(v);
+  }
+  return true;
+}
+
+// The relaxation of thesis 4.1: unreliable cells take their neighbours'
+// mean flow (a mass-spring grid at rest: each free vector the mean of its
+// four neighbours), reliable cells stay fixed.
+constexpr float Overrelaxation = 1.9f;
+void Relax(FlowField& f, const std::vector<std::uint8_t>& fixed, int sweeps)
+{
+  const int w = f.Width, h = f.Height;
+  const std::size_t n = static_cast<std::size_t>(w) * h;
+  if (w < 3 || h < 3)
+  {
+    return;
+  }
+  // Successive over-relaxation, red-black: the same fixed point as plain
+  // averaging, reached in far fewer sweeps over large low-contrast areas,
+  // and each half sweep free of dependencies (branch-free rows). The
+  // over-relaxation factor is 0 for the fixed (reliable) cells.
+  std::vector<float> step(n);
+  for (std::size_t c = 0; c < n; ++c)
+  {
+    step[c] = fixed[c] ? 0.0f : Overrelaxation;
+  }
+  float* u = f.U.data();
+  float* v = f.V.data();
+  const float* omega = step.data();
+  auto edge = [&](int i, int j) {
+    const std::size_t c = static_cast<std::size_t>(j) * w + i;
+    if (omega[c] == 0.0f)
+    {
+      return;
+    }
+    float su = 0.0f, sv = 0.0f;
+    int count = 0;
+    const int nb[4][2] = { { i - 1, j }, { i + 1, j }, { i, j - 1 }, { i, j + 1 } };
+    for (const auto& q : nb)
+    {
+      if (q[0] >= 0 && q[1] >= 0 && q[0] < w && q[1] < h)
+      {
+        const std::size_t t = static_cast<std::size_t>(q[1]) * w + q[0];
+        su += u[t];
+        sv += v[t];
+        ++count;
+      }
+    }
+    u[c] += omega[c] * (su / count - u[c]);
+    v[c] += omega[c] * (sv / count - v[c]);
+  };
+  for (int s = 0; s < sweeps; ++s)
+  {
+    for (int color = 0; color < 2; ++color)
+    {
+      for (int j = 0; j < h; ++j)
+      {
+        const int first = (j + color) & 1;
+        if (j == 0 || j == h - 1)
+        {
+          for (int i = first; i < w; i += 2)
+          {
+            edge(i, j);
+          }
+          continue;
+        }
+        if (first == 0)
+        {
+          edge(0, j);
+        }
+        const std::size_t row = static_cast<std::size_t>(j) * w;
+        const int last = w - 2;
+        for (int i = first == 0 ? 2 : 1; i <= last; i += 2)
+        {
+          const std::size_t c = row + static_cast<std::size_t>(i);
+          const float au = 0.25f * (u[c - 1] + u[c + 1] + u[c - w] + u[c + w]);
+          const float av = 0.25f * (v[c - 1] + v[c + 1] + v[c - w] + v[c + w]);
+          u[c] += omega[c] * (au - u[c]);
+          v[c] += omega[c] * (av - v[c]);
+        }
+        if (((w - 1 + j + color) & 1) == 0)
+        {
+          edge(w - 1, j);
+        }
+      }
+    }
+  }
+}
+} // namespace
+
+FlowMap WarpBack(const FlowMap& bIn, const FlowField& f)
+{
+  if (bIn.Width != f.Width || bIn.Height != f.Height)
+  {
+    throw std::runtime_error("the map is " + std::to_string(bIn.Width) + "x" + std::to_string(bIn.Height) +
+      ", the flow " + std::to_string(f.Width) + "x" + std::to_string(f.Height) + ": they must be the same size");
+  }
+  // A copy only where the map has no validity of its own.
+  FlowMap normalized;
+  if (bIn.Valid.empty())
+  {
+    normalized = Normalized(bIn);
+  }
+  const FlowMap& b = bIn.Valid.empty() ? normalized : bIn;
+  FlowMap out;
+  out.Width = f.Width;
+  out.Height = f.Height;
+  const std::size_t n = static_cast<std::size_t>(f.Width) * f.Height;
+  out.Valid.assign(n, 0);
+  out.Channels.assign(b.Channels.size(), std::vector<float>(n, 0.0f));
+  // Bilinear, as Sample, with the channels' pointers held and the rows on
+  // vtkSMPTools threads.
+  const int w = b.Width, h = b.Height;
+  const std::size_t channels = b.Channels.size();
+  std::vector<const float*> source(channels);
+  std::vector<float*> target(channels);
+  for (std::size_t ch = 0; ch < channels; ++ch)
+  {
+    source[ch] = b.Channels[ch].data();
+    target[ch] = out.Channels[ch].data();
+  }
+  const std::uint8_t* valid = b.Valid.data();
+  vtkSMPTools::For(0, f.Height, [&](vtkIdType j0, vtkIdType j1) {
+    for (vtkIdType j = j0; j < j1; ++j)
+    {
+      for (int i = 0; i < f.Width; ++i)
+      {
+        const std::size_t c = static_cast<std::size_t>(j) * f.Width + i;
+        const double x = i + f.U[c], y = j + f.V[c];
+        if (!(x >= 0 && y >= 0 && x <= w - 1 && y <= h - 1))
+        {
+          continue;
+        }
+        const int xi = std::min(w - 2, static_cast<int>(x)), yi = std::min(h - 2, static_cast<int>(y));
+        const float fx = static_cast<float>(x - xi), fy = static_cast<float>(y - yi);
+        const std::size_t q = static_cast<std::size_t>(yi) * w + xi;
+        const float w00 = (1 - fx) * (1 - fy), w10 = fx * (1 - fy), w01 = (1 - fx) * fy, w11 = fx * fy;
+        if ((w00 > 1e-6f && !valid[q]) || (w10 > 1e-6f && !valid[q + 1]) || (w01 > 1e-6f && !valid[q + w]) ||
+          (w11 > 1e-6f && !valid[q + w + 1]))
+        {
+          continue;
+        }
+        out.Valid[c] = 1;
+        for (std::size_t ch = 0; ch < channels; ++ch)
+        {
+          const float* v = source[ch];
+          target[ch][c] = w00 * v[q] + w10 * v[q + 1] + w01 * v[q + w] + w11 * v[q + w + 1];
+        }
+      }
+    }
+  });
+  return out;
+}
+
+FlowField ComposeFlows(const FlowField& ab, const FlowField& bc, std::vector<std::uint8_t>* inside)
+{
+  FlowMap m;
+  m.Width = bc.Width;
+  m.Height = bc.Height;
+  m.Channels = { bc.U, bc.V };
+  m.Valid.assign(bc.U.size(), 1);
+  const FlowMap warped = WarpBack(m, ab);
+  FlowField out = ab;
+  for (std::size_t c = 0; c < out.U.size(); ++c)
+  {
+    out.U[c] += warped.Valid[c] ? warped.Channels[0][c] : 0.0f;
+    out.V[c] += warped.Valid[c] ? warped.Channels[1][c] : 0.0f;
+  }
+  if (inside)
+  {
+    *inside = warped.Valid;
+  }
+  return out;
+}
+
+FlowField EstimateFlow(const FlowMap& aIn, const FlowMap& bIn, const FlowOptions& o, const FlowField* initial)
+{
+  const FlowMap a = Normalized(aIn), b = Normalized(bIn);
+  if (a.Width != b.Width || a.Height != b.Height || a.Channels.size() != b.Channels.size() || a.Channels.empty())
+  {
+    throw std::runtime_error("maps of " + std::to_string(a.Width) + "x" + std::to_string(a.Height) + " (" +
+      std::to_string(a.Channels.size()) + " channels) and " + std::to_string(b.Width) + "x" + std::to_string(b.Height) +
+      " (" + std::to_string(b.Channels.size()) + " channels) cannot be matched");
+  }
+  if (o.Window < 3 || o.Window % 2 == 0 || o.Levels < 0)
+  {
+    throw std::runtime_error("the window must be odd and at least 3, the levels at least 1");
+  }
+  const std::size_t channels = a.Channels.size();
+  // Channel weights: equal relative to the typical variation (amplitude) of
+  // each channel over the map (thesis 8.2), 1 / its standard deviation,
+  // times the relative weight asked for.
+  std::vector<double> weight(channels, 1.0);
+  for (std::size_t ch = 0; ch < channels; ++ch)
+  {
+    double sum = 0.0, sum2 = 0.0;
+    long count = 0;
+    for (std::size_t c = 0; c < a.Valid.size(); ++c)
+    {
+      if (a.Valid[c])
+      {
+        sum += a.Channels[ch][c];
+        sum2 += static_cast<double>(a.Channels[ch][c]) * a.Channels[ch][c];
+        ++count;
+      }
+    }
+    const double variance = count > 1 ? (sum2 - sum * sum / count) / (count - 1) : 0.0;
+    weight[ch] = (ch < o.Weights.size() ? o.Weights[ch] : 1.0) / (variance > 0 ? std::sqrt(variance) : 1.0);
+  }
+  // Pyramids, finest first.
+  std::vector<FlowMap> pa{ a }, pb{ b };
+  int levels = o.Levels;
+  if (levels == 0)
+  {
+    levels = 1;
+    for (int side = std::min(a.Width, a.Height); (side + 1) / 2 >= 32 && levels < 8; side = (side + 1) / 2)
+    {
+      ++levels;
+    }
+  }
+  if (initial)
+  {
+    // Refining an initial flow uses only its finest levels: no coarser ones built.
+    levels = std::min(levels, std::max(1, o.RefinementLevels));
+  }
+  for (int l = 1; l < levels && pa.back().Width > 8 && pa.back().Height > 8; ++l)
+  {
+    pa.push_back(Reduce(pa.back()));
+    pb.push_back(Reduce(pb.back()));
+  }
+  if (o.Laplacian)
+  {
+    for (std::size_t l = 0; l < pa.size(); ++l)
+    {
+      pa[l] = HighPass(pa[l]);
+      pb[l] = HighPass(pb[l]);
+    }
+  }
+  // An initial flow as a pyramid too (each level halves it), so that every
+  // level refines it: the coarse levels correct large errors of it, the
+  // fine ones small ones.
+  std::vector<FlowField> initials;
+  if (initial)
+  {
+    if (initial->Width != a.Width || initial->Height != a.Height)
+    {
+      throw std::runtime_error("the initial flow is " + std::to_string(initial->Width) + "x" +
+        std::to_string(initial->Height) + ", the maps " + std::to_string(a.Width) + "x" + std::to_string(a.Height));
+    }
+    initials.push_back(*initial);
+    for (std::size_t l = 1; l < pa.size(); ++l)
+    {
+      FlowMap m;
+      m.Width = initials.back().Width;
+      m.Height = initials.back().Height;
+      m.Channels = { initials.back().U, initials.back().V };
+      m.Valid.assign(initials.back().U.size(), 1);
+      const FlowMap reduced = Reduce(m);
+      FlowField next;
+      next.Width = reduced.Width;
+      next.Height = reduced.Height;
+      next.U = reduced.Channels[0];
+      next.V = reduced.Channels[1];
+      for (std::size_t c = 0; c < next.U.size(); ++c)
+      {
+        next.U[c] *= 0.5f;
+        next.V[c] *= 0.5f;
+      }
+      initials.push_back(std::move(next));
+    }
+  }
+  FlowField f;
+  const int half = o.Window / 2;
+  const int top = static_cast<int>(pa.size()) - 1;
+  for (int l = top; l >= 0; --l)
+  {
+    const FlowField* levelInitial = initial ? &initials[static_cast<std::size_t>(l)] : nullptr;
+    const FlowMap& A = pa[static_cast<std::size_t>(l)];
+    const FlowMap& B = pb[static_cast<std::size_t>(l)];
+    const int w = A.Width, h = A.Height;
+    const std::size_t n = static_cast<std::size_t>(w) * h;
+    // The coarser level's flow, doubled and sampled bilinearly (coarse cell i
+    // sits at fine cell 2i), as the start.
+    FlowField start;
+    start.Width = w;
+    start.Height = h;
+    start.U.assign(n, 0.0f);
+    start.V.assign(n, 0.0f);
+    if (!f.U.empty())
+    {
+      // With an initial flow, what goes up the pyramid is the refinement.
+      FlowField up = f;
+      if (initial)
+      {
+        const FlowField& coarser = initials[static_cast<std::size_t>(l) + 1];
+        for (std::size_t c = 0; c < up.U.size(); ++c)
+        {
+          up.U[c] -= coarser.U[c];
+          up.V[c] -= coarser.V[c];
+        }
+      }
+      FlowMap coarse;
+      coarse.Width = up.Width;
+      coarse.Height = up.Height;
+      coarse.Channels = { up.U, up.V };
+      coarse.Valid.assign(f.U.size(), 1);
+      std::vector<float> uv;
+      for (int j = 0; j < h; ++j)
+        for (int i = 0; i < w; ++i)
+        {
+          const double x = std::min(f.Width - 1.0, i / 2.0), y = std::min(f.Height - 1.0, j / 2.0);
+          if (Sample(coarse, x, y, uv))
+          {
+            start.U[static_cast<std::size_t>(j) * w + i] = 2 * uv[0];
+            start.V[static_cast<std::size_t>(j) * w + i] = 2 * uv[1];
+          }
+        }
+    }
+    f = start;
+    if (levelInitial)
+    {
+      for (std::size_t c = 0; c < n; ++c)
+      {
+        f.U[c] += levelInitial->U[c];
+        f.V[c] += levelInitial->V[c];
+      }
+    }
+    f.Reliable.assign(n, 0);
+    // A's gradients (central differences), once a level.
+    std::vector<std::vector<float>> gx(channels, std::vector<float>(n, 0.0f)), gy = gx;
+    std::vector<std::uint8_t> gradientOk(n, 0);
+    for (int j = 1; j + 1 < h; ++j)
+      for (int i = 1; i + 1 < w; ++i)
+      {
+        const std::size_t c = static_cast<std::size_t>(j) * w + i;
+        if (!(A.Valid[c] && A.Valid[c - 1] && A.Valid[c + 1] && A.Valid[c - w] && A.Valid[c + w]))
+        {
+          continue;
+        }
+        gradientOk[c] = 1;
+        for (std::size_t ch = 0; ch < channels; ++ch)
+        {
+          gx[ch][c] = static_cast<float>(weight[ch] * 0.5 * (A.Channels[ch][c + 1] - A.Channels[ch][c - 1]));
+          gy[ch][c] = static_cast<float>(weight[ch] * 0.5 * (A.Channels[ch][c + w] - A.Channels[ch][c - w]));
+        }
+      }
+    // B with its gradients as extra channels, so that warping gives the
+    // gradient at p + F(p) itself (differences of the warped image would mix
+    // in how the flow varies).
+    FlowMap withGradients = B;
+    for (std::size_t ch = 0; ch < channels; ++ch)
+    {
+      std::vector<float> bx(n, 0.0f), by(n, 0.0f);
+      for (int j = 0; j < h; ++j)
+        for (int i = 0; i < w; ++i)
+        {
+          const std::size_t c = static_cast<std::size_t>(j) * w + i;
+          const std::size_t l0 = i > 0 && B.Valid[c - 1] ? c - 1 : c, r0 = i + 1 < w && B.Valid[c + 1] ? c + 1 : c;
+          const std::size_t d0 = j > 0 && B.Valid[c - w] ? c - w : c, u0 = j + 1 < h && B.Valid[c + w] ? c + w : c;
+          const auto& v = B.Channels[ch];
+          bx[c] = r0 != l0 ? static_cast<float>((v[r0] - v[l0]) / (r0 == c || l0 == c ? 1.0 : 2.0)) : 0.0f;
+          by[c] = u0 != d0 ? static_cast<float>((v[u0] - v[d0]) / (u0 == c || d0 == c ? 1.0 : 2.0)) : 0.0f;
+        }
+      withGradients.Channels.push_back(std::move(bx));
+      withGradients.Channels.push_back(std::move(by));
+    }
+    // Per cell and iteration, the five moments of Eq. 8.3 that the window sums:
+    // J = G G^T (three) and G (r - G^T F), where the residual r of a
+    // neighbour q was taken at q's own flow. Carrying it to the centre's flow
+    // to first order (r + G^T (F_p - F_q)) makes every window solve one
+    // translation, as Lucas-Kanade means; without it the cells' updates
+    // chase each other and more iterations make the flow worse.
+    enum { Jxx, Jxy, Jyy, Bx, By, Count, Moments };
+    std::vector<std::vector<double>> moment(Moments, std::vector<double>(n, 0.0));
+    std::vector<std::vector<double>> windowSum(Moments, std::vector<double>(n, 0.0));
+    std::vector<double> rowSum(n);
+    for (int it = 0; it < o.Iterations; ++it)
+    {
+      const FlowMap warped = WarpBack(withGradients, f);
+      vtkSMPTools::For(0, static_cast<vtkIdType>(n), [&](vtkIdType first, vtkIdType last) {
+        for (vtkIdType id = first; id < last; ++id)
+        {
+          const std::size_t c = static_cast<std::size_t>(id);
+          for (int k = 0; k < Moments; ++k)
+          {
+            moment[k][c] = 0.0;
+          }
+          if (!(gradientOk[c] && warped.Valid[c]))
+          {
+            continue;
+          }
+          moment[Count][c] = 1.0;
+          for (std::size_t ch = 0; ch < channels; ++ch)
+          {
+            // The gradient: the mean of A's and warped B's (symmetric, less
+            // biased than A's alone where the two differ).
+            const double ix = 0.5 * (gx[ch][c] + weight[ch] * warped.Channels[channels + 2 * ch][c]);
+            const double iy = 0.5 * (gy[ch][c] + weight[ch] * warped.Channels[channels + 2 * ch + 1][c]);
+            const double r = weight[ch] * (warped.Channels[ch][c] - A.Channels[ch][c]) - ix * f.U[c] - iy * f.V[c];
+            moment[Jxx][c] += ix * ix;
+            moment[Jxy][c] += ix * iy;
+            moment[Jyy][c] += iy * iy;
+            moment[Bx][c] += ix * r;
+            moment[By][c] += iy * r;
+          }
+        }
+      });
+      // Window sums, separable: along rows, then along columns.
+      for (int k = 0; k < Moments; ++k)
+      {
+        const std::vector<double>& m = moment[k];
+        std::vector<double>& out = windowSum[k];
+        vtkSMPTools::For(0, h, [&](vtkIdType j0, vtkIdType j1) {
+          for (vtkIdType j = j0; j < j1; ++j)
+          {
+            const std::size_t row = static_cast<std::size_t>(j) * w;
+            for (int i = 0; i < w; ++i)
+            {
+              double s = 0.0;
+              for (int di = std::max(0, i - half); di <= std::min(w - 1, i + half); ++di)
+              {
+                s += m[row + di];
+              }
+              rowSum[row + i] = s;
+            }
+          }
+        });
+        vtkSMPTools::For(0, h, [&](vtkIdType j0, vtkIdType j1) {
+          // Whole rows added at a time: contiguous, and vectorized.
+          for (vtkIdType j = j0; j < j1; ++j)
+          {
+            double* target = out.data() + static_cast<std::size_t>(j) * w;
+            std::fill(target, target + w, 0.0);
+            for (int dj = std::max<int>(0, j - half); dj <= std::min<int>(h - 1, j + half); ++dj)
+            {
+              const double* source = rowSum.data() + static_cast<std::size_t>(dj) * w;
+              for (int i = 0; i < w; ++i)
+              {
+                target[i] += source[i];
+              }
+            }
+          }
+        });
+      }
+      std::vector<std::uint8_t> reliable(n, 0);
+      const double minimumCount = o.Window * o.Window / 2;
+      vtkSMPTools::For(0, static_cast<vtkIdType>(n), [&](vtkIdType first, vtkIdType last) {
+        for (vtkIdType id = first; id < last; ++id)
+        {
+          const std::size_t c = static_cast<std::size_t>(id);
+          const double count = windowSum[Count][c];
+          if (count < minimumCount)
+          {
+            continue;
+          }
+          const double sxx = windowSum[Jxx][c], sxy = windowSum[Jxy][c], syy = windowSum[Jyy][c];
+          const double trace = sxx + syy, det = sxx * syy - sxy * sxy;
+          const double smaller = 0.5 * (trace - std::sqrt(std::max(0.0, trace * trace - 4 * det)));
+          if (smaller / count < o.MinimumContrast)
+          {
+            continue;
+          }
+          // Eq. 8.3's minimum for the window's one flow F: J F = -G (r - G^T F_q).
+          const double bx = windowSum[Bx][c], by = windowSum[By][c];
+          const double u = -(syy * bx - sxy * by) / det, v = -(sxx * by - sxy * bx) / det;
+          // A step of at most a cell a time keeps the linearization honest.
+          f.U[c] += static_cast<float>(std::max(-1.0, std::min(1.0, u - f.U[c])));
+          f.V[c] += static_cast<float>(std::max(-1.0, std::min(1.0, v - f.V[c])));
+          reliable[c] = 1;
+        }
+      });
+      f.Reliable = reliable;
+    }
+    if (levelInitial)
+    {
+      // What relaxes is the refinement of the initial flow: where the
+      // contrast cannot say, the initial flow stands, corrected as its
+      // neighbours are.
+      FlowField change = f;
+      for (std::size_t c = 0; c < n; ++c)
+      {
+        change.U[c] -= levelInitial->U[c];
+        change.V[c] -= levelInitial->V[c];
+      }
+      Relax(change, f.Reliable, o.RelaxationSweeps);
+      for (std::size_t c = 0; c < n; ++c)
+      {
+        f.U[c] = levelInitial->U[c] + change.U[c];
+        f.V[c] = levelInitial->V[c] + change.V[c];
+      }
+    }
+    else
+    {
+      Relax(f, f.Reliable, o.RelaxationSweeps);
+    }
+  }
+  return f;
+}
+
+void WriteFlo(const std::string& fileName, const FlowField& f)
+{
+  std::string bytes(12 + 8 * f.U.size(), '\0');
+  const float tag = 202021.25f;
+  const std::int32_t w = f.Width, h = f.Height;
+  std::memcpy(&bytes[0], &tag, 4);
+  std::memcpy(&bytes[4], &w, 4);
+  std::memcpy(&bytes[8], &h, 4);
+  std::size_t at = 12;
+  for (int r = 0; r < f.Height; ++r)
+  {
+    const int j = f.Height - 1 - r; // .flo rows from the top
+    for (int i = 0; i < f.Width; ++i)
+    {
+      const std::size_t c = static_cast<std::size_t>(j) * f.Width + i;
+      const float u = f.U[c], v = -f.V[c]; // v downwards in .flo
+      std::memcpy(&bytes[at], &u, 4);
+      std::memcpy(&bytes[at + 4], &v, 4);
+      at += 8;
+    }
+  }
+  WriteFileAtomically(fileName, bytes);
+}
+
+FlowField ReadFlo(const std::string& fileName)
+{
+  const std::string bytes = ReadFileBytes(fileName);
+  float tag = 0;
+  std::int32_t w = 0, h = 0;
+  if (bytes.size() < 12)
+  {
+    throw std::runtime_error(fileName + ": too short for a .flo header");
+  }
+  std::memcpy(&tag, &bytes[0], 4);
+  std::memcpy(&w, &bytes[4], 4);
+  std::memcpy(&h, &bytes[8], 4);
+  if (tag != 202021.25f)
+  {
+    throw std::runtime_error(fileName + ": not a Middlebury .flo file (no PIEH tag)");
+  }
+  if (w < 1 || h < 1 || bytes.size() != 12 + 8 * static_cast<std::size_t>(w) * h)
+  {
+    throw std::runtime_error(fileName + ": " + std::to_string(bytes.size()) + " bytes for a " + std::to_string(w) + "x" +
+      std::to_string(h) + " flow");
+  }
+  FlowField f;
+  f.Width = w;
+  f.Height = h;
+  f.U.resize(static_cast<std::size_t>(w) * h);
+  f.V.resize(f.U.size());
+  std::size_t at = 12;
+  for (int r = 0; r < h; ++r)
+  {
+    const int j = h - 1 - r;
+    for (int i = 0; i < w; ++i)
+    {
+      const std::size_t c = static_cast<std::size_t>(j) * w + i;
+      float u, v;
+      std::memcpy(&u, &bytes[at], 4);
+      std::memcpy(&v, &bytes[at + 4], 4);
+      f.U[c] = u;
+      f.V[c] = -v;
+      at += 8;
+    }
+  }
+  return f;
+}
+} // namespace articulate

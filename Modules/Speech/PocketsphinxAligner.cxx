@@ -1,0 +1,571 @@
+#include "PocketsphinxAligner.h"
+
+#include "ArticulateArrayNames.h"
+#include "BeepSynchronization.h"
+#include "vtkPhonemeInventory.h"
+#include "vtkPronunciationDictionary.h"
+
+#include <pocketsphinx.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <unistd.h>
+
+namespace articulate
+{
+namespace
+{
+std::string Lower(std::string s)
+{
+  for (auto& c : s)
+  {
+    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  }
+  return s;
+}
+
+// pocketsphinx's acoustic scores are logs in base 1.0001 (its logmath
+// default) shifted right by SENSCR_SHIFT = 10 bits (hmm.h).
+const double ScoreToNatural = std::log(1.0001) * 1024.0;
+// Confidence from a per-frame log-likelihood deficit against the phone loop:
+// a logistic with its midpoint between what right and wrong transcripts
+// score. Measured (nats per frame): right -1.2 to -1.8 (espeak-ng sentences,
+// praatio's bobby, MFA's michael), wrong -2.6 to -4.9 (another sentence's text).
+double Confidence(double deficit)
+{
+  constexpr double midpoint = -2.3;
+  constexpr double width = 0.25;
+  return 1.0 / (1.0 + std::exp(-(deficit - midpoint) / width));
+}
+
+struct RawSegment
+{
+  std::string Phone; // upper case ARPAbet or SIL
+  int StartFrame = 0;
+  int EndFrame = 0; // inclusive
+  long long AcousticScore = 0;
+};
+} // namespace
+
+std::vector<WordPronunciation> Transcribe(const std::string& text, vtkPronunciationDictionary* dictionary)
+{
+  if (!dictionary)
+  {
+    throw std::runtime_error("no pronunciation dictionary");
+  }
+  std::vector<WordPronunciation> words;
+  std::string unknown;
+  for (const auto& w : vtkPronunciationDictionary::SplitWords(text))
+  {
+    WordPronunciation p;
+    p.Word = w;
+    p.Alternatives = dictionary->GetPronunciations(w, &p.Guessed);
+    if (p.Alternatives.empty())
+    {
+      unknown += (unknown.empty() ? "'" : ", '") + w + "'";
+      continue;
+    }
+    words.push_back(p);
+  }
+  if (!unknown.empty())
+  {
+    throw std::runtime_error("no pronunciation for " + unknown +
+      " (not in the dictionary, and espeak-ng gave none)");
+  }
+  if (words.empty())
+  {
+    throw std::runtime_error("the transcript has no words: '" + text + "'");
+  }
+  return words;
+}
+
+struct PhoneAligner::Internals
+{
+  AlignmentOptions Options;
+  cmd_ln_t* Config = nullptr;
+  ps_decoder_t* Decoder = nullptr;
+  cmd_ln_t* LoopConfig = nullptr;
+  ps_decoder_t* LoopDecoder = nullptr;
+  std::string DictionaryPath;
+  double Shift = 0.01;
+  double Window = 0.025625;
+  double SampleRate = 16000.0;
+  bool HasLoop = false;
+
+  ~Internals()
+  {
+    if (this->Decoder)
+    {
+      ps_free(this->Decoder);
+    }
+    if (this->LoopDecoder)
+    {
+      ps_free(this->LoopDecoder);
+    }
+    if (this->LoopConfig)
+    {
+      cmd_ln_free_r(this->LoopConfig);
+    }
+    if (this->Config)
+    {
+      cmd_ln_free_r(this->Config);
+    }
+    if (!this->DictionaryPath.empty())
+    {
+      std::remove(this->DictionaryPath.c_str());
+    }
+  }
+
+  // One decode of padded 16 kHz samples with the active search.
+  // One decode of padded 16 kHz samples: the grammar (alignment) or the loop.
+  std::vector<RawSegment> Decode(const std::vector<int16_t>& pcm, bool loop)
+  {
+    ps_decoder_t* decoder = loop ? this->LoopDecoder : this->Decoder;
+    if (!loop && ps_set_search(decoder, "align") < 0)
+    {
+      throw std::runtime_error("pocketsphinx: cannot select the alignment grammar");
+    }
+    if (ps_start_utt(decoder) < 0 || ps_process_raw(decoder, pcm.data(), pcm.size(), FALSE, TRUE) < 0 ||
+      ps_end_utt(decoder) < 0)
+    {
+      throw std::runtime_error("pocketsphinx: decoding failed");
+    }
+    int32 score = 0;
+    const char* hyp = ps_get_hyp(decoder, &score);
+    std::vector<RawSegment> segments;
+    if (!hyp || !*hyp)
+    {
+      return segments;
+    }
+    for (ps_seg_t* seg = ps_seg_iter(decoder); seg; seg = ps_seg_next(seg))
+    {
+      RawSegment s;
+      const std::string word = ps_seg_word(seg);
+      ps_seg_frames(seg, &s.StartFrame, &s.EndFrame);
+      int32 ascr = 0, lscr = 0, lback = 0;
+      ps_seg_prob(seg, &ascr, &lscr, &lback);
+      s.AcousticScore = ascr;
+      if (word == "(NULL)")
+      {
+        continue;
+      }
+      const std::string symbol =
+        (word == "<sil>" || word == "<s>" || word == "</s>" || word[0] == '+' || word[0] == '[')
+        ? std::string(SilenceName)
+        : vtkPhonemeInventory::Normalize(word);
+      s.Phone = symbol.empty() ? std::string(SilenceName) : symbol;
+      segments.push_back(s);
+    }
+    return segments;
+  }
+
+  std::vector<int16_t> Padded(const std::vector<int16_t>& pcm, std::size_t before, std::size_t after)
+  {
+    std::vector<int16_t> out(before, 0);
+    out.insert(out.end(), pcm.begin(), pcm.end());
+    out.insert(out.end(), after, 0);
+    return out;
+  }
+};
+
+PhoneAligner::PhoneAligner(const AlignmentOptions& options)
+  : Impl(new Internals)
+{
+  Impl->Options = options;
+  // A dictionary in which every phone is a word of its own.
+  char path[] = "/tmp/articulate-phones-XXXXXX";
+  const int fd = ::mkstemp(path);
+  if (fd < 0)
+  {
+    throw std::runtime_error("cannot create a temporary phone dictionary");
+  }
+  ::close(fd);
+  Impl->DictionaryPath = path;
+  {
+    std::ofstream dict(Impl->DictionaryPath);
+    for (int i = 0; i < vtkPhonemeInventory::GetNumberOfPhonemes(); ++i)
+    {
+      const std::string p = vtkPhonemeInventory::GetPhoneme(i);
+      dict << Lower(p) << " " << p << "\n";
+    }
+  }
+  std::ifstream probe(options.Model + "/mdef");
+  if (!probe)
+  {
+    throw std::runtime_error(options.Model + ": no pocketsphinx acoustic model there (install pocketsphinx-en-us)");
+  }
+  const std::string frameRate = std::to_string(options.FrameRate);
+  Impl->Config = cmd_ln_init(nullptr, ps_args(), TRUE, "-hmm", options.Model.c_str(), "-dict",
+    Impl->DictionaryPath.c_str(), "-remove_silence", "no", "-beam", "1e-200", "-wbeam", "1e-200",
+    "-pbeam", "1e-200", "-lpbeam", "1e-200", "-lponlybeam", "1e-200", "-maxhmmpf", "-1",
+    "-maxwpf", "-1", "-logfn", "/dev/null", "-frate", frameRate.c_str(), nullptr);
+  if (!Impl->Config)
+  {
+    throw std::runtime_error("pocketsphinx: bad configuration");
+  }
+  Impl->Decoder = ps_init(Impl->Config);
+  if (!Impl->Decoder)
+  {
+    throw std::runtime_error(options.Model + ": pocketsphinx cannot load the acoustic model");
+  }
+  Impl->Shift = 1.0 / cmd_ln_int32_r(Impl->Config, "-frate");
+  // -wlen is a float32: round away its binary noise (0.025625 -> 0.0256249998).
+  Impl->Window = std::round(cmd_ln_float32_r(Impl->Config, "-wlen") * 1e7) / 1e7;
+  Impl->SampleRate = cmd_ln_float32_r(Impl->Config, "-samprate");
+  // The free phone loop has its own decoder with pocketsphinx's default
+  // beams: unpruned, a phone loop costs a hundred times more than the grammar.
+  std::ifstream phoneModel(options.PhoneModel);
+  if (phoneModel)
+  {
+    Impl->LoopConfig = cmd_ln_init(nullptr, ps_args(), TRUE, "-hmm", options.Model.c_str(),
+      "-dict", Impl->DictionaryPath.c_str(), "-allphone", options.PhoneModel.c_str(),
+      "-allphone_ci", "yes", "-remove_silence", "no", "-logfn", "/dev/null", "-frate", frameRate.c_str(), nullptr);
+    Impl->LoopDecoder = Impl->LoopConfig ? ps_init(Impl->LoopConfig) : nullptr;
+  }
+  Impl->HasLoop = Impl->LoopDecoder != nullptr;
+}
+
+PhoneAligner::~PhoneAligner() = default;
+
+double PhoneAligner::GetFrameShift() const
+{
+  return Impl->Shift;
+}
+
+double PhoneAligner::GetWindowLength() const
+{
+  return Impl->Window;
+}
+
+std::vector<PhonemeSegment> PhoneAligner::Recognize(const AudioSignal& audio)
+{
+  if (!Impl->HasLoop)
+  {
+    throw std::runtime_error(Impl->Options.PhoneModel + ": no phone language model for -allphone");
+  }
+  const auto pcm = ToInt16(Resample(audio, Impl->SampleRate));
+  const auto pad = static_cast<std::size_t>(Impl->Options.Padding * Impl->SampleRate);
+  const auto raw = Impl->Decode(Impl->Padded(pcm, pad, pad), true);
+  const double delay = Impl->Options.CorrectWindowDelay ? (Impl->Window - Impl->Shift) / 2 : 0.0;
+  const double duration = audio.GetDuration();
+  std::vector<PhonemeSegment> phones;
+  for (const auto& r : raw)
+  {
+    PhonemeSegment s;
+    s.Label = r.Phone;
+    s.Start = std::min(duration, std::max(0.0, r.StartFrame * Impl->Shift + delay - Impl->Options.Padding));
+    s.End = std::min(duration, std::max(0.0, (r.EndFrame + 1) * Impl->Shift + delay - Impl->Options.Padding));
+    if (s.End <= s.Start)
+    {
+      continue;
+    }
+    if (!phones.empty() && phones.back().Label == SilenceName && s.Label == SilenceName)
+    {
+      phones.back().End = s.End;
+      continue;
+    }
+    phones.push_back(s);
+  }
+  return phones;
+}
+
+Alignment PhoneAligner::Align(const AudioSignal& audio, const std::vector<WordPronunciation>& words)
+{
+  if (words.empty())
+  {
+    throw std::runtime_error("nothing to align: no words");
+  }
+  if (audio.Samples.empty() || audio.SampleRate <= 0)
+  {
+    throw std::runtime_error("nothing to align: the audio is empty");
+  }
+  if (audio.SampleRate < 8000.0)
+  {
+    throw std::runtime_error("a sample rate of " + std::to_string(static_cast<int>(audio.SampleRate)) +
+      " Hz is too low: the recognizer's features reach 6.8 kHz and need at least 8 kHz audio");
+  }
+  double energy = 0.0;
+  for (float x : audio.Samples)
+  {
+    energy += static_cast<double>(x) * x;
+  }
+  if (std::sqrt(energy / audio.Samples.size()) < 1e-4)
+  {
+    throw std::runtime_error("the audio is silent (RMS below -80 dB): nothing to align");
+  }
+  // Stationary noise has no frame 10 dB over its floor; speech has many.
+  double speechStart = 0.0, speechEnd = 0.0;
+  if (!FindSpeechSpan(audio, {}, speechStart, speechEnd, 10.0))
+  {
+    throw std::runtime_error("no speech in the audio (silence or steady noise only): nothing to align");
+  }
+  const auto& o = Impl->Options;
+  Alignment result;
+
+  // The grammar: silence, each word a choice of its pronunciations, optional
+  // pauses between words, silence.
+  std::ostringstream grammar;
+  grammar << "#JSGF V1.0;\ngrammar articulate;\npublic <utterance> = sil";
+  for (std::size_t w = 0; w < words.size(); ++w)
+  {
+    grammar << (w > 0 && o.OptionalSilence ? " [sil]" : "") << " <w" << w << ">";
+  }
+  grammar << " sil;\n";
+  for (std::size_t w = 0; w < words.size(); ++w)
+  {
+    grammar << "<w" << w << "> = (";
+    for (std::size_t a = 0; a < words[w].Alternatives.size(); ++a)
+    {
+      grammar << (a ? " |" : "");
+      for (const auto& p : words[w].Alternatives[a])
+      {
+        grammar << " " << Lower(p);
+      }
+    }
+    grammar << " );\n";
+    if (words[w].Guessed)
+    {
+      result.Warnings.push_back("'" + words[w].Word + "' is not in the dictionary: pronounced by espeak-ng's rules");
+    }
+  }
+  if (ps_set_jsgf_string(Impl->Decoder, "align", grammar.str().c_str()) < 0)
+  {
+    throw std::runtime_error("pocketsphinx: the alignment grammar was refused");
+  }
+
+  const auto pcm = ToInt16(Resample(audio, Impl->SampleRate));
+  const double duration = audio.GetDuration();
+  const double delay = o.CorrectWindowDelay ? (Impl->Window - Impl->Shift) / 2 : 0.0;
+  const int passes = std::max(1, o.Passes);
+
+  // Each pass: the non-silence phones with their times.
+  struct Timed
+  {
+    std::string Phone;
+    double Start, End;
+  };
+  std::vector<std::vector<Timed>> runs;
+  std::vector<RawSegment> firstRaw;
+  long long forcedScore = 0;
+  int forcedFrames = 0;
+  for (int p = 0; p < passes; ++p)
+  {
+    const double lead = o.Padding + Impl->Shift * p / passes;
+    const auto before = static_cast<std::size_t>(std::lround(lead * Impl->SampleRate));
+    const auto after = static_cast<std::size_t>(std::lround(o.Padding * Impl->SampleRate));
+    const double offset = static_cast<double>(before) / Impl->SampleRate;
+    const auto raw = Impl->Decode(Impl->Padded(pcm, before, after), false);
+    if (raw.empty())
+    {
+      if (p == 0)
+      {
+        throw std::runtime_error(
+          "the audio does not fit the transcript (no path through the alignment grammar)");
+      }
+      continue;
+    }
+    std::vector<Timed> run;
+    if (p == 0)
+    {
+      firstRaw = raw;
+    }
+    for (const auto& r : raw)
+    {
+      if (p == 0)
+      {
+        forcedScore += r.AcousticScore;
+        forcedFrames += r.EndFrame - r.StartFrame + 1;
+      }
+      if (r.Phone == SilenceName)
+      {
+        continue;
+      }
+      run.push_back({ r.Phone, r.StartFrame * Impl->Shift + delay - offset,
+        (r.EndFrame + 1) * Impl->Shift + delay - offset });
+    }
+    runs.push_back(run);
+  }
+  // Passes that chose other pronunciations cannot be averaged with the first.
+  std::vector<std::vector<Timed>> usable;
+  for (const auto& run : runs)
+  {
+    bool same = run.size() == runs.front().size();
+    for (std::size_t i = 0; same && i < run.size(); ++i)
+    {
+      same = run[i].Phone == runs.front()[i].Phone;
+    }
+    if (same)
+    {
+      usable.push_back(run);
+    }
+  }
+  result.UsablePasses = static_cast<int>(usable.size());
+  if (result.UsablePasses < passes)
+  {
+    result.Warnings.push_back(std::to_string(passes - result.UsablePasses) + " of " +
+      std::to_string(passes) + " alignment passes chose other pronunciations and were left out");
+  }
+
+  // Match against the free phone loop over the same (first-pass) audio: per
+  // phone, its forced-path acoustic score minus the loop's over its frames
+  // (a goodness-of-pronunciation measure), per frame.
+  std::vector<double> goodness;
+  if (o.ScoreMatch && Impl->HasLoop && forcedFrames > 0)
+  {
+    const auto pad = static_cast<std::size_t>(std::lround(o.Padding * Impl->SampleRate));
+    const auto loop = Impl->Decode(Impl->Padded(pcm, pad, pad), true);
+    long long loopScore = 0;
+    for (const auto& r : loop)
+    {
+      loopScore += r.AcousticScore;
+    }
+    for (const auto& f : firstRaw)
+    {
+      if (f.Phone == SilenceName)
+      {
+        continue;
+      }
+      double share = 0.0;
+      for (const auto& l : loop)
+      {
+        const int overlap = std::min(f.EndFrame, l.EndFrame) - std::max(f.StartFrame, l.StartFrame) + 1;
+        if (overlap > 0)
+        {
+          share += static_cast<double>(l.AcousticScore) * overlap / (l.EndFrame - l.StartFrame + 1);
+        }
+      }
+      goodness.push_back(std::min(0.0, (f.AcousticScore - share) * ScoreToNatural / (f.EndFrame - f.StartFrame + 1)));
+    }
+    result.MatchScore = std::min(0.0, static_cast<double>(forcedScore - loopScore) * ScoreToNatural / forcedFrames);
+    result.MatchFactor = Confidence(result.MatchScore);
+    if (result.MatchFactor < 0.5)
+    {
+      result.Warnings.push_back("the audio fits the transcript poorly (match " +
+        std::to_string(result.MatchFactor) + "): is it the right transcript?");
+    }
+  }
+
+  // Averaged boundaries, clamped to the audio, and their agreement.
+  const auto& first = usable.front();
+  std::vector<PhonemeSegment> phones;
+  auto addPause = [&phones, &result](double from, double to) {
+    PhonemeSegment pause;
+    pause.Start = from;
+    pause.End = to;
+    pause.Label = SilenceName;
+    pause.Confidence = result.MatchFactor;
+    phones.push_back(pause);
+  };
+  double cursor = 0.0;
+  for (std::size_t i = 0; i < first.size(); ++i)
+  {
+    double start = 0.0, end = 0.0, startMin = 1e30, startMax = -1e30, endMin = 1e30, endMax = -1e30;
+    for (const auto& run : usable)
+    {
+      start += run[i].Start;
+      end += run[i].End;
+      startMin = std::min(startMin, run[i].Start);
+      startMax = std::max(startMax, run[i].Start);
+      endMin = std::min(endMin, run[i].End);
+      endMax = std::max(endMax, run[i].End);
+    }
+    start = std::min(duration, std::max(cursor, start / usable.size()));
+    end = std::min(duration, std::max(start, end / usable.size()));
+    // Agreement: both boundaries within one frame across the passes.
+    const double tolerance = Impl->Shift + 1e-9;
+    int agreeing = 0;
+    for (const auto& run : usable)
+    {
+      agreeing += std::abs(run[i].Start - start) <= tolerance && std::abs(run[i].End - end) <= tolerance;
+    }
+    if (start > cursor + 1e-9)
+    {
+      addPause(cursor, start);
+    }
+    PhonemeSegment s;
+    s.Start = start;
+    s.End = end;
+    s.Label = first[i].Phone;
+    s.Confidence = agreeing / static_cast<double>(passes) *
+      (i < goodness.size() ? Confidence(goodness[i]) : result.MatchFactor);
+    phones.push_back(s);
+    cursor = end;
+  }
+  if (cursor < duration)
+  {
+    addPause(cursor, duration);
+  }
+  // Drop zero-length segments a clamp may have made.
+  for (const auto& s : phones)
+  {
+    if (s.End > s.Start)
+    {
+      result.Phones.push_back(s);
+    }
+  }
+
+  // Words: match the phone sequence to the words' pronunciations in order.
+  std::vector<std::size_t> chosen(words.size());
+  std::function<bool(std::size_t, std::size_t)> match = [&](std::size_t w, std::size_t at) {
+    if (w == words.size())
+    {
+      return at == first.size();
+    }
+    for (std::size_t a = 0; a < words[w].Alternatives.size(); ++a)
+    {
+      const auto& alt = words[w].Alternatives[a];
+      bool fits = at + alt.size() <= first.size();
+      for (std::size_t k = 0; fits && k < alt.size(); ++k)
+      {
+        fits = first[at + k].Phone == alt[k];
+      }
+      if (fits && match(w + 1, at + alt.size()))
+      {
+        chosen[w] = a;
+        return true;
+      }
+    }
+    return false;
+  };
+  if (match(0, 0))
+  {
+    std::vector<const PhonemeSegment*> spoken;
+    for (const auto& s : result.Phones)
+    {
+      if (s.Label != SilenceName)
+      {
+        spoken.push_back(&s);
+      }
+    }
+    std::size_t at = 0;
+    for (std::size_t w = 0; w < words.size(); ++w)
+    {
+      const std::size_t n = words[w].Alternatives[chosen[w]].size();
+      if (at + n > spoken.size())
+      {
+        break;
+      }
+      PhonemeSegment word;
+      word.Label = words[w].Word;
+      word.Start = spoken[at]->Start;
+      word.End = spoken[at + n - 1]->End;
+      double confidence = 1.0;
+      for (std::size_t k = 0; k < n; ++k)
+      {
+        confidence = std::min(confidence, spoken[at + k]->Confidence);
+      }
+      word.Confidence = confidence;
+      result.Words.push_back(word);
+      at += n;
+    }
+  }
+  return result;
+}
+} // namespace articulate
