@@ -1,6 +1,7 @@
 add_executable(articulate
   articulate.cxx
   ArticulateCommandLine.cxx
+  ArticulateCoreCommands.cxx
   ArticulateProgress.cxx
   ArticulateAcquisitionCommands.cxx
   ArticulateDecodeCommand.cxx
