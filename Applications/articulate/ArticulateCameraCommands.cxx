@@ -2,35 +2,21 @@
 
 #include "ArticulateProgress.h"
 
-#include "AravisCamera.h"
-#include "ArticulateArrayNames.h"
-#include "ArticulateAtomicFile.h"
-#include "BeepSynchronization.h"
-#include "FrameWriter.h"
-#include "PhonemeSegmentFormats.h"
-#include "SpeechAudio.h"
-#include "StructuredLightDecoding.h"
-#include "vtkCorpusManifest.h"
+#include "vtkAravisCameraSource.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCaptureRecorder.h"
 #include "vtkImageActor.h"
 #include "vtkImageData.h"
 #include "vtkImageMapper3D.h"
+#include "vtkImageProperty.h"
 #include "vtkNew.h"
 #include "vtkRenderer.h"
 #include "vtkRenderWindow.h"
-#include "vtkScannerCalibration.h"
 
 #include <CLI/CLI.hpp>
 
-#include <chrono>
-#include <cstdlib>
-#include <spawn.h>
-#include <sys/stat.h>
-#include <unistd.h>
-#include <cstdio>
+#include <algorithm>
 #include <memory>
-#include <sstream>
-
-extern char** environ;
 
 namespace articulate
 {
@@ -57,103 +43,58 @@ struct CaptureOptions
   bool Force = false;
 };
 
-// The live view: the latest frame in a render window, every few frames.
+/// The live view: a recorder's latest image (every 8th: 25 Hz at 200 Hz,
+/// the camera's ring absorbs the render) or, with live decoding, every other
+/// decoded 3D frame, in a render window.
 class LiveView
 {
 public:
-  LiveView(int width, int height)
+  LiveView(vtkCaptureRecorder* recorder, bool decoded)
+    : Shown(decoded ? recorder->GetDecodedPreview() : recorder->GetCamera()->GetOutput())
+    , Every(decoded ? 2 : 8)
   {
-    this->Image->SetDimensions(width, height, 1);
-    this->Image->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
-    this->Actor->GetMapper()->SetInputData(this->Image);
     this->Renderer->AddActor(this->Actor);
     this->Window->AddRenderer(this->Renderer);
-    this->Window->SetSize(std::min(width, 960), std::min(height, 720));
     this->Window->SetWindowName("articulate capture");
-    this->Renderer->ResetCamera();
+    this->Callback->SetClientData(this);
+    this->Callback->SetCallback([](vtkObject*, unsigned long, void* view, void* index) {
+      static_cast<LiveView*>(view)->Show(*static_cast<int*>(index));
+    });
+    recorder->AddObserver(decoded ? vtkCaptureRecorder::DecodedFrameEvent : vtkCommand::UpdateDataEvent, this->Callback);
   }
-  void Show(const CameraFrame& f)
-  {
-    auto* out = static_cast<unsigned char*>(this->Image->GetScalarPointer());
-    const int bytes = f.Bits > 8 ? 2 : 1;
-    for (int j = 0; j < f.Height; ++j)
-    {
-      for (int i = 0; i < f.Width; ++i)
-      {
-        // Upright; 16-bit frames by their high byte.
-        const std::size_t k = (static_cast<std::size_t>(f.Height - 1 - j) * f.Width + i) * bytes;
-        out[static_cast<std::size_t>(j) * f.Width + i] = f.Pixels[k + bytes - 1];
-      }
-    }
-    this->Image->Modified();
-    this->Window->Render();
-    ++this->Shown;
-  }
-  /// A decoded frame: its projector columns mod 256 as grey, black where invalid.
-  void ShowDecoded(const DecodedStack& d)
-  {
-    auto* out = static_cast<unsigned char*>(this->Image->GetScalarPointer());
-    for (int j = 0; j < d.Height && d.HasAxis[0]; ++j)
-    {
-      for (int i = 0; i < d.Width; ++i)
-      {
-        const std::size_t k = static_cast<std::size_t>(d.Height - 1 - j) * d.Width + i;
-        out[static_cast<std::size_t>(j) * d.Width + i] =
-          d.Valid[0][k] ? static_cast<unsigned char>(static_cast<long>(d.Coordinate[0][k]) % 256) : 0;
-      }
-    }
-    this->Image->Modified();
-    this->Window->Render();
-    ++this->Decoded;
-  }
-  int Shown = 0;
-  int Decoded = 0;
+  int GetNumberShown() const { return this->NumberShown; }
 
 private:
-  vtkNew<vtkImageData> Image;
+  void Show(int index)
+  {
+    if (index % this->Every != 0)
+    {
+      return;
+    }
+    if (this->NumberShown == 0)
+    {
+      this->Actor->GetMapper()->SetInputData(this->Shown);
+      const int* d = this->Shown->GetDimensions();
+      this->Window->SetSize(std::min(d[0], 960), std::min(d[1], 720));
+      if (this->Shown->GetScalarType() == VTK_UNSIGNED_SHORT)
+      {
+        this->Actor->GetProperty()->SetColorWindow(65535.0);
+        this->Actor->GetProperty()->SetColorLevel(32767.5);
+      }
+      this->Renderer->ResetCamera();
+    }
+    this->Window->Render();
+    ++this->NumberShown;
+  }
+
+  vtkImageData* Shown;
+  int Every;
+  int NumberShown = 0;
+  vtkNew<vtkCallbackCommand> Callback;
   vtkNew<vtkImageActor> Actor;
   vtkNew<vtkRenderer> Renderer;
   vtkNew<vtkRenderWindow> Window;
 };
-
-// The start and end beeps (thesis 7.1) on the sound output, when there is
-// one: the toolkit's beep played by ALSA's aplay in the background. Returns
-// whether it could be started; the beep's time is recorded either way.
-bool PlayBeep(const std::string& folder)
-{
-  const char* path = std::getenv("PATH");
-  std::string aplay;
-  std::istringstream dirs(path ? path : "");
-  for (std::string d; std::getline(dirs, d, ':');)
-  {
-    if (!d.empty() && access((d + "/aplay").c_str(), X_OK) == 0)
-    {
-      aplay = d + "/aplay";
-      break;
-    }
-  }
-  if (aplay.empty() || access("/dev/snd", F_OK) != 0)
-  {
-    return false;
-  }
-  const std::string wav = folder + "/beep.wav";
-  if (!Exists(wav))
-  {
-    BeepOptions beep;
-    beep.Frequency = rates::BeepFrequency;
-    beep.Duration = rates::BeepDuration;
-    beep.Ramp = rates::BeepRamp;
-    WriteAudio(wav, MakeBeep(44100.0, beep, 0.5));
-  }
-  pid_t pid = 0;
-  const char* argv[] = { aplay.c_str(), "-q", wav.c_str(), nullptr };
-  return posix_spawn(&pid, aplay.c_str(), nullptr, nullptr, const_cast<char* const*>(argv), environ) == 0;
-}
-
-double Now()
-{
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
 
 void RunCapture(const CaptureOptions& o)
 {
@@ -169,203 +110,47 @@ void RunCapture(const CaptureOptions& o)
   {
     throw CommandError("--live-decode needs --view and --schedule thesis (the images' patterns)");
   }
-  CameraSettings s;
-  s.Id = o.Camera;
-  s.PixelFormat = o.PixelFormat;
-  s.FrameRate = o.Rate;
-  s.ExposureTime = o.Exposure;
-  s.Trigger = o.Trigger;
-  s.Timeout = o.Timeout;
+  vtkNew<vtkCaptureRecorder> recorder;
+  ObserveErrors(recorder);
+  vtkAravisCameraSource* camera = recorder->GetCamera();
+  camera->SetCameraId(o.Camera.c_str());
+  camera->SetPixelFormat(o.PixelFormat.c_str());
+  camera->SetFrameRate(o.Rate);
+  camera->SetExposureTime(o.Exposure);
+  camera->SetTriggerSource(o.Trigger.c_str());
+  camera->SetTimeout(o.Timeout);
   if (!o.Size.empty())
   {
-    std::istringstream in(o.Size);
-    char x = 0;
-    if (!(in >> s.Region[2] >> x >> s.Region[3]) || x != 'x' || s.Region[2] < 1 || s.Region[3] < 1)
-    {
-      throw CommandError("--size '" + o.Size + "' is not WIDTHxHEIGHT");
-    }
+    int width = 0, height = 0;
+    ParseSize(o.Size, width, height);
+    camera->SetRegion(0, 0, width, height);
   }
-  std::unique_ptr<AravisCamera> camera;
-  try
-  {
-    camera = std::make_unique<AravisCamera>(s);
-  }
-  catch (const std::exception& e)
-  {
-    throw CommandError(e.what());
-  }
-  // The projector's schedule the images follow (thesis 3.2), for decode.
-  PatternDescription schedule;
-  if (o.Schedule == "thesis")
-  {
-    schedule = MakeThesisSchedule(1024, 768, 0, 128.0, std::max(0, (o.Frames - 7 + 4) / 5));
-    schedule.Images.resize(std::min(schedule.Images.size(), static_cast<std::size_t>(o.Frames)));
-  }
-  // A recording cannot be redone: an existing sequence is kept unless
-  // --force, and even then replaced only once the new one is on disk. The new
-  // images go to a hidden folder beside it, which an error leaves in place
-  // (the frames recorded so far are not thrown away).
-  const std::string target = o.Out + "/sequences/" + o.Sequence;
-  struct stat existing;
-  if (!o.Force && ::stat(target.c_str(), &existing) == 0)
-  {
-    throw CommandError(target + ": the sequence exists (a recording); --force replaces it once the new one is complete");
-  }
-  CheckReplaceableFolder(target, o.Force);
-  const std::string folder = TemporaryFolderFor(target);
-  MakeOutputFolder(folder, "articulate capture");
-  MakeDirectories(folder + "/patterns");
-  FrameWriter writer;
+  recorder->SetCorpus(o.Out.c_str());
+  recorder->SetSequenceId(o.Sequence.c_str());
+  recorder->SetNumberOfFrames(o.Frames);
+  recorder->SetSchedule(o.Schedule == "thesis" ? vtkCaptureRecorder::THESIS : vtkCaptureRecorder::NONE);
+  recorder->SetCalibrationFileName(o.Calibration.c_str());
+  recorder->SetForce(o.Force);
+  recorder->SetLiveDecoding(o.LiveDecode);
   std::unique_ptr<LiveView> view;
   if (o.View)
   {
-    view = std::make_unique<LiveView>(camera->GetWidth(), camera->GetHeight());
+    view = std::make_unique<LiveView>(recorder, o.LiveDecode);
   }
-  // Live decoding: the images of the current 3D frame, the frame before.
-  std::vector<std::vector<float>> pending;
-  std::unique_ptr<DecodedStack> previous;
-  std::ostringstream frames;
-  int recorded = 0;
-  std::string stopped;
-  camera->Start();
-  const double startBeep = Now();
-  bool played = PlayBeep(folder);
   ProgressReporter progress("capturing " + std::to_string(o.Frames) + " frames from " + o.Camera);
-  for (int i = 0; i < o.Frames; ++i)
-  {
-    CameraFrame frame;
-    try
-    {
-      if (!camera->Next(frame, o.Timeout))
-      {
-        throw std::runtime_error(o.Camera + ": no frame within " + FormatDouble(o.Timeout) +
-          " s (not triggered, or not answering)");
-      }
-    }
-    catch (const std::exception& e)
-    {
-      stopped = e.what();
-      break;
-    }
-    char name[32];
-    std::snprintf(name, sizeof(name), "image_%05d.png", i);
-    frames << (i ? ",\n" : "") << "    {\"index\": " << i << ", \"file\": \"patterns/" << name << "\", \"pattern\": "
-           << (i < static_cast<int>(schedule.Images.size()) ? std::to_string(i) : "null") << ", \"frame_id\": "
-           << frame.FrameId << ", \"timestamp_ns\": " << frame.Timestamp << ", \"system_ns\": "
-           << frame.SystemTimestamp << "}";
-    // The view every 8th frame (25 Hz at 200 Hz): the ring absorbs the render.
-    if (view && !o.LiveDecode && i % 8 == 0)
-    {
-      view->Show(frame);
-    }
-    if (view && o.LiveDecode && i < static_cast<int>(schedule.Images.size()))
-    {
-      // Each complete 3D frame decoded (its images as the schedule says),
-      // tracked from the one before, and every other one shown.
-      const int bytes = frame.Bits > 8 ? 2 : 1;
-      std::vector<float> grey(static_cast<std::size_t>(frame.Width) * frame.Height);
-      for (std::size_t k = 0; k < grey.size(); ++k)
-      {
-        grey[k] = bytes == 1 ? frame.Pixels[k] : static_cast<float>(frame.Pixels[2 * k] | (frame.Pixels[2 * k + 1] << 8));
-      }
-      pending.push_back(std::move(grey));
-      const int f = schedule.Images[static_cast<std::size_t>(i)].Frame;
-      const bool last = i + 1 == static_cast<int>(schedule.Images.size()) ||
-        schedule.Images[static_cast<std::size_t>(i + 1)].Frame != f;
-      if (last)
-      {
-        try
-        {
-          const auto d = schedule.SelectFrame(f);
-          auto decoded = std::make_unique<DecodedStack>(previous && !d.IsAbsolute(0)
-              ? TrackStack(d, pending, frame.Width, frame.Height, *previous)
-              : DecodeStack(d, pending, frame.Width, frame.Height));
-          previous = std::move(decoded);
-          if (f % 2 == 0)
-          {
-            view->ShowDecoded(*previous);
-          }
-        }
-        catch (const std::exception& e)
-        {
-          Verbose("[capture] frame " + std::to_string(f) + " not decoded live: " + e.what());
-        }
-        pending.clear();
-      }
-    }
-    writer.Write(folder + "/patterns/" + name, std::move(frame));
-    ++recorded;
-    if (i % 20 == 0)
-    {
-      progress.Report((i + 1.0) / o.Frames);
-    }
-  }
-  const double endBeep = Now();
-  played = PlayBeep(folder) && played;
-  camera->Stop();
-  writer.Finish();
+  progress.Observe(recorder);
+  const bool ok = recorder->Run();
   progress.Finish();
-  const auto stats = camera->GetStatistics();
-  // The session file: every frame with its pattern, id and times; where it
-  // stopped; the beeps' times, and whether they were played.
-  std::ostringstream session;
-  session << "{\n  \"format\": \"articulate-capture\", \"version\": 1,\n  \"camera\": \"" << camera->Describe()
-          << "\",\n  \"frame_rate\": " << FormatDouble(o.Rate) << ",\n  \"status\": \""
-          << (stopped.empty() ? "complete" : "stopped") << "\",\n  \"frames_requested\": " << o.Frames
-          << ",\n  \"frames_recorded\": " << recorded << ",\n";
-  if (!stopped.empty())
+  if (!ok)
   {
-    session << "  \"stopped_at\": " << recorded << ",\n  \"reason\": \"" << stopped << "\",\n";
+    throw CommandError(recorder->GetErrorMessage());
   }
-  session << "  \"beeps\": {\"start\": " << FormatDouble(startBeep) << ", \"end\": " << FormatDouble(endBeep)
-          << ", \"played\": " << (played ? "true" : "false") << "},\n  \"statistics\": {\"completed\": " << stats.Completed << ", \"failed\": "
-          << stats.Failed << ", \"missing_packets\": " << stats.MissingPackets << ", \"dropped\": " << stats.Dropped
-          << "},\n  \"frames\": [\n" << frames.str() << "\n  ]\n}\n";
-  WriteFileAtomically(folder + "/capture.json", session.str());
-  if (!schedule.Images.empty())
-  {
-    schedule.Images.resize(std::min(schedule.Images.size(), static_cast<std::size_t>(recorded)));
-    if (!schedule.Images.empty())
-    {
-      WritePatternDescription(schedule, folder + "/patterns/patterns.json");
-    }
-  }
-  CheckReplaceableFolder(target, o.Force); // again: the name may have been taken meanwhile
-  ReplaceFolder(folder, target);
-  vtkNew<vtkCorpusManifest> manifest;
-  if (Exists(o.Out + "/corpus.json") && !manifest->Read(o.Out + "/corpus.json"))
-  {
-    throw CommandError(manifest->GetErrorMessage());
-  }
-  manifest->SetName(manifest->GetName()[0] ? manifest->GetName() : "capture");
-  manifest->SetImageSize(camera->GetWidth(), camera->GetHeight());
-  manifest->SetCameraFrameRate(o.Rate);
-  if (manifest->FindSequence(o.Sequence) < 0)
-  {
-    const int frames3D = schedule.Images.empty() ? recorded : schedule.GetNumberOfFrames();
-    manifest->AddSequence(o.Sequence, std::max(1, frames3D));
-  }
-  if (!manifest->Write(o.Out + "/corpus.json"))
-  {
-    throw CommandError(manifest->GetErrorMessage());
-  }
-  if (!o.Calibration.empty())
-  {
-    vtkNew<vtkScannerCalibration> calibration;
-    if (!calibration->Read(o.Calibration) || !calibration->Write(o.Out + "/calibration.json"))
-    {
-      throw CommandError(calibration->GetErrorMessage());
-    }
-  }
-  if (!stopped.empty())
-  {
-    throw CommandError(stopped + "; " + std::to_string(recorded) + " frames recorded in " + target +
-      " (capture.json says where it stopped)");
-  }
-  Say("[capture] " + std::to_string(recorded) + " frames from " + camera->Describe() + " to " + target + " (" +
-    std::to_string(stats.Dropped) + " dropped, " + std::to_string(stats.Failed) + " failed buffers" +
-    (view ? ", " + std::to_string(view->Shown) + " shown" : std::string()) +
-    (view && o.LiveDecode ? ", " + std::to_string(view->Decoded) + " decoded live" : std::string()) + ")");
+  Say("[capture] " + std::to_string(recorder->GetNumberOfRecordedFrames()) + " frames from " +
+    camera->GetDescription() + " to " + recorder->GetSequenceFolder() + " (" +
+    std::to_string(recorder->GetNumberOfDroppedBuffers()) + " dropped, " +
+    std::to_string(recorder->GetNumberOfFailedBuffers()) + " failed buffers" +
+    (o.LiveDecode ? ", " + std::to_string(recorder->GetNumberOfDecodedFrames()) + " decoded live" : std::string()) +
+    (view ? ", " + std::to_string(view->GetNumberShown()) + " shown" : std::string()) + ")");
 }
 } // namespace
 

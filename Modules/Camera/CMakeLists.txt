@@ -1,13 +1,16 @@
 set(classes
-  vtkAravisCameraSource)
+  vtkAravisCameraSource
+  vtkCaptureRecorder)
 
 vtk_module_add_module(Articulate::Camera
   CLASSES ${classes}
   SOURCES
     AravisCamera.cxx
+    CaptureSessionFile.cxx
     FrameWriter.cxx
   NOWRAP_HEADERS
     AravisCamera.h
+    CaptureSessionFile.h
     FrameWriter.h)
 # Aravis 0.8 through pkg-config (the top level only requests this module
 # where it is found).

@@ -65,6 +65,16 @@ void vtkAravisCameraSource::Stop()
   }
 }
 
+int vtkAravisCameraSource::GetFrameWidth() const
+{
+  return this->Camera ? this->Camera->GetWidth() : 0;
+}
+
+int vtkAravisCameraSource::GetFrameHeight() const
+{
+  return this->Camera ? this->Camera->GetHeight() : 0;
+}
+
 bool vtkAravisCameraSource::IsStreaming() const
 {
   return this->Camera && !this->Lost;
@@ -175,6 +185,7 @@ int vtkAravisCameraSource::RequestData(vtkInformation*, vtkInformationVector**, 
   add("FrameId", frame.FrameId);
   add("Timestamp", frame.Timestamp);
   add("SystemTimestamp", frame.SystemTimestamp);
+  this->LastFrame = std::make_unique<articulate::CameraFrame>(std::move(frame));
   return 1;
 }
 

@@ -26,6 +26,7 @@
 namespace articulate
 {
 class AravisCamera;
+struct CameraFrame;
 }
 
 class ARTICULATECAMERA_EXPORT vtkAravisCameraSource : public vtkImageAlgorithm
@@ -91,6 +92,19 @@ public:
   /// The next frame into the output (Modified + Update); false with ErrorMessage.
   bool Grab();
 
+  ///@{
+  /// The frame size in use once open (0 before).
+  int GetFrameWidth() const;
+  int GetFrameHeight() const;
+  ///@}
+
+#ifndef __VTK_WRAP__
+  /// The last frame grabbed as the camera sent it (row 0 on top, the bytes
+  /// the sensor gave): what a recorder writes without converting it back
+  /// from the upright output. Null before the first frame.
+  const articulate::CameraFrame* GetLastFrame() const { return this->LastFrame.get(); }
+#endif
+
   /// "vendor model (id), WxH format" once open.
   vtkGetCharFromStdStringMacro(Description);
 
@@ -125,6 +139,7 @@ protected:
   std::string Description;
   std::string ErrorMessage;
   std::unique_ptr<articulate::AravisCamera> Camera;
+  std::unique_ptr<articulate::CameraFrame> LastFrame;
 
 private:
   vtkAravisCameraSource(const vtkAravisCameraSource&) = delete;

@@ -94,7 +94,9 @@ check(rc == 0 and "[capture] 40 frames" in out and "5 shown" in out and "0 dropp
 
 rc, out, err = run("capture", "--camera", "Fake_1", "-o", "decoded", "--frames", "27", "--size", "160x120", "--view",
                    "--live-decode")
-check(rc == 0 and "[capture] 27 frames" in out and "3 decoded live" in out, "capture --live-decode: %r %r" % (out, err))
+# 27 images of the thesis schedule: 7 absolute ones, then 4 tracking cycles of
+# 5, so 5 3D frames, each decoded; every other one shown (0, 2, 4).
+check(rc == 0 and "[capture] 27 frames" in out and "5 decoded live, 3 shown" in out, "capture --live-decode: %r %r" % (out, err))
 
 # Bad options.
 for args, message in [(["--camera", "10.9.9.9", "--frames", "3"], "10.9.9.9: cannot open the camera"),

@@ -1,6 +1,7 @@
 vtk_add_test_cxx(ArticulateCameraCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
-  TestAravisCamera.cxx)
+  TestAravisCamera.cxx
+  TestCaptureRecorder.cxx)
 vtk_test_cxx_executable(ArticulateCameraCxxTests tests)
 target_include_directories(ArticulateCameraCxxTests PRIVATE "${CMAKE_SOURCE_DIR}/Modules/Core/Testing/Cxx")
 target_compile_definitions(ArticulateCameraCxxTests PRIVATE
