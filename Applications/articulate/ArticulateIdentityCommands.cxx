@@ -1,23 +1,23 @@
 #include "ArticulateIdentityCommands.h"
 
+#include "ArticulateModelFiles.h"
+#include "ArticulateProgress.h"
+
 #include "ArticulateCorpusLayout.h"
 #include "IdentityFit.h"
+#include "ModelFolder.h"
 
 #include "ArticulateAtomicFile.h"
-#include "vtkCoefficientTableReader.h"
 #include "vtkFaceMeshReader.h"
-#include "vtkFieldData.h"
 #include "vtkHeadCompletion.h"
 #include "vtkIdentityModel.h"
 #include "vtkIdentityTransfer.h"
 #include "vtkMorphableModelReader.h"
 #include "vtkMorphableModelWriter.h"
 #include "vtkNew.h"
-#include "vtkParametricHeadSource.h"
+#include "vtkSimulatedHeads.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
-#include "vtkStringArray.h"
-#include "vtkTable.h"
 #include "vtkXMLPolyDataWriter.h"
 
 #include <CLI/CLI.hpp>
@@ -32,101 +32,6 @@ namespace cli
 {
 namespace
 {
-// A model given as its folder (model.vtp inside) or its .vtp.
-std::string ModelMeshOf(const std::string& model)
-{
-  return std::filesystem::is_directory(model) ? layout::ModelMesh(model) : model;
-}
-
-vtkSmartPointer<vtkMorphableModelReader> ReadModel(const std::string& model, const std::string& what)
-{
-  auto reader = vtkSmartPointer<vtkMorphableModelReader>::New();
-  ObserveErrors(reader);
-  reader->SetFileName(ModelMeshOf(model).c_str());
-  reader->Update();
-  if (*reader->GetErrorMessage())
-  {
-    throw CommandError(what + ": " + reader->GetErrorMessage());
-  }
-  return reader;
-}
-
-vtkSmartPointer<vtkFaceMeshReader> ReadFace(const std::string& file)
-{
-  auto reader = vtkSmartPointer<vtkFaceMeshReader>::New();
-  ObserveErrors(reader);
-  reader->SetFileName(file.c_str());
-  reader->Update();
-  if (*reader->GetErrorMessage())
-  {
-    throw CommandError(reader->GetErrorMessage());
-  }
-  return reader;
-}
-
-void WritePolyData(vtkPolyData* mesh, const std::string& file)
-{
-  vtkNew<vtkXMLPolyDataWriter> writer;
-  ObserveErrors(writer);
-  writer->SetInputData(mesh);
-  writer->SetFileName(file.c_str());
-  writer->SetDataModeToBinary();
-  if (!writer->Write())
-  {
-    throw CommandError(file + ": cannot write the mesh");
-  }
-}
-
-void WriteModel(vtkAlgorithm* source, const std::string& file, const std::string& region, const std::string& commandLine)
-{
-  vtkNew<vtkMorphableModelWriter> writer;
-  ObserveErrors(writer);
-  writer->SetInputConnection(source->GetOutputPort(0));
-  writer->SetFileName(file.c_str());
-  writer->SetRegionDescription(region.c_str());
-  writer->SetCommandLine(commandLine.c_str());
-  if (!writer->Write())
-  {
-    throw CommandError(writer->GetErrorMessage());
-  }
-}
-
-// The neutral face of a model folder: its coefficient table's silent frames.
-std::vector<double> NeutralOf(const std::string& model, int components)
-{
-  if (!std::filesystem::is_directory(model) || !Exists(layout::Coefficients(model)))
-  {
-    Say("[identity] no coefficients.tsv beside the model: its mean is taken as the neutral face");
-    return {};
-  }
-  vtkNew<vtkCoefficientTableReader> table;
-  ObserveErrors(table);
-  table->SetFileName(layout::Coefficients(model).c_str());
-  table->Update();
-  if (*table->GetErrorMessage())
-  {
-    throw CommandError(table->GetErrorMessage());
-  }
-  try
-  {
-    return SilentMeanCoefficients(table->GetOutput(), std::min(components, table->GetNumberOfCoefficients()));
-  }
-  catch (const std::exception& e)
-  {
-    throw CommandError(layout::Coefficients(model) + ": " + e.what());
-  }
-}
-
-// The coefficient table goes with a transferred or completed model: the same
-// coefficients play on it.
-void CopyCoefficients(const std::string& model, const std::string& folder)
-{
-  if (std::filesystem::is_directory(model) && Exists(layout::Coefficients(model)))
-  {
-    std::filesystem::copy_file(layout::Coefficients(model), layout::Coefficients(folder));
-  }
-}
-
 struct HeadsOptions
 {
   std::string Out;
@@ -137,25 +42,20 @@ struct HeadsOptions
 
 void RunHeads(const HeadsOptions& o)
 {
-  TemporaryFolder output(o.Out, "articulate heads", o.Force);
-  for (int i = 0; i < o.Count; ++i)
+  vtkNew<vtkSimulatedHeads> heads;
+  ObserveErrors(heads);
+  heads->SetOutputDirectory(o.Out.c_str());
+  heads->SetNumberOfHeads(o.Count);
+  heads->SetSeed(o.Seed);
+  heads->SetForce(o.Force);
+  ProgressReporter progress("drawing " + std::to_string(o.Count) + " heads");
+  progress.Observe(heads);
+  const bool ok = heads->Write();
+  progress.Finish();
+  if (!ok)
   {
-    char name[32];
-    std::snprintf(name, sizeof(name), "head-%03d", i + 1);
-    vtkNew<vtkParametricHeadSource> head;
-    ObserveErrors(head);
-    head->SetFaceShape(std::to_string(o.Seed + static_cast<unsigned>(i)).c_str());
-    head->Update();
-    WritePolyData(head->GetOutput(), output.GetPath() + "/" + name + ".vtp");
-    auto* shape = vtkStringArray::SafeDownCast(head->GetOutput()->GetFieldData()->GetAbstractArray("FaceShape"));
-    WriteFileAtomically(output.GetPath() + "/" + name + ".face-shape.json", shape->GetValue(0));
-    if (i == 0)
-    {
-      auto* map = vtkStringArray::SafeDownCast(head->GetOutput()->GetFieldData()->GetAbstractArray("LandmarkMap"));
-      WriteFileAtomically(output.GetPath() + "/landmarks.json", map->GetValue(0));
-    }
+    throw CommandError(heads->GetErrorMessage());
   }
-  output.Commit();
   Say("[heads] " + std::to_string(o.Count) + " neutral heads of people drawn with seeds " + std::to_string(o.Seed) +
     ".." + std::to_string(o.Seed + static_cast<unsigned>(o.Count) - 1) + " in " + o.Out +
     " (head-NNN.vtp in correspondence, their face shapes, landmarks.json)");
@@ -269,7 +169,7 @@ void RunIdentity(const IdentityOptions& o)
   const auto& c = transfer->GetFaceCoefficients();
   WriteIdentityCoefficients(output.GetPath() + "/identity-coefficients.txt",
     Eigen::Map<const Eigen::VectorXd>(c.data(), static_cast<Eigen::Index>(c.size())));
-  CopyCoefficients(o.Model, output.GetPath());
+  CopyModelCoefficients(o.Model, output.GetPath());
   output.Commit();
   if (transfer->GetFaceIsFar())
   {
@@ -319,7 +219,7 @@ void RunComplete(const CompleteOptions& o)
   }
   WriteModel(completion, layout::ModelMesh(output.GetPath()), model->GetRegionDescription(),
     "articulate complete " + o.Model);
-  CopyCoefficients(o.Model, output.GetPath());
+  CopyModelCoefficients(o.Model, output.GetPath());
   output.Commit();
   Say("[complete] the face fitted into the identity model to " + Fixed(completion->GetFitRMS(), 3) + " mm RMS; " +
     std::to_string(static_cast<int>(100 * completion->GetFaceFraction() + 0.5)) + " % of the head's " +

@@ -1,5 +1,7 @@
 #include "ArticulateRegistrationCommands.h"
 
+#include "ArticulateModelFiles.h"
+
 #include "ArticulateProgress.h"
 
 #include "ArticulateArrayNames.h"
@@ -11,7 +13,6 @@
 #include "vtkFlowFieldWriter.h"
 #include "vtkImageData.h"
 #include "vtkMapImageReader.h"
-#include "vtkMorphableModelReader.h"
 #include "vtkMPIController.h"
 #include "vtkNew.h"
 #include "vtkOpticalFlow.h"
@@ -203,10 +204,7 @@ void RunRegisterDemo(const std::string& corpus, const std::string& mapSize)
 
 void ReportRegistrationOverRegion(const std::string& corpus)
 {
-  vtkNew<vtkMorphableModelReader> model;
-  model->SetFileName(layout::ModelMesh(layout::ModelFolder(corpus)).c_str());
-  ObserveErrors(model);
-  model->Update();
+  auto model = ReadModel(layout::ModelFolder(corpus), "the corpus's model");
   vtkNew<vtkRegistrationAccuracy> accuracy;
   accuracy->SetCorpus(corpus.c_str());
   accuracy->SetVertexWeights(model->GetOutput()->GetPointData()->GetArray(names::Region));

@@ -14,6 +14,7 @@
 #include "PocketsphinxAligner.h"
 #include "SessionSyncFile.h"
 #include "vtkCorpusLabeling.h"
+#include "vtkForcedAligner.h"
 #include "vtkCorpusManifest.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
@@ -23,6 +24,7 @@
 #include "vtkPointData.h"
 #include "vtkPronunciationDictionary.h"
 #include "vtkScanSequenceReader.h"
+#include "vtkSpeechSynthesizer.h"
 #include "vtkTable.h"
 
 #include <algorithm>
@@ -66,15 +68,6 @@ std::vector<PhonemeSegment> ReadSegments(const std::string& fileName)
   return segments;
 }
 
-vtkPronunciationDictionary* LoadDictionary(vtkPronunciationDictionary* dictionary, const std::string& file)
-{
-  if (!dictionary->Load(file))
-  {
-    throw CommandError(dictionary->GetErrorMessage());
-  }
-  return dictionary;
-}
-
 std::string Trimmed(std::string s)
 {
   const std::size_t b = s.find_first_not_of(" \t\r\n");
@@ -104,25 +97,25 @@ void RunSpeak(const SpeakOptions& o)
     RunSpeakWithModel(o.Text, o.Model, o.Out, o.Voice, o.WordsPerMinute);
     return;
   }
-  SpeechVoice voice;
-  voice.Name = o.Voice;
-  voice.WordsPerMinute = o.WordsPerMinute;
-  SpokenText spoken;
-  try
+  vtkNew<vtkSpeechSynthesizer> speech;
+  ObserveErrors(speech);
+  speech->SetText(o.Text.c_str());
+  speech->SetVoice(o.Voice.c_str());
+  speech->SetWordsPerMinute(o.WordsPerMinute);
+  if (!speech->Synthesize())
   {
-    spoken = SpeakText(o.Text, voice);
-  }
-  catch (const std::exception& e)
-  {
-    throw CommandError(e.what());
+    throw CommandError(speech->GetErrorMessage());
   }
   MakeDirectories(o.Out);
-  WriteAudio(o.Out + "/audio.wav", spoken.Audio);
-  WriteSegments(spoken.Phonemes, o.Out + "/phonemes.tsv", "phones");
-  WriteSegments(spoken.Words, o.Out + "/words.tsv", "words");
+  if (!speech->WriteAudio(o.Out + "/audio.wav"))
+  {
+    throw CommandError(speech->GetErrorMessage());
+  }
+  WriteSegments(TableToSegments(speech->GetPhonemes()), o.Out + "/phonemes.tsv", "phones");
+  WriteSegments(TableToSegments(speech->GetWords()), o.Out + "/words.tsv", "words");
   WriteFileAtomically(o.Out + "/transcript.txt", o.Text + "\n");
-  Say("spoke " + Fixed(spoken.Audio.GetDuration(), 2) + " s (" + std::to_string(spoken.Phonemes.size()) +
-    " phonemes, " + std::to_string(spoken.Words.size()) + " words) to " + o.Out +
+  Say("spoke " + Fixed(speech->GetDuration(), 2) + " s (" + std::to_string(speech->GetPhonemes()->GetNumberOfRows()) +
+    " phonemes, " + std::to_string(speech->GetWords()->GetNumberOfRows()) + " words) to " + o.Out +
     "/{audio.wav,phonemes.tsv,words.tsv,transcript.txt}");
 }
 
@@ -167,50 +160,46 @@ void RunAlign(const AlignOptions& o)
   {
     reference = ReadSegments(o.Reference);
   }
-  const AudioSignal audio = ReadAudio(o.Audio);
-  for (const auto& w : audio.Warnings)
-  {
-    std::fprintf(stderr, "articulate: warning: %s\n", w.c_str());
-  }
-  std::string text = o.Text;
-  if (!o.Transcript.empty())
-  {
-    text = ReadText(o.Transcript);
-  }
-  AlignmentOptions options;
-  options.Passes = o.Passes;
-  options.FrameRate = o.FrameRate;
-  options.ScoreMatch = !o.NoConfidence;
-  PhoneAligner aligner(options);
-  std::vector<PhonemeSegment> phones;
+  const std::string text = o.Transcript.empty() ? o.Text : ReadText(o.Transcript);
   if (Trimmed(text).empty() && (o.TextGiven || !o.Transcript.empty()))
   {
     throw CommandError((o.Transcript.empty() ? std::string("--text") : o.Transcript) +
       ": the transcript is empty (leave out --text and --transcript to recognize the phones instead)");
   }
-  if (Trimmed(text).empty())
+  vtkNew<vtkForcedAligner> aligner;
+  ObserveErrors(aligner);
+  aligner->SetFileName(o.Audio.c_str());
+  aligner->SetText(text.c_str());
+  aligner->SetDictionaryFileName(o.Dictionary.c_str());
+  aligner->SetPasses(o.Passes);
+  aligner->SetFrameRate(o.FrameRate);
+  aligner->SetMatchScoring(!o.NoConfidence);
+  // No transcript: the free phone loop's phone string.
+  aligner->SetRecognizePhones(Trimmed(text).empty());
+  aligner->Update();
+  std::istringstream warnings(aligner->GetWarnings());
+  for (std::string w; std::getline(warnings, w);)
   {
-    // No transcript: the free phone loop's phone string.
-    phones = aligner.Recognize(audio);
+    std::fprintf(stderr, "articulate: warning: %s\n", w.c_str());
+  }
+  if (*aligner->GetErrorMessage())
+  {
+    throw CommandError(aligner->GetErrorMessage());
+  }
+  const std::vector<PhonemeSegment> phones = TableToSegments(aligner->GetPhones());
+  if (aligner->GetRecognizePhones())
+  {
     Say("recognized " + std::to_string(phones.size()) + " phones (no transcript given)");
   }
   else
   {
-    vtkNew<vtkPronunciationDictionary> dictionary;
-    const auto words = Transcribe(text, LoadDictionary(dictionary, o.Dictionary));
-    const auto alignment = aligner.Align(audio, words);
-    phones = alignment.Phones;
-    for (const auto& w : alignment.Warnings)
-    {
-      std::fprintf(stderr, "articulate: warning: %s\n", w.c_str());
-    }
     if (!o.Words.empty())
     {
-      WriteSegments(alignment.Words, o.Words, "words");
+      WriteSegments(TableToSegments(aligner->GetWords()), o.Words, "words");
     }
-    Say("aligned " + std::to_string(alignment.Phones.size()) + " phones, " +
-      std::to_string(alignment.Words.size()) + " words of " + Fixed(audio.GetDuration(), 2) +
-      " s; match " + Fixed(alignment.MatchFactor, 3));
+    Say("aligned " + std::to_string(phones.size()) + " phones, " +
+      std::to_string(aligner->GetWords()->GetNumberOfRows()) + " words of " + Fixed(aligner->GetAudioDuration(), 2) +
+      " s; match " + Fixed(aligner->GetMatchFactor(), 3));
   }
   WriteSegments(phones, o.Out, "phones");
   if (!o.Reference.empty())

@@ -9,6 +9,7 @@ add_executable(articulate
   ArticulateExportCommands.cxx
   ArticulateIdentityCommands.cxx
   ArticulateModelCommands.cxx
+  ArticulateModelFiles.cxx
   ArticulatePreprocessingCommands.cxx
   ArticulateRegistrationCommands.cxx
   ArticulateSimulationCommands.cxx

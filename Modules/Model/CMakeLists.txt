@@ -21,6 +21,7 @@ vtk_module_add_module(Articulate::Model
     HeadCompletion.cxx
     IdentityFit.cxx
     IdentityTransfer.cxx
+    ModelFolder.cxx
     MorphableModel.cxx
     MouthRegion.cxx
     PipelineShapeSource.cxx
@@ -33,6 +34,7 @@ vtk_module_add_module(Articulate::Model
     HeadCompletion.h
     IdentityFit.h
     IdentityTransfer.h
+    ModelFolder.h
     MorphableModel.h
     MouthRegion.h
     PipelineShapeSource.h

@@ -21,6 +21,7 @@ set(classes
   vtkRegistrationAccuracy
   vtkScanAccuracy
   vtkSessionSimulator
+  vtkSimulatedHeads
   vtkVirtualScanFrameSource)
 
 vtk_module_add_module(Articulate::Simulation

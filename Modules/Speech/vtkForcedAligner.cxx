@@ -16,8 +16,7 @@ struct vtkForcedAligner::vtkInternals
   vtkNew<vtkPronunciationDictionary> Dictionary;
   std::string LoadedDictionary = "\n"; // none yet
   std::unique_ptr<articulate::PhoneAligner> Aligner;
-  int AlignerPasses = 0;
-  bool AlignerSilence = true;
+  articulate::AlignmentOptions AlignerOptions;
 };
 
 vtkForcedAligner::vtkForcedAligner()
@@ -48,34 +47,51 @@ int vtkForcedAligner::RequestData(
       throw std::runtime_error("vtkForcedAligner: no audio FileName set");
     }
     auto& in = *this->Internals;
-    if (in.LoadedDictionary != this->DictionaryFileName)
-    {
-      if (!in.Dictionary->Load(this->DictionaryFileName))
-      {
-        throw std::runtime_error(in.Dictionary->GetErrorMessage());
-      }
-      in.LoadedDictionary = this->DictionaryFileName;
-    }
     this->UpdateProgress(0.1);
     const auto audio = articulate::ReadAudio(this->FileName);
-    const auto transcript = articulate::Transcribe(this->Text, in.Dictionary);
-    if (!in.Aligner || in.AlignerPasses != this->Passes || in.AlignerSilence != this->OptionalSilence)
-    {
-      articulate::AlignmentOptions options;
-      options.Passes = this->Passes;
-      options.OptionalSilence = this->OptionalSilence;
-      in.Aligner = std::make_unique<articulate::PhoneAligner>(options);
-      in.AlignerPasses = this->Passes;
-      in.AlignerSilence = this->OptionalSilence;
-    }
-    this->UpdateProgress(0.3);
-    const auto alignment = in.Aligner->Align(audio, transcript);
-    articulate::SegmentsToTable(alignment.Phones, phones);
-    articulate::SegmentsToTable(alignment.Words, words);
-    this->MatchFactor = alignment.MatchFactor;
-    for (const auto& w : alignment.Warnings)
+    this->AudioDuration = audio.GetDuration();
+    for (const auto& w : audio.Warnings)
     {
       this->Warnings += w + "\n";
+    }
+    articulate::AlignmentOptions options;
+    options.Passes = this->Passes;
+    options.OptionalSilence = this->OptionalSilence;
+    options.FrameRate = this->FrameRate;
+    options.ScoreMatch = this->MatchScoring;
+    const auto& made = in.AlignerOptions;
+    if (!in.Aligner || made.Passes != options.Passes || made.OptionalSilence != options.OptionalSilence ||
+      made.FrameRate != options.FrameRate || made.ScoreMatch != options.ScoreMatch)
+    {
+      in.Aligner = std::make_unique<articulate::PhoneAligner>(options);
+      in.AlignerOptions = options;
+    }
+    this->UpdateProgress(0.3);
+    if (this->RecognizePhones)
+    {
+      articulate::SegmentsToTable(in.Aligner->Recognize(audio), phones);
+      articulate::SegmentsToTable({}, words);
+      this->MatchFactor = 0.0;
+    }
+    else
+    {
+      if (in.LoadedDictionary != this->DictionaryFileName)
+      {
+        if (!in.Dictionary->Load(this->DictionaryFileName))
+        {
+          throw std::runtime_error(in.Dictionary->GetErrorMessage());
+        }
+        in.LoadedDictionary = this->DictionaryFileName;
+      }
+      const auto transcript = articulate::Transcribe(this->Text, in.Dictionary);
+      const auto alignment = in.Aligner->Align(audio, transcript);
+      articulate::SegmentsToTable(alignment.Phones, phones);
+      articulate::SegmentsToTable(alignment.Words, words);
+      this->MatchFactor = alignment.MatchFactor;
+      for (const auto& w : alignment.Warnings)
+      {
+        this->Warnings += w + "\n";
+      }
     }
   }
   catch (const std::exception& e)
@@ -98,5 +114,8 @@ void vtkForcedAligner::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "DictionaryFileName: " << this->DictionaryFileName << "\n";
   os << indent << "Passes: " << this->Passes << "\n";
   os << indent << "OptionalSilence: " << this->OptionalSilence << "\n";
+  os << indent << "FrameRate: " << this->FrameRate << "\n";
+  os << indent << "MatchScoring: " << this->MatchScoring << "\n";
+  os << indent << "RecognizePhones: " << this->RecognizePhones << "\n";
   os << indent << "MatchFactor: " << this->MatchFactor << "\n";
 }

@@ -57,10 +57,36 @@ public:
   vtkBooleanMacro(OptionalSilence, bool);
   ///@}
 
+  ///@{
+  /// Recognizer frames per second, 100-1000 (default 200, the kernel's: at
+  /// 100 no phone can be shorter than 30 ms).
+  vtkSetClampMacro(FrameRate, int, 100, 1000);
+  vtkGetMacro(FrameRate, int);
+  ///@}
+
+  ///@{
+  /// Score the match against the free phone loop for MatchFactor and the
+  /// phones' Confidence (default on; it costs about twice the alignment).
+  vtkSetMacro(MatchScoring, bool);
+  vtkGetMacro(MatchScoring, bool);
+  vtkBooleanMacro(MatchScoring, bool);
+  ///@}
+
+  ///@{
+  /// Without a transcript: recognize the phones with the free phone loop
+  /// instead of aligning Text (default off; the words' output stays empty).
+  vtkSetMacro(RecognizePhones, bool);
+  vtkGetMacro(RecognizePhones, bool);
+  vtkBooleanMacro(RecognizePhones, bool);
+  ///@}
+
+  /// The audio's duration in seconds (after an update).
+  vtkGetMacro(AudioDuration, double);
+
   /// How well the transcript fits the audio, (0, 1] (see PocketsphinxAligner.h).
   vtkGetMacro(MatchFactor, double);
 
-  /// Notes of the last alignment (guessed words, poor match), one per line.
+  /// Notes of the last alignment (the audio's own, guessed words, poor match), one per line.
   vtkGetCharFromStdStringMacro(Warnings);
   vtkGetCharFromStdStringMacro(ErrorMessage);
 
@@ -79,7 +105,11 @@ protected:
   std::string DictionaryFileName;
   int Passes = 1;
   bool OptionalSilence = true;
+  int FrameRate = 200;
+  bool MatchScoring = true;
+  bool RecognizePhones = false;
   double MatchFactor = 0.0;
+  double AudioDuration = 0.0;
   std::string Warnings;
   std::string ErrorMessage;
 

@@ -36,6 +36,33 @@ for r in range(min(words.GetNumberOfRows(), espeak_words.GetNumberOfRows())):
     if abs(got - want) > 0.04:
         failures.append("word %d starts at %.3f, espeak-ng says %.3f" % (r, got, want))
 
+# The audio's duration; at 100 recognizer frames/s no phone is shorter than
+# its 3 HMM states (30 ms), at the default 200 some consonants are; without a
+# transcript the free phone loop recognizes phones and no words.
+if abs(aligner.GetAudioDuration() - synth.GetDuration()) > 0.01:
+    failures.append("audio duration %.3f, espeak-ng made %.3f" % (aligner.GetAudioDuration(), synth.GetDuration()))
+def shortest(table):
+    spoken = [r for r in range(table.GetNumberOfRows()) if table.GetValueByName(r, "Phoneme").ToString() != "SIL"]
+    return min(table.GetValueByName(r, "End").ToDouble() - table.GetValueByName(r, "Start").ToDouble() for r in spoken)
+at200 = shortest(phones)
+aligner.SetFrameRate(100)
+aligner.SetMatchScoring(False)
+aligner.Update()
+at100 = shortest(aligner.GetPhones())
+if not (at100 >= 0.0299 and at200 < 0.0299):
+    failures.append("shortest phone %.3f s at 100 frames/s, %.3f s at 200" % (at100, at200))
+aligner.SetFrameRate(200)
+aligner.SetRecognizePhones(True)
+aligner.Update()
+recognized = aligner.GetPhones()
+if aligner.GetErrorMessage() or recognized.GetNumberOfRows() < 10 or aligner.GetWords().GetNumberOfRows() != 0:
+    failures.append("recognition: %r, %d phones, %d words" % (aligner.GetErrorMessage(), recognized.GetNumberOfRows(),
+                                                            aligner.GetWords().GetNumberOfRows()))
+aligner.SetRecognizePhones(False)
+aligner.SetMatchScoring(True)
+aligner.Update()
+phones, words = aligner.GetPhones(), aligner.GetWords()
+
 labeler = articulate.vtkFrameLabeler()
 labeler.SetInputConnection(aligner.GetOutputPort(0))
 labeler.Update()
