@@ -18,6 +18,8 @@ namespace cli
 {
 /// Adds the Speech module's commands to the application.
 void AddSpeechCommands(CLI::App& app, std::vector<Command>& commands);
+/// `label` alone (ArticulateLabelCommand.cxx); AddSpeechCommands adds it.
+void AddLabelCommand(CLI::App& app, std::vector<Command>& commands);
 
 /**
  * The Speech stage of `articulate demo`: `label` on a simulated corpus, and

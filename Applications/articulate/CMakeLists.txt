@@ -8,6 +8,7 @@ add_executable(articulate
   ArticulateAnalysisCommands.cxx
   ArticulateExportCommands.cxx
   ArticulateIdentityCommands.cxx
+  ArticulateLabelCommand.cxx
   ArticulateModelCommands.cxx
   ArticulateModelFiles.cxx
   ArticulatePreprocessingCommands.cxx

@@ -17,6 +17,7 @@ vtk_encode_string(
 set(classes
   vtkCoarticulationFilter
   vtkCorpusSentences
+  vtkLabelingAccuracy
   vtkParametricHeadSource
   vtkRegistrationAccuracy
   vtkScanAccuracy

@@ -58,9 +58,9 @@ public:
   ///@}
 
   ///@{
-  /// Recognizer frames per second, 100-1000 (default 200, the kernel's: at
+  /// Recognizer frames per second, 50-400 (default 200, the kernel's: at
   /// 100 no phone can be shorter than 30 ms).
-  vtkSetClampMacro(FrameRate, int, 100, 1000);
+  vtkSetClampMacro(FrameRate, int, 50, 400);
   vtkGetMacro(FrameRate, int);
   ///@}
 

@@ -2,7 +2,9 @@
 on a segment table, the head, a scan frame, a tiny session on disk, and its
 scans against its truth (vtkScanAccuracy: within the scanner's noise, the
 whole corpus pooled, a strict gross-error bound counting more, a missing
-file refused by name)."""
+file refused by name); the session labelled and its labels against the
+truth (vtkLabelingAccuracy: the beeps and boundaries found, then the
+phonemes shifted by 60 ms found wrong)."""
 import json
 import os
 import shutil
@@ -75,6 +77,28 @@ else:
     missing.SetTruthFileName(scans)
     if missing.Run() or "nowhere.pvd" not in missing.GetErrorMessage():
         failures.append("a missing scan file: %r" % missing.GetErrorMessage())
+
+    labeling = articulate.vtkCorpusLabeling()
+    labeling.SetCorpus(out)
+    labels = articulate.vtkLabelingAccuracy()
+    labels.SetCorpus(out)
+    if not labeling.Run():
+        failures.append("labelling: %s" % labeling.GetErrorMessage())
+    elif not (labels.Run() and labels.GetNumberOfBoundaries() >= 5 and labels.GetWithin20ms() > 0.7
+              and labels.GetWorstBeepError() < 0.002):
+        failures.append("the labels against the truth: %d boundaries, %.0f %% within 20 ms, beeps %.4f s %s" % (
+            labels.GetNumberOfBoundaries(), 100 * labels.GetWithin20ms(), labels.GetWorstBeepError(),
+            labels.GetErrorMessage()))
+    else:
+        found = labels.GetWithin20ms()
+        phonemes = os.path.join(out, "sequences", "hello", "phonemes.tsv")
+        rows = open(phonemes).read().splitlines()
+        shifted = [rows[0]] + ["\t".join([str(float(c[0]) + 0.06), str(float(c[1]) + 0.06)] + c[2:])
+                               for c in (r.split("\t") for r in rows[1:])]
+        open(phonemes, "w").write("\n".join(shifted) + "\n")
+        if not (labels.Run() and labels.GetWithin20ms() < 0.5 * found and labels.GetMeanBoundaryError() > 0.05):
+            failures.append("phonemes 60 ms late: %.0f %% within 20 ms, mean error %.3f s" % (
+                100 * labels.GetWithin20ms(), labels.GetMeanBoundaryError()))
 
 if failures:
     print("\n".join(failures))
