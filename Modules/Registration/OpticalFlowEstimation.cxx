@@ -319,23 +319,16 @@ FlowField ComposeFlows(const FlowField& ab, const FlowField& bc, std::vector<std
   return out;
 }
 
-FlowField EstimateFlow(const FlowMap& aIn, const FlowMap& bIn, const FlowOptions& o, const FlowField* initial)
+namespace
 {
-  const FlowMap a = Normalized(aIn), b = Normalized(bIn);
-  if (a.Width != b.Width || a.Height != b.Height || a.Channels.size() != b.Channels.size() || a.Channels.empty())
-  {
-    throw std::runtime_error("maps of " + std::to_string(a.Width) + "x" + std::to_string(a.Height) + " (" +
-      std::to_string(a.Channels.size()) + " channels) and " + std::to_string(b.Width) + "x" + std::to_string(b.Height) +
-      " (" + std::to_string(b.Channels.size()) + " channels) cannot be matched");
-  }
-  if (o.Window < 3 || o.Window % 2 == 0 || o.Levels < 0)
-  {
-    throw std::runtime_error("the window must be odd and at least 3, the levels at least 1");
-  }
+// The steps of EstimateFlow, in its order.
+
+// Channel weights: equal relative to the typical variation (amplitude) of
+// each channel over the map (thesis 8.2), 1 / its standard deviation, times
+// the relative weight asked for.
+std::vector<double> ChannelWeights(const FlowMap& a, const std::vector<double>& relative)
+{
   const std::size_t channels = a.Channels.size();
-  // Channel weights: equal relative to the typical variation (amplitude) of
-  // each channel over the map (thesis 8.2), 1 / its standard deviation,
-  // times the relative weight asked for.
   std::vector<double> weight(channels, 1.0);
   for (std::size_t ch = 0; ch < channels; ++ch)
   {
@@ -351,10 +344,16 @@ FlowField EstimateFlow(const FlowMap& aIn, const FlowMap& bIn, const FlowOptions
       }
     }
     const double variance = count > 1 ? (sum2 - sum * sum / count) / (count - 1) : 0.0;
-    weight[ch] = (ch < o.Weights.size() ? o.Weights[ch] : 1.0) / (variance > 0 ? std::sqrt(variance) : 1.0);
+    weight[ch] = (ch < relative.size() ? relative[ch] : 1.0) / (variance > 0 ? std::sqrt(variance) : 1.0);
   }
-  // Pyramids, finest first.
-  std::vector<FlowMap> pa{ a }, pb{ b };
+  return weight;
+}
+
+// The number of pyramid levels: the option's, or (0) as many as keep the
+// coarsest side at 32 cells or more, at most 8; refining an initial flow uses
+// only its finest levels.
+int PyramidLevels(const FlowMap& a, const FlowOptions& o, bool refining)
+{
   int levels = o.Levels;
   if (levels == 0)
   {
@@ -364,281 +363,373 @@ FlowField EstimateFlow(const FlowMap& aIn, const FlowMap& bIn, const FlowOptions
       ++levels;
     }
   }
-  if (initial)
+  return refining ? std::min(levels, std::max(1, o.RefinementLevels)) : levels;
+}
+
+// A map's pyramid, finest first (Gaussian, or Laplacian: each level high-passed).
+std::vector<FlowMap> Pyramid(const FlowMap& finest, int levels, bool laplacian)
+{
+  std::vector<FlowMap> pyramid{ finest };
+  for (int l = 1; l < levels && pyramid.back().Width > 8 && pyramid.back().Height > 8; ++l)
   {
-    // Refining an initial flow uses only its finest levels: no coarser ones built.
-    levels = std::min(levels, std::max(1, o.RefinementLevels));
+    pyramid.push_back(Reduce(pyramid.back()));
   }
-  for (int l = 1; l < levels && pa.back().Width > 8 && pa.back().Height > 8; ++l)
+  if (laplacian)
   {
-    pa.push_back(Reduce(pa.back()));
-    pb.push_back(Reduce(pb.back()));
-  }
-  if (o.Laplacian)
-  {
-    for (std::size_t l = 0; l < pa.size(); ++l)
+    for (FlowMap& level : pyramid)
     {
-      pa[l] = HighPass(pa[l]);
-      pb[l] = HighPass(pb[l]);
+      level = HighPass(level);
     }
   }
-  // An initial flow as a pyramid too (each level halves it), so that every
-  // level refines it: the coarse levels correct large errors of it, the
-  // fine ones small ones.
-  std::vector<FlowField> initials;
-  if (initial)
+  return pyramid;
+}
+
+// An initial flow as a pyramid too (each level halves it), so that every
+// level refines it: the coarse levels correct large errors of it, the fine
+// ones small ones.
+std::vector<FlowField> FlowPyramid(const FlowField& initial, std::size_t levels)
+{
+  std::vector<FlowField> initials{ initial };
+  for (std::size_t l = 1; l < levels; ++l)
   {
-    if (initial->Width != a.Width || initial->Height != a.Height)
+    FlowMap m;
+    m.Width = initials.back().Width;
+    m.Height = initials.back().Height;
+    m.Channels = { initials.back().U, initials.back().V };
+    m.Valid.assign(initials.back().U.size(), 1);
+    const FlowMap reduced = Reduce(m);
+    FlowField next;
+    next.Width = reduced.Width;
+    next.Height = reduced.Height;
+    next.U = reduced.Channels[0];
+    next.V = reduced.Channels[1];
+    for (std::size_t c = 0; c < next.U.size(); ++c)
     {
-      throw std::runtime_error("the initial flow is " + std::to_string(initial->Width) + "x" +
-        std::to_string(initial->Height) + ", the maps " + std::to_string(a.Width) + "x" + std::to_string(a.Height));
+      next.U[c] *= 0.5f;
+      next.V[c] *= 0.5f;
     }
-    initials.push_back(*initial);
-    for (std::size_t l = 1; l < pa.size(); ++l)
+    initials.push_back(std::move(next));
+  }
+  return initials;
+}
+
+// A level's starting flow: the coarser level's (less its initial flow, when
+// refining one: what goes up the pyramid is the refinement), doubled and
+// sampled bilinearly (coarse cell i sits at fine cell 2i), plus this level's
+// initial flow.
+FlowField UpsampledStart(const FlowField& coarserFlow, const FlowField* coarserInitial, const FlowField* levelInitial,
+  int w, int h)
+{
+  const std::size_t n = static_cast<std::size_t>(w) * h;
+  FlowField start;
+  start.Width = w;
+  start.Height = h;
+  start.U.assign(n, 0.0f);
+  start.V.assign(n, 0.0f);
+  if (!coarserFlow.U.empty())
+  {
+    FlowField up = coarserFlow;
+    if (coarserInitial)
     {
-      FlowMap m;
-      m.Width = initials.back().Width;
-      m.Height = initials.back().Height;
-      m.Channels = { initials.back().U, initials.back().V };
-      m.Valid.assign(initials.back().U.size(), 1);
-      const FlowMap reduced = Reduce(m);
-      FlowField next;
-      next.Width = reduced.Width;
-      next.Height = reduced.Height;
-      next.U = reduced.Channels[0];
-      next.V = reduced.Channels[1];
-      for (std::size_t c = 0; c < next.U.size(); ++c)
+      for (std::size_t c = 0; c < up.U.size(); ++c)
       {
-        next.U[c] *= 0.5f;
-        next.V[c] *= 0.5f;
+        up.U[c] -= coarserInitial->U[c];
+        up.V[c] -= coarserInitial->V[c];
       }
-      initials.push_back(std::move(next));
     }
-  }
-  FlowField f;
-  const int half = o.Window / 2;
-  const int top = static_cast<int>(pa.size()) - 1;
-  for (int l = top; l >= 0; --l)
-  {
-    const FlowField* levelInitial = initial ? &initials[static_cast<std::size_t>(l)] : nullptr;
-    const FlowMap& A = pa[static_cast<std::size_t>(l)];
-    const FlowMap& B = pb[static_cast<std::size_t>(l)];
-    const int w = A.Width, h = A.Height;
-    const std::size_t n = static_cast<std::size_t>(w) * h;
-    // The coarser level's flow, doubled and sampled bilinearly (coarse cell i
-    // sits at fine cell 2i), as the start.
-    FlowField start;
-    start.Width = w;
-    start.Height = h;
-    start.U.assign(n, 0.0f);
-    start.V.assign(n, 0.0f);
-    if (!f.U.empty())
-    {
-      // With an initial flow, what goes up the pyramid is the refinement.
-      FlowField up = f;
-      if (initial)
+    FlowMap coarse;
+    coarse.Width = up.Width;
+    coarse.Height = up.Height;
+    coarse.Channels = { up.U, up.V };
+    coarse.Valid.assign(coarserFlow.U.size(), 1);
+    std::vector<float> uv;
+    for (int j = 0; j < h; ++j)
+      for (int i = 0; i < w; ++i)
       {
-        const FlowField& coarser = initials[static_cast<std::size_t>(l) + 1];
-        for (std::size_t c = 0; c < up.U.size(); ++c)
+        const double x = std::min(coarserFlow.Width - 1.0, i / 2.0), y = std::min(coarserFlow.Height - 1.0, j / 2.0);
+        if (Sample(coarse, x, y, uv))
         {
-          up.U[c] -= coarser.U[c];
-          up.V[c] -= coarser.V[c];
+          start.U[static_cast<std::size_t>(j) * w + i] = 2 * uv[0];
+          start.V[static_cast<std::size_t>(j) * w + i] = 2 * uv[1];
         }
       }
-      FlowMap coarse;
-      coarse.Width = up.Width;
-      coarse.Height = up.Height;
-      coarse.Channels = { up.U, up.V };
-      coarse.Valid.assign(f.U.size(), 1);
-      std::vector<float> uv;
-      for (int j = 0; j < h; ++j)
-        for (int i = 0; i < w; ++i)
-        {
-          const double x = std::min(f.Width - 1.0, i / 2.0), y = std::min(f.Height - 1.0, j / 2.0);
-          if (Sample(coarse, x, y, uv))
-          {
-            start.U[static_cast<std::size_t>(j) * w + i] = 2 * uv[0];
-            start.V[static_cast<std::size_t>(j) * w + i] = 2 * uv[1];
-          }
-        }
-    }
-    f = start;
-    if (levelInitial)
+  }
+  if (levelInitial)
+  {
+    for (std::size_t c = 0; c < n; ++c)
     {
-      for (std::size_t c = 0; c < n; ++c)
+      start.U[c] += levelInitial->U[c];
+      start.V[c] += levelInitial->V[c];
+    }
+  }
+  start.Reliable.assign(n, 0);
+  return start;
+}
+
+// A's weighted gradients (central differences), once a level, and where all
+// four neighbours are valid.
+struct Gradients
+{
+  std::vector<std::vector<float>> X, Y;
+  std::vector<std::uint8_t> Ok;
+};
+
+Gradients WeightedGradients(const FlowMap& A, const std::vector<double>& weight)
+{
+  const int w = A.Width, h = A.Height;
+  const std::size_t n = static_cast<std::size_t>(w) * h, channels = A.Channels.size();
+  Gradients g;
+  g.X.assign(channels, std::vector<float>(n, 0.0f));
+  g.Y = g.X;
+  g.Ok.assign(n, 0);
+  for (int j = 1; j + 1 < h; ++j)
+    for (int i = 1; i + 1 < w; ++i)
+    {
+      const std::size_t c = static_cast<std::size_t>(j) * w + i;
+      if (!(A.Valid[c] && A.Valid[c - 1] && A.Valid[c + 1] && A.Valid[c - w] && A.Valid[c + w]))
       {
-        f.U[c] += levelInitial->U[c];
-        f.V[c] += levelInitial->V[c];
+        continue;
+      }
+      g.Ok[c] = 1;
+      for (std::size_t ch = 0; ch < channels; ++ch)
+      {
+        g.X[ch][c] = static_cast<float>(weight[ch] * 0.5 * (A.Channels[ch][c + 1] - A.Channels[ch][c - 1]));
+        g.Y[ch][c] = static_cast<float>(weight[ch] * 0.5 * (A.Channels[ch][c + w] - A.Channels[ch][c - w]));
       }
     }
-    f.Reliable.assign(n, 0);
-    // A's gradients (central differences), once a level.
-    std::vector<std::vector<float>> gx(channels, std::vector<float>(n, 0.0f)), gy = gx;
-    std::vector<std::uint8_t> gradientOk(n, 0);
-    for (int j = 1; j + 1 < h; ++j)
-      for (int i = 1; i + 1 < w; ++i)
+  return g;
+}
+
+// B with its gradients as extra channels (x then y after each channel's
+// block), so that warping gives the gradient at p + F(p) itself (differences
+// of the warped image would mix in how the flow varies).
+FlowMap WithGradients(const FlowMap& B)
+{
+  const int w = B.Width, h = B.Height;
+  const std::size_t n = static_cast<std::size_t>(w) * h;
+  FlowMap withGradients = B;
+  for (std::size_t ch = 0; ch < B.Channels.size(); ++ch)
+  {
+    std::vector<float> bx(n, 0.0f), by(n, 0.0f);
+    for (int j = 0; j < h; ++j)
+      for (int i = 0; i < w; ++i)
       {
         const std::size_t c = static_cast<std::size_t>(j) * w + i;
-        if (!(A.Valid[c] && A.Valid[c - 1] && A.Valid[c + 1] && A.Valid[c - w] && A.Valid[c + w]))
-        {
-          continue;
-        }
-        gradientOk[c] = 1;
-        for (std::size_t ch = 0; ch < channels; ++ch)
-        {
-          gx[ch][c] = static_cast<float>(weight[ch] * 0.5 * (A.Channels[ch][c + 1] - A.Channels[ch][c - 1]));
-          gy[ch][c] = static_cast<float>(weight[ch] * 0.5 * (A.Channels[ch][c + w] - A.Channels[ch][c - w]));
-        }
+        const std::size_t l0 = i > 0 && B.Valid[c - 1] ? c - 1 : c, r0 = i + 1 < w && B.Valid[c + 1] ? c + 1 : c;
+        const std::size_t d0 = j > 0 && B.Valid[c - w] ? c - w : c, u0 = j + 1 < h && B.Valid[c + w] ? c + w : c;
+        const auto& v = B.Channels[ch];
+        bx[c] = r0 != l0 ? static_cast<float>((v[r0] - v[l0]) / (r0 == c || l0 == c ? 1.0 : 2.0)) : 0.0f;
+        by[c] = u0 != d0 ? static_cast<float>((v[u0] - v[d0]) / (u0 == c || d0 == c ? 1.0 : 2.0)) : 0.0f;
       }
-    // B with its gradients as extra channels, so that warping gives the
-    // gradient at p + F(p) itself (differences of the warped image would mix
-    // in how the flow varies).
-    FlowMap withGradients = B;
-    for (std::size_t ch = 0; ch < channels; ++ch)
+    withGradients.Channels.push_back(std::move(bx));
+    withGradients.Channels.push_back(std::move(by));
+  }
+  return withGradients;
+}
+
+// Per cell, the five moments of Eq. 8.3 that a window sums, and the cell's
+// count: J = G G^T (three) and G (r - G^T F), where the residual r of a
+// neighbour q was taken at q's own flow. Carrying it to the centre's flow to
+// first order (r + G^T (F_p - F_q)) makes every window solve one
+// translation, as Lucas-Kanade means; without it the cells' updates chase
+// each other and more iterations make the flow worse.
+enum Moment
+{
+  Jxx,
+  Jxy,
+  Jyy,
+  Bx,
+  By,
+  Count,
+  Moments
+};
+using MomentImages = std::vector<std::vector<double>>;
+
+void CellMoments(const FlowMap& A, const FlowMap& warped, const Gradients& g, const std::vector<double>& weight,
+  const FlowField& f, MomentImages& moment)
+{
+  const std::size_t n = A.Valid.size(), channels = A.Channels.size();
+  vtkSMPTools::For(0, static_cast<vtkIdType>(n), [&](vtkIdType first, vtkIdType last) {
+    for (vtkIdType id = first; id < last; ++id)
     {
-      std::vector<float> bx(n, 0.0f), by(n, 0.0f);
-      for (int j = 0; j < h; ++j)
+      const std::size_t c = static_cast<std::size_t>(id);
+      for (int k = 0; k < Moments; ++k)
+      {
+        moment[k][c] = 0.0;
+      }
+      if (!(g.Ok[c] && warped.Valid[c]))
+      {
+        continue;
+      }
+      moment[Count][c] = 1.0;
+      for (std::size_t ch = 0; ch < channels; ++ch)
+      {
+        // The gradient: the mean of A's and warped B's (symmetric, less
+        // biased than A's alone where the two differ).
+        const double ix = 0.5 * (g.X[ch][c] + weight[ch] * warped.Channels[channels + 2 * ch][c]);
+        const double iy = 0.5 * (g.Y[ch][c] + weight[ch] * warped.Channels[channels + 2 * ch + 1][c]);
+        const double r = weight[ch] * (warped.Channels[ch][c] - A.Channels[ch][c]) - ix * f.U[c] - iy * f.V[c];
+        moment[Jxx][c] += ix * ix;
+        moment[Jxy][c] += ix * iy;
+        moment[Jyy][c] += iy * iy;
+        moment[Bx][c] += ix * r;
+        moment[By][c] += iy * r;
+      }
+    }
+  });
+}
+
+// The moments summed over each cell's window (clipped at the map's border),
+// separable: along rows, then along columns.
+void WindowSums(const MomentImages& moment, int w, int h, int half, MomentImages& windowSum, std::vector<double>& rowSum)
+{
+  for (int k = 0; k < Moments; ++k)
+  {
+    const std::vector<double>& m = moment[k];
+    std::vector<double>& out = windowSum[k];
+    vtkSMPTools::For(0, h, [&](vtkIdType j0, vtkIdType j1) {
+      for (vtkIdType j = j0; j < j1; ++j)
+      {
+        const std::size_t row = static_cast<std::size_t>(j) * w;
         for (int i = 0; i < w; ++i)
         {
-          const std::size_t c = static_cast<std::size_t>(j) * w + i;
-          const std::size_t l0 = i > 0 && B.Valid[c - 1] ? c - 1 : c, r0 = i + 1 < w && B.Valid[c + 1] ? c + 1 : c;
-          const std::size_t d0 = j > 0 && B.Valid[c - w] ? c - w : c, u0 = j + 1 < h && B.Valid[c + w] ? c + w : c;
-          const auto& v = B.Channels[ch];
-          bx[c] = r0 != l0 ? static_cast<float>((v[r0] - v[l0]) / (r0 == c || l0 == c ? 1.0 : 2.0)) : 0.0f;
-          by[c] = u0 != d0 ? static_cast<float>((v[u0] - v[d0]) / (u0 == c || d0 == c ? 1.0 : 2.0)) : 0.0f;
+          double s = 0.0;
+          for (int di = std::max(0, i - half); di <= std::min(w - 1, i + half); ++di)
+          {
+            s += m[row + di];
+          }
+          rowSum[row + i] = s;
         }
-      withGradients.Channels.push_back(std::move(bx));
-      withGradients.Channels.push_back(std::move(by));
+      }
+    });
+    vtkSMPTools::For(0, h, [&](vtkIdType j0, vtkIdType j1) {
+      // Whole rows added at a time: contiguous, and vectorized.
+      for (vtkIdType j = j0; j < j1; ++j)
+      {
+        double* target = out.data() + static_cast<std::size_t>(j) * w;
+        std::fill(target, target + w, 0.0);
+        for (int dj = std::max<int>(0, j - half); dj <= std::min<int>(h - 1, j + half); ++dj)
+        {
+          const double* source = rowSum.data() + static_cast<std::size_t>(dj) * w;
+          for (int i = 0; i < w; ++i)
+          {
+            target[i] += source[i];
+          }
+        }
+      }
+    });
+  }
+}
+
+// Eq. 8.3 solved in each window with enough valid cells and contrast (the
+// smaller eigenvalue of J per cell at least MinimumContrast): the flow moves
+// toward the window's one translation, a cell at most a step; those cells
+// become the reliable ones.
+void SolveWindows(const MomentImages& windowSum, const FlowOptions& o, FlowField& f)
+{
+  const std::size_t n = f.U.size();
+  std::vector<std::uint8_t> reliable(n, 0);
+  const double minimumCount = o.Window * o.Window / 2;
+  vtkSMPTools::For(0, static_cast<vtkIdType>(n), [&](vtkIdType first, vtkIdType last) {
+    for (vtkIdType id = first; id < last; ++id)
+    {
+      const std::size_t c = static_cast<std::size_t>(id);
+      const double count = windowSum[Count][c];
+      if (count < minimumCount)
+      {
+        continue;
+      }
+      const double sxx = windowSum[Jxx][c], sxy = windowSum[Jxy][c], syy = windowSum[Jyy][c];
+      const double trace = sxx + syy, det = sxx * syy - sxy * sxy;
+      const double smaller = 0.5 * (trace - std::sqrt(std::max(0.0, trace * trace - 4 * det)));
+      if (smaller / count < o.MinimumContrast)
+      {
+        continue;
+      }
+      // Eq. 8.3's minimum for the window's one flow F: J F = -G (r - G^T F_q).
+      const double bx = windowSum[Bx][c], by = windowSum[By][c];
+      const double u = -(syy * bx - sxy * by) / det, v = -(sxx * by - sxy * bx) / det;
+      // A step of at most a cell a time keeps the linearization honest.
+      f.U[c] += static_cast<float>(std::max(-1.0, std::min(1.0, u - f.U[c])));
+      f.V[c] += static_cast<float>(std::max(-1.0, std::min(1.0, v - f.V[c])));
+      reliable[c] = 1;
     }
-    // Per cell and iteration, the five moments of Eq. 8.3 that the window sums:
-    // J = G G^T (three) and G (r - G^T F), where the residual r of a
-    // neighbour q was taken at q's own flow. Carrying it to the centre's flow
-    // to first order (r + G^T (F_p - F_q)) makes every window solve one
-    // translation, as Lucas-Kanade means; without it the cells' updates
-    // chase each other and more iterations make the flow worse.
-    enum { Jxx, Jxy, Jyy, Bx, By, Count, Moments };
-    std::vector<std::vector<double>> moment(Moments, std::vector<double>(n, 0.0));
-    std::vector<std::vector<double>> windowSum(Moments, std::vector<double>(n, 0.0));
+  });
+  f.Reliable = reliable;
+}
+
+// The unreliable cells relaxed from the reliable ones. What relaxes, when
+// refining an initial flow, is the refinement: where the contrast cannot say,
+// the initial flow stands, corrected as its neighbours are.
+void RelaxLevel(FlowField& f, const FlowField* levelInitial, int sweeps)
+{
+  if (!levelInitial)
+  {
+    Relax(f, f.Reliable, sweeps);
+    return;
+  }
+  const std::size_t n = f.U.size();
+  FlowField change = f;
+  for (std::size_t c = 0; c < n; ++c)
+  {
+    change.U[c] -= levelInitial->U[c];
+    change.V[c] -= levelInitial->V[c];
+  }
+  Relax(change, f.Reliable, sweeps);
+  for (std::size_t c = 0; c < n; ++c)
+  {
+    f.U[c] = levelInitial->U[c] + change.U[c];
+    f.V[c] = levelInitial->V[c] + change.V[c];
+  }
+}
+} // namespace
+
+FlowField EstimateFlow(const FlowMap& aIn, const FlowMap& bIn, const FlowOptions& o, const FlowField* initial)
+{
+  const FlowMap a = Normalized(aIn), b = Normalized(bIn);
+  if (a.Width != b.Width || a.Height != b.Height || a.Channels.size() != b.Channels.size() || a.Channels.empty())
+  {
+    throw std::runtime_error("maps of " + std::to_string(a.Width) + "x" + std::to_string(a.Height) + " (" +
+      std::to_string(a.Channels.size()) + " channels) and " + std::to_string(b.Width) + "x" + std::to_string(b.Height) +
+      " (" + std::to_string(b.Channels.size()) + " channels) cannot be matched");
+  }
+  if (o.Window < 3 || o.Window % 2 == 0 || o.Levels < 0)
+  {
+    throw std::runtime_error("the window must be odd and at least 3, the levels at least 1");
+  }
+  if (initial && (initial->Width != a.Width || initial->Height != a.Height))
+  {
+    throw std::runtime_error("the initial flow is " + std::to_string(initial->Width) + "x" +
+      std::to_string(initial->Height) + ", the maps " + std::to_string(a.Width) + "x" + std::to_string(a.Height));
+  }
+  const std::vector<double> weight = ChannelWeights(a, o.Weights);
+  const int levels = PyramidLevels(a, o, initial != nullptr);
+  const std::vector<FlowMap> pa = Pyramid(a, levels, o.Laplacian), pb = Pyramid(b, levels, o.Laplacian);
+  const std::vector<FlowField> initials = initial ? FlowPyramid(*initial, pa.size()) : std::vector<FlowField>();
+  // Coarse to fine: each level starts from the coarser one's flow and
+  // iterates Lucas-Kanade on B warped back by the current flow (Eq. 8.3-8.4).
+  FlowField f;
+  for (int l = static_cast<int>(pa.size()) - 1; l >= 0; --l)
+  {
+    const std::size_t level = static_cast<std::size_t>(l);
+    const FlowField* levelInitial = initial ? &initials[level] : nullptr;
+    const FlowField* coarserInitial = initial && !f.U.empty() ? &initials[level + 1] : nullptr;
+    const FlowMap& A = pa[level];
+    const int w = A.Width, h = A.Height;
+    const std::size_t n = static_cast<std::size_t>(w) * h;
+    f = UpsampledStart(f, coarserInitial, levelInitial, w, h);
+    const Gradients gradients = WeightedGradients(A, weight);
+    const FlowMap withGradients = WithGradients(pb[level]);
+    MomentImages moment(Moments, std::vector<double>(n, 0.0)), windowSum = moment;
     std::vector<double> rowSum(n);
     for (int it = 0; it < o.Iterations; ++it)
     {
       const FlowMap warped = WarpBack(withGradients, f);
-      vtkSMPTools::For(0, static_cast<vtkIdType>(n), [&](vtkIdType first, vtkIdType last) {
-        for (vtkIdType id = first; id < last; ++id)
-        {
-          const std::size_t c = static_cast<std::size_t>(id);
-          for (int k = 0; k < Moments; ++k)
-          {
-            moment[k][c] = 0.0;
-          }
-          if (!(gradientOk[c] && warped.Valid[c]))
-          {
-            continue;
-          }
-          moment[Count][c] = 1.0;
-          for (std::size_t ch = 0; ch < channels; ++ch)
-          {
-            // The gradient: the mean of A's and warped B's (symmetric, less
-            // biased than A's alone where the two differ).
-            const double ix = 0.5 * (gx[ch][c] + weight[ch] * warped.Channels[channels + 2 * ch][c]);
-            const double iy = 0.5 * (gy[ch][c] + weight[ch] * warped.Channels[channels + 2 * ch + 1][c]);
-            const double r = weight[ch] * (warped.Channels[ch][c] - A.Channels[ch][c]) - ix * f.U[c] - iy * f.V[c];
-            moment[Jxx][c] += ix * ix;
-            moment[Jxy][c] += ix * iy;
-            moment[Jyy][c] += iy * iy;
-            moment[Bx][c] += ix * r;
-            moment[By][c] += iy * r;
-          }
-        }
-      });
-      // Window sums, separable: along rows, then along columns.
-      for (int k = 0; k < Moments; ++k)
-      {
-        const std::vector<double>& m = moment[k];
-        std::vector<double>& out = windowSum[k];
-        vtkSMPTools::For(0, h, [&](vtkIdType j0, vtkIdType j1) {
-          for (vtkIdType j = j0; j < j1; ++j)
-          {
-            const std::size_t row = static_cast<std::size_t>(j) * w;
-            for (int i = 0; i < w; ++i)
-            {
-              double s = 0.0;
-              for (int di = std::max(0, i - half); di <= std::min(w - 1, i + half); ++di)
-              {
-                s += m[row + di];
-              }
-              rowSum[row + i] = s;
-            }
-          }
-        });
-        vtkSMPTools::For(0, h, [&](vtkIdType j0, vtkIdType j1) {
-          // Whole rows added at a time: contiguous, and vectorized.
-          for (vtkIdType j = j0; j < j1; ++j)
-          {
-            double* target = out.data() + static_cast<std::size_t>(j) * w;
-            std::fill(target, target + w, 0.0);
-            for (int dj = std::max<int>(0, j - half); dj <= std::min<int>(h - 1, j + half); ++dj)
-            {
-              const double* source = rowSum.data() + static_cast<std::size_t>(dj) * w;
-              for (int i = 0; i < w; ++i)
-              {
-                target[i] += source[i];
-              }
-            }
-          }
-        });
-      }
-      std::vector<std::uint8_t> reliable(n, 0);
-      const double minimumCount = o.Window * o.Window / 2;
-      vtkSMPTools::For(0, static_cast<vtkIdType>(n), [&](vtkIdType first, vtkIdType last) {
-        for (vtkIdType id = first; id < last; ++id)
-        {
-          const std::size_t c = static_cast<std::size_t>(id);
-          const double count = windowSum[Count][c];
-          if (count < minimumCount)
-          {
-            continue;
-          }
-          const double sxx = windowSum[Jxx][c], sxy = windowSum[Jxy][c], syy = windowSum[Jyy][c];
-          const double trace = sxx + syy, det = sxx * syy - sxy * sxy;
-          const double smaller = 0.5 * (trace - std::sqrt(std::max(0.0, trace * trace - 4 * det)));
-          if (smaller / count < o.MinimumContrast)
-          {
-            continue;
-          }
-          // Eq. 8.3's minimum for the window's one flow F: J F = -G (r - G^T F_q).
-          const double bx = windowSum[Bx][c], by = windowSum[By][c];
-          const double u = -(syy * bx - sxy * by) / det, v = -(sxx * by - sxy * bx) / det;
-          // A step of at most a cell a time keeps the linearization honest.
-          f.U[c] += static_cast<float>(std::max(-1.0, std::min(1.0, u - f.U[c])));
-          f.V[c] += static_cast<float>(std::max(-1.0, std::min(1.0, v - f.V[c])));
-          reliable[c] = 1;
-        }
-      });
-      f.Reliable = reliable;
+      CellMoments(A, warped, gradients, weight, f, moment);
+      WindowSums(moment, w, h, o.Window / 2, windowSum, rowSum);
+      SolveWindows(windowSum, o, f);
     }
-    if (levelInitial)
-    {
-      // What relaxes is the refinement of the initial flow: where the
-      // contrast cannot say, the initial flow stands, corrected as its
-      // neighbours are.
-      FlowField change = f;
-      for (std::size_t c = 0; c < n; ++c)
-      {
-        change.U[c] -= levelInitial->U[c];
-        change.V[c] -= levelInitial->V[c];
-      }
-      Relax(change, f.Reliable, o.RelaxationSweeps);
-      for (std::size_t c = 0; c < n; ++c)
-      {
-        f.U[c] = levelInitial->U[c] + change.U[c];
-        f.V[c] = levelInitial->V[c] + change.V[c];
-      }
-    }
-    else
-    {
-      Relax(f, f.Reliable, o.RelaxationSweeps);
-    }
+    RelaxLevel(f, levelInitial, o.RelaxationSweeps);
   }
   return f;
 }
