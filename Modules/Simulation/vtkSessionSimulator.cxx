@@ -31,6 +31,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <random>
@@ -131,6 +132,476 @@ void vtkSessionSimulator::RemoveAllSentences()
   this->Modified();
 }
 
+namespace
+{
+using namespace articulate;
+
+// What is drawn per utterance, in this order, from the session's generator:
+// speaking rate, articulation strength, jitter and seed; the audio lead;
+// where the actor sits; the phases of its head's sways.
+struct UtteranceDraw
+{
+  SpeechVoice Voice;
+  UtteranceStyle Style;
+  double Lead = 0.0;
+  double SitYaw = 0.0, SitPitch = 0.0;
+  Vector3 Sit{};
+  double Phase[4] = { 0, 0, 0, 0 };
+};
+
+UtteranceDraw DrawUtterance(std::mt19937& random)
+{
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  UtteranceDraw d;
+  d.Voice.WordsPerMinute = static_cast<int>(150 + 40 * uniform(random));
+  d.Style.Strength = 0.85 + 0.3 * uniform(random);
+  d.Style.Jitter = 0.03;
+  d.Style.Seed = static_cast<unsigned>(random());
+  d.Lead = 0.2 + 0.6 * uniform(random);
+  d.SitYaw = 16 * uniform(random) - 8;
+  d.SitPitch = 10 * uniform(random) - 5;
+  d.Sit = { 40 * uniform(random) - 20, 30 * uniform(random) - 15, 40 * uniform(random) - 20 };
+  for (double& phase : d.Phase)
+  {
+    phase = 2 * Pi * uniform(random);
+  }
+  return d;
+}
+
+// The projector's patterns of a sequence of `frames` 3D frames, each distinct
+// one once (row 0 at the top); `schedule` gets their description.
+std::vector<std::vector<float>> ProjectorPatterns(const ScannerGeometry& geometry, int frames, PatternDescription& schedule)
+{
+  vtkNew<vtkStructuredLightPatternSource> source;
+  source->SetProjectorSize(geometry.Projector.Width, geometry.Projector.Height);
+  source->SetPeriod(FringePeriod);
+  source->SetNumberOfCycles(frames - 1);
+  source->SetImageRate(ImageRate);
+  source->UpdateInformation();
+  schedule = *source->GetDescription();
+  const int distinct = std::min(static_cast<int>(schedule.Images.size()), StillImages + CycleImages);
+  std::vector<std::vector<float>> images;
+  for (int i = 0; i < distinct; ++i)
+  {
+    source->UpdateTimeStep(i / ImageRate);
+    auto* pixels = vtkUnsignedCharArray::SafeDownCast(source->GetOutput()->GetPointData()->GetScalars());
+    const int pw = geometry.Projector.Width, ph = geometry.Projector.Height;
+    std::vector<float> image(static_cast<std::size_t>(pw) * ph);
+    for (int v = 0; v < ph; ++v)
+    {
+      for (int u = 0; u < pw; ++u)
+      {
+        image[static_cast<std::size_t>(v) * pw + u] = pixels->GetValue(static_cast<vtkIdType>(ph - 1 - v) * pw + u);
+      }
+    }
+    images.push_back(std::move(image));
+  }
+  return images;
+}
+
+// One frame's rows of the truth tables (articulation, pose, markers, eyelids,
+// expression weight).
+struct FrameTruth
+{
+  std::string Articulation, Pose, Markers, Eyelids, Expression;
+};
+
+// The virtual actor of one sequence and its scanner: where every vertex is
+// at any time, and each 3D frame with its camera images (pattern level) or
+// its scan (scan level), written into the sequence's folders.
+class SequenceFrames
+{
+public:
+  struct Settings
+  {
+    const ParametricHead* Head = nullptr;
+    const std::vector<Triangle>* Triangles = nullptr;
+    const ScannerGeometry* Geometry = nullptr;
+    const CoarticulationModel* Model = nullptr;
+    const UtteranceDraw* Draw = nullptr;
+    std::vector<double> Blinks;
+    std::string Expression; ///< empty: speech
+    bool Patterns = false;
+    const PatternDescription* Schedule = nullptr;
+    const std::vector<std::vector<float>>* ProjectorImages = nullptr;
+    double DepthNoise = 0.0, CameraNoise = 0.0;
+    std::string Folder, TruthFolder; ///< where the images/scans and the truth go
+  };
+  explicit SequenceFrames(Settings settings)
+    : S(std::move(settings))
+  {
+  }
+
+  // The pattern level's still start takes 7 images, not 5: its first 2 come
+  // before the start beep, so that frames f >= 1 start at f / 40 s after it,
+  // as in the scan level.
+  static double ImageTime(int i) { return (i - (StillImages - CycleImages) + 0.5) / ImageRate; }
+
+  // A frame stands for the middle of its fringe images (the time its
+  // geometry shows): images 3-6 of the still start, 0-3 of a cycle.
+  double FrameTime(int f) const
+  {
+    return this->S.Patterns ? ImageTime(FirstImage(f) + (f == 0 ? 3 : 0)) + 1.5 / ImageRate
+                            : (f + 0.5) / rates::ScanFrameRate;
+  }
+
+  // The actor at time t, in camera coordinates.
+  struct Moment
+  {
+    Articulation A;
+    Pose HeadPose;
+    double Closure, Weight;
+    std::vector<Vector3> Camera;
+  };
+  Moment At(double t) const
+  {
+    const UtteranceDraw& d = *this->S.Draw;
+    Moment m;
+    m.A = this->S.Model->Evaluate(t);
+    // Small head motion within the sequence: slow sways of a degree or two.
+    const double yaw = d.SitYaw + 1.5 * std::sin(2 * Pi * 0.31 * t + d.Phase[0]);
+    const double pitch = d.SitPitch + 1.0 * std::sin(2 * Pi * 0.23 * t + d.Phase[1]);
+    const double roll = 0.8 * std::sin(2 * Pi * 0.17 * t + d.Phase[2]);
+    const Vector3 shift = { d.Sit[0] + 2.0 * std::sin(2 * Pi * 0.19 * t + d.Phase[3]), d.Sit[1], d.Sit[2] };
+    m.HeadPose = HeadToCamera(yaw, pitch, roll, shift);
+    m.Closure = EyelidClosureAt(t, this->S.Blinks);
+    // The expression's onset over the second after the neutral one.
+    const bool isExpression = !this->S.Expression.empty();
+    const double onset = std::min(1.0, std::max(0.0, t - StillSeconds));
+    m.Weight = isExpression ? onset * onset * (3 - 2 * onset) : 0.0;
+    const Expression expression = isExpression ? MakeExpression(this->S.Expression, m.Weight) : Expression{};
+    const auto moved = this->S.Head->Articulate(m.A, m.Closure, expression);
+    const Pose& pose = m.HeadPose;
+    m.Camera.resize(moved.size());
+    for (std::size_t i = 0; i < moved.size(); ++i)
+    {
+      for (int r = 0; r < 3; ++r)
+      {
+        m.Camera[i][r] = pose[4 * r] * moved[i][0] + pose[4 * r + 1] * moved[i][1] + pose[4 * r + 2] * moved[i][2] +
+          pose[4 * r + 3];
+      }
+    }
+    return m;
+  }
+
+  // Frame f: its files written, its truth rows returned. Throws on failure.
+  FrameTruth Make(int f) const
+  {
+    const double t = this->FrameTime(f);
+    ScanOptions options;
+    options.DepthNoise = this->S.DepthNoise;
+    options.Seed = this->S.Draw->Style.Seed + static_cast<unsigned>(f);
+    vtkNew<vtkImageData> image;
+    Moment middle;
+    if (this->S.Patterns)
+    {
+      this->WriteCameraImages(f);
+      // The truth frame at the frame's time: no decoded coordinates, those
+      // come from the images.
+      middle = this->At(t);
+      ScanFrameToImage(SimulateScanFrame(this->View(middle), options), image);
+      image->GetPointData()->RemoveArray(names::Coordinates);
+      image->GetPointData()->RemoveArray(names::Valid);
+    }
+    else
+    {
+      middle = this->At(t);
+      ScanFrameToImage(SimulateScanFrame(middle.Camera, *this->S.Triangles, this->S.Head->GetRegions(),
+                         this->S.Head->Albedo(middle.Closure), *this->S.Geometry, options),
+        image);
+    }
+    char name[64];
+    std::snprintf(name, sizeof(name), "scans/frame_%05d.vti", f);
+    WriteScanFrame(image, (this->S.Patterns ? this->S.TruthFolder : this->S.Folder) + "/" + name);
+    return this->Truth(f, t, middle);
+  }
+
+private:
+  SurfaceView View(const Moment& m) const
+  {
+    return ViewSurface(m.Camera, *this->S.Triangles, this->S.Head->GetRegions(), this->S.Head->Albedo(m.Closure),
+      *this->S.Geometry);
+  }
+
+  // Every camera image of frame f at its own time: the face moves between them.
+  void WriteCameraImages(int f) const
+  {
+    const int first = FirstImage(f), last = FirstImage(f + 1);
+    for (int i = first; i < last; ++i)
+    {
+      const Moment m = this->At(ImageTime(i));
+      thread_local SurfaceView view;
+      ViewSurface(m.Camera, *this->S.Triangles, this->S.Head->GetRegions(), this->S.Head->Albedo(m.Closure),
+        *this->S.Geometry, view);
+      CameraOptions camera;
+      camera.Seed = this->S.Draw->Style.Seed * 7919u + static_cast<unsigned>(i);
+      camera.Noise = this->S.CameraNoise;
+      const std::size_t pattern = static_cast<std::size_t>(i < StillImages ? i : StillImages + (i - StillImages) % CycleImages);
+      const auto pixels = RenderCameraImage(view, (*this->S.ProjectorImages)[pattern],
+        this->S.Geometry->Projector.Width, this->S.Geometry->Projector.Height, camera);
+      vtkNew<vtkImageData> png;
+      png->SetDimensions(view.Width, view.Height, 1);
+      vtkNew<vtkUnsignedCharArray> values;
+      values->SetNumberOfTuples(static_cast<vtkIdType>(pixels.size()));
+      std::copy(pixels.begin(), pixels.end(), values->GetPointer(0));
+      png->GetPointData()->SetScalars(values);
+      vtkNew<vtkPNGWriter> writer;
+      writer->SetInputData(png);
+      writer->SetCompressionLevel(1); // noisy images: more compression buys little
+      const std::string file = this->S.Folder + "/patterns/" + this->S.Schedule->Images[static_cast<std::size_t>(i)].File;
+      writer->SetFileName(file.c_str());
+      writer->Write();
+      if (writer->GetErrorCode())
+      {
+        throw std::runtime_error(file + ": cannot write (disk full?)");
+      }
+    }
+  }
+
+  FrameTruth Truth(int f, double t, const Moment& m) const
+  {
+    const ParametricHead& head = *this->S.Head;
+    FrameTruth truth;
+    std::ostringstream row, poseRow, markerRow;
+    row << f << "\t" << Number(t);
+    for (double v : m.A)
+    {
+      row << "\t" << Number(v);
+    }
+    truth.Articulation = row.str() + "\n";
+    poseRow << f << "\t" << Number(t);
+    for (double v : m.HeadPose)
+    {
+      poseRow << "\t" << Number(v);
+    }
+    truth.Pose = poseRow.str() + "\n";
+    for (int k = 0; k < head.GetNumberOfMarkers(); ++k)
+    {
+      const auto& c = m.Camera[static_cast<std::size_t>(head.GetMarkerVertex(k))];
+      markerRow << f << "\t" << Number(t) << "\t" << k << "\t" << head.GetMarkerName(k) << "\t" << head.IsMarkerRigid(k)
+                << "\t" << Number(c[0]) << "\t" << Number(c[1]) << "\t" << Number(c[2]) << "\n";
+    }
+    truth.Markers = markerRow.str();
+    truth.Eyelids = std::to_string(f) + "\t" + Number(t) + "\t" + Number(m.Closure) + "\n";
+    truth.Expression = std::to_string(f) + "\t" + Number(t) + "\t" + Number(m.Weight) + "\n";
+    return truth;
+  }
+
+  Settings S;
+};
+
+// The truth tables of a sequence from its frames' rows.
+void WriteTruthTables(const std::string& folder, const std::vector<FrameTruth>& rows, const std::string& expression)
+{
+  std::string articulation = "frame\ttime", poses = "frame\ttime\tr00\tr01\tr02\ttx\tr10\tr11\tr12\tty\tr20\tr21\tr22\ttz\n";
+  std::string markers = "frame\ttime\tmarker\tname\trigid\tx\ty\tz\n", lids = "frame\ttime\teyelid_closure\n";
+  std::string weights = "frame\ttime\t" + expression + "\n";
+  for (int p = 0; p < NumberOfArticulatoryParameters; ++p)
+  {
+    articulation += std::string("\t") + ArticulatoryParameterName(p);
+  }
+  articulation += "\n";
+  for (const FrameTruth& row : rows)
+  {
+    articulation += row.Articulation;
+    poses += row.Pose;
+    markers += row.Markers;
+    lids += row.Eyelids;
+    weights += row.Expression;
+  }
+  WriteFileAtomically(folder + "/articulation.tsv", articulation);
+  WriteFileAtomically(folder + "/pose.tsv", poses);
+  WriteFileAtomically(folder + "/markers.tsv", markers);
+  WriteFileAtomically(folder + "/eyelids.tsv", lids);
+  if (!expression.empty())
+  {
+    WriteFileAtomically(folder + "/expression.tsv", weights);
+  }
+}
+
+// Audio as a separate recorder hears it: lead, beep, the still second,
+// speech, the end beep after the last frame, room noise (the session's one
+// generator and distribution, `noise`).
+AudioSignal RecordedAudio(const SpokenText& spoken, bool speech, double lead, double scanSeconds, std::mt19937& random,
+  std::normal_distribution<float>& noise)
+{
+  AudioSignal audio;
+  audio.SampleRate = AudioRate;
+  audio.Samples.resize(static_cast<std::size_t>((lead + scanSeconds + 0.6) * AudioRate));
+  for (auto& x : audio.Samples)
+  {
+    x = noise(random);
+  }
+  BeepOptions beep;
+  beep.Frequency = rates::BeepFrequency;
+  beep.Duration = rates::BeepDuration;
+  beep.Ramp = rates::BeepRamp;
+  MixInto(audio, MakeBeep(AudioRate, beep, 0.4), lead);
+  if (speech)
+  {
+    MixInto(audio, Resample(spoken.Audio, AudioRate), lead + StillSeconds);
+  }
+  MixInto(audio, MakeBeep(AudioRate, beep, 0.4), lead + scanSeconds);
+  return audio;
+}
+
+// The session's truth: when the beeps were played, how the utterance was drawn.
+void WriteSessionTruth(const std::string& folder, const UtteranceDraw& d, double scanSeconds, int frames,
+  const std::string& expression)
+{
+  std::ostringstream session;
+  session << "{\n  \"audio_lead\": " << Number(d.Lead) << ",\n  \"start_beep\": " << Number(d.Lead)
+          << ",\n  \"end_beep\": " << Number(d.Lead + scanSeconds) << ",\n  \"frames\": " << frames
+          << ",\n  \"still_seconds\": " << Number(StillSeconds) << ",\n  \"expression\": \"" << expression
+          << "\",\n  \"words_per_minute\": " << d.Voice.WordsPerMinute << ",\n  \"strength\": " << Number(d.Style.Strength)
+          << ",\n  \"jitter\": " << Number(d.Style.Jitter) << ",\n  \"sitting\": {\"yaw\": " << Number(d.SitYaw)
+          << ", \"pitch\": " << Number(d.SitPitch) << ", \"shift\": [" << Number(d.Sit[0]) << ", " << Number(d.Sit[1])
+          << ", " << Number(d.Sit[2]) << "]}\n}\n";
+  WriteFileAtomically(folder + "/session.json", session.str());
+}
+} // namespace
+
+namespace
+{
+// One sequence of the session: what is said (or the expression) and how the
+// scanner records it.
+struct SequenceJob
+{
+  std::string Id, Text, Expression;
+  bool Patterns = false;
+  double DepthNoise = 0.0, CameraNoise = 0.0;
+  std::function<void(double)> Progress; ///< the sequence's share done, 0-1
+};
+
+// Simulates and writes one sequence (its folder and its truth folder, each
+// whole or not at all) into the corpus `out`; returns its 3D frames.
+int SimulateSequence(const SequenceJob& job, const ParametricHead& head, const std::vector<Triangle>& triangles,
+  const ScannerGeometry& geometry, std::mt19937& random, std::normal_distribution<float>& noise, const std::string& out)
+{
+  const std::string& id = job.Id;
+  const std::string& text = job.Text;
+  const std::string& expressionName = job.Expression;
+  const bool isExpression = !expressionName.empty();
+  if (isExpression)
+  {
+    MakeExpression(expressionName); // refuses unknown names before any work
+  }
+  const UtteranceDraw draw = DrawUtterance(random);
+  // An expression sequence is three silent seconds: neutral, onset, held.
+  SpokenText spoken;
+  if (isExpression)
+  {
+    spoken.Audio.SampleRate = AudioRate;
+    spoken.Audio.Samples.assign(static_cast<std::size_t>((3.0 - StillSeconds - TailSeconds) * AudioRate), 0.0f);
+    spoken.Phonemes = { { 0.0, spoken.Audio.GetDuration(), SilenceName } };
+  }
+  else
+  {
+    spoken = SpeakText(text, draw.Voice);
+  }
+  const int frames =
+    static_cast<int>(std::ceil((StillSeconds + spoken.Audio.GetDuration() + TailSeconds) * rates::ScanFrameRate));
+  const bool patterns = job.Patterns;
+  const double scanSeconds = frames / rates::ScanFrameRate;
+  // Phonemes in scanner time: silence for the still second and the tail.
+  const auto phonemes = PlaceSegments(spoken.Phonemes, StillSeconds, scanSeconds);
+  const CoarticulationModel model(phonemes, draw.Style);
+
+  TemporaryFolder sequenceOutput(out + "/sequences/" + id, "vtkSessionSimulator");
+  TemporaryFolder truthOutput(out + "/truth/" + id, "vtkSessionSimulator");
+  const std::string& partial = sequenceOutput.GetPath();
+  const std::string& truthPartial = truthOutput.GetPath();
+  MakeOutputFolder(partial + (patterns ? "/patterns" : "/scans"), "vtkSessionSimulator");
+  PatternDescription schedule;
+  std::vector<std::vector<float>> projectorImages;
+  if (patterns)
+  {
+    MakeOutputFolder(truthPartial + "/scans", "vtkSessionSimulator");
+    projectorImages = ProjectorPatterns(geometry, frames, schedule);
+    WritePatternDescription(schedule, partial + "/patterns/patterns.json");
+  }
+  SequenceFrames::Settings settings;
+  settings.Head = &head;
+  settings.Triangles = &triangles;
+  settings.Geometry = &geometry;
+  settings.Model = &model;
+  settings.Draw = &draw;
+  // About 15 blinks a minute (the still second may hold one as well).
+  settings.Blinks = DrawBlinks(scanSeconds, 15.0, static_cast<unsigned>(random()));
+  settings.Expression = expressionName;
+  settings.Patterns = patterns;
+  settings.Schedule = &schedule;
+  settings.ProjectorImages = &projectorImages;
+  settings.DepthNoise = job.DepthNoise;
+  settings.CameraNoise = job.CameraNoise;
+  settings.Folder = partial;
+  settings.TruthFolder = truthPartial;
+  const SequenceFrames sequence(settings);
+
+  // Frames are independent (each has its own time and seed): threads make
+  // them in batches, and the main thread reports progress between.
+  std::vector<FrameTruth> truth(static_cast<std::size_t>(frames));
+  std::string failure;
+  std::mutex failureMutex;
+  const int batch = 16;
+  for (int first = 0; first < frames; first += batch)
+  {
+    const int last = std::min(frames, first + batch);
+    vtkSMPTools::For(first, last, [&](int begin, int end) {
+      for (int f = begin; f < end; ++f)
+      {
+        try
+        {
+          truth[static_cast<std::size_t>(f)] = sequence.Make(f);
+        }
+        catch (const std::exception& e)
+        {
+          std::lock_guard<std::mutex> guard(failureMutex);
+          failure = e.what();
+        }
+      }
+    });
+    if (!failure.empty())
+    {
+      throw std::runtime_error(failure);
+    }
+    job.Progress(static_cast<double>(last) / frames);
+  }
+  std::vector<CollectionEntry> scanFrames(static_cast<std::size_t>(frames));
+  for (int f = 0; f < frames; ++f)
+  {
+    char name[64];
+    std::snprintf(name, sizeof(name), "scans/frame_%05d.vti", f);
+    scanFrames[static_cast<std::size_t>(f)].Time = f / rates::ScanFrameRate;
+    scanFrames[static_cast<std::size_t>(f)].File = name;
+  }
+  WriteCollection((patterns ? truthPartial : partial) + "/scans.pvd", scanFrames);
+
+  const AudioSignal audio = RecordedAudio(spoken, !isExpression, draw.Lead, scanSeconds, random, noise);
+  WriteAudio(partial + "/audio.wav", audio);
+  if (!isExpression)
+  {
+    WriteFileAtomically(partial + "/transcript.txt", text + "\n");
+  }
+  // Truth, in audio time where it is about the audio.
+  const auto audioPhonemes = PlaceSegments(phonemes, draw.Lead, audio.GetDuration());
+  std::vector<PhonemeSegment> words = spoken.Words;
+  for (auto& w : words)
+  {
+    w.Start += draw.Lead + StillSeconds;
+    w.End += draw.Lead + StillSeconds;
+  }
+  WriteSegments(truthPartial + "/phonemes.tsv", audioPhonemes);
+  WriteSegments(truthPartial + "/words.tsv", words);
+  WriteTruthTables(truthPartial, truth, expressionName);
+  WriteSessionTruth(truthPartial, draw, scanSeconds, frames, expressionName);
+  // Complete: the sequence appears under its name.
+  sequenceOutput.Commit();
+  truthOutput.Commit();
+  return frames;
+}
+} // namespace
+
 bool vtkSessionSimulator::Write()
 {
   using namespace articulate;
@@ -182,372 +653,32 @@ bool vtkSessionSimulator::Write()
     manifest->SetName("simulated");
     manifest->SimulatedOn();
     manifest->SetImageSize(width, height);
-
-    const auto triangles = Triangulate(head.GetCells());
+    const std::vector<Triangle> triangles = Triangulate(head.GetCells());
     std::mt19937 random(this->Seed);
-    std::uniform_real_distribution<double> uniform(0.0, 1.0);
     std::normal_distribution<float> noise(0.0f, 0.001f); // room noise, -60 dBFS
-    const auto n = static_cast<int>(this->Ids.size());
+    const int n = static_cast<int>(this->Ids.size());
     for (int s = 0; s < n; ++s)
     {
-      const std::string& id = this->Ids[static_cast<std::size_t>(s)];
-      const std::string& text = this->Texts[static_cast<std::size_t>(s)];
-      const std::string& expressionName = this->Expressions[static_cast<std::size_t>(s)];
-      const bool isExpression = !expressionName.empty();
-      if (isExpression)
-      {
-        MakeExpression(expressionName); // refuses unknown names before any work
-      }
-      // Per utterance: speaking rate, articulation strength, jitter; the
-      // audio lead; where the actor sits.
-      SpeechVoice voice;
-      voice.WordsPerMinute = static_cast<int>(150 + 40 * uniform(random));
-      UtteranceStyle style;
-      style.Strength = 0.85 + 0.3 * uniform(random);
-      style.Jitter = 0.03;
-      style.Seed = static_cast<unsigned>(random());
-      const double lead = 0.2 + 0.6 * uniform(random);
-      const double sitYaw = 16 * uniform(random) - 8, sitPitch = 10 * uniform(random) - 5;
-      const Vector3 sit = { 40 * uniform(random) - 20, 30 * uniform(random) - 15, 40 * uniform(random) - 20 };
-      const double phase[4] = { 2 * Pi * uniform(random), 2 * Pi * uniform(random), 2 * Pi * uniform(random),
-        2 * Pi * uniform(random) };
-
-      // An expression sequence is three silent seconds: neutral, onset, held.
-      SpokenText spoken;
-      if (isExpression)
-      {
-        spoken.Audio.SampleRate = AudioRate;
-        spoken.Audio.Samples.assign(static_cast<std::size_t>((3.0 - StillSeconds - TailSeconds) * AudioRate), 0.0f);
-        spoken.Phonemes = { { 0.0, spoken.Audio.GetDuration(), SilenceName } };
-      }
-      else
-      {
-        spoken = SpeakText(text, voice);
-      }
-      const int frames = static_cast<int>(std::ceil((StillSeconds + spoken.Audio.GetDuration() + TailSeconds) *
-        rates::ScanFrameRate));
-      const bool patterns = this->Level == PATTERNS;
-      const double scanSeconds = frames / rates::ScanFrameRate;
-      // The pattern level's still start takes 7 images, not 5: its first 2
-      // come before the start beep, so that frames f >= 1 start at f / 40 s
-      // after it, as in the scan level.
-      auto imageTime = [](int i) { return (i - (StillImages - CycleImages) + 0.5) / ImageRate; };
-      // A frame stands for the middle of its fringe images (the time its
-      // geometry shows): images 3-6 of the still start, 0-3 of a cycle.
-      auto frameTime = [patterns, imageTime](int f) {
-        return patterns ? imageTime(FirstImage(f) + (f == 0 ? 3 : 0)) + 1.5 / ImageRate
-                        : (f + 0.5) / rates::ScanFrameRate;
-      };
-      // Phonemes in scanner time: silence for the still second and the tail.
-      const auto phonemes = PlaceSegments(spoken.Phonemes, StillSeconds, scanSeconds);
-      const CoarticulationModel model(phonemes, style);
-      // About 15 blinks a minute (the still second may hold one as well).
-      const auto blinks = DrawBlinks(scanSeconds, 15.0, static_cast<unsigned>(random()));
-
-      const std::string folder = out + "/sequences/" + id;
-      const std::string truthFolder = out + "/truth/" + id;
-      TemporaryFolder sequenceOutput(folder, "vtkSessionSimulator");
-      TemporaryFolder truthOutput(truthFolder, "vtkSessionSimulator");
-      const std::string& partial = sequenceOutput.GetPath();
-      const std::string& truthPartial = truthOutput.GetPath();
-      MakeOutputFolder(partial + (patterns ? "/patterns" : "/scans"), "vtkSessionSimulator");
-      if (patterns)
-      {
-        MakeOutputFolder(truthPartial + "/scans", "vtkSessionSimulator");
-      }
-      // The projector's patterns, each distinct one once (row 0 at the top).
-      PatternDescription schedule;
-      std::vector<std::vector<float>> projectorImages;
-      if (patterns)
-      {
-        vtkNew<vtkStructuredLightPatternSource> source;
-        source->SetProjectorSize(geometry.Projector.Width, geometry.Projector.Height);
-        source->SetPeriod(FringePeriod);
-        source->SetNumberOfCycles(frames - 1);
-        source->SetImageRate(ImageRate);
-        source->UpdateInformation();
-        schedule = *source->GetDescription();
-        const int distinct = std::min(static_cast<int>(schedule.Images.size()), StillImages + CycleImages);
-        for (int i = 0; i < distinct; ++i)
-        {
-          source->UpdateTimeStep(i / ImageRate);
-          auto* pixels = vtkUnsignedCharArray::SafeDownCast(source->GetOutput()->GetPointData()->GetScalars());
-          const int pw = geometry.Projector.Width, ph = geometry.Projector.Height;
-          std::vector<float> image(static_cast<std::size_t>(pw) * ph);
-          for (int v = 0; v < ph; ++v)
-          {
-            for (int u = 0; u < pw; ++u)
-            {
-              image[static_cast<std::size_t>(v) * pw + u] = pixels->GetValue(static_cast<vtkIdType>(ph - 1 - v) * pw + u);
-            }
-          }
-          projectorImages.push_back(std::move(image));
-        }
-        WritePatternDescription(schedule, partial + "/patterns/patterns.json");
-      }
-
-      std::ostringstream articulation, poses, markers, lids;
-      std::vector<CollectionEntry> scanFrames(static_cast<std::size_t>(frames));
-      markers << "frame\ttime\tmarker\tname\trigid\tx\ty\tz\n";
-      lids << "frame\ttime\teyelid_closure\n";
-      articulation << "frame\ttime";
-      for (int p = 0; p < NumberOfArticulatoryParameters; ++p)
-      {
-        articulation << "\t" << ArticulatoryParameterName(p);
-      }
-      articulation << "\n";
-      poses << "frame\ttime\tr00\tr01\tr02\ttx\tr10\tr11\tr12\tty\tr20\tr21\tr22\ttz\n";
-      // Frames are independent (each has its own time and seed): threads
-      // make them in batches, and the main thread reports progress between.
-      std::vector<std::string> articulationRows(static_cast<std::size_t>(frames)),
-        poseRows(static_cast<std::size_t>(frames)), markerRows(static_cast<std::size_t>(frames)),
-        lidRows(static_cast<std::size_t>(frames)), expressionRows(static_cast<std::size_t>(frames));
-      std::string failure;
-      std::mutex failureMutex;
-      // The actor at time t, in camera coordinates.
-      struct Moment
-      {
-        Articulation A;
-        Pose HeadPose;
-        double Closure, Weight;
-        std::vector<Vector3> Camera;
-      };
-      auto momentAt = [&](double t) {
-        Moment m;
-        const Articulation a = model.Evaluate(t);
-        // Small head motion within the sequence: slow sways of a degree or two.
-        const double yaw = sitYaw + 1.5 * std::sin(2 * Pi * 0.31 * t + phase[0]);
-        const double pitch = sitPitch + 1.0 * std::sin(2 * Pi * 0.23 * t + phase[1]);
-        const double roll = 0.8 * std::sin(2 * Pi * 0.17 * t + phase[2]);
-        const Vector3 shift = { sit[0] + 2.0 * std::sin(2 * Pi * 0.19 * t + phase[3]), sit[1], sit[2] };
-        const Pose pose = HeadToCamera(yaw, pitch, roll, shift);
-        const double closure = EyelidClosureAt(t, blinks);
-        // The expression's onset over the second after the neutral one.
-        const double onset = std::min(1.0, std::max(0.0, t - StillSeconds));
-        const double weight = isExpression ? onset * onset * (3 - 2 * onset) : 0.0;
-        const Expression expression = isExpression ? MakeExpression(expressionName, weight) : Expression{};
-        const auto moved = head.Articulate(a, closure, expression);
-        std::vector<Vector3> camera(moved.size());
-        for (std::size_t i = 0; i < moved.size(); ++i)
-        {
-          for (int r = 0; r < 3; ++r)
-          {
-            camera[i][r] = pose[4 * r] * moved[i][0] + pose[4 * r + 1] * moved[i][1] + pose[4 * r + 2] * moved[i][2] +
-              pose[4 * r + 3];
-          }
-        }
-        m.A = a;
-        m.HeadPose = pose;
-        m.Closure = closure;
-        m.Weight = weight;
-        m.Camera = std::move(camera);
-        return m;
-      };
-      auto makeFrame = [&](int f) {
-        const double t = frameTime(f);
-        Moment middle;
-        ScanOptions options;
-        options.DepthNoise = this->DepthNoise;
-        options.Seed = style.Seed + static_cast<unsigned>(f);
-        vtkNew<vtkImageData> image;
-        if (patterns)
-        {
-          // Every camera image at its own time: the face moves between them.
-          const int first = FirstImage(f), last = FirstImage(f + 1);
-          for (int i = first; i < last; ++i)
-          {
-            const double ti = imageTime(i);
-            Moment m = momentAt(ti);
-            thread_local SurfaceView view;
-            ViewSurface(m.Camera, triangles, head.GetRegions(), head.Albedo(m.Closure), geometry, view);
-            CameraOptions camera;
-            camera.Seed = style.Seed * 7919u + static_cast<unsigned>(i);
-            camera.Noise = this->CameraNoise;
-            const auto pixels = RenderCameraImage(view,
-              projectorImages[static_cast<std::size_t>(i < StillImages ? i : StillImages + (i - StillImages) % CycleImages)],
-              geometry.Projector.Width, geometry.Projector.Height, camera);
-            vtkNew<vtkImageData> png;
-            png->SetDimensions(view.Width, view.Height, 1);
-            vtkNew<vtkUnsignedCharArray> values;
-            values->SetNumberOfTuples(static_cast<vtkIdType>(pixels.size()));
-            std::copy(pixels.begin(), pixels.end(), values->GetPointer(0));
-            png->GetPointData()->SetScalars(values);
-            vtkNew<vtkPNGWriter> writer;
-            writer->SetInputData(png);
-            writer->SetCompressionLevel(1); // noisy images: more compression buys little
-            const std::string file = partial + "/patterns/" + schedule.Images[static_cast<std::size_t>(i)].File;
-            writer->SetFileName(file.c_str());
-            writer->Write();
-            if (writer->GetErrorCode())
-            {
-              std::lock_guard<std::mutex> lock(failureMutex);
-              failure = file + ": cannot write (disk full?)";
-            }
-          }
-          // The truth frame at the frame's time: no decoded coordinates,
-          // those come from the images.
-          middle = momentAt(t);
-          ScanFrameToImage(SimulateScanFrame(ViewSurface(middle.Camera, triangles, head.GetRegions(),
-                                               head.Albedo(middle.Closure), geometry),
-                             options),
-            image);
-          image->GetPointData()->RemoveArray(names::Coordinates);
-          image->GetPointData()->RemoveArray(names::Valid);
-        }
-        else
-        {
-          middle = momentAt(t);
-          ScanFrameToImage(SimulateScanFrame(middle.Camera, triangles, head.GetRegions(), head.Albedo(middle.Closure),
-                             geometry, options),
-            image);
-        }
-        const Articulation& a = middle.A;
-        const Pose& pose = middle.HeadPose;
-        const double closure = middle.Closure, weight = middle.Weight;
-        const std::vector<Vector3>& camera = middle.Camera;
-        char name[64];
-        std::snprintf(name, sizeof(name), "scans/frame_%05d.vti", f);
-        const std::string frameFile = (patterns ? truthPartial : partial) + "/" + name;
-        try
-        {
-          WriteScanFrame(image, frameFile);
-        }
-        catch (const std::exception& e)
-        {
-          std::lock_guard<std::mutex> lock(failureMutex);
-          failure = e.what();
-        }
-        std::ostringstream row, poseRow, markerRow;
-        row << f << "\t" << Number(t);
-        for (double v : a)
-        {
-          row << "\t" << Number(v);
-        }
-        articulationRows[static_cast<std::size_t>(f)] = row.str() + "\n";
-        poseRow << f << "\t" << Number(t);
-        for (double v : pose)
-        {
-          poseRow << "\t" << Number(v);
-        }
-        poseRows[static_cast<std::size_t>(f)] = poseRow.str() + "\n";
-        for (int m = 0; m < head.GetNumberOfMarkers(); ++m)
-        {
-          const auto& c = camera[static_cast<std::size_t>(head.GetMarkerVertex(m))];
-          markerRow << f << "\t" << Number(t) << "\t" << m << "\t" << head.GetMarkerName(m) << "\t"
-                    << head.IsMarkerRigid(m) << "\t" << Number(c[0]) << "\t" << Number(c[1]) << "\t"
-                    << Number(c[2]) << "\n";
-        }
-        markerRows[static_cast<std::size_t>(f)] = markerRow.str();
-        lidRows[static_cast<std::size_t>(f)] = std::to_string(f) + "\t" + Number(t) + "\t" + Number(closure) + "\n";
-        expressionRows[static_cast<std::size_t>(f)] = std::to_string(f) + "\t" + Number(t) + "\t" + Number(weight) + "\n";
-      };
-      const int batch = 16;
-      for (int first = 0; first < frames; first += batch)
-      {
-        const int last = std::min(frames, first + batch);
-        vtkSMPTools::For(first, last, [&](int begin, int end) {
-          for (int f = begin; f < end; ++f)
-          {
-            try
-            {
-              makeFrame(f);
-            }
-            catch (const std::exception& e)
-            {
-              std::lock_guard<std::mutex> lock(failureMutex);
-              failure = e.what();
-            }
-          }
-        });
-        if (!failure.empty())
-        {
-          throw std::runtime_error(failure);
-        }
-        double progress = (s + static_cast<double>(last) / frames) / n;
+      SequenceJob job;
+      job.Id = this->Ids[static_cast<std::size_t>(s)];
+      job.Text = this->Texts[static_cast<std::size_t>(s)];
+      job.Expression = this->Expressions[static_cast<std::size_t>(s)];
+      job.Patterns = this->Level == PATTERNS;
+      job.DepthNoise = this->DepthNoise;
+      job.CameraNoise = this->CameraNoise;
+      job.Progress = [this, s, n](double done) {
+        double progress = (s + done) / n;
         this->InvokeEvent(vtkCommand::ProgressEvent, &progress);
-      }
-      for (int f = 0; f < frames; ++f)
-      {
-        char name[64];
-        std::snprintf(name, sizeof(name), "scans/frame_%05d.vti", f);
-        scanFrames[static_cast<std::size_t>(f)].Time = f / rates::ScanFrameRate;
-        scanFrames[static_cast<std::size_t>(f)].File = name;
-        articulation << articulationRows[static_cast<std::size_t>(f)];
-        poses << poseRows[static_cast<std::size_t>(f)];
-        markers << markerRows[static_cast<std::size_t>(f)];
-        lids << lidRows[static_cast<std::size_t>(f)];
-      }
-      WriteCollection((patterns ? truthPartial : partial) + "/scans.pvd", scanFrames);
-
-      // Audio as a separate recorder hears it: lead, beep, the still second,
-      // speech, the end beep after the last frame, room noise.
-      AudioSignal audio;
-      audio.SampleRate = AudioRate;
-      audio.Samples.resize(static_cast<std::size_t>((lead + scanSeconds + 0.6) * AudioRate));
-      for (auto& x : audio.Samples)
-      {
-        x = noise(random);
-      }
-      BeepOptions beep;
-      beep.Frequency = rates::BeepFrequency;
-      beep.Duration = rates::BeepDuration;
-      beep.Ramp = rates::BeepRamp;
-      MixInto(audio, MakeBeep(AudioRate, beep, 0.4), lead);
-      if (!isExpression)
-      {
-        MixInto(audio, Resample(spoken.Audio, AudioRate), lead + StillSeconds);
-      }
-      MixInto(audio, MakeBeep(AudioRate, beep, 0.4), lead + scanSeconds);
-      WriteAudio(partial + "/audio.wav", audio);
-      if (!isExpression)
-      {
-        WriteFileAtomically(partial + "/transcript.txt", text + "\n");
-      }
-
-      // Truth, in audio time where it is about the audio.
-      const auto audioPhonemes = PlaceSegments(phonemes, lead, audio.GetDuration());
-      std::vector<PhonemeSegment> words = spoken.Words;
-      for (auto& w : words)
-      {
-        w.Start += lead + StillSeconds;
-        w.End += lead + StillSeconds;
-      }
-      WriteSegments(truthPartial + "/phonemes.tsv", audioPhonemes);
-      WriteSegments(truthPartial + "/words.tsv", words);
-      WriteFileAtomically(truthPartial + "/articulation.tsv", articulation.str());
-      WriteFileAtomically(truthPartial + "/pose.tsv", poses.str());
-      WriteFileAtomically(truthPartial + "/markers.tsv", markers.str());
-      WriteFileAtomically(truthPartial + "/eyelids.tsv", lids.str());
-      if (isExpression)
-      {
-        std::string table = "frame\ttime\t" + expressionName + "\n";
-        for (const auto& row : expressionRows)
-        {
-          table += row;
-        }
-        WriteFileAtomically(truthPartial + "/expression.tsv", table);
-      }
-      std::ostringstream session;
-      session << "{\n  \"audio_lead\": " << Number(lead) << ",\n  \"start_beep\": " << Number(lead)
-              << ",\n  \"end_beep\": " << Number(lead + scanSeconds) << ",\n  \"frames\": " << frames
-              << ",\n  \"still_seconds\": " << Number(StillSeconds) << ",\n  \"expression\": \""
-              << expressionName << "\",\n  \"words_per_minute\": "
-              << voice.WordsPerMinute << ",\n  \"strength\": " << Number(style.Strength)
-              << ",\n  \"jitter\": " << Number(style.Jitter) << ",\n  \"sitting\": {\"yaw\": " << Number(sitYaw)
-              << ", \"pitch\": " << Number(sitPitch) << ", \"shift\": [" << Number(sit[0]) << ", "
-              << Number(sit[1]) << ", " << Number(sit[2]) << "]}\n}\n";
-      WriteFileAtomically(truthPartial + "/session.json", session.str());
-
-      // Complete: the sequence appears under its name.
-      sequenceOutput.Commit();
-      truthOutput.Commit();
+      };
+      const int frames = SimulateSequence(job, head, triangles, geometry, random, noise, out);
+      const std::string& id = job.Id;
       const int index = manifest->AddSequence(id, frames);
       if (index < 0)
       {
         throw std::runtime_error("sequence id '" + id + "' is used twice or not a plain name");
       }
-      manifest->SetSequenceText(index, text);
-      if (isExpression)
+      manifest->SetSequenceText(index, this->Texts[static_cast<std::size_t>(s)]);
+      if (!this->Expressions[static_cast<std::size_t>(s)].empty())
       {
         manifest->SetSequenceKind(index, "expression");
       }
@@ -570,6 +701,7 @@ bool vtkSessionSimulator::Write()
   }
   return true;
 }
+
 
 void vtkSessionSimulator::PrintSelf(ostream& os, vtkIndent indent)
 {
