@@ -10,20 +10,30 @@ set(classes
 vtk_module_add_module(Articulate::Preprocessing
   CLASSES ${classes}
   SOURCES
+    AbsoluteOrientation.cxx
+    HoleFilling.cxx
+    LipstickSearch.cxx
     MarkerTable.cxx
     MarkerTracking.cxx
+    MouthInterior.cxx
+    RegionLabelling.cxx
     RigidHeadAlignmentICP.cxx
     ScanFrameArrays.cxx
-    ScanPreprocessing.cxx
+    StripeSmoothing.cxx
   NOWRAP_HEADERS
+    AbsoluteOrientation.h
+    HoleFilling.h
+    LipstickSearch.h
     MarkerTable.h
     MarkerTracking.h
+    MouthInterior.h
+    RegionLabelling.h
     RigidHeadAlignmentICP.h
     ScanFrameArrays.h
-    ScanPreprocessing.h)
+    StripeSmoothing.h)
 vtk_module_link(Articulate::Preprocessing PRIVATE Eigen3::Eigen)
 # The pixel loops vectorize only where both sides of a select may be computed.
-set_source_files_properties(ScanPreprocessing.cxx PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
+set_source_files_properties(HoleFilling.cxx LipstickSearch.cxx MouthInterior.cxx RegionLabelling.cxx StripeSmoothing.cxx PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
 # PCL's ICP for the optional refinement of the rigid alignment. Its CMake
 # package would find VTK again (see Acquisition's tests): the headers and
 # the libraries are enough.

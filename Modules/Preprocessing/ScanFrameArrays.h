@@ -3,8 +3,9 @@
  * @brief A scan frame's arrays as plain vectors for the Preprocessing kernels, and back.
  *
  * The filters of the module copy the input frame, take `Coordinates` apart
- * into x, y, z images, `Valid` and `Texture`, run a kernel of
- * ScanPreprocessing.h, and put the results back into the copy. Errors
+ * into x, y, z images, `Valid` and `Texture`, run a kernel (HoleFilling.h,
+ * MouthInterior.h, StripeSmoothing.h), and put the results back into the
+ * copy. Errors
  * (a frame without these arrays) are std::runtime_error.
  */
 #ifndef ScanFrameArrays_h

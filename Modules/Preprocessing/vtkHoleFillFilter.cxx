@@ -1,7 +1,8 @@
 #include "vtkHoleFillFilter.h"
 
+#include "HoleFilling.h"
+#include "RegionLabelling.h"
 #include "ScanFrameArrays.h"
-#include "ScanPreprocessing.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"

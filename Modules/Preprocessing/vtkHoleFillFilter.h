@@ -11,7 +11,7 @@
  * KernelSize taps and integrate it again, so that the flat filling is pushed
  * out until it continues the surrounding surface (Fig. 7.4). Only filled
  * pixels change; they become valid and are marked in the `Filled` array.
- * The kernel is in ScanPreprocessing.h.
+ * The kernel is in HoleFilling.h.
  */
 #ifndef vtkHoleFillFilter_h
 #define vtkHoleFillFilter_h

@@ -1,11 +1,11 @@
 #include "vtkRigidHeadAlignment.h"
 
+#include "AbsoluteOrientation.h"
 #include "ArticulateArrayNames.h"
 #include "ArticulateTSV.h"
 #include "MarkerTable.h"
 #include "PhonemeSegmentFormats.h"
 #include "RigidHeadAlignmentICP.h"
-#include "ScanPreprocessing.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"

@@ -1,7 +1,7 @@
 #include "vtkStripeSmoothingFilter.h"
 
 #include "ScanFrameArrays.h"
-#include "ScanPreprocessing.h"
+#include "StripeSmoothing.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"

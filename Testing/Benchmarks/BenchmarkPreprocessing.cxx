@@ -15,8 +15,11 @@
 //
 //   ArticulatePreprocessingBenchmark WORK_DIR [reuse [HOLE_BORDER_WIDTH [depth|texture]]]
 #include "ArticulateArrayNames.h"
+#include "HoleFilling.h"
+#include "MouthInterior.h"
 #include "ParametricHead.h"
-#include "ScanPreprocessing.h"
+#include "RegionLabelling.h"
+#include "StripeSmoothing.h"
 #include "vtkDataArray.h"
 #include "vtkHoleFillFilter.h"
 #include "vtkImageData.h"

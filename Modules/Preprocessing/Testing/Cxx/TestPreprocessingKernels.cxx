@@ -5,10 +5,16 @@
 // does not wipe it); holes enclosed by the face and not the background; the
 // filler on a plane (exact) and a sphere (better than linear filling, within
 // a stated bound); bad sizes refused.
+#include "AbsoluteOrientation.h"
 #include "ArticulateTestCheck.h"
-#include "ScanPreprocessing.h"
+#include "HoleFilling.h"
+#include "LipstickSearch.h"
+#include "MouthInterior.h"
+#include "RegionLabelling.h"
+#include "StripeSmoothing.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -242,6 +248,66 @@ int TestPreprocessingKernels(int, char*[])
       refused = std::string(e.what()).find("a mask of 10 pixels for an image of 80x60") != std::string::npos;
     }
     ARTICULATE_CHECK(failures, refused, "a mask of the wrong size");
+  }
+  {
+    // The lipstick search: a face of 120 x 100 valid pixels, its light
+    // falling off from left to right (80 -> 40 grey) so that no absolute
+    // threshold separates lips and skin; lips twice as bright as the skin
+    // around them, a bar of 40 x 6 in the lower middle; a marker dot as
+    // bright beside them. Rows are upright: the mouth is near row 0.
+    const int w = 160, h = 120;
+    std::vector<float> texture(static_cast<std::size_t>(w) * h, 0.0f);
+    std::vector<std::uint8_t> valid(texture.size(), 0);
+    for (int j = 10; j < 110; ++j)
+      for (int i = 20; i < 140; ++i)
+      {
+        const std::size_t k = static_cast<std::size_t>(j) * w + i;
+        valid[k] = 1;
+        const float skin = 80.0f - 40.0f * (i - 20) / 120.0f;
+        const bool lips = i >= 60 && i < 100 && j >= 20 && j < 26;
+        const bool marker = i >= 52 && i < 56 && j >= 38 && j < 42; // inside the search box
+        texture[k] = (lips || marker) ? 2.0f * skin : skin;
+      }
+    bool found = false;
+    const auto region = FindLipstickRegion(texture, valid, w, h, {}, &found);
+    // The lips' box 60-99 x 20-25, grown by 40 / 4 + 1 = 11 on every side.
+    ARTICULATE_CHECK(failures, found && region == (std::array<int, 4>{ { 49, 110, 9, 36 } }),
+      "lipstick region " << region[0] << "-" << region[1] << " x " << region[2] << "-" << region[3]);
+    for (std::size_t k = 0; k < texture.size(); ++k)
+    {
+      texture[k] = valid[k] ? 80.0f - 40.0f * (static_cast<int>(k % w) - 20) / 120.0f : 0.0f;
+    }
+    const auto none = FindLipstickRegion(texture, valid, w, h, {}, &found);
+    // No lipstick: the search box, the face's middle half in width, its lowest 2/5.
+    ARTICULATE_CHECK(failures, !found && none == (std::array<int, 4>{ { 50, 109, 10, 50 } }),
+      "without lipstick " << none[0] << "-" << none[1] << " x " << none[2] << "-" << none[3]);
+    // The cavity: removed pixels and the invalid ones joined to them, not a
+    // hole that reaches the region's border.
+    std::vector<std::uint8_t> removed(texture.size(), 0), open = valid;
+    const int roi[4] = { 40, 119, 10, 50 };
+    for (int j = 20; j < 26; ++j)
+      for (int i = 70; i < 90; ++i)
+      {
+        removed[static_cast<std::size_t>(j) * w + i] = i < 80;
+        open[static_cast<std::size_t>(j) * w + i] = i < 80; // the right half invalid, joined to the removed
+      }
+    for (int j = 30; j < 51; ++j)
+    {
+      removed[static_cast<std::size_t>(j) * w + 100] = 1; // a removed line touching the region's top
+      open[static_cast<std::size_t>(j) * w + 101] = 0;    // and an invalid line beside it
+    }
+    const auto cavity = MouthCavityRegion(removed, open, roi, w, h);
+    long inside = 0, line = 0, beside = 0;
+    for (int j = 20; j < 26; ++j)
+      for (int i = 70; i < 90; ++i)
+        inside += cavity[static_cast<std::size_t>(j) * w + i];
+    for (int j = 30; j < 51; ++j)
+    {
+      line += cavity[static_cast<std::size_t>(j) * w + 100];
+      beside += cavity[static_cast<std::size_t>(j) * w + 101];
+    }
+    ARTICULATE_CHECK(failures, inside == 120 && line == 21 && beside == 0,
+      "cavity: " << inside << " of 120 inside, " << line << " of 21 removed, " << beside << " leaking pixels");
   }
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }

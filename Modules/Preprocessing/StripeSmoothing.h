@@ -1,0 +1,24 @@
+/**
+ * @file StripeSmoothing.h
+ * @brief Stripe smoothing (thesis 7.2): a horizontal binomial filter over the valid pixels.
+ *
+ * Plain C++ kernel of the Preprocessing module: against the residue of the
+ * projected fringes, which run along the image's columns.
+ */
+#ifndef StripeSmoothing_h
+#define StripeSmoothing_h
+
+#include "ArticulatePreprocessingModule.h" // For export macro
+
+#include <cstdint> // For uint8_t
+#include <vector>  // For std::vector
+
+namespace articulate
+{
+/// Horizontal binomial smoothing of the valid pixels (invalid neighbours left
+/// out and the weights renormalized), `passes` times.
+ARTICULATEPREPROCESSING_EXPORT void SmoothRows(std::vector<float>& values, const std::vector<std::uint8_t>& valid,
+  int width, int height, int kernelSize, int passes);
+} // namespace articulate
+
+#endif
