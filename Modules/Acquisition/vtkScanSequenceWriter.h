@@ -71,6 +71,13 @@ public:
 
   /// Frames left out by the last Write: (frame index, reason).
   const std::vector<std::pair<int, std::string>>& GetDroppedFrames() const { return this->DroppedFrames; }
+  ///@{
+  /// The same for Python and other wrapped languages: how many, and the i-th's
+  /// frame index and reason.
+  int GetNumberOfDroppedFrames() const { return static_cast<int>(this->DroppedFrames.size()); }
+  int GetDroppedFrameIndex(int i) const { return this->DroppedFrames.at(static_cast<std::size_t>(i)).first; }
+  std::string GetDroppedFrameReason(int i) const { return this->DroppedFrames.at(static_cast<std::size_t>(i)).second; }
+  ///@}
 
   vtkGetCharFromStdStringMacro(ErrorMessage);
 

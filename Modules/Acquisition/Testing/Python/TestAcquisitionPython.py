@@ -154,6 +154,24 @@ problems = [check.GetProblem(i) for i in range(check.GetNumberOfProblems())] if 
 if len(problems) != 2 or not any("frame_00002.vti" in p for p in problems) or not any("ghost" in p and "no folder" in p for p in problems):
     failures.append("the damaged corpus: %r" % problems)
 
+# A camera image missing: its frame is dropped, and Python reads which and why.
+patterns = json.load(open(os.path.join(out, "sequences", "s1", "patterns", "patterns.json")))
+lost = [image for image in patterns["images"] if image.get("frame") == 5]
+if lost:
+    os.remove(os.path.join(out, "sequences", "s1", "patterns", lost[0]["file"]))
+dropper = articulate.vtkPhaseShiftReader()
+dropper.SetDescriptionFileName(os.path.join(out, "sequences", "s1", "patterns", "patterns.json"))
+dropped = articulate.vtkScanSequenceWriter()
+dropped.SetInputConnection(dropper.GetOutputPort())
+dropped.SetFileName(os.path.join(out, "dropped.pvd"))
+dropper.AddObserver("ErrorEvent", lambda *args: None)
+dropper.AddObserver("WarningEvent", lambda *args: None)
+dropper.GetExecutive().AddObserver("ErrorEvent", lambda *args: None)
+if not dropped.Write() or dropped.GetNumberOfDroppedFrames() != 1 or dropped.GetDroppedFrameIndex(0) != 5 \
+        or not lost or lost[0]["file"] not in dropped.GetDroppedFrameReason(0):
+    failures.append("a missing image: %r, %d dropped %s" % (dropped.GetErrorMessage(), dropped.GetNumberOfDroppedFrames(),
+                    [dropped.GetDroppedFrameReason(i) for i in range(dropped.GetNumberOfDroppedFrames())]))
+
 print("frame %d: %d skin pixels, median depth error %.3f mm" % (frame, len(errors), median))
 if failures:
     print("\n".join(failures))
