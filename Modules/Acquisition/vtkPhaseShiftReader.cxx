@@ -383,7 +383,7 @@ int vtkPhaseShiftReader::RequestData(
   {
     none.Texture.assign(n, 0.0f);
     vtkNew<vtkStringArray> reason;
-    reason->SetName("DropReason");
+    reason->SetName(articulate::names::DropReason);
     reason->InsertNextValue(this->LastDropReason);
     output->GetFieldData()->AddArray(reason);
   }

@@ -1,5 +1,6 @@
 #include "vtkScanSequenceWriter.h"
 
+#include "ArticulateArrayNames.h"
 #include "ScanFrameFile.h"
 
 #include "ArticulateCollectionFile.h"
@@ -97,7 +98,7 @@ bool vtkScanSequenceWriter::Write()
       vtkImageData* frame =
         updated ? vtkImageData::SafeDownCast(producer->GetOutputDataObject(connection->GetIndex())) : nullptr;
       vtkStringArray* reason =
-        frame ? vtkStringArray::SafeDownCast(frame->GetFieldData()->GetAbstractArray("DropReason")) : nullptr;
+        frame ? vtkStringArray::SafeDownCast(frame->GetFieldData()->GetAbstractArray(articulate::names::DropReason)) : nullptr;
       if (!frame || frame->GetNumberOfPoints() == 0 || reason)
       {
         if (!this->AllowDroppedFrames)

@@ -33,6 +33,16 @@ constexpr const char* Marker = "Marker";
 // Truth arrays of simulated data.
 constexpr const char* TrueCoordinates = "TrueCoordinates";
 constexpr const char* TrueCorrespondence = "TrueCorrespondence";
+/// The face region of each pixel (simulated truth: skin, lips, ..., teeth, tongue, cavity).
+constexpr const char* TrueRegion = "TrueRegion";
+/// 1 where the projector's light does not reach the pixel (simulated truth).
+constexpr const char* Shadow = "Shadow";
+// Field data.
+/// Why a frame of a sequence could not be made (a string; the frame is empty).
+constexpr const char* DropReason = "DropReason";
+/// A simulated person's face shape (FaceShape.h JSON) and landmark map (JSON).
+constexpr const char* FaceShape = "FaceShape";
+constexpr const char* LandmarkMap = "LandmarkMap";
 
 // Cylindrical map over (phi, h), Eqs. 8.1-8.2.
 /// r = sqrt(x^2 + y^2) around the head's vertical axis (Eq. 8.1).

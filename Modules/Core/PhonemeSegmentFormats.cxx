@@ -571,6 +571,23 @@ std::string FormatTextGrid(const std::vector<PhonemeSegment>& segments, const Se
 }
 
 // ---------------------------------------------------------------- line formats
+
+namespace
+{
+// A segment's confidence column: a number from 0 to 1.
+void ParseConfidence(const std::string& field, PhonemeSegment& s, const std::string& source, int lineNumber)
+{
+  if (!ParseNumber(field, s.Confidence))
+  {
+    throw SegmentFormatError(source, lineNumber, "confidence '" + field + "' is not a number");
+  }
+  if (!(s.Confidence >= 0.0 && s.Confidence <= 1.0))
+  {
+    throw SegmentFormatError(source, lineNumber, "confidence " + field + " is not between 0 and 1");
+  }
+}
+} // namespace
+
 std::vector<PhonemeSegment> ParseTSV(const std::string& text, const std::string& source)
 {
   std::vector<PhonemeSegment> segments;
@@ -624,13 +641,9 @@ std::vector<PhonemeSegment> ParseTSV(const std::string& text, const std::string&
       throw SegmentFormatError(source, lineNumber, "no phoneme after the times (truncated?)");
     }
     s.Label = fields[2];
-    if (fields.size() > 3 && !fields[3].empty() && !ParseNumber(fields[3], s.Confidence))
+    if (fields.size() > 3 && !fields[3].empty())
     {
-      throw SegmentFormatError(source, lineNumber, "confidence '" + fields[3] + "' is not a number");
-    }
-    if (fields.size() > 3 && !fields[3].empty() && !(s.Confidence >= 0.0 && s.Confidence <= 1.0))
-    {
-      throw SegmentFormatError(source, lineNumber, "confidence " + fields[3] + " is not between 0 and 1");
+      ParseConfidence(fields[3], s, source, lineNumber);
     }
     segments.push_back(s);
   }
@@ -668,13 +681,9 @@ std::vector<PhonemeSegment> ParseCTM(const std::string& text, const std::string&
     }
     s.End = s.Start + duration;
     s.Label = f[4];
-    if (f.size() > 5 && !ParseNumber(f[5], s.Confidence))
+    if (f.size() > 5)
     {
-      throw SegmentFormatError(source, lineNumber, "confidence '" + f[5] + "' is not a number");
-    }
-    if (f.size() > 5 && !(s.Confidence >= 0.0 && s.Confidence <= 1.0))
-    {
-      throw SegmentFormatError(source, lineNumber, "confidence " + f[5] + " is not between 0 and 1");
+      ParseConfidence(f[5], s, source, lineNumber);
     }
     segments.push_back(s);
   }

@@ -161,7 +161,7 @@ IdentityBasis IdentityBasisOf(vtkPolyData* model)
   {
     throw std::runtime_error("the identity model has no surface (no polygons)");
   }
-  auto* map = vtkStringArray::SafeDownCast(model->GetFieldData()->GetAbstractArray("LandmarkMap"));
+  auto* map = vtkStringArray::SafeDownCast(model->GetFieldData()->GetAbstractArray(articulate::names::LandmarkMap));
   if (!map || map->GetNumberOfValues() < 1)
   {
     throw std::runtime_error("not an identity model (no LandmarkMap field data; see articulate identity-model)");
@@ -250,7 +250,7 @@ std::string LandmarkMapText(vtkPolyData* mesh, const std::string& file, const st
     text << in.rdbuf();
     return text.str();
   }
-  auto* map = mesh ? vtkStringArray::SafeDownCast(mesh->GetFieldData()->GetAbstractArray("LandmarkMap")) : nullptr;
+  auto* map = mesh ? vtkStringArray::SafeDownCast(mesh->GetFieldData()->GetAbstractArray(articulate::names::LandmarkMap)) : nullptr;
   if (!map || map->GetNumberOfValues() < 1 || map->GetValue(0).empty())
   {
     throw std::runtime_error(what + " has no landmark map (give one: a JSON map of its mouth corners, lip centres, "

@@ -135,7 +135,7 @@ int vtkIdentityModel::RequestData(vtkInformation*, vtkInformationVector** inputV
     }
     articulate::BasisToPolyData(basis, {}, training, surface, output);
     vtkNew<vtkStringArray> landmarks;
-    landmarks->SetName("LandmarkMap");
+    landmarks->SetName(articulate::names::LandmarkMap);
     landmarks->InsertNextValue(map);
     output->GetFieldData()->AddArray(landmarks);
   }

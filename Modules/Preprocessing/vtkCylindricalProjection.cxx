@@ -214,8 +214,8 @@ int vtkCylindricalProjection::RequestData(
       }
       output->GetFieldData()->AddArray(array);
     };
-    addField("AxisOrigin", { origin.x(), origin.y(), origin.z() });
-    addField("AxisDirection", { axis.x(), axis.y(), axis.z() });
+    addField(articulate::names::AxisOrigin, { origin.x(), origin.y(), origin.z() });
+    addField(articulate::names::AxisDirection, { axis.x(), axis.y(), axis.z() });
     addField("PhiRange", { this->PhiRange[0], this->PhiRange[1] });
     addField("HeightRange", { h0, h1 });
   }

@@ -85,7 +85,7 @@ int vtkCorrespondenceResampler::RequestData(vtkInformation*, vtkInformationVecto
         std::to_string(flow.Width) + "x" + std::to_string(flow.Height) + ") and the reference map (" +
         std::to_string(ref.Width) + "x" + std::to_string(ref.Height) + ") must be the same size");
     }
-    const std::vector<double> origin = Field(frame, "AxisOrigin", 3), direction = Field(frame, "AxisDirection", 3);
+    const std::vector<double> origin = Field(frame, articulate::names::AxisOrigin, 3), direction = Field(frame, articulate::names::AxisDirection, 3);
     const std::vector<double> phiRange = Field(frame, "PhiRange", 2), heightRange = Field(frame, "HeightRange", 2);
     // The projection's frame (vtkCylindricalProjection): e2 towards the camera, e1 = axis x e2.
     const Eigen::Vector3d axis = Eigen::Vector3d(direction[0], direction[1], direction[2]).normalized();

@@ -86,8 +86,8 @@ void ScanFrameToImage(const ScanFrame& frame, vtkImageData* image)
   AddArray<vtkFloatArray>(image, names::Coordinates, 3, frame.Coordinates);
   AddArray<vtkFloatArray>(image, names::TrueCoordinates, 3, frame.TrueCoordinates);
   AddArray<vtkFloatArray>(image, names::TrueCorrespondence, 3, frame.TrueCorrespondence);
-  AddArray<vtkUnsignedCharArray>(image, "TrueRegion", 1, frame.TrueRegion);
-  AddArray<vtkUnsignedCharArray>(image, "Shadow", 1, frame.Shadow);
+  AddArray<vtkUnsignedCharArray>(image, articulate::names::TrueRegion, 1, frame.TrueRegion);
+  AddArray<vtkUnsignedCharArray>(image, articulate::names::Shadow, 1, frame.Shadow);
   image->GetPointData()->SetActiveScalars(names::Texture);
 }
 

@@ -93,8 +93,8 @@ int vtkParametricHeadSource::RequestData(
   output->GetPointData()->AddArray(region);
   output->GetPointData()->AddArray(albedoArray);
   output->GetPointData()->AddArray(marker);
-  for (const auto& entry : { std::make_pair("FaceShape", head.GetShape().ToJSON()),
-         std::make_pair("LandmarkMap", this->FaceFileName.empty() ? head.LandmarkMap() : std::string()) })
+  for (const auto& entry : { std::make_pair(articulate::names::FaceShape, head.GetShape().ToJSON()),
+         std::make_pair(articulate::names::LandmarkMap, this->FaceFileName.empty() ? head.LandmarkMap() : std::string()) })
   {
     if (!entry.second.empty())
     {

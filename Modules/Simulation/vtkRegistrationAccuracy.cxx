@@ -136,7 +136,7 @@ bool vtkRegistrationAccuracy::Run()
     vtkDataArray* coordinates = decoded->GetOutput()->GetPointData()->GetArray(names::Coordinates);
     vtkDataArray* valid = decoded->GetOutput()->GetPointData()->GetArray(names::Valid);
     vtkDataArray* rest = referenceTruth->GetOutput()->GetPointData()->GetArray(names::TrueCorrespondence);
-    vtkDataArray* region = referenceTruth->GetOutput()->GetPointData()->GetArray("TrueRegion");
+    vtkDataArray* region = referenceTruth->GetOutput()->GetPointData()->GetArray(articulate::names::TrueRegion);
     if (!coordinates || !valid || !rest || !region)
     {
       throw std::runtime_error(this->Corpus + ": the reference frame has no Coordinates or truth");
@@ -209,7 +209,7 @@ bool vtkRegistrationAccuracy::Run()
         vtkPointData* data = truth->GetOutput()->GetPointData();
         vtkDataArray* correspondence = data->GetArray(names::TrueCorrespondence);
         vtkDataArray* where = data->GetArray(names::TrueCoordinates);
-        vtkDataArray* seen = data->GetArray("TrueRegion");
+        vtkDataArray* seen = data->GetArray(articulate::names::TrueRegion);
         if (!correspondence || !where || !seen)
         {
           throw std::runtime_error(TruthOf(this->Corpus, id) + ": frame " + std::to_string(f) + " has no truth");

@@ -36,8 +36,8 @@ void ScanErrors::Add(vtkImageData* decodedFrame, vtkImageData* truthFrame, doubl
   vtkDataArray* c = decoded->GetArray(names::Coordinates);
   vtkDataArray* v = decoded->GetArray(names::Valid);
   vtkDataArray* q = real->GetArray(names::TrueCoordinates);
-  vtkDataArray* region = real->GetArray("TrueRegion");
-  vtkDataArray* shadow = real->GetArray("Shadow");
+  vtkDataArray* region = real->GetArray(articulate::names::TrueRegion);
+  vtkDataArray* shadow = real->GetArray(articulate::names::Shadow);
   if (!c || !v)
   {
     throw std::runtime_error("the scan has no Coordinates and Valid");

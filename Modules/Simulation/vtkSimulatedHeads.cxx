@@ -1,6 +1,7 @@
 #include "vtkSimulatedHeads.h"
 
 #include "ArticulateAlgorithmErrors.h"
+#include "ArticulateArrayNames.h"
 #include "ArticulateAtomicFile.h"
 #include "vtkCommand.h"
 #include "vtkFieldData.h"
@@ -58,10 +59,10 @@ bool vtkSimulatedHeads::Write()
       {
         throw std::runtime_error(this->OutputDirectory + name + ".vtp: cannot write (disk full?)");
       }
-      WriteFileAtomically(output.GetPath() + name + ".face-shape.json", FieldString(head->GetOutput(), "FaceShape"));
+      WriteFileAtomically(output.GetPath() + name + ".face-shape.json", FieldString(head->GetOutput(), articulate::names::FaceShape));
       if (i == 0)
       {
-        WriteFileAtomically(output.GetPath() + "/landmarks.json", FieldString(head->GetOutput(), "LandmarkMap"));
+        WriteFileAtomically(output.GetPath() + "/landmarks.json", FieldString(head->GetOutput(), articulate::names::LandmarkMap));
       }
       double progress = (i + 1.0) / this->NumberOfHeads;
       this->InvokeEvent(vtkCommand::ProgressEvent, &progress);
