@@ -153,6 +153,130 @@ void CheckRegisteredSequences(const std::string& corpus, const articulate::Regis
 }
 } // namespace
 
+namespace
+{
+// The sequences a model is made from: the speech sequences, the
+// registration's reference first (its first frame is the grid the model is
+// drawn on); the expression sequences apart: they are kept out of the model
+// and become expression vectors beside it (thesis 8.5).
+struct ModelledSequences
+{
+  std::vector<std::string> Speech, Expressions;
+};
+
+ModelledSequences SelectSequences(
+  const std::string& corpus, vtkCorpusManifest* manifest, const articulate::RegistrationSummary& registration)
+{
+  using namespace articulate;
+  ModelledSequences s;
+  for (int i = 0; i < manifest->GetNumberOfSequences(); ++i)
+  {
+    const std::string id = manifest->GetSequenceId(i);
+    const bool registered = registration.Find(id) && Exists(layout::RegisteredFrames(corpus, id));
+    if (manifest->GetSequenceKind(i) == "expression")
+    {
+      if (registered)
+      {
+        s.Expressions.push_back(id);
+      }
+      continue;
+    }
+    if (!registered)
+    {
+      throw std::runtime_error(layout::RegisteredFrames(corpus, id) + ": sequence " + id +
+        " is not registered (articulate register " + corpus + " first)");
+    }
+    s.Speech.insert(id == registration.ReferenceSequence ? s.Speech.begin() : s.Speech.end(), id);
+  }
+  if (s.Speech.empty())
+  {
+    throw std::runtime_error(corpus + ": no speech sequence to model");
+  }
+  return s;
+}
+
+// The model folder may not be, or hold, what it is made from.
+void CheckModelOutput(const std::string& out, const std::string& corpus, const ModelledSequences& s)
+{
+  using namespace articulate;
+  std::vector<std::string> inputs{ layout::Manifest(corpus), layout::RegistrationSummary(corpus) };
+  for (const std::string& id : s.Speech)
+  {
+    inputs.push_back(FolderOfFile(layout::RegisteredFrames(corpus, id)));
+    inputs.push_back(layout::Labels(corpus, id));
+  }
+  for (const std::string& id : s.Expressions)
+  {
+    inputs.push_back(FolderOfFile(layout::RegisteredFrames(corpus, id)));
+  }
+  CheckOutputAgainstInputs(out, inputs);
+}
+
+// The speech sequences with frames to learn from (a sequence whose every
+// frame the registration flagged is left out), and their labels.
+struct OpenedSequences
+{
+  std::vector<vtkSmartPointer<vtkRegisteredMeshReader>> Readers;
+  std::vector<vtkSmartPointer<vtkTable>> Labels;
+  std::vector<std::string> Used, LeftOut;
+  long FlaggedFrames = 0, ProjectedFrames = 0;
+};
+
+OpenedSequences OpenSequences(const std::string& corpus, const std::vector<std::string>& ids)
+{
+  using namespace articulate;
+  OpenedSequences o;
+  for (const std::string& id : ids)
+  {
+    auto reader = vtkSmartPointer<vtkRegisteredMeshReader>::New();
+    reader->SetFileName(layout::RegisteredFrames(corpus, id).c_str());
+    QuietMessages(reader);
+    reader->UpdateInformation();
+    ThrowReaderErrors({ reader });
+    o.FlaggedFrames += reader->GetNumberOfFlaggedFrames();
+    if (reader->GetNumberOfFrames() == 0)
+    {
+      o.LeftOut.push_back(id);
+      continue;
+    }
+    o.ProjectedFrames += reader->GetNumberOfFrames();
+    o.Used.push_back(id);
+    o.Readers.push_back(reader);
+    if (Exists(layout::Labels(corpus, id)))
+    {
+      o.Labels.push_back(vtkSmartPointer<vtkTable>::New());
+      ReadFrameLabels(layout::Labels(corpus, id), o.Labels.back());
+    }
+  }
+  if (o.Used.empty())
+  {
+    throw std::runtime_error(corpus + ": every frame of every sequence is flagged by the registration: no frame to model");
+  }
+  if (!o.Labels.empty() && o.Labels.size() != o.Used.size())
+  {
+    throw std::runtime_error(corpus + ": some sequences have labels.tsv and others not (articulate label " + corpus + ")");
+  }
+  return o;
+}
+
+// The model's expression vectors from the expression sequences (named
+// without their "expression-" prefix).
+void AddExpressions(vtkExpressionVectors* expressions, const std::string& corpus, const std::vector<std::string>& ids,
+  std::vector<vtkSmartPointer<vtkRegisteredMeshReader>>& readers)
+{
+  for (const std::string& id : ids)
+  {
+    auto reader = vtkSmartPointer<vtkRegisteredMeshReader>::New();
+    reader->SetFileName(articulate::layout::RegisteredFrames(corpus, id).c_str());
+    articulate::QuietMessages(reader);
+    readers.push_back(reader);
+    const std::string prefix = "expression-";
+    const std::string name = id.compare(0, prefix.size(), prefix) == 0 ? id.substr(prefix.size()) : id;
+    expressions->AddExpression(reader->GetOutputPort(), name.c_str());
+  }
+}
+} // namespace
+
 bool vtkCorpusModel::Run()
 {
   this->Model = nullptr;
@@ -176,86 +300,20 @@ bool vtkCorpusModel::Run()
     const bool shared = this->Controller && this->Controller->GetNumberOfProcesses() > 1;
     const auto lock = LockOnFirstRank(corpus, "model", shared ? this->Controller->GetLocalProcessId() : 0,
       shared ? std::function<void(int&)>([this](int& locked) { this->Controller->Broadcast(&locked, 1, 0); }) : nullptr);
-    // The speech sequences, the registration's reference first (its first
-    // frame is the grid the model is drawn on); the expression sequences
-    // apart: they are kept out of the model and become expression vectors
-    // beside it (thesis 8.5).
-    std::vector<std::string> ids, expressionIds;
-    for (int i = 0; i < manifest->GetNumberOfSequences(); ++i)
-    {
-      const std::string id = manifest->GetSequenceId(i);
-      const bool registered = registration.Find(id) && Exists(layout::RegisteredFrames(corpus, id));
-      if (manifest->GetSequenceKind(i) == "expression")
-      {
-        if (registered)
-        {
-          expressionIds.push_back(id);
-        }
-        continue;
-      }
-      if (!registered)
-      {
-        throw std::runtime_error(layout::RegisteredFrames(corpus, id) + ": sequence " + id +
-          " is not registered (articulate register " + corpus + " first)");
-      }
-      ids.insert(id == registration.ReferenceSequence ? ids.begin() : ids.end(), id);
-    }
-    if (ids.empty())
-    {
-      throw std::runtime_error(corpus + ": no speech sequence to model");
-    }
+    const ModelledSequences sequences = SelectSequences(corpus, manifest, registration);
     const std::string out = this->OutputDirectory.empty() ? layout::ModelFolder(corpus) : this->OutputDirectory;
     CheckReplaceableFolder(out, this->Force);
-    // The model folder may not be, or hold, what it is made from.
-    std::vector<std::string> inputs{ layout::Manifest(corpus), layout::RegistrationSummary(corpus) };
-    for (const std::string& id : ids)
-    {
-      inputs.push_back(articulate::FolderOfFile(layout::RegisteredFrames(corpus, id)));
-      inputs.push_back(layout::Labels(corpus, id));
-    }
-    for (const std::string& id : expressionIds)
-    {
-      inputs.push_back(articulate::FolderOfFile(layout::RegisteredFrames(corpus, id)));
-    }
-    CheckOutputAgainstInputs(out, inputs);
-    CheckRegisteredSequences(corpus, registration, ids, expressionIds);
+    CheckModelOutput(out, corpus, sequences);
+    CheckRegisteredSequences(corpus, registration, sequences.Speech, sequences.Expressions);
+    const OpenedSequences opened = OpenSequences(corpus, sequences.Speech);
+    this->FlaggedFrames = opened.FlaggedFrames;
+    this->ProjectedFrames = opened.ProjectedFrames;
+    this->Used = opened.Used;
+    this->LeftOut = opened.LeftOut;
+    this->HasLabels = !opened.Labels.empty();
 
-    // The sequences with frames to learn from, and their labels.
-    std::vector<vtkSmartPointer<vtkRegisteredMeshReader>> readers;
-    std::vector<vtkSmartPointer<vtkTable>> labels;
-    for (const std::string& id : ids)
-    {
-      auto reader = vtkSmartPointer<vtkRegisteredMeshReader>::New();
-      reader->SetFileName(layout::RegisteredFrames(corpus, id).c_str());
-      articulate::QuietMessages(reader);
-      reader->UpdateInformation();
-      ThrowReaderErrors({ reader });
-      this->FlaggedFrames += reader->GetNumberOfFlaggedFrames();
-      if (reader->GetNumberOfFrames() == 0)
-      {
-        this->LeftOut.push_back(id);
-        continue;
-      }
-      this->ProjectedFrames += reader->GetNumberOfFrames();
-      this->Used.push_back(id);
-      readers.push_back(reader);
-      if (Exists(layout::Labels(corpus, id)))
-      {
-        labels.push_back(vtkSmartPointer<vtkTable>::New());
-        ReadFrameLabels(layout::Labels(corpus, id), labels.back());
-      }
-    }
-    if (this->Used.empty())
-    {
-      throw std::runtime_error(corpus + ": every frame of every sequence is flagged by the registration: no frame to model");
-    }
-    if (!labels.empty() && labels.size() != this->Used.size())
-    {
-      throw std::runtime_error(corpus + ": some sequences have labels.tsv and others not (articulate label " + corpus + ")");
-    }
-    this->HasLabels = !labels.empty();
-
-    // Rank r's share of the sequences, in order.
+    // The weighted PCA (thesis 8.3, Eqs 8.11-8.13) of rank r's share of the
+    // sequences, in order.
     const int rank = this->Controller ? this->Controller->GetLocalProcessId() : 0;
     const int ranks = this->Controller ? this->Controller->GetNumberOfProcesses() : 1;
     if (ranks > static_cast<int>(this->Used.size()))
@@ -269,10 +327,10 @@ bool vtkCorpusModel::Run()
     pca->SetController(this->Controller);
     for (std::size_t i = first; i < end; ++i)
     {
-      pca->AddInputConnection(readers[i]->GetOutputPort());
+      pca->AddInputConnection(opened.Readers[i]->GetOutputPort());
       if (this->HasLabels)
       {
-        pca->AddLabelsData(labels[i]);
+        pca->AddLabelsData(opened.Labels[i]);
       }
     }
     pca->SetNumberOfComponents(this->NumberOfComponents);
@@ -290,10 +348,10 @@ bool vtkCorpusModel::Run()
       pca->SetRegionToWeights();
       pca->SetRegionWeights(ReadRegionFile(this->Region));
     }
-    articulate::QuietMessages(pca);
-    articulate::ForwardProgress(this, pca, 0.0, 0.8);
+    QuietMessages(pca);
+    ForwardProgress(this, pca, 0.0, 0.8);
     pca->Update();
-    ThrowReaderErrors(readers);
+    ThrowReaderErrors(opened.Readers);
     if (*pca->GetErrorMessage())
     {
       throw std::runtime_error(corpus + ": " + pca->GetErrorMessage());
@@ -308,77 +366,77 @@ bool vtkCorpusModel::Run()
     {
       return;
     }
-
-    vtkNew<vtkExpressionVectors> expressions;
-    expressions->SetModelConnection(pca->GetOutputPort());
-    std::vector<vtkSmartPointer<vtkRegisteredMeshReader>> expressionReaders;
-    for (const std::string& id : expressionIds)
-    {
-      auto reader = vtkSmartPointer<vtkRegisteredMeshReader>::New();
-      reader->SetFileName(layout::RegisteredFrames(corpus, id).c_str());
-      articulate::QuietMessages(reader);
-      expressionReaders.push_back(reader);
-      const std::string prefix = "expression-";
-      const std::string name = id.compare(0, prefix.size(), prefix) == 0 ? id.substr(prefix.size()) : id;
-      expressions->AddExpression(reader->GetOutputPort(), name.c_str());
-    }
-    articulate::QuietMessages(expressions);
-    expressions->Update();
-    ThrowReaderErrors(expressionReaders);
-    if (*expressions->GetErrorMessage())
-    {
-      throw std::runtime_error(expressions->GetErrorMessage());
-    }
-
-    TemporaryFolder folder(out, "vtkCorpusModel", this->Force);
-    vtkNew<vtkMorphableModelWriter> writer;
-    writer->SetInputConnection(expressions->GetOutputPort());
-    writer->SetFileName(layout::ModelMesh(folder.GetPath()).c_str());
-    writer->SetRegionDescription(this->Region.c_str());
-    writer->SetCorpus(corpus.c_str());
-    writer->SetCommandLine(this->CommandLine.c_str());
-    writer->SetMethodDescription(this->UsedMethod.c_str());
-    articulate::QuietMessages(writer);
-    if (!writer->Write())
-    {
-      throw std::runtime_error(writer->GetErrorMessage());
-    }
-
-    // The whole corpus projected (Eq. 8.14): the coefficient table.
-    vtkNew<vtkModelProjection> projection;
-    projection->SetModelConnection(pca->GetOutputPort());
-    for (std::size_t i = 0; i < readers.size(); ++i)
-    {
-      projection->AddSequenceConnection(readers[i]->GetOutputPort());
-      if (this->HasLabels)
-      {
-        projection->AddLabelsData(labels[i]);
-      }
-    }
-    articulate::QuietMessages(projection);
-    articulate::ForwardProgress(this, projection, 0.8, 1.0);
-    projection->Update();
-    ThrowReaderErrors(readers);
-    if (*projection->GetErrorMessage())
-    {
-      throw std::runtime_error(projection->GetErrorMessage());
-    }
-    vtkNew<vtkCoefficientTableWriter> table;
-    table->SetInputConnection(projection->GetOutputPort());
-    table->SetFileName(layout::Coefficients(folder.GetPath()).c_str());
-    articulate::QuietMessages(table);
-    if (!table->Write())
-    {
-      throw std::runtime_error(table->GetErrorMessage());
-    }
-    folder.Commit();
-    this->WrittenDirectory = out;
-    this->MeanResidual = projection->GetMeanResidual();
-    this->Model = vtkSmartPointer<vtkPolyData>::New();
-    this->Model->ShallowCopy(expressions->GetOutput());
-    this->Coefficients = vtkSmartPointer<vtkTable>::New();
-    this->Coefficients->ShallowCopy(projection->GetOutput());
+    this->WriteModelFolder(pca, opened.Readers, opened.Labels, sequences.Expressions, out);
   }) != 0;
+}
+
+void vtkCorpusModel::WriteModelFolder(vtkWeightedPCA* pca,
+  const std::vector<vtkSmartPointer<vtkRegisteredMeshReader>>& readers,
+  const std::vector<vtkSmartPointer<vtkTable>>& labels, const std::vector<std::string>& expressionIds,
+  const std::string& out)
+{
+  using namespace articulate;
+  const std::string& corpus = this->Corpus;
+  vtkNew<vtkExpressionVectors> expressions;
+  expressions->SetModelConnection(pca->GetOutputPort());
+  std::vector<vtkSmartPointer<vtkRegisteredMeshReader>> expressionReaders;
+  AddExpressions(expressions, corpus, expressionIds, expressionReaders);
+  QuietMessages(expressions);
+  expressions->Update();
+  ThrowReaderErrors(expressionReaders);
+  if (*expressions->GetErrorMessage())
+  {
+    throw std::runtime_error(expressions->GetErrorMessage());
+  }
+
+  TemporaryFolder folder(out, "vtkCorpusModel", this->Force);
+  vtkNew<vtkMorphableModelWriter> writer;
+  writer->SetInputConnection(expressions->GetOutputPort());
+  writer->SetFileName(layout::ModelMesh(folder.GetPath()).c_str());
+  writer->SetRegionDescription(this->Region.c_str());
+  writer->SetCorpus(corpus.c_str());
+  writer->SetCommandLine(this->CommandLine.c_str());
+  writer->SetMethodDescription(this->UsedMethod.c_str());
+  QuietMessages(writer);
+  if (!writer->Write())
+  {
+    throw std::runtime_error(writer->GetErrorMessage());
+  }
+
+  // The whole corpus projected (Eq. 8.14): the coefficient table.
+  vtkNew<vtkModelProjection> projection;
+  projection->SetModelConnection(pca->GetOutputPort());
+  for (std::size_t i = 0; i < readers.size(); ++i)
+  {
+    projection->AddSequenceConnection(readers[i]->GetOutputPort());
+    if (this->HasLabels)
+    {
+      projection->AddLabelsData(labels[i]);
+    }
+  }
+  QuietMessages(projection);
+  ForwardProgress(this, projection, 0.8, 1.0);
+  projection->Update();
+  ThrowReaderErrors(readers);
+  if (*projection->GetErrorMessage())
+  {
+    throw std::runtime_error(projection->GetErrorMessage());
+  }
+  vtkNew<vtkCoefficientTableWriter> table;
+  table->SetInputConnection(projection->GetOutputPort());
+  table->SetFileName(layout::Coefficients(folder.GetPath()).c_str());
+  QuietMessages(table);
+  if (!table->Write())
+  {
+    throw std::runtime_error(table->GetErrorMessage());
+  }
+  folder.Commit();
+  this->WrittenDirectory = out;
+  this->MeanResidual = projection->GetMeanResidual();
+  this->Model = vtkSmartPointer<vtkPolyData>::New();
+  this->Model->ShallowCopy(expressions->GetOutput());
+  this->Coefficients = vtkSmartPointer<vtkTable>::New();
+  this->Coefficients->ShallowCopy(projection->GetOutput());
 }
 
 void vtkCorpusModel::PrintSelf(ostream& os, vtkIndent indent)

@@ -35,7 +35,9 @@
 
 class vtkMultiProcessController;
 class vtkPolyData;
+class vtkRegisteredMeshReader;
 class vtkTable;
+class vtkWeightedPCA;
 
 class ARTICULATEMODEL_EXPORT vtkCorpusModel : public vtkObject
 {
@@ -126,6 +128,13 @@ public:
 protected:
   vtkCorpusModel();
   ~vtkCorpusModel() override;
+
+  /// Rank 0's part of Run: the expression vectors beside the model, the
+  /// model folder (model.vtp, model.json, coefficients.tsv: every frame
+  /// projected, Eq. 8.14) replaced as a whole.
+  void WriteModelFolder(vtkWeightedPCA* pca, const std::vector<vtkSmartPointer<vtkRegisteredMeshReader>>& readers,
+    const std::vector<vtkSmartPointer<vtkTable>>& labels, const std::vector<std::string>& expressionIds,
+    const std::string& out);
 
   std::string Corpus;
   std::string OutputDirectory;
