@@ -475,6 +475,122 @@ articulate::RegisteredSequenceSummary vtkCorpusRegistration::RegisterOne(
   return quality->GetSummary(id, frames);
 }
 
+namespace
+{
+// The registration summaries of every rank (one JSON line a sequence) on
+// rank 0; whether any rank failed, on all; the common vertices over every
+// rank's sequences (a rank without any counts as all 1), on all.
+std::string GatherOnFirstRank(vtkMultiProcessController* mpi, const std::string& local, int& failed,
+  std::vector<int>& common, vtkImageData* referenceMap)
+{
+  const int ranks = mpi->GetNumberOfProcesses();
+  const vtkIdType length = static_cast<vtkIdType>(local.size());
+  std::vector<vtkIdType> lengths(static_cast<std::size_t>(ranks)), offsets(static_cast<std::size_t>(ranks));
+  mpi->Gather(&length, lengths.data(), 1, 0);
+  vtkIdType total = 0;
+  for (int r = 0; r < ranks; ++r)
+  {
+    offsets[static_cast<std::size_t>(r)] = total;
+    total += lengths[static_cast<std::size_t>(r)];
+  }
+  std::vector<char> gathered(static_cast<std::size_t>(std::max<vtkIdType>(1, total)));
+  mpi->GatherV(local.data(), gathered.data(), length, lengths.data(), offsets.data(), 0);
+  int anyFailed = 0;
+  mpi->AllReduce(&failed, &anyFailed, 1, vtkCommunicator::MAX_OP);
+  failed = anyFailed;
+  if (common.empty())
+  {
+    vtkDataArray* valid = referenceMap->GetPointData()->GetArray(articulate::names::Valid);
+    long vertices = 0;
+    for (vtkIdType c = 0; c < valid->GetNumberOfTuples(); ++c)
+    {
+      vertices += valid->GetTuple1(c) != 0;
+    }
+    common.assign(static_cast<std::size_t>(vertices), 1);
+  }
+  std::vector<int> reduced(common.size());
+  mpi->AllReduce(common.data(), reduced.data(), static_cast<vtkIdType>(common.size()), vtkCommunicator::MIN_OP);
+  common = reduced;
+  return std::string(gathered.data(), static_cast<std::size_t>(total));
+}
+
+// The common mask (thesis 8.2) as an image on the reference grid: Valid 1
+// at the reference's valid cells that every frame of every sequence has
+// (`common`, one entry per valid cell of the reference), written atomically.
+// Returns the number of common cells.
+long WriteCommonMask(vtkImageData* referenceMap, const std::vector<int>& common, const std::string& maskFile)
+{
+  vtkNew<vtkImageData> mask;
+  mask->CopyStructure(referenceMap);
+  vtkNew<vtkUnsignedCharArray> maskValid;
+  maskValid->SetName(articulate::names::Valid);
+  maskValid->SetNumberOfTuples(mask->GetNumberOfPoints());
+  maskValid->Fill(0);
+  vtkDataArray* refValid = referenceMap->GetPointData()->GetArray(articulate::names::Valid);
+  long commonCount = 0;
+  for (vtkIdType c = 0, v = 0; c < mask->GetNumberOfPoints(); ++c)
+  {
+    if (refValid->GetTuple1(c))
+    {
+      const int in = static_cast<std::size_t>(v) < common.size() ? common[static_cast<std::size_t>(v)] : 0;
+      maskValid->SetValue(c, static_cast<unsigned char>(in));
+      commonCount += in;
+      ++v;
+    }
+  }
+  mask->GetPointData()->AddArray(maskValid);
+  vtkNew<vtkXMLImageDataWriter> maskWriter;
+  articulate::QuietMessages(maskWriter);
+  maskWriter->SetInputData(mask);
+  maskWriter->SetFileName((maskFile + ".partial").c_str());
+  if (!maskWriter->Write() || std::rename((maskFile + ".partial").c_str(), maskFile.c_str()) != 0)
+  {
+    std::remove((maskFile + ".partial").c_str());
+    throw std::runtime_error(maskFile + ": could not be written (disk full?)");
+  }
+  return commonCount;
+}
+} // namespace
+
+void vtkCorpusRegistration::RegisterSequences(const Reference& ref, const std::vector<std::string>& ids,
+  const std::vector<std::size_t>& mine, std::vector<articulate::RegisteredSequenceSummary>& results,
+  std::vector<std::string>& failures, std::vector<int>& common)
+{
+  auto registerRange = [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType m = begin; m < end; ++m)
+    {
+      const std::size_t s = mine[static_cast<std::size_t>(m)];
+      try
+      {
+        std::vector<int> vertices;
+        results[s] = this->RegisterOne(ref, ids[s], vertices);
+        std::lock_guard<std::mutex> guard(this->Lock);
+        if (common.empty())
+        {
+          common = vertices;
+        }
+        for (std::size_t v = 0; v < common.size() && v < vertices.size(); ++v)
+        {
+          common[v] &= vertices[v];
+        }
+      }
+      catch (const std::exception& e)
+      {
+        failures[s] = e.what();
+      }
+    }
+  };
+  if (this->NumberOfThreads > 1 && mine.size() > 1)
+  {
+    vtkSMPTools::LocalScope(vtkSMPTools::Config(this->NumberOfThreads),
+      [&] { vtkSMPTools::For(0, static_cast<vtkIdType>(mine.size()), 1, registerRange); });
+  }
+  else
+  {
+    registerRange(0, static_cast<vtkIdType>(mine.size()));
+  }
+}
+
 bool vtkCorpusRegistration::Run()
 {
   this->Summary = articulate::RegistrationSummary();
@@ -540,39 +656,7 @@ bool vtkCorpusRegistration::Run()
     std::vector<RegisteredSequenceSummary> results(ids.size());
     std::vector<std::string> failures(ids.size());
     std::vector<int> common; // AND over this rank's sequences
-    auto registerRange = [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType m = begin; m < end; ++m)
-      {
-        const std::size_t s = mine[static_cast<std::size_t>(m)];
-        try
-        {
-          std::vector<int> vertices;
-          results[s] = this->RegisterOne(ref, ids[s], vertices);
-          std::lock_guard<std::mutex> guard(this->Lock);
-          if (common.empty())
-          {
-            common = vertices;
-          }
-          for (std::size_t v = 0; v < common.size() && v < vertices.size(); ++v)
-          {
-            common[v] &= vertices[v];
-          }
-        }
-        catch (const std::exception& e)
-        {
-          failures[s] = e.what();
-        }
-      }
-    };
-    if (this->NumberOfThreads > 1 && mine.size() > 1)
-    {
-      vtkSMPTools::LocalScope(vtkSMPTools::Config(this->NumberOfThreads),
-        [&] { vtkSMPTools::For(0, static_cast<vtkIdType>(mine.size()), 1, registerRange); });
-    }
-    else
-    {
-      registerRange(0, static_cast<vtkIdType>(mine.size()));
-    }
+    this->RegisterSequences(ref, ids, mine, results, failures, common);
     std::string failure;
     for (std::size_t s : mine)
     {
@@ -594,36 +678,7 @@ bool vtkCorpusRegistration::Run()
     int failed = failure.empty() ? 0 : 1;
     if (ranks > 1)
     {
-      vtkMultiProcessController* mpi = this->Controller;
-      const vtkIdType length = static_cast<vtkIdType>(local.size());
-      std::vector<vtkIdType> lengths(static_cast<std::size_t>(ranks)), offsets(static_cast<std::size_t>(ranks));
-      mpi->Gather(&length, lengths.data(), 1, 0);
-      vtkIdType total = 0;
-      for (int r = 0; r < ranks; ++r)
-      {
-        offsets[static_cast<std::size_t>(r)] = total;
-        total += lengths[static_cast<std::size_t>(r)];
-      }
-      std::vector<char> gathered(static_cast<std::size_t>(std::max<vtkIdType>(1, total)));
-      mpi->GatherV(local.data(), gathered.data(), length, lengths.data(), offsets.data(), 0);
-      all.assign(gathered.data(), static_cast<std::size_t>(total));
-      int anyFailed = 0;
-      mpi->AllReduce(&failed, &anyFailed, 1, vtkCommunicator::MAX_OP);
-      failed = anyFailed;
-      // The common vertices over every rank's sequences (a rank without any: all 1).
-      if (common.empty())
-      {
-        vtkDataArray* valid = ref.Map->GetPointData()->GetArray(names::Valid);
-        long vertices = 0;
-        for (vtkIdType c = 0; c < valid->GetNumberOfTuples(); ++c)
-        {
-          vertices += valid->GetTuple1(c) != 0;
-        }
-        common.assign(static_cast<std::size_t>(vertices), 1);
-      }
-      std::vector<int> reduced(common.size());
-      mpi->AllReduce(common.data(), reduced.data(), static_cast<vtkIdType>(common.size()), vtkCommunicator::MIN_OP);
-      common = reduced;
+      all = GatherOnFirstRank(this->Controller, local, failed, common, ref.Map);
     }
     if (!failure.empty())
     {
@@ -647,35 +702,7 @@ bool vtkCorpusRegistration::Run()
     }
     // The common mask on the reference grid: the cells every frame of every
     // sequence has (thesis 8.2: the scans are cropped to it).
-    vtkNew<vtkImageData> mask;
-    mask->CopyStructure(ref.Map);
-    vtkNew<vtkUnsignedCharArray> maskValid;
-    maskValid->SetName(names::Valid);
-    maskValid->SetNumberOfTuples(mask->GetNumberOfPoints());
-    maskValid->Fill(0);
-    vtkDataArray* refValid = ref.Map->GetPointData()->GetArray(names::Valid);
-    long commonCount = 0;
-    for (vtkIdType c = 0, v = 0; c < mask->GetNumberOfPoints(); ++c)
-    {
-      if (refValid->GetTuple1(c))
-      {
-        const int in = static_cast<std::size_t>(v) < common.size() ? common[static_cast<std::size_t>(v)] : 0;
-        maskValid->SetValue(c, static_cast<unsigned char>(in));
-        commonCount += in;
-        ++v;
-      }
-    }
-    mask->GetPointData()->AddArray(maskValid);
-    const std::string maskFile = layout::CommonMask(this->Corpus);
-    vtkNew<vtkXMLImageDataWriter> maskWriter;
-    articulate::QuietMessages(maskWriter);
-    maskWriter->SetInputData(mask);
-    maskWriter->SetFileName((maskFile + ".partial").c_str());
-    if (!maskWriter->Write() || std::rename((maskFile + ".partial").c_str(), maskFile.c_str()) != 0)
-    {
-      std::remove((maskFile + ".partial").c_str());
-      throw std::runtime_error(maskFile + ": could not be written (disk full?)");
-    }
+    const long commonCount = WriteCommonMask(ref.Map, common, layout::CommonMask(this->Corpus));
     RegistrationSummary& summary = this->Summary;
     summary.ReferenceSequence = ref.Id;
     summary.ReferenceFrame = ref.Frame;

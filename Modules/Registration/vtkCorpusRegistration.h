@@ -154,6 +154,11 @@ private:
   void PrepareReference(Reference& ref, const std::vector<std::string>& ids);
   void CropToCommonMask(Reference& ref, const std::vector<std::string>& ids, const std::vector<std::size_t>& mine);
   articulate::RegisteredSequenceSummary RegisterOne(const Reference& ref, const std::string& id, std::vector<int>& common);
+  /// This rank's sequences (`mine`, indices into `ids`), NumberOfThreads at a
+  /// time: each one's summary or failure, and the vertices all of them have.
+  void RegisterSequences(const Reference& ref, const std::vector<std::string>& ids, const std::vector<std::size_t>& mine,
+    std::vector<articulate::RegisteredSequenceSummary>& results, std::vector<std::string>& failures,
+    std::vector<int>& common);
   void ReportFrames(int frames);
   std::mutex Lock;
   long FramesDone = 0;
