@@ -276,7 +276,11 @@ std::vector<PhonemeSegment> PhoneAligner::Recognize(const AudioSignal& audio)
   return phones;
 }
 
-Alignment PhoneAligner::Align(const AudioSignal& audio, const std::vector<WordPronunciation>& words)
+namespace
+{
+// What cannot be aligned, with the reason: no words, empty, too low a
+// sample rate, silence, or no frame 10 dB over the noise floor.
+void CheckAlignable(const AudioSignal& audio, const std::vector<WordPronunciation>& words)
 {
   if (words.empty())
   {
@@ -306,16 +310,18 @@ Alignment PhoneAligner::Align(const AudioSignal& audio, const std::vector<WordPr
   {
     throw std::runtime_error("no speech in the audio (silence or steady noise only): nothing to align");
   }
-  const auto& o = Impl->Options;
-  Alignment result;
+}
 
-  // The grammar: silence, each word a choice of its pronunciations, optional
-  // pauses between words, silence.
+// The grammar: silence, each word a choice of its pronunciations, optional
+// pauses between words, silence (JSGF); a warning for each guessed word.
+std::string AlignmentGrammar(
+  const std::vector<WordPronunciation>& words, bool optionalSilence, std::vector<std::string>& warnings)
+{
   std::ostringstream grammar;
   grammar << "#JSGF V1.0;\ngrammar articulate;\npublic <utterance> = sil";
   for (std::size_t w = 0; w < words.size(); ++w)
   {
-    grammar << (w > 0 && o.OptionalSilence ? " [sil]" : "") << " <w" << w << ">";
+    grammar << (w > 0 && optionalSilence ? " [sil]" : "") << " <w" << w << ">";
   }
   grammar << " sil;\n";
   for (std::size_t w = 0; w < words.size(); ++w)
@@ -332,10 +338,88 @@ Alignment PhoneAligner::Align(const AudioSignal& audio, const std::vector<WordPr
     grammar << " );\n";
     if (words[w].Guessed)
     {
-      result.Warnings.push_back("'" + words[w].Word + "' is not in the dictionary: pronounced by espeak-ng's rules");
+      warnings.push_back("'" + words[w].Word + "' is not in the dictionary: pronounced by espeak-ng's rules");
     }
   }
-  if (ps_set_jsgf_string(Impl->Decoder, "align", grammar.str().c_str()) < 0)
+  return grammar.str();
+}
+
+// The words' segments: the forced path's phones (`path`, without silences)
+// matched to the words' pronunciations in order, each word from its first
+// phone's start to its last one's end in `phones` (the final segments), its
+// confidence the least of its phones'. Empty where no choice of
+// pronunciations spells the path.
+std::vector<PhonemeSegment> WordSegments(const std::vector<WordPronunciation>& words,
+  const std::vector<std::string>& path, const std::vector<PhonemeSegment>& phones)
+{
+  std::vector<std::size_t> chosen(words.size());
+  std::function<bool(std::size_t, std::size_t)> match = [&](std::size_t w, std::size_t at) {
+    if (w == words.size())
+    {
+      return at == path.size();
+    }
+    for (std::size_t a = 0; a < words[w].Alternatives.size(); ++a)
+    {
+      const auto& alt = words[w].Alternatives[a];
+      bool fits = at + alt.size() <= path.size();
+      for (std::size_t k = 0; fits && k < alt.size(); ++k)
+      {
+        fits = path[at + k] == alt[k];
+      }
+      if (fits && match(w + 1, at + alt.size()))
+      {
+        chosen[w] = a;
+        return true;
+      }
+    }
+    return false;
+  };
+  std::vector<PhonemeSegment> result;
+  if (!match(0, 0))
+  {
+    return result;
+  }
+  std::vector<const PhonemeSegment*> spoken;
+  for (const auto& s : phones)
+  {
+    if (s.Label != SilenceName)
+    {
+      spoken.push_back(&s);
+    }
+  }
+  std::size_t at = 0;
+  for (std::size_t w = 0; w < words.size(); ++w)
+  {
+    const std::size_t n = words[w].Alternatives[chosen[w]].size();
+    if (at + n > spoken.size())
+    {
+      break;
+    }
+    PhonemeSegment word;
+    word.Label = words[w].Word;
+    word.Start = spoken[at]->Start;
+    word.End = spoken[at + n - 1]->End;
+    double confidence = 1.0;
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      confidence = std::min(confidence, spoken[at + k]->Confidence);
+    }
+    word.Confidence = confidence;
+    result.push_back(word);
+    at += n;
+  }
+  return result;
+}
+} // namespace
+
+Alignment PhoneAligner::Align(const AudioSignal& audio, const std::vector<WordPronunciation>& words)
+{
+  CheckAlignable(audio, words);
+  const auto& o = Impl->Options;
+  Alignment result;
+
+  const std::string grammar = AlignmentGrammar(words, o.OptionalSilence, result.Warnings);
+  if (ps_set_jsgf_string(Impl->Decoder, "align", grammar.c_str()) < 0)
   {
     throw std::runtime_error("pocketsphinx: the alignment grammar was refused");
   }
@@ -511,61 +595,13 @@ Alignment PhoneAligner::Align(const AudioSignal& audio, const std::vector<WordPr
     }
   }
 
-  // Words: match the phone sequence to the words' pronunciations in order.
-  std::vector<std::size_t> chosen(words.size());
-  std::function<bool(std::size_t, std::size_t)> match = [&](std::size_t w, std::size_t at) {
-    if (w == words.size())
-    {
-      return at == first.size();
-    }
-    for (std::size_t a = 0; a < words[w].Alternatives.size(); ++a)
-    {
-      const auto& alt = words[w].Alternatives[a];
-      bool fits = at + alt.size() <= first.size();
-      for (std::size_t k = 0; fits && k < alt.size(); ++k)
-      {
-        fits = first[at + k].Phone == alt[k];
-      }
-      if (fits && match(w + 1, at + alt.size()))
-      {
-        chosen[w] = a;
-        return true;
-      }
-    }
-    return false;
-  };
-  if (match(0, 0))
+  // Words: the phone sequence matched to the words' pronunciations in order.
+  std::vector<std::string> firstPhones;
+  for (const auto& t : first)
   {
-    std::vector<const PhonemeSegment*> spoken;
-    for (const auto& s : result.Phones)
-    {
-      if (s.Label != SilenceName)
-      {
-        spoken.push_back(&s);
-      }
-    }
-    std::size_t at = 0;
-    for (std::size_t w = 0; w < words.size(); ++w)
-    {
-      const std::size_t n = words[w].Alternatives[chosen[w]].size();
-      if (at + n > spoken.size())
-      {
-        break;
-      }
-      PhonemeSegment word;
-      word.Label = words[w].Word;
-      word.Start = spoken[at]->Start;
-      word.End = spoken[at + n - 1]->End;
-      double confidence = 1.0;
-      for (std::size_t k = 0; k < n; ++k)
-      {
-        confidence = std::min(confidence, spoken[at + k]->Confidence);
-      }
-      word.Confidence = confidence;
-      result.Words.push_back(word);
-      at += n;
-    }
+    firstPhones.push_back(t.Phone);
   }
+  result.Words = WordSegments(words, firstPhones, result.Phones);
   return result;
 }
 } // namespace articulate
