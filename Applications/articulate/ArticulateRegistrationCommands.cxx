@@ -34,13 +34,27 @@ namespace cli
 {
 namespace
 {
+// The defaults are vtkOpticalFlow's (see FlowDefaults).
 struct FlowOptions
 {
   std::string A, B, Out, Channels;
-  int Levels = 0, Window = 5, Iterations = 3, Sweeps = 30;
-  double Contrast = 0.01;
+  int Levels = 0, Window = 0, Iterations = 0, Sweeps = 0;
+  double Contrast = 0.0;
   bool Laplacian = false;
 };
+
+FlowOptions FlowDefaults()
+{
+  vtkNew<vtkOpticalFlow> flow;
+  FlowOptions o;
+  o.Levels = flow->GetPyramidLevels();
+  o.Window = flow->GetWindowSize();
+  o.Iterations = flow->GetIterations();
+  o.Sweeps = flow->GetRelaxationSweeps();
+  o.Contrast = flow->GetMinimumContrast();
+  o.Laplacian = flow->GetPyramidType() == vtkOpticalFlow::LAPLACIAN;
+  return o;
+}
 
 void RunFlow(const FlowOptions& o)
 {
@@ -227,7 +241,7 @@ void RunRegisterCorpus(const std::string& corpus, const std::string& mapSize)
 
 void AddRegistrationCommands(CLI::App& app, std::vector<Command>& commands)
 {
-  auto o = std::make_shared<FlowOptions>();
+  auto o = std::make_shared<FlowOptions>(FlowDefaults());
   auto* f = app.add_subcommand("flow",
     "Optical flow between two images or cylindrical maps (thesis 4.1, 8.2): where each pixel of A is found in B, "
     "as a Middlebury .flo (or a .vti flow field)");

@@ -10,6 +10,14 @@
 
 vtkStandardNewMacro(vtkHoleFillFilter);
 
+vtkHoleFillFilter::vtkHoleFillFilter()
+{
+  const articulate::HoleFillOptions defaults;
+  this->KernelSize = defaults.KernelSize;
+  this->Iterations = defaults.Iterations;
+  this->BorderWidth = defaults.BorderWidth;
+}
+
 int vtkHoleFillFilter::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {

@@ -61,15 +61,17 @@ public:
   vtkGetCharFromStdStringMacro(ErrorMessage);
 
 protected:
-  vtkHoleFillFilter() = default;
+  vtkHoleFillFilter();
   ~vtkHoleFillFilter() override = default;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  int KernelSize = 9;
-  int Iterations = 10;
+  // The kernel's defaults (HoleFilling.h's HoleFillOptions), set in the
+  // constructor: written once.
+  int KernelSize;
+  int Iterations;
   vtkIdType MaximumHoleSize = 5000;
-  int BorderWidth = 0;
+  int BorderWidth;
   vtkIdType NumberOfFilledPixels = 0;
   std::string ErrorMessage;
 

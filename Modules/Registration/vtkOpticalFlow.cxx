@@ -20,6 +20,13 @@ vtkStandardNewMacro(vtkOpticalFlow);
 vtkOpticalFlow::vtkOpticalFlow()
 {
   this->SetNumberOfInputPorts(2);
+  const articulate::FlowOptions defaults;
+  this->PyramidLevels = defaults.Levels;
+  this->PyramidType = defaults.Laplacian ? LAPLACIAN : GAUSSIAN;
+  this->WindowSize = defaults.Window;
+  this->Iterations = defaults.Iterations;
+  this->MinimumContrast = defaults.MinimumContrast;
+  this->RelaxationSweeps = defaults.RelaxationSweeps;
 }
 
 void vtkOpticalFlow::AddChannel(const char* arrayName, double weight)

@@ -112,12 +112,14 @@ protected:
 
   std::vector<std::string> ChannelNames;
   std::vector<double> ChannelWeights;
-  int PyramidLevels = 0;
-  int PyramidType = GAUSSIAN;
-  int WindowSize = 5;
-  int Iterations = 3;
-  double MinimumContrast = 0.01;
-  int RelaxationSweeps = 30;
+  // The kernel's defaults (OpticalFlowEstimation.h's FlowOptions), set in
+  // the constructor: written once.
+  int PyramidLevels;
+  int PyramidType;
+  int WindowSize;
+  int Iterations;
+  double MinimumContrast;
+  int RelaxationSweeps;
   std::string ErrorMessage;
   double MeanDisplacement = 0.0;
   double ReliableFraction = 0.0;
