@@ -34,9 +34,24 @@ struct DecodeOptions
   std::string Calibration;
   std::string Out;
   std::string Preview;
+  std::string Channel = "luminance";
   int Frame = 0;
   bool Force = false;
 };
+
+// --channel as vtkPhaseShiftReader's Channel.
+int ChannelCode(const std::string& name)
+{
+  const char* names[] = { "luminance", "red", "green", "blue" };
+  for (int c = 0; c < 4; ++c)
+  {
+    if (name == names[c])
+    {
+      return c;
+    }
+  }
+  throw CommandError("--channel '" + name + "' is not luminance, red, green or blue");
+}
 
 /// The decoded pixels, for the summary line.
 long CountValid(vtkImageData* frame)
@@ -52,7 +67,7 @@ long CountValid(vtkImageData* frame)
 
 // One description (a stack or a sequence) to a .vti (one frame) or a .pvd.
 void DecodeOne(const std::string& spec, const std::string& directory, const std::string& calibration,
-  const std::string& out, const std::string& preview, int frame, const std::string& label, bool force)
+  const std::string& out, const std::string& preview, int frame, const std::string& label, bool force, int channel)
 {
   // The camera images, their description and the calibration stay untouched:
   // no output may be one of them or a folder holding them.
@@ -88,6 +103,7 @@ void DecodeOne(const std::string& spec, const std::string& directory, const std:
   reader->SetDescriptionFileName(spec.c_str());
   reader->SetDirectory(directory.c_str());
   reader->SetCalibrationFileName(calibration.c_str());
+  reader->SetChannel(channel);
   reader->UpdateInformation();
   if (!std::string(reader->GetErrorMessage()).empty())
   {
@@ -167,7 +183,7 @@ void DecodeOne(const std::string& spec, const std::string& directory, const std:
   Say("decoded " + summary + (calibration.empty() ? "" : ", triangulated") + ", to " + out);
 }
 
-void RunDecodeCorpus(const std::string& corpus, const std::string& calibrationFile)
+void RunDecodeCorpus(const std::string& corpus, const std::string& calibrationFile, int channel)
 {
   if (!Exists(corpus + "/corpus.json"))
   {
@@ -177,6 +193,7 @@ void RunDecodeCorpus(const std::string& corpus, const std::string& calibrationFi
   ObserveErrors(decoding);
   decoding->SetCorpus(corpus.c_str());
   decoding->SetCalibrationFileName(calibrationFile.c_str());
+  decoding->SetChannel(channel);
   ProgressReporter progress("decoding " + corpus);
   progress.Observe(decoding);
   const bool ok = decoding->Run();
@@ -210,21 +227,21 @@ void RunDecode(const DecodeOptions& o)
     {
       throw CommandError("--out is required with --spec (a .vti for one frame, a .pvd for a sequence)");
     }
-    DecodeOne(o.Spec, o.Patterns, o.Calibration, o.Out, o.Preview, o.Frame, o.Patterns, o.Force);
+    DecodeOne(o.Spec, o.Patterns, o.Calibration, o.Out, o.Preview, o.Frame, o.Patterns, o.Force, ChannelCode(o.Channel));
     return;
   }
-  RunDecodeCorpus(o.Patterns, o.Calibration);
+  RunDecodeCorpus(o.Patterns, o.Calibration, ChannelCode(o.Channel));
 }
 } // namespace
 
 void RunDecodeCorpus(const std::string& corpus)
 {
-  RunDecodeCorpus(corpus, "");
+  RunDecodeCorpus(corpus, "", 0);
 }
 
 void RunDecodeDemo(const std::string& corpus)
 {
-  RunDecodeCorpus(corpus, "");
+  RunDecodeCorpus(corpus, "", 0);
   vtkNew<vtkScanAccuracy> accuracy;
   accuracy->SetCorpus(corpus.c_str());
   ObserveErrors(accuracy);
@@ -251,6 +268,10 @@ void AddDecodeCommand(CLI::App& app, std::vector<Command>& commands)
   d->add_option("-o,--out", o->Out, "With --spec: a scan frame (.vti) or a sequence (.pvd + frames) to write");
   d->add_option("--frame", o->Frame, "With --out .vti: the frame of a sequence to decode (default 0)");
   d->add_flag("--force", o->Force, "With --out .pvd: replace an existing frame folder that articulate did not write");
+  d->add_option("--channel", o->Channel,
+     "Grey value of colour images: luminance (BT.601), or red, green or blue for colour-multiplexed patterns; alpha is "
+     "never counted")
+    ->capture_default_str();
   d->add_option("--preview", o->Preview, "PNG of the projector coordinates (red x, green y, mod 256) for inspection");
   commands.push_back({ d, [o] { RunDecode(*o); } });
 }

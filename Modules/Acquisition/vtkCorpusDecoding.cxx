@@ -79,6 +79,7 @@ bool vtkCorpusDecoding::Run()
       QuietMessages(reader);
       reader->SetDescriptionFileName(layout::SequencePatterns(corpus, id).c_str());
       reader->SetCalibrationFileName(calibration.c_str());
+      reader->SetChannel(this->Channel);
       reader->UpdateInformation();
       if (*reader->GetErrorMessage())
       {
@@ -111,4 +112,5 @@ void vtkCorpusDecoding::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Corpus: " << this->Corpus << "\n";
   os << indent << "CalibrationFileName: " << this->CalibrationFileName << "\n";
+  os << indent << "Channel: " << this->Channel << "\n";
 }

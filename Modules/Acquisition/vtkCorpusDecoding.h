@@ -38,6 +38,11 @@ public:
   vtkSetStdStringFromCharMacro(CalibrationFileName);
   vtkGetCharFromStdStringMacro(CalibrationFileName);
 
+  /// vtkPhaseShiftReader's Channel: the grey value of colour images
+  /// (default vtkPhaseShiftReader::LUMINANCE).
+  vtkSetClampMacro(Channel, int, 0, 3);
+  vtkGetMacro(Channel, int);
+
   /// Decodes and writes; false with ErrorMessage. ProgressEvent over the
   /// whole corpus.
   bool Run();
@@ -65,6 +70,7 @@ protected:
 
   std::string Corpus;
   std::string CalibrationFileName;
+  int Channel = 0;
   std::vector<std::string> Sequences;
   std::vector<int> WrittenFrames;
   std::vector<int> Frames;

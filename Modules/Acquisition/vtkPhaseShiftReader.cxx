@@ -38,8 +38,10 @@ std::string Folder(const std::string& file)
   return slash == std::string::npos ? std::string(".") : file.substr(0, slash);
 }
 
-// One grey image; its size and bit depth.
-std::vector<float> ReadGrey(const std::string& file, int& width, int& height, int& bits)
+// One image as the decoder's grey values (channel: vtkPhaseShiftReader's
+// Channel); its size and bit depth. Grey, grey + alpha, RGB and RGBA: the
+// alpha channel (the last of 2 or 4) is never counted.
+std::vector<float> ReadGrey(const std::string& file, int channel, int& width, int& height, int& bits)
 {
   if (!std::ifstream(file))
   {
@@ -58,16 +60,23 @@ std::vector<float> ReadGrey(const std::string& file, int& width, int& height, in
   width = image->GetDimensions()[0];
   height = image->GetDimensions()[1];
   bits = scalars->GetDataTypeSize() * 8;
-  const int components = std::min(3, scalars->GetNumberOfComponents());
+  const bool colour = scalars->GetNumberOfComponents() >= 3;
+  // ITU-R BT.601 luma weights.
+  constexpr double Luma[3] = { 0.299, 0.587, 0.114 };
   std::vector<float> grey(static_cast<std::size_t>(scalars->GetNumberOfTuples()));
   for (vtkIdType k = 0; k < scalars->GetNumberOfTuples(); ++k)
   {
-    double sum = 0.0;
-    for (int c = 0; c < components; ++c)
+    double value = scalars->GetComponent(k, 0);
+    if (colour && channel == vtkPhaseShiftReader::LUMINANCE)
     {
-      sum += scalars->GetComponent(k, c);
+      value = Luma[0] * scalars->GetComponent(k, 0) + Luma[1] * scalars->GetComponent(k, 1) +
+        Luma[2] * scalars->GetComponent(k, 2);
     }
-    grey[static_cast<std::size_t>(k)] = static_cast<float>(sum / components);
+    else if (colour)
+    {
+      value = scalars->GetComponent(k, channel - vtkPhaseShiftReader::RED);
+    }
+    grey[static_cast<std::size_t>(k)] = static_cast<float>(value);
   }
   return grey;
 }
@@ -250,7 +259,7 @@ void vtkPhaseShiftReader::DecodeFrame(int f)
       {
         const std::string file = folder + "/" + d.Images[i].File;
         int w, h, b;
-        images.push_back(ReadGrey(file, w, h, b));
+        images.push_back(ReadGrey(file, this->Channel, w, h, b));
         if (w != this->Width || h != this->Height)
         {
           throw std::runtime_error(file + ": " + std::to_string(w) + "x" + std::to_string(h) +
@@ -458,6 +467,7 @@ void vtkPhaseShiftReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MinimumModulation: " << this->MinimumModulation << "\n";
   os << indent << "MinimumGrayContrast: " << this->MinimumGrayContrast << "\n";
   os << indent << "SaturationLevel: " << this->SaturationLevel << "\n";
+  os << indent << "Channel: " << this->Channel << "\n";
   os << indent << "MaximumTrackingStep: " << this->MaximumTrackingStep << "\n";
   os << indent << "FrameRate: " << this->FrameRate << "\n";
 }

@@ -84,6 +84,23 @@ public:
   ///@}
 
   ///@{
+  /// What of a colour image is the grey value the decoder sees: LUMINANCE
+  /// (default: 0.299 R + 0.587 G + 0.114 B, ITU-R BT.601, as OpenCV's and
+  /// Pillow's grey conversions), or one channel (RED, GREEN, BLUE) for
+  /// colour-multiplexed patterns. An alpha channel is never counted; a grey
+  /// image is itself whatever this says.
+  enum Channels
+  {
+    LUMINANCE = 0,
+    RED = 1,
+    GREEN = 2,
+    BLUE = 3
+  };
+  vtkSetClampMacro(Channel, int, LUMINANCE, BLUE);
+  vtkGetMacro(Channel, int);
+  ///@}
+
+  ///@{
   /// Tracking: the largest change between frames, in fringe periods (default 0.25).
   vtkSetClampMacro(MaximumTrackingStep, double, 0.0, 0.5);
   vtkGetMacro(MaximumTrackingStep, double);
@@ -127,6 +144,7 @@ protected:
   double MinimumModulation = 3.0;
   double MinimumGrayContrast = 5.0;
   double SaturationLevel = -1.0;
+  int Channel = LUMINANCE;
   double MaximumTrackingStep = 0.25;
   double FrameRate = 40.0;
   std::string ErrorMessage;

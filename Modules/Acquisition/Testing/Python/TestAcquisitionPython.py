@@ -154,6 +154,60 @@ problems = [check.GetProblem(i) for i in range(check.GetNumberOfProblems())] if 
 if len(problems) != 2 or not any("frame_00002.vti" in p for p in problems) or not any("ghost" in p and "no folder" in p for p in problems):
     failures.append("the damaged corpus: %r" % problems)
 
+# Colour and alpha: frame 0's images as grey + alpha (a random alpha) decode
+# as the grey ones; as RGB with the pattern in green only (noise in red and
+# blue), the GREEN channel decodes as the grey ones; luminance mixes the noise
+# in (here 9 % of the pixels came out otherwise).
+import random
+patterns = json.load(open(os.path.join(out, "sequences", "s1", "patterns", "patterns.json")))
+still = dict(patterns, images=[image for image in patterns["images"] if image.get("frame", 0) == 0])
+from vtkmodules.vtkIOImage import vtkPNGReader, vtkPNGWriter
+def decode_variant(name, make, channel):
+    folder = os.path.join(out, "variant-" + name)
+    os.makedirs(folder, exist_ok=True)
+    json.dump(still, open(os.path.join(folder, "patterns.json"), "w"))
+    for image in still["images"]:
+        reader = vtkPNGReader()
+        reader.SetFileName(os.path.join(out, "sequences", "s1", "patterns", image["file"]))
+        reader.Update()
+        writer = vtkPNGWriter()
+        writer.SetInputData(make(reader.GetOutput()))
+        writer.SetFileName(os.path.join(folder, image["file"]))
+        writer.Write()
+    variant = articulate.vtkPhaseShiftReader()
+    variant.SetDescriptionFileName(os.path.join(folder, "patterns.json"))
+    variant.SetChannel(channel)
+    variant.UpdateTimeStep(0.0)
+    return variant.GetOutput().GetPointData().GetArray("ProjectorX"), variant.GetOutput().GetPointData().GetArray("Valid")
+from vtkmodules.vtkCommonDataModel import vtkImageData
+from vtkmodules.vtkCommonCore import vtkUnsignedCharArray
+def with_components(grey, pick):
+    image = vtkImageData()
+    image.SetDimensions(grey.GetDimensions())
+    values = vtkUnsignedCharArray()
+    scalars = grey.GetPointData().GetScalars()
+    parts = pick(0)
+    values.SetNumberOfComponents(len(parts))
+    values.SetNumberOfTuples(scalars.GetNumberOfTuples())
+    rng = random.Random(7)
+    for k in range(scalars.GetNumberOfTuples()):
+        g = int(scalars.GetComponent(k, 0))
+        values.SetTuple(k, [g if p == "g" else rng.randrange(256) for p in pick(k)])
+    image.GetPointData().SetScalars(values)
+    return image
+grey_x, grey_valid = decode_variant("grey", lambda g: g, articulate.vtkPhaseShiftReader.LUMINANCE)
+alpha_x, alpha_valid = decode_variant("alpha", lambda g: with_components(g, lambda k: ("g", "a")), articulate.vtkPhaseShiftReader.LUMINANCE)
+green_x, green_valid = decode_variant("green", lambda g: with_components(g, lambda k: ("n", "g", "n")), articulate.vtkPhaseShiftReader.GREEN)
+luma_x, luma_valid = decode_variant("luma", lambda g: with_components(g, lambda k: ("n", "g", "n")), articulate.vtkPhaseShiftReader.LUMINANCE)
+def differing(x, valid):
+    return sum(1 for k in range(grey_x.GetNumberOfTuples())
+               if valid.GetValue(k) != grey_valid.GetValue(k) or (valid.GetValue(k) and x.GetValue(k) != grey_x.GetValue(k)))
+decoded_grey = sum(grey_valid.GetValue(k) for k in range(grey_valid.GetNumberOfTuples()))
+if decoded_grey < 500 or differing(alpha_x, alpha_valid) or differing(green_x, green_valid) \
+        or differing(luma_x, luma_valid) < decoded_grey // 100:  # the noise must matter, or GREEN proves nothing
+    failures.append("colour and alpha: %d decoded; %d differ with alpha, %d in green, %d by luminance" % (
+        decoded_grey, differing(alpha_x, alpha_valid), differing(green_x, green_valid), differing(luma_x, luma_valid)))
+
 # A camera image missing: its frame is dropped, and Python reads which and why.
 patterns = json.load(open(os.path.join(out, "sequences", "s1", "patterns", "patterns.json")))
 lost = [image for image in patterns["images"] if image.get("frame") == 5]
