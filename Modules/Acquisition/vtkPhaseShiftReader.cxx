@@ -1,5 +1,6 @@
 #include "vtkPhaseShiftReader.h"
 
+#include "ArticulateAlgorithmErrors.h"
 #include "ArticulateArrayNames.h"
 #include "ArticulateImageFiles.h"
 #include "StructuredLightDecoding.h"
@@ -8,6 +9,8 @@
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkImageReader2.h"
+#include "vtkImageReader2Factory.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
@@ -17,6 +20,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
+#include "vtkTIFFReader.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
@@ -38,20 +42,66 @@ std::string Folder(const std::string& file)
   return slash == std::string::npos ? std::string(".") : file.substr(0, slash);
 }
 
-// One image as the decoder's grey values (channel: vtkPhaseShiftReader's
-// Channel); its size and bit depth. Grey, grey + alpha, RGB and RGBA: the
-// alpha channel (the last of 2 or 4) is never counted.
-std::vector<float> ReadGrey(const std::string& file, int channel, int& width, int& height, int& bits)
+// A camera image as VTK stores it (row 0 at the bottom). PNG through the
+// toolkit's checked reader (a truncated or corrupt file is an error, never a
+// crash); BMP, JPEG, TIFF and PNM (8 or 16 bits) through VTK's readers.
+vtkSmartPointer<vtkImageData> ReadImageFile(const std::string& file)
 {
   if (!std::ifstream(file))
   {
     throw std::runtime_error(file + ": cannot open the image (missing from the stack?)");
   }
-  if (!articulate::HasPNGSignature(file))
+  if (articulate::HasPNGSignature(file))
   {
-    throw std::runtime_error(file + ": not a PNG image");
+    return articulate::ReadPNGImage(file);
   }
-  vtkSmartPointer<vtkImageData> image = articulate::ReadPNGImage(file);
+  vtkSmartPointer<vtkImageReader2> reader;
+  reader.TakeReference(vtkImageReader2Factory::CreateImageReader2(file.c_str()));
+  if (!reader)
+  {
+    throw std::runtime_error(file + ": not an image VTK reads (PNG, BMP, JPEG, TIFF, PNM)");
+  }
+  articulate::QuietMessages(reader);
+  reader->SetFileName(file.c_str());
+  reader->Update();
+  vtkImageData* image = reader->GetOutput();
+  if (reader->GetErrorCode() != 0 || !image || image->GetNumberOfPoints() == 0 || !image->GetPointData()->GetScalars())
+  {
+    throw std::runtime_error(file + ": cannot read the image (" + reader->GetDescriptiveName() + " reader failed)");
+  }
+  vtkSmartPointer<vtkImageData> copy = vtkSmartPointer<vtkImageData>::New();
+  if (vtkTIFFReader::SafeDownCast(reader))
+  {
+    // VTK 9.1's TIFF reader hands a top-left TIFF (the standard orientation,
+    // as scanner software, Pillow and vtkTIFFWriter write it) over top row
+    // first; the other readers give row 0 at the bottom.
+    copy->CopyStructure(image);
+    vtkDataArray* rows = image->GetPointData()->GetScalars();
+    vtkSmartPointer<vtkDataArray> flipped;
+    flipped.TakeReference(rows->NewInstance());
+    flipped->SetNumberOfComponents(rows->GetNumberOfComponents());
+    flipped->SetNumberOfTuples(rows->GetNumberOfTuples());
+    const int w = image->GetDimensions()[0], h = image->GetDimensions()[1];
+    for (int j = 0; j < h; ++j)
+    {
+      for (int i = 0; i < w; ++i)
+      {
+        flipped->SetTuple(static_cast<vtkIdType>(j) * w + i, static_cast<vtkIdType>(h - 1 - j) * w + i, rows);
+      }
+    }
+    copy->GetPointData()->SetScalars(flipped);
+    return copy;
+  }
+  copy->ShallowCopy(image);
+  return copy;
+}
+
+// One image as the decoder's grey values (channel: vtkPhaseShiftReader's
+// Channel); its size and bit depth. Grey, grey + alpha, RGB and RGBA: the
+// alpha channel (the last of 2 or 4) is never counted.
+std::vector<float> ReadGrey(const std::string& file, int channel, int& width, int& height, int& bits)
+{
+  vtkSmartPointer<vtkImageData> image = ReadImageFile(file);
   vtkDataArray* scalars = image->GetPointData()->GetScalars();
   if (!scalars)
   {
@@ -150,12 +200,19 @@ int vtkPhaseShiftReader::RequestInformation(
     for (const auto& image : description->Images)
     {
       const std::string file = folder + "/" + image.File;
-      if (std::ifstream(file) && articulate::HasPNGSignature(file))
+      if (std::ifstream(file))
       {
-        const vtkSmartPointer<vtkImageData> first = articulate::ReadPNGImage(file);
-        size[0] = first->GetDimensions()[0];
-        size[1] = first->GetDimensions()[1];
-        break;
+        try
+        {
+          const vtkSmartPointer<vtkImageData> first = ReadImageFile(file);
+          size[0] = first->GetDimensions()[0];
+          size[1] = first->GetDimensions()[1];
+          break;
+        }
+        catch (const std::exception&)
+        {
+          // Not readable: the next image may be (a frame's images are checked when decoded).
+        }
       }
     }
     if (size[0] < 1)

@@ -208,6 +208,68 @@ if decoded_grey < 500 or differing(alpha_x, alpha_valid) or differing(green_x, g
     failures.append("colour and alpha: %d decoded; %d differ with alpha, %d in green, %d by luminance" % (
         decoded_grey, differing(alpha_x, alpha_valid), differing(green_x, green_valid), differing(luma_x, luma_valid)))
 
+# Other scanners' files: the same still stack as BMP and TIFF (8 bits) decodes
+# exactly as the PNGs; as 16-bit TIFF (the grey values times 257) every pixel
+# the PNGs decode lands within 1 projector pixel (more decode: the modulation
+# threshold is in grey levels); JPEG (quality 95) is lossy: 89 % within 1 px
+# when this was written, and a flipped or misread image would give a few %.
+# A text file named like an image is refused by name.
+from vtkmodules.vtkIOImage import vtkBMPWriter, vtkJPEGWriter, vtkTIFFWriter
+from vtkmodules.vtkImagingCore import vtkImageShiftScale
+def decode_format(extension, make_writer, scale=1.0):
+    folder = os.path.join(out, "format-" + extension + ("-16" if scale != 1.0 else ""))
+    os.makedirs(folder, exist_ok=True)
+    renamed = dict(still, images=[dict(image, file=image["file"].replace(".png", "." + extension)) for image in still["images"]])
+    json.dump(renamed, open(os.path.join(folder, "patterns.json"), "w"))
+    for image, named in zip(still["images"], renamed["images"]):
+        reader = vtkPNGReader()
+        reader.SetFileName(os.path.join(out, "sequences", "s1", "patterns", image["file"]))
+        last = reader
+        if scale != 1.0:
+            last = vtkImageShiftScale()
+            last.SetInputConnection(reader.GetOutputPort())
+            last.SetScale(scale)
+            last.SetOutputScalarTypeToUnsignedShort()
+        writer = make_writer()
+        writer.SetInputConnection(last.GetOutputPort())
+        writer.SetFileName(os.path.join(folder, named["file"]))
+        writer.Write()
+    decoded = articulate.vtkPhaseShiftReader()
+    decoded.SetDescriptionFileName(os.path.join(folder, "patterns.json"))
+    decoded.AddObserver("ErrorEvent", lambda *args: None)
+    decoded.GetExecutive().AddObserver("ErrorEvent", lambda *args: None)
+    decoded.UpdateTimeStep(0.0)
+    x, valid = decoded.GetOutput().GetPointData().GetArray("ProjectorX"), decoded.GetOutput().GetPointData().GetArray("Valid")
+    if x is None:
+        return None, decoded.GetErrorMessage()
+    near = sum(1 for k in range(grey_x.GetNumberOfTuples())
+               if grey_valid.GetValue(k) and valid.GetValue(k) and abs(x.GetValue(k) - grey_x.GetValue(k)) <= 1.0)
+    return (differing(x, valid), near), decoded.GetErrorMessage()
+def jpeg_writer():
+    writer = vtkJPEGWriter()
+    writer.SetQuality(95)
+    return writer
+results = {"bmp": decode_format("bmp", vtkBMPWriter), "tif": decode_format("tif", vtkTIFFWriter),
+           "tif16": decode_format("tif", vtkTIFFWriter, 257.0), "jpg": decode_format("jpg", jpeg_writer)}
+if results["bmp"][0] is None or results["bmp"][0][0] or results["tif"][0] is None or results["tif"][0][0] \
+        or results["tif16"][0] is None or results["tif16"][0][1] < 0.95 * decoded_grey \
+        or results["jpg"][0] is None or results["jpg"][0][1] < 0.75 * decoded_grey:
+    failures.append("other image formats (differing pixels, within 1 px of %d): %r" % (decoded_grey, results))
+bogus = os.path.join(out, "format-bogus")
+os.makedirs(bogus, exist_ok=True)
+json.dump(dict(still, images=[dict(image, file=image["file"].replace(".png", ".tif")) for image in still["images"]]),
+          open(os.path.join(bogus, "patterns.json"), "w"))
+for image in still["images"]:
+    open(os.path.join(bogus, image["file"].replace(".png", ".tif")), "w").write("not an image\n")
+refused = articulate.vtkPhaseShiftReader()
+refused.SetDescriptionFileName(os.path.join(bogus, "patterns.json"))
+refused.AddObserver("ErrorEvent", lambda *args: None)
+refused.GetExecutive().AddObserver("ErrorEvent", lambda *args: None)
+refused.UpdateInformation()
+if "image_00000.tif" not in refused.GetErrorMessage() and "cannot open the image" not in refused.GetErrorMessage():
+    failures.append("text files named .tif: %r" % refused.GetErrorMessage())
+print("other formats (pixels differing from the PNGs' decode, within 1 px): %r" % results)
+
 # A camera image missing: its frame is dropped, and Python reads which and why.
 patterns = json.load(open(os.path.join(out, "sequences", "s1", "patterns", "patterns.json")))
 lost = [image for image in patterns["images"] if image.get("frame") == 5]
