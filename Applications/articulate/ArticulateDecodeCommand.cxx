@@ -74,9 +74,9 @@ void DecodeOne(const std::string& spec, const std::string& directory, const std:
   const std::string images = !directory.empty() ? directory
     : spec.find('/') == std::string::npos ? "." : spec.substr(0, spec.find_last_of('/'));
   const std::vector<std::string> inputs{ spec, images, calibration };
-  const bool isSequence = out.size() > 4 && out.compare(out.size() - 4, 4, ".pvd") == 0;
+  const bool sequence = out.size() > 4 && out.compare(out.size() - 4, 4, ".pvd") == 0;
   CheckOutputAgainstInputs(out, inputs);
-  if (isSequence)
+  if (sequence)
   {
     CheckOutputAgainstInputs(out.substr(0, out.size() - 4), inputs);
   }
@@ -110,7 +110,6 @@ void DecodeOne(const std::string& spec, const std::string& directory, const std:
     throw CommandError(reader->GetErrorMessage());
   }
   const int frames = reader->GetNumberOfFrames();
-  const bool sequence = out.size() > 4 && out.compare(out.size() - 4, 4, ".pvd") == 0;
   if (!sequence && (out.size() < 4 || out.compare(out.size() - 4, 4, ".vti") != 0))
   {
     throw CommandError("--out '" + out + "' must end in .vti (one frame) or .pvd (a sequence)");

@@ -12,9 +12,11 @@ set(classes
 vtk_module_add_module(Articulate::Acquisition
   CLASSES ${classes}
   SOURCES
+    ImageFile.cxx
     ScanFrameFile.cxx
     StructuredLightDecoding.cxx
   NOWRAP_HEADERS
+    ImageFile.h
     ScanFrameFile.h
     StructuredLightDecoding.h)
 vtk_module_link(Articulate::Acquisition PRIVATE nlohmann_json::nlohmann_json)

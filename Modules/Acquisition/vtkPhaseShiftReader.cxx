@@ -3,14 +3,13 @@
 #include "ArticulateAlgorithmErrors.h"
 #include "ArticulateArrayNames.h"
 #include "ArticulateImageFiles.h"
+#include "ImageFile.h"
 #include "StructuredLightDecoding.h"
 #include "vtkDataArray.h"
 #include "vtkDirectory.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
-#include "vtkImageReader2.h"
-#include "vtkImageReader2Factory.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
@@ -20,7 +19,6 @@
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
-#include "vtkTIFFReader.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
@@ -42,66 +40,16 @@ std::string Folder(const std::string& file)
   return slash == std::string::npos ? std::string(".") : file.substr(0, slash);
 }
 
-// A camera image as VTK stores it (row 0 at the bottom). PNG through the
-// toolkit's checked reader (a truncated or corrupt file is an error, never a
-// crash); BMP, JPEG, TIFF and PNM (8 or 16 bits) through VTK's readers.
-vtkSmartPointer<vtkImageData> ReadImageFile(const std::string& file)
-{
-  if (!std::ifstream(file))
-  {
-    throw std::runtime_error(file + ": cannot open the image (missing from the stack?)");
-  }
-  if (articulate::HasPNGSignature(file))
-  {
-    return articulate::ReadPNGImage(file);
-  }
-  vtkSmartPointer<vtkImageReader2> reader;
-  reader.TakeReference(vtkImageReader2Factory::CreateImageReader2(file.c_str()));
-  if (!reader)
-  {
-    throw std::runtime_error(file + ": not an image VTK reads (PNG, BMP, JPEG, TIFF, PNM)");
-  }
-  articulate::QuietMessages(reader);
-  reader->SetFileName(file.c_str());
-  reader->Update();
-  vtkImageData* image = reader->GetOutput();
-  if (reader->GetErrorCode() != 0 || !image || image->GetNumberOfPoints() == 0 || !image->GetPointData()->GetScalars())
-  {
-    throw std::runtime_error(file + ": cannot read the image (" + reader->GetDescriptiveName() + " reader failed)");
-  }
-  vtkSmartPointer<vtkImageData> copy = vtkSmartPointer<vtkImageData>::New();
-  if (vtkTIFFReader::SafeDownCast(reader))
-  {
-    // VTK 9.1's TIFF reader hands a top-left TIFF (the standard orientation,
-    // as scanner software, Pillow and vtkTIFFWriter write it) over top row
-    // first; the other readers give row 0 at the bottom.
-    copy->CopyStructure(image);
-    vtkDataArray* rows = image->GetPointData()->GetScalars();
-    vtkSmartPointer<vtkDataArray> flipped;
-    flipped.TakeReference(rows->NewInstance());
-    flipped->SetNumberOfComponents(rows->GetNumberOfComponents());
-    flipped->SetNumberOfTuples(rows->GetNumberOfTuples());
-    const int w = image->GetDimensions()[0], h = image->GetDimensions()[1];
-    for (int j = 0; j < h; ++j)
-    {
-      for (int i = 0; i < w; ++i)
-      {
-        flipped->SetTuple(static_cast<vtkIdType>(j) * w + i, static_cast<vtkIdType>(h - 1 - j) * w + i, rows);
-      }
-    }
-    copy->GetPointData()->SetScalars(flipped);
-    return copy;
-  }
-  copy->ShallowCopy(image);
-  return copy;
-}
-
 // One image as the decoder's grey values (channel: vtkPhaseShiftReader's
 // Channel); its size and bit depth. Grey, grey + alpha, RGB and RGBA: the
 // alpha channel (the last of 2 or 4) is never counted.
 std::vector<float> ReadGrey(const std::string& file, int channel, int& width, int& height, int& bits)
 {
-  vtkSmartPointer<vtkImageData> image = ReadImageFile(file);
+  if (!std::ifstream(file))
+  {
+    throw std::runtime_error(file + ": cannot open the image (missing from the stack?)");
+  }
+  vtkSmartPointer<vtkImageData> image = articulate::ReadImageFile(file);
   vtkDataArray* scalars = image->GetPointData()->GetScalars();
   if (!scalars)
   {
@@ -197,6 +145,7 @@ int vtkPhaseShiftReader::RequestInformation(
     // The image size: the first image there is (a sequence may miss some).
     const std::string folder = this->Directory.empty() ? Folder(this->DescriptionFileName) : this->Directory;
     int size[2] = { 0, 0 };
+    std::string firstFailure; // why the first image there is could not be read
     for (const auto& image : description->Images)
     {
       const std::string file = folder + "/" + image.File;
@@ -204,21 +153,23 @@ int vtkPhaseShiftReader::RequestInformation(
       {
         try
         {
-          const vtkSmartPointer<vtkImageData> first = ReadImageFile(file);
+          const vtkSmartPointer<vtkImageData> first = articulate::ReadImageFile(file);
           size[0] = first->GetDimensions()[0];
           size[1] = first->GetDimensions()[1];
           break;
         }
-        catch (const std::exception&)
+        catch (const std::exception& e)
         {
-          // Not readable: the next image may be (a frame's images are checked when decoded).
+          // The next image may be readable (a frame's images are checked when decoded).
+          firstFailure = firstFailure.empty() ? e.what() : firstFailure;
         }
       }
     }
     if (size[0] < 1)
     {
-      throw std::runtime_error(folder + "/" + description->Images[0].File +
-        ": cannot open the image (no image of the description can be read)");
+      throw std::runtime_error(!firstFailure.empty()
+          ? firstFailure + " (no image of the description can be read)"
+          : folder + "/" + description->Images[0].File + ": cannot open the image (no image of the description can be read)");
     }
     const std::string extra = FindExtraImage(*description, folder);
     if (!extra.empty())

@@ -10,6 +10,7 @@
 #include "vtkInformation.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
+#include "vtkScanSequenceReader.h"
 
 #include <cstdio>
 #include <cstring>
@@ -125,6 +126,17 @@ bool vtkScanPointCloudWriter::WriteSequence(const std::string& folder)
       throw std::runtime_error(folder + ": the input is not a scan sequence (no time steps)");
     }
     vtkAlgorithm* producer = connection->GetProducer();
+    // The folder may not be, or hold, the sequence it is made from (a .pvd's
+    // frame folder is the toolkit's own, so Force would not protect it).
+    if (auto* sequence = vtkScanSequenceReader::SafeDownCast(producer))
+    {
+      std::vector<std::string> inputs{ sequence->GetFileName() };
+      for (int f = 0; f < sequence->GetNumberOfFrames(); ++f)
+      {
+        inputs.push_back(sequence->GetFramePath(f));
+      }
+      articulate::CheckOutputAgainstInputs(folder, inputs);
+    }
     articulate::TemporaryFolder output(folder, "vtkScanPointCloudWriter", this->Force);
     for (std::size_t f = 0; f < times.size(); ++f)
     {

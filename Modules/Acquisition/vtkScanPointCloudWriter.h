@@ -13,7 +13,8 @@
  * goes to a folder with WriteSequence: one `frame_NNNNN.pcd` a time step,
  * NNNNN the step's index. The folder is written under a temporary name and
  * replaced as a whole once every frame is written; an existing folder that
- * the toolkit did not write is refused unless Force is on.
+ * the toolkit did not write is refused unless Force is on, and so, always,
+ * is a folder that is or holds the vtkScanSequenceReader's own files.
  */
 #ifndef vtkScanPointCloudWriter_h
 #define vtkScanPointCloudWriter_h

@@ -65,6 +65,11 @@ void vtkAravisCameraSource::Stop()
   }
 }
 
+std::unique_ptr<articulate::CameraFrame> vtkAravisCameraSource::TakeLastFrame()
+{
+  return std::move(this->LastFrame);
+}
+
 int vtkAravisCameraSource::GetFrameWidth() const
 {
   return this->Camera ? this->Camera->GetWidth() : 0;

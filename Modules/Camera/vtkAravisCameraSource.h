@@ -103,6 +103,9 @@ public:
   /// the sensor gave): what a recorder writes without converting it back
   /// from the upright output. Null before the first frame.
   const articulate::CameraFrame* GetLastFrame() const { return this->LastFrame.get(); }
+  /// The last frame handed over (moved out; GetLastFrame is null after it):
+  /// a recorder at 200 Hz should not copy every image.
+  std::unique_ptr<articulate::CameraFrame> TakeLastFrame();
 #endif
 
   /// "vendor model (id), WxH format" once open.

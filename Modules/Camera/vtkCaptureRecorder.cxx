@@ -131,6 +131,17 @@ vtkAravisCameraSource* vtkCaptureRecorder::GetCamera()
   return this->Camera;
 }
 
+// The camera's own counts, since its last Start (the recording's).
+vtkTypeUInt64 vtkCaptureRecorder::GetNumberOfDroppedBuffers()
+{
+  return this->Camera->GetNumberOfDroppedBuffers();
+}
+
+vtkTypeUInt64 vtkCaptureRecorder::GetNumberOfFailedBuffers()
+{
+  return this->Camera->GetNumberOfFailedBuffers();
+}
+
 vtkImageData* vtkCaptureRecorder::GetDecodedPreview()
 {
   return this->DecodedPreview;
@@ -141,7 +152,6 @@ bool vtkCaptureRecorder::Run()
   this->SequenceFolder.clear();
   this->NumberOfRecordedFrames = 0;
   this->NumberOfDecodedFrames = 0;
-  this->DroppedBuffers = this->FailedBuffers = 0;
   return articulate::RunReportingErrors(this, this->ErrorMessage, [this] { this->Record(); }) != 0;
 }
 
@@ -198,7 +208,7 @@ void vtkCaptureRecorder::Record()
       session.Reason = camera->GetErrorMessage();
       break;
     }
-    CameraFrame frame = *camera->GetLastFrame();
+    CameraFrame frame = std::move(*camera->TakeLastFrame());
     char name[32];
     std::snprintf(name, sizeof(name), "image_%05d.png", i);
     const bool patterned = i < static_cast<int>(schedule.Images.size());
@@ -249,9 +259,9 @@ void vtkCaptureRecorder::Record()
   session.Camera = camera->GetDescription();
   session.FramesRecorded = this->NumberOfRecordedFrames;
   session.Completed = camera->GetNumberOfCompletedBuffers();
-  session.Failed = this->FailedBuffers = camera->GetNumberOfFailedBuffers();
+  session.Failed = camera->GetNumberOfFailedBuffers();
   session.MissingPackets = camera->GetNumberOfMissingPacketBuffers();
-  session.Dropped = this->DroppedBuffers = camera->GetNumberOfDroppedBuffers();
+  session.Dropped = camera->GetNumberOfDroppedBuffers();
   WriteCaptureSession(session, folder + "/capture.json");
   schedule.Images.resize(std::min(schedule.Images.size(), static_cast<std::size_t>(this->NumberOfRecordedFrames)));
   if (!schedule.Images.empty())

@@ -119,8 +119,8 @@ public:
   vtkGetCharFromStdStringMacro(SequenceFolder);
   vtkGetMacro(NumberOfRecordedFrames, int);
   vtkGetMacro(NumberOfDecodedFrames, int);
-  vtkTypeUInt64 GetNumberOfDroppedBuffers() const { return this->DroppedBuffers; }
-  vtkTypeUInt64 GetNumberOfFailedBuffers() const { return this->FailedBuffers; }
+  vtkTypeUInt64 GetNumberOfDroppedBuffers();
+  vtkTypeUInt64 GetNumberOfFailedBuffers();
   ///@}
 
   /// The last live-decoded frame: projector columns mod 256 as grey, black
@@ -149,8 +149,6 @@ protected:
   std::string SequenceFolder;
   int NumberOfRecordedFrames = 0;
   int NumberOfDecodedFrames = 0;
-  vtkTypeUInt64 DroppedBuffers = 0;
-  vtkTypeUInt64 FailedBuffers = 0;
   std::string ErrorMessage;
 
 private:

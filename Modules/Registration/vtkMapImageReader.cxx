@@ -1,10 +1,8 @@
 #include "vtkMapImageReader.h"
 
 #include "ArticulateAlgorithmErrors.h"
-#include "ArticulateImageFiles.h"
+#include "ImageFile.h"
 #include "vtkImageData.h"
-#include "vtkImageReader2.h"
-#include "vtkImageReader2Factory.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
@@ -38,40 +36,23 @@ vtkSmartPointer<vtkImageData> Read(const std::string& file)
   {
     throw std::runtime_error(file + ": no such file");
   }
-  auto image = vtkSmartPointer<vtkImageData>::New();
+  vtkSmartPointer<vtkImageData> image;
   if (EndsWith(file, ".vti"))
   {
     vtkNew<vtkXMLImageDataReader> reader;
     articulate::QuietMessages(reader);
     reader->SetFileName(file.c_str());
     reader->Update();
+    image = vtkSmartPointer<vtkImageData>::New();
     image->ShallowCopy(reader->GetOutput());
+    if (image->GetNumberOfPoints() == 0)
+    {
+      throw std::runtime_error(file + ": could not be read (empty or damaged)");
+    }
   }
   else
   {
-    // The factory asks every reader whether it can read the file; their
-    // complaints about the others' formats are not the user's concern.
-    vtkSmartPointer<vtkImageReader2> reader;
-    reader.TakeReference(vtkImageReader2Factory::CreateImageReader2(file.c_str()));
-    if (!reader)
-    {
-      throw std::runtime_error(file + ": not an image VTK can read (PNG, JPEG, TIFF, PNM, BMP) nor a .vti map");
-    }
-    if (articulate::HasPNGSignature(file))
-    {
-      image->ShallowCopy(articulate::ReadPNGImage(file)); // vtkPNGReader crashes on damaged images
-    }
-    else
-    {
-      articulate::QuietMessages(reader);
-      reader->SetFileName(file.c_str());
-      reader->Update();
-      image->ShallowCopy(reader->GetOutput());
-    }
-  }
-  if (image->GetNumberOfPoints() == 0)
-  {
-    throw std::runtime_error(file + ": could not be read (empty or damaged)");
+    image = articulate::ReadImageFile(file); // the toolkit's one image reader (Acquisition)
   }
   if (image->GetDimensions()[2] != 1)
   {

@@ -116,6 +116,15 @@ pcd.AddObserver("ErrorEvent", lambda *args: None)
 if pcd.WriteSequence(user) or not os.path.exists(os.path.join(user, "notes.txt")) or len(os.listdir(user)) != 1:
     failures.append("pcd into a user's folder: %r %r" % (pcd.GetErrorMessage(), os.listdir(user)))
 
+# Never into the sequence it reads: its frame folder (the toolkit's own, so
+# Force would not stop it) is refused, and its frames stay.
+frames_folder = os.path.join(out, "sequences", "s1", "scans")
+before_frames = sorted(os.listdir(frames_folder))
+pcd.SetForce(True)
+if pcd.WriteSequence(frames_folder) or "scans" not in pcd.GetErrorMessage() or sorted(os.listdir(frames_folder)) != before_frames:
+    failures.append("pcd into its own input's frames: %r" % pcd.GetErrorMessage())
+pcd.SetForce(False)
+
 # The corpus decoded by the class the command runs: the same frames as above.
 scans.UpdateTimeStep(scans.GetFrameTime(frame))
 before = scans.GetOutput().GetPointData().GetArray("Coordinates")
@@ -255,6 +264,19 @@ if results["bmp"][0] is None or results["bmp"][0][0] or results["tif"][0] is Non
         or results["tif16"][0] is None or results["tif16"][0][1] < 0.95 * decoded_grey \
         or results["jpg"][0] is None or results["jpg"][0][1] < 0.75 * decoded_grey:
     failures.append("other image formats (differing pixels, within 1 px of %d): %r" % (decoded_grey, results))
+# vtkMapImageReader (what `articulate flow` reads) takes the same reader: a
+# TIFF gives the PNG's pixels, row for row.
+maps = []
+for name in (os.path.join(out, "sequences", "s1", "patterns", still["images"][3]["file"]),
+             os.path.join(out, "format-tif", still["images"][3]["file"].replace(".png", ".tif"))):
+    m = articulate.vtkMapImageReader()
+    m.SetFileName(name)
+    m.Update()
+    scalars = m.GetOutput().GetPointData().GetScalars()
+    maps.append([scalars.GetTuple1(k) for k in range(scalars.GetNumberOfTuples())] if scalars else [])
+if not maps[0] or maps[0] != maps[1]:
+    failures.append("vtkMapImageReader: a TIFF differs from its PNG in %d of %d pixels" % (
+        sum(a != b for a, b in zip(*maps)), len(maps[0])))
 bogus = os.path.join(out, "format-bogus")
 os.makedirs(bogus, exist_ok=True)
 json.dump(dict(still, images=[dict(image, file=image["file"].replace(".png", ".tif")) for image in still["images"]]),
@@ -266,7 +288,7 @@ refused.SetDescriptionFileName(os.path.join(bogus, "patterns.json"))
 refused.AddObserver("ErrorEvent", lambda *args: None)
 refused.GetExecutive().AddObserver("ErrorEvent", lambda *args: None)
 refused.UpdateInformation()
-if "image_00000.tif" not in refused.GetErrorMessage() and "cannot open the image" not in refused.GetErrorMessage():
+if "image_00000.tif: not an image VTK can read" not in refused.GetErrorMessage():
     failures.append("text files named .tif: %r" % refused.GetErrorMessage())
 print("other formats (pixels differing from the PNGs' decode, within 1 px): %r" % results)
 
