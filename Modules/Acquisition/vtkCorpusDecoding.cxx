@@ -1,6 +1,7 @@
 #include "vtkCorpusDecoding.h"
 
 #include "ArticulateAlgorithmErrors.h"
+#include "ArticulateAtomicFile.h"
 #include "ArticulateCorpusLayout.h"
 #include "ArticulateCorpusLock.h"
 #include "vtkCorpusManifest.h"
@@ -75,6 +76,11 @@ bool vtkCorpusDecoding::Run()
     for (std::size_t s = 0; s < ids.size(); ++s)
     {
       const std::string& id = ids[s];
+      // The scans replaced may not hold what they are decoded from.
+      for (const std::string& output : { layout::SequenceScans(corpus, id), layout::SequenceFolder(corpus, id) + "/scans" })
+      {
+        CheckOutputAgainstInputs(output, { calibration, layout::SequencePatterns(corpus, id) });
+      }
       vtkNew<vtkPhaseShiftReader> reader;
       QuietMessages(reader);
       reader->SetDescriptionFileName(layout::SequencePatterns(corpus, id).c_str());

@@ -173,6 +173,8 @@ void vtkCaptureRecorder::Record()
       target + ": the sequence exists (a recording); --force replaces it once the new one is complete");
   }
   CheckReplaceableFolder(target, this->Force);
+  // The calibration is copied in at the end: it may not live in what is replaced.
+  CheckOutputAgainstInputs(target, { this->CalibrationFileName });
   vtkAravisCameraSource* camera = this->Camera;
   if (!camera->Start())
   {

@@ -103,6 +103,17 @@ int TestCaptureRecorder(int, char*[])
   ARTICULATE_CHECK(failures, !recorder->Run() && std::string(recorder->GetErrorMessage()).find("the sequence exists") != std::string::npos,
     recorder->GetErrorMessage());
   ARTICULATE_CHECK(failures, Bytes(folder + "/capture.json") == recorded, "capture.json changed");
+  // With Force, still not when the calibration to copy lives in the recording replaced.
+  std::ofstream(folder + "/calibration.json") << "{}";
+  recorder->SetForce(true);
+  recorder->SetCalibrationFileName((folder + "/calibration.json").c_str());
+  ARTICULATE_CHECK(failures,
+    !recorder->Run() && std::string(recorder->GetErrorMessage()).find("holding the input") != std::string::npos,
+    recorder->GetErrorMessage());
+  ARTICULATE_CHECK(failures, Bytes(folder + "/capture.json") == recorded && articulate_test::FileExists(folder + "/calibration.json"),
+    "the recording or its calibration changed");
+  recorder->SetForce(false);
+  recorder->SetCalibrationFileName("");
 
   // A camera that is not there: one reason, no sequence.
   vtkNew<vtkCaptureRecorder> nowhere;
