@@ -48,9 +48,10 @@ void RunSynthesize(const SynthesizeOptions& o)
   {
     throw CommandError("--method '" + o.Method + "' is not triphone, average or pca");
   }
-  if (o.Concatenation != "tangent" && o.Concatenation != "distance")
+  const int concatenation = vtkTriphoneSynthesizer::GetConcatenationCostFromName(o.Concatenation.c_str());
+  if (concatenation < 0)
   {
-    throw CommandError("--concatenation '" + o.Concatenation + "' is not tangent or distance");
+    throw CommandError("--concatenation '" + o.Concatenation + "' is not tangent, distance, continuity or signed-continuity");
   }
   vtkNew<vtkUtteranceSynthesis> synthesis;
   synthesis->SetCorpus(o.Corpus.c_str());
@@ -64,7 +65,7 @@ void RunSynthesize(const SynthesizeOptions& o)
   synthesis->SetMethod(o.Method == "average" ? vtkTriphoneSynthesizer::AVERAGE
       : o.Method == "pca"                    ? vtkTriphoneSynthesizer::PCA
                                              : vtkTriphoneSynthesizer::TRIPHONE);
-  synthesis->SetConcatenationCost(o.Concatenation == "distance" ? vtkTriphoneSynthesizer::DISTANCE : vtkTriphoneSynthesizer::TANGENT);
+  synthesis->SetConcatenationCost(concatenation);
   synthesis->SetFramesPerSecond(o.Rate);
   synthesis->SetCutOff(o.CutOff);
   synthesis->SetLongPause(o.LongPause);
@@ -158,7 +159,7 @@ void AddSynthesisCommands(CLI::App& app, std::vector<Command>& commands)
   s->add_option("--method", o->Method,
     "triphone (the thesis's), average (average visemes, Eq. 8.16) or pca (substitution by the average visemes' distance, 13.4)")
     ->capture_default_str();
-  s->add_option("--concatenation", o->Concatenation, "tangent (Eq. 11.5) or distance (Eq. 11.4)")->capture_default_str();
+  s->add_option("--concatenation", o->Concatenation, "tangent (Eq. 11.5), distance (Eq. 11.4), continuity (Eq. 16.1) or signed-continuity (Eq. 16.2)")->capture_default_str();
   s->add_option("--candidates", o->Candidates, "Candidates kept per triphone")->capture_default_str()->check(CLI::Range(1, 100000));
   s->add_flag("--no-meshes", [o](std::int64_t) { o->Meshes = false; }, "Write the trajectory only, not the faces");
   s->add_flag("--force", o->Force, "Replace an output folder that articulate did not write");

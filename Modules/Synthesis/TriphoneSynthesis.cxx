@@ -76,7 +76,57 @@ Eigen::RowVectorXd Tangent(const Triphone& t)
   const Eigen::Index after = std::min<Eigen::Index>(t.Curve.rows() - 1, c + 1);
   return t.Curve.row(after) - t.Curve.row(before);
 }
+/// The cosine of the angle between two vectors; 0 where either is zero (no
+/// direction: neither good nor bad).
+double Cosine(const Eigen::RowVectorXd& a, const Eigen::RowVectorXd& b)
+{
+  const double norms = a.norm() * b.norm();
+  return norms > 0.0 ? a.dot(b) / norms : 0.0;
+}
 } // namespace
+
+double ContinuityCost(double x, double y)
+{
+  return -0.25 * x * (y + 1.0) + 0.5;
+}
+
+double SignedContinuityCost(double x, double y)
+{
+  const double sign = x > 0.0 ? 1.0 : x < 0.0 ? -1.0 : 0.0;
+  return -0.125 * sign * (y + 1.0) * (y + 1.0) + 0.5;
+}
+
+/// phi with the tangents at the central visemes given (the lattice computes
+/// each triphone's once).
+static double ConcatenationOf(const Triphone& previous, const Triphone& next, const Eigen::RowVectorXd& before,
+  const Eigen::RowVectorXd& after, ConcatenationCost cost)
+{
+  if (cost == ConcatenationCost::Distance)
+  {
+    double integral = 0.0;
+    for (int s = 0; s < DistanceSamples; ++s)
+    {
+      const double u = (s + 0.5) / DistanceSamples;
+      integral += (SampleNormalized(previous.Curve, previous.CentralRow(), previous.Curve.rows() - 1, u) -
+        SampleNormalized(next.Curve, 0, next.CentralRow(), u)).norm();
+    }
+    return integral / DistanceSamples;
+  }
+  const double direction = Cosine(before, after);
+  if (cost == ConcatenationCost::Tangent)
+  {
+    return -direction;
+  }
+  const double continuity =
+    Cosine(before, next.Curve.row(next.CentralRow()) - previous.Curve.row(previous.CentralRow()));
+  return cost == ConcatenationCost::Continuity ? ContinuityCost(continuity, direction)
+                                               : SignedContinuityCost(continuity, direction);
+}
+
+double Concatenation(const Triphone& previous, const Triphone& next, ConcatenationCost cost)
+{
+  return ConcatenationOf(previous, next, Tangent(previous), Tangent(next), cost);
+}
 
 CodeSubstitutionRule::CodeSubstitutionRule(const std::map<std::string, std::vector<int>>& codes)
   : Codes(codes)
@@ -293,25 +343,9 @@ SynthesisResult Synthesize(const std::vector<Triphone>& database, const Substitu
     tangents[j] = Tangent(database[j]);
   }
   auto phi = [&](int a, int b) {
-    if (a < 0 || b < 0)
-    {
-      return 0.0;
-    }
-    if (options.Concatenation == ConcatenationCost::Tangent)
-    {
-      const double norms = tangents[static_cast<std::size_t>(a)].norm() * tangents[static_cast<std::size_t>(b)].norm();
-      return norms > 0.0 ? -tangents[static_cast<std::size_t>(a)].dot(tangents[static_cast<std::size_t>(b)]) / norms : 0.0;
-    }
-    const Triphone& ta = database[static_cast<std::size_t>(a)];
-    const Triphone& tb = database[static_cast<std::size_t>(b)];
-    double integral = 0.0;
-    for (int s = 0; s < DistanceSamples; ++s)
-    {
-      const double u = (s + 0.5) / DistanceSamples;
-      integral += (SampleNormalized(ta.Curve, ta.CentralRow(), ta.Curve.rows() - 1, u) -
-        SampleNormalized(tb.Curve, 0, tb.CentralRow(), u)).norm();
-    }
-    return integral / DistanceSamples;
+    const auto ia = static_cast<std::size_t>(a), ib = static_cast<std::size_t>(b);
+    return a < 0 || b < 0 ? 0.0
+                          : ConcatenationOf(database[ia], database[ib], tangents[ia], tangents[ib], options.Concatenation);
   };
 
   // Eq. 11.6 by dynamic programming over the lattice.

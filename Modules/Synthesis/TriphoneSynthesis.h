@@ -13,7 +13,8 @@
  * concatenation cost phi of consecutive candidates is, by default, -cos of
  * the angle between the curves' tangents at the two central visemes (Eq.
  * 11.5, the thesis's choice), or the integral of the distance between the
- * two transitions that will be blended (Eq. 11.4). The sequence of least
+ * two transitions that will be blended (Eq. 11.4), or one of appendix
+ * 16.3's costs of continuity and direction (Eqs 16.1-16.2). The sequence of least
  * total cost is found by dynamic programming over the candidate lattice (Eq.
  * 11.6, Fig. 11.3); the total over the number of triphones is the thesis's
  * quality measure.
@@ -49,11 +50,26 @@ struct ARTICULATESYNTHESIS_EXPORT TargetSegment
   std::string Phoneme;
 };
 
+/**
+ * The concatenation cost phi of a candidate |v1, v2, v3| followed by
+ * |w1, w2, w3|. Appendix 16.3's two functions observe two angles: alpha, the
+ * continuity (cos alpha = 1 where w2 lies ahead of v2 along v2's tangent),
+ * and beta, the relative direction (cos beta = 1 where the tangents at v2 and
+ * w2 are parallel); with x = cos alpha and y = cos beta, Eq. 16.1 is
+ * -x (y + 1) / 4 + 1/2 and Eq. 16.2 -sign(x) (y + 1)^2 / 8 + 1/2. (Eq. 11.5's
+ * alpha is 16.3's beta: the angle between the tangents.)
+ */
 enum class ConcatenationCost
 {
-  Tangent, ///< -cos of the angle between the central visemes' tangents (Eq. 11.5)
-  Distance ///< the integral of the distance between the blended transitions (Eq. 11.4)
+  Tangent,    ///< -cos of the angle between the central visemes' tangents (Eq. 11.5)
+  Distance,   ///< the integral of the distance between the blended transitions (Eq. 11.4)
+  Continuity, ///< Eq. 16.1: continuity and direction, bilinear
+  SignedContinuity ///< Eq. 16.2: continuity by its sign and direction, quadratic
 };
+
+/// Eq. 16.1 and Eq. 16.2 of x = cos alpha (continuity) and y = cos beta (direction).
+ARTICULATESYNTHESIS_EXPORT double ContinuityCost(double x, double y);
+ARTICULATESYNTHESIS_EXPORT double SignedContinuityCost(double x, double y);
 
 struct ARTICULATESYNTHESIS_EXPORT SynthesisOptions
 {
@@ -186,6 +202,10 @@ ARTICULATESYNTHESIS_EXPORT SynthesisResult Synthesize(const std::vector<Triphone
  */
 ARTICULATESYNTHESIS_EXPORT SynthesisResult SynthesizeAverage(const std::map<std::string, Eigen::VectorXd>& averages,
   const std::vector<TargetSegment>& targets, Eigen::Index coefficients, const SynthesisOptions& options = {});
+
+/// The concatenation cost of `previous` then `next` (both database
+/// triphones) by `cost`; tangents by central differences at the central visemes.
+ARTICULATESYNTHESIS_EXPORT double Concatenation(const Triphone& previous, const Triphone& next, ConcatenationCost cost);
 
 /// Eq. 11.2.
 inline double BlendWeight(double u)

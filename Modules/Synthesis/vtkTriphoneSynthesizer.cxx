@@ -16,6 +16,7 @@
 #include "vtkTable.h"
 
 #include <stdexcept>
+#include <string>
 
 vtkStandardNewMacro(vtkTriphoneSynthesizer);
 
@@ -76,8 +77,7 @@ int vtkTriphoneSynthesizer::RequestData(
     }
     synthesis::SynthesisOptions options;
     options.MaximumCandidates = this->MaximumCandidates;
-    options.Concatenation =
-      this->ConcatenationCost == DISTANCE ? synthesis::ConcatenationCost::Distance : synthesis::ConcatenationCost::Tangent;
+    options.Concatenation = static_cast<synthesis::ConcatenationCost>(this->ConcatenationCost);
     options.Rate = this->Rate;
     options.CutOff = this->CutOff;
     options.LongPause = this->LongPause;
@@ -164,12 +164,38 @@ bool vtkTriphoneSynthesizer::WriteReport(const char* fileName, const char* comma
     report["cut_off_hz"] = this->CutOff;
     report["long_pause_s"] = this->LongPause;
     report["motion_blur"] = this->MotionBlur;
-    report["concatenation"] = this->ConcatenationCost == DISTANCE ? "distance" : "tangent";
+    report["concatenation"] = GetConcatenationCostName(this->ConcatenationCost);
     report["candidates"] = this->MaximumCandidates;
     report["provenance"] = { { "command_line", commandLine ? commandLine : "" },
       { "toolkit", std::string("articulate ") + ARTICULATE_VERSION } };
     json::WriteFile(fileName ? fileName : "", report);
   }) != 0;
+}
+
+namespace
+{
+// In the order of ConcatenationCosts and of articulate::synthesis::ConcatenationCost.
+constexpr const char* ConcatenationCostNames[] = { "tangent", "distance", "continuity", "signed-continuity" };
+static_assert(static_cast<int>(articulate::synthesis::ConcatenationCost::SignedContinuity) ==
+    vtkTriphoneSynthesizer::SIGNED_CONTINUITY,
+  "the filter's costs are the kernel's");
+}
+
+const char* vtkTriphoneSynthesizer::GetConcatenationCostName(int cost)
+{
+  return cost >= TANGENT && cost <= SIGNED_CONTINUITY ? ConcatenationCostNames[cost] : "";
+}
+
+int vtkTriphoneSynthesizer::GetConcatenationCostFromName(const char* name)
+{
+  for (int cost = TANGENT; cost <= SIGNED_CONTINUITY; ++cost)
+  {
+    if (name && std::string(name) == ConcatenationCostNames[cost])
+    {
+      return cost;
+    }
+  }
+  return -1;
 }
 
 void vtkTriphoneSynthesizer::PrintSelf(ostream& os, vtkIndent indent)

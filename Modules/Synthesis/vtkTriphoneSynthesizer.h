@@ -70,12 +70,22 @@ public:
 
   enum ConcatenationCosts
   {
-    TANGENT = 0, ///< -cos of the angle of the central visemes' tangents (Eq. 11.5, default)
-    DISTANCE = 1 ///< the integral of the distance between the blended transitions (Eq. 11.4)
+    TANGENT = 0,   ///< -cos of the angle of the central visemes' tangents (Eq. 11.5, default)
+    DISTANCE = 1,  ///< the integral of the distance between the blended transitions (Eq. 11.4)
+    CONTINUITY = 2, ///< appendix 16.3's continuity and direction, Eq. 16.1
+    SIGNED_CONTINUITY = 3 ///< the same with the continuity's sign, Eq. 16.2
   };
   ///@{
-  vtkSetClampMacro(ConcatenationCost, int, TANGENT, DISTANCE);
+  vtkSetClampMacro(ConcatenationCost, int, TANGENT, SIGNED_CONTINUITY);
   vtkGetMacro(ConcatenationCost, int);
+  ///@}
+
+  ///@{
+  /// The costs' names ("tangent", "distance", "continuity",
+  /// "signed-continuity"), as the report and `articulate synthesize
+  /// --concatenation` spell them; -1 for a name that is none of them.
+  static const char* GetConcatenationCostName(int cost);
+  static int GetConcatenationCostFromName(const char* name);
   ///@}
 
   ///@{

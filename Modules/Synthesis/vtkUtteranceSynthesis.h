@@ -72,8 +72,8 @@ public:
   /// vtkTriphoneSynthesizer::TRIPHONE (default), AVERAGE or PCA.
   vtkSetClampMacro(Method, int, 0, 2);
   vtkGetMacro(Method, int);
-  /// vtkTriphoneSynthesizer::TANGENT (default) or DISTANCE.
-  vtkSetClampMacro(ConcatenationCost, int, 0, 1);
+  /// vtkTriphoneSynthesizer::TANGENT (default), DISTANCE, CONTINUITY or SIGNED_CONTINUITY.
+  vtkSetClampMacro(ConcatenationCost, int, 0, 3);
   vtkGetMacro(ConcatenationCost, int);
   ///@}
 

@@ -152,6 +152,19 @@ if rc == 0:
         check(report["triphones"] == len(spans) == len(chosen)
               and report["substituted"] == sum(1 for r in chosen if float(r["SubstitutionCost"]) > 0)
               and report["neutral"] == sum(1 for r in chosen if r["Central"] == "PIT"), "the report: %r" % report)
+        # Appendix 16.3's costs reach the synthesizer: the report names each,
+        # and its mean cost is the mean of the table's costs (theta + phi).
+        for cost in ("continuity", "signed-continuity"):
+            rc, out, err = run("synthesize", "c", "--phonemes", "own.tsv", "-o", "own-" + cost, "--fps", "40",
+                               "--no-meshes", "--concatenation", cost)
+            if rc == 0:
+                report = json.load(open(path("own-" + cost, "report.json")))
+                _, costs = rows_of(path("own-" + cost, "triphones.tsv"))
+                phis = [float(r["ConcatenationCost"]) for r in costs[1:]]
+                total = sum(float(r["SubstitutionCost"]) for r in costs) + sum(phis)
+            check(rc == 0 and report["concatenation"] == cost and all(0.0 <= p <= 1.0 for p in phis)
+                  and abs(report["mean_cost"] - total / len(costs)) < 1e-9,
+                  "--concatenation %s: %s" % (cost, last_line(err)))
     rc, out, err = run("synthesize", "c", "--text", "No time for coffee breaks.", "-o", "coffee")
     frames = [l for l in open(path("coffee", "frames.pvd")).read().splitlines() if "<DataSet" in l] if rc == 0 else []
     samples = len(open(path("coffee", "trajectory.tsv")).read().splitlines()) - 1 if rc == 0 else 0
@@ -179,7 +192,8 @@ if rc == 0:
                            (["synthesize", "c", "--text", "a", "--phonemes", "own.tsv", "-o", "x"], "one of them"),
                            (["synthesize", "empty", "--text", "a", "-o", "x"], "articulate model"),
                            (["synthesize", "c", "--phonemes", "overlap.tsv", "-o", "x"], "overlap.tsv:3: segment starting at 0.1 overlaps"),
-                           (["synthesize", "c", "--text", "a", "-o", "c/analysis"], "c/analysis")):
+                           (["synthesize", "c", "--text", "a", "-o", "c/analysis"], "c/analysis"),
+                           (["synthesize", "c", "--text", "a", "-o", "x", "--concatenation", "angle"], "signed-continuity")):
         rc, out, err = run(*args)
         check(rc != 0 and one_error(err, expected), "%r: %r" % (args, err))
     check(not os.path.exists(path("x")), "nothing half-written")

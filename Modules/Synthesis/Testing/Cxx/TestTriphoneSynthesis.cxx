@@ -131,6 +131,63 @@ int TestTriphoneSynthesis(int, char*[])
     }
     ARTICULATE_CHECK(failures, std::abs(best.MeanCost * 3.0 - brute) < 1e-12,
       "Eq. 11.6's minimum: " << best.MeanCost * 3.0 << " against brute force " << brute);
+    // The same with each of the other concatenation costs.
+    for (ConcatenationCost cost :
+      { ConcatenationCost::Distance, ConcatenationCost::Continuity, ConcatenationCost::SignedContinuity })
+    {
+      SynthesisOptions other = options;
+      other.Concatenation = cost;
+      double least = 1e300;
+      for (int choice = 0; choice < 8; ++choice)
+      {
+        const int j[3] = { 5 * (choice & 1) + 1, 5 * ((choice >> 1) & 1) + 2, 5 * ((choice >> 2) & 1) + 3 };
+        least = std::min(least, Concatenation(pair[static_cast<std::size_t>(j[0])], pair[static_cast<std::size_t>(j[1])], cost) +
+            Concatenation(pair[static_cast<std::size_t>(j[1])], pair[static_cast<std::size_t>(j[2])], cost));
+      }
+      const double found = Synthesize(pair, codes, targets, K, other).MeanCost * 3.0;
+      ARTICULATE_CHECK(failures, std::abs(found - least) < 1e-12,
+        "Eq. 11.6 with cost " << static_cast<int>(cost) << ": " << found << " against brute force " << least);
+    }
+  }
+
+  // Appendix 16.3's costs (Eqs 16.1-16.2) on curves whose angles are known:
+  // the first triphone moves along e0 through its central viseme at 0; the
+  // second's central viseme lies ahead (+e0) or behind (-e0), moving along
+  // +e0 or -e0.
+  {
+    auto line = [&](double centre, double direction) {
+      Triphone t;
+      t.Curve = Eigen::MatrixXd::Zero(3, K);
+      for (int r = 0; r < 3; ++r)
+      {
+        t.Curve(r, 0) = centre + direction * (r - 1);
+      }
+      t.Frames = { 0, 1, 2 };
+      return t;
+    };
+    const Triphone first = line(0.0, 1.0);
+    struct Case
+    {
+      double Centre, Direction, Continuity, SignedContinuity;
+    };
+    // (a) ahead, parallel: 0 and 0; (b) ahead, opposite: 1/2; (c) behind,
+    // parallel: 1 for both; (d) behind, opposite: 1/2.
+    for (const Case& c : { Case{ 1.0, 1.0, 0.0, 0.0 }, Case{ 1.0, -1.0, 0.5, 0.5 }, Case{ -1.0, 1.0, 1.0, 1.0 },
+           Case{ -1.0, -1.0, 0.5, 0.5 }, Case{ 0.5, 1.0, 0.0, 0.0 } })
+    {
+      const Triphone second = line(c.Centre, c.Direction);
+      const double tangent = Concatenation(first, second, ConcatenationCost::Tangent);
+      const double phi1 = Concatenation(first, second, ConcatenationCost::Continuity);
+      const double phi2 = Concatenation(first, second, ConcatenationCost::SignedContinuity);
+      ARTICULATE_CHECK(failures, std::abs(tangent + c.Direction) < 1e-12 && std::abs(phi1 - c.Continuity) < 1e-12 &&
+          std::abs(phi2 - c.SignedContinuity) < 1e-12,
+        "centre " << c.Centre << " direction " << c.Direction << ": -cos " << tangent << ", Eq. 16.1 " << phi1 << " ("
+                  << c.Continuity << "), Eq. 16.2 " << phi2 << " (" << c.SignedContinuity << ")");
+    }
+    // Half-way angles: x = cos 60 deg, y = cos 90 deg.
+    ARTICULATE_CHECK(failures, std::abs(ContinuityCost(0.5, 0.0) - 0.375) < 1e-15 &&
+        std::abs(SignedContinuityCost(0.5, 0.0) - 0.375) < 1e-15 && std::abs(SignedContinuityCost(0.1, 1.0)) < 1e-15,
+      "Eq. 16.1 at (0.5, 0): " << ContinuityCost(0.5, 0.0) << "; Eq. 16.2 counts only the sign of x");
   }
 
   // A phoneme never seen: PIT's code, no candidate, the neutral face.
