@@ -76,7 +76,7 @@ void RunSimulate(const SimulateOptions& o)
   }
   else
   {
-    throw CommandError("--sentences '" + o.Sentences + "' is not short, long-a, long-b, all or a file");
+    throw CommandError("--sentences '" + o.Sentences + "' is not short, long-a, long-b, all, perception or a file");
   }
   if (o.Expressions)
   {
@@ -104,7 +104,7 @@ void AddSimulationCommands(CLI::App& app, std::vector<Command>& commands)
   auto o = std::make_shared<SimulateOptions>();
   auto* s = app.add_subcommand("simulate", "Record a session of the virtual actor with the virtual scanner (with truth)");
   s->add_option("-o,--out", o->Out, "Corpus folder to write")->required();
-  s->add_option("--sentences", o->Sentences, "short, long-a, long-b, all (thesis Appendix 16.1) or a file, one sentence a line")
+  s->add_option("--sentences", o->Sentences, "short, long-a, long-b, all (thesis Appendix 16.1), perception (the lip-reading test of 13.3) or a file, one sentence a line")
     ->capture_default_str();
   s->add_option("--count", o->Count, "Only the first N sentences (default: every sentence of the set)")
     ->check(CLI::Range(1, 100000));

@@ -39,12 +39,15 @@ const std::vector<Sentence>& All()
   return all;
 }
 
+// The lip-reading test's sentences are not part of the corpus ("all").
+constexpr const char* PerceptionSet = "perception";
+
 std::vector<const Sentence*> Select(const std::string& set)
 {
   std::vector<const Sentence*> out;
   for (const auto& s : All())
   {
-    if (set == "all" || s.Set == set)
+    if (set == "all" ? s.Set != PerceptionSet : s.Set == set)
     {
       out.push_back(&s);
     }
@@ -55,7 +58,7 @@ std::vector<const Sentence*> Select(const std::string& set)
 
 bool vtkCorpusSentences::IsSet(const std::string& set)
 {
-  return set == "short" || set == "long-a" || set == "long-b" || set == "all";
+  return set == "short" || set == "long-a" || set == "long-b" || set == "all" || set == PerceptionSet;
 }
 
 int vtkCorpusSentences::GetNumberOfSentences(const std::string& set)

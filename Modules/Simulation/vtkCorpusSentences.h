@@ -4,7 +4,8 @@
  *
  * Three sets: "short" (Short Sentences, 50), "long-a" (Long Sentences A, 11,
  * the first corpus) and "long-b" (Long Sentences B, 55); "all" is the second
- * corpus, 116 sentences. From `Data/corpus_sentences.tsv`, compiled in. The
+ * corpus, 116 sentences. "perception" holds the five sentences of the
+ * lip-reading test (thesis 13.3, A-E), which are not in the corpus. From `Data/corpus_sentences.tsv`, compiled in. The
  * word lists (not recorded in the thesis) are `Data/corpus_words.tsv`.
  */
 #ifndef vtkCorpusSentences_h
@@ -24,7 +25,7 @@ public:
   vtkTypeMacro(vtkCorpusSentences, vtkObject);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /// True for "short", "long-a", "long-b" and "all".
+  /// True for "short", "long-a", "long-b", "all" and "perception".
   static bool IsSet(const std::string& set);
 
   /// Sentences in a set (0 for an unknown set).

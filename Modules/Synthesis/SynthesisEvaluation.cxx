@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
+#include <numeric>
 #include <stdexcept>
 
 namespace articulate
@@ -18,6 +20,8 @@ namespace
 constexpr int NearestAverages = 5;
 // The silence whose average viseme is the neutral face (12.2).
 constexpr const char* Silence = "SIL";
+// The one-to-one association is searched over all permutations (8! = 40,320).
+constexpr std::size_t MaximumAssociated = 8;
 }
 
 const char* MethodName(int method)
@@ -26,13 +30,11 @@ const char* MethodName(int method)
   return method >= 0 && method < NumberOfMethods ? names[method] : "";
 }
 
-EvaluationResult LeaveOneOut(const std::vector<FrameRow>& rows, const std::map<std::string, std::vector<int>>& codes,
-  const WeightedPCABasis& basis, const std::vector<Eigen::Index>& lips, double rate, int step)
+namespace
 {
-  if (lips.empty())
-  {
-    throw std::invalid_argument("no lip vertices to compare");
-  }
+/// The sequences of `rows`, in table order.
+std::vector<std::string> SequencesOf(const std::vector<FrameRow>& rows)
+{
   std::vector<std::string> sequences;
   for (const FrameRow& row : rows)
   {
@@ -41,75 +43,282 @@ EvaluationResult LeaveOneOut(const std::vector<FrameRow>& rows, const std::map<s
       sequences.push_back(row.Sequence);
     }
   }
+  return sequences;
+}
+
+/// A recorded sequence's own timing: a segment from each viseme frame to the
+/// next (the last to the sequence's last frame), empty ones left out.
+std::vector<TargetSegment> TargetsOf(const std::vector<FrameRow>& own)
+{
+  std::vector<TargetSegment> targets;
+  for (const FrameRow& row : own)
+  {
+    if (row.IsViseme)
+    {
+      if (!targets.empty())
+      {
+        targets.back().End = row.Time;
+      }
+      targets.push_back({ row.Time, row.Time, row.Phoneme });
+    }
+  }
+  if (!targets.empty())
+  {
+    targets.back().End = own.back().Time;
+  }
+  targets.erase(std::remove_if(targets.begin(), targets.end(), [](const TargetSegment& t) { return !(t.End > t.Start); }),
+    targets.end());
+  return targets;
+}
+
+/// What the three methods synthesize from: the database and averages of the
+/// training sequences, the codes and the PCA rule's averages (those of the
+/// full corpus where it is reduced).
+struct Methods
+{
+  std::vector<Triphone> Database;
+  std::map<std::string, Eigen::VectorXd> Averages;
+  std::map<std::string, Eigen::VectorXd> RuleAverages;
+  const std::map<std::string, std::vector<int>>* Codes = nullptr;
+  SynthesisOptions Options;
+
+  Methods(const std::vector<FrameRow>& training, const std::vector<FrameRow>& ruleRows,
+    const std::map<std::string, std::vector<int>>& codes, double rate, ConcatenationCost concatenation)
+    : Database(BuildTriphones(training))
+    , Averages(AverageVisemes(training))
+    , RuleAverages(AverageVisemes(ruleRows))
+    , Codes(&codes)
+  {
+    this->Options.Rate = rate;
+    this->Options.Concatenation = concatenation;
+    this->Options.NeutralFace = NeutralFace(training, Silence); // as vtkTriphoneSynthesizer does
+  }
+
+  SynthesisResult Run(int method, const std::vector<TargetSegment>& targets, Eigen::Index K) const
+  {
+    return method == 0 ? Synthesize(this->Database, *this->Codes, targets, K, this->Options)
+      : method == 1
+      ? Synthesize(this->Database, DistanceSubstitutionRule(this->RuleAverages, NearestAverages, 0.0), targets, K, this->Options)
+      : SynthesizeAverage(this->Averages, targets, K, this->Options);
+  }
+};
+} // namespace
+
+Eigen::MatrixXd LipPositions(const WeightedPCABasis& basis, const std::vector<Eigen::Index>& lips, const Eigen::VectorXd& a)
+{
+  Eigen::MatrixXd p(static_cast<Eigen::Index>(lips.size()), 3);
+  for (std::size_t v = 0; v < lips.size(); ++v)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const Eigen::Index i = 3 * lips[v] + c;
+      p(static_cast<Eigen::Index>(v), c) = basis.Mean(i) + basis.Components.row(i).head(a.size()).dot(a);
+    }
+  }
+  return p;
+}
+
+Eigen::MatrixXd LipTrajectory(
+  const WeightedPCABasis& basis, const std::vector<Eigen::Index>& lips, const Eigen::MatrixXd& coefficients)
+{
+  const auto L = static_cast<Eigen::Index>(lips.size());
+  Eigen::MatrixXd trajectory(coefficients.rows(), 3 * L);
+  for (Eigen::Index s = 0; s < coefficients.rows(); ++s)
+  {
+    const Eigen::MatrixXd p = LipPositions(basis, lips, coefficients.row(s).transpose());
+    for (Eigen::Index v = 0; v < L; ++v)
+    {
+      trajectory.block(s, 3 * v, 1, 3) = p.row(v);
+    }
+  }
+  return trajectory;
+}
+
+double DynamicTimeWarpingDistance(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b)
+{
+  if (a.rows() == 0 || b.rows() == 0 || a.cols() != b.cols())
+  {
+    throw std::invalid_argument("dynamic time warping needs two trajectories of the same width, not " +
+      std::to_string(a.rows()) + " x " + std::to_string(a.cols()) + " and " + std::to_string(b.rows()) + " x " +
+      std::to_string(b.cols()));
+  }
+  const Eigen::Index n = a.rows(), m = b.rows();
+  const double infinity = std::numeric_limits<double>::infinity();
+  // One row of the cumulative cost at a time.
+  std::vector<double> previous(static_cast<std::size_t>(m + 1), infinity), current(previous.size());
+  previous[0] = 0.0;
+  for (Eigen::Index i = 1; i <= n; ++i)
+  {
+    current[0] = infinity;
+    for (Eigen::Index j = 1; j <= m; ++j)
+    {
+      const double d = (a.row(i - 1) - b.row(j - 1)).norm();
+      const auto J = static_cast<std::size_t>(j);
+      current[J] = std::min({ previous[J] + d, current[J - 1] + d, previous[J - 1] + 2.0 * d });
+    }
+    std::swap(previous, current);
+  }
+  return previous[static_cast<std::size_t>(m)] / static_cast<double>(n + m);
+}
+
+LipReadingResult MatchByDynamicTimeWarping(
+  const std::vector<Eigen::MatrixXd>& syntheses, const std::vector<Eigen::MatrixXd>& recordings)
+{
+  const std::size_t n = syntheses.size();
+  if (n == 0 || n != recordings.size() || n > MaximumAssociated)
+  {
+    throw std::invalid_argument("a lip-reading test matches 1 to " + std::to_string(MaximumAssociated) +
+      " syntheses to as many recordings, not " + std::to_string(n) + " to " + std::to_string(recordings.size()));
+  }
+  LipReadingResult result;
+  result.Distances.resize(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    for (std::size_t j = 0; j < n; ++j)
+    {
+      result.Distances(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) =
+        DynamicTimeWarpingDistance(syntheses[i], recordings[j]);
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    Eigen::Index nearest = 0;
+    result.Distances.row(static_cast<Eigen::Index>(i)).minCoeff(&nearest);
+    result.Nearest.push_back(static_cast<int>(nearest));
+    result.NearestCorrect += nearest == static_cast<Eigen::Index>(i) ? 1 : 0;
+  }
+  // The one-to-one association of least total distance, over all permutations.
+  std::vector<int> permutation(n);
+  std::iota(permutation.begin(), permutation.end(), 0);
+  double least = std::numeric_limits<double>::infinity();
+  do
+  {
+    double total = 0.0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      total += result.Distances(static_cast<Eigen::Index>(i), permutation[i]);
+    }
+    if (total < least)
+    {
+      least = total;
+      result.Assignment = permutation;
+    }
+  } while (std::next_permutation(permutation.begin(), permutation.end()));
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    result.AssignmentCorrect += result.Assignment[i] == static_cast<int>(i) ? 1 : 0;
+  }
+  return result;
+}
+
+std::array<LipReadingResult, NumberOfMethods> LipReadingTest(const std::vector<FrameRow>& rows,
+  const std::map<std::string, std::vector<int>>& codes, const WeightedPCABasis& basis,
+  const std::vector<Eigen::Index>& lips, double rate, const std::vector<std::vector<TargetSegment>>& targets,
+  const std::vector<Eigen::MatrixXd>& recorded, ConcatenationCost concatenation)
+{
+  if (lips.empty() || rows.empty())
+  {
+    throw std::invalid_argument("a lip-reading test needs a corpus and lip vertices");
+  }
+  const Methods methods(rows, rows, codes, rate, concatenation);
+  const Eigen::Index K = rows.front().Coefficients.size();
+  std::vector<Eigen::MatrixXd> recordings;
+  for (const Eigen::MatrixXd& r : recorded)
+  {
+    recordings.push_back(LipTrajectory(basis, lips, r));
+  }
+  std::array<LipReadingResult, NumberOfMethods> results;
+  for (int m = 0; m < NumberOfMethods; ++m)
+  {
+    std::vector<Eigen::MatrixXd> syntheses;
+    for (const auto& sentence : targets)
+    {
+      syntheses.push_back(LipTrajectory(basis, lips, methods.Run(m, sentence, K).Trajectory));
+    }
+    results[static_cast<std::size_t>(m)] = MatchByDynamicTimeWarping(syntheses, recordings);
+  }
+  return results;
+}
+
+EvaluationResult LeaveOneOut(const std::vector<FrameRow>& rows, const std::map<std::string, std::vector<int>>& codes,
+  const WeightedPCABasis& basis, const std::vector<Eigen::Index>& lips, double rate, const EvaluationOptions& options)
+{
+  if (lips.empty())
+  {
+    throw std::invalid_argument("no lip vertices to compare");
+  }
+  const std::vector<std::string> sequences = SequencesOf(rows);
   if (sequences.size() < 2)
   {
     throw std::invalid_argument("a leave-one-out evaluation needs at least 2 sequences, the table has " +
       std::to_string(sequences.size()));
   }
   const Eigen::Index K = rows.front().Coefficients.size();
-  // Lip positions of a coefficient vector (Eq. 8.15 at the lips).
-  auto lipPositions = [&](const Eigen::VectorXd& a) {
-    Eigen::MatrixXd p(static_cast<Eigen::Index>(lips.size()), 3);
-    for (std::size_t v = 0; v < lips.size(); ++v)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        const Eigen::Index i = 3 * lips[v] + c;
-        p(static_cast<Eigen::Index>(v), c) = basis.Mean(i) + basis.Components.row(i).head(a.size()).dot(a);
-      }
-    }
-    return p;
-  };
+  const std::size_t step = static_cast<std::size_t>(std::max(1, options.Step));
+  const std::size_t divisor = static_cast<std::size_t>(std::max(1, options.CorpusDivisor));
   EvaluationResult result;
-  for (std::size_t s = 0; s < sequences.size(); s += static_cast<std::size_t>(std::max(1, step)))
+  for (std::size_t s = 0; s < sequences.size(); s += step)
   {
-    std::vector<FrameRow> training, own;
+    // The others; of them every divisor-th is the database.
+    std::vector<FrameRow> others, training, own;
+    std::size_t other = 0;
+    for (std::size_t q = 0; q < sequences.size(); ++q)
+    {
+      if (q == s)
+      {
+        continue;
+      }
+      for (const FrameRow& row : rows)
+      {
+        if (row.Sequence == sequences[q])
+        {
+          others.push_back(row);
+          if (other % divisor == 0)
+          {
+            training.push_back(row);
+          }
+        }
+      }
+      ++other;
+    }
     for (const FrameRow& row : rows)
     {
-      (row.Sequence == sequences[s] ? own : training).push_back(row);
-    }
-    std::vector<TargetSegment> targets;
-    for (const FrameRow& row : own)
-    {
-      if (row.IsViseme)
+      if (row.Sequence == sequences[s])
       {
-        if (!targets.empty())
-        {
-          targets.back().End = row.Time;
-        }
-        targets.push_back({ row.Time, row.Time, row.Phoneme });
+        own.push_back(row);
       }
     }
+    const std::vector<TargetSegment> targets = TargetsOf(own);
     if (targets.empty())
     {
       continue; // an unlabelled sequence has nothing to synthesize
     }
-    targets.back().End = own.back().Time;
-    targets.erase(std::remove_if(targets.begin(), targets.end(), [](const TargetSegment& t) { return !(t.End > t.Start); }),
-      targets.end());
-    if (targets.empty())
+    const Methods methods(training, others, codes, rate, options.Concatenation);
+    if (methods.Database.empty())
     {
       continue;
     }
-    const std::vector<Triphone> database = BuildTriphones(training);
-    const std::map<std::string, Eigen::VectorXd> averages = AverageVisemes(training);
-    if (database.empty())
+    const bool traced = sequences[s] == options.TracedSequence;
+    if (traced)
     {
-      continue;
-    }
-    SynthesisOptions options;
-    options.Rate = rate;
-    if (averages.count(Silence))
-    {
-      options.NeutralFace = averages.at(Silence); // as vtkTriphoneSynthesizer does
+      result.RecordedTrace.resize(static_cast<Eigen::Index>(own.size()), K);
+      result.RecordedTimes.resize(static_cast<Eigen::Index>(own.size()));
+      for (std::size_t f = 0; f < own.size(); ++f)
+      {
+        result.RecordedTrace.row(static_cast<Eigen::Index>(f)) = own[f].Coefficients.transpose();
+        result.RecordedTimes(static_cast<Eigen::Index>(f)) = own[f].Time;
+      }
     }
     for (int m = 0; m < NumberOfMethods; ++m)
     {
       const auto start = std::chrono::steady_clock::now();
-      const SynthesisResult synthesized = m == 0 ? Synthesize(database, codes, targets, K, options)
-        : m == 1 ? Synthesize(database, DistanceSubstitutionRule(averages, NearestAverages, 0.0), targets, K, options)
-                 : SynthesizeAverage(averages, targets, K, options);
+      const SynthesisResult synthesized = methods.Run(m, targets, K);
       result.Seconds[m] += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (traced)
+      {
+        result.Traces[static_cast<std::size_t>(m)] = synthesized.Trajectory;
+        result.TraceTimes[static_cast<std::size_t>(m)] = synthesized.Times;
+      }
       for (Eigen::Index i = 0; i < synthesized.Times.size(); ++i)
       {
         const double t = synthesized.Times(i);
@@ -119,8 +328,8 @@ EvaluationResult LeaveOneOut(const std::vector<FrameRow>& rows, const std::map<s
         {
           continue;
         }
-        const Eigen::VectorXd distances =
-          (lipPositions(synthesized.Trajectory.row(i).transpose()) - lipPositions(recorded->Coefficients)).rowwise().norm();
+        const Eigen::VectorXd distances = (LipPositions(basis, lips, synthesized.Trajectory.row(i).transpose()) -
+          LipPositions(basis, lips, recorded->Coefficients)).rowwise().norm();
         result.LVE[m] += distances.maxCoeff();
         result.MeanVertexError[m] += distances.mean();
         result.Frames += m == 0 ? 1 : 0;

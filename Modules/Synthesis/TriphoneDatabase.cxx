@@ -152,5 +152,19 @@ std::map<std::string, Eigen::VectorXd> AverageVisemes(const std::vector<FrameRow
   }
   return sums;
 }
+Eigen::VectorXd NeutralFace(const std::vector<FrameRow>& rows, const std::string& silence)
+{
+  Eigen::VectorXd sum;
+  int count = 0;
+  for (const FrameRow& row : rows)
+  {
+    if (row.Phoneme == silence)
+    {
+      sum = count == 0 ? row.Coefficients : Eigen::VectorXd(sum + row.Coefficients);
+      ++count;
+    }
+  }
+  return count > 0 ? Eigen::VectorXd(sum / count) : Eigen::VectorXd();
+}
 } // namespace synthesis
 } // namespace articulate

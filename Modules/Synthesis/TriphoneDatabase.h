@@ -72,6 +72,12 @@ ARTICULATESYNTHESIS_EXPORT std::vector<Triphone> BuildTriphones(const std::vecto
 /// Each phoneme's average viseme: the mean coefficients of its viseme frames
 /// (the first frame of each span, thesis 8.4.2), the clusters of thesis 8.6.
 ARTICULATESYNTHESIS_EXPORT std::map<std::string, Eigen::VectorXd> AverageVisemes(const std::vector<FrameRow>& rows);
+/// The neutral face (PIT, "the neutral head", thesis Table 10.1; 12.2's
+/// long pauses): the mean coefficients of every silent frame (`silence`
+/// spans, all their frames: the mouth at rest between sentences), rather than
+/// of their first frames only, which catch the mouth still closing after the
+/// last word. Empty when no frame is silent.
+ARTICULATESYNTHESIS_EXPORT Eigen::VectorXd NeutralFace(const std::vector<FrameRow>& rows, const std::string& silence);
 } // namespace synthesis
 } // namespace articulate
 

@@ -76,6 +76,12 @@ Eigen::RowVectorXd Tangent(const Triphone& t)
   const Eigen::Index after = std::min<Eigen::Index>(t.Curve.rows() - 1, c + 1);
   return t.Curve.row(after) - t.Curve.row(before);
 }
+/// A silence long enough to take the neutral face (thesis 12.2).
+bool IsLongPause(const TargetSegment& target, const SynthesisOptions& options)
+{
+  return options.LongPause > 0.0 && target.Phoneme == SilenceName && target.End - target.Start > options.LongPause;
+}
+
 /// The cosine of the angle between two vectors; 0 where either is zero (no
 /// direction: neither good nor bad).
 double Cosine(const Eigen::RowVectorXd& a, const Eigen::RowVectorXd& b)
@@ -282,8 +288,7 @@ SynthesisResult Synthesize(const std::vector<Triphone>& database, const Substitu
   std::vector<std::vector<double>> theta(n);
   for (std::size_t i = 0; i < n; ++i)
   {
-    if (options.LongPause > 0.0 && targets[i].Phoneme == SilenceName &&
-      targets[i].End - targets[i].Start > options.LongPause)
+    if (IsLongPause(targets[i], options))
     {
       candidates[i].push_back(-1); // a long pause: the neutral face (12.2)
       theta[i].push_back(0.0);
@@ -412,11 +417,29 @@ SynthesisResult Synthesize(const std::vector<Triphone>& database, const Substitu
       ++i;
     }
     const int a = result.Chosen[i];
-    const double centre = targets[i].Start;
+    double centre = targets[i].Start;
     if (i + 1 < n)
     {
       const int b = result.Chosen[i + 1];
-      const double u = (t - centre) / (targets[i + 1].Start - centre);
+      double span = targets[i + 1].Start - centre;
+      if (a < 0 && b >= 0 && IsLongPause(targets[i], options))
+      {
+        // The mouth rests and restarts before the next word (12.2), as fast
+        // as the next triphone's own transition into its central viseme.
+        const Triphone& next = database[static_cast<std::size_t>(b)];
+        const double lead = next.Times[1] - next.Times[0];
+        if (lead > 0.0 && lead < span)
+        {
+          centre = targets[i + 1].Start - lead;
+          span = lead;
+        }
+      }
+      if (t < centre)
+      {
+        trajectory.row(s) = rest.transpose();
+        continue;
+      }
+      const double u = (t - centre) / span;
       const Eigen::VectorXd a1 = a < 0 ? rest
         : SampleNormalized(database[static_cast<std::size_t>(a)].Curve, database[static_cast<std::size_t>(a)].CentralRow(),
             database[static_cast<std::size_t>(a)].Curve.rows() - 1, u);

@@ -27,7 +27,9 @@
  * central visemes keep their position and tangent; sampled at the output
  * rate and low-pass filtered (Fig. 11.4). A target triphone without any
  * candidate, and a long pause, take the neutral face (PIT, the options'
- * NeutralFace).
+ * NeutralFace); after a long pause the mouth rests until the next
+ * triphone's own transition into its central viseme (w1 to w2, as long as
+ * it was recorded) and restarts then, before the next word (12.2).
  */
 #ifndef TriphoneSynthesis_h
 #define TriphoneSynthesis_h
@@ -81,11 +83,12 @@ struct ARTICULATESYNTHESIS_EXPORT SynthesisOptions
   /// for similar visemes"); otherwise every viseme the rule allows.
   bool PreferSamePhoneme = true;
   /// A silence longer than this (s) takes the neutral face (PIT) and the
-  /// mouth restarts before the next word (thesis 12.2); 0: never.
+  /// mouth restarts before the next word (thesis 12.2), as fast as the next
+  /// triphone's recorded transition; 0: never.
   double LongPause = 0.3;
   /// The neutral face's coefficients (PIT, "the neutral head, a slightly
   /// open mouth", Table 10.1); empty: the model's mean (0). vtkTriphoneSynthesizer
-  /// takes the average of the corpus's silent visemes.
+  /// takes the mean of the corpus's silent frames (NeutralFace()).
   Eigen::VectorXd NeutralFace;
   /// Sub-frames averaged into each output frame (thesis 8.6: 100 Hz
   /// synthesis shown at 25 fps, 4 sub-frames combined for a motion blur); 1:

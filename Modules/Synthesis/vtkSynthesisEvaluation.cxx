@@ -86,8 +86,12 @@ bool vtkSynthesisEvaluation::Run()
         throw std::runtime_error("lip vertex " + std::to_string(v) + " is not one of the model's");
       }
     }
+    synthesis::EvaluationOptions options;
+    options.Step = this->Step;
+    options.CorpusDivisor = this->CorpusDivisor;
+    options.Concatenation = static_cast<synthesis::ConcatenationCost>(this->ConcatenationCost);
     const synthesis::EvaluationResult result = synthesis::LeaveOneOut(synthesis::FrameRowsOf(coefficients->GetOutput()),
-      synthesis::CodesOf(visemes->GetOutput()), basis, lipVertices, manifest->GetScanFrameRate(), this->Step);
+      synthesis::CodesOf(visemes->GetOutput()), basis, lipVertices, manifest->GetScanFrameRate(), options);
     for (int m = 0; m < synthesis::NumberOfMethods; ++m)
     {
       this->LVE[m] = result.LVE[m];
@@ -105,4 +109,6 @@ void vtkSynthesisEvaluation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Corpus: " << this->Corpus << "\n";
   os << indent << "Step: " << this->Step << "\n";
   os << indent << "NumberOfLipVertices: " << this->NumberOfLipVertices << "\n";
+  os << indent << "CorpusDivisor: " << this->CorpusDivisor << "\n";
+  os << indent << "ConcatenationCost: " << this->ConcatenationCost << "\n";
 }

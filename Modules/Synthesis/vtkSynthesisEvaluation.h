@@ -10,7 +10,8 @@
  * NumberOfLipVertices (default 9) vertices Analysis picks from the model
  * (SelectLipVertices, thesis 10.1.1). The recording compared with is the
  * recording projected into the model, so the figures measure the synthesis,
- * not the registration or the model.
+ * not the registration or the model. CorpusDivisor reduces the database as
+ * thesis 13.4 does.
  */
 #ifndef vtkSynthesisEvaluation_h
 #define vtkSynthesisEvaluation_h
@@ -54,6 +55,17 @@ public:
   void SetLipVertices(const std::vector<long long>& vertices) { this->LipVertices = vertices; }
   ///@}
 
+  ///@{
+  /// Of the sequences not held out, every CorpusDivisor-th is the database
+  /// (default 1: all; thesis 13.4 halves the corpus three times: 2, 4, 8),
+  /// the codes and the PCA rule's distances staying those of all of them.
+  vtkSetClampMacro(CorpusDivisor, int, 1, 100000);
+  vtkGetMacro(CorpusDivisor, int);
+  /// The two triphone methods' concatenation cost (vtkTriphoneSynthesizer::TANGENT, the default, ...).
+  vtkSetClampMacro(ConcatenationCost, int, 0, 3);
+  vtkGetMacro(ConcatenationCost, int);
+  ///@}
+
   bool Run();
   vtkGetCharFromStdStringMacro(ErrorMessage);
 
@@ -75,6 +87,8 @@ protected:
   std::string AnalysisDirectory;
   int Step = 1;
   int NumberOfLipVertices = 9;
+  int CorpusDivisor = 1;
+  int ConcatenationCost = 0;
   std::vector<long long> LipVertices;
   std::string ErrorMessage;
   double LVE[3] = { 0, 0, 0 };

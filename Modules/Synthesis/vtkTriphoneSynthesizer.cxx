@@ -82,11 +82,7 @@ int vtkTriphoneSynthesizer::RequestData(
     options.CutOff = this->CutOff;
     options.LongPause = this->LongPause;
     options.MotionBlur = this->MotionBlur;
-    const auto silence = averages.find(SilenceName);
-    if (silence != averages.end())
-    {
-      options.NeutralFace = silence->second; // the corpus's own rest
-    }
+    options.NeutralFace = synthesis::NeutralFace(rows, SilenceName); // the corpus's own rest
     const synthesis::SynthesisResult result = this->Method == AVERAGE
       ? synthesis::SynthesizeAverage(averages, targets, K, options)
       : this->Method == PCA

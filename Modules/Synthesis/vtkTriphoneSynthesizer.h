@@ -20,7 +20,9 @@
  * `Previous`, `Central`, `Next` and `CentralFrame` (empty and -1 for the
  * neutral face), `SubstitutionCost` (theta) and `ConcatenationCost` (phi to
  * the previous choice). The neutral face (PIT: no candidate, or a silence
- * longer than LongPause) is the average of the corpus's silent visemes.
+ * longer than LongPause) is the mean of the corpus's silent frames (the
+ * mouth at rest); after a long pause the mouth restarts as fast as the next
+ * triphone's own transition into its central viseme.
  */
 #ifndef vtkTriphoneSynthesizer_h
 #define vtkTriphoneSynthesizer_h

@@ -8,7 +8,11 @@
 //       our LLE of the file, timed (one core: run under taskset with
 //       VTK_SMP_MAX_THREADS=1), with the peak memory.
 //   ArticulateAnalysisBenchmark synthesis DIR [STEP]
-//       leave-one-sentence-out on the corpus `truth` wrote (Synthesis).
+//       leave-one-sentence-out on the corpus `truth` wrote (Synthesis): the
+//       three methods, each concatenation cost, the corpus halved three times
+//       (thesis 13.4; Fig. 13.1 as DIR/figure-13-1-COST-N.png: needs an X
+//       server), and the lip-reading test (13.3) on the five sentences
+//       `truth` recorded apart from the corpus.
 //   ArticulateAnalysisBenchmark codes VISEMES.tsv
 //       the same comparison with the targets for any analysis of a simulated corpus.
 //   ArticulateAnalysisBenchmark truth DIR [SENTENCES]
@@ -17,7 +21,9 @@
 //       exact correspondence, the phonemes exactly timed. The weighted PCA of
 //       the mouth, the coefficient table and vtkCorpusAnalysis follow, as on a
 //       recorded corpus; the codes are compared with the articulation targets
-//       the simulator spoke them with (Data/articulation_targets.tsv).
+//       the simulator spoke them with (Data/articulation_targets.tsv). The
+//       lip-reading test's five sentences go to DIR/perception, in the model.
+#include "ArticulateAlgorithmErrors.h"
 #include "ArticulateArrayNames.h"
 #include "ArticulateAtomicFile.h"
 #include "ArticulateCorpusLayout.h"
@@ -30,6 +36,7 @@
 #include "TriphoneSynthesis.h"
 #include "VisemeSubstitution.h"
 #include "vtkCoefficientTableReader.h"
+#include "vtkCoefficientCurvesView.h"
 #include "vtkCoefficientTableWriter.h"
 #include "vtkCorpusAnalysis.h"
 #include "vtkCorpusSentences.h"
@@ -241,6 +248,128 @@ int ComparePairs(vtkTable* visemes)
   return 0;
 }
 
+// Where `truth` puts the lip-reading test's recordings.
+std::string PerceptionFolder(const std::string& dir)
+{
+  return dir + "/perception";
+}
+
+// A trajectory (samples x K, with times) as a coefficient table (Time, a1...).
+vtkSmartPointer<vtkTable> TrajectoryTable(const Eigen::MatrixXd& trajectory, const Eigen::VectorXd& times)
+{
+  auto table = vtkSmartPointer<vtkTable>::New();
+  vtkNew<vtkDoubleArray> time;
+  time->SetName(articulate::names::Time);
+  for (Eigen::Index s = 0; s < times.size(); ++s)
+  {
+    time->InsertNextValue(times(s));
+  }
+  table->AddColumn(time);
+  for (Eigen::Index k = 0; k < trajectory.cols(); ++k)
+  {
+    vtkNew<vtkDoubleArray> a;
+    a->SetName((articulate::names::CoefficientPrefix + std::to_string(k + 1)).c_str());
+    for (Eigen::Index s = 0; s < trajectory.rows(); ++s)
+    {
+      a->InsertNextValue(trajectory(s, k));
+    }
+    table->AddColumn(a);
+  }
+  return table;
+}
+
+// Thesis Fig. 13.1: the first coefficient of the traced sentence, the three
+// methods against the recording, as a PNG.
+void WriteFigure(const articulate::synthesis::EvaluationResult& result, const std::string& file)
+{
+  using namespace articulate;
+  vtkNew<vtkCoefficientCurvesView> view;
+  const auto recorded = TrajectoryTable(result.RecordedTrace, result.RecordedTimes);
+  view->AddTrajectory(recorded, "", "recording");
+  std::vector<vtkSmartPointer<vtkTable>> tables;
+  for (int m = 0; m < synthesis::NumberOfMethods; ++m)
+  {
+    tables.push_back(TrajectoryTable(result.Traces[static_cast<std::size_t>(m)], result.TraceTimes[static_cast<std::size_t>(m)]));
+    view->AddTrajectory(tables.back(), "", synthesis::MethodName(m));
+  }
+  if (!view->Screenshot(file.c_str()))
+  {
+    std::cerr << "  (no figure: " << view->GetErrorMessage() << ")\n";
+    return;
+  }
+  std::cout << "  figure: " << file << "\n";
+}
+
+// The lip-reading test (thesis 13.3) on the recordings `truth` made of its
+// five sentences: each synthesized from its text (espeak-ng's phonemes and
+// timing, 0.5 s of silence around as recorded) from the whole corpus.
+void RunLipReading(const std::string& dir, const std::vector<articulate::synthesis::FrameRow>& rows,
+  const std::map<std::string, std::vector<int>>& codes, const articulate::WeightedPCABasis& basis,
+  const std::vector<Eigen::Index>& lips, articulate::synthesis::ConcatenationCost concatenation, const char* costName)
+{
+  using namespace articulate;
+  vtkNew<vtkCoefficientTableReader> table;
+  table->SetFileName(layout::Coefficients(PerceptionFolder(dir)).c_str());
+  QuietMessages(table);
+  table->Update();
+  if (*table->GetErrorMessage())
+  {
+    std::cout << "lip-reading test: no recordings (run `truth " << dir << "` again)\n";
+    return;
+  }
+  const std::vector<synthesis::FrameRow> recordedRows = synthesis::FrameRowsOf(table->GetOutput());
+  const double still = 0.5;
+  std::vector<std::vector<synthesis::TargetSegment>> targets;
+  std::vector<Eigen::MatrixXd> recorded;
+  for (int i = 0; i < vtkCorpusSentences::GetNumberOfSentences("perception"); ++i)
+  {
+    const SpokenText spoken = SpeakText(vtkCorpusSentences::GetSentence("perception", i));
+    std::vector<synthesis::TargetSegment> sentence{ { 0.0, still, SilenceName } };
+    for (const PhonemeSegment& p : spoken.Phonemes)
+    {
+      sentence.push_back({ p.Start + still, p.End + still, p.Label });
+    }
+    sentence.push_back({ sentence.back().End, sentence.back().End + still, SilenceName });
+    targets.push_back(sentence);
+    const std::string id = vtkCorpusSentences::GetSentenceId("perception", i);
+    std::vector<Eigen::VectorXd> own;
+    for (const auto& row : recordedRows)
+    {
+      if (row.Sequence == id)
+      {
+        own.push_back(row.Coefficients);
+      }
+    }
+    Eigen::MatrixXd trajectory(static_cast<Eigen::Index>(own.size()), rows.front().Coefficients.size());
+    for (std::size_t f = 0; f < own.size(); ++f)
+    {
+      trajectory.row(static_cast<Eigen::Index>(f)) = own[f].transpose();
+    }
+    recorded.push_back(trajectory);
+  }
+  const auto results =
+    synthesis::LipReadingTest(rows, codes, basis, lips, rates::ScanFrameRate, targets, recorded, concatenation);
+  std::cout << "lip-reading test (13.3), concatenation " << costName << ": " << targets.size()
+            << " sentences synthesized from their text, matched to their recordings by DTW on the lip vertices "
+               "(goal 5/5 for triphone; chance 1 of 5)\n";
+  for (int m = 0; m < synthesis::NumberOfMethods; ++m)
+  {
+    const auto& r = results[static_cast<std::size_t>(m)];
+    std::cout << "  " << synthesis::MethodName(m) << ": one to one " << r.AssignmentCorrect << "/" << targets.size()
+              << ", nearest " << r.NearestCorrect << "/" << targets.size() << "; DTW own sentence / nearest other:";
+    for (Eigen::Index i = 0; i < r.Distances.rows(); ++i)
+    {
+      double other = std::numeric_limits<double>::infinity();
+      for (Eigen::Index j = 0; j < r.Distances.cols(); ++j)
+      {
+        other = j == i ? other : std::min(other, r.Distances(i, j));
+      }
+      std::cout << " " << r.Distances(i, i) / other;
+    }
+    std::cout << "\n";
+  }
+}
+
 // Leave-one-sentence-out on the corpus `truth` wrote: every `step`-th
 // sentence synthesized from the others with its own (frame) timing, by the
 // three methods, against its recording at the actor's lip vertices.
@@ -283,7 +412,7 @@ int RunLeaveOneOut(const std::string& dir, int step)
   const Eigen::Index K = table->GetNumberOfCoefficients();
   const std::map<std::string, std::vector<int>> codes = synthesis::CodesOf(visemes->GetOutput());
   const synthesis::EvaluationResult result =
-    synthesis::LeaveOneOut(rows, codes, basis, lips, rates::ScanFrameRate, step);
+    synthesis::LeaveOneOut(rows, codes, basis, lips, rates::ScanFrameRate, synthesis::EvaluationOptions{ step });
   std::vector<std::string> sequences;
   for (const auto& row : rows)
   {
@@ -338,35 +467,53 @@ int RunLeaveOneOut(const std::string& dir, int step)
   }
   std::cout << "  triphone / average LVE " << lve[0] / lve[2] << " (goal <= 0.7), triphone / pca " << lve[0] / lve[1]
             << " (goal <= 1)\n";
+
+  // The concatenation costs (Eqs 11.4, 11.5, 16.1, 16.2) of both triphone methods.
+  for (const auto& cost : { std::make_pair(synthesis::ConcatenationCost::Distance, "distance (Eq. 11.4)"),
+         std::make_pair(synthesis::ConcatenationCost::Continuity, "continuity (Eq. 16.1)"),
+         std::make_pair(synthesis::ConcatenationCost::SignedContinuity, "signed continuity (Eq. 16.2)") })
+  {
+    synthesis::EvaluationOptions options{ step };
+    options.Concatenation = cost.first;
+    const synthesis::EvaluationResult r = synthesis::LeaveOneOut(rows, codes, basis, lips, rates::ScanFrameRate, options);
+    std::cout << "  concatenation " << cost.second << ": LVE triphone " << r.LVE[0] << " mm, pca " << r.LVE[1]
+              << " mm (tangent, Eq. 11.5: " << lve[0] << ", " << lve[1] << ")\n";
+  }
+
+  // The corpus halved three times (13.4, Fig. 13.1): the codes and the PCA
+  // rule's distances from the whole corpus; the first held-out sentence traced.
+  for (const auto& cost : { std::make_pair(synthesis::ConcatenationCost::Tangent, "tangent"),
+         std::make_pair(synthesis::ConcatenationCost::Distance, "distance") })
+  {
+    std::cout << "corpus halved (13.4; goal: triphone <= pca at 1/8), concatenation " << cost.second << ":\n";
+    for (int divisor = 1; divisor <= 8; divisor *= 2)
+    {
+      synthesis::EvaluationOptions options{ step };
+      options.CorpusDivisor = divisor;
+      options.Concatenation = cost.first;
+      options.TracedSequence = sequences.front();
+      const synthesis::EvaluationResult r = synthesis::LeaveOneOut(rows, codes, basis, lips, rates::ScanFrameRate, options);
+      std::cout << "  1/" << divisor << ": LVE triphone " << r.LVE[0] << ", pca " << r.LVE[1] << ", average " << r.LVE[2]
+                << " mm; triphone / pca " << r.LVE[0] / r.LVE[1] << ", / average " << r.LVE[0] / r.LVE[2] << "\n";
+      WriteFigure(r, dir + "/figure-13-1-" + cost.second + "-" + std::to_string(divisor) + ".png");
+    }
+  }
+
+  RunLipReading(dir, rows, codes, basis, lips, synthesis::ConcatenationCost::Tangent, "tangent");
+  RunLipReading(dir, rows, codes, basis, lips, synthesis::ConcatenationCost::Distance, "distance");
   return 0;
 }
 
-int RunTruth(const std::string& dir, int sentenceCount)
+// The actor speaks `texts` as the simulator does (a rate, a strength and a
+// little jitter per sentence drawn from `random`, 0.5 s of silence around),
+// without scanner: one exactly corresponding mesh of the parametric head a
+// 40 Hz frame, appended to `frames` and `shapes`; `reference` is the first.
+void SpeakSentences(const std::vector<std::string>& texts, const std::vector<std::string>& ids, std::mt19937& random,
+  std::vector<Frame>& frames, std::vector<Eigen::VectorXd>& shapes, vtkSmartPointer<vtkPolyData>& reference)
 {
   using namespace articulate;
   const double still = 0.5; // silence before and after each sentence, s
-  std::vector<std::string> texts, ids;
-  for (const char* set : { "short", "long-a", "long-b" })
-  {
-    for (int i = 0; i < vtkCorpusSentences::GetNumberOfSentences(set); ++i)
-    {
-      texts.push_back(vtkCorpusSentences::GetSentence(set, i));
-      ids.push_back(vtkCorpusSentences::GetSentenceId(set, i));
-    }
-  }
-  if (sentenceCount > 0 && sentenceCount < static_cast<int>(texts.size()))
-  {
-    texts.resize(static_cast<std::size_t>(sentenceCount));
-    ids.resize(static_cast<std::size_t>(sentenceCount));
-  }
-  const auto start = std::chrono::steady_clock::now();
-  std::mt19937 random(116);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
-  std::vector<Frame> frames;
-  std::vector<Eigen::VectorXd> shapes;
-  vtkSmartPointer<vtkPolyData> reference;
-  std::vector<double> texture;
-  std::vector<int> regions;
   for (std::size_t s = 0; s < texts.size(); ++s)
   {
     // As the simulator speaks: a rate, a strength and a little jitter per sentence.
@@ -405,13 +552,6 @@ int RunTruth(const std::string& dir, int sentenceCount)
       {
         reference = vtkSmartPointer<vtkPolyData>::New();
         reference->DeepCopy(mesh);
-        vtkDataArray* albedo = mesh->GetPointData()->GetArray("Albedo");
-        vtkDataArray* region = mesh->GetPointData()->GetArray("Region");
-        for (vtkIdType v = 0; v < mesh->GetNumberOfPoints(); ++v)
-        {
-          texture.push_back(200.0 * albedo->GetTuple1(v));
-          regions.push_back(static_cast<int>(region->GetTuple1(v)));
-        }
       }
       shapes.push_back(ShapeVectorOf(mesh));
       Frame frame;
@@ -423,6 +563,104 @@ int RunTruth(const std::string& dir, int sentenceCount)
       lastSegment = segment;
       frames.push_back(frame);
     }
+  }
+}
+
+// The coefficient table of `frames` (their shapes the columns of `columns`)
+// in `basis`, as the model stage writes it.
+bool WriteCoefficients(const std::vector<Frame>& frames, const Eigen::MatrixXd& columns,
+  const articulate::WeightedPCABasis& basis, const std::string& file)
+{
+  using namespace articulate;
+  vtkNew<vtkTable> table;
+  auto text = [&](const char* name) {
+    vtkNew<vtkStringArray> a;
+    a->SetName(name);
+    table->AddColumn(a);
+    return a.GetPointer();
+  };
+  auto integer = [&](const char* name) {
+    vtkNew<vtkIntArray> a;
+    a->SetName(name);
+    table->AddColumn(a);
+    return a.GetPointer();
+  };
+  auto real = [&](const std::string& name) {
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(name.c_str());
+    table->AddColumn(a);
+    return a.GetPointer();
+  };
+  auto* sequence = text(names::Sequence);
+  auto* frameColumn = integer(names::Frame);
+  auto* time = real(names::Time);
+  auto* phoneme = text(names::Phoneme);
+  auto* isViseme = integer(names::IsViseme);
+  auto* kept = integer(names::Kept);
+  auto* residual = real("Residual");
+  std::vector<vtkDoubleArray*> coefficients;
+  for (int k = 0; k < basis.GetNumberOfComponents(); ++k)
+  {
+    coefficients.push_back(real(names::CoefficientPrefix + std::to_string(k + 1)));
+  }
+  for (std::size_t j = 0; j < frames.size(); ++j)
+  {
+    const Eigen::VectorXd a = basis.Project(columns.col(static_cast<Eigen::Index>(j)));
+    sequence->InsertNextValue(frames[j].Sequence);
+    frameColumn->InsertNextValue(frames[j].Index);
+    time->InsertNextValue(frames[j].Time);
+    phoneme->InsertNextValue(frames[j].Phoneme);
+    isViseme->InsertNextValue(frames[j].IsViseme);
+    kept->InsertNextValue(1);
+    residual->InsertNextValue(0.0);
+    for (std::size_t k = 0; k < coefficients.size(); ++k)
+    {
+      coefficients[k]->InsertNextValue(a(static_cast<Eigen::Index>(k)));
+    }
+  }
+  vtkNew<vtkCoefficientTableWriter> tableWriter;
+  tableWriter->SetInputData(table);
+  tableWriter->SetFileName(file.c_str());
+  if (!tableWriter->Write())
+  {
+    std::cerr << tableWriter->GetErrorMessage() << "\n";
+    return false;
+  }
+  return true;
+}
+
+
+int RunTruth(const std::string& dir, int sentenceCount)
+{
+  using namespace articulate;
+  std::vector<std::string> texts, ids;
+  for (const char* set : { "short", "long-a", "long-b" })
+  {
+    for (int i = 0; i < vtkCorpusSentences::GetNumberOfSentences(set); ++i)
+    {
+      texts.push_back(vtkCorpusSentences::GetSentence(set, i));
+      ids.push_back(vtkCorpusSentences::GetSentenceId(set, i));
+    }
+  }
+  if (sentenceCount > 0 && sentenceCount < static_cast<int>(texts.size()))
+  {
+    texts.resize(static_cast<std::size_t>(sentenceCount));
+    ids.resize(static_cast<std::size_t>(sentenceCount));
+  }
+  const auto start = std::chrono::steady_clock::now();
+  std::mt19937 random(116);
+  std::vector<Frame> frames;
+  std::vector<Eigen::VectorXd> shapes;
+  vtkSmartPointer<vtkPolyData> reference;
+  SpeakSentences(texts, ids, random, frames, shapes, reference);
+  std::vector<double> texture;
+  std::vector<int> regions;
+  vtkDataArray* albedo = reference->GetPointData()->GetArray("Albedo");
+  vtkDataArray* region = reference->GetPointData()->GetArray("Region");
+  for (vtkIdType v = 0; v < reference->GetNumberOfPoints(); ++v)
+  {
+    texture.push_back(200.0 * albedo->GetTuple1(v));
+    regions.push_back(static_cast<int>(region->GetTuple1(v)));
   }
   const double speaking = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << "truth corpus: " << texts.size() << " sentences, " << frames.size() << " frames of "
@@ -478,59 +716,38 @@ int RunTruth(const std::string& dir, int sentenceCount)
     std::cerr << modelWriter->GetErrorMessage() << "\n";
     return 1;
   }
-  vtkNew<vtkTable> table;
-  auto text = [&](const char* name) {
-    vtkNew<vtkStringArray> a;
-    a->SetName(name);
-    table->AddColumn(a);
-    return a.GetPointer();
-  };
-  auto integer = [&](const char* name) {
-    vtkNew<vtkIntArray> a;
-    a->SetName(name);
-    table->AddColumn(a);
-    return a.GetPointer();
-  };
-  auto real = [&](const std::string& name) {
-    vtkNew<vtkDoubleArray> a;
-    a->SetName(name.c_str());
-    table->AddColumn(a);
-    return a.GetPointer();
-  };
-  auto* sequence = text(names::Sequence);
-  auto* frameColumn = integer(names::Frame);
-  auto* time = real(names::Time);
-  auto* phoneme = text(names::Phoneme);
-  auto* isViseme = integer(names::IsViseme);
-  auto* kept = integer(names::Kept);
-  auto* residual = real("Residual");
-  std::vector<vtkDoubleArray*> coefficients;
-  for (int k = 0; k < basis.GetNumberOfComponents(); ++k)
+  if (!WriteCoefficients(frames, columns, basis, layout::Coefficients(modelFolder)))
   {
-    coefficients.push_back(real(names::CoefficientPrefix + std::to_string(k + 1)));
-  }
-  for (std::size_t j = 0; j < frames.size(); ++j)
-  {
-    const Eigen::VectorXd a = basis.Project(columns.col(static_cast<Eigen::Index>(j)));
-    sequence->InsertNextValue(frames[j].Sequence);
-    frameColumn->InsertNextValue(frames[j].Index);
-    time->InsertNextValue(frames[j].Time);
-    phoneme->InsertNextValue(frames[j].Phoneme);
-    isViseme->InsertNextValue(frames[j].IsViseme);
-    kept->InsertNextValue(1);
-    residual->InsertNextValue(0.0);
-    for (std::size_t k = 0; k < coefficients.size(); ++k)
-    {
-      coefficients[k]->InsertNextValue(a(static_cast<Eigen::Index>(k)));
-    }
-  }
-  vtkNew<vtkCoefficientTableWriter> tableWriter;
-  tableWriter->SetInputData(table);
-  tableWriter->SetFileName(layout::Coefficients(modelFolder).c_str());
-  if (!tableWriter->Write())
-  {
-    std::cerr << tableWriter->GetErrorMessage() << "\n";
     return 1;
+  }
+  // The lip-reading test's five sentences (thesis 13.3), spoken by the same
+  // actor but not part of the corpus, in the corpus's model.
+  {
+    std::vector<std::string> perception, perceptionIds;
+    for (int i = 0; i < vtkCorpusSentences::GetNumberOfSentences("perception"); ++i)
+    {
+      perception.push_back(vtkCorpusSentences::GetSentence("perception", i));
+      perceptionIds.push_back(vtkCorpusSentences::GetSentenceId("perception", i));
+    }
+    std::mt19937 perceptionRandom(133);
+    std::vector<Frame> perceptionFrames;
+    std::vector<Eigen::VectorXd> perceptionShapes;
+    vtkSmartPointer<vtkPolyData> unused;
+    SpeakSentences(perception, perceptionIds, perceptionRandom, perceptionFrames, perceptionShapes, unused);
+    Eigen::MatrixXd perceptionColumns(3 * n, static_cast<Eigen::Index>(perceptionShapes.size()));
+    for (std::size_t j = 0; j < perceptionShapes.size(); ++j)
+    {
+      perceptionColumns.col(static_cast<Eigen::Index>(j)) = perceptionShapes[j];
+    }
+    const std::string folder = PerceptionFolder(dir);
+    RemoveDirectory(folder);
+    MakeOutputFolder(folder, "ArticulateAnalysisBenchmark");
+    if (!WriteCoefficients(perceptionFrames, perceptionColumns, basis, layout::Coefficients(folder)))
+    {
+      return 1;
+    }
+    std::cout << "lip-reading test: " << perception.size() << " sentences, " << perceptionFrames.size() << " frames in "
+              << folder << "\n";
   }
 
   const auto analysisStart = std::chrono::steady_clock::now();

@@ -84,7 +84,8 @@ target_link_libraries(ArticulateModelBenchmark PRIVATE Articulate::Model Eigen3:
 
 add_executable(ArticulateAnalysisBenchmark BenchmarkAnalysis.cxx)
 target_link_libraries(ArticulateAnalysisBenchmark PRIVATE
-  Articulate::Analysis Articulate::Synthesis Articulate::Model Articulate::Simulation Articulate::Speech Articulate::Core VTK::CommonDataModel)
+  Articulate::Analysis Articulate::Synthesis Articulate::Model Articulate::Simulation Articulate::Speech Articulate::Views
+  Articulate::Core VTK::CommonDataModel)
 
 # Identity: transfer of the articulation to other people and head completion
 # against the simulator's truth (thesis chapter 9).

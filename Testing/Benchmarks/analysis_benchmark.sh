@@ -3,7 +3,8 @@
 # (one core each: taskset, one BLAS and one SMP thread), then the analysis of
 # the virtual actor's whole corpus with exact correspondence, then
 # `articulate analyze` on the registered corpus of the Model benchmark; and
-# the Synthesis leave-one-sentence-out on the actor's corpus.
+# the Synthesis leave-one-sentence-out on the actor's corpus, at its full size
+# and halved three times, and the lip-reading test on five more sentences.
 #   analysis_benchmark.sh BUILD WORK VENV
 set -euo pipefail
 build="$1" work="$2" venv="$3"
@@ -25,8 +26,9 @@ done
 "${one[@]}" /usr/bin/time -f "peak RSS %M kB" "$bench" lle "$work/lle-100000.csv" "$work/lle-100000-ours.csv" 6 5 auto
 echo "Analysis: the virtual actor speaking the 116 sentences of the thesis corpus, exact correspondence (goal: >= 80 % of near-identical targets' codes within 1)"
 "${one[@]}" "$bench" truth "$work/analysis-truth"
-echo "Synthesis: leave-one-sentence-out on that corpus, the three methods, one core (goals: triphone LVE <= 0.7x average, <= pca; 10 s <= 50 ms)"
-"${one[@]}" "$bench" synthesis "$work/analysis-truth" 10
+echo "Synthesis: leave-one-sentence-out on that corpus, the three methods, one core (goals: triphone LVE <= 0.7x average, <= pca; 10 s <= 50 ms);"
+echo "the concatenation costs, the corpus halved three times (Fig 13.1's PNGs in $work/analysis-truth) and the lip-reading test"
+xvfb-run -a -s "-noreset -screen 0 1280x1024x24" "${one[@]}" "$bench" synthesis "$work/analysis-truth" 10
 echo "Analysis: articulate analyze on the Model benchmark's registered corpus (model with the defaults)"
 "$build/bin/articulate" model "$work/model-corpus" -o "$work/model-corpus/model" --force >/dev/null 2>&1
 "$build/bin/articulate" analyze "$work/model-corpus" --force 2>/dev/null

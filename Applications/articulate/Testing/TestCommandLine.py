@@ -113,7 +113,7 @@ check(rc == 1 and "corpus.json:" in err and "invalid JSON" in err, "info on a ba
 
 # simulate: bad arguments give one line; the same seed gives the same bytes
 # from two runs; --count and --size are honoured.
-for args, message in [(["--sentences", "medium"], "--sentences 'medium' is not short, long-a, long-b, all or a file"),
+for args, message in [(["--sentences", "medium"], "--sentences 'medium' is not short, long-a, long-b, all, perception or a file"),
                       (["--size", "161x120"], "--size '161x120' is not WIDTHxHEIGHT"),
                       (["--level", "raw"], "--level 'raw' is not 'scans' or 'patterns'"),
                       (["--face", "face.obj"], "--face and --landmarks go together"),

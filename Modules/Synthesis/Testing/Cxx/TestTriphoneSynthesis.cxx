@@ -241,6 +241,37 @@ int TestTriphoneSynthesis(int, char*[])
     SynthesisOptions paused = options;
     const SynthesisResult r = Synthesize(database, codes, pause, K, paused);
     ARTICULATE_CHECK(failures, r.Chosen[2] == -1 && r.Neutral == 1, "a pause of 0.7 s is the neutral face");
+    // The mouth rests (the neutral face, here the mean: 0) until IY's own
+    // transition from B (frames 9 to 12: 0.075 s) before the next word, then restarts.
+    double resting = 0.0, moving = 0.0;
+    for (Eigen::Index s = 0; s < r.Times.size(); ++s)
+    {
+      const double t = r.Times(s);
+      if (t >= 12 / 40.0 && t < 1.0 - 0.075 - 1e-9)
+      {
+        resting = std::max(resting, r.Trajectory.row(s).norm());
+      }
+      else if (t > 1.0 - 0.075 + 1e-9 && t < 1.0)
+      {
+        moving = std::max(moving, r.Trajectory.row(s).norm());
+      }
+    }
+    ARTICULATE_CHECK(failures, resting == 0.0 && moving > 0.1,
+      "at rest through the pause (" << resting << "), restarting 0.075 s before the word (" << moving << ")");
+    // The neutral face of a corpus: the mean of all its silent frames.
+    Eigen::VectorXd silent = Eigen::VectorXd::Zero(K);
+    int count = 0;
+    for (const FrameRow& row : rows)
+    {
+      if (row.Phoneme == "SIL")
+      {
+        silent += row.Coefficients;
+        ++count;
+      }
+    }
+    ARTICULATE_CHECK(failures, count == 9 && (NeutralFace(rows, "SIL") - silent / count).norm() < 1e-12 &&
+        NeutralFace(rows, "PAU").size() == 0,
+      "the neutral face: the mean of the 9 silent frames");
     paused.LongPause = 0.0;
     ARTICULATE_CHECK(failures, Synthesize(database, codes, pause, K, paused).Chosen[2] != -1, "LongPause 0: never");
     SynthesisOptions blur = options;
