@@ -2,10 +2,17 @@
 
 #include "ArticulateProgress.h"
 
+#include "ArticulateAlgorithmErrors.h"
+#include "ArticulateArrayNames.h"
 #include "ArticulateAtomicFile.h"
+#include "ArticulateCorpusLayout.h"
+#include "vtkCoefficientTableReader.h"
+#include "vtkDelimitedTableReader.h"
+#include "vtkDelimitedTableWriter.h"
 #include "vtkNew.h"
 #include "vtkSynthesisEvaluation.h"
 #include "vtkTable.h"
+#include "vtkTriphoneDatabase.h"
 #include "vtkTriphoneSynthesizer.h"
 #include "vtkUtteranceSynthesis.h"
 
@@ -84,7 +91,8 @@ void RunSynthesize(const SynthesizeOptions& o)
   }
   vtkTriphoneSynthesizer* synthesizer = synthesis->GetSynthesizer();
   Say("[synthesize] " + std::to_string(synthesizer->GetNumberOfTriphones()) + " triphones from a database of " +
-    std::to_string(synthesizer->GetDatabaseSize()) + ": " + std::to_string(synthesizer->GetNumberOfSubstituted()) +
+    std::to_string(synthesizer->GetDatabaseSize()) +
+    (*synthesis->GetDatabaseFile() ? std::string(" (") + synthesis->GetDatabaseFile() + ")" : std::string()) + ": " + std::to_string(synthesizer->GetNumberOfSubstituted()) +
     " substituted, " + std::to_string(synthesizer->GetNumberOfNeutral()) + " given the neutral face; mean cost " +
     Fixed(synthesizer->GetMeanCost(), 3) + " per triphone (Eq. 11.6)");
   Say("[synthesize] " + std::to_string(synthesis->GetTrajectory()->GetNumberOfRows()) + " samples at " + Fixed(o.Rate, 0) +
@@ -117,6 +125,51 @@ void RunSpeakWithModel(const std::string& text, const std::string& model, const 
   o.WordsPerMinute = wordsPerMinute;
   o.CommandLine = "articulate speak --model " + model;
   RunSynthesize(o);
+}
+
+void RunTriphoneDatabase(const std::string& corpus, const std::string& model, const std::string& analysis, const std::string& out)
+{
+  const std::string modelFolder = model.empty() ? layout::ModelFolder(corpus) : model;
+  const std::string visemeTable = layout::VisemeTable(analysis.empty() ? layout::AnalysisFolder(corpus) : analysis);
+  const std::string file = out.empty() ? layout::TriphoneDatabase(modelFolder) : out;
+  CheckOutputAgainstInputs(file, { layout::Coefficients(modelFolder), visemeTable });
+  vtkNew<vtkCoefficientTableReader> coefficients;
+  coefficients->SetFileName(layout::Coefficients(modelFolder).c_str());
+  vtkNew<vtkDelimitedTableReader> visemes;
+  visemes->SetFileName(visemeTable.c_str());
+  visemes->AddTextColumn(names::Code);
+  visemes->AddTextColumn(names::Phoneme);
+  vtkNew<vtkTriphoneDatabase> database;
+  database->SetCoefficientsConnection(coefficients->GetOutputPort());
+  const bool coded = Exists(visemeTable);
+  if (coded)
+  {
+    database->SetVisemeTableConnection(visemes->GetOutputPort());
+  }
+  vtkNew<vtkDelimitedTableWriter> writer;
+  writer->SetInputConnection(database->GetOutputPort());
+  writer->SetFileName(file.c_str());
+  for (vtkObject* object : { static_cast<vtkObject*>(coefficients), static_cast<vtkObject*>(visemes),
+         static_cast<vtkObject*>(database), static_cast<vtkObject*>(writer) })
+  {
+    QuietMessages(object);
+  }
+  const bool written = writer->Write();
+  for (const char* error : { coefficients->GetErrorMessage(), visemes->GetErrorMessage(), database->GetErrorMessage(),
+         writer->GetErrorMessage() })
+  {
+    if (!written && *error)
+    {
+      throw CommandError(error);
+    }
+  }
+  if (!written)
+  {
+    throw CommandError(file + ": not written");
+  }
+  Say("[triphones] " + std::to_string(database->GetNumberOfTriphones()) + " triphones of " +
+    std::to_string(database->GetNumberOfSequences()) + " sequences to " + file +
+    (coded ? ", indexed by the codes of " + visemeTable : " (no viseme table yet: no codes; articulate analyze)"));
 }
 
 void RunSynthesisEvaluation(const std::string& corpus)
@@ -168,6 +221,16 @@ void AddSynthesisCommands(CLI::App& app, std::vector<Command>& commands)
     options.CommandLine = "articulate synthesize " + o->Corpus;
     RunSynthesize(options);
   } });
+
+  auto d = std::make_shared<SynthesizeOptions>();
+  auto* t = app.add_subcommand("triphones",
+    "The corpus's triphone database (thesis chapter 11) stored beside the model: every three consecutive phoneme spans "
+    "of a sequence, with frames, times and viseme codes; synthesize uses it where it exists");
+  t->add_option("corpus", d->Corpus, "Corpus folder with model/ (articulate model) and analysis/ (articulate analyze)")->required();
+  t->add_option("--model", d->Model, "Model folder (default: CORPUS/model)");
+  t->add_option("--analysis", d->Analysis, "Analysis folder with visemes.tsv, for the codes (default: CORPUS/analysis)");
+  t->add_option("-o,--out", d->Out, "Output file (default: MODEL/triphone-database.tsv)");
+  commands.push_back({ t, [d] { RunTriphoneDatabase(d->Corpus, d->Model, d->Analysis, d->Out); } });
 }
 } // namespace cli
 } // namespace articulate

@@ -21,6 +21,8 @@ void RunSynthesizeText(const std::string& corpus, const std::string& text, const
 /// synthesized by the triphone method from the model's corpus (MODEL/.., its analysis).
 void RunSpeakWithModel(const std::string& text, const std::string& model, const std::string& out,
   const std::string& voice, int wordsPerMinute);
+/// `articulate triphones CORPUS`: the triphone database to MODEL/triphone-database.tsv (or OUT).
+void RunTriphoneDatabase(const std::string& corpus, const std::string& model, const std::string& analysis, const std::string& out);
 /// The demo's evaluation: each recorded sentence synthesized from the others, LVE of the three methods.
 void RunSynthesisEvaluation(const std::string& corpus);
 } // namespace cli

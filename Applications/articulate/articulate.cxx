@@ -104,6 +104,7 @@ void RunDemo(const std::string& out)
 
   // Synthesis: a sentence not in the corpus, from its triphones.
   stage("synthesize", [&] {
+    articulate::cli::RunTriphoneDatabase(out, "", "", "");
     articulate::cli::RunSynthesizeText(out, "No time for coffee breaks.", out + "/synthesis");
     articulate::cli::RunSynthesisEvaluation(out);
   });

@@ -123,6 +123,11 @@ inline std::string Coefficients(const std::string& folder)
 {
   return folder + "/coefficients.tsv";
 }
+/// The triphone database stored beside the model (`articulate triphones`, vtkTriphoneDatabase).
+inline std::string TriphoneDatabase(const std::string& folder)
+{
+  return folder + "/triphone-database.tsv";
+}
 inline std::string AnalysisFolder(const std::string& corpus)
 {
   return corpus + "/analysis";

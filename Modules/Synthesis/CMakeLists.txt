@@ -2,6 +2,7 @@ vtk_module_add_module(Articulate::Synthesis
   CLASSES
     vtkAnimationSource
     vtkSynthesisEvaluation
+    vtkTriphoneDatabase
     vtkTriphoneSynthesizer
     vtkUtteranceSynthesis
   SOURCES

@@ -4,11 +4,14 @@
 #include "ArticulateArrayNames.h"
 #include "VisemeSubstitution.h"
 #include "vtkAbstractArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkStringArray.h"
 #include "vtkTable.h"
 #include "vtkVariant.h"
 
-#include "ArticulateArrayNames.h"
-
+#include <cmath>
 #include <stdexcept>
 
 namespace articulate
@@ -165,6 +168,139 @@ Eigen::VectorXd NeutralFace(const std::vector<FrameRow>& rows, const std::string
     }
   }
   return count > 0 ? Eigen::VectorXd(sum / count) : Eigen::VectorXd();
+}
+namespace
+{
+// The database table's columns, v1, v2 and v3 in turn.
+constexpr const char* Roles[3] = { "Previous", "Central", "Next" };
+// Times that agree (s): the coefficient table's are written to 17 digits.
+constexpr double TimeTolerance = 1e-6;
+}
+
+void TriphonesToTable(
+  const std::vector<Triphone>& triphones, const std::map<std::string, std::vector<int>>& codes, vtkTable* table)
+{
+  table->Initialize();
+  vtkNew<vtkStringArray> sequence;
+  sequence->SetName(names::Sequence);
+  table->AddColumn(sequence);
+  vtkStringArray* phonemes[3];
+  vtkIntArray* frames[3];
+  vtkDoubleArray* times[3];
+  vtkStringArray* codeColumns[3] = { nullptr, nullptr, nullptr };
+  for (int v = 0; v < 3; ++v)
+  {
+    vtkNew<vtkStringArray> phoneme;
+    phoneme->SetName(Roles[v]);
+    table->AddColumn(phoneme);
+    phonemes[v] = phoneme;
+  }
+  for (int v = 0; v < 3; ++v)
+  {
+    vtkNew<vtkIntArray> frame;
+    frame->SetName((std::string(Roles[v]) + "Frame").c_str());
+    table->AddColumn(frame);
+    frames[v] = frame;
+  }
+  for (int v = 0; v < 3; ++v)
+  {
+    vtkNew<vtkDoubleArray> time;
+    time->SetName((std::string(Roles[v]) + "Time").c_str());
+    table->AddColumn(time);
+    times[v] = time;
+  }
+  const std::vector<int> pit(codes.empty() ? 0 : codes.begin()->second.size(), 0);
+  for (int v = 0; v < 3 && !codes.empty(); ++v)
+  {
+    vtkNew<vtkStringArray> code;
+    code->SetName((std::string(Roles[v]) + "Code").c_str());
+    table->AddColumn(code);
+    codeColumns[v] = code;
+  }
+  for (const Triphone& t : triphones)
+  {
+    sequence->InsertNextValue(t.Sequence);
+    for (std::size_t v = 0; v < 3; ++v)
+    {
+      phonemes[v]->InsertNextValue(t.Phonemes[v]);
+      frames[v]->InsertNextValue(t.Frames[v]);
+      times[v]->InsertNextValue(t.Times[v]);
+      if (codeColumns[v])
+      {
+        const auto found = codes.find(t.Phonemes[v]);
+        codeColumns[v]->InsertNextValue(substitution::CodeString(found == codes.end() ? pit : found->second));
+      }
+    }
+  }
+}
+
+std::vector<Triphone> TriphonesFromTable(vtkTable* table, const std::vector<FrameRow>& rows)
+{
+  const auto sequences = tables::TextColumn(table, names::Sequence);
+  std::array<std::vector<std::string>, 3> phonemes;
+  std::array<std::vector<long long>, 3> frames;
+  std::array<vtkAbstractArray*, 3> times{};
+  for (std::size_t v = 0; v < 3; ++v)
+  {
+    phonemes[v] = tables::TextColumn(table, Roles[v]);
+    frames[v] = tables::IntegerColumn(table, std::string(Roles[v]) + "Frame");
+    times[v] = table->GetColumnByName((std::string(Roles[v]) + "Time").c_str());
+    if (!times[v])
+    {
+      throw std::runtime_error(std::string("the triphone database has no column ") + Roles[v] + "Time");
+    }
+  }
+  // Where each sequence's frames are among the rows.
+  std::map<std::pair<std::string, int>, std::size_t> rowOf;
+  for (std::size_t r = 0; r < rows.size(); ++r)
+  {
+    rowOf[{ rows[r].Sequence, rows[r].Frame }] = r;
+  }
+  const Eigen::Index K = rows.empty() ? 0 : rows.front().Coefficients.size();
+  std::vector<Triphone> triphones(sequences.size());
+  for (std::size_t i = 0; i < sequences.size(); ++i)
+  {
+    Triphone& t = triphones[i];
+    t.Sequence = sequences[i];
+    for (std::size_t v = 0; v < 3; ++v)
+    {
+      t.Phonemes[v] = phonemes[v][i];
+      t.Frames[v] = static_cast<int>(frames[v][i]);
+      t.Times[v] = times[v]->GetVariantValue(static_cast<vtkIdType>(i)).ToDouble();
+    }
+    const std::string which = "triphone " + std::to_string(i + 1) + " (" + t.Phonemes[0] + " " + t.Phonemes[1] + " " +
+      t.Phonemes[2] + " of " + t.Sequence + ", frames " + std::to_string(t.Frames[0]) + "-" + std::to_string(t.Frames[2]) + ")";
+    if (!(t.Frames[0] <= t.Frames[1] && t.Frames[1] <= t.Frames[2]))
+    {
+      throw std::runtime_error("the triphone database's " + which + " has its frames out of order");
+    }
+    t.Curve.resize(t.Frames[2] - t.Frames[0] + 1, K);
+    for (int f = t.Frames[0]; f <= t.Frames[2]; ++f)
+    {
+      const auto found = rowOf.find({ t.Sequence, f });
+      if (found == rowOf.end())
+      {
+        throw std::runtime_error("the triphone database does not belong to this model: its " + which +
+          " needs frame " + std::to_string(f) + ", which the coefficient table does not hold");
+      }
+      const FrameRow& row = rows[found->second];
+      const int role = f == t.Frames[1] ? 1 : f == t.Frames[0] ? 0 : f == t.Frames[2] ? 2 : -1;
+      if (role >= 0 && std::abs(row.Time - t.Times[static_cast<std::size_t>(role)]) > TimeTolerance)
+      {
+        throw std::runtime_error("the triphone database does not belong to this model: its " + which + " has frame " +
+          std::to_string(f) + " at " + std::to_string(t.Times[static_cast<std::size_t>(role)]) +
+          " s, the coefficient table at " + std::to_string(row.Time) + " s");
+      }
+      if (role == 1 && (row.Phoneme != t.Phonemes[1] || !row.IsViseme))
+      {
+        throw std::runtime_error("the triphone database does not belong to this model: its " + which +
+          " has its central viseme at frame " + std::to_string(f) + ", which the coefficient table labels " +
+          (row.Phoneme.empty() ? std::string("with no phoneme") : row.Phoneme) + (row.IsViseme ? "" : ", not a viseme"));
+      }
+      t.Curve.row(f - t.Frames[0]) = row.Coefficients.transpose();
+    }
+  }
+  return triphones;
 }
 } // namespace synthesis
 } // namespace articulate

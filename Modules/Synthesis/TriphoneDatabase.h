@@ -69,6 +69,28 @@ ARTICULATESYNTHESIS_EXPORT std::map<std::string, std::vector<int>> CodesOf(vtkTa
 /// length.
 ARTICULATESYNTHESIS_EXPORT std::vector<Triphone> BuildTriphones(const std::vector<FrameRow>& rows);
 
+/**
+ * The database as a table (the file `articulate triphones` stores beside the
+ * model, `model/triphone-database.tsv`): one row a triphone, `Sequence`,
+ * `Previous`, `Central`, `Next` (phonemes), `PreviousFrame`,
+ * `CentralFrame`, `NextFrame`, `PreviousTime`, `CentralTime`, `NextTime`
+ * (frames and seconds of v1, v2, v3 in their sequence), and, where `codes`
+ * is not empty, the visemes' codes `PreviousCode`, `CentralCode`,
+ * `NextCode` (text; PIT's zeros for a phoneme without one): the index a
+ * substitution searches. The curves stay in the coefficient table.
+ */
+ARTICULATESYNTHESIS_EXPORT void TriphonesToTable(const std::vector<Triphone>& triphones,
+  const std::map<std::string, std::vector<int>>& codes, vtkTable* table);
+
+/**
+ * A stored database's triphones, their curves taken from `rows` (the model's
+ * coefficient table). std::runtime_error naming the first triphone that does
+ * not belong to the rows: its frames missing or not consecutive, its central
+ * frame not a viseme of its phoneme, or its times not theirs (a database of
+ * another model, or of this one before it was made again).
+ */
+ARTICULATESYNTHESIS_EXPORT std::vector<Triphone> TriphonesFromTable(vtkTable* table, const std::vector<FrameRow>& rows);
+
 /// Each phoneme's average viseme: the mean coefficients of its viseme frames
 /// (the first frame of each span, thesis 8.4.2), the clusters of thesis 8.6.
 ARTICULATESYNTHESIS_EXPORT std::map<std::string, Eigen::VectorXd> AverageVisemes(const std::vector<FrameRow>& rows);

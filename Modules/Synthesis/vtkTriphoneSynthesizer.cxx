@@ -22,14 +22,14 @@ vtkStandardNewMacro(vtkTriphoneSynthesizer);
 
 vtkTriphoneSynthesizer::vtkTriphoneSynthesizer()
 {
-  this->SetNumberOfInputPorts(3);
+  this->SetNumberOfInputPorts(4);
   this->SetNumberOfOutputPorts(2);
 }
 
 int vtkTriphoneSynthesizer::FillInputPortInformation(int port, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkTable");
-  if (port == 2)
+  if (port >= 2)
   {
     info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
   }
@@ -42,6 +42,7 @@ int vtkTriphoneSynthesizer::RequestData(
   vtkTable* segments = vtkTable::GetData(inputVector[0]);
   vtkTable* coefficients = vtkTable::GetData(inputVector[1]);
   vtkTable* visemes = vtkTable::GetData(inputVector[2]);
+  vtkTable* stored = vtkTable::GetData(inputVector[3]);
   vtkTable* trajectory = vtkTable::GetData(outputVector, 0);
   vtkTable* report = vtkTable::GetData(outputVector, 1);
   return articulate::RunReportingErrors(this, this->ErrorMessage, [&] {
@@ -50,10 +51,12 @@ int vtkTriphoneSynthesizer::RequestData(
     {
       throw std::runtime_error("vtkTriphoneSynthesizer: the coefficient table (port 1) and, for the triphone method, the viseme table (port 2) are needed");
     }
-    // The database from the coefficient table.
+    // The database: the stored one (checked against the coefficient table) or
+    // built from the coefficient table.
     const std::vector<synthesis::FrameRow> rows = synthesis::FrameRowsOf(coefficients);
     const Eigen::Index K = rows.empty() ? 0 : rows.front().Coefficients.size();
-    const std::vector<synthesis::Triphone> database = synthesis::BuildTriphones(rows);
+    const std::vector<synthesis::Triphone> database =
+      stored ? synthesis::TriphonesFromTable(stored, rows) : synthesis::BuildTriphones(rows);
     if (database.empty())
     {
       throw std::runtime_error("the coefficient table holds no triphone (are its frames labelled? articulate label)");
@@ -140,6 +143,7 @@ int vtkTriphoneSynthesizer::RequestData(
     this->NumberOfNeutral = result.Neutral;
     this->NumberOfTriphones = static_cast<int>(targets.size());
     this->DatabaseSize = static_cast<int>(database.size());
+    this->UsedStoredDatabase = stored != nullptr;
   });
 }
 
@@ -156,6 +160,7 @@ bool vtkTriphoneSynthesizer::WriteReport(const char* fileName, const char* comma
     report["neutral"] = this->NumberOfNeutral;
     report["mean_cost"] = this->MeanCost;
     report["database_triphones"] = this->DatabaseSize;
+    report["stored_database"] = this->UsedStoredDatabase;
     report["rate"] = this->Rate;
     report["cut_off_hz"] = this->CutOff;
     report["long_pause_s"] = this->LongPause;

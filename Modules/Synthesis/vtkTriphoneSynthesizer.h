@@ -11,7 +11,12 @@
  * for the baselines). Input 2 (for TRIPHONE): the viseme table
  * (`analysis/visemes.tsv` by vtkDelimitedTableReader with `Code` as text, or
  * vtkVisemeStarAnalysis's output 0): the codes the substitution rule works
- * on. The kernel is articulate::synthesis::Synthesize (TriphoneSynthesis.h).
+ * on. Input 3 (optional): a stored triphone database (vtkTriphoneDatabase's
+ * table, e.g. `model/triphone-database.tsv` read by vtkDelimitedTableReader):
+ * its triphones are the candidates, their curves taken from the coefficient
+ * table, which they must belong to (TriphonesFromTable: an error names the
+ * first that does not). The kernel is articulate::synthesis::Synthesize
+ * (TriphoneSynthesis.h).
  *
  * Output 0: the trajectory, `Time` (s, from the first segment's start) and
  * `a1`...`aN` at Rate samples per second, low-pass filtered at CutOff: what
@@ -42,6 +47,8 @@ public:
   /// The corpus's coefficient table (port 1) and the viseme table (port 2).
   void SetCoefficientsConnection(vtkAlgorithmOutput* table) { this->SetInputConnection(1, table); }
   void SetVisemeTableConnection(vtkAlgorithmOutput* table) { this->SetInputConnection(2, table); }
+  /// A stored triphone database (port 3, optional).
+  void SetDatabaseConnection(vtkAlgorithmOutput* table) { this->SetInputConnection(3, table); }
 
   enum Methods
   {
@@ -119,11 +126,14 @@ public:
   vtkGetMacro(NumberOfNeutral, int);
   vtkGetMacro(NumberOfTriphones, int);
   vtkGetMacro(DatabaseSize, int);
+  /// Whether the triphones came from a stored database (port 3).
+  vtkGetMacro(UsedStoredDatabase, bool);
   ///@}
 
   /**
    * After an update: the synthesis's report as JSON (`articulate-synthesis`,
    * version 1: triphones, substituted, neutral, mean_cost, database_triphones,
+   * stored_database,
    * rate, cut_off_hz, concatenation, candidates, provenance {command_line,
    * toolkit}), written atomically; false with ErrorMessage.
    */
@@ -152,6 +162,7 @@ protected:
   int NumberOfNeutral = 0;
   int NumberOfTriphones = 0;
   int DatabaseSize = 0;
+  bool UsedStoredDatabase = false;
   std::string ErrorMessage;
 
 private:

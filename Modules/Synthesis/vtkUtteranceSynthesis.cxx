@@ -118,6 +118,20 @@ bool vtkUtteranceSynthesis::Run()
     vtkTriphoneSynthesizer* synthesizer = this->Synthesizer;
     synthesizer->SetInputData(targets);
     synthesizer->SetCoefficientsConnection(coefficients->GetOutputPort());
+    // The database stored beside the model, where there is one.
+    vtkNew<vtkDelimitedTableReader> database;
+    this->DatabaseFile.clear();
+    if (std::ifstream(layout::TriphoneDatabase(modelFolder)))
+    {
+      this->DatabaseFile = layout::TriphoneDatabase(modelFolder);
+      database->SetFileName(this->DatabaseFile.c_str());
+      for (const char* column : { names::Sequence, "Previous", "Central", "Next", "PreviousCode", "CentralCode", "NextCode" })
+      {
+        database->AddTextColumn(column);
+      }
+      QuietMessages(database);
+      synthesizer->SetDatabaseConnection(database->GetOutputPort());
+    }
     if (triphone)
     {
       synthesizer->SetVisemeTableConnection(visemes->GetOutputPort());
@@ -140,6 +154,10 @@ bool vtkUtteranceSynthesis::Run()
     if (triphone)
     {
       Check(visemes->GetErrorMessage());
+    }
+    if (!this->DatabaseFile.empty())
+    {
+      Check(database->GetErrorMessage());
     }
     Check(synthesizer->GetErrorMessage());
 

@@ -7,7 +7,10 @@
  * vtkSpeechSynthesizer: its audio is kept). The corpus gives the model folder
  * (default `CORPUS/model`: `model.vtp`, `coefficients.tsv`) and, for the
  * triphone method, the analysis folder (default `CORPUS/analysis`:
- * `visemes.tsv`). vtkTriphoneSynthesizer makes the trajectory;
+ * `visemes.tsv`). Where the model folder holds a stored triphone database
+ * (`triphone-database.tsv`, `articulate triphones`), its triphones are the
+ * candidates, checked against the coefficient table; otherwise they are
+ * built from the table. vtkTriphoneSynthesizer makes the trajectory;
  * vtkModelReconstruction and vtkMeshSequenceWriter the faces. The output
  * folder is written under a temporary name and replaced only when complete
  * (ArticulateAtomicFile.h); it may not be or hold an input, and a folder
@@ -115,6 +118,8 @@ public:
   vtkTable* GetTrajectory();
   vtkGetMacro(NumberOfFrames, int);
   vtkGetCharFromStdStringMacro(WrittenDirectory);
+  /// After Run: the stored triphone database used, or empty where the triphones were built from the coefficient table.
+  vtkGetCharFromStdStringMacro(DatabaseFile);
   ///@}
 
   vtkGetCharFromStdStringMacro(ErrorMessage);
@@ -143,6 +148,7 @@ protected:
   vtkSmartPointer<vtkTriphoneSynthesizer> Synthesizer;
   int NumberOfFrames = 0;
   std::string WrittenDirectory;
+  std::string DatabaseFile;
   std::string ErrorMessage;
 
 private:

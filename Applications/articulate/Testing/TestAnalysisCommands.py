@@ -165,6 +165,38 @@ if rc == 0:
             check(rc == 0 and report["concatenation"] == cost and all(0.0 <= p <= 1.0 for p in phis)
                   and abs(report["mean_cost"] - total / len(costs)) < 1e-9,
                   "--concatenation %s: %s" % (cost, last_line(err)))
+    # The triphone database stored beside the model: what the synthesizer
+    # builds itself, indexed by the viseme codes; the synthesis with it is the
+    # synthesis without it; one from another model is refused.
+    rc, out, err = run("triphones", "c")
+    database = path("c", "model", "triphone-database.tsv")
+    check(rc == 0 and "[triphones]" in out and os.path.exists(database), "triphones: %s" % last_line(err))
+    if rc == 0:
+        _, stored = rows_of(database)
+        codes = {r["Phoneme"]: r["Code"] for r in rows_of(path("c", "analysis", "visemes.tsv"))[1]}
+        labels = {(r["sequence"], r["frame"]): r for r in coefficients}
+        check(len(stored) == report["database_triphones"]
+              and all(codes.get(r["Central"]) == r["CentralCode"] for r in stored)
+              and all(labels[(r["Sequence"], r["CentralFrame"])]["phoneme"] == r["Central"]
+                      and labels[(r["Sequence"], r["CentralFrame"])]["is_viseme"] == "1" for r in stored),
+              "the database: %d triphones (the synthesizer's %d), central visemes labelled and coded"
+              % (len(stored), report["database_triphones"]))
+        rc, out, err = run("synthesize", "c", "--phonemes", "own.tsv", "-o", "own-stored", "--fps", "40", "--cutoff", "0",
+                           "--no-meshes")
+        check(rc == 0 and "triphone-database.tsv" in out and json.load(open(path("own-stored", "report.json")))["stored_database"]
+              and open(path("own-stored", "trajectory.tsv")).read() == open(path("own", "trajectory.tsv")).read(),
+              "the stored database gives the same synthesis: %s" % last_line(err))
+        lines = open(database).read().splitlines()
+        header = lines[0].split("\t")
+        moved = lines[1].split("\t")
+        moved[header.index("CentralTime")] = str(float(moved[header.index("CentralTime")]) + 0.5)
+        with open(path("other-database.tsv"), "w") as f:
+            f.write("\n".join([lines[0], "\t".join(moved)] + lines[2:]) + "\n")
+        os.replace(path("other-database.tsv"), database)
+        rc, out, err = run("synthesize", "c", "--phonemes", "own.tsv", "-o", "x", "--no-meshes")
+        check(rc != 0 and one_error(err, "does not belong to this model"), "a database of another model: %r" % err)
+        rc, out, err = run("triphones", "c")
+        check(rc == 0, "triphones again: %s" % last_line(err))
     rc, out, err = run("synthesize", "c", "--text", "No time for coffee breaks.", "-o", "coffee")
     frames = [l for l in open(path("coffee", "frames.pvd")).read().splitlines() if "<DataSet" in l] if rc == 0 else []
     samples = len(open(path("coffee", "trajectory.tsv")).read().splitlines()) - 1 if rc == 0 else 0

@@ -9,6 +9,9 @@
 #include "ArticulateTestCheck.h"
 #include "TriphoneDatabase.h"
 #include "TriphoneSynthesis.h"
+#include "vtkNew.h"
+#include "vtkStringArray.h"
+#include "vtkTable.h"
 
 #include <cmath>
 #include <random>
@@ -79,6 +82,37 @@ int TestTriphoneSynthesis(int, char*[])
   // A flagged frame (missing from the table) inside B breaks the run.
   const std::vector<Triphone> broken = BuildTriphones(Sequence("s2", spans, K, 1, 10));
   ARTICULATE_CHECK(failures, broken.size() == 3, "no triphone across a missing frame (2 before it, 1 after): " << broken.size());
+
+  // The database as a table and back: the same triphones, their curves from
+  // the rows; refused against rows it does not belong to.
+  {
+    vtkNew<vtkTable> table;
+    TriphonesToTable(database, { { "AA", { 5, 0, 0, 0 } } }, table);
+    const std::vector<Triphone> back = TriphonesFromTable(table, rows);
+    bool same = back.size() == database.size() && table->GetNumberOfColumns() == 13;
+    for (std::size_t i = 0; same && i < back.size(); ++i)
+    {
+      same = back[i].Phonemes == database[i].Phonemes && back[i].Frames == database[i].Frames &&
+        back[i].Times == database[i].Times && back[i].Curve == database[i].Curve;
+    }
+    ARTICULATE_CHECK(failures, same && table->GetValueByName(1, "CentralCode").ToString() == "5000" &&
+        table->GetValueByName(2, "CentralCode").ToString() == "0000",
+      "the database's table reads back to the same triphones, coded (PIT's zeros without a code)");
+    for (const auto& other : { Sequence("s1", spans, K, 1, 10), Sequence("s1", { { "SIL", 4 }, { "AA", 6 }, { "B", 2 },
+                                                                   { "IY", 6 }, { "SIL", 5 } }, K, 1) })
+    {
+      try
+      {
+        TriphonesFromTable(table, other);
+        ARTICULATE_CHECK(failures, false, "a database read against rows it does not belong to");
+      }
+      catch (const std::runtime_error& e)
+      {
+        ARTICULATE_CHECK(failures, std::string(e.what()).find("does not belong to this model") != std::string::npos,
+          e.what());
+      }
+    }
+  }
 
   // Resynthesis: codes far apart, so each target's only candidate is its own triphone.
   const std::map<std::string, std::vector<int>> codes{ { "SIL", { 0, 0, 0, 1 } }, { "AA", { 5, 0, 0, 0 } },
