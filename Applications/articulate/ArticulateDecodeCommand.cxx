@@ -35,6 +35,7 @@ struct DecodeOptions
   std::string Out;
   std::string Preview;
   std::string Channel = "luminance";
+  std::vector<double> KnownPoint;
   int Frame = 0;
   bool Force = false;
 };
@@ -65,10 +66,15 @@ long CountValid(vtkImageData* frame)
   return count;
 }
 
-// One description (a stack or a sequence) to a .vti (one frame) or a .pvd.
-void DecodeOne(const std::string& spec, const std::string& directory, const std::string& calibration,
-  const std::string& out, const std::string& preview, int frame, const std::string& label, bool force, int channel)
+// One description (a stack or a sequence, --spec) to a .vti (one frame) or a .pvd.
+void DecodeOne(const DecodeOptions& o)
 {
+  const std::string& spec = o.Spec;
+  const std::string& directory = o.Patterns;
+  const std::string& calibration = o.Calibration;
+  const std::string& out = o.Out;
+  const std::string& preview = o.Preview;
+  const int frame = o.Frame;
   // The camera images, their description and the calibration stay untouched:
   // no output may be one of them or a folder holding them.
   const std::string images = !directory.empty() ? directory
@@ -103,11 +109,25 @@ void DecodeOne(const std::string& spec, const std::string& directory, const std:
   reader->SetDescriptionFileName(spec.c_str());
   reader->SetDirectory(directory.c_str());
   reader->SetCalibrationFileName(calibration.c_str());
-  reader->SetChannel(channel);
+  reader->SetChannel(ChannelCode(o.Channel));
+  if (!o.KnownPoint.empty())
+  {
+    if (o.KnownPoint.size() < 3 || o.KnownPoint.size() > 4 || o.KnownPoint[0] < 0 || o.KnownPoint[1] < 0)
+    {
+      throw CommandError("--known-point takes COLUMN,ROW,X[,Y]: a camera pixel (row 0 at the top) and the projector "
+                         "coordinates it shows");
+    }
+    reader->SetKnownPointPixel(o.KnownPoint[0], o.KnownPoint[1]);
+    reader->SetKnownPointProjector(o.KnownPoint[2], o.KnownPoint.size() > 3 ? o.KnownPoint[3] : 0.0);
+  }
   reader->UpdateInformation();
   if (!std::string(reader->GetErrorMessage()).empty())
   {
     throw CommandError(reader->GetErrorMessage());
+  }
+  if (*reader->GetUnlistedImages())
+  {
+    Say(std::string("[decode] ") + reader->GetUnlistedImages());
   }
   const int frames = reader->GetNumberOfFrames();
   if (!sequence && (out.size() < 4 || out.compare(out.size() - 4, 4, ".vti") != 0))
@@ -118,14 +138,14 @@ void DecodeOne(const std::string& spec, const std::string& directory, const std:
   {
     throw CommandError("--frame " + std::to_string(frame) + ": " + spec + " has frames 0 to " + std::to_string(frames - 1));
   }
-  ProgressReporter progress("decoding " + label);
+  ProgressReporter progress("decoding " + directory);
   std::string summary;
   if (sequence)
   {
     vtkNew<vtkScanSequenceWriter> writer;
     writer->SetInputConnection(reader->GetOutputPort());
     writer->SetFileName(out.c_str());
-    writer->SetForce(force);
+    writer->SetForce(o.Force);
     progress.Observe(writer);
     if (!writer->Write())
     {
@@ -179,6 +199,17 @@ void DecodeOne(const std::string& spec, const std::string& directory, const std:
     writer->Write();
     atomic.Commit();
   }
+  for (int axis = 0; axis < 2; ++axis)
+  {
+    if (reader->GetRelative(axis))
+    {
+      Say(std::string("[decode] fringes without code, unwrapped spatially: the ") + (axis == 0 ? "x" : "y") +
+        " coordinates are relative (each region up to a whole number of periods, the largest holding " +
+        Fixed(100.0 * reader->GetLargestRegionShare(axis), 1) +
+        " % of the valid pixels; RegionX/RegionY label them)" + (calibration.empty() ? "" : " and not triangulated") +
+        "; --known-point COLUMN,ROW,X[,Y] makes the region of that pixel absolute");
+    }
+  }
   Say("decoded " + summary + (calibration.empty() ? "" : ", triangulated") + ", to " + out);
 }
 
@@ -226,8 +257,12 @@ void RunDecode(const DecodeOptions& o)
     {
       throw CommandError("--out is required with --spec (a .vti for one frame, a .pvd for a sequence)");
     }
-    DecodeOne(o.Spec, o.Patterns, o.Calibration, o.Out, o.Preview, o.Frame, o.Patterns, o.Force, ChannelCode(o.Channel));
+    DecodeOne(o);
     return;
+  }
+  if (!o.KnownPoint.empty())
+  {
+    throw CommandError("--known-point is for one stack without code (--spec); a corpus's sequences start with code");
   }
   RunDecodeCorpus(o.Patterns, o.Calibration, ChannelCode(o.Channel));
 }
@@ -272,6 +307,11 @@ void AddDecodeCommand(CLI::App& app, std::vector<Command>& commands)
      "never counted")
     ->capture_default_str();
   d->add_option("--preview", o->Preview, "PNG of the projector coordinates (red x, green y, mod 256) for inspection");
+  d->add_option("--known-point", o->KnownPoint,
+     "With --spec, for fringes without code: COLUMN,ROW,X[,Y], a camera pixel (row 0 at the top) and the projector "
+     "coordinates it shows; makes the spatially unwrapped region of that pixel absolute")
+    ->delimiter(',')
+    ->expected(3, 4);
   commands.push_back({ d, [o] { RunDecode(*o); } });
 }
 } // namespace cli

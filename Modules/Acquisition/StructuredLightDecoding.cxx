@@ -429,8 +429,9 @@ inline float Nearest(float reference, float within, float period)
  */
 void GrowUnwrapped(int width, int height, float period, const std::vector<float>& within,
   const std::vector<float>& quality, std::vector<std::uint8_t>& state, std::vector<float>& c, float maxStep,
-  bool seedRegions)
+  bool seedRegions, std::vector<std::int32_t>* regions = nullptr)
 {
+  std::int32_t region = 0;
   constexpr int Buckets = 256;
   float best = 0.0f;
   for (std::size_t k = 0; k < state.size(); ++k)
@@ -484,6 +485,10 @@ void GrowUnwrapped(int width, int height, float period, const std::vector<float>
       }
       c[k] = value;
       state[k] = 1;
+      if (regions)
+      {
+        (*regions)[k] = (*regions)[from];
+      }
       pushNeighbours(k);
     }
   };
@@ -523,6 +528,10 @@ void GrowUnwrapped(int width, int height, float period, const std::vector<float>
       {
         c[k] = within[k];
         state[k] = 1;
+        if (regions)
+        {
+          (*regions)[k] = ++region;
+        }
         pushNeighbours(k);
         drain();
       }
@@ -661,6 +670,38 @@ void WrapSet(const PatternDescription& d, const std::vector<std::vector<float>>&
     {
       ph[k] = phi;
     }
+  }
+}
+
+// Region labels renumbered by size: 1 the largest (ties by first label).
+void NumberRegionsBySize(std::vector<std::int32_t>& regions)
+{
+  std::int32_t count = 0;
+  for (std::int32_t r : regions)
+  {
+    count = std::max(count, r);
+  }
+  std::vector<std::pair<std::size_t, std::int32_t>> sizes(static_cast<std::size_t>(count));
+  for (std::int32_t r = 0; r < count; ++r)
+  {
+    sizes[static_cast<std::size_t>(r)] = { 0, r + 1 };
+  }
+  for (std::int32_t r : regions)
+  {
+    if (r > 0)
+    {
+      ++sizes[static_cast<std::size_t>(r - 1)].first;
+    }
+  }
+  std::stable_sort(sizes.begin(), sizes.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::vector<std::int32_t> rank(static_cast<std::size_t>(count) + 1, 0);
+  for (std::size_t i = 0; i < sizes.size(); ++i)
+  {
+    rank[static_cast<std::size_t>(sizes[i].second)] = static_cast<std::int32_t>(i + 1);
+  }
+  for (std::int32_t& r : regions)
+  {
+    r = rank[static_cast<std::size_t>(r)];
   }
 }
 
@@ -857,15 +898,22 @@ void DecodeAxis(const PatternDescription& d, const std::vector<std::vector<float
         }
       }
       GrowUnwrapped(width, height, period, coarseWithin, modulation, state, c, step, false);
+      // Tracked from a relative frame, the coordinate is as relative.
+      out.Relative[axis] = previous->Relative[axis];
+      out.RelativePeriod[axis] = previous->RelativePeriod[axis];
     }
     else
     {
       out.Relative[axis] = true;
+      out.RelativePeriod[axis] = period;
       for (std::size_t k = 0; k < n; ++k)
       {
         state[k] = valid[k] ? 0 : 2;
       }
-      GrowUnwrapped(width, height, period, coarseWithin, modulation, state, c, 0.5 * period, true);
+      std::vector<std::int32_t>& regions = out.Region[axis];
+      regions.assign(n, 0);
+      GrowUnwrapped(width, height, period, coarseWithin, modulation, state, c, 0.5 * period, true, &regions);
+      NumberRegionsBySize(regions);
     }
     for (std::size_t k = 0; k < n; ++k)
     {
@@ -967,6 +1015,55 @@ DecodedStack TrackStack(const PatternDescription& d, const std::vector<std::vect
       ", the frame before " + std::to_string(previous.Width) + "x" + std::to_string(previous.Height));
   }
   return Decode(d, images, width, height, o, &previous);
+}
+
+double ResolveRelativeAxis(DecodedStack& stack, int axis, std::size_t pixel, double coordinate)
+{
+  const char* name = axis == 0 ? "x" : "y";
+  if (axis < 0 || axis > 1 || !stack.Relative[axis] || stack.Region[axis].size() != stack.Coordinate[axis].size())
+  {
+    throw std::invalid_argument(std::string("the ") + (axis == 0 || axis == 1 ? name : "?") +
+      " coordinate is not relative: there is no offset to resolve");
+  }
+  if (pixel >= stack.Coordinate[axis].size() || !stack.Valid[axis][pixel] || stack.Region[axis][pixel] <= 0)
+  {
+    throw std::invalid_argument(std::string("the known point's pixel has no decoded ") + name + " coordinate");
+  }
+  const double period = stack.RelativePeriod[axis];
+  const std::int32_t region = stack.Region[axis][pixel];
+  const double offset = period * std::round((coordinate - stack.Coordinate[axis][pixel]) / period);
+  std::size_t valid = 0, kept = 0;
+  for (std::size_t k = 0; k < stack.Coordinate[axis].size(); ++k)
+  {
+    valid += stack.Valid[axis][k] ? 1 : 0;
+    if (stack.Region[axis][k] == region)
+    {
+      stack.Coordinate[axis][k] += static_cast<float>(offset);
+      ++kept;
+    }
+    else
+    {
+      stack.Valid[axis][k] = 0; // its offset is unknown: not a wrong coordinate
+    }
+  }
+  stack.Relative[axis] = false;
+  stack.Region[axis].clear();
+  return valid > 0 ? static_cast<double>(kept) / static_cast<double>(valid) : 0.0;
+}
+
+double LargestRegionShare(const DecodedStack& stack, int axis)
+{
+  if (axis < 0 || axis > 1 || !stack.Relative[axis] || stack.Region[axis].empty())
+  {
+    return 1.0;
+  }
+  std::size_t valid = 0, largest = 0;
+  for (std::size_t k = 0; k < stack.Region[axis].size(); ++k)
+  {
+    valid += stack.Valid[axis][k] ? 1 : 0;
+    largest += stack.Region[axis][k] == 1 ? 1 : 0;
+  }
+  return valid > 0 ? static_cast<double>(largest) / static_cast<double>(valid) : 0.0;
 }
 
 bool TriangulatePixel(const TriangulationGeometry& g, double u, double v, double projector, double point[3])

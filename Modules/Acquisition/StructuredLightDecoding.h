@@ -31,7 +31,9 @@
  * periods P1 > P2 (period P1 P2 / (P1 - P2)) when that spans it, else
  * spatially: reliability-guided unwrapping, highest modulation first, each
  * pixel taking the fringe order nearest its unwrapped neighbour; then the
- * coordinate is relative (fringe order 0 at each region's most reliable pixel).
+ * coordinate is relative (fringe order 0 at each region's most reliable
+ * pixel; the regions are labelled, largest first) until a known point
+ * resolves its region's offset (ResolveRelativeAxis).
  *
  * Temporal tracking (thesis 3.2, 7.1; TrackStack): a frame with fringes but
  * no code takes, at each pixel, the fringe order nearest the previous frame's
@@ -137,7 +139,28 @@ struct ARTICULATEACQUISITION_EXPORT DecodedStack
   std::vector<float> Modulation[2]; ///< lowest fringe amplitude of the axis's sets
   std::vector<float> Texture;       ///< the white or texture image, else the fringes' crest (mean + amplitude)
   bool Relative[2] = { false, false }; ///< spatially unwrapped: up to a whole number of periods
+  /// Of a relative axis: each valid pixel's unwrapped region (1 the
+  /// largest, 2 the next, ...; 0 invalid), each region at one unknown offset
+  /// (a whole number of the coarsest period). Empty for absolute axes.
+  std::vector<std::int32_t> Region[2];
+  /// Of a relative axis: the period the regions' offsets are whole numbers of.
+  double RelativePeriod[2] = { 0.0, 0.0 };
 };
+
+/**
+ * Makes a relative axis absolute from one known point, the cue a scanner
+ * without code needs (a marker, a point of known depth): the pixel `pixel`
+ * (row-major index, VTK order) shows projector coordinate `coordinate` along
+ * `axis`. Its region is shifted by the whole number of periods that brings
+ * the pixel nearest there; every other region, whose offset nothing tells,
+ * becomes invalid. Returns the share of the valid pixels kept (the region's);
+ * throws std::invalid_argument where the axis is not relative or the pixel is
+ * not valid.
+ */
+ARTICULATEACQUISITION_EXPORT double ResolveRelativeAxis(DecodedStack& stack, int axis, std::size_t pixel, double coordinate);
+
+/// Of a relative axis: the share of its valid pixels in the largest region (1 for an absolute axis).
+ARTICULATEACQUISITION_EXPORT double LargestRegionShare(const DecodedStack& stack, int axis);
 
 /**
  * Decodes a stack: images[i] (Width x Height grey values) is the i-th image of

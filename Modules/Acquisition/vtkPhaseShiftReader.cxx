@@ -11,6 +11,7 @@
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
+#include "vtkIntArray.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -79,10 +80,12 @@ std::vector<float> ReadGrey(const std::string& file, int channel, int& width, in
   return grey;
 }
 // Images in the folder named like the description's own (the same text
-// around the same number of digits) that it does not list: a stack that
-// does not match its description. Other files (a colour photo, notes) are
-// not the stack's.
-std::string FindExtraImage(const articulate::PatternDescription& d, const std::string& folder)
+// around the same number of digits) that it does not list: a stack of which
+// the description takes a subset (a code-free decode of a coded capture's
+// fringes), or a description that does not match its stack; said, not
+// refused (the listed images are decoded). Other files (a colour photo,
+// notes) are not the stack's.
+std::string FindUnlistedImages(const articulate::PatternDescription& d, const std::string& folder)
 {
   auto shape = [](const std::string& name) {
     const std::size_t first = name.find_first_of("0123456789");
@@ -95,6 +98,8 @@ std::string FindExtraImage(const articulate::PatternDescription& d, const std::s
       "#" + (last == std::string::npos ? std::string() : name.substr(last));
   };
   std::set<std::string> listed, shapes;
+  std::string first;
+  long unlisted = 0;
   for (const auto& image : d.Images)
   {
     listed.insert(image.File);
@@ -114,11 +119,14 @@ std::string FindExtraImage(const articulate::PatternDescription& d, const std::s
     const std::string name = directory->GetFile(i);
     if (!listed.count(name) && shapes.count(shape(name)))
     {
-      return folder + "/" + name + ": an image of the stack that the description does not list (it has " +
-        std::to_string(d.Images.size()) + ")";
+      first = first.empty() ? name : std::min(first, name);
+      ++unlisted;
     }
   }
-  return std::string();
+  return unlisted == 0 ? std::string()
+                       : folder + ": " + std::to_string(unlisted) + " image" + (unlisted == 1 ? "" : "s") +
+      " named like the stack's but not in its description (" + first + (unlisted > 1 ? ", ..." : "") +
+      "); decoding the " + std::to_string(d.Images.size()) + " it lists";
 }
 } // namespace
 
@@ -171,10 +179,10 @@ int vtkPhaseShiftReader::RequestInformation(
           ? firstFailure + " (no image of the description can be read)"
           : folder + "/" + description->Images[0].File + ": cannot open the image (no image of the description can be read)");
     }
-    const std::string extra = FindExtraImage(*description, folder);
-    if (!extra.empty())
+    this->UnlistedImages = FindUnlistedImages(*description, folder);
+    if (!this->UnlistedImages.empty())
     {
-      throw std::runtime_error(extra);
+      vtkWarningMacro(<< this->UnlistedImages);
     }
     if (!this->CalibrationFileName.empty())
     {
@@ -291,14 +299,11 @@ void vtkPhaseShiftReader::DecodeFrame(int f)
       {
         absolute = absolute && (!d.Codes(axis) || d.IsAbsolute(axis));
       }
-      if (!absolute && !this->Last)
-      {
-        throw std::runtime_error(this->DescriptionFileName + ": frame " + std::to_string(frame) +
-          " has fringes without code and no decoded frame before it to track from");
-      }
-      auto decoded = std::make_unique<articulate::DecodedStack>(absolute
+      // Fringes without code and nothing to track from: unwrapped spatially.
+      auto decoded = std::make_unique<articulate::DecodedStack>(absolute || !this->Last
           ? articulate::DecodeStack(d, images, this->Width, this->Height, options)
           : articulate::TrackStack(d, images, this->Width, this->Height, *this->Last, options));
+      this->ResolveRelative(*decoded, frame);
       // Nothing decodes: black (no light), saturated or unpatterned images.
       bool any = false;
       for (int axis = 0; axis < 2 && !any; ++axis)
@@ -410,6 +415,7 @@ int vtkPhaseShiftReader::RequestData(
   const char* coordinateNames[2] = { articulate::names::ProjectorX, articulate::names::ProjectorY };
   const char* validNames[2] = { "ValidX", "ValidY" };
   bool phaseDone = false;
+  std::string relativeAxes;
   std::vector<float> modulation(n, dropped ? 0.0f : 1e30f);
   for (int axis = 0; axis < 2 && !dropped; ++axis)
   {
@@ -419,6 +425,14 @@ int vtkPhaseShiftReader::RequestData(
     }
     add(coordinateNames[axis], decoded.Coordinate[axis], vtkSmartPointer<vtkFloatArray>::New());
     add(validNames[axis], decoded.Valid[axis], vtkSmartPointer<vtkUnsignedCharArray>::New());
+    if (decoded.Relative[axis])
+    {
+      relativeAxes += (relativeAxes.empty() ? "" : " ") + std::string(axis == 0 ? "x" : "y");
+      if (!decoded.Region[axis].empty())
+      {
+        add(axis == 0 ? "RegionX" : "RegionY", decoded.Region[axis], vtkSmartPointer<vtkIntArray>::New());
+      }
+    }
     for (std::size_t k = 0; k < n; ++k)
     {
       valid[k] = valid[k] && decoded.Valid[axis][k];
@@ -430,9 +444,19 @@ int vtkPhaseShiftReader::RequestData(
       phaseDone = true;
     }
   }
+  if (!relativeAxes.empty())
+  {
+    vtkNew<vtkStringArray> axes;
+    axes->SetName("RelativeAxes");
+    axes->InsertNextValue(relativeAxes);
+    output->GetFieldData()->AddArray(axes);
+  }
   if (this->Geometry)
   {
     const auto& g = *this->Geometry;
+    // A relative coordinate would triangulate to a surface a whole number of
+    // periods off: none.
+    const bool relativeCoded = decoded.HasAxis[g.CodedAxis] && decoded.Relative[g.CodedAxis];
     std::vector<float> coordinates(3 * n, 0.0f);
     for (int j = 0; j < height && !dropped; ++j)
     {
@@ -441,7 +465,7 @@ int vtkPhaseShiftReader::RequestData(
         // Upright storage: VTK row j is camera image row height - 1 - j.
         const std::size_t k = static_cast<std::size_t>(j) * width + i;
         double p[3];
-        if (valid[k] && decoded.HasAxis[g.CodedAxis] &&
+        if (valid[k] && decoded.HasAxis[g.CodedAxis] && !relativeCoded &&
           articulate::TriangulatePixel(g, i, height - 1 - j, decoded.Coordinate[g.CodedAxis][k], p))
         {
           std::copy(p, p + 3, coordinates.begin() + static_cast<long>(3 * k));
@@ -466,6 +490,65 @@ int vtkPhaseShiftReader::RequestData(
   return 1;
 }
 
+void vtkPhaseShiftReader::ResolveRelative(articulate::DecodedStack& decoded, int frame)
+{
+  const bool known = this->KnownPointPixel[0] >= 0 && this->KnownPointPixel[1] >= 0;
+  std::string relative;
+  for (int axis = 0; axis < 2; ++axis)
+  {
+    if (!decoded.HasAxis[axis] || !decoded.Relative[axis] || decoded.Region[axis].empty())
+    {
+      continue; // absolute, or tracked from a relative frame (said then)
+    }
+    const char* name = axis == 0 ? "x" : "y";
+    if (known)
+    {
+      const long column = std::lround(this->KnownPointPixel[0]), row = std::lround(this->KnownPointPixel[1]);
+      if (column >= this->Width || row >= this->Height)
+      {
+        throw std::runtime_error("the known point's pixel " + std::to_string(column) + ", " + std::to_string(row) +
+          " lies outside the " + std::to_string(this->Width) + "x" + std::to_string(this->Height) + " images");
+      }
+      // Upright storage: VTK row j is image row height - 1 - j.
+      const std::size_t pixel = static_cast<std::size_t>(this->Height - 1 - row) * this->Width + static_cast<std::size_t>(column);
+      try
+      {
+        const double kept = articulate::ResolveRelativeAxis(decoded, axis, pixel, this->KnownPointProjector[axis]);
+        if (kept < 0.99)
+        {
+          vtkWarningMacro(<< "frame " << frame << ": the known point makes " << 100.0 * kept << " % of the " << name
+                          << " coordinates absolute; the other regions, whose offsets nothing tells, are invalid");
+        }
+      }
+      catch (const std::invalid_argument& e)
+      {
+        throw std::runtime_error(std::string(e.what()) + " (pixel " + std::to_string(column) + ", " +
+          std::to_string(row) + " of frame " + std::to_string(frame) + ")");
+      }
+      continue;
+    }
+    relative += (relative.empty() ? "" : " ") + std::string(name);
+  }
+  if (!relative.empty())
+  {
+    vtkWarningMacro(<< "frame " << frame << ": fringes without code, unwrapped spatially: the " << relative
+                    << " coordinates are relative (each region up to a whole number of periods; the largest holds "
+                    << 100.0 * articulate::LargestRegionShare(decoded, relative[0] == 'x' ? 0 : 1)
+                    << " % of the valid pixels); give a known point (KnownPointPixel, KnownPointProjector) to make "
+                       "them absolute");
+  }
+}
+
+bool vtkPhaseShiftReader::GetRelative(int axis) const
+{
+  return this->Last && axis >= 0 && axis < 2 && this->Last->HasAxis[axis] && this->Last->Relative[axis];
+}
+
+double vtkPhaseShiftReader::GetLargestRegionShare(int axis) const
+{
+  return this->Last ? articulate::LargestRegionShare(*this->Last, axis) : 0.0;
+}
+
 void vtkPhaseShiftReader::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -478,4 +561,6 @@ void vtkPhaseShiftReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Channel: " << this->Channel << "\n";
   os << indent << "MaximumTrackingStep: " << this->MaximumTrackingStep << "\n";
   os << indent << "FrameRate: " << this->FrameRate << "\n";
+  os << indent << "KnownPointPixel: " << this->KnownPointPixel[0] << ", " << this->KnownPointPixel[1] << "\n";
+  os << indent << "KnownPointProjector: " << this->KnownPointProjector[0] << ", " << this->KnownPointProjector[1] << "\n";
 }

@@ -20,7 +20,8 @@
  * request (UPDATE_TIME_STEP), streaming. A frame with code (the still start's
  * Gray patterns) is decoded alone; a frame of fringes only is tracked from the
  * frame before (thesis 3.2, TrackStack), which the reader keeps, so asking
- * for the frames in order decodes each once. A frame whose images cannot be
+ * for the frames in order decodes each once; a first frame of fringes alone
+ * is unwrapped spatially (KnownPointPixel). A frame whose images cannot be
  * read (missing, another size or depth) or decoded is dropped: its output has
  * no valid pixel and a field-data string `DropReason`, GetDroppedFrames lists
  * it, and the next frame is tracked from the last good one.
@@ -107,6 +108,35 @@ public:
   ///@}
 
   ///@{
+  /**
+   * A known point, the cue that makes a stack without code absolute: the
+   * camera pixel KnownPointPixel (column, row; row 0 at the image's top, as
+   * image viewers count) shows projector coordinate KnownPointProjector (x,
+   * y; the axes the stack codes). A frame of fringes without code and
+   * nothing to track from is unwrapped spatially (reliability-guided, the
+   * regions labelled largest first); its coordinates are relative, each
+   * region up to a whole number of periods, until the known point resolves
+   * the offset of its region, whose pixels are then absolute (the other
+   * regions' become invalid). Without one (default: pixel -1, -1) the output
+   * stays relative: field data `RelativeAxes` ("x", "y" or "x y"), point data
+   * `RegionX`/`RegionY` (1 the largest region, 0 invalid), a warning, and no
+   * `Coordinates` triangulated from them.
+   */
+  vtkSetVector2Macro(KnownPointPixel, double);
+  vtkGetVector2Macro(KnownPointPixel, double);
+  vtkSetVector2Macro(KnownPointProjector, double);
+  vtkGetVector2Macro(KnownPointProjector, double);
+  ///@}
+
+  ///@{
+  /// After an update: whether the frame's coordinate along axis (0 x, 1 y)
+  /// is relative, and the share of its valid pixels in the largest region (1
+  /// where it is absolute).
+  bool GetRelative(int axis) const;
+  double GetLargestRegionShare(int axis) const;
+  ///@}
+
+  ///@{
   /// 3D frames per second of a sequence (default 40, the thesis's scanner).
   vtkSetClampMacro(FrameRate, double, 1e-3, 1e6);
   vtkGetMacro(FrameRate, double);
@@ -125,6 +155,11 @@ public:
   std::string GetDroppedFrameReason(int i) const { return this->DroppedFrames.at(static_cast<std::size_t>(i)).second; }
   ///@}
 
+  /// After UpdateInformation: "FOLDER: N images named like the stack's but
+  /// not in its description (...); decoding the M it lists", or empty. The
+  /// description may list a subset of a folder (the fringes of a coded
+  /// capture without its code); it is said, not refused.
+  vtkGetCharFromStdStringMacro(UnlistedImages);
   /// "FILE: reason" of the last failure, empty after a success.
   vtkGetCharFromStdStringMacro(ErrorMessage);
 
@@ -137,6 +172,8 @@ protected:
 
   /// Decodes frame f, tracking from the kept frame where it must.
   void DecodeFrame(int f);
+  /// A spatially unwrapped frame's offsets from the known point, or the warning that it is relative.
+  void ResolveRelative(articulate::DecodedStack& decoded, int frame);
 
   std::string DescriptionFileName;
   std::string Directory;
@@ -147,6 +184,9 @@ protected:
   int Channel = LUMINANCE;
   double MaximumTrackingStep = 0.25;
   double FrameRate = 40.0;
+  double KnownPointPixel[2] = { -1.0, -1.0 };
+  double KnownPointProjector[2] = { 0.0, 0.0 };
+  std::string UnlistedImages;
   std::string ErrorMessage;
   std::vector<std::pair<int, std::string>> DroppedFrames;
 

@@ -173,6 +173,56 @@ rc, out, err = run("decode", "pat")
 pvd = open(os.path.join(work, "pat", "sequences", "short-01", "scans.pvd")).read() if rc == 0 else ""
 check(rc == 0 and "dropped frame 4: " in out and "image_00022.png: cannot open the image" in out
       and pvd.count("<DataSet") == frames - 1 and "frame_00004.vti" not in pvd, "decode with a missing image: %r %r" % (out, err))
+
+# decode a stack of fringes without code (the still start's four sinusoids
+# alone): unwrapped spatially, relative, each pixel a whole number of periods
+# from the Gray-coded decode of the same images; a known point (a pixel with
+# the coded decode's column) makes its region absolute.
+patterns = os.path.join(work, "pat", "sequences", "short-01", "patterns")
+full = json.load(open(os.path.join(patterns, "patterns.json")))
+still = [i for i in full["images"] if i.get("frame", 0) == 0]
+for name, images in (("coded.json", still), ("nocode.json", [i for i in still if i["kind"] == "sinusoid"])):
+    with open(os.path.join(work, name), "w") as f:
+        json.dump(dict(full, images=images), f)
+rc, out, err = run("decode", patterns, "--spec", "coded.json", "-o", "coded.vti")
+check(rc == 0, "decode the coded still start: %r" % err)
+rc, out, err = run("decode", patterns, "--spec", "nocode.json", "-o", "nocode.vti")
+check(rc == 0 and "unwrapped spatially: the x coordinates are relative" in out, "decode without code: %r %r" % (out, err))
+
+
+def columns(file):
+    from vtkmodules.vtkIOXML import vtkXMLImageDataReader
+    reader = vtkXMLImageDataReader()
+    reader.SetFileName(os.path.join(work, file))
+    reader.Update()
+    data = reader.GetOutput().GetPointData()
+    x, valid, region = data.GetArray("ProjectorX"), data.GetArray("ValidX"), data.GetArray("RegionX")
+    return [(x.GetValue(k), valid.GetValue(k), region.GetValue(k) if region else 0) for k in range(x.GetNumberOfTuples())]
+
+
+if rc == 0:
+    coded, relative = columns("coded.vti"), columns("nocode.vti")
+    both = [(c[0], r[0]) for c, r in zip(coded, relative) if c[1] and r[1] and r[2] == 1]
+    offsets = {}
+    for c, r in both:
+        offsets[round((r - c) / 128.0)] = offsets.get(round((r - c) / 128.0), 0) + 1
+    mode = max(offsets.values()) if offsets else 0
+    check(len(both) > 1000 and mode >= 0.99 * len(both),
+          "the relative decode is the coded one a whole number of periods off: %d of %d at one offset" % (mode, len(both)))
+    known = max(range(len(coded)), key=lambda k: coded[k][1] and relative[k][1] and relative[k][2] == 1)
+    rc, out, err = run("decode", patterns, "--spec", "nocode.json", "-o", "known.vti", "--known-point",
+                       "%d,%d,%r" % (known % 96, 71 - known // 96, coded[known][0]))
+    absolute = columns("known.vti") if rc == 0 else []
+    agree = [abs(a[0] - c[0]) < 1.0 for a, c in zip(absolute, coded) if a[1] and c[1]]
+    check(rc == 0 and "relative" not in out and len(agree) > 1000 and sum(agree) >= 0.99 * len(agree),
+          "decode with a known point: %d of %d pixels the coded column; %r" % (sum(agree), len(agree), err))
+for args, message in [(["pat", "--known-point", "1,2,3"], "--known-point is for one stack without code"),
+                      ([patterns, "--spec", "nocode.json", "-o", "k.vti", "--known-point", "-1,2,3"], "COLUMN,ROW,X[,Y]"),
+                      ([patterns, "--spec", "nocode.json", "-o", "k.vti", "--known-point", "0,0,3"],
+                       "the known point's pixel has no decoded x coordinate (pixel 0, 0 of frame 0)")]:
+    rc, out, err = run("decode", *args)
+    check(rc == 1 and err.count("\n") == 1 and message in err, "decode %s: %r" % (args, err))
+    check(not os.path.exists(os.path.join(work, "k.vti")), "nothing written for %s" % args)
 for args, message in [(["sim-bad-none"], "neither a corpus (no corpus.json) nor given with --spec"),
                       (["pat/sequences/short-01/patterns", "--spec", "pat/sequences/short-01/patterns/patterns.json",
                         "-o", "x.txt"], "--out 'x.txt' must end in .vti (one frame) or .pvd (a sequence)")]:

@@ -7,6 +7,7 @@ vtk_add_test_cxx(ArticulateAcquisitionCxxTests tests
   TestScanExport.cxx
   TestScanSequence.cxx
   TestScanSequenceSafety.cxx
+  TestSpatialUnwrapping.cxx
   TestTriangulation.cxx)
 vtk_test_cxx_executable(ArticulateAcquisitionCxxTests tests)
 target_include_directories(ArticulateAcquisitionCxxTests PRIVATE "${CMAKE_SOURCE_DIR}/Modules/Core/Testing/Cxx")

@@ -124,13 +124,15 @@ int TestPhaseShiftDecoding(int, char*[])
   ARTICULATE_CHECK(failures, std::string(reader->GetErrorMessage()).find("the Gray code of x has cells of 64") != std::string::npos,
     reader->GetErrorMessage());
 
-  // An extra image named like the stack's; black and saturated stacks; a
+  // An extra image named like the stack's (decoded, and said); black and saturated stacks; a
   // 16-bit image among 8-bit ones.
   reader->SetDescriptionFileName((folder + "/patterns.json").c_str());
   WritePNG(folder + "/img99.png", s.Pixels[0], width, height);
   reader->Update();
-  ARTICULATE_CHECK(failures, std::string(reader->GetErrorMessage()).find("img99.png: an image of the stack that the description does not list") != std::string::npos,
-    reader->GetErrorMessage());
+  // (The description may take a subset of a folder: decoded, and said.)
+  ARTICULATE_CHECK(failures, *reader->GetErrorMessage() == '\0' &&
+      std::string(reader->GetUnlistedImages()).find("1 image named like the stack's but not in its description (img99.png); decoding the") != std::string::npos,
+    reader->GetErrorMessage() << " / " << reader->GetUnlistedImages());
   std::remove((folder + "/img99.png").c_str());
   for (float level : { 0.0f, 255.0f })
   {
