@@ -24,6 +24,10 @@ namespace
 {
 constexpr double Pi = 3.14159265358979323846;
 constexpr double TwoPi = 2 * Pi;
+// Shifts within this of an even spacing (radians) take the classic N-step sums.
+constexpr double EvenShiftTolerance = 1e-6;
+// Normal equations this close to singular (relative to N^3) cannot give the phase.
+constexpr double SingularShifts = 1e-9;
 } // namespace
 
 void WritePatternDescription(const PatternDescription& d, const std::string& fileName)
@@ -592,6 +596,76 @@ void WrapPixels(const float* const* rows, const float* sq, const float* cq, std:
   }
 }
 
+// The weights of an N-step set's images in the phase's two sums (sine sq,
+// cosine cq, as the loops below take them: y = -sum I sq, x = sum I cq,
+// amplitude 2/N |(x, y)|). Shifts spaced evenly around the circle, in any
+// order, take the classic sin and cos of the shifts. Any other known shifts
+// (0/90/180 degrees, a scanner's own) take the least-squares solution of
+// I_k = A + B cos(phi + d_k) = A + a cos d_k - b sin d_k for (A, a, b), the
+// general N-step formula, scaled to the same form; shifts that cannot
+// determine the phase (fewer than three distinct ones) are refused.
+void ShiftWeights(const std::vector<double>& shifts, double period, std::vector<float>& sq, std::vector<float>& cq)
+{
+  const std::size_t m = shifts.size();
+  std::vector<double> sorted(m);
+  for (std::size_t q = 0; q < m; ++q)
+  {
+    sorted[q] = std::fmod(std::fmod(shifts[q], TwoPi) + TwoPi, TwoPi);
+  }
+  std::sort(sorted.begin(), sorted.end());
+  bool even = true;
+  for (std::size_t q = 0; q < m && even; ++q)
+  {
+    const double next = q + 1 < m ? sorted[q + 1] : sorted[0] + TwoPi;
+    even = std::abs(next - sorted[q] - TwoPi / static_cast<double>(m)) < EvenShiftTolerance;
+  }
+  if (even)
+  {
+    for (std::size_t q = 0; q < m; ++q)
+    {
+      sq[q] = static_cast<float>(std::sin(shifts[q]));
+      cq[q] = static_cast<float>(std::cos(shifts[q]));
+    }
+    return;
+  }
+  // Normal equations of the rows (1, cos d, -sin d).
+  double n[3][3] = { { 0 } };
+  for (double shift : shifts)
+  {
+    const double row[3] = { 1.0, std::cos(shift), -std::sin(shift) };
+    for (int i = 0; i < 3; ++i)
+    {
+      for (int j = 0; j < 3; ++j)
+      {
+        n[i][j] += row[i] * row[j];
+      }
+    }
+  }
+  const double det = n[0][0] * (n[1][1] * n[2][2] - n[1][2] * n[2][1]) -
+    n[0][1] * (n[1][0] * n[2][2] - n[1][2] * n[2][0]) + n[0][2] * (n[1][0] * n[2][1] - n[1][1] * n[2][0]);
+  if (std::abs(det) < SingularShifts * static_cast<double>(m * m * m))
+  {
+    throw std::runtime_error("the fringes of period " + std::to_string(period) +
+      " have shifts that do not determine the phase (at least 3 different shifts are needed)");
+  }
+  // Rows 1 and 2 of the inverse (cofactors / det).
+  const double inverse[2][3] = {
+    { (n[1][2] * n[2][0] - n[1][0] * n[2][2]) / det, (n[0][0] * n[2][2] - n[0][2] * n[2][0]) / det,
+      (n[0][2] * n[1][0] - n[0][0] * n[1][2]) / det },
+    { (n[1][0] * n[2][1] - n[1][1] * n[2][0]) / det, (n[0][1] * n[2][0] - n[0][0] * n[2][1]) / det,
+      (n[0][0] * n[1][1] - n[0][1] * n[1][0]) / det }
+  };
+  const double half = 0.5 * static_cast<double>(m); // the loops scale by 2 / N
+  for (std::size_t q = 0; q < m; ++q)
+  {
+    const double row[3] = { 1.0, std::cos(shifts[q]), -std::sin(shifts[q]) };
+    const double a = inverse[0][0] * row[0] + inverse[0][1] * row[1] + inverse[0][2] * row[2]; // B cos phi
+    const double b = inverse[1][0] * row[0] + inverse[1][1] * row[1] + inverse[1][2] * row[2]; // B sin phi
+    cq[q] = static_cast<float>(half * a);
+    sq[q] = static_cast<float>(-half * b);
+  }
+}
+
 // Per pixel of one N-step set: the wrapped coordinate in [0, period) and the
 // fringe amplitude B (phi = atan2(-sum I_k sin d_k, sum I_k cos d_k)).
 void WrapSet(const PatternDescription& d, const std::vector<std::vector<float>>& images,
@@ -608,12 +682,13 @@ void WrapSet(const PatternDescription& d, const std::vector<std::vector<float>>&
   }
   std::vector<float> sq(m), cq(m);
   std::vector<const float*> rows(m);
+  std::vector<double> shifts(m);
   for (std::size_t q = 0; q < m; ++q)
   {
-    sq[q] = static_cast<float>(std::sin(d.Images[set[q]].Shift));
-    cq[q] = static_cast<float>(std::cos(d.Images[set[q]].Shift));
+    shifts[q] = d.Images[set[q]].Shift;
     rows[q] = images[set[q]].data();
   }
+  ShiftWeights(shifts, period, sq, cq);
   float* ph = phase ? phase->data() : nullptr;
   const float p = static_cast<float>(period);
   // Pixel loops without a branch inside, so that they vectorize.

@@ -18,7 +18,10 @@
  * belongs to (the thesis's schedule: 7 images for frame 0, then 5 per frame).
  *
  * Decoding an axis: the wrapped phase and modulation of each N-step set
- * (phi = atan2(-sum I_k sin d_k, sum I_k cos d_k)); the Gray cell index; the
+ * (phi = atan2(-sum I_k sin d_k, sum I_k cos d_k) for shifts spaced evenly
+ * around the circle; for any other known shifts, such as 0/90/180 degrees,
+ * the least-squares fit of I_k = A + B cos(phi + d_k), the general N-step
+ * formula; fewer than 3 distinct shifts are refused); the Gray cell index; the
  * coordinate from the set whose period is the cell (c = cell * (k + phi/2pi)),
  * refined by each finer set (the fringe order that lands nearest). Where the
  * fringe wraps exactly at a cell edge, a pixel a hair from the edge can come

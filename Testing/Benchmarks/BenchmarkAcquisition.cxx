@@ -7,6 +7,8 @@
 //  - the peer on the same 3-step input: OpenCV contrib's
 //    cv::structured_light::SinusoidalPattern (PSP, its histogram unwrapping)
 //    against our 3-step decode with reliability-guided spatial unwrapping;
+//  - stacks without code (3, 4, 6 steps), spatially unwrapped: the face in one
+//    region at one fringe offset;
 //  - decode times (run on one core by run.sh): full decode, tracking decode.
 //
 //   ArticulateAcquisitionBenchmark WORK_DIR [static]   (static: without the sequences)
@@ -32,6 +34,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <string>
 
 using namespace articulate;
@@ -289,6 +292,58 @@ int main(int argc, char* argv[])
                 "of lit skin decoded; simulated in %.1f s, read+decoded+triangulated %.1f ms a frame\n",
       noise, frames, errors.RMS(), errors.RMSAll(), 100.0 * errors.GrossShare(), 100.0 * errors.Coverage(), simulateSeconds,
       1000 * decodeSeconds / std::max(1, frames));
+  }
+
+  // Stacks without code (N steps of one period that does not span the
+  // projector), unwrapped spatially: the share of the decoded face in the
+  // largest region at one fringe offset against the truth (goal >= 99 %).
+  for (double period : { 32.0, 128.0 })
+  {
+    for (int steps : { 3, 4, 6 })
+    {
+      PatternDescription d;
+      d.ProjectorSize[0] = 1024;
+      d.ProjectorSize[1] = 768;
+      std::vector<std::vector<float>> patterns;
+      for (int k = 0; k < steps; ++k)
+      {
+        PatternImage p;
+        p.Kind = PatternImage::Sinusoid;
+        p.Axis = 0;
+        p.Period = period;
+        p.Shift = 2.0 * Pi * k / steps;
+        d.Images.push_back(p);
+        patterns.push_back(RenderPattern(d, p));
+      }
+      const auto decoded = DecodeStack(d, Render(view, d, patterns, 1.5, 71), Width, Height);
+      long face = 0, valid = 0;
+      std::map<long, long> offsets;
+      for (std::size_t k = 0; k < view.Triangle.size(); ++k)
+      {
+        if (!IsSurface(view, k))
+        {
+          continue;
+        }
+        ++face;
+        if (decoded.Valid[0][k])
+        {
+          ++valid;
+          if (decoded.Region[0][k] == 1)
+          {
+            ++offsets[std::lround((decoded.Coordinate[0][k] - view.ProjectorU[k]) / period)];
+          }
+        }
+      }
+      long best = 0;
+      for (const auto& o : offsets)
+      {
+        best = std::max(best, o.second);
+      }
+      const double ms = Milliseconds(5, [&] { DecodeStack(d, Render(view, d, patterns, 1.5, 71), Width, Height); });
+      std::printf("  no code, %d steps of %.0f columns, noise 1.5: %.2f %% of the decoded face (%.1f %% of the lit face) "
+                  "in the largest region at one fringe offset (goal >= 99 %%); %.1f ms with the rendering\n",
+        steps, period, 100.0 * best / std::max(1L, valid), 100.0 * valid / std::max(1L, face), ms);
+    }
   }
 
 #if ARTICULATE_HAVE_OPENCV

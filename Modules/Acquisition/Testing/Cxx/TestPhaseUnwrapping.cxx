@@ -97,6 +97,39 @@ int TestPhaseUnwrapping(int, char*[])
     ARTICULATE_CHECK(failures, !decoded.Relative[0] && valid > 0.99 * n && close > 0.99 * valid, close << " of " << valid);
   }
 
+  // Shifts that are not spaced evenly (0/90/180 degrees): the least-squares
+  // N-step phase is exact where the classic sums are not; with the region
+  // labels of the spatial unwrapping, and fewer than 3 distinct shifts refused.
+  {
+    // A period that spans the projector, 3 steps of 0/90/180, refined by an
+    // even 4-step set of 32 px.
+    auto d = Fringes({ { 32.0, 4 }, { 960.0, 3 } });
+    const double shifts[3] = { 0.0, 0.5 * Pi, Pi };
+    for (int k = 0; k < 3; ++k)
+    {
+      d.Images[static_cast<std::size_t>(4 + k)].Shift = shifts[k];
+    }
+    const auto decoded = articulate::DecodeStack(d, Images(d, truth, lit, 2.0, 5), Width, Height);
+    int valid = 0, close = 0;
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      valid += decoded.Valid[0][k];
+      close += decoded.Valid[0][k] && std::abs(decoded.Coordinate[0][k] - truth[k]) < 0.5;
+    }
+    std::printf("0/90/180 degrees: %d of %d valid, %d within 0.5 px\n", valid, static_cast<int>(n), close);
+    ARTICULATE_CHECK(failures, valid > 0.99 * n && close > 0.99 * valid, "shifts 0/90/180: " << close << " of " << valid);
+    d.Images[5].Shift = 0.0; // 0, 0, 180: the phase is not determined
+    try
+    {
+      articulate::DecodeStack(d, Images(d, truth, lit, 2.0, 5), Width, Height);
+      ARTICULATE_CHECK(failures, false, "shifts 0, 0, 180 accepted");
+    }
+    catch (const std::runtime_error& e)
+    {
+      ARTICULATE_CHECK(failures, std::string(e.what()).find("do not determine the phase") != std::string::npos, e.what());
+    }
+  }
+
   // Spatial: one period of 32 px; the result is the truth plus one multiple
   // of the period, the same for every pixel of the connected surface.
   {
@@ -121,6 +154,21 @@ int TestPhaseUnwrapping(int, char*[])
     }
     std::printf("spatial: %d valid, %d at one fringe offset within 0.5 px (%zu offsets)\n", valid, close, offsets.size());
     ARTICULATE_CHECK(failures, decoded.Relative[0] && valid > 0.99 * n && close > 0.99 * valid, close << " of " << valid);
+    ARTICULATE_CHECK(failures, decoded.Region[0].size() == n && articulate::LargestRegionShare(decoded, 0) > 0.99 &&
+        decoded.RelativePeriod[0] == 32.0,
+      "one region, labelled 1: " << articulate::LargestRegionShare(decoded, 0));
+    // A known point makes it absolute.
+    auto resolved = decoded;
+    std::size_t known = n / 2;
+    const double kept = articulate::ResolveRelativeAxis(resolved, 0, known, truth[known]);
+    int right = 0, valid2 = 0;
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      valid2 += resolved.Valid[0][k];
+      right += resolved.Valid[0][k] && std::abs(resolved.Coordinate[0][k] - truth[k]) < 0.5;
+    }
+    ARTICULATE_CHECK(failures, !resolved.Relative[0] && kept > 0.99 && right > 0.99 * valid2,
+      "a known point: " << right << " of " << valid2 << " within 0.5 px");
   }
 
   // Tracking. Frame 0: Gray-free but absolute (the heterodyne pair), a
