@@ -36,6 +36,10 @@ struct DecodeOptions
   std::string Preview;
   std::string Channel = "luminance";
   std::vector<double> KnownPoint;
+  // Thresholds in 8-bit grey levels (vtkPhaseShiftReader's; below 0: the reader's default).
+  double MinimumModulation = -1.0;
+  double MinimumGrayContrast = -1.0;
+  double SaturationLevel = -2.0;
   int Frame = 0;
   bool Force = false;
 };
@@ -110,6 +114,18 @@ void DecodeOne(const DecodeOptions& o)
   reader->SetDirectory(directory.c_str());
   reader->SetCalibrationFileName(calibration.c_str());
   reader->SetChannel(ChannelCode(o.Channel));
+  if (o.MinimumModulation >= 0)
+  {
+    reader->SetMinimumModulation(o.MinimumModulation);
+  }
+  if (o.MinimumGrayContrast >= 0)
+  {
+    reader->SetMinimumGrayContrast(o.MinimumGrayContrast);
+  }
+  if (o.SaturationLevel >= -1)
+  {
+    reader->SetSaturationLevel(o.SaturationLevel);
+  }
   if (!o.KnownPoint.empty())
   {
     if (o.KnownPoint.size() < 3 || o.KnownPoint.size() > 4 || o.KnownPoint[0] < 0 || o.KnownPoint[1] < 0)
@@ -264,6 +280,10 @@ void RunDecode(const DecodeOptions& o)
   {
     throw CommandError("--known-point is for one stack without code (--spec); a corpus's sequences start with code");
   }
+  if (o.MinimumModulation >= 0 || o.MinimumGrayContrast >= 0 || o.SaturationLevel >= -1)
+  {
+    throw CommandError("--min-modulation, --gray-contrast and --saturation are for one stack (--spec)");
+  }
   RunDecodeCorpus(o.Patterns, o.Calibration, ChannelCode(o.Channel));
 }
 } // namespace
@@ -307,6 +327,19 @@ void AddDecodeCommand(CLI::App& app, std::vector<Command>& commands)
      "never counted")
     ->capture_default_str();
   d->add_option("--preview", o->Preview, "PNG of the projector coordinates (red x, green y, mod 256) for inspection");
+  vtkNew<vtkPhaseShiftReader> defaults;
+  d->add_option("--min-modulation", o->MinimumModulation,
+     "With --spec: the least fringe amplitude of a valid pixel, in grey levels of an 8-bit image (scaled to 16-bit "
+     "images; default " + Fixed(defaults->GetMinimumModulation(), 0) + ")")
+    ->check(CLI::Range(0.0, 255.0));
+  d->add_option("--gray-contrast", o->MinimumGrayContrast,
+     "With --spec: the least contrast of a readable Gray bit, 8-bit grey levels (default " +
+       Fixed(defaults->GetMinimumGrayContrast(), 0) + ")")
+    ->check(CLI::Range(0.0, 255.0));
+  d->add_option("--saturation", o->SaturationLevel,
+     "With --spec: the grey level (8-bit) at which a pixel saturates and is invalid; 0: no check (default: the "
+     "images' full scale)")
+    ->check(CLI::Range(0.0, 255.0));
   d->add_option("--known-point", o->KnownPoint,
      "With --spec, for fringes without code: COLUMN,ROW,X[,Y], a camera pixel (row 0 at the top) and the projector "
      "coordinates it shows; makes the spatially unwrapped region of that pixel absolute")

@@ -289,10 +289,12 @@ void vtkPhaseShiftReader::DecodeFrame(int f)
         bits = b;
       }
       articulate::DecodeOptions options;
-      options.MinimumModulation = this->MinimumModulation;
-      options.MinimumGrayContrast = this->MinimumGrayContrast;
-      options.SaturationLevel =
-        this->SaturationLevel < 0 ? (bits > 8 ? 65535.0 : 255.0) : this->SaturationLevel;
+      // Thresholds in 8-bit grey levels, scaled to the images' full scale.
+      const double fullScale = bits > 8 ? 65535.0 : 255.0;
+      const double depthScale = fullScale / 255.0;
+      options.MinimumModulation = this->MinimumModulation * depthScale;
+      options.MinimumGrayContrast = this->MinimumGrayContrast * depthScale;
+      options.SaturationLevel = this->SaturationLevel < 0 ? fullScale : this->SaturationLevel * depthScale;
       options.MaximumTrackingStep = this->MaximumTrackingStep;
       bool absolute = true;
       for (int axis = 0; axis < 2; ++axis)

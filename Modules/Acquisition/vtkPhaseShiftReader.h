@@ -70,17 +70,21 @@ public:
   ///@}
 
   ///@{
-  /// Thresholds: fringe amplitude (default 3 grey levels) and Gray contrast (default 5).
-  vtkSetClampMacro(MinimumModulation, double, 0.0, 65535.0);
+  /// Thresholds: fringe amplitude (default 3 grey levels) and Gray contrast
+  /// (default 5), in grey levels of an 8-bit image: scaled to the images'
+  /// depth (x 257 for 16 bits, whose full scale is 65535), so that a 16-bit
+  /// stack decodes the pixels its 8-bit version does.
+  vtkSetClampMacro(MinimumModulation, double, 0.0, 255.0);
   vtkGetMacro(MinimumModulation, double);
-  vtkSetClampMacro(MinimumGrayContrast, double, 0.0, 65535.0);
+  vtkSetClampMacro(MinimumGrayContrast, double, 0.0, 255.0);
   vtkGetMacro(MinimumGrayContrast, double);
   ///@}
 
   ///@{
-  /// Grey value at which an image saturates (its pixel is invalid); below 0
-  /// (default -1): the images' full scale (255 or 65535); 0: no check.
-  vtkSetMacro(SaturationLevel, double);
+  /// Grey value at which an image saturates (its pixel is invalid), in grey
+  /// levels of an 8-bit image as the thresholds; below 0 (default -1): the
+  /// images' full scale (255, 65535 for 16 bits); 0: no check.
+  vtkSetClampMacro(SaturationLevel, double, -1.0, 255.0);
   vtkGetMacro(SaturationLevel, double);
   ///@}
 

@@ -216,7 +216,16 @@ if rc == 0:
     agree = [abs(a[0] - c[0]) < 1.0 for a, c in zip(absolute, coded) if a[1] and c[1]]
     check(rc == 0 and "relative" not in out and len(agree) > 1000 and sum(agree) >= 0.99 * len(agree),
           "decode with a known point: %d of %d pixels the coded column; %r" % (sum(agree), len(agree), err))
+# The thresholds from the command line, in 8-bit grey levels.
+import re
+counts = []
+for extra in ([], ["--min-modulation", "60"]):
+    rc, out, err = run("decode", patterns, "--spec", "coded.json", "-o", "thresholds.vti", *extra)
+    found = re.search(r"(\d+) valid", out)
+    counts.append(int(found.group(1)) if rc == 0 and found else -1)
+check(counts[0] > counts[1] > 0, "--min-modulation 60 keeps fewer pixels than the default 3: %r" % counts)
 for args, message in [(["pat", "--known-point", "1,2,3"], "--known-point is for one stack without code"),
+                      (["pat", "--saturation", "250"], "--min-modulation, --gray-contrast and --saturation are for one stack"),
                       ([patterns, "--spec", "nocode.json", "-o", "k.vti", "--known-point", "-1,2,3"], "COLUMN,ROW,X[,Y]"),
                       ([patterns, "--spec", "nocode.json", "-o", "k.vti", "--known-point", "0,0,3"],
                        "the known point's pixel has no decoded x coordinate (pixel 0, 0 of frame 0)")]:

@@ -218,9 +218,10 @@ if decoded_grey < 500 or differing(alpha_x, alpha_valid) or differing(green_x, g
         decoded_grey, differing(alpha_x, alpha_valid), differing(green_x, green_valid), differing(luma_x, luma_valid)))
 
 # Other scanners' files: the same still stack as BMP and TIFF (8 bits) decodes
-# exactly as the PNGs; as 16-bit TIFF (the grey values times 257) every pixel
-# the PNGs decode lands within 1 projector pixel (more decode: the modulation
-# threshold is in grey levels); JPEG (quality 95) is lossy: 89 % within 1 px
+# exactly as the PNGs; as 16-bit TIFF (the grey values times 257) the same
+# pixels decode (the thresholds are scaled to the depth; a 16-bit stack used
+# to keep its background valid) and land within 1 projector pixel; JPEG
+# (quality 95) is lossy: 89 % within 1 px
 # when this was written, and a flipped or misread image would give a few %.
 # A text file named like an image is refused by name.
 from vtkmodules.vtkIOImage import vtkBMPWriter, vtkJPEGWriter, vtkTIFFWriter
@@ -261,7 +262,8 @@ def jpeg_writer():
 results = {"bmp": decode_format("bmp", vtkBMPWriter), "tif": decode_format("tif", vtkTIFFWriter),
            "tif16": decode_format("tif", vtkTIFFWriter, 257.0), "jpg": decode_format("jpg", jpeg_writer)}
 if results["bmp"][0] is None or results["bmp"][0][0] or results["tif"][0] is None or results["tif"][0][0] \
-        or results["tif16"][0] is None or results["tif16"][0][1] < 0.95 * decoded_grey \
+        or results["tif16"][0] is None or results["tif16"][0][1] < 0.99 * decoded_grey \
+        or results["tif16"][0][0] > decoded_grey // 200 \
         or results["jpg"][0] is None or results["jpg"][0][1] < 0.75 * decoded_grey:
     failures.append("other image formats (differing pixels, within 1 px of %d): %r" % (decoded_grey, results))
 # vtkMapImageReader (what `articulate flow` reads) takes the same reader: a
