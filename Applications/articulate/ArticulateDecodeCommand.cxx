@@ -165,7 +165,9 @@ void DecodeOne(const DecodeOptions& o)
     progress.Observe(writer);
     if (!writer->Write())
     {
-      throw CommandError(writer->GetErrorMessage());
+      // Where the decoder failed, its reason, not the writer's "the input failed".
+      throw CommandError(*reader->GetErrorMessage() ? std::string(out) + ": " + reader->GetErrorMessage()
+                                                    : std::string(writer->GetErrorMessage()));
     }
     progress.Finish();
     for (const auto& d : writer->GetDroppedFrames())

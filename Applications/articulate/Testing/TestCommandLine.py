@@ -216,6 +216,23 @@ if rc == 0:
     agree = [abs(a[0] - c[0]) < 1.0 for a, c in zip(absolute, coded) if a[1] and c[1]]
     check(rc == 0 and "relative" not in out and len(agree) > 1000 and sum(agree) >= 0.99 * len(agree),
           "decode with a known point: %d of %d pixels the coded column; %r" % (sum(agree), len(agree), err))
+# A stack where nothing decodes (black images) to a .pvd names the cause.
+from vtkmodules.vtkCommonDataModel import vtkImageData
+from vtkmodules.vtkIOImage import vtkPNGWriter
+os.makedirs(os.path.join(work, "dark"), exist_ok=True)
+black = vtkImageData()
+black.SetDimensions(96, 72, 1)
+black.AllocateScalars(3, 1)  # VTK_UNSIGNED_CHAR
+black.GetPointData().GetScalars().Fill(0)
+for image in still:
+    writer = vtkPNGWriter()
+    writer.SetInputData(black)
+    writer.SetFileName(os.path.join(work, "dark", image["file"]))
+    writer.Write()
+rc, out, err = run("decode", "dark", "--spec", "coded.json", "-o", "black.pvd")
+check(rc == 1 and err.count("\n") == 1 and "black.pvd: " in err and "no pixel of the stack decodes" in err
+      and not os.path.exists(os.path.join(work, "black.pvd")), "a black stack to a .pvd: %r" % err)
+
 # The thresholds from the command line, in 8-bit grey levels.
 import re
 counts = []
