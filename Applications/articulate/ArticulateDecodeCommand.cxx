@@ -219,6 +219,12 @@ void DecodeOne(const DecodeOptions& o)
   }
   for (int axis = 0; axis < 2; ++axis)
   {
+    if (reader->GetDisagreeingShare(axis) > vtkPhaseShiftReader::GetDisagreementWarningShare())
+    {
+      Say(std::string("[decode] the ") + (axis == 0 ? "x" : "y") + " fringe sets disagree at " +
+        Fixed(100.0 * reader->GetDisagreeingShare(axis), 1) +
+        " % of the pixels (is a set's sign or shift wrong in the description?); those pixels are invalid");
+    }
     if (reader->GetRelative(axis))
     {
       Say(std::string("[decode] fringes without code, unwrapped spatially: the ") + (axis == 0 ? "x" : "y") +

@@ -995,14 +995,32 @@ void DecodeAxis(const PatternDescription& d, const std::vector<std::vector<float
       valid[k] = valid[k] && state[k] == 1;
     }
   }
-  // Refined by each finer set: the fringe order that lands nearest.
+  // Refined by each finer set: the fringe order that lands nearest, where the
+  // two agree.
+  std::size_t disagreeing = 0, considered = 0;
   for (auto it = std::make_reverse_iterator(coarse); it != a.Sets.rend(); ++it)
   {
     const auto& w = within[it->first];
+    const double agreement = o.MaximumSetDisagreement * it->first;
     for (std::size_t k = 0; k < n; ++k)
     {
-      c[k] = Nearest(c[k], w[k], it->first);
+      const double refined = Nearest(c[k], w[k], it->first);
+      if (valid[k] && std::abs(refined - c[k]) > agreement)
+      {
+        valid[k] = 0;
+        ++disagreeing;
+      }
+      c[k] = refined;
     }
+  }
+  if (coarse != a.Sets.begin())
+  {
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      considered += valid[k] ? 1 : 0;
+    }
+    considered += disagreeing;
+    out.Disagreeing[axis] = considered > 0 ? static_cast<double>(disagreeing) / static_cast<double>(considered) : 0.0;
   }
   for (std::size_t k = 0; k < n; ++k)
   {

@@ -23,7 +23,9 @@
  * the least-squares fit of I_k = A + B cos(phi + d_k), the general N-step
  * formula; fewer than 3 distinct shifts are refused); the Gray cell index; the
  * coordinate from the set whose period is the cell (c = cell * (k + phi/2pi)),
- * refined by each finer set (the fringe order that lands nearest). Where the
+ * refined by each finer set (the fringe order that lands nearest; a pixel
+ * whose sets disagree by more than MaximumSetDisagreement of the finer
+ * period becomes invalid, and DecodedStack::Disagreeing says how many). Where the
  * fringe wraps exactly at a cell edge, a pixel a hair from the edge can come
  * out a whole cell off; the tests count those (a few per thousand). A pixel is
  * valid where every set's modulation and every Gray bit's contrast clear their
@@ -127,6 +129,12 @@ struct ARTICULATEACQUISITION_EXPORT DecodeOptions
   /// Grey value at or above which a fringe image is saturated (the pixel is
   /// invalid); 0 (default): no check.
   double SaturationLevel = 0.0;
+  /// Where a finer set refines the coarser coordinate, the largest distance
+  /// between the two (a share of the finer period) at which they agree:
+  /// beyond it the fringe order is a guess and the pixel becomes invalid (a
+  /// set whose sign or shifts the description gets wrong disagrees nearly
+  /// everywhere; consistent sets within the noise of the coarser one).
+  double MaximumSetDisagreement = 0.35;
   /// Tracking: largest change of a pixel's coordinate between frames, in
   /// periods of the coarsest fringe set (default 0.25; thesis 3.2 "small change").
   double MaximumTrackingStep = 0.25;
@@ -148,6 +156,9 @@ struct ARTICULATEACQUISITION_EXPORT DecodedStack
   std::vector<std::int32_t> Region[2];
   /// Of a relative axis: the period the regions' offsets are whole numbers of.
   double RelativePeriod[2] = { 0.0, 0.0 };
+  /// The share of the axis's otherwise valid pixels whose fringe sets
+  /// disagreed (DecodeOptions::MaximumSetDisagreement), made invalid.
+  double Disagreeing[2] = { 0.0, 0.0 };
 };
 
 /**

@@ -28,6 +28,14 @@
 
 vtkStandardNewMacro(vtkPhaseShiftReader);
 
+namespace
+{
+// Fringe sets disagreeing at more of the pixels than this are worth a warning
+// (consistent sets disagree only in the coarse set's noise: 1.2 % on the
+// kamino410 capture's finest pair).
+constexpr double DisagreementWarning = 0.05;
+}
+
 vtkPhaseShiftReader::vtkPhaseShiftReader()
 {
   this->SetNumberOfInputPorts(0);
@@ -306,6 +314,15 @@ void vtkPhaseShiftReader::DecodeFrame(int f)
           ? articulate::DecodeStack(d, images, this->Width, this->Height, options)
           : articulate::TrackStack(d, images, this->Width, this->Height, *this->Last, options));
       this->ResolveRelative(*decoded, frame);
+      for (int axis = 0; axis < 2; ++axis)
+      {
+        if (decoded->Disagreeing[axis] > DisagreementWarning)
+        {
+          vtkWarningMacro(<< "frame " << frame << ": the " << (axis == 0 ? "x" : "y") << " fringe sets disagree at "
+                          << 100.0 * decoded->Disagreeing[axis]
+                          << " % of the pixels (is a set's sign or shift wrong in the description?); those are invalid");
+        }
+      }
       // Nothing decodes: black (no light), saturated or unpatterned images.
       bool any = false;
       for (int axis = 0; axis < 2 && !any; ++axis)
@@ -539,6 +556,16 @@ void vtkPhaseShiftReader::ResolveRelative(articulate::DecodedStack& decoded, int
                     << " % of the valid pixels); give a known point (KnownPointPixel, KnownPointProjector) to make "
                        "them absolute");
   }
+}
+
+double vtkPhaseShiftReader::GetDisagreementWarningShare()
+{
+  return DisagreementWarning;
+}
+
+double vtkPhaseShiftReader::GetDisagreeingShare(int axis) const
+{
+  return this->Last && axis >= 0 && axis < 2 ? this->Last->Disagreeing[axis] : 0.0;
 }
 
 bool vtkPhaseShiftReader::GetRelative(int axis) const

@@ -138,6 +138,11 @@ public:
   /// where it is absolute).
   bool GetRelative(int axis) const;
   double GetLargestRegionShare(int axis) const;
+  /// The share of the axis's pixels whose fringe sets disagreed and became
+  /// invalid (DecodeOptions::MaximumSetDisagreement), and the share above
+  /// which that is warned of (a wrong description rather than noise).
+  double GetDisagreeingShare(int axis) const;
+  static double GetDisagreementWarningShare();
   ///@}
 
   ///@{

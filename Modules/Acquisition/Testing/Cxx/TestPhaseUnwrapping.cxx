@@ -118,6 +118,27 @@ int TestPhaseUnwrapping(int, char*[])
     }
     std::printf("0/90/180 degrees: %d of %d valid, %d within 0.5 px\n", valid, static_cast<int>(n), close);
     ARTICULATE_CHECK(failures, valid > 0.99 * n && close > 0.99 * valid, "shifts 0/90/180: " << close << " of " << valid);
+    ARTICULATE_CHECK(failures, decoded.Disagreeing[0] < 0.01, "consistent sets agree: " << decoded.Disagreeing[0]);
+    // The coarse set described with the wrong sign: the sets disagree nearly
+    // everywhere, and those pixels become invalid rather than wrong.
+    auto flipped = d;
+    for (int k = 0; k < 3; ++k)
+    {
+      flipped.Images[static_cast<std::size_t>(4 + k)].Shift = -shifts[k];
+    }
+    const auto wrong = articulate::DecodeStack(flipped, Images(d, truth, lit, 2.0, 5), Width, Height);
+    int wrongValid = 0, wrongClose = 0;
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      wrongValid += wrong.Valid[0][k];
+      wrongClose += wrong.Valid[0][k] && std::abs(wrong.Coordinate[0][k] - truth[k]) < 0.5;
+    }
+    std::printf("coarse set with the wrong sign: %.1f %% disagree, %d valid left, %d of them right\n",
+      100.0 * wrong.Disagreeing[0], wrongValid, wrongClose);
+    // (A wrong coarse coordinate lands uniformly within half a fine period:
+    // 30 % beyond 0.35 of it.)
+    ARTICULATE_CHECK(failures, wrong.Disagreeing[0] > 0.2 && wrongValid < 0.8 * n,
+      "a wrong-sign set disagrees: " << wrong.Disagreeing[0]);
     d.Images[5].Shift = 0.0; // 0, 0, 180: the phase is not determined
     try
     {
