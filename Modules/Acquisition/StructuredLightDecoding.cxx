@@ -403,7 +403,7 @@ bool PatternDescription::IsAbsolute(int axis) const
   const AxisImages a = ImagesOfAxis(*this, axis);
   if (a.Sets.empty())
   {
-    return false;
+    return !a.Bits.empty(); // Gray code alone: cells as coordinates
   }
   return !a.Bits.empty() || Spans(a.Sets.rbegin()->first, this->ProjectorSize[axis]) ||
     Spans(BeatPeriod(a), this->ProjectorSize[axis]);
@@ -748,6 +748,104 @@ void WrapSet(const PatternDescription& d, const std::vector<std::vector<float>>&
   }
 }
 
+// Half-way between the stack's white and black images, where it has both:
+// what a Gray bit without its inverse is compared with; empty otherwise.
+std::vector<float> WhiteBlackMiddle(const PatternDescription& d, const std::vector<std::vector<float>>& images)
+{
+  const float *white = nullptr, *black = nullptr;
+  for (std::size_t i = 0; i < d.Images.size(); ++i)
+  {
+    white = d.Images[i].Kind == PatternImage::White ? images[i].data() : white;
+    black = d.Images[i].Kind == PatternImage::Black ? images[i].data() : black;
+  }
+  std::vector<float> middle;
+  if (white && black)
+  {
+    const std::size_t n = images.front().size();
+    middle.resize(n);
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      middle[k] = 0.5f * (white[k] + black[k]);
+    }
+  }
+  return middle;
+}
+
+// A Gray bit's images, most significant first: each bit's pattern and the
+// image it is compared with (its inverse, else `middle`).
+void GrayBitImages(const AxisImages& a, const std::vector<std::vector<float>>& images, const std::vector<float>& middle,
+  std::vector<const float*>& on, std::vector<const float*>& off)
+{
+  for (const auto& b : a.Bits)
+  {
+    on.push_back(images[static_cast<std::size_t>(b.second.first)].data());
+    off.push_back(b.second.second >= 0 ? images[static_cast<std::size_t>(b.second.second)].data() : middle.data());
+  }
+}
+
+// The cell index of a pixel from its Gray bits; `ok` false where a bit's
+// contrast is below the threshold.
+unsigned GrayCell(const std::vector<const float*>& on, const std::vector<const float*>& off, std::size_t k,
+  float minimumContrast, bool& ok)
+{
+  unsigned gray = 0;
+  ok = true;
+  for (std::size_t b = 0; b < on.size(); ++b)
+  {
+    const float lit = on[b][k], dark = off[b][k];
+    gray = (gray << 1) | (lit > dark ? 1u : 0u);
+    ok = ok && std::abs(lit - dark) >= minimumContrast;
+  }
+  unsigned index = gray;
+  for (unsigned shifted = gray >> 1; shifted; shifted >>= 1)
+  {
+    index ^= shifted;
+  }
+  return index;
+}
+
+// An axis coded by Gray bits alone (no fringes): each pixel the middle of its
+// cell, valid where every bit is readable; the modulation is the least bit
+// contrast.
+void DecodeGrayOnly(const PatternDescription& d, const std::vector<std::vector<float>>& images, int axis,
+  const AxisImages& a, const DecodeOptions& o, DecodedStack& out)
+{
+  const char* name = axis == 0 ? "x" : "y";
+  const std::vector<float> middle = WhiteBlackMiddle(d, images);
+  for (const auto& b : a.Bits)
+  {
+    if (b.second.second < 0 && middle.empty())
+    {
+      throw std::runtime_error(std::string("Gray bit ") + std::to_string(b.first) + " of " + name +
+        " has neither its inverse nor white and black images to compare with (and no fringes)");
+    }
+  }
+  std::vector<const float*> on, off;
+  GrayBitImages(a, images, middle, on, off);
+  const std::size_t n = images.front().size();
+  const double cell = d.GrayCell[axis];
+  const int extent = d.ProjectorSize[axis];
+  out.HasAxis[axis] = true;
+  out.Coordinate[axis].assign(n, 0.0f);
+  out.Valid[axis].assign(n, 0);
+  out.Phase[axis].assign(n, 0.0f);
+  out.Modulation[axis].assign(n, 0.0f);
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    bool ok = false;
+    const unsigned index = GrayCell(on, off, k, static_cast<float>(o.MinimumGrayContrast), ok);
+    const double c = (index + 0.5) * cell;
+    out.Coordinate[axis][k] = static_cast<float>(c);
+    out.Valid[axis][k] = ok && c < extent ? 1 : 0;
+    float contrast = 1e30f;
+    for (std::size_t b = 0; b < on.size(); ++b)
+    {
+      contrast = std::min(contrast, std::abs(on[b][k] - off[b][k]));
+    }
+    out.Modulation[axis][k] = contrast;
+  }
+}
+
 // Region labels renumbered by size: 1 the largest (ties by first label).
 void NumberRegionsBySize(std::vector<std::int32_t>& regions)
 {
@@ -809,7 +907,8 @@ void DecodeAxis(const PatternDescription& d, const std::vector<std::vector<float
   }
   if (a.Sets.empty())
   {
-    throw std::runtime_error(std::string("the Gray code of ") + name + " has no fringe set to read the phase from");
+    DecodeGrayOnly(d, images, axis, a, o, out);
+    return;
   }
   const double cell = d.GrayCell[axis];
   const int extent = d.ProjectorSize[axis];
@@ -881,18 +980,16 @@ void DecodeAxis(const PatternDescription& d, const std::vector<std::vector<float
   if (!a.Bits.empty())
   {
     // The bits' images, most significant first; a bit without its inverse is
-    // compared with the fringes' mean (the thesis's 3 Gray patterns have
-    // none): half-way between lit and dark.
-    std::vector<const float*> on, off;
+    // compared with the middle of the stack's white and black images where it
+    // has them, else with the fringes' mean (the thesis's 3 Gray patterns have
+    // neither): half-way between lit and dark.
     bool lacksInverse = false;
     for (const auto& b : a.Bits)
     {
-      on.push_back(images[static_cast<std::size_t>(b.second.first)].data());
-      off.push_back(b.second.second >= 0 ? images[static_cast<std::size_t>(b.second.second)].data() : nullptr);
       lacksInverse = lacksInverse || b.second.second < 0;
     }
-    std::vector<float> middle;
-    if (lacksInverse)
+    std::vector<float> middle = lacksInverse ? WhiteBlackMiddle(d, images) : std::vector<float>();
+    if (lacksInverse && middle.empty())
     {
       middle.assign(n, 0.0f);
       for (std::size_t i : coarse->second)
@@ -909,25 +1006,14 @@ void DecodeAxis(const PatternDescription& d, const std::vector<std::vector<float
         x *= share;
       }
     }
+    std::vector<const float*> on, off;
+    GrayBitImages(a, images, middle, on, off);
     const float minimumContrast = static_cast<float>(o.MinimumGrayContrast);
     const float cellSize = static_cast<float>(cell), p = static_cast<float>(period);
-    const std::size_t bits = on.size();
     for (std::size_t k = 0; k < n; ++k)
     {
-      unsigned gray = 0;
-      bool ok = true;
-      for (std::size_t b = 0; b < bits; ++b)
-      {
-        const float lit = on[b][k];
-        const float dark = off[b] ? off[b][k] : middle[k];
-        gray = (gray << 1) | (lit > dark ? 1u : 0u);
-        ok = ok && std::abs(lit - dark) >= minimumContrast;
-      }
-      unsigned index = gray;
-      for (unsigned shifted = gray >> 1; shifted; shifted >>= 1)
-      {
-        index ^= shifted;
-      }
+      bool ok = false;
+      const unsigned index = GrayCell(on, off, k, minimumContrast, ok);
       // The fringe order that puts the pixel nearest the middle of its Gray
       // cell; the fringes wrap at the cell edges (the shifts hold any offset),
       // so that is the cell itself, and a tie (a phase of exactly 0 at the
@@ -1075,6 +1161,22 @@ DecodedStack Decode(const PatternDescription& d, const std::vector<std::vector<f
   // shows, so that frames with and without a texture image agree.
   if (first.empty())
   {
+    // Gray code alone: a bit and its inverse light every pixel once between them.
+    for (std::size_t i = 0; i < d.Images.size(); ++i)
+    {
+      for (std::size_t j = 0; j < d.Images.size(); ++j)
+      {
+        if (d.Images[i].Kind == PatternImage::Gray && !d.Images[i].Inverse && d.Images[j].Kind == PatternImage::Gray &&
+          d.Images[j].Inverse && d.Images[j].Axis == d.Images[i].Axis && d.Images[j].Bit == d.Images[i].Bit)
+        {
+          for (std::size_t k = 0; k < n; ++k)
+          {
+            out.Texture[k] = images[i][k] + images[j][k];
+          }
+          return out;
+        }
+      }
+    }
     return out;
   }
   std::vector<float> within;

@@ -168,5 +168,62 @@ int TestPhaseShiftDecoding(int, char*[])
       reader->GetErrorMessage());
   }
   vtkObject::GlobalWarningDisplayOn();
+  // Gray code alone (no fringes): each pixel the middle of its 32 px cell,
+  // with the inverses; without them, compared with white and black images;
+  // with neither, refused by name.
+  {
+    const Stack s = Render(trueX, trueY, 2.0, 11);
+    articulate::PatternDescription d;
+    d.ProjectorSize[0] = 1024;
+    d.ProjectorSize[1] = 512;
+    d.GrayCell[0] = d.GrayCell[1] = 32.0;
+    std::vector<std::vector<float>> pixels, plain;
+    articulate::PatternDescription noInverse = d;
+    for (std::size_t i = 0; i < s.Images.size(); ++i)
+    {
+      if (s.Images[i].Kind == articulate::PatternImage::Gray && s.Images[i].Axis == 0)
+      {
+        d.Images.push_back(s.Images[i]);
+        pixels.push_back(s.Pixels[i]);
+        if (!s.Images[i].Inverse)
+        {
+          noInverse.Images.push_back(s.Images[i]);
+          plain.push_back(s.Pixels[i]);
+        }
+      }
+    }
+    auto cellsRight = [&](const articulate::DecodedStack& g) {
+      int right = 0, valid = 0;
+      for (std::size_t k = 0; k < trueX.size(); ++k)
+      {
+        valid += g.Valid[0][k];
+        right += g.Valid[0][k] && std::abs(g.Coordinate[0][k] - trueX[k]) <= 16.0;
+      }
+      return std::make_pair(right, valid);
+    };
+    const auto both = cellsRight(articulate::DecodeStack(d, pixels, width, height));
+    ARTICULATE_CHECK(failures, both.second > 0.99 * trueX.size() && both.first > 0.99 * both.second,
+      "Gray code alone: " << both.first << " of " << both.second << " in their cell");
+    try
+    {
+      articulate::DecodeStack(noInverse, plain, width, height);
+      ARTICULATE_CHECK(failures, false, "Gray bits without inverse, white or black accepted");
+    }
+    catch (const std::runtime_error& e)
+    {
+      ARTICULATE_CHECK(failures, std::string(e.what()).find("neither its inverse nor white and black") != std::string::npos,
+        e.what());
+    }
+    for (auto kind : { articulate::PatternImage::White, articulate::PatternImage::Black })
+    {
+      articulate::PatternImage p;
+      p.Kind = kind;
+      noInverse.Images.push_back(p);
+      plain.emplace_back(trueX.size(), kind == articulate::PatternImage::White ? 200.0f : 40.0f);
+    }
+    const auto whiteBlack = cellsRight(articulate::DecodeStack(noInverse, plain, width, height));
+    ARTICULATE_CHECK(failures, whiteBlack.second > 0.99 * trueX.size() && whiteBlack.first > 0.99 * whiteBlack.second,
+      "Gray code against white and black: " << whiteBlack.first << " of " << whiteBlack.second << " in their cell");
+  }
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
