@@ -12,7 +12,9 @@
  * - `gray`: bit `bit` (0 = most significant) of the Gray code of the cell
  *   index along `axis`, cells of `gray_cell[axis]` projector pixels; with
  *   `inverse: true` its inverse, which the decoder compares it with (a bit
- *   without an inverse is compared with the fringes' mean brightness).
+ *   without an inverse is compared with the middle of the stack's white and
+ *   black images where it has both, else with the fringes' mean brightness).
+ *   An axis of Gray code alone decodes to the middle of each pixel's cell.
  * - `white`, `black`, `texture`: unpatterned frames.
  * Every image may carry `frame` (default 0): the 3D frame of a sequence it
  * belongs to (the thesis's schedule: 7 images for frame 0, then 5 per frame).
