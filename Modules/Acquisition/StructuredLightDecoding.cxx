@@ -26,6 +26,9 @@ constexpr double Pi = 3.14159265358979323846;
 constexpr double TwoPi = 2 * Pi;
 // Shifts within this of an even spacing (radians) take the classic N-step sums.
 constexpr double EvenShiftTolerance = 1e-6;
+// The share of a Gray cell at each of its edges where the bits may name the
+// neighbouring cell (camera blur): there the neighbours decide.
+constexpr float CellEdgeBand = 0.15f;
 // Normal equations this close to singular (relative to N^3) cannot give the phase.
 constexpr double SingularShifts = 1e-9;
 } // namespace
@@ -1020,6 +1023,23 @@ void DecodeAxis(const PatternDescription& d, const std::vector<std::vector<float
       // cell's start) stays in it.
       c[k] = std::ceil((index * cellSize + 0.5f * cellSize - coarseWithin[k]) / p - 0.5f) * p + coarseWithin[k];
       valid[k] = valid[k] && ok;
+    }
+    // Near a cell's edge the Gray bits blur between the two cells and can
+    // name the wrong one, a whole period off: there the fringe order comes
+    // from the neighbours whose phase lies inside a cell, grown outwards by
+    // modulation as in the spatial unwrapping (Gray's own order is kept where
+    // no such neighbour reaches).
+    std::vector<std::uint8_t> state(n);
+    std::vector<float> grown = c;
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      const float inside = coarseWithin[k] / p;
+      state[k] = !valid[k] ? 2 : inside < CellEdgeBand || inside > 1.0f - CellEdgeBand ? 0 : 1;
+    }
+    GrowUnwrapped(width, height, p, coarseWithin, modulation, state, grown, 0.5f * p, false);
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      c[k] = state[k] == 1 ? grown[k] : c[k];
     }
   }
   else if (Spans(period, extent))

@@ -27,9 +27,12 @@
  * coordinate from the set whose period is the cell (c = cell * (k + phi/2pi)),
  * refined by each finer set (the fringe order that lands nearest; a pixel
  * whose sets disagree by more than MaximumSetDisagreement of the finer
- * period becomes invalid, and DecodedStack::Disagreeing says how many). Where the
- * fringe wraps exactly at a cell edge, a pixel a hair from the edge can come
- * out a whole cell off; the tests count those (a few per thousand). A pixel is
+ * period becomes invalid, and DecodedStack::Disagreeing says how many).
+ * Near a cell's edge (the outer 15 % each side) the camera's blur mixes the
+ * two cells and the bits may name the wrong one, a whole period off: there
+ * the fringe order is grown from the neighbours whose phase lies inside a
+ * cell, as the spatial unwrapping grows it (0.6 % of the face's points were
+ * wrong that way before, 0.001 % since: BENCHMARKS.md). A pixel is
  * valid where every set's modulation and every Gray bit's contrast clear their
  * thresholds, no image saturates, and the coordinate lies on the projector.
  *

@@ -294,6 +294,103 @@ int main(int argc, char* argv[])
       1000 * decodeSeconds / std::max(1, frames));
   }
 
+  // Stacks with a cue of other scanners' kinds, against the truth: the
+  // projector-column RMS over the lit face and the share at a wrong fringe
+  // order (more than half the finest period off; goal 0).
+  {
+    struct Kind
+    {
+      const char* Name;
+      PatternDescription Description;
+      double Wrong; ///< an error beyond this (columns) is a wrong fringe order or cell
+    };
+    auto sinusoids = [](PatternDescription& d, double period, int steps, const std::vector<double>& shifts = {}) {
+      for (int k = 0; k < steps; ++k)
+      {
+        PatternImage p;
+        p.Kind = PatternImage::Sinusoid;
+        p.Axis = 0;
+        p.Period = period;
+        p.Shift = shifts.empty() ? 2.0 * Pi * k / steps : shifts[static_cast<std::size_t>(k)];
+        d.Images.push_back(p);
+      }
+    };
+    auto gray = [](PatternDescription& d, int bits, double cell) {
+      d.GrayCell[0] = cell;
+      for (int b = 0; b < bits; ++b)
+      {
+        for (bool inverse : { false, true })
+        {
+          PatternImage p;
+          p.Kind = PatternImage::Gray;
+          p.Axis = 0;
+          p.Bit = b;
+          p.Inverse = inverse;
+          d.Images.push_back(p);
+        }
+      }
+    };
+    std::vector<Kind> kinds(4);
+    for (auto& k : kinds)
+    {
+      k.Description.ProjectorSize[0] = 1024;
+      k.Description.ProjectorSize[1] = 768;
+    }
+    kinds[0].Name = "2x3 multi-period (3 steps of 1024 and of 64 columns)";
+    sinusoids(kinds[0].Description, 1024.0, 3);
+    sinusoids(kinds[0].Description, 64.0, 3);
+    kinds[0].Wrong = 8.0;
+    kinds[1].Name = "Gray code alone (7 bits of 8 columns, with inverses)";
+    gray(kinds[1].Description, 7, 8.0);
+    kinds[1].Wrong = 6.0; // the cell's middle is up to 4 off by design; a neighbour cell 4-12
+    kinds[2].Name = "Gray code (5 bits of 32) and 3 steps at 0/90/180 degrees";
+    gray(kinds[2].Description, 5, 32.0);
+    sinusoids(kinds[2].Description, 32.0, 3, { 0.0, 0.5 * Pi, Pi });
+    kinds[2].Wrong = 16.0;
+    kinds[3].Name = "Gray code (5 bits of 32) and 4 steps";
+    gray(kinds[3].Description, 5, 32.0);
+    sinusoids(kinds[3].Description, 32.0, 4);
+    kinds[3].Wrong = 16.0;
+    for (const auto& kind : kinds)
+    {
+      const auto& d = kind.Description;
+      std::vector<std::vector<float>> patterns;
+      for (const auto& p : d.Images)
+      {
+        patterns.push_back(RenderPattern(d, p));
+      }
+      const auto decoded = DecodeStack(d, Render(view, d, patterns, 1.5, 83), Width, Height);
+      long face = 0, valid = 0, wrong = 0, edge = 0;
+      double squares = 0.0;
+      for (std::size_t k = 0; k < view.Triangle.size(); ++k)
+      {
+        if (!IsSurface(view, k))
+        {
+          continue;
+        }
+        ++face;
+        if (!decoded.Valid[0][k])
+        {
+          continue;
+        }
+        ++valid;
+        const double e = decoded.Coordinate[0][k] - view.ProjectorU[k];
+        if (std::abs(e) > kind.Wrong)
+        {
+          const double phase = std::fmod(view.ProjectorU[k], 32.0) / 32.0;
+          edge += phase < 0.1 || phase > 0.9 ? 1 : 0;
+          ++wrong;
+          continue;
+        }
+        squares += e * e;
+      }
+      std::printf("  %s, noise 1.5: column RMS %.3f px, %.3f %% at a wrong fringe order (goal 0), %.1f %% of the lit "
+                  "face decoded (%ld wrong, %ld near a 32-column edge)\n",
+        kind.Name, std::sqrt(squares / std::max(1L, valid - wrong)), 100.0 * wrong / std::max(1L, valid),
+        100.0 * valid / std::max(1L, face), wrong, edge);
+    }
+  }
+
   // Stacks without code (N steps of one period that does not span the
   // projector), unwrapped spatially: the share of the decoded face in the
   // largest region at one fringe offset against the truth (goal >= 99 %).
