@@ -883,15 +883,10 @@ void NumberRegionsBySize(std::vector<std::int32_t>& regions)
 
 // Decodes one axis. With `previous` (tracking) the coarsest set's fringe
 // order comes from the previous coordinate instead of a code.
-void DecodeAxis(const PatternDescription& d, const std::vector<std::vector<float>>& images, int width, int height,
-  int axis, const DecodeOptions& o, const DecodedStack* previous, DecodedStack& out)
+// An axis's images checked: every N-step set has 3 images or more, every Gray
+// bit its pattern.
+void CheckAxisImages(const AxisImages& a, const char* name)
 {
-  const AxisImages a = ImagesOfAxis(d, axis);
-  if (a.Sets.empty() && a.Bits.empty())
-  {
-    return;
-  }
-  const char* name = axis == 0 ? "x" : "y";
   for (const auto& s : a.Sets)
   {
     if (s.second.size() < 3)
@@ -908,47 +903,44 @@ void DecodeAxis(const PatternDescription& d, const std::vector<std::vector<float
         " has only its inverse");
     }
   }
-  if (a.Sets.empty())
+}
+
+using SetIterator = std::map<double, std::vector<std::size_t>>::const_iterator;
+
+// The set that gives the coarse coordinate: the Gray cell's period, else the coarsest.
+SetIterator CoarseSet(const AxisImages& a, double cell, const char* name)
+{
+  if (a.Bits.empty())
   {
-    DecodeGrayOnly(d, images, axis, a, o, out);
-    return;
+    return std::prev(a.Sets.end());
   }
-  const double cell = d.GrayCell[axis];
-  const int extent = d.ProjectorSize[axis];
-  auto coarse = std::prev(a.Sets.end());
-  if (!a.Bits.empty())
+  auto coarse = a.Sets.end();
+  for (auto it = a.Sets.begin(); it != a.Sets.end(); ++it)
   {
-    coarse = a.Sets.end();
-    for (auto it = a.Sets.begin(); it != a.Sets.end(); ++it)
+    if (std::abs(it->first - cell) < 1e-6 * std::max(1.0, cell))
     {
-      if (std::abs(it->first - cell) < 1e-6 * std::max(1.0, cell))
-      {
-        coarse = it;
-      }
-    }
-    if (coarse == a.Sets.end())
-    {
-      throw std::runtime_error(std::string("the Gray code of ") + name + " has cells of " + std::to_string(cell) +
-        " projector pixels but no fringe set of that period");
+      coarse = it;
     }
   }
-  const bool tracking = previous && a.Bits.empty() && !d.IsAbsolute(axis);
-  if (tracking && !previous->HasAxis[axis])
+  if (coarse == a.Sets.end())
   {
-    throw std::runtime_error(std::string("the ") + name +
-      " fringes have no code and the frame before does not code the axis to track from");
+    throw std::runtime_error(std::string("the Gray code of ") + name + " has cells of " + std::to_string(cell) +
+      " projector pixels but no fringe set of that period");
   }
-  const std::size_t n = static_cast<std::size_t>(width) * height;
-  out.HasAxis[axis] = true;
-  auto& coordinate = out.Coordinate[axis];
+  return coarse;
+}
+
+// Every set's wrapped coordinate and amplitude (into `within`), the axis's
+// modulation (the least amplitude), its finest phase, and the pixels valid
+// by modulation and saturation.
+void WrapAxis(const PatternDescription& d, const std::vector<std::vector<float>>& images, const AxisImages& a,
+  const DecodeOptions& o, int axis, std::map<double, std::vector<float>>& within, DecodedStack& out)
+{
+  const std::size_t n = images.front().size();
   auto& valid = out.Valid[axis];
   auto& modulation = out.Modulation[axis];
-  coordinate.assign(n, 0.0f);
   valid.assign(n, 1);
   modulation.assign(n, 1e30f);
-
-  // Every set's wrapped coordinate and amplitude; saturation.
-  std::map<double, std::vector<float>> within;
   std::vector<float> amplitude, finestPhase;
   for (const auto& s : a.Sets)
   {
@@ -974,141 +966,155 @@ void DecodeAxis(const PatternDescription& d, const std::vector<std::vector<float
   {
     valid[k] = valid[k] && modulation[k] >= o.MinimumModulation;
   }
+}
 
-  // The coarse coordinate: Gray code, a spanning period or beat, tracking,
-  // or spatial unwrapping.
+// The coarse coordinate from the Gray code: the fringe order of the coarse
+// set that puts each pixel nearest the middle of its cell; near a cell's edge
+// the neighbours'.
+void GrayCoarse(const PatternDescription& d, const std::vector<std::vector<float>>& images, const AxisImages& a,
+  SetIterator coarse, const DecodeOptions& o, int axis, int width, int height, const std::vector<float>& coarseWithin,
+  const std::vector<float>& modulation, std::vector<std::uint8_t>& valid, std::vector<float>& c)
+{
+  const std::size_t n = c.size();
+  // The bits' images, most significant first; a bit without its inverse is
+  // compared with the middle of the stack's white and black images where it
+  // has them, else with the fringes' mean (the thesis's 3 Gray patterns have
+  // neither): half-way between lit and dark.
+  bool lacksInverse = false;
+  for (const auto& b : a.Bits)
+  {
+    lacksInverse = lacksInverse || b.second.second < 0;
+  }
+  std::vector<float> middle = lacksInverse ? WhiteBlackMiddle(d, images) : std::vector<float>();
+  if (lacksInverse && middle.empty())
+  {
+    middle.assign(n, 0.0f);
+    for (std::size_t i : coarse->second)
+    {
+      const float* row = images[i].data();
+      for (std::size_t k = 0; k < n; ++k)
+      {
+        middle[k] += row[k];
+      }
+    }
+    const float share = 1.0f / static_cast<float>(coarse->second.size());
+    for (auto& x : middle)
+    {
+      x *= share;
+    }
+  }
+  std::vector<const float*> on, off;
+  GrayBitImages(a, images, middle, on, off);
+  const float minimumContrast = static_cast<float>(o.MinimumGrayContrast);
+  const float cellSize = static_cast<float>(d.GrayCell[axis]), p = static_cast<float>(coarse->first);
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    bool ok = false;
+    const unsigned index = GrayCell(on, off, k, minimumContrast, ok);
+    // The fringe order that puts the pixel nearest the middle of its Gray
+    // cell; the fringes wrap at the cell edges (the shifts hold any offset),
+    // so that is the cell itself, and a tie (a phase of exactly 0 at the
+    // cell's start) stays in it.
+    c[k] = std::ceil((index * cellSize + 0.5f * cellSize - coarseWithin[k]) / p - 0.5f) * p + coarseWithin[k];
+    valid[k] = valid[k] && ok;
+  }
+  // Near a cell's edge the Gray bits blur between the two cells and can
+  // name the wrong one, a whole period off: there the fringe order comes
+  // from the neighbours whose phase lies inside a cell, grown outwards by
+  // modulation as in the spatial unwrapping (Gray's own order is kept where
+  // no such neighbour reaches).
+  std::vector<std::uint8_t> state(n);
+  std::vector<float> grown = c;
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    const float inside = coarseWithin[k] / p;
+    state[k] = !valid[k] ? 2 : inside < CellEdgeBand || inside > 1.0f - CellEdgeBand ? 0 : 1;
+  }
+  GrowUnwrapped(width, height, p, coarseWithin, modulation, state, grown, 0.5f * p, false);
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    c[k] = state[k] == 1 ? grown[k] : c[k];
+  }
+}
+
+// Heterodyne: the phase difference of the two coarsest sets is the phase of
+// their beat, which spans the projector.
+void HeterodyneCoarse(const AxisImages& a, SetIterator coarse, const std::map<double, std::vector<float>>& within,
+  std::vector<float>& c)
+{
   const double period = coarse->first;
-  const auto& coarseWithin = within[period];
-  std::vector<float> c(n, 0.0f);
-  if (!a.Bits.empty())
+  const double beat = BeatPeriod(a);
+  const auto& coarseWithin = within.at(period);
+  const double fineP = std::prev(coarse)->first;
+  const auto& fine = within.at(fineP);
+  for (std::size_t k = 0; k < c.size(); ++k)
   {
-    // The bits' images, most significant first; a bit without its inverse is
-    // compared with the middle of the stack's white and black images where it
-    // has them, else with the fringes' mean (the thesis's 3 Gray patterns have
-    // neither): half-way between lit and dark.
-    bool lacksInverse = false;
-    for (const auto& b : a.Bits)
-    {
-      lacksInverse = lacksInverse || b.second.second < 0;
-    }
-    std::vector<float> middle = lacksInverse ? WhiteBlackMiddle(d, images) : std::vector<float>();
-    if (lacksInverse && middle.empty())
-    {
-      middle.assign(n, 0.0f);
-      for (std::size_t i : coarse->second)
-      {
-        const float* row = images[i].data();
-        for (std::size_t k = 0; k < n; ++k)
-        {
-          middle[k] += row[k];
-        }
-      }
-      const float share = 1.0f / static_cast<float>(coarse->second.size());
-      for (auto& x : middle)
-      {
-        x *= share;
-      }
-    }
-    std::vector<const float*> on, off;
-    GrayBitImages(a, images, middle, on, off);
-    const float minimumContrast = static_cast<float>(o.MinimumGrayContrast);
-    const float cellSize = static_cast<float>(cell), p = static_cast<float>(period);
-    for (std::size_t k = 0; k < n; ++k)
-    {
-      bool ok = false;
-      const unsigned index = GrayCell(on, off, k, minimumContrast, ok);
-      // The fringe order that puts the pixel nearest the middle of its Gray
-      // cell; the fringes wrap at the cell edges (the shifts hold any offset),
-      // so that is the cell itself, and a tie (a phase of exactly 0 at the
-      // cell's start) stays in it.
-      c[k] = std::ceil((index * cellSize + 0.5f * cellSize - coarseWithin[k]) / p - 0.5f) * p + coarseWithin[k];
-      valid[k] = valid[k] && ok;
-    }
-    // Near a cell's edge the Gray bits blur between the two cells and can
-    // name the wrong one, a whole period off: there the fringe order comes
-    // from the neighbours whose phase lies inside a cell, grown outwards by
-    // modulation as in the spatial unwrapping (Gray's own order is kept where
-    // no such neighbour reaches).
-    std::vector<std::uint8_t> state(n);
-    std::vector<float> grown = c;
-    for (std::size_t k = 0; k < n; ++k)
-    {
-      const float inside = coarseWithin[k] / p;
-      state[k] = !valid[k] ? 2 : inside < CellEdgeBand || inside > 1.0f - CellEdgeBand ? 0 : 1;
-    }
-    GrowUnwrapped(width, height, p, coarseWithin, modulation, state, grown, 0.5f * p, false);
-    for (std::size_t k = 0; k < n; ++k)
-    {
-      c[k] = state[k] == 1 ? grown[k] : c[k];
-    }
+    double difference = fine[k] / fineP - coarseWithin[k] / period; // in cycles
+    difference -= std::floor(difference);
+    c[k] = Nearest(difference * beat, coarseWithin[k], period);
   }
-  else if (Spans(period, extent))
+}
+
+// Without code: the fringe order nearest the previous frame's coordinate
+// (tracking, thesis 3.2), or spatial unwrapping (relative, regions labelled).
+void UnwrapCoarse(int axis, int width, int height, double period, const std::vector<float>& coarseWithin,
+  const DecodeOptions& o, const DecodedStack* previous, std::vector<float>& c, DecodedStack& out)
+{
+  const std::size_t n = c.size();
+  auto& valid = out.Valid[axis];
+  const auto& modulation = out.Modulation[axis];
+  std::vector<std::uint8_t> state(n);
+  if (previous)
   {
-    c = coarseWithin;
-  }
-  else if (Spans(BeatPeriod(a), extent))
-  {
-    // Heterodyne: the phase difference of the two coarsest sets is the phase
-    // of their beat, which spans the projector.
-    const double beat = BeatPeriod(a);
-    const auto& fine = within[std::prev(coarse)->first];
-    const double fineP = std::prev(coarse)->first;
+    const auto& before = previous->Coordinate[axis];
+    const auto& beforeValid = previous->Valid[axis];
+    const double step = o.MaximumTrackingStep * period;
     for (std::size_t k = 0; k < n; ++k)
     {
-      double difference = fine[k] / fineP - coarseWithin[k] / period; // in cycles
-      difference -= std::floor(difference);
-      c[k] = Nearest(difference * beat, coarseWithin[k], period);
+      state[k] = valid[k] ? 0 : 2;
+      if (valid[k] && beforeValid[k])
+      {
+        c[k] = Nearest(before[k], coarseWithin[k], period);
+        // A large change is a depth jump: invalid, not grown into.
+        state[k] = std::abs(c[k] - before[k]) <= step ? 1 : 2;
+      }
     }
+    GrowUnwrapped(width, height, period, coarseWithin, modulation, state, c, step, false);
+    // Tracked from a relative frame, the coordinate is as relative.
+    out.Relative[axis] = previous->Relative[axis];
+    out.RelativePeriod[axis] = previous->RelativePeriod[axis];
   }
   else
   {
-    std::vector<std::uint8_t> state(n);
-    if (tracking)
-    {
-      const auto& before = previous->Coordinate[axis];
-      const auto& beforeValid = previous->Valid[axis];
-      const double step = o.MaximumTrackingStep * period;
-      for (std::size_t k = 0; k < n; ++k)
-      {
-        state[k] = valid[k] ? 0 : 2;
-        if (valid[k] && beforeValid[k])
-        {
-          c[k] = Nearest(before[k], coarseWithin[k], period);
-          // A large change is a depth jump: invalid, not grown into.
-          state[k] = std::abs(c[k] - before[k]) <= step ? 1 : 2;
-        }
-      }
-      GrowUnwrapped(width, height, period, coarseWithin, modulation, state, c, step, false);
-      // Tracked from a relative frame, the coordinate is as relative.
-      out.Relative[axis] = previous->Relative[axis];
-      out.RelativePeriod[axis] = previous->RelativePeriod[axis];
-    }
-    else
-    {
-      out.Relative[axis] = true;
-      out.RelativePeriod[axis] = period;
-      for (std::size_t k = 0; k < n; ++k)
-      {
-        state[k] = valid[k] ? 0 : 2;
-      }
-      std::vector<std::int32_t>& regions = out.Region[axis];
-      regions.assign(n, 0);
-      GrowUnwrapped(width, height, period, coarseWithin, modulation, state, c, 0.5 * period, true, &regions);
-      NumberRegionsBySize(regions);
-    }
+    out.Relative[axis] = true;
+    out.RelativePeriod[axis] = period;
     for (std::size_t k = 0; k < n; ++k)
     {
-      valid[k] = valid[k] && state[k] == 1;
+      state[k] = valid[k] ? 0 : 2;
     }
+    std::vector<std::int32_t>& regions = out.Region[axis];
+    regions.assign(n, 0);
+    GrowUnwrapped(width, height, period, coarseWithin, modulation, state, c, 0.5 * period, true, &regions);
+    NumberRegionsBySize(regions);
   }
-  // Refined by each finer set: the fringe order that lands nearest, where the
-  // two agree.
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    valid[k] = valid[k] && state[k] == 1;
+  }
+}
+
+// Refined by each finer set: the fringe order that lands nearest, where the
+// two agree (a pixel beyond MaximumSetDisagreement becomes invalid). Returns
+// the share of the pixels so made invalid (0 where no finer set refines).
+double RefineByFinerSets(const AxisImages& a, SetIterator coarse, const std::map<double, std::vector<float>>& within,
+  const DecodeOptions& o, std::vector<std::uint8_t>& valid, std::vector<float>& c)
+{
   std::size_t disagreeing = 0, considered = 0;
   for (auto it = std::make_reverse_iterator(coarse); it != a.Sets.rend(); ++it)
   {
-    const auto& w = within[it->first];
+    const auto& w = within.at(it->first);
     const double agreement = o.MaximumSetDisagreement * it->first;
-    for (std::size_t k = 0; k < n; ++k)
+    for (std::size_t k = 0; k < c.size(); ++k)
     {
       const double refined = Nearest(c[k], w[k], it->first);
       if (valid[k] && std::abs(refined - c[k]) > agreement)
@@ -1119,15 +1125,72 @@ void DecodeAxis(const PatternDescription& d, const std::vector<std::vector<float
       c[k] = refined;
     }
   }
-  if (coarse != a.Sets.begin())
+  if (coarse == a.Sets.begin())
   {
-    for (std::size_t k = 0; k < n; ++k)
-    {
-      considered += valid[k] ? 1 : 0;
-    }
-    considered += disagreeing;
-    out.Disagreeing[axis] = considered > 0 ? static_cast<double>(disagreeing) / static_cast<double>(considered) : 0.0;
+    return 0.0;
   }
+  for (std::size_t k = 0; k < c.size(); ++k)
+  {
+    considered += valid[k] ? 1 : 0;
+  }
+  considered += disagreeing;
+  return considered > 0 ? static_cast<double>(disagreeing) / static_cast<double>(considered) : 0.0;
+}
+
+// Decodes one axis: the wrapped phase of every set, the coarse coordinate
+// (Gray code, a spanning period or beat, tracking from `previous`, or
+// spatial unwrapping), refined by each finer set.
+void DecodeAxis(const PatternDescription& d, const std::vector<std::vector<float>>& images, int width, int height,
+  int axis, const DecodeOptions& o, const DecodedStack* previous, DecodedStack& out)
+{
+  const AxisImages a = ImagesOfAxis(d, axis);
+  if (a.Sets.empty() && a.Bits.empty())
+  {
+    return;
+  }
+  const char* name = axis == 0 ? "x" : "y";
+  CheckAxisImages(a, name);
+  if (a.Sets.empty())
+  {
+    DecodeGrayOnly(d, images, axis, a, o, out);
+    return;
+  }
+  const SetIterator coarse = CoarseSet(a, d.GrayCell[axis], name);
+  const bool tracking = previous && a.Bits.empty() && !d.IsAbsolute(axis);
+  if (tracking && !previous->HasAxis[axis])
+  {
+    throw std::runtime_error(std::string("the ") + name +
+      " fringes have no code and the frame before does not code the axis to track from");
+  }
+  const std::size_t n = static_cast<std::size_t>(width) * height;
+  const int extent = d.ProjectorSize[axis];
+  out.HasAxis[axis] = true;
+  std::map<double, std::vector<float>> within;
+  WrapAxis(d, images, a, o, axis, within, out);
+  auto& valid = out.Valid[axis];
+
+  const double period = coarse->first;
+  const auto& coarseWithin = within[period];
+  std::vector<float> c(n, 0.0f);
+  if (!a.Bits.empty())
+  {
+    GrayCoarse(d, images, a, coarse, o, axis, width, height, coarseWithin, out.Modulation[axis], valid, c);
+  }
+  else if (Spans(period, extent))
+  {
+    c = coarseWithin;
+  }
+  else if (Spans(BeatPeriod(a), extent))
+  {
+    HeterodyneCoarse(a, coarse, within, c);
+  }
+  else
+  {
+    UnwrapCoarse(axis, width, height, period, coarseWithin, o, tracking ? previous : nullptr, c, out);
+  }
+  out.Disagreeing[axis] = RefineByFinerSets(a, coarse, within, o, valid, c);
+  auto& coordinate = out.Coordinate[axis];
+  coordinate.assign(n, 0.0f);
   for (std::size_t k = 0; k < n; ++k)
   {
     valid[k] = valid[k] && (out.Relative[axis] || (c[k] >= 0 && c[k] < extent));
