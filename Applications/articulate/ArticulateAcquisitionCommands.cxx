@@ -191,6 +191,7 @@ void AddAcquisitionCommands(CLI::App& app, std::vector<Command>& commands)
     commands.push_back({ c, [p] { RunPointCloud(*p); } });
   }
   AddDecodeCommand(app, commands);
+  AddCalibrateCommand(app, commands);
 }
 } // namespace cli
 } // namespace articulate

@@ -14,6 +14,8 @@ namespace cli
 void AddAcquisitionCommands(CLI::App& app, std::vector<Command>& commands);
 /// `decode` alone (ArticulateDecodeCommand.cxx); AddAcquisitionCommands adds it.
 void AddDecodeCommand(CLI::App& app, std::vector<Command>& commands);
+/// `articulate calibrate`: calibration.json from chessboard captures.
+void AddCalibrateCommand(CLI::App& app, std::vector<Command>& commands);
 
 /// `articulate decode CORPUS`: every sequence with camera images to its scans.pvd.
 void RunDecodeCorpus(const std::string& corpus);

@@ -4,6 +4,7 @@ add_executable(articulate
   ArticulateCoreCommands.cxx
   ArticulateProgress.cxx
   ArticulateAcquisitionCommands.cxx
+  ArticulateCalibrateCommand.cxx
   ArticulateDecodeCommand.cxx
   ArticulateAnalysisCommands.cxx
   ArticulateExportCommands.cxx

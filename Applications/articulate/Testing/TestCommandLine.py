@@ -233,6 +233,18 @@ rc, out, err = run("decode", "dark", "--spec", "coded.json", "-o", "black.pvd")
 check(rc == 1 and err.count("\n") == 1 and "black.pvd: " in err and "no pixel of the stack decodes" in err
       and not os.path.exists(os.path.join(work, "black.pvd")), "a black stack to a .pvd: %r" % err)
 
+# calibrate (vtkScannerCalibrator; its simulated boards are TestScannerCalibration's):
+# bad input is one line, and nothing is written.
+for args, message in [([patterns, "--spec", "coded.json", "-o", "calib.json"],
+                       "the board was found in 0 of 1 captures; calibration needs 3 or more"),
+                      ([patterns, "--spec", "coded.json", "-o", "calib.json", "--board", "9"], "--board"),
+                      ([patterns, "--spec", "coded.json", "-o", "calib.json", "--coded-axis", "z"], "--coded-axis 'z'"),
+                      ([patterns, "--spec", "coded.json", "-o", "coded.json"], "coded.json")]:
+    rc, out, err = run("calibrate", *args)
+    errors = [line for line in err.splitlines() if line.startswith("articulate: error: ")]  # (progress lines besides)
+    check(rc == 1 and len(errors) == 1 and message in errors[0] and not os.path.exists(os.path.join(work, "calib.json")),
+          "calibrate %s: %r" % (args, err))
+
 # The thresholds from the command line, in 8-bit grey levels.
 import re
 counts = []

@@ -7,6 +7,7 @@ vtk_add_test_cxx(ArticulateAcquisitionCxxTests tests
   TestScanExport.cxx
   TestScanSequence.cxx
   TestScanSequenceSafety.cxx
+  TestScannerCalibration.cxx
   TestSpatialUnwrapping.cxx
   TestTriangulation.cxx)
 vtk_test_cxx_executable(ArticulateAcquisitionCxxTests tests)

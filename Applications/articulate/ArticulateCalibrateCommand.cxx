@@ -1,0 +1,94 @@
+// articulate calibrate: the scanner's calibration.json from captures of a
+// flat chessboard under its patterns (vtkScannerCalibrator).
+#include "ArticulateAcquisitionCommands.h"
+
+#include "ArticulateProgress.h"
+
+#include "vtkNew.h"
+#include "vtkScannerCalibration.h"
+#include "vtkScannerCalibrator.h"
+
+#include <CLI/CLI.hpp>
+
+#include <memory>
+
+namespace articulate
+{
+namespace cli
+{
+namespace
+{
+struct CalibrateOptions
+{
+  std::vector<std::string> Captures;
+  std::string Spec;
+  std::string Board = "9x6";
+  double Square = 20.0;
+  std::string CodedAxis = "x";
+  std::string Out;
+};
+
+void RunCalibrate(const CalibrateOptions& o)
+{
+  int columns = 0, rows = 0;
+  ParseSize(o.Board, columns, rows, "--board");
+  if (o.CodedAxis != "x" && o.CodedAxis != "y")
+  {
+    throw CommandError("--coded-axis '" + o.CodedAxis + "' is not x or y");
+  }
+  vtkNew<vtkScannerCalibrator> calibrator;
+  ObserveErrors(calibrator);
+  for (const std::string& capture : o.Captures)
+  {
+    calibrator->AddCapture(capture.c_str());
+  }
+  calibrator->SetDescriptionFileName(o.Spec.c_str());
+  calibrator->SetBoardSize(columns, rows);
+  calibrator->SetSquareSize(o.Square);
+  calibrator->SetCodedAxis(o.CodedAxis == "y" ? vtkScannerCalibration::CODED_Y : vtkScannerCalibration::CODED_X);
+  calibrator->SetOutputFileName(o.Out.c_str());
+  ProgressReporter progress("calibrating from " + std::to_string(o.Captures.size()) + " captures");
+  progress.Observe(calibrator);
+  const bool ok = calibrator->Run();
+  progress.Finish();
+  for (int i = 0; i < calibrator->GetNumberOfSkippedCaptures(); ++i)
+  {
+    Say("[calibrate] left out " + calibrator->GetSkippedCapture(i) + ": " + calibrator->GetSkippedReason(i));
+  }
+  if (!ok)
+  {
+    throw CommandError(calibrator->GetErrorMessage());
+  }
+  for (int i = 0; i < calibrator->GetNumberOfUsedCaptures(); ++i)
+  {
+    Say("[calibrate] " + calibrator->GetUsedCapture(i) + ": reprojection RMS camera " +
+      Fixed(calibrator->GetCameraRMS(i), 3) + " px, projector " + Fixed(calibrator->GetProjectorRMS(i), 3) + " px");
+  }
+  vtkScannerCalibration* c = calibrator->GetCalibration();
+  const double* t = c->GetProjectorTranslation();
+  Say("[calibrate] camera f " + Fixed(c->GetCameraFocalLength()[0], 2) + ", " + Fixed(c->GetCameraFocalLength()[1], 2) +
+    " px; projector f " + Fixed(c->GetProjectorFocalLength()[0], 2) + ", " + Fixed(c->GetProjectorFocalLength()[1], 2) +
+    " px, at " + Fixed(t[0], 2) + ", " + Fixed(t[1], 2) + ", " + Fixed(t[2], 2) + " mm; reprojection RMS camera " +
+    Fixed(calibrator->GetOverallCameraRMS(), 3) + " px, projector " + Fixed(calibrator->GetOverallProjectorRMS(), 3) +
+    " px, to " + o.Out);
+}
+} // namespace
+
+void AddCalibrateCommand(CLI::App& app, std::vector<Command>& commands)
+{
+  auto o = std::make_shared<CalibrateOptions>();
+  auto* c = app.add_subcommand("calibrate",
+    "The scanner's calibration.json from captures of a flat chessboard under its structured-light patterns: camera "
+    "intrinsics and distortion, the projector as an inverse camera and its pose (OpenCV)");
+  c->add_option("captures", o->Captures, "Folders of camera images, one board pose each, named as SPEC lists them")
+    ->required();
+  c->add_option("--spec", o->Spec, "Pattern description (JSON) coding both projector axes")->required();
+  c->add_option("--board", o->Board, "Inner corners of the chessboard, COLUMNSxROWS")->capture_default_str();
+  c->add_option("--square", o->Square, "Side of a square (mm)")->capture_default_str()->check(CLI::Range(1e-3, 1e4));
+  c->add_option("--coded-axis", o->CodedAxis, "The axis decode triangulates: x (columns) or y (rows)")
+    ->capture_default_str();
+  c->add_option("-o,--out", o->Out, "calibration.json to write")->required();
+  commands.push_back({ c, [o] { RunCalibrate(*o); } });
+}
+} // namespace cli
+} // namespace articulate
