@@ -22,8 +22,8 @@ struct CalibrateOptions
 {
   std::vector<std::string> Captures;
   std::string Spec;
-  std::string Board = "9x6";
-  double Square = 20.0;
+  std::string Board; // the calibrator's defaults (AddCalibrateCommand)
+  double Square = 0.0;
   std::string CodedAxis = "x";
   std::string Out;
 };
@@ -77,6 +77,9 @@ void RunCalibrate(const CalibrateOptions& o)
 void AddCalibrateCommand(CLI::App& app, std::vector<Command>& commands)
 {
   auto o = std::make_shared<CalibrateOptions>();
+  vtkNew<vtkScannerCalibrator> defaults;
+  o->Board = std::to_string(defaults->GetBoardSize()[0]) + "x" + std::to_string(defaults->GetBoardSize()[1]);
+  o->Square = defaults->GetSquareSize();
   auto* c = app.add_subcommand("calibrate",
     "The scanner's calibration.json from captures of a flat chessboard under its structured-light patterns: camera "
     "intrinsics and distortion, the projector as an inverse camera and its pose (OpenCV)");

@@ -17,7 +17,13 @@
 
 vtkStandardNewMacro(vtkScannerCalibrator);
 
-vtkScannerCalibrator::vtkScannerCalibrator() = default;
+vtkScannerCalibrator::vtkScannerCalibrator()
+{
+  const articulate::CalibrationFitOptions defaults;
+  this->BoardSize[0] = defaults.BoardColumns;
+  this->BoardSize[1] = defaults.BoardRows;
+  this->SquareSize = defaults.Square;
+}
 vtkScannerCalibrator::~vtkScannerCalibrator() = default;
 
 void vtkScannerCalibrator::AddCapture(const char* folder)

@@ -94,8 +94,9 @@ protected:
   std::vector<std::string> Captures;
   std::string DescriptionFileName;
   std::string OutputFileName;
-  int BoardSize[2] = { 9, 6 };
-  double SquareSize = 20.0;
+  // Set from CalibrationFitOptions' defaults in the constructor (written once).
+  int BoardSize[2] = { 0, 0 };
+  double SquareSize = 0.0;
   int CodedAxis = 0;
   std::string ErrorMessage;
   vtkNew<vtkScannerCalibration> Calibration;
