@@ -35,6 +35,7 @@ struct SynthesizeOptions
   std::string Analysis;
   std::string Phonemes;
   std::string Text;
+  std::string Audio;
   std::string Out;
   double Rate = 100.0;
   double CutOff = 12.0;
@@ -67,6 +68,7 @@ void RunSynthesize(const SynthesizeOptions& o)
   synthesis->SetOutputDirectory(o.Out.c_str());
   synthesis->SetPhonemeFile(o.Phonemes.c_str());
   synthesis->SetText(o.Text.c_str());
+  synthesis->SetAudioFile(o.Audio.c_str());
   synthesis->SetVoice(o.Voice.c_str());
   synthesis->SetWordsPerMinute(o.WordsPerMinute);
   synthesis->SetMethod(o.Method == "average" ? vtkTriphoneSynthesizer::AVERAGE
@@ -98,7 +100,9 @@ void RunSynthesize(const SynthesizeOptions& o)
   Say("[synthesize] " + std::to_string(synthesis->GetTrajectory()->GetNumberOfRows()) + " samples at " + Fixed(o.Rate, 0) +
     " Hz to " + o.Out + "/trajectory.tsv" +
     (o.Meshes ? ", " + std::to_string(synthesis->GetNumberOfFrames()) + " faces to " + o.Out + "/frames.pvd" : "") +
-    (o.Text.empty() ? "" : ", the speech to " + o.Out + "/audio.wav"));
+    (o.Audio.empty() ? (o.Text.empty() ? "" : ", the speech to " + o.Out + "/audio.wav")
+                     : ", the recording (aligned to " + std::string(o.Text.empty() ? "its recognized phones" : "its transcript") +
+                         ") to " + o.Out + "/audio.wav"));
 }
 } // namespace
 
@@ -197,7 +201,9 @@ void AddSynthesisCommands(CLI::App& app, std::vector<Command>& commands)
     "shortest path of Eq. 11.6, the quadriphone morph, low-pass filtering");
   s->add_option("corpus", o->Corpus, "Corpus folder with model/ (articulate model) and analysis/ (articulate analyze)")->required();
   s->add_option("--phonemes", o->Phonemes, "The target phoneme segments (any segment file: TSV, TextGrid, ...)");
-  s->add_option("--text", o->Text, "A text to speak with espeak-ng (the audio is written too)");
+  s->add_option("--text", o->Text, "A text to speak with espeak-ng (the audio is written too), or --audio's transcript");
+  s->add_option("--audio", o->Audio,
+    "A new recording to animate (WAV, FLAC, OGG), aligned to its transcript (--text) or, without one, its phones recognized");
   s->add_option("-o,--out", o->Out, "Output folder: trajectory.tsv, triphones.tsv, phonemes.tsv, report.json, frames.pvd")->required();
   s->add_option("--model", o->Model, "Model folder (default: CORPUS/model)");
   s->add_option("--voice", o->Voice, "espeak-ng voice for --text")->capture_default_str();

@@ -4,9 +4,11 @@
 #include "ArticulateArrayNames.h"
 #include "ArticulateAtomicFile.h"
 #include "ArticulateCorpusLayout.h"
+#include "SpeechAudio.h"
 #include "vtkCoefficientTableReader.h"
 #include "vtkDelimitedTableReader.h"
 #include "vtkDelimitedTableWriter.h"
+#include "vtkForcedAligner.h"
 #include "vtkMeshSequenceWriter.h"
 #include "vtkModelReconstruction.h"
 #include "vtkMorphableModelReader.h"
@@ -55,9 +57,12 @@ bool vtkUtteranceSynthesis::Run()
 {
   return articulate::RunReportingErrors(this, this->ErrorMessage, [this] {
     using namespace articulate;
-    if (this->PhonemeFile.empty() == this->Text.empty())
+    const bool recording = !this->AudioFile.empty();
+    if (recording ? !this->PhonemeFile.empty() : this->PhonemeFile.empty() == this->Text.empty())
     {
-      throw std::runtime_error("give the phonemes (--phonemes FILE) or a text to speak (--text \"...\"), one of them");
+      throw std::runtime_error(recording
+          ? "a recording (--audio) brings its own timing: give its transcript (--text), not --phonemes"
+          : "give the phonemes (--phonemes FILE) or a text to speak (--text \"...\"), one of them");
     }
     if (this->OutputDirectory.empty())
     {
@@ -79,13 +84,27 @@ bool vtkUtteranceSynthesis::Run()
       throw std::runtime_error(layout::VisemeTable(analysisFolder) +
         ": not found (analyze the corpus first: articulate analyze " + this->Corpus + ")");
     }
-    CheckOutputAgainstInputs(this->OutputDirectory, { modelFolder, analysisFolder, this->PhonemeFile });
+    CheckOutputAgainstInputs(this->OutputDirectory, { modelFolder, analysisFolder, this->PhonemeFile, this->AudioFile });
 
-    // The targets: a segment file, or the text spoken by espeak-ng.
+    // The targets: a segment file, a recording aligned to its transcript, or
+    // the text spoken by espeak-ng.
     vtkNew<vtkTable> targets;
     vtkNew<vtkSpeechSynthesizer> speech;
     QuietMessages(speech);
-    if (!this->PhonemeFile.empty())
+    AudioSignal recorded;
+    if (recording)
+    {
+      recorded = ReadAudio(this->AudioFile);
+      vtkNew<vtkForcedAligner> aligner;
+      QuietMessages(aligner);
+      aligner->SetFileName(this->AudioFile.c_str());
+      aligner->SetText(this->Text.c_str());
+      aligner->SetRecognizePhones(this->Text.empty());
+      aligner->Update();
+      Check(aligner->GetErrorMessage());
+      targets->ShallowCopy(aligner->GetOutput(0));
+    }
+    else if (!this->PhonemeFile.empty())
     {
       vtkNew<vtkPhonemeSegmentReader> segments;
       segments->SetFileName(this->PhonemeFile.c_str());
@@ -181,7 +200,11 @@ bool vtkUtteranceSynthesis::Run()
     QuietMessages(segments);
     segments->Write();
     Check(segments->GetErrorMessage());
-    if (!this->Text.empty() && !speech->WriteAudio(layout::AnimationAudio(path)))
+    if (recording)
+    {
+      WriteAudio(layout::AnimationAudio(path), recorded);
+    }
+    else if (!this->Text.empty() && !speech->WriteAudio(layout::AnimationAudio(path)))
     {
       throw std::runtime_error(speech->GetErrorMessage());
     }
@@ -222,6 +245,7 @@ void vtkUtteranceSynthesis::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OutputDirectory: " << this->OutputDirectory << "\n";
   os << indent << "PhonemeFile: " << this->PhonemeFile << "\n";
   os << indent << "Text: " << this->Text << "\n";
+  os << indent << "AudioFile: " << this->AudioFile << "\n";
   os << indent << "Method: " << this->Method << "\n";
   os << indent << "FramesPerSecond: " << this->FramesPerSecond << "\n";
   os << indent << "CutOff: " << this->CutOff << "\n";

@@ -56,6 +56,15 @@ public:
   ///@}
 
   ///@{
+  /// A new recording to animate (WAV, FLAC, OGG): aligned to Text, its
+  /// transcript, by vtkForcedAligner (thesis 8.4.2), or without a Text its
+  /// phones recognized; the recording is the output's `audio.wav`. With an
+  /// AudioFile no PhonemeFile is given.
+  vtkSetStdStringFromCharMacro(AudioFile);
+  vtkGetCharFromStdStringMacro(AudioFile);
+  ///@}
+
+  ///@{
   /// The targets: a segment file, or a text to speak (one of the two).
   vtkSetStdStringFromCharMacro(PhonemeFile);
   vtkGetCharFromStdStringMacro(PhonemeFile);
@@ -149,6 +158,7 @@ protected:
   int NumberOfFrames = 0;
   std::string WrittenDirectory;
   std::string DatabaseFile;
+  std::string AudioFile;
   std::string ErrorMessage;
 
 private:

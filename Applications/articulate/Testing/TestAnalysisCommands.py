@@ -202,6 +202,24 @@ if rc == 0:
     samples = len(open(path("coffee", "trajectory.tsv")).read().splitlines()) - 1 if rc == 0 else 0
     check(rc == 0 and os.path.getsize(path("coffee", "audio.wav")) > 10000 and len(frames) == samples > 50
           and os.path.exists(path("coffee", "frames", "frame_00000.vtp")), "synthesize a text: %s" % last_line(err))
+    # A new recording (here espeak-ng's of the same text) animated through
+    # its alignment: the transcript's pronunciation, timed over the recording,
+    # which is the output's audio; without the transcript its phones recognized.
+    import wave
+    rc, out, err = run("synthesize", "c", "--audio", "coffee/audio.wav", "--text", "No time for coffee breaks.", "-o",
+                       "heard", "--no-meshes")
+    if rc == 0:
+        _, aligned = rows_of(path("heard", "phonemes.tsv"))
+        spoken = [r["phoneme"] for r in aligned if r["phoneme"] != "SIL"]
+        frames = [wave.open(path(d, "audio.wav")).getnframes() for d in ("coffee", "heard")]
+        heard = len(open(path("heard", "trajectory.tsv")).read().splitlines())
+    check(rc == 0 and "the recording (aligned to its transcript)" in out
+          and spoken == "N OW T AY M F AO R K AA F IY B R EY K S".split() and frames[0] == frames[1]
+          and heard == samples + 1 and abs(float(aligned[-1]["end"]) - frames[0] / 22050.0) < 0.02,
+          "synthesize --audio --text: %s" % last_line(err))
+    rc, out, err = run("synthesize", "c", "--audio", "coffee/audio.wav", "-o", "heard-phones", "--no-meshes")
+    check(rc == 0 and "its recognized phones" in out and len(rows_of(path("heard-phones", "phonemes.tsv"))[1]) > 5,
+          "synthesize --audio without a transcript: %s" % last_line(err))
     # The leave-one-sentence-out evaluation from Python: every sentence held
     # out, every frame of theirs compared; LVE (the largest lip error of a
     # frame) is at least the mean lip error.
@@ -225,7 +243,9 @@ if rc == 0:
                            (["synthesize", "empty", "--text", "a", "-o", "x"], "articulate model"),
                            (["synthesize", "c", "--phonemes", "overlap.tsv", "-o", "x"], "overlap.tsv:3: segment starting at 0.1 overlaps"),
                            (["synthesize", "c", "--text", "a", "-o", "c/analysis"], "c/analysis"),
-                           (["synthesize", "c", "--text", "a", "-o", "x", "--concatenation", "angle"], "signed-continuity")):
+                           (["synthesize", "c", "--text", "a", "-o", "x", "--concatenation", "angle"], "signed-continuity"),
+                           (["synthesize", "c", "--audio", "coffee/audio.wav", "--phonemes", "own.tsv", "-o", "x"],
+                            "brings its own timing")):
         rc, out, err = run(*args)
         check(rc != 0 and one_error(err, expected), "%r: %r" % (args, err))
     check(not os.path.exists(path("x")), "nothing half-written")
