@@ -237,8 +237,10 @@ void DecodeOne(const DecodeOptions& o)
   Say("decoded " + summary + (calibration.empty() ? "" : ", triangulated") + ", to " + out);
 }
 
-void RunDecodeCorpus(const std::string& corpus, const std::string& calibrationFile, int channel)
+// Every sequence of a corpus (vtkCorpusDecoding), with the options given.
+void DecodeCorpus(const DecodeOptions& o)
 {
+  const std::string& corpus = o.Patterns;
   if (!Exists(corpus + "/corpus.json"))
   {
     throw CommandError(corpus + ": neither a corpus (no corpus.json) nor given with --spec");
@@ -246,8 +248,20 @@ void RunDecodeCorpus(const std::string& corpus, const std::string& calibrationFi
   vtkNew<vtkCorpusDecoding> decoding;
   ObserveErrors(decoding);
   decoding->SetCorpus(corpus.c_str());
-  decoding->SetCalibrationFileName(calibrationFile.c_str());
-  decoding->SetChannel(channel);
+  decoding->SetCalibrationFileName(o.Calibration.c_str());
+  decoding->SetChannel(ChannelCode(o.Channel));
+  if (o.MinimumModulation >= 0)
+  {
+    decoding->SetMinimumModulation(o.MinimumModulation);
+  }
+  if (o.MinimumGrayContrast >= 0)
+  {
+    decoding->SetMinimumGrayContrast(o.MinimumGrayContrast);
+  }
+  if (o.SaturationLevel >= -1)
+  {
+    decoding->SetSaturationLevel(o.SaturationLevel);
+  }
   ProgressReporter progress("decoding " + corpus);
   progress.Observe(decoding);
   const bool ok = decoding->Run();
@@ -288,22 +302,20 @@ void RunDecode(const DecodeOptions& o)
   {
     throw CommandError("--known-point is for one stack without code (--spec); a corpus's sequences start with code");
   }
-  if (o.MinimumModulation >= 0 || o.MinimumGrayContrast >= 0 || o.SaturationLevel >= -1)
-  {
-    throw CommandError("--min-modulation, --gray-contrast and --saturation are for one stack (--spec)");
-  }
-  RunDecodeCorpus(o.Patterns, o.Calibration, ChannelCode(o.Channel));
+  DecodeCorpus(o);
 }
 } // namespace
 
 void RunDecodeCorpus(const std::string& corpus)
 {
-  RunDecodeCorpus(corpus, "", 0);
+  DecodeOptions o;
+  o.Patterns = corpus;
+  DecodeCorpus(o);
 }
 
 void RunDecodeDemo(const std::string& corpus)
 {
-  RunDecodeCorpus(corpus, "", 0);
+  RunDecodeCorpus(corpus);
   vtkNew<vtkScanAccuracy> accuracy;
   accuracy->SetCorpus(corpus.c_str());
   ObserveErrors(accuracy);
@@ -337,15 +349,15 @@ void AddDecodeCommand(CLI::App& app, std::vector<Command>& commands)
   d->add_option("--preview", o->Preview, "PNG of the projector coordinates (red x, green y, mod 256) for inspection");
   vtkNew<vtkPhaseShiftReader> defaults;
   d->add_option("--min-modulation", o->MinimumModulation,
-     "With --spec: the least fringe amplitude of a valid pixel, in grey levels of an 8-bit image (scaled to 16-bit "
+     "The least fringe amplitude of a valid pixel, in grey levels of an 8-bit image (scaled to 16-bit "
      "images; default " + Fixed(defaults->GetMinimumModulation(), 0) + ")")
     ->check(CLI::Range(0.0, 255.0));
   d->add_option("--gray-contrast", o->MinimumGrayContrast,
-     "With --spec: the least contrast of a readable Gray bit, 8-bit grey levels (default " +
+     "The least contrast of a readable Gray bit, 8-bit grey levels (default " +
        Fixed(defaults->GetMinimumGrayContrast(), 0) + ")")
     ->check(CLI::Range(0.0, 255.0));
   d->add_option("--saturation", o->SaturationLevel,
-     "With --spec: the grey level (8-bit) at which a pixel saturates and is invalid; 0: no check (default: the "
+     "The grey level (8-bit) at which a pixel saturates and is invalid; 0: no check (default: the "
      "images' full scale)")
     ->check(CLI::Range(0.0, 255.0));
   d->add_option("--known-point", o->KnownPoint,

@@ -15,6 +15,15 @@
 
 vtkStandardNewMacro(vtkCorpusDecoding);
 
+vtkCorpusDecoding::vtkCorpusDecoding()
+{
+  // The reader's defaults, written once there.
+  vtkNew<vtkPhaseShiftReader> defaults;
+  this->MinimumModulation = defaults->GetMinimumModulation();
+  this->MinimumGrayContrast = defaults->GetMinimumGrayContrast();
+  this->SaturationLevel = defaults->GetSaturationLevel();
+}
+
 bool vtkCorpusDecoding::Run()
 {
   this->Sequences.clear();
@@ -86,6 +95,9 @@ bool vtkCorpusDecoding::Run()
       reader->SetDescriptionFileName(layout::SequencePatterns(corpus, id).c_str());
       reader->SetCalibrationFileName(calibration.c_str());
       reader->SetChannel(this->Channel);
+      reader->SetMinimumModulation(this->MinimumModulation);
+      reader->SetMinimumGrayContrast(this->MinimumGrayContrast);
+      reader->SetSaturationLevel(this->SaturationLevel);
       reader->UpdateInformation();
       if (*reader->GetErrorMessage())
       {

@@ -43,6 +43,17 @@ public:
   vtkSetClampMacro(Channel, int, 0, 3);
   vtkGetMacro(Channel, int);
 
+  ///@{
+  /// vtkPhaseShiftReader's thresholds, in 8-bit grey levels scaled to the
+  /// images' depth (defaults: the reader's, set in the constructor).
+  vtkSetClampMacro(MinimumModulation, double, 0.0, 255.0);
+  vtkGetMacro(MinimumModulation, double);
+  vtkSetClampMacro(MinimumGrayContrast, double, 0.0, 255.0);
+  vtkGetMacro(MinimumGrayContrast, double);
+  vtkSetClampMacro(SaturationLevel, double, -1.0, 255.0);
+  vtkGetMacro(SaturationLevel, double);
+  ///@}
+
   /// Decodes and writes; false with ErrorMessage. ProgressEvent over the
   /// whole corpus.
   bool Run();
@@ -65,12 +76,15 @@ public:
   vtkGetCharFromStdStringMacro(ErrorMessage);
 
 protected:
-  vtkCorpusDecoding() = default;
+  vtkCorpusDecoding();
   ~vtkCorpusDecoding() override = default;
 
   std::string Corpus;
   std::string CalibrationFileName;
   int Channel = 0;
+  double MinimumModulation = 0.0;
+  double MinimumGrayContrast = 0.0;
+  double SaturationLevel = 0.0;
   std::vector<std::string> Sequences;
   std::vector<int> WrittenFrames;
   std::vector<int> Frames;

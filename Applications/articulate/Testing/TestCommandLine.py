@@ -168,6 +168,25 @@ rc, out, err = run("decode", "pat")
 pvd = open(os.path.join(work, "pat", "sequences", "short-01", "scans.pvd")).read() if rc == 0 else ""
 check(rc == 0 and ("decoded %d of %d frames, triangulated" % (frames, frames)) in out and pvd.count("<DataSet") == frames,
       "decode a corpus: %r %r" % (out, err))
+
+
+def valid_pixels(file):
+    from vtkmodules.vtkIOXML import vtkXMLImageDataReader
+    reader = vtkXMLImageDataReader()
+    reader.SetFileName(file)
+    reader.Update()
+    valid = reader.GetOutput().GetPointData().GetArray("Valid")
+    return sum(1 for k in range(valid.GetNumberOfTuples()) if valid.GetValue(k)) if valid else -1
+
+
+# The thresholds reach every sequence of a corpus too (then decoded again with the defaults).
+first = os.path.join(work, "pat", "sequences", "short-01", "scans", "frame_00000.vti")
+counts = [valid_pixels(first)]
+rc, out, err = run("decode", "pat", "--min-modulation", "60")
+counts.append(valid_pixels(first) if rc == 0 else -1)
+rc, out, err = run("decode", "pat")
+check(rc == 0 and counts[0] > counts[1] > 0 and valid_pixels(first) == counts[0],
+      "decode CORPUS --min-modulation 60 keeps fewer pixels: %r %r" % (counts, err))
 os.remove(os.path.join(work, "pat", "sequences", "short-01", "patterns", "image_00022.png"))  # frame 4
 rc, out, err = run("decode", "pat")
 pvd = open(os.path.join(work, "pat", "sequences", "short-01", "scans.pvd")).read() if rc == 0 else ""
@@ -254,7 +273,7 @@ for extra in ([], ["--min-modulation", "60"]):
     counts.append(int(found.group(1)) if rc == 0 and found else -1)
 check(counts[0] > counts[1] > 0, "--min-modulation 60 keeps fewer pixels than the default 3: %r" % counts)
 for args, message in [(["pat", "--known-point", "1,2,3"], "--known-point is for one stack without code"),
-                      (["pat", "--saturation", "250"], "--min-modulation, --gray-contrast and --saturation are for one stack"),
+
                       ([patterns, "--spec", "nocode.json", "-o", "k.vti", "--known-point", "-1,2,3"], "COLUMN,ROW,X[,Y]"),
                       ([patterns, "--spec", "nocode.json", "-o", "k.vti", "--known-point", "0,0,3"],
                        "the known point's pixel has no decoded x coordinate (pixel 0, 0 of frame 0)")]:
