@@ -19,6 +19,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <memory>
 
@@ -36,6 +37,7 @@ struct SynthesizeOptions
   std::string Phonemes;
   std::string Text;
   std::string Audio;
+  std::vector<std::string> Expressions; // NAME:TIME:WEIGHT
   std::string Out;
   double Rate = 100.0;
   double CutOff = 12.0;
@@ -69,6 +71,20 @@ void RunSynthesize(const SynthesizeOptions& o)
   synthesis->SetPhonemeFile(o.Phonemes.c_str());
   synthesis->SetText(o.Text.c_str());
   synthesis->SetAudioFile(o.Audio.c_str());
+  for (const std::string& keyframe : o.Expressions)
+  {
+    // NAME:TIME:WEIGHT, the name itself free of colons.
+    const std::size_t first = keyframe.find(':'), second = keyframe.find(':', first + 1);
+    char* end = nullptr;
+    const double time = first == std::string::npos ? 0.0 : std::strtod(keyframe.c_str() + first + 1, &end);
+    const bool timeOk = first != std::string::npos && second != std::string::npos && end == keyframe.c_str() + second;
+    const double weight = timeOk ? std::strtod(keyframe.c_str() + second + 1, &end) : 0.0;
+    if (!timeOk || first == 0 || *end != '\0' || second + 1 == keyframe.size())
+    {
+      throw CommandError("--expression '" + keyframe.substr(0, 60) + "' is not NAME:TIME:WEIGHT (e.g. happiness:0.5:1)");
+    }
+    synthesis->AddExpressionKeyframe(keyframe.substr(0, first).c_str(), time, weight);
+  }
   synthesis->SetVoice(o.Voice.c_str());
   synthesis->SetWordsPerMinute(o.WordsPerMinute);
   synthesis->SetMethod(o.Method == "average" ? vtkTriphoneSynthesizer::AVERAGE
@@ -202,6 +218,9 @@ void AddSynthesisCommands(CLI::App& app, std::vector<Command>& commands)
   s->add_option("corpus", o->Corpus, "Corpus folder with model/ (articulate model) and analysis/ (articulate analyze)")->required();
   s->add_option("--phonemes", o->Phonemes, "The target phoneme segments (any segment file: TSV, TextGrid, ...)");
   s->add_option("--text", o->Text, "A text to speak with espeak-ng (the audio is written too), or --audio's transcript");
+  s->add_option("--expression", o->Expressions,
+    "An expression keyframe NAME:TIME:WEIGHT (the model's expression vectors, thesis 8.5 and 12.2; linear between "
+    "keyframes; repeat the option)");
   s->add_option("--audio", o->Audio,
     "A new recording to animate (WAV, FLAC, OGG), aligned to its transcript (--text) or, without one, its phones recognized");
   s->add_option("-o,--out", o->Out, "Output folder: trajectory.tsv, triphones.tsv, phonemes.tsv, report.json, frames.pvd")->required();

@@ -182,6 +182,11 @@ inline std::string AnimationReport(const std::string& folder)
 {
   return folder + "/report.json";
 }
+/// The expression keyframes of an animation (Time, Expression, Weight), where it has any.
+inline std::string AnimationExpressions(const std::string& folder)
+{
+  return folder + "/expressions.tsv";
+}
 } // namespace layout
 } // namespace articulate
 

@@ -1,6 +1,7 @@
 #include "vtkAnimationSource.h"
 
 #include "ArticulateAlgorithmErrors.h"
+#include "ArticulateArrayNames.h"
 #include "ArticulateAtomicFile.h"
 #include "ArticulateCorpusLayout.h"
 #include "ArticulateTimeSteps.h"
@@ -15,10 +16,12 @@
 #include "vtkInformation.h"
 #include "vtkModelReconstruction.h"
 #include "vtkMorphableModelReader.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkSubdivisionSurfaceFilter.h"
 #include "vtkTable.h"
+#include "vtkVariant.h"
 
 #include <sys/stat.h>
 
@@ -94,6 +97,7 @@ bool vtkAnimationSource::Resolve()
     this->SequenceId.clear();
     this->PhonemesFile.clear();
     this->AudioFile.clear();
+    this->ExpressionsFile.clear();
     this->Segments = nullptr;
     if (Exists(layout::AnimationTrajectory(source)))
     {
@@ -110,6 +114,7 @@ bool vtkAnimationSource::Resolve()
       this->CoefficientsFile = layout::AnimationTrajectory(source);
       this->PhonemesFile = Exists(layout::AnimationPhonemes(source)) ? layout::AnimationPhonemes(source) : "";
       this->AudioFile = Exists(layout::AnimationAudio(source)) ? layout::AnimationAudio(source) : "";
+      this->ExpressionsFile = Exists(layout::AnimationExpressions(source)) ? layout::AnimationExpressions(source) : "";
       auto reader = vtkSmartPointer<vtkDelimitedTableReader>::New();
       reader->SetFileName(this->CoefficientsFile.c_str());
       reader->NumericOnlyOn();
@@ -173,6 +178,22 @@ bool vtkAnimationSource::Resolve()
     this->Faces->SetModelConnection(this->Smooth->GetOutputPort());
     this->Faces->SetCoefficientsConnection(this->Coefficients->GetOutputPort());
     this->Faces->SetSequenceId(this->SequenceId.c_str());
+    if (!this->ExpressionsFile.empty())
+    {
+      // The expressions the synthesis keyed (vtkUtteranceSynthesis).
+      vtkNew<vtkDelimitedTableReader> keyframes;
+      keyframes->SetFileName(this->ExpressionsFile.c_str());
+      keyframes->AddTextColumn("Expression");
+      QuietMessages(keyframes);
+      keyframes->Update();
+      Check(keyframes->GetErrorMessage());
+      vtkTable* k = keyframes->GetOutput();
+      for (vtkIdType r = 0; r < k->GetNumberOfRows(); ++r)
+      {
+        this->Faces->AddExpressionKeyframe(k->GetValueByName(r, "Expression").ToString().c_str(),
+          k->GetValueByName(r, names::Time).ToDouble(), k->GetValueByName(r, "Weight").ToDouble());
+      }
+    }
     QuietMessages(this->Faces);
     this->Faces->UpdateInformation();
     Check(this->Faces->GetErrorMessage());

@@ -129,6 +129,7 @@ protected:
   std::string SequenceId;
   std::string PhonemesFile;
   std::string AudioFile;
+  std::string ExpressionsFile; ///< an animation's expression keyframes, where it has any
   double FirstTime = 0.0;
   double SamplePeriod = 0.0;
   double Duration = 0.0;

@@ -4,10 +4,12 @@
 #include "ArticulateArrayNames.h"
 #include "ArticulateAtomicFile.h"
 #include "ArticulateCorpusLayout.h"
+#include "ExpressionVector.h"
 #include "SpeechAudio.h"
 #include "vtkCoefficientTableReader.h"
 #include "vtkDelimitedTableReader.h"
 #include "vtkDelimitedTableWriter.h"
+#include "vtkDoubleArray.h"
 #include "vtkForcedAligner.h"
 #include "vtkMeshSequenceWriter.h"
 #include "vtkModelReconstruction.h"
@@ -16,7 +18,10 @@
 #include "vtkObjectFactory.h"
 #include "vtkPhonemeSegmentReader.h"
 #include "vtkPhonemeSegmentWriter.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
 #include "vtkSpeechSynthesizer.h"
+#include "vtkStringArray.h"
 #include "vtkTable.h"
 #include "vtkTriphoneSynthesizer.h"
 
@@ -50,6 +55,22 @@ void Check(const char* message)
   {
     throw std::runtime_error(message);
   }
+}
+
+// "it has NAME, NAME" of a model's expression vectors, or "it has none".
+std::string ExpressionNamesOf(vtkPolyData* model)
+{
+  const std::string prefix = articulate::ExpressionArrayName("");
+  std::string names;
+  for (int i = 0; i < model->GetPointData()->GetNumberOfArrays(); ++i)
+  {
+    const char* name = model->GetPointData()->GetArrayName(i);
+    if (name && std::string(name).rfind(prefix, 0) == 0)
+    {
+      names += (names.empty() ? "" : ", ") + std::string(name).substr(prefix.size());
+    }
+  }
+  return "it has " + (names.empty() ? std::string("none") : names);
 }
 } // namespace
 
@@ -180,6 +201,28 @@ bool vtkUtteranceSynthesis::Run()
     }
     Check(synthesizer->GetErrorMessage());
 
+    // The model's expression vectors the keyframes name.
+    vtkNew<vtkMorphableModelReader> model;
+    model->SetFileName(layout::ModelMesh(modelFolder).c_str());
+    QuietMessages(model);
+    if (!this->Keyframes.empty())
+    {
+      model->Update();
+      Check(model->GetErrorMessage());
+      for (const Keyframe& k : this->Keyframes)
+      {
+        if (!std::isfinite(k.Time) || !std::isfinite(k.Weight))
+        {
+          throw std::runtime_error("the keyframe of expression '" + k.Expression + "' is not a finite time and weight");
+        }
+        if (!model->GetOutput()->GetPointData()->GetArray(ExpressionArrayName(k.Expression).c_str()))
+        {
+          throw std::runtime_error("the model has no expression '" + k.Expression + "' (" +
+            ExpressionNamesOf(model->GetOutput()) + "; articulate simulate --expressions records them)");
+        }
+      }
+    }
+
     TemporaryFolder folder(this->OutputDirectory, "vtkUtteranceSynthesis", this->Force);
     const std::string path = folder.GetPath();
     for (const auto& output : { std::make_pair(0, layout::AnimationTrajectory(path)),
@@ -212,15 +255,42 @@ bool vtkUtteranceSynthesis::Run()
     {
       throw std::runtime_error(synthesizer->GetErrorMessage());
     }
+    if (!this->Keyframes.empty())
+    {
+      vtkNew<vtkTable> keyframes;
+      vtkNew<vtkDoubleArray> time, weight;
+      vtkNew<vtkStringArray> name;
+      time->SetName(names::Time);
+      name->SetName("Expression");
+      weight->SetName("Weight");
+      for (const Keyframe& k : this->Keyframes)
+      {
+        time->InsertNextValue(k.Time);
+        name->InsertNextValue(k.Expression);
+        weight->InsertNextValue(k.Weight);
+      }
+      keyframes->AddColumn(time);
+      keyframes->AddColumn(name);
+      keyframes->AddColumn(weight);
+      vtkNew<vtkDelimitedTableWriter> writer;
+      writer->SetInputData(keyframes);
+      writer->SetFileName(layout::AnimationExpressions(path).c_str());
+      QuietMessages(writer);
+      if (!writer->Write())
+      {
+        throw std::runtime_error(writer->GetErrorMessage());
+      }
+    }
     this->NumberOfFrames = 0;
     if (this->Meshes)
     {
-      vtkNew<vtkMorphableModelReader> model;
-      model->SetFileName(layout::ModelMesh(modelFolder).c_str());
-      QuietMessages(model);
       vtkNew<vtkModelReconstruction> faces;
       faces->SetModelConnection(model->GetOutputPort());
       faces->SetCoefficientsConnection(synthesizer->GetOutputPort(0));
+      for (const Keyframe& k : this->Keyframes)
+      {
+        faces->AddExpressionKeyframe(k.Expression.c_str(), k.Time, k.Weight);
+      }
       QuietMessages(faces);
       vtkNew<vtkMeshSequenceWriter> meshes;
       meshes->SetInputConnection(faces->GetOutputPort());
@@ -236,6 +306,18 @@ bool vtkUtteranceSynthesis::Run()
     folder.Commit();
     this->WrittenDirectory = this->OutputDirectory;
   }) != 0;
+}
+
+void vtkUtteranceSynthesis::AddExpressionKeyframe(const char* expression, double time, double weight)
+{
+  this->Keyframes.push_back({ expression ? expression : "", time, weight });
+  this->Modified();
+}
+
+void vtkUtteranceSynthesis::RemoveAllExpressionKeyframes()
+{
+  this->Keyframes.clear();
+  this->Modified();
 }
 
 void vtkUtteranceSynthesis::PrintSelf(ostream& os, vtkIndent indent)

@@ -18,7 +18,8 @@
  * `trajectory.tsv` (`Time`, `a1`...), `triphones.tsv` (the chosen triphone
  * per target, its costs), `phonemes.tsv` (the targets), `report.json`
  * (vtkTriphoneSynthesizer::WriteReport), `frames.pvd` + `frames/`, and
- * `audio.wav` for a text.
+ * `audio.wav` for a text or a recording, `expressions.tsv` where expression
+ * keyframes are given.
  *
  * FramesPerSecond below 100 that divides 100 (25, 50, 20) is the 100 Hz
  * synthesis with that many sub-frames combined into each frame (thesis 8.6's
@@ -32,6 +33,7 @@
 #include "vtkSmartPointer.h" // For vtkSmartPointer
 
 #include <string> // For std::string
+#include <vector> // For std::vector
 
 class vtkTable;
 class vtkTriphoneSynthesizer;
@@ -62,6 +64,19 @@ public:
   /// AudioFile no PhonemeFile is given.
   vtkSetStdStringFromCharMacro(AudioFile);
   vtkGetCharFromStdStringMacro(AudioFile);
+  ///@}
+
+  ///@{
+  /**
+   * Expressions over the speech (thesis 12.2, 8.5): keyframes of the
+   * model's expression vectors (`Expression_<name>`, vtkExpressionVectors),
+   * linear between keyframes, 1 the recorded expression's peak. They are
+   * written to `expressions.tsv` (Time, Expression, Weight) and added to
+   * the faces; vtkAnimationSource adds them again where Export plays the
+   * animation. A name the model has no vector of is refused.
+   */
+  void AddExpressionKeyframe(const char* expression, double time, double weight);
+  void RemoveAllExpressionKeyframes();
   ///@}
 
   ///@{
@@ -159,6 +174,12 @@ protected:
   std::string WrittenDirectory;
   std::string DatabaseFile;
   std::string AudioFile;
+  struct Keyframe
+  {
+    std::string Expression;
+    double Time, Weight;
+  };
+  std::vector<Keyframe> Keyframes;
   std::string ErrorMessage;
 
 private:

@@ -15,6 +15,7 @@ from articulate_cli_test import CommandLineTest
 import articulate
 import vtkmodules.vtkCommonCore as cc
 import vtkmodules.vtkCommonDataModel as dm
+import vtkmodules.vtkIOXML as xml_reader_module
 import vtkmodules.vtkIOXML as ioxml
 
 test = CommandLineTest(sys.argv[1], sys.argv[2])
@@ -308,6 +309,42 @@ for v in range(0, neutral.GetNumberOfPoints(), 7):
     worst = max(worst, max(abs(q[c] - p[c] - 0.5 * e[c]) for c in range(3)))
 check(field is not None and smiling.GetOutput().GetNumberOfPoints() == neutral.GetNumberOfPoints() and worst < 1e-9,
       "half the happiness at 0.5 s: largest difference %g %s" % (worst, smiling.GetErrorMessage()))
+
+# Expressions keyed over a synthesis (thesis 12.2): the faces are the plain
+# synthesis's plus the keyed share of the expression vector, written to
+# expressions.tsv and played again by export; an expression the model has
+# not is refused.
+common = ["synthesize", "e", "--text", "No time for coffee breaks.", "--method", "average", "--fps", "100"]
+rc, out, err = run(*common, "-o", "plain")
+rc2, out2, err2 = run(*common, "-o", "smile", "--expression", "happiness:0:0", "--expression", "happiness:1:1")
+check(rc == 0 and rc2 == 0 and os.path.exists(path("smile", "expressions.tsv")), "synthesize --expression: %s %s"
+      % (last_line(err), last_line(err2)))
+if rc == 0 and rc2 == 0:
+    xml = xml_reader_module.vtkXMLPolyDataReader
+    def face(folder, frame):
+        r = xml()
+        r.SetFileName(path(folder, "frames", "frame_%05d.vtp" % frame))
+        r.Update()
+        return r.GetOutput()
+    worst = 0.0
+    for frame, weight in ((0, 0.0), (50, 0.5), (120, 1.0)):
+        p_face, q_face = face("plain", frame), face("smile", frame)
+        for v in range(0, p_face.GetNumberOfPoints(), 7):
+            p, q, e = p_face.GetPoint(v), q_face.GetPoint(v), field.GetTuple3(v)
+            worst = max(worst, max(abs(q[c] - p[c] - weight * e[c]) for c in range(3)))
+    check(worst < 1e-4, "the synthesis with happiness keyed 0 -> 1 over the first second: largest difference %g" % worst)
+    rc, out, err = run("export", "smile", "--model", "e/model", "--meshes", "smile-meshes")
+    played = xml()
+    played.SetFileName(path("smile-meshes", "frames", "frame_00050.vtp"))
+    played.Update()
+    q_face = face("smile", 50)
+    gap = max(max(abs(a - b) for a, b in zip(played.GetOutput().GetPoint(v), q_face.GetPoint(v)))
+              for v in range(0, q_face.GetNumberOfPoints(), 7)) if rc == 0 and played.GetOutput().GetNumberOfPoints() else 1e9
+    check(gap < 1e-4, "export plays the keyed expression: %g %s" % (gap, last_line(err)))
+for args, message in (([ "--expression", "anger:0:1"], "the model has no expression 'anger' (it has "),
+                      (["--expression", "happiness:zero:1"], "--expression 'happiness:zero:1' is not NAME:TIME:WEIGHT")):
+    rc, out, err = run(*common, "-o", "bad-expression", *args)
+    check(rc != 0 and message in last_line(err) and not os.path.exists(path("bad-expression")), "%r: %r" % (args, err))
 
 # The scans against the simulator's truth (vtkScanAccuracy): a corpus
 # simulated as scans keeps both in each frame; its scans are within the
