@@ -2,17 +2,11 @@
 
 #include "ArticulateProgress.h"
 
-#include "ArticulateAlgorithmErrors.h"
-#include "ArticulateArrayNames.h"
 #include "ArticulateAtomicFile.h"
-#include "ArticulateCorpusLayout.h"
-#include "vtkCoefficientTableReader.h"
-#include "vtkDelimitedTableReader.h"
-#include "vtkDelimitedTableWriter.h"
+#include "vtkCorpusTriphones.h"
 #include "vtkNew.h"
 #include "vtkSynthesisEvaluation.h"
 #include "vtkTable.h"
-#include "vtkTriphoneDatabase.h"
 #include "vtkTriphoneSynthesizer.h"
 #include "vtkUtteranceSynthesis.h"
 
@@ -149,47 +143,20 @@ void RunSpeakWithModel(const std::string& text, const std::string& model, const 
 
 void RunTriphoneDatabase(const std::string& corpus, const std::string& model, const std::string& analysis, const std::string& out)
 {
-  const std::string modelFolder = model.empty() ? layout::ModelFolder(corpus) : model;
-  const std::string visemeTable = layout::VisemeTable(analysis.empty() ? layout::AnalysisFolder(corpus) : analysis);
-  const std::string file = out.empty() ? layout::TriphoneDatabase(modelFolder) : out;
-  CheckOutputAgainstInputs(file, { layout::Coefficients(modelFolder), visemeTable });
-  vtkNew<vtkCoefficientTableReader> coefficients;
-  coefficients->SetFileName(layout::Coefficients(modelFolder).c_str());
-  vtkNew<vtkDelimitedTableReader> visemes;
-  visemes->SetFileName(visemeTable.c_str());
-  visemes->AddTextColumn(names::Code);
-  visemes->AddTextColumn(names::Phoneme);
-  vtkNew<vtkTriphoneDatabase> database;
-  database->SetCoefficientsConnection(coefficients->GetOutputPort());
-  const bool coded = Exists(visemeTable);
-  if (coded)
+  vtkNew<vtkCorpusTriphones> triphones;
+  ObserveErrors(triphones);
+  triphones->SetCorpus(corpus.c_str());
+  triphones->SetModelDirectory(model.c_str());
+  triphones->SetAnalysisDirectory(analysis.c_str());
+  triphones->SetOutputFileName(out.c_str());
+  if (!triphones->Run())
   {
-    database->SetVisemeTableConnection(visemes->GetOutputPort());
+    throw CommandError(triphones->GetErrorMessage());
   }
-  vtkNew<vtkDelimitedTableWriter> writer;
-  writer->SetInputConnection(database->GetOutputPort());
-  writer->SetFileName(file.c_str());
-  for (vtkObject* object : { static_cast<vtkObject*>(coefficients), static_cast<vtkObject*>(visemes),
-         static_cast<vtkObject*>(database), static_cast<vtkObject*>(writer) })
-  {
-    QuietMessages(object);
-  }
-  const bool written = writer->Write();
-  for (const char* error : { coefficients->GetErrorMessage(), visemes->GetErrorMessage(), database->GetErrorMessage(),
-         writer->GetErrorMessage() })
-  {
-    if (!written && *error)
-    {
-      throw CommandError(error);
-    }
-  }
-  if (!written)
-  {
-    throw CommandError(file + ": not written");
-  }
-  Say("[triphones] " + std::to_string(database->GetNumberOfTriphones()) + " triphones of " +
-    std::to_string(database->GetNumberOfSequences()) + " sequences to " + file +
-    (coded ? ", indexed by the codes of " + visemeTable : " (no viseme table yet: no codes; articulate analyze)"));
+  Say("[triphones] " + std::to_string(triphones->GetNumberOfTriphones()) + " triphones of " +
+    std::to_string(triphones->GetNumberOfSequences()) + " sequences to " + triphones->GetWrittenFile() +
+    (*triphones->GetCodesFile() ? ", indexed by the codes of " + std::string(triphones->GetCodesFile())
+                                : std::string(" (no viseme table yet: no codes; articulate analyze)")));
 }
 
 void RunSynthesisEvaluation(const std::string& corpus)

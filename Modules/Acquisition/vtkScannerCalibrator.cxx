@@ -87,7 +87,9 @@ bool vtkScannerCalibrator::Run()
     options.BoardRows = this->BoardSize[1];
     options.Square = this->SquareSize;
     std::vector<BoardView> views;
-    int cameraSize[2] = { 0, 0 }, projectorSize[2] = { 0, 0 };
+    const PatternDescription d = ReadPatternDescription(this->DescriptionFileName);
+    const int projectorSize[2] = { d.ProjectorSize[0], d.ProjectorSize[1] };
+    int cameraSize[2] = { 0, 0 };
     for (std::size_t i = 0; i < this->Captures.size(); ++i)
     {
       const std::string& capture = this->Captures[i];
@@ -113,9 +115,6 @@ bool vtkScannerCalibrator::Run()
         this->Used.push_back(capture);
         cameraSize[0] = stack.Width;
         cameraSize[1] = stack.Height;
-        const PatternDescription d = ReadPatternDescription(this->DescriptionFileName);
-        projectorSize[0] = d.ProjectorSize[0];
-        projectorSize[1] = d.ProjectorSize[1];
       }
       catch (const std::runtime_error& e)
       {

@@ -1,6 +1,7 @@
 vtk_module_add_module(Articulate::Synthesis
   CLASSES
     vtkAnimationSource
+    vtkCorpusTriphones
     vtkSynthesisEvaluation
     vtkTriphoneDatabase
     vtkTriphoneSynthesizer

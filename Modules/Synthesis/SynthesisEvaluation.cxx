@@ -82,11 +82,13 @@ struct Methods
   const std::map<std::string, std::vector<int>>* Codes = nullptr;
   SynthesisOptions Options;
 
-  Methods(const std::vector<FrameRow>& training, const std::vector<FrameRow>& ruleRows,
+  /// `ruleRows`: the rows of the PCA rule's distances where they are not
+  /// the training rows (a reduced corpus); nullptr: the training rows.
+  Methods(const std::vector<FrameRow>& training, const std::vector<FrameRow>* ruleRows,
     const std::map<std::string, std::vector<int>>& codes, double rate, ConcatenationCost concatenation)
     : Database(BuildTriphones(training))
     , Averages(AverageVisemes(training))
-    , RuleAverages(AverageVisemes(ruleRows))
+    , RuleAverages(ruleRows ? AverageVisemes(*ruleRows) : Averages)
     , Codes(&codes)
   {
     this->Options.Rate = rate;
@@ -220,7 +222,7 @@ std::array<LipReadingResult, NumberOfMethods> LipReadingTest(const std::vector<F
   {
     throw std::invalid_argument("a lip-reading test needs a corpus and lip vertices");
   }
-  const Methods methods(rows, rows, codes, rate, concatenation);
+  const Methods methods(rows, nullptr, codes, rate, concatenation);
   const Eigen::Index K = rows.front().Coefficients.size();
   std::vector<Eigen::MatrixXd> recordings;
   for (const Eigen::MatrixXd& r : recorded)
@@ -256,11 +258,24 @@ EvaluationResult LeaveOneOut(const std::vector<FrameRow>& rows, const std::map<s
   const Eigen::Index K = rows.front().Coefficients.size();
   const std::size_t step = static_cast<std::size_t>(std::max(1, options.Step));
   const std::size_t divisor = static_cast<std::size_t>(std::max(1, options.CorpusDivisor));
+  // Each sequence's rows, in table order, gathered once.
+  std::vector<std::vector<FrameRow>> bySequence(sequences.size());
+  {
+    std::map<std::string, std::size_t> indexOf;
+    for (std::size_t q = 0; q < sequences.size(); ++q)
+    {
+      indexOf[sequences[q]] = q;
+    }
+    for (const FrameRow& row : rows)
+    {
+      bySequence[indexOf[row.Sequence]].push_back(row);
+    }
+  }
   EvaluationResult result;
   for (std::size_t s = 0; s < sequences.size(); s += step)
   {
     // The others; of them every divisor-th is the database.
-    std::vector<FrameRow> others, training, own;
+    std::vector<FrameRow> others, training;
     std::size_t other = 0;
     for (std::size_t q = 0; q < sequences.size(); ++q)
     {
@@ -268,32 +283,21 @@ EvaluationResult LeaveOneOut(const std::vector<FrameRow>& rows, const std::map<s
       {
         continue;
       }
-      for (const FrameRow& row : rows)
+      const auto& part = bySequence[q];
+      others.insert(others.end(), part.begin(), part.end());
+      if (other % divisor == 0)
       {
-        if (row.Sequence == sequences[q])
-        {
-          others.push_back(row);
-          if (other % divisor == 0)
-          {
-            training.push_back(row);
-          }
-        }
+        training.insert(training.end(), part.begin(), part.end());
       }
       ++other;
     }
-    for (const FrameRow& row : rows)
-    {
-      if (row.Sequence == sequences[s])
-      {
-        own.push_back(row);
-      }
-    }
+    const std::vector<FrameRow>& own = bySequence[s];
     const std::vector<TargetSegment> targets = TargetsOf(own);
     if (targets.empty())
     {
       continue; // an unlabelled sequence has nothing to synthesize
     }
-    const Methods methods(training, others, codes, rate, options.Concatenation);
+    const Methods methods(training, divisor > 1 ? &others : nullptr, codes, rate, options.Concatenation);
     if (methods.Database.empty())
     {
       continue;

@@ -303,6 +303,7 @@ int main(int argc, char* argv[])
       const char* Name;
       PatternDescription Description;
       double Wrong; ///< an error beyond this (columns) is a wrong fringe order or cell
+      double Cell = 32.0; ///< the period or cell whose edges the wrong pixels are counted near
     };
     auto sinusoids = [](PatternDescription& d, double period, int steps, const std::vector<double>& shifts = {}) {
       for (int k = 0; k < steps; ++k)
@@ -340,8 +341,10 @@ int main(int argc, char* argv[])
     sinusoids(kinds[0].Description, 1024.0, 3);
     sinusoids(kinds[0].Description, 64.0, 3);
     kinds[0].Wrong = 8.0;
+    kinds[0].Cell = 64.0;
     kinds[1].Name = "Gray code alone (7 bits of 8 columns, with inverses)";
     gray(kinds[1].Description, 7, 8.0);
+    kinds[1].Cell = 8.0;
     kinds[1].Wrong = 6.0; // the cell's middle is up to 4 off by design; a neighbour cell 4-12
     kinds[2].Name = "Gray code (5 bits of 32) and 3 steps at 0/90/180 degrees";
     gray(kinds[2].Description, 5, 32.0);
@@ -377,7 +380,7 @@ int main(int argc, char* argv[])
         const double e = decoded.Coordinate[0][k] - view.ProjectorU[k];
         if (std::abs(e) > kind.Wrong)
         {
-          const double phase = std::fmod(view.ProjectorU[k], 32.0) / 32.0;
+          const double phase = std::fmod(view.ProjectorU[k], kind.Cell) / kind.Cell;
           edge += phase < 0.1 || phase > 0.9 ? 1 : 0;
           ++wrong;
           continue;
@@ -385,9 +388,9 @@ int main(int argc, char* argv[])
         squares += e * e;
       }
       std::printf("  %s, noise 1.5: column RMS %.3f px, %.3f %% at a wrong fringe order (goal 0), %.1f %% of the lit "
-                  "face decoded (%ld wrong, %ld near a 32-column edge)\n",
+                  "face decoded (%ld wrong, %ld within a tenth of a %.0f-column cell's edge)\n",
         kind.Name, std::sqrt(squares / std::max(1L, valid - wrong)), 100.0 * wrong / std::max(1L, valid),
-        100.0 * valid / std::max(1L, face), wrong, edge);
+        100.0 * valid / std::max(1L, face), wrong, edge, kind.Cell);
     }
   }
 

@@ -57,6 +57,7 @@
 #include "WeightedPCA.h"
 
 #include <sys/resource.h>
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <chrono>
@@ -246,6 +247,21 @@ int ComparePairs(vtkTable* visemes)
   std::cout << "pairs of different targets (distance > " << nearTargets << ") with codes 2 or more apart: " << apart << " of "
             << farPairs << " (" << (farPairs ? 100.0 * apart / farPairs : 0.0) << " %)\n";
   return 0;
+}
+
+// Removes a folder this benchmark wrote before (it holds the toolkit's
+// output marker), so that it can be written anew; a folder of anyone else's
+// is refused, never removed.
+void ReplaceOwnFolder(const std::string& folder)
+{
+  if (articulate::IsOutputFolder(folder))
+  {
+    articulate::RemoveDirectory(folder);
+  }
+  else if (struct stat info; ::stat(folder.c_str(), &info) == 0)
+  {
+    throw std::runtime_error(folder + ": not a folder this benchmark wrote; move it away first");
+  }
 }
 
 // Where `truth` puts the lip-reading test's recordings.
@@ -703,7 +719,7 @@ int RunTruth(const std::string& dir, int sentenceCount)
   MakeDirectories(dir);
   std::ofstream(layout::Manifest(dir)) << "{}\n";
   const std::string modelFolder = layout::ModelFolder(dir);
-  RemoveDirectory(modelFolder);
+  ReplaceOwnFolder(modelFolder);
   MakeOutputFolder(modelFolder, "ArticulateAnalysisBenchmark");
   vtkNew<vtkPolyData> modelData;
   BasisToPolyData(basis, texture, {}, reference, modelData);
@@ -740,7 +756,7 @@ int RunTruth(const std::string& dir, int sentenceCount)
       perceptionColumns.col(static_cast<Eigen::Index>(j)) = perceptionShapes[j];
     }
     const std::string folder = PerceptionFolder(dir);
-    RemoveDirectory(folder);
+    ReplaceOwnFolder(folder);
     MakeOutputFolder(folder, "ArticulateAnalysisBenchmark");
     if (!WriteCoefficients(perceptionFrames, perceptionColumns, basis, layout::Coefficients(folder)))
     {

@@ -181,6 +181,13 @@ if rc == 0:
                       and labels[(r["Sequence"], r["CentralFrame"])]["is_viseme"] == "1" for r in stored),
               "the database: %d triphones (the synthesizer's %d), central visemes labelled and coded"
               % (len(stored), report["database_triphones"]))
+        # One code path: vtkCorpusTriphones from Python writes the command's file.
+        triphones = articulate.vtkCorpusTriphones()
+        triphones.SetCorpus(path("c"))
+        triphones.SetOutputFileName(path("python-database.tsv"))
+        check(triphones.Run() and open(path("python-database.tsv")).read() == open(database).read()
+              and triphones.GetNumberOfTriphones() == len(stored),
+              "Python's triphone database is the command's: %s" % triphones.GetErrorMessage())
         rc, out, err = run("synthesize", "c", "--phonemes", "own.tsv", "-o", "own-stored", "--fps", "40", "--cutoff", "0",
                            "--no-meshes")
         check(rc == 0 and "triphone-database.tsv" in out and json.load(open(path("own-stored", "report.json")))["stored_database"]

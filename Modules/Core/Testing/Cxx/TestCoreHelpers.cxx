@@ -45,6 +45,16 @@ int TestCoreHelpers(int, char*[])
       ParentFolder(layout::RegisteredSequenceFolder(c, "s1")) == layout::RegisteredFolder(c) &&
       ParentFolder(layout::CommonMask(c)) == layout::RegisteredFolder(c) &&
       ParentFolder(layout::RegistrationSummary(c)) == layout::RegisteredFolder(c), layout::RegisteredFrames(c, "s1"));
+  // The files beside the model and in an animation's folder (the triphone
+  // database, the expression keyframes): in their folder, distinct from the
+  // files already there.
+  const std::string m = layout::ModelFolder(c), a = "anim";
+  ARTICULATE_CHECK(failures, ParentFolder(layout::TriphoneDatabase(m)) == m &&
+      layout::TriphoneDatabase(m) != layout::Coefficients(m) && layout::TriphoneDatabase(m) != layout::ModelMesh(m) &&
+      ParentFolder(layout::AnimationExpressions(a)) == a &&
+      layout::AnimationExpressions(a) != layout::AnimationTriphones(a) &&
+      layout::AnimationExpressions(a) != layout::AnimationTrajectory(a),
+    layout::TriphoneDatabase(m) << " " << layout::AnimationExpressions(a));
   ARTICULATE_CHECK(failures, layout::SequenceScans(c, "s1") != layout::PreprocessedScans(c, "s1") &&
       layout::PreprocessedScans(c, "s1") != layout::RegisteredFrames(c, "s1"), "stages share a file");
 

@@ -12,6 +12,8 @@
 #include "MouthInterior.h"
 #include "RegionLabelling.h"
 #include "StripeSmoothing.h"
+#include "vtkHoleFillFilter.h"
+#include "vtkNew.h"
 
 #include <algorithm>
 #include <array>
@@ -308,6 +310,15 @@ int TestPreprocessingKernels(int, char*[])
     }
     ARTICULATE_CHECK(failures, inside == 120 && line == 21 && beside == 0,
       "cavity: " << inside << " of 120 inside, " << line << " of 21 removed, " << beside << " leaking pixels");
+  }
+  // The filter's defaults are the kernel's (written once, in HoleFillOptions).
+  {
+    const articulate::HoleFillOptions kernel;
+    vtkNew<vtkHoleFillFilter> filter;
+    ARTICULATE_CHECK(failures, filter->GetKernelSize() == kernel.KernelSize && filter->GetIterations() == kernel.Iterations &&
+        filter->GetBorderWidth() == kernel.BorderWidth,
+      "vtkHoleFillFilter's defaults " << filter->GetKernelSize() << " " << filter->GetIterations() << " "
+                                      << filter->GetBorderWidth());
   }
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -8,6 +8,7 @@
 // mismatched maps and missing arrays are refused with a message.
 #include "ArticulateArrayNames.h"
 #include "ArticulateTestCheck.h"
+#include "OpticalFlowEstimation.h"
 #include "RegistrationTruth.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -183,5 +184,15 @@ int TestFlowFilters(int, char*[])
   nan->Update();
   ARTICULATE_CHECK(failures, std::string(nan->GetErrorMessage()).empty(), "NaN in an invalid cell: " << nan->GetErrorMessage());
   vtkObject::GlobalWarningDisplayOn();
+  // The filter's defaults are the kernel's (written once, in FlowOptions).
+  {
+    const articulate::FlowOptions kernel;
+    vtkNew<vtkOpticalFlow> flow;
+    ARTICULATE_CHECK(failures, flow->GetPyramidLevels() == kernel.Levels && flow->GetWindowSize() == kernel.Window &&
+        flow->GetIterations() == kernel.Iterations && flow->GetMinimumContrast() == kernel.MinimumContrast &&
+        flow->GetRelaxationSweeps() == kernel.RelaxationSweeps &&
+        flow->GetPyramidType() == (kernel.Laplacian ? vtkOpticalFlow::LAPLACIAN : vtkOpticalFlow::GAUSSIAN),
+      "vtkOpticalFlow's defaults are FlowOptions'");
+  }
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
