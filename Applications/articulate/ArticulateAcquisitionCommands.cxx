@@ -62,10 +62,6 @@ void RunImportRaw(const ImportRawOptions& o)
     inputs.push_back(reader->GetFrameFileName(f));
   }
   CheckOutputAgainstInputs(o.Out, inputs);
-  if (o.Out.size() > 4 && o.Out.compare(o.Out.size() - 4, 4, ".pvd") == 0)
-  {
-    CheckOutputAgainstInputs(o.Out.substr(0, o.Out.size() - 4), inputs);
-  }
   vtkNew<vtkScanSequenceWriter> writer;
   writer->SetInputConnection(reader->GetOutputPort());
   writer->SetFileName(o.Out.c_str());

@@ -17,8 +17,6 @@ void AddDecodeCommand(CLI::App& app, std::vector<Command>& commands);
 /// `articulate calibrate`: calibration.json from chessboard captures.
 void AddCalibrateCommand(CLI::App& app, std::vector<Command>& commands);
 
-/// `articulate decode CORPUS`: every sequence with camera images to its scans.pvd.
-void RunDecodeCorpus(const std::string& corpus);
 /// The demo's decode: the corpus, then its scans against the simulator's truth.
 void RunDecodeDemo(const std::string& corpus);
 } // namespace cli

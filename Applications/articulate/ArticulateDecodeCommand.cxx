@@ -1,21 +1,16 @@
 #include "ArticulateAcquisitionCommands.h"
 
 #include "ArticulateProgress.h"
+#include "ProjectorPreviewFile.h"
 #include "ScanFrameFile.h"
 
-#include "ArticulateArrayNames.h"
 #include "ArticulateAtomicFile.h"
 #include "vtkCorpusDecoding.h"
-#include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPhaseShiftReader.h"
-#include "vtkPNGWriter.h"
-#include "vtkPointData.h"
-#include "vtkProjectorCoordinatePreview.h"
 #include "vtkScanAccuracy.h"
 #include "vtkScanSequenceWriter.h"
-#include <vtksys/SystemTools.hxx>
 
 #include <CLI/CLI.hpp>
 
@@ -44,91 +39,60 @@ struct DecodeOptions
   bool Force = false;
 };
 
-// --channel as vtkPhaseShiftReader's Channel.
-int ChannelCode(const std::string& name)
+// What a stack's reader and a corpus's decoding share: the grey value and
+// the thresholds (each object's own default where none is given).
+template <typename Decoder>
+void SetDecoding(Decoder* decoder, const DecodeOptions& o)
 {
-  const char* names[] = { "luminance", "red", "green", "blue" };
-  for (int c = 0; c < 4; ++c)
+  const int channel = vtkPhaseShiftReader::GetChannelFromName(o.Channel);
+  if (channel < 0)
   {
-    if (name == names[c])
-    {
-      return c;
-    }
+    throw CommandError("--channel '" + o.Channel + "' is not luminance, red, green or blue");
   }
-  throw CommandError("--channel '" + name + "' is not luminance, red, green or blue");
-}
-
-/// The decoded pixels, for the summary line.
-long CountValid(vtkImageData* frame)
-{
-  vtkDataArray* valid = frame->GetPointData()->GetArray(names::Valid);
-  long count = 0;
-  for (vtkIdType k = 0; valid && k < valid->GetNumberOfTuples(); ++k)
+  decoder->SetChannel(channel);
+  if (o.MinimumModulation >= 0)
   {
-    count += valid->GetTuple1(k) != 0;
+    decoder->SetMinimumModulation(o.MinimumModulation);
   }
-  return count;
+  if (o.MinimumGrayContrast >= 0)
+  {
+    decoder->SetMinimumGrayContrast(o.MinimumGrayContrast);
+  }
+  if (o.SaturationLevel >= -1)
+  {
+    decoder->SetSaturationLevel(o.SaturationLevel);
+  }
 }
 
 // One description (a stack or a sequence, --spec) to a .vti (one frame) or a .pvd.
 void DecodeOne(const DecodeOptions& o)
 {
-  const std::string& spec = o.Spec;
-  const std::string& directory = o.Patterns;
-  const std::string& calibration = o.Calibration;
   const std::string& out = o.Out;
-  const std::string& preview = o.Preview;
-  const int frame = o.Frame;
   // The camera images, their description and the calibration stay untouched:
   // no output may be one of them or a folder holding them.
-  const std::string images = !directory.empty() ? directory
-    : spec.find('/') == std::string::npos ? "." : spec.substr(0, spec.find_last_of('/'));
-  const std::vector<std::string> inputs{ spec, images, calibration };
-  const bool sequence = out.size() > 4 && out.compare(out.size() - 4, 4, ".pvd") == 0;
+  const std::string images = !o.Patterns.empty() ? o.Patterns
+    : o.Spec.find('/') == std::string::npos ? "." : o.Spec.substr(0, o.Spec.find_last_of('/'));
+  const std::vector<std::string> inputs{ o.Spec, images, o.Calibration };
+  const bool sequence = HasExtension(out, ".pvd");
   CheckOutputAgainstInputs(out, inputs);
-  if (sequence)
+  if (!o.Preview.empty())
   {
-    CheckOutputAgainstInputs(out.substr(0, out.size() - 4), inputs);
-  }
-  if (!preview.empty())
-  {
-    CheckOutputAgainstInputs(preview, inputs);
-    if (preview == out)
+    CheckOutputAgainstInputs(o.Preview, inputs);
+    if (o.Preview == out)
     {
-      throw CommandError("--preview '" + preview + "' is the output itself");
+      throw CommandError("--preview '" + o.Preview + "' is the output itself");
     }
-    // Checked before decoding: a preview that cannot be written must not
-    // fail the command after the output is there.
-    if (preview.size() < 4 || preview.compare(preview.size() - 4, 4, ".png") != 0)
-    {
-      throw CommandError("--preview '" + preview + "' must end in .png");
-    }
-    if (!vtksys::SystemTools::FileIsDirectory(ParentFolder(preview)))
-    {
-      throw CommandError("--preview '" + preview + "': the folder " + ParentFolder(preview) + " does not exist");
-    }
+    CheckProjectorPreviewFile(o.Preview);
   }
   vtkNew<vtkPhaseShiftReader> reader;
   ObserveErrors(reader);
-  reader->SetDescriptionFileName(spec.c_str());
-  reader->SetDirectory(directory.c_str());
-  reader->SetCalibrationFileName(calibration.c_str());
-  reader->SetChannel(ChannelCode(o.Channel));
-  if (o.MinimumModulation >= 0)
-  {
-    reader->SetMinimumModulation(o.MinimumModulation);
-  }
-  if (o.MinimumGrayContrast >= 0)
-  {
-    reader->SetMinimumGrayContrast(o.MinimumGrayContrast);
-  }
-  if (o.SaturationLevel >= -1)
-  {
-    reader->SetSaturationLevel(o.SaturationLevel);
-  }
+  reader->SetDescriptionFileName(o.Spec.c_str());
+  reader->SetDirectory(o.Patterns.c_str());
+  reader->SetCalibrationFileName(o.Calibration.c_str());
+  SetDecoding(reader.GetPointer(), o);
   if (!o.KnownPoint.empty())
   {
-    if (o.KnownPoint.size() < 3 || o.KnownPoint.size() > 4 || o.KnownPoint[0] < 0 || o.KnownPoint[1] < 0)
+    if (o.KnownPoint[0] < 0 || o.KnownPoint[1] < 0) // 3 or 4 numbers: the option's own check
     {
       throw CommandError("--known-point takes COLUMN,ROW,X[,Y]: a camera pixel (row 0 at the top) and the projector "
                          "coordinates it shows");
@@ -146,15 +110,15 @@ void DecodeOne(const DecodeOptions& o)
     Say(std::string("[decode] ") + reader->GetUnlistedImages());
   }
   const int frames = reader->GetNumberOfFrames();
-  if (!sequence && (out.size() < 4 || out.compare(out.size() - 4, 4, ".vti") != 0))
+  if (!sequence && !HasExtension(out, ".vti"))
   {
     throw CommandError("--out '" + out + "' must end in .vti (one frame) or .pvd (a sequence)");
   }
-  if (frame < 0 || frame >= frames)
+  if (o.Frame < 0 || o.Frame >= frames)
   {
-    throw CommandError("--frame " + std::to_string(frame) + ": " + spec + " has frames 0 to " + std::to_string(frames - 1));
+    throw CommandError("--frame " + std::to_string(o.Frame) + ": " + o.Spec + " has frames 0 to " + std::to_string(frames - 1));
   }
-  ProgressReporter progress("decoding " + directory);
+  ProgressReporter progress("decoding " + o.Patterns);
   std::string summary;
   if (sequence)
   {
@@ -183,14 +147,14 @@ void DecodeOne(const DecodeOptions& o)
     {
       progress.Observe(reader);
     }
-    reader->UpdateTimeStep(frame / reader->GetFrameRate());
+    reader->UpdateTimeStep(o.Frame / reader->GetFrameRate());
     progress.Finish();
     vtkImageData* decoded = reader->GetOutput();
     if (!std::string(reader->GetErrorMessage()).empty() || decoded->GetNumberOfPoints() == 0)
     {
       throw CommandError(reader->GetErrorMessage());
     }
-    if (!reader->GetDroppedFrames().empty() && reader->GetDroppedFrames().back().first == frame)
+    if (!reader->GetDroppedFrames().empty() && reader->GetDroppedFrames().back().first == o.Frame)
     {
       throw CommandError(reader->GetDroppedFrames().back().second);
     }
@@ -198,43 +162,21 @@ void DecodeOne(const DecodeOptions& o)
     WriteScanFrame(decoded, atomic.GetTemporaryPath());
     atomic.Commit();
     const int* d = decoded->GetDimensions();
-    summary = std::to_string(d[0]) + "x" + std::to_string(d[1]) + " pixels, " + std::to_string(CountValid(decoded)) + " valid";
+    summary = std::to_string(d[0]) + "x" + std::to_string(d[1]) + " pixels, " + std::to_string(CountValidPixels(decoded)) + " valid";
   }
-  if (!preview.empty())
+  if (!o.Preview.empty())
   {
-    vtkNew<vtkProjectorCoordinatePreview> picture;
-    ObserveErrors(picture);
-    picture->SetInputData(reader->GetOutput());
-    picture->Update();
-    if (*picture->GetErrorMessage())
-    {
-      throw CommandError(picture->GetErrorMessage());
-    }
-    AtomicFile atomic(preview);
-    vtkNew<vtkPNGWriter> writer;
-    writer->SetInputConnection(picture->GetOutputPort());
-    writer->SetFileName(atomic.GetTemporaryPath().c_str());
-    writer->Write();
-    atomic.Commit();
+    WriteProjectorPreview(reader->GetOutput(), o.Preview);
   }
-  for (int axis = 0; axis < 2; ++axis)
+  for (int i = 0; i < reader->GetNumberOfWarnings(); ++i)
   {
-    if (reader->GetDisagreeingShare(axis) > vtkPhaseShiftReader::GetDisagreementWarningShare())
-    {
-      Say(std::string("[decode] the ") + (axis == 0 ? "x" : "y") + " fringe sets disagree at " +
-        Fixed(100.0 * reader->GetDisagreeingShare(axis), 1) +
-        " % of the pixels (is a set's sign or shift wrong in the description?); those pixels are invalid");
-    }
-    if (reader->GetRelative(axis))
-    {
-      Say(std::string("[decode] fringes without code, unwrapped spatially: the ") + (axis == 0 ? "x" : "y") +
-        " coordinates are relative (each region up to a whole number of periods, the largest holding " +
-        Fixed(100.0 * reader->GetLargestRegionShare(axis), 1) +
-        " % of the valid pixels; RegionX/RegionY label them)" + (calibration.empty() ? "" : " and not triangulated") +
-        "; --known-point COLUMN,ROW,X[,Y] makes the region of that pixel absolute");
-    }
+    Say("[decode] " + reader->GetWarning(i));
   }
-  Say("decoded " + summary + (calibration.empty() ? "" : ", triangulated") + ", to " + out);
+  if (reader->GetRelative(0) || reader->GetRelative(1))
+  {
+    Say("[decode] --known-point COLUMN,ROW,X[,Y] gives the known point");
+  }
+  Say("decoded " + summary + (o.Calibration.empty() ? "" : ", triangulated") + ", to " + out);
 }
 
 // Every sequence of a corpus (vtkCorpusDecoding), with the options given.
@@ -249,19 +191,7 @@ void DecodeCorpus(const DecodeOptions& o)
   ObserveErrors(decoding);
   decoding->SetCorpus(corpus.c_str());
   decoding->SetCalibrationFileName(o.Calibration.c_str());
-  decoding->SetChannel(ChannelCode(o.Channel));
-  if (o.MinimumModulation >= 0)
-  {
-    decoding->SetMinimumModulation(o.MinimumModulation);
-  }
-  if (o.MinimumGrayContrast >= 0)
-  {
-    decoding->SetMinimumGrayContrast(o.MinimumGrayContrast);
-  }
-  if (o.SaturationLevel >= -1)
-  {
-    decoding->SetSaturationLevel(o.SaturationLevel);
-  }
+  SetDecoding(decoding.GetPointer(), o);
   ProgressReporter progress("decoding " + corpus);
   progress.Observe(decoding);
   const bool ok = decoding->Run();
@@ -306,16 +236,11 @@ void RunDecode(const DecodeOptions& o)
 }
 } // namespace
 
-void RunDecodeCorpus(const std::string& corpus)
+void RunDecodeDemo(const std::string& corpus)
 {
   DecodeOptions o;
   o.Patterns = corpus;
   DecodeCorpus(o);
-}
-
-void RunDecodeDemo(const std::string& corpus)
-{
-  RunDecodeCorpus(corpus);
   vtkNew<vtkScanAccuracy> accuracy;
   accuracy->SetCorpus(corpus.c_str());
   ObserveErrors(accuracy);

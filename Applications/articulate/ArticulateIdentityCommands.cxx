@@ -71,7 +71,7 @@ struct IdentityModelOptions
 
 void RunIdentityModel(const IdentityModelOptions& o)
 {
-  if (o.Out.size() < 4 || o.Out.substr(o.Out.size() - 4) != ".vtp")
+  if (!HasExtension(o.Out, ".vtp"))
   {
     throw CommandError("--out '" + o.Out + "' is not a .vtp file (the identity model and its .json side file)");
   }

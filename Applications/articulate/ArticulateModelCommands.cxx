@@ -32,7 +32,8 @@ struct ModelOptions
   int Components = 50;
   std::string Region = "mouth";
   int TrainEvery = 1;
-  std::string Method;
+  std::string Method = "automatic";
+  double MemoryLimit = -1.0; // MB; below 0: vtkCorpusModel's default
   bool Force = false;
   bool Mpi = false;
   int Jobs = 0;
@@ -64,9 +65,10 @@ struct MPISession
 
 double RunModel(const ModelOptions& o)
 {
-  if (!o.Method.empty() && o.Method != "gram" && o.Method != "randomized")
+  const int method = vtkCorpusModel::GetMethodFromName(o.Method);
+  if (method < 0)
   {
-    throw CommandError("--method '" + o.Method + "' is not gram or randomized");
+    throw CommandError("--method '" + o.Method + "' is not automatic, gram, randomized or streamed");
   }
   if (o.Region != "mouth" && o.Region != "face" && !Exists(o.Region))
   {
@@ -83,9 +85,11 @@ double RunModel(const ModelOptions& o)
   model->SetNumberOfComponents(o.Components);
   model->SetRegion(o.Region.c_str());
   model->SetTrainEvery(o.TrainEvery);
-  model->SetMethod(o.Method == "gram" ? vtkCorpusModel::GRAM
-      : o.Method == "randomized"      ? vtkCorpusModel::RANDOMIZED
-                                      : vtkCorpusModel::AUTOMATIC);
+  model->SetMethod(method);
+  if (o.MemoryLimit >= 0)
+  {
+    model->SetMemoryLimit(o.MemoryLimit);
+  }
   model->SetForce(o.Force);
   model->SetCommandLine(o.CommandLine.c_str());
   model->SetController(mpi.Controller);
@@ -119,7 +123,7 @@ double RunModel(const ModelOptions& o)
     " frames of " + std::to_string(model->GetNumberOfSequences()) + " sequences" +
     (o.Mpi ? " on " + std::to_string(mpi.Controller->GetNumberOfProcesses()) + " ranks" : std::string()) + " (" +
     std::to_string(model->GetNumberOfFlaggedFrames()) + " flagged frames left out; " +
-    (std::string(model->GetUsedMethod()) == "gram" ? "Gram" : "randomized") + " SVD), region " + o.Region + ": " +
+    (std::string(model->GetUsedMethod()) == "gram" ? std::string("Gram") : model->GetUsedMethod()) + " SVD), region " + o.Region + ": " +
     std::to_string(model->GetNumberOfRegionVertices()) + " of " + std::to_string(model->GetModel()->GetNumberOfPoints()) +
     " vertices; the first " + std::to_string(shown) + " components hold " +
     std::to_string(static_cast<int>(std::round(100.0 * held / field->GetArray("TotalVariance")->GetTuple1(0)))) +
@@ -186,7 +190,16 @@ void AddModelCommands(CLI::App& app, std::vector<Command>& commands)
     "mouth (the lips and jaw, found from their motion), face (plain PCA) or a .vtp with per-vertex Region weights")
     ->capture_default_str();
   m->add_option("--train-every", o->TrainEvery, "Train on every n-th frame (thesis: 10)")->capture_default_str()->check(CLI::Range(1, 100000));
-  m->add_option("--method", o->Method, "gram (exact) or randomized SVD (default: gram up to 1000 training frames)");
+  vtkNew<vtkCorpusModel> defaults;
+  m->add_option("--method", o->Method,
+     "automatic, gram (exact), randomized, or streamed (randomized, the frames read again on every pass; memory "
+     "independent of the corpus's length); automatic: gram up to " + std::to_string(vtkCorpusModel::GramLimit) +
+       " training frames, then randomized, streamed beyond --memory")
+    ->capture_default_str();
+  m->add_option("--memory", o->MemoryLimit,
+     "MB the training frames may take in memory before automatic or randomized streams them (default " +
+       Fixed(defaults->GetMemoryLimit(), 0) + "; 0: no limit)")
+    ->check(CLI::Range(0.0, 1e9));
   m->add_flag("--force", o->Force, "Replace an output folder that articulate did not write");
   m->add_option("--jobs", o->Jobs, "Threads of the weighted PCA's products (vtkSMPTools; default: every core)")
     ->check(CLI::Range(1, 256));

@@ -14,11 +14,13 @@ vtk_module_add_module(Articulate::Acquisition
   CLASSES ${classes}
   SOURCES
     ImageFile.cxx
+    ProjectorPreviewFile.cxx
     ScanFrameFile.cxx
     ScannerCalibrationFit.cxx
     StructuredLightDecoding.cxx
   NOWRAP_HEADERS
     ImageFile.h
+    ProjectorPreviewFile.h
     ScanFrameFile.h
     ScannerCalibrationFit.h
     StructuredLightDecoding.h)

@@ -1,6 +1,9 @@
 #include "ScanFrameFile.h"
 
+#include "ArticulateArrayNames.h"
+#include "vtkDataArray.h"
 #include "vtkImageData.h"
+#include "vtkPointData.h"
 #include "vtkNew.h"
 #include "vtkXMLImageDataWriter.h"
 
@@ -23,5 +26,16 @@ void WriteScanFrame(vtkImageData* frame, const std::string& file)
   {
     throw std::runtime_error(file + ": cannot write (disk full?)");
   }
+}
+
+long CountValidPixels(vtkImageData* frame)
+{
+  vtkDataArray* valid = frame->GetPointData()->GetArray(names::Valid);
+  long count = 0;
+  for (vtkIdType k = 0; valid && k < valid->GetNumberOfTuples(); ++k)
+  {
+    count += valid->GetTuple1(k) != 0;
+  }
+  return count;
 }
 }

@@ -24,6 +24,9 @@ namespace articulate
 /// through AtomicFile). Throws std::runtime_error "FILE: cannot write (disk
 /// full?)".
 ARTICULATEACQUISITION_EXPORT void WriteScanFrame(vtkImageData* frame, const std::string& file);
+
+/// The pixels of `frame` whose `Valid` is not 0 (0 without the array).
+ARTICULATEACQUISITION_EXPORT long CountValidPixels(vtkImageData* frame);
 }
 
 #endif

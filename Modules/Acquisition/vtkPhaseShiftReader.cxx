@@ -23,6 +23,7 @@
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <fstream>
 #include <set>
 
@@ -43,6 +44,14 @@ vtkPhaseShiftReader::vtkPhaseShiftReader()
 
 namespace
 {
+// A share as a percentage with one decimal, for the warnings.
+std::string Percent(double share)
+{
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.1f", 100.0 * share);
+  return text;
+}
+
 std::string Folder(const std::string& file)
 {
   const std::size_t slash = file.find_last_of('/');
@@ -318,9 +327,9 @@ void vtkPhaseShiftReader::DecodeFrame(int f)
       {
         if (decoded->Disagreeing[axis] > DisagreementWarning)
         {
-          vtkWarningMacro(<< "frame " << frame << ": the " << (axis == 0 ? "x" : "y") << " fringe sets disagree at "
-                          << 100.0 * decoded->Disagreeing[axis]
-                          << " % of the pixels (is a set's sign or shift wrong in the description?); those are invalid");
+          this->Warn(frame, std::string("the ") + (axis == 0 ? "x" : "y") + " fringe sets disagree at " +
+              Percent(decoded->Disagreeing[axis]) +
+              " % of the pixels (is a set's sign or shift wrong in the description?); those pixels are invalid");
         }
       }
       // Nothing decodes: black (no light), saturated or unpatterned images.
@@ -351,8 +360,9 @@ void vtkPhaseShiftReader::DecodeFrame(int f)
   };
   if (f == this->LastRequested)
   {
-    return;
+    return; // its Warnings stand
   }
+  this->Warnings.clear();
   auto isAbsolute = [&description](int frame) {
     const auto d = description.SelectFrame(frame);
     bool absolute = !d.Images.empty();
@@ -535,8 +545,8 @@ void vtkPhaseShiftReader::ResolveRelative(articulate::DecodedStack& decoded, int
         const double kept = articulate::ResolveRelativeAxis(decoded, axis, pixel, this->KnownPointProjector[axis]);
         if (kept < 0.99)
         {
-          vtkWarningMacro(<< "frame " << frame << ": the known point makes " << 100.0 * kept << " % of the " << name
-                          << " coordinates absolute; the other regions, whose offsets nothing tells, are invalid");
+          this->Warn(frame, "the known point makes " + Percent(kept) + " % of the " + name +
+              " coordinates absolute; the other regions, whose offsets nothing tells, are invalid");
         }
       }
       catch (const std::invalid_argument& e)
@@ -550,12 +560,32 @@ void vtkPhaseShiftReader::ResolveRelative(articulate::DecodedStack& decoded, int
   }
   if (!relative.empty())
   {
-    vtkWarningMacro(<< "frame " << frame << ": fringes without code, unwrapped spatially: the " << relative
-                    << " coordinates are relative (each region up to a whole number of periods; the largest holds "
-                    << 100.0 * articulate::LargestRegionShare(decoded, relative[0] == 'x' ? 0 : 1)
-                    << " % of the valid pixels); give a known point (KnownPointPixel, KnownPointProjector) to make "
-                       "them absolute");
+    this->Warn(frame, "fringes without code, unwrapped spatially: the " + relative +
+        " coordinates are relative (each region up to a whole number of periods, the largest holding " +
+        Percent(articulate::LargestRegionShare(decoded, relative[0] == 'x' ? 0 : 1)) +
+        " % of the valid pixels; RegionX/RegionY label them)" +
+        (this->CalibrationFileName.empty() ? "" : " and not triangulated") +
+        "; a known point (KnownPointPixel, KnownPointProjector) makes the region of that pixel absolute");
   }
+}
+
+void vtkPhaseShiftReader::Warn(int frame, const std::string& message)
+{
+  this->Warnings.push_back(message);
+  vtkWarningMacro(<< "frame " << frame << ": " << message);
+}
+
+int vtkPhaseShiftReader::GetChannelFromName(const std::string& name)
+{
+  const char* names[] = { "luminance", "red", "green", "blue" };
+  for (int channel = LUMINANCE; channel <= BLUE; ++channel)
+  {
+    if (name == names[channel])
+    {
+      return channel;
+    }
+  }
+  return -1;
 }
 
 double vtkPhaseShiftReader::GetDisagreementWarningShare()

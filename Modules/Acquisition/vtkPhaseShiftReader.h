@@ -103,6 +103,8 @@ public:
   };
   vtkSetClampMacro(Channel, int, LUMINANCE, BLUE);
   vtkGetMacro(Channel, int);
+  /// The channel of a name ("luminance", "red", "green", "blue"), -1 for any other.
+  static int GetChannelFromName(const std::string& name);
   ///@}
 
   ///@{
@@ -143,6 +145,12 @@ public:
   /// which that is warned of (a wrong description rather than noise).
   double GetDisagreeingShare(int axis) const;
   static double GetDisagreementWarningShare();
+  /// The warnings of the last update, one line each (also sent as VTK
+  /// warnings with the frame's number): fringe sets that disagree beyond
+  /// that share, coordinates left relative, a known point that leaves
+  /// regions out.
+  int GetNumberOfWarnings() const { return static_cast<int>(this->Warnings.size()); }
+  std::string GetWarning(int i) const { return this->Warnings.at(static_cast<std::size_t>(i)); }
   ///@}
 
   ///@{
@@ -183,6 +191,8 @@ protected:
   void DecodeFrame(int f);
   /// A spatially unwrapped frame's offsets from the known point, or the warning that it is relative.
   void ResolveRelative(articulate::DecodedStack& decoded, int frame);
+  /// One of the last update's Warnings.
+  void Warn(int frame, const std::string& message);
 
   std::string DescriptionFileName;
   std::string Directory;
@@ -198,6 +208,7 @@ protected:
   std::string UnlistedImages;
   std::string ErrorMessage;
   std::vector<std::pair<int, std::string>> DroppedFrames;
+  std::vector<std::string> Warnings;
 
   // What RequestInformation read; the last frame decoded (kept for tracking).
   std::unique_ptr<articulate::PatternDescription> Description;

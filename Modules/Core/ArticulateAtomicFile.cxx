@@ -154,6 +154,11 @@ std::string ParentFolder(const std::string& path)
   return slash == std::string::npos ? "." : slash == 0 ? "/" : p.substr(0, slash);
 }
 
+bool HasExtension(const std::string& path, const std::string& extension)
+{
+  return path.size() > extension.size() && path.compare(path.size() - extension.size(), extension.size(), extension) == 0;
+}
+
 std::string LastPathPart(const std::string& path)
 {
   const std::string p = WithoutTrailingSlashes(path);
@@ -387,6 +392,10 @@ void TemporaryFolder::Commit()
 
 void CheckOutputAgainstInputs(const std::string& output, const std::vector<std::string>& inputs)
 {
+  if (HasExtension(output, ".pvd"))
+  {
+    CheckOutputAgainstInputs(output.substr(0, output.size() - 4), inputs);
+  }
   const std::string out = ResolvedPath(output);
   for (const std::string& input : inputs)
   {

@@ -49,6 +49,8 @@ ARTICULATECORE_EXPORT void MakeDirectories(const std::string& path);
 ARTICULATECORE_EXPORT std::string ParentFolder(const std::string& path);
 /// A path's last part ("a/b/" -> "b").
 ARTICULATECORE_EXPORT std::string LastPathPart(const std::string& path);
+/// Whether a path ends in `extension` (".pvd"), case as given, and has a name before it.
+ARTICULATECORE_EXPORT bool HasExtension(const std::string& path, const std::string& extension);
 
 /// Removes a folder and everything in it (no error when it does not exist).
 ARTICULATECORE_EXPORT void RemoveDirectory(const std::string& path);
@@ -133,7 +135,9 @@ private:
  * Throws std::runtime_error "OUTPUT: is the input INPUT" or "OUTPUT: the
  * output folder would hold the input INPUT" when an output is one of the
  * inputs or a folder that contains one (paths compared after resolving `.`,
- * `..` and symbolic links). Empty inputs are skipped.
+ * `..` and symbolic links). Empty inputs are skipped. A `.pvd` output stands
+ * for its frame folder too (the name without `.pvd`, which the toolkit's
+ * sequence writers fill), checked first.
  */
 ARTICULATECORE_EXPORT void CheckOutputAgainstInputs(
   const std::string& output, const std::vector<std::string>& inputs);

@@ -1,6 +1,9 @@
 #include "ArticulateImageFiles.h"
 
+#include "ArticulateAtomicFile.h"
 #include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPNGWriter.h"
 #include "vtkPointData.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnsignedShortArray.h"
@@ -252,5 +255,20 @@ vtkSmartPointer<vtkImageData> ReadPNGImage(const std::string& file)
   image->SetDimensions(static_cast<int>(d.Width), static_cast<int>(d.Height), 1);
   image->GetPointData()->SetScalars(scalars);
   return image;
+}
+void WritePNGImage(vtkImageData* image, const std::string& file)
+{
+  AtomicFile atomic(file);
+  vtkNew<vtkImageData> copy; // the writer must not keep or re-execute the caller's pipeline
+  copy->ShallowCopy(image);
+  vtkNew<vtkPNGWriter> png;
+  png->SetInputData(copy);
+  png->SetFileName(atomic.GetTemporaryPath().c_str());
+  png->Write();
+  if (png->GetErrorCode() != 0)
+  {
+    throw std::runtime_error(file + ": cannot write (disk full?)");
+  }
+  atomic.Commit();
 }
 } // namespace articulate

@@ -46,6 +46,12 @@ ARTICULATECORE_EXPORT void CheckPNGFile(const std::string& file);
  * data can hold is refused before memory is taken for it.
  */
 ARTICULATECORE_EXPORT vtkSmartPointer<vtkImageData> ReadPNGImage(const std::string& file);
+
+/// Writes an image (unsigned char or short, 1-4 components) as a PNG
+/// through vtkPNGWriter; the file appears whole or not at all
+/// (ArticulateAtomicFile.h). Throws std::runtime_error "FILE: cannot write
+/// (disk full?)".
+ARTICULATECORE_EXPORT void WritePNGImage(vtkImageData* image, const std::string& file);
 } // namespace articulate
 
 #endif

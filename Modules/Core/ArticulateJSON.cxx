@@ -173,6 +173,21 @@ std::string Object::String(const std::string& key) const
   return v.get<std::string>();
 }
 
+int Object::FormatVersion(const std::string& format, int newestVersion) const
+{
+  const std::string found = this->String("format");
+  if (found != format)
+  {
+    this->Fail("format", "is '" + found + "', expected '" + format + "'");
+  }
+  const long long version = this->Integer("version", 1, 1);
+  if (version > newestVersion)
+  {
+    this->Fail("version", "is newer than this reader (" + std::to_string(newestVersion) + ")");
+  }
+  return static_cast<int>(version);
+}
+
 std::string Object::String(const std::string& key, const std::string& fallback) const
 {
   return this->Has(key) ? this->String(key) : fallback;

@@ -57,6 +57,9 @@ public:
   std::vector<Object> Children(const std::string& key) const;
   /// Members not in `known`, to carry through a read/write round trip.
   Value Others(const std::vector<std::string>& known) const;
+  /// A file's header: "format" must be `format` and "version" (default 1)
+  /// at most `newestVersion`, which this reader knows; the version read.
+  int FormatVersion(const std::string& format, int newestVersion) const;
 
   [[noreturn]] void Fail(const std::string& key, const std::string& what) const;
   const Value& Get() const { return *this->Data; }

@@ -69,15 +69,7 @@ bool vtkCorpusManifest::Read(const std::string& fileName)
   {
     const auto value = articulate::json::ReadFile(fileName);
     Object root(value, fileName, "");
-    const std::string format = root.String("format");
-    if (format != FormatName)
-    {
-      root.Fail("format", "is '" + format + "', expected '" + FormatName + "'");
-    }
-    if (root.Integer("version", 1, FormatVersion) > FormatVersion)
-    {
-      root.Fail("version", "is newer than this reader (" + std::to_string(FormatVersion) + ")");
-    }
+    root.FormatVersion(FormatName, FormatVersion);
     auto internals = std::make_unique<vtkInternals>();
     const std::string name = root.String("name", "corpus");
     const std::string units = root.String("units", "mm");

@@ -23,15 +23,7 @@ bool vtkScannerCalibration::Read(const std::string& fileName)
   {
     const auto value = articulate::json::ReadFile(fileName);
     Object root(value, fileName, "");
-    const std::string format = root.String("format");
-    if (format != FormatName)
-    {
-      root.Fail("format", "is '" + format + "', expected '" + FormatName + "'");
-    }
-    if (root.Integer("version", 1, FormatVersion) > FormatVersion)
-    {
-      root.Fail("version", "is newer than this reader (" + std::to_string(FormatVersion) + ")");
-    }
+    root.FormatVersion(FormatName, FormatVersion);
     c->Units = root.String("units", "mm");
     const Object camera = root.Child("camera");
     c->CameraSize[0] = camera.Bounded("width", 1, articulate::json::MaximumImageSide);

@@ -49,7 +49,7 @@ bool vtkBlendshapeCurveWriter::Write()
         curves(r, static_cast<Eigen::Index>(c)) = column->GetTuple1(r);
       }
     }
-    const bool csv = this->FileName.size() >= 4 && this->FileName.compare(this->FileName.size() - 4, 4, ".csv") == 0;
+    const bool csv = articulate::HasExtension(this->FileName, ".csv");
     WriteFileAtomically(this->FileName, csv ? blendshapes::ToLiveLinkCSV(times, curves, this->FramesPerSecond)
                                             : blendshapes::ToJSON(times, curves, this->FramesPerSecond));
   }) != 0;

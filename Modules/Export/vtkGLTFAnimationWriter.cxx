@@ -119,7 +119,7 @@ bool vtkGLTFAnimationWriter::Write()
     {
       throw std::runtime_error("vtkGLTFAnimationWriter: no model (input 0) or no FileName");
     }
-    if (this->FileName.size() < 4 || this->FileName.compare(this->FileName.size() - 4, 4, ".glb") != 0)
+    if (!articulate::HasExtension(this->FileName, ".glb"))
     {
       throw std::runtime_error(this->FileName + ": a binary glTF file ends in .glb");
     }

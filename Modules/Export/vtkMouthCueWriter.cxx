@@ -38,7 +38,7 @@ bool vtkMouthCueWriter::Write()
       throw std::runtime_error(this->FileName + ": no phoneme segments to write cues for");
     }
     const std::vector<cues::MouthCue> cues = cues::CuesOf(segments, this->Duration, this->ShortestCue);
-    const bool json = this->FileName.size() >= 5 && this->FileName.compare(this->FileName.size() - 5, 5, ".json") == 0;
+    const bool json = articulate::HasExtension(this->FileName, ".json");
     const double duration = cues.empty() ? this->Duration : cues.back().End;
     WriteFileAtomically(this->FileName, json ? cues::ToJSON(cues, this->SoundFile, duration) : cues::ToTSV(cues));
     this->NumberOfCues = static_cast<int>(cues.size());

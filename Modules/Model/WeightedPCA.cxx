@@ -102,11 +102,106 @@ ReducedSVD GramSVD(RankCommunicator& ranks, const Eigen::MatrixXd& x, Eigen::Ind
   return r;
 }
 
+// The centred reduced matrix X~ (this rank's columns) held in memory: its
+// products with a sketch, shared among threads.
+class HeldReducedMatrix
+{
+public:
+  explicit HeldReducedMatrix(const Eigen::MatrixXd& x)
+    : X(x)
+  {
+  }
+  Eigen::Index GetNumberOfRows() const { return this->X.rows(); }
+  Eigen::Index GetNumberOfColumns() const { return this->X.cols(); }
+  /// y = X~ b, b holding one row per column of X~.
+  void Times(const Eigen::MatrixXd& b, Eigen::MatrixXd& y) { ParallelProduct(this->X, b, y); }
+  /// z = X~^T q.
+  void TransposeTimes(const Eigen::MatrixXd& q, Eigen::MatrixXd& z) { ParallelTransposeProduct(this->X, q, z); }
+
+private:
+  const Eigen::MatrixXd& X;
+};
+
+// X~ read again from the source on every product, ReadBlock vectors at a
+// time: memory of one block whatever the number of frames. It also sums the
+// squares of X~'s entries over each pass (the region's variance).
+class StreamedReducedMatrix
+{
+public:
+  StreamedReducedMatrix(ShapeVectorSource& source, const WeightedPCABasis& basis, const WeightedPCAOptions& options)
+    : Source(source)
+    , Basis(basis)
+    , Options(options)
+    , CentredMean(basis.Reduce(basis.Mean))
+  {
+  }
+  Eigen::Index GetNumberOfRows() const { return this->CentredMean.size(); }
+  Eigen::Index GetNumberOfColumns() { return this->Source.GetNumberOfVectors(); }
+  void Times(const Eigen::MatrixXd& b, Eigen::MatrixXd& y)
+  {
+    y = Eigen::MatrixXd::Zero(this->GetNumberOfRows(), b.cols());
+    Eigen::MatrixXd product;
+    this->ForEachBlock([&](Eigen::Index first, const Eigen::MatrixXd& block) {
+      ParallelProduct(block, b.middleRows(first, block.cols()), product);
+      y += product;
+    });
+  }
+  void TransposeTimes(const Eigen::MatrixXd& q, Eigen::MatrixXd& z)
+  {
+    z.resize(this->GetNumberOfColumns(), q.cols());
+    Eigen::MatrixXd product;
+    this->ForEachBlock([&](Eigen::Index first, const Eigen::MatrixXd& block) {
+      ParallelTransposeProduct(block, q, product);
+      z.middleRows(first, block.cols()) = product;
+    });
+  }
+  /// The sum of squares of X~'s entries, over the last pass.
+  double GetSquaredNorm() const { return this->SquaredNorm; }
+
+private:
+  template <typename Visit>
+  void ForEachBlock(Visit visit)
+  {
+    const Eigen::Index columns = this->GetNumberOfColumns();
+    const Eigen::Index dimension = this->Source.GetDimension();
+    Eigen::VectorXd shape(dimension);
+    Eigen::MatrixXd block;
+    this->SquaredNorm = 0.0;
+    for (Eigen::Index first = 0; first < columns; first += ReadBlock)
+    {
+      const Eigen::Index count = std::min(ReadBlock, columns - first);
+      block.resize(this->GetNumberOfRows(), count);
+      for (Eigen::Index j = 0; j < count; ++j)
+      {
+        this->Source.Read(first + j, shape);
+        block.col(j) = this->Basis.Reduce(shape - this->Basis.Mean);
+      }
+      this->SquaredNorm += block.squaredNorm();
+      visit(first, block);
+      ++this->Blocks;
+      const double passes = 2.0 * this->Options.PowerIterations + 2.0;
+      const double blocksPerPass = std::ceil(static_cast<double>(columns) / ReadBlock);
+      Report(this->Options, 0.1 + 0.45 * this->Blocks / (passes * std::max(1.0, blocksPerPass)));
+    }
+  }
+
+  ShapeVectorSource& Source;
+  const WeightedPCABasis& Basis;
+  const WeightedPCAOptions& Options;
+  Eigen::VectorXd CentredMean;
+  double SquaredNorm = 0.0;
+  long Blocks = 0;
+};
+
+// Halko, Martinsson and Tropp's Algorithm 4.4 on X~ (m columns in all, this
+// rank's from column `offset`), through its products alone.
+template <typename ReducedMatrix>
 ReducedSVD RandomizedSVD(
-  RankCommunicator& ranks, const Eigen::MatrixXd& x, Eigen::Index l, Eigen::Index m, Eigen::Index offset,
+  RankCommunicator& ranks, ReducedMatrix& x, Eigen::Index l, Eigen::Index m, Eigen::Index offset,
   const WeightedPCAOptions& options)
 {
-  const Eigen::Index k = std::min<Eigen::Index>(std::min(m, x.rows()), l + std::max(0, options.Oversampling));
+  const Eigen::Index k = std::min<Eigen::Index>(std::min(m, x.GetNumberOfRows()), l + std::max(0, options.Oversampling));
+  const Eigen::Index columns = x.GetNumberOfColumns();
   // The whole sketch from the seed on every rank, each taking its own rows:
   // the same sketch as one process's.
   std::mt19937_64 random(options.Seed);
@@ -117,21 +212,21 @@ ReducedSVD RandomizedSVD(
     omega.data()[j] = gaussian(random);
   }
   Eigen::MatrixXd y, z;
-  ParallelProduct(x, omega.middleRows(offset, x.cols()), y);
+  x.Times(omega.middleRows(offset, columns), y);
   ranks.SumAll(y.data(), static_cast<std::size_t>(y.size()));
   Eigen::MatrixXd q = Orthonormalized(y);
   for (int i = 0; i < options.PowerIterations; ++i)
   {
     // Re-orthonormalized at each half step (Halko et al. Algorithm 4.4): the
     // powers of X~ X~^T would otherwise lose the smaller directions to rounding.
-    ParallelTransposeProduct(x, q, z);
+    x.TransposeTimes(q, z);
     z = Orthonormalized(ranks.GetSize() > 1 ? GatherRows(ranks, z) : z);
-    ParallelProduct(x, z.middleRows(offset, x.cols()), y);
+    x.Times(z.middleRows(offset, columns), y);
     ranks.SumAll(y.data(), static_cast<std::size_t>(y.size()));
     q = Orthonormalized(y);
   }
   Eigen::MatrixXd bt; // B^T = X~^T Q, m x k
-  ParallelTransposeProduct(x, q, bt);
+  x.TransposeTimes(q, bt);
   if (ranks.GetSize() > 1)
   {
     bt = GatherRows(ranks, bt);
@@ -139,7 +234,7 @@ ReducedSVD RandomizedSVD(
   Eigen::BDCSVD<Eigen::MatrixXd> svd(bt, Eigen::ComputeThinU | Eigen::ComputeThinV);
   ReducedSVD r;
   r.W = svd.singularValues().head(l);
-  r.V = svd.matrixU().leftCols(l).middleRows(offset, x.cols());
+  r.V = svd.matrixU().leftCols(l).middleRows(offset, columns);
   r.U = q * svd.matrixV().leftCols(l);
   return r;
 }
@@ -262,10 +357,18 @@ WeightedPCABasis ComputeWeightedPCA(
       std::to_string(reducedSize) + " components; " + std::to_string(options.Components) + " asked for");
   }
 
-  // Pass 1: the mean, and the reduced vectors (Eq. 8.11's X~ before centring).
-  // A rank that fails here says so before the others wait for it.
+  // Pass 1: the mean, and the reduced vectors (Eq. 8.11's X~ before centring)
+  // unless they are streamed. A rank that fails here says so before the
+  // others wait for it.
+  // Decided alike on every rank (their collective calls must match): on the
+  // mean share of the m vectors.
+  const double heldBytes = 8.0 * static_cast<double>(reducedSize) * static_cast<double>(m) / ranks.GetSize();
+  const bool streamed = options.Method == WeightedPCAOptions::SVDMethod::Streamed ||
+    (options.Method == WeightedPCAOptions::SVDMethod::Randomized && options.HeldMemoryLimit > 0 &&
+      heldBytes > options.HeldMemoryLimit);
+  basis.Streamed = streamed;
   Eigen::VectorXd sum = Eigen::VectorXd::Zero(dimension + 1);
-  Eigen::MatrixXd reduced(reducedSize, local);
+  Eigen::MatrixXd reduced(reducedSize, streamed ? 0 : local);
   Eigen::VectorXd shape(dimension);
   std::string failure;
   try
@@ -278,11 +381,11 @@ WeightedPCABasis ComputeWeightedPCA(
         throw std::runtime_error("training frame " + std::to_string(offset + j) + " has NaN or infinite coordinates");
       }
       sum.head(dimension) += shape;
-      for (Eigen::Index i = 0; i < reducedSize; ++i)
+      for (Eigen::Index i = 0; i < reduced.rows() && !streamed; ++i)
       {
         reduced(i, j) = shape(basis.RegionCoordinates(i)) * basis.RegionWeights(i);
       }
-      Report(options, 0.45 * (j + 1.0) / local);
+      Report(options, (streamed ? 0.1 : 0.45) * (j + 1.0) / local);
     }
   }
   catch (const std::exception& e)
@@ -301,19 +404,32 @@ WeightedPCABasis ComputeWeightedPCA(
   }
   basis.Mean = sum.head(dimension) / static_cast<double>(m);
   basis.NumberOfSamples = m;
-  reduced.colwise() -= basis.Reduce(basis.Mean);
-  double squares = reduced.squaredNorm();
-  ranks.SumAll(&squares, 1);
-  basis.TotalVariance = squares / static_cast<double>(m);
-  if (!(basis.TotalVariance > 0))
-  {
-    throw std::runtime_error("the training frames do not vary over the region: no component to find");
-  }
-
   const Eigen::Index l = options.Components;
-  const ReducedSVD svd = options.Method == WeightedPCAOptions::SVDMethod::Gram
-    ? GramSVD(ranks, reduced, l, offset)
-    : RandomizedSVD(ranks, reduced, l, m, offset, options);
+  ReducedSVD svd;
+  // The region's variance (trace of C~): of the held vectors now, of the
+  // streamed ones from the sketch's passes.
+  auto setVariance = [&](double squares) {
+    ranks.SumAll(&squares, 1);
+    basis.TotalVariance = squares / static_cast<double>(m);
+    if (!(basis.TotalVariance > 0))
+    {
+      throw std::runtime_error("the training frames do not vary over the region: no component to find");
+    }
+  };
+  if (streamed)
+  {
+    StreamedReducedMatrix x(source, basis, options);
+    svd = RandomizedSVD(ranks, x, l, m, offset, options);
+    setVariance(x.GetSquaredNorm());
+  }
+  else
+  {
+    reduced.colwise() -= basis.Reduce(basis.Mean);
+    setVariance(reduced.squaredNorm());
+    HeldReducedMatrix x(reduced);
+    svd = options.Method == WeightedPCAOptions::SVDMethod::Gram ? GramSVD(ranks, reduced, l, offset)
+                                                                : RandomizedSVD(ranks, x, l, m, offset, options);
+  }
   Report(options, 0.55);
   // A component whose singular value is at rounding level has no direction:
   // the data span fewer dimensions than asked for. The Gram matrix squares

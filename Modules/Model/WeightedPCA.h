@@ -23,9 +23,13 @@
  *  - Randomized (Halko, Martinsson and Tropp 2011, Algorithm 4.4 with power
  *    iterations): a Gaussian sketch of l + p columns, q power iterations,
  *    then the small SVD; O(m d~ (l + p)(2q + 2)), for whole corpora.
- * The full vectors are read twice from the source (the mean and the reduced
- * vectors; then Eq. 8.13), never held: memory is 8 m d~ bytes plus the
- * components. Across ranks (WeightedPCAOptions::Communicator) each rank holds
+ *  - Streamed: the randomized SVD with X~ never held, its products formed a
+ *    block of vectors at a time as they are read again from the source:
+ *    2q + 4 passes over the source instead of 2, memory independent of m
+ *    but for the m x (l + p) sketch (a corpus of any length).
+ * Gram and Randomized read the full vectors twice from the source (the mean
+ * and the reduced vectors; then Eq. 8.13), never holding them: memory is
+ * 8 m d~ bytes plus the components. Across ranks (WeightedPCAOptions::Communicator) each rank holds
  * its own vectors' reduced part; the sums of both passes and the sketches of
  * the randomized SVD are reduced over the ranks, and the Gram path gathers
  * the reduced vectors: every rank ends with the model one process would find.
@@ -106,7 +110,8 @@ struct ARTICULATEMODEL_EXPORT WeightedPCAOptions
   enum class SVDMethod
   {
     Gram,      ///< exact: eigendecomposition of X~^T X~
-    Randomized ///< Halko-Martinsson-Tropp sketch with power iterations
+    Randomized, ///< Halko-Martinsson-Tropp sketch with power iterations
+    Streamed    ///< the same, X~ read again from the source on every pass
   };
   /// Components kept (thesis 8.4: the first 50). At most m - 1.
   int Components = 50;
@@ -118,6 +123,9 @@ struct ARTICULATEMODEL_EXPORT WeightedPCAOptions
   int PowerIterations = 2;
   /// Seed of the randomized sketch: the same seed gives the same model.
   unsigned Seed = 1;
+  /// Randomized: the most bytes the held reduced vectors may take on a rank
+  /// (8 m d~); above it they are streamed (SVDMethod::Streamed). 0: no limit.
+  double HeldMemoryLimit = 0.0;
   /// Called with the fraction done (0..1) during the long passes.
   std::function<void(double)> Progress;
   /// The ranks sharing the work (nullptr: this process alone). The source
@@ -139,6 +147,7 @@ struct ARTICULATEMODEL_EXPORT WeightedPCABasis
   Eigen::VectorXd Variances;      ///< w~_k^2 / m (Eq. 8.11)
   double TotalVariance = 0.0;     ///< trace of C~: all the region's variance
   Eigen::Index NumberOfSamples = 0; ///< m
+  bool Streamed = false;            ///< whether X~ was streamed, not held
 
   Eigen::Index GetNumberOfComponents() const { return this->Components.cols(); }
   /// The reduced, weighted vector x~ of a centred vector x.

@@ -337,8 +337,10 @@ bool vtkCorpusModel::Run()
     pca->SetTrainEvery(this->TrainEvery);
     const long training = this->ProjectedFrames / this->TrainEvery;
     const bool randomized = this->Method == RANDOMIZED || (this->Method == AUTOMATIC && training > GramLimit);
-    pca->SetMethod(randomized ? vtkWeightedPCA::RANDOMIZED : vtkWeightedPCA::GRAM);
-    this->UsedMethod = randomized ? "randomized" : "gram";
+    pca->SetMethod(this->Method == STREAMED ? vtkWeightedPCA::STREAMED
+        : randomized                        ? vtkWeightedPCA::RANDOMIZED
+                                            : vtkWeightedPCA::GRAM);
+    pca->SetMemoryLimit(this->MemoryLimit);
     if (this->Region == "face")
     {
       pca->SetRegionToFace();
@@ -357,6 +359,7 @@ bool vtkCorpusModel::Run()
       throw std::runtime_error(corpus + ": " + pca->GetErrorMessage());
     }
     this->TrainingFrames = pca->GetNumberOfTrainingFrames();
+    this->UsedMethod = pca->GetStreamed() ? "streamed" : pca->GetMethod() == vtkWeightedPCA::GRAM ? "gram" : "randomized";
     vtkDataArray* region = pca->GetOutput()->GetPointData()->GetArray(names::Region);
     for (vtkIdType v = 0; region && v < region->GetNumberOfTuples(); ++v)
     {
@@ -439,6 +442,19 @@ void vtkCorpusModel::WriteModelFolder(vtkWeightedPCA* pca,
   this->Coefficients->ShallowCopy(projection->GetOutput());
 }
 
+int vtkCorpusModel::GetMethodFromName(const std::string& name)
+{
+  const char* names[] = { "automatic", "gram", "randomized", "streamed" };
+  for (int method = AUTOMATIC; method <= STREAMED; ++method)
+  {
+    if (name == names[method])
+    {
+      return method;
+    }
+  }
+  return -1;
+}
+
 void vtkCorpusModel::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -448,5 +464,6 @@ void vtkCorpusModel::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TrainEvery: " << this->TrainEvery << "\n";
   os << indent << "Region: " << this->Region << "\n";
   os << indent << "Method: " << this->Method << "\n";
+  os << indent << "MemoryLimit: " << this->MemoryLimit << " MB\n";
   os << indent << "Force: " << this->Force << "\n";
 }

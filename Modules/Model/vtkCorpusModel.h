@@ -18,7 +18,8 @@
  *
  * Method AUTOMATIC (the default) takes the exact Gram SVD up to GramLimit
  * training frames and the randomized SVD beyond: BENCHMARKS.md (Model) has
- * the two's times, which cross near 1,000 frames. With a Controller of
+ * the two's times, which cross near 1,000 frames; a randomized corpus
+ * whose training vectors would take more than MemoryLimit is streamed. With a Controller of
  * several processes, rank r trains on its share of the sequences (in order,
  * so the model is the one process's) and rank 0 projects and writes; the
  * other ranks return after the model.
@@ -72,13 +73,25 @@ public:
   {
     AUTOMATIC = 0,
     GRAM = 1,
-    RANDOMIZED = 2
+    RANDOMIZED = 2,
+    STREAMED = 3
   };
   /// AUTOMATIC's limit of the exact path (measured, BENCHMARKS.md: Model).
   static constexpr long GramLimit = 1000;
   ///@{
-  vtkSetClampMacro(Method, int, AUTOMATIC, RANDOMIZED);
+  vtkSetClampMacro(Method, int, AUTOMATIC, STREAMED);
   vtkGetMacro(Method, int);
+  ///@}
+  /// The method of a name ("automatic", "gram", "randomized", "streamed"),
+  /// -1 for any other.
+  static int GetMethodFromName(const std::string& name);
+
+  ///@{
+  /// vtkWeightedPCA's MemoryLimit (MB, default 1024): beyond it the
+  /// randomized SVD streams the training frames from the registered meshes
+  /// on every pass instead of holding them. 0: no limit.
+  vtkSetClampMacro(MemoryLimit, double, 0.0, 1e9);
+  vtkGetMacro(MemoryLimit, double);
   ///@}
 
   ///@{
@@ -115,7 +128,7 @@ public:
   vtkIdType GetNumberOfRegionVertices() const { return this->RegionVertices; }
   double GetMeanResidual() const { return this->MeanResidual; }
   bool GetHasLabels() const { return this->HasLabels; }
-  /// "gram" or "randomized": the SVD the last run took.
+  /// "gram", "randomized" or "streamed": the SVD the last run took.
   vtkGetCharFromStdStringMacro(UsedMethod);
   int GetNumberOfLeftOutSequences() const { return static_cast<int>(this->LeftOut.size()); }
   const char* GetLeftOutSequence(int i) const { return this->LeftOut[static_cast<std::size_t>(i)].c_str(); }
@@ -142,6 +155,7 @@ protected:
   int TrainEvery = 1;
   std::string Region = "mouth";
   int Method = AUTOMATIC;
+  double MemoryLimit = 1024.0;
   bool Force = false;
   std::string CommandLine;
   vtkSmartPointer<vtkMultiProcessController> Controller;

@@ -131,6 +131,7 @@ int vtkWeightedPCA::RequestData(vtkInformation*, vtkInformationVector** inputVec
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   this->TrainingFrames = 0;
+  this->Streamed = false;
   return articulate::RunReportingErrors(this, this->ErrorMessage, [&] {
     const int inputs = this->GetNumberOfInputConnections(0);
     if (inputs == 0)
@@ -202,14 +203,18 @@ int vtkWeightedPCA::RequestData(vtkInformation*, vtkInformationVector** inputVec
     }
     articulate::WeightedPCAOptions options;
     options.Components = this->NumberOfComponents;
-    options.Method = this->Method == GRAM ? articulate::WeightedPCAOptions::SVDMethod::Gram
-                                          : articulate::WeightedPCAOptions::SVDMethod::Randomized;
+    using SVDMethod = articulate::WeightedPCAOptions::SVDMethod;
+    options.Method = this->Method == GRAM ? SVDMethod::Gram
+      : this->Method == RANDOMIZED        ? SVDMethod::Randomized
+                                          : SVDMethod::Streamed;
+    options.HeldMemoryLimit = this->MemoryLimit * 1024.0 * 1024.0;
     options.Oversampling = this->Oversampling;
     options.PowerIterations = this->PowerIterations;
     options.Seed = this->Seed;
     options.Progress = [this](double f) { this->UpdateProgress(f); };
     options.Communicator = ranks.get();
     const articulate::WeightedPCABasis basis = articulate::ComputeWeightedPCA(source, weights, options);
+    this->Streamed = basis.Streamed;
     std::vector<double> meanTexture = source.GetMeanTexture();
     std::vector<articulate::TrainingFrame> frames = source.GetFrames();
     if (ranks)
@@ -258,7 +263,9 @@ void vtkWeightedPCA::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "NumberOfComponents: " << this->NumberOfComponents << "\n";
   os << indent << "TrainEvery: " << this->TrainEvery << "\n";
-  os << indent << "Method: " << (this->Method == GRAM ? "Gram" : "Randomized") << "\n";
+  os << indent << "Method: " << (this->Method == GRAM ? "Gram" : this->Method == RANDOMIZED ? "Randomized" : "Streamed")
+     << "\n";
+  os << indent << "MemoryLimit: " << this->MemoryLimit << " MB\n";
   os << indent << "Oversampling: " << this->Oversampling << "\n";
   os << indent << "PowerIterations: " << this->PowerIterations << "\n";
   os << indent << "Seed: " << this->Seed << "\n";

@@ -65,17 +65,32 @@ public:
 
   enum Methods
   {
-    GRAM = 0,      ///< exact, O(m^2) memory: up to a few thousand frames
-    RANDOMIZED = 1 ///< Halko-Martinsson-Tropp: whole corpora
+    GRAM = 0,       ///< exact, O(m^2) memory: up to a few thousand frames
+    RANDOMIZED = 1, ///< Halko-Martinsson-Tropp: whole corpora
+    STREAMED = 2    ///< RANDOMIZED with the frames read again on every pass
   };
   ///@{
   /// How the SVD of the reduced data is found (default GRAM; see
   /// WeightedPCA.h and BENCHMARKS.md for when each is faster).
-  vtkSetClampMacro(Method, int, GRAM, RANDOMIZED);
+  vtkSetClampMacro(Method, int, GRAM, STREAMED);
   vtkGetMacro(Method, int);
   void SetMethodToGram() { this->SetMethod(GRAM); }
   void SetMethodToRandomized() { this->SetMethod(RANDOMIZED); }
+  void SetMethodToStreamed() { this->SetMethod(STREAMED); }
   ///@}
+
+  ///@{
+  /// RANDOMIZED: the most memory, in MB, the region's training vectors may
+  /// take in memory (8 bytes per coordinate and frame; default 1024); a
+  /// larger corpus is STREAMED instead, so that memory stops growing with
+  /// the number of frames. 0: no limit.
+  vtkSetClampMacro(MemoryLimit, double, 0.0, 1e9);
+  vtkGetMacro(MemoryLimit, double);
+  ///@}
+
+  /// Whether the last run streamed the training vectors (STREAMED, or
+  /// RANDOMIZED above MemoryLimit).
+  bool GetStreamed() const { return this->Streamed; }
 
   ///@{
   /// The randomized SVD's extra sketch columns (default 10), power
@@ -147,6 +162,8 @@ protected:
   int NumberOfComponents = 50;
   int TrainEvery = 1;
   int Method = GRAM;
+  double MemoryLimit = 1024.0;
+  bool Streamed = false;
   int Oversampling = 10;
   int PowerIterations = 2;
   unsigned int Seed = 1;

@@ -52,6 +52,23 @@ struct RawSegment
   int EndFrame = 0; // inclusive
   long long AcousticScore = 0;
 };
+
+// A non-silence phone of one alignment pass, in seconds of the audio.
+struct TimedPhone
+{
+  std::string Phone;
+  double Start, End;
+};
+
+// The alignment passes over the audio (each shifted by a fraction of a
+// frame), and the first pass's segments and acoustic score for the match.
+struct AlignmentPasses
+{
+  std::vector<std::vector<TimedPhone>> Runs;
+  std::vector<RawSegment> FirstRaw;
+  long long ForcedScore = 0;
+  int ForcedFrames = 0;
+};
 } // namespace
 
 std::vector<WordPronunciation> Transcribe(const std::string& text, vtkPronunciationDictionary* dictionary)
@@ -172,6 +189,92 @@ struct PhoneAligner::Internals
     out.insert(out.end(), pcm.begin(), pcm.end());
     out.insert(out.end(), after, 0);
     return out;
+  }
+
+  // Options.Passes decodes with the grammar, pass p padded by p / passes of
+  // a frame more, so that their boundaries can be averaged (the frame grid
+  // shifted); the window delay corrected where asked.
+  AlignmentPasses DecodePasses(const std::vector<int16_t>& pcm, int passes)
+  {
+    const double delay = this->Options.CorrectWindowDelay ? (this->Window - this->Shift) / 2 : 0.0;
+    AlignmentPasses result;
+    for (int p = 0; p < passes; ++p)
+    {
+      const double lead = this->Options.Padding + this->Shift * p / passes;
+      const auto before = static_cast<std::size_t>(std::lround(lead * this->SampleRate));
+      const auto after = static_cast<std::size_t>(std::lround(this->Options.Padding * this->SampleRate));
+      const double offset = static_cast<double>(before) / this->SampleRate;
+      const auto raw = this->Decode(this->Padded(pcm, before, after), false);
+      if (raw.empty())
+      {
+        if (p == 0)
+        {
+          throw std::runtime_error("the audio does not fit the transcript (no path through the alignment grammar)");
+        }
+        continue;
+      }
+      std::vector<TimedPhone> run;
+      for (const auto& r : raw)
+      {
+        if (p == 0)
+        {
+          result.ForcedScore += r.AcousticScore;
+          result.ForcedFrames += r.EndFrame - r.StartFrame + 1;
+        }
+        if (r.Phone != SilenceName)
+        {
+          run.push_back({ r.Phone, r.StartFrame * this->Shift + delay - offset, (r.EndFrame + 1) * this->Shift + delay - offset });
+        }
+      }
+      if (p == 0)
+      {
+        result.FirstRaw = raw;
+      }
+      result.Runs.push_back(run);
+    }
+    return result;
+  }
+
+  // The match against the free phone loop over the same (first-pass) audio:
+  // per phone, its forced-path acoustic score minus the loop's over its
+  // frames (a goodness-of-pronunciation measure), per frame; the whole
+  // utterance's into `alignment` (MatchScore, MatchFactor, a warning).
+  std::vector<double> ScoreMatch(const std::vector<int16_t>& pcm, const AlignmentPasses& passes, Alignment& alignment)
+  {
+    std::vector<double> goodness;
+    const auto pad = static_cast<std::size_t>(std::lround(this->Options.Padding * this->SampleRate));
+    const auto loop = this->Decode(this->Padded(pcm, pad, pad), true);
+    long long loopScore = 0;
+    for (const auto& r : loop)
+    {
+      loopScore += r.AcousticScore;
+    }
+    for (const auto& f : passes.FirstRaw)
+    {
+      if (f.Phone == SilenceName)
+      {
+        continue;
+      }
+      double share = 0.0;
+      for (const auto& l : loop)
+      {
+        const int overlap = std::min(f.EndFrame, l.EndFrame) - std::max(f.StartFrame, l.StartFrame) + 1;
+        if (overlap > 0)
+        {
+          share += static_cast<double>(l.AcousticScore) * overlap / (l.EndFrame - l.StartFrame + 1);
+        }
+      }
+      goodness.push_back(std::min(0.0, (f.AcousticScore - share) * ScoreToNatural / (f.EndFrame - f.StartFrame + 1)));
+    }
+    alignment.MatchScore =
+      std::min(0.0, static_cast<double>(passes.ForcedScore - loopScore) * ScoreToNatural / passes.ForcedFrames);
+    alignment.MatchFactor = Confidence(alignment.MatchScore);
+    if (alignment.MatchFactor < 0.5)
+    {
+      alignment.Warnings.push_back("the audio fits the transcript poorly (match " + std::to_string(alignment.MatchFactor) +
+        "): is it the right transcript?");
+    }
+    return goodness;
   }
 };
 
@@ -410,74 +513,12 @@ std::vector<PhonemeSegment> WordSegments(const std::vector<WordPronunciation>& w
   }
   return result;
 }
-} // namespace
 
-Alignment PhoneAligner::Align(const AudioSignal& audio, const std::vector<WordPronunciation>& words)
+// The passes that chose the first pass's pronunciations: only those can be
+// averaged with it.
+std::vector<std::vector<TimedPhone>> SamePronunciationRuns(const std::vector<std::vector<TimedPhone>>& runs)
 {
-  CheckAlignable(audio, words);
-  const auto& o = Impl->Options;
-  Alignment result;
-
-  const std::string grammar = AlignmentGrammar(words, o.OptionalSilence, result.Warnings);
-  if (ps_set_jsgf_string(Impl->Decoder, "align", grammar.c_str()) < 0)
-  {
-    throw std::runtime_error("pocketsphinx: the alignment grammar was refused");
-  }
-
-  const auto pcm = ToInt16(Resample(audio, Impl->SampleRate));
-  const double duration = audio.GetDuration();
-  const double delay = o.CorrectWindowDelay ? (Impl->Window - Impl->Shift) / 2 : 0.0;
-  const int passes = std::max(1, o.Passes);
-
-  // Each pass: the non-silence phones with their times.
-  struct Timed
-  {
-    std::string Phone;
-    double Start, End;
-  };
-  std::vector<std::vector<Timed>> runs;
-  std::vector<RawSegment> firstRaw;
-  long long forcedScore = 0;
-  int forcedFrames = 0;
-  for (int p = 0; p < passes; ++p)
-  {
-    const double lead = o.Padding + Impl->Shift * p / passes;
-    const auto before = static_cast<std::size_t>(std::lround(lead * Impl->SampleRate));
-    const auto after = static_cast<std::size_t>(std::lround(o.Padding * Impl->SampleRate));
-    const double offset = static_cast<double>(before) / Impl->SampleRate;
-    const auto raw = Impl->Decode(Impl->Padded(pcm, before, after), false);
-    if (raw.empty())
-    {
-      if (p == 0)
-      {
-        throw std::runtime_error(
-          "the audio does not fit the transcript (no path through the alignment grammar)");
-      }
-      continue;
-    }
-    std::vector<Timed> run;
-    if (p == 0)
-    {
-      firstRaw = raw;
-    }
-    for (const auto& r : raw)
-    {
-      if (p == 0)
-      {
-        forcedScore += r.AcousticScore;
-        forcedFrames += r.EndFrame - r.StartFrame + 1;
-      }
-      if (r.Phone == SilenceName)
-      {
-        continue;
-      }
-      run.push_back({ r.Phone, r.StartFrame * Impl->Shift + delay - offset,
-        (r.EndFrame + 1) * Impl->Shift + delay - offset });
-    }
-    runs.push_back(run);
-  }
-  // Passes that chose other pronunciations cannot be averaged with the first.
-  std::vector<std::vector<Timed>> usable;
+  std::vector<std::vector<TimedPhone>> usable;
   for (const auto& run : runs)
   {
     bool same = run.size() == runs.front().size();
@@ -490,80 +531,42 @@ Alignment PhoneAligner::Align(const AudioSignal& audio, const std::vector<WordPr
       usable.push_back(run);
     }
   }
-  result.UsablePasses = static_cast<int>(usable.size());
-  if (result.UsablePasses < passes)
-  {
-    result.Warnings.push_back(std::to_string(passes - result.UsablePasses) + " of " +
-      std::to_string(passes) + " alignment passes chose other pronunciations and were left out");
-  }
+  return usable;
+}
 
-  // Match against the free phone loop over the same (first-pass) audio: per
-  // phone, its forced-path acoustic score minus the loop's over its frames
-  // (a goodness-of-pronunciation measure), per frame.
-  std::vector<double> goodness;
-  if (o.ScoreMatch && Impl->HasLoop && forcedFrames > 0)
-  {
-    const auto pad = static_cast<std::size_t>(std::lround(o.Padding * Impl->SampleRate));
-    const auto loop = Impl->Decode(Impl->Padded(pcm, pad, pad), true);
-    long long loopScore = 0;
-    for (const auto& r : loop)
-    {
-      loopScore += r.AcousticScore;
-    }
-    for (const auto& f : firstRaw)
-    {
-      if (f.Phone == SilenceName)
-      {
-        continue;
-      }
-      double share = 0.0;
-      for (const auto& l : loop)
-      {
-        const int overlap = std::min(f.EndFrame, l.EndFrame) - std::max(f.StartFrame, l.StartFrame) + 1;
-        if (overlap > 0)
-        {
-          share += static_cast<double>(l.AcousticScore) * overlap / (l.EndFrame - l.StartFrame + 1);
-        }
-      }
-      goodness.push_back(std::min(0.0, (f.AcousticScore - share) * ScoreToNatural / (f.EndFrame - f.StartFrame + 1)));
-    }
-    result.MatchScore = std::min(0.0, static_cast<double>(forcedScore - loopScore) * ScoreToNatural / forcedFrames);
-    result.MatchFactor = Confidence(result.MatchScore);
-    if (result.MatchFactor < 0.5)
-    {
-      result.Warnings.push_back("the audio fits the transcript poorly (match " +
-        std::to_string(result.MatchFactor) + "): is it the right transcript?");
-    }
-  }
-
-  // Averaged boundaries, clamped to the audio, and their agreement.
+// The phones with the passes' boundaries averaged and clamped to the audio,
+// pauses between them; each phone's confidence is the share of the `passes`
+// agreeing on both its boundaries within a frame times its goodness (or the
+// utterance's match where there is none). Zero-length segments a clamp may
+// make are dropped.
+std::vector<PhonemeSegment> AveragedPhones(const std::vector<std::vector<TimedPhone>>& usable, int passes,
+  const std::vector<double>& goodness, double matchFactor, double duration, double frameShift)
+{
   const auto& first = usable.front();
   std::vector<PhonemeSegment> phones;
-  auto addPause = [&phones, &result](double from, double to) {
-    PhonemeSegment pause;
-    pause.Start = from;
-    pause.End = to;
-    pause.Label = SilenceName;
-    pause.Confidence = result.MatchFactor;
-    phones.push_back(pause);
+  auto add = [&phones](const std::string& label, double from, double to, double confidence) {
+    PhonemeSegment segment;
+    segment.Start = from;
+    segment.End = to;
+    segment.Label = label;
+    segment.Confidence = confidence;
+    if (to > from)
+    {
+      phones.push_back(segment);
+    }
   };
   double cursor = 0.0;
   for (std::size_t i = 0; i < first.size(); ++i)
   {
-    double start = 0.0, end = 0.0, startMin = 1e30, startMax = -1e30, endMin = 1e30, endMax = -1e30;
+    double start = 0.0, end = 0.0;
     for (const auto& run : usable)
     {
       start += run[i].Start;
       end += run[i].End;
-      startMin = std::min(startMin, run[i].Start);
-      startMax = std::max(startMax, run[i].Start);
-      endMin = std::min(endMin, run[i].End);
-      endMax = std::max(endMax, run[i].End);
     }
     start = std::min(duration, std::max(cursor, start / usable.size()));
     end = std::min(duration, std::max(start, end / usable.size()));
-    // Agreement: both boundaries within one frame across the passes.
-    const double tolerance = Impl->Shift + 1e-9;
+    const double tolerance = frameShift + 1e-9;
     int agreeing = 0;
     for (const auto& run : usable)
     {
@@ -571,33 +574,50 @@ Alignment PhoneAligner::Align(const AudioSignal& audio, const std::vector<WordPr
     }
     if (start > cursor + 1e-9)
     {
-      addPause(cursor, start);
+      add(SilenceName, cursor, start, matchFactor);
     }
-    PhonemeSegment s;
-    s.Start = start;
-    s.End = end;
-    s.Label = first[i].Phone;
-    s.Confidence = agreeing / static_cast<double>(passes) *
-      (i < goodness.size() ? Confidence(goodness[i]) : result.MatchFactor);
-    phones.push_back(s);
+    add(first[i].Phone, start, end,
+      agreeing / static_cast<double>(passes) * (i < goodness.size() ? Confidence(goodness[i]) : matchFactor));
     cursor = end;
   }
   if (cursor < duration)
   {
-    addPause(cursor, duration);
+    add(SilenceName, cursor, duration, matchFactor);
   }
-  // Drop zero-length segments a clamp may have made.
-  for (const auto& s : phones)
+  return phones;
+}
+} // namespace
+
+Alignment PhoneAligner::Align(const AudioSignal& audio, const std::vector<WordPronunciation>& words)
+{
+  CheckAlignable(audio, words);
+  const auto& o = Impl->Options;
+  Alignment result;
+  const std::string grammar = AlignmentGrammar(words, o.OptionalSilence, result.Warnings);
+  if (ps_set_jsgf_string(Impl->Decoder, "align", grammar.c_str()) < 0)
   {
-    if (s.End > s.Start)
-    {
-      result.Phones.push_back(s);
-    }
+    throw std::runtime_error("pocketsphinx: the alignment grammar was refused");
   }
+  const auto pcm = ToInt16(Resample(audio, Impl->SampleRate));
+  const int passes = std::max(1, o.Passes);
+  const AlignmentPasses decoded = Impl->DecodePasses(pcm, passes);
+  const std::vector<std::vector<TimedPhone>> usable = SamePronunciationRuns(decoded.Runs);
+  result.UsablePasses = static_cast<int>(usable.size());
+  if (result.UsablePasses < passes)
+  {
+    result.Warnings.push_back(std::to_string(passes - result.UsablePasses) + " of " + std::to_string(passes) +
+      " alignment passes chose other pronunciations and were left out");
+  }
+  std::vector<double> goodness;
+  if (o.ScoreMatch && Impl->HasLoop && decoded.ForcedFrames > 0)
+  {
+    goodness = Impl->ScoreMatch(pcm, decoded, result);
+  }
+  result.Phones = AveragedPhones(usable, passes, goodness, result.MatchFactor, audio.GetDuration(), Impl->Shift);
 
   // Words: the phone sequence matched to the words' pronunciations in order.
   std::vector<std::string> firstPhones;
-  for (const auto& t : first)
+  for (const auto& t : usable.front())
   {
     firstPhones.push_back(t.Phone);
   }

@@ -74,77 +74,153 @@ std::string ExpressionNamesOf(vtkPolyData* model)
 }
 } // namespace
 
+void vtkUtteranceSynthesis::CheckInputs(const std::string& modelFolder, const std::string& analysisFolder)
+{
+  using namespace articulate;
+  const bool recording = !this->AudioFile.empty();
+  if (recording ? !this->PhonemeFile.empty() : this->PhonemeFile.empty() == this->Text.empty())
+  {
+    throw std::runtime_error(recording
+        ? "a recording (--audio) brings its own timing: give its transcript (--text), not --phonemes"
+        : "give the phonemes (--phonemes FILE) or a text to speak (--text \"...\"), one of them");
+  }
+  if (this->OutputDirectory.empty())
+  {
+    throw std::runtime_error("vtkUtteranceSynthesis: no OutputDirectory");
+  }
+  for (const std::string& file : { layout::ModelMesh(modelFolder), layout::Coefficients(modelFolder) })
+  {
+    if (!std::ifstream(file))
+    {
+      throw std::runtime_error(file + ": not found (make the model first: articulate model " + this->Corpus + ")");
+    }
+  }
+  if (this->Method == vtkTriphoneSynthesizer::TRIPHONE && !std::ifstream(layout::VisemeTable(analysisFolder)))
+  {
+    throw std::runtime_error(layout::VisemeTable(analysisFolder) +
+      ": not found (analyze the corpus first: articulate analyze " + this->Corpus + ")");
+  }
+  CheckOutputAgainstInputs(this->OutputDirectory, { modelFolder, analysisFolder, this->PhonemeFile, this->AudioFile });
+}
+
+void vtkUtteranceSynthesis::ReadTargets(vtkTable* targets, vtkSpeechSynthesizer* speech)
+{
+  if (!this->AudioFile.empty())
+  {
+    vtkNew<vtkForcedAligner> aligner;
+    articulate::QuietMessages(aligner);
+    aligner->SetFileName(this->AudioFile.c_str());
+    aligner->SetText(this->Text.c_str());
+    aligner->SetRecognizePhones(this->Text.empty());
+    aligner->Update();
+    Check(aligner->GetErrorMessage());
+    targets->ShallowCopy(aligner->GetOutput(0));
+  }
+  else if (!this->PhonemeFile.empty())
+  {
+    vtkNew<vtkPhonemeSegmentReader> segments;
+    segments->SetFileName(this->PhonemeFile.c_str());
+    articulate::QuietMessages(segments);
+    segments->Update();
+    Check(segments->GetErrorMessage());
+    targets->ShallowCopy(segments->GetOutput());
+  }
+  else
+  {
+    speech->SetText(this->Text.c_str());
+    speech->SetVoice(this->Voice.c_str());
+    speech->SetWordsPerMinute(this->WordsPerMinute);
+    if (!speech->Synthesize())
+    {
+      throw std::runtime_error(speech->GetErrorMessage());
+    }
+    targets->ShallowCopy(speech->GetPhonemes());
+  }
+}
+
+void vtkUtteranceSynthesis::CheckKeyframes(vtkMorphableModelReader* model)
+{
+  model->Update();
+  Check(model->GetErrorMessage());
+  for (const Keyframe& k : this->Keyframes)
+  {
+    if (!std::isfinite(k.Time) || !std::isfinite(k.Weight))
+    {
+      throw std::runtime_error("the keyframe of expression '" + k.Expression + "' is not a finite time and weight");
+    }
+    if (!model->GetOutput()->GetPointData()->GetArray(articulate::ExpressionArrayName(k.Expression).c_str()))
+    {
+      throw std::runtime_error("the model has no expression '" + k.Expression + "' (" +
+        ExpressionNamesOf(model->GetOutput()) + "; articulate simulate --expressions records them)");
+    }
+  }
+}
+
+void vtkUtteranceSynthesis::WriteExpressionKeyframes(const std::string& file)
+{
+  vtkNew<vtkTable> keyframes;
+  vtkNew<vtkDoubleArray> time, weight;
+  vtkNew<vtkStringArray> name;
+  time->SetName(articulate::names::Time);
+  name->SetName("Expression");
+  weight->SetName("Weight");
+  for (const Keyframe& k : this->Keyframes)
+  {
+    time->InsertNextValue(k.Time);
+    name->InsertNextValue(k.Expression);
+    weight->InsertNextValue(k.Weight);
+  }
+  keyframes->AddColumn(time);
+  keyframes->AddColumn(name);
+  keyframes->AddColumn(weight);
+  vtkNew<vtkDelimitedTableWriter> writer;
+  writer->SetInputData(keyframes);
+  writer->SetFileName(file.c_str());
+  articulate::QuietMessages(writer);
+  if (!writer->Write())
+  {
+    throw std::runtime_error(writer->GetErrorMessage());
+  }
+}
+
+void vtkUtteranceSynthesis::WriteFaces(const std::string& folder, vtkMorphableModelReader* model)
+{
+  vtkNew<vtkModelReconstruction> faces;
+  faces->SetModelConnection(model->GetOutputPort());
+  faces->SetCoefficientsConnection(this->Synthesizer->GetOutputPort(0));
+  for (const Keyframe& k : this->Keyframes)
+  {
+    faces->AddExpressionKeyframe(k.Expression.c_str(), k.Time, k.Weight);
+  }
+  articulate::QuietMessages(faces);
+  vtkNew<vtkMeshSequenceWriter> meshes;
+  meshes->SetInputConnection(faces->GetOutputPort());
+  meshes->SetDirectory(folder.c_str());
+  articulate::QuietMessages(meshes);
+  articulate::ForwardProgress(this, meshes, 0.0, 1.0);
+  if (!meshes->Write())
+  {
+    throw std::runtime_error(*model->GetErrorMessage() ? model->GetErrorMessage() : meshes->GetErrorMessage());
+  }
+  this->NumberOfFrames = meshes->GetNumberOfFrames();
+}
+
 bool vtkUtteranceSynthesis::Run()
 {
   return articulate::RunReportingErrors(this, this->ErrorMessage, [this] {
     using namespace articulate;
-    const bool recording = !this->AudioFile.empty();
-    if (recording ? !this->PhonemeFile.empty() : this->PhonemeFile.empty() == this->Text.empty())
-    {
-      throw std::runtime_error(recording
-          ? "a recording (--audio) brings its own timing: give its transcript (--text), not --phonemes"
-          : "give the phonemes (--phonemes FILE) or a text to speak (--text \"...\"), one of them");
-    }
-    if (this->OutputDirectory.empty())
-    {
-      throw std::runtime_error("vtkUtteranceSynthesis: no OutputDirectory");
-    }
     const std::string modelFolder = this->ModelDirectory.empty() ? layout::ModelFolder(this->Corpus) : this->ModelDirectory;
     const std::string analysisFolder =
       this->AnalysisDirectory.empty() ? layout::AnalysisFolder(this->Corpus) : this->AnalysisDirectory;
-    for (const std::string& file : { layout::ModelMesh(modelFolder), layout::Coefficients(modelFolder) })
-    {
-      if (!std::ifstream(file))
-      {
-        throw std::runtime_error(file + ": not found (make the model first: articulate model " + this->Corpus + ")");
-      }
-    }
+    this->CheckInputs(modelFolder, analysisFolder);
     const bool triphone = this->Method == vtkTriphoneSynthesizer::TRIPHONE;
-    if (triphone && !std::ifstream(layout::VisemeTable(analysisFolder)))
-    {
-      throw std::runtime_error(layout::VisemeTable(analysisFolder) +
-        ": not found (analyze the corpus first: articulate analyze " + this->Corpus + ")");
-    }
-    CheckOutputAgainstInputs(this->OutputDirectory, { modelFolder, analysisFolder, this->PhonemeFile, this->AudioFile });
 
     // The targets: a segment file, a recording aligned to its transcript, or
     // the text spoken by espeak-ng.
     vtkNew<vtkTable> targets;
     vtkNew<vtkSpeechSynthesizer> speech;
     QuietMessages(speech);
-    AudioSignal recorded;
-    if (recording)
-    {
-      recorded = ReadAudio(this->AudioFile);
-      vtkNew<vtkForcedAligner> aligner;
-      QuietMessages(aligner);
-      aligner->SetFileName(this->AudioFile.c_str());
-      aligner->SetText(this->Text.c_str());
-      aligner->SetRecognizePhones(this->Text.empty());
-      aligner->Update();
-      Check(aligner->GetErrorMessage());
-      targets->ShallowCopy(aligner->GetOutput(0));
-    }
-    else if (!this->PhonemeFile.empty())
-    {
-      vtkNew<vtkPhonemeSegmentReader> segments;
-      segments->SetFileName(this->PhonemeFile.c_str());
-      QuietMessages(segments);
-      segments->Update();
-      Check(segments->GetErrorMessage());
-      targets->ShallowCopy(segments->GetOutput());
-    }
-    else
-    {
-      speech->SetText(this->Text.c_str());
-      speech->SetVoice(this->Voice.c_str());
-      speech->SetWordsPerMinute(this->WordsPerMinute);
-      if (!speech->Synthesize())
-      {
-        throw std::runtime_error(speech->GetErrorMessage());
-      }
-      targets->ShallowCopy(speech->GetPhonemes());
-    }
+    this->ReadTargets(targets, speech);
 
     vtkNew<vtkCoefficientTableReader> coefficients;
     coefficients->SetFileName(layout::Coefficients(modelFolder).c_str());
@@ -207,20 +283,7 @@ bool vtkUtteranceSynthesis::Run()
     QuietMessages(model);
     if (!this->Keyframes.empty())
     {
-      model->Update();
-      Check(model->GetErrorMessage());
-      for (const Keyframe& k : this->Keyframes)
-      {
-        if (!std::isfinite(k.Time) || !std::isfinite(k.Weight))
-        {
-          throw std::runtime_error("the keyframe of expression '" + k.Expression + "' is not a finite time and weight");
-        }
-        if (!model->GetOutput()->GetPointData()->GetArray(ExpressionArrayName(k.Expression).c_str()))
-        {
-          throw std::runtime_error("the model has no expression '" + k.Expression + "' (" +
-            ExpressionNamesOf(model->GetOutput()) + "; articulate simulate --expressions records them)");
-        }
-      }
+      this->CheckKeyframes(model);
     }
 
     TemporaryFolder folder(this->OutputDirectory, "vtkUtteranceSynthesis", this->Force);
@@ -243,9 +306,9 @@ bool vtkUtteranceSynthesis::Run()
     QuietMessages(segments);
     segments->Write();
     Check(segments->GetErrorMessage());
-    if (recording)
+    if (!this->AudioFile.empty())
     {
-      WriteAudio(layout::AnimationAudio(path), recorded);
+      WriteAudio(layout::AnimationAudio(path), ReadAudio(this->AudioFile));
     }
     else if (!this->Text.empty() && !speech->WriteAudio(layout::AnimationAudio(path)))
     {
@@ -257,51 +320,12 @@ bool vtkUtteranceSynthesis::Run()
     }
     if (!this->Keyframes.empty())
     {
-      vtkNew<vtkTable> keyframes;
-      vtkNew<vtkDoubleArray> time, weight;
-      vtkNew<vtkStringArray> name;
-      time->SetName(names::Time);
-      name->SetName("Expression");
-      weight->SetName("Weight");
-      for (const Keyframe& k : this->Keyframes)
-      {
-        time->InsertNextValue(k.Time);
-        name->InsertNextValue(k.Expression);
-        weight->InsertNextValue(k.Weight);
-      }
-      keyframes->AddColumn(time);
-      keyframes->AddColumn(name);
-      keyframes->AddColumn(weight);
-      vtkNew<vtkDelimitedTableWriter> writer;
-      writer->SetInputData(keyframes);
-      writer->SetFileName(layout::AnimationExpressions(path).c_str());
-      QuietMessages(writer);
-      if (!writer->Write())
-      {
-        throw std::runtime_error(writer->GetErrorMessage());
-      }
+      this->WriteExpressionKeyframes(layout::AnimationExpressions(path));
     }
     this->NumberOfFrames = 0;
     if (this->Meshes)
     {
-      vtkNew<vtkModelReconstruction> faces;
-      faces->SetModelConnection(model->GetOutputPort());
-      faces->SetCoefficientsConnection(synthesizer->GetOutputPort(0));
-      for (const Keyframe& k : this->Keyframes)
-      {
-        faces->AddExpressionKeyframe(k.Expression.c_str(), k.Time, k.Weight);
-      }
-      QuietMessages(faces);
-      vtkNew<vtkMeshSequenceWriter> meshes;
-      meshes->SetInputConnection(faces->GetOutputPort());
-      meshes->SetDirectory(path.c_str());
-      QuietMessages(meshes);
-      ForwardProgress(this, meshes, 0.0, 1.0);
-      if (!meshes->Write())
-      {
-        throw std::runtime_error(*model->GetErrorMessage() ? model->GetErrorMessage() : meshes->GetErrorMessage());
-      }
-      this->NumberOfFrames = meshes->GetNumberOfFrames();
+      this->WriteFaces(path, model);
     }
     folder.Commit();
     this->WrittenDirectory = this->OutputDirectory;

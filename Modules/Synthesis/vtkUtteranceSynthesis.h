@@ -36,6 +36,8 @@
 #include <vector> // For std::vector
 
 class vtkTable;
+class vtkMorphableModelReader;
+class vtkSpeechSynthesizer;
 class vtkTriphoneSynthesizer;
 
 class ARTICULATESYNTHESIS_EXPORT vtkUtteranceSynthesis : public vtkObject
@@ -151,6 +153,15 @@ public:
 protected:
   vtkUtteranceSynthesis();
   ~vtkUtteranceSynthesis() override;
+
+  /// Run's steps: the options and input files checked, the target phonemes
+  /// (a segment file, a recording aligned, or the text spoken), the
+  /// keyframes against the model's expressions, and two of the outputs.
+  void CheckInputs(const std::string& modelFolder, const std::string& analysisFolder);
+  void ReadTargets(vtkTable* targets, vtkSpeechSynthesizer* speech);
+  void CheckKeyframes(vtkMorphableModelReader* model);
+  void WriteExpressionKeyframes(const std::string& file);
+  void WriteFaces(const std::string& folder, vtkMorphableModelReader* model);
 
   std::string Corpus;
   std::string ModelDirectory;

@@ -7,12 +7,11 @@
 #ifndef ArticulateFigureFiles_h
 #define ArticulateFigureFiles_h
 
-#include "ArticulateAtomicFile.h"
+#include "ArticulateImageFiles.h"
 #include "vtkChart.h"
 #include "vtkContextActor.h"
 #include "vtkContextScene.h"
 #include "vtkNew.h"
-#include "vtkPNGWriter.h"
 #include "vtkRenderer.h"
 #include "vtkRendererCollection.h"
 #include "vtkRenderWindow.h"
@@ -36,16 +35,7 @@ inline void SaveWindow(vtkRenderWindow* window, const std::string& file)
   grab->SetInput(window);
   grab->ReadFrontBufferOff();
   grab->Update();
-  AtomicFile atomic(file);
-  vtkNew<vtkPNGWriter> png;
-  png->SetInputConnection(grab->GetOutputPort());
-  png->SetFileName(atomic.GetTemporaryPath().c_str());
-  png->Write();
-  if (png->GetErrorCode() != 0)
-  {
-    throw std::runtime_error(file + ": cannot write (disk full?)");
-  }
-  atomic.Commit();
+  WritePNGImage(grab->GetOutput(), file);
 }
 
 /**

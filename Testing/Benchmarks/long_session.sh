@@ -41,5 +41,8 @@ for count in 29 0; do
   stage "$corpus" register register "$corpus" --map "$map" --jobs 2
   stage "$corpus" label label "$corpus"
   stage "$corpus" model model "$corpus" --components 20 --jobs 2
+  # The same model with the training frames streamed (read again on every
+  # pass, never held): the memory that does not grow with the frames.
+  stage "$corpus" model-stream model "$corpus" --components 20 --jobs 2 --method streamed -o "$corpus/model-streamed"
   stage "$corpus" analyze analyze "$corpus"
 done

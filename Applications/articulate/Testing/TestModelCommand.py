@@ -134,7 +134,7 @@ mpirun = shutil.which("mpirun")
 if mpirun:
     def coefficients_of(folder):
         return [[float(x) for x in r.split("\t")[7:]] for r in open(path(folder, "coefficients.tsv")).read().splitlines()[1:]]
-    for method in ("gram", "randomized"):
+    for method in ("gram", "randomized", "streamed"):
         serial_out, mpi_out = "serial-" + method, "mpi-" + method
         rc, out, err = run("model", "c", "--components", "12", "--method", method, "-o", serial_out)
         p = subprocess.run([mpirun, "--allow-run-as-root", "--oversubscribe", "-np", "2", sys.argv[1], "model", "c",
@@ -151,6 +151,20 @@ if mpirun:
                   "MPI against one process (%s): coefficients %.2g, variances %.2g relative" % (method, worst, variance))
 else:
     print("mpirun not found: the MPI run is not checked")
+
+# Streamed (the frames read again on every pass, memory independent of the
+# corpus's length) is the randomized model of the same seed; randomized
+# turns into it above --memory.
+for name, options in (("streamed", ["--method", "streamed"]), ("limited", ["--method", "randomized", "--memory", "0.01"]),
+                      ("randomized", ["--method", "randomized"])):
+    rc, out, err = run("model", "c", "--components", "12", "-o", "memory-" + name, *options)
+    check(rc == 0 and ("streamed SVD" in out) == (name != "randomized"), "model %s: %r %r" % (name, out, err))
+held = [[float(x) for x in r.split("\t")[7:]] for r in open(path("memory-randomized", "coefficients.tsv")).read().splitlines()[1:]]
+for name in ("streamed", "limited"):
+    rows = [[float(x) for x in r.split("\t")[7:]] for r in open(path("memory-" + name, "coefficients.tsv")).read().splitlines()[1:]]
+    scale = max(abs(x) for row in held for x in row)
+    worst = max(abs(x - y) for ra, rb in zip(held, rows) for x, y in zip(ra, rb)) / scale
+    check(len(rows) == len(held) and worst < 1e-6, "%s against held randomized: coefficients %.2g relative" % (name, worst))
 
 # Provenance (Core's ArticulateProvenance.h): each stage's output records
 # what it was made from, and a later stage refuses stale or mixed inputs.
@@ -239,7 +253,7 @@ kept = open(path("c", "model", "model.json")).read()
 for args, message in [(["model", "nowhere"], "nowhere/registered/registration.json: cannot open"),
                       (["model", "c", "--components", "5000"], "give at most"),
                       (["model", "c", "--region", "eyes"], "--region 'eyes' is not mouth, face or a .vtp"),
-                      (["model", "c", "--method", "fast"], "--method 'fast' is not gram or randomized")]:
+                      (["model", "c", "--method", "fast"], "--method 'fast' is not automatic, gram, randomized or streamed")]:
     rc, out, err = run(*args)
     check(rc == 1 and message in last_line(err) and sum(l.startswith("articulate: error") for l in err.splitlines()) == 1,
           "%s: %r" % (args, last_line(err)))

@@ -83,6 +83,11 @@ int TestSpatialUnwrapping(int, char*[])
     ARTICULATE_CHECK(failures, *reader->GetErrorMessage() == '\0' && x && valid && region && axes &&
         axes->GetValue(0) == "x" && reader->GetRelative(0),
       steps << " steps without code: " << reader->GetErrorMessage());
+    // The warning a user reads (the command prints the reader's own).
+    const std::string warning = reader->GetNumberOfWarnings() == 1 ? reader->GetWarning(0) : std::string();
+    ARTICULATE_CHECK(failures, warning.find("the x coordinates are relative") != std::string::npos &&
+        warning.find("RegionX") != std::string::npos,
+      steps << " steps without code: " << reader->GetNumberOfWarnings() << " warnings, the first '" << warning << "'");
     if (!x || !valid || !region)
     {
       continue;
@@ -155,7 +160,9 @@ int TestSpatialUnwrapping(int, char*[])
     }
     ARTICULATE_CHECK(failures, ax && !absolute->GetRelative(0) && compared > 0.9 * decoded && close >= 0.99 * compared &&
         !absolute->GetOutput()->GetPointData()->GetArray("RegionX") &&
-        !absolute->GetOutput()->GetFieldData()->GetAbstractArray("RelativeAxes"),
+        !absolute->GetOutput()->GetFieldData()->GetAbstractArray("RelativeAxes") &&
+        (absolute->GetNumberOfWarnings() == 0 ||
+          std::string(absolute->GetWarning(0)).find("the known point makes") != std::string::npos),
       steps << " steps with a known point: " << close << " of " << compared << " face pixels at the right fringe order");
   }
 

@@ -171,6 +171,11 @@ import random
 patterns = json.load(open(os.path.join(out, "sequences", "s1", "patterns", "patterns.json")))
 still = dict(patterns, images=[image for image in patterns["images"] if image.get("frame", 0) == 0])
 from vtkmodules.vtkIOImage import vtkPNGReader, vtkPNGWriter
+# The names of the channels (`decode --channel`), from the reader.
+channels = [articulate.vtkPhaseShiftReader.GetChannelFromName(n) for n in ("luminance", "red", "green", "blue", "alpha")]
+if channels != [articulate.vtkPhaseShiftReader.LUMINANCE, articulate.vtkPhaseShiftReader.RED,
+                articulate.vtkPhaseShiftReader.GREEN, articulate.vtkPhaseShiftReader.BLUE, -1]:
+    failures.append("channel names: %r" % channels)
 def decode_variant(name, make, channel):
     folder = os.path.join(out, "variant-" + name)
     os.makedirs(folder, exist_ok=True)

@@ -164,6 +164,48 @@ int TestWeightedPCA(int, char*[])
   ARTICULATE_CHECK(failures, articulate::SmallestPrincipalCosine(sketch.Components.leftCols(8), again.Components.leftCols(8)) > 0.99999,
     "another seed, the same subspace");
 
+  // Streamed: the randomized SVD with the vectors read again on every pass
+  // finds the same model as the held sketch of the same seed, holds no
+  // vector (2q + 4 passes over the source: the mean, the sketch, q power
+  // steps of two, B, Eq. 8.13), and is what Randomized turns into above its
+  // memory limit.
+  class CountingSource : public articulate::MatrixShapeSource
+  {
+  public:
+    using MatrixShapeSource::MatrixShapeSource;
+    void Read(Eigen::Index j, Eigen::Ref<Eigen::VectorXd> shape) override
+    {
+      ++this->Reads;
+      MatrixShapeSource::Read(j, shape);
+    }
+    long Reads = 0;
+  };
+  CountingSource counted(shapes);
+  WeightedPCAOptions streamedOptions = options;
+  streamedOptions.Method = WeightedPCAOptions::SVDMethod::Streamed;
+  const auto streamed = articulate::ComputeWeightedPCA(counted, region, streamedOptions);
+  const double streamedCosine = articulate::SmallestPrincipalCosine(sketch.Components.leftCols(8), streamed.Components.leftCols(8));
+  const double streamedVariance = ((streamed.Variances - sketch.Variances).array() / sketch.Variances.array()).abs().maxCoeff();
+  const double streamedMean = (streamed.Mean - sketch.Mean).cwiseAbs().maxCoeff();
+  const double streamedTotal = std::abs(streamed.TotalVariance - sketch.TotalVariance) / sketch.TotalVariance;
+  ARTICULATE_CHECK(failures, streamed.Streamed && !sketch.Streamed && streamedCosine > 1.0 - 1e-9 &&
+      streamedVariance < 1e-9 && streamedMean < 1e-9 && streamedTotal < 1e-9,
+    "streamed against held: cosine " << streamedCosine << ", variances " << streamedVariance << ", mean " << streamedMean
+                                     << ", total variance " << streamedTotal);
+  ARTICULATE_CHECK(failures, counted.Reads == (2L * options.PowerIterations + 4) * m,
+    "streamed read " << counted.Reads << " vectors, expected " << (2L * options.PowerIterations + 4) * m);
+  const Eigen::VectorXd streamedProbe = shapes.col(3);
+  ARTICULATE_CHECK(failures, (streamed.Project(streamedProbe) - sketch.Project(streamedProbe)).norm() < 1e-6,
+    "streamed and held project a frame alike");
+  WeightedPCAOptions limited = randomized;
+  limited.Seed = options.Seed;
+  limited.HeldMemoryLimit = 8.0 * static_cast<double>(sketch.RegionCoordinates.size()) * m - 1.0;
+  const auto overLimit = articulate::ComputeWeightedPCA(source, region, limited);
+  limited.HeldMemoryLimit += 2.0;
+  const auto underLimit = articulate::ComputeWeightedPCA(source, region, limited);
+  ARTICULATE_CHECK(failures, overLimit.Streamed && !underLimit.Streamed,
+    "the memory limit streams a corpus one byte over it and holds one within it");
+
   // The cumulative variance grows to at most 1.
   const Eigen::VectorXd cumulative = complete.CumulativeVariance();
   ARTICULATE_CHECK(failures, std::abs(cumulative(m - 2) - 1.0) < 1e-9 && cumulative(0) > 0.1 && cumulative(0) < cumulative(5),
