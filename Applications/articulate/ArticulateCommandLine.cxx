@@ -5,6 +5,7 @@
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkCorpusManifest.h"
+#include "vtkCorpusStage.h"
 #include "vtkNew.h"
 
 #include <cerrno>
@@ -148,6 +149,18 @@ void Verbose(const std::string& line)
   if (VerboseMode)
   {
     std::cout << line << "\n";
+  }
+}
+
+void ReportStageMessages(vtkCorpusStage* stage, const std::string& tag)
+{
+  for (int i = 0; i < stage->GetNumberOfWarnings(); ++i)
+  {
+    Say("[" + tag + "] " + stage->GetWarning(i));
+  }
+  for (int i = 0; i < stage->GetNumberOfNotes(); ++i)
+  {
+    Verbose("[" + tag + "] " + stage->GetNote(i));
   }
 }
 

@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+class vtkCorpusStage;
+
 namespace CLI
 {
 class App;
@@ -74,6 +76,9 @@ std::string FrameRanges(const std::vector<int>& frames);
 void Say(const std::string& line);
 /// A line on stdout with -v only.
 void Verbose(const std::string& line);
+/// A corpus stage's warnings (always) and notes (with --verbose), each line
+/// after "[TAG] ".
+void ReportStageMessages(vtkCorpusStage* stage, const std::string& tag);
 
 /// Creates a folder and its parents; CommandError when it cannot.
 void MakeDirectories(const std::string& path);

@@ -196,17 +196,10 @@ void DecodeCorpus(const DecodeOptions& o)
   progress.Observe(decoding);
   const bool ok = decoding->Run();
   progress.Finish();
-  for (int i = 0; i < decoding->GetNumberOfNotes(); ++i)
-  {
-    Verbose("[decode] " + decoding->GetNote(i));
-  }
+  ReportStageMessages(decoding, "decode");
   if (!ok)
   {
     throw CommandError(decoding->GetErrorMessage());
-  }
-  for (int i = 0; i < decoding->GetNumberOfWarnings(); ++i)
-  {
-    Say("[decode] " + decoding->GetWarning(i));
   }
   for (int i = 0; i < decoding->GetNumberOfSequences(); ++i)
   {

@@ -33,6 +33,10 @@ vtkSmartPointer<vtkFaceMeshReader> ReadFace(const std::string& file)
   {
     throw CommandError(reader->GetErrorMessage());
   }
+  if (*reader->GetWarning())
+  {
+    Say(std::string("[identity] ") + reader->GetWarning());
+  }
   return reader;
 }
 

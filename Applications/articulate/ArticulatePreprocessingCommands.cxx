@@ -60,17 +60,10 @@ void RunPreprocess(const PreprocessOptions& o)
   progress.Observe(preprocessing);
   const bool ok = preprocessing->Run();
   progress.Finish();
-  for (int i = 0; i < preprocessing->GetNumberOfWarnings(); ++i)
-  {
-    Say("[preprocess] " + preprocessing->GetWarning(i));
-  }
+  ReportStageMessages(preprocessing, "preprocess");
   if (!ok)
   {
     throw CommandError(preprocessing->GetErrorMessage());
-  }
-  for (int i = 0; i < preprocessing->GetNumberOfNotes(); ++i)
-  {
-    Verbose("[preprocess] " + preprocessing->GetNote(i));
   }
   Say("[preprocess] " + std::to_string(preprocessing->GetNumberOfSequences()) +
     " sequences to preprocessed/<id>/scans.pvd (teeth and tongue removed" + std::string(o.NoHoles ? "" : ", holes filled") +

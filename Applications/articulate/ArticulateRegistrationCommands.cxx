@@ -167,10 +167,7 @@ void RunRegister(const RegisterOptions& o)
   {
     throw CommandError(registration->GetErrorMessage());
   }
-  for (int n = 0; n < registration->GetNumberOfNotes(); ++n)
-  {
-    Verbose("[register] " + registration->GetNote(n));
-  }
+  ReportStageMessages(registration, "register");
   if (o.Crop)
   {
     Verbose("[register] common mask: " + std::to_string(registration->GetNumberOfCommonCells()) + " map cells");

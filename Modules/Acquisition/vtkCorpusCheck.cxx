@@ -135,5 +135,4 @@ bool vtkCorpusCheck::Run()
 void vtkCorpusCheck::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Corpus: " << this->Corpus << "\n";
 }

@@ -15,41 +15,32 @@
 #define vtkCorpusCheck_h
 
 #include "ArticulateAcquisitionModule.h" // For export macro
-#include "vtkObject.h"
+#include "vtkCorpusStage.h"
 
 #include <string> // For std::string
 #include <vector> // For std::vector
 
-class ARTICULATEACQUISITION_EXPORT vtkCorpusCheck : public vtkObject
+class ARTICULATEACQUISITION_EXPORT vtkCorpusCheck : public vtkCorpusStage
 {
 public:
   static vtkCorpusCheck* New();
-  vtkTypeMacro(vtkCorpusCheck, vtkObject);
+  vtkTypeMacro(vtkCorpusCheck, vtkCorpusStage);
   void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  vtkSetStdStringFromCharMacro(Corpus);
-  vtkGetCharFromStdStringMacro(Corpus);
 
   /// Checks; false when a problem was found (or the manifest does not read: ErrorMessage).
   bool Run();
-  vtkGetCharFromStdStringMacro(ErrorMessage);
 
   ///@{
-  /// After Run: the problems and the notes (sequences not decoded yet), one line each.
+  /// After Run: the problems, one line each (the notes: sequences not decoded yet).
   int GetNumberOfProblems() const { return static_cast<int>(this->Problems.size()); }
   std::string GetProblem(int i) const { return this->Problems.at(static_cast<std::size_t>(i)); }
-  int GetNumberOfNotes() const { return static_cast<int>(this->Notes.size()); }
-  std::string GetNote(int i) const { return this->Notes.at(static_cast<std::size_t>(i)); }
   ///@}
 
 protected:
   vtkCorpusCheck() = default;
   ~vtkCorpusCheck() override = default;
 
-  std::string Corpus;
-  std::string ErrorMessage;
   std::vector<std::string> Problems;
-  std::vector<std::string> Notes;
 
 private:
   vtkCorpusCheck(const vtkCorpusCheck&) = delete;

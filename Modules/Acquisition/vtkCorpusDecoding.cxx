@@ -128,7 +128,6 @@ bool vtkCorpusDecoding::Run()
 void vtkCorpusDecoding::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Corpus: " << this->Corpus << "\n";
   os << indent << "CalibrationFileName: " << this->CalibrationFileName << "\n";
   os << indent << "Channel: " << this->Channel << "\n";
 }

@@ -18,21 +18,17 @@
 #define vtkCorpusDecoding_h
 
 #include "ArticulateAcquisitionModule.h" // For export macro
-#include "vtkObject.h"
+#include "vtkCorpusStage.h"
 
 #include <string> // For std::string
 #include <vector> // For std::vector
 
-class ARTICULATEACQUISITION_EXPORT vtkCorpusDecoding : public vtkObject
+class ARTICULATEACQUISITION_EXPORT vtkCorpusDecoding : public vtkCorpusStage
 {
 public:
   static vtkCorpusDecoding* New();
-  vtkTypeMacro(vtkCorpusDecoding, vtkObject);
+  vtkTypeMacro(vtkCorpusDecoding, vtkCorpusStage);
   void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  /// The corpus folder.
-  vtkSetStdStringFromCharMacro(Corpus);
-  vtkGetCharFromStdStringMacro(Corpus);
 
   /// calibration.json to triangulate with; empty (default): the corpus's own.
   vtkSetStdStringFromCharMacro(CalibrationFileName);
@@ -67,19 +63,12 @@ public:
   int GetNumberOfWrittenFrames(int i) const { return this->WrittenFrames.at(static_cast<std::size_t>(i)); }
   int GetNumberOfFrames(int i) const { return this->Frames.at(static_cast<std::size_t>(i)); }
   bool GetTriangulated() const { return this->Triangulated; }
-  int GetNumberOfWarnings() const { return static_cast<int>(this->Warnings.size()); }
-  std::string GetWarning(int i) const { return this->Warnings.at(static_cast<std::size_t>(i)); }
-  int GetNumberOfNotes() const { return static_cast<int>(this->Notes.size()); }
-  std::string GetNote(int i) const { return this->Notes.at(static_cast<std::size_t>(i)); }
   ///@}
-
-  vtkGetCharFromStdStringMacro(ErrorMessage);
 
 protected:
   vtkCorpusDecoding();
   ~vtkCorpusDecoding() override = default;
 
-  std::string Corpus;
   std::string CalibrationFileName;
   int Channel = 0;
   double MinimumModulation = 0.0;
@@ -89,9 +78,6 @@ protected:
   std::vector<int> WrittenFrames;
   std::vector<int> Frames;
   bool Triangulated = false;
-  std::vector<std::string> Warnings;
-  std::vector<std::string> Notes;
-  std::string ErrorMessage;
 
 private:
   vtkCorpusDecoding(const vtkCorpusDecoding&) = delete;

@@ -272,7 +272,6 @@ std::string vtkCorpusAnalysis::FormatVisemeTable(vtkTable* visemes, int columns)
 void vtkCorpusAnalysis::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Corpus: " << this->Corpus << "\n";
   os << indent << "ModelDirectory: " << this->ModelDirectory << "\n";
   os << indent << "OutputDirectory: " << this->OutputDirectory << "\n";
   os << indent << "NumberOfLipVertices: " << this->NumberOfLipVertices << "\n";

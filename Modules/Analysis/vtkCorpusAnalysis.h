@@ -27,7 +27,7 @@
 #define vtkCorpusAnalysis_h
 
 #include "ArticulateAnalysisModule.h" // For export macro
-#include "vtkObject.h"
+#include "vtkCorpusStage.h"
 #include "vtkSmartPointer.h" // For vtkSmartPointer
 
 #include <string> // For std::string
@@ -36,18 +36,16 @@
 class vtkDirectedGraph;
 class vtkTable;
 
-class ARTICULATEANALYSIS_EXPORT vtkCorpusAnalysis : public vtkObject
+class ARTICULATEANALYSIS_EXPORT vtkCorpusAnalysis : public vtkCorpusStage
 {
 public:
   static vtkCorpusAnalysis* New();
-  vtkTypeMacro(vtkCorpusAnalysis, vtkObject);
+  vtkTypeMacro(vtkCorpusAnalysis, vtkCorpusStage);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// The corpus folder; the model folder (default empty: CORPUS/model) and
-  /// the output folder (default empty: CORPUS/analysis).
-  vtkSetStdStringFromCharMacro(Corpus);
-  vtkGetCharFromStdStringMacro(Corpus);
+  /// The model folder (default empty: CORPUS/model) and the output folder
+  /// (default empty: CORPUS/analysis).
   vtkSetStdStringFromCharMacro(ModelDirectory);
   vtkGetCharFromStdStringMacro(ModelDirectory);
   vtkSetStdStringFromCharMacro(OutputDirectory);
@@ -130,13 +128,10 @@ public:
    */
   static std::string FormatVisemeTable(vtkTable* visemes, int columns = 3);
 
-  vtkGetCharFromStdStringMacro(ErrorMessage);
-
 protected:
   vtkCorpusAnalysis();
   ~vtkCorpusAnalysis() override;
 
-  std::string Corpus;
   std::string ModelDirectory;
   std::string OutputDirectory;
   int NumberOfLipVertices = 9;
@@ -163,7 +158,6 @@ protected:
   int Branches = 0;
   std::string UsedSolver;
   std::string WrittenDirectory;
-  std::string ErrorMessage;
 
 private:
   vtkCorpusAnalysis(const vtkCorpusAnalysis&) = delete;

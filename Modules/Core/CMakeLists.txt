@@ -14,6 +14,7 @@ endforeach ()
 
 set(classes
   vtkCorpusManifest
+  vtkCorpusStage
   vtkFrameLabelsReader
   vtkPhonemeInventory
   vtkPhonemeSegmentReader

@@ -25,6 +25,7 @@ vtk_module_add_module(Articulate::Model
     MorphableModel.cxx
     MouthRegion.cxx
     PipelineShapeSource.cxx
+    SurfaceDefects.cxx
     WeightedPCA.cxx
   NOWRAP_HEADERS
     CoefficientTableFormat.h
@@ -38,6 +39,7 @@ vtk_module_add_module(Articulate::Model
     MorphableModel.h
     MouthRegion.h
     PipelineShapeSource.h
+    SurfaceDefects.h
     WeightedPCA.h)
 vtk_module_link(Articulate::Model PUBLIC Eigen3::Eigen)
 vtk_module_definitions(Articulate::Model PRIVATE ARTICULATE_VERSION="${PROJECT_VERSION}")

@@ -458,7 +458,6 @@ int vtkCorpusModel::GetMethodFromName(const std::string& name)
 void vtkCorpusModel::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Corpus: " << this->Corpus << "\n";
   os << indent << "OutputDirectory: " << this->OutputDirectory << "\n";
   os << indent << "NumberOfComponents: " << this->NumberOfComponents << "\n";
   os << indent << "TrainEvery: " << this->TrainEvery << "\n";

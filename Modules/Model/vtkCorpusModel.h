@@ -28,7 +28,7 @@
 #define vtkCorpusModel_h
 
 #include "ArticulateModelModule.h" // For export macro
-#include "vtkObject.h"
+#include "vtkCorpusStage.h"
 #include "vtkSmartPointer.h" // For vtkSmartPointer
 
 #include <string> // For std::string
@@ -40,17 +40,15 @@ class vtkRegisteredMeshReader;
 class vtkTable;
 class vtkWeightedPCA;
 
-class ARTICULATEMODEL_EXPORT vtkCorpusModel : public vtkObject
+class ARTICULATEMODEL_EXPORT vtkCorpusModel : public vtkCorpusStage
 {
 public:
   static vtkCorpusModel* New();
-  vtkTypeMacro(vtkCorpusModel, vtkObject);
+  vtkTypeMacro(vtkCorpusModel, vtkCorpusStage);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// The corpus folder, and the model's folder (default empty: CORPUS/model).
-  vtkSetStdStringFromCharMacro(Corpus);
-  vtkGetCharFromStdStringMacro(Corpus);
+  /// The model's folder (default empty: CORPUS/model).
   vtkSetStdStringFromCharMacro(OutputDirectory);
   vtkGetCharFromStdStringMacro(OutputDirectory);
   ///@}
@@ -136,8 +134,6 @@ public:
   vtkGetCharFromStdStringMacro(WrittenDirectory);
   ///@}
 
-  vtkGetCharFromStdStringMacro(ErrorMessage);
-
 protected:
   vtkCorpusModel();
   ~vtkCorpusModel() override;
@@ -149,7 +145,6 @@ protected:
     const std::vector<vtkSmartPointer<vtkTable>>& labels, const std::vector<std::string>& expressionIds,
     const std::string& out);
 
-  std::string Corpus;
   std::string OutputDirectory;
   int NumberOfComponents = 50;
   int TrainEvery = 1;
@@ -171,7 +166,6 @@ protected:
   std::vector<std::string> Used;
   std::vector<std::string> LeftOut;
   std::string WrittenDirectory;
-  std::string ErrorMessage;
 
 private:
   vtkCorpusModel(const vtkCorpusModel&) = delete;

@@ -1,6 +1,7 @@
 #include "vtkFaceMeshReader.h"
 
 #include "ArticulateAlgorithmErrors.h"
+#include "SurfaceDefects.h"
 
 #include "vtkCellArray.h"
 #include "vtkInformation.h"
@@ -101,6 +102,17 @@ void ReadOBJ(const std::string& file, vtkPolyData* mesh)
 }
 } // namespace
 
+namespace
+{
+// More polygons without area than this share: a broken export, nothing to fit.
+constexpr double MaximumDegenerateShare = 0.5;
+} // namespace
+
+double vtkFaceMeshReader::GetMaximumDegenerateShare()
+{
+  return MaximumDegenerateShare;
+}
+
 vtkFaceMeshReader::vtkFaceMeshReader()
 {
   this->SetNumberOfInputPorts(0);
@@ -109,6 +121,7 @@ vtkFaceMeshReader::vtkFaceMeshReader()
 int vtkFaceMeshReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   this->ErrorMessage.clear();
+  this->Warning.clear();
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   try
   {
@@ -159,6 +172,21 @@ int vtkFaceMeshReader::RequestData(vtkInformation*, vtkInformationVector**, vtkI
       {
         throw std::runtime_error(file + ": vertex " + std::to_string(i) + " has NaN or infinite coordinates");
       }
+    }
+    const articulate::SurfaceDefects defects = articulate::FindSurfaceDefects(output);
+    const std::string noArea = std::to_string(defects.Degenerate) + " of " + std::to_string(defects.Polygons) +
+      " polygons have no area";
+    if (defects.Degenerate > MaximumDegenerateShare * defects.Polygons)
+    {
+      throw std::runtime_error(file + ": a degenerate surface (" + noArea + ")");
+    }
+    // A few polygons without area (slivers, a grid's poles) do no harm: only
+    // non-manifold edges are said.
+    if (defects.NonManifoldEdges > 0)
+    {
+      this->Warning = file + ": " + std::to_string(defects.NonManifoldEdges) +
+        " edges are shared by more than two polygons (non-manifold)" +
+        (defects.Degenerate > 0 ? "; " + noArea : std::string()) + "; used as given";
     }
   }
   catch (const std::exception& e)

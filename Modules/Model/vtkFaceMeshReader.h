@@ -8,7 +8,10 @@
  * (only `v` and `f` lines matter; "v", "v/vt", "v//vn", "v/vt/vn", 1-based or
  * negative from the end). VTP (with its arrays and field data, such as the
  * simulator's `LandmarkMap`) and PLY go through VTK's readers. A file that
- * cannot be read, has no polygons or NaN coordinates is an error naming it.
+ * cannot be read, has no polygons or NaN coordinates is an error naming it,
+ * and so is a degenerate surface (more than half its polygons without area,
+ * SurfaceDefects.h); non-manifold edges are a warning (GetWarning), fewer
+ * polygons without area are not (slivers, a grid's poles).
  */
 #ifndef vtkFaceMeshReader_h
 #define vtkFaceMeshReader_h
@@ -31,6 +34,13 @@ public:
   /// The last error as one line "FILE: reason".
   vtkGetCharFromStdStringMacro(ErrorMessage);
 
+  /// After a read: "FILE: N edges are shared by more than two polygons
+  /// (non-manifold)[; M of P polygons have no area]; used as given", or empty.
+  vtkGetCharFromStdStringMacro(Warning);
+
+  /// The share of a mesh's polygons without area above which it is refused (0.5).
+  static double GetMaximumDegenerateShare();
+
 protected:
   vtkFaceMeshReader();
   ~vtkFaceMeshReader() override = default;
@@ -38,6 +48,7 @@ protected:
 
   std::string FileName;
   std::string ErrorMessage;
+  std::string Warning;
 
 private:
   vtkFaceMeshReader(const vtkFaceMeshReader&) = delete;

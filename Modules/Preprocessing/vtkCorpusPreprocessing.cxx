@@ -148,7 +148,6 @@ bool vtkCorpusPreprocessing::Run()
 void vtkCorpusPreprocessing::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Corpus: " << this->Corpus << "\n";
   os << indent << "RegionOfInterest: " << this->RegionOfInterest[0] << " " << this->RegionOfInterest[1] << " "
      << this->RegionOfInterest[2] << " " << this->RegionOfInterest[3] << "\n";
   os << indent << "EdgeMode: " << this->EdgeMode << "\n";

@@ -21,21 +21,17 @@
 #define vtkCorpusPreprocessing_h
 
 #include "ArticulatePreprocessingModule.h" // For export macro
-#include "vtkObject.h"
+#include "vtkCorpusStage.h"
 
 #include <string> // For std::string
 #include <vector> // For std::vector
 
-class ARTICULATEPREPROCESSING_EXPORT vtkCorpusPreprocessing : public vtkObject
+class ARTICULATEPREPROCESSING_EXPORT vtkCorpusPreprocessing : public vtkCorpusStage
 {
 public:
   static vtkCorpusPreprocessing* New();
-  vtkTypeMacro(vtkCorpusPreprocessing, vtkObject);
+  vtkTypeMacro(vtkCorpusPreprocessing, vtkCorpusStage);
   void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  /// The corpus folder.
-  vtkSetStdStringFromCharMacro(Corpus);
-  vtkGetCharFromStdStringMacro(Corpus);
 
   ///@{
   /// The mouth's region in pixels (I0, I1, J0, J1) for every sequence;
@@ -85,19 +81,12 @@ public:
   /// region each sequence used).
   int GetNumberOfSequences() const { return static_cast<int>(this->Sequences.size()); }
   std::string GetSequence(int i) const { return this->Sequences.at(static_cast<std::size_t>(i)); }
-  int GetNumberOfWarnings() const { return static_cast<int>(this->Warnings.size()); }
-  std::string GetWarning(int i) const { return this->Warnings.at(static_cast<std::size_t>(i)); }
-  int GetNumberOfNotes() const { return static_cast<int>(this->Notes.size()); }
-  std::string GetNote(int i) const { return this->Notes.at(static_cast<std::size_t>(i)); }
   ///@}
-
-  vtkGetCharFromStdStringMacro(ErrorMessage);
 
 protected:
   vtkCorpusPreprocessing() = default;
   ~vtkCorpusPreprocessing() override = default;
 
-  std::string Corpus;
   int RegionOfInterest[4] = { 0, -1, 0, -1 };
   int EdgeMode = 0;
   double DepthJump = 3.0;
@@ -107,9 +96,6 @@ protected:
   bool HoleFilling = true;
   bool StripeSmoothing = true;
   std::vector<std::string> Sequences;
-  std::vector<std::string> Warnings;
-  std::vector<std::string> Notes;
-  std::string ErrorMessage;
 
 private:
   vtkCorpusPreprocessing(const vtkCorpusPreprocessing&) = delete;

@@ -721,7 +721,6 @@ bool vtkCorpusRegistration::Run()
 void vtkCorpusRegistration::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Corpus: " << this->Corpus << "\n";
   os << indent << "Reference: " << (this->ReferenceSequence.empty() ? "(first)" : this->ReferenceSequence) << " frame "
      << this->ReferenceFrame << "\n";
   os << indent << "Mode: " << this->GetModeName() << "\n";

@@ -29,7 +29,7 @@
 
 #include "ArticulateRegistrationModule.h" // For export macro
 #include "RegistrationSummary.h"          // For RegistrationSummary
-#include "vtkObject.h"
+#include "vtkCorpusStage.h"
 #include "vtkSmartPointer.h" // For vtkSmartPointer
 
 #include <mutex>  // For std::mutex
@@ -38,15 +38,12 @@
 
 class vtkMultiProcessController;
 
-class ARTICULATEREGISTRATION_EXPORT vtkCorpusRegistration : public vtkObject
+class ARTICULATEREGISTRATION_EXPORT vtkCorpusRegistration : public vtkCorpusStage
 {
 public:
   static vtkCorpusRegistration* New();
-  vtkTypeMacro(vtkCorpusRegistration, vtkObject);
+  vtkTypeMacro(vtkCorpusRegistration, vtkCorpusStage);
   void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  vtkSetStdStringFromCharMacro(Corpus);
-  vtkGetCharFromStdStringMacro(Corpus);
 
   ///@{
   /// The reference frame: a sequence id (default empty: the first) and a frame (default 0).
@@ -106,7 +103,6 @@ public:
   ///@}
 
   bool Run();
-  vtkGetCharFromStdStringMacro(ErrorMessage);
 
   ///@{
   /// After Run (on rank 0: every sequence's): the summary that registration.json holds.
@@ -115,16 +111,13 @@ public:
   /// Map cells kept by the crop (0 without Crop), and the processes the work ran on.
   vtkGetMacro(NumberOfCommonCells, long);
   vtkGetMacro(NumberOfProcesses, int);
-  /// What each sequence's tracking found ("ID: N markers, M marker-frames lost").
-  int GetNumberOfNotes() const { return static_cast<int>(this->Notes.size()); }
-  std::string GetNote(int i) const { return this->Notes.at(static_cast<std::size_t>(i)); }
+  /// Its notes (vtkCorpusStage::GetNote): what each sequence's tracking found ("ID: N markers, M marker-frames lost").
   ///@}
 
 protected:
   vtkCorpusRegistration();
   ~vtkCorpusRegistration() override;
 
-  std::string Corpus;
   std::string ReferenceSequence;
   int ReferenceFrame = 0;
   int Mode = 0;
@@ -137,11 +130,9 @@ protected:
   double ClosedEyeContrastLoss = 0.5;
   double ClosedEyeShare = 0.35;
   vtkSmartPointer<vtkMultiProcessController> Controller;
-  std::string ErrorMessage;
   articulate::RegistrationSummary Summary;
   long NumberOfCommonCells = 0;
   int NumberOfProcesses = 1;
-  std::vector<std::string> Notes;
 
 private:
   vtkCorpusRegistration(const vtkCorpusRegistration&) = delete;

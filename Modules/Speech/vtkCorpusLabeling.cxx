@@ -369,7 +369,6 @@ bool vtkCorpusLabeling::Run()
 void vtkCorpusLabeling::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Corpus: " << this->Corpus << "\n";
   os << indent << "Lead: " << this->Lead << "\n";
   os << indent << "Lag: " << this->Lag << "\n";
   os << indent << "SegmentsFile: " << this->SegmentsFile << "\n";

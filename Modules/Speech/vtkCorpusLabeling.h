@@ -21,20 +21,17 @@
 #define vtkCorpusLabeling_h
 
 #include "ArticulateSpeechModule.h" // For export macro
-#include "vtkObject.h"
+#include "vtkCorpusStage.h"
 
 #include <string> // For std::string
 #include <vector> // For std::vector
 
-class ARTICULATESPEECH_EXPORT vtkCorpusLabeling : public vtkObject
+class ARTICULATESPEECH_EXPORT vtkCorpusLabeling : public vtkCorpusStage
 {
 public:
   static vtkCorpusLabeling* New();
-  vtkTypeMacro(vtkCorpusLabeling, vtkObject);
+  vtkTypeMacro(vtkCorpusLabeling, vtkCorpusStage);
   void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  vtkSetStdStringFromCharMacro(Corpus);
-  vtkGetCharFromStdStringMacro(Corpus);
 
   ///@{
   /// Seconds kept before the speech starts and after it ends (default 0.15 each:
@@ -65,21 +62,17 @@ public:
   ///@}
 
   bool Run();
-  vtkGetCharFromStdStringMacro(ErrorMessage);
 
   ///@{
   /// After Run: the sequences labelled, the ones that speak not (expressions), and the warnings ("ID: text").
   vtkGetMacro(NumberOfLabelled, int);
   vtkGetMacro(NumberOfSequences, int);
-  int GetNumberOfWarnings() const { return static_cast<int>(this->Warnings.size()); }
-  std::string GetWarning(int i) const { return this->Warnings.at(static_cast<std::size_t>(i)); }
   ///@}
 
 protected:
   vtkCorpusLabeling() = default;
   ~vtkCorpusLabeling() override = default;
 
-  std::string Corpus;
   double Lead = 0.15;
   double Lag = 0.15;
   std::string SegmentsFile;
@@ -88,10 +81,8 @@ protected:
   int KeepFirst = -1;
   int KeepLast = -1;
   int Passes = 1;
-  std::string ErrorMessage;
   int NumberOfLabelled = 0;
   int NumberOfSequences = 0;
-  std::vector<std::string> Warnings;
 
 private:
   vtkCorpusLabeling(const vtkCorpusLabeling&) = delete;

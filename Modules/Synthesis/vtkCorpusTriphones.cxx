@@ -72,6 +72,5 @@ bool vtkCorpusTriphones::Run()
 void vtkCorpusTriphones::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Corpus: " << this->Corpus << "\n";
   os << indent << "OutputFileName: " << this->OutputFileName << "\n";
 }

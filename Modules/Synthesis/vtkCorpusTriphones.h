@@ -13,22 +13,20 @@
 #define vtkCorpusTriphones_h
 
 #include "ArticulateSynthesisModule.h" // For export macro
-#include "vtkObject.h"
+#include "vtkCorpusStage.h"
 
 #include <string> // For std::string
 
-class ARTICULATESYNTHESIS_EXPORT vtkCorpusTriphones : public vtkObject
+class ARTICULATESYNTHESIS_EXPORT vtkCorpusTriphones : public vtkCorpusStage
 {
 public:
   static vtkCorpusTriphones* New();
-  vtkTypeMacro(vtkCorpusTriphones, vtkObject);
+  vtkTypeMacro(vtkCorpusTriphones, vtkCorpusStage);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// The corpus, its model and analysis folders (default empty: CORPUS/model,
+  /// The corpus's model and analysis folders (default empty: CORPUS/model,
   /// CORPUS/analysis), and the file to write (default empty: MODEL/triphone-database.tsv).
-  vtkSetStdStringFromCharMacro(Corpus);
-  vtkGetCharFromStdStringMacro(Corpus);
   vtkSetStdStringFromCharMacro(ModelDirectory);
   vtkGetCharFromStdStringMacro(ModelDirectory);
   vtkSetStdStringFromCharMacro(AnalysisDirectory);
@@ -39,7 +37,6 @@ public:
 
   /// Builds and writes; false with ErrorMessage.
   bool Run();
-  vtkGetCharFromStdStringMacro(ErrorMessage);
 
   ///@{
   /// After Run: the file written, the triphones and their sequences, and the
@@ -54,11 +51,9 @@ protected:
   vtkCorpusTriphones() = default;
   ~vtkCorpusTriphones() override = default;
 
-  std::string Corpus;
   std::string ModelDirectory;
   std::string AnalysisDirectory;
   std::string OutputFileName;
-  std::string ErrorMessage;
   std::string WrittenFile;
   std::string CodesFile;
   int NumberOfTriphones = 0;

@@ -143,6 +143,30 @@ int main(int argc, char* argv[])
   const Eigen::Index subset = argc > 3 ? std::atol(argv[3]) : 2000;
   articulate::WeightedPCAOptions options;
   options.Components = 50;
+  if (argc > 4 && std::string(argv[4]) == "streamed")
+  {
+    // The whole corpus with the vectors streamed (never held): its time and
+    // peak memory first (nothing else held yet), then its agreement with the
+    // exact SVD on the subset.
+    SyntheticFaces all(frames, vertices);
+    options.Method = articulate::WeightedPCAOptions::SVDMethod::Streamed;
+    auto start = std::chrono::steady_clock::now();
+    const auto streamed = articulate::ComputeWeightedPCA(all, all.Region(), options);
+    const double seconds = Seconds(start);
+    const double peak = PeakGigabytes();
+    SyntheticFaces few(subset, vertices);
+    const auto fewStreamed = articulate::ComputeWeightedPCA(few, few.Region(), options);
+    options.Method = articulate::WeightedPCAOptions::SVDMethod::Gram;
+    const auto exact = articulate::ComputeWeightedPCA(few, few.Region(), options);
+    std::printf("corpus streamed: %ld frames x %ld vertices (region %ld coordinates, %.2f GB if held), 50 components: "
+                "%.1f s (%d passes over the source), peak memory %.2f GB; on the %ld-frame subset, smallest principal "
+                "cosine against the exact SVD of the first 10 / 50 components %.6f / %.6f\n",
+      static_cast<long>(frames), static_cast<long>(vertices), static_cast<long>(streamed.RegionCoordinates.size()),
+      8e-9 * static_cast<double>(streamed.RegionCoordinates.size()) * frames, seconds, 2 * options.PowerIterations + 4, peak,
+      static_cast<long>(subset), articulate::SmallestPrincipalCosine(exact.Components.leftCols(10), fewStreamed.Components.leftCols(10)),
+      articulate::SmallestPrincipalCosine(exact.Components, fewStreamed.Components));
+    return 0;
+  }
 
   // The exact path and the randomized one on the subset: agreement and time.
   SyntheticFaces few(subset, vertices);

@@ -80,6 +80,7 @@ done
 echo
 echo "Model: the weighted PCA at the thesis's corpus size (17,142 synthetic frames of 30,000 vertices), 2 cores (goals: <= 120 s, <= 8 GB, subspace cosine >= 0.999, >= 1000 projections/s)"
 "$build/bin/ArticulateModelBenchmark" 17142 30000 2000
+"$build/bin/ArticulateModelBenchmark" 17142 30000 2000 streamed   # the same corpus streamed: memory without the matrix
 echo "Model: the peer, scikit-learn's randomized PCA of the region's matrix (17,142 x 30,000), same machine"
 "$venv/bin/python" "$root/Testing/Benchmarks/peer_sklearn_pca.py" 17142 30000
 echo "Model: blink robustness and held-out accuracy on a simulated corpus (8 sentences, 320x240, 96x96 maps; goals: eye share <= 2 %, held-out RMS <= 0.2 mm)"

@@ -205,6 +205,47 @@ for args, expected, leftover in [
     lines = err.strip().splitlines()
     check(rc == 1 and len(lines) == 1 and expected in err, "%s: %r %r" % (" ".join(args[:2]), rc, err))
     check(leftover is None or not os.path.exists(path(leftover)), "%s left %s behind" % (args[0], leftover))
+# Surfaces that are not (all of) a surface: a head flattened onto a line (a
+# broken export) is refused by name; a fin glued to one of its edges (three
+# polygons on it: non-manifold) is fitted as given, and said.
+from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
+from vtkmodules.vtkCommonCore import vtkIdList
+from vtkmodules.vtkCommonDataModel import vtkPolyData
+def write_variant(name, change):
+    mesh = vtkPolyData()
+    mesh.DeepCopy(read(faces[0]))
+    change(mesh)
+    w = vtkXMLPolyDataWriter()
+    w.SetInputData(mesh)
+    w.SetFileName(path(name))
+    w.Write()
+    return path(name)
+def flatten(mesh):
+    points = mesh.GetPoints()
+    for i in range(points.GetNumberOfPoints()):
+        x = points.GetPoint(i)
+        points.SetPoint(i, x[0], 0.0, 0.0)
+def add_fin(mesh):
+    cell, other = vtkIdList(), vtkIdList()
+    mesh.GetCellPoints(mesh.GetNumberOfCells() // 2, cell)
+    mesh.GetCellPoints(mesh.GetNumberOfCells() // 3, other)
+    for tip in (other.GetId(0), other.GetId(1)):  # two fins on one edge: four polygons share it
+        mesh.GetPolys().InsertNextCell(3, [cell.GetId(0), cell.GetId(1), tip])
+    mesh.GetCellData().Initialize()  # no cell array of the old length
+flat = write_variant("flat.vtp", flatten)
+rc, out, err = run("identity", "model", "--face", flat, "--landmarks", "heads/landmarks.json", "--identity-model", "im.vtp",
+                   "-o", "flat-out")
+check(rc == 1 and "flat.vtp: a degenerate surface (" in err and len(err.strip().splitlines()) == 1 and not os.path.exists(path("flat-out")),
+      "a flattened face: %r" % err)
+fin = write_variant("fin.vtp", add_fin)
+rc, out, err = run("identity", "model", "--face", fin, "--landmarks", "heads/landmarks.json", "--identity-model", "im.vtp",
+                   "-o", "fin-out")
+check(rc == 0 and "fin.vtp: 1 edges are shared by more than two polygons (non-manifold)" in out and os.path.exists(path("fin-out", "model.vtp")),
+      "a face with a fin: %r %r" % (out, err))
+rc, out, err = run("identity", "model", "--face", faces[0], "--landmarks", "heads/landmarks.json", "--identity-model", "im.vtp",
+                   "-o", "plain-out")
+check(rc == 0 and "non-manifold" not in out and "no area" not in out, "the simulated head itself is a clean surface: %r %r" % (out, err))
+
 # Heads without a landmark map (a PLY keeps none) and no --landmarks.
 from vtkmodules.vtkIOPLY import vtkPLYWriter
 plys = []

@@ -409,6 +409,11 @@ check(moved.Run() and moved.GetNumberOfFrames() == 5 and moved.GetGrossShare() >
 
 # One code path: vtkCorpusLabeling from Python labels the corpus as `articulate label` did.
 written = {i: open(path("c", "sequences", i, "labels.tsv")).read() for i in os.listdir(path("c", "sequences"))}
+# Every corpus-level stage shares vtkCorpusStage's corpus folder and messages.
+stages = ("vtkCorpusDecoding", "vtkCorpusCheck", "vtkCorpusPreprocessing", "vtkCorpusRegistration", "vtkCorpusLabeling",
+          "vtkCorpusModel", "vtkCorpusAnalysis", "vtkCorpusTriphones")
+check(all(issubclass(getattr(articulate, name), articulate.vtkCorpusStage) for name in stages),
+      "the corpus stages as vtkCorpusStage: %r" % [n for n in stages if not issubclass(getattr(articulate, n), articulate.vtkCorpusStage)])
 labeling = articulate.vtkCorpusLabeling()
 labeling.SetCorpus(path("c"))
 check(labeling.Run() and labeling.GetNumberOfLabelled() == len(written)

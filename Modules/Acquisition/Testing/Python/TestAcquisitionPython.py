@@ -147,6 +147,10 @@ missing.SetCorpus(os.path.join(out, "nowhere"))
 missing.AddObserver("ErrorEvent", lambda *args: None)
 if missing.Run() or "not a corpus" not in missing.GetErrorMessage():
     failures.append("vtkCorpusDecoding of a missing corpus: %r" % missing.GetErrorMessage())
+# Every corpus stage is a vtkCorpusStage: its messages read through the base.
+if not isinstance(missing, articulate.vtkCorpusStage) or not issubclass(articulate.vtkCorpusCheck, articulate.vtkCorpusStage) \
+        or not articulate.vtkCorpusStage.GetErrorMessage(missing).startswith(os.path.join(out, "nowhere")):
+    failures.append("vtkCorpusDecoding as a vtkCorpusStage: %r" % missing.GetErrorMessage())
 
 check = articulate.vtkCorpusCheck()
 check.SetCorpus(out)
