@@ -123,6 +123,11 @@ bool vtkAnimationExport::Run()
       glb->SetNumberOfComponents(this->NumberOfComponents);
       glb->SetDuration(duration);
       glb->SetFileName(glbFile.c_str());
+      for (int k = 0; k < source->GetNumberOfExpressionKeyframes(); ++k)
+      {
+        glb->AddExpressionKeyframe(source->GetExpressionKeyframeName(k).c_str(), source->GetExpressionKeyframeTime(k),
+          source->GetExpressionKeyframeWeight(k));
+      }
       QuietMessages(glb);
       if (!glb->Write())
       {

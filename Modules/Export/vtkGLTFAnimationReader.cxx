@@ -86,15 +86,19 @@ int vtkGLTFAnimationReader::RequestInformation(vtkInformation*, vtkInformationVe
     }
     this->Generator = this->Animation->Generator;
     this->Scale.assign(this->Animation->Targets.size(), 1.0);
+    this->Components = this->Scale.size();
     if (!this->Animation->ExtrasJSON.empty())
     {
       const auto extras = nlohmann::json::parse(this->Animation->ExtrasJSON);
       if (extras.contains("articulate") && extras["articulate"].contains("coefficientScale"))
       {
+        // The components' scales; targets after them (keyed expressions)
+        // keep their weights.
         const auto scale = extras["articulate"]["coefficientScale"].get<std::vector<double>>();
-        if (scale.size() == this->Scale.size())
+        if (scale.size() <= this->Scale.size())
         {
-          this->Scale = scale;
+          std::copy(scale.begin(), scale.end(), this->Scale.begin());
+          this->Components = scale.size();
         }
       }
     }
@@ -188,7 +192,10 @@ int vtkGLTFAnimationReader::RequestData(vtkInformation*, vtkInformationVector**,
     for (std::size_t k = 0; k < targets; ++k)
     {
       vtkNew<vtkDoubleArray> column;
-      column->SetName((names::CoefficientPrefix + std::to_string(k + 1)).c_str());
+      // a1...aK of the components, the target's own name after them.
+      column->SetName(k < this->Components || animation.Targets[k].Name.empty()
+          ? (names::CoefficientPrefix + std::to_string(k + 1)).c_str()
+          : animation.Targets[k].Name.c_str());
       for (std::size_t i = 0; i < animation.Times.size(); ++i)
       {
         column->InsertNextValue(animation.Weights[i * targets + k] * this->Scale[k]);

@@ -9,7 +9,9 @@
  * frame; the node's transform is not applied) with the weights interpolated
  * linearly between keyframes as glTF players do; it publishes the keyframe
  * times as TIME_STEPS. Output 1 is a table `Time`, `a1`...`aK`: the
- * weights times the `coefficientScale` of our files (so a_k of the model),
+ * weights times the `coefficientScale` of our files (so a_k of the model;
+ * a keyed expression's target after them is a column of its own name,
+ * `Expression_<name>`, holding its weight),
  * the weights themselves for other files. ErrorMessage names what is wrong
  * with a file that is not read.
  */
@@ -62,6 +64,7 @@ protected:
   std::string ErrorMessage;
   std::unique_ptr<articulate::gltf::MorphAnimation> Animation;
   std::vector<double> Scale;
+  std::size_t Components = 0; ///< targets that are the model's components (a1...aK)
 
 private:
   vtkGLTFAnimationReader(const vtkGLTFAnimationReader&) = delete;

@@ -4,6 +4,7 @@
 #include "ArticulateArrayNames.h"
 #include "ArticulateAtomicFile.h"
 #include "CoefficientTrajectory.h"
+#include "ExpressionVector.h"
 #include "GLTFMorphAnimation.h"
 #include "MeshNormals.h"
 #include "MorphableModel.h"
@@ -199,6 +200,57 @@ bool vtkGLTFAnimationWriter::Write()
       duration = std::max(duration, last);
     }
 
+    // The keyed expressions: one target each after the components, its
+    // weight at every keyframe of the trajectory (its clock: timeOrigin on).
+    nlohmann::json expressionNames = nlohmann::json::array();
+    const std::size_t components = animation.Targets.size();
+    for (const auto& expression : this->Expressions)
+    {
+      vtkDataArray* field = model->GetPointData()->GetArray(ExpressionArrayName(expression.first).c_str());
+      if (!field || field->GetNumberOfComponents() != 3)
+      {
+        throw std::runtime_error("the model has no expression '" + expression.first + "' (its " +
+          ExpressionArrayName(expression.first) + " array)");
+      }
+      gltf::MorphTarget target;
+      target.Name = ExpressionArrayName(expression.first);
+      std::vector<float> moved = animation.Positions;
+      for (vtkIdType v = 0; v < field->GetNumberOfTuples(); ++v)
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          target.Positions.push_back(static_cast<float>(field->GetComponent(v, c)));
+          moved[3 * v + c] += target.Positions.back();
+        }
+      }
+      target.Normals = VertexNormals(moved, animation.Triangles);
+      for (std::size_t i = 0; i < target.Normals.size(); ++i)
+      {
+        target.Normals[i] -= animation.Normals[i];
+      }
+      animation.Targets.push_back(std::move(target));
+      expressionNames.push_back(expression.first);
+    }
+    if (!this->Expressions.empty())
+    {
+      if (animation.Times.empty())
+      {
+        throw std::runtime_error(this->FileName + ": expression keyframes need a trajectory (input 1) to play on");
+      }
+      std::vector<float> weights;
+      const std::size_t rows = animation.Times.size();
+      for (std::size_t i = 0; i < rows; ++i)
+      {
+        weights.insert(weights.end(), animation.Weights.begin() + i * components,
+          animation.Weights.begin() + (i + 1) * components);
+        for (const auto& expression : this->Expressions)
+        {
+          weights.push_back(static_cast<float>(KeyframeWeight(expression.second, animation.Times[i] + timeOrigin)));
+        }
+      }
+      animation.Weights = std::move(weights);
+    }
+
     nlohmann::json extras;
     extras["articulate"] = { { "units", "mm" }, { "frame", "camera" }, { "coefficientScale", sigma },
       { "duration", duration }, { "timeOrigin", timeOrigin } };
@@ -206,11 +258,27 @@ bool vtkGLTFAnimationWriter::Write()
     {
       extras["articulate"]["sequence"] = this->SequenceId;
     }
+    if (!expressionNames.empty())
+    {
+      extras["articulate"]["expressions"] = expressionNames;
+    }
     animation.ExtrasJSON = extras.dump();
     WriteFileAtomically(this->FileName, gltf::Encode(animation));
     this->NumberOfTargets = static_cast<int>(animation.Targets.size());
     this->NumberOfKeyframes = static_cast<int>(animation.Times.size());
   }) != 0;
+}
+
+void vtkGLTFAnimationWriter::AddExpressionKeyframe(const char* expression, double time, double weight)
+{
+  this->Expressions[expression ? expression : ""].emplace_back(time, weight);
+  this->Modified();
+}
+
+void vtkGLTFAnimationWriter::RemoveAllExpressionKeyframes()
+{
+  this->Expressions.clear();
+  this->Modified();
 }
 
 void vtkGLTFAnimationWriter::PrintSelf(ostream& os, vtkIndent indent)

@@ -28,6 +28,13 @@
  *   counted from there, longer than the trajectory holds its last face to
  *   that time.
  *
+ * Expression keyframes (AddExpressionKeyframe, as vtkModelReconstruction
+ * and `synthesize --expression` take them: thesis 12.2) add one morph target
+ * per keyed expression, `Expression_<name>`, its vector at weight 1 (thesis
+ * 8.5), after the components, with its weight curve sampled at the
+ * trajectory's times (KeyframeWeight: linear between keys, held outside
+ * them); `extras.articulate.expressions` lists their names.
+ *
  * The file appears whole or not at all. Write() returns false with
  * ErrorMessage on a model or table that does not fit.
  */
@@ -37,7 +44,10 @@
 #include "ArticulateExportModule.h" // For export macro
 #include "vtkAlgorithm.h"
 
-#include <string> // For std::string
+#include <map>     // For std::map
+#include <string>  // For std::string
+#include <utility> // For std::pair
+#include <vector>  // For std::vector
 
 class ARTICULATEEXPORT_EXPORT vtkGLTFAnimationWriter : public vtkAlgorithm
 {
@@ -79,6 +89,13 @@ public:
   vtkGetMacro(UnitScale, double);
   ///@}
 
+  ///@{
+  /// A key of an expression's weight curve (seconds on the trajectory's
+  /// clock); the model must hold the expression's vector.
+  void AddExpressionKeyframe(const char* expression, double time, double weight);
+  void RemoveAllExpressionKeyframes();
+  ///@}
+
   /// Writes the file; false with ErrorMessage.
   bool Write();
   vtkGetCharFromStdStringMacro(ErrorMessage);
@@ -94,6 +111,7 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
 
   std::string FileName;
+  std::map<std::string, std::vector<std::pair<double, double>>> Expressions;
   int NumberOfComponents = 0;
   std::string SequenceId;
   double Duration = 0.0;

@@ -98,6 +98,7 @@ bool vtkAnimationSource::Resolve()
     this->PhonemesFile.clear();
     this->AudioFile.clear();
     this->ExpressionsFile.clear();
+    this->Keyframes.clear();
     this->Segments = nullptr;
     if (Exists(layout::AnimationTrajectory(source)))
     {
@@ -190,8 +191,10 @@ bool vtkAnimationSource::Resolve()
       vtkTable* k = keyframes->GetOutput();
       for (vtkIdType r = 0; r < k->GetNumberOfRows(); ++r)
       {
-        this->Faces->AddExpressionKeyframe(k->GetValueByName(r, "Expression").ToString().c_str(),
-          k->GetValueByName(r, names::Time).ToDouble(), k->GetValueByName(r, "Weight").ToDouble());
+        this->Keyframes.push_back({ k->GetValueByName(r, "Expression").ToString(),
+          k->GetValueByName(r, names::Time).ToDouble(), k->GetValueByName(r, "Weight").ToDouble() });
+        this->Faces->AddExpressionKeyframe(this->Keyframes.back().Name.c_str(), this->Keyframes.back().Time,
+          this->Keyframes.back().Weight);
       }
     }
     QuietMessages(this->Faces);

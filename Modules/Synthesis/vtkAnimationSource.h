@@ -34,6 +34,7 @@
 #include "vtkSmartPointer.h" // For vtkSmartPointer
 
 #include <string> // For std::string
+#include <vector> // For std::vector
 
 class vtkAlgorithm;
 class vtkAlgorithmOutput;
@@ -109,6 +110,16 @@ public:
   /// first frame), or nullptr when the source has none.
   vtkTable* GetSegments();
 
+  ///@{
+  /// After Resolve: the expression keyframes the animation holds (its
+  /// expressions.tsv: thesis 12.2), on the coefficient table's clock; the
+  /// faces play them, and vtkAnimationExport passes them to the .glb.
+  int GetNumberOfExpressionKeyframes() const { return static_cast<int>(this->Keyframes.size()); }
+  std::string GetExpressionKeyframeName(int i) const { return this->Keyframes.at(static_cast<std::size_t>(i)).Name; }
+  double GetExpressionKeyframeTime(int i) const { return this->Keyframes.at(static_cast<std::size_t>(i)).Time; }
+  double GetExpressionKeyframeWeight(int i) const { return this->Keyframes.at(static_cast<std::size_t>(i)).Weight; }
+  ///@}
+
   /// The list of files Resolve read, to check outputs against (empty ones left out).
   std::string GetInputs(int i) const;
   int GetNumberOfInputs() const;
@@ -130,6 +141,12 @@ protected:
   std::string PhonemesFile;
   std::string AudioFile;
   std::string ExpressionsFile; ///< an animation's expression keyframes, where it has any
+  struct ExpressionKeyframe
+  {
+    std::string Name;
+    double Time, Weight;
+  };
+  std::vector<ExpressionKeyframe> Keyframes;
   double FirstTime = 0.0;
   double SamplePeriod = 0.0;
   double Duration = 0.0;

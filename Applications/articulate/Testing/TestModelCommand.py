@@ -355,6 +355,28 @@ if rc == 0 and rc2 == 0:
     gap = max(max(abs(a - b) for a, b in zip(played.GetOutput().GetPoint(v), q_face.GetPoint(v)))
               for v in range(0, q_face.GetNumberOfPoints(), 7)) if rc == 0 and played.GetOutput().GetNumberOfPoints() else 1e9
     check(gap < 1e-4, "export plays the keyed expression: %g %s" % (gap, last_line(err)))
+    # The .glb carries it too: a target Expression_happiness after the
+    # components, its weight keyed; the file's face at a frame is the
+    # synthesis's (32-bit floats).
+    rc, out, err = run("export", "smile", "--model", "e/model", "--glb", "smile.glb")
+    glb = articulate.vtkGLTFAnimationReader()
+    glb.SetFileName(path("smile.glb"))
+    glb.UpdateInformation()
+    import vtkmodules.vtkCommonExecutionModel as em
+    steps = glb.GetOutputInformation(0).Get(em.vtkStreamingDemandDrivenPipeline.TIME_STEPS()) if rc == 0 else None
+    worst, weights = 1e9, []
+    if steps:
+        worst = 0.0
+        for frame in (0, 50, 120):
+            glb.UpdateTimeStep(steps[frame])
+            q_face = face("smile", frame)
+            mesh = glb.GetOutput()
+            worst = max([worst] + [max(abs(a - b) for a, b in zip(mesh.GetPoint(v), q_face.GetPoint(v)))
+                                   for v in range(0, q_face.GetNumberOfPoints(), 7)])
+            column = glb.GetOutputDataObject(1).GetColumnByName("Expression_happiness")
+            weights.append(column.GetValue(frame) if column else None)
+    check(rc == 0 and worst < 1e-3 and weights == [0.0, 0.5, 1.0] and glb.GetNumberOfTargets() > 1,
+          "the .glb plays the keyed expression: %g mm, weights %r, %r" % (worst, weights, last_line(err)))
 for args, message in (([ "--expression", "anger:0:1"], "the model has no expression 'anger' (it has "),
                       (["--expression", "happiness:zero:1"], "--expression 'happiness:zero:1' is not NAME:TIME:WEIGHT")):
     rc, out, err = run(*common, "-o", "bad-expression", *args)

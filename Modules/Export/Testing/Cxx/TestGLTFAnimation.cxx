@@ -11,6 +11,7 @@
 #include "ArticulateAlgorithmErrors.h"
 #include "ArticulateArrayNames.h"
 #include "ArticulateTestCheck.h"
+#include "ExpressionVector.h"
 #include "GLTFMorphAnimation.h"
 #include "MorphableModel.h"
 #include "vtkCompositeDataIterator.h"
@@ -190,6 +191,61 @@ int TestGLTFAnimation(int, char*[])
   }
   ARTICULATE_CHECK(failures, weights->GetNumberOfColumns() == Components + 1 && coefficientError < 1e-6,
     "the coefficients back, relative to sigma_k: " << coefficientError);
+
+  // A keyed expression (thesis 12.2): a target of its own after the
+  // components, its weight curve sampled at the keyframes, so that the face
+  // at a keyframe is Eq. 8.15's plus the weighted expression vector.
+  {
+    vtkNew<vtkPolyData> expressive;
+    expressive->ShallowCopy(model);
+    vtkNew<vtkDoubleArray> smile;
+    smile->SetName(articulate::ExpressionArrayName("smile").c_str());
+    smile->SetNumberOfComponents(3);
+    Eigen::VectorXd field(3 * model->GetNumberOfPoints());
+    for (vtkIdType v = 0; v < model->GetNumberOfPoints(); ++v)
+    {
+      const double e[3] = { 0.5 * std::sin(0.1 * v), 2.0, -1.0 + 0.01 * v };
+      smile->InsertNextTuple(e);
+      field.segment<3>(3 * v) = Eigen::Vector3d(e[0], e[1], e[2]);
+    }
+    expressive->GetPointData()->AddArray(smile);
+    vtkNew<vtkTrivialProducer> expressiveSource;
+    expressiveSource->SetOutput(expressive);
+    const std::string keyed = articulate_test::Output("TestGLTFAnimation-expression.glb");
+    vtkNew<vtkGLTFAnimationWriter> expressionWriter;
+    expressionWriter->SetModelConnection(expressiveSource->GetOutputPort());
+    expressionWriter->SetCoefficientsConnection(tableSource->GetOutputPort());
+    expressionWriter->SetFileName(keyed.c_str());
+    expressionWriter->AddExpressionKeyframe("smile", 4 / Rate, 0.0);
+    expressionWriter->AddExpressionKeyframe("smile", 14 / Rate, 1.0);
+    ARTICULATE_CHECK(failures, expressionWriter->Write() && expressionWriter->GetNumberOfTargets() == Components + 1,
+      "a keyed expression: " << expressionWriter->GetErrorMessage() << ", " << expressionWriter->GetNumberOfTargets()
+                             << " targets");
+    vtkNew<vtkGLTFAnimationReader> expressionReader;
+    expressionReader->SetFileName(keyed.c_str());
+    expressionReader->UpdateInformation();
+    double keyedWorst = 0.0;
+    for (int i : { 0, 4, 9, 14, 20 })
+    {
+      const double w = i <= 4 ? 0.0 : i >= 14 ? 1.0 : (i - 4) / 10.0;
+      expressionReader->UpdateTimeStep(i / Rate);
+      keyedWorst = std::max(keyedWorst,
+        MaxDifference(expressionReader->GetOutput(), basis.Reconstruct(a.row(i).transpose()) + w * field));
+    }
+    vtkTable* keyedWeights = vtkTable::SafeDownCast(expressionReader->GetOutputDataObject(1));
+    vtkAbstractArray* smileWeight = keyedWeights ? keyedWeights->GetColumnByName("Expression_smile") : nullptr;
+    ARTICULATE_CHECK(failures, keyedWorst < 2e-4 && smileWeight && std::abs(keyedWeights->GetValueByName(9, "Expression_smile").ToDouble() - 0.5) < 1e-6 &&
+        keyedWeights->GetColumnByName("a1") && keyedWeights->GetColumnByName("a4"),
+      "the keyed expression's faces within 2e-4 mm: " << keyedWorst);
+    vtkNew<vtkGLTFAnimationWriter> unknown;
+    unknown->SetModelConnection(modelSource->GetOutputPort());
+    unknown->SetCoefficientsConnection(tableSource->GetOutputPort());
+    unknown->SetFileName(articulate_test::Output("TestGLTFAnimation-unknown.glb").c_str());
+    unknown->AddExpressionKeyframe("anger", 0.0, 1.0);
+    articulate::QuietMessages(unknown);
+    ARTICULATE_CHECK(failures, !unknown->Write() && std::string(unknown->GetErrorMessage()).find("no expression 'anger'") != std::string::npos,
+      "an expression the model lacks: " << unknown->GetErrorMessage());
+  }
 
   // The file's layout: targets one sigma each, unit normals, 16-bit indices
   // and a quad grid split into two triangles per quad.
