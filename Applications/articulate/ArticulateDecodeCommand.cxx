@@ -265,18 +265,18 @@ void AddDecodeCommand(CLI::App& app, std::vector<Command>& commands)
      "never counted")
     ->capture_default_str();
   d->add_option("--preview", o->Preview, "PNG of the projector coordinates (red x, green y, mod 256) for inspection");
-  vtkNew<vtkPhaseShiftReader> defaults;
   d->add_option("--min-modulation", o->MinimumModulation,
      "The least fringe amplitude of a valid pixel, in grey levels of an 8-bit image (scaled to 16-bit "
-     "images; default " + Fixed(defaults->GetMinimumModulation(), 0) + ")")
+     "images; default: the description's thresholds.min_modulation, else " +
+       Fixed(vtkPhaseShiftReader::GetDefaultMinimumModulation(), 0) + ")")
     ->check(CLI::Range(0.0, 255.0));
   d->add_option("--gray-contrast", o->MinimumGrayContrast,
-     "The least contrast of a readable Gray bit, 8-bit grey levels (default " +
-       Fixed(defaults->GetMinimumGrayContrast(), 0) + ")")
+     "The least contrast of a readable Gray bit, 8-bit grey levels (default: the description's "
+     "thresholds.gray_contrast, else " + Fixed(vtkPhaseShiftReader::GetDefaultMinimumGrayContrast(), 0) + ")")
     ->check(CLI::Range(0.0, 255.0));
   d->add_option("--saturation", o->SaturationLevel,
      "The grey level (8-bit) at which a pixel saturates and is invalid; 0: no check (default: the "
-     "images' full scale)")
+     "description's thresholds.saturation, else the images' full scale)")
     ->check(CLI::Range(0.0, 255.0));
   d->add_option("--known-point", o->KnownPoint,
      "With --spec, for fringes without code: COLUMN,ROW,X[,Y], a camera pixel (row 0 at the top) and the projector "

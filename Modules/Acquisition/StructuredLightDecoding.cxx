@@ -15,6 +15,7 @@
 #include <queue>
 #include <set>
 #include <type_traits>
+#include <utility>
 #include <cstdio>
 #include <stdexcept>
 
@@ -40,6 +41,20 @@ void WritePatternDescription(const PatternDescription& d, const std::string& fil
   j["version"] = 1;
   j["projector_size"] = { d.ProjectorSize[0], d.ProjectorSize[1] };
   j["gray_cell"] = { { "x", d.GrayCell[0] }, { "y", d.GrayCell[1] } };
+  nlohmann::json thresholds = nlohmann::json::object();
+  const std::pair<const char*, double> given[] = { { "min_modulation", d.MinimumModulation },
+    { "gray_contrast", d.MinimumGrayContrast }, { "saturation", d.SaturationLevel } };
+  for (const auto& t : given)
+  {
+    if (t.second >= 0)
+    {
+      thresholds[t.first] = t.second;
+    }
+  }
+  if (!thresholds.empty())
+  {
+    j["thresholds"] = thresholds;
+  }
   nlohmann::json images = nlohmann::json::array();
   static const char* kinds[] = { "sinusoid", "gray", "white", "black", "texture" };
   for (const auto& p : d.Images)
@@ -242,6 +257,24 @@ PatternDescription ReadPatternDescription(const std::string& fileName)
     if (d.GrayCell[0] < 0 || d.GrayCell[1] < 0)
     {
       fail("gray_cell's x and y must not be negative");
+    }
+  }
+  if (top.Has("thresholds"))
+  {
+    // In 8-bit grey levels, as vtkPhaseShiftReader's.
+    const json::Object thresholds = top.Child("thresholds");
+    const std::pair<const char*, double*> keys[] = { { "min_modulation", &d.MinimumModulation },
+      { "gray_contrast", &d.MinimumGrayContrast }, { "saturation", &d.SaturationLevel } };
+    for (const auto& key : keys)
+    {
+      if (thresholds.Has(key.first))
+      {
+        *key.second = thresholds.Number(key.first);
+        if (!(*key.second >= 0 && *key.second <= 255))
+        {
+          fail(std::string("thresholds.") + key.first + " must be from 0 to 255 (grey levels of an 8-bit image)");
+        }
+      }
     }
   }
   const std::vector<json::Object> images = top.Has("images") ? top.Children("images") : std::vector<json::Object>{};

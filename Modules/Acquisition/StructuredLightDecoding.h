@@ -88,6 +88,13 @@ struct ARTICULATEACQUISITION_EXPORT PatternDescription
   int ProjectorSize[2] = { 0, 0 };
   double GrayCell[2] = { 0.0, 0.0 };
   std::vector<PatternImage> Images;
+  /// The capture's own thresholds (`thresholds` of the description), in
+  /// grey levels of an 8-bit image; below 0 (default -1): not given. The
+  /// least fringe amplitude of a valid pixel, the least contrast of a
+  /// readable Gray bit, the grey level at which an image saturates (0: no check).
+  double MinimumModulation = -1.0;
+  double MinimumGrayContrast = -1.0;
+  double SaturationLevel = -1.0;
 
   /// 1 + the largest Frame of the images.
   int GetNumberOfFrames() const;

@@ -42,9 +42,9 @@ public:
   ///@{
   /// vtkPhaseShiftReader's thresholds, in 8-bit grey levels scaled to the
   /// images' depth (defaults: the reader's, set in the constructor).
-  vtkSetClampMacro(MinimumModulation, double, 0.0, 255.0);
+  vtkSetClampMacro(MinimumModulation, double, -1.0, 255.0);
   vtkGetMacro(MinimumModulation, double);
-  vtkSetClampMacro(MinimumGrayContrast, double, 0.0, 255.0);
+  vtkSetClampMacro(MinimumGrayContrast, double, -1.0, 255.0);
   vtkGetMacro(MinimumGrayContrast, double);
   vtkSetClampMacro(SaturationLevel, double, -1.0, 255.0);
   vtkGetMacro(SaturationLevel, double);

@@ -35,6 +35,11 @@ namespace
 // (consistent sets disagree only in the coarse set's noise: 1.2 % on the
 // kamino410 capture's finest pair).
 constexpr double DisagreementWarning = 0.05;
+// The thresholds where neither the reader nor the description gives one, in
+// 8-bit grey levels: above the camera noise of the fringe amplitude and of a
+// Gray bit's difference to its inverse.
+constexpr double DefaultMinimumModulation = 3.0;
+constexpr double DefaultMinimumGrayContrast = 5.0;
 }
 
 vtkPhaseShiftReader::vtkPhaseShiftReader()
@@ -309,9 +314,16 @@ void vtkPhaseShiftReader::DecodeFrame(int f)
       // Thresholds in 8-bit grey levels, scaled to the images' full scale.
       const double fullScale = bits > 8 ? 65535.0 : 255.0;
       const double depthScale = fullScale / 255.0;
-      options.MinimumModulation = this->MinimumModulation * depthScale;
-      options.MinimumGrayContrast = this->MinimumGrayContrast * depthScale;
-      options.SaturationLevel = this->SaturationLevel < 0 ? fullScale : this->SaturationLevel * depthScale;
+      // Each the reader's where set, else the description's, else the default.
+      auto choose = [](double set, double described, double fallback) {
+        return set >= 0 ? set : described >= 0 ? described : fallback;
+      };
+      this->UsedThresholds[0] = choose(this->MinimumModulation, d.MinimumModulation, DefaultMinimumModulation);
+      this->UsedThresholds[1] = choose(this->MinimumGrayContrast, d.MinimumGrayContrast, DefaultMinimumGrayContrast);
+      this->UsedThresholds[2] = choose(this->SaturationLevel, d.SaturationLevel, -1.0);
+      options.MinimumModulation = this->UsedThresholds[0] * depthScale;
+      options.MinimumGrayContrast = this->UsedThresholds[1] * depthScale;
+      options.SaturationLevel = this->UsedThresholds[2] < 0 ? fullScale : this->UsedThresholds[2] * depthScale;
       options.MaximumTrackingStep = this->MaximumTrackingStep;
       bool absolute = true;
       for (int axis = 0; axis < 2; ++axis)
@@ -586,6 +598,16 @@ int vtkPhaseShiftReader::GetChannelFromName(const std::string& name)
     }
   }
   return -1;
+}
+
+double vtkPhaseShiftReader::GetDefaultMinimumModulation()
+{
+  return DefaultMinimumModulation;
+}
+
+double vtkPhaseShiftReader::GetDefaultMinimumGrayContrast()
+{
+  return DefaultMinimumGrayContrast;
 }
 
 double vtkPhaseShiftReader::GetDisagreementWarningShare()

@@ -70,22 +70,36 @@ public:
   ///@}
 
   ///@{
-  /// Thresholds: fringe amplitude (default 3 grey levels) and Gray contrast
-  /// (default 5), in grey levels of an 8-bit image: scaled to the images'
-  /// depth (x 257 for 16 bits, whose full scale is 65535), so that a 16-bit
-  /// stack decodes the pixels its 8-bit version does.
-  vtkSetClampMacro(MinimumModulation, double, 0.0, 255.0);
+  /// Thresholds: fringe amplitude and Gray contrast, in grey levels of an
+  /// 8-bit image: scaled to the images' depth (x 257 for 16 bits, whose full
+  /// scale is 65535), so that a 16-bit stack decodes the pixels its 8-bit
+  /// version does. Below 0 (default -1): the description's own
+  /// (`thresholds.min_modulation`, `thresholds.gray_contrast`: a scanner's
+  /// stack can carry them), else GetDefaultMinimumModulation() (3) and
+  /// GetDefaultMinimumGrayContrast() (5).
+  vtkSetClampMacro(MinimumModulation, double, -1.0, 255.0);
   vtkGetMacro(MinimumModulation, double);
-  vtkSetClampMacro(MinimumGrayContrast, double, 0.0, 255.0);
+  vtkSetClampMacro(MinimumGrayContrast, double, -1.0, 255.0);
   vtkGetMacro(MinimumGrayContrast, double);
+  static double GetDefaultMinimumModulation();
+  static double GetDefaultMinimumGrayContrast();
   ///@}
 
   ///@{
   /// Grey value at which an image saturates (its pixel is invalid), in grey
-  /// levels of an 8-bit image as the thresholds; below 0 (default -1): the
-  /// images' full scale (255, 65535 for 16 bits); 0: no check.
+  /// levels of an 8-bit image as the thresholds; 0: no check; below 0
+  /// (default -1): the description's `thresholds.saturation`, else the
+  /// images' full scale (255, 65535 for 16 bits).
   vtkSetClampMacro(SaturationLevel, double, -1.0, 255.0);
   vtkGetMacro(SaturationLevel, double);
+  ///@}
+
+  ///@{
+  /// After an update: the thresholds the frame was decoded with (8-bit grey
+  /// levels; saturation -1 for the full scale), whichever gave them.
+  double GetUsedMinimumModulation() const { return this->UsedThresholds[0]; }
+  double GetUsedMinimumGrayContrast() const { return this->UsedThresholds[1]; }
+  double GetUsedSaturationLevel() const { return this->UsedThresholds[2]; }
   ///@}
 
   ///@{
@@ -197,9 +211,10 @@ protected:
   std::string DescriptionFileName;
   std::string Directory;
   std::string CalibrationFileName;
-  double MinimumModulation = 3.0;
-  double MinimumGrayContrast = 5.0;
+  double MinimumModulation = -1.0;
+  double MinimumGrayContrast = -1.0;
   double SaturationLevel = -1.0;
+  double UsedThresholds[3] = { -1.0, -1.0, -1.0 };
   int Channel = LUMINANCE;
   double MaximumTrackingStep = 0.25;
   double FrameRate = 40.0;

@@ -81,6 +81,17 @@ int TestPatternSchedule(int, char*[])
       std::abs(a.Shift - b.Shift) < 1e-12 && a.Period == b.Period;
   }
   ARTICULATE_CHECK(failures, same, "description round trip");
+  // The scanner's thresholds: absent unless given, kept through a round trip.
+  auto withThresholds = schedule;
+  withThresholds.MinimumModulation = 12.5;
+  withThresholds.SaturationLevel = 0.0;
+  const std::string thresholdFile = articulate_test::Output("thesis-schedule-thresholds.json");
+  articulate::WritePatternDescription(withThresholds, thresholdFile);
+  const auto thresholds = articulate::ReadPatternDescription(thresholdFile);
+  ARTICULATE_CHECK(failures, back.MinimumModulation < 0 && back.MinimumGrayContrast < 0 && back.SaturationLevel < 0 &&
+      thresholds.MinimumModulation == 12.5 && thresholds.MinimumGrayContrast < 0 && thresholds.SaturationLevel == 0.0,
+    "thresholds round trip: " << thresholds.MinimumModulation << ", " << thresholds.MinimumGrayContrast << ", "
+                              << thresholds.SaturationLevel);
 
   // Bad descriptions, each refused in one line naming the file and the key:
   // a Gray bit index beyond the stack's bits (decoded 300 mm off once), a
@@ -109,6 +120,9 @@ int TestPatternSchedule(int, char*[])
   ARTICULATE_CHECK(failures, type == "images[4].frame must be an integer >= 0", type);
   const std::string size = refusal("projector-zero.json", [](nlohmann::json& j) { j["projector_size"][1] = 0; });
   ARTICULATE_CHECK(failures, size.find("projector_size must be [width, height]") == 0, size);
+  const std::string threshold =
+    refusal("threshold-high.json", [](nlohmann::json& j) { j["thresholds"] = { { "min_modulation", 300 } }; });
+  ARTICULATE_CHECK(failures, threshold == "thresholds.min_modulation must be from 0 to 255 (grey levels of an 8-bit image)", threshold);
   const std::string bit = refusal("bit-huge.json", [](nlohmann::json& j) { j["images"][0]["bit"] = 1e12; });
   ARTICULATE_CHECK(failures, bit.find("images[0].bit must be an integer") == 0, bit);
 

@@ -226,6 +226,25 @@ if decoded_grey < 500 or differing(alpha_x, alpha_valid) or differing(green_x, g
     failures.append("colour and alpha: %d decoded; %d differ with alpha, %d in green, %d by luminance" % (
         decoded_grey, differing(alpha_x, alpha_valid), differing(green_x, green_valid), differing(luma_x, luma_valid)))
 
+# A description may carry its scanner's thresholds (8-bit grey levels): the
+# reader uses them unless it is given its own, and says which it used.
+described = dict(still, thresholds={"min_modulation": 40.0})
+json.dump(described, open(os.path.join(out, "variant-grey", "described.json"), "w"))
+def valid_count(threshold=None):
+    r = articulate.vtkPhaseShiftReader()
+    r.SetDescriptionFileName(os.path.join(out, "variant-grey", "described.json"))
+    if threshold is not None:
+        r.SetMinimumModulation(threshold)
+    r.UpdateTimeStep(0.0)
+    v = r.GetOutput().GetPointData().GetArray("Valid")
+    return sum(v.GetValue(k) for k in range(v.GetNumberOfTuples())), r.GetUsedMinimumModulation()
+(described_count, described_used), (own_count, own_used) = valid_count(), valid_count(3.0)
+if not (described_used == 40.0 and own_used == 3.0 and own_count == decoded_grey and described_count < 0.9 * own_count):
+    failures.append("the description's thresholds: %d valid at its %g, %d at the reader's %g (the plain stack: %d)" % (
+        described_count, described_used, own_count, own_used, decoded_grey))
+if articulate.vtkPhaseShiftReader().GetMinimumModulation() != -1 or articulate.vtkPhaseShiftReader.GetDefaultMinimumModulation() != 3:
+    failures.append("the reader's default: the description's threshold, else 3")
+
 # Other scanners' files: the same still stack as BMP and TIFF (8 bits) decodes
 # exactly as the PNGs; as 16-bit TIFF (the grey values times 257) the same
 # pixels decode (the thresholds are scaled to the depth; a 16-bit stack used
