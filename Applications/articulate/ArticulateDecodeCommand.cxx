@@ -36,6 +36,7 @@ struct DecodeOptions
   double MinimumGrayContrast = -1.0;
   double SaturationLevel = -2.0;
   int Frame = 0;
+  bool AutomaticModulation = false;
   bool Force = false;
 };
 
@@ -50,6 +51,7 @@ void SetDecoding(Decoder* decoder, const DecodeOptions& o)
     throw CommandError("--channel '" + o.Channel + "' is not luminance, red, green or blue");
   }
   decoder->SetChannel(channel);
+  decoder->SetAutomaticModulation(o.AutomaticModulation);
   if (o.MinimumModulation >= 0)
   {
     decoder->SetMinimumModulation(o.MinimumModulation);
@@ -270,6 +272,9 @@ void AddDecodeCommand(CLI::App& app, std::vector<Command>& commands)
      "images; default: the description's thresholds.min_modulation, else " +
        Fixed(vtkPhaseShiftReader::GetDefaultMinimumModulation(), 0) + ")")
     ->check(CLI::Range(0.0, 255.0));
+  d->add_flag("--auto-modulation", o->AutomaticModulation,
+    "Raise the modulation threshold to the noise of the pixels the projector does not light, from each frame's "
+    "modulation histogram (for noisy cameras; --min-modulation is the floor)");
   d->add_option("--gray-contrast", o->MinimumGrayContrast,
      "The least contrast of a readable Gray bit, 8-bit grey levels (default: the description's "
      "thresholds.gray_contrast, else " + Fixed(vtkPhaseShiftReader::GetDefaultMinimumGrayContrast(), 0) + ")")

@@ -12,6 +12,7 @@
 #include <iterator>
 #include <limits>
 #include <map>
+#include <numeric>
 #include <queue>
 #include <set>
 #include <type_traits>
@@ -995,9 +996,15 @@ void WrapAxis(const PatternDescription& d, const std::vector<std::vector<float>>
     }
   }
   out.Phase[axis] = finestPhase;
+  double threshold = o.MinimumModulation;
+  if (o.AutomaticModulation)
+  {
+    threshold = std::max(threshold, NoiseModulationThreshold(modulation, valid, o.GreyLevel));
+  }
+  out.ModulationThreshold[axis] = threshold;
   for (std::size_t k = 0; k < n; ++k)
   {
-    valid[k] = valid[k] && modulation[k] >= o.MinimumModulation;
+    valid[k] = valid[k] && modulation[k] >= threshold;
   }
 }
 
@@ -1326,6 +1333,85 @@ DecodedStack TrackStack(const PatternDescription& d, const std::vector<std::vect
       ", the frame before " + std::to_string(previous.Width) + "x" + std::to_string(previous.Height));
   }
   return Decode(d, images, width, height, o, &previous);
+}
+
+double NoiseModulationThreshold(
+  const std::vector<float>& modulation, const std::vector<std::uint8_t>& valid, double greyLevel)
+{
+  // Histogram in 8-bit grey levels: 0.25-level bins up to 64 levels (the lit
+  // skin's amplitudes above are all one class to the split).
+  constexpr int Bins = 256;
+  constexpr double BinWidth = 0.25;
+  constexpr double LeastShare = 0.02;   // of the pixels in either class
+  constexpr double Separation = 4.0;    // the upper class's mean over the lower's
+  constexpr double NoiseTail = 4.29;    // Rayleigh scales: the noise's 1 - 1e-4 quantile
+  std::vector<double> count(Bins, 0.0), sum(Bins, 0.0), squares(Bins, 0.0);
+  double total = 0.0;
+  for (std::size_t k = 0; k < modulation.size(); ++k)
+  {
+    if (!valid[k] || !std::isfinite(modulation[k]))
+    {
+      continue;
+    }
+    const double level = std::min(modulation[k] / greyLevel, Bins * BinWidth - 1e-9);
+    const int bin = std::max(0, static_cast<int>(level / BinWidth));
+    count[bin] += 1.0;
+    sum[bin] += level;
+    squares[bin] += level * level;
+    total += 1.0;
+  }
+  if (total == 0.0)
+  {
+    return 0.0;
+  }
+  // Otsu: the split maximizing the between-class variance.
+  const double allSum = std::accumulate(sum.begin(), sum.end(), 0.0);
+  double n0 = 0.0, s0 = 0.0, q0 = 0.0, best = -1.0;
+  int split = -1;
+  for (int b = 0; b + 1 < Bins; ++b)
+  {
+    n0 += count[b];
+    s0 += sum[b];
+    const double n1 = total - n0;
+    if (n0 == 0.0 || n1 == 0.0)
+    {
+      continue;
+    }
+    const double m0 = s0 / n0, m1 = (allSum - s0) / n1;
+    const double between = n0 * n1 * (m1 - m0) * (m1 - m0);
+    if (between > best)
+    {
+      best = between;
+      split = b;
+    }
+  }
+  if (split < 0)
+  {
+    return 0.0;
+  }
+  n0 = s0 = q0 = 0.0;
+  for (int b = 0; b <= split; ++b)
+  {
+    n0 += count[b];
+    s0 += sum[b];
+    q0 += squares[b];
+  }
+  const double share = n0 / total, m0 = s0 / n0, m1 = (allSum - s0) / (total - n0);
+  if (share < LeastShare || share > 1.0 - LeastShare || !(m1 > Separation * m0))
+  {
+    return 0.0; // no unlit mode apart from the lit one
+  }
+  // The noise's amplitude is Rayleigh-distributed: its mode is the scale s,
+  // and all but 1e-4 of it lies below s sqrt(-2 ln 1e-4) = 4.29 s. The mode
+  // is the lower class's fullest bin (its mean and spread would take in the
+  // dim lit skin the split leaves there).
+  int peak = 0;
+  for (int b = 1; b <= split; ++b)
+  {
+    peak = count[b] > count[peak] ? b : peak;
+  }
+  const double scale = count[peak] > 0 ? std::max(0.5 * BinWidth, sum[peak] / count[peak]) : 0.5 * BinWidth;
+  return std::min(NoiseTail * scale, (split + 1) * BinWidth) * greyLevel;
 }
 
 double ResolveRelativeAxis(DecodedStack& stack, int axis, std::size_t pixel, double coordinate)

@@ -136,6 +136,12 @@ struct ARTICULATEACQUISITION_EXPORT DecodeOptions
 {
   /// Fringe amplitude B (grey levels) below which a pixel is invalid.
   double MinimumModulation = 3.0;
+  /// Raise MinimumModulation, per axis, to the noise of the unlit pixels
+  /// where the modulation histogram shows them (NoiseModulationThreshold).
+  bool AutomaticModulation = false;
+  /// One grey level of an 8-bit image in the images' units (257 for 16-bit
+  /// images): the automatic threshold's histogram is in these levels.
+  double GreyLevel = 1.0;
   /// |pattern - inverse| (grey levels) below which a Gray bit is unreadable.
   double MinimumGrayContrast = 5.0;
   /// Grey value at or above which a fringe image is saturated (the pixel is
@@ -171,7 +177,24 @@ struct ARTICULATEACQUISITION_EXPORT DecodedStack
   /// The share of the axis's otherwise valid pixels whose fringe sets
   /// disagreed (DecodeOptions::MaximumSetDisagreement), made invalid.
   double Disagreeing[2] = { 0.0, 0.0 };
+  /// The modulation threshold the axis was decoded with (the images' units).
+  double ModulationThreshold[2] = { 0.0, 0.0 };
 };
+
+/**
+ * The automatic modulation threshold: the fringe amplitude of pixels the
+ * projector does not light (background, shadows) is camera noise, a mode
+ * near zero apart from the lit skin's. Otsu's threshold splits the histogram
+ * of `modulation` over the `valid` pixels (in `greyLevel` units, 0.25-level
+ * bins up to 64 levels); where the two classes are apart (the lower holding
+ * 2-98 % of the pixels, the upper's mean over 4 times the lower's), the
+ * threshold is the noise's tail: its amplitude is Rayleigh-distributed, the
+ * scale s the lower class's fullest bin, and 1 - 1e-4 of it lies below
+ * 4.29 s; never above Otsu's (so dim lit skin stays). Returns it in the
+ * images' units, or 0 where the histogram shows no unlit pixels.
+ */
+ARTICULATEACQUISITION_EXPORT double NoiseModulationThreshold(
+  const std::vector<float>& modulation, const std::vector<std::uint8_t>& valid, double greyLevel);
 
 /**
  * Makes a relative axis absolute from one known point, the cue a scanner

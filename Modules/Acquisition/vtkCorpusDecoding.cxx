@@ -22,6 +22,7 @@ vtkCorpusDecoding::vtkCorpusDecoding()
   this->MinimumModulation = defaults->GetMinimumModulation();
   this->MinimumGrayContrast = defaults->GetMinimumGrayContrast();
   this->SaturationLevel = defaults->GetSaturationLevel();
+  this->AutomaticModulation = defaults->GetAutomaticModulation();
 }
 
 bool vtkCorpusDecoding::Run()
@@ -95,6 +96,7 @@ bool vtkCorpusDecoding::Run()
       reader->SetDescriptionFileName(layout::SequencePatterns(corpus, id).c_str());
       reader->SetCalibrationFileName(calibration.c_str());
       reader->SetChannel(this->Channel);
+      reader->SetAutomaticModulation(this->AutomaticModulation);
       reader->SetMinimumModulation(this->MinimumModulation);
       reader->SetMinimumGrayContrast(this->MinimumGrayContrast);
       reader->SetSaturationLevel(this->SaturationLevel);
@@ -130,4 +132,5 @@ void vtkCorpusDecoding::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "CalibrationFileName: " << this->CalibrationFileName << "\n";
   os << indent << "Channel: " << this->Channel << "\n";
+  os << indent << "AutomaticModulation: " << this->AutomaticModulation << "\n";
 }

@@ -48,6 +48,9 @@ public:
   vtkGetMacro(MinimumGrayContrast, double);
   vtkSetClampMacro(SaturationLevel, double, -1.0, 255.0);
   vtkGetMacro(SaturationLevel, double);
+  /// vtkPhaseShiftReader's AutomaticModulation (default off).
+  vtkSetMacro(AutomaticModulation, bool);
+  vtkGetMacro(AutomaticModulation, bool);
   ///@}
 
   /// Decodes and writes; false with ErrorMessage. ProgressEvent over the
@@ -74,6 +77,7 @@ protected:
   double MinimumModulation = 0.0;
   double MinimumGrayContrast = 0.0;
   double SaturationLevel = 0.0;
+  bool AutomaticModulation = false;
   std::vector<std::string> Sequences;
   std::vector<int> WrittenFrames;
   std::vector<int> Frames;

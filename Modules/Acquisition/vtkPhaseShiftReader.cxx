@@ -325,6 +325,8 @@ void vtkPhaseShiftReader::DecodeFrame(int f)
       options.MinimumGrayContrast = this->UsedThresholds[1] * depthScale;
       options.SaturationLevel = this->UsedThresholds[2] < 0 ? fullScale : this->UsedThresholds[2] * depthScale;
       options.MaximumTrackingStep = this->MaximumTrackingStep;
+      options.AutomaticModulation = this->AutomaticModulation;
+      options.GreyLevel = depthScale;
       bool absolute = true;
       for (int axis = 0; axis < 2; ++axis)
       {
@@ -335,6 +337,11 @@ void vtkPhaseShiftReader::DecodeFrame(int f)
           ? articulate::DecodeStack(d, images, this->Width, this->Height, options)
           : articulate::TrackStack(d, images, this->Width, this->Height, *this->Last, options));
       this->ResolveRelative(*decoded, frame);
+      if (this->AutomaticModulation)
+      {
+        this->UsedThresholds[0] =
+          std::max(decoded->ModulationThreshold[0], decoded->ModulationThreshold[1]) / depthScale;
+      }
       for (int axis = 0; axis < 2; ++axis)
       {
         if (decoded->Disagreeing[axis] > DisagreementWarning)
@@ -639,6 +646,7 @@ void vtkPhaseShiftReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MinimumModulation: " << this->MinimumModulation << "\n";
   os << indent << "MinimumGrayContrast: " << this->MinimumGrayContrast << "\n";
   os << indent << "SaturationLevel: " << this->SaturationLevel << "\n";
+  os << indent << "AutomaticModulation: " << this->AutomaticModulation << "\n";
   os << indent << "Channel: " << this->Channel << "\n";
   os << indent << "MaximumTrackingStep: " << this->MaximumTrackingStep << "\n";
   os << indent << "FrameRate: " << this->FrameRate << "\n";

@@ -95,8 +95,19 @@ public:
   ///@}
 
   ///@{
+  /// Raise the modulation threshold, per frame and axis, to the noise of the
+  /// pixels the projector does not light, where the modulation histogram
+  /// shows them apart from the lit ones (NoiseModulationThreshold in
+  /// StructuredLightDecoding.h; the threshold above is the floor). Default off.
+  vtkSetMacro(AutomaticModulation, bool);
+  vtkGetMacro(AutomaticModulation, bool);
+  vtkBooleanMacro(AutomaticModulation, bool);
+  ///@}
+
+  ///@{
   /// After an update: the thresholds the frame was decoded with (8-bit grey
-  /// levels; saturation -1 for the full scale), whichever gave them.
+  /// levels; saturation -1 for the full scale), whichever gave them (the
+  /// modulation's the larger of the axes' where it was automatic).
   double GetUsedMinimumModulation() const { return this->UsedThresholds[0]; }
   double GetUsedMinimumGrayContrast() const { return this->UsedThresholds[1]; }
   double GetUsedSaturationLevel() const { return this->UsedThresholds[2]; }
@@ -214,6 +225,7 @@ protected:
   double MinimumModulation = -1.0;
   double MinimumGrayContrast = -1.0;
   double SaturationLevel = -1.0;
+  bool AutomaticModulation = false;
   double UsedThresholds[3] = { -1.0, -1.0, -1.0 };
   int Channel = LUMINANCE;
   double MaximumTrackingStep = 0.25;

@@ -291,5 +291,48 @@ int TestPhaseUnwrapping(int, char*[])
     std::printf("distorted lens: points back within %.2g mm\n", worst);
     ARTICULATE_CHECK(failures, worst < 1e-6, worst);
   }
+  // The automatic modulation threshold: a third of the pixels unlit (their
+  // fringe amplitude Rayleigh noise of scale 2 grey levels), the rest lit
+  // skin of amplitude 15-80: the threshold lies at the noise's 1 - 1e-4
+  // tail (4.29 x 2), below the lit skin; in 16-bit units (x 257) the same
+  // levels; with no unlit pixels (all lit), none.
+  {
+    std::mt19937 random(7);
+    std::uniform_real_distribution<double> uniform(0.0, 1.0);
+    std::vector<float> modulation;
+    for (int k = 0; k < 30000; ++k)
+    {
+      modulation.push_back(k % 3 == 0 ? static_cast<float>(2.0 * std::sqrt(-2.0 * std::log(1.0 - uniform(random))))
+                                      : static_cast<float>(15.0 + 65.0 * uniform(random)));
+    }
+    const std::vector<std::uint8_t> all(modulation.size(), 1);
+    const double threshold = articulate::NoiseModulationThreshold(modulation, all, 1.0);
+    std::vector<float> deep(modulation);
+    for (float& m : deep)
+    {
+      m *= 257.0f;
+    }
+    const double deepThreshold = articulate::NoiseModulationThreshold(deep, all, 257.0);
+    long noiseAbove = 0, litBelow = 0;
+    for (std::size_t k = 0; k < modulation.size(); ++k)
+    {
+      noiseAbove += k % 3 == 0 && modulation[k] >= threshold;
+      litBelow += k % 3 != 0 && modulation[k] < threshold;
+    }
+    std::vector<float> litOnly;
+    for (std::size_t k = 0; k < modulation.size(); ++k)
+    {
+      if (k % 3 != 0)
+      {
+        litOnly.push_back(modulation[k]);
+      }
+    }
+    const double none =
+      articulate::NoiseModulationThreshold(litOnly, std::vector<std::uint8_t>(litOnly.size(), 1), 1.0);
+    ARTICULATE_CHECK(failures, threshold > 7.5 && threshold < 9.8 && std::abs(deepThreshold / 257.0 - threshold) < 1e-3 &&
+        noiseAbove < 10 && litBelow == 0 && none == 0.0,
+      "automatic modulation threshold " << threshold << " (16-bit " << deepThreshold / 257.0 << "), " << noiseAbove
+                                        << " noise pixels above, " << litBelow << " lit below; all lit: " << none);
+  }
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }

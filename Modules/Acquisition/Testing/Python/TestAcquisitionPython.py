@@ -242,6 +242,16 @@ def valid_count(threshold=None):
 if not (described_used == 40.0 and own_used == 3.0 and own_count == decoded_grey and described_count < 0.9 * own_count):
     failures.append("the description's thresholds: %d valid at its %g, %d at the reader's %g (the plain stack: %d)" % (
         described_count, described_used, own_count, own_used, decoded_grey))
+# The automatic threshold (the noise of the unlit pixels) is the floor or above.
+automatic = articulate.vtkPhaseShiftReader()
+automatic.SetDescriptionFileName(os.path.join(out, "variant-grey", "patterns.json"))
+automatic.SetAutomaticModulation(True)
+automatic.UpdateTimeStep(0.0)
+automatic_valid = automatic.GetOutput().GetPointData().GetArray("Valid")
+automatic_count = sum(automatic_valid.GetValue(k) for k in range(automatic_valid.GetNumberOfTuples()))
+if not (automatic.GetUsedMinimumModulation() >= 3.0 and 0.9 * decoded_grey <= automatic_count <= decoded_grey):
+    failures.append("the automatic modulation threshold: %g, %d valid against %d" % (
+        automatic.GetUsedMinimumModulation(), automatic_count, decoded_grey))
 if articulate.vtkPhaseShiftReader().GetMinimumModulation() != -1 or articulate.vtkPhaseShiftReader.GetDefaultMinimumModulation() != 3:
     failures.append("the reader's default: the description's threshold, else 3")
 
