@@ -35,6 +35,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <random>
 #include <string>
 
 using namespace articulate;
@@ -242,6 +243,52 @@ int main(int argc, char* argv[])
   {
     Milliseconds(300, [&] { TrackStack(next, cycleImages, Width, Height, full); });
     return 0;
+  }
+  // A large stack of another scanner's kind: six images of the skull
+  // capture's size (1688x1352, 2x3 multi-period: 3 steps of 1688 and of 64
+  // columns, the camera seeing the projector one to one, noise 1.5), on one
+  // core (goal < 0.3 s).
+  {
+    PatternDescription large;
+    large.ProjectorSize[0] = 1688;
+    large.ProjectorSize[1] = 1352;
+    for (double period : { 1688.0, 64.0 })
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        PatternImage p;
+        p.Kind = PatternImage::Sinusoid;
+        p.Axis = 0;
+        p.Period = period;
+        p.Shift = 2.0 * Pi * k / 3;
+        large.Images.push_back(p);
+      }
+    }
+    std::mt19937 random(5);
+    std::normal_distribution<float> noise(0.0f, 1.5f);
+    std::vector<std::vector<float>> images;
+    for (const auto& p : large.Images)
+    {
+      images.push_back(RenderPattern(large, p));
+      for (float& v : images.back())
+      {
+        v = std::min(255.0f, std::max(0.0f, 0.6f * v + 40.0f + noise(random)));
+      }
+    }
+    DecodedStack decoded;
+    const double largeMs = Milliseconds(5, [&] { decoded = DecodeStack(large, images, 1688, 1352); });
+    long valid = 0, off = 0;
+    for (std::size_t k = 0; k < decoded.Valid[0].size(); ++k)
+    {
+      if (decoded.Valid[0][k])
+      {
+        ++valid;
+        off += std::abs(decoded.Coordinate[0][k] - static_cast<float>(k % 1688)) > 1.0f ? 1 : 0;
+      }
+    }
+    std::printf("  a 1688x1352 six-image stack (2x3 multi-period), one core: %.0f ms (goal < 300); %ld of %ld pixels "
+                "decoded, %ld more than 1 projector pixel off\n",
+      largeMs, valid, static_cast<long>(decoded.Valid[0].size()), off);
   }
   const double fullOnlyMs = Milliseconds(10, [&] { DecodeStack(start, startImages, Width, Height); });
   const double trackOnlyMs = Milliseconds(10, [&] { TrackStack(next, cycleImages, Width, Height, full); });
