@@ -3,6 +3,7 @@
 #include "ArticulateAlgorithmErrors.h"
 #include "ArticulateArrayNames.h"
 #include "ArticulateImageFiles.h"
+#include "ArticulateNameIndex.h"
 #include "ImageFile.h"
 #include "StructuredLightDecoding.h"
 #include "vtkDataArray.h"
@@ -596,15 +597,8 @@ void vtkPhaseShiftReader::Warn(int frame, const std::string& message)
 
 int vtkPhaseShiftReader::GetChannelFromName(const std::string& name)
 {
-  const char* names[] = { "luminance", "red", "green", "blue" };
-  for (int channel = LUMINANCE; channel <= BLUE; ++channel)
-  {
-    if (name == names[channel])
-    {
-      return channel;
-    }
-  }
-  return -1;
+  static const char* const names[] = { "luminance", "red", "green", "blue" }; // LUMINANCE ... BLUE
+  return articulate::NameIndex(name, names);
 }
 
 double vtkPhaseShiftReader::GetDefaultMinimumModulation()

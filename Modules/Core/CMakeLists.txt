@@ -46,6 +46,7 @@ vtk_module_add_module(Articulate::Core
     ArticulateFrameLabels.h
     ArticulateImageFiles.h
     ArticulateJSON.h
+    ArticulateNameIndex.h
     ArticulateProvenance.h
     ArticulateSmoothstep.h
     ArticulateSubdivision.h

@@ -7,6 +7,7 @@
 #include "ArticulateCorpusLayout.h"
 #include "ArticulateCorpusLock.h"
 #include "ArticulateFrameLabels.h"
+#include "ArticulateNameIndex.h"
 #include "ArticulateProvenance.h"
 #include "RegistrationSummary.h"
 #include "vtkCallbackCommand.h"
@@ -444,15 +445,8 @@ void vtkCorpusModel::WriteModelFolder(vtkWeightedPCA* pca,
 
 int vtkCorpusModel::GetMethodFromName(const std::string& name)
 {
-  const char* names[] = { "automatic", "gram", "randomized", "streamed" };
-  for (int method = AUTOMATIC; method <= STREAMED; ++method)
-  {
-    if (name == names[method])
-    {
-      return method;
-    }
-  }
-  return -1;
+  static const char* const names[] = { "automatic", "gram", "randomized", "streamed" }; // AUTOMATIC ... STREAMED
+  return articulate::NameIndex(name, names);
 }
 
 void vtkCorpusModel::PrintSelf(ostream& os, vtkIndent indent)

@@ -4,6 +4,7 @@
 #include "ArticulateAlgorithmErrors.h"
 #include "ArticulateArrayNames.h"
 #include "ArticulateJSON.h"
+#include "ArticulateNameIndex.h"
 #include "TriphoneSynthesis.h"
 #include "VisemeSubstitution.h"
 #include "vtkDoubleArray.h"
@@ -189,14 +190,7 @@ const char* vtkTriphoneSynthesizer::GetConcatenationCostName(int cost)
 
 int vtkTriphoneSynthesizer::GetConcatenationCostFromName(const char* name)
 {
-  for (int cost = TANGENT; cost <= SIGNED_CONTINUITY; ++cost)
-  {
-    if (name && std::string(name) == ConcatenationCostNames[cost])
-    {
-      return cost;
-    }
-  }
-  return -1;
+  return name ? articulate::NameIndex(name, ConcatenationCostNames) : -1;
 }
 
 void vtkTriphoneSynthesizer::PrintSelf(ostream& os, vtkIndent indent)
