@@ -6,6 +6,8 @@
 // inside it, bad topology refused).
 #include "ArticulateAtomicFile.h"
 #include "ArticulateCorpusLayout.h"
+#include "ArticulateJSON.h"
+#include "ArticulateNameIndex.h"
 #include "ArticulateSubdivision.h"
 #include "ArticulateTestCheck.h"
 #include "ArticulateTimeSteps.h"
@@ -123,5 +125,29 @@ int TestCoreHelpers(int, char*[])
     refused = true;
   }
   ARTICULATE_CHECK(failures, refused, "a vertex id out of range was accepted");
+
+  // A choice's value from its name.
+  static const char* const kinds[] = { "first", "second", "third" };
+  ARTICULATE_CHECK(failures, NameIndex("first", kinds) == 0 && NameIndex("third", kinds) == 2 && NameIndex("Third", kinds) == -1 &&
+      NameIndex("", kinds) == -1, "NameIndex");
+
+  // A JSON file's header: the format and a version this reader knows.
+  auto header = [](const std::string& text) {
+    try
+    {
+      const json::Value value = json::Value::parse(text);
+      return std::to_string(json::Object(value, "f.json", "").FormatVersion("articulate-thing", 2));
+    }
+    catch (const std::runtime_error& e)
+    {
+      return std::string(e.what());
+    }
+  };
+  const std::string plain = header(R"({"format": "articulate-thing"})"), newer = header(R"({"format": "articulate-thing", "version": 3})"),
+                    other = header(R"({"format": "articulate-other", "version": 1})");
+  ARTICULATE_CHECK(failures, plain == "1" && header(R"({"format": "articulate-thing", "version": 2})") == "2" &&
+      newer.find("version") != std::string::npos && newer.find("newer than this reader (2)") != std::string::npos &&
+      other.find("is 'articulate-other', expected 'articulate-thing'") != std::string::npos,
+    "FormatVersion: " << plain << " | " << newer << " | " << other);
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }

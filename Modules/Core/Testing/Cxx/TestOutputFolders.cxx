@@ -60,6 +60,12 @@ int TestOutputFolders(int, char*[])
   ARTICULATE_CHECK(failures, ErrorOf([&] { CheckOutputAgainstInputs(root + "/link/audio.wav", inputs); }).find("is the input") != std::string::npos, "through a symbolic link");
   ARTICULATE_CHECK(failures, ErrorOf([&] { CheckOutputAgainstInputs(root + "/inputs/frames-2", inputs); }).empty(), "a sibling whose name starts alike");
   ARTICULATE_CHECK(failures, ErrorOf([&] { CheckOutputAgainstInputs(root + "/new/out.tsv", inputs); }).empty(), "a new output");
+  // A .pvd output stands for its frame folder too: `inputs/frames.pvd` would
+  // fill `inputs/frames`, which holds an input.
+  ARTICULATE_CHECK(failures, ErrorOf([&] { CheckOutputAgainstInputs(root + "/inputs/frames.pvd", inputs); }).find("holding the input") != std::string::npos, "a .pvd whose frame folder holds an input");
+  ARTICULATE_CHECK(failures, ErrorOf([&] { CheckOutputAgainstInputs(root + "/inputs/other.pvd", inputs); }).empty(), "a .pvd beside the inputs");
+  ARTICULATE_CHECK(failures, HasExtension("a/b.pvd", ".pvd") && !HasExtension(".pvd", ".pvd") && !HasExtension("a/b.vti", ".pvd") &&
+      !HasExtension("pvd", ".pvd"), "HasExtension");
 
   // Folders: absent, empty and marked ones may be replaced; a user's may not
   // (unless forced), nor a file.
