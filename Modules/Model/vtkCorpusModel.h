@@ -85,7 +85,7 @@ public:
   static int GetMethodFromName(const std::string& name);
 
   ///@{
-  /// vtkWeightedPCA's MemoryLimit (MB, default 1024): beyond it the
+  /// vtkWeightedPCA's MemoryLimit (MB, default 8192): beyond it the
   /// randomized SVD streams the training frames from the registered meshes
   /// on every pass instead of holding them. 0: no limit.
   vtkSetClampMacro(MemoryLimit, double, 0.0, 1e9);
@@ -150,7 +150,7 @@ protected:
   int TrainEvery = 1;
   std::string Region = "mouth";
   int Method = AUTOMATIC;
-  double MemoryLimit = 1024.0;
+  double MemoryLimit = 8192.0;
   bool Force = false;
   std::string CommandLine;
   vtkSmartPointer<vtkMultiProcessController> Controller;

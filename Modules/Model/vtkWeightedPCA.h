@@ -81,9 +81,10 @@ public:
 
   ///@{
   /// RANDOMIZED: the most memory, in MB, the region's training vectors may
-  /// take in memory (8 bytes per coordinate and frame; default 1024); a
-  /// larger corpus is STREAMED instead, so that memory stops growing with
-  /// the number of frames. 0: no limit.
+  /// take in memory (8 bytes per coordinate and frame; default 8192, the
+  /// memory the thesis-size model may take: BENCHMARKS.md, Model); a larger
+  /// corpus is STREAMED instead (2.3-2.9x the time), so that memory stops
+  /// growing with the number of frames. 0: no limit.
   vtkSetClampMacro(MemoryLimit, double, 0.0, 1e9);
   vtkGetMacro(MemoryLimit, double);
   ///@}
@@ -162,7 +163,7 @@ protected:
   int NumberOfComponents = 50;
   int TrainEvery = 1;
   int Method = GRAM;
-  double MemoryLimit = 1024.0;
+  double MemoryLimit = 8192.0;
   bool Streamed = false;
   int Oversampling = 10;
   int PowerIterations = 2;
