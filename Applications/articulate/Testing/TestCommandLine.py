@@ -205,11 +205,11 @@ for name, images in (("coded.json", still), ("nocode.json", [i for i in still if
         json.dump(dict(full, images=images), f)
 rc, out, err = run("decode", patterns, "--spec", "coded.json", "-o", "coded.vti")
 check(rc == 0, "decode the coded still start: %r" % err)
-# --auto-modulation: the threshold from the frame's modulation histogram (at
-# least the fixed one), so never more pixels than without it.
+# --auto-modulation: the threshold from the frame's modulation histogram
+# (above the fixed 3 on the simulated camera's noise), so a few pixels fewer.
 rc2, out2, err2 = run("decode", patterns, "--spec", "coded.json", "-o", "coded-auto.vti", "--auto-modulation")
 count = lambda text: int(__import__("re").search(r"pixels, (\d+) valid", text).group(1)) if "valid" in text else -1
-check(rc2 == 0 and 0 < count(out2) <= count(out), "decode --auto-modulation: %r against %r %r" % (out2, out, err2))
+check(rc2 == 0 and 0.9 * count(out) < count(out2) < count(out), "decode --auto-modulation: %r against %r %r" % (out2, out, err2))
 rc, out, err = run("decode", patterns, "--spec", "nocode.json", "-o", "nocode.vti")
 check(rc == 0 and "unwrapped spatially: the x coordinates are relative" in out, "decode without code: %r %r" % (out, err))
 

@@ -249,7 +249,9 @@ automatic.SetAutomaticModulation(True)
 automatic.UpdateTimeStep(0.0)
 automatic_valid = automatic.GetOutput().GetPointData().GetArray("Valid")
 automatic_count = sum(automatic_valid.GetValue(k) for k in range(automatic_valid.GetNumberOfTuples()))
-if not (automatic.GetUsedMinimumModulation() >= 3.0 and 0.9 * decoded_grey <= automatic_count <= decoded_grey):
+# (4.6 grey levels when this was written: the simulated camera's noise; the
+# fixed 3 would mean the option did not reach the decoder.)
+if not (automatic.GetUsedMinimumModulation() > 3.5 and 0.9 * decoded_grey <= automatic_count < decoded_grey):
     failures.append("the automatic modulation threshold: %g, %d valid against %d" % (
         automatic.GetUsedMinimumModulation(), automatic_count, decoded_grey))
 if articulate.vtkPhaseShiftReader().GetMinimumModulation() != -1 or articulate.vtkPhaseShiftReader.GetDefaultMinimumModulation() != 3:
