@@ -3,6 +3,7 @@
 #include "ArticulateProgress.h"
 
 #include "vtkCorpusPreprocessing.h"
+#include "vtkHoleFillFilter.h"
 #include "vtkMouthCavityFilter.h"
 #include "vtkNew.h"
 
@@ -25,6 +26,7 @@ struct PreprocessOptions
   double DepthJump = 3.0;
   double CavityDepth = 8.0;
   long MaximumHole = 5000;
+  std::string HoleFill = "biharmonic";
   bool NoMouth = false, NoHoles = false, NoStripes = false;
 };
 
@@ -45,6 +47,11 @@ void RunPreprocess(const PreprocessOptions& o)
   {
     throw CommandError("--edges '" + o.Edges + "' is not depth or texture");
   }
+  const int holeFill = vtkHoleFillFilter::GetMethodFromName(o.HoleFill);
+  if (holeFill < 0)
+  {
+    throw CommandError("--hole-fill '" + o.HoleFill + "' is not biharmonic or derivative-smoothing");
+  }
   vtkNew<vtkCorpusPreprocessing> preprocessing;
   preprocessing->SetCorpus(o.Corpus.c_str());
   preprocessing->SetRegionOfInterest(roi);
@@ -52,6 +59,7 @@ void RunPreprocess(const PreprocessOptions& o)
   preprocessing->SetDepthJump(o.DepthJump);
   preprocessing->SetCavityDepth(o.CavityDepth);
   preprocessing->SetMaximumHoleSize(o.MaximumHole);
+  preprocessing->SetHoleFillMethod(holeFill);
   preprocessing->SetMouthRemoval(!o.NoMouth);
   preprocessing->SetHoleFilling(!o.NoHoles);
   preprocessing->SetStripeSmoothing(!o.NoStripes);
@@ -94,6 +102,8 @@ void AddPreprocessingCommands(CLI::App& app, std::vector<Command>& commands)
     ->check(FiniteNumber(0.0));
   p->add_option("--max-hole", o->MaximumHole, "largest hole filled, pixels (0: any)")->capture_default_str()
     ->check(CLI::Range(0, 1000000000));
+  p->add_option("--hole-fill", o->HoleFill,
+    "biharmonic (least curvature, robust border) or derivative-smoothing (the thesis's 7.2)")->capture_default_str();
   p->add_flag("--no-mouth", o->NoMouth, "Leave the inside of the mouth as it is");
   p->add_flag("--no-holes", o->NoHoles, "Do not fill holes");
   p->add_flag("--no-stripes", o->NoStripes, "Do not smooth the fringes' residue");

@@ -11,6 +11,7 @@ vtk_module_add_module(Articulate::Preprocessing
   CLASSES ${classes}
   SOURCES
     AbsoluteOrientation.cxx
+    BiharmonicFilling.cxx
     HoleFilling.cxx
     LipstickSearch.cxx
     MarkerTable.cxx
@@ -22,6 +23,7 @@ vtk_module_add_module(Articulate::Preprocessing
     StripeSmoothing.cxx
   NOWRAP_HEADERS
     AbsoluteOrientation.h
+    BiharmonicFilling.h
     HoleFilling.h
     LipstickSearch.h
     MarkerTable.h
@@ -33,7 +35,7 @@ vtk_module_add_module(Articulate::Preprocessing
     StripeSmoothing.h)
 vtk_module_link(Articulate::Preprocessing PRIVATE Eigen3::Eigen)
 # The pixel loops vectorize only where both sides of a select may be computed.
-set_source_files_properties(HoleFilling.cxx LipstickSearch.cxx MouthInterior.cxx RegionLabelling.cxx StripeSmoothing.cxx PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
+set_source_files_properties(BiharmonicFilling.cxx HoleFilling.cxx LipstickSearch.cxx MouthInterior.cxx RegionLabelling.cxx StripeSmoothing.cxx PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
 # PCL's ICP for the optional refinement of the rigid alignment. Its CMake
 # package would find VTK again (see Acquisition's tests): the headers and
 # the libraries are enough.

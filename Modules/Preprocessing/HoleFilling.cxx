@@ -1,5 +1,7 @@
 #include "HoleFilling.h"
 
+#include "RegionLabelling.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -277,6 +279,33 @@ long FillHoles(std::vector<std::vector<float>*> channels, const std::vector<std:
   {
     *filledMask = smooth;
   }
+  if (options.Method == HoleFillMethod::Biharmonic)
+  {
+    std::vector<std::uint8_t> fixed(n);
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      fixed[k] = valid[k] && !grown[k];
+    }
+    std::vector<long> areas;
+    const auto labels = LabelRegions(smooth, width, height, &areas);
+    std::vector<std::vector<std::size_t>> holes(areas.size());
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      if (labels[k] > 0)
+      {
+        holes[static_cast<std::size_t>(labels[k])].push_back(k);
+      }
+    }
+    std::vector<int> scratch(n, -1);
+    for (const auto& pixels : holes)
+    {
+      if (!pixels.empty())
+      {
+        FillHoleBiharmonic(pixels, channels, fixed, width, height, options.Biharmonic, scratch);
+      }
+    }
+    return filled;
+  }
   std::vector<double> derivative, smoothed;
   for (int it = 0; it < options.Iterations; ++it)
   {
@@ -307,6 +336,8 @@ long FillCavity(std::vector<std::vector<float>*> channels, int depthChannel, con
   const std::size_t n = static_cast<std::size_t>(width) * height;
   // Start from the linear filling (which also tells which pixels are reached).
   HoleFillOptions linear;
+  linear.Method = HoleFillMethod::DerivativeSmoothing;
+  linear.BorderWidth = 0;
   linear.Iterations = 0;
   std::vector<std::uint8_t> boundary(n);
   for (std::size_t k = 0; k < n; ++k)

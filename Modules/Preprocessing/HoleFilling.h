@@ -12,11 +12,20 @@
  * surrounding surface. Only filled pixels change. The mouth cavity (7.2, end)
  * is filled the same way, then bent away from the camera: a purely concave
  * surface from the inner border of the lips.
+ *
+ * The biharmonic filling (beyond the thesis) solves, for each hole, the
+ * discrete biharmonic equation (the 5-point Laplacian applied twice) with the
+ * two rings of valid pixels around it as its boundary: the surface of least
+ * squared curvature that meets the border's values and slopes. It reproduces
+ * any cubic surface exactly, and where a slope ends in a valley (the
+ * projector's shadow beside the nose) it bends back instead of continuing it.
+ * One sparse Cholesky factorization per hole serves every channel.
  */
 #ifndef HoleFilling_h
 #define HoleFilling_h
 
 #include "ArticulatePreprocessingModule.h" // For export macro
+#include "BiharmonicFilling.h"             // For BiharmonicFillOptions
 
 #include <cstdint> // For uint8_t
 #include <vector>  // For std::vector
@@ -27,13 +36,23 @@ namespace articulate
 ARTICULATEPREPROCESSING_EXPORT std::vector<double> BinomialKernel(int size);
 
 
+/// How the pixels of a hole are computed from the valid pixels around it.
+enum class HoleFillMethod
+{
+  DerivativeSmoothing, ///< the thesis's (7.2): linear filling, then smoothed derivatives
+  Biharmonic           ///< least squared curvature, matching the border's values and slopes
+};
+
 struct ARTICULATEPREPROCESSING_EXPORT HoleFillOptions
 {
-  int KernelSize = 9;  ///< binomial taps for the derivative (thesis: 9)
-  int Iterations = 10; ///< smoothing iterations, rows and columns alternately (thesis: 10)
+  HoleFillMethod Method = HoleFillMethod::Biharmonic;
+  int KernelSize = 9;  ///< DerivativeSmoothing: binomial taps for the derivative (thesis: 9)
+  int Iterations = 10; ///< DerivativeSmoothing: iterations, rows and columns alternately (thesis: 10)
   /// Valid pixels this close (4-connected steps) to a hole are filled too:
-  /// a shadow's edge is where a decoder's pixels are least reliable.
-  int BorderWidth = 0;
+  /// a shadow's edge is where a decoder's pixels are least reliable (the
+  /// thesis: 0).
+  int BorderWidth = 2;
+  BiharmonicFillOptions Biharmonic; ///< Biharmonic: its membrane and robust border
 };
 
 /**

@@ -62,7 +62,8 @@ bool vtkCorpusPreprocessing::Run()
     const json::Value settings = { { "roi", { roi[0], roi[1], roi[2], roi[3] } },
       { "edges", this->EdgeMode == vtkMouthCavityFilter::EDGES_TEXTURE ? "texture" : "depth" },
       { "depth_jump_mm", this->DepthJump }, { "cavity_depth_mm", this->CavityDepth },
-      { "max_hole_pixels", this->MaximumHoleSize }, { "mouth", this->MouthRemoval }, { "holes", this->HoleFilling },
+      { "max_hole_pixels", this->MaximumHoleSize },
+      { "hole_fill", vtkHoleFillFilter::GetMethodName(this->HoleFillMethod) }, { "mouth", this->MouthRemoval }, { "holes", this->HoleFilling },
       { "stripes", this->StripeSmoothing } };
     for (std::size_t s = 0; s < ids.size(); ++s)
     {
@@ -96,6 +97,7 @@ bool vtkCorpusPreprocessing::Run()
       vtkNew<vtkHoleFillFilter> holes;
       QuietMessages(holes);
       holes->SetMaximumHoleSize(this->MaximumHoleSize);
+      holes->SetMethod(this->HoleFillMethod);
       if (this->HoleFilling)
       {
         holes->SetInputConnection(last->GetOutputPort());
@@ -156,5 +158,6 @@ void vtkCorpusPreprocessing::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumHoleSize: " << this->MaximumHoleSize << "\n";
   os << indent << "MouthRemoval: " << this->MouthRemoval << "\n";
   os << indent << "HoleFilling: " << this->HoleFilling << "\n";
+  os << indent << "HoleFillMethod: " << vtkHoleFillFilter::GetMethodName(this->HoleFillMethod) << "\n";
   os << indent << "StripeSmoothing: " << this->StripeSmoothing << "\n";
 }

@@ -59,6 +59,13 @@ public:
   ///@}
 
   ///@{
+  /// How holes are filled: vtkHoleFillFilter::BIHARMONIC (the default) or
+  /// DERIVATIVE_SMOOTHING (the thesis's), with the filter's other defaults.
+  vtkSetClampMacro(HoleFillMethod, int, 0, 1);
+  vtkGetMacro(HoleFillMethod, int);
+  ///@}
+
+  ///@{
   /// The three steps (each on by default).
   vtkSetMacro(MouthRemoval, bool);
   vtkGetMacro(MouthRemoval, bool);
@@ -92,6 +99,7 @@ protected:
   double DepthJump = 3.0;
   double CavityDepth = 8.0;
   vtkIdType MaximumHoleSize = 5000;
+  int HoleFillMethod = 1; // vtkHoleFillFilter::BIHARMONIC
   bool MouthRemoval = true;
   bool HoleFilling = true;
   bool StripeSmoothing = true;

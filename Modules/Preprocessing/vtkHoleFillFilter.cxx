@@ -1,5 +1,6 @@
 #include "vtkHoleFillFilter.h"
 
+#include "ArticulateNameIndex.h"
 #include "HoleFilling.h"
 #include "RegionLabelling.h"
 #include "ScanFrameArrays.h"
@@ -13,9 +14,29 @@ vtkStandardNewMacro(vtkHoleFillFilter);
 vtkHoleFillFilter::vtkHoleFillFilter()
 {
   const articulate::HoleFillOptions defaults;
+  this->Method = defaults.Method == articulate::HoleFillMethod::Biharmonic ? BIHARMONIC : DERIVATIVE_SMOOTHING;
+  this->Tension = defaults.Biharmonic.Tension;
+  this->SoftBorderWidth = defaults.Biharmonic.SoftBorderWidth;
+  this->BorderNoise = defaults.Biharmonic.BorderNoise;
+  this->RobustIterations = defaults.Biharmonic.RobustIterations;
   this->KernelSize = defaults.KernelSize;
   this->Iterations = defaults.Iterations;
   this->BorderWidth = defaults.BorderWidth;
+}
+
+namespace
+{
+const char* const MethodNames[] = { "derivative-smoothing", "biharmonic" };
+}
+
+const char* vtkHoleFillFilter::GetMethodName(int method)
+{
+  return method == BIHARMONIC ? MethodNames[1] : MethodNames[0];
+}
+
+int vtkHoleFillFilter::GetMethodFromName(const std::string& name)
+{
+  return articulate::NameIndex(name, MethodNames);
 }
 
 int vtkHoleFillFilter::RequestData(
@@ -36,6 +57,12 @@ int vtkHoleFillFilter::RequestData(
     output->ShallowCopy(input);
     const auto holes = articulate::FindHoles(a.Valid, a.Width, a.Height, this->MaximumHoleSize);
     articulate::HoleFillOptions options;
+    options.Method = this->Method == BIHARMONIC ? articulate::HoleFillMethod::Biharmonic
+                                                : articulate::HoleFillMethod::DerivativeSmoothing;
+    options.Biharmonic.Tension = this->Tension;
+    options.Biharmonic.SoftBorderWidth = this->SoftBorderWidth;
+    options.Biharmonic.BorderNoise = this->BorderNoise;
+    options.Biharmonic.RobustIterations = this->RobustIterations;
     options.KernelSize = this->KernelSize;
     options.Iterations = this->Iterations;
     options.BorderWidth = this->BorderWidth;
@@ -62,6 +89,11 @@ int vtkHoleFillFilter::RequestData(
 void vtkHoleFillFilter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "Method: " << GetMethodName(this->Method) << "\n";
+  os << indent << "Tension: " << this->Tension << "\n";
+  os << indent << "SoftBorderWidth: " << this->SoftBorderWidth << "\n";
+  os << indent << "BorderNoise: " << this->BorderNoise << "\n";
+  os << indent << "RobustIterations: " << this->RobustIterations << "\n";
   os << indent << "KernelSize: " << this->KernelSize << "\n";
   os << indent << "Iterations: " << this->Iterations << "\n";
   os << indent << "MaximumHoleSize: " << this->MaximumHoleSize << "\n";

@@ -11,7 +11,15 @@
  * KernelSize taps and integrate it again, so that the flat filling is pushed
  * out until it continues the surrounding surface (Fig. 7.4). Only filled
  * pixels change; they become valid and are marked in the `Filled` array.
- * The kernel is in HoleFilling.h.
+ * That is Method DERIVATIVE_SMOOTHING.
+ *
+ * The default, Method BIHARMONIC (beyond the thesis), starts from the same
+ * linear filling and solves each hole for the surface of least curvature
+ * and Tension (a membrane), its border's SoftBorderWidth valid pixels robust
+ * data (BiharmonicFilling.h): 0.40x the depth error of OpenCV's Telea
+ * inpainting on the Preprocessing benchmark's decoded frames, where the
+ * thesis's filling was 1.0x (BENCHMARKS.md). The kernels are in
+ * HoleFilling.h and BiharmonicFilling.h.
  */
 #ifndef vtkHoleFillFilter_h
 #define vtkHoleFillFilter_h
@@ -28,14 +36,58 @@ public:
   vtkTypeMacro(vtkHoleFillFilter, vtkImageAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  enum Methods
+  {
+    DERIVATIVE_SMOOTHING = 0, ///< the thesis's (7.2)
+    BIHARMONIC = 1            ///< least curvature and tension, robust border (default)
+  };
+
   ///@{
-  /// Binomial taps of the derivative smoothing, odd (default 9, the thesis's).
+  /// How a hole is filled (default BIHARMONIC).
+  vtkSetClampMacro(Method, int, DERIVATIVE_SMOOTHING, BIHARMONIC);
+  vtkGetMacro(Method, int);
+  void SetMethodToDerivativeSmoothing() { this->SetMethod(DERIVATIVE_SMOOTHING); }
+  void SetMethodToBiharmonic() { this->SetMethod(BIHARMONIC); }
+  ///@}
+
+  /// "derivative-smoothing", "biharmonic"; a method's name and its value back
+  /// (-1 for no method's name).
+  static const char* GetMethodName(int method);
+  static int GetMethodFromName(const std::string& name);
+
+  ///@{
+  /// BIHARMONIC: the membrane's weight beside the curvature (default 1).
+  vtkSetClampMacro(Tension, double, 0.0, 1e6);
+  vtkGetMacro(Tension, double);
+  ///@}
+
+  ///@{
+  /// BIHARMONIC: the valid pixels this close to a hole that are robust data
+  /// rather than fixed (default 8).
+  vtkSetClampMacro(SoftBorderWidth, int, 0, 100);
+  vtkGetMacro(SoftBorderWidth, int);
+  ///@}
+
+  ///@{
+  /// BIHARMONIC: the border's noise scale in mm (the Cauchy weights'; default 1).
+  vtkSetClampMacro(BorderNoise, double, 1e-6, 1e6);
+  vtkGetMacro(BorderNoise, double);
+  ///@}
+
+  ///@{
+  /// BIHARMONIC: the border's reweighting iterations (default 1).
+  vtkSetClampMacro(RobustIterations, int, 0, 100);
+  vtkGetMacro(RobustIterations, int);
+  ///@}
+
+  ///@{
+  /// DERIVATIVE_SMOOTHING: binomial taps of the derivative smoothing, odd (default 9, the thesis's).
   vtkSetClampMacro(KernelSize, int, 1, 99);
   vtkGetMacro(KernelSize, int);
   ///@}
 
   ///@{
-  /// Smoothing iterations, rows and columns alternately (default 10, the thesis's).
+  /// DERIVATIVE_SMOOTHING: iterations, rows and columns alternately (default 10, the thesis's).
   vtkSetClampMacro(Iterations, int, 0, 1000);
   vtkGetMacro(Iterations, int);
   ///@}
@@ -48,8 +100,8 @@ public:
 
   ///@{
   /// Valid pixels within this many steps of a hole are refilled with it
-  /// (default 0: the thesis's filling; a decoder's shadow edges are its least
-  /// reliable pixels).
+  /// (default 2; the thesis: 0): a decoder's shadow edges are its least
+  /// reliable pixels.
   vtkSetClampMacro(BorderWidth, int, 0, 100);
   vtkGetMacro(BorderWidth, int);
   ///@}
@@ -68,6 +120,11 @@ protected:
 
   // The kernel's defaults (HoleFilling.h's HoleFillOptions), set in the
   // constructor: written once.
+  int Method;
+  double Tension;
+  int SoftBorderWidth;
+  double BorderNoise;
+  int RobustIterations;
   int KernelSize;
   int Iterations;
   vtkIdType MaximumHoleSize = 5000;

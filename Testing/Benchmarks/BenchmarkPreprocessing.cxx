@@ -13,7 +13,8 @@
 //    smoothing, and the error in the eye regions before and after;
 //  - speed of the three filters per frame, one core (run.sh pins it).
 //
-//   ArticulatePreprocessingBenchmark WORK_DIR [reuse [HOLE_BORDER_WIDTH [depth|texture]]]
+//   ArticulatePreprocessingBenchmark WORK_DIR [reuse [HOLE_BORDER_WIDTH [depth|texture [HOLE_FILL_METHOD]]]]
+// (HOLE_FILL_METHOD: biharmonic, the default, or derivative-smoothing, the thesis's)
 #include "ArticulateArrayNames.h"
 #include "HoleFilling.h"
 #include "MouthInterior.h"
@@ -131,6 +132,16 @@ int main(int argc, char* argv[])
   if (argc > 4 && std::string(argv[4]) == "texture")
   {
     mouth->SetEdgeMode(vtkMouthCavityFilter::EDGES_TEXTURE);
+  }
+  if (argc > 5)
+  {
+    const int method = vtkHoleFillFilter::GetMethodFromName(argv[5]);
+    if (method < 0)
+    {
+      std::fprintf(stderr, "%s is not a hole-filling method\n", argv[5]);
+      return 1;
+    }
+    holes->SetMethod(method);
   }
   vtkNew<vtkStripeSmoothingFilter> stripes;
   stripes->SetInputConnection(holes->GetOutputPort());
@@ -338,7 +349,8 @@ int main(int argc, char* argv[])
   std::printf("  teeth and tongue: IoU %.3f (goal >= 0.9), %.3f %% of skin and lip pixels removed (goal <= 1 %%)\n",
     iou, 100.0 * skinRemoved / std::max(1L, skin));
   const double ours = std::sqrt(fillSquares / std::max(1L, filled));
-  std::printf("  hole filling: %ld pixels, depth rms ours %.3f mm", filled, ours);
+  std::printf("  hole filling (%s, border %d): %ld pixels, depth rms ours %.3f mm",
+    vtkHoleFillFilter::GetMethodName(holes->GetMethod()), holes->GetBorderWidth(), filled, ours);
 #if ARTICULATE_HAVE_OPENCV
   const double telea = std::sqrt(teleaSquares / std::max(1L, peerFilled));
   const double ns = std::sqrt(nsSquares / std::max(1L, peerFilled));

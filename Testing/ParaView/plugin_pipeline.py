@@ -13,7 +13,8 @@ PYRAMID_LEVELS = 3
 FACE_TIME = 0.5
 # The properties whose XML defaults are checked against the class's getters.
 DEFAULTS = {
-    "vtkHoleFillFilter": ("KernelSize", "Iterations", "MaximumHoleSize", "BorderWidth"),
+    "vtkHoleFillFilter": ("Method", "Tension", "SoftBorderWidth", "BorderNoise", "RobustIterations", "KernelSize",
+                          "Iterations", "MaximumHoleSize", "BorderWidth"),
     "vtkCylindricalProjection": ("MapSize", "PhiRange", "HeightRange", "AxisOrigin", "AxisDirection", "AutomaticAxis"),
     "vtkOpticalFlow": ("PyramidLevels", "PyramidType", "WindowSize", "Iterations", "MinimumContrast", "RelaxationSweeps"),
 }

@@ -235,6 +235,7 @@ for args, message in [
         (["preprocess", "s1", "--depth-jump", "nan"], "--depth-jump: 'nan' is not a finite number > 0"),
         (["preprocess", "s1", "--cavity-depth", "inf"], "--cavity-depth: 'inf' is not a finite number >= 0"),
         (["preprocess", "s1", "--max-hole", "-5"], "--max-hole"),
+        (["preprocess", "s1", "--hole-fill", "telea"], "--hole-fill 'telea' is not biharmonic or derivative-smoothing"),
         (["flow", "a.pgm", "b.pgm", "-o", "x.flo", "--contrast", "nan"], "--contrast: 'nan' is not a finite number >= 0"),
         (["flow", "a.pgm", "b.pgm", "-o", "x.flo", "--relaxation", "-1"], "--relaxation"),
         (["flow", "a.pgm", "b.pgm", "-o", "x.flo", "--window", "100001"], "--window"),

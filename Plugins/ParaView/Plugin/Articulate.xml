@@ -55,14 +55,30 @@
   <ProxyGroup name="filters">
     <SourceProxy name="ArticulateHoleFill" class="vtkHoleFillFilter" label="Articulate Hole Filling">
       <Documentation short_help="Fills a scan frame's small holes (thesis 7.2).">
-        Fills the invalid pixels of holes up to MaximumHoleSize pixels by iterated smoothing of the
-        surface's derivatives over a KernelSize window, leaving larger holes and the BorderWidth pixels
-        at the frame's edge alone.
+        Fills the invalid pixels of holes up to MaximumHoleSize pixels, and the BorderWidth valid pixels
+        around them. Biharmonic (the default): the surface of least curvature and Tension, the
+        SoftBorderWidth valid pixels around the hole robust data (BorderNoise mm, RobustIterations).
+        Derivative smoothing (the thesis's): iterated smoothing of the surface's derivatives over a
+        KernelSize window.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>
         <DataTypeDomain name="input_type"><DataType value="vtkImageData" /></DataTypeDomain>
       </InputProperty>
+      <IntVectorProperty name="Method" command="SetMethod" number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Derivative smoothing" />
+          <Entry value="1" text="Biharmonic" />
+        </EnumerationDomain>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Tension" command="SetTension" number_of_elements="1" default_values="1" />
+      <IntVectorProperty name="SoftBorderWidth" command="SetSoftBorderWidth" number_of_elements="1" default_values="8">
+        <IntRangeDomain name="range" min="0" max="100" />
+      </IntVectorProperty>
+      <DoubleVectorProperty name="BorderNoise" command="SetBorderNoise" number_of_elements="1" default_values="1" />
+      <IntVectorProperty name="RobustIterations" command="SetRobustIterations" number_of_elements="1" default_values="1">
+        <IntRangeDomain name="range" min="0" max="100" />
+      </IntVectorProperty>
       <IntVectorProperty name="KernelSize" command="SetKernelSize" number_of_elements="1" default_values="9">
         <IntRangeDomain name="range" min="1" max="99" />
       </IntVectorProperty>
@@ -70,7 +86,7 @@
         <IntRangeDomain name="range" min="0" max="1000" />
       </IntVectorProperty>
       <IdTypeVectorProperty name="MaximumHoleSize" command="SetMaximumHoleSize" number_of_elements="1" default_values="5000" />
-      <IntVectorProperty name="BorderWidth" command="SetBorderWidth" number_of_elements="1" default_values="0">
+      <IntVectorProperty name="BorderWidth" command="SetBorderWidth" number_of_elements="1" default_values="2">
         <IntRangeDomain name="range" min="0" max="100" />
       </IntVectorProperty>
     </SourceProxy>

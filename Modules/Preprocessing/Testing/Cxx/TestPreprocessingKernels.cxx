@@ -206,11 +206,14 @@ int TestPreprocessingKernels(int, char*[])
     auto linear = sphere;
     std::vector<std::uint8_t> filled;
     auto longer = sphere;
-    const long n = FillHoles({ &plane, &sphere }, valid, hole, w, h, {}, &filled);
-    HoleFillOptions forty;
+    HoleFillOptions thesis; // the thesis's filling: derivative smoothing, no border refilled
+    thesis.Method = HoleFillMethod::DerivativeSmoothing;
+    thesis.BorderWidth = 0;
+    const long n = FillHoles({ &plane, &sphere }, valid, hole, w, h, thesis, &filled);
+    HoleFillOptions forty = thesis;
     forty.Iterations = 40;
     FillHoles({ &longer }, valid, hole, w, h, forty);
-    HoleFillOptions none;
+    HoleFillOptions none = thesis;
     none.Iterations = 0;
     FillHoles({ &linear }, valid, hole, w, h, none);
     double planeWorst = 0, sphereWorst = 0, linearWorst = 0, longerWorst = 0, changed = 0;
@@ -237,6 +240,99 @@ int TestPreprocessingKernels(int, char*[])
     // it converges on the sphere with more (0.003 mm after 40).
     ARTICULATE_CHECK(failures, sphereWorst < 0.35 * linearWorst && sphereWorst < 0.2 && longerWorst < 0.01,
       "sphere " << sphereWorst << " (40 iterations " << longerWorst << ") against linear " << linearWorst);
+
+    // The biharmonic filling: a surface of zero curvature energy's gradient
+    // (biharmonic) and, with tension, harmonic too, is reproduced exactly;
+    // the sphere closer than the thesis's filling.
+    {
+      HoleFillOptions exact; // every valid pixel fixed: the stencils alone
+      exact.Method = HoleFillMethod::Biharmonic;
+      exact.BorderWidth = 0;
+      exact.Biharmonic.SoftBorderWidth = 0;
+      HoleFillOptions curvatureOnly = exact;
+      curvatureOnly.Biharmonic.Tension = 0.0;
+      // (x^3 - 3 x y^2) is harmonic and biharmonic, (x^3 + x y^2) only biharmonic.
+      std::vector<float> harmonic(x.size()), biharmonic(x.size());
+      for (std::size_t k = 0; k < x.size(); ++k)
+      {
+        const double u = (x[k] - 52.0) / 10.0, v = (y[k] - 24.0) / 10.0;
+        harmonic[k] = static_cast<float>(300 + 5 * (u * u * u - 3 * u * v * v));
+        biharmonic[k] = static_cast<float>(300 + 5 * (u * u * u + u * v * v));
+      }
+      const auto trueHarmonic = harmonic, trueBiharmonic = biharmonic;
+      auto bentSphere = trueSphere;
+      for (std::size_t k = 0; k < x.size(); ++k)
+      {
+        if (hole[k])
+        {
+          harmonic[k] = biharmonic[k] = bentSphere[k] = 0.0f;
+        }
+      }
+      auto tensedSphere = bentSphere;
+      const long filledHarmonic = FillHoles({ &harmonic, &tensedSphere }, valid, hole, w, h, exact);
+      FillHoles({ &biharmonic, &bentSphere }, valid, hole, w, h, curvatureOnly);
+      double harmonicWorst = 0, biharmonicWorst = 0, bentWorst = 0, tensedWorst = 0;
+      for (std::size_t k = 0; k < x.size(); ++k)
+      {
+        if (hole[k])
+        {
+          harmonicWorst = std::max(harmonicWorst, static_cast<double>(std::abs(harmonic[k] - trueHarmonic[k])));
+          biharmonicWorst = std::max(biharmonicWorst, static_cast<double>(std::abs(biharmonic[k] - trueBiharmonic[k])));
+          bentWorst = std::max(bentWorst, static_cast<double>(std::abs(bentSphere[k] - trueSphere[k])));
+          tensedWorst = std::max(tensedWorst, static_cast<double>(std::abs(tensedSphere[k] - trueSphere[k])));
+        }
+      }
+      // The tension flattens a smooth sphere (the price of spanning narrow
+      // noisy holes flat); printed, and bounded by the linear filling.
+      std::printf("biharmonic filling: harmonic cubic within %.2g mm, biharmonic cubic (no tension) within %.2g mm, "
+                  "sphere within %.3f mm without tension, %.3f with the default (thesis %.3f, linear %.3f)\n",
+        harmonicWorst, biharmonicWorst, bentWorst, tensedWorst, sphereWorst, linearWorst);
+      ARTICULATE_CHECK(failures, tensedWorst < linearWorst, "sphere with tension " << tensedWorst << " against linear " << linearWorst);
+      ARTICULATE_CHECK(failures, filledHarmonic == n && harmonicWorst < 2e-3 && biharmonicWorst < 2e-3,
+        "cubics " << harmonicWorst << " " << biharmonicWorst << " (" << filledHarmonic << " filled)");
+      ARTICULATE_CHECK(failures, bentWorst < sphereWorst, "sphere " << bentWorst << " against " << sphereWorst);
+
+      // A robust border: three wrong pixels beside the hole (a shadow's edge,
+      // 30 mm off) set the slope when fixed; as robust data they are ignored.
+      auto robust = trueSphere;
+      for (std::size_t k = 0; k < x.size(); ++k)
+      {
+        if (hole[k])
+        {
+          robust[k] = 0.0f;
+        }
+      }
+      for (int j = 22; j < 25; ++j)
+      {
+        robust[static_cast<std::size_t>(j) * w + 61] += 30.0f; // just right of the hole (r 8 about 52, 24)
+      }
+      auto fixedBorder = robust, fixedClean = trueSphere, softClean = trueSphere;
+      HoleFillOptions soft = exact;
+      soft.Biharmonic.SoftBorderWidth = 4;
+      soft.Biharmonic.RobustIterations = 3;
+      FillHoles({ &robust }, valid, hole, w, h, soft);
+      FillHoles({ &fixedBorder }, valid, hole, w, h, exact);
+      FillHoles({ &fixedClean }, valid, hole, w, h, exact);
+      FillHoles({ &softClean }, valid, hole, w, h, soft);
+      // Against the same options' filling of the clean border.
+      double robustWorst = 0, fixedWorst = 0, othersChanged = 0;
+      for (std::size_t k = 0; k < x.size(); ++k)
+      {
+        if (hole[k])
+        {
+          robustWorst = std::max(robustWorst, static_cast<double>(std::abs(robust[k] - softClean[k])));
+          fixedWorst = std::max(fixedWorst, static_cast<double>(std::abs(fixedBorder[k] - fixedClean[k])));
+        }
+        else
+        {
+          othersChanged += robust[k] != fixedBorder[k];
+        }
+      }
+      std::printf("three border pixels 30 mm off move the filling: fixed border %.2f mm, robust border %.2f mm\n",
+        fixedWorst, robustWorst);
+      ARTICULATE_CHECK(failures, fixedWorst > 5.0 && robustWorst < 0.3 && othersChanged == 0,
+        "outliers: fixed " << fixedWorst << ", robust " << robustWorst << ", " << othersChanged << " valid pixels changed");
+    }
 
     // Bad sizes.
     bool refused = false;
@@ -316,9 +412,20 @@ int TestPreprocessingKernels(int, char*[])
     const articulate::HoleFillOptions kernel;
     vtkNew<vtkHoleFillFilter> filter;
     ARTICULATE_CHECK(failures, filter->GetKernelSize() == kernel.KernelSize && filter->GetIterations() == kernel.Iterations &&
-        filter->GetBorderWidth() == kernel.BorderWidth,
+        filter->GetBorderWidth() == kernel.BorderWidth && filter->GetMethod() == vtkHoleFillFilter::BIHARMONIC &&
+        kernel.Method == articulate::HoleFillMethod::Biharmonic &&
+        filter->GetTension() == kernel.Biharmonic.Tension &&
+        filter->GetSoftBorderWidth() == kernel.Biharmonic.SoftBorderWidth &&
+        filter->GetBorderNoise() == kernel.Biharmonic.BorderNoise &&
+        filter->GetRobustIterations() == kernel.Biharmonic.RobustIterations,
       "vtkHoleFillFilter's defaults " << filter->GetKernelSize() << " " << filter->GetIterations() << " "
                                       << filter->GetBorderWidth());
   }
+  // Methods by name, both ways.
+  ARTICULATE_CHECK(failures, vtkHoleFillFilter::GetMethodFromName("biharmonic") == vtkHoleFillFilter::BIHARMONIC &&
+      vtkHoleFillFilter::GetMethodFromName("derivative-smoothing") == vtkHoleFillFilter::DERIVATIVE_SMOOTHING &&
+      vtkHoleFillFilter::GetMethodFromName("telea") == -1 &&
+      std::string(vtkHoleFillFilter::GetMethodName(vtkHoleFillFilter::BIHARMONIC)) == "biharmonic",
+    "hole-filling method names");
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -56,6 +56,33 @@ if mouth_count < 1000 or precision < 0.95 or recall < 0.8:
     failures.append("precision %.3f, recall %.3f over %d mouth pixels" % (precision, recall, mouth_count))
 if filled == 0:
     failures.append("no hole filled")
+
+# The two hole fillings against the truth, over the same filled pixels (skin
+# and lips) of every 4th frame: the default (biharmonic, robust border) must
+# be the closer.
+def hole_error(method):
+    holes.SetMethod(method)
+    squares, count = 0.0, 0
+    for f in range(0, scans.GetNumberOfFrames(), 4):
+        holes.UpdateTimeStep(scans.GetFrameTime(f))
+        out_data = holes.GetOutput().GetPointData()
+        truth = scans.GetOutput().GetPointData()
+        fill, xyz = out_data.GetArray("Filled"), out_data.GetArray("Coordinates")
+        true_xyz, region = truth.GetArray("TrueCoordinates"), truth.GetArray("TrueRegion")
+        for k in range(fill.GetNumberOfTuples()):
+            if fill.GetValue(k) and region.GetValue(k) not in (5, 6, 7, 255):
+                squares += (xyz.GetComponent(k, 2) - true_xyz.GetComponent(k, 2)) ** 2
+                count += 1
+    return (squares / count) ** 0.5 if count else float("inf"), count
+
+
+biharmonic, biharmonic_count = hole_error(articulate.vtkHoleFillFilter.BIHARMONIC)
+thesis, thesis_count = hole_error(articulate.vtkHoleFillFilter.DERIVATIVE_SMOOTHING)
+print("hole filling, depth rms over %d filled pixels: biharmonic %.3f mm, derivative smoothing %.3f mm"
+      % (biharmonic_count, biharmonic, thesis))
+if biharmonic_count != thesis_count or biharmonic_count == 0 or not biharmonic < thesis:
+    failures.append("hole filling: biharmonic %.3f mm (%d pixels), derivative smoothing %.3f mm (%d)"
+                    % (biharmonic, biharmonic_count, thesis, thesis_count))
 roi = mouth.GetUsedRegionOfInterest()
 if not (0 <= roi[0] < roi[1] < 320 and 0 <= roi[2] < roi[3] < 240):
     failures.append("region %s" % (roi,))
