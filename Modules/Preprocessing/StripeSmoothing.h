@@ -19,6 +19,15 @@ namespace articulate
 /// out and the weights renormalized), `passes` times.
 ARTICULATEPREPROCESSING_EXPORT void SmoothRows(std::vector<float>& values, const std::vector<std::uint8_t>& valid,
   int width, int height, int kernelSize, int passes);
+/**
+ * Vertical binomial smoothing of the valid pixels of each channel (beyond the
+ * thesis, against the decoder's per-pixel phase noise, which the rows' filter
+ * halves only), `passes` times, respecting edges: a neighbour whose `guide`
+ * channel (the depth) differs from the pixel's by more than `edgeStop` is
+ * left out like an invalid one, so the lids, brows and lips keep their steps.
+ */
+ARTICULATEPREPROCESSING_EXPORT void SmoothColumns(std::vector<std::vector<float>*> channels, int guide,
+  const std::vector<std::uint8_t>& valid, int width, int height, int kernelSize, int passes, double edgeStop);
 } // namespace articulate
 
 #endif

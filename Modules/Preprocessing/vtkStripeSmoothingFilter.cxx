@@ -28,6 +28,9 @@ int vtkStripeSmoothingFilter::RequestData(
     {
       articulate::SmoothRows(*channel, a.Valid, a.Width, a.Height, this->KernelSize, this->Passes);
     }
+    // The columns' filter stops at depth steps: the guide is z (channel 2).
+    articulate::SmoothColumns(a.Channels(), 2, a.Valid, a.Width, a.Height, this->KernelSize, this->ColumnPasses,
+      this->EdgeStop);
     a.Write(output);
   }
   catch (const std::exception& e)
@@ -45,4 +48,6 @@ void vtkStripeSmoothingFilter::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "KernelSize: " << this->KernelSize << "\n";
   os << indent << "Passes: " << this->Passes << "\n";
+  os << indent << "ColumnPasses: " << this->ColumnPasses << "\n";
+  os << indent << "EdgeStop: " << this->EdgeStop << "\n";
 }

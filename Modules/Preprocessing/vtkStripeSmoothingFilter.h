@@ -7,6 +7,16 @@
  * (default 5), Passes times (default 2), over the valid pixels of
  * `Coordinates` (invalid neighbours left out, weights renormalized) removes
  * them and leaves the eyes and eyebrows, whose details are larger.
+ *
+ * Beyond the thesis, the same filter can then run ColumnPasses times along
+ * the columns, leaving out neighbours more than EdgeStop mm deeper or
+ * shallower: the decoder's per-pixel phase noise is not along rows only.
+ * With 2 passes, on the Preprocessing benchmark, the high-frequency residue
+ * falls 71 % (rows only: 56 %) and the eye regions' error 0.72 -> 0.26 mm
+ * (rows only: 0.38). It is off by default: on the command-line tests' small
+ * corpus (160x120) it moved the model enough that the export's automatic
+ * mouth landmarks were no longer found (BENCHMARKS.md). The kernels are in
+ * StripeSmoothing.h.
  */
 #ifndef vtkStripeSmoothingFilter_h
 #define vtkStripeSmoothingFilter_h
@@ -35,6 +45,22 @@ public:
   vtkGetMacro(Passes, int);
   ///@}
 
+  ///@{
+  /// Passes of the same filter along columns, respecting edges (beyond the
+  /// thesis, against the decoder's per-pixel noise; default 0, the thesis's
+  /// rows only; 2 measured best for its cost).
+  vtkSetClampMacro(ColumnPasses, int, 0, 100);
+  vtkGetMacro(ColumnPasses, int);
+  ///@}
+
+  ///@{
+  /// The depth step (mm) between neighbours in a column that the column
+  /// filter does not smooth across (default 3: of 0.5 to 5 and none, 3 and
+  /// 5 smoothed the eye regions most on the Preprocessing benchmark).
+  vtkSetClampMacro(EdgeStop, double, 0.0, 1e6);
+  vtkGetMacro(EdgeStop, double);
+  ///@}
+
   /// The reason of the last failure, empty after a success.
   vtkGetCharFromStdStringMacro(ErrorMessage);
 
@@ -46,6 +72,8 @@ protected:
 
   int KernelSize = 5;
   int Passes = 2;
+  int ColumnPasses = 0;
+  double EdgeStop = 3.0;
   std::string ErrorMessage;
 
 private:

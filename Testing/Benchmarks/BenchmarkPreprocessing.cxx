@@ -13,8 +13,9 @@
 //    smoothing, and the error in the eye regions before and after;
 //  - speed of the three filters per frame, one core (run.sh pins it).
 //
-//   ArticulatePreprocessingBenchmark WORK_DIR [reuse [HOLE_BORDER_WIDTH [depth|texture [HOLE_FILL_METHOD]]]]
-// (HOLE_FILL_METHOD: biharmonic, the default, or derivative-smoothing, the thesis's)
+//   ArticulatePreprocessingBenchmark WORK_DIR [reuse [HOLE_BORDER_WIDTH [depth|texture [HOLE_FILL_METHOD [COLUMN_PASSES]]]]]
+// (HOLE_FILL_METHOD: biharmonic, the default, or derivative-smoothing, the thesis's;
+// COLUMN_PASSES: the stripe filter's passes along columns, default 0)
 #include "ArticulateArrayNames.h"
 #include "HoleFilling.h"
 #include "MouthInterior.h"
@@ -144,6 +145,10 @@ int main(int argc, char* argv[])
     holes->SetMethod(method);
   }
   vtkNew<vtkStripeSmoothingFilter> stripes;
+  if (argc > 6)
+  {
+    stripes->SetColumnPasses(std::atoi(argv[6]));
+  }
   stripes->SetInputConnection(holes->GetOutputPort());
   const int frames = decoder->GetNumberOfFrames();
   long both = 0, either = 0, skin = 0, skinRemoved = 0;
@@ -360,9 +365,9 @@ int main(int argc, char* argv[])
 #else
   std::printf(" (OpenCV photo not found at configure time: no peer)\n");
 #endif
-  std::printf("  stripes: residue %.4f -> %.4f mm (%.0f %% less, goal >= 80 %%); skin rms %.3f -> %.3f mm; eye "
+  std::printf("  stripes (%d passes along columns, edge stop %.1f mm): residue %.4f -> %.4f mm (%.0f %% less, goal >= 80 %%); skin rms %.3f -> %.3f mm; eye "
               "regions rms %.3f -> %.3f mm (goal: no increase)\n",
-    residueBefore / frames, residueAfter / frames, 100 * (1 - residueAfter / residueBefore),
+    stripes->GetColumnPasses(), stripes->GetEdgeStop(), residueBefore / frames, residueAfter / frames, 100 * (1 - residueAfter / residueBefore),
     std::sqrt(skinBefore / std::max(1L, skinCount)), std::sqrt(skinAfter / std::max(1L, skinCount)),
     std::sqrt(eyeBefore / std::max(1L, eyeCount)), std::sqrt(eyeAfter / std::max(1L, eyeCount)));
   std::printf("  speed, one core: the three filters %.1f ms a frame (goal <= 20): mouth %.1f, holes %.1f, stripes %.1f\n",

@@ -116,6 +116,36 @@ int TestMouthCavity(int, char*[])
       phoneme << ": cavity at " << cavityDepth / std::max(1L, cavityCount) << " mm, its border at " << lipDepth / std::max(1L, lipCount));
     ARTICULATE_CHECK(failures, filledCount > 20 && std::sqrt(filledSquares / filledCount) < 2.0,
       phoneme << ": filled " << filledCount << " rms " << std::sqrt(filledSquares / std::max(1L, filledCount)));
+
+    // The stripe filter keeps the surface; its passes along columns bring the
+    // skin's depth closer to the truth than the rows' alone.
+    double stripeRms[2] = { 0, 0 };
+    for (int columns : { 0, 2 })
+    {
+      vtkNew<vtkStripeSmoothingFilter> stripes;
+      stripes->SetInputConnection(holes->GetOutputPort());
+      stripes->SetColumnPasses(columns);
+      stripes->Update();
+      vtkDataArray* smoothed = stripes->GetOutput()->GetPointData()->GetArray(articulate::names::Coordinates);
+      double squares = 0;
+      long count = 0;
+      for (vtkIdType k = 0; k < region->GetNumberOfTuples(); ++k)
+      {
+        const int r = static_cast<int>(region->GetTuple1(k));
+        const double e = smoothed->GetComponent(k, 2) - truth->GetComponent(k, 2);
+        if (valid->GetTuple1(k) && !removed->GetTuple1(k) && (r == articulate::RegionSkin || r == articulate::RegionEye) &&
+          std::abs(e) < 5.0)
+        {
+          squares += e * e;
+          ++count;
+        }
+      }
+      stripeRms[columns / 2] = std::sqrt(squares / std::max(1L, count));
+    }
+    std::printf("%s: skin and eyes after the stripe filter %.3f mm, with 2 passes along columns %.3f mm\n", phoneme,
+      stripeRms[0], stripeRms[1]);
+    ARTICULATE_CHECK(failures, stripeRms[0] < 1.0 && stripeRms[1] < stripeRms[0],
+      phoneme << ": stripes " << stripeRms[0] << " / " << stripeRms[1]);
   }
 
   // Bad frames: no valid pixel; not a scan frame.

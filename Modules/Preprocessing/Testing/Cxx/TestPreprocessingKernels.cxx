@@ -421,6 +421,61 @@ int TestPreprocessingKernels(int, char*[])
       "vtkHoleFillFilter's defaults " << filter->GetKernelSize() << " " << filter->GetIterations() << " "
                                       << filter->GetBorderWidth());
   }
+  // The columns' filter: per-pixel noise on a plane with a 6 mm step across
+  // the columns (a lid's edge) falls by more than half, and the step stays
+  // where it is unless the edge stop is off.
+  {
+    const int w = 40, h = 40;
+    std::mt19937 random(7);
+    std::normal_distribution<double> noise(0.0, 0.5);
+    std::vector<float> z(static_cast<std::size_t>(w) * h), truth(z.size());
+    std::vector<std::uint8_t> valid(z.size(), 1);
+    for (int j = 0; j < h; ++j)
+      for (int i = 0; i < w; ++i)
+      {
+        const std::size_t k = static_cast<std::size_t>(j) * w + i;
+        truth[k] = static_cast<float>(300 + 0.2 * j + (j >= 20 ? 6.0 : 0.0));
+        z[k] = static_cast<float>(truth[k] + noise(random));
+      }
+    auto kept = z, blurred = z;
+    SmoothColumns({ &kept }, 0, valid, w, h, 5, 2, 3.0);
+    SmoothColumns({ &blurred }, 0, valid, w, h, 5, 2, 1e6);
+    double before = 0, after = 0, stepKept = 0, stepBlurred = 0;
+    long count = 0;
+    for (int j = 0; j < h; ++j)
+      for (int i = 0; i < w; ++i)
+      {
+        const std::size_t k = static_cast<std::size_t>(j) * w + i;
+        if (j >= 3 && j < h - 3 && (j < 17 || j >= 23))
+        {
+          before += (z[k] - truth[k]) * (z[k] - truth[k]);
+          after += (kept[k] - truth[k]) * (kept[k] - truth[k]);
+          ++count;
+        }
+        if (j == 19 || j == 20)
+        {
+          stepKept = std::max(stepKept, static_cast<double>(std::abs(kept[k] - truth[k])));
+          stepBlurred = std::max(stepBlurred, static_cast<double>(std::abs(blurred[k] - truth[k])));
+        }
+      }
+    before = std::sqrt(before / count);
+    after = std::sqrt(after / count);
+    std::printf("columns' filter: noise %.3f -> %.3f mm; beside a 6 mm step off by %.2f mm (without the edge stop %.2f)\n",
+      before, after, stepKept, stepBlurred);
+    ARTICULATE_CHECK(failures, after < 0.5 * before && stepKept < 2.0 && stepBlurred > 2.0,
+      "columns' filter: " << before << " -> " << after << ", step " << stepKept << " / " << stepBlurred);
+    bool refused = false;
+    try
+    {
+      SmoothColumns({ &kept }, 1, valid, w, h, 5, 1, 3.0);
+    }
+    catch (const std::exception& e)
+    {
+      refused = std::string(e.what()).find("guide channel 1") != std::string::npos;
+    }
+    ARTICULATE_CHECK(failures, refused, "a guide channel that is not there");
+  }
+
   // Methods by name, both ways.
   ARTICULATE_CHECK(failures, vtkHoleFillFilter::GetMethodFromName("biharmonic") == vtkHoleFillFilter::BIHARMONIC &&
       vtkHoleFillFilter::GetMethodFromName("derivative-smoothing") == vtkHoleFillFilter::DERIVATIVE_SMOOTHING &&
