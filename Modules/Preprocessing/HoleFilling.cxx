@@ -1,6 +1,8 @@
 #include "HoleFilling.h"
 
 #include "RegionLabelling.h"
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
 
 #include <algorithm>
 #include <cmath>
@@ -296,14 +298,27 @@ long FillHoles(std::vector<std::vector<float>*> channels, const std::vector<std:
         holes[static_cast<std::size_t>(labels[k])].push_back(k);
       }
     }
-    std::vector<int> scratch(n, -1);
-    for (const auto& pixels : holes)
+    // The holes are independent (each writes its own pixels and reads only
+    // fixed ones): vtkSMPTools threads over them, the largest first.
+    std::sort(holes.begin(), holes.end(),
+      [](const std::vector<std::size_t>& a, const std::vector<std::size_t>& b) { return a.size() > b.size(); });
+    while (!holes.empty() && holes.back().empty())
     {
-      if (!pixels.empty())
-      {
-        FillHoleBiharmonic(pixels, channels, fixed, width, height, options.Biharmonic, scratch);
-      }
+      holes.pop_back();
     }
+    vtkSMPThreadLocal<std::vector<int>> scratch;
+    vtkSMPTools::For(0, static_cast<vtkIdType>(holes.size()), 1, [&](vtkIdType first, vtkIdType last) {
+      std::vector<int>& unknownOf = scratch.Local();
+      if (unknownOf.size() != n)
+      {
+        unknownOf.assign(n, -1);
+      }
+      for (vtkIdType h = first; h < last; ++h)
+      {
+        FillHoleBiharmonic(holes[static_cast<std::size_t>(h)], channels, fixed, width, height, options.Biharmonic,
+          unknownOf);
+      }
+    });
     return filled;
   }
   std::vector<double> derivative, smoothed;
