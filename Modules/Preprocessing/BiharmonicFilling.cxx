@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace articulate
 {
@@ -63,21 +64,19 @@ struct EnergyRows
     ++this->Rows;
   }
 };
-} // namespace
 
-bool FillHoleBiharmonic(const std::vector<std::size_t>& hole, std::vector<std::vector<float>*>& channels,
-  const std::vector<std::uint8_t>& known, int width, int height, const BiharmonicFillOptions& options,
-  std::vector<int>& freeOf)
+// The free pixels: the hole, then `bandWidth` rings of known pixels around
+// it; `freeOf` gets each one's index.
+std::vector<std::size_t> FreePixels(const std::vector<std::size_t>& hole, const std::vector<std::uint8_t>& known,
+  int width, int height, int bandWidth, std::vector<int>& freeOf)
 {
-  // The free pixels: the hole, then the band of known pixels around it.
   std::vector<std::size_t> free(hole);
   for (std::size_t u = 0; u < free.size(); ++u)
   {
     freeOf[free[u]] = static_cast<int>(u);
   }
-  const int holeCount = static_cast<int>(hole.size());
   std::size_t ringStart = 0;
-  for (int step = 0; step < options.SoftBorderWidth; ++step)
+  for (int step = 0; step < bandWidth; ++step)
   {
     const std::size_t ringEnd = free.size();
     for (std::size_t u = ringStart; u < ringEnd; ++u)
@@ -95,14 +94,20 @@ bool FillHoleBiharmonic(const std::vector<std::size_t>& hole, std::vector<std::v
     }
     ringStart = ringEnd;
   }
-  const int m = static_cast<int>(free.size());
-  auto available = [&](std::size_t k) { return freeOf[k] >= 0 || known[k]; };
+  return free;
+}
 
-  // Curvature rows at the free pixels and the fixed ones beside them; a row
-  // needs its whole stencil. Membrane rows on each step from a free pixel.
+// Curvature rows at the free pixels and the fixed ones beside them (a row
+// needs its whole stencil); membrane rows, weighted sqrt(tension), on each
+// step from a free pixel.
+EnergyRows BuildEnergyRows(const std::vector<std::size_t>& free, const std::vector<std::uint8_t>& known,
+  const std::vector<int>& freeOf, const std::vector<std::vector<float>*>& channels, double tensionWeight, int width,
+  int height)
+{
+  auto available = [&](std::size_t k) { return freeOf[k] >= 0 || known[k]; };
   EnergyRows rows;
-  rows.Entries.reserve(static_cast<std::size_t>(m) * 12);
-  const double tension = std::sqrt(options.Tension);
+  rows.Entries.reserve(free.size() * 12);
+  const double tension = std::sqrt(tensionWeight);
   std::vector<std::size_t> centres(free);
   std::vector<std::size_t> fixedCentres;
   for (std::size_t k : free)
@@ -146,6 +151,112 @@ bool FillHoleBiharmonic(const std::vector<std::size_t>& hole, std::vector<std::v
     }
   }
 
+  return rows;
+}
+
+using Factorization = Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>;
+
+// Conjugate gradients on the reweighted system (`system`, whose band weighs
+// 1, less diag(1 - w) on the band, applied without forming it) from `x`,
+// preconditioned by the factorization of `system`.
+void ReweightedSolve(const Eigen::SparseMatrix<double>& system, const Factorization& factorized,
+  const Eigen::VectorXd& dataWeight, int holeCount, const Eigen::VectorXd& rhs, Eigen::VectorXd& x)
+{
+  const Eigen::Index band = system.rows() - holeCount;
+  auto apply = [&](const Eigen::VectorXd& v) {
+    Eigen::VectorXd y = system * v;
+    y.tail(band).array() -= (1.0 - dataWeight.tail(band).array()) * v.tail(band).array();
+    return y;
+  };
+  Eigen::VectorXd r = rhs - apply(x);
+  Eigen::VectorXd z = factorized.solve(r);
+  Eigen::VectorXd p = z;
+  double rz = r.dot(z);
+  const double stop = ConjugateGradientTolerance * ConjugateGradientTolerance * rhs.squaredNorm();
+  for (int step = 0; step < ConjugateGradientSteps && r.squaredNorm() > stop; ++step)
+  {
+    const Eigen::VectorXd q = apply(p);
+    const double alpha = rz / p.dot(q);
+    x += alpha * p;
+    r -= alpha * q;
+    z = factorized.solve(r);
+    const double next = r.dot(z);
+    p = z + (next / rz) * p;
+    rz = next;
+  }
+}
+
+// The robust solve over the free pixels (the hole's first): the band's data
+// weights reweighted from the residuals. False where it cannot be solved.
+bool SolveRobust(Eigen::SparseMatrix<double> normal, const std::vector<Eigen::VectorXd>& energyRhs,
+  const std::vector<Eigen::VectorXd>& observed, int holeCount, const BiharmonicFillOptions& options,
+  std::vector<Eigen::VectorXd>& solution)
+{
+  const int m = static_cast<int>(normal.rows());
+  const std::size_t channelCount = energyRhs.size();
+  // The band's data weights, reweighted from the residuals.
+  Eigen::VectorXd dataWeight = Eigen::VectorXd::Zero(m);
+  dataWeight.tail(m - holeCount).setOnes();
+  for (int u = 0; u < m; ++u)
+  {
+    normal.coeffRef(u, u) += AnchorWeight;
+  }
+  // The first solve weighs the whole band 1 and is factorized; the
+  // reweighted systems differ from it only on the band's diagonal (by the
+  // few pixels whose weights fall), so conjugate gradients preconditioned by
+  // that factorization solve them in a few steps.
+  Eigen::SparseMatrix<double> system = normal;
+  for (int u = holeCount; u < m; ++u)
+  {
+    system.coeffRef(u, u) += dataWeight[u];
+  }
+  Factorization factorized(system);
+  if (factorized.info() != Eigen::Success)
+  {
+    return false;
+  }
+  solution.assign(channelCount, Eigen::VectorXd());
+  for (int iteration = 0; iteration <= options.RobustIterations; ++iteration)
+  {
+    for (std::size_t c = 0; c < channelCount; ++c)
+    {
+      const Eigen::VectorXd rhs =
+        energyRhs[c] + (dataWeight.array() + AnchorWeight).matrix().cwiseProduct(observed[c]);
+      if (iteration == 0)
+      {
+        solution[c] = factorized.solve(rhs);
+      }
+      else
+      {
+        ReweightedSolve(system, factorized, dataWeight, holeCount, rhs, solution[c]);
+      }
+      if (!solution[c].allFinite())
+      {
+        return false;
+      }
+    }
+    for (int u = holeCount; u < m; ++u)
+    {
+      double squared = 0.0;
+      for (std::size_t c = 0; c < channelCount; ++c)
+      {
+        const double r = solution[c][u] - observed[c][u];
+        squared += r * r;
+      }
+      dataWeight[u] = 1.0 / (1.0 + squared / (options.BorderNoise * options.BorderNoise));
+    }
+  }
+  return true;
+}
+} // namespace
+
+bool FillHoleBiharmonic(const std::vector<std::size_t>& hole, std::vector<std::vector<float>*>& channels,
+  const std::vector<std::uint8_t>& known, int width, int height, const BiharmonicFillOptions& options,
+  std::vector<int>& freeOf)
+{
+  const std::vector<std::size_t> free = FreePixels(hole, known, width, height, options.SoftBorderWidth, freeOf);
+  const int m = static_cast<int>(free.size());
+  const EnergyRows rows = BuildEnergyRows(free, known, freeOf, channels, options.Tension, width, height);
   Eigen::SparseMatrix<double> energy(rows.Rows, m);
   energy.setFromTriplets(rows.Entries.begin(), rows.Entries.end());
   const Eigen::SparseMatrix<double> energyT = energy.transpose();
@@ -171,80 +282,12 @@ bool FillHoleBiharmonic(const std::vector<std::size_t>& hole, std::vector<std::v
     freeOf[k] = -1;
   }
 
-  // The band's data weights, reweighted from the residuals.
-  Eigen::VectorXd dataWeight = Eigen::VectorXd::Zero(m);
-  dataWeight.tail(m - holeCount).setOnes();
-  for (int u = 0; u < m; ++u)
-  {
-    normal.coeffRef(u, u) += AnchorWeight;
-  }
-  // The first solve weighs the whole band 1 and is factorized; the
-  // reweighted systems differ from it only on the band's diagonal (by the
-  // few pixels whose weights fall), so conjugate gradients preconditioned by
-  // that factorization solve them in a few steps.
-  Eigen::SparseMatrix<double> system = normal;
-  for (int u = holeCount; u < m; ++u)
-  {
-    system.coeffRef(u, u) += dataWeight[u];
-  }
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> factorized(system);
-  if (factorized.info() != Eigen::Success)
+  std::vector<Eigen::VectorXd> solution;
+  if (!SolveRobust(std::move(normal), energyRhs, observed, static_cast<int>(hole.size()), options, solution))
   {
     return false;
   }
-  std::vector<Eigen::VectorXd> solution(channelCount);
-  for (int iteration = 0; iteration <= options.RobustIterations; ++iteration)
-  {
-    for (std::size_t c = 0; c < channelCount; ++c)
-    {
-      const Eigen::VectorXd rhs =
-        energyRhs[c] + (dataWeight.array() + AnchorWeight).matrix().cwiseProduct(observed[c]);
-      if (iteration == 0)
-      {
-        solution[c] = factorized.solve(rhs);
-      }
-      else
-      {
-        // system - diag(1 - w) on the band, applied without forming it.
-        auto apply = [&](const Eigen::VectorXd& x) {
-          Eigen::VectorXd y = system * x;
-          y.tail(m - holeCount).array() -= (1.0 - dataWeight.tail(m - holeCount).array()) * x.tail(m - holeCount).array();
-          return y;
-        };
-        Eigen::VectorXd& x = solution[c];
-        Eigen::VectorXd r = rhs - apply(x);
-        Eigen::VectorXd z = factorized.solve(r);
-        Eigen::VectorXd p = z;
-        double rz = r.dot(z);
-        const double stop = ConjugateGradientTolerance * ConjugateGradientTolerance * rhs.squaredNorm();
-        for (int step = 0; step < ConjugateGradientSteps && r.squaredNorm() > stop; ++step)
-        {
-          const Eigen::VectorXd q = apply(p);
-          const double alpha = rz / p.dot(q);
-          x += alpha * p;
-          r -= alpha * q;
-          z = factorized.solve(r);
-          const double next = r.dot(z);
-          p = z + (next / rz) * p;
-          rz = next;
-        }
-      }
-      if (!solution[c].allFinite())
-      {
-        return false;
-      }
-    }
-    for (int u = holeCount; u < m; ++u)
-    {
-      double squared = 0.0;
-      for (std::size_t c = 0; c < channelCount; ++c)
-      {
-        const double r = solution[c][u] - observed[c][u];
-        squared += r * r;
-      }
-      dataWeight[u] = 1.0 / (1.0 + squared / (options.BorderNoise * options.BorderNoise));
-    }
-  }
+  const int holeCount = static_cast<int>(hole.size());
   for (std::size_t c = 0; c < channelCount; ++c)
   {
     for (int u = 0; u < holeCount; ++u)
