@@ -20,7 +20,8 @@
  * weights w_k = 1 / (1 + (r_k / BorderNoise)^2) (Cauchy) are found by
  * iteratively reweighted least squares from the residual r_k of the last
  * solution. The valid pixels beyond the band are fixed. One sparse Cholesky
- * factorization per iteration serves every channel (x, y, z).
+ * factorization (the band weighted 1) serves every channel (x, y, z); the
+ * reweighted systems are solved by conjugate gradients it preconditions.
  */
 #ifndef BiharmonicFilling_h
 #define BiharmonicFilling_h
@@ -36,8 +37,8 @@ namespace articulate
 struct ARTICULATEPREPROCESSING_EXPORT BiharmonicFillOptions
 {
   /// The membrane's weight beside the curvature (1: holes wider than about a
-  /// pixel keep their border's slopes; measured best of 0.01 to 10 on the
-  /// Preprocessing benchmark's decoded frames).
+  /// pixel keep their border's slopes; on the Preprocessing benchmark's
+  /// decoded frames the best of 1, 10 and 100 with the default band).
   double Tension = 1.0;
   /// Valid pixels this close (4-connected steps) to the hole are robust data.
   int SoftBorderWidth = 8;
