@@ -159,6 +159,12 @@ for name, options in (("streamed", ["--method", "streamed"]), ("limited", ["--me
                       ("randomized", ["--method", "randomized"])):
     rc, out, err = run("model", "c", "--components", "12", "-o", "memory-" + name, *options)
     check(rc == 0 and ("streamed SVD" in out) == (name != "randomized"), "model %s: %r %r" % (name, out, err))
+# The default memory limit is the Model issue's 8 GB budget, the same in the
+# corpus stage and in the PCA it drives (written in both headers), so that
+# the thesis-size model keeps its held SVD (BENCHMARKS.md, Model).
+check(articulate.vtkCorpusModel().GetMemoryLimit() == articulate.vtkWeightedPCA().GetMemoryLimit() == 8192.0,
+      "default memory limits: vtkCorpusModel %g MB, vtkWeightedPCA %g MB"
+      % (articulate.vtkCorpusModel().GetMemoryLimit(), articulate.vtkWeightedPCA().GetMemoryLimit()))
 held = [[float(x) for x in r.split("\t")[7:]] for r in open(path("memory-randomized", "coefficients.tsv")).read().splitlines()[1:]]
 for name in ("streamed", "limited"):
     rows = [[float(x) for x in r.split("\t")[7:]] for r in open(path("memory-" + name, "coefficients.tsv")).read().splitlines()[1:]]
