@@ -74,6 +74,13 @@ constexpr const char* MeanTexture = "MeanTexture";
 constexpr const char* Region = "Region";
 /// Prefix of the component arrays: PC01, PC02, ...
 constexpr const char* ComponentPrefix = "PC";
+/// The eyelid motion (EyelidMotion.h): the shut lid's displacement and
+/// texture change per vertex, the order the lid covers the opening in (-1
+/// outside it), and field data: the recorded blinks it is the mean of.
+constexpr const char* EyelidDisplacement = "EyelidDisplacement";
+constexpr const char* EyelidTextureChange = "EyelidTextureChange";
+constexpr const char* EyelidOrder = "EyelidOrder";
+constexpr const char* EyelidBlinks = "EyelidBlinks";
 
 // Phoneme segment table (vtkTable), times in seconds.
 constexpr const char* Start = "Start";

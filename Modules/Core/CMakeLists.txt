@@ -27,6 +27,7 @@ vtk_module_add_module(Articulate::Core
     ArticulateAtomicFile.cxx
     ArticulateCollectionFile.cxx
     ArticulateCorpusLock.cxx
+    ArticulateEyeSchedule.cxx
     ArticulateFrameLabels.cxx
     ArticulateImageFiles.cxx
     ArticulateJSON.cxx
@@ -43,6 +44,7 @@ vtk_module_add_module(Articulate::Core
     ArticulateCollectionFile.h
     ArticulateCorpusLayout.h
     ArticulateCorpusLock.h
+    ArticulateEyeSchedule.h
     ArticulateFrameLabels.h
     ArticulateImageFiles.h
     ArticulateJSON.h

@@ -18,6 +18,7 @@ vtk_module_add_module(Articulate::Model
     CoefficientTrajectory.cxx
     CylindricalCorrespondence.cxx
     ExpressionVector.cxx
+    EyelidMotion.cxx
     HeadCompletion.cxx
     IdentityFit.cxx
     IdentityTransfer.cxx
@@ -32,6 +33,7 @@ vtk_module_add_module(Articulate::Model
     CoefficientTrajectory.h
     CylindricalCorrespondence.h
     ExpressionVector.h
+    EyelidMotion.h
     HeadCompletion.h
     IdentityFit.h
     IdentityTransfer.h

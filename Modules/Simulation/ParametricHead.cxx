@@ -117,38 +117,6 @@ Expression MakeExpression(const std::string& name, double weight)
   return e;
 }
 
-std::vector<double> DrawBlinks(double duration, double perMinute, unsigned seed)
-{
-  std::vector<double> blinks;
-  if (perMinute <= 0)
-  {
-    return blinks;
-  }
-  std::mt19937 random(seed);
-  std::exponential_distribution<double> interval(perMinute / 60.0);
-  // A blink takes 0.28 s; the next starts no sooner than that after it.
-  for (double t = interval(random); t < duration; t += 0.28 + interval(random))
-  {
-    blinks.push_back(t);
-  }
-  return blinks;
-}
-
-double EyelidClosureAt(double t, const std::vector<double>& blinks)
-{
-  double closure = 0.0;
-  for (double b : blinks)
-  {
-    const double d = t - b;
-    if (d < 0 || d > 0.28)
-    {
-      continue;
-    }
-    closure = std::max(closure, d < 0.08 ? d / 0.08 : d < 0.13 ? 1.0 : 1.0 - (d - 0.13) / 0.15);
-  }
-  return closure;
-}
-
 ParametricHead::ParametricHead(const HeadOptions& o)
 {
   const double m = MouthLine, hw = MouthHalfWidth;

@@ -22,6 +22,7 @@
 #ifndef ParametricHead_h
 #define ParametricHead_h
 
+#include "ArticulateEyeSchedule.h"       // For DrawBlinks, EyelidClosureAt (the blinks)
 #include "ArticulateSimulationModule.h" // For export macro
 #include "CoarticulationModel.h"     // For Articulation
 #include "FaceShape.h"                  // For FaceShape
@@ -65,15 +66,6 @@ struct ARTICULATESIMULATION_EXPORT HeadOptions
   /// Who the actor is (FaceShape.h); the default is the built-in actor.
   FaceShape Shape;
 };
-
-/**
- * Blinks of a sequence: start times drawn as a Poisson process of `perMinute`
- * blinks a minute (people blink about 15 times a minute), seeded.
- */
-ARTICULATESIMULATION_EXPORT std::vector<double> DrawBlinks(double duration, double perMinute, unsigned seed);
-
-/// Lid closure at t (0 open, 1 shut): 80 ms to close, 50 ms shut, 150 ms to open.
-ARTICULATESIMULATION_EXPORT double EyelidClosureAt(double t, const std::vector<double>& blinks);
 
 class ARTICULATESIMULATION_EXPORT ParametricHead
 {

@@ -1,5 +1,6 @@
 vtk_add_test_cxx(ArticulateModelCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
+  TestEyelidMotion.cxx
   TestIdentity.cxx
   TestModelPipeline.cxx
   TestSubdivisionSurface.cxx
