@@ -142,6 +142,10 @@ double RunModel(const ModelOptions& o)
       Say("[model] expression vectors: " + list);
     }
   }
+  Say(model->GetNumberOfBlinks() > 0
+      ? "[model] eyelid motion from " + std::to_string(model->GetNumberOfBlinks()) + " recorded blinks over " +
+        std::to_string(model->GetNumberOfEyeVertices()) + " vertices of the eyes (thesis 12.2): synthesized faces blink and look around"
+      : std::string("[model] no recorded blink (no frame flagged for closed eyes): synthesized faces keep their eyes still"));
   // The figures of thesis Figs 8.7-8.8, where VTK can open a window.
   const char* display = std::getenv("DISPLAY");
   if (display && *display)

@@ -32,6 +32,10 @@ struct SynthesizeOptions
   std::string Text;
   std::string Audio;
   std::vector<std::string> Expressions; // NAME:TIME:WEIGHT
+  std::vector<double> Blinks;
+  std::vector<std::string> Gaze; // TIME:X:Y
+  bool EyeMotion = true;
+  int Seed = 1;
   std::string Out;
   double Rate = 100.0;
   double CutOff = 12.0;
@@ -79,6 +83,22 @@ void RunSynthesize(const SynthesizeOptions& o)
     }
     synthesis->AddExpressionKeyframe(keyframe.substr(0, first).c_str(), time, weight);
   }
+  for (double start : o.Blinks)
+  {
+    synthesis->AddBlink(start);
+  }
+  for (const std::string& keyframe : o.Gaze)
+  {
+    double time = 0, x = 0, y = 0;
+    char rest = 0;
+    if (std::sscanf(keyframe.c_str(), "%lf:%lf:%lf%c", &time, &x, &y, &rest) != 3)
+    {
+      throw CommandError("--gaze '" + keyframe.substr(0, 60) + "' is not TIME:X:Y (seconds, degrees; e.g. 1.5:10:-5)");
+    }
+    synthesis->AddGazeKeyframe(time, x, y);
+  }
+  synthesis->SetEyeMotion(o.EyeMotion);
+  synthesis->SetSeed(o.Seed);
   synthesis->SetVoice(o.Voice.c_str());
   synthesis->SetWordsPerMinute(o.WordsPerMinute);
   synthesis->SetMethod(o.Method == "average" ? vtkTriphoneSynthesizer::AVERAGE
@@ -113,6 +133,16 @@ void RunSynthesize(const SynthesizeOptions& o)
     (o.Audio.empty() ? (o.Text.empty() ? "" : ", the speech to " + o.Out + "/audio.wav")
                      : ", the recording (aligned to " + std::string(o.Text.empty() ? "its recognized phones" : "its transcript") +
                          ") to " + o.Out + "/audio.wav"));
+  if (synthesis->GetNumberOfBlinks() + synthesis->GetNumberOfGazeKeyframes() > 0)
+  {
+    Say("[synthesize] the eyes (thesis 12.2): " + std::to_string(synthesis->GetNumberOfBlinks()) + " blinks and " +
+      std::to_string(synthesis->GetNumberOfGazeKeyframes()) + " gaze keyframes" +
+      (o.Blinks.empty() && o.Gaze.empty() ? " of their own schedule" : "") + " to " + o.Out + "/eyes.tsv");
+  }
+  else if (o.EyeMotion)
+  {
+    Say("[synthesize] the model has no recorded blink: the eyes stay still");
+  }
 }
 } // namespace
 
@@ -206,6 +236,12 @@ void AddSynthesisCommands(CLI::App& app, std::vector<Command>& commands)
     ->capture_default_str();
   s->add_option("--concatenation", o->Concatenation, "tangent (Eq. 11.5), distance (Eq. 11.4), continuity (Eq. 16.1) or signed-continuity (Eq. 16.2)")->capture_default_str();
   s->add_option("--candidates", o->Candidates, "Candidates kept per triphone")->capture_default_str()->check(CLI::Range(1, 100000));
+  s->add_option("--blink", o->Blinks, "A blink starting at this time, s (the model's recorded eyelid motion, thesis 12.2; repeat the option)");
+  s->add_option("--gaze", o->Gaze,
+    "A gaze keyframe TIME:X:Y (s, degrees: x along the eyes' horizontal axis, y up; linear between keyframes; repeat the option)");
+  s->add_flag("--still-eyes", [o](std::int64_t) { o->EyeMotion = false; },
+    "Without --blink or --gaze, keep the eyes still (default: blinks about 15 a minute and saccades of their own)");
+  s->add_option("--seed", o->Seed, "Seed of the eyes' own schedule")->capture_default_str();
   s->add_flag("--no-meshes", [o](std::int64_t) { o->Meshes = false; }, "Write the trajectory only, not the faces");
   s->add_flag("--force", o->Force, "Replace an output folder that articulate did not write");
   commands.push_back({ s, [o] {

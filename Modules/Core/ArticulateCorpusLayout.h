@@ -187,6 +187,11 @@ inline std::string AnimationExpressions(const std::string& folder)
 {
   return folder + "/expressions.tsv";
 }
+/// The eyes of an animation (Kind blink or gaze, Time, X, Y: ArticulateEyeSchedule.h), where they move.
+inline std::string AnimationEyes(const std::string& folder)
+{
+  return folder + "/eyes.tsv";
+}
 } // namespace layout
 } // namespace articulate
 

@@ -1,8 +1,15 @@
 #include "ArticulateEyeSchedule.h"
 
+#include "ArticulateAtomicFile.h"
+#include "ArticulateTSV.h"
+#include "PhonemeSegmentFormats.h"
+
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <random>
+#include <sstream>
+#include <stdexcept>
 
 namespace articulate
 {
@@ -93,7 +100,7 @@ std::vector<GazeKeyframe> DrawSaccades(double duration, double range, unsigned s
   bool away = true;
   for (double t = fixation(random); t < duration; t += fixation(random))
   {
-    const GazeKeyframe& from = keys.back();
+    const GazeKeyframe from = keys.back(); // a copy: the push below moves the keys
     GazeKeyframe to;
     to.X = away ? range * unit(random) : 0.0;
     to.Y = away ? 0.5 * range * unit(random) : 0.0;
@@ -104,5 +111,77 @@ std::vector<GazeKeyframe> DrawSaccades(double duration, double range, unsigned s
     t = to.Time;
   }
   return keys;
+}
+} // namespace articulate
+
+namespace articulate
+{
+namespace
+{
+constexpr const char* BlinkKind = "blink";
+constexpr const char* GazeKind = "gaze";
+
+double NumberIn(const TSVTable& table, std::size_t r, const std::string& column, const std::string& fileName)
+{
+  const std::string& cell = table.Get(r, column);
+  char* end = nullptr;
+  const double value = std::strtod(cell.c_str(), &end);
+  if (cell.empty() || *end != '\0' || !std::isfinite(value))
+  {
+    throw std::runtime_error(fileName + ":" + std::to_string(table.Lines[r]) + ": " + column + " '" + cell.substr(0, 40) +
+      "' is not a number");
+  }
+  return value;
+}
+} // namespace
+
+void WriteEyeKeyframes(const EyeKeyframes& eyes, const std::string& fileName)
+{
+  std::ostringstream text;
+  text.precision(17);
+  text << "Kind\tTime\tX\tY\n";
+  for (double b : eyes.Blinks)
+  {
+    text << BlinkKind << '\t' << b << "\t\t\n";
+  }
+  for (const GazeKeyframe& g : eyes.Gaze)
+  {
+    text << GazeKind << '\t' << g.Time << '\t' << g.X << '\t' << g.Y << '\n';
+  }
+  WriteFileAtomically(fileName, text.str());
+}
+
+EyeKeyframes ReadEyeKeyframes(const std::string& fileName)
+{
+  const TSVTable table = ParseTSV(DecodeText(ReadFileBytes(fileName), fileName), fileName);
+  for (const char* column : { "Kind", "Time", "X", "Y" })
+  {
+    if (table.Column(column) < 0)
+    {
+      throw std::runtime_error(fileName + ": no column " + column + " (Kind, Time, X, Y)");
+    }
+  }
+  EyeKeyframes eyes;
+  for (std::size_t r = 0; r < table.Rows.size(); ++r)
+  {
+    const std::string& kind = table.Get(r, "Kind");
+    const double time = NumberIn(table, r, "Time", fileName);
+    if (kind == BlinkKind)
+    {
+      eyes.Blinks.push_back(time);
+    }
+    else if (kind == GazeKind)
+    {
+      eyes.Gaze.push_back({ time, NumberIn(table, r, "X", fileName), NumberIn(table, r, "Y", fileName) });
+    }
+    else
+    {
+      throw std::runtime_error(fileName + ":" + std::to_string(table.Lines[r]) + ": kind '" + kind.substr(0, 40) +
+        "' is not blink or gaze");
+    }
+  }
+  std::stable_sort(eyes.Gaze.begin(), eyes.Gaze.end(),
+    [](const GazeKeyframe& a, const GazeKeyframe& b) { return a.Time < b.Time; });
+  return eyes;
 }
 } // namespace articulate

@@ -17,6 +17,7 @@
 
 #include "ArticulateCoreModule.h" // For export macro
 
+#include <string> // For std::string
 #include <vector> // For std::vector
 
 namespace articulate
@@ -54,6 +55,23 @@ ARTICULATECORE_EXPORT double SaccadeDuration(double degrees);
  * other one back to the centre; seeded. Keyframes in time order.
  */
 ARTICULATECORE_EXPORT std::vector<GazeKeyframe> DrawSaccades(double duration, double range, unsigned seed);
+
+/// The eyes of an animation: blink starts (s) and gaze keyframes in time order.
+struct ARTICULATECORE_EXPORT EyeKeyframes
+{
+  std::vector<double> Blinks;
+  std::vector<GazeKeyframe> Gaze;
+};
+
+/**
+ * `eyes.tsv`: a header `Kind\tTime\tX\tY`, then a row per blink (`blink`,
+ * its start, X and Y empty) and per gaze keyframe (`gaze`, time, degrees).
+ * The writer throws std::runtime_error when the file cannot be written; the
+ * reader "FILE:LINE: reason" for a row it cannot read, and puts the gaze in
+ * time order.
+ */
+ARTICULATECORE_EXPORT void WriteEyeKeyframes(const EyeKeyframes& eyes, const std::string& fileName);
+ARTICULATECORE_EXPORT EyeKeyframes ReadEyeKeyframes(const std::string& fileName);
 } // namespace articulate
 
 #endif

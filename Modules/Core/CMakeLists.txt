@@ -34,6 +34,7 @@ vtk_module_add_module(Articulate::Core
     ArticulateProvenance.cxx
     ArticulateSubdivision.cxx
     ArticulateTSV.cxx
+    MeshNormals.cxx
     PhonemeSegmentFormats.cxx
     PhonemeSegmentTable.cxx
     ${articulate_core_data_sources}
@@ -54,6 +55,7 @@ vtk_module_add_module(Articulate::Core
     ArticulateSubdivision.h
     ArticulateTSV.h
     ArticulateTimeSteps.h
+    MeshNormals.h
     PhonemeSegmentFormats.h
     PhonemeSegmentTable.h)
 # Public: every stage reads and writes its JSON files through ArticulateJSON.h.

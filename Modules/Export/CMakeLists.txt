@@ -13,13 +13,11 @@ vtk_module_add_module(Articulate::Export
   SOURCES
     BlendshapeCurves.cxx
     GLTFMorphAnimation.cxx
-    MeshNormals.cxx
     MouthCues.cxx
     ProcessPipe.cxx
   NOWRAP_HEADERS
     BlendshapeCurves.h
     GLTFMorphAnimation.h
-    MeshNormals.h
     MouthCues.h
     ProcessPipe.h)
 vtk_module_link(Articulate::Export PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)

@@ -4,6 +4,7 @@ vtk_module_add_module(Articulate::Model
     vtkCoefficientTableWriter
     vtkCorpusModel
     vtkExpressionVectors
+    vtkEyelidMotion
     vtkFaceMeshReader
     vtkHeadCompletion
     vtkIdentityModel

@@ -146,8 +146,8 @@ void StraightenLid(Eigen::VectorXd& order, const Eigen::VectorXd& shape)
 }
 } // namespace
 
-EyelidMotion LearnEyelidMotion(
-  const std::vector<RecordedBlink>& blinks, const std::vector<bool>& excluded, const EyelidMotionOptions& options)
+EyelidMotion LearnEyelidMotion(const std::vector<RecordedBlink>& blinks, const std::vector<bool>& excluded,
+  const Eigen::VectorXd& normals, const EyelidMotionOptions& options)
 {
   EyelidMotion m;
   std::vector<const RecordedBlink*> used;
@@ -171,7 +171,8 @@ EyelidMotion LearnEyelidMotion(
     {
       same = b->ClosedShapes[f].size() == 3 * n && b->ClosedTextures[f].size() == n;
     }
-    if (!same || (!excluded.empty() && static_cast<Eigen::Index>(excluded.size()) != n))
+    if (!same || (!excluded.empty() && static_cast<Eigen::Index>(excluded.size()) != n) ||
+      (normals.size() != 0 && normals.size() != 3 * n))
     {
       throw std::runtime_error("the recorded blinks' frames differ in their number of vertices");
     }
@@ -214,6 +215,11 @@ EyelidMotion LearnEyelidMotion(
     }
     m.TextureChange(v) = dt;
     m.Displacement.segment<3>(3 * v) = displacement.segment<3>(3 * v) / seen(v);
+    if (normals.size() != 0)
+    {
+      const Eigen::Vector3d normal = normals.segment<3>(3 * v);
+      m.Displacement.segment<3>(3 * v) = m.Displacement.segment<3>(3 * v).dot(normal) * normal;
+    }
     for (const RecordedBlink* b : used)
     {
       for (const Eigen::VectorXd& texture : b->ClosedTextures)
@@ -245,9 +251,22 @@ EyelidMotion LearnEyelidMotion(
       m.Order(v) = most > least ? (most - covered(v)) / (most - least) : 0.0;
     }
   }
-  if (options.StraightLid)
+  if (options.StraightLid && !m.IsEmpty())
   {
-    StraightenLid(m.Order, used.front()->OpenShape);
+    // The open face where the blinks saw it: the opening's geometry.
+    Eigen::VectorXd openSum = Eigen::VectorXd::Zero(3 * n), openCount = openSum;
+    for (const RecordedBlink* b : used)
+    {
+      for (Eigen::Index i = 0; i < 3 * n; ++i)
+      {
+        if (std::isfinite(b->OpenShape(i)))
+        {
+          openSum(i) += b->OpenShape(i);
+          openCount(i) += 1.0;
+        }
+      }
+    }
+    StraightenLid(m.Order, openSum.cwiseQuotient(openCount.cwiseMax(1.0)));
   }
   m.Blinks = m.IsEmpty() ? 0 : static_cast<int>(used.size());
   return m;

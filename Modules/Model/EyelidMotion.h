@@ -80,12 +80,18 @@ struct ARTICULATEMODEL_EXPORT EyelidMotion
 
 /**
  * The eyelid motion of the recorded blinks; `excluded` (n, may be empty)
- * marks vertices that cannot be of the opening (the mouth region). Empty
- * when there is no blink or no vertex changes enough. Throws
- * std::runtime_error when the blinks' sizes disagree.
+ * marks vertices that cannot be of the opening (the mouth region). Where
+ * `normals` (3n unit vectors, may be empty) are given, the lid's
+ * displacement is its part along them (the vertex normals of the model's
+ * mean face, vtkEyelidMotion's AlongNormals): a lid covers the eye in front
+ * of it, and what a registered vertex moves along the surface while the grid
+ * is held over a blink is mostly the mapping's drift. Empty when there is
+ * no blink or no vertex changes enough. Throws std::runtime_error when the
+ * blinks' sizes disagree.
  */
 ARTICULATEMODEL_EXPORT EyelidMotion LearnEyelidMotion(const std::vector<RecordedBlink>& blinks,
-  const std::vector<bool>& excluded, const EyelidMotionOptions& options = {});
+  const std::vector<bool>& excluded, const Eigen::VectorXd& normals = Eigen::VectorXd(),
+  const EyelidMotionOptions& options = {});
 
 /// The eyes' state at one time: lid closure 0 (open) to 1 (shut), gaze in degrees (x along the eyes' horizontal axis, y up).
 struct ARTICULATEMODEL_EXPORT EyeState

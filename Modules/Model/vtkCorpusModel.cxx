@@ -9,6 +9,7 @@
 #include "ArticulateFrameLabels.h"
 #include "ArticulateNameIndex.h"
 #include "ArticulateProvenance.h"
+#include "RegistrationQuality.h"
 #include "RegistrationSummary.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCoefficientTableWriter.h"
@@ -17,6 +18,8 @@
 #include "vtkDataArray.h"
 #include "vtkExecutive.h"
 #include "vtkExpressionVectors.h"
+#include "vtkEyelidMotion.h"
+#include "vtkIntArray.h"
 #include "vtkModelProjection.h"
 #include "vtkMorphableModelWriter.h"
 #include "vtkMultiProcessController.h"
@@ -283,6 +286,7 @@ bool vtkCorpusModel::Run()
   this->Model = nullptr;
   this->Coefficients = nullptr;
   this->TrainingFrames = this->FlaggedFrames = this->ProjectedFrames = this->RegionVertices = 0;
+  this->Blinks = this->EyeVertices = 0;
   this->MeanResidual = 0.0;
   this->HasLabels = false;
   this->Used.clear();
@@ -370,14 +374,26 @@ bool vtkCorpusModel::Run()
     {
       return;
     }
-    this->WriteModelFolder(pca, opened.Readers, opened.Labels, sequences.Expressions, out);
+    ClosedEyeFrames closedEyes;
+    for (const std::string& id : opened.Used)
+    {
+      closedEyes.emplace_back(id, std::vector<int>());
+      for (const auto& flag : registration.Find(id)->Flagged)
+      {
+        if (IsClosedEyesProblem(flag.second))
+        {
+          closedEyes.back().second.push_back(flag.first);
+        }
+      }
+    }
+    this->WriteModelFolder(pca, opened.Readers, opened.Labels, sequences.Expressions, closedEyes, out);
   }) != 0;
 }
 
 void vtkCorpusModel::WriteModelFolder(vtkWeightedPCA* pca,
   const std::vector<vtkSmartPointer<vtkRegisteredMeshReader>>& readers,
   const std::vector<vtkSmartPointer<vtkTable>>& labels, const std::vector<std::string>& expressionIds,
-  const std::string& out)
+  const ClosedEyeFrames& closedEyes, const std::string& out)
 {
   using namespace articulate;
   const std::string& corpus = this->Corpus;
@@ -393,9 +409,42 @@ void vtkCorpusModel::WriteModelFolder(vtkWeightedPCA* pca,
     throw std::runtime_error(expressions->GetErrorMessage());
   }
 
+  // The lids of the recorded blinks (thesis 12.2): every frame of the
+  // sequences with closed eyes, flagged ones included.
+  vtkNew<vtkEyelidMotion> eyelids;
+  eyelids->SetModelConnection(expressions->GetOutputPort());
+  std::vector<vtkSmartPointer<vtkRegisteredMeshReader>> blinkReaders;
+  for (const auto& sequence : closedEyes)
+  {
+    if (sequence.second.empty())
+    {
+      continue;
+    }
+    auto reader = vtkSmartPointer<vtkRegisteredMeshReader>::New();
+    reader->SetFileName(layout::RegisteredFrames(corpus, sequence.first).c_str());
+    reader->SkipFlaggedFramesOff();
+    QuietMessages(reader);
+    blinkReaders.push_back(reader);
+    vtkNew<vtkIntArray> frames;
+    for (int f : sequence.second)
+    {
+      frames->InsertNextValue(f);
+    }
+    eyelids->AddSequence(reader->GetOutputPort(), frames);
+  }
+  QuietMessages(eyelids);
+  eyelids->Update();
+  ThrowReaderErrors(blinkReaders);
+  if (*eyelids->GetErrorMessage())
+  {
+    throw std::runtime_error(corpus + ": the eyelid motion: " + eyelids->GetErrorMessage());
+  }
+  this->Blinks = eyelids->GetNumberOfBlinks();
+  this->EyeVertices = eyelids->GetNumberOfOpeningVertices();
+
   TemporaryFolder folder(out, "vtkCorpusModel", this->Force);
   vtkNew<vtkMorphableModelWriter> writer;
-  writer->SetInputConnection(expressions->GetOutputPort());
+  writer->SetInputConnection(eyelids->GetOutputPort());
   writer->SetFileName(layout::ModelMesh(folder.GetPath()).c_str());
   writer->SetRegionDescription(this->Region.c_str());
   writer->SetCorpus(corpus.c_str());
@@ -438,7 +487,7 @@ void vtkCorpusModel::WriteModelFolder(vtkWeightedPCA* pca,
   this->WrittenDirectory = out;
   this->MeanResidual = projection->GetMeanResidual();
   this->Model = vtkSmartPointer<vtkPolyData>::New();
-  this->Model->ShallowCopy(expressions->GetOutput());
+  this->Model->ShallowCopy(eyelids->GetOutput());
   this->Coefficients = vtkSmartPointer<vtkTable>::New();
   this->Coefficients->ShallowCopy(projection->GetOutput());
 }

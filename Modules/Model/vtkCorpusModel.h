@@ -32,6 +32,7 @@
 #include "vtkSmartPointer.h" // For vtkSmartPointer
 
 #include <string> // For std::string
+#include <utility> // For std::pair
 #include <vector> // For std::vector
 
 class vtkMultiProcessController;
@@ -125,6 +126,9 @@ public:
   long GetNumberOfProjectedFrames() const { return this->ProjectedFrames; }
   vtkIdType GetNumberOfRegionVertices() const { return this->RegionVertices; }
   double GetMeanResidual() const { return this->MeanResidual; }
+  /// The recorded blinks the eyelid motion was learned from (vtkEyelidMotion), 0 where none; its opening's vertices.
+  int GetNumberOfBlinks() const { return this->Blinks; }
+  int GetNumberOfEyeVertices() const { return this->EyeVertices; }
   bool GetHasLabels() const { return this->HasLabels; }
   /// "gram", "randomized" or "streamed": the SVD the last run took.
   vtkGetCharFromStdStringMacro(UsedMethod);
@@ -138,12 +142,15 @@ protected:
   vtkCorpusModel();
   ~vtkCorpusModel() override;
 
-  /// Rank 0's part of Run: the expression vectors beside the model, the
-  /// model folder (model.vtp, model.json, coefficients.tsv: every frame
-  /// projected, Eq. 8.14) replaced as a whole.
+  /// The speech sequences and the frames of each the registration flagged for closed eyes.
+  using ClosedEyeFrames = std::vector<std::pair<std::string, std::vector<int>>>;
+
+  /// Rank 0's part of Run: the expression vectors and the eyelid motion
+  /// beside the model, the model folder (model.vtp, model.json,
+  /// coefficients.tsv: every frame projected, Eq. 8.14) replaced as a whole.
   void WriteModelFolder(vtkWeightedPCA* pca, const std::vector<vtkSmartPointer<vtkRegisteredMeshReader>>& readers,
     const std::vector<vtkSmartPointer<vtkTable>>& labels, const std::vector<std::string>& expressionIds,
-    const std::string& out);
+    const ClosedEyeFrames& closedEyes, const std::string& out);
 
   std::string OutputDirectory;
   int NumberOfComponents = 50;
@@ -161,6 +168,8 @@ protected:
   long ProjectedFrames = 0;
   vtkIdType RegionVertices = 0;
   double MeanResidual = 0.0;
+  int Blinks = 0;
+  int EyeVertices = 0;
   bool HasLabels = false;
   std::string UsedMethod;
   std::vector<std::string> Used;

@@ -4,6 +4,7 @@
 #include "ArticulateArrayNames.h"
 #include "CoefficientTrajectory.h"
 #include "ExpressionVector.h"
+#include "EyelidMotion.h"
 #include "MorphableModel.h"
 #include "vtkAbstractArray.h"
 #include "vtkAlgorithmOutput.h"
@@ -118,7 +119,39 @@ int vtkModelReconstruction::RequestData(vtkInformation*, vtkInformationVector** 
         }
       }
     }
+    const bool eyes = !this->Blinks.empty() || !this->Gaze.empty();
+    if (eyes && (!this->Eyes || this->EyesTime < model->GetMTime()))
+    {
+      const EyelidMotion motion = EyelidMotionOf(model);
+      if (motion.IsEmpty())
+      {
+        throw std::runtime_error("the model has no eyelid motion to blink or move the eyes with (its corpus "
+                                 "recorded no blink: no frame flagged for closed eyes)");
+      }
+      this->Eyes = std::make_shared<const EyeAnimator>(motion, ShapeVectorOf(model));
+      this->EyesTime = model->GetMTime();
+    }
+    Eigen::VectorXd texture;
+    vtkDataArray* meanTexture = model->GetPointData()->GetArray(names::MeanTexture);
+    if (eyes && meanTexture)
+    {
+      texture.resize(model->GetNumberOfPoints());
+      for (vtkIdType v = 0; v < model->GetNumberOfPoints(); ++v)
+      {
+        texture(v) = meanTexture->GetTuple1(v);
+      }
+      const GazeKeyframe gaze = GazeAt(this->Gaze, this->Times[index]);
+      this->Eyes->Apply({ EyelidClosureAt(this->Times[index], this->Blinks), gaze.X, gaze.Y }, shape, texture);
+    }
     ShapeToPolyData(model, shape, output);
+    if (texture.size() > 0)
+    {
+      vtkDataArray* faceTexture = output->GetPointData()->GetArray(names::Texture);
+      for (vtkIdType v = 0; v < texture.size(); ++v)
+      {
+        faceTexture->SetTuple1(v, texture(v));
+      }
+    }
     output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), this->Times[index]);
   });
 }
@@ -135,8 +168,40 @@ void vtkModelReconstruction::RemoveAllExpressionKeyframes()
   this->Modified();
 }
 
+void vtkModelReconstruction::AddBlink(double start)
+{
+  this->Blinks.push_back(start);
+  this->Modified();
+}
+
+void vtkModelReconstruction::RemoveAllBlinks()
+{
+  this->Blinks.clear();
+  this->Modified();
+}
+
+void vtkModelReconstruction::AddGazeKeyframe(double time, double x, double y)
+{
+  articulate::GazeKeyframe key;
+  key.Time = time;
+  key.X = x;
+  key.Y = y;
+  // Kept in time order (GazeAt's precondition); equal times keep their order.
+  this->Gaze.insert(std::upper_bound(this->Gaze.begin(), this->Gaze.end(), time,
+                      [](double t, const articulate::GazeKeyframe& k) { return t < k.Time; }),
+    key);
+  this->Modified();
+}
+
+void vtkModelReconstruction::RemoveAllGazeKeyframes()
+{
+  this->Gaze.clear();
+  this->Modified();
+}
+
 void vtkModelReconstruction::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "SequenceId: " << this->SequenceId << "\n";
+  os << indent << "Blinks: " << this->Blinks.size() << ", gaze keyframes: " << this->Gaze.size() << "\n";
 }

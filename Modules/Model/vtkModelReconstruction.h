@@ -12,7 +12,12 @@
  * `Texture`: what Export writes and Views shows. Expression vectors of the
  * model (vtkExpressionVectors, thesis 8.5) are added on top with a weight
  * curve of keyframes per expression (AddExpressionKeyframe: linear between
- * keyframes, held beyond them): s + w(t) e.
+ * keyframes, held beyond them): s + w(t) e. Where the model holds an
+ * eyelid motion (vtkEyelidMotion, thesis 12.2), blinks (AddBlink: the lid
+ * closes in 80 ms, stays shut 50 ms and opens in 150 ms,
+ * ArticulateEyeSchedule.h) and gaze keyframes (AddGazeKeyframe, degrees)
+ * move the lids and the eyes' texture (EyelidMotion.h); blinks or gaze
+ * asked of a model without one are refused.
  */
 #ifndef vtkModelReconstruction_h
 #define vtkModelReconstruction_h
@@ -20,10 +25,18 @@
 #include "ArticulateModelModule.h" // For export macro
 #include "vtkPolyDataAlgorithm.h"
 
+#include "ArticulateEyeSchedule.h" // For articulate::GazeKeyframe
+
 #include <map>    // For std::map
+#include <memory> // For std::shared_ptr
 #include <string> // For std::string
 #include <utility> // For std::pair
 #include <vector> // For std::vector
+
+namespace articulate
+{
+class EyeAnimator;
+}
 
 class ARTICULATEMODEL_EXPORT vtkModelReconstruction : public vtkPolyDataAlgorithm
 {
@@ -48,6 +61,15 @@ public:
   void RemoveAllExpressionKeyframes();
   ///@}
 
+  ///@{
+  /// Blinks starting at these times, s, and the gaze (degrees: x along the
+  /// eyes' horizontal axis, y up; linear between keyframes, held beyond).
+  void AddBlink(double start);
+  void RemoveAllBlinks();
+  void AddGazeKeyframe(double time, double x, double y);
+  void RemoveAllGazeKeyframes();
+  ///@}
+
   vtkGetCharFromStdStringMacro(ErrorMessage);
 
 protected:
@@ -64,6 +86,11 @@ protected:
   std::vector<vtkIdType> Rows;
   std::map<std::string, std::vector<std::pair<double, double>>> Expressions;
   std::vector<double> Times;
+  std::vector<double> Blinks;
+  std::vector<articulate::GazeKeyframe> Gaze;
+  // The eyes drawn from the model (the opening's geometry), kept while the model is unchanged.
+  std::shared_ptr<const articulate::EyeAnimator> Eyes;
+  vtkMTimeType EyesTime = 0;
 
 private:
   vtkModelReconstruction(const vtkModelReconstruction&) = delete;

@@ -9,6 +9,9 @@ namespace articulate
 {
 namespace
 {
+// How a closed-eye problem begins (IsClosedEyesProblem reads it back).
+const std::string ClosedEyesProblem = "the eyes look closed";
+
 // The surround's lower quartile: an eye is darker than three quarters of
 // its ring, which the edge of a dark region (half its ring as dark) is not.
 double LowerQuartile(std::vector<double> values)
@@ -124,7 +127,7 @@ std::string RegistrationProblemOf(double fraction, const std::vector<std::uint8_
   }
   if (seen > 0 && covered > options.ClosedEyeShare * seen)
   {
-    return "the eyes look closed (" + std::to_string(100 * covered / seen) +
+    return ClosedEyesProblem + (" (" + std::to_string(100 * covered / seen)) +
       " % of the irises covered): the mapping breaks there (thesis Fig. 8.5)";
   }
   return {};
@@ -180,5 +183,10 @@ std::string ProblemKind(const std::string& problem)
   std::string kind = std::regex_replace(problem, std::regex(R"(^frame [0-9]+: )"), ""); // the alignment names its frame
   kind = std::regex_replace(kind, std::regex(R"(\s*\([^()]*%[^()]*\))"), "");
   return std::regex_replace(kind, std::regex("only [0-9]+ %"), "too few");
+}
+
+bool IsClosedEyesProblem(const std::string& problem)
+{
+  return problem.compare(0, ClosedEyesProblem.size(), ClosedEyesProblem) == 0;
 }
 } // namespace articulate

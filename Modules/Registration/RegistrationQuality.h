@@ -88,6 +88,10 @@ ARTICULATEREGISTRATION_EXPORT bool EyesLookClosed(const FlowMap& local, const st
 ARTICULATEREGISTRATION_EXPORT std::vector<EyeVertex> FindEyeVertices(
   const FlowMap& map, int textureChannel, const RegistrationQualityOptions& options = {});
 
+/// Whether a frame's problem (RegistrationProblemOf) is its eyes looking
+/// closed: such frames hold the lid's motion (EyelidMotion.h).
+ARTICULATEREGISTRATION_EXPORT bool IsClosedEyesProblem(const std::string& problem);
+
 /// A problem without its per-frame figures ("only 61 %" -> "too few", a
 /// parenthesis with a share dropped, a leading "frame N: " dropped): frames
 /// are reported by kind.

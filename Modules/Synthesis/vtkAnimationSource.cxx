@@ -1,5 +1,7 @@
 #include "vtkAnimationSource.h"
 
+#include "ArticulateEyeSchedule.h"
+
 #include "ArticulateAlgorithmErrors.h"
 #include "ArticulateArrayNames.h"
 #include "ArticulateAtomicFile.h"
@@ -98,6 +100,7 @@ bool vtkAnimationSource::Resolve()
     this->PhonemesFile.clear();
     this->AudioFile.clear();
     this->ExpressionsFile.clear();
+    this->EyesFile.clear();
     this->Keyframes.clear();
     this->Segments = nullptr;
     if (Exists(layout::AnimationTrajectory(source)))
@@ -116,6 +119,7 @@ bool vtkAnimationSource::Resolve()
       this->PhonemesFile = Exists(layout::AnimationPhonemes(source)) ? layout::AnimationPhonemes(source) : "";
       this->AudioFile = Exists(layout::AnimationAudio(source)) ? layout::AnimationAudio(source) : "";
       this->ExpressionsFile = Exists(layout::AnimationExpressions(source)) ? layout::AnimationExpressions(source) : "";
+      this->EyesFile = Exists(layout::AnimationEyes(source)) ? layout::AnimationEyes(source) : "";
       auto reader = vtkSmartPointer<vtkDelimitedTableReader>::New();
       reader->SetFileName(this->CoefficientsFile.c_str());
       reader->NumericOnlyOn();
@@ -195,6 +199,19 @@ bool vtkAnimationSource::Resolve()
           k->GetValueByName(r, names::Time).ToDouble(), k->GetValueByName(r, "Weight").ToDouble() });
         this->Faces->AddExpressionKeyframe(this->Keyframes.back().Name.c_str(), this->Keyframes.back().Time,
           this->Keyframes.back().Weight);
+      }
+    }
+    if (!this->EyesFile.empty())
+    {
+      // The eyes the synthesis moved (vtkUtteranceSynthesis).
+      const EyeKeyframes eyes = ReadEyeKeyframes(this->EyesFile);
+      for (const double b : eyes.Blinks)
+      {
+        this->Faces->AddBlink(b);
+      }
+      for (const GazeKeyframe& g : eyes.Gaze)
+      {
+        this->Faces->AddGazeKeyframe(g.Time, g.X, g.Y);
       }
     }
     QuietMessages(this->Faces);

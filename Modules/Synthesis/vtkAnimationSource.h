@@ -23,7 +23,9 @@
  * frame: Duration (the frames', or the audio's when longer for an
  * animation), AudioOffset (the audio's time at the first frame: 0 for an
  * animation, from `sync.json` for a recording) and the phoneme segments
- * shifted to it (GetSegments). Resolve() returns false with ErrorMessage
+ * shifted to it (GetSegments). An animation's expression keyframes
+ * (`expressions.tsv`) and eyes (`eyes.tsv`: blinks and gaze) are played by
+ * the faces. Resolve() returns false with ErrorMessage
  * naming what is missing.
  */
 #ifndef vtkAnimationSource_h
@@ -141,6 +143,7 @@ protected:
   std::string PhonemesFile;
   std::string AudioFile;
   std::string ExpressionsFile; ///< an animation's expression keyframes, where it has any
+  std::string EyesFile;        ///< an animation's blinks and gaze (eyes.tsv), where its eyes move
   struct ExpressionKeyframe
   {
     std::string Name;

@@ -5,11 +5,14 @@
 #include "ArticulateAtomicFile.h"
 #include "ArticulateCorpusLayout.h"
 #include "ExpressionVector.h"
+#include "EyelidMotion.h"
 #include "SpeechAudio.h"
 #include "vtkCoefficientTableReader.h"
 #include "vtkDelimitedTableReader.h"
 #include "vtkDelimitedTableWriter.h"
+#include "vtkAbstractArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkVariant.h"
 #include "vtkForcedAligner.h"
 #include "vtkMeshSequenceWriter.h"
 #include "vtkModelReconstruction.h"
@@ -183,6 +186,53 @@ void vtkUtteranceSynthesis::WriteExpressionKeyframes(const std::string& file)
   }
 }
 
+void vtkUtteranceSynthesis::ScheduleEyes(vtkMorphableModelReader* model, double duration)
+{
+  using namespace articulate;
+  const bool given = !this->Eyes.Blinks.empty() || !this->Eyes.Gaze.empty();
+  this->ScheduledEyes = EyeKeyframes();
+  if (!given && !this->EyeMotion)
+  {
+    return;
+  }
+  model->Update();
+  Check(model->GetErrorMessage());
+  const bool moving = !EyelidMotionOf(model->GetOutput()).IsEmpty();
+  if (given)
+  {
+    if (!moving)
+    {
+      throw std::runtime_error("the model has no eyelid motion to blink or move the eyes with: its corpus recorded "
+                               "no blink (no frame flagged for closed eyes)");
+    }
+    for (const double b : this->Eyes.Blinks)
+    {
+      if (!std::isfinite(b))
+      {
+        throw std::runtime_error("a blink's start is not a finite time");
+      }
+    }
+    for (const GazeKeyframe& g : this->Eyes.Gaze)
+    {
+      if (!std::isfinite(g.Time) || !std::isfinite(g.X) || !std::isfinite(g.Y))
+      {
+        throw std::runtime_error("a gaze keyframe is not a finite time and angles");
+      }
+    }
+    this->ScheduledEyes = this->Eyes;
+  }
+  else if (moving)
+  {
+    const unsigned seed = static_cast<unsigned>(this->Seed);
+    this->ScheduledEyes.Blinks = DrawBlinks(duration, this->BlinksPerMinute, seed);
+    this->ScheduledEyes.Gaze = DrawSaccades(duration, this->GazeRange, seed + 1);
+  }
+  std::stable_sort(this->ScheduledEyes.Gaze.begin(), this->ScheduledEyes.Gaze.end(),
+    [](const GazeKeyframe& a, const GazeKeyframe& b) { return a.Time < b.Time; });
+  this->NumberOfBlinks = static_cast<int>(this->ScheduledEyes.Blinks.size());
+  this->NumberOfGazeKeyframes = static_cast<int>(this->ScheduledEyes.Gaze.size());
+}
+
 void vtkUtteranceSynthesis::WriteFaces(const std::string& folder, vtkMorphableModelReader* model)
 {
   vtkNew<vtkModelReconstruction> faces;
@@ -191,6 +241,14 @@ void vtkUtteranceSynthesis::WriteFaces(const std::string& folder, vtkMorphableMo
   for (const Keyframe& k : this->Keyframes)
   {
     faces->AddExpressionKeyframe(k.Expression.c_str(), k.Time, k.Weight);
+  }
+  for (const double b : this->ScheduledEyes.Blinks)
+  {
+    faces->AddBlink(b);
+  }
+  for (const articulate::GazeKeyframe& g : this->ScheduledEyes.Gaze)
+  {
+    faces->AddGazeKeyframe(g.Time, g.X, g.Y);
   }
   articulate::QuietMessages(faces);
   vtkNew<vtkMeshSequenceWriter> meshes;
@@ -286,6 +344,12 @@ bool vtkUtteranceSynthesis::Run()
       this->CheckKeyframes(model);
     }
 
+    this->NumberOfBlinks = this->NumberOfGazeKeyframes = 0;
+    vtkTable* trajectory = synthesizer->GetOutput(0);
+    vtkAbstractArray* times = trajectory->GetColumnByName(names::Time);
+    const vtkIdType rows = trajectory->GetNumberOfRows();
+    this->ScheduleEyes(model, times && rows > 0 ? times->GetVariantValue(rows - 1).ToDouble() : 0.0);
+
     TemporaryFolder folder(this->OutputDirectory, "vtkUtteranceSynthesis", this->Force);
     const std::string path = folder.GetPath();
     for (const auto& output : { std::make_pair(0, layout::AnimationTrajectory(path)),
@@ -322,6 +386,10 @@ bool vtkUtteranceSynthesis::Run()
     {
       this->WriteExpressionKeyframes(layout::AnimationExpressions(path));
     }
+    if (this->NumberOfBlinks + this->NumberOfGazeKeyframes > 0)
+    {
+      WriteEyeKeyframes(this->ScheduledEyes, layout::AnimationEyes(path));
+    }
     this->NumberOfFrames = 0;
     if (this->Meshes)
     {
@@ -330,6 +398,24 @@ bool vtkUtteranceSynthesis::Run()
     folder.Commit();
     this->WrittenDirectory = this->OutputDirectory;
   }) != 0;
+}
+
+void vtkUtteranceSynthesis::AddBlink(double start)
+{
+  this->Eyes.Blinks.push_back(start);
+  this->Modified();
+}
+
+void vtkUtteranceSynthesis::AddGazeKeyframe(double time, double x, double y)
+{
+  this->Eyes.Gaze.push_back({ time, x, y });
+  this->Modified();
+}
+
+void vtkUtteranceSynthesis::RemoveAllEyeKeyframes()
+{
+  this->Eyes = articulate::EyeKeyframes();
+  this->Modified();
 }
 
 void vtkUtteranceSynthesis::AddExpressionKeyframe(const char* expression, double time, double weight)
@@ -358,4 +444,7 @@ void vtkUtteranceSynthesis::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LongPause: " << this->LongPause << "\n";
   os << indent << "Meshes: " << this->Meshes << "\n";
   os << indent << "Force: " << this->Force << "\n";
+  os << indent << "EyeMotion: " << this->EyeMotion << " (" << this->BlinksPerMinute << " blinks a minute, gaze within "
+     << this->GazeRange << " degrees, seed " << this->Seed << "); given: " << this->Eyes.Blinks.size() << " blinks, "
+     << this->Eyes.Gaze.size() << " gaze keyframes\n";
 }

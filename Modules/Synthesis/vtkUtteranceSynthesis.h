@@ -19,7 +19,16 @@
  * per target, its costs), `phonemes.tsv` (the targets), `report.json`
  * (vtkTriphoneSynthesizer::WriteReport), `frames.pvd` + `frames/`, and
  * `audio.wav` for a text or a recording, `expressions.tsv` where expression
- * keyframes are given.
+ * keyframes are given, `eyes.tsv` (ArticulateEyeSchedule.h) where the eyes
+ * move.
+ *
+ * The eyes (thesis 12.2's eye candies): where the model holds the eyelid
+ * motion of its corpus's recorded blinks (vtkEyelidMotion), the faces blink
+ * and look where AddBlink and AddGazeKeyframe say, or, with none given and
+ * EyeMotion on (the default), on a schedule of their own: blinks about
+ * BlinksPerMinute (15) a minute and saccades within GazeRange (10) degrees,
+ * drawn from Seed. Blinks or gaze asked of a model without eyelid motion are
+ * refused; without any asked, its eyes stay still.
  *
  * FramesPerSecond below 100 that divides 100 (25, 50, 20) is the 100 Hz
  * synthesis with that many sub-frames combined into each frame (thesis 8.6's
@@ -28,6 +37,7 @@
 #ifndef vtkUtteranceSynthesis_h
 #define vtkUtteranceSynthesis_h
 
+#include "ArticulateEyeSchedule.h"      // For articulate::EyeKeyframes
 #include "ArticulateSynthesisModule.h" // For export macro
 #include "vtkObject.h"
 #include "vtkSmartPointer.h" // For vtkSmartPointer
@@ -79,6 +89,29 @@ public:
    */
   void AddExpressionKeyframe(const char* expression, double time, double weight);
   void RemoveAllExpressionKeyframes();
+  ///@}
+
+  ///@{
+  /// The eyes: blinks starting at these times (s), gaze keyframes (degrees,
+  /// x along the eyes' horizontal axis, y up; linear between keyframes).
+  void AddBlink(double start);
+  void AddGazeKeyframe(double time, double x, double y);
+  void RemoveAllEyeKeyframes();
+  ///@}
+
+  ///@{
+  /// Without blinks or gaze given, a schedule of the eyes' own (default on):
+  /// blinks a minute (15), saccades within this many degrees of straight
+  /// ahead (10), and the seed they are drawn from (1).
+  vtkSetMacro(EyeMotion, bool);
+  vtkGetMacro(EyeMotion, bool);
+  vtkBooleanMacro(EyeMotion, bool);
+  vtkSetClampMacro(BlinksPerMinute, double, 0.0, 120.0);
+  vtkGetMacro(BlinksPerMinute, double);
+  vtkSetClampMacro(GazeRange, double, 0.0, 45.0);
+  vtkGetMacro(GazeRange, double);
+  vtkSetMacro(Seed, int);
+  vtkGetMacro(Seed, int);
   ///@}
 
   ///@{
@@ -144,6 +177,9 @@ public:
   vtkTable* GetTrajectory();
   vtkGetMacro(NumberOfFrames, int);
   vtkGetCharFromStdStringMacro(WrittenDirectory);
+  /// After Run: the blinks and gaze keyframes the faces were given (0 where the eyes stayed still).
+  vtkGetMacro(NumberOfBlinks, int);
+  vtkGetMacro(NumberOfGazeKeyframes, int);
   /// After Run: the stored triphone database used, or empty where the triphones were built from the coefficient table.
   vtkGetCharFromStdStringMacro(DatabaseFile);
   ///@}
@@ -161,6 +197,9 @@ protected:
   void ReadTargets(vtkTable* targets, vtkSpeechSynthesizer* speech);
   void CheckKeyframes(vtkMorphableModelReader* model);
   void WriteExpressionKeyframes(const std::string& file);
+  /// The eyes' keyframes for an animation of that length: those given, or
+  /// the default schedule; none where the model has no eyelid motion.
+  void ScheduleEyes(vtkMorphableModelReader* model, double duration);
   void WriteFaces(const std::string& folder, vtkMorphableModelReader* model);
 
   std::string Corpus;
@@ -191,6 +230,15 @@ protected:
     double Time, Weight;
   };
   std::vector<Keyframe> Keyframes;
+  articulate::EyeKeyframes Eyes; // given
+  bool EyeMotion = true;
+  double BlinksPerMinute = 15.0;
+  double GazeRange = 10.0;
+  int Seed = 1;
+  // The eyes' keyframes of the last Run.
+  articulate::EyeKeyframes ScheduledEyes;
+  int NumberOfBlinks = 0;
+  int NumberOfGazeKeyframes = 0;
   std::string ErrorMessage;
 
 private:

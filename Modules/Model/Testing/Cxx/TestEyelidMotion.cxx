@@ -8,6 +8,7 @@
 #include "ArticulateEyeSchedule.h"
 #include "ArticulateTestCheck.h"
 #include "EyelidMotion.h"
+#include "MeshNormals.h"
 #include "ParametricHead.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
@@ -159,7 +160,23 @@ int TestEyelidMotion(int, char*[])
     blinks.push_back(blink);
   }
 
+  // The face's normals: the lid's displacement is learned along them.
+  std::vector<float> positions(open.data(), open.data() + open.size());
+  std::vector<std::uint32_t> triangles;
+  for (const auto& cell : head.GetCells())
+  {
+    for (std::size_t k = 1; k + 1 < cell.size(); ++k)
+    {
+      triangles.insert(triangles.end(), { static_cast<std::uint32_t>(cell[0]), static_cast<std::uint32_t>(cell[k]),
+                                          static_cast<std::uint32_t>(cell[k + 1]) });
+    }
+  }
+  const std::vector<float> faceNormals = VertexNormals(positions, triangles);
+  const Eigen::VectorXd normals = Eigen::Map<const Eigen::VectorXf>(faceNormals.data(), static_cast<Eigen::Index>(faceNormals.size())).cast<double>();
+  // The actor's lid moves along z, not along the normals: the motion drawn
+  // below is learned without them, and checked along them apart.
   const EyelidMotion motion = LearnEyelidMotion(blinks, mouth);
+  const EyelidMotion alongNormals = LearnEyelidMotion(blinks, mouth, normals);
   std::vector<Eigen::Index> opening;
   for (Eigen::Index v = 0; v < n; ++v)
   {
@@ -187,14 +204,16 @@ int TestEyelidMotion(int, char*[])
       continue;
     }
     sx += x, sy += y, sxx += x * x, syy += y * y, sxy += x * y, m += 1;
-    lift += motion.Displacement(3 * v + 2);
+    // The actor's lid moves 1.5 mm along z; learned is its part along the normal.
+    const Eigen::Vector3d normal = normals.segment<3>(3 * v), along = alongNormals.Displacement.segment<3>(3 * v);
+    lift += std::abs(along.dot(normal) - 1.5 * normal.z()) + (along - along.dot(normal) * normal).norm();
   }
   const double correlation = (m * sxy - sx * sy) / std::sqrt((m * sxx - sx * sx) * (m * syy - sy * sy));
   lift /= m;
-  std::printf("order against the actor's: correlation %.3f; the shut lid lies %.3f mm in front of the open eye\n",
+  std::printf("order against the actor's: correlation %.3f; along the normals, the shut lid is %.3f mm off the actor's there\n",
     correlation, lift);
   ARTICULATE_CHECK(failures, correlation >= 0.9, "the lid covers the top first: correlation " << correlation);
-  ARTICULATE_CHECK(failures, std::abs(lift - 1.5) < 0.2, "the lid is 1.5 mm in front of the eye: " << lift);
+  ARTICULATE_CHECK(failures, lift < 0.1, "along the normals, the lid's displacement is the actor's there: " << lift << " mm off");
 
   // A half-closed eye drawn on the open face against the actor's half-closed eye.
   const EyeAnimator eyes(motion, open);
