@@ -3,6 +3,7 @@
 #include "ArticulateProgress.h"
 
 #include "ArticulateAtomicFile.h"
+#include "TruthLipReference.h"
 #include "vtkCorpusTriphones.h"
 #include "vtkNew.h"
 #include "vtkSynthesisEvaluation.h"
@@ -191,19 +192,35 @@ void RunTriphoneDatabase(const std::string& corpus, const std::string& model, co
 
 void RunSynthesisEvaluation(const std::string& corpus)
 {
-  vtkNew<vtkSynthesisEvaluation> evaluation;
-  evaluation->SetCorpus(corpus.c_str());
-  ObserveErrors(evaluation);
-  if (!evaluation->Run())
+  // Against the recording projected into the model (the synthesis alone),
+  // the registered recording (and the model's error) and the simulator's
+  // truth (and the registration's).
+  const std::pair<const char*, int> references[] = { { "the recordings projected into the model", vtkSynthesisEvaluation::PROJECTED },
+    { "the registered recordings", vtkSynthesisEvaluation::REGISTERED }, { "the simulator's truth", -1 } };
+  for (const auto& reference : references)
   {
-    throw CommandError(evaluation->GetErrorMessage());
+    vtkNew<vtkSynthesisEvaluation> evaluation;
+    evaluation->SetCorpus(corpus.c_str());
+    if (reference.second >= 0)
+    {
+      evaluation->SetReference(reference.second);
+    }
+    else
+    {
+      evaluation->SetReferenceFunction(TruthLipReference(corpus));
+    }
+    ObserveErrors(evaluation);
+    if (!evaluation->Run())
+    {
+      throw CommandError(evaluation->GetErrorMessage());
+    }
+    Say("[synthesize] leave-one-sentence-out against " + std::string(reference.first) + " (" +
+      std::to_string(evaluation->GetNumberOfHeldOut()) + " sentences, " + std::to_string(evaluation->GetNumberOfFrames()) +
+      " frames, " + std::to_string(evaluation->GetNumberOfLipVertices()) + " lip vertices of the model): LVE triphone " +
+      Fixed(evaluation->GetLVE(vtkSynthesisEvaluation::TRIPHONE), 2) + " mm, PCA substitution " +
+      Fixed(evaluation->GetLVE(vtkSynthesisEvaluation::PCA), 2) + " mm, average visemes " +
+      Fixed(evaluation->GetLVE(vtkSynthesisEvaluation::AVERAGE), 2) + " mm");
   }
-  Say("[synthesize] leave-one-sentence-out on the corpus (" + std::to_string(evaluation->GetNumberOfHeldOut()) +
-    " sentences, " + std::to_string(evaluation->GetNumberOfFrames()) + " frames, " +
-    std::to_string(evaluation->GetNumberOfLipVertices()) + " lip vertices of the model): LVE triphone " +
-    Fixed(evaluation->GetLVE(vtkSynthesisEvaluation::TRIPHONE), 2) + " mm, PCA substitution " +
-    Fixed(evaluation->GetLVE(vtkSynthesisEvaluation::PCA), 2) + " mm, average visemes " +
-    Fixed(evaluation->GetLVE(vtkSynthesisEvaluation::AVERAGE), 2) + " mm");
 }
 
 void AddSynthesisCommands(CLI::App& app, std::vector<Command>& commands)

@@ -33,6 +33,8 @@ vtk_module_add_module(Articulate::Simulation
     FaceShape.cxx
     MeshRasterizer.cxx
     ParametricHead.cxx
+    RegistrationTruth.cxx
+    TruthLipReference.cxx
     VirtualScanner.cxx
     "${articulation_targets_source}"
     "${corpus_sentences_source}"
@@ -43,6 +45,9 @@ vtk_module_add_module(Articulate::Simulation
     FaceShape.h
     MeshRasterizer.h
     ParametricHead.h
+    RegistrationTruth.h
+    TruthLipReference.h
     VirtualScanner.h)
 vtk_module_include(Articulate::Simulation PRIVATE "${CMAKE_CURRENT_BINARY_DIR}")
-vtk_module_link(Articulate::Simulation PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json)
+# Public: RegistrationTruth.h gives Eigen matrices.
+vtk_module_link(Articulate::Simulation PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)

@@ -1,12 +1,21 @@
 #include "SynthesisEvaluation.h"
 
+#include "ArticulateAlgorithmErrors.h"
 #include "ArticulateArrayNames.h"
+#include "ArticulateCorpusLayout.h"
 #include "WeightedPCA.h"
+#include "vtkDataArray.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkRegisteredMeshReader.h"
+#include "vtkSmartPointer.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <memory>
 #include <numeric>
 #include <stdexcept>
 
@@ -313,6 +322,17 @@ EvaluationResult LeaveOneOut(const std::vector<FrameRow>& rows, const std::map<s
         result.RecordedTimes(static_cast<Eigen::Index>(f)) = own[f].Time;
       }
     }
+    // Each recorded frame's reference, read once for the three methods.
+    std::vector<Eigen::MatrixXd> references(own.size());
+    for (std::size_t f = 0; f < own.size(); ++f)
+    {
+      references[f] = options.Reference ? options.Reference(own[f], lips) : LipPositions(basis, lips, own[f].Coefficients);
+      if (references[f].size() != 0 && (references[f].rows() != static_cast<Eigen::Index>(lips.size()) || references[f].cols() != 3))
+      {
+        throw std::invalid_argument("the reference of frame " + std::to_string(own[f].Frame) + " of " + own[f].Sequence +
+          " is not one position per lip vertex");
+      }
+    }
     for (int m = 0; m < NumberOfMethods; ++m)
     {
       const auto start = std::chrono::steady_clock::now();
@@ -332,10 +352,26 @@ EvaluationResult LeaveOneOut(const std::vector<FrameRow>& rows, const std::map<s
         {
           continue;
         }
-        const Eigen::VectorXd distances = (LipPositions(basis, lips, synthesized.Trajectory.row(i).transpose()) -
-          LipPositions(basis, lips, recorded->Coefficients)).rowwise().norm();
-        result.LVE[m] += distances.maxCoeff();
-        result.MeanVertexError[m] += distances.mean();
+        const Eigen::MatrixXd& reference = references[static_cast<std::size_t>(recorded - own.begin())];
+        const Eigen::MatrixXd synthesizedLips = LipPositions(basis, lips, synthesized.Trajectory.row(i).transpose());
+        double largest = 0.0, sum = 0.0;
+        int seen = 0;
+        for (Eigen::Index v = 0; v < reference.rows(); ++v)
+        {
+          if (reference.row(v).allFinite())
+          {
+            const double d = (synthesizedLips.row(v) - reference.row(v)).norm();
+            largest = std::max(largest, d);
+            sum += d;
+            ++seen;
+          }
+        }
+        if (seen == 0)
+        {
+          continue; // the reference saw none of the lips in this frame
+        }
+        result.LVE[m] += largest;
+        result.MeanVertexError[m] += sum / seen;
         result.Frames += m == 0 ? 1 : 0;
       }
     }
@@ -347,6 +383,62 @@ EvaluationResult LeaveOneOut(const std::vector<FrameRow>& rows, const std::map<s
     result.MeanVertexError[m] /= std::max<long long>(1, result.Frames);
   }
   return result;
+}
+LipReference RegisteredLipReference(const std::string& corpus)
+{
+  // The open sequence's reader and where each of its frames is a time step.
+  struct Open
+  {
+    std::string Sequence;
+    vtkSmartPointer<vtkRegisteredMeshReader> Reader;
+    std::map<int, double> TimeOfFrame;
+  };
+  auto open = std::make_shared<Open>();
+  return [corpus, open](const FrameRow& frame, const std::vector<Eigen::Index>& lips) -> Eigen::MatrixXd {
+    if (open->Sequence != frame.Sequence || !open->Reader)
+    {
+      open->Sequence = frame.Sequence;
+      open->Reader = vtkSmartPointer<vtkRegisteredMeshReader>::New();
+      open->Reader->SetFileName(layout::RegisteredFrames(corpus, frame.Sequence).c_str());
+      QuietMessages(open->Reader);
+      open->Reader->UpdateInformation();
+      if (*open->Reader->GetErrorMessage())
+      {
+        throw std::runtime_error(open->Reader->GetErrorMessage());
+      }
+      open->TimeOfFrame.clear();
+      for (int i = 0; i < open->Reader->GetNumberOfFrames(); ++i)
+      {
+        open->TimeOfFrame[open->Reader->GetFrameIndex(i)] = open->Reader->GetFrameTime(i);
+      }
+    }
+    const auto time = open->TimeOfFrame.find(frame.Frame);
+    if (time == open->TimeOfFrame.end())
+    {
+      return Eigen::MatrixXd(); // flagged: the registration does not vouch for it
+    }
+    open->Reader->UpdateTimeStep(time->second);
+    vtkPolyData* mesh = open->Reader->GetOutput();
+    vtkDataArray* valid = mesh->GetPointData()->GetArray(names::Valid);
+    Eigen::MatrixXd positions(static_cast<Eigen::Index>(lips.size()), 3);
+    for (std::size_t i = 0; i < lips.size(); ++i)
+    {
+      const vtkIdType v = static_cast<vtkIdType>(lips[i]);
+      if (v >= mesh->GetNumberOfPoints())
+      {
+        throw std::runtime_error(open->Reader->GetFileName() + std::string(": lip vertex ") + std::to_string(v) +
+          " is not one of the registered mesh's");
+      }
+      double p[3];
+      mesh->GetPoint(v, p);
+      positions.row(static_cast<Eigen::Index>(i)) << p[0], p[1], p[2];
+      if (valid && valid->GetTuple1(v) == 0)
+      {
+        positions.row(static_cast<Eigen::Index>(i)).setConstant(std::numeric_limits<double>::quiet_NaN());
+      }
+    }
+    return positions;
+  };
 }
 } // namespace synthesis
 } // namespace articulate

@@ -7,7 +7,9 @@
  * corpus's frame rate, and compared with its recorded coefficients at the
  * lip vertices (thesis Eq. 8.15 there): per frame the largest L2 error over
  * the lip vertices (LVE, as VOCA and FaceFormer report it) and their mean,
- * averaged over frames. Methods: the triphone method (codes' substitution
+ * averaged over frames (over the lip vertices the reference saw: the
+ * recording projected into the model by default, or e.g. the registered
+ * recording or the simulator's truth). Methods: the triphone method (codes' substitution
  * rule, chapter 11), PCA-distance substitution (13.4, the 5 nearest average
  * visemes) and average visemes (8.6, Eq. 8.16). Thesis 13.4 halves the
  * corpus three times to force substitutions, keeping the substitution rules
@@ -31,6 +33,7 @@
 #include "TriphoneSynthesis.h"
 
 #include <array>  // For std::array
+#include <functional> // For std::function
 #include <map>    // For std::map
 #include <string> // For std::string
 #include <vector> // For std::vector
@@ -45,6 +48,24 @@ namespace synthesis
 constexpr int NumberOfMethods = 3;
 ARTICULATESYNTHESIS_EXPORT const char* MethodName(int method); // "triphone", "pca", "average"
 
+/**
+ * What a held-out frame is compared with: the positions of the lip vertices
+ * `lips` in that frame (one row a lip vertex, in their order; a row of NaN
+ * where the reference did not see that vertex), or an empty matrix where
+ * the frame has no reference. E.g. the registered recording
+ * (RegisteredLipReference) or the simulator's truth (Simulation's
+ * TruthLipReference).
+ */
+using LipReference = std::function<Eigen::MatrixXd(const FrameRow& frame, const std::vector<Eigen::Index>& lips)>;
+
+/**
+ * The registered recording as the reference: the frame's mesh of
+ * `CORPUS/registered/<sequence>/frames.pvd` at the lip vertices, NaN where
+ * the registration did not find a vertex (`Valid` 0); none for a frame the
+ * registration flagged. One sequence's reader is kept open at a time.
+ */
+ARTICULATESYNTHESIS_EXPORT LipReference RegisteredLipReference(const std::string& corpus);
+
 struct ARTICULATESYNTHESIS_EXPORT EvaluationOptions
 {
   /// Every Step-th sequence is held out.
@@ -57,6 +78,10 @@ struct ARTICULATESYNTHESIS_EXPORT EvaluationOptions
   ConcatenationCost Concatenation = ConcatenationCost::Tangent;
   /// A held-out sequence whose trajectories are kept (thesis Fig. 13.1); empty: none.
   std::string TracedSequence;
+  /// What the syntheses are compared with; empty: the recording projected
+  /// into the model (its coefficients' lip positions), which measures the
+  /// synthesis alone.
+  LipReference Reference;
 };
 
 struct ARTICULATESYNTHESIS_EXPORT EvaluationResult

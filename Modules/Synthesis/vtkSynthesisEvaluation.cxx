@@ -90,6 +90,9 @@ bool vtkSynthesisEvaluation::Run()
     options.Step = this->Step;
     options.CorpusDivisor = this->CorpusDivisor;
     options.Concatenation = static_cast<synthesis::ConcatenationCost>(this->ConcatenationCost);
+    options.Reference = this->ReferenceFunction ? this->ReferenceFunction
+      : this->Reference == REGISTERED          ? synthesis::RegisteredLipReference(this->Corpus)
+                                               : synthesis::LipReference();
     const synthesis::EvaluationResult result = synthesis::LeaveOneOut(synthesis::FrameRowsOf(coefficients->GetOutput()),
       synthesis::CodesOf(visemes->GetOutput()), basis, lipVertices, manifest->GetScanFrameRate(), options);
     for (int m = 0; m < synthesis::NumberOfMethods; ++m)
@@ -111,4 +114,5 @@ void vtkSynthesisEvaluation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfLipVertices: " << this->NumberOfLipVertices << "\n";
   os << indent << "CorpusDivisor: " << this->CorpusDivisor << "\n";
   os << indent << "ConcatenationCost: " << this->ConcatenationCost << "\n";
+  os << indent << "Reference: " << (this->Reference == REGISTERED ? "registered" : "projected") << "\n";
 }

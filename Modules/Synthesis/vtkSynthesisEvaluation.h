@@ -8,16 +8,21 @@
  * frame rate; compares at the lip vertices: LipVertices when set (e.g. the
  * simulated actor's lips, whose correspondence is exact), else the
  * NumberOfLipVertices (default 9) vertices Analysis picks from the model
- * (SelectLipVertices, thesis 10.1.1). The recording compared with is the
- * recording projected into the model, so the figures measure the synthesis,
- * not the registration or the model. CorpusDivisor reduces the database as
- * thesis 13.4 does.
+ * (SelectLipVertices, thesis 10.1.1). The recording compared with is, by
+ * default (Reference PROJECTED), the recording projected into the model, so
+ * the figures measure the synthesis, not the registration or the model; with
+ * REGISTERED it is the registered recording itself (its unflagged frames,
+ * the vertices the registration found), which adds the model's
+ * reconstruction error. CorpusDivisor reduces the database as thesis 13.4
+ * does.
  */
 #ifndef vtkSynthesisEvaluation_h
 #define vtkSynthesisEvaluation_h
 
 #include "ArticulateSynthesisModule.h" // For export macro
 #include "vtkObject.h"
+
+#include "SynthesisEvaluation.h" // For articulate::synthesis::LipReference
 
 #include <string> // For std::string
 #include <vector> // For std::vector
@@ -35,6 +40,24 @@ public:
     PCA = 1,
     AVERAGE = 2
   };
+
+  enum ReferenceType
+  {
+    PROJECTED = 0,
+    REGISTERED = 1
+  };
+
+  ///@{
+  /// What the syntheses are compared with (default PROJECTED).
+  vtkSetClampMacro(Reference, int, PROJECTED, REGISTERED);
+  vtkGetMacro(Reference, int);
+  ///@}
+
+#ifndef __VTK_WRAP__
+  /// C++: any other reference (e.g. the simulator's truth, Simulation's
+  /// TruthLipReference), used instead of Reference; empty to go back to it.
+  void SetReferenceFunction(const articulate::synthesis::LipReference& reference) { this->ReferenceFunction = reference; }
+#endif
 
   ///@{
   /// The corpus, and its model and analysis folders (default empty: CORPUS/model, CORPUS/analysis).
@@ -89,6 +112,8 @@ protected:
   int NumberOfLipVertices = 9;
   int CorpusDivisor = 1;
   int ConcatenationCost = 0;
+  int Reference = PROJECTED;
+  articulate::synthesis::LipReference ReferenceFunction;
   std::vector<long long> LipVertices;
   std::string ErrorMessage;
   double LVE[3] = { 0, 0, 0 };

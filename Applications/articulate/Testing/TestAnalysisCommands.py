@@ -239,6 +239,19 @@ if rc == 0:
           "leave-one-out: %s, %d held out, %d frames, LVE %r" % (evaluation.GetErrorMessage(), evaluation.GetNumberOfHeldOut(),
                                                                evaluation.GetNumberOfFrames(),
                                                                [evaluation.GetLVE(m) for m in range(3)]))
+    # Against the registered recordings: the same frames (the model projects
+    # only the unflagged ones), the registered lips instead of their
+    # projection, which differ by the model's reconstruction error.
+    registered = articulate.vtkSynthesisEvaluation()
+    registered.SetCorpus(path("c"))
+    registered.SetReference(articulate.vtkSynthesisEvaluation.REGISTERED)
+    ok = registered.Run()
+    check(ok and registered.GetNumberOfFrames() == evaluation.GetNumberOfFrames()
+          and all(registered.GetLVE(m) != evaluation.GetLVE(m) and registered.GetLVE(m) >= registered.GetMeanVertexError(m) > 0
+                  for m in range(3)),
+          "leave-one-out against the registered recordings: %s, %d frames, LVE %r against %r"
+          % (registered.GetErrorMessage(), registered.GetNumberOfFrames(), [registered.GetLVE(m) for m in range(3)],
+             [evaluation.GetLVE(m) for m in range(3)]))
     # articulate speak --model: the short form of synthesize --text, the same trajectory.
     rc, out, err = run("speak", "No time for coffee breaks.", "--model", "c/model", "-o", "spoken")
     check(rc == 0 and open(path("spoken", "trajectory.tsv")).read() == open(path("coffee", "trajectory.tsv")).read()

@@ -102,6 +102,49 @@ for v in range(frame0.GetOutput().GetNumberOfPoints()):
 check(counts["lips"] > 20 and counts["lips_in"] >= 0.9 * counts["lips"] and counts["eyes_in"] == 0
       and counts["in"] < 0.3 * model.GetNumberOfPoints(), "mouth region against the truth: %r" % counts)
 
+# The eyelid motion (thesis 12.2): learned from the blinks the registration
+# flagged, its opening on the actor's eyes (the true region of the nearest
+# pixel of the reference scan, as above); a face of the model with the lid
+# shut is the open face plus the learned displacement and texture change.
+true_blinks = 0
+for s in registration["sequences"]:
+    closure = [float(l.split("\t")[2]) for l in open(path("c", "truth", s["id"], "eyelids.tsv")).read().splitlines()[1:]]
+    true_blinks += sum(1 for a, b in zip([0.0] + closure, closure) if b >= 0.5 > a)
+learned = [l for l in out.splitlines() if l.startswith("[model] eyelid motion from ")]
+blinks = int(learned[0].split()[4]) if learned else 0
+order = model.GetPointData().GetArray("EyelidOrder")
+opening = [v for v in range(model.GetNumberOfPoints()) if order and order.GetTuple1(v) >= 0]
+on_eyes = sum(1 for v in opening if true_region[locator.FindClosestPoint(frame0.GetOutput().GetPoint(v))] == 4)
+eye_share = sum(1 for code in true_region if code == 4) / len(true_region)
+print("eyelid motion: %d of %d true blinks, %d of its %d opening vertices on the actor's eyes (%.1f %% of the face is eyes)"
+      % (blinks, true_blinks, on_eyes, len(opening), 100 * eye_share))
+check(true_blinks > 0 and 1 <= blinks <= true_blinks and len(opening) >= 10 and on_eyes >= 0.6 * len(opening),
+      "eyelid motion: %d of %d true blinks, %d of its %d opening vertices on the actor's eyes (%.1f %% of the face is eyes)"
+      % (blinks, true_blinks, on_eyes, len(opening), 100 * eye_share))
+open_model = articulate.vtkMorphableModelReader()
+open_model.SetFileName(path("c", "model", "model.vtp"))
+table_reader = articulate.vtkCoefficientTableReader()
+table_reader.SetFileName(path("c", "model", "coefficients.tsv"))
+open_face, shut_face = articulate.vtkModelReconstruction(), articulate.vtkModelReconstruction()
+for face in (open_face, shut_face):
+    face.SetModelConnection(open_model.GetOutputPort())
+    face.SetCoefficientsConnection(table_reader.GetOutputPort())
+    face.SetSequenceId(reference)
+shut_face.AddBlink(0.2)
+shut_face.AddGazeKeyframe(0.0, 0.0, 0.0)
+open_face.UpdateTimeStep(0.3)
+shut_face.UpdateTimeStep(0.3)  # 100 ms into the blink: shut
+lid = open_model.GetOutput().GetPointData().GetArray("EyelidDisplacement")
+change = open_model.GetOutput().GetPointData().GetArray("EyelidTextureChange")
+worst = 0.0 if shut_face.GetOutput().GetNumberOfPoints() == model.GetNumberOfPoints() else 1e9
+for v in range(model.GetNumberOfPoints() if worst == 0.0 else 0):
+    p, q, d = open_face.GetOutput().GetPoint(v), shut_face.GetOutput().GetPoint(v), lid.GetTuple3(v)
+    t = (open_face.GetOutput().GetPointData().GetArray("Texture").GetTuple1(v),
+         shut_face.GetOutput().GetPointData().GetArray("Texture").GetTuple1(v))
+    worst = max([worst, abs(t[1] - t[0] - change.GetTuple1(v))] + [abs(q[c] - p[c] - d[c]) for c in range(3)])
+check(worst < 1e-9 and shut_face.GetErrorMessage() == "", "the shut lid on a face of the model: largest difference %g %s"
+      % (worst, shut_face.GetErrorMessage()))
+
 # The same chain from Python: the same coefficients, to the last digit written.
 readers = []
 for s in [reference] + [s["id"] for s in registration["sequences"] if s["id"] != reference]:
@@ -387,6 +430,63 @@ for args, message in (([ "--expression", "anger:0:1"], "the model has no express
                       (["--expression", "happiness:zero:1"], "--expression 'happiness:zero:1' is not NAME:TIME:WEIGHT")):
     rc, out, err = run(*common, "-o", "bad-expression", *args)
     check(rc != 0 and message in last_line(err) and not os.path.exists(path("bad-expression")), "%r: %r" % (args, err))
+
+# The eyes over a synthesis (thesis 12.2): blinks and gaze as asked, written
+# to eyes.tsv and played again by export; the faces with the lid shut are the
+# still-eyed synthesis's plus the lid; a schedule of their own by default;
+# bad keyframes and a model without eyelid motion refused in one line.
+eyes_common = ["synthesize", "c", "--text", "No time for coffee breaks.", "--method", "average"]
+rc, out, err = run(*eyes_common, "-o", "still-eyes", "--still-eyes")
+rc2, out2, err2 = run(*eyes_common, "-o", "blinking", "--blink", "0.2", "--gaze", "0:0:0", "--gaze", "1:10:-5")
+rc3, out3, err3 = run(*eyes_common, "-o", "own-eyes")
+check(rc == 0 and rc2 == 0 and rc3 == 0 and not os.path.exists(path("still-eyes", "eyes.tsv"))
+      and "1 blinks and 2 gaze keyframes to blinking/eyes.tsv" in out2 and "of their own schedule" in out3,
+      "synthesize with eyes: %r %r %r" % (last_line(err), out2.splitlines()[-1:], out3.splitlines()[-1:]))
+if rc == 0 and rc2 == 0:
+    rows = [l.split("\t") for l in open(path("blinking", "eyes.tsv")).read().splitlines()]
+    check(rows[0] == ["Kind", "Time", "X", "Y"] and [r[0] for r in rows[1:]] == ["blink", "gaze", "gaze"]
+          and [float(x) for x in rows[3][1:]] == [1.0, 10.0, -5.0], "eyes.tsv: %r" % rows)
+    xml = xml_reader_module.vtkXMLPolyDataReader
+    def face_of(folder, frame):
+        r = xml()
+        r.SetFileName(path(folder, "frames", "frame_%05d.vtp" % frame))
+        r.Update()
+        return r.GetOutput()
+    still, shut = face_of("still-eyes", 30), face_of("blinking", 30)  # 0.3 s: 100 ms into the blink, the gaze still ahead
+    worst = 0.0
+    for v in range(still.GetNumberOfPoints()):
+        worst = max([worst] + [abs(shut.GetPoint(v)[c] - still.GetPoint(v)[c] - lid.GetTuple3(v)[c]) for c in range(3)])
+    moved = sum(1 for v in opening if abs(face_of("blinking", 100).GetPointData().GetArray("Texture").GetTuple1(v)
+                                          - face_of("still-eyes", 100).GetPointData().GetArray("Texture").GetTuple1(v)) > 1)
+    check(worst < 1e-4 and moved > 0, "the shut lid over the synthesis: largest difference %g; gaze (10, -5) at 1 s "
+          "changes the texture of %d of the opening's %d vertices" % (worst, moved, len(opening)))
+    rc, out, err = run("export", "blinking", "--model", "c/model", "--meshes", "blinking-meshes")
+    played = face_of("blinking-meshes", 30) if rc == 0 else dm.vtkPolyData()
+    gap = max(max(abs(a - b) for a, b in zip(played.GetPoint(v), shut.GetPoint(v)))
+              for v in range(shut.GetNumberOfPoints())) if played.GetNumberOfPoints() else 1e9
+    check(gap < 1e-4, "export plays the blink: %g %s" % (gap, last_line(err)))
+# A model whose corpus recorded no blink: the arrays taken away.
+os.makedirs(path("no-blink"), exist_ok=True)
+for f in os.listdir(path("c", "model")):
+    if os.path.isfile(path("c", "model", f)):
+        shutil.copy(path("c", "model", f), path("no-blink", f))
+stripped = ioxml.vtkXMLPolyDataReader()
+stripped.SetFileName(path("c", "model", "model.vtp"))
+stripped.Update()
+for name in ("EyelidDisplacement", "EyelidTextureChange", "EyelidOrder"):
+    stripped.GetOutput().GetPointData().RemoveArray(name)
+stripped_writer = ioxml.vtkXMLPolyDataWriter()
+stripped_writer.SetInputData(stripped.GetOutput())
+stripped_writer.SetFileName(path("no-blink", "model.vtp"))
+stripped_writer.Write()
+rc, out, err = run(*eyes_common, "--model", "no-blink", "-o", "no-blink-still")
+check(rc == 0 and "the model has no recorded blink: the eyes stay still" in out
+      and not os.path.exists(path("no-blink-still", "eyes.tsv")), "no eyelid motion, no eyes asked: %r %r" % (out, last_line(err)))
+for args, message in ((["--model", "no-blink", "--blink", "0.5"], "the model has no eyelid motion to blink or move the eyes with"),
+                      (["--gaze", "1:ten:2"], "--gaze '1:ten:2' is not TIME:X:Y"),
+                      (["--gaze", "1:2"], "--gaze '1:2' is not TIME:X:Y")):
+    rc, out, err = run(*eyes_common, "-o", "bad-eyes", *args)
+    check(rc != 0 and message in last_line(err) and not os.path.exists(path("bad-eyes")), "%r: %r" % (args, err[-300:]))
 
 # The scans against the simulator's truth (vtkScanAccuracy): a corpus
 # simulated as scans keeps both in each frame; its scans are within the

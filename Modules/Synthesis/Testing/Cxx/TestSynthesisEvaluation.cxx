@@ -9,6 +9,7 @@
 #include "WeightedPCA.h"
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <stdexcept>
 
@@ -165,6 +166,42 @@ int TestSynthesisEvaluation(int, char*[])
   ARTICULATE_CHECK(failures, whole.LVE[0] < 0.25 * half.LVE[0] && whole.LVE[2] < 0.75 * half.LVE[2],
     "the whole corpus holds the copy, its half not: triphone " << whole.LVE[0] << " against " << half.LVE[0]
                                                                  << ", average " << whole.LVE[2] << " against " << half.LVE[2]);
+  // Other references: the projection's own positions give the same figures;
+  // a reference 1 mm off along y at every lip adds that to no frame's error
+  // by more than 1 mm; lips it did not see (NaN) are left out, frames it
+  // has none of are not counted.
+  {
+    EvaluationOptions other = options;
+    other.CorpusDivisor = 1;
+    other.Reference = [&](const FrameRow& row, const std::vector<Eigen::Index>& at) {
+      return LipPositions(basis, at, row.Coefficients);
+    };
+    const EvaluationResult same = LeaveOneOut(rows, codes, basis, lips, 40.0, other);
+    other.Reference = [&](const FrameRow& row, const std::vector<Eigen::Index>& at) {
+      Eigen::MatrixXd p = LipPositions(basis, at, row.Coefficients);
+      p.col(1).array() += 1.0;
+      return p;
+    };
+    const EvaluationResult shifted = LeaveOneOut(rows, codes, basis, lips, 40.0, other);
+    other.Reference = [&](const FrameRow& row, const std::vector<Eigen::Index>& at) {
+      if (row.Frame % 2 == 1)
+      {
+        return Eigen::MatrixXd();
+      }
+      Eigen::MatrixXd p = LipPositions(basis, at, row.Coefficients);
+      p.row(0).setConstant(std::numeric_limits<double>::quiet_NaN());
+      p(0, 0) = 1e6; // a vertex unseen: its row is left out whole
+      p.row(0).tail(2).setConstant(std::numeric_limits<double>::quiet_NaN());
+      return p;
+    };
+    const EvaluationResult partial = LeaveOneOut(rows, codes, basis, lips, 40.0, other);
+    ARTICULATE_CHECK(failures, same.Frames == whole.Frames && same.LVE == whole.LVE && same.MeanVertexError == whole.MeanVertexError,
+      "the projection as a reference function: " << same.LVE[0] << " against " << whole.LVE[0]);
+    ARTICULATE_CHECK(failures, shifted.Frames == whole.Frames && shifted.LVE[0] > whole.LVE[0] &&
+        shifted.LVE[0] <= whole.LVE[0] + 1.0 + 1e-9, "a reference 1 mm off: " << shifted.LVE[0] << " against " << whole.LVE[0]);
+    ARTICULATE_CHECK(failures, partial.Frames == (whole.Frames + 1) / 2 && partial.LVE[0] < 1e3 && partial.LVE[0] > 0,
+      "half the frames and one lip unseen: " << partial.Frames << " frames of " << whole.Frames << ", LVE " << partial.LVE[0]);
+  }
   ARTICULATE_CHECK(failures, whole.RecordedTrace.rows() == 25 && (whole.RecordedTrace - curve).norm() == 0.0 &&
       whole.Traces[0].rows() == whole.TraceTimes[0].size() && whole.Traces[0].rows() > 15 && whole.Traces[0].cols() == K,
     "the traced sentence's curves: " << whole.Traces[0].rows() << " samples");
