@@ -77,7 +77,8 @@ void RunExport(const ExportOptions& o)
   if (!o.GLB.empty())
   {
     Say("[export] " + o.GLB + ": glTF 2.0, " + std::to_string(exporter->GetNumberOfTargets()) + " morph targets, " +
-      std::to_string(exporter->GetNumberOfKeyframes()) + " keyframes");
+      std::to_string(exporter->GetNumberOfKeyframes()) + " keyframes" +
+      (exporter->GetHasEyes() ? " (the speech and expressions; the eyes' blinks and gaze are in the meshes and the video only)" : ""));
   }
   if (!o.Cues.empty())
   {

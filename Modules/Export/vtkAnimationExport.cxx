@@ -96,6 +96,7 @@ bool vtkAnimationExport::Run()
     const double audioOffset = source->GetAudioOffset();
     const double duration = source->GetDuration();
     this->HasAudio = !audioFile.empty();
+    this->HasEyes = *source->GetEyesFile() != '\0';
     this->Duration = duration;
 
     const int parts = static_cast<int>(!this->GLBFile.empty() || !this->HTMLFile.empty()) +

@@ -111,6 +111,9 @@ public:
   vtkGetMacro(PageSize, long long);
   vtkGetMacro(NumberOfCurveFrames, int);
   vtkGetMacro(HasAudio, bool);
+  /// Whether the animation's eyes move (its eyes.tsv): the meshes, the video
+  /// and the curves play them; the .glb and the page (its morph targets) do not.
+  vtkGetMacro(HasEyes, bool);
   ///@}
 
 protected:
@@ -144,6 +147,7 @@ protected:
   long long PageSize = 0;
   int NumberOfCurveFrames = 0;
   bool HasAudio = false;
+  bool HasEyes = false;
 
 private:
   vtkAnimationExport(const vtkAnimationExport&) = delete;

@@ -88,6 +88,8 @@ public:
   vtkGetCharFromStdStringMacro(SequenceId);
   vtkGetCharFromStdStringMacro(PhonemesFile);
   vtkGetCharFromStdStringMacro(AudioFile);
+  /// The animation's eyes (eyes.tsv: blinks and gaze), empty where its eyes do not move.
+  vtkGetCharFromStdStringMacro(EyesFile);
   ///@}
 
   ///@{

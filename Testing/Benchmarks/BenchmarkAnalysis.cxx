@@ -13,6 +13,13 @@
 //       (thesis 13.4; Fig. 13.1 as DIR/figure-13-1-COST-N.png: needs an X
 //       server), and the lip-reading test (13.3) on the five sentences
 //       `truth` recorded apart from the corpus.
+//   ArticulateAnalysisBenchmark synthesis-registered CORPUS [STEP]
+//       the same leave-one-sentence-out on a corpus simulated, decoded,
+//       preprocessed, registered, labelled, modelled and analysed by the
+//       command line (`articulate analyze` done), against three references:
+//       the recordings projected into the model (the synthesis alone), the
+//       registered recordings (and the model's error) and the simulator's
+//       truth (and the registration's); both concatenation costs.
 //   ArticulateAnalysisBenchmark codes VISEMES.tsv
 //       the same comparison with the targets for any analysis of a simulated corpus.
 //   ArticulateAnalysisBenchmark truth DIR [SENTENCES]
@@ -34,6 +41,7 @@
 #include "SynthesisEvaluation.h"
 #include "TriphoneDatabase.h"
 #include "TriphoneSynthesis.h"
+#include "TruthLipReference.h"
 #include "VisemeSubstitution.h"
 #include "vtkCoefficientTableReader.h"
 #include "vtkCoefficientCurvesView.h"
@@ -52,7 +60,9 @@
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkStringArray.h"
+#include "vtkSynthesisEvaluation.h"
 #include "vtkTable.h"
+#include "vtkTriphoneSynthesizer.h"
 #include "vtkVariant.h"
 #include "WeightedPCA.h"
 
@@ -795,6 +805,46 @@ int RunTruth(const std::string& dir, int sentenceCount)
 }
 } // namespace
 
+// Leave-one-sentence-out on a corpus registered by the command line, against
+// the projection, the registered recording and the truth (vtkSynthesisEvaluation).
+int RunRegisteredLeaveOneOut(const std::string& corpus, int step)
+{
+  std::cout << "Synthesis on the registered corpus " << corpus << ": every " << step
+            << "th sentence held out, LVE (mm) of triphone / PCA / average\n";
+  for (const auto& cost : { std::make_pair(vtkTriphoneSynthesizer::TANGENT, "tangent (Eq. 11.5)"),
+         std::make_pair(vtkTriphoneSynthesizer::DISTANCE, "distance (Eq. 11.4)") })
+  {
+    for (const char* reference : { "projected", "registered", "truth" })
+    {
+      vtkNew<vtkSynthesisEvaluation> evaluation;
+      evaluation->SetCorpus(corpus.c_str());
+      evaluation->SetStep(step);
+      evaluation->SetConcatenationCost(cost.first);
+      if (std::string(reference) == "registered")
+      {
+        evaluation->SetReference(vtkSynthesisEvaluation::REGISTERED);
+      }
+      else if (std::string(reference) == "truth")
+      {
+        evaluation->SetReferenceFunction(articulate::TruthLipReference(corpus));
+      }
+      if (!evaluation->Run())
+      {
+        std::cerr << evaluation->GetErrorMessage() << "\n";
+        return 1;
+      }
+      const double triphone = evaluation->GetLVE(vtkSynthesisEvaluation::TRIPHONE),
+                   pca = evaluation->GetLVE(vtkSynthesisEvaluation::PCA),
+                   average = evaluation->GetLVE(vtkSynthesisEvaluation::AVERAGE);
+      std::cout << "  " << cost.second << ", against the " << reference << ": " << evaluation->GetNumberOfHeldOut()
+                << " sentences, " << evaluation->GetNumberOfFrames() << " frames, " << evaluation->GetNumberOfLipVertices()
+                << " lip vertices: " << triphone << " / " << pca << " / " << average << "; triphone / average "
+                << triphone / average << ", triphone / PCA " << triphone / pca << "\n";
+    }
+  }
+  return 0;
+}
+
 int main(int argc, char* argv[])
 {
   const std::string mode = argc > 1 ? argv[1] : "";
@@ -824,10 +874,14 @@ int main(int argc, char* argv[])
   {
     return RunLeaveOneOut(argv[2], argc > 3 ? std::atoi(argv[3]) : 10);
   }
+  if (mode == "synthesis-registered" && argc >= 3)
+  {
+    return RunRegisteredLeaveOneOut(argv[2], argc > 3 ? std::atoi(argv[3]) : 10);
+  }
   if (mode == "truth" && argc >= 3)
   {
     return RunTruth(argv[2], argc > 3 ? std::atoi(argv[3]) : 0);
   }
-  std::cerr << "usage: ArticulateAnalysisBenchmark points|trajectories N FILE.csv | lle IN.csv OUT.csv K D [SOLVER] | truth DIR [SENTENCES] | codes VISEMES.tsv | synthesis DIR [STEP]\n";
+  std::cerr << "usage: ArticulateAnalysisBenchmark points|trajectories N FILE.csv | lle IN.csv OUT.csv K D [SOLVER] | truth DIR [SENTENCES] | codes VISEMES.tsv | synthesis DIR [STEP] | synthesis-registered CORPUS [STEP]\n";
   return 2;
 }

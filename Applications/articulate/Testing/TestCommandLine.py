@@ -77,7 +77,9 @@ check("Stages run: Core, Simulation (simulate), Acquisition (decode), Preprocess
       and "[preprocess] 2 sequences" in out and "[register] 2 sequences" in out
       and "[decode] against the truth:" in out and "[register] against the truth:" in out
       and "[model] the registration over the model's mouth region is" in out and "[demo] all stages:" in out
-      and "[synthesize] leave-one-sentence-out on the corpus (2 sentences" in out
+      and all("[synthesize] leave-one-sentence-out against %s (2 sentences" % reference in out for reference in
+              ("the recordings projected into the model", "the registered recordings", "the simulator's truth"))
+      and "[model] eyelid motion from 2 recorded blinks" in out and "[synthesize] the eyes (thesis 12.2)" in out
       and os.path.exists(os.path.join(work, "demo", "registered", "short-02", "frames.pvd")),
       "demo says what it ran: %r" % out)
 rc, out, err = run("info", "demo")
