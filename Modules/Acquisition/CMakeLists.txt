@@ -25,11 +25,12 @@ vtk_module_add_module(Articulate::Acquisition
     ScannerCalibrationFit.h
     StructuredLightDecoding.h)
 vtk_module_link(Articulate::Acquisition PRIVATE nlohmann_json::nlohmann_json)
-# OpenCV's calib3d for the scanner calibration (Debian's libopencv-dev).
-# Its CMake package would pull opencv_viz's VTK targets into ours: the
-# headers and the three libraries are all the calibration needs.
+# OpenCV's calib3d and aruco for the scanner calibration (Debian's
+# libopencv-dev and libopencv-contrib-dev). Its CMake package would pull
+# opencv_viz's VTK targets into ours: the headers and these libraries are
+# all the calibration needs.
 find_path(ARTICULATE_OPENCV_INCLUDE_DIR opencv2/calib3d.hpp PATH_SUFFIXES opencv4 REQUIRED)
-foreach (library IN ITEMS calib3d imgproc core)
+foreach (library IN ITEMS aruco calib3d imgproc core)
   find_library(ARTICULATE_OPENCV_${library}_LIBRARY opencv_${library} REQUIRED)
   vtk_module_link(Articulate::Acquisition PRIVATE "${ARTICULATE_OPENCV_${library}_LIBRARY}")
 endforeach ()

@@ -2,6 +2,7 @@
 
 #include "StructuredLightDecoding.h"
 
+#include <opencv2/aruco/charuco.hpp>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
@@ -23,6 +24,43 @@ constexpr int MinimumWindowPixels = 30;
 constexpr double HomographyTolerance = 1.0;
 // The least views a calibration takes.
 constexpr std::size_t MinimumViews = 3;
+
+// A ChArUco board's markers: three quarters of a square unless set.
+constexpr double DefaultMarkerShare = 0.75;
+
+cv::Ptr<cv::aruco::Dictionary> DictionaryOf(const std::string& name)
+{
+  if (name == "ARUCO_ORIGINAL")
+  {
+    return cv::aruco::getPredefinedDictionary(cv::aruco::DICT_ARUCO_ORIGINAL);
+  }
+  // DICT_4X4_50 ... DICT_7X7_1000: four sizes of each of four bit grids, in order.
+  const int bits = name.size() > 3 && name[1] == 'X' && name[0] == name[2] ? name[0] - '0' : 0;
+  const std::string count = bits ? name.substr(name.find('_') == std::string::npos ? name.size() : name.find('_') + 1) : "";
+  const std::vector<std::string> counts{ "50", "100", "250", "1000" };
+  const auto at = std::find(counts.begin(), counts.end(), count);
+  if (bits < 4 || bits > 7 || name.compare(3, 1, "_") != 0 || at == counts.end())
+  {
+    throw std::invalid_argument("ArUco dictionary '" + name + "' is not 4X4_50 ... 7X7_1000 or ARUCO_ORIGINAL");
+  }
+  return cv::aruco::getPredefinedDictionary(
+    static_cast<cv::aruco::PREDEFINED_DICTIONARY_NAME>(4 * (bits - 4) + static_cast<int>(at - counts.begin())));
+}
+
+cv::Ptr<cv::aruco::CharucoBoard> CharucoBoardOf(const CalibrationFitOptions& o)
+{
+  const cv::Ptr<cv::aruco::Dictionary> dictionary = DictionaryOf(o.Dictionary);
+  const int markers = (o.BoardColumns + 1) * (o.BoardRows + 1) / 2;
+  if (dictionary->bytesList.rows < markers)
+  {
+    throw std::invalid_argument("ArUco dictionary " + o.Dictionary + " has " + std::to_string(dictionary->bytesList.rows) +
+      " markers; a board of " + std::to_string(o.BoardColumns) + " x " + std::to_string(o.BoardRows) +
+      " inner corners needs " + std::to_string(markers));
+  }
+  const double marker = o.MarkerSize > 0 ? o.MarkerSize : DefaultMarkerShare * o.Square;
+  return cv::aruco::CharucoBoard::create(o.BoardColumns + 1, o.BoardRows + 1, static_cast<float>(o.Square),
+    static_cast<float>(marker), dictionary);
+}
 
 std::vector<cv::Point3f> BoardPoints(const CalibrationFitOptions& o)
 {
@@ -48,14 +86,53 @@ std::vector<cv::Point2f> ToCv(const std::vector<std::array<double, 2>>& points)
 }
 } // namespace
 
-BoardView FindBoard(const std::vector<float>& texture, int width, int height, const DecodedStack& decoded,
-  const CalibrationFitOptions& o)
+void CheckCalibrationBoard(const CalibrationFitOptions& o)
 {
-  if (!decoded.HasAxis[0] || !decoded.HasAxis[1])
+  if (o.BoardColumns < 2 || o.BoardRows < 2 || !(o.Square > 0))
   {
-    throw std::runtime_error("the capture codes only one projector axis; calibration needs columns and rows");
+    throw std::invalid_argument("a board needs 2 x 2 inner corners or more and squares of some size");
   }
-  // The texture as an 8-bit image, row 0 at the top.
+  if (o.Board == CalibrationBoard::Charuco)
+  {
+    if (o.MarkerSize >= o.Square)
+    {
+      throw std::invalid_argument("ChArUco markers of " + std::to_string(o.MarkerSize) + " mm do not fit in squares of " +
+        std::to_string(o.Square) + " mm");
+    }
+    CharucoBoardOf(o);
+  }
+}
+
+std::vector<unsigned char> DrawCalibrationBoard(
+  const CalibrationFitOptions& options, double pixelsPerMillimetre, int& width, int& height)
+{
+  CheckCalibrationBoard(options);
+  width = static_cast<int>(std::lround((options.BoardColumns + 1) * options.Square * pixelsPerMillimetre));
+  height = static_cast<int>(std::lround((options.BoardRows + 1) * options.Square * pixelsPerMillimetre));
+  if (options.Board == CalibrationBoard::Charuco)
+  {
+    cv::Mat image;
+    CharucoBoardOf(options)->draw(cv::Size(width, height), image, 0, 1);
+    return std::vector<unsigned char>(image.begin<unsigned char>(), image.end<unsigned char>());
+  }
+  std::vector<unsigned char> image(static_cast<std::size_t>(width) * height);
+  for (int row = 0; row < height; ++row)
+  {
+    for (int i = 0; i < width; ++i)
+    {
+      const long long x = static_cast<long long>(std::floor(i / (options.Square * pixelsPerMillimetre)));
+      const long long y = static_cast<long long>(std::floor(row / (options.Square * pixelsPerMillimetre)));
+      image[static_cast<std::size_t>(row) * width + i] = (x + y) % 2 == 0 ? 0 : 255;
+    }
+  }
+  return image;
+}
+
+namespace
+{
+// The texture as an 8-bit image, row 0 at the top.
+cv::Mat ImageOf(const std::vector<float>& texture, int width, int height)
+{
   float high = 1.0f;
   for (float v : texture)
   {
@@ -70,19 +147,69 @@ BoardView FindBoard(const std::vector<float>& texture, int width, int height, co
       image.at<unsigned char>(row, i) = static_cast<unsigned char>(std::lround(std::min(255.0f, 255.0f * v / high)));
     }
   }
-  std::vector<cv::Point2f> corners;
-  const cv::Size board(o.BoardColumns, o.BoardRows);
-  if (!cv::findChessboardCorners(image, board, corners, cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE))
+  return image;
+}
+
+// A chessboard's inner corners, all of them in row order (ids 0, 1, ...).
+void FindChessboard(const cv::Mat& image, const CalibrationFitOptions& o, std::vector<cv::Point2f>& corners, std::vector<int>& ids)
+{
+  if (!cv::findChessboardCorners(image, cv::Size(o.BoardColumns, o.BoardRows), corners,
+        cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE))
   {
     throw std::runtime_error("no board of " + std::to_string(o.BoardColumns) + " x " + std::to_string(o.BoardRows) +
       " inner corners in the texture");
   }
   cv::cornerSubPix(image, corners, cv::Size(SubPixelRadius, SubPixelRadius), cv::Size(-1, -1),
     cv::TermCriteria(cv::TermCriteria::EPS | cv::TermCriteria::COUNT, SubPixelIterations, SubPixelEpsilon));
-  BoardView view;
-  int decodedCorners = 0;
-  for (const cv::Point2f& corner : corners)
+  ids.resize(corners.size());
+  for (std::size_t i = 0; i < ids.size(); ++i)
   {
+    ids[i] = static_cast<int>(i);
+  }
+}
+
+// A ChArUco board's corners that its markers locate, with their ids.
+void FindCharucoBoard(const cv::Mat& image, const CalibrationFitOptions& o, std::vector<cv::Point2f>& corners, std::vector<int>& ids)
+{
+  const cv::Ptr<cv::aruco::CharucoBoard> board = CharucoBoardOf(o);
+  std::vector<std::vector<cv::Point2f>> markers;
+  std::vector<int> markerIds;
+  cv::aruco::detectMarkers(image, board->dictionary, markers, markerIds);
+  const int found = markerIds.empty() ? 0
+                                      : cv::aruco::interpolateCornersCharuco(markers, markerIds, image, board, corners, ids);
+  if (found < o.MinimumCharucoCorners)
+  {
+    throw std::runtime_error("no ChArUco board of " + std::to_string(o.BoardColumns) + " x " + std::to_string(o.BoardRows) +
+      " inner corners (dictionary " + o.Dictionary + ") in the texture: " + std::to_string(markerIds.size()) +
+      " markers and " + std::to_string(std::max(found, 0)) + " corners found, " + std::to_string(o.MinimumCharucoCorners) +
+      " needed");
+  }
+}
+} // namespace
+
+BoardView FindBoard(const std::vector<float>& texture, int width, int height, const DecodedStack& decoded,
+  const CalibrationFitOptions& o)
+{
+  if (!decoded.HasAxis[0] || !decoded.HasAxis[1])
+  {
+    throw std::runtime_error("the capture codes only one projector axis; calibration needs columns and rows");
+  }
+  const cv::Mat image = ImageOf(texture, width, height);
+  std::vector<cv::Point2f> corners;
+  std::vector<int> ids;
+  const bool charuco = o.Board == CalibrationBoard::Charuco;
+  if (charuco)
+  {
+    FindCharucoBoard(image, o, corners, ids);
+  }
+  else
+  {
+    FindChessboard(image, o, corners, ids);
+  }
+  BoardView view;
+  for (std::size_t c = 0; c < corners.size(); ++c)
+  {
+    const cv::Point2f& corner = corners[c];
     // The decoded pixels around the corner and their projector points.
     std::vector<cv::Point2f> cameraPixels, projectorPixels;
     const int ci = static_cast<int>(std::lround(corner.x)), cr = static_cast<int>(std::lround(corner.y));
@@ -111,9 +238,10 @@ BoardView FindBoard(const std::vector<float>& texture, int width, int height, co
     cv::perspectiveTransform(std::vector<cv::Point2f>{ corner }, mapped, h);
     view.Camera.push_back({ corner.x, corner.y });
     view.Projector.push_back({ mapped[0].x, mapped[0].y });
-    ++decodedCorners;
+    view.Corners.push_back(ids[c]);
   }
-  if (decodedCorners != static_cast<int>(corners.size()))
+  const int decodedCorners = static_cast<int>(view.Camera.size());
+  if (charuco ? decodedCorners < o.MinimumCharucoCorners : decodedCorners != static_cast<int>(corners.size()))
   {
     throw std::runtime_error("only " + std::to_string(decodedCorners) + " of the " + std::to_string(corners.size()) +
       " corners decode (the board in a shadow, or out of the projector?)");
@@ -129,11 +257,27 @@ CalibrationFitResult FitScannerCalibration(const std::vector<BoardView>& views, 
     throw std::invalid_argument("calibration needs the board in at least " + std::to_string(MinimumViews) +
       " captures, " + std::to_string(views.size()) + " found it");
   }
-  const std::vector<cv::Point3f> board = BoardPoints(o);
-  std::vector<std::vector<cv::Point3f>> objects(views.size(), board);
+  // The board's corners: a chessboard's by row, a ChArUco board's as OpenCV places them (by id).
+  std::vector<cv::Point3f> board = BoardPoints(o);
+  if (o.Board == CalibrationBoard::Charuco)
+  {
+    board = CharucoBoardOf(o)->chessboardCorners;
+  }
+  std::vector<std::vector<cv::Point3f>> objects;
   std::vector<std::vector<cv::Point2f>> cameraPoints, projectorPoints;
   for (const BoardView& v : views)
   {
+    objects.emplace_back();
+    for (std::size_t i = 0; i < v.Camera.size(); ++i)
+    {
+      const std::size_t id = v.Corners.empty() ? i : static_cast<std::size_t>(v.Corners[i]);
+      if (id >= board.size())
+      {
+        throw std::invalid_argument(v.Name + ": corner " + std::to_string(id) + " is not one of the board's " +
+          std::to_string(board.size()));
+      }
+      objects.back().push_back(board[id]);
+    }
     cameraPoints.push_back(ToCv(v.Camera));
     projectorPoints.push_back(ToCv(v.Projector));
   }

@@ -3,6 +3,7 @@
 #include "ArticulateAlgorithmErrors.h"
 #include "ArticulateArrayNames.h"
 #include "ArticulateAtomicFile.h"
+#include "ArticulateImageFiles.h"
 #include "ScannerCalibrationFit.h"
 #include "StructuredLightDecoding.h"
 #include "vtkCommand.h"
@@ -13,6 +14,7 @@
 #include "vtkPointData.h"
 #include "vtkScannerCalibration.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 vtkStandardNewMacro(vtkScannerCalibrator);
@@ -23,8 +25,45 @@ vtkScannerCalibrator::vtkScannerCalibrator()
   this->BoardSize[0] = defaults.BoardColumns;
   this->BoardSize[1] = defaults.BoardRows;
   this->SquareSize = defaults.Square;
+  this->MarkerSize = defaults.MarkerSize;
+  this->Dictionary = defaults.Dictionary;
 }
 vtkScannerCalibrator::~vtkScannerCalibrator() = default;
+
+articulate::CalibrationFitOptions vtkScannerCalibrator::FitOptions() const
+{
+  articulate::CalibrationFitOptions options;
+  options.BoardColumns = this->BoardSize[0];
+  options.BoardRows = this->BoardSize[1];
+  options.Square = this->SquareSize;
+  options.Board = this->BoardType == CHARUCO ? articulate::CalibrationBoard::Charuco : articulate::CalibrationBoard::Chessboard;
+  options.MarkerSize = this->MarkerSize;
+  options.Dictionary = this->Dictionary;
+  return options;
+}
+
+bool vtkScannerCalibrator::WriteBoardImage(const char* fileName, double pixelsPerMillimetre)
+{
+  return articulate::RunReportingErrors(this, this->ErrorMessage, [&] {
+    if (!fileName || !*fileName || !(pixelsPerMillimetre > 0))
+    {
+      throw std::runtime_error("vtkScannerCalibrator: a board image needs a file name and pixels per millimetre above 0");
+    }
+    int width = 0, height = 0;
+    const std::vector<unsigned char> board = articulate::DrawCalibrationBoard(this->FitOptions(), pixelsPerMillimetre, width, height);
+    vtkNew<vtkImageData> image;
+    image->SetDimensions(width, height, 1);
+    image->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+    auto* pixels = static_cast<unsigned char*>(image->GetScalarPointer());
+    for (int row = 0; row < height; ++row)
+    {
+      // VTK's row 0 is the bottom.
+      std::copy_n(board.data() + static_cast<std::size_t>(height - 1 - row) * width, width,
+        pixels + static_cast<std::size_t>(row) * width);
+    }
+    articulate::WritePNGImage(image, fileName);
+  }) != 0;
+}
 
 void vtkScannerCalibrator::AddCapture(const char* folder)
 {
@@ -82,10 +121,8 @@ bool vtkScannerCalibrator::Run()
     std::vector<std::string> inputs = this->Captures;
     inputs.push_back(this->DescriptionFileName);
     CheckOutputAgainstInputs(this->OutputFileName, inputs);
-    CalibrationFitOptions options;
-    options.BoardColumns = this->BoardSize[0];
-    options.BoardRows = this->BoardSize[1];
-    options.Square = this->SquareSize;
+    const CalibrationFitOptions options = this->FitOptions();
+    CheckCalibrationBoard(options);
     std::vector<BoardView> views;
     const PatternDescription d = ReadPatternDescription(this->DescriptionFileName);
     const int projectorSize[2] = { d.ProjectorSize[0], d.ProjectorSize[1] };
@@ -162,6 +199,8 @@ void vtkScannerCalibrator::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "DescriptionFileName: " << this->DescriptionFileName << "\n";
   os << indent << "BoardSize: " << this->BoardSize[0] << " x " << this->BoardSize[1] << "\n";
   os << indent << "SquareSize: " << this->SquareSize << "\n";
+  os << indent << "BoardType: " << (this->BoardType == CHARUCO ? "charuco" : "chessboard") << " (markers "
+     << this->MarkerSize << " mm, dictionary " << this->Dictionary << ")\n";
   os << indent << "CodedAxis: " << this->CodedAxis << "\n";
   os << indent << "OutputFileName: " << this->OutputFileName << "\n";
 }

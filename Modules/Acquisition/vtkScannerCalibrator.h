@@ -1,11 +1,14 @@
 /**
  * @class   vtkScannerCalibrator
- * @brief   Makes a scanner's calibration.json from captures of a flat chessboard under its structured-light patterns.
+ * @brief   Makes a scanner's calibration.json from captures of a flat chessboard or ChArUco board under its structured-light patterns.
  *
  * Each capture (AddCapture: a folder) holds the camera images that the
- * pattern description (DescriptionFileName) lists, of a flat chessboard of
+ * pattern description (DescriptionFileName) lists, of a flat board of
  * BoardSize inner corners (columns x rows) and SquareSize mm, at a pose of its
- * own; the description must code both projector axes (Gray code and phase
+ * own: a chessboard (BoardType CHESSBOARD, every corner seen), or a ChArUco
+ * board (CHARUCO: ArUco markers of MarkerSize mm from Dictionary in its white
+ * squares, OpenCV's layout; its corners known by their markers, so that a
+ * board seen in part still counts); the description must code both projector axes (Gray code and phase
  * shifting, or any code vtkPhaseShiftReader decodes absolutely). Each capture
  * is decoded (vtkPhaseShiftReader), the board's corners are found in its
  * texture and carried into the projector by the local homography of the
@@ -30,6 +33,10 @@
 #include <vector>  // For std::vector
 
 class vtkScannerCalibration;
+namespace articulate
+{
+struct CalibrationFitOptions;
+}
 
 class ARTICULATEACQUISITION_EXPORT vtkScannerCalibrator : public vtkObject
 {
@@ -55,6 +62,24 @@ public:
   vtkGetMacro(SquareSize, double);
   ///@}
 
+  enum BoardTypes
+  {
+    CHESSBOARD = 0,
+    CHARUCO = 1
+  };
+
+  ///@{
+  /// The board's kind (default CHESSBOARD); a ChArUco board's marker side
+  /// (default 0: three quarters of the square) and ArUco dictionary (default
+  /// "4X4_250"; "4X4_50" ... "7X7_1000", "ARUCO_ORIGINAL").
+  vtkSetClampMacro(BoardType, int, CHESSBOARD, CHARUCO);
+  vtkGetMacro(BoardType, int);
+  vtkSetClampMacro(MarkerSize, double, 0.0, 1e4);
+  vtkGetMacro(MarkerSize, double);
+  vtkSetStdStringFromCharMacro(Dictionary);
+  vtkGetCharFromStdStringMacro(Dictionary);
+  ///@}
+
   ///@{
   /// The projector axis decode triangulates (vtkScannerCalibration::CODED_X, default, or CODED_Y).
   vtkSetClampMacro(CodedAxis, int, 0, 1);
@@ -69,6 +94,11 @@ public:
 
   /// Decodes, finds the boards, calibrates and writes; false with ErrorMessage.
   bool Run();
+
+  /// The board to print (BoardSize, SquareSize, BoardType and its markers) as
+  /// a PNG of `pixelsPerMillimetre` (e.g. 11.81 for 300 dpi), written
+  /// atomically; false with ErrorMessage.
+  bool WriteBoardImage(const char* fileName, double pixelsPerMillimetre);
   vtkGetCharFromStdStringMacro(ErrorMessage);
 
   ///@{
@@ -91,12 +121,18 @@ protected:
   vtkScannerCalibrator();
   ~vtkScannerCalibrator() override;
 
+  /// The kernel's options from the settings.
+  articulate::CalibrationFitOptions FitOptions() const;
+
   std::vector<std::string> Captures;
   std::string DescriptionFileName;
   std::string OutputFileName;
   // Set from CalibrationFitOptions' defaults in the constructor (written once).
   int BoardSize[2] = { 0, 0 };
   double SquareSize = 0.0;
+  int BoardType = CHESSBOARD;
+  double MarkerSize = 0.0;
+  std::string Dictionary;
   int CodedAxis = 0;
   std::string ErrorMessage;
   vtkNew<vtkScannerCalibration> Calibration;

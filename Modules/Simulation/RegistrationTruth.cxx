@@ -75,7 +75,16 @@ struct Cloud
   }
 };
 
-vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& file)
+/// Where a sequence's truth is: `truth/<id>/scans.pvd` for a corpus simulated
+/// as camera images, the scans themselves for one simulated as scans.
+std::string TruthOf(const std::string& corpus, const std::string& id)
+{
+  const std::string truth = layout::TruthScans(corpus, id);
+  return std::ifstream(truth).good() ? truth : layout::SequenceScans(corpus, id);
+}
+} // namespace
+
+vtkSmartPointer<vtkPolyData> ReadRegisteredMesh(const std::string& file)
 {
   vtkNew<vtkXMLPolyDataReader> reader;
   reader->SetFileName(file.c_str());
@@ -86,15 +95,6 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& file)
   }
   return reader->GetOutput();
 }
-
-/// Where a sequence's truth is: `truth/<id>/scans.pvd` for a corpus simulated
-/// as camera images, the scans themselves for one simulated as scans.
-std::string TruthOf(const std::string& corpus, const std::string& id)
-{
-  const std::string truth = layout::TruthScans(corpus, id);
-  return std::ifstream(truth).good() ? truth : layout::SequenceScans(corpus, id);
-}
-} // namespace
 
 struct RegistrationTruth::Internals
 {
@@ -202,7 +202,7 @@ RegistrationTruth::RegistrationTruth(const std::string& corpus)
   }
   referencePixels.Build();
   const std::vector<CollectionEntry> referenceFrames = ReadCollection(layout::RegisteredFrames(corpus, referenceId));
-  const vtkSmartPointer<vtkPolyData> referenceMesh = ReadMesh(
+  const vtkSmartPointer<vtkPolyData> referenceMesh = ReadRegisteredMesh(
     ParentFolder(layout::RegisteredFrames(corpus, referenceId)) + "/" + referenceFrames.at(referenceFrame).File);
   d.VertexRest.resize(static_cast<std::size_t>(referenceMesh->GetNumberOfPoints()));
   for (vtkIdType v = 0; v < referenceMesh->GetNumberOfPoints(); ++v)

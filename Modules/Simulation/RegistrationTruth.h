@@ -25,8 +25,15 @@
 #include <string> // For std::string
 #include <vector> // For std::vector
 
+class vtkPolyData;
+template <class T>
+class vtkSmartPointer;
+
 namespace articulate
 {
+/// A registered frame's mesh (a `.vtp` of registered/<id>/frames/); std::runtime_error when the file holds none.
+ARTICULATESIMULATION_EXPORT vtkSmartPointer<vtkPolyData> ReadRegisteredMesh(const std::string& file);
+
 class ARTICULATESIMULATION_EXPORT RegistrationTruth
 {
 public:

@@ -12,7 +12,7 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
-#include "vtkXMLPolyDataReader.h"
+#include "vtkSmartPointer.h"
 
 #include <Eigen/Core>
 
@@ -21,21 +21,6 @@
 #include <vector>
 
 vtkStandardNewMacro(vtkRegistrationAccuracy);
-
-namespace
-{
-vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& file)
-{
-  vtkNew<vtkXMLPolyDataReader> reader;
-  reader->SetFileName(file.c_str());
-  reader->Update();
-  if (reader->GetOutput()->GetNumberOfPoints() == 0)
-  {
-    throw std::runtime_error(file + ": not a registered mesh");
-  }
-  return reader->GetOutput();
-}
-} // namespace
 
 void vtkRegistrationAccuracy::SetVertexWeights(vtkDataArray* weights)
 {
@@ -85,7 +70,7 @@ bool vtkRegistrationAccuracy::Run()
       {
         const Eigen::MatrixXd expected = truth.TruePositions(id, f, vertices, this->MatchTolerance);
         const vtkSmartPointer<vtkPolyData> mesh =
-          ReadMesh(ParentFolder(framesFile) + "/" + frames[static_cast<std::size_t>(f)].File);
+          ReadRegisteredMesh(ParentFolder(framesFile) + "/" + frames[static_cast<std::size_t>(f)].File);
         for (std::size_t i = 0; i < vertices.size(); ++i)
         {
           if (!expected.row(static_cast<Eigen::Index>(i)).allFinite())

@@ -244,7 +244,7 @@ if rc == 0:
           "decode with a known point: %d of %d pixels the coded column; %r" % (sum(agree), len(agree), err))
 # A stack where nothing decodes (black images) to a .pvd names the cause.
 from vtkmodules.vtkCommonDataModel import vtkImageData
-from vtkmodules.vtkIOImage import vtkPNGWriter
+from vtkmodules.vtkIOImage import vtkPNGReader, vtkPNGWriter
 os.makedirs(os.path.join(work, "dark"), exist_ok=True)
 black = vtkImageData()
 black.SetDimensions(96, 72, 1)
@@ -265,11 +265,29 @@ for args, message in [([patterns, "--spec", "coded.json", "-o", "calib.json"],
                        "the board was found in 0 of 1 captures; calibration needs 3 or more"),
                       ([patterns, "--spec", "coded.json", "-o", "calib.json", "--board", "9"], "--board"),
                       ([patterns, "--spec", "coded.json", "-o", "calib.json", "--coded-axis", "z"], "--coded-axis 'z'"),
-                      ([patterns, "--spec", "coded.json", "-o", "coded.json"], "coded.json")]:
+                      ([patterns, "--spec", "coded.json", "-o", "coded.json"], "coded.json"),
+                      ([patterns, "--spec", "coded.json", "-o", "calib.json", "--board-type", "round"], "--board-type 'round'"),
+                      ([patterns, "--spec", "coded.json", "-o", "calib.json", "--board-type", "charuco", "--dictionary", "3X3_10"],
+                       "ArUco dictionary '3X3_10' is not 4X4_50 ... 7X7_1000 or ARUCO_ORIGINAL"),
+                      ([patterns, "--spec", "coded.json", "-o", "calib.json", "--board-type", "charuco", "--board", "20x20",
+                        "--dictionary", "4X4_50"], "ArUco dictionary 4X4_50 has 50 markers; a board of 20 x 20 inner corners needs 220"),
+                      (["--spec", "coded.json"], "calibrate needs captures, --spec and -o")]:
     rc, out, err = run("calibrate", *args)
     errors = [line for line in err.splitlines() if line.startswith("articulate: error: ")]  # (progress lines besides)
     check(rc == 1 and len(errors) == 1 and message in errors[0] and not os.path.exists(os.path.join(work, "calib.json")),
           "calibrate %s: %r" % (args, err))
+
+# The board to print: a ChArUco board's PNG at the asked resolution, its
+# squares one more than the inner corners each way (10 x 7 of 20 mm at 100
+# dpi: 787 x 551 pixels), black and white only.
+rc, out, err = run("calibrate", "--board-type", "charuco", "--draw-board", "board.png", "--dpi", "100")
+board = vtkPNGReader()
+board.SetFileName(os.path.join(work, "board.png"))
+board.Update()
+size = board.GetOutput().GetDimensions()
+values = set(board.GetOutput().GetPointData().GetScalars().GetTuple1(k) for k in range(0, size[0] * size[1], 7))
+check(rc == 0 and size[:2] == (787, 551) and values == {0.0, 255.0} and "board.png at 100 dpi" in out,
+      "calibrate --draw-board: %r %r %r %r" % (size, sorted(values)[:4], out, err))
 
 # The thresholds from the command line, in 8-bit grey levels.
 import re

@@ -31,6 +31,14 @@ def last_line(err):
     return lines[-1] if lines else ""
 
 
+def frame_of(folder, frame):
+    """Frame `frame` of a mesh series (synthesize's, export's) in FOLDER/frames."""
+    r = ioxml.vtkXMLPolyDataReader()
+    r.SetFileName(path(folder, "frames", "frame_%05d.vtp" % frame))
+    r.Update()
+    return r.GetOutput()
+
+
 for args in (["simulate", "-o", "c", "--count", "2", "--size", "160x120"], ["preprocess", "c"],
              ["register", "c", "--map", "64x64"], ["label", "c"]):
     rc, out, err = run(*args)
@@ -384,11 +392,7 @@ check(rc == 0 and rc2 == 0 and os.path.exists(path("smile", "expressions.tsv")),
       % (last_line(err), last_line(err2)))
 if rc == 0 and rc2 == 0:
     xml = xml_reader_module.vtkXMLPolyDataReader
-    def face(folder, frame):
-        r = xml()
-        r.SetFileName(path(folder, "frames", "frame_%05d.vtp" % frame))
-        r.Update()
-        return r.GetOutput()
+    face = frame_of
     worst = 0.0
     for frame, weight in ((0, 0.0), (50, 0.5), (120, 1.0)):
         p_face, q_face = face("plain", frame), face("smile", frame)
@@ -446,12 +450,7 @@ if rc == 0 and rc2 == 0:
     rows = [l.split("\t") for l in open(path("blinking", "eyes.tsv")).read().splitlines()]
     check(rows[0] == ["Kind", "Time", "X", "Y"] and [r[0] for r in rows[1:]] == ["blink", "gaze", "gaze"]
           and [float(x) for x in rows[3][1:]] == [1.0, 10.0, -5.0], "eyes.tsv: %r" % rows)
-    xml = xml_reader_module.vtkXMLPolyDataReader
-    def face_of(folder, frame):
-        r = xml()
-        r.SetFileName(path(folder, "frames", "frame_%05d.vtp" % frame))
-        r.Update()
-        return r.GetOutput()
+    face_of = frame_of
     still, shut = face_of("still-eyes", 30), face_of("blinking", 30)  # 0.3 s: 100 ms into the blink, the gaze still ahead
     worst = 0.0
     for v in range(still.GetNumberOfPoints()):
