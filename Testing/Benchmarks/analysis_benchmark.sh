@@ -33,3 +33,16 @@ echo "Analysis: articulate analyze on the Model benchmark's registered corpus (m
 "$build/bin/articulate" model "$work/model-corpus" -o "$work/model-corpus/model" --force >/dev/null 2>&1
 "$build/bin/articulate" analyze "$work/model-corpus" --force 2>/dev/null
 "$bench" codes "$work/model-corpus/analysis/visemes.tsv" | grep "^pairs"
+echo "Synthesis on a registered corpus: the 116 sentences simulated at 160x120, decoded, preprocessed, registered (64x64),"
+echo "labelled, modelled and analysed by the command line (one thread, about 13 minutes), then the leave-one-out against the"
+echo "recordings projected into the model, the registered recordings and the simulator's truth"
+registered="$work/synthesis-registered"
+if [ ! -e "$registered/analysis/visemes.tsv" ]; then
+  rm -rf "$registered"
+  for stage in "simulate -o $registered --sentences all --size 160x120" "preprocess $registered" \
+               "register $registered --map 64x64" "label $registered" "model $registered" "analyze $registered"; do
+    # shellcheck disable=SC2086
+    VTK_SMP_MAX_THREADS=1 "$build/bin/articulate" $stage >/dev/null 2>&1
+  done
+fi
+"${one[@]}" "$bench" synthesis-registered "$registered" 10
