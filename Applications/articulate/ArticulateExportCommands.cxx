@@ -78,7 +78,7 @@ void RunExport(const ExportOptions& o)
   {
     Say("[export] " + o.GLB + ": glTF 2.0, " + std::to_string(exporter->GetNumberOfTargets()) + " morph targets, " +
       std::to_string(exporter->GetNumberOfKeyframes()) + " keyframes" +
-      (exporter->GetHasEyes() ? " (the speech and expressions; the eyes' blinks and gaze are in the meshes and the video only)" : ""));
+      (exporter->GetHasEyes() ? " (the speech, expressions and blinks; the gaze is in the meshes and the video only)" : ""));
   }
   if (!o.Cues.empty())
   {

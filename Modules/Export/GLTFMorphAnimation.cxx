@@ -246,6 +246,14 @@ std::string Encode(const MorphAnimation& animation)
     {
       CheckSize(target.Normals.size(), 3 * n, "morph target " + target.Name + "'s normals");
     }
+    if (!target.Colors.empty())
+    {
+      if (animation.Colors.empty())
+      {
+        throw std::invalid_argument("morph target " + target.Name + " changes colours the mesh does not have");
+      }
+      CheckSize(target.Colors.size(), 3 * n, "morph target " + target.Name + "'s colours");
+    }
   }
   CheckSize(animation.Weights.size(), animation.Times.size() * animation.Targets.size(), "Weights");
   for (std::size_t i = 1; i < animation.Times.size(); ++i)
@@ -296,6 +304,10 @@ std::string Encode(const MorphAnimation& animation)
       if (!target.Normals.empty() && !animation.Normals.empty())
       {
         entry["NORMAL"] = buffer.Add(target.Normals, Float, "VEC3", 3, ArrayBuffer, false);
+      }
+      if (!target.Colors.empty())
+      {
+        entry["COLOR_0"] = buffer.Add(target.Colors, Float, "VEC3", 3, ArrayBuffer, false);
       }
       primitive["targets"].push_back(entry);
       names.push_back(target.Name);
@@ -439,6 +451,10 @@ MorphAnimation Decode(const std::string& bytes)
         if (targets[k].contains("NORMAL"))
         {
           target.Normals = ToFloats(ReadAccessor(document, bin, targets[k]["NORMAL"], 3));
+        }
+        if (targets[k].contains("COLOR_0"))
+        {
+          target.Colors = ToFloats(ReadAccessor(document, bin, targets[k]["COLOR_0"], 3));
         }
         animation.Targets.push_back(std::move(target));
       }

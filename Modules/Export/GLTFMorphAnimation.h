@@ -5,6 +5,8 @@
  * The plain kernel under vtkGLTFAnimationWriter and vtkGLTFAnimationReader.
  * One node, one mesh of one indexed triangle primitive (POSITION, NORMAL,
  * optional COLOR_0), its morph targets (POSITION and NORMAL displacements,
+ * and COLOR_0 changes where a target has them, which glTF 2.0 allows and
+ * three.js plays,
  * named in `mesh.extras.targetNames`, which Blender and three.js read) and
  * one animation whose LINEAR sampler drives the node's `weights`. Floats are
  * 32-bit (glTF has no doubles); indices are 16-bit when the mesh has fewer
@@ -35,6 +37,7 @@ struct ARTICULATEEXPORT_EXPORT MorphTarget
   std::string Name;
   std::vector<float> Positions; ///< 3 per vertex: displacement at weight 1
   std::vector<float> Normals;   ///< 3 per vertex (may be empty)
+  std::vector<float> Colors;    ///< 3 per vertex: COLOR_0's change at weight 1 (may be empty)
 };
 
 struct ARTICULATEEXPORT_EXPORT MorphAnimation

@@ -129,6 +129,10 @@ bool vtkAnimationExport::Run()
         glb->AddExpressionKeyframe(source->GetExpressionKeyframeName(k).c_str(), source->GetExpressionKeyframeTime(k),
           source->GetExpressionKeyframeWeight(k));
       }
+      for (int k = 0; k < source->GetNumberOfBlinks(); ++k)
+      {
+        glb->AddBlink(source->GetBlink(k));
+      }
       QuietMessages(glb);
       if (!glb->Write())
       {

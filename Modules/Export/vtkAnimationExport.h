@@ -112,7 +112,8 @@ public:
   vtkGetMacro(NumberOfCurveFrames, int);
   vtkGetMacro(HasAudio, bool);
   /// Whether the animation's eyes move (its eyes.tsv): the meshes, the video
-  /// and the curves play them; the .glb and the page (its morph targets) do not.
+  /// and the curves play its blinks and gaze; the .glb and the page its
+  /// blinks only (morph targets cannot move a texture).
   vtkGetMacro(HasEyes, bool);
   ///@}
 

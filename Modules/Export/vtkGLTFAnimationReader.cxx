@@ -178,6 +178,15 @@ int vtkGLTFAnimationReader::RequestData(vtkInformation*, vtkInformationVector**,
       colors->SetNumberOfComponents(3);
       colors->SetNumberOfTuples(static_cast<vtkIdType>(n));
       std::copy(animation.Colors.begin(), animation.Colors.end(), colors->GetPointer(0));
+      // Targets that change the colours (the eyelids) change them with their weights.
+      for (std::size_t k = 0; k < targets; ++k)
+      {
+        const std::vector<float>& change = animation.Targets[k].Colors;
+        for (std::size_t i = 0; i < change.size() && weights[k] != 0.0; ++i)
+        {
+          colors->GetPointer(0)[i] += static_cast<float>(weights[k] * change[i]);
+        }
+      }
       mesh->GetPointData()->AddArray(colors);
     }
 

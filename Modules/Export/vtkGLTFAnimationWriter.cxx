@@ -4,7 +4,9 @@
 #include "ArticulateArrayNames.h"
 #include "ArticulateAtomicFile.h"
 #include "CoefficientTrajectory.h"
+#include "ArticulateEyeSchedule.h"
 #include "ExpressionVector.h"
+#include "EyelidMotion.h"
 #include "GLTFMorphAnimation.h"
 #include "MeshNormals.h"
 #include "MorphableModel.h"
@@ -21,12 +23,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <stdexcept>
 
 vtkStandardNewMacro(vtkGLTFAnimationWriter);
 
 namespace
 {
+// A blink's lid as this many morph targets, in-betweens at even closures.
+constexpr int EyelidInBetweens = 4;
+
 /// The model's polygons as triangles (fans), wound so that the mean face's
 /// normals point towards the camera (at the origin of the camera frame).
 std::vector<std::uint32_t> FaceTriangles(vtkPolyData* model, const std::vector<float>& positions)
@@ -58,23 +64,58 @@ std::vector<std::uint32_t> FaceTriangles(vtkPolyData* model, const std::vector<f
   return triangles;
 }
 
-/// sRGB grey levels (0-255 or 0-1) to glTF's linear colours.
-std::vector<float> LinearColors(vtkDataArray* texture)
+/// A texture's grey levels (0-255, or 0-1 where it never exceeds 1) as a vector, and their scale to 0-1.
+Eigen::VectorXd GreyLevels(vtkDataArray* texture, double& scale)
+{
+  Eigen::VectorXd grey(texture ? texture->GetNumberOfTuples() : 0);
+  for (Eigen::Index v = 0; v < grey.size(); ++v)
+  {
+    grey(v) = texture->GetComponent(v, 0);
+  }
+  scale = texture && texture->GetRange(0)[1] > 1.0 ? 1.0 / 255.0 : 1.0;
+  return grey;
+}
+
+/// sRGB grey levels (times `scale`: 0-1) to glTF's linear colours.
+std::vector<float> LinearColors(const Eigen::VectorXd& grey, double scale)
 {
   std::vector<float> colors;
-  if (!texture)
+  for (Eigen::Index v = 0; v < grey.size(); ++v)
   {
-    return colors;
-  }
-  const double scale = texture->GetRange(0)[1] > 1.0 ? 1.0 / 255.0 : 1.0;
-  for (vtkIdType v = 0; v < texture->GetNumberOfTuples(); ++v)
-  {
-    const double c = std::clamp(texture->GetComponent(v, 0) * scale, 0.0, 1.0);
+    const double c = std::clamp(grey(v) * scale, 0.0, 1.0);
     // The sRGB transfer function (IEC 61966-2-1).
     const double linear = c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
     colors.insert(colors.end(), 3, static_cast<float>(linear));
   }
   return colors;
+}
+
+/// A morph target's normals: the change it makes to the mean face's.
+std::vector<float> NormalChange(const std::vector<float>& moved, const articulate::gltf::MorphAnimation& animation)
+{
+  std::vector<float> normals = articulate::VertexNormals(moved, animation.Triangles);
+  for (std::size_t i = 0; i < normals.size(); ++i)
+  {
+    normals[i] -= animation.Normals[i];
+  }
+  return normals;
+}
+
+/// Appends `columns` weights to every keyframe's row of `columnsBefore`.
+void AppendWeights(articulate::gltf::MorphAnimation& animation, std::size_t columnsBefore, std::size_t columns,
+  const std::function<float(std::size_t keyframe, std::size_t column)>& weight)
+{
+  std::vector<float> weights;
+  for (std::size_t i = 0; i < animation.Times.size(); ++i)
+  {
+    weights.insert(weights.end(), animation.Weights.begin() + i * columnsBefore,
+      animation.Weights.begin() + (i + 1) * columnsBefore);
+    for (std::size_t j = 0; j < columns; ++j)
+    {
+      weights.push_back(weight(i, j));
+    }
+  }
+  animation.Weights = std::move(weights);
 }
 
 /// The node's transform: camera frame (x right, y down, z away) in `unit`
@@ -143,7 +184,9 @@ bool vtkGLTFAnimationWriter::Write()
     animation.Positions.assign(basis.Mean.data(), basis.Mean.data() + basis.Mean.size());
     animation.Triangles = FaceTriangles(model, animation.Positions);
     animation.Normals = VertexNormals(animation.Positions, animation.Triangles);
-    animation.Colors = LinearColors(model->GetPointData()->GetArray(names::MeanTexture));
+    double greyScale = 1.0;
+    const Eigen::VectorXd meanTexture = GreyLevels(model->GetPointData()->GetArray(names::MeanTexture), greyScale);
+    animation.Colors = LinearColors(meanTexture, greyScale);
     animation.Matrix = CameraToGLTF(animation.Positions, this->UnitScale);
 
     // Target k is one standard deviation of component k: weights a_k / sigma_k.
@@ -160,12 +203,7 @@ bool vtkGLTFAnimationWriter::Write()
       const Eigen::VectorXd displacement = sigma[k] * basis.Components.col(k);
       target.Positions.assign(displacement.data(), displacement.data() + displacement.size());
       const Eigen::VectorXd shape = basis.Mean + displacement;
-      const std::vector<float> moved(shape.data(), shape.data() + shape.size());
-      target.Normals = VertexNormals(moved, animation.Triangles);
-      for (std::size_t i = 0; i < target.Normals.size(); ++i)
-      {
-        target.Normals[i] -= animation.Normals[i];
-      }
+      target.Normals = NormalChange(std::vector<float>(shape.data(), shape.data() + shape.size()), animation);
       animation.Targets.push_back(std::move(target));
     }
 
@@ -223,11 +261,7 @@ bool vtkGLTFAnimationWriter::Write()
           moved[3 * v + c] += target.Positions.back();
         }
       }
-      target.Normals = VertexNormals(moved, animation.Triangles);
-      for (std::size_t i = 0; i < target.Normals.size(); ++i)
-      {
-        target.Normals[i] -= animation.Normals[i];
-      }
+      target.Normals = NormalChange(moved, animation);
       animation.Targets.push_back(std::move(target));
       expressionNames.push_back(expression.first);
     }
@@ -237,18 +271,68 @@ bool vtkGLTFAnimationWriter::Write()
       {
         throw std::runtime_error(this->FileName + ": expression keyframes need a trajectory (input 1) to play on");
       }
-      std::vector<float> weights;
-      const std::size_t rows = animation.Times.size();
-      for (std::size_t i = 0; i < rows; ++i)
+      std::vector<const std::vector<std::pair<double, double>>*> curves;
+      for (const auto& expression : this->Expressions)
       {
-        weights.insert(weights.end(), animation.Weights.begin() + i * components,
-          animation.Weights.begin() + (i + 1) * components);
-        for (const auto& expression : this->Expressions)
-        {
-          weights.push_back(static_cast<float>(KeyframeWeight(expression.second, animation.Times[i] + timeOrigin)));
-        }
+        curves.push_back(&expression.second);
       }
-      animation.Weights = std::move(weights);
+      AppendWeights(animation, components, curves.size(), [&](std::size_t i, std::size_t j) {
+        return static_cast<float>(KeyframeWeight(*curves[j], animation.Times[i] + timeOrigin));
+      });
+    }
+
+    // The blinks (thesis 12.2): the model's eyelid motion at EyelidInBetweens
+    // closures, each target the change from the closure before (positions
+    // and colours), weighted by where the blink's closure lies between them:
+    // exact at those closures, linear between.
+    if (!this->Blinks.empty())
+    {
+      const EyelidMotion motion = EyelidMotionOf(model);
+      if (motion.IsEmpty())
+      {
+        throw std::runtime_error("the model has no eyelid motion to blink with (its corpus recorded no blink)");
+      }
+      if (animation.Times.empty())
+      {
+        throw std::runtime_error(this->FileName + ": blinks need a trajectory (input 1) to play on");
+      }
+      const EyeAnimator eyes(motion, basis.Mean);
+      Eigen::VectorXd before = Eigen::VectorXd::Zero(basis.Mean.size());
+      std::vector<float> beforeColors = animation.Colors;
+      for (int j = 1; j <= EyelidInBetweens; ++j)
+      {
+        Eigen::VectorXd lid = Eigen::VectorXd::Zero(basis.Mean.size()), texture = meanTexture;
+        eyes.Apply({ static_cast<double>(j) / EyelidInBetweens, 0.0, 0.0 }, lid, texture);
+        gltf::MorphTarget target;
+        target.Name = "Eyelid_" + std::to_string(j);
+        const Eigen::VectorXd change = lid - before;
+        target.Positions.assign(change.data(), change.data() + change.size());
+        const Eigen::VectorXd shape = basis.Mean + lid, shapeBefore = basis.Mean + before;
+        target.Normals = NormalChange(std::vector<float>(shape.data(), shape.data() + shape.size()), animation);
+        const std::vector<float> normalsBefore =
+          NormalChange(std::vector<float>(shapeBefore.data(), shapeBefore.data() + shapeBefore.size()), animation);
+        const std::vector<float> colors = LinearColors(texture, greyScale);
+        for (std::size_t i = 0; i < target.Normals.size(); ++i)
+        {
+          target.Normals[i] -= normalsBefore[i];
+        }
+        if (!colors.empty())
+        {
+          target.Colors.resize(colors.size());
+          for (std::size_t i = 0; i < colors.size(); ++i)
+          {
+            target.Colors[i] = colors[i] - beforeColors[i];
+          }
+        }
+        animation.Targets.push_back(std::move(target));
+        before = lid;
+        beforeColors = colors;
+      }
+      const std::size_t columns = animation.Targets.size() - EyelidInBetweens;
+      AppendWeights(animation, columns, EyelidInBetweens, [&](std::size_t i, std::size_t j) {
+        const double closure = EyelidClosureAt(animation.Times[i] + timeOrigin, this->Blinks);
+        return static_cast<float>(std::clamp(closure * EyelidInBetweens - static_cast<double>(j), 0.0, 1.0));
+      });
     }
 
     nlohmann::json extras;
@@ -261,6 +345,11 @@ bool vtkGLTFAnimationWriter::Write()
     if (!expressionNames.empty())
     {
       extras["articulate"]["expressions"] = expressionNames;
+    }
+    if (!this->Blinks.empty())
+    {
+      extras["articulate"]["eyelids"] = EyelidInBetweens;
+      extras["articulate"]["blinks"] = this->Blinks;
     }
     animation.ExtrasJSON = extras.dump();
     WriteFileAtomically(this->FileName, gltf::Encode(animation));
@@ -278,6 +367,18 @@ void vtkGLTFAnimationWriter::AddExpressionKeyframe(const char* expression, doubl
 void vtkGLTFAnimationWriter::RemoveAllExpressionKeyframes()
 {
   this->Expressions.clear();
+  this->Modified();
+}
+
+void vtkGLTFAnimationWriter::AddBlink(double start)
+{
+  this->Blinks.push_back(start);
+  this->Modified();
+}
+
+void vtkGLTFAnimationWriter::RemoveAllBlinks()
+{
+  this->Blinks.clear();
   this->Modified();
 }
 

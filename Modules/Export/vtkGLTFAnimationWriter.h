@@ -35,6 +35,14 @@
  * trajectory's times (KeyframeWeight: linear between keys, held outside
  * them); `extras.articulate.expressions` lists their names.
  *
+ * Blinks (AddBlink, as `synthesize` writes them to eyes.tsv: thesis 12.2)
+ * add the model's eyelid motion (vtkEyelidMotion) as 4 morph targets
+ * `Eyelid_1`...`Eyelid_4`, the lid at closures 1/4, 1/2, 3/4 and 1, each the
+ * change from the one before in positions, normals and colours (COLOR_0
+ * morph targets, which three.js plays), weighted so that the face is exact
+ * at those closures and linear between; `extras.articulate.eyelids` and
+ * `blinks` say so. The gaze (a texture displacement) is not in the file.
+ *
  * The file appears whole or not at all. Write() returns false with
  * ErrorMessage on a model or table that does not fit.
  */
@@ -96,6 +104,12 @@ public:
   void RemoveAllExpressionKeyframes();
   ///@}
 
+  ///@{
+  /// Blinks starting at these times (seconds on the trajectory's clock); the model must hold an eyelid motion.
+  void AddBlink(double start);
+  void RemoveAllBlinks();
+  ///@}
+
   /// Writes the file; false with ErrorMessage.
   bool Write();
   vtkGetCharFromStdStringMacro(ErrorMessage);
@@ -112,6 +126,7 @@ protected:
 
   std::string FileName;
   std::map<std::string, std::vector<std::pair<double, double>>> Expressions;
+  std::vector<double> Blinks;
   int NumberOfComponents = 0;
   std::string SequenceId;
   double Duration = 0.0;

@@ -101,6 +101,7 @@ bool vtkAnimationSource::Resolve()
     this->AudioFile.clear();
     this->ExpressionsFile.clear();
     this->EyesFile.clear();
+    this->Blinks.clear();
     this->Keyframes.clear();
     this->Segments = nullptr;
     if (Exists(layout::AnimationTrajectory(source)))
@@ -205,6 +206,7 @@ bool vtkAnimationSource::Resolve()
     {
       // The eyes the synthesis moved (vtkUtteranceSynthesis).
       const EyeKeyframes eyes = ReadEyeKeyframes(this->EyesFile);
+      this->Blinks = eyes.Blinks;
       for (const double b : eyes.Blinks)
       {
         this->Faces->AddBlink(b);

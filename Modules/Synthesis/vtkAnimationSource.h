@@ -124,6 +124,14 @@ public:
   double GetExpressionKeyframeWeight(int i) const { return this->Keyframes.at(static_cast<std::size_t>(i)).Weight; }
   ///@}
 
+  ///@{
+  /// After Resolve: the blinks the animation holds (its eyes.tsv), on the
+  /// coefficient table's clock; the faces play them and its gaze,
+  /// vtkAnimationExport passes the blinks to the .glb.
+  int GetNumberOfBlinks() const { return static_cast<int>(this->Blinks.size()); }
+  double GetBlink(int i) const { return this->Blinks.at(static_cast<std::size_t>(i)); }
+  ///@}
+
   /// The list of files Resolve read, to check outputs against (empty ones left out).
   std::string GetInputs(int i) const;
   int GetNumberOfInputs() const;
@@ -146,6 +154,7 @@ protected:
   std::string AudioFile;
   std::string ExpressionsFile; ///< an animation's expression keyframes, where it has any
   std::string EyesFile;        ///< an animation's blinks and gaze (eyes.tsv), where its eyes move
+  std::vector<double> Blinks;  ///< its blinks' starts
   struct ExpressionKeyframe
   {
     std::string Name;

@@ -464,6 +464,40 @@ if rc == 0 and rc2 == 0:
     gap = max(max(abs(a - b) for a, b in zip(played.GetPoint(v), shut.GetPoint(v)))
               for v in range(shut.GetNumberOfPoints())) if played.GetNumberOfPoints() else 1e9
     check(gap < 1e-4, "export plays the blink: %g %s" % (gap, last_line(err)))
+    # The .glb carries the blink: at 0.3 s (shut, an in-between's closure)
+    # its face is the synthesis's, its colours changed over the opening only.
+    rc, out, err = run("export", "blinking", "--model", "c/model", "--glb", "blinking.glb")
+    glb = articulate.vtkGLTFAnimationReader()
+    glb.SetFileName(path("blinking.glb"))
+    glb.UpdateInformation()
+    import vtkmodules.vtkCommonExecutionModel as em
+    steps = glb.GetOutputInformation(0).Get(em.vtkStreamingDemandDrivenPipeline.TIME_STEPS()) if rc == 0 else None
+    worst, changed, elsewhere = 1e9, 0, 0
+    if steps:
+        glb.UpdateTimeStep(steps[0])
+        open_colors = [glb.GetOutput().GetPointData().GetArray("COLOR_0").GetTuple3(v)[0] for v in range(shut.GetNumberOfPoints())]
+        glb.UpdateTimeStep(steps[30])
+        mesh = glb.GetOutput()
+        worst = max(max(abs(a - b) for a, b in zip(mesh.GetPoint(v), shut.GetPoint(v))) for v in range(shut.GetNumberOfPoints()))
+        colors = mesh.GetPointData().GetArray("COLOR_0")
+        inside = set(opening)
+        for v in range(shut.GetNumberOfPoints()):
+            moved = abs(colors.GetTuple3(v)[0] - open_colors[v]) > 1e-3
+            changed += moved and v in inside
+            elsewhere += moved and v not in inside
+    check(rc == 0 and worst < 1e-3 and changed > 0.5 * len(opening) and elsewhere == 0
+          and glb.GetOutputDataObject(1).GetColumnByName("Eyelid_4") is not None,
+          "the .glb's blink: %g mm from the synthesis at 0.3 s, colours changed at %d of the opening's %d vertices and %d "
+          "others; %s" % (worst, changed, len(opening), elsewhere, last_line(err)))
+    # Its COLOR_0 morph targets are valid glTF 2.0 (the Khronos validator, where setup.sh installed it).
+    modules = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[1]))), "npm", "node_modules")
+    validator = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "Utilities", "gltf", "validate.js")
+    if shutil.which("node") and os.path.isdir(os.path.join(modules, "gltf-validator")) and os.path.exists(validator):
+        p = subprocess.run(["node", validator, modules, path("blinking.glb")], capture_output=True, text=True)
+        check(p.returncode == 0 and "0 errors, 0 warnings" in p.stdout, "the blinking .glb against the glTF validator: %r %r"
+              % (p.stdout[-300:], p.stderr[-300:]))
+    else:
+        print("the glTF validator is not installed: the blinking .glb is not validated")
 # A model whose corpus recorded no blink: the arrays taken away.
 os.makedirs(path("no-blink"), exist_ok=True)
 for f in os.listdir(path("c", "model")):
