@@ -6,6 +6,7 @@ vtk_add_test_cxx(ArticulateCoreCxxTests tests
   TestPhonemeSegmentMalformed.cxx
   TestCorpusManifest.cxx
   TestCoreHelpers.cxx
+  TestEyeSchedule.cxx
   TestCorpusLock.cxx
   TestOutputFolders.cxx
   TestPNGImages.cxx)
