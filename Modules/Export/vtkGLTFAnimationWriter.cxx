@@ -244,12 +244,7 @@ bool vtkGLTFAnimationWriter::Write()
     const std::size_t components = animation.Targets.size();
     for (const auto& expression : this->Expressions)
     {
-      vtkDataArray* field = model->GetPointData()->GetArray(ExpressionArrayName(expression.first).c_str());
-      if (!field || field->GetNumberOfComponents() != 3)
-      {
-        throw std::runtime_error("the model has no expression '" + expression.first + "' (its " +
-          ExpressionArrayName(expression.first) + " array)");
-      }
+      vtkDataArray* field = ExpressionField(model, expression.first);
       gltf::MorphTarget target;
       target.Name = ExpressionArrayName(expression.first);
       std::vector<float> moved = animation.Positions;

@@ -52,6 +52,8 @@
 #include "ArticulateExportModule.h" // For export macro
 #include "vtkAlgorithm.h"
 
+#include "ExpressionVector.h" // For articulate::ExpressionCurves
+
 #include <map>     // For std::map
 #include <string>  // For std::string
 #include <utility> // For std::pair
@@ -125,7 +127,7 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
 
   std::string FileName;
-  std::map<std::string, std::vector<std::pair<double, double>>> Expressions;
+  articulate::ExpressionCurves Expressions;
   std::vector<double> Blinks;
   int NumberOfComponents = 0;
   std::string SequenceId;

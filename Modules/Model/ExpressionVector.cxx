@@ -1,5 +1,9 @@
 #include "ExpressionVector.h"
 
+#include "vtkDataArray.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -63,5 +67,26 @@ double KeyframeWeight(const std::vector<std::pair<double, double>>& keyframes, d
 std::string ExpressionArrayName(const std::string& name)
 {
   return "Expression_" + name;
+}
+
+vtkDataArray* ExpressionField(vtkPolyData* model, const std::string& name)
+{
+  vtkDataArray* field = model ? model->GetPointData()->GetArray(ExpressionArrayName(name).c_str()) : nullptr;
+  if (field && field->GetNumberOfComponents() == 3)
+  {
+    return field;
+  }
+  const std::string prefix = ExpressionArrayName("");
+  std::string names;
+  for (int i = 0; model && i < model->GetPointData()->GetNumberOfArrays(); ++i)
+  {
+    const char* array = model->GetPointData()->GetArrayName(i);
+    if (array && std::string(array).rfind(prefix, 0) == 0)
+    {
+      names += (names.empty() ? "" : ", ") + std::string(array).substr(prefix.size());
+    }
+  }
+  throw std::runtime_error("the model has no expression '" + name + "' (it has " + (names.empty() ? "none" : names) +
+    "; articulate simulate --expressions records them)");
 }
 } // namespace articulate

@@ -17,8 +17,13 @@
 #include "ArticulateModelModule.h" // For export macro
 #include "WeightedPCA.h"
 
+#include <map>    // For std::map
 #include <string> // For std::string
+#include <utility> // For std::pair
 #include <vector> // For std::vector
+
+class vtkDataArray;
+class vtkPolyData;
 
 namespace articulate
 {
@@ -40,6 +45,19 @@ ARTICULATEMODEL_EXPORT double KeyframeWeight(const std::vector<std::pair<double,
 
 /// The model's point array of an expression: `Expression_<name>`.
 ARTICULATEMODEL_EXPORT std::string ExpressionArrayName(const std::string& name);
+
+/// Expression keyframes by name, (time, weight) each: what
+/// vtkModelReconstruction, vtkGLTFAnimationWriter and `synthesize
+/// --expression` key.
+using ExpressionCurves = std::map<std::string, std::vector<std::pair<double, double>>>;
+
+/**
+ * The model's vector of expression `name` (its 3-component
+ * `Expression_<name>` array). Throws std::runtime_error "the model has no
+ * expression 'NAME' (it has A, B; articulate simulate --expressions records
+ * them)" where it has none.
+ */
+ARTICULATEMODEL_EXPORT vtkDataArray* ExpressionField(vtkPolyData* model, const std::string& name);
 } // namespace articulate
 
 #endif

@@ -104,12 +104,7 @@ int vtkModelReconstruction::RequestData(vtkInformation*, vtkInformationVector** 
     Eigen::VectorXd shape = basis.Reconstruct(a.head(k));
     for (const auto& expression : this->Expressions)
     {
-      vtkDataArray* field = model->GetPointData()->GetArray(ExpressionArrayName(expression.first).c_str());
-      if (!field || field->GetNumberOfComponents() != 3)
-      {
-        throw std::runtime_error("the model has no expression '" + expression.first + "' (its " +
-          ExpressionArrayName(expression.first) + " array)");
-      }
+      vtkDataArray* field = ExpressionField(model, expression.first);
       const double w = KeyframeWeight(expression.second, this->Times[index]);
       for (vtkIdType v = 0; v < model->GetNumberOfPoints(); ++v)
       {

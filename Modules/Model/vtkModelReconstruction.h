@@ -26,6 +26,7 @@
 #include "vtkPolyDataAlgorithm.h"
 
 #include "ArticulateEyeSchedule.h" // For articulate::GazeKeyframe
+#include "ExpressionVector.h"      // For articulate::ExpressionCurves
 
 #include <map>    // For std::map
 #include <memory> // For std::shared_ptr
@@ -84,7 +85,7 @@ protected:
   std::string SequenceId;
   std::string ErrorMessage;
   std::vector<vtkIdType> Rows;
-  std::map<std::string, std::vector<std::pair<double, double>>> Expressions;
+  articulate::ExpressionCurves Expressions;
   std::vector<double> Times;
   std::vector<double> Blinks;
   std::vector<articulate::GazeKeyframe> Gaze;

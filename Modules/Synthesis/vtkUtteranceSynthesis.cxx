@@ -60,21 +60,6 @@ void Check(const char* message)
   }
 }
 
-// "it has NAME, NAME" of a model's expression vectors, or "it has none".
-std::string ExpressionNamesOf(vtkPolyData* model)
-{
-  const std::string prefix = articulate::ExpressionArrayName("");
-  std::string names;
-  for (int i = 0; i < model->GetPointData()->GetNumberOfArrays(); ++i)
-  {
-    const char* name = model->GetPointData()->GetArrayName(i);
-    if (name && std::string(name).rfind(prefix, 0) == 0)
-    {
-      names += (names.empty() ? "" : ", ") + std::string(name).substr(prefix.size());
-    }
-  }
-  return "it has " + (names.empty() ? std::string("none") : names);
-}
 } // namespace
 
 void vtkUtteranceSynthesis::CheckInputs(const std::string& modelFolder, const std::string& analysisFolder)
@@ -151,11 +136,7 @@ void vtkUtteranceSynthesis::CheckKeyframes(vtkMorphableModelReader* model)
     {
       throw std::runtime_error("the keyframe of expression '" + k.Expression + "' is not a finite time and weight");
     }
-    if (!model->GetOutput()->GetPointData()->GetArray(articulate::ExpressionArrayName(k.Expression).c_str()))
-    {
-      throw std::runtime_error("the model has no expression '" + k.Expression + "' (" +
-        ExpressionNamesOf(model->GetOutput()) + "; articulate simulate --expressions records them)");
-    }
+    articulate::ExpressionField(model->GetOutput(), k.Expression);
   }
 }
 
