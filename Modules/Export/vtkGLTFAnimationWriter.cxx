@@ -294,6 +294,7 @@ bool vtkGLTFAnimationWriter::Write()
       const EyeAnimator eyes(motion, basis.Mean);
       Eigen::VectorXd before = Eigen::VectorXd::Zero(basis.Mean.size());
       std::vector<float> beforeColors = animation.Colors;
+      std::vector<float> beforeNormals(animation.Normals.size(), 0.0f); // the change at the closure before
       for (int j = 1; j <= EyelidInBetweens; ++j)
       {
         Eigen::VectorXd lid = Eigen::VectorXd::Zero(basis.Mean.size()), texture = meanTexture;
@@ -302,14 +303,13 @@ bool vtkGLTFAnimationWriter::Write()
         target.Name = "Eyelid_" + std::to_string(j);
         const Eigen::VectorXd change = lid - before;
         target.Positions.assign(change.data(), change.data() + change.size());
-        const Eigen::VectorXd shape = basis.Mean + lid, shapeBefore = basis.Mean + before;
-        target.Normals = NormalChange(std::vector<float>(shape.data(), shape.data() + shape.size()), animation);
-        const std::vector<float> normalsBefore =
-          NormalChange(std::vector<float>(shapeBefore.data(), shapeBefore.data() + shapeBefore.size()), animation);
+        const Eigen::VectorXd shape = basis.Mean + lid;
+        const std::vector<float> normals = NormalChange(std::vector<float>(shape.data(), shape.data() + shape.size()), animation);
         const std::vector<float> colors = LinearColors(texture, greyScale);
-        for (std::size_t i = 0; i < target.Normals.size(); ++i)
+        target.Normals.resize(normals.size());
+        for (std::size_t i = 0; i < normals.size(); ++i)
         {
-          target.Normals[i] -= normalsBefore[i];
+          target.Normals[i] = normals[i] - beforeNormals[i];
         }
         if (!colors.empty())
         {
@@ -322,6 +322,7 @@ bool vtkGLTFAnimationWriter::Write()
         animation.Targets.push_back(std::move(target));
         before = lid;
         beforeColors = colors;
+        beforeNormals = normals;
       }
       const std::size_t columns = animation.Targets.size() - EyelidInBetweens;
       AppendWeights(animation, columns, EyelidInBetweens, [&](std::size_t i, std::size_t j) {

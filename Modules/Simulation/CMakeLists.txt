@@ -33,7 +33,7 @@ vtk_module_add_module(Articulate::Simulation
     FaceShape.cxx
     MeshRasterizer.cxx
     ParametricHead.cxx
-    RegistrationTruth.cxx
+    RegisteredVertexTruth.cxx
     TruthLipReference.cxx
     VirtualScanner.cxx
     "${articulation_targets_source}"
@@ -45,9 +45,9 @@ vtk_module_add_module(Articulate::Simulation
     FaceShape.h
     MeshRasterizer.h
     ParametricHead.h
-    RegistrationTruth.h
+    RegisteredVertexTruth.h
     TruthLipReference.h
     VirtualScanner.h)
 vtk_module_include(Articulate::Simulation PRIVATE "${CMAKE_CURRENT_BINARY_DIR}")
-# Public: RegistrationTruth.h gives Eigen matrices.
+# Public: RegisteredVertexTruth.h gives Eigen matrices.
 vtk_module_link(Articulate::Simulation PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)

@@ -1,6 +1,6 @@
 #include "TruthLipReference.h"
 
-#include "RegistrationTruth.h"
+#include "RegisteredVertexTruth.h"
 
 #include <memory>
 
@@ -8,7 +8,7 @@ namespace articulate
 {
 synthesis::LipReference TruthLipReference(const std::string& corpus)
 {
-  auto truth = std::make_shared<RegistrationTruth>(corpus);
+  auto truth = std::make_shared<RegisteredVertexTruth>(corpus);
   return [truth](const synthesis::FrameRow& frame, const std::vector<Eigen::Index>& lips) -> Eigen::MatrixXd {
     if (frame.Frame >= truth->GetNumberOfFrames(frame.Sequence))
     {

@@ -3,7 +3,7 @@
  * @brief The simulator's truth as the reference of the synthesis evaluation (SynthesisEvaluation.h).
  *
  * A held-out frame's lip vertices where the truth puts them
- * (RegistrationTruth.h): what a synthesis from a simulated corpus should
+ * (RegisteredVertexTruth.h): what a synthesis from a simulated corpus should
  * give, registration and model errors included. Not wrapped: a plain C++
  * helper of Simulation, for the demo and the Synthesis benchmark.
  */
@@ -17,7 +17,7 @@
 
 namespace articulate
 {
-/// The truth of a simulated, registered corpus; RegistrationTruth's errors when it has none.
+/// The truth of a simulated, registered corpus; RegisteredVertexTruth's errors when it has none.
 ARTICULATESIMULATION_EXPORT synthesis::LipReference TruthLipReference(const std::string& corpus);
 } // namespace articulate
 

@@ -1,6 +1,6 @@
 #include "vtkRegistrationAccuracy.h"
 
-#include "RegistrationTruth.h"
+#include "RegisteredVertexTruth.h"
 
 #include "ArticulateAlgorithmErrors.h"
 #include "ArticulateArrayNames.h"
@@ -32,7 +32,7 @@ bool vtkRegistrationAccuracy::Run()
 {
   return articulate::RunReportingErrors(this, this->ErrorMessage, [this] {
     using namespace articulate;
-    RegistrationTruth truth(this->Corpus);
+    RegisteredVertexTruth truth(this->Corpus);
     std::vector<long long> vertices;
     for (long long v = 0; v < truth.GetNumberOfVertices(); ++v)
     {

@@ -82,6 +82,15 @@ check("Stages run: Core, Simulation (simulate), Acquisition (decode), Preprocess
       and "[model] eyelid motion from 2 recorded blinks" in out and "[synthesize] the eyes (thesis 12.2)" in out
       and os.path.exists(os.path.join(work, "demo", "registered", "short-02", "frames.pvd")),
       "demo says what it ran: %r" % out)
+# The three references of the demo's leave-one-out: the truth (Simulation's
+# RegisteredVertexTruth, through TruthLipReference) sees the lips in the same
+# frames as the registered recordings, and puts them elsewhere.
+import re
+lve = {m.group(1): (int(m.group(2)), float(m.group(3))) for m in
+       re.finditer(r"leave-one-sentence-out against (.+?) \(2 sentences, (\d+) frames.*?LVE triphone ([0-9.]+) mm", out)}
+check(len(lve) == 3 and len({v[0] for v in lve.values()}) == 1 and list(lve.values())[0][0] > 100
+      and lve.get("the simulator's truth", (0, 0))[1] != lve.get("the registered recordings", (0, 0))[1]
+      and all(0 < v[1] < 100 for v in lve.values()), "the demo's three references: %r" % lve)
 rc, out, err = run("info", "demo")
 check(rc == 0 and "corpus 'simulated' (simulated): 2 sequences" in out and "calibrated" in out and not err,
       "info: %r %r" % (out, err))

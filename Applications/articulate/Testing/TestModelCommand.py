@@ -31,6 +31,13 @@ def last_line(err):
     return lines[-1] if lines else ""
 
 
+def largest_gap(a, b, step=1):
+    """The largest coordinate difference of two meshes' vertices (every step-th), 1e9 for an empty one."""
+    if not a.GetNumberOfPoints() or not b.GetNumberOfPoints():
+        return 1e9
+    return max(max(abs(p - q) for p, q in zip(a.GetPoint(v), b.GetPoint(v))) for v in range(0, b.GetNumberOfPoints(), step))
+
+
 def frame_of(folder, frame):
     """Frame `frame` of a mesh series (synthesize's, export's) in FOLDER/frames."""
     r = ioxml.vtkXMLPolyDataReader()
@@ -405,8 +412,7 @@ if rc == 0 and rc2 == 0:
     played.SetFileName(path("smile-meshes", "frames", "frame_00050.vtp"))
     played.Update()
     q_face = face("smile", 50)
-    gap = max(max(abs(a - b) for a, b in zip(played.GetOutput().GetPoint(v), q_face.GetPoint(v)))
-              for v in range(0, q_face.GetNumberOfPoints(), 7)) if rc == 0 and played.GetOutput().GetNumberOfPoints() else 1e9
+    gap = largest_gap(played.GetOutput(), q_face, 7) if rc == 0 else 1e9
     check(gap < 1e-4, "export plays the keyed expression: %g %s" % (gap, last_line(err)))
     # The .glb carries it too: a target Expression_happiness after the
     # components, its weight keyed; the file's face at a frame is the
@@ -461,8 +467,7 @@ if rc == 0 and rc2 == 0:
           "changes the texture of %d of the opening's %d vertices" % (worst, moved, len(opening)))
     rc, out, err = run("export", "blinking", "--model", "c/model", "--meshes", "blinking-meshes")
     played = face_of("blinking-meshes", 30) if rc == 0 else dm.vtkPolyData()
-    gap = max(max(abs(a - b) for a, b in zip(played.GetPoint(v), shut.GetPoint(v)))
-              for v in range(shut.GetNumberOfPoints())) if played.GetNumberOfPoints() else 1e9
+    gap = largest_gap(played, shut)
     check(gap < 1e-4, "export plays the blink: %g %s" % (gap, last_line(err)))
     # The .glb carries the blink: at 0.3 s (shut, an in-between's closure)
     # its face is the synthesis's, its colours changed over the opening only.
@@ -478,7 +483,7 @@ if rc == 0 and rc2 == 0:
         open_colors = [glb.GetOutput().GetPointData().GetArray("COLOR_0").GetTuple3(v)[0] for v in range(shut.GetNumberOfPoints())]
         glb.UpdateTimeStep(steps[30])
         mesh = glb.GetOutput()
-        worst = max(max(abs(a - b) for a, b in zip(mesh.GetPoint(v), shut.GetPoint(v))) for v in range(shut.GetNumberOfPoints()))
+        worst = largest_gap(mesh, shut)
         colors = mesh.GetPointData().GetArray("COLOR_0")
         inside = set(opening)
         for v in range(shut.GetNumberOfPoints()):

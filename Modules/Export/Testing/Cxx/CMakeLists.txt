@@ -20,7 +20,7 @@ if (ARTICULATE_NODE AND EXISTS "${ARTICULATE_NODE_MODULES}/gltf-validator")
   add_test(NAME Export-GLTFValidator
     COMMAND "${ARTICULATE_NODE}" "${CMAKE_SOURCE_DIR}/Utilities/gltf/validate.js" "${ARTICULATE_NODE_MODULES}"
       "${CMAKE_CURRENT_BINARY_DIR}/TestGLTFAnimation.glb" "${CMAKE_CURRENT_BINARY_DIR}/TestGLTFModelOnly.glb"
-      "${CMAKE_CURRENT_BINARY_DIR}/TestGLTFLarge.glb")
+      "${CMAKE_CURRENT_BINARY_DIR}/TestGLTFLarge.glb" "${CMAKE_CURRENT_BINARY_DIR}/TestGLTFAnimation-blink.glb")
   set_tests_properties(Export-GLTFValidator PROPERTIES DEPENDS Articulate::ExportCxx-TestGLTFAnimation
     FIXTURES_REQUIRED ExportGLTFFiles)
   set_tests_properties(Articulate::ExportCxx-TestGLTFAnimation PROPERTIES FIXTURES_SETUP ExportGLTFFiles)

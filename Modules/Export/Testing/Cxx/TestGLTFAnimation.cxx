@@ -12,10 +12,12 @@
 #include "ArticulateArrayNames.h"
 #include "ArticulateTestCheck.h"
 #include "ExpressionVector.h"
+#include "EyelidMotion.h"
 #include "GLTFMorphAnimation.h"
 #include "MorphableModel.h"
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
+#include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkGLTFAnimationReader.h"
 #include "vtkGLTFAnimationWriter.h"
@@ -32,6 +34,7 @@
 #include <Eigen/QR>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -245,6 +248,87 @@ int TestGLTFAnimation(int, char*[])
     articulate::QuietMessages(unknown);
     ARTICULATE_CHECK(failures, !unknown->Write() && std::string(unknown->GetErrorMessage()).find("no expression 'anger'") != std::string::npos,
       "an expression the model lacks: " << unknown->GetErrorMessage());
+  }
+
+  // Blinks (thesis 12.2): the model's eyelid motion as in-between targets
+  // with colour changes. Shut (closure 1, an in-between), the face is Eq.
+  // 8.15's plus the lid's displacement and the opening's colour that of the
+  // shut lid's texture; before and after the blink, the plain face.
+  {
+    vtkNew<vtkPolyData> eyed;
+    eyed->ShallowCopy(model);
+    const vtkIdType n = model->GetNumberOfPoints();
+    vtkNew<vtkDoubleArray> grey;
+    grey->SetName(articulate::names::MeanTexture);
+    grey->SetNumberOfTuples(n);
+    grey->Fill(100.0);
+    eyed->GetPointData()->AddArray(grey);
+    articulate::EyelidMotion lids;
+    lids.Displacement = Eigen::VectorXd::Zero(3 * n);
+    lids.TextureChange = Eigen::VectorXd::Zero(n);
+    lids.Order = Eigen::VectorXd::Constant(n, -1.0);
+    lids.Blinks = 1;
+    std::vector<bool> inOpening(static_cast<std::size_t>(n), false);
+    for (vtkIdType v = 0; v < n; ++v)
+    {
+      double p[3];
+      model->GetPoint(v, p);
+      // Two eyes, 30 mm either side, 10 mm wide.
+      if (std::abs(std::abs(p[0]) - 30.0) < 12.0 && std::abs(p[1] - 30.0) < 8.0)
+      {
+        inOpening[static_cast<std::size_t>(v)] = true;
+        lids.Order(v) = (38.0 - p[1]) / 16.0;
+        lids.Displacement.segment<3>(3 * v) << 0.0, 0.0, -1.5;
+        lids.TextureChange(v) = 40.0;
+      }
+    }
+    articulate::EyelidMotionToPolyData(lids, eyed);
+    vtkNew<vtkTrivialProducer> eyedSource;
+    eyedSource->SetOutput(eyed);
+    const std::string blinking = articulate_test::Output("TestGLTFAnimation-blink.glb");
+    vtkNew<vtkGLTFAnimationWriter> blinkWriter;
+    blinkWriter->SetModelConnection(eyedSource->GetOutputPort());
+    blinkWriter->SetCoefficientsConnection(tableSource->GetOutputPort());
+    blinkWriter->SetFileName(blinking.c_str());
+    blinkWriter->AddBlink(0.15);
+    ARTICULATE_CHECK(failures, blinkWriter->Write() && blinkWriter->GetNumberOfTargets() == Components + 4,
+      "blinks: " << blinkWriter->GetErrorMessage() << ", " << blinkWriter->GetNumberOfTargets() << " targets");
+    vtkNew<vtkGLTFAnimationReader> blinkReader;
+    blinkReader->SetFileName(blinking.c_str());
+    blinkReader->UpdateInformation();
+    // sRGB to linear, as glTF wants its colours.
+    auto linear = [](double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); };
+    double shapeWorst = 0.0, colourWorst = 0.0;
+    for (int i : { 3, 6, 12 })
+    {
+      blinkReader->UpdateTimeStep(i / Rate);
+      const bool shut = i == 6; // 0.24 s: 90 ms into the blink
+      Eigen::VectorXd expected = basis.Reconstruct(a.row(i).transpose());
+      if (shut)
+      {
+        expected += lids.Displacement;
+      }
+      shapeWorst = std::max(shapeWorst, MaxDifference(blinkReader->GetOutput(), expected));
+      vtkDataArray* colours = blinkReader->GetOutput()->GetPointData()->GetArray("COLOR_0");
+      for (vtkIdType v = 0; colours && v < n; ++v)
+      {
+        const double want = linear((shut && inOpening[static_cast<std::size_t>(v)] ? 140.0 : 100.0) / 255.0);
+        colourWorst = std::max(colourWorst, std::abs(colours->GetComponent(v, 0) - want));
+      }
+      colourWorst = colours ? colourWorst : 1e9;
+    }
+    std::printf("blinks in the .glb: faces within %.2g mm, colours within %.2g\n", shapeWorst, colourWorst);
+    ARTICULATE_CHECK(failures, shapeWorst < 2e-4 && colourWorst < 1e-5,
+      "the shut lid in the .glb: " << shapeWorst << " mm, colours " << colourWorst);
+    // A model without eyelid motion cannot blink.
+    vtkNew<vtkGLTFAnimationWriter> still;
+    still->SetModelConnection(modelSource->GetOutputPort());
+    still->SetCoefficientsConnection(tableSource->GetOutputPort());
+    still->SetFileName(articulate_test::Output("TestGLTFAnimation-still.glb").c_str());
+    still->AddBlink(0.15);
+    articulate::QuietMessages(still);
+    ARTICULATE_CHECK(failures, !still->Write() && std::string(still->GetErrorMessage()).find("no eyelid motion") != std::string::npos,
+      "blinks asked of a model without eyelid motion: " << still->GetErrorMessage());
   }
 
   // The file's layout: targets one sigma each, unit normals, 16-bit indices

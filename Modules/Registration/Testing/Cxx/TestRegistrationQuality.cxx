@@ -158,6 +158,10 @@ int TestRegistrationQuality(int, char*[])
   ARTICULATE_CHECK(failures,
     ProblemKind(RegistrationProblemOf(0.9, vertexValid, registered, eyes)) == "the eyes look closed: the mapping breaks there (thesis Fig. 8.5)",
     ProblemKind(RegistrationProblemOf(0.9, vertexValid, registered, eyes)));
+  // What the eyelid motion learns from (vtkEyelidMotion): closed eyes, not the other problems.
+  ARTICULATE_CHECK(failures, IsClosedEyesProblem(RegistrationProblemOf(0.9, vertexValid, registered, eyes)) &&
+      !IsClosedEyesProblem(few) && !IsClosedEyesProblem(unaligned) && !IsClosedEyesProblem(""),
+    "closed eyes told from the other problems");
 
   // Aligned maps: frame 0 has markers, frame 1 (t = 0.025 s at 40 Hz) none.
   vtkSmartPointer<vtkImageData> scan = FlatScan();

@@ -1,5 +1,5 @@
 /**
- * @file RegistrationTruth.h
+ * @file RegisteredVertexTruth.h
  * @brief Where the simulator's truth puts each registered vertex in any frame of a simulated corpus.
  *
  * Each vertex of the reference frame's registered mesh gets the true surface
@@ -14,8 +14,8 @@
  * the registration with it; the Synthesis benchmark the syntheses. Not
  * wrapped: a plain C++ helper of Simulation.
  */
-#ifndef RegistrationTruth_h
-#define RegistrationTruth_h
+#ifndef RegisteredVertexTruth_h
+#define RegisteredVertexTruth_h
 
 #include "ArticulateSimulationModule.h" // For export macro
 
@@ -34,14 +34,14 @@ namespace articulate
 /// A registered frame's mesh (a `.vtp` of registered/<id>/frames/); std::runtime_error when the file holds none.
 ARTICULATESIMULATION_EXPORT vtkSmartPointer<vtkPolyData> ReadRegisteredMesh(const std::string& file);
 
-class ARTICULATESIMULATION_EXPORT RegistrationTruth
+class ARTICULATESIMULATION_EXPORT RegisteredVertexTruth
 {
 public:
   /// Reads the corpus's registration summary and reference frame; std::runtime_error "FILE: reason" when it cannot.
-  explicit RegistrationTruth(const std::string& corpus);
-  ~RegistrationTruth();
-  RegistrationTruth(const RegistrationTruth&) = delete;
-  RegistrationTruth& operator=(const RegistrationTruth&) = delete;
+  explicit RegisteredVertexTruth(const std::string& corpus);
+  ~RegisteredVertexTruth();
+  RegisteredVertexTruth(const RegisteredVertexTruth&) = delete;
+  RegisteredVertexTruth& operator=(const RegisteredVertexTruth&) = delete;
 
   /// The registered meshes' number of vertices.
   long long GetNumberOfVertices() const;

@@ -1,4 +1,4 @@
-#include "RegistrationTruth.h"
+#include "RegisteredVertexTruth.h"
 
 #include "ArticulateAlgorithmErrors.h"
 #include "ArticulateArrayNames.h"
@@ -96,7 +96,7 @@ vtkSmartPointer<vtkPolyData> ReadRegisteredMesh(const std::string& file)
   return reader->GetOutput();
 }
 
-struct RegistrationTruth::Internals
+struct RegisteredVertexTruth::Internals
 {
   std::string Corpus;
   std::vector<Eigen::Vector3d> VertexRest; ///< each reference vertex's true surface point
@@ -155,7 +155,7 @@ struct RegistrationTruth::Internals
   }
 };
 
-RegistrationTruth::RegistrationTruth(const std::string& corpus)
+RegisteredVertexTruth::RegisteredVertexTruth(const std::string& corpus)
   : Data(std::make_unique<Internals>())
 {
   Internals& d = *this->Data;
@@ -213,20 +213,20 @@ RegistrationTruth::RegistrationTruth(const std::string& corpus)
   d.ReferencePose = ReadPoses(corpus + "/truth/" + referenceId + "/pose.tsv").at(static_cast<std::size_t>(referenceFrame));
 }
 
-RegistrationTruth::~RegistrationTruth() = default;
+RegisteredVertexTruth::~RegisteredVertexTruth() = default;
 
-long long RegistrationTruth::GetNumberOfVertices() const
+long long RegisteredVertexTruth::GetNumberOfVertices() const
 {
   return static_cast<long long>(this->Data->VertexRest.size());
 }
 
-int RegistrationTruth::GetNumberOfFrames(const std::string& sequence)
+int RegisteredVertexTruth::GetNumberOfFrames(const std::string& sequence)
 {
   this->Data->OpenSequence(sequence);
   return std::min(this->Data->Truth->GetNumberOfFrames(), static_cast<int>(this->Data->Poses.size()));
 }
 
-Eigen::MatrixXd RegistrationTruth::TruePositions(
+Eigen::MatrixXd RegisteredVertexTruth::TruePositions(
   const std::string& sequence, int frame, const std::vector<long long>& vertices, double tolerance)
 {
   Internals& d = *this->Data;
