@@ -3,9 +3,9 @@
 #include "ArticulateProgress.h"
 
 #include "ArticulateAtomicFile.h"
-#include "TruthLipReference.h"
 #include "vtkCorpusTriphones.h"
 #include "vtkNew.h"
+#include "vtkRegistrationAccuracy.h"
 #include "vtkSynthesisEvaluation.h"
 #include "vtkTable.h"
 #include "vtkTriphoneSynthesizer.h"
@@ -207,7 +207,7 @@ void RunSynthesisEvaluation(const std::string& corpus)
     }
     else
     {
-      evaluation->SetReferenceFunction(TruthLipReference(corpus));
+      vtkRegistrationAccuracy::SetTruthReference(evaluation, corpus.c_str());
     }
     ObserveErrors(evaluation);
     if (!evaluation->Run())

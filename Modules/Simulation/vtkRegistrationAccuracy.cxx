@@ -1,6 +1,8 @@
 #include "vtkRegistrationAccuracy.h"
 
 #include "RegisteredVertexTruth.h"
+#include "TruthLipReference.h"
+#include "vtkSynthesisEvaluation.h"
 
 #include "ArticulateAlgorithmErrors.h"
 #include "ArticulateArrayNames.h"
@@ -89,6 +91,14 @@ bool vtkRegistrationAccuracy::Run()
     this->RMS = std::sqrt(squares / std::max(1LL, found));
     this->Seen = static_cast<double>(found) / std::max(1LL, found + missed);
   }) != 0;
+}
+
+void vtkRegistrationAccuracy::SetTruthReference(vtkSynthesisEvaluation* evaluation, const char* corpus)
+{
+  if (evaluation)
+  {
+    evaluation->SetReferenceFunction(corpus ? articulate::TruthLipReference(corpus) : articulate::synthesis::LipReference());
+  }
 }
 
 void vtkRegistrationAccuracy::PrintSelf(ostream& os, vtkIndent indent)

@@ -25,6 +25,7 @@
 #include <string> // For std::string
 
 class vtkDataArray;
+class vtkSynthesisEvaluation;
 
 class ARTICULATESIMULATION_EXPORT vtkRegistrationAccuracy : public vtkObject
 {
@@ -54,6 +55,13 @@ public:
   void SetVertexWeights(vtkDataArray* weights);
 
   bool Run();
+
+  /**
+   * The simulator's truth of `corpus` as the reference of a synthesis
+   * evaluation (TruthLipReference.h): what a C++ user sets with
+   * vtkSynthesisEvaluation::SetReferenceFunction, for Python and the demo.
+   */
+  static void SetTruthReference(vtkSynthesisEvaluation* evaluation, const char* corpus);
   vtkGetCharFromStdStringMacro(ErrorMessage);
 
   ///@{

@@ -41,7 +41,6 @@
 #include "SynthesisEvaluation.h"
 #include "TriphoneDatabase.h"
 #include "TriphoneSynthesis.h"
-#include "TruthLipReference.h"
 #include "VisemeSubstitution.h"
 #include "vtkCoefficientTableReader.h"
 #include "vtkCoefficientCurvesView.h"
@@ -59,6 +58,7 @@
 #include "vtkParametricHeadSource.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkRegistrationAccuracy.h"
 #include "vtkStringArray.h"
 #include "vtkSynthesisEvaluation.h"
 #include "vtkTable.h"
@@ -826,7 +826,7 @@ int RunRegisteredLeaveOneOut(const std::string& corpus, int step)
       }
       else if (std::string(reference) == "truth")
       {
-        evaluation->SetReferenceFunction(articulate::TruthLipReference(corpus));
+        vtkRegistrationAccuracy::SetTruthReference(evaluation, corpus.c_str());
       }
       if (!evaluation->Run())
       {

@@ -252,6 +252,17 @@ if rc == 0:
           "leave-one-out against the registered recordings: %s, %d frames, LVE %r against %r"
           % (registered.GetErrorMessage(), registered.GetNumberOfFrames(), [registered.GetLVE(m) for m in range(3)],
              [evaluation.GetLVE(m) for m in range(3)]))
+    # Against the simulator's truth (vtkRegistrationAccuracy.SetTruthReference,
+    # what the demo prints): the truth sees the lips in frames of the
+    # registered recordings and puts them elsewhere than they are registered.
+    truth = articulate.vtkSynthesisEvaluation()
+    truth.SetCorpus(path("c"))
+    articulate.vtkRegistrationAccuracy.SetTruthReference(truth, path("c"))
+    ok = truth.Run()
+    check(ok and 0 < truth.GetNumberOfFrames() <= registered.GetNumberOfFrames()
+          and all(truth.GetLVE(m) != registered.GetLVE(m) and truth.GetLVE(m) >= truth.GetMeanVertexError(m) > 0 for m in range(3)),
+          "leave-one-out against the truth: %s, %d frames, LVE %r" % (truth.GetErrorMessage(), truth.GetNumberOfFrames(),
+                                                                     [truth.GetLVE(m) for m in range(3)]))
     # articulate speak --model: the short form of synthesize --text, the same trajectory.
     rc, out, err = run("speak", "No time for coffee breaks.", "--model", "c/model", "-o", "spoken")
     check(rc == 0 and open(path("spoken", "trajectory.tsv")).read() == open(path("coffee", "trajectory.tsv")).read()
