@@ -210,8 +210,6 @@ void vtkUtteranceSynthesis::ScheduleEyes(vtkMorphableModelReader* model, double 
   }
   std::stable_sort(this->ScheduledEyes.Gaze.begin(), this->ScheduledEyes.Gaze.end(),
     [](const GazeKeyframe& a, const GazeKeyframe& b) { return a.Time < b.Time; });
-  this->NumberOfBlinks = static_cast<int>(this->ScheduledEyes.Blinks.size());
-  this->NumberOfGazeKeyframes = static_cast<int>(this->ScheduledEyes.Gaze.size());
 }
 
 void vtkUtteranceSynthesis::WriteFaces(const std::string& folder, vtkMorphableModelReader* model)
@@ -246,6 +244,7 @@ void vtkUtteranceSynthesis::WriteFaces(const std::string& folder, vtkMorphableMo
 
 bool vtkUtteranceSynthesis::Run()
 {
+  this->ScheduledEyes = articulate::EyeKeyframes();
   return articulate::RunReportingErrors(this, this->ErrorMessage, [this] {
     using namespace articulate;
     const std::string modelFolder = this->ModelDirectory.empty() ? layout::ModelFolder(this->Corpus) : this->ModelDirectory;
@@ -325,7 +324,6 @@ bool vtkUtteranceSynthesis::Run()
       this->CheckKeyframes(model);
     }
 
-    this->NumberOfBlinks = this->NumberOfGazeKeyframes = 0;
     vtkTable* trajectory = synthesizer->GetOutput(0);
     vtkAbstractArray* times = trajectory->GetColumnByName(names::Time);
     const vtkIdType rows = trajectory->GetNumberOfRows();
@@ -367,7 +365,7 @@ bool vtkUtteranceSynthesis::Run()
     {
       this->WriteExpressionKeyframes(layout::AnimationExpressions(path));
     }
-    if (this->NumberOfBlinks + this->NumberOfGazeKeyframes > 0)
+    if (this->GetNumberOfBlinks() + this->GetNumberOfGazeKeyframes() > 0)
     {
       WriteEyeKeyframes(this->ScheduledEyes, layout::AnimationEyes(path));
     }

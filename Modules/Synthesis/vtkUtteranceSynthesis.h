@@ -178,8 +178,8 @@ public:
   vtkGetMacro(NumberOfFrames, int);
   vtkGetCharFromStdStringMacro(WrittenDirectory);
   /// After Run: the blinks and gaze keyframes the faces were given (0 where the eyes stayed still).
-  vtkGetMacro(NumberOfBlinks, int);
-  vtkGetMacro(NumberOfGazeKeyframes, int);
+  int GetNumberOfBlinks() const { return static_cast<int>(this->ScheduledEyes.Blinks.size()); }
+  int GetNumberOfGazeKeyframes() const { return static_cast<int>(this->ScheduledEyes.Gaze.size()); }
   /// After Run: the stored triphone database used, or empty where the triphones were built from the coefficient table.
   vtkGetCharFromStdStringMacro(DatabaseFile);
   ///@}
@@ -237,8 +237,6 @@ protected:
   int Seed = 1;
   // The eyes' keyframes of the last Run.
   articulate::EyeKeyframes ScheduledEyes;
-  int NumberOfBlinks = 0;
-  int NumberOfGazeKeyframes = 0;
   std::string ErrorMessage;
 
 private:
