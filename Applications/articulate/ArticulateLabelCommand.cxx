@@ -5,6 +5,7 @@
 #include "vtkCorpusLabeling.h"
 #include "vtkLabelingAccuracy.h"
 #include "vtkNew.h"
+#include "vtkSpeakerAdaptation.h"
 
 #include <CLI/CLI.hpp>
 
@@ -28,7 +29,54 @@ struct LabelOptions
   bool MotionFromScans = false;
   std::string Keep;
   int Passes = 1;
+  std::string Model;
+  bool Adapt = false;
 };
+
+// ---------------------------------------------------------------- adapt
+struct AdaptOptions
+{
+  std::string Corpus;
+  std::string Out;
+  std::string Model;
+  int Iterations = 1;
+  bool NoMllr = false;
+  bool NoMap = false;
+  bool Force = false;
+};
+
+void RunAdapt(const AdaptOptions& o)
+{
+  if (o.NoMllr && o.NoMap)
+  {
+    throw CommandError("--no-mllr and --no-map together leave nothing to adapt");
+  }
+  vtkNew<vtkSpeakerAdaptation> adaptation;
+  adaptation->SetCorpus(o.Corpus.c_str());
+  adaptation->SetOutputDirectory(o.Out.c_str());
+  adaptation->SetBaseModel(o.Model.c_str());
+  adaptation->SetMaximumIterations(o.Iterations);
+  adaptation->SetMllr(!o.NoMllr);
+  adaptation->SetMap(!o.NoMap);
+  adaptation->SetForce(o.Force);
+  ObserveErrors(adaptation);
+  ProgressReporter progress("adapting the acoustic model to " + o.Corpus);
+  progress.Observe(adaptation);
+  const bool ok = adaptation->Run();
+  progress.Finish();
+  ReportStageMessages(adaptation, "adapt");
+  if (!ok)
+  {
+    throw CommandError(adaptation->GetErrorMessage());
+  }
+  Say("adapted the acoustic model to " + std::to_string(adaptation->GetNumberOfUtterances()) + " sequences (" +
+    Fixed(adaptation->GetSeconds(), 1) + " s of speech): " + adaptation->GetAdaptedModel());
+  for (int i = 0; i < adaptation->GetNumberOfIterations(); ++i)
+  {
+    Say("  iteration " + std::to_string(i + 1) + ": log-likelihood per frame " +
+      Fixed(adaptation->GetLogLikelihoodBefore(i), 2) + " -> " + Fixed(adaptation->GetLogLikelihoodAfter(i), 2));
+  }
+}
 
 void RunLabel(const LabelOptions& o)
 {
@@ -48,6 +96,8 @@ void RunLabel(const LabelOptions& o)
   labeling->SetKeepFirst(keepFirst);
   labeling->SetKeepLast(keepLast);
   labeling->SetPasses(o.Passes);
+  labeling->SetAcousticModel(o.Model.c_str());
+  labeling->SetAdaptToSpeaker(o.Adapt);
   ObserveErrors(labeling);
   ProgressReporter progress("labelling " + o.Corpus);
   progress.Observe(labeling);
@@ -56,6 +106,10 @@ void RunLabel(const LabelOptions& o)
   for (int w = 0; w < labeling->GetNumberOfWarnings(); ++w)
   {
     std::fprintf(stderr, "articulate: warning: %s\n", labeling->GetWarning(w).c_str());
+  }
+  for (int i = 0; i < labeling->GetNumberOfNotes(); ++i)
+  {
+    Say(labeling->GetNote(i));
   }
   if (!ok)
   {
@@ -103,7 +157,24 @@ void AddLabelCommand(CLI::App& app, std::vector<Command>& commands)
     "Widen the kept frames to where the scans (scans.pvd) show the face moving");
   l->add_option("--keep", label->Keep, "Frames to keep, FIRST:LAST, instead of the automatic crop");
   l->add_option("--passes", label->Passes, "Averaged alignment passes")->capture_default_str()->check(CLI::Range(1, 16));
+  l->add_option("--model", label->Model,
+    "Acoustic model folder to align with (default: Debian's en-us; e.g. one written by `articulate adapt`)");
+  l->add_flag("--adapt", label->Adapt,
+    "Adapt the acoustic model to the corpus's speaker first (MLLR and MAP; CORPUS/acoustic-model) and align with it");
   commands.push_back({ l, [label] { RunLabel(*label); } });
+
+  auto adapt = std::make_shared<AdaptOptions>();
+  auto* a = app.add_subcommand("adapt",
+    "Adapt the acoustic model to the corpus's speaker from its own sentences (sphinxtrain: MLLR, then MAP)");
+  a->add_option("corpus", adapt->Corpus, "Corpus folder")->required();
+  a->add_option("-o,--out", adapt->Out, "Model folder to write (default: CORPUS/acoustic-model)");
+  a->add_option("--model", adapt->Model, "Acoustic model to adapt (default: Debian's en-us)");
+  a->add_option("--iterations", adapt->Iterations, "At most this many align-and-adapt iterations")
+    ->capture_default_str()->check(CLI::Range(1, 10));
+  a->add_flag("--no-mllr", adapt->NoMllr, "Skip the global MLLR transform (MAP only)");
+  a->add_flag("--no-map", adapt->NoMap, "Skip MAP (MLLR only)");
+  a->add_flag("--force", adapt->Force, "Replace an output folder that articulate did not write");
+  commands.push_back({ a, [adapt] { RunAdapt(*adapt); } });
 }
 } // namespace cli
 } // namespace articulate

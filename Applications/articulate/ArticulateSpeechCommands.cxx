@@ -111,6 +111,7 @@ struct AlignOptions
   std::string Words;
   std::string Reference;
   std::string Dictionary;
+  std::string Model;
   int Passes = 1;
   int FrameRate = 200;
   bool NoConfidence = false;
@@ -153,6 +154,7 @@ void RunAlign(const AlignOptions& o)
   aligner->SetFileName(o.Audio.c_str());
   aligner->SetText(text.c_str());
   aligner->SetDictionaryFileName(o.Dictionary.c_str());
+  aligner->SetAcousticModel(o.Model.c_str());
   aligner->SetPasses(o.Passes);
   aligner->SetFrameRate(o.FrameRate);
   aligner->SetMatchScoring(!o.NoConfidence);
@@ -213,6 +215,8 @@ void AddSpeechCommands(CLI::App& app, std::vector<Command>& commands)
   a->add_option("--words", align->Words, "Word segments to write");
   a->add_option("--reference", align->Reference, "Reference segments: print the boundary accuracy against them");
   a->add_option("--dictionary", align->Dictionary, "Pronunciation dictionary (default: Debian's CMU dictionary)");
+  a->add_option("--model", align->Model,
+    "Acoustic model folder (default: Debian's en-us; e.g. one written by `articulate adapt`)");
   a->add_option("--passes", align->Passes, "Averaged passes with shifted padding")->capture_default_str()->check(CLI::Range(1, 16));
   a->add_option("--frame-rate", align->FrameRate, "Recognizer frames per second")->capture_default_str()->check(CLI::Range(50, 400));
   a->add_flag("--no-confidence", align->NoConfidence, "Skip the phone-loop pass that gives the confidences (twice as fast)");

@@ -105,6 +105,11 @@ inline std::string CommonMask(const std::string& corpus)
 {
   return RegisteredFolder(corpus) + "/common_mask.vti";
 }
+/// The acoustic model adapted to the corpus's speaker (vtkSpeakerAdaptation).
+inline std::string AcousticModelFolder(const std::string& corpus)
+{
+  return corpus + "/acoustic-model";
+}
 inline std::string ModelFolder(const std::string& corpus)
 {
   return corpus + "/model";

@@ -37,6 +37,7 @@ vtk_module_add_module(Articulate::Core
     MeshNormals.cxx
     PhonemeSegmentFormats.cxx
     PhonemeSegmentTable.cxx
+    ProcessPipe.cxx
     ${articulate_core_data_sources}
   NOWRAP_HEADERS
     ArticulateAlgorithmErrors.h
@@ -57,7 +58,8 @@ vtk_module_add_module(Articulate::Core
     ArticulateTimeSteps.h
     MeshNormals.h
     PhonemeSegmentFormats.h
-    PhonemeSegmentTable.h)
+    PhonemeSegmentTable.h
+    ProcessPipe.h)
 # Public: every stage reads and writes its JSON files through ArticulateJSON.h.
 vtk_module_link(Articulate::Core PUBLIC nlohmann_json::nlohmann_json)
 # Subdivision (ArticulateSubdivision.h): Eigen's sparse matrices in its

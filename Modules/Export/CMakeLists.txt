@@ -14,12 +14,10 @@ vtk_module_add_module(Articulate::Export
     BlendshapeCurves.cxx
     GLTFMorphAnimation.cxx
     MouthCues.cxx
-    ProcessPipe.cxx
   NOWRAP_HEADERS
     BlendshapeCurves.h
     GLTFMorphAnimation.h
-    MouthCues.h
-    ProcessPipe.h)
+    MouthCues.h)
 vtk_module_link(Articulate::Export PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
 vtk_module_definitions(Articulate::Export PRIVATE ARTICULATE_VERSION="${PROJECT_VERSION}"
   ARTICULATE_DEFAULT_THREE_DIR="${ARTICULATE_NODE_MODULES}/three"

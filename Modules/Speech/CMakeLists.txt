@@ -16,6 +16,7 @@ set(classes
   vtkForcedAligner
   vtkFrameLabeler
   vtkPronunciationDictionary
+  vtkSpeakerAdaptation
   vtkSpeechSynthesizer)
 
 vtk_module_add_module(Articulate::Speech
@@ -23,16 +24,20 @@ vtk_module_add_module(Articulate::Speech
   SOURCES
     AlignmentEvaluation.cxx
     BeepSynchronization.cxx
+    CorpusSpeech.cxx
     EspeakSpeech.cxx
     PocketsphinxAligner.cxx
     SessionSyncFile.cxx
+    SpeakerAdaptation.cxx
     SpeechAudio.cxx
   NOWRAP_HEADERS
     AlignmentEvaluation.h
     BeepSynchronization.h
+    CorpusSpeech.h
     EspeakSpeech.h
     PocketsphinxAligner.h
     SessionSyncFile.h
+    SpeakerAdaptation.h
     SpeechAudio.h)
 vtk_module_include(Articulate::Speech PRIVATE ${articulate_speech_includes})
 vtk_module_link(Articulate::Speech PRIVATE ${ARTICULATE_SPEECH_DEPS_LINK_LIBRARIES})

@@ -347,6 +347,42 @@ double PhoneAligner::GetWindowLength() const
   return Impl->Window;
 }
 
+int PhoneAligner::GetCepstrumSize() const
+{
+  return fe_get_output_size(ps_get_fe(Impl->Decoder));
+}
+
+std::vector<float> PhoneAligner::Cepstra(const AudioSignal& audio)
+{
+  const auto pad = static_cast<std::size_t>(std::lround(Impl->Options.Padding * Impl->SampleRate));
+  const auto pcm = Impl->Padded(ToInt16(Resample(audio, Impl->SampleRate)), pad, pad);
+  fe_t* fe = ps_get_fe(Impl->Decoder);
+  const int size = fe_get_output_size(fe);
+  int32 frames = 0;
+  const int16* samples = pcm.data();
+  std::size_t remaining = pcm.size();
+  if (fe_process_frames(fe, &samples, &remaining, nullptr, &frames, nullptr) < 0 || fe_start_utt(fe) < 0)
+  {
+    throw std::runtime_error("pocketsphinx: the front end refused the audio");
+  }
+  frames += 1; // fe_end_utt may give one more from the samples left over
+  std::vector<float> cepstra(static_cast<std::size_t>(frames) * size);
+  std::vector<mfcc_t*> rows(static_cast<std::size_t>(frames));
+  for (int f = 0; f < frames; ++f)
+  {
+    rows[static_cast<std::size_t>(f)] = cepstra.data() + static_cast<std::size_t>(f) * size;
+  }
+  int32 produced = frames;
+  if (fe_process_frames(fe, &samples, &remaining, rows.data(), &produced, nullptr) < 0)
+  {
+    throw std::runtime_error("pocketsphinx: the front end failed on the audio");
+  }
+  int32 last = 0;
+  fe_end_utt(fe, rows[static_cast<std::size_t>(std::min(produced, frames - 1))], &last);
+  cepstra.resize(static_cast<std::size_t>(produced + last) * size);
+  return cepstra;
+}
+
 std::vector<PhonemeSegment> PhoneAligner::Recognize(const AudioSignal& audio)
 {
   if (!Impl->HasLoop)

@@ -124,6 +124,15 @@ public:
   /// Phones without a transcript (-allphone mode), with their times.
   std::vector<PhonemeSegment> Recognize(const AudioSignal& audio);
 
+  /**
+   * The recognizer's own cepstra of the audio as Align sees it (resampled,
+   * padded with Padding seconds of silence on both sides): frames x
+   * GetCepstrumSize() values, row-major. What speaker adaptation trains on,
+   * so that the adapted model sees the same features it will align.
+   */
+  std::vector<float> Cepstra(const AudioSignal& audio);
+  int GetCepstrumSize() const;
+
   /// The model's frame shift and analysis window, seconds.
   double GetFrameShift() const;
   double GetWindowLength() const;

@@ -7,6 +7,7 @@
 #include "ArticulateCorpusLock.h"
 #include "ArticulateProvenance.h"
 #include "BeepSynchronization.h"
+#include "CorpusSpeech.h"
 #include "PhonemeSegmentFormats.h"
 #include "PhonemeSegmentTable.h"
 #include "PocketsphinxAligner.h"
@@ -22,6 +23,7 @@
 #include "vtkPointData.h"
 #include "vtkPronunciationDictionary.h"
 #include "vtkScanSequenceReader.h"
+#include "vtkSpeakerAdaptation.h"
 #include "vtkTable.h"
 
 #include <algorithm>
@@ -195,9 +197,31 @@ bool vtkCorpusLabeling::Run()
     }
     const CorpusLock lock(this->Corpus, "label"); // one run at a time writes into a corpus
     this->Warnings.clear();
+    this->Notes.clear();
     this->NumberOfLabelled = 0;
     vtkNew<vtkPronunciationDictionary> dictionary;
     std::unique_ptr<PhoneAligner> aligner;
+    std::string acousticModel = this->AcousticModel;
+    if (this->AdaptToSpeaker && this->SegmentsFile.empty())
+    {
+      vtkNew<vtkSpeakerAdaptation> adaptation;
+      QuietMessages(adaptation);
+      adaptation->SetCorpus(this->Corpus.c_str());
+      adaptation->SetBaseModel(this->AcousticModel.c_str());
+      if (!adaptation->Run())
+      {
+        throw std::runtime_error("adapting to the speaker: " + std::string(adaptation->GetErrorMessage()));
+      }
+      acousticModel = adaptation->GetAdaptedModel();
+      this->Notes.push_back("aligned with the acoustic model adapted to the speaker (" + acousticModel + ", " +
+        std::to_string(adaptation->GetNumberOfUtterances()) + " sequences, log-likelihood per frame " +
+        FormatDouble(adaptation->GetLogLikelihoodBefore(0)) + " -> " +
+        FormatDouble(adaptation->GetLogLikelihoodAfter(adaptation->GetNumberOfIterations() - 1)) + ")");
+      for (int w = 0; w < adaptation->GetNumberOfWarnings(); ++w)
+      {
+        this->Warnings.push_back(adaptation->GetWarning(w));
+      }
+    }
     const int n = manifest->GetNumberOfSequences();
     this->NumberOfSequences = n;
     for (int i = 0; i < n; ++i)
@@ -237,12 +261,8 @@ bool vtkCorpusLabeling::Run()
       }
       else
       {
-        std::string text = manifest->GetSequenceText(i);
-        if (std::ifstream(folder + "/transcript.txt").good())
-        {
-          text = ReadFileBytes(folder + "/transcript.txt");
-        }
-        if (text.find_first_not_of(" \t\r\n") == std::string::npos)
+        const std::string text = SequenceTranscript(folder, manifest->GetSequenceText(i));
+        if (text.empty())
         {
           throw std::runtime_error("no transcript (transcript.txt or the manifest's text)");
         }
@@ -254,14 +274,14 @@ bool vtkCorpusLabeling::Run()
           }
           AlignmentOptions options;
           options.Passes = this->Passes;
+          if (!acousticModel.empty())
+          {
+            options.Model = acousticModel;
+          }
           aligner = std::make_unique<PhoneAligner>(options);
         }
-        AudioSignal speech;
-        speech.SampleRate = audio.SampleRate;
-        const auto from = static_cast<std::size_t>(std::ceil(sync.StartBeep.Offset * audio.SampleRate));
-        const auto to = std::min(audio.Samples.size(), static_cast<std::size_t>(sync.EndBeep.Onset * audio.SampleRate));
-        speech.Samples.assign(audio.Samples.begin() + static_cast<long>(from), audio.Samples.begin() + static_cast<long>(std::max(from, to)));
-        const double offset = static_cast<double>(from) / audio.SampleRate;
+        double offset = 0.0;
+        const AudioSignal speech = SpeechBetweenBeeps(audio, sync, offset);
         const auto alignment = aligner->Align(speech, Transcribe(text, dictionary));
         match = alignment.MatchFactor;
         warnings.insert(warnings.end(), alignment.Warnings.begin(), alignment.Warnings.end());
@@ -348,7 +368,8 @@ bool vtkCorpusLabeling::Run()
       provenance.Settings = { { "frames", frames }, { "lead", this->Lead }, { "lag", this->Lag },
         { "segments_file", this->SegmentsFile }, { "motion_file", this->MotionFile },
         { "motion_from_scans", this->MotionFromScans }, { "keep_first", this->KeepFirst },
-        { "keep_last", this->KeepLast }, { "passes", this->Passes } };
+        { "keep_last", this->KeepLast }, { "passes", this->Passes },
+        { "acoustic_model", acousticModel } };
       WriteProvenance(folder, provenance, layout::LabelsProvenanceName());
       for (const auto& w : warnings)
       {
@@ -377,4 +398,6 @@ void vtkCorpusLabeling::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "KeepFirst: " << this->KeepFirst << "\n";
   os << indent << "KeepLast: " << this->KeepLast << "\n";
   os << indent << "Passes: " << this->Passes << "\n";
+  os << indent << "AcousticModel: " << this->AcousticModel << "\n";
+  os << indent << "AdaptToSpeaker: " << this->AdaptToSpeaker << "\n";
 }

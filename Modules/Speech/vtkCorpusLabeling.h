@@ -56,6 +56,15 @@ public:
   vtkGetMacro(KeepFirst, int);
   vtkSetMacro(KeepLast, int);
   vtkGetMacro(KeepLast, int);
+  /// The acoustic model folder to align with (default empty: Debian's en-us
+  /// model; `CORPUS/acoustic-model` after `articulate adapt`).
+  vtkSetStdStringFromCharMacro(AcousticModel);
+  vtkGetCharFromStdStringMacro(AcousticModel);
+  /// Adapt the acoustic model to the corpus's speaker first (vtkSpeakerAdaptation,
+  /// written to `CORPUS/acoustic-model`) and align with it (default off).
+  vtkSetMacro(AdaptToSpeaker, bool);
+  vtkGetMacro(AdaptToSpeaker, bool);
+  vtkBooleanMacro(AdaptToSpeaker, bool);
   /// Alignment passes (default 1).
   vtkSetClampMacro(Passes, int, 1, 10);
   vtkGetMacro(Passes, int);
@@ -81,6 +90,8 @@ protected:
   int KeepFirst = -1;
   int KeepLast = -1;
   int Passes = 1;
+  std::string AcousticModel;
+  bool AdaptToSpeaker = false;
   int NumberOfLabelled = 0;
   int NumberOfSequences = 0;
 

@@ -59,9 +59,13 @@ int vtkForcedAligner::RequestData(
     options.OptionalSilence = this->OptionalSilence;
     options.FrameRate = this->FrameRate;
     options.ScoreMatch = this->MatchScoring;
+    if (!this->AcousticModel.empty())
+    {
+      options.Model = this->AcousticModel;
+    }
     const auto& made = in.AlignerOptions;
     if (!in.Aligner || made.Passes != options.Passes || made.OptionalSilence != options.OptionalSilence ||
-      made.FrameRate != options.FrameRate || made.ScoreMatch != options.ScoreMatch)
+      made.FrameRate != options.FrameRate || made.ScoreMatch != options.ScoreMatch || made.Model != options.Model)
     {
       in.Aligner = std::make_unique<articulate::PhoneAligner>(options);
       in.AlignerOptions = options;
@@ -112,6 +116,7 @@ void vtkForcedAligner::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FileName: " << this->FileName << "\n";
   os << indent << "Text: " << this->Text << "\n";
   os << indent << "DictionaryFileName: " << this->DictionaryFileName << "\n";
+  os << indent << "AcousticModel: " << this->AcousticModel << "\n";
   os << indent << "Passes: " << this->Passes << "\n";
   os << indent << "OptionalSilence: " << this->OptionalSilence << "\n";
   os << indent << "FrameRate: " << this->FrameRate << "\n";

@@ -44,6 +44,13 @@ public:
   ///@}
 
   ///@{
+  /// Acoustic model folder; empty: Debian's en-us model. A speaker's adapted
+  /// model (vtkSpeakerAdaptation, `articulate adapt`) goes here.
+  vtkSetStdStringFromCharMacro(AcousticModel);
+  vtkGetCharFromStdStringMacro(AcousticModel);
+  ///@}
+
+  ///@{
   /// Averaged alignment passes with shifted padding, 1-16 (default 1, as the kernel:
   /// at 200 frames/s more passes measured no gain, see BENCHMARKS.md).
   vtkSetClampMacro(Passes, int, 1, 16);
@@ -103,6 +110,7 @@ protected:
   std::string FileName;
   std::string Text;
   std::string DictionaryFileName;
+  std::string AcousticModel;
   int Passes = 1;
   bool OptionalSilence = true;
   int FrameRate = 200;

@@ -4,10 +4,16 @@
 // run; and beep synchronization error. Prints a table (markdown).
 //
 //   ArticulateSpeechBenchmark [SHARED_DATA_DIR]
+//   ArticulateSpeechBenchmark adapt SHARED_DATA_DIR [ITERATIONS [mllr|map|both]]
+//     speaker adaptation (SpeakerAdaptation.h): the boundaries before and
+//     after each iteration, on the real speaker of emur-ae and on one
+//     espeak-ng voice, adapted to the utterances it then aligns.
 #include "AlignmentEvaluation.h"
 #include "BeepSynchronization.h"
 #include "EspeakSpeech.h"
 #include "PocketsphinxAligner.h"
+#include "SpeakerAdaptation.h"
+#include "ArticulateAtomicFile.h"
 #include "vtkNew.h"
 #include "vtkPronunciationDictionary.h"
 
@@ -65,6 +71,82 @@ Result Run(const std::vector<Utterance>& utterances, const AlignmentOptions& opt
   return { PoolBoundaries(parts), audio / seconds };
 }
 
+// emur-ae's hand-labelled utterances (../shared/data/speech/emur-ae/README.md).
+std::vector<Utterance> EmurUtterances(const std::string& shared)
+{
+  std::vector<Utterance> utterances;
+  for (const char* id : { "msajc003", "msajc010", "msajc012", "msajc015", "msajc022", "msajc023", "msajc057" })
+  {
+    const std::string base = shared + "/speech/emur-ae/" + id;
+    if (!std::ifstream(base + ".wav"))
+    {
+      continue;
+    }
+    auto reference = ReadSegmentFile(base + ".ref.tsv");
+    NormalizePhonemeLabels(reference, base + ".ref.tsv", true);
+    utterances.push_back({ id, ReadAudio(base + ".wav"), reference, ReadFileBytes(base + ".txt") });
+  }
+  return utterances;
+}
+
+void AdaptationRow(const char* data, int iteration, const Result& r, const AdaptationIteration* it, double seconds)
+{
+  std::printf("| %s | %d | %d | %.1f %% | %.1f %% | %.1f ms | %+.1f ms | %s | %s |\n", data, iteration,
+    r.Accuracy.Boundaries, 100 * r.Accuracy.Within20ms, 100 * r.Accuracy.Within30ms, 1000 * r.Accuracy.MeanError,
+    1000 * r.Accuracy.MeanSignedError,
+    it ? (std::to_string(it->LogLikelihoodBefore) + " -> " + std::to_string(it->LogLikelihoodAfter)).c_str() : "",
+    it ? (std::to_string(static_cast<int>(seconds)) + " s").c_str() : "");
+}
+
+// Each iteration adapts the model the one before made (MaximumIterations 1
+// from it: the same as AdaptSpeaker's own loop, with every model kept).
+int BenchmarkAdaptation(const std::string& shared, int iterations, const std::string& kind,
+  vtkPronunciationDictionary* dictionary, const std::vector<Utterance>& voice)
+{
+  std::printf("Adaptation: %s\n\n", kind.c_str());
+  std::printf("| data | iteration | boundaries | within 20 ms | within 30 ms | mean error | bias | log-likelihood per frame (bw) | adaptation time |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|\n");
+  const std::pair<std::string, std::vector<Utterance>> sets[] = { { "emur-ae (real, 1 speaker)", EmurUtterances(shared) },
+    { "espeak-ng, 20 Harvard sentences, noise -60 dBFS", voice } };
+  const std::string root = "/tmp/articulate-adaptation-benchmark";
+  RemoveDirectory(root);
+  for (const auto& set : sets)
+  {
+    if (set.second.empty())
+    {
+      continue;
+    }
+    AlignmentOptions options;
+    options.ScoreMatch = false;
+    AdaptationRow(set.first.c_str(), 0, Run(set.second, options, dictionary), nullptr, 0.0);
+    std::vector<AdaptationUtterance> utterances;
+    for (const auto& u : set.second)
+    {
+      utterances.push_back({ u.Name, u.Audio, u.Text });
+    }
+    SpeakerAdaptationOptions adaptation;
+    adaptation.MaximumIterations = 1;
+    adaptation.MinimumGain = 0.0;
+    adaptation.Mllr = kind.find("mllr") != std::string::npos || kind == "both";
+    adaptation.Map = kind.find("map") != std::string::npos || kind == "both";
+    adaptation.MapTransitions = kind.find("-tmat") == std::string::npos;
+    adaptation.MapVariances = kind.find("-var") == std::string::npos;
+    adaptation.MapMixtureWeights = kind.find("-mixw") == std::string::npos;
+    for (int k = 1; k <= iterations; ++k)
+    {
+      const std::string folder = root + "/" + std::to_string(&set - sets) + "-" + std::to_string(k);
+      MakeDirectories(folder);
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto result = AdaptSpeaker(utterances, dictionary, folder, adaptation);
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      options.Model = folder;
+      AdaptationRow(set.first.c_str(), k, Run(set.second, options, dictionary), &result.Iterations.back(), seconds);
+      adaptation.Model = folder;
+    }
+  }
+  return 0;
+}
+
 void Row(const char* data, const char* method, const Result& r)
 {
   std::printf("| %s | %s | %d | %.1f %% | %.1f %% | %.1f ms | %+.1f ms | %.1fx |\n", data, method,
@@ -75,7 +157,8 @@ void Row(const char* data, const char* method, const Result& r)
 
 int main(int argc, char* argv[])
 {
-  const std::string shared = argc > 1 ? argv[1] : "";
+  const bool adapt = argc > 1 && std::string(argv[1]) == "adapt";
+  const std::string shared = argc > 1 + adapt ? argv[1 + adapt] : "";
   vtkNew<vtkPronunciationDictionary> dictionary;
   if (!dictionary->Load())
   {
@@ -97,6 +180,11 @@ int main(int argc, char* argv[])
       x += gauss(random);
     }
     noisy.push_back({ s, recorded, spoken.Phonemes, s });
+  }
+  if (adapt)
+  {
+    return BenchmarkAdaptation(
+      shared, argc > 3 ? std::atoi(argv[3]) : 3, argc > 4 ? argv[4] : "both", dictionary, noisy);
   }
   // Real recordings with reference alignments.
   std::vector<Utterance> real;

@@ -136,4 +136,38 @@ check([w[2] for w in words] == ["we", "were", "away", "a", "year", "ago"], "alig
 rc, out, err = run("segments", "spoken/aligned.TextGrid")
 check(rc == 0 and out.startswith("start\tend\tphoneme"), "aligned TextGrid reads back: %r" % err)
 
+# adapt: the acoustic model adapted to the demo's speaker, its record, and
+# label and align using it; bad requests refused in one line.
+rc, out, err = run("adapt", "demo")
+check(rc == 0 and "adapted the acoustic model to 2 sequences" in out, "adapt: %r %r" % (out, err))
+model = os.path.join(work, "demo", "acoustic-model")
+record = json.load(open(os.path.join(model, "adaptation.json")))
+check(record["utterances"] == 2 and len(record["iterations"]) == 1, "adaptation.json %s" % record)
+gain = record["iterations"][0]["log_likelihood_after"] - record["iterations"][0]["log_likelihood_before"]
+check(gain > 0.5 and "iteration 1: log-likelihood per frame" in out, "likelihood gain %s: %r" % (gain, out))
+check(all(os.path.exists(os.path.join(model, f)) for f in ("mdef", "means", "variances", "mixture_weights",
+                                                          "transition_matrices", "feat.params", "noisedict")),
+      "adapted model files: %s" % os.listdir(model))
+check(not os.path.exists(os.path.join(model, "sendump")) and not os.path.exists(os.path.join(model, "work")),
+      "adapted model holds a sendump or its work folder: %s" % os.listdir(model))
+rc, out, err = run("label", "demo", "--model", "demo/acoustic-model")
+check(rc == 0, "label --model: %r" % err)
+provenance = json.load(open(os.path.join(work, "demo", "sequences", "short-01", "labels.provenance.json")))
+check(provenance["settings"]["acoustic_model"] == "demo/acoustic-model", "label provenance %s" % provenance["settings"])
+rc, out, err = run("label", "demo", "--adapt")
+check(rc == 0 and "aligned with the acoustic model adapted to the speaker" in out, "label --adapt: %r %r" % (out, err))
+rc, out, err = run("align", "spoken/audio.wav", "--transcript", "spoken/transcript.txt", "-o", "spoken/adapted.tsv",
+                   "--model", "demo/acoustic-model", "--reference", "spoken/phonemes.tsv")
+check(rc == 0 and "within 20 ms" in out, "align --model: %r %r" % (out, err))
+rc, out, err = run("align", "spoken/audio.wav", "--transcript", "spoken/transcript.txt", "-o", "spoken/none.tsv",
+                   "--model", "no-such-model")
+check(rc == 1 and "no pocketsphinx acoustic model there" in err and not os.path.exists(os.path.join(work, "spoken", "none.tsv")),
+      "align --model missing: %r" % err)
+rc, out, err = run("adapt", "demo", "--no-mllr", "--no-map")
+check(rc == 1 and "leave nothing to adapt" in err, "adapt --no-mllr --no-map: %r" % err)
+os.makedirs(os.path.join(work, "mine"))
+open(os.path.join(work, "mine", "notes.txt"), "w").write("a user's file")
+rc, out, err = run("adapt", "demo", "-o", "mine")
+check(rc == 1 and os.path.exists(os.path.join(work, "mine", "notes.txt")), "adapt over a user's folder: %r" % err)
+
 test.finish("speech command checks passed")

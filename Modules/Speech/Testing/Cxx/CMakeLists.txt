@@ -3,6 +3,7 @@ vtk_add_test_cxx(ArticulateSpeechCxxTests tests
   TestBeepSynchronization.cxx
   TestFrameLabels.cxx
   TestSessionSyncFile.cxx
+  TestSpeakerAdaptation.cxx
   TestSpeechAlignment.cxx
   TestSpeechAudio.cxx
   TestSpeechBadInput.cxx)

@@ -138,6 +138,14 @@ std::string ProcessPipe::Said() const
   return last.empty() ? "it said nothing" : last;
 }
 
+std::string ProcessPipe::Output() const
+{
+  std::ifstream in(this->ErrorFile, std::ios::binary);
+  std::ostringstream all;
+  all << in.rdbuf();
+  return all.str();
+}
+
 bool ProcessPipe::Available(const std::string& program)
 {
   if (program.find('/') != std::string::npos)

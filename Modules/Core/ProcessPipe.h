@@ -1,16 +1,16 @@
 /**
  * @file ProcessPipe.h
- * @brief A program started with its standard input fed from us (ffmpeg for the video), without a shell.
+ * @brief A program started with its standard input fed from us, without a shell (ffmpeg for the video, sphinxtrain's tools for speaker adaptation).
  *
  * The arguments go to execvp as they are, so that file names with spaces or
  * quotes need no escaping; the program's standard error is kept (in a
  * temporary file) so that a failure can say what the program said. Not
- * wrapped: a plain C++ helper of Export.
+ * wrapped: a plain C++ helper of Export and Speech.
  */
 #ifndef ProcessPipe_h
 #define ProcessPipe_h
 
-#include "ArticulateExportModule.h" // For export macro
+#include "ArticulateCoreModule.h" // For export macro
 
 #include <cstddef> // For std::size_t
 #include <string>  // For std::string
@@ -18,7 +18,7 @@
 
 namespace articulate
 {
-class ARTICULATEEXPORT_EXPORT ProcessPipe
+class ARTICULATECORE_EXPORT ProcessPipe
 {
 public:
   /// Starts argv[0] (looked up on PATH); std::runtime_error when it cannot be started.
@@ -34,6 +34,9 @@ public:
   /// Closes its input and waits; std::runtime_error with the last lines of
   /// its standard error when it exits with a failure.
   void Finish();
+
+  /// Everything the program wrote to its standard output and error so far.
+  std::string Output() const;
 
   /// True when `program` is found on PATH (or is a path to an executable).
   static bool Available(const std::string& program);
