@@ -1,6 +1,7 @@
 #include "AlignmentEvaluation.h"
 
 #include "ArticulateArrayNames.h"
+#include "vtkPhonemeInventory.h"
 
 #include <algorithm>
 #include <cmath>
@@ -46,11 +47,17 @@ BoundaryAccuracy CompareBoundaries(
   const std::vector<PhonemeSegment>& reference, const std::vector<PhonemeSegment>& hypothesis)
 {
   std::vector<const PhonemeSegment*> ref, hyp;
-  for (const auto& s : reference)
+  std::vector<std::string> before, after; // the kinds around each reference phone
+  for (std::size_t k = 0; k < reference.size(); ++k)
   {
+    const auto& s = reference[k];
     if (s.Label != SilenceName)
     {
       ref.push_back(&s);
+      const bool touchesPrevious = k > 0 && std::abs(reference[k - 1].End - s.Start) < 1e-6;
+      const bool touchesNext = k + 1 < reference.size() && std::abs(reference[k + 1].Start - s.End) < 1e-6;
+      before.push_back(touchesPrevious ? BoundaryKind(reference[k - 1].Label) : "pause");
+      after.push_back(touchesNext ? BoundaryKind(reference[k + 1].Label) : "pause");
     }
   }
   for (const auto& s : hypothesis)
@@ -109,13 +116,16 @@ BoundaryAccuracy CompareBoundaries(
   {
     const auto* r = ref[pairs[k].first];
     const auto* h = hyp[pairs[k].second];
+    const std::string kind = BoundaryKind(r->Label);
     a.Errors.push_back(h->Start - r->Start);
+    a.Kinds.push_back(before[pairs[k].first] + ">" + kind);
     // The end is a boundary of its own unless the next matched phone starts there.
     const bool nextStartsHere = k + 1 < pairs.size() && pairs[k + 1].first == pairs[k].first + 1 &&
       std::abs(ref[pairs[k + 1].first]->Start - r->End) < 1e-9;
     if (!nextStartsHere)
     {
       a.Errors.push_back(h->End - r->End);
+      a.Kinds.push_back(kind + ">" + after[pairs[k].first]);
     }
   }
   Summarize(a);
@@ -130,6 +140,44 @@ BoundaryAccuracy PoolBoundaries(const std::vector<BoundaryAccuracy>& parts)
     a.ReferencePhones += p.ReferencePhones;
     a.MatchedPhones += p.MatchedPhones;
     a.Errors.insert(a.Errors.end(), p.Errors.begin(), p.Errors.end());
+    a.Kinds.insert(a.Kinds.end(), p.Kinds.begin(), p.Kinds.end());
+  }
+  Summarize(a);
+  return a;
+}
+
+std::string BoundaryKind(const std::string& phone)
+{
+  if (phone == SilenceName || vtkPhonemeInventory::IsSilence(phone))
+  {
+    return "pause";
+  }
+  if (!vtkPhonemeInventory::IsKnown(phone))
+  {
+    return "other";
+  }
+  if (vtkPhonemeInventory::IsVowel(phone))
+  {
+    return "vowel";
+  }
+  const std::string manner = vtkPhonemeInventory::GetManner(phone);
+  if (manner == "stop" || manner == "nasal")
+  {
+    return manner;
+  }
+  return manner == "fricative" || manner == "affricate" ? "fricative" : "liquid";
+}
+
+BoundaryAccuracy BoundariesOfKind(const BoundaryAccuracy& all, const std::string& kind)
+{
+  BoundaryAccuracy a;
+  for (std::size_t k = 0; k < all.Errors.size() && k < all.Kinds.size(); ++k)
+  {
+    if (all.Kinds[k] == kind)
+    {
+      a.Errors.push_back(all.Errors[k]);
+      a.Kinds.push_back(kind);
+    }
   }
   Summarize(a);
   return a;

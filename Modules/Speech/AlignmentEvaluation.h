@@ -15,6 +15,7 @@
 #include "ArticulateSpeechModule.h"   // For export macro
 #include "PhonemeSegmentFormats.h" // For PhonemeSegment
 
+#include <string> // For std::string
 #include <vector> // For std::vector
 
 namespace articulate
@@ -32,7 +33,19 @@ struct ARTICULATESPEECH_EXPORT BoundaryAccuracy
   double MaxError = 0.0;
   double MeanSignedError = 0.0; ///< hypothesis - reference: the bias
   std::vector<double> Errors;   ///< signed, one per boundary
+  /// Per boundary, the kinds of the reference's phones on either side
+  /// ("vowel>pause"; BoundaryKind), so that errors can be told by type.
+  std::vector<std::string> Kinds;
 };
+
+/**
+ * The kind of a phone for boundary statistics: "vowel", "stop", "fricative"
+ * (affricates too), "nasal", "liquid" (liquids, glides, HH), "pause" or "other" (not in the inventory).
+ */
+ARTICULATESPEECH_EXPORT std::string BoundaryKind(const std::string& phone);
+
+/// The boundaries of `all` whose kind is `kind` ("vowel>pause"), summarized.
+ARTICULATESPEECH_EXPORT BoundaryAccuracy BoundariesOfKind(const BoundaryAccuracy& all, const std::string& kind);
 
 ARTICULATESPEECH_EXPORT BoundaryAccuracy CompareBoundaries(
   const std::vector<PhonemeSegment>& reference, const std::vector<PhonemeSegment>& hypothesis);

@@ -24,6 +24,7 @@ vtk_module_add_module(Articulate::Speech
   SOURCES
     AlignmentEvaluation.cxx
     BeepSynchronization.cxx
+    BoundaryRefinement.cxx
     CorpusSpeech.cxx
     EspeakSpeech.cxx
     PocketsphinxAligner.cxx
@@ -33,6 +34,7 @@ vtk_module_add_module(Articulate::Speech
   NOWRAP_HEADERS
     AlignmentEvaluation.h
     BeepSynchronization.h
+    BoundaryRefinement.h
     CorpusSpeech.h
     EspeakSpeech.h
     PocketsphinxAligner.h

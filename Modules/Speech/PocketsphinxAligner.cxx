@@ -650,6 +650,13 @@ Alignment PhoneAligner::Align(const AudioSignal& audio, const std::vector<WordPr
     goodness = Impl->ScoreMatch(pcm, decoded, result);
   }
   result.Phones = AveragedPhones(usable, passes, goodness, result.MatchFactor, audio.GetDuration(), Impl->Shift);
+  if (o.RefineBoundaries)
+  {
+    // Frame f of the padded audio is centred at f * shift + wlen / 2 less the padding.
+    const double padding = std::lround(o.Padding * Impl->SampleRate) / Impl->SampleRate;
+    RefineBoundaries(result.Phones, this->Cepstra(audio), this->GetCepstrumSize(), Impl->Window / 2 - padding,
+      Impl->Shift, o.Refinement);
+  }
 
   // Words: the phone sequence matched to the words' pronunciations in order.
   std::vector<std::string> firstPhones;

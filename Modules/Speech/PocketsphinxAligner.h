@@ -17,6 +17,10 @@
  * frames quantize every boundary, so the audio is aligned Passes times with
  * the padding grown by shift/Passes each time and the boundaries averaged.
  *
+ * (3) Between vowels and liquids, where the HMM's boundary came out 18 ms
+ * early on average and within 20 ms for under half of them, each boundary
+ * moves to the largest spectral change within 30 ms (BoundaryRefinement.h).
+ *
  * Confidence per segment (a goodness-of-pronunciation measure): the forced
  * path's acoustic score over the segment's frames minus a free phone loop's
  * (-allphone with context-independent phones) over the same frames, per
@@ -31,6 +35,7 @@
 #define PocketsphinxAligner_h
 
 #include "ArticulateSpeechModule.h"   // For export macro
+#include "BoundaryRefinement.h"    // For BoundaryRefinementOptions
 #include "PhonemeSegmentFormats.h" // For PhonemeSegment
 #include "SpeechAudio.h"           // For AudioSignal
 
@@ -80,6 +85,10 @@ struct ARTICULATESPEECH_EXPORT AlignmentOptions
   /// Also decode with the free phone loop to score the match (for confidence;
   /// it costs about twice the alignment).
   bool ScoreMatch = true;
+  /// Move the boundaries of Refinement's kinds to the largest spectral
+  /// change near them (BoundaryRefinement.h).
+  bool RefineBoundaries = true;
+  BoundaryRefinementOptions Refinement;
 };
 
 struct ARTICULATESPEECH_EXPORT Alignment

@@ -5,6 +5,9 @@
 //
 //   ArticulateSpeechBenchmark [SHARED_DATA_DIR]
 //   ArticulateSpeechBenchmark adapt SHARED_DATA_DIR [ITERATIONS [mllr|map|both]]
+//   ArticulateSpeechBenchmark kinds SHARED_DATA_DIR
+//     the boundaries by kind (AlignmentEvaluation.h's BoundaryKind: vowel>pause
+//     ...), ours and the 100 frames/s baseline, per data set.
 //     speaker adaptation (SpeakerAdaptation.h): the boundaries before and
 //     after each iteration, on the real speaker of emur-ae and on one
 //     espeak-ng voice, adapted to the utterances it then aligns.
@@ -17,7 +20,11 @@
 #include "vtkNew.h"
 #include "vtkPronunciationDictionary.h"
 
+#include <algorithm>
 #include <chrono>
+#include <sstream>
+#include <cstdlib>
+#include <map>
 #include <cstdio>
 #include <fstream>
 #include <random>
@@ -50,6 +57,8 @@ const char* const Sentences[] = { "The birch canoe slid on the smooth planks.",
 struct Result
 {
   BoundaryAccuracy Accuracy;
+  double CollapsedShare = 0.0;          // of our phones, at the aligner's 3-frame minimum
+  double ReferenceCollapsedShare = 0.0; // of the reference's, as short
   double RealTime = 0.0; // audio seconds per second of alignment
 };
 
@@ -59,6 +68,8 @@ Result Run(const std::vector<Utterance>& utterances, const AlignmentOptions& opt
   PhoneAligner aligner(options);
   std::vector<BoundaryAccuracy> parts;
   double audio = 0.0, seconds = 0.0;
+  const double minimum = 3.0 / options.FrameRate + 1e-4;
+  int ours = 0, oursShort = 0, reference = 0, referenceShort = 0;
   for (const auto& u : utterances)
   {
     const auto words = Transcribe(u.Text, dictionary);
@@ -67,8 +78,21 @@ Result Run(const std::vector<Utterance>& utterances, const AlignmentOptions& opt
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     audio += u.Audio.GetDuration();
     parts.push_back(CompareBoundaries(u.Reference, a.Phones));
+    for (const auto& p : a.Phones)
+    {
+      ours += p.Label != "SIL";
+      oursShort += p.Label != "SIL" && p.End - p.Start <= minimum;
+    }
+    for (const auto& p : u.Reference)
+    {
+      reference += p.Label != "SIL";
+      referenceShort += p.Label != "SIL" && p.End - p.Start <= minimum;
+    }
   }
-  return { PoolBoundaries(parts), audio / seconds };
+  Result r{ PoolBoundaries(parts), 0.0, 0.0, audio / seconds };
+  r.CollapsedShare = ours ? static_cast<double>(oursShort) / ours : 0.0;
+  r.ReferenceCollapsedShare = reference ? static_cast<double>(referenceShort) / reference : 0.0;
+  return r;
 }
 
 // emur-ae's hand-labelled utterances (../shared/data/speech/emur-ae/README.md).
@@ -147,6 +171,33 @@ int BenchmarkAdaptation(const std::string& shared, int iterations, const std::st
   return 0;
 }
 
+// Per kind with at least 5 boundaries: count, within 20 ms and bias, ours
+// against the baseline (the same boundaries of the references).
+void KindRows(const char* data, const BoundaryAccuracy& ours, const BoundaryAccuracy& baseline)
+{
+  std::map<std::string, int> counts;
+  for (const auto& k : ours.Kinds)
+  {
+    ++counts[k];
+  }
+  std::vector<std::pair<int, std::string>> order;
+  for (const auto& c : counts)
+  {
+    order.emplace_back(-c.second, c.first);
+  }
+  std::sort(order.begin(), order.end());
+  for (const auto& o : order)
+  {
+    if (-o.first < 5)
+    {
+      continue;
+    }
+    const auto a = BoundariesOfKind(ours, o.second), b = BoundariesOfKind(baseline, o.second);
+    std::printf("| %s | %s | %d | %.1f %% | %+.1f ms | %.1f %% | %+.1f ms |\n", data, o.second.c_str(), a.Boundaries,
+      100 * a.Within20ms, 1000 * a.MeanSignedError, 100 * b.Within20ms, 1000 * b.MeanSignedError);
+  }
+}
+
 void Row(const char* data, const char* method, const Result& r)
 {
   std::printf("| %s | %s | %d | %.1f %% | %.1f %% | %.1f ms | %+.1f ms | %.1fx |\n", data, method,
@@ -158,7 +209,8 @@ void Row(const char* data, const char* method, const Result& r)
 int main(int argc, char* argv[])
 {
   const bool adapt = argc > 1 && std::string(argv[1]) == "adapt";
-  const std::string shared = argc > 1 + adapt ? argv[1 + adapt] : "";
+  const bool kinds = argc > 1 && std::string(argv[1]) == "kinds";
+  const std::string shared = argc > 1 + (adapt || kinds) ? argv[1 + (adapt || kinds)] : "";
   vtkNew<vtkPronunciationDictionary> dictionary;
   if (!dictionary->Load())
   {
@@ -194,6 +246,7 @@ int main(int argc, char* argv[])
   };
   const RealFile files[] = { { "speech/praatio/bobby.wav", "speech/praatio/bobby_phones.TextGrid", "phone",
                                "bobby ripped the ledger" },
+    { "speech/praatio/mary.wav", "speech/praatio/mary.TextGrid", "phone", "mary rolled the barrel" },
     { "speech/mfa/mfa_michael.flac", "speech/mfa/mfa_michael.TextGrid", "phones", "montreal forced aligner" } };
   for (const auto& f : files)
   {
@@ -209,19 +262,56 @@ int main(int argc, char* argv[])
     real.push_back({ f.Text, ReadAudio(shared + "/" + f.Audio), reference, f.Text });
   }
 
+  const std::vector<Utterance> emur = EmurUtterances(shared);
   AlignmentOptions ours;
   AlignmentOptions oursFast = ours;
   oursFast.ScoreMatch = false;
   AlignmentOptions baseline;
   baseline.FrameRate = 100;
   baseline.CorrectWindowDelay = false;
+  baseline.RefineBoundaries = false;
   baseline.ScoreMatch = false;
 
+  if (kinds)
+  {
+    std::printf("| data | boundary kind | boundaries | ours within 20 ms | ours bias | baseline within 20 ms | baseline bias |\n");
+    std::printf("|---|---|---|---|---|---|---|\n");
+    const std::pair<const char*, const std::vector<Utterance>*> all[] = { { "espeak-ng clean", &synthetic },
+      { "real: bobby + mary + michael + emur-ae", nullptr } };
+    std::vector<Utterance> realAll = real;
+    realAll.insert(realAll.end(), emur.begin(), emur.end());
+    for (const auto& set : all)
+    {
+      const auto& u = set.second ? *set.second : realAll;
+      // The refinement's variants: none, every kind, the default kinds
+      // without the collapsed segments' search, the default.
+      AlignmentOptions unrefined = oursFast, everyKind = oursFast, kindsOnly = oursFast;
+      unrefined.RefineBoundaries = false;
+      everyKind.Refinement.Kinds.clear();
+      everyKind.Refinement.CollapsedDuration = 0.0;
+      kindsOnly.Refinement.CollapsedDuration = 0.0;
+      const auto onlyKinds = Run(u, kindsOnly, dictionary);
+      const auto ourRun = Run(u, oursFast, dictionary);
+      const auto ourResult = ourRun.Accuracy;
+      std::printf("| %s | phones at the 15 ms minimum: ours %.1f %%, reference %.1f %% | | | | | |\n", set.first,
+        100 * ourRun.CollapsedShare, 100 * ourRun.ReferenceCollapsedShare);
+      const auto without = Run(u, unrefined, dictionary).Accuracy;
+      const auto all = Run(u, everyKind, dictionary).Accuracy;
+      std::printf("| %s | all (unrefined %.1f %%, every kind refined %.1f %%, vowel-liquid kinds only %.1f %% with "
+                  "%.1f %% of phones at the minimum) | %d | %.1f %% | %+.1f ms | | |\n",
+        set.first, 100 * without.Within20ms, 100 * all.Within20ms, 100 * onlyKinds.Accuracy.Within20ms,
+        100 * onlyKinds.CollapsedShare, ourResult.Boundaries, 100 * ourResult.Within20ms,
+        1000 * ourResult.MeanSignedError);
+      KindRows(set.first, ourResult, Run(u, baseline, dictionary).Accuracy);
+    }
+    return 0;
+  }
   std::printf("| data | method | boundaries | within 20 ms | within 30 ms | mean error | bias | speed (x real time, 1 core) |\n");
   std::printf("|---|---|---|---|---|---|---|---|\n");
   const std::pair<const char*, const std::vector<Utterance>*> sets[] = {
     { "espeak-ng, 20 Harvard sentences (22.05 kHz, clean)", &synthetic },
-    { "same, as recorded (44.1 kHz, noise -60 dBFS)", &noisy }, { "real: bobby + michael", &real } };
+    { "same, as recorded (44.1 kHz, noise -60 dBFS)", &noisy }, { "real: bobby + mary + michael", &real },
+    { "real: emur-ae, 7 utterances of one speaker", &emur } };
   for (const auto& set : sets)
   {
     if (set.second->empty())

@@ -1,6 +1,7 @@
 vtk_add_test_cxx(ArticulateSpeechCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
   TestBeepSynchronization.cxx
+  TestBoundaryRefinement.cxx
   TestFrameLabels.cxx
   TestSessionSyncFile.cxx
   TestSpeakerAdaptation.cxx

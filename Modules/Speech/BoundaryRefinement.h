@@ -1,0 +1,65 @@
+/**
+ * @file BoundaryRefinement.h
+ * @brief Moves the aligner's phone boundaries to where the spectrum changes most (thesis 8.4.2's segmentation, refined).
+ *
+ * A 3-state phone HMM places a boundary where the likelihoods of two phones'
+ * states cross, which at gradual transitions (a vowel into L or R, a final
+ * vowel into silence) is tens of milliseconds from where a labeller puts it.
+ * Each boundary between two segments is moved, within +-Search seconds and
+ * without making a segment shorter than MinimumDuration, to the frame that
+ * maximizes the distance between the mean cepstra of the Window seconds on
+ * either side (the spectral change), penalized by Prior times the distance
+ * moved (in frames, so that flat stretches keep the aligner's choice). Only
+ * the boundary kinds listed (AlignmentEvaluation.h's BoundaryKind,
+ * "vowel>liquid") are moved; none listed: all. Not wrapped: a plain kernel
+ * of PhoneAligner.
+ */
+#ifndef BoundaryRefinement_h
+#define BoundaryRefinement_h
+
+#include "ArticulateSpeechModule.h" // For export macro
+#include "PhonemeSegmentFormats.h"  // For PhonemeSegment
+
+#include <string> // For std::string
+#include <vector> // For std::vector
+
+namespace articulate
+{
+struct ARTICULATESPEECH_EXPORT BoundaryRefinementOptions
+{
+  /// Seconds of features averaged on each side of a candidate boundary.
+  double Window = 0.03;
+  /// Seconds a boundary may move either way.
+  double Search = 0.03;
+  /// No segment is made shorter than this, seconds.
+  double MinimumDuration = 0.015;
+  /// A segment this short or shorter is collapsed (the HMM's 3-frame
+  /// minimum, where the pronunciation did not fit): its boundary with the
+  /// longer neighbour is searched up to CollapsedSearch seconds into that
+  /// neighbour, whatever the kinds. -1: three frames; 0: off. It brought the
+  /// phones at the minimum from 5.8 % to 1.2 % (espeak-ng) and 4.8 % to
+  /// 3.0 % (real; the references: 0.6 and 0.4 %) with the boundaries within
+  /// 20 ms -0.2 and +0.0 points (BENCHMARKS.md): the boundaries are no
+  /// better, but a phone that lasts long enough gets a frame of its own.
+  double CollapsedDuration = -1.0;
+  double CollapsedSearch = 0.04;
+  /// Penalty per frame moved, in units of the cepstral distance.
+  double Prior = 0.0;
+  /// The boundary kinds to refine; empty: every kind. By default those
+  /// between vowels and liquids or glides, the only kinds the refinement
+  /// improved on both espeak-ng's speech and the real recordings (+10
+  /// points each; every kind refined lost 10 points on the real ones:
+  /// BENCHMARKS.md).
+  std::vector<std::string> Kinds = { "vowel>liquid", "liquid>vowel" };
+};
+
+/**
+ * Refines the boundaries of `segments` (tiling the audio) from `cepstra`:
+ * frames x `size` values, frame f centred at firstCentre + f * shift seconds
+ * of the segments' time.
+ */
+ARTICULATESPEECH_EXPORT void RefineBoundaries(std::vector<PhonemeSegment>& segments, const std::vector<float>& cepstra,
+  int size, double firstCentre, double shift, const BoundaryRefinementOptions& options = {});
+} // namespace articulate
+
+#endif

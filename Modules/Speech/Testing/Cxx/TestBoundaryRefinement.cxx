@@ -1,0 +1,83 @@
+// BoundaryRefinement.h against cepstra whose spectrum changes at known
+// frames: a vowel-liquid boundary the aligner put 20 ms early moves to the
+// change; a kind not listed stays; no segment becomes shorter than the
+// minimum; a boundary farther than the search from any change does not jump;
+// a collapsed segment's boundary is searched farther into its neighbour.
+#include "ArticulateTestCheck.h"
+#include "BoundaryRefinement.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace
+{
+articulate::PhonemeSegment Segment(const char* label, double start, double end)
+{
+  articulate::PhonemeSegment s;
+  s.Label = label;
+  s.Start = start;
+  s.End = end;
+  return s;
+}
+} // namespace
+
+int TestBoundaryRefinement(int, char*[])
+{
+  using namespace articulate;
+  int failures = 0;
+  const double shift = 0.005, firstCentre = 0.0025; // boundary of frame b at b * 5 ms
+  const int size = 13, frames = 200;
+  // Three spectra: frames 0-59, 60-139, 140-199 (changes at 0.300 s and 0.700 s).
+  std::vector<float> cepstra(static_cast<std::size_t>(frames) * size);
+  for (int f = 0; f < frames; ++f)
+  {
+    const int part = f < 60 ? 0 : f < 140 ? 1 : 2;
+    for (int c = 0; c < size; ++c)
+    {
+      cepstra[static_cast<std::size_t>(f) * size + c] =
+        static_cast<float>((part == 1 ? 3.0 : part == 2 ? -2.0 : 0.0) * std::cos(c) + 0.01 * std::sin(7.0 * f + c));
+    }
+  }
+  auto refined = [&](const char* a, const char* b, double boundary, const BoundaryRefinementOptions& options) {
+    std::vector<PhonemeSegment> segments = { Segment(a, 0.0, boundary), Segment(b, boundary, 0.7),
+      Segment("SIL", 0.7, 1.0) };
+    RefineBoundaries(segments, cepstra, size, firstCentre, shift, options);
+    ARTICULATE_CHECK(failures, std::abs(segments[0].End - segments[1].Start) < 1e-12, "segments no longer touch");
+    return segments[0].End;
+  };
+  const BoundaryRefinementOptions defaults;
+  const double moved = refined("AA", "L", 0.280, defaults);
+  std::printf("vowel>liquid boundary at 0.280 s refined to %.4f s (change at 0.300 s)\n", moved);
+  ARTICULATE_CHECK(failures, std::abs(moved - 0.300) < 1e-9, moved);
+  ARTICULATE_CHECK(failures, std::abs(refined("L", "AA", 0.322, defaults) - 0.300) < 1e-9, "liquid>vowel");
+  ARTICULATE_CHECK(failures, std::abs(refined("T", "AA", 0.280, defaults) - 0.280) < 1e-9, "a stop>vowel boundary moved");
+  BoundaryRefinementOptions every;
+  every.Kinds.clear();
+  ARTICULATE_CHECK(failures, std::abs(refined("T", "AA", 0.280, every) - 0.300) < 1e-9, "every kind: not moved");
+  // Beyond the search (+-30 ms): the change is not reached.
+  const double far = refined("AA", "L", 0.200, defaults);
+  ARTICULATE_CHECK(failures, far >= 0.170 - 1e-9 && far <= 0.230 + 1e-9, far);
+  // The minimum duration: a first segment starting at 0.29 cannot end before 0.305.
+  std::vector<PhonemeSegment> shortFirst = { Segment("SIL", 0.0, 0.29), Segment("AA", 0.29, 0.31),
+    Segment("L", 0.31, 0.7) };
+  RefineBoundaries(shortFirst, cepstra, size, firstCentre, shift, defaults);
+  ARTICULATE_CHECK(failures, shortFirst[1].End - shortFirst[1].Start >= defaults.MinimumDuration - 1e-9,
+    shortFirst[1].Start << " - " << shortFirst[1].End);
+  // A collapsed segment (3 frames) takes from its longer neighbour: the
+  // change 35 ms into it is found, beyond the kinds' 30 ms.
+  auto collapsedEnd = [&](double collapsedDuration) {
+    std::vector<PhonemeSegment> segments = { Segment("B", 0.0, 0.25), Segment("Y", 0.25, 0.265),
+      Segment("UW", 0.265, 0.7), Segment("SIL", 0.7, 1.0) };
+    BoundaryRefinementOptions options;
+    options.CollapsedDuration = collapsedDuration;
+    RefineBoundaries(segments, cepstra, size, firstCentre, shift, options);
+    return segments[1].End;
+  };
+  ARTICULATE_CHECK(failures, std::abs(collapsedEnd(-1.0) - 0.300) < 1e-9, collapsedEnd(-1.0));
+  ARTICULATE_CHECK(failures, collapsedEnd(0.0) < 0.2975, "without the collapsed search: " << collapsedEnd(0.0));
+  // Nothing to refine from: no cepstra.
+  std::vector<PhonemeSegment> untouched = { Segment("AA", 0.0, 0.28), Segment("L", 0.28, 0.7) };
+  RefineBoundaries(untouched, {}, size, firstCentre, shift, defaults);
+  ARTICULATE_CHECK(failures, untouched[0].End == 0.28, untouched[0].End);
+  return failures ? 1 : 0;
+}
