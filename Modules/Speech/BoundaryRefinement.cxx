@@ -84,7 +84,8 @@ void RefineBoundaries(std::vector<PhonemeSegment>& segments, const std::vector<f
       continue;
     }
     const double boundary = a.End;
-    const double earliest = a.Start + options.MinimumDuration, latest = b.End - options.MinimumDuration;
+    const double minimum = options.MinimumDuration < 0.0 ? 3 * shift : options.MinimumDuration;
+    const double earliest = a.Start + minimum - 1e-9, latest = b.End - minimum + 1e-9;
     const int centre = frameOf(boundary);
     double best = -1.0;
     int chosen = centre;

@@ -31,8 +31,9 @@ struct ARTICULATESPEECH_EXPORT BoundaryRefinementOptions
   double Window = 0.03;
   /// Seconds a boundary may move either way.
   double Search = 0.03;
-  /// No segment is made shorter than this, seconds.
-  double MinimumDuration = 0.015;
+  /// No segment is made shorter than this, seconds (-1: three frames, what
+  /// the HMM's three states allow).
+  double MinimumDuration = -1.0;
   /// A segment this short or shorter is collapsed (the HMM's 3-frame
   /// minimum, where the pronunciation did not fit): its boundary with the
   /// longer neighbour is searched up to CollapsedSearch seconds into that

@@ -61,7 +61,7 @@ int TestBoundaryRefinement(int, char*[])
   std::vector<PhonemeSegment> shortFirst = { Segment("SIL", 0.0, 0.29), Segment("AA", 0.29, 0.31),
     Segment("L", 0.31, 0.7) };
   RefineBoundaries(shortFirst, cepstra, size, firstCentre, shift, defaults);
-  ARTICULATE_CHECK(failures, shortFirst[1].End - shortFirst[1].Start >= defaults.MinimumDuration - 1e-9,
+  ARTICULATE_CHECK(failures, shortFirst[1].End - shortFirst[1].Start >= 3 * shift - 1e-9,
     shortFirst[1].Start << " - " << shortFirst[1].End);
   // A collapsed segment (3 frames) takes from its longer neighbour: the
   // change 35 ms into it is found, beyond the kinds' 30 ms.
