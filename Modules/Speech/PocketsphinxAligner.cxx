@@ -323,7 +323,10 @@ PhoneAligner::PhoneAligner(const AlignmentOptions& options)
   Impl->Window = std::round(cmd_ln_float32_r(Impl->Config, "-wlen") * 1e7) / 1e7;
   Impl->SampleRate = cmd_ln_float32_r(Impl->Config, "-samprate");
   // The free phone loop has its own decoder with pocketsphinx's default
-  // beams: unpruned, a phone loop costs a hundred times more than the grammar.
+  // beams: unpruned, a phone loop costs a hundred times more than the grammar;
+  // pruned harder (beams 1e-20 or 1e-10, GMMs every other frame) it costs a
+  // tenth of the alignment, but its scores no longer tell a wrong transcript
+  // from a right one (BENCHMARKS.md).
   std::ifstream phoneModel(options.PhoneModel);
   if (phoneModel)
   {
@@ -634,7 +637,8 @@ Alignment PhoneAligner::Align(const AudioSignal& audio, const std::vector<WordPr
   {
     throw std::runtime_error("pocketsphinx: the alignment grammar was refused");
   }
-  const auto pcm = ToInt16(Resample(audio, Impl->SampleRate));
+  const auto resampled = Resample(audio, Impl->SampleRate);
+  const auto pcm = ToInt16(resampled);
   const int passes = std::max(1, o.Passes);
   const AlignmentPasses decoded = Impl->DecodePasses(pcm, passes);
   const std::vector<std::vector<TimedPhone>> usable = SamePronunciationRuns(decoded.Runs);
@@ -654,7 +658,7 @@ Alignment PhoneAligner::Align(const AudioSignal& audio, const std::vector<WordPr
   {
     // Frame f of the padded audio is centred at f * shift + wlen / 2 less the padding.
     const double padding = std::lround(o.Padding * Impl->SampleRate) / Impl->SampleRate;
-    RefineBoundaries(result.Phones, this->Cepstra(audio), this->GetCepstrumSize(), Impl->Window / 2 - padding,
+    RefineBoundaries(result.Phones, this->Cepstra(resampled), this->GetCepstrumSize(), Impl->Window / 2 - padding,
       Impl->Shift, o.Refinement);
   }
 

@@ -5,6 +5,10 @@
 //
 //   ArticulateSpeechBenchmark [SHARED_DATA_DIR]
 //   ArticulateSpeechBenchmark adapt SHARED_DATA_DIR [ITERATIONS [mllr|map|both]]
+//   ArticulateSpeechBenchmark match SHARED_DATA_DIR
+//     the confidence's calibration: each utterance's match score (per frame,
+//     against the free phone loop) with its own transcript and with the next
+//     utterance's, the worst of each, and the time.
 //   ArticulateSpeechBenchmark kinds SHARED_DATA_DIR
 //     the boundaries by kind (AlignmentEvaluation.h's BoundaryKind: vowel>pause
 //     ...), ours and the 100 frames/s baseline, per data set.
@@ -198,6 +202,51 @@ void KindRows(const char* data, const BoundaryAccuracy& ours, const BoundaryAccu
   }
 }
 
+// The match scores of right and wrong transcripts (the next utterance's).
+int BenchmarkMatch(const std::vector<std::pair<const char*, const std::vector<Utterance>*>>& sets,
+  vtkPronunciationDictionary* dictionary)
+{
+  PhoneAligner aligner;
+  std::printf("| data | utterances | right transcript: worst (mean) match score | wrong transcript: best (mean) | right below 0.5 | wrong above 0.5 | speed |\n");
+  std::printf("|---|---|---|---|---|---|---|\n");
+  for (const auto& set : sets)
+  {
+    const auto& u = *set.second;
+    if (u.size() < 2)
+    {
+      continue;
+    }
+    double worstRight = 0.0, bestWrong = -1e9, sumRight = 0.0, sumWrong = 0.0, audio = 0.0, seconds = 0.0;
+    int rightLow = 0, wrongHigh = 0, wrongCount = 0;
+    for (std::size_t k = 0; k < u.size(); ++k)
+    {
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto right = aligner.Align(u[k].Audio, Transcribe(u[k].Text, dictionary));
+      seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      audio += u[k].Audio.GetDuration();
+      worstRight = std::min(worstRight, right.MatchScore);
+      sumRight += right.MatchScore;
+      rightLow += right.MatchFactor < 0.5;
+      try
+      {
+        const auto wrong = aligner.Align(u[k].Audio, Transcribe(u[(k + 1) % u.size()].Text, dictionary));
+        bestWrong = std::max(bestWrong, wrong.MatchScore);
+        sumWrong += wrong.MatchScore;
+        wrongHigh += wrong.MatchFactor >= 0.5;
+        ++wrongCount;
+      }
+      catch (const std::exception&)
+      {
+        // no path: as wrong as it gets
+      }
+    }
+    std::printf("| %s | %zu | %.2f (%.2f) | %.2f (%.2f) | %d | %d of %d | %.1fx |\n", set.first, u.size(), worstRight,
+      sumRight / u.size(), bestWrong, wrongCount ? sumWrong / wrongCount : 0.0, rightLow, wrongHigh, wrongCount,
+      audio / seconds);
+  }
+  return 0;
+}
+
 void Row(const char* data, const char* method, const Result& r)
 {
   std::printf("| %s | %s | %d | %.1f %% | %.1f %% | %.1f ms | %+.1f ms | %.1fx |\n", data, method,
@@ -209,7 +258,7 @@ void Row(const char* data, const char* method, const Result& r)
 int main(int argc, char* argv[])
 {
   const bool adapt = argc > 1 && std::string(argv[1]) == "adapt";
-  const bool kinds = argc > 1 && std::string(argv[1]) == "kinds";
+  const bool kinds = argc > 1 && (std::string(argv[1]) == "kinds" || std::string(argv[1]) == "match");
   const std::string shared = argc > 1 + (adapt || kinds) ? argv[1 + (adapt || kinds)] : "";
   vtkNew<vtkPronunciationDictionary> dictionary;
   if (!dictionary->Load())
@@ -272,6 +321,14 @@ int main(int argc, char* argv[])
   baseline.RefineBoundaries = false;
   baseline.ScoreMatch = false;
 
+  if (argc > 1 && std::string(argv[1]) == "match")
+  {
+    std::vector<Utterance> realAll = real;
+    realAll.insert(realAll.end(), emur.begin(), emur.end());
+    return BenchmarkMatch({ { "espeak-ng clean", &synthetic }, { "espeak-ng as recorded", &noisy },
+                            { "real: bobby + mary + michael + emur-ae", &realAll } },
+      dictionary);
+  }
   if (kinds)
   {
     std::printf("| data | boundary kind | boundaries | ours within 20 ms | ours bias | baseline within 20 ms | baseline bias |\n");
