@@ -39,7 +39,7 @@ struct AdaptOptions
   std::string Corpus;
   std::string Out;
   std::string Model;
-  int Iterations = 1;
+  int Iterations = 2;
   bool NoMllr = false;
   bool NoMap = false;
   bool Force = false;

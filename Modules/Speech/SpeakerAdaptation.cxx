@@ -205,7 +205,8 @@ std::string PronunciationKey(const std::vector<std::string>& phones)
 
 // Aligns every utterance with `model` and writes what bw reads into `work`.
 AlignedCorpus AlignCorpus(const std::vector<AdaptationUtterance>& utterances, vtkPronunciationDictionary* dictionary,
-  const std::string& model, const SpeakerAdaptationOptions& options, const std::string& work)
+  const std::string& model, const SpeakerAdaptationOptions& options, const std::string& work,
+  const std::function<void(double)>& aligned)
 {
   AlignmentOptions alignment;
   alignment.Model = model;
@@ -217,10 +218,11 @@ AlignedCorpus AlignCorpus(const std::vector<AdaptationUtterance>& utterances, vt
   for (std::size_t u = 0; u < utterances.size(); ++u)
   {
     const auto& utterance = utterances[u];
-    Alignment aligned;
+    aligned(static_cast<double>(u) / utterances.size());
+    Alignment alignment;
     try
     {
-      aligned = aligner.Align(utterance.Audio, Transcribe(utterance.Text, dictionary));
+      alignment = aligner.Align(utterance.Audio, Transcribe(utterance.Text, dictionary));
     }
     catch (const std::exception& e)
     {
@@ -230,15 +232,15 @@ AlignedCorpus AlignCorpus(const std::vector<AdaptationUtterance>& utterances, vt
     // The transcript as aligned: each word's phones, a pause where the
     // aligner put one (the padding's silence at both ends).
     std::string transcript = "<s>";
-    for (std::size_t w = 0; w < aligned.Words.size(); ++w)
+    for (std::size_t w = 0; w < alignment.Words.size(); ++w)
     {
-      const auto& word = aligned.Words[w];
-      if (w > 0 && word.Start > aligned.Words[w - 1].End + 1e-6)
+      const auto& word = alignment.Words[w];
+      if (w > 0 && word.Start > alignment.Words[w - 1].End + 1e-6)
       {
         transcript += " <sil>";
       }
       std::vector<std::string> phones;
-      for (const auto& p : aligned.Phones)
+      for (const auto& p : alignment.Phones)
       {
         if (p.Label != SilenceName && p.Start >= word.Start - 1e-9 && p.End <= word.End + 1e-9)
         {
@@ -252,7 +254,7 @@ AlignedCorpus AlignCorpus(const std::vector<AdaptationUtterance>& utterances, vt
       corpus.Pronunciations.insert(PronunciationKey(phones));
       transcript += " " + PronunciationKey(phones);
     }
-    if (aligned.Words.empty())
+    if (alignment.Words.empty())
     {
       corpus.Warnings.push_back(utterance.Id + ": left out (its phones did not spell its words)");
       continue;
@@ -603,7 +605,9 @@ AdaptationResult AdaptSpeaker(const std::vector<AdaptationUtterance>& utterances
   {
     const std::string step = trainer.Work + "/iteration" + std::to_string(it + 1);
     report(static_cast<double>(it) / iterations);
-    const AlignedCorpus corpus = AlignCorpus(utterances, dictionary, current.Path, options, trainer.Work);
+    // Aligning takes about half of an iteration, the sphinxtrain tools the rest.
+    const AlignedCorpus corpus = AlignCorpus(utterances, dictionary, current.Path, options, trainer.Work,
+      [&](double done) { report((it + 0.5 * done) / iterations); });
     if (corpus.Ids.empty())
     {
       throw std::runtime_error("no utterance could be aligned to adapt to: " +
@@ -616,6 +620,7 @@ AdaptationResult AdaptSpeaker(const std::vector<AdaptationUtterance>& utterances
       result.Seconds = corpus.Seconds;
     }
     AdaptationIteration record;
+    report((it + 0.5) / iterations);
     record.LogLikelihoodBefore = trainer.CollectCounts(current, "", step + "/counts", record.Frames);
     const std::string means = options.Mllr ? trainer.TransformMeans(current, step + "/counts") : current.Path + "/means";
     const std::string adapted = step + "/model";

@@ -59,11 +59,13 @@ struct ARTICULATESPEECH_EXPORT SpeakerAdaptationOptions
   std::string MdefConverter = "/usr/bin/pocketsphinx_mdef_convert";
   /// Recognizer frames per second, as the aligner runs (AlignmentOptions).
   int FrameRate = 200;
-  /// At most this many align-and-adapt iterations.
-  int MaximumIterations = 3;
+  /// At most this many align-and-adapt iterations. On the thesis corpus read
+  /// by one espeak-ng voice (116 sentences) the boundaries within 20 ms went
+  /// 73.4 -> 76.0 -> 76.3 -> 76.4 % over three (BENCHMARKS.md).
+  int MaximumIterations = 2;
   /// An iteration that raises the log-likelihood per frame by less (natural
-  /// log) is the last one.
-  double MinimumGain = 0.05;
+  /// log) is the last one (there: gains of 10.7, 2.0 and 1.0).
+  double MinimumGain = 1.0;
   /// The global MLLR transform of the means before MAP.
   bool Mllr = true;
   /// MAP adaptation of the means, and of which of the other parameters.

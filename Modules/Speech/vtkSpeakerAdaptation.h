@@ -44,12 +44,12 @@ public:
   vtkGetCharFromStdStringMacro(BaseModel);
   ///@}
   ///@{
-  /// At most this many align-and-adapt iterations, 1-10 (default 1: on the
-  /// measured corpora a second iteration raised the likelihood but not the
-  /// boundaries' accuracy, BENCHMARKS.md).
+  /// At most this many align-and-adapt iterations, 1-10 (default 2: on the
+  /// thesis corpus read by one voice the first gained 2.6 points of
+  /// boundaries within 20 ms, the second 0.3, the third 0.1; BENCHMARKS.md).
   vtkSetClampMacro(MaximumIterations, int, 1, 10);
   vtkGetMacro(MaximumIterations, int);
-  /// An iteration gaining less log-likelihood per frame is the last (default 0.05).
+  /// An iteration gaining less log-likelihood per frame is the last (default 1.0).
   vtkSetClampMacro(MinimumGain, double, 0.0, 1000.0);
   vtkGetMacro(MinimumGain, double);
   /// The global MLLR transform before MAP, and MAP itself (default both on).
@@ -82,8 +82,8 @@ protected:
   std::string OutputDirectory;
   bool Force = false;
   std::string BaseModel;
-  int MaximumIterations = 1;
-  double MinimumGain = 0.05;
+  int MaximumIterations = 2;
+  double MinimumGain = 1.0;
   bool Mllr = true;
   bool Map = true;
   std::string AdaptedModel;

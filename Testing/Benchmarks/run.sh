@@ -42,6 +42,16 @@ PY
 echo
 echo "Speech: forced alignment (ours vs. pocketsphinx at its own 100 frames/s) and beeps, one core"
 taskset -c 0 "$build/bin/ArticulateSpeechBenchmark" "$root/../shared/data"
+echo "Speech: the boundaries by kind, and the refinement's variants"
+taskset -c 0 "$build/bin/ArticulateSpeechBenchmark" kinds "$root/../shared/data"
+echo "Speech: the confidence's calibration (right against wrong transcripts)"
+taskset -c 0 "$build/bin/ArticulateSpeechBenchmark" match "$root/../shared/data"
+echo "Speech: speaker adaptation on emur-ae and one espeak-ng voice (MLLR + MAP, MAP only, MLLR only)"
+for kind in both map mllr; do
+  taskset -c 0 "$build/bin/ArticulateSpeechBenchmark" adapt "$root/../shared/data" 2 "$kind"
+done
+echo "Speech: speaker adaptation on the thesis corpus read by one voice (116 sentences), against the simulator's truth"
+"$root/Testing/Benchmarks/adaptation_benchmark.sh" "$build" "$work" 3
 
 echo
 echo "Simulation: the virtual scanner at 640x480 (goals on 2 cores: 40 scan frames/s at --level scans, 10 3D frames/s at --level patterns)"

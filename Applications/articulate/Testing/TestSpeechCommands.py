@@ -142,7 +142,7 @@ rc, out, err = run("adapt", "demo")
 check(rc == 0 and "adapted the acoustic model to 2 sequences" in out, "adapt: %r %r" % (out, err))
 model = os.path.join(work, "demo", "acoustic-model")
 record = json.load(open(os.path.join(model, "adaptation.json")))
-check(record["utterances"] == 2 and len(record["iterations"]) == 1, "adaptation.json %s" % record)
+check(record["utterances"] == 2 and 1 <= len(record["iterations"]) <= 2, "adaptation.json %s" % record)
 gain = record["iterations"][0]["log_likelihood_after"] - record["iterations"][0]["log_likelihood_before"]
 check(gain > 0.5 and "iteration 1: log-likelihood per frame" in out, "likelihood gain %s: %r" % (gain, out))
 check(all(os.path.exists(os.path.join(model, f)) for f in ("mdef", "means", "variances", "mixture_weights",
