@@ -38,10 +38,10 @@ struct ARTICULATESPEECH_EXPORT BoundaryRefinementOptions
   /// minimum, where the pronunciation did not fit): its boundary with the
   /// longer neighbour is searched up to CollapsedSearch seconds into that
   /// neighbour, whatever the kinds. -1: three frames; 0: off. It brought the
-  /// phones at the minimum from 5.8 % to 1.2 % (espeak-ng) and 4.8 % to
-  /// 3.0 % (real; the references: 0.6 and 0.4 %) with the boundaries within
+  /// phones at the minimum from 5.8 % to 2.0 % (espeak-ng) and 5.9 % to
+  /// 4.8 % (real; the references: 0.6 and 0.4 %) with the boundaries within
   /// 20 ms -0.2 and +0.0 points (BENCHMARKS.md): the boundaries are no
-  /// better, but a phone that lasts long enough gets a frame of its own.
+  /// better, but more phones last long enough to get a frame of their own.
   double CollapsedDuration = -1.0;
   double CollapsedSearch = 0.04;
   /// Penalty per frame moved, in units of the cepstral distance.
