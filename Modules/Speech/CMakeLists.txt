@@ -10,6 +10,13 @@ foreach (dir IN LISTS ARTICULATE_SPEECH_DEPS_INCLUDE_DIRS)
   endif ()
 endforeach ()
 
+# Data/pronunciation_reductions.tsv compiled into the library (no file at run time).
+vtk_encode_string(
+  INPUT         "${CMAKE_CURRENT_SOURCE_DIR}/../../Data/pronunciation_reductions.tsv"
+  NAME          "ArticulateDataPronunciationReductions"
+  BINARY NUL_TERMINATE
+  SOURCE_OUTPUT articulate_speech_reductions_source)
+
 set(classes
   vtkBeepSynchronizer
   vtkCorpusLabeling
@@ -31,6 +38,7 @@ vtk_module_add_module(Articulate::Speech
     SessionSyncFile.cxx
     SpeakerAdaptation.cxx
     SpeechAudio.cxx
+    ${articulate_speech_reductions_source}
   NOWRAP_HEADERS
     AlignmentEvaluation.h
     BeepSynchronization.h

@@ -1,15 +1,44 @@
 #include "vtkPronunciationDictionary.h"
 
+#include "ArticulateDataPronunciationReductions.h"
+#include "ArticulateTSV.h"
 #include "EspeakSpeech.h"
 #include "vtkObjectFactory.h"
 #include "vtkPhonemeInventory.h"
 
+#include <algorithm>
 #include <cctype>
 #include <fstream>
 #include <sstream>
 #include <unordered_map>
 
 vtkStandardNewMacro(vtkPronunciationDictionary);
+
+namespace
+{
+// The reduced forms of function words (Data/pronunciation_reductions.tsv,
+// compiled in), by word.
+const std::unordered_map<std::string, std::vector<std::vector<std::string>>>& Reduced()
+{
+  static const auto table = [] {
+    std::unordered_map<std::string, std::vector<std::vector<std::string>>> words;
+    const auto t = articulate::ParseTSV(
+      reinterpret_cast<const char*>(ArticulateDataPronunciationReductions), "Data/pronunciation_reductions.tsv");
+    for (std::size_t r = 0; r < t.Rows.size(); ++r)
+    {
+      std::istringstream phones(t.Get(r, "pronunciation"));
+      std::vector<std::string> pronunciation;
+      for (std::string p; phones >> p;)
+      {
+        pronunciation.push_back(vtkPhonemeInventory::Normalize(p));
+      }
+      words[t.Get(r, "word")].push_back(pronunciation);
+    }
+    return words;
+  }();
+  return table;
+}
+} // namespace
 
 struct vtkPronunciationDictionary::vtkInternals
 {
@@ -111,7 +140,16 @@ std::vector<std::vector<std::string>> vtkPronunciationDictionary::GetPronunciati
   auto it = this->Internals->Words.find(word);
   if (it != this->Internals->Words.end())
   {
-    return it->second;
+    auto all = it->second;
+    const auto reduced = this->Reductions ? Reduced().find(word) : Reduced().end();
+    for (const auto& r : reduced != Reduced().end() ? reduced->second : decltype(reduced->second){})
+    {
+      if (std::find(all.begin(), all.end(), r) == all.end())
+      {
+        all.push_back(r);
+      }
+    }
+    return all;
   }
   if (!this->UseEspeak)
   {
@@ -199,5 +237,6 @@ void vtkPronunciationDictionary::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "NumberOfWords: " << this->GetNumberOfWords() << "\n";
   os << indent << "UseEspeak: " << this->UseEspeak << "\n";
+  os << indent << "Reductions: " << this->Reductions << "\n";
   os << indent << "EspeakVoice: " << this->EspeakVoice << "\n";
 }

@@ -6,7 +6,8 @@
  * `word(2) ...`; Debian's `pocketsphinx-en-us` ships `cmudict-en-us.dict`),
  * stress digits stripped. A word it lacks is pronounced by espeak-ng's
  * letter-to-sound rules (when UseEspeak is on, the default) and remembered as
- * such, so the aligner can say which words it guessed.
+ * such, so the aligner can say which words it guessed. Function words also
+ * get their reduced forms in running speech (Reductions, on by default).
  */
 #ifndef vtkPronunciationDictionary_h
 #define vtkPronunciationDictionary_h
@@ -41,6 +42,11 @@ public:
   vtkSetMacro(UseEspeak, bool);
   vtkGetMacro(UseEspeak, bool);
   vtkBooleanMacro(UseEspeak, bool);
+  /// Add the reduced pronunciations of function words (`Data/pronunciation_reductions.tsv`:
+  /// "her" as ER, "and" as AH N) to the dictionary's own (default on).
+  vtkSetMacro(Reductions, bool);
+  vtkGetMacro(Reductions, bool);
+  vtkBooleanMacro(Reductions, bool);
   ///@}
 
   ///@{
@@ -80,6 +86,7 @@ protected:
 
   std::string ErrorMessage;
   bool UseEspeak = true;
+  bool Reductions = true;
   std::string EspeakVoice = "en-us";
 
 private:

@@ -348,6 +348,10 @@ int main(int argc, char* argv[])
       everyKind.Refinement.CollapsedDuration = 0.0;
       kindsOnly.Refinement.CollapsedDuration = 0.0;
       const auto onlyKinds = Run(u, kindsOnly, dictionary);
+      vtkNew<vtkPronunciationDictionary> unreduced; // the dictionary without the function words' reductions
+      unreduced->SetReductions(false);
+      unreduced->Load();
+      const auto withoutReductions = Run(u, oursFast, unreduced).Accuracy;
       const auto ourRun = Run(u, oursFast, dictionary);
       const auto ourResult = ourRun.Accuracy;
       std::printf("| %s | phones at the 15 ms minimum: ours %.1f %%, reference %.1f %% | | | | | |\n", set.first,
@@ -355,9 +359,9 @@ int main(int argc, char* argv[])
       const auto without = Run(u, unrefined, dictionary).Accuracy;
       const auto all = Run(u, everyKind, dictionary).Accuracy;
       std::printf("| %s | all (unrefined %.1f %%, every kind refined %.1f %%, vowel-liquid kinds only %.1f %% with "
-                  "%.1f %% of phones at the minimum) | %d | %.1f %% | %+.1f ms | | |\n",
+                  "%.1f %% of phones at the minimum; without the reductions %.1f %%) | %d | %.1f %% | %+.1f ms | | |\n",
         set.first, 100 * without.Within20ms, 100 * all.Within20ms, 100 * onlyKinds.Accuracy.Within20ms,
-        100 * onlyKinds.CollapsedShare, ourResult.Boundaries, 100 * ourResult.Within20ms,
+        100 * onlyKinds.CollapsedShare, 100 * withoutReductions.Within20ms, ourResult.Boundaries, 100 * ourResult.Within20ms,
         1000 * ourResult.MeanSignedError);
       KindRows(set.first, ourResult, Run(u, baseline, dictionary).Accuracy);
     }

@@ -8,6 +8,7 @@
 #include "vtkNew.h"
 #include "vtkPronunciationDictionary.h"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace
@@ -27,6 +28,16 @@ int TestSpeechAlignment(int, char*[])
   vtkNew<vtkPronunciationDictionary> dictionary;
   ARTICULATE_CHECK(failures, dictionary->Load(), dictionary->GetErrorMessage());
   articulate::PhoneAligner aligner;
+
+  // The function words' reductions: "her" also without its h, unless asked not to.
+  const std::vector<std::string> dropped = { "ER" };
+  auto her = dictionary->GetPronunciations("her");
+  ARTICULATE_CHECK(failures, her.size() >= 2 && her.front() == std::vector<std::string>({ "HH", "ER" }) &&
+      std::find(her.begin(), her.end(), dropped) != her.end(), her.size() << " pronunciations of 'her'");
+  dictionary->SetReductions(false);
+  her = dictionary->GetPronunciations("her");
+  ARTICULATE_CHECK(failures, her.size() == 1, her.size() << " pronunciations of 'her' without the reductions");
+  dictionary->SetReductions(true);
 
   // Synthesized sentences: espeak-ng's phoneme events are the truth.
   const char* sentences[] = { "The quick brown fox jumps over the lazy dog.",
