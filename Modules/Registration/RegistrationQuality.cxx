@@ -110,11 +110,28 @@ std::vector<EyeVertex> FindEyeVertices(const std::vector<std::uint8_t>& valid, c
 std::string RegistrationProblemOf(double fraction, const std::vector<std::uint8_t>& valid, const std::vector<double>& texture,
   const std::vector<EyeVertex>& eyes, const RegistrationQualityOptions& options)
 {
+  // Closed eyes are said first, also where too few vertices were found: the
+  // frames that hold a blink are what the eyelid motion is learnt from
+  // (IsClosedEyesProblem), and at an edge of the map a blink's frames were
+  // otherwise reported only as too few (BENCHMARKS.md).
+  std::string problem;
+  const double coverage = EyeCoverage(valid, texture, eyes, options);
+  if (coverage > options.ClosedEyeShare)
+  {
+    problem = ClosedEyesProblem + (" (" + std::to_string(static_cast<int>(100 * coverage + 1e-9))) +
+      " % of the irises covered): the mapping breaks there (thesis Fig. 8.5)";
+  }
   if (fraction < options.MinimumValidFraction)
   {
-    return "only " + std::to_string(static_cast<int>(std::round(100 * fraction))) +
+    problem += (problem.empty() ? "only " : "; only ") + std::to_string(static_cast<int>(std::round(100 * fraction))) +
       " % of the reference's vertices found in the frame";
   }
+  return problem;
+}
+
+double EyeCoverage(const std::vector<std::uint8_t>& valid, const std::vector<double>& texture,
+  const std::vector<EyeVertex>& eyes, const RegistrationQualityOptions& options)
+{
   int seen = 0, covered = 0;
   for (const EyeVertex& eye : eyes)
   {
@@ -125,12 +142,7 @@ std::string RegistrationProblemOf(double fraction, const std::vector<std::uint8_
       covered += ContrastAt(eye, valid, texture) < (1.0 - options.ClosedEyeContrastLoss) * eye.Contrast;
     }
   }
-  if (seen > 0 && covered > options.ClosedEyeShare * seen)
-  {
-    return ClosedEyesProblem + (" (" + std::to_string(100 * covered / seen)) +
-      " % of the irises covered): the mapping breaks there (thesis Fig. 8.5)";
-  }
-  return {};
+  return seen > 0 ? static_cast<double>(covered) / seen : -1.0;
 }
 
 namespace

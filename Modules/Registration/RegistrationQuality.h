@@ -66,6 +66,15 @@ ARTICULATEREGISTRATION_EXPORT std::vector<EyeVertex> FindEyeVertices(const std::
   const std::vector<double>& texture, int width, int height, const RegistrationQualityOptions& options = {});
 
 /**
+ * The share of the eye vertices seen in a registered frame (`valid`,
+ * `texture`: the registered vertices') that lost ClosedEyeContrastLoss of
+ * their contrast: what the closed-eye flag measures, against
+ * ClosedEyeShare. -1 when no eye vertex is seen.
+ */
+ARTICULATEREGISTRATION_EXPORT double EyeCoverage(const std::vector<std::uint8_t>& valid,
+  const std::vector<double>& texture, const std::vector<EyeVertex>& eyes, const RegistrationQualityOptions& options = {});
+
+/**
  * Why a registered frame is not to be trusted, empty when it is: `fraction`
  * the share of the reference's vertices found, `valid` and `texture` the
  * registered vertices'.

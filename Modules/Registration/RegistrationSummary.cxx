@@ -43,6 +43,20 @@ RegistrationSummary ReadRegistrationSummary(const std::string& fileName)
         sequence.Flagged[static_cast<int>(f.Integer("frame", 0))] = f.String("reason", "");
       }
     }
+    // What the closed-eye decision measured (absent in summaries before 2026-12-17).
+    if (s.Has("eye_coverage"))
+    {
+      const json::Value& coverage = s.Get().at("eye_coverage");
+      if (!coverage.is_array())
+      {
+        throw std::runtime_error(fileName + ": eye_coverage of " + sequence.Id + " is not an array");
+      }
+      for (std::size_t f = 0; f < coverage.size(); ++f)
+      {
+        sequence.EyeCoverage[static_cast<int>(f)] = coverage[f].is_number() ? coverage[f].get<double>() : -1.0;
+      }
+      sequence.ClosedEyeShare = s.Number("closed_eye_threshold", 0.0);
+    }
     summary.Sequences.push_back(sequence);
   }
   return summary;
@@ -62,8 +76,15 @@ void WriteRegistrationSummary(const RegistrationSummary& summary, const std::str
     {
       flagged.push_back({ { "frame", f.first }, { "reason", f.second } });
     }
+    json::Value coverage = json::Value::array();
+    for (int f = 0; f < s.Frames; ++f)
+    {
+      const auto it = s.EyeCoverage.find(f);
+      coverage.push_back(it == s.EyeCoverage.end() || it->second < 0.0 ? json::Value() : json::Value(it->second));
+    }
     sequences.push_back({ { "id", s.Id }, { "frames", s.Frames }, { "mean_valid_fraction", s.MeanValidFraction },
-      { "mean_alignment_residual_mm", s.MeanAlignmentResidual }, { "flagged", flagged } });
+      { "mean_alignment_residual_mm", s.MeanAlignmentResidual }, { "flagged", flagged },
+      { "closed_eye_threshold", s.ClosedEyeShare }, { "eye_coverage", coverage } });
   }
   root["sequences"] = sequences;
   json::WriteFile(fileName, root);

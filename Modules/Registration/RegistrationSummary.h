@@ -4,9 +4,12 @@
  *
  * `reference` {sequence, frame}, `map` [cells phi, cells h], `mode`,
  * `common_mask_vertices`, and per sequence `id`, `frames`,
- * `mean_valid_fraction`, `mean_alignment_residual_mm` and `flagged`
+ * `mean_valid_fraction`, `mean_alignment_residual_mm`, `flagged`
  * [{frame, reason}]: the frames whose registration is not to be trusted
- * (too few valid cells, closed eyes of thesis Fig. 8.5). Written by
+ * (too few valid cells, closed eyes of thesis Fig. 8.5), and what the
+ * closed-eye decision measured: `eye_coverage` (per frame, the share of the
+ * reference's eye vertices that lost half their contrast; null where no eye
+ * was seen) against `closed_eye_threshold`. Written by
  * vtkCorpusRegistration. Not wrapped: a plain C++ helper of Registration.
  */
 #ifndef RegistrationSummary_h
@@ -27,6 +30,10 @@ struct ARTICULATEREGISTRATION_EXPORT RegisteredSequenceSummary
   double MeanValidFraction = 0.0;
   double MeanAlignmentResidual = 0.0; ///< mm
   std::map<int, std::string> Flagged; ///< frame -> reason
+  /// frame -> the share of the reference's eye vertices covered (EyeCoverage
+  /// of RegistrationQuality.h; -1: no eye seen), flagged above ClosedEyeShare.
+  std::map<int, double> EyeCoverage;
+  double ClosedEyeShare = 0.0;
 };
 
 struct ARTICULATEREGISTRATION_EXPORT RegistrationSummary

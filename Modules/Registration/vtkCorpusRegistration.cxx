@@ -119,8 +119,14 @@ articulate::json::Value ToJSON(std::size_t index, const articulate::RegisteredSe
   {
     flagged.push_back({ f.first, f.second });
   }
+  articulate::json::Value coverage = articulate::json::Value::array();
+  for (const auto& c : s.EyeCoverage)
+  {
+    coverage.push_back({ c.first, c.second });
+  }
   return { { "index", index }, { "id", s.Id }, { "frames", s.Frames }, { "valid", s.MeanValidFraction },
-    { "residual", s.MeanAlignmentResidual }, { "flagged", flagged } };
+    { "residual", s.MeanAlignmentResidual }, { "flagged", flagged }, { "eye_coverage", coverage },
+    { "closed_eye_threshold", s.ClosedEyeShare } };
 }
 
 articulate::RegisteredSequenceSummary FromJSON(const articulate::json::Value& v)
@@ -134,6 +140,11 @@ articulate::RegisteredSequenceSummary FromJSON(const articulate::json::Value& v)
   {
     s.Flagged[f.at(0).get<int>()] = f.at(1).get<std::string>();
   }
+  for (const auto& c : v.at("eye_coverage"))
+  {
+    s.EyeCoverage[c.at(0).get<int>()] = c.at(1).get<double>();
+  }
+  s.ClosedEyeShare = v.at("closed_eye_threshold").get<double>();
   return s;
 }
 } // namespace

@@ -118,9 +118,11 @@ int vtkRegistrationQuality::RequestData(vtkInformation*, vtkInformationVector** 
       record.Residual = residual->GetTuple1(0);
       record.Aligned = true;
     }
+    const std::vector<double> textureValues = Values(texture);
+    record.EyeCoverage = EyeCoverage(vertexValid, textureValues, eyes, options);
     if (record.Problem.empty())
     {
-      record.Problem = RegistrationProblemOf(record.ValidFraction, vertexValid, Values(texture), eyes, options);
+      record.Problem = RegistrationProblemOf(record.ValidFraction, vertexValid, textureValues, eyes, options);
     }
     if (this->Common.empty())
     {
@@ -203,12 +205,14 @@ articulate::RegisteredSequenceSummary vtkRegistrationQuality::GetSummary(const s
   s.Frames = frames;
   s.MeanValidFraction = this->GetMeanValidFraction();
   s.MeanAlignmentResidual = this->GetMeanAlignmentResidual();
+  s.ClosedEyeShare = this->ClosedEyeShare;
   for (const auto& f : this->Frames)
   {
     if (!f.second.Problem.empty())
     {
       s.Flagged[f.first] = f.second.Problem;
     }
+    s.EyeCoverage[f.first] = f.second.EyeCoverage;
   }
   return s;
 }

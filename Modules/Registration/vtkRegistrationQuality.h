@@ -87,6 +87,7 @@ protected:
   struct FrameRecord
   {
     std::string Problem;
+    double EyeCoverage = -1.0;
     double ValidFraction = 0.0;
     double Residual = 0.0;
     bool Aligned = false;

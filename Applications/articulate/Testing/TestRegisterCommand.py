@@ -53,6 +53,16 @@ for s in sequences:
     closing = {f for f, c in closure.items() if c > 0.5}
     check(shut <= eyes and len(eyes) <= len(closing) + 3,
           "%s: eyes flagged %r, lids shut %r, closing %r" % (s["id"], sorted(eyes), sorted(shut), sorted(closing)))
+    # The decision explained: the measured share of the irises covered, per
+    # frame, against the threshold; above it exactly where flagged.
+    coverage, threshold = s["eye_coverage"], s["closed_eye_threshold"]
+    check(len(coverage) == s["frames"] and threshold == 0.35, "%s: eye_coverage %d for %d frames, threshold %r"
+          % (s["id"], len(coverage), s["frames"], threshold))
+    check(all((c is not None and c > threshold) == (f in eyes) for f, c in enumerate(coverage)),
+          "%s: flags and coverage disagree" % s["id"])
+    opened = sorted(c for f, c in enumerate(coverage) if c is not None and closure.get(f, 0.0) == 0.0)
+    check(all(coverage[f] > opened[len(opened) // 2] + 0.2 for f in shut),
+          "%s: shut frames' coverage %r, open frames' median %r" % (s["id"], [coverage[f] for f in shut], opened[len(opened) // 2]))
 check(not [f for f in os.listdir(os.path.join(work, "corpus", "registered")) if f.endswith(".partial") or f.startswith(".")],
       "leftovers in registered/")
 

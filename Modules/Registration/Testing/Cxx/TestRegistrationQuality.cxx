@@ -158,6 +158,15 @@ int TestRegistrationQuality(int, char*[])
   ARTICULATE_CHECK(failures,
     ProblemKind(RegistrationProblemOf(0.9, vertexValid, registered, eyes)) == "the eyes look closed: the mapping breaks there (thesis Fig. 8.5)",
     ProblemKind(RegistrationProblemOf(0.9, vertexValid, registered, eyes)));
+  // What was measured: two of the three eye vertices covered.
+  ARTICULATE_CHECK(failures, std::abs(EyeCoverage(vertexValid, registered, eyes) - 2.0 / 3.0) < 1e-12,
+    EyeCoverage(vertexValid, registered, eyes));
+  ARTICULATE_CHECK(failures, EyeCoverage(std::vector<std::uint8_t>(vertexValid.size(), 0), registered, eyes) == -1.0,
+    "no eye seen: -1");
+  // Closed eyes where too few vertices were found too: said first, both said.
+  const std::string both = RegistrationProblemOf(0.61, vertexValid, registered, eyes);
+  ARTICULATE_CHECK(failures, IsClosedEyesProblem(both) && both.find("; only 61 % of the reference's vertices") != std::string::npos,
+    both);
   // What the eyelid motion learns from (vtkEyelidMotion): closed eyes, not the other problems.
   ARTICULATE_CHECK(failures, IsClosedEyesProblem(RegistrationProblemOf(0.9, vertexValid, registered, eyes)) &&
       !IsClosedEyesProblem(few) && !IsClosedEyesProblem(unaligned) && !IsClosedEyesProblem(""),
