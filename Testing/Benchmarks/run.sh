@@ -76,6 +76,8 @@ echo "Registration: optical flow on cylindrical maps against the simulator's tru
 VTK_SMP_MAX_THREADS=1 taskset -c 0 "$build/bin/ArticulateRegistrationBenchmark" 5
 echo "Registration: the multistage flow over 1000 frames against the truth, with the absolute-only and relative-only baselines"
 "$build/bin/ArticulateRegistrationBenchmark" multistage 1000 "$work/registered-strip.png"
+echo "Registration: closed-eye flags against the simulator's eyelids at three sizes (goal: precision and recall >= 0.9 at each)"
+"$root/Testing/Benchmarks/eye_flags_benchmark.sh" "$build" "$work" 8
 echo "Registration: articulate register on two simulated 640x480 sentences (goal: >= 5 frames/s on 2 cores)"
 rm -rf "$work/register-corpus"
 "$build/bin/articulate" simulate -o "$work/register-corpus" --sentences short --count 2 --size 640x480 >/dev/null
