@@ -108,6 +108,22 @@ if ran or "is writing into it" not in message or "another articulate label (proc
 if os.path.exists(os.path.join(locked, "sequences")):
     failures.append("vtkCorpusLabeling wrote beside a held lock")
 
+# Speaker adaptation from Python: the same class as `articulate adapt`; a
+# folder that is not a corpus is refused in one line, nothing written.
+adaptation = articulate.vtkSpeakerAdaptation()
+adaptation.SetCorpus(os.path.join(out, "no-such-corpus"))
+adaptation.SetMaximumIterations(1)
+adaptation.GlobalWarningDisplayOff()
+if adaptation.Run() or "corpus.json" not in adaptation.GetErrorMessage() or adaptation.GetNumberOfIterations() != 0:
+    failures.append("vtkSpeakerAdaptation of no corpus: %r" % adaptation.GetErrorMessage())
+if os.path.exists(os.path.join(out, "no-such-corpus")):
+    failures.append("vtkSpeakerAdaptation wrote into a folder that is no corpus")
+aligner.SetAcousticModel("/no/such/model")
+aligner.Update()
+if "no pocketsphinx acoustic model there" not in aligner.GetErrorMessage():
+    failures.append("vtkForcedAligner with a missing acoustic model: %r" % aligner.GetErrorMessage())
+aligner.SetAcousticModel("")
+
 if failures:
     print("\n".join(failures))
     sys.exit(1)
