@@ -189,6 +189,28 @@ void KindRows(const char* data, const BoundaryAccuracy& ours, const BoundaryAccu
   {
     order.emplace_back(-c.second, c.first);
   }
+  // Into and out of pauses, all kinds together (each kind alone is rare).
+  auto pooled = [](const BoundaryAccuracy& all, bool intoPause) {
+    BoundaryAccuracy a;
+    for (std::size_t k = 0; k < all.Kinds.size(); ++k)
+    {
+      const auto& kind = all.Kinds[k];
+      const bool into = kind.size() > 6 && kind.compare(kind.size() - 6, 6, ">pause") == 0;
+      const bool outOf = kind.compare(0, 6, "pause>") == 0;
+      if (intoPause ? into : outOf)
+      {
+        a.Errors.push_back(all.Errors[k]);
+        a.Kinds.push_back(kind);
+      }
+    }
+    return PoolBoundaries({ a });
+  };
+  for (bool into : { true, false })
+  {
+    const auto a = pooled(ours, into), b = pooled(baseline, into);
+    std::printf("| %s | %s | %d | %.1f %% | %+.1f ms | %.1f %% | %+.1f ms |\n", data, into ? "any>pause" : "pause>any",
+      a.Boundaries, 100 * a.Within20ms, 1000 * a.MeanSignedError, 100 * b.Within20ms, 1000 * b.MeanSignedError);
+  }
   std::sort(order.begin(), order.end());
   for (const auto& o : order)
   {
