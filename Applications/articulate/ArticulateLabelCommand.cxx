@@ -47,10 +47,6 @@ struct AdaptOptions
 
 void RunAdapt(const AdaptOptions& o)
 {
-  if (o.NoMllr && o.NoMap)
-  {
-    throw CommandError("--no-mllr and --no-map together leave nothing to adapt");
-  }
   vtkNew<vtkSpeakerAdaptation> adaptation;
   adaptation->SetCorpus(o.Corpus.c_str());
   adaptation->SetOutputDirectory(o.Out.c_str());

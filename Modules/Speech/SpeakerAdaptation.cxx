@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <memory>
@@ -563,6 +564,22 @@ AdaptationResult AdaptSpeaker(const std::vector<AdaptationUtterance>& utterances
   if (utterances.empty())
   {
     throw std::runtime_error("no utterances to adapt to");
+  }
+  if (!options.Mllr && !options.Map)
+  {
+    throw std::runtime_error("MLLR and MAP both off leave nothing to adapt");
+  }
+  // The work folder inside `output` is removed at the end: never in a folder
+  // that holds anything of its caller's.
+  std::error_code error;
+  bool empty = std::filesystem::is_directory(output, error);
+  for (std::filesystem::directory_iterator entry(output, error), end; empty && !error && entry != end; ++entry)
+  {
+    empty = entry->path().filename() == OutputFolderMark; // a TemporaryFolder's own mark
+  }
+  if (!empty)
+  {
+    throw std::runtime_error(output + ": the adapted model's folder must exist and be empty");
   }
   const auto report = [&progress](double p) {
     if (progress)

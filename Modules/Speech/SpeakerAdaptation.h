@@ -99,7 +99,8 @@ struct ARTICULATESPEECH_EXPORT AdaptationResult
  * Adapts options.Model to the utterances and writes the adapted model into
  * the existing, empty folder `output` (and `adaptation.json` there: the
  * iterations). `progress` (may be empty) is called with 0..1. Throws
- * std::runtime_error when sphinxtrain is missing, when no utterance can be
+ * std::runtime_error when sphinxtrain is missing, when `output` is not an
+ * empty folder, when neither Mllr nor Map is on, when no utterance can be
  * aligned, or when a tool fails (its last error line).
  */
 ARTICULATESPEECH_EXPORT AdaptationResult AdaptSpeaker(const std::vector<AdaptationUtterance>& utterances,

@@ -34,6 +34,13 @@ bool vtkSpeakerAdaptation::Run()
     const std::string target =
       this->OutputDirectory.empty() ? layout::AcousticModelFolder(this->Corpus) : this->OutputDirectory;
     CheckReplaceableFolder(target, this->Force);
+    // Never the corpus, a sequence's folder or the model adapted from.
+    std::vector<std::string> inputs = { layout::Manifest(this->Corpus), this->BaseModel };
+    for (int i = 0; i < manifest->GetNumberOfSequences(); ++i)
+    {
+      inputs.push_back(this->Corpus + "/" + manifest->GetSequenceDirectory(i) + "/audio.wav");
+    }
+    CheckOutputAgainstInputs(target, inputs);
     const CorpusLock lock(this->Corpus, "adapt"); // the model folder is written into the corpus
     vtkNew<vtkPronunciationDictionary> dictionary;
     if (!dictionary->Load(""))

@@ -167,6 +167,14 @@ rc, out, err = run("adapt", "demo", "--no-mllr", "--no-map")
 check(rc == 1 and "leave nothing to adapt" in err, "adapt --no-mllr --no-map: %r" % err)
 os.makedirs(os.path.join(work, "mine"))
 open(os.path.join(work, "mine", "notes.txt"), "w").write("a user's file")
+# Never onto the corpus, a sequence's folder or the model it adapts.
+for target, extra in (("demo", []), ("demo/sequences/short-01", []),
+                      ("demo/acoustic-model", ["--model", "demo/acoustic-model"])):
+    rc, out, err = run("adapt", "demo", "-o", target, *extra)
+    check(rc == 1 and ("is the input" in err or "holding the input" in err), "adapt -o %s: %r" % (target, err))
+check(os.path.exists(os.path.join(work, "demo", "corpus.json")) and
+      os.path.exists(os.path.join(work, "demo", "sequences", "short-01", "audio.wav")) and
+      os.path.exists(os.path.join(model, "adaptation.json")), "adapt onto an input removed it")
 rc, out, err = run("adapt", "demo", "-o", "mine")
 check(rc == 1 and os.path.exists(os.path.join(work, "mine", "notes.txt")), "adapt over a user's folder: %r" % err)
 

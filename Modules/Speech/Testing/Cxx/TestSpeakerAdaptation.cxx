@@ -188,6 +188,24 @@ int TestSpeakerAdaptation(int, char*[])
   refused(utterances, noTrainer, "install the Debian package sphinxtrain");
   refused({}, options, "no utterances to adapt to");
   refused({ utterances.back() }, options, "no utterance could be aligned");
+  SpeakerAdaptationOptions nothing;
+  nothing.Mllr = nothing.Map = false;
+  refused(utterances, nothing, "leave nothing to adapt");
+  // A folder holding anything (its own "work" folder, even) is not written
+  // into: the adaptation's work folder is removed at the end.
+  const std::string users = root + "/users";
+  MakeDirectories(users + "/work");
+  std::ofstream(users + "/work/notes.txt") << "a user's notes";
+  try
+  {
+    AdaptSpeaker(utterances, dictionary, users, options);
+    ARTICULATE_CHECK(failures, false, "adapted into a folder that holds a user's files");
+  }
+  catch (const std::exception& e)
+  {
+    ARTICULATE_CHECK(failures, std::string(e.what()).find("must exist and be empty") != std::string::npos, e.what());
+  }
+  ARTICULATE_CHECK(failures, std::ifstream(users + "/work/notes.txt").good(), "a user's file was removed");
   SpeakerAdaptationOptions noModel;
   noModel.Model = root + "/nowhere";
   refused(utterances, noModel, "no pocketsphinx acoustic model there");
