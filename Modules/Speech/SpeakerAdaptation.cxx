@@ -213,6 +213,9 @@ AlignedCorpus AlignCorpus(const std::vector<AdaptationUtterance>& utterances, vt
   alignment.Model = model;
   alignment.FrameRate = options.FrameRate;
   alignment.ScoreMatch = false;
+  // bw needs the phones and pauses, not where the boundaries lie: the
+  // refinement would compute the cepstra that Cepstra() computes below again.
+  alignment.RefineBoundaries = false;
   PhoneAligner aligner(alignment);
   AlignedCorpus corpus;
   MakeDirectories(work + "/features");

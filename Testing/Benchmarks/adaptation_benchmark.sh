@@ -23,14 +23,14 @@ if not a.Run():
 print("%d boundaries, %.1f %% within 20 ms, mean error %.1f ms" % (a.GetNumberOfBoundaries(), 100 * a.GetWithin20ms(), 1000 * a.GetMeanBoundaryError()))
 PY
 }
-start=$(date +%s.%N)
+start=$SECONDS # whole seconds: bc is not in the base image
 "$articulate" label "$corpus" > /dev/null 2>&1
-echo "| base model (Debian's en-us) | $(accuracy) | label $(printf '%.0f' "$(echo "$(date +%s.%N) - $start" | bc)") s |"
+echo "| base model (Debian's en-us) | $(accuracy) | label $((SECONDS - start)) s |"
 model=""
 for k in $(seq 1 "$iterations"); do
-  start=$(date +%s.%N)
+  start=$SECONDS
   "$articulate" adapt "$corpus" -o "$work/adapted-$k" --force --iterations 1 ${model:+--model "$model"} 2> /dev/null | sed -n 's/^  iteration 1: /  /p' > "$work/adapt-$k.txt"
-  took=$(printf '%.0f' "$(echo "$(date +%s.%N) - $start" | bc)")
+  took=$((SECONDS - start))
   model="$work/adapted-$k"
   "$articulate" label "$corpus" --model "$model" > /dev/null 2>&1
   echo "| adapted, iteration $k ($(cat "$work/adapt-$k.txt" | sed 's/^ *//')) | $(accuracy) | adapt $took s |"
