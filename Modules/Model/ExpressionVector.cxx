@@ -81,7 +81,9 @@ vtkDataArray* ExpressionField(vtkPolyData* model, const std::string& name)
   for (int i = 0; model && i < model->GetPointData()->GetNumberOfArrays(); ++i)
   {
     const char* array = model->GetPointData()->GetArrayName(i);
-    if (array && std::string(array).rfind(prefix, 0) == 0)
+    vtkDataArray* candidate = model->GetPointData()->GetArray(i);
+    // Only what this function would return counts as an expression.
+    if (array && candidate && candidate->GetNumberOfComponents() == 3 && std::string(array).rfind(prefix, 0) == 0)
     {
       names += (names.empty() ? "" : ", ") + std::string(array).substr(prefix.size());
     }

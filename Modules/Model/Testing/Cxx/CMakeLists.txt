@@ -1,6 +1,7 @@
 vtk_add_test_cxx(ArticulateModelCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
   TestEyelidMotion.cxx
+  TestExpressionField.cxx
   TestIdentity.cxx
   TestModelPipeline.cxx
   TestSubdivisionSurface.cxx
