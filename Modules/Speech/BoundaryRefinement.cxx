@@ -5,9 +5,83 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 namespace articulate
 {
+namespace
+{
+double Median(std::vector<double> values)
+{
+  if (values.empty())
+  {
+    return 0.0;
+  }
+  const auto middle = values.begin() + values.size() / 2;
+  std::nth_element(values.begin(), middle, values.end());
+  return *middle;
+}
+
+// The expected log-duration of each segment from the utterance's own
+// uncollapsed phones (by label, else by class, else all), and their spread.
+struct DurationPriors
+{
+  std::vector<double> Expected; // per segment, log seconds; NaN for pauses
+  double Spread = 0.25;         // log seconds
+
+  DurationPriors(const std::vector<PhonemeSegment>& segments, const std::vector<bool>& collapsed, int samples)
+  {
+    std::map<std::string, std::vector<double>> byLabel, byClass;
+    std::vector<double> all;
+    for (std::size_t k = 0; k < segments.size(); ++k)
+    {
+      const double d = segments[k].End - segments[k].Start;
+      if (segments[k].Label == SilenceName || collapsed[k] || d <= 0.0)
+      {
+        continue;
+      }
+      byLabel[segments[k].Label].push_back(std::log(d));
+      byClass[BoundaryKind(segments[k].Label)].push_back(std::log(d));
+      all.push_back(std::log(d));
+    }
+    const double overall = Median(all);
+    auto expected = [&](const std::string& label) {
+      const auto l = byLabel.find(label);
+      if (l != byLabel.end() && static_cast<int>(l->second.size()) >= samples)
+      {
+        return Median(l->second);
+      }
+      const auto c = byClass.find(BoundaryKind(label));
+      return c != byClass.end() && static_cast<int>(c->second.size()) >= samples ? Median(c->second) : overall;
+    };
+    std::vector<double> deviations;
+    for (std::size_t k = 0; k < segments.size(); ++k)
+    {
+      const bool pause = segments[k].Label == SilenceName;
+      this->Expected.push_back(pause || all.empty() ? std::nan("") : expected(segments[k].Label));
+      const double d = segments[k].End - segments[k].Start;
+      if (!pause && !collapsed[k] && d > 0.0)
+      {
+        deviations.push_back(std::abs(std::log(d) - this->Expected.back()));
+      }
+    }
+    // 1.4826: the median absolute deviation of a normal distribution, as sigma.
+    this->Spread = std::max(this->Spread, 1.4826 * Median(deviations));
+  }
+
+  /// -z^2 / 2 of a segment lasting `duration` (0 for pauses).
+  double LogPrior(std::size_t k, double duration) const
+  {
+    if (std::isnan(this->Expected[k]) || duration <= 0.0)
+    {
+      return 0.0;
+    }
+    const double z = (std::log(duration) - this->Expected[k]) / this->Spread;
+    return -0.5 * z * z;
+  }
+};
+} // namespace
+
 void RefineBoundaries(std::vector<PhonemeSegment>& segments, const std::vector<float>& cepstra, int size,
   double firstCentre, double shift, const BoundaryRefinementOptions& options)
 {
@@ -54,14 +128,23 @@ void RefineBoundaries(std::vector<PhonemeSegment>& segments, const std::vector<f
   {
     durations.push_back(s.End - s.Start);
   }
-  auto isCollapsed = [&](std::size_t k) {
-    return segments[k].Label != SilenceName && durations[k] <= shortest + 1e-6;
-  };
+  std::vector<bool> collapsed;
+  for (std::size_t k = 0; k < segments.size(); ++k)
+  {
+    collapsed.push_back(shortest > 0.0 && segments[k].Label != SilenceName && durations[k] <= shortest + 1e-6);
+  }
+  auto isCollapsed = [&](std::size_t k) { return collapsed[k]; };
+  const bool durationPriors = options.DurationPrior > 0.0 && shortest > 0.0;
+  const double minimum = options.MinimumDuration < 0.0 ? 3 * shift : options.MinimumDuration;
   for (std::size_t k = 0; k + 1 < segments.size(); ++k)
   {
     auto& a = segments[k];
     auto& b = segments[k + 1];
     const std::string kind = BoundaryKind(a.Label) + ">" + BoundaryKind(b.Label);
+    if (durationPriors && (collapsed[k] || collapsed[k + 1]))
+    {
+      continue; // re-placed with its neighbours below
+    }
     // A collapsed segment takes from its longer neighbour: its boundary
     // with that neighbour is searched into it.
     int before = search, after = search;
@@ -84,7 +167,6 @@ void RefineBoundaries(std::vector<PhonemeSegment>& segments, const std::vector<f
       continue;
     }
     const double boundary = a.End;
-    const double minimum = options.MinimumDuration < 0.0 ? 3 * shift : options.MinimumDuration;
     const double earliest = a.Start + minimum - 1e-9, latest = b.End - minimum + 1e-9;
     const int centre = frameOf(boundary);
     double best = -1.0;
@@ -109,6 +191,57 @@ void RefineBoundaries(std::vector<PhonemeSegment>& segments, const std::vector<f
       a.End = t;
       b.Start = t;
     }
+  }
+  if (!durationPriors)
+  {
+    return;
+  }
+  // A collapsed phone and its neighbours, re-placed together: both
+  // boundaries where the spectrum changes and the three durations likely.
+  const DurationPriors priors(segments, collapsed, options.DurationSamples);
+  const int reach = static_cast<int>(std::lround(options.DurationSearch / shift));
+  for (std::size_t k = 1; k + 1 < segments.size(); ++k)
+  {
+    if (!collapsed[k])
+    {
+      continue;
+    }
+    auto& a = segments[k - 1];
+    auto& c = segments[k];
+    auto& b = segments[k + 1];
+    auto score = [&](int f1, double t1, int f2, double t2) {
+      return change(f1) + change(f2) +
+        options.DurationPrior *
+        (priors.LogPrior(k - 1, t1 - a.Start) + priors.LogPrior(k, t2 - t1) + priors.LogPrior(k + 1, b.End - t2));
+    };
+    const int first = frameOf(c.Start), second = frameOf(c.End);
+    double best = score(first, c.Start, second, c.End);
+    double chosen1 = c.Start, chosen2 = c.End;
+    for (int f1 = std::max(1, first - reach); f1 <= std::min(frames - 1, first + reach); ++f1)
+    {
+      const double t1 = timeOf(f1);
+      if (t1 < a.Start + minimum - 1e-9)
+      {
+        continue;
+      }
+      for (int f2 = std::max(f1 + 1, second - reach); f2 <= std::min(frames - 1, second + reach); ++f2)
+      {
+        const double t2 = timeOf(f2);
+        if (t2 - t1 < minimum - 1e-9 || t2 > b.End - minimum + 1e-9)
+        {
+          continue;
+        }
+        const double s = score(f1, t1, f2, t2);
+        if (s > best)
+        {
+          best = s;
+          chosen1 = t1;
+          chosen2 = t2;
+        }
+      }
+    }
+    a.End = c.Start = chosen1;
+    c.End = b.Start = chosen2;
   }
 }
 } // namespace articulate

@@ -44,6 +44,26 @@ struct ARTICULATESPEECH_EXPORT BoundaryRefinementOptions
   /// better, but more phones last long enough to get a frame of their own.
   double CollapsedDuration = -1.0;
   double CollapsedSearch = 0.04;
+  /// Duration priors (0: off): a collapsed segment and its two neighbours
+  /// are re-placed together, their two boundaries searched within
+  /// +-DurationSearch seconds, maximizing the spectral change at both minus
+  /// DurationPrior times the sum of z^2 / 2 over the three phones'
+  /// log-durations. Each phone's expected log-duration is the median of the
+  /// utterance's uncollapsed phones of its label (of its class, vowel,
+  /// stop..., where the label has fewer than DurationSamples; of all
+  /// phones where the class has fewer), its spread the phones' median
+  /// absolute deviation from those (at least 0.25). Where on, it replaces the
+  /// CollapsedSearch. The priors come from the utterance itself: the
+  /// speaker's rate, no table of another speaker's durations. Off by
+  /// default: at weights 0.25-4 and searches of 40 and 80 ms it moved the
+  /// boundaries within 20 ms by -0.6 to +0.6 points on espeak-ng's speech
+  /// and -1.4 to -0.7 on the real recordings, while the phones at the
+  /// minimum fell to 1.6 and 2.2 % at weight 4 (BENCHMARKS.md): a phone
+  /// collapses where its pronunciation does not fit, and lengthening it
+  /// does not place its boundaries better.
+  double DurationPrior = 0.0;
+  double DurationSearch = 0.06;
+  int DurationSamples = 3;
   /// Penalty per frame moved, in units of the cepstral distance.
   double Prior = 0.0;
   /// The boundary kinds to refine; empty: every kind. By default those

@@ -12,6 +12,9 @@
 //   ArticulateSpeechBenchmark kinds SHARED_DATA_DIR
 //     the boundaries by kind (AlignmentEvaluation.h's BoundaryKind: vowel>pause
 //     ...), ours and the 100 frames/s baseline, per data set.
+//   ArticulateSpeechBenchmark durations SHARED_DATA_DIR
+//     the duration priors of BoundaryRefinement.h at several weights, on
+//     espeak-ng's speech and the real recordings.
 //     speaker adaptation (SpeakerAdaptation.h): the boundaries before and
 //     after each iteration, on the real speaker of emur-ae and on one
 //     espeak-ng voice, adapted to the utterances it then aligns.
@@ -280,7 +283,8 @@ void Row(const char* data, const char* method, const Result& r)
 int main(int argc, char* argv[])
 {
   const bool adapt = argc > 1 && std::string(argv[1]) == "adapt";
-  const bool kinds = argc > 1 && (std::string(argv[1]) == "kinds" || std::string(argv[1]) == "match");
+  const std::string mode = argc > 1 ? argv[1] : "";
+  const bool kinds = mode == "kinds" || mode == "match" || mode == "durations";
   const std::string shared = argc > 1 + (adapt || kinds) ? argv[1 + (adapt || kinds)] : "";
   vtkNew<vtkPronunciationDictionary> dictionary;
   if (!dictionary->Load())
@@ -350,6 +354,38 @@ int main(int argc, char* argv[])
     return BenchmarkMatch({ { "espeak-ng clean", &synthetic }, { "espeak-ng as recorded", &noisy },
                             { "real: bobby + mary + michael + emur-ae", &realAll } },
       dictionary);
+  }
+  if (mode == "durations")
+  {
+    std::vector<Utterance> realAll = real;
+    realAll.insert(realAll.end(), emur.begin(), emur.end());
+    std::printf("| data | duration prior weight | search | boundaries | within 20 ms | mean error | phones at the minimum |\n");
+    std::printf("|---|---|---|---|---|---|---|\n");
+    const std::pair<const char*, const std::vector<Utterance>*> all[] = { { "espeak-ng clean", &synthetic },
+      { "espeak-ng as recorded", &noisy }, { "real: bobby + mary + michael + emur-ae", &realAll } };
+    for (const auto& set : all)
+    {
+      for (const double weight : { 0.0, 0.25, 0.5, 1.0, 2.0, 4.0 })
+      {
+        for (const double search : { 0.04, 0.08 })
+        {
+          if (weight == 0.0 && search != 0.04)
+          {
+            continue;
+          }
+          AlignmentOptions o = oursFast;
+          o.Refinement.DurationPrior = weight;
+          o.Refinement.DurationSearch = search;
+          const auto r = Run(*set.second, o, dictionary);
+          std::printf("| %s | %s | %.0f ms | %d | %.1f %% | %.1f ms | %.1f %% |\n", set.first,
+            weight == 0.0 ? "off (default: the collapsed search)" : std::to_string(weight).substr(0, 4).c_str(),
+            1000 * search, r.Accuracy.Boundaries, 100 * r.Accuracy.Within20ms, 1000 * r.Accuracy.MeanError,
+            100 * r.CollapsedShare);
+          std::fflush(stdout);
+        }
+      }
+    }
+    return 0;
   }
   if (kinds)
   {

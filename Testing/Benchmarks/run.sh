@@ -44,6 +44,8 @@ echo "Speech: forced alignment (ours vs. pocketsphinx at its own 100 frames/s) a
 taskset -c 0 "$build/bin/ArticulateSpeechBenchmark" "$root/../shared/data"
 echo "Speech: the boundaries by kind, and the refinement's variants"
 taskset -c 0 "$build/bin/ArticulateSpeechBenchmark" kinds "$root/../shared/data"
+echo "Speech: duration priors for collapsed phones (off by default) at several weights"
+taskset -c 0 "$build/bin/ArticulateSpeechBenchmark" durations "$root/../shared/data"
 echo "Speech: the confidence's calibration (right against wrong transcripts)"
 taskset -c 0 "$build/bin/ArticulateSpeechBenchmark" match "$root/../shared/data"
 echo "Speech: speaker adaptation on emur-ae and one espeak-ng voice (MLLR + MAP, MAP only, MLLR only)"

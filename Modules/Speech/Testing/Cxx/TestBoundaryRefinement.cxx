@@ -2,7 +2,9 @@
 // frames: a vowel-liquid boundary the aligner put 20 ms early moves to the
 // change; a kind not listed stays; no segment becomes shorter than the
 // minimum; a boundary farther than the search from any change does not jump;
-// a collapsed segment's boundary is searched farther into its neighbour.
+// a collapsed segment's boundary is searched farther into its neighbour;
+// with duration priors, a collapsed segment and its neighbours are re-placed
+// together, reaching a change beyond the collapsed search.
 #include "ArticulateTestCheck.h"
 #include "BoundaryRefinement.h"
 
@@ -75,6 +77,25 @@ int TestBoundaryRefinement(int, char*[])
   };
   ARTICULATE_CHECK(failures, std::abs(collapsedEnd(-1.0) - 0.300) < 1e-9, collapsedEnd(-1.0));
   ARTICULATE_CHECK(failures, collapsedEnd(0.0) < 0.2975, "without the collapsed search: " << collapsedEnd(0.0));
+  // Duration priors: the change lies 50 ms into the collapsed segment's
+  // neighbour, beyond the collapsed search's 40 ms but within their 60 ms.
+  auto withPriors = [&](double weight) {
+    std::vector<PhonemeSegment> segments = { Segment("B", 0.0, 0.235), Segment("Y", 0.235, 0.25),
+      Segment("UW", 0.25, 0.7), Segment("SIL", 0.7, 1.0) };
+    BoundaryRefinementOptions options;
+    options.DurationPrior = weight;
+    RefineBoundaries(segments, cepstra, size, firstCentre, shift, options);
+    for (std::size_t k = 0; k + 1 < segments.size(); ++k)
+    {
+      ARTICULATE_CHECK(failures, segments[k].End == segments[k + 1].Start, "segments " << k << " no longer touch");
+      ARTICULATE_CHECK(failures, segments[k].End - segments[k].Start >= 3 * shift - 1e-9, "segment " << k << " too short");
+    }
+    return segments[1].End;
+  };
+  std::printf("collapsed Y ends at %.4f s without priors, %.4f s with (change at 0.300 s)\n", withPriors(0.0),
+    withPriors(1.0));
+  ARTICULATE_CHECK(failures, withPriors(0.0) < 0.2975, "the collapsed search reached 50 ms: " << withPriors(0.0));
+  ARTICULATE_CHECK(failures, std::abs(withPriors(1.0) - 0.300) < 1e-9, withPriors(1.0));
   // Nothing to refine from: no cepstra.
   std::vector<PhonemeSegment> untouched = { Segment("AA", 0.0, 0.28), Segment("L", 0.28, 0.7) };
   RefineBoundaries(untouched, {}, size, firstCentre, shift, defaults);
