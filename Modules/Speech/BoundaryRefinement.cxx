@@ -83,7 +83,7 @@ struct DurationPriors
 } // namespace
 
 void RefineBoundaries(std::vector<PhonemeSegment>& segments, const std::vector<float>& cepstra, int size,
-  double firstCentre, double shift, const BoundaryRefinementOptions& options)
+  double firstCentre, double shift, const BoundaryRefinementOptions& options, const std::vector<float>& periodicity)
 {
   const int frames = size > 0 ? static_cast<int>(cepstra.size() / static_cast<std::size_t>(size)) : 0;
   if (frames < 4 || segments.size() < 2 || shift <= 0)
@@ -190,6 +190,53 @@ void RefineBoundaries(std::vector<PhonemeSegment>& segments, const std::vector<f
       const double t = timeOf(chosen);
       a.End = t;
       b.Start = t;
+    }
+  }
+  // Into and out of pauses: where the voice stops or starts.
+  const int voicingSearch = static_cast<int>(std::lround(options.VoicingSearch / shift));
+  for (std::size_t k = 0; !periodicity.empty() && k + 1 < segments.size(); ++k)
+  {
+    auto& a = segments[k];
+    auto& b = segments[k + 1];
+    const std::string kind = BoundaryKind(a.Label) + ">" + BoundaryKind(b.Label);
+    if (std::find(options.VoicingKinds.begin(), options.VoicingKinds.end(), kind) == options.VoicingKinds.end())
+    {
+      continue;
+    }
+    // +1: voiced before the boundary, the pause after.
+    const double side = b.Label == SilenceName ? 1.0 : -1.0;
+    const int centre = frameOf(a.End);
+    const int from = std::max(1, centre - voicingSearch);
+    const int to = std::min(static_cast<int>(periodicity.size()) - 1, centre + voicingSearch);
+    if (from >= to)
+    {
+      continue;
+    }
+    // The split's score: frames [from, f) on the voiced side, [f, to) on the other.
+    double score = 0.0;
+    for (int g = from; g < to; ++g)
+    {
+      score -= side * (periodicity[static_cast<std::size_t>(g)] - options.VoicingThreshold);
+    }
+    double best = -1e300;
+    int chosen = centre;
+    for (int f = from; f <= to; ++f)
+    {
+      const double t = timeOf(f);
+      if (t >= a.Start + minimum - 1e-9 && t <= b.End - minimum + 1e-9 &&
+        (score > best || (score == best && std::abs(f - centre) < std::abs(chosen - centre))))
+      {
+        best = score;
+        chosen = f;
+      }
+      if (f < to)
+      {
+        score += 2.0 * side * (periodicity[static_cast<std::size_t>(f)] - options.VoicingThreshold);
+      }
+    }
+    if (best > -1e300 && chosen != centre)
+    {
+      a.End = b.Start = timeOf(chosen);
     }
   }
   if (!durationPriors)

@@ -56,7 +56,7 @@ struct ARTICULATESPEECH_EXPORT BoundaryRefinementOptions
   /// CollapsedSearch. The priors come from the utterance itself: the
   /// speaker's rate, no table of another speaker's durations. Off by
   /// default: at weights 0.25-4 and searches of 40 and 80 ms it moved the
-  /// boundaries within 20 ms by -0.6 to +0.6 points on espeak-ng's speech
+  /// boundaries within 20 ms by -1.0 to +0.6 points on espeak-ng's speech
   /// and -1.4 to -0.7 on the real recordings, while the phones at the
   /// minimum fell to 1.6 and 2.2 % at weight 4 (BENCHMARKS.md): a phone
   /// collapses where its pronunciation does not fit, and lengthening it
@@ -64,6 +64,22 @@ struct ARTICULATESPEECH_EXPORT BoundaryRefinementOptions
   double DurationPrior = 0.0;
   double DurationSearch = 0.06;
   int DurationSamples = 3;
+  /// Boundaries between a pause and a voiced phone placed where the voice
+  /// stops or starts: of the kinds listed ("vowel>pause", "pause>vowel";
+  /// empty: none), the frame within +-VoicingSearch seconds that best splits
+  /// the periodicity (SpeechAudio.h) into a part above VoicingThreshold on
+  /// the phone's side and a part below it on the pause's side. Needs the
+  /// periodicity given to RefineBoundaries. None by default: listing the
+  /// vowels', liquids' and nasals' boundaries with pauses took the
+  /// boundaries within 20 ms from 83.0 to 82.2-82.8 % on espeak-ng's speech
+  /// and from 81.0 to 78.8-79.9 % on the real recordings, at searches of
+  /// 30-80 ms, thresholds 0.4-0.6 and windows of 15 and 30 ms (BENCHMARKS.md):
+  /// the labellers end a final vowel before its voice fades out.
+  std::vector<std::string> VoicingKinds;
+  double VoicingSearch = 0.05;
+  double VoicingThreshold = 0.5;
+  /// Seconds of audio whose periodicity is measured at each frame.
+  double VoicingWindow = 0.03;
   /// Penalty per frame moved, in units of the cepstral distance.
   double Prior = 0.0;
   /// The boundary kinds to refine; empty: every kind. By default those
@@ -77,10 +93,12 @@ struct ARTICULATESPEECH_EXPORT BoundaryRefinementOptions
 /**
  * Refines the boundaries of `segments` (tiling the audio) from `cepstra`:
  * frames x `size` values, frame f centred at firstCentre + f * shift seconds
- * of the segments' time.
+ * of the segments' time; `periodicity` (one value per frame, or empty) for
+ * the VoicingKinds.
  */
 ARTICULATESPEECH_EXPORT void RefineBoundaries(std::vector<PhonemeSegment>& segments, const std::vector<float>& cepstra,
-  int size, double firstCentre, double shift, const BoundaryRefinementOptions& options = {});
+  int size, double firstCentre, double shift, const BoundaryRefinementOptions& options = {},
+  const std::vector<float>& periodicity = {});
 } // namespace articulate
 
 #endif

@@ -66,6 +66,7 @@ struct AlignmentPasses
 {
   std::vector<std::vector<TimedPhone>> Runs;
   std::vector<RawSegment> FirstRaw;
+  std::vector<float> FirstCepstra; // pass 0's features, shared by the loop and the refinement
   long long ForcedScore = 0;
   int ForcedFrames = 0;
 };
@@ -140,17 +141,56 @@ struct PhoneAligner::Internals
     }
   }
 
-  // One decode of padded 16 kHz samples with the active search.
-  // One decode of padded 16 kHz samples: the grammar (alignment) or the loop.
-  std::vector<RawSegment> Decode(const std::vector<int16_t>& pcm, bool loop)
+  // The front end's features of padded 16 kHz samples (frames x
+  // fe_get_output_size values): computed once per alignment and given to
+  // both searches and the refinement.
+  std::vector<float> FrontEnd(const std::vector<int16_t>& pcm)
+  {
+    fe_t* fe = ps_get_fe(this->Decoder);
+    const int size = fe_get_output_size(fe);
+    int32 frames = 0;
+    const int16* samples = pcm.data();
+    std::size_t remaining = pcm.size();
+    if (fe_process_frames(fe, &samples, &remaining, nullptr, &frames, nullptr) < 0 || fe_start_utt(fe) < 0)
+    {
+      throw std::runtime_error("pocketsphinx: the front end refused the audio");
+    }
+    frames += 1; // fe_end_utt may give one more from the samples left over
+    std::vector<float> cepstra(static_cast<std::size_t>(frames) * size);
+    std::vector<mfcc_t*> rows = Rows(cepstra, size);
+    int32 produced = frames;
+    if (fe_process_frames(fe, &samples, &remaining, rows.data(), &produced, nullptr) < 0)
+    {
+      throw std::runtime_error("pocketsphinx: the front end failed on the audio");
+    }
+    int32 last = 0;
+    fe_end_utt(fe, rows[static_cast<std::size_t>(std::min(produced, frames - 1))], &last);
+    cepstra.resize(static_cast<std::size_t>(produced + last) * size);
+    return cepstra;
+  }
+
+  static std::vector<mfcc_t*> Rows(std::vector<float>& cepstra, int size)
+  {
+    std::vector<mfcc_t*> rows(cepstra.size() / static_cast<std::size_t>(size));
+    for (std::size_t f = 0; f < rows.size(); ++f)
+    {
+      rows[f] = cepstra.data() + f * static_cast<std::size_t>(size);
+    }
+    return rows;
+  }
+
+  // One decode of the front end's features: the grammar (alignment) or the loop.
+  std::vector<RawSegment> Decode(std::vector<float> cepstra, bool loop)
   {
     ps_decoder_t* decoder = loop ? this->LoopDecoder : this->Decoder;
     if (!loop && ps_set_search(decoder, "align") < 0)
     {
       throw std::runtime_error("pocketsphinx: cannot select the alignment grammar");
     }
-    if (ps_start_utt(decoder) < 0 || ps_process_raw(decoder, pcm.data(), pcm.size(), FALSE, TRUE) < 0 ||
-      ps_end_utt(decoder) < 0)
+    // The decoder may normalize the rows in place: it gets a copy.
+    std::vector<mfcc_t*> rows = Rows(cepstra, fe_get_output_size(ps_get_fe(this->Decoder)));
+    if (ps_start_utt(decoder) < 0 ||
+      ps_process_cep(decoder, rows.data(), static_cast<int>(rows.size()), FALSE, TRUE) < 0 || ps_end_utt(decoder) < 0)
     {
       throw std::runtime_error("pocketsphinx: decoding failed");
     }
@@ -204,7 +244,8 @@ struct PhoneAligner::Internals
       const auto before = static_cast<std::size_t>(std::lround(lead * this->SampleRate));
       const auto after = static_cast<std::size_t>(std::lround(this->Options.Padding * this->SampleRate));
       const double offset = static_cast<double>(before) / this->SampleRate;
-      const auto raw = this->Decode(this->Padded(pcm, before, after), false);
+      std::vector<float> cepstra = this->FrontEnd(this->Padded(pcm, before, after));
+      const auto raw = this->Decode(cepstra, false);
       if (raw.empty())
       {
         if (p == 0)
@@ -229,6 +270,7 @@ struct PhoneAligner::Internals
       if (p == 0)
       {
         result.FirstRaw = raw;
+        result.FirstCepstra = std::move(cepstra);
       }
       result.Runs.push_back(run);
     }
@@ -239,11 +281,10 @@ struct PhoneAligner::Internals
   // per phone, its forced-path acoustic score minus the loop's over its
   // frames (a goodness-of-pronunciation measure), per frame; the whole
   // utterance's into `alignment` (MatchScore, MatchFactor, a warning).
-  std::vector<double> ScoreMatch(const std::vector<int16_t>& pcm, const AlignmentPasses& passes, Alignment& alignment)
+  std::vector<double> ScoreMatch(const AlignmentPasses& passes, Alignment& alignment)
   {
     std::vector<double> goodness;
-    const auto pad = static_cast<std::size_t>(std::lround(this->Options.Padding * this->SampleRate));
-    const auto loop = this->Decode(this->Padded(pcm, pad, pad), true);
+    const auto loop = this->Decode(passes.FirstCepstra, true);
     long long loopScore = 0;
     for (const auto& r : loop)
     {
@@ -358,32 +399,7 @@ int PhoneAligner::GetCepstrumSize() const
 std::vector<float> PhoneAligner::Cepstra(const AudioSignal& audio)
 {
   const auto pad = static_cast<std::size_t>(std::lround(Impl->Options.Padding * Impl->SampleRate));
-  const auto pcm = Impl->Padded(ToInt16(Resample(audio, Impl->SampleRate)), pad, pad);
-  fe_t* fe = ps_get_fe(Impl->Decoder);
-  const int size = fe_get_output_size(fe);
-  int32 frames = 0;
-  const int16* samples = pcm.data();
-  std::size_t remaining = pcm.size();
-  if (fe_process_frames(fe, &samples, &remaining, nullptr, &frames, nullptr) < 0 || fe_start_utt(fe) < 0)
-  {
-    throw std::runtime_error("pocketsphinx: the front end refused the audio");
-  }
-  frames += 1; // fe_end_utt may give one more from the samples left over
-  std::vector<float> cepstra(static_cast<std::size_t>(frames) * size);
-  std::vector<mfcc_t*> rows(static_cast<std::size_t>(frames));
-  for (int f = 0; f < frames; ++f)
-  {
-    rows[static_cast<std::size_t>(f)] = cepstra.data() + static_cast<std::size_t>(f) * size;
-  }
-  int32 produced = frames;
-  if (fe_process_frames(fe, &samples, &remaining, rows.data(), &produced, nullptr) < 0)
-  {
-    throw std::runtime_error("pocketsphinx: the front end failed on the audio");
-  }
-  int32 last = 0;
-  fe_end_utt(fe, rows[static_cast<std::size_t>(std::min(produced, frames - 1))], &last);
-  cepstra.resize(static_cast<std::size_t>(produced + last) * size);
-  return cepstra;
+  return Impl->FrontEnd(Impl->Padded(ToInt16(Resample(audio, Impl->SampleRate)), pad, pad));
 }
 
 std::vector<PhonemeSegment> PhoneAligner::Recognize(const AudioSignal& audio)
@@ -394,7 +410,7 @@ std::vector<PhonemeSegment> PhoneAligner::Recognize(const AudioSignal& audio)
   }
   const auto pcm = ToInt16(Resample(audio, Impl->SampleRate));
   const auto pad = static_cast<std::size_t>(Impl->Options.Padding * Impl->SampleRate);
-  const auto raw = Impl->Decode(Impl->Padded(pcm, pad, pad), true);
+  const auto raw = Impl->Decode(Impl->FrontEnd(Impl->Padded(pcm, pad, pad)), true);
   const double delay = Impl->Options.CorrectWindowDelay ? (Impl->Window - Impl->Shift) / 2 : 0.0;
   const double duration = audio.GetDuration();
   std::vector<PhonemeSegment> phones;
@@ -651,15 +667,18 @@ Alignment PhoneAligner::Align(const AudioSignal& audio, const std::vector<WordPr
   std::vector<double> goodness;
   if (o.ScoreMatch && Impl->HasLoop && decoded.ForcedFrames > 0)
   {
-    goodness = Impl->ScoreMatch(pcm, decoded, result);
+    goodness = Impl->ScoreMatch(decoded, result);
   }
   result.Phones = AveragedPhones(usable, passes, goodness, result.MatchFactor, audio.GetDuration(), Impl->Shift);
   if (o.RefineBoundaries)
   {
     // Frame f of the padded audio is centred at f * shift + wlen / 2 less the padding.
     const double padding = std::lround(o.Padding * Impl->SampleRate) / Impl->SampleRate;
-    RefineBoundaries(result.Phones, this->Cepstra(resampled), this->GetCepstrumSize(), Impl->Window / 2 - padding,
-      Impl->Shift, o.Refinement);
+    const double firstCentre = Impl->Window / 2 - padding;
+    const int size = this->GetCepstrumSize();
+    const int frames = static_cast<int>(decoded.FirstCepstra.size() / static_cast<std::size_t>(size));
+    RefineBoundaries(result.Phones, decoded.FirstCepstra, size, firstCentre, Impl->Shift, o.Refinement,
+      o.Refinement.VoicingKinds.empty() ? std::vector<float>() : Periodicity(resampled, firstCentre, Impl->Shift, frames, o.Refinement.VoicingWindow));
   }
 
   // Words: the phone sequence matched to the words' pronunciations in order.

@@ -225,6 +225,64 @@ double Peak(const AudioSignal& signal)
   return peak;
 }
 
+std::vector<float> Periodicity(
+  const AudioSignal& signal, double firstCentre, double shift, int frames, double window, double minPitch, double maxPitch)
+{
+  std::vector<float> periodicity(static_cast<std::size_t>(std::max(0, frames)), 0.0f);
+  const double rate = signal.SampleRate;
+  const long long length = static_cast<long long>(std::lround(window * rate));
+  const long long shortest = static_cast<long long>(std::floor(rate / maxPitch));
+  const long long longest = static_cast<long long>(std::ceil(rate / minPitch));
+  if (rate <= 0 || length <= longest || shortest < 1)
+  {
+    return periodicity;
+  }
+  const auto& x = signal.Samples;
+  std::vector<double> frame(static_cast<std::size_t>(length + longest));
+  for (int f = 0; f < frames; ++f)
+  {
+    const long long begin = std::lround((firstCentre + f * shift) * rate) - length / 2;
+    if (begin < 0 || begin + length + longest > static_cast<long long>(x.size()))
+    {
+      continue;
+    }
+    double mean = 0.0;
+    for (std::size_t i = 0; i < frame.size(); ++i)
+    {
+      frame[i] = x[static_cast<std::size_t>(begin) + i];
+      mean += frame[i];
+    }
+    mean /= static_cast<double>(frame.size());
+    for (double& v : frame)
+    {
+      v -= mean;
+    }
+    // Normalized cross-correlation of the window with itself `lag` later.
+    double energy = 0.0;
+    for (long long i = 0; i < length; ++i)
+    {
+      energy += frame[static_cast<std::size_t>(i)] * frame[static_cast<std::size_t>(i)];
+    }
+    double best = 0.0;
+    for (long long lag = shortest; lag <= longest; ++lag)
+    {
+      double cross = 0.0, later = 0.0;
+      for (long long i = 0; i < length; ++i)
+      {
+        const double b = frame[static_cast<std::size_t>(i + lag)];
+        cross += frame[static_cast<std::size_t>(i)] * b;
+        later += b * b;
+      }
+      if (energy > 0.0 && later > 0.0)
+      {
+        best = std::max(best, cross / std::sqrt(energy * later));
+      }
+    }
+    periodicity[static_cast<std::size_t>(f)] = static_cast<float>(best);
+  }
+  return periodicity;
+}
+
 double ClippedFraction(const AudioSignal& signal)
 {
   if (signal.Samples.empty())

@@ -56,6 +56,16 @@ ARTICULATESPEECH_EXPORT std::vector<int16_t> ToInt16(const AudioSignal& signal);
 
 /// Largest |sample| and the share of samples at or beyond 0.999 (clipping).
 ARTICULATESPEECH_EXPORT double Peak(const AudioSignal& signal);
+
+/**
+ * The periodicity of `frames` frames centred at firstCentre + f * shift
+ * seconds: the largest normalized autocorrelation of the `window` seconds
+ * around each centre at the lags of a voice's pitch (1/maxPitch to
+ * 1/minPitch), in [0, 1]; about 0.8-1 where the voice is, below 0.4 in
+ * silence and frication. 0 where the window leaves the audio.
+ */
+ARTICULATESPEECH_EXPORT std::vector<float> Periodicity(const AudioSignal& signal, double firstCentre, double shift,
+  int frames, double window = 0.03, double minPitch = 70.0, double maxPitch = 400.0);
 ARTICULATESPEECH_EXPORT double ClippedFraction(const AudioSignal& signal);
 } // namespace articulate
 

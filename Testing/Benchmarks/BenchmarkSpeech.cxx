@@ -12,9 +12,10 @@
 //   ArticulateSpeechBenchmark kinds SHARED_DATA_DIR
 //     the boundaries by kind (AlignmentEvaluation.h's BoundaryKind: vowel>pause
 //     ...), ours and the 100 frames/s baseline, per data set.
-//   ArticulateSpeechBenchmark durations SHARED_DATA_DIR
-//     the duration priors of BoundaryRefinement.h at several weights, on
-//     espeak-ng's speech and the real recordings.
+//   ArticulateSpeechBenchmark durations|voicing SHARED_DATA_DIR
+//     the duration priors of BoundaryRefinement.h at several weights, or
+//     the pause boundaries placed by the voice, on espeak-ng's speech and
+//     the real recordings.
 //     speaker adaptation (SpeakerAdaptation.h): the boundaries before and
 //     after each iteration, on the real speaker of emur-ae and on one
 //     espeak-ng voice, adapted to the utterances it then aligns.
@@ -284,7 +285,7 @@ int main(int argc, char* argv[])
 {
   const bool adapt = argc > 1 && std::string(argv[1]) == "adapt";
   const std::string mode = argc > 1 ? argv[1] : "";
-  const bool kinds = mode == "kinds" || mode == "match" || mode == "durations";
+  const bool kinds = mode == "kinds" || mode == "match" || mode == "durations" || mode == "voicing";
   const std::string shared = argc > 1 + (adapt || kinds) ? argv[1 + (adapt || kinds)] : "";
   vtkNew<vtkPronunciationDictionary> dictionary;
   if (!dictionary->Load())
@@ -355,16 +356,23 @@ int main(int argc, char* argv[])
                             { "real: bobby + mary + michael + emur-ae", &realAll } },
       dictionary);
   }
-  if (mode == "durations")
+  if (mode == "durations" || mode == "voicing")
   {
     std::vector<Utterance> realAll = real;
     realAll.insert(realAll.end(), emur.begin(), emur.end());
-    std::printf("| data | duration prior weight | search | boundaries | within 20 ms | mean error | phones at the minimum |\n");
-    std::printf("|---|---|---|---|---|---|---|\n");
     const std::pair<const char*, const std::vector<Utterance>*> all[] = { { "espeak-ng clean", &synthetic },
       { "espeak-ng as recorded", &noisy }, { "real: bobby + mary + michael + emur-ae", &realAll } };
+    if (mode == "durations")
+    {
+      std::printf("| data | duration prior weight | search | boundaries | within 20 ms | mean error | phones at the minimum |\n");
+      std::printf("|---|---|---|---|---|---|---|\n");
+    }
     for (const auto& set : all)
     {
+      if (mode != "durations")
+      {
+        break;
+      }
       for (const double weight : { 0.0, 0.25, 0.5, 1.0, 2.0, 4.0 })
       {
         for (const double search : { 0.04, 0.08 })
@@ -381,6 +389,71 @@ int main(int argc, char* argv[])
             weight == 0.0 ? "off (default: the collapsed search)" : std::to_string(weight).substr(0, 4).c_str(),
             1000 * search, r.Accuracy.Boundaries, 100 * r.Accuracy.Within20ms, 1000 * r.Accuracy.MeanError,
             100 * r.CollapsedShare);
+          std::fflush(stdout);
+        }
+      }
+    }
+    // Into and out of pauses by the voice (BoundaryRefinementOptions::VoicingKinds).
+    if (mode != "voicing")
+    {
+      return 0;
+    }
+    std::printf("| data | voicing at pause boundaries | search | window | within 20 ms | any>pause (bias) | pause>any (bias) |\n");
+    std::printf("|---|---|---|---|---|---|---|\n");
+    const std::vector<std::string> voicedKinds = { "vowel>pause", "liquid>pause", "nasal>pause", "pause>vowel",
+      "pause>liquid", "pause>nasal" };
+    for (const auto& set : all)
+    {
+      for (const double search : { 0.0, 0.03, 0.05 })
+      {
+        for (const double window : { 0.015, 0.03 })
+        {
+          if (search == 0.0 && window != 0.03)
+          {
+            continue;
+          }
+          const double threshold = 0.5;
+          AlignmentOptions o = oursFast;
+          o.Refinement.VoicingWindow = window;
+          if (search > 0.0)
+          {
+            o.Refinement.VoicingKinds = voicedKinds;
+          }
+          o.Refinement.VoicingSearch = search;
+          o.Refinement.VoicingThreshold = threshold;
+          const auto r = Run(*set.second, o, dictionary).Accuracy;
+          BoundaryAccuracy into, outOf;
+          for (std::size_t k = 0; k < r.Errors.size(); ++k)
+          {
+            const std::string& kind = r.Kinds[k];
+            if (kind.size() > 6 && kind.compare(kind.size() - 6, 6, ">pause") == 0)
+            {
+              into.Errors.push_back(r.Errors[k]);
+            }
+            else if (kind.compare(0, 6, "pause>") == 0)
+            {
+              outOf.Errors.push_back(r.Errors[k]);
+            }
+          }
+          auto bias = [](const BoundaryAccuracy& a) {
+            double sum = 0.0;
+            for (double e : a.Errors)
+            {
+              sum += e;
+            }
+            return a.Errors.empty() ? 0.0 : 1000.0 * sum / a.Errors.size();
+          };
+          auto within = [](const BoundaryAccuracy& a) {
+            int n = 0;
+            for (double e : a.Errors)
+            {
+              n += std::abs(e) <= 0.02;
+            }
+            return a.Errors.empty() ? 0.0 : 100.0 * n / a.Errors.size();
+          };
+          std::printf("| %s | %s | %.0f ms | %.0f ms | %.1f %% | %.1f %% of %zu (%+.1f ms) | %.1f %% of %zu (%+.1f ms) |\n",
+            set.first, search == 0.0 ? "off (default)" : "on", 1000 * search, 1000 * window, 100 * r.Within20ms,
+            within(into), into.Errors.size(), bias(into), within(outOf), outOf.Errors.size(), bias(outOf));
           std::fflush(stdout);
         }
       }

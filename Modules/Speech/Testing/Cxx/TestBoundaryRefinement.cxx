@@ -4,7 +4,8 @@
 // minimum; a boundary farther than the search from any change does not jump;
 // a collapsed segment's boundary is searched farther into its neighbour;
 // with duration priors, a collapsed segment and its neighbours are re-placed
-// together, reaching a change beyond the collapsed search.
+// together, reaching a change beyond the collapsed search; a vowel>pause
+// boundary listed in VoicingKinds moves to where the periodicity falls.
 #include "ArticulateTestCheck.h"
 #include "BoundaryRefinement.h"
 
@@ -96,6 +97,29 @@ int TestBoundaryRefinement(int, char*[])
     withPriors(1.0));
   ARTICULATE_CHECK(failures, withPriors(0.0) < 0.2975, "the collapsed search reached 50 ms: " << withPriors(0.0));
   ARTICULATE_CHECK(failures, std::abs(withPriors(1.0) - 0.300) < 1e-9, withPriors(1.0));
+  // Voicing: the voice stops at frame 110 (0.550 s); the aligner ended the
+  // vowel at 0.520 s. Not listed, or without the periodicity: unchanged.
+  std::vector<float> periodicity(frames, 0.1f);
+  for (int f = 0; f < 110; ++f)
+  {
+    periodicity[static_cast<std::size_t>(f)] = 0.9f;
+  }
+  auto vowelEnd = [&](bool listed, const std::vector<float>& p) {
+    std::vector<PhonemeSegment> segments = { Segment("T", 0.3, 0.4), Segment("AA", 0.4, 0.52),
+      Segment("SIL", 0.52, 1.0) };
+    BoundaryRefinementOptions options;
+    if (listed)
+    {
+      options.VoicingKinds = { "vowel>pause" };
+    }
+    RefineBoundaries(segments, cepstra, size, firstCentre, shift, options, p);
+    ARTICULATE_CHECK(failures, segments[1].End == segments[2].Start, "the pause no longer touches");
+    return segments[1].End;
+  };
+  std::printf("vowel>pause at 0.520 s: by the voice %.4f s (voice stops at 0.550 s)\n", vowelEnd(true, periodicity));
+  ARTICULATE_CHECK(failures, std::abs(vowelEnd(true, periodicity) - 0.550) < 1e-9, vowelEnd(true, periodicity));
+  ARTICULATE_CHECK(failures, vowelEnd(false, periodicity) == 0.52, vowelEnd(false, periodicity));
+  ARTICULATE_CHECK(failures, vowelEnd(true, {}) == 0.52, vowelEnd(true, {}));
   // Nothing to refine from: no cepstra.
   std::vector<PhonemeSegment> untouched = { Segment("AA", 0.0, 0.28), Segment("L", 0.28, 0.7) };
   RefineBoundaries(untouched, {}, size, firstCentre, shift, defaults);

@@ -1,11 +1,14 @@
 // Audio files and resampling: WAV and FLAC round trips to 16-bit precision,
 // OGG Vorbis close, the sample rate kept; resampling keeps times (a beep found
-// at the same instant at every rate).
+// at the same instant at every rate); the periodicity high in a voice-like
+// tone, low in noise, zero in silence and where the window leaves the audio.
 #include "ArticulateTestCheck.h"
 #include "BeepSynchronization.h"
 #include "EspeakSpeech.h"
 
+#include <cmath>
 #include <cstdio>
+#include <random>
 
 int TestSpeechAudio(int, char*[])
 {
@@ -66,5 +69,34 @@ int TestSpeechAudio(int, char*[])
     ARTICULATE_CHECK(failures, beeps.size() == 1 && std::abs(beeps[0].Onset - 0.4321) < 1e-4,
       rate << " Hz: " << (beeps.empty() ? -1.0 : beeps[0].Onset));
   }
+  // Periodicity: 0.3 s of a 150 Hz tone with harmonics, 0.3 s of white noise,
+  // 0.3 s of silence, at 16 kHz; frames every 10 ms.
+  articulate::AudioSignal parts;
+  parts.SampleRate = 16000;
+  std::mt19937 random(5);
+  std::normal_distribution<float> noise(0.0f, 0.1f);
+  for (int i = 0; i < 14400; ++i)
+  {
+    const double t = i / parts.SampleRate;
+    parts.Samples.push_back(i < 4800 ? static_cast<float>(0.3 * std::sin(2 * M_PI * 150 * t) + 0.1 * std::sin(2 * M_PI * 450 * t))
+        : i < 9600                   ? noise(random)
+                                     : 0.0f);
+  }
+  const auto periodicity = articulate::Periodicity(parts, 0.005, 0.01, 90);
+  ARTICULATE_CHECK(failures, periodicity.size() == 90, periodicity.size());
+  ARTICULATE_CHECK(failures, periodicity[0] == 0.0f, "the first window leaves the audio: " << periodicity[0]);
+  for (int f : { 5, 15, 25 })
+  {
+    ARTICULATE_CHECK(failures, periodicity[f] > 0.95, "tone, frame " << f << ": " << periodicity[f]);
+  }
+  for (int f : { 35, 45, 55 })
+  {
+    ARTICULATE_CHECK(failures, periodicity[f] < 0.4, "noise, frame " << f << ": " << periodicity[f]);
+  }
+  for (int f : { 65, 75 })
+  {
+    ARTICULATE_CHECK(failures, periodicity[f] == 0.0f, "silence, frame " << f << ": " << periodicity[f]);
+  }
+  std::printf("periodicity: tone %.3f, noise %.3f, silence %.3f\n", periodicity[15], periodicity[45], periodicity[75]);
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
