@@ -68,6 +68,7 @@ struct Result
   double CollapsedShare = 0.0;          // of our phones, at the aligner's 3-frame minimum
   double ReferenceCollapsedShare = 0.0; // of the reference's, as short
   double RealTime = 0.0; // audio seconds per second of alignment
+  double WorstUtterance = 1.0; // the lowest share within 20 ms of one utterance
 };
 
 Result Run(const std::vector<Utterance>& utterances, const AlignmentOptions& options,
@@ -78,6 +79,7 @@ Result Run(const std::vector<Utterance>& utterances, const AlignmentOptions& opt
   double audio = 0.0, seconds = 0.0;
   const double minimum = 3.0 / options.FrameRate + 1e-4;
   int ours = 0, oursShort = 0, reference = 0, referenceShort = 0;
+  double worst = 1.0;
   for (const auto& u : utterances)
   {
     const auto words = Transcribe(u.Text, dictionary);
@@ -86,6 +88,7 @@ Result Run(const std::vector<Utterance>& utterances, const AlignmentOptions& opt
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     audio += u.Audio.GetDuration();
     parts.push_back(CompareBoundaries(u.Reference, a.Phones));
+    worst = std::min(worst, parts.back().Within20ms);
     for (const auto& p : a.Phones)
     {
       ours += p.Label != "SIL";
@@ -99,6 +102,7 @@ Result Run(const std::vector<Utterance>& utterances, const AlignmentOptions& opt
   }
   Result r{ PoolBoundaries(parts), 0.0, 0.0, audio / seconds };
   r.CollapsedShare = ours ? static_cast<double>(oursShort) / ours : 0.0;
+  r.WorstUtterance = worst;
   r.ReferenceCollapsedShare = reference ? static_cast<double>(referenceShort) / reference : 0.0;
   return r;
 }
@@ -275,9 +279,9 @@ int BenchmarkMatch(const std::vector<std::pair<const char*, const std::vector<Ut
 
 void Row(const char* data, const char* method, const Result& r)
 {
-  std::printf("| %s | %s | %d | %.1f %% | %.1f %% | %.1f ms | %+.1f ms | %.1fx |\n", data, method,
+  std::printf("| %s | %s | %d | %.1f %% | %.1f %% | %.1f ms | %+.1f ms | %.1f %% | %.1fx |\n", data, method,
     r.Accuracy.Boundaries, 100 * r.Accuracy.Within20ms, 100 * r.Accuracy.Within30ms,
-    1000 * r.Accuracy.MeanError, 1000 * r.Accuracy.MeanSignedError, r.RealTime);
+    1000 * r.Accuracy.MeanError, 1000 * r.Accuracy.MeanSignedError, 100 * r.WorstUtterance, r.RealTime);
 }
 } // namespace
 
@@ -498,8 +502,8 @@ int main(int argc, char* argv[])
     }
     return 0;
   }
-  std::printf("| data | method | boundaries | within 20 ms | within 30 ms | mean error | bias | speed (x real time, 1 core) |\n");
-  std::printf("|---|---|---|---|---|---|---|---|\n");
+  std::printf("| data | method | boundaries | within 20 ms | within 30 ms | mean error | bias | worst utterance within 20 ms | speed (x real time, 1 core) |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|\n");
   const std::pair<const char*, const std::vector<Utterance>*> sets[] = {
     { "espeak-ng, 20 Harvard sentences (22.05 kHz, clean)", &synthetic },
     { "same, as recorded (44.1 kHz, noise -60 dBFS)", &noisy }, { "real: bobby + mary + michael", &real },
