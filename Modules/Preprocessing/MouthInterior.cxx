@@ -156,10 +156,11 @@ std::vector<std::uint8_t> ErodeEdges(
 
 
 std::vector<std::uint8_t> FindMouthInterior(const std::vector<float>& z, const std::vector<float>& texture,
-  const std::vector<std::uint8_t>& valid, int width, int height, const MouthOptions& o)
+  const std::vector<std::uint8_t>& valid, int width, int height, const MouthOptions& o,
+  const std::vector<float>& modulation)
 {
   const std::size_t n = static_cast<std::size_t>(width) * height;
-  if (z.size() != n || texture.size() != n || valid.size() != n)
+  if (z.size() != n || texture.size() != n || valid.size() != n || (!modulation.empty() && modulation.size() != n))
   {
     throw std::runtime_error("arrays of " + std::to_string(z.size()) + ", " + std::to_string(texture.size()) +
       " and " + std::to_string(valid.size()) + " values for an image of " + std::to_string(width) + "x" +
@@ -174,7 +175,35 @@ std::vector<std::uint8_t> FindMouthInterior(const std::vector<float>& z, const s
   }
   const int w = i1 - i0 + 1, h = j1 - j0 + 1;
   auto at = [&](int i, int j) { return static_cast<std::size_t>(j + j0) * width + (i + i0); };
-  // Source edges: the mask, and depth jumps or lipstick.
+  // The unreliable pixels: modulation under a share of the region's median.
+  std::vector<std::uint8_t> unreliable(static_cast<std::size_t>(w) * h, 0);
+  if (!modulation.empty() && o.MinimumRelativeModulation > 0.0)
+  {
+    std::vector<float> values;
+    for (int j = 0; j < h; ++j)
+    {
+      for (int i = 0; i < w; ++i)
+      {
+        if (valid[at(i, j)])
+        {
+          values.push_back(modulation[at(i, j)]);
+        }
+      }
+    }
+    if (!values.empty())
+    {
+      std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+      const double threshold = o.MinimumRelativeModulation * values[values.size() / 2];
+      for (int j = 0; j < h; ++j)
+      {
+        for (int i = 0; i < w; ++i)
+        {
+          unreliable[static_cast<std::size_t>(j) * w + i] = valid[at(i, j)] && modulation[at(i, j)] < threshold;
+        }
+      }
+    }
+  }
+  // Source edges: the mask, the unreliable pixels, and depth jumps or lipstick.
   std::vector<std::uint8_t> source(static_cast<std::size_t>(w) * h, 0);
   for (int j = 0; j < h; ++j)
   {
@@ -182,7 +211,7 @@ std::vector<std::uint8_t> FindMouthInterior(const std::vector<float>& z, const s
     {
       const std::size_t k = at(i, j);
       std::uint8_t& s = source[static_cast<std::size_t>(j) * w + i];
-      if (!valid[k])
+      if (!valid[k] || unreliable[static_cast<std::size_t>(j) * w + i])
       {
         s = 1;
       }
@@ -240,7 +269,7 @@ std::vector<std::uint8_t> FindMouthInterior(const std::vector<float>& z, const s
       if (q[0] >= 0 && q[1] >= 0 && q[0] < w && q[1] < h)
       {
         const std::size_t t = static_cast<std::size_t>(q[1]) * w + q[0];
-        if (!label[t] && valid[at(q[0], q[1])] &&
+        if (!label[t] && valid[at(q[0], q[1])] && !unreliable[t] &&
           (o.TextureEdges || std::abs(z[at(q[0], q[1])] - z[at(i, j)]) <= o.DepthJump))
         {
           label[t] = label[k];

@@ -44,15 +44,24 @@ struct ARTICULATEPREPROCESSING_EXPORT MouthOptions
   double TextureThreshold = 200; ///< grey value above which the texture is lipstick
   int DilatePatch = 5, DilatePasses = 1;
   int ErodePatch = 5, ErodePasses = 2;
+  /// The decoder's reliability: a valid pixel of the region of interest
+  /// whose fringe modulation is below this share of the region's median
+  /// (the lips' and the skin's) is an edge that no region takes back, so it
+  /// is removed. The teeth, tongue and cavity pixels a decoder keeps are
+  /// dark or mixed with the lips' rim (their modulation a quarter of the
+  /// lips'); their depth may continue the lips, which the depth edges cannot
+  /// see. 0: off; used only where a modulation is given.
+  double MinimumRelativeModulation = 0.0;
 };
 
 /**
  * The teeth and tongue (7.3): the valid pixels of the region of interest
- * outside its largest edge-bounded region. Returns the mask to remove.
+ * outside its largest edge-bounded region, and those whose `modulation` (the
+ * decoder's, one per pixel, or empty) is too low. Returns the mask to remove.
  */
 ARTICULATEPREPROCESSING_EXPORT std::vector<std::uint8_t> FindMouthInterior(const std::vector<float>& z,
   const std::vector<float>& texture, const std::vector<std::uint8_t>& valid, int width, int height,
-  const MouthOptions& options);
+  const MouthOptions& options, const std::vector<float>& modulation = {});
 
 /**
  * The mouth cavity to close (7.2, end) once the teeth and tongue are gone:

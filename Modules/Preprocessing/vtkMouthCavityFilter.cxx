@@ -3,11 +3,14 @@
 #include "HoleFilling.h"
 #include "LipstickSearch.h"
 #include "MouthInterior.h"
+#include "ArticulateArrayNames.h"
 #include "ScanFrameArrays.h"
+#include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
+#include "vtkPointData.h"
 
 #include <algorithm>
 #include <array>
@@ -94,7 +97,17 @@ int vtkMouthCavityFilter::RequestData(
     options.DilatePasses = this->DilatePasses;
     options.ErodePatch = this->ErodePatch;
     options.ErodePasses = this->ErodePasses;
-    const auto removed = articulate::FindMouthInterior(a.Z, a.Texture, a.Valid, w, h, options);
+    options.MinimumRelativeModulation = this->MinimumRelativeModulation;
+    std::vector<float> modulation;
+    if (vtkDataArray* m = input->GetPointData()->GetArray(articulate::names::Modulation))
+    {
+      modulation.resize(static_cast<std::size_t>(m->GetNumberOfTuples()));
+      for (vtkIdType k = 0; k < m->GetNumberOfTuples(); ++k)
+      {
+        modulation[static_cast<std::size_t>(k)] = static_cast<float>(m->GetTuple1(k));
+      }
+    }
+    const auto removed = articulate::FindMouthInterior(a.Z, a.Texture, a.Valid, w, h, options, modulation);
     const auto cavity = articulate::MouthCavityRegion(removed, a.Valid, this->UsedRegionOfInterest, w, h);
     this->NumberOfRemovedPixels = std::accumulate(removed.begin(), removed.end(), vtkIdType(0));
     std::vector<std::uint8_t> keep(a.Valid.size());
@@ -132,5 +145,6 @@ void vtkMouthCavityFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Dilate: " << this->DilatePatch << " x " << this->DilatePasses << "\n";
   os << indent << "Erode: " << this->ErodePatch << " x " << this->ErodePasses << "\n";
   os << indent << "CavityDepth: " << this->CavityDepth << "\n";
+  os << indent << "MinimumRelativeModulation: " << this->MinimumRelativeModulation << "\n";
   os << indent << "TrackRegion: " << this->TrackRegion << "\n";
 }

@@ -97,6 +97,15 @@ public:
   ///@}
 
   ///@{
+  /// The decoder's reliability (MouthOptions::MinimumRelativeModulation):
+  /// pixels of the region whose `Modulation` (the array vtkPhaseShiftReader
+  /// writes; frames without it are not affected) is below this share of the
+  /// region's median are removed. 0 turns it off.
+  vtkSetClampMacro(MinimumRelativeModulation, double, 0.0, 1.0);
+  vtkGetMacro(MinimumRelativeModulation, double);
+  ///@}
+
+  ///@{
   /// Depth of the concave surface in the middle of the cavity, mm (default 8).
   vtkSetClampMacro(CavityDepth, double, 0.0, 100.0);
   vtkGetMacro(CavityDepth, double);
@@ -124,6 +133,7 @@ protected:
   int DilatePatch = 5, DilatePasses = 1;
   int ErodePatch = 5, ErodePasses = 2;
   double CavityDepth = 8.0;
+  double MinimumRelativeModulation = 0.0;
   vtkIdType NumberOfRemovedPixels = 0;
   std::string ErrorMessage;
 

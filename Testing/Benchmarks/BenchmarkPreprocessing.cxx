@@ -15,7 +15,10 @@
 //
 //   ArticulatePreprocessingBenchmark WORK_DIR [reuse [HOLE_BORDER_WIDTH [depth|texture [HOLE_FILL_METHOD [COLUMN_PASSES]]]]]
 // (HOLE_FILL_METHOD: biharmonic, the default, or derivative-smoothing, the thesis's;
-// COLUMN_PASSES: the stripe filter's passes along columns, default 0)
+// COLUMN_PASSES: the stripe filter's passes along columns, default 0).
+// Environment: ARTICULATE_MOUTH_MODULATION sets the mouth filter's
+// MinimumRelativeModulation; ARTICULATE_MOUTH_REGIONS=1 prints each frame's
+// region of interest against the true mouth's and lips' boxes.
 #include "ArticulateArrayNames.h"
 #include "HoleFilling.h"
 #include "MouthInterior.h"
@@ -144,6 +147,10 @@ int main(int argc, char* argv[])
     }
     holes->SetMethod(method);
   }
+  if (const char* relative = std::getenv("ARTICULATE_MOUTH_MODULATION"))
+  {
+    mouth->SetMinimumRelativeModulation(std::atof(relative)); // to compare the reliability's thresholds
+  }
   vtkNew<vtkStripeSmoothingFilter> stripes;
   if (argc > 6)
   {
@@ -152,6 +159,12 @@ int main(int argc, char* argv[])
   stripes->SetInputConnection(holes->GetOutputPort());
   const int frames = decoder->GetNumberOfFrames();
   long both = 0, either = 0, skin = 0, skinRemoved = 0;
+  long mouthValid = 0, otherRemoved = 0;                        // the decoder's valid mouth pixels; removed pixels of no face region
+  long keptByRegion[8] = { 0, 0, 0, 0, 0, 0, 0, 0 };             // mouth pixels left valid, by TrueRegion
+  long keptNearLips[3] = { 0, 0, 0 };                            // ... by distance to the nearest lip pixel: 1, 2-3, farther
+  long keptOutsideRegion = 0;                                    // ... outside the filter's region of interest
+  long lipsRemoved = 0;                                          // of the skin and lip pixels removed, the lips
+  std::vector<float> keptModulation, lipModulation, keptDepthError, keptTexture, lipTexture; // diagnostics
   double fillSquares = 0, teleaSquares = 0, nsSquares = 0;
   long filled = 0, peerFilled = 0;
   double residueBefore = 0, residueAfter = 0, eyeBefore = 0, eyeAfter = 0, skinBefore = 0, skinAfter = 0;
@@ -188,6 +201,29 @@ int main(int argc, char* argv[])
     vtkDataArray* cleanXYZ = out->GetArray(articulate::names::Coordinates);
     vtkDataArray* beforeStripes = holes->GetOutput()->GetPointData()->GetArray(articulate::names::Coordinates);
     const std::size_t n = static_cast<std::size_t>(width) * height;
+    if (std::getenv("ARTICULATE_MOUTH_REGIONS"))
+    {
+      // The true mouth's valid pixels' box against the filter's region, per frame.
+      int box[4] = { width, -1, height, -1 }, lips[4] = { width, -1, height, -1 };
+      for (std::size_t k = 0; k < n; ++k)
+      {
+        const int r = static_cast<int>(region->GetTuple1(static_cast<vtkIdType>(k)));
+        const int i = static_cast<int>(k % width), j = static_cast<int>(k / width);
+        int* b = InMouth(r) && valid->GetTuple1(static_cast<vtkIdType>(k)) ? box
+          : (r == articulate::RegionUpperLip || r == articulate::RegionLowerLip) ? lips
+                                                                                : nullptr;
+        if (b)
+        {
+          b[0] = std::min(b[0], i);
+          b[1] = std::max(b[1], i);
+          b[2] = std::min(b[2], j);
+          b[3] = std::max(b[3], j);
+        }
+      }
+      const int* roi = mouth->GetUsedRegionOfInterest();
+      std::printf("frame %d: region %d-%d x %d-%d, valid mouth %d-%d x %d-%d, lips %d-%d x %d-%d\n", f, roi[0], roi[1],
+        roi[2], roi[3], box[0], box[1], box[2], box[3], lips[0], lips[1], lips[2], lips[3]);
+    }
     std::vector<double> errorBefore(n, 0), errorAfter(n, 0);
     std::vector<std::uint8_t> useSkin(n, 0);
     for (std::size_t k = 0; k < n; ++k)
@@ -200,10 +236,47 @@ int main(int argc, char* argv[])
         const bool gone = removed->GetTuple1(id) != 0;
         both += InMouth(r) && gone;
         either += InMouth(r) || gone;
+        mouthValid += InMouth(r);
+        otherRemoved += gone && r == 255;
+        if (InMouth(r) && !gone)
+        {
+          ++keptByRegion[r];
+          const int i = static_cast<int>(k % width), j = static_cast<int>(k / width);
+          int nearest = 99;
+          for (int dj = -4; dj <= 4; ++dj)
+          {
+            for (int di = -4; di <= 4; ++di)
+            {
+              const int ii = i + di, jj = j + dj;
+              if (ii < 0 || jj < 0 || ii >= width || jj >= height)
+              {
+                continue;
+              }
+              const int rr = static_cast<int>(region->GetTuple1(static_cast<vtkIdType>(jj) * width + ii));
+              if (rr == articulate::RegionUpperLip || rr == articulate::RegionLowerLip)
+              {
+                nearest = std::min(nearest, std::max(std::abs(di), std::abs(dj)));
+              }
+            }
+          }
+          ++keptNearLips[nearest <= 1 ? 0 : nearest <= 3 ? 1 : 2];
+          const int* roi = mouth->GetUsedRegionOfInterest();
+          keptOutsideRegion += i < roi[0] || i > roi[1] || j < roi[2] || j > roi[3];
+          keptModulation.push_back(static_cast<float>(in->GetArray(articulate::names::Modulation)->GetTuple1(id)));
+          keptTexture.push_back(static_cast<float>(in->GetArray(articulate::names::Texture)->GetTuple1(id)));
+          keptDepthError.push_back(static_cast<float>(std::abs(
+            in->GetArray(articulate::names::Coordinates)->GetComponent(id, 2) - trueXYZ->GetComponent(id, 2))));
+        }
+        if (r == articulate::RegionUpperLip || r == articulate::RegionLowerLip)
+        {
+          lipModulation.push_back(static_cast<float>(in->GetArray(articulate::names::Modulation)->GetTuple1(id)));
+          lipTexture.push_back(static_cast<float>(in->GetArray(articulate::names::Texture)->GetTuple1(id)));
+        }
         if (r != 255 && !InMouth(r))
         {
           ++skin;
           skinRemoved += gone;
+          lipsRemoved += gone && (r == articulate::RegionUpperLip || r == articulate::RegionLowerLip);
         }
       }
       if (fill->GetTuple1(id) && r != 255 && !InMouth(r))
@@ -353,6 +426,27 @@ int main(int argc, char* argv[])
     width, height, frames);
   std::printf("  teeth and tongue: IoU %.3f (goal >= 0.9), %.3f %% of skin and lip pixels removed (goal <= 1 %%)\n",
     iou, 100.0 * skinRemoved / std::max(1L, skin));
+  const long kept = mouthValid - both;
+  std::printf("  of the %ld teeth, tongue and cavity pixels the decoder left valid, %.1f %% still valid (goal <= 5 %%): "
+              "teeth %ld, tongue %ld, cavity %ld; outside the region of interest %ld; next to a lip pixel %ld, 2-3 pixels from one %ld, farther %ld; "
+              "removed besides: %ld skin and lip pixels (%ld of the lips), %ld of no face region\n",
+    mouthValid, 100.0 * kept / std::max(1L, mouthValid), keptByRegion[articulate::RegionTeeth],
+    keptByRegion[articulate::RegionTongue], keptByRegion[articulate::RegionMouthCavity], keptOutsideRegion, keptNearLips[0], keptNearLips[1],
+    keptNearLips[2], skinRemoved, lipsRemoved, otherRemoved);
+  auto quartiles = [](std::vector<float> v) {
+    if (v.empty())
+    {
+      return std::string("-");
+    }
+    std::sort(v.begin(), v.end());
+    char text[96];
+    std::snprintf(text, sizeof(text), "%.2f / %.2f / %.2f", v[v.size() / 4], v[v.size() / 2], v[3 * v.size() / 4]);
+    return std::string(text);
+  };
+  std::printf("    quartiles: modulation of those left %s, of the valid lip pixels %s; texture %s and %s; "
+              "their depth error %s mm\n",
+    quartiles(keptModulation).c_str(), quartiles(lipModulation).c_str(), quartiles(keptTexture).c_str(),
+    quartiles(lipTexture).c_str(), quartiles(keptDepthError).c_str());
   const double ours = std::sqrt(fillSquares / std::max(1L, filled));
   std::printf("  hole filling (%s, border %d): %ld pixels, depth rms ours %.3f mm",
     vtkHoleFillFilter::GetMethodName(holes->GetMethod()), holes->GetBorderWidth(), filled, ours);

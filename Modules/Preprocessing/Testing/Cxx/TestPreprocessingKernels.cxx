@@ -4,7 +4,8 @@
 // keeps it closed, the tail stays) and the thin loop of Fig. 7.7 (erosion
 // does not wipe it); holes enclosed by the face and not the background; the
 // filler on a plane (exact) and a sphere (better than linear filling, within
-// a stated bound); bad sizes refused.
+// a stated bound); bad sizes refused; the mouth's unreliable pixels (low
+// modulation, depth continuing the lips) removed inside the region only.
 #include "AbsoluteOrientation.h"
 #include "ArticulateTestCheck.h"
 #include "HoleFilling.h"
@@ -474,6 +475,46 @@ int TestPreprocessingKernels(int, char*[])
       refused = std::string(e.what()).find("guide channel 1") != std::string::npos;
     }
     ARTICULATE_CHECK(failures, refused, "a guide channel that is not there");
+  }
+
+  // The decoder's reliability in the mouth: a flat frame (no depth edge)
+  // with a dim patch inside the region of interest and one outside it.
+  {
+    const int w = 40, h = 30;
+    std::vector<float> z(w * h, 300.0f), texture(w * h, 100.0f), modulation(w * h, 50.0f);
+    std::vector<std::uint8_t> valid(w * h, 1);
+    auto patch = [&](int i0, int j0) {
+      for (int j = j0; j < j0 + 4; ++j)
+        for (int i = i0; i < i0 + 6; ++i)
+          modulation[static_cast<std::size_t>(j) * w + i] = 10.0f;
+    };
+    patch(17, 13); // inside the region
+    patch(1, 1);   // outside it
+    MouthOptions options;
+    options.Roi[0] = 10;
+    options.Roi[1] = 30;
+    options.Roi[2] = 8;
+    options.Roi[3] = 22;
+    auto removedCount = [&](double relative, const std::vector<float>& m) {
+      options.MinimumRelativeModulation = relative;
+      const auto removed = FindMouthInterior(z, texture, valid, w, h, options, m);
+      int count = 0, inPatch = 0;
+      for (int j = 0; j < h; ++j)
+        for (int i = 0; i < w; ++i)
+        {
+          const bool r = removed[static_cast<std::size_t>(j) * w + i] != 0;
+          count += r;
+          inPatch += r && i >= 17 && i < 23 && j >= 13 && j < 17;
+        }
+      return std::make_pair(count, inPatch);
+    };
+    const auto off = removedCount(0.0, modulation);
+    const auto on = removedCount(0.4, modulation);
+    const auto none = removedCount(0.4, {});
+    ARTICULATE_CHECK(failures, off.first == 0, "without the reliability: " << off.first << " removed");
+    ARTICULATE_CHECK(failures, on.first == 24 && on.second == 24, "with it: " << on.first << " removed, " << on.second
+                                                                            << " of the 24 dim ones in the region");
+    ARTICULATE_CHECK(failures, none.first == 0, "without a modulation: " << none.first << " removed");
   }
 
   // Methods by name, both ways.
