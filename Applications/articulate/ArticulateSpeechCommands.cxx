@@ -219,7 +219,7 @@ void AddSpeechCommands(CLI::App& app, std::vector<Command>& commands)
     "Acoustic model folder (default: Debian's en-us; e.g. one written by `articulate adapt`)");
   a->add_option("--passes", align->Passes, "Averaged passes with shifted padding")->capture_default_str()->check(CLI::Range(1, 16));
   a->add_option("--frame-rate", align->FrameRate, "Recognizer frames per second")->capture_default_str()->check(CLI::Range(50, 400));
-  a->add_flag("--no-confidence", align->NoConfidence, "Skip the phone-loop pass that gives the confidences (twice as fast)");
+  a->add_flag("--no-confidence", align->NoConfidence, "Leave out the confidences (match and per phone)");
   commands.push_back({ a, [align, text] {
     AlignOptions options = *align;
     options.TextGiven = text->count() > 0;

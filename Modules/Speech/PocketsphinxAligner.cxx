@@ -34,16 +34,29 @@ std::string Lower(std::string s)
 // pocketsphinx's acoustic scores are logs in base 1.0001 (its logmath
 // default) shifted right by SENSCR_SHIFT = 10 bits (hmm.h).
 const double ScoreToNatural = std::log(1.0001) * 1024.0;
-// Confidence from a per-frame log-likelihood deficit against the phone loop:
-// a logistic with its midpoint between what right and wrong transcripts
-// score. Measured (nats per frame): right -1.2 to -1.8 (espeak-ng sentences,
-// praatio's bobby, MFA's michael), wrong -2.6 to -4.9 (another sentence's text).
-double Confidence(double deficit)
+// Confidence from a per-frame log-likelihood deficit: a logistic with its
+// midpoint between what right and wrong transcripts score.
+double Confidence(double deficit, double midpoint)
 {
-  constexpr double midpoint = -2.3;
   constexpr double width = 0.25;
   return 1.0 / (1.0 + std::exp(-(deficit - midpoint) / width));
 }
+// Against the phone loop. Measured (nats per frame): right -1.2 to -1.8
+// (espeak-ng sentences, praatio's bobby, MFA's michael), wrong -2.6 to -4.9
+// (another sentence's text).
+constexpr double LoopMidpoint = -2.3;
+// The forced path's own score (each frame's relative to its best senone),
+// about 0.9 lower than against the loop, which pays for its transitions.
+// Measured (ArticulateSpeechBenchmark match, the sets the loop's midpoint
+// came from: espeak-ng clean and as recorded, bobby, mary, michael and
+// emur-ae): right -2.67 at worst, wrong -3.71 at best but for one of emur-ae
+// (-2.50, a sentence sharing most of its words); the midpoint between.
+constexpr double OwnMidpoint = -3.2;
+// The recognizer sees 16 kHz through 40 mel filters up to 6.8 kHz: the
+// medium sinc converter (97 dB) is enough, and the best one had cost as much
+// as the alignment itself. The boundaries within 20 ms moved by two of 517
+// (espeak-ng) and none of 269 (real recordings; BENCHMARKS.md).
+constexpr ResamplingQuality RecognizerResampling = ResamplingQuality::Medium;
 
 struct RawSegment
 {
@@ -115,7 +128,10 @@ struct PhoneAligner::Internals
   double Shift = 0.01;
   double Window = 0.025625;
   double SampleRate = 16000.0;
-  bool HasLoop = false;
+  bool LoopTried = false;
+
+  // The loop's decoder, made on first use; false where it cannot be.
+  bool MakeLoop();
 
   ~Internals()
   {
@@ -279,9 +295,10 @@ struct PhoneAligner::Internals
 
   // The match against the free phone loop over the same (first-pass) audio:
   // per phone, its forced-path acoustic score minus the loop's over its
-  // frames (a goodness-of-pronunciation measure), per frame; the whole
-  // utterance's into `alignment` (MatchScore, MatchFactor, a warning).
-  std::vector<double> ScoreMatch(const AlignmentPasses& passes, Alignment& alignment)
+  // frames (a goodness-of-pronunciation measure), per frame, as a
+  // confidence; the whole utterance's into `alignment` (MatchScore,
+  // MatchFactor, a warning).
+  std::vector<double> ScoreMatchAgainstLoop(const AlignmentPasses& passes, Alignment& alignment)
   {
     std::vector<double> goodness;
     const auto loop = this->Decode(passes.FirstCepstra, true);
@@ -305,17 +322,39 @@ struct PhoneAligner::Internals
           share += static_cast<double>(l.AcousticScore) * overlap / (l.EndFrame - l.StartFrame + 1);
         }
       }
-      goodness.push_back(std::min(0.0, (f.AcousticScore - share) * ScoreToNatural / (f.EndFrame - f.StartFrame + 1)));
+      goodness.push_back(Confidence(
+        std::min(0.0, (f.AcousticScore - share) * ScoreToNatural / (f.EndFrame - f.StartFrame + 1)), LoopMidpoint));
     }
-    alignment.MatchScore =
-      std::min(0.0, static_cast<double>(passes.ForcedScore - loopScore) * ScoreToNatural / passes.ForcedFrames);
-    alignment.MatchFactor = Confidence(alignment.MatchScore);
+    SetMatch(alignment,
+      std::min(0.0, static_cast<double>(passes.ForcedScore - loopScore) * ScoreToNatural / passes.ForcedFrames),
+      LoopMidpoint);
+    return goodness;
+  }
+
+  // The same from the forced path alone: pocketsphinx scores each frame's
+  // senones relative to the frame's best, so the path's score per frame is
+  // already its deficit against the best any phones could do there, bar
+  // the loop's transitions (Alignment::ForcedScore, PhoneScores).
+  static std::vector<double> ScoreMatchFromForcedPath(Alignment& alignment)
+  {
+    std::vector<double> goodness;
+    for (double score : alignment.PhoneScores)
+    {
+      goodness.push_back(Confidence(std::min(0.0, score), OwnMidpoint));
+    }
+    SetMatch(alignment, std::min(0.0, alignment.ForcedScore), OwnMidpoint);
+    return goodness;
+  }
+
+  static void SetMatch(Alignment& alignment, double score, double midpoint)
+  {
+    alignment.MatchScore = score;
+    alignment.MatchFactor = Confidence(score, midpoint);
     if (alignment.MatchFactor < 0.5)
     {
       alignment.Warnings.push_back("the audio fits the transcript poorly (match " + std::to_string(alignment.MatchFactor) +
         "): is it the right transcript?");
     }
-    return goodness;
   }
 };
 
@@ -363,20 +402,30 @@ PhoneAligner::PhoneAligner(const AlignmentOptions& options)
   // -wlen is a float32: round away its binary noise (0.025625 -> 0.0256249998).
   Impl->Window = std::round(cmd_ln_float32_r(Impl->Config, "-wlen") * 1e7) / 1e7;
   Impl->SampleRate = cmd_ln_float32_r(Impl->Config, "-samprate");
+}
+
+bool PhoneAligner::Internals::MakeLoop()
+{
+  if (this->LoopDecoder || this->LoopTried)
+  {
+    return this->LoopDecoder != nullptr;
+  }
+  this->LoopTried = true; // made on first use: only Recognize and ConfidenceFromPhoneLoop need it
   // The free phone loop has its own decoder with pocketsphinx's default
   // beams: unpruned, a phone loop costs a hundred times more than the grammar;
   // pruned harder (beams 1e-20 or 1e-10, GMMs every other frame) it costs a
   // tenth of the alignment, but its scores no longer tell a wrong transcript
   // from a right one (BENCHMARKS.md).
-  std::ifstream phoneModel(options.PhoneModel);
+  std::ifstream phoneModel(this->Options.PhoneModel);
   if (phoneModel)
   {
-    Impl->LoopConfig = cmd_ln_init(nullptr, ps_args(), TRUE, "-hmm", options.Model.c_str(),
-      "-dict", Impl->DictionaryPath.c_str(), "-allphone", options.PhoneModel.c_str(),
-      "-allphone_ci", "yes", "-remove_silence", "no", "-logfn", "/dev/null", "-frate", frameRate.c_str(), nullptr);
-    Impl->LoopDecoder = Impl->LoopConfig ? ps_init(Impl->LoopConfig) : nullptr;
+    const std::string frameRate = std::to_string(this->Options.FrameRate);
+    this->LoopConfig = cmd_ln_init(nullptr, ps_args(), TRUE, "-hmm", this->Options.Model.c_str(), "-dict",
+      this->DictionaryPath.c_str(), "-allphone", this->Options.PhoneModel.c_str(), "-allphone_ci", "yes",
+      "-remove_silence", "no", "-logfn", "/dev/null", "-frate", frameRate.c_str(), nullptr);
+    this->LoopDecoder = this->LoopConfig ? ps_init(this->LoopConfig) : nullptr;
   }
-  Impl->HasLoop = Impl->LoopDecoder != nullptr;
+  return this->LoopDecoder != nullptr;
 }
 
 PhoneAligner::~PhoneAligner() = default;
@@ -399,16 +448,16 @@ int PhoneAligner::GetCepstrumSize() const
 std::vector<float> PhoneAligner::Cepstra(const AudioSignal& audio)
 {
   const auto pad = static_cast<std::size_t>(std::lround(Impl->Options.Padding * Impl->SampleRate));
-  return Impl->FrontEnd(Impl->Padded(ToInt16(Resample(audio, Impl->SampleRate)), pad, pad));
+  return Impl->FrontEnd(Impl->Padded(ToInt16(Resample(audio, Impl->SampleRate, RecognizerResampling)), pad, pad));
 }
 
 std::vector<PhonemeSegment> PhoneAligner::Recognize(const AudioSignal& audio)
 {
-  if (!Impl->HasLoop)
+  if (!Impl->MakeLoop())
   {
     throw std::runtime_error(Impl->Options.PhoneModel + ": no phone language model for -allphone");
   }
-  const auto pcm = ToInt16(Resample(audio, Impl->SampleRate));
+  const auto pcm = ToInt16(Resample(audio, Impl->SampleRate, RecognizerResampling));
   const auto pad = static_cast<std::size_t>(Impl->Options.Padding * Impl->SampleRate);
   const auto raw = Impl->Decode(Impl->FrontEnd(Impl->Padded(pcm, pad, pad)), true);
   const double delay = Impl->Options.CorrectWindowDelay ? (Impl->Window - Impl->Shift) / 2 : 0.0;
@@ -591,8 +640,8 @@ std::vector<std::vector<TimedPhone>> SamePronunciationRuns(const std::vector<std
 
 // The phones with the passes' boundaries averaged and clamped to the audio,
 // pauses between them; each phone's confidence is the share of the `passes`
-// agreeing on both its boundaries within a frame times its goodness (or the
-// utterance's match where there is none). Zero-length segments a clamp may
+// agreeing on both its boundaries within a frame times its `goodness` (a
+// confidence; the utterance's match where there is none). Zero-length segments a clamp may
 // make are dropped.
 std::vector<PhonemeSegment> AveragedPhones(const std::vector<std::vector<TimedPhone>>& usable, int passes,
   const std::vector<double>& goodness, double matchFactor, double duration, double frameShift)
@@ -632,7 +681,7 @@ std::vector<PhonemeSegment> AveragedPhones(const std::vector<std::vector<TimedPh
       add(SilenceName, cursor, start, matchFactor);
     }
     add(first[i].Phone, start, end,
-      agreeing / static_cast<double>(passes) * (i < goodness.size() ? Confidence(goodness[i]) : matchFactor));
+      agreeing / static_cast<double>(passes) * (i < goodness.size() ? goodness[i] : matchFactor));
     cursor = end;
   }
   if (cursor < duration)
@@ -653,7 +702,7 @@ Alignment PhoneAligner::Align(const AudioSignal& audio, const std::vector<WordPr
   {
     throw std::runtime_error("pocketsphinx: the alignment grammar was refused");
   }
-  const auto resampled = Resample(audio, Impl->SampleRate);
+  const auto resampled = Resample(audio, Impl->SampleRate, RecognizerResampling);
   const auto pcm = ToInt16(resampled);
   const int passes = std::max(1, o.Passes);
   const AlignmentPasses decoded = Impl->DecodePasses(pcm, passes);
@@ -664,10 +713,28 @@ Alignment PhoneAligner::Align(const AudioSignal& audio, const std::vector<WordPr
     result.Warnings.push_back(std::to_string(passes - result.UsablePasses) + " of " + std::to_string(passes) +
       " alignment passes chose other pronunciations and were left out");
   }
-  std::vector<double> goodness;
-  if (o.ScoreMatch && Impl->HasLoop && decoded.ForcedFrames > 0)
+  if (decoded.ForcedFrames > 0)
   {
-    goodness = Impl->ScoreMatch(decoded, result);
+    result.ForcedScore = static_cast<double>(decoded.ForcedScore) * ScoreToNatural / decoded.ForcedFrames;
+  }
+  for (const auto& f : decoded.FirstRaw)
+  {
+    if (f.Phone != SilenceName)
+    {
+      result.PhoneScores.push_back(f.AcousticScore * ScoreToNatural / (f.EndFrame - f.StartFrame + 1));
+    }
+  }
+  std::vector<double> goodness;
+  if (o.ScoreMatch && decoded.ForcedFrames > 0)
+  {
+    if (!o.ConfidenceFromPhoneLoop)
+    {
+      goodness = Internals::ScoreMatchFromForcedPath(result);
+    }
+    else if (Impl->MakeLoop())
+    {
+      goodness = Impl->ScoreMatchAgainstLoop(decoded, result);
+    }
   }
   result.Phones = AveragedPhones(usable, passes, goodness, result.MatchFactor, audio.GetDuration(), Impl->Shift);
   if (o.RefineBoundaries)

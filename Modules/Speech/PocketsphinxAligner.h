@@ -82,9 +82,14 @@ struct ARTICULATESPEECH_EXPORT AlignmentOptions
   bool OptionalSilence = true;
   /// Move boundaries by (wlen - shift) / 2 (see above).
   bool CorrectWindowDelay = true;
-  /// Also decode with the free phone loop to score the match (for confidence;
-  /// it costs about twice the alignment).
+  /// Score the match of audio and transcript (MatchScore, MatchFactor, the
+  /// phones' Confidence).
   bool ScoreMatch = true;
+  /// Score it against a second decode with the free phone loop (about twice
+  /// the alignment's time) rather than from the forced path's own scores,
+  /// which pocketsphinx gives relative to each frame's best senone: those
+  /// told right from wrong transcripts as well (BENCHMARKS.md) at no cost.
+  bool ConfidenceFromPhoneLoop = false;
   /// Move the boundaries of Refinement's kinds to the largest spectral
   /// change near them (BoundaryRefinement.h).
   bool RefineBoundaries = true;
@@ -99,11 +104,18 @@ struct ARTICULATESPEECH_EXPORT Alignment
   std::vector<PhonemeSegment> Words;
   /// Passes that followed the same phone sequence as the first.
   int UsablePasses = 0;
-  /// Per frame, natural log: forced-path acoustic score minus the free phone
-  /// loop's (0: the transcript explains the audio as well as any phones do).
+  /// Per frame, natural log: the forced path's acoustic score, each frame's
+  /// relative to its best senone (ConfidenceFromPhoneLoop: minus the free
+  /// phone loop's); 0: the transcript explains the audio as well as any
+  /// phones do.
   double MatchScore = 0.0;
   /// The logistic of MatchScore, in (0, 1) (see above).
   double MatchFactor = 1.0;
+  /// The forced path's own acoustic score per frame (natural log), whole
+  /// and per spoken phone in order: what the alignment knows without the
+  /// phone loop.
+  double ForcedScore = 0.0;
+  std::vector<double> PhoneScores;
   /// Notes for the user (guessed pronunciations, dropped passes, poor match).
   std::vector<std::string> Warnings;
 };

@@ -177,6 +177,11 @@ void WriteAudio(const std::string& fileName, const AudioSignal& signal)
 
 AudioSignal Resample(const AudioSignal& signal, double sampleRate)
 {
+  return Resample(signal, sampleRate, ResamplingQuality::Best);
+}
+
+AudioSignal Resample(const AudioSignal& signal, double sampleRate, ResamplingQuality quality)
+{
   if (sampleRate <= 0 || signal.SampleRate <= 0)
   {
     throw std::runtime_error("resampling needs positive sample rates");
@@ -197,7 +202,8 @@ AudioSignal Resample(const AudioSignal& signal, double sampleRate)
   data.data_out = out.Samples.data();
   data.output_frames = static_cast<long>(out.Samples.size());
   data.src_ratio = ratio;
-  const int error = src_simple(&data, SRC_SINC_BEST_QUALITY, 1);
+  const int error =
+    src_simple(&data, quality == ResamplingQuality::Medium ? SRC_SINC_MEDIUM_QUALITY : SRC_SINC_BEST_QUALITY, 1);
   if (error != 0)
   {
     throw std::runtime_error(std::string("resampling failed: ") + src_strerror(error));

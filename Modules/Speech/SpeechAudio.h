@@ -51,6 +51,16 @@ ARTICULATESPEECH_EXPORT void WriteAudio(const std::string& fileName, const Audio
 /// The signal at another sample rate (a copy when the rate is the same).
 ARTICULATESPEECH_EXPORT AudioSignal Resample(const AudioSignal& signal, double sampleRate);
 
+/// libsamplerate's converters, from the most exact to the fastest.
+enum class ResamplingQuality
+{
+  Best,   ///< SRC_SINC_BEST_QUALITY: the beeps' sub-millisecond onsets
+  Medium, ///< SRC_SINC_MEDIUM_QUALITY: 97 dB, 90 % of the band; the recognizer's features
+};
+
+/// Resample with the converter of `quality`.
+ARTICULATESPEECH_EXPORT AudioSignal Resample(const AudioSignal& signal, double sampleRate, ResamplingQuality quality);
+
 /// 16-bit samples (rounded, clipped), as pocketsphinx wants them.
 ARTICULATESPEECH_EXPORT std::vector<int16_t> ToInt16(const AudioSignal& signal);
 

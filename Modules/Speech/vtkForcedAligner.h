@@ -72,8 +72,9 @@ public:
   ///@}
 
   ///@{
-  /// Score the match against the free phone loop for MatchFactor and the
-  /// phones' Confidence (default on; it costs about twice the alignment).
+  /// Score the match for MatchFactor and the phones' Confidence (default
+  /// on), from the forced path's own acoustic scores (see
+  /// PocketsphinxAligner.h; next to nothing on top of the alignment).
   vtkSetMacro(MatchScoring, bool);
   vtkGetMacro(MatchScoring, bool);
   vtkBooleanMacro(MatchScoring, bool);

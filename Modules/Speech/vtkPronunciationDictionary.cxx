@@ -68,7 +68,11 @@ bool vtkPronunciationDictionary::Load(const std::string& name)
     return false;
   }
   auto internals = std::make_unique<vtkInternals>();
-  std::string line;
+  internals->Words.reserve(140000); // the CMU dictionary's 135,000 words, without rehashing
+  // The phone symbols as written ("AH0") -> normalized ("AH"), or "" where
+  // unknown: a few dozen distinct ones for a hundred thousand lines.
+  std::unordered_map<std::string, std::string> symbols;
+  std::string line, word, phone;
   int lineNumber = 0;
   while (std::getline(in, line))
   {
@@ -77,9 +81,23 @@ bool vtkPronunciationDictionary::Load(const std::string& name)
     {
       continue;
     }
-    std::istringstream fields(line);
-    std::string word, phone;
-    fields >> word;
+    // Whitespace-separated fields, split by hand: a stream per line cost
+    // most of the loading time.
+    std::size_t at = 0;
+    auto next = [&line, &at](std::string& field) {
+      while (at < line.size() && std::isspace(static_cast<unsigned char>(line[at])))
+      {
+        ++at;
+      }
+      const std::size_t from = at;
+      while (at < line.size() && !std::isspace(static_cast<unsigned char>(line[at])))
+      {
+        ++at;
+      }
+      field.assign(line, from, at - from);
+      return !field.empty();
+    };
+    next(word);
     // "word(2)" is the second pronunciation of "word".
     const std::size_t paren = word.find('(');
     if (paren != std::string::npos && paren > 0 && word.back() == ')')
@@ -87,20 +105,25 @@ bool vtkPronunciationDictionary::Load(const std::string& name)
       word.erase(paren);
     }
     std::vector<std::string> phones;
-    while (fields >> phone)
+    while (next(phone))
     {
       if (phone[0] == '#')
       {
         break; // comment after the pronunciation
       }
-      const std::string symbol = vtkPhonemeInventory::Normalize(phone);
-      if (symbol.empty() || symbol == "SIL")
+      auto known = symbols.find(phone);
+      if (known == symbols.end())
+      {
+        const std::string symbol = vtkPhonemeInventory::Normalize(phone);
+        known = symbols.emplace(phone, symbol.empty() || symbol == "SIL" ? std::string() : symbol).first;
+      }
+      if (known->second.empty())
       {
         this->ErrorMessage = fileName + ":" + std::to_string(lineNumber) + ": unknown phoneme '" +
           phone + "' in the pronunciation of '" + word + "'";
         return false;
       }
-      phones.push_back(symbol);
+      phones.push_back(known->second);
     }
     if (word.empty() || phones.empty())
     {
@@ -112,7 +135,7 @@ bool vtkPronunciationDictionary::Load(const std::string& name)
     {
       c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     }
-    internals->Words[word].push_back(phones);
+    internals->Words[word].push_back(std::move(phones));
   }
   this->Internals = std::move(internals);
   this->ErrorMessage.clear();

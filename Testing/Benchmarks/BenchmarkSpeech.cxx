@@ -236,8 +236,72 @@ void KindRows(const char* data, const BoundaryAccuracy& ours, const BoundaryAccu
 int BenchmarkMatch(const std::vector<std::pair<const char*, const std::vector<Utterance>*>>& sets,
   vtkPronunciationDictionary* dictionary)
 {
-  PhoneAligner aligner;
-  std::printf("| data | utterances | right transcript: worst (mean) match score | wrong transcript: best (mean) | right below 0.5 | wrong above 0.5 | speed |\n");
+  std::printf("| data | confidence | utterances | right transcript: worst (mean) match score | wrong transcript: best (mean) | right below 0.5 | wrong above 0.5 | speed (the whole alignment) |\n");
+  std::printf("|---|---|---|---|---|---|---|---|\n");
+  AlignmentOptions own, loop;
+  loop.ConfidenceFromPhoneLoop = true;
+  PhoneAligner ownAligner(own), loopAligner(loop);
+  for (const auto& set : sets)
+  {
+    for (PhoneAligner* aligner : { &ownAligner, &loopAligner })
+    {
+      const auto& u = *set.second;
+      if (u.size() < 2)
+      {
+        continue;
+      }
+      double worstRight = 0.0, bestWrong = -1e9, sumRight = 0.0, sumWrong = 0.0, audio = 0.0, seconds = 0.0;
+      int rightLow = 0, wrongHigh = 0, wrongCount = 0;
+      for (std::size_t k = 0; k < u.size(); ++k)
+      {
+        const auto t0 = std::chrono::steady_clock::now();
+        const auto right = aligner->Align(u[k].Audio, Transcribe(u[k].Text, dictionary));
+        seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        audio += u[k].Audio.GetDuration();
+        worstRight = std::min(worstRight, right.MatchScore);
+        sumRight += right.MatchScore;
+        rightLow += right.MatchFactor < 0.5;
+        try
+        {
+          const auto wrong = aligner->Align(u[k].Audio, Transcribe(u[(k + 1) % u.size()].Text, dictionary));
+          bestWrong = std::max(bestWrong, wrong.MatchScore);
+          sumWrong += wrong.MatchScore;
+          wrongHigh += wrong.MatchFactor >= 0.5;
+          ++wrongCount;
+        }
+        catch (const std::exception&)
+        {
+          // no path: as wrong as it gets
+        }
+      }
+      std::printf("| %s | %s | %zu | %.2f (%.2f) | %.2f (%.2f) | %d | %d of %d | %.1fx |\n", set.first,
+        aligner == &ownAligner ? "the forced path's own scores (default)" : "against the phone loop", u.size(), worstRight,
+        sumRight / u.size(), bestWrong, wrongCount ? sumWrong / wrongCount : 0.0, rightLow, wrongHigh, wrongCount,
+        audio / seconds);
+    }
+  }
+  // The confidence from the alignment's own scores, without the loop: the
+  // forced path's score per frame, and the spread of its phones' scores
+  // (the mean of the worst tenth of the phones' per-frame scores less their
+  // median: a wrong transcript forces some phones onto audio they do not fit).
+  AlignmentOptions fast;
+  fast.ScoreMatch = false;
+  PhoneAligner plain(fast);
+  auto spread = [](std::vector<double> scores) {
+    if (scores.empty())
+    {
+      return 0.0;
+    }
+    std::sort(scores.begin(), scores.end());
+    const std::size_t worst = std::max<std::size_t>(1, scores.size() / 10);
+    double sum = 0.0;
+    for (std::size_t k = 0; k < worst; ++k)
+    {
+      sum += scores[k];
+    }
+    return sum / worst - scores[scores.size() / 2];
+  };
+  std::printf("\n| data | statistic (no phone loop) | right transcripts: worst (mean) | wrong: best (mean) | pairs ordered right over wrong | errors at the best single threshold | speed |\n");
   std::printf("|---|---|---|---|---|---|---|\n");
   for (const auto& set : sets)
   {
@@ -246,33 +310,68 @@ int BenchmarkMatch(const std::vector<std::pair<const char*, const std::vector<Ut
     {
       continue;
     }
-    double worstRight = 0.0, bestWrong = -1e9, sumRight = 0.0, sumWrong = 0.0, audio = 0.0, seconds = 0.0;
-    int rightLow = 0, wrongHigh = 0, wrongCount = 0;
+    std::vector<double> right[2], wrong[2];
+    double audio = 0.0, seconds = 0.0;
     for (std::size_t k = 0; k < u.size(); ++k)
     {
       const auto t0 = std::chrono::steady_clock::now();
-      const auto right = aligner.Align(u[k].Audio, Transcribe(u[k].Text, dictionary));
+      const auto a = plain.Align(u[k].Audio, Transcribe(u[k].Text, dictionary));
       seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       audio += u[k].Audio.GetDuration();
-      worstRight = std::min(worstRight, right.MatchScore);
-      sumRight += right.MatchScore;
-      rightLow += right.MatchFactor < 0.5;
+      right[0].push_back(a.ForcedScore);
+      right[1].push_back(spread(a.PhoneScores));
       try
       {
-        const auto wrong = aligner.Align(u[k].Audio, Transcribe(u[(k + 1) % u.size()].Text, dictionary));
-        bestWrong = std::max(bestWrong, wrong.MatchScore);
-        sumWrong += wrong.MatchScore;
-        wrongHigh += wrong.MatchFactor >= 0.5;
-        ++wrongCount;
+        const auto b = plain.Align(u[k].Audio, Transcribe(u[(k + 1) % u.size()].Text, dictionary));
+        wrong[0].push_back(b.ForcedScore);
+        wrong[1].push_back(spread(b.PhoneScores));
       }
       catch (const std::exception&)
       {
-        // no path: as wrong as it gets
       }
     }
-    std::printf("| %s | %zu | %.2f (%.2f) | %.2f (%.2f) | %d | %d of %d | %.1fx |\n", set.first, u.size(), worstRight,
-      sumRight / u.size(), bestWrong, wrongCount ? sumWrong / wrongCount : 0.0, rightLow, wrongHigh, wrongCount,
-      audio / seconds);
+    const char* names[2] = { "forced score per frame", "worst tenth of the phones less their median" };
+    for (int s = 0; s < 2; ++s)
+    {
+      int ordered = 0, pairs = 0;
+      for (double r : right[s])
+      {
+        for (double w : wrong[s])
+        {
+          ordered += r > w;
+          ++pairs;
+        }
+      }
+      // The single threshold with the fewest right ones under it plus wrong ones over it.
+      std::vector<double> candidates = right[s];
+      candidates.insert(candidates.end(), wrong[s].begin(), wrong[s].end());
+      int fewest = static_cast<int>(candidates.size());
+      for (double t : candidates)
+      {
+        int errors = 0;
+        for (double r : right[s])
+        {
+          errors += r < t;
+        }
+        for (double w : wrong[s])
+        {
+          errors += w >= t;
+        }
+        fewest = std::min(fewest, errors);
+      }
+      auto mean = [](const std::vector<double>& v) {
+        double sum = 0.0;
+        for (double x : v)
+        {
+          sum += x;
+        }
+        return v.empty() ? 0.0 : sum / v.size();
+      };
+      std::printf("| %s | %s | %.2f (%.2f) | %.2f (%.2f) | %d of %d | %d of %zu | %.1fx |\n", set.first, names[s],
+        *std::min_element(right[s].begin(), right[s].end()), mean(right[s]),
+        wrong[s].empty() ? 0.0 : *std::max_element(wrong[s].begin(), wrong[s].end()), mean(wrong[s]), ordered, pairs,
+        fewest, right[s].size() + wrong[s].size(), audio / seconds);
+    }
   }
   return 0;
 }
@@ -356,8 +455,29 @@ int main(int argc, char* argv[])
   {
     std::vector<Utterance> realAll = real;
     realAll.insert(realAll.end(), emur.begin(), emur.end());
+    // Held out from the loop's calibration: other voices, rates and pitches.
+    std::vector<Utterance> british, fast;
+    for (const char* text : Sentences)
+    {
+      SpeechVoice rp;
+      rp.Name = "en-gb-x-rp";
+      rp.WordsPerMinute = 140;
+      rp.Pitch = 70;
+      british.push_back({ text, SpeakText(text, rp).Audio, {}, text });
+      SpeechVoice quick;
+      quick.WordsPerMinute = 230;
+      quick.Pitch = 30;
+      AudioSignal recorded = Resample(SpeakText(text, quick).Audio, 48000.0);
+      for (auto& x : recorded.Samples)
+      {
+        x += 3.0f * gauss(random);
+      }
+      fast.push_back({ text, recorded, {}, text });
+    }
     return BenchmarkMatch({ { "espeak-ng clean", &synthetic }, { "espeak-ng as recorded", &noisy },
-                            { "real: bobby + mary + michael + emur-ae", &realAll } },
+                            { "real: bobby + mary + michael + emur-ae", &realAll },
+                            { "held out: espeak-ng en-gb-x-rp, 140 wpm, pitch 70", &british },
+                            { "held out: espeak-ng en-us, 230 wpm, pitch 30, 48 kHz, noise -50 dBFS", &fast } },
       dictionary);
   }
   if (mode == "durations" || mode == "voicing")
