@@ -236,8 +236,8 @@ void KindRows(const char* data, const BoundaryAccuracy& ours, const BoundaryAccu
 int BenchmarkMatch(const std::vector<std::pair<const char*, const std::vector<Utterance>*>>& sets,
   vtkPronunciationDictionary* dictionary)
 {
-  std::printf("| data | confidence | utterances | right transcript: worst (mean) match score | wrong transcript: best (mean) | right below 0.5 | wrong above 0.5 | speed (the whole alignment) |\n");
-  std::printf("|---|---|---|---|---|---|---|---|\n");
+  std::printf("| data | confidence | utterances | right transcript: worst (mean) match score | wrong transcript: best (mean) | right below 0.5 | wrong above 0.5 | phones of right transcripts below 0.5 | speed (the whole alignment) |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|\n");
   AlignmentOptions own, loop;
   loop.ConfidenceFromPhoneLoop = true;
   PhoneAligner ownAligner(own), loopAligner(loop);
@@ -251,7 +251,7 @@ int BenchmarkMatch(const std::vector<std::pair<const char*, const std::vector<Ut
         continue;
       }
       double worstRight = 0.0, bestWrong = -1e9, sumRight = 0.0, sumWrong = 0.0, audio = 0.0, seconds = 0.0;
-      int rightLow = 0, wrongHigh = 0, wrongCount = 0;
+      int rightLow = 0, wrongHigh = 0, wrongCount = 0, phones = 0, lowPhones = 0;
       for (std::size_t k = 0; k < u.size(); ++k)
       {
         const auto t0 = std::chrono::steady_clock::now();
@@ -261,6 +261,14 @@ int BenchmarkMatch(const std::vector<std::pair<const char*, const std::vector<Ut
         worstRight = std::min(worstRight, right.MatchScore);
         sumRight += right.MatchScore;
         rightLow += right.MatchFactor < 0.5;
+        for (const auto& p : right.Phones)
+        {
+          if (p.Label != "SIL")
+          {
+            ++phones;
+            lowPhones += p.Confidence < 0.5;
+          }
+        }
         try
         {
           const auto wrong = aligner->Align(u[k].Audio, Transcribe(u[(k + 1) % u.size()].Text, dictionary));
@@ -274,10 +282,10 @@ int BenchmarkMatch(const std::vector<std::pair<const char*, const std::vector<Ut
           // no path: as wrong as it gets
         }
       }
-      std::printf("| %s | %s | %zu | %.2f (%.2f) | %.2f (%.2f) | %d | %d of %d | %.1fx |\n", set.first,
+      std::printf("| %s | %s | %zu | %.2f (%.2f) | %.2f (%.2f) | %d | %d of %d | %.1f %% | %.1fx |\n", set.first,
         aligner == &ownAligner ? "the forced path's own scores (default)" : "against the phone loop", u.size(), worstRight,
         sumRight / u.size(), bestWrong, wrongCount ? sumWrong / wrongCount : 0.0, rightLow, wrongHigh, wrongCount,
-        audio / seconds);
+        100.0 * lowPhones / std::max(1, phones), audio / seconds);
     }
   }
   // The confidence from the alignment's own scores, without the loop: the
