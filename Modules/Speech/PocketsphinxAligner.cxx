@@ -49,8 +49,9 @@ constexpr double LoopMidpoint = -2.3;
 // about 0.9 lower than against the loop, which pays for its transitions.
 // Measured (ArticulateSpeechBenchmark match, the sets the loop's midpoint
 // came from: espeak-ng clean and as recorded, bobby, mary, michael and
-// emur-ae): right -2.67 at worst, wrong -3.71 at best but for one of emur-ae
-// (-2.50, a sentence sharing most of its words); the midpoint between.
+// emur-ae): right -2.67 at worst, wrong -3.71 at best but for one ("mary
+// rolled the barrel" read as "montreal forced aligner", -2.50, which the
+// loop accepts too); the midpoint between.
 constexpr double OwnMidpoint = -3.2;
 // The recognizer sees 16 kHz through 40 mel filters up to 6.8 kHz: the
 // medium sinc converter (97 dB) is enough, and the best one had cost as much

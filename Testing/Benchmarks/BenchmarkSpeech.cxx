@@ -275,6 +275,11 @@ int BenchmarkMatch(const std::vector<std::pair<const char*, const std::vector<Ut
           bestWrong = std::max(bestWrong, wrong.MatchScore);
           sumWrong += wrong.MatchScore;
           wrongHigh += wrong.MatchFactor >= 0.5;
+          if (wrong.MatchFactor >= 0.5)
+          {
+            std::fprintf(stderr, "accepted: \"%s\" as \"%s\" (%.2f)\n", u[k].Text.c_str(),
+              u[(k + 1) % u.size()].Text.c_str(), wrong.MatchScore);
+          }
           ++wrongCount;
         }
         catch (const std::exception&)
