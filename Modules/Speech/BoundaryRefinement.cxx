@@ -80,105 +80,127 @@ struct DurationPriors
     return -0.5 * z * z;
   }
 };
-} // namespace
-
-void RefineBoundaries(std::vector<PhonemeSegment>& segments, const std::vector<float>& cepstra, int size,
-  double firstCentre, double shift, const BoundaryRefinementOptions& options, const std::vector<float>& periodicity)
+// The frames' grid and what is measured on it: the spectral change between
+// the mean cepstra either side of a boundary frame, from prefix sums.
+struct FrameGrid
 {
-  const int frames = size > 0 ? static_cast<int>(cepstra.size() / static_cast<std::size_t>(size)) : 0;
-  if (frames < 4 || segments.size() < 2 || shift <= 0)
+  const std::vector<float>& Cepstra;
+  int Size = 0, Frames = 0, Window = 1;
+  double FirstCentre = 0.0, Shift = 0.01;
+  std::vector<double> Prefix;
+
+  FrameGrid(const std::vector<float>& cepstra, int size, double firstCentre, double shift, double window)
+    : Cepstra(cepstra)
+    , Size(size)
+    , Frames(size > 0 ? static_cast<int>(cepstra.size() / static_cast<std::size_t>(size)) : 0)
+    , Window(std::max(1, static_cast<int>(std::lround(window / shift))))
+    , FirstCentre(firstCentre)
+    , Shift(shift)
+    , Prefix((static_cast<std::size_t>(this->Frames) + 1) * static_cast<std::size_t>(std::max(0, size)), 0.0)
   {
-    return;
-  }
-  // Prefix sums of the cepstra: any window's mean in O(size).
-  std::vector<double> prefix((static_cast<std::size_t>(frames) + 1) * size, 0.0);
-  for (int f = 0; f < frames; ++f)
-  {
-    for (int c = 0; c < size; ++c)
+    const std::size_t n = static_cast<std::size_t>(size);
+    for (std::size_t f = 0; f < static_cast<std::size_t>(this->Frames); ++f)
     {
-      prefix[(f + 1) * static_cast<std::size_t>(size) + c] =
-        prefix[f * static_cast<std::size_t>(size) + c] + cepstra[f * static_cast<std::size_t>(size) + c];
+      for (std::size_t c = 0; c < n; ++c)
+      {
+        this->Prefix[(f + 1) * n + c] = this->Prefix[f * n + c] + cepstra[f * n + c];
+      }
     }
   }
-  const int window = std::max(1, static_cast<int>(std::lround(options.Window / shift)));
-  const int search = static_cast<int>(std::lround(options.Search / shift));
-  // Spectral change at boundary frame b (between frames b-1 and b).
-  auto change = [&](int b) {
-    const int from = std::max(0, b - window), to = std::min(frames, b + window);
+
+  /// Spectral change at boundary frame b (between frames b-1 and b); -1 at the ends.
+  double Change(int b) const
+  {
+    const int from = std::max(0, b - this->Window), to = std::min(this->Frames, b + this->Window);
     if (b - from < 1 || to - b < 1)
     {
       return -1.0;
     }
+    const std::size_t n = static_cast<std::size_t>(this->Size);
     double d = 0.0;
-    for (int c = 0; c < size; ++c)
+    for (std::size_t c = 0; c < n; ++c)
     {
-      const double left = (prefix[b * static_cast<std::size_t>(size) + c] - prefix[from * static_cast<std::size_t>(size) + c]) / (b - from);
-      const double right = (prefix[to * static_cast<std::size_t>(size) + c] - prefix[b * static_cast<std::size_t>(size) + c]) / (to - b);
+      const double left = (this->Prefix[b * n + c] - this->Prefix[from * n + c]) / (b - from);
+      const double right = (this->Prefix[to * n + c] - this->Prefix[b * n + c]) / (to - b);
       d += (left - right) * (left - right);
     }
     return std::sqrt(d);
-  };
-  // A boundary at time t lies between the frames centred before and after it.
-  auto frameOf = [&](double t) { return static_cast<int>(std::ceil((t - firstCentre) / shift - 1e-9)); };
-  auto timeOf = [&](int b) { return firstCentre + (b - 0.5) * shift; };
-  // Which segments the aligner collapsed, decided before any boundary moves.
-  const double shortest = options.CollapsedDuration < 0.0 ? 3 * shift : options.CollapsedDuration;
-  std::vector<double> durations;
-  for (const auto& s : segments)
-  {
-    durations.push_back(s.End - s.Start);
   }
-  std::vector<bool> collapsed;
-  for (std::size_t k = 0; k < segments.size(); ++k)
+
+  /// A boundary at time t lies between the frames centred before and after it.
+  int FrameOf(double t) const { return static_cast<int>(std::ceil((t - this->FirstCentre) / this->Shift - 1e-9)); }
+  double TimeOf(int b) const { return this->FirstCentre + (b - 0.5) * this->Shift; }
+  /// Whole frames in `seconds`.
+  int FramesIn(double seconds) const { return static_cast<int>(std::lround(seconds / this->Shift)); }
+};
+
+// Which segments the aligner collapsed (decided before any boundary moves).
+struct Collapse
+{
+  std::vector<double> Durations;
+  std::vector<bool> Collapsed;
+
+  Collapse(const std::vector<PhonemeSegment>& segments, double shortest)
   {
-    collapsed.push_back(shortest > 0.0 && segments[k].Label != SilenceName && durations[k] <= shortest + 1e-6);
+    for (const auto& s : segments)
+    {
+      this->Durations.push_back(s.End - s.Start);
+      this->Collapsed.push_back(shortest > 0.0 && s.Label != SilenceName && s.End - s.Start <= shortest + 1e-6);
+    }
   }
-  auto isCollapsed = [&](std::size_t k) { return collapsed[k]; };
-  const bool durationPriors = options.DurationPrior > 0.0 && shortest > 0.0;
-  const double minimum = options.MinimumDuration < 0.0 ? 3 * shift : options.MinimumDuration;
+
+  /// Whether segment j's longer neighbour is the next one.
+  bool LongerIsNext(std::size_t j) const
+  {
+    return j + 1 < this->Durations.size() && (j == 0 || this->Durations[j + 1] >= this->Durations[j - 1]);
+  }
+};
+
+// The listed kinds' boundaries to the largest spectral change within the
+// search; a collapsed segment's boundary with its longer neighbour searched
+// CollapsedSearch into it (unless the duration priors re-place it).
+void RefineByKind(std::vector<PhonemeSegment>& segments, const FrameGrid& grid, const Collapse& collapse,
+  const BoundaryRefinementOptions& options, double minimum, bool durationPriors)
+{
+  const int search = grid.FramesIn(options.Search);
+  const auto& collapsed = collapse.Collapsed;
+  const auto& durations = collapse.Durations;
   for (std::size_t k = 0; k + 1 < segments.size(); ++k)
   {
     auto& a = segments[k];
     auto& b = segments[k + 1];
-    const std::string kind = BoundaryKind(a.Label) + ">" + BoundaryKind(b.Label);
     if (durationPriors && (collapsed[k] || collapsed[k + 1]))
     {
-      continue; // re-placed with its neighbours below
+      continue; // re-placed with its neighbours by RefineCollapsedByDuration
     }
-    // A collapsed segment takes from its longer neighbour: its boundary
-    // with that neighbour is searched into it.
     int before = search, after = search;
-    // The longer of a segment's two neighbours.
-    auto longerIsNext = [&](std::size_t j) {
-      return j + 1 < durations.size() && (j == 0 || durations[j + 1] >= durations[j - 1]);
-    };
-    if (shortest > 0.0 && isCollapsed(k) && longerIsNext(k) && durations[k + 1] > durations[k])
+    if (collapsed[k] && collapse.LongerIsNext(k) && durations[k + 1] > durations[k])
     {
-      after = static_cast<int>(std::lround(options.CollapsedSearch / shift));
+      after = grid.FramesIn(options.CollapsedSearch);
     }
-    else if (shortest > 0.0 && isCollapsed(k + 1) && !longerIsNext(k + 1) && durations[k] > durations[k + 1])
+    else if (collapsed[k + 1] && !collapse.LongerIsNext(k + 1) && durations[k] > durations[k + 1])
     {
-      before = static_cast<int>(std::lround(options.CollapsedSearch / shift));
+      before = grid.FramesIn(options.CollapsedSearch);
     }
+    const std::string kind = BoundaryKind(a.Label) + ">" + BoundaryKind(b.Label);
     const bool listed =
       options.Kinds.empty() || std::find(options.Kinds.begin(), options.Kinds.end(), kind) != options.Kinds.end();
     if (!listed && before == search && after == search)
     {
       continue;
     }
-    const double boundary = a.End;
     const double earliest = a.Start + minimum - 1e-9, latest = b.End - minimum + 1e-9;
-    const int centre = frameOf(boundary);
+    const int centre = grid.FrameOf(a.End);
     double best = -1.0;
     int chosen = centre;
     for (int f = centre - before; f <= centre + after; ++f)
     {
-      const double t = timeOf(f);
-      if (t < earliest || t > latest || f < 1 || f >= frames)
+      const double t = grid.TimeOf(f);
+      if (t < earliest || t > latest || f < 1 || f >= grid.Frames)
       {
         continue;
       }
-      const double score = change(f) - options.Prior * std::abs(f - centre);
+      const double score = grid.Change(f) - options.Prior * std::abs(f - centre);
       if (score > best)
       {
         best = score;
@@ -187,13 +209,18 @@ void RefineBoundaries(std::vector<PhonemeSegment>& segments, const std::vector<f
     }
     if (best >= 0.0 && chosen != centre)
     {
-      const double t = timeOf(chosen);
-      a.End = t;
-      b.Start = t;
+      a.End = b.Start = grid.TimeOf(chosen);
     }
   }
-  // Into and out of pauses: where the voice stops or starts.
-  const int voicingSearch = static_cast<int>(std::lround(options.VoicingSearch / shift));
+}
+
+// Into and out of pauses (the VoicingKinds): where the voice stops or starts,
+// the split of the periodicity into a part above the threshold on the
+// phone's side and one below it on the pause's.
+void RefineByVoice(std::vector<PhonemeSegment>& segments, const FrameGrid& grid, const std::vector<float>& periodicity,
+  const BoundaryRefinementOptions& options, double minimum)
+{
+  const int search = grid.FramesIn(options.VoicingSearch);
   for (std::size_t k = 0; !periodicity.empty() && k + 1 < segments.size(); ++k)
   {
     auto& a = segments[k];
@@ -205,9 +232,9 @@ void RefineBoundaries(std::vector<PhonemeSegment>& segments, const std::vector<f
     }
     // +1: voiced before the boundary, the pause after.
     const double side = b.Label == SilenceName ? 1.0 : -1.0;
-    const int centre = frameOf(a.End);
-    const int from = std::max(1, centre - voicingSearch);
-    const int to = std::min(static_cast<int>(periodicity.size()) - 1, centre + voicingSearch);
+    const int centre = grid.FrameOf(a.End);
+    const int from = std::max(1, centre - search);
+    const int to = std::min(static_cast<int>(periodicity.size()) - 1, centre + search);
     if (from >= to)
     {
       continue;
@@ -222,7 +249,7 @@ void RefineBoundaries(std::vector<PhonemeSegment>& segments, const std::vector<f
     int chosen = centre;
     for (int f = from; f <= to; ++f)
     {
-      const double t = timeOf(f);
+      const double t = grid.TimeOf(f);
       if (t >= a.Start + minimum - 1e-9 && t <= b.End - minimum + 1e-9 &&
         (score > best || (score == best && std::abs(f - centre) < std::abs(chosen - centre))))
       {
@@ -236,20 +263,21 @@ void RefineBoundaries(std::vector<PhonemeSegment>& segments, const std::vector<f
     }
     if (best > -1e300 && chosen != centre)
     {
-      a.End = b.Start = timeOf(chosen);
+      a.End = b.Start = grid.TimeOf(chosen);
     }
   }
-  if (!durationPriors)
-  {
-    return;
-  }
-  // A collapsed phone and its neighbours, re-placed together: both
-  // boundaries where the spectrum changes and the three durations likely.
-  const DurationPriors priors(segments, collapsed, options.DurationSamples);
-  const int reach = static_cast<int>(std::lround(options.DurationSearch / shift));
+}
+
+// A collapsed phone and its neighbours re-placed together: both boundaries
+// where the spectrum changes and the three durations are likely.
+void RefineCollapsedByDuration(std::vector<PhonemeSegment>& segments, const FrameGrid& grid, const Collapse& collapse,
+  const BoundaryRefinementOptions& options, double minimum)
+{
+  const DurationPriors priors(segments, collapse.Collapsed, options.DurationSamples);
+  const int reach = grid.FramesIn(options.DurationSearch);
   for (std::size_t k = 1; k + 1 < segments.size(); ++k)
   {
-    if (!collapsed[k])
+    if (!collapse.Collapsed[k])
     {
       continue;
     }
@@ -257,23 +285,23 @@ void RefineBoundaries(std::vector<PhonemeSegment>& segments, const std::vector<f
     auto& c = segments[k];
     auto& b = segments[k + 1];
     auto score = [&](int f1, double t1, int f2, double t2) {
-      return change(f1) + change(f2) +
+      return grid.Change(f1) + grid.Change(f2) +
         options.DurationPrior *
         (priors.LogPrior(k - 1, t1 - a.Start) + priors.LogPrior(k, t2 - t1) + priors.LogPrior(k + 1, b.End - t2));
     };
-    const int first = frameOf(c.Start), second = frameOf(c.End);
+    const int first = grid.FrameOf(c.Start), second = grid.FrameOf(c.End);
     double best = score(first, c.Start, second, c.End);
     double chosen1 = c.Start, chosen2 = c.End;
-    for (int f1 = std::max(1, first - reach); f1 <= std::min(frames - 1, first + reach); ++f1)
+    for (int f1 = std::max(1, first - reach); f1 <= std::min(grid.Frames - 1, first + reach); ++f1)
     {
-      const double t1 = timeOf(f1);
+      const double t1 = grid.TimeOf(f1);
       if (t1 < a.Start + minimum - 1e-9)
       {
         continue;
       }
-      for (int f2 = std::max(f1 + 1, second - reach); f2 <= std::min(frames - 1, second + reach); ++f2)
+      for (int f2 = std::max(f1 + 1, second - reach); f2 <= std::min(grid.Frames - 1, second + reach); ++f2)
       {
-        const double t2 = timeOf(f2);
+        const double t2 = grid.TimeOf(f2);
         if (t2 - t1 < minimum - 1e-9 || t2 > b.End - minimum + 1e-9)
         {
           continue;
@@ -289,6 +317,31 @@ void RefineBoundaries(std::vector<PhonemeSegment>& segments, const std::vector<f
     }
     a.End = c.Start = chosen1;
     c.End = b.Start = chosen2;
+  }
+}
+} // namespace
+
+void RefineBoundaries(std::vector<PhonemeSegment>& segments, const std::vector<float>& cepstra, int size,
+  double firstCentre, double shift, const BoundaryRefinementOptions& options, const std::vector<float>& periodicity)
+{
+  if (size <= 0 || shift <= 0 || segments.size() < 2)
+  {
+    return;
+  }
+  const FrameGrid grid(cepstra, size, firstCentre, shift, options.Window);
+  if (grid.Frames < 4)
+  {
+    return;
+  }
+  const double shortest = options.CollapsedDuration < 0.0 ? 3 * shift : options.CollapsedDuration;
+  const Collapse collapse(segments, shortest);
+  const bool durationPriors = options.DurationPrior > 0.0 && shortest > 0.0;
+  const double minimum = options.MinimumDuration < 0.0 ? 3 * shift : options.MinimumDuration;
+  RefineByKind(segments, grid, collapse, options, minimum, durationPriors);
+  RefineByVoice(segments, grid, periodicity, options, minimum);
+  if (durationPriors)
+  {
+    RefineCollapsedByDuration(segments, grid, collapse, options, minimum);
   }
 }
 } // namespace articulate
