@@ -84,14 +84,12 @@ struct DurationPriors
 // the mean cepstra either side of a boundary frame, from prefix sums.
 struct FrameGrid
 {
-  const std::vector<float>& Cepstra;
   int Size = 0, Frames = 0, Window = 1;
   double FirstCentre = 0.0, Shift = 0.01;
   std::vector<double> Prefix;
 
   FrameGrid(const std::vector<float>& cepstra, int size, double firstCentre, double shift, double window)
-    : Cepstra(cepstra)
-    , Size(size)
+    : Size(size)
     , Frames(size > 0 ? static_cast<int>(cepstra.size() / static_cast<std::size_t>(size)) : 0)
     , Window(std::max(1, static_cast<int>(std::lround(window / shift))))
     , FirstCentre(firstCentre)
