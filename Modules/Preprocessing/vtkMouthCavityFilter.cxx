@@ -98,8 +98,11 @@ int vtkMouthCavityFilter::RequestData(
     options.ErodePatch = this->ErodePatch;
     options.ErodePasses = this->ErodePasses;
     options.MinimumRelativeModulation = this->MinimumRelativeModulation;
-    std::vector<float> modulation;
-    if (vtkDataArray* m = input->GetPointData()->GetArray(articulate::names::Modulation))
+    std::vector<float> modulation; // read only where the reliability is asked for
+    vtkDataArray* m = this->MinimumRelativeModulation > 0.0
+      ? input->GetPointData()->GetArray(articulate::names::Modulation)
+      : nullptr;
+    if (m)
     {
       modulation.resize(static_cast<std::size_t>(m->GetNumberOfTuples()));
       for (vtkIdType k = 0; k < m->GetNumberOfTuples(); ++k)

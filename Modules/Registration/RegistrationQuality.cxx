@@ -110,12 +110,16 @@ std::vector<EyeVertex> FindEyeVertices(const std::vector<std::uint8_t>& valid, c
 std::string RegistrationProblemOf(double fraction, const std::vector<std::uint8_t>& valid, const std::vector<double>& texture,
   const std::vector<EyeVertex>& eyes, const RegistrationQualityOptions& options)
 {
+  return RegistrationProblemOf(fraction, EyeCoverage(valid, texture, eyes, options), options);
+}
+
+std::string RegistrationProblemOf(double fraction, double coverage, const RegistrationQualityOptions& options)
+{
   // Closed eyes are said first, also where too few vertices were found: the
   // frames that hold a blink are what the eyelid motion is learnt from
   // (IsClosedEyesProblem), and at an edge of the map a blink's frames were
   // otherwise reported only as too few (BENCHMARKS.md).
   std::string problem;
-  const double coverage = EyeCoverage(valid, texture, eyes, options);
   if (coverage > options.ClosedEyeShare)
   {
     problem = ClosedEyesProblem + (" (" + std::to_string(static_cast<int>(100 * coverage + 1e-9))) +

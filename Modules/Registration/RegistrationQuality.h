@@ -82,6 +82,10 @@ ARTICULATEREGISTRATION_EXPORT double EyeCoverage(const std::vector<std::uint8_t>
 ARTICULATEREGISTRATION_EXPORT std::string RegistrationProblemOf(double fraction, const std::vector<std::uint8_t>& valid,
   const std::vector<double>& texture, const std::vector<EyeVertex>& eyes, const RegistrationQualityOptions& options = {});
 
+/// The same from the frame's EyeCoverage, where the caller has it already.
+ARTICULATEREGISTRATION_EXPORT std::string RegistrationProblemOf(
+  double fraction, double eyeCoverage, const RegistrationQualityOptions& options = {});
+
 /**
  * Whether the eyes look closed in frame `frame` seen through `flow` (from a
  * map `local` to the frame, FlowMap cells): the frame warped back onto the

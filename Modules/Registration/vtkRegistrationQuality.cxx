@@ -122,7 +122,7 @@ int vtkRegistrationQuality::RequestData(vtkInformation*, vtkInformationVector** 
     record.EyeCoverage = EyeCoverage(vertexValid, textureValues, eyes, options);
     if (record.Problem.empty())
     {
-      record.Problem = RegistrationProblemOf(record.ValidFraction, vertexValid, textureValues, eyes, options);
+      record.Problem = RegistrationProblemOf(record.ValidFraction, record.EyeCoverage, options);
     }
     if (this->Common.empty())
     {

@@ -446,12 +446,6 @@ int PhoneAligner::GetCepstrumSize() const
   return fe_get_output_size(ps_get_fe(Impl->Decoder));
 }
 
-std::vector<float> PhoneAligner::Cepstra(const AudioSignal& audio)
-{
-  const auto pad = static_cast<std::size_t>(std::lround(Impl->Options.Padding * Impl->SampleRate));
-  return Impl->FrontEnd(Impl->Padded(ToInt16(Resample(audio, Impl->SampleRate, RecognizerResampling)), pad, pad));
-}
-
 std::vector<PhonemeSegment> PhoneAligner::Recognize(const AudioSignal& audio)
 {
   if (!Impl->MakeLoop())
@@ -706,7 +700,7 @@ Alignment PhoneAligner::Align(const AudioSignal& audio, const std::vector<WordPr
   const auto resampled = Resample(audio, Impl->SampleRate, RecognizerResampling);
   const auto pcm = ToInt16(resampled);
   const int passes = std::max(1, o.Passes);
-  const AlignmentPasses decoded = Impl->DecodePasses(pcm, passes);
+  AlignmentPasses decoded = Impl->DecodePasses(pcm, passes);
   const std::vector<std::vector<TimedPhone>> usable = SamePronunciationRuns(decoded.Runs);
   result.UsablePasses = static_cast<int>(usable.size());
   if (result.UsablePasses < passes)
@@ -738,15 +732,18 @@ Alignment PhoneAligner::Align(const AudioSignal& audio, const std::vector<WordPr
     }
   }
   result.Phones = AveragedPhones(usable, passes, goodness, result.MatchFactor, audio.GetDuration(), Impl->Shift);
+  result.Cepstra = std::move(decoded.FirstCepstra);
   if (o.RefineBoundaries)
   {
     // Frame f of the padded audio is centred at f * shift + wlen / 2 less the padding.
     const double padding = std::lround(o.Padding * Impl->SampleRate) / Impl->SampleRate;
     const double firstCentre = Impl->Window / 2 - padding;
     const int size = this->GetCepstrumSize();
-    const int frames = static_cast<int>(decoded.FirstCepstra.size() / static_cast<std::size_t>(size));
-    RefineBoundaries(result.Phones, decoded.FirstCepstra, size, firstCentre, Impl->Shift, o.Refinement,
-      o.Refinement.VoicingKinds.empty() ? std::vector<float>() : Periodicity(resampled, firstCentre, Impl->Shift, frames, o.Refinement.VoicingWindow));
+    const int frames = static_cast<int>(result.Cepstra.size() / static_cast<std::size_t>(size));
+    const std::vector<float> periodicity = o.Refinement.VoicingKinds.empty()
+      ? std::vector<float>()
+      : Periodicity(resampled, firstCentre, Impl->Shift, frames, o.Refinement.VoicingWindow);
+    RefineBoundaries(result.Phones, result.Cepstra, size, firstCentre, Impl->Shift, o.Refinement, periodicity);
   }
 
   // Words: the phone sequence matched to the words' pronunciations in order.

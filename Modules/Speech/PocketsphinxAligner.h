@@ -22,14 +22,18 @@
  * moves to the largest spectral change within 30 ms (BoundaryRefinement.h).
  *
  * Confidence per segment (a goodness-of-pronunciation measure): the forced
- * path's acoustic score over the segment's frames minus a free phone loop's
- * (-allphone with context-independent phones) over the same frames, per
- * frame, through a logistic whose midpoint (-2.3 nats per frame) lies between
- * what right transcripts score (-1.2 to -1.8, measured on espeak-ng speech
- * and the shared real recordings) and what wrong ones do (-2.6 to -4.9);
- * times the share of passes that put both boundaries within one frame of
- * the average. MatchFactor is the same logistic of the whole utterance's
+ * path's acoustic score over the segment's frames, per frame. pocketsphinx
+ * scores each frame's senones relative to the frame's best, so this is
+ * already a deficit against the best any phones could do there. A logistic
+ * maps it, with its midpoint (-3.2 nats per frame) between what right
+ * transcripts score (-1.97 to -2.67, measured on espeak-ng speech and the
+ * shared real recordings) and what wrong ones do (-3.5 and below but for
+ * one); times the share of passes that put both boundaries within one frame
+ * of the average. MatchFactor is the same logistic of the whole utterance's
  * score: below 0.5 the transcript probably does not fit the audio.
+ * ConfidenceFromPhoneLoop scores against a free phone loop (-allphone with
+ * context-independent phones) instead, midpoint -2.3: three times slower,
+ * and it misjudged more transcripts (BENCHMARKS.md).
  */
 #ifndef PocketsphinxAligner_h
 #define PocketsphinxAligner_h
@@ -116,6 +120,12 @@ struct ARTICULATESPEECH_EXPORT Alignment
   /// phone loop.
   double ForcedScore = 0.0;
   std::vector<double> PhoneScores;
+  /// The recognizer's own cepstra of the audio as the first pass aligned it
+  /// (resampled, padded with Padding seconds of silence on both sides):
+  /// frames x PhoneAligner::GetCepstrumSize() values, row-major. What
+  /// speaker adaptation trains on, so that the adapted model sees the
+  /// features it will align.
+  std::vector<float> Cepstra;
   /// Notes for the user (guessed pronunciations, dropped passes, poor match).
   std::vector<std::string> Warnings;
 };
@@ -145,13 +155,7 @@ public:
   /// Phones without a transcript (-allphone mode), with their times.
   std::vector<PhonemeSegment> Recognize(const AudioSignal& audio);
 
-  /**
-   * The recognizer's own cepstra of the audio as Align sees it (resampled,
-   * padded with Padding seconds of silence on both sides): frames x
-   * GetCepstrumSize() values, row-major. What speaker adaptation trains on,
-   * so that the adapted model sees the same features it will align.
-   */
-  std::vector<float> Cepstra(const AudioSignal& audio);
+  /// The values per frame of Alignment::Cepstra.
   int GetCepstrumSize() const;
 
   /// The model's frame shift and analysis window, seconds.

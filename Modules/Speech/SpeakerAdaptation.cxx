@@ -213,8 +213,7 @@ AlignedCorpus AlignCorpus(const std::vector<AdaptationUtterance>& utterances, vt
   alignment.Model = model;
   alignment.FrameRate = options.FrameRate;
   alignment.ScoreMatch = false;
-  // bw needs the phones and pauses, not where the boundaries lie: the
-  // refinement would compute the cepstra that Cepstra() computes below again.
+  // bw needs the phones and pauses, not where the boundaries lie.
   alignment.RefineBoundaries = false;
   PhoneAligner aligner(alignment);
   AlignedCorpus corpus;
@@ -264,7 +263,7 @@ AlignedCorpus AlignCorpus(const std::vector<AdaptationUtterance>& utterances, vt
       continue;
     }
     const std::string id = "u" + std::to_string(u);
-    WriteSphinxFeatures(work + "/features/" + id + ".mfc", aligner.Cepstra(utterance.Audio));
+    WriteSphinxFeatures(work + "/features/" + id + ".mfc", alignment.Cepstra);
     corpus.Ids.push_back(id);
     corpus.Transcripts.push_back(transcript + " </s> (" + id + ")");
     corpus.Seconds += utterance.Audio.GetDuration();

@@ -196,6 +196,9 @@ int main(int argc, char* argv[])
     vtkDataArray* region = tr->GetArray("TrueRegion");
     vtkDataArray* trueXYZ = tr->GetArray(articulate::names::TrueCoordinates);
     vtkDataArray* valid = in->GetArray(articulate::names::Valid);
+    vtkDataArray* modulation = in->GetArray(articulate::names::Modulation);
+    vtkDataArray* texture = in->GetArray(articulate::names::Texture);
+    vtkDataArray* decodedXYZ = in->GetArray(articulate::names::Coordinates);
     vtkDataArray* removed = out->GetArray("Removed");
     vtkDataArray* fill = out->GetArray("Filled");
     vtkDataArray* cleanXYZ = out->GetArray(articulate::names::Coordinates);
@@ -262,15 +265,15 @@ int main(int argc, char* argv[])
           ++keptNearLips[nearest <= 1 ? 0 : nearest <= 3 ? 1 : 2];
           const int* roi = mouth->GetUsedRegionOfInterest();
           keptOutsideRegion += i < roi[0] || i > roi[1] || j < roi[2] || j > roi[3];
-          keptModulation.push_back(static_cast<float>(in->GetArray(articulate::names::Modulation)->GetTuple1(id)));
-          keptTexture.push_back(static_cast<float>(in->GetArray(articulate::names::Texture)->GetTuple1(id)));
-          keptDepthError.push_back(static_cast<float>(std::abs(
-            in->GetArray(articulate::names::Coordinates)->GetComponent(id, 2) - trueXYZ->GetComponent(id, 2))));
+          keptModulation.push_back(static_cast<float>(modulation->GetTuple1(id)));
+          keptTexture.push_back(static_cast<float>(texture->GetTuple1(id)));
+          keptDepthError.push_back(
+            static_cast<float>(std::abs(decodedXYZ->GetComponent(id, 2) - trueXYZ->GetComponent(id, 2))));
         }
         if (r == articulate::RegionUpperLip || r == articulate::RegionLowerLip)
         {
-          lipModulation.push_back(static_cast<float>(in->GetArray(articulate::names::Modulation)->GetTuple1(id)));
-          lipTexture.push_back(static_cast<float>(in->GetArray(articulate::names::Texture)->GetTuple1(id)));
+          lipModulation.push_back(static_cast<float>(modulation->GetTuple1(id)));
+          lipTexture.push_back(static_cast<float>(texture->GetTuple1(id)));
         }
         if (r != 255 && !InMouth(r))
         {

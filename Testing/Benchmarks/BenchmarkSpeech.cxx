@@ -183,6 +183,24 @@ int BenchmarkAdaptation(const std::string& shared, int iterations, const std::st
   return 0;
 }
 
+// Into (or out of) pauses, all kinds together (each kind alone is rare).
+BoundaryAccuracy PauseBoundaries(const BoundaryAccuracy& all, bool intoPause)
+{
+  BoundaryAccuracy a;
+  for (std::size_t k = 0; k < all.Kinds.size(); ++k)
+  {
+    const auto& kind = all.Kinds[k];
+    const bool into = kind.size() > 6 && kind.compare(kind.size() - 6, 6, ">pause") == 0;
+    const bool outOf = kind.compare(0, 6, "pause>") == 0;
+    if (intoPause ? into : outOf)
+    {
+      a.Errors.push_back(all.Errors[k]);
+      a.Kinds.push_back(kind);
+    }
+  }
+  return PoolBoundaries({ a });
+}
+
 // Per kind with at least 5 boundaries: count, within 20 ms and bias, ours
 // against the baseline (the same boundaries of the references).
 void KindRows(const char* data, const BoundaryAccuracy& ours, const BoundaryAccuracy& baseline)
@@ -197,25 +215,9 @@ void KindRows(const char* data, const BoundaryAccuracy& ours, const BoundaryAccu
   {
     order.emplace_back(-c.second, c.first);
   }
-  // Into and out of pauses, all kinds together (each kind alone is rare).
-  auto pooled = [](const BoundaryAccuracy& all, bool intoPause) {
-    BoundaryAccuracy a;
-    for (std::size_t k = 0; k < all.Kinds.size(); ++k)
-    {
-      const auto& kind = all.Kinds[k];
-      const bool into = kind.size() > 6 && kind.compare(kind.size() - 6, 6, ">pause") == 0;
-      const bool outOf = kind.compare(0, 6, "pause>") == 0;
-      if (intoPause ? into : outOf)
-      {
-        a.Errors.push_back(all.Errors[k]);
-        a.Kinds.push_back(kind);
-      }
-    }
-    return PoolBoundaries({ a });
-  };
   for (bool into : { true, false })
   {
-    const auto a = pooled(ours, into), b = pooled(baseline, into);
+    const auto a = PauseBoundaries(ours, into), b = PauseBoundaries(baseline, into);
     std::printf("| %s | %s | %d | %.1f %% | %+.1f ms | %.1f %% | %+.1f ms |\n", data, into ? "any>pause" : "pause>any",
       a.Boundaries, 100 * a.Within20ms, 1000 * a.MeanSignedError, 100 * b.Within20ms, 1000 * b.MeanSignedError);
   }
@@ -463,11 +465,12 @@ int main(int argc, char* argv[])
   baseline.CorrectWindowDelay = false;
   baseline.RefineBoundaries = false;
   baseline.ScoreMatch = false;
+  // Every real recording together, for the modes that pool them.
+  std::vector<Utterance> realAll = real;
+  realAll.insert(realAll.end(), emur.begin(), emur.end());
 
-  if (argc > 1 && std::string(argv[1]) == "match")
+  if (mode == "match")
   {
-    std::vector<Utterance> realAll = real;
-    realAll.insert(realAll.end(), emur.begin(), emur.end());
     // Held out from the loop's calibration: other voices, rates and pitches.
     std::vector<Utterance> british, fast;
     for (const char* text : Sentences)
@@ -495,8 +498,6 @@ int main(int argc, char* argv[])
   }
   if (mode == "durations" || mode == "voicing")
   {
-    std::vector<Utterance> realAll = real;
-    realAll.insert(realAll.end(), emur.begin(), emur.end());
     const std::pair<const char*, const std::vector<Utterance>*> all[] = { { "espeak-ng clean", &synthetic },
       { "espeak-ng as recorded", &noisy }, { "real: bobby + mary + michael + emur-ae", &realAll } };
     if (mode == "durations")
@@ -559,38 +560,11 @@ int main(int argc, char* argv[])
           o.Refinement.VoicingSearch = search;
           o.Refinement.VoicingThreshold = threshold;
           const auto r = Run(*set.second, o, dictionary).Accuracy;
-          BoundaryAccuracy into, outOf;
-          for (std::size_t k = 0; k < r.Errors.size(); ++k)
-          {
-            const std::string& kind = r.Kinds[k];
-            if (kind.size() > 6 && kind.compare(kind.size() - 6, 6, ">pause") == 0)
-            {
-              into.Errors.push_back(r.Errors[k]);
-            }
-            else if (kind.compare(0, 6, "pause>") == 0)
-            {
-              outOf.Errors.push_back(r.Errors[k]);
-            }
-          }
-          auto bias = [](const BoundaryAccuracy& a) {
-            double sum = 0.0;
-            for (double e : a.Errors)
-            {
-              sum += e;
-            }
-            return a.Errors.empty() ? 0.0 : 1000.0 * sum / a.Errors.size();
-          };
-          auto within = [](const BoundaryAccuracy& a) {
-            int n = 0;
-            for (double e : a.Errors)
-            {
-              n += std::abs(e) <= 0.02;
-            }
-            return a.Errors.empty() ? 0.0 : 100.0 * n / a.Errors.size();
-          };
+          const auto into = PauseBoundaries(r, true), outOf = PauseBoundaries(r, false);
           std::printf("| %s | %s | %.0f ms | %.0f ms | %.1f %% | %.1f %% of %zu (%+.1f ms) | %.1f %% of %zu (%+.1f ms) |\n",
             set.first, search == 0.0 ? "off (default)" : "on", 1000 * search, 1000 * window, 100 * r.Within20ms,
-            within(into), into.Errors.size(), bias(into), within(outOf), outOf.Errors.size(), bias(outOf));
+            100 * into.Within20ms, into.Errors.size(), 1000 * into.MeanSignedError, 100 * outOf.Within20ms,
+            outOf.Errors.size(), 1000 * outOf.MeanSignedError);
           std::fflush(stdout);
         }
       }
@@ -603,8 +577,6 @@ int main(int argc, char* argv[])
     std::printf("|---|---|---|---|---|---|---|\n");
     const std::pair<const char*, const std::vector<Utterance>*> all[] = { { "espeak-ng clean", &synthetic },
       { "real: bobby + mary + michael + emur-ae", nullptr } };
-    std::vector<Utterance> realAll = real;
-    realAll.insert(realAll.end(), emur.begin(), emur.end());
     for (const auto& set : all)
     {
       const auto& u = set.second ? *set.second : realAll;

@@ -66,25 +66,11 @@ int TestBoundaryRefinement(int, char*[])
   RefineBoundaries(shortFirst, cepstra, size, firstCentre, shift, defaults);
   ARTICULATE_CHECK(failures, shortFirst[1].End - shortFirst[1].Start >= 3 * shift - 1e-9,
     shortFirst[1].Start << " - " << shortFirst[1].End);
-  // A collapsed segment (3 frames) takes from its longer neighbour: the
-  // change 35 ms into it is found, beyond the kinds' 30 ms.
-  auto collapsedEnd = [&](double collapsedDuration) {
-    std::vector<PhonemeSegment> segments = { Segment("B", 0.0, 0.25), Segment("Y", 0.25, 0.265),
-      Segment("UW", 0.265, 0.7), Segment("SIL", 0.7, 1.0) };
-    BoundaryRefinementOptions options;
-    options.CollapsedDuration = collapsedDuration;
-    RefineBoundaries(segments, cepstra, size, firstCentre, shift, options);
-    return segments[1].End;
-  };
-  ARTICULATE_CHECK(failures, std::abs(collapsedEnd(-1.0) - 0.300) < 1e-9, collapsedEnd(-1.0));
-  ARTICULATE_CHECK(failures, collapsedEnd(0.0) < 0.2975, "without the collapsed search: " << collapsedEnd(0.0));
-  // Duration priors: the change lies 50 ms into the collapsed segment's
-  // neighbour, beyond the collapsed search's 40 ms but within their 60 ms.
-  auto withPriors = [&](double weight) {
-    std::vector<PhonemeSegment> segments = { Segment("B", 0.0, 0.235), Segment("Y", 0.235, 0.25),
-      Segment("UW", 0.25, 0.7), Segment("SIL", 0.7, 1.0) };
-    BoundaryRefinementOptions options;
-    options.DurationPrior = weight;
+  // A collapsed segment (3 frames, Y starting at `start`) and its longer
+  // neighbour: the segments still tile and none is under the minimum.
+  auto collapsedEnd = [&](double start, const BoundaryRefinementOptions& options) {
+    std::vector<PhonemeSegment> segments = { Segment("B", 0.0, start), Segment("Y", start, start + 0.015),
+      Segment("UW", start + 0.015, 0.7), Segment("SIL", 0.7, 1.0) };
     RefineBoundaries(segments, cepstra, size, firstCentre, shift, options);
     for (std::size_t k = 0; k + 1 < segments.size(); ++k)
     {
@@ -93,10 +79,22 @@ int TestBoundaryRefinement(int, char*[])
     }
     return segments[1].End;
   };
-  std::printf("collapsed Y ends at %.4f s without priors, %.4f s with (change at 0.300 s)\n", withPriors(0.0),
-    withPriors(1.0));
-  ARTICULATE_CHECK(failures, withPriors(0.0) < 0.2975, "the collapsed search reached 50 ms: " << withPriors(0.0));
-  ARTICULATE_CHECK(failures, std::abs(withPriors(1.0) - 0.300) < 1e-9, withPriors(1.0));
+  // It takes from its longer neighbour: the change 35 ms into it is found,
+  // beyond the kinds' 30 ms.
+  BoundaryRefinementOptions noCollapsedSearch;
+  noCollapsedSearch.CollapsedDuration = 0.0;
+  ARTICULATE_CHECK(failures, std::abs(collapsedEnd(0.25, defaults) - 0.300) < 1e-9, collapsedEnd(0.25, defaults));
+  ARTICULATE_CHECK(failures, collapsedEnd(0.25, noCollapsedSearch) < 0.2975,
+    "without the collapsed search: " << collapsedEnd(0.25, noCollapsedSearch));
+  // Duration priors: the change lies 50 ms into the collapsed segment's
+  // neighbour, beyond the collapsed search's 40 ms but within their 60 ms.
+  BoundaryRefinementOptions priors;
+  priors.DurationPrior = 1.0;
+  std::printf("collapsed Y ends at %.4f s without priors, %.4f s with (change at 0.300 s)\n",
+    collapsedEnd(0.235, defaults), collapsedEnd(0.235, priors));
+  ARTICULATE_CHECK(failures, collapsedEnd(0.235, defaults) < 0.2975,
+    "the collapsed search reached 50 ms: " << collapsedEnd(0.235, defaults));
+  ARTICULATE_CHECK(failures, std::abs(collapsedEnd(0.235, priors) - 0.300) < 1e-9, collapsedEnd(0.235, priors));
   // Voicing: the voice stops at frame 110 (0.550 s); the aligner ended the
   // vowel at 0.520 s. Not listed, or without the periodicity: unchanged.
   std::vector<float> periodicity(frames, 0.1f);

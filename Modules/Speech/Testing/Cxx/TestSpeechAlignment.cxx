@@ -65,8 +65,9 @@ int TestSpeechAlignment(int, char*[])
   }
   const auto synthesized = articulate::PoolBoundaries(parts);
   Print("espeak-ng sentences, pooled", synthesized);
-  // Measured 81.8 % and 14.6 ms; the aligner at pocketsphinx's own 100
-  // frames/s without the window correction gets 70.5 % and 21.4 ms.
+  // Measured 79.5 % and 14.6 ms (81.8 % before the recognizer's medium
+  // resampler); the aligner at pocketsphinx's own 100 frames/s without the
+  // window correction gets 70.5 % and 21.4 ms.
   ARTICULATE_CHECK(failures, synthesized.Within20ms >= 0.75 && synthesized.MeanError <= 0.018,
     "espeak-ng: " << 100 * synthesized.Within20ms << " % within 20 ms, mean " << 1000 * synthesized.MeanError << " ms");
 
@@ -76,6 +77,15 @@ int TestSpeechAlignment(int, char*[])
     const auto wrong = aligner.Align(spoken.Audio, articulate::Transcribe(sentences[2], dictionary));
     std::printf("wrong transcript: match %.3f\n", wrong.MatchFactor);
     ARTICULATE_CHECK(failures, wrong.MatchFactor < 0.5 && !wrong.Warnings.empty(), wrong.MatchFactor);
+    // The same judgement against the free phone loop (the option).
+    articulate::AlignmentOptions loopOptions;
+    loopOptions.ConfidenceFromPhoneLoop = true;
+    articulate::PhoneAligner loopAligner(loopOptions);
+    const auto right = loopAligner.Align(spoken.Audio, articulate::Transcribe(sentences[0], dictionary));
+    const auto wrongByLoop = loopAligner.Align(spoken.Audio, articulate::Transcribe(sentences[2], dictionary));
+    std::printf("against the phone loop: right %.3f, wrong %.3f\n", right.MatchFactor, wrongByLoop.MatchFactor);
+    ARTICULATE_CHECK(failures, right.MatchFactor > 0.5 && wrongByLoop.MatchFactor < 0.5,
+      right.MatchFactor << " / " << wrongByLoop.MatchFactor);
   }
 
   // Real recordings with their reference alignments.
