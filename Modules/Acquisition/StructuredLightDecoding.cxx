@@ -18,6 +18,7 @@
 #include <type_traits>
 #include <utility>
 #include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 
 namespace articulate
@@ -29,8 +30,33 @@ constexpr double TwoPi = 2 * Pi;
 // Shifts within this of an even spacing (radians) take the classic N-step sums.
 constexpr double EvenShiftTolerance = 1e-6;
 // The share of a Gray cell at each of its edges where the bits may name the
-// neighbouring cell (camera blur): there the neighbours decide.
+// neighbouring cell (camera blur): there the neighbours decide. Where the
+// stack tells its camera's noise (Gray bits with inverses), the band is the
+// pixel's own: the blur's reach and the phase's noise.
 constexpr float CellEdgeBand = 0.15f;
+// How far (camera pixels) the camera's blur mixes a neighbour into a pixel.
+constexpr float BlurReach = 1.5f;
+// A Gray bit with less than this share of the contrast of the pixel's
+// clearest bit blends two cells: the pixel mixes two surfaces (a depth edge).
+constexpr float RelativeBitContrast = 0.5f;
+// Fringe contrast (amplitude over mean) below this share of the best
+// neighbour's: the pixel mixes two surfaces whose fringes cancel in part.
+constexpr float MixedFringeContrast = 0.6f;
+// A coarser set decides a finer set's fringe order with a margin where its
+// error, this many standard deviations, stays within half the finer period.
+constexpr float OrderNoiseMargin = 4.0f;
+// A doubtful pixel's fringe order grown from a confirmed neighbour may change
+// the coordinate by at most this share of the finest period (a depth edge
+// moves it further; as tracking's step, thesis 3.2).
+constexpr float OrderGrowthStep = 0.25f;
+// A doubtful pixel's coordinate may differ from the mean of two opposite
+// neighbours by this share of the period (a slope's curvature, not a depth edge).
+constexpr float OrderFitLimit = 0.75f;
+// Neighbours whose brightness is within this ratio of a pixel's lie, most
+// likely, on its surface: their orders are grown first.
+constexpr float SameSurfaceBrightness = 0.8f;
+// The residuals' median absolute value over the standard deviation (Gaussian).
+constexpr float MadToSigma = 1.4826f;
 // Normal equations this close to singular (relative to N^3) cannot give the phase.
 constexpr double SingularShifts = 1e-9;
 } // namespace
@@ -448,6 +474,24 @@ bool PatternDescription::IsAbsolute(int axis) const
 
 namespace
 {
+/**
+ * Why a pixel's fringe order, decided by a code or a coarser set, is in
+ * doubt (bits of one byte per pixel). A doubtful pixel takes its order from a
+ * confirmed neighbour (ConfirmFringeOrders), where its code allows.
+ */
+enum OrderDoubt : std::uint8_t
+{
+  CellEdgeDoubt = 1, ///< near a Gray cell's edge: the bits may name the neighbouring cell
+  MixedDoubt = 2,    ///< the pixel mixes two surfaces (a depth edge, the lips over the teeth)
+  NoisyDoubt = 4     ///< noise may flip a Gray bit, or a coarser set's reach the finer set's next order
+};
+
+// Any value may be taken (the growth of spatial unwrapping and tracking).
+struct AnyValue
+{
+  bool operator()(std::size_t, std::size_t, float) const { return true; }
+};
+
 // The fringe order of period `period` nearest `reference` for a wrapped
 // coordinate `within` in [0, period).
 inline float Nearest(float reference, float within, float period)
@@ -466,11 +510,13 @@ inline float Nearest(float reference, float within, float period)
  * region no unwrapped pixel reaches is seeded at its most reliable pixel with
  * fringe order 0. The order by quality is kept in 256 buckets (quality
  * relative to the best), not a heap: linear time, and within a bucket first
- * come, first served.
+ * come, first served. A candidate k takes only a value v that allowed(k, v)
+ * accepts (its code's interval, for ConfirmFringeOrders).
  */
+template <typename Allowed = AnyValue>
 void GrowUnwrapped(int width, int height, float period, const std::vector<float>& within,
   const std::vector<float>& quality, std::vector<std::uint8_t>& state, std::vector<float>& c, float maxStep,
-  bool seedRegions, std::vector<std::int32_t>* regions = nullptr)
+  bool seedRegions, std::vector<std::int32_t>* regions = nullptr, Allowed allowed = Allowed())
 {
   std::int32_t region = 0;
   constexpr int Buckets = 256;
@@ -520,7 +566,7 @@ void GrowUnwrapped(int width, int height, float period, const std::vector<float>
         continue;
       }
       const float value = static_cast<float>(Nearest(c[from], within[k], period));
-      if (std::abs(value - c[from]) > maxStep)
+      if (std::abs(value - c[from]) > maxStep || !allowed(k, from, value))
       {
         continue;
       }
@@ -821,18 +867,23 @@ void GrayBitImages(const AxisImages& a, const std::vector<std::vector<float>>& i
 }
 
 // The cell index of a pixel from its Gray bits; `ok` false where a bit's
-// contrast is below the threshold.
+// contrast is below the threshold; `lowest` and `highest` the bits' least and
+// greatest contrast.
 unsigned GrayCell(const std::vector<const float*>& on, const std::vector<const float*>& off, std::size_t k,
-  float minimumContrast, bool& ok)
+  float minimumContrast, bool& ok, float& lowest, float& highest)
 {
   unsigned gray = 0;
-  ok = true;
+  lowest = std::numeric_limits<float>::max();
+  highest = 0.0f;
   for (std::size_t b = 0; b < on.size(); ++b)
   {
     const float lit = on[b][k], dark = off[b][k];
     gray = (gray << 1) | (lit > dark ? 1u : 0u);
-    ok = ok && std::abs(lit - dark) >= minimumContrast;
+    const float contrast = std::abs(lit - dark);
+    lowest = std::min(lowest, contrast);
+    highest = std::max(highest, contrast);
   }
+  ok = lowest >= minimumContrast;
   unsigned index = gray;
   for (unsigned shifted = gray >> 1; shifted; shifted >>= 1)
   {
@@ -870,16 +921,12 @@ void DecodeGrayOnly(const PatternDescription& d, const std::vector<std::vector<f
   for (std::size_t k = 0; k < n; ++k)
   {
     bool ok = false;
-    const unsigned index = GrayCell(on, off, k, static_cast<float>(o.MinimumGrayContrast), ok);
+    float lowest = 0.0f, highest = 0.0f;
+    const unsigned index = GrayCell(on, off, k, static_cast<float>(o.MinimumGrayContrast), ok, lowest, highest);
     const double c = (index + 0.5) * cell;
     out.Coordinate[axis][k] = static_cast<float>(c);
     out.Valid[axis][k] = ok && c < extent ? 1 : 0;
-    float contrast = 1e30f;
-    for (std::size_t b = 0; b < on.size(); ++b)
-    {
-      contrast = std::min(contrast, std::abs(on[b][k] - off[b][k]));
-    }
-    out.Modulation[axis][k] = contrast;
+    out.Modulation[axis][k] = lowest;
   }
 }
 
@@ -964,20 +1011,22 @@ SetIterator CoarseSet(const AxisImages& a, double cell, const char* name)
   return coarse;
 }
 
-// Every set's wrapped coordinate and amplitude (into `within`), the axis's
-// modulation (the least amplitude), its finest phase, and the pixels valid
-// by modulation and saturation.
+// Every set's wrapped coordinate and amplitude (into `within` and
+// `amplitudes`), the axis's modulation (the least amplitude), its finest
+// phase, and the pixels valid by modulation and saturation.
 void WrapAxis(const PatternDescription& d, const std::vector<std::vector<float>>& images, const AxisImages& a,
-  const DecodeOptions& o, int axis, std::map<double, std::vector<float>>& within, DecodedStack& out)
+  const DecodeOptions& o, int axis, std::map<double, std::vector<float>>& within,
+  std::map<double, std::vector<float>>& amplitudes, DecodedStack& out)
 {
   const std::size_t n = images.front().size();
   auto& valid = out.Valid[axis];
   auto& modulation = out.Modulation[axis];
   valid.assign(n, 1);
   modulation.assign(n, 1e30f);
-  std::vector<float> amplitude, finestPhase;
+  std::vector<float> finestPhase;
   for (const auto& s : a.Sets)
   {
+    auto& amplitude = amplitudes[s.first];
     WrapSet(d, images, s.second, s.first, within[s.first], amplitude,
       s.first == a.Sets.begin()->first ? &finestPhase : nullptr);
     for (std::size_t k = 0; k < n; ++k)
@@ -1008,13 +1057,197 @@ void WrapAxis(const PatternDescription& d, const std::vector<std::vector<float>>
   }
 }
 
+/**
+ * Pixels that mix two surfaces (a depth edge, the lips' rim over the teeth):
+ * the camera's blur adds two fringes of different phase, which cancel in
+ * part, so the fringe contrast (an N-step set's amplitude over its mean,
+ * independent of the albedo) falls below MixedFringeContrast of the best of
+ * the 8 neighbours'. Steep fringes lower every pixel's contrast alike.
+ * `sum` is the sum of the set's `steps` images.
+ */
+void FlagMixedPixels(const std::vector<float>& sum, std::size_t steps, const std::vector<float>& amplitude,
+  const std::vector<std::uint8_t>& valid, int width, int height, std::vector<std::uint8_t>& doubt)
+{
+  // Row by row over a ring of three rows (the rows stay in the cache), in
+  // branch-free loops that vectorize: the decoder's time is a goal.
+  const std::size_t w = static_cast<std::size_t>(width);
+  const float count = static_cast<float>(steps);
+  std::vector<float> contrast(3 * w), rowBest(3 * w);
+  auto computeRow = [&](int j) {
+    float* own = contrast.data() + (j % 3) * w;
+    float* best = rowBest.data() + (j % 3) * w;
+    const std::size_t row = static_cast<std::size_t>(j) * w;
+    const float* b = amplitude.data() + row;
+    const float* total = sum.data() + row;
+    const std::uint8_t* v = valid.data() + row;
+    for (std::size_t i = 0; i < w; ++i)
+    {
+      // Amplitude over mean; invalid pixels, and a mean of 0, have none.
+      own[i] = v[i] ? count * b[i] / std::max(total[i], 1e-6f) : 0.0f;
+    }
+    best[0] = std::max(own[0], w > 1 ? own[1] : 0.0f);
+    for (std::size_t i = 1; i + 1 < w; ++i)
+    {
+      best[i] = std::max(own[i], std::max(own[i - 1], own[i + 1]));
+    }
+    best[w - 1] = std::max(own[w - 1], w > 1 ? own[w - 2] : 0.0f);
+  };
+  const float share = MixedFringeContrast;
+  computeRow(0);
+  for (int j = 0; j < height; ++j)
+  {
+    if (j + 1 < height)
+    {
+      computeRow(j + 1);
+    }
+    const float* above = rowBest.data() + ((j > 0 ? j - 1 : j) % 3) * w;
+    const float* here = rowBest.data() + (j % 3) * w;
+    const float* below = rowBest.data() + ((j + 1 < height ? j + 1 : j) % 3) * w;
+    const float* own = contrast.data() + (j % 3) * w;
+    std::uint8_t* flags = doubt.data() + static_cast<std::size_t>(j) * w;
+    for (std::size_t i = 0; i < w; ++i)
+    {
+      const float best = std::max(here[i], std::max(above[i], below[i]));
+      flags[i] |= own[i] > 0.0f && own[i] < share * best ? MixedDoubt : 0;
+    }
+  }
+}
+
+/**
+ * Each doubtful pixel's fringe order (OrderDoubt) from its confirmed
+ * neighbours: grown on the finest set by modulation, as the spatial
+ * unwrapping grows it, taking the order nearest the neighbour where that
+ * moves the coordinate by at most OrderGrowthStep of the period and the
+ * pixel's code allows it (allowed(k, from, value)); with `brightness`
+ * (each pixel's mean grey value), first from neighbours of about the same
+ * brightness (SameSurfaceBrightness: across a depth edge the other surface,
+ * the teeth behind the lips, is brighter or darker, and reaches first by its
+ * modulation), then from any. A pixel no confirmed
+ * neighbour reaches keeps its own order if only a cell's edge put it in
+ * doubt, and becomes invalid if it mixes two surfaces or its coarser set's
+ * noise may reach the next order. Returns the number made invalid.
+ */
+template <typename Allowed>
+std::size_t ConfirmFringeOrders(int width, int height, double period, const std::vector<float>& within,
+  const std::vector<float>& modulation, const std::vector<std::uint8_t>& doubt, Allowed allowed,
+  std::vector<std::uint8_t>& valid, std::vector<float>& c, const std::vector<float>* brightness = nullptr)
+{
+  const std::size_t n = c.size();
+  // The growth's state: 0 candidates (in doubt), 1 confirmed, 2 invalid.
+  std::vector<std::uint8_t> state(n);
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    state[k] = !valid[k] ? 2 : doubt[k] ? 0 : 1;
+  }
+  const float p = static_cast<float>(period);
+  if (brightness)
+  {
+    const auto& b = *brightness;
+    const auto sameSurface = [&](std::size_t k, std::size_t from, float value) {
+      return std::min(b[k], b[from]) >= SameSurfaceBrightness * std::max(b[k], b[from]) && allowed(k, from, value);
+    };
+    GrowUnwrapped(width, height, p, within, modulation, state, c, OrderGrowthStep * p, false, nullptr, sameSurface);
+  }
+  GrowUnwrapped(width, height, p, within, modulation, state, c, OrderGrowthStep * p, false, nullptr, allowed);
+  std::size_t dropped = 0;
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    if (state[k] == 0 && (doubt[k] & (MixedDoubt | NoisyDoubt)))
+    {
+      valid[k] = 0;
+      ++dropped;
+    }
+  }
+  // A doubtful pixel's coordinate, grown or its own, must lie between each
+  // pair of opposite neighbours (within OrderFitLimit of the period of their
+  // mean: a surface's slope passes) or continue one of them (within a growth
+  // step: a pixel at a depth edge); a value that does neither is a mix of
+  // the two surfaces or a wrong order.
+  const float limit = OrderFitLimit * p, step = OrderGrowthStep * p;
+  std::vector<std::uint8_t> fits(n, 1);
+  for (int j = 1; j + 1 < height; ++j)
+  {
+    for (int i = 1; i + 1 < width; ++i)
+    {
+      const std::size_t k = static_cast<std::size_t>(j) * width + i;
+      if (!valid[k] || !doubt[k])
+      {
+        continue;
+      }
+      const std::size_t pairs[2][2] = { { k - 1, k + 1 }, { k - width, k + width } };
+      for (const auto& q : pairs)
+      {
+        const bool continues = std::abs(c[q[0]] - c[k]) <= step || std::abs(c[q[1]] - c[k]) <= step;
+        const bool between = std::abs(c[q[0]] - 2 * c[k] + c[q[1]]) <= limit;
+        fits[k] = fits[k] && (!valid[q[0]] || !valid[q[1]] || between || continues);
+      }
+    }
+  }
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    if (!fits[k])
+    {
+      valid[k] = 0;
+      ++dropped;
+    }
+  }
+  return dropped;
+}
+
+// The camera noise of one image (grey levels) from Gray bits with their
+// inverses: a bit and its inverse light each pixel once between them, so
+// their sum is the same for every bit but for the noise. The median absolute
+// deviation over the valid pixels (every fourth); 0 where a bit lacks its
+// inverse or there are fewer than two bits.
+float GrayPairNoise(const std::vector<const float*>& on, const std::vector<const float*>& off, bool inverses,
+  const std::vector<std::uint8_t>& valid)
+{
+  const std::size_t bits = on.size();
+  if (!inverses || bits < 2)
+  {
+    return 0.0f;
+  }
+  std::vector<float> deviations;
+  deviations.reserve(valid.size() / 4 * bits / 2 + 1);
+  std::vector<float> sums(bits);
+  for (std::size_t k = 0; k < valid.size(); k += 4)
+  {
+    if (!valid[k])
+    {
+      continue;
+    }
+    float mean = 0.0f;
+    for (std::size_t b = 0; b < bits; ++b)
+    {
+      sums[b] = on[b][k] + off[b][k];
+      mean += sums[b];
+    }
+    mean /= static_cast<float>(bits);
+    for (std::size_t b = 0; b < bits; ++b)
+    {
+      deviations.push_back(std::abs(sums[b] - mean));
+    }
+  }
+  if (deviations.empty())
+  {
+    return 0.0f;
+  }
+  auto middle = deviations.begin() + static_cast<std::ptrdiff_t>(deviations.size() / 2);
+  std::nth_element(deviations.begin(), middle, deviations.end());
+  // A sum's deviation from the bits' mean has variance 2 sigma^2 (1 - 1/bits).
+  return MadToSigma * *middle / std::sqrt(2.0f * (1.0f - 1.0f / static_cast<float>(bits)));
+}
+
 // The coarse coordinate from the Gray code: the fringe order of the coarse
-// set that puts each pixel nearest the middle of its cell; near a cell's edge
-// the neighbours'.
+// set that puts each pixel nearest the middle of its cell; where that is in
+// doubt (a cell's edge, two surfaces mixed, a bit within the noise) the
+// confirmed neighbours' (ConfirmFringeOrders).
 void GrayCoarse(const PatternDescription& d, const std::vector<std::vector<float>>& images, const AxisImages& a,
   SetIterator coarse, const DecodeOptions& o, int axis, int width, int height, const std::vector<float>& coarseWithin,
-  const std::vector<float>& modulation, std::vector<std::uint8_t>& valid, std::vector<float>& c)
+  const std::vector<float>& coarseAmplitude, const std::vector<float>& modulation, std::vector<std::uint8_t>& valid,
+  std::vector<float>& c)
 {
+  std::vector<std::uint8_t> doubt(c.size());
   const std::size_t n = c.size();
   // The bits' images, most significant first; a bit without its inverse is
   // compared with the middle of the stack's white and black images where it
@@ -1047,34 +1280,111 @@ void GrayCoarse(const PatternDescription& d, const std::vector<std::vector<float
   GrayBitImages(a, images, middle, on, off);
   const float minimumContrast = static_cast<float>(o.MinimumGrayContrast);
   const float cellSize = static_cast<float>(d.GrayCell[axis]), p = static_cast<float>(coarse->first);
+  const float band = CellEdgeBand * cellSize;
+  // Bit by bit over the image (loops that vectorize): each pixel's Gray code
+  // and its bits' least and greatest contrast.
+  std::vector<std::uint32_t> gray(n, 0u);
+  std::vector<float> lowestContrast(n, std::numeric_limits<float>::max()), highestContrast(n, 0.0f);
+  for (std::size_t b = 0; b < on.size(); ++b)
+  {
+    const float* lit = on[b];
+    const float* dark = off[b];
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      gray[k] = (gray[k] << 1) | (lit[k] > dark[k] ? 1u : 0u);
+      const float contrast = std::abs(lit[k] - dark[k]);
+      lowestContrast[k] = std::min(lowestContrast[k], contrast);
+      highestContrast[k] = std::max(highestContrast[k], contrast);
+    }
+  }
+  for (std::size_t shift = 1; shift < on.size(); shift *= 2)
+  {
+    // Gray to binary: the prefix XOR of the bits, in log2(bits) steps.
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      gray[k] ^= gray[k] >> shift;
+    }
+  }
   for (std::size_t k = 0; k < n; ++k)
   {
-    bool ok = false;
-    const unsigned index = GrayCell(on, off, k, minimumContrast, ok);
+    const float index = static_cast<float>(gray[k]);
     // The fringe order that puts the pixel nearest the middle of its Gray
     // cell; the fringes wrap at the cell edges (the shifts hold any offset),
     // so that is the cell itself, and a tie (a phase of exactly 0 at the
     // cell's start) stays in it.
     c[k] = std::ceil((index * cellSize + 0.5f * cellSize - coarseWithin[k]) / p - 0.5f) * p + coarseWithin[k];
-    valid[k] = valid[k] && ok;
+    valid[k] = valid[k] && lowestContrast[k] >= minimumContrast;
+    // A bit much fainter than the others blends two cells (two surfaces).
+    doubt[k] = lowestContrast[k] < RelativeBitContrast * highestContrast[k] ? MixedDoubt : 0;
   }
-  // Near a cell's edge the Gray bits blur between the two cells and can
-  // name the wrong one, a whole period off: there the fringe order comes
-  // from the neighbours whose phase lies inside a cell, grown outwards by
-  // modulation as in the spatial unwrapping (Gray's own order is kept where
-  // no such neighbour reaches).
-  std::vector<std::uint8_t> state(n);
-  std::vector<float> grown = c;
-  for (std::size_t k = 0; k < n; ++k)
+  // Near a cell's edge the Gray bits blur between the two cells and can name
+  // the wrong one, and the phase's noise can wrap it past the edge: a whole
+  // period off either way. How near: the blur's reach (the coordinate's
+  // change to the next pixel, BlurReach pixels) and the phase's noise
+  // (OrderNoiseMargin standard deviations), where the stack tells the
+  // camera's noise; else the fixed band. A bit within the noise of flipping
+  // makes the cell itself a guess.
+  const float noise = GrayPairNoise(on, off, !lacksInverse, valid);
+  const float setSteps = static_cast<float>(coarse->second.size());
+  const float phaseNoise = noise * std::sqrt(2.0f / setSteps) * p / static_cast<float>(TwoPi);
+  const float halfPeriod = 0.5f * p;
+  const float bitNoise = OrderNoiseMargin * std::sqrt(2.0f) * noise;
+  std::vector<float> reach(n, band);
+  for (int j = 0; j < height; ++j)
   {
-    const float inside = coarseWithin[k] / p;
-    state[k] = !valid[k] ? 2 : inside < CellEdgeBand || inside > 1.0f - CellEdgeBand ? 0 : 1;
+    for (int i = 0; i < width; ++i)
+    {
+      const std::size_t k = static_cast<std::size_t>(j) * width + i;
+      if (!valid[k])
+      {
+        continue;
+      }
+      if (noise > 0)
+      {
+        const std::size_t neighbours[4] = { k - 1, k + 1, k - width, k + width };
+        const bool inside[4] = { i > 0, i + 1 < width, j > 0, j + 1 < height };
+        float steepest = 0.0f;
+        for (int q = 0; q < 4; ++q)
+        {
+          if (inside[q] && valid[neighbours[q]])
+          {
+            const float step = std::abs(coarseWithin[neighbours[q]] - coarseWithin[k]);
+            steepest = std::max(steepest, step > halfPeriod ? p - step : step);
+          }
+        }
+        // Never beyond the fixed band: wider, the neighbours decide more
+        // pixels, and across a depth edge they decide wrong (measured).
+        reach[k] = std::min(band,
+          std::max(BlurReach * steepest, OrderNoiseMargin * phaseNoise / std::max(coarseAmplitude[k], 1e-6f)));
+        if (lowestContrast[k] < bitNoise)
+        {
+          doubt[k] |= NoisyDoubt;
+          reach[k] = std::numeric_limits<float>::max();
+        }
+      }
+      const float toEdge = std::min(coarseWithin[k], p - coarseWithin[k]);
+      doubt[k] |= toEdge < reach[k] ? CellEdgeDoubt : 0;
+    }
   }
-  GrowUnwrapped(width, height, p, coarseWithin, modulation, state, grown, 0.5f * p, false);
-  for (std::size_t k = 0; k < n; ++k)
+  // The set's sum: its brightness, and its amplitude's reference.
+  std::vector<float> brightness(n, 0.0f);
+  for (std::size_t i : coarse->second)
   {
-    c[k] = state[k] == 1 ? grown[k] : c[k];
+    const float* image = images[i].data();
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      brightness[k] += image[k];
+    }
   }
+  FlagMixedPixels(brightness, coarse->second.size(), coarseAmplitude, valid, width, height, doubt);
+  // The cell starts at the pixel's own coordinate less its phase (c is the
+  // code's until a neighbour's order replaces it); the blur and the noise
+  // reach past its edges.
+  const auto inCell = [&](std::size_t k, std::size_t, float value) {
+    const float start = c[k] - coarseWithin[k];
+    return value >= start - reach[k] && value <= start + cellSize + reach[k];
+  };
+  ConfirmFringeOrders(width, height, p, coarseWithin, modulation, doubt, inCell, valid, c, &brightness);
 }
 
 // Heterodyne: the phase difference of the two coarsest sets is the phase of
@@ -1143,27 +1453,80 @@ void UnwrapCoarse(int axis, int width, int height, double period, const std::vec
   }
 }
 
+/**
+ * The noise of a coarser set's coordinate, from the set itself: where a finer
+ * set refines it, the difference is the coarser set's error (the finer one's
+ * is smaller by the periods' ratio), whose standard deviation at a pixel is
+ * S / B, B the coarser set's amplitude (phase noise sigma / B per image,
+ * thesis 3.1). Returns S, the median of |difference| B over the valid pixels
+ * (every fourth) as a standard deviation.
+ */
+float CoarseNoiseScale(const std::vector<float>& difference, const std::vector<float>& amplitude,
+  const std::vector<std::uint8_t>& valid)
+{
+  std::vector<float> scaled;
+  scaled.reserve(difference.size() / 4 + 1);
+  for (std::size_t k = 0; k < difference.size(); k += 4)
+  {
+    if (valid[k])
+    {
+      scaled.push_back(std::abs(difference[k]) * amplitude[k]);
+    }
+  }
+  if (scaled.empty())
+  {
+    return 0.0f;
+  }
+  auto middle = scaled.begin() + static_cast<std::ptrdiff_t>(scaled.size() / 2);
+  std::nth_element(scaled.begin(), middle, scaled.end());
+  return MadToSigma * *middle;
+}
+
 // Refined by each finer set: the fringe order that lands nearest, where the
-// two agree (a pixel beyond MaximumSetDisagreement becomes invalid). Returns
-// the share of the pixels so made invalid (0 where no finer set refines).
+// two agree (a pixel beyond MaximumSetDisagreement becomes invalid). Where
+// the coarser set's noise at the pixel (CoarseNoiseScale) may reach the finer
+// set's next order, the pixel's order is in doubt, and the coarser
+// coordinate allows it only within that noise. Returns the share of the
+// pixels made invalid (0 where no finer set refines).
 double RefineByFinerSets(const AxisImages& a, SetIterator coarse, const std::map<double, std::vector<float>>& within,
-  const DecodeOptions& o, std::vector<std::uint8_t>& valid, std::vector<float>& c)
+  const std::map<double, std::vector<float>>& amplitudes, const DecodeOptions& o, int width, int height,
+  const std::vector<float>& modulation, std::vector<std::uint8_t>& valid, std::vector<float>& c)
 {
   std::size_t disagreeing = 0, considered = 0;
+  std::vector<float> difference(c.size());
+  std::vector<std::uint8_t> doubt(c.size());
   for (auto it = std::make_reverse_iterator(coarse); it != a.Sets.rend(); ++it)
   {
     const auto& w = within.at(it->first);
     const double agreement = o.MaximumSetDisagreement * it->first;
+    const auto& coarser = amplitudes.at(std::prev(it)->first);
     for (std::size_t k = 0; k < c.size(); ++k)
     {
       const double refined = Nearest(c[k], w[k], it->first);
-      if (valid[k] && std::abs(refined - c[k]) > agreement)
+      difference[k] = static_cast<float>(refined - c[k]);
+      if (valid[k] && std::abs(difference[k]) > agreement)
       {
         valid[k] = 0;
         ++disagreeing;
       }
       c[k] = refined;
     }
+    // The coarser coordinate's reach at a pixel: OrderNoiseMargin standard
+    // deviations of its noise (the reach of a noiseless one is half the
+    // finer period, which any order nearest it keeps).
+    const float scale = OrderNoiseMargin * CoarseNoiseScale(difference, coarser, valid);
+    const float half = 0.5f * static_cast<float>(it->first);
+    for (std::size_t k = 0; k < c.size(); ++k)
+    {
+      doubt[k] = valid[k] && scale > half * coarser[k] ? NoisyDoubt : 0;
+    }
+    // The coarser coordinate is c less its difference until a neighbour's
+    // order replaces c.
+    const auto withinReach = [&](std::size_t k, std::size_t, float value) {
+      const float reach = std::max(half, scale / std::max(coarser[k], 1e-6f));
+      return std::abs(value - (c[k] - difference[k])) <= reach;
+    };
+    ConfirmFringeOrders(width, height, it->first, w, modulation, doubt, withinReach, valid, c);
   }
   if (coarse == a.Sets.begin())
   {
@@ -1205,8 +1568,8 @@ void DecodeAxis(const PatternDescription& d, const std::vector<std::vector<float
   const std::size_t n = static_cast<std::size_t>(width) * height;
   const int extent = d.ProjectorSize[axis];
   out.HasAxis[axis] = true;
-  std::map<double, std::vector<float>> within;
-  WrapAxis(d, images, a, o, axis, within, out);
+  std::map<double, std::vector<float>> within, amplitudes;
+  WrapAxis(d, images, a, o, axis, within, amplitudes, out);
   auto& valid = out.Valid[axis];
 
   const double period = coarse->first;
@@ -1214,7 +1577,8 @@ void DecodeAxis(const PatternDescription& d, const std::vector<std::vector<float
   std::vector<float> c(n, 0.0f);
   if (!a.Bits.empty())
   {
-    GrayCoarse(d, images, a, coarse, o, axis, width, height, coarseWithin, out.Modulation[axis], valid, c);
+    GrayCoarse(d, images, a, coarse, o, axis, width, height, coarseWithin, amplitudes[period], out.Modulation[axis],
+      valid, c);
   }
   else if (Spans(period, extent))
   {
@@ -1228,7 +1592,8 @@ void DecodeAxis(const PatternDescription& d, const std::vector<std::vector<float
   {
     UnwrapCoarse(axis, width, height, period, coarseWithin, o, tracking ? previous : nullptr, c, out);
   }
-  out.Disagreeing[axis] = RefineByFinerSets(a, coarse, within, o, valid, c);
+  out.Disagreeing[axis] =
+    RefineByFinerSets(a, coarse, within, amplitudes, o, width, height, out.Modulation[axis], valid, c);
   auto& coordinate = out.Coordinate[axis];
   coordinate.assign(n, 0.0f);
   for (std::size_t k = 0; k < n; ++k)

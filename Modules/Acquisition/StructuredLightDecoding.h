@@ -28,12 +28,25 @@
  * refined by each finer set (the fringe order that lands nearest; a pixel
  * whose sets disagree by more than MaximumSetDisagreement of the finer
  * period becomes invalid, and DecodedStack::Disagreeing says how many).
- * Near a cell's edge (the outer 15 % each side) the camera's blur mixes the
- * two cells and the bits may name the wrong one, a whole period off: there
- * the fringe order is grown from the neighbours whose phase lies inside a
- * cell, as the spatial unwrapping grows it (0.6 % of the face's points were
- * wrong that way before, 0.001 % since: BENCHMARKS.md). A pixel is
- * valid where every set's modulation and every Gray bit's contrast clear their
+ *
+ * Every fringe order a code or a coarser set decides is confirmed. It is in
+ * doubt near a cell's edge (the camera's blur mixes the two cells and the
+ * bits may name the wrong one, or the phase's noise wraps past the edge: a
+ * whole period off; the outer 15 % of a cell each side, or, where Gray bits
+ * with inverses tell the camera's noise, the pixel's own reach of the blur
+ * and the noise), where the pixel mixes two surfaces (a Gray bit much
+ * fainter than the others, or fringe contrast well below the neighbours':
+ * the lips' rim over the teeth), where a bit lies within the noise of
+ * flipping, and where a coarser set's noise may reach the finer set's next
+ * order (its noise from the sets' own differences). A doubtful pixel takes
+ * the order of its confirmed neighbours, grown by modulation from those of
+ * about its brightness first (its own surface), a quarter period at most
+ * and within what its code allows; unreached, it keeps its order if only a
+ * cell's edge put it in doubt, and is invalid otherwise; and a doubtful
+ * pixel that neither lies between its neighbours nor continues one of them
+ * is invalid. (On the virtual face at 640x480: 0.03-0.12 % of the face's
+ * pixels a period off before, none since: BENCHMARKS.md.) A pixel is valid
+ * where every set's modulation and every Gray bit's contrast clear their
  * thresholds, no image saturates, and the coordinate lies on the projector.
  *
  * Without Gray code the phase is made absolute by the coarsest set when its

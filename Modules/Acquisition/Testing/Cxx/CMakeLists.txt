@@ -1,5 +1,6 @@
 vtk_add_test_cxx(ArticulateAcquisitionCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
+  TestFringeOrderConfirmation.cxx
   TestPatternSchedule.cxx
   TestPhaseShiftDecoding.cxx
   TestPhaseShiftRealCapture.cxx
