@@ -18,7 +18,6 @@
 #include <type_traits>
 #include <utility>
 #include <cstdio>
-#include <cstdlib>
 #include <stdexcept>
 
 namespace articulate
@@ -1133,6 +1132,10 @@ std::size_t ConfirmFringeOrders(int width, int height, double period, const std:
   std::vector<std::uint8_t>& valid, std::vector<float>& c, const std::vector<float>* brightness = nullptr)
 {
   const std::size_t n = c.size();
+  if (std::none_of(doubt.begin(), doubt.end(), [](std::uint8_t d) { return d != 0; }))
+  {
+    return 0; // every order confirmed: nothing to grow (a large clean stack)
+  }
   // The growth's state: 0 candidates (in doubt), 1 confirmed, 2 invalid.
   std::vector<std::uint8_t> state(n);
   for (std::size_t k = 0; k < n; ++k)
@@ -1281,41 +1284,56 @@ void GrayCoarse(const PatternDescription& d, const std::vector<std::vector<float
   const float minimumContrast = static_cast<float>(o.MinimumGrayContrast);
   const float cellSize = static_cast<float>(d.GrayCell[axis]), p = static_cast<float>(coarse->first);
   const float band = CellEdgeBand * cellSize;
-  // Bit by bit over the image (loops that vectorize): each pixel's Gray code
-  // and its bits' least and greatest contrast.
-  std::vector<std::uint32_t> gray(n, 0u);
-  std::vector<float> lowestContrast(n, std::numeric_limits<float>::max()), highestContrast(n, 0.0f);
-  for (std::size_t b = 0; b < on.size(); ++b)
+  // Each pixel's Gray code and its bits' least and greatest contrast, bit by
+  // bit over blocks of pixels that stay in the cache (loops that vectorize).
+  std::vector<float> lowestContrast(n);
+  const float inverseP = 1.0f / p;
+  constexpr std::size_t Block = 1024;
+  std::uint32_t gray[Block];
+  float highest[Block];
+  for (std::size_t start = 0; start < n; start += Block)
   {
-    const float* lit = on[b];
-    const float* dark = off[b];
-    for (std::size_t k = 0; k < n; ++k)
+    const std::size_t m = std::min(Block, n - start);
+    float* lowest = lowestContrast.data() + start;
+    std::fill_n(gray, m, 0u);
+    std::fill_n(lowest, m, std::numeric_limits<float>::max());
+    std::fill_n(highest, m, 0.0f);
+    for (std::size_t b = 0; b < on.size(); ++b)
     {
-      gray[k] = (gray[k] << 1) | (lit[k] > dark[k] ? 1u : 0u);
-      const float contrast = std::abs(lit[k] - dark[k]);
-      lowestContrast[k] = std::min(lowestContrast[k], contrast);
-      highestContrast[k] = std::max(highestContrast[k], contrast);
+      const float* lit = on[b] + start;
+      const float* dark = off[b] + start;
+      for (std::size_t q = 0; q < m; ++q)
+      {
+        gray[q] = (gray[q] << 1) | (lit[q] > dark[q] ? 1u : 0u);
+        const float contrast = std::abs(lit[q] - dark[q]);
+        lowest[q] = std::min(lowest[q], contrast);
+        highest[q] = std::max(highest[q], contrast);
+      }
     }
-  }
-  for (std::size_t shift = 1; shift < on.size(); shift *= 2)
-  {
-    // Gray to binary: the prefix XOR of the bits, in log2(bits) steps.
-    for (std::size_t k = 0; k < n; ++k)
+    for (std::size_t shift = 1; shift < on.size(); shift *= 2)
     {
-      gray[k] ^= gray[k] >> shift;
+      // Gray to binary: the prefix XOR of the bits, in log2(bits) steps.
+      for (std::size_t q = 0; q < m; ++q)
+      {
+        gray[q] ^= gray[q] >> shift;
+      }
     }
-  }
-  for (std::size_t k = 0; k < n; ++k)
-  {
-    const float index = static_cast<float>(gray[k]);
+    for (std::size_t q = 0; q < m; ++q)
+    {
+      const std::size_t k = start + q;
+      const float index = static_cast<float>(gray[q]);
     // The fringe order that puts the pixel nearest the middle of its Gray
     // cell; the fringes wrap at the cell edges (the shifts hold any offset),
     // so that is the cell itself, and a tie (a phase of exactly 0 at the
-    // cell's start) stays in it.
-    c[k] = std::ceil((index * cellSize + 0.5f * cellSize - coarseWithin[k]) / p - 0.5f) * p + coarseWithin[k];
-    valid[k] = valid[k] && lowestContrast[k] >= minimumContrast;
-    // A bit much fainter than the others blends two cells (two surfaces).
-    doubt[k] = lowestContrast[k] < RelativeBitContrast * highestContrast[k] ? MixedDoubt : 0;
+    // cell's start) stays in it. (The ceiling by truncation: std::ceil is a
+    // libm call that keeps the loop from vectorizing.)
+      const float x = (index * cellSize + 0.5f * cellSize - coarseWithin[k]) * inverseP - 0.5f;
+      const float truncated = static_cast<float>(static_cast<int>(x));
+      c[k] = (truncated + (x > truncated ? 1.0f : 0.0f)) * p + coarseWithin[k];
+      valid[k] = valid[k] && lowest[q] >= minimumContrast;
+      // A bit much fainter than the others blends two cells (two surfaces).
+      doubt[k] = lowest[q] < RelativeBitContrast * highest[q] ? MixedDoubt : 0;
+    }
   }
   // Near a cell's edge the Gray bits blur between the two cells and can name
   // the wrong one, and the phase's noise can wrap it past the edge: a whole
@@ -1459,14 +1477,15 @@ void UnwrapCoarse(int axis, int width, int height, double period, const std::vec
  * is smaller by the periods' ratio), whose standard deviation at a pixel is
  * S / B, B the coarser set's amplitude (phase noise sigma / B per image,
  * thesis 3.1). Returns S, the median of |difference| B over the valid pixels
- * (every fourth) as a standard deviation.
+ * (every sixteenth: plenty for a median, and a large stack's time) as a
+ * standard deviation.
  */
 float CoarseNoiseScale(const std::vector<float>& difference, const std::vector<float>& amplitude,
   const std::vector<std::uint8_t>& valid)
 {
   std::vector<float> scaled;
-  scaled.reserve(difference.size() / 4 + 1);
-  for (std::size_t k = 0; k < difference.size(); k += 4)
+  scaled.reserve(difference.size() / 16 + 1);
+  for (std::size_t k = 0; k < difference.size(); k += 16)
   {
     if (valid[k])
     {
