@@ -35,6 +35,7 @@ struct DecodeOptions
   double MinimumModulation = -1.0;
   double MinimumGrayContrast = -1.0;
   double SaturationLevel = -2.0;
+  double TemporalBlend = -1.0; // below 0: the reader's default
   int Frame = 0;
   bool AutomaticModulation = false;
   bool Force = false;
@@ -52,6 +53,10 @@ void SetDecoding(Decoder* decoder, const DecodeOptions& o)
   }
   decoder->SetChannel(channel);
   decoder->SetAutomaticModulation(o.AutomaticModulation);
+  if (o.TemporalBlend >= 0)
+  {
+    decoder->SetTemporalBlend(o.TemporalBlend);
+  }
   if (o.MinimumModulation >= 0)
   {
     decoder->SetMinimumModulation(o.MinimumModulation);
@@ -283,6 +288,14 @@ void AddDecodeCommand(CLI::App& app, std::vector<Command>& commands)
      "The grey level (8-bit) at which a pixel saturates and is invalid; 0: no check (default: the "
      "description's thresholds.saturation, else the images' full scale)")
     ->check(CLI::Range(0.0, 255.0));
+  {
+    vtkNew<vtkPhaseShiftReader> defaults;
+    d->add_option("--temporal-blend", o->TemporalBlend,
+       "Tracking: the share of the previous frame's coordinate a pixel takes where the two agree within the fringes' "
+       "noise (the still face averages its cycles; 0: every frame alone; default " +
+         Fixed(defaults->GetTemporalBlend(), 1) + ")")
+      ->check(CLI::Range(0.0, 0.9));
+  }
   d->add_option("--known-point", o->KnownPoint,
      "With --spec, for fringes without code: COLUMN,ROW,X[,Y], a camera pixel (row 0 at the top) and the projector "
      "coordinates it shows; makes the spatially unwrapped region of that pixel absolute")

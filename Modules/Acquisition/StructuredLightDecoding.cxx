@@ -686,7 +686,8 @@ void WrapPixels(const float* const* rows, const float* sq, const float* cq, std:
 // I_k = A + B cos(phi + d_k) = A + a cos d_k - b sin d_k for (A, a, b), the
 // general N-step formula, scaled to the same form; shifts that cannot
 // determine the phase (fewer than three distinct ones) are refused.
-void ShiftWeights(const std::vector<double>& shifts, double period, std::vector<float>& sq, std::vector<float>& cq)
+// True where the shifts are spaced evenly around the circle, in any order.
+bool EvenlySpaced(const std::vector<double>& shifts)
 {
   const std::size_t m = shifts.size();
   std::vector<double> sorted(m);
@@ -695,13 +696,19 @@ void ShiftWeights(const std::vector<double>& shifts, double period, std::vector<
     sorted[q] = std::fmod(std::fmod(shifts[q], TwoPi) + TwoPi, TwoPi);
   }
   std::sort(sorted.begin(), sorted.end());
-  bool even = true;
+  bool even = m > 0;
   for (std::size_t q = 0; q < m && even; ++q)
   {
     const double next = q + 1 < m ? sorted[q + 1] : sorted[0] + TwoPi;
     even = std::abs(next - sorted[q] - TwoPi / static_cast<double>(m)) < EvenShiftTolerance;
   }
-  if (even)
+  return even;
+}
+
+void ShiftWeights(const std::vector<double>& shifts, double period, std::vector<float>& sq, std::vector<float>& cq)
+{
+  const std::size_t m = shifts.size();
+  if (EvenlySpaced(shifts))
   {
     for (std::size_t q = 0; q < m; ++q)
     {
@@ -1511,6 +1518,10 @@ double RefineByFinerSets(const AxisImages& a, SetIterator coarse, const std::map
   const std::map<double, std::vector<float>>& amplitudes, const DecodeOptions& o, int width, int height,
   const std::vector<float>& modulation, std::vector<std::uint8_t>& valid, std::vector<float>& c)
 {
+  if (coarse == a.Sets.begin())
+  {
+    return 0.0; // no finer set (the thesis's schedule): nothing to refine
+  }
   std::size_t disagreeing = 0, considered = 0;
   std::vector<float> difference(c.size());
   std::vector<std::uint8_t> doubt(c.size());
@@ -1547,16 +1558,99 @@ double RefineByFinerSets(const AxisImages& a, SetIterator coarse, const std::map
     };
     ConfirmFringeOrders(width, height, it->first, w, modulation, doubt, withinReach, valid, c);
   }
-  if (coarse == a.Sets.begin())
-  {
-    return 0.0;
-  }
   for (std::size_t k = 0; k < c.size(); ++k)
   {
     considered += valid[k] ? 1 : 0;
   }
   considered += disagreeing;
   return considered > 0 ? static_cast<double>(disagreeing) / static_cast<double>(considered) : 0.0;
+}
+
+/**
+ * The camera noise of one image (grey levels) from an N-step set itself,
+ * N >= 4 shifts spaced evenly: the images' second harmonic, sum I_k cos 2 d_k,
+ * is orthogonal to the mean and the fringe (A + B cos(phi + d_k)), so it is
+ * noise alone, of variance sigma^2 sum cos^2 2 d_k. The median absolute value
+ * over the valid pixels (every 64th: thousands, plenty for a median); 0 for
+ * fewer than 4 or uneven shifts.
+ */
+float SetNoise(const PatternDescription& d, const std::vector<std::vector<float>>& images,
+  const std::vector<std::size_t>& set, const std::vector<std::uint8_t>& valid)
+{
+  std::vector<double> shifts;
+  for (std::size_t i : set)
+  {
+    shifts.push_back(d.Images[i].Shift);
+  }
+  if (set.size() < 4 || !EvenlySpaced(shifts))
+  {
+    return 0.0f;
+  }
+  std::vector<float> weights(set.size());
+  float norm = 0.0f;
+  for (std::size_t q = 0; q < set.size(); ++q)
+  {
+    weights[q] = static_cast<float>(std::cos(2.0 * shifts[q]));
+    norm += weights[q] * weights[q];
+  }
+  std::vector<float> residuals;
+  residuals.reserve(valid.size() / 64 + 1);
+  for (std::size_t k = 0; k < valid.size(); k += 64)
+  {
+    if (valid[k])
+    {
+      float r = 0.0f;
+      for (std::size_t q = 0; q < set.size(); ++q)
+      {
+        r += weights[q] * images[set[q]][k];
+      }
+      residuals.push_back(std::abs(r));
+    }
+  }
+  if (residuals.empty())
+  {
+    return 0.0f;
+  }
+  auto middle = residuals.begin() + static_cast<std::ptrdiff_t>(residuals.size() / 2);
+  std::nth_element(residuals.begin(), middle, residuals.end());
+  return MadToSigma * *middle / std::sqrt(norm);
+}
+
+/**
+ * Tracking: each pixel takes `blend` of the previous frame's coordinate where
+ * the two agree within `gate` standard deviations of their difference's noise
+ * (sqrt 2 times one frame's, sigma sqrt(2/N) / B of a period over 2 pi, the
+ * noise from SetNoise): a still surface averages its cycles, recursively, and
+ * a moving one keeps its own. Nothing where the set cannot tell its noise.
+ */
+void BlendWithPrevious(const PatternDescription& d, const std::vector<std::vector<float>>& images,
+  SetIterator set, const std::vector<float>& amplitude, const DecodedStack& previous, int axis, double blend,
+  double gate, const std::vector<std::uint8_t>& valid, std::vector<float>& c)
+{
+  const float noise = blend > 0 ? SetNoise(d, images, set->second, valid) : 0.0f;
+  if (noise <= 0)
+  {
+    return;
+  }
+  const auto& before = previous.Coordinate[axis];
+  const auto& beforeValid = previous.Valid[axis];
+  const float share = static_cast<float>(blend);
+  // The difference's reach times B: gate sqrt 2 sigma sqrt(2/N) period / 2 pi.
+  const float reach = static_cast<float>(gate * std::sqrt(2.0) * noise *
+    std::sqrt(2.0 / static_cast<double>(set->second.size())) * set->first / TwoPi);
+  // Branch-free, so that the loop vectorizes (tracking's time is a goal).
+  const std::size_t n = c.size();
+  float* __restrict coordinate = c.data();
+  const float* __restrict last = before.data();
+  const float* __restrict b = amplitude.data();
+  const std::uint8_t* __restrict now = valid.data();
+  const std::uint8_t* __restrict then = beforeValid.data();
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    const float difference = coordinate[k] - last[k];
+    const bool agree = (now[k] & then[k]) != 0 && std::abs(difference) * b[k] <= reach;
+    coordinate[k] -= agree ? share * difference : 0.0f;
+  }
 }
 
 // Decodes one axis: the wrapped phase of every set, the coarse coordinate
@@ -1613,13 +1707,19 @@ void DecodeAxis(const PatternDescription& d, const std::vector<std::vector<float
   }
   out.Disagreeing[axis] =
     RefineByFinerSets(a, coarse, within, amplitudes, o, width, height, out.Modulation[axis], valid, c);
-  auto& coordinate = out.Coordinate[axis];
-  coordinate.assign(n, 0.0f);
+  if (tracking)
+  {
+    const auto finest = a.Sets.begin();
+    BlendWithPrevious(d, images, finest, amplitudes[finest->first], *previous, axis, o.TemporalBlend, o.TemporalGate,
+      valid, c);
+  }
+  const bool relative = out.Relative[axis];
+  const float end = static_cast<float>(extent);
   for (std::size_t k = 0; k < n; ++k)
   {
-    valid[k] = valid[k] && (out.Relative[axis] || (c[k] >= 0 && c[k] < extent));
-    coordinate[k] = static_cast<float>(c[k]);
+    valid[k] = valid[k] && (relative || (c[k] >= 0 && c[k] < end));
   }
+  out.Coordinate[axis] = std::move(c);
 }
 
 DecodedStack Decode(const PatternDescription& d, const std::vector<std::vector<float>>& images, int width,

@@ -63,7 +63,10 @@
  * coordinate; where that moves by more than MaximumTrackingStep periods (a
  * depth jump: lips to teeth) the pixel becomes invalid rather than wrong.
  * Pixels that were invalid before (uncovered, out of shadow) are grown into
- * from tracked neighbours, with the same step bound.
+ * from tracked neighbours, with the same step bound. Where a pixel's
+ * coordinate agrees with the previous frame's within the noise, the two are
+ * blended (DecodeOptions::TemporalBlend): the still parts of a face average
+ * their cycles, the moving ones keep their own.
  */
 #ifndef StructuredLightDecoding_h
 #define StructuredLightDecoding_h
@@ -169,6 +172,15 @@ struct ARTICULATEACQUISITION_EXPORT DecodeOptions
   /// Tracking: largest change of a pixel's coordinate between frames, in
   /// periods of the coarsest fringe set (default 0.25; thesis 3.2 "small change").
   double MaximumTrackingStep = 0.25;
+  /// Tracking: the share of the previous frame's coordinate a pixel takes
+  /// where the two agree within TemporalGate standard deviations of their
+  /// difference's noise (the fringe set's own, from its second harmonic; sets
+  /// of 4 or more evenly spaced shifts). A still surface so averages its
+  /// cycles, recursively (the noise of one set falls by about 1/sqrt 3 at
+  /// 0.5), a moving one keeps its own. 0: every frame alone. Default 0.5.
+  double TemporalBlend = 0.5;
+  /// Tracking: the agreement TemporalBlend asks, in standard deviations (default 3).
+  double TemporalGate = 3.0;
 };
 
 struct ARTICULATEACQUISITION_EXPORT DecodedStack

@@ -23,6 +23,7 @@ vtkCorpusDecoding::vtkCorpusDecoding()
   this->MinimumGrayContrast = defaults->GetMinimumGrayContrast();
   this->SaturationLevel = defaults->GetSaturationLevel();
   this->AutomaticModulation = defaults->GetAutomaticModulation();
+  this->TemporalBlend = defaults->GetTemporalBlend();
 }
 
 bool vtkCorpusDecoding::Run()
@@ -97,6 +98,7 @@ bool vtkCorpusDecoding::Run()
       reader->SetCalibrationFileName(calibration.c_str());
       reader->SetChannel(this->Channel);
       reader->SetAutomaticModulation(this->AutomaticModulation);
+      reader->SetTemporalBlend(this->TemporalBlend);
       reader->SetMinimumModulation(this->MinimumModulation);
       reader->SetMinimumGrayContrast(this->MinimumGrayContrast);
       reader->SetSaturationLevel(this->SaturationLevel);
@@ -133,4 +135,5 @@ void vtkCorpusDecoding::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CalibrationFileName: " << this->CalibrationFileName << "\n";
   os << indent << "Channel: " << this->Channel << "\n";
   os << indent << "AutomaticModulation: " << this->AutomaticModulation << "\n";
+  os << indent << "TemporalBlend: " << this->TemporalBlend << "\n";
 }

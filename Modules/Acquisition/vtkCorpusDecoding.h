@@ -51,6 +51,9 @@ public:
   /// vtkPhaseShiftReader's AutomaticModulation (default off).
   vtkSetMacro(AutomaticModulation, bool);
   vtkGetMacro(AutomaticModulation, bool);
+  /// vtkPhaseShiftReader's TemporalBlend (default: the reader's).
+  vtkSetClampMacro(TemporalBlend, double, 0.0, 0.9);
+  vtkGetMacro(TemporalBlend, double);
   ///@}
 
   /// Decodes and writes; false with ErrorMessage. ProgressEvent over the
@@ -78,6 +81,7 @@ protected:
   double MinimumGrayContrast = 0.0;
   double SaturationLevel = 0.0;
   bool AutomaticModulation = false;
+  double TemporalBlend = 0.0;
   std::vector<std::string> Sequences;
   std::vector<int> WrittenFrames;
   std::vector<int> Frames;

@@ -326,6 +326,7 @@ void vtkPhaseShiftReader::DecodeFrame(int f)
       options.MinimumGrayContrast = this->UsedThresholds[1] * depthScale;
       options.SaturationLevel = this->UsedThresholds[2] < 0 ? fullScale : this->UsedThresholds[2] * depthScale;
       options.MaximumTrackingStep = this->MaximumTrackingStep;
+      options.TemporalBlend = this->TemporalBlend;
       options.AutomaticModulation = this->AutomaticModulation;
       options.GreyLevel = depthScale;
       bool absolute = true;
@@ -643,6 +644,7 @@ void vtkPhaseShiftReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "AutomaticModulation: " << this->AutomaticModulation << "\n";
   os << indent << "Channel: " << this->Channel << "\n";
   os << indent << "MaximumTrackingStep: " << this->MaximumTrackingStep << "\n";
+  os << indent << "TemporalBlend: " << this->TemporalBlend << "\n";
   os << indent << "FrameRate: " << this->FrameRate << "\n";
   os << indent << "KnownPointPixel: " << this->KnownPointPixel[0] << ", " << this->KnownPointPixel[1] << "\n";
   os << indent << "KnownPointProjector: " << this->KnownPointProjector[0] << ", " << this->KnownPointProjector[1] << "\n";

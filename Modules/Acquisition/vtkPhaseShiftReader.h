@@ -140,6 +140,17 @@ public:
 
   ///@{
   /**
+   * Tracking: the share of the previous frame's coordinate a pixel takes
+   * where the two agree within the fringes' noise (DecodeOptions::
+   * TemporalBlend; default 0.5, 0 decodes every frame alone, at most 0.9):
+   * the still parts of a face average their cycles.
+   */
+  vtkSetClampMacro(TemporalBlend, double, 0.0, 0.9);
+  vtkGetMacro(TemporalBlend, double);
+  ///@}
+
+  ///@{
+  /**
    * A known point, the cue that makes a stack without code absolute: the
    * camera pixel KnownPointPixel (column, row; row 0 at the image's top, as
    * image viewers count) shows projector coordinate KnownPointProjector (x,
@@ -229,6 +240,7 @@ protected:
   double UsedThresholds[3] = { -1.0, -1.0, -1.0 };
   int Channel = LUMINANCE;
   double MaximumTrackingStep = 0.25;
+  double TemporalBlend = 0.5;
   double FrameRate = 40.0;
   double KnownPointPixel[2] = { -1.0, -1.0 };
   double KnownPointProjector[2] = { 0.0, 0.0 };

@@ -292,9 +292,13 @@ int main(int argc, char* argv[])
   }
   const double fullOnlyMs = Milliseconds(10, [&] { DecodeStack(start, startImages, Width, Height); });
   const double trackOnlyMs = Milliseconds(10, [&] { TrackStack(next, cycleImages, Width, Height, full); });
+  DecodeOptions alone;
+  alone.TemporalBlend = 0.0;
+  const double trackAloneMs = Milliseconds(10, [&] { TrackStack(next, cycleImages, Width, Height, full, alone); });
   std::printf("  speed, one core: full decode %.1f ms per 3D frame (goal <= 15), tracking %.1f ms (goal <= 5); "
-              "to projector columns alone %.1f and %.1f ms, the rest is triangulation\n",
-    fullMs, trackMs, fullOnlyMs, trackOnlyMs);
+              "to projector columns alone %.1f and %.1f ms (tracking without the temporal blend %.1f), the rest is "
+              "triangulation\n",
+    fullMs, trackMs, fullOnlyMs, trackOnlyMs, trackAloneMs);
 
   // A speaking sequence, tracking mode, through the reader.
   for (double noise : { 0.0, 1.5 })

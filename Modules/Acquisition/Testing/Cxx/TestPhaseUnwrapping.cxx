@@ -244,6 +244,45 @@ int TestPhaseUnwrapping(int, char*[])
     ARTICULATE_CHECK(failures, patchValid == 0, patchValid << " jumped pixels stayed valid");
     ARTICULATE_CHECK(failures, shadowRight > 0.99 * shadowPixels, shadowRight << " of " << shadowPixels);
 
+    // The temporal blend (DecodeOptions::TemporalBlend): a still surface
+    // tracked over ten noisy frames averages its cycles, the RMS against the
+    // truth falling to well under a single frame's; the moving surface above
+    // kept its own coordinate (no lag: every tracked pixel within 0.5 px), and
+    // a 3-step set, which cannot tell its noise, decodes as without.
+    {
+      double single = 0.0, blended = 0.0;
+      articulate::DecodedStack last = frame0, lastAlone = frame0;
+      articulate::DecodeOptions alone;
+      alone.TemporalBlend = 0.0;
+      int counted = 0;
+      for (int f = 1; f <= 10; ++f)
+      {
+        const auto images = Images(d1, truth, lit, 3.0, 10 + f);
+        last = articulate::TrackStack(d1, images, Width, Height, last);
+        lastAlone = articulate::TrackStack(d1, images, Width, Height, lastAlone, alone);
+      }
+      for (std::size_t k = 0; k < n; ++k)
+      {
+        if (last.Valid[0][k] && lastAlone.Valid[0][k])
+        {
+          ++counted;
+          single += std::pow(lastAlone.Coordinate[0][k] - truth[k], 2);
+          blended += std::pow(last.Coordinate[0][k] - truth[k], 2);
+        }
+      }
+      single = std::sqrt(single / std::max(1, counted));
+      blended = std::sqrt(blended / std::max(1, counted));
+      std::printf("temporal blend over 10 still frames: rms %.4f px against %.4f alone (%d pixels)\n", blended, single,
+        counted);
+      ARTICULATE_CHECK(failures, counted > 0.99 * n && blended < 0.75 * single,
+        "temporal blend: rms " << blended << " against " << single << " alone");
+      const auto d3 = Fringes({ { 64.0, 3 } }, 1);
+      const auto images3 = Images(d3, truth, lit, 3.0, 30);
+      const auto three = articulate::TrackStack(d3, images3, Width, Height, frame0);
+      const auto threeAlone = articulate::TrackStack(d3, images3, Width, Height, frame0, alone);
+      ARTICULATE_CHECK(failures, three.Coordinate[0] == threeAlone.Coordinate[0], "a 3-step set is blended");
+    }
+
     // Without a frame to track from, a frame of fringes alone is refused.
     articulate::DecodedStack none;
     none.Width = Width;
