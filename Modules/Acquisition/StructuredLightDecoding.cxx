@@ -155,6 +155,52 @@ std::vector<float> RenderPattern(const PatternDescription& d, const PatternImage
   return image;
 }
 
+void AppendFringeSet(PatternDescription& d, int axis, double period, const std::vector<double>& shifts, int frame)
+{
+  for (double shift : shifts)
+  {
+    PatternImage p;
+    p.Kind = PatternImage::Sinusoid;
+    p.Axis = axis;
+    p.Period = period;
+    p.Shift = shift;
+    p.Frame = frame;
+    d.Images.push_back(p);
+  }
+}
+
+void AppendFringeSet(PatternDescription& d, int axis, double period, int steps, int frame)
+{
+  std::vector<double> shifts;
+  for (int k = 0; k < steps; ++k)
+  {
+    shifts.push_back(TwoPi * k / steps);
+  }
+  AppendFringeSet(d, axis, period, shifts, frame);
+}
+
+void AppendGrayCode(PatternDescription& d, int axis, int bits, double cell, bool inverses, int frame)
+{
+  d.GrayCell[axis] = cell;
+  for (int b = 0; b < bits; ++b)
+  {
+    for (bool inverse : { false, true })
+    {
+      if (inverse && !inverses)
+      {
+        continue;
+      }
+      PatternImage p;
+      p.Kind = PatternImage::Gray;
+      p.Axis = axis;
+      p.Bit = b;
+      p.Inverse = inverse;
+      p.Frame = frame;
+      d.Images.push_back(p);
+    }
+  }
+}
+
 PatternDescription MakeThesisSchedule(int width, int height, int axis, double period, int cycles)
 {
   PatternDescription d;

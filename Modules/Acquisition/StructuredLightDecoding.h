@@ -145,6 +145,23 @@ ARTICULATEACQUISITION_EXPORT std::vector<float> RenderPattern(const PatternDescr
 ARTICULATEACQUISITION_EXPORT PatternDescription MakeThesisSchedule(
   int projectorWidth, int projectorHeight, int codedAxis, double period, int cycles);
 
+/**
+ * Appends an N-step set of fringes along `axis` (0 x, 1 y) of `period`
+ * projector pixels, one image per shift (radians), to frame `frame`; the
+ * files are left unnamed (RenderPattern and the decoder do not need them).
+ */
+ARTICULATEACQUISITION_EXPORT void AppendFringeSet(
+  PatternDescription& d, int axis, double period, const std::vector<double>& shifts, int frame = 0);
+/// The same with N shifts spaced evenly around the circle (0, 2 pi/N, ...).
+ARTICULATEACQUISITION_EXPORT void AppendFringeSet(PatternDescription& d, int axis, double period, int steps, int frame = 0);
+/**
+ * Appends `bits` Gray bits along `axis`, most significant first, of cells of
+ * `cell` projector pixels (sets the description's GrayCell), each followed by
+ * its inverse where `inverses`, to frame `frame`.
+ */
+ARTICULATEACQUISITION_EXPORT void AppendGrayCode(
+  PatternDescription& d, int axis, int bits, double cell, bool inverses, int frame = 0);
+
 /// Reads a description; std::runtime_error "FILE: key reason" when it is wrong.
 ARTICULATEACQUISITION_EXPORT PatternDescription ReadPatternDescription(const std::string& fileName);
 

@@ -356,32 +356,6 @@ int main(int argc, char* argv[])
       double Wrong; ///< an error beyond this (columns) is a wrong fringe order or cell
       double Cell = 32.0; ///< the period or cell whose edges the wrong pixels are counted near
     };
-    auto sinusoids = [](PatternDescription& d, double period, int steps, const std::vector<double>& shifts = {}) {
-      for (int k = 0; k < steps; ++k)
-      {
-        PatternImage p;
-        p.Kind = PatternImage::Sinusoid;
-        p.Axis = 0;
-        p.Period = period;
-        p.Shift = shifts.empty() ? 2.0 * Pi * k / steps : shifts[static_cast<std::size_t>(k)];
-        d.Images.push_back(p);
-      }
-    };
-    auto gray = [](PatternDescription& d, int bits, double cell) {
-      d.GrayCell[0] = cell;
-      for (int b = 0; b < bits; ++b)
-      {
-        for (bool inverse : { false, true })
-        {
-          PatternImage p;
-          p.Kind = PatternImage::Gray;
-          p.Axis = 0;
-          p.Bit = b;
-          p.Inverse = inverse;
-          d.Images.push_back(p);
-        }
-      }
-    };
     std::vector<Kind> kinds(4);
     for (auto& k : kinds)
     {
@@ -389,21 +363,21 @@ int main(int argc, char* argv[])
       k.Description.ProjectorSize[1] = 768;
     }
     kinds[0].Name = "2x3 multi-period (3 steps of 1024 and of 64 columns)";
-    sinusoids(kinds[0].Description, 1024.0, 3);
-    sinusoids(kinds[0].Description, 64.0, 3);
+    AppendFringeSet(kinds[0].Description, 0, 1024.0, 3);
+    AppendFringeSet(kinds[0].Description, 0, 64.0, 3);
     kinds[0].Wrong = 8.0;
     kinds[0].Cell = 64.0;
     kinds[1].Name = "Gray code alone (7 bits of 8 columns, with inverses)";
-    gray(kinds[1].Description, 7, 8.0);
+    AppendGrayCode(kinds[1].Description, 0, 7, 8.0, true);
     kinds[1].Cell = 8.0;
     kinds[1].Wrong = 6.0; // the cell's middle is up to 4 off by design; a neighbour cell 4-12
     kinds[2].Name = "Gray code (5 bits of 32) and 3 steps at 0/90/180 degrees";
-    gray(kinds[2].Description, 5, 32.0);
-    sinusoids(kinds[2].Description, 32.0, 3, { 0.0, 0.5 * Pi, Pi });
+    AppendGrayCode(kinds[2].Description, 0, 5, 32.0, true);
+    AppendFringeSet(kinds[2].Description, 0, 32.0, std::vector<double>{ 0.0, 0.5 * Pi, Pi });
     kinds[2].Wrong = 16.0;
     kinds[3].Name = "Gray code (5 bits of 32) and 4 steps";
-    gray(kinds[3].Description, 5, 32.0);
-    sinusoids(kinds[3].Description, 32.0, 4);
+    AppendGrayCode(kinds[3].Description, 0, 5, 32.0, true);
+    AppendFringeSet(kinds[3].Description, 0, 32.0, 4);
     kinds[3].Wrong = 16.0;
     for (const auto& kind : kinds)
     {

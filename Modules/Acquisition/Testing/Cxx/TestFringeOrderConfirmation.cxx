@@ -37,36 +37,6 @@ bool IsFace(const SurfaceView& view, std::size_t k)
     r != RegionTongue && r != RegionMouthCavity;
 }
 
-void AddSinusoids(PatternDescription& d, double period, const std::vector<double>& shifts)
-{
-  for (double shift : shifts)
-  {
-    PatternImage p;
-    p.Kind = PatternImage::Sinusoid;
-    p.Axis = 0;
-    p.Period = period;
-    p.Shift = shift;
-    d.Images.push_back(p);
-  }
-}
-
-void AddGray(PatternDescription& d, int bits, double cell)
-{
-  d.GrayCell[0] = cell;
-  for (int b = 0; b < bits; ++b)
-  {
-    for (bool inverse : { false, true })
-    {
-      PatternImage p;
-      p.Kind = PatternImage::Gray;
-      p.Axis = 0;
-      p.Bit = b;
-      p.Inverse = inverse;
-      d.Images.push_back(p);
-    }
-  }
-}
-
 struct Scene
 {
   const char* Viseme;
@@ -99,19 +69,19 @@ int DecodeScene(const Scene& scene)
   };
   std::vector<Kind> kinds(3);
   kinds[0].Name = "Gray code (5 bits of 32) and 4 steps";
-  AddGray(kinds[0].Description, 5, 32.0);
-  AddSinusoids(kinds[0].Description, 32.0, { 0.0, 0.5 * Pi, Pi, 1.5 * Pi });
+  AppendGrayCode(kinds[0].Description, 0, 5, 32.0, true);
+  AppendFringeSet(kinds[0].Description, 0, 32.0, 4);
   kinds[1].Name = "Gray code (5 bits of 32) and 3 steps at 0/90/180 degrees";
-  AddGray(kinds[1].Description, 5, 32.0);
-  AddSinusoids(kinds[1].Description, 32.0, { 0.0, 0.5 * Pi, Pi });
+  AppendGrayCode(kinds[1].Description, 0, 5, 32.0, true);
+  AppendFringeSet(kinds[1].Description, 0, 32.0, std::vector<double>{ 0.0, 0.5 * Pi, Pi });
   for (int g = 0; g < 2; ++g)
   {
     kinds[g].Period = 32.0;
     kinds[g].Decoded = 0.99;
   }
   kinds[2].Name = "2x3 multi-period (3 steps of 1024 and of 64 columns)";
-  AddSinusoids(kinds[2].Description, 1024.0, { 0.0, 2 * Pi / 3, 4 * Pi / 3 });
-  AddSinusoids(kinds[2].Description, 64.0, { 0.0, 2 * Pi / 3, 4 * Pi / 3 });
+  AppendFringeSet(kinds[2].Description, 0, 1024.0, 3);
+  AppendFringeSet(kinds[2].Description, 0, 64.0, 3);
   kinds[2].Period = 64.0;
   kinds[2].Decoded = 0.97;
   for (auto& kind : kinds)

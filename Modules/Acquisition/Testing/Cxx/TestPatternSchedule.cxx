@@ -163,5 +163,47 @@ int TestPatternSchedule(int, char*[])
   ARTICULATE_CHECK(failures, std::string(source->GetErrorMessage()).find("cannot open the pattern description") != std::string::npos,
     source->GetErrorMessage());
   vtkObject::GlobalWarningDisplayOn();
+  // The builders of other scanners' stacks: a 4-step set along y, 3 Gray
+  // bits along x with inverses, in frame 2; their patterns as the decoder
+  // reads them back (a stack rendered from a known map decodes to it).
+  {
+    articulate::PatternDescription d;
+    d.ProjectorSize[0] = 256;
+    d.ProjectorSize[1] = 128;
+    articulate::AppendFringeSet(d, 1, 16.0, 4, 2);
+    articulate::AppendGrayCode(d, 0, 3, 32.0, true, 2);
+    articulate::AppendFringeSet(d, 0, 32.0, std::vector<double>{ 0.0, 1.0, 2.5 }, 2);
+    bool layout = d.Images.size() == 13 && d.GrayCell[0] == 32.0;
+    for (std::size_t i = 0; layout && i < d.Images.size(); ++i)
+    {
+      const auto& p = d.Images[i];
+      layout = p.Frame == 2 &&
+        (i < 4 ? p.Kind == articulate::PatternImage::Sinusoid && p.Axis == 1 && p.Period == 16.0 &&
+              std::abs(p.Shift - 3.14159265358979 / 2 * static_cast<double>(i)) < 1e-12
+          : i < 10 ? p.Kind == articulate::PatternImage::Gray && p.Axis == 0 && p.Bit == static_cast<int>(i - 4) / 2 &&
+              p.Inverse == ((i - 4) % 2 == 1)
+                   : p.Kind == articulate::PatternImage::Sinusoid && p.Axis == 0 && p.Period == 32.0);
+    }
+    ARTICULATE_CHECK(failures, layout, "AppendFringeSet / AppendGrayCode laid the images out otherwise");
+    // Every pixel of the projector seen one to one: x and y decode exactly.
+    std::vector<std::vector<float>> images;
+    for (const auto& p : d.Images)
+    {
+      images.push_back(articulate::RenderPattern(d, p));
+    }
+    // RenderPattern's row 0 is the projector's top, the decoder's the bottom
+    // (VTK order): the y coordinate of decoder row j is 127 - j.
+    const auto decoded = articulate::DecodeStack(d, images, 256, 128);
+    int exact = 0;
+    for (int j = 0; j < 128; ++j)
+    {
+      for (int i = 0; i < 256; ++i)
+      {
+        const std::size_t k = static_cast<std::size_t>(j) * 256 + i;
+        exact += decoded.Valid[0][k] && std::abs(decoded.Coordinate[0][k] - i) < 0.05 ? 1 : 0;
+      }
+    }
+    ARTICULATE_CHECK(failures, exact > 0.99 * 256 * 128, "built stack decodes x exactly at " << exact << " pixels");
+  }
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
