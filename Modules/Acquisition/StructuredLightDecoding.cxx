@@ -206,44 +206,25 @@ PatternDescription MakeThesisSchedule(int width, int height, int axis, double pe
   PatternDescription d;
   d.ProjectorSize[0] = width;
   d.ProjectorSize[1] = height;
-  d.GrayCell[axis] = period;
-  int n = 0;
-  auto name = [&n]() {
-    char file[32];
-    std::snprintf(file, sizeof(file), "image_%05d.png", n++);
-    return std::string(file);
-  };
-  for (int b = 0; b < 3; ++b)
-  {
-    PatternImage p;
-    p.File = name();
-    p.Kind = PatternImage::Gray;
-    p.Axis = axis;
-    p.Bit = b;
-    p.Frame = 0;
-    d.Images.push_back(p);
-  }
+  const std::vector<double> shifts{ 0.0, Pi / 2, 2 * Pi / 2, 3 * Pi / 2 };
+  AppendGrayCode(d, axis, 3, period, false, 0);
   for (int cycle = -1; cycle < cycles; ++cycle)
   {
-    for (int k = 0; k < 4; ++k)
-    {
-      PatternImage p;
-      p.File = name();
-      p.Kind = PatternImage::Sinusoid;
-      p.Axis = axis;
-      p.Period = period;
-      p.Shift = k * Pi / 2;
-      p.Frame = cycle + 1;
-      d.Images.push_back(p);
-    }
+    AppendFringeSet(d, axis, period, shifts, cycle + 1);
     if (cycle >= 0)
     {
       PatternImage p;
-      p.File = name();
       p.Kind = PatternImage::Texture;
       p.Frame = cycle + 1;
       d.Images.push_back(p);
     }
+  }
+  // The files in the order the scanner records them.
+  for (std::size_t n = 0; n < d.Images.size(); ++n)
+  {
+    char file[32];
+    std::snprintf(file, sizeof(file), "image_%05zu.png", n);
+    d.Images[n].File = file;
   }
   return d;
 }
@@ -918,30 +899,36 @@ void GrayBitImages(const AxisImages& a, const std::vector<std::vector<float>>& i
   }
 }
 
-// The cell index of a pixel from its Gray bits; `ok` false where a bit's
-// contrast is below the threshold; `lowest` and `highest` the bits' least and
-// greatest contrast.
-unsigned GrayCell(const std::vector<const float*>& on, const std::vector<const float*>& off, std::size_t k,
-  float minimumContrast, bool& ok, float& lowest, float& highest)
+// Gray bits read over blocks of pixels that stay in the cache (loops that
+// vectorize): for pixels start to start + m, each one's cell index (the Gray
+// code made binary) and its bits' least and greatest contrast.
+constexpr std::size_t GrayBlock = 1024;
+void ReadGrayBlock(const std::vector<const float*>& on, const std::vector<const float*>& off, std::size_t start,
+  std::size_t m, std::uint32_t* cell, float* lowest, float* highest)
 {
-  unsigned gray = 0;
-  lowest = std::numeric_limits<float>::max();
-  highest = 0.0f;
+  std::fill_n(cell, m, 0u);
+  std::fill_n(lowest, m, std::numeric_limits<float>::max());
+  std::fill_n(highest, m, 0.0f);
   for (std::size_t b = 0; b < on.size(); ++b)
   {
-    const float lit = on[b][k], dark = off[b][k];
-    gray = (gray << 1) | (lit > dark ? 1u : 0u);
-    const float contrast = std::abs(lit - dark);
-    lowest = std::min(lowest, contrast);
-    highest = std::max(highest, contrast);
+    const float* lit = on[b] + start;
+    const float* dark = off[b] + start;
+    for (std::size_t q = 0; q < m; ++q)
+    {
+      cell[q] = (cell[q] << 1) | (lit[q] > dark[q] ? 1u : 0u);
+      const float contrast = std::abs(lit[q] - dark[q]);
+      lowest[q] = std::min(lowest[q], contrast);
+      highest[q] = std::max(highest[q], contrast);
+    }
   }
-  ok = lowest >= minimumContrast;
-  unsigned index = gray;
-  for (unsigned shifted = gray >> 1; shifted; shifted >>= 1)
+  for (std::size_t shift = 1; shift < on.size(); shift *= 2)
   {
-    index ^= shifted;
+    // Gray to binary: the prefix XOR of the bits, in log2(bits) steps.
+    for (std::size_t q = 0; q < m; ++q)
+    {
+      cell[q] ^= cell[q] >> shift;
+    }
   }
-  return index;
 }
 
 // An axis coded by Gray bits alone (no fringes): each pixel the middle of its
@@ -970,15 +957,20 @@ void DecodeGrayOnly(const PatternDescription& d, const std::vector<std::vector<f
   out.Valid[axis].assign(n, 0);
   out.Phase[axis].assign(n, 0.0f);
   out.Modulation[axis].assign(n, 0.0f);
-  for (std::size_t k = 0; k < n; ++k)
+  const float minimumContrast = static_cast<float>(o.MinimumGrayContrast);
+  std::uint32_t index[GrayBlock];
+  float highest[GrayBlock];
+  for (std::size_t start = 0; start < n; start += GrayBlock)
   {
-    bool ok = false;
-    float lowest = 0.0f, highest = 0.0f;
-    const unsigned index = GrayCell(on, off, k, static_cast<float>(o.MinimumGrayContrast), ok, lowest, highest);
-    const double c = (index + 0.5) * cell;
-    out.Coordinate[axis][k] = static_cast<float>(c);
-    out.Valid[axis][k] = ok && c < extent ? 1 : 0;
-    out.Modulation[axis][k] = lowest;
+    const std::size_t m = std::min(GrayBlock, n - start);
+    float* lowest = out.Modulation[axis].data() + start;
+    ReadGrayBlock(on, off, start, m, index, lowest, highest);
+    for (std::size_t q = 0; q < m; ++q)
+    {
+      const double c = (index[q] + 0.5) * cell;
+      out.Coordinate[axis][start + q] = static_cast<float>(c);
+      out.Valid[axis][start + q] = lowest[q] >= minimumContrast && c < extent ? 1 : 0;
+    }
   }
 }
 
@@ -1337,40 +1329,16 @@ void GrayCoarse(const PatternDescription& d, const std::vector<std::vector<float
   const float minimumContrast = static_cast<float>(o.MinimumGrayContrast);
   const float cellSize = static_cast<float>(d.GrayCell[axis]), p = static_cast<float>(coarse->first);
   const float band = CellEdgeBand * cellSize;
-  // Each pixel's Gray code and its bits' least and greatest contrast, bit by
-  // bit over blocks of pixels that stay in the cache (loops that vectorize).
+  // Each pixel's cell and its bits' least and greatest contrast.
   std::vector<float> lowestContrast(n);
   const float inverseP = 1.0f / p;
-  constexpr std::size_t Block = 1024;
-  std::uint32_t gray[Block];
-  float highest[Block];
-  for (std::size_t start = 0; start < n; start += Block)
+  std::uint32_t gray[GrayBlock];
+  float highest[GrayBlock];
+  for (std::size_t start = 0; start < n; start += GrayBlock)
   {
-    const std::size_t m = std::min(Block, n - start);
+    const std::size_t m = std::min(GrayBlock, n - start);
     float* lowest = lowestContrast.data() + start;
-    std::fill_n(gray, m, 0u);
-    std::fill_n(lowest, m, std::numeric_limits<float>::max());
-    std::fill_n(highest, m, 0.0f);
-    for (std::size_t b = 0; b < on.size(); ++b)
-    {
-      const float* lit = on[b] + start;
-      const float* dark = off[b] + start;
-      for (std::size_t q = 0; q < m; ++q)
-      {
-        gray[q] = (gray[q] << 1) | (lit[q] > dark[q] ? 1u : 0u);
-        const float contrast = std::abs(lit[q] - dark[q]);
-        lowest[q] = std::min(lowest[q], contrast);
-        highest[q] = std::max(highest[q], contrast);
-      }
-    }
-    for (std::size_t shift = 1; shift < on.size(); shift *= 2)
-    {
-      // Gray to binary: the prefix XOR of the bits, in log2(bits) steps.
-      for (std::size_t q = 0; q < m; ++q)
-      {
-        gray[q] ^= gray[q] >> shift;
-      }
-    }
+    ReadGrayBlock(on, off, start, m, gray, lowest, highest);
     for (std::size_t q = 0; q < m; ++q)
     {
       const std::size_t k = start + q;
@@ -1400,7 +1368,9 @@ void GrayCoarse(const PatternDescription& d, const std::vector<std::vector<float
   const float phaseNoise = noise * std::sqrt(2.0f / setSteps) * p / static_cast<float>(TwoPi);
   const float halfPeriod = 0.5f * p;
   const float bitNoise = OrderNoiseMargin * std::sqrt(2.0f) * noise;
-  std::vector<float> reach(n, band);
+  // Each pixel's own reach where the noise is known, else the fixed band.
+  std::vector<float> reach(noise > 0 ? n : 0);
+  const auto reachOf = [&](std::size_t k) { return reach.empty() ? band : reach[k]; };
   for (int j = 0; j < height; ++j)
   {
     for (int i = 0; i < width; ++i)
@@ -1434,7 +1404,7 @@ void GrayCoarse(const PatternDescription& d, const std::vector<std::vector<float
         }
       }
       const float toEdge = std::min(coarseWithin[k], p - coarseWithin[k]);
-      doubt[k] |= toEdge < reach[k] ? CellEdgeDoubt : 0;
+      doubt[k] |= toEdge < reachOf(k) ? CellEdgeDoubt : 0;
     }
   }
   // The set's sum: its brightness, and its amplitude's reference.
@@ -1453,7 +1423,7 @@ void GrayCoarse(const PatternDescription& d, const std::vector<std::vector<float
   // reach past its edges.
   const auto inCell = [&](std::size_t k, std::size_t, float value) {
     const float start = c[k] - coarseWithin[k];
-    return value >= start - reach[k] && value <= start + cellSize + reach[k];
+    return value >= start - reachOf(k) && value <= start + cellSize + reachOf(k);
   };
   ConfirmFringeOrders(width, height, p, coarseWithin, modulation, doubt, inCell, valid, c, &brightness);
 }

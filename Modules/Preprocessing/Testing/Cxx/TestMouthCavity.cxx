@@ -12,6 +12,7 @@
 #include "CoarticulationModel.h"
 #include "ParametricHead.h"
 #include "vtkDataArray.h"
+#include "vtkFloatArray.h"
 #include "vtkHoleFillFilter.h"
 #include "vtkImageData.h"
 #include "vtkMouthCavityFilter.h"
@@ -146,6 +147,63 @@ int TestMouthCavity(int, char*[])
       stripeRms[0], stripeRms[1]);
     ARTICULATE_CHECK(failures, stripeRms[0] < 1.0 && stripeRms[1] < stripeRms[0],
       phoneme << ": stripes " << stripeRms[0] << " / " << stripeRms[1]);
+  }
+
+  // The decoder's reliability through the filter (MinimumRelativeModulation,
+  // off by default): a frame's Modulation array with a dim patch in the
+  // region of interest; the patch is removed with the reliability asked for,
+  // not without it, nor where the frame has no Modulation array.
+  {
+    vtkNew<vtkParametricHeadSource> head;
+    vtkNew<vtkVirtualScanFrameSource> scanner;
+    scanner->SetInputConnection(head->GetOutputPort());
+    scanner->SetImageSize(160, 120);
+    scanner->Update();
+    vtkNew<vtkImageData> frame;
+    frame->DeepCopy(scanner->GetOutput());
+    vtkDataArray* v = frame->GetPointData()->GetArray(articulate::names::Valid);
+    vtkNew<vtkFloatArray> modulation;
+    modulation->SetName(articulate::names::Modulation);
+    modulation->SetNumberOfTuples(v->GetNumberOfTuples());
+    modulation->Fill(50.0); // of the 24 patch pixels, those the scanner decoded count
+    const int roi[4] = { 60, 100, 40, 70 };
+    int patch = 0;
+    for (int j = 52; j < 56; ++j)
+    {
+      for (int i = 77; i < 83; ++i)
+      {
+        const vtkIdType k = static_cast<vtkIdType>(j) * 160 + i;
+        modulation->SetValue(k, 5.0f);
+        patch += v->GetTuple1(k) != 0;
+      }
+    }
+    auto removedIn = [&](vtkImageData* input, double relative) {
+      vtkNew<vtkMouthCavityFilter> mouth;
+      mouth->SetInputData(input);
+      mouth->SetRegionOfInterest(roi);
+      mouth->SetMinimumRelativeModulation(relative);
+      mouth->Update();
+      vtkDataArray* removed = mouth->GetOutput()->GetPointData()->GetArray("Removed");
+      int total = 0, inPatch = 0;
+      for (vtkIdType k = 0; removed && k < removed->GetNumberOfTuples(); ++k)
+      {
+        const int i = static_cast<int>(k % 160), j = static_cast<int>(k / 160);
+        total += removed->GetTuple1(k) != 0;
+        inPatch += removed->GetTuple1(k) != 0 && i >= 77 && i < 83 && j >= 52 && j < 56;
+      }
+      return std::make_pair(total, inPatch);
+    };
+    const auto without = removedIn(frame, 0.0);
+    const auto missing = removedIn(frame, 0.4); // no Modulation array yet
+    frame->GetPointData()->AddArray(modulation);
+    const auto off = removedIn(frame, 0.0);
+    const auto on = removedIn(frame, 0.4);
+    std::printf("reliability through the filter: %d removed (%d of the %d dim pixels) against %d without\n", on.first,
+      on.second, patch, off.first);
+    ARTICULATE_CHECK(failures, patch >= 12 && on.second == patch && on.first >= off.first + patch - off.second &&
+        off.second < patch && off == without && missing == without,
+      "reliability: " << on.first << "/" << on.second << " with it, " << off.first << "/" << off.second
+                      << " without, " << missing.first << " with no Modulation array, " << patch << " dim");
   }
 
   // Bad frames: no valid pixel; not a scan frame.

@@ -167,6 +167,12 @@ int TestRegistrationQuality(int, char*[])
   const std::string both = RegistrationProblemOf(0.61, vertexValid, registered, eyes);
   ARTICULATE_CHECK(failures, IsClosedEyesProblem(both) && both.find("; only 61 % of the reference's vertices") != std::string::npos,
     both);
+  // From a coverage measured already (vtkRegistrationQuality's): the same
+  // words; a coverage of -1 (no eye seen) says nothing of the eyes.
+  ARTICULATE_CHECK(failures, RegistrationProblemOf(0.9, 2.0 / 3.0) == RegistrationProblemOf(0.9, vertexValid, registered, eyes) &&
+      RegistrationProblemOf(0.61, 2.0 / 3.0) == both && RegistrationProblemOf(0.9, 0.2).empty() &&
+      RegistrationProblemOf(0.61, -1.0) == few && RegistrationProblemOf(0.9, 0.5).find("the eyes look closed (50 %") == 0,
+    RegistrationProblemOf(0.9, 0.5) << " / " << RegistrationProblemOf(0.61, -1.0));
   // What the eyelid motion learns from (vtkEyelidMotion): closed eyes, not the other problems.
   ARTICULATE_CHECK(failures, IsClosedEyesProblem(RegistrationProblemOf(0.9, vertexValid, registered, eyes)) &&
       !IsClosedEyesProblem(few) && !IsClosedEyesProblem(unaligned) && !IsClosedEyesProblem(""),
