@@ -39,8 +39,10 @@ struct FlowOptions
 {
   std::string A, B, Out, Channels;
   int Levels = 0, Window = 0, Iterations = 0, Sweeps = 0;
-  double Contrast = 0.0;
+  double Contrast = 0.0, Smoothness = -1.0;
   bool Laplacian = false;
+  std::string Form = "default";
+  bool IterationsGiven = false, ContrastGiven = false;
 };
 
 FlowOptions FlowDefaults()
@@ -83,11 +85,29 @@ void RunFlow(const FlowOptions& o)
   {
     flow->AddChannel(name.c_str());
   }
+  if (o.Form == "thesis")
+  {
+    flow->SetToThesisForm();
+  }
+  else if (o.Form == "photograph")
+  {
+    flow->SetToPhotographForm();
+  }
   flow->SetPyramidLevels(o.Levels);
   flow->SetWindowSize(o.Window);
-  flow->SetIterations(o.Iterations);
+  if (o.IterationsGiven || o.Form == "default")
+  {
+    flow->SetIterations(o.Iterations);
+  }
   flow->SetRelaxationSweeps(o.Sweeps);
-  flow->SetMinimumContrast(o.Contrast);
+  if (o.ContrastGiven || o.Form == "default")
+  {
+    flow->SetMinimumContrast(o.Contrast);
+  }
+  if (o.Smoothness >= 0)
+  {
+    flow->SetSmoothness(o.Smoothness);
+  }
   flow->SetPyramidType(o.Laplacian ? vtkOpticalFlow::LAPLACIAN : vtkOpticalFlow::GAUSSIAN);
   vtkNew<vtkFlowFieldWriter> writer;
   ObserveErrors(writer);
@@ -250,12 +270,22 @@ void AddRegistrationCommands(CLI::App& app, std::vector<Command>& commands)
   f->add_option("--levels", o->Levels, "Pyramid levels (0: automatic, the coarsest at least 32 pixels)")->capture_default_str()->check(CLI::Range(0, 8));
   f->add_flag("--laplacian", o->Laplacian, "Laplacian pyramid (sharp features lead; default Gaussian)");
   f->add_option("--window", o->Window, "Least-squares window, odd")->capture_default_str()->check(CLI::Range(3, 101));
-  f->add_option("--iterations", o->Iterations, "Warping iterations per level")->capture_default_str()->check(CLI::Range(1, 100));
+  f->add_option("--form", o->Form,
+     "default: the combined local-global flow; thesis: each window alone, the unreliable relaxed (thesis 4.1); "
+     "photograph: for photographs (gradient constancy, weaker smoothness)")
+    ->capture_default_str()->check(CLI::IsMember({ "default", "thesis", "photograph" }));
+  f->add_option("--smoothness", o->Smoothness, "The flow's smoothness against the data (default: the form's; 0: local)")
+    ->check(FiniteNumber(0.0));
+  auto* iterations = f->add_option("--iterations", o->Iterations, "Warping iterations per level")->capture_default_str()->check(CLI::Range(1, 100));
   f->add_option("--relaxation", o->Sweeps, "Relaxation sweeps after each level")->capture_default_str()
     ->check(CLI::Range(0, 100000));
-  f->add_option("--contrast", o->Contrast, "Smallest contrast of a reliable vector")->capture_default_str()
+  auto* contrast = f->add_option("--contrast", o->Contrast, "Smallest contrast of a reliable vector")->capture_default_str()
     ->check(FiniteNumber(0.0));
-  commands.push_back({ f, [o] { RunFlow(*o); } });
+  commands.push_back({ f, [o, iterations, contrast] {
+                        o->IterationsGiven = iterations->count() > 0;
+                        o->ContrastGiven = contrast->count() > 0;
+                        RunFlow(*o);
+                      } });
 
   auto r = std::make_shared<RegisterOptions>();
   auto* g = app.add_subcommand("register",

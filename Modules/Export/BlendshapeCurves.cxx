@@ -26,6 +26,7 @@ constexpr double CornerLineHalfHeight = 3.0;   // the corners: this close to whe
 constexpr double CornerMinimumOffset = 5.0;    // and at least this far sideways from the middle
 constexpr double CornerLineWidening = 3.0;     // a side without a vertex there: its corner within 3 times the band
 constexpr double CornerMirrorTolerance = 0.5;  // and within half the other corner's distance of its mirror image
+constexpr int LipAttempts = 16;                // pairs tried for the lips before giving up
 constexpr double MidlineHalfWidth = 4.0;       // the chin: this close to the lower lip's column
 constexpr double ChinMinimumDepth = 15.0;      // and this far below it
 constexpr double ChinMaximumDepth = 45.0;
@@ -92,77 +93,15 @@ double Scale(std::vector<double> values)
 }
 } // namespace
 
-Landmarks FindLandmarks(const std::vector<Eigen::VectorXd>& frames, Axes axes)
+// The lips' middles and the mouth's corners for the pairs' openings as they
+// stand: of the pairs that open nearly the most, the closest (the lips'
+// inner edges); the corners -1 where none is found.
+Landmarks FindMouth(const std::vector<Eigen::VectorXd>& frames, const Frame& f, const Eigen::VectorXd& opening,
+  const std::vector<Eigen::Index>& above, const Eigen::VectorXd& lateral, const Eigen::VectorXd& height)
 {
-  if (frames.size() < 3)
-  {
-    throw std::runtime_error("the mouth's landmarks are found from its motion: at least 3 frames, " +
-      std::to_string(frames.size()) + " given");
-  }
-  const Frame f = AxesOf(axes);
-  const Eigen::Index n = frames.front().size() / 3;
-  const Eigen::Index count = static_cast<Eigen::Index>(frames.size());
-  Eigen::VectorXd mean = Eigen::VectorXd::Zero(3 * n);
-  Eigen::MatrixXd up(count, n); // each vertex's height, frame by frame
-  for (Eigen::Index i = 0; i < count; ++i)
-  {
-    mean += frames[i] / static_cast<double>(count);
-    for (Eigen::Index v = 0; v < n; ++v)
-    {
-      up(i, v) = f.Up.dot(Point(frames[i], v));
-    }
-  }
-  up.rowwise() -= up.colwise().mean();
-  Eigen::VectorXd lateral(n), height(n), depth(n);
-  for (Eigen::Index v = 0; v < n; ++v)
-  {
-    lateral(v) = f.Lateral.dot(Point(mean, v));
-    height(v) = f.Up.dot(Point(mean, v));
-    depth(v) = f.Forward.dot(Point(mean, v));
-  }
-  // The lips are where two vertices close together open apart the most:
-  // for each vertex, the vertex just above it (same column, within a lip's
-  // height) whose height differs from its own the most over the frames.
-  std::vector<Eigen::Index> order(static_cast<std::size_t>(n));
-  for (Eigen::Index v = 0; v < n; ++v)
-  {
-    order[static_cast<std::size_t>(v)] = v;
-  }
-  std::sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) { return lateral(a) < lateral(b); });
-  Eigen::VectorXd opening = Eigen::VectorXd::Zero(n);
-  std::vector<Eigen::Index> above(static_cast<std::size_t>(n), -1);
-  for (std::size_t i = 0; i < order.size(); ++i)
-  {
-    const Eigen::Index b = order[i];
-    auto consider = [&](Eigen::Index a) {
-      const double rise = height(a) - height(b);
-      if (rise <= 0.0 || rise > LipPairMaximumDistance || std::abs(depth(a) - depth(b)) > LipPairMaximumDistance)
-      {
-        return;
-      }
-      const double s = (up.col(a) - up.col(b)).norm();
-      if (s > opening(b))
-      {
-        opening(b) = s;
-        above[static_cast<std::size_t>(b)] = a;
-      }
-    };
-    for (std::size_t j = i; j-- > 0 && lateral(b) - lateral(order[j]) < ColumnHalfWidth;)
-    {
-      consider(order[j]);
-    }
-    for (std::size_t j = i + 1; j < order.size() && lateral(order[j]) - lateral(b) < ColumnHalfWidth; ++j)
-    {
-      consider(order[j]);
-    }
-  }
-  Landmarks l;
+  const Eigen::Index n = opening.size();
   const double widest = opening.maxCoeff();
-  if (!(widest > 1e-6 * std::sqrt(static_cast<double>(count))))
-  {
-    throw std::runtime_error("nothing opens: no mouth to measure (give the landmarks)");
-  }
-  // Of the pairs that open nearly the most, the closest: the lips' inner edges.
+  Landmarks l;
   double closest = 1e300;
   for (Eigen::Index v = 0; v < n; ++v)
   {
@@ -234,6 +173,121 @@ Landmarks FindLandmarks(const std::vector<Eigen::VectorXd>& frames, Axes axes)
       }
     }
   }
+  return l;
+}
+
+Landmarks FindLandmarks(const std::vector<Eigen::VectorXd>& frames, Axes axes)
+{
+  if (frames.size() < 3)
+  {
+    throw std::runtime_error("the mouth's landmarks are found from its motion: at least 3 frames, " +
+      std::to_string(frames.size()) + " given");
+  }
+  const Frame f = AxesOf(axes);
+  const Eigen::Index n = frames.front().size() / 3;
+  const Eigen::Index count = static_cast<Eigen::Index>(frames.size());
+  Eigen::VectorXd mean = Eigen::VectorXd::Zero(3 * n);
+  Eigen::MatrixXd up(count, n); // each vertex's height, frame by frame
+  for (Eigen::Index i = 0; i < count; ++i)
+  {
+    mean += frames[i] / static_cast<double>(count);
+    for (Eigen::Index v = 0; v < n; ++v)
+    {
+      up(i, v) = f.Up.dot(Point(frames[i], v));
+    }
+  }
+  up.rowwise() -= up.colwise().mean();
+  Eigen::VectorXd lateral(n), height(n), depth(n);
+  for (Eigen::Index v = 0; v < n; ++v)
+  {
+    lateral(v) = f.Lateral.dot(Point(mean, v));
+    height(v) = f.Up.dot(Point(mean, v));
+    depth(v) = f.Forward.dot(Point(mean, v));
+  }
+  // The lips are where two vertices close together open apart the most:
+  // for each vertex, the vertex just above it (same column, within a lip's
+  // height) whose height differs from its own the most over the frames.
+  std::vector<Eigen::Index> order(static_cast<std::size_t>(n));
+  for (Eigen::Index v = 0; v < n; ++v)
+  {
+    order[static_cast<std::size_t>(v)] = v;
+  }
+  std::sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) { return lateral(a) < lateral(b); });
+  Eigen::VectorXd opening = Eigen::VectorXd::Zero(n);
+  std::vector<Eigen::Index> above(static_cast<std::size_t>(n), -1);
+  for (std::size_t i = 0; i < order.size(); ++i)
+  {
+    const Eigen::Index b = order[i];
+    auto consider = [&](Eigen::Index a) {
+      const double rise = height(a) - height(b);
+      if (rise <= 0.0 || rise > LipPairMaximumDistance || std::abs(depth(a) - depth(b)) > LipPairMaximumDistance)
+      {
+        return;
+      }
+      const double s = (up.col(a) - up.col(b)).norm();
+      if (s > opening(b))
+      {
+        opening(b) = s;
+        above[static_cast<std::size_t>(b)] = a;
+      }
+    };
+    for (std::size_t j = i; j-- > 0 && lateral(b) - lateral(order[j]) < ColumnHalfWidth;)
+    {
+      consider(order[j]);
+    }
+    for (std::size_t j = i + 1; j < order.size() && lateral(order[j]) - lateral(b) < ColumnHalfWidth; ++j)
+    {
+      consider(order[j]);
+    }
+  }
+  if (!(opening.maxCoeff() > 1e-6 * std::sqrt(static_cast<double>(count))))
+  {
+    throw std::runtime_error("nothing opens: no mouth to measure (give the landmarks)");
+  }
+  // A pair at the face's edge, whose registration is extrapolated, may open
+  // as much as the lips. The lips have corners on both sides on their line
+  // and, first, a chin below them; a pair without is left out with the
+  // vertices around it, and the next widest is tried. A grid cut off below
+  // the lips has no chin: then the corners alone decide.
+  auto hasChin = [&](Eigen::Index lower) {
+    for (Eigen::Index v = 0; v < n; ++v)
+    {
+      const double below = height(lower) - height(v);
+      if (std::abs(lateral(v) - lateral(lower)) < MidlineHalfWidth && below >= ChinMinimumDepth)
+      {
+        return true;
+      }
+    }
+    return false;
+  };
+  Landmarks l;
+  bool found = false;
+  for (const bool chinRequired : { true, false })
+  {
+    Eigen::VectorXd remaining = opening;
+    for (int attempt = 0; attempt < LipAttempts && remaining.maxCoeff() > 0 && !found; ++attempt)
+    {
+      l = FindMouth(frames, f, remaining, above, lateral, height);
+      found = l.LeftCorner >= 0 && l.RightCorner >= 0 && (!chinRequired || hasChin(l.LowerLip));
+      for (Eigen::Index v = 0; v < n && !found; ++v)
+      {
+        if (std::abs(lateral(v) - lateral(l.LowerLip)) < CornerMinimumOffset &&
+          std::abs(height(v) - height(l.LowerLip)) < LipPairMaximumDistance)
+        {
+          remaining(v) = 0.0;
+        }
+      }
+    }
+    if (found)
+    {
+      break;
+    }
+  }
+  if (!found)
+  {
+    throw std::runtime_error("the mouth's corners cannot be told from the motion (a partial face? give the landmarks)");
+  }
+  const Eigen::Index lower = l.LowerLip;
   double chinBest = 0.0;
   for (Eigen::Index v = 0; v < n; ++v)
   {
@@ -253,10 +307,6 @@ Landmarks FindLandmarks(const std::vector<Eigen::VectorXd>& frames, Axes axes)
     // A face cut off below the lips (a registered grid often is): the jaw
     // is measured at the lower lip, which it carries.
     l.Chin = l.LowerLip;
-  }
-  if (l.LeftCorner < 0 || l.RightCorner < 0)
-  {
-    throw std::runtime_error("the mouth's corners cannot be told from the motion (a partial face? give the landmarks)");
   }
   return l;
 }

@@ -1,5 +1,7 @@
 #include "ExpressionVector.h"
 
+#include <Eigen/Eigenvalues>
+
 #include "vtkDataArray.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
@@ -7,9 +9,15 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 namespace articulate
 {
+namespace
+{
+constexpr double HeldShare = 0.9; // of the farthest projection: the frames that hold the expression
+}
+
 ExpressionVector FindExpressionVector(ShapeVectorSource& source)
 {
   const Eigen::Index m = source.GetNumberOfVectors();
@@ -19,8 +27,8 @@ ExpressionVector FindExpressionVector(ShapeVectorSource& source)
   }
   Eigen::VectorXd neutral(source.GetDimension()), shape(source.GetDimension());
   source.Read(0, neutral);
-  ExpressionVector e;
-  double farthest = -1.0;
+  // Every frame's displacement from the neutral one, a column each.
+  Eigen::MatrixXd displacement(source.GetDimension(), m - 1);
   for (Eigen::Index j = 1; j < m; ++j)
   {
     source.Read(j, shape);
@@ -28,15 +36,39 @@ ExpressionVector FindExpressionVector(ShapeVectorSource& source)
     {
       throw std::runtime_error("the expression sequence's frame " + std::to_string(j) + " has NaN or infinite coordinates");
     }
-    const double distance = (shape - neutral).squaredNorm();
-    if (distance > farthest)
+    displacement.col(j - 1) = shape - neutral;
+  }
+  // The peak is where the sequence goes farthest along its main direction of
+  // change (the first singular vector of the displacements, from the m x m
+  // Gram matrix), not the single farthest frame: a frame the registration
+  // got wrong somewhere (a glitch at the nose or the face's edge) can be
+  // farther from the neutral face than the held expression, but not along
+  // the direction every held frame shares.
+  const Eigen::MatrixXd gram = displacement.transpose() * displacement;
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(gram);
+  Eigen::VectorXd along = eigen.eigenvectors().col(gram.cols() - 1); // largest eigenvalue last
+  if (along.sum() < 0)
+  {
+    along = -along;
+  }
+  // The held expression: the frames at least HeldShare of the way to the
+  // farthest, averaged (less of each frame's registration noise); the peak
+  // frame is their middle one.
+  const double farthest = along.maxCoeff();
+  std::vector<Eigen::Index> held;
+  ExpressionVector e;
+  e.Displacement = Eigen::VectorXd::Zero(displacement.rows());
+  for (Eigen::Index j = 0; j < along.size(); ++j)
+  {
+    if (along(j) >= HeldShare * farthest)
     {
-      farthest = distance;
-      e.PeakVector = j;
-      e.Displacement = shape - neutral;
+      held.push_back(j);
+      e.Displacement += displacement.col(j);
     }
   }
-  e.RMS = std::sqrt(farthest / std::max<Eigen::Index>(1, neutral.size() / 3));
+  e.Displacement /= static_cast<double>(held.size());
+  e.PeakVector = held[held.size() / 2] + 1;
+  e.RMS = std::sqrt(e.Displacement.squaredNorm() / std::max<Eigen::Index>(1, neutral.size() / 3));
   return e;
 }
 

@@ -4,10 +4,13 @@
  *
  * An expression sequence is recorded from a neutral face to the held
  * expression and registered to the speech's reference grid like any other.
- * Its first frame is the neutral face; the peak is the frame farthest from it
- * (RMS over all vertices); the expression vector is the peak minus the
- * neutral frame, a displacement per vertex that is added on top of any face
- * of the model with a weight (the thesis's second way: the expression as a
+ * Its first frame is the neutral face. The held expression is the frames at
+ * least 90 % of the way to the farthest along the sequence's main direction
+ * of change (the displacements' first singular vector: one misregistered
+ * frame does not make the peak); the expression vector is their mean
+ * displacement from the neutral frame (the peak frame their middle one), a
+ * displacement per vertex that is added on top of any face of the model with
+ * a weight (the thesis's second way: the expression as a
  * relative deformation, so that articulation is kept). Not wrapped: a plain
  * C++ helper of Model.
  */
@@ -29,8 +32,8 @@ namespace articulate
 {
 struct ARTICULATEMODEL_EXPORT ExpressionVector
 {
-  Eigen::VectorXd Displacement; ///< 3n: peak - neutral
-  Eigen::Index PeakVector = 0;  ///< which of the source's vectors is the peak
+  Eigen::VectorXd Displacement; ///< 3n: the held frames' mean - neutral
+  Eigen::Index PeakVector = 0;  ///< which of the source's vectors is the peak (the held frames' middle one)
   double RMS = 0.0;             ///< mm, over all vertices
 };
 

@@ -270,7 +270,9 @@ FlowField AlignToReference(const FlowMap& reference, const FlowMap& local, const
   {
     EqualizeLuminosity(warped, reference, o.TextureChannel);
   }
-  const FlowField remaining = EstimateFlow(reference, warped, o.Flow);
+  FlowOptions between = o.Flow;
+  between.Smoothness = o.AlignmentSmoothness;
+  const FlowField remaining = EstimateFlow(reference, warped, between);
   return ComposeFlows(remaining, preAlignment);
 }
 
@@ -318,6 +320,42 @@ FlowField MultistageStep(const FlowMap& fk, const FlowMap& previous, const FlowF
   return flow;
 }
 
+InductionState StartInduction(const FlowMap& fk)
+{
+  InductionState state;
+  state.Ground = state.Last = fk;
+  state.GroundFlow = state.LastFlow = ZeroFlow(fk.Width, fk.Height);
+  return state;
+}
+
+FlowField InductionStep(const FlowMap& fk, const std::vector<EyeVertex>& eyes, InductionState& state, FlowMap fi,
+  const MultistageOptions& o)
+{
+  auto looksClosed = [&](const FlowField& flow) {
+    return !eyes.empty() && EyesLookClosed(fk, eyes, fi, flow, o.TextureChannel, o.Eyes);
+  };
+  FlowField flow = MultistageStep(fk, state.Ground, state.GroundFlow, fi, o);
+  bool closed = looksClosed(flow);
+  if (closed && state.Holding)
+  {
+    FlowField fromLast = MultistageStep(fk, state.Last, state.LastFlow, fi, o);
+    if (!looksClosed(fromLast))
+    {
+      flow = std::move(fromLast);
+      closed = false;
+    }
+  }
+  state.Holding = closed;
+  if (!closed)
+  {
+    state.Ground = fi;
+    state.GroundFlow = flow;
+  }
+  state.Last = std::move(fi);
+  state.LastFlow = flow;
+  return flow;
+}
+
 bool HasValidCell(const FlowMap& map)
 {
   return map.Valid.empty() || std::any_of(map.Valid.begin(), map.Valid.end(), [](std::uint8_t v) { return v != 0; });
@@ -337,24 +375,17 @@ void RegisterSequence(int first, int last, int k, const std::function<FlowMap(in
   done(k, ZeroFlow(fk.Width, fk.Height)); // Eq. 8.8
   for (const int step : { +1, -1 })
   {
-    FlowMap previous = fk;
-    FlowField previousFlow = ZeroFlow(fk.Width, fk.Height);
+    InductionState state = StartInduction(fk);
     for (int i = k + step; i >= first && i <= last; i += step)
     {
       FlowMap fi = frame(i);
       CheckSize(fi, fk, i);
       if (!HasValidCell(fi))
       {
-        done(i, previousFlow); // nothing to follow: the next frame steps from the last one seen
+        done(i, state.GroundFlow); // nothing to follow: the next frame steps from the last one seen
         continue;
       }
-      FlowField flow = MultistageStep(fk, previous, previousFlow, fi, o);
-      done(i, flow);
-      if (eyes.empty() || !EyesLookClosed(fk, eyes, fi, flow, o.TextureChannel, o.Eyes))
-      {
-        previous = std::move(fi);
-        previousFlow = std::move(flow);
-      }
+      done(i, InductionStep(fk, eyes, state, std::move(fi), o));
     }
   }
 }

@@ -50,7 +50,13 @@ struct ARTICULATEREGISTRATION_EXPORT MultistageOptions
     Literal = 3
   };
   int Mode = Multistage;
-  FlowOptions Flow;
+  FlowOptions Flow = MapFlowOptions(); ///< (r, g) maps: the radius weighted MapRadiusWeight
+  /// The smoothness of G_k's flow (FlowOptions::Smoothness): between two
+  /// sessions the face moved as a whole, so the flow is far smoother than a
+  /// frame's (the flow benchmark's other sitting position: 1.49 cells with
+  /// 10, 2.54 with the frames' 0.3; the demo-sized corpus's third sentence
+  /// 3.98 mm against 10.19 mm).
+  double AlignmentSmoothness = 10.0;
   bool EqualizeLuminosity = true;
   int TextureChannel = 1;       ///< the channel equalized and used for phase correlation (-1: none)
   double Blur = 0.7;            ///< Literal: sigma (cells) of the blur of f_i^(1); 0: none
@@ -82,6 +88,31 @@ ARTICULATEREGISTRATION_EXPORT bool HasValidCell(const FlowMap& map);
 /// AbsoluteOnly mode only f_k and f_i count).
 ARTICULATEREGISTRATION_EXPORT FlowField MultistageStep(const FlowMap& fk, const FlowMap& previous,
   const FlowField& previousFlow, const FlowMap& fi, const MultistageOptions& options = {});
+
+/// Where the induction stands in one direction: the ground the next frame
+/// steps from (the last frame whose eyes looked open) and the frame just
+/// before, which differ while a hold is on (HoldAcrossClosedEyes).
+struct ARTICULATEREGISTRATION_EXPORT InductionState
+{
+  FlowMap Ground, Last;
+  FlowField GroundFlow, LastFlow;
+  bool Holding = false;
+};
+/// The state at f_k (F_k = 0, Eq. 8.8).
+ARTICULATEREGISTRATION_EXPORT InductionState StartInduction(const FlowMap& fk);
+/**
+ * One step of the induction with the hold across closed eyes: frame i's
+ * flow from the ground. Where its eyes look closed while a hold is on, the
+ * step from the frame just before is tried too, and taken if its eyes look
+ * open: the lid is up again and that frame's mapping was kept (with the
+ * combined flow the correction against f_k repairs the eyes after a blink,
+ * and stepping on from the held frame broke them for 6 frames in
+ * TestMultistageFlowFilter); where the mapping broke at the blink (the
+ * demo's decoded corpus) the held step stands. A frame with open eyes
+ * becomes the ground. `eyes` empty: no hold.
+ */
+ARTICULATEREGISTRATION_EXPORT FlowField InductionStep(const FlowMap& fk, const std::vector<EyeVertex>& eyes,
+  InductionState& state, FlowMap fi, const MultistageOptions& options = {});
 
 /// The translation d (cells) with A(p) ~ B(p + d), by phase correlation of
 /// one channel (invalid cells at the channel's mean, a Hann window),

@@ -546,7 +546,7 @@ enum Moment
 using MomentImages = std::vector<std::vector<double>>;
 
 void CellMoments(const FlowMap& A, const FlowMap& warped, const Gradients& g, const std::vector<double>& weight,
-  const FlowField& f, MomentImages& moment)
+  const FlowField& f, double dataScale, MomentImages& moment)
 {
   const std::size_t n = A.Valid.size(), channels = A.Channels.size();
   vtkSMPTools::For(0, static_cast<vtkIdType>(n), [&](vtkIdType first, vtkIdType last) {
@@ -562,6 +562,19 @@ void CellMoments(const FlowMap& A, const FlowMap& warped, const Gradients& g, co
         continue;
       }
       moment[Count][c] = 1.0;
+      // The Charbonnier penalty's weight (lagged: the residual at the
+      // current flow), which lets occluded and mismatched cells count less.
+      double robust = 1.0;
+      if (dataScale > 0)
+      {
+        double e2 = 0.0;
+        for (std::size_t ch = 0; ch < channels; ++ch)
+        {
+          const double e = weight[ch] * (warped.Channels[ch][c] - A.Channels[ch][c]);
+          e2 += e * e;
+        }
+        robust = 1.0 / std::sqrt(1.0 + e2 / (dataScale * dataScale));
+      }
       for (std::size_t ch = 0; ch < channels; ++ch)
       {
         // The gradient: the mean of A's and warped B's (symmetric, less
@@ -569,11 +582,11 @@ void CellMoments(const FlowMap& A, const FlowMap& warped, const Gradients& g, co
         const double ix = 0.5 * (g.X[ch][c] + weight[ch] * warped.Channels[channels + 2 * ch][c]);
         const double iy = 0.5 * (g.Y[ch][c] + weight[ch] * warped.Channels[channels + 2 * ch + 1][c]);
         const double r = weight[ch] * (warped.Channels[ch][c] - A.Channels[ch][c]) - ix * f.U[c] - iy * f.V[c];
-        moment[Jxx][c] += ix * ix;
-        moment[Jxy][c] += ix * iy;
-        moment[Jyy][c] += iy * iy;
-        moment[Bx][c] += ix * r;
-        moment[By][c] += iy * r;
+        moment[Jxx][c] += robust * ix * ix;
+        moment[Jxy][c] += robust * ix * iy;
+        moment[Jyy][c] += robust * iy * iy;
+        moment[Bx][c] += robust * ix * r;
+        moment[By][c] += robust * iy * r;
       }
     }
   });
@@ -621,6 +634,21 @@ void WindowSums(const MomentImages& moment, int w, int h, int half, MomentImages
   }
 }
 
+// A window with enough valid cells, whose structure tensor's smaller
+// eigenvalue per cell reaches the minimum contrast, fixes its vector.
+double SmallerEigenvalue(const MomentImages& windowSum, std::size_t c)
+{
+  const double sxx = windowSum[Jxx][c], sxy = windowSum[Jxy][c], syy = windowSum[Jyy][c];
+  const double trace = sxx + syy, det = sxx * syy - sxy * sxy;
+  return 0.5 * (trace - std::sqrt(std::max(0.0, trace * trace - 4 * det)));
+}
+
+bool WindowIsReliable(const MomentImages& windowSum, std::size_t c, double minimumCount, double minimumContrast)
+{
+  const double count = windowSum[Count][c];
+  return count >= minimumCount && SmallerEigenvalue(windowSum, c) / count >= minimumContrast;
+}
+
 // Eq. 8.3 solved in each window with enough valid cells and contrast (the
 // smaller eigenvalue of J per cell at least MinimumContrast): the flow moves
 // toward the window's one translation, a cell at most a step; those cells
@@ -634,24 +662,18 @@ void SolveWindows(const MomentImages& windowSum, const FlowOptions& o, FlowField
     for (vtkIdType id = first; id < last; ++id)
     {
       const std::size_t c = static_cast<std::size_t>(id);
-      const double count = windowSum[Count][c];
-      if (count < minimumCount)
-      {
-        continue;
-      }
-      const double sxx = windowSum[Jxx][c], sxy = windowSum[Jxy][c], syy = windowSum[Jyy][c];
-      const double trace = sxx + syy, det = sxx * syy - sxy * sxy;
-      const double smaller = 0.5 * (trace - std::sqrt(std::max(0.0, trace * trace - 4 * det)));
-      if (smaller / count < o.MinimumContrast)
+      if (!WindowIsReliable(windowSum, c, minimumCount, o.MinimumContrast))
       {
         continue;
       }
       // Eq. 8.3's minimum for the window's one flow F: J F = -G (r - G^T F_q).
+      const double sxx = windowSum[Jxx][c], sxy = windowSum[Jxy][c], syy = windowSum[Jyy][c];
+      const double det = sxx * syy - sxy * sxy;
       const double bx = windowSum[Bx][c], by = windowSum[By][c];
       const double u = -(syy * bx - sxy * by) / det, v = -(sxx * by - sxy * bx) / det;
       // A step of at most a cell a time keeps the linearization honest.
-      f.U[c] += static_cast<float>(std::max(-1.0, std::min(1.0, u - f.U[c])));
-      f.V[c] += static_cast<float>(std::max(-1.0, std::min(1.0, v - f.V[c])));
+      f.U[c] += static_cast<float>(std::max(-o.MaximumStep, std::min(o.MaximumStep, u - f.U[c])));
+      f.V[c] += static_cast<float>(std::max(-o.MaximumStep, std::min(o.MaximumStep, v - f.V[c])));
       reliable[c] = 1;
     }
   });
@@ -682,11 +704,328 @@ void RelaxLevel(FlowField& f, const FlowField* levelInitial, int sweeps)
     f.V[c] = levelInitial->V[c] + change.V[c];
   }
 }
+
+// The combined local-global solve (Bruhn et al. 2005): every cell's flow
+// minimizes its window's data term (Eq. 8.3: F^T J F + 2 B^T F, J and B
+// weighted by the window's contrast) plus Smoothness x the sum over its four
+// neighbours of s_cn |F_c - F_n|^2, all at once, by red-black successive
+// over-relaxation: (J + a sum s) F_c = -B + a sum s F_n. Cells without a data
+// term take their neighbours' mean; s_cn is the Charbonnier weight of the
+// pair at the iteration's start (1 when quadratic). When refining an initial
+// flow, the smoothness is still on the flow itself, not on the refinement:
+// a face's motion is smooth, the errors a chained prediction accumulated are
+// not (TestMultistageFlow: mean 0.87 cells against 1.07). The reliable cells
+// are flagged as the local solve would flag them.
+void SolveGlobal(const MomentImages& windowSum, const FlowMap& A, const std::vector<double>& weight, const FlowOptions& o,
+  FlowField& f)
+{
+  const int w = f.Width, h = f.Height;
+  const std::size_t n = f.U.size();
+  const double minimumCount = o.Window * o.Window / 2;
+  // The smoothness relative to the level's mean contrast (the structure
+  // tensor's trace per cell over the windows with data): the same weight
+  // then means the same on a 64 x 64 map as on a 640 x 480 one, on a
+  // photograph as on a face map (a cell's gradients grow as the map shrinks).
+  double traceSum = 0.0;
+  long windows = 0;
+  for (std::size_t c = 0; c < n; ++c)
+  {
+    if (windowSum[Count][c] >= minimumCount)
+    {
+      traceSum += (windowSum[Jxx][c] + windowSum[Jyy][c]) / windowSum[Count][c];
+      ++windows;
+    }
+  }
+  const double meanTrace = windows > 0 ? traceSum / windows : 1.0;
+  const float alpha = static_cast<float>(o.Smoothness * o.Window * o.Window * meanTrace);
+  std::vector<float>& du = f.U;
+  std::vector<float>& dv = f.V;
+  const std::vector<float> startU(du), startV(dv);
+  const float step = static_cast<float>(o.MaximumStep);
+  // Per cell: J and the right-hand side's data part, -B.
+  std::vector<float> jxx(n, 0.0f), jxy(n, 0.0f), jyy(n, 0.0f), rx(n, 0.0f), ry(n, 0.0f);
+  f.Reliable.assign(n, 0);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(n), [&](vtkIdType first, vtkIdType last) {
+    for (vtkIdType id = first; id < last; ++id)
+    {
+      const std::size_t c = static_cast<std::size_t>(id);
+      f.Reliable[c] = WindowIsReliable(windowSum, c, minimumCount, o.MinimumContrast);
+      if (windowSum[Count][c] < minimumCount)
+      {
+        continue;
+      }
+      // The window's data counts by its contrast: where the face's shading
+      // rather than its texture decides the window (chin, cheeks), its
+      // neighbours decide (the thesis's relaxation, made soft).
+      const double contrast = SmallerEigenvalue(windowSum, c) / windowSum[Count][c];
+      const double confidence = contrast / (contrast + o.MinimumContrast);
+      jxx[c] = static_cast<float>(confidence * windowSum[Jxx][c]);
+      jxy[c] = static_cast<float>(confidence * windowSum[Jxy][c]);
+      jyy[c] = static_cast<float>(confidence * windowSum[Jyy][c]);
+      rx[c] = static_cast<float>(-confidence * windowSum[Bx][c]);
+      ry[c] = static_cast<float>(-confidence * windowSum[By][c]);
+    }
+  });
+  // The neighbour pairs' weights: east (c, c + 1) and north (c, c + w).
+  std::vector<float> east(n, 0.0f), north(n, 0.0f);
+  const double scale2 = o.SmoothnessScale * o.SmoothnessScale;
+  const double edge2 = o.EdgeScale * o.EdgeScale;
+  auto pairWeight = [&](std::size_t c, std::size_t d) {
+    double s = alpha;
+    if (scale2 > 0)
+    {
+      const double x = du[c] - du[d], y = dv[c] - dv[d];
+      s /= std::sqrt(1.0 + (x * x + y * y) / scale2);
+    }
+    if (edge2 > 0)
+    {
+      double e2 = 0.0;
+      for (std::size_t ch = 0; ch < A.Channels.size(); ++ch)
+      {
+        const double e = weight[ch] * (A.Channels[ch][c] - A.Channels[ch][d]);
+        e2 += e * e;
+      }
+      s /= 1.0 + e2 / edge2;
+    }
+    return static_cast<float>(s);
+  };
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i)
+    {
+      const std::size_t c = static_cast<std::size_t>(j) * w + i;
+      east[c] = i + 1 < w ? pairWeight(c, c + 1) : 0.0f;
+      north[c] = j + 1 < h ? pairWeight(c, c + w) : 0.0f;
+    }
+  for (int sweep = 0; sweep < o.SmoothingSweeps; ++sweep)
+  {
+    for (int color = 0; color < 2; ++color)
+    {
+      vtkSMPTools::For(0, h, [&](vtkIdType j0, vtkIdType j1) {
+        for (vtkIdType j = j0; j < j1; ++j)
+        {
+          const std::size_t row = static_cast<std::size_t>(j) * w;
+          for (int i = static_cast<int>((j + color) & 1); i < w; i += 2)
+          {
+            const std::size_t c = row + static_cast<std::size_t>(i);
+            float s = 0.0f, su = 0.0f, sv = 0.0f;
+            auto add = [&](float weight, std::size_t d) {
+              s += weight;
+              su += weight * du[d];
+              sv += weight * dv[d];
+            };
+            if (i > 0)
+              add(east[c - 1], c - 1);
+            if (i + 1 < w)
+              add(east[c], c + 1);
+            if (j > 0)
+              add(north[c - w], c - w);
+            if (j + 1 < h)
+              add(north[c], c + w);
+            const float a = jxx[c] + s, b = jxy[c], d = jyy[c] + s;
+            const float det = a * d - b * b;
+            if (!(det > 1e-20f))
+            {
+              continue;
+            }
+            const float bu = rx[c] + su, bv = ry[c] + sv;
+            const float u = (d * bu - b * bv) / det, v = (a * bv - b * bu) / det;
+            du[c] = std::max(startU[c] - step, std::min(startU[c] + step, du[c] + Overrelaxation * (u - du[c])));
+            dv[c] = std::max(startV[c] - step, std::min(startV[c] + step, dv[c] + Overrelaxation * (v - dv[c])));
+          }
+        }
+      });
+    }
+  }
+}
+
+// Each cell's flow replaced by the best of its neighbours' flows at a few
+// distances, by the photometric cost (the weighted channels' absolute
+// differences over a 3 x 3 patch): a cell that the coarser level gave its
+// neighbour's motion across an object's edge (the window saw both) finds
+// the motion of its own side again, which no linearized step could reach.
+constexpr float CandidateDifference = 0.5f; // cells: a flow this close is no other candidate
+void SelectNeighbourFlows(const FlowMap& A, const FlowMap& B, const std::vector<double>& weight, const FlowOptions& o, FlowField& f)
+{
+  std::vector<int> distances;
+  for (int k = 0, d = o.CandidateDistance; k < o.CandidateSteps; ++k, d *= 2)
+  {
+    distances.push_back(d);
+  }
+  const int w = A.Width, h = A.Height;
+  const std::size_t channels = A.Channels.size();
+  const FlowField in = f;
+  auto cost = [&](int i, int j, float u, float v) {
+    double sum = 0.0;
+    int count = 0;
+    for (int y = std::max(0, j - 1); y <= std::min(h - 1, j + 1); ++y)
+      for (int x = std::max(0, i - 1); x <= std::min(w - 1, i + 1); ++x)
+      {
+        const std::size_t q = static_cast<std::size_t>(y) * w + x;
+        const double bx = x + u, by = y + v;
+        if (!A.Valid[q] || !(bx >= 0 && by >= 0 && bx <= w - 1 && by <= h - 1))
+        {
+          continue;
+        }
+        const int xi = std::min(w - 2, static_cast<int>(bx)), yi = std::min(h - 2, static_cast<int>(by));
+        const double fx = bx - xi, fy = by - yi;
+        const std::size_t b = static_cast<std::size_t>(yi) * w + xi;
+        if (!(B.Valid[b] && B.Valid[b + 1] && B.Valid[b + w] && B.Valid[b + w + 1]))
+        {
+          continue;
+        }
+        for (std::size_t ch = 0; ch < channels; ++ch)
+        {
+          const std::vector<float>& m = B.Channels[ch];
+          const double value = (1 - fy) * ((1 - fx) * m[b] + fx * m[b + 1]) + fy * ((1 - fx) * m[b + w] + fx * m[b + w + 1]);
+          sum += weight[ch] * std::abs(value - A.Channels[ch][q]);
+        }
+        ++count;
+      }
+    return count >= 3 ? sum / count : 1e30;
+  };
+  vtkSMPTools::For(0, h, [&](vtkIdType j0, vtkIdType j1) {
+    for (vtkIdType jj = j0; jj < j1; ++jj)
+    {
+      const int j = static_cast<int>(jj);
+      for (int i = 0; i < w; ++i)
+      {
+        const std::size_t c = static_cast<std::size_t>(j) * w + i;
+        if (!A.Valid[c])
+        {
+          continue;
+        }
+        double best = -1.0;
+        for (const int d : distances)
+        {
+          for (int dy = -d; dy <= d; dy += d)
+            for (int dx = -d; dx <= d; dx += d)
+            {
+              const int x = i + dx, y = j + dy;
+              if ((dx == 0 && dy == 0) || x < 0 || y < 0 || x >= w || y >= h)
+              {
+                continue;
+              }
+              const std::size_t q = static_cast<std::size_t>(y) * w + x;
+              // Where the neighbours move alike (most of a map) there is nothing to choose.
+              if (std::abs(in.U[q] - in.U[c]) + std::abs(in.V[q] - in.V[c]) < CandidateDifference)
+              {
+                continue;
+              }
+              if (best < 0)
+              {
+                best = o.CandidateMargin * cost(i, j, in.U[c], in.V[c]);
+              }
+              const double candidate = cost(i, j, in.U[q], in.V[q]);
+              if (candidate < best)
+              {
+                best = candidate;
+                f.U[c] = in.U[q];
+                f.V[c] = in.V[q];
+              }
+            }
+        }
+      }
+    }
+  });
+}
+
+// The flow's components each replaced by their median over a size x size
+// neighbourhood (clipped at the border): removes outliers the linearized
+// solve leaves at motion boundaries, keeps the boundaries.
+void MedianFilter(FlowField& f, int size)
+{
+  if (size < 3)
+  {
+    return;
+  }
+  const int w = f.Width, h = f.Height, half = size / 2;
+  for (std::vector<float>* component : { &f.U, &f.V })
+  {
+    const std::vector<float> in = *component;
+    std::vector<float>& out = *component;
+    vtkSMPTools::For(0, h, [&](vtkIdType j0, vtkIdType j1) {
+      std::vector<float> window;
+      for (vtkIdType j = j0; j < j1; ++j)
+        for (int i = 0; i < w; ++i)
+        {
+          window.clear();
+          for (int y = std::max<int>(0, j - half); y <= std::min<int>(h - 1, j + half); ++y)
+            for (int x = std::max(0, i - half); x <= std::min(w - 1, i + half); ++x)
+            {
+              window.push_back(in[static_cast<std::size_t>(y) * w + x]);
+            }
+          std::nth_element(window.begin(), window.begin() + window.size() / 2, window.end());
+          out[static_cast<std::size_t>(j) * w + i] = window[window.size() / 2];
+        }
+    });
+  }
+}
 } // namespace
+
+namespace
+{
+// The maps with each channel's gradient (central differences over valid
+// cells, 0 elsewhere) as two more channels, weighted `gradientWeight`
+// times their channel: gradient constancy (Brox et al., ECCV 2004) holds
+// where the light or the exposure changes and brightness constancy fails.
+void AddGradientChannels(FlowMap& m, std::vector<double>& relative, double gradientWeight, std::size_t channels)
+{
+  const int w = m.Width, h = m.Height;
+  relative.resize(channels, 1.0);
+  for (std::size_t ch = 0; ch < channels; ++ch)
+  {
+    std::vector<float> gx(m.Channels[ch].size(), 0.0f), gy(gx.size(), 0.0f);
+    const std::vector<float>& v = m.Channels[ch];
+    for (int j = 1; j + 1 < h; ++j)
+      for (int i = 1; i + 1 < w; ++i)
+      {
+        const std::size_t c = static_cast<std::size_t>(j) * w + i;
+        if (m.Valid[c - 1] && m.Valid[c + 1])
+        {
+          gx[c] = 0.5f * (v[c + 1] - v[c - 1]);
+        }
+        if (m.Valid[c - w] && m.Valid[c + w])
+        {
+          gy[c] = 0.5f * (v[c + w] - v[c - w]);
+        }
+      }
+    m.Channels.push_back(std::move(gx));
+    m.Channels.push_back(std::move(gy));
+    relative.push_back(gradientWeight * relative[ch]);
+    relative.push_back(gradientWeight * relative[ch]);
+  }
+}
+} // namespace
+
+FlowOptions ThesisFlowOptions()
+{
+  FlowOptions o;
+  o.Iterations = 3;
+  o.Smoothness = 0.0;
+  o.CandidateSteps = 0;
+  return o;
+}
+
+FlowOptions PhotographFlowOptions()
+{
+  FlowOptions o;
+  o.Smoothness = 0.03;
+  o.GradientConstancy = 2.0;
+  o.MinimumContrast = 0.001;
+  o.CandidateMargin = 0.7;
+  return o;
+}
+
+FlowOptions MapFlowOptions()
+{
+  FlowOptions o;
+  o.Weights = { MapRadiusWeight, 1.0 };
+  return o;
+}
 
 FlowField EstimateFlow(const FlowMap& aIn, const FlowMap& bIn, const FlowOptions& o, const FlowField* initial)
 {
-  const FlowMap a = Normalized(aIn), b = Normalized(bIn);
+  FlowMap a = Normalized(aIn), b = Normalized(bIn);
   if (a.Width != b.Width || a.Height != b.Height || a.Channels.size() != b.Channels.size() || a.Channels.empty())
   {
     throw std::runtime_error("maps of " + std::to_string(a.Width) + "x" + std::to_string(a.Height) + " (" +
@@ -702,7 +1041,14 @@ FlowField EstimateFlow(const FlowMap& aIn, const FlowMap& bIn, const FlowOptions
     throw std::runtime_error("the initial flow is " + std::to_string(initial->Width) + "x" +
       std::to_string(initial->Height) + ", the maps " + std::to_string(a.Width) + "x" + std::to_string(a.Height));
   }
-  const std::vector<double> weight = ChannelWeights(a, o.Weights);
+  std::vector<double> relative = o.Weights, unused;
+  if (o.GradientConstancy > 0)
+  {
+    const std::size_t channels = a.Channels.size();
+    AddGradientChannels(a, relative, o.GradientConstancy, channels);
+    AddGradientChannels(b, unused, o.GradientConstancy, channels);
+  }
+  const std::vector<double> weight = ChannelWeights(a, relative);
   const int levels = PyramidLevels(a, o, initial != nullptr);
   const std::vector<FlowMap> pa = Pyramid(a, levels, o.Laplacian), pb = Pyramid(b, levels, o.Laplacian);
   const std::vector<FlowField> initials = initial ? FlowPyramid(*initial, pa.size()) : std::vector<FlowField>();
@@ -722,14 +1068,33 @@ FlowField EstimateFlow(const FlowMap& aIn, const FlowMap& bIn, const FlowOptions
     const FlowMap withGradients = WithGradients(pb[level]);
     MomentImages moment(Moments, std::vector<double>(n, 0.0)), windowSum = moment;
     std::vector<double> rowSum(n);
+    const bool global = o.Smoothness > 0;
+    // Not on the finest level: there the edges' halo is a cell or two, and
+    // the search would cost as much as the solve.
+    const bool select = o.CandidateSteps > 0 && o.CandidateDistance > 0 && l > 0;
     for (int it = 0; it < o.Iterations; ++it)
     {
       const FlowMap warped = WarpBack(withGradients, f);
-      CellMoments(A, warped, gradients, weight, f, moment);
+      CellMoments(A, warped, gradients, weight, f, o.DataScale, moment);
       WindowSums(moment, w, h, o.Window / 2, windowSum, rowSum);
-      SolveWindows(windowSum, o, f);
+      if (global)
+      {
+        SolveGlobal(windowSum, A, weight, o, f);
+      }
+      else
+      {
+        SolveWindows(windowSum, o, f);
+      }
+      if (select && (it == 0 || it + 1 == o.Iterations))
+      {
+        SelectNeighbourFlows(A, pb[level], weight, o, f);
+      }
+      MedianFilter(f, o.MedianSize);
     }
-    RelaxLevel(f, levelInitial, o.RelaxationSweeps);
+    if (!global)
+    {
+      RelaxLevel(f, levelInitial, o.RelaxationSweeps);
+    }
   }
   return f;
 }

@@ -10,11 +10,19 @@
  * Eq. 8.3 over its Window x Window neighbourhood, summed over the channels
  * with their weights (Eq. 8.4: ||I||^2 = w_r^2 r^2 + w_g^2 g^2). A cell is
  * reliable where the system's smaller eigenvalue clears a threshold
- * (contrast); after each level the relaxation of thesis 4.1 lets the
- * unreliable cells' flow relax towards their neighbours' (a mass-spring grid
- * in which the reliable vectors are fixed). Cells invalid in A are
- * relaxation-only; invalid cells of B do not contribute. Each window solves
- * one translation (the neighbours' residuals carried to the centre's flow to
+ * (contrast). Two forms solve the systems:
+ *  - the default, a combined local-global flow (Bruhn et al. 2005): every
+ *    window's system, weighted by its contrast, is solved together with the
+ *    flow's smoothness between neighbours (red-black over-relaxation), and on
+ *    the coarser levels each cell may take a neighbour's flow across an edge
+ *    where that matches far better (a window there saw both sides);
+ *  - the thesis's: each window solved alone, then the relaxation of thesis
+ *    4.1 lets the unreliable cells' flow relax towards their neighbours' (a
+ *    mass-spring grid in which the reliable vectors are fixed).
+ * On the flow benchmark's face maps the default is 0.5-0.7 times the
+ * thesis's error and at most DIS's (BENCHMARKS.md). Cells invalid in A have
+ * no data term; invalid cells of B do not contribute. Each window solves one
+ * translation (the neighbours' residuals carried to the centre's flow to
  * first order), steps are limited to a cell per iteration, and the cells'
  * solutions run on vtkSMPTools threads.
  */
@@ -45,10 +53,13 @@ struct ARTICULATEREGISTRATION_EXPORT FlowOptions
   /// map, 4 for 640 x 480: the benchmark's large motions need the fourth).
   int Levels = 0;
   int Window = 5;          ///< neighbourhood, odd (thesis: 5 x 5)
-  int Iterations = 3;      ///< warping iterations per level
+  int Iterations = 5;      ///< warping iterations per level (the thesis's form: 3)
   std::vector<double> Weights; ///< per channel, relative to 1 / the channel's standard deviation over A (missing: 1)
-  double MinimumContrast = 0.01; ///< smaller eigenvalue (weighted units) below which a cell is unreliable
-  int RelaxationSweeps = 30;    ///< relaxation sweeps after each level
+  /// The window's smaller eigenvalue per cell (weighted units) at which a
+  /// cell is reliable; in the global solve, the contrast at which its data
+  /// term counts half (confidence = contrast / (contrast + this)).
+  double MinimumContrast = 0.01;
+  int RelaxationSweeps = 30;    ///< the thesis's form: relaxation sweeps after each level
   /// Laplacian pyramid: each level minus its binomial blur, so sharp features
   /// (lips, the face's edge) lead rather than shading (thesis 8.2: better
   /// across identities; Gaussian, the default, better for one face).
@@ -58,7 +69,63 @@ struct ARTICULATEREGISTRATION_EXPORT FlowOptions
   /// it towards the absolute flow's mistakes (TestMultistageFlow: mean error
   /// 1.01 cells with 1 level, 2.44 with 3).
   int RefinementLevels = 1;
+  /// The global part of a combined local-global flow (Bruhn, Weickert and
+  /// Schnoerr, IJCV 2005): the weight of the flow's smoothness against the
+  /// windows' data term (each window's weighted by its contrast), relative to
+  /// the level's mean contrast (so the same on any map size), solved for
+  /// every cell at once.
+  /// Low-contrast cells follow their neighbours as the thesis's relaxation
+  /// has them, but softly, and the neighbours' flows inform each window.
+  /// 0: the thesis's form, each window solved alone, the unreliable cells
+  /// relaxed from the reliable ones (thesis 4.1).
+  double Smoothness = 0.3;
+  int SmoothingSweeps = 10; ///< over-relaxed Gauss-Seidel sweeps of the global solve per warping iteration
+  double MaximumStep = 1.0; ///< cells a vector may move in one warping iteration (the linearization's reach)
+  /// Each cell may take a neighbour's flow, CandidateDistance cells away and
+  /// that doubled CandidateSteps - 1 times, in 8 directions, where it
+  /// matches at most CandidateMargin times as badly (3 x 3 photometric cost),
+  /// after each warping iteration of every level but the finest: a cell the
+  /// coarser level gave the motion of the other side of an edge (its window
+  /// saw both) finds its own side's again. 0 steps: none.
+  int CandidateDistance = 2;
+  int CandidateSteps = 2;
+  double CandidateMargin = 0.5;
+  /// Robust (Charbonnier) penalties in the global solve: on the data (per
+  /// cell, weighted units), on the flow's differences (cells), and the
+  /// smoothness lowered across A's edges (weighted units). 0: quadratic,
+  /// the same everywhere (the default: on the benchmark's maps and the
+  /// Motorcycle pair they changed the error by under 2 %).
+  double DataScale = 0.0;
+  double SmoothnessScale = 0.0;
+  double EdgeScale = 0.0;
+  /// Gradient constancy (Brox et al., ECCV 2004): each channel's gradient
+  /// as two more channels, this times its channel's weight. It holds where
+  /// the light changes (real photographs) and fails where shading moves with
+  /// the surface (the face maps: the flow benchmark's open jaw 3.79 -> 4.36
+  /// cells with 1). 0: none.
+  double GradientConstancy = 0.0;
+  /// A median filter of this size over the flow after each warping
+  /// iteration (Sun, Roth and Black, "Secrets of optical flow", 2010); 0: none.
+  int MedianSize = 0;
 };
+
+/// The thesis's flow (4.1, 8.2): each window solved alone, 3 warping
+/// iterations a level, the unreliable cells relaxed from the reliable ones.
+ARTICULATEREGISTRATION_EXPORT FlowOptions ThesisFlowOptions();
+
+/// For photographs rather than face maps: weaker smoothness, gradient
+/// constancy 2, a lower contrast for the data's confidence (MinimumContrast
+/// 0.001) and candidates that need only match 1 / 0.7 times better (the
+/// Motorcycle pair: 2.44 px against the defaults' 4.65; DIS MEDIUM 2.64).
+ARTICULATEREGISTRATION_EXPORT FlowOptions PhotographFlowOptions();
+
+/// The weight of the radius relative to the texture in the toolkit's (r, g)
+/// maps: the radius of a chin point changes as the jaw rotates, so its
+/// constancy fails where the motion is largest (the flow benchmark's open
+/// jaw: 8.29 cells with the thesis's equal weights, 3.83 with 0.1).
+constexpr double MapRadiusWeight = 0.1;
+/// The default options for (r, g) maps: Weights {MapRadiusWeight, 1}.
+ARTICULATEREGISTRATION_EXPORT FlowOptions MapFlowOptions();
 
 struct ARTICULATEREGISTRATION_EXPORT FlowField
 {

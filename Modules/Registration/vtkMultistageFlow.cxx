@@ -33,8 +33,7 @@ struct vtkMultistageFlow::State
   struct Direction
   {
     int Last = -1; // frame index reached, -1: none beyond k
-    articulate::FlowMap Previous;
-    articulate::FlowField PreviousFlow;
+    articulate::InductionState Induction;
   } Forward, Backward;
   // The frames the current request still needs, and the one it wants.
   std::vector<int> Pending;
@@ -196,23 +195,17 @@ int vtkMultistageFlow::RequestData(vtkInformation* request, vtkInformationVector
       State::Direction& d = index > k ? s.Forward : s.Backward;
       if (d.Last < 0)
       {
-        d.Previous = s.Local; // Eq. 8.8: the induction starts at f_k with F_k = 0
-        d.PreviousFlow = articulate::ConstantFlow(map.Width, map.Height, 0, 0);
+        d.Induction = articulate::StartInduction(s.Local); // Eq. 8.8: from f_k with F_k = 0
       }
       if (articulate::HasValidCell(map))
       {
-        flow = articulate::MultistageStep(s.Local, d.Previous, d.PreviousFlow, map, o);
         // The next frame steps from this one, unless a lid covers its eyes
         // (thesis Fig. 8.5): the induction then holds the last open frame.
-        if (s.LocalEyes.empty() || !articulate::EyesLookClosed(s.Local, s.LocalEyes, map, flow, o.TextureChannel, o.Eyes))
-        {
-          d.Previous = std::move(map);
-          d.PreviousFlow = flow;
-        }
+        flow = articulate::InductionStep(s.Local, s.LocalEyes, d.Induction, std::move(map), o);
       }
       else
       {
-        flow = d.PreviousFlow; // a frame that could not be mapped: gone over
+        flow = d.Induction.GroundFlow; // a frame that could not be mapped: gone over
       }
       d.Last = index;
       ++this->NumberOfSteps;
@@ -230,7 +223,7 @@ int vtkMultistageFlow::RequestData(vtkInformation* request, vtkInformationVector
     {
       // The target was reached before (k itself, or the last frame of a direction).
       const State::Direction& d = s.Target > k ? s.Forward : s.Backward;
-      flow = s.Target == k ? articulate::ConstantFlow(s.Local.Width, s.Local.Height, 0, 0) : d.PreviousFlow;
+      flow = s.Target == k ? articulate::ConstantFlow(s.Local.Width, s.Local.Height, 0, 0) : d.Induction.LastFlow;
     }
     if (!s.ToLocal.U.empty())
     {

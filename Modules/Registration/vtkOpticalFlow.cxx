@@ -27,6 +27,36 @@ vtkOpticalFlow::vtkOpticalFlow()
   this->Iterations = defaults.Iterations;
   this->MinimumContrast = defaults.MinimumContrast;
   this->RelaxationSweeps = defaults.RelaxationSweeps;
+  this->Smoothness = defaults.Smoothness;
+  this->SmoothingSweeps = defaults.SmoothingSweeps;
+  this->MaximumStep = defaults.MaximumStep;
+  this->CandidateDistance = defaults.CandidateDistance;
+  this->CandidateSteps = defaults.CandidateSteps;
+  this->CandidateMargin = defaults.CandidateMargin;
+  this->DataScale = defaults.DataScale;
+  this->SmoothnessScale = defaults.SmoothnessScale;
+  this->EdgeScale = defaults.EdgeScale;
+  this->GradientConstancy = defaults.GradientConstancy;
+  this->MedianSize = defaults.MedianSize;
+}
+
+void vtkOpticalFlow::SetToThesisForm()
+{
+  const articulate::FlowOptions thesis = articulate::ThesisFlowOptions();
+  this->Iterations = thesis.Iterations;
+  this->Smoothness = thesis.Smoothness;
+  this->CandidateSteps = thesis.CandidateSteps;
+  this->Modified();
+}
+
+void vtkOpticalFlow::SetToPhotographForm()
+{
+  const articulate::FlowOptions photograph = articulate::PhotographFlowOptions();
+  this->Smoothness = photograph.Smoothness;
+  this->GradientConstancy = photograph.GradientConstancy;
+  this->MinimumContrast = photograph.MinimumContrast;
+  this->CandidateMargin = photograph.CandidateMargin;
+  this->Modified();
 }
 
 void vtkOpticalFlow::AddChannel(const char* arrayName, double weight)
@@ -69,7 +99,7 @@ int vtkOpticalFlow::RequestData(vtkInformation*, vtkInformationVector** inputVec
       if (a->GetPointData()->GetArray(articulate::names::Radius) && a->GetPointData()->GetArray(articulate::names::Texture))
       {
         channels = { articulate::names::Radius, articulate::names::Texture };
-        weights = { 1.0, 1.0 };
+        weights = articulate::MapFlowOptions().Weights;
       }
       else
       {
@@ -97,6 +127,17 @@ int vtkOpticalFlow::RequestData(vtkInformation*, vtkInformationVector** inputVec
     options.Iterations = this->Iterations;
     options.MinimumContrast = this->MinimumContrast;
     options.RelaxationSweeps = this->RelaxationSweeps;
+    options.Smoothness = this->Smoothness;
+    options.SmoothingSweeps = this->SmoothingSweeps;
+    options.MaximumStep = this->MaximumStep;
+    options.CandidateDistance = this->CandidateDistance;
+    options.CandidateSteps = this->CandidateSteps;
+    options.CandidateMargin = this->CandidateMargin;
+    options.DataScale = this->DataScale;
+    options.SmoothnessScale = this->SmoothnessScale;
+    options.EdgeScale = this->EdgeScale;
+    options.GradientConstancy = this->GradientConstancy;
+    options.MedianSize = this->MedianSize;
     options.Laplacian = this->PyramidType == LAPLACIAN;
     // A weight per channel: an array's weight for each of its components.
     std::vector<double> perChannel;

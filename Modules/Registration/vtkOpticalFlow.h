@@ -94,6 +94,57 @@ public:
   vtkGetMacro(RelaxationSweeps, int);
   ///@}
 
+  ///@{
+  /// The combined local-global flow (FlowOptions::Smoothness, default
+  /// 0.3): the weight of the flow's smoothness against the windows' data
+  /// term, relative to the mean contrast, solved for all cells at once with SmoothingSweeps (10) sweeps per
+  /// warping iteration; 0: the thesis's local solve and relaxation.
+  vtkSetClampMacro(Smoothness, double, 0.0, 1e6);
+  vtkGetMacro(Smoothness, double);
+  vtkSetClampMacro(SmoothingSweeps, int, 1, 10000);
+  vtkGetMacro(SmoothingSweeps, int);
+  ///@}
+  ///@{
+  /// Cells a vector may move in one warping iteration (default 1).
+  vtkSetClampMacro(MaximumStep, double, 0.01, 1e6);
+  vtkGetMacro(MaximumStep, double);
+  ///@}
+  ///@{
+  /// The neighbours' flows each cell may take on the coarser levels
+  /// (FlowOptions::CandidateDistance): at CandidateDistance cells (default
+  /// 2) and that doubled CandidateSteps - 1 times (default 2 steps; 0: none),
+  /// where a candidate's photometric cost is under CandidateMargin (0.5)
+  /// times the cell's own.
+  vtkSetClampMacro(CandidateDistance, int, 1, 64);
+  vtkGetMacro(CandidateDistance, int);
+  vtkSetClampMacro(CandidateSteps, int, 0, 6);
+  vtkGetMacro(CandidateSteps, int);
+  vtkSetClampMacro(CandidateMargin, double, 0.0, 1.0);
+  vtkGetMacro(CandidateMargin, double);
+  ///@}
+  ///@{
+  /// The scales of the robust (Charbonnier) data and smoothness penalties
+  /// and of the smoothness's edge-awareness (0, the default: quadratic, the
+  /// same everywhere), gradient constancy's weight (0: none; for
+  /// photographs, e.g. 1), and the size of a median filter over the flow
+  /// after each warping iteration (0: none).
+  vtkSetClampMacro(DataScale, double, 0.0, 1e6);
+  vtkGetMacro(DataScale, double);
+  vtkSetClampMacro(SmoothnessScale, double, 0.0, 1e6);
+  vtkGetMacro(SmoothnessScale, double);
+  vtkSetClampMacro(EdgeScale, double, 0.0, 1e6);
+  vtkGetMacro(EdgeScale, double);
+  vtkSetClampMacro(GradientConstancy, double, 0.0, 1e6);
+  vtkGetMacro(GradientConstancy, double);
+  vtkSetClampMacro(MedianSize, int, 0, 15);
+  vtkGetMacro(MedianSize, int);
+  ///@}
+  /// The thesis's form (ThesisFlowOptions): each window solved alone, 3
+  /// iterations, the unreliable cells relaxed, no candidates.
+  void SetToThesisForm();
+  /// The settings for photographs (PhotographFlowOptions): weaker
+  /// smoothness, gradient constancy, a lower contrast threshold.
+  void SetToPhotographForm();
   /// The reason of the last failure, empty after a success.
   vtkGetCharFromStdStringMacro(ErrorMessage);
 
@@ -120,6 +171,17 @@ protected:
   int Iterations;
   double MinimumContrast;
   int RelaxationSweeps;
+  double Smoothness;
+  int SmoothingSweeps;
+  double MaximumStep;
+  int CandidateDistance;
+  int CandidateSteps;
+  double CandidateMargin;
+  double DataScale;
+  double SmoothnessScale;
+  double EdgeScale;
+  double GradientConstancy;
+  int MedianSize;
   std::string ErrorMessage;
   double MeanDisplacement = 0.0;
   double ReliableFraction = 0.0;

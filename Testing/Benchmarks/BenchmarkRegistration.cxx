@@ -35,6 +35,7 @@
 #include <cstdlib>
 #include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 namespace
@@ -273,6 +274,54 @@ int Multistage(int frames, const std::string& strip)
   }
   return 0;
 }
+// A flow setting as `key=value,...` on top of MapFlowOptions: s smoothness,
+// i iterations, l levels, w window, t minimum contrast, q sweeps, x maximum
+// step, c candidate distance, n candidate steps, z candidate margin, d data
+// scale, e smoothness scale, k edge scale, b gradient constancy, m median
+// size, g the radius's weight; "thesis" the thesis's form (equal weights).
+articulate::FlowOptions ParseSetting(const std::string& text)
+{
+  if (text == "thesis")
+  {
+    return articulate::ThesisFlowOptions();
+  }
+  articulate::FlowOptions o = articulate::MapFlowOptions();
+  std::size_t at = 0;
+  while (at < text.size())
+  {
+    const std::size_t comma = std::min(text.find(',', at), text.size());
+    const std::string item = text.substr(at, comma - at);
+    at = comma + 1;
+    const std::size_t eq = item.find('=');
+    if (eq == std::string::npos)
+    {
+      continue;
+    }
+    const char key = item[0];
+    const double value = std::atof(item.c_str() + eq + 1);
+    switch (key)
+    {
+      case 's': o.Smoothness = value; break;
+      case 'i': o.Iterations = static_cast<int>(value); break;
+      case 'l': o.Levels = static_cast<int>(value); break;
+      case 'w': o.Window = static_cast<int>(value); break;
+      case 't': o.MinimumContrast = value; break;
+      case 'q': o.SmoothingSweeps = static_cast<int>(value); break;
+      case 'x': o.MaximumStep = value; break;
+      case 'c': o.CandidateDistance = static_cast<int>(value); break;
+      case 'n': o.CandidateSteps = static_cast<int>(value); break;
+      case 'z': o.CandidateMargin = value; break;
+      case 'd': o.DataScale = value; break;
+      case 'e': o.SmoothnessScale = value; break;
+      case 'k': o.EdgeScale = value; break;
+      case 'b': o.GradientConstancy = value; break;
+      case 'm': o.MedianSize = static_cast<int>(value); break;
+      case 'g': o.Weights = { value, 1.0 }; break;
+      default: throw std::runtime_error("unknown flow setting " + item);
+    }
+  }
+  return o;
+}
 } // namespace
 
 int main(int argc, char* argv[])
@@ -284,6 +333,13 @@ int main(int argc, char* argv[])
   const int repeats = argc > 1 ? std::max(1, std::atoi(argv[1])) : 5;
   // `... REPEATS speed`: only the time of our flow on the first pair.
   const bool speedOnly = argc > 2 && std::string(argv[2]) == "speed";
+  // `... REPEATS settings S1 S2 ...`: our EPE on every pair with each
+  // setting (ParseSetting) and its time on the first pair, no peers.
+  std::vector<std::string> settings;
+  if (argc > 2 && std::string(argv[2]) == "settings")
+  {
+    settings.assign(argv + 3, argv + argc);
+  }
   const double closed[8] = { 0.05, 0.05, 0.1, 0, 0, 0, 0, 0 };
   const double open[8] = { 0.45, 0.45, 0.2, 0, 0.1, 0, 0, 0 };
   const double rounded[8] = { 0.2, 0.25, 0, 0.8, 0, 0, 0, 0 };
@@ -323,6 +379,25 @@ int main(int argc, char* argv[])
     }
     // The true flow: searched up to 60 cells away (the head moved by ~50).
     const registration_truth::TrueFlow truth = registration_truth::FlowBetween(a.Rest, b.Rest, 60);
+    if (!settings.empty())
+    {
+      const articulate::FlowMap ma = articulate::ReadFlowMap(a.Output(), { articulate::names::Radius, articulate::names::Texture }, "A");
+      const articulate::FlowMap mb = articulate::ReadFlowMap(b.Output(), { articulate::names::Radius, articulate::names::Texture }, "B");
+      std::printf("%s\n", p.Name);
+      for (const std::string& setting : settings)
+      {
+        const articulate::FlowOptions o = ParseSetting(setting);
+        articulate::FlowField f;
+        const double seconds = Seconds([&] { f = articulate::EstimateFlow(ma, mb, o); }, p.Articulation == open ? repeats : 0);
+        long n = 0;
+        double noFlow = 0;
+        const double epe = Epe(truth, f.U, f.V, n, noFlow);
+        std::printf("  %-40s EPE %7.3f (no flow %.2f)%s\n", setting.c_str(), epe, noFlow,
+          p.Articulation == open ? (", " + std::to_string(static_cast<int>(1e3 * seconds)) + " ms").c_str() : "");
+        std::fflush(stdout);
+      }
+      continue;
+    }
     vtkNew<vtkOpticalFlow> flow;
     flow->SetSourceConnection(a.Map->GetOutputPort());
     flow->SetTargetConnection(b.Map->GetOutputPort());

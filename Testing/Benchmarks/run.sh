@@ -15,7 +15,7 @@ venv="$build/benchmark-venv"
 if [ ! -x "$venv/bin/python" ]; then
   /usr/bin/python3 -m venv --system-site-packages "$venv"
 fi
-"$venv/bin/python" -m pip install -q praatio==6.2.2 scikit-learn==1.9.1
+"$venv/bin/python" -m pip install -q praatio==6.2.2 scikit-learn==1.9.1 scikit-image==0.26.0 opencv-python-headless==4.10.0.84
 
 export ARTICULATE_BENCHMARK_DIR="$work"
 "$build/bin/ArticulateBenchmarks" --benchmark_format=json --benchmark_out="$work/articulate.json" \
@@ -78,6 +78,11 @@ fi
 echo
 echo "Registration: optical flow on cylindrical maps against the simulator's true flow (peers: OpenCV DIS MEDIUM, Farneback), one core"
 VTK_SMP_MAX_THREADS=1 taskset -c 0 "$build/bin/ArticulateRegistrationBenchmark" 5
+echo "Registration: the same pairs, the thesis's local flow against the default combined local-global flow"
+VTK_SMP_MAX_THREADS=1 taskset -c 0 "$build/bin/ArticulateRegistrationBenchmark" 1 settings thesis "s=0.3"
+echo "Registration: optical flow on a real photograph pair, Middlebury's Motorcycle (scikit-image's copy; peers: DIS MEDIUM, Farneback), one core"
+VTK_SMP_MAX_THREADS=1 PYTHONPATH="$build/lib/python3/dist-packages" taskset -c 0 "$venv/bin/python" \
+  "$root/Testing/Benchmarks/real_flow_benchmark.py" 3
 echo "Registration: the multistage flow over 1000 frames against the truth, with the absolute-only and relative-only baselines"
 "$build/bin/ArticulateRegistrationBenchmark" multistage 1000 "$work/registered-strip.png"
 echo "Registration: closed-eye flags against the simulator's eyelids at three sizes (goal: precision and recall >= 0.9 at each)"

@@ -106,16 +106,21 @@ locator = dm.vtkStaticPointLocator()
 locator.SetDataSet(true_points)
 locator.BuildLocator()
 weights = model.GetPointData().GetArray("Region")
-counts = {"lips": 0, "lips_in": 0, "eyes_in": 0, "in": 0}
+counts = {"lips": 0, "lips_in": 0, "eyes_in": 0, "rigid_in": 0, "mobile": 0, "in": 0}
 for v in range(frame0.GetOutput().GetNumberOfPoints()):
     code = true_region[locator.FindClosestPoint(frame0.GetOutput().GetPoint(v))]
     inside = weights.GetTuple1(v) > 0
     counts["lips"] += code in (1, 2)
     counts["lips_in"] += code in (1, 2) and inside
     counts["eyes_in"] += code == 4 and inside
+    counts["rigid_in"] += code == 3 and inside
+    counts["mobile"] += code in (0, 1, 2)
     counts["in"] += inside
+# The lips in, the eyes and the rigid parts (forehead, nose bridge, temples)
+# out, and no more than half of the skin that can move: the region is the
+# lips with the cheeks and chin that move with them, not the face.
 check(counts["lips"] > 20 and counts["lips_in"] >= 0.9 * counts["lips"] and counts["eyes_in"] == 0
-      and counts["in"] < 0.3 * model.GetNumberOfPoints(), "mouth region against the truth: %r" % counts)
+      and counts["rigid_in"] == 0 and counts["in"] < 0.5 * counts["mobile"], "mouth region against the truth: %r" % counts)
 
 # The eyelid motion (thesis 12.2): learned from the blinks the registration
 # flagged, its opening on the actor's eyes (the true region of the nearest

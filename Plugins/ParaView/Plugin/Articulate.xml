@@ -128,7 +128,7 @@
       <StringVectorProperty name="Channels" command="AddChannel" clean_command="RemoveAllChannels"
                             repeat_command="1" number_of_elements_per_command="2" element_types="2 1"
                             number_of_elements="0">
-        <Documentation>Point arrays and their weights (none: Radius and Texture, weight 1 each).</Documentation>
+        <Documentation>Point arrays and their weights (none: Radius weighted 0.1 and Texture 1).</Documentation>
       </StringVectorProperty>
       <IntVectorProperty name="PyramidLevels" command="SetPyramidLevels" number_of_elements="1" default_values="0">
         <IntRangeDomain name="range" min="0" max="8" />
@@ -140,12 +140,35 @@
         </EnumerationDomain>
       </IntVectorProperty>
       <IntVectorProperty name="WindowSize" command="SetWindowSize" number_of_elements="1" default_values="5" />
-      <IntVectorProperty name="Iterations" command="SetIterations" number_of_elements="1" default_values="3">
+      <IntVectorProperty name="Iterations" command="SetIterations" number_of_elements="1" default_values="5">
         <IntRangeDomain name="range" min="1" max="100" />
       </IntVectorProperty>
       <DoubleVectorProperty name="MinimumContrast" command="SetMinimumContrast" number_of_elements="1" default_values="0.01" />
       <IntVectorProperty name="RelaxationSweeps" command="SetRelaxationSweeps" number_of_elements="1" default_values="30">
         <IntRangeDomain name="range" min="0" max="100000" />
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Smoothness" command="SetSmoothness" number_of_elements="1" default_values="0.3">
+        <Documentation>The combined local-global flow's smoothness weight (0: the thesis's local solve and relaxation).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="SmoothingSweeps" command="SetSmoothingSweeps" number_of_elements="1" default_values="10">
+        <IntRangeDomain name="range" min="1" max="10000" />
+      </IntVectorProperty>
+      <DoubleVectorProperty name="MaximumStep" command="SetMaximumStep" number_of_elements="1" default_values="1" />
+      <IntVectorProperty name="CandidateDistance" command="SetCandidateDistance" number_of_elements="1" default_values="2">
+        <IntRangeDomain name="range" min="1" max="64" />
+      </IntVectorProperty>
+      <IntVectorProperty name="CandidateSteps" command="SetCandidateSteps" number_of_elements="1" default_values="2">
+        <IntRangeDomain name="range" min="0" max="6" />
+      </IntVectorProperty>
+      <DoubleVectorProperty name="CandidateMargin" command="SetCandidateMargin" number_of_elements="1" default_values="0.5" />
+      <DoubleVectorProperty name="DataScale" command="SetDataScale" number_of_elements="1" default_values="0" />
+      <DoubleVectorProperty name="SmoothnessScale" command="SetSmoothnessScale" number_of_elements="1" default_values="0" />
+      <DoubleVectorProperty name="EdgeScale" command="SetEdgeScale" number_of_elements="1" default_values="0" />
+      <DoubleVectorProperty name="GradientConstancy" command="SetGradientConstancy" number_of_elements="1" default_values="0">
+        <Documentation>Gradient constancy's weight: for photographs (e.g. 1), not for the face maps.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MedianSize" command="SetMedianSize" number_of_elements="1" default_values="0">
+        <IntRangeDomain name="range" min="0" max="15" />
       </IntVectorProperty>
     </SourceProxy>
 

@@ -141,6 +141,33 @@ int TestBlendshapeCurves(int, char*[])
   // (outwards only) follows lip_spread less closely (0.78 measured).
   ARTICULATE_CHECK(failures, rSpread >= 0.7, "MouthStretch against lip_spread: " << rSpread);
 
+  // A pair at the face's lower edge opening far more than the lips (as a
+  // registration leaves the vertices whose cells the chin left): no mouth,
+  // no corners beside it; the lips are still found.
+  {
+    const Eigen::Index n = frames.front().size() / 3;
+    double lowest = 1e300;
+    for (Eigen::Index v = 0; v < n; ++v)
+    {
+      lowest = std::min(lowest, frames.front()(3 * v + 1));
+    }
+    const double x = frames.front()(3 * l.LowerLip) + 25.0, z = frames.front()(3 * l.LowerLip + 2);
+    std::vector<Eigen::VectorXd> edged;
+    for (std::size_t i = 0; i < frames.size(); ++i)
+    {
+      Eigen::VectorXd e(frames[i].size() + 6);
+      e.head(frames[i].size()) = frames[i];
+      const double swing = 15.0 * std::sin(0.7 * static_cast<double>(i));
+      e.segment<3>(3 * n) = Eigen::Vector3d(x, lowest - 20.0 - swing, z);
+      e.segment<3>(3 * n + 3) = Eigen::Vector3d(x + 0.5, lowest - 12.0 + swing, z);
+      edged.push_back(e);
+    }
+    const blendshapes::Landmarks le = blendshapes::FindLandmarks(edged, blendshapes::Axes::YUp);
+    ARTICULATE_CHECK(failures, le.LowerLip == l.LowerLip && le.UpperLip == l.UpperLip && le.LeftCorner == l.LeftCorner &&
+        le.RightCorner == l.RightCorner,
+      "with a pair opening at the face's edge: lower lip " << le.LowerLip << " (without it " << l.LowerLip << ")");
+  }
+
   // The camera frame: the same landmarks and curves.
   const blendshapes::Landmarks lc = blendshapes::FindLandmarks(camera, blendshapes::Axes::Camera);
   const Eigen::MatrixXd fromCamera = blendshapes::Curves(camera, lc, blendshapes::Axes::Camera);

@@ -1,5 +1,6 @@
 vtk_add_test_cxx(ArticulateRegistrationCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
+  TestCombinedFlow.cxx
   TestFlowFilters.cxx
   TestMultistageFlow.cxx
   TestMultistageFlowFilter.cxx

@@ -193,6 +193,23 @@ int TestFlowFilters(int, char*[])
         flow->GetRelaxationSweeps() == kernel.RelaxationSweeps &&
         flow->GetPyramidType() == (kernel.Laplacian ? vtkOpticalFlow::LAPLACIAN : vtkOpticalFlow::GAUSSIAN),
       "vtkOpticalFlow's defaults are FlowOptions'");
+    ARTICULATE_CHECK(failures, flow->GetSmoothness() == kernel.Smoothness && flow->GetSmoothingSweeps() == kernel.SmoothingSweeps &&
+        flow->GetMaximumStep() == kernel.MaximumStep && flow->GetCandidateDistance() == kernel.CandidateDistance &&
+        flow->GetCandidateSteps() == kernel.CandidateSteps && flow->GetCandidateMargin() == kernel.CandidateMargin &&
+        flow->GetDataScale() == kernel.DataScale && flow->GetSmoothnessScale() == kernel.SmoothnessScale &&
+        flow->GetEdgeScale() == kernel.EdgeScale && flow->GetGradientConstancy() == kernel.GradientConstancy &&
+        flow->GetMedianSize() == kernel.MedianSize,
+      "vtkOpticalFlow's combined-flow defaults are FlowOptions'");
+    const articulate::FlowOptions thesis = articulate::ThesisFlowOptions(), photograph = articulate::PhotographFlowOptions();
+    flow->SetToThesisForm();
+    ARTICULATE_CHECK(failures, flow->GetSmoothness() == thesis.Smoothness && flow->GetIterations() == thesis.Iterations &&
+        flow->GetCandidateSteps() == thesis.CandidateSteps, "SetToThesisForm is ThesisFlowOptions");
+    vtkNew<vtkOpticalFlow> forPhotographs;
+    forPhotographs->SetToPhotographForm();
+    ARTICULATE_CHECK(failures, forPhotographs->GetSmoothness() == photograph.Smoothness &&
+        forPhotographs->GetGradientConstancy() == photograph.GradientConstancy &&
+        forPhotographs->GetMinimumContrast() == photograph.MinimumContrast &&
+        forPhotographs->GetCandidateMargin() == photograph.CandidateMargin, "SetToPhotographForm is PhotographFlowOptions");
   }
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }

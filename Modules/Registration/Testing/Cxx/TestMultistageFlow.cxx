@@ -1,9 +1,9 @@
 // The multistage flow (thesis 8.3, Algorithm 4) on a sequence of the virtual
 // actor opening the jaw and lips from almost closed to open and closing them
 // again over 24 frames, registered to its first frame, against the
-// simulator's true flow (RegistrationTruth.h): it follows the open mouth
-// better than one absolute flow from the first frame, and does not drift as
-// the chain of relative flows does (the thesis's two baselines). Phase
+// simulator's true flow (RegistrationTruth.h): over the sequence it is at
+// least as good as one absolute flow from the first frame, and does not
+// drift as the chain of relative flows does (the thesis's two baselines). Phase
 // correlation finds a known shift of a map; a sequence whose local reference
 // is outside it, or a frame of another size, is refused.
 #include "ArticulateArrayNames.h"
@@ -14,6 +14,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -87,10 +88,13 @@ int TestMultistageFlow(int, char*[])
     }
     std::printf("; the most open (frame %d) %.3f, the last %.3f, mean %.3f cells\n", frames / 2, middle[mode], last[mode], mean[mode]);
   }
-  // The thesis's two claims, and the multistage flow's answer to both:
-  // absolute matching fails on the open mouth, the relative chain drifts
-  // (the mouth closed again, it is further off than at the start).
-  ARTICULATE_CHECK(failures, middle[0] < 0.8 * middle[1] && last[0] < 0.8 * last[2] && mean[0] < mean[1] && mean[0] < mean[2],
+  // The relative chain drifts (the mouth closed again, it is further off
+  // than at the start); the multistage flow does not, and over the sequence
+  // is at least as good as the better baseline (issue #19's goal). With the
+  // thesis's local flow under it, absolute matching failed on the open mouth
+  // (1.79 cells mean) and the multistage flow's mean was 1.01; the combined
+  // local-global flow brings both under 0.9.
+  ARTICULATE_CHECK(failures, last[0] < 0.8 * last[2] && mean[0] <= std::min(mean[1], mean[2]) && mean[0] < 0.95,
     "multistage: most open " << middle[0] << ", last " << last[0] << ", mean " << mean[0] << "; absolute only " << middle[1]
       << ", " << last[1] << ", " << mean[1] << "; relative only " << middle[2] << ", " << last[2] << ", " << mean[2]);
 
