@@ -66,8 +66,9 @@ struct ARTICULATEREGISTRATION_EXPORT FlowOptions
   bool Laplacian = false;
   /// Levels that refine an initial flow (the finest ones; default 1). More
   /// levels correct larger errors of it but, where the contrast is low, pull
-  /// it towards the absolute flow's mistakes (TestMultistageFlow: mean error
-  /// 1.01 cells with 1 level, 2.44 with 3).
+  /// it towards the absolute flow's mistakes (TestMultistageFlow with the
+  /// thesis's form: mean error 1.01 cells with 1 level, 2.44 with 3; with
+  /// the combined flow 0.87 with 1, 0.88 with all 4).
   int RefinementLevels = 1;
   /// The global part of a combined local-global flow (Bruhn, Weickert and
   /// Schnoerr, IJCV 2005): the weight of the flow's smoothness against the
@@ -82,11 +83,12 @@ struct ARTICULATEREGISTRATION_EXPORT FlowOptions
   int SmoothingSweeps = 10; ///< over-relaxed Gauss-Seidel sweeps of the global solve per warping iteration
   double MaximumStep = 1.0; ///< cells a vector may move in one warping iteration (the linearization's reach)
   /// Each cell may take a neighbour's flow, CandidateDistance cells away and
-  /// that doubled CandidateSteps - 1 times, in 8 directions, where it
-  /// matches at most CandidateMargin times as badly (3 x 3 photometric cost),
-  /// after each warping iteration of every level but the finest: a cell the
-  /// coarser level gave the motion of the other side of an edge (its window
-  /// saw both) finds its own side's again. 0 steps: none.
+  /// that doubled CandidateSteps - 1 times, in 8 directions, where that
+  /// flow's photometric cost (3 x 3 cells) is under CandidateMargin times the
+  /// cell's own, after the first and the last warping iteration of every
+  /// level but the finest: a cell the coarser level gave the motion of the
+  /// other side of an edge (its window saw both) finds its own side's again.
+  /// 0 steps: none.
   int CandidateDistance = 2;
   int CandidateSteps = 2;
   double CandidateMargin = 0.5;
