@@ -796,6 +796,31 @@ void SolveGlobal(const MomentImages& windowSum, const FlowMap& A, const std::vec
       east[c] = i + 1 < w ? pairWeight(c, c + 1) : 0.0f;
       north[c] = j + 1 < h ? pairWeight(c, c + w) : 0.0f;
     }
+  // Each cell's 2 x 2 system (J + s I, s its neighbours' weights) inverted
+  // once: the weights hold over the iteration's sweeps. A cell without a
+  // system (no data, no neighbours) does not move.
+  std::vector<float> i00(n, 0.0f), i01(n, 0.0f), i11(n, 0.0f), omega(n, 0.0f);
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i)
+    {
+      const std::size_t c = static_cast<std::size_t>(j) * w + i;
+      const float sum = (i > 0 ? east[c - 1] : 0.0f) + east[c] + (j > 0 ? north[c - w] : 0.0f) + north[c];
+      const float a = jxx[c] + sum, b = jxy[c], d = jyy[c] + sum;
+      const float det = a * d - b * b;
+      if (det > 1e-20f)
+      {
+        i00[c] = d / det;
+        i01[c] = -b / det;
+        i11[c] = a / det;
+        omega[c] = Overrelaxation;
+      }
+    }
+  auto update = [&](std::size_t c, float su, float sv) {
+    const float bu = rx[c] + su, bv = ry[c] + sv;
+    const float u = i00[c] * bu + i01[c] * bv, v = i01[c] * bu + i11[c] * bv;
+    du[c] = std::max(startU[c] - step, std::min(startU[c] + step, du[c] + omega[c] * (u - du[c])));
+    dv[c] = std::max(startV[c] - step, std::min(startV[c] + step, dv[c] + omega[c] * (v - dv[c])));
+  };
   for (int sweep = 0; sweep < o.SmoothingSweeps; ++sweep)
   {
     for (int color = 0; color < 2; ++color)
@@ -804,33 +829,46 @@ void SolveGlobal(const MomentImages& windowSum, const FlowMap& A, const std::vec
         for (vtkIdType j = j0; j < j1; ++j)
         {
           const std::size_t row = static_cast<std::size_t>(j) * w;
-          for (int i = static_cast<int>((j + color) & 1); i < w; i += 2)
+          const int first = static_cast<int>((j + color) & 1);
+          if (j == 0 || j == h - 1)
+          {
+            // The first and last rows: their missing neighbours by test.
+            for (int i = first; i < w; i += 2)
+            {
+              const std::size_t c = row + static_cast<std::size_t>(i);
+              float su = 0.0f, sv = 0.0f;
+              if (i > 0)
+              {
+                su += east[c - 1] * du[c - 1];
+                sv += east[c - 1] * dv[c - 1];
+              }
+              if (i + 1 < w)
+              {
+                su += east[c] * du[c + 1];
+                sv += east[c] * dv[c + 1];
+              }
+              if (j > 0)
+              {
+                su += north[c - w] * du[c - w];
+                sv += north[c - w] * dv[c - w];
+              }
+              if (j + 1 < h)
+              {
+                su += north[c] * du[c + w];
+                sv += north[c] * dv[c + w];
+              }
+              update(c, su, sv);
+            }
+            continue;
+          }
+          // Inner rows without tests: a row's last cell has no east weight,
+          // so the west weight of the next row's first cell is 0 too.
+          for (int i = first; i < w; i += 2)
           {
             const std::size_t c = row + static_cast<std::size_t>(i);
-            float s = 0.0f, su = 0.0f, sv = 0.0f;
-            auto add = [&](float weight, std::size_t d) {
-              s += weight;
-              su += weight * du[d];
-              sv += weight * dv[d];
-            };
-            if (i > 0)
-              add(east[c - 1], c - 1);
-            if (i + 1 < w)
-              add(east[c], c + 1);
-            if (j > 0)
-              add(north[c - w], c - w);
-            if (j + 1 < h)
-              add(north[c], c + w);
-            const float a = jxx[c] + s, b = jxy[c], d = jyy[c] + s;
-            const float det = a * d - b * b;
-            if (!(det > 1e-20f))
-            {
-              continue;
-            }
-            const float bu = rx[c] + su, bv = ry[c] + sv;
-            const float u = (d * bu - b * bv) / det, v = (a * bv - b * bu) / det;
-            du[c] = std::max(startU[c] - step, std::min(startU[c] + step, du[c] + Overrelaxation * (u - du[c])));
-            dv[c] = std::max(startV[c] - step, std::min(startV[c] + step, dv[c] + Overrelaxation * (v - dv[c])));
+            const float su = east[c - 1] * du[c - 1] + east[c] * du[c + 1] + north[c - w] * du[c - w] + north[c] * du[c + w];
+            const float sv = east[c - 1] * dv[c - 1] + east[c] * dv[c + 1] + north[c - w] * dv[c - w] + north[c] * dv[c + w];
+            update(c, su, sv);
           }
         }
       });
