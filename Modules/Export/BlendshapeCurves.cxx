@@ -114,6 +114,15 @@ Landmarks FindMouth(const std::vector<Eigen::VectorXd>& frames, const Frame& f, 
     }
   }
   const Eigen::Index lower = l.LowerLip;
+  // How far a vertex moves sideways over the frames (sum of squares).
+  auto sideways = [&](Eigen::Index v) {
+    double moved = 0.0;
+    for (const Eigen::VectorXd& frame : frames)
+    {
+      moved += std::pow(f.Lateral.dot(Point(frame, v)) - lateral(v), 2);
+    }
+    return moved;
+  };
   // The corners: on the line where the lips meet, the vertices that move
   // most sideways (spreading and rounding move the corners most).
   double leftBest = 0.0, rightBest = 0.0;
@@ -125,12 +134,7 @@ Landmarks FindMouth(const std::vector<Eigen::VectorXd>& frames, const Frame& f, 
     {
       continue;
     }
-    double moved = 0.0;
-    const double at = lateral(v);
-    for (const Eigen::VectorXd& frame : frames)
-    {
-      moved += std::pow(f.Lateral.dot(Point(frame, v)) - at, 2);
-    }
+    const double moved = sideways(v);
     if (side > 0 && moved > leftBest)
     {
       leftBest = moved;
@@ -160,12 +164,7 @@ Landmarks FindMouth(const std::vector<Eigen::VectorXd>& frames, const Frame& f, 
       {
         continue;
       }
-      double moved = 0.0;
-      const double at = lateral(v);
-      for (const Eigen::VectorXd& frame : frames)
-      {
-        moved += std::pow(f.Lateral.dot(Point(frame, v)) - at, 2);
-      }
+      const double moved = sideways(v);
       if (moved > best)
       {
         best = moved;
@@ -249,16 +248,26 @@ Landmarks FindLandmarks(const std::vector<Eigen::VectorXd>& frames, Axes axes)
   // and, first, a chin below them; a pair without is left out with the
   // vertices around it, and the next widest is tried. A grid cut off below
   // the lips has no chin: then the corners alone decide.
-  auto hasChin = [&](Eigen::Index lower) {
+  // The chin below a lower lip: in its column, ChinMinimumDepth to
+  // ChinMaximumDepth below, the vertex that moves up and down most; -1: none
+  // (or none moves).
+  auto chinBelow = [&](Eigen::Index lower) {
+    Eigen::Index chin = -1;
+    double chinBest = 0.0;
     for (Eigen::Index v = 0; v < n; ++v)
     {
       const double below = height(lower) - height(v);
-      if (std::abs(lateral(v) - lateral(lower)) < MidlineHalfWidth && below >= ChinMinimumDepth)
+      if (std::abs(lateral(v) - lateral(lower)) < MidlineHalfWidth && below >= ChinMinimumDepth && below <= ChinMaximumDepth)
       {
-        return true;
+        const double s = up.col(v).norm();
+        if (s > chinBest)
+        {
+          chinBest = s;
+          chin = v;
+        }
       }
     }
-    return false;
+    return chin;
   };
   Landmarks l;
   bool found = false;
@@ -268,7 +277,7 @@ Landmarks FindLandmarks(const std::vector<Eigen::VectorXd>& frames, Axes axes)
     for (int attempt = 0; attempt < LipAttempts && remaining.maxCoeff() > 0 && !found; ++attempt)
     {
       l = FindMouth(frames, f, remaining, above, lateral, height);
-      found = l.LeftCorner >= 0 && l.RightCorner >= 0 && (!chinRequired || hasChin(l.LowerLip));
+      found = l.LeftCorner >= 0 && l.RightCorner >= 0 && (!chinRequired || chinBelow(l.LowerLip) >= 0);
       for (Eigen::Index v = 0; v < n && !found; ++v)
       {
         if (std::abs(lateral(v) - lateral(l.LowerLip)) < CornerMinimumOffset &&
@@ -287,21 +296,7 @@ Landmarks FindLandmarks(const std::vector<Eigen::VectorXd>& frames, Axes axes)
   {
     throw std::runtime_error("the mouth's corners cannot be told from the motion (a partial face? give the landmarks)");
   }
-  const Eigen::Index lower = l.LowerLip;
-  double chinBest = 0.0;
-  for (Eigen::Index v = 0; v < n; ++v)
-  {
-    const double below = height(lower) - height(v);
-    if (std::abs(lateral(v) - lateral(lower)) < MidlineHalfWidth && below >= ChinMinimumDepth && below <= ChinMaximumDepth)
-    {
-      const double s = up.col(v).norm();
-      if (s > chinBest)
-      {
-        chinBest = s;
-        l.Chin = v;
-      }
-    }
-  }
+  l.Chin = chinBelow(l.LowerLip);
   if (l.Chin < 0)
   {
     // A face cut off below the lips (a registered grid often is): the jaw

@@ -323,8 +323,8 @@ FlowField MultistageStep(const FlowMap& fk, const FlowMap& previous, const FlowF
 InductionState StartInduction(const FlowMap& fk)
 {
   InductionState state;
-  state.Ground = state.Last = fk;
-  state.GroundFlow = state.LastFlow = ZeroFlow(fk.Width, fk.Height);
+  state.Last = fk;
+  state.LastFlow = ZeroFlow(fk.Width, fk.Height);
   return state;
 }
 
@@ -334,7 +334,8 @@ FlowField InductionStep(const FlowMap& fk, const std::vector<EyeVertex>& eyes, I
   auto looksClosed = [&](const FlowField& flow) {
     return !eyes.empty() && EyesLookClosed(fk, eyes, fi, flow, o.TextureChannel, o.Eyes);
   };
-  FlowField flow = MultistageStep(fk, state.Ground, state.GroundFlow, fi, o);
+  FlowField flow = state.Holding ? MultistageStep(fk, state.Held, state.HeldFlow, fi, o)
+                                 : MultistageStep(fk, state.Last, state.LastFlow, fi, o);
   bool closed = looksClosed(flow);
   if (closed && state.Holding)
   {
@@ -345,12 +346,18 @@ FlowField InductionStep(const FlowMap& fk, const std::vector<EyeVertex>& eyes, I
       closed = false;
     }
   }
-  state.Holding = closed;
-  if (!closed)
+  if (closed && !state.Holding)
   {
-    state.Ground = fi;
-    state.GroundFlow = flow;
+    // The hold begins: the frame just before is the last open one.
+    state.Held = std::move(state.Last);
+    state.HeldFlow = std::move(state.LastFlow);
   }
+  else if (!closed && state.Holding)
+  {
+    state.Held = FlowMap();
+    state.HeldFlow = FlowField();
+  }
+  state.Holding = closed;
   state.Last = std::move(fi);
   state.LastFlow = flow;
   return flow;
@@ -382,7 +389,7 @@ void RegisterSequence(int first, int last, int k, const std::function<FlowMap(in
       CheckSize(fi, fk, i);
       if (!HasValidCell(fi))
       {
-        done(i, state.GroundFlow); // nothing to follow: the next frame steps from the last one seen
+        done(i, state.GroundFlow()); // nothing to follow: the next frame steps from the last one seen
         continue;
       }
       done(i, InductionStep(fk, eyes, state, std::move(fi), o));

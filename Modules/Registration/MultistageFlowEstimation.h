@@ -89,14 +89,16 @@ ARTICULATEREGISTRATION_EXPORT bool HasValidCell(const FlowMap& map);
 ARTICULATEREGISTRATION_EXPORT FlowField MultistageStep(const FlowMap& fk, const FlowMap& previous,
   const FlowField& previousFlow, const FlowMap& fi, const MultistageOptions& options = {});
 
-/// Where the induction stands in one direction: the ground the next frame
-/// steps from (the last frame whose eyes looked open) and the frame just
-/// before, which differ while a hold is on (HoldAcrossClosedEyes).
+/// Where the induction stands in one direction: the frame just before and
+/// its flow, and while a hold is on (HoldAcrossClosedEyes) the last frame
+/// whose eyes looked open, which the next frame steps from instead.
 struct ARTICULATEREGISTRATION_EXPORT InductionState
 {
-  FlowMap Ground, Last;
-  FlowField GroundFlow, LastFlow;
+  FlowMap Last, Held;
+  FlowField LastFlow, HeldFlow;
   bool Holding = false;
+  /// The flow of the frame the next one steps from.
+  const FlowField& GroundFlow() const { return this->Holding ? this->HeldFlow : this->LastFlow; }
 };
 /// The state at f_k (F_k = 0, Eq. 8.8).
 ARTICULATEREGISTRATION_EXPORT InductionState StartInduction(const FlowMap& fk);

@@ -634,8 +634,7 @@ void WindowSums(const MomentImages& moment, int w, int h, int half, MomentImages
   }
 }
 
-// A window with enough valid cells, whose structure tensor's smaller
-// eigenvalue per cell reaches the minimum contrast, fixes its vector.
+// The smaller eigenvalue of a window's structure tensor J.
 double SmallerEigenvalue(const MomentImages& windowSum, std::size_t c)
 {
   const double sxx = windowSum[Jxx][c], sxy = windowSum[Jxy][c], syy = windowSum[Jyy][c];
@@ -643,6 +642,8 @@ double SmallerEigenvalue(const MomentImages& windowSum, std::size_t c)
   return 0.5 * (trace - std::sqrt(std::max(0.0, trace * trace - 4 * det)));
 }
 
+// A window with enough valid cells, whose smaller eigenvalue per cell
+// reaches the minimum contrast, fixes its vector.
 bool WindowIsReliable(const MomentImages& windowSum, std::size_t c, double minimumCount, double minimumContrast)
 {
   const double count = windowSum[Count][c];
@@ -749,7 +750,6 @@ void SolveGlobal(const MomentImages& windowSum, const FlowMap& A, const std::vec
     for (vtkIdType id = first; id < last; ++id)
     {
       const std::size_t c = static_cast<std::size_t>(id);
-      f.Reliable[c] = WindowIsReliable(windowSum, c, minimumCount, o.MinimumContrast);
       if (windowSum[Count][c] < minimumCount)
       {
         continue;
@@ -758,6 +758,7 @@ void SolveGlobal(const MomentImages& windowSum, const FlowMap& A, const std::vec
       // rather than its texture decides the window (chin, cheeks), its
       // neighbours decide (the thesis's relaxation, made soft).
       const double contrast = SmallerEigenvalue(windowSum, c) / windowSum[Count][c];
+      f.Reliable[c] = contrast >= o.MinimumContrast; // as WindowIsReliable
       const double confidence = contrast / (contrast + o.MinimumContrast);
       jxx[c] = static_cast<float>(confidence * windowSum[Jxx][c]);
       jxy[c] = static_cast<float>(confidence * windowSum[Jxy][c]);
@@ -892,36 +893,27 @@ void SelectNeighbourFlows(const FlowMap& A, const FlowMap& B, const std::vector<
   const int w = A.Width, h = A.Height;
   const std::size_t channels = A.Channels.size();
   const FlowField in = f;
-  auto cost = [&](int i, int j, float u, float v) {
-    double sum = 0.0;
-    int count = 0;
-    for (int y = std::max(0, j - 1); y <= std::min(h - 1, j + 1); ++y)
-      for (int x = std::max(0, i - 1); x <= std::min(w - 1, i + 1); ++x)
-      {
-        const std::size_t q = static_cast<std::size_t>(y) * w + x;
-        const double bx = x + u, by = y + v;
-        if (!A.Valid[q] || !(bx >= 0 && by >= 0 && bx <= w - 1 && by <= h - 1))
-        {
-          continue;
-        }
-        const int xi = std::min(w - 2, static_cast<int>(bx)), yi = std::min(h - 2, static_cast<int>(by));
-        const double fx = bx - xi, fy = by - yi;
-        const std::size_t b = static_cast<std::size_t>(yi) * w + xi;
-        if (!(B.Valid[b] && B.Valid[b + 1] && B.Valid[b + w] && B.Valid[b + w + 1]))
-        {
-          continue;
-        }
-        for (std::size_t ch = 0; ch < channels; ++ch)
-        {
-          const std::vector<float>& m = B.Channels[ch];
-          const double value = (1 - fy) * ((1 - fx) * m[b] + fx * m[b + 1]) + fy * ((1 - fx) * m[b + w] + fx * m[b + w + 1]);
-          sum += weight[ch] * std::abs(value - A.Channels[ch][q]);
-        }
-        ++count;
-      }
-    return count >= 3 ? sum / count : 1e30;
-  };
   vtkSMPTools::For(0, h, [&](vtkIdType j0, vtkIdType j1) {
+    std::vector<float> value;
+    auto cost = [&](int i, int j, float u, float v) {
+      double sum = 0.0;
+      int count = 0;
+      for (int y = std::max(0, j - 1); y <= std::min(h - 1, j + 1); ++y)
+        for (int x = std::max(0, i - 1); x <= std::min(w - 1, i + 1); ++x)
+        {
+          const std::size_t q = static_cast<std::size_t>(y) * w + x;
+          if (!A.Valid[q] || !Sample(B, x + u, y + v, value))
+          {
+            continue;
+          }
+          for (std::size_t ch = 0; ch < channels; ++ch)
+          {
+            sum += weight[ch] * std::abs(value[ch] - A.Channels[ch][q]);
+          }
+          ++count;
+        }
+      return count >= 3 ? sum / count : 1e30;
+    };
     for (vtkIdType jj = j0; jj < j1; ++jj)
     {
       const int j = static_cast<int>(jj);
@@ -1000,41 +992,6 @@ void MedianFilter(FlowField& f, int size)
 }
 } // namespace
 
-namespace
-{
-// The maps with each channel's gradient (central differences over valid
-// cells, 0 elsewhere) as two more channels, weighted `gradientWeight`
-// times their channel: gradient constancy (Brox et al., ECCV 2004) holds
-// where the light or the exposure changes and brightness constancy fails.
-void AddGradientChannels(FlowMap& m, std::vector<double>& relative, double gradientWeight, std::size_t channels)
-{
-  const int w = m.Width, h = m.Height;
-  relative.resize(channels, 1.0);
-  for (std::size_t ch = 0; ch < channels; ++ch)
-  {
-    std::vector<float> gx(m.Channels[ch].size(), 0.0f), gy(gx.size(), 0.0f);
-    const std::vector<float>& v = m.Channels[ch];
-    for (int j = 1; j + 1 < h; ++j)
-      for (int i = 1; i + 1 < w; ++i)
-      {
-        const std::size_t c = static_cast<std::size_t>(j) * w + i;
-        if (m.Valid[c - 1] && m.Valid[c + 1])
-        {
-          gx[c] = 0.5f * (v[c + 1] - v[c - 1]);
-        }
-        if (m.Valid[c - w] && m.Valid[c + w])
-        {
-          gy[c] = 0.5f * (v[c + w] - v[c - w]);
-        }
-      }
-    m.Channels.push_back(std::move(gx));
-    m.Channels.push_back(std::move(gy));
-    relative.push_back(gradientWeight * relative[ch]);
-    relative.push_back(gradientWeight * relative[ch]);
-  }
-}
-} // namespace
-
 FlowOptions ThesisFlowOptions()
 {
   FlowOptions o;
@@ -1079,12 +1036,20 @@ FlowField EstimateFlow(const FlowMap& aIn, const FlowMap& bIn, const FlowOptions
     throw std::runtime_error("the initial flow is " + std::to_string(initial->Width) + "x" +
       std::to_string(initial->Height) + ", the maps " + std::to_string(a.Width) + "x" + std::to_string(a.Height));
   }
-  std::vector<double> relative = o.Weights, unused;
+  std::vector<double> relative = o.Weights;
   if (o.GradientConstancy > 0)
   {
+    // Gradient constancy (Brox et al., ECCV 2004): each channel's gradient
+    // as two more channels, GradientConstancy times their channel's weight;
+    // it holds where the light changes and brightness constancy fails.
     const std::size_t channels = a.Channels.size();
-    AddGradientChannels(a, relative, o.GradientConstancy, channels);
-    AddGradientChannels(b, unused, o.GradientConstancy, channels);
+    relative.resize(channels, 1.0);
+    for (std::size_t ch = 0; ch < channels; ++ch)
+    {
+      relative.insert(relative.end(), 2, o.GradientConstancy * relative[ch]);
+    }
+    a = WithGradients(a);
+    b = WithGradients(b);
   }
   const std::vector<double> weight = ChannelWeights(a, relative);
   const int levels = PyramidLevels(a, o, initial != nullptr);

@@ -95,16 +95,17 @@ struct ARTICULATEREGISTRATION_EXPORT FlowOptions
   /// Robust (Charbonnier) penalties in the global solve: on the data (per
   /// cell, weighted units), on the flow's differences (cells), and the
   /// smoothness lowered across A's edges (weighted units). 0: quadratic,
-  /// the same everywhere (the default: on the benchmark's maps and the
-  /// Motorcycle pair they changed the error by under 2 %).
+  /// the same everywhere (the default: on the flow benchmark's four pairs
+  /// 0.3 / 0.3 / 0.1 moved the errors by -4 to +4 %, -1 to +11 %, +3 to +34 %).
   double DataScale = 0.0;
   double SmoothnessScale = 0.0;
   double EdgeScale = 0.0;
   /// Gradient constancy (Brox et al., ECCV 2004): each channel's gradient
   /// as two more channels, this times its channel's weight. It holds where
-  /// the light changes (real photographs) and fails where shading moves with
-  /// the surface (the face maps: the flow benchmark's open jaw 3.79 -> 4.36
-  /// cells with 1). 0: none.
+  /// the light changes (real photographs) and not where shading moves with
+  /// the surface (the flow benchmark with 2: the other sitting position
+  /// 2.54 -> 1.34 cells, but the open jaw 3.81 -> 4.41 and neighbouring
+  /// frames 0.63 -> 0.79). 0: none.
   double GradientConstancy = 0.0;
   /// A median filter of this size over the flow after each warping
   /// iteration (Sun, Roth and Black, "Secrets of optical flow", 2010); 0: none.
@@ -118,7 +119,7 @@ ARTICULATEREGISTRATION_EXPORT FlowOptions ThesisFlowOptions();
 /// For photographs rather than face maps: weaker smoothness, gradient
 /// constancy 2, a lower contrast for the data's confidence (MinimumContrast
 /// 0.001) and candidates that need only match 1 / 0.7 times better (the
-/// Motorcycle pair: 2.44 px against the defaults' 4.65; DIS MEDIUM 2.64).
+/// Motorcycle pair: 2.39 px against the defaults' 4.65; DIS MEDIUM 2.64).
 ARTICULATEREGISTRATION_EXPORT FlowOptions PhotographFlowOptions();
 
 /// The weight of the radius relative to the texture in the toolkit's (r, g)

@@ -205,7 +205,7 @@ int vtkMultistageFlow::RequestData(vtkInformation* request, vtkInformationVector
       }
       else
       {
-        flow = d.Induction.GroundFlow; // a frame that could not be mapped: gone over
+        flow = d.Induction.GroundFlow(); // a frame that could not be mapped: gone over
       }
       d.Last = index;
       ++this->NumberOfSteps;

@@ -20,42 +20,64 @@ vtkStandardNewMacro(vtkOpticalFlow);
 vtkOpticalFlow::vtkOpticalFlow()
 {
   this->SetNumberOfInputPorts(2);
-  const articulate::FlowOptions defaults;
-  this->PyramidLevels = defaults.Levels;
-  this->PyramidType = defaults.Laplacian ? LAPLACIAN : GAUSSIAN;
-  this->WindowSize = defaults.Window;
-  this->Iterations = defaults.Iterations;
-  this->MinimumContrast = defaults.MinimumContrast;
-  this->RelaxationSweeps = defaults.RelaxationSweeps;
-  this->Smoothness = defaults.Smoothness;
-  this->SmoothingSweeps = defaults.SmoothingSweeps;
-  this->MaximumStep = defaults.MaximumStep;
-  this->CandidateDistance = defaults.CandidateDistance;
-  this->CandidateSteps = defaults.CandidateSteps;
-  this->CandidateMargin = defaults.CandidateMargin;
-  this->DataScale = defaults.DataScale;
-  this->SmoothnessScale = defaults.SmoothnessScale;
-  this->EdgeScale = defaults.EdgeScale;
-  this->GradientConstancy = defaults.GradientConstancy;
-  this->MedianSize = defaults.MedianSize;
+  this->ApplyOptions(articulate::FlowOptions());
+}
+
+// The kernel's options and the filter's settings, each way, in one place
+// (the defaults, the presets and RequestData go through these).
+void vtkOpticalFlow::ApplyOptions(const articulate::FlowOptions& o)
+{
+  this->PyramidLevels = o.Levels;
+  this->PyramidType = o.Laplacian ? LAPLACIAN : GAUSSIAN;
+  this->WindowSize = o.Window;
+  this->Iterations = o.Iterations;
+  this->MinimumContrast = o.MinimumContrast;
+  this->RelaxationSweeps = o.RelaxationSweeps;
+  this->Smoothness = o.Smoothness;
+  this->SmoothingSweeps = o.SmoothingSweeps;
+  this->MaximumStep = o.MaximumStep;
+  this->CandidateDistance = o.CandidateDistance;
+  this->CandidateSteps = o.CandidateSteps;
+  this->CandidateMargin = o.CandidateMargin;
+  this->DataScale = o.DataScale;
+  this->SmoothnessScale = o.SmoothnessScale;
+  this->EdgeScale = o.EdgeScale;
+  this->GradientConstancy = o.GradientConstancy;
+  this->MedianSize = o.MedianSize;
+}
+
+articulate::FlowOptions vtkOpticalFlow::CollectOptions() const
+{
+  articulate::FlowOptions o;
+  o.Levels = this->PyramidLevels;
+  o.Laplacian = this->PyramidType == LAPLACIAN;
+  o.Window = this->WindowSize;
+  o.Iterations = this->Iterations;
+  o.MinimumContrast = this->MinimumContrast;
+  o.RelaxationSweeps = this->RelaxationSweeps;
+  o.Smoothness = this->Smoothness;
+  o.SmoothingSweeps = this->SmoothingSweeps;
+  o.MaximumStep = this->MaximumStep;
+  o.CandidateDistance = this->CandidateDistance;
+  o.CandidateSteps = this->CandidateSteps;
+  o.CandidateMargin = this->CandidateMargin;
+  o.DataScale = this->DataScale;
+  o.SmoothnessScale = this->SmoothnessScale;
+  o.EdgeScale = this->EdgeScale;
+  o.GradientConstancy = this->GradientConstancy;
+  o.MedianSize = this->MedianSize;
+  return o;
 }
 
 void vtkOpticalFlow::SetToThesisForm()
 {
-  const articulate::FlowOptions thesis = articulate::ThesisFlowOptions();
-  this->Iterations = thesis.Iterations;
-  this->Smoothness = thesis.Smoothness;
-  this->CandidateSteps = thesis.CandidateSteps;
+  this->ApplyOptions(articulate::ThesisFlowOptions());
   this->Modified();
 }
 
 void vtkOpticalFlow::SetToPhotographForm()
 {
-  const articulate::FlowOptions photograph = articulate::PhotographFlowOptions();
-  this->Smoothness = photograph.Smoothness;
-  this->GradientConstancy = photograph.GradientConstancy;
-  this->MinimumContrast = photograph.MinimumContrast;
-  this->CandidateMargin = photograph.CandidateMargin;
+  this->ApplyOptions(articulate::PhotographFlowOptions());
   this->Modified();
 }
 
@@ -121,24 +143,7 @@ int vtkOpticalFlow::RequestData(vtkInformation*, vtkInformationVector** inputVec
       throw std::runtime_error("map A is " + std::to_string(da[0]) + "x" + std::to_string(da[1]) + ", map B " +
         std::to_string(db[0]) + "x" + std::to_string(db[1]) + ": the two must be the same size");
     }
-    articulate::FlowOptions options;
-    options.Levels = this->PyramidLevels;
-    options.Window = this->WindowSize;
-    options.Iterations = this->Iterations;
-    options.MinimumContrast = this->MinimumContrast;
-    options.RelaxationSweeps = this->RelaxationSweeps;
-    options.Smoothness = this->Smoothness;
-    options.SmoothingSweeps = this->SmoothingSweeps;
-    options.MaximumStep = this->MaximumStep;
-    options.CandidateDistance = this->CandidateDistance;
-    options.CandidateSteps = this->CandidateSteps;
-    options.CandidateMargin = this->CandidateMargin;
-    options.DataScale = this->DataScale;
-    options.SmoothnessScale = this->SmoothnessScale;
-    options.EdgeScale = this->EdgeScale;
-    options.GradientConstancy = this->GradientConstancy;
-    options.MedianSize = this->MedianSize;
-    options.Laplacian = this->PyramidType == LAPLACIAN;
+    articulate::FlowOptions options = this->CollectOptions();
     // A weight per channel: an array's weight for each of its components.
     std::vector<double> perChannel;
     for (std::size_t k = 0; k < channels.size(); ++k)

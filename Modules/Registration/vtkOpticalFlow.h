@@ -28,6 +28,11 @@
 #include <string> // For std::string
 #include <vector> // For std::vector
 
+namespace articulate
+{
+struct FlowOptions;
+}
+
 class ARTICULATEREGISTRATION_EXPORT vtkOpticalFlow : public vtkImageAlgorithm
 {
 public:
@@ -139,10 +144,11 @@ public:
   vtkSetClampMacro(MedianSize, int, 0, 15);
   vtkGetMacro(MedianSize, int);
   ///@}
-  /// The thesis's form (ThesisFlowOptions): each window solved alone, 3
-  /// iterations, the unreliable cells relaxed, no candidates.
+  /// Every setting above to the thesis's form (ThesisFlowOptions): each
+  /// window solved alone, 3 iterations, the unreliable cells relaxed, no
+  /// candidates. The channels stay.
   void SetToThesisForm();
-  /// The settings for photographs (PhotographFlowOptions): weaker
+  /// Every setting above to the photographs' (PhotographFlowOptions): weaker
   /// smoothness, gradient constancy, a lower contrast threshold.
   void SetToPhotographForm();
   /// The reason of the last failure, empty after a success.
@@ -187,6 +193,8 @@ protected:
   double ReliableFraction = 0.0;
 
 private:
+  void ApplyOptions(const articulate::FlowOptions& options);
+  articulate::FlowOptions CollectOptions() const;
   vtkOpticalFlow(const vtkOpticalFlow&) = delete;
   void operator=(const vtkOpticalFlow&) = delete;
 };
