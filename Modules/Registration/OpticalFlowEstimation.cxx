@@ -232,9 +232,10 @@ void Relax(FlowField& f, const std::vector<std::uint8_t>& fixed, int sweeps)
     }
   }
 }
-} // namespace
 
-FlowMap WarpBack(const FlowMap& bIn, const FlowField& f)
+// WarpBack into out, whose storage is reused: the flow's iterations warp a
+// map of the same size each time, and fresh pages cost as much as the warp.
+void WarpBackInto(const FlowMap& bIn, const FlowField& f, FlowMap& out)
 {
   if (bIn.Width != f.Width || bIn.Height != f.Height)
   {
@@ -248,12 +249,15 @@ FlowMap WarpBack(const FlowMap& bIn, const FlowField& f)
     normalized = Normalized(bIn);
   }
   const FlowMap& b = bIn.Valid.empty() ? normalized : bIn;
-  FlowMap out;
   out.Width = f.Width;
   out.Height = f.Height;
   const std::size_t n = static_cast<std::size_t>(f.Width) * f.Height;
   out.Valid.assign(n, 0);
-  out.Channels.assign(b.Channels.size(), std::vector<float>(n, 0.0f));
+  out.Channels.resize(b.Channels.size());
+  for (std::vector<float>& channel : out.Channels)
+  {
+    channel.assign(n, 0.0f);
+  }
   // Bilinear, as Sample, with the channels' pointers held and the rows on
   // vtkSMPTools threads.
   const int w = b.Width, h = b.Height;
@@ -295,6 +299,13 @@ FlowMap WarpBack(const FlowMap& bIn, const FlowField& f)
       }
     }
   });
+}
+} // namespace
+
+FlowMap WarpBack(const FlowMap& b, const FlowField& f)
+{
+  FlowMap out;
+  WarpBackInto(b, f, out);
   return out;
 }
 
@@ -543,7 +554,9 @@ enum Moment
   Count,
   Moments
 };
-using MomentImages = std::vector<std::vector<double>>;
+// Single precision: a window sums 25 of them, and half the bytes to move
+// is most of what the sums cost.
+using MomentImages = std::vector<std::vector<float>>;
 
 void CellMoments(const FlowMap& A, const FlowMap& warped, const Gradients& g, const std::vector<double>& weight,
   const FlowField& f, double dataScale, MomentImages& moment)
@@ -555,13 +568,13 @@ void CellMoments(const FlowMap& A, const FlowMap& warped, const Gradients& g, co
       const std::size_t c = static_cast<std::size_t>(id);
       for (int k = 0; k < Moments; ++k)
       {
-        moment[k][c] = 0.0;
+        moment[k][c] = 0.0f;
       }
       if (!(g.Ok[c] && warped.Valid[c]))
       {
         continue;
       }
-      moment[Count][c] = 1.0;
+      moment[Count][c] = 1.0f;
       // The Charbonnier penalty's weight (lagged: the residual at the
       // current flow), which lets occluded and mismatched cells count less.
       double robust = 1.0;
@@ -575,6 +588,7 @@ void CellMoments(const FlowMap& A, const FlowMap& warped, const Gradients& g, co
         }
         robust = 1.0 / std::sqrt(1.0 + e2 / (dataScale * dataScale));
       }
+      double jxx = 0.0, jxy = 0.0, jyy = 0.0, bx = 0.0, by = 0.0;
       for (std::size_t ch = 0; ch < channels; ++ch)
       {
         // The gradient: the mean of A's and warped B's (symmetric, less
@@ -582,48 +596,57 @@ void CellMoments(const FlowMap& A, const FlowMap& warped, const Gradients& g, co
         const double ix = 0.5 * (g.X[ch][c] + weight[ch] * warped.Channels[channels + 2 * ch][c]);
         const double iy = 0.5 * (g.Y[ch][c] + weight[ch] * warped.Channels[channels + 2 * ch + 1][c]);
         const double r = weight[ch] * (warped.Channels[ch][c] - A.Channels[ch][c]) - ix * f.U[c] - iy * f.V[c];
-        moment[Jxx][c] += robust * ix * ix;
-        moment[Jxy][c] += robust * ix * iy;
-        moment[Jyy][c] += robust * iy * iy;
-        moment[Bx][c] += robust * ix * r;
-        moment[By][c] += robust * iy * r;
+        jxx += ix * ix;
+        jxy += ix * iy;
+        jyy += iy * iy;
+        bx += ix * r;
+        by += iy * r;
       }
+      moment[Jxx][c] = static_cast<float>(robust * jxx);
+      moment[Jxy][c] = static_cast<float>(robust * jxy);
+      moment[Jyy][c] = static_cast<float>(robust * jyy);
+      moment[Bx][c] = static_cast<float>(robust * bx);
+      moment[By][c] = static_cast<float>(robust * by);
     }
   });
 }
 
 // The moments summed over each cell's window (clipped at the map's border),
-// separable: along rows, then along columns.
-void WindowSums(const MomentImages& moment, int w, int h, int half, MomentImages& windowSum, std::vector<double>& rowSum)
+// separable: along rows, then along columns, each as whole shifted rows
+// added at a time (contiguous, vectorized).
+void WindowSums(const MomentImages& moment, int w, int h, int half, MomentImages& windowSum, std::vector<float>& rowSum)
 {
   for (int k = 0; k < Moments; ++k)
   {
-    const std::vector<double>& m = moment[k];
-    std::vector<double>& out = windowSum[k];
+    const std::vector<float>& m = moment[k];
+    std::vector<float>& out = windowSum[k];
     vtkSMPTools::For(0, h, [&](vtkIdType j0, vtkIdType j1) {
       for (vtkIdType j = j0; j < j1; ++j)
       {
-        const std::size_t row = static_cast<std::size_t>(j) * w;
-        for (int i = 0; i < w; ++i)
+        const float* source = m.data() + static_cast<std::size_t>(j) * w;
+        float* target = rowSum.data() + static_cast<std::size_t>(j) * w;
+        std::copy(source, source + w, target);
+        for (int d = 1; d <= half; ++d)
         {
-          double s = 0.0;
-          for (int di = std::max(0, i - half); di <= std::min(w - 1, i + half); ++di)
+          for (int i = 0; i + d < w; ++i)
           {
-            s += m[row + di];
+            target[i] += source[i + d];
           }
-          rowSum[row + i] = s;
+          for (int i = d; i < w; ++i)
+          {
+            target[i] += source[i - d];
+          }
         }
       }
     });
     vtkSMPTools::For(0, h, [&](vtkIdType j0, vtkIdType j1) {
-      // Whole rows added at a time: contiguous, and vectorized.
       for (vtkIdType j = j0; j < j1; ++j)
       {
-        double* target = out.data() + static_cast<std::size_t>(j) * w;
-        std::fill(target, target + w, 0.0);
+        float* target = out.data() + static_cast<std::size_t>(j) * w;
+        std::fill(target, target + w, 0.0f);
         for (int dj = std::max<int>(0, j - half); dj <= std::min<int>(h - 1, j + half); ++dj)
         {
-          const double* source = rowSum.data() + static_cast<std::size_t>(dj) * w;
+          const float* source = rowSum.data() + static_cast<std::size_t>(dj) * w;
           for (int i = 0; i < w; ++i)
           {
             target[i] += source[i];
@@ -717,8 +740,15 @@ void RelaxLevel(FlowField& f, const FlowField* levelInitial, int sweeps)
 // a face's motion is smooth, the errors a chained prediction accumulated are
 // not (TestMultistageFlow: mean 0.87 cells against 1.07). The reliable cells
 // are flagged as the local solve would flag them.
+// SolveGlobal's per-cell images, kept over a level's iterations (their
+// fresh pages cost more than filling them).
+struct GlobalSolveImages
+{
+  std::vector<float> StartU, StartV, Jxx, Jxy, Jyy, Rx, Ry, East, North, I00, I01, I11, Omega;
+};
+
 void SolveGlobal(const MomentImages& windowSum, const FlowMap& A, const std::vector<double>& weight, const FlowOptions& o,
-  FlowField& f)
+  FlowField& f, GlobalSolveImages& images)
 {
   const int w = f.Width, h = f.Height;
   const std::size_t n = f.U.size();
@@ -741,10 +771,17 @@ void SolveGlobal(const MomentImages& windowSum, const FlowMap& A, const std::vec
   const float alpha = static_cast<float>(o.Smoothness * o.Window * o.Window * meanTrace);
   std::vector<float>& du = f.U;
   std::vector<float>& dv = f.V;
-  const std::vector<float> startU(du), startV(dv);
+  images.StartU = du;
+  images.StartV = dv;
+  const std::vector<float>&startU = images.StartU, &startV = images.StartV;
   const float step = static_cast<float>(o.MaximumStep);
   // Per cell: J and the right-hand side's data part, -B.
-  std::vector<float> jxx(n, 0.0f), jxy(n, 0.0f), jyy(n, 0.0f), rx(n, 0.0f), ry(n, 0.0f);
+  for (std::vector<float>* image : { &images.Jxx, &images.Jxy, &images.Jyy, &images.Rx, &images.Ry, &images.East,
+         &images.North, &images.I00, &images.I01, &images.I11, &images.Omega })
+  {
+    image->assign(n, 0.0f);
+  }
+  std::vector<float>&jxx = images.Jxx, &jxy = images.Jxy, &jyy = images.Jyy, &rx = images.Rx, &ry = images.Ry;
   f.Reliable.assign(n, 0);
   vtkSMPTools::For(0, static_cast<vtkIdType>(n), [&](vtkIdType first, vtkIdType last) {
     for (vtkIdType id = first; id < last; ++id)
@@ -768,7 +805,7 @@ void SolveGlobal(const MomentImages& windowSum, const FlowMap& A, const std::vec
     }
   });
   // The neighbour pairs' weights: east (c, c + 1) and north (c, c + w).
-  std::vector<float> east(n, 0.0f), north(n, 0.0f);
+  std::vector<float>&east = images.East, &north = images.North;
   const double scale2 = o.SmoothnessScale * o.SmoothnessScale;
   const double edge2 = o.EdgeScale * o.EdgeScale;
   auto pairWeight = [&](std::size_t c, std::size_t d) {
@@ -800,7 +837,7 @@ void SolveGlobal(const MomentImages& windowSum, const FlowMap& A, const std::vec
   // Each cell's 2 x 2 system (J + s I, s its neighbours' weights) inverted
   // once: the weights hold over the iteration's sweeps. A cell without a
   // system (no data, no neighbours) does not move.
-  std::vector<float> i00(n, 0.0f), i01(n, 0.0f), i11(n, 0.0f), omega(n, 0.0f);
+  std::vector<float>&i00 = images.I00, &i01 = images.I01, &i11 = images.I11, &omega = images.Omega;
   for (int j = 0; j < h; ++j)
     for (int i = 0; i < w; ++i)
     {
@@ -894,21 +931,46 @@ void SelectNeighbourFlows(const FlowMap& A, const FlowMap& B, const std::vector<
   const std::size_t channels = A.Channels.size();
   const FlowField in = f;
   vtkSMPTools::For(0, h, [&](vtkIdType j0, vtkIdType j1) {
-    std::vector<float> value;
+    // Sample inlined (it was most of the search's time): the patch moves as
+    // one, so its cells share one cell offset and one bilinear weighting.
     auto cost = [&](int i, int j, float u, float v) {
+      const int xi = static_cast<int>(std::floor(u)), yi = static_cast<int>(std::floor(v));
+      const float fx = u - xi, fy = v - yi;
       double sum = 0.0;
       int count = 0;
       for (int y = std::max(0, j - 1); y <= std::min(h - 1, j + 1); ++y)
         for (int x = std::max(0, i - 1); x <= std::min(w - 1, i + 1); ++x)
         {
-          const std::size_t q = static_cast<std::size_t>(y) * w + x;
-          if (!A.Valid[q] || !Sample(B, x + u, y + v, value))
+          const std::size_t p = static_cast<std::size_t>(y) * w + x;
+          int bx = x + xi, by = y + yi;
+          float gx = fx, gy = fy;
+          // The last row and column sample from the cell before, as Sample does.
+          if (bx == w - 1 && gx == 0.0f)
+          {
+            bx = w - 2;
+            gx = 1.0f;
+          }
+          if (by == h - 1 && gy == 0.0f)
+          {
+            by = h - 2;
+            gy = 1.0f;
+          }
+          if (!A.Valid[p] || bx < 0 || by < 0 || bx > w - 2 || by > h - 2)
+          {
+            continue;
+          }
+          const float a00 = (1 - gx) * (1 - gy), a10 = gx * (1 - gy), a01 = (1 - gx) * gy, a11 = gx * gy;
+          const std::size_t q = static_cast<std::size_t>(by) * w + bx;
+          if ((a00 > 1e-6f && !B.Valid[q]) || (a10 > 1e-6f && !B.Valid[q + 1]) || (a01 > 1e-6f && !B.Valid[q + w]) ||
+            (a11 > 1e-6f && !B.Valid[q + w + 1]))
           {
             continue;
           }
           for (std::size_t ch = 0; ch < channels; ++ch)
           {
-            sum += weight[ch] * std::abs(value[ch] - A.Channels[ch][q]);
+            const float* b = B.Channels[ch].data();
+            const float value = a00 * b[q] + a10 * b[q + 1] + a01 * b[q + w] + a11 * b[q + w + 1];
+            sum += weight[ch] * std::abs(value - A.Channels[ch][p]);
           }
           ++count;
         }
@@ -1069,20 +1131,22 @@ FlowField EstimateFlow(const FlowMap& aIn, const FlowMap& bIn, const FlowOptions
     f = UpsampledStart(f, coarserInitial, levelInitial, w, h);
     const Gradients gradients = WeightedGradients(A, weight);
     const FlowMap withGradients = WithGradients(pb[level]);
-    MomentImages moment(Moments, std::vector<double>(n, 0.0)), windowSum = moment;
-    std::vector<double> rowSum(n);
+    MomentImages moment(Moments, std::vector<float>(n, 0.0f)), windowSum = moment;
+    std::vector<float> rowSum(n);
     const bool global = o.Smoothness > 0;
     // Not on the finest level: there the edges' halo is a cell or two, and
     // the search would cost as much as the solve.
     const bool select = o.CandidateSteps > 0 && o.CandidateDistance > 0 && l > 0;
+    FlowMap warped;
+    GlobalSolveImages solveImages;
     for (int it = 0; it < o.Iterations; ++it)
     {
-      const FlowMap warped = WarpBack(withGradients, f);
+      WarpBackInto(withGradients, f, warped);
       CellMoments(A, warped, gradients, weight, f, o.DataScale, moment);
       WindowSums(moment, w, h, o.Window / 2, windowSum, rowSum);
       if (global)
       {
-        SolveGlobal(windowSum, A, weight, o, f);
+        SolveGlobal(windowSum, A, weight, o, f, solveImages);
       }
       else
       {

@@ -53,6 +53,21 @@ double Seconds(const std::function<void()>& f, int repeats)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / repeats;
 }
 
+// The fastest of the repeats: on a shared machine the other runs' time is
+// the neighbours' as much as ours.
+double FastestSeconds(const std::function<void()>& f, int repeats)
+{
+  f(); // warm-up
+  double fastest = 1e30;
+  for (int r = 0; r < repeats; ++r)
+  {
+    const auto t0 = std::chrono::steady_clock::now();
+    f();
+    fastest = std::min(fastest, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  return fastest;
+}
+
 double Epe(const registration_truth::TrueFlow& truth, const std::vector<float>& u, const std::vector<float>& v, long& n,
   double& noFlow)
 {
@@ -371,10 +386,13 @@ int main(int argc, char* argv[])
       vtkNew<vtkOpticalFlow> flow;
       flow->SetSourceConnection(a.Map->GetOutputPort());
       flow->SetTargetConnection(b.Map->GetOutputPort());
-      std::printf("one flow, 640x480 map, (r, g), automatic levels (4): ours %.1f ms\n", 1e3 * Seconds([&] {
+      const auto once = [&] {
         flow->Modified();
         flow->Update();
-      }, repeats));
+      };
+      const double mean = Seconds(once, repeats), fastest = FastestSeconds(once, repeats);
+      std::printf("one flow, 640x480 map, (r, g), automatic levels (4): ours %.1f ms (mean), %.1f ms (fastest)\n",
+        1e3 * mean, 1e3 * fastest);
       return 0;
     }
     // The true flow: searched up to 60 cells away (the head moved by ~50).
