@@ -65,6 +65,7 @@ std::vector<EyeVertex> FindEyeVertices(const std::vector<std::uint8_t>& valid, c
     ++upperCells;
     EyeVertex eye;
     eye.Vertex = vertexOf[c];
+    eye.Cell = static_cast<long long>(c);
     eye.Texture = texture[c];
     std::vector<double> around;
     for (int dy = -radius; dy <= radius; ++dy)
@@ -80,6 +81,7 @@ std::vector<EyeVertex> FindEyeVertices(const std::vector<std::uint8_t>& valid, c
         if (n < cells && valid[n])
         {
           eye.Surround.push_back(vertexOf[n]);
+          eye.SurroundCells.push_back(static_cast<long long>(n));
           around.push_back(texture[n]);
         }
       }
@@ -178,20 +180,56 @@ std::vector<EyeVertex> FindEyeVertices(const FlowMap& map, int textureChannel, c
   return FindEyeVertices(valid, std::vector<double>(channel.begin(), channel.end()), map.Width, map.Height, options);
 }
 
-bool EyesLookClosed(const FlowMap& local, const std::vector<EyeVertex>& eyes, const FlowMap& frame,
+FlowField SurroundFlow(const FlowField& flow, const std::vector<EyeVertex>& eyes, double tolerance)
+{
+  const float t = static_cast<float>(std::max(0.0, tolerance));
+  FlowField moved = flow;
+  const std::size_t n = flow.U.size();
+  std::vector<float> u, v;
+  for (const EyeVertex& eye : eyes)
+  {
+    u.clear();
+    v.clear();
+    for (long long s : eye.SurroundCells)
+    {
+      if (static_cast<std::size_t>(s) < n)
+      {
+        u.push_back(flow.U[static_cast<std::size_t>(s)]);
+        v.push_back(flow.V[static_cast<std::size_t>(s)]);
+      }
+    }
+    const std::size_t c = static_cast<std::size_t>(eye.Cell);
+    if (u.empty() || c >= n)
+    {
+      continue;
+    }
+    std::nth_element(u.begin(), u.begin() + u.size() / 2, u.end());
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    const float mu = u[u.size() / 2], mv = v[v.size() / 2];
+    moved.U[c] = std::max(mu - t, std::min(mu + t, flow.U[c]));
+    moved.V[c] = std::max(mv - t, std::min(mv + t, flow.V[c]));
+  }
+  return moved;
+}
+
+double EyeCoverageThroughSurround(const FlowMap& cells, const std::vector<EyeVertex>& eyes, const FlowMap& frame,
   const FlowField& flow, int textureChannel, const RegistrationQualityOptions& options)
 {
   if (eyes.empty())
   {
-    return false;
+    return -1.0;
   }
-  const FlowMap warped = WarpBack(frame, flow);
+  const FlowMap warped = WarpBack(frame, SurroundFlow(flow, eyes, options.EyeFlowTolerance));
   std::vector<std::uint8_t> valid;
   std::vector<double> texture;
-  AsVertices(local, warped, textureChannel, valid, texture);
-  RegistrationQualityOptions eyesOnly = options;
-  eyesOnly.MinimumValidFraction = 0.0;
-  return !RegistrationProblemOf(1.0, valid, texture, eyes, eyesOnly).empty();
+  AsVertices(cells, warped, textureChannel, valid, texture);
+  return EyeCoverage(valid, texture, eyes, options);
+}
+
+bool EyesLookClosed(const FlowMap& local, const std::vector<EyeVertex>& eyes, const FlowMap& frame,
+  const FlowField& flow, int textureChannel, const RegistrationQualityOptions& options)
+{
+  return EyeCoverageThroughSurround(local, eyes, frame, flow, textureChannel, options) > options.ClosedEyeShare;
 }
 
 std::string ProblemKind(const std::string& problem)

@@ -45,17 +45,25 @@ struct ARTICULATEREGISTRATION_EXPORT RegistrationQualityOptions
   double ClosedEyeContrastLoss = 0.5;
   /// Share of the eye vertices covered above which the eyes look closed.
   double ClosedEyeShare = 0.35;
+  /// Cells an eye cell may move against its surround (SurroundFlow): the
+  /// flow's own value within this of the surround's median, so that small
+  /// errors of either do not uncover an open iris, nor can the flow follow
+  /// a lid far over it.
+  double EyeFlowTolerance = 1.0;
 };
 
 /// An eye vertex of the registered mesh (its index among the reference's
-/// valid cells), the reference's texture there, its contrast (the
-/// surround's lower quartile less its texture) and the surround's vertices.
+/// valid cells, and the cell), the reference's texture there, its contrast
+/// (the surround's lower quartile less its texture) and the surround's
+/// vertices and cells.
 struct ARTICULATEREGISTRATION_EXPORT EyeVertex
 {
   long long Vertex = 0;
+  long long Cell = 0;
   double Texture = 0.0;
   double Contrast = 0.0;
   std::vector<long long> Surround;
+  std::vector<long long> SurroundCells;
 };
 
 /**
@@ -87,10 +95,29 @@ ARTICULATEREGISTRATION_EXPORT std::string RegistrationProblemOf(
   double fraction, double eyeCoverage, const RegistrationQualityOptions& options = {});
 
 /**
+ * `flow` (from the map whose eyes these are) with each eye cell moved as its
+ * surround moved (the median of the ring's flow), within `tolerance` cells,
+ * rather than as the flow found: a smooth flow follows a lid part way over the iris and keeps the
+ * eye cells on what is left of it, so a lid half down covered few of them
+ * at 256 x 256 (recall 0.53, BENCHMARKS.md); the eye's surround (brow, the
+ * eye's corners, the lower lid) moves with the head, not with the lid.
+ */
+ARTICULATEREGISTRATION_EXPORT FlowField SurroundFlow(
+  const FlowField& flow, const std::vector<EyeVertex>& eyes, double tolerance = 1.0);
+
+/**
+ * EyeCoverage of frame `frame` seen through SurroundFlow(flow, eyes): the
+ * frame warped back onto the cells of `cells` (its valid cells are the
+ * vertices), channel `textureChannel`.
+ */
+ARTICULATEREGISTRATION_EXPORT double EyeCoverageThroughSurround(const FlowMap& cells, const std::vector<EyeVertex>& eyes,
+  const FlowMap& frame, const FlowField& flow, int textureChannel, const RegistrationQualityOptions& options = {});
+
+/**
  * Whether the eyes look closed in frame `frame` seen through `flow` (from a
- * map `local` to the frame, FlowMap cells): the frame warped back onto the
- * local map's cells, its texture (channel `textureChannel`) at the local
- * map's eye vertices (FindEyeVertices of `local`) against their contrast.
+ * map `local` to the frame, FlowMap cells): EyeCoverageThroughSurround
+ * against ClosedEyeShare, with the local map's eye vertices (FindEyeVertices
+ * of `local`).
  * The multistage flow steps from the last frame whose eyes were open: a
  * frame under a lid is no ground to carry the mapping on from.
  */

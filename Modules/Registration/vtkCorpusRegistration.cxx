@@ -455,6 +455,7 @@ articulate::RegisteredSequenceSummary vtkCorpusRegistration::RegisterOne(
   quality->SetInputConnection(resample->GetOutputPort());
   quality->SetReferenceMapData(ref.Map);
   quality->SetFrameMapConnection(map->GetOutputPort());
+  quality->SetFlowConnection(flow->GetOutputPort());
   quality->SetMinimumValidFraction(this->MinimumValidFraction);
   quality->SetClosedEyeContrastLoss(this->ClosedEyeContrastLoss);
   quality->SetClosedEyeShare(this->ClosedEyeShare);

@@ -3,6 +3,7 @@
 #include "ArticulateAlgorithmErrors.h"
 #include "ArticulateArrayNames.h"
 #include "ArticulateTimeSteps.h"
+#include "FlowMapArrays.h"
 #include "RegistrationQuality.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
@@ -25,13 +26,13 @@ vtkStandardNewMacro(vtkRegistrationQuality);
 
 vtkRegistrationQuality::vtkRegistrationQuality()
 {
-  this->SetNumberOfInputPorts(3);
+  this->SetNumberOfInputPorts(4);
 }
 
 int vtkRegistrationQuality::FillInputPortInformation(int port, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), port == 0 ? "vtkPolyData" : "vtkImageData");
-  if (port == 2)
+  if (port >= 2)
   {
     info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
   }
@@ -69,6 +70,7 @@ int vtkRegistrationQuality::RequestData(vtkInformation*, vtkInformationVector** 
     vtkPolyData* mesh = vtkPolyData::GetData(inputVector[0], 0);
     vtkImageData* reference = vtkImageData::GetData(inputVector[1], 0);
     vtkImageData* frameMap = vtkImageData::GetData(inputVector[2], 0);
+    vtkImageData* flowImage = vtkImageData::GetData(inputVector[3], 0);
     if (!mesh || !reference)
     {
       throw std::runtime_error("vtkRegistrationQuality needs a registered mesh (port 0) and the reference map (port 1)");
@@ -97,6 +99,7 @@ int vtkRegistrationQuality::RequestData(vtkInformation*, vtkInformationVector** 
     options.EyeShare = this->EyeShare;
     options.ClosedEyeContrastLoss = this->ClosedEyeContrastLoss;
     options.ClosedEyeShare = this->ClosedEyeShare;
+    options.EyeFlowTolerance = this->EyeFlowTolerance;
     const vtkMTimeType eyesTime = std::max(reference->GetMTime(), this->GetMTime());
     if (this->EyesTime != eyesTime)
     {
@@ -119,7 +122,17 @@ int vtkRegistrationQuality::RequestData(vtkInformation*, vtkInformationVector** 
       record.Aligned = true;
     }
     const std::vector<double> textureValues = Values(texture);
-    record.EyeCoverage = EyeCoverage(vertexValid, textureValues, eyes, options);
+    if (flowImage && frameMap)
+    {
+      const FlowMap cells = ReadFlowMap(reference, { names::Texture }, "the reference map");
+      const FlowMap frameTexture = ReadFlowMap(frameMap, { names::Texture }, "the frame's map");
+      record.EyeCoverage =
+        EyeCoverageThroughSurround(cells, eyes, frameTexture, ReadFlowField(flowImage, "the flow"), 0, options);
+    }
+    else
+    {
+      record.EyeCoverage = EyeCoverage(vertexValid, textureValues, eyes, options);
+    }
     if (record.Problem.empty())
     {
       record.Problem = RegistrationProblemOf(record.ValidFraction, record.EyeCoverage, options);
@@ -224,5 +237,6 @@ void vtkRegistrationQuality::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "EyeShare: " << this->EyeShare << "\n";
   os << indent << "ClosedEyeContrastLoss: " << this->ClosedEyeContrastLoss << "\n";
   os << indent << "ClosedEyeShare: " << this->ClosedEyeShare << "\n";
+  os << indent << "EyeFlowTolerance: " << this->EyeFlowTolerance << "\n";
   os << indent << "Frames seen: " << this->Frames.size() << "\n";
 }

@@ -6,8 +6,12 @@
  * `Texture`, `ValidFraction`) for the requested time step; input 1 the
  * reference map, whose darkest upper cells are the eyes; input 2, optional,
  * the frame's map (vtkAlignedCylindricalMap), whose `RegistrationProblem`
- * (a frame that could not be aligned) and `AlignmentResidual` count too.
- * The output is the mesh with the field array `Flagged` (1: not to be
+ * (a frame that could not be aligned) and `AlignmentResidual` count too;
+ * input 3, optional with input 2, the flow from the reference's cells to the
+ * frame (vtkMultistageFlow): with it the eyes are judged where their
+ * surround moved (SurroundFlow, RegistrationQuality.h), as the multistage
+ * flow's hold judges them, rather than from the mesh's texture, where the
+ * flow may have followed a lid part way over the iris. The output is the mesh with the field array `Flagged` (1: not to be
  * trusted, RegistrationQuality.h, the thresholds below). Every frame that
  * passes is remembered (by its time step; cleared by ResetSummary or a
  * change of the filter): its problem, valid fraction and residual, and
@@ -37,6 +41,7 @@ public:
   void SetReferenceMapData(vtkDataObject* map) { this->SetInputData(1, map); }
   void SetReferenceMapConnection(vtkAlgorithmOutput* map) { this->SetInputConnection(1, map); }
   void SetFrameMapConnection(vtkAlgorithmOutput* map) { this->SetInputConnection(2, map); }
+  void SetFlowConnection(vtkAlgorithmOutput* flow) { this->SetInputConnection(3, flow); }
 
   ///@{
   /// The thresholds (RegistrationQualityOptions): fewest vertices found (0.7),
@@ -50,6 +55,10 @@ public:
   vtkGetMacro(ClosedEyeContrastLoss, double);
   vtkSetClampMacro(ClosedEyeShare, double, 0.0, 1.0);
   vtkGetMacro(ClosedEyeShare, double);
+  /// With the flow (input 3): cells an eye cell may move against its
+  /// surround (1).
+  vtkSetClampMacro(EyeFlowTolerance, double, 0.0, 100.0);
+  vtkGetMacro(EyeFlowTolerance, double);
   ///@}
 
   ///@{
@@ -82,6 +91,7 @@ protected:
   double EyeShare = 0.02;
   double ClosedEyeContrastLoss = 0.5;
   double ClosedEyeShare = 0.35;
+  double EyeFlowTolerance = 1.0;
   std::string ErrorMessage;
 
   struct FrameRecord

@@ -24,7 +24,9 @@
 #include "vtkTable.h"
 #include "vtkUnsignedCharArray.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -177,6 +179,84 @@ int TestRegistrationQuality(int, char*[])
   ARTICULATE_CHECK(failures, IsClosedEyesProblem(RegistrationProblemOf(0.9, vertexValid, registered, eyes)) &&
       !IsClosedEyesProblem(few) && !IsClosedEyesProblem(unaligned) && !IsClosedEyesProblem(""),
     "closed eyes told from the other problems");
+
+  // A lid half down over an iris, and a flow that followed it: the upper
+  // half of the iris's cells flowed 3 cells down onto what is still dark.
+  // Through that flow the eye looks open; moved as its surround moved
+  // (SurroundFlow), the covered cells are seen. Rigid motion of the whole
+  // map, the eye with it, leaves it open.
+  {
+    const int mw = 40, mh = 40, cx = 20, cy = 28;
+    auto eyeMap = [&](int shiftX, int shiftY, bool lid) {
+      FlowMap m;
+      m.Width = mw;
+      m.Height = mh;
+      m.Valid.assign(mw * mh, 1);
+      m.Channels.assign(1, std::vector<float>(mw * mh, 150.0f));
+      for (int y = 0; y < mh; ++y)
+        for (int x = 0; x < mw; ++x)
+        {
+          const double r = std::hypot(x - shiftX - cx, y - shiftY - cy);
+          if (r <= 4.0 && !(lid && y - shiftY >= cy))
+          {
+            m.Channels[0][y * mw + x] = static_cast<float>(20.0 + 5.0 * r);
+          }
+        }
+      return m;
+    };
+    RegistrationQualityOptions ring;
+    ring.EyeSurroundRadius = 6;
+    const FlowMap open = eyeMap(0, 0, false), lidded = eyeMap(0, 0, true), moved = eyeMap(3, -2, false);
+    const std::vector<EyeVertex> irises = FindEyeVertices(open, 0, ring);
+    FlowField followed;
+    followed.Width = mw;
+    followed.Height = mh;
+    followed.U.assign(mw * mh, 0.0f);
+    followed.V.assign(mw * mh, 0.0f);
+    int upper = 0, stillUnder = 0; // under the lid, and still under it a cell (the tolerance) lower
+    for (const EyeVertex& eye : irises)
+    {
+      if (eye.Cell / mw >= cy)
+      {
+        followed.V[static_cast<std::size_t>(eye.Cell)] = -3.0f;
+        ++upper;
+        stillUnder += eye.Cell / mw - 1 >= cy;
+      }
+    }
+    std::vector<std::uint8_t> seen;
+    std::vector<double> seenTexture;
+    const FlowMap through = WarpBack(lidded, followed);
+    for (std::size_t c = 0; c < through.Valid.size(); ++c)
+    {
+      seen.push_back(through.Valid[c]);
+      seenTexture.push_back(through.Channels[0][c]);
+    }
+    const double alongFlow = EyeCoverage(seen, seenTexture, irises, ring);
+    const double alongSurround = EyeCoverageThroughSurround(open, irises, lidded, followed, 0, ring);
+    RegistrationQualityOptions strict = ring;
+    strict.EyeFlowTolerance = 0.0;
+    const double alongSurroundOnly = EyeCoverageThroughSurround(open, irises, lidded, followed, 0, strict);
+    FlowField rigid = followed;
+    std::fill(rigid.U.begin(), rigid.U.end(), 3.0f);
+    std::fill(rigid.V.begin(), rigid.V.end(), -2.0f);
+    const double movedOpen = EyeCoverageThroughSurround(open, irises, moved, rigid, 0, ring);
+    std::printf("a lid half over the iris (%zu eye cells, %d under it): coverage through the flow that followed it %.2f, "
+                "through the surround %.2f (tolerance 0: %.2f); the eye moved with the head %.2f\n",
+      irises.size(), upper, alongFlow, alongSurround, alongSurroundOnly, movedOpen);
+    const double n = static_cast<double>(irises.size());
+    ARTICULATE_CHECK(failures, irises.size() >= 10 && upper * 3 >= static_cast<int>(irises.size()), irises.size() << " " << upper);
+    // Through the flow: open. Through the surround: the cells under the lid,
+    // all of them without a tolerance, those still under it a cell lower
+    // with the default tolerance of one cell.
+    ARTICULATE_CHECK(failures, alongFlow < ring.ClosedEyeShare && alongSurroundOnly == upper / n &&
+        alongSurroundOnly > ring.ClosedEyeShare && alongSurround == stillUnder / n && alongSurround > alongFlow &&
+        movedOpen == 0.0,
+      alongFlow << " " << alongSurround << " " << alongSurroundOnly << " " << movedOpen);
+    ARTICULATE_CHECK(failures, EyesLookClosed(open, irises, lidded, followed, 0, strict) &&
+        !EyesLookClosed(open, irises, lidded, followed, 0, [&] { RegistrationQualityOptions f = strict; f.EyeFlowTolerance = 3; return f; }()) &&
+        !EyesLookClosed(open, irises, moved, rigid, 0, strict),
+      "EyesLookClosed judges through the surround, within the tolerance");
+  }
 
   // Aligned maps: frame 0 has markers, frame 1 (t = 0.025 s at 40 Hz) none.
   vtkSmartPointer<vtkImageData> scan = FlatScan();
