@@ -77,17 +77,62 @@ std::array<int, 4> FindLipstickRegion(const std::vector<float>& texture, const s
         bb[3] = std::max(bb[3], j + y0);
       }
     }
+  std::vector<std::uint8_t> isLip(boxes.size(), 0);
+  for (std::size_t l = 1; l < boxes.size(); ++l)
+  {
+    isLip[l] = boxes[l][1] - boxes[l][0] + 1 >= fw / o.BlobWidthDivisor;
+  }
+  int weakSides[2] = { w, -1 }; // the columns the lips' weak blobs span
+  if (o.BrightRatio > 0 && o.WeakBrightRatio > 0 && o.WeakBrightRatio < o.BrightRatio)
+  {
+    // Hysteresis: the weak blobs that hold a lip blob's pixels.
+    std::vector<std::uint8_t> weak(bright.size(), 0);
+    for (int j = search[2]; j <= search[3]; ++j)
+      for (int i = search[0]; i <= search[1]; ++i)
+      {
+        const std::size_t k = static_cast<std::size_t>(j) * w + i;
+        weak[static_cast<std::size_t>(j - y0) * sw + (i - x0)] =
+          valid[k] && texture[k] >= o.WeakBrightRatio * boxMean(i - x0, j - y0);
+      }
+    std::vector<long> weakAreas;
+    const auto weakLabel = LabelRegions(weak, sw, sh, &weakAreas);
+    std::vector<std::uint8_t> holdsLip(weakAreas.size(), 0);
+    for (std::size_t k = 0; k < label.size(); ++k)
+    {
+      if (label[k] && isLip[static_cast<std::size_t>(label[k])])
+      {
+        holdsLip[static_cast<std::size_t>(weakLabel[k])] = 1;
+      }
+    }
+    // Sideways only: the dim corner is beside the lips, while the chin
+    // below an open mouth can be as bright against its neighbourhood.
+    for (int j = 0; j < sh; ++j)
+      for (int i = 0; i < sw; ++i)
+      {
+        const int l = weakLabel[static_cast<std::size_t>(j) * sw + i];
+        if (l && holdsLip[static_cast<std::size_t>(l)])
+        {
+          weakSides[0] = std::min(weakSides[0], i + x0);
+          weakSides[1] = std::max(weakSides[1], i + x0);
+        }
+      }
+  }
   int blob[4] = { w, -1, h, -1 };
   for (std::size_t l = 1; l < boxes.size(); ++l)
   {
     const auto& bb = boxes[l];
-    if (bb[1] - bb[0] + 1 >= fw / o.BlobWidthDivisor)
+    if (isLip[l])
     {
       blob[0] = std::min(blob[0], bb[0]);
       blob[1] = std::max(blob[1], bb[1]);
       blob[2] = std::min(blob[2], bb[2]);
       blob[3] = std::max(blob[3], bb[3]);
     }
+  }
+  if (blob[1] >= 0 && weakSides[1] >= 0)
+  {
+    blob[0] = std::min(blob[0], weakSides[0]);
+    blob[1] = std::max(blob[1], weakSides[1]);
   }
   if (found)
   {

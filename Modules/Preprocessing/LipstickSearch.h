@@ -38,6 +38,11 @@ struct ARTICULATEPREPROCESSING_EXPORT LipstickSearchOptions
   /// with BrightRatio 0, at least AbsoluteThreshold (a grey value).
   double BrightRatio = 1.25;
   double AbsoluteThreshold = 0.0;
+  /// Hysteresis: the lips' box widened to the columns of the pixels joined
+  /// to the lip blobs at least WeakBrightRatio times their neighbourhood's
+  /// mean (the mouth's corner away from the projector is dimmer). Sideways
+  /// only: below an open mouth the chin can be as bright. 0: off.
+  double WeakBrightRatio = 1.1;
   /// Lip blobs are wider than the face's width / BlobWidthDivisor.
   int BlobWidthDivisor = 10;
   /// The lips' box grown by its width / GrowthDivisor + 1 on every side.

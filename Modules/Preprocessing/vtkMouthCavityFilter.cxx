@@ -70,6 +70,7 @@ int vtkMouthCavityFilter::RequestData(
     else if (this->TrackRegion || this->RegionTime != this->GetMTime() || this->UsedRegionOfInterest[1] < 0)
     {
       articulate::LipstickSearchOptions search;
+      search.WeakBrightRatio = this->WeakLipstickRatio;
       search.BrightRatio = this->TextureThreshold > 0 ? 0.0 : search.BrightRatio;
       search.AbsoluteThreshold = this->TextureThreshold;
       const auto region = articulate::FindLipstickRegion(a.Texture, a.Valid, w, h, search);
@@ -98,6 +99,7 @@ int vtkMouthCavityFilter::RequestData(
     options.ErodePatch = this->ErodePatch;
     options.ErodePasses = this->ErodePasses;
     options.MinimumRelativeModulation = this->MinimumRelativeModulation;
+    options.MaximumRelativeTexture = this->MaximumRelativeTexture;
     std::vector<float> modulation; // read only where the reliability is asked for
     vtkDataArray* m = this->MinimumRelativeModulation > 0.0
       ? input->GetPointData()->GetArray(articulate::names::Modulation)
@@ -149,5 +151,7 @@ void vtkMouthCavityFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Erode: " << this->ErodePatch << " x " << this->ErodePasses << "\n";
   os << indent << "CavityDepth: " << this->CavityDepth << "\n";
   os << indent << "MinimumRelativeModulation: " << this->MinimumRelativeModulation << "\n";
+  os << indent << "MaximumRelativeTexture: " << this->MaximumRelativeTexture << "\n";
+  os << indent << "WeakLipstickRatio: " << this->WeakLipstickRatio << "\n";
   os << indent << "TrackRegion: " << this->TrackRegion << "\n";
 }

@@ -151,6 +151,14 @@ int main(int argc, char* argv[])
   {
     mouth->SetMinimumRelativeModulation(std::atof(relative)); // to compare the reliability's thresholds
   }
+  if (const char* relative = std::getenv("ARTICULATE_MOUTH_TEXTURE"))
+  {
+    mouth->SetMaximumRelativeTexture(std::atof(relative)); // ... and its darkness
+  }
+  if (const char* weak = std::getenv("ARTICULATE_MOUTH_WEAK_LIPSTICK"))
+  {
+    mouth->SetWeakLipstickRatio(std::atof(weak)); // the lipstick's hysteresis
+  }
   vtkNew<vtkStripeSmoothingFilter> stripes;
   if (argc > 6)
   {

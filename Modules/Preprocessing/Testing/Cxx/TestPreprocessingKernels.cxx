@@ -372,6 +372,29 @@ int TestPreprocessingKernels(int, char*[])
     // The lips' box 60-99 x 20-25, grown by 40 / 4 + 1 = 11 on every side.
     ARTICULATE_CHECK(failures, found && region == (std::array<int, 4>{ { 49, 110, 9, 36 } }),
       "lipstick region " << region[0] << "-" << region[1] << " x " << region[2] << "-" << region[3]);
+    // The lipstick fading toward the corner away from the light (2 -> 1.3
+    // times the skin over its last 15 columns): past column 90 it is 1.16-1.24
+    // times its neighbourhood, under BrightRatio and over WeakBrightRatio.
+    // The hysteresis finds the corner again. (That it widens the box only
+    // sideways, not down onto a bright chin, TestMouthCavity's open mouths
+    // check.)
+    std::vector<float> dim = texture;
+    for (int j = 20; j < 26; ++j)
+      for (int i = 85; i < 100; ++i)
+      {
+        const float skin = 80.0f - 40.0f * (i - 20) / 120.0f;
+        dim[static_cast<std::size_t>(j) * w + i] = (2.0f - 0.7f * (i - 85) / 14.0f) * skin;
+      }
+    LipstickSearchOptions strongOnly;
+    strongOnly.WeakBrightRatio = 0.0;
+    const auto cut = FindLipstickRegion(dim, valid, w, h, strongOnly, &found);
+    const auto corner = FindLipstickRegion(dim, valid, w, h, {}, &found);
+    std::printf("lipstick with a dim corner: %d-%d x %d-%d without the hysteresis, %d-%d x %d-%d with it\n", cut[0],
+      cut[1], cut[2], cut[3], corner[0], corner[1], corner[2], corner[3]);
+    ARTICULATE_CHECK(failures, cut[1] < 110 && found && corner[0] == 49 && corner[1] == 110 && corner[2] == 9 &&
+        corner[3] == 36,
+      "dim corner: " << cut[0] << "-" << cut[1] << " x " << cut[2] << "-" << cut[3] << " / " << corner[0] << "-"
+                     << corner[1] << " x " << corner[2] << "-" << corner[3]);
     for (std::size_t k = 0; k < texture.size(); ++k)
     {
       texture[k] = valid[k] ? 80.0f - 40.0f * (static_cast<int>(k % w) - 20) / 120.0f : 0.0f;
