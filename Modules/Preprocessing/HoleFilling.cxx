@@ -199,6 +199,29 @@ long FillHoles(std::vector<std::vector<float>*> channels, const std::vector<std:
   CheckSizes(channels, valid, hole, width, height);
   const auto kernel = BinomialKernel(options.KernelSize);
   const std::size_t n = static_cast<std::size_t>(width) * height;
+  // Along the rays (biharmonic): the other channels are filled as their
+  // ratios to the depth (x / z, y / z: the pixel's ray), written back at the
+  // end as ratio x depth.
+  const bool alongRays = options.Method == HoleFillMethod::Biharmonic && options.RayDepthChannel >= 0 &&
+    static_cast<std::size_t>(options.RayDepthChannel) < channels.size();
+  const std::vector<std::vector<float>*> original = channels;
+  std::vector<std::vector<float>> ratio(alongRays ? channels.size() : 0);
+  if (alongRays)
+  {
+    const std::vector<float>& depth = *channels[static_cast<std::size_t>(options.RayDepthChannel)];
+    for (std::size_t c = 0; c < channels.size(); ++c)
+    {
+      if (c != static_cast<std::size_t>(options.RayDepthChannel))
+      {
+        ratio[c].assign(n, 0.0f);
+        for (std::size_t k = 0; k < n; ++k)
+        {
+          ratio[c][k] = valid[k] && std::abs(depth[k]) > 1e-6f ? (*channels[c])[k] / depth[k] : 0.0f;
+        }
+        channels[c] = &ratio[c];
+      }
+    }
+  }
   // The holes, grown into their valid border.
   std::vector<std::uint8_t> grown = hole;
   for (int step = 0; step < options.BorderWidth; ++step)
@@ -306,6 +329,13 @@ long FillHoles(std::vector<std::vector<float>*> channels, const std::vector<std:
     {
       holes.pop_back();
     }
+    // Along the rays: the depth alone is solved (the ratios were filled
+    // linearly above, exactly where they are affine, as a pinhole's are).
+    std::vector<std::vector<float>*> solved = channels;
+    if (alongRays)
+    {
+      solved = { channels[static_cast<std::size_t>(options.RayDepthChannel)] };
+    }
     vtkSMPThreadLocal<std::vector<int>> scratch;
     vtkSMPTools::For(0, static_cast<vtkIdType>(holes.size()), 1, [&](vtkIdType first, vtkIdType last) {
       std::vector<int>& unknownOf = scratch.Local();
@@ -315,10 +345,24 @@ long FillHoles(std::vector<std::vector<float>*> channels, const std::vector<std:
       }
       for (vtkIdType h = first; h < last; ++h)
       {
-        FillHoleBiharmonic(holes[static_cast<std::size_t>(h)], channels, fixed, width, height, options.Biharmonic,
+        FillHoleBiharmonic(holes[static_cast<std::size_t>(h)], solved, fixed, width, height, options.Biharmonic,
           unknownOf);
       }
     });
+    if (alongRays)
+    {
+      const std::vector<float>& depth = *channels[static_cast<std::size_t>(options.RayDepthChannel)];
+      for (std::size_t c = 0; c < original.size(); ++c)
+      {
+        for (std::size_t k = 0; k < n && !ratio[c].empty(); ++k)
+        {
+          if (smooth[k])
+          {
+            (*original[c])[k] = ratio[c][k] * depth[k];
+          }
+        }
+      }
+    }
     return filled;
   }
   std::vector<double> derivative, smoothed;

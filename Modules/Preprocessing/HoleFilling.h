@@ -53,6 +53,13 @@ struct ARTICULATEPREPROCESSING_EXPORT HoleFillOptions
   /// thesis: 0).
   int BorderWidth = 2;
   BiharmonicFillOptions Biharmonic; ///< Biharmonic: its membrane and robust border
+  /// Biharmonic: where >= 0, only this channel (the depth z) is solved and
+  /// the others follow it along their pixel's ray, at their ratio to it from
+  /// the linear filling: a camera's point lies on its pixel's ray, whose
+  /// x / z and y / z vary slowly across the image (affinely, for a pinhole).
+  /// A third of the solves, and no point off its ray. -1: every channel
+  /// solved alike.
+  int RayDepthChannel = -1;
 };
 
 /**

@@ -63,6 +63,7 @@ int vtkHoleFillFilter::RequestData(
     options.Biharmonic.SoftBorderWidth = this->SoftBorderWidth;
     options.Biharmonic.BorderNoise = this->BorderNoise;
     options.Biharmonic.RobustIterations = this->RobustIterations;
+    options.RayDepthChannel = this->AlongRays ? 2 : -1; // a.Channels(): x, y, z
     options.KernelSize = this->KernelSize;
     options.Iterations = this->Iterations;
     options.BorderWidth = this->BorderWidth;
@@ -94,6 +95,7 @@ void vtkHoleFillFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SoftBorderWidth: " << this->SoftBorderWidth << "\n";
   os << indent << "BorderNoise: " << this->BorderNoise << "\n";
   os << indent << "RobustIterations: " << this->RobustIterations << "\n";
+  os << indent << "AlongRays: " << this->AlongRays << "\n";
   os << indent << "KernelSize: " << this->KernelSize << "\n";
   os << indent << "Iterations: " << this->Iterations << "\n";
   os << indent << "MaximumHoleSize: " << this->MaximumHoleSize << "\n";

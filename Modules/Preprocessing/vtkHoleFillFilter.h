@@ -81,6 +81,15 @@ public:
   ///@}
 
   ///@{
+  /// BIHARMONIC: only the depth z solved, x and y following it along each
+  /// pixel's ray (HoleFillOptions::RayDepthChannel; off by default:
+  /// BENCHMARKS.md, 2026-12-18).
+  vtkSetMacro(AlongRays, bool);
+  vtkGetMacro(AlongRays, bool);
+  vtkBooleanMacro(AlongRays, bool);
+  ///@}
+
+  ///@{
   /// DERIVATIVE_SMOOTHING: binomial taps of the derivative smoothing, odd (default 9, the thesis's).
   vtkSetClampMacro(KernelSize, int, 1, 99);
   vtkGetMacro(KernelSize, int);
@@ -125,6 +134,7 @@ protected:
   int SoftBorderWidth;
   double BorderNoise;
   int RobustIterations;
+  bool AlongRays = false;
   int KernelSize;
   int Iterations;
   vtkIdType MaximumHoleSize = 5000;

@@ -155,6 +155,10 @@ int main(int argc, char* argv[])
   {
     mouth->SetMaximumRelativeTexture(std::atof(relative)); // ... and its darkness
   }
+  if (const char* rays = std::getenv("ARTICULATE_HOLES_ALONG_RAYS"))
+  {
+    holes->SetAlongRays(std::atoi(rays) != 0); // the depth along the rays, or every channel solved alike
+  }
   if (const char* weak = std::getenv("ARTICULATE_MOUTH_WEAK_LIPSTICK"))
   {
     mouth->SetWeakLipstickRatio(std::atof(weak)); // the lipstick's hysteresis
@@ -173,7 +177,7 @@ int main(int argc, char* argv[])
   long keptOutsideRegion = 0;                                    // ... outside the filter's region of interest
   long lipsRemoved = 0;                                          // of the skin and lip pixels removed, the lips
   std::vector<float> keptModulation, lipModulation, keptDepthError, keptTexture, lipTexture; // diagnostics
-  double fillSquares = 0, teleaSquares = 0, nsSquares = 0;
+  double fillSquares = 0, fillSidewaysSquares = 0, teleaSquares = 0, nsSquares = 0;
   long filled = 0, peerFilled = 0;
   double residueBefore = 0, residueAfter = 0, eyeBefore = 0, eyeAfter = 0, skinBefore = 0, skinAfter = 0;
   long eyeCount = 0, skinCount = 0;
@@ -295,6 +299,11 @@ int main(int argc, char* argv[])
         // Before the stripe smoothing: the filling alone.
         const double e0 = beforeStripes->GetComponent(id, 2) - trueXYZ->GetComponent(id, 2);
         fillSquares += e0 * e0;
+        for (int axis = 0; axis < 2; ++axis)
+        {
+          const double e = beforeStripes->GetComponent(id, axis) - trueXYZ->GetComponent(id, axis);
+          fillSidewaysSquares += e * e;
+        }
         ++filled;
       }
       if (ok && r != 255 && !InMouth(r) && !removed->GetTuple1(id))
@@ -459,8 +468,9 @@ int main(int argc, char* argv[])
     quartiles(keptModulation).c_str(), quartiles(lipModulation).c_str(), quartiles(keptTexture).c_str(),
     quartiles(lipTexture).c_str(), quartiles(keptDepthError).c_str());
   const double ours = std::sqrt(fillSquares / std::max(1L, filled));
-  std::printf("  hole filling (%s, border %d): %ld pixels, depth rms ours %.3f mm",
-    vtkHoleFillFilter::GetMethodName(holes->GetMethod()), holes->GetBorderWidth(), filled, ours);
+  std::printf("  hole filling (%s, border %d%s): %ld pixels, depth rms ours %.3f mm (x and y: %.3f mm)",
+    vtkHoleFillFilter::GetMethodName(holes->GetMethod()), holes->GetBorderWidth(),
+    holes->GetAlongRays() ? ", along the rays" : "", filled, ours, std::sqrt(fillSidewaysSquares / std::max(1L, 2 * filled)));
 #if ARTICULATE_HAVE_OPENCV
   const double telea = std::sqrt(teleaSquares / std::max(1L, peerFilled));
   const double ns = std::sqrt(nsSquares / std::max(1L, peerFilled));

@@ -335,6 +335,73 @@ int TestPreprocessingKernels(int, char*[])
         "outliers: fixed " << fixedWorst << ", robust " << robustWorst << ", " << othersChanged << " valid pixels changed");
     }
 
+    // Along the rays: a steep plane seen by a pinhole camera (f 100 pixels),
+    // its points (x, y, z) = ((u - 32) z / f, (v - 24) z / f, z). The depth
+    // is affine, so both fillings give it back; x and y are not, and only
+    // the filling along the rays (x / z and y / z filled, affine) puts every
+    // filled point back on its pixel's ray.
+    {
+      const int pw = 64, ph = 48;
+      const std::size_t pn = static_cast<std::size_t>(pw) * ph;
+      std::vector<float> px(pn), py(pn), pz(pn);
+      std::vector<std::uint8_t> pvalid(pn, 1), phole(pn, 0);
+      for (int j = 0; j < ph; ++j)
+        for (int i = 0; i < pw; ++i)
+        {
+          const std::size_t k = static_cast<std::size_t>(j) * pw + i;
+          pz[k] = static_cast<float>(400.0 + 2.0 * (i - 32) + 1.0 * (j - 24));
+          px[k] = static_cast<float>((i - 32) * pz[k] / 100.0);
+          py[k] = static_cast<float>((j - 24) * pz[k] / 100.0);
+          if ((i - 30) * (i - 30) + (j - 20) * (j - 20) <= 64)
+          {
+            phole[k] = 1;
+            pvalid[k] = 0;
+          }
+        }
+      const std::vector<float> tx = px, ty = py, tz = pz;
+      HoleFillOptions alike;
+      alike.Method = HoleFillMethod::Biharmonic;
+      alike.BorderWidth = 0; // the valid pixels as they are, so that none may change
+      HoleFillOptions rays = alike;
+      rays.RayDepthChannel = 2;
+      auto offRay = [&](const HoleFillOptions& o, double& depthWorst, double& validChanged) {
+        std::vector<float> fx = tx, fy = ty, fz = tz;
+        for (std::size_t k = 0; k < pn; ++k)
+        {
+          if (phole[k])
+          {
+            fx[k] = fy[k] = fz[k] = 0.0f;
+          }
+        }
+        FillHoles({ &fx, &fy, &fz }, pvalid, phole, pw, ph, o);
+        double worst = 0.0;
+        depthWorst = validChanged = 0.0;
+        for (std::size_t k = 0; k < pn; ++k)
+        {
+          const int i = static_cast<int>(k % pw), j = static_cast<int>(k / pw);
+          if (phole[k])
+          {
+            worst = std::max({ worst, std::abs(fx[k] / fz[k] - (i - 32) / 100.0), std::abs(fy[k] / fz[k] - (j - 24) / 100.0) });
+            depthWorst = std::max(depthWorst, static_cast<double>(std::abs(fz[k] - tz[k])));
+          }
+          else
+          {
+            validChanged += fx[k] != tx[k] || fy[k] != ty[k] || fz[k] != tz[k];
+          }
+        }
+        return worst;
+      };
+      double alikeDepth = 0, raysDepth = 0, alikeChanged = 0, raysChanged = 0;
+      const double alikeOff = offRay(alike, alikeDepth, alikeChanged), raysOff = offRay(rays, raysDepth, raysChanged);
+      std::printf("a pinhole's plane: filled points off their rays by %.2g (every channel alike) and %.2g (along the "
+                  "rays); depth within %.2g and %.2g mm\n",
+        alikeOff, raysOff, alikeDepth, raysDepth);
+      ARTICULATE_CHECK(failures, raysOff < 1e-5 && alikeOff > 10 * raysOff && raysDepth < 1e-2 &&
+          std::abs(raysDepth - alikeDepth) < 1e-3 && alikeChanged == 0 && raysChanged == 0,
+        "along the rays: " << raysOff << " against " << alikeOff << ", depth " << raysDepth << " / " << alikeDepth
+                           << ", " << raysChanged << " valid pixels changed");
+    }
+
     // Bad sizes.
     bool refused = false;
     try
