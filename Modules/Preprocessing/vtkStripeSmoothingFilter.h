@@ -11,12 +11,13 @@
  * Beyond the thesis, the same filter can then run ColumnPasses times along
  * the columns, leaving out neighbours more than EdgeStop mm deeper or
  * shallower: the decoder's per-pixel phase noise is not along rows only.
- * With 2 passes, on the Preprocessing benchmark, the high-frequency residue
- * falls 71 % (rows only: 56 %) and the eye regions' error 0.72 -> 0.26 mm
- * (rows only: 0.38). It is off by default: on the command-line tests' small
- * corpus (160x120) it moved the model enough that the export's automatic
- * mouth landmarks were no longer found (BENCHMARKS.md). The kernels are in
- * StripeSmoothing.h.
+ * With 2 passes, on the Preprocessing benchmark (640x480), the
+ * high-frequency residue falls 65 % (rows only: 51 %) and the eye regions'
+ * error 0.48 -> 0.23 mm (rows only: 0.29). It is off by default: on the
+ * demo's 160x120 corpus every figure downstream came out a little worse
+ * with it (registration 3.45 against 3.40 mm RMS, the synthesis's
+ * leave-one-out 8.46 against 8.30 mm; BENCHMARKS.md, 2026-12-18). The
+ * kernels are in StripeSmoothing.h.
  */
 #ifndef vtkStripeSmoothingFilter_h
 #define vtkStripeSmoothingFilter_h
