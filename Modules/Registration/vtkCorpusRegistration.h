@@ -28,6 +28,7 @@
 #define vtkCorpusRegistration_h
 
 #include "ArticulateRegistrationModule.h" // For export macro
+#include "RegistrationQuality.h"          // For RegistrationQualityOptions
 #include "RegistrationSummary.h"          // For RegistrationSummary
 #include "vtkCorpusStage.h"
 #include "vtkSmartPointer.h" // For vtkSmartPointer
@@ -126,9 +127,9 @@ protected:
   bool Crop = false;
   bool RefineWithICP = false;
   int NumberOfThreads = 1;
-  double MinimumValidFraction = 0.7;
-  double ClosedEyeContrastLoss = 0.5;
-  double ClosedEyeShare = 0.35;
+  double MinimumValidFraction = articulate::RegistrationQualityOptions().MinimumValidFraction;
+  double ClosedEyeContrastLoss = articulate::RegistrationQualityOptions().ClosedEyeContrastLoss;
+  double ClosedEyeShare = articulate::RegistrationQualityOptions().ClosedEyeShare;
   vtkSmartPointer<vtkMultiProcessController> Controller;
   articulate::RegistrationSummary Summary;
   long NumberOfCommonCells = 0;

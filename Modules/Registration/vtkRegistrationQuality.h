@@ -87,11 +87,11 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  double MinimumValidFraction = 0.7;
-  double EyeShare = 0.02;
-  double ClosedEyeContrastLoss = 0.5;
-  double ClosedEyeShare = 0.35;
-  double EyeFlowTolerance = 1.0;
+  double MinimumValidFraction = articulate::RegistrationQualityOptions().MinimumValidFraction;
+  double EyeShare = articulate::RegistrationQualityOptions().EyeShare;
+  double ClosedEyeContrastLoss = articulate::RegistrationQualityOptions().ClosedEyeContrastLoss;
+  double ClosedEyeShare = articulate::RegistrationQualityOptions().ClosedEyeShare;
+  double EyeFlowTolerance = articulate::RegistrationQualityOptions().EyeFlowTolerance;
   std::string ErrorMessage;
 
   struct FrameRecord

@@ -4,9 +4,16 @@
 # decoded, 64x64 maps), 320x240 scans with 96x96 maps, 640x480 scans with the
 # default 256x256 maps. A frame is closed when truth/<id>/eyelids.tsv has the
 # lids at least half down. Prints precision and recall per size.
-#   eye_flags_benchmark.sh BUILD WORK [SENTENCES]
+#   eye_flags_benchmark.sh BUILD WORK [SENTENCES [SEED]]
+# SEED gives other corpora (the simulator's seed: SEED at 160x120, SEED + 7
+# at the larger sizes) to check a setting on sentences it was not chosen on.
 set -euo pipefail
-build="$1" work="$2" count="${3:-8}"
+build="$1" work="$2" count="${3:-8}" seed="${4:-}"
+small_seed=() large_seed=(--seed 7)
+if [ -n "$seed" ]; then
+  small_seed=(--seed "$seed")
+  large_seed=(--seed "$((seed + 7))")
+fi
 articulate="$build/bin/articulate"
 run() { "$articulate" "$@" > /dev/null 2>&1; }
 score() {
@@ -34,7 +41,7 @@ echo "| size | closed frames | flagged closed | flagged open | missed | precisio
 echo "|---|---|---|---|---|---|---|"
 c="$work/eyes-160"
 rm -rf "$c"
-run simulate -o "$c" --sentences short --count "$count" --size 160x120 --level patterns
+run simulate -o "$c" --sentences short --count "$count" --size 160x120 --level patterns "${small_seed[@]}"
 run decode "$c"
 run preprocess "$c"
 run register "$c" --map 64x64
@@ -42,7 +49,7 @@ score "$c" "160x120 camera images decoded, 64x64 maps"
 for size in 320x240:96x96 640x480:256x256; do
   d="$work/eyes-${size%%:*}"
   rm -rf "$d"
-  run simulate -o "$d" --sentences short --count "$count" --size "${size%%:*}" --seed 7
+  run simulate -o "$d" --sentences short --count "$count" --size "${size%%:*}" "${large_seed[@]}"
   run register "$d" --map "${size##*:}"
   score "$d" "${size%%:*} scans, ${size##*:} maps"
 done
