@@ -87,6 +87,8 @@ echo "Registration: the multistage flow over 1000 frames against the truth, with
 "$build/bin/ArticulateRegistrationBenchmark" multistage 1000 "$work/registered-strip.png"
 echo "Registration: closed-eye flags against the simulator's eyelids at three sizes (goal: precision and recall >= 0.9 at each)"
 "$root/Testing/Benchmarks/eye_flags_benchmark.sh" "$build" "$work" 8
+echo "Registration: the same on other sentences (seed 21 / 28), which no threshold was chosen on"
+"$root/Testing/Benchmarks/eye_flags_benchmark.sh" "$build" "$work/held-out" 8 21
 echo "Registration: articulate register on two simulated 640x480 sentences (goal: >= 5 frames/s on 2 cores)"
 rm -rf "$work/register-corpus"
 "$build/bin/articulate" simulate -o "$work/register-corpus" --sentences short --count 2 --size 640x480 >/dev/null
