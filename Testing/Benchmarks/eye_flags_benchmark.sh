@@ -9,6 +9,7 @@
 # at the larger sizes) to check a setting on sentences it was not chosen on.
 set -euo pipefail
 build="$1" work="$2" count="${3:-8}" seed="${4:-}"
+mkdir -p "$work"
 small_seed=() large_seed=(--seed 7)
 if [ -n "$seed" ]; then
   small_seed=(--seed "$seed")
