@@ -354,7 +354,11 @@ long FillHoles(std::vector<std::vector<float>*> channels, const std::vector<std:
       const std::vector<float>& depth = *channels[static_cast<std::size_t>(options.RayDepthChannel)];
       for (std::size_t c = 0; c < original.size(); ++c)
       {
-        for (std::size_t k = 0; k < n && !ratio[c].empty(); ++k)
+        if (ratio[c].empty())
+        {
+          continue; // the depth itself
+        }
+        for (std::size_t k = 0; k < n; ++k)
         {
           if (smooth[k])
           {

@@ -103,9 +103,8 @@ int vtkRegistrationQuality::RequestData(vtkInformation*, vtkInformationVector** 
     const vtkMTimeType eyesTime = std::max(reference->GetMTime(), this->GetMTime());
     if (this->EyesTime != eyesTime)
     {
-      this->Eyes = FindEyeVertices(Flags(reference->GetPointData()->GetArray(names::Valid)),
-        Values(reference->GetPointData()->GetArray(names::Texture)), reference->GetDimensions()[0],
-        reference->GetDimensions()[1], options);
+      this->ReferenceCells = ReadFlowMap(reference, { names::Texture }, "the reference map");
+      this->Eyes = FindEyeVertices(this->ReferenceCells, 0, options);
       this->EyesTime = eyesTime;
     }
     const std::vector<EyeVertex>& eyes = this->Eyes;
@@ -121,17 +120,15 @@ int vtkRegistrationQuality::RequestData(vtkInformation*, vtkInformationVector** 
       record.Residual = residual->GetTuple1(0);
       record.Aligned = true;
     }
-    const std::vector<double> textureValues = Values(texture);
     if (flowImage && frameMap)
     {
-      const FlowMap cells = ReadFlowMap(reference, { names::Texture }, "the reference map");
       const FlowMap frameTexture = ReadFlowMap(frameMap, { names::Texture }, "the frame's map");
-      record.EyeCoverage =
-        EyeCoverageThroughSurround(cells, eyes, frameTexture, ReadFlowField(flowImage, "the flow"), 0, options);
+      record.EyeCoverage = EyeCoverageThroughSurround(
+        this->ReferenceCells, eyes, frameTexture, ReadFlowField(flowImage, "the flow"), 0, options);
     }
     else
     {
-      record.EyeCoverage = EyeCoverage(vertexValid, textureValues, eyes, options);
+      record.EyeCoverage = EyeCoverage(vertexValid, Values(texture), eyes, options);
     }
     if (record.Problem.empty())
     {

@@ -103,7 +103,9 @@ protected:
     bool Aligned = false;
   };
   std::map<int, FrameRecord> Frames;
-  /// The reference's eye vertices, found again only when the reference or the thresholds change.
+  /// The reference's texture and validity, and its eye vertices, read and
+  /// found again only when the reference or the thresholds change.
+  articulate::FlowMap ReferenceCells;
   std::vector<articulate::EyeVertex> Eyes;
   vtkMTimeType EyesTime = 0;
   std::vector<int> Common;

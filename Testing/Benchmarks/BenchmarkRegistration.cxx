@@ -42,30 +42,30 @@ namespace
 {
 const int ScanWidth = 640, ScanHeight = 480, MapWidth = 640, MapHeight = 480;
 
-double Seconds(const std::function<void()>& f, int repeats)
+// The mean and the fastest of the repeats, after a warm-up: on a shared
+// machine the slower runs' time is the neighbours' as much as ours.
+struct Timing
+{
+  double Mean = 0.0, Fastest = 0.0;
+};
+Timing Time(const std::function<void()>& f, int repeats)
 {
   f(); // warm-up
-  const auto t0 = std::chrono::steady_clock::now();
-  for (int r = 0; r < repeats; ++r)
-  {
-    f();
-  }
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / repeats;
-}
-
-// The fastest of the repeats: on a shared machine the other runs' time is
-// the neighbours' as much as ours.
-double FastestSeconds(const std::function<void()>& f, int repeats)
-{
-  f(); // warm-up
-  double fastest = 1e30;
+  Timing t{ 0.0, 1e30 };
   for (int r = 0; r < repeats; ++r)
   {
     const auto t0 = std::chrono::steady_clock::now();
     f();
-    fastest = std::min(fastest, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    t.Mean += seconds / repeats;
+    t.Fastest = std::min(t.Fastest, seconds);
   }
-  return fastest;
+  return t;
+}
+
+double Seconds(const std::function<void()>& f, int repeats)
+{
+  return Time(f, repeats).Mean;
 }
 
 double Epe(const registration_truth::TrueFlow& truth, const std::vector<float>& u, const std::vector<float>& v, long& n,
@@ -390,9 +390,9 @@ int main(int argc, char* argv[])
         flow->Modified();
         flow->Update();
       };
-      const double mean = Seconds(once, repeats), fastest = FastestSeconds(once, repeats);
+      const Timing t = Time(once, repeats);
       std::printf("one flow, 640x480 map, (r, g), automatic levels (4): ours %.1f ms (mean), %.1f ms (fastest)\n",
-        1e3 * mean, 1e3 * fastest);
+        1e3 * t.Mean, 1e3 * t.Fastest);
       return 0;
     }
     // The true flow: searched up to 60 cells away (the head moved by ~50).
