@@ -18,10 +18,12 @@ vtk_module_add_module(Articulate::Registration
     OpticalFlowEstimation.cxx
     RegistrationQuality.cxx
     RegistrationSummary.cxx
+    TrajectorySubspace.cxx
   NOWRAP_HEADERS
     FlowMapArrays.h
     MultistageFlowEstimation.h
     OpticalFlowEstimation.h
     RegistrationQuality.h
-    RegistrationSummary.h)
+    RegistrationSummary.h
+    TrajectorySubspace.h)
 vtk_module_link(Articulate::Registration PRIVATE Eigen3::Eigen)

@@ -135,18 +135,33 @@ std::string RegistrationProblemOf(double fraction, double coverage, const Regist
   return problem;
 }
 
+namespace
+{
+// Per eye vertex: -1 not seen, 1 covered (ClosedEyeContrastLoss of its contrast lost), 0 open.
+std::vector<int> CoveredEyes(const std::vector<std::uint8_t>& valid, const std::vector<double>& texture,
+  const std::vector<EyeVertex>& eyes, const RegistrationQualityOptions& options)
+{
+  std::vector<int> covered(eyes.size(), -1);
+  for (std::size_t e = 0; e < eyes.size(); ++e)
+  {
+    const std::size_t v = static_cast<std::size_t>(eyes[e].Vertex);
+    if (v < valid.size() && valid[v])
+    {
+      covered[e] = ContrastAt(eyes[e], valid, texture) < (1.0 - options.ClosedEyeContrastLoss) * eyes[e].Contrast;
+    }
+  }
+  return covered;
+}
+} // namespace
+
 double EyeCoverage(const std::vector<std::uint8_t>& valid, const std::vector<double>& texture,
   const std::vector<EyeVertex>& eyes, const RegistrationQualityOptions& options)
 {
   int seen = 0, covered = 0;
-  for (const EyeVertex& eye : eyes)
+  for (const int c : CoveredEyes(valid, texture, eyes, options))
   {
-    const std::size_t v = static_cast<std::size_t>(eye.Vertex);
-    if (v < valid.size() && valid[v])
-    {
-      ++seen;
-      covered += ContrastAt(eye, valid, texture) < (1.0 - options.ClosedEyeContrastLoss) * eye.Contrast;
-    }
+    seen += c >= 0;
+    covered += c > 0;
   }
   return seen > 0 ? static_cast<double>(covered) / seen : -1.0;
 }
@@ -212,6 +227,18 @@ FlowField SurroundFlow(const FlowField& flow, const std::vector<EyeVertex>& eyes
   return moved;
 }
 
+namespace
+{
+// The frame warped back through SurroundFlow onto `cells`, as registered vertices.
+void VerticesThroughSurround(const FlowMap& cells, const std::vector<EyeVertex>& eyes, const FlowMap& frame,
+  const FlowField& flow, int textureChannel, const RegistrationQualityOptions& options, std::vector<std::uint8_t>& valid,
+  std::vector<double>& texture)
+{
+  const FlowMap warped = WarpBack(frame, SurroundFlow(flow, eyes, options.EyeFlowTolerance));
+  AsVertices(cells, warped, textureChannel, valid, texture);
+}
+} // namespace
+
 double EyeCoverageThroughSurround(const FlowMap& cells, const std::vector<EyeVertex>& eyes, const FlowMap& frame,
   const FlowField& flow, int textureChannel, const RegistrationQualityOptions& options)
 {
@@ -219,11 +246,32 @@ double EyeCoverageThroughSurround(const FlowMap& cells, const std::vector<EyeVer
   {
     return -1.0;
   }
-  const FlowMap warped = WarpBack(frame, SurroundFlow(flow, eyes, options.EyeFlowTolerance));
   std::vector<std::uint8_t> valid;
   std::vector<double> texture;
-  AsVertices(cells, warped, textureChannel, valid, texture);
+  VerticesThroughSurround(cells, eyes, frame, flow, textureChannel, options, valid, texture);
   return EyeCoverage(valid, texture, eyes, options);
+}
+
+std::vector<EyeVertex> EyesSeenOpen(const FlowMap& cells, const std::vector<EyeVertex>& eyes, const FlowMap& frame,
+  const FlowField& flow, int textureChannel, const RegistrationQualityOptions& options)
+{
+  if (eyes.empty())
+  {
+    return eyes;
+  }
+  std::vector<std::uint8_t> valid;
+  std::vector<double> texture;
+  VerticesThroughSurround(cells, eyes, frame, flow, textureChannel, options, valid, texture);
+  const std::vector<int> covered = CoveredEyes(valid, texture, eyes, options);
+  std::vector<EyeVertex> open;
+  for (std::size_t e = 0; e < eyes.size(); ++e)
+  {
+    if (covered[e] == 0)
+    {
+      open.push_back(eyes[e]);
+    }
+  }
+  return open;
 }
 
 bool EyesLookClosed(const FlowMap& local, const std::vector<EyeVertex>& eyes, const FlowMap& frame,

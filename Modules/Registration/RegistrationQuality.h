@@ -114,6 +114,18 @@ ARTICULATEREGISTRATION_EXPORT double EyeCoverageThroughSurround(const FlowMap& c
   const FlowMap& frame, const FlowField& flow, int textureChannel, const RegistrationQualityOptions& options = {});
 
 /**
+ * The eye vertices that frame `frame`, seen as EyeCoverageThroughSurround
+ * sees it, shows open (seen and not covered). A sequence reached through
+ * G_k sees the reference's eyes through the flow between two sessions, which
+ * can put some of them on a lid's skin: at 64 x 64, open eyes of such
+ * sequences looked 27-41 % covered from their first frame on (BENCHMARKS.md).
+ * Judged against the eyes its local reference f_k shows open, a sequence's
+ * coverage measures its own lids.
+ */
+ARTICULATEREGISTRATION_EXPORT std::vector<EyeVertex> EyesSeenOpen(const FlowMap& cells, const std::vector<EyeVertex>& eyes,
+  const FlowMap& frame, const FlowField& flow, int textureChannel, const RegistrationQualityOptions& options = {});
+
+/**
  * Whether the eyes look closed in frame `frame` seen through `flow` (from a
  * map `local` to the frame, FlowMap cells): EyeCoverageThroughSurround
  * against ClosedEyeShare, with the local map's eye vertices (FindEyeVertices

@@ -456,6 +456,7 @@ articulate::RegisteredSequenceSummary vtkCorpusRegistration::RegisterOne(
   quality->SetReferenceMapData(ref.Map);
   quality->SetFrameMapConnection(map->GetOutputPort());
   quality->SetFlowConnection(flow->GetOutputPort());
+  quality->SetLocalReferenceFrame(k); // the eyes judged against those f_k shows open
   quality->SetMinimumValidFraction(this->MinimumValidFraction);
   quality->SetClosedEyeContrastLoss(this->ClosedEyeContrastLoss);
   quality->SetClosedEyeShare(this->ClosedEyeShare);

@@ -100,14 +100,15 @@ int vtkRegistrationQuality::RequestData(vtkInformation*, vtkInformationVector** 
     options.ClosedEyeContrastLoss = this->ClosedEyeContrastLoss;
     options.ClosedEyeShare = this->ClosedEyeShare;
     options.EyeFlowTolerance = this->EyeFlowTolerance;
+    options.EyeSurroundRadius = this->EyeSurroundRadius;
     const vtkMTimeType eyesTime = std::max(reference->GetMTime(), this->GetMTime());
     if (this->EyesTime != eyesTime)
     {
       this->ReferenceCells = ReadFlowMap(reference, { names::Texture }, "the reference map");
       this->Eyes = FindEyeVertices(this->ReferenceCells, 0, options);
       this->EyesTime = eyesTime;
+      this->SequenceEyesSeen = false;
     }
-    const std::vector<EyeVertex>& eyes = this->Eyes;
     FrameRecord record;
     record.ValidFraction = fraction->GetTuple1(0);
     const std::vector<std::uint8_t> vertexValid = Flags(valid);
@@ -123,12 +124,19 @@ int vtkRegistrationQuality::RequestData(vtkInformation*, vtkInformationVector** 
     if (flowImage && frameMap)
     {
       const FlowMap frameTexture = ReadFlowMap(frameMap, { names::Texture }, "the frame's map");
+      const FlowField flow = ReadFlowField(flowImage, "the flow");
+      if (frame == this->LocalReferenceFrame && !this->SequenceEyesSeen)
+      {
+        this->SequenceEyes = EyesSeenOpen(this->ReferenceCells, this->Eyes, frameTexture, flow, 0, options);
+        // f_k under a lid shows none: the reference's eyes stand.
+        this->SequenceEyesSeen = !this->SequenceEyes.empty();
+      }
       record.EyeCoverage = EyeCoverageThroughSurround(
-        this->ReferenceCells, eyes, frameTexture, ReadFlowField(flowImage, "the flow"), 0, options);
+        this->ReferenceCells, this->SequenceEyesSeen ? this->SequenceEyes : this->Eyes, frameTexture, flow, 0, options);
     }
     else
     {
-      record.EyeCoverage = EyeCoverage(vertexValid, Values(texture), eyes, options);
+      record.EyeCoverage = EyeCoverage(vertexValid, Values(texture), this->Eyes, options);
     }
     if (record.Problem.empty())
     {
@@ -155,6 +163,7 @@ void vtkRegistrationQuality::ResetSummary()
 {
   this->Frames.clear();
   this->Common.clear();
+  this->SequenceEyesSeen = false; // a new sequence: its f_k again
   this->SummaryTime = this->GetMTime();
 }
 
@@ -235,5 +244,7 @@ void vtkRegistrationQuality::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ClosedEyeContrastLoss: " << this->ClosedEyeContrastLoss << "\n";
   os << indent << "ClosedEyeShare: " << this->ClosedEyeShare << "\n";
   os << indent << "EyeFlowTolerance: " << this->EyeFlowTolerance << "\n";
+  os << indent << "EyeSurroundRadius: " << this->EyeSurroundRadius << "\n";
+  os << indent << "LocalReferenceFrame: " << this->LocalReferenceFrame << "\n";
   os << indent << "Frames seen: " << this->Frames.size() << "\n";
 }

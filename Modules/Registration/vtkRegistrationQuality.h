@@ -55,10 +55,31 @@ public:
   vtkGetMacro(ClosedEyeContrastLoss, double);
   vtkSetClampMacro(ClosedEyeShare, double, 0.0, 1.0);
   vtkGetMacro(ClosedEyeShare, double);
+  /// The radius (cells) of an eye cell's surround; 0: a twentieth of the
+  /// map's width, at least 2.
+  vtkSetClampMacro(EyeSurroundRadius, int, 0, 1000);
+  vtkGetMacro(EyeSurroundRadius, int);
   /// With the flow (input 3): cells an eye cell may move against its
   /// surround (1).
   vtkSetClampMacro(EyeFlowTolerance, double, 0.0, 100.0);
   vtkGetMacro(EyeFlowTolerance, double);
+  ///@}
+
+  ///@{
+  /// With the flow (input 3): the sequence's local reference f_k (time step
+  /// index, 0). From the time f_k is seen, the eyes are the reference's eye
+  /// vertices that f_k shows open (EyesSeenOpen): a sequence reached through
+  /// G_k is judged by its own lids, not by where the flow between sessions
+  /// put the reference's irises. vtkCorpusRegistration's writer sees f_k
+  /// first; frames seen before it use all of the reference's eye vertices.
+  vtkSetClampMacro(LocalReferenceFrame, int, 0, VTK_INT_MAX);
+  vtkGetMacro(LocalReferenceFrame, int);
+  /// The eye vertices the frames are judged by now (all the reference's
+  /// until f_k is seen).
+  int GetNumberOfEyeVertices() const
+  {
+    return static_cast<int>((this->SequenceEyesSeen ? this->SequenceEyes : this->Eyes).size());
+  }
   ///@}
 
   ///@{
@@ -92,6 +113,8 @@ protected:
   double ClosedEyeContrastLoss = articulate::RegistrationQualityOptions().ClosedEyeContrastLoss;
   double ClosedEyeShare = articulate::RegistrationQualityOptions().ClosedEyeShare;
   double EyeFlowTolerance = articulate::RegistrationQualityOptions().EyeFlowTolerance;
+  int EyeSurroundRadius = articulate::RegistrationQualityOptions().EyeSurroundRadius;
+  int LocalReferenceFrame = 0;
   std::string ErrorMessage;
 
   struct FrameRecord
@@ -108,6 +131,9 @@ protected:
   articulate::FlowMap ReferenceCells;
   std::vector<articulate::EyeVertex> Eyes;
   vtkMTimeType EyesTime = 0;
+  /// Eyes that the local reference f_k showed open, once it was seen.
+  std::vector<articulate::EyeVertex> SequenceEyes;
+  bool SequenceEyesSeen = false;
   std::vector<int> Common;
   vtkMTimeType SummaryTime = 0;
 

@@ -3,7 +3,9 @@
 // with OpenCV's DIS (MEDIUM preset) and Farneback as peers on the same maps,
 // in the same run, and the speed of one flow on one core.
 //   ArticulateRegistrationBenchmark [REPEATS]
-//   ArticulateRegistrationBenchmark multistage FRAMES [STRIP.png]
+//   ArticulateRegistrationBenchmark multistage FRAMES [STRIP.png [SUBSPACE ...]]
+//     SUBSPACE: the multistage flows held to R trajectory bases, `R` or
+//     `R:FILL` (TrajectorySubspace.h), each a row of its own
 // Pairs: (a) large mouth deformations from an almost closed mouth (jaw and
 // lips open; lips rounded), (b) different head positions (another sitting
 // position, each map around its own fitted axis: two sequences before any
@@ -16,6 +18,7 @@
 #include "MultistageFlowEstimation.h"
 #include "OpticalFlowEstimation.h"
 #include "RegistrationTruth.h"
+#include "TrajectorySubspace.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkOpticalFlow.h"
@@ -135,12 +138,39 @@ void Split(const cv::Mat& flow, std::vector<float>& u, std::vector<float>& v)
 }
 #endif
 
+// One row of the multistage table: the mean EPE over frames 1.., the worst
+// frame, the frames above 0.5 cells, the mean over the open-mouth frames.
+void PrintSequenceRow(const char* name, const std::vector<double>& epe, const std::vector<double>& opening, double seconds,
+  const std::string& note = "")
+{
+  const int frames = static_cast<int>(epe.size());
+  double total = 0, worst = 0, openSum = 0;
+  int above = 0, openCount = 0, worstFrame = 0;
+  for (int i = 1; i < frames; ++i)
+  {
+    total += epe[static_cast<std::size_t>(i)];
+    if (epe[static_cast<std::size_t>(i)] > worst)
+    {
+      worst = epe[static_cast<std::size_t>(i)];
+      worstFrame = i;
+    }
+    above += epe[static_cast<std::size_t>(i)] > 0.5;
+    if (opening[static_cast<std::size_t>(i)] > 0.4)
+    {
+      openSum += epe[static_cast<std::size_t>(i)];
+      ++openCount;
+    }
+  }
+  std::printf("%-14s %12.3f %6.3f (%4d) %14d %16.3f %10.3f%s\n", name, total / (frames - 1), worst, worstFrame, above,
+    openCount ? openSum / openCount : 0.0, seconds, note.c_str());
+}
+
 // `... multistage FRAMES`: the multistage flow over a long speaking-like
 // sequence (jaw, lips, rounding and spread driven by sums of sinusoids of
 // syllable rates, small head motion), 320x240 scans, 200x160 maps, against
 // the truth, with absolute-only and relative-only in the same run; the
 // flicker of the registered texture; a strip of registered frames as PNG.
-int Multistage(int frames, const std::string& strip)
+int Multistage(int frames, const std::string& strip, const std::vector<std::string>& subspaces)
 {
   const int sw = 320, sh = 240, mw = 200, mh = 160;
   std::vector<articulate::FlowMap> maps;
@@ -177,6 +207,7 @@ int Multistage(int frames, const std::string& strip)
   std::printf("%d frames simulated with their true flows in %.1f s\n", frames,
     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   const char* names[4] = { "multistage", "absolute only", "relative only", "thesis literal" };
+  std::vector<articulate::FlowField> multistageFlows(static_cast<std::size_t>(frames));
   std::printf("%-14s %12s %12s %14s %16s %10s\n", "registration", "mean EPE", "worst frame", "frames > 0.5", "open frames EPE", "s/frame");
   for (int mode = 0; mode < 4; ++mode)
   {
@@ -192,6 +223,10 @@ int Multistage(int frames, const std::string& strip)
     articulate::RegisterSequence(0, frames - 1, 0, [&](int i) { return maps[static_cast<std::size_t>(i)]; },
       [&](int i, const articulate::FlowField& f) {
         const auto& truth = truths[static_cast<std::size_t>(i)];
+        if (mode == 0)
+        {
+          multistageFlows[static_cast<std::size_t>(i)] = f;
+        }
         double sum = 0;
         long n = 0;
         for (std::size_t c = 0; i > 0 && c < truth.Known.size(); ++c)
@@ -232,25 +267,7 @@ int Multistage(int frames, const std::string& strip)
       },
       options);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / frames;
-    double total = 0, worst = 0, openSum = 0;
-    int above = 0, openCount = 0, worstFrame = 0;
-    for (int i = 1; i < frames; ++i)
-    {
-      total += epe[static_cast<std::size_t>(i)];
-      if (epe[static_cast<std::size_t>(i)] > worst)
-      {
-        worst = epe[static_cast<std::size_t>(i)];
-        worstFrame = i;
-      }
-      above += epe[static_cast<std::size_t>(i)] > 0.5;
-      if (opening[static_cast<std::size_t>(i)] > 0.4)
-      {
-        openSum += epe[static_cast<std::size_t>(i)];
-        ++openCount;
-      }
-    }
-    std::printf("%-14s %12.3f %6.3f (%4d) %14d %16.3f %10.3f\n", names[mode], total / (frames - 1), worst, worstFrame, above,
-      openCount ? openSum / openCount : 0.0, seconds);
+    PrintSequenceRow(names[mode], epe, opening, seconds);
     // Flicker: the temporal standard deviation of the texture at each
     // reference cell, registered and as the raw maps have it.
     double sd = 0, rawSd = 0;
@@ -285,6 +302,31 @@ int Multistage(int frames, const std::string& strip)
       writer->Write();
       std::printf("%-14s a strip of %zu registered frames: %s\n", "", stripFrames.size(), strip.c_str());
     }
+    std::fflush(stdout);
+  }
+  // The multistage flows held to a trajectory subspace (TrajectorySubspace.h):
+  // `R` bases, or `R:FILL` with FILL rounds filling the unreliable cells.
+  for (const std::string& setting : subspaces)
+  {
+    articulate::TrajectorySubspaceOptions o;
+    o.Rank = std::atoi(setting.c_str());
+    const std::size_t colon = setting.find(':');
+    o.FillIterations = colon == std::string::npos ? 0 : std::atoi(setting.c_str() + colon + 1);
+    std::vector<articulate::FlowField> projected = multistageFlows;
+    const auto started = std::chrono::steady_clock::now();
+    const double share = articulate::ProjectOntoTrajectorySubspace(projected, o);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    std::vector<double> epe(static_cast<std::size_t>(frames), 0.0);
+    for (int i = 1; i < frames; ++i)
+    {
+      long n = 0;
+      double unused = 0;
+      const auto& f = projected[static_cast<std::size_t>(i)];
+      epe[static_cast<std::size_t>(i)] = Epe(truths[static_cast<std::size_t>(i)], f.U, f.V, n, unused);
+    }
+    char note[80];
+    std::snprintf(note, sizeof note, "  (subspace %s, %.4f of the energy)", setting.c_str(), share);
+    PrintSequenceRow("multistage+sub", epe, opening, seconds / frames, note);
     std::fflush(stdout);
   }
   return 0;
@@ -343,7 +385,8 @@ int main(int argc, char* argv[])
 {
   if (argc > 2 && std::string(argv[1]) == "multistage")
   {
-    return Multistage(std::max(10, std::atoi(argv[2])), argc > 3 ? argv[3] : "");
+    return Multistage(std::max(10, std::atoi(argv[2])), argc > 3 ? argv[3] : "",
+      std::vector<std::string>(argv + std::min(argc, 4), argv + argc));
   }
   const int repeats = argc > 1 ? std::max(1, std::atoi(argv[1])) : 5;
   // `... REPEATS speed`: only the time of our flow on the first pair.

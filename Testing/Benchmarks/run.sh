@@ -84,7 +84,7 @@ echo "Registration: optical flow on a real photograph pair, Middlebury's Motorcy
 VTK_SMP_MAX_THREADS=1 PYTHONPATH="$build/lib/python3/dist-packages" taskset -c 0 "$venv/bin/python" \
   "$root/Testing/Benchmarks/real_flow_benchmark.py" 3
 echo "Registration: the multistage flow over 1000 frames against the truth, with the absolute-only and relative-only baselines"
-"$build/bin/ArticulateRegistrationBenchmark" multistage 1000 "$work/registered-strip.png"
+"$build/bin/ArticulateRegistrationBenchmark" multistage 1000 "$work/registered-strip.png" 6 10 20 10:3
 echo "Registration: closed-eye flags against the simulator's eyelids at three sizes (goal: precision and recall >= 0.9 at each)"
 "$root/Testing/Benchmarks/eye_flags_benchmark.sh" "$build" "$work" 8
 echo "Registration: the same on other sentences (seed 21 / 28), which no threshold was chosen on"

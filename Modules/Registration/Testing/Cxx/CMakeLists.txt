@@ -6,7 +6,8 @@ vtk_add_test_cxx(ArticulateRegistrationCxxTests tests
   TestMultistageFlowFilter.cxx
   TestOpticalFlow.cxx
   TestRegistrationQuality.cxx
-  TestRegisteredMeshReader.cxx)
+  TestRegisteredMeshReader.cxx
+  TestTrajectorySubspace.cxx)
 vtk_test_cxx_executable(ArticulateRegistrationCxxTests tests)
 target_include_directories(ArticulateRegistrationCxxTests PRIVATE "${CMAKE_SOURCE_DIR}/Modules/Core/Testing/Cxx")
 target_compile_definitions(ArticulateRegistrationCxxTests PRIVATE

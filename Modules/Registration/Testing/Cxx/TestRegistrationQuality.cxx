@@ -9,6 +9,7 @@
 // Flagged and sums the frames it saw.
 #include "ArticulateArrayNames.h"
 #include "ArticulateTestCheck.h"
+#include "FlowMapArrays.h"
 #include "RegistrationQuality.h"
 #include "vtkAlignedCylindricalMap.h"
 #include "vtkDoubleArray.h"
@@ -256,6 +257,72 @@ int TestRegistrationQuality(int, char*[])
         !EyesLookClosed(open, irises, lidded, followed, 0, [&] { RegistrationQualityOptions f = strict; f.EyeFlowTolerance = 3; return f; }()) &&
         !EyesLookClosed(open, irises, moved, rigid, 0, strict),
       "EyesLookClosed judges through the surround, within the tolerance");
+
+    // A sequence reached through G_k: its local reference f_k has the eye 4
+    // cells lower than the reference and the flow between the sessions did
+    // not see it (zero), so the reference's upper iris cells fall on skin.
+    // With all the reference's eye vertices f_k's open eye looks partly
+    // covered; with those f_k shows open (EyesSeenOpen) it is open, and a lid
+    // half over f_k's iris is closed. vtkRegistrationQuality does the same
+    // from its LocalReferenceFrame on.
+    const FlowMap local = eyeMap(0, -4, false), localLidded = eyeMap(0, -4, true);
+    FlowField missed = rigid;
+    std::fill(missed.U.begin(), missed.U.end(), 0.0f);
+    std::fill(missed.V.begin(), missed.V.end(), 0.0f);
+    const std::vector<EyeVertex> seenOpen = EyesSeenOpen(open, irises, local, missed, 0, ring);
+    const double allAtLocal = EyeCoverageThroughSurround(open, irises, local, missed, 0, ring);
+    const double ownAtLocal = EyeCoverageThroughSurround(open, seenOpen, local, missed, 0, ring);
+    const double ownLidded = EyeCoverageThroughSurround(open, seenOpen, localLidded, missed, 0, ring);
+    std::printf("f_k's eye 4 cells off, the flow between sessions zero: %zu of %zu eye vertices seen open; coverage of "
+                "f_k itself %.2f with all of them, %.2f with those; a lid over f_k's iris %.2f\n",
+      seenOpen.size(), irises.size(), allAtLocal, ownAtLocal, ownLidded);
+    ARTICULATE_CHECK(failures, !seenOpen.empty() && seenOpen.size() < irises.size() && allAtLocal > 0.0 &&
+        ownAtLocal == 0.0 && ownLidded > ring.ClosedEyeShare,
+      seenOpen.size() << " " << allAtLocal << " " << ownAtLocal << " " << ownLidded);
+
+    // The same through the filter: frame 0 (its LocalReferenceFrame) is f_k,
+    // then the same frame's data become the lidded f_k.
+    auto asImage = [&](const FlowMap& m) {
+      vtkNew<vtkImageData> image;
+      image->SetDimensions(mw, mh, 1);
+      WriteFlowMapArrays(image, m, { names::Texture }, { 1 });
+      return vtkSmartPointer<vtkImageData>(image.Get());
+    };
+    vtkSmartPointer<vtkImageData> referenceImage = asImage(open), frameImage = asImage(local);
+    vtkNew<vtkImageData> flowImage;
+    flowImage->SetDimensions(mw, mh, 1);
+    WriteFlowField(flowImage, missed);
+    vtkNew<vtkPolyData> registered;
+    vtkNew<vtkUnsignedCharArray> registeredValid;
+    registeredValid->SetName(names::Valid);
+    vtkNew<vtkFloatArray> registeredTexture;
+    registeredTexture->SetName(names::Texture);
+    for (int c = 0; c < mw * mh; ++c)
+    {
+      registeredValid->InsertNextValue(1);
+      registeredTexture->InsertNextValue(150.0f);
+    }
+    registered->GetPointData()->AddArray(registeredValid);
+    registered->GetPointData()->AddArray(registeredTexture);
+    vtkNew<vtkDoubleArray> all;
+    all->SetName(names::ValidFraction);
+    all->InsertNextValue(1.0);
+    registered->GetFieldData()->AddArray(all);
+    vtkNew<vtkRegistrationQuality> judge;
+    judge->SetInputData(registered);
+    judge->SetReferenceMapData(referenceImage);
+    judge->SetInputData(2, frameImage);
+    judge->SetInputData(3, flowImage);
+    judge->SetEyeSurroundRadius(6);
+    judge->Update();
+    const int atLocal = judge->GetNumberOfFlaggedFrames(), judgedBy = judge->GetNumberOfEyeVertices();
+    frameImage->DeepCopy(asImage(localLidded));
+    frameImage->Modified();
+    judge->Update();
+    ARTICULATE_CHECK(failures, atLocal == 0 && judgedBy == static_cast<int>(seenOpen.size()) &&
+        judge->GetNumberOfFlaggedFrames() == 1 && judge->GetFlagReason(0).find("eyes look closed") != std::string::npos,
+      "the filter judges f_k's lids by the eyes f_k shows open: " << atLocal << " flagged at f_k, " << judgedBy
+        << " eye vertices, then " << judge->GetNumberOfFlaggedFrames() << " flagged");
   }
 
   // Aligned maps: frame 0 has markers, frame 1 (t = 0.025 s at 40 Hz) none.
