@@ -41,7 +41,7 @@ struct FlowOptions
   int Levels = 0, Window = 0, Iterations = 0, Sweeps = 0;
   double Contrast = 0.0, Smoothness = -1.0;
   bool Laplacian = false;
-  std::string Form = "default";
+  std::string Form = "automatic";
   bool IterationsGiven = false, ContrastGiven = false;
 };
 
@@ -85,7 +85,11 @@ void RunFlow(const FlowOptions& o)
   {
     flow->AddChannel(name.c_str());
   }
-  if (o.Form == "thesis")
+  if (o.Form == "map")
+  {
+    flow->SetToMapForm();
+  }
+  else if (o.Form == "thesis")
   {
     flow->SetToThesisForm();
   }
@@ -95,12 +99,12 @@ void RunFlow(const FlowOptions& o)
   }
   flow->SetPyramidLevels(o.Levels);
   flow->SetWindowSize(o.Window);
-  if (o.IterationsGiven || o.Form == "default")
+  if (o.IterationsGiven)
   {
     flow->SetIterations(o.Iterations);
   }
   flow->SetRelaxationSweeps(o.Sweeps);
-  if (o.ContrastGiven || o.Form == "default")
+  if (o.ContrastGiven)
   {
     flow->SetMinimumContrast(o.Contrast);
   }
@@ -271,9 +275,10 @@ void AddRegistrationCommands(CLI::App& app, std::vector<Command>& commands)
   f->add_flag("--laplacian", o->Laplacian, "Laplacian pyramid (sharp features lead; default Gaussian)");
   f->add_option("--window", o->Window, "Least-squares window, odd")->capture_default_str()->check(CLI::Range(3, 101));
   f->add_option("--form", o->Form,
-     "default: the combined local-global flow; thesis: each window alone, the unreliable relaxed (thesis 4.1); "
-     "photograph: for photographs (gradient constancy, weaker smoothness)")
-    ->capture_default_str()->check(CLI::IsMember({ "default", "thesis", "photograph" }));
+     "automatic: map for a map (Radius and Texture), photograph for an image; map: the combined local-global flow; "
+     "thesis: each window alone, the unreliable relaxed (thesis 4.1); photograph: for photographs (gradient "
+     "constancy, weaker smoothness)")
+    ->capture_default_str()->check(CLI::IsMember({ "automatic", "map", "thesis", "photograph" }));
   f->add_option("--smoothness", o->Smoothness, "The flow's smoothness against the data (default: the form's; 0: local)")
     ->check(FiniteNumber(0.0));
   auto* iterations = f->add_option("--iterations", o->Iterations, "Warping iterations per level")->capture_default_str()->check(CLI::Range(1, 100));

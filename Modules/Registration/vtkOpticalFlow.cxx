@@ -69,16 +69,75 @@ articulate::FlowOptions vtkOpticalFlow::CollectOptions() const
   return o;
 }
 
+void vtkOpticalFlow::ApplyPreset(const articulate::FlowOptions& options)
+{
+  this->ApplyOptions(options);
+  this->Form = AS_SET;
+  this->Modified();
+}
+
+void vtkOpticalFlow::SetToMapForm()
+{
+  this->ApplyPreset(articulate::FlowOptions());
+}
+
 void vtkOpticalFlow::SetToThesisForm()
 {
-  this->ApplyOptions(articulate::ThesisFlowOptions());
-  this->Modified();
+  this->ApplyPreset(articulate::ThesisFlowOptions());
 }
 
 void vtkOpticalFlow::SetToPhotographForm()
 {
-  this->ApplyOptions(articulate::PhotographFlowOptions());
-  this->Modified();
+  this->ApplyPreset(articulate::PhotographFlowOptions());
+}
+
+// The four settings a photograph takes from the photographs' form under
+// AUTOMATIC: set here, they are the user's.
+namespace
+{
+template <typename T>
+bool SetMarked(T& member, T value, bool& marked)
+{
+  marked = true;
+  if (member == value)
+  {
+    return false;
+  }
+  member = value;
+  return true;
+}
+} // namespace
+
+void vtkOpticalFlow::SetSmoothness(double value)
+{
+  if (SetMarked(this->Smoothness, std::min(1e6, std::max(0.0, value)), this->Set.Smoothness))
+  {
+    this->Modified();
+  }
+}
+
+void vtkOpticalFlow::SetGradientConstancy(double value)
+{
+  if (SetMarked(this->GradientConstancy, std::min(1e6, std::max(0.0, value)), this->Set.GradientConstancy))
+  {
+    this->Modified();
+  }
+}
+
+void vtkOpticalFlow::SetMinimumContrast(double value)
+{
+  if (SetMarked(this->MinimumContrast, value, this->Set.MinimumContrast))
+  {
+    this->Modified();
+  }
+}
+
+void vtkOpticalFlow::SetCandidateMargin(double value)
+{
+  if (SetMarked(this->CandidateMargin, std::min(1.0, std::max(0.0, value)), this->Set.CandidateMargin))
+  {
+    this->Modified();
+  }
 }
 
 void vtkOpticalFlow::AddChannel(const char* arrayName, double weight)
@@ -115,10 +174,12 @@ int vtkOpticalFlow::RequestData(vtkInformation*, vtkInformationVector** inputVec
     }
     std::vector<std::string> channels = this->ChannelNames;
     std::vector<double> weights = this->ChannelWeights;
+    const bool isMap =
+      a->GetPointData()->GetArray(articulate::names::Radius) && a->GetPointData()->GetArray(articulate::names::Texture);
     if (channels.empty())
     {
       // A map's I = (r, g) (Eq. 8.2); else an image's scalars, all their components.
-      if (a->GetPointData()->GetArray(articulate::names::Radius) && a->GetPointData()->GetArray(articulate::names::Texture))
+      if (isMap)
       {
         channels = { articulate::names::Radius, articulate::names::Texture };
         weights = articulate::MapFlowOptions().Weights;
@@ -144,6 +205,14 @@ int vtkOpticalFlow::RequestData(vtkInformation*, vtkInformationVector** inputVec
         std::to_string(db[0]) + "x" + std::to_string(db[1]) + ": the two must be the same size");
     }
     articulate::FlowOptions options = this->CollectOptions();
+    if (this->Form == AUTOMATIC && !isMap)
+    {
+      const articulate::FlowOptions photograph = articulate::PhotographFlowOptions();
+      options.Smoothness = this->Set.Smoothness ? options.Smoothness : photograph.Smoothness;
+      options.GradientConstancy = this->Set.GradientConstancy ? options.GradientConstancy : photograph.GradientConstancy;
+      options.MinimumContrast = this->Set.MinimumContrast ? options.MinimumContrast : photograph.MinimumContrast;
+      options.CandidateMargin = this->Set.CandidateMargin ? options.CandidateMargin : photograph.CandidateMargin;
+    }
     // A weight per channel: an array's weight for each of its components.
     std::vector<double> perChannel;
     for (std::size_t k = 0; k < channels.size(); ++k)
@@ -187,6 +256,7 @@ void vtkOpticalFlow::PrintSelf(ostream& os, vtkIndent indent)
   {
     os << indent << "Channel: " << this->ChannelNames[k] << " weight " << this->ChannelWeights[k] << "\n";
   }
+  os << indent << "Form: " << (this->Form == AUTOMATIC ? "automatic (photographs: PhotographFlowOptions)" : "as set") << "\n";
   os << indent << "PyramidLevels: " << this->PyramidLevels << "\n";
   os << indent << "PyramidType: " << (this->PyramidType == LAPLACIAN ? "Laplacian" : "Gaussian") << "\n";
   os << indent << "WindowSize: " << this->WindowSize << "\n";

@@ -89,7 +89,7 @@ public:
   ///@{
   /// The window's smaller eigenvalue per cell, in weighted units, below which
   /// a vector is left to the relaxation (default 0.01).
-  vtkSetMacro(MinimumContrast, double);
+  void SetMinimumContrast(double value);
   vtkGetMacro(MinimumContrast, double);
   ///@}
 
@@ -104,7 +104,7 @@ public:
   /// 0.3): the weight of the flow's smoothness against the windows' data
   /// term, relative to the mean contrast, solved for all cells at once with SmoothingSweeps (10) sweeps per
   /// warping iteration; 0: the thesis's local solve and relaxation.
-  vtkSetClampMacro(Smoothness, double, 0.0, 1e6);
+  void SetSmoothness(double value); // clamped to [0, 1e6]
   vtkGetMacro(Smoothness, double);
   vtkSetClampMacro(SmoothingSweeps, int, 1, 10000);
   vtkGetMacro(SmoothingSweeps, int);
@@ -124,7 +124,7 @@ public:
   vtkGetMacro(CandidateDistance, int);
   vtkSetClampMacro(CandidateSteps, int, 0, 6);
   vtkGetMacro(CandidateSteps, int);
-  vtkSetClampMacro(CandidateMargin, double, 0.0, 1.0);
+  void SetCandidateMargin(double value); // clamped to [0, 1]
   vtkGetMacro(CandidateMargin, double);
   ///@}
   ///@{
@@ -139,11 +139,31 @@ public:
   vtkGetMacro(SmoothnessScale, double);
   vtkSetClampMacro(EdgeScale, double, 0.0, 1e6);
   vtkGetMacro(EdgeScale, double);
-  vtkSetClampMacro(GradientConstancy, double, 0.0, 1e6);
+  void SetGradientConstancy(double value); // clamped to [0, 1e6]
   vtkGetMacro(GradientConstancy, double);
   vtkSetClampMacro(MedianSize, int, 0, 15);
   vtkGetMacro(MedianSize, int);
   ///@}
+  enum Forms
+  {
+    AUTOMATIC = 0,
+    AS_SET = 1
+  };
+  ///@{
+  /// Which settings a pair is matched with. AUTOMATIC (the default): a map
+  /// (Radius and Texture, the default channels) with the settings above, a
+  /// photograph (an image's scalars) with the photographs' smoothness,
+  /// gradient constancy, contrast threshold and candidate margin
+  /// (PhotographFlowOptions) wherever those four were not set: the settings
+  /// that suit the face maps were 4.65 px on the Motorcycle pair, the
+  /// photographs' 2.39 against DIS MEDIUM's 2.64, and the photographs' cost
+  /// the face maps (BENCHMARKS.md). AS_SET: the settings above for any
+  /// input. The three presets below set AS_SET.
+  vtkSetClampMacro(Form, int, AUTOMATIC, AS_SET);
+  vtkGetMacro(Form, int);
+  ///@}
+  /// Every setting above to the defaults, the maps' (FlowOptions), for any input.
+  void SetToMapForm();
   /// Every setting above to the thesis's form (ThesisFlowOptions): each
   /// window solved alone, 3 iterations, the unreliable cells relaxed, no
   /// candidates. The channels stay.
@@ -188,6 +208,13 @@ protected:
   double EdgeScale;
   double GradientConstancy;
   int MedianSize;
+  int Form = AUTOMATIC;
+  /// Which of the four settings a photograph takes from PhotographFlowOptions
+  /// were set: those keep their value.
+  struct
+  {
+    bool Smoothness = false, GradientConstancy = false, MinimumContrast = false, CandidateMargin = false;
+  } Set;
   std::string ErrorMessage;
   double MeanDisplacement = 0.0;
   double ReliableFraction = 0.0;
@@ -195,6 +222,7 @@ protected:
 private:
   void ApplyOptions(const articulate::FlowOptions& options);
   articulate::FlowOptions CollectOptions() const;
+  void ApplyPreset(const articulate::FlowOptions& options);
   vtkOpticalFlow(const vtkOpticalFlow&) = delete;
   void operator=(const vtkOpticalFlow&) = delete;
 };

@@ -38,7 +38,9 @@ def ours(a, b, form=None):
     flow = vtkOpticalFlow()
     flow.SetInputData(0, to_image(a))
     flow.SetInputData(1, to_image(b))
-    if form == "thesis":
+    if form == "map":
+        flow.SetToMapForm()
+    elif form == "thesis":
         flow.SetToThesisForm()
     elif form == "photograph":
         flow.SetToPhotographForm()
@@ -73,17 +75,18 @@ def main():
     print("Motorcycle (Middlebury 2014, skimage), %dx%d, %d pixels with a true flow, |flow| mean %.2f px, max %.1f"
           % (a.shape[1], a.shape[0], known.sum(), np.abs(truth[..., 0])[known].mean(), np.abs(truth[..., 0])[known].max()))
     rows = []
-    for form, name in ((None, "ours (defaults)"), ("photograph", "ours (photographs)"), ("thesis", "ours (thesis's form)")):
+    for form, name in ((None, "ours (default: automatic)"), ("map", "ours (the maps' form)"),
+                       ("photograph", "ours (photographs)"), ("thesis", "ours (thesis's form)")):
         flow, _ = ours(a, b, form)
         rows.append((name, flow, seconds(lambda: ours(a, b, form), repeats)))
     dis = cv2.DISOpticalFlow_create(cv2.DISOPTICAL_FLOW_PRESET_MEDIUM)
     rows.append(("DIS MEDIUM", dis.calc(a, b, None), seconds(lambda: dis.calc(a, b, None), repeats)))
     farneback = lambda: cv2.calcOpticalFlowFarneback(a, b, None, 0.5, 3, 15, 3, 5, 1.2, 0)
     rows.append(("Farneback", farneback(), seconds(farneback, repeats)))
-    print("%-22s %10s %12s %10s" % ("flow", "EPE (px)", "> 3 px", "ms"))
+    print("%-26s %10s %12s %10s" % ("flow", "EPE (px)", "> 3 px", "ms"))
     for name, f, s in rows:
         epe, bad = errors(f, truth, known)
-        print("%-22s %10.2f %11.1f%% %10.1f" % (name, epe, 100 * bad, 1e3 * s))
+        print("%-26s %10.2f %11.1f%% %10.1f" % (name, epe, 100 * bad, 1e3 * s))
 
 
 if __name__ == "__main__":

@@ -387,14 +387,15 @@ tag, fw, fh = struct.unpack("<fii", flo[:12]) if len(flo) >= 12 else (0, 0, 0)
 centre = struct.unpack("<2f", flo[12 + 8 * (45 * 120 + 60):12 + 8 * (45 * 120 + 61)]) if fw == 120 else (0, 0)
 check(rc == 0 and tag == 202021.25 and (fw, fh) == (120, 90) and abs(centre[0] - 3) < 0.05 and abs(centre[1] + 2) < 0.05,
       "flow: %r %r %r" % (centre, out, err))
-# The thesis's form and the photographs' (vtkOpticalFlow's presets) find the
-# same shift by other means: other files.
+# The maps' form, the thesis's and the photographs' (vtkOpticalFlow's
+# presets) find the same shift by other means; for an image the automatic
+# default is the photographs' form: the same file, the others other files.
 default_flo = open(os.path.join(work, "ab.flo"), "rb").read() if os.path.exists(os.path.join(work, "ab.flo")) else b""
-for form in ("thesis", "photograph"):
+for form in ("map", "thesis", "photograph"):
     rc, out, err = run("flow", "flow-a.pgm", "flow-b.pgm", "--form", form, "-o", "ab-%s.flo" % form)
     flo = open(os.path.join(work, "ab-%s.flo" % form), "rb").read() if rc == 0 else b""
     centre = struct.unpack("<2f", flo[12 + 8 * (45 * 120 + 60):12 + 8 * (45 * 120 + 61)]) if len(flo) > 12 else (0, 0)
-    check(rc == 0 and flo != default_flo and abs(centre[0] - 3) < 0.1 and abs(centre[1] + 2) < 0.1,
+    check(rc == 0 and (flo == default_flo) == (form == "photograph") and abs(centre[0] - 3) < 0.1 and abs(centre[1] + 2) < 0.1,
           "flow --form %s: %r %r" % (form, centre, err))
 rc, out, err = run("flow", "flow-a.pgm", "flow-b.pgm", "--form", "lucas", "-o", "bad.flo")
 check(rc != 0 and "--form" in err and not os.path.exists(os.path.join(work, "bad.flo")), "flow --form lucas: %r" % err)

@@ -21,7 +21,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <vector>
 
 namespace
 {
@@ -210,6 +212,49 @@ int TestFlowFilters(int, char*[])
         forPhotographs->GetGradientConstancy() == photograph.GradientConstancy &&
         forPhotographs->GetMinimumContrast() == photograph.MinimumContrast &&
         forPhotographs->GetCandidateMargin() == photograph.CandidateMargin, "SetToPhotographForm is PhotographFlowOptions");
+  }
+  // The automatic form: a photograph (an image's scalars) is matched with the
+  // photographs' settings, unless one of them was set; the presets set AS_SET.
+  {
+    auto picture = [](double dx, double dy) {
+      vtkNew<vtkImageData> image;
+      image->SetDimensions(64, 48, 1);
+      vtkNew<vtkFloatArray> intensity;
+      intensity->SetName("Intensity");
+      for (int j = 0; j < 48; ++j)
+        for (int i = 0; i < 64; ++i)
+        {
+          const double x = i - dx, y = j - dy;
+          intensity->InsertNextValue(static_cast<float>(128 + 60 * std::sin(0.31 * x) * std::cos(0.23 * y) + 30 * std::sin(0.11 * x * y / 8)));
+        }
+      image->GetPointData()->SetScalars(intensity);
+      return vtkSmartPointer<vtkImageData>(image.Get());
+    };
+    vtkSmartPointer<vtkImageData> first = picture(0, 0), second = picture(2, -1);
+    auto flowOf = [&](const std::function<void(vtkOpticalFlow*)>& setUp) {
+      vtkNew<vtkOpticalFlow> flow;
+      flow->SetInputData(0, first);
+      flow->SetInputData(1, second);
+      setUp(flow);
+      flow->Update();
+      vtkDataArray* f = flow->GetOutput()->GetPointData()->GetArray(articulate::names::Flow);
+      std::vector<float> values;
+      for (vtkIdType k = 0; f && k < f->GetNumberOfTuples(); ++k)
+      {
+        values.push_back(static_cast<float>(f->GetComponent(k, 0)));
+        values.push_back(static_cast<float>(f->GetComponent(k, 1)));
+      }
+      return values;
+    };
+    const std::vector<float> automatic = flowOf([](vtkOpticalFlow*) {});
+    const std::vector<float> photographs = flowOf([](vtkOpticalFlow* f) { f->SetToPhotographForm(); });
+    const std::vector<float> maps = flowOf([](vtkOpticalFlow* f) { f->SetToMapForm(); });
+    const std::vector<float> ownSmoothness = flowOf([](vtkOpticalFlow* f) { f->SetSmoothness(0.3); });
+    const std::size_t centre = 2 * (24 * 64 + 32);
+    ARTICULATE_CHECK(failures, !automatic.empty() && automatic == photographs && automatic != maps &&
+        ownSmoothness != photographs && std::abs(automatic[centre] - 2) < 0.1 && std::abs(automatic[centre + 1] + 1) < 0.1,
+      "an image's flow by default is the photographs' form's, a set smoothness kept: centre " << automatic[centre] << ", "
+        << automatic[centre + 1]);
   }
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
