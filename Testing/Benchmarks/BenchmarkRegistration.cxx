@@ -207,7 +207,7 @@ int Multistage(int frames, const std::string& strip, const std::vector<std::stri
   std::printf("%d frames simulated with their true flows in %.1f s\n", frames,
     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   const char* names[4] = { "multistage", "absolute only", "relative only", "thesis literal" };
-  std::vector<articulate::FlowField> multistageFlows(static_cast<std::size_t>(frames));
+  std::vector<articulate::FlowField> multistageFlows(static_cast<std::size_t>(frames)), absoluteFlows(multistageFlows);
   std::printf("%-14s %12s %12s %14s %16s %10s\n", "registration", "mean EPE", "worst frame", "frames > 0.5", "open frames EPE", "s/frame");
   for (int mode = 0; mode < 4; ++mode)
   {
@@ -223,9 +223,9 @@ int Multistage(int frames, const std::string& strip, const std::vector<std::stri
     articulate::RegisterSequence(0, frames - 1, 0, [&](int i) { return maps[static_cast<std::size_t>(i)]; },
       [&](int i, const articulate::FlowField& f) {
         const auto& truth = truths[static_cast<std::size_t>(i)];
-        if (mode == 0)
+        if (mode <= 1)
         {
-          multistageFlows[static_cast<std::size_t>(i)] = f;
+          (mode == 0 ? multistageFlows : absoluteFlows)[static_cast<std::size_t>(i)] = f;
         }
         double sum = 0;
         long n = 0;
@@ -303,6 +303,30 @@ int Multistage(int frames, const std::string& strip, const std::vector<std::stri
       std::printf("%-14s a strip of %zu registered frames: %s\n", "", stripFrames.size(), strip.c_str());
     }
     std::fflush(stdout);
+  }
+  // What choosing per cell between the multistage and the absolute flow
+  // (forward-backward checks, residuals: the first approach) could
+  // give at best: each cell's smaller error of the two, as if told by the truth.
+  {
+    std::vector<double> epe(static_cast<std::size_t>(frames), 0.0);
+    for (int i = 1; i < frames; ++i)
+    {
+      const auto& truth = truths[static_cast<std::size_t>(i)];
+      const auto& m = multistageFlows[static_cast<std::size_t>(i)];
+      const auto& a = absoluteFlows[static_cast<std::size_t>(i)];
+      double sum = 0;
+      long n = 0;
+      for (std::size_t c = 0; c < truth.Known.size(); ++c)
+      {
+        if (truth.Known[c])
+        {
+          sum += std::min(std::hypot(m.U[c] - truth.U[c], m.V[c] - truth.V[c]), std::hypot(a.U[c] - truth.U[c], a.V[c] - truth.V[c]));
+          ++n;
+        }
+      }
+      epe[static_cast<std::size_t>(i)] = n ? sum / n : 0.0;
+    }
+    PrintSequenceRow("best per cell", epe, opening, 0.0, "  (of multistage and absolute, told by the truth: a bound)");
   }
   // The multistage flows held to a trajectory subspace (TrajectorySubspace.h):
   // `R` bases, or `R:FILL` with FILL rounds filling the unreliable cells.
