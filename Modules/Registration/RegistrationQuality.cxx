@@ -99,12 +99,82 @@ std::vector<EyeVertex> FindEyeVertices(const std::vector<std::uint8_t>& valid, c
   }
   std::sort(candidates.begin(), candidates.end(),
     [](const std::pair<double, EyeVertex>& a, const std::pair<double, EyeVertex>& b) { return a.first < b.first; });
-  const std::size_t count = std::min(candidates.size(),
-    static_cast<std::size_t>(static_cast<double>(upperCells) * options.EyeShare + 1e-9));
-  std::vector<EyeVertex> eyes;
-  for (std::size_t k = 0; k < count; ++k)
+  const std::size_t count = static_cast<std::size_t>(static_cast<double>(upperCells) * options.EyeShare + 1e-9);
+  // The darkest cells, less the dark strips: a group of them (8-connected)
+  // taller than wide is no eye, whose opening is wider than tall, but e.g.
+  // the shadow beside the nose, darker than a ring wider than it (at 256 x
+  // 256 a strip of 6 x 28 cells held a third of the eye vertices, so a
+  // closed lid covered 0.64 of them). The next darkest take their places.
+  std::vector<std::uint8_t> rejected(candidates.size(), 0);
+  std::vector<std::uint8_t> rejectedCell(cells, 0); // a strip's cells, its pieces found later joining it
+  for (bool changed = true; changed;)
   {
-    eyes.push_back(std::move(candidates[k].second));
+    changed = false;
+    std::vector<int> chosen(cells, -1); // cell -> candidate index, for the chosen ones
+    for (std::size_t k = 0, taken = 0; k < candidates.size() && taken < count; ++k)
+    {
+      if (!rejected[k])
+      {
+        chosen[static_cast<std::size_t>(candidates[k].second.Cell)] = static_cast<int>(k);
+        ++taken;
+      }
+    }
+    std::vector<std::uint8_t> seen(cells, 0);
+    for (std::size_t start = 0; start < cells; ++start)
+    {
+      if (chosen[start] < 0 || seen[start])
+      {
+        continue;
+      }
+      std::vector<std::size_t> group{ start }; // flood fill over the chosen and the rejected cells
+      seen[start] = 1;
+      bool joinsStrip = false;
+      int x0 = width, x1 = -1, y0 = height, y1 = -1;
+      for (std::size_t g = 0; g < group.size(); ++g)
+      {
+        const int x = static_cast<int>(group[g] % static_cast<std::size_t>(width)), y = static_cast<int>(group[g] / static_cast<std::size_t>(width));
+        joinsStrip = joinsStrip || rejectedCell[group[g]];
+        x0 = std::min(x0, x);
+        x1 = std::max(x1, x);
+        y0 = std::min(y0, y);
+        y1 = std::max(y1, y);
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx)
+          {
+            const int xx = x + dx, yy = y + dy;
+            if (xx < 0 || yy < 0 || xx >= width || yy >= height)
+            {
+              continue;
+            }
+            const std::size_t n = static_cast<std::size_t>(yy) * static_cast<std::size_t>(width) + static_cast<std::size_t>(xx);
+            if (n < cells && (chosen[n] >= 0 || rejectedCell[n]) && !seen[n])
+            {
+              seen[n] = 1;
+              group.push_back(n);
+            }
+          }
+      }
+      if (joinsStrip || y1 - y0 > x1 - x0)
+      {
+        for (const std::size_t c : group)
+        {
+          if (chosen[c] >= 0)
+          {
+            rejected[static_cast<std::size_t>(chosen[c])] = 1;
+            rejectedCell[c] = 1;
+            changed = true;
+          }
+        }
+      }
+    }
+  }
+  std::vector<EyeVertex> eyes;
+  for (std::size_t k = 0; k < candidates.size() && eyes.size() < count; ++k)
+  {
+    if (!rejected[k])
+    {
+      eyes.push_back(std::move(candidates[k].second));
+    }
   }
   return eyes;
 }

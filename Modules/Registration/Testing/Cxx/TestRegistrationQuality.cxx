@@ -209,6 +209,23 @@ int TestRegistrationQuality(int, char*[])
     ring.EyeSurroundRadius = 6;
     const FlowMap open = eyeMap(0, 0, false), lidded = eyeMap(0, 0, true), moved = eyeMap(3, -2, false);
     const std::vector<EyeVertex> irises = FindEyeVertices(open, 0, ring);
+    // A dark strip taller than wide (the shadow beside a nose), darker than
+    // the iris: not an eye, and the iris keeps its vertices.
+    FlowMap striped = open;
+    for (int y = 22; y < 36; ++y)
+      for (int x = 7; x < 9; ++x)
+      {
+        striped.Channels[0][y * mw + x] = 10.0f;
+      }
+    const std::vector<EyeVertex> notStrip = FindEyeVertices(striped, 0, ring);
+    int onStrip = 0;
+    for (const EyeVertex& eye : notStrip)
+    {
+      onStrip += eye.Cell % mw < 12;
+    }
+    ARTICULATE_CHECK(failures, onStrip == 0 && notStrip.size() == irises.size(),
+      "a dark vertical strip is no eye: " << onStrip << " of " << notStrip.size() << " eye vertices on it (" << irises.size()
+                                          << " without it)");
     FlowField followed;
     followed.Width = mw;
     followed.Height = mh;
