@@ -39,72 +39,17 @@ double ContrastAt(const EyeVertex& eye, const std::vector<std::uint8_t>& valid, 
   }
   return LowerQuartile(around) - texture[static_cast<std::size_t>(eye.Vertex)];
 }
-} // namespace
 
-std::vector<EyeVertex> FindEyeVertices(const std::vector<std::uint8_t>& valid, const std::vector<double>& texture, int width,
-  int height, const RegistrationQualityOptions& options)
+// Which of the darkest `count` candidates (sorted, darkest first) are dark
+// strips rather than eyes: a group of them (8-connected) taller than wide,
+// and what touches it later, is no eye, whose opening is wider than tall,
+// but e.g. the shadow beside the nose, darker than a ring wider than it (at
+// 256 x 256 a strip of 6 x 28 cells held a third of the eye vertices, so a
+// closed lid covered 0.64 of them). The next darkest take their places,
+// until no group is left out.
+std::vector<std::uint8_t> DarkStrips(const std::vector<std::pair<double, EyeVertex>>& candidates, std::size_t count,
+  int width, int height, std::size_t cells)
 {
-  const std::size_t cells = std::min(valid.size(), texture.size());
-  // Each valid cell's vertex (its index among the valid cells).
-  std::vector<long long> vertexOf(cells, -1);
-  long long vertex = 0;
-  for (std::size_t c = 0; c < cells; ++c)
-  {
-    vertexOf[c] = valid[c] ? vertex++ : -1;
-  }
-  const int radius = options.EyeSurroundRadius > 0 ? options.EyeSurroundRadius : std::max(2, width / 20);
-  std::vector<std::pair<double, EyeVertex>> candidates;
-  std::size_t upperCells = 0;
-  for (std::size_t c = 0; c < cells; ++c)
-  {
-    const int x = static_cast<int>(c % static_cast<std::size_t>(width)), y = static_cast<int>(c / static_cast<std::size_t>(width));
-    if (!valid[c] || y <= height / 2)
-    {
-      continue;
-    }
-    ++upperCells;
-    EyeVertex eye;
-    eye.Vertex = vertexOf[c];
-    eye.Cell = static_cast<long long>(c);
-    eye.Texture = texture[c];
-    std::vector<double> around;
-    for (int dy = -radius; dy <= radius; ++dy)
-    {
-      for (int dx = -radius; dx <= radius; ++dx)
-      {
-        const int xx = x + dx, yy = y + dy;
-        if (std::max(std::abs(dx), std::abs(dy)) != radius || xx < 0 || yy < 0 || xx >= width || yy >= height)
-        {
-          continue;
-        }
-        const std::size_t n = static_cast<std::size_t>(yy) * static_cast<std::size_t>(width) + static_cast<std::size_t>(xx);
-        if (n < cells && valid[n])
-        {
-          eye.Surround.push_back(vertexOf[n]);
-          eye.SurroundCells.push_back(static_cast<long long>(n));
-          around.push_back(texture[n]);
-        }
-      }
-    }
-    // A cell at the map's edge, with half its ring missing, is no eye.
-    if (around.size() < static_cast<std::size_t>(4 * radius))
-    {
-      continue;
-    }
-    eye.Contrast = LowerQuartile(around) - eye.Texture;
-    if (eye.Contrast >= options.MinimumEyeContrast)
-    {
-      candidates.emplace_back(-eye.Contrast, std::move(eye));
-    }
-  }
-  std::sort(candidates.begin(), candidates.end(),
-    [](const std::pair<double, EyeVertex>& a, const std::pair<double, EyeVertex>& b) { return a.first < b.first; });
-  const std::size_t count = static_cast<std::size_t>(static_cast<double>(upperCells) * options.EyeShare + 1e-9);
-  // The darkest cells, less the dark strips: a group of them (8-connected)
-  // taller than wide is no eye, whose opening is wider than tall, but e.g.
-  // the shadow beside the nose, darker than a ring wider than it (at 256 x
-  // 256 a strip of 6 x 28 cells held a third of the eye vertices, so a
-  // closed lid covered 0.64 of them). The next darkest take their places.
   std::vector<std::uint8_t> rejected(candidates.size(), 0);
   std::vector<std::uint8_t> rejectedCell(cells, 0); // a strip's cells, its pieces found later joining it
   for (bool changed = true; changed;)
@@ -168,6 +113,70 @@ std::vector<EyeVertex> FindEyeVertices(const std::vector<std::uint8_t>& valid, c
       }
     }
   }
+  return rejected;
+}
+} // namespace
+
+std::vector<EyeVertex> FindEyeVertices(const std::vector<std::uint8_t>& valid, const std::vector<double>& texture, int width,
+  int height, const RegistrationQualityOptions& options)
+{
+  const std::size_t cells = std::min(valid.size(), texture.size());
+  // Each valid cell's vertex (its index among the valid cells).
+  std::vector<long long> vertexOf(cells, -1);
+  long long vertex = 0;
+  for (std::size_t c = 0; c < cells; ++c)
+  {
+    vertexOf[c] = valid[c] ? vertex++ : -1;
+  }
+  const int radius = options.EyeSurroundRadius > 0 ? options.EyeSurroundRadius : std::max(2, width / 20);
+  std::vector<std::pair<double, EyeVertex>> candidates;
+  std::size_t upperCells = 0;
+  for (std::size_t c = 0; c < cells; ++c)
+  {
+    const int x = static_cast<int>(c % static_cast<std::size_t>(width)), y = static_cast<int>(c / static_cast<std::size_t>(width));
+    if (!valid[c] || y <= height / 2)
+    {
+      continue;
+    }
+    ++upperCells;
+    EyeVertex eye;
+    eye.Vertex = vertexOf[c];
+    eye.Cell = static_cast<long long>(c);
+    eye.Texture = texture[c];
+    std::vector<double> around;
+    for (int dy = -radius; dy <= radius; ++dy)
+    {
+      for (int dx = -radius; dx <= radius; ++dx)
+      {
+        const int xx = x + dx, yy = y + dy;
+        if (std::max(std::abs(dx), std::abs(dy)) != radius || xx < 0 || yy < 0 || xx >= width || yy >= height)
+        {
+          continue;
+        }
+        const std::size_t n = static_cast<std::size_t>(yy) * static_cast<std::size_t>(width) + static_cast<std::size_t>(xx);
+        if (n < cells && valid[n])
+        {
+          eye.Surround.push_back(vertexOf[n]);
+          eye.SurroundCells.push_back(static_cast<long long>(n));
+          around.push_back(texture[n]);
+        }
+      }
+    }
+    // A cell at the map's edge, with half its ring missing, is no eye.
+    if (around.size() < static_cast<std::size_t>(4 * radius))
+    {
+      continue;
+    }
+    eye.Contrast = LowerQuartile(around) - eye.Texture;
+    if (eye.Contrast >= options.MinimumEyeContrast)
+    {
+      candidates.emplace_back(-eye.Contrast, std::move(eye));
+    }
+  }
+  std::sort(candidates.begin(), candidates.end(),
+    [](const std::pair<double, EyeVertex>& a, const std::pair<double, EyeVertex>& b) { return a.first < b.first; });
+  const std::size_t count = static_cast<std::size_t>(static_cast<double>(upperCells) * options.EyeShare + 1e-9);
+  const std::vector<std::uint8_t> rejected = DarkStrips(candidates, count, width, height, cells); // not eyes
   std::vector<EyeVertex> eyes;
   for (std::size_t k = 0; k < candidates.size() && eyes.size() < count; ++k)
   {
