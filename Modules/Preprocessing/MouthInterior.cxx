@@ -3,7 +3,6 @@
 #include "RegionLabelling.h"
 
 #include <algorithm>
-#include <limits>
 #include <cmath>
 #include <numeric>
 #include <queue>
@@ -195,25 +194,11 @@ std::vector<std::uint8_t> FindMouthInterior(const std::vector<float>& z, const s
     {
       std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
       const double threshold = o.MinimumRelativeModulation * values[values.size() / 2];
-      double darkness = std::numeric_limits<double>::infinity();
-      if (o.MaximumRelativeTexture > 0.0)
-      {
-        values.clear();
-        for (int j = 0; j < h; ++j)
-          for (int i = 0; i < w; ++i)
-            if (valid[at(i, j)])
-            {
-              values.push_back(texture[at(i, j)]);
-            }
-        std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
-        darkness = o.MaximumRelativeTexture * values[values.size() / 2];
-      }
       for (int j = 0; j < h; ++j)
       {
         for (int i = 0; i < w; ++i)
         {
-          unreliable[static_cast<std::size_t>(j) * w + i] =
-            valid[at(i, j)] && modulation[at(i, j)] < threshold && texture[at(i, j)] < darkness;
+          unreliable[static_cast<std::size_t>(j) * w + i] = valid[at(i, j)] && modulation[at(i, j)] < threshold;
         }
       }
     }

@@ -52,12 +52,6 @@ struct ARTICULATEPREPROCESSING_EXPORT MouthOptions
   /// lips'); their depth may continue the lips, which the depth edges cannot
   /// see. 0: off; used only where a modulation is given.
   double MinimumRelativeModulation = 0.0;
-  /// With the reliability: a pixel of low modulation is unreliable only
-  /// where its texture is also below this share of the region's median
-  /// texture (the cavity is dark; the lips' inner rim, whose modulation
-  /// is as low where it mixes with the cavity, keeps the lipstick's
-  /// brightness). 0: off, every pixel of low modulation.
-  double MaximumRelativeTexture = 0.0;
 };
 
 /**

@@ -99,7 +99,6 @@ int vtkMouthCavityFilter::RequestData(
     options.ErodePatch = this->ErodePatch;
     options.ErodePasses = this->ErodePasses;
     options.MinimumRelativeModulation = this->MinimumRelativeModulation;
-    options.MaximumRelativeTexture = this->MaximumRelativeTexture;
     std::vector<float> modulation; // read only where the reliability is asked for
     vtkDataArray* m = this->MinimumRelativeModulation > 0.0
       ? input->GetPointData()->GetArray(articulate::names::Modulation)
@@ -151,7 +150,6 @@ void vtkMouthCavityFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Erode: " << this->ErodePatch << " x " << this->ErodePasses << "\n";
   os << indent << "CavityDepth: " << this->CavityDepth << "\n";
   os << indent << "MinimumRelativeModulation: " << this->MinimumRelativeModulation << "\n";
-  os << indent << "MaximumRelativeTexture: " << this->MaximumRelativeTexture << "\n";
   os << indent << "WeakLipstickRatio: " << this->WeakLipstickRatio << "\n";
   os << indent << "TrackRegion: " << this->TrackRegion << "\n";
 }

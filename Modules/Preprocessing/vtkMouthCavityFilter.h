@@ -103,10 +103,6 @@ public:
   /// region's median are removed. 0 turns it off.
   vtkSetClampMacro(MinimumRelativeModulation, double, 0.0, 1.0);
   vtkGetMacro(MinimumRelativeModulation, double);
-  /// With it, only pixels also darker than this share of the region's
-  /// median texture (MouthOptions::MaximumRelativeTexture; 0: off).
-  vtkSetClampMacro(MaximumRelativeTexture, double, 0.0, 10.0);
-  vtkGetMacro(MaximumRelativeTexture, double);
   /// Where the region is found from the lipstick: the lip blobs extended
   /// over the pixels joined to them this many times as bright as their
   /// neighbourhood (LipstickSearchOptions::WeakBrightRatio, 1.1; 0: off).
@@ -143,7 +139,6 @@ protected:
   int ErodePatch = 5, ErodePasses = 2;
   double CavityDepth = 8.0;
   double MinimumRelativeModulation = 0.0;
-  double MaximumRelativeTexture = 0.0;
   double WeakLipstickRatio = 1.1;
   vtkIdType NumberOfRemovedPixels = 0;
   std::string ErrorMessage;

@@ -107,7 +107,7 @@ int vtkRegistrationQuality::RequestData(vtkInformation*, vtkInformationVector** 
       this->ReferenceCells = ReadFlowMap(reference, { names::Texture }, "the reference map");
       this->Eyes = FindEyeVertices(this->ReferenceCells, 0, options);
       this->EyesTime = eyesTime;
-      this->SequenceEyesSeen = false;
+      this->SequenceEyes.clear();
     }
     FrameRecord record;
     record.ValidFraction = fraction->GetTuple1(0);
@@ -125,14 +125,12 @@ int vtkRegistrationQuality::RequestData(vtkInformation*, vtkInformationVector** 
     {
       const FlowMap frameTexture = ReadFlowMap(frameMap, { names::Texture }, "the frame's map");
       const FlowField flow = ReadFlowField(flowImage, "the flow");
-      if (frame == this->LocalReferenceFrame && !this->SequenceEyesSeen)
+      if (frame == this->LocalReferenceFrame && this->SequenceEyes.empty())
       {
         this->SequenceEyes = EyesSeenOpen(this->ReferenceCells, this->Eyes, frameTexture, flow, 0, options);
-        // f_k under a lid shows none: the reference's eyes stand.
-        this->SequenceEyesSeen = !this->SequenceEyes.empty();
       }
-      record.EyeCoverage = EyeCoverageThroughSurround(
-        this->ReferenceCells, this->SequenceEyesSeen ? this->SequenceEyes : this->Eyes, frameTexture, flow, 0, options);
+      record.EyeCoverage = EyeCoverageThroughSurround(this->ReferenceCells,
+        this->SequenceEyes.empty() ? this->Eyes : this->SequenceEyes, frameTexture, flow, 0, options);
     }
     else
     {
@@ -163,7 +161,7 @@ void vtkRegistrationQuality::ResetSummary()
 {
   this->Frames.clear();
   this->Common.clear();
-  this->SequenceEyesSeen = false; // a new sequence: its f_k again
+  this->SequenceEyes.clear(); // a new sequence: its f_k again
   this->SummaryTime = this->GetMTime();
 }
 

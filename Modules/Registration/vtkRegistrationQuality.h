@@ -78,7 +78,7 @@ public:
   /// until f_k is seen).
   int GetNumberOfEyeVertices() const
   {
-    return static_cast<int>((this->SequenceEyesSeen ? this->SequenceEyes : this->Eyes).size());
+    return static_cast<int>((this->SequenceEyes.empty() ? this->Eyes : this->SequenceEyes).size());
   }
   ///@}
 
@@ -131,9 +131,9 @@ protected:
   articulate::FlowMap ReferenceCells;
   std::vector<articulate::EyeVertex> Eyes;
   vtkMTimeType EyesTime = 0;
-  /// Eyes that the local reference f_k showed open, once it was seen.
+  /// Eyes that the local reference f_k showed open, once it was seen
+  /// (empty before, or where f_k showed none: the reference's eyes stand).
   std::vector<articulate::EyeVertex> SequenceEyes;
-  bool SequenceEyesSeen = false;
   std::vector<int> Common;
   vtkMTimeType SummaryTime = 0;
 

@@ -151,10 +151,6 @@ int main(int argc, char* argv[])
   {
     mouth->SetMinimumRelativeModulation(std::atof(relative)); // to compare the reliability's thresholds
   }
-  if (const char* relative = std::getenv("ARTICULATE_MOUTH_TEXTURE"))
-  {
-    mouth->SetMaximumRelativeTexture(std::atof(relative)); // ... and its darkness
-  }
   if (const char* rays = std::getenv("ARTICULATE_HOLES_ALONG_RAYS"))
   {
     holes->SetAlongRays(std::atoi(rays) != 0); // the depth along the rays, or every channel solved alike
