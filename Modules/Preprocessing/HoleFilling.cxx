@@ -423,24 +423,39 @@ long FillCavity(std::vector<std::vector<float>*> channels, int depthChannel, con
   // The membrane (Laplace) and the bend (Poisson, -1 source), both zero-flux
   // where the region meets no valid pixel, by over-relaxed Gauss-Seidel.
   std::vector<float> bend(n, 0.0f);
-  auto neighbours = [&](std::size_t k, std::size_t* out) {
-    const int i = static_cast<int>(k % width), j = static_cast<int>(k / width);
-    int count = 0;
-    if (i > 0 && (region[k - 1] || boundary[k - 1])) out[count++] = k - 1;
-    if (i + 1 < width && (region[k + 1] || boundary[k + 1])) out[count++] = k + 1;
-    if (j > 0 && (region[k - width] || boundary[k - width])) out[count++] = k - width;
-    if (j + 1 < height && (region[k + width] || boundary[k + width])) out[count++] = k + width;
-    return count;
+  // Each pixel's neighbours in the region or on its boundary, found once
+  // for all the sweeps.
+  struct Stencil
+  {
+    std::size_t Neighbour[4];
+    int Count = 0;
   };
+  std::vector<Stencil> stencils(pixels.size());
+  for (std::size_t u = 0; u < pixels.size(); ++u)
+  {
+    const std::size_t k = pixels[u];
+    const int i = static_cast<int>(k % width), j = static_cast<int>(k / width);
+    Stencil& s = stencils[u];
+    auto add = [&](std::size_t t) {
+      if (region[t] || boundary[t])
+      {
+        s.Neighbour[s.Count++] = t;
+      }
+    };
+    if (i > 0) add(k - 1);
+    if (i + 1 < width) add(k + 1);
+    if (j > 0) add(k - width);
+    if (j + 1 < height) add(k + width);
+  }
   const double omega = 1.8;
   const int sweeps = 4 * static_cast<int>(std::sqrt(static_cast<double>(pixels.size()))) + 50;
   for (int sweep = 0; sweep < sweeps; ++sweep)
   {
-    for (std::size_t k : pixels)
+    for (std::size_t u = 0; u < pixels.size(); ++u)
     {
-      std::size_t nb[4];
-      const int count = neighbours(k, nb);
-      if (!count)
+      const std::size_t k = pixels[u];
+      const Stencil& s = stencils[u];
+      if (!s.Count)
       {
         continue;
       }
@@ -448,21 +463,18 @@ long FillCavity(std::vector<std::vector<float>*> channels, int depthChannel, con
       {
         auto& v = *channel;
         double sum = 0.0;
-        for (int q = 0; q < count; ++q)
+        for (int q = 0; q < s.Count; ++q)
         {
-          sum += v[nb[q]];
+          sum += v[s.Neighbour[q]];
         }
-        v[k] = static_cast<float>(v[k] + omega * (sum / count - v[k]));
+        v[k] = static_cast<float>(v[k] + omega * (sum / s.Count - v[k]));
       }
       double sum = 1.0; // the source
-      int touching = 0;
-      for (int q = 0; q < count; ++q)
+      for (int q = 0; q < s.Count; ++q)
       {
-        sum += region[nb[q]] ? bend[nb[q]] : 0.0;
-        touching += boundary[nb[q]];
+        sum += region[s.Neighbour[q]] ? bend[s.Neighbour[q]] : 0.0;
       }
-      (void)touching;
-      bend[k] = static_cast<float>(bend[k] + omega * (sum / count - bend[k]));
+      bend[k] = static_cast<float>(bend[k] + omega * (sum / s.Count - bend[k]));
     }
   }
   float top = 0.0f;

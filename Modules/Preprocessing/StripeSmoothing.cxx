@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <string>
 #include <stdexcept>
+#include <utility>
 
 namespace articulate
 {
@@ -16,50 +17,69 @@ void SmoothRows(std::vector<float>& values, const std::vector<std::uint8_t>& val
   const auto kernel = BinomialKernel(kernelSize);
   const std::vector<float> taps(kernel.begin(), kernel.end());
   const int half = kernelSize / 2;
-  std::vector<float> row(static_cast<std::size_t>(width));
-  for (int pass = 0; pass < passes; ++pass)
-  {
-    for (int j = 0; j < height; ++j)
+  const std::size_t padded = static_cast<std::size_t>(width) + 2 * static_cast<std::size_t>(half);
+  // Each row alone (the passes of a row need no other row), by its runs of
+  // valid pixels: copied into a row of zeros padded on both sides, so that
+  // the taps run over the whole row without tests and vectorize. Invalid
+  // neighbours count zero, and each pixel's sum is divided by the weight of
+  // its valid taps, found once for the row's passes.
+  std::vector<float> masked(padded), weight(static_cast<std::size_t>(width)), sum(static_cast<std::size_t>(width));
+  std::vector<std::pair<int, int>> runs;
+  auto convolve = [&](std::vector<float>& out) {
+    std::fill(out.begin(), out.end(), 0.0f);
+    for (int q = 0; q < kernelSize; ++q)
     {
-      float* v = values.data() + static_cast<std::size_t>(j) * width;
-      const std::uint8_t* ok = valid.data() + static_cast<std::size_t>(j) * width;
-      std::copy(v, v + width, row.begin());
+      const float tap = taps[static_cast<std::size_t>(q)];
+      const float* m = masked.data() + q;
+      float* o = out.data();
       for (int i = 0; i < width; ++i)
       {
-        if (!ok[i])
+        o[i] += tap * m[i];
+      }
+    }
+  };
+  for (int j = 0; j < height; ++j)
+  {
+    float* v = values.data() + static_cast<std::size_t>(j) * width;
+    const std::uint8_t* ok = valid.data() + static_cast<std::size_t>(j) * width;
+    runs.clear();
+    for (int i = 0; i < width;)
+    {
+      if (!ok[i])
+      {
+        ++i;
+        continue;
+      }
+      const int first = i;
+      while (i < width && ok[i])
+      {
+        ++i;
+      }
+      runs.emplace_back(first, i);
+    }
+    if (runs.empty())
+    {
+      continue;
+    }
+    std::fill(masked.begin(), masked.end(), 0.0f);
+    for (const auto& run : runs)
+    {
+      std::fill(masked.begin() + half + run.first, masked.begin() + half + run.second, 1.0f);
+    }
+    convolve(weight);
+    for (int pass = 0; pass < passes; ++pass)
+    {
+      for (const auto& run : runs)
+      {
+        std::copy(v + run.first, v + run.second, masked.begin() + half + run.first);
+      }
+      convolve(sum);
+      for (const auto& run : runs)
+      {
+        for (int i = run.first; i < run.second; ++i)
         {
-          continue;
+          v[i] = sum[static_cast<std::size_t>(i)] / weight[static_cast<std::size_t>(i)];
         }
-        // Inside a run of valid pixels the weights need no renormalizing.
-        if (i >= half && i + half < width)
-        {
-          bool all = true;
-          for (int q = -half; q <= half; ++q)
-          {
-            all = all && ok[i + q];
-          }
-          if (all)
-          {
-            float sum = 0.0f;
-            for (int q = -half; q <= half; ++q)
-            {
-              sum += taps[static_cast<std::size_t>(q + half)] * row[static_cast<std::size_t>(i + q)];
-            }
-            v[i] = sum;
-            continue;
-          }
-        }
-        double sum = 0.0, weight = 0.0;
-        for (int q = -half; q <= half; ++q)
-        {
-          const int t = i + q;
-          if (t >= 0 && t < width && ok[t])
-          {
-            sum += kernel[static_cast<std::size_t>(q + half)] * row[static_cast<std::size_t>(t)];
-            weight += kernel[static_cast<std::size_t>(q + half)];
-          }
-        }
-        v[i] = static_cast<float>(sum / weight);
       }
     }
   }

@@ -5,7 +5,8 @@
 // does not wipe it); holes enclosed by the face and not the background; the
 // filler on a plane (exact) and a sphere (better than linear filling, within
 // a stated bound); bad sizes refused; the mouth's unreliable pixels (low
-// modulation, depth continuing the lips) removed inside the region only.
+// modulation, depth continuing the lips) removed inside the region only;
+// the rows' binomial filter against its definition on random masks.
 #include "AbsoluteOrientation.h"
 #include "ArticulateTestCheck.h"
 #include "HoleFilling.h"
@@ -605,6 +606,64 @@ int TestPreprocessingKernels(int, char*[])
     ARTICULATE_CHECK(failures, on.first == 24 && on.second == 24, "with it: " << on.first << " removed, " << on.second
                                                                             << " of the 24 dim ones in the region");
     ARTICULATE_CHECK(failures, none.first == 0, "without a modulation: " << none.first << " removed");
+  }
+
+  // The rows' binomial filter against its definition, pass by pass: each
+  // valid pixel the mean of its valid neighbours within the kernel, weighted
+  // by the taps and renormalized; invalid pixels untouched. Random masks
+  // (runs of every length, rows wholly invalid), several kernels and passes.
+  for (const auto& setting : { std::array<int, 3>{ 5, 2, 30 }, std::array<int, 3>{ 3, 1, 70 },
+         std::array<int, 3>{ 7, 3, 90 } })
+  {
+    const int size = setting[0], passes = setting[1], w = 53, h = 9;
+    std::bernoulli_distribution coin(setting[2] / 100.0);
+    std::uniform_real_distribution<float> value(-50.0f, 50.0f);
+    std::vector<std::uint8_t> ok(static_cast<std::size_t>(w) * h);
+    std::vector<float> ours(ok.size());
+    for (std::size_t k = 0; k < ok.size(); ++k)
+    {
+      ok[k] = k / w == 4 ? 0 : coin(random); // row 4 has no valid pixel
+      ours[k] = ok[k] ? value(random) : std::nanf("");
+    }
+    std::vector<double> reference(ours.begin(), ours.end());
+    const auto taps = BinomialKernel(size);
+    for (int pass = 0; pass < passes; ++pass)
+    {
+      const std::vector<double> before = reference;
+      for (int j = 0; j < h; ++j)
+        for (int i = 0; i < w; ++i)
+        {
+          const std::size_t k = static_cast<std::size_t>(j) * w + i;
+          double sum = 0, weight = 0;
+          for (int q = -size / 2; ok[k] && q <= size / 2; ++q)
+          {
+            if (i + q >= 0 && i + q < w && ok[k + q])
+            {
+              sum += taps[static_cast<std::size_t>(q + size / 2)] * before[k + q];
+              weight += taps[static_cast<std::size_t>(q + size / 2)];
+            }
+          }
+          reference[k] = ok[k] ? sum / weight : before[k];
+        }
+    }
+    SmoothRows(ours, ok, w, h, size, passes);
+    double worst = 0;
+    int untouched = 0, invalid = 0;
+    for (std::size_t k = 0; k < ok.size(); ++k)
+    {
+      if (ok[k])
+      {
+        worst = std::max(worst, std::abs(ours[k] - reference[k]));
+      }
+      else
+      {
+        ++invalid;
+        untouched += std::isnan(ours[k]);
+      }
+    }
+    ARTICULATE_CHECK(failures, worst < 1e-4 && untouched == invalid,
+      "rows' filter, kernel " << size << ", " << passes << " passes: " << worst << " from its definition, "
+                              << invalid - untouched << " invalid pixels changed");
   }
 
   // Methods by name, both ways.
