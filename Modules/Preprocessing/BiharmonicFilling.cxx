@@ -101,13 +101,14 @@ std::vector<std::size_t> FreePixels(const std::vector<std::size_t>& hole, const 
 // needs its whole stencil); membrane rows, weighted sqrt(tension), on each
 // step from a free pixel.
 EnergyRows BuildEnergyRows(const std::vector<std::size_t>& free, const std::vector<std::uint8_t>& known,
-  const std::vector<int>& freeOf, const std::vector<std::vector<float>*>& channels, double tensionWeight, int width,
+  const std::vector<int>& freeOf, const std::vector<std::vector<float>*>& channels, double tensionWeight,
+  double rowScale, int width,
   int height)
 {
   auto available = [&](std::size_t k) { return freeOf[k] >= 0 || known[k]; };
   EnergyRows rows;
   rows.Entries.reserve(free.size() * 12);
-  const double tension = std::sqrt(tensionWeight);
+  const double tension = rowScale * std::sqrt(tensionWeight);
   std::vector<std::size_t> centres(free);
   std::vector<std::size_t> fixedCentres;
   for (std::size_t k : free)
@@ -146,7 +147,7 @@ EnergyRows BuildEnergyRows(const std::vector<std::size_t>& free, const std::vect
     }
     if (usable)
     {
-      const double weights[5] = { 4, -1, -1, -1, -1 };
+      const double weights[5] = { 4 * rowScale, -rowScale, -rowScale, -rowScale, -rowScale };
       rows.Add(stencil, weights, 5, freeOf, channels);
     }
   }
@@ -248,15 +249,14 @@ bool SolveRobust(Eigen::SparseMatrix<double> normal, const std::vector<Eigen::Ve
   }
   return true;
 }
-} // namespace
 
-bool FillHoleBiharmonic(const std::vector<std::size_t>& hole, std::vector<std::vector<float>*>& channels,
+bool FillAtFullResolution(const std::vector<std::size_t>& hole, std::vector<std::vector<float>*>& channels,
   const std::vector<std::uint8_t>& known, int width, int height, const BiharmonicFillOptions& options,
-  std::vector<int>& freeOf)
+  std::vector<int>& freeOf, double rowScale = 1.0)
 {
   const std::vector<std::size_t> free = FreePixels(hole, known, width, height, options.SoftBorderWidth, freeOf);
   const int m = static_cast<int>(free.size());
-  const EnergyRows rows = BuildEnergyRows(free, known, freeOf, channels, options.Tension, width, height);
+  const EnergyRows rows = BuildEnergyRows(free, known, freeOf, channels, options.Tension, rowScale, width, height);
   Eigen::SparseMatrix<double> energy(rows.Rows, m);
   energy.setFromTriplets(rows.Entries.begin(), rows.Entries.end());
   const Eigen::SparseMatrix<double> energyT = energy.transpose();
@@ -296,5 +296,170 @@ bool FillHoleBiharmonic(const std::vector<std::size_t>& hole, std::vector<std::v
     }
   }
   return true;
+}
+
+// The hole at half resolution: over the hole's bounding box, grown by the
+// soft border and a block, each 2 x 2 block is a cell, in the hole where
+// any of its pixels is, known (the mean of its pixels) where all of them
+// are. The cells are filled for the surface of the same energy: with cells
+// of h = 2 pixels a curvature row weighs h^2 = 4 times a pixel's against a
+// membrane row (the tension x 4), and the cells are a quarter of the data
+// (the energy rows x 1 / 4, their squares 1 / 16, against the data's 1 / 4).
+// Each hole pixel takes the bilinear interpolation of the cells around it
+// that have a value.
+constexpr double HalfResolutionRowScale = 0.25;
+
+bool FillAtHalfResolution(const std::vector<std::size_t>& hole, std::vector<std::vector<float>*>& channels,
+  const std::vector<std::uint8_t>& known, int width, int height, const BiharmonicFillOptions& options)
+{
+  int lo[2] = { width, height }, hi[2] = { -1, -1 };
+  for (std::size_t k : hole)
+  {
+    const int i = static_cast<int>(k % static_cast<std::size_t>(width)), j = static_cast<int>(k / static_cast<std::size_t>(width));
+    lo[0] = std::min(lo[0], i);
+    lo[1] = std::min(lo[1], j);
+    hi[0] = std::max(hi[0], i);
+    hi[1] = std::max(hi[1], j);
+  }
+  const int margin = options.SoftBorderWidth + 4;
+  const int x0 = std::max(0, lo[0] - margin), y0 = std::max(0, lo[1] - margin);
+  const int x1 = std::min(width - 1, hi[0] + margin), y1 = std::min(height - 1, hi[1] + margin);
+  const int cw = (x1 - x0) / 2 + 1, ch = (y1 - y0) / 2 + 1;
+  const std::size_t cells = static_cast<std::size_t>(cw) * ch;
+  auto cellOf = [&](std::size_t k) {
+    const int i = static_cast<int>(k % static_cast<std::size_t>(width)), j = static_cast<int>(k / static_cast<std::size_t>(width));
+    return static_cast<std::size_t>((j - y0) / 2) * cw + static_cast<std::size_t>((i - x0) / 2);
+  };
+  const std::size_t channelCount = channels.size();
+  std::vector<std::vector<float>> coarse(channelCount, std::vector<float>(cells, 0.0f));
+  std::vector<float> knownCount(cells, 0.0f), holeCount(cells, 0.0f);
+  std::vector<std::uint8_t> inHole(cells, 0);
+  for (std::size_t k : hole)
+  {
+    inHole[cellOf(k)] = 1;
+  }
+  // Hole cells start from the mean of their pixels' first guess.
+  for (std::size_t k : hole)
+  {
+    const std::size_t c = cellOf(k);
+    holeCount[c] += 1.0f;
+    for (std::size_t ch2 = 0; ch2 < channelCount; ++ch2)
+    {
+      coarse[ch2][c] += (*channels[ch2])[k];
+    }
+  }
+  for (int j = y0; j <= y1; ++j)
+  {
+    for (int i = x0; i <= x1; ++i)
+    {
+      const std::size_t k = static_cast<std::size_t>(j) * width + i, c = cellOf(k);
+      if (known[k] && !inHole[c])
+      {
+        knownCount[c] += 1.0f;
+        for (std::size_t ch2 = 0; ch2 < channelCount; ++ch2)
+        {
+          coarse[ch2][c] += (*channels[ch2])[k];
+        }
+      }
+    }
+  }
+  // A cell is known only where all of its pixels are: the mean of a part
+  // of a block lies off the block's centre (half a pixel is 0.4 mm of x at
+  // 600 mm on a 640 x 480 camera).
+  auto BlockPixels = [&](std::size_t c) {
+    const int I = static_cast<int>(c % static_cast<std::size_t>(cw)), J = static_cast<int>(c / static_cast<std::size_t>(cw));
+    return (std::min(x1, x0 + 2 * I + 1) - (x0 + 2 * I) + 1) * (std::min(y1, y0 + 2 * J + 1) - (y0 + 2 * J) + 1);
+  };
+  std::vector<std::uint8_t> coarseKnown(cells, 0);
+  std::vector<std::size_t> coarseHole;
+  for (std::size_t c = 0; c < cells; ++c)
+  {
+    const float count = inHole[c] ? holeCount[c] : knownCount[c];
+    if (count > 0.0f)
+    {
+      for (std::size_t ch2 = 0; ch2 < channelCount; ++ch2)
+      {
+        coarse[ch2][c] /= count;
+      }
+    }
+    coarseKnown[c] = !inHole[c] && knownCount[c] >= static_cast<float>(BlockPixels(c));
+    if (inHole[c])
+    {
+      coarseHole.push_back(c);
+    }
+  }
+  std::vector<std::vector<float>*> coarseChannels;
+  for (auto& channel : coarse)
+  {
+    coarseChannels.push_back(&channel);
+  }
+  BiharmonicFillOptions half = options;
+  half.Tension = 4.0 * options.Tension;
+  half.SoftBorderWidth = (options.SoftBorderWidth + 1) / 2;
+  std::vector<int> freeOf(cells, -1);
+  if (!FillAtFullResolution(coarseHole, coarseChannels, coarseKnown, cw, ch, half, freeOf, HalfResolutionRowScale))
+  {
+    return false;
+  }
+  // Back to the pixels: cell (I, J)'s centre is pixel (x0 + 2I + 0.5, y0 + 2J + 0.5).
+  std::vector<std::vector<float>> result(channelCount, std::vector<float>(hole.size()));
+  std::vector<double> sum(channelCount);
+  for (std::size_t u = 0; u < hole.size(); ++u)
+  {
+    const std::size_t k = hole[u];
+    const int i = static_cast<int>(k % static_cast<std::size_t>(width)), j = static_cast<int>(k / static_cast<std::size_t>(width));
+    const double cx = (i - x0 - 0.5) / 2.0, cy = (j - y0 - 0.5) / 2.0;
+    const int I = static_cast<int>(std::floor(cx)), J = static_cast<int>(std::floor(cy));
+    const double fx = cx - I, fy = cy - J;
+    std::fill(sum.begin(), sum.end(), 0.0);
+    double total = 0.0;
+    for (int b = 0; b < 2; ++b)
+    {
+      for (int a = 0; a < 2; ++a)
+      {
+        const int ci = I + a, cj = J + b;
+        if (ci < 0 || cj < 0 || ci >= cw || cj >= ch)
+        {
+          continue;
+        }
+        const std::size_t c = static_cast<std::size_t>(cj) * cw + ci;
+        if (!inHole[c] && !coarseKnown[c])
+        {
+          continue;
+        }
+        const double weight = (a ? fx : 1.0 - fx) * (b ? fy : 1.0 - fy);
+        total += weight;
+        for (std::size_t ch2 = 0; ch2 < channelCount; ++ch2)
+        {
+          sum[ch2] += weight * coarse[ch2][c];
+        }
+      }
+    }
+    for (std::size_t ch2 = 0; ch2 < channelCount; ++ch2)
+    {
+      // Its own cell is in the hole, so some weight is always there.
+      result[ch2][u] = total > 0.0 ? static_cast<float>(sum[ch2] / total) : coarse[ch2][cellOf(k)];
+    }
+  }
+  for (std::size_t ch2 = 0; ch2 < channelCount; ++ch2)
+  {
+    for (std::size_t u = 0; u < hole.size(); ++u)
+    {
+      (*channels[ch2])[hole[u]] = result[ch2][u];
+    }
+  }
+  return true;
+}
+} // namespace
+
+bool FillHoleBiharmonic(const std::vector<std::size_t>& hole, std::vector<std::vector<float>*>& channels,
+  const std::vector<std::uint8_t>& known, int width, int height, const BiharmonicFillOptions& options,
+  std::vector<int>& freeOf)
+{
+  if (options.CoarseHoleSize > 0 && static_cast<long>(hole.size()) >= options.CoarseHoleSize)
+  {
+    return FillAtHalfResolution(hole, channels, known, width, height, options);
+  }
+  return FillAtFullResolution(hole, channels, known, width, height, options, freeOf);
 }
 } // namespace articulate

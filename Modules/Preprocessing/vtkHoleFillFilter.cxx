@@ -19,6 +19,7 @@ vtkHoleFillFilter::vtkHoleFillFilter()
   this->SoftBorderWidth = defaults.Biharmonic.SoftBorderWidth;
   this->BorderNoise = defaults.Biharmonic.BorderNoise;
   this->RobustIterations = defaults.Biharmonic.RobustIterations;
+  this->CoarseHoleSize = defaults.Biharmonic.CoarseHoleSize;
   this->KernelSize = defaults.KernelSize;
   this->Iterations = defaults.Iterations;
   this->BorderWidth = defaults.BorderWidth;
@@ -63,6 +64,7 @@ int vtkHoleFillFilter::RequestData(
     options.Biharmonic.SoftBorderWidth = this->SoftBorderWidth;
     options.Biharmonic.BorderNoise = this->BorderNoise;
     options.Biharmonic.RobustIterations = this->RobustIterations;
+    options.Biharmonic.CoarseHoleSize = this->CoarseHoleSize;
     options.RayDepthChannel = this->AlongRays ? 2 : -1; // a.Channels(): x, y, z
     options.KernelSize = this->KernelSize;
     options.Iterations = this->Iterations;
@@ -95,6 +97,7 @@ void vtkHoleFillFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SoftBorderWidth: " << this->SoftBorderWidth << "\n";
   os << indent << "BorderNoise: " << this->BorderNoise << "\n";
   os << indent << "RobustIterations: " << this->RobustIterations << "\n";
+  os << indent << "CoarseHoleSize: " << this->CoarseHoleSize << "\n";
   os << indent << "AlongRays: " << this->AlongRays << "\n";
   os << indent << "KernelSize: " << this->KernelSize << "\n";
   os << indent << "Iterations: " << this->Iterations << "\n";

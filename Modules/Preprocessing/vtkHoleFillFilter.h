@@ -16,9 +16,10 @@
  * The default, Method BIHARMONIC (beyond the thesis), starts from the same
  * linear filling and solves each hole for the surface of least curvature
  * and Tension (a membrane), its border's SoftBorderWidth valid pixels robust
- * data (BiharmonicFilling.h): 0.40x the depth error of OpenCV's Telea
- * inpainting on the Preprocessing benchmark's decoded frames, where the
- * thesis's filling was 1.0x (BENCHMARKS.md). The kernels are in
+ * data, holes of CoarseHoleSize pixels or more at half resolution
+ * (BiharmonicFilling.h): 0.46x the depth error of OpenCV's Telea inpainting
+ * on the Preprocessing benchmark's decoded frames, where the thesis's
+ * filling was 1.0x (BENCHMARKS.md). The kernels are in
  * HoleFilling.h and BiharmonicFilling.h.
  */
 #ifndef vtkHoleFillFilter_h
@@ -81,6 +82,14 @@ public:
   ///@}
 
   ///@{
+  /// BIHARMONIC: holes of at least this many pixels are solved at half
+  /// resolution and interpolated back (BiharmonicFillOptions::CoarseHoleSize;
+  /// 0: none).
+  vtkSetClampMacro(CoarseHoleSize, vtkIdType, 0, VTK_ID_MAX);
+  vtkGetMacro(CoarseHoleSize, vtkIdType);
+  ///@}
+
+  ///@{
   /// BIHARMONIC: only the depth z solved, x and y following it along each
   /// pixel's ray (HoleFillOptions::RayDepthChannel; off by default:
   /// BENCHMARKS.md, 2026-12-18).
@@ -134,6 +143,7 @@ protected:
   int SoftBorderWidth;
   double BorderNoise;
   int RobustIterations;
+  vtkIdType CoarseHoleSize;
   bool AlongRays = false;
   int KernelSize;
   int Iterations;

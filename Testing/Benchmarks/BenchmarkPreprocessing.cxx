@@ -155,6 +155,10 @@ int main(int argc, char* argv[])
   {
     holes->SetAlongRays(std::atoi(rays) != 0); // the depth along the rays, or every channel solved alike
   }
+  if (const char* coarse = std::getenv("ARTICULATE_HOLES_COARSE"))
+  {
+    holes->SetCoarseHoleSize(std::atol(coarse)); // holes this large solved at half resolution
+  }
   if (const char* weak = std::getenv("ARTICULATE_MOUTH_WEAK_LIPSTICK"))
   {
     mouth->SetWeakLipstickRatio(std::atof(weak)); // the lipstick's hysteresis

@@ -57,7 +57,8 @@
       <Documentation short_help="Fills a scan frame's small holes (thesis 7.2).">
         Fills the invalid pixels of holes up to MaximumHoleSize pixels, and the BorderWidth valid pixels
         around them. Biharmonic (the default): the surface of least curvature and Tension, the
-        SoftBorderWidth valid pixels around the hole robust data (BorderNoise mm, RobustIterations).
+        SoftBorderWidth valid pixels around the hole robust data (BorderNoise mm, RobustIterations);
+        holes of CoarseHoleSize pixels or more solved at half resolution.
         Derivative smoothing (the thesis's): iterated smoothing of the surface's derivatives over a
         KernelSize window.
       </Documentation>
@@ -79,6 +80,7 @@
       <IntVectorProperty name="RobustIterations" command="SetRobustIterations" number_of_elements="1" default_values="1">
         <IntRangeDomain name="range" min="0" max="100" />
       </IntVectorProperty>
+      <IdTypeVectorProperty name="CoarseHoleSize" command="SetCoarseHoleSize" number_of_elements="1" default_values="2000" />
       <IntVectorProperty name="KernelSize" command="SetKernelSize" number_of_elements="1" default_values="9">
         <IntRangeDomain name="range" min="1" max="99" />
       </IntVectorProperty>

@@ -294,6 +294,79 @@ int TestPreprocessingKernels(int, char*[])
         "cubics " << harmonicWorst << " " << biharmonicWorst << " (" << filledHarmonic << " filled)");
       ARTICULATE_CHECK(failures, bentWorst < sphereWorst, "sphere " << bentWorst << " against " << sphereWorst);
 
+      // At half resolution (CoarseHoleSize): the same sphere and the
+      // harmonic cubic from 2 x 2 blocks, interpolated back. The cubic's
+      // block means are its values at the blocks' centres (its Laplacian is
+      // zero), so what is left is the bilinear interpolation's error,
+      // h^2 / 8 |f''| <= 0.12 mm here; only the hole's pixels change.
+      {
+        HoleFillOptions coarse = curvatureOnly;
+        coarse.Biharmonic.CoarseHoleSize = 1;
+        HoleFillOptions coarseTensed = exact;
+        coarseTensed.Biharmonic.CoarseHoleSize = 1;
+        auto coarseSphere = trueSphere, coarseCubic = trueHarmonic;
+        for (std::size_t k = 0; k < x.size(); ++k)
+        {
+          if (hole[k])
+          {
+            coarseSphere[k] = coarseCubic[k] = 0.0f;
+          }
+        }
+        const long coarseFilled = FillHoles({ &coarseSphere }, valid, hole, w, h, coarse);
+        FillHoles({ &coarseCubic }, valid, hole, w, h, coarseTensed);
+        double coarseSphereWorst = 0, coarseCubicWorst = 0, coarseOthers = 0, fromFine = 0;
+        for (std::size_t k = 0; k < x.size(); ++k)
+        {
+          if (hole[k])
+          {
+            coarseSphereWorst = std::max(coarseSphereWorst, static_cast<double>(std::abs(coarseSphere[k] - trueSphere[k])));
+            coarseCubicWorst = std::max(coarseCubicWorst, static_cast<double>(std::abs(coarseCubic[k] - trueHarmonic[k])));
+            fromFine = std::max(fromFine, static_cast<double>(std::abs(coarseSphere[k] - bentSphere[k])));
+          }
+          else
+          {
+            coarseOthers += coarseSphere[k] != trueSphere[k];
+          }
+        }
+        std::printf("at half resolution: sphere within %.3f mm (%.3f from the full resolution's), harmonic cubic "
+                    "within %.3f mm\n", coarseSphereWorst, fromFine, coarseCubicWorst);
+        ARTICULATE_CHECK(failures, coarseFilled == n && coarseOthers == 0, coarseFilled << " filled, " << coarseOthers << " others changed");
+        ARTICULATE_CHECK(failures, coarseCubicWorst < 0.12 && coarseCubicWorst > harmonicWorst,
+          "cubic at half resolution " << coarseCubicWorst << " (full " << harmonicWorst << ")");
+        ARTICULATE_CHECK(failures, coarseSphereWorst < sphereWorst && coarseSphereWorst < 0.5 * linearWorst,
+          "sphere at half resolution " << coarseSphereWorst << " against the thesis's " << sphereWorst << ", linear " << linearWorst);
+        // With the defaults (a membrane, the soft border as data) the cells'
+        // energy is the pixels' (the rows scaled, BiharmonicFilling.cxx):
+        // the same surface as at full resolution, to well within the
+        // membrane's own flattening of the sphere.
+        HoleFillOptions defaults, defaultsCoarse;
+        defaults.Biharmonic.CoarseHoleSize = 0;
+        defaultsCoarse.Biharmonic.CoarseHoleSize = 1;
+        auto fine = trueSphere, halved = trueSphere;
+        for (std::size_t k = 0; k < x.size(); ++k)
+        {
+          if (hole[k])
+          {
+            fine[k] = halved[k] = 0.0f;
+          }
+        }
+        FillHoles({ &fine }, valid, hole, w, h, defaults);
+        FillHoles({ &halved }, valid, hole, w, h, defaultsCoarse);
+        double fineWorst = 0, apart = 0;
+        for (std::size_t k = 0; k < x.size(); ++k)
+        {
+          if (hole[k])
+          {
+            fineWorst = std::max(fineWorst, static_cast<double>(std::abs(fine[k] - trueSphere[k])));
+            apart = std::max(apart, static_cast<double>(std::abs(fine[k] - halved[k])));
+          }
+        }
+        std::printf("with the defaults: sphere within %.3f mm at full resolution, the half resolution's %.3f mm "
+                    "from it\n", fineWorst, apart);
+        ARTICULATE_CHECK(failures, apart < 0.25 * fineWorst, "defaults at half resolution " << apart << " from full, which is "
+                                                                                            << fineWorst << " from the sphere");
+      }
+
       // A robust border: three wrong pixels beside the hole (a shadow's edge,
       // 30 mm off) set the slope when fixed; as robust data they are ignored.
       auto robust = trueSphere;
