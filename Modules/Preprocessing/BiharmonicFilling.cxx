@@ -298,6 +298,47 @@ bool FillAtFullResolution(const std::vector<std::size_t>& hole, std::vector<std:
   return true;
 }
 
+// Each hole pixel's channels, bilinearly from the cells around it that have
+// a value (cell (I, J)'s centre is pixel (x0 + 2I + 0.5, y0 + 2J + 0.5));
+// its own cell, in the hole, always has one.
+void InterpolateFromCells(const std::vector<std::size_t>& hole, int width, int x0, int y0, int cellWidth,
+  int cellHeight, const std::vector<std::vector<float>>& cellValues, const std::vector<std::uint8_t>& hasValue,
+  std::vector<std::vector<float>*>& channels)
+{
+  std::vector<double> sum(channels.size());
+  for (std::size_t k : hole)
+  {
+    const int i = static_cast<int>(k % static_cast<std::size_t>(width)), j = static_cast<int>(k / static_cast<std::size_t>(width));
+    const double cx = (i - x0 - 0.5) / 2.0, cy = (j - y0 - 0.5) / 2.0;
+    const int I = static_cast<int>(std::floor(cx)), J = static_cast<int>(std::floor(cy));
+    const double fx = cx - I, fy = cy - J;
+    std::fill(sum.begin(), sum.end(), 0.0);
+    double total = 0.0;
+    for (int b = 0; b < 2; ++b)
+    {
+      for (int a = 0; a < 2; ++a)
+      {
+        const int ci = I + a, cj = J + b;
+        const std::size_t c = static_cast<std::size_t>(cj) * cellWidth + ci;
+        if (ci < 0 || cj < 0 || ci >= cellWidth || cj >= cellHeight || !hasValue[c])
+        {
+          continue;
+        }
+        const double weight = (a ? fx : 1.0 - fx) * (b ? fy : 1.0 - fy);
+        total += weight;
+        for (std::size_t channel = 0; channel < channels.size(); ++channel)
+        {
+          sum[channel] += weight * cellValues[channel][c];
+        }
+      }
+    }
+    for (std::size_t channel = 0; channel < channels.size() && total > 0.0; ++channel)
+    {
+      (*channels[channel])[k] = static_cast<float>(sum[channel] / total);
+    }
+  }
+}
+
 // The hole at half resolution: over the hole's bounding box, grown by the
 // soft border and a block, each 2 x 2 block is a cell, in the hole where
 // any of its pixels is, known (the mean of its pixels) where all of them
@@ -324,11 +365,11 @@ bool FillAtHalfResolution(const std::vector<std::size_t>& hole, std::vector<std:
   const int margin = options.SoftBorderWidth + 4;
   const int x0 = std::max(0, lo[0] - margin), y0 = std::max(0, lo[1] - margin);
   const int x1 = std::min(width - 1, hi[0] + margin), y1 = std::min(height - 1, hi[1] + margin);
-  const int cw = (x1 - x0) / 2 + 1, ch = (y1 - y0) / 2 + 1;
-  const std::size_t cells = static_cast<std::size_t>(cw) * ch;
+  const int cellWidth = (x1 - x0) / 2 + 1, cellHeight = (y1 - y0) / 2 + 1;
+  const std::size_t cells = static_cast<std::size_t>(cellWidth) * cellHeight;
   auto cellOf = [&](std::size_t k) {
     const int i = static_cast<int>(k % static_cast<std::size_t>(width)), j = static_cast<int>(k / static_cast<std::size_t>(width));
-    return static_cast<std::size_t>((j - y0) / 2) * cw + static_cast<std::size_t>((i - x0) / 2);
+    return static_cast<std::size_t>((j - y0) / 2) * cellWidth + static_cast<std::size_t>((i - x0) / 2);
   };
   const std::size_t channelCount = channels.size();
   std::vector<std::vector<float>> coarse(channelCount, std::vector<float>(cells, 0.0f));
@@ -343,9 +384,9 @@ bool FillAtHalfResolution(const std::vector<std::size_t>& hole, std::vector<std:
   {
     const std::size_t c = cellOf(k);
     holeCount[c] += 1.0f;
-    for (std::size_t ch2 = 0; ch2 < channelCount; ++ch2)
+    for (std::size_t channel = 0; channel < channelCount; ++channel)
     {
-      coarse[ch2][c] += (*channels[ch2])[k];
+      coarse[channel][c] += (*channels[channel])[k];
     }
   }
   for (int j = y0; j <= y1; ++j)
@@ -356,9 +397,9 @@ bool FillAtHalfResolution(const std::vector<std::size_t>& hole, std::vector<std:
       if (known[k] && !inHole[c])
       {
         knownCount[c] += 1.0f;
-        for (std::size_t ch2 = 0; ch2 < channelCount; ++ch2)
+        for (std::size_t channel = 0; channel < channelCount; ++channel)
         {
-          coarse[ch2][c] += (*channels[ch2])[k];
+          coarse[channel][c] += (*channels[channel])[k];
         }
       }
     }
@@ -366,8 +407,8 @@ bool FillAtHalfResolution(const std::vector<std::size_t>& hole, std::vector<std:
   // A cell is known only where all of its pixels are: the mean of a part
   // of a block lies off the block's centre (half a pixel is 0.4 mm of x at
   // 600 mm on a 640 x 480 camera).
-  auto BlockPixels = [&](std::size_t c) {
-    const int I = static_cast<int>(c % static_cast<std::size_t>(cw)), J = static_cast<int>(c / static_cast<std::size_t>(cw));
+  auto blockPixels = [&](std::size_t c) {
+    const int I = static_cast<int>(c % static_cast<std::size_t>(cellWidth)), J = static_cast<int>(c / static_cast<std::size_t>(cellWidth));
     return (std::min(x1, x0 + 2 * I + 1) - (x0 + 2 * I) + 1) * (std::min(y1, y0 + 2 * J + 1) - (y0 + 2 * J) + 1);
   };
   std::vector<std::uint8_t> coarseKnown(cells, 0);
@@ -377,12 +418,12 @@ bool FillAtHalfResolution(const std::vector<std::size_t>& hole, std::vector<std:
     const float count = inHole[c] ? holeCount[c] : knownCount[c];
     if (count > 0.0f)
     {
-      for (std::size_t ch2 = 0; ch2 < channelCount; ++ch2)
+      for (std::size_t channel = 0; channel < channelCount; ++channel)
       {
-        coarse[ch2][c] /= count;
+        coarse[channel][c] /= count;
       }
     }
-    coarseKnown[c] = !inHole[c] && knownCount[c] >= static_cast<float>(BlockPixels(c));
+    coarseKnown[c] = !inHole[c] && knownCount[c] >= static_cast<float>(blockPixels(c));
     if (inHole[c])
     {
       coarseHole.push_back(c);
@@ -397,57 +438,15 @@ bool FillAtHalfResolution(const std::vector<std::size_t>& hole, std::vector<std:
   half.Tension = 4.0 * options.Tension;
   half.SoftBorderWidth = (options.SoftBorderWidth + 1) / 2;
   std::vector<int> freeOf(cells, -1);
-  if (!FillAtFullResolution(coarseHole, coarseChannels, coarseKnown, cw, ch, half, freeOf, HalfResolutionRowScale))
+  if (!FillAtFullResolution(coarseHole, coarseChannels, coarseKnown, cellWidth, cellHeight, half, freeOf, HalfResolutionRowScale))
   {
     return false;
   }
-  // Back to the pixels: cell (I, J)'s centre is pixel (x0 + 2I + 0.5, y0 + 2J + 0.5).
-  std::vector<std::vector<float>> result(channelCount, std::vector<float>(hole.size()));
-  std::vector<double> sum(channelCount);
-  for (std::size_t u = 0; u < hole.size(); ++u)
+  for (std::size_t c = 0; c < cells; ++c)
   {
-    const std::size_t k = hole[u];
-    const int i = static_cast<int>(k % static_cast<std::size_t>(width)), j = static_cast<int>(k / static_cast<std::size_t>(width));
-    const double cx = (i - x0 - 0.5) / 2.0, cy = (j - y0 - 0.5) / 2.0;
-    const int I = static_cast<int>(std::floor(cx)), J = static_cast<int>(std::floor(cy));
-    const double fx = cx - I, fy = cy - J;
-    std::fill(sum.begin(), sum.end(), 0.0);
-    double total = 0.0;
-    for (int b = 0; b < 2; ++b)
-    {
-      for (int a = 0; a < 2; ++a)
-      {
-        const int ci = I + a, cj = J + b;
-        if (ci < 0 || cj < 0 || ci >= cw || cj >= ch)
-        {
-          continue;
-        }
-        const std::size_t c = static_cast<std::size_t>(cj) * cw + ci;
-        if (!inHole[c] && !coarseKnown[c])
-        {
-          continue;
-        }
-        const double weight = (a ? fx : 1.0 - fx) * (b ? fy : 1.0 - fy);
-        total += weight;
-        for (std::size_t ch2 = 0; ch2 < channelCount; ++ch2)
-        {
-          sum[ch2] += weight * coarse[ch2][c];
-        }
-      }
-    }
-    for (std::size_t ch2 = 0; ch2 < channelCount; ++ch2)
-    {
-      // Its own cell is in the hole, so some weight is always there.
-      result[ch2][u] = total > 0.0 ? static_cast<float>(sum[ch2] / total) : coarse[ch2][cellOf(k)];
-    }
+    inHole[c] = inHole[c] || coarseKnown[c]; // now: the cell has a value
   }
-  for (std::size_t ch2 = 0; ch2 < channelCount; ++ch2)
-  {
-    for (std::size_t u = 0; u < hole.size(); ++u)
-    {
-      (*channels[ch2])[hole[u]] = result[ch2][u];
-    }
-  }
+  InterpolateFromCells(hole, width, x0, y0, cellWidth, cellHeight, coarse, inHole, channels);
   return true;
 }
 } // namespace

@@ -300,36 +300,38 @@ int TestPreprocessingKernels(int, char*[])
       // zero), so what is left is the bilinear interpolation's error,
       // h^2 / 8 |f''| <= 0.12 mm here; only the hole's pixels change.
       {
+        // The truth with the hole emptied, and the worst difference inside it.
+        auto emptied = [&](std::vector<float> v) {
+          for (std::size_t k = 0; k < v.size(); ++k)
+          {
+            v[k] = hole[k] ? 0.0f : v[k];
+          }
+          return v;
+        };
+        auto worstInHole = [&](const std::vector<float>& a, const std::vector<float>& b) {
+          double worst = 0;
+          for (std::size_t k = 0; k < a.size(); ++k)
+          {
+            worst = hole[k] ? std::max(worst, static_cast<double>(std::abs(a[k] - b[k]))) : worst;
+          }
+          return worst;
+        };
         HoleFillOptions coarse = curvatureOnly;
         coarse.Biharmonic.CoarseHoleSize = 1;
         HoleFillOptions coarseTensed = exact;
         coarseTensed.Biharmonic.CoarseHoleSize = 1;
-        auto coarseSphere = trueSphere, coarseCubic = trueHarmonic;
-        for (std::size_t k = 0; k < x.size(); ++k)
-        {
-          if (hole[k])
-          {
-            coarseSphere[k] = coarseCubic[k] = 0.0f;
-          }
-        }
+        auto coarseSphere = emptied(trueSphere), coarseCubic = emptied(trueHarmonic);
         const long coarseFilled = FillHoles({ &coarseSphere }, valid, hole, w, h, coarse);
         FillHoles({ &coarseCubic }, valid, hole, w, h, coarseTensed);
-        double coarseSphereWorst = 0, coarseCubicWorst = 0, coarseOthers = 0, fromFine = 0;
+        long coarseOthers = 0;
         for (std::size_t k = 0; k < x.size(); ++k)
         {
-          if (hole[k])
-          {
-            coarseSphereWorst = std::max(coarseSphereWorst, static_cast<double>(std::abs(coarseSphere[k] - trueSphere[k])));
-            coarseCubicWorst = std::max(coarseCubicWorst, static_cast<double>(std::abs(coarseCubic[k] - trueHarmonic[k])));
-            fromFine = std::max(fromFine, static_cast<double>(std::abs(coarseSphere[k] - bentSphere[k])));
-          }
-          else
-          {
-            coarseOthers += coarseSphere[k] != trueSphere[k];
-          }
+          coarseOthers += !hole[k] && coarseSphere[k] != trueSphere[k];
         }
+        const double coarseSphereWorst = worstInHole(coarseSphere, trueSphere);
+        const double coarseCubicWorst = worstInHole(coarseCubic, trueHarmonic);
         std::printf("at half resolution: sphere within %.3f mm (%.3f from the full resolution's), harmonic cubic "
-                    "within %.3f mm\n", coarseSphereWorst, fromFine, coarseCubicWorst);
+                    "within %.3f mm\n", coarseSphereWorst, worstInHole(coarseSphere, bentSphere), coarseCubicWorst);
         ARTICULATE_CHECK(failures, coarseFilled == n && coarseOthers == 0, coarseFilled << " filled, " << coarseOthers << " others changed");
         ARTICULATE_CHECK(failures, coarseCubicWorst < 0.12 && coarseCubicWorst > harmonicWorst,
           "cubic at half resolution " << coarseCubicWorst << " (full " << harmonicWorst << ")");
@@ -342,25 +344,10 @@ int TestPreprocessingKernels(int, char*[])
         HoleFillOptions defaults, defaultsCoarse;
         defaults.Biharmonic.CoarseHoleSize = 0;
         defaultsCoarse.Biharmonic.CoarseHoleSize = 1;
-        auto fine = trueSphere, halved = trueSphere;
-        for (std::size_t k = 0; k < x.size(); ++k)
-        {
-          if (hole[k])
-          {
-            fine[k] = halved[k] = 0.0f;
-          }
-        }
+        auto fine = emptied(trueSphere), halved = emptied(trueSphere);
         FillHoles({ &fine }, valid, hole, w, h, defaults);
         FillHoles({ &halved }, valid, hole, w, h, defaultsCoarse);
-        double fineWorst = 0, apart = 0;
-        for (std::size_t k = 0; k < x.size(); ++k)
-        {
-          if (hole[k])
-          {
-            fineWorst = std::max(fineWorst, static_cast<double>(std::abs(fine[k] - trueSphere[k])));
-            apart = std::max(apart, static_cast<double>(std::abs(fine[k] - halved[k])));
-          }
-        }
+        const double fineWorst = worstInHole(fine, trueSphere), apart = worstInHole(fine, halved);
         std::printf("with the defaults: sphere within %.3f mm at full resolution, the half resolution's %.3f mm "
                     "from it\n", fineWorst, apart);
         ARTICULATE_CHECK(failures, apart < 0.25 * fineWorst, "defaults at half resolution " << apart << " from full, which is "
