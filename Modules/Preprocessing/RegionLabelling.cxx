@@ -1,6 +1,7 @@
 #include "RegionLabelling.h"
 
 #include <algorithm>
+#include <cstddef>
 #include <numeric>
 #include <stdexcept>
 
@@ -28,56 +29,67 @@ std::vector<int> LabelRegions(
     throw std::runtime_error("a mask of " + std::to_string(inside.size()) + " pixels for an image of " +
       std::to_string(width) + "x" + std::to_string(height));
   }
-  // Pass 1 (Algorithm 1): provisional labels along rows, links to the row
-  // before in a union-find (Algorithm 2's colour table).
-  std::vector<int> label(n, 0);
-  std::vector<int> parent(1, 0);
+  // Pass 1 (Algorithm 1, by runs rather than pixels: a run of a row's inside
+  // pixels is one provisional label): each run is linked in the union-find
+  // (Algorithm 2's colour table) to the runs of the row before that share a
+  // column with it, the 4-connected ones.
+  struct Run
+  {
+    int Row, First, Last; // pixels [First, Last) of Row
+  };
+  std::vector<Run> runs;
+  std::vector<int> parent;
+  std::size_t previousFirst = 0, previousEnd = 0;
   for (int j = 0; j < height; ++j)
   {
-    for (int i = 0; i < width; ++i)
+    const std::uint8_t* row = inside.data() + static_cast<std::size_t>(j) * width;
+    const std::size_t rowFirst = runs.size();
+    for (int i = 0; i < width;)
     {
-      const std::size_t k = static_cast<std::size_t>(j) * width + i;
-      if (!inside[k])
+      if (!row[i])
       {
+        ++i;
         continue;
       }
-      const int left = i > 0 ? label[k - 1] : 0;
-      const int up = j > 0 ? label[k - width] : 0;
-      if (!left && !up)
+      const int first = i;
+      while (i < width && row[i])
       {
-        label[k] = static_cast<int>(parent.size());
-        parent.push_back(label[k]);
+        ++i;
       }
-      else if (left && up)
+      runs.push_back({ j, first, i });
+      parent.push_back(static_cast<int>(parent.size()));
+    }
+    std::size_t p = previousFirst;
+    for (std::size_t r = rowFirst; r < runs.size(); ++r)
+    {
+      while (p < previousEnd && runs[p].Last <= runs[r].First)
       {
-        label[k] = left;
-        const int a = Find(parent, left), b = Find(parent, up);
+        ++p;
+      }
+      for (std::size_t q = p; q < previousEnd && runs[q].First < runs[r].Last; ++q)
+      {
+        const int a = Find(parent, static_cast<int>(r)), b = Find(parent, static_cast<int>(q));
         if (a != b)
         {
           parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
         }
       }
-      else
-      {
-        label[k] = left ? left : up;
-      }
     }
+    previousFirst = rowFirst;
+    previousEnd = runs.size();
   }
-  // Pass 2: final labels 1, 2, ... in order of first appearance; areas
-  // (Algorithm 3's sums).
-  std::vector<int> final(parent.size(), 0);
+  // Pass 2: final labels 1, 2, ... in order of first appearance (the runs
+  // are in raster order); areas (Algorithm 3's sums).
+  std::vector<int> label(n, 0);
+  std::vector<int> final(runs.size(), 0);
   int next = 0;
   if (areas)
   {
     areas->assign(1, 0);
   }
-  for (std::size_t k = 0; k < n; ++k)
+  for (std::size_t r = 0; r < runs.size(); ++r)
   {
-    if (!label[k])
-    {
-      continue;
-    }
-    const int root = Find(parent, label[k]);
+    const int root = Find(parent, static_cast<int>(r));
     if (!final[static_cast<std::size_t>(root)])
     {
       final[static_cast<std::size_t>(root)] = ++next;
@@ -86,10 +98,13 @@ std::vector<int> LabelRegions(
         areas->push_back(0);
       }
     }
-    label[k] = final[static_cast<std::size_t>(root)];
+    const int value = final[static_cast<std::size_t>(root)];
+    const Run& run = runs[r];
+    std::fill(label.begin() + static_cast<std::ptrdiff_t>(run.Row) * width + run.First,
+      label.begin() + static_cast<std::ptrdiff_t>(run.Row) * width + run.Last, value);
     if (areas)
     {
-      ++(*areas)[static_cast<std::size_t>(label[k])];
+      (*areas)[static_cast<std::size_t>(value)] += run.Last - run.First;
     }
   }
   return label;

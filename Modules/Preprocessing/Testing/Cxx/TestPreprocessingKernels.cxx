@@ -98,12 +98,18 @@ int TestPreprocessingKernels(int, char*[])
     const auto ours = LabelRegions(mask, w, h, &areas);
     const auto truth = FloodLabels(mask, w, h);
     long total = 0;
+    std::vector<long> truthAreas(static_cast<std::size_t>(*std::max_element(truth.begin(), truth.end())) + 1, 0);
+    for (int l : truth)
+    {
+      truthAreas[static_cast<std::size_t>(l)] += l > 0;
+    }
     for (std::size_t l = 1; l < areas.size(); ++l)
     {
       total += areas[l];
     }
-    ARTICULATE_CHECK(failures, ours == truth && total == std::count(mask.begin(), mask.end(), 1),
-      "labels differ from the flood fill at density " << density);
+    ARTICULATE_CHECK(failures, ours == truth && total == std::count(mask.begin(), mask.end(), 1) &&
+        areas == truthAreas,
+      "labels or areas differ from the flood fill at density " << density);
   }
 
   // Fig. 7.6: a ring with a one-pixel gap and a tail.
