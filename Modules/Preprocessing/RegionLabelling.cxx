@@ -20,6 +20,24 @@ int Find(std::vector<int>& parent, int x)
 }
 } // namespace
 
+void AppendRowRuns(const std::uint8_t* row, int width, std::vector<std::pair<int, int>>& runs)
+{
+  for (int i = 0; i < width;)
+  {
+    if (!row[i])
+    {
+      ++i;
+      continue;
+    }
+    const int first = i;
+    while (i < width && row[i])
+    {
+      ++i;
+    }
+    runs.emplace_back(first, i);
+  }
+}
+
 std::vector<int> LabelRegions(
   const std::vector<std::uint8_t>& inside, int width, int height, std::vector<long>* areas)
 {
@@ -33,40 +51,26 @@ std::vector<int> LabelRegions(
   // pixels is one provisional label): each run is linked in the union-find
   // (Algorithm 2's colour table) to the runs of the row before that share a
   // column with it, the 4-connected ones.
-  struct Run
-  {
-    int Row, First, Last; // pixels [First, Last) of Row
-  };
-  std::vector<Run> runs;
-  std::vector<int> parent;
+  std::vector<std::pair<int, int>> runs; // [first, last) of a row
+  std::vector<int> runRow, parent;
   std::size_t previousFirst = 0, previousEnd = 0;
   for (int j = 0; j < height; ++j)
   {
-    const std::uint8_t* row = inside.data() + static_cast<std::size_t>(j) * width;
     const std::size_t rowFirst = runs.size();
-    for (int i = 0; i < width;)
+    AppendRowRuns(inside.data() + static_cast<std::size_t>(j) * width, width, runs);
+    runRow.resize(runs.size(), j);
+    for (std::size_t r = rowFirst; r < runs.size(); ++r)
     {
-      if (!row[i])
-      {
-        ++i;
-        continue;
-      }
-      const int first = i;
-      while (i < width && row[i])
-      {
-        ++i;
-      }
-      runs.push_back({ j, first, i });
-      parent.push_back(static_cast<int>(parent.size()));
+      parent.push_back(static_cast<int>(r));
     }
     std::size_t p = previousFirst;
     for (std::size_t r = rowFirst; r < runs.size(); ++r)
     {
-      while (p < previousEnd && runs[p].Last <= runs[r].First)
+      while (p < previousEnd && runs[p].second <= runs[r].first)
       {
         ++p;
       }
-      for (std::size_t q = p; q < previousEnd && runs[q].First < runs[r].Last; ++q)
+      for (std::size_t q = p; q < previousEnd && runs[q].first < runs[r].second; ++q)
       {
         const int a = Find(parent, static_cast<int>(r)), b = Find(parent, static_cast<int>(q));
         if (a != b)
@@ -99,12 +103,11 @@ std::vector<int> LabelRegions(
       }
     }
     const int value = final[static_cast<std::size_t>(root)];
-    const Run& run = runs[r];
-    std::fill(label.begin() + static_cast<std::ptrdiff_t>(run.Row) * width + run.First,
-      label.begin() + static_cast<std::ptrdiff_t>(run.Row) * width + run.Last, value);
+    const auto row = label.begin() + static_cast<std::ptrdiff_t>(runRow[r]) * width;
+    std::fill(row + runs[r].first, row + runs[r].second, value);
     if (areas)
     {
-      (*areas)[static_cast<std::size_t>(value)] += run.Last - run.First;
+      (*areas)[static_cast<std::size_t>(value)] += runs[r].second - runs[r].first;
     }
   }
   return label;

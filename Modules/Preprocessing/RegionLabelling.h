@@ -13,10 +13,16 @@
 #include "ArticulatePreprocessingModule.h" // For export macro
 
 #include <cstdint> // For uint8_t
+#include <utility> // For std::pair
 #include <vector>  // For std::vector
 
 namespace articulate
 {
+/// The runs of a row's nonzero pixels, [first, last) each, in order (appended
+/// to `runs`).
+ARTICULATEPREPROCESSING_EXPORT void AppendRowRuns(
+  const std::uint8_t* row, int width, std::vector<std::pair<int, int>>& runs);
+
 /**
  * Labels of the 4-connected regions of pixels where `inside` is 1 (0 for the
  * others), numbered 1, 2, ... in order of their first pixel; two passes with

@@ -1,6 +1,7 @@
 #include "StripeSmoothing.h"
 
 #include "HoleFilling.h"
+#include "RegionLabelling.h"
 
 #include <algorithm>
 #include <cmath>
@@ -43,20 +44,7 @@ void SmoothRows(std::vector<float>& values, const std::vector<std::uint8_t>& val
     float* v = values.data() + static_cast<std::size_t>(j) * width;
     const std::uint8_t* ok = valid.data() + static_cast<std::size_t>(j) * width;
     runs.clear();
-    for (int i = 0; i < width;)
-    {
-      if (!ok[i])
-      {
-        ++i;
-        continue;
-      }
-      const int first = i;
-      while (i < width && ok[i])
-      {
-        ++i;
-      }
-      runs.emplace_back(first, i);
-    }
+    AppendRowRuns(ok, width, runs);
     if (runs.empty())
     {
       continue;
