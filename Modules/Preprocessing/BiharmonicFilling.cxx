@@ -375,14 +375,11 @@ bool FillAtHalfResolution(const std::vector<std::size_t>& hole, std::vector<std:
   std::vector<std::vector<float>> coarse(channelCount, std::vector<float>(cells, 0.0f));
   std::vector<float> knownCount(cells, 0.0f), holeCount(cells, 0.0f);
   std::vector<std::uint8_t> inHole(cells, 0);
-  for (std::size_t k : hole)
-  {
-    inHole[cellOf(k)] = 1;
-  }
   // Hole cells start from the mean of their pixels' first guess.
   for (std::size_t k : hole)
   {
     const std::size_t c = cellOf(k);
+    inHole[c] = 1;
     holeCount[c] += 1.0f;
     for (std::size_t channel = 0; channel < channelCount; ++channel)
     {
@@ -442,11 +439,12 @@ bool FillAtHalfResolution(const std::vector<std::size_t>& hole, std::vector<std:
   {
     return false;
   }
+  std::vector<std::uint8_t> hasValue(cells);
   for (std::size_t c = 0; c < cells; ++c)
   {
-    inHole[c] = inHole[c] || coarseKnown[c]; // now: the cell has a value
+    hasValue[c] = inHole[c] || coarseKnown[c];
   }
-  InterpolateFromCells(hole, width, x0, y0, cellWidth, cellHeight, coarse, inHole, channels);
+  InterpolateFromCells(hole, width, x0, y0, cellWidth, cellHeight, coarse, hasValue, channels);
   return true;
 }
 } // namespace

@@ -51,13 +51,13 @@ struct ARTICULATEPREPROCESSING_EXPORT BiharmonicFillOptions
   int RobustIterations = 1;
   /// Holes of at least this many pixels are solved at half resolution (2 x 2
   /// blocks, the soft border in half as many rings, the energy's rows scaled
-  /// to the same surface) and interpolated back: a quarter of the unknowns
-  /// and about an eighth of the factorization's work. 0: every hole at full
-  /// resolution. On the Preprocessing benchmark's decoded frames (640 x 480)
-  /// 2000 gave the same depth error as full resolution (2.930 mm) with the
-  /// holes' time 46 -> 29 ms a frame; 500 gave 2.918 mm and 27 ms, but on
-  /// the mouth test's smaller scans holes of 1,500-2,000 pixels came out
-  /// 10 % worse than at full resolution (BENCHMARKS.md, 2026-12-18).
+  /// to the same surface) and interpolated back: a quarter of the unknowns.
+  /// 0: every hole at full resolution. On the Preprocessing benchmark's
+  /// decoded frames (640 x 480) 2000 gave the same depth error as full
+  /// resolution (2.930 mm), the factorizations 16.6 -> 4.6 ms a frame and
+  /// the holes 46 -> 29 ms; 500 gave 2.918 mm and 27 ms, but on the mouth
+  /// test's smaller scans holes of 1,500-2,000 pixels came out 10 % worse
+  /// than at full resolution (BENCHMARKS.md, 2026-12-18).
   long CoarseHoleSize = 2000;
 };
 

@@ -12,8 +12,8 @@
 
 namespace articulate
 {
-void SmoothRows(std::vector<float>& values, const std::vector<std::uint8_t>& valid, int width, int height,
-  int kernelSize, int passes)
+void SmoothRows(const std::vector<std::vector<float>*>& channels, const std::vector<std::uint8_t>& valid, int width,
+  int height, int kernelSize, int passes)
 {
   const auto kernel = BinomialKernel(kernelSize);
   const std::vector<float> taps(kernel.begin(), kernel.end());
@@ -23,7 +23,8 @@ void SmoothRows(std::vector<float>& values, const std::vector<std::uint8_t>& val
   // valid pixels: copied into a row of zeros padded on both sides, so that
   // the taps run over the whole row without tests and vectorize. Invalid
   // neighbours count zero, and each pixel's sum is divided by the weight of
-  // its valid taps, found once for the row's passes.
+  // its valid taps: the runs and the weights found once for the row's
+  // channels and passes.
   std::vector<float> masked(padded), weight(static_cast<std::size_t>(width)), sum(static_cast<std::size_t>(width));
   std::vector<std::pair<int, int>> runs;
   auto convolve = [&](std::vector<float>& out) {
@@ -41,10 +42,9 @@ void SmoothRows(std::vector<float>& values, const std::vector<std::uint8_t>& val
   };
   for (int j = 0; j < height; ++j)
   {
-    float* v = values.data() + static_cast<std::size_t>(j) * width;
-    const std::uint8_t* ok = valid.data() + static_cast<std::size_t>(j) * width;
+    const std::size_t rowStart = static_cast<std::size_t>(j) * width;
     runs.clear();
-    AppendRowRuns(ok, width, runs);
+    AppendRowRuns(valid.data() + rowStart, width, runs);
     if (runs.empty())
     {
       continue;
@@ -55,18 +55,30 @@ void SmoothRows(std::vector<float>& values, const std::vector<std::uint8_t>& val
       std::fill(masked.begin() + half + run.first, masked.begin() + half + run.second, 1.0f);
     }
     convolve(weight);
-    for (int pass = 0; pass < passes; ++pass)
+    for (const auto& run : runs)
     {
-      for (const auto& run : runs)
+      for (int i = run.first; i < run.second; ++i)
       {
-        std::copy(v + run.first, v + run.second, masked.begin() + half + run.first);
+        weight[static_cast<std::size_t>(i)] = 1.0f / weight[static_cast<std::size_t>(i)]; // a valid pixel's own tap
       }
-      convolve(sum);
-      for (const auto& run : runs)
+    }
+    for (std::vector<float>* channel : channels)
+    {
+      float* v = channel->data() + rowStart;
+      for (int pass = 0; pass < passes; ++pass)
       {
-        for (int i = run.first; i < run.second; ++i)
+        // Only the runs are written: the gaps between them stay zero.
+        for (const auto& run : runs)
         {
-          v[i] = sum[static_cast<std::size_t>(i)] / weight[static_cast<std::size_t>(i)];
+          std::copy(v + run.first, v + run.second, masked.begin() + half + run.first);
+        }
+        convolve(sum);
+        for (const auto& run : runs)
+        {
+          for (int i = run.first; i < run.second; ++i)
+          {
+            v[i] = sum[static_cast<std::size_t>(i)] * weight[static_cast<std::size_t>(i)];
+          }
         }
       }
     }

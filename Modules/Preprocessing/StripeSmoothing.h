@@ -15,10 +15,10 @@
 
 namespace articulate
 {
-/// Horizontal binomial smoothing of the valid pixels (invalid neighbours left
-/// out and the weights renormalized), `passes` times.
-ARTICULATEPREPROCESSING_EXPORT void SmoothRows(std::vector<float>& values, const std::vector<std::uint8_t>& valid,
-  int width, int height, int kernelSize, int passes);
+/// Horizontal binomial smoothing of the valid pixels of each channel
+/// (invalid neighbours left out and the weights renormalized), `passes` times.
+ARTICULATEPREPROCESSING_EXPORT void SmoothRows(const std::vector<std::vector<float>*>& channels,
+  const std::vector<std::uint8_t>& valid, int width, int height, int kernelSize, int passes);
 /**
  * Vertical binomial smoothing of the valid pixels of each channel (beyond the
  * thesis, against the decoder's per-pixel phase noise, which the rows' filter

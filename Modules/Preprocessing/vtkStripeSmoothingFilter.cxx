@@ -24,10 +24,7 @@ int vtkStripeSmoothingFilter::RequestData(
     articulate::ScanFrameArrays a;
     a.Read(input);
     output->ShallowCopy(input);
-    for (auto* channel : a.Channels())
-    {
-      articulate::SmoothRows(*channel, a.Valid, a.Width, a.Height, this->KernelSize, this->Passes);
-    }
+    articulate::SmoothRows(a.Channels(), a.Valid, a.Width, a.Height, this->KernelSize, this->Passes);
     // The columns' filter stops at depth steps: the guide is z (channel 2).
     articulate::SmoothColumns(a.Channels(), 2, a.Valid, a.Width, a.Height, this->KernelSize, this->ColumnPasses,
       this->EdgeStop);

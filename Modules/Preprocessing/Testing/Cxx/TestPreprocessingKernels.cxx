@@ -575,7 +575,8 @@ int TestPreprocessingKernels(int, char*[])
         filter->GetTension() == kernel.Biharmonic.Tension &&
         filter->GetSoftBorderWidth() == kernel.Biharmonic.SoftBorderWidth &&
         filter->GetBorderNoise() == kernel.Biharmonic.BorderNoise &&
-        filter->GetRobustIterations() == kernel.Biharmonic.RobustIterations,
+        filter->GetRobustIterations() == kernel.Biharmonic.RobustIterations &&
+        filter->GetCoarseHoleSize() == kernel.Biharmonic.CoarseHoleSize,
       "vtkHoleFillFilter's defaults " << filter->GetKernelSize() << " " << filter->GetIterations() << " "
                                       << filter->GetBorderWidth());
   }
@@ -685,46 +686,58 @@ int TestPreprocessingKernels(int, char*[])
     std::bernoulli_distribution coin(setting[2] / 100.0);
     std::uniform_real_distribution<float> value(-50.0f, 50.0f);
     std::vector<std::uint8_t> ok(static_cast<std::size_t>(w) * h);
-    std::vector<float> ours(ok.size());
+    // Two channels at once (the runs and weights are shared; the values not).
+    std::vector<std::vector<float>> ours(2, std::vector<float>(ok.size()));
     for (std::size_t k = 0; k < ok.size(); ++k)
     {
       ok[k] = k / w == 4 ? 0 : coin(random); // row 4 has no valid pixel
-      ours[k] = ok[k] ? value(random) : std::nanf("");
+      for (auto& channel : ours)
+      {
+        channel[k] = ok[k] ? value(random) : std::nanf("");
+      }
     }
-    std::vector<double> reference(ours.begin(), ours.end());
     const auto taps = BinomialKernel(size);
-    for (int pass = 0; pass < passes; ++pass)
+    std::vector<std::vector<double>> references;
+    for (const auto& channel : ours)
     {
-      const std::vector<double> before = reference;
-      for (int j = 0; j < h; ++j)
-        for (int i = 0; i < w; ++i)
-        {
-          const std::size_t k = static_cast<std::size_t>(j) * w + i;
-          double sum = 0, weight = 0;
-          for (int q = -size / 2; ok[k] && q <= size / 2; ++q)
+      std::vector<double> reference(channel.begin(), channel.end());
+      for (int pass = 0; pass < passes; ++pass)
+      {
+        const std::vector<double> before = reference;
+        for (int j = 0; j < h; ++j)
+          for (int i = 0; i < w; ++i)
           {
-            if (i + q >= 0 && i + q < w && ok[k + q])
+            const std::size_t k = static_cast<std::size_t>(j) * w + i;
+            double sum = 0, weight = 0;
+            for (int q = -size / 2; ok[k] && q <= size / 2; ++q)
             {
-              sum += taps[static_cast<std::size_t>(q + size / 2)] * before[k + q];
-              weight += taps[static_cast<std::size_t>(q + size / 2)];
+              if (i + q >= 0 && i + q < w && ok[k + q])
+              {
+                sum += taps[static_cast<std::size_t>(q + size / 2)] * before[k + q];
+                weight += taps[static_cast<std::size_t>(q + size / 2)];
+              }
             }
+            reference[k] = ok[k] ? sum / weight : before[k];
           }
-          reference[k] = ok[k] ? sum / weight : before[k];
-        }
+      }
+      references.push_back(std::move(reference));
     }
-    SmoothRows(ours, ok, w, h, size, passes);
+    SmoothRows({ &ours[0], &ours[1] }, ok, w, h, size, passes);
     double worst = 0;
     int untouched = 0, invalid = 0;
-    for (std::size_t k = 0; k < ok.size(); ++k)
+    for (std::size_t c = 0; c < ours.size(); ++c)
     {
-      if (ok[k])
+      for (std::size_t k = 0; k < ok.size(); ++k)
       {
-        worst = std::max(worst, std::abs(ours[k] - reference[k]));
-      }
-      else
-      {
-        ++invalid;
-        untouched += std::isnan(ours[k]);
+        if (ok[k])
+        {
+          worst = std::max(worst, std::abs(ours[c][k] - references[c][k]));
+        }
+        else
+        {
+          ++invalid;
+          untouched += std::isnan(ours[c][k]);
+        }
       }
     }
     ARTICULATE_CHECK(failures, worst < 1e-4 && untouched == invalid,
