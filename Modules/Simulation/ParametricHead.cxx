@@ -583,6 +583,27 @@ void ParametricHead::FinishFace()
       this->BaseAlbedo[i] = 0.95;
     }
   }
+  // The lid's edge spans the mesh's rows in the openings: the median
+  // vertical step between neighbouring eye vertices (2.5 mm on the built-in
+  // head), in units of the opening's half height.
+  std::vector<double> steps;
+  for (const auto& cell : this->Cells)
+  {
+    for (std::size_t k = 0; k < cell.size(); ++k)
+    {
+      const std::size_t a = static_cast<std::size_t>(cell[k]), b = static_cast<std::size_t>(cell[(k + 1) % cell.size()]);
+      const double step = std::abs(this->EyeY[a] - this->EyeY[b]);
+      if (this->EyeX[a] < 8.0 && this->EyeX[b] < 8.0 && step * EyeHalfHeight > 0.1)
+      {
+        steps.push_back(step);
+      }
+    }
+  }
+  if (!steps.empty())
+  {
+    std::nth_element(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2), steps.end());
+    this->LidEdgeWidth = steps[steps.size() / 2];
+  }
   const auto table = ParseTSV(reinterpret_cast<const char*>(ArticulateDataFaceMarkers), "Data/face_markers.tsv");
   for (std::size_t r = 0; r < table.Rows.size(); ++r)
   {
@@ -679,19 +700,37 @@ std::string ParametricHead::LandmarkMap() const
   return map.dump(2) + "\n";
 }
 
+double ParametricHead::LidCover(std::size_t vertex, double closure) const
+{
+  const double ey = this->EyeY[vertex];
+  if (this->EyeX[vertex] > 8.0)
+  {
+    return 1.0; // no eye vertex: skin
+  }
+  // The lid's edge comes down from a row above the opening (closure 0) to a
+  // row below it (closure 1); a vertex within a row of it is covered in
+  // proportion, so that the surface's linear blend between the vertices puts
+  // the edge where the closure says at any closure, not a row at a time (the
+  // lids moved in steps of a quarter of the opening before, 2.5 mm rows).
+  const double w = this->LidEdgeWidth;
+  const double edge = 1.0 + 0.5 * w - (2.0 + w) * closure;
+  return std::min(1.0, std::max(0.0, (ey - edge) / w + 0.5));
+}
+
 std::vector<double> ParametricHead::Albedo(double closure) const
 {
   std::vector<double> albedo = this->BaseAlbedo;
   for (std::size_t i = 0; i < albedo.size(); ++i)
   {
-    const double ex = this->EyeX[i], ey = this->EyeY[i];
-    // The upper lid comes down from the top of the opening.
-    if (ex > 8.0 || ey > 1.0 - 2.0 * closure)
+    const double cover = this->LidCover(i, closure);
+    if (cover >= 1.0)
     {
       continue;
     }
+    const double ex = this->EyeX[i], ey = this->EyeY[i];
     const double r = std::hypot(ex * EyeHalfWidth, ey * EyeHalfHeight); // mm from the centre
-    albedo[i] = r < 2.5 ? 0.05 : r < 5.5 ? 0.3 : 0.9; // pupil, iris, sclera
+    const double eye = r < 2.5 ? 0.05 : r < 5.5 ? 0.3 : 0.9; // pupil, iris, sclera
+    albedo[i] = cover * albedo[i] + (1.0 - cover) * eye;
   }
   return albedo;
 }
@@ -756,10 +795,7 @@ std::vector<ParametricHead::Point> ParametricHead::Articulate(
       p[2] += 3.0 * e.Happiness * cheek - 2.0 * (e.Happiness + e.Fear) * corner + 2.0 * e.Sadness * lowerLip;
     }
     // An open eye sits 1.5 mm under the lids; a closed lid covers it.
-    if (this->EyeX[i] < 8.0 && this->EyeY[i] <= 1.0 - 2.0 * closure)
-    {
-      p[2] -= 1.5;
-    }
+    p[2] -= 1.5 * (1.0 - this->LidCover(i, closure));
     if (this->TipWeight[i] > 0)
     {
       // Forward between the teeth, and up to the mouth line whatever the jaw.

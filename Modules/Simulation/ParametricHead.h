@@ -180,6 +180,12 @@ private:
   std::vector<std::string> MarkerNames;
   std::vector<bool> MarkerRigid;
   std::vector<double> EyeX, EyeY;
+  // The lid edge's width (units of the opening's half height): the mesh's
+  // vertical step in the openings.
+  double LidEdgeWidth = 0.5;
+  // How much of a vertex the lids cover at a closure: 1 outside the eyes, 0
+  // to 1 within a row of the lid's edge (Albedo and Articulate share it).
+  double LidCover(std::size_t vertex, double closure) const;
 };
 } // namespace articulate
 

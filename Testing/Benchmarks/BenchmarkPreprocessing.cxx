@@ -18,7 +18,11 @@
 // COLUMN_PASSES: the stripe filter's passes along columns, default 0).
 // Environment: ARTICULATE_MOUTH_MODULATION sets the mouth filter's
 // MinimumRelativeModulation; ARTICULATE_MOUTH_REGIONS=1 prints each frame's
-// region of interest against the true mouth's and lips' boxes.
+// region of interest against the true mouth's and lips' boxes;
+// ARTICULATE_STRIPE_PASSES, ARTICULATE_STRIPE_KERNEL and
+// ARTICULATE_STRIPE_EDGE_STOP set the stripe filter's passes along rows, its
+// taps and its edge stop along columns; ARTICULATE_CAMERA_NOISE the
+// simulated camera's noise (grey levels, default 1.5) when the sequence is made.
 #include "ArticulateArrayNames.h"
 #include "HoleFilling.h"
 #include "MouthInterior.h"
@@ -110,6 +114,10 @@ int main(int argc, char* argv[])
   simulator->SetOutputDirectory(corpus.c_str());
   simulator->SetImageSize(width, height);
   simulator->SetLevelToPatterns();
+  if (const char* noise = std::getenv("ARTICULATE_CAMERA_NOISE"))
+  {
+    simulator->SetCameraNoise(std::atof(noise)); // grey levels; to tell the noise's share from the rest
+  }
   simulator->AddSentence("s1", "Bob bit the apple while the warm rain fell.");
   // REUSE: keep a corpus an earlier run simulated (the same seed gives the same bytes).
   if (!(argc > 2 && std::string(argv[2]) == "reuse") && !simulator->Write())
@@ -167,6 +175,18 @@ int main(int argc, char* argv[])
   if (argc > 6)
   {
     stripes->SetColumnPasses(std::atoi(argv[6]));
+  }
+  if (const char* passes = std::getenv("ARTICULATE_STRIPE_PASSES"))
+  {
+    stripes->SetPasses(std::atoi(passes)); // the rows' passes
+  }
+  if (const char* taps = std::getenv("ARTICULATE_STRIPE_KERNEL"))
+  {
+    stripes->SetKernelSize(std::atoi(taps)); // the binomial's taps
+  }
+  if (const char* stop = std::getenv("ARTICULATE_STRIPE_EDGE_STOP"))
+  {
+    stripes->SetEdgeStop(std::atof(stop)); // the columns' depth step
   }
   stripes->SetInputConnection(holes->GetOutputPort());
   const int frames = decoder->GetNumberOfFrames();

@@ -5,7 +5,11 @@
 //   ArticulateRegistrationBenchmark [REPEATS]
 //   ArticulateRegistrationBenchmark multistage FRAMES [STRIP.png [SUBSPACE ...]]
 //     SUBSPACE: the multistage flows held to R trajectory bases, `R` or
-//     `R:FILL` (TrajectorySubspace.h), each a row of its own
+//     `R:FILL` (TrajectorySubspace.h), each a row of its own; with
+//     ARTICULATE_MULTISTAGE_FLOW a flow setting (ParseSetting) for every
+//     mode and ARTICULATE_MULTISTAGE_MODES how many of the four modes run
+//   ArticulateRegistrationBenchmark eyes SCAN_W SCAN_H MAP_W MAP_H
+//     the closed-eye measure's response to the lids alone (EyeResponse)
 // Pairs: (a) large mouth deformations from an almost closed mouth (jaw and
 // lips open; lips rounded), (b) different head positions (another sitting
 // position, each map around its own fitted axis: two sequences before any
@@ -17,6 +21,7 @@
 #include "FlowMapArrays.h"
 #include "MultistageFlowEstimation.h"
 #include "OpticalFlowEstimation.h"
+#include "RegistrationQuality.h"
 #include "RegistrationTruth.h"
 #include "TrajectorySubspace.h"
 #include "vtkDoubleArray.h"
@@ -170,6 +175,8 @@ void PrintSequenceRow(const char* name, const std::vector<double>& epe, const st
 // syllable rates, small head motion), 320x240 scans, 200x160 maps, against
 // the truth, with absolute-only and relative-only in the same run; the
 // flicker of the registered texture; a strip of registered frames as PNG.
+articulate::FlowOptions ParseSetting(const std::string& text);
+
 int Multistage(int frames, const std::string& strip, const std::vector<std::string>& subspaces)
 {
   const int sw = 320, sh = 240, mw = 200, mh = 160;
@@ -209,10 +216,18 @@ int Multistage(int frames, const std::string& strip, const std::vector<std::stri
   const char* names[4] = { "multistage", "absolute only", "relative only", "thesis literal" };
   std::vector<articulate::FlowField> multistageFlows(static_cast<std::size_t>(frames)), absoluteFlows(multistageFlows);
   std::printf("%-14s %12s %12s %14s %16s %10s\n", "registration", "mean EPE", "worst frame", "frames > 0.5", "open frames EPE", "s/frame");
-  for (int mode = 0; mode < 4; ++mode)
+  // ARTICULATE_MULTISTAGE_FLOW: a flow setting (ParseSetting) for every
+  // mode's flows; ARTICULATE_MULTISTAGE_MODES: how many of the four modes run.
+  const char* flowSetting = std::getenv("ARTICULATE_MULTISTAGE_FLOW");
+  const char* modeCount = std::getenv("ARTICULATE_MULTISTAGE_MODES");
+  for (int mode = 0; mode < (modeCount ? std::min(4, std::atoi(modeCount)) : 4); ++mode)
   {
     articulate::MultistageOptions options;
     options.Mode = mode;
+    if (flowSetting)
+    {
+      options.Flow = ParseSetting(flowSetting);
+    }
     std::vector<double> epe(static_cast<std::size_t>(frames), 0.0);
     // Registered texture on the reference grid: running mean and variance (Welford).
     const std::size_t cells = static_cast<std::size_t>(mw) * mh;
@@ -405,8 +420,44 @@ articulate::FlowOptions ParseSetting(const std::string& text)
 }
 } // namespace
 
+// `... eyes SCAN_W SCAN_H MAP_W MAP_H`: the closed-eye measure's response to
+// the lids alone: the eye vertices of an open face's map, and their coverage
+// (EyeCoverageThroughSurround, no flow: the head still) in maps of the same
+// face with the lids 0 to 100 % down, as the simulator's eyelids.tsv says it.
+int EyeResponse(int scanWidth, int scanHeight, int mapWidth, int mapHeight)
+{
+  const double closed[8] = { 0.05, 0.05, 0.1, 0, 0, 0, 0, 0 };
+  const double still[3] = { 0, 0, 0 };
+  const articulate::RegistrationQualityOptions options;
+  registration_truth::Shot open(closed, still, 0, nullptr, 1, scanWidth, scanHeight, mapWidth, mapHeight);
+  const double* axis = vtkDoubleArray::SafeDownCast(open.Output()->GetFieldData()->GetArray("AxisOrigin"))->GetPointer(0);
+  const articulate::FlowMap reference =
+    articulate::ReadFlowMap(open.Output(), { articulate::names::Radius, articulate::names::Texture }, "open");
+  const std::vector<articulate::EyeVertex> eyes = articulate::FindEyeVertices(reference, 1, options);
+  std::printf("%dx%d scans, %dx%d maps: %zu eye vertices\n", scanWidth, scanHeight, mapWidth, mapHeight, eyes.size());
+  articulate::FlowField noFlow;
+  noFlow.Width = reference.Width;
+  noFlow.Height = reference.Height;
+  noFlow.U.assign(static_cast<std::size_t>(reference.Width) * reference.Height, 0.0f);
+  noFlow.V = noFlow.U;
+  for (int step = 0; step <= 20; ++step)
+  {
+    const double closure = step / 20.0;
+    registration_truth::Shot lid(closed, still, 0, axis, 2 + step, scanWidth, scanHeight, mapWidth, mapHeight, closure);
+    const articulate::FlowMap frame =
+      articulate::ReadFlowMap(lid.Output(), { articulate::names::Radius, articulate::names::Texture }, "frame");
+    std::printf("  lids %3.0f %% down: coverage %.3f\n", 100 * closure,
+      articulate::EyeCoverageThroughSurround(reference, eyes, frame, noFlow, 1, options));
+  }
+  return 0;
+}
+
 int main(int argc, char* argv[])
 {
+  if (argc > 5 && std::string(argv[1]) == "eyes")
+  {
+    return EyeResponse(std::atoi(argv[2]), std::atoi(argv[3]), std::atoi(argv[4]), std::atoi(argv[5]));
+  }
   if (argc > 2 && std::string(argv[1]) == "multistage")
   {
     return Multistage(std::max(10, std::atoi(argv[2])), argc > 3 ? argv[3] : "",

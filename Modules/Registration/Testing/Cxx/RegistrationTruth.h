@@ -233,7 +233,7 @@ inline TrueFlow FlowBetween(const RestMap& a, const RestMap& b, int radius = 20,
 // `shift` (mm) and turned by `turn` degrees about its vertical axis, mapped
 // around the axis through `axis` (nullptr: fitted to the frame), phi within
 // +-1.1 rad and heights -120 to 90 mm; the teeth, tongue and cavity pixels
-// are made invalid first.
+// are made invalid first. The lids `eyelidClosure` down (0 open, 1 shut).
 struct Shot
 {
   vtkNew<vtkParametricHeadSource> Head;
@@ -243,9 +243,10 @@ struct Shot
   RestMap Rest;
 
   Shot(const double articulation[8], const double shift[3], double turn, const double* axis, unsigned seed, int scanWidth,
-    int scanHeight, int mapWidth, int mapHeight)
+    int scanHeight, int mapWidth, int mapHeight, double eyelidClosure = 0.0)
   {
     this->Head->SetArticulation(const_cast<double*>(articulation));
+    this->Head->SetEyelidClosure(eyelidClosure);
     this->Scanner->SetInputConnection(this->Head->GetOutputPort());
     this->Scanner->SetImageSize(scanWidth, scanHeight);
     this->Scanner->SetSeed(seed);

@@ -15,6 +15,8 @@
 #include "vtkVirtualScanFrameSource.h"
 
 #include <algorithm>
+#include <cmath>
+#include <vector>
 
 int TestActorAppearance(int, char*[])
 {
@@ -83,6 +85,60 @@ int TestActorAppearance(int, char*[])
   scanner->Update();
   const double shut = scanner->GetOutput()->GetPointData()->GetArray(names::Texture)->GetTuple1(pupil);
   ARTICULATE_CHECK(failures, shut > open + 40, "pupil open " << open << ", shut " << shut);
+
+  // The lid's edge moves with the closure, not a mesh row (2.5 mm, a quarter
+  // of the opening) at a time: at 640 x 480 (0.5 mm a pixel) the iris's
+  // pixels within 4 mm of the eye's centre line, darker than 0.75 times the
+  // shut lid there, fewer at every 5 % more closure from 30 to 70 %, and
+  // about half of them left at 50 %. (The lids' edge went in steps before:
+  // 40 to 60 % showed the same image.)
+  {
+    const int w = 640, h = 480;
+    const auto big = MakeScannerGeometry(w, h);
+    vtkNew<vtkVirtualScanFrameSource> camera;
+    camera->SetInputConnection(source->GetOutputPort());
+    camera->SetImageSize(w, h);
+    camera->SetTextureNoise(0.0);
+    auto image = [&](double closure) {
+      source->SetEyelidClosure(closure);
+      camera->Update();
+      vtkDataArray* t = camera->GetOutput()->GetPointData()->GetArray(names::Texture);
+      std::vector<double> values(static_cast<std::size_t>(t->GetNumberOfTuples()));
+      for (vtkIdType k = 0; k < t->GetNumberOfTuples(); ++k)
+      {
+        values[static_cast<std::size_t>(k)] = t->GetTuple1(k);
+      }
+      return values;
+    };
+    const std::vector<double> shutTexture = image(1.0);
+    double left, top, right, bottom;
+    big.Camera.Project({ 28.0, -34.0, 400.0 - 80.0 }, left, top);
+    big.Camera.Project({ 36.0, -22.0, 400.0 - 80.0 }, right, bottom);
+    auto irisPixels = [&](double closure) {
+      const std::vector<double> t = image(closure);
+      int dark = 0;
+      for (int j = static_cast<int>(std::floor(std::min(top, bottom))); j <= static_cast<int>(std::ceil(std::max(top, bottom))); ++j)
+      {
+        for (int i = static_cast<int>(std::floor(left)); i <= static_cast<int>(std::ceil(right)); ++i)
+        {
+          const std::size_t k = static_cast<std::size_t>(h - 1 - j) * w + static_cast<std::size_t>(i);
+          dark += t[k] < 0.75 * shutTexture[k];
+        }
+      }
+      return dark;
+    };
+    const int open = irisPixels(0.0);
+    int before = irisPixels(0.3);
+    for (int step = 7; step <= 14; ++step)
+    {
+      const int now = irisPixels(0.05 * step);
+      ARTICULATE_CHECK(failures, now < before, "lids " << 5 * step << " % down: " << now << " iris pixels, " << before << " at 5 % less");
+      before = now;
+    }
+    const double half = static_cast<double>(irisPixels(0.5)) / open;
+    ARTICULATE_CHECK(failures, open > 100 && half > 0.4 && half < 0.6, half << " of " << open << " iris pixels left with the lids half down");
+    source->SetEyelidClosure(0.0);
+  }
 
   // White lipstick: the lip border brighter than plain lips would be.
   const auto albedo = head.Albedo();
