@@ -233,16 +233,28 @@ std::vector<int> CoveredEyes(const std::vector<std::uint8_t>& valid, const std::
 }
 } // namespace
 
+// How far either side of ClosedEyeContrastLoss a vertex's covered share
+// ramps from 0 to 1 (EyeCoverage): a vertex the lid's edge half covers counts
+// about half, while the few tenths of contrast a registration's drift takes
+// from an open iris count nothing (TestMultistageFlowFilter's clean 64 x 64
+// scans: open eyes read up to 0.40 after a blink when every loss counted).
+constexpr double CoveredRamp = 0.25;
 double EyeCoverage(const std::vector<std::uint8_t>& valid, const std::vector<double>& texture,
   const std::vector<EyeVertex>& eyes, const RegistrationQualityOptions& options)
 {
-  int seen = 0, covered = 0;
-  for (const int c : CoveredEyes(valid, texture, eyes, options))
+  int seen = 0;
+  double lost = 0.0;
+  for (const EyeVertex& eye : eyes)
   {
-    seen += c >= 0;
-    covered += c > 0;
+    const std::size_t v = static_cast<std::size_t>(eye.Vertex);
+    if (v < valid.size() && valid[v])
+    {
+      ++seen;
+      const double loss = 1.0 - ContrastAt(eye, valid, texture) / eye.Contrast;
+      lost += std::min(1.0, std::max(0.0, (loss - (options.ClosedEyeContrastLoss - CoveredRamp)) / (2 * CoveredRamp)));
+    }
   }
-  return seen > 0 ? static_cast<double>(covered) / seen : -1.0;
+  return seen > 0 ? lost / seen : -1.0;
 }
 
 namespace

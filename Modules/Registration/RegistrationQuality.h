@@ -41,15 +41,19 @@ struct ARTICULATEREGISTRATION_EXPORT RegistrationQualityOptions
   /// surround (the ring's lower quartile; the edge of a dark region, half of
   /// its ring as dark, is not an eye).
   double MinimumEyeContrast = 20.0;
-  /// An eye vertex is covered when it has lost this share of its contrast.
+  /// An eye vertex is covered when it has lost this share of its contrast
+  /// (EyesSeenOpen: which of them a local reference shows open; EyeCoverage
+  /// counts it half covered there).
   double ClosedEyeContrastLoss = 0.5;
-  /// Share of the eye vertices covered above which the eyes look closed.
+  /// The eye vertices' mean covered share (EyeCoverage) above which the eyes
+  /// look closed.
   double ClosedEyeShare = 0.35;
   /// Cells an eye cell may move against its surround (SurroundFlow): the
   /// flow's own value within this of the surround's median, so that small
   /// errors of either do not uncover an open iris, nor can the flow follow
-  /// a lid far over it.
-  double EyeFlowTolerance = 1.0;
+  /// a lid far over it (half a cell: a cell let the flow drag the lid's
+  /// edge a fifth of the opening down at 96 x 96; BENCHMARKS.md 2026-12-18).
+  double EyeFlowTolerance = 0.5;
 };
 
 /// An eye vertex of the registered mesh (its index among the reference's
@@ -74,10 +78,15 @@ ARTICULATEREGISTRATION_EXPORT std::vector<EyeVertex> FindEyeVertices(const std::
   const std::vector<double>& texture, int width, int height, const RegistrationQualityOptions& options = {});
 
 /**
- * The share of the eye vertices seen in a registered frame (`valid`,
- * `texture`: the registered vertices') that lost ClosedEyeContrastLoss of
- * their contrast: what the closed-eye flag measures, against
- * ClosedEyeShare. -1 when no eye vertex is seen.
+ * How much of the eyes a registered frame's lids cover (`valid`, `texture`:
+ * the registered vertices'): over the eye vertices seen, the mean of each
+ * one's covered share, which ramps from 0 to 1 as its share of contrast lost
+ * goes from ClosedEyeContrastLoss - 0.25 to ClosedEyeContrastLoss + 0.25.
+ * What the closed-eye flag measures, against ClosedEyeShare; -1 when no eye
+ * vertex is seen. A vertex the lid's edge half covers counts about half, so
+ * the measure moves with the lid rather than in steps of whole vertices (an
+ * eye has about 15 at 64 x 64), and the little contrast a registration's
+ * drift takes from an open iris counts nothing (BENCHMARKS.md 2026-12-18).
  */
 ARTICULATEREGISTRATION_EXPORT double EyeCoverage(const std::vector<std::uint8_t>& valid,
   const std::vector<double>& texture, const std::vector<EyeVertex>& eyes, const RegistrationQualityOptions& options = {});

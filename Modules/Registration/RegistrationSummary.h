@@ -7,8 +7,8 @@
  * `mean_valid_fraction`, `mean_alignment_residual_mm`, `flagged`
  * [{frame, reason}]: the frames whose registration is not to be trusted
  * (too few valid cells, closed eyes of thesis Fig. 8.5), and what the
- * closed-eye decision measured: `eye_coverage` (per frame, the share of the
- * reference's eye vertices that lost half their contrast; null where no eye
+ * closed-eye decision measured: `eye_coverage` (per frame, the reference's
+ * eye vertices' mean covered share, EyeCoverage; null where no eye
  * was seen) against `closed_eye_threshold`. Written by
  * vtkCorpusRegistration. Not wrapped: a plain C++ helper of Registration.
  */

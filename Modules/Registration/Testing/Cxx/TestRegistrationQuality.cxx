@@ -150,10 +150,23 @@ int TestRegistrationQuality(int, char*[])
   const std::string unaligned = "frame 9: 2 rigid markers in common with the reference, absolute orientation needs 3";
   ARTICULATE_CHECK(failures, ProblemKind(unaligned) == "2 rigid markers in common with the reference, absolute orientation needs 3",
     ProblemKind(unaligned));
-  registered[dark[0] - w] += 40.0; // two irises lose more than half their contrast
+  registered[dark[0] - w] += 40.0; // two irises lose more than half their contrast, the third a quarter
   registered[dark[1] - w] += 40.0;
-  ARTICULATE_CHECK(failures, RegistrationProblemOf(0.9, vertexValid, registered, eyes).find("the eyes look closed (66 %") == 0,
-    RegistrationProblemOf(0.9, vertexValid, registered, eyes));
+  // What is measured: the eye vertices' mean covered share, each by its
+  // definition (the ring is 120 in the frame as in the reference): a share
+  // of contrast lost ramps from 0 at 0.25 to 1 at 0.75 (the default
+  // ClosedEyeContrastLoss 0.5, +-0.25). The third iris, a quarter of its
+  // contrast lost, counts nothing; the two others about 0.7.
+  double lost = 0.0;
+  for (const EyeVertex& eye : eyes)
+  {
+    const double loss = 1.0 - (120.0 - registered[static_cast<std::size_t>(eye.Vertex)]) / eye.Contrast;
+    lost += std::min(1.0, std::max(0.0, (loss - 0.25) / 0.5));
+  }
+  lost /= static_cast<double>(eyes.size());
+  const std::string lostWords = "the eyes look closed (" + std::to_string(static_cast<int>(100 * lost)) + " %";
+  ARTICULATE_CHECK(failures, lost > 0.4 && lost < 0.5 && RegistrationProblemOf(0.9, vertexValid, registered, eyes).find(lostWords) == 0,
+    lost << ": " << RegistrationProblemOf(0.9, vertexValid, registered, eyes));
   RegistrationQualityOptions lenient;
   lenient.ClosedEyeShare = 0.7;
   ARTICULATE_CHECK(failures, RegistrationProblemOf(0.9, vertexValid, registered, eyes, lenient).empty(),
@@ -161,9 +174,8 @@ int TestRegistrationQuality(int, char*[])
   ARTICULATE_CHECK(failures,
     ProblemKind(RegistrationProblemOf(0.9, vertexValid, registered, eyes)) == "the eyes look closed: the mapping breaks there (thesis Fig. 8.5)",
     ProblemKind(RegistrationProblemOf(0.9, vertexValid, registered, eyes)));
-  // What was measured: two of the three eye vertices covered.
-  ARTICULATE_CHECK(failures, std::abs(EyeCoverage(vertexValid, registered, eyes) - 2.0 / 3.0) < 1e-12,
-    EyeCoverage(vertexValid, registered, eyes));
+  ARTICULATE_CHECK(failures, std::abs(EyeCoverage(vertexValid, registered, eyes) - lost) < 1e-12,
+    EyeCoverage(vertexValid, registered, eyes) << " against " << lost);
   ARTICULATE_CHECK(failures, EyeCoverage(std::vector<std::uint8_t>(vertexValid.size(), 0), registered, eyes) == -1.0,
     "no eye seen: -1");
   // Closed eyes where too few vertices were found too: said first, both said.
@@ -172,8 +184,8 @@ int TestRegistrationQuality(int, char*[])
     both);
   // From a coverage measured already (vtkRegistrationQuality's): the same
   // words; a coverage of -1 (no eye seen) says nothing of the eyes.
-  ARTICULATE_CHECK(failures, RegistrationProblemOf(0.9, 2.0 / 3.0) == RegistrationProblemOf(0.9, vertexValid, registered, eyes) &&
-      RegistrationProblemOf(0.61, 2.0 / 3.0) == both && RegistrationProblemOf(0.9, 0.2).empty() &&
+  ARTICULATE_CHECK(failures, RegistrationProblemOf(0.9, lost) == RegistrationProblemOf(0.9, vertexValid, registered, eyes) &&
+      RegistrationProblemOf(0.61, lost) == both && RegistrationProblemOf(0.9, 0.2).empty() &&
       RegistrationProblemOf(0.61, -1.0) == few && RegistrationProblemOf(0.9, 0.5).find("the eyes look closed (50 %") == 0,
     RegistrationProblemOf(0.9, 0.5) << " / " << RegistrationProblemOf(0.61, -1.0));
   // What the eyelid motion learns from (vtkEyelidMotion): closed eyes, not the other problems.
@@ -207,6 +219,7 @@ int TestRegistrationQuality(int, char*[])
     };
     RegistrationQualityOptions ring;
     ring.EyeSurroundRadius = 6;
+    ring.EyeFlowTolerance = 1.0; // a cell: the lid's edge then lies on a row of cells
     const FlowMap open = eyeMap(0, 0, false), lidded = eyeMap(0, 0, true), moved = eyeMap(3, -2, false);
     const std::vector<EyeVertex> irises = FindEyeVertices(open, 0, ring);
     // A dark strip taller than wide (the shadow beside a nose), darker than
@@ -264,10 +277,11 @@ int TestRegistrationQuality(int, char*[])
     const double n = static_cast<double>(irises.size());
     ARTICULATE_CHECK(failures, irises.size() >= 10 && upper * 3 >= static_cast<int>(irises.size()), irises.size() << " " << upper);
     // Through the flow: open. Through the surround: the cells under the lid,
-    // all of them without a tolerance, those still under it a cell lower
-    // with the default tolerance of one cell.
+    // all of them without a tolerance; with a tolerance of one cell those
+    // still under it a cell lower, and part of those a cell lower sees on
+    // the iris's brighter rim.
     ARTICULATE_CHECK(failures, alongFlow < ring.ClosedEyeShare && alongSurroundOnly == upper / n &&
-        alongSurroundOnly > ring.ClosedEyeShare && alongSurround == stillUnder / n && alongSurround > alongFlow &&
+        alongSurroundOnly > ring.ClosedEyeShare && alongSurround >= stillUnder / n && alongSurround < upper / n && alongSurround > alongFlow &&
         movedOpen == 0.0,
       alongFlow << " " << alongSurround << " " << alongSurroundOnly << " " << movedOpen);
     ARTICULATE_CHECK(failures, EyesLookClosed(open, irises, lidded, followed, 0, strict) &&
@@ -293,8 +307,9 @@ int TestRegistrationQuality(int, char*[])
     std::printf("f_k's eye 4 cells off, the flow between sessions zero: %zu of %zu eye vertices seen open; coverage of "
                 "f_k itself %.2f with all of them, %.2f with those; a lid over f_k's iris %.2f\n",
       seenOpen.size(), irises.size(), allAtLocal, ownAtLocal, ownLidded);
-    ARTICULATE_CHECK(failures, !seenOpen.empty() && seenOpen.size() < irises.size() && allAtLocal > 0.0 &&
-        ownAtLocal == 0.0 && ownLidded > ring.ClosedEyeShare,
+    // (Those seen open lost less than half their contrast each, some a little.)
+    ARTICULATE_CHECK(failures, !seenOpen.empty() && seenOpen.size() < irises.size() && allAtLocal > ring.ClosedEyeShare &&
+        ownAtLocal < 0.1 && ownLidded > ring.ClosedEyeShare,
       seenOpen.size() << " " << allAtLocal << " " << ownAtLocal << " " << ownLidded);
 
     // The same through the filter: frame 0 (its LocalReferenceFrame) is f_k,
