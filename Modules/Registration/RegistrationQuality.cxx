@@ -242,6 +242,9 @@ constexpr double CoveredRamp = 0.25;
 double EyeCoverage(const std::vector<std::uint8_t>& valid, const std::vector<double>& texture,
   const std::vector<EyeVertex>& eyes, const RegistrationQualityOptions& options)
 {
+  // The ramp kept within [0, 1] of contrast lost, whatever the setting.
+  const double rampStart = std::max(0.0, std::min(1.0 - 2 * CoveredRamp, options.ClosedEyeContrastLoss - CoveredRamp));
+  const double rampEnd = rampStart + 2 * CoveredRamp;
   int seen = 0;
   double lost = 0.0;
   for (const EyeVertex& eye : eyes)
@@ -251,7 +254,7 @@ double EyeCoverage(const std::vector<std::uint8_t>& valid, const std::vector<dou
     {
       ++seen;
       const double loss = 1.0 - ContrastAt(eye, valid, texture) / eye.Contrast;
-      lost += std::min(1.0, std::max(0.0, (loss - (options.ClosedEyeContrastLoss - CoveredRamp)) / (2 * CoveredRamp)));
+      lost += std::min(1.0, std::max(0.0, (loss - rampStart) / (rampEnd - rampStart)));
     }
   }
   return seen > 0 ? lost / seen : -1.0;

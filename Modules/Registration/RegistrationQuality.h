@@ -81,7 +81,8 @@ ARTICULATEREGISTRATION_EXPORT std::vector<EyeVertex> FindEyeVertices(const std::
  * How much of the eyes a registered frame's lids cover (`valid`, `texture`:
  * the registered vertices'): over the eye vertices seen, the mean of each
  * one's covered share, which ramps from 0 to 1 as its share of contrast lost
- * goes from ClosedEyeContrastLoss - 0.25 to ClosedEyeContrastLoss + 0.25.
+ * goes from ClosedEyeContrastLoss - 0.25 to ClosedEyeContrastLoss + 0.25
+ * (the ramp moved within [0, 1] where the setting would take it out).
  * What the closed-eye flag measures, against ClosedEyeShare; -1 when no eye
  * vertex is seen. A vertex the lid's edge half covers counts about half, so
  * the measure moves with the lid rather than in steps of whole vertices (an

@@ -426,10 +426,10 @@ articulate::FlowOptions ParseSetting(const std::string& text)
 // face with the lids 0 to 100 % down, as the simulator's eyelids.tsv says it.
 int EyeResponse(int scanWidth, int scanHeight, int mapWidth, int mapHeight)
 {
-  const double closed[8] = { 0.05, 0.05, 0.1, 0, 0, 0, 0, 0 };
+  const double mouthClosed[8] = { 0.05, 0.05, 0.1, 0, 0, 0, 0, 0 };
   const double still[3] = { 0, 0, 0 };
   const articulate::RegistrationQualityOptions options;
-  registration_truth::Shot open(closed, still, 0, nullptr, 1, scanWidth, scanHeight, mapWidth, mapHeight);
+  registration_truth::Shot open(mouthClosed, still, 0, nullptr, 1, scanWidth, scanHeight, mapWidth, mapHeight);
   const double* axis = vtkDoubleArray::SafeDownCast(open.Output()->GetFieldData()->GetArray("AxisOrigin"))->GetPointer(0);
   const articulate::FlowMap reference =
     articulate::ReadFlowMap(open.Output(), { articulate::names::Radius, articulate::names::Texture }, "open");
@@ -443,7 +443,7 @@ int EyeResponse(int scanWidth, int scanHeight, int mapWidth, int mapHeight)
   for (int step = 0; step <= 20; ++step)
   {
     const double closure = step / 20.0;
-    registration_truth::Shot lid(closed, still, 0, axis, 2 + step, scanWidth, scanHeight, mapWidth, mapHeight, closure);
+    registration_truth::Shot lid(mouthClosed, still, 0, axis, 2 + step, scanWidth, scanHeight, mapWidth, mapHeight, closure);
     const articulate::FlowMap frame =
       articulate::ReadFlowMap(lid.Output(), { articulate::names::Radius, articulate::names::Texture }, "frame");
     std::printf("  lids %3.0f %% down: coverage %.3f\n", 100 * closure,

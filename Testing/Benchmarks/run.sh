@@ -87,8 +87,14 @@ echo "Registration: the multistage flow over 1000 frames against the truth, with
 "$build/bin/ArticulateRegistrationBenchmark" multistage 1000 "$work/registered-strip.png" 6 10 20 10:3
 echo "Registration: closed-eye flags against the simulator's eyelids at three sizes (goal: precision and recall >= 0.9 at each)"
 "$root/Testing/Benchmarks/eye_flags_benchmark.sh" "$build" "$work" 8
-echo "Registration: the same on other sentences (seed 21 / 28), which no threshold was chosen on"
+echo "Registration: the same on other sentences (seed 21 / 28; the eye flow tolerance was chosen on these and the above)"
 "$root/Testing/Benchmarks/eye_flags_benchmark.sh" "$build" "$work/held-out" 8 21
+echo "Registration: the same on sentences no setting was chosen on (seed 35 / 42)"
+"$root/Testing/Benchmarks/eye_flags_benchmark.sh" "$build" "$work/held-out-2" 8 35
+echo "Registration: the closed-eye measure against the lids alone (the head still, no flow), at the three sizes"
+for size in "640 480 256 256" "320 240 96 96" "160 120 64 64"; do
+  "$build/bin/ArticulateRegistrationBenchmark" eyes $size
+done
 echo "Registration: articulate register on two simulated 640x480 sentences (goal: >= 5 frames/s on 2 cores)"
 rm -rf "$work/register-corpus"
 "$build/bin/articulate" simulate -o "$work/register-corpus" --sentences short --count 2 --size 640x480 >/dev/null

@@ -267,6 +267,12 @@ int TestRegistrationQuality(int, char*[])
     RegistrationQualityOptions strict = ring;
     strict.EyeFlowTolerance = 0.0;
     const double alongSurroundOnly = EyeCoverageThroughSurround(open, irises, lidded, followed, 0, strict);
+    // Whatever the contrast loss that marks a vertex covered, one that lost
+    // all of it counts whole (the ramp stays within [0, 1]).
+    RegistrationQualityOptions lateLoss = strict;
+    lateLoss.ClosedEyeContrastLoss = 0.95;
+    ARTICULATE_CHECK(failures, EyeCoverageThroughSurround(open, irises, lidded, followed, 0, lateLoss) == alongSurroundOnly,
+      EyeCoverageThroughSurround(open, irises, lidded, followed, 0, lateLoss) << " against " << alongSurroundOnly);
     FlowField rigid = followed;
     std::fill(rigid.U.begin(), rigid.U.end(), 3.0f);
     std::fill(rigid.V.begin(), rigid.V.end(), -2.0f);
