@@ -216,17 +216,30 @@ std::string RegistrationProblemOf(double fraction, double coverage, const Regist
 
 namespace
 {
+// Whether a frame sees an eye vertex, and then the share of its contrast it lost.
+bool ContrastLost(const EyeVertex& eye, const std::vector<std::uint8_t>& valid, const std::vector<double>& texture,
+  double& loss)
+{
+  const std::size_t v = static_cast<std::size_t>(eye.Vertex);
+  if (v >= valid.size() || !valid[v])
+  {
+    return false;
+  }
+  loss = 1.0 - ContrastAt(eye, valid, texture) / eye.Contrast;
+  return true;
+}
+
 // Per eye vertex: -1 not seen, 1 covered (ClosedEyeContrastLoss of its contrast lost), 0 open.
 std::vector<int> CoveredEyes(const std::vector<std::uint8_t>& valid, const std::vector<double>& texture,
   const std::vector<EyeVertex>& eyes, const RegistrationQualityOptions& options)
 {
   std::vector<int> covered(eyes.size(), -1);
+  double loss = 0.0;
   for (std::size_t e = 0; e < eyes.size(); ++e)
   {
-    const std::size_t v = static_cast<std::size_t>(eyes[e].Vertex);
-    if (v < valid.size() && valid[v])
+    if (ContrastLost(eyes[e], valid, texture, loss))
     {
-      covered[e] = ContrastAt(eyes[e], valid, texture) < (1.0 - options.ClosedEyeContrastLoss) * eyes[e].Contrast;
+      covered[e] = loss > options.ClosedEyeContrastLoss;
     }
   }
   return covered;
@@ -246,14 +259,12 @@ double EyeCoverage(const std::vector<std::uint8_t>& valid, const std::vector<dou
   const double rampStart = std::max(0.0, std::min(1.0 - 2 * CoveredRamp, options.ClosedEyeContrastLoss - CoveredRamp));
   const double rampEnd = rampStart + 2 * CoveredRamp;
   int seen = 0;
-  double lost = 0.0;
+  double lost = 0.0, loss = 0.0;
   for (const EyeVertex& eye : eyes)
   {
-    const std::size_t v = static_cast<std::size_t>(eye.Vertex);
-    if (v < valid.size() && valid[v])
+    if (ContrastLost(eye, valid, texture, loss))
     {
       ++seen;
-      const double loss = 1.0 - ContrastAt(eye, valid, texture) / eye.Contrast;
       lost += std::min(1.0, std::max(0.0, (loss - rampStart) / (rampEnd - rampStart)));
     }
   }
