@@ -40,6 +40,43 @@ double ContrastAt(const EyeVertex& eye, const std::vector<std::uint8_t>& valid, 
   return LowerQuartile(around) - texture[static_cast<std::size_t>(eye.Vertex)];
 }
 
+// The groups (8-connected) of a width x height map's cells marked in `in`.
+std::vector<std::vector<std::size_t>> ConnectedGroups(const std::vector<std::uint8_t>& in, int width, int height)
+{
+  std::vector<std::vector<std::size_t>> groups;
+  std::vector<std::uint8_t> seen(in.size(), 0);
+  for (std::size_t start = 0; start < in.size(); ++start)
+  {
+    if (!in[start] || seen[start])
+    {
+      continue;
+    }
+    std::vector<std::size_t> group{ start };
+    seen[start] = 1;
+    for (std::size_t g = 0; g < group.size(); ++g)
+    {
+      const int x = static_cast<int>(group[g] % static_cast<std::size_t>(width)), y = static_cast<int>(group[g] / static_cast<std::size_t>(width));
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx)
+        {
+          const int xx = x + dx, yy = y + dy;
+          if (xx < 0 || yy < 0 || xx >= width || yy >= height)
+          {
+            continue;
+          }
+          const std::size_t n = static_cast<std::size_t>(yy) * static_cast<std::size_t>(width) + static_cast<std::size_t>(xx);
+          if (n < in.size() && in[n] && !seen[n])
+          {
+            seen[n] = 1;
+            group.push_back(n);
+          }
+        }
+    }
+    groups.push_back(std::move(group));
+  }
+  return groups;
+}
+
 // Which of the darkest `count` candidates (sorted, darkest first) are dark
 // strips rather than eyes: a group of them (8-connected) taller than wide,
 // and what touches it later, is no eye, whose opening is wider than tall,
@@ -56,48 +93,29 @@ std::vector<std::uint8_t> DarkStrips(const std::vector<std::pair<double, EyeVert
   {
     changed = false;
     std::vector<int> chosen(cells, -1); // cell -> candidate index, for the chosen ones
+    std::vector<std::uint8_t> grouped(rejectedCell); // the chosen and the rejected cells
     for (std::size_t k = 0, taken = 0; k < candidates.size() && taken < count; ++k)
     {
       if (!rejected[k])
       {
-        chosen[static_cast<std::size_t>(candidates[k].second.Cell)] = static_cast<int>(k);
+        const std::size_t c = static_cast<std::size_t>(candidates[k].second.Cell);
+        chosen[c] = static_cast<int>(k);
+        grouped[c] = 1;
         ++taken;
       }
     }
-    std::vector<std::uint8_t> seen(cells, 0);
-    for (std::size_t start = 0; start < cells; ++start)
+    for (const std::vector<std::size_t>& group : ConnectedGroups(grouped, width, height))
     {
-      if (chosen[start] < 0 || seen[start])
-      {
-        continue;
-      }
-      std::vector<std::size_t> group{ start }; // flood fill over the chosen and the rejected cells
-      seen[start] = 1;
       bool joinsStrip = false;
       int x0 = width, x1 = -1, y0 = height, y1 = -1;
-      for (std::size_t g = 0; g < group.size(); ++g)
+      for (const std::size_t c : group)
       {
-        const int x = static_cast<int>(group[g] % static_cast<std::size_t>(width)), y = static_cast<int>(group[g] / static_cast<std::size_t>(width));
-        joinsStrip = joinsStrip || rejectedCell[group[g]];
+        const int x = static_cast<int>(c % static_cast<std::size_t>(width)), y = static_cast<int>(c / static_cast<std::size_t>(width));
+        joinsStrip = joinsStrip || rejectedCell[c];
         x0 = std::min(x0, x);
         x1 = std::max(x1, x);
         y0 = std::min(y0, y);
         y1 = std::max(y1, y);
-        for (int dy = -1; dy <= 1; ++dy)
-          for (int dx = -1; dx <= 1; ++dx)
-          {
-            const int xx = x + dx, yy = y + dy;
-            if (xx < 0 || yy < 0 || xx >= width || yy >= height)
-            {
-              continue;
-            }
-            const std::size_t n = static_cast<std::size_t>(yy) * static_cast<std::size_t>(width) + static_cast<std::size_t>(xx);
-            if (n < cells && (chosen[n] >= 0 || rejectedCell[n]) && !seen[n])
-            {
-              seen[n] = 1;
-              group.push_back(n);
-            }
-          }
       }
       if (joinsStrip || y1 - y0 > x1 - x0)
       {
@@ -114,6 +132,49 @@ std::vector<std::uint8_t> DarkStrips(const std::vector<std::pair<double, EyeVert
     }
   }
   return rejected;
+}
+
+// The chosen eye cells (`eyes`) of the `kept` groups of the greatest summed
+// contrast, the rest dropped: a face has two eyes, and the other dark groups
+// (the shadow at the nose's bridge, 110 of 562 eye vertices at 256 x 256;
+// its side at 64 x 64) no lid covers, so shut lids covered only 0.73 and 0.67
+// of the eye vertices there, and half shut lids read by the map's size
+// (BENCHMARKS.md 2026-12-18, fifth session).
+void KeepStrongestGroups(std::vector<EyeVertex>& eyes, int kept, int width, int height, std::size_t cells)
+{
+  std::vector<std::uint8_t> isEye(cells, 0);
+  std::vector<double> contrastOf(cells, 0.0);
+  for (const EyeVertex& eye : eyes)
+  {
+    isEye[static_cast<std::size_t>(eye.Cell)] = 1;
+    contrastOf[static_cast<std::size_t>(eye.Cell)] = eye.Contrast;
+  }
+  std::vector<std::pair<double, std::vector<std::size_t>>> groups;
+  for (std::vector<std::size_t>& group : ConnectedGroups(isEye, width, height))
+  {
+    double contrast = 0.0;
+    for (const std::size_t c : group)
+    {
+      contrast += contrastOf[c];
+    }
+    groups.emplace_back(contrast, std::move(group));
+  }
+  if (kept <= 0 || groups.size() <= static_cast<std::size_t>(kept))
+  {
+    return;
+  }
+  std::sort(groups.begin(), groups.end(),
+    [](const std::pair<double, std::vector<std::size_t>>& a, const std::pair<double, std::vector<std::size_t>>& b) { return a.first > b.first; });
+  std::vector<std::uint8_t> keep(cells, 0);
+  for (int g = 0; g < kept; ++g)
+  {
+    for (const std::size_t c : groups[static_cast<std::size_t>(g)].second)
+    {
+      keep[c] = 1;
+    }
+  }
+  eyes.erase(std::remove_if(eyes.begin(), eyes.end(), [&keep](const EyeVertex& eye) { return !keep[static_cast<std::size_t>(eye.Cell)]; }),
+    eyes.end());
 }
 } // namespace
 
@@ -185,6 +246,7 @@ std::vector<EyeVertex> FindEyeVertices(const std::vector<std::uint8_t>& valid, c
       eyes.push_back(std::move(candidates[k].second));
     }
   }
+  KeepStrongestGroups(eyes, options.NumberOfEyes, width, height, cells);
   return eyes;
 }
 

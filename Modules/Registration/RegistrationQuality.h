@@ -8,7 +8,9 @@
  * the reference map's upper half darkest against their surround (a ring of
  * cells around each: irises and pupils against sclera and lids; not the
  * shading at the face's sides, which is dark everywhere around); a lid over
- * them takes that contrast away. Contrast, not brightness: as the head turns
+ * them takes that contrast away. Of the groups those cells make, the two of
+ * the greatest contrast are the eyes (NumberOfEyes): the other dark groups,
+ * e.g. the shadow at the nose's bridge, no lid covers. Contrast, not brightness: as the head turns
  * the shading changes by more than a lid does (the first criterion, 30 grey
  * levels brighter than the reference, flagged 175 of 336 frames of open eyes
  * in the demo's corpus). Flagged frames are what the model leaves out. Not
@@ -33,6 +35,9 @@ struct ARTICULATEREGISTRATION_EXPORT RegistrationQualityOptions
   /// The share of the reference's valid cells in the map's upper half that
   /// are the eyes: those darkest against their surround.
   double EyeShare = 0.02;
+  /// The groups (8-connected) of those cells that are kept, those of the
+  /// greatest summed contrast: a face's two eyes (0: every group).
+  int NumberOfEyes = 2;
   /// The surround of a cell: the ring of cells this far from it (0: a
   /// twentieth of the map's width, at least 2; 3 cells at 64 x 64, about
   /// 10 mm: past the iris, within the eye's opening).
@@ -46,7 +51,10 @@ struct ARTICULATEREGISTRATION_EXPORT RegistrationQualityOptions
   /// counts it half covered there).
   double ClosedEyeContrastLoss = 0.5;
   /// The eye vertices' mean covered share (EyeCoverage) above which the eyes
-  /// look closed.
+  /// look closed: the lids half down read 0.41-0.45 at 45 % closure and
+  /// 0.44-0.50 at 50 % at the three sizes of the lids-alone benchmark
+  /// (64 x 64, 96 x 96, 256 x 256 maps; BENCHMARKS.md 2026-12-18, fifth
+  /// session), whose mean this is.
   double ClosedEyeShare = 0.35;
   /// Cells an eye cell may move against its surround (SurroundFlow): the
   /// flow's own value within this of the surround's median, so that small

@@ -101,6 +101,7 @@ int vtkRegistrationQuality::RequestData(vtkInformation*, vtkInformationVector** 
     options.ClosedEyeShare = this->ClosedEyeShare;
     options.EyeFlowTolerance = this->EyeFlowTolerance;
     options.EyeSurroundRadius = this->EyeSurroundRadius;
+    options.NumberOfEyes = this->NumberOfEyes;
     const vtkMTimeType eyesTime = std::max(reference->GetMTime(), this->GetMTime());
     if (this->EyesTime != eyesTime)
     {
@@ -243,6 +244,7 @@ void vtkRegistrationQuality::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ClosedEyeShare: " << this->ClosedEyeShare << "\n";
   os << indent << "EyeFlowTolerance: " << this->EyeFlowTolerance << "\n";
   os << indent << "EyeSurroundRadius: " << this->EyeSurroundRadius << "\n";
+  os << indent << "NumberOfEyes: " << this->NumberOfEyes << "\n";
   os << indent << "LocalReferenceFrame: " << this->LocalReferenceFrame << "\n";
   os << indent << "Frames seen: " << this->Frames.size() << "\n";
 }

@@ -55,6 +55,10 @@ public:
   vtkGetMacro(ClosedEyeContrastLoss, double);
   vtkSetClampMacro(ClosedEyeShare, double, 0.0, 1.0);
   vtkGetMacro(ClosedEyeShare, double);
+  /// The groups of eye cells kept, those of the greatest contrast (2: a
+  /// face's eyes; 0: every group).
+  vtkSetClampMacro(NumberOfEyes, int, 0, 100);
+  vtkGetMacro(NumberOfEyes, int);
   /// The radius (cells) of an eye cell's surround; 0: a twentieth of the
   /// map's width, at least 2.
   vtkSetClampMacro(EyeSurroundRadius, int, 0, 1000);
@@ -112,6 +116,7 @@ protected:
   double EyeShare = articulate::RegistrationQualityOptions().EyeShare;
   double ClosedEyeContrastLoss = articulate::RegistrationQualityOptions().ClosedEyeContrastLoss;
   double ClosedEyeShare = articulate::RegistrationQualityOptions().ClosedEyeShare;
+  int NumberOfEyes = articulate::RegistrationQualityOptions().NumberOfEyes;
   double EyeFlowTolerance = articulate::RegistrationQualityOptions().EyeFlowTolerance;
   int EyeSurroundRadius = articulate::RegistrationQualityOptions().EyeSurroundRadius;
   int LocalReferenceFrame = 0;

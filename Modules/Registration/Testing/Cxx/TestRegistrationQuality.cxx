@@ -116,7 +116,17 @@ int TestRegistrationQuality(int, char*[])
       texture[y * w + x] = 5.0;
     }
   }
-  const std::vector<EyeVertex> eyes = FindEyeVertices(valid, texture, w, h);
+  // A face has two eyes: of the three dark groups (a cell each) the two of
+  // the greatest contrast are kept (dark[1] is the lightest, 16 grey levels);
+  // with every group kept (NumberOfEyes 0), all three.
+  const std::vector<EyeVertex> twoEyes = FindEyeVertices(valid, texture, w, h);
+  ARTICULATE_CHECK(failures,
+    twoEyes.size() == 2 && twoEyes[0].Vertex != dark[1] - w && twoEyes[1].Vertex != dark[1] - w &&
+      twoEyes[0].Vertex != twoEyes[1].Vertex,
+    twoEyes.size() << " eye vertices kept of the three dark cells, the lightest dropped");
+  RegistrationQualityOptions everyGroup;
+  everyGroup.NumberOfEyes = 0;
+  const std::vector<EyeVertex> eyes = FindEyeVertices(valid, texture, w, h, everyGroup);
   ARTICULATE_CHECK(failures, eyes.size() == 3, eyes.size() << " eye vertices, 2 % of the upper half's 160 cells is 3");
   for (std::size_t k = 0; k < eyes.size(); ++k)
   {
@@ -192,6 +202,54 @@ int TestRegistrationQuality(int, char*[])
   ARTICULATE_CHECK(failures, IsClosedEyesProblem(RegistrationProblemOf(0.9, vertexValid, registered, eyes)) &&
       !IsClosedEyesProblem(few) && !IsClosedEyesProblem(unaligned) && !IsClosedEyesProblem(""),
     "closed eyes told from the other problems");
+
+  // Two eyes and the shadow at the nose's bridge between them, darker than
+  // the eyes' rims (a square 3 x 3 group, not a strip): the shadow is no
+  // eye, so shut lids cover every eye vertex. Kept, it held 9 of 37 eye
+  // cells, as the simulator's head held 110 of 562 at 256 x 256.
+  {
+    const int mw = 60, mh = 40;
+    std::vector<std::uint8_t> faceValid(mw * mh, 1);
+    std::vector<double> open(mw * mh, 150.0);
+    std::vector<std::uint8_t> inEye(mw * mh, 0);
+    for (int y = 0; y < mh; ++y)
+      for (int x = 0; x < mw; ++x)
+      {
+        for (const int cx : { 15, 45 })
+        {
+          const double r = std::hypot((x - cx) / 3.0, (y - 30) / 1.5);
+          if (r <= 1.0)
+          {
+            open[y * mw + x] = 20.0 + 60.0 * r; // the pupil darkest, the iris's rim 80
+            inEye[y * mw + x] = 1;
+          }
+        }
+        if (x >= 29 && x <= 31 && y >= 33 && y <= 35)
+        {
+          open[y * mw + x] = 60.0;
+        }
+      }
+    RegistrationQualityOptions all; // every dark cell a candidate
+    all.EyeShare = 0.1;
+    std::vector<double> shut = open;
+    for (int c = 0; c < mw * mh; ++c)
+    {
+      shut[c] = inEye[c] ? 150.0 : shut[c];
+    }
+    const std::vector<EyeVertex> twoEyes = FindEyeVertices(faceValid, open, mw, mh, all);
+    all.NumberOfEyes = 0;
+    const std::vector<EyeVertex> withShadow = FindEyeVertices(faceValid, open, mw, mh, all);
+    int outside = 0;
+    for (const EyeVertex& eye : twoEyes)
+    {
+      outside += !inEye[static_cast<std::size_t>(eye.Cell)];
+    }
+    const double shutTwo = EyeCoverage(faceValid, shut, twoEyes), shutAll = EyeCoverage(faceValid, shut, withShadow);
+    ARTICULATE_CHECK(failures,
+      !twoEyes.empty() && outside == 0 && withShadow.size() == twoEyes.size() + 9 && shutTwo == 1.0 && shutAll < 0.8,
+      twoEyes.size() << " eye vertices, " << outside << " outside the eyes; every group " << withShadow.size()
+                     << "; shut lids cover " << shutTwo << " (every group " << shutAll << ")");
+  }
 
   // A lid half down over an iris, and a flow that followed it: the upper
   // half of the iris's cells flowed 3 cells down onto what is still dark.
