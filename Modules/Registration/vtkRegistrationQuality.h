@@ -64,7 +64,7 @@ public:
   vtkSetClampMacro(EyeSurroundRadius, int, 0, 1000);
   vtkGetMacro(EyeSurroundRadius, int);
   /// With the flow (input 3): cells an eye cell may move against its
-  /// surround (1).
+  /// surround (0.5).
   vtkSetClampMacro(EyeFlowTolerance, double, 0.0, 100.0);
   vtkGetMacro(EyeFlowTolerance, double);
   ///@}

@@ -423,12 +423,23 @@ articulate::FlowOptions ParseSetting(const std::string& text)
 // `... eyes SCAN_W SCAN_H MAP_W MAP_H`: the closed-eye measure's response to
 // the lids alone: the eye vertices of an open face's map, and their coverage
 // (EyeCoverageThroughSurround, no flow: the head still) in maps of the same
-// face with the lids 0 to 100 % down, as the simulator's eyelids.tsv says it.
+// face with the lids 0 to 100 % down, as the simulator's eyelids.tsv says it,
+// without flow and through the flow found between the two maps.
+// ARTICULATE_EYE_FLOW_TOLERANCE and ARTICULATE_EYE_SURROUND_RADIUS set the
+// measure's EyeFlowTolerance and EyeSurroundRadius.
 int EyeResponse(int scanWidth, int scanHeight, int mapWidth, int mapHeight)
 {
   const double mouthClosed[8] = { 0.05, 0.05, 0.1, 0, 0, 0, 0, 0 };
   const double still[3] = { 0, 0, 0 };
-  const articulate::RegistrationQualityOptions options;
+  articulate::RegistrationQualityOptions options;
+  if (const char* tolerance = std::getenv("ARTICULATE_EYE_FLOW_TOLERANCE"))
+  {
+    options.EyeFlowTolerance = std::atof(tolerance);
+  }
+  if (const char* radius = std::getenv("ARTICULATE_EYE_SURROUND_RADIUS"))
+  {
+    options.EyeSurroundRadius = std::atoi(radius);
+  }
   registration_truth::Shot open(mouthClosed, still, 0, nullptr, 1, scanWidth, scanHeight, mapWidth, mapHeight);
   const double* axis = vtkDoubleArray::SafeDownCast(open.Output()->GetFieldData()->GetArray("AxisOrigin"))->GetPointer(0);
   const articulate::FlowMap reference =
@@ -446,8 +457,13 @@ int EyeResponse(int scanWidth, int scanHeight, int mapWidth, int mapHeight)
     registration_truth::Shot lid(mouthClosed, still, 0, axis, 2 + step, scanWidth, scanHeight, mapWidth, mapHeight, closure);
     const articulate::FlowMap frame =
       articulate::ReadFlowMap(lid.Output(), { articulate::names::Radius, articulate::names::Texture }, "frame");
-    std::printf("  lids %3.0f %% down: coverage %.3f\n", 100 * closure,
-      articulate::EyeCoverageThroughSurround(reference, eyes, frame, noFlow, 1, options));
+    // Through the flow found from the open face to this one (the default
+    // FlowOptions), as the registration sees it: how far the flow follows
+    // the lid's edge within the surround's tolerance.
+    const articulate::FlowField found = articulate::EstimateFlow(reference, frame);
+    std::printf("  lids %3.0f %% down: coverage %.3f, through the flow found %.3f\n", 100 * closure,
+      articulate::EyeCoverageThroughSurround(reference, eyes, frame, noFlow, 1, options),
+      articulate::EyeCoverageThroughSurround(reference, eyes, frame, found, 1, options));
   }
   return 0;
 }
