@@ -430,6 +430,31 @@ PatternDescription PatternDescription::SelectFrame(int frame, std::vector<std::s
   return d;
 }
 
+double PatternDescription::TextureDelay(int frame) const
+{
+  const PatternDescription images = this->SelectFrame(frame);
+  double fringes = 0.0;
+  int count = 0, texture = -1;
+  for (std::size_t i = 0; i < images.Images.size(); ++i)
+  {
+    const PatternImage::Kinds kind = images.Images[i].Kind;
+    if (kind == PatternImage::Sinusoid)
+    {
+      fringes += static_cast<double>(i);
+      ++count;
+    }
+    else if (texture < 0 && (kind == PatternImage::White || kind == PatternImage::Texture))
+    {
+      texture = static_cast<int>(i); // the decoder's texture (Decode): the first such image
+    }
+  }
+  if (texture < 0 || count == 0)
+  {
+    return 0.0;
+  }
+  return (texture - fringes / count) / static_cast<double>(images.Images.size());
+}
+
 namespace
 {
 // The images that code one axis: N-step sets by period, Gray bits by index

@@ -116,6 +116,13 @@ struct ARTICULATEACQUISITION_EXPORT PatternDescription
   int GetNumberOfFrames() const;
   /// The description of one frame's images; `indices` gets their positions in Images.
   PatternDescription SelectFrame(int frame, std::vector<std::size_t>* indices = nullptr) const;
+  /// How long after the middle of frame `frame`'s fringe images (when its
+  /// geometry was seen) its texture image was taken, in frames (the frame's
+  /// images one frame's time, taken evenly): 0.5 for the thesis schedule's
+  /// frames after the first (4 fringe images, then the texture); 0 where the
+  /// frame has no white or texture image (its texture is the fringes') or no
+  /// fringes.
+  double TextureDelay(int frame) const;
   /// True where the images of `axis` give an absolute coordinate by themselves
   /// (Gray code, a period spanning the projector, or a spanning beat).
   bool IsAbsolute(int axis) const;

@@ -8,6 +8,7 @@
 #include "StructuredLightDecoding.h"
 #include "vtkDataArray.h"
 #include "vtkDirectory.h"
+#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -493,6 +494,13 @@ int vtkPhaseShiftReader::RequestData(
       add(articulate::names::Phase, decoded.Phase[axis], vtkSmartPointer<vtkFloatArray>::New());
       phaseDone = true;
     }
+  }
+  if (const double delay = dropped ? 0.0 : this->Description->TextureDelay(f))
+  {
+    vtkNew<vtkDoubleArray> textureDelay;
+    textureDelay->SetName(articulate::names::TextureDelay);
+    textureDelay->InsertNextValue(delay);
+    output->GetFieldData()->AddArray(textureDelay);
   }
   if (!relativeAxes.empty())
   {

@@ -40,6 +40,11 @@ constexpr const char* Shadow = "Shadow";
 // Field data.
 /// Why a frame of a sequence could not be made (a string; the frame is empty).
 constexpr const char* DropReason = "DropReason";
+/// How long after the frame's time (the middle of its fringe images, when
+/// its geometry was seen) its texture was taken, in frames (a double; absent:
+/// at the frame's time). The thesis's schedule takes it from the fifth image
+/// of each cycle: 0.5.
+constexpr const char* TextureDelay = "TextureDelay";
 /// A simulated person's face shape (FaceShape.h JSON) and landmark map (JSON).
 constexpr const char* FaceShape = "FaceShape";
 constexpr const char* LandmarkMap = "LandmarkMap";

@@ -172,6 +172,10 @@ int vtkAlignedCylindricalMap::RequestData(vtkInformation*, vtkInformationVector*
     residual->SetName(articulate::names::AlignmentResidual);
     residual->InsertNextValue(in.Align->GetOutput()->GetFieldData()->GetArray(articulate::names::AlignmentResidual)->GetTuple1(0));
     output->GetFieldData()->AddArray(residual);
+    if (vtkDataArray* delay = scan->GetFieldData()->GetArray(articulate::names::TextureDelay))
+    {
+      output->GetFieldData()->AddArray(delay); // when the texture was seen (vtkRegistrationQuality)
+    }
     if (mask)
     {
       // Cropped to the common mask (thesis 8.2): a deep copy of Valid, the projection's own stays.

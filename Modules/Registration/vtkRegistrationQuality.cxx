@@ -132,6 +132,18 @@ int vtkRegistrationQuality::RequestData(vtkInformation*, vtkInformationVector** 
       }
       record.EyeCoverage = EyeCoverageThroughSurround(this->ReferenceCells,
         this->SequenceEyes.empty() ? this->Eyes : this->SequenceEyes, frameTexture, flow, 0, options);
+      record.TextureCoverage = record.EyeCoverage;
+      // A texture taken after the geometry sees the lid later: closing, more
+      // closed; opening, more open (the decoded 160x120 corpora's blinks;
+      // BENCHMARKS.md 2026-12-18, fifth session). At the frame's time the lid
+      // lies between this texture's and the previous frame's.
+      vtkDataArray* delay = frameMap->GetFieldData()->GetArray(names::TextureDelay);
+      const auto previous = this->Frames.find(frame - 1);
+      if (delay && record.EyeCoverage >= 0.0 && previous != this->Frames.end() && previous->second.TextureCoverage >= 0.0)
+      {
+        const double late = std::max(0.0, std::min(1.0, delay->GetTuple1(0)));
+        record.EyeCoverage = (1.0 - late) * record.EyeCoverage + late * previous->second.TextureCoverage;
+      }
     }
     else
     {

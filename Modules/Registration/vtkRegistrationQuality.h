@@ -11,7 +11,11 @@
  * frame (vtkMultistageFlow): with it the eyes are judged where their
  * surround moved (SurroundFlow, RegistrationQuality.h), as the multistage
  * flow's hold judges them, rather than from the mesh's texture, where the
- * flow may have followed a lid part way over the iris. The output is the mesh with the field array `Flagged` (1: not to be
+ * flow may have followed a lid part way over the iris. Where the frame's map
+ * says its texture was taken after its geometry (field data `TextureDelay`,
+ * in frames: the thesis's scanner takes it half a frame later), the coverage
+ * flagged is the frame's time's, interpolated between its texture's and the
+ * previous frame's. The output is the mesh with the field array `Flagged` (1: not to be
  * trusted, RegistrationQuality.h, the thresholds below). Every frame that
  * passes is remembered (by its time step; cleared by ResetSummary or a
  * change of the filter): its problem, valid fraction and residual, and
@@ -125,7 +129,8 @@ protected:
   struct FrameRecord
   {
     std::string Problem;
-    double EyeCoverage = -1.0;
+    double EyeCoverage = -1.0;     ///< at the frame's time, what is flagged
+    double TextureCoverage = -1.0; ///< of the frame's texture, at the texture's time
     double ValidFraction = 0.0;
     double Residual = 0.0;
     bool Aligned = false;

@@ -15,6 +15,7 @@
 #include "vtkStructuredLightPatternSource.h"
 #include "vtkUnsignedCharArray.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -37,6 +38,16 @@ int TestPatternSchedule(int, char*[])
                                 : PatternImage::Sinusoid;
     ARTICULATE_CHECK(failures, kind == expected, "image " << i);
   }
+  // When each frame's texture was taken: the still start's is its fringes'
+  // (no texture image), a cycle's its fifth image, 2.5 images after the
+  // middle of its 4 fringe images (half a frame); a texture image first
+  // comes before them.
+  articulate::PatternDescription textureFirst = schedule.SelectFrame(1);
+  std::rotate(textureFirst.Images.begin(), textureFirst.Images.end() - 1, textureFirst.Images.end());
+  ARTICULATE_CHECK(failures,
+    schedule.TextureDelay(0) == 0.0 && schedule.TextureDelay(1) == 0.5 && schedule.TextureDelay(2) == 0.5 &&
+      textureFirst.TextureDelay(1) == -0.5 && schedule.TextureDelay(3) == 0.0,
+    "texture delays " << schedule.TextureDelay(0) << " " << schedule.TextureDelay(1) << " " << textureFirst.TextureDelay(1));
   // The still start alone (the first 7 patterns) makes the phase absolute.
   articulate::PatternDescription start = schedule;
   start.Images.resize(7);

@@ -12,6 +12,7 @@
 #include "ParametricHead.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
+#include "vtkFieldData.h"
 #include "vtkNew.h"
 #include "vtkPhaseShiftReader.h"
 #include "vtkPointData.h"
@@ -57,6 +58,8 @@ int TestScanSequence(int, char*[])
   double squares = 0.0, worstFrame = 0.0;
   long surface = 0, valid = 0, gross = 0, mouth = 0, mouthValid = 0, mouthGross = 0;
   double mouthSquares = 0.0;
+  int lateTextures = 0;
+  bool startDelayed = false;
   for (int f = 0; f < std::min(frames, truth->GetNumberOfFrames()); ++f)
   {
     decoded->UpdateTimeStep(decoded->GetFrameTime(f));
@@ -71,6 +74,11 @@ int TestScanSequence(int, char*[])
       ARTICULATE_CHECK(failures, false, "frame " << f << " lacks arrays");
       break;
     }
+    // Each cycle's texture is its fifth image, half a frame after its
+    // geometry; the still start's is its fringes' (no delay written).
+    vtkDataArray* delay = decoded->GetOutput()->GetFieldData()->GetArray(articulate::names::TextureDelay);
+    lateTextures += f > 0 && delay && delay->GetTuple1(0) == 0.5;
+    startDelayed = startDelayed || (f == 0 && delay);
     double frameSquares = 0.0;
     long frameValid = 0;
     for (vtkIdType k = 0; k < c->GetNumberOfTuples(); ++k)
@@ -124,6 +132,9 @@ int TestScanSequence(int, char*[])
   std::printf("inside the mouth (teeth, tongue, cavity): %ld pixels, %.1f %% valid, %.1f %% of those gross, rms %.2f mm\n",
     mouth, 100.0 * mouthValid / std::max(1L, mouth), 100.0 * mouthGross / std::max(1L, mouthValid),
     std::sqrt(mouthSquares / std::max(1L, mouthValid)));
+  ARTICULATE_CHECK(failures, lateTextures == std::min(frames, truth->GetNumberOfFrames()) - 1 && !startDelayed,
+    lateTextures << " frames with their texture half a frame late of " << frames - 1 << "; the still start's "
+                 << (startDelayed ? "delayed" : "not"));
   ARTICULATE_CHECK(failures, valid > 0.8 * surface, valid << " of " << surface << " decoded");
   // Thesis 7.1: the teeth and tongue appear abruptly behind the lips and the
   // fringes there cannot be associated with the skin's: the decoded inside of

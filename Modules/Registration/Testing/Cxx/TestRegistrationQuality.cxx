@@ -16,11 +16,13 @@
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkInformation.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkRegistrationQuality.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
 #include "vtkTable.h"
 #include "vtkUnsignedCharArray.h"
@@ -28,6 +30,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -419,6 +422,42 @@ int TestRegistrationQuality(int, char*[])
         judge->GetNumberOfFlaggedFrames() == 1 && judge->GetFlagReason(0).find("eyes look closed") != std::string::npos,
       "the filter judges f_k's lids by the eyes f_k shows open: " << atLocal << " flagged at f_k, " << judgedBy
         << " eye vertices, then " << judge->GetNumberOfFlaggedFrames() << " flagged");
+
+    // Two time steps, f_k open then lidded, each texture half a frame after
+    // its geometry (TextureDelay 0.5, the thesis's fifth image): the second
+    // frame's coverage is the mean of the two textures', at the frame's time.
+    auto twoFrames = [&](bool late) {
+      vtkNew<vtkRegistrationQuality> timed;
+      timed->SetInputData(registered);
+      timed->SetReferenceMapData(referenceImage);
+      timed->SetInputData(2, frameImage);
+      timed->SetInputData(3, flowImage);
+      timed->SetEyeSurroundRadius(6);
+      const double times[2] = { 0.0, 0.025 };
+      timed->GetInputAlgorithm(0, 0)->GetOutputInformation(0)->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), times, 2);
+      double coverage[2];
+      for (int f = 0; f < 2; ++f)
+      {
+        frameImage->DeepCopy(asImage(f == 0 ? local : localLidded));
+        if (late)
+        {
+          vtkNew<vtkDoubleArray> delay;
+          delay->SetName(names::TextureDelay);
+          delay->InsertNextValue(0.5);
+          frameImage->GetFieldData()->AddArray(delay);
+        }
+        frameImage->Modified();
+        timed->UpdateTimeStep(times[f]);
+        coverage[f] = timed->GetSummary("s", 2).EyeCoverage.at(f);
+      }
+      return std::make_pair(coverage[0], coverage[1]);
+    };
+    const auto atTexture = twoFrames(false), atFrame = twoFrames(true);
+    ARTICULATE_CHECK(failures,
+      atFrame.first == atTexture.first && atTexture.second > ring.ClosedEyeShare &&
+        std::abs(atFrame.second - 0.5 * (atTexture.first + atTexture.second)) < 1e-12,
+      "a texture half a frame late: coverage " << atFrame.first << ", " << atFrame.second << " at the frames' time, "
+                                               << atTexture.first << ", " << atTexture.second << " at the textures'");
   }
 
   // Aligned maps: frame 0 has markers, frame 1 (t = 0.025 s at 40 Hz) none.
