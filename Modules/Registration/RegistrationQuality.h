@@ -51,10 +51,12 @@ struct ARTICULATEREGISTRATION_EXPORT RegistrationQualityOptions
   /// counts it half covered there).
   double ClosedEyeContrastLoss = 0.5;
   /// The eye vertices' mean covered share (EyeCoverage) above which the eyes
-  /// look closed: the lids half down read 0.41-0.45 at 45 % closure and
-  /// 0.44-0.50 at 50 % at the three sizes of the lids-alone benchmark
-  /// (64 x 64, 96 x 96, 256 x 256 maps; BENCHMARKS.md 2026-12-18, fifth
-  /// session), whose mean this is.
+  /// look closed. Under the lids-alone response at half closure (0.44-0.50
+  /// at 64 x 64, 96 x 96 and 256 x 256 maps, the head still), since a flow
+  /// follows the lid's edge and a registered half shut lid reads less: at
+  /// 0.45, that response's mean at 45 and 50 %, the flags benchmark's
+  /// corpora passed 0.9 / 0.9 in 2 of 6, at 0.35 in 5 (BENCHMARKS.md
+  /// 2026-12-18, fifth session).
   double ClosedEyeShare = 0.35;
   /// Cells an eye cell may move against its surround (SurroundFlow): the
   /// flow's own value within this of the surround's median, so that small
