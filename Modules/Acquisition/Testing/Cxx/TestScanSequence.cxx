@@ -75,8 +75,9 @@ int TestScanSequence(int, char*[])
       break;
     }
     // Each cycle's texture is its fifth image, half a frame after its
-    // geometry; the still start's is its fringes' (no delay written).
-    vtkDataArray* delay = decoded->GetOutput()->GetFieldData()->GetArray(articulate::names::TextureDelay);
+    // geometry; the still start's is its fringes' (no delay written). Read
+    // from the written files by the name README's formats give.
+    vtkDataArray* delay = decoded->GetOutput()->GetFieldData()->GetArray("TextureDelay");
     lateTextures += f > 0 && delay && delay->GetTuple1(0) == 0.5;
     startDelayed = startDelayed || (f == 0 && delay);
     double frameSquares = 0.0;
