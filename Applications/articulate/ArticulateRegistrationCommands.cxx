@@ -38,11 +38,11 @@ namespace
 struct FlowOptions
 {
   std::string A, B, Out, Channels;
-  int Levels = 0, Window = 0, Iterations = 0, Sweeps = 0;
+  int Levels = 0, Window = 0, Iterations = 0, FinestIterations = 0, Sweeps = 0;
   double Contrast = 0.0, Smoothness = -1.0;
   bool Laplacian = false;
   std::string Form = "automatic";
-  bool IterationsGiven = false, ContrastGiven = false;
+  bool IterationsGiven = false, FinestIterationsGiven = false, ContrastGiven = false;
 };
 
 FlowOptions FlowDefaults()
@@ -52,6 +52,7 @@ FlowOptions FlowDefaults()
   o.Levels = flow->GetPyramidLevels();
   o.Window = flow->GetWindowSize();
   o.Iterations = flow->GetIterations();
+  o.FinestIterations = flow->GetFinestIterations();
   o.Sweeps = flow->GetRelaxationSweeps();
   o.Contrast = flow->GetMinimumContrast();
   o.Laplacian = flow->GetPyramidType() == vtkOpticalFlow::LAPLACIAN;
@@ -102,6 +103,10 @@ void RunFlow(const FlowOptions& o)
   if (o.IterationsGiven)
   {
     flow->SetIterations(o.Iterations);
+  }
+  if (o.FinestIterationsGiven)
+  {
+    flow->SetFinestIterations(o.FinestIterations);
   }
   flow->SetRelaxationSweeps(o.Sweeps);
   if (o.ContrastGiven)
@@ -282,12 +287,15 @@ void AddRegistrationCommands(CLI::App& app, std::vector<Command>& commands)
   f->add_option("--smoothness", o->Smoothness, "The flow's smoothness against the data (default: the form's; 0: local)")
     ->check(FiniteNumber(0.0));
   auto* iterations = f->add_option("--iterations", o->Iterations, "Warping iterations per level")->capture_default_str()->check(CLI::Range(1, 100));
+  auto* finestIterations = f->add_option("--finest-iterations", o->FinestIterations,
+    "Warping iterations on the finest level after coarser ones (0: --iterations)")->capture_default_str()->check(CLI::Range(0, 100));
   f->add_option("--relaxation", o->Sweeps, "Relaxation sweeps after each level")->capture_default_str()
     ->check(CLI::Range(0, 100000));
   auto* contrast = f->add_option("--contrast", o->Contrast, "Smallest contrast of a reliable vector")->capture_default_str()
     ->check(FiniteNumber(0.0));
-  commands.push_back({ f, [o, iterations, contrast] {
+  commands.push_back({ f, [o, iterations, finestIterations, contrast] {
                         o->IterationsGiven = iterations->count() > 0;
+                        o->FinestIterationsGiven = finestIterations->count() > 0;
                         o->ContrastGiven = contrast->count() > 0;
                         RunFlow(*o);
                       } });

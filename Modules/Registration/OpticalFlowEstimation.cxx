@@ -15,52 +15,100 @@ namespace articulate
 namespace
 {
 // A 5-tap binomial blur over valid cells (normalized), then every other cell.
+// The kernel is separable, so the valid cells' weights and weighted values
+// are summed along rows at the kept columns, then along columns at the kept
+// rows (a fifth of the 5 x 5 sums' work).
 FlowMap Reduce(const FlowMap& m)
 {
   const int w = m.Width, h = m.Height, nw = std::max(1, (w + 1) / 2), nh = std::max(1, (h + 1) / 2);
   static const float k[5] = { 1 / 16.f, 4 / 16.f, 6 / 16.f, 4 / 16.f, 1 / 16.f };
+  constexpr float MinimumValidWeight = 0.2f; // of the kernel's 1: the cell's neighbourhood mostly valid
+  const std::size_t channels = m.Channels.size(), rowCells = static_cast<std::size_t>(nw);
+  // Row sums at the kept columns, for every row: the weight, then each channel.
+  std::vector<float> rowWeight(static_cast<std::size_t>(h) * rowCells, 0.0f);
+  std::vector<std::vector<float>> rowValue(channels, rowWeight);
+  for (int y = 0; y < h; ++y)
+  {
+    const std::size_t in = static_cast<std::size_t>(y) * w, out = static_cast<std::size_t>(y) * rowCells;
+    for (int i = 0; i < nw; ++i)
+    {
+      float weight = 0.0f;
+      for (int di = -2; di <= 2; ++di)
+      {
+        const int x = 2 * i + di;
+        if (x >= 0 && x < w && m.Valid[in + x])
+        {
+          weight += k[di + 2];
+        }
+      }
+      rowWeight[out + i] = weight;
+    }
+    for (std::size_t ch = 0; ch < channels; ++ch)
+    {
+      const float* value = m.Channels[ch].data() + in;
+      float* sum = rowValue[ch].data() + out;
+      for (int i = 0; i < nw; ++i)
+      {
+        float total = 0.0f;
+        for (int di = -2; di <= 2; ++di)
+        {
+          const int x = 2 * i + di;
+          if (x >= 0 && x < w && m.Valid[in + x])
+          {
+            total += k[di + 2] * value[x];
+          }
+        }
+        sum[i] = total;
+      }
+    }
+  }
   FlowMap out;
   out.Width = nw;
   out.Height = nh;
   out.Valid.assign(static_cast<std::size_t>(nw) * nh, 0);
-  out.Channels.assign(m.Channels.size(), std::vector<float>(static_cast<std::size_t>(nw) * nh, 0.0f));
-  std::vector<double> sum(m.Channels.size());
+  out.Channels.assign(channels, std::vector<float>(static_cast<std::size_t>(nw) * nh, 0.0f));
+  std::vector<float> weight(rowCells), sum(rowCells);
   for (int j = 0; j < nh; ++j)
   {
-    for (int i = 0; i < nw; ++i)
+    const std::size_t o = static_cast<std::size_t>(j) * rowCells;
+    std::fill(weight.begin(), weight.end(), 0.0f);
+    for (int dj = -2; dj <= 2; ++dj)
     {
-      double weight = 0.0;
-      std::fill(sum.begin(), sum.end(), 0.0);
+      const int y = 2 * j + dj;
+      if (y < 0 || y >= h)
+      {
+        continue;
+      }
+      const float* row = rowWeight.data() + static_cast<std::size_t>(y) * rowCells;
+      for (std::size_t i = 0; i < rowCells; ++i)
+      {
+        weight[i] += k[dj + 2] * row[i];
+      }
+    }
+    for (std::size_t i = 0; i < rowCells; ++i)
+    {
+      out.Valid[o + i] = weight[i] > MinimumValidWeight;
+    }
+    for (std::size_t ch = 0; ch < channels; ++ch)
+    {
+      std::fill(sum.begin(), sum.end(), 0.0f);
       for (int dj = -2; dj <= 2; ++dj)
       {
-        for (int di = -2; di <= 2; ++di)
+        const int y = 2 * j + dj;
+        if (y < 0 || y >= h)
         {
-          const int x = 2 * i + di, y = 2 * j + dj;
-          if (x < 0 || y < 0 || x >= w || y >= h)
-          {
-            continue;
-          }
-          const std::size_t c = static_cast<std::size_t>(y) * w + x;
-          if (!m.Valid[c])
-          {
-            continue;
-          }
-          const double kk = k[di + 2] * k[dj + 2];
-          weight += kk;
-          for (std::size_t ch = 0; ch < m.Channels.size(); ++ch)
-          {
-            sum[ch] += kk * m.Channels[ch][c];
-          }
+          continue;
+        }
+        const float* row = rowValue[ch].data() + static_cast<std::size_t>(y) * rowCells;
+        for (std::size_t i = 0; i < rowCells; ++i)
+        {
+          sum[i] += k[dj + 2] * row[i];
         }
       }
-      const std::size_t o = static_cast<std::size_t>(j) * nw + i;
-      if (weight > 0.2)
+      float* target = out.Channels[ch].data() + o;
+      for (std::size_t i = 0; i < rowCells; ++i)
       {
-        out.Valid[o] = 1;
-        for (std::size_t ch = 0; ch < sum.size(); ++ch)
-        {
-          out.Channels[ch][o] = static_cast<float>(sum[ch] / weight);
-        }
+        target[i] = out.Valid[o + i] ? sum[i] / weight[i] : 0.0f;
       }
     }
   }
@@ -448,22 +496,25 @@ FlowField UpsampledStart(const FlowField& coarserFlow, const FlowField* coarserI
         up.V[c] -= coarserInitial->V[c];
       }
     }
-    FlowMap coarse;
-    coarse.Width = up.Width;
-    coarse.Height = up.Height;
-    coarse.Channels = { up.U, up.V };
-    coarse.Valid.assign(coarserFlow.U.size(), 1);
-    std::vector<float> uv;
+    // Bilinear, as Sample (the last row and column from the cell before).
+    const int cw = up.Width, ch = up.Height;
     for (int j = 0; j < h; ++j)
+    {
+      const double y = std::min(ch - 1.0, j / 2.0);
+      const int yi = std::max(0, std::min(ch - 2, static_cast<int>(y)));
+      const float fy = static_cast<float>(y - yi);
       for (int i = 0; i < w; ++i)
       {
-        const double x = std::min(coarserFlow.Width - 1.0, i / 2.0), y = std::min(coarserFlow.Height - 1.0, j / 2.0);
-        if (Sample(coarse, x, y, uv))
-        {
-          start.U[static_cast<std::size_t>(j) * w + i] = 2 * uv[0];
-          start.V[static_cast<std::size_t>(j) * w + i] = 2 * uv[1];
-        }
+        const double x = std::min(cw - 1.0, i / 2.0);
+        const int xi = std::max(0, std::min(cw - 2, static_cast<int>(x)));
+        const float fx = static_cast<float>(x - xi);
+        const std::size_t q = static_cast<std::size_t>(yi) * cw + xi;
+        const float w00 = (1 - fx) * (1 - fy), w10 = fx * (1 - fy), w01 = (1 - fx) * fy, w11 = fx * fy;
+        const std::size_t c = static_cast<std::size_t>(j) * w + i;
+        start.U[c] = 2 * (w00 * up.U[q] + w10 * up.U[q + 1] + w01 * up.U[q + cw] + w11 * up.U[q + cw + 1]);
+        start.V[c] = 2 * (w00 * up.V[q] + w10 * up.V[q + 1] + w01 * up.V[q + cw] + w11 * up.V[q + cw + 1]);
       }
+    }
   }
   if (levelInitial)
   {
@@ -740,11 +791,114 @@ void RelaxLevel(FlowField& f, const FlowField* levelInitial, int sweeps)
 // a face's motion is smooth, the errors a chained prediction accumulated are
 // not (TestMultistageFlow: mean 0.87 cells against 1.07). The reliable cells
 // are flagged as the local solve would flag them.
+// The global solve's sweeps on a red-black grid packed by colour: cell (i,
+// j) is entry j * HalfWidth + i / 2 of its colour ((i + j) mod 2), the width
+// padded to even (the padding's weights and over-relaxation 0: it does not
+// move and counts for nothing). The flow has a row of zeros before and after
+// (a missing neighbour's weight is 0, its read must only be in range).
+struct ColourGrid
+{
+  struct Coefficients
+  {
+    // The cell's 2 x 2 system's inverse and over-relaxation (0: the cell does
+    // not move), the data's right-hand side, the iteration's start (the
+    // step's limit) and the four neighbours' weights.
+    std::vector<float> I00, I01, I11, Omega, Rx, Ry, StartU, StartV, West, East, South, North;
+  };
+  std::size_t HalfWidth = 0;
+  Coefficients Coefficient[2];
+  std::vector<float> U[2], V[2];
+
+  // Sized for a w x h level; every cell's entries are then written by the
+  // caller, the padding column's and the flow's first and last rows are 0.
+  void Pack(int w, int h)
+  {
+    HalfWidth = static_cast<std::size_t>(w + 1) / 2;
+    const std::size_t cells = HalfWidth * h, flows = HalfWidth * (h + 2);
+    for (Coefficients& q : Coefficient)
+    {
+      for (std::vector<float>* image : { &q.I00, &q.I01, &q.I11, &q.Omega, &q.Rx, &q.Ry, &q.StartU, &q.StartV, &q.West,
+             &q.East, &q.South, &q.North })
+      {
+        image->resize(cells);
+      }
+    }
+    for (int col = 0; col < 2; ++col)
+    {
+      U[col].resize(flows);
+      V[col].resize(flows);
+      std::fill(U[col].begin(), U[col].begin() + HalfWidth, 0.0f);
+      std::fill(V[col].begin(), V[col].begin() + HalfWidth, 0.0f);
+      std::fill(U[col].end() - HalfWidth, U[col].end(), 0.0f);
+      std::fill(V[col].end() - HalfWidth, V[col].end(), 0.0f);
+    }
+    if (w % 2 == 1)
+    {
+      // The padding cell ends every other row of each colour.
+      for (int j = 0; j < h; ++j)
+      {
+        const int col = (w + j) & 1;
+        const std::size_t k = Cell(w, j);
+        Coefficients& q = Coefficient[col];
+        for (std::vector<float>* image : { &q.I00, &q.I01, &q.I11, &q.Omega, &q.Rx, &q.Ry, &q.StartU, &q.StartV, &q.West,
+               &q.East, &q.South, &q.North })
+        {
+          (*image)[k] = 0.0f;
+        }
+        U[col][k + HalfWidth] = 0.0f;
+        V[col][k + HalfWidth] = 0.0f;
+      }
+    }
+  }
+  std::size_t Cell(int i, int j) const { return static_cast<std::size_t>(j) * HalfWidth + static_cast<std::size_t>(i / 2); }
+  std::size_t Flow(int i, int j) const { return Cell(i, j) + HalfWidth; }
+};
+
+// One row of one colour of a red-black sweep (ColourGrid's layout): each
+// cell's flow over-relaxed towards the solution of its 2 x 2 system given
+// its neighbours' flows (the other colour: west and east at k - 1 + first
+// and k + first, south and north a row down and up), within `step` of the
+// iteration's start. A plain loop over pointers so that it vectorizes.
+void SweepRow(int cells, int first, std::size_t row, const ColourGrid::Coefficients& q, const float* ou, const float* ov,
+  float* __restrict u, float* __restrict v, float step)
+{
+  const std::ptrdiff_t up = cells;
+  const float* __restrict westU = ou + first - 1;
+  const float* __restrict westV = ov + first - 1;
+  const float* __restrict eastU = ou + first;
+  const float* __restrict eastV = ov + first;
+  const float* __restrict southU = ou - up;
+  const float* __restrict southV = ov - up;
+  const float* __restrict northU = ou + up;
+  const float* __restrict northV = ov + up;
+  const float* __restrict west = q.West.data() + row;
+  const float* __restrict east = q.East.data() + row;
+  const float* __restrict south = q.South.data() + row;
+  const float* __restrict north = q.North.data() + row;
+  const float* __restrict rx = q.Rx.data() + row;
+  const float* __restrict ry = q.Ry.data() + row;
+  const float* __restrict i00 = q.I00.data() + row;
+  const float* __restrict i01 = q.I01.data() + row;
+  const float* __restrict i11 = q.I11.data() + row;
+  const float* __restrict omega = q.Omega.data() + row;
+  const float* __restrict u0 = q.StartU.data() + row;
+  const float* __restrict v0 = q.StartV.data() + row;
+  for (int k = 0; k < cells; ++k)
+  {
+    const float su = west[k] * westU[k] + east[k] * eastU[k] + south[k] * southU[k] + north[k] * northU[k];
+    const float sv = west[k] * westV[k] + east[k] * eastV[k] + south[k] * southV[k] + north[k] * northV[k];
+    const float bu = rx[k] + su, bv = ry[k] + sv;
+    const float nu = i00[k] * bu + i01[k] * bv, nv = i01[k] * bu + i11[k] * bv;
+    u[k] = std::max(u0[k] - step, std::min(u0[k] + step, u[k] + omega[k] * (nu - u[k])));
+    v[k] = std::max(v0[k] - step, std::min(v0[k] + step, v[k] + omega[k] * (nv - v[k])));
+  }
+}
+
 // SolveGlobal's per-cell images, kept over a level's iterations (their
 // fresh pages cost more than filling them).
 struct GlobalSolveImages
 {
-  std::vector<float> StartU, StartV, Jxx, Jxy, Jyy, Rx, Ry, East, North, I00, I01, I11, Omega;
+  ColourGrid Grid;
 };
 
 void SolveGlobal(const MomentImages& windowSum, const FlowMap& A, const std::vector<double>& weight, const FlowOptions& o,
@@ -771,41 +925,9 @@ void SolveGlobal(const MomentImages& windowSum, const FlowMap& A, const std::vec
   const float alpha = static_cast<float>(o.Smoothness * o.Window * o.Window * meanTrace);
   std::vector<float>& du = f.U;
   std::vector<float>& dv = f.V;
-  images.StartU = du;
-  images.StartV = dv;
-  const std::vector<float>&startU = images.StartU, &startV = images.StartV;
   const float step = static_cast<float>(o.MaximumStep);
-  // Per cell: J and the right-hand side's data part, -B.
-  for (std::vector<float>* image : { &images.Jxx, &images.Jxy, &images.Jyy, &images.Rx, &images.Ry, &images.East,
-         &images.North, &images.I00, &images.I01, &images.I11, &images.Omega })
-  {
-    image->assign(n, 0.0f);
-  }
-  std::vector<float>&jxx = images.Jxx, &jxy = images.Jxy, &jyy = images.Jyy, &rx = images.Rx, &ry = images.Ry;
-  f.Reliable.assign(n, 0);
-  vtkSMPTools::For(0, static_cast<vtkIdType>(n), [&](vtkIdType first, vtkIdType last) {
-    for (vtkIdType id = first; id < last; ++id)
-    {
-      const std::size_t c = static_cast<std::size_t>(id);
-      if (windowSum[Count][c] < minimumCount)
-      {
-        continue;
-      }
-      // The window's data counts by its contrast: where the face's shading
-      // rather than its texture decides the window (chin, cheeks), its
-      // neighbours decide (the thesis's relaxation, made soft).
-      const double contrast = SmallerEigenvalue(windowSum, c) / windowSum[Count][c];
-      f.Reliable[c] = contrast >= o.MinimumContrast; // as WindowIsReliable
-      const double confidence = contrast / (contrast + o.MinimumContrast);
-      jxx[c] = static_cast<float>(confidence * windowSum[Jxx][c]);
-      jxy[c] = static_cast<float>(confidence * windowSum[Jxy][c]);
-      jyy[c] = static_cast<float>(confidence * windowSum[Jyy][c]);
-      rx[c] = static_cast<float>(-confidence * windowSum[Bx][c]);
-      ry[c] = static_cast<float>(-confidence * windowSum[By][c]);
-    }
-  });
-  // The neighbour pairs' weights: east (c, c + 1) and north (c, c + w).
-  std::vector<float>&east = images.East, &north = images.North;
+  // The neighbour pairs' weights (c, d): the smoothness, lowered by the
+  // robust options (none by default: every pair alpha).
   const double scale2 = o.SmoothnessScale * o.SmoothnessScale;
   const double edge2 = o.EdgeScale * o.EdgeScale;
   auto pairWeight = [&](std::size_t c, std::size_t d) {
@@ -827,91 +949,83 @@ void SolveGlobal(const MomentImages& windowSum, const FlowMap& A, const std::vec
     }
     return static_cast<float>(s);
   };
-  for (int j = 0; j < h; ++j)
-    for (int i = 0; i < w; ++i)
-    {
-      const std::size_t c = static_cast<std::size_t>(j) * w + i;
-      east[c] = i + 1 < w ? pairWeight(c, c + 1) : 0.0f;
-      north[c] = j + 1 < h ? pairWeight(c, c + w) : 0.0f;
-    }
-  // Each cell's 2 x 2 system (J + s I, s its neighbours' weights) inverted
-  // once: the weights hold over the iteration's sweeps. A cell without a
-  // system (no data, no neighbours) does not move.
-  std::vector<float>&i00 = images.I00, &i01 = images.I01, &i11 = images.I11, &omega = images.Omega;
-  for (int j = 0; j < h; ++j)
-    for (int i = 0; i < w; ++i)
-    {
-      const std::size_t c = static_cast<std::size_t>(j) * w + i;
-      const float sum = (i > 0 ? east[c - 1] : 0.0f) + east[c] + (j > 0 ? north[c - w] : 0.0f) + north[c];
-      const float a = jxx[c] + sum, b = jxy[c], d = jyy[c] + sum;
-      const float det = a * d - b * b;
-      if (det > 1e-20f)
+  // Per cell, packed by colour for the sweeps: the window's data weighted by
+  // its contrast (J and the right-hand side's data part, -B), the neighbours'
+  // weights, and the 2 x 2 system (J + s I, s the weights' sum) inverted once:
+  // they hold over the iteration's sweeps. A cell without a system (no data,
+  // no neighbours) does not move.
+  ColourGrid& grid = images.Grid;
+  grid.Pack(w, h);
+  f.Reliable.assign(n, 0);
+  vtkSMPTools::For(0, h, [&](vtkIdType j0, vtkIdType j1) {
+    for (int j = static_cast<int>(j0); j < static_cast<int>(j1); ++j)
+      for (int i = 0; i < w; ++i)
       {
-        i00[c] = d / det;
-        i01[c] = -b / det;
-        i11[c] = a / det;
-        omega[c] = Overrelaxation;
+        const std::size_t c = static_cast<std::size_t>(j) * w + i;
+        const int col = (i + j) & 1;
+        const std::size_t k = grid.Cell(i, j);
+        ColourGrid::Coefficients& q = grid.Coefficient[col];
+        float jxx = 0.0f, jxy = 0.0f, jyy = 0.0f, rx = 0.0f, ry = 0.0f;
+        if (windowSum[Count][c] >= minimumCount)
+        {
+          // The window's data counts by its contrast: where the face's shading
+          // rather than its texture decides the window (chin, cheeks), its
+          // neighbours decide (the thesis's relaxation, made soft).
+          const double contrast = SmallerEigenvalue(windowSum, c) / windowSum[Count][c];
+          f.Reliable[c] = contrast >= o.MinimumContrast; // as WindowIsReliable
+          const double confidence = contrast / (contrast + o.MinimumContrast);
+          jxx = static_cast<float>(confidence * windowSum[Jxx][c]);
+          jxy = static_cast<float>(confidence * windowSum[Jxy][c]);
+          jyy = static_cast<float>(confidence * windowSum[Jyy][c]);
+          rx = static_cast<float>(-confidence * windowSum[Bx][c]);
+          ry = static_cast<float>(-confidence * windowSum[By][c]);
+        }
+        q.West[k] = i > 0 ? pairWeight(c - 1, c) : 0.0f;
+        q.East[k] = i + 1 < w ? pairWeight(c, c + 1) : 0.0f;
+        q.South[k] = j > 0 ? pairWeight(c - w, c) : 0.0f;
+        q.North[k] = j + 1 < h ? pairWeight(c, c + w) : 0.0f;
+        q.Rx[k] = rx;
+        q.Ry[k] = ry;
+        q.StartU[k] = du[c];
+        q.StartV[k] = dv[c];
+        grid.U[col][grid.Flow(i, j)] = du[c];
+        grid.V[col][grid.Flow(i, j)] = dv[c];
+        const float sum = q.West[k] + q.East[k] + q.South[k] + q.North[k];
+        const float a = jxx + sum, b = jxy, d = jyy + sum;
+        const float det = a * d - b * b;
+        const bool solvable = det > 1e-20f;
+        q.I00[k] = solvable ? d / det : 0.0f;
+        q.I01[k] = solvable ? -b / det : 0.0f;
+        q.I11[k] = solvable ? a / det : 0.0f;
+        q.Omega[k] = solvable ? Overrelaxation : 0.0f;
       }
-    }
-  auto update = [&](std::size_t c, float su, float sv) {
-    const float bu = rx[c] + su, bv = ry[c] + sv;
-    const float u = i00[c] * bu + i01[c] * bv, v = i01[c] * bu + i11[c] * bv;
-    du[c] = std::max(startU[c] - step, std::min(startU[c] + step, du[c] + omega[c] * (u - du[c])));
-    dv[c] = std::max(startV[c] - step, std::min(startV[c] + step, dv[c] + omega[c] * (v - dv[c])));
-  };
+  });
+  // Red-black over-relaxed Gauss-Seidel: a colour's cells depend only on the
+  // other colour's, so each row of a colour is one contiguous loop.
+  const std::size_t half = grid.HalfWidth;
   for (int sweep = 0; sweep < o.SmoothingSweeps; ++sweep)
   {
-    for (int color = 0; color < 2; ++color)
+    for (int col = 0; col < 2; ++col)
     {
       vtkSMPTools::For(0, h, [&](vtkIdType j0, vtkIdType j1) {
+        const ColourGrid::Coefficients& q = grid.Coefficient[col];
         for (vtkIdType j = j0; j < j1; ++j)
         {
-          const std::size_t row = static_cast<std::size_t>(j) * w;
-          const int first = static_cast<int>((j + color) & 1);
-          if (j == 0 || j == h - 1)
-          {
-            // The first and last rows: their missing neighbours by test.
-            for (int i = first; i < w; i += 2)
-            {
-              const std::size_t c = row + static_cast<std::size_t>(i);
-              float su = 0.0f, sv = 0.0f;
-              if (i > 0)
-              {
-                su += east[c - 1] * du[c - 1];
-                sv += east[c - 1] * dv[c - 1];
-              }
-              if (i + 1 < w)
-              {
-                su += east[c] * du[c + 1];
-                sv += east[c] * dv[c + 1];
-              }
-              if (j > 0)
-              {
-                su += north[c - w] * du[c - w];
-                sv += north[c - w] * dv[c - w];
-              }
-              if (j + 1 < h)
-              {
-                su += north[c] * du[c + w];
-                sv += north[c] * dv[c + w];
-              }
-              update(c, su, sv);
-            }
-            continue;
-          }
-          // Inner rows without tests: a row's last cell has no east weight,
-          // so the west weight of the next row's first cell is 0 too.
-          for (int i = first; i < w; i += 2)
-          {
-            const std::size_t c = row + static_cast<std::size_t>(i);
-            const float su = east[c - 1] * du[c - 1] + east[c] * du[c + 1] + north[c - w] * du[c - w] + north[c] * du[c + w];
-            const float sv = east[c - 1] * dv[c - 1] + east[c] * dv[c + 1] + north[c - w] * dv[c - w] + north[c] * dv[c + w];
-            update(c, su, sv);
-          }
+          const int first = static_cast<int>((j + col) & 1);
+          const std::size_t row = static_cast<std::size_t>(j) * half, flowRow = row + half;
+          SweepRow(static_cast<int>(half), first, row, q, grid.U[1 - col].data() + flowRow,
+            grid.V[1 - col].data() + flowRow, grid.U[col].data() + flowRow, grid.V[col].data() + flowRow, step);
         }
       });
     }
   }
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i)
+    {
+      const std::size_t c = static_cast<std::size_t>(j) * w + i;
+      du[c] = grid.U[(i + j) & 1][grid.Flow(i, j)];
+      dv[c] = grid.V[(i + j) & 1][grid.Flow(i, j)];
+    }
 }
 
 // Each cell's flow replaced by the best of its neighbours' flows at a few
@@ -938,6 +1052,34 @@ void SelectNeighbourFlows(const FlowMap& A, const FlowMap& B, const std::vector<
       const float fx = u - xi, fy = v - yi;
       double sum = 0.0;
       int count = 0;
+      if (i >= 1 && i + 1 < w && j >= 1 && j + 1 < h && i - 1 + xi >= 0 && i + 1 + xi <= w - 2 && j - 1 + yi >= 0 &&
+        j + 1 + yi <= h - 2)
+      {
+        // The patch and its samples inside both maps (most cells): one
+        // weighting, no border cases; the same sums in the same order.
+        const float a00 = (1 - fx) * (1 - fy), a10 = fx * (1 - fy), a01 = (1 - fx) * fy, a11 = fx * fy;
+        const bool n00 = a00 > 1e-6f, n10 = a10 > 1e-6f, n01 = a01 > 1e-6f, n11 = a11 > 1e-6f;
+        const std::ptrdiff_t offset = static_cast<std::ptrdiff_t>(yi) * w + xi;
+        for (int y = j - 1; y <= j + 1; ++y)
+          for (int x = i - 1; x <= i + 1; ++x)
+          {
+            const std::size_t p = static_cast<std::size_t>(y) * w + x;
+            const std::size_t q = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(p) + offset);
+            if (!A.Valid[p] || (n00 && !B.Valid[q]) || (n10 && !B.Valid[q + 1]) || (n01 && !B.Valid[q + w]) ||
+              (n11 && !B.Valid[q + w + 1]))
+            {
+              continue;
+            }
+            for (std::size_t ch = 0; ch < channels; ++ch)
+            {
+              const float* b = B.Channels[ch].data();
+              const float value = a00 * b[q] + a10 * b[q + 1] + a01 * b[q + w] + a11 * b[q + w + 1];
+              sum += weight[ch] * std::abs(value - A.Channels[ch][p]);
+            }
+            ++count;
+          }
+        return count >= 3 ? sum / count : 1e30;
+      }
       for (int y = std::max(0, j - 1); y <= std::min(h - 1, j + 1); ++y)
         for (int x = std::max(0, i - 1); x <= std::min(w - 1, i + 1); ++x)
         {
@@ -1058,6 +1200,7 @@ FlowOptions ThesisFlowOptions()
 {
   FlowOptions o;
   o.Iterations = 3;
+  o.FinestIterations = 0; // every level alike, as the thesis
   o.Smoothness = 0.0;
   o.CandidateSteps = 0;
   return o;
@@ -1139,7 +1282,9 @@ FlowField EstimateFlow(const FlowMap& aIn, const FlowMap& bIn, const FlowOptions
     const bool select = o.CandidateSteps > 0 && o.CandidateDistance > 0 && l > 0;
     FlowMap warped;
     GlobalSolveImages solveImages;
-    for (int it = 0; it < o.Iterations; ++it)
+    const bool refinesCoarser = l == 0 && pa.size() > 1;
+    const int iterations = refinesCoarser && o.FinestIterations > 0 ? o.FinestIterations : o.Iterations;
+    for (int it = 0; it < iterations; ++it)
     {
       WarpBackInto(withGradients, f, warped);
       CellMoments(A, warped, gradients, weight, f, o.DataScale, moment);
@@ -1152,7 +1297,7 @@ FlowField EstimateFlow(const FlowMap& aIn, const FlowMap& bIn, const FlowOptions
       {
         SolveWindows(windowSum, o, f);
       }
-      if (select && (it == 0 || it + 1 == o.Iterations))
+      if (select && (it == 0 || it + 1 == iterations))
       {
         SelectNeighbourFlows(A, pb[level], weight, o, f);
       }

@@ -54,6 +54,16 @@ struct ARTICULATEREGISTRATION_EXPORT FlowOptions
   int Levels = 0;
   int Window = 5;          ///< neighbourhood, odd (thesis: 5 x 5)
   int Iterations = 5;      ///< warping iterations per level (the thesis's form: 3)
+  /// Warping iterations on the finest level when coarser levels came before
+  /// it (0: Iterations). The coarser levels have found the motion and the
+  /// finest holds three quarters of the cells. Measured (BENCHMARKS.md,
+  /// 2026-12-18, sixth session): 3 keeps the errors within 0.2 % of 5's on
+  /// small maps (64 x 64, the 1000-frame run's 200 x 160; 1 cost 1.3 % and
+  /// 2.8 % there) and equals it on the 640 x 480 face pairs and the
+  /// Motorcycle pair, with a 640 x 480 flow a fifth faster. A flow refining
+  /// an initial one on the finest level alone (RefinementLevels 1) has no
+  /// coarser level and takes Iterations.
+  int FinestIterations = 3;
   std::vector<double> Weights; ///< per channel, relative to 1 / the channel's standard deviation over A (missing: 1)
   /// The window's smaller eigenvalue per cell (weighted units) at which a
   /// cell is reliable; in the global solve, the contrast at which its data

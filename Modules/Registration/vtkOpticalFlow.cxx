@@ -31,6 +31,7 @@ void vtkOpticalFlow::ApplyOptions(const articulate::FlowOptions& o)
   this->PyramidType = o.Laplacian ? LAPLACIAN : GAUSSIAN;
   this->WindowSize = o.Window;
   this->Iterations = o.Iterations;
+  this->FinestIterations = o.FinestIterations;
   this->MinimumContrast = o.MinimumContrast;
   this->RelaxationSweeps = o.RelaxationSweeps;
   this->Smoothness = o.Smoothness;
@@ -53,6 +54,7 @@ articulate::FlowOptions vtkOpticalFlow::CollectOptions() const
   o.Laplacian = this->PyramidType == LAPLACIAN;
   o.Window = this->WindowSize;
   o.Iterations = this->Iterations;
+  o.FinestIterations = this->FinestIterations;
   o.MinimumContrast = this->MinimumContrast;
   o.RelaxationSweeps = this->RelaxationSweeps;
   o.Smoothness = this->Smoothness;
@@ -261,6 +263,7 @@ void vtkOpticalFlow::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PyramidType: " << (this->PyramidType == LAPLACIAN ? "Laplacian" : "Gaussian") << "\n";
   os << indent << "WindowSize: " << this->WindowSize << "\n";
   os << indent << "Iterations: " << this->Iterations << "\n";
+  os << indent << "FinestIterations: " << this->FinestIterations << "\n";
   os << indent << "MinimumContrast: " << this->MinimumContrast << "\n";
   os << indent << "RelaxationSweeps: " << this->RelaxationSweeps << "\n";
 }

@@ -81,9 +81,13 @@ public:
   ///@}
 
   ///@{
-  /// Warping iterations per level (default 3).
+  /// Warping iterations per level (default 5; the thesis's form 3), and on
+  /// the finest level when coarser ones came before it (FinestIterations,
+  /// default 3: the coarser levels found the motion; 0: Iterations).
   vtkSetClampMacro(Iterations, int, 1, 100);
   vtkGetMacro(Iterations, int);
+  vtkSetClampMacro(FinestIterations, int, 0, 100);
+  vtkGetMacro(FinestIterations, int);
   ///@}
 
   ///@{
@@ -195,6 +199,7 @@ protected:
   int PyramidType;
   int WindowSize;
   int Iterations;
+  int FinestIterations;
   double MinimumContrast;
   int RelaxationSweeps;
   double Smoothness;

@@ -1,7 +1,7 @@
 # The ParaView plugin: our readers and main filters in ParaView 5.11, built
 # against ParaView's own VTK (not Debian's VTK 9.1, which the toolkit uses),
 # so as a project of its own in a build folder of its own:
-#   Utilities/paraview-plugin.sh BUILD   (or: cmake -S Plugins/ParaView -B B -DParaView_DIR=...)
+#   Utilities/setup.sh builds it in BUILD/paraview-plugin (or: cmake -S Plugins/ParaView -B B -DParaView_DIR=...)
 # Loaded by pvbatch/pvpython with LoadPlugin (Testing/ParaView/run_plugin.py).
 cmake_minimum_required(VERSION 3.16)
 # One version for the toolkit and its plugin: the top-level project's.

@@ -371,7 +371,7 @@ int Multistage(int frames, const std::string& strip, const std::vector<std::stri
   return 0;
 }
 // A flow setting as `key=value,...` on top of MapFlowOptions: s smoothness,
-// i iterations, l levels, w window, t minimum contrast, q sweeps, x maximum
+// i iterations, f finest iterations, l levels, w window, t minimum contrast, q sweeps, x maximum
 // step, c candidate distance, n candidate steps, z candidate margin, d data
 // scale, e smoothness scale, k edge scale, b gradient constancy, m median
 // size, g the radius's weight; "thesis" the thesis's form (equal weights).
@@ -399,6 +399,7 @@ articulate::FlowOptions ParseSetting(const std::string& text)
     {
       case 's': o.Smoothness = value; break;
       case 'i': o.Iterations = static_cast<int>(value); break;
+      case 'f': o.FinestIterations = static_cast<int>(value); break;
       case 'l': o.Levels = static_cast<int>(value); break;
       case 'w': o.Window = static_cast<int>(value); break;
       case 't': o.MinimumContrast = value; break;

@@ -145,6 +145,10 @@
       <IntVectorProperty name="Iterations" command="SetIterations" number_of_elements="1" default_values="5">
         <IntRangeDomain name="range" min="1" max="100" />
       </IntVectorProperty>
+      <IntVectorProperty name="FinestIterations" command="SetFinestIterations" number_of_elements="1" default_values="3">
+        <IntRangeDomain name="range" min="0" max="100" />
+        <Documentation>Warping iterations on the finest level after coarser ones (0: Iterations).</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="MinimumContrast" command="SetMinimumContrast" number_of_elements="1" default_values="0.01" />
       <IntVectorProperty name="RelaxationSweeps" command="SetRelaxationSweeps" number_of_elements="1" default_values="30">
         <IntRangeDomain name="range" min="0" max="100000" />

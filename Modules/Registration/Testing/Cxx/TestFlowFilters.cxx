@@ -191,7 +191,8 @@ int TestFlowFilters(int, char*[])
     const articulate::FlowOptions kernel;
     vtkNew<vtkOpticalFlow> flow;
     ARTICULATE_CHECK(failures, flow->GetPyramidLevels() == kernel.Levels && flow->GetWindowSize() == kernel.Window &&
-        flow->GetIterations() == kernel.Iterations && flow->GetMinimumContrast() == kernel.MinimumContrast &&
+        flow->GetIterations() == kernel.Iterations && flow->GetFinestIterations() == kernel.FinestIterations &&
+        flow->GetMinimumContrast() == kernel.MinimumContrast &&
         flow->GetRelaxationSweeps() == kernel.RelaxationSweeps &&
         flow->GetPyramidType() == (kernel.Laplacian ? vtkOpticalFlow::LAPLACIAN : vtkOpticalFlow::GAUSSIAN),
       "vtkOpticalFlow's defaults are FlowOptions'");
@@ -205,7 +206,7 @@ int TestFlowFilters(int, char*[])
     const articulate::FlowOptions thesis = articulate::ThesisFlowOptions(), photograph = articulate::PhotographFlowOptions();
     flow->SetToThesisForm();
     ARTICULATE_CHECK(failures, flow->GetSmoothness() == thesis.Smoothness && flow->GetIterations() == thesis.Iterations &&
-        flow->GetCandidateSteps() == thesis.CandidateSteps, "SetToThesisForm is ThesisFlowOptions");
+        flow->GetFinestIterations() == thesis.FinestIterations && flow->GetCandidateSteps() == thesis.CandidateSteps, "SetToThesisForm is ThesisFlowOptions");
     vtkNew<vtkOpticalFlow> forPhotographs;
     forPhotographs->SetToPhotographForm();
     ARTICULATE_CHECK(failures, forPhotographs->GetSmoothness() == photograph.Smoothness &&
