@@ -3,7 +3,8 @@
 // (a motion boundary, where a coarse level's windows see both sides and the
 // neighbours' candidates restore each side's motion), and a pair whose
 // brightness changes between the two (an additive ramp, as light does),
-// which gradient constancy (PhotographFlowOptions) follows. The presets are
+// which gradient constancy (PhotographFlowOptions) follows. A translation
+// at even and odd widths; the finest level's iterations; the presets are
 // what their headers say.
 #include "ArticulateTestCheck.h"
 #include "OpticalFlowEstimation.h"
@@ -134,10 +135,70 @@ int TestCombinedFlow(int, char*[])
       "gradient constancy under a brightness ramp: " << withGradients << " cells (defaults " << plain << ")");
   }
 
+  // A translation on maps of even and odd width: the global solve's sweeps
+  // run on a grid packed by colour, padded where the width is odd.
+  {
+    const double tx = 2.6, ty = 1.3;
+    auto translated = [&](int mw, int mh) {
+      FlowMap ma = PatternMap(mw, mh), mb = ma;
+      for (int j = 0; j < mh; ++j)
+        for (int i = 0; i < mw; ++i)
+        {
+          mb.Channels[0][static_cast<std::size_t>(j) * mw + i] = static_cast<float>(Pattern(i - tx, j - ty));
+        }
+      double epe, unused;
+      Errors(EstimateFlow(ma, mb), [&](int) { return tx; }, ty, [](int) { return true; }, 10, -1000, 0, epe, unused);
+      return epe;
+    };
+    const double even = translated(w, h), odd = translated(w + 1, h + 1), narrow = translated(33, 48);
+    std::printf("translation: mean EPE %.4f cells at %dx%d, %.4f at %dx%d, %.4f at 33x48\n", even, w, h, odd, w + 1, h + 1,
+      narrow);
+    ARTICULATE_CHECK(failures, even < 0.1 && odd < 0.1 && narrow < 0.2 && std::abs(odd - even) < 0.02,
+      "a translation at even and odd widths: " << even << " / " << odd << " / " << narrow << " cells");
+  }
+
+  // The finest level's warping iterations (FinestIterations): after coarser
+  // levels, 0 means Iterations; a refinement on the finest level alone
+  // (RefinementLevels 1) takes Iterations whatever FinestIterations says.
+  {
+    FlowMap b = a;
+    for (int j = 0; j < h; ++j)
+      for (int i = 0; i < w; ++i)
+      {
+        b.Channels[0][static_cast<std::size_t>(j) * w + i] =
+          static_cast<float>(Pattern(i - 3.0 - 0.02 * j, j + 1.5 + 0.01 * i));
+      }
+    auto withFinest = [](int finest, int iterations) {
+      FlowOptions o;
+      o.FinestIterations = finest;
+      o.Iterations = iterations;
+      return o;
+    };
+    auto same = [](const FlowField& f, const FlowField& g) { return f.U == g.U && f.V == g.V; };
+    const FlowField five = EstimateFlow(a, b, withFinest(5, 5)), zero = EstimateFlow(a, b, withFinest(0, 5)),
+                    one = EstimateFlow(a, b, withFinest(1, 5)), byDefault = EstimateFlow(a, b);
+    const FlowField three = EstimateFlow(a, b, withFinest(3, 5));
+    ARTICULATE_CHECK(failures, same(five, zero) && !same(five, one) && !same(three, one) && same(byDefault, three),
+      "FinestIterations: 0 is Iterations, 1 and 3 differ, the default is " << FlowOptions().FinestIterations);
+    FlowOptions refine = withFinest(1, 5);
+    refine.RefinementLevels = 1;
+    FlowOptions refineFive = withFinest(5, 5);
+    refineFive.RefinementLevels = 1;
+    FlowOptions refineFewer = withFinest(5, 2);
+    refineFewer.RefinementLevels = 1;
+    const FlowField start = EstimateFlow(a, b, ThesisFlowOptions());
+    ARTICULATE_CHECK(failures,
+      same(EstimateFlow(a, b, refine, &start), EstimateFlow(a, b, refineFive, &start)) &&
+        !same(EstimateFlow(a, b, refineFive, &start), EstimateFlow(a, b, refineFewer, &start)),
+      "a refinement on the finest level alone takes Iterations, not FinestIterations");
+  }
+
   // The presets.
   const FlowOptions thesis = ThesisFlowOptions(), map = MapFlowOptions(), photograph = PhotographFlowOptions();
-  ARTICULATE_CHECK(failures, thesis.Smoothness == 0 && thesis.Iterations == 3 && thesis.CandidateSteps == 0,
-    "the thesis's form: smoothness " << thesis.Smoothness << ", " << thesis.Iterations << " iterations");
+  ARTICULATE_CHECK(failures,
+    thesis.Smoothness == 0 && thesis.Iterations == 3 && thesis.FinestIterations == 0 && thesis.CandidateSteps == 0,
+    "the thesis's form: smoothness " << thesis.Smoothness << ", " << thesis.Iterations << " iterations, the finest "
+                                     << thesis.FinestIterations);
   ARTICULATE_CHECK(failures, map.Weights.size() == 2 && map.Weights[0] == MapRadiusWeight && map.Weights[1] == 1.0,
     "the maps' weights");
   ARTICULATE_CHECK(failures, photograph.GradientConstancy > 0 && photograph.Smoothness < FlowOptions().Smoothness,
