@@ -1044,6 +1044,15 @@ void SelectNeighbourFlows(const FlowMap& A, const FlowMap& B, const std::vector<
   const int w = A.Width, h = A.Height;
   const std::size_t channels = A.Channels.size();
   const FlowField in = f;
+  // B's 2 x 2 blocks all valid (most of a map): a sample there needs no test
+  // of its corners' weights.
+  std::vector<std::uint8_t> blockValid(static_cast<std::size_t>(w) * h, 0);
+  for (int y = 0; y + 1 < h; ++y)
+    for (int x = 0; x + 1 < w; ++x)
+    {
+      const std::size_t q = static_cast<std::size_t>(y) * w + x;
+      blockValid[q] = B.Valid[q] && B.Valid[q + 1] && B.Valid[q + w] && B.Valid[q + w + 1];
+    }
   vtkSMPTools::For(0, h, [&](vtkIdType j0, vtkIdType j1) {
     // Sample inlined (it was most of the search's time): the patch moves as
     // one, so its cells share one cell offset and one bilinear weighting.
@@ -1065,8 +1074,9 @@ void SelectNeighbourFlows(const FlowMap& A, const FlowMap& B, const std::vector<
           {
             const std::size_t p = static_cast<std::size_t>(y) * w + x;
             const std::size_t q = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(p) + offset);
-            if (!A.Valid[p] || (n00 && !B.Valid[q]) || (n10 && !B.Valid[q + 1]) || (n01 && !B.Valid[q + w]) ||
-              (n11 && !B.Valid[q + w + 1]))
+            if (!A.Valid[p] ||
+              (!blockValid[q] && ((n00 && !B.Valid[q]) || (n10 && !B.Valid[q + 1]) || (n01 && !B.Valid[q + w]) ||
+                                   (n11 && !B.Valid[q + w + 1]))))
             {
               continue;
             }
