@@ -165,37 +165,11 @@ FlowMap Normalized(const FlowMap& m)
   return out;
 }
 
-// Bilinear sample of channel ch at (x, y); false outside or near invalid cells.
-bool Sample(const FlowMap& m, double x, double y, std::vector<float>& values)
-{
-  if (x < 0 || y < 0 || x > m.Width - 1 || y > m.Height - 1)
-  {
-    return false;
-  }
-  const int i = std::min(m.Width - 2, static_cast<int>(x)), j = std::min(m.Height - 2, static_cast<int>(y));
-  const double fx = x - i, fy = y - j;
-  const std::size_t c = static_cast<std::size_t>(j) * m.Width + i;
-  const std::size_t corners[4] = { c, c + 1, c + m.Width, c + m.Width + 1 };
-  const double weights[4] = { (1 - fx) * (1 - fy), fx * (1 - fy), (1 - fx) * fy, fx * fy };
-  for (int q = 0; q < 4; ++q)
-  {
-    if (weights[q] > 1e-6 && !m.Valid[corners[q]])
-    {
-      return false;
-    }
-  }
-  values.resize(m.Channels.size());
-  for (std::size_t ch = 0; ch < m.Channels.size(); ++ch)
-  {
-    double v = 0.0;
-    for (int q = 0; q < 4; ++q)
-    {
-      v += weights[q] * m.Channels[ch][corners[q]];
-    }
-    values[ch] = static_cast<float>(v);
-  }
-  return true;
-}
+// The maps are sampled bilinearly (WarpBackInto, UpsampledStart, the
+// candidates' cost): at (x, y) from the cell (min(W - 2, floor x), min(H - 2,
+// floor y)) and its three neighbours, so the last row and column from the
+// cell before; a sample is invalid outside the map or where a corner with a
+// weight over 1e-6 is invalid.
 
 // The relaxation of thesis 4.1: unreliable cells take their neighbours'
 // mean flow (a mass-spring grid at rest: each free vector the mean of its
@@ -306,7 +280,7 @@ void WarpBackInto(const FlowMap& bIn, const FlowField& f, FlowMap& out)
   {
     channel.assign(n, 0.0f);
   }
-  // Bilinear, as Sample, with the channels' pointers held and the rows on
+  // Bilinear (above), with the channels' pointers held and the rows on
   // vtkSMPTools threads.
   const int w = b.Width, h = b.Height;
   const std::size_t channels = b.Channels.size();
@@ -496,23 +470,23 @@ FlowField UpsampledStart(const FlowField& coarserFlow, const FlowField* coarserI
         up.V[c] -= coarserInitial->V[c];
       }
     }
-    // Bilinear, as Sample (the last row and column from the cell before).
-    const int cw = up.Width, ch = up.Height;
+    // Bilinear (above; the coarse flow is valid everywhere).
+    const int coarseWidth = up.Width, coarseHeight = up.Height;
     for (int j = 0; j < h; ++j)
     {
-      const double y = std::min(ch - 1.0, j / 2.0);
-      const int yi = std::max(0, std::min(ch - 2, static_cast<int>(y)));
+      const double y = std::min(coarseHeight - 1.0, j / 2.0);
+      const int yi = std::max(0, std::min(coarseHeight - 2, static_cast<int>(y)));
       const float fy = static_cast<float>(y - yi);
       for (int i = 0; i < w; ++i)
       {
-        const double x = std::min(cw - 1.0, i / 2.0);
-        const int xi = std::max(0, std::min(cw - 2, static_cast<int>(x)));
+        const double x = std::min(coarseWidth - 1.0, i / 2.0);
+        const int xi = std::max(0, std::min(coarseWidth - 2, static_cast<int>(x)));
         const float fx = static_cast<float>(x - xi);
-        const std::size_t q = static_cast<std::size_t>(yi) * cw + xi;
+        const std::size_t q = static_cast<std::size_t>(yi) * coarseWidth + xi;
         const float w00 = (1 - fx) * (1 - fy), w10 = fx * (1 - fy), w01 = (1 - fx) * fy, w11 = fx * fy;
         const std::size_t c = static_cast<std::size_t>(j) * w + i;
-        start.U[c] = 2 * (w00 * up.U[q] + w10 * up.U[q + 1] + w01 * up.U[q + cw] + w11 * up.U[q + cw + 1]);
-        start.V[c] = 2 * (w00 * up.V[q] + w10 * up.V[q + 1] + w01 * up.V[q + cw] + w11 * up.V[q + cw + 1]);
+        start.U[c] = 2 * (w00 * up.U[q] + w10 * up.U[q + 1] + w01 * up.U[q + coarseWidth] + w11 * up.U[q + coarseWidth + 1]);
+        start.V[c] = 2 * (w00 * up.V[q] + w10 * up.V[q + 1] + w01 * up.V[q + coarseWidth] + w11 * up.V[q + coarseWidth + 1]);
       }
     }
   }
@@ -780,22 +754,12 @@ void RelaxLevel(FlowField& f, const FlowField* levelInitial, int sweeps)
   }
 }
 
-// The combined local-global solve (Bruhn et al. 2005): every cell's flow
-// minimizes its window's data term (Eq. 8.3: F^T J F + 2 B^T F, J and B
-// weighted by the window's contrast) plus Smoothness x the sum over its four
-// neighbours of s_cn |F_c - F_n|^2, all at once, by red-black successive
-// over-relaxation: (J + a sum s) F_c = -B + a sum s F_n. Cells without a data
-// term take their neighbours' mean; s_cn is the Charbonnier weight of the
-// pair at the iteration's start (1 when quadratic). When refining an initial
-// flow, the smoothness is still on the flow itself, not on the refinement:
-// a face's motion is smooth, the errors a chained prediction accumulated are
-// not (TestMultistageFlow: mean 0.87 cells against 1.07). The reliable cells
-// are flagged as the local solve would flag them.
 // The global solve's sweeps on a red-black grid packed by colour: cell (i,
 // j) is entry j * HalfWidth + i / 2 of its colour ((i + j) mod 2), the width
 // padded to even (the padding's weights and over-relaxation 0: it does not
 // move and counts for nothing). The flow has a row of zeros before and after
-// (a missing neighbour's weight is 0, its read must only be in range).
+// (a missing neighbour's weight is 0, its read must only be in range). Kept
+// over a level's iterations: fresh pages cost more than filling them.
 struct ColourGrid
 {
   struct Coefficients
@@ -894,15 +858,19 @@ void SweepRow(int cells, int first, std::size_t row, const ColourGrid::Coefficie
   }
 }
 
-// SolveGlobal's per-cell images, kept over a level's iterations (their
-// fresh pages cost more than filling them).
-struct GlobalSolveImages
-{
-  ColourGrid Grid;
-};
-
+// The combined local-global solve (Bruhn et al. 2005): every cell's flow
+// minimizes its window's data term (Eq. 8.3: F^T J F + 2 B^T F, J and B
+// weighted by the window's contrast) plus Smoothness x the sum over its four
+// neighbours of s_cn |F_c - F_n|^2, all at once, by red-black successive
+// over-relaxation: (J + a sum s) F_c = -B + a sum s F_n. Cells without a data
+// term take their neighbours' mean; s_cn is the Charbonnier weight of the
+// pair at the iteration's start (1 when quadratic). When refining an initial
+// flow, the smoothness is still on the flow itself, not on the refinement:
+// a face's motion is smooth, the errors a chained prediction accumulated are
+// not (TestMultistageFlow: mean 0.87 cells against 1.07). The reliable cells
+// are flagged as the local solve would flag them.
 void SolveGlobal(const MomentImages& windowSum, const FlowMap& A, const std::vector<double>& weight, const FlowOptions& o,
-  FlowField& f, GlobalSolveImages& images)
+  FlowField& f, ColourGrid& grid)
 {
   const int w = f.Width, h = f.Height;
   const std::size_t n = f.U.size();
@@ -954,7 +922,6 @@ void SolveGlobal(const MomentImages& windowSum, const FlowMap& A, const std::vec
   // weights, and the 2 x 2 system (J + s I, s the weights' sum) inverted once:
   // they hold over the iteration's sweeps. A cell without a system (no data,
   // no neighbours) does not move.
-  ColourGrid& grid = images.Grid;
   grid.Pack(w, h);
   f.Reliable.assign(n, 0);
   vtkSMPTools::For(0, h, [&](vtkIdType j0, vtkIdType j1) {
@@ -1054,8 +1021,20 @@ void SelectNeighbourFlows(const FlowMap& A, const FlowMap& B, const std::vector<
       blockValid[q] = B.Valid[q] && B.Valid[q + 1] && B.Valid[q + w] && B.Valid[q + w + 1];
     }
   vtkSMPTools::For(0, h, [&](vtkIdType j0, vtkIdType j1) {
-    // Sample inlined (it was most of the search's time): the patch moves as
-    // one, so its cells share one cell offset and one bilinear weighting.
+    // The weighted channels' absolute difference between A's cell p and B
+    // sampled bilinearly in the block at q.
+    auto Difference = [&](std::size_t p, std::size_t q, float a00, float a10, float a01, float a11) {
+      double sum = 0.0;
+      for (std::size_t ch = 0; ch < channels; ++ch)
+      {
+        const float* b = B.Channels[ch].data();
+        const float value = a00 * b[q] + a10 * b[q + 1] + a01 * b[q + w] + a11 * b[q + w + 1];
+        sum += weight[ch] * std::abs(value - A.Channels[ch][p]);
+      }
+      return sum;
+    };
+    // The bilinear sample inlined (it was most of the search's time): the
+    // patch moves as one, so its cells share one offset and one weighting.
     auto cost = [&](int i, int j, float u, float v) {
       const int xi = static_cast<int>(std::floor(u)), yi = static_cast<int>(std::floor(v));
       const float fx = u - xi, fy = v - yi;
@@ -1080,12 +1059,7 @@ void SelectNeighbourFlows(const FlowMap& A, const FlowMap& B, const std::vector<
             {
               continue;
             }
-            for (std::size_t ch = 0; ch < channels; ++ch)
-            {
-              const float* b = B.Channels[ch].data();
-              const float value = a00 * b[q] + a10 * b[q + 1] + a01 * b[q + w] + a11 * b[q + w + 1];
-              sum += weight[ch] * std::abs(value - A.Channels[ch][p]);
-            }
+            sum += Difference(p, q, a00, a10, a01, a11);
             ++count;
           }
         return count >= 3 ? sum / count : 1e30;
@@ -1096,7 +1070,7 @@ void SelectNeighbourFlows(const FlowMap& A, const FlowMap& B, const std::vector<
           const std::size_t p = static_cast<std::size_t>(y) * w + x;
           int bx = x + xi, by = y + yi;
           float gx = fx, gy = fy;
-          // The last row and column sample from the cell before, as Sample does.
+          // The last row and column sample from the cell before.
           if (bx == w - 1 && gx == 0.0f)
           {
             bx = w - 2;
@@ -1118,12 +1092,7 @@ void SelectNeighbourFlows(const FlowMap& A, const FlowMap& B, const std::vector<
           {
             continue;
           }
-          for (std::size_t ch = 0; ch < channels; ++ch)
-          {
-            const float* b = B.Channels[ch].data();
-            const float value = a00 * b[q] + a10 * b[q + 1] + a01 * b[q + w] + a11 * b[q + w + 1];
-            sum += weight[ch] * std::abs(value - A.Channels[ch][p]);
-          }
+          sum += Difference(p, q, a00, a10, a01, a11);
           ++count;
         }
       return count >= 3 ? sum / count : 1e30;
@@ -1291,7 +1260,7 @@ FlowField EstimateFlow(const FlowMap& aIn, const FlowMap& bIn, const FlowOptions
     // the search would cost as much as the solve.
     const bool select = o.CandidateSteps > 0 && o.CandidateDistance > 0 && l > 0;
     FlowMap warped;
-    GlobalSolveImages solveImages;
+    ColourGrid solveGrid;
     const bool refinesCoarser = l == 0 && pa.size() > 1;
     const int iterations = refinesCoarser && o.FinestIterations > 0 ? o.FinestIterations : o.Iterations;
     for (int it = 0; it < iterations; ++it)
@@ -1301,7 +1270,7 @@ FlowField EstimateFlow(const FlowMap& aIn, const FlowMap& bIn, const FlowOptions
       WindowSums(moment, w, h, o.Window / 2, windowSum, rowSum);
       if (global)
       {
-        SolveGlobal(windowSum, A, weight, o, f, solveImages);
+        SolveGlobal(windowSum, A, weight, o, f, solveGrid);
       }
       else
       {
