@@ -59,8 +59,8 @@ struct ARTICULATEREGISTRATION_EXPORT FlowOptions
   /// finest holds three quarters of the cells. Measured (BENCHMARKS.md,
   /// 2026-12-18, sixth session): 3 keeps the errors within 0.6 % of 5's on
   /// small maps (64 x 64, the 1000-frame run's 200 x 160; 1 cost 1.3 % and
-  /// 2.8 % there) and matches it on the 640 x 480 face pairs, with a
-  /// 640 x 480 flow a fifth faster. A flow refining
+  /// 2.8 % there), and on the 640 x 480 face pairs is within 1.1 % of it
+  /// or better, with a 640 x 480 flow a fifth faster. A flow refining
   /// an initial one on the finest level alone (RefinementLevels 1) has no
   /// coarser level and takes Iterations.
   int FinestIterations = 3;
