@@ -5,6 +5,7 @@
 #include "vtkSMPTools.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -768,6 +769,10 @@ struct ColourGrid
     // not move), the data's right-hand side, the iteration's start (the
     // step's limit) and the four neighbours' weights.
     std::vector<float> I00, I01, I11, Omega, Rx, Ry, StartU, StartV, West, East, South, North;
+    std::array<std::vector<float>*, 12> Images()
+    {
+      return { &I00, &I01, &I11, &Omega, &Rx, &Ry, &StartU, &StartV, &West, &East, &South, &North };
+    }
   };
   std::size_t HalfWidth = 0;
   Coefficients Coefficient[2];
@@ -781,8 +786,7 @@ struct ColourGrid
     const std::size_t cells = HalfWidth * h, flows = HalfWidth * (h + 2);
     for (Coefficients& q : Coefficient)
     {
-      for (std::vector<float>* image : { &q.I00, &q.I01, &q.I11, &q.Omega, &q.Rx, &q.Ry, &q.StartU, &q.StartV, &q.West,
-             &q.East, &q.South, &q.North })
+      for (std::vector<float>* image : q.Images())
       {
         image->resize(cells);
       }
@@ -803,9 +807,7 @@ struct ColourGrid
       {
         const int col = (w + j) & 1;
         const std::size_t k = Cell(w, j);
-        Coefficients& q = Coefficient[col];
-        for (std::vector<float>* image : { &q.I00, &q.I01, &q.I11, &q.Omega, &q.Rx, &q.Ry, &q.StartU, &q.StartV, &q.West,
-               &q.East, &q.South, &q.North })
+        for (std::vector<float>* image : Coefficient[col].Images())
         {
           (*image)[k] = 0.0f;
         }

@@ -16,8 +16,9 @@
  * in frames: the thesis's scanner takes it half a frame later), the coverage
  * flagged is the frame's time's, interpolated between its texture's and the
  * previous frame's (where the filter saw that frame first, as
- * vtkCorpusRegistration's writer does, frame after frame; else the texture's). The output is the mesh with the field array `Flagged` (1: not to be
- * trusted, RegistrationQuality.h, the thresholds below). Every frame that
+ * vtkCorpusRegistration's writer does, frame after frame; else the
+ * texture's). The output is the mesh with the field array `Flagged` (1: not
+ * to be trusted, RegistrationQuality.h, the thresholds below). Every frame that
  * passes is remembered (by its time step; cleared by ResetSummary or a
  * change of the filter): its problem, valid fraction and residual, and
  * which vertices it had, so that after a sequence GetSummary() and the

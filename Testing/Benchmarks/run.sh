@@ -95,6 +95,8 @@ echo "Registration: the same on a fourth set of sentences (seed 49 / 56)"
 "$root/Testing/Benchmarks/eye_flags_benchmark.sh" "$build" "$work/held-out-3" 8 49
 echo "Registration: the same on a fifth set (seed 63 / 70)"
 "$root/Testing/Benchmarks/eye_flags_benchmark.sh" "$build" "$work/held-out-4" 8 63
+echo "Registration: the same on a sixth set (seed 77 / 84)"
+"$root/Testing/Benchmarks/eye_flags_benchmark.sh" "$build" "$work/held-out-5" 8 77
 echo "Registration: the closed-eye measure against the lids alone (the head still; no flow, and the flow found), at the three sizes"
 for size in "640 480 256 256" "320 240 96 96" "160 120 64 64"; do
   "$build/bin/ArticulateRegistrationBenchmark" eyes $size

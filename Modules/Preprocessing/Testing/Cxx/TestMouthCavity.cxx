@@ -6,12 +6,15 @@
 // tongue and cavity pixels, and the share of true skin and lip pixels
 // removed; the cavity surface lies behind the lips. vtkHoleFillFilter fills
 // the remaining enclosed holes near the true surface; vtkStripeSmoothingFilter
-// keeps the surface. Bad frames give a message.
+// keeps the surface. The three filters keep a frame's field data (a decoded
+// frame's TextureDelay). Bad frames give a message.
 #include "ArticulateArrayNames.h"
 #include "ArticulateTestCheck.h"
 #include "CoarticulationModel.h"
 #include "ParametricHead.h"
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkHoleFillFilter.h"
 #include "vtkImageData.h"
@@ -263,5 +266,29 @@ int TestMouthCavity(int, char*[])
       "a region outside the frame: " << edge->GetErrorMessage());
   }
   vtkObject::GlobalWarningDisplayOn();
+  // The three filters keep a frame's field data: a decoded frame's
+  // TextureDelay (when its texture was seen) reaches the registration.
+  {
+    vtkNew<vtkParametricHeadSource> head;
+    vtkNew<vtkVirtualScanFrameSource> scanner;
+    scanner->SetInputConnection(head->GetOutputPort());
+    scanner->SetImageSize(160, 120);
+    scanner->Update();
+    vtkNew<vtkImageData> decoded;
+    decoded->DeepCopy(scanner->GetOutput());
+    vtkNew<vtkDoubleArray> delay;
+    delay->SetName(articulate::names::TextureDelay);
+    delay->InsertNextValue(0.5);
+    decoded->GetFieldData()->AddArray(delay);
+    vtkNew<vtkMouthCavityFilter> mouth;
+    mouth->SetInputData(decoded);
+    vtkNew<vtkHoleFillFilter> holes;
+    holes->SetInputConnection(mouth->GetOutputPort());
+    vtkNew<vtkStripeSmoothingFilter> stripes;
+    stripes->SetInputConnection(holes->GetOutputPort());
+    stripes->Update();
+    vtkDataArray* kept = stripes->GetOutput()->GetFieldData()->GetArray(articulate::names::TextureDelay);
+    ARTICULATE_CHECK(failures, kept && kept->GetTuple1(0) == 0.5, "the texture's delay through the three filters");
+  }
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -461,7 +461,15 @@ int TestRegistrationQuality(int, char*[])
   }
 
   // Aligned maps: frame 0 has markers, frame 1 (t = 0.025 s at 40 Hz) none.
+  // The scan's texture was taken half a frame after its geometry (as
+  // vtkPhaseShiftReader writes it): the map carries that on.
   vtkSmartPointer<vtkImageData> scan = FlatScan();
+  {
+    vtkNew<vtkDoubleArray> delay;
+    delay->SetName(names::TextureDelay);
+    delay->InsertNextValue(0.5);
+    scan->GetFieldData()->AddArray(delay);
+  }
   vtkSmartPointer<vtkTable> markers = Markers();
   vtkNew<vtkAlignedCylindricalMap> map;
   map->SetInputData(scan);
@@ -480,8 +488,10 @@ int TestRegistrationQuality(int, char*[])
   ARTICULATE_CHECK(failures, m0->GetDimensions()[0] == 32 && m0->GetDimensions()[1] == 24 && valid0 > 50 &&
       !m0->GetFieldData()->GetAbstractArray(names::RegistrationProblem) &&
       m0->GetFieldData()->GetArray(names::AlignmentResidual) &&
-      std::abs(m0->GetFieldData()->GetArray(names::AlignmentResidual)->GetTuple1(0)) < 1e-6,
-    "frame 0: " << valid0 << " valid cells of 32 x 24, the markers aligned to themselves");
+      std::abs(m0->GetFieldData()->GetArray(names::AlignmentResidual)->GetTuple1(0)) < 1e-6 &&
+      m0->GetFieldData()->GetArray(names::TextureDelay) &&
+      m0->GetFieldData()->GetArray(names::TextureDelay)->GetTuple1(0) == 0.5,
+    "frame 0: " << valid0 << " valid cells of 32 x 24, the markers aligned to themselves, the scan's texture delay kept");
   vtkNew<vtkImageData> reference;
   reference->DeepCopy(m0);
 
