@@ -692,33 +692,59 @@ inline float FastAtan2(float y, float x)
   return y < 0 ? -r : r;
 }
 
+// Amplitudes under a thousandth of a grey level are no fringe to compare a
+// second harmonic with.
+constexpr float SmallestAmplitude = 1e-3f;
+
+// The second harmonic of an N-step set, for FringeResidual: the cosine and
+// sine of twice each shift, and its amplitude's scale, 2/N, or 1/N for N = 4,
+// the second harmonic's Nyquist rate (its sine part vanishes, its cosine
+// counts once).
+struct HarmonicWeights
+{
+  std::vector<float> Cosine, Sine;
+  float Scale = 0.0f;
+};
+
 // One pass over the pixels of an M-step set (M known at compile time, so the
-// loop unrolls and vectorizes): sums, angle, amplitude, wrapped coordinate.
-template <int M, bool WithPhase>
-void WrapPixels(const float* const* rows, const float* sq, const float* cq, std::size_t n, float period,
-  float* __restrict within, float* __restrict amplitude, float* __restrict phase)
+// loop unrolls and vectorizes): sums, angle, amplitude, wrapped coordinate;
+// WithResidual, the second harmonic over the amplitude into `residual` (the
+// larger of it and what `residual` held).
+template <int M, bool WithPhase, bool WithResidual>
+void WrapPixels(const float* const* rows, const float* sq, const float* cq, const HarmonicWeights& harmonic,
+  std::size_t n, float period, float* __restrict within, float* __restrict amplitude, float* __restrict phase,
+  float* __restrict residual)
 {
   const float scale = 2.0f / M;
   const float toCoordinate = period / static_cast<float>(TwoPi);
   const float twoPi = static_cast<float>(TwoPi);
-  float s[M], c[M];
+  float s[M], c[M], s2[M], c2[M];
   const float* r[M];
   for (int q = 0; q < M; ++q)
   {
     s[q] = sq[q];
     c[q] = cq[q];
+    s2[q] = WithResidual ? harmonic.Sine[static_cast<std::size_t>(q)] : 0.0f;
+    c2[q] = WithResidual ? harmonic.Cosine[static_cast<std::size_t>(q)] : 0.0f;
     r[q] = rows[q];
   }
+  const float scale2 = harmonic.Scale;
   for (std::size_t k = 0; k < n; ++k)
   {
-    float sine = 0.0f, cosine = 0.0f;
+    float sine = 0.0f, cosine = 0.0f, sine2 = 0.0f, cosine2 = 0.0f;
     for (int q = 0; q < M; ++q)
     {
       sine += r[q][k] * s[q];
       cosine += r[q][k] * c[q];
+      if (WithResidual)
+      {
+        sine2 += M == 4 ? 0.0f : r[q][k] * s2[q]; // at 4, the Nyquist rate, no sine part
+        cosine2 += r[q][k] * c2[q];
+      }
     }
     const float y = -sine, x = cosine;
-    amplitude[k] = scale * std::sqrt(y * y + x * x);
+    const float b = scale * std::sqrt(y * y + x * x);
+    amplitude[k] = b;
     float phi = FastAtan2(y, x);
     phi = phi < 0 ? phi + twoPi : phi;
     const float w = phi * toCoordinate;
@@ -726,6 +752,12 @@ void WrapPixels(const float* const* rows, const float* sq, const float* cq, std:
     if (WithPhase)
     {
       phase[k] = phi;
+    }
+    if (WithResidual)
+    {
+      const float harmonic2 = M == 4 ? std::abs(cosine2) : std::sqrt(sine2 * sine2 + cosine2 * cosine2);
+      const float ratio = scale2 * harmonic2 / (b > SmallestAmplitude ? b : SmallestAmplitude);
+      residual[k] = residual[k] > ratio ? residual[k] : ratio;
     }
   }
 }
@@ -808,10 +840,16 @@ void ShiftWeights(const std::vector<double>& shifts, double period, std::vector<
 }
 
 // Per pixel of one N-step set: the wrapped coordinate in [0, period) and the
-// fringe amplitude B (phi = atan2(-sum I_k sin d_k, sum I_k cos d_k)).
+// fringe amplitude B (phi = atan2(-sum I_k sin d_k, sum I_k cos d_k)); with
+// `residual`, for N >= 4 shifts spaced evenly, the second harmonic over B
+// (the larger of it and what `residual` held; sized and zeroed here if empty).
+// A fringe A + B cos(phi + d_k) has none; the camera's noise gives
+// sigma sqrt(2/N) / B of it (a few hundredths on lit skin); a pixel whose
+// surface changes between the set's images (the lips' rim over the cavity,
+// the tracked frame's motion) more. Nothing for fewer or uneven shifts.
 void WrapSet(const PatternDescription& d, const std::vector<std::vector<float>>& images,
   const std::vector<std::size_t>& set, double period, std::vector<float>& within, std::vector<float>& amplitude,
-  std::vector<float>* phase)
+  std::vector<float>* phase, std::vector<float>* residual = nullptr)
 {
   const std::size_t n = images[set[0]].size();
   const std::size_t m = set.size();
@@ -830,18 +868,38 @@ void WrapSet(const PatternDescription& d, const std::vector<std::vector<float>>&
     rows[q] = images[set[q]].data();
   }
   ShiftWeights(shifts, period, sq, cq);
+  HarmonicWeights harmonic;
+  if (residual && m >= 4 && EvenlySpaced(shifts))
+  {
+    for (double shift : shifts)
+    {
+      harmonic.Cosine.push_back(static_cast<float>(std::cos(2.0 * shift)));
+      harmonic.Sine.push_back(static_cast<float>(std::sin(2.0 * shift)));
+    }
+    harmonic.Scale = (m == 4 ? 1.0f : 2.0f) / static_cast<float>(m);
+    residual->resize(n, 0.0f);
+  }
   float* ph = phase ? phase->data() : nullptr;
+  float* res = harmonic.Scale > 0 ? residual->data() : nullptr;
   const float p = static_cast<float>(period);
   // Pixel loops without a branch inside, so that they vectorize.
   auto wrap = [&](auto steps) {
     constexpr int M = decltype(steps)::value;
-    if (ph)
+    if (ph && res)
     {
-      WrapPixels<M, true>(rows.data(), sq.data(), cq.data(), n, p, within.data(), amplitude.data(), ph);
+      WrapPixels<M, true, true>(rows.data(), sq.data(), cq.data(), harmonic, n, p, within.data(), amplitude.data(), ph, res);
+    }
+    else if (ph)
+    {
+      WrapPixels<M, true, false>(rows.data(), sq.data(), cq.data(), harmonic, n, p, within.data(), amplitude.data(), ph, nullptr);
+    }
+    else if (res)
+    {
+      WrapPixels<M, false, true>(rows.data(), sq.data(), cq.data(), harmonic, n, p, within.data(), amplitude.data(), nullptr, res);
     }
     else
     {
-      WrapPixels<M, false>(rows.data(), sq.data(), cq.data(), n, p, within.data(), amplitude.data(), nullptr);
+      WrapPixels<M, false, false>(rows.data(), sq.data(), cq.data(), harmonic, n, p, within.data(), amplitude.data(), nullptr, nullptr);
     }
   };
   switch (m)
@@ -862,7 +920,7 @@ void WrapSet(const PatternDescription& d, const std::vector<std::vector<float>>&
       break;
   }
   // Any other N: the sums image by image, then the same per-pixel step.
-  std::vector<float> sine(n, 0.0f), cosine(n, 0.0f);
+  std::vector<float> sine(n, 0.0f), cosine(n, 0.0f), sine2(res ? n : 0, 0.0f), cosine2(res ? n : 0, 0.0f);
   for (std::size_t q = 0; q < m; ++q)
   {
     for (std::size_t k = 0; k < n; ++k)
@@ -870,9 +928,12 @@ void WrapSet(const PatternDescription& d, const std::vector<std::vector<float>>&
       sine[k] += rows[q][k] * sq[q];
       cosine[k] += rows[q][k] * cq[q];
     }
+    for (std::size_t k = 0; res && k < n; ++k)
+    {
+      sine2[k] += rows[q][k] * harmonic.Sine[q];
+      cosine2[k] += rows[q][k] * harmonic.Cosine[q];
+    }
   }
-  // As a 2-step "set" of the sums: sine = s0 * 1 with shift 90 deg is not
-  // needed; the step is written out here.
   const float scale = 2.0f / static_cast<float>(m);
   for (std::size_t k = 0; k < n; ++k)
   {
@@ -885,6 +946,12 @@ void WrapSet(const PatternDescription& d, const std::vector<std::vector<float>>&
     if (ph)
     {
       ph[k] = phi;
+    }
+    if (res)
+    {
+      const float ratio = harmonic.Scale * std::sqrt(sine2[k] * sine2[k] + cosine2[k] * cosine2[k]) /
+        std::max(amplitude[k], SmallestAmplitude);
+      res[k] = std::max(res[k], ratio);
     }
   }
 }
@@ -1092,12 +1159,13 @@ void WrapAxis(const PatternDescription& d, const std::vector<std::vector<float>>
   auto& modulation = out.Modulation[axis];
   valid.assign(n, 1);
   modulation.assign(n, 1e30f);
+  out.FringeResidual[axis].clear();
   std::vector<float> finestPhase;
   for (const auto& s : a.Sets)
   {
     auto& amplitude = amplitudes[s.first];
     WrapSet(d, images, s.second, s.first, within[s.first], amplitude,
-      s.first == a.Sets.begin()->first ? &finestPhase : nullptr);
+      s.first == a.Sets.begin()->first ? &finestPhase : nullptr, &out.FringeResidual[axis]);
     for (std::size_t k = 0; k < n; ++k)
     {
       modulation[k] = std::min(modulation[k], amplitude[k]);

@@ -215,6 +215,13 @@ struct ARTICULATEACQUISITION_EXPORT DecodedStack
   std::vector<std::uint8_t> Valid[2];
   std::vector<float> Phase[2];      ///< wrapped phase of the finest set, [0, 2 pi)
   std::vector<float> Modulation[2]; ///< lowest fringe amplitude of the axis's sets
+  /// The images' departure from a sinusoid: per pixel, the largest over the
+  /// axis's sets of N >= 4 evenly spaced shifts of the second harmonic's
+  /// amplitude over the fringe's (SecondHarmonicRatio). Noise alone gives a
+  /// few hundredths; a surface that changes under the pixel between the
+  /// set's images (the lips' rim passing over the cavity, a blink) more.
+  /// Empty where no set of the axis has 4 or more evenly spaced shifts.
+  std::vector<float> FringeResidual[2];
   std::vector<float> Texture;       ///< the white or texture image, else the fringes' crest (mean + amplitude)
   bool Relative[2] = { false, false }; ///< spatially unwrapped: up to a whole number of periods
   /// Of a relative axis: each valid pixel's unwrapped region (1 the

@@ -468,6 +468,7 @@ int vtkPhaseShiftReader::RequestData(
   bool phaseDone = false;
   std::string relativeAxes;
   std::vector<float> modulation(n, dropped ? 0.0f : 1e30f);
+  std::vector<float> residual; // FringeResidual: the largest of the axes', where any has one
   for (int axis = 0; axis < 2 && !dropped; ++axis)
   {
     if (!decoded.HasAxis[axis])
@@ -488,6 +489,14 @@ int vtkPhaseShiftReader::RequestData(
     {
       valid[k] = valid[k] && decoded.Valid[axis][k];
       modulation[k] = std::min(modulation[k], decoded.Modulation[axis][k]);
+    }
+    if (!decoded.FringeResidual[axis].empty())
+    {
+      residual.resize(n, 0.0f);
+      for (std::size_t k = 0; k < n; ++k)
+      {
+        residual[k] = std::max(residual[k], decoded.FringeResidual[axis][k]);
+      }
     }
     if (!phaseDone)
     {
@@ -543,6 +552,10 @@ int vtkPhaseShiftReader::RequestData(
   }
   add(articulate::names::Valid, valid, vtkSmartPointer<vtkUnsignedCharArray>::New());
   add(articulate::names::Modulation, modulation, vtkSmartPointer<vtkFloatArray>::New());
+  if (!residual.empty())
+  {
+    add(articulate::names::FringeResidual, residual, vtkSmartPointer<vtkFloatArray>::New());
+  }
   output->GetPointData()->SetActiveScalars(articulate::names::Texture);
   this->UpdateProgress(1.0);
   return 1;

@@ -25,6 +25,11 @@ constexpr const char* Coordinates = "Coordinates";
 constexpr const char* Phase = "Phase";
 /// Fringe modulation (amplitude of the sinusoid) from the decoder.
 constexpr const char* Modulation = "Modulation";
+/// The fringe images' departure from a sinusoid from the decoder: the second
+/// harmonic's amplitude over the fringe's (largest of the axes; sets of 4 or
+/// more evenly spaced shifts only). A few hundredths where the surface holds
+/// still under the pixel, more where it changes between the images.
+constexpr const char* FringeResidual = "FringeResidual";
 /// Decoded projector column and row (projector pixels, float) of the pixel.
 constexpr const char* ProjectorX = "ProjectorX";
 constexpr const char* ProjectorY = "ProjectorY";

@@ -157,10 +157,13 @@ std::vector<std::uint8_t> ErodeEdges(
 
 std::vector<std::uint8_t> FindMouthInterior(const std::vector<float>& z, const std::vector<float>& texture,
   const std::vector<std::uint8_t>& valid, int width, int height, const MouthOptions& o,
-  const std::vector<float>& modulation)
+  const MouthEvidence& evidence)
 {
   const std::size_t n = static_cast<std::size_t>(width) * height;
-  if (z.size() != n || texture.size() != n || valid.size() != n || (!modulation.empty() && modulation.size() != n))
+  const auto& modulation = evidence.Modulation;
+  const auto& residual = evidence.FringeResidual;
+  if (z.size() != n || texture.size() != n || valid.size() != n || (!modulation.empty() && modulation.size() != n) ||
+    (!residual.empty() && residual.size() != n))
   {
     throw std::runtime_error("arrays of " + std::to_string(z.size()) + ", " + std::to_string(texture.size()) +
       " and " + std::to_string(valid.size()) + " values for an image of " + std::to_string(width) + "x" +
@@ -175,8 +178,20 @@ std::vector<std::uint8_t> FindMouthInterior(const std::vector<float>& z, const s
   }
   const int w = i1 - i0 + 1, h = j1 - j0 + 1;
   auto at = [&](int i, int j) { return static_cast<std::size_t>(j + j0) * width + (i + i0); };
-  // The unreliable pixels: modulation under a share of the region's median.
+  // The unreliable pixels: fringe residual over its maximum, modulation
+  // under a share of the region's median.
   std::vector<std::uint8_t> unreliable(static_cast<std::size_t>(w) * h, 0);
+  if (!residual.empty() && o.MaximumFringeResidual > 0.0)
+  {
+    const float most = static_cast<float>(o.MaximumFringeResidual);
+    for (int j = 0; j < h; ++j)
+    {
+      for (int i = 0; i < w; ++i)
+      {
+        unreliable[static_cast<std::size_t>(j) * w + i] = valid[at(i, j)] && residual[at(i, j)] > most;
+      }
+    }
+  }
   if (!modulation.empty() && o.MinimumRelativeModulation > 0.0)
   {
     std::vector<float> values;
@@ -198,7 +213,7 @@ std::vector<std::uint8_t> FindMouthInterior(const std::vector<float>& z, const s
       {
         for (int i = 0; i < w; ++i)
         {
-          unreliable[static_cast<std::size_t>(j) * w + i] = valid[at(i, j)] && modulation[at(i, j)] < threshold;
+          unreliable[static_cast<std::size_t>(j) * w + i] |= valid[at(i, j)] && modulation[at(i, j)] < threshold;
         }
       }
     }

@@ -52,16 +52,31 @@ struct ARTICULATEPREPROCESSING_EXPORT MouthOptions
   /// lips'); their depth may continue the lips, which the depth edges cannot
   /// see. 0: off; used only where a modulation is given.
   double MinimumRelativeModulation = 0.0;
+  /// The decoder's fringe residual (its second harmonic over the fringe): a
+  /// valid pixel of the region above it is removed, as the unreliable ones
+  /// above. On skin and lips it is a few hundredths (the camera's noise); the
+  /// mixed rim of the lips over the cavity, which moves between the fringe
+  /// images, has ten times that. 0: off; used only where a residual is given.
+  double MaximumFringeResidual = 0.0;
+};
+
+/// What the decoder and the sequence tell about each pixel beyond its depth
+/// and texture; each one optional (empty: not used).
+struct ARTICULATEPREPROCESSING_EXPORT MouthEvidence
+{
+  std::vector<float> Modulation;     ///< the decoder's fringe amplitude (names::Modulation)
+  std::vector<float> FringeResidual; ///< the decoder's second harmonic over the fringe (names::FringeResidual)
 };
 
 /**
  * The teeth and tongue (7.3): the valid pixels of the region of interest
- * outside its largest edge-bounded region, and those whose `modulation` (the
- * decoder's, one per pixel, or empty) is too low. Returns the mask to remove.
+ * outside its largest edge-bounded region, and those the `evidence` finds
+ * unreliable (modulation too low, fringe residual too high). Returns the
+ * mask to remove.
  */
 ARTICULATEPREPROCESSING_EXPORT std::vector<std::uint8_t> FindMouthInterior(const std::vector<float>& z,
   const std::vector<float>& texture, const std::vector<std::uint8_t>& valid, int width, int height,
-  const MouthOptions& options, const std::vector<float>& modulation = {});
+  const MouthOptions& options, const MouthEvidence& evidence = {});
 
 /**
  * The mouth cavity to close (7.2, end) once the teeth and tongue are gone:

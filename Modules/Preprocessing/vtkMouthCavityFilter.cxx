@@ -99,19 +99,24 @@ int vtkMouthCavityFilter::RequestData(
     options.ErodePatch = this->ErodePatch;
     options.ErodePasses = this->ErodePasses;
     options.MinimumRelativeModulation = this->MinimumRelativeModulation;
-    std::vector<float> modulation; // read only where the reliability is asked for
-    vtkDataArray* m = this->MinimumRelativeModulation > 0.0
-      ? input->GetPointData()->GetArray(articulate::names::Modulation)
-      : nullptr;
-    if (m)
-    {
-      modulation.resize(static_cast<std::size_t>(m->GetNumberOfTuples()));
-      for (vtkIdType k = 0; k < m->GetNumberOfTuples(); ++k)
+    options.MaximumFringeResidual = this->MaximumFringeResidual;
+    // The decoder's arrays, read only where their test is asked for (frames
+    // without them are not affected).
+    articulate::MouthEvidence evidence;
+    auto read = [input](const char* name, bool wanted, std::vector<float>& values) {
+      vtkDataArray* array = wanted ? input->GetPointData()->GetArray(name) : nullptr;
+      if (array)
       {
-        modulation[static_cast<std::size_t>(k)] = static_cast<float>(m->GetTuple1(k));
+        values.resize(static_cast<std::size_t>(array->GetNumberOfTuples()));
+        for (vtkIdType k = 0; k < array->GetNumberOfTuples(); ++k)
+        {
+          values[static_cast<std::size_t>(k)] = static_cast<float>(array->GetTuple1(k));
+        }
       }
-    }
-    const auto removed = articulate::FindMouthInterior(a.Z, a.Texture, a.Valid, w, h, options, modulation);
+    };
+    read(articulate::names::Modulation, this->MinimumRelativeModulation > 0.0, evidence.Modulation);
+    read(articulate::names::FringeResidual, this->MaximumFringeResidual > 0.0, evidence.FringeResidual);
+    const auto removed = articulate::FindMouthInterior(a.Z, a.Texture, a.Valid, w, h, options, evidence);
     const auto cavity = articulate::MouthCavityRegion(removed, a.Valid, this->UsedRegionOfInterest, w, h);
     this->NumberOfRemovedPixels = std::accumulate(removed.begin(), removed.end(), vtkIdType(0));
     std::vector<std::uint8_t> keep(a.Valid.size());
@@ -150,6 +155,7 @@ void vtkMouthCavityFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Erode: " << this->ErodePatch << " x " << this->ErodePasses << "\n";
   os << indent << "CavityDepth: " << this->CavityDepth << "\n";
   os << indent << "MinimumRelativeModulation: " << this->MinimumRelativeModulation << "\n";
+  os << indent << "MaximumFringeResidual: " << this->MaximumFringeResidual << "\n";
   os << indent << "WeakLipstickRatio: " << this->WeakLipstickRatio << "\n";
   os << indent << "TrackRegion: " << this->TrackRegion << "\n";
 }

@@ -103,6 +103,11 @@ public:
   /// region's median are removed. 0 turns it off.
   vtkSetClampMacro(MinimumRelativeModulation, double, 0.0, 1.0);
   vtkGetMacro(MinimumRelativeModulation, double);
+  /// The decoder's fringe residual (MouthOptions::MaximumFringeResidual):
+  /// pixels of the region whose `FringeResidual` (vtkPhaseShiftReader's, the
+  /// second harmonic over the fringe) is above this are removed. 0 turns it off.
+  vtkSetClampMacro(MaximumFringeResidual, double, 0.0, 10.0);
+  vtkGetMacro(MaximumFringeResidual, double);
   /// Where the region is found from the lipstick: the lip blobs extended
   /// over the pixels joined to them this many times as bright as their
   /// neighbourhood (LipstickSearchOptions::WeakBrightRatio, 1.1; 0: off).
@@ -138,7 +143,8 @@ protected:
   int DilatePatch = 5, DilatePasses = 1;
   int ErodePatch = 5, ErodePasses = 2;
   double CavityDepth = 8.0;
-  double MinimumRelativeModulation = 0.0;
+  double MinimumRelativeModulation = 0.2;
+  double MaximumFringeResidual = 0.2;
   double WeakLipstickRatio = 1.1;
   vtkIdType NumberOfRemovedPixels = 0;
   std::string ErrorMessage;

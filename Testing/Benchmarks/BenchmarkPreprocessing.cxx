@@ -17,12 +17,15 @@
 // (HOLE_FILL_METHOD: biharmonic, the default, or derivative-smoothing, the thesis's;
 // COLUMN_PASSES: the stripe filter's passes along columns, default 0).
 // Environment: ARTICULATE_MOUTH_MODULATION sets the mouth filter's
-// MinimumRelativeModulation; ARTICULATE_MOUTH_REGIONS=1 prints each frame's
+// MinimumRelativeModulation; ARTICULATE_MOUTH_RESIDUAL its MaximumFringeResidual;
+// ARTICULATE_MOUTH_REGIONS=1 prints each frame's
 // region of interest against the true mouth's and lips' boxes;
 // ARTICULATE_STRIPE_PASSES, ARTICULATE_STRIPE_KERNEL and
 // ARTICULATE_STRIPE_EDGE_STOP set the stripe filter's passes along rows, its
 // taps and its edge stop along columns; ARTICULATE_CAMERA_NOISE the
-// simulated camera's noise (grey levels, default 1.5) when the sequence is made.
+// simulated camera's noise (grey levels, default 1.5) when the sequence is made;
+// ARTICULATE_SIM_FACE, ARTICULATE_SIM_SEED and ARTICULATE_SIM_SENTENCE another
+// actor (face-shape seed), seed and sentence (a held-out sequence).
 #include "ArticulateArrayNames.h"
 #include "HoleFilling.h"
 #include "MouthInterior.h"
@@ -118,7 +121,18 @@ int main(int argc, char* argv[])
   {
     simulator->SetCameraNoise(std::atof(noise)); // grey levels; to tell the noise's share from the rest
   }
-  simulator->AddSentence("s1", "Bob bit the apple while the warm rain fell.");
+  // A held-out sequence, for settings chosen on the default one: another
+  // actor (a face-shape seed), seed and sentence.
+  if (const char* face = std::getenv("ARTICULATE_SIM_FACE"))
+  {
+    simulator->SetFaceShape(face);
+  }
+  if (const char* seed = std::getenv("ARTICULATE_SIM_SEED"))
+  {
+    simulator->SetSeed(static_cast<unsigned int>(std::atol(seed)));
+  }
+  const char* sentence = std::getenv("ARTICULATE_SIM_SENTENCE");
+  simulator->AddSentence("s1", sentence ? sentence : "Bob bit the apple while the warm rain fell.");
   // REUSE: keep a corpus an earlier run simulated (the same seed gives the same bytes).
   if (!(argc > 2 && std::string(argv[2]) == "reuse") && !simulator->Write())
   {
@@ -158,6 +172,10 @@ int main(int argc, char* argv[])
   if (const char* relative = std::getenv("ARTICULATE_MOUTH_MODULATION"))
   {
     mouth->SetMinimumRelativeModulation(std::atof(relative)); // to compare the reliability's thresholds
+  }
+  if (const char* residual = std::getenv("ARTICULATE_MOUTH_RESIDUAL"))
+  {
+    mouth->SetMaximumFringeResidual(std::atof(residual)); // to compare the fringe residual's thresholds
   }
   if (const char* rays = std::getenv("ARTICULATE_HOLES_ALONG_RAYS"))
   {

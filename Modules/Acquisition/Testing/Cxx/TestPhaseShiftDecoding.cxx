@@ -1,7 +1,7 @@
 // Decoding against truth: a stack rendered from a known projector-coordinate
 // map (Gray code + 4-step and 3-step fringes, camera noise) decodes to that
-// map; through vtkPhaseShiftReader from PNG files too; bad stacks fail with
-// the file named.
+// map; through vtkPhaseShiftReader from PNG files too; the fringe residual is
+// the second harmonic's share; bad stacks fail with the file named.
 #include "ArticulateAcquisitionTestStack.h"
 #include "ArticulateTestCheck.h"
 #include "StructuredLightDecoding.h"
@@ -14,6 +14,7 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnsignedShortArray.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <random>
@@ -80,6 +81,50 @@ int TestPhaseShiftDecoding(int, char*[])
       "noise " << noise << ": " << within[0] << ", " << within[1] << " of " << valid << " within bounds");
   }
 
+  // The fringe residual: the second harmonic over the fringe, exactly, for
+  // sets of 4 and 6 evenly spaced shifts (at 4, the Nyquist rate, only its
+  // cosine exists); none for 3 shifts. Each pixel its own share C / B.
+  for (int steps : { 3, 4, 6 })
+  {
+    const int n = 64;
+    const double amplitude = 60.0;
+    articulate::PatternDescription d;
+    d.ProjectorSize[0] = 1024;
+    d.ProjectorSize[1] = 1;
+    std::vector<std::vector<float>> images;
+    for (int q = 0; q < steps; ++q)
+    {
+      articulate::PatternImage image;
+      image.Kind = articulate::PatternImage::Sinusoid;
+      image.Axis = 0;
+      image.Period = 1024.0;
+      image.Shift = 2.0 * M_PI * q / steps;
+      d.Images.push_back(image);
+      std::vector<float> pixels(n);
+      for (int k = 0; k < n; ++k)
+      {
+        const double share = k / static_cast<double>(n); // C / B, 0 to 0.98
+        const double phase = 2.0 * M_PI * (16.0 * k + 3.0) / 1024.0;
+        const double psi = steps == 4 ? 0.0 : 0.7 + 0.05 * k;
+        pixels[static_cast<std::size_t>(k)] = static_cast<float>(120.0 + amplitude * std::cos(phase + image.Shift) +
+          share * amplitude * std::cos(2.0 * image.Shift + psi));
+      }
+      images.push_back(pixels);
+    }
+    const auto decoded = articulate::DecodeStack(d, images, n, 1);
+    if (steps == 3)
+    {
+      ARTICULATE_CHECK(failures, decoded.FringeResidual[0].empty(), "3 steps gave a fringe residual");
+      continue;
+    }
+    double worst = decoded.FringeResidual[0].size() == static_cast<std::size_t>(n) ? 0.0 : 1e9;
+    for (int k = 0; k < n && worst < 1e9; ++k)
+    {
+      worst = std::max(worst, std::abs(decoded.FringeResidual[0][static_cast<std::size_t>(k)] - k / static_cast<double>(n)));
+    }
+    ARTICULATE_CHECK(failures, worst < 1e-4, steps << " steps: the fringe residual is " << worst << " off C / B");
+  }
+
   // Through PNG files and the reader.
   const Stack s = Render(trueX, trueY, 1.0, 9);
   const std::string folder = articulate_test::Output("stack");
@@ -101,6 +146,21 @@ int TestPhaseShiftDecoding(int, char*[])
     }
   }
   ARTICULATE_CHECK(failures, count > 0.95 * width * height && close > 0.99 * count, close << " of " << count << " within 0.3 px");
+  // The reader's FringeResidual: the camera's noise alone on this still
+  // stack, 1 grey level on fringes of amplitude 80 (about 0.01).
+  vtkDataArray* residual = reader->GetOutput()->GetPointData()->GetArray("FringeResidual");
+  std::vector<double> residuals;
+  for (vtkIdType k = 0; residual && valid && k < residual->GetNumberOfTuples(); ++k)
+  {
+    if (valid->GetTuple1(k))
+    {
+      residuals.push_back(residual->GetTuple1(k));
+    }
+  }
+  std::sort(residuals.begin(), residuals.end());
+  const double medianResidual = residuals.empty() ? 1.0 : residuals[residuals.size() / 2];
+  ARTICULATE_CHECK(failures, residual && medianResidual > 0.001 && medianResidual < 0.03,
+    "the reader's median fringe residual on a still stack is " << medianResidual);
 
   // Bad stacks: a missing image, one of another size; a description whose
   // Gray cell has no fringe set of its period.

@@ -180,11 +180,12 @@ int TestMouthCavity(int, char*[])
         patch += v->GetTuple1(k) != 0;
       }
     }
-    auto removedIn = [&](vtkImageData* input, double relative) {
+    auto removedIn = [&](vtkImageData* input, double relative, double residualMaximum = 0.0) {
       vtkNew<vtkMouthCavityFilter> mouth;
       mouth->SetInputData(input);
       mouth->SetRegionOfInterest(roi);
       mouth->SetMinimumRelativeModulation(relative);
+      mouth->SetMaximumFringeResidual(residualMaximum);
       mouth->Update();
       vtkDataArray* removed = mouth->GetOutput()->GetPointData()->GetArray("Removed");
       int total = 0, inPatch = 0;
@@ -207,6 +208,25 @@ int TestMouthCavity(int, char*[])
         off.second < patch && off == without && missing == without,
       "reliability: " << on.first << "/" << on.second << " with it, " << off.first << "/" << off.second
                       << " without, " << missing.first << " with no Modulation array, " << patch << " dim");
+    // The fringe residual alike (MaximumFringeResidual, off by default): the
+    // same patch 0.5 where the rest has 0.02; removed above 0.2, not without
+    // the setting, nor where the frame has no FringeResidual array.
+    const auto noResidual = removedIn(frame, 0.0, 0.2);
+    vtkNew<vtkFloatArray> residual;
+    residual->SetName(articulate::names::FringeResidual);
+    residual->SetNumberOfTuples(v->GetNumberOfTuples());
+    for (vtkIdType k = 0; k < residual->GetNumberOfTuples(); ++k)
+    {
+      residual->SetValue(k, modulation->GetValue(k) < 10.0f ? 0.5f : 0.02f);
+    }
+    frame->GetPointData()->AddArray(residual);
+    const auto residualOff = removedIn(frame, 0.0, 0.0);
+    const auto residualOn = removedIn(frame, 0.0, 0.2);
+    ARTICULATE_CHECK(failures, residualOn.second == patch && residualOn.first >= off.first + patch - off.second &&
+        residualOff == without && noResidual == without,
+      "fringe residual: " << residualOn.first << "/" << residualOn.second << " with it, " << residualOff.first << "/"
+                          << residualOff.second << " without, " << noResidual.first
+                          << " with no FringeResidual array, " << patch << " in the patch");
   }
 
   // Bad frames: no valid pixel; not a scan frame.

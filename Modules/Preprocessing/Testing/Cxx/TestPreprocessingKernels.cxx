@@ -655,7 +655,7 @@ int TestPreprocessingKernels(int, char*[])
     options.Roi[3] = 22;
     auto removedCount = [&](double relative, const std::vector<float>& m) {
       options.MinimumRelativeModulation = relative;
-      const auto removed = FindMouthInterior(z, texture, valid, w, h, options, m);
+      const auto removed = FindMouthInterior(z, texture, valid, w, h, options, MouthEvidence{ m, {} });
       int count = 0, inPatch = 0;
       for (int j = 0; j < h; ++j)
         for (int i = 0; i < w; ++i)
@@ -673,6 +673,31 @@ int TestPreprocessingKernels(int, char*[])
     ARTICULATE_CHECK(failures, on.first == 24 && on.second == 24, "with it: " << on.first << " removed, " << on.second
                                                                             << " of the 24 dim ones in the region");
     ARTICULATE_CHECK(failures, none.first == 0, "without a modulation: " << none.first << " removed");
+    // The fringe residual alike: the same two patches high (0.3) where the
+    // rest has the noise's 0.02; removed above the maximum, in the region only.
+    std::vector<float> residual(w * h, 0.02f);
+    for (std::size_t k = 0; k < residual.size(); ++k)
+    {
+      residual[k] = modulation[k] < 20.0f ? 0.3f : 0.02f;
+    }
+    options.MinimumRelativeModulation = 0.0;
+    for (double most : { 0.0, 0.2, 0.5 })
+    {
+      options.MaximumFringeResidual = most;
+      const auto removed = FindMouthInterior(z, texture, valid, w, h, options, MouthEvidence{ {}, residual });
+      int count = 0, inPatch = 0;
+      for (int j = 0; j < h; ++j)
+        for (int i = 0; i < w; ++i)
+        {
+          const bool r = removed[static_cast<std::size_t>(j) * w + i] != 0;
+          count += r;
+          inPatch += r && i >= 17 && i < 23 && j >= 13 && j < 17;
+        }
+      const int expected = most == 0.2 ? 24 : 0; // off at 0; 0.5 is above the patch's 0.3
+      ARTICULATE_CHECK(failures, count == expected && inPatch == expected,
+        "maximum fringe residual " << most << ": " << count << " removed, " << inPatch << " in the patch");
+    }
+    options.MaximumFringeResidual = 0.0;
   }
 
   // The rows' binomial filter against its definition, pass by pass: each
