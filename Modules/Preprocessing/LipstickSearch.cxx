@@ -142,7 +142,8 @@ std::array<int, 4> FindLipstickRegion(const std::vector<float>& texture, const s
   {
     return search;
   }
-  const int gw = (blob[1] - blob[0] + 1) / o.GrowthDivisor + 1, gh = gw;
+  const int gw = (blob[1] - blob[0] + 1) / o.GrowthDivisor + 1;
+  const int gh = (blob[1] - blob[0] + 1) / o.VerticalGrowthDivisor + 1;
   return { std::max(0, blob[0] - gw), std::min(w - 1, blob[1] + gw), std::max(0, blob[2] - gh),
     std::min(h - 1, blob[3] + gh) };
 }

@@ -45,8 +45,15 @@ struct ARTICULATEPREPROCESSING_EXPORT LipstickSearchOptions
   double WeakBrightRatio = 1.1;
   /// Lip blobs are wider than the face's width / BlobWidthDivisor.
   int BlobWidthDivisor = 10;
-  /// The lips' box grown by its width / GrowthDivisor + 1 on every side.
-  int GrowthDivisor = 4;
+  /// The lips' box grown by its width / GrowthDivisor + 1 on its left and
+  /// right, and by its width / VerticalGrowthDivisor + 1 above and below.
+  /// Sideways further: the mouth's corners, dim and moving, are what a box
+  /// of the lipstick misses (a third: of the garbage pixels a decoder keeps,
+  /// 189 outside the region over the benchmark's sequence, 1,547 with a
+  /// quarter); below an open mouth lies the chin, whose holes a taller box
+  /// would take for the cavity.
+  int GrowthDivisor = 3;
+  int VerticalGrowthDivisor = 4;
 };
 
 /**

@@ -14,7 +14,11 @@
  * largest, the skin and lips, are removed, and the removed pixels with the
  * invalid ones they touch inside the region of interest get a concave
  * surface meeting the inner border of the lips, up to CavityDepth mm deep
- * (FillCavity). Output arrays: `Valid` (1 on the cavity surface), `Removed`
+ * (FillCavity). In decoded frames the pixels of the region the decoder found
+ * unreliable are edges no region takes back, so they go too: a
+ * `FringeResidual` over MaximumFringeResidual (the lips' rim over the
+ * cavity, moving between the fringe images) and a `Modulation` under
+ * MinimumRelativeModulation of the region's median (the dark inside). Output arrays: `Valid` (1 on the cavity surface), `Removed`
  * (the data taken out), `MouthCavity` (the surface put in).
  *
  * RegionOfInterest (i0, i1, j0, j1, VTK pixel indices, inclusive) is the
@@ -22,8 +26,8 @@
  * (TrackRegion, default on: it follows the mouth as it opens), or, with
  * TrackRegion off, in the first frame after a change of the filter and kept: the lipstick's bright blobs in the lower middle of
  * the face (bright against their neighbourhood, wider than a tenth of the
- * face: not the markers), grown by a quarter of their width on each side
- * (GetUsedRegionOfInterest).
+ * face: not the markers), grown by a third of their width on the left and
+ * right and a quarter above and below (GetUsedRegionOfInterest).
  */
 #ifndef vtkMouthCavityFilter_h
 #define vtkMouthCavityFilter_h
@@ -100,12 +104,14 @@ public:
   /// The decoder's reliability (MouthOptions::MinimumRelativeModulation):
   /// pixels of the region whose `Modulation` (the array vtkPhaseShiftReader
   /// writes; frames without it are not affected) is below this share of the
-  /// region's median are removed. 0 turns it off.
+  /// region's median are removed (default 0.2; 0 turns it off).
   vtkSetClampMacro(MinimumRelativeModulation, double, 0.0, 1.0);
   vtkGetMacro(MinimumRelativeModulation, double);
   /// The decoder's fringe residual (MouthOptions::MaximumFringeResidual):
   /// pixels of the region whose `FringeResidual` (vtkPhaseShiftReader's, the
-  /// second harmonic over the fringe) is above this are removed. 0 turns it off.
+  /// second harmonic over the fringe) is above this are removed (default
+  /// 0.2; 0 turns it off). Both defaults were chosen on the preprocessing
+  /// benchmark and held on a held-out actor (BENCHMARKS.md).
   vtkSetClampMacro(MaximumFringeResidual, double, 0.0, 10.0);
   vtkGetMacro(MaximumFringeResidual, double);
   /// Where the region is found from the lipstick: the lip blobs extended

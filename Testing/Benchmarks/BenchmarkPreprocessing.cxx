@@ -18,6 +18,7 @@
 // COLUMN_PASSES: the stripe filter's passes along columns, default 0).
 // Environment: ARTICULATE_MOUTH_MODULATION sets the mouth filter's
 // MinimumRelativeModulation; ARTICULATE_MOUTH_RESIDUAL its MaximumFringeResidual;
+// ARTICULATE_MOUTH_REGION_FRAMES the union of the last frames' regions;
 // ARTICULATE_MOUTH_REGIONS=1 prints each frame's
 // region of interest against the true mouth's and lips' boxes;
 // ARTICULATE_STRIPE_PASSES, ARTICULATE_STRIPE_KERNEL and
@@ -48,6 +49,8 @@
 #include <opencv2/photo.hpp>
 #endif
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -149,6 +152,13 @@ int main(int argc, char* argv[])
   vtkNew<vtkImageData> frame;
   vtkNew<vtkMouthCavityFilter> mouth;
   mouth->SetInputData(frame);
+  // ARTICULATE_MOUTH_REGION_FRAMES=K: the region of interest the union of the
+  // automatic regions of the last K frames (a second filter finds them).
+  const char* tracked = std::getenv("ARTICULATE_MOUTH_REGION_FRAMES");
+  const int regionFrames = tracked ? std::atoi(tracked) : 1;
+  vtkNew<vtkMouthCavityFilter> finder;
+  finder->SetInputData(frame);
+  std::vector<std::array<int, 4>> foundRegions;
   vtkNew<vtkHoleFillFilter> holes;
   holes->SetInputConnection(mouth->GetOutputPort());
   if (argc > 3)
@@ -229,6 +239,27 @@ int main(int argc, char* argv[])
     truth->UpdateTimeStep(truth->GetFrameTime(f));
     frame->DeepCopy(decoder->GetOutput());
     const auto t0 = Clock::now();
+    if (regionFrames > 1)
+    {
+      // The region tracked: the union of the regions found in the last
+      // regionFrames frames, this one's included.
+      finder->Update();
+      const int* found = finder->GetUsedRegionOfInterest();
+      foundRegions.push_back({ found[0], found[1], found[2], found[3] });
+      if (static_cast<int>(foundRegions.size()) > regionFrames)
+      {
+        foundRegions.erase(foundRegions.begin());
+      }
+      int joined[4] = { width, -1, height, -1 };
+      for (const auto& r : foundRegions)
+      {
+        joined[0] = std::min(joined[0], r[0]);
+        joined[1] = std::max(joined[1], r[1]);
+        joined[2] = std::min(joined[2], r[2]);
+        joined[3] = std::max(joined[3], r[3]);
+      }
+      mouth->SetRegionOfInterest(joined);
+    }
     mouth->Update();
     const auto t1 = Clock::now();
     holes->Update();

@@ -503,8 +503,9 @@ int TestPreprocessingKernels(int, char*[])
       }
     bool found = false;
     const auto region = FindLipstickRegion(texture, valid, w, h, {}, &found);
-    // The lips' box 60-99 x 20-25, grown by 40 / 4 + 1 = 11 on every side.
-    ARTICULATE_CHECK(failures, found && region == (std::array<int, 4>{ { 49, 110, 9, 36 } }),
+    // The lips' box 60-99 x 20-25, grown by 40 / 3 + 1 = 14 on its left and
+    // right, 40 / 4 + 1 = 11 above and below.
+    ARTICULATE_CHECK(failures, found && region == (std::array<int, 4>{ { 46, 113, 9, 36 } }),
       "lipstick region " << region[0] << "-" << region[1] << " x " << region[2] << "-" << region[3]);
     // The lipstick fading toward the corner away from the light (2 -> 1.3
     // times the skin over its last 15 columns): past column 90 it is 1.16-1.24
@@ -525,7 +526,7 @@ int TestPreprocessingKernels(int, char*[])
     const auto corner = FindLipstickRegion(dim, valid, w, h, {}, &found);
     std::printf("lipstick with a dim corner: %d-%d x %d-%d without the hysteresis, %d-%d x %d-%d with it\n", cut[0],
       cut[1], cut[2], cut[3], corner[0], corner[1], corner[2], corner[3]);
-    ARTICULATE_CHECK(failures, cut[1] < 110 && found && corner[0] == 49 && corner[1] == 110 && corner[2] == 9 &&
+    ARTICULATE_CHECK(failures, cut[1] < 113 && found && corner[0] == 46 && corner[1] == 113 && corner[2] == 9 &&
         corner[3] == 36,
       "dim corner: " << cut[0] << "-" << cut[1] << " x " << cut[2] << "-" << cut[3] << " / " << corner[0] << "-"
                      << corner[1] << " x " << corner[2] << "-" << corner[3]);
