@@ -217,7 +217,7 @@ struct ARTICULATEACQUISITION_EXPORT DecodedStack
   std::vector<float> Modulation[2]; ///< lowest fringe amplitude of the axis's sets
   /// The images' departure from a sinusoid: per pixel, the largest over the
   /// axis's sets of N >= 4 evenly spaced shifts of the second harmonic's
-  /// amplitude over the fringe's (SecondHarmonicRatio). Noise alone gives a
+  /// amplitude over the fringe's (see WrapSet). Noise alone gives a
   /// few hundredths; a surface that changes under the pixel between the
   /// set's images (the lips' rim passing over the cavity, a blink) more.
   /// Empty where no set of the axis has 4 or more evenly spaced shifts.

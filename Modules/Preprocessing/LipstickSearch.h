@@ -48,10 +48,10 @@ struct ARTICULATEPREPROCESSING_EXPORT LipstickSearchOptions
   /// The lips' box grown by its width / GrowthDivisor + 1 on its left and
   /// right, and by its width / VerticalGrowthDivisor + 1 above and below.
   /// Sideways further: the mouth's corners, dim and moving, are what a box
-  /// of the lipstick misses (a third: of the garbage pixels a decoder keeps,
-  /// 189 outside the region over the benchmark's sequence, 1,547 with a
-  /// quarter); below an open mouth lies the chin, whose holes a taller box
-  /// would take for the cavity.
+  /// of the lipstick misses (of the garbage pixels a decoder keeps over the
+  /// preprocessing benchmark's sequence, 983 outside the region grown by a
+  /// third sideways, 1,547 by a quarter); below an open mouth lies the chin,
+  /// whose holes a taller box would take for the cavity.
   int GrowthDivisor = 3;
   int VerticalGrowthDivisor = 4;
 };

@@ -147,7 +147,7 @@ int TestPhaseShiftDecoding(int, char*[])
   }
   ARTICULATE_CHECK(failures, count > 0.95 * width * height && close > 0.99 * count, close << " of " << count << " within 0.3 px");
   // The reader's FringeResidual: the camera's noise alone on this still
-  // stack, 1 grey level on fringes of amplitude 80 (about 0.01).
+  // stack, 1 grey level on fringes of amplitude 80 (about 0.005).
   vtkDataArray* residual = reader->GetOutput()->GetPointData()->GetArray("FringeResidual");
   std::vector<double> residuals;
   for (vtkIdType k = 0; residual && valid && k < residual->GetNumberOfTuples(); ++k)

@@ -654,9 +654,9 @@ int TestPreprocessingKernels(int, char*[])
     options.Roi[1] = 30;
     options.Roi[2] = 8;
     options.Roi[3] = 22;
-    auto removedCount = [&](double relative, const std::vector<float>& m) {
-      options.MinimumRelativeModulation = relative;
-      const auto removed = FindMouthInterior(z, texture, valid, w, h, options, MouthEvidence{ m, {} });
+    // Removed pixels, and of them those in the dim patch of the region.
+    auto removedCount = [&](const MouthEvidence& evidence) {
+      const auto removed = FindMouthInterior(z, texture, valid, w, h, options, evidence);
       int count = 0, inPatch = 0;
       for (int j = 0; j < h; ++j)
         for (int i = 0; i < w; ++i)
@@ -667,9 +667,13 @@ int TestPreprocessingKernels(int, char*[])
         }
       return std::make_pair(count, inPatch);
     };
-    const auto off = removedCount(0.0, modulation);
-    const auto on = removedCount(0.4, modulation);
-    const auto none = removedCount(0.4, {});
+    auto byModulation = [&](double relative, const std::vector<float>& m) {
+      options.MinimumRelativeModulation = relative;
+      return removedCount(MouthEvidence{ m, {} });
+    };
+    const auto off = byModulation(0.0, modulation);
+    const auto on = byModulation(0.4, modulation);
+    const auto none = byModulation(0.4, {});
     ARTICULATE_CHECK(failures, off.first == 0, "without the reliability: " << off.first << " removed");
     ARTICULATE_CHECK(failures, on.first == 24 && on.second == 24, "with it: " << on.first << " removed, " << on.second
                                                                             << " of the 24 dim ones in the region");
@@ -685,18 +689,11 @@ int TestPreprocessingKernels(int, char*[])
     for (double most : { 0.0, 0.2, 0.5 })
     {
       options.MaximumFringeResidual = most;
-      const auto removed = FindMouthInterior(z, texture, valid, w, h, options, MouthEvidence{ {}, residual });
-      int count = 0, inPatch = 0;
-      for (int j = 0; j < h; ++j)
-        for (int i = 0; i < w; ++i)
-        {
-          const bool r = removed[static_cast<std::size_t>(j) * w + i] != 0;
-          count += r;
-          inPatch += r && i >= 17 && i < 23 && j >= 13 && j < 17;
-        }
+      const auto removed = removedCount(MouthEvidence{ {}, residual });
       const int expected = most == 0.2 ? 24 : 0; // off at 0; 0.5 is above the patch's 0.3
-      ARTICULATE_CHECK(failures, count == expected && inPatch == expected,
-        "maximum fringe residual " << most << ": " << count << " removed, " << inPatch << " in the patch");
+      ARTICULATE_CHECK(failures, removed.first == expected && removed.second == expected,
+        "maximum fringe residual " << most << ": " << removed.first << " removed, " << removed.second
+                                   << " in the patch");
     }
     options.MaximumFringeResidual = 0.0;
   }
