@@ -68,6 +68,12 @@ taskset -c 0 "$build/bin/ArticulateAcquisitionBenchmark" "$work"
 echo
 echo "Preprocessing: teeth/tongue removal, hole filling (peer: OpenCV inpaint), stripes, against the truth at 640x480, one core"
 taskset -c 0 "$build/bin/ArticulatePreprocessingBenchmark" "$work"
+echo "Preprocessing: what tells the mouth's garbage from the lips, pixel by pixel (the same decoded sequence)"
+/usr/bin/python3 "$root/Testing/Benchmarks/mouth_evidence.py" "$build" "$work"
+echo "Preprocessing: the same on a held-out actor, seed and sentence"
+mkdir -p "$work/held-out"
+ARTICULATE_SIM_FACE=5 ARTICULATE_SIM_SEED=9 ARTICULATE_SIM_SENTENCE="Every morning the old man walks his dog along the river." \
+  taskset -c 0 "$build/bin/ArticulatePreprocessingBenchmark" "$work/held-out"
 
 if [ -x "$build/bin/ArticulateCameraBenchmark" ]; then
   echo
