@@ -70,6 +70,8 @@ echo "Preprocessing: teeth/tongue removal, hole filling (peer: OpenCV inpaint), 
 taskset -c 0 "$build/bin/ArticulatePreprocessingBenchmark" "$work"
 echo "Preprocessing: what tells the mouth's garbage from the lips, pixel by pixel (the same decoded sequence)"
 /usr/bin/python3 "$root/Testing/Benchmarks/mouth_evidence.py" "$build" "$work"
+echo "Preprocessing: the hole filling against the same pixels in the neighbouring frames"
+/usr/bin/python3 "$root/Testing/Benchmarks/holes_from_neighbours.py" "$build" "$work" 3
 echo "Preprocessing: the same on a held-out actor, seed and sentence"
 mkdir -p "$work/held-out"
 ARTICULATE_SIM_FACE=5 ARTICULATE_SIM_SEED=9 ARTICULATE_SIM_SENTENCE="Every morning the old man walks his dog along the river." \
