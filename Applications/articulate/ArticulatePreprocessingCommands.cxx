@@ -25,6 +25,8 @@ struct PreprocessOptions
   std::string Edges = "depth";
   double DepthJump = 3.0;
   double CavityDepth = 8.0;
+  double MaximumFringeResidual = -1.0;     ///< < 0: vtkCorpusPreprocessing's default
+  double MinimumRelativeModulation = -1.0; ///< < 0: vtkCorpusPreprocessing's default
   long MaximumHole = 5000;
   std::string HoleFill = "biharmonic";
   bool NoMouth = false, NoHoles = false, NoStripes = false;
@@ -58,6 +60,14 @@ void RunPreprocess(const PreprocessOptions& o)
   preprocessing->SetEdgeMode(o.Edges == "depth" ? vtkMouthCavityFilter::EDGES_DEPTH : vtkMouthCavityFilter::EDGES_TEXTURE);
   preprocessing->SetDepthJump(o.DepthJump);
   preprocessing->SetCavityDepth(o.CavityDepth);
+  if (o.MaximumFringeResidual >= 0)
+  {
+    preprocessing->SetMaximumFringeResidual(o.MaximumFringeResidual);
+  }
+  if (o.MinimumRelativeModulation >= 0)
+  {
+    preprocessing->SetMinimumRelativeModulation(o.MinimumRelativeModulation);
+  }
   preprocessing->SetMaximumHoleSize(o.MaximumHole);
   preprocessing->SetHoleFillMethod(holeFill);
   preprocessing->SetMouthRemoval(!o.NoMouth);
@@ -100,6 +110,21 @@ void AddPreprocessingCommands(CLI::App& app, std::vector<Command>& commands)
     ->check(FiniteNumber(0.0, true));
   p->add_option("--cavity-depth", o->CavityDepth, "mm of the mouth's concave surface")->capture_default_str()
     ->check(FiniteNumber(0.0));
+  vtkNew<vtkCorpusPreprocessing> defaults; // the help shows the toolkit's defaults
+  o->MaximumFringeResidual = defaults->GetMaximumFringeResidual();
+  o->MinimumRelativeModulation = defaults->GetMinimumRelativeModulation();
+  p->add_option("--max-fringe-residual", o->MaximumFringeResidual,
+     "decoded frames: a mouth pixel whose fringe residual (the second harmonic over the fringe) is larger is "
+     "removed (0: off)")
+    ->capture_default_str()
+    ->check(FiniteNumber(0.0))
+    ->check(CLI::Range(0.0, 10.0));
+  p->add_option("--min-relative-modulation", o->MinimumRelativeModulation,
+     "decoded frames: a mouth pixel whose modulation is under this share of the mouth region's median is removed "
+     "(0: off)")
+    ->capture_default_str()
+    ->check(FiniteNumber(0.0))
+    ->check(CLI::Range(0.0, 1.0));
   p->add_option("--max-hole", o->MaximumHole, "largest hole filled, pixels (0: any)")->capture_default_str()
     ->check(CLI::Range(0, 1000000000));
   p->add_option("--hole-fill", o->HoleFill,

@@ -20,6 +20,13 @@
 
 vtkStandardNewMacro(vtkCorpusPreprocessing);
 
+vtkCorpusPreprocessing::vtkCorpusPreprocessing()
+{
+  vtkNew<vtkMouthCavityFilter> defaults;
+  this->MaximumFringeResidual = defaults->GetMaximumFringeResidual();
+  this->MinimumRelativeModulation = defaults->GetMinimumRelativeModulation();
+}
+
 bool vtkCorpusPreprocessing::Run()
 {
   this->Sequences.clear();
@@ -62,6 +69,8 @@ bool vtkCorpusPreprocessing::Run()
     const json::Value settings = { { "roi", { roi[0], roi[1], roi[2], roi[3] } },
       { "edges", this->EdgeMode == vtkMouthCavityFilter::EDGES_TEXTURE ? "texture" : "depth" },
       { "depth_jump_mm", this->DepthJump }, { "cavity_depth_mm", this->CavityDepth },
+      { "max_fringe_residual", this->MaximumFringeResidual },
+      { "min_relative_modulation", this->MinimumRelativeModulation },
       { "max_hole_pixels", this->MaximumHoleSize },
       { "hole_fill", vtkHoleFillFilter::GetMethodName(this->HoleFillMethod) }, { "mouth", this->MouthRemoval }, { "holes", this->HoleFilling },
       { "stripes", this->StripeSmoothing } };
@@ -89,6 +98,8 @@ bool vtkCorpusPreprocessing::Run()
       mouth->SetEdgeMode(this->EdgeMode);
       mouth->SetDepthJump(this->DepthJump);
       mouth->SetCavityDepth(this->CavityDepth);
+      mouth->SetMaximumFringeResidual(this->MaximumFringeResidual);
+      mouth->SetMinimumRelativeModulation(this->MinimumRelativeModulation);
       if (this->MouthRemoval)
       {
         mouth->SetInputConnection(last->GetOutputPort());
@@ -154,6 +165,8 @@ void vtkCorpusPreprocessing::PrintSelf(ostream& os, vtkIndent indent)
      << this->RegionOfInterest[2] << " " << this->RegionOfInterest[3] << "\n";
   os << indent << "EdgeMode: " << this->EdgeMode << "\n";
   os << indent << "DepthJump: " << this->DepthJump << "\n";
+  os << indent << "MaximumFringeResidual: " << this->MaximumFringeResidual << "\n";
+  os << indent << "MinimumRelativeModulation: " << this->MinimumRelativeModulation << "\n";
   os << indent << "CavityDepth: " << this->CavityDepth << "\n";
   os << indent << "MaximumHoleSize: " << this->MaximumHoleSize << "\n";
   os << indent << "MouthRemoval: " << this->MouthRemoval << "\n";

@@ -53,6 +53,17 @@ public:
   ///@}
 
   ///@{
+  /// vtkMouthCavityFilter's tests of the decoder's reliability in decoded
+  /// frames: the largest fringe residual and the least modulation (a share of
+  /// the region's median) a pixel of the mouth's region keeps; 0 turns a
+  /// test off. The defaults are the filter's (0.2 each).
+  vtkSetClampMacro(MaximumFringeResidual, double, 0.0, 10.0);
+  vtkGetMacro(MaximumFringeResidual, double);
+  vtkSetClampMacro(MinimumRelativeModulation, double, 0.0, 1.0);
+  vtkGetMacro(MinimumRelativeModulation, double);
+  ///@}
+
+  ///@{
   /// The largest hole filled, in pixels (default 5000; 0: any).
   vtkSetClampMacro(MaximumHoleSize, vtkIdType, 0, VTK_ID_MAX);
   vtkGetMacro(MaximumHoleSize, vtkIdType);
@@ -91,13 +102,15 @@ public:
   ///@}
 
 protected:
-  vtkCorpusPreprocessing() = default;
+  vtkCorpusPreprocessing();
   ~vtkCorpusPreprocessing() override = default;
 
   int RegionOfInterest[4] = { 0, -1, 0, -1 };
   int EdgeMode = 0;
   double DepthJump = 3.0;
   double CavityDepth = 8.0;
+  double MaximumFringeResidual = 0.0;     ///< the filter's, set by the constructor
+  double MinimumRelativeModulation = 0.0; ///< the filter's, set by the constructor
   vtkIdType MaximumHoleSize = 5000;
   int HoleFillMethod = 1; // vtkHoleFillFilter::BIHARMONIC
   bool MouthRemoval = true;

@@ -326,6 +326,37 @@ rc, out, err = run("preprocess", "pat")
 pre = os.path.join(work, "pat", "preprocessed", "short-01", "scans.pvd")
 check(rc == 0 and "[preprocess] 1 sequences" in out and os.path.exists(pre)
       and open(pre).read().count("<DataSet") == frames - 1, "preprocess: %r %r" % (out, err))
+
+
+def removed_pixels(folder):
+    """The Removed pixels of every frame of a preprocessed sequence."""
+    from vtkmodules.vtkIOXML import vtkXMLImageDataReader
+    total = 0
+    for name in sorted(n for n in os.listdir(folder) if n.endswith(".vti")):
+        reader = vtkXMLImageDataReader()
+        reader.SetFileName(os.path.join(folder, name))
+        reader.Update()
+        removed = reader.GetOutput().GetPointData().GetArray("Removed")
+        total += sum(1 for k in range(removed.GetNumberOfTuples()) if removed.GetValue(k)) if removed else -10**9
+    return total
+
+
+# The decoder's reliability in the mouth (on by default in decoded frames:
+# the decoder writes FringeResidual) reaches the filter, and the settings the
+# provenance: with both tests off fewer pixels are removed.
+pre_frames = os.path.join(work, "pat", "preprocessed", "short-01", "scans")
+provenance = json.load(open(os.path.join(work, "pat", "preprocessed", "short-01", "provenance.json")))
+removed = [removed_pixels(pre_frames)]
+rc, out, err = run("preprocess", "pat", "--max-fringe-residual", "0", "--min-relative-modulation", "0")
+off = json.load(open(os.path.join(work, "pat", "preprocessed", "short-01", "provenance.json")))
+removed.append(removed_pixels(pre_frames) if rc == 0 else -1)
+rc2, out, err2 = run("preprocess", "pat")
+check(rc == 0 and rc2 == 0 and b"FringeResidual" in open(first, "rb").read() and removed[0] > removed[1] >= 0
+      and provenance["settings"]["max_fringe_residual"] == 0.2
+      and provenance["settings"]["min_relative_modulation"] == 0.2
+      and off["settings"]["max_fringe_residual"] == 0 and off["settings"]["min_relative_modulation"] == 0,
+      "preprocess --max-fringe-residual 0 --min-relative-modulation 0 removes fewer pixels: %r %r %r"
+      % (removed, err, err2))
 for args, message in [(["pat", "--roi", "5,2,1,9"], "--roi '5,2,1,9' is not I0,I1,J0,J1"),
                       (["pat", "--edges", "colour"], "--edges 'colour' is not depth or texture"),
                       (["simp-a"], "scans.pvd: no scan sequence (decode the camera images first")]:

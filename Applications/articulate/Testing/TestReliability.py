@@ -234,6 +234,8 @@ for args, message in [
         (["preprocess", "s1", "--depth-jump", "-1"], "--depth-jump: '-1' is not a finite number > 0"),
         (["preprocess", "s1", "--depth-jump", "nan"], "--depth-jump: 'nan' is not a finite number > 0"),
         (["preprocess", "s1", "--cavity-depth", "inf"], "--cavity-depth: 'inf' is not a finite number >= 0"),
+        (["preprocess", "s1", "--max-fringe-residual", "nan"], "--max-fringe-residual: 'nan' is not a finite number >= 0"),
+        (["preprocess", "s1", "--min-relative-modulation", "2"], "--min-relative-modulation: Value 2 not in range"),
         (["preprocess", "s1", "--max-hole", "-5"], "--max-hole"),
         (["preprocess", "s1", "--hole-fill", "telea"], "--hole-fill 'telea' is not biharmonic or derivative-smoothing"),
         (["flow", "a.pgm", "b.pgm", "-o", "x.flo", "--contrast", "nan"], "--contrast: 'nan' is not a finite number >= 0"),
