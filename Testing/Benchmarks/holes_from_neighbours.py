@@ -18,31 +18,17 @@ reach = int(sys.argv[3]) if len(sys.argv) > 3 else 3
 sys.path.insert(0, os.path.join(build, "lib", "python3", "dist-packages"))
 import articulate  # noqa: E402
 from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
-from vtkmodules.vtkCommonDataModel import vtkImageData  # noqa: E402
+from decoded_sequence import CAVITY, TEETH, TONGUE, frames as decoded_frames  # noqa: E402
 
-corpus = os.path.join(work, "preprocessing-sequence")
-TEETH, TONGUE, CAVITY = 5, 6, 7
-decoder = articulate.vtkPhaseShiftReader()
-decoder.SetDescriptionFileName(os.path.join(corpus, "sequences", "s1", "patterns", "patterns.json"))
-decoder.SetCalibrationFileName(os.path.join(corpus, "calibration.json"))
-decoder.UpdateInformation()
-truth = articulate.vtkScanSequenceReader()
-truth.SetFileName(os.path.join(corpus, "truth", "s1", "scans.pvd"))
-truth.UpdateInformation()
-frame = vtkImageData()
 mouth = articulate.vtkMouthCavityFilter()
-mouth.SetInputData(frame)
 holes = articulate.vtkHoleFillFilter()
 holes.SetInputConnection(mouth.GetOutputPort())
 frames = []
-count = decoder.GetNumberOfFrames()
-for f in range(count):
-    decoder.UpdateTimeStep(f / 40.0)
-    truth.UpdateTimeStep(truth.GetFrameTime(f))
-    frame.DeepCopy(decoder.GetOutput())
+for frame, truth in decoded_frames(work):
+    mouth.SetInputData(frame)
     holes.Update()
     cleaned, filled_out = mouth.GetOutput().GetPointData(), holes.GetOutput().GetPointData()
-    truths = truth.GetOutput().GetPointData()
+    truths = truth.GetPointData()
     decoded = vtk_to_numpy(cleaned.GetArray("Valid")).astype(bool) & \
         ~vtk_to_numpy(cleaned.GetArray("MouthCavity")).astype(bool)
     true_z = vtk_to_numpy(truths.GetArray("TrueCoordinates"))[:, 2].copy()
@@ -52,6 +38,7 @@ for f in range(count):
                    vtk_to_numpy(filled_out.GetArray("Coordinates"))[:, 2].copy(), true_z))
 ours, neighbours, elsewhere = [], [], []
 filled_total = 0
+count = len(frames)
 for f, (_, _, filled, ours_z, true_z) in enumerate(frames):
     filled_total += filled.sum()
     seen = numpy.full(ours_z.shape, numpy.nan)

@@ -28,30 +28,16 @@ build, work = sys.argv[1], sys.argv[2]
 sys.path.insert(0, os.path.join(build, "lib", "python3", "dist-packages"))
 import articulate  # noqa: E402
 from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
-from vtkmodules.vtkCommonDataModel import vtkImageData  # noqa: E402
+from decoded_sequence import CAVITY, TEETH, TONGUE, frames  # noqa: E402
 
-corpus = os.path.join(work, "preprocessing-sequence")
-TEETH, TONGUE, CAVITY, UPPER_LIP, LOWER_LIP = 5, 6, 7, 1, 2
-
-decoder = articulate.vtkPhaseShiftReader()
-decoder.SetDescriptionFileName(os.path.join(corpus, "sequences", "s1", "patterns", "patterns.json"))
-decoder.SetCalibrationFileName(os.path.join(corpus, "calibration.json"))
-decoder.UpdateInformation()
-truth = articulate.vtkScanSequenceReader()
-truth.SetFileName(os.path.join(corpus, "truth", "s1", "scans.pvd"))
-truth.UpdateInformation()
-frame = vtkImageData()
 mouth = articulate.vtkMouthCavityFilter()
-mouth.SetInputData(frame)
 mouth.SetMinimumRelativeModulation(0.0)
 mouth.SetMaximumFringeResidual(0.0)
 
 rows = []  # per kept pixel of the region: garbage, residual, relative modulation, depth change, previous opening
 previous = None
-for f in range(1, decoder.GetNumberOfFrames()):  # frame 0 is Gray-coded, not tracked
-    decoder.UpdateTimeStep(f / 40.0)
-    truth.UpdateTimeStep(truth.GetFrameTime(f))
-    frame.DeepCopy(decoder.GetOutput())
+for frame, truth in frames(work, first=1):  # frame 0 is Gray-coded, not tracked
+    mouth.SetInputData(frame)
     mouth.Update()
     data, out = frame.GetPointData(), mouth.GetOutput().GetPointData()
     width, height = frame.GetDimensions()[:2]
@@ -61,7 +47,7 @@ for f in range(1, decoder.GetNumberOfFrames()):  # frame 0 is Gray-coded, not tr
     residual = vtk_to_numpy(data.GetArray("FringeResidual"))
     removed = vtk_to_numpy(out.GetArray("Removed")).astype(bool)
     cavity = vtk_to_numpy(out.GetArray("MouthCavity")).astype(bool)
-    region = vtk_to_numpy(truth.GetOutput().GetPointData().GetArray("TrueRegion"))
+    region = vtk_to_numpy(truth.GetPointData().GetArray("TrueRegion"))
     i0, i1, j0, j1 = mouth.GetUsedRegionOfInterest()
     inside = numpy.zeros((height, width), bool)
     inside[j0:j1 + 1, i0:i1 + 1] = True
