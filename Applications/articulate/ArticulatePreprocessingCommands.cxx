@@ -25,8 +25,9 @@ struct PreprocessOptions
   std::string Edges = "depth";
   double DepthJump = 3.0;
   double CavityDepth = 8.0;
-  double MaximumFringeResidual = -1.0;     ///< < 0: vtkCorpusPreprocessing's default
-  double MinimumRelativeModulation = -1.0; ///< < 0: vtkCorpusPreprocessing's default
+  // The toolkit's defaults (the help shows them).
+  double MaximumFringeResidual = vtkNew<vtkCorpusPreprocessing>()->GetMaximumFringeResidual();
+  double MinimumRelativeModulation = vtkNew<vtkCorpusPreprocessing>()->GetMinimumRelativeModulation();
   long MaximumHole = 5000;
   std::string HoleFill = "biharmonic";
   bool NoMouth = false, NoHoles = false, NoStripes = false;
@@ -60,14 +61,8 @@ void RunPreprocess(const PreprocessOptions& o)
   preprocessing->SetEdgeMode(o.Edges == "depth" ? vtkMouthCavityFilter::EDGES_DEPTH : vtkMouthCavityFilter::EDGES_TEXTURE);
   preprocessing->SetDepthJump(o.DepthJump);
   preprocessing->SetCavityDepth(o.CavityDepth);
-  if (o.MaximumFringeResidual >= 0)
-  {
-    preprocessing->SetMaximumFringeResidual(o.MaximumFringeResidual);
-  }
-  if (o.MinimumRelativeModulation >= 0)
-  {
-    preprocessing->SetMinimumRelativeModulation(o.MinimumRelativeModulation);
-  }
+  preprocessing->SetMaximumFringeResidual(o.MaximumFringeResidual);
+  preprocessing->SetMinimumRelativeModulation(o.MinimumRelativeModulation);
   preprocessing->SetMaximumHoleSize(o.MaximumHole);
   preprocessing->SetHoleFillMethod(holeFill);
   preprocessing->SetMouthRemoval(!o.NoMouth);
@@ -110,9 +105,6 @@ void AddPreprocessingCommands(CLI::App& app, std::vector<Command>& commands)
     ->check(FiniteNumber(0.0, true));
   p->add_option("--cavity-depth", o->CavityDepth, "mm of the mouth's concave surface")->capture_default_str()
     ->check(FiniteNumber(0.0));
-  vtkNew<vtkCorpusPreprocessing> defaults; // the help shows the toolkit's defaults
-  o->MaximumFringeResidual = defaults->GetMaximumFringeResidual();
-  o->MinimumRelativeModulation = defaults->GetMinimumRelativeModulation();
   p->add_option("--max-fringe-residual", o->MaximumFringeResidual,
      "decoded frames: a mouth pixel whose fringe residual (the second harmonic over the fringe) is larger is "
      "removed (0: off)")

@@ -696,6 +696,12 @@ inline float FastAtan2(float y, float x)
 // second harmonic with.
 constexpr float SmallestAmplitude = 1e-3f;
 
+// The second harmonic's amplitude (before its scale) over the fringe's B.
+inline float HarmonicRatio(float scale, float harmonic, float b)
+{
+  return scale * harmonic / (b > SmallestAmplitude ? b : SmallestAmplitude);
+}
+
 // The second harmonic of an N-step set, for FringeResidual: the cosine and
 // sine of twice each shift, and its amplitude's scale, 2/N, or 1/N for N = 4,
 // the second harmonic's Nyquist rate (its sine part vanishes, its cosine
@@ -756,7 +762,7 @@ void WrapPixels(const float* const* rows, const float* sq, const float* cq, cons
     if (WithResidual)
     {
       const float harmonic2 = M == 4 ? std::abs(cosine2) : std::sqrt(sine2 * sine2 + cosine2 * cosine2);
-      const float ratio = scale2 * harmonic2 / (b > SmallestAmplitude ? b : SmallestAmplitude);
+      const float ratio = HarmonicRatio(scale2, harmonic2, b);
       residual[k] = residual[k] > ratio ? residual[k] : ratio;
     }
   }
@@ -882,24 +888,21 @@ void WrapSet(const PatternDescription& d, const std::vector<std::vector<float>>&
   float* ph = phase ? phase->data() : nullptr;
   float* res = harmonic.Scale > 0 ? residual->data() : nullptr;
   const float p = static_cast<float>(period);
-  // Pixel loops without a branch inside, so that they vectorize.
+  // Pixel loops without a branch inside, so that they vectorize: one
+  // instance per number of steps and per output asked for.
   auto wrap = [&](auto steps) {
     constexpr int M = decltype(steps)::value;
-    if (ph && res)
+    auto pass = [&](auto withPhase, auto withResidual) {
+      WrapPixels<M, decltype(withPhase)::value, decltype(withResidual)::value>(
+        rows.data(), sq.data(), cq.data(), harmonic, n, p, within.data(), amplitude.data(), ph, res);
+    };
+    if (ph)
     {
-      WrapPixels<M, true, true>(rows.data(), sq.data(), cq.data(), harmonic, n, p, within.data(), amplitude.data(), ph, res);
-    }
-    else if (ph)
-    {
-      WrapPixels<M, true, false>(rows.data(), sq.data(), cq.data(), harmonic, n, p, within.data(), amplitude.data(), ph, nullptr);
-    }
-    else if (res)
-    {
-      WrapPixels<M, false, true>(rows.data(), sq.data(), cq.data(), harmonic, n, p, within.data(), amplitude.data(), nullptr, res);
+      res ? pass(std::true_type(), std::true_type()) : pass(std::true_type(), std::false_type());
     }
     else
     {
-      WrapPixels<M, false, false>(rows.data(), sq.data(), cq.data(), harmonic, n, p, within.data(), amplitude.data(), nullptr, nullptr);
+      res ? pass(std::false_type(), std::true_type()) : pass(std::false_type(), std::false_type());
     }
   };
   switch (m)
@@ -949,8 +952,8 @@ void WrapSet(const PatternDescription& d, const std::vector<std::vector<float>>&
     }
     if (res)
     {
-      const float ratio = harmonic.Scale * std::sqrt(sine2[k] * sine2[k] + cosine2[k] * cosine2[k]) /
-        std::max(amplitude[k], SmallestAmplitude);
+      const float ratio =
+        HarmonicRatio(harmonic.Scale, std::sqrt(sine2[k] * sine2[k] + cosine2[k] * cosine2[k]), amplitude[k]);
       res[k] = std::max(res[k], ratio);
     }
   }

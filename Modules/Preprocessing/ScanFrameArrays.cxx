@@ -39,7 +39,6 @@ void ScanFrameArrays::Read(vtkImageData* frame)
   this->Y.resize(static_cast<std::size_t>(n));
   this->Z.resize(static_cast<std::size_t>(n));
   this->Valid.resize(static_cast<std::size_t>(n));
-  this->Texture.assign(static_cast<std::size_t>(n), 0.0f);
   // The usual types directly; any other through the generic API.
   auto* cf = vtkFloatArray::SafeDownCast(c);
   auto* vu = vtkUnsignedCharArray::SafeDownCast(v);
@@ -54,30 +53,55 @@ void ScanFrameArrays::Read(vtkImageData* frame)
       this->Z[static_cast<std::size_t>(k)] = xyz[3 * k + 2];
       this->Valid[static_cast<std::size_t>(k)] = ok[k] != 0;
     }
-    if (auto* tf = vtkFloatArray::SafeDownCast(t))
-    {
-      std::copy(tf->GetPointer(0), tf->GetPointer(0) + n, this->Texture.begin());
-      return;
-    }
-    if (auto* tu = vtkUnsignedCharArray::SafeDownCast(t))
-    {
-      std::copy(tu->GetPointer(0), tu->GetPointer(0) + n, this->Texture.begin());
-      return;
-    }
   }
-  for (vtkIdType k = 0; k < n; ++k)
+  else
   {
-    double p[3];
-    c->GetTuple(k, p);
-    this->X[static_cast<std::size_t>(k)] = static_cast<float>(p[0]);
-    this->Y[static_cast<std::size_t>(k)] = static_cast<float>(p[1]);
-    this->Z[static_cast<std::size_t>(k)] = static_cast<float>(p[2]);
-    this->Valid[static_cast<std::size_t>(k)] = v->GetTuple1(k) != 0;
-    if (t)
+    for (vtkIdType k = 0; k < n; ++k)
     {
-      this->Texture[static_cast<std::size_t>(k)] = static_cast<float>(t->GetTuple1(k));
+      double p[3];
+      c->GetTuple(k, p);
+      this->X[static_cast<std::size_t>(k)] = static_cast<float>(p[0]);
+      this->Y[static_cast<std::size_t>(k)] = static_cast<float>(p[1]);
+      this->Z[static_cast<std::size_t>(k)] = static_cast<float>(p[2]);
+      this->Valid[static_cast<std::size_t>(k)] = v->GetTuple1(k) != 0;
     }
   }
+  this->Texture = ReadScalarArray(frame, names::Texture);
+  this->Texture.resize(static_cast<std::size_t>(n), 0.0f); // none: zeros
+}
+
+std::vector<float> ReadScalarArray(vtkImageData* frame, const char* name)
+{
+  vtkDataArray* a = frame->GetPointData()->GetArray(name);
+  if (!a)
+  {
+    return {};
+  }
+  const vtkIdType n = frame->GetNumberOfPoints();
+  if (a->GetNumberOfTuples() != n)
+  {
+    throw std::runtime_error(std::string("the scan frame's ") + name + " has " + std::to_string(a->GetNumberOfTuples()) +
+      " values for " + std::to_string(n) + " pixels");
+  }
+  std::vector<float> values(static_cast<std::size_t>(n));
+  auto* af = vtkFloatArray::SafeDownCast(a);
+  auto* au = vtkUnsignedCharArray::SafeDownCast(a);
+  if (af && af->GetNumberOfComponents() == 1)
+  {
+    std::copy(af->GetPointer(0), af->GetPointer(0) + n, values.begin());
+  }
+  else if (au && au->GetNumberOfComponents() == 1)
+  {
+    std::copy(au->GetPointer(0), au->GetPointer(0) + n, values.begin());
+  }
+  else
+  {
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      values[static_cast<std::size_t>(k)] = static_cast<float>(a->GetComponent(k, 0));
+    }
+  }
+  return values;
 }
 
 void ScanFrameArrays::Write(vtkImageData* frame) const

@@ -34,6 +34,12 @@ struct ARTICULATEPREPROCESSING_EXPORT ScanFrameArrays
   std::vector<std::vector<float>*> Channels() { return { &this->X, &this->Y, &this->Z }; }
 };
 
+/// The frame's one-value-per-pixel array `name` (the first component) as
+/// floats: float and unsigned char arrays copied, any other type through the
+/// generic API; empty where the frame has no such array. Throws where it has
+/// not one value per pixel.
+ARTICULATEPREPROCESSING_EXPORT std::vector<float> ReadScalarArray(vtkImageData* frame, const char* name);
+
 /// Adds (or replaces) an unsigned char array of the frame's size.
 ARTICULATEPREPROCESSING_EXPORT void SetMaskArray(vtkImageData* frame, const char* name, const std::vector<std::uint8_t>& mask);
 } // namespace articulate

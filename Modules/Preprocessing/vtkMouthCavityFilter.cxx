@@ -5,8 +5,6 @@
 #include "MouthInterior.h"
 #include "ArticulateArrayNames.h"
 #include "ScanFrameArrays.h"
-#include "vtkDataArray.h"
-#include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -104,25 +102,14 @@ int vtkMouthCavityFilter::RequestData(
     // The decoder's arrays, read only where their test is asked for (frames
     // without them are not affected).
     articulate::MouthEvidence evidence;
-    auto read = [input](const char* name, bool wanted, std::vector<float>& values) {
-      vtkDataArray* array = wanted ? input->GetPointData()->GetArray(name) : nullptr;
-      vtkFloatArray* floats = vtkFloatArray::SafeDownCast(array);
-      if (floats && floats->GetNumberOfComponents() == 1)
-      {
-        // The reader's arrays: copied, not read value by value (3 ms a frame at 640x480).
-        values.assign(floats->GetPointer(0), floats->GetPointer(0) + floats->GetNumberOfTuples());
-      }
-      else if (array)
-      {
-        values.resize(static_cast<std::size_t>(array->GetNumberOfTuples()));
-        for (vtkIdType k = 0; k < array->GetNumberOfTuples(); ++k)
-        {
-          values[static_cast<std::size_t>(k)] = static_cast<float>(array->GetTuple1(k));
-        }
-      }
-    };
-    read(articulate::names::Modulation, this->MinimumRelativeModulation > 0.0, evidence.Modulation);
-    read(articulate::names::FringeResidual, this->MaximumFringeResidual > 0.0, evidence.FringeResidual);
+    if (this->MinimumRelativeModulation > 0.0)
+    {
+      evidence.Modulation = articulate::ReadScalarArray(input, articulate::names::Modulation);
+    }
+    if (this->MaximumFringeResidual > 0.0)
+    {
+      evidence.FringeResidual = articulate::ReadScalarArray(input, articulate::names::FringeResidual);
+    }
     const auto removed = articulate::FindMouthInterior(a.Z, a.Texture, a.Valid, w, h, options, evidence);
     const auto cavity = articulate::MouthCavityRegion(removed, a.Valid, this->UsedRegionOfInterest, w, h);
     this->NumberOfRemovedPixels = std::accumulate(removed.begin(), removed.end(), vtkIdType(0));

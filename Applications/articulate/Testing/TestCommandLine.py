@@ -343,20 +343,25 @@ def removed_pixels(folder):
 
 # The decoder's reliability in the mouth (on by default in decoded frames:
 # the decoder writes FringeResidual) reaches the filter, and the settings the
-# provenance: with both tests off fewer pixels are removed.
+# provenance: with both tests off fewer pixels are removed, with the
+# residual's alone more than with none.
 pre_frames = os.path.join(work, "pat", "preprocessed", "short-01", "scans")
 provenance = json.load(open(os.path.join(work, "pat", "preprocessed", "short-01", "provenance.json")))
 removed = [removed_pixels(pre_frames)]
 rc, out, err = run("preprocess", "pat", "--max-fringe-residual", "0", "--min-relative-modulation", "0")
 off = json.load(open(os.path.join(work, "pat", "preprocessed", "short-01", "provenance.json")))
 removed.append(removed_pixels(pre_frames) if rc == 0 else -1)
+# The fringe residual alone: the decoder's FringeResidual reaches the filter by its name.
+rc3, out, err3 = run("preprocess", "pat", "--min-relative-modulation", "0")
+removed.append(removed_pixels(pre_frames) if rc3 == 0 else -1)
 rc2, out, err2 = run("preprocess", "pat")
-check(rc == 0 and rc2 == 0 and b"FringeResidual" in open(first, "rb").read() and removed[0] > removed[1] >= 0
+check(rc == 0 and rc2 == 0 and rc3 == 0 and b"FringeResidual" in open(first, "rb").read()
+      and removed[0] > removed[1] >= 0 and removed[2] > removed[1]
       and provenance["settings"]["max_fringe_residual"] == 0.2
       and provenance["settings"]["min_relative_modulation"] == 0.2
       and off["settings"]["max_fringe_residual"] == 0 and off["settings"]["min_relative_modulation"] == 0,
-      "preprocess --max-fringe-residual 0 --min-relative-modulation 0 removes fewer pixels: %r %r %r"
-      % (removed, err, err2))
+      "preprocess --max-fringe-residual 0 --min-relative-modulation 0 removes fewer pixels (default, both off, "
+      "the residual alone): %r %r %r %r" % (removed, err, err3, err2))
 for args, message in [(["pat", "--roi", "5,2,1,9"], "--roi '5,2,1,9' is not I0,I1,J0,J1"),
                       (["pat", "--edges", "colour"], "--edges 'colour' is not depth or texture"),
                       (["simp-a"], "scans.pvd: no scan sequence (decode the camera images first")]:
